@@ -1,0 +1,27 @@
+cmake_minimum_required(VERSION 3.20)
+project(mathsynth VERSION 0.1.0 DESCRIPTION "OpenGL demos for the mathematics of image synthesis"
+        LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+include(cmake/Dependencies.cmake)
+
+# Absolute roots fixed at configure time (CONVENTIONS: never the current folder).
+set(MATHSYNTH_SHADER_DIR "${CMAKE_SOURCE_DIR}/shaders" CACHE PATH "Default shader root")
+set(MATHSYNTH_FONT_FILE "${MATHSYNTH_FONT_FILE_FOUND}" CACHE FILEPATH "UI font (TTF with Greek glyphs)")
+
+add_subdirectory(common)
+
+include(cmake/AddDemo.cmake)
+
+enable_testing()
+add_subdirectory(tests)
+
+# The demos, one line each, in course order.
+add_demo(homogeneous 01_homogeneous)

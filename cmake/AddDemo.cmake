@@ -1,0 +1,3 @@
+# add_demo(NAME DIR): one demo = demos/DIR/NAME.cpp + shaders/DIR/.
+function(add_demo name dir)
+endfunction()

@@ -1,0 +1,1 @@
+#include "math/interpolation.hpp"
