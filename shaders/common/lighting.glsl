@@ -1,0 +1,142 @@
+// Chapter 3.1–3.2 — the illumination model in GLSL: the same model, names and options as
+// common/math/lighting.hpp (read that header for the full notes).
+//
+//   ambient                C_af = C_a · I_a
+//   diffuse  (Lambert)     C_df = C_d · I_d · (n • d)
+//   specular (Phong)       C_sf = C_s · I_s · (v • r)^α      r = 2 · (n • d) n − d
+//   final                  C_f  = C_af + C_df + C_sf          (+ C_e, the emitted colour)
+//
+// Use: #include "common/lighting.glsl", declare the uniforms you need, e.g.
+//   uniform Material material; uniform Light lights[kMaxLights]; uniform int lightCount;
+//   uniform LightingOptions options;
+// and call shade(material, lights, lightCount, position, normal, viewDir, options).color.
+// All vectors in one space (the demos use world space).
+
+const int kMaxLights = 4;
+
+const int kLightPoint = 0;        // LightType::Point
+const int kLightDirectional = 1;  // LightType::Directional
+const int kLightSpot = 2;         // LightType::Spot
+
+const int kSpecularPhong = 0;       // SpecularModel::Phong
+const int kSpecularBlinnPhong = 1;  // SpecularModel::BlinnPhong
+
+struct Material {
+    vec3 ambient;     // C_a
+    vec3 diffuse;     // C_d
+    vec3 specular;    // C_s
+    vec3 emitted;     // C_e
+    float shininess;  // α
+};
+
+struct Light {
+    int type;             // kLightPoint, kLightDirectional, kLightSpot
+    vec3 position;        // point, spot
+    vec3 direction;       // where the light travels: directional, spot axis
+    vec3 ambient;         // I_a
+    vec3 diffuse;         // I_d
+    vec3 specular;        // I_s
+    float spotCosCutoff;  // cos of the cone's half-angle (ms::math::spotCosCutoff)
+    float spotExponent;   // falloff inside the cone
+};
+
+struct LightingOptions {
+    bool ambient;              // add C_af
+    bool diffuse;              // add C_df
+    bool specular;             // add C_sf
+    bool emitted;              // add C_e
+    bool clampNDotD;           // use max(n • d, 0) in C_df
+    bool specularBehindGuard;  // C_sf = 0 when n • d <= 0
+    int specularModel;         // kSpecularPhong or kSpecularBlinnPhong
+    bool clampFinal;           // C_f clamped to [0, 1]
+};
+
+struct LightTerms {
+    vec3 ambient;   // C_a · I_a
+    vec3 diffuse;   // C_d · I_d · (n • d) · spot factor
+    vec3 specular;  // C_s · I_s · (v • r)^α · spot factor
+};
+
+struct LightingResult {
+    vec3 ambient;    // Σ C_af   (zero when toggled off)
+    vec3 diffuse;    // Σ C_df
+    vec3 specular;   // Σ C_sf
+    vec3 emitted;    // C_e
+    vec3 unclamped;  // C_e + Σ (C_af + C_df + C_sf)
+    vec3 color;      // C_f
+};
+
+// base^exponent for base >= 0; base <= 0 gives 0 (1 when exponent is 0). GLSL's pow is
+// undefined for base <= 0, hence the guard (the C++ side has the same).
+float powNonNegative(float base, float exponent) {
+    if (exponent <= 0.0) return 1.0;
+    if (base <= 0.0) return 0.0;
+    return pow(base, exponent);
+}
+
+// Unit vector, or zero when a has (almost) no length.
+vec3 unitOrZero(vec3 a) {
+    float len = length(a);
+    return len > 1e-8 ? a / len : vec3(0.0);
+}
+
+LightTerms shadeLight(Material material, Light light, vec3 position, vec3 normal, vec3 viewDir,
+                      LightingOptions options) {
+    LightTerms t;
+    // ambient
+    t.ambient = material.ambient * light.ambient;  // C_af = C_a · I_a
+    t.diffuse = vec3(0.0);
+    t.specular = vec3(0.0);
+
+    vec3 n = unitOrZero(normal);
+    vec3 v = unitOrZero(viewDir);
+    vec3 toward = light.type == kLightDirectional ? -light.direction : light.position - position;
+    vec3 lightDir = unitOrZero(toward);  // d
+    if (n == vec3(0.0) || lightDir == vec3(0.0)) return t;
+
+    float spotFactor = 1.0;
+    if (light.type == kLightSpot) {
+        vec3 axis = unitOrZero(light.direction);
+        float cosTheta = dot(-lightDir, axis);
+        spotFactor = (axis == vec3(0.0) || cosTheta < light.spotCosCutoff)
+                         ? 0.0
+                         : powNonNegative(cosTheta, max(light.spotExponent, 0.0));
+    }
+
+    // diffuse
+    float nDotD = dot(n, lightDir);
+    float nDotDUsed = options.clampNDotD ? max(nDotD, 0.0) : nDotD;
+    t.diffuse = material.diffuse * light.diffuse * nDotDUsed * spotFactor;  // C_df = C_d · I_d · (n • d)
+
+    // specular
+    vec3 reflectDir = 2.0 * nDotD * n - lightDir;  // r = 2 · (n • d) n − d
+    vec3 halfDir = unitOrZero(lightDir + v);       // h = (d + v) / ||d + v||
+    if (halfDir == vec3(0.0)) halfDir = n;
+    float base = options.specularModel == kSpecularPhong ? dot(v, reflectDir) : dot(n, halfDir);
+    bool guarded = options.specularBehindGuard && nDotD <= 0.0;
+    float specularFactor = guarded ? 0.0 : powNonNegative(max(base, 0.0), max(material.shininess, 0.0));
+    t.specular = material.specular * light.specular * specularFactor * spotFactor;  // C_sf = C_s · I_s · (v • r)^α
+    return t;
+}
+
+LightingResult shade(Material material, Light lights[kMaxLights], int lightCount, vec3 position,
+                     vec3 normal, vec3 viewDir, LightingOptions options) {
+    LightingResult res;
+    res.ambient = vec3(0.0);
+    res.diffuse = vec3(0.0);
+    res.specular = vec3(0.0);
+    for (int i = 0; i < kMaxLights; ++i) {
+        if (i >= lightCount) break;
+        LightTerms t = shadeLight(material, lights[i], position, normal, viewDir, options);
+        if (options.ambient) res.ambient += t.ambient;
+        if (options.diffuse) res.diffuse += t.diffuse;
+        if (options.specular) res.specular += t.specular;
+    }
+    // emitted
+    res.emitted = options.emitted ? material.emitted : vec3(0.0);
+
+    // final: C_f = C_af + C_df + C_sf (+ C_e)
+    res.unclamped = res.emitted + res.ambient + res.diffuse + res.specular;
+    res.color = options.clampFinal ? clamp(res.unclamped, 0.0, 1.0) : res.unclamped;
+    return res;
+}
