@@ -10,6 +10,7 @@
 #include <random>
 
 #include "math/interpolation.hpp"
+#include "math/lighting.hpp"
 
 using namespace ms::math;
 
@@ -274,4 +275,51 @@ TEST(Interpolation, ProvokingVertexAndFaceNormalModes) {
     expectVecNear(shadePoint(ShadingMode::FlatProvoking, tri, glm::vec3(kThird), showNormal), {0, 0, 1}, 1e-6f);
     expectVecNear(shadePoint(ShadingMode::Phong, tri, {1, 0, 0}, showNormal), {1, 0, 0}, 1e-6f);
     EXPECT_STREQ(shadingModeName(ShadingMode::Gouraud), "Gouraud");
+}
+
+TEST(Interpolation, CoarseSphereHighlightMidTriangleWithTheCourseModel) {
+    // One triangle of a sphere cut in 6 slices and 6 stacks (60° by 30°), normals = positions.
+    // The light is placed so that the mirror direction r meets v exactly at the triangle's
+    // centroid: d is v mirrored about the centroid normal (reflection is its own inverse).
+    auto onSphere = [](float latDeg, float lonDeg) {
+        const float lat = glm::radians(latDeg), lon = glm::radians(lonDeg);
+        return glm::vec3(std::cos(lat) * std::sin(lon), std::sin(lat), std::cos(lat) * std::cos(lon));
+    };
+    const glm::vec3 p1 = onSphere(0, -30), p2 = onSphere(0, 30), p3 = onSphere(30, 0);
+    const Triangle tri{{{p1, p1, glm::vec3(1)}, {p2, p2, glm::vec3(1)}, {p3, p3, glm::vec3(1)}}};
+    const glm::vec3 eye(0.0f, 0.0f, 6.0f);
+    const glm::vec3 centroid = interpolate(glm::vec3(kThird), p1, p2, p3);
+    const glm::vec3 centroidNormal = glm::normalize(p1 + p2 + p3);
+    Light light;
+    light.type = LightType::Directional;
+    light.direction = -reflectDirOf(centroidNormal, viewDirTowards(eye, centroid));
+    Material material;  // dim enough that C_f stays below the final clamp at the highlight
+    material.ambient = glm::vec3(0.1f);
+    material.diffuse = glm::vec3(0.4f);
+    material.specular = glm::vec3(0.5f);
+    material.shininess = 64.0f;
+    const Light lights[] = {light};
+    const VertexShade courseModel = [&](const glm::vec3& pos, const glm::vec3& n, const glm::vec3& color) {
+        Material m = material;
+        m.diffuse *= color;
+        return shade(m, lights, {pos, n, viewDirTowards(eye, pos)}).color;
+    };
+    const glm::vec3 phong = shadePoint(ShadingMode::Phong, tri, glm::vec3(kThird), courseModel);
+    const LightingResult atCentroid =
+        shade(material, lights, {centroid, centroidNormal, viewDirTowards(eye, centroid)});
+    EXPECT_NEAR(atCentroid.perLight[0].specularFactor, 1.0f, 1e-4f);  // (v • r)^α = 1: the peak is here
+    EXPECT_FALSE(atCentroid.saturated.x);
+    expectVecNear(phong, atCentroid.color, 1e-5f);
+    // Gouraud can be no brighter anywhere on the triangle than its brightest vertex.
+    float gouraudPeak = 0.0f;
+    for (int i = 0; i <= 20; ++i)
+        for (int j = 0; i + j <= 20; ++j) {
+            const glm::vec3 lambda(i / 20.0f, j / 20.0f, 1.0f - (i + j) / 20.0f);
+            gouraudPeak = std::max(gouraudPeak, shadePoint(ShadingMode::Gouraud, tri, lambda, courseModel).x);
+        }
+    float brightestVertex = 0.0f;
+    for (const ShadedVertex& v : tri)
+        brightestVertex = std::max(brightestVertex, courseModel(v.position, v.normal, v.color).x);
+    EXPECT_NEAR(gouraudPeak, brightestVertex, 1e-5f);
+    EXPECT_GT(phong.x - gouraudPeak, 0.3f) << "Phong " << phong.x << " vs Gouraud peak " << gouraudPeak;
 }
