@@ -246,6 +246,41 @@ float focalFromFovy(float fovyRad) {
     return 1.0f / std::tan(0.5f * fovyRad);
 }
 
+glm::mat4 seedToGlEye() {
+    return mat4FromRows(-1.0f, 0.0f, 0.0f, 0.0f,  //
+                        0.0f, 1.0f, 0.0f, 0.0f,   //
+                        0.0f, 0.0f, -1.0f, 0.0f,  //
+                        0.0f, 0.0f, 0.0f, 1.0f);
+}
+
+float blendHalfExtent(float perspHalf, float orthoHalf, float t) {
+    if (!allFinite({perspHalf, orthoHalf, t}) || perspHalf <= 0.0f || orthoHalf <= 0.0f) return 0.0f;
+    const float s = std::fmin(std::fmax(t, 0.0f), 1.0f);
+    return 1.0f / ((1.0f - s) / perspHalf + s / orthoHalf);
+}
+
+FlaggedMatrix imageViewMatrix(const ProjectionCamera& cam) {
+    if (!allFinite({cam.f, cam.fovyRad, cam.aspect, cam.zNear, cam.zFar, cam.orthoWidth, cam.blend}))
+        return flagged(ProjectionCase::InvalidInput);
+    const float t = std::fmin(std::fmax(cam.blend, 0.0f), 1.0f);
+    glm::mat4 persp(0.0f), ortho(0.0f);
+    if (t < 1.0f) {
+        const FlaggedMatrix seed = seedPerspective(cam.f);
+        if (!seed.ok()) return flagged(seed.status);
+        const FlaggedMatrix gl = perspectiveGl(cam.fovyRad, cam.aspect, cam.zNear, cam.zFar);
+        if (!gl.ok()) return gl;
+        persp = gl.matrix * (1.0f / cam.f);
+    }
+    if (t > 0.0f) {
+        if (cam.orthoWidth <= 0.0f || cam.aspect <= 0.0f) return flagged(ProjectionCase::EmptyWindow);
+        const float halfW = 0.5f * cam.orthoWidth, halfH = halfW / cam.aspect;
+        const FlaggedMatrix gl = orthoGl(-halfW, halfW, -halfH, halfH, cam.zNear, cam.zFar);
+        if (!gl.ok()) return gl;
+        ortho = gl.matrix;
+    }
+    return {blendProjection(persp, ortho, t) * seedToGlEye(), ProjectionCase::Ok};
+}
+
 Depth depthPerspective(float distance, float zNear, float zFar) {
     Depth d;
     if (!allFinite({distance, zNear, zFar})) {

@@ -121,6 +121,37 @@ FlaggedMatrix orthoGl(float left, float right, float bottom, float top, float zN
 float fovyFromFocal(float f, float halfHeight);   // radians; 0 when f <= 0 or h <= 0
 float focalFromFovy(float fovyRad);               // cot(fovy / 2); 0 outside (0, pi)
 
+// ---- The picture the demo renders ----------------------------------------------------------
+
+// The seed's eye looks along +k, OpenGL's along -z: a half-turn about j takes one frame to
+// the other, (x, y, z) -> (-x, y, -z) (both right-handed, so i points left as seen by the eye).
+glm::mat4 seedToGlEye();
+
+// Half-size of the picture window on the plane z = f while blending: the harmonic blend
+// 1 / ((1 - t)/perspHalf + t/orthoHalf). 0 when either half-size is not positive.
+float blendHalfExtent(float perspHalf, float orthoHalf, float t);
+
+// One camera described both ways: the seed's plane at f, OpenGL's fovy / aspect / near / far
+// and the orthographic window width, and the blend t (0 perspective, 1 orthographic).
+struct ProjectionCamera {
+    float f = 1.0f;
+    float fovyRad = 1.0f;
+    float aspect = 1.0f;
+    float zNear = 0.1f;
+    float zFar = 100.0f;
+    float orthoWidth = 4.0f;
+    float blend = 0.0f;
+};
+
+// The clip matrix for points given in the seed's frame:
+//   blendProjection(perspectiveGl / f, orthoGl(width), t) · seedToGlEye().
+// Dividing GL's perspective by f changes nothing on its own (A ≡ k·A) but makes the blend the
+// seed's: the eye moves back by seedBlendEyeBack(f, t) and the picture is the seed's image on
+// z = f divided by the blended half-window (x flipped by the half-turn). Flags: the seed's f
+// (while t < 1), perspectiveGl's (while t < 1), orthoGl's (while t > 0), EmptyWindow for a
+// width <= 0. A flagged camera gives the identity matrix.
+FlaggedMatrix imageViewMatrix(const ProjectionCamera& cam);
+
 // Depth of a point at `distance` in front of the eye (distance = -z_eye), after the division
 // by w: z_ndc in [-1, 1] between zNear and zFar; window depth = (z_ndc + 1) / 2.
 struct Depth {

@@ -352,6 +352,74 @@ TEST(Projections, FocalAndFieldOfViewDescribeTheSameCamera) {
     EXPECT_EQ(focalFromFovy(glm::pi<float>()), 0.0f);
 }
 
+// ---- The picture the demo renders ----------------------------------------------------------
+
+TEST(Projections, SeedToGlEyeIsAHalfTurnAboutJ) {
+    expectMatNear(seedToGlEye(), glm::rotate(glm::mat4(1.0f), glm::pi<float>(), glm::vec3(0, 1, 0)), 1e-6f);
+    EXPECT_FLOAT_EQ(glm::determinant(seedToGlEye()), 1.0f);  // no mirror: both frames right-handed
+}
+
+TEST(Projections, BlendHalfExtentIsHarmonic) {
+    EXPECT_FLOAT_EQ(blendHalfExtent(2.0f, 6.0f, 0.0f), 2.0f);
+    EXPECT_FLOAT_EQ(blendHalfExtent(2.0f, 6.0f, 1.0f), 6.0f);
+    EXPECT_FLOAT_EQ(blendHalfExtent(2.0f, 6.0f, 0.5f), 3.0f);  // 1 / (0.25 + 1/12)
+    EXPECT_EQ(blendHalfExtent(0.0f, 6.0f, 0.5f), 0.0f);
+    EXPECT_EQ(blendHalfExtent(2.0f, kNan, 0.5f), 0.0f);
+}
+
+TEST(Projections, ImageViewShowsTheSeedImageInTheBlendedWindow) {
+    // What the demo renders (GL's matrices) lands where the seed's matrices say, for any blend.
+    std::mt19937 rng(31);
+    std::uniform_real_distribution<float> u(-3, 3), uz(1.0f, 20.0f), uf(0.3f, 4.0f), ut(0.0f, 1.0f);
+    std::uniform_real_distribution<float> uFov(20.0f, 120.0f), uW(1.0f, 10.0f), uA(0.5f, 2.5f);
+    for (int n = 0; n < 1000; ++n) {
+        ProjectionCamera cam;
+        cam.f = uf(rng);
+        cam.fovyRad = glm::radians(uFov(rng));
+        cam.aspect = uA(rng);
+        cam.zNear = 0.05f;
+        cam.zFar = 60.0f;
+        cam.orthoWidth = uW(rng);
+        cam.blend = n % 10 == 0 ? 0.0f : (n % 10 == 1 ? 1.0f : ut(rng));
+        const FlaggedMatrix m = imageViewMatrix(cam);
+        ASSERT_TRUE(m.ok());
+        const glm::vec3 p(u(rng), u(rng), uz(rng));
+        const Projected ndc = projectPoint(m.matrix, p);
+        ASSERT_EQ(ndc.status, ProjectionCase::Ok);
+        const glm::mat4 seed = blendProjection(seedPerspective(cam.f).matrix, seedOrthographic(cam.f).matrix, cam.blend);
+        const Projected image = projectPoint(seed, p);
+        const float perspHalfH = cam.f * std::tan(0.5f * cam.fovyRad);
+        const float halfH = blendHalfExtent(perspHalfH, 0.5f * cam.orthoWidth / cam.aspect, cam.blend);
+        const float halfW = blendHalfExtent(perspHalfH * cam.aspect, 0.5f * cam.orthoWidth, cam.blend);
+        EXPECT_NEAR(ndc.posProjected.x, -image.posProjected.x / halfW, 2e-4f * std::fmax(1.0f, std::fabs(ndc.posProjected.x)));
+        EXPECT_NEAR(ndc.posProjected.y, image.posProjected.y / halfH, 2e-4f * std::fmax(1.0f, std::fabs(ndc.posProjected.y)));
+    }
+}
+
+TEST(Projections, ImageViewFlagsItsHardCases) {
+    ProjectionCamera cam;
+    cam.f = 0.0f;
+    EXPECT_EQ(imageViewMatrix(cam).status, ProjectionCase::FocalTooSmall);
+    cam.blend = 1.0f;  // pure orthographic: f plays no part
+    EXPECT_TRUE(imageViewMatrix(cam).ok());
+    cam.orthoWidth = 0.0f;
+    EXPECT_EQ(imageViewMatrix(cam).status, ProjectionCase::EmptyWindow);
+    cam = ProjectionCamera{};
+    cam.f = -1.0f;
+    EXPECT_EQ(imageViewMatrix(cam).status, ProjectionCase::FocalNegative);
+    cam = ProjectionCamera{};
+    cam.zNear = 5.0f;
+    cam.zFar = 5.0f;
+    EXPECT_EQ(imageViewMatrix(cam).status, ProjectionCase::NearNotBeforeFar);
+    EXPECT_EQ(imageViewMatrix(cam).matrix, glm::mat4(1.0f));
+    cam = ProjectionCamera{};
+    cam.fovyRad = 0.0f;
+    EXPECT_EQ(imageViewMatrix(cam).status, ProjectionCase::BadFieldOfView);
+    cam = ProjectionCamera{};
+    cam.blend = kNan;
+    EXPECT_EQ(imageViewMatrix(cam).status, ProjectionCase::InvalidInput);
+}
+
 // ---- Depth in NDC --------------------------------------------------------------------------
 
 TEST(Projections, DepthPerspectiveMatchesGlmAndIsNonLinear) {
