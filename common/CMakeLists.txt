@@ -10,3 +10,61 @@ add_library(mathsynth_math STATIC
 target_include_directories(mathsynth_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mathsynth_math PUBLIC PkgConfig::GLM)
 target_compile_options(mathsynth_math PRIVATE -Wall -Wextra)
+
+# PNG I/O and the golden-image comparator: no GL, used by the framework and the tests.
+add_library(mathsynth_image STATIC image/image.cpp)
+target_include_directories(mathsynth_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mathsynth_image PUBLIC PkgConfig::STB)
+target_compile_options(mathsynth_image PRIVATE -Wall -Wextra)
+
+# The GL loader, generated from the system's GL/glcorearb.h at build time.
+set(GL_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_command(
+  OUTPUT ${GL_GEN_DIR}/gl_functions.h ${GL_GEN_DIR}/gl_functions.cpp
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${GL_GEN_DIR}
+  COMMAND ${CMAKE_COMMAND} -DHEADER=${MATHSYNTH_GLCOREARB} -DOUT_H=${GL_GEN_DIR}/gl_functions.h
+          -DOUT_CPP=${GL_GEN_DIR}/gl_functions.cpp -P ${PROJECT_SOURCE_DIR}/cmake/GenerateGlLoader.cmake
+  DEPENDS ${MATHSYNTH_GLCOREARB} ${PROJECT_SOURCE_DIR}/cmake/GenerateGlLoader.cmake
+  COMMENT "Generating the GL loader from ${MATHSYNTH_GLCOREARB}")
+
+if(MATHSYNTH_HAVE_OSMESA)
+  set(OSMESA_SOURCE platform/osmesa.cpp)
+else()
+  set(OSMESA_SOURCE platform/osmesa_missing.cpp)
+endif()
+
+# The framework every demo links: app, gl, platform, ui, geometry.
+add_library(mathsynth STATIC
+  app/app.cpp
+  app/camera.cpp
+  app/options.cpp
+  app/params.cpp
+  geometry/gizmos.cpp
+  geometry/mesh_data.cpp
+  gl/framebuffer.cpp
+  gl/gl.cpp
+  gl/mesh.cpp
+  gl/program.cpp
+  platform/egl.cpp
+  platform/window_glfw.cpp
+  ${OSMESA_SOURCE}
+  ui/imgui_gl3.cpp
+  ui/ui_layer.cpp
+  ui/widgets.cpp
+  ${GL_GEN_DIR}/gl_functions.cpp
+)
+target_include_directories(mathsynth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${GL_GEN_DIR})
+target_link_libraries(mathsynth PUBLIC mathsynth_math mathsynth_image PkgConfig::IMGUI PkgConfig::GLFW PkgConfig::EGL
+                      Threads::Threads ${CMAKE_DL_LIBS})
+if(MATHSYNTH_HAVE_OSMESA)
+  target_link_libraries(mathsynth PUBLIC PkgConfig::OSMESA)
+endif()
+target_compile_definitions(mathsynth PUBLIC
+  MATHSYNTH_VERSION="${PROJECT_VERSION}"
+  MATHSYNTH_SHADER_DIR="${MATHSYNTH_SHADER_DIR}"
+  MATHSYNTH_FONT_FILE="${MATHSYNTH_FONT_FILE}"
+  MATHSYNTH_HAVE_OSMESA=$<BOOL:${MATHSYNTH_HAVE_OSMESA}>)
+set_source_files_properties(ui/imgui_gl3.cpp PROPERTIES
+  COMPILE_DEFINITIONS "MATHSYNTH_IMGUI_GL3_SOURCE=\"${MATHSYNTH_IMGUI_GL3_SRC}\""
+  INCLUDE_DIRECTORIES "/usr/include/imgui/backends")
+target_compile_options(mathsynth PRIVATE -Wall -Wextra)

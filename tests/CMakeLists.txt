@@ -1,5 +1,7 @@
 include(GoogleTest)
 
+set(MATHSYNTH_TEST_OUTPUT_DIR ${CMAKE_BINARY_DIR}/test-output)
+
 # unit: the course's formulas against GLM, Eigen and closed-form values.
 add_executable(unit_tests
   unit/test_homogeneous.cpp
@@ -8,6 +10,34 @@ add_executable(unit_tests
   unit/test_rotations.cpp
   unit/test_projections.cpp
   unit/test_transforms.cpp
+  unit/test_image.cpp
+  unit/test_params.cpp
 )
-target_link_libraries(unit_tests PRIVATE mathsynth_math GTest::gtest_main Eigen3::Eigen)
+target_link_libraries(unit_tests PRIVATE mathsynth GTest::gtest_main Eigen3::Eigen)
+target_compile_definitions(unit_tests PRIVATE MATHSYNTH_TEST_OUTPUT_DIR="${MATHSYNTH_TEST_OUTPUT_DIR}")
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit)
+
+# Support for tests that run demos as processes.
+add_library(mathsynth_test_support STATIC support/process.cpp support/render_check.cpp)
+target_include_directories(mathsynth_test_support PUBLIC support)
+target_link_libraries(mathsynth_test_support PUBLIC mathsynth_image PkgConfig::GLM GTest::gtest)
+target_compile_definitions(mathsynth_test_support PUBLIC MATHSYNTH_TEST_OUTPUT_DIR="${MATHSYNTH_TEST_OUTPUT_DIR}")
+
+add_executable(golden_test render/golden_test.cpp)
+target_link_libraries(golden_test PRIVATE mathsynth_test_support)
+
+add_executable(cli_test cli/cli_test.cpp)
+target_link_libraries(cli_test PRIVATE mathsynth_test_support)
+target_compile_definitions(cli_test PRIVATE MATHSYNTH_HAVE_OSMESA=$<BOOL:${MATHSYNTH_HAVE_OSMESA}>)
+
+add_executable(window_test window/window_test.cpp)
+target_link_libraries(window_test PRIVATE mathsynth_test_support)
+
+# Analytic render tests: pixels probed against the C++ formulas. One file per demo.
+add_executable(render_tests
+  render/test_homogeneous_render.cpp
+)
+target_link_libraries(render_tests PRIVATE mathsynth_test_support mathsynth GTest::gtest_main)
+target_compile_definitions(render_tests PRIVATE MATHSYNTH_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+                           MATHSYNTH_HAVE_OSMESA=$<BOOL:${MATHSYNTH_HAVE_OSMESA}>)
+gtest_discover_tests(render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 30)

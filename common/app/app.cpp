@@ -1,0 +1,499 @@
+// The main loop every demo shares: command line, context, UI panel, input,
+// presets, screenshots, benchmark, and the one place errors become exit codes.
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <imgui.h>
+#include <iostream>
+#include <numeric>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include "app/demo.hpp"
+#include "app/errors.hpp"
+#include "app/options.hpp"
+#include "geometry/gizmos.hpp"
+#include "gl/framebuffer.hpp"
+#include "gl/program.hpp"
+#include "image/image.hpp"
+#include "platform/context.hpp"
+#include "ui/ui_layer.hpp"
+#include "ui/widgets.hpp"
+
+namespace fs = std::filesystem;
+
+namespace ms {
+
+namespace {
+constexpr float kFixedStep = 1.0f / 60.0f;
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+std::string envOr(const char* name, const std::string& fallback) {
+    const char* v = std::getenv(name);
+    return v && *v ? v : fallback;
+}
+}  // namespace
+
+class App {
+public:
+    App(std::unique_ptr<Demo> demo, const DemoInfo& info, Options opt)
+        : demo_(std::move(demo)), info_(info), opt_(std::move(opt)) {
+        demo_->app_ = this;
+    }
+    ~App() {
+        // GL objects die while their context is current: demo first, context last.
+        demo_.reset();
+        gizmos_.reset();
+        ui_.reset();
+        shaders_.reset();
+        target_.reset();
+        context_.reset();
+    }
+
+    int run();
+
+    // For Demo's protected helpers.
+    gl::Program& loadProgram(const std::string& vert, const std::string& frag) {
+        auto path = [&](const std::string& p) { return p.find('/') == std::string::npos ? std::string(info_.shaderDir) + "/" + p : p; };
+        return shaders_->load(path(vert), path(frag));
+    }
+    geometry::Gizmos& gizmos() { return *gizmos_; }
+    const Frame& frame() const { return frame_; }
+    bool windowed() const { return context_ && context_->isWindow(); }
+
+private:
+    void declare();
+    void listParams() const;
+    void listPresets() const;
+    void applyCommandLine();
+    void checkScreenshotPath(const std::string& path) const;
+    void createContext();
+    void frameStep(float dt, bool draw);
+    void handleInput();
+    void drawPanel();
+    void goToPreset(int index);
+    void resetToPreset();
+    void saveScreenshot(const std::string& path);
+    void printBench(double startupMs, std::vector<double> frameMs) const;
+    std::string windowTitle() const;
+
+    std::unique_ptr<Demo> demo_;
+    DemoInfo info_;
+    Options opt_;
+    Params params_;
+    int preset_ = -1;
+    std::unique_ptr<GlContext> context_;
+    std::unique_ptr<gl::Framebuffer> target_;  // offscreen only
+    std::unique_ptr<gl::ShaderLibrary> shaders_;
+    std::unique_ptr<geometry::Gizmos> gizmos_;
+    std::unique_ptr<ui::UiLayer> ui_;
+    Frame frame_;
+    double clock_ = 0.0;
+    bool fixedClock_ = false;
+    bool showPanel_ = true;
+    float panelWidth_ = 0.0f;
+    double lastFrameMs_ = 0.0, smoothedFrameMs_ = 0.0;
+    std::string status_;  // last screenshot, etc.
+    bool dragging_ = false;
+    glm::vec2 pressPos_{0.0f};
+};
+
+void App::declare() {
+    demo_->declareParams(params_);
+    // The camera is state like any other: presets and --set can place it.
+    OrbitCamera& cam = demo_->camera;
+    params_.addFloat("camera_yaw", &cam.yawDeg, cam.yawDeg, -180.0f, 180.0f).unit("°").group("Camera").label("yaw");
+    params_.addFloat("camera_pitch", &cam.pitchDeg, cam.pitchDeg, -89.0f, 89.0f).unit("°").group("Camera").label("pitch");
+    params_.addFloat("camera_distance", &cam.distance, cam.distance, 0.5f, 100.0f).group("Camera").label("distance");
+    params_.addVec3("camera_target", &cam.target, cam.target, -50.0f, 50.0f).group("Camera").label("target");
+    // A preset that names a wrong parameter is a bug in the demo: say so at once.
+    for (const auto& p : params_.presets()) {
+        try {
+            params_.applyPreset(p.name);
+        } catch (const UsageError& e) {
+            throw RuntimeError("preset '" + p.name + "' of " + info_.id + " is broken: " + e.what());
+        }
+    }
+    params_.resetAll();
+}
+
+void App::listParams() const {
+    std::printf("%-22s %-6s %-16s %-28s %s\n", "NAME", "TYPE", "DEFAULT", "ALLOWED", "DESCRIPTION");
+    static const char* kTypes[] = {"float", "int", "bool", "enum", "color", "vec3", "vec4"};
+    for (const auto& p : params_.all()) {
+        std::string desc = p->displayLabel();
+        if (!p->unitText().empty()) desc += " [" + p->unitText() + "]";
+        if (!p->helpText().empty()) desc += " — " + p->helpText();
+        std::printf("%-22s %-6s %-16s %-28s %s\n", p->name().c_str(), kTypes[int(p->type())], p->defaultString().c_str(),
+                    p->rangeString().c_str(), desc.c_str());
+    }
+}
+
+void App::listPresets() const {
+    for (const auto& p : params_.presets()) std::printf("%-24s %s\n", p.name.c_str(), p.title.c_str());
+}
+
+void App::applyCommandLine() {
+    if (!opt_.preset.empty()) {
+        params_.applyPreset(opt_.preset);
+        preset_ = params_.presetIndex(opt_.preset);
+    }
+    for (const auto& s : opt_.sets) params_.setAssignment(s);
+}
+
+void App::checkScreenshotPath(const std::string& path) const {
+    const fs::path p = fs::absolute(path);
+    const fs::path dir = p.parent_path();
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) throw UsageError("cannot write screenshot " + path + ": folder " + dir.string() + " does not exist");
+    if (::access(dir.c_str(), W_OK) != 0) throw UsageError("cannot write screenshot " + path + ": folder " + dir.string() + " is not writable");
+    if (fs::is_directory(p, ec)) throw UsageError("cannot write screenshot " + path + ": it is a folder");
+}
+
+void App::createContext() {
+    std::string backend = opt_.backend;
+    if (backend.empty()) backend = (opt_.offscreen || opt_.bench > 0) ? "egl" : "window";
+    if (backend == "window") {
+        context_ = createWindowContext(windowTitle(), opt_.size, true);
+    } else if (backend == "osmesa") {
+        context_ = createOsMesaContext(opt_.size);
+    } else {
+        try {
+            context_ = createEglContext(opt_.size);
+        } catch (const RuntimeError& e) {
+            if (!opt_.backend.empty() || !osmesaBuilt()) throw;
+            std::fprintf(stderr, "%s: note: egl unavailable (%s); falling back to osmesa\n", info_.id, e.what());
+            context_ = createOsMesaContext(opt_.size);
+        }
+    }
+    gl::loadFunctions(context_->procAddress());
+    if (!context_->isWindow()) {
+        target_ = std::make_unique<gl::Framebuffer>(opt_.size);
+        target_->bind();
+    }
+}
+
+std::string App::windowTitle() const {
+    std::string t = std::string("mathsynth ") + info_.chapter + " — " + info_.title;
+    if (preset_ >= 0) t += " — " + params_.presets()[size_t(preset_)].title;
+    return t;
+}
+
+void App::goToPreset(int index) {
+    const int n = int(params_.presets().size());
+    if (n == 0) return;
+    preset_ = ((index % n) + n) % n;
+    params_.applyPreset(params_.presets()[size_t(preset_)].name);
+    context_->setTitle(windowTitle());
+}
+
+void App::resetToPreset() {
+    if (preset_ >= 0) goToPreset(preset_);
+    else params_.resetAll();
+}
+
+void App::handleInput() {
+    ImGuiIO& io = ImGui::GetIO();
+    if (!io.WantCaptureKeyboard) {
+        if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageDown))) goToPreset(preset_ + 1);
+        if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageUp))) goToPreset(preset_ < 0 ? -1 : preset_ - 1);
+        if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Home))) resetToPreset();
+        if (ImGui::IsKeyPressed(GLFW_KEY_F1)) showPanel_ = !showPanel_;
+        if (ImGui::IsKeyPressed(GLFW_KEY_F12)) {
+            char name[64];
+            const std::time_t now = std::time(nullptr);
+            std::strftime(name, sizeof name, "-%Y%m%d-%H%M%S.png", std::localtime(&now));
+            const std::string path = std::string(info_.id) + name;
+            saveScreenshot(path);
+            status_ = "screenshot: " + fs::absolute(path).string();
+            std::printf("%s: wrote %s\n", info_.id, fs::absolute(path).c_str());
+        }
+        if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+            glfwSetWindowShouldClose(static_cast<GLFWwindow*>(context_->nativeWindow()), GLFW_TRUE);
+    }
+    // Mouse in the scene area: orbit, pan, zoom, click.
+    const glm::vec2 scale(io.DisplayFramebufferScale.x, io.DisplayFramebufferScale.y);
+    const glm::vec2 mouse = glm::vec2(io.MousePos.x, io.MousePos.y) * scale;
+    const glm::ivec4& vp = frame_.viewport;
+    const bool inScene = mouse.x >= vp.x && mouse.x < vp.x + vp.z && mouse.y >= 0 && mouse.y < vp.w;
+    if (io.WantCaptureMouse && !dragging_) return;
+    if (ImGui::IsMouseClicked(0) && inScene) {
+        dragging_ = true;
+        pressPos_ = mouse;
+    }
+    if (dragging_ && ImGui::IsMouseDown(0)) demo_->camera.orbit(glm::vec2(io.MouseDelta.x, io.MouseDelta.y));
+    if (dragging_ && ImGui::IsMouseReleased(0)) {
+        dragging_ = false;
+        if (glm::length(mouse - pressPos_) < 4.0f) demo_->onClick(glm::ivec2(mouse), frame_);
+    }
+    if (inScene && ImGui::IsMouseDown(1)) demo_->camera.pan(glm::vec2(io.MouseDelta.x, io.MouseDelta.y), float(vp.w));
+    if (inScene && io.MouseWheel != 0.0f) demo_->camera.zoom(io.MouseWheel);
+}
+
+void App::drawPanel() {
+    const ImGuiViewport* view = ImGui::GetMainViewport();
+    const float s = ImGui::GetIO().DisplayFramebufferScale.x;
+    ImGui::SetNextWindowPos(view->Pos);
+    ImGui::SetNextWindowSize(ImVec2(panelWidth_ / s, view->Size.y));
+    ImGui::Begin("mathsynth", nullptr,
+                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                     ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoSavedSettings);
+    ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.45f, 1.0f), "%s  %s", info_.chapter, info_.title);
+    ui::note(info_.summary);
+    if (!shaders_->error().empty()) ui::warning("Shader error (last good program kept):\n" + shaders_->error());
+
+    // Presets: the lecture's steps.
+    const auto& presets = params_.presets();
+    if (!presets.empty()) {
+        ImGui::Separator();
+        const char* current = preset_ >= 0 ? presets[size_t(preset_)].title.c_str() : "(no preset)";
+        ImGui::SetNextItemWidth(-1.0f);
+        if (ImGui::BeginCombo("##preset", current)) {
+            for (int i = 0; i < int(presets.size()); ++i)
+                if (ImGui::Selectable(presets[size_t(i)].title.c_str(), i == preset_)) goToPreset(i);
+            ImGui::EndCombo();
+        }
+        if (ImGui::Button("◀ Prev")) goToPreset(preset_ < 0 ? -1 : preset_ - 1);
+        ImGui::SameLine();
+        if (ImGui::Button("Next ▶")) goToPreset(preset_ + 1);
+        ImGui::SameLine();
+        if (ImGui::Button("Reset")) resetToPreset();
+        ImGui::SameLine();
+        ImGui::TextDisabled("%d / %d", preset_ + 1, int(presets.size()));
+    }
+    if (ImGui::CollapsingHeader("Parameters", ImGuiTreeNodeFlags_DefaultOpen)) {
+        ImGui::PushItemWidth(-ImGui::GetFontSize() * 7.0f);
+        for (const auto& p : params_.all())
+            if (!p->isHidden() && p->groupName() != "Camera") p->drawWidget();
+        ImGui::PopItemWidth();
+    }
+    if (ImGui::CollapsingHeader("Mathematics", ImGuiTreeNodeFlags_DefaultOpen)) demo_->drawUi();
+    if (ImGui::CollapsingHeader("Camera")) {
+        ImGui::PushItemWidth(-ImGui::GetFontSize() * 7.0f);
+        for (const auto& p : params_.all())
+            if (p->groupName() == "Camera") p->drawWidget();
+        ImGui::PopItemWidth();
+        ui::note("Drag: orbit · right-drag: pan · wheel: zoom");
+    }
+    ImGui::Separator();
+    if (fixedClock_) ImGui::TextDisabled("t = %.2f s (fixed clock) · frame time hidden", clock_);
+    else ImGui::TextDisabled("%.2f ms / frame · %.0f FPS", smoothedFrameMs_, smoothedFrameMs_ > 0 ? 1000.0 / smoothedFrameMs_ : 0.0);
+    ImGui::TextDisabled("%s · PgUp/PgDn presets · F12 screenshot", backendName(context_->backend()));
+    if (!status_.empty()) ImGui::TextDisabled("%s", status_.c_str());
+    ImGui::End();
+}
+
+void App::frameStep(float dt, bool draw) {
+    const glm::ivec2 fb = context_->framebufferSize();
+    const bool panel = !opt_.noUi && showPanel_;
+    const float uiScale = ui_->scale();
+    panelWidth_ = panel ? std::min(float(fb.x) * 0.42f, 430.0f * uiScale * ImGui::GetIO().DisplayFramebufferScale.x) : 0.0f;
+    const int px = int(panelWidth_);
+    frame_.framebuffer = fb;
+    frame_.viewport = glm::ivec4(px, 0, std::max(1, fb.x - px), std::max(1, fb.y));
+    frame_.aspect = float(frame_.viewport.z) / float(frame_.viewport.w);
+    frame_.time = clock_;
+    frame_.dt = dt;
+
+    ui_->newFrame(dt, fb);
+    if (context_->isWindow()) handleInput();
+    frame_.view = demo_->camera.view();
+    frame_.proj = demo_->camera.projection(frame_.aspect);
+
+    if (target_) target_->bind();
+    else glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, fb.x, fb.y);
+    glDisable(GL_SCISSOR_TEST);
+    glClearColor(0.11f, 0.12f, 0.14f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (draw) {
+        glViewport(frame_.viewport.x, frame_.viewport.y, frame_.viewport.z, frame_.viewport.w);
+        glEnable(GL_DEPTH_TEST);
+        demo_->render(frame_);
+        if (gizmos_->pending()) gizmos_->flush(frame_.view, frame_.proj, frame_.viewport, fb);
+    }
+    if (panel) drawPanel();
+    else if (!draw) demo_->drawUi();  // keeps per-frame UI state identical across settling frames
+    ui_->drawLabels(gizmos_->screenLabels());
+    gizmos_->screenLabels().clear();
+    glViewport(0, 0, fb.x, fb.y);
+    glDisable(GL_DEPTH_TEST);
+    ui_->render(draw);
+}
+
+void App::saveScreenshot(const std::string& path) {
+    const glm::ivec2 size = context_->framebufferSize();
+    image::Image img;
+    img.width = size.x;
+    img.height = size.y;
+    img.rgba = gl::readPixelsTopDown(size);
+    for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;  // screenshots are opaque
+    image::Metadata meta = {
+        {"Software", std::string("mathsynth ") + MATHSYNTH_VERSION},
+        {"demo", info_.id},
+        {"chapter", info_.chapter},
+        {"preset", preset_ >= 0 ? params_.presets()[size_t(preset_)].name : "(none)"},
+        {"backend", backendName(context_->backend())},
+        {"gl_renderer", gl::rendererString()},
+        {"gl_version", gl::versionString()},
+        {"time", ui::num(float(clock_), 4)},
+    };
+    for (const auto& p : params_.all()) meta.emplace_back("param." + p->name(), p->valueString());
+    image::writePng(path, img, meta);
+}
+
+void App::printBench(double startupMs, std::vector<double> ms) const {
+    std::sort(ms.begin(), ms.end());
+    const double median = ms[ms.size() / 2];
+    const double p95 = ms[std::min(ms.size() - 1, size_t(std::ceil(0.95 * double(ms.size()))) - 1)];
+    const double mean = std::accumulate(ms.begin(), ms.end(), 0.0) / double(ms.size());
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    std::printf("%s bench: %s, %s, %dx%d, UI %s, %zu frames\n", info_.id, context_->description().c_str(),
+                gl::rendererString().c_str(), opt_.size.x, opt_.size.y, opt_.noUi ? "off" : "on", ms.size());
+    std::printf("  %-28s %10s\n", "measure", "value");
+    std::printf("  %-28s %7.1f ms\n", "startup to first frame", startupMs);
+    std::printf("  %-28s %7.2f ms\n", "frame time median", median);
+    std::printf("  %-28s %7.2f ms\n", "frame time p95", p95);
+    std::printf("  %-28s %7.2f ms\n", "frame time mean", mean);
+    std::printf("  %-28s %7.1f MiB\n", "peak memory (RSS)", double(usage.ru_maxrss) / 1024.0);
+}
+
+int App::run() {
+    const auto t0 = Clock::now();
+    declare();
+    if (opt_.help) {
+        std::fputs(usageText(info_.id, info_.title, info_.chapter, info_.summary).c_str(), stdout);
+        return 0;
+    }
+    if (opt_.listParams) {
+        listParams();
+        return 0;
+    }
+    if (opt_.listPresets) {
+        listPresets();
+        return 0;
+    }
+    applyCommandLine();
+    const bool offscreenRun = opt_.offscreen || opt_.bench > 0 || (opt_.backend == "egl" || opt_.backend == "osmesa");
+    std::string shot = opt_.screenshot;
+    if (shot.empty() && offscreenRun && opt_.bench == 0) shot = std::string(info_.id) + ".png";
+    if (!shot.empty()) checkScreenshotPath(shot);
+    if (opt_.backend == "osmesa" && !osmesaBuilt()) createOsMesaContext(opt_.size);  // throws its own message
+    const fs::path shaderRoot = opt_.shaderDir.empty() ? envOr("MATHSYNTH_SHADER_DIR", MATHSYNTH_SHADER_DIR) : opt_.shaderDir;
+    {
+        std::error_code ec;
+        if (!fs::is_directory(shaderRoot, ec))
+            throw UsageError("shader folder not found: " + shaderRoot.string() + " (allowed: an existing folder for --shader-dir or MATHSYNTH_SHADER_DIR)");
+    }
+
+    createContext();
+    if (opt_.verbose)
+        std::fprintf(stderr, "%s: backend %s, GL %s, renderer %s, shaders %s\n", info_.id, context_->description().c_str(),
+                     gl::versionString().c_str(), gl::rendererString().c_str(), shaderRoot.c_str());
+    shaders_ = std::make_unique<gl::ShaderLibrary>(shaderRoot);
+    const float uiScale = opt_.uiScale > 0.0f ? opt_.uiScale : (context_->isWindow() ? context_->contentScale() : 1.0f);
+    ui_ = std::make_unique<ui::UiLayer>(context_->nativeWindow(), uiScale, envOr("MATHSYNTH_FONT", MATHSYNTH_FONT_FILE));
+    gizmos_ = std::make_unique<geometry::Gizmos>();
+    gizmos_->init(*shaders_);
+    demo_->init();
+
+    fixedClock_ = !context_->isWindow() || opt_.time.has_value();
+    clock_ = opt_.time.value_or(0.0);
+    // Deterministic start: the demo's animation is stepped up to --time.
+    if (fixedClock_)
+        for (long i = 0, n = std::lround(clock_ / kFixedStep); i < n; ++i) demo_->update(kFixedStep);
+
+    if (!context_->isWindow()) {
+        // Settle ImGui's layout (it sizes some items on their first frame) without drawing.
+        for (int i = 0; i < 2; ++i) frameStep(kFixedStep, false);
+        const int frames = opt_.bench > 0 ? opt_.bench + 10 : std::max(1, opt_.frames);
+        std::vector<double> frameMs;
+        double startupMs = 0.0;
+        for (int i = 0; i < frames; ++i) {
+            const auto f0 = Clock::now();
+            if (i > 0) {
+                demo_->update(kFixedStep);
+                clock_ += kFixedStep;
+            }
+            frameStep(kFixedStep, true);
+            glFinish();
+            if (i == 0) startupMs = msSince(t0);
+            if (opt_.bench > 0 && i >= 10) frameMs.push_back(msSince(f0));
+        }
+        gl::checkError("the last frame");
+        if (opt_.probe) {
+            const std::string readout = demo_->probe(*opt_.probe, frame_);
+            if (readout.empty()) throw UsageError(std::string("--probe: the ") + info_.id + " demo has no pixel probe");
+            std::printf("%s\n", readout.c_str());
+        }
+        if (opt_.bench > 0) printBench(startupMs, frameMs);
+        if (!shot.empty()) {
+            saveScreenshot(shot);
+            std::printf("%s: wrote %s (%dx%d, %s)\n", info_.id, shot.c_str(), opt_.size.x, opt_.size.y,
+                        backendName(context_->backend()));
+        }
+        return 0;
+    }
+
+    // Window: real time unless --time fixed it; --frames N stops after N frames.
+    auto last = Clock::now();
+    double sinceReload = 0.0;
+    for (long frameNo = 0; !context_->shouldClose(); ++frameNo) {
+        context_->pollEvents();
+        const auto now = Clock::now();
+        lastFrameMs_ = std::chrono::duration<double, std::milli>(now - last).count();
+        last = now;
+        smoothedFrameMs_ = smoothedFrameMs_ == 0.0 ? lastFrameMs_ : 0.9 * smoothedFrameMs_ + 0.1 * lastFrameMs_;
+        const float dt = fixedClock_ ? kFixedStep : float(std::min(lastFrameMs_ / 1000.0, 0.1));
+        sinceReload += lastFrameMs_;
+        if (sinceReload > 500.0) {
+            sinceReload = 0.0;
+            shaders_->reloadChanged();
+        }
+        if (frameNo > 0) {
+            demo_->update(dt);
+            clock_ += dt;
+        }
+        frameStep(dt, true);
+        const bool lastFrame = opt_.frames > 0 && frameNo + 1 >= opt_.frames;
+        if (lastFrame && !shot.empty()) {
+            saveScreenshot(shot);  // from the default framebuffer's back buffer, before the swap
+            std::printf("%s: wrote %s (window)\n", info_.id, shot.c_str());
+        }
+        context_->swapBuffers();
+        if (lastFrame) break;
+    }
+    return 0;
+}
+
+// Demo's protected helpers.
+gl::Program& Demo::loadProgram(const std::string& vert, const std::string& frag) { return app_->loadProgram(vert, frag); }
+geometry::Gizmos& Demo::gizmos() { return app_->gizmos(); }
+const Frame& Demo::frame() const { return app_->frame(); }
+bool Demo::windowed() const { return app_->windowed(); }
+
+int runDemo(std::unique_ptr<Demo> demo, const DemoInfo& info, int argc, char** argv) {
+    try {
+        App app(std::move(demo), info, parseOptions(argc, argv));
+        return app.run();
+    } catch (const UsageError& e) {
+        std::fprintf(stderr, "%s: error: %s\n", info.id, e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s: error: %s\n", info.id, e.what());
+        return 1;
+    }
+}
+
+}  // namespace ms

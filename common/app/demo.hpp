@@ -1,0 +1,91 @@
+// The Demo base class: a demo overrides a few hooks, the framework owns the
+// rest (context, viewport, input, camera, main loop, UI panel, screenshots,
+// error reporting). One MATHSYNTH_DEMO line at the end of a demo gives main().
+//
+//   class Homogeneous : public ms::Demo {
+//       void declareParams(ms::Params& p) override;  // parameters and presets
+//       void init() override;                        // programs and meshes: a recipe
+//       void update(float dt) override;              // optional animation
+//       void render(const ms::Frame& f) override;    // draw the scene
+//       void drawUi() override;                      // the live mathematics
+//   };
+//   MATHSYNTH_DEMO(Homogeneous, "homogeneous", "Homogeneous coordinates", "1.1", "01_homogeneous",
+//                  "Points as classes k·A, normalisation by w, points at infinity")
+#pragma once
+
+#include <glm/glm.hpp>
+#include <memory>
+#include <string>
+
+#include "app/camera.hpp"
+#include "app/params.hpp"
+
+namespace ms {
+
+namespace gl {
+class Program;
+}
+namespace geometry {
+class Gizmos;
+}
+
+struct DemoInfo {
+    const char* id;          // command name, golden folder key: "homogeneous"
+    const char* title;       // "Homogeneous coordinates"
+    const char* chapter;     // course chapter: "1.1"
+    const char* shaderDir;   // folder under shaders/: "01_homogeneous"
+    const char* summary;     // one line for --help and `./run`
+};
+
+// What a frame needs to draw the scene area.
+struct Frame {
+    glm::ivec4 viewport{0};  // x, y, width, height in framebuffer pixels (GL origin: bottom-left)
+    glm::ivec2 framebuffer{0};
+    float aspect = 1.0f;
+    double time = 0.0;       // animation clock, seconds
+    float dt = 0.0f;
+    glm::mat4 view{1.0f}, proj{1.0f};  // the orbit camera for this viewport
+};
+
+class App;
+
+class Demo {
+public:
+    virtual ~Demo() = default;
+
+    virtual void declareParams(Params& params) = 0;
+    virtual void init() = 0;
+    virtual void update(float /*dt*/) {}
+    virtual void render(const Frame& frame) = 0;
+    virtual void drawUi() {}
+    // A click in the scene (framebuffer pixel, top-left origin). Window only.
+    virtual void onClick(glm::ivec2 /*pixel*/, const Frame& /*frame*/) {}
+    // `--probe X,Y`: after the last frame, a text readout for that pixel (top-left
+    // origin), printed to stdout. Empty when the demo has no probe.
+    virtual std::string probe(glm::ivec2 /*pixel*/, const Frame& /*frame*/) { return ""; }
+
+protected:
+    // Loads a program from the demo's shader folder ("scene.vert"), or from the
+    // shader root when the path has a folder ("common/gizmo.vert").
+    gl::Program& loadProgram(const std::string& vert, const std::string& frag);
+    geometry::Gizmos& gizmos();
+    // Scene viewport of the current frame (also valid in drawUi).
+    const Frame& frame() const;
+    bool windowed() const;
+
+    OrbitCamera camera;  // the framework binds it to camera_* parameters
+
+private:
+    friend class App;
+    App* app_ = nullptr;
+};
+
+int runDemo(std::unique_ptr<Demo> demo, const DemoInfo& info, int argc, char** argv);
+
+}  // namespace ms
+
+#define MATHSYNTH_DEMO(Class, id, title, chapter, shaderDir, summary)                          \
+    int main(int argc, char** argv) {                                                          \
+        return ms::runDemo(std::make_unique<Class>(), {id, title, chapter, shaderDir, summary}, \
+                           argc, argv);                                                        \
+    }

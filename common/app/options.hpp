@@ -1,0 +1,33 @@
+// The command-line contract shared by every demo.
+#pragma once
+
+#include <glm/glm.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ms {
+
+struct Options {
+    bool help = false, listParams = false, listPresets = false;
+    std::string preset;
+    std::vector<std::string> sets;        // NAME=VALUE, in order
+    bool offscreen = false;
+    std::string backend;                  // "", window, egl, osmesa
+    glm::ivec2 size{1280, 720};
+    int frames = -1;                      // -1: offscreen 1, window until closed
+    std::optional<double> time;           // fixed clock start
+    std::string screenshot;
+    bool noUi = false;
+    float uiScale = 0.0f;                 // 0: follow the monitor
+    bool verbose = false;
+    int bench = 0;                        // frames to time
+    std::string shaderDir;
+    std::optional<glm::ivec2> probe;
+};
+
+// Throws UsageError with one line naming the bad argument and what is allowed.
+Options parseOptions(int argc, char** argv);
+std::string usageText(const char* id, const char* title, const char* chapter, const char* summary);
+
+}  // namespace ms

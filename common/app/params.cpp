@@ -1,0 +1,371 @@
+#include "app/params.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <imgui.h>
+#include <sstream>
+
+#include "app/errors.hpp"
+
+namespace ms {
+
+int editDistance(const std::string& a, const std::string& b) {
+    std::vector<int> prev(b.size() + 1), cur(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j) prev[j] = int(j);
+    for (size_t i = 1; i <= a.size(); ++i) {
+        cur[0] = int(i);
+        for (size_t j = 1; j <= b.size(); ++j)
+            cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+        std::swap(prev, cur);
+    }
+    return prev[b.size()];
+}
+
+std::string closestOf(const std::string& word, const std::vector<std::string>& candidates) {
+    std::string best;
+    int bestD = 1 << 30;
+    // A clear abbreviation ("ortho" for "orthographic") is a suggestion too.
+    if (word.size() >= 3)
+        for (const auto& c : candidates)
+            if (c.rfind(word, 0) == 0) return c;
+    for (const auto& c : candidates) {
+        const int d = editDistance(word, c);
+        if (d < bestD) {
+            bestD = d;
+            best = c;
+        }
+    }
+    // Only suggest what is plausibly a typo.
+    return bestD <= std::max<int>(2, int(word.size()) / 3) ? best : "";
+}
+
+namespace {
+
+std::string fmt(float v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", double(v));
+    return buf;
+}
+
+// Strict number parsing: the whole string must be a finite number.
+bool parseFloat(const std::string& s, float& out) {
+    if (s.empty()) return false;
+    char* end = nullptr;
+    const double d = std::strtod(s.c_str(), &end);
+    if (end != s.c_str() + s.size() || !std::isfinite(d)) return false;
+    out = float(d);
+    return true;
+}
+
+bool parseInt(const std::string& s, int& out) {
+    if (s.empty()) return false;
+    char* end = nullptr;
+    const long v = std::strtol(s.c_str(), &end, 10);
+    if (end != s.c_str() + s.size()) return false;
+    out = int(v);
+    return true;
+}
+
+std::vector<std::string> split(const std::string& s, char sep) {
+    std::vector<std::string> parts;
+    std::stringstream ss(s);
+    std::string item;
+    while (std::getline(ss, item, sep)) parts.push_back(item);
+    if (!s.empty() && s.back() == sep) parts.emplace_back();
+    return parts;
+}
+
+int components(ParamType t) {
+    switch (t) {
+        case ParamType::Color:
+        case ParamType::Vec3: return 3;
+        case ParamType::Vec4: return 4;
+        default: return 1;
+    }
+}
+
+}  // namespace
+
+std::string Param::rangeString() const {
+    switch (type_) {
+        case ParamType::Bool: return "true|false";
+        case ParamType::Enum: {
+            std::string s = "one of ";
+            for (size_t i = 0; i < choices_.size(); ++i) s += (i ? "|" : "") + choices_[i];
+            return s;
+        }
+        case ParamType::Int: return "[" + std::to_string(int(min_)) + ", " + std::to_string(int(max_)) + "]";
+        case ParamType::Color: return "r,g,b each in [0, 1]";
+        case ParamType::Vec3: return "x,y,z each in [" + fmt(min_) + ", " + fmt(max_) + "]";
+        case ParamType::Vec4: return "x,y,z,w each in [" + fmt(min_) + ", " + fmt(max_) + "]";
+        case ParamType::Float: return "[" + fmt(min_) + ", " + fmt(max_) + "]";
+    }
+    return "";
+}
+
+void Param::setFromString(const std::string& text) {
+    auto fail = [&](const std::string& why) {
+        throw UsageError("bad value '" + text + "' for parameter '" + name_ + "': " + why + "; allowed: " + rangeString());
+    };
+    switch (type_) {
+        case ParamType::Float: {
+            float v;
+            if (!parseFloat(text, v)) fail("not a number");
+            if (v < min_ || v > max_) fail("out of range");
+            *static_cast<float*>(target_) = v;
+            return;
+        }
+        case ParamType::Int: {
+            int v;
+            if (!parseInt(text, v)) fail("not an integer");
+            if (v < int(min_) || v > int(max_)) fail("out of range");
+            *static_cast<int*>(target_) = v;
+            return;
+        }
+        case ParamType::Bool: {
+            bool v;
+            if (text == "true" || text == "1" || text == "on" || text == "yes") v = true;
+            else if (text == "false" || text == "0" || text == "off" || text == "no") v = false;
+            else fail("not a boolean");
+            *static_cast<bool*>(target_) = v;
+            return;
+        }
+        case ParamType::Enum: {
+            const auto it = std::find(choices_.begin(), choices_.end(), text);
+            if (it == choices_.end()) {
+                const std::string near = closestOf(text, choices_);
+                fail(near.empty() ? "unknown choice" : "unknown choice (did you mean '" + near + "'?)");
+            }
+            *static_cast<int*>(target_) = int(it - choices_.begin());
+            return;
+        }
+        case ParamType::Color:
+        case ParamType::Vec3:
+        case ParamType::Vec4: {
+            const int n = components(type_);
+            const auto parts = split(text, ',');
+            if (int(parts.size()) != n) fail("expected " + std::to_string(n) + " comma-separated numbers");
+            glm::vec4 v(0.0f);
+            for (int i = 0; i < n; ++i) {
+                if (!parseFloat(parts[size_t(i)], v[i])) fail("component " + std::to_string(i + 1) + " is not a number");
+                if (v[i] < min_ || v[i] > max_) fail("component " + std::to_string(i + 1) + " out of range");
+            }
+            if (n == 3) *static_cast<glm::vec3*>(target_) = glm::vec3(v);
+            else *static_cast<glm::vec4*>(target_) = v;
+            return;
+        }
+    }
+}
+
+std::string Param::valueString() const {
+    switch (type_) {
+        case ParamType::Float: return fmt(*static_cast<float*>(target_));
+        case ParamType::Int: return std::to_string(*static_cast<int*>(target_));
+        case ParamType::Bool: return *static_cast<bool*>(target_) ? "true" : "false";
+        case ParamType::Enum: {
+            const int i = *static_cast<int*>(target_);
+            return i >= 0 && i < int(choices_.size()) ? choices_[size_t(i)] : "?";
+        }
+        case ParamType::Color:
+        case ParamType::Vec3: {
+            const auto& v = *static_cast<glm::vec3*>(target_);
+            return fmt(v.x) + "," + fmt(v.y) + "," + fmt(v.z);
+        }
+        case ParamType::Vec4: {
+            const auto& v = *static_cast<glm::vec4*>(target_);
+            return fmt(v.x) + "," + fmt(v.y) + "," + fmt(v.z) + "," + fmt(v.w);
+        }
+    }
+    return "";
+}
+
+std::string Param::defaultString() const {
+    switch (type_) {
+        case ParamType::Float: return fmt(def_.x);
+        case ParamType::Int: return std::to_string(int(def_.x));
+        case ParamType::Bool: return def_.x != 0.0f ? "true" : "false";
+        case ParamType::Enum: return choices_[size_t(def_.x)];
+        case ParamType::Color:
+        case ParamType::Vec3: return fmt(def_.x) + "," + fmt(def_.y) + "," + fmt(def_.z);
+        case ParamType::Vec4: return fmt(def_.x) + "," + fmt(def_.y) + "," + fmt(def_.z) + "," + fmt(def_.w);
+    }
+    return "";
+}
+
+void Param::reset() {
+    switch (type_) {
+        case ParamType::Float: *static_cast<float*>(target_) = def_.x; break;
+        case ParamType::Int:
+        case ParamType::Enum: *static_cast<int*>(target_) = int(def_.x); break;
+        case ParamType::Bool: *static_cast<bool*>(target_) = def_.x != 0.0f; break;
+        case ParamType::Color:
+        case ParamType::Vec3: *static_cast<glm::vec3*>(target_) = glm::vec3(def_); break;
+        case ParamType::Vec4: *static_cast<glm::vec4*>(target_) = def_; break;
+    }
+}
+
+bool Param::drawWidget() {
+    const std::string id = displayLabel() + (unit_.empty() ? "" : " (" + unit_ + ")") + "##" + name_;
+    const char* f = format_.empty() ? "%.3f" : format_.c_str();
+    bool changed = false;
+    switch (type_) {
+        case ParamType::Float:
+            changed = ImGui::SliderFloat(id.c_str(), static_cast<float*>(target_), min_, max_, f, ImGuiSliderFlags_AlwaysClamp);
+            break;
+        case ParamType::Int:
+            changed = ImGui::SliderInt(id.c_str(), static_cast<int*>(target_), int(min_), int(max_), "%d", ImGuiSliderFlags_AlwaysClamp);
+            break;
+        case ParamType::Bool: changed = ImGui::Checkbox(id.c_str(), static_cast<bool*>(target_)); break;
+        case ParamType::Enum: {
+            int* v = static_cast<int*>(target_);
+            if (ImGui::BeginCombo(id.c_str(), choices_[size_t(*v)].c_str())) {
+                for (int i = 0; i < int(choices_.size()); ++i)
+                    if (ImGui::Selectable(choices_[size_t(i)].c_str(), i == *v)) {
+                        *v = i;
+                        changed = true;
+                    }
+                ImGui::EndCombo();
+            }
+            break;
+        }
+        case ParamType::Color:
+            changed = ImGui::ColorEdit3(id.c_str(), &static_cast<glm::vec3*>(target_)->x, ImGuiColorEditFlags_Float);
+            break;
+        case ParamType::Vec3:
+            changed = ImGui::SliderFloat3(id.c_str(), &static_cast<glm::vec3*>(target_)->x, min_, max_, f, ImGuiSliderFlags_AlwaysClamp);
+            break;
+        case ParamType::Vec4:
+            changed = ImGui::SliderFloat4(id.c_str(), &static_cast<glm::vec4*>(target_)->x, min_, max_, f, ImGuiSliderFlags_AlwaysClamp);
+            break;
+    }
+    active_ = ImGui::IsItemActive();
+    if (!help_.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", help_.c_str());
+    return changed;
+}
+
+Param& Params::add(const std::string& name, ParamType type, void* target) {
+    if (find(name)) throw RuntimeError("parameter '" + name + "' declared twice");
+    auto p = std::make_unique<Param>();
+    p->name_ = name;
+    p->type_ = type;
+    p->target_ = target;
+    params_.push_back(std::move(p));
+    return *params_.back();
+}
+
+Param& Params::addFloat(const std::string& name, float* v, float def, float min, float max) {
+    Param& p = add(name, ParamType::Float, v);
+    p.def_.x = def;
+    p.min_ = min;
+    p.max_ = max;
+    p.reset();
+    return p;
+}
+
+Param& Params::addInt(const std::string& name, int* v, int def, int min, int max) {
+    Param& p = add(name, ParamType::Int, v);
+    p.def_.x = float(def);
+    p.min_ = float(min);
+    p.max_ = float(max);
+    p.reset();
+    return p;
+}
+
+Param& Params::addBool(const std::string& name, bool* v, bool def) {
+    Param& p = add(name, ParamType::Bool, v);
+    p.def_.x = def ? 1.0f : 0.0f;
+    p.reset();
+    return p;
+}
+
+Param& Params::addEnum(const std::string& name, int* v, std::vector<std::string> choices, int def) {
+    Param& p = add(name, ParamType::Enum, v);
+    p.choices_ = std::move(choices);
+    p.def_.x = float(def);
+    p.reset();
+    return p;
+}
+
+Param& Params::addColor(const std::string& name, glm::vec3* v, const glm::vec3& def) {
+    Param& p = add(name, ParamType::Color, v);
+    p.def_ = glm::vec4(def, 0.0f);
+    p.min_ = 0.0f;
+    p.max_ = 1.0f;
+    p.reset();
+    return p;
+}
+
+Param& Params::addVec3(const std::string& name, glm::vec3* v, const glm::vec3& def, float min, float max) {
+    Param& p = add(name, ParamType::Vec3, v);
+    p.def_ = glm::vec4(def, 0.0f);
+    p.min_ = min;
+    p.max_ = max;
+    p.reset();
+    return p;
+}
+
+Param& Params::addVec4(const std::string& name, glm::vec4* v, const glm::vec4& def, float min, float max) {
+    Param& p = add(name, ParamType::Vec4, v);
+    p.def_ = def;
+    p.min_ = min;
+    p.max_ = max;
+    p.reset();
+    return p;
+}
+
+const Param* Params::find(const std::string& name) const {
+    for (const auto& p : params_)
+        if (p->name() == name) return p.get();
+    return nullptr;
+}
+
+std::string Params::closest(const std::string& name) const {
+    std::vector<std::string> names;
+    for (const auto& p : params_) names.push_back(p->name());
+    return closestOf(name, names);
+}
+
+Param& Params::get(const std::string& name) {
+    if (const Param* p = find(name)) return const_cast<Param&>(*p);
+    const std::string near = closest(name);
+    throw UsageError("unknown parameter '" + name + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                     "; see --list-params");
+}
+
+void Params::setAssignment(const std::string& a) {
+    const auto eq = a.find('=');
+    if (eq == std::string::npos || eq == 0)
+        throw UsageError("--set expects NAME=VALUE, got '" + a + "'; see --list-params");
+    set(a.substr(0, eq), a.substr(eq + 1));
+}
+
+void Params::resetAll() {
+    for (auto& p : params_) p->reset();
+}
+
+void Params::addPreset(std::string name, std::string title, std::vector<std::pair<std::string, std::string>> values) {
+    presets_.push_back({std::move(name), std::move(title), std::move(values)});
+}
+
+int Params::presetIndex(const std::string& name) const {
+    for (size_t i = 0; i < presets_.size(); ++i)
+        if (presets_[i].name == name) return int(i);
+    return -1;
+}
+
+void Params::applyPreset(const std::string& name) {
+    const int i = presetIndex(name);
+    if (i < 0) {
+        std::vector<std::string> names;
+        for (const auto& p : presets_) names.push_back(p.name);
+        const std::string near = closestOf(name, names);
+        throw UsageError("unknown preset '" + name + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                         "; see --list-presets");
+    }
+    resetAll();
+    for (const auto& [k, v] : presets_[size_t(i)].values) set(k, v);
+}
+
+}  // namespace ms

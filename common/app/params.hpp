@@ -1,0 +1,106 @@
+// Parameters, declared once. One declaration gives the ImGui widget, the
+// `--set name=value` flag, the `--list-params` line, range checking, preset
+// values and the screenshot metadata. Presets are named sets of values: the
+// lecture's steps, PageUp/PageDown, the golden screenshots and the docs images.
+#pragma once
+
+#include <functional>
+#include <glm/glm.hpp>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace ms {
+
+enum class ParamType { Float, Int, Bool, Enum, Color, Vec3, Vec4 };
+
+class Param {
+public:
+    // Fluent metadata, e.g. params.addFloat("f", &f, 1, 0.1f, 10).unit("u").help("focal distance").
+    Param& label(std::string s) { label_ = std::move(s); return *this; }
+    Param& unit(std::string s) { unit_ = std::move(s); return *this; }
+    Param& help(std::string s) { help_ = std::move(s); return *this; }
+    Param& group(std::string s) { group_ = std::move(s); return *this; }
+    Param& format(std::string s) { format_ = std::move(s); return *this; }
+    // Shown in the panel but not drawn as a widget (set by the demo or the camera).
+    Param& hidden() { hidden_ = true; return *this; }
+    // The widget is shown only while *flag is true (e.g. B's coordinates while show_B is on).
+    Param& visibleWhen(const bool* flag) { visibleWhen_ = flag; return *this; }
+
+    const std::string& name() const { return name_; }
+    const std::string& displayLabel() const { return label_.empty() ? name_ : label_; }
+    const std::string& unitText() const { return unit_; }
+    const std::string& helpText() const { return help_; }
+    const std::string& groupName() const { return group_; }
+    ParamType type() const { return type_; }
+    bool isHidden() const { return hidden_ || (visibleWhen_ && !*visibleWhen_); }
+
+    // Parses and range-checks; throws UsageError naming the parameter, the value and what is allowed.
+    void setFromString(const std::string& text);
+    std::string valueString() const;
+    std::string defaultString() const;
+    std::string rangeString() const;  // "[0.1, 10]", "one of a|b|c", "true|false", ...
+    void reset();
+    // Draws the ImGui widget; true when the user changed the value this frame.
+    bool drawWidget();
+    // True while the widget is being dragged this frame (for highlighting).
+    bool isActive() const { return active_; }
+
+private:
+    friend class Params;
+    std::string name_, label_, unit_, help_, group_, format_;
+    ParamType type_ = ParamType::Float;
+    bool hidden_ = false, active_ = false;
+    void* target_ = nullptr;
+    const bool* visibleWhen_ = nullptr;
+    glm::vec4 def_{0.0f};  // default, component-wise (ints, bools, enums in x)
+    float min_ = 0.0f, max_ = 1.0f;
+    std::vector<std::string> choices_;
+};
+
+struct Preset {
+    std::string name;   // used by --preset NAME and golden file names
+    std::string title;  // one line for the panel and --list-presets
+    std::vector<std::pair<std::string, std::string>> values;  // applied over the defaults
+};
+
+class Params {
+public:
+    Param& addFloat(const std::string& name, float* v, float def, float min, float max);
+    Param& addInt(const std::string& name, int* v, int def, int min, int max);
+    Param& addBool(const std::string& name, bool* v, bool def);
+    Param& addEnum(const std::string& name, int* v, std::vector<std::string> choices, int def);
+    Param& addColor(const std::string& name, glm::vec3* v, const glm::vec3& def);
+    Param& addVec3(const std::string& name, glm::vec3* v, const glm::vec3& def, float min, float max);
+    Param& addVec4(const std::string& name, glm::vec4* v, const glm::vec4& def, float min, float max);
+
+    // Throws UsageError for an unknown name (suggesting the closest one).
+    Param& get(const std::string& name);
+    const Param* find(const std::string& name) const;
+    void set(const std::string& name, const std::string& value) { get(name).setFromString(value); }
+    // "name=value" as given to --set.
+    void setAssignment(const std::string& assignment);
+    void resetAll();
+    const std::vector<std::unique_ptr<Param>>& all() const { return params_; }
+    // Closest declared name by edit distance, or "" when nothing is close.
+    std::string closest(const std::string& name) const;
+
+    // Presets
+    void addPreset(std::string name, std::string title, std::vector<std::pair<std::string, std::string>> values);
+    const std::vector<Preset>& presets() const { return presets_; }
+    // Resets to defaults and applies the preset's values. Throws UsageError for an unknown preset.
+    void applyPreset(const std::string& name);
+    int presetIndex(const std::string& name) const;  // -1 when unknown
+
+private:
+    Param& add(const std::string& name, ParamType type, void* target);
+    std::vector<std::unique_ptr<Param>> params_;
+    std::vector<Preset> presets_;
+};
+
+// Levenshtein distance, used for "did you mean" suggestions.
+int editDistance(const std::string& a, const std::string& b);
+std::string closestOf(const std::string& word, const std::vector<std::string>& candidates);
+
+}  // namespace ms

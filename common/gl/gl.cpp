@@ -1,0 +1,40 @@
+#include "gl/gl.hpp"
+
+#include <cstring>
+
+#include "app/errors.hpp"
+
+namespace ms::gl {
+
+namespace {
+const char* str(GLenum name) {
+    const GLubyte* s = glGetString(name);
+    return s ? reinterpret_cast<const char*>(s) : "?";
+}
+}  // namespace
+
+void loadFunctions(GetProcAddress getProc) {
+    for (int i = 0; i < generated::kEntryCount; ++i) {
+        const auto& e = generated::kEntries[i];
+        *e.slot = getProc(e.name);
+    }
+    if (!glGetString || !glGetIntegerv) throw RuntimeError("no usable OpenGL context: glGetString could not be resolved");
+    GLint major = 0, minor = 0;
+    glGetIntegerv(GL_MAJOR_VERSION, &major);
+    glGetIntegerv(GL_MINOR_VERSION, &minor);
+    if (major * 10 + minor < 33)
+        throw RuntimeError(std::string("OpenGL 3.3 core is required, the context gives ") + str(GL_VERSION));
+    // A 3.3 entry point we use everywhere: if it is missing the loader is broken.
+    if (!glGenVertexArrays || !glBindVertexArray || !glDrawElements || !glUniformMatrix4fv)
+        throw RuntimeError("OpenGL 3.3 entry points missing from the context");
+}
+
+std::string rendererString() { return str(GL_RENDERER); }
+std::string versionString() { return str(GL_VERSION); }
+
+void checkError(const char* what) {
+    const GLenum err = glGetError();
+    if (err != GL_NO_ERROR) throw RuntimeError(std::string("OpenGL error 0x") + std::to_string(err) + " in " + what);
+}
+
+}  // namespace ms::gl

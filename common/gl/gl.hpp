@@ -1,0 +1,24 @@
+// Every GL call in mathsynth goes through this header: the function pointers are
+// generated at build time from the system's GL/glcorearb.h and resolved through
+// the active backend's get-proc-address (GLFW, EGL or OSMesa).
+#pragma once
+
+#include <string>
+
+#include "gl/proc.hpp"
+#include "gl_functions.h"
+
+namespace ms::gl {
+
+// Resolves every entry point with `getProc`. Throws RuntimeError when the
+// context is older than OpenGL 3.3 core or lacks a 3.3 entry point.
+void loadFunctions(GetProcAddress getProc);
+
+// GL_RENDERER / GL_VERSION of the current context.
+std::string rendererString();
+std::string versionString();
+
+// Throws RuntimeError naming `what` if glGetError reports an error.
+void checkError(const char* what);
+
+}  // namespace ms::gl

@@ -1,0 +1,191 @@
+#include "gl/program.hpp"
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "app/errors.hpp"
+
+namespace fs = std::filesystem;
+
+namespace ms::gl {
+
+Program::~Program() {
+    if (id_) glDeleteProgram(id_);
+}
+
+void Program::replace(GLuint id) {
+    if (id_) glDeleteProgram(id_);
+    id_ = id;
+    locations_.clear();
+}
+
+GLint Program::location(const char* name) {
+    auto it = locations_.find(name);
+    if (it != locations_.end()) return it->second;
+    const GLint loc = glGetUniformLocation(id_, name);
+    locations_.emplace(name, loc);
+    return loc;
+}
+
+void Program::set(const char* name, float v) { glUniform1f(location(name), v); }
+void Program::set(const char* name, int v) { glUniform1i(location(name), v); }
+void Program::set(const char* name, const glm::vec2& v) { glUniform2fv(location(name), 1, glm::value_ptr(v)); }
+void Program::set(const char* name, const glm::vec3& v) { glUniform3fv(location(name), 1, glm::value_ptr(v)); }
+void Program::set(const char* name, const glm::vec4& v) { glUniform4fv(location(name), 1, glm::value_ptr(v)); }
+void Program::set(const char* name, const glm::mat3& m) { glUniformMatrix3fv(location(name), 1, GL_FALSE, glm::value_ptr(m)); }
+void Program::set(const char* name, const glm::mat4& m) { glUniformMatrix4fv(location(name), 1, GL_FALSE, glm::value_ptr(m)); }
+
+ShaderLibrary::ShaderLibrary(fs::path root) : root_(std::move(root)) {
+    std::error_code ec;
+    if (!fs::is_directory(root_, ec))
+        throw RuntimeError("shader folder not found: " + root_.string() + " (set --shader-dir or MATHSYNTH_SHADER_DIR)");
+}
+
+std::string ShaderLibrary::preprocess(const fs::path& file, std::vector<fs::path>& files, int depth) {
+    if (depth > 8) throw RuntimeError("shader include nesting deeper than 8 at " + file.string());
+    std::ifstream in(file);
+    if (!in) throw RuntimeError("shader file not found: " + file.string());
+    const int index = int(files.size());
+    files.push_back(file);
+    static const std::regex includeLine(R"(^\s*#\s*include\s+"([^"]+)\"\s*$)");
+    std::ostringstream out;
+    std::string line;
+    int lineNo = 0;
+    while (std::getline(in, line)) {
+        ++lineNo;
+        std::smatch m;
+        if (std::regex_match(line, m, includeLine)) {
+            out << preprocess(root_ / m[1].str(), files, depth + 1);
+            out << "#line " << lineNo + 1 << ' ' << index << '\n';
+        } else {
+            out << line << '\n';
+            // #version must stay first; number the following lines by this file.
+            if (lineNo == 1 && line.rfind("#version", 0) == 0) out << "#line 2 " << index << '\n';
+        }
+    }
+    return out.str();
+}
+
+namespace {
+// Mesa and NVIDIA write "0:12(3): error" / "0(12) : error"; put the file name in.
+std::string mapLog(const std::string& log, const std::vector<fs::path>& files) {
+    static const std::regex where(R"((\d+)[:(](\d+)\)?)");
+    std::istringstream in(log);
+    std::ostringstream out;
+    std::string line;
+    while (std::getline(in, line)) {
+        std::smatch m;
+        if (std::regex_search(line, m, where) && m.position(0) == 0) {
+            const size_t idx = std::stoul(m[1].str());
+            if (idx < files.size()) line = files[idx].string() + ":" + m[2].str() + m.suffix().str();
+        }
+        out << line << '\n';
+    }
+    return out.str();
+}
+std::string firstLine(const std::string& s) { return s.substr(0, s.find('\n')); }
+}  // namespace
+
+GLuint ShaderLibrary::compile(GLenum type, const std::string& path, std::vector<fs::path>& files) {
+    const size_t firstFile = files.size();
+    const std::string source = preprocess(root_ / path, files, 0);
+    (void)firstFile;
+    const GLuint shader = glCreateShader(type);
+    const char* src = source.c_str();
+    glShaderSource(shader, 1, &src, nullptr);
+    glCompileShader(shader);
+    GLint ok = 0;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        GLint len = 0;
+        glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &len);
+        std::string log(size_t(len > 1 ? len : 1), '\0');
+        glGetShaderInfoLog(shader, len, nullptr, log.data());
+        glDeleteShader(shader);
+        // Files were numbered from 0 for this shader's own source.
+        std::vector<fs::path> own(files.begin() + long(firstFile), files.end());
+        const std::string mapped = mapLog(log.c_str(), own);
+        throw RuntimeError("GLSL compile error: " + firstLine(mapped) + "\n" + mapped);
+    }
+    return shader;
+}
+
+GLuint ShaderLibrary::build(const std::string& vert, const std::string& frag, std::vector<fs::path>& files) {
+    files.clear();
+    const GLuint vs = compile(GL_VERTEX_SHADER, vert, files);
+    GLuint fs_ = 0;
+    try {
+        fs_ = compile(GL_FRAGMENT_SHADER, frag, files);
+    } catch (...) {
+        glDeleteShader(vs);
+        throw;
+    }
+    const GLuint program = glCreateProgram();
+    glAttachShader(program, vs);
+    glAttachShader(program, fs_);
+    // Fixed attribute slots shared by every mesh (gl/mesh.hpp).
+    glBindAttribLocation(program, 0, "inPosition");
+    glBindAttribLocation(program, 1, "inNormal");
+    glBindAttribLocation(program, 2, "inColor");
+    glBindAttribLocation(program, 3, "inUv");
+    glLinkProgram(program);
+    glDeleteShader(vs);
+    glDeleteShader(fs_);
+    GLint ok = 0;
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        GLint len = 0;
+        glGetProgramiv(program, GL_INFO_LOG_LENGTH, &len);
+        std::string log(size_t(len > 1 ? len : 1), '\0');
+        glGetProgramInfoLog(program, len, nullptr, log.data());
+        glDeleteProgram(program);
+        throw RuntimeError("GLSL link error in " + (root_ / vert).string() + " + " + (root_ / frag).string() + ": " +
+                           firstLine(log.c_str()) + "\n" + log.c_str());
+    }
+    return program;
+}
+
+fs::file_time_type ShaderLibrary::newestStamp(const std::vector<fs::path>& files) const {
+    fs::file_time_type newest{};
+    for (const auto& f : files) {
+        std::error_code ec;
+        const auto t = fs::last_write_time(f, ec);
+        if (!ec && t > newest) newest = t;
+    }
+    return newest;
+}
+
+Program& ShaderLibrary::load(const std::string& vertPath, const std::string& fragPath) {
+    Entry e;
+    e.vert = vertPath;
+    e.frag = fragPath;
+    e.program = std::make_unique<Program>();
+    e.program->replace(build(vertPath, fragPath, e.files));
+    e.stamp = newestStamp(e.files);
+    entries_.push_back(std::move(e));
+    return *entries_.back().program;
+}
+
+bool ShaderLibrary::reloadChanged() {
+    bool ok = true;
+    for (auto& e : entries_) {
+        const auto stamp = newestStamp(e.files);
+        if (stamp == e.stamp) continue;
+        e.stamp = stamp;
+        std::vector<fs::path> files;
+        try {
+            e.program->replace(build(e.vert, e.frag, files));
+            e.files = files;
+            error_.clear();
+        } catch (const RuntimeError& err) {
+            error_ = err.what();  // keep the last good program running
+            ok = false;
+        }
+    }
+    return ok;
+}
+
+}  // namespace ms::gl

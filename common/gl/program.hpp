@@ -1,0 +1,81 @@
+// Shader programs loaded from the shader root (an absolute path fixed at
+// configure time, overridable by --shader-dir or MATHSYNTH_SHADER_DIR).
+// `#include "common/x.glsl"` lines are resolved against the root, and compile
+// errors name the real file and line. In a window, changed files are reloaded;
+// a broken edit keeps the last good program and reports the error.
+#pragma once
+
+#include <filesystem>
+#include <glm/glm.hpp>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "gl/gl.hpp"
+
+namespace ms::gl {
+
+class Program {
+public:
+    Program() = default;
+    Program(const Program&) = delete;
+    Program& operator=(const Program&) = delete;
+    ~Program();
+
+    GLuint id() const { return id_; }
+    void use() const { glUseProgram(id_); }
+
+    // Uniform setters; a uniform the compiler optimised away is ignored.
+    void set(const char* name, float v);
+    void set(const char* name, int v);
+    void set(const char* name, bool v) { set(name, v ? 1 : 0); }
+    void set(const char* name, const glm::vec2& v);
+    void set(const char* name, const glm::vec3& v);
+    void set(const char* name, const glm::vec4& v);
+    void set(const char* name, const glm::mat3& m);
+    void set(const char* name, const glm::mat4& m);
+
+private:
+    friend class ShaderLibrary;
+    GLint location(const char* name);
+    void replace(GLuint id);
+
+    GLuint id_ = 0;
+    std::unordered_map<std::string, GLint> locations_;
+};
+
+class ShaderLibrary {
+public:
+    // Throws RuntimeError if `root` is not a folder.
+    explicit ShaderLibrary(std::filesystem::path root);
+
+    const std::filesystem::path& root() const { return root_; }
+
+    // Paths relative to the root, e.g. "01_homogeneous/scene.vert". Throws
+    // RuntimeError naming the file and line on a missing file or a GLSL error.
+    Program& load(const std::string& vertPath, const std::string& fragPath);
+
+    // Recompiles programs whose files (includes too) changed. On failure keeps
+    // the previous program and returns false; error() then says why.
+    bool reloadChanged();
+    const std::string& error() const { return error_; }
+
+private:
+    struct Entry {
+        std::unique_ptr<Program> program;
+        std::string vert, frag;
+        std::vector<std::filesystem::path> files;
+        std::filesystem::file_time_type stamp;
+    };
+    GLuint build(const std::string& vert, const std::string& frag, std::vector<std::filesystem::path>& files);
+    GLuint compile(GLenum type, const std::string& path, std::vector<std::filesystem::path>& files);
+    std::string preprocess(const std::filesystem::path& file, std::vector<std::filesystem::path>& files, int depth);
+    std::filesystem::file_time_type newestStamp(const std::vector<std::filesystem::path>& files) const;
+
+    std::filesystem::path root_;
+    std::vector<Entry> entries_;
+    std::string error_;
+};
+
+}  // namespace ms::gl

@@ -1,0 +1,88 @@
+// The `window` backend: GLFW, OpenGL 3.3 core, resizable, HiDPI-aware.
+#include <cstdlib>
+#include <string>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include "app/errors.hpp"
+#include "platform/context.hpp"
+
+namespace ms {
+
+const char* backendName(Backend b) {
+    switch (b) {
+        case Backend::Window: return "window";
+        case Backend::Egl: return "egl";
+        case Backend::OsMesa: return "osmesa";
+    }
+    return "?";
+}
+
+namespace {
+
+std::string& lastGlfwError() {
+    static std::string e;  // GLFW's error callback is a plain C function: no other place to put it
+    return e;
+}
+
+void* glfwProc(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
+
+class WindowContext final : public GlContext {
+public:
+    WindowContext(const std::string& title, glm::ivec2 size, bool visible) {
+        const char* x11 = std::getenv("DISPLAY");
+        const char* wayland = std::getenv("WAYLAND_DISPLAY");
+        if ((!x11 || !*x11) && (!wayland || !*wayland))
+            throw RuntimeError("no display (DISPLAY and WAYLAND_DISPLAY are unset): use --offscreen to render a PNG instead");
+        glfwSetErrorCallback([](int, const char* msg) { lastGlfwError() = msg; });
+        if (!glfwInit()) throw RuntimeError("cannot open the display: " + lastGlfwError() + " (use --offscreen)");
+        glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+        glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+        glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+        glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+        glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
+        glfwWindowHint(GLFW_VISIBLE, visible ? GLFW_TRUE : GLFW_FALSE);
+        window_ = glfwCreateWindow(size.x, size.y, title.c_str(), nullptr, nullptr);
+        if (!window_) {
+            const std::string why = lastGlfwError();
+            glfwTerminate();
+            throw RuntimeError("no OpenGL 3.3 core context for a window: " + why);
+        }
+        glfwMakeContextCurrent(window_);
+        glfwSwapInterval(1);
+    }
+    ~WindowContext() override {
+        glfwDestroyWindow(window_);
+        glfwTerminate();
+    }
+    Backend backend() const override { return Backend::Window; }
+    gl::GetProcAddress procAddress() const override { return &glfwProc; }
+    bool isWindow() const override { return true; }
+    glm::ivec2 framebufferSize() const override {
+        glm::ivec2 s;
+        glfwGetFramebufferSize(window_, &s.x, &s.y);
+        return s;
+    }
+    void pollEvents() override { glfwPollEvents(); }
+    void swapBuffers() override { glfwSwapBuffers(window_); }
+    bool shouldClose() const override { return glfwWindowShouldClose(window_); }
+    float contentScale() const override {
+        float x = 1.0f, y = 1.0f;
+        glfwGetWindowContentScale(window_, &x, &y);
+        return x > 0.0f ? x : 1.0f;
+    }
+    void* nativeWindow() const override { return window_; }
+    void setTitle(const std::string& t) override { glfwSetWindowTitle(window_, t.c_str()); }
+
+private:
+    GLFWwindow* window_ = nullptr;
+};
+
+}  // namespace
+
+std::unique_ptr<GlContext> createWindowContext(const std::string& title, glm::ivec2 size, bool visible) {
+    return std::make_unique<WindowContext>(title, size, visible);
+}
+
+}  // namespace ms

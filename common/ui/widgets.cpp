@@ -1,0 +1,120 @@
+#include "ui/widgets.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <imgui.h>
+#include <vector>
+
+namespace ms::ui {
+
+std::string num(float v, int decimals) {
+    if (std::isnan(v)) return "undefined";
+    if (std::isinf(v)) return v > 0 ? "+∞" : "−∞";
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, double(v));
+    std::string s = buf;
+    // "-0.00" reads as a sign error on a slide: drop it.
+    if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
+    return s;
+}
+
+void heading(const char* text) {
+    ImGui::Spacing();
+    ImGui::TextColored(ImVec4(0.55f, 0.8f, 1.0f, 1.0f), "%s", text);
+    ImGui::Separator();
+}
+
+void formula(const std::string& text) { ImGui::TextWrapped("%s", text.c_str()); }
+
+void note(const std::string& text) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.7f, 0.7f, 0.72f, 1.0f));
+    ImGui::TextWrapped("%s", text.c_str());
+    ImGui::PopStyleColor();
+}
+
+void warning(const std::string& text) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.75f, 0.3f, 1.0f));
+    ImGui::TextWrapped("%s", text.c_str());
+    ImGui::PopStyleColor();
+}
+
+void vector(const char* name, const glm::vec4& v, int d) {
+    formula(std::string(name) + " = (" + num(v.x, d) + ", " + num(v.y, d) + ", " + num(v.z, d) + ", " + num(v.w, d) + ")");
+}
+
+void vector(const char* name, const glm::vec3& v, int d) {
+    formula(std::string(name) + " = (" + num(v.x, d) + ", " + num(v.y, d) + ", " + num(v.z, d) + ")");
+}
+
+namespace {
+
+// Draws rows of cell strings between square brackets, columns right-aligned.
+void bracketed(const char* name, const std::vector<std::string>& cells, int rows, int cols, unsigned highlight) {
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    const ImGuiStyle& style = ImGui::GetStyle();
+    std::vector<float> colWidth(size_t(cols), 0.0f);
+    for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < cols; ++c)
+            colWidth[size_t(c)] = std::max(colWidth[size_t(c)], ImGui::CalcTextSize(cells[size_t(r * cols + c)].c_str()).x);
+    const float gap = ImGui::CalcTextSize("  ").x;
+    const float lineH = ImGui::GetTextLineHeight();
+    const float nameW = name && *name ? ImGui::CalcTextSize(name).x + ImGui::CalcTextSize(" = ").x : 0.0f;
+    float width = 0.0f;
+    for (float w : colWidth) width += w + gap;
+    const float bracketW = lineH * 0.35f;
+    const ImVec2 origin = ImGui::GetCursorScreenPos();
+    const float height = rows * lineH + (rows - 1) * style.ItemSpacing.y * 0.5f;
+    const float rowStep = lineH + style.ItemSpacing.y * 0.5f;
+    const ImU32 text = ImGui::GetColorU32(ImGuiCol_Text);
+    if (nameW > 0.0f) {
+        const std::string label = std::string(name) + " = ";
+        draw->AddText(ImVec2(origin.x, origin.y + height * 0.5f - lineH * 0.5f), text, label.c_str());
+    }
+    const float left = origin.x + nameW;
+    const float right = left + bracketW + gap * 0.5f + width + bracketW;
+    const float thick = std::max(1.0f, lineH / 14.0f);
+    draw->AddLine(ImVec2(left, origin.y), ImVec2(left, origin.y + height), text, thick);
+    draw->AddLine(ImVec2(left, origin.y), ImVec2(left + bracketW, origin.y), text, thick);
+    draw->AddLine(ImVec2(left, origin.y + height), ImVec2(left + bracketW, origin.y + height), text, thick);
+    draw->AddLine(ImVec2(right, origin.y), ImVec2(right, origin.y + height), text, thick);
+    draw->AddLine(ImVec2(right, origin.y), ImVec2(right - bracketW, origin.y), text, thick);
+    draw->AddLine(ImVec2(right, origin.y + height), ImVec2(right - bracketW, origin.y + height), text, thick);
+    for (int r = 0; r < rows; ++r) {
+        float x = left + bracketW + gap * 0.5f;
+        for (int c = 0; c < cols; ++c) {
+            const std::string& s = cells[size_t(r * cols + c)];
+            const float w = ImGui::CalcTextSize(s.c_str()).x;
+            const ImVec2 p(x + colWidth[size_t(c)] - w, origin.y + r * rowStep);
+            if (highlight & (1u << (r * cols + c)))
+                draw->AddRectFilled(ImVec2(x - gap * 0.25f, p.y), ImVec2(x + colWidth[size_t(c)] + gap * 0.25f, p.y + lineH),
+                                    IM_COL32(200, 140, 30, 120), 2.0f);
+            draw->AddText(p, text, s.c_str());
+            x += colWidth[size_t(c)] + gap;
+        }
+    }
+    ImGui::Dummy(ImVec2(right - origin.x + 2.0f, height + 2.0f));
+}
+
+}  // namespace
+
+void matrix(const char* name, const glm::mat4& m, unsigned highlight, int d) {
+    std::vector<std::string> cells;
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) cells.push_back(num(m[c][r], d));
+    bracketed(name, cells, 4, 4, highlight);
+}
+
+void matrix(const char* name, const glm::mat3& m, unsigned highlight, int d) {
+    std::vector<std::string> cells;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) cells.push_back(num(m[c][r], d));
+    bracketed(name, cells, 3, 3, highlight);
+}
+
+void matrixSymbolic(const char* name, const char* const* cells, int rows, int cols) {
+    std::vector<std::string> s(cells, cells + rows * cols);
+    bracketed(name, s, rows, cols, 0);
+}
+
+}  // namespace ms::ui

@@ -1,0 +1,30 @@
+// Panel widgets for the live mathematics: matrices in the slides' bracket
+// layout, vectors, formulas with today's numbers, notes and warnings.
+#pragma once
+
+#include <glm/glm.hpp>
+#include <string>
+
+namespace ms::ui {
+
+// Section title inside the Mathematics panel.
+void heading(const char* text);
+// A line of formula text (UTF-8: α, ·, ≡, ‖n‖, subscripts...). Wraps.
+void formula(const std::string& text);
+// A muted explanation line.
+void note(const std::string& text);
+// A highlighted warning (points at infinity, singular cases...).
+void warning(const std::string& text);
+// "A = (1.00, 2.00, 3.00, 1.00)".
+void vector(const char* name, const glm::vec4& v, int decimals = 2);
+void vector(const char* name, const glm::vec3& v, int decimals = 2);
+// A matrix written as the slides do: rows between brackets, aligned columns.
+// `highlight` (optional, row-major bits: bit r*4+c) paints those cells.
+void matrix(const char* name, const glm::mat4& m, unsigned highlight = 0, int decimals = 2);
+void matrix(const char* name, const glm::mat3& m, unsigned highlight = 0, int decimals = 2);
+// A symbolic matrix (cells as text, row-major), e.g. the slide's "cos α".
+void matrixSymbolic(const char* name, const char* const* cells, int rows, int cols);
+// Formats a number with `decimals` digits; never prints "nan" or "-0.00".
+std::string num(float v, int decimals = 2);
+
+}  // namespace ms::ui

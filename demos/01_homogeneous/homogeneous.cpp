@@ -1,0 +1,287 @@
+/*******************************************************************************************
+ *  mathsynth — 1.1 Homogeneous coordinates                         course chapter 1.1
+ *  (slides "Les coordonnées homogènes", "Formalisation", "Des coordonnées homogènes aux
+ *   coordonnées 3D", "Appliquer une transformation")
+ *
+ *  A = (x_A, y_A, z_A, w_A)            a point of 3D space, as a 4-vector
+ *  A ≡ B  <=>  ∃ k ∈ ℝ, A = k·B        every k·A (k ≠ 0) is the same point
+ *  3D -> homogeneous: add w = 1        homogeneous -> 3D: divide by w (w ≠ 0), drop w
+ *  w = 0: a point at infinity, i.e. a direction
+ *  A + B coordinate by coordinate: the result depends on the representatives (their w)
+ *  q = T·p: a translation moves points (w = 1) and leaves directions (w = 0) alone
+ *
+ *  Views: "space" draws the normalised points in 3D; "projective" draws the picture one
+ *  dimension down: 2D points (x, y, w) in 3D, the plane w = 1, the ray of all k·(x, y, w)
+ *  and where it meets w = 1 — that is the 2D point.
+ *  Controls: sliders in the panel; PageUp/PageDown step through the lecture's presets.
+ *  Presets: seed-example, add-w, w-shrinks, infinity, projective, projective-infinity,
+ *           sum, weighted-sum, translate-point, translate-direction
+ ********************************************************************************************/
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "app/demo.hpp"
+#include "geometry/gizmos.hpp"
+#include "gl/program.hpp"
+#include "math/homogeneous.hpp"
+#include "math/rows.hpp"
+#include "ui/widgets.hpp"
+
+using namespace ms;
+using math::Cartesian;
+using ui::num;
+
+namespace {
+constexpr glm::vec3 kColorA{1.0f, 0.55f, 0.1f};        // A, normalised on the CPU
+constexpr glm::vec3 kColorGpu{1.0f, 1.0f, 0.2f};       // k·A, divided by w on the GPU
+constexpr glm::vec3 kColorB{0.2f, 0.8f, 1.0f};
+constexpr glm::vec3 kColorSum{0.95f, 0.95f, 0.95f};    // A + B
+constexpr glm::vec3 kColorKSum{1.0f, 0.35f, 0.9f};     // k·A + B
+constexpr glm::vec3 kColorQ{0.35f, 1.0f, 0.4f};        // q = T·p
+constexpr float kFarAway = 40.0f;                      // beyond this a point is drawn as "→ ∞"
+
+std::string tuple(const glm::vec4& v, int d = 2) {
+    return "(" + num(v.x, d) + ", " + num(v.y, d) + ", " + num(v.z, d) + ", " + num(v.w, d) + ")";
+}
+std::string tuple(const glm::vec3& v, int d = 2) { return "(" + num(v.x, d) + ", " + num(v.y, d) + ", " + num(v.z, d) + ")"; }
+}  // namespace
+
+class Homogeneous final : public Demo {
+public:
+    Homogeneous() {
+        camera.yawDeg = 35.0f;
+        camera.pitchDeg = 22.0f;
+        camera.distance = 11.0f;
+        camera.target = {0.5f, 1.0f, 0.5f};
+    }
+
+    void declareParams(Params& p) override {
+        p.addEnum("view", &view_, {"space", "projective"}, 0).help("3D space, or the projective picture one dimension down");
+        p.addFloat("x_A", &a_.x, 1.0f, -8.0f, 8.0f).group("A");
+        p.addFloat("y_A", &a_.y, 2.0f, -8.0f, 8.0f).group("A");
+        p.addFloat("z_A", &a_.z, 3.0f, -8.0f, 8.0f).group("A");
+        p.addFloat("w_A", &a_.w, 1.0f, -2.0f, 2.0f).group("A").help("0 makes A a point at infinity: a direction");
+        p.addFloat("k", &k_, 2.0f, -3.0f, 3.0f).help("the representative k·A of the same point");
+        p.addBool("show_B", &showB_, false).help("a second point, for the sum");
+        p.addFloat("x_B", &b_.x, 3.0f, -4.0f, 4.0f).group("B").visibleWhen(&showB_);
+        p.addFloat("y_B", &b_.y, 0.0f, -4.0f, 4.0f).group("B").visibleWhen(&showB_);
+        p.addFloat("z_B", &b_.z, -1.0f, -4.0f, 4.0f).group("B").visibleWhen(&showB_);
+        p.addFloat("w_B", &b_.w, 1.0f, -2.0f, 2.0f).group("B").visibleWhen(&showB_);
+        p.addBool("show_T", &showT_, false).help("apply the translation q = T·p to p = A");
+        p.addFloat("t_x", &t_.x, 2.0f, -4.0f, 4.0f).group("T").visibleWhen(&showT_);
+        p.addFloat("t_y", &t_.y, -1.0f, -4.0f, 4.0f).group("T").visibleWhen(&showT_);
+        p.addFloat("t_z", &t_.z, 0.0f, -4.0f, 4.0f).group("T").visibleWhen(&showT_);
+
+        p.addPreset("seed-example", "The slide's example: (2,4,6,2)₄ ≡ (1,2,3,1)₄ ≡ (1,2,3)₃",
+                    {{"x_A", "2"}, {"y_A", "4"}, {"z_A", "6"}, {"w_A", "2"}, {"k", "0.5"}});
+        p.addPreset("add-w", "3D → homogeneous: add w = 1", {{"w_A", "1"}, {"k", "1"}});
+        p.addPreset("w-shrinks", "w → 0: the normalised point runs off along (x, y, z)", {{"w_A", "0.25"}, {"k", "1"}});
+        p.addPreset("infinity", "w = 0: a point at infinity, a direction", {{"w_A", "0"}});
+        p.addPreset("projective", "One dimension down: the ray k·(x, y, w) meets w = 1",
+                    {{"view", "projective"}, {"x_A", "1.5"}, {"y_A", "1"}, {"w_A", "2"}, {"k", "1.5"}, {"camera_yaw", "50"},
+                     {"camera_distance", "9"}, {"camera_target", "0.5,1,0.5"}});
+        p.addPreset("projective-infinity", "w = 0: the ray is parallel to w = 1 and never meets it",
+                    {{"view", "projective"}, {"x_A", "2"}, {"y_A", "1"}, {"w_A", "0"}, {"camera_yaw", "50"},
+                     {"camera_distance", "9"}, {"camera_target", "0.5,1,0.5"}});
+        p.addPreset("sum", "A + B with w_A = w_B: the midpoint", {{"show_B", "true"}, {"k", "1"}});
+        p.addPreset("weighted-sum", "k·A ≡ A, yet k·A + B ≠ A + B: a weighted average", {{"show_B", "true"}, {"k", "3"}});
+        p.addPreset("translate-point", "q = T·p moves a point (w = 1)", {{"show_T", "true"}, {"k", "1"}});
+        p.addPreset("translate-direction", "q = T·p leaves a direction (w = 0) alone",
+                    {{"show_T", "true"}, {"w_A", "0"}, {"k", "1"}});
+    }
+
+    ~Homogeneous() override {
+        if (vao_) glDeleteVertexArrays(1, &vao_);
+    }
+
+    void init() override {
+        gpuPoint_ = &loadProgram("gpu_point.vert", "gpu_point.frag");
+        glGenVertexArrays(1, &vao_);  // core profile draws need a bound VAO, even without attributes
+    }
+
+    void render(const Frame& f) override {
+        if (view_ == 0) renderSpace();
+        else renderProjective();
+        gizmos().flush(f.view, f.proj, f.viewport, f.framebuffer);
+        if (view_ == 0) drawGpuPoint(f, math::scale(k_, a_), kColorGpu);
+    }
+
+    void drawUi() override {
+        const glm::vec4 kA = math::scale(k_, a_);
+        const Cartesian ca = math::toCartesian(a_);
+        ui::heading("The point A and its class");
+        ui::formula("A = (x_A, y_A, z_A, w_A) = " + tuple(a_));
+        ui::formula("k·A = " + num(k_) + " · " + tuple(a_) + " = " + tuple(kA));
+        float kk = 0.0f;
+        if (math::homogeneousEqual(kA, a_, 1e-5f, &kk)) ui::formula("A ≡ k·A: every coordinate of k·A is " + num(kk) + " × A's");
+        else ui::warning("k = 0 gives (0, 0, 0, 0): it represents no point, so A ≢ 0·A");
+        if (a_ == glm::vec4(0.0f)) ui::warning("A = (0, 0, 0, 0) is not a point: nothing to normalise");
+
+        ui::heading("Homogeneous → 3D: normalise, then drop w");
+        if (!ca.atInfinity) {
+            ui::formula("A / w_A = " + tuple(math::normalize(a_)) + "  →  " + tuple(ca.point) + "₃");
+            if (glm::length(ca.point) > kFarAway) ui::warning("|w_A| is tiny: the point is " + num(glm::length(ca.point), 0) + " units away");
+        } else {
+            ui::warning("w_A = 0: point at infinity, a direction d = " + tuple(ca.direction));
+            ui::note("Dividing by w is not defined; the vector (x, y, z) gives the direction towards which A/w runs as w → 0.");
+        }
+        ui::note("3D → homogeneous: add w = 1.");
+
+        // The slide's three examples, each computed by the functions above (integers, as on the slide).
+        ui::heading("The slide's examples, computed");
+        const glm::vec4 e1 = math::toHomogeneous({1, 2, 3}), e2{2, 4, 6, 2};
+        const char* ok = math::homogeneousEqual(e2, e1) ? "   ✓" : "   ✗";
+        ui::formula("(1, 2, 3)₃ ≡ " + tuple(e1, 0) + "₄");
+        ui::formula("(2, 4, 6, 2)₄ ≡ " + tuple(math::normalize(e2), 0) + "₄" + ok);
+        ui::formula("(2, 4, 6, 2)₄ ≡ " + tuple(math::toCartesian(e2).point, 0) + "₃");
+
+        if (view_ == 1) {
+            ui::heading("The projective picture, one dimension down");
+            ui::formula("a = (x, y, w) = (" + num(a_.x) + ", " + num(a_.y) + ", " + num(a_.w) + ")   (z_A is not used here)");
+            if (std::fabs(a_.w) > math::kInfinityEps)
+                ui::formula("the ray k·a meets w = 1 at (x/w, y/w, 1) = (" + num(a_.x / a_.w) + ", " + num(a_.y / a_.w) +
+                            ", 1): the 2D point (" + num(a_.x / a_.w) + ", " + num(a_.y / a_.w) + ")");
+            else ui::warning("w = 0: the ray is parallel to the plane w = 1, it never meets it — a point at infinity");
+        }
+        if (showB_) drawSumUi();
+        if (showT_) drawTransformUi();
+        if (view_ == 0)
+            ui::note("Yellow disc: k·A handed to the GPU as it is; the rasteriser divides by w itself and lands on the orange A." +
+                     std::string(kA.w < 0.0f ? " (Its w < 0 would be clipped by OpenGL, so the GPU gets −k·A ≡ A.)" : ""));
+    }
+
+private:
+    // A normalised point, or, at infinity, an arrow along its direction.
+    void drawPoint(const glm::vec4& h, const glm::vec3& color, const std::string& name) {
+        const Cartesian c = math::toCartesian(h);
+        if (c.atInfinity) {
+            if (c.direction == glm::vec3(0.0f)) return;
+            gizmos().arrow({0, 0, 0}, 2.5f * c.direction, color, 0.035f);
+            gizmos().label(2.8f * c.direction, name + " at infinity: direction " + tuple(c.direction), color);
+        } else if (glm::length(c.point) > kFarAway) {
+            const glm::vec3 d = glm::normalize(c.point);
+            gizmos().dashedLine({0, 0, 0}, 6.0f * d, color);
+            gizmos().label(6.3f * d, name + " → ∞ along " + tuple(d), color);
+        } else {
+            gizmos().point(c.point, color, 0.12f);
+            gizmos().dashedLine(c.point, {c.point.x, 0.0f, c.point.z}, color * 0.6f, 0.1f);  // depth cue: drop to the ground
+            gizmos().label(c.point + glm::vec3(0, 0.35f, 0), name + " " + tuple(c.point), color);
+        }
+    }
+
+    void renderSpace() {
+        gizmos().grid(6, 1.0f);
+        gizmos().axes({0, 0, 0}, 1.5f);
+        drawPoint(a_, kColorA, "A");
+        if (showB_) {
+            const Cartesian ca = math::toCartesian(a_), cb = math::toCartesian(b_);
+            drawPoint(b_, kColorB, "B");
+            if (!ca.atInfinity && !cb.atInfinity) gizmos().dashedLine(ca.point, cb.point, glm::vec3(0.6f));
+            drawPoint(math::add(a_, b_), kColorSum, "A+B");
+            drawPoint(math::add(math::scale(k_, a_), b_), kColorKSum, "k·A+B");
+        }
+        if (showT_) {
+            const glm::vec4 q = math::apply(translation(), a_);
+            const Cartesian cp = math::toCartesian(a_), cq = math::toCartesian(q);
+            if (!cp.atInfinity && !cq.atInfinity) gizmos().arrow(cp.point, cq.point, kColorQ * 0.7f, 0.02f);
+            drawPoint(q, kColorQ, "q = T·p");
+        }
+    }
+
+    // (x, y, w) drawn with x along the world's x, w up (the world's y), y along the world's z.
+    static glm::vec3 projective(float x, float y, float w) { return {x, w, y}; }
+
+    void renderProjective() {
+        const char* names[3] = {"x", "w", "y"};
+        gizmos().axes({0, 0, 0}, 1.5f, names);
+        gizmos().grid(4, 1.0f, glm::vec3(0.22f));
+        gizmos().quad(glm::scale(glm::translate(glm::mat4(1), projective(0, 0, 1)), glm::vec3(3.5f, 1, 3.5f)),
+                      glm::vec4(0.3f, 0.5f, 0.9f, 0.25f));
+        gizmos().label(projective(-2.6f, 3.2f, 1), "plane w = 1", glm::vec3(0.5f, 0.7f, 1.0f));
+        const glm::vec3 a = projective(a_.x, a_.y, a_.w);
+        if (a == glm::vec3(0.0f)) return;
+        // the class: every k·a, a line through the origin (k = 0 itself excluded)
+        const glm::vec3 dir = a / glm::length(a);
+        gizmos().dashedLine(-6.0f * dir, 6.0f * dir, kColorA * 0.8f);
+        gizmos().point({0, 0, 0}, glm::vec3(0.5f), 0.06f);
+        gizmos().point(a, kColorA, 0.1f);
+        gizmos().label(a + glm::vec3(0, 0.3f, 0), "a (" + num(a_.x) + ", " + num(a_.y) + ", " + num(a_.w) + ")", kColorA);
+        if (k_ != 0.0f && k_ != 1.0f) {
+            gizmos().point(k_ * a, kColorGpu, 0.08f);
+            gizmos().label(k_ * a + glm::vec3(0, 0.3f, 0), "k·a", kColorGpu);
+        }
+        if (std::fabs(a_.w) > math::kInfinityEps) {
+            const glm::vec3 hit = projective(a_.x / a_.w, a_.y / a_.w, 1.0f);
+            if (glm::length(hit) < kFarAway) {
+                gizmos().point(hit, glm::vec3(1.0f, 0.25f, 0.25f), 0.12f);
+                gizmos().label(hit + glm::vec3(0, -0.35f, 0), "(x/w, y/w) = (" + num(a_.x / a_.w) + ", " + num(a_.y / a_.w) + ")",
+                               glm::vec3(1.0f, 0.4f, 0.4f));
+            }
+        } else {
+            gizmos().label(6.2f * dir, "∥ plane w = 1: never meets it", kColorA);
+        }
+    }
+
+    // The GPU divides by w: draw the raw representative as a point sprite.
+    void drawGpuPoint(const Frame& f, glm::vec4 h, const glm::vec3& color) {
+        if (std::fabs(h.w) <= math::kInfinityEps) return;
+        if (h.w < 0.0f) h = -h;  // GL clips clip-space w < 0; −h ≡ h
+        if (glm::length(glm::vec3(h) / h.w) > kFarAway) return;
+        glViewport(f.viewport.x, f.viewport.y, f.viewport.z, f.viewport.w);
+        glDisable(GL_DEPTH_TEST);
+        glEnable(GL_PROGRAM_POINT_SIZE);
+        gpuPoint_->use();
+        gpuPoint_->set("u_viewProj", f.proj * f.view);
+        gpuPoint_->set("u_point", h);
+        gpuPoint_->set("u_sizePx", 10.0f * float(f.viewport.w) / 720.0f + 4.0f);
+        gpuPoint_->set("u_color", color);
+        glBindVertexArray(vao_);
+        glDrawArrays(GL_POINTS, 0, 1);
+        glBindVertexArray(0);
+        glEnable(GL_DEPTH_TEST);
+    }
+
+    glm::mat4 translation() const {
+        // The slide's matrix, row by row.
+        return math::mat4FromRows(1, 0, 0, t_.x,  //
+                                  0, 1, 0, t_.y,  //
+                                  0, 0, 1, t_.z,  //
+                                  0, 0, 0, 1);
+    }
+
+    void drawSumUi() {
+        ui::heading("Sum and scalar multiple");
+        const glm::vec4 s = math::add(a_, b_), ks = math::add(math::scale(k_, a_), b_);
+        ui::formula("B = " + tuple(b_));
+        ui::formula("A + B = " + tuple(s) + describe(s));
+        ui::formula("k·A + B = " + tuple(ks) + describe(ks));
+        ui::note("k·A is the same point as A, but k·A + B is not A + B: with w's w₁ = k·w_A and w₂ = w_B the normalised "
+                 "sum is (w₁·A/w_A + w₂·B/w_B) / (w₁ + w₂), an average weighted by the w's.");
+    }
+
+    void drawTransformUi() {
+        ui::heading("Applying a transformation: q = T·p");
+        ui::matrix("T", translation());
+        ui::formula("p = A = " + tuple(a_));
+        const glm::vec4 q = math::apply(translation(), a_);
+        ui::formula("q = T·p = " + tuple(q) + describe(q));
+        if (std::fabs(a_.w) <= math::kInfinityEps) ui::warning("w = 0: the last column of T is multiplied by 0, so q = p: directions do not move");
+        else ui::note("The last column (t_x, t_y, t_z) is multiplied by w: q = p + w·t.");
+    }
+
+    static std::string describe(const glm::vec4& h) {
+        const Cartesian c = math::toCartesian(h);
+        return c.atInfinity ? "  →  direction " + tuple(c.direction) : "  →  " + tuple(c.point) + "₃";
+    }
+
+    glm::vec4 a_{1, 2, 3, 1}, b_{3, 0, -1, 1};
+    glm::vec3 t_{2, -1, 0};
+    float k_ = 2.0f;
+    int view_ = 0;
+    bool showB_ = false, showT_ = false;
+    gl::Program* gpuPoint_ = nullptr;
+    GLuint vao_ = 0;
+};
+
+MATHSYNTH_DEMO(Homogeneous, "homogeneous", "Homogeneous coordinates", "1.1", "01_homogeneous",
+               "Points as classes k·A, normalisation by w, points at infinity, q = T·p")

@@ -1,0 +1,61 @@
+#include "render_check.hpp"
+
+#include <fstream>
+
+#include "process.hpp"
+
+namespace ms::test {
+
+image::Image renderDemo(const std::string& demo, const std::string& backend, const std::vector<std::string>& args,
+                        const std::string& outPng, glm::ivec2 size) {
+    std::vector<std::string> argv = {demo, "--backend", backend, "--size", std::to_string(size.x) + "x" + std::to_string(size.y),
+                                     "--time", "0", "--screenshot", outPng};
+    argv.insert(argv.end(), args.begin(), args.end());
+    const ProcessResult r = runProcess(argv);
+    EXPECT_EQ(r.exitCode, 0) << demo << " failed: " << r.err;
+    if (r.exitCode != 0) return {};
+    return image::readPng(outPng);
+}
+
+::testing::AssertionResult pixelNear(const image::Image& img, glm::ivec2 px, const glm::vec3& expected, int tolerance, int r) {
+    if (img.width == 0) return ::testing::AssertionFailure() << "no image";
+    if (px.x < 0 || px.y < 0 || px.x >= img.width || px.y >= img.height)
+        return ::testing::AssertionFailure() << "pixel (" << px.x << "," << px.y << ") is outside the " << img.width << "x"
+                                             << img.height << " image";
+    const auto m = image::patchMedian(img, px.x, px.y, r);
+    int worst = 0;
+    int want[3];
+    for (int c = 0; c < 3; ++c) {
+        want[c] = int(std::lround(std::clamp(expected[c], 0.0f, 1.0f) * 255.0f));
+        worst = std::max(worst, std::abs(m[size_t(c)] - want[c]));
+    }
+    auto describe = [&](::testing::AssertionResult res) {
+        return res << "pixel (" << px.x << "," << px.y << "), median of " << 2 * r + 1 << "x" << 2 * r + 1 << ": expected ("
+                   << want[0] << "," << want[1] << "," << want[2] << "), observed (" << m[0] << "," << m[1] << "," << m[2]
+                   << "), worst channel off by " << worst << "/255 (tolerance " << tolerance << ")";
+    };
+    return worst <= tolerance ? describe(::testing::AssertionSuccess()) : describe(::testing::AssertionFailure());
+}
+
+glm::vec2 projectToPixel(const glm::mat4& viewProj, const glm::vec3& p, const glm::ivec4& vp, glm::ivec2 fb) {
+    const glm::vec4 clip = viewProj * glm::vec4(p, 1.0f);
+    const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+    return {vp.x + (ndc.x * 0.5f + 0.5f) * vp.z, fb.y - (vp.y + (ndc.y * 0.5f + 0.5f) * vp.w)};
+}
+
+std::string writeFailureReport(const std::string& dir, const std::string& name, const image::Image& actual,
+                               const image::Image& expected, const image::CompareResult& result) {
+    const std::string a = name + ".actual.png", e = name + ".expected.png", d = name + ".diff.png";
+    image::writePng(dir + "/" + a, actual);
+    if (expected.width > 0) image::writePng(dir + "/" + e, expected);
+    if (!result.sizeMismatch && expected.width > 0) image::writePng(dir + "/" + d, image::differenceImage(actual, expected));
+    // One page lists every failure of the run: a section is appended per image.
+    const std::string page = dir + "/index.html";
+    std::ofstream html(page, std::ios::app);
+    html << "<section style='font-family:sans-serif'><h2>" << name << "</h2><p>" << result.summary()
+         << "</p><table><tr><th>actual</th><th>expected</th><th>difference x16</th></tr><tr><td><img src='" << a
+         << "'></td><td><img src='" << e << "'></td><td><img src='" << d << "'></td></tr></table></section>\n";
+    return page;
+}
+
+}  // namespace ms::test
