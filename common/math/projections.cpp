@@ -44,10 +44,10 @@ const char* caseName(ProjectionCase c) {
         case ProjectionCase::BehindEye: return "behind the eye";
         case ProjectionCase::OnEyePlane: return "on the eye plane";
         case ProjectionCase::ParallelToImage: return "parallel to the image";
-        case ProjectionCase::FocalTooSmall: return "f -> 0";
+        case ProjectionCase::FocalTooSmall: return "f → 0";
         case ProjectionCase::FocalNegative: return "f < 0";
-        case ProjectionCase::NearNotBeforeFar: return "near >= far";
-        case ProjectionCase::NearNotPositive: return "near <= 0";
+        case ProjectionCase::NearNotBeforeFar: return "near ≥ far";
+        case ProjectionCase::NearNotPositive: return "near ≤ 0";
         case ProjectionCase::BadFieldOfView: return "bad field of view";
         case ProjectionCase::EmptyWindow: return "empty window";
         case ProjectionCase::InvalidInput: return "invalid input";
@@ -68,22 +68,22 @@ const char* explain(ProjectionCase c) {
             return "w = 0: these lines are parallel to the image plane, so their images stay "
                    "parallel; they have no vanishing point.";
         case ProjectionCase::FocalTooSmall:
-            return "f -> 0: the image plane passes through the eye, 1/f is undefined and every "
-                   "image shrinks onto the eye. Shown as f.M, the same projection up to k.";
+            return "f → 0: the image plane passes through the eye, 1/f is undefined and every "
+                   "image shrinks onto the eye. Shown as f·M, the same projection up to a factor (A ≡ k·A).";
         case ProjectionCase::FocalNegative:
             return "f < 0: the image plane is behind the eye. The scene in front gets w < 0 "
                    "and its image comes out upside down, as in a camera obscura.";
         case ProjectionCase::NearNotBeforeFar:
-            return "near >= far: there is no depth range between the two planes, so the "
+            return "near ≥ far: there is no depth range between the two planes, so the "
                    "matrix is not built.";
         case ProjectionCase::NearNotPositive:
-            return "near <= 0: the near plane must be in front of the eye for a perspective "
+            return "near ≤ 0: the near plane must be in front of the eye for a perspective "
                    "(its depth divides by the distance).";
         case ProjectionCase::BadFieldOfView:
             return "The field of view must lie strictly between 0 and 180 degrees.";
         case ProjectionCase::EmptyWindow:
             return "The picture window has no width or no height (left = right, bottom = top "
-                   "or aspect <= 0).";
+                   "or aspect ≤ 0).";
         case ProjectionCase::InvalidInput: return "A value is NaN or infinite: nothing computed.";
     }
     return "Unknown case.";
