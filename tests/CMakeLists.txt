@@ -36,6 +36,7 @@ target_link_libraries(window_test PRIVATE mathsynth_test_support)
 # Analytic render tests: pixels probed against the C++ formulas. One file per demo.
 add_executable(render_tests
   render/test_homogeneous_render.cpp
+  render/test_projections_render.cpp
 )
 target_link_libraries(render_tests PRIVATE mathsynth_test_support mathsynth GTest::gtest_main)
 target_compile_definitions(render_tests PRIVATE MATHSYNTH_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
