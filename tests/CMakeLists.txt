@@ -28,7 +28,8 @@ target_link_libraries(golden_test PRIVATE mathsynth_test_support)
 
 add_executable(cli_test cli/cli_test.cpp)
 target_link_libraries(cli_test PRIVATE mathsynth_test_support)
-target_compile_definitions(cli_test PRIVATE MATHSYNTH_HAVE_OSMESA=$<BOOL:${MATHSYNTH_HAVE_OSMESA}>)
+target_compile_definitions(cli_test PRIVATE MATHSYNTH_HAVE_OSMESA=$<BOOL:${MATHSYNTH_HAVE_OSMESA}>
+                           MATHSYNTH_SHADER_DIR="${MATHSYNTH_SHADER_DIR}")
 
 add_executable(window_test window/window_test.cpp)
 target_link_libraries(window_test PRIVATE mathsynth_test_support)
@@ -36,6 +37,7 @@ target_link_libraries(window_test PRIVATE mathsynth_test_support)
 # Analytic render tests: pixels probed against the C++ formulas. One file per demo.
 add_executable(render_tests
   render/test_homogeneous_render.cpp
+  render/test_transforms_render.cpp
   render/test_projections_render.cpp
 )
 target_link_libraries(render_tests PRIVATE mathsynth_test_support mathsynth GTest::gtest_main)

@@ -271,13 +271,14 @@ void App::drawPanel() {
         ImGui::SameLine();
         ImGui::TextDisabled("%d / %d", preset_ + 1, int(presets.size()));
     }
+    // The live mathematics first: it is what the lecture points at; the sliders follow.
+    if (ImGui::CollapsingHeader("Mathematics", ImGuiTreeNodeFlags_DefaultOpen)) demo_->drawUi();
     if (ImGui::CollapsingHeader("Parameters", ImGuiTreeNodeFlags_DefaultOpen)) {
         ImGui::PushItemWidth(-ImGui::GetFontSize() * 7.0f);
         for (const auto& p : params_.all())
             if (!p->isHidden() && p->groupName() != "Camera") p->drawWidget();
         ImGui::PopItemWidth();
     }
-    if (ImGui::CollapsingHeader("Mathematics", ImGuiTreeNodeFlags_DefaultOpen)) demo_->drawUi();
     if (ImGui::CollapsingHeader("Camera")) {
         ImGui::PushItemWidth(-ImGui::GetFontSize() * 7.0f);
         for (const auto& p : params_.all())

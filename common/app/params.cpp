@@ -93,7 +93,10 @@ std::string Param::rangeString() const {
         case ParamType::Bool: return "true|false";
         case ParamType::Enum: {
             std::string s = "one of ";
-            for (size_t i = 0; i < choices_.size(); ++i) s += (i ? "|" : "") + choices_[i];
+            for (size_t i = 0; i < choices_.size(); ++i) {
+                if (i) s += '|';
+                s += choices_[i];
+            }
             return s;
         }
         case ParamType::Int: return "[" + std::to_string(int(min_)) + ", " + std::to_string(int(max_)) + "]";

@@ -90,9 +90,7 @@ std::string firstLine(const std::string& s) { return s.substr(0, s.find('\n')); 
 }  // namespace
 
 GLuint ShaderLibrary::compile(GLenum type, const std::string& path, std::vector<fs::path>& files) {
-    const size_t firstFile = files.size();
     const std::string source = preprocess(root_ / path, files, 0);
-    (void)firstFile;
     const GLuint shader = glCreateShader(type);
     const char* src = source.c_str();
     glShaderSource(shader, 1, &src, nullptr);
@@ -105,9 +103,8 @@ GLuint ShaderLibrary::compile(GLenum type, const std::string& path, std::vector<
         std::string log(size_t(len > 1 ? len : 1), '\0');
         glGetShaderInfoLog(shader, len, nullptr, log.data());
         glDeleteShader(shader);
-        // Files were numbered from 0 for this shader's own source.
-        std::vector<fs::path> own(files.begin() + long(firstFile), files.end());
-        const std::string mapped = mapLog(log.c_str(), own);
+        // #line numbered the files by their place in `files` (shared by the program's stages).
+        const std::string mapped = mapLog(log.c_str(), files);
         throw RuntimeError("GLSL compile error: " + firstLine(mapped) + "\n" + mapped);
     }
     return shader;

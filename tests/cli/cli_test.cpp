@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "process.hpp"
 
@@ -99,6 +100,23 @@ TEST(Cli, MissingShaderFolder) {
                        {"shader folder not found", "/nonexistent-shaders"});
     expectOneLineError(run({"--offscreen", "--screenshot", tmpPng("s.png")}, {"MATHSYNTH_SHADER_DIR=/nonexistent-env"}), 2,
                        {"/nonexistent-env"});
+}
+
+TEST(Cli, BrokenShaderNamesFileAndLineAndPrintsTheLog) {
+    namespace fs = std::filesystem;
+    const fs::path copy = fs::path(ms::test::outputDir("cli")) / "broken-shaders";
+    fs::remove_all(copy);
+    fs::copy(MATHSYNTH_SHADER_DIR, copy, fs::copy_options::recursive);
+    {
+        std::ofstream broken(copy / "common" / "line.frag", std::ios::app);
+        broken << "this is not GLSL;\n";
+    }
+    const ProcessResult r = run({"--offscreen", "--shader-dir", copy.string(), "--screenshot", tmpPng("b.png")});
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    const std::string first = r.err.substr(0, r.err.find('\n'));
+    EXPECT_NE(first.find("GLSL compile error"), std::string::npos) << first;
+    EXPECT_NE(first.find((copy / "common" / "line.frag").string() + ":"), std::string::npos) << first;
+    EXPECT_GT(r.err.size(), first.size() + 1) << "the GLSL log should follow the first line";
 }
 
 TEST(Cli, MissingFont) {
