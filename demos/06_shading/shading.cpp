@@ -1,0 +1,538 @@
+/*******************************************************************************************
+ *  mathsynth — 3.3 Colour interpolation: flat, Gouraud, Phong            course chapter 3.3
+ *  (slides "L'interpolation de couleurs", "flat shading", "Gouraud shading", "Phong shading")
+ *
+ *  flat:     C = (C1 + C2 + C3) / 3                     the mean of the three vertex colours
+ *  Gouraud:  C(P) = λ1·C1 + λ2·C2 + λ3·C3               lit at the vertices, colours interpolated
+ *  Phong:    n(P) = normalize(λ1·n1 + λ2·n2 + λ3·n3)    normals interpolated, lit per fragment
+ *  with Ci = C_af + C_df + C_sf at vertex i (chapter 3.2), P = λ1·A + λ2·B + λ3·C, Σ λi = 1,
+ *  and, for perspective-correct interpolation, λi' = (λi / wi) / Σ (λj / wj).
+ *  OpenGL's other flats: the provoking vertex's colour (`flat`), lighting with the face normal.
+ *
+ *  Views: a sphere or torus (one mode, or three side by side under one camera), and a single
+ *  tilted triangle with three vertex colours, the λ of the pixel under the cursor and the
+ *  perspective-correct / screen-linear toggle. GPU time per mode from timer queries.
+ *  Controls: sliders in the panel; drag to orbit; in the triangle view, hover or click a pixel.
+ *  Presets: three-modes, coarse-highlight, fine-mesh, opengl-flats, torus-normals, triangle,
+ *           triangle-linear, triangle-flat
+ ********************************************************************************************/
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <glm/gtc/matrix_transform.hpp>
+#include <imgui.h>
+#include <string>
+#include <vector>
+
+#include "app/demo.hpp"
+#include "app/errors.hpp"
+#include "geometry/gizmos.hpp"
+#include "geometry/mesh_data.hpp"
+#include "gl/mesh.hpp"
+#include "gl/program.hpp"
+#include "math/interpolation.hpp"
+#include "math/lighting.hpp"
+#include "ui/widgets.hpp"
+
+using namespace ms;
+using math::ShadingMode;
+using ui::num;
+
+namespace {
+constexpr int kMaxArrowVertices = 6000;  // vertex-normal arrows only on meshes up to this size
+constexpr glm::vec3 kWireColor{0.05f, 0.05f, 0.06f};
+constexpr glm::vec3 kLightColor{1.0f, 0.9f, 0.3f};
+// The single-triangle view: a large counter-clockwise triangle in the plane z = 0, tilted
+// about x by tilt_deg (its top moves away), so that its vertices have different w.
+constexpr glm::vec3 kTrianglePos[3] = {{-1.5f, -1.2f, 0.0f}, {1.5f, -1.2f, 0.0f}, {0.0f, 1.5f, 0.0f}};
+constexpr glm::vec3 kTriangleColor[3] = {{1.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, {0.0f, 0.0f, 1.0f}};
+const ShadingMode kCourse[3] = {ShadingMode::FlatMean, ShadingMode::Gouraud, ShadingMode::Phong};
+const ShadingMode kFlats[3] = {ShadingMode::FlatMean, ShadingMode::FlatProvoking, ShadingMode::FlatFaceNormal};
+const char* const kPanelTitle[math::kShadingModeCount] = {"flat (mean)", "Gouraud", "Phong", "provoking", "face normal"};
+
+std::string rgb(const glm::vec3& c) { return "(" + num(c.r) + ", " + num(c.g) + ", " + num(c.b) + ")"; }
+
+// GPU time of one shading mode's draws from GL_TIME_ELAPSED queries, read two frames late
+// so that the CPU does not wait for the GPU.
+struct GpuTimer {
+    GLuint queries[2] = {0, 0};
+    bool pending[2] = {false, false};
+    int next = 0;
+    double lastMs = -1.0;
+    std::vector<double> samplesMs;
+    void begin() {
+        if (!queries[0]) glGenQueries(2, queries);
+        if (pending[next]) {
+            GLuint64 ns = 0;
+            glGetQueryObjectui64v(queries[next], GL_QUERY_RESULT, &ns);
+            lastMs = double(ns) * 1e-6;
+            samplesMs.push_back(lastMs);
+        }
+        glBeginQuery(GL_TIME_ELAPSED, queries[next]);
+    }
+    void end() {
+        glEndQuery(GL_TIME_ELAPSED);
+        pending[next] = true;
+        next = 1 - next;
+    }
+    ~GpuTimer() { if (queries[0]) glDeleteQueries(2, queries); }
+};
+}  // namespace
+
+class Shading final : public Demo {
+public:
+    Shading() {
+        camera.yawDeg = 20.0f;
+        camera.pitchDeg = 15.0f;
+        camera.distance = 3.4f;
+    }
+
+    void declareParams(Params& p) override {
+        p.addEnum("scene", &scene_, {"sphere", "torus", "triangle"}, 0).help("a mesh, or one large triangle");
+        p.addEnum("layout", &layout_, {"single", "course", "opengl_flats"}, 1)
+            .help("one mode; flat | Gouraud | Phong side by side; or OpenGL's three flats");
+        p.addEnum("shading", &shading_, {"flat", "gouraud", "phong", "provoking", "face_normal"}, 2)
+            .help("the mode of the single layout");
+        p.addInt("segments", &segments_, 16, 6, 256).help("tessellation: segments around the sphere or torus");
+        p.addBool("wireframe", &wireframe_, false);
+        p.addBool("normals", &normals_, false).help("vertex-normal arrows (meshes up to 6000 vertices)");
+        p.addBool("aim_highlight", &aimHighlight_, false)
+            .help("place the light so the highlight falls at the centroid of the triangle facing the camera");
+        p.addBool("light_arrow", &lightArrow_, true).help("draw the aimed light's direction d as an arrow");
+        p.addVec3("light_dir", &lightDir_, {-0.5f, -0.6f, -1.0f}, -1.0f, 1.0f).group("Light")
+            .help("direction the light travels (directional light)");
+        p.addColor("diffuse", &material_.diffuse, {0.8f, 0.3f, 0.2f}).group("Material").label("C_d");
+        p.addColor("specular", &material_.specular, glm::vec3(0.8f)).group("Material").label("C_s");
+        p.addFloat("shininess", &material_.shininess, 32.0f, 1.0f, 256.0f).group("Material").label("α");
+        p.addBool("lit", &lit_, true).help("off: the vertex colours themselves, without lighting");
+        p.addBool("perspective_correct", &perspectiveCorrect_, true)
+            .help("off: interpolate screen-linearly (noperspective), ignoring the w's");
+        p.addBool("lambda_lines", &lambdaLines_, false).help("iso-lines λi = 0.1, 0.2, ... of the interpolated λ");
+        p.addFloat("tilt_deg", &tiltDeg_, 60.0f, 0.0f, 80.0f).unit("°").help("the triangle's tilt away from the camera");
+        p.addFloat("probe_u", &probe_.x, 0.5f, 0.0f, 1.0f).hidden().help("probed pixel, fraction of the view's width");
+        p.addFloat("probe_v", &probe_.y, 0.58f, 0.0f, 1.0f).hidden().help("probed pixel, fraction of its height (top 0)");
+
+        const std::pair<std::string, std::string> triangleCamera[] = {
+            {"scene", "triangle"}, {"layout", "single"}, {"lit", "false"}, {"camera_yaw", "0"}, {"camera_pitch", "0"},
+            {"camera_distance", "5.2"}, {"lambda_lines", "true"}};
+        auto triangle = [&](std::vector<std::pair<std::string, std::string>> extra) {
+            extra.insert(extra.begin(), std::begin(triangleCamera), std::end(triangleCamera));
+            return extra;
+        };
+        p.addPreset("three-modes", "flat | Gouraud | Phong: one sphere, one light, one camera", {});
+        p.addPreset("coarse-highlight", "6 segments, highlight mid-triangle: Gouraud loses it, Phong keeps it",
+                    {{"segments", "6"}, {"aim_highlight", "true"}, {"wireframe", "true"}, {"shininess", "48"}});
+        p.addPreset("fine-mesh", "64 segments: Gouraud ≈ Phong, flat still faceted", {{"segments", "64"}});
+        p.addPreset("opengl-flats", "OpenGL's flats: the course's mean | provoking vertex | face normal",
+                    {{"layout", "opengl_flats"}, {"segments", "10"}, {"wireframe", "true"}});
+        p.addPreset("torus-normals", "What Gouraud and Phong interpolate: the vertex normals",
+                    {{"scene", "torus"}, {"layout", "single"}, {"shading", "gouraud"}, {"segments", "20"},
+                     {"normals", "true"}, {"wireframe", "true"}, {"camera_pitch", "35"}, {"camera_distance", "4.4"}});
+        p.addPreset("triangle", "One triangle: λ of a pixel, colours interpolated with perspective correction",
+                    triangle({{"shading", "gouraud"}}));
+        p.addPreset("triangle-linear", "noperspective: screen-linear λ on a tilted triangle — the colours slide",
+                    triangle({{"shading", "gouraud"}, {"perspective_correct", "false"}}));
+        p.addPreset("triangle-flat", "flat on one triangle: the mean of the three colours everywhere",
+                    triangle({{"shading", "flat"}}));
+    }
+
+    ~Shading() override {
+        if (cornerTex_) glDeleteTextures(1, &cornerTex_);
+        if (cornerBuf_) glDeleteBuffers(1, &cornerBuf_);
+        if (timersPrintable()) {
+            std::printf("shading: GPU time per mode (timer queries, median of %zu frames)\n", maxSamples());
+            for (int m = 0; m < math::kShadingModeCount; ++m)
+                if (!timers_[m].samplesMs.empty())
+                    std::printf("  %-28s %7.3f ms\n", math::shadingModeName(ShadingMode(m)), medianMs(m));
+        }
+    }
+
+    void init() override {
+        program_ = &loadProgram("shading.vert", "shading.frag");
+        glGenBuffers(1, &cornerBuf_);
+        glGenTextures(1, &cornerTex_);
+    }
+
+    void render(const Frame& f) override {
+        rebuildMeshIfNeeded();
+        if (scene_ == 2 && windowed()) followCursor(f);
+        for (int i = 0; i < panelCount(); ++i) {
+            const ShadingMode mode = layout_ == 0 ? ShadingMode(shading_) : (layout_ == 1 ? kCourse : kFlats)[i];
+            drawPanel(mode, panelRect(f, i), f);
+        }
+        if (scene_ == 2) rendered_ = readPixel(probeAt(f).pixel, f);
+    }
+
+    void onClick(glm::ivec2 pixel, const Frame& f) override { setProbe(pixel, f); }
+
+    // `--probe X,Y` (triangle view): λ, λ', the C++ colour and the pixel as rendered.
+    std::string probe(glm::ivec2 pixel, const Frame& f) override {
+        if (scene_ != 2) throw UsageError("--probe reads the triangle view (allowed with --set scene=triangle or --preset triangle)");
+        setProbe(pixel, f);
+        Probe pr = probeAt(f);
+        pr.rendered = readPixel(pr.pixel, f);
+        return "pixel (" + std::to_string(pixel.x) + ", " + std::to_string(pixel.y) + ")" +
+               (pr.inside ? "" : " outside the triangle") + "\n  screen λ = " + rgb(pr.screen.lambda) +
+               "\n  perspective-correct λ' = " + rgb(pr.corrected.lambda) + "\n  expected C = " + rgb(pr.expected) +
+               "\n  rendered = " + rgb(pr.rendered);
+    }
+
+    void drawUi() override {
+        rebuildMeshIfNeeded();
+        if (scene_ == 2) drawTriangleUi();
+        else drawMeshUi();
+        ui::heading("L'interpolation de couleurs");
+        ui::note("A graphics card knows colours only at the vertices: inside a triangle it interpolates.");
+        ui::formula("P = λ1·A + λ2·B + λ3·C,   λ1 + λ2 + λ3 = 1");
+        ui::formula("flat:     C = (C1 + C2 + C3) / 3");
+        ui::formula("Gouraud:  C(P) = λ1·C1 + λ2·C2 + λ3·C3");
+        ui::formula("Phong:    n(P) = normalize(λ1·n1 + λ2·n2 + λ3·n3),  C(P) = C_af + C_df + C_sf at n(P)");
+        ui::formula("OpenGL flat: the provoking (last) vertex's C3;  face normal: n = normalize((B − A) × (C − A))");
+        drawTimingUi();
+    }
+
+private:
+    struct Probe {
+        glm::ivec2 pixel{0};
+        math::Barycentric screen, corrected;
+        bool inside = false;
+        glm::vec3 expected{0.0f}, rendered{0.0f};
+    };
+
+    glm::mat4 model() const {
+        if (scene_ == 2) return glm::rotate(glm::mat4(1.0f), -glm::radians(tiltDeg_), glm::vec3(1, 0, 0));
+        return glm::mat4(1.0f);
+    }
+
+    int panelCount() const { return layout_ == 0 ? 1 : 3; }
+
+    // Panel i of the scene viewport (GL origin), side by side.
+    glm::ivec4 panelRect(const Frame& f, int i) const {
+        glm::ivec4 vp = f.viewport;
+        vp.z = f.viewport.z / panelCount();
+        vp.x = f.viewport.x + i * vp.z;
+        return vp;
+    }
+
+    // A panel's projection: in a narrow panel the horizontal field of view is the camera's
+    // vertical one, so the object keeps its size when three panels share the view.
+    glm::mat4 panelProj(const Frame& f, const glm::ivec4& vp) const {
+        if (panelCount() == 1) return f.proj;
+        const float aspect = float(vp.z) / float(std::max(vp.w, 1));
+        float fovy = glm::radians(camera.fovyDeg);
+        if (aspect < 1.0f) fovy = 2.0f * std::atan(std::tan(fovy * 0.5f) / aspect);
+        return glm::perspective(fovy, aspect, camera.nearPlane, camera.farPlane);
+    }
+
+    // The triangle soup: every triangle owns its three vertices, so that its provoking vertex
+    // can carry per-triangle values; `corners` repeats them for the vertex shader to read.
+    void rebuildMeshIfNeeded() {
+        const glm::ivec2 key(scene_, segments_);
+        if (key == builtKey_) return;
+        builtKey_ = key;
+        geometry::MeshData indexed;
+        if (scene_ == 0) indexed = geometry::makeSphere(segments_, std::max(3, segments_ / 2));
+        else if (scene_ == 1) indexed = geometry::makeTorus(1.0f, 0.4f, segments_, std::max(3, segments_ / 2));
+        else
+            for (int i = 0; i < 3; ++i) {
+                indexed.vertices.push_back({kTrianglePos[i], {0, 0, 1}, kTriangleColor[i], {}});
+                indexed.indices.push_back(std::uint32_t(i));
+            }
+        geometry::MeshData soup;
+        triangles_.clear();
+        for (size_t t = 0; t + 2 < indexed.indices.size(); t += 3) {
+            math::Triangle tri;
+            for (int k = 0; k < 3; ++k) {
+                const geometry::Vertex& v = indexed.vertices[indexed.indices[t + size_t(k)]];
+                tri[size_t(k)] = {v.position, v.normal, v.color};
+            }
+            // Counter-clockwise seen from outside, so that the face normal points outwards.
+            const glm::vec3 meanNormal = tri[0].normal + tri[1].normal + tri[2].normal;
+            if (glm::dot(math::faceNormal(tri[0].position, tri[1].position, tri[2].position).normal, meanNormal) < 0.0f)
+                std::swap(tri[1], tri[2]);
+            triangles_.push_back(tri);
+            for (const math::ShadedVertex& v : tri) {
+                soup.indices.push_back(std::uint32_t(soup.vertices.size()));
+                soup.vertices.push_back({v.position, v.normal, v.color, {}});
+            }
+        }
+        mesh_.upload(soup);
+        std::vector<glm::vec4> corners;
+        for (const geometry::Vertex& v : soup.vertices)
+            corners.insert(corners.end(), {glm::vec4(v.position, 1), glm::vec4(v.normal, 0), glm::vec4(v.color, 1)});
+        glBindBuffer(GL_TEXTURE_BUFFER, cornerBuf_);
+        glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(corners.size() * sizeof(glm::vec4)), corners.data(), GL_STATIC_DRAW);
+        glBindTexture(GL_TEXTURE_BUFFER, cornerTex_);
+        glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, cornerBuf_);
+        glBindBuffer(GL_TEXTURE_BUFFER, 0);
+        vertices_ = indexed.vertices;
+    }
+
+    // The directional light: as set, or aimed so that r = v at the facing triangle's centroid.
+    math::Light light() const {
+        math::Light l;
+        l.type = math::LightType::Directional;
+        l.direction = glm::length(lightDir_) > 1e-4f ? glm::normalize(lightDir_) : glm::vec3(0, 0, -1);
+        l.ambient = glm::vec3(1.0f);
+        if (aimHighlight_ && scene_ != 2) {
+            const math::Triangle& t = triangles_[size_t(facingTriangle())];
+            const glm::vec3 centroid = math::interpolate(glm::vec3(math::kThird), t[0].position, t[1].position, t[2].position);
+            const math::InterpolatedNormal n =
+                math::interpolateNormal(glm::vec3(math::kThird), t[0].normal, t[1].normal, t[2].normal, {0, 0, 1});
+            // d such that r = 2 (n • d) n − d equals v: d is v mirrored about n.
+            l.direction = -math::reflectDirOf(n.normal, math::viewDirTowards(camera.eye(), centroid));
+        }
+        return l;
+    }
+
+    math::Material material() const {
+        math::Material m = material_;
+        m.ambient = 0.2f * material_.diffuse;
+        return m;
+    }
+
+    // The front-facing triangle that covers most of the screen (area in NDC at aspect 1).
+    int facingTriangle() const {
+        const glm::mat4 viewProj = camera.projection(1.0f) * camera.view();
+        int best = 0;
+        float bestArea = 0.0f;
+        for (size_t i = 0; i < triangles_.size(); ++i) {
+            glm::vec2 ndc[3];
+            for (int k = 0; k < 3; ++k) {
+                const glm::vec4 clip = viewProj * glm::vec4(triangles_[i][size_t(k)].position, 1.0f);
+                ndc[k] = clip.w > math::kMinClipW ? glm::vec2(clip) / clip.w : glm::vec2(0.0f);
+            }
+            const float area = math::signedArea2(ndc[0], ndc[1], ndc[2]);  // > 0: counter-clockwise, front
+            if (area > bestArea) {
+                bestArea = area;
+                best = int(i);
+            }
+        }
+        return best;
+    }
+
+    // The C++ lighting model, in the form math::shadePoint takes (same as surface.glsl's shadeAt).
+    math::VertexShade courseModel() const {
+        const math::Material mat = material();
+        const math::Light l = light();
+        const glm::vec3 eye = camera.eye();
+        const bool lit = lit_;
+        return [mat, l, eye, lit](const glm::vec3& pos, const glm::vec3& n, const glm::vec3& color) {
+            if (!lit) return color;
+            math::Material m = mat;
+            m.ambient *= color;
+            m.diffuse *= color;
+            const math::Light lights[] = {l};
+            return math::shade(m, lights, {pos, n, math::viewDirTowards(eye, pos)}).color;
+        };
+    }
+
+    void setLightingUniforms(gl::Program& p) const {
+        const math::Material m = material();
+        const math::Light l = light();
+        const math::LightingOptions o;
+        p.set("material.ambient", m.ambient);
+        p.set("material.diffuse", m.diffuse);
+        p.set("material.specular", m.specular);
+        p.set("material.emitted", m.emitted);
+        p.set("material.shininess", m.shininess);
+        p.set("lights[0].type", int(l.type));
+        p.set("lights[0].position", l.position);
+        p.set("lights[0].direction", l.direction);
+        p.set("lights[0].ambient", l.ambient);
+        p.set("lights[0].diffuse", l.diffuse);
+        p.set("lights[0].specular", l.specular);
+        p.set("lights[0].spotCosCutoff", math::spotCosCutoff(l));
+        p.set("lights[0].spotExponent", l.spotExponent);
+        p.set("lightCount", 1);
+        p.set("options.ambient", o.ambient);
+        p.set("options.diffuse", o.diffuse);
+        p.set("options.specular", o.specular);
+        p.set("options.emitted", o.emitted);
+        p.set("options.clampNDotD", o.clampNDotD);
+        p.set("options.specularBehindGuard", o.specularBehindGuard);
+        p.set("options.specularModel", int(o.specularModel));
+        p.set("options.clampFinal", o.clampFinal);
+    }
+
+    void drawPanel(ShadingMode mode, const glm::ivec4& vp, const Frame& f) {
+        const glm::mat4 proj = panelProj(f, vp);
+        const glm::mat4 m = model();
+        glViewport(vp.x, vp.y, vp.z, vp.w);
+        program_->use();
+        program_->set("model", m);
+        program_->set("normalMatrix", glm::mat3(glm::transpose(glm::inverse(m))));
+        program_->set("viewProj", proj * f.view);
+        program_->set("eyePos", camera.eye());
+        program_->set("lit", lit_);
+        program_->set("shading", int(mode));
+        program_->set("perspectiveCorrect", perspectiveCorrect_);
+        program_->set("wireframe", wireframe_);
+        program_->set("wireColor", kWireColor);
+        program_->set("lambdaLines", lambdaLines_);
+        program_->set("corners", 0);
+        setLightingUniforms(*program_);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_BUFFER, cornerTex_);
+        timers_[int(mode)].begin();
+        mesh_.draw();
+        timers_[int(mode)].end();
+        glBindTexture(GL_TEXTURE_BUFFER, 0);
+
+        if (normals_ && scene_ != 2 && int(vertices_.size()) <= kMaxArrowVertices)
+            for (const geometry::Vertex& v : vertices_) gizmos().line(v.position, v.position + 0.18f * v.normal, {0.3f, 0.9f, 1.0f});
+        if (aimHighlight_ && lightArrow_ && scene_ != 2) {
+            const glm::vec3 d = -light().direction;
+            gizmos().arrow(2.0f * d, 1.25f * d, kLightColor, 0.02f);
+        }
+        gizmos().flush(f.view, proj, vp, f.framebuffer);
+        const int top = f.framebuffer.y - vp.y - vp.w;  // top-left origin
+        if (panelCount() > 1)
+            gizmos().screenLabels().push_back({{vp.x + vp.z * 0.5f, top + 16.0f}, {vp.x, top, vp.z, vp.w},
+                                               kPanelTitle[int(mode)], glm::vec4(1.0f)});
+        if (scene_ == 2 && vp.x == panelRect(f, 0).x) markProbe(f);
+    }
+
+    // ---- the single-triangle view: λ of the probed pixel (in the first panel) -------------
+    void setProbe(glm::ivec2 pixel, const Frame& f) {
+        const glm::ivec4 vp = panelRect(f, 0);
+        probe_.x = glm::clamp((float(pixel.x - vp.x) + 0.5f) / float(vp.z), 0.0f, 1.0f);
+        probe_.y = glm::clamp((float(pixel.y - (f.framebuffer.y - vp.y - vp.w)) + 0.5f) / float(vp.w), 0.0f, 1.0f);
+    }
+
+    Probe probeAt(const Frame& f) const {
+        Probe pr;
+        const glm::ivec4 vp = panelRect(f, 0);
+        const int top = f.framebuffer.y - vp.y - vp.w;
+        pr.pixel = {vp.x + std::min(int(probe_.x * float(vp.z)), vp.z - 1), top + std::min(int(probe_.y * float(vp.w)), vp.w - 1)};
+        const glm::vec2 centre = glm::vec2(pr.pixel) + 0.5f;  // pixel centre, top-left origin
+        const glm::mat4 mvp = panelProj(f, vp) * f.view * model();
+        glm::vec2 screen[3];
+        glm::vec3 w;
+        for (int i = 0; i < 3; ++i) {
+            const glm::vec4 clip = mvp * glm::vec4(kTrianglePos[i], 1.0f);
+            w[i] = clip.w;
+            const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+            screen[i] = {vp.x + (ndc.x * 0.5f + 0.5f) * vp.z, top + (0.5f - ndc.y * 0.5f) * vp.w};
+        }
+        pr.screen = math::barycentric(centre, screen[0], screen[1], screen[2]);
+        pr.corrected = math::perspectiveCorrect(pr.screen.lambda, w);
+        pr.inside = math::inside(pr.screen);
+        const math::Triangle& t = triangles_.front();
+        pr.expected = math::shadePoint(ShadingMode(shading_), t, perspectiveCorrect_ ? pr.corrected.lambda : pr.screen.lambda,
+                                       courseModel());
+        pr.rendered = rendered_;
+        return pr;
+    }
+
+    // In a window the probe follows the cursor over the first panel.
+    void followCursor(const Frame& f) {
+        const ImGuiIO& io = ImGui::GetIO();
+        if (io.WantCaptureMouse || !ImGui::IsMousePosValid()) return;
+        const glm::ivec2 pixel(glm::vec2(io.MousePos.x * io.DisplayFramebufferScale.x, io.MousePos.y * io.DisplayFramebufferScale.y));
+        const glm::ivec4 vp = panelRect(f, 0);
+        const int top = f.framebuffer.y - vp.y - vp.w;
+        if (pixel.x >= vp.x && pixel.x < vp.x + vp.z && pixel.y >= top && pixel.y < top + vp.w) setProbe(pixel, f);
+    }
+
+    // A ring around the probed pixel (drawn by ImGui over the scene), leaving the pixel itself clear.
+    void markProbe(const Frame& f) const {
+        const glm::vec2 scale(ImGui::GetIO().DisplayFramebufferScale.x, ImGui::GetIO().DisplayFramebufferScale.y);
+        const glm::vec2 c = (glm::vec2(probeAt(f).pixel) + 0.5f) / scale;
+        ImGui::GetBackgroundDrawList()->AddCircle(ImVec2(c.x, c.y), 7.0f, IM_COL32(255, 255, 255, 230), 16, 1.5f);
+    }
+
+    // The colour rendered at a pixel (top-left origin) of the current framebuffer.
+    static glm::vec3 readPixel(glm::ivec2 pixel, const Frame& f) {
+        unsigned char px[4] = {0, 0, 0, 0};
+        glReadPixels(pixel.x, f.framebuffer.y - 1 - pixel.y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+        return glm::vec3(px[0], px[1], px[2]) / 255.0f;
+    }
+
+    void drawTriangleUi() {
+        const Probe pr = probeAt(frame());
+        ui::heading("One triangle: the pixel in the ring");
+        ui::note(windowed() ? "The ring follows the cursor." : "Move it with --set probe_u=U --set probe_v=V (0..1) or --probe X,Y.");
+        for (int i = 0; i < 3; ++i) ui::formula("C" + std::to_string(i + 1) + " = " + rgb(kTriangleColor[i]));
+        if (!pr.screen.ok()) {
+            ui::warning(math::describe(pr.screen.status));
+            return;
+        }
+        ui::formula("screen λ = " + rgb(pr.screen.lambda) + (pr.inside ? "" : "   (outside: a λ < 0)"));
+        if (pr.corrected.ok()) ui::formula("λi' = (λi / wi) / Σ (λj / wj) = " + rgb(pr.corrected.lambda));
+        else ui::warning(math::describe(pr.corrected.status));
+        const glm::vec3 lambda = perspectiveCorrect_ ? pr.corrected.lambda : pr.screen.lambda;
+        ui::formula(std::string(math::shadingModeName(ShadingMode(shading_))) + ": C = " + rgb(pr.expected) +
+                    (perspectiveCorrect_ ? "   with λ'" : "   with screen λ (noperspective)"));
+        ui::formula("Σ λi·Ci = " + rgb(math::interpolate(lambda, kTriangleColor[0], kTriangleColor[1], kTriangleColor[2])) +
+                    ",  mean = " + rgb(math::flatMean(kTriangleColor[0], kTriangleColor[1], kTriangleColor[2])));
+        if (pr.inside) ui::formula("rendered pixel = " + rgb(pr.rendered));
+        ui::note(perspectiveCorrect_ ? "Perspective-correct: λ' are the 3D coordinates of the surface point seen there."
+                                     : "Screen-linear: λ measured on screen; on a tilted triangle the far half gets too much room.");
+    }
+
+    void drawMeshUi() {
+        if (triangles_.empty()) return;
+        const int index = facingTriangle();
+        const math::Triangle& t = triangles_[size_t(index)];
+        const math::VertexShade shade = courseModel();
+        ui::heading("The largest triangle on screen");
+        ui::note("Ci: the lighting C_af + C_df + C_sf at vertex i; " + std::to_string(triangles_.size()) + " triangles.");
+        glm::vec3 c[3];
+        for (int i = 0; i < 3; ++i) {
+            c[i] = shade(t[i].position, t[i].normal, t[i].color);
+            ui::formula("C" + std::to_string(i + 1) + " = " + rgb(c[i]));
+        }
+        const glm::vec3 centre(math::kThird);
+        ui::formula("flat: (C1 + C2 + C3) / 3 = " + rgb(math::shadePoint(ShadingMode::FlatMean, t, centre, shade)));
+        ui::formula("Gouraud at the centroid, λ = (1/3, 1/3, 1/3): " + rgb(math::shadePoint(ShadingMode::Gouraud, t, centre, shade)));
+        ui::formula("Phong at the centroid: " + rgb(math::shadePoint(ShadingMode::Phong, t, centre, shade)));
+        ui::formula("face normal at the centroid: " + rgb(math::shadePoint(ShadingMode::FlatFaceNormal, t, centre, shade)));
+        ui::formula("provoking vertex (the 3rd): " + rgb(math::provokingVertex(c[0], c[1], c[2])));
+        if (aimHighlight_) ui::note("The light is aimed so that v • r = 1 at this centroid: Phong lights the peak, Gouraud sees only the vertices.");
+        if (normals_ && int(vertices_.size()) > kMaxArrowVertices) ui::warning("Too many vertices for normal arrows: lower segments.");
+    }
+
+    void drawTimingUi() {
+        ui::heading("Cost: « gourmand en puissance de calcul »");
+        if (!windowed()) {
+            ui::note("GPU time per mode (timer queries) is shown in a window; offscreen, --bench prints it.");
+            return;
+        }
+        for (int m = 0; m < math::kShadingModeCount; ++m)
+            if (timers_[m].lastMs >= 0.0) ui::formula(std::string(math::shadingModeName(ShadingMode(m))) + ": " + num(float(medianMs(m)), 3) + " ms GPU");
+    }
+
+    double medianMs(int mode) const {
+        std::vector<double> s = timers_[mode].samplesMs;
+        if (s.size() > 120) s.erase(s.begin(), s.end() - 120);  // the last two seconds or so
+        if (s.empty()) return 0.0;
+        std::nth_element(s.begin(), s.begin() + long(s.size() / 2), s.end());
+        return s[s.size() / 2];
+    }
+    size_t maxSamples() const {
+        size_t n = 0;
+        for (const GpuTimer& t : timers_) n = std::max(n, t.samplesMs.size());
+        return n;
+    }
+    // After a long offscreen run (--bench), the destructor prints the per-mode table.
+    bool timersPrintable() const { return !windowed() && maxSamples() >= 100; }
+
+    int scene_ = 0, layout_ = 1, shading_ = 2, segments_ = 16;
+    bool wireframe_ = false, normals_ = false, lambdaLines_ = false, lightArrow_ = true, aimHighlight_ = false, lit_ = true, perspectiveCorrect_ = true;
+    glm::vec3 lightDir_{-0.5f, -0.6f, -1.0f};
+    math::Material material_;
+    float tiltDeg_ = 60.0f;
+    glm::vec2 probe_{0.5f, 0.58f};
+    glm::vec3 rendered_{0.0f};
+    gl::Program* program_ = nullptr;
+    gl::Mesh mesh_;
+    GLuint cornerBuf_ = 0, cornerTex_ = 0;
+    glm::ivec2 builtKey_{-1, -1};
+    std::vector<math::Triangle> triangles_;
+    std::vector<geometry::Vertex> vertices_;
+    GpuTimer timers_[math::kShadingModeCount];
+};
+
+MATHSYNTH_DEMO(Shading, "shading", "Colour interpolation: flat, Gouraud, Phong", "3.3", "06_shading",
+               "Flat, Gouraud and Phong shading; barycentric λ and perspective-correct interpolation")

@@ -1,0 +1,71 @@
+#version 330 core
+// Chapter 3.3 — fragment stage: what each mode does with the interpolated values.
+#include "common/lighting.glsl"
+#include "06_shading/surface.glsl"
+
+uniform int shading;
+uniform bool perspectiveCorrect;  // false: every value interpolated screen-linearly
+uniform bool wireframe;
+uniform vec3 wireColor;
+uniform bool lambdaLines;  // iso-lines λi = 0.1, 0.2, ... of the interpolated λ
+
+smooth in vec3 posWorld;
+smooth in vec3 normalWorld;
+smooth in vec3 colorSmooth;
+smooth in vec3 litSmooth;
+noperspective in vec3 posLinear;
+noperspective in vec3 normalLinear;
+noperspective in vec3 colorLinear;
+noperspective in vec3 litLinear;
+flat in vec3 litMean;
+flat in vec3 litVertex;
+flat in vec3 faceNormal;
+smooth in vec3 cornerLambda;
+noperspective in vec3 edgeLambda;
+
+out vec4 fragColor;
+
+vec3 pick(vec3 perspectiveValue, vec3 linearValue) {
+    return perspectiveCorrect ? perspectiveValue : linearValue;
+}
+
+void main() {
+    vec3 position = pick(posWorld, posLinear);
+    vec3 color = pick(colorSmooth, colorLinear);
+    vec3 c;
+    if (shading == kFlatMean) {
+        // flat: C = (C1 + C2 + C3) / 3, the same everywhere in the triangle
+        c = litMean;
+    } else if (shading == kGouraud) {
+        // Gouraud: C = λ1·C1 + λ2·C2 + λ3·C3
+        c = pick(litSmooth, litLinear);
+    } else if (shading == kPhong) {
+        // Phong: n = normalize(λ1·n1 + λ2·n2 + λ3·n3), then the lighting here
+        vec3 n = pick(normalWorld, normalLinear);
+        n = length(n) > 1e-6 ? normalize(n) : faceNormal;
+        c = shadeAt(position, n, color);
+    } else if (shading == kFlatProvoking) {
+        // OpenGL `flat`: the provoking vertex's colour
+        c = litVertex;
+    } else {
+        // face normal: the lighting here, with n = normalize((B - A) x (C - A))
+        c = shadeAt(position, faceNormal, color);
+    }
+
+    // λ iso-lines: evenly spaced on the surface with perspective correction, on the screen without
+    if (lambdaLines) {
+        vec3 tenths = 10.0 * pick(cornerLambda, edgeLambda);
+        vec3 distPx = abs(fract(tenths - 0.5) - 0.5) / fwidth(tenths);
+        float line = 1.0 - clamp(min(min(distPx.x, distPx.y), distPx.z), 0.0, 1.0);
+        c = mix(c, vec3(1.0), 0.7 * line);
+    }
+
+    // wireframe overlay: dark where a screen-space λ is within about a pixel of 0
+    if (wireframe) {
+        vec3 width = fwidth(edgeLambda);
+        vec3 inside = smoothstep(vec3(0.0), 1.5 * width, edgeLambda);
+        float edge = 1.0 - min(min(inside.x, inside.y), inside.z);
+        c = mix(c, wireColor, edge);
+    }
+    fragColor = vec4(c, 1.0);
+}

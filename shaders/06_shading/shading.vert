@@ -1,0 +1,84 @@
+#version 330 core
+// Chapter 3.3 — vertex stage of every shading mode. The modes that light at the vertices
+// (flat, Gouraud, provoking vertex) do it here; Phong and face-normal light in shading.frag.
+//
+// The mesh is a triangle soup: soup vertices 3t, 3t+1, 3t+2 are triangle t, so each
+// triangle's last (provoking) vertex can read its two partners from `corners` and carry
+// per-triangle values through `flat` varyings.
+#include "common/lighting.glsl"
+#include "06_shading/surface.glsl"
+
+layout(location = 0) in vec3 aPosition;  // model space
+layout(location = 1) in vec3 aNormal;    // unit, model space
+layout(location = 2) in vec3 aColor;     // intrinsic colour of the vertex
+
+uniform mat4 model;
+uniform mat3 normalMatrix;  // inverse transpose of model's 3x3
+uniform mat4 viewProj;
+uniform int shading;         // kFlatMean ... kFlatFaceNormal
+uniform samplerBuffer corners;  // soup vertex i: texels 3i, 3i+1, 3i+2 = position, normal, colour
+
+// Interpolated with perspective correction (smooth) and screen-linearly (noperspective);
+// the fragment shader picks one set (perspective_correct).
+smooth out vec3 posWorld;
+smooth out vec3 normalWorld;
+smooth out vec3 colorSmooth;
+smooth out vec3 litSmooth;
+noperspective out vec3 posLinear;
+noperspective out vec3 normalLinear;
+noperspective out vec3 colorLinear;
+noperspective out vec3 litLinear;
+// Per triangle: only the provoking vertex's value reaches the fragments.
+flat out vec3 litMean;      // flat: (C1 + C2 + C3) / 3
+flat out vec3 litVertex;    // provoking vertex: its own lit colour
+flat out vec3 faceNormal;   // normalize((B - A) x (C - A)), world space
+smooth out vec3 cornerLambda;       // λ of the fragment, perspective-correct
+noperspective out vec3 edgeLambda;  // λ of the fragment, screen-linear (also the wireframe's)
+
+struct Corner {
+    vec3 position;  // world space
+    vec3 normal;
+    vec3 color;
+};
+
+Corner cornerAt(int soupIndex) {
+    Corner c;
+    c.position = (model * vec4(texelFetch(corners, 3 * soupIndex).xyz, 1.0)).xyz;
+    c.normal = normalize(normalMatrix * texelFetch(corners, 3 * soupIndex + 1).xyz);
+    c.color = texelFetch(corners, 3 * soupIndex + 2).rgb;
+    return c;
+}
+
+void main() {
+    vec3 position = (model * vec4(aPosition, 1.0)).xyz;
+    vec3 normal = normalize(normalMatrix * aNormal);
+    posWorld = position;
+    posLinear = position;
+    normalWorld = normal;
+    normalLinear = normal;
+    colorSmooth = aColor;
+    colorLinear = aColor;
+
+    // Gouraud and provoking vertex: the lighting at this vertex
+    bool atVertex = shading == kGouraud || shading == kFlatProvoking;
+    vec3 litHere = atVertex ? shadeAt(position, normal, aColor) : vec3(0.0);
+    litSmooth = litHere;
+    litLinear = litHere;
+    litVertex = litHere;
+
+    // flat and face normal: the whole triangle, computed once, by its provoking vertex
+    int corner = gl_VertexID % 3;
+    edgeLambda = vec3(corner == 0, corner == 1, corner == 2);
+    cornerLambda = edgeLambda;
+    litMean = vec3(0.0);
+    faceNormal = vec3(0.0, 0.0, 1.0);
+    if (corner == 2) {
+        Corner a = cornerAt(gl_VertexID - 2), b = cornerAt(gl_VertexID - 1), c = cornerAt(gl_VertexID);
+        vec3 n = cross(b.position - a.position, c.position - a.position);
+        if (length(n) > 0.0) faceNormal = normalize(n);
+        if (shading == kFlatMean)
+            litMean = (shadeAt(a.position, a.normal, a.color) + shadeAt(b.position, b.normal, b.color) +
+                       shadeAt(c.position, c.normal, c.color)) / 3.0;
+    }
+    gl_Position = viewProj * vec4(position, 1.0);
+}
