@@ -1,0 +1,46 @@
+// Uploads the lighting model's inputs (common/math/lighting.hpp) to the uniforms that
+// shaders/common/lighting.glsl declares: `material`, `lights[i]`, `lightCount`, `options`.
+// One place for the C++ -> GLSL names, so the two implementations cannot drift apart.
+#pragma once
+
+#include <algorithm>
+#include <span>
+#include <string>
+
+#include "gl/program.hpp"
+#include "math/lighting.hpp"
+
+namespace ms::gl {
+
+inline void setLightingUniforms(Program& p, const math::Material& material, std::span<const math::Light> lights,
+                                const math::LightingOptions& options) {
+    p.set("material.ambient", material.ambient);
+    p.set("material.diffuse", material.diffuse);
+    p.set("material.specular", material.specular);
+    p.set("material.emitted", material.emitted);
+    p.set("material.shininess", material.shininess);
+    const int count = int(std::min(lights.size(), std::size_t(math::kMaxLights)));
+    for (int i = 0; i < count; ++i) {
+        const math::Light& l = lights[size_t(i)];
+        const std::string n = "lights[" + std::to_string(i) + "].";
+        p.set((n + "type").c_str(), int(l.type));
+        p.set((n + "position").c_str(), l.position);
+        p.set((n + "direction").c_str(), l.direction);
+        p.set((n + "ambient").c_str(), l.ambient);
+        p.set((n + "diffuse").c_str(), l.diffuse);
+        p.set((n + "specular").c_str(), l.specular);
+        p.set((n + "spotCosCutoff").c_str(), math::spotCosCutoff(l));  // degrees -> cos, in C++
+        p.set((n + "spotExponent").c_str(), l.spotExponent);
+    }
+    p.set("lightCount", count);
+    p.set("options.ambient", options.ambient);
+    p.set("options.diffuse", options.diffuse);
+    p.set("options.specular", options.specular);
+    p.set("options.emitted", options.emitted);
+    p.set("options.clampNDotD", options.clampNDotD);
+    p.set("options.specularBehindGuard", options.specularBehindGuard);
+    p.set("options.specularModel", int(options.specularModel));
+    p.set("options.clampFinal", options.clampFinal);
+}
+
+}  // namespace ms::gl

@@ -1,0 +1,463 @@
+/*******************************************************************************************
+ *  mathsynth — 3.2 The illumination model, term by term                  course chapter 3.1–3.2
+ *  (slides "Modèle d'illumination (1/3)–(3/3)", "Calcul d'illumination (1/2)–(2/2)")
+ *
+ *  C_af = C_a·I_a                          ambient
+ *  C_df = C_d·I_d·(n.d)                    diffuse (Lambert)
+ *  C_sf = C_s·I_s·(v.r)^alpha,  r = 2(n.d)n - d     specular (Phong; Blinn-Phong: (n.h)^alpha)
+ *  C_f  = C_af + C_df + C_sf  (+ C_e, the emitted colour, off by default), per R, G, B
+ *  summed over up to 4 lights: point, directional or spot (cutoff, exponent)
+ *
+ *  Views: one object, or four panels ambient | diffuse | specular | final ("composition de
+ *  trois couleurs"). Toggles show what the formula leaves implicit: n.d clamped at 0, no
+ *  highlight when the light is behind, the final clamp (hatched: magenta > 1, cyan < 0).
+ *  Controls: click a pixel to probe it (n, d, v, r drawn there, every term with today's
+ *  numbers; `--probe X,Y` prints the same offscreen); sliders; PageUp/PageDown presets.
+ *  Presets: default, ambient-only, diffuse-only, specular-only, emitted, four-panels,
+ *           point, directional, spot, four-lights, phong, blinn-phong, no-clamp,
+ *           no-guard, guard, saturation, probe
+ ********************************************************************************************/
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <span>
+#include <stdexcept>
+#include <glm/gtc/matrix_transform.hpp>
+#include <vector>
+
+#include "app/demo.hpp"
+#include "geometry/gizmos.hpp"
+#include "geometry/mesh_data.hpp"
+#include "gl/lighting_uniforms.hpp"
+#include "gl/mesh.hpp"
+#include "gl/program.hpp"
+#include "math/lighting.hpp"
+#include "ui/widgets.hpp"
+
+using namespace ms;
+using ui::num;
+
+namespace {
+constexpr glm::vec3 kColorN{0.3f, 0.6f, 1.0f}, kColorD{1.0f, 0.85f, 0.2f};  // arrows n, d
+constexpr glm::vec3 kColorV{0.4f, 1.0f, 0.4f}, kColorR{1.0f, 0.35f, 0.35f};  // arrows v, r
+const char* const kPanelNames[4] = {"ambient C_af", "diffuse C_df", "specular C_sf", "final C_f"};
+const char* const kTypeNames[3] = {"point", "directional", "spot"};
+
+std::string v3(const glm::vec3& v) { return "(" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + ")"; }
+
+// A trefoil knot tube, the "richer" shape: normals from the Frenet frame of its centre line.
+geometry::MeshData makeKnot(int segments = 256, int sides = 20, float tube = 0.16f) {
+    auto centre = [](float t) {
+        return 0.42f * glm::vec3((2.0f + std::cos(3.0f * t)) * std::cos(2.0f * t),
+                                 (2.0f + std::cos(3.0f * t)) * std::sin(2.0f * t), std::sin(3.0f * t));
+    };
+    geometry::MeshData m;
+    const float h = 1e-3f;
+    for (int i = 0; i <= segments; ++i) {
+        const float t = 2.0f * glm::pi<float>() * float(i) / float(segments);
+        const glm::vec3 c = centre(t), d1 = (centre(t + h) - centre(t - h)) / (2.0f * h);
+        const glm::vec3 d2 = (centre(t + h) - 2.0f * c + centre(t - h)) / (h * h);
+        const glm::vec3 tan = glm::normalize(d1), nrm = glm::normalize(d2 - glm::dot(d2, tan) * tan);
+        const glm::vec3 bin = glm::cross(tan, nrm);
+        for (int j = 0; j <= sides; ++j) {
+            const float s = 2.0f * glm::pi<float>() * float(j) / float(sides);
+            const glm::vec3 n = std::cos(s) * nrm + std::sin(s) * bin;
+            m.vertices.push_back({c + tube * n, n, glm::vec3(1.0f), {float(i) / segments, float(j) / sides}});
+        }
+    }
+    for (int i = 0; i < segments; ++i)
+        for (int j = 0; j < sides; ++j) {
+            const auto a = std::uint32_t(i * (sides + 1) + j), b = a + std::uint32_t(sides + 1);
+            m.indices.insert(m.indices.end(), {a, b, a + 1, a + 1, b, b + 1});
+        }
+    return m;
+}
+
+// What the probe found at one pixel: the surface point, the C++ terms, the pixel's colour.
+struct Probe {
+    bool hit = false;
+    int panel = 3;
+    glm::ivec2 pixel{0};
+    math::SurfacePoint point;
+    math::LightingOptions options;
+    math::LightingResult result;
+    glm::vec3 rendered{0.0f};
+};
+}  // namespace
+
+class Lighting final : public Demo {
+public:
+    Lighting() {
+        camera.yawDeg = 25.0f;
+        camera.pitchDeg = 20.0f;
+        camera.distance = 6.0f;
+    }
+
+    void declareParams(Params& p) override {
+        p.addEnum("view", &view_, {"single", "four-panels"}, 0).help("one object, or ambient | diffuse | specular | final");
+        p.addEnum("object", &object_, {"sphere", "torus", "plane", "cube", "knot"}, 0);
+        p.addColor("C_a", &material_.ambient, {0.25f, 0.1f, 0.1f}).group("Object").help("ambient colour of the object");
+        p.addColor("C_d", &material_.diffuse, {0.8f, 0.3f, 0.25f}).group("Object").help("diffuse colour");
+        p.addColor("C_s", &material_.specular, {0.9f, 0.9f, 0.9f}).group("Object").help("specular colour");
+        p.addColor("C_e", &material_.emitted, {0.0f, 0.15f, 0.35f}).group("Object").help("emitted colour (term off by default)");
+        p.addFloat("alpha", &material_.shininess, 32.0f, 1.0f, 256.0f).group("Object").help("α, the shininess");
+        p.addInt("light_count", &lightCount_, 1, 1, math::kMaxLights).group("Lights");
+        const glm::vec3 pos[4] = {{1.8f, 1.5f, 2.2f}, {-3.0f, 1.0f, 1.5f}, {0.5f, 3.0f, -2.5f}, {1.5f, -2.0f, 2.0f}};
+        const glm::vec3 tint[4] = {{1.0f, 1.0f, 1.0f}, {0.3f, 0.5f, 1.0f}, {0.4f, 1.0f, 0.4f}, {1.0f, 0.7f, 0.3f}};
+        for (int i = 0; i < math::kMaxLights; ++i) {
+            const std::string n = "light" + std::to_string(i + 1) + "_", g = "Light " + std::to_string(i + 1);
+            math::Light& l = lights_[size_t(i)];
+            const bool* on = &shown_[size_t(i)].on;
+            p.addEnum(n + "type", &lightType_[size_t(i)], {"point", "directional", "spot"}, 0).group(g).visibleWhen(on);
+            p.addVec3(n + "position", &l.position, pos[i], -6.0f, 6.0f).group(g).visibleWhen(&shown_[size_t(i)].position);
+            p.addVec3(n + "direction", &l.direction, -pos[i], -6.0f, 6.0f).group(g).visibleWhen(&shown_[size_t(i)].direction)
+                .help("where the light travels (directional, spot axis)");
+            p.addColor(n + "I_a", &l.ambient, glm::vec3(i == 0 ? 1.0f : 0.0f)).group(g).visibleWhen(on);
+            p.addColor(n + "I_d", &l.diffuse, tint[i]).group(g).visibleWhen(on);
+            p.addColor(n + "I_s", &l.specular, tint[i]).group(g).visibleWhen(on);
+            p.addFloat(n + "cutoff", &l.spotCutoffDeg, 20.0f, 0.0f, 90.0f).unit("°").group(g).visibleWhen(&shown_[size_t(i)].spot)
+                .help("spot: half-angle of the cone");
+            p.addFloat(n + "exponent", &l.spotExponent, 8.0f, 0.0f, 128.0f).group(g).visibleWhen(&shown_[size_t(i)].spot)
+                .help("spot: falloff (cos θ)^exponent");
+        }
+        p.addBool("ambient", &options_.ambient, true).group("Terms");
+        p.addBool("diffuse", &options_.diffuse, true).group("Terms");
+        p.addBool("specular", &options_.specular, true).group("Terms");
+        p.addBool("emitted", &options_.emitted, false).group("Terms");
+        p.addEnum("specular_model", &specularModel_, {"phong", "blinn-phong"}, 0).group("Terms").help("(v•r)^α or (n•h)^α");
+        p.addBool("clamp_n_dot_d", &options_.clampNDotD, true).group("Implicit").help("max(n•d, 0): off, light subtracts on the dark side");
+        p.addBool("specular_guard", &options_.specularBehindGuard, true).group("Implicit").help("no highlight when n•d <= 0");
+        p.addBool("clamp_final", &options_.clampFinal, true).group("Implicit").help("C_f clamped to [0, 1]");
+        p.addBool("show_saturation", &showSaturation_, false).group("Implicit").help("hatch pixels whose C_f leaves [0, 1]");
+        p.addBool("show_light", &showLight_, true).help("the light gizmos: point, arrow, cone");
+        p.addBool("probe", &probeOn_, false).group("Probe").help("probe a pixel (a click sets it)");
+        p.addFloat("probe_x", &probeAt_.x, 0.5f, 0.0f, 1.0f).group("Probe").help("fraction of the width, from the left");
+        p.addFloat("probe_y", &probeAt_.y, 0.5f, 0.0f, 1.0f).group("Probe").help("fraction of the height, from the top");
+
+        const std::pair<std::string, std::string> off[] = {{"ambient", "false"}, {"diffuse", "false"}, {"specular", "false"}};
+        auto only = [&](const char* term) {
+            std::vector<std::pair<std::string, std::string>> v(std::begin(off), std::end(off));
+            v.push_back({term, "true"});
+            return v;
+        };
+        p.addPreset("default", "C_f = C_af + C_df + C_sf: one point light on a sphere", {});
+        p.addPreset("ambient-only", "C_af = C_a · I_a alone: flat, no direction", only("ambient"));
+        p.addPreset("diffuse-only", "C_df = C_d · I_d · (n • d) alone: Lambert", only("diffuse"));
+        p.addPreset("specular-only", "C_sf = C_s · I_s · (v • r)^α alone: Phong's highlight", only("specular"));
+        p.addPreset("emitted", "+ C_e: the object's own colour, added once", {{"emitted", "true"}});
+        p.addPreset("four-panels", "ambient | diffuse | specular | final, as on the slide", {{"view", "four-panels"}, {"camera_distance", "4.5"}});
+        p.addPreset("point", "A point light: d changes across the surface", {{"object", "plane"}, {"light1_position", "0.5,1.2,0.5"}});
+        p.addPreset("directional", "A directional light: one d everywhere", {{"object", "plane"}, {"light1_type", "directional"}, {"light1_direction", "-1,-2,-1"}});
+        p.addPreset("spot", "A spot: lit inside the cone, dark outside, hard edge at the cutoff",
+                    {{"object", "plane"}, {"light1_type", "spot"}, {"light1_position", "0.3,2,0.6"}, {"light1_direction", "-0.2,-2,-0.4"}, {"light1_exponent", "4"}});
+        p.addPreset("four-lights", "Four lights summed: point, directional, spot, point", {{"object", "knot"}, {"light_count", "4"},
+                    {"light2_type", "directional"}, {"light3_type", "spot"}, {"light3_cutoff", "30"}, {"camera_distance", "5.5"}});
+        p.addPreset("phong", "Phong (v • r)^α, α = 16: the course's highlight", {{"object", "torus"}, {"alpha", "16"}, {"camera_pitch", "35"}});
+        p.addPreset("blinn-phong", "Blinn-Phong (n • h)^α, α = 16: same α, a wider highlight",
+                    {{"object", "torus"}, {"alpha", "16"}, {"camera_pitch", "35"}, {"specular_model", "blinn-phong"}});
+        p.addPreset("no-clamp", "n • d not clamped: the dark side subtracts light (cyan: C_f < 0)",
+                    {{"clamp_n_dot_d", "false"}, {"light1_I_a", "0.6,0.6,0.6"}, {"C_a", "0.5,0.5,0.5"}, {"show_saturation", "true"}, {"camera_yaw", "95"}});
+        const std::vector<std::pair<std::string, std::string>> behind = {{"view", "four-panels"}, {"specular_model", "blinn-phong"},
+            {"alpha", "8"}, {"light1_position", "-3,0.5,-1"}, {"camera_yaw", "0"}, {"camera_distance", "4.5"}};
+        auto with = [](std::vector<std::pair<std::string, std::string>> v, std::pair<std::string, std::string> extra) {
+            v.push_back(std::move(extra));
+            return v;
+        };
+        p.addPreset("no-guard", "No behind-guard: the highlight runs past the terminator, where n • d < 0",
+                    with(behind, {"specular_guard", "false"}));
+        p.addPreset("guard", "With the guard: C_sf = 0 where n • d <= 0, the highlight stops at the terminator", behind);
+        p.addPreset("saturation", "Two bright lights: magenta pixels have C_f > 1 before the clamp",
+                    {{"light_count", "2"}, {"light2_I_d", "1,1,1"}, {"light2_position", "0.5,2,3"}, {"show_saturation", "true"}});
+        p.addPreset("probe", "The pixel probe: n, d, v, r and every term at one point", {{"probe", "true"}, {"probe_x", "0.68"}, {"probe_y", "0.38"}});
+    }
+
+    ~Lighting() override { releaseProbeTarget(); }
+
+    void init() override {
+        scene_ = &loadProgram("scene.vert", "scene.frag");
+        meshes_.emplace_back(geometry::makeSphere(96, 48));
+        meshes_.emplace_back(geometry::makeTorus(1.0f, 0.4f, 96, 48));
+        meshes_.emplace_back(geometry::makePlane());
+        meshes_.emplace_back(geometry::makeCube());
+        meshes_.emplace_back(makeKnot());
+    }
+
+    void render(const Frame& f) override {
+        syncLights();
+        for (int panel = view_ == 0 ? 3 : 0; panel < 4; ++panel) {
+            const glm::ivec4 vp = panelViewport(f, panel);
+            drawObject(vp, panelOptions(panel), f);
+            if (showLight_) drawLightGizmos();
+            if (view_ == 1) gizmos().label({0.0f, 1.35f, 0.0f}, kPanelNames[panel]);
+            gizmos().flush(f.view, proj(vp), vp, f.framebuffer);
+        }
+        probe_ = Probe{};
+        if (probeOn_) {
+            probe_ = measure(glm::ivec2(glm::vec2(f.framebuffer) * probeAt_), f);
+            if (probe_.hit) drawProbeArrows(f);
+        }
+    }
+
+    void onClick(glm::ivec2 pixel, const Frame& f) override {
+        probeOn_ = true;
+        probeAt_ = (glm::vec2(pixel) + 0.5f) / glm::vec2(f.framebuffer);
+    }
+
+    std::string probe(glm::ivec2 pixel, const Frame& f) override { return readout(measure(pixel, f)); }
+
+    void drawUi() override {
+        ui::heading("The model (\"Calcul d'illumination\")");
+        ui::formula("C_af = C_a · I_a");
+        ui::formula("C_df = C_d · I_d · (n • d)");
+        if (options_.specularModel == math::SpecularModel::Phong) ui::formula("C_sf = C_s · I_s · (v • r)^α,   r = 2 · (n • d) n − d");
+        else ui::formula("C_sf = C_s · I_s · (n • h)^α,   h = (d + v) / ‖d + v‖   (Blinn-Phong)");
+        ui::formula(std::string("C_f = C_af + C_df + C_sf") + (options_.emitted ? " + C_e" : "") + "   per R, G, B, summed over " +
+                    std::to_string(lightCount_) + (lightCount_ > 1 ? " lights" : " light"));
+        ui::formula("C_a = " + v3(material_.ambient) + "   C_d = " + v3(material_.diffuse));
+        ui::formula("C_s = " + v3(material_.specular) + "   α = " + num(material_.shininess, 1));
+        if (!options_.clampNDotD) ui::warning("n • d not clamped: where n • d < 0 the diffuse term is negative and subtracts light.");
+        if (!options_.specularBehindGuard) ui::warning("No behind-guard: a highlight can appear where the light is behind the surface.");
+        if (!options_.clampFinal) ui::note("C_f not clamped: the 8-bit framebuffer clamps it anyway; show_saturation marks where.");
+        ui::heading("Pixel probe");
+        if (!probeOn_) ui::note("Click a pixel of the object to see every term there with today's numbers.");
+        else if (!probe_.hit) ui::note("The probed pixel shows no object.");
+        else {
+            std::string text = readout(probe_), line;
+            for (std::size_t a = 0, b; a < text.size(); a = b + 1) {
+                b = text.find('\n', a);
+                if (b == std::string::npos) b = text.size();
+                line = text.substr(a, b - a);
+                if (line.rfind("!", 0) == 0) ui::warning(line.substr(2));
+                else ui::formula(line);
+            }
+        }
+    }
+
+private:
+    // The light types from their enum parameters, and which light widgets the panel shows.
+    void syncLights() {
+        for (int i = 0; i < math::kMaxLights; ++i) {
+            const auto type = lights_[size_t(i)].type = math::LightType(lightType_[size_t(i)]);
+            ShownWidgets& w = shown_[size_t(i)];
+            w.on = i < lightCount_;
+            w.position = w.on && type != math::LightType::Directional;
+            w.direction = w.on && type != math::LightType::Point;
+            w.spot = w.on && type == math::LightType::Spot;
+        }
+        options_.specularModel = math::SpecularModel(specularModel_);
+    }
+
+    // Four panels in a 2x2 grid (GL origin: panel 0 top-left), or the whole scene area.
+    glm::ivec4 panelViewport(const Frame& f, int panel) const {
+        if (view_ == 0) return f.viewport;
+        const int w = f.viewport.z / 2, h = f.viewport.w / 2;
+        return {f.viewport.x + (panel % 2) * w, f.viewport.y + (panel < 2 ? h : 0), w, h};
+    }
+    glm::mat4 proj(const glm::ivec4& vp) const { return camera.projection(float(vp.z) / float(vp.w)); }
+
+    // Panels 0–2 show one term alone (the user's clamp and model choices kept); 3 is the final colour.
+    math::LightingOptions panelOptions(int panel) const {
+        math::LightingOptions o = options_;
+        if (panel == 3) return o;
+        o.ambient = panel == 0;
+        o.diffuse = panel == 1;
+        o.specular = panel == 2;
+        o.emitted = false;
+        return o;
+    }
+
+    glm::mat4 model() const {
+        if (object_ == 2) return glm::scale(glm::mat4(1.0f), glm::vec3(1.6f));  // plane: 3.2 wide
+        if (object_ == 3) return glm::rotate(glm::scale(glm::mat4(1.0f), glm::vec3(1.3f)), 0.5f, glm::vec3(0, 1, 0));
+        return glm::mat4(1.0f);
+    }
+
+    void drawObject(const glm::ivec4& vp, const math::LightingOptions& o, const Frame& f) {
+        glViewport(vp.x, vp.y, vp.z, vp.w);
+        glEnable(GL_DEPTH_TEST);
+        glDisable(GL_BLEND);  // the UI may have left blending on (the probe's float targets need it off)
+        glDisable(GL_CULL_FACE);
+        scene_->use();
+        scene_->set("model", model());
+        scene_->set("normalMatrix", glm::transpose(glm::inverse(glm::mat3(model()))));
+        scene_->set("view", f.view);
+        scene_->set("proj", proj(vp));
+        scene_->set("eyePos", camera.eye());
+        scene_->set("showSaturation", showSaturation_);
+        gl::setLightingUniforms(*scene_, material_, std::span(lights_).first(size_t(lightCount_)), o);
+        meshes_[size_t(object_)].draw();
+    }
+
+    void drawLightGizmos() {
+        for (int i = 0; i < lightCount_; ++i) {
+            const math::Light& l = lights_[size_t(i)];
+            const glm::vec3 c = glm::clamp(l.diffuse, 0.25f, 1.0f);
+            const glm::vec3 axis = glm::length(l.direction) > 0.0f ? glm::normalize(l.direction) : glm::vec3(0.0f);
+            if (l.type == math::LightType::Point) gizmos().point(l.position, c, 0.08f);
+            if (l.type == math::LightType::Directional) gizmos().arrow(-2.6f * axis, -1.5f * axis, c, 0.03f);
+            if (l.type != math::LightType::Spot || axis == glm::vec3(0.0f)) continue;
+            // the cone: apex at the light, rim at one unit along the axis
+            gizmos().point(l.position, c, 0.06f);
+            const glm::vec3 u = glm::normalize(glm::cross(axis, std::fabs(axis.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
+            const glm::vec3 w = glm::cross(axis, u);
+            const float rim = std::tan(glm::radians(std::min(l.spotCutoffDeg, 80.0f)));
+            glm::vec3 prev{0.0f};
+            for (int k = 0; k <= 24; ++k) {
+                const float a = 2.0f * glm::pi<float>() * float(k) / 24.0f;
+                const glm::vec3 q = l.position + axis + rim * (std::cos(a) * u + std::sin(a) * w);
+                if (k > 0) gizmos().line(prev, q, c);
+                if (k % 6 == 0) gizmos().line(l.position, q, c);
+                prev = q;
+            }
+        }
+    }
+
+    // Reads the colour at `pixel`, then renders the surface's world position and normal into a
+    // float target and reads them back, and evaluates the C++ model there.
+    Probe measure(glm::ivec2 pixel, const Frame& f) {
+        Probe pr;
+        pr.pixel = pixel;
+        const glm::ivec2 glPx(pixel.x, f.framebuffer.y - 1 - pixel.y);  // GL origin: bottom-left
+        pr.panel = -1;
+        for (int k = view_ == 0 ? 3 : 0; k < 4; ++k) {
+            const glm::ivec4 vp = panelViewport(f, k);
+            if (glPx.x >= vp.x && glPx.x < vp.x + vp.z && glPx.y >= vp.y && glPx.y < vp.y + vp.w) pr.panel = k;
+        }
+        if (pr.panel < 0) return pr;
+        unsigned char rgba[4] = {0, 0, 0, 0};
+        glReadPixels(glPx.x, glPx.y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+        pr.rendered = glm::vec3(rgba[0], rgba[1], rgba[2]) / 255.0f;
+
+        GLint previous = 0;
+        glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
+        ensureProbeTarget(f.framebuffer);
+        glBindFramebuffer(GL_FRAMEBUFFER, probeFbo_);
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(glPx.x, glPx.y, 1, 1);
+        const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+        for (int a = 0; a < 3; ++a) glClearBufferfv(GL_COLOR, a, zero);
+        glClear(GL_DEPTH_BUFFER_BIT);
+        pr.options = panelOptions(pr.panel);
+        drawObject(panelViewport(f, pr.panel), pr.options, f);
+        float pos[4], nrm[4];
+        glReadBuffer(GL_COLOR_ATTACHMENT1);
+        glReadPixels(glPx.x, glPx.y, 1, 1, GL_RGBA, GL_FLOAT, pos);
+        glReadBuffer(GL_COLOR_ATTACHMENT2);
+        glReadPixels(glPx.x, glPx.y, 1, 1, GL_RGBA, GL_FLOAT, nrm);
+        glDisable(GL_SCISSOR_TEST);
+        glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
+        glViewport(f.viewport.x, f.viewport.y, f.viewport.z, f.viewport.w);
+        pr.hit = pos[3] > 0.5f;
+        if (!pr.hit) return pr;
+        pr.point.position = glm::vec3(pos[0], pos[1], pos[2]);
+        pr.point.normal = glm::vec3(nrm[0], nrm[1], nrm[2]);
+        pr.point.viewDir = math::viewDirTowards(camera.eye(), pr.point.position);
+        pr.result = math::shade(material_, std::span(lights_).first(size_t(lightCount_)), pr.point, pr.options);
+        return pr;
+    }
+
+    void ensureProbeTarget(glm::ivec2 size) {
+        if (probeFbo_ && probeSize_ == size) return;
+        releaseProbeTarget();
+        probeSize_ = size;
+        glGenFramebuffers(1, &probeFbo_);
+        glBindFramebuffer(GL_FRAMEBUFFER, probeFbo_);
+        glGenTextures(3, probeTex_);
+        const GLenum formats[3] = {GL_RGBA8, GL_RGBA32F, GL_RGBA32F};
+        for (int a = 0; a < 3; ++a) {
+            glBindTexture(GL_TEXTURE_2D, probeTex_[a]);
+            glTexImage2D(GL_TEXTURE_2D, 0, GLint(formats[a]), size.x, size.y, 0, GL_RGBA, a == 0 ? GL_UNSIGNED_BYTE : GL_FLOAT, nullptr);
+            glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + GLenum(a), GL_TEXTURE_2D, probeTex_[a], 0);
+        }
+        glGenRenderbuffers(1, &probeDepth_);
+        glBindRenderbuffer(GL_RENDERBUFFER, probeDepth_);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, size.x, size.y);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, probeDepth_);
+        const GLenum buffers[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
+        glDrawBuffers(3, buffers);
+        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+            throw std::runtime_error("lighting: the probe's float framebuffer is incomplete on this GL");
+    }
+
+    void releaseProbeTarget() {
+        if (!probeFbo_) return;
+        glDeleteFramebuffers(1, &probeFbo_);
+        glDeleteTextures(3, probeTex_);
+        glDeleteRenderbuffers(1, &probeDepth_);
+        probeFbo_ = 0;
+    }
+
+    void drawProbeArrows(const Frame& f) {
+        const glm::vec3 p = probe_.point.position, n = glm::normalize(probe_.point.normal);
+        gizmos().arrow(p, p + 0.8f * n, kColorN);
+        gizmos().label(p + 0.9f * n, "n", kColorN);
+        gizmos().arrow(p, p + 0.8f * probe_.point.viewDir, kColorV);
+        gizmos().label(p + 0.9f * probe_.point.viewDir, "v", kColorV);
+        const math::LightTerms& t = probe_.result.perLight[0];
+        if (t.flag != math::LightFlag::DegenerateNormal && t.lightDir != glm::vec3(0.0f)) {
+            gizmos().arrow(p, p + 0.8f * t.lightDir, kColorD);
+            gizmos().label(p + 0.9f * t.lightDir, "d", kColorD);
+            gizmos().arrow(p, p + 0.8f * t.reflectDir, kColorR);
+            gizmos().label(p + 0.9f * t.reflectDir, "r", kColorR);
+        }
+        const glm::ivec4 vp = panelViewport(f, probe_.panel);
+        gizmos().flush(f.view, proj(vp), vp, f.framebuffer);
+    }
+
+    // Every term with today's numbers; lines starting "! " are warnings.
+    std::string readout(const Probe& pr) const {
+        char head[96];
+        std::snprintf(head, sizeof head, "pixel (%d, %d)", pr.pixel.x, pr.pixel.y);
+        if (!pr.hit) return std::string(head) + ": no object here";
+        const math::LightingResult& r = pr.result;
+        std::string s = std::string(head) + (view_ == 1 ? std::string(", panel ") + kPanelNames[pr.panel] : "") + "\n";
+        s += "P = " + v3(pr.point.position) + "   n = " + v3(glm::normalize(pr.point.normal)) + "   v = " + v3(pr.point.viewDir) + "\n";
+        for (int i = 0; i < r.lightCount; ++i) {
+            const math::LightTerms& t = r.perLight[size_t(i)];
+            const math::Light& l = lights_[size_t(i)];
+            s += "light " + std::to_string(i + 1) + " (" + kTypeNames[int(l.type)] + "): d = " + v3(t.lightDir) + "   n • d = " + num(t.nDotD) + "\n";
+            if (t.flag == math::LightFlag::LightAtPoint || t.flag == math::LightFlag::DegenerateDirection) s += "! d is undefined here: only the ambient term\n";
+            s += "C_af = C_a · I_a = " + v3(material_.ambient) + " · " + v3(l.ambient) + " = " + v3(t.ambient) + "\n";
+            s += "C_df = C_d · I_d · (n • d) = " + v3(material_.diffuse) + " · " + v3(l.diffuse) + " · " + num(t.nDotDUsed) +
+                 (l.type == math::LightType::Spot ? " · spot " + num(t.spotFactor) : "") + " = " + v3(t.diffuse) + "\n";
+            if (t.flag == math::LightFlag::OutsideSpotCone) s += "! outside the spot's cone: spot factor 0\n";
+            if (pr.options.specularModel == math::SpecularModel::Phong)
+                s += "r = 2 · (n • d) n − d = " + v3(t.reflectDir) + "   v • r = " + num(t.vDotR) + "\n" +
+                     "C_sf = C_s · I_s · (v • r)^α = " + v3(material_.specular) + " · " + v3(l.specular) + " · " +
+                     num(t.specularBase) + "^" + num(material_.shininess, 0);
+            else
+                s += "h = (d + v) / ‖d + v‖ = " + v3(t.halfDir) + "   n • h = " + num(t.nDotH) + "\n" +
+                     "C_sf = C_s · I_s · (n • h)^α = " + v3(material_.specular) + " · " + v3(l.specular) + " · " +
+                     num(t.specularBase) + "^" + num(material_.shininess, 0);
+            s += (l.type == math::LightType::Spot ? " · spot " + num(t.spotFactor) : "") + " = " + v3(t.specular) + "\n";
+            if (t.specularGuarded && t.specularBase > 0.0f) s += "! n • d <= 0: the behind-guard sets C_sf to 0\n";
+        }
+        const auto& o = pr.options;
+        s += std::string("C_f = ") + (o.emitted ? "C_e + " : "") + (o.ambient ? "ΣC_af + " : "") + (o.diffuse ? "ΣC_df + " : "") +
+             (o.specular ? "ΣC_sf" : "0") + " = " + v3(r.unclamped) + (o.clampFinal ? " → clamped " + v3(r.color) : "") + "\n";
+        if (glm::any(r.saturated)) s += "! C_f > 1 in some channel: saturated\n";
+        if (glm::any(r.negative)) s += "! C_f < 0 in some channel: the unclamped n • d subtracted light\n";
+        s += "rendered pixel = " + v3(pr.rendered) + "   (C++ above: " + v3(glm::clamp(r.color, 0.0f, 1.0f)) + ")";
+        return s;
+    }
+
+    struct ShownWidgets {
+        bool on = true, position = true, direction = true, spot = true;
+    };
+    std::array<ShownWidgets, math::kMaxLights> shown_{};
+    math::Material material_;
+    std::array<math::Light, math::kMaxLights> lights_{};
+    std::array<int, math::kMaxLights> lightType_{};
+    math::LightingOptions options_;
+    int view_ = 0, object_ = 0, lightCount_ = 1, specularModel_ = 0;
+    bool showSaturation_ = false, showLight_ = true, probeOn_ = false;
+    glm::vec2 probeAt_{0.5f};
+    Probe probe_;
+    gl::Program* scene_ = nullptr;
+    std::vector<gl::Mesh> meshes_;
+    GLuint probeFbo_ = 0, probeTex_[3] = {0, 0, 0}, probeDepth_ = 0;
+    glm::ivec2 probeSize_{0};
+};
+
+MATHSYNTH_DEMO(Lighting, "lighting", "The illumination model", "3.1–3.2", "05_lighting",
+               "C_f = C_a·I_a + C_d·I_d·(n•d) + C_s·I_s·(v•r)^α, term by term, with a pixel probe")
