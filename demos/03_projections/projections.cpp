@@ -8,8 +8,9 @@
 //
 // Left: the outside view (eye, image plane at f, rays, GL's frustum). Right: the image seen
 // through the projection, with the horizon and the vanishing point of the rails.
-// Controls: f, fovy, near, far, ortho_width, blend / orthographic, probe p, rails_yaw,
-//           show_depth, show_rays; drag to orbit the outside view, PgUp/PgDn for presets.
+// Controls: f, orthographic, blend t, fovy, near, far, ortho_width, probe p (in the eye's frame),
+//           tilt α (the eye looks down), rails_yaw β, show_depth, show_rays;
+//           drag to orbit the outside view, PgUp/PgDn for presets.
 // Presets: perspective, orthographic, blend, short-f, long-f, vanishing-point, near-far,
 //          depth, behind-eye, eye-plane, negative-f, f-zero, near-after-far.
 // ============================================================================================
@@ -215,6 +216,9 @@ public:
             ms::ui::note("V = half-turn about j: (x, y, z) → (−x, y, −z), GL looks along −z");
             ms::ui::vector("posClip = P·V·p", probeGl_.posHomogeneous);
             if (probeGl_.divided) ms::ui::vector("posNdc", probeGl_.posProjected);
+            if (t == 0.0f && probeGl_.divided && probeSeed_.divided && seedFocal_.status == mm::ProjectionCase::Ok)
+                ms::ui::note("= the seed's image in the window: (−x′/(h·aspect), y′/h) = (" +
+                             num(-probeSeed_.posProjected.x / (h * imageAspect_)) + ", " + num(probeSeed_.posProjected.y / h) + ")");
             const mm::Depth d = t == 1.0f ? mm::depthOrtho(probe_.z, near_, far_) : mm::depthPerspective(probe_.z, near_, far_);
             if (d.valid)
                 ms::ui::formula(std::string(t == 1.0f ? "z_ndc = (2·z − (far+near)) / (far−near) = "
