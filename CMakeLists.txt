@@ -29,6 +29,7 @@ add_subdirectory(tests)
 
 # The demos, one line each, in course order.
 add_demo(homogeneous 01_homogeneous)
+add_demo(transforms 02_transforms)
 add_demo(projections 03_projections)
 add_demo(lighting 05_lighting)
 add_demo(shading 06_shading)

@@ -37,6 +37,7 @@ target_link_libraries(window_test PRIVATE mathsynth_test_support)
 # Analytic render tests: pixels probed against the C++ formulas. One file per demo.
 add_executable(render_tests
   render/test_homogeneous_render.cpp
+  render/test_transforms_render.cpp
   render/test_projections_render.cpp
   render/test_lighting_render.cpp
   render/test_shading_render.cpp

@@ -1,0 +1,412 @@
+/*******************************************************************************************
+ *  mathsynth — 1.2 Transformations                                    course chapter 1.2
+ *  (slides "Appliquer une transformation", "Les translations", "Les rotations",
+ *   "Les homothéties")
+ *
+ *  q = M·p,  M = S1·S2·…·Sn          the steps as written; Sn acts on p first
+ *  T      = [1 0 0 t_x; 0 1 0 t_y; 0 0 1 t_z; 0 0 0 1]
+ *  R_i(α) = [1 0 0 0; 0 cos α −sin α 0; 0 sin α cos α 0; 0 0 0 1]
+ *  R_j(β) = [cos β 0 sin β 0; 0 1 0 0; −sin β 0 cos β 0; 0 0 0 1]
+ *  R_k(γ) = [cos γ −sin γ 0 0; sin γ cos γ 0 0; 0 0 1 0; 0 0 0 1]
+ *  H      = [h_x 0 0 0; 0 h_y 0 0; 0 0 h_z 0; 0 0 0 1]
+ *           h_x = h_y = h_z: homothety, otherwise anisotropic dilation
+ *
+ *  Scene: an F-shaped object (coloured faces: +x red, +y green, +z blue, darker on the
+ *  opposite faces) under M, with its own axes i', j', k'; world axes and grid; the probe p
+ *  and its path through every step to q. "ghost" adds the same F under the reversed product.
+ *  Controls: the step list in the panel (+ adds, arrows reorder, × removes), sliders for
+ *  the steps in use, "uniform" links h_x = h_y = h_z; PageUp/PageDown step through presets.
+ *  Presets: translation, rotation-i, rotation-j, rotation-k, homothety, dilation, mirror,
+ *           trs-vs-srt, rotate-then-translate
+ ********************************************************************************************/
+#include <array>
+#include <imgui.h>
+#include <string>
+#include <vector>
+
+#include "app/demo.hpp"
+#include "geometry/gizmos.hpp"
+#include "geometry/mesh_data.hpp"
+#include "gl/mesh.hpp"
+#include "gl/program.hpp"
+#include "math/homogeneous.hpp"
+#include "math/transforms.hpp"
+#include "ui/widgets.hpp"
+
+using namespace ms;
+using math::Step;
+using math::StepKind;
+using ui::num;
+
+namespace {
+constexpr int kMaxSteps = 5;
+// Slot values: 0 is an empty slot, then one per step kind (the order of kSlotNames).
+const std::vector<std::string> kSlotNames = {"-", "T", "Ri", "Rj", "Rk", "H"};
+const char* const kAddLabels[] = {"", "+ T", "+ R_i", "+ R_j", "+ R_k", "+ H"};
+constexpr glm::vec3 kColorP{1.0f, 0.85f, 0.2f};     // the probe p and its path
+constexpr glm::vec3 kColorQ{0.35f, 1.0f, 0.4f};     // q = M·p
+constexpr glm::vec3 kLightDir{0.4f, 0.8f, 0.45f};   // d, towards the light (normalised when set)
+constexpr float kGhostOpacity = 0.45f;
+constexpr float kOriginalOpacity = 0.2f;            // the F before M: where p sits
+constexpr float kAxisLength = 2.4f;                 // i', j', k' drawn past the F's size
+constexpr float kArcRadius = 1.3f;                  // the arcs that show α, β, γ
+constexpr glm::vec3 kColorArc{1.0f, 0.6f, 0.9f};
+constexpr glm::vec3 kColorGhost{0.75f, 0.8f, 1.0f};
+
+std::string tuple(const glm::vec4& v) {
+    std::string s = "(";
+    for (int i = 0; i < 4; ++i) s += num(v[i]) + (i < 3 ? ", " : ")");
+    return s;
+}
+
+// The letter F from three boxes (min, max corners): no symmetry, so every mirror shows.
+geometry::MeshData makeLetterF() {
+    const glm::vec3 boxes[3][2] = {{{0.0f, 0.0f, 0.0f}, {0.4f, 2.0f, 0.4f}},   // stem
+                                   {{0.4f, 1.6f, 0.0f}, {1.4f, 2.0f, 0.4f}},   // top bar
+                                   {{0.4f, 0.8f, 0.0f}, {1.0f, 1.2f, 0.4f}}};  // middle bar
+    geometry::MeshData letter;
+    for (const auto& box : boxes) {
+        geometry::MeshData cube = geometry::makeCube();  // side 1, centred, one colour per face
+        // Placed with the chapter's own matrices: T(centre)·H(size).
+        const glm::mat4 place = math::product(math::translation(0.5f * (box[0] + box[1])), math::homothety(box[1] - box[0]));
+        for (auto& v : cube.vertices) v.position = glm::vec3(math::apply(place, glm::vec4(v.position, 1.0f)));
+        letter.append(cube);
+    }
+    return letter;
+}
+
+// Cofactor matrix of the 3x3 block (columns a, b, c -> b×c, c×a, a×b): it maps normals
+// like the inverse transpose, but stays defined when det M = 0.
+glm::mat3 cofactor(const glm::mat4& m) {
+    const glm::vec3 a(m[0]), b(m[1]), c(m[2]);
+    return glm::mat3(glm::cross(b, c), glm::cross(c, a), glm::cross(a, b));
+}
+
+// The slide's symbolic matrices, row by row.
+const char* const kSymT[16] = {"1", "0", "0", "t_x", "0", "1", "0", "t_y", "0", "0", "1", "t_z", "0", "0", "0", "1"};
+const char* const kSymRi[16] = {"1", "0", "0", "0", "0", "cos α", "−sin α", "0", "0", "sin α", "cos α", "0", "0", "0", "0", "1"};
+const char* const kSymRj[16] = {"cos β", "0", "sin β", "0", "0", "1", "0", "0", "−sin β", "0", "cos β", "0", "0", "0", "0", "1"};
+const char* const kSymRk[16] = {"cos γ", "−sin γ", "0", "0", "sin γ", "cos γ", "0", "0", "0", "0", "1", "0", "0", "0", "0", "1"};
+const char* const kSymH[16] = {"h_x", "0", "0", "0", "0", "h_y", "0", "0", "0", "0", "h_z", "0", "0", "0", "0", "1"};
+const char* const* const kSymbolic[] = {nullptr, kSymT, kSymRi, kSymRj, kSymRk, kSymH};
+}  // namespace
+
+class Transforms final : public Demo {
+public:
+    Transforms() {
+        camera.yawDeg = 28.0f;
+        camera.pitchDeg = 22.0f;
+        camera.distance = 10.5f;
+        camera.target = {0.6f, 1.0f, 0.0f};
+    }
+
+    void declareParams(Params& p) override {
+        for (int i = 0; i < kMaxSteps; ++i)
+            p.addEnum("step" + std::to_string(i + 1), &slots_[size_t(i)], kSlotNames, i == 0 ? 1 : i == 1 ? 4 : i == 2 ? 5 : 0)
+                .hidden().help("step S" + std::to_string(i + 1) + " of M = S1·S2·…·S5 (- for none)");
+        p.addFloat("t_x", &t_.x, 1.5f, -4.0f, 4.0f).group("T").visibleWhen(&used_[1]);
+        p.addFloat("t_y", &t_.y, 0.0f, -4.0f, 4.0f).group("T").visibleWhen(&used_[1]);
+        p.addFloat("t_z", &t_.z, 0.5f, -4.0f, 4.0f).group("T").visibleWhen(&used_[1]);
+        p.addFloat("alpha", &alphaDeg_, 0.0f, -180.0f, 180.0f).label("α (about i)").unit("°").visibleWhen(&used_[2]);
+        p.addFloat("beta", &betaDeg_, 0.0f, -180.0f, 180.0f).label("β (about j)").unit("°").visibleWhen(&used_[3]);
+        p.addFloat("gamma", &gammaDeg_, 30.0f, -180.0f, 180.0f).label("γ (about k)").unit("°").visibleWhen(&used_[4]);
+        p.addBool("uniform", &uniform_, true).help("link h_x = h_y = h_z (a homothety)").visibleWhen(&used_[5]);
+        p.addFloat("h_x", &h_.x, 1.2f, -3.0f, 3.0f).group("H").visibleWhen(&used_[5]);
+        p.addFloat("h_y", &h_.y, 1.2f, -3.0f, 3.0f).group("H").visibleWhen(&showHyz_);
+        p.addFloat("h_z", &h_.z, 1.2f, -3.0f, 3.0f).group("H").visibleWhen(&showHyz_);
+        p.addBool("ghost", &ghost_, false).help("the same F under the steps in reverse order");
+        p.addBool("original", &original_, true).help("a faint F where it stands before M (M = I)");
+        p.addVec3("p", &probeP_, {1.4f, 2.0f, 0.4f}, -3.0f, 3.0f).help("probe vertex, object coordinates (w = 1)");
+        p.addEnum("highlight", &highlightWhich_, {"dragged", "t", "alpha", "beta", "gamma", "h"}, 0)
+            .help("entries of M to highlight: those the dragged slider (or this one) changes");
+        params_ = &p;
+
+        const auto steps = [](const char* s1, const char* s2 = "-", const char* s3 = "-") {
+            return std::vector<std::pair<std::string, std::string>>{{"step1", s1}, {"step2", s2}, {"step3", s3}};
+        };
+        const auto with = [](std::vector<std::pair<std::string, std::string>> v, std::vector<std::pair<std::string, std::string>> more) {
+            v.insert(v.end(), more.begin(), more.end());
+            return v;
+        };
+        p.addPreset("translation", "Translation by t: q = p + t", with(steps("T"), {{"t_x", "2"}, {"t_y", "0.5"}, {"t_z", "-1"}, {"highlight", "t"}}));
+        p.addPreset("rotation-i", "Rotation α = 40° about i",
+                    with(steps("Ri"), {{"alpha", "40"}, {"highlight", "alpha"}, {"camera_yaw", "50"}, {"camera_pitch", "12"},
+                                       {"camera_distance", "8"}, {"camera_target", "0.4,0.9,0.6"}}));
+        p.addPreset("rotation-j", "Rotation β = 60° about j", with(steps("Rj"), {{"beta", "60"}, {"highlight", "beta"}, {"camera_pitch", "50"}}));
+        p.addPreset("rotation-k", "Rotation γ = 60° about k", with(steps("Rk"), {{"gamma", "60"}, {"highlight", "gamma"}}));
+        p.addPreset("homothety", "Homothety h = 1.5", with(steps("H"), {{"h_x", "1.5"}, {"highlight", "h"}}));
+        p.addPreset("dilation", "Dilation h = (1.8, 0.6, 1)",
+                    with(steps("H"), {{"uniform", "false"}, {"h_x", "1.8"}, {"h_y", "0.6"}, {"h_z", "1"}, {"highlight", "h"}}));
+        p.addPreset("mirror", "Mirror h_x = −1, det H < 0", with(steps("H"), {{"uniform", "false"}, {"h_x", "-1"}, {"h_y", "1"}, {"h_z", "1"}}));
+        p.addPreset("trs-vs-srt", "T·R·S vs S·R·T (ghost)",
+                    with(steps("T", "Rk", "H"), {{"t_x", "2"}, {"t_z", "0"}, {"gamma", "90"}, {"uniform", "false"},
+                                                  {"h_x", "1.5"}, {"h_y", "0.75"}, {"h_z", "1"}, {"ghost", "true"}, {"original", "false"}, {"camera_target", "-0.5,1.2,0"}, {"camera_distance", "10"}}));
+        p.addPreset("rotate-then-translate", "T·R_k vs R_k·T (ghost)",
+                    with(steps("T", "Rk"), {{"t_x", "2"}, {"t_z", "0"}, {"gamma", "90"}, {"ghost", "true"}, {"original", "false"}, {"camera_target", "-0.5,1.2,0"}, {"camera_distance", "10"}}));
+    }
+
+    void init() override {
+        object_ = &loadProgram("object.vert", "object.frag");
+        letterF_.upload(makeLetterF());
+    }
+
+    void render(const Frame& f) override {
+        sync();
+        gizmos().grid(6, 1.0f);
+        gizmos().axes({0, 0, 0}, 3.0f);
+        drawObjectAxes(model_);
+        drawProbePath();
+        drawRotationArcs();
+        if (used_[5]) gizmos().label(glm::vec3(math::apply(model_, {0, 0, 0, 1})) - glm::vec3(0, 0.35f, 0), "H: " + scaleText(), kColorArc);
+        if (ghost_) gizmos().label(glm::vec3(math::apply(ghostModel_, {1.4f, 2.3f, 0.2f, 1.0f})),
+                                   "ghost: " + math::productLabel(math::reversed(steps_)), kColorGhost);
+        gizmos().flush(f.view, f.proj, f.viewport, f.framebuffer);  // opaque gizmos first, then the F
+        drawLetter(f, model_, 1.0f);
+        if (original_) drawLetter(f, glm::mat4(1.0f), kOriginalOpacity);
+        if (ghost_) drawLetter(f, ghostModel_, kGhostOpacity);
+    }
+
+    void drawUi() override {
+        sync();
+        ui::heading("Composition M = S1·S2·…·Sn");
+        ui::note("Sn acts on p first, S1 last.");
+        drawStepList();
+        ui::formula("M = " + math::productLabel(steps_));
+        const unsigned mask = highlightMask();
+        ui::matrix("M", model_, mask);
+        if (mask) ui::note("Highlighted: the entries of M that the " + highlightName() + " slider changes.");
+        if (used_[5]) drawScaleKind();
+        if (ghost_) {
+            ui::formula("ghost: M' = " + math::productLabel(math::reversed(steps_)));
+            ui::matrix("M'", ghostModel_);
+            const float diff = math::maxAbsDifference(model_, ghostModel_);
+            if (diff > 1e-4f) ui::warning("M ≠ M' (largest gap " + num(diff) + "): the order of the steps matters");
+            else ui::note("M = M': these steps commute, the ghost hides under the F.");
+        }
+
+        ui::heading("Probe: q = M·p, one step at a time");
+        const std::vector<glm::vec4> trace = math::applyStepByStep(steps_, glm::vec4(probeP_, 1.0f));
+        ui::formula("p = " + tuple(trace.front()));
+        for (size_t k = 1; k < trace.size(); ++k) {
+            const Step& s = steps_[steps_.size() - k];
+            ui::formula((k + 1 == trace.size() ? "q = " : "") + math::stepSymbol(s) + " · " + tuple(trace[k - 1]) + " = " + tuple(trace[k]));
+        }
+
+        ui::heading("The seed's matrices (slides 1.2)");
+        for (int kind = 1; kind <= 5; ++kind) {
+            if (!used_[size_t(kind)]) continue;
+            const Step& s = stepOfKind(kind);
+            const std::string symbol = math::stepSymbol(s);
+            ui::matrixSymbolic(symbol.c_str(), kSymbolic[kind], 4, 4);
+            // Today's numbers beside the symbols when the panel is wide enough, else below.
+            const float numericWidth = 4.0f * ImGui::CalcTextSize("-0.00  ").x + ImGui::GetFontSize();
+            const bool beside = ImGui::GetContentRegionAvail().x - ImGui::GetItemRectSize().x > numericWidth;
+            if (beside) ImGui::SameLine();
+            ui::matrix(beside ? "" : symbol.c_str(), math::stepMatrix(s));
+        }
+    }
+
+private:
+    // Derived state, from the parameters only (render and drawUi both start here).
+    void sync() {
+        compactSlots();
+        if (uniform_) h_.y = h_.z = h_.x;  // one factor for the three: h_x = h_y = h_z
+        used_.fill(false);
+        steps_.clear();
+        for (int s : slots_)
+            if (s > 0) {
+                used_[size_t(s)] = true;
+                steps_.push_back(stepOfKind(s));
+            }
+        showHyz_ = used_[5] && !uniform_;
+        model_ = math::compose(steps_);
+        ghostModel_ = math::compose(math::reversed(steps_));
+    }
+
+    // Removing a step leaves no hole: the later steps move up.
+    void compactSlots() {
+        std::array<int, kMaxSteps> packed{};
+        size_t n = 0;
+        for (int s : slots_)
+            if (s > 0 && s < int(kSlotNames.size())) packed[n++] = s;
+        slots_ = packed;
+    }
+
+    Step stepOfKind(int kind) const { return stepOfKind(kind, t_, {alphaDeg_, betaDeg_, gammaDeg_}, h_); }
+    static Step stepOfKind(int kind, const glm::vec3& t, const glm::vec3& anglesDeg, const glm::vec3& h) {
+        switch (kind) {
+            case 1: return math::translationStep(t);
+            case 2: return math::rotationStep(math::Axis::I, anglesDeg.x);
+            case 3: return math::rotationStep(math::Axis::J, anglesDeg.y);
+            case 4: return math::rotationStep(math::Axis::K, anglesDeg.z);
+            default: return math::scaleStep(h);
+        }
+    }
+
+    // 0 none, 1 t, 2 alpha, 3 beta, 4 gamma, 5 h: the dragged slider, or the "highlight" choice.
+    int highlightedParam() const {
+        if (highlightWhich_ > 0) return highlightWhich_;
+        const char* names[6][3] = {{}, {"t_x", "t_y", "t_z"}, {"alpha"}, {"beta"}, {"gamma"}, {"h_x", "h_y", "h_z"}};
+        for (int k = 1; k <= 5; ++k)
+            for (const char* n : names[k])
+                if (n && params_->find(n) && params_->find(n)->isActive()) return k;
+        return 0;
+    }
+    std::string highlightName() const {
+        const char* names[] = {"", "t", "α", "β", "γ", "h"};
+        return names[highlightedParam()];
+    }
+
+    // The cells of M that move when the highlighted parameter moves: M against M with it nudged.
+    unsigned highlightMask() const {
+        const int which = highlightedParam();
+        if (which == 0) return 0;
+        glm::vec3 t = t_, angles{alphaDeg_, betaDeg_, gammaDeg_}, h = h_;
+        if (which == 1) t += glm::vec3(0.37f, 0.41f, 0.43f);
+        if (which >= 2 && which <= 4) angles[which - 2] += 11.0f;
+        if (which == 5) h += uniform_ ? glm::vec3(0.3f) : glm::vec3(0.3f, 0.35f, 0.4f);
+        std::vector<Step> nudged;
+        for (int s : slots_)
+            if (s > 0) nudged.push_back(stepOfKind(s, t, angles, h));
+        const math::CellMask cells = math::changedCells(model_, math::compose(nudged), 1e-5f);
+        unsigned bits = 0;
+        for (int r = 0; r < 4; ++r)
+            for (int c = 0; c < 4; ++c)
+                if (cells[size_t(r)][size_t(c)]) bits |= 1u << (r * 4 + c);
+        return bits;
+    }
+
+    void drawStepList() {
+        int count = 0;
+        while (count < kMaxSteps && slots_[size_t(count)] > 0) ++count;
+        for (int i = 0; i < count; ++i) {
+            ImGui::PushID(i);
+            ImGui::Text("S%d = %s", i + 1, math::stepSymbol(steps_[size_t(i)]).c_str());
+            ImGui::SameLine(ImGui::GetFontSize() * 7.0f);
+            if (ImGui::ArrowButton("up", ImGuiDir_Up) && i > 0) std::swap(slots_[size_t(i)], slots_[size_t(i - 1)]);
+            ImGui::SameLine();
+            if (ImGui::ArrowButton("down", ImGuiDir_Down) && i + 1 < count) std::swap(slots_[size_t(i)], slots_[size_t(i + 1)]);
+            ImGui::SameLine();
+            if (ImGui::SmallButton("×")) slots_[size_t(i)] = 0;
+            ImGui::PopID();
+        }
+        if (count == 0) ui::note("No step: M = I, the identity.");
+        if (count < kMaxSteps)
+            for (int kind = 1; kind <= 5; ++kind) {
+                if (kind > 1) ImGui::SameLine();
+                if (ImGui::SmallButton(kAddLabels[kind])) slots_[size_t(count)] = kind;
+            }
+        sync();  // the buttons may have changed the list
+    }
+
+    // The slide's remark in a few words, for the scene.
+    std::string scaleText() const {
+        const math::ScaleClass c = math::classifyScale(h_);
+        return std::string(math::scaleKindName(c.kind)) + (c.flattens ? ", flattened (det = 0)" : c.mirror ? ", a mirror (det < 0)" : "");
+    }
+
+    // The slide's remark, and the cases it does not mention.
+    void drawScaleKind() {
+        const math::ScaleClass c = math::classifyScale(h_);
+        ui::formula("H: h = (" + num(h_.x) + ", " + num(h_.y) + ", " + num(h_.z) + ") → " + math::scaleKindName(c.kind) +
+                    (c.kind == math::ScaleKind::Homothety ? " (h_x = h_y = h_z)" : " (the h's differ)"));
+        if (c.flattens) ui::warning("A factor is 0: det H = 0, space is flattened and H has no inverse.");
+        else if (c.mirror) ui::warning("det H = " + num(c.determinant) + " < 0: a mirror, the F reads backwards.");
+        else if (c.identity) ui::note("h = (1, 1, 1): H is the identity.");
+    }
+
+    void drawLetter(const Frame& f, const glm::mat4& model, float opacity) {
+        glViewport(f.viewport.x, f.viewport.y, f.viewport.z, f.viewport.w);
+        const bool blended = opacity < 1.0f;
+        if (blended) {
+            glEnable(GL_BLEND);
+            glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+            glDepthMask(GL_FALSE);
+        }
+        object_->use();
+        object_->set("u_model", model);
+        object_->set("u_normalCofactor", cofactor(model));
+        object_->set("u_view", f.view);
+        object_->set("u_proj", f.proj);
+        object_->set("u_lightDir", glm::normalize(kLightDir));
+        object_->set("u_opacity", opacity);
+        letterF_.draw();
+        if (blended) {
+            glDepthMask(GL_TRUE);
+            glDisable(GL_BLEND);
+        }
+    }
+
+    // The object's own frame: the images of i, j, k under M, from M's origin.
+    void drawObjectAxes(const glm::mat4& m) {
+        const glm::vec3 origin(math::apply(m, {0, 0, 0, 1}));
+        const char* names[3] = {"i'", "j'", "k'"};
+        const glm::vec3 colors[3] = {{1.0f, 0.45f, 0.45f}, {0.45f, 1.0f, 0.45f}, {0.5f, 0.6f, 1.0f}};
+        for (int a = 0; a < 3; ++a) {
+            glm::vec4 e(0.0f);
+            e[a] = 1.0f;
+            const glm::vec3 dir(math::apply(m, e));  // a direction (w = 0): no translation
+            if (glm::length(dir) < 1e-3f) continue;  // flattened axis
+            const glm::vec3 tip = origin + kAxisLength * glm::normalize(dir);
+            gizmos().arrow(origin, tip, colors[a], 0.015f);
+            gizmos().label(tip + 0.15f * glm::normalize(dir), names[a], colors[a]);
+        }
+    }
+
+    // Each rotation's angle as an arc about its axis at the origin: R_i turns j towards k,
+    // R_j turns k towards i, R_k turns i towards j (positive angles).
+    void drawRotationArcs() {
+        const char* angleNames[3] = {"α", "β", "γ"};
+        for (const Step& s : steps_) {
+            if (s.kind == StepKind::Translation || s.kind == StepKind::Scale) continue;
+            const int axis = int(s.kind) - int(StepKind::RotationI);  // 0 i, 1 j, 2 k
+            glm::vec4 from(0.0f);
+            from[(axis + 1) % 3] = 1.0f;
+            glm::vec3 prev = kArcRadius * glm::vec3(from), middle = prev;
+            gizmos().line({0, 0, 0}, prev, kColorArc * 0.7f);
+            constexpr int kSegments = 32;
+            for (int k = 1; k <= kSegments; ++k) {
+                Step part = s;
+                part.angleDeg = s.angleDeg * float(k) / float(kSegments);
+                const glm::vec3 next = kArcRadius * glm::vec3(math::apply(math::stepMatrix(part), from));
+                gizmos().line(prev, next, kColorArc);
+                prev = next;
+                if (k == kSegments / 2) middle = next;
+            }
+            gizmos().line({0, 0, 0}, prev, kColorArc * 0.7f);
+            gizmos().label(1.25f * middle, std::string(angleNames[axis]) + " = " + num(s.angleDeg, 0) + "°", kColorArc);
+        }
+    }
+
+    // p, then the point after each step, then q.
+    void drawProbePath() {
+        const std::vector<glm::vec4> trace = math::applyStepByStep(steps_, glm::vec4(probeP_, 1.0f));
+        for (size_t k = 0; k < trace.size(); ++k) {
+            const glm::vec3 at(trace[k]);
+            const bool last = k + 1 == trace.size();
+            gizmos().point(at, last ? kColorQ : kColorP, last ? 0.09f : 0.06f);
+            if (k > 0) gizmos().dashedLine(glm::vec3(trace[k - 1]), at, kColorP * 0.8f, 0.1f);
+            if (k == 0) gizmos().label(at + glm::vec3(0, 0.25f, 0), "p", kColorP);
+        }
+        gizmos().label(glm::vec3(trace.back()) + glm::vec3(0, 0.3f, 0), "q = M·p", kColorQ);
+    }
+
+    // Parameters
+    std::array<int, kMaxSteps> slots_{};
+    glm::vec3 t_{0.0f}, h_{1.0f}, probeP_{0.0f};
+    float alphaDeg_ = 0.0f, betaDeg_ = 0.0f, gammaDeg_ = 0.0f;
+    bool uniform_ = true, ghost_ = false, original_ = true;
+    int highlightWhich_ = 0;
+    // Derived in sync()
+    std::array<bool, 6> used_{};
+    bool showHyz_ = false;
+    std::vector<Step> steps_;
+    glm::mat4 model_{1.0f}, ghostModel_{1.0f};
+    // GL
+    gl::Program* object_ = nullptr;
+    gl::Mesh letterF_;
+    Params* params_ = nullptr;
+};
+
+MATHSYNTH_DEMO(Transforms, "transforms", "Transformations", "1.2", "02_transforms",
+               "Translation, elementary rotations, homothety and dilation; their composition and its order")
