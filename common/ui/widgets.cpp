@@ -21,7 +21,9 @@ std::string num(float v, int decimals) {
 
 void heading(const char* text) {
     ImGui::Spacing();
-    ImGui::TextColored(ImVec4(0.55f, 0.8f, 1.0f, 1.0f), "%s", text);
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.55f, 0.8f, 1.0f, 1.0f));
+    ImGui::TextWrapped("%s", text);
+    ImGui::PopStyleColor();
     ImGui::Separator();
 }
 

@@ -75,8 +75,9 @@ public:
         p.addPreset("seed-example", "The slide's example: (2,4,6,2)₄ ≡ (1,2,3,1)₄ ≡ (1,2,3)₃",
                     {{"x_A", "2"}, {"y_A", "4"}, {"z_A", "6"}, {"w_A", "2"}, {"k", "0.5"}});
         p.addPreset("add-w", "3D → homogeneous: add w = 1", {{"w_A", "1"}, {"k", "1"}});
-        p.addPreset("w-shrinks", "w → 0: the normalised point runs off along (x, y, z)", {{"w_A", "0.25"}, {"k", "1"}});
-        p.addPreset("infinity", "w = 0: a point at infinity, a direction", {{"w_A", "0"}});
+        p.addPreset("w-shrinks", "w → 0: the normalised point runs off along (x, y, z)",
+                    {{"w_A", "0.4"}, {"k", "1"}, {"camera_distance", "22"}, {"camera_target", "1,3,3"}});
+        p.addPreset("infinity", "w = 0: a point at infinity, a direction", {{"w_A", "0"}, {"camera_yaw", "-60"}});
         p.addPreset("projective", "One dimension down: the ray k·(x, y, w) meets w = 1",
                     {{"view", "projective"}, {"x_A", "1.5"}, {"y_A", "1"}, {"w_A", "2"}, {"k", "1.5"}, {"camera_yaw", "50"},
                      {"camera_distance", "9"}, {"camera_target", "0.5,1,0.5"}});
@@ -87,7 +88,7 @@ public:
         p.addPreset("weighted-sum", "k·A ≡ A, yet k·A + B ≠ A + B: a weighted average", {{"show_B", "true"}, {"k", "3"}});
         p.addPreset("translate-point", "q = T·p moves a point (w = 1)", {{"show_T", "true"}, {"k", "1"}});
         p.addPreset("translate-direction", "q = T·p leaves a direction (w = 0) alone",
-                    {{"show_T", "true"}, {"w_A", "0"}, {"k", "1"}});
+                    {{"show_T", "true"}, {"w_A", "0"}, {"k", "1"}, {"camera_yaw", "-60"}});
     }
 
     ~Homogeneous() override {
@@ -145,7 +146,7 @@ public:
         }
         if (showB_) drawSumUi();
         if (showT_) drawTransformUi();
-        if (view_ == 0)
+        if (view_ == 0 && std::fabs(kA.w) > math::kInfinityEps)
             ui::note("Yellow disc: k·A handed to the GPU as it is; the rasteriser divides by w itself and lands on the orange A." +
                      std::string(kA.w < 0.0f ? " (Its w < 0 would be clipped by OpenGL, so the GPU gets −k·A ≡ A.)" : ""));
     }
@@ -156,7 +157,7 @@ private:
         const Cartesian c = math::toCartesian(h);
         if (c.atInfinity) {
             if (c.direction == glm::vec3(0.0f)) return;
-            gizmos().arrow({0, 0, 0}, 2.5f * c.direction, color, 0.035f);
+            gizmos().arrow({0, 0, 0}, 2.5f * c.direction, color, 0.05f);
             gizmos().label(2.8f * c.direction, name + " at infinity: direction " + tuple(c.direction), color);
         } else if (glm::length(c.point) > kFarAway) {
             const glm::vec3 d = glm::normalize(c.point);
@@ -169,22 +170,36 @@ private:
         }
     }
 
+    // Where drawPoint puts the label of a point (finite or at infinity).
+    static glm::vec3 labelSpot(const glm::vec4& h) {
+        const Cartesian c = math::toCartesian(h);
+        if (c.atInfinity) return 2.8f * c.direction;
+        return glm::length(c.point) > kFarAway ? 6.3f * glm::normalize(c.point) : c.point + glm::vec3(0, 0.35f, 0);
+    }
+
     void renderSpace() {
         gizmos().grid(6, 1.0f);
         gizmos().axes({0, 0, 0}, 1.5f);
+        // Every A/w, for every w, lies on the line through the origin along (x, y, z):
+        // this is the path the normalised point runs along as w → 0.
+        const glm::vec3 xyz(a_);
+        if (glm::length(xyz) > 0.0f) gizmos().dashedLine({0, 0, 0}, 30.0f * glm::normalize(xyz), kColorA * 0.45f, 0.25f);
         drawPoint(a_, kColorA, "A");
         if (showB_) {
             const Cartesian ca = math::toCartesian(a_), cb = math::toCartesian(b_);
             drawPoint(b_, kColorB, "B");
             if (!ca.atInfinity && !cb.atInfinity) gizmos().dashedLine(ca.point, cb.point, glm::vec3(0.6f));
             drawPoint(math::add(a_, b_), kColorSum, "A+B");
-            drawPoint(math::add(math::scale(k_, a_), b_), kColorKSum, "k·A+B");
+            // With k = 1 the two sums are one point: draw it once.
+            if (!math::homogeneousEqual(math::add(math::scale(k_, a_), b_), math::add(a_, b_)))
+                drawPoint(math::add(math::scale(k_, a_), b_), kColorKSum, "k·A+B");
         }
         if (showT_) {
             const glm::vec4 q = math::apply(translation(), a_);
             const Cartesian cp = math::toCartesian(a_), cq = math::toCartesian(q);
             if (!cp.atInfinity && !cq.atInfinity) gizmos().arrow(cp.point, cq.point, kColorQ * 0.7f, 0.02f);
-            drawPoint(q, kColorQ, "q = T·p");
+            if (math::homogeneousEqual(q, a_)) gizmos().label(labelSpot(a_) - glm::vec3(0, 0.5f, 0), "q = T·p ≡ A: unchanged", kColorQ);
+            else drawPoint(q, kColorQ, "q = T·p");
         }
     }
 
