@@ -105,12 +105,13 @@ public:
         scene_ = &loadProgram("scene.vert", "scene.frag");
         // The ground, and a corridor of boxes on both sides of the rails (seed frame: k ahead).
         ms::geometry::MeshData solids;
-        appendBox(solids, {0.0f, kGroundY - 0.05f, 17.0f}, {16.0f, 0.1f, 48.0f}, {0.22f, 0.25f, 0.22f});
         for (int i = 0; i < 7; ++i) {
             const float z = 3.0f + 3.0f * float(i);
             appendBox(solids, {-1.9f, kGroundY + 0.8f, z}, {0.7f, 1.6f, 0.7f}, {0.95f, 0.55f, 0.25f});
             appendBox(solids, {1.9f, kGroundY + 0.8f, z}, {0.7f, 1.6f, 0.7f}, {0.25f, 0.75f, 0.75f});
         }
+        // The ground last, so that the depth test spares the pixels the boxes already cover.
+        appendBox(solids, {0.0f, kGroundY - 0.05f, 17.0f}, {16.0f, 0.1f, 48.0f}, {0.22f, 0.25f, 0.22f});
         corridor_.upload(solids);
         // The rails along +k from their start (0, -1, 0.5), sleepers across them.
         ms::geometry::MeshData rails;
@@ -276,10 +277,12 @@ private:
         scene_->set("u_viewProj", viewProj);
         scene_->set("show_depth", depth);
         scene_->set("u_model", glm::mat4(1.0f));
+        glEnable(GL_CULL_FACE);  // closed boxes, wound counter-clockwise: back faces never show (llvmpipe fill)
         corridor_.draw();
         grid_.draw();
         scene_->set("u_model", railsModel());
         rails_.draw();
+        glDisable(GL_CULL_FACE);
     }
 
     // The outside view's geometry of the projection: computed in the eye's frame, drawn in the world.
