@@ -214,6 +214,10 @@ public:
             ms::ui::warning(mm::explain(gl.status));
         } else {
             ms::ui::matrix(t == 1.0f ? "glOrtho" : "gluPerspective", gl.matrix, 0, 2);
+            const float top = near_ * std::tan(0.5f * glm::radians(fovyDeg_));
+            if (t < 1.0f)
+                ms::ui::note("= glFrustum(−r, r, −t, t, near, far) with t = near·tan(fovy/2) = " + num(top, 3) +
+                             ", r = t·aspect = " + num(top * imageAspect_, 3));
             ms::ui::note("V = half-turn about j: (x, y, z) → (−x, y, −z), GL looks along −z");
             ms::ui::vector("posClip = P·V·p", probeGl_.posHomogeneous);
             if (probeGl_.divided) ms::ui::vector("posNdc", probeGl_.posProjected);
