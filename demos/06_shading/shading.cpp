@@ -17,6 +17,7 @@
  *           triangle-linear, triangle-flat
  ********************************************************************************************/
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <glm/gtc/matrix_transform.hpp>
@@ -52,31 +53,46 @@ const char* const kPanelTitle[math::kShadingModeCount] = {"flat (mean)", "Gourau
 
 std::string rgb(const glm::vec3& c) { return "(" + num(c.r) + ", " + num(c.g) + ", " + num(c.b) + ")"; }
 
-// GPU time of one shading mode's draws from GL_TIME_ELAPSED queries, read two frames late
-// so that the CPU does not wait for the GPU.
+// The cost of one shading mode's draw, measured two ways: GPU time from GL_TIME_ELAPSED
+// queries (read two frames late, so the CPU does not wait), and wall time between two
+// glFinish calls. On a GPU the two agree; llvmpipe's timer queries do not isolate one draw
+// (it rasterises the whole frame's bins at once), so there the glFinish time is the one to read.
 struct GpuTimer {
     GLuint queries[2] = {0, 0};
     bool pending[2] = {false, false};
     int next = 0;
-    double lastMs = -1.0;
-    std::vector<double> samplesMs;
+    std::chrono::steady_clock::time_point start;
+    std::vector<double> queryMs, finishMs;
     void begin() {
         if (!queries[0]) glGenQueries(2, queries);
         if (pending[next]) {
             GLuint64 ns = 0;
             glGetQueryObjectui64v(queries[next], GL_QUERY_RESULT, &ns);
-            lastMs = double(ns) * 1e-6;
-            samplesMs.push_back(lastMs);
+            queryMs.push_back(double(ns) * 1e-6);
         }
+        glFinish();
+        start = std::chrono::steady_clock::now();
         glBeginQuery(GL_TIME_ELAPSED, queries[next]);
     }
     void end() {
         glEndQuery(GL_TIME_ELAPSED);
+        glFinish();
+        finishMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
         pending[next] = true;
         next = 1 - next;
     }
-    ~GpuTimer() { if (queries[0]) glDeleteQueries(2, queries); }
+    ~GpuTimer() {
+        if (queries[0]) glDeleteQueries(2, queries);
+    }
 };
+
+// Median of the last `window` samples (about two seconds at 60 frames per second).
+double medianOf(std::vector<double> s, size_t window = 120) {
+    if (s.size() > window) s.erase(s.begin(), s.end() - long(window));
+    if (s.empty()) return 0.0;
+    std::nth_element(s.begin(), s.begin() + long(s.size() / 2), s.end());
+    return s[s.size() / 2];
+}
 }  // namespace
 
 class Shading final : public Demo {
@@ -140,15 +156,19 @@ public:
         if (cornerTex_) glDeleteTextures(1, &cornerTex_);
         if (cornerBuf_) glDeleteBuffers(1, &cornerBuf_);
         if (timersPrintable()) {
-            std::printf("shading: GPU time per mode (timer queries, median of %zu frames)\n", maxSamples());
+            std::printf("shading: cost per mode, median of %zu frames   timer query   glFinish\n", maxSamples());
             for (int m = 0; m < math::kShadingModeCount; ++m)
-                if (!timers_[m].samplesMs.empty())
-                    std::printf("  %-28s %7.3f ms\n", math::shadingModeName(ShadingMode(m)), medianMs(m));
+                if (!timers_[m].finishMs.empty())
+                    std::printf("  %-28s %20.3f ms %7.3f ms\n", math::shadingModeName(ShadingMode(m)),
+                                medianOf(timers_[m].queryMs, maxSamples()), medianOf(timers_[m].finishMs, maxSamples()));
         }
     }
 
     void init() override {
-        program_ = &loadProgram("shading.vert", "shading.frag");
+        // One program per mode (shaders/06_shading/<mode>.vert|frag around shading_vert|frag.glsl).
+        const char* const files[math::kShadingModeCount] = {"flat", "gouraud", "phong", "provoking", "face_normal"};
+        for (int m = 0; m < math::kShadingModeCount; ++m)
+            programs_[m] = &loadProgram(std::string(files[m]) + ".vert", std::string(files[m]) + ".frag");
         glGenBuffers(1, &cornerBuf_);
         glGenTextures(1, &cornerTex_);
     }
@@ -167,7 +187,8 @@ public:
 
     // `--probe X,Y` (triangle view): λ, λ', the C++ colour and the pixel as rendered.
     std::string probe(glm::ivec2 pixel, const Frame& f) override {
-        if (scene_ != 2) throw UsageError("--probe reads the triangle view (allowed with --set scene=triangle or --preset triangle)");
+        if (scene_ != 2)
+            throw UsageError("--probe reads the triangle view (allowed with --set scene=triangle or --preset triangle)");
         setProbe(pixel, f);
         Probe pr = probeAt(f);
         pr.rendered = readPixel(pr.pixel, f);
@@ -276,7 +297,7 @@ private:
         l.ambient = glm::vec3(1.0f);
         if (aimHighlight_ && scene_ != 2) {
             const math::Triangle& t = triangles_[size_t(facingTriangle())];
-            const glm::vec3 centroid = math::interpolate(glm::vec3(math::kThird), t[0].position, t[1].position, t[2].position);
+            const glm::vec3 centroid = (t[0].position + t[1].position + t[2].position) / 3.0f;
             const math::InterpolatedNormal n =
                 math::interpolateNormal(glm::vec3(math::kThird), t[0].normal, t[1].normal, t[2].normal, {0, 0, 1});
             // d such that r = 2 (n • d) n − d equals v: d is v mirrored about n.
@@ -359,28 +380,33 @@ private:
         const glm::mat4 proj = panelProj(f, vp);
         const glm::mat4 m = model();
         glViewport(vp.x, vp.y, vp.z, vp.w);
-        program_->use();
-        program_->set("model", m);
-        program_->set("normalMatrix", glm::mat3(glm::transpose(glm::inverse(m))));
-        program_->set("viewProj", proj * f.view);
-        program_->set("eyePos", camera.eye());
-        program_->set("lit", lit_);
-        program_->set("shading", int(mode));
-        program_->set("perspectiveCorrect", perspectiveCorrect_);
-        program_->set("wireframe", wireframe_);
-        program_->set("wireColor", kWireColor);
-        program_->set("lambdaLines", lambdaLines_);
-        program_->set("corners", 0);
-        setLightingUniforms(*program_);
+        gl::Program& program = *programs_[int(mode)];
+        program.use();
+        program.set("model", m);
+        program.set("normalMatrix", glm::mat3(glm::transpose(glm::inverse(m))));
+        program.set("viewProj", proj * f.view);
+        program.set("eyePos", camera.eye());
+        program.set("lit", lit_);
+        program.set("perspectiveCorrect", perspectiveCorrect_);
+        program.set("wireframe", wireframe_);
+        program.set("wireColor", kWireColor);
+        program.set("lambdaLines", lambdaLines_);
+        program.set("corners", 0);
+        setLightingUniforms(program);
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_BUFFER, cornerTex_);
+        // Closed meshes: their back faces are hidden anyway, do not shade them (the soup is
+        // counter-clockwise seen from outside). The single triangle stays two-sided.
+        if (scene_ != 2) glEnable(GL_CULL_FACE);
         timers_[int(mode)].begin();
         mesh_.draw();
         timers_[int(mode)].end();
+        glDisable(GL_CULL_FACE);
         glBindTexture(GL_TEXTURE_BUFFER, 0);
 
         if (normals_ && scene_ != 2 && int(vertices_.size()) <= kMaxArrowVertices)
-            for (const geometry::Vertex& v : vertices_) gizmos().line(v.position, v.position + 0.18f * v.normal, {0.3f, 0.9f, 1.0f});
+            for (const geometry::Vertex& v : vertices_)
+                gizmos().line(v.position, v.position + 0.18f * v.normal, {0.3f, 0.9f, 1.0f});
         if (aimHighlight_ && lightArrow_ && scene_ != 2) {
             const glm::vec3 d = -light().direction;
             gizmos().arrow(2.0f * d, 1.25f * d, kLightColor, 0.02f);
@@ -404,7 +430,8 @@ private:
         Probe pr;
         const glm::ivec4 vp = panelRect(f, 0);
         const int top = f.framebuffer.y - vp.y - vp.w;
-        pr.pixel = {vp.x + std::min(int(probe_.x * float(vp.z)), vp.z - 1), top + std::min(int(probe_.y * float(vp.w)), vp.w - 1)};
+        pr.pixel = {vp.x + std::min(int(probe_.x * float(vp.z)), vp.z - 1),
+                    top + std::min(int(probe_.y * float(vp.w)), vp.w - 1)};
         const glm::vec2 centre = glm::vec2(pr.pixel) + 0.5f;  // pixel centre, top-left origin
         const glm::mat4 mvp = panelProj(f, vp) * f.view * model();
         glm::vec2 screen[3];
@@ -419,8 +446,8 @@ private:
         pr.corrected = math::perspectiveCorrect(pr.screen.lambda, w);
         pr.inside = math::inside(pr.screen);
         const math::Triangle& t = triangles_.front();
-        pr.expected = math::shadePoint(ShadingMode(shading_), t, perspectiveCorrect_ ? pr.corrected.lambda : pr.screen.lambda,
-                                       courseModel());
+        const glm::vec3 lambda = perspectiveCorrect_ ? pr.corrected.lambda : pr.screen.lambda;
+        pr.expected = math::shadePoint(ShadingMode(shading_), t, lambda, courseModel());
         pr.rendered = rendered_;
         return pr;
     }
@@ -429,7 +456,8 @@ private:
     void followCursor(const Frame& f) {
         const ImGuiIO& io = ImGui::GetIO();
         if (io.WantCaptureMouse || !ImGui::IsMousePosValid()) return;
-        const glm::ivec2 pixel(glm::vec2(io.MousePos.x * io.DisplayFramebufferScale.x, io.MousePos.y * io.DisplayFramebufferScale.y));
+        const glm::ivec2 pixel(glm::vec2(io.MousePos.x, io.MousePos.y) *
+                               glm::vec2(io.DisplayFramebufferScale.x, io.DisplayFramebufferScale.y));
         const glm::ivec4 vp = panelRect(f, 0);
         const int top = f.framebuffer.y - vp.y - vp.w;
         if (pixel.x >= vp.x && pixel.x < vp.x + vp.z && pixel.y >= top && pixel.y < top + vp.w) setProbe(pixel, f);
@@ -452,7 +480,8 @@ private:
     void drawTriangleUi() {
         const Probe pr = probeAt(frame());
         ui::heading("One triangle: the pixel in the ring");
-        ui::note(windowed() ? "The ring follows the cursor." : "Move it with --set probe_u=U --set probe_v=V (0..1) or --probe X,Y.");
+        ui::note(windowed() ? "The ring follows the cursor."
+                            : "Move it with --set probe_u=U --set probe_v=V (0..1) or --probe X,Y.");
         for (int i = 0; i < 3; ++i) ui::formula("C" + std::to_string(i + 1) + " = " + rgb(kTriangleColor[i]));
         if (!pr.screen.ok()) {
             ui::warning(math::describe(pr.screen.status));
@@ -464,11 +493,13 @@ private:
         const glm::vec3 lambda = perspectiveCorrect_ ? pr.corrected.lambda : pr.screen.lambda;
         ui::formula(std::string(math::shadingModeName(ShadingMode(shading_))) + ": C = " + rgb(pr.expected) +
                     (perspectiveCorrect_ ? "   with λ'" : "   with screen λ (noperspective)"));
-        ui::formula("Σ λi·Ci = " + rgb(math::interpolate(lambda, kTriangleColor[0], kTriangleColor[1], kTriangleColor[2])) +
+        const glm::vec3 sum = math::interpolate(lambda, kTriangleColor[0], kTriangleColor[1], kTriangleColor[2]);
+        ui::formula("Σ λi·Ci = " + rgb(sum) +
                     ",  mean = " + rgb(math::flatMean(kTriangleColor[0], kTriangleColor[1], kTriangleColor[2])));
         if (pr.inside) ui::formula("rendered pixel = " + rgb(pr.rendered));
-        ui::note(perspectiveCorrect_ ? "Perspective-correct: λ' are the 3D coordinates of the surface point seen there."
-                                     : "Screen-linear: λ measured on screen; on a tilted triangle the far half gets too much room.");
+        ui::note(perspectiveCorrect_
+                     ? "Perspective-correct: λ' are the 3D coordinates of the surface point seen there."
+                     : "Screen-linear: λ measured on screen; on a tilted triangle the far half gets too much room.");
     }
 
     void drawMeshUi() {
@@ -485,12 +516,16 @@ private:
         }
         const glm::vec3 centre(math::kThird);
         ui::formula("flat: (C1 + C2 + C3) / 3 = " + rgb(math::shadePoint(ShadingMode::FlatMean, t, centre, shade)));
-        ui::formula("Gouraud at the centroid, λ = (1/3, 1/3, 1/3): " + rgb(math::shadePoint(ShadingMode::Gouraud, t, centre, shade)));
+        ui::formula("Gouraud at the centroid, λ = (1/3, 1/3, 1/3): " +
+                    rgb(math::shadePoint(ShadingMode::Gouraud, t, centre, shade)));
         ui::formula("Phong at the centroid: " + rgb(math::shadePoint(ShadingMode::Phong, t, centre, shade)));
         ui::formula("face normal at the centroid: " + rgb(math::shadePoint(ShadingMode::FlatFaceNormal, t, centre, shade)));
         ui::formula("provoking vertex (the 3rd): " + rgb(math::provokingVertex(c[0], c[1], c[2])));
-        if (aimHighlight_) ui::note("The light is aimed so that v • r = 1 at this centroid: Phong lights the peak, Gouraud sees only the vertices.");
-        if (normals_ && int(vertices_.size()) > kMaxArrowVertices) ui::warning("Too many vertices for normal arrows: lower segments.");
+        if (aimHighlight_)
+            ui::note("The light is aimed so that v • r = 1 at this centroid: Phong lights the peak, Gouraud sees "
+                     "only the vertices.");
+        if (normals_ && int(vertices_.size()) > kMaxArrowVertices)
+            ui::warning("Too many vertices for normal arrows: lower segments.");
     }
 
     void drawTimingUi() {
@@ -499,33 +534,32 @@ private:
             ui::note("GPU time per mode (timer queries) is shown in a window; offscreen, --bench prints it.");
             return;
         }
+        ui::note("Median over the last two seconds: timer query | draw between two glFinish.");
         for (int m = 0; m < math::kShadingModeCount; ++m)
-            if (timers_[m].lastMs >= 0.0) ui::formula(std::string(math::shadingModeName(ShadingMode(m))) + ": " + num(float(medianMs(m)), 3) + " ms GPU");
+            if (!timers_[m].finishMs.empty())
+                ui::formula(std::string(math::shadingModeName(ShadingMode(m))) + ": " +
+                            num(float(medianOf(timers_[m].queryMs)), 2) + " ms | " +
+                            num(float(medianOf(timers_[m].finishMs)), 2) + " ms");
+        ui::note("llvmpipe's timer queries do not isolate one draw; the glFinish time does.");
     }
 
-    double medianMs(int mode) const {
-        std::vector<double> s = timers_[mode].samplesMs;
-        if (s.size() > 120) s.erase(s.begin(), s.end() - 120);  // the last two seconds or so
-        if (s.empty()) return 0.0;
-        std::nth_element(s.begin(), s.begin() + long(s.size() / 2), s.end());
-        return s[s.size() / 2];
-    }
     size_t maxSamples() const {
         size_t n = 0;
-        for (const GpuTimer& t : timers_) n = std::max(n, t.samplesMs.size());
+        for (const GpuTimer& t : timers_) n = std::max(n, t.finishMs.size());
         return n;
     }
     // After a long offscreen run (--bench), the destructor prints the per-mode table.
     bool timersPrintable() const { return !windowed() && maxSamples() >= 100; }
 
     int scene_ = 0, layout_ = 1, shading_ = 2, segments_ = 16;
-    bool wireframe_ = false, normals_ = false, lambdaLines_ = false, lightArrow_ = true, aimHighlight_ = false, lit_ = true, perspectiveCorrect_ = true;
+    bool wireframe_ = false, normals_ = false, lambdaLines_ = false, lightArrow_ = true, aimHighlight_ = false;
+    bool lit_ = true, perspectiveCorrect_ = true;
     glm::vec3 lightDir_{-0.5f, -0.6f, -1.0f};
     math::Material material_;
     float tiltDeg_ = 60.0f;
     glm::vec2 probe_{0.5f, 0.58f};
     glm::vec3 rendered_{0.0f};
-    gl::Program* program_ = nullptr;
+    gl::Program* programs_[math::kShadingModeCount] = {};
     gl::Mesh mesh_;
     GLuint cornerBuf_ = 0, cornerTex_ = 0;
     glm::ivec2 builtKey_{-1, -1};

@@ -1,9 +1,6 @@
-#version 330 core
-// Chapter 3.3 — fragment stage: what each mode does with the interpolated values.
-#include "common/lighting.glsl"
-#include "06_shading/surface.glsl"
+// Chapter 3.3 — fragment stage: what each mode does with the interpolated values; included
+// by <mode>.frag after it defines SHADING_MODE.
 
-uniform int shading;
 uniform bool perspectiveCorrect;  // false: every value interpolated screen-linearly
 uniform bool wireframe;
 uniform vec3 wireColor;
@@ -32,25 +29,24 @@ vec3 pick(vec3 perspectiveValue, vec3 linearValue) {
 void main() {
     vec3 position = pick(posWorld, posLinear);
     vec3 color = pick(colorSmooth, colorLinear);
-    vec3 c;
-    if (shading == kFlatMean) {
-        // flat: C = (C1 + C2 + C3) / 3, the same everywhere in the triangle
-        c = litMean;
-    } else if (shading == kGouraud) {
-        // Gouraud: C = λ1·C1 + λ2·C2 + λ3·C3
-        c = pick(litSmooth, litLinear);
-    } else if (shading == kPhong) {
-        // Phong: n = normalize(λ1·n1 + λ2·n2 + λ3·n3), then the lighting here
-        vec3 n = pick(normalWorld, normalLinear);
-        n = length(n) > 1e-6 ? normalize(n) : faceNormal;
-        c = shadeAt(position, n, color);
-    } else if (shading == kFlatProvoking) {
-        // OpenGL `flat`: the provoking vertex's colour
-        c = litVertex;
-    } else {
-        // face normal: the lighting here, with n = normalize((B - A) x (C - A))
-        c = shadeAt(position, faceNormal, color);
-    }
+#if SHADING_MODE == FLAT_MEAN
+    // flat: C = (C1 + C2 + C3) / 3, the same everywhere in the triangle
+    vec3 c = litMean;
+#elif SHADING_MODE == GOURAUD
+    // Gouraud: C = λ1·C1 + λ2·C2 + λ3·C3
+    vec3 c = pick(litSmooth, litLinear);
+#elif SHADING_MODE == PHONG
+    // Phong: n = normalize(λ1·n1 + λ2·n2 + λ3·n3), then the lighting here
+    vec3 n = pick(normalWorld, normalLinear);
+    n = length(n) > 1e-6 ? normalize(n) : faceNormal;
+    vec3 c = shadeAt(position, n, color);
+#elif SHADING_MODE == FLAT_PROVOKING
+    // OpenGL `flat`: the provoking vertex's colour
+    vec3 c = litVertex;
+#else
+    // face normal: the lighting here, with n = normalize((B - A) x (C - A))
+    vec3 c = shadeAt(position, faceNormal, color);
+#endif
 
     // λ iso-lines: evenly spaced on the surface with perspective correction, on the screen without
     if (lambdaLines) {

@@ -1,12 +1,10 @@
-#version 330 core
-// Chapter 3.3 — vertex stage of every shading mode. The modes that light at the vertices
-// (flat, Gouraud, provoking vertex) do it here; Phong and face-normal light in shading.frag.
+// Chapter 3.3 — vertex stage of every shading mode, included by <mode>.vert after it
+// defines SHADING_MODE. The modes that light at the vertices
+// (flat, Gouraud, provoking vertex) do it here; Phong and face-normal light in shading_frag.glsl.
 //
 // The mesh is a triangle soup: soup vertices 3t, 3t+1, 3t+2 are triangle t, so each
 // triangle's last (provoking) vertex can read its two partners from `corners` and carry
 // per-triangle values through `flat` varyings.
-#include "common/lighting.glsl"
-#include "06_shading/surface.glsl"
 
 layout(location = 0) in vec3 aPosition;  // model space
 layout(location = 1) in vec3 aNormal;    // unit, model space
@@ -15,7 +13,6 @@ layout(location = 2) in vec3 aColor;     // intrinsic colour of the vertex
 uniform mat4 model;
 uniform mat3 normalMatrix;  // inverse transpose of model's 3x3
 uniform mat4 viewProj;
-uniform int shading;         // kFlatMean ... kFlatFaceNormal
 uniform samplerBuffer corners;  // soup vertex i: texels 3i, 3i+1, 3i+2 = position, normal, colour
 
 // Interpolated with perspective correction (smooth) and screen-linearly (noperspective);
@@ -60,8 +57,11 @@ void main() {
     colorLinear = aColor;
 
     // Gouraud and provoking vertex: the lighting at this vertex
-    bool atVertex = shading == kGouraud || shading == kFlatProvoking;
-    vec3 litHere = atVertex ? shadeAt(position, normal, aColor) : vec3(0.0);
+#if SHADING_MODE == GOURAUD || SHADING_MODE == FLAT_PROVOKING
+    vec3 litHere = shadeAt(position, normal, aColor);
+#else
+    vec3 litHere = vec3(0.0);
+#endif
     litSmooth = litHere;
     litLinear = litHere;
     litVertex = litHere;
@@ -76,9 +76,10 @@ void main() {
         Corner a = cornerAt(gl_VertexID - 2), b = cornerAt(gl_VertexID - 1), c = cornerAt(gl_VertexID);
         vec3 n = cross(b.position - a.position, c.position - a.position);
         if (length(n) > 0.0) faceNormal = normalize(n);
-        if (shading == kFlatMean)
-            litMean = (shadeAt(a.position, a.normal, a.color) + shadeAt(b.position, b.normal, b.color) +
-                       shadeAt(c.position, c.normal, c.color)) / 3.0;
+#if SHADING_MODE == FLAT_MEAN
+        litMean = (shadeAt(a.position, a.normal, a.color) + shadeAt(b.position, b.normal, b.color) +
+                   shadeAt(c.position, c.normal, c.color)) / 3.0;
+#endif
     }
     gl_Position = viewProj * vec4(position, 1.0);
 }

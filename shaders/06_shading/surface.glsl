@@ -10,12 +10,14 @@ uniform LightingOptions options;
 uniform vec3 eyePos;
 uniform bool lit;  // false: the intrinsic colour itself (the single-triangle view)
 
-// The modes, numbered as ms::math::ShadingMode.
-const int kFlatMean = 0;        // course: mean of the three vertex colours
-const int kGouraud = 1;         // course: lit at the vertices, colours interpolated
-const int kPhong = 2;           // course: normals and colours interpolated, lit per fragment
-const int kFlatProvoking = 3;   // OpenGL `flat`: the provoking (last) vertex's colour
-const int kFlatFaceNormal = 4;  // lit per fragment with the face normal
+// The modes, numbered as ms::math::ShadingMode. Each program is compiled for one mode
+// (SHADING_MODE, set by flat.vert, gouraud.frag, ...): llvmpipe, like many GPUs, runs both
+// sides of a branch on a uniform, so one program for all modes would cost them all the same.
+#define FLAT_MEAN 0         // course: mean of the three vertex colours
+#define GOURAUD 1           // course: lit at the vertices, colours interpolated
+#define PHONG 2             // course: normals and colours interpolated, lit per fragment
+#define FLAT_PROVOKING 3    // OpenGL `flat`: the provoking (last) vertex's colour
+#define FLAT_FACE_NORMAL 4  // lit per fragment with the face normal
 
 // C = lighting(P, n) with the vertex's intrinsic colour as C_a and C_d.
 vec3 shadeAt(vec3 position, vec3 normal, vec3 color) {

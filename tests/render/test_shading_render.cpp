@@ -124,9 +124,10 @@ TEST(ShadingRender, GouraudScreenLinear) {
 // `--probe X,Y` prints the C++ colour and the rendered pixel: they agree.
 TEST(ShadingRender, ProbeReadoutMatchesThePixel) {
     const glm::ivec2 px = pixelOf({0.5f, 0.2f, 0.3f});
-    const test::ProcessResult r = test::runProcess({kDemo, "--offscreen", "--no-ui", "--preset", "triangle", "--set", "lambda_lines=false", "--size", "1280x720",
-                                                    "--probe", std::to_string(px.x) + "," + std::to_string(px.y),
-                                                    "--screenshot", test::outputDir("render/shading") + "/probe.png"});
+    const test::ProcessResult r =
+        test::runProcess({kDemo, "--offscreen", "--no-ui", "--preset", "triangle", "--set", "lambda_lines=false",
+                          "--size", "1280x720", "--probe", std::to_string(px.x) + "," + std::to_string(px.y),
+                          "--screenshot", test::outputDir("render/shading") + "/probe.png"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const std::regex triple(R"(\(([-0-9.]+), ([-0-9.]+), ([-0-9.]+)\))");
     auto read = [&](const std::string& key) {
@@ -151,8 +152,8 @@ TEST(ShadingRender, ProbeReadoutMatchesThePixel) {
 // C_s·I_s = 0.8 alone reaches G = 0.8) beats Gouraud's, which is no brighter than a vertex, by
 // at least 0.3 in G (the material's red diffuse keeps G low away from the highlight).
 TEST(ShadingRender, PhongKeepsTheHighlightGouraudLoses) {
-    const std::vector<std::string> coarse = {"--preset", "coarse-highlight", "--set", "layout=single", "--set", "wireframe=false",
-                                             "--set", "light_arrow=false"};
+    const std::vector<std::string> coarse = {"--preset", "coarse-highlight", "--set", "layout=single",
+                                             "--set",    "wireframe=false",  "--set", "light_arrow=false"};
     auto with = [&](const char* mode) {
         std::vector<std::string> a = coarse;
         a.insert(a.end(), {"--set", std::string("shading=") + mode});

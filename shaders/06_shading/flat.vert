@@ -1,0 +1,6 @@
+#version 330 core
+// Chapter 3.3 — the flat program's vertex stage (see shading_vert.glsl).
+#define SHADING_MODE FLAT_MEAN
+#include "common/lighting.glsl"
+#include "06_shading/surface.glsl"
+#include "06_shading/shading_vert.glsl"
