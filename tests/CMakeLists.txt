@@ -39,6 +39,7 @@ add_executable(render_tests
   render/test_homogeneous_render.cpp
   render/test_transforms_render.cpp
   render/test_projections_render.cpp
+  render/test_rotations_render.cpp
   render/test_lighting_render.cpp
   render/test_shading_render.cpp
 )
