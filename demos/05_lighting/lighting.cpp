@@ -46,7 +46,7 @@ const char* const kTypeNames[3] = {"point", "directional", "spot"};
 std::string v3(const glm::vec3& v) { return "(" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + ")"; }
 
 // A trefoil knot tube, the "richer" shape: normals from the Frenet frame of its centre line.
-geometry::MeshData makeKnot(int segments = 256, int sides = 20, float tube = 0.16f) {
+geometry::MeshData makeKnot(int segments = 128, int sides = 12, float tube = 0.16f) {
     auto centre = [](float t) {
         return 0.42f * glm::vec3((2.0f + std::cos(3.0f * t)) * std::cos(2.0f * t),
                                  (2.0f + std::cos(3.0f * t)) * std::sin(2.0f * t), std::sin(3.0f * t));
@@ -151,7 +151,7 @@ public:
         p.addPreset("spot", "A spot: lit inside the cone, dark outside, hard edge at the cutoff",
                     {{"object", "plane"}, {"light1_type", "spot"}, {"light1_position", "0.3,2,0.6"}, {"light1_direction", "-0.2,-2,-0.4"}, {"light1_exponent", "4"}});
         p.addPreset("four-lights", "Four lights summed: point, directional, spot, point", {{"object", "knot"}, {"light_count", "4"},
-                    {"light2_type", "directional"}, {"light3_type", "spot"}, {"light3_cutoff", "30"}, {"camera_distance", "5.5"}});
+                    {"light2_type", "directional"}, {"light3_type", "spot"}, {"light3_cutoff", "30"}, {"light3_position", "0.5,2,-2"}, {"light3_direction", "-0.5,-2,2"}, {"light4_position", "1.5,-1.5,2"}, {"camera_distance", "6.5"}});
         p.addPreset("phong", "Phong (v • r)^α, α = 16: the course's highlight", {{"object", "torus"}, {"alpha", "16"}, {"camera_pitch", "35"}});
         p.addPreset("blinn-phong", "Blinn-Phong (n • h)^α, α = 16: same α, a wider highlight",
                     {{"object", "torus"}, {"alpha", "16"}, {"camera_pitch", "35"}, {"specular_model", "blinn-phong"}});
@@ -175,8 +175,8 @@ public:
 
     void init() override {
         scene_ = &loadProgram("scene.vert", "scene.frag");
-        meshes_.emplace_back(geometry::makeSphere(96, 48));
-        meshes_.emplace_back(geometry::makeTorus(1.0f, 0.4f, 96, 48));
+        meshes_.emplace_back(geometry::makeSphere(32, 16));
+        meshes_.emplace_back(geometry::makeTorus(1.0f, 0.4f, 48, 20));
         meshes_.emplace_back(geometry::makePlane());
         meshes_.emplace_back(geometry::makeCube());
         meshes_.emplace_back(makeKnot());
@@ -400,7 +400,12 @@ private:
             gizmos().arrow(p, p + 0.8f * t.reflectDir, kColorR);
             gizmos().label(p + 0.9f * t.reflectDir, "r", kColorR);
         }
+        // drawn over the object (its depth cleared in this panel) so that no arrow hides inside it
         const glm::ivec4 vp = panelViewport(f, probe_.panel);
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(vp.x, vp.y, vp.z, vp.w);
+        glClear(GL_DEPTH_BUFFER_BIT);
+        glDisable(GL_SCISSOR_TEST);
         gizmos().flush(f.view, proj(vp), vp, f.framebuffer);
     }
 
