@@ -204,22 +204,27 @@ void App::resetToPreset() {
 
 void App::handleInput() {
     ImGuiIO& io = ImGui::GetIO();
-    if (!io.WantCaptureKeyboard) {
-        if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageDown))) goToPreset(preset_ + 1);
-        if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageUp))) goToPreset(preset_ < 0 ? -1 : preset_ - 1);
-        if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Home))) resetToPreset();
-        if (ImGui::IsKeyPressed(GLFW_KEY_F1)) showPanel_ = !showPanel_;
-        if (ImGui::IsKeyPressed(GLFW_KEY_F12)) {
-            char name[64];
-            const std::time_t now = std::time(nullptr);
-            std::strftime(name, sizeof name, "-%Y%m%d-%H%M%S.png", std::localtime(&now));
-            const std::string path = std::string(info_.id) + name;
-            saveScreenshot(path);
-            status_ = "screenshot: " + fs::absolute(path).string();
-            std::printf("%s: wrote %s\n", info_.id, fs::absolute(path).c_str());
+    for (const int key : context_->takeKeyPresses()) {
+        if (io.WantCaptureKeyboard) continue;  // typing into a widget
+        switch (key) {
+            case GLFW_KEY_PAGE_DOWN: goToPreset(preset_ + 1); break;
+            case GLFW_KEY_PAGE_UP: goToPreset(preset_ < 0 ? -1 : preset_ - 1); break;
+            case GLFW_KEY_HOME: resetToPreset(); break;
+            case GLFW_KEY_F1: showPanel_ = !showPanel_; break;
+            case GLFW_KEY_F12: {
+                char name[64];
+                const std::time_t now = std::time(nullptr);
+                std::strftime(name, sizeof name, "-%Y%m%d-%H%M%S.png", std::localtime(&now));
+                const std::string path = std::string(info_.id) + name;
+                saveScreenshot(path);
+                status_ = "screenshot: " + fs::absolute(path).string();
+                std::printf("%s: wrote %s\n", info_.id, fs::absolute(path).c_str());
+                std::fflush(stdout);
+                break;
+            }
+            case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(static_cast<GLFWwindow*>(context_->nativeWindow()), GLFW_TRUE); break;
+            default: break;
         }
-        if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
-            glfwSetWindowShouldClose(static_cast<GLFWwindow*>(context_->nativeWindow()), GLFW_TRUE);
     }
     // Mouse in the scene area: orbit, pan, zoom, click.
     const glm::vec2 scale(io.DisplayFramebufferScale.x, io.DisplayFramebufferScale.y);
@@ -460,7 +465,12 @@ int App::run() {
         sinceReload += lastFrameMs_;
         if (sinceReload > 500.0) {
             sinceReload = 0.0;
-            shaders_->reloadChanged();
+            const std::string before = shaders_->error();
+            const std::vector<std::string> changed = shaders_->reloadChanged();
+            for (const auto& f : changed) std::printf("%s: reloaded %s\n", info_.id, f.c_str());
+            std::fflush(stdout);
+            if (shaders_->error() != before && !shaders_->error().empty())
+                std::fprintf(stderr, "%s: %s\n", info_.id, shaders_->error().c_str());
         }
         if (frameNo > 0) {
             demo_->update(dt);

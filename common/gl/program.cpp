@@ -146,7 +146,7 @@ GLuint ShaderLibrary::build(const std::string& vert, const std::string& frag, st
 }
 
 fs::file_time_type ShaderLibrary::newestStamp(const std::vector<fs::path>& files) const {
-    fs::file_time_type newest{};
+    auto newest = fs::file_time_type::min();  // not {}: libstdc++'s file clock epoch is in 2174
     for (const auto& f : files) {
         std::error_code ec;
         const auto t = fs::last_write_time(f, ec);
@@ -166,8 +166,8 @@ Program& ShaderLibrary::load(const std::string& vertPath, const std::string& fra
     return *entries_.back().program;
 }
 
-bool ShaderLibrary::reloadChanged() {
-    bool ok = true;
+std::vector<std::string> ShaderLibrary::reloadChanged() {
+    std::vector<std::string> reloaded;
     for (auto& e : entries_) {
         const auto stamp = newestStamp(e.files);
         if (stamp == e.stamp) continue;
@@ -177,12 +177,12 @@ bool ShaderLibrary::reloadChanged() {
             e.program->replace(build(e.vert, e.frag, files));
             e.files = files;
             error_.clear();
+            reloaded.push_back(e.vert + " + " + e.frag);
         } catch (const RuntimeError& err) {
             error_ = err.what();  // keep the last good program running
-            ok = false;
         }
     }
-    return ok;
+    return reloaded;
 }
 
 }  // namespace ms::gl

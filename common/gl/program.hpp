@@ -56,9 +56,9 @@ public:
     // RuntimeError naming the file and line on a missing file or a GLSL error.
     Program& load(const std::string& vertPath, const std::string& fragPath);
 
-    // Recompiles programs whose files (includes too) changed. On failure keeps
-    // the previous program and returns false; error() then says why.
-    bool reloadChanged();
+    // Recompiles programs whose files (includes too) changed and returns the
+    // ones that now run. On failure keeps the previous program; error() says why.
+    std::vector<std::string> reloadChanged();
     const std::string& error() const { return error_; }
 
 private:

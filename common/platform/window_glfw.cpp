@@ -1,6 +1,8 @@
 // The `window` backend: GLFW, OpenGL 3.3 core, resizable, HiDPI-aware.
 #include <cstdlib>
 #include <string>
+#include <utility>
+#include <vector>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -51,6 +53,12 @@ public:
         }
         glfwMakeContextCurrent(window_);
         glfwSwapInterval(1);
+        // Installed before ImGui's, which chains to it.
+        glfwSetWindowUserPointer(window_, this);
+        glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
+            if (action == GLFW_PRESS || action == GLFW_REPEAT)
+                static_cast<WindowContext*>(glfwGetWindowUserPointer(w))->keyPresses_.push_back(key);
+        });
     }
     ~WindowContext() override {
         glfwDestroyWindow(window_);
@@ -74,9 +82,11 @@ public:
     }
     void* nativeWindow() const override { return window_; }
     void setTitle(const std::string& t) override { glfwSetWindowTitle(window_, t.c_str()); }
+    std::vector<int> takeKeyPresses() override { return std::exchange(keyPresses_, {}); }
 
 private:
     GLFWwindow* window_ = nullptr;
+    std::vector<int> keyPresses_;
 };
 
 }  // namespace
