@@ -153,6 +153,7 @@ public:
     }
 
     ~Shading() override {
+        if (!initialised_) return;  // a bad command line: no context was made, no GL to release
         if (cornerTex_) glDeleteTextures(1, &cornerTex_);
         if (cornerBuf_) glDeleteBuffers(1, &cornerBuf_);
         if (timersPrintable()) {
@@ -171,6 +172,8 @@ public:
             programs_[m] = &loadProgram(std::string(files[m]) + ".vert", std::string(files[m]) + ".frag");
         glGenBuffers(1, &cornerBuf_);
         glGenTextures(1, &cornerTex_);
+        windowed_ = windowed();
+        initialised_ = true;
     }
 
     void render(const Frame& f) override {
@@ -549,11 +552,12 @@ private:
         return n;
     }
     // After a long offscreen run (--bench), the destructor prints the per-mode table.
-    bool timersPrintable() const { return !windowed() && maxSamples() >= 100; }
+    bool timersPrintable() const { return !windowed_ && maxSamples() >= 100; }
 
     int scene_ = 0, layout_ = 1, shading_ = 2, segments_ = 16;
     bool wireframe_ = false, normals_ = false, lambdaLines_ = false, lightArrow_ = true, aimHighlight_ = false;
     bool lit_ = true, perspectiveCorrect_ = true;
+    bool initialised_ = false, windowed_ = false;
     glm::vec3 lightDir_{-0.5f, -0.6f, -1.0f};
     math::Material material_;
     float tiltDeg_ = 60.0f;
