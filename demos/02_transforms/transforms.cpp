@@ -15,10 +15,12 @@
  *  opposite faces) under M, with its own axes i', j', k'; world axes and grid; the probe p
  *  and its path through every step to q. "ghost" adds the same F under the reversed product.
  *  Controls: the step list in the panel (+ adds, arrows reorder, × removes), sliders for
- *  the steps in use, "uniform" links h_x = h_y = h_z; PageUp/PageDown step through presets.
+ *  the steps in use (steps of one kind share theirs), "uniform" links h_x = h_y = h_z,
+ *  "highlight" marks the entries of M a slider changes; PageUp/PageDown step through presets.
  *  Presets: translation, rotation-i, rotation-j, rotation-k, homothety, dilation, mirror,
  *           trs-vs-srt, rotate-then-translate
  ********************************************************************************************/
+#include <algorithm>
 #include <array>
 #include <imgui.h>
 #include <string>
@@ -40,7 +42,8 @@ using ui::num;
 
 namespace {
 constexpr int kMaxSteps = 5;
-// Slot values: 0 is an empty slot, then one per step kind (the order of kSlotNames).
+// What a slot of the step list holds (the order of kSlotNames).
+enum Slot { kEmpty, kSlotT, kSlotRi, kSlotRj, kSlotRk, kSlotH, kSlotCount };
 const std::vector<std::string> kSlotNames = {"-", "T", "Ri", "Rj", "Rk", "H"};
 const char* const kAddLabels[] = {"", "+ T", "+ R_i", "+ R_j", "+ R_k", "+ H"};
 constexpr glm::vec3 kColorP{1.0f, 0.85f, 0.2f};     // the probe p and its path
@@ -102,16 +105,16 @@ public:
 
     void declareParams(Params& p) override {
         for (int i = 0; i < kMaxSteps; ++i)
-            p.addEnum("step" + std::to_string(i + 1), &slots_[size_t(i)], kSlotNames, i == 0 ? 1 : i == 1 ? 4 : i == 2 ? 5 : 0)
+            p.addEnum("step" + std::to_string(i + 1), &slots_[size_t(i)], kSlotNames, i == 0 ? kSlotT : i == 1 ? kSlotRk : i == 2 ? kSlotH : kEmpty)
                 .hidden().help("step S" + std::to_string(i + 1) + " of M = S1·S2·…·S5 (- for none)");
-        p.addFloat("t_x", &t_.x, 1.5f, -4.0f, 4.0f).group("T").visibleWhen(&used_[1]);
-        p.addFloat("t_y", &t_.y, 0.0f, -4.0f, 4.0f).group("T").visibleWhen(&used_[1]);
-        p.addFloat("t_z", &t_.z, 0.5f, -4.0f, 4.0f).group("T").visibleWhen(&used_[1]);
-        p.addFloat("alpha", &alphaDeg_, 0.0f, -180.0f, 180.0f).label("α (about i)").unit("°").visibleWhen(&used_[2]);
-        p.addFloat("beta", &betaDeg_, 0.0f, -180.0f, 180.0f).label("β (about j)").unit("°").visibleWhen(&used_[3]);
-        p.addFloat("gamma", &gammaDeg_, 30.0f, -180.0f, 180.0f).label("γ (about k)").unit("°").visibleWhen(&used_[4]);
-        p.addBool("uniform", &uniform_, true).help("link h_x = h_y = h_z (a homothety)").visibleWhen(&used_[5]);
-        p.addFloat("h_x", &h_.x, 1.2f, -3.0f, 3.0f).group("H").visibleWhen(&used_[5]);
+        p.addFloat("t_x", &t_.x, 1.5f, -4.0f, 4.0f).group("T").visibleWhen(&used_[kSlotT]);
+        p.addFloat("t_y", &t_.y, 0.0f, -4.0f, 4.0f).group("T").visibleWhen(&used_[kSlotT]);
+        p.addFloat("t_z", &t_.z, 0.5f, -4.0f, 4.0f).group("T").visibleWhen(&used_[kSlotT]);
+        p.addFloat("alpha", &alphaDeg_, 0.0f, -180.0f, 180.0f).label("α (about i)").unit("°").visibleWhen(&used_[kSlotRi]);
+        p.addFloat("beta", &betaDeg_, 0.0f, -180.0f, 180.0f).label("β (about j)").unit("°").visibleWhen(&used_[kSlotRj]);
+        p.addFloat("gamma", &gammaDeg_, 30.0f, -180.0f, 180.0f).label("γ (about k)").unit("°").visibleWhen(&used_[kSlotRk]);
+        p.addBool("uniform", &uniform_, true).help("link h_x = h_y = h_z (a homothety)").visibleWhen(&used_[kSlotH]);
+        p.addFloat("h_x", &h_.x, 1.2f, -3.0f, 3.0f).group("H").visibleWhen(&used_[kSlotH]);
         p.addFloat("h_y", &h_.y, 1.2f, -3.0f, 3.0f).group("H").visibleWhen(&showHyz_);
         p.addFloat("h_z", &h_.z, 1.2f, -3.0f, 3.0f).group("H").visibleWhen(&showHyz_);
         p.addBool("ghost", &ghost_, false).help("the same F under the steps in reverse order");
@@ -157,7 +160,7 @@ public:
         drawObjectAxes(model_);
         drawProbePath();
         drawRotationArcs();
-        if (used_[5]) gizmos().label(glm::vec3(math::apply(model_, {0, 0, 0, 1})) - glm::vec3(0, 0.35f, 0), "H: " + scaleText(), kColorArc);
+        if (used_[kSlotH]) gizmos().label(glm::vec3(math::apply(model_, {0, 0, 0, 1})) - glm::vec3(0, 0.35f, 0), "H: " + scaleText(), kColorArc);
         if (ghost_) gizmos().label(glm::vec3(math::apply(ghostModel_, {1.4f, 2.3f, 0.2f, 1.0f})),
                                    "ghost: " + math::productLabel(math::reversed(steps_)), kColorGhost);
         gizmos().flush(f.view, f.proj, f.viewport, f.framebuffer);  // opaque gizmos first, then the F
@@ -175,7 +178,7 @@ public:
         const unsigned mask = highlightMask();
         ui::matrix("M", model_, mask);
         if (mask) ui::note("Highlighted: the entries of M that the " + highlightName() + " slider changes.");
-        if (used_[5]) drawScaleKind();
+        if (used_[kSlotH]) drawScaleKind();
         if (ghost_) {
             ui::formula("ghost: M' = " + math::productLabel(math::reversed(steps_)));
             ui::matrix("M'", ghostModel_);
@@ -187,13 +190,14 @@ public:
         ui::heading("Probe: q = M·p, one step at a time");
         const std::vector<glm::vec4> trace = math::applyStepByStep(steps_, glm::vec4(probeP_, 1.0f));
         ui::formula("p = " + tuple(trace.front()));
+        if (steps_.empty()) ui::formula("q = I·p = p");
         for (size_t k = 1; k < trace.size(); ++k) {
             const Step& s = steps_[steps_.size() - k];
             ui::formula((k + 1 == trace.size() ? "q = " : "") + math::stepSymbol(s) + " · " + tuple(trace[k - 1]) + " = " + tuple(trace[k]));
         }
 
-        ui::heading("The seed's matrices (slides 1.2)");
-        for (int kind = 1; kind <= 5; ++kind) {
+        if (!steps_.empty()) ui::heading("The seed's matrices (slides 1.2)");
+        for (int kind = kSlotT; kind < kSlotCount; ++kind) {
             if (!used_[size_t(kind)]) continue;
             const Step& s = stepOfKind(kind);
             const std::string symbol = math::stepSymbol(s);
@@ -214,11 +218,11 @@ private:
         used_.fill(false);
         steps_.clear();
         for (int s : slots_)
-            if (s > 0) {
+            if (s != kEmpty) {
                 used_[size_t(s)] = true;
                 steps_.push_back(stepOfKind(s));
             }
-        showHyz_ = used_[5] && !uniform_;
+        showHyz_ = used_[kSlotH] && !uniform_;
         model_ = math::compose(steps_);
         ghostModel_ = math::compose(math::reversed(steps_));
     }
@@ -228,29 +232,30 @@ private:
         std::array<int, kMaxSteps> packed{};
         size_t n = 0;
         for (int s : slots_)
-            if (s > 0 && s < int(kSlotNames.size())) packed[n++] = s;
+            if (s > kEmpty && s < kSlotCount) packed[n++] = s;
         slots_ = packed;
     }
 
     Step stepOfKind(int kind) const { return stepOfKind(kind, t_, {alphaDeg_, betaDeg_, gammaDeg_}, h_); }
     static Step stepOfKind(int kind, const glm::vec3& t, const glm::vec3& anglesDeg, const glm::vec3& h) {
         switch (kind) {
-            case 1: return math::translationStep(t);
-            case 2: return math::rotationStep(math::Axis::I, anglesDeg.x);
-            case 3: return math::rotationStep(math::Axis::J, anglesDeg.y);
-            case 4: return math::rotationStep(math::Axis::K, anglesDeg.z);
+            case kSlotT: return math::translationStep(t);
+            case kSlotRi: return math::rotationStep(math::Axis::I, anglesDeg.x);
+            case kSlotRj: return math::rotationStep(math::Axis::J, anglesDeg.y);
+            case kSlotRk: return math::rotationStep(math::Axis::K, anglesDeg.z);
             default: return math::scaleStep(h);
         }
     }
 
-    // 0 none, 1 t, 2 alpha, 3 beta, 4 gamma, 5 h: the dragged slider, or the "highlight" choice.
+    // The slot kind whose values are highlighted (kEmpty: none): the "highlight" choice, else the
+    // slider being dragged. The choices t, alpha, beta, gamma, h follow the slot order.
     int highlightedParam() const {
         if (highlightWhich_ > 0) return highlightWhich_;
-        const char* names[6][3] = {{}, {"t_x", "t_y", "t_z"}, {"alpha"}, {"beta"}, {"gamma"}, {"h_x", "h_y", "h_z"}};
-        for (int k = 1; k <= 5; ++k)
+        const char* names[kSlotCount][3] = {{}, {"t_x", "t_y", "t_z"}, {"alpha"}, {"beta"}, {"gamma"}, {"h_x", "h_y", "h_z"}};
+        for (int k = kSlotT; k < kSlotCount; ++k)
             for (const char* n : names[k])
                 if (n && params_->find(n) && params_->find(n)->isActive()) return k;
-        return 0;
+        return kEmpty;
     }
     std::string highlightName() const {
         const char* names[] = {"", "t", "α", "β", "γ", "h"};
@@ -260,14 +265,14 @@ private:
     // The cells of M that move when the highlighted parameter moves: M against M with it nudged.
     unsigned highlightMask() const {
         const int which = highlightedParam();
-        if (which == 0) return 0;
+        if (which == kEmpty) return 0;
         glm::vec3 t = t_, angles{alphaDeg_, betaDeg_, gammaDeg_}, h = h_;
-        if (which == 1) t += glm::vec3(0.37f, 0.41f, 0.43f);
-        if (which >= 2 && which <= 4) angles[which - 2] += 11.0f;
-        if (which == 5) h += uniform_ ? glm::vec3(0.3f) : glm::vec3(0.3f, 0.35f, 0.4f);
+        if (which == kSlotT) t += glm::vec3(0.37f, 0.41f, 0.43f);
+        if (which >= kSlotRi && which <= kSlotRk) angles[which - kSlotRi] += 11.0f;
+        if (which == kSlotH) h += uniform_ ? glm::vec3(0.3f) : glm::vec3(0.3f, 0.35f, 0.4f);
         std::vector<Step> nudged;
         for (int s : slots_)
-            if (s > 0) nudged.push_back(stepOfKind(s, t, angles, h));
+            if (s != kEmpty) nudged.push_back(stepOfKind(s, t, angles, h));
         const math::CellMask cells = math::changedCells(model_, math::compose(nudged), 1e-5f);
         unsigned bits = 0;
         for (int r = 0; r < 4; ++r)
@@ -278,7 +283,7 @@ private:
 
     void drawStepList() {
         int count = 0;
-        while (count < kMaxSteps && slots_[size_t(count)] > 0) ++count;
+        while (count < kMaxSteps && slots_[size_t(count)] != kEmpty) ++count;
         for (int i = 0; i < count; ++i) {
             ImGui::PushID(i);
             ImGui::Text("S%d = %s", i + 1, math::stepSymbol(steps_[size_t(i)]).c_str());
@@ -287,13 +292,15 @@ private:
             ImGui::SameLine();
             if (ImGui::ArrowButton("down", ImGuiDir_Down) && i + 1 < count) std::swap(slots_[size_t(i)], slots_[size_t(i + 1)]);
             ImGui::SameLine();
-            if (ImGui::SmallButton("×")) slots_[size_t(i)] = 0;
+            if (ImGui::SmallButton("×")) slots_[size_t(i)] = kEmpty;
             ImGui::PopID();
         }
         if (count == 0) ui::note("No step: M = I, the identity.");
+        if (int(steps_.size()) > std::count(used_.begin(), used_.end(), true))
+            ui::note("Steps of one kind share one set of sliders.");
         if (count < kMaxSteps)
-            for (int kind = 1; kind <= 5; ++kind) {
-                if (kind > 1) ImGui::SameLine();
+            for (int kind = kSlotT; kind < kSlotCount; ++kind) {
+                if (kind > kSlotT) ImGui::SameLine();
                 if (ImGui::SmallButton(kAddLabels[kind])) slots_[size_t(count)] = kind;
             }
         sync();  // the buttons may have changed the list
@@ -398,7 +405,7 @@ private:
     bool uniform_ = true, ghost_ = false, original_ = true;
     int highlightWhich_ = 0;
     // Derived in sync()
-    std::array<bool, 6> used_{};
+    std::array<bool, kSlotCount> used_{};
     bool showHyz_ = false;
     std::vector<Step> steps_;
     glm::mat4 model_{1.0f}, ghostModel_{1.0f};
