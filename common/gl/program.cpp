@@ -87,6 +87,16 @@ std::string mapLog(const std::string& log, const std::vector<fs::path>& files) {
     return out.str();
 }
 std::string firstLine(const std::string& s) { return s.substr(0, s.find('\n')); }
+
+// The info log of a shader (glGetShaderiv/glGetShaderInfoLog) or a program (the Program pair).
+template <typename GetIv, typename GetLog>
+std::string infoLog(GLuint id, GetIv getIv, GetLog getLog) {
+    GLint len = 0;
+    getIv(id, GL_INFO_LOG_LENGTH, &len);
+    std::string log(size_t(len > 1 ? len : 1), '\0');
+    getLog(id, len, nullptr, log.data());
+    return log.c_str();
+}
 }  // namespace
 
 GLuint ShaderLibrary::compile(GLenum type, const std::string& path, std::vector<fs::path>& files) {
@@ -98,13 +108,10 @@ GLuint ShaderLibrary::compile(GLenum type, const std::string& path, std::vector<
     GLint ok = 0;
     glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
     if (!ok) {
-        GLint len = 0;
-        glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &len);
-        std::string log(size_t(len > 1 ? len : 1), '\0');
-        glGetShaderInfoLog(shader, len, nullptr, log.data());
+        const std::string log = infoLog(shader, glGetShaderiv, glGetShaderInfoLog);
         glDeleteShader(shader);
         // #line numbered the files by their place in `files` (shared by the program's stages).
-        const std::string mapped = mapLog(log.c_str(), files);
+        const std::string mapped = mapLog(log, files);
         throw RuntimeError("GLSL compile error: " + firstLine(mapped) + "\n" + mapped);
     }
     return shader;
@@ -134,13 +141,10 @@ GLuint ShaderLibrary::build(const std::string& vert, const std::string& frag, st
     GLint ok = 0;
     glGetProgramiv(program, GL_LINK_STATUS, &ok);
     if (!ok) {
-        GLint len = 0;
-        glGetProgramiv(program, GL_INFO_LOG_LENGTH, &len);
-        std::string log(size_t(len > 1 ? len : 1), '\0');
-        glGetProgramInfoLog(program, len, nullptr, log.data());
+        const std::string log = infoLog(program, glGetProgramiv, glGetProgramInfoLog);
         glDeleteProgram(program);
         throw RuntimeError("GLSL link error in " + (root_ / vert).string() + " + " + (root_ / frag).string() + ": " +
-                           firstLine(log.c_str()) + "\n" + log.c_str());
+                           firstLine(log) + "\n" + log);
     }
     return program;
 }
