@@ -20,7 +20,11 @@ mathsynth_require_pc(STB stb libstb-dev)
 mathsynth_require_pc(EGL egl libegl-dev)
 
 # OSMesa was removed from Mesa in 25.1: optional, built and tested when found.
-pkg_check_modules(OSMESA QUIET IMPORTED_TARGET GLOBAL osmesa)
+# -DMATHSYNTH_WITH_OSMESA=OFF builds without it even where it is installed.
+option(MATHSYNTH_WITH_OSMESA "Build the osmesa backend when OSMesa is found" ON)
+if(MATHSYNTH_WITH_OSMESA)
+  pkg_check_modules(OSMESA QUIET IMPORTED_TARGET GLOBAL osmesa)
+endif()
 if(OSMESA_FOUND)
   set(MATHSYNTH_HAVE_OSMESA ON)
   message(STATUS "OSMesa ${OSMESA_VERSION}: the osmesa backend is built")
