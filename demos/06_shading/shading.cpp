@@ -228,6 +228,17 @@ private:
         return glm::mat4(1.0f);
     }
 
+    // A triangle under model(): world-space positions and normals, as the shaders light them.
+    math::Triangle toWorld(math::Triangle t) const {
+        const glm::mat4 m = model();
+        const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(m)));
+        for (math::ShadedVertex& v : t) {
+            v.position = glm::vec3(m * glm::vec4(v.position, 1.0f));
+            v.normal = glm::normalize(normalMatrix * v.normal);
+        }
+        return t;
+    }
+
     int panelCount() const { return layout_ == 0 ? 1 : 3; }
 
     // Panel i of the scene viewport (GL origin), side by side.
@@ -448,7 +459,7 @@ private:
         pr.screen = math::barycentric(centre, screen[0], screen[1], screen[2]);
         pr.corrected = math::perspectiveCorrect(pr.screen.lambda, w);
         pr.inside = math::inside(pr.screen);
-        const math::Triangle& t = triangles_.front();
+        const math::Triangle t = toWorld(triangles_.front());
         const glm::vec3 lambda = perspectiveCorrect_ ? pr.corrected.lambda : pr.screen.lambda;
         pr.expected = math::shadePoint(ShadingMode(shading_), t, lambda, courseModel());
         pr.rendered = rendered_;

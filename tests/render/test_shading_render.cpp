@@ -121,14 +121,18 @@ TEST(ShadingRender, GouraudScreenLinear) {
     }
 }
 
-// `--probe X,Y` prints the C++ colour and the rendered pixel: they agree.
-TEST(ShadingRender, ProbeReadoutMatchesThePixel) {
-    const glm::ivec2 px = pixelOf({0.5f, 0.2f, 0.3f});
-    const test::ProcessResult r =
-        test::runProcess({kDemo, "--offscreen", "--no-ui", "--preset", "triangle", "--set", "lambda_lines=false",
-                          "--size", "1280x720", "--probe", std::to_string(px.x) + "," + std::to_string(px.y),
-                          "--screenshot", test::outputDir("render/shading") + "/probe.png"});
-    ASSERT_EQ(r.exitCode, 0) << r.err;
+// `--probe X,Y` prints what the C++ side computes for a pixel and the pixel as rendered.
+struct ProbeReadout {
+    std::string text;
+    glm::vec3 expected{-1.0f}, rendered{-1.0f};
+};
+ProbeReadout probeRun(glm::ivec2 px, const std::vector<std::string>& extra, const std::string& name) {
+    std::vector<std::string> argv = {kDemo, "--offscreen", "--no-ui", "--preset", "triangle", "--set", "lambda_lines=false",
+                                     "--size", "1280x720", "--probe", std::to_string(px.x) + "," + std::to_string(px.y),
+                                     "--screenshot", test::outputDir("render/shading") + "/" + name + ".png"};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    const test::ProcessResult r = test::runProcess(argv);
+    EXPECT_EQ(r.exitCode, 0) << r.err;
     const std::regex triple(R"(\(([-0-9.]+), ([-0-9.]+), ([-0-9.]+)\))");
     auto read = [&](const std::string& key) {
         const size_t at = r.out.find(key);
@@ -137,15 +141,33 @@ TEST(ShadingRender, ProbeReadoutMatchesThePixel) {
         if (!std::regex_search(rest, m, triple)) return glm::vec3(-1.0f);
         return glm::vec3(std::stof(m[1]), std::stof(m[2]), std::stof(m[3]));
     };
-    const glm::vec3 expected = read("expected C ="), rendered = read("rendered =");
-    ASSERT_GE(expected.r, 0.0f) << r.out;
-    ASSERT_GE(rendered.r, 0.0f) << r.out;
+    return {r.out, read("expected C ="), read("rendered =")};
+}
+
+TEST(ShadingRender, ProbeReadoutMatchesThePixel) {
+    const glm::ivec2 px = pixelOf({0.5f, 0.2f, 0.3f});
+    const ProbeReadout p = probeRun(px, {}, "probe");
+    ASSERT_GE(p.expected.r, 0.0f) << p.text;
+    ASSERT_GE(p.rendered.r, 0.0f) << p.text;
     // The readout prints two decimals: agreement within 0.01 + 3/255.
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(rendered[c], expected[c], 0.01f + 3.0f / 255.0f) << r.out;
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(p.rendered[c], p.expected[c], 0.01f + 3.0f / 255.0f) << p.text;
     // And the C++ value is the perspective-correct Σ λi'·Ci of that pixel.
     const glm::vec3 ours = math::interpolate(math::perspectiveCorrect(screenLambda(px).lambda, project().w).lambda,
                                              kColor[0], kColor[1], kColor[2]);
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(expected[c], ours[c], 0.006f) << r.out;
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(p.expected[c], ours[c], 0.006f) << p.text;
+}
+
+// With lighting on, every mode's GLSL (shaders/06_shading + common/lighting.glsl) gives the
+// colour that math::shadePoint computes with the C++ lighting model, at the same pixel.
+TEST(ShadingRender, LitModesMatchTheCppModel) {
+    const glm::ivec2 px = pixelOf({0.2f, 0.5f, 0.3f});
+    for (const char* mode : {"flat", "gouraud", "phong", "provoking", "face_normal"}) {
+        const ProbeReadout p = probeRun(px, {"--set", "lit=true", "--set", std::string("shading=") + mode},
+                                        std::string("lit-") + mode);
+        ASSERT_GE(p.expected.r, 0.0f) << p.text;
+        for (int c = 0; c < 3; ++c)
+            EXPECT_NEAR(p.rendered[c], p.expected[c], 0.01f + 3.0f / 255.0f) << mode << "\n" << p.text;
+    }
 }
 
 // Coarse sphere, highlight mid-triangle: Phong's peak (v • r = 1 there, so the specular term
