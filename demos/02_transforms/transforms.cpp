@@ -124,28 +124,36 @@ public:
             .help("entries of M to highlight: those the dragged slider (or this one) changes");
         params_ = &p;
 
-        const auto steps = [](const char* s1, const char* s2 = "-", const char* s3 = "-") {
-            return std::vector<std::pair<std::string, std::string>>{{"step1", s1}, {"step2", s2}, {"step3", s3}};
+        // A preset names its steps in written order ("T,Rk,H"), then the values it changes.
+        const auto preset = [&p](const char* name, const char* title, const std::string& steps,
+                                 std::vector<std::pair<std::string, std::string>> values) {
+            size_t from = 0;
+            for (int i = 0; i < kMaxSteps; ++i) {
+                const size_t comma = std::min(steps.find(',', from), steps.size());
+                values.push_back({"step" + std::to_string(i + 1), from < steps.size() ? steps.substr(from, comma - from) : "-"});
+                from = comma + 1;
+            }
+            p.addPreset(name, title, std::move(values));
         };
-        const auto with = [](std::vector<std::pair<std::string, std::string>> v, std::vector<std::pair<std::string, std::string>> more) {
-            v.insert(v.end(), more.begin(), more.end());
-            return v;
-        };
-        p.addPreset("translation", "Translation by t: q = p + t", with(steps("T"), {{"t_x", "2"}, {"t_y", "0.5"}, {"t_z", "-1"}, {"highlight", "t"}}));
-        p.addPreset("rotation-i", "Rotation α = 40° about i",
-                    with(steps("Ri"), {{"alpha", "40"}, {"highlight", "alpha"}, {"camera_yaw", "50"}, {"camera_pitch", "12"},
-                                       {"camera_distance", "8"}, {"camera_target", "0.4,0.9,0.6"}}));
-        p.addPreset("rotation-j", "Rotation β = 60° about j", with(steps("Rj"), {{"beta", "60"}, {"highlight", "beta"}, {"camera_pitch", "50"}}));
-        p.addPreset("rotation-k", "Rotation γ = 60° about k", with(steps("Rk"), {{"gamma", "60"}, {"highlight", "gamma"}}));
-        p.addPreset("homothety", "Homothety h = 1.5", with(steps("H"), {{"h_x", "1.5"}, {"highlight", "h"}}));
-        p.addPreset("dilation", "Dilation h = (1.8, 0.6, 1)",
-                    with(steps("H"), {{"uniform", "false"}, {"h_x", "1.8"}, {"h_y", "0.6"}, {"h_z", "1"}, {"highlight", "h"}}));
-        p.addPreset("mirror", "Mirror h_x = −1, det H < 0", with(steps("H"), {{"uniform", "false"}, {"h_x", "-1"}, {"h_y", "1"}, {"h_z", "1"}}));
-        p.addPreset("trs-vs-srt", "T·R·S vs S·R·T (ghost)",
-                    with(steps("T", "Rk", "H"), {{"t_x", "2"}, {"t_z", "0"}, {"gamma", "90"}, {"uniform", "false"},
-                                                  {"h_x", "1.5"}, {"h_y", "0.75"}, {"h_z", "1"}, {"ghost", "true"}, {"original", "false"}, {"camera_target", "-0.5,1.2,0"}, {"camera_distance", "10"}}));
-        p.addPreset("rotate-then-translate", "T·R_k vs R_k·T (ghost)",
-                    with(steps("T", "Rk"), {{"t_x", "2"}, {"t_z", "0"}, {"gamma", "90"}, {"ghost", "true"}, {"original", "false"}, {"camera_target", "-0.5,1.2,0"}, {"camera_distance", "10"}}));
+        const std::pair<std::string, std::string> ghostView[] = {
+            {"ghost", "true"}, {"original", "false"}, {"camera_target", "-0.5,1.2,0"}, {"camera_distance", "10"}};
+        preset("translation", "Translation by t: q = p + t", "T", {{"t_x", "2"}, {"t_y", "0.5"}, {"t_z", "-1"}, {"highlight", "t"}});
+        preset("rotation-i", "Rotation α = 40° about i", "Ri",
+               {{"alpha", "40"}, {"highlight", "alpha"}, {"camera_yaw", "50"}, {"camera_pitch", "12"},
+                {"camera_distance", "8"}, {"camera_target", "0.4,0.9,0.6"}});
+        preset("rotation-j", "Rotation β = 60° about j", "Rj", {{"beta", "60"}, {"highlight", "beta"}, {"camera_pitch", "50"}});
+        preset("rotation-k", "Rotation γ = 60° about k", "Rk", {{"gamma", "60"}, {"highlight", "gamma"}});
+        preset("homothety", "Homothety h = 1.5", "H", {{"h_x", "1.5"}, {"highlight", "h"}});
+        preset("dilation", "Dilation h = (1.8, 0.6, 1)", "H",
+               {{"uniform", "false"}, {"h_x", "1.8"}, {"h_y", "0.6"}, {"h_z", "1"}, {"highlight", "h"}});
+        preset("mirror", "Mirror h_x = −1, det H < 0", "H", {{"uniform", "false"}, {"h_x", "-1"}, {"h_y", "1"}, {"h_z", "1"}});
+        std::vector<std::pair<std::string, std::string>> trs = {{"t_x", "2"}, {"t_z", "0"}, {"gamma", "90"}, {"uniform", "false"},
+                                                                {"h_x", "1.5"}, {"h_y", "0.75"}, {"h_z", "1"}};
+        trs.insert(trs.end(), std::begin(ghostView), std::end(ghostView));
+        preset("trs-vs-srt", "T·R·S vs S·R·T (ghost)", "T,Rk,H", trs);
+        std::vector<std::pair<std::string, std::string>> tr = {{"t_x", "2"}, {"t_z", "0"}, {"gamma", "90"}};
+        tr.insert(tr.end(), std::begin(ghostView), std::end(ghostView));
+        preset("rotate-then-translate", "T·R_k vs R_k·T (ghost)", "T,Rk", tr);
     }
 
     void init() override {
