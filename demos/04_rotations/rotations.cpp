@@ -132,6 +132,19 @@ ms::geometry::MeshData makeAircraft() {
     return mesh;
 }
 
+// A gimbal ring: a torus in the local xz plane, with knobs at +x (its own pivot) and +z (the next
+// ring's pivot) that show how far it has turned: without them a ring turned by 180° looks the
+// same (the second Euler triplet). One mesh, one draw call.
+ms::geometry::MeshData makeRing() {
+    ms::geometry::MeshData mesh = ms::geometry::makeTorus(1.0f, 0.03f, 72, 10);
+    for (const glm::vec3 at : {glm::vec3(1.0f, 0.0f, 0.0f), glm::vec3(0.0f, 0.0f, 1.0f)}) {
+        ms::geometry::MeshData knob = ms::geometry::makeCube(glm::vec3(1.0f));
+        for (auto& v : knob.vertices) v.position = at + v.position * 0.09f;
+        mesh.append(knob);
+    }
+    return mesh;
+}
+
 // A multi-series plot over t in [0, 1] with a marker at `t`, drawn with ImGui.
 void plot(const char* title, const std::vector<std::vector<float>>& series, const std::vector<glm::vec3>& colors,
           float yMin, float yMax, float t) {
@@ -257,7 +270,7 @@ public:
     void init() override {
         body_ = &loadProgram("body.vert", "body.frag");
         aircraft_.upload(makeAircraft());
-        ring_.upload(ms::geometry::makeTorus(1.0f, 0.03f, 72, 10));
+        ring_.upload(makeRing());
     }
 
     void update(float dt) override {
@@ -367,11 +380,6 @@ private:
             ring_.draw();
             glDisable(GL_BLEND);
             glDepthMask(GL_TRUE);
-            // Knobs at the + ends of the ring's pivot and of the next ring's pivot show how it has
-            // turned: without them a ring turned by 180° looks the same (the second Euler triplet).
-            const glm::vec3 knob = alpha < 1.0f ? glm::mix(kAngleColor[size_t(angleIndex)], glm::vec3(1.0f), 0.6f) : kAngleColor[size_t(angleIndex)];
-            g.point(toGl(frame * p * radius), knob, 0.1f);
-            g.point(toGl(frame * q * radius), knob, 0.1f);
             if (!labels) continue;
             const glm::vec3 axis = u[size_t(angleIndex)];
             const bool aligned = lock && angleIndex != 1;
@@ -382,6 +390,19 @@ private:
                     std::string("u") + char('1' + angleIndex) + " " + angleSymbol(c.sequence, angleIndex), color);
         }
         if (labels && lock) g.label(toGl(glm::vec3(0.0f, 0.0f, -2.9f)), "u1 ∥ u3: one degree of freedom lost", kLockColor);
+    }
+
+    // A sphere drawn as three great circles (lines are one draw call; a blended sphere costs
+    // llvmpipe several milliseconds of fill).
+    void sphereCircles(ms::geometry::Gizmos& g, const glm::vec3& centre, float radius, const glm::vec3& color) {
+        for (int plane = 0; plane < 3; ++plane) {
+            const glm::vec3 a = axisVector(Axis(plane)), b = axisVector(Axis((plane + 1) % 3));
+            for (int i = 0; i < 64; ++i) {
+                const float s0 = 6.2831853f * float(i) / 64.0f, s1 = 6.2831853f * float(i + 1) / 64.0f;
+                g.line(toGl(centre + radius * (std::cos(s0) * a + std::sin(s0) * b)),
+                       toGl(centre + radius * (std::cos(s1) * a + std::sin(s1) * b)), color);
+            }
+        }
     }
 
     void drawCourseAxes(float length) {
@@ -404,9 +425,9 @@ private:
             const glm::vec3 u = axisAngle_.axisAngle.axis;
             g.dashedLine(toGl(-u * 2.9f), glm::vec3(0.0f), kAxisColor);
             g.arrow(glm::vec3(0.0f), toGl(u * 2.9f), kAxisColor, 0.02f);
-            g.point(toGl(u * 2.9f), kAxisColor, 0.06f);
+            g.point(toGl(u * 2.9f), kAxisColor, 0.07f);
             g.label(toGl(u * 3.15f), "u, θ = " + num(deg(axisAngle_.axisAngle.angleRad), 1) + "°", kAxisColor);
-            g.sphere(glm::vec3(0.0f), 2.9f, glm::vec4(kAxisColor, 0.035f));
+            sphereCircles(g, glm::vec3(0.0f), 2.9f, kAxisColor * 0.45f);
         }
         if (showAlternative_ && !euler_.gimbalLock) drawGimbal(euler_.alternativeRad, 0.35f, false);
         if (manoeuvre_) {
@@ -457,7 +478,6 @@ private:
         for (int i = 1; i <= 64; ++i) {
             const glm::vec3 p = centre + 1.3f * (interpolated(method, float(i) / 64.0f) * glm::vec3(1, 0, 0));
             g.line(toGl(prev), toGl(p), color);
-            if (i % 4 == 0) g.point(toGl(p), color, 0.02f);
             prev = p;
         }
     }
@@ -477,7 +497,7 @@ private:
             g.point(toGl(centre + 1.3f * (interpolated(m, t_) * glm::vec3(1, 0, 0))), color, 0.07f);
             drawBody(interpolated(m, t_), centre, 0.85f, color, 0.3f, 1.0f);
             g.label(toGl(centre + glm::vec3(-1.0f, 0.0f, 1.15f)), kMethodName[m], color);
-            g.sphere(toGl(centre), 1.3f, glm::vec4(color, 0.07f));
+            sphereCircles(g, centre, 1.3f, color * 0.4f);
         }
     }
 
@@ -495,7 +515,6 @@ private:
             const glm::vec3 p = 1.8f * (pathRotation(float(i) / 96.0f) * glm::vec3(1, 0, 0));
             const glm::vec3 color = float(i) / 96.0f <= t_ ? kMethodColor[kSlerp] : glm::vec3(0.55f);
             g.line(toGl(prev), toGl(p), color);
-            if (i % 4 == 0) g.point(toGl(p), color, 0.025f);
             prev = p;
         }
         drawBody(pathRotation(t_), glm::vec3(0.0f), kBodyScale, glm::vec3(1.0f), 0.0f, 1.0f);
@@ -720,7 +739,7 @@ void Rotations::drawPathUi() {
     widget("play");
     ms::ui::formula("R(t) = R(u, t·" + num(pathTurnDeg_, 0) + "°)·R0: a smooth turn. Each representation read back from R(t):");
     const EulerConvention c = convention();
-    const int n = 120;
+    const int n = 64;
     std::vector<std::vector<float>> euler(3), axisAngle(4), quat(4), quatSmooth(4), matrix(9);
     glm::quat prev(1.0f, 0.0f, 0.0f, 0.0f);
     for (int k = 0; k <= n; ++k) {
