@@ -42,10 +42,10 @@ glm::ivec2 pixelOf(const glm::vec3& p) {
     return glm::ivec2(glm::round(test::projectToPixel(c.projection(aspect) * c.view(), p, {0, 0, kSize.x, kSize.y}, kSize)));
 }
 
-image::Image render(const std::string& name, std::vector<std::string> args) {
+image::Image render(const std::string& name, std::vector<std::string> args, const std::string& backend = "egl") {
     const auto fixed = fixedArgs();
     args.insert(args.end(), fixed.begin(), fixed.end());
-    return test::renderDemo(kDemo, "egl", args, test::outputDir("render/transforms") + "/" + name + ".png", kSize);
+    return test::renderDemo(kDemo, backend, args, test::outputDir("render/transforms") + "/" + name + ".png", kSize);
 }
 
 // The colour geometry::makeCube gives the face with outward normal `n` (the F is built from cubes).
@@ -66,15 +66,20 @@ glm::vec3 transformed(const glm::mat4& m, const glm::vec3& p) { return glm::vec3
 
 }  // namespace
 
-// M = T: the front face of the F's stem is drawn at T·p, with its unchanged shade.
+// M = T: the front face of the F's stem is drawn at T·p, with its unchanged shade, on both backends.
 TEST(TransformsRender, TranslatedFaceLandsAtTp) {
     const glm::mat4 m = math::translation({1.0f, 0.5f, -0.5f});
     const glm::vec3 p{0.2f, 0.6f, 0.4f};  // on the stem's front face (z = 0.4, normal +z)
-    const image::Image img =
-        render("translation", {"--set", "step1=T", "--set", "step2=-", "--set", "step3=-", "--set", "t_x=1", "--set", "t_y=0.5", "--set", "t_z=-0.5"});
     const glm::vec3 want = shaded(faceColor({0, 0, 1}), m, {0, 0, 1});
-    EXPECT_TRUE(test::pixelNear(img, pixelOf(transformed(m, p)), want));
-    EXPECT_FALSE(test::pixelNear(img, pixelOf(p), want, 12)) << "the F should have left its original place";
+    for (const char* backend : {"egl", "osmesa"}) {
+        if (std::string(backend) == "osmesa" && !MATHSYNTH_HAVE_OSMESA) continue;
+        const image::Image img = render(std::string("translation-") + backend,
+                                        {"--set", "step1=T", "--set", "step2=-", "--set", "step3=-", "--set", "t_x=1",
+                                         "--set", "t_y=0.5", "--set", "t_z=-0.5"},
+                                        backend);
+        EXPECT_TRUE(test::pixelNear(img, pixelOf(transformed(m, p)), want)) << backend;
+        EXPECT_FALSE(test::pixelNear(img, pixelOf(p), want, 12)) << backend << ": the F should have left its original place";
+    }
 }
 
 // M = R_k(γ)·H with an anisotropic H: the end face of the top bar lands at M·p and is shaded
