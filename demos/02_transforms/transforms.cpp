@@ -107,16 +107,16 @@ public:
         for (int i = 0; i < kMaxSteps; ++i)
             p.addEnum("step" + std::to_string(i + 1), &slots_[size_t(i)], kSlotNames, i == 0 ? kSlotT : i == 1 ? kSlotRk : i == 2 ? kSlotH : kEmpty)
                 .hidden().help("step S" + std::to_string(i + 1) + " of M = S1·S2·…·S5 (- for none)");
-        p.addFloat("t_x", &t_.x, 1.5f, -4.0f, 4.0f).group("T").visibleWhen(&used_[kSlotT]);
-        p.addFloat("t_y", &t_.y, 0.0f, -4.0f, 4.0f).group("T").visibleWhen(&used_[kSlotT]);
-        p.addFloat("t_z", &t_.z, 0.5f, -4.0f, 4.0f).group("T").visibleWhen(&used_[kSlotT]);
+        p.addFloat("t_x", &t_.x, 1.5f, -4.0f, 4.0f).group("T").help("translation along i, t = (t_x, t_y, t_z)'").visibleWhen(&used_[kSlotT]);
+        p.addFloat("t_y", &t_.y, 0.0f, -4.0f, 4.0f).group("T").help("translation along j, t = (t_x, t_y, t_z)'").visibleWhen(&used_[kSlotT]);
+        p.addFloat("t_z", &t_.z, 0.5f, -4.0f, 4.0f).group("T").help("translation along k, t = (t_x, t_y, t_z)'").visibleWhen(&used_[kSlotT]);
         p.addFloat("alpha", &alphaDeg_, 0.0f, -180.0f, 180.0f).label("α (about i)").unit("°").visibleWhen(&used_[kSlotRi]);
         p.addFloat("beta", &betaDeg_, 0.0f, -180.0f, 180.0f).label("β (about j)").unit("°").visibleWhen(&used_[kSlotRj]);
         p.addFloat("gamma", &gammaDeg_, 30.0f, -180.0f, 180.0f).label("γ (about k)").unit("°").visibleWhen(&used_[kSlotRk]);
         p.addBool("uniform", &uniform_, true).help("link h_x = h_y = h_z (a homothety)").visibleWhen(&used_[kSlotH]);
-        p.addFloat("h_x", &h_.x, 1.2f, -3.0f, 3.0f).group("H").visibleWhen(&used_[kSlotH]);
-        p.addFloat("h_y", &h_.y, 1.2f, -3.0f, 3.0f).group("H").visibleWhen(&showHyz_);
-        p.addFloat("h_z", &h_.z, 1.2f, -3.0f, 3.0f).group("H").visibleWhen(&showHyz_);
+        p.addFloat("h_x", &h_.x, 1.2f, -3.0f, 3.0f).group("H").help("factor along i (slide \"Les homothéties\")").visibleWhen(&used_[kSlotH]);
+        p.addFloat("h_y", &h_.y, 1.2f, -3.0f, 3.0f).group("H").help("factor along j (slide \"Les homothéties\")").visibleWhen(&showHyz_);
+        p.addFloat("h_z", &h_.z, 1.2f, -3.0f, 3.0f).group("H").help("factor along k (slide \"Les homothéties\")").visibleWhen(&showHyz_);
         p.addBool("ghost", &ghost_, false).help("the same F under the steps in reverse order");
         p.addBool("original", &original_, true).help("a faint F where it stands before M (M = I)");
         p.addVec3("p", &probeP_, {1.4f, 2.0f, 0.4f}, -3.0f, 3.0f).help("probe vertex, object coordinates (w = 1)");
