@@ -103,6 +103,7 @@ public:
 
     void init() override {
         scene_ = &loadProgram("scene.vert", "scene.frag");
+        depth_ = &loadProgram("scene.vert", "depth.frag");
         // The ground, and a corridor of boxes on both sides of the rails (seed frame: k ahead).
         ms::geometry::MeshData solids;
         for (int i = 0; i < 7; ++i) {
@@ -277,14 +278,14 @@ private:
     }
 
     void drawScene(const glm::mat4& viewProj, bool depth) {
-        scene_->use();
-        scene_->set("u_viewProj", viewProj);
-        scene_->set("show_depth", depth);
-        scene_->set("u_model", glm::mat4(1.0f));
+        ms::gl::Program& program = depth ? *depth_ : *scene_;
+        program.use();
+        program.set("u_viewProj", viewProj);
+        program.set("u_model", glm::mat4(1.0f));
         glEnable(GL_CULL_FACE);  // closed boxes, wound counter-clockwise: back faces never show (llvmpipe fill)
         corridor_.draw();
         grid_.draw();
-        scene_->set("u_model", railsModel());
+        program.set("u_model", railsModel());
         rails_.draw();
         glDisable(GL_CULL_FACE);
     }
@@ -372,7 +373,8 @@ private:
     mm::Projected probeSeed_, probeImage_, probeGl_, vanishing_;
     float imageAspect_ = 1.0f;
     // GL objects
-    ms::gl::Program* scene_ = nullptr;
+    ms::gl::Program* scene_ = nullptr;  // colours
+    ms::gl::Program* depth_ = nullptr;  // the depth buffer, for show_depth
     ms::gl::Mesh corridor_, rails_, grid_;
 };
 

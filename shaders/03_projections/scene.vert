@@ -1,7 +1,8 @@
 #version 330 core
-// The scene of chapter 1.3, given in the seed's frame (O, i, j, k): the eye at O looks along k.
+// The scene of chapter 1.3, given in the world; the eye's frame (O, i, j, k) is the world
+// turned by the tilt about i, and the eye looks along k.
 // u_viewProj is the whole projection: the orbit camera's proj·view in the outside view, and
-// the image view's M (seed frame -> clip coordinates) in the image view.
+// M·eyeFromWorld (world -> clip coordinates) in the image view.
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec3 inColor;
@@ -10,11 +11,18 @@ uniform mat4 u_model;
 uniform mat4 u_viewProj;
 
 out vec3 color;
-out vec3 normalWorld;
+
+// A fixed light from above and behind the eye, so that the faces of the boxes read.
+const vec3 lightDir = normalize(vec3(0.35, 0.9, -0.45));
 
 void main() {
-    color = inColor;
-    normalWorld = mat3(u_model) * inNormal;  // rotations only: no inverse-transpose needed
+    // Every face is flat, so lighting per vertex equals lighting per pixel (and costs llvmpipe less).
+    vec3 normalWorld = mat3(u_model) * inNormal;  // rotations only: no inverse-transpose needed
+    // ambient
+    float ambient = 0.45;
+    // diffuse
+    float diffuse = 0.55 * max(dot(normalWorld, lightDir), 0.0);
+    color = inColor * (ambient + diffuse);
     vec4 posClip = u_viewProj * u_model * vec4(inPosition, 1.0);
     gl_Position = posClip;  // OpenGL then divides by posClip.w: posNdc = posClip.xyz / posClip.w
 }
