@@ -65,8 +65,8 @@ const char* explain(ProjectionCase c) {
             return "w = 0: the point lies on the eye's plane. Its ray never meets the image "
                    "plane: no division, the image is a point at infinity.";
         case ProjectionCase::ParallelToImage:
-            return "w = 0: these lines are parallel to the image plane, so their images stay "
-                   "parallel; they have no vanishing point.";
+            return "w = 0 for their direction: these lines are parallel to the image plane, or the "
+                   "projection is orthographic. Their images stay parallel: no vanishing point.";
         case ProjectionCase::FocalTooSmall:
             return "f → 0: the image plane passes through the eye, 1/f is undefined and every "
                    "image shrinks onto the eye. Shown as f·M, the same projection up to a factor (A ≡ k·A).";
@@ -254,8 +254,12 @@ glm::mat4 seedToGlEye() {
 }
 
 float blendHalfExtent(float perspHalf, float orthoHalf, float t) {
-    if (!allFinite({perspHalf, orthoHalf, t}) || perspHalf <= 0.0f || orthoHalf <= 0.0f) return 0.0f;
+    if (!allFinite({perspHalf, orthoHalf, t})) return 0.0f;
     const float s = std::fmin(std::fmax(t, 0.0f), 1.0f);
+    // At an end of the blend only that end's window counts, whatever the other one is.
+    if (s == 0.0f) return std::fmax(perspHalf, 0.0f);
+    if (s == 1.0f) return std::fmax(orthoHalf, 0.0f);
+    if (perspHalf <= 0.0f || orthoHalf <= 0.0f) return 0.0f;
     return 1.0f / ((1.0f - s) / perspHalf + s / orthoHalf);
 }
 

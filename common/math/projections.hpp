@@ -33,7 +33,7 @@ enum class ProjectionCase {
     // About a point (or a direction) being projected:
     BehindEye,         // w < 0: divided, but the image is flipped through the eye (not visible)
     OnEyePlane,        // w = 0 for a point: no finite image, it runs off to infinity
-    ParallelToImage,   // w = 0 for a direction: the lines stay parallel, no vanishing point
+    ParallelToImage,   // w = 0 for a direction (parallel to the plane, or orthographic): no vanishing point
     // About the seed's matrices:
     FocalTooSmall,     // |f| < kMinFocal: 1/f is undefined, every image collapses onto the eye
     FocalNegative,     // f < 0: the image plane lies behind the eye
@@ -128,7 +128,8 @@ float focalFromFovy(float fovyRad);               // cot(fovy / 2); 0 outside (0
 glm::mat4 seedToGlEye();
 
 // Half-size of the picture window on the plane z = f while blending: the harmonic blend
-// 1 / ((1 - t)/perspHalf + t/orthoHalf). 0 when either half-size is not positive.
+// 1 / ((1 - t)/perspHalf + t/orthoHalf); at t = 0 or 1 only that end's half-size counts.
+// 0 when a half-size that counts is not positive.
 float blendHalfExtent(float perspHalf, float orthoHalf, float t);
 
 // One camera described both ways: the seed's plane at f, OpenGL's fovy / aspect / near / far

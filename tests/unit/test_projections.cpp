@@ -364,6 +364,9 @@ TEST(Projections, BlendHalfExtentIsHarmonic) {
     EXPECT_FLOAT_EQ(blendHalfExtent(2.0f, 6.0f, 1.0f), 6.0f);
     EXPECT_FLOAT_EQ(blendHalfExtent(2.0f, 6.0f, 0.5f), 3.0f);  // 1 / (0.25 + 1/12)
     EXPECT_EQ(blendHalfExtent(0.0f, 6.0f, 0.5f), 0.0f);
+    EXPECT_FLOAT_EQ(blendHalfExtent(0.0f, 6.0f, 1.0f), 6.0f);  // f = 0 does not matter once orthographic
+    EXPECT_FLOAT_EQ(blendHalfExtent(2.0f, -1.0f, 0.0f), 2.0f);
+    EXPECT_EQ(blendHalfExtent(-2.0f, 6.0f, 0.0f), 0.0f);
     EXPECT_EQ(blendHalfExtent(2.0f, kNan, 0.5f), 0.0f);
 }
 
