@@ -76,7 +76,7 @@ public:
         p.addFloat("near", &near_, 0.1f, 0.01f, 50.0f).help("near clipping plane (distance)").group("OpenGL");
         p.addFloat("far", &far_, 40.0f, 0.1f, 200.0f).help("far clipping plane (distance)").group("OpenGL");
         p.addFloat("ortho_width", &orthoWidth_, 5.0f, 0.1f, 20.0f).help("width of glOrtho's window").group("OpenGL");
-        p.addVec3("probe", &probe_, {0.6f, 0.4f, 4.0f}, -10.0f, 40.0f).label("probe p").group("Scene");
+        p.addVec3("probe", &probe_, {0.6f, 0.4f, 4.0f}, -10.0f, 40.0f).label("probe p").help("a point in the eye's frame (O, i, j, k)").group("Scene");
         p.addFloat("tilt", &tiltDeg_, 15.0f, -45.0f, 45.0f).unit("°").help("the eye looks down by α: its frame is the world turned by α about i").group("Scene");
         p.addFloat("rails_yaw", &railsYawDeg_, 0.0f, -60.0f, 60.0f).unit("°").help("turn the rails about j (angle β)").group("Scene");
         p.addBool("show_depth", &showDepth_, false).help("image view shows the depth buffer (z_ndc + 1) / 2").group("Scene");
@@ -208,14 +208,14 @@ public:
         if (probeSeed_.status != mm::ProjectionCase::Ok) ms::ui::warning(mm::explain(probeSeed_.status));
 
         ms::ui::heading("What OpenGL uses: posClip = P·V·p, posNdc = posClip / w");
-        const float h = f_ * std::tan(0.5f * glm::radians(fovyDeg_));
-        ms::ui::formula("cot(fovy/2) = " + num(mm::focalFromFovy(glm::radians(fovyDeg_))) + " = f / h, film half-height h = f·tan(fovy/2) = " + num(h));
+        const float h = f_ * std::tan(0.5f * fovyRad());
+        ms::ui::formula("cot(fovy/2) = " + num(mm::focalFromFovy(fovyRad())) + " = f / h, film half-height h = f·tan(fovy/2) = " + num(h));
         const mm::FlaggedMatrix& gl = t == 1.0f ? glOrtho_ : glPerspective_;
         if (!gl.ok()) {
             ms::ui::warning(mm::explain(gl.status));
         } else {
             ms::ui::matrix(t == 1.0f ? "glOrtho" : "gluPerspective", gl.matrix, 0, 2);
-            const float top = near_ * std::tan(0.5f * glm::radians(fovyDeg_));
+            const float top = near_ * std::tan(0.5f * fovyRad());
             if (t < 1.0f)
                 ms::ui::note("= glFrustum(−r, r, −t, t, near, far) with t = near·tan(fovy/2) = " + num(top, 3) +
                              ", r = t·aspect = " + num(top * imageAspect_, 3));
@@ -243,17 +243,21 @@ public:
 
 private:
     float blendT() const { return orthographic_ ? 1.0f : blend_; }
+    // The one place where the parameters' degrees become radians.
+    float fovyRad() const { return glm::radians(fovyDeg_); }
+    float tiltRad() const { return glm::radians(tiltDeg_); }
+    float railsYawRad() const { return glm::radians(railsYawDeg_); }
     // The eye's frame (O, i, j, k), in which the seed writes M, is the world turned by α about i.
-    glm::mat4 worldFromEye() const { return mm::rotationI(glm::radians(tiltDeg_)); }
+    glm::mat4 worldFromEye() const { return mm::rotationI(tiltRad()); }
     glm::mat4 eyeFromWorld() const { return glm::transpose(worldFromEye()); }  // a rotation: inverse = transpose
     glm::vec3 toWorld(const glm::vec3& pEye) const { return glm::vec3(worldFromEye() * glm::vec4(pEye, 1.0f)); }
     glm::vec3 toEye(const glm::vec3& pWorld) const { return glm::vec3(eyeFromWorld() * glm::vec4(pWorld, 1.0f)); }
     // The rails' direction d: k turned by β about j (world), then written in the eye's frame.
-    glm::vec3 railsDirWorld() const { return glm::vec3(mm::rotationJ(glm::radians(railsYawDeg_)) * glm::vec4(0, 0, 1, 0)); }
+    glm::vec3 railsDirWorld() const { return glm::vec3(mm::rotationJ(railsYawRad()) * glm::vec4(0, 0, 1, 0)); }
     glm::vec3 railsDir() const { return glm::vec3(eyeFromWorld() * glm::vec4(railsDirWorld(), 0.0f)); }
     glm::mat4 railsModel() const {
         const glm::vec3 start(0.0f, kGroundY, 0.5f);
-        return glm::translate(glm::mat4(1.0f), start) * mm::rotationJ(glm::radians(railsYawDeg_)) *
+        return glm::translate(glm::mat4(1.0f), start) * mm::rotationJ(railsYawRad()) *
                glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -0.5f));
     }
 
@@ -266,10 +270,10 @@ private:
         seedM_ = mm::blendProjection(seedFocal_.matrix, mm::seedOrthographic(f_).matrix, t);
         probeSeed_ = mm::projectPoint(seedM_, probe_);
         vanishing_ = mm::vanishingPoint(seedM_, railsDir());
-        image_ = mm::imageViewMatrix({f_, glm::radians(fovyDeg_), imageAspect, near_, far_, orthoWidth_, t});
+        image_ = mm::imageViewMatrix({f_, fovyRad(), imageAspect, near_, far_, orthoWidth_, t});
         probeImage_ = mm::projectPoint(image_.matrix, probe_);
         // What OpenGL itself computes for p (without the 1/f the image view uses for the blend).
-        glPerspective_ = mm::perspectiveGl(glm::radians(fovyDeg_), imageAspect, near_, far_);
+        glPerspective_ = mm::perspectiveGl(fovyRad(), imageAspect, near_, far_);
         const float halfW = 0.5f * orthoWidth_, halfH = halfW / imageAspect;
         glOrtho_ = mm::orthoGl(-halfW, halfW, -halfH, halfH, near_, far_);
         const mm::FlaggedMatrix& gl = t == 1.0f ? glOrtho_ : glPerspective_;
@@ -310,7 +314,7 @@ private:
             g.label(toWorld({0.0f, -0.3f, -eyeBack}), "eye", glm::vec3(1.0f));
         }
         // The image plane z = f, its picture window the size the image view shows.
-        const float perspHalfH = std::fabs(f_) * std::tan(0.5f * glm::radians(fovyDeg_));
+        const float perspHalfH = std::fabs(f_) * std::tan(0.5f * fovyRad());
         const float halfH = mm::blendHalfExtent(perspHalfH, 0.5f * orthoWidth_ / imageAspect_, t);
         const float halfW = mm::blendHalfExtent(perspHalfH * imageAspect_, 0.5f * orthoWidth_, t);
         if (halfH > 0.0f) {
