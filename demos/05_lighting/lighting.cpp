@@ -203,7 +203,11 @@ public:
         probeAt_ = (glm::vec2(pixel) + 0.5f) / glm::vec2(f.framebuffer);
     }
 
-    std::string probe(glm::ivec2 pixel, const Frame& f) override { return readout(measure(pixel, f)); }
+    // `--probe X,Y`: the pixel probed during the frame when it is the same one (its colour was
+    // read before the arrows covered it), else measured now.
+    std::string probe(glm::ivec2 pixel, const Frame& f) override {
+        return readout(probeOn_ && probe_.pixel == pixel ? probe_ : measure(pixel, f));
+    }
 
     void drawUi() override {
         ui::heading("The model (\"Calcul d'illumination\")");

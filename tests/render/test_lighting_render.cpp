@@ -222,3 +222,38 @@ TEST(LightingRender, ProbeReadoutMatchesThePixel) {
         EXPECT_TRUE(test::pixelNear(img, px, expected, 3, 0)) << r.out;
     }
 }
+
+// The four-panel view: each panel shows its term alone (ambient | diffuse | specular) and the
+// final colour; the probe in each panel reports that panel's C++ value, equal to the pixel.
+TEST(LightingRender, FourPanelsEachShowTheirTerm) {
+    LitScene s = only(true, true, true, false);
+    s.light.type = mm::LightType::Point;
+    s.light.position = {1.5f, 2.0f, 1.0f};
+    s.camera.pitchDeg = 60.0f;
+    const char* panels[] = {"panel ambient C_af", "panel diffuse C_df", "panel specular C_sf", "panel final C_f"};
+    // the middle of each quarter of the 1280x720 frame (--no-ui: the scene is the whole frame)
+    const glm::ivec2 centres[] = {{320, 180}, {960, 180}, {320, 540}, {960, 540}};
+    glm::vec3 seen[4];
+    for (int k = 0; k < 4; ++k) {
+        const std::string png = test::outputDir("render/lighting") + "/four-panels.png";
+        std::vector<std::string> argv = {kDemo, "--backend", "egl", "--size", "1280x720", "--time", "0", "--screenshot", png,
+                                         "--probe", std::to_string(centres[k].x) + "," + std::to_string(centres[k].y)};
+        const auto a = s.args();
+        argv.insert(argv.end(), a.begin(), a.end());
+        argv.insert(argv.end(), {"--set", "view=four-panels"});
+        const test::ProcessResult r = test::runProcess(argv);
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        EXPECT_NE(r.out.find(panels[k]), std::string::npos) << r.out;
+        const auto at = r.out.find("rendered pixel = ");
+        ASSERT_NE(at, std::string::npos) << r.out;
+        glm::vec3 cpp(-1.0f);
+        ASSERT_EQ(std::sscanf(r.out.c_str() + at, "rendered pixel = (%f, %f, %f)   (C++ above: (%f, %f, %f))", &seen[k].x,
+                              &seen[k].y, &seen[k].z, &cpp.x, &cpp.y, &cpp.z), 6) << r.out;
+        const image::Image img = image::readPng(png);
+        EXPECT_TRUE(test::pixelNear(img, centres[k], cpp, 3, 0)) << r.out;
+    }
+    // ambient alone is C_a · I_a exactly; the final colour is brighter than every single term
+    const glm::vec3 ambient = s.material.ambient * s.light.ambient;
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(seen[0][c], ambient[c], 0.006f);
+    for (int k = 0; k < 3; ++k) EXPECT_GE(seen[3].x + 0.01f, seen[k].x);
+}
