@@ -352,7 +352,9 @@ private:
                 }
                 g.point(image, color, 0.04f);
             } else if (q.status == mm::ProjectionCase::OnEyePlane && eyeFinite) {
-                g.dashedLine(from, eye, color);  // parallel to the plane: its image runs off to infinity
+                g.dashedLine(from, eye, color);  // parallel to the plane: its image runs off to infinity,
+                const glm::vec3 centre(0.0f, 0.0f, f_);  // along (x, y) on the plane: an arrow shows which way
+                g.arrow(toWorld(centre), toWorld(centre + 1.2f * q.runOffDir), color);
             }
         }
         g.point(toWorld(probe_), kProbeColor, 0.08f);
