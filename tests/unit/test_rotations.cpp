@@ -501,8 +501,11 @@ TEST(Rotations, SlerpIsUnitLengthWithEqualAngleSteps) {
             EXPECT_LT(quatDiffUpToSign(path.back(), q1), 1e-5f);
             // Equal 4D angles per step: acos(Qi·Qi+1) is Ω/steps every time.
             const float omega = std::acos(std::clamp(shortest ? std::fabs(quatDot(q0, q1)) : quatDot(q0, q1), -1.0f, 1.0f));
-            for (int i = 0; i < steps; ++i)
+            for (int i = 0; i < steps; ++i) {
                 EXPECT_NEAR(std::acos(std::clamp(quatDot(path[i], path[i + 1]), -1.0f, 1.0f)), omega / steps, 2e-3f);
+                // and the body turns by the same angle each step: 2Ω/steps (while that is under 180°).
+                if (2.0f * omega / steps < 3.0f) EXPECT_NEAR(angleBetweenRad(path[i], path[i + 1]), 2.0f * omega / steps, 4e-3f);
+            }
             // Against GLM: slerp takes the shortest path, mix does not.
             for (float t : {0.25f, 0.5f, 0.8f}) {
                 const glm::quat g = shortest ? glm::slerp(q0, q1, t) : glm::mix(q0, q1, t);
