@@ -143,7 +143,7 @@ public:
                     {{"layout", "opengl_flats"}, {"segments", "10"}, {"wireframe", "true"}});
         p.addPreset("torus-normals", "What Gouraud and Phong interpolate: the vertex normals",
                     {{"scene", "torus"}, {"layout", "single"}, {"shading", "gouraud"}, {"segments", "20"},
-                     {"normals", "true"}, {"wireframe", "true"}, {"camera_pitch", "35"}, {"camera_distance", "4.4"}});
+                     {"normals", "true"}, {"wireframe", "true"}, {"camera_pitch", "35"}});
         p.addPreset("triangle", "One triangle: λ of a pixel, colours interpolated with perspective correction",
                     triangle({{"shading", "gouraud"}}));
         p.addPreset("triangle-linear", "noperspective: screen-linear λ on a tilted triangle — the colours slide",
@@ -192,13 +192,20 @@ public:
     std::string probe(glm::ivec2 pixel, const Frame& f) override {
         if (scene_ != 2)
             throw UsageError("--probe reads the triangle view (allowed with --set scene=triangle or --preset triangle)");
+        const glm::ivec4 vp = panelRect(f, 0);
+        const int top = f.framebuffer.y - vp.y - vp.w;
+        if (pixel.x < vp.x || pixel.x >= vp.x + vp.z || pixel.y < top || pixel.y >= top + vp.w)
+            throw UsageError("--probe " + std::to_string(pixel.x) + "," + std::to_string(pixel.y) +
+                             " is outside the scene view (allowed x in [" + std::to_string(vp.x) + ", " +
+                             std::to_string(vp.x + vp.z - 1) + "], y in [" + std::to_string(top) + ", " +
+                             std::to_string(top + vp.w - 1) + "])");
         setProbe(pixel, f);
         Probe pr = probeAt(f);
         pr.rendered = readPixel(pr.pixel, f);
-        return "pixel (" + std::to_string(pixel.x) + ", " + std::to_string(pixel.y) + ")" +
-               (pr.inside ? "" : " outside the triangle") + "\n  screen λ = " + rgb(pr.screen.lambda) +
-               "\n  perspective-correct λ' = " + rgb(pr.corrected.lambda) + "\n  expected C = " + rgb(pr.expected) +
-               "\n  rendered = " + rgb(pr.rendered);
+        const std::string expected = pr.inside ? rgb(pr.expected) : "none (outside the triangle: a λ < 0, no fragment)";
+        return "pixel (" + std::to_string(pr.pixel.x) + ", " + std::to_string(pr.pixel.y) + ")" +
+               "\n  screen λ = " + rgb(pr.screen.lambda) + "\n  perspective-correct λ' = " + rgb(pr.corrected.lambda) +
+               "\n  expected C = " + expected + "\n  rendered = " + rgb(pr.rendered);
     }
 
     void drawUi() override {
@@ -267,7 +274,8 @@ private:
         builtKey_ = key;
         geometry::MeshData indexed;
         if (scene_ == 0) indexed = geometry::makeSphere(segments_, std::max(3, segments_ / 2));
-        else if (scene_ == 1) indexed = geometry::makeTorus(1.0f, 0.4f, segments_, std::max(3, segments_ / 2));
+        else if (scene_ == 1)  // radius 0.98: the sphere's camera fits it too
+            indexed = geometry::makeTorus(0.7f, 0.28f, segments_, std::max(3, segments_ / 2));
         else
             for (int i = 0; i < 3; ++i) {
                 indexed.vertices.push_back({kTrianglePos[i], {0, 0, 1}, kTriangleColor[i], {}});
@@ -423,7 +431,7 @@ private:
                 gizmos().line(v.position, v.position + 0.18f * v.normal, {0.3f, 0.9f, 1.0f});
         if (aimHighlight_ && lightArrow_ && scene_ != 2) {
             const glm::vec3 d = -light().direction;
-            gizmos().arrow(2.0f * d, 1.25f * d, kLightColor, 0.02f);
+            gizmos().arrow(1.8f * d, 1.2f * d, kLightColor, 0.015f);
         }
         gizmos().flush(f.view, proj, vp, f.framebuffer);
         const int top = f.framebuffer.y - vp.y - vp.w;  // top-left origin
@@ -505,8 +513,11 @@ private:
         if (pr.corrected.ok()) ui::formula("λi' = (λi / wi) / Σ (λj / wj) = " + rgb(pr.corrected.lambda));
         else ui::warning(math::describe(pr.corrected.status));
         const glm::vec3 lambda = perspectiveCorrect_ ? pr.corrected.lambda : pr.screen.lambda;
-        ui::formula(std::string(math::shadingModeName(ShadingMode(shading_))) + ": C = " + rgb(pr.expected) +
-                    (perspectiveCorrect_ ? "   with λ'" : "   with screen λ (noperspective)"));
+        if (pr.inside)
+            ui::formula(std::string(math::shadingModeName(ShadingMode(shading_))) + ": C = " + rgb(pr.expected) +
+                        (perspectiveCorrect_ ? "   with λ'" : "   with screen λ (noperspective)"));
+        else
+            ui::warning("Outside the triangle: a λ < 0, so no fragment is drawn here.");
         const glm::vec3 sum = math::interpolate(lambda, kTriangleColor[0], kTriangleColor[1], kTriangleColor[2]);
         ui::formula("Σ λi·Ci = " + rgb(sum) +
                     ",  mean = " + rgb(math::flatMean(kTriangleColor[0], kTriangleColor[1], kTriangleColor[2])));
