@@ -21,7 +21,6 @@
 #include <cmath>
 #include <cstdio>
 #include <span>
-#include <stdexcept>
 #include <glm/gtc/matrix_transform.hpp>
 #include <vector>
 
@@ -31,6 +30,7 @@
 #include "gl/lighting_uniforms.hpp"
 #include "gl/mesh.hpp"
 #include "gl/program.hpp"
+#include "gl/surface_probe.hpp"
 #include "math/lighting.hpp"
 #include "ui/widgets.hpp"
 
@@ -170,8 +170,6 @@ public:
                     {{"light_count", "2"}, {"light2_I_d", "1,1,1"}, {"light2_position", "0.5,2,3"}, {"show_saturation", "true"}});
         p.addPreset("probe", "The pixel probe: n, d, v, r and every term at one point", {{"probe", "true"}, {"probe_x", "0.68"}, {"probe_y", "0.38"}});
     }
-
-    ~Lighting() override { releaseProbeTarget(); }
 
     void init() override {
         scene_ = &loadProgram("scene.vert", "scene.frag");
@@ -316,8 +314,8 @@ private:
         }
     }
 
-    // Reads the colour at `pixel`, then renders the surface's world position and normal into a
-    // float target and reads them back, and evaluates the C++ model there.
+    // Reads the colour at `pixel`, then the surface's world position and normal there (rendered
+    // into float targets), and evaluates the C++ model at that point.
     Probe measure(glm::ivec2 pixel, const Frame& f) {
         Probe pr;
         pr.pixel = pixel;
@@ -332,63 +330,18 @@ private:
         glReadPixels(glPx.x, glPx.y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
         pr.rendered = glm::vec3(rgba[0], rgba[1], rgba[2]) / 255.0f;
 
-        GLint previous = 0;
-        glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
-        ensureProbeTarget(f.framebuffer);
-        glBindFramebuffer(GL_FRAMEBUFFER, probeFbo_);
-        glEnable(GL_SCISSOR_TEST);
-        glScissor(glPx.x, glPx.y, 1, 1);
-        const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-        for (int a = 0; a < 3; ++a) glClearBufferfv(GL_COLOR, a, zero);
-        glClear(GL_DEPTH_BUFFER_BIT);
         pr.options = panelOptions(pr.panel);
+        surfaceProbe_.begin(f.framebuffer, glPx);  // the same program, into float targets
         drawObject(panelViewport(f, pr.panel), pr.options, f);
-        float pos[4], nrm[4];
-        glReadBuffer(GL_COLOR_ATTACHMENT1);
-        glReadPixels(glPx.x, glPx.y, 1, 1, GL_RGBA, GL_FLOAT, pos);
-        glReadBuffer(GL_COLOR_ATTACHMENT2);
-        glReadPixels(glPx.x, glPx.y, 1, 1, GL_RGBA, GL_FLOAT, nrm);
-        glDisable(GL_SCISSOR_TEST);
-        glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
+        const gl::SurfaceSample sample = surfaceProbe_.end();
         glViewport(f.viewport.x, f.viewport.y, f.viewport.z, f.viewport.w);
-        pr.hit = pos[3] > 0.5f;
+        pr.hit = sample.hit;
         if (!pr.hit) return pr;
-        pr.point.position = glm::vec3(pos[0], pos[1], pos[2]);
-        pr.point.normal = glm::vec3(nrm[0], nrm[1], nrm[2]);
+        pr.point.position = sample.position;
+        pr.point.normal = sample.normal;
         pr.point.viewDir = math::viewDirTowards(camera.eye(), pr.point.position);
         pr.result = math::shade(material_, std::span(lights_).first(size_t(lightCount_)), pr.point, pr.options);
         return pr;
-    }
-
-    void ensureProbeTarget(glm::ivec2 size) {
-        if (probeFbo_ && probeSize_ == size) return;
-        releaseProbeTarget();
-        probeSize_ = size;
-        glGenFramebuffers(1, &probeFbo_);
-        glBindFramebuffer(GL_FRAMEBUFFER, probeFbo_);
-        glGenTextures(3, probeTex_);
-        const GLenum formats[3] = {GL_RGBA8, GL_RGBA32F, GL_RGBA32F};
-        for (int a = 0; a < 3; ++a) {
-            glBindTexture(GL_TEXTURE_2D, probeTex_[a]);
-            glTexImage2D(GL_TEXTURE_2D, 0, GLint(formats[a]), size.x, size.y, 0, GL_RGBA, a == 0 ? GL_UNSIGNED_BYTE : GL_FLOAT, nullptr);
-            glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + GLenum(a), GL_TEXTURE_2D, probeTex_[a], 0);
-        }
-        glGenRenderbuffers(1, &probeDepth_);
-        glBindRenderbuffer(GL_RENDERBUFFER, probeDepth_);
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, size.x, size.y);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, probeDepth_);
-        const GLenum buffers[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
-        glDrawBuffers(3, buffers);
-        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-            throw std::runtime_error("lighting: the probe's float framebuffer is incomplete on this GL");
-    }
-
-    void releaseProbeTarget() {
-        if (!probeFbo_) return;
-        glDeleteFramebuffers(1, &probeFbo_);
-        glDeleteTextures(3, probeTex_);
-        glDeleteRenderbuffers(1, &probeDepth_);
-        probeFbo_ = 0;
     }
 
     void drawProbeArrows(const Frame& f) {
@@ -464,8 +417,7 @@ private:
     Probe probe_;
     gl::Program* scene_ = nullptr;
     std::vector<gl::Mesh> meshes_;
-    GLuint probeFbo_ = 0, probeTex_[3] = {0, 0, 0}, probeDepth_ = 0;
-    glm::ivec2 probeSize_{0};
+    gl::SurfaceProbe surfaceProbe_;
 };
 
 MATHSYNTH_DEMO(Lighting, "lighting", "The illumination model", "3.1–3.2", "05_lighting",
