@@ -370,7 +370,7 @@ private:
     std::string readout(const Probe& pr) const {
         char head[96];
         std::snprintf(head, sizeof head, "pixel (%d, %d)", pr.pixel.x, pr.pixel.y);
-        if (!pr.hit) return std::string(head) + ": no object here";
+        if (!pr.hit) return std::string(head) + (pr.panel < 0 ? ": outside the scene view" : ": no object here");
         const math::LightingResult& r = pr.result;
         std::string s = std::string(head) + (view_ == 1 ? std::string(", panel ") + kPanelNames[pr.panel] : "") + "\n";
         s += "P = " + v3(pr.point.position) + "   n = " + v3(glm::normalize(pr.point.normal)) + "   v = " + v3(pr.point.viewDir) + "\n";
