@@ -113,13 +113,13 @@ public:
         p.addBool("wireframe", &wireframe_, false);
         p.addBool("normals", &normals_, false).help("vertex-normal arrows (meshes up to 6000 vertices)");
         p.addBool("aim_highlight", &aimHighlight_, false)
-            .help("place the light so the highlight falls at the centroid of the triangle facing the camera");
+            .help("place the light so the highlight falls at the centroid of the largest triangle on screen");
         p.addBool("light_arrow", &lightArrow_, true).help("draw the aimed light's direction d as an arrow");
         p.addVec3("light_dir", &lightDir_, {-0.5f, -0.6f, -1.0f}, -1.0f, 1.0f).group("Light")
             .help("direction the light travels (directional light)");
-        p.addColor("diffuse", &material_.diffuse, {0.8f, 0.3f, 0.2f}).group("Material").label("C_d");
-        p.addColor("specular", &material_.specular, glm::vec3(0.8f)).group("Material").label("C_s");
-        p.addFloat("shininess", &material_.shininess, 32.0f, 1.0f, 256.0f).group("Material").label("α");
+        p.addColor("C_d", &material_.diffuse, {0.8f, 0.3f, 0.2f}).group("Material").help("diffuse colour (C_a = 0.2·C_d)");
+        p.addColor("C_s", &material_.specular, glm::vec3(0.8f)).group("Material").help("specular colour");
+        p.addFloat("alpha", &material_.shininess, 32.0f, 1.0f, 256.0f).group("Material").help("α, the shininess");
         p.addBool("lit", &lit_, true).help("off: the vertex colours themselves, without lighting");
         p.addBool("perspective_correct", &perspectiveCorrect_, true)
             .help("off: interpolate screen-linearly (noperspective), ignoring the w's");
@@ -137,7 +137,7 @@ public:
         };
         p.addPreset("three-modes", "flat | Gouraud | Phong: one sphere, one light, one camera", {});
         p.addPreset("coarse-highlight", "6 segments, highlight mid-triangle: Gouraud loses it, Phong keeps it",
-                    {{"segments", "6"}, {"aim_highlight", "true"}, {"wireframe", "true"}, {"shininess", "48"}});
+                    {{"segments", "6"}, {"aim_highlight", "true"}, {"wireframe", "true"}, {"alpha", "48"}});
         p.addPreset("fine-mesh", "64 segments: Gouraud ≈ Phong, flat still faceted", {{"segments", "64"}});
         p.addPreset("opengl-flats", "OpenGL's flats: the course's mean | provoking vertex | face normal",
                     {{"layout", "opengl_flats"}, {"segments", "10"}, {"wireframe", "true"}});
