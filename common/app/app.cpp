@@ -70,6 +70,11 @@ public:
     geometry::Gizmos& gizmos() { return *gizmos_; }
     const Frame& frame() const { return frame_; }
     bool windowed() const { return context_ && context_->isWindow(); }
+    void goToPresetNamed(const std::string& name) {
+        const int i = params_.presetIndex(name);
+        if (i < 0) params_.applyPreset(name);  // throws, naming the closest preset
+        goToPreset(i);
+    }
 
 private:
     void declare();
@@ -492,6 +497,7 @@ int App::run() {
 gl::Program& Demo::loadProgram(const std::string& vert, const std::string& frag) { return app_->loadProgram(vert, frag); }
 geometry::Gizmos& Demo::gizmos() { return app_->gizmos(); }
 const Frame& Demo::frame() const { return app_->frame(); }
+void Demo::goToPreset(const std::string& name) { app_->goToPresetNamed(name); }
 bool Demo::windowed() const { return app_->windowed(); }
 
 int runDemo(std::unique_ptr<Demo> demo, const DemoInfo& info, int argc, char** argv) {

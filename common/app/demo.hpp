@@ -71,6 +71,9 @@ protected:
     geometry::Gizmos& gizmos();
     // Scene viewport of the current frame (also valid in drawUi).
     const Frame& frame() const;
+    // Goes to a preset as PageDown would (title, panel and metadata follow).
+    // Throws UsageError for an unknown name.
+    void goToPreset(const std::string& name);
     bool windowed() const;
 
     OrbitCamera camera;  // the framework binds it to camera_* parameters
