@@ -791,7 +791,7 @@ void Rotations::drawTable() {
             const bool active = row < 3 ? focus_ == 1 + row * 4 + col : focus_ == 13;
             if (active) ImGui::TableSetBgColor(ImGuiTableBgTarget_CellBg, IM_COL32(200, 140, 30, 140));
             const std::string id = std::string(kTableCell[row][col]) + "##" + std::to_string(row * 4 + col);
-            if (ImGui::SmallButton(id.c_str())) params_->applyPreset(kCellPreset[row][col]);
+            if (ImGui::SmallButton(id.c_str())) goToPreset(kCellPreset[row][col]);
             if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", kCellNote[row][col]);
         }
     }
