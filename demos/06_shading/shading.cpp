@@ -11,8 +11,10 @@
  *
  *  Views: a sphere or torus (one mode, or three side by side under one camera), and a single
  *  tilted triangle with three vertex colours, the λ of the pixel under the cursor and the
- *  perspective-correct / screen-linear toggle. GPU time per mode from timer queries.
- *  Controls: sliders in the panel; drag to orbit; in the triangle view, hover or click a pixel.
+ *  perspective-correct / screen-linear toggle (with λ iso-lines). The cost of each mode, from
+ *  timer queries and from glFinish, in the panel (window) and after `--bench N` (stdout).
+ *  Controls: sliders in the panel; drag to orbit; in the triangle view the probe ring follows
+ *  the cursor (offscreen: --probe X,Y prints λ, λ', the C++ colour and the rendered pixel).
  *  Presets: three-modes, coarse-highlight, fine-mesh, opengl-flats, torus-normals, triangle,
  *           triangle-linear, triangle-flat
  ********************************************************************************************/
