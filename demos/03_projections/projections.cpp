@@ -116,8 +116,9 @@ public:
         corridor_.upload(solids);
         // The rails along +k from their start (0, -1, 0.5), sleepers across them.
         ms::geometry::MeshData rails;
-        for (float x : {-0.5f, 0.5f}) appendBox(rails, {x, 0.05f, 30.0f}, {0.08f, 0.1f, 60.0f}, {0.8f, 0.8f, 0.85f});
-        for (int i = 0; i < 60; ++i) appendBox(rails, {0.0f, 0.0f, 0.5f + float(i)}, {1.4f, 0.04f, 0.18f}, {0.45f, 0.3f, 0.2f});
+        // 42 units long: past the default far plane, where their images are already at the vanishing point.
+        for (float x : {-0.5f, 0.5f}) appendBox(rails, {x, 0.05f, 21.0f}, {0.08f, 0.1f, 42.0f}, {0.8f, 0.8f, 0.85f});
+        for (int i = 0; i < 42; ++i) appendBox(rails, {0.0f, 0.0f, 0.5f + float(i)}, {1.4f, 0.04f, 0.18f}, {0.45f, 0.3f, 0.2f});
         rails_.upload(rails);
         ms::geometry::MeshData grid = ms::geometry::makeGrid(20, 1.0f, glm::vec3(0.36f), glm::vec3(0.5f));
         for (auto& v : grid.vertices) v.position = {v.position.x * 0.4f, kGroundY + 0.005f, v.position.z + 20.0f};
