@@ -19,6 +19,12 @@ std::string num(float v, int decimals) {
     return s;
 }
 
+std::string tuple(const glm::vec3& v, int d) { return "(" + num(v.x, d) + ", " + num(v.y, d) + ", " + num(v.z, d) + ")"; }
+
+std::string tuple(const glm::vec4& v, int d) {
+    return "(" + num(v.x, d) + ", " + num(v.y, d) + ", " + num(v.z, d) + ", " + num(v.w, d) + ")";
+}
+
 void heading(const char* text) {
     ImGui::Spacing();
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.55f, 0.8f, 1.0f, 1.0f));
@@ -41,13 +47,9 @@ void warning(const std::string& text) {
     ImGui::PopStyleColor();
 }
 
-void vector(const char* name, const glm::vec4& v, int d) {
-    formula(std::string(name) + " = (" + num(v.x, d) + ", " + num(v.y, d) + ", " + num(v.z, d) + ", " + num(v.w, d) + ")");
-}
+void vector(const char* name, const glm::vec4& v, int d) { formula(std::string(name) + " = " + tuple(v, d)); }
 
-void vector(const char* name, const glm::vec3& v, int d) {
-    formula(std::string(name) + " = (" + num(v.x, d) + ", " + num(v.y, d) + ", " + num(v.z, d) + ")");
-}
+void vector(const char* name, const glm::vec3& v, int d) { formula(std::string(name) + " = " + tuple(v, d)); }
 
 namespace {
 

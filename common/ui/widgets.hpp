@@ -26,5 +26,8 @@ void matrix(const char* name, const glm::mat3& m, unsigned highlight = 0, int de
 void matrixSymbolic(const char* name, const char* const* cells, int rows, int cols);
 // Formats a number with `decimals` digits; never prints "nan" or "-0.00".
 std::string num(float v, int decimals = 2);
+// "(1.00, 2.00, 3.00)": a vector as the slides write it.
+std::string tuple(const glm::vec3& v, int decimals = 2);
+std::string tuple(const glm::vec4& v, int decimals = 2);
 
 }  // namespace ms::ui

@@ -30,6 +30,7 @@
 using namespace ms;
 using math::Cartesian;
 using ui::num;
+using ui::tuple;
 
 namespace {
 constexpr glm::vec3 kColorA{1.0f, 0.55f, 0.1f};        // A, normalised on the CPU
@@ -40,10 +41,6 @@ constexpr glm::vec3 kColorKSum{1.0f, 0.35f, 0.9f};     // k·A + B
 constexpr glm::vec3 kColorQ{0.35f, 1.0f, 0.4f};        // q = T·p
 constexpr float kFarAway = 40.0f;                      // beyond this a point is drawn as "→ ∞"
 
-std::string tuple(const glm::vec4& v, int d = 2) {
-    return "(" + num(v.x, d) + ", " + num(v.y, d) + ", " + num(v.z, d) + ", " + num(v.w, d) + ")";
-}
-std::string tuple(const glm::vec3& v, int d = 2) { return "(" + num(v.x, d) + ", " + num(v.y, d) + ", " + num(v.z, d) + ")"; }
 }  // namespace
 
 class Homogeneous final : public Demo {

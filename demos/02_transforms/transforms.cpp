@@ -56,12 +56,6 @@ constexpr float kArcRadius = 1.3f;                  // the arcs that show α, β
 constexpr glm::vec3 kColorArc{1.0f, 0.6f, 0.9f};
 constexpr glm::vec3 kColorGhost{0.75f, 0.8f, 1.0f};
 
-std::string tuple(const glm::vec4& v) {
-    std::string s = "(";
-    for (int i = 0; i < 4; ++i) s += num(v[i]) + (i < 3 ? ", " : ")");
-    return s;
-}
-
 // The letter F from three boxes (min, max corners): no symmetry, so every mirror shows.
 geometry::MeshData makeLetterF() {
     const glm::vec3 boxes[3][2] = {{{0.0f, 0.0f, 0.0f}, {0.4f, 2.0f, 0.4f}},   // stem
@@ -197,11 +191,11 @@ public:
 
         ui::heading("Probe: q = M·p, one step at a time");
         const std::vector<glm::vec4> trace = math::applyStepByStep(steps_, glm::vec4(probeP_, 1.0f));
-        ui::formula("p = " + tuple(trace.front()));
+        ui::formula("p = " + ui::tuple(trace.front()));
         if (steps_.empty()) ui::formula("q = I·p = p");
         for (size_t k = 1; k < trace.size(); ++k) {
             const Step& s = steps_[steps_.size() - k];
-            ui::formula((k + 1 == trace.size() ? "q = " : "") + math::stepSymbol(s) + " · " + tuple(trace[k - 1]) + " = " + tuple(trace[k]));
+            ui::formula((k + 1 == trace.size() ? "q = " : "") + math::stepSymbol(s) + " · " + ui::tuple(trace[k - 1]) + " = " + ui::tuple(trace[k]));
         }
 
         if (!steps_.empty()) ui::heading("The seed's matrices (slides 1.2)");

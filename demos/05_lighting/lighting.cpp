@@ -43,7 +43,6 @@ constexpr glm::vec3 kColorV{0.4f, 1.0f, 0.4f}, kColorR{1.0f, 0.35f, 0.35f};  // 
 const char* const kPanelNames[4] = {"ambient C_af", "diffuse C_df", "specular C_sf", "final C_f"};
 const char* const kTypeNames[3] = {"point", "directional", "spot"};
 
-std::string v3(const glm::vec3& v) { return "(" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + ")"; }
 
 // A trefoil knot tube, the "richer" shape: normals from the Frenet frame of its centre line.
 geometry::MeshData makeKnot(int segments = 128, int sides = 12, float tube = 0.16f) {
@@ -215,8 +214,8 @@ public:
         else ui::formula("C_sf = C_s · I_s · (n • h)^α,   h = (d + v) / ‖d + v‖   (Blinn-Phong)");
         ui::formula(std::string("C_f = C_af + C_df + C_sf") + (options_.emitted ? " + C_e" : "") + "   per R, G, B, summed over " +
                     std::to_string(lightCount_) + (lightCount_ > 1 ? " lights" : " light"));
-        ui::formula("C_a = " + v3(material_.ambient) + "   C_d = " + v3(material_.diffuse));
-        ui::formula("C_s = " + v3(material_.specular) + "   α = " + num(material_.shininess, 1));
+        ui::formula("C_a = " + ui::tuple(material_.ambient) + "   C_d = " + ui::tuple(material_.diffuse));
+        ui::formula("C_s = " + ui::tuple(material_.specular) + "   α = " + num(material_.shininess, 1));
         if (!options_.clampNDotD) ui::warning("n • d not clamped: where n • d < 0 the diffuse term is negative and subtracts light.");
         if (!options_.specularBehindGuard) ui::warning("No behind-guard: a highlight can appear where the light is behind the surface.");
         if (!options_.clampFinal) ui::note("C_f not clamped: the 8-bit framebuffer clamps it anyway; show_saturation marks where.");
@@ -373,33 +372,33 @@ private:
         if (!pr.hit) return std::string(head) + (pr.panel < 0 ? ": outside the scene view" : ": no object here");
         const math::LightingResult& r = pr.result;
         std::string s = std::string(head) + (view_ == 1 ? std::string(", panel ") + kPanelNames[pr.panel] : "") + "\n";
-        s += "P = " + v3(pr.point.position) + "   n = " + v3(glm::normalize(pr.point.normal)) + "   v = " + v3(pr.point.viewDir) + "\n";
+        s += "P = " + ui::tuple(pr.point.position) + "   n = " + ui::tuple(glm::normalize(pr.point.normal)) + "   v = " + ui::tuple(pr.point.viewDir) + "\n";
         for (int i = 0; i < r.lightCount; ++i) {
             const math::LightTerms& t = r.perLight[size_t(i)];
             const math::Light& l = lights_[size_t(i)];
-            s += "light " + std::to_string(i + 1) + " (" + kTypeNames[int(l.type)] + "): d = " + v3(t.lightDir) + "   n • d = " + num(t.nDotD) + "\n";
+            s += "light " + std::to_string(i + 1) + " (" + kTypeNames[int(l.type)] + "): d = " + ui::tuple(t.lightDir) + "   n • d = " + num(t.nDotD) + "\n";
             if (t.flag == math::LightFlag::LightAtPoint || t.flag == math::LightFlag::DegenerateDirection) s += "! d is undefined here: only the ambient term\n";
-            s += "C_af = C_a · I_a = " + v3(material_.ambient) + " · " + v3(l.ambient) + " = " + v3(t.ambient) + "\n";
-            s += "C_df = C_d · I_d · (n • d) = " + v3(material_.diffuse) + " · " + v3(l.diffuse) + " · " + num(t.nDotDUsed) +
-                 (l.type == math::LightType::Spot ? " · spot " + num(t.spotFactor) : "") + " = " + v3(t.diffuse) + "\n";
+            s += "C_af = C_a · I_a = " + ui::tuple(material_.ambient) + " · " + ui::tuple(l.ambient) + " = " + ui::tuple(t.ambient) + "\n";
+            s += "C_df = C_d · I_d · (n • d) = " + ui::tuple(material_.diffuse) + " · " + ui::tuple(l.diffuse) + " · " + num(t.nDotDUsed) +
+                 (l.type == math::LightType::Spot ? " · spot " + num(t.spotFactor) : "") + " = " + ui::tuple(t.diffuse) + "\n";
             if (t.flag == math::LightFlag::OutsideSpotCone) s += "! outside the spot's cone: spot factor 0\n";
             if (pr.options.specularModel == math::SpecularModel::Phong)
-                s += "r = 2 · (n • d) n − d = " + v3(t.reflectDir) + "   v • r = " + num(t.vDotR) + "\n" +
-                     "C_sf = C_s · I_s · (v • r)^α = " + v3(material_.specular) + " · " + v3(l.specular) + " · " +
+                s += "r = 2 · (n • d) n − d = " + ui::tuple(t.reflectDir) + "   v • r = " + num(t.vDotR) + "\n" +
+                     "C_sf = C_s · I_s · (v • r)^α = " + ui::tuple(material_.specular) + " · " + ui::tuple(l.specular) + " · " +
                      num(t.specularBase) + "^" + num(material_.shininess, 0);
             else
-                s += "h = (d + v) / ‖d + v‖ = " + v3(t.halfDir) + "   n • h = " + num(t.nDotH) + "\n" +
-                     "C_sf = C_s · I_s · (n • h)^α = " + v3(material_.specular) + " · " + v3(l.specular) + " · " +
+                s += "h = (d + v) / ‖d + v‖ = " + ui::tuple(t.halfDir) + "   n • h = " + num(t.nDotH) + "\n" +
+                     "C_sf = C_s · I_s · (n • h)^α = " + ui::tuple(material_.specular) + " · " + ui::tuple(l.specular) + " · " +
                      num(t.specularBase) + "^" + num(material_.shininess, 0);
-            s += (l.type == math::LightType::Spot ? " · spot " + num(t.spotFactor) : "") + " = " + v3(t.specular) + "\n";
+            s += (l.type == math::LightType::Spot ? " · spot " + num(t.spotFactor) : "") + " = " + ui::tuple(t.specular) + "\n";
             if (t.specularGuarded && t.specularBase > 0.0f) s += "! n • d <= 0: the behind-guard sets C_sf to 0\n";
         }
         const auto& o = pr.options;
         s += std::string("C_f = ") + (o.emitted ? "C_e + " : "") + (o.ambient ? "ΣC_af + " : "") + (o.diffuse ? "ΣC_df + " : "") +
-             (o.specular ? "ΣC_sf" : "0") + " = " + v3(r.unclamped) + (o.clampFinal ? " → clamped " + v3(r.color) : "") + "\n";
+             (o.specular ? "ΣC_sf" : "0") + " = " + ui::tuple(r.unclamped) + (o.clampFinal ? " → clamped " + ui::tuple(r.color) : "") + "\n";
         if (glm::any(r.saturated)) s += "! C_f > 1 in some channel: saturated\n";
         if (glm::any(r.negative)) s += "! C_f < 0 in some channel: the unclamped n • d subtracted light\n";
-        s += "rendered pixel = " + v3(pr.rendered) + "   (C++ above: " + v3(glm::clamp(r.color, 0.0f, 1.0f)) + ")";
+        s += "rendered pixel = " + ui::tuple(pr.rendered) + "   (C++ above: " + ui::tuple(glm::clamp(r.color, 0.0f, 1.0f)) + ")";
         return s;
     }
 
