@@ -172,6 +172,7 @@ public:
         const char* const files[math::kShadingModeCount] = {"flat", "gouraud", "phong", "provoking", "face_normal"};
         for (int m = 0; m < math::kShadingModeCount; ++m)
             programs_[m] = &loadProgram(std::string(files[m]) + ".vert", std::string(files[m]) + ".frag");
+        overlay_ = &loadProgram("overlay.vert", "overlay.frag");  // wireframe and λ iso-lines
         glGenBuffers(1, &cornerBuf_);
         glGenTextures(1, &cornerTex_);
         windowed_ = windowed();
@@ -400,31 +401,48 @@ private:
         p.set("options.clampFinal", o.clampFinal);
     }
 
+    // The uniforms every program on the mesh shares (the shading programs and the overlay).
+    void useMeshProgram(gl::Program& p, const glm::mat4& m, const glm::mat4& viewProj) const {
+        p.use();
+        p.set("model", m);
+        p.set("normalMatrix", glm::mat3(glm::transpose(glm::inverse(m))));
+        p.set("viewProj", viewProj);
+        p.set("eyePos", camera.eye());
+        p.set("lit", lit_);
+        p.set("perspectiveCorrect", perspectiveCorrect_);
+        p.set("corners", 0);
+    }
+
     void drawPanel(ShadingMode mode, const glm::ivec4& vp, const Frame& f) {
         const glm::mat4 proj = panelProj(f, vp);
         const glm::mat4 m = model();
         glViewport(vp.x, vp.y, vp.z, vp.w);
-        gl::Program& program = *programs_[int(mode)];
-        program.use();
-        program.set("model", m);
-        program.set("normalMatrix", glm::mat3(glm::transpose(glm::inverse(m))));
-        program.set("viewProj", proj * f.view);
-        program.set("eyePos", camera.eye());
-        program.set("lit", lit_);
-        program.set("perspectiveCorrect", perspectiveCorrect_);
-        program.set("wireframe", wireframe_);
-        program.set("wireColor", kWireColor);
-        program.set("lambdaLines", lambdaLines_);
-        program.set("corners", 0);
-        setLightingUniforms(program);
-        glActiveTexture(GL_TEXTURE0);
-        glBindTexture(GL_TEXTURE_BUFFER, cornerTex_);
         // Closed meshes: their back faces are hidden anyway, do not shade them (the soup is
         // counter-clockwise seen from outside). The single triangle stays two-sided.
         if (scene_ != 2) glEnable(GL_CULL_FACE);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_BUFFER, cornerTex_);
+        gl::Program& program = *programs_[int(mode)];
+        useMeshProgram(program, m, proj * f.view);
+        setLightingUniforms(program);
         timers_[int(mode)].begin();
         mesh_.draw();
         timers_[int(mode)].end();
+        if (wireframe_ || lambdaLines_) {
+            // Second pass, same depths: the overlays blended over the shaded mesh.
+            useMeshProgram(*overlay_, m, proj * f.view);
+            overlay_->set("wireframe", wireframe_);
+            overlay_->set("wireColor", kWireColor);
+            overlay_->set("lambdaLines", lambdaLines_);
+            glDepthFunc(GL_LEQUAL);
+            glDepthMask(GL_FALSE);
+            glEnable(GL_BLEND);
+            glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+            mesh_.draw();
+            glDisable(GL_BLEND);
+            glDepthMask(GL_TRUE);
+            glDepthFunc(GL_LESS);
+        }
         glDisable(GL_CULL_FACE);
         glBindTexture(GL_TEXTURE_BUFFER, 0);
 
@@ -588,6 +606,7 @@ private:
     glm::vec2 probe_{0.5f, 0.58f};
     glm::vec3 rendered_{0.0f};
     gl::Program* programs_[math::kShadingModeCount] = {};
+    gl::Program* overlay_ = nullptr;
     gl::Mesh mesh_;
     GLuint cornerBuf_ = 0, cornerTex_ = 0;
     glm::ivec2 builtKey_{-1, -1};

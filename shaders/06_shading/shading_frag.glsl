@@ -2,9 +2,6 @@
 // by <mode>.frag after it defines SHADING_MODE.
 
 uniform bool perspectiveCorrect;  // false: every value interpolated screen-linearly
-uniform bool wireframe;
-uniform vec3 wireColor;
-uniform bool lambdaLines;  // iso-lines λi = 0.1, 0.2, ... of the interpolated λ
 
 smooth in vec3 posWorld;
 smooth in vec3 normalWorld;
@@ -17,8 +14,6 @@ noperspective in vec3 litLinear;
 flat in vec3 litMean;
 flat in vec3 litVertex;
 flat in vec3 faceNormal;
-smooth in vec3 cornerLambda;
-noperspective in vec3 edgeLambda;
 
 out vec4 fragColor;
 
@@ -47,21 +42,5 @@ void main() {
     // face normal: the lighting here, with n = normalize((B - A) x (C - A))
     vec3 c = shadeAt(position, faceNormal, color);
 #endif
-
-    // λ iso-lines: evenly spaced on the surface with perspective correction, on the screen without
-    if (lambdaLines) {
-        vec3 tenths = 10.0 * pick(cornerLambda, edgeLambda);
-        vec3 distPx = abs(fract(tenths - 0.5) - 0.5) / fwidth(tenths);
-        float line = 1.0 - clamp(min(min(distPx.x, distPx.y), distPx.z), 0.0, 1.0);
-        c = mix(c, vec3(1.0), 0.7 * line);
-    }
-
-    // wireframe overlay: dark where a screen-space λ is within about a pixel of 0
-    if (wireframe) {
-        vec3 width = fwidth(edgeLambda);
-        vec3 inside = smoothstep(vec3(0.0), 1.5 * width, edgeLambda);
-        float edge = 1.0 - min(min(inside.x, inside.y), inside.z);
-        c = mix(c, wireColor, edge);
-    }
-    fragColor = vec4(c, 1.0);
+    fragColor = vec4(c, 1.0);  // the wireframe and λ iso-lines come in a second pass: overlay.frag
 }

@@ -6,6 +6,8 @@
 // triangle's last (provoking) vertex can read its two partners from `corners` and carry
 // per-triangle values through `flat` varyings.
 
+invariant gl_Position;  // the overlay pass must land on exactly the same depths
+
 layout(location = 0) in vec3 aPosition;  // model space
 layout(location = 1) in vec3 aNormal;    // unit, model space
 layout(location = 2) in vec3 aColor;     // intrinsic colour of the vertex

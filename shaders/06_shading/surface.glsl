@@ -18,6 +18,7 @@ uniform bool lit;  // false: the intrinsic colour itself (the single-triangle vi
 #define PHONG 2             // course: normals and colours interpolated, lit per fragment
 #define FLAT_PROVOKING 3    // OpenGL `flat`: the provoking (last) vertex's colour
 #define FLAT_FACE_NORMAL 4  // lit per fragment with the face normal
+#define OVERLAY 5           // not a mode: the wireframe / λ iso-line pass (overlay.vert)
 
 // C = lighting(P, n) with the vertex's intrinsic colour as C_a and C_d.
 vec3 shadeAt(vec3 position, vec3 normal, vec3 color) {
