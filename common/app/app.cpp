@@ -257,7 +257,7 @@ void App::drawPanel() {
     ImGui::SetNextWindowSize(ImVec2(panelWidth_ / s, view->Size.y));
     ImGui::Begin("mathsynth", nullptr,
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                     ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoSavedSettings);
+                     ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBackground);
     ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.45f, 1.0f), "%s  %s", info_.chapter, info_.title);
     ui::note(info_.summary);
     if (!shaders_->error().empty()) ui::warning("Shader error (last good program kept):\n" + shaders_->error());
@@ -327,6 +327,16 @@ void App::frameStep(float dt, bool draw) {
     glDisable(GL_SCISSOR_TEST);
     glClearColor(0.11f, 0.12f, 0.14f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (panel) {
+        // The panel's background is a scissored clear, not an ImGui rectangle: on a
+        // software renderer a textured, blended quad that size costs milliseconds.
+        const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(0, 0, px, fb.y);
+        glClearColor(bg.x, bg.y, bg.z, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glDisable(GL_SCISSOR_TEST);
+    }
     if (draw) {
         glViewport(frame_.viewport.x, frame_.viewport.y, frame_.viewport.z, frame_.viewport.w);
         glEnable(GL_DEPTH_TEST);
