@@ -335,6 +335,10 @@ void App::frameStep(float dt, bool draw) {
         glScissor(0, 0, px, fb.y);
         glClearColor(bg.x, bg.y, bg.z, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT);
+        const ImVec4 border = ImGui::GetStyle().Colors[ImGuiCol_Border];  // the panel's right edge
+        glScissor(px - 1, 0, 1, fb.y);
+        glClearColor(border.x, border.y, border.z, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
         glDisable(GL_SCISSOR_TEST);
     }
     if (draw) {
