@@ -32,6 +32,7 @@
 #include "geometry/gizmos.hpp"
 #include "geometry/mesh_data.hpp"
 #include "gl/mesh.hpp"
+#include "gl/lighting_uniforms.hpp"
 #include "gl/program.hpp"
 #include "math/interpolation.hpp"
 #include "math/lighting.hpp"
@@ -53,7 +54,6 @@ const ShadingMode kCourse[3] = {ShadingMode::FlatMean, ShadingMode::Gouraud, Sha
 const ShadingMode kFlats[3] = {ShadingMode::FlatMean, ShadingMode::FlatProvoking, ShadingMode::FlatFaceNormal};
 const char* const kPanelTitle[math::kShadingModeCount] = {"flat (mean)", "Gouraud", "Phong", "provoking", "face normal"};
 
-std::string rgb(const glm::vec3& c) { return "(" + num(c.r) + ", " + num(c.g) + ", " + num(c.b) + ")"; }
 
 // The cost of one shading mode's draw, measured two ways: GPU time from GL_TIME_ELAPSED
 // queries (read two frames late, so the CPU does not wait), and wall time between two
@@ -205,10 +205,10 @@ public:
         setProbe(pixel, f);
         Probe pr = probeAt(f);
         pr.rendered = readPixel(pr.pixel, f);
-        const std::string expected = pr.inside ? rgb(pr.expected) : "none (outside the triangle: a λ < 0, no fragment)";
+        const std::string expected = pr.inside ? ui::tuple(pr.expected) : "none (outside the triangle: a λ < 0, no fragment)";
         return "pixel (" + std::to_string(pr.pixel.x) + ", " + std::to_string(pr.pixel.y) + ")" +
-               "\n  screen λ = " + rgb(pr.screen.lambda) + "\n  perspective-correct λ' = " + rgb(pr.corrected.lambda) +
-               "\n  expected C = " + expected + "\n  rendered = " + rgb(pr.rendered);
+               "\n  screen λ = " + ui::tuple(pr.screen.lambda) + "\n  perspective-correct λ' = " + ui::tuple(pr.corrected.lambda) +
+               "\n  expected C = " + expected + "\n  rendered = " + ui::tuple(pr.rendered);
     }
 
     void drawUi() override {
@@ -374,31 +374,8 @@ private:
     }
 
     void setLightingUniforms(gl::Program& p) const {
-        const math::Material m = material();
-        const math::Light l = light();
-        const math::LightingOptions o;
-        p.set("material.ambient", m.ambient);
-        p.set("material.diffuse", m.diffuse);
-        p.set("material.specular", m.specular);
-        p.set("material.emitted", m.emitted);
-        p.set("material.shininess", m.shininess);
-        p.set("lights[0].type", int(l.type));
-        p.set("lights[0].position", l.position);
-        p.set("lights[0].direction", l.direction);
-        p.set("lights[0].ambient", l.ambient);
-        p.set("lights[0].diffuse", l.diffuse);
-        p.set("lights[0].specular", l.specular);
-        p.set("lights[0].spotCosCutoff", math::spotCosCutoff(l));
-        p.set("lights[0].spotExponent", l.spotExponent);
-        p.set("lightCount", 1);
-        p.set("options.ambient", o.ambient);
-        p.set("options.diffuse", o.diffuse);
-        p.set("options.specular", o.specular);
-        p.set("options.emitted", o.emitted);
-        p.set("options.clampNDotD", o.clampNDotD);
-        p.set("options.specularBehindGuard", o.specularBehindGuard);
-        p.set("options.specularModel", int(o.specularModel));
-        p.set("options.clampFinal", o.clampFinal);
+        const math::Light lights[] = {light()};
+        gl::setLightingUniforms(p, material(), lights, math::LightingOptions{});  // the lighting demo's upload
     }
 
     // The uniforms every program on the mesh shares (the shading programs and the overlay).
@@ -524,24 +501,24 @@ private:
         ui::heading("One triangle: the pixel in the ring");
         ui::note(windowed() ? "The ring follows the cursor."
                             : "Move it with --set probe_u=U --set probe_v=V (0..1) or --probe X,Y.");
-        for (int i = 0; i < 3; ++i) ui::formula("C" + std::to_string(i + 1) + " = " + rgb(kTriangleColor[i]));
+        for (int i = 0; i < 3; ++i) ui::formula("C" + std::to_string(i + 1) + " = " + ui::tuple(kTriangleColor[i]));
         if (!pr.screen.ok()) {
             ui::warning(math::describe(pr.screen.status));
             return;
         }
-        ui::formula("screen λ = " + rgb(pr.screen.lambda) + (pr.inside ? "" : "   (outside: a λ < 0)"));
-        if (pr.corrected.ok()) ui::formula("λi' = (λi / wi) / Σ (λj / wj) = " + rgb(pr.corrected.lambda));
+        ui::formula("screen λ = " + ui::tuple(pr.screen.lambda) + (pr.inside ? "" : "   (outside: a λ < 0)"));
+        if (pr.corrected.ok()) ui::formula("λi' = (λi / wi) / Σ (λj / wj) = " + ui::tuple(pr.corrected.lambda));
         else ui::warning(math::describe(pr.corrected.status));
         const glm::vec3 lambda = perspectiveCorrect_ ? pr.corrected.lambda : pr.screen.lambda;
         if (pr.inside)
-            ui::formula(std::string(math::shadingModeName(ShadingMode(shading_))) + ": C = " + rgb(pr.expected) +
+            ui::formula(std::string(math::shadingModeName(ShadingMode(shading_))) + ": C = " + ui::tuple(pr.expected) +
                         (perspectiveCorrect_ ? "   with λ'" : "   with screen λ (noperspective)"));
         else
             ui::warning("Outside the triangle: a λ < 0, so no fragment is drawn here.");
         const glm::vec3 sum = math::interpolate(lambda, kTriangleColor[0], kTriangleColor[1], kTriangleColor[2]);
-        ui::formula("Σ λi·Ci = " + rgb(sum) +
-                    ",  mean = " + rgb(math::flatMean(kTriangleColor[0], kTriangleColor[1], kTriangleColor[2])));
-        if (pr.inside) ui::formula("rendered pixel = " + rgb(pr.rendered));
+        ui::formula("Σ λi·Ci = " + ui::tuple(sum) +
+                    ",  mean = " + ui::tuple(math::flatMean(kTriangleColor[0], kTriangleColor[1], kTriangleColor[2])));
+        if (pr.inside) ui::formula("rendered pixel = " + ui::tuple(pr.rendered));
         ui::note(perspectiveCorrect_
                      ? "Perspective-correct: λ' are the 3D coordinates of the surface point seen there."
                      : "Screen-linear: λ measured on screen; on a tilted triangle the far half gets too much room.");
@@ -557,15 +534,15 @@ private:
         glm::vec3 c[3];
         for (int i = 0; i < 3; ++i) {
             c[i] = shade(t[i].position, t[i].normal, t[i].color);
-            ui::formula("C" + std::to_string(i + 1) + " = " + rgb(c[i]));
+            ui::formula("C" + std::to_string(i + 1) + " = " + ui::tuple(c[i]));
         }
         const glm::vec3 centre(math::kThird);
-        ui::formula("flat: (C1 + C2 + C3) / 3 = " + rgb(math::shadePoint(ShadingMode::FlatMean, t, centre, shade)));
+        ui::formula("flat: (C1 + C2 + C3) / 3 = " + ui::tuple(math::shadePoint(ShadingMode::FlatMean, t, centre, shade)));
         ui::formula("Gouraud at the centroid, λ = (1/3, 1/3, 1/3): " +
-                    rgb(math::shadePoint(ShadingMode::Gouraud, t, centre, shade)));
-        ui::formula("Phong at the centroid: " + rgb(math::shadePoint(ShadingMode::Phong, t, centre, shade)));
-        ui::formula("face normal at the centroid: " + rgb(math::shadePoint(ShadingMode::FlatFaceNormal, t, centre, shade)));
-        ui::formula("provoking vertex (the 3rd): " + rgb(math::provokingVertex(c[0], c[1], c[2])));
+                    ui::tuple(math::shadePoint(ShadingMode::Gouraud, t, centre, shade)));
+        ui::formula("Phong at the centroid: " + ui::tuple(math::shadePoint(ShadingMode::Phong, t, centre, shade)));
+        ui::formula("face normal at the centroid: " + ui::tuple(math::shadePoint(ShadingMode::FlatFaceNormal, t, centre, shade)));
+        ui::formula("provoking vertex (the 3rd): " + ui::tuple(math::provokingVertex(c[0], c[1], c[2])));
         if (aimHighlight_)
             ui::note("The light is aimed so that v • r = 1 at this centroid: Phong lights the peak, Gouraud sees "
                      "only the vertices.");
