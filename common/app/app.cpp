@@ -253,11 +253,27 @@ void App::handleInput() {
 void App::drawPanel() {
     const ImGuiViewport* view = ImGui::GetMainViewport();
     const float s = ImGui::GetIO().DisplayFramebufferScale.x;
+    // What changes every frame (clock, frame time) lives in a small status strip
+    // below the panel, so that the panel itself is redrawn only when it changes.
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const int statusLines = status_.empty() ? 2 : 3;
+    const float statusHeight = statusLines * ImGui::GetTextLineHeightWithSpacing() + 2.0f * style.WindowPadding.y;
+    constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                        ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoSavedSettings |
+                                        ImGuiWindowFlags_NoBackground;
+    ImGui::SetNextWindowPos(ImVec2(view->Pos.x, view->Pos.y + view->Size.y - statusHeight));
+    ImGui::SetNextWindowSize(ImVec2(panelWidth_ / s, statusHeight));
+    ImGui::Begin("mathsynth-status", nullptr, kFixed | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoInputs);
+    if (fixedClock_) ImGui::TextDisabled("t = %.2f s (fixed clock) · frame time hidden", clock_);
+    else ImGui::TextDisabled("%.2f ms / frame · %.0f FPS", smoothedFrameMs_, smoothedFrameMs_ > 0 ? 1000.0 / smoothedFrameMs_ : 0.0);
+    ImGui::TextDisabled("PgUp/PgDn presets · Home reset · F12 screenshot");  // same text on every backend: goldens compare across them
+    if (!status_.empty()) ImGui::TextDisabled("%s", status_.c_str());
+    ImGui::End();
+
     ImGui::SetNextWindowPos(view->Pos);
-    ImGui::SetNextWindowSize(ImVec2(panelWidth_ / s, view->Size.y));
+    ImGui::SetNextWindowSize(ImVec2(panelWidth_ / s, view->Size.y - statusHeight));
     ImGui::Begin("mathsynth", nullptr,
-                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                     ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBackground);
+                 kFixed);
     ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.45f, 1.0f), "%s  %s", info_.chapter, info_.title);
     ui::note(info_.summary);
     if (!shaders_->error().empty()) ui::warning("Shader error (last good program kept):\n" + shaders_->error());
@@ -296,11 +312,6 @@ void App::drawPanel() {
         ImGui::PopItemWidth();
         ui::note("Drag: orbit · right-drag: pan · wheel: zoom");
     }
-    ImGui::Separator();
-    if (fixedClock_) ImGui::TextDisabled("t = %.2f s (fixed clock) · frame time hidden", clock_);
-    else ImGui::TextDisabled("%.2f ms / frame · %.0f FPS", smoothedFrameMs_, smoothedFrameMs_ > 0 ? 1000.0 / smoothedFrameMs_ : 0.0);
-    ImGui::TextDisabled("%s · PgUp/PgDn presets · F12 screenshot", backendName(context_->backend()));
-    if (!status_.empty()) ImGui::TextDisabled("%s", status_.c_str());
     ImGui::End();
 }
 
@@ -353,7 +364,7 @@ void App::frameStep(float dt, bool draw) {
     gizmos_->screenLabels().clear();
     glViewport(0, 0, fb.x, fb.y);
     glDisable(GL_DEPTH_TEST);
-    ui_->render(draw);
+    ui_->render(draw, panel ? "mathsynth" : nullptr, px);
 }
 
 void App::saveScreenshot(const std::string& path) {

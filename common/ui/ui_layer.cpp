@@ -1,13 +1,16 @@
 #include "ui/ui_layer.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <imgui.h>
+#include <imgui_internal.h>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 
 #include "app/errors.hpp"
+#include "gl/gl.hpp"
 #include "ui/imgui_gl3.hpp"
 
 namespace ms::ui {
@@ -59,6 +62,8 @@ UiLayer::UiLayer(void* window, float scale, const std::string& fontFile) : windo
 }
 
 UiLayer::~UiLayer() {
+    if (cacheFbo_) glDeleteFramebuffers(1, &cacheFbo_);
+    if (cacheColor_) glDeleteRenderbuffers(1, &cacheColor_);
     MsImGui_ImplOpenGL3_Shutdown();
     if (windowed_) ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
@@ -92,9 +97,104 @@ void UiLayer::drawLabels(const std::vector<geometry::ScreenLabel>& labels) {
     }
 }
 
-void UiLayer::render(bool draw) {
+namespace {
+
+// FNV-1a over a draw list's commands, indices and vertices: equal hashes, equal pixels.
+std::uint64_t hashLists(const std::vector<ImDrawList*>& lists, int widthPx, int heightPx) {
+    std::uint64_t h = 1469598103934665603ull;
+    auto mix = [&h](const void* data, size_t n) {
+        const auto* p = static_cast<const unsigned char*>(data);
+        for (size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
+    };
+    mix(&widthPx, sizeof widthPx);
+    mix(&heightPx, sizeof heightPx);
+    for (const ImDrawList* l : lists) {
+        for (const ImDrawCmd& c : l->CmdBuffer) {
+            mix(&c.ClipRect, sizeof c.ClipRect);
+            mix(&c.TextureId, sizeof c.TextureId);
+            mix(&c.VtxOffset, sizeof c.VtxOffset);
+            mix(&c.IdxOffset, sizeof c.IdxOffset);
+            mix(&c.ElemCount, sizeof c.ElemCount);
+        }
+        mix(l->IdxBuffer.Data, size_t(l->IdxBuffer.Size) * sizeof(ImDrawIdx));
+        mix(l->VtxBuffer.Data, size_t(l->VtxBuffer.Size) * sizeof(ImDrawVert));
+    }
+    return h;
+}
+
+// Renders some of the frame's draw lists (ImGui's renderer takes a whole ImDrawData).
+void renderLists(const ImDrawData* all, const std::vector<ImDrawList*>& lists, ImVec2 displaySize) {
+    if (lists.empty()) return;
+    ImDrawData d = *all;
+    d.CmdLists = const_cast<ImDrawList**>(lists.data());
+    d.CmdListsCount = int(lists.size());
+    d.TotalVtxCount = d.TotalIdxCount = 0;
+    for (const ImDrawList* l : lists) {
+        d.TotalVtxCount += l->VtxBuffer.Size;
+        d.TotalIdxCount += l->IdxBuffer.Size;
+    }
+    d.DisplaySize = displaySize;
+    MsImGui_ImplOpenGL3_RenderDrawData(&d);
+}
+
+}  // namespace
+
+void UiLayer::drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& lists, int widthPx, int heightPx) {
+    const glm::ivec2 size(widthPx, int(all->DisplaySize.y * all->FramebufferScale.y));
+    GLint target = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+    const std::uint64_t hash = hashLists(lists, size.x, size.y);
+    if (!cacheFbo_ || size != cacheSize_ || hash != cacheHash_) {
+        if (!cacheFbo_) {
+            glGenFramebuffers(1, &cacheFbo_);
+            glGenRenderbuffers(1, &cacheColor_);
+        }
+        if (size != cacheSize_) {
+            glBindRenderbuffer(GL_RENDERBUFFER, cacheColor_);
+            glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, size.x, size.y);
+            glBindFramebuffer(GL_FRAMEBUFFER, cacheFbo_);
+            glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, cacheColor_);
+            cacheSize_ = size;
+        }
+        glBindFramebuffer(GL_FRAMEBUFFER, cacheFbo_);
+        // The same opaque background the frame's panel area was cleared to.
+        const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+        glClearColor(bg.x, bg.y, bg.z, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        renderLists(all, lists, ImVec2(float(size.x) / all->FramebufferScale.x, all->DisplaySize.y));
+        cacheHash_ = hash;
+    }
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, cacheFbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(target));
+    // Only the panel window's own rectangle (the status strip below it is drawn live),
+    // and not the last column: that is the panel's edge line, drawn by the application.
+    const int bottom = std::max(0, size.y - heightPx);
+    glBlitFramebuffer(0, bottom, size.x - 1, size.y, 0, bottom, size.x - 1, size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
+}
+
+void UiLayer::render(bool draw, const char* panel, int panelWidthPx) {
     ImGui::Render();
-    if (draw) MsImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (!draw) return;
+    ImDrawData* all = ImGui::GetDrawData();
+    ImGuiWindow* panelWindow = panel && panelWidthPx > 0 ? ImGui::FindWindowByName(panel) : nullptr;
+    if (!panelWindow || !panelWindow->WasActive) {
+        MsImGui_ImplOpenGL3_RenderDrawData(all);
+        return;
+    }
+    // The panel's lists (it and its child windows) are contiguous in the draw data,
+    // above the background list and below popups, tooltips and the foreground list.
+    std::vector<ImDrawList*> before, inPanel, after;
+    for (int i = 0; i < all->CmdListsCount; ++i) {
+        ImDrawList* l = all->CmdLists[i];
+        bool mine = false;
+        for (ImGuiWindow* w : GImGui->Windows)
+            if (w->DrawList == l && w->RootWindow == panelWindow) mine = true;
+        (mine ? inPanel : inPanel.empty() ? before : after).push_back(l);
+    }
+    renderLists(all, before, all->DisplaySize);
+    drawPanelCached(all, inPanel, panelWidthPx, int(panelWindow->Size.y * all->FramebufferScale.y));
+    renderLists(all, after, all->DisplaySize);
 }
 
 }  // namespace ms::ui

@@ -4,10 +4,14 @@
 #pragma once
 
 #include <glm/glm.hpp>
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "geometry/gizmos.hpp"
+
+struct ImDrawData;
+struct ImDrawList;
 
 namespace ms::ui {
 
@@ -23,11 +27,19 @@ public:
     // Draws 3D labels projected by the gizmos, clipped to their viewport.
     void drawLabels(const std::vector<geometry::ScreenLabel>& labels);
     // Builds the draw data; when `draw` is false it is discarded (settling frames).
-    void render(bool draw);
+    // The window named `panel` (with its child windows), `panelWidthPx` wide on the
+    // left, is drawn from a cache that is redrawn only when its contents change.
+    void render(bool draw, const char* panel = nullptr, int panelWidthPx = 0);
     float scale() const { return scale_; }
 
 private:
+    void drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& lists, int widthPx, int heightPx);
+
     bool windowed_;
+    // The panel cache: an offscreen copy of the panel, redrawn when its draw lists change.
+    unsigned cacheFbo_ = 0, cacheColor_ = 0;
+    glm::ivec2 cacheSize_{0};
+    std::uint64_t cacheHash_ = 0;
     float scale_;
     glm::vec2 framebufferScale_{1.0f};
 };
