@@ -20,7 +20,7 @@ gtest_discover_tests(unit_tests PROPERTIES LABELS unit)
 # Support for tests that run demos as processes.
 add_library(mathsynth_test_support STATIC support/process.cpp support/render_check.cpp)
 target_include_directories(mathsynth_test_support PUBLIC support)
-target_link_libraries(mathsynth_test_support PUBLIC mathsynth_image PkgConfig::GLM GTest::gtest)
+target_link_libraries(mathsynth_test_support PUBLIC mathsynth PkgConfig::GLM GTest::gtest)
 target_compile_definitions(mathsynth_test_support PUBLIC MATHSYNTH_TEST_OUTPUT_DIR="${MATHSYNTH_TEST_OUTPUT_DIR}")
 
 add_executable(golden_test render/golden_test.cpp)

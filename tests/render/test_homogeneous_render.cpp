@@ -3,7 +3,6 @@
 // (common/math/homogeneous), through rendered pixels.
 #include <gtest/gtest.h>
 
-#include "app/camera.hpp"
 #include "math/homogeneous.hpp"
 #include "math/rows.hpp"
 #include "process.hpp"
@@ -17,28 +16,12 @@ const std::string kDemo = std::string(MATHSYNTH_BIN_DIR) + "/homogeneous";
 constexpr glm::ivec2 kSize{1280, 720};
 
 // A camera the test fixes on the command line, so it knows where points land.
-OrbitCamera testCamera() {
-    OrbitCamera c;
-    c.yawDeg = 30.0f;
-    c.pitchDeg = 20.0f;
-    c.distance = 12.0f;
-    c.target = {0.0f, 1.0f, 0.0f};
-    return c;
-}
+const test::FixedCamera kCamera{30.0f, 20.0f, 12.0f, {0.0f, 1.0f, 0.0f}};
 
-std::vector<std::string> cameraArgs() {
-    return {"--no-ui", "--set", "camera_yaw=30", "--set", "camera_pitch=20", "--set", "camera_distance=12",
-            "--set", "camera_target=0,1,0"};
-}
-
-glm::ivec2 pixelOf(const glm::vec3& p) {
-    const OrbitCamera c = testCamera();
-    const float aspect = float(kSize.x) / float(kSize.y);
-    return glm::ivec2(glm::round(test::projectToPixel(c.projection(aspect) * c.view(), p, {0, 0, kSize.x, kSize.y}, kSize)));
-}
+glm::ivec2 pixelOf(const glm::vec3& p) { return kCamera.pixelOf(p, kSize); }
 
 image::Image render(const std::string& name, std::vector<std::string> args, const std::string& backend = "egl") {
-    const auto cam = cameraArgs();
+    const auto cam = kCamera.args();
     args.insert(args.end(), cam.begin(), cam.end());
     return test::renderDemo(kDemo, backend, args, test::outputDir("render/homogeneous") + "/" + name + ".png", kSize);
 }

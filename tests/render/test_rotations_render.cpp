@@ -21,31 +21,20 @@ constexpr glm::ivec2 kSize{960, 540};
 constexpr float kBodyScale = 1.5f;                   // demos/04_rotations: the aircraft's scale
 const glm::vec3 kNoseCentre{0.88f * kBodyScale, 0, 0};  // the yellow nose box, in the body frame
 
-OrbitCamera testCamera() {
-    OrbitCamera c;
-    c.yawDeg = 40.0f;
-    c.pitchDeg = 20.0f;
-    c.distance = 9.5f;
-    c.target = glm::vec3(0.0f);
-    return c;
-}
+const test::FixedCamera kCamera{40.0f, 20.0f, 9.5f, glm::vec3(0.0f)};
 
 // The demo draws the course frame with k up: GL = (x, z, −y).
 glm::vec3 toGl(const glm::vec3& c) { return {c.x, c.z, -c.y}; }
 
-glm::ivec2 pixelOf(const glm::vec3& course) {
-    const OrbitCamera c = testCamera();
-    const float aspect = float(kSize.x) / float(kSize.y);
-    return glm::ivec2(glm::round(test::projectToPixel(c.projection(aspect) * c.view(), toGl(course), {0, 0, kSize.x, kSize.y}, kSize)));
-}
+glm::ivec2 pixelOf(const glm::vec3& course) { return kCamera.pixelOf(toGl(course), kSize); }
 
 std::string vec(const glm::vec3& v) { return std::to_string(v.x) + "," + std::to_string(v.y) + "," + std::to_string(v.z); }
 float degToRad(float d) { return d * 3.14159265f / 180.0f; }
 
 image::Image render(const std::string& name, std::vector<std::string> args, const std::string& backend = "egl") {
-    for (const char* a : {"--no-ui", "--set", "camera_yaw=40", "--set", "camera_pitch=20", "--set", "camera_distance=9.5", "--set",
-                          "camera_target=0,0,0", "--set", "show_gimbal=false", "--set", "show_axis=false"})
-        args.emplace_back(a);
+    const auto cam = kCamera.args();
+    args.insert(args.end(), cam.begin(), cam.end());
+    for (const char* a : {"--set", "show_gimbal=false", "--set", "show_axis=false"}) args.emplace_back(a);
     return test::renderDemo(kDemo, backend, args, test::outputDir("render/rotations") + "/" + name + ".png", kSize);
 }
 
@@ -61,7 +50,7 @@ image::Image render(const std::string& name, std::vector<std::string> args, cons
 
 // The nose must face the camera for the probe to see it (not a property of the demo: of the test).
 bool facesCamera(const glm::mat3& r) {
-    const glm::vec3 eyeDir = glm::normalize(testCamera().eye());
+    const glm::vec3 eyeDir = glm::normalize(kCamera.camera().eye());
     return glm::dot(toGl(r * glm::vec3(1, 0, 0)), eyeDir) > 0.4f;
 }
 

@@ -22,25 +22,15 @@ constexpr glm::ivec2 kSize{1280, 720};
 const glm::vec3 kLightDir = glm::normalize(glm::vec3(0.4f, 0.8f, 0.45f));
 const glm::vec3 kColorQ{0.35f, 1.0f, 0.4f};
 
-OrbitCamera testCamera() {
-    OrbitCamera c;
-    c.yawDeg = 25.0f;
-    c.pitchDeg = 15.0f;
-    c.distance = 9.0f;
-    c.target = {0.5f, 1.0f, 0.0f};
-    return c;
-}
+const test::FixedCamera kCamera{25.0f, 15.0f, 9.0f, {0.5f, 1.0f, 0.0f}};
 
 std::vector<std::string> fixedArgs() {
-    return {"--no-ui", "--set", "camera_yaw=25", "--set", "camera_pitch=15", "--set", "camera_distance=9",
-            "--set", "camera_target=0.5,1,0", "--set", "original=false", "--set", "ghost=false"};
+    std::vector<std::string> args = kCamera.args();
+    for (const char* a : {"--set", "original=false", "--set", "ghost=false"}) args.emplace_back(a);
+    return args;
 }
 
-glm::ivec2 pixelOf(const glm::vec3& p) {
-    const OrbitCamera c = testCamera();
-    const float aspect = float(kSize.x) / float(kSize.y);
-    return glm::ivec2(glm::round(test::projectToPixel(c.projection(aspect) * c.view(), p, {0, 0, kSize.x, kSize.y}, kSize)));
-}
+glm::ivec2 pixelOf(const glm::vec3& p) { return kCamera.pixelOf(p, kSize); }
 
 image::Image render(const std::string& name, std::vector<std::string> args, const std::string& backend = "egl") {
     const auto fixed = fixedArgs();
@@ -120,7 +110,7 @@ TEST(TransformsRender, ProbeMarkerLandsAtQ) {
     const image::Image img = render("probe", {"--set", "step1=T", "--set", "step2=Rk", "--set", "step3=H", "--set", "t_x=1.5",
                                               "--set", "t_y=0", "--set", "t_z=0.5", "--set", "gamma=30", "--set", "uniform=true",
                                               "--set", "h_x=1.2", "--set", "p=1.4,2,0.4"});
-    const glm::vec3 centreView(testCamera().view() * glm::vec4(q, 1.0f));
+    const glm::vec3 centreView(kCamera.camera().view() * glm::vec4(q, 1.0f));
     const float facing = std::fabs(centreView.z) / glm::length(centreView);
     EXPECT_TRUE(test::pixelNear(img, pixelOf(q), kColorQ * (0.35f + 0.65f * facing), 3, 1));
 }

@@ -1,7 +1,9 @@
 #include "render_check.hpp"
 
+#include <cstdio>
 #include <fstream>
 
+#include "app/camera.hpp"
 #include "process.hpp"
 
 namespace ms::test {
@@ -41,6 +43,32 @@ glm::vec2 projectToPixel(const glm::mat4& viewProj, const glm::vec3& p, const gl
     const glm::vec4 clip = viewProj * glm::vec4(p, 1.0f);
     const glm::vec3 ndc = glm::vec3(clip) / clip.w;
     return {vp.x + (ndc.x * 0.5f + 0.5f) * vp.z, fb.y - (vp.y + (ndc.y * 0.5f + 0.5f) * vp.w)};
+}
+
+std::vector<std::string> FixedCamera::args() const {
+    auto f = [](float v) {
+        char b[32];
+        std::snprintf(b, sizeof b, "%g", double(v));
+        return std::string(b);
+    };
+    return {"--no-ui", "--set", "camera_yaw=" + f(yawDeg), "--set", "camera_pitch=" + f(pitchDeg),
+            "--set", "camera_distance=" + f(distance), "--set",
+            "camera_target=" + f(target.x) + "," + f(target.y) + "," + f(target.z)};
+}
+
+OrbitCamera FixedCamera::camera() const {
+    OrbitCamera c;  // the framework's own camera maths, as the demo uses it
+    c.yawDeg = yawDeg;
+    c.pitchDeg = pitchDeg;
+    c.distance = distance;
+    c.target = target;
+    return c;
+}
+
+glm::ivec2 FixedCamera::pixelOf(const glm::vec3& world, glm::ivec2 size) const {
+    const OrbitCamera c = camera();
+    const glm::mat4 viewProj = c.projection(float(size.x) / float(size.y)) * c.view();
+    return glm::ivec2(glm::round(projectToPixel(viewProj, world, {0, 0, size.x, size.y}, size)));
 }
 
 std::string writeFailureReport(const std::string& dir, const std::string& name, const image::Image& actual,

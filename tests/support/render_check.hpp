@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/camera.hpp"
 #include "image/image.hpp"
 
 namespace ms::test {
@@ -26,6 +27,17 @@ image::Image renderDemo(const std::string& demo, const std::string& backend, con
 
 // Where a world point lands on screen (top-left origin pixel) for a view-projection and viewport (GL origin).
 glm::vec2 projectToPixel(const glm::mat4& viewProj, const glm::vec3& p, const glm::ivec4& viewport, glm::ivec2 framebuffer);
+
+// A camera a render test fixes on the demo's command line, so it knows where
+// points land: `args()` gives --no-ui and the camera_* --set flags, `pixelOf`
+// where a world point is drawn in a size-pixel frame without the panel.
+struct FixedCamera {
+    float yawDeg, pitchDeg, distance;
+    glm::vec3 target;
+    std::vector<std::string> args() const;
+    OrbitCamera camera() const;
+    glm::ivec2 pixelOf(const glm::vec3& world, glm::ivec2 size) const;
+};
 
 // Writes actual, expected, a x16 difference and an HTML page into `dir`; returns the page path.
 std::string writeFailureReport(const std::string& dir, const std::string& name, const image::Image& actual,
