@@ -82,6 +82,11 @@ private:
     void listPresets() const;
     void applyCommandLine();
     void checkScreenshotPath(const std::string& path) const;
+    // --backend, else egl for --offscreen / --bench, else a window.
+    std::string requestedBackend() const {
+        if (!opt_.backend.empty()) return opt_.backend;
+        return opt_.offscreen || opt_.bench > 0 ? "egl" : "window";
+    }
     void createContext();
     void frameStep(float dt, bool draw);
     void handleInput();
@@ -166,8 +171,7 @@ void App::checkScreenshotPath(const std::string& path) const {
 }
 
 void App::createContext() {
-    std::string backend = opt_.backend;
-    if (backend.empty()) backend = (opt_.offscreen || opt_.bench > 0) ? "egl" : "window";
+    const std::string backend = requestedBackend();
     if (backend == "window") {
         context_ = createWindowContext(windowTitle(), opt_.size, true);
     } else if (backend == "osmesa") {
@@ -359,7 +363,6 @@ void App::frameStep(float dt, bool draw) {
         if (gizmos_->pending()) gizmos_->flush(frame_.view, frame_.proj, frame_.viewport, fb);
     }
     if (panel) drawPanel();
-    else if (!draw) demo_->drawUi();  // keeps per-frame UI state identical across settling frames
     ui_->drawLabels(gizmos_->screenLabels());
     gizmos_->screenLabels().clear();
     glViewport(0, 0, fb.x, fb.y);
@@ -421,7 +424,7 @@ int App::run() {
         return 0;
     }
     applyCommandLine();
-    const bool offscreenRun = opt_.offscreen || opt_.bench > 0 || (opt_.backend == "egl" || opt_.backend == "osmesa");
+    const bool offscreenRun = requestedBackend() != "window";
     std::string shot = opt_.screenshot;
     if (shot.empty() && offscreenRun && opt_.bench == 0) shot = std::string(info_.id) + ".png";
     if (!shot.empty()) checkScreenshotPath(shot);

@@ -14,7 +14,6 @@ void Gizmos::init(gl::ShaderLibrary& shaders) {
     sphere_.upload(makeSphere(24, 12));
     cylinder_.upload(makeCylinder(16));
     cone_.upload(makeCone(16));
-    cube_.upload(makeCube(glm::vec3(1.0f)));
     quad_.upload(makePlane(glm::vec3(1.0f)));
 }
 
@@ -65,7 +64,6 @@ void Gizmos::sphere(const glm::vec3& c, float radius, const glm::vec4& color) {
     solids_.push_back({Shape::Sphere, glm::scale(glm::translate(glm::mat4(1), c), glm::vec3(radius)), color});
 }
 
-void Gizmos::box(const glm::mat4& model, const glm::vec4& color) { solids_.push_back({Shape::Cube, model, color}); }
 void Gizmos::quad(const glm::mat4& model, const glm::vec4& color) { solids_.push_back({Shape::Quad, model, color}); }
 
 void Gizmos::axes(const glm::vec3& o, float length, const char* names[3]) {
@@ -99,10 +97,9 @@ const gl::Mesh& Gizmos::meshFor(Shape s) const {
         case Shape::Sphere: return sphere_;
         case Shape::Cylinder: return cylinder_;
         case Shape::Cone: return cone_;
-        case Shape::Cube: return cube_;
         case Shape::Quad: return quad_;
     }
-    return cube_;
+    return quad_;
 }
 
 void Gizmos::flush(const glm::mat4& view, const glm::mat4& proj, const glm::ivec4& vp, glm::ivec2 fb) {

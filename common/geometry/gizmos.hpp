@@ -1,5 +1,5 @@
 // Immediate-mode helpers for the mathematics on screen: lines, arrows, points,
-// spheres, boxes, axes, grids and 3D text labels. Queue them while rendering,
+// spheres, quads, axes, grids and 3D text labels. Queue them while rendering,
 // then flush() once per viewport; labels are drawn by the UI on top of the scene.
 #pragma once
 
@@ -33,9 +33,8 @@ public:
     void arrow(const glm::vec3& from, const glm::vec3& to, const glm::vec3& color, float radius = 0.025f);
     void point(const glm::vec3& p, const glm::vec3& color, float radius = 0.07f);
     void sphere(const glm::vec3& centre, float radius, const glm::vec4& color);
-    // A unit cube (side 1, centred) under `model`; alpha < 1 is drawn blended after opaque shapes.
-    void box(const glm::mat4& model, const glm::vec4& color);
-    // A square quad of side 2 in the xz plane under `model`.
+    // A square quad of side 2 in the xz plane under `model`; alpha < 1 is drawn
+    // blended after opaque shapes.
     void quad(const glm::mat4& model, const glm::vec4& color);
     // World axes: i red, j green, k blue, labelled.
     void axes(const glm::vec3& origin, float length, const char* names[3] = nullptr);
@@ -49,7 +48,7 @@ public:
     bool pending() const { return !solids_.empty() || !lines_.indices.empty() || !pendingLabels_.empty(); }
 
 private:
-    enum class Shape { Sphere, Cylinder, Cone, Cube, Quad };
+    enum class Shape { Sphere, Cylinder, Cone, Quad };
     struct Solid {
         Shape shape;
         glm::mat4 model;
@@ -64,7 +63,7 @@ private:
 
     gl::Program* solidProgram_ = nullptr;
     gl::Program* lineProgram_ = nullptr;
-    gl::Mesh sphere_, cylinder_, cone_, cube_, quad_, lineMesh_;
+    gl::Mesh sphere_, cylinder_, cone_, quad_, lineMesh_;
     std::vector<Solid> solids_;
     MeshData lines_{{}, {}, Primitive::Lines};
     std::vector<PendingLabel> pendingLabels_;
