@@ -19,8 +19,11 @@ include(cmake/Dependencies.cmake)
 # Absolute roots fixed at configure time (CONVENTIONS: never the current folder).
 set(MATHSYNTH_SHADER_DIR "${CMAKE_SOURCE_DIR}/shaders" CACHE PATH "Default shader root")
 set(MATHSYNTH_FONT_FILE "${MATHSYNTH_FONT_FILE_FOUND}" CACHE FILEPATH "UI font (TTF with Greek glyphs)")
+# The compiled translations (po/fr.po -> LOCALE_DIR/fr/LC_MESSAGES/mathsynth.mo).
+set(MATHSYNTH_LOCALE_DIR "${CMAKE_BINARY_DIR}/locale" CACHE PATH "Default root of the compiled translations")
 
 add_subdirectory(common)
+add_subdirectory(po)
 
 include(cmake/AddDemo.cmake)
 

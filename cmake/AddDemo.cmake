@@ -6,6 +6,7 @@ set(MATHSYNTH_DEMOS "" CACHE INTERNAL "")
 function(add_demo name dir)
   add_executable(${name} ${PROJECT_SOURCE_DIR}/demos/${dir}/${name}.cpp)
   target_link_libraries(${name} PRIVATE mathsynth)
+  add_dependencies(${name} mathsynth_locale)  # its French catalog
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   set(MATHSYNTH_DEMOS ${MATHSYNTH_DEMOS} "${name}:${dir}" CACHE INTERNAL "")
   if(BUILD_TESTING OR NOT DEFINED BUILD_TESTING)

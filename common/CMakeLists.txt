@@ -49,6 +49,7 @@ add_library(mathsynth STATIC
   platform/window_glfw.cpp
   ${OSMESA_SOURCE}
   ui/imgui_gl3.cpp
+  ui/language.cpp
   ui/ui_layer.cpp
   ui/widgets.cpp
   ${GL_GEN_DIR}/gl_functions.cpp
@@ -63,6 +64,7 @@ target_compile_definitions(mathsynth PUBLIC
   MATHSYNTH_VERSION="${PROJECT_VERSION}"
   MATHSYNTH_SHADER_DIR="${MATHSYNTH_SHADER_DIR}"
   MATHSYNTH_FONT_FILE="${MATHSYNTH_FONT_FILE}"
+  MATHSYNTH_LOCALE_DIR="${MATHSYNTH_LOCALE_DIR}"
   MATHSYNTH_HAVE_OSMESA=$<BOOL:${MATHSYNTH_HAVE_OSMESA}>)
 set_source_files_properties(ui/imgui_gl3.cpp PROPERTIES
   COMPILE_DEFINITIONS "MATHSYNTH_IMGUI_GL3_SOURCE=\"${MATHSYNTH_IMGUI_GL3_SRC}\""

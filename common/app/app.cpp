@@ -25,10 +25,13 @@
 #include "gl/program.hpp"
 #include "image/image.hpp"
 #include "platform/context.hpp"
+#include "ui/language.hpp"
 #include "ui/ui_layer.hpp"
 #include "ui/widgets.hpp"
 
 namespace fs = std::filesystem;
+using ms::i18n::format;
+using ms::i18n::tr;
 
 namespace ms {
 
@@ -91,6 +94,8 @@ private:
     void frameStep(float dt, bool draw);
     void handleInput();
     void drawPanel();
+    void languageSwitch();
+    void setLanguage(i18n::Language lang);
     void goToPreset(int index);
     void resetToPreset();
     void saveScreenshot(const std::string& path);
@@ -131,26 +136,26 @@ void App::declare() {
         try {
             params_.applyPreset(p.name);
         } catch (const UsageError& e) {
-            throw RuntimeError("preset '" + p.name + "' of " + info_.id + " is broken: " + e.what());
+            throw RuntimeError(format(_("preset '{1}' of {2} is broken: {3}"), {p.name, info_.id, e.what()}));
         }
     }
     params_.resetAll();
 }
 
 void App::listParams() const {
-    std::printf("%-22s %-6s %-16s %-28s %s\n", "NAME", "TYPE", "DEFAULT", "ALLOWED", "DESCRIPTION");
+    std::printf("%s\n", _("NAME                   TYPE   DEFAULT          ALLOWED                      DESCRIPTION"));
     static const char* kTypes[] = {"float", "int", "bool", "enum", "color", "vec3", "vec4"};
     for (const auto& p : params_.all()) {
-        std::string desc = p->displayLabel();
-        if (!p->unitText().empty()) desc += " [" + p->unitText() + "]";
-        if (!p->helpText().empty()) desc += " — " + p->helpText();
+        std::string desc = tr(p->displayLabel());
+        if (!p->unitText().empty()) desc += " [" + tr(p->unitText()) + "]";
+        if (!p->helpText().empty()) desc += " — " + tr(p->helpText());
         std::printf("%-22s %-6s %-16s %-28s %s\n", p->name().c_str(), kTypes[int(p->type())], p->defaultString().c_str(),
                     p->rangeString().c_str(), desc.c_str());
     }
 }
 
 void App::listPresets() const {
-    for (const auto& p : params_.presets()) std::printf("%-24s %s\n", p.name.c_str(), p.title.c_str());
+    for (const auto& p : params_.presets()) std::printf("%-24s %s\n", p.name.c_str(), tr(p.title).c_str());
 }
 
 void App::applyCommandLine() {
@@ -165,9 +170,11 @@ void App::checkScreenshotPath(const std::string& path) const {
     const fs::path p = fs::absolute(path);
     const fs::path dir = p.parent_path();
     std::error_code ec;
-    if (!fs::is_directory(dir, ec)) throw UsageError("cannot write screenshot " + path + ": folder " + dir.string() + " does not exist");
-    if (::access(dir.c_str(), W_OK) != 0) throw UsageError("cannot write screenshot " + path + ": folder " + dir.string() + " is not writable");
-    if (fs::is_directory(p, ec)) throw UsageError("cannot write screenshot " + path + ": it is a folder");
+    if (!fs::is_directory(dir, ec))
+        throw UsageError(format(_("cannot write screenshot {1}: folder {2} does not exist"), {path, dir.string()}));
+    if (::access(dir.c_str(), W_OK) != 0)
+        throw UsageError(format(_("cannot write screenshot {1}: folder {2} is not writable"), {path, dir.string()}));
+    if (fs::is_directory(p, ec)) throw UsageError(format(_("cannot write screenshot {1}: it is a folder"), {path}));
 }
 
 void App::createContext() {
@@ -181,7 +188,7 @@ void App::createContext() {
             context_ = createEglContext(opt_.size);
         } catch (const RuntimeError& e) {
             if (!opt_.backend.empty() || !osmesaBuilt()) throw;
-            std::fprintf(stderr, "%s: note: egl unavailable (%s); falling back to osmesa\n", info_.id, e.what());
+            std::fprintf(stderr, "%s: %s\n", info_.id, format(_("note: egl unavailable ({1}); falling back to osmesa"), {e.what()}).c_str());
             context_ = createOsMesaContext(opt_.size);
         }
     }
@@ -193,8 +200,8 @@ void App::createContext() {
 }
 
 std::string App::windowTitle() const {
-    std::string t = std::string("mathsynth ") + info_.chapter + " — " + info_.title;
-    if (preset_ >= 0) t += " — " + params_.presets()[size_t(preset_)].title;
+    std::string t = std::string("mathsynth ") + info_.chapter + " — " + tr(info_.title);
+    if (preset_ >= 0) t += " — " + tr(params_.presets()[size_t(preset_)].title);
     return t;
 }
 
@@ -220,13 +227,14 @@ void App::handleInput() {
             case GLFW_KEY_PAGE_UP: goToPreset(preset_ < 0 ? -1 : preset_ - 1); break;
             case GLFW_KEY_HOME: resetToPreset(); break;
             case GLFW_KEY_F1: showPanel_ = !showPanel_; break;
+            case GLFW_KEY_F2: setLanguage(i18n::french() ? i18n::Language::English : i18n::Language::French); break;
             case GLFW_KEY_F12: {
                 char name[64];
                 const std::time_t now = std::time(nullptr);
                 std::strftime(name, sizeof name, "-%Y%m%d-%H%M%S.png", std::localtime(&now));
                 const std::string path = std::string(info_.id) + name;
                 saveScreenshot(path);
-                status_ = "screenshot: " + fs::absolute(path).string();
+                status_ = format(_("screenshot: {1}"), {fs::absolute(path).string()});
                 std::printf("%s: wrote %s\n", info_.id, fs::absolute(path).c_str());
                 std::fflush(stdout);
                 break;
@@ -268,9 +276,12 @@ void App::drawPanel() {
     ImGui::SetNextWindowPos(ImVec2(view->Pos.x, view->Pos.y + view->Size.y - statusHeight));
     ImGui::SetNextWindowSize(ImVec2(panelWidth_ / s, statusHeight));
     ImGui::Begin("mathsynth-status", nullptr, kFixed | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoInputs);
-    if (fixedClock_) ImGui::TextDisabled("t = %.2f s (fixed clock) · frame time hidden", clock_);
-    else ImGui::TextDisabled("%.2f ms / frame · %.0f FPS", smoothedFrameMs_, smoothedFrameMs_ > 0 ? 1000.0 / smoothedFrameMs_ : 0.0);
-    ImGui::TextDisabled("PgUp/PgDn presets · Home reset · F12 screenshot");  // same text on every backend: goldens compare across them
+    if (fixedClock_) ImGui::TextDisabled("%s", format(_("t = {1} s (fixed clock) · frame time hidden"), {ui::num(float(clock_))}).c_str());
+    else
+        ImGui::TextDisabled("%s", format(_("{1} ms / frame · {2} FPS"),
+                                         {ui::num(float(smoothedFrameMs_)), ui::num(smoothedFrameMs_ > 0 ? float(1000.0 / smoothedFrameMs_) : 0.0f, 0)})
+                                      .c_str());
+    ImGui::TextDisabled("%s", _("PgUp/PgDn presets · Home reset · F12 screenshot"));  // same text on every backend: goldens compare across them
     if (!status_.empty()) ImGui::TextDisabled("%s", status_.c_str());
     ImGui::End();
 
@@ -278,45 +289,67 @@ void App::drawPanel() {
     ImGui::SetNextWindowSize(ImVec2(panelWidth_ / s, view->Size.y - statusHeight));
     ImGui::Begin("mathsynth", nullptr,
                  kFixed);
-    ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.45f, 1.0f), "%s  %s", info_.chapter, info_.title);
-    ui::note(info_.summary);
-    if (!shaders_->error().empty()) ui::warning("Shader error (last good program kept):\n" + shaders_->error());
+    ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.45f, 1.0f), "%s  %s", info_.chapter, tr(info_.title));
+    if (context_->isWindow()) languageSwitch();  // a control: offscreen images (goldens, docs) have no use for it
+    ui::note(tr(info_.summary));
+    if (!shaders_->error().empty()) ui::warning(std::string(_("Shader error (last good program kept):")) + "\n" + shaders_->error());
 
     // Presets: the lecture's steps.
     const auto& presets = params_.presets();
     if (!presets.empty()) {
         ImGui::Separator();
-        const char* current = preset_ >= 0 ? presets[size_t(preset_)].title.c_str() : "(no preset)";
+        const char* current = preset_ >= 0 ? tr(presets[size_t(preset_)].title.c_str()) : _("(no preset)");
         ImGui::SetNextItemWidth(-1.0f);
         if (ImGui::BeginCombo("##preset", current)) {
             for (int i = 0; i < int(presets.size()); ++i)
-                if (ImGui::Selectable(presets[size_t(i)].title.c_str(), i == preset_)) goToPreset(i);
+                if (ImGui::Selectable(tr(presets[size_t(i)].title.c_str()), i == preset_)) goToPreset(i);
             ImGui::EndCombo();
         }
-        if (ImGui::Button("◀ Prev")) goToPreset(preset_ < 0 ? -1 : preset_ - 1);
+        if (ImGui::Button((std::string(_("◀ Prev")) + "##prev").c_str())) goToPreset(preset_ < 0 ? -1 : preset_ - 1);
         ImGui::SameLine();
-        if (ImGui::Button("Next ▶")) goToPreset(preset_ + 1);
+        if (ImGui::Button((std::string(_("Next ▶")) + "##next").c_str())) goToPreset(preset_ + 1);
         ImGui::SameLine();
-        if (ImGui::Button("Reset")) resetToPreset();
+        if (ImGui::Button((std::string(_("Reset")) + "##reset").c_str())) resetToPreset();
         ImGui::SameLine();
         ImGui::TextDisabled("%d / %d", preset_ + 1, int(presets.size()));
     }
     // The live mathematics first: it is what the lecture points at; the sliders follow.
-    if (ImGui::CollapsingHeader("Mathematics", ImGuiTreeNodeFlags_DefaultOpen)) demo_->drawUi();
-    if (ImGui::CollapsingHeader("Parameters", ImGuiTreeNodeFlags_DefaultOpen)) {
+    // "##id" keeps each header's open/closed state when the language changes.
+    if (ImGui::CollapsingHeader((std::string(_("Mathematics")) + "##math").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) demo_->drawUi();
+    if (ImGui::CollapsingHeader((std::string(_("Parameters")) + "##params").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
         ImGui::PushItemWidth(-ImGui::GetFontSize() * 7.0f);
         for (const auto& p : params_.all())
             if (!p->isHidden() && p->groupName() != "Camera") p->drawWidget();
         ImGui::PopItemWidth();
     }
-    if (ImGui::CollapsingHeader("Camera")) {
+    if (ImGui::CollapsingHeader((std::string(_("Camera")) + "##camera").c_str())) {
         ImGui::PushItemWidth(-ImGui::GetFontSize() * 7.0f);
         for (const auto& p : params_.all())
             if (p->groupName() == "Camera") p->drawWidget();
         ImGui::PopItemWidth();
-        ui::note("Drag: orbit · right-drag: pan · wheel: zoom");
+        ui::note(_("Drag: orbit · right-drag: pan · wheel: zoom"));
     }
     ImGui::End();
+}
+
+// FR | EN on the title line, right-aligned: the language changes live, the next
+// frame draws every string (panel, presets, window title) in it.
+void App::languageSwitch() {
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float w = ImGui::CalcTextSize("FR").x + ImGui::CalcTextSize("EN").x + 4.0f * style.FramePadding.x + style.ItemSpacing.x;
+    ImGui::SameLine(std::max(ImGui::GetCursorPosX(), ImGui::GetWindowContentRegionMax().x - w));
+    for (const i18n::Language lang : {i18n::Language::French, i18n::Language::English}) {
+        const bool on = i18n::current() == lang;
+        if (on) ImGui::PushStyleColor(ImGuiCol_Button, style.Colors[ImGuiCol_ButtonActive]);
+        if (ImGui::SmallButton(lang == i18n::Language::French ? "FR" : "EN")) setLanguage(lang);
+        if (on) ImGui::PopStyleColor();
+        if (lang == i18n::Language::French) ImGui::SameLine();
+    }
+}
+
+void App::setLanguage(i18n::Language lang) {
+    i18n::select(lang);
+    context_->setTitle(windowTitle());
 }
 
 void App::frameStep(float dt, bool draw) {
@@ -377,6 +410,8 @@ void App::saveScreenshot(const std::string& path) {
     img.height = size.y;
     img.rgba = gl::readPixelsTopDown(size);
     for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;  // screenshots are opaque
+    char timeText[32];  // machine-read: dot-decimal in every language
+    std::snprintf(timeText, sizeof timeText, "%.4f", double(float(clock_)));
     image::Metadata meta = {
         {"Software", std::string("mathsynth ") + MATHSYNTH_VERSION},
         {"demo", info_.id},
@@ -385,7 +420,8 @@ void App::saveScreenshot(const std::string& path) {
         {"backend", backendName(context_->backend())},
         {"gl_renderer", gl::rendererString()},
         {"gl_version", gl::versionString()},
-        {"time", ui::num(float(clock_), 4)},
+        {"time", timeText},
+        {"language", i18n::code(i18n::current())},
     };
     for (const auto& p : params_.all()) meta.emplace_back("param." + p->name(), p->valueString());
     image::writePng(path, img, meta);
@@ -433,7 +469,8 @@ int App::run() {
     {
         std::error_code ec;
         if (!fs::is_directory(shaderRoot, ec))
-            throw UsageError("shader folder not found: " + shaderRoot.string() + " (allowed: an existing folder for --shader-dir or MATHSYNTH_SHADER_DIR)");
+            throw UsageError(format(_("shader folder not found: {1} (allowed: an existing folder for --shader-dir or MATHSYNTH_SHADER_DIR)"),
+                                    {shaderRoot.string()}));
     }
 
     createContext();
@@ -473,7 +510,7 @@ int App::run() {
         gl::checkError("the last frame");
         if (opt_.probe) {
             const std::string readout = demo_->probe(*opt_.probe, frame_);
-            if (readout.empty()) throw UsageError(std::string("--probe: the ") + info_.id + " demo has no pixel probe");
+            if (readout.empty()) throw UsageError(format(_("--probe: the {1} demo has no pixel probe"), {info_.id}));
             std::printf("%s\n", readout.c_str());
         }
         if (opt_.bench > 0) printBench(startupMs, frameMs);
@@ -530,13 +567,18 @@ bool Demo::windowed() const { return app_->windowed(); }
 
 int runDemo(std::unique_ptr<Demo> demo, const DemoInfo& info, int argc, char** argv) {
     try {
+        // The language first, so that even a bad flag is reported in it.
+        const std::string lang = languageArgument(argc, argv);
+        const std::optional<i18n::Language> chosen = i18n::parse(lang);
+        i18n::init(chosen.value_or(i18n::fromEnvironment()), envOr("MATHSYNTH_LOCALE_DIR", MATHSYNTH_LOCALE_DIR));
+        if (!lang.empty() && !chosen) throw UsageError(format(_("unknown language '{1}' for --lang: allowed fr|en"), {lang}));
         App app(std::move(demo), info, parseOptions(argc, argv));
         return app.run();
     } catch (const UsageError& e) {
-        std::fprintf(stderr, "%s: error: %s\n", info.id, e.what());
+        std::fprintf(stderr, "%s: %s\n", info.id, format(_("error: {1}"), {e.what()}).c_str());
         return 2;
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "%s: error: %s\n", info.id, e.what());
+        std::fprintf(stderr, "%s: %s\n", info.id, format(_("error: {1}"), {e.what()}).c_str());
         return 1;
     }
 }

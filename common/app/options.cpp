@@ -6,21 +6,28 @@
 
 #include "app/errors.hpp"
 #include "app/params.hpp"
+#include "ui/language.hpp"
 
 namespace ms {
+
+using i18n::format;
 
 namespace {
 
 const std::vector<std::string> kFlags = {"--help", "--list-params", "--list-presets", "--preset", "--set",
                                          "--offscreen", "--backend", "--size", "--frames", "--time",
                                          "--screenshot", "--no-ui", "--ui-scale", "--verbose", "--bench",
-                                         "--shader-dir", "--probe"};
+                                         "--shader-dir", "--probe", "--lang"};
+
+[[noreturn]] void badValue(const std::string& flag, const std::string& v, const char* allowed) {
+    throw UsageError(format(_("bad value '{1}' for {2}: allowed {3}"), {v, flag, allowed}));
+}
 
 double number(const std::string& flag, const std::string& v, double lo, double hi, const char* allowed) {
     char* end = nullptr;
     const double d = std::strtod(v.c_str(), &end);
     if (v.empty() || end != v.c_str() + v.size() || !std::isfinite(d) || d < lo || d > hi)
-        throw UsageError("bad value '" + v + "' for " + flag + ": allowed " + allowed);
+        badValue(flag, v, allowed);
     return d;
 }
 
@@ -28,13 +35,13 @@ int integer(const std::string& flag, const std::string& v, long lo, long hi, con
     char* end = nullptr;
     const long n = std::strtol(v.c_str(), &end, 10);
     if (v.empty() || end != v.c_str() + v.size() || n < lo || n > hi)
-        throw UsageError("bad value '" + v + "' for " + flag + ": allowed " + allowed);
+        badValue(flag, v, allowed);
     return int(n);
 }
 
 glm::ivec2 pair(const std::string& flag, const std::string& v, char sep, int lo, int hi, const char* allowed) {
     const auto at = v.find(sep);
-    if (at == std::string::npos) throw UsageError("bad value '" + v + "' for " + flag + ": allowed " + allowed);
+    if (at == std::string::npos) badValue(flag, v, allowed);
     return {integer(flag, v.substr(0, at), lo, hi, allowed), integer(flag, v.substr(at + 1), lo, hi, allowed)};
 }
 
@@ -56,7 +63,7 @@ Options parseOptions(int argc, char** argv) {
         }
         auto next = [&]() -> std::string {
             if (hasInline) return value;
-            if (i + 1 >= argc) throw UsageError(arg + " needs a value; see --help");
+            if (i + 1 >= argc) throw UsageError(format(_("{1} needs a value; see --help"), {arg}));
             return argv[++i];
         };
         if (arg == "--help" || arg == "-h") o.help = true;
@@ -64,45 +71,62 @@ Options parseOptions(int argc, char** argv) {
         else if (arg == "--list-presets") o.listPresets = true;
         else if (arg == "--preset") o.preset = next();
         else if (arg == "--set") o.sets.push_back(next());
+        else if (arg == "--lang") {
+            o.lang = next();
+            if (!i18n::parse(o.lang)) throw UsageError(format(_("unknown language '{1}' for --lang: allowed fr|en"), {o.lang}));
+        }
         else if (arg == "--offscreen") o.offscreen = true;
         else if (arg == "--backend") {
             o.backend = next();
             if (o.backend != "window" && o.backend != "egl" && o.backend != "osmesa")
-                throw UsageError("unknown backend '" + o.backend + "': allowed window|egl|osmesa");
-        } else if (arg == "--size") o.size = pair(arg, next(), 'x', 16, 8192, "WxH with 16 <= W, H <= 8192, e.g. 1280x720");
-        else if (arg == "--frames") o.frames = integer(arg, next(), 1, 1000000, "an integer from 1 to 1000000");
-        else if (arg == "--time") o.time = number(arg, next(), 0.0, 86400.0, "seconds from 0 to 86400");
+                throw UsageError(format(_("unknown backend '{1}': allowed window|egl|osmesa"), {o.backend}));
+        } else if (arg == "--size") o.size = pair(arg, next(), 'x', 16, 8192, _("WxH with 16 <= W, H <= 8192, e.g. 1280x720"));
+        else if (arg == "--frames") o.frames = integer(arg, next(), 1, 1000000, _("an integer from 1 to 1000000"));
+        else if (arg == "--time") o.time = number(arg, next(), 0.0, 86400.0, _("seconds from 0 to 86400"));
         else if (arg == "--screenshot") {
             o.screenshot = next();
             if (o.screenshot.size() < 5 || o.screenshot.substr(o.screenshot.size() - 4) != ".png")
-                throw UsageError("bad value '" + o.screenshot + "' for --screenshot: allowed a path ending in .png");
+                badValue("--screenshot", o.screenshot, _("a path ending in .png"));
         } else if (arg == "--no-ui") o.noUi = true;
-        else if (arg == "--ui-scale") o.uiScale = float(number(arg, next(), 0.5, 4.0, "a number from 0.5 to 4"));
+        else if (arg == "--ui-scale") o.uiScale = float(number(arg, next(), 0.5, 4.0, _("a number from 0.5 to 4")));
         else if (arg == "--verbose") o.verbose = true;
-        else if (arg == "--bench") o.bench = integer(arg, next(), 1, 100000, "a frame count from 1 to 100000");
+        else if (arg == "--bench") o.bench = integer(arg, next(), 1, 100000, _("a frame count from 1 to 100000"));
         else if (arg == "--shader-dir") o.shaderDir = next();
-        else if (arg == "--probe") o.probe = pair(arg, next(), ',', 0, 8191, "X,Y pixel coordinates, e.g. 640,360");
+        else if (arg == "--probe") o.probe = pair(arg, next(), ',', 0, 8191, _("X,Y pixel coordinates, e.g. 640,360"));
         else {
             const std::string near = closestOf(arg, kFlags);
-            throw UsageError("unknown " + std::string(arg.rfind("-", 0) == 0 ? "flag" : "argument") + " '" + arg + "'" +
-                             (near.empty() ? "" : " (did you mean '" + near + "'?)") + "; see --help");
+            const bool flag = arg.rfind("-", 0) == 0;
+            if (near.empty()) throw UsageError(format(flag ? _("unknown flag '{1}'; see --help") : _("unknown argument '{1}'; see --help"), {arg}));
+            throw UsageError(format(flag ? _("unknown flag '{1}' (did you mean '{2}'?); see --help")
+                                         : _("unknown argument '{1}' (did you mean '{2}'?); see --help"),
+                                    {arg, near}));
         }
     }
     if (o.backend == "window" && o.offscreen)
-        throw UsageError("--offscreen and --backend window contradict each other: allowed --backend egl|osmesa with --offscreen");
+        throw UsageError(_("--offscreen and --backend window contradict each other: allowed --backend egl|osmesa with --offscreen"));
     return o;
 }
 
-std::string usageText(const char* id, const char* title, const char* chapter, const char* summary) {
-    std::string s;
-    s += std::string(id) + " — " + title + " (course chapter " + chapter + ")\n" + summary + "\n\n";
-    s += "usage: " + std::string(id) + R"( [options]
+std::string languageArgument(int argc, char** argv) {
+    std::string lang;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--lang" && i + 1 < argc) lang = argv[++i];
+        else if (a.rfind("--lang=", 0) == 0) lang = a.substr(7);
+        else if (a == "--set" && i + 1 < argc) ++i;  // a value, whatever it spells
+    }
+    return lang;
+}
 
-  --help                 this text
+std::string usageText(const char* id, const char* title, const char* chapter, const char* summary) {
+    std::string s = format(_("{1} — {2} (course chapter {3})"), {id, i18n::tr(title), chapter}) + "\n" + i18n::tr(summary) + "\n\n";
+    s += format(_("usage: {1} [options]"), {id}) + "\n\n";
+    s += _(R"(  --help                 this text
   --list-params          every parameter: name, type, default, range, unit
   --list-presets         the lecture's presets, in order
   --preset NAME          start from a preset
   --set NAME=VALUE       set a parameter (repeatable; vectors and colours as 1,0.5,0)
+  --lang fr|en           language (default: from LANGUAGE, LC_ALL, LC_MESSAGES, LANG)
   --offscreen            render without a window (egl, falling back to osmesa) and write a PNG
   --backend B            window|egl|osmesa (default: window)
   --size WxH             framebuffer size (default 1280x720)
@@ -117,9 +141,10 @@ std::string usageText(const char* id, const char* title, const char* chapter, co
   --verbose              print the backend, GL renderer and files used
 
 Keys (window): PageDown/PageUp next/previous preset, Home reset, F1 hide panel,
-F12 screenshot, Esc quit. Mouse: drag to orbit, right-drag to pan, wheel to zoom.
+F2 French/English, F12 screenshot, Esc quit. Mouse: drag to orbit, right-drag to pan,
+wheel to zoom.
 Exit status: 0 success, 2 bad usage, 1 runtime failure.
-)";
+)");
     return s;
 }
 

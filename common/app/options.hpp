@@ -24,10 +24,14 @@ struct Options {
     int bench = 0;                        // frames to time
     std::string shaderDir;
     std::optional<glm::ivec2> probe;
+    std::string lang;                     // "", fr, en (runDemo reads it first: languageArgument)
 };
 
 // Throws UsageError with one line naming the bad argument and what is allowed.
 Options parseOptions(int argc, char** argv);
+// --lang's value as given (its last occurrence), "" when absent: read before the other
+// flags so that their errors come in the chosen language.
+std::string languageArgument(int argc, char** argv);
 std::string usageText(const char* id, const char* title, const char* chapter, const char* summary);
 
 }  // namespace ms

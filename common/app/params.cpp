@@ -5,11 +5,15 @@
 #include <cstdio>
 #include <cstdlib>
 #include <imgui.h>
+#include <imgui_internal.h>
 #include <sstream>
 
 #include "app/errors.hpp"
+#include "ui/language.hpp"
 
 namespace ms {
+
+using i18n::tr;
 
 int editDistance(const std::string& a, const std::string& b) {
     std::vector<int> prev(b.size() + 1), cur(b.size() + 1);
@@ -86,23 +90,71 @@ int components(ParamType t) {
     }
 }
 
+// ImGui prints a slider's value with the C library's '.', and LC_NUMERIC stays "C".
+// In French the value is printed here, with its decimal comma, and handed to ImGui
+// as a literal format ("%" escaped); typing a value (Ctrl+click) is off then, since
+// ImGui would read the comma back with the C library.
+std::string frenchLiteral(const char* format, float v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, format, double(v));
+    std::string out;
+    for (const char* c = buf; *c; ++c) {
+        if (*c == '%') out += "%%";
+        else out += *c == '.' ? ',' : *c;
+    }
+    return out;
+}
+
+// SliderFloat, SliderFloat3, SliderFloat4 in English; the same layout, one slider per
+// component (as ImGui's SliderScalarN lays them out), in French.
+bool sliderFloats(const char* label, float* v, int n, float min, float max, const char* format) {
+    constexpr ImGuiSliderFlags kClamp = ImGuiSliderFlags_AlwaysClamp;
+    if (!i18n::french()) {
+        if (n == 1) return ImGui::SliderFloat(label, v, min, max, format, kClamp);
+        if (n == 3) return ImGui::SliderFloat3(label, v, min, max, format, kClamp);
+        return ImGui::SliderFloat4(label, v, min, max, format, kClamp);
+    }
+    constexpr ImGuiSliderFlags kFrench = kClamp | ImGuiSliderFlags_NoInput;
+    if (n == 1) return ImGui::SliderFloat(label, v, min, max, frenchLiteral(format, *v).c_str(), kFrench);
+    bool changed = false;
+    const ImGuiStyle& style = ImGui::GetStyle();
+    ImGui::BeginGroup();
+    ImGui::PushID(label);
+    ImGui::PushMultiItemsWidths(n, ImGui::CalcItemWidth());
+    for (int i = 0; i < n; ++i) {
+        ImGui::PushID(i);
+        if (i > 0) ImGui::SameLine(0.0f, style.ItemInnerSpacing.x);
+        changed |= ImGui::SliderFloat("", &v[i], min, max, frenchLiteral(format, v[i]).c_str(), kFrench);
+        ImGui::PopID();
+        ImGui::PopItemWidth();
+    }
+    ImGui::PopID();
+    const char* end = ImGui::FindRenderedTextEnd(label);
+    if (label != end) {
+        ImGui::SameLine(0.0f, style.ItemInnerSpacing.x);
+        ImGui::TextEx(label, end);
+    }
+    ImGui::EndGroup();
+    return changed;
+}
+
 }  // namespace
 
 std::string Param::rangeString() const {
     switch (type_) {
         case ParamType::Bool: return "true|false";
         case ParamType::Enum: {
-            std::string s = "one of ";
+            std::string s;
             for (size_t i = 0; i < choices_.size(); ++i) {
                 if (i) s += '|';
                 s += choices_[i];
             }
-            return s;
+            return i18n::format(_("one of {1}"), {s});
         }
         case ParamType::Int: return "[" + std::to_string(int(min_)) + ", " + std::to_string(int(max_)) + "]";
-        case ParamType::Color: return "r,g,b each in [0, 1]";
-        case ParamType::Vec3: return "x,y,z each in [" + fmt(min_) + ", " + fmt(max_) + "]";
-        case ParamType::Vec4: return "x,y,z,w each in [" + fmt(min_) + ", " + fmt(max_) + "]";
+        case ParamType::Color: return _("r,g,b each in [0, 1]");
+        case ParamType::Vec3: return i18n::format(_("x,y,z each in {1}"), {"[" + fmt(min_) + ", " + fmt(max_) + "]"});
+        case ParamType::Vec4: return i18n::format(_("x,y,z,w each in {1}"), {"[" + fmt(min_) + ", " + fmt(max_) + "]"});
         case ParamType::Float: return "[" + fmt(min_) + ", " + fmt(max_) + "]";
     }
     return "";
@@ -110,20 +162,20 @@ std::string Param::rangeString() const {
 
 void Param::setFromString(const std::string& text) {
     auto fail = [&](const std::string& why) {
-        throw UsageError("bad value '" + text + "' for parameter '" + name_ + "': " + why + "; allowed: " + rangeString());
+        throw UsageError(i18n::format(_("bad value '{1}' for parameter '{2}': {3}; allowed: {4}"), {text, name_, why, rangeString()}));
     };
     switch (type_) {
         case ParamType::Float: {
             float v;
-            if (!parseFloat(text, v)) fail("not a number");
-            if (v < min_ || v > max_) fail("out of range");
+            if (!parseFloat(text, v)) fail(_("not a number"));
+            if (v < min_ || v > max_) fail(_("out of range"));
             *static_cast<float*>(target_) = v;
             return;
         }
         case ParamType::Int: {
             int v;
-            if (!parseInt(text, v)) fail("not an integer");
-            if (v < int(min_) || v > int(max_)) fail("out of range");
+            if (!parseInt(text, v)) fail(_("not an integer"));
+            if (v < int(min_) || v > int(max_)) fail(_("out of range"));
             *static_cast<int*>(target_) = v;
             return;
         }
@@ -131,7 +183,7 @@ void Param::setFromString(const std::string& text) {
             bool v;
             if (text == "true" || text == "1" || text == "on" || text == "yes") v = true;
             else if (text == "false" || text == "0" || text == "off" || text == "no") v = false;
-            else fail("not a boolean");
+            else fail(_("not a boolean"));
             *static_cast<bool*>(target_) = v;
             return;
         }
@@ -139,7 +191,7 @@ void Param::setFromString(const std::string& text) {
             const auto it = std::find(choices_.begin(), choices_.end(), text);
             if (it == choices_.end()) {
                 const std::string near = closestOf(text, choices_);
-                fail(near.empty() ? "unknown choice" : "unknown choice (did you mean '" + near + "'?)");
+                fail(near.empty() ? std::string(_("unknown choice")) : i18n::format(_("unknown choice (did you mean '{1}'?)"), {near}));
             }
             *static_cast<int*>(target_) = int(it - choices_.begin());
             return;
@@ -149,11 +201,11 @@ void Param::setFromString(const std::string& text) {
         case ParamType::Vec4: {
             const int n = components(type_);
             const auto parts = split(text, ',');
-            if (int(parts.size()) != n) fail("expected " + std::to_string(n) + " comma-separated numbers");
+            if (int(parts.size()) != n) fail(i18n::format(_("expected {1} comma-separated numbers"), {std::to_string(n)}));
             glm::vec4 v(0.0f);
             for (int i = 0; i < n; ++i) {
-                if (!parseFloat(parts[size_t(i)], v[i])) fail("component " + std::to_string(i + 1) + " is not a number");
-                if (v[i] < min_ || v[i] > max_) fail("component " + std::to_string(i + 1) + " out of range");
+                if (!parseFloat(parts[size_t(i)], v[i])) fail(i18n::format(_("component {1} is not a number"), {std::to_string(i + 1)}));
+                if (v[i] < min_ || v[i] > max_) fail(i18n::format(_("component {1} out of range"), {std::to_string(i + 1)}));
             }
             if (n == 3) *static_cast<glm::vec3*>(target_) = glm::vec3(v);
             else *static_cast<glm::vec4*>(target_) = v;
@@ -210,12 +262,12 @@ void Param::reset() {
 }
 
 bool Param::drawWidget() {
-    const std::string id = displayLabel() + (unit_.empty() ? "" : " (" + unit_ + ")") + "##" + name_;
+    const std::string id = tr(displayLabel()) + (unit_.empty() ? "" : " (" + tr(unit_) + ")") + "##" + name_;
     const char* f = format_.empty() ? "%.3f" : format_.c_str();
     bool changed = false;
     switch (type_) {
         case ParamType::Float:
-            changed = ImGui::SliderFloat(id.c_str(), static_cast<float*>(target_), min_, max_, f, ImGuiSliderFlags_AlwaysClamp);
+            changed = sliderFloats(id.c_str(), static_cast<float*>(target_), 1, min_, max_, f);
             break;
         case ParamType::Int:
             changed = ImGui::SliderInt(id.c_str(), static_cast<int*>(target_), int(min_), int(max_), "%d", ImGuiSliderFlags_AlwaysClamp);
@@ -237,19 +289,19 @@ bool Param::drawWidget() {
             changed = ImGui::ColorEdit3(id.c_str(), &static_cast<glm::vec3*>(target_)->x, ImGuiColorEditFlags_Float);
             break;
         case ParamType::Vec3:
-            changed = ImGui::SliderFloat3(id.c_str(), &static_cast<glm::vec3*>(target_)->x, min_, max_, f, ImGuiSliderFlags_AlwaysClamp);
+            changed = sliderFloats(id.c_str(), &static_cast<glm::vec3*>(target_)->x, 3, min_, max_, f);
             break;
         case ParamType::Vec4:
-            changed = ImGui::SliderFloat4(id.c_str(), &static_cast<glm::vec4*>(target_)->x, min_, max_, f, ImGuiSliderFlags_AlwaysClamp);
+            changed = sliderFloats(id.c_str(), &static_cast<glm::vec4*>(target_)->x, 4, min_, max_, f);
             break;
     }
     active_ = ImGui::IsItemActive();
-    if (!help_.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", help_.c_str());
+    if (!help_.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr(help_).c_str());
     return changed;
 }
 
 Param& Params::add(const std::string& name, ParamType type, void* target) {
-    if (find(name)) throw RuntimeError("parameter '" + name + "' declared twice");
+    if (find(name)) throw RuntimeError(i18n::format(_("parameter '{1}' declared twice"), {name}));
     auto p = std::make_unique<Param>();
     p->name_ = name;
     p->type_ = type;
@@ -333,14 +385,14 @@ std::string Params::closest(const std::string& name) const {
 Param& Params::get(const std::string& name) {
     if (const Param* p = find(name)) return const_cast<Param&>(*p);
     const std::string near = closest(name);
-    throw UsageError("unknown parameter '" + name + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
-                     "; see --list-params");
+    if (near.empty()) throw UsageError(i18n::format(_("unknown parameter '{1}'; see --list-params"), {name}));
+    throw UsageError(i18n::format(_("unknown parameter '{1}' (did you mean '{2}'?); see --list-params"), {name, near}));
 }
 
 void Params::setAssignment(const std::string& a) {
     const auto eq = a.find('=');
     if (eq == std::string::npos || eq == 0)
-        throw UsageError("--set expects NAME=VALUE, got '" + a + "'; see --list-params");
+        throw UsageError(i18n::format(_("--set expects NAME=VALUE, got '{1}'; see --list-params"), {a}));
     set(a.substr(0, eq), a.substr(eq + 1));
 }
 
@@ -364,8 +416,8 @@ void Params::applyPreset(const std::string& name) {
         std::vector<std::string> names;
         for (const auto& p : presets_) names.push_back(p.name);
         const std::string near = closestOf(name, names);
-        throw UsageError("unknown preset '" + name + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
-                         "; see --list-presets");
+        if (near.empty()) throw UsageError(i18n::format(_("unknown preset '{1}'; see --list-presets"), {name}));
+        throw UsageError(i18n::format(_("unknown preset '{1}' (did you mean '{2}'?); see --list-presets"), {name, near}));
     }
     resetAll();
     for (const auto& [k, v] : presets_[size_t(i)].values) set(k, v);

@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "app/errors.hpp"
+#include "ui/language.hpp"
 
 namespace ms::gl {
 
@@ -18,8 +19,8 @@ Framebuffer::Framebuffer(glm::ivec2 size) : size_(size) {
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, size.x, size.y);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw RuntimeError("offscreen framebuffer " + std::to_string(size.x) + "x" + std::to_string(size.y) +
-                           " is incomplete (size too large for this GL?)");
+        throw RuntimeError(i18n::format(_("offscreen framebuffer {1} is incomplete (size too large for this GL?)"),
+                                        {std::to_string(size.x) + "x" + std::to_string(size.y)}));
 }
 
 Framebuffer::~Framebuffer() {

@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "app/errors.hpp"
+#include "ui/language.hpp"
 
 namespace ms::gl {
 
@@ -18,15 +19,15 @@ void loadFunctions(GetProcAddress getProc) {
         const auto& e = generated::kEntries[i];
         *e.slot = getProc(e.name);
     }
-    if (!glGetString || !glGetIntegerv) throw RuntimeError("no usable OpenGL context: glGetString could not be resolved");
+    if (!glGetString || !glGetIntegerv) throw RuntimeError(_("no usable OpenGL context: glGetString could not be resolved"));
     GLint major = 0, minor = 0;
     glGetIntegerv(GL_MAJOR_VERSION, &major);
     glGetIntegerv(GL_MINOR_VERSION, &minor);
     if (major * 10 + minor < 33)
-        throw RuntimeError(std::string("OpenGL 3.3 core is required, the context gives ") + str(GL_VERSION));
+        throw RuntimeError(i18n::format(_("OpenGL 3.3 core is required, the context gives {1}"), {str(GL_VERSION)}));
     // A 3.3 entry point we use everywhere: if it is missing the loader is broken.
     if (!glGenVertexArrays || !glBindVertexArray || !glDrawElements || !glUniformMatrix4fv)
-        throw RuntimeError("OpenGL 3.3 entry points missing from the context");
+        throw RuntimeError(_("OpenGL 3.3 entry points missing from the context"));
 }
 
 std::string rendererString() { return str(GL_RENDERER); }
@@ -34,7 +35,7 @@ std::string versionString() { return str(GL_VERSION); }
 
 void checkError(const char* what) {
     const GLenum err = glGetError();
-    if (err != GL_NO_ERROR) throw RuntimeError(std::string("OpenGL error 0x") + std::to_string(err) + " in " + what);
+    if (err != GL_NO_ERROR) throw RuntimeError(i18n::format(_("OpenGL error 0x{1} in {2}"), {std::to_string(err), what}));
 }
 
 }  // namespace ms::gl

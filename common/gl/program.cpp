@@ -7,6 +7,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "app/errors.hpp"
+#include "ui/language.hpp"
 
 namespace fs = std::filesystem;
 
@@ -41,13 +42,13 @@ void Program::set(const char* name, const glm::mat4& m) { glUniformMatrix4fv(loc
 ShaderLibrary::ShaderLibrary(fs::path root) : root_(std::move(root)) {
     std::error_code ec;
     if (!fs::is_directory(root_, ec))
-        throw RuntimeError("shader folder not found: " + root_.string() + " (set --shader-dir or MATHSYNTH_SHADER_DIR)");
+        throw RuntimeError(i18n::format(_("shader folder not found: {1} (set --shader-dir or MATHSYNTH_SHADER_DIR)"), {root_.string()}));
 }
 
 std::string ShaderLibrary::preprocess(const fs::path& file, std::vector<fs::path>& files, int depth) {
-    if (depth > 8) throw RuntimeError("shader include nesting deeper than 8 at " + file.string());
+    if (depth > 8) throw RuntimeError(i18n::format(_("shader include nesting deeper than 8 at {1}"), {file.string()}));
     std::ifstream in(file);
-    if (!in) throw RuntimeError("shader file not found: " + file.string());
+    if (!in) throw RuntimeError(i18n::format(_("shader file not found: {1}"), {file.string()}));
     const int index = int(files.size());
     files.push_back(file);
     static const std::regex includeLine(R"(^\s*#\s*include\s+"([^"]+)\"\s*$)");
@@ -112,7 +113,7 @@ GLuint ShaderLibrary::compile(GLenum type, const std::string& path, std::vector<
         glDeleteShader(shader);
         // #line numbered the files by their place in `files` (shared by the program's stages).
         const std::string mapped = mapLog(log, files);
-        throw RuntimeError("GLSL compile error: " + firstLine(mapped) + "\n" + mapped);
+        throw RuntimeError(i18n::format(_("GLSL compile error: {1}"), {firstLine(mapped)}) + "\n" + mapped);
     }
     return shader;
 }
@@ -143,8 +144,8 @@ GLuint ShaderLibrary::build(const std::string& vert, const std::string& frag, st
     if (!ok) {
         const std::string log = infoLog(program, glGetProgramiv, glGetProgramInfoLog);
         glDeleteProgram(program);
-        throw RuntimeError("GLSL link error in " + (root_ / vert).string() + " + " + (root_ / frag).string() + ": " +
-                           firstLine(log) + "\n" + log);
+        throw RuntimeError(i18n::format(_("GLSL link error in {1} + {2}: {3}"), {(root_ / vert).string(), (root_ / frag).string(), firstLine(log)}) +
+                           "\n" + log);
     }
     return program;
 }

@@ -3,15 +3,17 @@
 
 #include <cmath>
 
+#include "ui/language.hpp"  // N_: marked for translation, translated where shown
+
 namespace ms::math {
 
 const char* describe(BaryStatus status) {
     switch (status) {
-        case BaryStatus::Ok: return "ok";
-        case BaryStatus::DegenerateTriangle: return "degenerate triangle (zero area): lambda set to 1/3 each";
-        case BaryStatus::VertexBehindEye: return "a vertex has w <= 0 (behind the eye): no perspective correction";
+        case BaryStatus::Ok: return N_("ok");
+        case BaryStatus::DegenerateTriangle: return N_("degenerate triangle (zero area): lambda set to 1/3 each");
+        case BaryStatus::VertexBehindEye: return N_("a vertex has w <= 0 (behind the eye): no perspective correction");
     }
-    return "unknown";
+    return N_("unknown");
 }
 
 float signedArea2(const glm::vec2& a, const glm::vec2& b, const glm::vec2& c) {
@@ -73,13 +75,13 @@ Barycentric perspectiveCorrect(const glm::vec3& lambdaScreen, const glm::vec3& w
 
 const char* shadingModeName(ShadingMode mode) {
     switch (mode) {
-        case ShadingMode::FlatMean: return "flat (mean)";
-        case ShadingMode::Gouraud: return "Gouraud";
-        case ShadingMode::Phong: return "Phong";
-        case ShadingMode::FlatProvoking: return "flat (provoking vertex)";
-        case ShadingMode::FlatFaceNormal: return "flat (face normal)";
+        case ShadingMode::FlatMean: return N_("flat (mean)");
+        case ShadingMode::Gouraud: return N_("Gouraud");
+        case ShadingMode::Phong: return N_("Phong");
+        case ShadingMode::FlatProvoking: return N_("flat (provoking vertex)");
+        case ShadingMode::FlatFaceNormal: return N_("flat (face normal)");
     }
-    return "unknown";
+    return N_("unknown");
 }
 
 glm::vec3 flatMean(const glm::vec3& c1, const glm::vec3& c2, const glm::vec3& c3) {

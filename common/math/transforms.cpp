@@ -7,6 +7,8 @@
 #include "math/homogeneous.hpp"
 #include "math/rows.hpp"
 
+#include "ui/language.hpp"  // N_: marked for translation, translated where shown
+
 namespace ms::math {
 
 // Slide "Les translations".
@@ -73,11 +75,11 @@ ScaleClass classifyScale(const glm::vec3& h, float tol) {
 
 const char* scaleKindName(ScaleKind kind) {
     switch (kind) {
-        case ScaleKind::Homothety: return "homothety";
-        case ScaleKind::AnisotropicDilation: return "anisotropic dilation";
+        case ScaleKind::Homothety: return N_("homothety");
+        case ScaleKind::AnisotropicDilation: return N_("anisotropic dilation");
         case ScaleKind::Invalid: break;
     }
-    return "invalid factors";
+    return N_("invalid factors");
 }
 
 Step translationStep(const glm::vec3& t) {

@@ -10,6 +10,7 @@
 
 #include "app/errors.hpp"
 #include "platform/context.hpp"
+#include "ui/language.hpp"
 
 namespace ms {
 namespace {
@@ -36,8 +37,8 @@ public:
         }
         EGLint major = 0, minor = 0;
         if (display_ == EGL_NO_DISPLAY || !eglInitialize(display_, &major, &minor))
-            throw RuntimeError("EGL: no display could be initialised (is Mesa's libegl-mesa0 installed?)");
-        if (!eglBindAPI(EGL_OPENGL_API)) throw RuntimeError("EGL: desktop OpenGL is not supported by this EGL");
+            throw RuntimeError(_("EGL: no display could be initialised (is Mesa's libegl-mesa0 installed?)"));
+        if (!eglBindAPI(EGL_OPENGL_API)) throw RuntimeError(_("EGL: desktop OpenGL is not supported by this EGL"));
         const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8,
                                         EGL_BLUE_SIZE, 8, EGL_NONE};
         EGLConfig config = nullptr;
@@ -49,12 +50,12 @@ public:
         context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, ctxAttribs);
         if (context_ == EGL_NO_CONTEXT) {
             eglTerminate(display_);
-            throw RuntimeError("EGL: no OpenGL 3.3 core context on " + where_);
+            throw RuntimeError(i18n::format(_("EGL: no OpenGL 3.3 core context on {1}"), {where_}));
         }
         if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
             eglDestroyContext(display_, context_);
             eglTerminate(display_);
-            throw RuntimeError("EGL: cannot make a surfaceless context current on " + where_);
+            throw RuntimeError(i18n::format(_("EGL: cannot make a surfaceless context current on {1}"), {where_}));
         }
     }
     ~EglContext() override {

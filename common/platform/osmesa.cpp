@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/errors.hpp"
+#include "ui/language.hpp"
 
 namespace ms {
 namespace {
@@ -20,10 +21,10 @@ public:
                                OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
                                OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
         context_ = OSMesaCreateContextAttribs(attribs, nullptr);
-        if (!context_) throw RuntimeError("OSMesa: no OpenGL 3.3 core context could be created");
+        if (!context_) throw RuntimeError(_("OSMesa: no OpenGL 3.3 core context could be created"));
         if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, size.x, size.y)) {
             OSMesaDestroyContext(context_);
-            throw RuntimeError("OSMesa: cannot make the context current");
+            throw RuntimeError(_("OSMesa: cannot make the context current"));
         }
     }
     ~OsMesaContext() override { OSMesaDestroyContext(context_); }

@@ -1,12 +1,13 @@
 // Compiled instead of osmesa.cpp when OSMesa was not found at configure time.
 #include "app/errors.hpp"
 #include "platform/context.hpp"
+#include "ui/language.hpp"
 
 namespace ms {
 
 bool osmesaBuilt() { return false; }
 std::unique_ptr<GlContext> createOsMesaContext(glm::ivec2) {
-    throw UsageError("backend 'osmesa' was not built (OSMesa not found at configure time; Mesa removed it in 25.1): use --backend egl");
+    throw UsageError(_("backend 'osmesa' was not built (OSMesa not found at configure time; Mesa removed it in 25.1): use --backend egl"));
 }
 
 }  // namespace ms

@@ -9,6 +9,7 @@
 
 #include "app/errors.hpp"
 #include "platform/context.hpp"
+#include "ui/language.hpp"
 
 namespace ms {
 
@@ -36,9 +37,9 @@ public:
         const char* x11 = std::getenv("DISPLAY");
         const char* wayland = std::getenv("WAYLAND_DISPLAY");
         if ((!x11 || !*x11) && (!wayland || !*wayland))
-            throw RuntimeError("no display (DISPLAY and WAYLAND_DISPLAY are unset): use --offscreen to render a PNG instead");
+            throw RuntimeError(_("no display (DISPLAY and WAYLAND_DISPLAY are unset): use --offscreen to render a PNG instead"));
         glfwSetErrorCallback([](int, const char* msg) { lastGlfwError() = msg; });
-        if (!glfwInit()) throw RuntimeError("cannot open the display: " + lastGlfwError() + " (use --offscreen)");
+        if (!glfwInit()) throw RuntimeError(i18n::format(_("cannot open the display: {1} (use --offscreen)"), {lastGlfwError()}));
         glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
         glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
         glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -49,7 +50,7 @@ public:
         if (!window_) {
             const std::string why = lastGlfwError();
             glfwTerminate();
-            throw RuntimeError("no OpenGL 3.3 core context for a window: " + why);
+            throw RuntimeError(i18n::format(_("no OpenGL 3.3 core context for a window: {1}"), {why}));
         }
         glfwMakeContextCurrent(window_);
         glfwSwapInterval(1);

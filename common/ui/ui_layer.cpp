@@ -16,11 +16,13 @@
 namespace ms::ui {
 
 namespace {
-// Latin-1 for French, Greek for the course's α β γ, and the symbols its
+// Latin-1 and Œ œ for French (U+202F, the narrow no-break space, is general
+// punctuation; tests/i18n checks every translated string against these), Greek for the course's α β γ, and the symbols its
 // formulas use: ‖ • ′ (general punctuation), ₀-₉ ᵢ subscripts, ℝ, arrows,
 // ∃ ∈ ≡ ≤ ≥ ≈ ∞ √ · (mathematical operators), ᵀ.
 const ImWchar kGlyphRanges[] = {
-    0x0020, 0x00FF,  // Basic Latin + Latin-1
+    0x0020, 0x00FF,  // Basic Latin + Latin-1 (é è ê à ç ù î ô « » and U+00A0)
+    0x0152, 0x0153,  // Œ œ (French)
     0x0370, 0x03FF,  // Greek
     0x1D00, 0x1D7F,  // phonetic extensions (ᵀ, ᵢ)
     0x2000, 0x206F,  // general punctuation
@@ -34,6 +36,9 @@ const ImWchar kGlyphRanges[] = {
     0,
 };
 }  // namespace
+
+static_assert(sizeof(ImWchar) == sizeof(unsigned short));
+const unsigned short* glyphRanges() { return kGlyphRanges; }
 
 UiLayer::UiLayer(void* window, float scale, const std::string& fontFile) : windowed_(window != nullptr), scale_(scale) {
     IMGUI_CHECKVERSION();

@@ -15,6 +15,10 @@ struct ImDrawList;
 
 namespace ms::ui {
 
+// The code points the UI font is loaded with: [first, last] pairs, 0-terminated
+// (ImGui draws '?' for anything else; tests/i18n checks every string against it).
+const unsigned short* glyphRanges();
+
 class UiLayer {
 public:
     // `glfwWindow` is null offscreen. Throws RuntimeError if the font is missing.

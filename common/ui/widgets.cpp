@@ -6,23 +6,41 @@
 #include <imgui.h>
 #include <vector>
 
+#include "ui/language.hpp"
+
 namespace ms::ui {
 
 std::string num(float v, int decimals) {
-    if (std::isnan(v)) return "undefined";
+    if (std::isnan(v)) return _("undefined");
     if (std::isinf(v)) return v > 0 ? "+∞" : "−∞";
     char buf[48];
     std::snprintf(buf, sizeof buf, "%.*f", decimals, double(v));
     std::string s = buf;
     // "-0.00" reads as a sign error on a slide: drop it.
     if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
+    // French writes 0,25: the displayed separator, never the process's LC_NUMERIC.
+    for (char& c : s)
+        if (c == '.') c = i18n::decimalSeparator();
     return s;
 }
 
-std::string tuple(const glm::vec3& v, int d) { return "(" + num(v.x, d) + ", " + num(v.y, d) + ", " + num(v.z, d) + ")"; }
+// Entries with a decimal comma need " ; " between them; integers keep the slides' ", ".
+std::string tupleSeparator(int decimals) { return decimals > 0 ? i18n::listSeparator() : ", "; }
+
+std::string tuple(const glm::vec3& v, int d) {
+    const std::string sep = tupleSeparator(d);
+    return "(" + num(v.x, d) + sep + num(v.y, d) + sep + num(v.z, d) + ")";
+}
 
 std::string tuple(const glm::vec4& v, int d) {
-    return "(" + num(v.x, d) + ", " + num(v.y, d) + ", " + num(v.z, d) + ", " + num(v.w, d) + ")";
+    const std::string sep = tupleSeparator(d);
+    return "(" + num(v.x, d) + sep + num(v.y, d) + sep + num(v.z, d) + sep + num(v.w, d) + ")";
+}
+
+std::string list(std::initializer_list<std::string> items) {
+    std::string s;
+    for (const auto& item : items) s += (s.empty() ? "" : i18n::listSeparator()) + item;
+    return "(" + s + ")";
 }
 
 void heading(const char* text) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <glm/glm.hpp>
+#include <initializer_list>
 #include <string>
 
 namespace ms::ui {
@@ -24,10 +25,16 @@ void matrix(const char* name, const glm::mat4& m, unsigned highlight = 0, int de
 void matrix(const char* name, const glm::mat3& m, unsigned highlight = 0, int decimals = 2);
 // A symbolic matrix (cells as text, row-major), e.g. the slide's "cos α".
 void matrixSymbolic(const char* name, const char* const* cells, int rows, int cols);
-// Formats a number with `decimals` digits; never prints "nan" or "-0.00".
+// Formats a number with `decimals` digits for display; never prints "nan" or
+// "-0.00". The decimal separator follows the language: 0.25 in English, 0,25 in
+// French (machine-read text — metadata, --set — never goes through here).
 std::string num(float v, int decimals = 2);
-// "(1.00, 2.00, 3.00)": a vector as the slides write it.
+// "(1.00, 2.00, 3.00)": a vector as the slides write it; in French
+// "(1,00 ; 2,00 ; 3,00)", as French mathematics writes it (integers, decimals = 0,
+// keep the slides' "(1, 2, 3)").
 std::string tuple(const glm::vec3& v, int decimals = 2);
 std::string tuple(const glm::vec4& v, int decimals = 2);
+// Any tuple of already formatted entries, with the same separators: list({num(x), "1"}).
+std::string list(std::initializer_list<std::string> items);
 
 }  // namespace ms::ui

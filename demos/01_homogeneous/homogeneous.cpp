@@ -25,12 +25,14 @@
 #include "gl/program.hpp"
 #include "math/homogeneous.hpp"
 #include "math/rows.hpp"
+#include "ui/language.hpp"
 #include "ui/widgets.hpp"
 
 using namespace ms;
 using math::Cartesian;
 using ui::num;
 using ui::tuple;
+using i18n::format;
 
 namespace {
 constexpr glm::vec3 kColorA{1.0f, 0.55f, 0.1f};        // A, normalised on the CPU
@@ -107,26 +109,26 @@ public:
     void drawUi() override {
         const glm::vec4 kA = math::scale(k_, a_);
         const Cartesian ca = math::toCartesian(a_);
-        ui::heading("The point A and its class");
+        ui::heading(_("The point A and its class"));
         ui::formula("A = (x_A, y_A, z_A, w_A) = " + tuple(a_));
         ui::formula("k·A = " + num(k_) + " · " + tuple(a_) + " = " + tuple(kA));
         float kk = 0.0f;
-        if (math::homogeneousEqual(kA, a_, 1e-5f, &kk)) ui::formula("A ≡ k·A: every coordinate of k·A is " + num(kk) + " × A's");
-        else ui::warning("k = 0 gives (0, 0, 0, 0): it represents no point, so A ≢ 0·A");
-        if (a_ == glm::vec4(0.0f)) ui::warning("A = (0, 0, 0, 0) is not a point: nothing to normalise");
+        if (math::homogeneousEqual(kA, a_, 1e-5f, &kk)) ui::formula(format(_("A ≡ k·A: every coordinate of k·A is {1} × A's"), {num(kk)}));
+        else ui::warning(_("k = 0 gives (0, 0, 0, 0): it represents no point, so A ≢ 0·A"));
+        if (a_ == glm::vec4(0.0f)) ui::warning(_("A = (0, 0, 0, 0) is not a point: nothing to normalise"));
 
-        ui::heading("Homogeneous → 3D: normalise, then drop w");
+        ui::heading(_("Homogeneous → 3D: normalise, then drop w"));
         if (!ca.atInfinity) {
             ui::formula("A / w_A = " + tuple(math::normalize(a_)) + "  →  " + tuple(ca.point) + "₃");
-            if (glm::length(ca.point) > kFarAway) ui::warning("|w_A| is tiny: the point is " + num(glm::length(ca.point), 0) + " units away");
+            if (glm::length(ca.point) > kFarAway) ui::warning(format(_("|w_A| is tiny: the point is {1} units away"), {num(glm::length(ca.point), 0)}));
         } else {
-            ui::warning("w_A = 0: point at infinity, a direction d = " + tuple(ca.direction));
-            ui::note("Dividing by w is not defined; the vector (x, y, z) gives the direction towards which A/w runs as w → 0.");
+            ui::warning(format(_("w_A = 0: point at infinity, a direction d = {1}"), {tuple(ca.direction)}));
+            ui::note(_("Dividing by w is not defined; the vector (x, y, z) gives the direction towards which A/w runs as w → 0."));
         }
-        ui::note("3D → homogeneous: add w = 1.");
+        ui::note(_("3D → homogeneous: add w = 1."));
 
         // The slide's three examples, each computed by the functions above (integers, as on the slide).
-        ui::heading("The slide's examples, computed");
+        ui::heading(_("The slide's examples, computed"));
         const glm::vec4 e1 = math::toHomogeneous({1, 2, 3}), e2{2, 4, 6, 2};
         const char* ok = math::homogeneousEqual(e2, e1) ? "   ✓" : "   ✗";
         ui::formula("(1, 2, 3)₃ ≡ " + tuple(e1, 0) + "₄");
@@ -134,18 +136,18 @@ public:
         ui::formula("(2, 4, 6, 2)₄ ≡ " + tuple(math::toCartesian(e2).point, 0) + "₃");
 
         if (view_ == 1) {
-            ui::heading("The projective picture, one dimension down");
-            ui::formula("a = (x, y, w) = (" + num(a_.x) + ", " + num(a_.y) + ", " + num(a_.w) + ")   (z_A is not used here)");
+            ui::heading(_("The projective picture, one dimension down"));
+            ui::formula(format(_("a = (x, y, w) = {1}   (z_A is not used here)"), {ui::list({num(a_.x), num(a_.y), num(a_.w)})}));
             if (std::fabs(a_.w) > math::kInfinityEps)
-                ui::formula("the ray k·a meets w = 1 at (x/w, y/w, 1) = (" + num(a_.x / a_.w) + ", " + num(a_.y / a_.w) +
-                            ", 1): the 2D point (" + num(a_.x / a_.w) + ", " + num(a_.y / a_.w) + ")");
-            else ui::warning("w = 0: the ray is parallel to the plane w = 1, it never meets it — a point at infinity");
+                ui::formula(format(_("the ray k·a meets w = 1 at (x/w, y/w, 1) = {1}: the 2D point {2}"),
+                                   {ui::list({num(a_.x / a_.w), num(a_.y / a_.w), "1"}), ui::list({num(a_.x / a_.w), num(a_.y / a_.w)})}));
+            else ui::warning(_("w = 0: the ray is parallel to the plane w = 1, it never meets it — a point at infinity"));
         }
         if (showB_) drawSumUi();
         if (showT_) drawTransformUi();
         if (view_ == 0 && std::fabs(kA.w) > math::kInfinityEps)
-            ui::note("Yellow disc: k·A handed to the GPU as it is; the rasteriser divides by w itself and lands on the orange A." +
-                     std::string(kA.w < 0.0f ? " (Its w < 0 would be clipped by OpenGL, so the GPU gets −k·A ≡ A.)" : ""));
+            ui::note(std::string(_("Yellow disc: k·A handed to the GPU as it is; the rasteriser divides by w itself and lands on the orange A.")) +
+                     (kA.w < 0.0f ? std::string(" ") + _("(Its w < 0 would be clipped by OpenGL, so the GPU gets −k·A ≡ A.)") : ""));
     }
 
 private:
@@ -155,11 +157,11 @@ private:
         if (c.atInfinity) {
             if (c.direction == glm::vec3(0.0f)) return;
             gizmos().arrow({0, 0, 0}, 2.5f * c.direction, color, 0.05f);
-            gizmos().label(2.8f * c.direction, name + " at infinity: direction " + tuple(c.direction), color);
+            gizmos().label(2.8f * c.direction, format(_("{1} at infinity: direction {2}"), {name, tuple(c.direction)}), color);
         } else if (glm::length(c.point) > kFarAway) {
             const glm::vec3 d = glm::normalize(c.point);
             gizmos().dashedLine({0, 0, 0}, 6.0f * d, color);
-            gizmos().label(6.3f * d, name + " → ∞ along " + tuple(d), color);
+            gizmos().label(6.3f * d, format(_("{1} → ∞ along {2}"), {name, tuple(d)}), color);
         } else {
             gizmos().point(c.point, color, 0.12f);
             gizmos().dashedLine(c.point, {c.point.x, 0.0f, c.point.z}, color * 0.6f, 0.1f);  // depth cue: drop to the ground
@@ -195,7 +197,7 @@ private:
             const glm::vec4 q = math::apply(translation(), a_);
             const Cartesian cp = math::toCartesian(a_), cq = math::toCartesian(q);
             if (!cp.atInfinity && !cq.atInfinity) gizmos().arrow(cp.point, cq.point, kColorQ * 0.7f, 0.02f);
-            if (math::homogeneousEqual(q, a_)) gizmos().label(labelSpot(a_) - glm::vec3(0, 0.5f, 0), "q = T·p ≡ A: unchanged", kColorQ);
+            if (math::homogeneousEqual(q, a_)) gizmos().label(labelSpot(a_) - glm::vec3(0, 0.5f, 0), _("q = T·p ≡ A: unchanged"), kColorQ);
             else drawPoint(q, kColorQ, "q = T·p");
         }
     }
@@ -209,7 +211,7 @@ private:
         gizmos().grid(4, 1.0f, glm::vec3(0.22f));
         gizmos().quad(glm::scale(glm::translate(glm::mat4(1), projective(0, 0, 1)), glm::vec3(3.5f, 1, 3.5f)),
                       glm::vec4(0.3f, 0.5f, 0.9f, 0.25f));
-        gizmos().label(projective(-2.6f, 3.2f, 1), "plane w = 1", glm::vec3(0.5f, 0.7f, 1.0f));
+        gizmos().label(projective(-2.6f, 3.2f, 1), _("plane w = 1"), glm::vec3(0.5f, 0.7f, 1.0f));
         const glm::vec3 a = projective(a_.x, a_.y, a_.w);
         if (a == glm::vec3(0.0f)) return;
         // the class: every k·a, a line through the origin (k = 0 itself excluded)
@@ -217,7 +219,7 @@ private:
         gizmos().dashedLine(-6.0f * dir, 6.0f * dir, kColorA * 0.8f);
         gizmos().point({0, 0, 0}, glm::vec3(0.5f), 0.06f);
         gizmos().point(a, kColorA, 0.1f);
-        gizmos().label(a + glm::vec3(0, 0.3f, 0), "a (" + num(a_.x) + ", " + num(a_.y) + ", " + num(a_.w) + ")", kColorA);
+        gizmos().label(a + glm::vec3(0, 0.3f, 0), "a " + ui::list({num(a_.x), num(a_.y), num(a_.w)}), kColorA);
         if (k_ != 0.0f && k_ != 1.0f) {
             gizmos().point(k_ * a, kColorGpu, 0.08f);
             gizmos().label(k_ * a + glm::vec3(0, 0.3f, 0), "k·a", kColorGpu);
@@ -226,11 +228,11 @@ private:
             const glm::vec3 hit = projective(a_.x / a_.w, a_.y / a_.w, 1.0f);
             if (glm::length(hit) < kFarAway) {
                 gizmos().point(hit, glm::vec3(1.0f, 0.25f, 0.25f), 0.12f);
-                gizmos().label(hit + glm::vec3(0, -0.35f, 0), "(x/w, y/w) = (" + num(a_.x / a_.w) + ", " + num(a_.y / a_.w) + ")",
+                gizmos().label(hit + glm::vec3(0, -0.35f, 0), "(x/w, y/w) = " + ui::list({num(a_.x / a_.w), num(a_.y / a_.w)}),
                                glm::vec3(1.0f, 0.4f, 0.4f));
             }
         } else {
-            gizmos().label(6.2f * dir, "∥ plane w = 1: never meets it", kColorA);
+            gizmos().label(6.2f * dir, _("∥ plane w = 1: never meets it"), kColorA);
         }
     }
 
@@ -262,28 +264,28 @@ private:
     }
 
     void drawSumUi() {
-        ui::heading("Sum and scalar multiple");
+        ui::heading(_("Sum and scalar multiple"));
         const glm::vec4 s = math::add(a_, b_), ks = math::add(math::scale(k_, a_), b_);
         ui::formula("B = " + tuple(b_));
         ui::formula("A + B = " + tuple(s) + describe(s));
         ui::formula("k·A + B = " + tuple(ks) + describe(ks));
-        ui::note("k·A is the same point as A, but k·A + B is not A + B: with w's w₁ = k·w_A and w₂ = w_B the normalised "
-                 "sum is (w₁·A/w_A + w₂·B/w_B) / (w₁ + w₂), an average weighted by the w's.");
+        ui::note(_("k·A is the same point as A, but k·A + B is not A + B: with w's w₁ = k·w_A and w₂ = w_B the normalised "
+                   "sum is (w₁·A/w_A + w₂·B/w_B) / (w₁ + w₂), an average weighted by the w's."));
     }
 
     void drawTransformUi() {
-        ui::heading("Applying a transformation: q = T·p");
+        ui::heading(_("Applying a transformation: q = T·p"));
         ui::matrix("T", translation());
         ui::formula("p = A = " + tuple(a_));
         const glm::vec4 q = math::apply(translation(), a_);
         ui::formula("q = T·p = " + tuple(q) + describe(q));
-        if (std::fabs(a_.w) <= math::kInfinityEps) ui::warning("w = 0: the last column of T is multiplied by 0, so q = p: directions do not move");
-        else ui::note("The last column (t_x, t_y, t_z) is multiplied by w: q = p + w·t.");
+        if (std::fabs(a_.w) <= math::kInfinityEps) ui::warning(_("w = 0: the last column of T is multiplied by 0, so q = p: directions do not move"));
+        else ui::note(_("The last column (t_x, t_y, t_z) is multiplied by w: q = p + w·t."));
     }
 
     static std::string describe(const glm::vec4& h) {
         const Cartesian c = math::toCartesian(h);
-        return c.atInfinity ? "  →  direction " + tuple(c.direction) : "  →  " + tuple(c.point) + "₃";
+        return c.atInfinity ? "  →  " + format(_("direction {1}"), {tuple(c.direction)}) : "  →  " + tuple(c.point) + "₃";
     }
 
     glm::vec4 a_{1, 2, 3, 1}, b_{3, 0, -1, 1};
@@ -295,5 +297,5 @@ private:
     GLuint vao_ = 0;
 };
 
-MATHSYNTH_DEMO(Homogeneous, "homogeneous", "Homogeneous coordinates", "1.1", "01_homogeneous",
-               "Points as classes k·A, normalisation by w, points at infinity, q = T·p")
+MATHSYNTH_DEMO(Homogeneous, "homogeneous", N_("Homogeneous coordinates"), "1.1", "01_homogeneous",
+               N_("Points as classes k·A, normalisation by w, points at infinity, q = T·p"))

@@ -33,12 +33,15 @@
 #include "gl/program.hpp"
 #include "math/homogeneous.hpp"
 #include "math/transforms.hpp"
+#include "ui/language.hpp"
 #include "ui/widgets.hpp"
 
 using namespace ms;
 using math::Step;
 using math::StepKind;
 using ui::num;
+using i18n::format;
+using i18n::tr;
 
 namespace {
 constexpr int kMaxSteps = 5;
@@ -100,7 +103,7 @@ public:
     void declareParams(Params& p) override {
         for (int i = 0; i < kMaxSteps; ++i)
             p.addEnum("step" + std::to_string(i + 1), &slots_[size_t(i)], kSlotNames, i == 0 ? kSlotT : i == 1 ? kSlotRk : i == 2 ? kSlotH : kEmpty)
-                .hidden().help("step S" + std::to_string(i + 1) + " of M = S1·S2·…·S5 (- for none)");
+                .hidden().help("a step of M = S1·S2·…·S5, S1 written first (- for none)");
         p.addFloat("t_x", &t_.x, 1.5f, -4.0f, 4.0f).group("T").help("translation along i, t = (t_x, t_y, t_z)'").visibleWhen(&used_[kSlotT]);
         p.addFloat("t_y", &t_.y, 0.0f, -4.0f, 4.0f).group("T").help("translation along j, t = (t_x, t_y, t_z)'").visibleWhen(&used_[kSlotT]);
         p.addFloat("t_z", &t_.z, 0.5f, -4.0f, 4.0f).group("T").help("translation along k, t = (t_x, t_y, t_z)'").visibleWhen(&used_[kSlotT]);
@@ -131,23 +134,23 @@ public:
         };
         const std::pair<std::string, std::string> ghostView[] = {
             {"ghost", "true"}, {"original", "false"}, {"camera_target", "-0.5,1.2,0"}, {"camera_distance", "10"}};
-        preset("translation", "Translation by t: q = p + t", "T", {{"t_x", "2"}, {"t_y", "0.5"}, {"t_z", "-1"}, {"highlight", "t"}});
-        preset("rotation-i", "Rotation α = 40° about i", "Ri",
+        preset("translation", N_("Translation by t: q = p + t"), "T", {{"t_x", "2"}, {"t_y", "0.5"}, {"t_z", "-1"}, {"highlight", "t"}});
+        preset("rotation-i", N_("Rotation α = 40° about i"), "Ri",
                {{"alpha", "40"}, {"highlight", "alpha"}, {"camera_yaw", "50"}, {"camera_pitch", "12"},
                 {"camera_distance", "8"}, {"camera_target", "0.4,0.9,0.6"}});
-        preset("rotation-j", "Rotation β = 60° about j", "Rj", {{"beta", "60"}, {"highlight", "beta"}, {"camera_pitch", "50"}});
-        preset("rotation-k", "Rotation γ = 60° about k", "Rk", {{"gamma", "60"}, {"highlight", "gamma"}});
-        preset("homothety", "Homothety h = 1.5", "H", {{"h_x", "1.5"}, {"highlight", "h"}});
-        preset("dilation", "Dilation h = (1.8, 0.6, 1)", "H",
+        preset("rotation-j", N_("Rotation β = 60° about j"), "Rj", {{"beta", "60"}, {"highlight", "beta"}, {"camera_pitch", "50"}});
+        preset("rotation-k", N_("Rotation γ = 60° about k"), "Rk", {{"gamma", "60"}, {"highlight", "gamma"}});
+        preset("homothety", N_("Homothety h = 1.5"), "H", {{"h_x", "1.5"}, {"highlight", "h"}});
+        preset("dilation", N_("Dilation h = (1.8, 0.6, 1)"), "H",
                {{"uniform", "false"}, {"h_x", "1.8"}, {"h_y", "0.6"}, {"h_z", "1"}, {"highlight", "h"}});
-        preset("mirror", "Mirror h_x = −1, det H < 0", "H", {{"uniform", "false"}, {"h_x", "-1"}, {"h_y", "1"}, {"h_z", "1"}});
+        preset("mirror", N_("Mirror h_x = −1, det H < 0"), "H", {{"uniform", "false"}, {"h_x", "-1"}, {"h_y", "1"}, {"h_z", "1"}});
         std::vector<std::pair<std::string, std::string>> trs = {{"t_x", "2"}, {"t_z", "0"}, {"gamma", "90"}, {"uniform", "false"},
                                                                 {"h_x", "1.5"}, {"h_y", "0.75"}, {"h_z", "1"}};
         trs.insert(trs.end(), std::begin(ghostView), std::end(ghostView));
-        preset("trs-vs-srt", "T·R·S vs S·R·T (ghost)", "T,Rk,H", trs);
+        preset("trs-vs-srt", N_("T·R·S vs S·R·T (ghost)"), "T,Rk,H", trs);
         std::vector<std::pair<std::string, std::string>> tr = {{"t_x", "2"}, {"t_z", "0"}, {"gamma", "90"}};
         tr.insert(tr.end(), std::begin(ghostView), std::end(ghostView));
-        preset("rotate-then-translate", "T·R_k vs R_k·T (ghost)", "T,Rk", tr);
+        preset("rotate-then-translate", N_("T·R_k vs R_k·T (ghost)"), "T,Rk", tr);
     }
 
     void init() override {
@@ -164,7 +167,7 @@ public:
         drawRotationArcs();
         if (used_[kSlotH]) gizmos().label(glm::vec3(math::apply(model_, {0, 0, 0, 1})) - glm::vec3(0, 0.35f, 0), "H: " + scaleText(), kColorArc);
         if (ghost_) gizmos().label(glm::vec3(math::apply(ghostModel_, {1.4f, 2.3f, 0.2f, 1.0f})),
-                                   "ghost: " + math::productLabel(math::reversed(steps_)), kColorGhost);
+                                   format(_("ghost: {1}"), {math::productLabel(math::reversed(steps_))}), kColorGhost);
         gizmos().flush(f.view, f.proj, f.viewport, f.framebuffer);  // opaque gizmos first, then the F
         drawLetter(f, model_, 1.0f);
         if (original_) drawLetter(f, glm::mat4(1.0f), kOriginalOpacity);
@@ -173,23 +176,23 @@ public:
 
     void drawUi() override {
         sync();
-        ui::heading("Composition M = S1·S2·…·Sn");
-        ui::note("Sn acts on p first, S1 last.");
+        ui::heading(_("Composition M = S1·S2·…·Sn"));
+        ui::note(_("Sn acts on p first, S1 last."));
         drawStepList();
         ui::formula("M = " + math::productLabel(steps_));
         const unsigned mask = highlightMask();
         ui::matrix("M", model_, mask);
-        if (mask) ui::note("Highlighted: the entries of M that the " + highlightName() + " slider changes.");
+        if (mask) ui::note(format(_("Highlighted: the entries of M that the {1} slider changes."), {highlightName()}));
         if (used_[kSlotH]) drawScaleKind();
         if (ghost_) {
-            ui::formula("ghost: M' = " + math::productLabel(math::reversed(steps_)));
+            ui::formula(format(_("ghost: M' = {1}"), {math::productLabel(math::reversed(steps_))}));
             ui::matrix("M'", ghostModel_);
             const float diff = math::maxAbsDifference(model_, ghostModel_);
-            if (diff > 1e-4f) ui::warning("M ≠ M' (largest gap " + num(diff) + "): the order of the steps matters");
-            else ui::note("M = M': these steps commute, the ghost hides under the F.");
+            if (diff > 1e-4f) ui::warning(format(_("M ≠ M' (largest gap {1}): the order of the steps matters"), {num(diff)}));
+            else ui::note(_("M = M': these steps commute, the ghost hides under the F."));
         }
 
-        ui::heading("Probe: q = M·p, one step at a time");
+        ui::heading(_("Probe: q = M·p, one step at a time"));
         const std::vector<glm::vec4> trace = math::applyStepByStep(steps_, glm::vec4(probeP_, 1.0f));
         ui::formula("p = " + ui::tuple(trace.front()));
         if (steps_.empty()) ui::formula("q = I·p = p");
@@ -198,7 +201,7 @@ public:
             ui::formula((k + 1 == trace.size() ? "q = " : "") + math::stepSymbol(s) + " · " + ui::tuple(trace[k - 1]) + " = " + ui::tuple(trace[k]));
         }
 
-        if (!steps_.empty()) ui::heading("The seed's matrices (slides 1.2)");
+        if (!steps_.empty()) ui::heading(_("The seed's matrices (slides 1.2)"));
         for (int kind = kSlotT; kind < kSlotCount; ++kind) {
             if (!used_[size_t(kind)]) continue;
             const Step& s = stepOfKind(kind);
@@ -297,9 +300,9 @@ private:
             if (ImGui::SmallButton("×")) slots_[size_t(i)] = kEmpty;
             ImGui::PopID();
         }
-        if (count == 0) ui::note("No step: M = I, the identity.");
+        if (count == 0) ui::note(_("No step: M = I, the identity."));
         if (int(steps_.size()) > std::count(used_.begin(), used_.end(), true))
-            ui::note("Steps of one kind share one set of sliders.");
+            ui::note(_("Steps of one kind share one set of sliders."));
         if (count < kMaxSteps)
             for (int kind = kSlotT; kind < kSlotCount; ++kind) {
                 if (kind > kSlotT) ImGui::SameLine();
@@ -311,17 +314,17 @@ private:
     // The slide's remark in a few words, for the scene.
     std::string scaleText() const {
         const math::ScaleClass c = math::classifyScale(h_);
-        return std::string(math::scaleKindName(c.kind)) + (c.flattens ? ", flattened (det = 0)" : c.mirror ? ", a mirror (det < 0)" : "");
+        return std::string(tr(math::scaleKindName(c.kind))) + (c.flattens ? _(", flattened (det = 0)") : c.mirror ? _(", a mirror (det < 0)") : "");
     }
 
     // The slide's remark, and the cases it does not mention.
     void drawScaleKind() {
         const math::ScaleClass c = math::classifyScale(h_);
-        ui::formula("H: h = (" + num(h_.x) + ", " + num(h_.y) + ", " + num(h_.z) + ") → " + math::scaleKindName(c.kind) +
-                    (c.kind == math::ScaleKind::Homothety ? " (h_x = h_y = h_z)" : " (the h's differ)"));
-        if (c.flattens) ui::warning("A factor is 0: det H = 0, space is flattened and H has no inverse.");
-        else if (c.mirror) ui::warning("det H = " + num(c.determinant) + " < 0: a mirror, the F reads backwards.");
-        else if (c.identity) ui::note("h = (1, 1, 1): H is the identity.");
+        ui::formula("H: h = " + ui::tuple(h_) + " → " + tr(math::scaleKindName(c.kind)) +
+                    (c.kind == math::ScaleKind::Homothety ? " (h_x = h_y = h_z)" : _(" (the h's differ)")));
+        if (c.flattens) ui::warning(_("A factor is 0: det H = 0, space is flattened and H has no inverse."));
+        else if (c.mirror) ui::warning(format(_("det H = {1} < 0: a mirror, the F reads backwards."), {num(c.determinant)}));
+        else if (c.identity) ui::note(_("h = (1, 1, 1): H is the identity."));
     }
 
     void drawLetter(const Frame& f, const glm::mat4& model, float opacity) {
@@ -417,5 +420,5 @@ private:
     Params* params_ = nullptr;
 };
 
-MATHSYNTH_DEMO(Transforms, "transforms", "Transformations", "1.2", "02_transforms",
-               "Translation, elementary rotations, homothety and dilation; their composition and its order")
+MATHSYNTH_DEMO(Transforms, "transforms", N_("Transformations"), "1.2", "02_transforms",
+               N_("Translation, elementary rotations, homothety and dilation; their composition and its order"))

@@ -28,10 +28,13 @@
 #include "gl/program.hpp"
 #include "math/projections.hpp"
 #include "math/transforms.hpp"
+#include "ui/language.hpp"
 #include "ui/widgets.hpp"
 
 namespace mm = ms::math;
 using ms::ui::num;
+using ms::i18n::format;
+using ms::i18n::tr;
 
 namespace {
 
@@ -148,13 +151,13 @@ public:
             return toImGui({imageVp.x + (ndc.x * 0.5f + 0.5f) * imageVp.z, fb.y - (imageVp.y + (ndc.y * 0.5f + 0.5f) * imageVp.w)});
         };
         const ImVec2 topLeft = ndcToPx({-1.0f, 1.0f}), bottomRight = ndcToPx({1.0f, -1.0f});
-        draw->AddText(ImVec2(toImGui({float(outsideVp.x), 0.0f}).x + 6, 4), IM_COL32(200, 200, 210, 255), "outside view");
-        draw->AddText(ImVec2(topLeft.x + 6, topLeft.y + 4), IM_COL32(200, 200, 210, 255), "image: M·p / w");
+        draw->AddText(ImVec2(toImGui({float(outsideVp.x), 0.0f}).x + 6, 4), IM_COL32(200, 200, 210, 255), _("outside view"));
+        draw->AddText(ImVec2(topLeft.x + 6, topLeft.y + 4), IM_COL32(200, 200, 210, 255), _("image: M·p / w"));
         draw->AddText(ImVec2(topLeft.x + 6, topLeft.y + 6 + ImGui::GetFontSize()), IM_COL32(150, 150, 160, 255),
-                      "seen from the eye: i ←, j ↑");
+                      _("seen from the eye: i ←, j ↑"));
         draw->AddLine(ImVec2(topLeft.x, topLeft.y), ImVec2(topLeft.x, bottomRight.y), IM_COL32(90, 90, 100, 255), 2.0f);
         if (!image_.ok()) {
-            const std::string text = std::string("No image. ") + mm::explain(image_.status);
+            const std::string text = std::string(_("No image.")) + " " + tr(mm::explain(image_.status));
             draw->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(topLeft.x + 10, 0.5f * (topLeft.y + bottomRight.y)),
                           IM_COL32(255, 190, 80, 255), text.c_str(), nullptr, bottomRight.x - topLeft.x - 20);
             return;
@@ -163,7 +166,7 @@ public:
         drawScene(image_.matrix * eyeFromWorld(), showDepth_);
         if (probeImage_.status == mm::ProjectionCase::Ok) gizmos().point(toWorld(probe_), kProbeColor, 0.08f);
         else draw->AddText(ImVec2(topLeft.x + 6, bottomRight.y - ImGui::GetFontSize() - 6), IM_COL32(255, 190, 80, 255),
-                           (std::string("p is not drawn: ") + mm::caseName(probeImage_.status)).c_str());
+                           format(_("p is not drawn: {1}"), {tr(mm::caseName(probeImage_.status))}).c_str());
         // Gizmos take (view, proj): view = half-turn · eye frame, so proj = M · half-turn⁻¹ (its own inverse).
         gizmos().flush(mm::seedToGlEye() * eyeFromWorld(), image_.matrix * mm::seedToGlEye(), imageVp, fb);
         const mm::Projected horizon = mm::vanishingPoint(image_.matrix, toEye({0.0f, 0.0f, 1.0f}));
@@ -171,75 +174,77 @@ public:
             // The horizon: where every horizontal direction vanishes (the tilt is about i only).
             const float y = ndcToPx({0.0f, horizon.posProjected.y}).y;
             draw->AddLine(ImVec2(topLeft.x, y), ImVec2(bottomRight.x, y), IM_COL32(255, 140, 40, 140), 1.5f);
-            draw->AddText(ImVec2(bottomRight.x - ImGui::CalcTextSize("horizon").x - 6, y - ImGui::GetFontSize() - 2),
-                          IM_COL32(255, 160, 70, 255), "horizon");
+            const char* horizonText = _("horizon");
+            draw->AddText(ImVec2(bottomRight.x - ImGui::CalcTextSize(horizonText).x - 6, y - ImGui::GetFontSize() - 2),
+                          IM_COL32(255, 160, 70, 255), horizonText);
         }
         const mm::Projected vpNdc = mm::vanishingPoint(image_.matrix, railsDir());
         if (vpNdc.status == mm::ProjectionCase::Ok && std::fabs(vpNdc.posProjected.x) < 1.0f && std::fabs(vpNdc.posProjected.y) < 1.0f) {
             const ImVec2 c = ndcToPx(glm::vec2(vpNdc.posProjected));
             draw->AddCircle(c, 7.0f, IM_COL32(255, 140, 40, 255), 20, 2.0f);
-            const float w = ImGui::CalcTextSize("vanishing point").x;
+            const char* vanishText = _("vanishing point");
+            const float w = ImGui::CalcTextSize(vanishText).x;
             draw->AddText(ImVec2(std::clamp(c.x - 0.5f * w, topLeft.x + 4, bottomRight.x - w - 4), c.y + 9),
-                          IM_COL32(255, 160, 70, 255), "vanishing point");
+                          IM_COL32(255, 160, 70, 255), vanishText);
         }
     }
 
     void drawUi() override {
         updateMath();
         const float t = blendT();
-        ms::ui::heading(t == 0.0f ? "Seed: perspective, plane (i, j) at distance f along k"
-                                  : (t == 1.0f ? "Seed: orthographic" : "Seed: (1 − t)·perspective + t·orthographic"));
+        ms::ui::heading(t == 0.0f ? _("Seed: perspective, plane (i, j) at distance f along k")
+                                  : (t == 1.0f ? _("Seed: orthographic") : _("Seed: (1 − t)·perspective + t·orthographic")));
         if (t == 0.0f || t == 1.0f) {
             ms::ui::matrixSymbolic("M", t == 0.0f ? kPerspCells : kOrthoCells, 4, 4);
             // The numbers beside the slide's symbols when the panel is wide enough, else below.
             if (ImGui::GetContentRegionAvail().x > 22.0f * ImGui::GetFontSize()) ImGui::SameLine();
         }
         ms::ui::matrix(t == 0.0f || t == 1.0f ? "" : "M", seedM_, 0, 2);
-        if (seedFocal_.status != mm::ProjectionCase::Ok && t < 1.0f) ms::ui::warning(mm::explain(seedFocal_.status));
+        if (seedFocal_.status != mm::ProjectionCase::Ok && t < 1.0f) ms::ui::warning(tr(mm::explain(seedFocal_.status)));
         float eyeBack = 0.0f;
         if (t > 0.0f && mm::seedBlendEyeBack(f_, t, &eyeBack))
-            ms::ui::note("Same as a perspective from an eye moved back by t·f/(1 − t) = " + num(eyeBack) + ", plane still at f.");
+            ms::ui::note(format(_("Same as a perspective from an eye moved back by t·f/(1 − t) = {1}, plane still at f."), {num(eyeBack)}));
 
-        ms::ui::heading("Probe p: M·p, then divide by w");
+        ms::ui::heading(_("Probe p: M·p, then divide by w"));
         ms::ui::vector("p", glm::vec4(probe_, 1.0f));
         ms::ui::vector("M·p", probeSeed_.posHomogeneous);
         if (probeSeed_.divided) ms::ui::vector("M·p / w", glm::vec4(probeSeed_.posProjected, 1.0f));
         if (t == 0.0f && seedFocal_.ok() && probeSeed_.divided)
-            ms::ui::note("closed form (f·x/z, f·y/z, f) = (" + num(f_ * probe_.x / probe_.z) + ", " + num(f_ * probe_.y / probe_.z) + ", " + num(f_) + ")");
-        if (probeSeed_.status != mm::ProjectionCase::Ok) ms::ui::warning(mm::explain(probeSeed_.status));
+            ms::ui::note(format(_("closed form (f·x/z, f·y/z, f) = {1}"), {ms::ui::list({num(f_ * probe_.x / probe_.z), num(f_ * probe_.y / probe_.z), num(f_)})}));
+        if (probeSeed_.status != mm::ProjectionCase::Ok) ms::ui::warning(tr(mm::explain(probeSeed_.status)));
 
-        ms::ui::heading("What OpenGL uses: posClip = P·V·p, posNdc = posClip / w");
+        ms::ui::heading(_("What OpenGL uses: posClip = P·V·p, posNdc = posClip / w"));
         const float h = f_ * std::tan(0.5f * fovyRad());
-        ms::ui::formula("cot(fovy/2) = " + num(mm::focalFromFovy(fovyRad())) + " = f / h, film half-height h = f·tan(fovy/2) = " + num(h));
+        ms::ui::formula(format(_("cot(fovy/2) = {1} = f / h, film half-height h = f·tan(fovy/2) = {2}"), {num(mm::focalFromFovy(fovyRad())), num(h)}));
         const mm::FlaggedMatrix& gl = t == 1.0f ? glOrtho_ : glPerspective_;
         if (!gl.ok()) {
-            ms::ui::warning(mm::explain(gl.status));
+            ms::ui::warning(tr(mm::explain(gl.status)));
         } else {
             ms::ui::matrix(t == 1.0f ? "glOrtho" : "gluPerspective", gl.matrix, 0, 2);
             const float top = near_ * std::tan(0.5f * fovyRad());
             if (t < 1.0f)
-                ms::ui::note("= glFrustum(−r, r, −t, t, near, far) with t = near·tan(fovy/2) = " + num(top, 3) +
-                             ", r = t·aspect = " + num(top * imageAspect_, 3));
-            ms::ui::note("V = half-turn about j: (x, y, z) → (−x, y, −z), GL looks along −z");
+                ms::ui::note(format(_("= glFrustum(−r, r, −t, t, near, far) with t = near·tan(fovy/2) = {1}, r = t·aspect = {2}"),
+                                    {num(top, 3), num(top * imageAspect_, 3)}));
+            ms::ui::note(_("V = half-turn about j: (x, y, z) → (−x, y, −z), GL looks along −z"));
             ms::ui::vector("posClip = P·V·p", probeGl_.posHomogeneous);
             if (probeGl_.divided) ms::ui::vector("posNdc", probeGl_.posProjected);
             if (t == 0.0f && probeGl_.divided && probeSeed_.divided && seedFocal_.status == mm::ProjectionCase::Ok)
-                ms::ui::note("= the seed's image in the window: (−x′/(h·aspect), y′/h) = (" +
-                             num(-probeSeed_.posProjected.x / (h * imageAspect_)) + ", " + num(probeSeed_.posProjected.y / h) + ")");
+                ms::ui::note(format(_("= the seed's image in the window: (−x′/(h·aspect), y′/h) = {1}"),
+                                    {ms::ui::list({num(-probeSeed_.posProjected.x / (h * imageAspect_)), num(probeSeed_.posProjected.y / h)})}));
             const mm::Depth d = t == 1.0f ? mm::depthOrtho(probe_.z, near_, far_) : mm::depthPerspective(probe_.z, near_, far_);
             if (d.valid)
                 ms::ui::formula(std::string(t == 1.0f ? "z_ndc = (2·z − (far+near)) / (far−near) = "
                                                       : "z_ndc = (far+near)/(far−near) − 2·far·near/((far−near)·z) = ") +
-                                num(d.ndc, 3) + ", depth = (z_ndc + 1)/2 = " + num(d.window, 3));
-            if (probeGl_.status != mm::ProjectionCase::Ok) ms::ui::warning(mm::explain(probeGl_.status));
-            if (t > 0.0f && t < 1.0f) ms::ui::note("The image view renders (1 − t)·P/f + t·O, times V.");
+                                num(d.ndc, 3) + format(_(", depth = (z_ndc + 1)/2 = {1}"), {num(d.window, 3)}));
+            if (probeGl_.status != mm::ProjectionCase::Ok) ms::ui::warning(tr(mm::explain(probeGl_.status)));
+            if (t > 0.0f && t < 1.0f) ms::ui::note(_("The image view renders (1 − t)·P/f + t·O, times V."));
         }
 
-        ms::ui::heading("Vanishing point of the rails: the image of (d, 0)");
+        ms::ui::heading(_("Vanishing point of the rails: the image of (d, 0)"));
         const glm::vec3 d = railsDir();
         ms::ui::vector("d", glm::vec4(d, 0.0f));
         if (vanishing_.status == mm::ProjectionCase::Ok) ms::ui::vector("M·(d, 0) / w", glm::vec4(vanishing_.posProjected, 1.0f));
-        else ms::ui::warning(mm::explain(vanishing_.status));
+        else ms::ui::warning(tr(mm::explain(vanishing_.status)));
     }
 
 private:
@@ -312,7 +317,7 @@ private:
         }
         if (eyeFinite) {
             g.point(eye, glm::vec3(1.0f), 0.06f);
-            g.label(toWorld({0.0f, -0.3f, -eyeBack}), "eye", glm::vec3(1.0f));
+            g.label(toWorld({0.0f, -0.3f, -eyeBack}), _("eye"), glm::vec3(1.0f));
         }
         // The image plane z = f, its picture window the size the image view shows.
         const float perspHalfH = std::fabs(f_) * std::tan(0.5f * fovyRad());
@@ -324,7 +329,7 @@ private:
             g.quad(plane, glm::vec4(0.55f, 0.75f, 1.0f, 0.22f));
             const glm::vec3 c[4] = {{-halfW, -halfH, f_}, {halfW, -halfH, f_}, {halfW, halfH, f_}, {-halfW, halfH, f_}};
             for (int i = 0; i < 4; ++i) g.line(toWorld(c[i]), toWorld(c[(i + 1) % 4]), glm::vec3(0.6f, 0.8f, 1.0f));
-            g.label(toWorld(c[2] + glm::vec3(0.0f, 0.2f, 0.0f)), "plane z = f", glm::vec3(0.7f, 0.85f, 1.0f));
+            g.label(toWorld(c[2] + glm::vec3(0.0f, 0.2f, 0.0f)), _("plane z = f"), glm::vec3(0.7f, 0.85f, 1.0f));
         }
         // OpenGL's frustum: the NDC cube's corners taken back to the world through (M·eyeFromWorld)⁻¹.
         if (image_.ok()) {
@@ -365,7 +370,7 @@ private:
             const glm::vec3 vanish = toWorld(vanishing_.posProjected);
             g.dashedLine(eye, vanish + 2.0f * railsDirWorld(), kVanishColor);
             g.point(vanish, kVanishColor, 0.05f);
-            g.label(vanish + glm::vec3(0.0f, -0.25f, 0.0f), "vanishing pt", kVanishColor);
+            g.label(vanish + glm::vec3(0.0f, -0.25f, 0.0f), _("vanishing pt"), kVanishColor);
         }
     }
 
@@ -385,5 +390,5 @@ private:
     ms::gl::Mesh corridor_, rails_, grid_;
 };
 
-MATHSYNTH_DEMO(Projections, "projections", "Projections", "1.3", "03_projections",
-               "Perspective and orthographic matrices, the division by w, vanishing points, OpenGL's frustum")
+MATHSYNTH_DEMO(Projections, "projections", N_("Projections"), "1.3", "03_projections",
+               N_("Perspective and orthographic matrices, the division by w, vanishing points, OpenGL's frustum"))

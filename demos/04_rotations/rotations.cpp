@@ -39,6 +39,7 @@
 #include "gl/program.hpp"
 #include "math/rotations.hpp"
 #include "math/rows.hpp"
+#include "ui/language.hpp"
 #include "ui/widgets.hpp"
 
 namespace {
@@ -58,7 +59,7 @@ const std::array<glm::vec3, 3> kAngleColor = {glm::vec3(0.95f, 0.45f, 0.35f), gl
                                               glm::vec3(0.45f, 0.62f, 1.0f)};
 const std::array<glm::vec3, 5> kMethodColor = {glm::vec3(1.0f), glm::vec3(1.0f, 0.6f, 0.2f), glm::vec3(0.3f, 0.85f, 1.0f),
                                                glm::vec3(0.75f, 0.5f, 1.0f), glm::vec3(1.0f, 0.35f, 0.45f)};
-const char* kMethodName[] = {"all", "Euler lerp", "slerp", "nlerp", "matrix lerp"};
+const char* kMethodName[] = {N_("all"), N_("Euler lerp"), N_("slerp"), N_("nlerp"), N_("matrix lerp")};
 const glm::vec3 kLockColor(1.0f, 0.85f, 0.2f), kAxisColor(0.95f, 0.4f, 0.9f);
 constexpr float kBodyScale = 1.5f;  // the aircraft in the orientation and path views
 
@@ -73,20 +74,20 @@ const char* kCellPreset[4][4] = {
     {"path_euler_jump", "path_axis_flip", "path_quaternion_smooth", "matrix_lerp"},
     {"compactness", "compactness", "compactness", "compactness"}};
 const char* kCellNote[4][4] = {
-    {"Two Euler triplets, one matrix: (θ1, θ2, θ3) and (θ1 + π, π − θ2, θ3 + π); at the lock, infinitely many.",
-     "(u, θ) and (−u, −θ) are one rotation; at θ = π, (u, π) and (−u, π); at θ = 0 any axis.",
-     "Q and −Q give the same matrix: every rotation has two quaternions.",
-     "One rotation, one matrix: both Euler triplets above give these nine entries."},
-    {"One angle varying on its own is a rotation about one axis at constant speed: Euler lerp is exact there.",
-     "Composing is not adding: R(u1, θ1)·R(u2, θ2) ≠ R(θ1·u1 + θ2·u2).",
-     "(1 − t)·Q0 + t·Q1 leaves the unit sphere (‖·‖ < 1): it must be renormalised, and its speed is not constant.",
-     "v' = R·v is linear: R·(a + b) = R·a + R·b, and composing is a product."},
-    {"A smooth motion through the lock: the angles read back jump (θ1, θ3 by 180°).",
-     "A smooth turn through θ = π: the axis read back flips to −u and θ comes back down.",
-     "The same turn: choosing Q or −Q continuously, the quaternion varies smoothly.",
-     "Interpolating the nine entries: halfway between rotations 90° apart, det = 0.5: not a rotation."},
-    {"3 numbers: θ1, θ2, θ3.", "3 numbers θ·u (4 with u and θ apart).", "4 numbers w, x, y, z with ‖Q‖ = 1.",
-     "9 numbers for 3 degrees of freedom."}};
+    {N_("Two Euler triplets, one matrix: (θ1, θ2, θ3) and (θ1 + π, π − θ2, θ3 + π); at the lock, infinitely many."),
+     N_("(u, θ) and (−u, −θ) are one rotation; at θ = π, (u, π) and (−u, π); at θ = 0 any axis."),
+     N_("Q and −Q give the same matrix: every rotation has two quaternions."),
+     N_("One rotation, one matrix: both Euler triplets above give these nine entries.")},
+    {N_("One angle varying on its own is a rotation about one axis at constant speed: Euler lerp is exact there."),
+     N_("Composing is not adding: R(u1, θ1)·R(u2, θ2) ≠ R(θ1·u1 + θ2·u2)."),
+     N_("(1 − t)·Q0 + t·Q1 leaves the unit sphere (‖·‖ < 1): it must be renormalised, and its speed is not constant."),
+     N_("v' = R·v is linear: R·(a + b) = R·a + R·b, and composing is a product.")},
+    {N_("A smooth motion through the lock: the angles read back jump (θ1, θ3 by 180°)."),
+     N_("A smooth turn through θ = π: the axis read back flips to −u and θ comes back down."),
+     N_("The same turn: choosing Q or −Q continuously, the quaternion varies smoothly."),
+     N_("Interpolating the nine entries: halfway between rotations 90° apart, det = 0.5: not a rotation.")},
+    {N_("3 numbers: θ1, θ2, θ3."), N_("3 numbers θ·u (4 with u and θ apart)."), N_("4 numbers w, x, y, z with ‖Q‖ = 1."),
+     N_("9 numbers for 3 degrees of freedom.")}};
 const std::vector<std::string> kFocusChoices = {
     "none", "ambiguity_euler", "ambiguity_axis_angle", "ambiguity_quaternion", "ambiguity_matrix",
     "linearity_euler", "linearity_axis_angle", "linearity_quaternion", "linearity_matrix",
@@ -389,7 +390,7 @@ private:
             g.label(toGl(axis * (radius + 0.45f + 0.25f * float(angleIndex == 2))),
                     std::string("u") + char('1' + angleIndex) + " " + angleSymbol(c.sequence, angleIndex), color);
         }
-        if (labels && lock) g.label(toGl(glm::vec3(0.0f, 0.0f, -2.9f)), "u1 ∥ u3: one degree of freedom lost", kLockColor);
+        if (labels && lock) g.label(toGl(glm::vec3(0.0f, 0.0f, -2.9f)), _("u1 ∥ u3: one degree of freedom lost"), kLockColor);
     }
 
     // A sphere drawn as three great circles (lines are one draw call; a blended sphere costs
@@ -496,7 +497,7 @@ private:
             g.point(toGl(centre + 1.3f * (interpolated(m, 1.0f) * glm::vec3(1, 0, 0))), glm::vec3(0.85f), 0.05f);
             g.point(toGl(centre + 1.3f * (interpolated(m, t_) * glm::vec3(1, 0, 0))), color, 0.07f);
             drawBody(interpolated(m, t_), centre, 0.85f, color, 0.3f, 1.0f);
-            g.label(toGl(centre + glm::vec3(-1.0f, 0.0f, 1.15f)), kMethodName[m], color);
+            g.label(toGl(centre + glm::vec3(-1.0f, 0.0f, 1.15f)), _(kMethodName[m]), color);
             sphereCircles(g, centre, 1.3f, color * 0.4f);
         }
     }
@@ -509,7 +510,7 @@ private:
         drawCourseAxes(2.6f);
         const glm::vec3 u = glm::length(pathAxis_) > 0.0f ? glm::normalize(pathAxis_) : glm::vec3(0, 0, 1);
         g.arrow(toGl(-u * 2.4f), toGl(u * 2.4f), kLockColor, 0.02f);
-        g.label(toGl(u * 2.6f), "path axis", kLockColor);
+        g.label(toGl(u * 2.6f), _("path axis"), kLockColor);
         glm::vec3 prev = 1.8f * (pathRotation(0.0f) * glm::vec3(1, 0, 0));
         for (int i = 1; i <= 96; ++i) {
             const glm::vec3 p = 1.8f * (pathRotation(float(i) / 96.0f) * glm::vec3(1, 0, 0));
@@ -582,12 +583,12 @@ void Rotations::drawConvention() {
         const int n = c.frame == EulerFrame::Intrinsic ? k : 2 - k;
         product += std::string(k ? "·" : "") + "R_" + axisName(axes[size_t(n)]) + "(" + angleSymbol(c.sequence, n) + ")";
     }
-    ms::ui::formula(product + (c.frame == EulerFrame::Intrinsic ? "   about the moving axes" : "   about the fixed axes"));
+    ms::ui::formula(product + "   " + (c.frame == EulerFrame::Intrinsic ? _("about the moving axes") : _("about the fixed axes")));
 }
 
 void Rotations::drawGimbalUi() {
     const EulerConvention c = convention();
-    ms::ui::heading("Gimbal: ω = J·(θ1', θ2', θ3'), J = [u1 u2 u3]");
+    ms::ui::heading(_("Gimbal: ω = J·(θ1', θ2', θ3'), J = [u1 u2 u3]"));
     widget("show_gimbal");
     ImGui::SameLine();
     widget("show_axis");
@@ -597,22 +598,24 @@ void Rotations::drawGimbalUi() {
     const glm::mat3 jac = eulerRateJacobian(euler_.anglesRad, c);
     const SingularValues sv = singularValues(jac);
     if (manoeuvre_) ms::ui::matrix("J", jac, 0, 3);
-    ms::ui::formula("σ(J) = (" + num(sv.sigma.x, 3) + ", " + num(sv.sigma.y, 3) + ", " + num(sv.sigma.z, 4) + ")   rank " +
-                    std::to_string(sv.rank) + "   det J = " + num(determinant3(jac), 4));
+    ms::ui::formula(ms::i18n::format(_("σ(J) = {1}   rank {2}   det J = {3}"),
+                                     {ms::ui::list({num(sv.sigma.x, 3), num(sv.sigma.y, 3), num(sv.sigma.z, 4)}), std::to_string(sv.rank),
+                                      num(determinant3(jac), 4)}));
     if (sv.rank < 3) {
-        ms::ui::warning("Rank 2: moving θ1 or θ3 makes the same motion (red and blue ghosts coincide); no angle rate turns "
-                        "about n = u1 × u2.");
+        ms::ui::warning(_("Rank 2: moving θ1 or θ3 makes the same motion (red and blue ghosts coincide); no angle rate turns "
+                          "about n = u1 × u2."));
         widget("quat_ghost");
         if (quatGhost_) {
             const float d = rad(manoeuvreDeg_);
             const EulerResult e = quatToEuler(quatMultiply(axisAngleToQuat({lostAxis(), d}), q_), c);
-            ms::ui::formula("Q' = (cos δ/2 + sin δ/2·n)·Q turns by δ about n: no lock for the quaternion. Its Euler angles "
-                            "change by (" + num(deg(wrapAngleRad(e.anglesRad.x - euler_.anglesRad.x)), 1) + "°, " +
-                            num(deg(e.anglesRad.y - euler_.anglesRad.y), 1) + "°, " +
-                            num(deg(wrapAngleRad(e.anglesRad.z - euler_.anglesRad.z)), 1) + "°): a jump, not a small step.");
+            ms::ui::formula(ms::i18n::format(_("Q' = (cos δ/2 + sin δ/2·n)·Q turns by δ about n: no lock for the quaternion. Its Euler angles "
+                                               "change by {1}: a jump, not a small step."),
+                                             {ms::ui::list({num(deg(wrapAngleRad(e.anglesRad.x - euler_.anglesRad.x)), 1) + "°",
+                                                            num(deg(e.anglesRad.y - euler_.anglesRad.y), 1) + "°",
+                                                            num(deg(wrapAngleRad(e.anglesRad.z - euler_.anglesRad.z)), 1) + "°"})}));
         }
     } else if (manoeuvre_) {
-        ms::ui::note("Ghosts: θ1 + δ (red) and θ3 ± δ (blue): two different motions away from the lock.");
+        ms::ui::note(_("Ghosts: θ1 + δ (red) and θ3 ± δ (blue): two different motions away from the lock."));
     }
 }
 
@@ -621,29 +624,29 @@ void Rotations::drawOrientationUi() {
     widget("edit");
     if (manoeuvre_) drawGimbalUi();
     // Euler / Cardan
-    ms::ui::heading(edit_ == kEuler ? "Euler / Cardan angles  ← edited" : "Euler / Cardan angles");
+    ms::ui::heading(edit_ == kEuler ? _("Euler / Cardan angles  ← edited") : _("Euler / Cardan angles"));
     drawConvention();
     widget("euler_deg");
     const glm::vec3 a = glm::degrees(euler_.anglesRad), b = glm::degrees(euler_.alternativeRad);
     if (euler_.gimbalLock) {
-        ms::ui::warning("Gimbal lock: " + std::string(isProperEuler(c.sequence) ? "θ2 = 0° or 180°" : "θ2 = ±90°") +
-                        ", u1 ∥ u3. Only θ1 + θ3 or θ1 − θ3 is fixed: infinitely many triplets.");
+        ms::ui::warning(ms::i18n::format(_("Gimbal lock: {1}, u1 ∥ u3. Only θ1 + θ3 or θ1 − θ3 is fixed: infinitely many triplets."),
+                                         {isProperEuler(c.sequence) ? _("θ2 = 0° or 180°") : "θ2 = ±90°"}));
     } else {
-        ms::ui::formula("second triplet, same matrix: (" + num(b.x, 1) + "°, " + num(b.y, 1) + "°, " + num(b.z, 1) + "°)");
+        ms::ui::formula(ms::i18n::format(_("second triplet, same matrix: {1}"), {ms::ui::list({num(b.x, 1) + "°", num(b.y, 1) + "°", num(b.z, 1) + "°"})}));
         widget("show_alternative");
     }
     // Axis-angle
-    ms::ui::heading(edit_ == kAxisAngle ? "Axis-angle  ← edited" : "Axis-angle");
-    ms::ui::formula("R = I + sin θ·[u]× + (1 − cos θ)·[u]×²");
+    ms::ui::heading(edit_ == kAxisAngle ? _("Axis-angle  ← edited") : _("Axis-angle"));
+    ms::ui::formula(_("R = I + sin θ·[u]× + (1 − cos θ)·[u]×²"));
     widget("axis");
     widget("angle_deg");
     const glm::vec3 u = axisAngle_.axisAngle.axis;
-    if (axisAngle_.axisUndefined) ms::ui::warning("θ = 0 (mod 360°): the identity, every axis fits");
-    else if (axisAngle_.halfTurn) ms::ui::warning("θ = 180°: (u, 180°) and (−u, 180°) are the same rotation");
-    else ms::ui::note("the same rotation: (−u, −θ) = ((" + num(-u.x) + ", " + num(-u.y) + ", " + num(-u.z) + "), " +
-                      num(-deg(axisAngle_.axisAngle.angleRad), 1) + "°)");
+    if (axisAngle_.axisUndefined) ms::ui::warning(_("θ = 0 (mod 360°): the identity, every axis fits"));
+    else if (axisAngle_.halfTurn) ms::ui::warning(_("θ = 180°: (u, 180°) and (−u, 180°) are the same rotation"));
+    else ms::ui::note(ms::i18n::format(_("the same rotation: (−u, −θ) = {1}"),
+                                       {ms::ui::list({ms::ui::list({num(-u.x), num(-u.y), num(-u.z)}), num(-deg(axisAngle_.axisAngle.angleRad), 1) + "°"})}));
     // Quaternion
-    ms::ui::heading(edit_ == kQuaternion ? "Quaternion  ← edited" : "Quaternion");
+    ms::ui::heading(edit_ == kQuaternion ? _("Quaternion  ← edited") : _("Quaternion"));
     widget("quat");
     const glm::quat mq(-q_.w, -q_.x, -q_.y, -q_.z);
     ms::ui::formula("Q = " + quatText(q_));
@@ -653,16 +656,16 @@ void Rotations::drawOrientationUi() {
         for (int j = 0; j < 3; ++j) qDiff = std::fmax(qDiff, std::fabs(rq[i][j] - rmq[i][j]));
     ms::ui::formula("−Q = " + quatText(mq) + ",  max |R(Q) − R(−Q)| = " + num(qDiff, 6));
     if (edit_ == kQuaternion && std::fabs(glm::length(quatWxyz_) - 1.0f) > 1e-3f)
-        ms::ui::warning("‖Q‖ = " + num(glm::length(quatWxyz_), 3) + ": divided by its norm before use");
+        ms::ui::warning(ms::i18n::format(_("‖Q‖ = {1}: divided by its norm before use"), {num(glm::length(quatWxyz_), 3)}));
     // Matrix
-    ms::ui::heading(edit_ == kMatrix ? "Rotation matrix  ← edited" : "Rotation matrix");
+    ms::ui::heading(edit_ == kMatrix ? _("Rotation matrix  ← edited") : _("Rotation matrix"));
     widget("matrix_row1");
     widget("matrix_row2");
     widget("matrix_row3");
     const float err = orthonormalityError(r_), det = determinant3(r_);
     ms::ui::formula("‖RᵀR − I‖ = " + num(err, 4) + "    det R = " + num(det, 4));
     if (err > 1e-3f || std::fabs(det - 1.0f) > 1e-3f)
-        ms::ui::warning("Not a rotation: 9 numbers but only 3 degrees of freedom. The other three read its entries as if it were one.");
+        ms::ui::warning(_("Not a rotation: 9 numbers but only 3 degrees of freedom. The other three read its entries as if it were one."));
     if (focus_ == 8) {
         const glm::vec3 va(1, 0, 0), vb(0, 1, 1);
         ms::ui::vector("a = (1, 0, 0), b = (0, 1, 1):  R·(a + b)", r_ * (va + vb));
@@ -672,22 +675,20 @@ void Rotations::drawOrientationUi() {
         const AxisAngle a1{{1, 0, 0}, rad(90.0f)}, a2{{0, 1, 0}, rad(90.0f)};
         const AxisAngleResult composed = matrixToAxisAngle(axisAngleToMatrix(a1) * axisAngleToMatrix(a2));
         const glm::vec3 sum = a1.axis * a1.angleRad + a2.axis * a2.angleRad, su = glm::normalize(sum);
-        ms::ui::heading("Composing is not adding");
-        ms::ui::formula("R(i, 90°)·R(j, 90°) = R(u, θ), u = (" + num(composed.axisAngle.axis.x) + ", " +
-                        num(composed.axisAngle.axis.y) + ", " + num(composed.axisAngle.axis.z) + "), θ = " +
+        ms::ui::heading(_("Composing is not adding"));
+        ms::ui::formula("R(i, 90°)·R(j, 90°) = R(u, θ), u = " + ms::ui::tuple(composed.axisAngle.axis) + ", θ = " +
                         num(deg(composed.axisAngle.angleRad), 1) + "°");
-        ms::ui::formula("θ1·u1 + θ2·u2: u = (" + num(su.x) + ", " + num(su.y) + ", " + num(su.z) + "), θ = " +
-                        num(deg(glm::length(sum)), 1) + "°");
+        ms::ui::formula("θ1·u1 + θ2·u2: u = " + ms::ui::tuple(su) + ", θ = " + num(deg(glm::length(sum)), 1) + "°");
     }
     if (focus_ == 13) {
         static const char* const kSlideMatrix[] = {"r11", "r12", "r13", "r21", "r22", "r23", "r31", "r32", "r33"};
-        ms::ui::heading("Compactness");
-        ms::ui::formula("Euler: 3   (" + num(a.x, 1) + "°, " + num(a.y, 1) + "°, " + num(a.z, 1) + "°)");
+        ms::ui::heading(_("Compactness"));
+        ms::ui::formula("Euler: 3   " + ms::ui::list({num(a.x, 1) + "°", num(a.y, 1) + "°", num(a.z, 1) + "°"}));
         const glm::vec3 rv = u * axisAngle_.axisAngle.angleRad;
-        ms::ui::formula("axis-angle: 3 (4)   θ·u = (" + num(rv.x, 3) + ", " + num(rv.y, 3) + ", " + num(rv.z, 3) + ")");
-        ms::ui::formula("quaternion: 4   (" + num(q_.w, 3) + ", " + num(q_.x, 3) + ", " + num(q_.y, 3) + ", " + num(q_.z, 3) + ")");
-        ms::ui::matrixSymbolic("matrix: 9", kSlideMatrix, 3, 3);
-        ms::ui::note("tied by RᵀR = I (6 equations) and det R = 1: 3 degrees of freedom");
+        ms::ui::formula(std::string(_("axis-angle: 3 (4)")) + "   θ·u = " + ms::ui::tuple(rv, 3));
+        ms::ui::formula(std::string(_("quaternion: 4")) + "   " + ms::ui::list({num(q_.w, 3), num(q_.x, 3), num(q_.y, 3), num(q_.z, 3)}));
+        ms::ui::matrixSymbolic(_("matrix: 9"), kSlideMatrix, 3, 3);
+        ms::ui::note(_("tied by RᵀR = I (6 equations) and det R = 1: 3 degrees of freedom"));
     }
     if (!manoeuvre_) drawGimbalUi();
 }
@@ -703,20 +704,20 @@ void Rotations::drawInterpolationUi() {
     widget("shortest_path");
     const glm::quat q0 = eulerToQuat(rad(key0Deg_), c), q1 = eulerToQuat(rad(key1Deg_), c);
     const QuatInterpolation s = slerp(q0, q1, t_, shortest_);
-    ms::ui::heading("Quaternion interpolation");
-    ms::ui::formula("Q0·Q1 = " + num(quatDot(q0, q1), 3) + (s.flipped ? "  < 0: Q1 replaced by −Q1 (shortest path)" : ""));
-    if (s.ambiguous) ms::ui::warning("Q1 = −Q0 the long way: a full turn about no particular axis");
+    ms::ui::heading(_("Quaternion interpolation"));
+    ms::ui::formula("Q0·Q1 = " + num(quatDot(q0, q1), 3) + (s.flipped ? _("  < 0: Q1 replaced by −Q1 (shortest path)") : ""));
+    if (s.ambiguous) ms::ui::warning(_("Q1 = −Q0 the long way: a full turn about no particular axis"));
     const float omega = std::acos(std::clamp(s.flipped ? -quatDot(q0, q1) : quatDot(q0, q1), -1.0f, 1.0f));
-    ms::ui::formula("slerp = [sin((1 − t)Ω)·Q0 + sin(tΩ)·Q1] / sin Ω,  Ω = " + num(deg(omega), 1) + "°: the body turns 2Ω = " +
-                    num(2.0f * deg(omega), 1) + "°");
+    ms::ui::formula(ms::i18n::format(_("slerp = [sin((1 − t)Ω)·Q0 + sin(tΩ)·Q1] / sin Ω,  Ω = {1}°: the body turns 2Ω = {2}°"),
+                                     {num(deg(omega), 1), num(2.0f * deg(omega), 1)}));
     glm::quat q1s = s.flipped ? glm::quat(-q1.w, -q1.x, -q1.y, -q1.z) : q1;
     const glm::quat chord((1 - t_) * q0.w + t_ * q1s.w, (1 - t_) * q0.x + t_ * q1s.x, (1 - t_) * q0.y + t_ * q1s.y, (1 - t_) * q0.z + t_ * q1s.z);
-    ms::ui::formula("nlerp: ‖(1 − t)·Q0 + t·Q1‖ = " + num(quatNorm(chord), 4) + " before normalising");
-    ms::ui::heading("Element-wise matrix lerp");
+    ms::ui::formula(ms::i18n::format(_("nlerp: ‖(1 − t)·Q0 + t·Q1‖ = {1} before normalising"), {num(quatNorm(chord), 4)}));
+    ms::ui::heading(_("Element-wise matrix lerp"));
     const glm::mat3 m = interpolated(kMatrixLerp, t_);
     ms::ui::matrix("(1 − t)·A + t·B", m, 0, 3);
     ms::ui::formula("det = " + num(determinant3(m), 4) + "    ‖MᵀM − I‖ = " + num(orthonormalityError(m), 4));
-    if (orthonormalityError(m) > 1e-3f) ms::ui::warning("not a rotation: the body shrinks and shears in between");
+    if (orthonormalityError(m) > 1e-3f) ms::ui::warning(_("not a rotation: the body shrinks and shears in between"));
     // Angular speed over t: the angle between successive orientations.
     const int n = 64;
     std::vector<std::vector<float>> speed(3);
@@ -730,14 +731,14 @@ void Rotations::drawInterpolationUi() {
             top = std::fmax(top, w);
         }
     }
-    plot(("angular speed (°/unit t), max " + num(top, 0) + ": Euler lerp, slerp, nlerp").c_str(), speed,
+    plot(ms::i18n::format(_("angular speed (°/unit t), max {1}: Euler lerp, slerp, nlerp"), {num(top, 0)}).c_str(), speed,
          {kMethodColor[kEulerLerp], kMethodColor[kSlerp], kMethodColor[kNlerp]}, 0.0f, top * 1.1f, t_);
 }
 
 void Rotations::drawPathUi() {
     widget("t");
     widget("play");
-    ms::ui::formula("R(t) = R(u, t·" + num(pathTurnDeg_, 0) + "°)·R0: a smooth turn. Each representation read back from R(t):");
+    ms::ui::formula(ms::i18n::format(_("R(t) = R(u, t·{1}°)·R0: a smooth turn. Each representation read back from R(t):"), {num(pathTurnDeg_, 0)}));
     const EulerConvention c = convention();
     const int n = 64;
     std::vector<std::vector<float>> euler(3), axisAngle(4), quat(4), quatSmooth(4), matrix(9);
@@ -759,14 +760,14 @@ void Rotations::drawPathUi() {
         for (int i = 0; i < 9; ++i) matrix[size_t(i)].push_back(at(r, i / 3, i % 3));
     }
     const std::vector<glm::vec3> wxyz = {glm::vec3(0.9f), glm::vec3(0.9f, 0.3f, 0.3f), glm::vec3(0.3f, 0.8f, 0.35f), glm::vec3(0.35f, 0.5f, 1.0f)};
-    plot("Euler angles (θ1, θ2, θ3), −180°..180°: jumps", euler, {kAngleColor[0], kAngleColor[1], kAngleColor[2]}, -180.0f, 180.0f, t_);
-    plot("axis-angle: θ/180° (white), u_x, u_y, u_z: flips at θ = π", axisAngle, {glm::vec3(0.9f), wxyz[1], wxyz[2], wxyz[3]}, -1.05f, 1.05f, t_);
-    plot("quaternion read with w ≥ 0 (w, x, y, z): jumps", quat, wxyz, -1.05f, 1.05f, t_);
-    plot("quaternion, Q or −Q chosen continuously: smooth", quatSmooth, wxyz, -1.05f, 1.05f, t_);
-    plot("matrix entries r11 ... r33: smooth along a path", matrix, {glm::vec3(0.8f, 0.8f, 0.5f)}, -1.05f, 1.05f, t_);
+    plot(_("Euler angles (θ1, θ2, θ3), −180°..180°: jumps"), euler, {kAngleColor[0], kAngleColor[1], kAngleColor[2]}, -180.0f, 180.0f, t_);
+    plot(_("axis-angle: θ/180° (white), u_x, u_y, u_z: flips at θ = π"), axisAngle, {glm::vec3(0.9f), wxyz[1], wxyz[2], wxyz[3]}, -1.05f, 1.05f, t_);
+    plot(_("quaternion read with w ≥ 0 (w, x, y, z): jumps"), quat, wxyz, -1.05f, 1.05f, t_);
+    plot(_("quaternion, Q or −Q chosen continuously: smooth"), quatSmooth, wxyz, -1.05f, 1.05f, t_);
+    plot(_("matrix entries r11 ... r33: smooth along a path"), matrix, {glm::vec3(0.8f, 0.8f, 0.5f)}, -1.05f, 1.05f, t_);
     const EulerResult now = matrixToEuler(pathRotation(t_), c);
-    if (now.gimbalLock) ms::ui::warning("at the lock now: θ1 and θ3 are not separable");
-    ms::ui::heading("The path");
+    if (now.gimbalLock) ms::ui::warning(_("at the lock now: θ1 and θ3 are not separable"));
+    ms::ui::heading(_("The path"));
     drawConvention();
     widget("key0_deg");
     widget("path_axis");
@@ -777,7 +778,7 @@ void Rotations::drawPathUi() {
 }
 
 void Rotations::drawTable() {
-    ms::ui::heading("Les rotations : synthèse (click a cell)");
+    ms::ui::heading(_("Les rotations : synthèse (click a cell)"));
     if (!ImGui::BeginTable("synthese", 5, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchProp)) return;
     ImGui::TableSetupColumn("");
     for (const char* col : kTableCol) ImGui::TableSetupColumn(col);
@@ -792,17 +793,17 @@ void Rotations::drawTable() {
             if (active) ImGui::TableSetBgColor(ImGuiTableBgTarget_CellBg, IM_COL32(200, 140, 30, 140));
             const std::string id = std::string(kTableCell[row][col]) + "##" + std::to_string(row * 4 + col);
             if (ImGui::SmallButton(id.c_str())) goToPreset(kCellPreset[row][col]);
-            if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", kCellNote[row][col]);
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", _(kCellNote[row][col]));
         }
     }
     ImGui::EndTable();
     if (focus_ > 0) {
         const int cell = focus_ - 1;
-        ms::ui::note(kCellNote[cell < 12 ? cell / 4 : 3][cell < 12 ? cell % 4 : 0]);
+        ms::ui::note(_(kCellNote[cell < 12 ? cell / 4 : 3][cell < 12 ? cell % 4 : 0]));
     }
 }
 
 }  // namespace
 
-MATHSYNTH_DEMO(Rotations, "rotations", "Rotations", "2", "04_rotations",
-               "One rotation in four representations, gimbal lock, interpolation")
+MATHSYNTH_DEMO(Rotations, "rotations", N_("Rotations"), "2", "04_rotations",
+               N_("One rotation in four representations, gimbal lock, interpolation"))

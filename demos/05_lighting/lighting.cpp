@@ -32,6 +32,7 @@
 #include "gl/program.hpp"
 #include "gl/surface_probe.hpp"
 #include "math/lighting.hpp"
+#include "ui/language.hpp"
 #include "ui/widgets.hpp"
 
 using namespace ms;
@@ -40,8 +41,8 @@ using ui::num;
 namespace {
 constexpr glm::vec3 kColorN{0.3f, 0.6f, 1.0f}, kColorD{1.0f, 0.85f, 0.2f};  // arrows n, d
 constexpr glm::vec3 kColorV{0.4f, 1.0f, 0.4f}, kColorR{1.0f, 0.35f, 0.35f};  // arrows v, r
-const char* const kPanelNames[4] = {"ambient C_af", "diffuse C_df", "specular C_sf", "final C_f"};
-const char* const kTypeNames[3] = {"point", "directional", "spot"};
+const char* const kPanelNames[4] = {N_("ambient C_af"), N_("diffuse C_df"), N_("specular C_sf"), N_("final C_f")};
+const char* const kTypeNames[3] = {N_("point"), N_("directional"), N_("spot")};
 
 
 // A trefoil knot tube, the "richer" shape: normals from the Frenet frame of its centre line.
@@ -185,7 +186,7 @@ public:
             const glm::ivec4 vp = panelViewport(f, panel);
             drawObject(vp, panelOptions(panel), f);
             if (showLight_) drawLightGizmos();
-            if (view_ == 1) gizmos().label({0.0f, 1.35f, 0.0f}, kPanelNames[panel]);
+            if (view_ == 1) gizmos().label({0.0f, 1.35f, 0.0f}, _(kPanelNames[panel]));
             gizmos().flush(f.view, proj(vp), vp, f.framebuffer);
         }
         probe_ = Probe{};
@@ -207,21 +208,22 @@ public:
     }
 
     void drawUi() override {
-        ui::heading("The model (\"Calcul d'illumination\")");
+        ui::heading(_("The model (\"Calcul d'illumination\")"));
         ui::formula("C_af = C_a · I_a");
         ui::formula("C_df = C_d · I_d · (n • d)");
         if (options_.specularModel == math::SpecularModel::Phong) ui::formula("C_sf = C_s · I_s · (v • r)^α,   r = 2 · (n • d) n − d");
         else ui::formula("C_sf = C_s · I_s · (n • h)^α,   h = (d + v) / ‖d + v‖   (Blinn-Phong)");
-        ui::formula(std::string("C_f = C_af + C_df + C_sf") + (options_.emitted ? " + C_e" : "") + "   per R, G, B, summed over " +
-                    std::to_string(lightCount_) + (lightCount_ > 1 ? " lights" : " light"));
+        ui::formula(std::string("C_f = C_af + C_df + C_sf") + (options_.emitted ? " + C_e" : "") + "   " +
+                    i18n::format(lightCount_ > 1 ? _("per R, G, B, summed over {1} lights") : _("per R, G, B, summed over {1} light"),
+                                 {std::to_string(lightCount_)}));
         ui::formula("C_a = " + ui::tuple(material_.ambient) + "   C_d = " + ui::tuple(material_.diffuse));
         ui::formula("C_s = " + ui::tuple(material_.specular) + "   α = " + num(material_.shininess, 1));
-        if (!options_.clampNDotD) ui::warning("n • d not clamped: where n • d < 0 the diffuse term is negative and subtracts light.");
-        if (!options_.specularBehindGuard) ui::warning("No behind-guard: a highlight can appear where the light is behind the surface.");
-        if (!options_.clampFinal) ui::note("C_f not clamped: the 8-bit framebuffer clamps it anyway; show_saturation marks where.");
-        ui::heading("Pixel probe");
-        if (!probeOn_) ui::note("Click a pixel of the object to see every term there with today's numbers.");
-        else if (!probe_.hit) ui::note("The probed pixel shows no object.");
+        if (!options_.clampNDotD) ui::warning(_("n • d not clamped: where n • d < 0 the diffuse term is negative and subtracts light."));
+        if (!options_.specularBehindGuard) ui::warning(_("No behind-guard: a highlight can appear where the light is behind the surface."));
+        if (!options_.clampFinal) ui::note(_("C_f not clamped: the 8-bit framebuffer clamps it anyway; show_saturation marks where."));
+        ui::heading(_("Pixel probe"));
+        if (!probeOn_) ui::note(_("Click a pixel of the object to see every term there with today's numbers."));
+        else if (!probe_.hit) ui::note(_("The probed pixel shows no object."));
         else {
             std::string text = readout(probe_), line;
             for (std::size_t a = 0, b; a < text.size(); a = b + 1) {
@@ -368,20 +370,20 @@ private:
     // Every term with today's numbers; lines starting "! " are warnings.
     std::string readout(const Probe& pr) const {
         char head[96];
-        std::snprintf(head, sizeof head, "pixel (%d, %d)", pr.pixel.x, pr.pixel.y);
-        if (!pr.hit) return std::string(head) + (pr.panel < 0 ? ": outside the scene view" : ": no object here");
+        std::snprintf(head, sizeof head, "%s", i18n::format(_("pixel ({1}, {2})"), {std::to_string(pr.pixel.x), std::to_string(pr.pixel.y)}).c_str());
+        if (!pr.hit) return std::string(head) + (pr.panel < 0 ? _(": outside the scene view") : _(": no object here"));
         const math::LightingResult& r = pr.result;
-        std::string s = std::string(head) + (view_ == 1 ? std::string(", panel ") + kPanelNames[pr.panel] : "") + "\n";
+        std::string s = std::string(head) + (view_ == 1 ? i18n::format(_(", panel {1}"), {_(kPanelNames[pr.panel])}) : "") + "\n";
         s += "P = " + ui::tuple(pr.point.position) + "   n = " + ui::tuple(glm::normalize(pr.point.normal)) + "   v = " + ui::tuple(pr.point.viewDir) + "\n";
         for (int i = 0; i < r.lightCount; ++i) {
             const math::LightTerms& t = r.perLight[size_t(i)];
             const math::Light& l = lights_[size_t(i)];
-            s += "light " + std::to_string(i + 1) + " (" + kTypeNames[int(l.type)] + "): d = " + ui::tuple(t.lightDir) + "   n • d = " + num(t.nDotD) + "\n";
-            if (t.flag == math::LightFlag::LightAtPoint || t.flag == math::LightFlag::DegenerateDirection) s += "! d is undefined here: only the ambient term\n";
+            s += i18n::format(_("light {1} ({2}): d = {3}"), {std::to_string(i + 1), _(kTypeNames[int(l.type)]), ui::tuple(t.lightDir)}) + "   n • d = " + num(t.nDotD) + "\n";
+            if (t.flag == math::LightFlag::LightAtPoint || t.flag == math::LightFlag::DegenerateDirection) s += std::string("! ") + _("d is undefined here: only the ambient term") + "\n";
             s += "C_af = C_a · I_a = " + ui::tuple(material_.ambient) + " · " + ui::tuple(l.ambient) + " = " + ui::tuple(t.ambient) + "\n";
             s += "C_df = C_d · I_d · (n • d) = " + ui::tuple(material_.diffuse) + " · " + ui::tuple(l.diffuse) + " · " + num(t.nDotDUsed) +
-                 (l.type == math::LightType::Spot ? " · spot " + num(t.spotFactor) : "") + " = " + ui::tuple(t.diffuse) + "\n";
-            if (t.flag == math::LightFlag::OutsideSpotCone) s += "! outside the spot's cone: spot factor 0\n";
+                 (l.type == math::LightType::Spot ? " · " + i18n::format(_("spot {1}"), {num(t.spotFactor)}) : "") + " = " + ui::tuple(t.diffuse) + "\n";
+            if (t.flag == math::LightFlag::OutsideSpotCone) s += std::string("! ") + _("outside the spot's cone: spot factor 0") + "\n";
             if (pr.options.specularModel == math::SpecularModel::Phong)
                 s += "r = 2 · (n • d) n − d = " + ui::tuple(t.reflectDir) + "   v • r = " + num(t.vDotR) + "\n" +
                      "C_sf = C_s · I_s · (v • r)^α = " + ui::tuple(material_.specular) + " · " + ui::tuple(l.specular) + " · " +
@@ -390,15 +392,15 @@ private:
                 s += "h = (d + v) / ‖d + v‖ = " + ui::tuple(t.halfDir) + "   n • h = " + num(t.nDotH) + "\n" +
                      "C_sf = C_s · I_s · (n • h)^α = " + ui::tuple(material_.specular) + " · " + ui::tuple(l.specular) + " · " +
                      num(t.specularBase) + "^" + num(material_.shininess, 0);
-            s += (l.type == math::LightType::Spot ? " · spot " + num(t.spotFactor) : "") + " = " + ui::tuple(t.specular) + "\n";
-            if (t.specularGuarded && t.specularBase > 0.0f) s += "! n • d <= 0: the behind-guard sets C_sf to 0\n";
+            s += (l.type == math::LightType::Spot ? " · " + i18n::format(_("spot {1}"), {num(t.spotFactor)}) : "") + " = " + ui::tuple(t.specular) + "\n";
+            if (t.specularGuarded && t.specularBase > 0.0f) s += std::string("! ") + _("n • d <= 0: the behind-guard sets C_sf to 0") + "\n";
         }
         const auto& o = pr.options;
         s += std::string("C_f = ") + (o.emitted ? "C_e + " : "") + (o.ambient ? "ΣC_af + " : "") + (o.diffuse ? "ΣC_df + " : "") +
-             (o.specular ? "ΣC_sf" : "0") + " = " + ui::tuple(r.unclamped) + (o.clampFinal ? " → clamped " + ui::tuple(r.color) : "") + "\n";
-        if (glm::any(r.saturated)) s += "! C_f > 1 in some channel: saturated\n";
-        if (glm::any(r.negative)) s += "! C_f < 0 in some channel: the unclamped n • d subtracted light\n";
-        s += "rendered pixel = " + ui::tuple(pr.rendered) + "   (C++ above: " + ui::tuple(glm::clamp(r.color, 0.0f, 1.0f)) + ")";
+             (o.specular ? "ΣC_sf" : "0") + " = " + ui::tuple(r.unclamped) + (o.clampFinal ? " → " + i18n::format(_("clamped {1}"), {ui::tuple(r.color)}) : "") + "\n";
+        if (glm::any(r.saturated)) s += std::string("! ") + _("C_f > 1 in some channel: saturated") + "\n";
+        if (glm::any(r.negative)) s += std::string("! ") + _("C_f < 0 in some channel: the unclamped n • d subtracted light") + "\n";
+        s += i18n::format(_("rendered pixel = {1}   (C++ above: {2})"), {ui::tuple(pr.rendered), ui::tuple(glm::clamp(r.color, 0.0f, 1.0f))});
         return s;
     }
 
@@ -419,5 +421,5 @@ private:
     gl::SurfaceProbe surfaceProbe_;
 };
 
-MATHSYNTH_DEMO(Lighting, "lighting", "The illumination model", "3.1–3.2", "05_lighting",
-               "C_f = C_a·I_a + C_d·I_d·(n•d) + C_s·I_s·(v•r)^α, term by term, with a pixel probe")
+MATHSYNTH_DEMO(Lighting, "lighting", N_("The illumination model"), "3.1–3.2", "05_lighting",
+               N_("C_f = C_a·I_a + C_d·I_d·(n•d) + C_s·I_s·(v•r)^α, term by term, with a pixel probe"))

@@ -36,6 +36,7 @@
 #include "gl/program.hpp"
 #include "math/interpolation.hpp"
 #include "math/lighting.hpp"
+#include "ui/language.hpp"
 #include "ui/widgets.hpp"
 
 using namespace ms;
@@ -52,7 +53,7 @@ constexpr glm::vec3 kTrianglePos[3] = {{-1.5f, -1.2f, 0.0f}, {1.5f, -1.2f, 0.0f}
 constexpr glm::vec3 kTriangleColor[3] = {{1.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, {0.0f, 0.0f, 1.0f}};
 const ShadingMode kCourse[3] = {ShadingMode::FlatMean, ShadingMode::Gouraud, ShadingMode::Phong};
 const ShadingMode kFlats[3] = {ShadingMode::FlatMean, ShadingMode::FlatProvoking, ShadingMode::FlatFaceNormal};
-const char* const kPanelTitle[math::kShadingModeCount] = {"flat (mean)", "Gouraud", "Phong", "provoking", "face normal"};
+const char* const kPanelTitle[math::kShadingModeCount] = {N_("flat (mean)"), N_("Gouraud"), N_("Phong"), N_("provoking"), N_("face normal")};
 
 
 // The cost of one shading mode's draw, measured two ways: GPU time from GL_TIME_ELAPSED
@@ -194,34 +195,33 @@ public:
     // `--probe X,Y` (triangle view): λ, λ', the C++ colour and the pixel as rendered.
     std::string probe(glm::ivec2 pixel, const Frame& f) override {
         if (scene_ != 2)
-            throw UsageError("--probe reads the triangle view (allowed with --set scene=triangle or --preset triangle)");
+            throw UsageError(_("--probe reads the triangle view (allowed with --set scene=triangle or --preset triangle)"));
         const glm::ivec4 vp = panelRect(f, 0);
         const int top = f.framebuffer.y - vp.y - vp.w;
         if (pixel.x < vp.x || pixel.x >= vp.x + vp.z || pixel.y < top || pixel.y >= top + vp.w)
-            throw UsageError("--probe " + std::to_string(pixel.x) + "," + std::to_string(pixel.y) +
-                             " is outside the scene view (allowed x in [" + std::to_string(vp.x) + ", " +
-                             std::to_string(vp.x + vp.z - 1) + "], y in [" + std::to_string(top) + ", " +
-                             std::to_string(top + vp.w - 1) + "])");
+            throw UsageError(i18n::format(_("--probe {1} is outside the scene view (allowed x in [{2}, {3}], y in [{4}, {5}])"),
+                                          {std::to_string(pixel.x) + "," + std::to_string(pixel.y), std::to_string(vp.x),
+                                           std::to_string(vp.x + vp.z - 1), std::to_string(top), std::to_string(top + vp.w - 1)}));
         setProbe(pixel, f);
         Probe pr = probeAt(f);
         pr.rendered = readPixel(pr.pixel, f);
-        const std::string expected = pr.inside ? ui::tuple(pr.expected) : "none (outside the triangle: a λ < 0, no fragment)";
-        return "pixel (" + std::to_string(pr.pixel.x) + ", " + std::to_string(pr.pixel.y) + ")" +
-               "\n  screen λ = " + ui::tuple(pr.screen.lambda) + "\n  perspective-correct λ' = " + ui::tuple(pr.corrected.lambda) +
-               "\n  expected C = " + expected + "\n  rendered = " + ui::tuple(pr.rendered);
+        const std::string expected = pr.inside ? ui::tuple(pr.expected) : _("none (outside the triangle: a λ < 0, no fragment)");
+        return i18n::format(_("pixel ({1}, {2})\n  screen λ = {3}\n  perspective-correct λ' = {4}\n  expected C = {5}\n  rendered = {6}"),
+                            {std::to_string(pr.pixel.x), std::to_string(pr.pixel.y), ui::tuple(pr.screen.lambda), ui::tuple(pr.corrected.lambda),
+                             expected, ui::tuple(pr.rendered)});
     }
 
     void drawUi() override {
         rebuildMeshIfNeeded();
         if (scene_ == 2) drawTriangleUi();
         else drawMeshUi();
-        ui::heading("L'interpolation de couleurs");
-        ui::note("A graphics card knows colours only at the vertices: inside a triangle it interpolates.");
+        ui::heading(_("L'interpolation de couleurs"));
+        ui::note(_("A graphics card knows colours only at the vertices: inside a triangle it interpolates."));
         ui::formula("P = λ1·A + λ2·B + λ3·C,   λ1 + λ2 + λ3 = 1");
-        ui::formula("flat:     C = (C1 + C2 + C3) / 3");
+        ui::formula(_("flat:     C = (C1 + C2 + C3) / 3"));
         ui::formula("Gouraud:  C(P) = λ1·C1 + λ2·C2 + λ3·C3");
-        ui::formula("Phong:    n(P) = normalize(λ1·n1 + λ2·n2 + λ3·n3),  C(P) = C_af + C_df + C_sf at n(P)");
-        ui::formula("OpenGL flat: the provoking (last) vertex's C3;  face normal: n = normalize((B − A) × (C − A))");
+        ui::formula(_("Phong:    n(P) = normalize(λ1·n1 + λ2·n2 + λ3·n3),  C(P) = C_af + C_df + C_sf at n(P)"));
+        ui::formula(_("OpenGL flat: the provoking (last) vertex's C3;  face normal: n = normalize((B − A) × (C − A))"));
         drawTimingUi();
     }
 
@@ -434,7 +434,7 @@ private:
         const int top = f.framebuffer.y - vp.y - vp.w;  // top-left origin
         if (panelCount() > 1)
             gizmos().screenLabels().push_back({{vp.x + vp.z * 0.5f, top + 16.0f}, {vp.x, top, vp.z, vp.w},
-                                               kPanelTitle[int(mode)], glm::vec4(1.0f)});
+                                               _(kPanelTitle[int(mode)]), glm::vec4(1.0f)});
         if (scene_ == 2 && vp.x == panelRect(f, 0).x) markProbe(f);
     }
 
@@ -498,30 +498,29 @@ private:
 
     void drawTriangleUi() {
         const Probe pr = probeAt(frame());
-        ui::heading("One triangle: the pixel in the ring");
-        ui::note(windowed() ? "The ring follows the cursor."
-                            : "Move it with --set probe_u=U --set probe_v=V (0..1) or --probe X,Y.");
+        ui::heading(_("One triangle: the pixel in the ring"));
+        ui::note(windowed() ? _("The ring follows the cursor.") : _("Move it with --set probe_u=U --set probe_v=V (0..1) or --probe X,Y."));
         for (int i = 0; i < 3; ++i) ui::formula("C" + std::to_string(i + 1) + " = " + ui::tuple(kTriangleColor[i]));
         if (!pr.screen.ok()) {
-            ui::warning(math::describe(pr.screen.status));
+            ui::warning(i18n::tr(math::describe(pr.screen.status)));
             return;
         }
-        ui::formula("screen λ = " + ui::tuple(pr.screen.lambda) + (pr.inside ? "" : "   (outside: a λ < 0)"));
+        ui::formula(i18n::format(_("screen λ = {1}"), {ui::tuple(pr.screen.lambda)}) + (pr.inside ? "" : _("   (outside: a λ < 0)")));
         if (pr.corrected.ok()) ui::formula("λi' = (λi / wi) / Σ (λj / wj) = " + ui::tuple(pr.corrected.lambda));
-        else ui::warning(math::describe(pr.corrected.status));
+        else ui::warning(i18n::tr(math::describe(pr.corrected.status)));
         const glm::vec3 lambda = perspectiveCorrect_ ? pr.corrected.lambda : pr.screen.lambda;
         if (pr.inside)
-            ui::formula(std::string(math::shadingModeName(ShadingMode(shading_))) + ": C = " + ui::tuple(pr.expected) +
-                        (perspectiveCorrect_ ? "   with λ'" : "   with screen λ (noperspective)"));
+            ui::formula(std::string(i18n::tr(math::shadingModeName(ShadingMode(shading_)))) + ": C = " + ui::tuple(pr.expected) +
+                        (perspectiveCorrect_ ? _("   with λ'") : _("   with screen λ (noperspective)")));
         else
-            ui::warning("Outside the triangle: a λ < 0, so no fragment is drawn here.");
+            ui::warning(_("Outside the triangle: a λ < 0, so no fragment is drawn here."));
         const glm::vec3 sum = math::interpolate(lambda, kTriangleColor[0], kTriangleColor[1], kTriangleColor[2]);
         ui::formula("Σ λi·Ci = " + ui::tuple(sum) +
-                    ",  mean = " + ui::tuple(math::flatMean(kTriangleColor[0], kTriangleColor[1], kTriangleColor[2])));
-        if (pr.inside) ui::formula("rendered pixel = " + ui::tuple(pr.rendered));
+                    i18n::format(_(",  mean = {1}"), {ui::tuple(math::flatMean(kTriangleColor[0], kTriangleColor[1], kTriangleColor[2]))}));
+        if (pr.inside) ui::formula(i18n::format(_("rendered pixel = {1}"), {ui::tuple(pr.rendered)}));
         ui::note(perspectiveCorrect_
-                     ? "Perspective-correct: λ' are the 3D coordinates of the surface point seen there."
-                     : "Screen-linear: λ measured on screen; on a tilted triangle the far half gets too much room.");
+                     ? _("Perspective-correct: λ' are the 3D coordinates of the surface point seen there.")
+                     : _("Screen-linear: λ measured on screen; on a tilted triangle the far half gets too much room."));
     }
 
     void drawMeshUi() {
@@ -529,40 +528,39 @@ private:
         const int index = facingTriangle();
         const math::Triangle& t = triangles_[size_t(index)];
         const math::VertexShade shade = courseModel();
-        ui::heading("The largest triangle on screen");
-        ui::note("Ci: the lighting C_af + C_df + C_sf at vertex i; " + std::to_string(triangles_.size()) + " triangles.");
+        ui::heading(_("The largest triangle on screen"));
+        ui::note(i18n::format(_("Ci: the lighting C_af + C_df + C_sf at vertex i; {1} triangles."), {std::to_string(triangles_.size())}));
         glm::vec3 c[3];
         for (int i = 0; i < 3; ++i) {
             c[i] = shade(t[i].position, t[i].normal, t[i].color);
             ui::formula("C" + std::to_string(i + 1) + " = " + ui::tuple(c[i]));
         }
         const glm::vec3 centre(math::kThird);
-        ui::formula("flat: (C1 + C2 + C3) / 3 = " + ui::tuple(math::shadePoint(ShadingMode::FlatMean, t, centre, shade)));
-        ui::formula("Gouraud at the centroid, λ = (1/3, 1/3, 1/3): " +
-                    ui::tuple(math::shadePoint(ShadingMode::Gouraud, t, centre, shade)));
-        ui::formula("Phong at the centroid: " + ui::tuple(math::shadePoint(ShadingMode::Phong, t, centre, shade)));
-        ui::formula("face normal at the centroid: " + ui::tuple(math::shadePoint(ShadingMode::FlatFaceNormal, t, centre, shade)));
-        ui::formula("provoking vertex (the 3rd): " + ui::tuple(math::provokingVertex(c[0], c[1], c[2])));
+        ui::formula(i18n::format(_("flat: (C1 + C2 + C3) / 3 = {1}"), {ui::tuple(math::shadePoint(ShadingMode::FlatMean, t, centre, shade))}));
+        ui::formula(i18n::format(_("Gouraud at the centroid, λ = (1/3, 1/3, 1/3): {1}"), {ui::tuple(math::shadePoint(ShadingMode::Gouraud, t, centre, shade))}));
+        ui::formula(i18n::format(_("Phong at the centroid: {1}"), {ui::tuple(math::shadePoint(ShadingMode::Phong, t, centre, shade))}));
+        ui::formula(i18n::format(_("face normal at the centroid: {1}"), {ui::tuple(math::shadePoint(ShadingMode::FlatFaceNormal, t, centre, shade))}));
+        ui::formula(i18n::format(_("provoking vertex (the 3rd): {1}"), {ui::tuple(math::provokingVertex(c[0], c[1], c[2]))}));
         if (aimHighlight_)
-            ui::note("The light is aimed so that v • r = 1 at this centroid: Phong lights the peak, Gouraud sees "
-                     "only the vertices.");
+            ui::note(_("The light is aimed so that v • r = 1 at this centroid: Phong lights the peak, Gouraud sees "
+                       "only the vertices."));
         if (normals_ && int(vertices_.size()) > kMaxArrowVertices)
-            ui::warning("Too many vertices for normal arrows: lower segments.");
+            ui::warning(_("Too many vertices for normal arrows: lower segments."));
     }
 
     void drawTimingUi() {
-        ui::heading("Cost: « gourmand en puissance de calcul »");
+        ui::heading(_("Cost: « gourmand en puissance de calcul »"));
         if (!windowed()) {
-            ui::note("GPU time per mode (timer queries) is shown in a window; offscreen, --bench prints it.");
+            ui::note(_("GPU time per mode (timer queries) is shown in a window; offscreen, --bench prints it."));
             return;
         }
-        ui::note("Median over the last two seconds: timer query | draw between two glFinish.");
+        ui::note(_("Median over the last two seconds: timer query | draw between two glFinish."));
         for (int m = 0; m < math::kShadingModeCount; ++m)
             if (!timers_[m].finishMs.empty())
-                ui::formula(std::string(math::shadingModeName(ShadingMode(m))) + ": " +
+                ui::formula(std::string(i18n::tr(math::shadingModeName(ShadingMode(m)))) + ": " +
                             num(float(medianOf(timers_[m].queryMs)), 2) + " ms | " +
                             num(float(medianOf(timers_[m].finishMs)), 2) + " ms");
-        ui::note("llvmpipe's timer queries do not isolate one draw; the glFinish time does.");
+        ui::note(_("llvmpipe's timer queries do not isolate one draw; the glFinish time does."));
     }
 
     size_t maxSamples() const {
@@ -592,5 +590,5 @@ private:
     GpuTimer timers_[math::kShadingModeCount];
 };
 
-MATHSYNTH_DEMO(Shading, "shading", "Colour interpolation: flat, Gouraud, Phong", "3.3", "06_shading",
-               "Flat, Gouraud and Phong shading; barycentric λ and perspective-correct interpolation")
+MATHSYNTH_DEMO(Shading, "shading", N_("Colour interpolation: flat, Gouraud, Phong"), "3.3", "06_shading",
+               N_("Flat, Gouraud and Phong shading; barycentric λ and perspective-correct interpolation"))

@@ -1,0 +1,100 @@
+#include "ui/language.hpp"
+
+#include <libintl.h>
+
+#include <clocale>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include "app/errors.hpp"
+
+// glibc's counter of loaded catalogs: bumping it makes gettext forget the
+// translations it cached, as the gettext manual says to do after changing LANGUAGE.
+extern "C" int _nl_msg_cat_cntr;
+
+namespace ms::i18n {
+
+namespace {
+constexpr const char* kDomain = "mathsynth";
+// The one piece of process state here mirrors gettext's own (process-wide) state.
+Language gCurrent = Language::English;
+
+bool isFrench(const std::string& name) { return name == "fr" || name.rfind("fr_", 0) == 0 || name.rfind("fr.", 0) == 0 || name.rfind("fr@", 0) == 0; }
+bool isEnglish(const std::string& name) { return name == "en" || name.rfind("en_", 0) == 0 || name.rfind("en.", 0) == 0 || name.rfind("en@", 0) == 0; }
+
+std::string env(const char* name) {
+    const char* v = std::getenv(name);
+    return v ? v : "";
+}
+}  // namespace
+
+const char* code(Language lang) { return lang == Language::French ? "fr" : "en"; }
+
+std::optional<Language> parse(const std::string& text) {
+    if (text == "fr") return Language::French;
+    if (text == "en") return Language::English;
+    return std::nullopt;
+}
+
+Language fromEnvironment() {
+    std::string locale = env("LC_ALL");
+    if (locale.empty()) locale = env("LC_MESSAGES");
+    if (locale.empty()) locale = env("LANG");
+    if (locale.empty() || locale == "C" || locale == "POSIX") return Language::English;  // gettext ignores LANGUAGE then
+    // LANGUAGE is a priority list: the first entry we have a catalog for wins (English is the source).
+    std::istringstream list(env("LANGUAGE"));
+    for (std::string entry; std::getline(list, entry, ':');) {
+        if (isFrench(entry)) return Language::French;
+        if (isEnglish(entry)) return Language::English;
+    }
+    return isFrench(locale) ? Language::French : Language::English;
+}
+
+void init(Language lang, const std::string& localeDir) {
+    // Only the messages category, and to a locale glibc always has (built in since 2.35).
+    if (!std::setlocale(LC_MESSAGES, "C.UTF-8")) std::setlocale(LC_MESSAGES, "C.utf8");
+    const std::filesystem::path mo = std::filesystem::path(localeDir) / "fr" / "LC_MESSAGES" / "mathsynth.mo";
+    std::error_code ec;
+    if (lang == Language::French && !std::filesystem::is_regular_file(mo, ec))
+        throw RuntimeError("French catalog not found: " + mo.string() +
+                           " (build the project, or point MATHSYNTH_LOCALE_DIR at a folder with fr/LC_MESSAGES/mathsynth.mo)");
+    bindtextdomain(kDomain, localeDir.c_str());
+    bind_textdomain_codeset(kDomain, "UTF-8");
+    textdomain(kDomain);
+    select(lang);
+}
+
+void select(Language lang) {
+    gCurrent = lang;
+    setenv("LANGUAGE", code(lang), 1);
+    ++_nl_msg_cat_cntr;
+}
+
+Language current() { return gCurrent; }
+bool french() { return gCurrent == Language::French; }
+
+const char* tr(const char* msgid) { return msgid && *msgid ? gettext(msgid) : ""; }
+std::string tr(const std::string& msgid) { return msgid.empty() ? msgid : std::string(gettext(msgid.c_str())); }
+
+std::string format(const std::string& pattern, std::initializer_list<std::string> args) {
+    std::string out;
+    for (size_t i = 0; i < pattern.size(); ++i) {
+        const size_t close = pattern[i] == '{' ? pattern.find('}', i) : std::string::npos;
+        if (close != std::string::npos && close > i + 1 && pattern.find_first_not_of("0123456789", i + 1) == close) {
+            const size_t n = std::stoul(pattern.substr(i + 1, close - i - 1));
+            if (n >= 1 && n <= args.size()) {
+                out += *(args.begin() + (n - 1));
+                i = close;
+                continue;
+            }
+        }
+        out += pattern[i];
+    }
+    return out;
+}
+
+char decimalSeparator() { return french() ? ',' : '.'; }
+const char* listSeparator() { return french() ? "\u202F; " : ", "; }
+
+}  // namespace ms::i18n
