@@ -31,6 +31,10 @@ function(mathsynth_register_demo_tests name dir)
              COMMAND golden_test --demo $<TARGET_FILE:${name}> --golden-dir ${golden} --backend ${backend})
     set_tests_properties(golden.${name}.${backend} PROPERTIES LABELS render TIMEOUT 600)
   endforeach()
+  # French: a few presets (those tests/golden/DIR/fr/ holds), on egl.
+  add_test(NAME golden.${name}.fr.egl
+           COMMAND golden_test --demo $<TARGET_FILE:${name}> --golden-dir ${golden}/fr --backend egl --lang fr)
+  set_tests_properties(golden.${name}.fr.egl PROPERTIES LABELS render TIMEOUT 600)
   if(MATHSYNTH_HAVE_OSMESA)
     add_test(NAME cross-backend.${name} COMMAND golden_test --demo $<TARGET_FILE:${name}> --golden-dir ${golden} --cross)
     set_tests_properties(cross-backend.${name} PROPERTIES LABELS render TIMEOUT 600)
@@ -41,6 +45,7 @@ function(mathsynth_register_demo_tests name dir)
   endif()
   add_custom_target(goldens-${name}
     COMMAND golden_test --demo $<TARGET_FILE:${name}> --golden-dir ${golden} --backend egl --update
+    COMMAND golden_test --demo $<TARGET_FILE:${name}> --golden-dir ${golden}/fr --backend egl --lang fr --update
     DEPENDS ${name} golden_test USES_TERMINAL
     COMMENT "Regenerating tests/golden/${dir} on egl")
   add_dependencies(goldens goldens-${name})

@@ -12,9 +12,12 @@ add_executable(unit_tests
   unit/test_transforms.cpp
   unit/test_image.cpp
   unit/test_params.cpp
+  unit/test_language.cpp
 )
 target_link_libraries(unit_tests PRIVATE mathsynth GTest::gtest_main Eigen3::Eigen)
-target_compile_definitions(unit_tests PRIVATE MATHSYNTH_TEST_OUTPUT_DIR="${MATHSYNTH_TEST_OUTPUT_DIR}")
+target_compile_definitions(unit_tests PRIVATE MATHSYNTH_TEST_OUTPUT_DIR="${MATHSYNTH_TEST_OUTPUT_DIR}"
+                           MATHSYNTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(unit_tests mathsynth_locale)  # the French catalog the language tests read
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit)
 
 # Support for tests that run demos as processes.
@@ -47,3 +50,13 @@ target_link_libraries(render_tests PRIVATE mathsynth_test_support mathsynth GTes
 target_compile_definitions(render_tests PRIVATE MATHSYNTH_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
                            MATHSYNTH_HAVE_OSMESA=$<BOOL:${MATHSYNTH_HAVE_OSMESA}>)
 gtest_discover_tests(render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 30)
+
+# i18n: po/fr.po complete against a fresh extraction from the sources; every displayed
+# string (English and French) within the UI font's loaded glyphs.
+find_program(MATHSYNTH_MSGATTRIB msgattrib)
+add_test(NAME i18n.catalog
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT_DIR=${MATHSYNTH_TEST_OUTPUT_DIR}/i18n
+                 -DXGETTEXT=${MATHSYNTH_XGETTEXT} -DMSGMERGE=${MATHSYNTH_MSGMERGE} -DMSGATTRIB=${MATHSYNTH_MSGATTRIB}
+                 -DMSGFMT=${MATHSYNTH_MSGFMT} "-DKEYWORDS=${MATHSYNTH_XGETTEXT_KEYWORDS}" "-DSOURCES=${MATHSYNTH_I18N_SOURCES}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/i18n/check_catalog.cmake)
+set_tests_properties(i18n.catalog PROPERTIES LABELS "unit;i18n")

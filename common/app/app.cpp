@@ -118,7 +118,7 @@ private:
     bool showPanel_ = true;
     float panelWidth_ = 0.0f;
     double lastFrameMs_ = 0.0, smoothedFrameMs_ = 0.0;
-    std::string status_;  // last screenshot, etc.
+    std::string lastShot_;  // the last F12 screenshot, shown in the status strip
     bool dragging_ = false;
     glm::vec2 pressPos_{0.0f};
 };
@@ -234,7 +234,7 @@ void App::handleInput() {
                 std::strftime(name, sizeof name, "-%Y%m%d-%H%M%S.png", std::localtime(&now));
                 const std::string path = std::string(info_.id) + name;
                 saveScreenshot(path);
-                status_ = format(_("screenshot: {1}"), {fs::absolute(path).string()});
+                lastShot_ = fs::absolute(path).string();
                 std::printf("%s: wrote %s\n", info_.id, fs::absolute(path).c_str());
                 std::fflush(stdout);
                 break;
@@ -268,7 +268,7 @@ void App::drawPanel() {
     // What changes every frame (clock, frame time) lives in a small status strip
     // below the panel, so that the panel itself is redrawn only when it changes.
     const ImGuiStyle& style = ImGui::GetStyle();
-    const int statusLines = status_.empty() ? 2 : 3;
+    const int statusLines = lastShot_.empty() ? 2 : 3;
     const float statusHeight = statusLines * ImGui::GetTextLineHeightWithSpacing() + 2.0f * style.WindowPadding.y;
     constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                                         ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoSavedSettings |
@@ -282,7 +282,7 @@ void App::drawPanel() {
                                          {ui::num(float(smoothedFrameMs_)), ui::num(smoothedFrameMs_ > 0 ? float(1000.0 / smoothedFrameMs_) : 0.0f, 0)})
                                       .c_str());
     ImGui::TextDisabled("%s", _("PgUp/PgDn presets · Home reset · F12 screenshot"));  // same text on every backend: goldens compare across them
-    if (!status_.empty()) ImGui::TextDisabled("%s", status_.c_str());
+    if (!lastShot_.empty()) ImGui::TextDisabled("%s", format(_("screenshot: {1}"), {lastShot_}).c_str());
     ImGui::End();
 
     ImGui::SetNextWindowPos(view->Pos);

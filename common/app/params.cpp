@@ -275,9 +275,11 @@ bool Param::drawWidget() {
         case ParamType::Bool: changed = ImGui::Checkbox(id.c_str(), static_cast<bool*>(target_)); break;
         case ParamType::Enum: {
             int* v = static_cast<int*>(target_);
-            if (ImGui::BeginCombo(id.c_str(), choices_[size_t(*v)].c_str())) {
+            // A choice is --set syntax (ASCII, the same in every language); shown translated
+            // (the demo marks its choices with N_()).
+            if (ImGui::BeginCombo(id.c_str(), tr(choices_[size_t(*v)]).c_str())) {
                 for (int i = 0; i < int(choices_.size()); ++i)
-                    if (ImGui::Selectable(choices_[size_t(i)].c_str(), i == *v)) {
+                    if (ImGui::Selectable((tr(choices_[size_t(i)]) + "##" + choices_[size_t(i)]).c_str(), i == *v)) {
                         *v = i;
                         changed = true;
                     }

@@ -43,25 +43,58 @@ std::string list(std::initializer_list<std::string> items) {
     return "(" + s + ")";
 }
 
+namespace {
+// ImGui wraps after any ',' as after a word: in French the decimal comma would split 0,|25 across
+// two lines. French text therefore wraps at spaces only (U+202F and U+00A0 never break); English
+// keeps ImGui's own wrapping, pixel for pixel.
+void wrapped(const std::string& text) {
+    if (!i18n::french()) {
+        ImGui::TextWrapped("%s", text.c_str());
+        return;
+    }
+    const float width = std::max(1.0f, ImGui::GetContentRegionAvail().x);
+    std::string lines;  // the text with its breaks, drawn at once: the same line spacing as TextWrapped
+    size_t start = 0;
+    do {
+        const size_t newline = std::min(text.find('\n', start), text.size());
+        size_t end = newline;  // the longest run of whole words up to `newline` that fits
+        while (end > start && ImGui::CalcTextSize(text.data() + start, text.data() + end).x > width) {
+            const size_t space = text.rfind(' ', end - 1);
+            if (space == std::string::npos || space <= start) {
+                end = std::min(text.find(' ', start + 1), newline);  // one word wider than the panel
+                break;
+            }
+            end = space;
+        }
+        if (start > 0) lines += '\n';
+        lines.append(text, start, end - start);
+        start = end;
+        while (start < newline && text[start] == ' ') ++start;
+        if (start == newline) ++start;
+    } while (start < text.size());
+    ImGui::TextUnformatted(lines.c_str(), lines.c_str() + lines.size());
+}
+}  // namespace
+
 void heading(const char* text) {
     ImGui::Spacing();
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.55f, 0.8f, 1.0f, 1.0f));
-    ImGui::TextWrapped("%s", text);
+    wrapped(text);
     ImGui::PopStyleColor();
     ImGui::Separator();
 }
 
-void formula(const std::string& text) { ImGui::TextWrapped("%s", text.c_str()); }
+void formula(const std::string& text) { wrapped(text); }
 
 void note(const std::string& text) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.7f, 0.7f, 0.72f, 1.0f));
-    ImGui::TextWrapped("%s", text.c_str());
+    wrapped(text);
     ImGui::PopStyleColor();
 }
 
 void warning(const std::string& text) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.75f, 0.3f, 1.0f));
-    ImGui::TextWrapped("%s", text.c_str());
+    wrapped(text);
     ImGui::PopStyleColor();
 }
 

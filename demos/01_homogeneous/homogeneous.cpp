@@ -55,7 +55,7 @@ public:
     }
 
     void declareParams(Params& p) override {
-        p.addEnum("view", &view_, {"space", "projective"}, 0).help("3D space, or the projective picture one dimension down");
+        p.addEnum("view", &view_, {N_("space"), N_("projective")}, 0).help("3D space, or the projective picture one dimension down");
         p.addFloat("x_A", &a_.x, 1.0f, -8.0f, 8.0f).group("A");
         p.addFloat("y_A", &a_.y, 2.0f, -8.0f, 8.0f).group("A");
         p.addFloat("z_A", &a_.z, 3.0f, -8.0f, 8.0f).group("A");

@@ -117,7 +117,7 @@ public:
         p.addBool("ghost", &ghost_, false).help("the same F under the steps in reverse order");
         p.addBool("original", &original_, true).help("a faint F where it stands before M (M = I)");
         p.addVec3("p", &probeP_, {1.4f, 2.0f, 0.4f}, -3.0f, 3.0f).help("probe vertex, object coordinates (w = 1)");
-        p.addEnum("highlight", &highlightWhich_, {"dragged", "t", "alpha", "beta", "gamma", "h"}, 0)
+        p.addEnum("highlight", &highlightWhich_, {N_("dragged"), N_("t"), N_("alpha"), N_("beta"), N_("gamma"), N_("h")}, 0)
             .help("entries of M to highlight: those the dragged slider (or this one) changes");
         params_ = &p;
 
@@ -165,7 +165,7 @@ public:
         drawObjectAxes(model_);
         drawProbePath();
         drawRotationArcs();
-        if (used_[kSlotH]) gizmos().label(glm::vec3(math::apply(model_, {0, 0, 0, 1})) - glm::vec3(0, 0.35f, 0), "H: " + scaleText(), kColorArc);
+        if (used_[kSlotH]) gizmos().label(glm::vec3(math::apply(model_, {0, 0, 0, 1})) - glm::vec3(0, 0.35f, 0), i18n::format(_("H: {1}"), {scaleText()}), kColorArc);
         if (ghost_) gizmos().label(glm::vec3(math::apply(ghostModel_, {1.4f, 2.3f, 0.2f, 1.0f})),
                                    format(_("ghost: {1}"), {math::productLabel(math::reversed(steps_))}), kColorGhost);
         gizmos().flush(f.view, f.proj, f.viewport, f.framebuffer);  // opaque gizmos first, then the F
@@ -320,7 +320,7 @@ private:
     // The slide's remark, and the cases it does not mention.
     void drawScaleKind() {
         const math::ScaleClass c = math::classifyScale(h_);
-        ui::formula("H: h = " + ui::tuple(h_) + " → " + tr(math::scaleKindName(c.kind)) +
+        ui::formula(i18n::format(_("H: h = {1}"), {ui::tuple(h_)}) + " → " + tr(math::scaleKindName(c.kind)) +
                     (c.kind == math::ScaleKind::Homothety ? " (h_x = h_y = h_z)" : _(" (the h's differ)")));
         if (c.flattens) ui::warning(_("A factor is 0: det H = 0, space is flattened and H has no inverse."));
         else if (c.mirror) ui::warning(format(_("det H = {1} < 0: a mirror, the F reads backwards."), {num(c.determinant)}));

@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <string>
@@ -60,7 +61,12 @@ void appendBox(ms::geometry::MeshData& mesh, const glm::vec3& centre, const glm:
 }
 
 // The fovy that frames the same film (half-height kFilmHalfHeight) at distance f, as a preset value.
-std::string fovyForFocal(float f) { return num(glm::degrees(mm::fovyFromFocal(f, kFilmHalfHeight)), 2); }
+// A preset value: --set syntax, dot-decimal in every language (ui::num is for display).
+std::string fovyForFocal(float f) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2f", double(glm::degrees(mm::fovyFromFocal(f, kFilmHalfHeight))));
+    return buf;
+}
 
 ImVec2 toImGui(glm::vec2 px) {
     const ImVec2 s = ImGui::GetIO().DisplayFramebufferScale;

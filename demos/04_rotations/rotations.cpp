@@ -178,11 +178,11 @@ public:
     void declareParams(ms::Params& p) override {
         params_ = &p;
         // Every widget is drawn by drawUi() next to the mathematics it changes, hence hidden().
-        p.addEnum("view", &view_, {"orientation", "interpolate", "path"}, kOrientation).hidden().help("what the scene shows");
-        p.addEnum("convention", &sequence_, {"zyx", "xyz", "zxz"}, 0).hidden()
+        p.addEnum("view", &view_, {N_("orientation"), N_("interpolate"), N_("path")}, kOrientation).hidden().help("what the scene shows");
+        p.addEnum("convention", &sequence_, {N_("zyx"), N_("xyz"), N_("zxz")}, 0).hidden()
             .help("Z-Y-X yaw-pitch-roll (aeronautical), X-Y-Z Cardan, Z-X-Z proper Euler");
-        p.addEnum("frame", &frame_, {"intrinsic", "extrinsic"}, 0).hidden().help("about the moving body axes, or the fixed world axes");
-        p.addEnum("edit", &edit_, {"euler", "axis_angle", "quaternion", "matrix"}, kEuler).hidden()
+        p.addEnum("frame", &frame_, {N_("intrinsic"), N_("extrinsic")}, 0).hidden().help("about the moving body axes, or the fixed world axes");
+        p.addEnum("edit", &edit_, {N_("euler"), N_("axis_angle"), N_("quaternion"), N_("matrix")}, kEuler).hidden()
             .help("the representation being edited; the other three follow");
         p.addVec3("euler_deg", &eulerDeg_, {30.0f, 20.0f, 10.0f}, -360.0f, 360.0f).unit("°").hidden().label("θ1 θ2 θ3");
         p.addVec3("axis", &axis_, {0.0f, 0.0f, 1.0f}, -1.0f, 1.0f).hidden().label("u").help("rotation axis (normalised)");
@@ -201,14 +201,14 @@ public:
         p.addVec3("key1_deg", &key1Deg_, {80.0f, 50.0f, 70.0f}, -360.0f, 360.0f).unit("°").hidden().label("key 1");
         p.addFloat("t", &t_, 0.5f, 0.0f, 1.0f).hidden().label("t");
         p.addBool("play", &play_, false).hidden().label("play");
-        p.addEnum("method", &method_, {"all", "euler", "slerp", "nlerp", "matrix"}, kAll).hidden().label("method");
+        p.addEnum("method", &method_, {N_("all"), N_("euler"), N_("slerp"), N_("nlerp"), N_("matrix")}, kAll).hidden().label("method");
         p.addBool("shortest_path", &shortest_, true).hidden().label("shortest path (−Q1 when Q0·Q1 < 0)");
         p.addVec3("path_axis", &pathAxis_, {0.0f, 0.0f, 1.0f}, -1.0f, 1.0f).hidden().label("path axis");
         p.addFloat("path_turn_deg", &pathTurnDeg_, 360.0f, -720.0f, 720.0f).unit("°").hidden().label("path turn");
         p.addEnum("focus", &focus_, kFocusChoices, 0).hidden().help("the synthesis-table cell being demonstrated");
 
         const std::vector<std::pair<std::string, std::string>> interp = {
-            {"view", "interpolate"}, {"camera_distance", "10.5"}, {"camera_yaw", "8"}, {"camera_pitch", "12"}};
+            {N_("view"), N_("interpolate")}, {"camera_distance", "10.5"}, {"camera_yaw", "8"}, {"camera_pitch", "12"}};
         auto with = [](std::vector<std::pair<std::string, std::string>> base, std::vector<std::pair<std::string, std::string>> more) {
             base.insert(base.end(), more.begin(), more.end());
             return base;

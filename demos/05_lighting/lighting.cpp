@@ -94,8 +94,8 @@ public:
     }
 
     void declareParams(Params& p) override {
-        p.addEnum("view", &view_, {"single", "four-panels"}, 0).help("one object, or ambient | diffuse | specular | final");
-        p.addEnum("object", &object_, {"sphere", "torus", "plane", "cube", "knot"}, 0);
+        p.addEnum("view", &view_, {N_("single"), N_("four-panels")}, 0).help("one object, or ambient | diffuse | specular | final");
+        p.addEnum("object", &object_, {N_("sphere"), N_("torus"), N_("plane"), N_("cube"), N_("knot")}, 0);
         p.addColor("C_a", &material_.ambient, {0.25f, 0.1f, 0.1f}).group("Object").help("ambient colour of the object");
         p.addColor("C_d", &material_.diffuse, {0.8f, 0.3f, 0.25f}).group("Object").help("diffuse colour");
         p.addColor("C_s", &material_.specular, {0.9f, 0.9f, 0.9f}).group("Object").help("specular colour");
@@ -108,7 +108,7 @@ public:
             const std::string n = "light" + std::to_string(i + 1) + "_", g = "Light " + std::to_string(i + 1);
             math::Light& l = lights_[size_t(i)];
             const bool* on = &shown_[size_t(i)].on;
-            p.addEnum(n + "type", &lightType_[size_t(i)], {"point", "directional", "spot"}, 0).group(g).visibleWhen(on);
+            p.addEnum(n + "type", &lightType_[size_t(i)], {N_("point"), N_("directional"), N_("spot")}, 0).group(g).visibleWhen(on);
             p.addVec3(n + "position", &l.position, pos[i], -6.0f, 6.0f).group(g).visibleWhen(&shown_[size_t(i)].position);
             p.addVec3(n + "direction", &l.direction, -pos[i], -6.0f, 6.0f).group(g).visibleWhen(&shown_[size_t(i)].direction)
                 .help("where the light travels (directional, spot axis)");
@@ -124,7 +124,7 @@ public:
         p.addBool("diffuse", &options_.diffuse, true).group("Terms");
         p.addBool("specular", &options_.specular, true).group("Terms");
         p.addBool("emitted", &options_.emitted, false).group("Terms");
-        p.addEnum("specular_model", &specularModel_, {"phong", "blinn-phong"}, 0).group("Terms").help("(v•r)^α or (n•h)^α");
+        p.addEnum("specular_model", &specularModel_, {N_("phong"), N_("blinn-phong")}, 0).group("Terms").help("(v•r)^α or (n•h)^α");
         p.addBool("clamp_n_dot_d", &options_.clampNDotD, true).group("Implicit").help("max(n•d, 0): off, light subtracts on the dark side");
         p.addBool("specular_guard", &options_.specularBehindGuard, true).group("Implicit").help("no highlight when n•d <= 0");
         p.addBool("clamp_final", &options_.clampFinal, true).group("Implicit").help("C_f clamped to [0, 1]");

@@ -107,10 +107,10 @@ public:
     }
 
     void declareParams(Params& p) override {
-        p.addEnum("scene", &scene_, {"sphere", "torus", "triangle"}, 0).help("a mesh, or one large triangle");
-        p.addEnum("layout", &layout_, {"single", "course", "opengl_flats"}, 1)
+        p.addEnum("scene", &scene_, {N_("sphere"), N_("torus"), N_("triangle")}, 0).help("a mesh, or one large triangle");
+        p.addEnum("layout", &layout_, {N_("single"), N_("course"), N_("opengl_flats")}, 1)
             .help("one mode; flat | Gouraud | Phong side by side; or OpenGL's three flats");
-        p.addEnum("shading", &shading_, {"flat", "gouraud", "phong", "provoking", "face_normal"}, 2)
+        p.addEnum("shading", &shading_, {N_("flat"), N_("gouraud"), N_("phong"), N_("provoking"), N_("face_normal")}, 2)
             .help("the mode of the single layout");
         p.addInt("segments", &segments_, 16, 6, 256).help("tessellation: segments around the sphere or torus");
         p.addBool("wireframe", &wireframe_, false);
@@ -510,7 +510,7 @@ private:
         else ui::warning(i18n::tr(math::describe(pr.corrected.status)));
         const glm::vec3 lambda = perspectiveCorrect_ ? pr.corrected.lambda : pr.screen.lambda;
         if (pr.inside)
-            ui::formula(std::string(i18n::tr(math::shadingModeName(ShadingMode(shading_)))) + ": C = " + ui::tuple(pr.expected) +
+            ui::formula(i18n::format(_("{1}: C = {2}"), {i18n::tr(math::shadingModeName(ShadingMode(shading_))), ui::tuple(pr.expected)}) +
                         (perspectiveCorrect_ ? _("   with λ'") : _("   with screen λ (noperspective)")));
         else
             ui::warning(_("Outside the triangle: a λ < 0, so no fragment is drawn here."));
@@ -557,9 +557,9 @@ private:
         ui::note(_("Median over the last two seconds: timer query | draw between two glFinish."));
         for (int m = 0; m < math::kShadingModeCount; ++m)
             if (!timers_[m].finishMs.empty())
-                ui::formula(std::string(i18n::tr(math::shadingModeName(ShadingMode(m)))) + ": " +
-                            num(float(medianOf(timers_[m].queryMs)), 2) + " ms | " +
-                            num(float(medianOf(timers_[m].finishMs)), 2) + " ms");
+                ui::formula(i18n::format(_("{1}: {2} ms | {3} ms"), {i18n::tr(math::shadingModeName(ShadingMode(m))),
+                                                                    num(float(medianOf(timers_[m].queryMs)), 2),
+                                                                    num(float(medianOf(timers_[m].finishMs)), 2)}));
         ui::note(_("llvmpipe's timer queries do not isolate one draw; the glFinish time does."));
     }
 

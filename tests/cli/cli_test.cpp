@@ -5,7 +5,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <sstream>
 
+#include "image/image.hpp"
 #include "process.hpp"
 
 using ms::test::ProcessResult;
@@ -151,6 +154,74 @@ TEST(Cli, OffscreenWritesThePngAndSaysSo) {
     EXPECT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("wrote " + png), std::string::npos) << r.out;
     EXPECT_TRUE(std::filesystem::exists(png));
+}
+
+// Language: French from a French environment (no fr_FR locale needs to exist), --lang
+// overriding it, and the flags, names and machine-read values identical in both.
+TEST(Cli, FrenchEnvironmentGivesFrenchHelp) {
+    const ProcessResult r = run({"--help"}, {"LANG=fr_FR.UTF-8"});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    for (const char* fr : {"chapitre", "usage\u202F: ", "ce texte", "Code de sortie"}) EXPECT_NE(r.out.find(fr), std::string::npos) << fr << " in:\n" << r.out;
+    EXPECT_EQ(r.out.find("course chapter"), std::string::npos) << r.out;
+    for (const char* flag : {"--list-params", "--preset", "--set", "--lang", "--offscreen", "--backend", "--size"})
+        EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
+    // LANGUAGE first, as gettext reads it; LC_ALL over LANG.
+    EXPECT_NE(run({"--help"}, {"LANG=en_US.UTF-8", "LANGUAGE=fr:en"}).out.find("chapitre"), std::string::npos);
+    EXPECT_NE(run({"--help"}, {"LANG=en_US.UTF-8", "LC_ALL=fr_BE.UTF-8"}).out.find("chapitre"), std::string::npos);
+    EXPECT_NE(run({"--help"}, {"LANG=de_DE.UTF-8"}).out.find("course chapter"), std::string::npos);
+}
+
+TEST(Cli, LangOverridesTheEnvironment) {
+    const ProcessResult en = run({"--help", "--lang", "en"}, {"LANG=fr_FR.UTF-8"});
+    EXPECT_EQ(en.exitCode, 0);
+    EXPECT_NE(en.out.find("course chapter"), std::string::npos) << en.out;
+    const ProcessResult fr = run({"--lang=fr", "--help"}, {"LANG=C.UTF-8"});
+    EXPECT_NE(fr.out.find("chapitre"), std::string::npos) << fr.out;
+    // Preset and parameter names stay as they are; only their descriptions change.
+    const ProcessResult pe = run({"--list-presets"}), pf = run({"--list-presets", "--lang", "fr"});
+    ASSERT_EQ(pe.exitCode, 0);
+    EXPECT_NE(pe.out, pf.out) << "--list-presets titles are not translated";
+    auto names = [](const std::string& out) {
+        std::string n;
+        std::istringstream in(out);
+        for (std::string line; std::getline(in, line);) n += line.substr(0, line.find(' ')) + "\n";
+        return n;
+    };
+    EXPECT_EQ(names(pe.out), names(pf.out));
+    const ProcessResult le = run({"--list-params"}), lf = run({"--list-params", "--lang", "fr"});
+    EXPECT_EQ(names(le.out).substr(names(le.out).find('\n')), names(lf.out).substr(names(lf.out).find('\n')));
+}
+
+TEST(Cli, UnknownLanguage) {
+    expectOneLineError(run({"--lang", "de"}), 2, {"unknown language 'de'", "--lang", "fr|en"});
+    expectOneLineError(run({"--lang=FR", "--help"}), 2, {"'FR'", "fr|en"});
+    expectOneLineError(run({"--lang"}), 2, {"--lang needs a value"});
+    // Errors come in the environment's language when --lang itself is wrong.
+    expectOneLineError(run({"--lang", "xx"}, {"LANG=fr_FR.UTF-8"}), 2, {"langue inconnue", "fr|en"});
+}
+
+TEST(Cli, FrenchErrorsAreOneLineToo) {
+    expectOneLineError(run({"--set", "camera_distance=abc", "--lang", "fr"}), 2, {"erreur", "camera_distance", "nombre"});
+    expectOneLineError(run({"--fram", "3"}, {"LANG=fr_FR.UTF-8"}), 2, {"option inconnue", "--frames"});
+    // A French run whose catalog cannot be found says so (never an English fallback in silence).
+    expectOneLineError(run({"--help", "--lang", "fr"}, {"MATHSYNTH_LOCALE_DIR=/nonexistent"}), 1, {"French catalog not found", "MATHSYNTH_LOCALE_DIR"});
+}
+
+TEST(Cli, FrenchScreenshotMetadataStaysDotDecimal) {
+    const std::string png = ms::test::outputDir("cli") + "/" + std::filesystem::path(gDemo).filename().string() + "-fr.png";
+    std::filesystem::remove(png);
+    const ProcessResult r = run({"--offscreen", "--size", "160x90", "--time", "0.5", "--set", "camera_distance=7.25", "--screenshot", png},
+                                {"LANG=fr_FR.UTF-8"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    std::map<std::string, std::string> meta;
+    for (const auto& [k, v] : ms::image::readPngText(png)) meta[k] = v;
+    EXPECT_EQ(meta["language"], "fr");
+    EXPECT_EQ(meta["param.camera_distance"], "7.25");
+    EXPECT_EQ(meta["time"], "0.5000");
+    const ProcessResult e = run({"--offscreen", "--size", "160x90", "--lang", "en", "--screenshot", png}, {"LANG=fr_FR.UTF-8"});
+    ASSERT_EQ(e.exitCode, 0) << e.err;
+    for (const auto& [k, v] : ms::image::readPngText(png))
+        if (k == "language") EXPECT_EQ(v, "en");
 }
 
 int main(int argc, char** argv) {

@@ -5,8 +5,11 @@
 //   golden_test --demo PATH --golden-dir DIR --backend egl|osmesa   compare with goldens
 //   golden_test --demo PATH --golden-dir DIR --cross                egl against osmesa
 //   golden_test --demo PATH --golden-dir DIR --backend egl --update regenerate the goldens
+//   golden_test ... --lang fr [--presets A,B]  in French: DIR/fr/ holds a few presets (by default
+//                                              the ones it has; --update on an empty folder takes the first)
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -20,7 +23,8 @@ using namespace ms;
 namespace {
 
 struct Config {
-    std::string demo, goldenDir, backend = "egl";
+    std::string demo, goldenDir, backend = "egl", lang;
+    std::vector<std::string> presets;  // --presets, else every preset (a language: those with a golden)
     bool cross = false, update = false;
 };
 
@@ -44,8 +48,10 @@ public:
     void TestBody() override {
         const std::string out = test::outputDir("golden/" + demoName(cfg_.demo));
         if (cfg_.cross) return crossBackend(out);
-        const std::string actualPath = out + "/" + preset_ + "." + cfg_.backend + ".png";
-        const image::Image actual = test::renderDemo(cfg_.demo, cfg_.backend, {"--preset", preset_}, actualPath);
+        const std::string actualPath = out + "/" + preset_ + (cfg_.lang.empty() ? "" : "." + cfg_.lang) + "." + cfg_.backend + ".png";
+        std::vector<std::string> args = {"--preset", preset_};
+        if (!cfg_.lang.empty()) args.insert(args.end(), {"--lang", cfg_.lang});
+        const image::Image actual = test::renderDemo(cfg_.demo, cfg_.backend, args, actualPath);
         ASSERT_GT(actual.width, 0);
         const std::string golden = cfg_.goldenDir + "/" + preset_ + ".png";
         if (cfg_.update) {
@@ -99,6 +105,11 @@ int main(int argc, char** argv) {
         else if (a == "--backend" && i + 1 < argc) cfg.backend = argv[++i];
         else if (a == "--cross") cfg.cross = true;
         else if (a == "--update") cfg.update = true;
+        else if (a == "--lang" && i + 1 < argc) cfg.lang = argv[++i];
+        else if (a == "--presets" && i + 1 < argc) {
+            std::stringstream list(argv[++i]);
+            for (std::string p; std::getline(list, p, ',');) cfg.presets.push_back(p);
+        }
         else {
             std::fprintf(stderr, "golden_test: unknown argument '%s'\n", a.c_str());
             return 2;
@@ -108,12 +119,32 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "golden_test: --demo PATH and --golden-dir DIR are required\n");
         return 2;
     }
-    const std::vector<std::string> presets = listPresets(cfg.demo);
-    const std::string suite = demoName(cfg.demo) + (cfg.cross ? ".cross" : "." + cfg.backend);
+    const std::vector<std::string> all = listPresets(cfg.demo);
+    std::vector<std::string> presets = cfg.presets.empty() ? all : cfg.presets;
+    if (!cfg.lang.empty() && cfg.presets.empty()) {
+        // A language's goldens are a few presets: the ones its folder holds.
+        presets.clear();
+        std::error_code ec;
+        for (const auto& e : fs::directory_iterator(cfg.goldenDir, ec))
+            if (e.path().extension() == ".png") presets.push_back(e.path().stem().string());
+        std::sort(presets.begin(), presets.end());
+        if (presets.empty() && cfg.update && !all.empty()) presets.push_back(all.front());
+    }
+    for (const auto& p : presets)
+        if (std::find(all.begin(), all.end(), p) == all.end()) {
+            std::fprintf(stderr, "golden_test: '%s' is not a preset of %s\n", p.c_str(), cfg.demo.c_str());
+            return 2;
+        }
+    const std::string suite = demoName(cfg.demo) + (cfg.lang.empty() ? "" : "." + cfg.lang) + (cfg.cross ? ".cross" : "." + cfg.backend);
+    if (presets.empty()) {
+        std::fprintf(stderr, "golden_test: no golden in %s — make one with: golden_test --demo %s --golden-dir %s --lang %s --update\n",
+                     cfg.goldenDir.c_str(), cfg.demo.c_str(), cfg.goldenDir.c_str(), cfg.lang.c_str());
+        return 1;
+    }
     for (const auto& p : presets)
         ::testing::RegisterTest(suite.c_str(), p.c_str(), nullptr, nullptr, __FILE__, __LINE__,
                                 [=]() -> ::testing::Test* { return new GoldenTest(cfg, p); });
-    if (!cfg.cross && !cfg.update) {
+    if (!cfg.cross && !cfg.update && cfg.lang.empty()) {
         // Every preset has a golden, and every golden belongs to a preset.
         ::testing::RegisterTest(suite.c_str(), "GoldensMatchPresets", nullptr, nullptr, __FILE__, __LINE__,
                                 [=]() -> ::testing::Test* {

@@ -41,6 +41,9 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const std::vector
         const int devNull = open("/dev/null", O_RDONLY);
         dup2(devNull, 0);
         setpgid(0, 0);
+        // Demos speak the language of the environment: tests read English unless they ask
+        // otherwise (through extraEnv or --lang), whatever the developer's locale.
+        for (const char* v : {"LANGUAGE", "LC_ALL", "LC_MESSAGES", "LANG"}) unsetenv(v);
         for (const auto& e : extraEnv) {
             if (!e.empty() && e[0] == '-') unsetenv(e.c_str() + 1);
             else putenv(const_cast<char*>(e.c_str()));
