@@ -337,7 +337,10 @@ void App::drawPanel() {
 void App::languageSwitch() {
     const ImGuiStyle& style = ImGui::GetStyle();
     const float w = ImGui::CalcTextSize("FR").x + ImGui::CalcTextSize("EN").x + 4.0f * style.FramePadding.x + style.ItemSpacing.x;
-    ImGui::SameLine(std::max(ImGui::GetCursorPosX(), ImGui::GetWindowContentRegionMax().x - w));
+    const float x = ImGui::GetWindowContentRegionMax().x - w;
+    ImGui::SameLine();
+    if (ImGui::GetCursorPosX() > x) ImGui::NewLine();  // a long title: the switch goes below it
+    ImGui::SetCursorPosX(x);
     for (const i18n::Language lang : {i18n::Language::French, i18n::Language::English}) {
         const bool on = i18n::current() == lang;
         if (on) ImGui::PushStyleColor(ImGuiCol_Button, style.Colors[ImGuiCol_ButtonActive]);

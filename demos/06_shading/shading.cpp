@@ -219,7 +219,7 @@ public:
         ui::note(_("A graphics card knows colours only at the vertices: inside a triangle it interpolates."));
         ui::formula("P = λ1·A + λ2·B + λ3·C,   λ1 + λ2 + λ3 = 1");
         ui::formula(_("flat:     C = (C1 + C2 + C3) / 3"));
-        ui::formula("Gouraud:  C(P) = λ1·C1 + λ2·C2 + λ3·C3");
+        ui::formula(_("Gouraud:  C(P) = λ1·C1 + λ2·C2 + λ3·C3"));
         ui::formula(_("Phong:    n(P) = normalize(λ1·n1 + λ2·n2 + λ3·n3),  C(P) = C_af + C_df + C_sf at n(P)"));
         ui::formula(_("OpenGL flat: the provoking (last) vertex's C3;  face normal: n = normalize((B − A) × (C − A))"));
         drawTimingUi();
