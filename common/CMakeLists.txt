@@ -11,10 +11,15 @@ target_include_directories(mathsynth_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mathsynth_math PUBLIC PkgConfig::GLM)
 target_compile_options(mathsynth_math PRIVATE -Wall -Wextra)
 
+# The two languages (GNU gettext, part of glibc): no GL, no UI; used by everything that speaks.
+add_library(mathsynth_i18n STATIC ui/language.cpp)
+target_include_directories(mathsynth_i18n PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(mathsynth_i18n PRIVATE -Wall -Wextra)
+
 # PNG I/O and the golden-image comparator: no GL, used by the framework and the tests.
 add_library(mathsynth_image STATIC image/image.cpp)
 target_include_directories(mathsynth_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mathsynth_image PUBLIC PkgConfig::STB)
+target_link_libraries(mathsynth_image PUBLIC PkgConfig::STB mathsynth_i18n)
 target_compile_options(mathsynth_image PRIVATE -Wall -Wextra)
 
 # The GL loader, generated from the system's GL/glcorearb.h at build time.
@@ -49,13 +54,12 @@ add_library(mathsynth STATIC
   platform/window_glfw.cpp
   ${OSMESA_SOURCE}
   ui/imgui_gl3.cpp
-  ui/language.cpp
   ui/ui_layer.cpp
   ui/widgets.cpp
   ${GL_GEN_DIR}/gl_functions.cpp
 )
 target_include_directories(mathsynth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${GL_GEN_DIR})
-target_link_libraries(mathsynth PUBLIC mathsynth_math mathsynth_image PkgConfig::IMGUI PkgConfig::GLFW PkgConfig::EGL
+target_link_libraries(mathsynth PUBLIC mathsynth_math mathsynth_image mathsynth_i18n PkgConfig::IMGUI PkgConfig::GLFW PkgConfig::EGL
                       Threads::Threads ${CMAKE_DL_LIBS})
 if(MATHSYNTH_HAVE_OSMESA)
   target_link_libraries(mathsynth PUBLIC PkgConfig::OSMESA)

@@ -13,6 +13,7 @@
 #include <stb_image_write.h>
 
 #include "app/errors.hpp"
+#include "ui/language.hpp"
 
 namespace ms::image {
 
@@ -44,7 +45,7 @@ std::string keyword(const std::string& k) {
 
 std::vector<std::uint8_t> readFile(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw RuntimeError("cannot read " + path);
+    if (!in) throw RuntimeError(i18n::format(_("cannot read {1}"), {path}));
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
@@ -57,7 +58,7 @@ void writePng(const std::string& path, const Image& img, const Metadata& meta) {
         out->insert(out->end(), static_cast<std::uint8_t*>(data), static_cast<std::uint8_t*>(data) + size);
     };
     if (!stbi_write_png_to_func(sink, &png, img.width, img.height, 4, img.rgba.data(), img.width * 4) || png.size() < 45)
-        throw RuntimeError("cannot encode PNG for " + path);
+        throw RuntimeError(i18n::format(_("cannot encode PNG for {1}"), {path}));
     // stb writes signature (8) + IHDR (8 + 13 + 4): insert our tEXt chunks after it.
     constexpr size_t kAfterIhdr = 8 + 25;
     std::vector<std::uint8_t> out(png.begin(), png.begin() + kAfterIhdr);
@@ -73,16 +74,16 @@ void writePng(const std::string& path, const Image& img, const Metadata& meta) {
     }
     out.insert(out.end(), png.begin() + kAfterIhdr, png.end());
     std::ofstream f(path, std::ios::binary);
-    if (!f) throw RuntimeError("cannot write " + path + " (folder missing or not writable)");
+    if (!f) throw RuntimeError(i18n::format(_("cannot write {1} (folder missing or not writable)"), {path}));
     f.write(reinterpret_cast<const char*>(out.data()), std::streamsize(out.size()));
-    if (!f) throw RuntimeError("cannot write " + path + " (disk full?)");
+    if (!f) throw RuntimeError(i18n::format(_("cannot write {1} (disk full?)"), {path}));
 }
 
 Image readPng(const std::string& path) {
     const auto bytes = readFile(path);
     int w = 0, h = 0, n = 0;
     unsigned char* data = stbi_load_from_memory(bytes.data(), int(bytes.size()), &w, &h, &n, 4);
-    if (!data) throw RuntimeError("cannot decode " + path + ": " + stbi_failure_reason());
+    if (!data) throw RuntimeError(i18n::format(_("cannot decode {1}: {2}"), {path, stbi_failure_reason()}));
     Image img;
     img.width = w;
     img.height = h;
