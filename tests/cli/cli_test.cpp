@@ -107,7 +107,7 @@ TEST(Cli, MissingShaderFolder) {
 
 TEST(Cli, BrokenShaderNamesFileAndLineAndPrintsTheLog) {
     namespace fs = std::filesystem;
-    const fs::path copy = fs::path(ms::test::outputDir("cli")) / "broken-shaders";
+    const fs::path copy = fs::path(ms::test::outputDir("cli")) / ("broken-shaders-" + fs::path(gDemo).filename().string());
     fs::remove_all(copy);
     fs::copy(MATHSYNTH_SHADER_DIR, copy, fs::copy_options::recursive);
     {
