@@ -14,7 +14,8 @@ add_executable(unit_tests
   unit/test_params.cpp
 )
 target_link_libraries(unit_tests PRIVATE mathsynth GTest::gtest_main Eigen3::Eigen)
-target_compile_definitions(unit_tests PRIVATE MATHSYNTH_TEST_OUTPUT_DIR="${MATHSYNTH_TEST_OUTPUT_DIR}")
+target_compile_definitions(unit_tests PRIVATE MATHSYNTH_TEST_OUTPUT_DIR="${MATHSYNTH_TEST_OUTPUT_DIR}"
+                           MATHSYNTH_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit)
 
 # Support for tests that run demos as processes.

@@ -110,25 +110,33 @@ Metadata readPngText(const std::string& path) {
 
 CompareResult compare(const Image& a, const Image& e, const CompareOptions& opt) {
     CompareResult r;
-    if (a.width != e.width || a.height != e.height || a.rgba.size() != e.rgba.size()) {
+    r.options = opt;
+    if (a.width != e.width || a.height != e.height || a.rgba.size() != e.rgba.size() ||
+        a.rgba.size() != size_t(a.width) * size_t(a.height) * 4) {
         r.sizeMismatch = true;
+        r.reasons.push_back("size mismatch");
         return r;
     }
     r.identical = a.rgba == e.rgba;
+    // Mean absolute error and PSNR over R, G, B: alpha is always 255 in a
+    // screenshot and would dilute a drift by a quarter.
     double sumAbs = 0.0, sumSq = 0.0;
-    for (size_t i = 0; i < a.rgba.size(); ++i) {
-        const double d = double(a.rgba[i]) - double(e.rgba[i]);
-        sumAbs += std::fabs(d);
-        sumSq += d * d;
-    }
-    const double n = double(a.rgba.size());
-    r.meanAbsError = sumAbs / n;
+    for (size_t i = 0; i < a.rgba.size(); i += 4)
+        for (size_t c = 0; c < 3; ++c) {
+            const double d = double(a.rgba[i + c]) - double(e.rgba[i + c]);
+            sumAbs += std::fabs(d);
+            sumSq += d * d;
+        }
+    const double n = double(a.rgba.size() / 4 * 3);
+    r.meanAbsError = n > 0 ? sumAbs / n : 0.0;
     r.psnr = sumSq == 0.0 ? std::numeric_limits<double>::infinity() : 10.0 * std::log10(255.0 * 255.0 / (sumSq / n));
     auto maxChannelDiff = [](const std::uint8_t* p, const std::uint8_t* q) {
         int m = 0;
         for (int c = 0; c < 4; ++c) m = std::max(m, std::abs(int(p[c]) - int(q[c])));
         return m;
     };
+    // 1. The 3x3 allowance: what is left of each pixel's difference.
+    std::vector<int> left(size_t(a.width) * a.height, 0);
     for (int y = 0; y < a.height; ++y)
         for (int x = 0; x < a.width; ++x) {
             const int direct = maxChannelDiff(a.at(x, y), e.at(x, y));
@@ -142,7 +150,7 @@ CompareResult compare(const Image& a, const Image& e, const CompareOptions& opt)
             // either image counts: a -> neighbourhood of e, e -> neighbourhood of a.
             auto nearest = [&](const Image& from, const Image& to) {
                 int best = direct;
-                for (int dy = -1; dy <= 1 && best > opt.pixelTolerance; ++dy)
+                for (int dy = -1; dy <= 1 && best > 0; ++dy)
                     for (int dx = -1; dx <= 1; ++dx) {
                         const int nx = x + dx, ny = y + dy;
                         if (nx < 0 || ny < 0 || nx >= a.width || ny >= a.height) continue;
@@ -151,10 +159,85 @@ CompareResult compare(const Image& a, const Image& e, const CompareOptions& opt)
                 return best;
             };
             const int best = std::max(nearest(a, e), nearest(e, a));
-            if (best > opt.pixelTolerance) ++r.differing;
+            if (best <= opt.pixelTolerance) continue;
+            left[size_t(y) * a.width + x] = best;
+            ++r.differing;
+            r.worstAfterAllowance = std::max(r.worstAfterAllowance, best);
         }
     r.differingFraction = double(r.differing) / (double(a.width) * a.height);
-    r.pass = r.identical || (r.differingFraction <= opt.maxDifferingFraction && r.meanAbsError <= opt.maxMeanError);
+    // 2. 8-connected clusters of differing pixels (an explicit stack: no recursion depth to run out of).
+    std::vector<std::uint8_t> seen(left.size(), 0);
+    std::vector<int> stack;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            const size_t i0 = size_t(y) * a.width + x;
+            if (left[i0] == 0 || seen[i0]) continue;
+            Cluster c;
+            c.x0 = c.x1 = x;
+            c.y0 = c.y1 = y;
+            seen[i0] = 1;
+            stack.assign(1, int(i0));
+            while (!stack.empty()) {
+                const int i = stack.back();
+                stack.pop_back();
+                const int px = i % a.width, py = i / a.width;
+                ++c.pixels;
+                c.x0 = std::min(c.x0, px);
+                c.x1 = std::max(c.x1, px);
+                c.y0 = std::min(c.y0, py);
+                c.y1 = std::max(c.y1, py);
+                if (left[size_t(i)] > c.worst) {
+                    c.worst = left[size_t(i)];
+                    c.worstX = px;
+                    c.worstY = py;
+                }
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        const int nx = px + dx, ny = py + dy;
+                        if (nx < 0 || ny < 0 || nx >= a.width || ny >= a.height) continue;
+                        const size_t j = size_t(ny) * a.width + nx;
+                        if (left[j] == 0 || seen[j]) continue;
+                        seen[j] = 1;
+                        stack.push_back(int(j));
+                    }
+            }
+            c.failing = c.pixels >= opt.minClusterPixels || c.worst > opt.largeDifference;
+            r.clusters.push_back(c);
+        }
+    std::stable_sort(r.clusters.begin(), r.clusters.end(),
+                     [](const Cluster& p, const Cluster& q) { return p.pixels > q.pixels; });
+    if (!r.clusters.empty()) r.largestCluster = r.clusters.front().pixels;
+    // 3. The verdict, with every reason it failed.
+    std::ostringstream s;
+    s.precision(4);
+    long bigClusters = 0, strongClusters = 0;
+    for (const Cluster& c : r.clusters) {
+        bigClusters += c.pixels >= opt.minClusterPixels;
+        strongClusters += c.worst > opt.largeDifference;
+    }
+    if (bigClusters > 0) {
+        const Cluster& c = r.clusters.front();
+        s << bigClusters << " cluster(s) of " << opt.minClusterPixels << "+ differing pixels (largest " << c.pixels
+          << " px around (" << c.x0 << "," << c.y0 << ")-(" << c.x1 << "," << c.y1 << "))";
+        r.reasons.push_back(s.str());
+        s.str("");
+    }
+    if (r.worstAfterAllowance > opt.largeDifference) {
+        s << strongClusters << " cluster(s) with a pixel off by more than " << opt.largeDifference
+          << "/255 after the 3x3 allowance (worst " << r.worstAfterAllowance << "/255)";
+        r.reasons.push_back(s.str());
+        s.str("");
+    }
+    if (r.differingFraction > opt.maxDifferingFraction) {
+        s << r.differingFraction * 100.0 << "% of pixels differ (limit " << opt.maxDifferingFraction * 100.0 << "%)";
+        r.reasons.push_back(s.str());
+        s.str("");
+    }
+    if (r.meanAbsError > opt.maxMeanError) {
+        s << "mean abs error " << r.meanAbsError << "/255 over RGB (limit " << opt.maxMeanError << ")";
+        r.reasons.push_back(s.str());
+    }
+    r.pass = r.identical || r.reasons.empty();
     return r;
 }
 
@@ -163,9 +246,13 @@ std::string CompareResult::summary() const {
     std::ostringstream s;
     s.precision(4);
     if (identical) return "byte-identical (PSNR inf)";
-    s << differing << " differing pixels (" << differingFraction * 100.0 << "%, limit 0.1%), mean abs error "
-      << meanAbsError << "/255 (limit 1), PSNR " << psnr << " dB, worst pixel (" << worstX << "," << worstY << ") by "
-      << worstDiff << "/255";
+    s << (pass ? "pass: " : "FAIL: ");
+    for (const std::string& why : reasons) s << why << "; ";
+    s << differing << " differing pixels (" << differingFraction * 100.0 << "%) in " << clusters.size()
+      << " cluster(s), largest " << largestCluster << " px (limit " << options.minClusterPixels - 1
+      << "), worst after the 3x3 allowance " << worstAfterAllowance << "/255 (limit " << options.largeDifference
+      << "), mean abs error " << meanAbsError << "/255 over RGB (limit " << options.maxMeanError << "), PSNR " << psnr
+      << " dB, worst pixel (" << worstX << "," << worstY << ") by " << worstDiff << "/255";
     return s.str();
 }
 
@@ -180,6 +267,36 @@ Image differenceImage(const Image& a, const Image& e, int gain) {
         d.rgba[i + 3] = 255;
     }
     return d;
+}
+
+Image markClusters(const Image& img, const CompareResult& result) {
+    Image out = img;
+    auto put = [&](int x, int y, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+        if (x < 0 || y < 0 || x >= out.width || y >= out.height) return;
+        std::uint8_t* p = out.at(x, y);
+        p[0] = r;
+        p[1] = g;
+        p[2] = b;
+        p[3] = 255;
+    };
+    // Failing clusters last, so that their red is drawn over the yellow.
+    for (int pass = 0; pass < 2; ++pass)
+        for (const Cluster& c : result.clusters) {
+            if (c.failing != (pass == 1)) continue;
+            const double cx = 0.5 * (c.x0 + c.x1), cy = 0.5 * (c.y0 + c.y1);
+            const double radius = 0.5 * std::hypot(c.x1 - c.x0 + 1, c.y1 - c.y0 + 1) + 4.0;
+            const int steps = std::max(32, int(8.0 * radius));
+            for (int k = 0; k < steps; ++k) {
+                const double t = 2.0 * 3.14159265358979 * k / steps;
+                for (double w = 0.0; w < 2.0; w += 1.0) {  // 2 px thick
+                    const int x = int(std::lround(cx + (radius + w) * std::cos(t)));
+                    const int y = int(std::lround(cy + (radius + w) * std::sin(t)));
+                    if (c.failing) put(x, y, 255, 0, 0);
+                    else put(x, y, 255, 220, 0);
+                }
+            }
+        }
+    return out;
 }
 
 std::array<int, 4> patchMedian(const Image& img, int x, int y, int r) {

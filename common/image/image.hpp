@@ -26,32 +26,59 @@ Image readPng(const std::string& path);
 // The tEXt chunks of a PNG file, in file order.
 Metadata readPngText(const std::string& path);
 
-// The suite's golden rule (issue 2): a pixel differs when the smallest
-// max-channel difference between it and the 3x3 neighbourhood of the same
-// place in the other image exceeds `pixelTolerance` (checked both ways); the images match when
-// at most `maxDifferingFraction` of pixels differ and the mean absolute error
-// (over all channels, in 0..255) is at most `maxMeanError`.
+// The suite's golden rule (issue 2, made to see small objects in issue 11).
+//  1. The 3x3 edge allowance: a pixel differs when the smallest max-channel
+//     difference between it and the 3x3 neighbourhood of the same place in the
+//     other image exceeds `pixelTolerance`, checked both ways (so a speck in
+//     either image counts) — this forgives a one-pixel shift of an edge.
+//  2. Differing pixels are grouped into 8-connected clusters; a cluster of
+//     `minClusterPixels` or more fails (a missing point, a moved marker).
+//  3. Any pixel whose difference after the allowance exceeds `largeDifference`
+//     fails, however small its cluster (an erased digit, a thin line moved).
+//  4. At most `maxDifferingFraction` of all pixels may differ, and the mean
+//     absolute error over R, G and B (0..255) may be at most `maxMeanError`
+//     (a uniform drift of the whole image).
+// README.md ("Tests") has the figures these limits were set from.
 struct CompareOptions {
     int pixelTolerance = 4;
+    int minClusterPixels = 16;
+    int largeDifference = 32;
     double maxDifferingFraction = 0.001;
-    double maxMeanError = 1.0;
+    double maxMeanError = 0.5;
+};
+
+// A connected group of differing pixels, with its bounding box.
+struct Cluster {
+    int pixels = 0;
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // inclusive bounds
+    int worst = 0;                       // largest difference after the allowance
+    int worstX = 0, worstY = 0;
+    bool failing = false;                // too big, or a pixel beyond largeDifference
 };
 
 struct CompareResult {
     bool sizeMismatch = false;
     bool identical = false;
     bool pass = false;
-    long differing = 0;      // pixels over tolerance
+    long differing = 0;      // pixels over tolerance after the allowance
     double differingFraction = 0.0;
-    double meanAbsError = 0.0;  // 0..255
-    double psnr = 0.0;          // dB; infinity when identical
-    int worstX = -1, worstY = -1, worstDiff = 0;  // largest max-channel difference
+    double meanAbsError = 0.0;  // over R, G, B; 0..255
+    double psnr = 0.0;          // dB over R, G, B; infinity when identical
+    int worstX = -1, worstY = -1, worstDiff = 0;  // largest direct max-channel difference
+    int worstAfterAllowance = 0;                  // largest difference that the 3x3 allowance did not forgive
+    int largestCluster = 0;                       // pixels in the biggest cluster
+    std::vector<Cluster> clusters;                // every cluster, largest first
+    CompareOptions options;                       // the limits it was judged by
+    std::vector<std::string> reasons;             // why it failed, one line each (empty when it passes)
     std::string summary() const;
 };
 
 CompareResult compare(const Image& actual, const Image& expected, const CompareOptions& opt = {});
 // |actual - expected| x 16, clamped, opaque.
 Image differenceImage(const Image& actual, const Image& expected, int gain = 16);
+// A copy of `img` with a red circle around each failing cluster of `result`
+// (and a yellow one around the others), for the failure report.
+Image markClusters(const Image& img, const CompareResult& result);
 
 // Median of each channel over a (2r+1)² patch centred at (x, y).
 std::array<int, 4> patchMedian(const Image& img, int x, int y, int r = 2);

@@ -1,5 +1,6 @@
 #include "render_check.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 
@@ -73,16 +74,40 @@ glm::ivec2 FixedCamera::pixelOf(const glm::vec3& world, glm::ivec2 size) const {
 
 std::string writeFailureReport(const std::string& dir, const std::string& name, const image::Image& actual,
                                const image::Image& expected, const image::CompareResult& result) {
-    const std::string a = name + ".actual.png", e = name + ".expected.png", d = name + ".diff.png";
+    const std::string a = name + ".actual.png", e = name + ".expected.png", d = name + ".diff.png",
+                      m = name + ".marked.png";
     image::writePng(dir + "/" + a, actual);
     if (expected.width > 0) image::writePng(dir + "/" + e, expected);
-    if (!result.sizeMismatch && expected.width > 0) image::writePng(dir + "/" + d, image::differenceImage(actual, expected));
+    const bool comparable = !result.sizeMismatch && expected.width > 0;
+    if (comparable) {
+        const image::Image diff = image::differenceImage(actual, expected);
+        image::writePng(dir + "/" + d, image::markClusters(diff, result));
+        image::writePng(dir + "/" + m, image::markClusters(actual, result));
+    }
     // One page lists every failure of the run: a section is appended per image.
+    // The failing clusters are circled in red (the others in yellow) on the
+    // actual image and on the difference, and listed below them.
     const std::string page = dir + "/index.html";
     std::ofstream html(page, std::ios::app);
     html << "<section style='font-family:sans-serif'><h2>" << name << "</h2><p>" << result.summary()
-         << "</p><table><tr><th>actual</th><th>expected</th><th>difference x16</th></tr><tr><td><img src='" << a
-         << "'></td><td><img src='" << e << "'></td><td><img src='" << d << "'></td></tr></table></section>\n";
+         << "</p><table><tr><th>actual, failing clusters circled in red</th><th>expected</th>"
+            "<th>difference x16, circled</th></tr><tr><td><img src='"
+         << (comparable ? m : a) << "'></td><td><img src='" << e << "'></td><td><img src='" << d
+         << "'></td></tr></table>\n";
+    if (!result.clusters.empty()) {
+        html << "<table border='1' style='border-collapse:collapse'><tr><th>cluster</th><th>pixels</th>"
+                "<th>bounds</th><th>worst after 3x3 allowance</th><th>verdict</th></tr>\n";
+        const size_t shown = std::min<size_t>(result.clusters.size(), 50);
+        for (size_t i = 0; i < shown; ++i) {
+            const image::Cluster& c = result.clusters[i];
+            html << "<tr><td>" << i + 1 << "</td><td>" << c.pixels << "</td><td>(" << c.x0 << "," << c.y0 << ")-(" << c.x1
+                 << "," << c.y1 << ")</td><td>" << c.worst << "/255 at (" << c.worstX << "," << c.worstY << ")</td><td>"
+                 << (c.failing ? "<b style='color:red'>fails</b>" : "tolerated") << "</td></tr>\n";
+        }
+        if (shown < result.clusters.size()) html << "<tr><td colspan='5'>... " << result.clusters.size() - shown << " more</td></tr>\n";
+        html << "</table>\n";
+    }
+    html << "</section>\n";
     return page;
 }
 
