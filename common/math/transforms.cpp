@@ -190,6 +190,17 @@ CellMask changedCells(const glm::mat4& a, const glm::mat4& b, float tol) {
     return cells;
 }
 
+glm::mat3 cofactor(const glm::mat3& n) {
+    const glm::vec3 a = n[0], b = n[1], c = n[2];  // the columns of N
+    return glm::mat3(glm::cross(b, c), glm::cross(c, a), glm::cross(a, b));
+}
+
+glm::mat3 inverseTranspose(const glm::mat4& m) {
+    const glm::mat3 n(m);
+    const float det = glm::dot(n[0], glm::cross(n[1], n[2]));  // a • (b × c)
+    return cofactor(n) * (1.0f / det);
+}
+
 bool isFinite(const glm::mat4& m) {
     for (int col = 0; col < 4; ++col)
         for (int row = 0; row < 4; ++row)

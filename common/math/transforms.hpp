@@ -98,4 +98,18 @@ CellMask changedCells(const glm::mat4& a, const glm::mat4& b, float tol = 1e-6f)
 // Every entry is finite.
 bool isFinite(const glm::mat4& m);
 
+// Normals under M. A normal n is not a point: it must stay perpendicular to the
+// surface's tangents t, which map as M·t. With N the 3x3 block of M, (N^-T·n) • (N·t)
+// = n^T·N^-1·N·t = n • t = 0, so normals map by the inverse transpose N^-T; N itself
+// only works when N is a rotation (times a homothety). A dilation H = diag(2, 0.5, 1)
+// tilts N·n away from the perpendicular, which the transforms demo's "normals" preset shows.
+//
+// The cofactor matrix of N, columns (b×c, c×a, a×b) for N's columns a, b, c:
+// cof N = det(N)·N^-T. Same direction as the inverse transpose (reversed when
+// det < 0), and still defined when det N = 0 (a flattening step).
+glm::mat3 cofactor(const glm::mat3& n);
+// The inverse transpose of M's 3x3 block, N^-T = cof N / det N: the normal matrix.
+// Requires det N ≠ 0 (returns non-finite entries otherwise; use `cofactor` there).
+glm::mat3 inverseTranspose(const glm::mat4& m);
+
 }  // namespace ms::math

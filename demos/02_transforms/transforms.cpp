@@ -17,11 +17,15 @@
  *  Controls: the step list in the panel (+ adds, arrows reorder, × removes), sliders for
  *  the steps in use (steps of one kind share theirs), "uniform" links h_x = h_y = h_z,
  *  "highlight" marks the entries of M a slider changes; PageUp/PageDown step through presets.
+ *  Normals: a face's normal n maps by the inverse transpose M^-T·n (the shader uses the
+ *  cofactor, det·M^-T, defined even when det M = 0), not by M·n: "normals" draws both
+ *  on the top bar's top face under M = H·R_k — only M^-T·n stays perpendicular to it.
  *  Presets: translation, rotation-i, rotation-j, rotation-k, homothety, dilation, mirror,
- *           trs-vs-srt, rotate-then-translate
+ *           trs-vs-srt, rotate-then-translate, normals
  ********************************************************************************************/
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <imgui.h>
 #include <string>
 #include <vector>
@@ -55,6 +59,7 @@ constexpr float kAxisLength = 2.4f;                 // i', j', k' drawn past the
 constexpr float kArcRadius = 1.3f;                  // the arcs that show α, β, γ
 constexpr glm::vec3 kColorArc{1.0f, 0.6f, 0.9f};
 constexpr glm::vec3 kColorGhost{0.75f, 0.8f, 1.0f};
+constexpr glm::vec3 kColorWrong{1.0f, 0.3f, 0.25f};  // M·n, the normal mapped the wrong way
 
 // The letter F from three boxes (min, max corners): no symmetry, so every mirror shows.
 geometry::MeshData makeLetterF() {
@@ -70,13 +75,6 @@ geometry::MeshData makeLetterF() {
         letter.append(cube);
     }
     return letter;
-}
-
-// Cofactor matrix of the 3x3 block (columns a, b, c -> b×c, c×a, a×b): it maps normals
-// like the inverse transpose, but stays defined when det M = 0.
-glm::mat3 cofactor(const glm::mat4& m) {
-    const glm::vec3 a(m[0]), b(m[1]), c(m[2]);
-    return glm::mat3(glm::cross(b, c), glm::cross(c, a), glm::cross(a, b));
 }
 
 // The slide's symbolic matrices, row by row.
@@ -114,6 +112,7 @@ public:
         p.addBool("ghost", &ghost_, false).help("the same F under the steps in reverse order");
         p.addBool("original", &original_, true).help("a faint F where it stands before M (M = I)");
         p.addVec3("p", &probeP_, {1.4f, 2.0f, 0.4f}, -3.0f, 3.0f).help("probe vertex, object coordinates (w = 1)");
+        p.addBool("normals", &normals_, false).help("the top face's normal mapped by M^-T (right) and by M (wrong)");
         p.addEnum("highlight", &highlightWhich_, {"dragged", "t", "alpha", "beta", "gamma", "h"}, 0)
             .help("entries of M to highlight: those the dragged slider (or this one) changes");
         params_ = &p;
@@ -148,6 +147,10 @@ public:
         std::vector<std::pair<std::string, std::string>> tr = {{"t_x", "2"}, {"t_z", "0"}, {"gamma", "90"}};
         tr.insert(tr.end(), std::begin(ghostView), std::end(ghostView));
         preset("rotate-then-translate", "T·R_k vs R_k·T (ghost)", "T,Rk", tr);
+        preset("normals", "Normals: M^-T·n, not M·n", "H,Rk",
+               {{"gamma", "45"}, {"uniform", "false"}, {"h_x", "2"}, {"h_y", "0.5"}, {"h_z", "1"}, {"normals", "true"},
+                {"original", "false"}, {"camera_yaw", "0"}, {"camera_pitch", "6"}, {"camera_distance", "7"},
+                {"camera_target", "-0.6,1.1,0"}});
     }
 
     void init() override {
@@ -161,6 +164,7 @@ public:
         gizmos().axes({0, 0, 0}, 3.0f);
         drawObjectAxes(model_);
         drawProbePath();
+        if (normals_) drawNormals();
         drawRotationArcs();
         if (used_[kSlotH]) gizmos().label(glm::vec3(math::apply(model_, {0, 0, 0, 1})) - glm::vec3(0, 0.35f, 0), "H: " + scaleText(), kColorArc);
         if (ghost_) gizmos().label(glm::vec3(math::apply(ghostModel_, {1.4f, 2.3f, 0.2f, 1.0f})),
@@ -197,6 +201,8 @@ public:
             const Step& s = steps_[steps_.size() - k];
             ui::formula((k + 1 == trace.size() ? "q = " : "") + math::stepSymbol(s) + " · " + ui::tuple(trace[k - 1]) + " = " + ui::tuple(trace[k]));
         }
+
+        if (normals_) drawNormalsUi();
 
         if (!steps_.empty()) ui::heading("The seed's matrices (slides 1.2)");
         for (int kind = kSlotT; kind < kSlotCount; ++kind) {
@@ -334,7 +340,7 @@ private:
         }
         object_->use();
         object_->set("u_model", model);
-        object_->set("u_normalCofactor", cofactor(model));
+        object_->set("u_normalCofactor", math::cofactor(glm::mat3(model)));
         object_->set("u_view", f.view);
         object_->set("u_proj", f.proj);
         object_->set("u_lightDir", glm::normalize(kLightDir));
@@ -400,11 +406,44 @@ private:
         gizmos().label(glm::vec3(trace.back()) + glm::vec3(0, 0.3f, 0), "q = M·p", kColorQ);
     }
 
+    // The top bar's top face (normal +y): its image under M, the normal mapped by M^-T, which
+    // stays perpendicular to the face, and M·n, which a dilation tilts off it.
+    void drawNormals() {
+        // on the face's front edge (z = 0.4), so that a camera facing k sees the angles true
+        const glm::vec3 centre(math::apply(model_, {0.9f, 2.0f, 0.4f, 1.0f}));
+        const glm::vec3 from(math::apply(model_, {0.4f, 2.0f, 0.4f, 1.0f})), to(math::apply(model_, {1.4f, 2.0f, 0.4f, 1.0f}));
+        const glm::vec3 n{0.0f, 1.0f, 0.0f};
+        const glm::vec3 right = math::inverseTranspose(model_) * n, wrong = glm::mat3(model_) * n;
+        gizmos().line(from, to, kColorP);  // the face's edge: a tangent, M·t
+        if (glm::length(right) > 1e-6f) {
+            gizmos().arrow(centre, centre + glm::normalize(right), kColorQ);
+            gizmos().label(centre + 1.15f * glm::normalize(right), "M^-T·n", kColorQ);
+        }
+        if (glm::length(wrong) > 1e-6f) {
+            gizmos().arrow(centre, centre + glm::normalize(wrong), kColorWrong);
+            gizmos().label(centre + 1.15f * glm::normalize(wrong), "M·n", kColorWrong);
+        }
+    }
+
+    // The angle each mapped normal makes with the face's tangent M·t (90° is right).
+    void drawNormalsUi() {
+        const glm::vec3 n{0.0f, 1.0f, 0.0f}, t{1.0f, 0.0f, 0.0f};
+        const glm::vec3 tangent = glm::mat3(model_) * t;
+        const glm::vec3 right = math::inverseTranspose(model_) * n, wrong = glm::mat3(model_) * n;
+        auto angleDeg = [&](const glm::vec3& v) {
+            const float l = glm::length(v) * glm::length(tangent);
+            return l > 1e-6f ? glm::degrees(std::acos(std::clamp(glm::dot(v, tangent) / l, -1.0f, 1.0f))) : 0.0f;
+        };
+        ui::heading("Normals: n = (0, 1, 0), tangent t = (1, 0, 0)");
+        ui::formula("M^-T·n = " + ui::tuple(right) + ", angle to M·t " + num(angleDeg(right), 1) + "°");
+        ui::formula("M·n = " + ui::tuple(wrong) + ", angle to M·t " + num(angleDeg(wrong), 1) + "°");
+    }
+
     // Parameters
     std::array<int, kMaxSteps> slots_{};
     glm::vec3 t_{0.0f}, h_{1.0f}, probeP_{0.0f};
     float alphaDeg_ = 0.0f, betaDeg_ = 0.0f, gammaDeg_ = 0.0f;
-    bool uniform_ = true, ghost_ = false, original_ = true;
+    bool uniform_ = true, ghost_ = false, original_ = true, normals_ = false;
     int highlightWhich_ = 0;
     // Derived in sync()
     std::array<bool, kSlotCount> used_{};

@@ -38,6 +38,7 @@
 #include "gl/mesh.hpp"
 #include "gl/program.hpp"
 #include "math/rotations.hpp"
+#include "math/transforms.hpp"
 #include "math/rows.hpp"
 #include "ui/widgets.hpp"
 
@@ -111,8 +112,6 @@ float deg(float rad) { return rad * 180.0f / 3.14159265f; }
 float rad(float degrees) { return degrees * 3.14159265f / 180.0f; }
 glm::vec3 rad(const glm::vec3& degrees) { return degrees * (3.14159265f / 180.0f); }
 
-// Cofactor matrix det(M)·M^-T: turns normals under any 3x3 block, even a flattened one.
-glm::mat3 cofactor(const glm::mat3& m) { return glm::mat3(glm::cross(m[1], m[2]), glm::cross(m[2], m[0]), glm::cross(m[0], m[1])); }
 
 // An asymmetric aircraft in the course frame: nose along i (yellow tip), left wing +j (red),
 // right wing −j (green), fin along +k (blue).
@@ -332,7 +331,7 @@ private:
         const glm::mat4 model = glm::translate(glm::mat4(1.0f), toGl(centre)) * kCourseToGl * glm::mat4(r) *
                                 glm::scale(glm::mat4(1.0f), glm::vec3(scale));
         body_->set("u_model", model);
-        body_->set("u_normalMatrix", cofactor(glm::mat3(model)));
+        body_->set("u_normalMatrix", ms::math::cofactor(glm::mat3(model)));
         body_->set("u_tint", tint);
         body_->set("u_tintMix", tintMix);
         body_->set("u_alpha", alpha);
@@ -368,7 +367,7 @@ private:
             const float radius = 2.3f - 0.3f * float(n);
             const glm::mat4 model = kCourseToGl * glm::mat4(frame * basis) * glm::scale(glm::mat4(1.0f), glm::vec3(radius));
             body_->set("u_model", model);
-            body_->set("u_normalMatrix", cofactor(glm::mat3(model)));
+            body_->set("u_normalMatrix", ms::math::cofactor(glm::mat3(model)));
             body_->set("u_tint", kAngleColor[size_t(angleIndex)]);
             body_->set("u_tintMix", 1.0f);
             body_->set("u_alpha", alpha);

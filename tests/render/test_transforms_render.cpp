@@ -83,6 +83,32 @@ TEST(TransformsRender, RotatedDilatedFaceHasTheTransformedNormal) {
     EXPECT_TRUE(test::pixelNear(img, pixelOf(transformed(m, p)), want, 3, 1));
 }
 
+// The normal matrix (issue 11): M = H·R_k(45°) with h = (2, 0.5, 1), so the rotated normal
+// of the top bar's top face, R_k·j = (−s, s, 0), is not along an axis when H dilates it. The
+// shade comes from glm::inverseTranspose; a shader that maps normals by mat3(M) shades this
+// face 0.52·C instead of 0.81·C.
+TEST(TransformsRender, DilatedRotatedNormalUsesTheInverseTranspose) {
+    const test::FixedCamera top{25.0f, 60.0f, 9.0f, {0.0f, 1.0f, 0.0f}};  // from above: the top face is wide
+    const glm::mat4 m = math::compose({math::scaleStep({2.0f, 0.5f, 1.0f}), math::rotationStep(math::Axis::K, 45.0f)});
+    const glm::vec3 p{0.9f, 2.0f, 0.2f};  // centre of the top bar's +y face
+    std::vector<std::string> args = {"--set", "step1=H", "--set", "step2=Rk", "--set", "step3=-", "--set", "gamma=45",
+                                     "--set", "uniform=false", "--set", "h_x=2", "--set", "h_y=0.5", "--set", "h_z=1",
+                                     "--set", "original=false", "--set", "ghost=false", "--set", "p=0,0,0"};
+    const auto cam = top.args();
+    args.insert(args.end(), cam.begin(), cam.end());
+    const glm::vec3 color = faceColor({0, 1, 0});
+    const glm::vec3 want = shaded(color, m, {0, 1, 0});
+    const glm::vec3 nWrong = glm::normalize(glm::mat3(m) * glm::vec3(0, 1, 0));
+    const glm::vec3 wrong = color * (0.4f + 0.6f * std::fabs(glm::dot(nWrong, kLightDir)));
+    ASSERT_GT(glm::length(want - wrong), 0.1f) << "the probe must tell M^-T·n from M·n";
+    for (const char* backend : {"egl", "osmesa"}) {
+        if (std::string(backend) == "osmesa" && !MATHSYNTH_HAVE_OSMESA) continue;
+        const image::Image img = test::renderDemo(kDemo, backend, args,
+                                                  test::outputDir("render/transforms") + "/normal-" + backend + ".png", kSize);
+        EXPECT_TRUE(test::pixelNear(img, top.pixelOf(transformed(m, p), kSize), want, 3, 1)) << backend;
+    }
+}
+
 // h_x = −1: the top bar now points to −x; its front face is still lit (two-sided), and the
 // place where it was is empty.
 TEST(TransformsRender, MirrorSendsTheTopBarToTheOtherSide) {

@@ -3,6 +3,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <random>
 
@@ -380,4 +381,54 @@ TEST(TransformsCompose, ChangedCellsShowWhatASliderMoves) {
     EXPECT_FALSE(isFinite(withNan));
     EXPECT_TRUE(isFinite(compose({rotationStep(Axis::I, 1e6f), scaleStep({1e3f, 1, 1})})));
     EXPECT_EQ(maxAbsDifference(glm::mat4(1.0f), withNan), std::numeric_limits<float>::infinity());
+}
+
+namespace math = ms::math;
+
+// The normal matrix (issue 11): against glm::inverseTranspose, the independent oracle,
+// on blocks that are neither rotations nor homotheties.
+TEST(NormalMatrix, InverseTransposeMatchesGlm) {
+    const glm::mat4 cases[] = {
+        math::compose({math::scaleStep({2.0f, 0.5f, 1.0f}), math::rotationStep(math::Axis::K, 45.0f)}),
+        math::compose({math::rotationStep(math::Axis::I, 30.0f), math::scaleStep({1.5f, -0.7f, 3.0f}),
+                       math::rotationStep(math::Axis::J, -70.0f), math::translationStep({4.0f, -2.0f, 1.0f})}),
+        glm::mat4(glm::vec4(1.0f, 0.3f, -0.2f, 0.0f), glm::vec4(0.5f, 2.0f, 0.1f, 0.0f), glm::vec4(-0.4f, 0.2f, 0.8f, 0.0f),
+                  glm::vec4(7.0f, 8.0f, 9.0f, 1.0f)),  // a shear, columns given directly
+    };
+    for (const glm::mat4& m : cases) {
+        const glm::mat3 want = glm::inverseTranspose(glm::mat3(m));
+        const glm::mat3 got = math::inverseTranspose(m);
+        for (int c = 0; c < 3; ++c)
+            for (int r = 0; r < 3; ++r) EXPECT_NEAR(got[c][r], want[c][r], 1e-5f) << "entry (" << r << "," << c << ")";
+        // cof N = det N · N^-T
+        const float det = glm::determinant(glm::mat3(m));
+        const glm::mat3 cof = math::cofactor(glm::mat3(m));
+        for (int c = 0; c < 3; ++c)
+            for (int r = 0; r < 3; ++r) EXPECT_NEAR(cof[c][r], det * want[c][r], 1e-4f);
+    }
+}
+
+TEST(NormalMatrix, MappedNormalStaysPerpendicularToMappedTangents) {
+    // The face y = const of the F under M = H·R_k(45°), h = (2, 0.5, 1): tangents i and k, normal j.
+    const glm::mat4 m = math::compose({math::scaleStep({2.0f, 0.5f, 1.0f}), math::rotationStep(math::Axis::K, 45.0f)});
+    const glm::mat3 n3(m);
+    const glm::vec3 normal = math::inverseTranspose(m) * glm::vec3(0, 1, 0);
+    EXPECT_NEAR(glm::dot(normal, n3 * glm::vec3(1, 0, 0)), 0.0f, 1e-5f);
+    EXPECT_NEAR(glm::dot(normal, n3 * glm::vec3(0, 0, 1)), 0.0f, 1e-5f);
+    // closed form: R_k(45°)·j = (−s, s, 0), s = √2/2; H^-1 of that = (−s/2, 2s, 0)
+    const float s = std::sqrt(0.5f);
+    EXPECT_NEAR(normal.x, -s / 2.0f, 1e-5f);
+    EXPECT_NEAR(normal.y, 2.0f * s, 1e-5f);
+    // M·n, the classic mistake, is not perpendicular: (−2s, s/2, 0) • (2s, s/2, 0) = −4s² + s²/4 ≠ 0
+    const glm::vec3 wrong = n3 * glm::vec3(0, 1, 0);
+    EXPECT_GT(std::fabs(glm::dot(wrong, n3 * glm::vec3(1, 0, 0))), 1.0f);
+}
+
+TEST(NormalMatrix, CofactorIsDefinedWhenAStepFlattens) {
+    // h_y = 0: no inverse, but the cofactor still gives the face's normal direction (+y).
+    const glm::mat3 cof = math::cofactor(glm::mat3(math::homothety({2.0f, 0.0f, 3.0f})));
+    const glm::vec3 n = cof * glm::vec3(0, 1, 0);
+    EXPECT_NEAR(n.x, 0.0f, 1e-5f);
+    EXPECT_NEAR(n.y, 6.0f, 1e-5f);  // h_x·h_z
+    EXPECT_NEAR(n.z, 0.0f, 1e-5f);
 }
