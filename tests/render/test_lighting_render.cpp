@@ -63,6 +63,7 @@ struct LitScene {
             "--set", "light1_exponent=" + std::to_string(light.spotExponent),
             "--set", "ambient=" + b(options.ambient), "--set", "diffuse=" + b(options.diffuse),
             "--set", "specular=" + b(options.specular), "--set", "emitted=" + b(options.emitted),
+            "--set", "clamp_n_dot_d=" + b(options.clampNDotD), "--set", "specular_guard=" + b(options.specularBehindGuard),
             "--set", std::string("specular_model=") + (options.specularModel == mm::SpecularModel::Phong ? "phong" : "blinn-phong"),
             "--set", "camera_yaw=" + std::to_string(camera.yawDeg), "--set", "camera_pitch=" + std::to_string(camera.pitchDeg),
             "--set", "camera_distance=" + std::to_string(camera.distance), "--set", "camera_target=" + n3(camera.target)};
@@ -71,8 +72,10 @@ struct LitScene {
 
     // The plane point under a pixel's centre: the eye ray through it meets y = 0.
     glm::vec3 pointAt(glm::ivec2 px) const {
+        return pointAtNdc({(float(px.x) + 0.5f) / float(kSize.x) * 2.0f - 1.0f, 1.0f - (float(px.y) + 0.5f) / float(kSize.y) * 2.0f});
+    }
+    glm::vec3 pointAtNdc(glm::vec2 ndc) const {
         const glm::mat4 inv = glm::inverse(camera.projection(float(kSize.x) / float(kSize.y)) * camera.view());
-        const glm::vec2 ndc((float(px.x) + 0.5f) / float(kSize.x) * 2.0f - 1.0f, 1.0f - (float(px.y) + 0.5f) / float(kSize.y) * 2.0f);
         const glm::vec4 a = inv * glm::vec4(ndc, -1.0f, 1.0f), b = inv * glm::vec4(ndc, 1.0f, 1.0f);
         const glm::vec3 p0 = glm::vec3(a) / a.w, p1 = glm::vec3(b) / b.w;
         return p0 + (p0.y / (p0.y - p1.y)) * (p1 - p0);
@@ -224,7 +227,8 @@ TEST(LightingRender, ProbeReadoutMatchesThePixel) {
 }
 
 // The four-panel view: each panel shows its term alone (ambient | diffuse | specular) and the
-// final colour; the probe in each panel reports that panel's C++ value, equal to the pixel.
+// final colour. Each panel's centre is the centre of the view, so the test computes what it
+// must show from its own scene (the C++ model with only that term on), not from the readout.
 TEST(LightingRender, FourPanelsEachShowTheirTerm) {
     LitScene s = only(true, true, true, false);
     s.light.type = mm::LightType::Point;
@@ -233,27 +237,115 @@ TEST(LightingRender, FourPanelsEachShowTheirTerm) {
     const char* panels[] = {"panel ambient C_af", "panel diffuse C_df", "panel specular C_sf", "panel final C_f"};
     // the middle of each quarter of the 1280x720 frame (--no-ui: the scene is the whole frame)
     const glm::ivec2 centres[] = {{320, 180}, {960, 180}, {320, 540}, {960, 540}};
-    glm::vec3 seen[4];
+    // pixel (320, 180) of a 640x360 panel is at this NDC in every panel
+    const glm::vec2 ndc((320.0f + 0.5f) / 640.0f * 2.0f - 1.0f, 1.0f - (180.0f + 0.5f) / 360.0f * 2.0f);
+    const glm::vec3 p = s.pointAtNdc(ndc);
+    const mm::Light lights[] = {s.light};
+    const mm::SurfacePoint at{p, kNormal, mm::viewDirTowards(s.camera.eye(), p)};
+    const image::Image img = render("four-panels", s, {"--set", "view=four-panels"});
+    glm::vec3 want[4];
     for (int k = 0; k < 4; ++k) {
-        const std::string png = test::outputDir("render/lighting") + "/four-panels.png";
-        std::vector<std::string> argv = {kDemo, "--backend", "egl", "--size", "1280x720", "--time", "0", "--screenshot", png,
-                                         "--probe", std::to_string(centres[k].x) + "," + std::to_string(centres[k].y)};
+        mm::LightingOptions o = s.options;
+        o.ambient = k == 0 || k == 3;
+        o.diffuse = k == 1 || k == 3;
+        o.specular = k == 2 || k == 3;
+        want[k] = mm::shade(s.material, lights, at, o).color;
+        EXPECT_TRUE(test::pixelNear(img, centres[k], want[k], 3, 1)) << panels[k];
+    }
+    // ambient alone is C_a · I_a, by hand; the final colour is the three terms added
+    const glm::vec3 ambient = s.material.ambient * s.light.ambient;
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(want[0][c], ambient[c], 1e-6f);
+        EXPECT_NEAR(want[3][c], std::min(1.0f, want[0][c] + want[1][c] + want[2][c]), 1e-5f);
+    }
+    // and the probe names the panel it is in
+    for (int k = 0; k < 4; ++k) {
+        std::vector<std::string> argv = {kDemo, "--backend", "egl", "--size", "1280x720", "--time", "0", "--screenshot",
+                                         test::outputDir("render/lighting") + "/four-panels-probe.png", "--probe",
+                                         std::to_string(centres[k].x) + "," + std::to_string(centres[k].y)};
         const auto a = s.args();
         argv.insert(argv.end(), a.begin(), a.end());
         argv.insert(argv.end(), {"--set", "view=four-panels"});
         const test::ProcessResult r = test::runProcess(argv);
         ASSERT_EQ(r.exitCode, 0) << r.err;
         EXPECT_NE(r.out.find(panels[k]), std::string::npos) << r.out;
-        const auto at = r.out.find("rendered pixel = ");
-        ASSERT_NE(at, std::string::npos) << r.out;
-        glm::vec3 cpp(-1.0f);
-        ASSERT_EQ(std::sscanf(r.out.c_str() + at, "rendered pixel = (%f, %f, %f)   (C++ above: (%f, %f, %f))", &seen[k].x,
-                              &seen[k].y, &seen[k].z, &cpp.x, &cpp.y, &cpp.z), 6) << r.out;
-        const image::Image img = image::readPng(png);
-        EXPECT_TRUE(test::pixelNear(img, centres[k], cpp, 3, 0)) << r.out;
     }
-    // ambient alone is C_a · I_a exactly; the final colour is brighter than every single term
+}
+
+// Below the surface (n • d < 0), by closed form: a directional light travelling up through
+// the plane, d = (−s, −s, 0), s = √2/2, so n • d = −s and r = 2(n • d)n − d = (s, −s, 0).
+// The clamp and the guard are what keep the dark side dark; with them off, the formula's own
+// values show. Every expected value here is written out, not taken from ms::math::shade.
+namespace {
+LitScene belowTheSurface(bool clamp, bool guard) {
+    LitScene s = only(true, true, true, false);
+    s.light.direction = glm::normalize(glm::vec3(1.0f, 1.0f, 0.0f));  // travels up: d = −direction
+    s.material.ambient = glm::vec3(0.8f);
+    s.light.ambient = glm::vec3(1.0f);
+    s.material.diffuse = {0.5f, 0.3f, 0.2f};
+    s.light.diffuse = glm::vec3(1.0f);
+    s.material.specular = glm::vec3(0.9f);
+    s.light.specular = glm::vec3(1.0f);
+    s.material.shininess = 1.0f;
+    s.camera.yawDeg = 90.0f;  // the eye towards +x, low: v • r > 0 on the dark side
+    s.camera.pitchDeg = 20.0f;
+    s.options.clampNDotD = clamp;
+    s.options.specularBehindGuard = guard;
+    return s;
+}
+
+glm::vec3 belowTheSurfaceColor(const LitScene& s, glm::ivec2 px) {
+    const float h = std::sqrt(0.5f), nDotD = -h;
+    const glm::vec3 p = s.pointAt(px);
+    if (std::max(std::fabs(p.x), std::fabs(p.z)) > 1.4f) ADD_FAILURE() << "probe (" << px.x << "," << px.y << ") off the quad";
+    const glm::vec3 v = glm::normalize(s.camera.eye() - p);
+    const glm::vec3 r(h, -h, 0.0f);
     const glm::vec3 ambient = s.material.ambient * s.light.ambient;
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(seen[0][c], ambient[c], 0.006f);
-    for (int k = 0; k < 3; ++k) EXPECT_GE(seen[3].x + 0.01f, seen[k].x);
+    const glm::vec3 diffuse = s.material.diffuse * s.light.diffuse * (s.options.clampNDotD ? 0.0f : nDotD);
+    const float vDotR = std::max(glm::dot(v, r), 0.0f);  // α = 1
+    const glm::vec3 specular = s.options.specularBehindGuard ? glm::vec3(0.0f) : s.material.specular * s.light.specular * vDotR;
+    const glm::vec3 sum = (s.options.ambient ? ambient : glm::vec3(0.0f)) + (s.options.diffuse ? diffuse : glm::vec3(0.0f)) +
+                          (s.options.specular ? specular : glm::vec3(0.0f));
+    return glm::clamp(sum, 0.0f, 1.0f);
+}
+
+const glm::ivec2 kBelowProbes[] = {{640, 360}, {560, 330}, {720, 400}};
+}  // namespace
+
+TEST(LightingRender, BelowTheSurfaceClampOnAndOff) {
+    for (bool clamp : {true, false}) {
+        const LitScene s = belowTheSurface(clamp, true);
+        ASSERT_NEAR(s.expectedAt({640, 360}).perLight[0].nDotD, -std::sqrt(0.5f), 1e-5f) << "the light must be below";
+        const image::Image img = render(clamp ? "below-clamp" : "below-no-clamp", s);
+        for (const glm::ivec2 px : kBelowProbes)
+            EXPECT_TRUE(test::pixelNear(img, px, belowTheSurfaceColor(s, px), 3, 2)) << "clamp " << clamp;
+    }
+    // the two differ by C_d · I_d · s: the clamp is visible
+    EXPECT_GT(glm::length(belowTheSurfaceColor(belowTheSurface(true, true), {640, 360}) -
+                          belowTheSurfaceColor(belowTheSurface(false, true), {640, 360})), 0.3f);
+}
+
+TEST(LightingRender, BelowTheSurfaceSpecularGuardOnAndOff) {
+    for (bool guard : {true, false}) {
+        LitScene s = belowTheSurface(true, guard);
+        s.options.ambient = s.options.diffuse = false;  // the specular term alone
+        const image::Image img = render(guard ? "below-guard" : "below-no-guard", s);
+        for (const glm::ivec2 px : kBelowProbes)
+            EXPECT_TRUE(test::pixelNear(img, px, belowTheSurfaceColor(s, px), 3, 2)) << "guard " << guard;
+    }
+    LitScene off = belowTheSurface(true, false);
+    off.options.ambient = off.options.diffuse = false;
+    EXPECT_GT(belowTheSurfaceColor(off, {640, 360}).x, 0.25f) << "without the guard a highlight shows on the dark side";
+}
+
+// C_e is the object's own colour: added once, however many lights there are.
+TEST(LightingRender, EmittedAddedOnceWithTwoLights) {
+    const LitScene s = only(true, false, false, true);
+    const glm::vec3 ia2{0.2f, 0.3f, 0.1f};
+    const image::Image img = render("emitted-two-lights", s,
+                                    {"--set", "light_count=2", "--set", "light2_type=directional", "--set",
+                                     "light2_direction=0,-1,0", "--set", "light2_I_a=" + n3(ia2), "--set", "light2_I_d=0,0,0",
+                                     "--set", "light2_I_s=0,0,0"});
+    const glm::vec3 want = s.material.emitted + s.material.ambient * s.light.ambient + s.material.ambient * ia2;
+    for (const glm::ivec2 px : kProbes) EXPECT_TRUE(test::pixelNear(img, px, want, 3, 2));
 }

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
 #include <string>
 
 #include "app/camera.hpp"
@@ -62,29 +64,34 @@ bool facesCamera(const glm::mat3& r) {
 
 }  // namespace
 
-// Each representation, edited on its own, puts the nose where the C++ conversion says.
+// Each representation, edited on its own, puts the nose where GLM (the independent oracle)
+// says that rotation sends it: glm::rotate products for Euler angles and axis-angle,
+// glm::mat3_cast for the quaternion; never the demo's own conversions.
 TEST(RotationsRender, NoseLandsWhereEachRepresentationSendsIt) {
-    const EulerConvention zyx{EulerSequence::ZYX, EulerFrame::Intrinsic};
     const glm::vec3 eulerDeg(-50, -20, 30);
-    const glm::mat3 rEuler = eulerToMatrix(glm::radians(eulerDeg), zyx);
+    auto rot = [](float deg, const glm::vec3& axis) { return glm::mat3(glm::rotate(glm::mat4(1.0f), glm::radians(deg), axis)); };
+    const glm::vec3 kI(1, 0, 0), kJ(0, 1, 0), kK(0, 0, 1);
+    // intrinsic Z-Y-X (yaw, pitch, roll): R = R_k(ψ)·R_j(θ)·R_i(φ), the later rotations about the moved axes
+    const glm::mat3 rEuler = rot(eulerDeg.x, kK) * rot(eulerDeg.y, kJ) * rot(eulerDeg.z, kI);
     ASSERT_TRUE(facesCamera(rEuler));
     const image::Image euler = render("nose-euler", {"--set", "edit=euler", "--set", "euler_deg=" + vec(eulerDeg)});
     EXPECT_TRUE(noseAt(euler, pixelOf(rEuler * kNoseCentre)));
 
     const AxisAngle aa{glm::normalize(glm::vec3(0.3f, 0.4f, -0.85f)), degToRad(60.0f)};
-    const glm::mat3 rAxis = axisAngleToMatrix(aa);
+    const glm::mat3 rAxis = glm::mat3(glm::rotate(glm::mat4(1.0f), aa.angleRad, aa.axis));
     ASSERT_TRUE(facesCamera(rAxis));
     const image::Image axis = render("nose-axis-angle", {"--set", "edit=axis_angle", "--set", "axis=" + vec(aa.axis), "--set",
                                                          "angle_deg=60"});
     EXPECT_TRUE(noseAt(axis, pixelOf(rAxis * kNoseCentre)));
 
     const glm::quat q = eulerToQuat(glm::radians(glm::vec3(-35, -10, -40)), {EulerSequence::XYZ, EulerFrame::Extrinsic});
-    ASSERT_TRUE(facesCamera(quatToMatrix(q)));
+    ASSERT_TRUE(facesCamera(glm::mat3_cast(q)));
     const image::Image quat = render("nose-quaternion", {"--set", "edit=quaternion", "--set", "quat=" + std::to_string(q.w) + "," +
                                                              std::to_string(q.x) + "," + std::to_string(q.y) + "," + std::to_string(q.z)});
-    EXPECT_TRUE(noseAt(quat, pixelOf(quatToMatrix(q) * kNoseCentre)));
+    EXPECT_TRUE(noseAt(quat, pixelOf(glm::mat3_cast(q) * kNoseCentre)));
 
-    const glm::mat3 rMat = eulerToMatrix(glm::radians(glm::vec3(-65, 40, -20)), {EulerSequence::ZXZ, EulerFrame::Intrinsic});
+    // the matrix is typed in row by row: any rotation will do, here Z-X-Z Euler built with GLM
+    const glm::mat3 rMat = rot(-65.0f, kK) * rot(40.0f, kI) * rot(-20.0f, kK);
     ASSERT_TRUE(facesCamera(rMat));
     std::vector<std::string> rows = {"--set", "edit=matrix"};
     for (int row = 0; row < 3; ++row)

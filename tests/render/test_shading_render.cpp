@@ -9,6 +9,7 @@
 
 #include "app/camera.hpp"
 #include "math/interpolation.hpp"
+#include "math/lighting.hpp"
 #include "process.hpp"
 #include "render_check.hpp"
 
@@ -158,16 +159,63 @@ TEST(ShadingRender, ProbeReadoutMatchesThePixel) {
 }
 
 // With lighting on, every mode's GLSL (shaders/06_shading + common/lighting.glsl) gives the
-// colour that math::shadePoint computes with the C++ lighting model, at the same pixel.
-TEST(ShadingRender, LitModesMatchTheCppModel) {
+// colour the test computes itself: the lit triangle set up on the command line, its corners
+// lit by the C++ lighting model, then each mode's own recipe (mean, Σ λi'·Ci, the lighting at
+// the interpolated normal, the provoking corner, the face normal) written out here — not the
+// value the demo's probe prints.
+TEST(ShadingRender, LitModesMatchTheirOwnRecipe) {
     const glm::ivec2 px = pixelOf({0.2f, 0.5f, 0.3f});
-    for (const char* mode : {"flat", "gouraud", "phong", "provoking", "face_normal"}) {
-        const ProbeReadout p = probeRun(px, {"--set", "lit=true", "--set", std::string("shading=") + mode},
-                                        std::string("lit-") + mode);
-        ASSERT_GE(p.expected.r, 0.0f) << p.text;
-        for (int c = 0; c < 3; ++c)
-            EXPECT_NEAR(p.rendered[c], p.expected[c], 0.01f + 3.0f / 255.0f) << mode << "\n" << p.text;
+    const glm::vec3 lightDir{-0.5f, -0.6f, -1.0f}, cd{0.8f, 0.3f, 0.2f}, cs{0.8f, 0.8f, 0.8f};
+    const float alpha = 8.0f;
+    const std::vector<std::string> setup = {"--set", "lit=true", "--set", "aim_highlight=false", "--set", "light_dir=-0.5,-0.6,-1",
+                                            "--set", "C_d=0.8,0.3,0.2", "--set", "C_s=0.8,0.8,0.8", "--set", "alpha=8",
+                                            "--set", "tilt_deg=60"};
+    // the triangle in the world: tilted by R about i; its normals R·(0, 0, 1)
+    const glm::mat4 model = glm::rotate(glm::mat4(1.0f), -glm::radians(kTiltDeg), glm::vec3(1, 0, 0));
+    const glm::vec3 eye(0.0f, 0.0f, 5.2f);  // the triangle presets' camera: yaw 0, pitch 0, distance 5.2
+    glm::vec3 pos[3], nrm[3];
+    for (int i = 0; i < 3; ++i) {
+        pos[i] = glm::vec3(model * glm::vec4(kPos[i], 1.0f));
+        nrm[i] = glm::normalize(glm::mat3(model) * glm::vec3(0, 0, 1));
     }
+    auto lit = [&](const glm::vec3& p, const glm::vec3& n, const glm::vec3& color) {
+        math::Material m;
+        m.ambient = 0.2f * cd * color;
+        m.diffuse = cd * color;
+        m.specular = cs;
+        m.shininess = alpha;
+        math::Light l;
+        l.type = math::LightType::Directional;
+        l.direction = glm::normalize(lightDir);
+        const math::Light lights[] = {l};
+        return math::shade(m, lights, {p, n, glm::normalize(eye - p)}).color;
+    };
+    const math::Barycentric screen = screenLambda(px);
+    const math::Barycentric corrected = math::perspectiveCorrect(screen.lambda, project().w);
+    ASSERT_TRUE(screen.ok() && corrected.ok());
+    const glm::vec3 l = corrected.lambda;
+    auto mix = [&](const glm::vec3* v) { return l.x * v[0] + l.y * v[1] + l.z * v[2]; };
+    glm::vec3 corner[3];
+    for (int i = 0; i < 3; ++i) corner[i] = lit(pos[i], nrm[i], kColor[i]);
+    const glm::vec3 here = mix(pos), colorHere = mix(kColor);
+    const glm::vec3 face = glm::normalize(glm::cross(pos[1] - pos[0], pos[2] - pos[0]));
+    const std::pair<const char*, glm::vec3> modes[] = {
+        {"flat", (corner[0] + corner[1] + corner[2]) / 3.0f},
+        {"gouraud", mix(corner)},
+        {"phong", lit(here, glm::normalize(mix(nrm)), colorHere)},
+        {"provoking", corner[2]},
+        {"face_normal", lit(here, face, colorHere)},
+    };
+    for (const auto& [mode, want] : modes) {
+        std::vector<std::string> extra = setup;
+        extra.insert(extra.end(), {"--set", std::string("shading=") + mode});
+        const ProbeReadout p = probeRun(px, extra, std::string("lit-") + mode);
+        const image::Image img = image::readPng(test::outputDir("render/shading") + "/lit-" + mode + ".png");
+        EXPECT_TRUE(test::pixelNear(img, px, want, 4, 0)) << mode << "\n" << p.text;
+    }
+    // the recipes really differ here, so each mode is told apart from the others
+    EXPECT_GT(glm::length(modes[0].second - modes[1].second), 0.05f);
+    EXPECT_GT(glm::length(modes[1].second - modes[3].second), 0.05f);
 }
 
 // Coarse sphere, highlight mid-triangle: Phong's peak (v • r = 1 there, so the specular term

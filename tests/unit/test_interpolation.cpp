@@ -100,10 +100,12 @@ TEST(Interpolation, BarycentricIsIndependentOfWinding) {
 TEST(Interpolation, Barycentric3dMatchesEigenAndIgnoresOffPlaneOffset) {
     std::mt19937 rng(33);
     std::uniform_real_distribution<float> u(-5.0f, 5.0f);
+    int checked = 0;
     for (int i = 0; i < 200; ++i) {
         const glm::vec3 a(u(rng), u(rng), u(rng)), b(u(rng), u(rng), u(rng)), c(u(rng), u(rng), u(rng));
         const glm::vec3 n = glm::cross(b - a, c - a);
-        if (glm::length(n) < 1.0f) continue;
+        if (glm::length(n) < 1.0f) continue;  // nearly degenerate: covered by its own test
+        ++checked;
         const glm::vec3 lambda(u(rng), u(rng), 0.0f);
         const glm::vec3 weights(lambda.x, lambda.y, 1.0f - lambda.x - lambda.y);
         const glm::vec3 onPlane = interpolate(weights, a, b, c);
@@ -116,6 +118,7 @@ TEST(Interpolation, Barycentric3dMatchesEigenAndIgnoresOffPlaneOffset) {
         const glm::vec3 lifted = onPlane + 3.0f * glm::normalize(n);
         expectVecNear(barycentric(lifted, a, b, c).lambda, bary.lambda, 2e-3f);
     }
+    EXPECT_GE(checked, 150) << "most random triangles must be checked, not skipped";
 }
 
 TEST(Interpolation, DegenerateTriangleIsFlaggedNotNaN) {
@@ -186,11 +189,11 @@ TEST(Interpolation, FlatMeanIsTheAverageOfTheThreeColours) {
     const glm::vec3 atCentroid = shadePoint(ShadingMode::FlatMean, tri, glm::vec3(kThird), testShade);
     for (const glm::vec3 lambda : {glm::vec3(1, 0, 0), glm::vec3(0.1f, 0.1f, 0.8f), glm::vec3(0.5f, 0.5f, 0)})
         expectVecNear(shadePoint(ShadingMode::FlatMean, tri, lambda, testShade), atCentroid, 1e-6f);
-    expectVecNear(atCentroid,
-                  flatMean(testShade(tri[0].position, tri[0].normal, tri[0].color),
-                           testShade(tri[1].position, tri[1].normal, tri[1].color),
-                           testShade(tri[2].position, tri[2].normal, tri[2].color)),
-                  1e-6f);
+    // (C1 + C2 + C3) / 3 of the three lit vertices, added up here rather than by flatMean
+    const glm::vec3 lit1 = testShade(tri[0].position, tri[0].normal, tri[0].color),
+                    lit2 = testShade(tri[1].position, tri[1].normal, tri[1].color),
+                    lit3 = testShade(tri[2].position, tri[2].normal, tri[2].color);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(atCentroid[k], (lit1[k] + lit2[k] + lit3[k]) / 3.0f, 1e-6f);
 }
 
 TEST(Interpolation, GouraudAtBarycentreIsTheMeanAndElsewhereTheWeightedSum) {
@@ -250,13 +253,16 @@ TEST(Interpolation, InterpolatedNormalIsUnitAndFlagsCancellation) {
 TEST(Interpolation, FaceNormalMatchesGlmTriangleNormal) {
     std::mt19937 rng(7);
     std::uniform_real_distribution<float> u(-3.0f, 3.0f);
+    int checked = 0;
     for (int i = 0; i < 100; ++i) {
         const glm::vec3 a(u(rng), u(rng), u(rng)), b(u(rng), u(rng), u(rng)), c(u(rng), u(rng), u(rng));
-        if (glm::length(glm::cross(b - a, c - a)) < 0.5f) continue;
+        if (glm::length(glm::cross(b - a, c - a)) < 0.5f) continue;  // nearly degenerate: covered below
+        ++checked;
         const FaceNormal face = faceNormal(a, b, c);
         EXPECT_FALSE(face.degenerate);
         expectVecNear(face.normal, glm::triangleNormal(a, b, c), 1e-5f);
     }
+    EXPECT_GE(checked, 80) << "most random triangles must be checked, not skipped";
     const FaceNormal degenerate = faceNormal({0, 0, 0}, {1, 1, 1}, {2, 2, 2});
     EXPECT_TRUE(degenerate.degenerate);
     EXPECT_FALSE(std::isnan(degenerate.normal.x));

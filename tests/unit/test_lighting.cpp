@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <glm/gtc/constants.hpp>
 #include <random>
@@ -55,6 +56,19 @@ Light testLight(const glm::vec3& lightDir) {
 
 const glm::vec3 kNormal(0.0f, 0.0f, 1.0f);
 
+// One directional light in the xz plane, by hand: d at dDeg from n = +z, v at vDeg, so
+// n • d = cos(dDeg), r = (−sin dDeg, 0, cos dDeg) and v • r = cos(dDeg + vDeg). The expected
+// value of a sum is built from these closed forms, never from shadeLight's own outputs.
+glm::vec3 closedForm(const Material& m, const Light& l, float dDeg, float vDeg) {
+    const float nDotD = std::cos(glm::radians(dDeg));
+    const float vDotR = std::cos(glm::radians(dDeg + vDeg));
+    const glm::vec3 ambient = m.ambient * l.ambient;                           // C_a · I_a
+    const glm::vec3 diffuse = m.diffuse * l.diffuse * std::max(nDotD, 0.0f);  // C_d · I_d · (n • d)
+    const glm::vec3 specular =
+        nDotD > 0.0f ? m.specular * l.specular * std::pow(std::max(vDotR, 0.0f), m.shininess) : glm::vec3(0.0f);
+    return ambient + diffuse + specular;
+}
+
 }  // namespace
 
 TEST(Lighting, EachTermMatchesTheSlideClosedForm) {
@@ -98,11 +112,10 @@ TEST(Lighting, FinalIsTheSumPerChannel) {
     LightingOptions o;
     o.emitted = true;
     o.clampFinal = false;
-    const LightTerms t = shadeLight(m, l, p, o);
     const Light lights[] = {l};
     const LightingResult r = shade(m, lights, p, o);
-    // C_f = C_af + C_df + C_sf (+ C_e)
-    expectVecNear(r.unclamped, m.emitted + t.ambient + t.diffuse + t.specular);
+    // C_f = C_af + C_df + C_sf (+ C_e), each term by its closed form
+    expectVecNear(r.unclamped, m.emitted + closedForm(m, l, 40.0f, -20.0f));
     expectVecNear(r.color, r.unclamped);
 }
 
@@ -321,10 +334,8 @@ TEST(Lighting, SumOfLightsAndTooManyLights) {
     o.clampFinal = false;
     const LightingResult r = shade(m, std::span(lights).first(4), p, o);
     glm::vec3 sum(0.0f);
-    for (int i = 0; i < 4; ++i) {
-        const LightTerms t = shadeLight(m, lights[i], p, o);
-        sum += t.ambient + t.diffuse + t.specular;
-    }
+    const float angles[] = {10.0f, 35.0f, -50.0f, 70.0f};
+    for (int i = 0; i < 4; ++i) sum += closedForm(m, lights[size_t(i)], angles[i], -15.0f);
     EXPECT_EQ(r.lightCount, 4);
     EXPECT_FALSE(r.tooManyLights);
     expectVecNear(r.unclamped, sum);
@@ -333,6 +344,18 @@ TEST(Lighting, SumOfLightsAndTooManyLights) {
     EXPECT_EQ(five.lightCount, kMaxLights);
     expectVecNear(five.unclamped, sum);
     EXPECT_EQ(shade(m, {}, p, o).lightCount, 0);
+}
+
+TEST(Lighting, EmittedIsAddedOnceWhateverTheNumberOfLights) {
+    const Material m = testMaterial();
+    const SurfacePoint p{glm::vec3(0.0f), kNormal, atAngleFromZ(-15.0f)};
+    LightingOptions o;
+    o.ambient = o.diffuse = o.specular = false;
+    o.emitted = true;
+    for (int count = 1; count <= kMaxLights; ++count) {
+        const std::vector<Light> lights(size_t(count), testLight(atAngleFromZ(20.0f)));
+        expectVecNear(shade(m, lights, p, o).color, m.emitted);
+    }
 }
 
 TEST(Lighting, HardCasesAreFlaggedNotNaN) {
