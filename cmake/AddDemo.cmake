@@ -20,7 +20,9 @@ function(mathsynth_register_demo_tests name dir)
   add_test(NAME cli.${name} COMMAND cli_test --demo $<TARGET_FILE:${name}>)
   set_tests_properties(cli.${name} PROPERTIES LABELS cli TIMEOUT 300)
   add_test(NAME window.${name} COMMAND window_test --demo $<TARGET_FILE:${name}>)
-  set_tests_properties(window.${name} PROPERTIES LABELS window TIMEOUT 300 RESOURCE_LOCK xvfb)
+  # A GTEST_SKIP (no xvfb-run) shows as skipped, never as passed; `./run tests` then fails.
+  set_tests_properties(window.${name} PROPERTIES LABELS window TIMEOUT 300 RESOURCE_LOCK xvfb
+                       SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
   set(backends egl)
   if(MATHSYNTH_HAVE_OSMESA)
     list(APPEND backends osmesa)
