@@ -48,3 +48,8 @@ target_link_libraries(render_tests PRIVATE mathsynth_test_support mathsynth GTes
 target_compile_definitions(render_tests PRIVATE MATHSYNTH_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
                            MATHSYNTH_HAVE_OSMESA=$<BOOL:${MATHSYNTH_HAVE_OSMESA}>)
 gtest_discover_tests(render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 30)
+
+# Deliberate bugs (tests/mutations/*.patch): each still applies to the tree. Killing them
+# all is `./run mutations`, a maintainer's command (it rebuilds and runs tests per patch).
+add_test(NAME mutations.apply COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mutations/check_apply.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(mutations.apply PROPERTIES LABELS unit TIMEOUT 60)
