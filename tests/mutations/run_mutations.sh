@@ -88,8 +88,13 @@ for p in "${patches[@]}"; do
       verdict="BUILD FAILED"  # a mutation must compile: fix the patch
       failed=$((failed + 1))
     elif ctest --test-dir "$bld" -R "$tests" -j"$jobs" --timeout 600 >"$log/$name.log" 2>&1; then
-      verdict="SURVIVED"
-      survived=$((survived + 1))
+      if grep -q 'No tests were found' "$log/$name.log"; then
+        verdict="NO TESTS"  # the Tests: expression matches nothing: fix the patch's header
+        failed=$((failed + 1))
+      else
+        verdict="SURVIVED"
+        survived=$((survived + 1))
+      fi
     else
       verdict="killed"
       by="$(sed -n '/The following tests FAILED/,$p' "$log/$name.log" | sed -nE 's/^[[:space:]]*[0-9]+ - ([^ ]+).*/\1/p' | paste -sd ' ')"
