@@ -32,6 +32,7 @@
 #include "gl/program.hpp"
 #include "gl/surface_probe.hpp"
 #include "math/lighting.hpp"
+#include "math/transforms.hpp"
 #include "ui/widgets.hpp"
 
 using namespace ms;
@@ -280,7 +281,7 @@ private:
         glDisable(GL_CULL_FACE);
         scene_->use();
         scene_->set("model", model());
-        scene_->set("normalMatrix", glm::transpose(glm::inverse(glm::mat3(model()))));
+        scene_->set("normalMatrix", math::inverseTranspose(model()));
         scene_->set("view", f.view);
         scene_->set("proj", proj(vp));
         scene_->set("eyePos", camera.eye());

@@ -36,6 +36,7 @@
 #include "gl/program.hpp"
 #include "math/interpolation.hpp"
 #include "math/lighting.hpp"
+#include "math/transforms.hpp"
 #include "ui/widgets.hpp"
 
 using namespace ms;
@@ -241,7 +242,7 @@ private:
     // A triangle under model(): world-space positions and normals, as the shaders light them.
     math::Triangle toWorld(math::Triangle t) const {
         const glm::mat4 m = model();
-        const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(m)));
+        const glm::mat3 normalMatrix = math::inverseTranspose(m);
         for (math::ShadedVertex& v : t) {
             v.position = glm::vec3(m * glm::vec4(v.position, 1.0f));
             v.normal = glm::normalize(normalMatrix * v.normal);
@@ -382,7 +383,7 @@ private:
     void useMeshProgram(gl::Program& p, const glm::mat4& m, const glm::mat4& viewProj) const {
         p.use();
         p.set("model", m);
-        p.set("normalMatrix", glm::mat3(glm::transpose(glm::inverse(m))));
+        p.set("normalMatrix", math::inverseTranspose(m));
         p.set("viewProj", viewProj);
         p.set("eyePos", camera.eye());
         p.set("lit", lit_);
