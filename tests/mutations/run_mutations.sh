@@ -45,6 +45,7 @@ rev="$(git -C "$root" stash create 2>/dev/null || true)"
 rev="${rev:-$(git -C "$root" rev-parse HEAD)}"
 mkdir -p "$work"
 if [ ! -e "$src/.git" ]; then
+  git -C "$root" worktree prune  # a scratch tree removed with build/ leaves its registration behind
   git -C "$root" worktree add -q --detach "$src" "$rev"
 else
   git -C "$src" checkout -q --detach -f "$rev"
