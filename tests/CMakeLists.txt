@@ -16,7 +16,8 @@ add_executable(unit_tests
 )
 target_link_libraries(unit_tests PRIVATE mathsynth GTest::gtest_main Eigen3::Eigen)
 target_compile_definitions(unit_tests PRIVATE MATHSYNTH_TEST_OUTPUT_DIR="${MATHSYNTH_TEST_OUTPUT_DIR}"
-                           MATHSYNTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+                           MATHSYNTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           MATHSYNTH_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
 add_dependencies(unit_tests mathsynth_locale)  # the French catalog the language tests read
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit)
 
@@ -60,3 +61,8 @@ add_test(NAME i18n.catalog
                  -DMSGFMT=${MATHSYNTH_MSGFMT} "-DKEYWORDS=${MATHSYNTH_XGETTEXT_KEYWORDS}" "-DSOURCES=${MATHSYNTH_I18N_SOURCES}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/i18n/check_catalog.cmake)
 set_tests_properties(i18n.catalog PROPERTIES LABELS "unit;i18n")
+
+# Deliberate bugs (tests/mutations/*.patch): each still applies to the tree. Killing them
+# all is `./run mutations`, a maintainer's command (it rebuilds and runs tests per patch).
+add_test(NAME mutations.apply COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mutations/check_apply.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(mutations.apply PROPERTIES LABELS unit TIMEOUT 60)
