@@ -428,6 +428,7 @@ int App::run() {
     std::string shot = opt_.screenshot;
     if (shot.empty() && offscreenRun && opt_.bench == 0) shot = std::string(info_.id) + ".png";
     if (!shot.empty()) checkScreenshotPath(shot);
+    if (opt_.quitAfter && offscreenRun) throw UsageError("--quit-after is for a window: allowed with --backend window, not offscreen");
     if (opt_.backend == "osmesa" && !osmesaBuilt()) createOsMesaContext(opt_.size);  // throws its own message
     const fs::path shaderRoot = opt_.shaderDir.empty() ? envOr("MATHSYNTH_SHADER_DIR", MATHSYNTH_SHADER_DIR) : opt_.shaderDir;
     {
@@ -486,31 +487,56 @@ int App::run() {
     }
 
     // Window: real time unless --time fixed it; --frames N stops after N frames.
-    auto last = Clock::now();
-    double sinceReload = 0.0;
-    for (long frameNo = 0; !context_->shouldClose(); ++frameNo) {
-        context_->pollEvents();
-        const auto now = Clock::now();
-        lastFrameMs_ = std::chrono::duration<double, std::milli>(now - last).count();
-        last = now;
-        smoothedFrameMs_ = smoothedFrameMs_ == 0.0 ? lastFrameMs_ : 0.9 * smoothedFrameMs_ + 0.1 * lastFrameMs_;
-        const float dt = fixedClock_ ? kFixedStep : float(std::min(lastFrameMs_ / 1000.0, 0.1));
-        sinceReload += lastFrameMs_;
-        if (sinceReload > 500.0) {
-            sinceReload = 0.0;
+    // Idle means idle: a frame is drawn only when something may have changed (an event,
+    // an animation playing, a shader reloaded, a widget being typed into), plus a few
+    // settling frames after it for ImGui; otherwise the loop sleeps in waitEvents.
+    // --frames N draws every frame (the tests count on N frames coming).
+    constexpr int kSettleFrames = 3;
+    constexpr double kReloadCheckSec = 0.5;
+    const auto start = Clock::now();
+    auto last = start, lastReloadCheck = start;
+    int framesToDraw = kSettleFrames;
+    bool waited = false;  // slept since the last frame: its interval is not a frame time
+    long framesDrawn = 0;
+    auto frameWanted = [&] { return opt_.frames > 0 || framesToDraw > 0 || demo_->animating() || ImGui::GetIO().WantTextInput; };
+    while (!context_->shouldClose()) {
+        if (frameWanted()) {
+            context_->pollEvents();
+        } else {
+            double timeout = kReloadCheckSec;
+            if (opt_.quitAfter) timeout = std::clamp(*opt_.quitAfter - msSince(start) / 1000.0, 0.0, timeout);
+            context_->waitEvents(timeout);
+            waited = true;
+        }
+        if (context_->takeEventCount() > 0) framesToDraw = kSettleFrames;
+        if (opt_.quitAfter && msSince(start) >= *opt_.quitAfter * 1000.0) break;
+        if (msSince(lastReloadCheck) >= kReloadCheckSec * 1000.0) {
+            lastReloadCheck = Clock::now();
             const std::string before = shaders_->error();
             const std::vector<std::string> changed = shaders_->reloadChanged();
             for (const auto& f : changed) std::printf("%s: reloaded %s\n", info_.id, f.c_str());
             std::fflush(stdout);
             if (shaders_->error() != before && !shaders_->error().empty())
                 std::fprintf(stderr, "%s: %s\n", info_.id, shaders_->error().c_str());
+            if (!changed.empty() || shaders_->error() != before) framesToDraw = kSettleFrames;
         }
-        if (frameNo > 0) {
+        if (!frameWanted()) continue;  // nothing changed: the picture on screen is still right
+
+        const auto now = Clock::now();
+        lastFrameMs_ = std::chrono::duration<double, std::milli>(now - last).count();
+        last = now;
+        if (!waited) smoothedFrameMs_ = smoothedFrameMs_ == 0.0 ? lastFrameMs_ : 0.9 * smoothedFrameMs_ + 0.1 * lastFrameMs_;
+        // After a wait the clock moves by one frame, not by the time spent asleep.
+        const float dt = fixedClock_ || waited ? kFixedStep : float(std::min(lastFrameMs_ / 1000.0, 0.1));
+        waited = false;
+        if (framesDrawn > 0) {
             demo_->update(dt);
             clock_ += dt;
         }
         frameStep(dt, true);
-        const bool lastFrame = opt_.frames > 0 && frameNo + 1 >= opt_.frames;
+        framesToDraw = std::max(0, framesToDraw - 1);
+        ++framesDrawn;
+        const bool lastFrame = opt_.frames > 0 && framesDrawn >= opt_.frames;
         if (lastFrame && !shot.empty()) {
             saveScreenshot(shot);  // from the default framebuffer's back buffer, before the swap
             std::printf("%s: wrote %s (window)\n", info_.id, shot.c_str());
@@ -518,6 +544,8 @@ int App::run() {
         context_->swapBuffers();
         if (lastFrame) break;
     }
+    if (opt_.quitAfter)
+        std::printf("%s: quit after %.1f s: %ld frames drawn\n", info_.id, msSince(start) / 1000.0, framesDrawn);
     return 0;
 }
 

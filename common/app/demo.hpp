@@ -6,6 +6,7 @@
 //       void declareParams(ms::Params& p) override;  // parameters and presets
 //       void init() override;                        // programs and meshes: a recipe
 //       void update(float dt) override;              // optional animation
+//       bool animating() const override;             // ...and whether it plays now
 //       void render(const ms::Frame& f) override;    // draw the scene
 //       void drawUi() override;                      // the live mathematics
 //   };
@@ -56,6 +57,9 @@ public:
     virtual void declareParams(Params& params) = 0;
     virtual void init() = 0;
     virtual void update(float /*dt*/) {}
+    // True while update() changes the picture by itself (an animation playing): the
+    // window then redraws every frame; otherwise it waits for input.
+    virtual bool animating() const { return false; }
     virtual void render(const Frame& frame) = 0;
     virtual void drawUi() {}
     // A click in the scene (framebuffer pixel, top-left origin). Window only.

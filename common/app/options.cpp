@@ -14,7 +14,7 @@ namespace {
 const std::vector<std::string> kFlags = {"--help", "--list-params", "--list-presets", "--preset", "--set",
                                          "--offscreen", "--backend", "--size", "--frames", "--time",
                                          "--screenshot", "--no-ui", "--ui-scale", "--verbose", "--bench",
-                                         "--shader-dir", "--probe"};
+                                         "--shader-dir", "--probe", "--quit-after"};
 
 double number(const std::string& flag, const std::string& v, double lo, double hi, const char* allowed) {
     char* end = nullptr;
@@ -71,6 +71,7 @@ Options parseOptions(int argc, char** argv) {
                 throw UsageError("unknown backend '" + o.backend + "': allowed window|egl|osmesa");
         } else if (arg == "--size") o.size = pair(arg, next(), 'x', 16, 8192, "WxH with 16 <= W, H <= 8192, e.g. 1280x720");
         else if (arg == "--frames") o.frames = integer(arg, next(), 1, 1000000, "an integer from 1 to 1000000");
+        else if (arg == "--quit-after") o.quitAfter = number(arg, next(), 0.1, 86400.0, "seconds from 0.1 to 86400");
         else if (arg == "--time") o.time = number(arg, next(), 0.0, 86400.0, "seconds from 0 to 86400");
         else if (arg == "--screenshot") {
             o.screenshot = next();
@@ -107,6 +108,7 @@ std::string usageText(const char* id, const char* title, const char* chapter, co
   --backend B            window|egl|osmesa (default: window)
   --size WxH             framebuffer size (default 1280x720)
   --frames N             frames to draw (offscreen default 1; window: until closed)
+  --quit-after SECONDS   window: close after that long and print how many frames it drew
   --time SECONDS         start the animation clock there; fixed 1/60 s steps, deterministic
   --screenshot PATH.png  write the last frame there (offscreen default: ID.png)
   --no-ui                hide the panel

@@ -17,6 +17,7 @@ struct Options {
     glm::ivec2 size{1280, 720};
     int frames = -1;                      // -1: offscreen 1, window until closed
     std::optional<double> time;           // fixed clock start
+    std::optional<double> quitAfter;      // window: close after this many seconds
     std::string screenshot;
     bool noUi = false;
     float uiScale = 0.0f;                 // 0: follow the monitor

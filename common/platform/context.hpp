@@ -28,6 +28,12 @@ public:
     virtual glm::ivec2 framebufferSize() const = 0;
     // Window only: events, buffer swap, close request, HiDPI content scale.
     virtual void pollEvents() {}
+    // Window only: sleeps until an event arrives or `timeoutSec` passes (an idle window
+    // costs no CPU), then handles the events as pollEvents does.
+    virtual void waitEvents(double /*timeoutSec*/) {}
+    // Window only: how many events (input, resize, expose, focus) arrived since the last
+    // call; a window redraws only after one, or while something animates.
+    virtual int takeEventCount() { return 0; }
     virtual void swapBuffers() {}
     virtual bool shouldClose() const { return false; }
     virtual float contentScale() const { return 1.0f; }

@@ -53,12 +53,24 @@ public:
         }
         glfwMakeContextCurrent(window_);
         glfwSwapInterval(1);
-        // Installed before ImGui's, which chains to it.
+        // Installed before ImGui's, which chains to them.
         glfwSetWindowUserPointer(window_, this);
         glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
-            if (action == GLFW_PRESS || action == GLFW_REPEAT)
-                static_cast<WindowContext*>(glfwGetWindowUserPointer(w))->keyPresses_.push_back(key);
+            WindowContext* self = fromGlfw(w);
+            ++self->events_;
+            if (action == GLFW_PRESS || action == GLFW_REPEAT) self->keyPresses_.push_back(key);
         });
+        // Every other event that can change the picture only counts: the idle loop redraws after one.
+        glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double, double) { ++fromGlfw(w)->events_; });
+        glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int, int, int) { ++fromGlfw(w)->events_; });
+        glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double) { ++fromGlfw(w)->events_; });
+        glfwSetCharCallback(window_, [](GLFWwindow* w, unsigned) { ++fromGlfw(w)->events_; });
+        glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int) { ++fromGlfw(w)->events_; });
+        glfwSetWindowFocusCallback(window_, [](GLFWwindow* w, int) { ++fromGlfw(w)->events_; });
+        glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int, int) { ++fromGlfw(w)->events_; });
+        glfwSetWindowRefreshCallback(window_, [](GLFWwindow* w) { ++fromGlfw(w)->events_; });  // exposed
+        glfwSetWindowIconifyCallback(window_, [](GLFWwindow* w, int) { ++fromGlfw(w)->events_; });
+        glfwSetWindowContentScaleCallback(window_, [](GLFWwindow* w, float, float) { ++fromGlfw(w)->events_; });
     }
     ~WindowContext() override {
         glfwDestroyWindow(window_);
@@ -73,6 +85,8 @@ public:
         return s;
     }
     void pollEvents() override { glfwPollEvents(); }
+    void waitEvents(double timeoutSec) override { glfwWaitEventsTimeout(timeoutSec); }
+    int takeEventCount() override { return std::exchange(events_, 0); }
     void swapBuffers() override { glfwSwapBuffers(window_); }
     bool shouldClose() const override { return glfwWindowShouldClose(window_); }
     float contentScale() const override {
@@ -85,8 +99,10 @@ public:
     std::vector<int> takeKeyPresses() override { return std::exchange(keyPresses_, {}); }
 
 private:
+    static WindowContext* fromGlfw(GLFWwindow* w) { return static_cast<WindowContext*>(glfwGetWindowUserPointer(w)); }
     GLFWwindow* window_ = nullptr;
     std::vector<int> keyPresses_;
+    int events_ = 0;
 };
 
 }  // namespace

@@ -276,6 +276,7 @@ public:
     void update(float dt) override {
         if (play_) t_ = std::fmod(t_ + 0.25f * dt, 1.0f);
     }
+    bool animating() const override { return play_; }
 
     void render(const ms::Frame& f) override {
         sync();

@@ -43,6 +43,40 @@ TEST(Window, OpensDrawsAndScreenshotsUnderXvfb) {
     EXPECT_TRUE(varied(420, 960)) << "the scene is blank";
 }
 
+// The number in "DEMO: quit after S s: N frames drawn", or -1.
+long framesDrawn(const std::string& out) {
+    const auto at = out.find(" frames drawn");
+    if (at == std::string::npos) return -1;
+    auto from = out.rfind(' ', at - 1);
+    return std::stol(out.substr(from + 1, at - from - 1));
+}
+
+// Idle means idle: a window left alone draws its first frames, then waits for events
+// instead of redrawing a picture that did not change. Drawing all the time gives hundreds of
+// frames in 3 s, even on a loaded machine; waiting gives the first few and one per event.
+TEST(Window, IdleWindowWaitsInsteadOfRedrawing) {
+    if (!std::filesystem::exists("/usr/bin/xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
+    const auto r = ms::test::runProcess({"xvfb-run", "-a", "-s", "-screen 0 1280x720x24", gDemo, "--quit-after", "3", "--size", "640x360"},
+                                        {}, 120);
+    ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
+    const long idle = framesDrawn(r.out);
+    ASSERT_GE(idle, 1) << "no frame count in: " << r.out;
+    EXPECT_LE(idle, 30) << "an idle window kept redrawing: " << r.out;
+}
+
+// An animation playing is a change every frame: the window must keep drawing (the rotations
+// demo's `play`; demos without an animation have no such parameter).
+TEST(Window, PlayingAnimationKeepsDrawing) {
+    if (!std::filesystem::exists("/usr/bin/xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
+    const auto params = ms::test::runProcess({gDemo, "--list-params"});
+    if (params.out.find("\nplay ") == std::string::npos) GTEST_SKIP() << "this demo has no animation to play";
+    const auto r = ms::test::runProcess({"xvfb-run", "-a", "-s", "-screen 0 1280x720x24", gDemo, "--quit-after", "3", "--size",
+                                         "640x360", "--set", "play=true"},
+                                        {}, 120);
+    ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
+    EXPECT_GT(framesDrawn(r.out), 30) << "the animation stopped drawing: " << r.out;
+}
+
 int main(int argc, char** argv) {
     ::testing::InitGoogleTest(&argc, argv);
     for (int i = 1; i < argc; ++i)

@@ -1,0 +1,12 @@
+# The baselines of `./run bench`: one bare program per demo (see bare.hpp). They use the
+# framework's GL loader, meshes, camera numbers and math, and nothing of its main loop or UI.
+add_library(mathsynth_bare STATIC bare.cpp)
+target_include_directories(mathsynth_bare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mathsynth_bare PUBLIC mathsynth)
+target_compile_options(mathsynth_bare PRIVATE -Wall -Wextra)
+
+foreach(demo homogeneous transforms projections rotations lighting shading)
+  add_executable(bare_${demo} bare_${demo}.cpp)
+  target_link_libraries(bare_${demo} PRIVATE mathsynth_bare)
+  target_compile_options(bare_${demo} PRIVATE -Wall -Wextra)
+endforeach()

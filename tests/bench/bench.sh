@@ -1,0 +1,101 @@
+#!/usr/bin/env bash
+# ./run bench: each demo's heavy presets against the bare program that draws the same picture
+# (tests/bench/bare_*.cpp), measured in one run and alternated — demo without the UI, baseline,
+# demo with the UI, then the next round — so that a machine whose speed drifts (other users,
+# thermal limits) moves both sides of each ratio alike. Figures are medians over the rounds.
+#   tests/bench/bench.sh BUILD_DIR [--rounds R] [--frames N] [DEMO...]
+#   tests/bench/bench.sh BUILD_DIR --idle [--seconds S] [DEMO...]
+set -euo pipefail
+build="$1"
+shift
+rounds=5 frames=200 idle=0 seconds=10
+demos=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --rounds) rounds="$2"; shift 2 ;;
+    --frames) frames="$2"; shift 2 ;;
+    --seconds) seconds="$2"; shift 2 ;;
+    --idle) idle=1; shift ;;
+    -*) echo "bench: unknown flag '$1' (allowed: --rounds R, --frames N, --idle, --seconds S)" >&2; exit 2 ;;
+    *) demos+=("$1"); shift ;;
+  esac
+done
+bin="$build/bin"
+
+# demo | preset name | demo arguments | baseline | baseline arguments
+cases=(
+  "homogeneous|default||bare_homogeneous|"
+  "transforms|default||bare_transforms|"
+  "projections|perspective|--preset perspective|bare_projections|--preset perspective"
+  "rotations|interpolate_all|--preset interpolate_all|bare_rotations|--preset interpolate_all"
+  "lighting|default|--preset default|bare_lighting|--preset default"
+  "lighting|four-panels|--preset four-panels|bare_lighting|--preset four-panels"
+  "shading|phong single|--set layout=single --set shading=phong|bare_shading|"
+)
+wanted() { [ ${#demos[@]} -eq 0 ] || [[ " ${demos[*]} " == *" $1 "* ]]; }
+
+machine() {
+  local cpu renderer
+  cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1)
+  echo "machine: $cpu, $(nproc) cores available, load average $(cut -d' ' -f1-3 /proc/loadavg)"
+}
+
+if [ "$idle" -eq 1 ]; then
+  # Idle CPU: each demo in a window under Xvfb, left alone; the CPU time it uses between
+  # 2 s after its start (set-up and first frames done) and 2 + S s, from /proc/PID/stat.
+  command -v xvfb-run >/dev/null || { echo "bench: --idle needs xvfb-run (apt-get install xvfb xauth)" >&2; exit 1; }
+  machine
+  printf '%-12s %10s %14s %8s\n' demo "idle CPU" "frames drawn" seconds
+  tick=$(getconf CLK_TCK)
+  for d in homogeneous transforms projections rotations lighting shading; do
+    wanted "$d" || continue
+    xvfb-run -a -s "-screen 0 1280x720x24" bash -c '
+      "$1" --quit-after "$(( $2 + 4 ))" --size 1280x720 > "$4" 2>&1 &
+      pid=$!
+      sleep 2
+      t0=$(awk "{print \$14 + \$15}" /proc/$pid/stat)
+      sleep "$2"
+      t1=$(awk "{print \$14 + \$15}" /proc/$pid/stat)
+      wait $pid
+      echo "$t0 $t1" >> "$4"' _ "$bin/$d" "$seconds" "$tick" /tmp/mathsynth-idle-$$.txt
+    read -r t0 t1 < <(tail -n 1 /tmp/mathsynth-idle-$$.txt)
+    drawn=$(sed -n 's/.*: \([0-9]*\) frames drawn.*/\1/p' /tmp/mathsynth-idle-$$.txt)
+    awk -v d="$d" -v a="$t0" -v b="$t1" -v hz="$tick" -v s="$seconds" -v n="$drawn" \
+      'BEGIN { printf "%-12s %9.2f%% %14s %8d\n", d, 100 * (b - a) / hz / s, n " in " s + 4 " s", s }'
+    rm -f /tmp/mathsynth-idle-$$.txt
+  done
+  exit 0
+fi
+
+# One run: "median p95 startup rss" from a --bench table.
+measure() {
+  "$@" --bench "$frames" | awk '/frame time median/ {m = $4} /frame time p95/ {p = $4}
+    /startup to first frame/ {s = $5} /peak memory/ {r = $4} END {print m, p, s, r}'
+}
+median() { sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
+
+machine
+echo "renderer: $("$bin/lighting" --offscreen --bench 1 --no-ui | sed -n 's/^lighting bench: [^,]*, \([^,]*\),.*/\1/p'), 1280x720, $frames frames a run, $rounds rounds (demo UI off, baseline, demo UI on)"
+printf '%-12s %-16s %9s %8s %9s %7s %9s %8s %9s %9s %8s %8s\n' demo preset "median" p95 baseline ratio "UI on" "UI cost" "p95 UI" startup "RSS" "RSS bare"
+for c in "${cases[@]}"; do
+  IFS='|' read -r demo preset dargs base bargs <<<"$c"
+  wanted "$demo" || continue
+  [ -x "$bin/$base" ] || { echo "bench: $bin/$base is missing (build the project first)" >&2; exit 1; }
+  tmp=$(mktemp)
+  for ((r = 0; r < rounds; ++r)); do
+    # shellcheck disable=SC2086  # the arguments are words
+    off=$(measure "$bin/$demo" $dargs --no-ui)
+    # shellcheck disable=SC2086
+    bare=$(measure "$bin/$base" $bargs)
+    # shellcheck disable=SC2086
+    on=$(measure "$bin/$demo" $dargs)
+    echo "$off $bare $on" >>"$tmp"
+  done
+  # columns: 1-4 UI off (median p95 startup rss), 5-8 baseline, 9-12 UI on
+  col() { awk -v c="$1" '{print $c}' "$tmp" | median; }
+  ratio=$(awk '{print $1 / $5}' "$tmp" | median)
+  cost=$(awk '{print $9 - $1}' "$tmp" | median)
+  printf '%-12s %-16s %6.2f ms %5.2f ms %6.2f ms %6.2fx %6.2f ms %5.2f ms %6.2f ms %6.0f ms %5.0f MiB %4.0f MiB\n' \
+    "$demo" "$preset" "$(col 1)" "$(col 2)" "$(col 5)" "$ratio" "$(col 9)" "$cost" "$(col 10)" "$(col 11)" "$(col 12)" "$(col 8)"
+  rm -f "$tmp"
+done
