@@ -63,9 +63,9 @@ public:
     int run();
 
     // For Demo's protected helpers.
-    gl::Program& loadProgram(const std::string& vert, const std::string& frag) {
+    gl::Program& loadProgram(const std::string& vert, const std::string& frag, const std::string& defines) {
         auto path = [&](const std::string& p) { return p.find('/') == std::string::npos ? std::string(info_.shaderDir) + "/" + p : p; };
-        return shaders_->load(path(vert), path(frag));
+        return shaders_->load(path(vert), path(frag), defines);
     }
     geometry::Gizmos& gizmos() { return *gizmos_; }
     const Frame& frame() const { return frame_; }
@@ -550,7 +550,9 @@ int App::run() {
 }
 
 // Demo's protected helpers.
-gl::Program& Demo::loadProgram(const std::string& vert, const std::string& frag) { return app_->loadProgram(vert, frag); }
+gl::Program& Demo::loadProgram(const std::string& vert, const std::string& frag, const std::string& defines) {
+    return app_->loadProgram(vert, frag, defines);
+}
 geometry::Gizmos& Demo::gizmos() { return app_->gizmos(); }
 const Frame& Demo::frame() const { return app_->frame(); }
 void Demo::goToPreset(const std::string& name) { app_->goToPresetNamed(name); }

@@ -70,8 +70,9 @@ public:
 
 protected:
     // Loads a program from the demo's shader folder ("scene.vert"), or from the
-    // shader root when the path has a folder ("common/gizmo.vert").
-    gl::Program& loadProgram(const std::string& vert, const std::string& frag);
+    // shader root when the path has a folder ("common/gizmo.vert"); `defines` make a
+    // variant (gl::ShaderLibrary::load), cheap to ask for again every frame.
+    gl::Program& loadProgram(const std::string& vert, const std::string& frag, const std::string& defines = "");
     geometry::Gizmos& gizmos();
     // Scene viewport of the current frame (also valid in drawUi).
     const Frame& frame() const;

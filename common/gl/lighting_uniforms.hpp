@@ -43,4 +43,16 @@ inline void setLightingUniforms(Program& p, const math::Material& material, std:
     p.set("options.clampFinal", options.clampFinal);
 }
 
+// The defines of a lighting.glsl variant for these lights and options (see its header): the
+// light count, the lights' types and the specular model become constants. The uniforms above
+// are still uploaded; the variant ignores those it made constant.
+inline std::string lightingDefines(std::span<const math::Light> lights, const math::LightingOptions& options) {
+    const std::size_t count = std::min(lights.size(), std::size_t(math::kMaxLights));
+    std::string types;
+    for (std::size_t i = 0; i < std::size_t(math::kMaxLights); ++i)
+        types += (i ? ", " : "") + std::to_string(i < count ? int(lights[i].type) : 0);
+    return "#define LIGHT_COUNT " + std::to_string(count) + "\n#define LIGHT_TYPES int[kMaxLights](" + types +
+           ")\n#define SPECULAR_MODEL " + std::to_string(int(options.specularModel)) + "\n";
+}
+
 }  // namespace ms::gl

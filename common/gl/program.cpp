@@ -44,7 +44,7 @@ ShaderLibrary::ShaderLibrary(fs::path root) : root_(std::move(root)) {
         throw RuntimeError("shader folder not found: " + root_.string() + " (set --shader-dir or MATHSYNTH_SHADER_DIR)");
 }
 
-std::string ShaderLibrary::preprocess(const fs::path& file, std::vector<fs::path>& files, int depth) {
+std::string ShaderLibrary::preprocess(const fs::path& file, std::vector<fs::path>& files, int depth, const std::string& defines) {
     if (depth > 8) throw RuntimeError("shader include nesting deeper than 8 at " + file.string());
     std::ifstream in(file);
     if (!in) throw RuntimeError("shader file not found: " + file.string());
@@ -62,8 +62,9 @@ std::string ShaderLibrary::preprocess(const fs::path& file, std::vector<fs::path
             out << "#line " << lineNo + 1 << ' ' << index << '\n';
         } else {
             out << line << '\n';
-            // #version must stay first; number the following lines by this file.
-            if (lineNo == 1 && line.rfind("#version", 0) == 0) out << "#line 2 " << index << '\n';
+            // #version must stay first; a variant's defines follow it, and the following lines keep this file's numbers.
+            if ((lineNo == 1 || !defines.empty()) && line.rfind("#version", 0) == 0)
+                out << defines << "#line " << lineNo + 1 << ' ' << index << '\n';
         }
     }
     return out.str();
@@ -99,8 +100,8 @@ std::string infoLog(GLuint id, GetIv getIv, GetLog getLog) {
 }
 }  // namespace
 
-GLuint ShaderLibrary::compile(GLenum type, const std::string& path, std::vector<fs::path>& files) {
-    const std::string source = preprocess(root_ / path, files, 0);
+GLuint ShaderLibrary::compile(GLenum type, const std::string& path, const std::string& defines, std::vector<fs::path>& files) {
+    const std::string source = preprocess(root_ / path, files, 0, defines);
     const GLuint shader = glCreateShader(type);
     const char* src = source.c_str();
     glShaderSource(shader, 1, &src, nullptr);
@@ -117,12 +118,13 @@ GLuint ShaderLibrary::compile(GLenum type, const std::string& path, std::vector<
     return shader;
 }
 
-GLuint ShaderLibrary::build(const std::string& vert, const std::string& frag, std::vector<fs::path>& files) {
+GLuint ShaderLibrary::build(const std::string& vert, const std::string& frag, const std::string& defines,
+                            std::vector<fs::path>& files) {
     files.clear();
-    const GLuint vs = compile(GL_VERTEX_SHADER, vert, files);
+    const GLuint vs = compile(GL_VERTEX_SHADER, vert, defines, files);
     GLuint fs_ = 0;
     try {
-        fs_ = compile(GL_FRAGMENT_SHADER, frag, files);
+        fs_ = compile(GL_FRAGMENT_SHADER, frag, defines, files);
     } catch (...) {
         glDeleteShader(vs);
         throw;
@@ -159,12 +161,15 @@ fs::file_time_type ShaderLibrary::newestStamp(const std::vector<fs::path>& files
     return newest;
 }
 
-Program& ShaderLibrary::load(const std::string& vertPath, const std::string& fragPath) {
+Program& ShaderLibrary::load(const std::string& vertPath, const std::string& fragPath, const std::string& defines) {
+    for (auto& e : entries_)
+        if (e.vert == vertPath && e.frag == fragPath && e.defines == defines) return *e.program;
     Entry e;
     e.vert = vertPath;
     e.frag = fragPath;
+    e.defines = defines;
     e.program = std::make_unique<Program>();
-    e.program->replace(build(vertPath, fragPath, e.files));
+    e.program->replace(build(vertPath, fragPath, defines, e.files));
     e.stamp = newestStamp(e.files);
     entries_.push_back(std::move(e));
     return *entries_.back().program;
@@ -178,7 +183,7 @@ std::vector<std::string> ShaderLibrary::reloadChanged() {
         e.stamp = stamp;
         std::vector<fs::path> files;
         try {
-            e.program->replace(build(e.vert, e.frag, files));
+            e.program->replace(build(e.vert, e.frag, e.defines, files));
             e.files = files;
             error_.clear();
             reloaded.push_back(e.vert + " + " + e.frag);

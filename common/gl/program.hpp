@@ -54,7 +54,10 @@ public:
 
     // Paths relative to the root, e.g. "01_homogeneous/scene.vert". Throws
     // RuntimeError naming the file and line on a missing file or a GLSL error.
-    Program& load(const std::string& vertPath, const std::string& fragPath);
+    // `defines` ("#define NAME VALUE" lines) go right after #version in both stages: a
+    // variant of the program, compiled on its first load and returned by the next ones
+    // (the same paths and defines give the same Program). Hot reload rebuilds every variant.
+    Program& load(const std::string& vertPath, const std::string& fragPath, const std::string& defines = "");
 
     // Recompiles programs whose files (includes too) changed and returns the
     // ones that now run. On failure keeps the previous program; error() says why.
@@ -64,13 +67,15 @@ public:
 private:
     struct Entry {
         std::unique_ptr<Program> program;
-        std::string vert, frag;
+        std::string vert, frag, defines;
         std::vector<std::filesystem::path> files;
         std::filesystem::file_time_type stamp;
     };
-    GLuint build(const std::string& vert, const std::string& frag, std::vector<std::filesystem::path>& files);
-    GLuint compile(GLenum type, const std::string& path, std::vector<std::filesystem::path>& files);
-    std::string preprocess(const std::filesystem::path& file, std::vector<std::filesystem::path>& files, int depth);
+    GLuint build(const std::string& vert, const std::string& frag, const std::string& defines,
+                 std::vector<std::filesystem::path>& files);
+    GLuint compile(GLenum type, const std::string& path, const std::string& defines, std::vector<std::filesystem::path>& files);
+    std::string preprocess(const std::filesystem::path& file, std::vector<std::filesystem::path>& files, int depth,
+                           const std::string& defines = "");
     std::filesystem::file_time_type newestStamp(const std::vector<std::filesystem::path>& files) const;
 
     std::filesystem::path root_;

@@ -171,7 +171,6 @@ public:
     }
 
     void init() override {
-        scene_ = &loadProgram("scene.vert", "scene.frag");
         meshes_.emplace_back(geometry::makeSphere(32, 16));
         meshes_.emplace_back(geometry::makeTorus(1.0f, 0.4f, 48, 20));
         meshes_.emplace_back(geometry::makePlane());
@@ -183,7 +182,7 @@ public:
         syncLights();
         for (int panel = view_ == 0 ? 3 : 0; panel < 4; ++panel) {
             const glm::ivec4 vp = panelViewport(f, panel);
-            drawObject(vp, panelOptions(panel), f);
+            drawObject(vp, panelOptions(panel), f, false);
             if (showLight_) drawLightGizmos();
             if (view_ == 1) gizmos().label({0.0f, 1.35f, 0.0f}, kPanelNames[panel]);
             gizmos().flush(f.view, proj(vp), vp, f.framebuffer);
@@ -273,19 +272,24 @@ private:
         return glm::mat4(1.0f);
     }
 
-    void drawObject(const glm::ivec4& vp, const math::LightingOptions& o, const Frame& f) {
+    // The scene program's variant for today's lights (gl::lightingDefines), with the probe's
+    // extra outputs only when rendering into its float targets.
+    void drawObject(const glm::ivec4& vp, const math::LightingOptions& o, const Frame& f, bool probeTargets) {
         glViewport(vp.x, vp.y, vp.z, vp.w);
         glEnable(GL_DEPTH_TEST);
         glDisable(GL_BLEND);  // the UI may have left blending on (the probe's float targets need it off)
         glDisable(GL_CULL_FACE);
-        scene_->use();
-        scene_->set("model", model());
-        scene_->set("normalMatrix", glm::transpose(glm::inverse(glm::mat3(model()))));
-        scene_->set("view", f.view);
-        scene_->set("proj", proj(vp));
-        scene_->set("eyePos", camera.eye());
-        scene_->set("showSaturation", showSaturation_);
-        gl::setLightingUniforms(*scene_, material_, std::span(lights_).first(size_t(lightCount_)), o);
+        const std::span<const math::Light> lights = std::span(lights_).first(size_t(lightCount_));
+        gl::Program& scene = loadProgram("scene.vert", "scene.frag",
+                                         gl::lightingDefines(lights, o) + (probeTargets ? "#define PROBE_OUTPUTS 1\n" : ""));
+        scene.use();
+        scene.set("model", model());
+        scene.set("normalMatrix", glm::transpose(glm::inverse(glm::mat3(model()))));
+        scene.set("view", f.view);
+        scene.set("proj", proj(vp));
+        scene.set("eyePos", camera.eye());
+        scene.set("showSaturation", showSaturation_);
+        gl::setLightingUniforms(scene, material_, lights, o);
         meshes_[size_t(object_)].draw();
     }
 
@@ -331,7 +335,7 @@ private:
 
         pr.options = panelOptions(pr.panel);
         surfaceProbe_.begin(f.framebuffer, glPx);  // the same program, into float targets
-        drawObject(panelViewport(f, pr.panel), pr.options, f);
+        drawObject(panelViewport(f, pr.panel), pr.options, f, true);
         const gl::SurfaceSample sample = surfaceProbe_.end();
         glViewport(f.viewport.x, f.viewport.y, f.viewport.z, f.viewport.w);
         pr.hit = sample.hit;
@@ -414,7 +418,6 @@ private:
     bool showSaturation_ = false, showLight_ = true, probeOn_ = false;
     glm::vec2 probeAt_{0.5f};
     Probe probe_;
-    gl::Program* scene_ = nullptr;
     std::vector<gl::Mesh> meshes_;
     gl::SurfaceProbe surfaceProbe_;
 };

@@ -53,12 +53,16 @@ constexpr glm::vec3 kTriangleColor[3] = {{1.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f},
 const ShadingMode kCourse[3] = {ShadingMode::FlatMean, ShadingMode::Gouraud, ShadingMode::Phong};
 const ShadingMode kFlats[3] = {ShadingMode::FlatMean, ShadingMode::FlatProvoking, ShadingMode::FlatFaceNormal};
 const char* const kPanelTitle[math::kShadingModeCount] = {"flat (mean)", "Gouraud", "Phong", "provoking", "face normal"};
+const char* const kModeFiles[math::kShadingModeCount] = {"flat", "gouraud", "phong", "provoking", "face_normal"};
 
 
 // The cost of one shading mode's draw, measured two ways: GPU time from GL_TIME_ELAPSED
 // queries (read two frames late, so the CPU does not wait), and wall time between two
 // glFinish calls. On a GPU the two agree; llvmpipe's timer queries do not isolate one draw
 // (it rasterises the whole frame's bins at once), so there the glFinish time is the one to read.
+// Two glFinish calls split llvmpipe's frame in three (the clear, the draw, the rest, each a pass
+// over every tile), so only one frame in kTimedEvery is measured: the others run at full speed.
+constexpr long kTimedEvery = 32;
 struct GpuTimer {
     GLuint queries[2] = {0, 0};
     bool pending[2] = {false, false};
@@ -88,8 +92,8 @@ struct GpuTimer {
     }
 };
 
-// Median of the last `window` samples (about two seconds at 60 frames per second).
-double medianOf(std::vector<double> s, size_t window = 120) {
+// Median of the last `window` samples (one frame in kTimedEvery: about 8 s at 60 frames per second).
+double medianOf(std::vector<double> s, size_t window = 16) {
     if (s.size() > window) s.erase(s.begin(), s.end() - long(window));
     if (s.empty()) return 0.0;
     std::nth_element(s.begin(), s.begin() + long(s.size() / 2), s.end());
@@ -159,7 +163,7 @@ public:
         if (cornerTex_) glDeleteTextures(1, &cornerTex_);
         if (cornerBuf_) glDeleteBuffers(1, &cornerBuf_);
         if (timersPrintable()) {
-            std::printf("shading: cost per mode, median of %zu frames   timer query   glFinish\n", maxSamples());
+            std::printf("shading: cost per mode, median of %zu timed frames   timer query   glFinish\n", maxSamples());
             for (int m = 0; m < math::kShadingModeCount; ++m)
                 if (!timers_[m].finishMs.empty())
                     std::printf("  %-28s %20.3f ms %7.3f ms\n", math::shadingModeName(ShadingMode(m)),
@@ -168,10 +172,7 @@ public:
     }
 
     void init() override {
-        // One program per mode (shaders/06_shading/<mode>.vert|frag around shading_vert|frag.glsl).
-        const char* const files[math::kShadingModeCount] = {"flat", "gouraud", "phong", "provoking", "face_normal"};
-        for (int m = 0; m < math::kShadingModeCount; ++m)
-            programs_[m] = &loadProgram(std::string(files[m]) + ".vert", std::string(files[m]) + ".frag");
+        for (int m = 0; m < math::kShadingModeCount; ++m) modeProgram(ShadingMode(m));  // a GLSL error stops here
         overlay_ = &loadProgram("overlay.vert", "overlay.frag");  // wireframe and λ iso-lines
         glGenBuffers(1, &cornerBuf_);
         glGenTextures(1, &cornerTex_);
@@ -180,6 +181,7 @@ public:
     }
 
     void render(const Frame& f) override {
+        ++frameNo_;
         rebuildMeshIfNeeded();
         if (scene_ == 2 && windowed()) followCursor(f);
         for (int i = 0; i < panelCount(); ++i) {
@@ -378,6 +380,20 @@ private:
         gl::setLightingUniforms(p, material(), lights, math::LightingOptions{});  // the lighting demo's upload
     }
 
+    // One program per mode (shaders/06_shading/<mode>.vert|frag around shading_vert|frag.glsl), in
+    // the variant for today's interpolation: the light is one directional light and the model
+    // Phong's (gl::lightingDefines), and perspective_correct picks the interpolated values at
+    // compile time, so the varyings it does not use are dropped. Same formulas, faster on llvmpipe.
+    gl::Program& modeProgram(ShadingMode mode) {
+        math::Light directional;
+        directional.type = math::LightType::Directional;  // as light() makes it, whatever its direction
+        const math::Light lights[] = {directional};
+        const std::string defines = gl::lightingDefines(lights, math::LightingOptions{}) + "#define PERSPECTIVE_CORRECT " +
+                                    (perspectiveCorrect_ ? "1" : "0") + "\n";
+        const std::string file = kModeFiles[int(mode)];
+        return loadProgram(file + ".vert", file + ".frag", defines);
+    }
+
     // The uniforms every program on the mesh shares (the shading programs and the overlay).
     void useMeshProgram(gl::Program& p, const glm::mat4& m, const glm::mat4& viewProj) const {
         p.use();
@@ -399,12 +415,13 @@ private:
         if (scene_ != 2) glEnable(GL_CULL_FACE);
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_BUFFER, cornerTex_);
-        gl::Program& program = *programs_[int(mode)];
+        gl::Program& program = modeProgram(mode);
         useMeshProgram(program, m, proj * f.view);
         setLightingUniforms(program);
-        timers_[int(mode)].begin();
+        const bool timed = frameNo_ % kTimedEvery == 0;
+        if (timed) timers_[int(mode)].begin();
         mesh_.draw();
-        timers_[int(mode)].end();
+        if (timed) timers_[int(mode)].end();
         if (wireframe_ || lambdaLines_) {
             // Second pass, same depths: the overlays blended over the shaded mesh.
             useMeshProgram(*overlay_, m, proj * f.view);
@@ -556,7 +573,7 @@ private:
             ui::note("GPU time per mode (timer queries) is shown in a window; offscreen, --bench prints it.");
             return;
         }
-        ui::note("Median over the last two seconds: timer query | draw between two glFinish.");
+        ui::note("Median of the last 16 timed frames (one in 32): timer query | draw between two glFinish.");
         for (int m = 0; m < math::kShadingModeCount; ++m)
             if (!timers_[m].finishMs.empty())
                 ui::formula(std::string(math::shadingModeName(ShadingMode(m))) + ": " +
@@ -571,7 +588,7 @@ private:
         return n;
     }
     // After a long offscreen run (--bench), the destructor prints the per-mode table.
-    bool timersPrintable() const { return !windowed_ && maxSamples() >= 100; }
+    bool timersPrintable() const { return !windowed_ && maxSamples() >= 5; }
 
     int scene_ = 0, layout_ = 1, shading_ = 2, segments_ = 16;
     bool wireframe_ = false, normals_ = false, lambdaLines_ = false, lightArrow_ = true, aimHighlight_ = false;
@@ -582,7 +599,6 @@ private:
     float tiltDeg_ = 60.0f;
     glm::vec2 probe_{0.5f, 0.58f};
     glm::vec3 rendered_{0.0f};
-    gl::Program* programs_[math::kShadingModeCount] = {};
     gl::Program* overlay_ = nullptr;
     gl::Mesh mesh_;
     GLuint cornerBuf_ = 0, cornerTex_ = 0;
@@ -590,6 +606,7 @@ private:
     std::vector<math::Triangle> triangles_;
     std::vector<geometry::Vertex> vertices_;
     GpuTimer timers_[math::kShadingModeCount];
+    long frameNo_ = -1;  // frames rendered: 0 is timed, then one in kTimedEvery
 };
 
 MATHSYNTH_DEMO(Shading, "shading", "Colour interpolation: flat, Gouraud, Phong", "3.3", "06_shading",

@@ -1,6 +1,7 @@
 // Chapter 3.2 — the illumination model per fragment (shaders/common/lighting.glsl).
 // Output 0 is the colour; outputs 1 and 2 (world position and normal) are read back by the
-// pixel probe, which renders into a float target; the screen has only output 0.
+// pixel probe, which renders into float targets with the variant that defines PROBE_OUTPUTS;
+// the screen has only output 0.
 #version 330 core
 
 #include "common/lighting.glsl"
@@ -16,8 +17,10 @@ uniform vec3 eyePos;
 uniform bool showSaturation;  // hatch pixels whose unclamped C_f leaves [0, 1]
 
 layout(location = 0) out vec4 fragColor;
+#ifdef PROBE_OUTPUTS
 layout(location = 1) out vec4 probePosition;
 layout(location = 2) out vec4 probeNormal;
+#endif
 
 void main() {
     vec3 n = normalize(normalWorld);
@@ -31,6 +34,8 @@ void main() {
         if (stripe && any(lessThan(res.unclamped, vec3(0.0)))) color = vec3(0.0, 1.0, 1.0);
     }
     fragColor = vec4(color, 1.0);
+#ifdef PROBE_OUTPUTS
     probePosition = vec4(posWorld, 1.0);
     probeNormal = vec4(n, 0.0);
+#endif
 }

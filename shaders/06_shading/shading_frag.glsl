@@ -18,7 +18,11 @@ flat in vec3 faceNormal;
 out vec4 fragColor;
 
 vec3 pick(vec3 perspectiveValue, vec3 linearValue) {
+#ifdef PERSPECTIVE_CORRECT  // a variant made for one choice (shading.cpp): the other values are not interpolated at all
+    return PERSPECTIVE_CORRECT != 0 ? perspectiveValue : linearValue;
+#else
     return perspectiveCorrect ? perspectiveValue : linearValue;
+#endif
 }
 
 void main() {

@@ -11,8 +11,17 @@
 //   uniform LightingOptions options;
 // and call shade(material, lights, lightCount, position, normal, viewDir, options).color.
 // All vectors in one space (the demos use world space).
+//
+// Variants: a program loaded with gl::lightingDefines (gl/lighting_uniforms.hpp) gets the light
+// count, each light's type and the specular model as constants (LIGHT_COUNT, LIGHT_TYPES,
+// SPECULAR_MODEL), so that the compiler drops the lights that are off and the branches the
+// constants decide. The formulas are the same; on llvmpipe, which runs both sides of a branch
+// and all four unrolled lights, the Phong shader of one light costs about 40% less.
 
 const int kMaxLights = 4;
+#ifdef LIGHT_TYPES
+const int kLightTypes[kMaxLights] = LIGHT_TYPES;
+#endif
 
 const int kLightPoint = 0;        // LightType::Point
 const int kLightDirectional = 1;  // LightType::Directional
@@ -112,7 +121,12 @@ LightTerms shadeLight(Material material, Light light, vec3 position, vec3 normal
     vec3 reflectDir = 2.0 * nDotD * n - lightDir;  // r = 2 · (n • d) n − d
     vec3 halfDir = unitOrZero(lightDir + v);       // h = (d + v) / ||d + v||
     if (halfDir == vec3(0.0)) halfDir = n;
-    float base = options.specularModel == kSpecularPhong ? dot(v, reflectDir) : dot(n, halfDir);
+#ifdef SPECULAR_MODEL
+    const int specularModel = SPECULAR_MODEL;
+#else
+    int specularModel = options.specularModel;
+#endif
+    float base = specularModel == kSpecularPhong ? dot(v, reflectDir) : dot(n, halfDir);
     bool guarded = options.specularBehindGuard && nDotD <= 0.0;
     float specularFactor = guarded ? 0.0 : powNonNegative(max(base, 0.0), max(material.shininess, 0.0));
     t.specular = material.specular * light.specular * specularFactor * spotFactor;  // C_sf = C_s · I_s · (v • r)^α
@@ -126,8 +140,16 @@ LightingResult shade(Material material, Light lights[kMaxLights], int lightCount
     res.diffuse = vec3(0.0);
     res.specular = vec3(0.0);
     for (int i = 0; i < kMaxLights; ++i) {
+#ifdef LIGHT_COUNT
+        if (i >= LIGHT_COUNT) break;
+#else
         if (i >= lightCount) break;
-        LightTerms t = shadeLight(material, lights[i], position, normal, viewDir, options);
+#endif
+        Light light = lights[i];
+#ifdef LIGHT_TYPES
+        light.type = kLightTypes[i];
+#endif
+        LightTerms t = shadeLight(material, light, position, normal, viewDir, options);
         if (options.ambient) res.ambient += t.ambient;
         if (options.diffuse) res.diffuse += t.diffuse;
         if (options.specular) res.specular += t.specular;

@@ -23,12 +23,13 @@ void main() {
 const char* kFrag = R"(#version 330 core
 in vec3 posWorld, normalWorld;
 uniform vec3 eyePos, lightPos, terms;
+uniform float alpha;  // a uniform, as the demo's slider: pow stays a real pow
 out vec4 fragColor;
 void main() {
     vec3 n = normalize(normalWorld), d = normalize(lightPos - posWorld), v = normalize(eyePos - posWorld);
     float nDotD = dot(n, d);
     vec3 r = 2.0 * nDotD * n - d;
-    float spec = nDotD > 0.0 ? pow(max(dot(v, r), 0.0), 32.0) : 0.0;
+    float spec = nDotD > 0.0 ? pow(max(dot(v, r), 0.0), alpha) : 0.0;
     vec3 c = terms.x * vec3(0.25, 0.1, 0.1) + terms.y * vec3(0.8, 0.3, 0.25) * max(nDotD, 0.0) + terms.z * vec3(0.9) * spec;
     fragColor = vec4(clamp(c, 0.0, 1.0), 1.0);
 })";
@@ -73,6 +74,7 @@ int main(int argc, char** argv) {
                 glUniform3fv(bare::uniform(p, "eyePos"), 1, glm::value_ptr(eye));
                 glUniform3fv(bare::uniform(p, "lightPos"), 1, glm::value_ptr(lightPos));
                 glUniform3fv(bare::uniform(p, "terms"), 1, glm::value_ptr(terms));
+                glUniform1f(bare::uniform(p, "alpha"), 32.0f);
                 (p == lit ? sphere : small).draw();
             }
         }

@@ -21,12 +21,13 @@ void main() {
 const char* kFrag = R"(#version 330 core
 in vec3 posWorld, normalWorld;
 uniform vec3 eyePos, lightDir;
+uniform float alpha;  // a uniform, as the demo's slider: pow stays a real pow
 out vec4 fragColor;
 void main() {
     vec3 n = normalize(normalWorld), d = -lightDir, v = normalize(eyePos - posWorld);
     float nDotD = dot(n, d);
     vec3 r = 2.0 * nDotD * n - d;
-    float spec = nDotD > 0.0 ? pow(max(dot(v, r), 0.0), 32.0) : 0.0;
+    float spec = nDotD > 0.0 ? pow(max(dot(v, r), 0.0), alpha) : 0.0;
     vec3 cd = vec3(0.8, 0.3, 0.2);
     fragColor = vec4(clamp(0.2 * cd + cd * max(nDotD, 0.0) + vec3(0.8) * spec, 0.0, 1.0), 1.0);
 })";
@@ -50,6 +51,7 @@ int main(int argc, char** argv) {
         glUniformMatrix4fv(bare::uniform(phong, "viewProj"), 1, GL_FALSE, glm::value_ptr(viewProj));
         glUniform3fv(bare::uniform(phong, "eyePos"), 1, glm::value_ptr(eye));
         glUniform3fv(bare::uniform(phong, "lightDir"), 1, glm::value_ptr(lightDir));
+        glUniform1f(bare::uniform(phong, "alpha"), 32.0f);
         sphere.draw();
         glDisable(GL_CULL_FACE);
     });
