@@ -1,6 +1,7 @@
 #include "ui/ui_layer.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
 #include <imgui.h>
 #include <imgui_internal.h>
@@ -100,11 +101,17 @@ void UiLayer::drawLabels(const std::vector<geometry::ScreenLabel>& labels) {
 namespace {
 
 // FNV-1a over a draw list's commands, indices and vertices: equal hashes, equal pixels.
+// Eight bytes a step (a panel is tens of thousands of vertices, hashed every frame).
 std::uint64_t hashLists(const std::vector<ImDrawList*>& lists, int widthPx, int heightPx) {
     std::uint64_t h = 1469598103934665603ull;
     auto mix = [&h](const void* data, size_t n) {
         const auto* p = static_cast<const unsigned char*>(data);
-        for (size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
+        size_t i = 0;
+        for (std::uint64_t word; i + 8 <= n; i += 8) {
+            std::memcpy(&word, p + i, 8);
+            h = (h ^ word) * 1099511628211ull;
+        }
+        for (; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
     };
     mix(&widthPx, sizeof widthPx);
     mix(&heightPx, sizeof heightPx);

@@ -3,12 +3,14 @@
 # (tests/bench/bare_*.cpp), measured in one run and alternated — demo without the UI, baseline,
 # demo with the UI, then the next round — so that a machine whose speed drifts (other users,
 # thermal limits) moves both sides of each ratio alike. Figures are medians over the rounds.
-#   tests/bench/bench.sh BUILD_DIR [--rounds R] [--frames N] [DEMO...]
-#   tests/bench/bench.sh BUILD_DIR --idle [--seconds S] [DEMO...]
+#   tests/bench/bench.sh BUILD_DIR [--rounds R] [--frames N] [--before OLD_BUILD_DIR] [DEMO...]
+#   tests/bench/bench.sh BUILD_DIR --idle [--seconds S] [--before OLD_BUILD_DIR] [DEMO...]
+# --before adds another build's demos (e.g. main's) to the same rounds: a before/after table
+# measured in one run, against the same baselines.
 set -euo pipefail
 build="$1"
 shift
-rounds=5 frames=200 idle=0 seconds=10
+rounds=5 frames=200 idle=0 seconds=10 before=""
 demos=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -16,7 +18,8 @@ while [ $# -gt 0 ]; do
     --frames) frames="$2"; shift 2 ;;
     --seconds) seconds="$2"; shift 2 ;;
     --idle) idle=1; shift ;;
-    -*) echo "bench: unknown flag '$1' (allowed: --rounds R, --frames N, --idle, --seconds S)" >&2; exit 2 ;;
+    --before) before="$2"; shift 2 ;;
+    -*) echo "bench: unknown flag '$1' (allowed: --rounds R, --frames N, --idle, --seconds S, --before DIR)" >&2; exit 2 ;;
     *) demos+=("$1"); shift ;;
   esac
 done
@@ -45,24 +48,31 @@ if [ "$idle" -eq 1 ]; then
   # 2 s after its start (set-up and first frames done) and 2 + S s, from /proc/PID/stat.
   command -v xvfb-run >/dev/null || { echo "bench: --idle needs xvfb-run (apt-get install xvfb xauth)" >&2; exit 1; }
   machine
-  printf '%-12s %10s %14s %8s\n' demo "idle CPU" "frames drawn" seconds
+  printf '%-8s %-12s %10s %16s\n' build demo "idle CPU" "frames drawn"
   tick=$(getconf CLK_TCK)
   for d in homogeneous transforms projections rotations lighting shading; do
     wanted "$d" || continue
-    xvfb-run -a -s "-screen 0 1280x720x24" bash -c '
-      "$1" --quit-after "$(( $2 + 4 ))" --size 1280x720 > "$4" 2>&1 &
-      pid=$!
-      sleep 2
-      t0=$(awk "{print \$14 + \$15}" /proc/$pid/stat)
-      sleep "$2"
-      t1=$(awk "{print \$14 + \$15}" /proc/$pid/stat)
-      wait $pid
-      echo "$t0 $t1" >> "$4"' _ "$bin/$d" "$seconds" "$tick" /tmp/mathsynth-idle-$$.txt
-    read -r t0 t1 < <(tail -n 1 /tmp/mathsynth-idle-$$.txt)
-    drawn=$(sed -n 's/.*: \([0-9]*\) frames drawn.*/\1/p' /tmp/mathsynth-idle-$$.txt)
-    awk -v d="$d" -v a="$t0" -v b="$t1" -v hz="$tick" -v s="$seconds" -v n="$drawn" \
-      'BEGIN { printf "%-12s %9.2f%% %14s %8d\n", d, 100 * (b - a) / hz / s, n " in " s + 4 " s", s }'
-    rm -f /tmp/mathsynth-idle-$$.txt
+    for b in "$build" ${before:+"$before"}; do
+      log=$(mktemp)
+      quit=1  # an older build without --quit-after runs until it is killed
+      "$b/bin/$d" --help | grep -q -- --quit-after || quit=0
+      xvfb-run -a -s "-screen 0 1280x720x24" bash -c '
+        if [ "$4" = 1 ]; then "$1" --quit-after "$(( $2 + 3 ))" --size 1280x720 > "$3" 2>&1 &
+        else "$1" --size 1280x720 > "$3" 2>&1 & fi
+        pid=$!
+        sleep 2
+        t0=$(awk "{print \$14 + \$15}" /proc/$pid/stat)
+        sleep "$2"
+        t1=$(awk "{print \$14 + \$15}" /proc/$pid/stat)
+        [ "$4" = 1 ] || kill $pid
+        wait $pid
+        echo "ticks $t0 $t1" >> "$3"' _ "$b/bin/$d" "$seconds" "$log" "$quit" || true
+      read -r _ t0 t1 < <(grep '^ticks' "$log")
+      drawn=$(sed -n 's/.*: \([0-9]*\) frames drawn.*/\1/p' "$log")
+      awk -v w="$([ "$b" = "$build" ] && echo after || echo before)" -v d="$d" -v a="$t0" -v b="$t1" -v hz="$tick" -v s="$seconds" -v n="${drawn:-?}" \
+        'BEGIN { printf "%-8s %-12s %9.1f%% %16s\n", w, d, 100 * (b - a) / hz / s, n " in " s + 3 " s" }'
+      rm -f "$log"
+    done
   done
   exit 0
 fi
@@ -75,8 +85,10 @@ measure() {
 median() { sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
 
 machine
-echo "renderer: $("$bin/lighting" --offscreen --bench 1 --no-ui | sed -n 's/^lighting bench: [^,]*, \([^,]*\),.*/\1/p'), 1280x720, $frames frames a run, $rounds rounds (demo UI off, baseline, demo UI on)"
-printf '%-12s %-16s %9s %8s %9s %7s %9s %8s %9s %9s %8s %8s\n' demo preset "median" p95 baseline ratio "UI on" "UI cost" "p95 UI" startup "RSS" "RSS bare"
+echo "renderer: $("$bin/lighting" --offscreen --bench 1 --no-ui | sed -n 's/^lighting bench: [^,]*, \(.*\), [0-9]*x[0-9]*, UI.*/\1/p'), 1280x720, $frames frames a run, $rounds rounds (each: demo UI off, baseline, demo UI on${before:+, then the same two for the build before})"
+echo "median and p95: of the frame times in a run, then the median over the rounds; ratio: demo UI off / baseline, pair by pair;"
+echo "UI cost: UI on - UI off, pair by pair (the panel also narrows the scene view); startup: to the first frame, UI on"
+printf '%-7s %-12s %-16s %9s %8s %9s %7s %9s %8s %9s %8s %8s %8s\n' build demo preset "median" p95 baseline ratio "UI on" "UI cost" "p95 UI" startup "RSS" "RSS bare"
 for c in "${cases[@]}"; do
   IFS='|' read -r demo preset dargs base bargs <<<"$c"
   wanted "$demo" || continue
@@ -89,13 +101,22 @@ for c in "${cases[@]}"; do
     bare=$(measure "$bin/$base" $bargs)
     # shellcheck disable=SC2086
     on=$(measure "$bin/$demo" $dargs)
-    echo "$off $bare $on" >>"$tmp"
+    old="0 0 0 0 0 0 0 0"
+    # shellcheck disable=SC2086
+    [ -n "$before" ] && old="$(measure "$before/bin/$demo" $dargs --no-ui) $(measure "$before/bin/$demo" $dargs)"
+    echo "$off $bare $on $old" >>"$tmp"
   done
-  # columns: 1-4 UI off (median p95 startup rss), 5-8 baseline, 9-12 UI on
+  # columns: 1-4 UI off (median p95 startup rss), 5-8 baseline, 9-12 UI on, 13-16 / 17-20 the same before
   col() { awk -v c="$1" '{print $c}' "$tmp" | median; }
-  ratio=$(awk '{print $1 / $5}' "$tmp" | median)
-  cost=$(awk '{print $9 - $1}' "$tmp" | median)
-  printf '%-12s %-16s %6.2f ms %5.2f ms %6.2f ms %6.2fx %6.2f ms %5.2f ms %6.2f ms %6.0f ms %5.0f MiB %4.0f MiB\n' \
-    "$demo" "$preset" "$(col 1)" "$(col 2)" "$(col 5)" "$ratio" "$(col 9)" "$cost" "$(col 10)" "$(col 11)" "$(col 12)" "$(col 8)"
+  row() {  # row LABEL OFF ON: the columns where UI off and UI on start
+    local ratio cost
+    ratio=$(awk -v o="$2" '{print $o / $5}' "$tmp" | median)
+    cost=$(awk -v o="$2" -v n="$3" '{print $n - $o}' "$tmp" | median)
+    printf '%-7s %-12s %-16s %6.2f ms %5.2f ms %6.2f ms %6.2fx %6.2f ms %5.2f ms %6.2f ms %5.0f ms %4.0f MiB %4.0f MiB\n' \
+      "$1" "$demo" "$preset" "$(col "$2")" "$(col $(($2 + 1)))" "$(col 5)" "$ratio" "$(col "$3")" "$cost" "$(col $(($3 + 1)))" \
+      "$(col $(($3 + 2)))" "$(col $(($3 + 3)))" "$(col 8)"
+  }
+  row after 1 9
+  [ -z "$before" ] || row before 13 17
   rm -f "$tmp"
 done
