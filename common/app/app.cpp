@@ -38,6 +38,14 @@ using Clock = std::chrono::steady_clock;
 
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
+// CPU time of the whole process (every thread: llvmpipe rasterises on its own), in ms. On a
+// machine shared with others it moves less than the wall clock does.
+double processCpuMs() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return (double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3) + double(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3;
+}
+
 std::string envOr(const char* name, const std::string& fallback) {
     const char* v = std::getenv(name);
     return v && *v ? v : fallback;
@@ -94,7 +102,7 @@ private:
     void goToPreset(int index);
     void resetToPreset();
     void saveScreenshot(const std::string& path);
-    void printBench(double startupMs, std::vector<double> frameMs) const;
+    void printBench(double startupMs, std::vector<double> frameMs, double cpuMsPerFrame) const;
     std::string windowTitle() const;
 
     std::unique_ptr<Demo> demo_;
@@ -391,7 +399,7 @@ void App::saveScreenshot(const std::string& path) {
     image::writePng(path, img, meta);
 }
 
-void App::printBench(double startupMs, std::vector<double> ms) const {
+void App::printBench(double startupMs, std::vector<double> ms, double cpuMsPerFrame) const {
     std::sort(ms.begin(), ms.end());
     const double median = ms[ms.size() / 2];
     const double p95 = ms[std::min(ms.size() - 1, size_t(std::ceil(0.95 * double(ms.size()))) - 1)];
@@ -405,6 +413,7 @@ void App::printBench(double startupMs, std::vector<double> ms) const {
     std::printf("  %-28s %7.2f ms\n", "frame time median", median);
     std::printf("  %-28s %7.2f ms\n", "frame time p95", p95);
     std::printf("  %-28s %7.2f ms\n", "frame time mean", mean);
+    std::printf("  %-28s %7.2f ms\n", "CPU per frame, all threads", cpuMsPerFrame);
     std::printf("  %-28s %7.1f MiB\n", "peak memory (RSS)", double(usage.ru_maxrss) / 1024.0);
 }
 
@@ -427,8 +436,8 @@ int App::run() {
     const bool offscreenRun = requestedBackend() != "window";
     std::string shot = opt_.screenshot;
     if (shot.empty() && offscreenRun && opt_.bench == 0) shot = std::string(info_.id) + ".png";
-    if (!shot.empty()) checkScreenshotPath(shot);
     if (opt_.quitAfter && offscreenRun) throw UsageError("--quit-after is for a window: allowed with --backend window, not offscreen");
+    if (!shot.empty()) checkScreenshotPath(shot);
     if (opt_.backend == "osmesa" && !osmesaBuilt()) createOsMesaContext(opt_.size);  // throws its own message
     const fs::path shaderRoot = opt_.shaderDir.empty() ? envOr("MATHSYNTH_SHADER_DIR", MATHSYNTH_SHADER_DIR) : opt_.shaderDir;
     {
@@ -459,8 +468,9 @@ int App::run() {
         for (int i = 0; i < 2; ++i) frameStep(kFixedStep, false);
         const int frames = opt_.bench > 0 ? opt_.bench + 10 : std::max(1, opt_.frames);
         std::vector<double> frameMs;
-        double startupMs = 0.0;
+        double startupMs = 0.0, cpuStartMs = 0.0;
         for (int i = 0; i < frames; ++i) {
+            if (i == 10) cpuStartMs = processCpuMs();
             const auto f0 = Clock::now();
             if (i > 0) {
                 demo_->update(kFixedStep);
@@ -471,13 +481,14 @@ int App::run() {
             if (i == 0) startupMs = msSince(t0);
             if (opt_.bench > 0 && i >= 10) frameMs.push_back(msSince(f0));
         }
+        const double cpuMsPerFrame = opt_.bench > 0 ? (processCpuMs() - cpuStartMs) / double(opt_.bench) : 0.0;
         gl::checkError("the last frame");
         if (opt_.probe) {
             const std::string readout = demo_->probe(*opt_.probe, frame_);
             if (readout.empty()) throw UsageError(std::string("--probe: the ") + info_.id + " demo has no pixel probe");
             std::printf("%s\n", readout.c_str());
         }
-        if (opt_.bench > 0) printBench(startupMs, frameMs);
+        if (opt_.bench > 0) printBench(startupMs, frameMs, cpuMsPerFrame);
         if (!shot.empty()) {
             saveScreenshot(shot);
             std::printf("%s: wrote %s (%dx%d, %s)\n", info_.id, shot.c_str(), opt_.size.x, opt_.size.y,

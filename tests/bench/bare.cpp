@@ -275,14 +275,21 @@ void clear() {
 
 int run(const char* name, const Args& args, const std::function<void()>& drawFrame) {
     std::vector<double> ms;
-    double startupMs = 0.0;
+    double startupMs = 0.0, cpuStartMs = 0.0;
+    auto cpuMs = [] {
+        rusage u{};
+        getrusage(RUSAGE_SELF, &u);
+        return (double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3) + double(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3;
+    };
     for (int i = 0; i < args.frames + 10; ++i) {
+        if (i == 10) cpuStartMs = cpuMs();
         const auto f0 = Clock::now();
         drawFrame();
         glFinish();
         if (i == 0) startupMs = msSince(kStart);
         if (i >= 10) ms.push_back(msSince(f0));
     }
+    const double cpuPerFrame = (cpuMs() - cpuStartMs) / double(args.frames);
     if (glGetError() != GL_NO_ERROR) fail("a GL error in the frame", 1);
     std::sort(ms.begin(), ms.end());
     const double median = ms[ms.size() / 2];
@@ -296,6 +303,7 @@ int run(const char* name, const Args& args, const std::function<void()>& drawFra
     std::printf("  %-28s %7.2f ms\n", "frame time median", median);
     std::printf("  %-28s %7.2f ms\n", "frame time p95", p95);
     std::printf("  %-28s %7.2f ms\n", "frame time mean", mean);
+    std::printf("  %-28s %7.2f ms\n", "CPU per frame, all threads", cpuPerFrame);
     std::printf("  %-28s %7.1f MiB\n", "peak memory (RSS)", double(usage.ru_maxrss) / 1024.0);
     if (!args.screenshot.empty()) {
         ms::image::Image img;

@@ -77,18 +77,20 @@ if [ "$idle" -eq 1 ]; then
   exit 0
 fi
 
-# One run: "median p95 startup rss" from a --bench table.
+# One run: "median p95 startup rss cpu" from a --bench table.
 measure() {
   "$@" --bench "$frames" | awk '/frame time median/ {m = $4} /frame time p95/ {p = $4}
-    /startup to first frame/ {s = $5} /peak memory/ {r = $4} END {print m, p, s, r}'
+    /startup to first frame/ {s = $5} /peak memory/ {r = $4} /CPU per frame/ {c = $6} END {print m, p, s, r, (c == "" ? 0 : c)}'
 }
 median() { sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
 
 machine
 echo "renderer: $("$bin/lighting" --offscreen --bench 1 --no-ui | sed -n 's/^lighting bench: [^,]*, \(.*\), [0-9]*x[0-9]*, UI.*/\1/p'), 1280x720, $frames frames a run, $rounds rounds (each: demo UI off, baseline, demo UI on${before:+, then the same two for the build before})"
 echo "median and p95: of the frame times in a run, then the median over the rounds; ratio: demo UI off / baseline, pair by pair;"
+echo "CPU: CPU time per frame of every thread (llvmpipe's too): on a shared machine it moves less than the wall clock;"
 echo "UI cost: UI on - UI off, pair by pair (the panel also narrows the scene view); startup: to the first frame, UI on"
-printf '%-7s %-12s %-16s %9s %8s %9s %7s %9s %8s %9s %8s %8s %8s\n' build demo preset "median" p95 baseline ratio "UI on" "UI cost" "p95 UI" startup "RSS" "RSS bare"
+printf '%-7s %-12s %-16s %9s %8s %9s %7s %9s %7s %9s %8s %9s %8s %8s %8s\n' build demo preset median p95 baseline ratio \
+  "CPU" "ratio" "UI on" "UI cost" "p95 UI" startup RSS "RSS bare"
 for c in "${cases[@]}"; do
   IFS='|' read -r demo preset dargs base bargs <<<"$c"
   wanted "$demo" || continue
@@ -101,22 +103,26 @@ for c in "${cases[@]}"; do
     bare=$(measure "$bin/$base" $bargs)
     # shellcheck disable=SC2086
     on=$(measure "$bin/$demo" $dargs)
-    old="0 0 0 0 0 0 0 0"
+    old="0 0 0 0 0 0 0 0 0 0"
     # shellcheck disable=SC2086
     [ -n "$before" ] && old="$(measure "$before/bin/$demo" $dargs --no-ui) $(measure "$before/bin/$demo" $dargs)"
     echo "$off $bare $on $old" >>"$tmp"
   done
-  # columns: 1-4 UI off (median p95 startup rss), 5-8 baseline, 9-12 UI on, 13-16 / 17-20 the same before
+  # five columns a run (median p95 startup rss cpu): 1 UI off, 6 baseline, 11 UI on, 16 and 21 the same before
   col() { awk -v c="$1" '{print $c}' "$tmp" | median; }
   row() {  # row LABEL OFF ON: the columns where UI off and UI on start
-    local ratio cost
-    ratio=$(awk -v o="$2" '{print $o / $5}' "$tmp" | median)
+    local ratio cost cpu
+    ratio=$(awk -v o="$2" '{print $o / $6}' "$tmp" | median)
+    cpu=$(awk -v o="$2" '{print ($10 > 0 && $(o + 4) > 0) ? $(o + 4) / $10 : 0}' "$tmp" | median)
     cost=$(awk -v o="$2" -v n="$3" '{print $n - $o}' "$tmp" | median)
-    printf '%-7s %-12s %-16s %6.2f ms %5.2f ms %6.2f ms %6.2fx %6.2f ms %5.2f ms %6.2f ms %5.0f ms %4.0f MiB %4.0f MiB\n' \
-      "$1" "$demo" "$preset" "$(col "$2")" "$(col $(($2 + 1)))" "$(col 5)" "$ratio" "$(col "$3")" "$cost" "$(col $(($3 + 1)))" \
-      "$(col $(($3 + 2)))" "$(col $(($3 + 3)))" "$(col 8)"
+    local cpuMs cpuRatio  # a build whose --bench does not print its CPU time shows "-"
+    cpuMs=$(awk -v v="$(col $(($2 + 4)))" 'BEGIN { if (v > 0) printf "%6.2f ms", v; else printf "%9s", "-" }')
+    cpuRatio=$(awk -v v="$cpu" 'BEGIN { if (v > 0) printf "%6.2fx", v; else printf "%7s", "-" }')
+    printf '%-7s %-12s %-16s %6.2f ms %5.2f ms %6.2f ms %6.2fx %s %s %6.2f ms %5.2f ms %6.2f ms %5.0f ms %4.0f MiB %4.0f MiB\n' \
+      "$1" "$demo" "$preset" "$(col "$2")" "$(col $(($2 + 1)))" "$(col 6)" "$ratio" "$cpuMs" "$cpuRatio" "$(col "$3")" "$cost" \
+      "$(col $(($3 + 1)))" "$(col $(($3 + 2)))" "$(col $(($3 + 3)))" "$(col 9)"
   }
-  row after 1 9
-  [ -z "$before" ] || row before 13 17
+  row after 1 11
+  [ -z "$before" ] || row before 16 21
   rm -f "$tmp"
 done

@@ -43,7 +43,7 @@ TEST(Cli, HelpListsTheContract) {
     const ProcessResult r = run({"--help"});
     EXPECT_EQ(r.exitCode, 0);
     for (const char* flag : {"--list-params", "--preset", "--set", "--offscreen", "--backend", "--size", "--frames", "--time",
-                             "--screenshot", "--no-ui", "--ui-scale", "--verbose", "--bench"})
+                             "--screenshot", "--no-ui", "--ui-scale", "--verbose", "--bench", "--quit-after"})
         EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
 }
 
@@ -86,6 +86,12 @@ TEST(Cli, BadNumbers) {
     expectOneLineError(run({"--frames", "-1"}), 2, {"--frames"});
     expectOneLineError(run({"--time", "nan"}), 2, {"--time"});
     expectOneLineError(run({"--ui-scale", "9"}), 2, {"--ui-scale", "0.5 to 4"});
+    expectOneLineError(run({"--quit-after", "0"}), 2, {"--quit-after", "0.1 to 86400"});
+}
+
+// --quit-after closes a window; offscreen there is nothing to close.
+TEST(Cli, QuitAfterNeedsAWindow) {
+    expectOneLineError(run({"--offscreen", "--quit-after", "2"}), 2, {"--quit-after", "window"});
 }
 
 TEST(Cli, UnknownBackend) { expectOneLineError(run({"--backend", "vulkan"}), 2, {"window|egl|osmesa"}); }
