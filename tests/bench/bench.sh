@@ -45,7 +45,8 @@ machine() {
 
 if [ "$idle" -eq 1 ]; then
   # Idle CPU: each demo in a window under Xvfb, left alone; the CPU time it uses between
-  # 2 s after its start (set-up and first frames done) and 2 + S s, from /proc/PID/stat.
+  # 4 s after its start (set-up and first frames done, even on a loaded machine) and 4 + S s,
+  # from /proc/PID/stat.
   command -v xvfb-run >/dev/null || { echo "bench: --idle needs xvfb-run (apt-get install xvfb xauth)" >&2; exit 1; }
   machine
   printf '%-8s %-12s %10s %16s\n' build demo "idle CPU" "frames drawn"
@@ -57,10 +58,10 @@ if [ "$idle" -eq 1 ]; then
       quit=1  # an older build without --quit-after runs until it is killed
       "$b/bin/$d" --help | grep -q -- --quit-after || quit=0
       xvfb-run -a -s "-screen 0 1280x720x24" bash -c '
-        if [ "$4" = 1 ]; then "$1" --quit-after "$(( $2 + 3 ))" --size 1280x720 > "$3" 2>&1 &
+        if [ "$4" = 1 ]; then "$1" --quit-after "$(( $2 + 5 ))" --size 1280x720 > "$3" 2>&1 &
         else "$1" --size 1280x720 > "$3" 2>&1 & fi
         pid=$!
-        sleep 2
+        sleep 4
         t0=$(awk "{print \$14 + \$15}" /proc/$pid/stat)
         sleep "$2"
         t1=$(awk "{print \$14 + \$15}" /proc/$pid/stat)
@@ -70,7 +71,7 @@ if [ "$idle" -eq 1 ]; then
       read -r _ t0 t1 < <(grep '^ticks' "$log")
       drawn=$(sed -n 's/.*: \([0-9]*\) frames drawn.*/\1/p' "$log")
       awk -v w="$([ "$b" = "$build" ] && echo after || echo before)" -v d="$d" -v a="$t0" -v b="$t1" -v hz="$tick" -v s="$seconds" -v n="${drawn:-?}" \
-        'BEGIN { printf "%-8s %-12s %9.1f%% %16s\n", w, d, 100 * (b - a) / hz / s, n " in " s + 3 " s" }'
+        'BEGIN { printf "%-8s %-12s %9.1f%% %16s\n", w, d, 100 * (b - a) / hz / s, n " in " s + 5 " s" }'
       rm -f "$log"
     done
   done
