@@ -32,6 +32,7 @@
 #include "gl/program.hpp"
 #include "gl/surface_probe.hpp"
 #include "math/lighting.hpp"
+#include "math/transforms.hpp"
 #include "ui/widgets.hpp"
 
 using namespace ms;
@@ -284,7 +285,7 @@ private:
                                          gl::lightingDefines(lights, o) + (probeTargets ? "#define PROBE_OUTPUTS 1\n" : ""));
         scene.use();
         scene.set("model", model());
-        scene.set("normalMatrix", glm::transpose(glm::inverse(glm::mat3(model()))));
+        scene.set("normalMatrix", math::inverseTranspose(model()));
         scene.set("view", f.view);
         scene.set("proj", proj(vp));
         scene.set("eyePos", camera.eye());
