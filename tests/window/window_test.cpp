@@ -64,12 +64,10 @@ TEST(Window, IdleWindowWaitsInsteadOfRedrawing) {
     EXPECT_LE(idle, 30) << "an idle window kept redrawing: " << r.out;
 }
 
-// An animation playing is a change every frame: the window must keep drawing (the rotations
-// demo's `play`; demos without an animation have no such parameter).
+// An animation playing is a change every frame: the window must keep drawing. Only the demos
+// with one (a `play` parameter, as in rotations) have this test; the others have nothing to play.
 TEST(Window, PlayingAnimationKeepsDrawing) {
     if (!std::filesystem::exists("/usr/bin/xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
-    const auto params = ms::test::runProcess({gDemo, "--list-params"});
-    if (params.out.find("\nplay ") == std::string::npos) GTEST_SKIP() << "this demo has no animation to play";
     const auto r = ms::test::runProcess({"xvfb-run", "-a", "-s", "-screen 0 1280x720x24", gDemo, "--quit-after", "3", "--size",
                                          "640x360", "--set", "play=true"},
                                         {}, 120);
@@ -81,5 +79,11 @@ int main(int argc, char** argv) {
     ::testing::InitGoogleTest(&argc, argv);
     for (int i = 1; i < argc; ++i)
         if (std::string(argv[i]) == "--demo" && i + 1 < argc) gDemo = argv[++i];
+    // A demo without an animation does not run the animation test (rather than skipping it,
+    // which CTest would report as a skipped window test).
+    if (ms::test::runProcess({gDemo, "--list-params"}).out.find("\nplay ") == std::string::npos) {
+        const std::string filter = ::testing::GTEST_FLAG(filter);
+        ::testing::GTEST_FLAG(filter) = filter + (filter.find('-') == std::string::npos ? "-" : ":") + "Window.PlayingAnimationKeepsDrawing";
+    }
     return RUN_ALL_TESTS();
 }
