@@ -51,6 +51,7 @@ target_link_libraries(render_tests PRIVATE mathsynth_test_support mathsynth GTes
 target_compile_definitions(render_tests PRIVATE MATHSYNTH_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
                            MATHSYNTH_HAVE_OSMESA=$<BOOL:${MATHSYNTH_HAVE_OSMESA}>)
 gtest_discover_tests(render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 30)
+add_subdirectory(bench)
 
 # i18n: po/fr.po complete against a fresh extraction from the sources; every displayed
 # string (English and French) within the UI font's loaded glyphs.

@@ -41,6 +41,14 @@ using Clock = std::chrono::steady_clock;
 
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
+// CPU time of the whole process (every thread: llvmpipe rasterises on its own), in ms. On a
+// machine shared with others it moves less than the wall clock does.
+double processCpuMs() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return (double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3) + double(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3;
+}
+
 std::string envOr(const char* name, const std::string& fallback) {
     const char* v = std::getenv(name);
     return v && *v ? v : fallback;
@@ -66,9 +74,9 @@ public:
     int run();
 
     // For Demo's protected helpers.
-    gl::Program& loadProgram(const std::string& vert, const std::string& frag) {
+    gl::Program& loadProgram(const std::string& vert, const std::string& frag, const std::string& defines) {
         auto path = [&](const std::string& p) { return p.find('/') == std::string::npos ? std::string(info_.shaderDir) + "/" + p : p; };
-        return shaders_->load(path(vert), path(frag));
+        return shaders_->load(path(vert), path(frag), defines);
     }
     geometry::Gizmos& gizmos() { return *gizmos_; }
     const Frame& frame() const { return frame_; }
@@ -99,7 +107,7 @@ private:
     void goToPreset(int index);
     void resetToPreset();
     void saveScreenshot(const std::string& path);
-    void printBench(double startupMs, std::vector<double> frameMs) const;
+    void printBench(double startupMs, std::vector<double> frameMs, double cpuMsPerFrame) const;
     std::string windowTitle() const;
 
     std::unique_ptr<Demo> demo_;
@@ -430,7 +438,7 @@ void App::saveScreenshot(const std::string& path) {
     image::writePng(path, img, meta);
 }
 
-void App::printBench(double startupMs, std::vector<double> ms) const {
+void App::printBench(double startupMs, std::vector<double> ms, double cpuMsPerFrame) const {
     std::sort(ms.begin(), ms.end());
     const double median = ms[ms.size() / 2];
     const double p95 = ms[std::min(ms.size() - 1, size_t(std::ceil(0.95 * double(ms.size()))) - 1)];
@@ -444,6 +452,7 @@ void App::printBench(double startupMs, std::vector<double> ms) const {
     std::printf("  %-28s %7.2f ms\n", "frame time median", median);
     std::printf("  %-28s %7.2f ms\n", "frame time p95", p95);
     std::printf("  %-28s %7.2f ms\n", "frame time mean", mean);
+    std::printf("  %-28s %7.2f ms\n", "CPU per frame, all threads", cpuMsPerFrame);
     std::printf("  %-28s %7.1f MiB\n", "peak memory (RSS)", double(usage.ru_maxrss) / 1024.0);
 }
 
@@ -466,6 +475,7 @@ int App::run() {
     const bool offscreenRun = requestedBackend() != "window";
     std::string shot = opt_.screenshot;
     if (shot.empty() && offscreenRun && opt_.bench == 0) shot = std::string(info_.id) + ".png";
+    if (opt_.quitAfter && offscreenRun) throw UsageError(_("--quit-after is for a window: allowed with --backend window, not offscreen"));
     if (!shot.empty()) checkScreenshotPath(shot);
     if (opt_.backend == "osmesa" && !osmesaBuilt()) createOsMesaContext(opt_.size);  // throws its own message
     const fs::path shaderRoot = opt_.shaderDir.empty() ? envOr("MATHSYNTH_SHADER_DIR", MATHSYNTH_SHADER_DIR) : opt_.shaderDir;
@@ -498,8 +508,9 @@ int App::run() {
         for (int i = 0; i < 2; ++i) frameStep(kFixedStep, false);
         const int frames = opt_.bench > 0 ? opt_.bench + 10 : std::max(1, opt_.frames);
         std::vector<double> frameMs;
-        double startupMs = 0.0;
+        double startupMs = 0.0, cpuStartMs = 0.0;
         for (int i = 0; i < frames; ++i) {
+            if (i == 10) cpuStartMs = processCpuMs();
             const auto f0 = Clock::now();
             if (i > 0) {
                 demo_->update(kFixedStep);
@@ -510,13 +521,14 @@ int App::run() {
             if (i == 0) startupMs = msSince(t0);
             if (opt_.bench > 0 && i >= 10) frameMs.push_back(msSince(f0));
         }
+        const double cpuMsPerFrame = opt_.bench > 0 ? (processCpuMs() - cpuStartMs) / double(opt_.bench) : 0.0;
         gl::checkError("the last frame");
         if (opt_.probe) {
             const std::string readout = demo_->probe(*opt_.probe, frame_);
             if (readout.empty()) throw UsageError(format(_("--probe: the {1} demo has no pixel probe"), {info_.id}));
             std::printf("%s\n", readout.c_str());
         }
-        if (opt_.bench > 0) printBench(startupMs, frameMs);
+        if (opt_.bench > 0) printBench(startupMs, frameMs, cpuMsPerFrame);
         if (!shot.empty()) {
             saveScreenshot(shot);
             std::printf("%s: wrote %s (%dx%d, %s)\n", info_.id, shot.c_str(), opt_.size.x, opt_.size.y,
@@ -526,31 +538,56 @@ int App::run() {
     }
 
     // Window: real time unless --time fixed it; --frames N stops after N frames.
-    auto last = Clock::now();
-    double sinceReload = 0.0;
-    for (long frameNo = 0; !context_->shouldClose(); ++frameNo) {
-        context_->pollEvents();
-        const auto now = Clock::now();
-        lastFrameMs_ = std::chrono::duration<double, std::milli>(now - last).count();
-        last = now;
-        smoothedFrameMs_ = smoothedFrameMs_ == 0.0 ? lastFrameMs_ : 0.9 * smoothedFrameMs_ + 0.1 * lastFrameMs_;
-        const float dt = fixedClock_ ? kFixedStep : float(std::min(lastFrameMs_ / 1000.0, 0.1));
-        sinceReload += lastFrameMs_;
-        if (sinceReload > 500.0) {
-            sinceReload = 0.0;
+    // Idle means idle: a frame is drawn only when something may have changed (an event,
+    // an animation playing, a shader reloaded, a widget being typed into), plus a few
+    // settling frames after it for ImGui; otherwise the loop sleeps in waitEvents.
+    // --frames N draws every frame (the tests count on N frames coming).
+    constexpr int kSettleFrames = 3;
+    constexpr double kReloadCheckSec = 0.5;
+    const auto start = Clock::now();
+    auto last = start, lastReloadCheck = start;
+    int framesToDraw = kSettleFrames;
+    bool waited = false;  // slept since the last frame: its interval is not a frame time
+    long framesDrawn = 0;
+    auto frameWanted = [&] { return opt_.frames > 0 || framesToDraw > 0 || demo_->animating() || ImGui::GetIO().WantTextInput; };
+    while (!context_->shouldClose()) {
+        if (frameWanted()) {
+            context_->pollEvents();
+        } else {
+            double timeout = kReloadCheckSec;
+            if (opt_.quitAfter) timeout = std::clamp(*opt_.quitAfter - msSince(start) / 1000.0, 0.0, timeout);
+            context_->waitEvents(timeout);
+            waited = true;
+        }
+        if (context_->takeEventCount() > 0) framesToDraw = kSettleFrames;
+        if (opt_.quitAfter && msSince(start) >= *opt_.quitAfter * 1000.0) break;
+        if (msSince(lastReloadCheck) >= kReloadCheckSec * 1000.0) {
+            lastReloadCheck = Clock::now();
             const std::string before = shaders_->error();
             const std::vector<std::string> changed = shaders_->reloadChanged();
             for (const auto& f : changed) std::printf("%s: reloaded %s\n", info_.id, f.c_str());
             std::fflush(stdout);
             if (shaders_->error() != before && !shaders_->error().empty())
                 std::fprintf(stderr, "%s: %s\n", info_.id, shaders_->error().c_str());
+            if (!changed.empty() || shaders_->error() != before) framesToDraw = kSettleFrames;
         }
-        if (frameNo > 0) {
+        if (!frameWanted()) continue;  // nothing changed: the picture on screen is still right
+
+        const auto now = Clock::now();
+        lastFrameMs_ = std::chrono::duration<double, std::milli>(now - last).count();
+        last = now;
+        if (!waited) smoothedFrameMs_ = smoothedFrameMs_ == 0.0 ? lastFrameMs_ : 0.9 * smoothedFrameMs_ + 0.1 * lastFrameMs_;
+        // After a wait the clock moves by one frame, not by the time spent asleep.
+        const float dt = fixedClock_ || waited ? kFixedStep : float(std::min(lastFrameMs_ / 1000.0, 0.1));
+        waited = false;
+        if (framesDrawn > 0) {
             demo_->update(dt);
             clock_ += dt;
         }
         frameStep(dt, true);
-        const bool lastFrame = opt_.frames > 0 && frameNo + 1 >= opt_.frames;
+        framesToDraw = std::max(0, framesToDraw - 1);
+        ++framesDrawn;
+        const bool lastFrame = opt_.frames > 0 && framesDrawn >= opt_.frames;
         if (lastFrame && !shot.empty()) {
             saveScreenshot(shot);  // from the default framebuffer's back buffer, before the swap
             std::printf("%s: wrote %s (window)\n", info_.id, shot.c_str());
@@ -558,11 +595,19 @@ int App::run() {
         context_->swapBuffers();
         if (lastFrame) break;
     }
+    if (opt_.quitAfter) {
+        char seconds[32];
+        std::snprintf(seconds, sizeof seconds, "%.1f", msSince(start) / 1000.0);
+        std::printf("%s\n", format(_("{1}: quit after {2} s: {3} frames drawn"),
+                                    {info_.id, seconds, std::to_string(framesDrawn)}).c_str());
+    }
     return 0;
 }
 
 // Demo's protected helpers.
-gl::Program& Demo::loadProgram(const std::string& vert, const std::string& frag) { return app_->loadProgram(vert, frag); }
+gl::Program& Demo::loadProgram(const std::string& vert, const std::string& frag, const std::string& defines) {
+    return app_->loadProgram(vert, frag, defines);
+}
 geometry::Gizmos& Demo::gizmos() { return app_->gizmos(); }
 const Frame& Demo::frame() const { return app_->frame(); }
 void Demo::goToPreset(const std::string& name) { app_->goToPresetNamed(name); }

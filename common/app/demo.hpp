@@ -6,6 +6,7 @@
 //       void declareParams(ms::Params& p) override;  // parameters and presets
 //       void init() override;                        // programs and meshes: a recipe
 //       void update(float dt) override;              // optional animation
+//       bool animating() const override;             // ...and whether it plays now
 //       void render(const ms::Frame& f) override;    // draw the scene
 //       void drawUi() override;                      // the live mathematics
 //   };
@@ -56,6 +57,9 @@ public:
     virtual void declareParams(Params& params) = 0;
     virtual void init() = 0;
     virtual void update(float /*dt*/) {}
+    // True while update() changes the picture by itself (an animation playing): the
+    // window then redraws every frame; otherwise it waits for input.
+    virtual bool animating() const { return false; }
     virtual void render(const Frame& frame) = 0;
     virtual void drawUi() {}
     // A click in the scene (framebuffer pixel, top-left origin). Window only.
@@ -66,8 +70,9 @@ public:
 
 protected:
     // Loads a program from the demo's shader folder ("scene.vert"), or from the
-    // shader root when the path has a folder ("common/gizmo.vert").
-    gl::Program& loadProgram(const std::string& vert, const std::string& frag);
+    // shader root when the path has a folder ("common/gizmo.vert"); `defines` make a
+    // variant (gl::ShaderLibrary::load), cheap to ask for again every frame.
+    gl::Program& loadProgram(const std::string& vert, const std::string& frag, const std::string& defines = "");
     geometry::Gizmos& gizmos();
     // Scene viewport of the current frame (also valid in drawUi).
     const Frame& frame() const;

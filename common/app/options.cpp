@@ -17,7 +17,7 @@ namespace {
 const std::vector<std::string> kFlags = {"--help", "--list-params", "--list-presets", "--preset", "--set",
                                          "--offscreen", "--backend", "--size", "--frames", "--time",
                                          "--screenshot", "--no-ui", "--ui-scale", "--verbose", "--bench",
-                                         "--shader-dir", "--probe", "--lang"};
+                                         "--shader-dir", "--probe", "--lang", "--quit-after"};
 
 [[noreturn]] void badValue(const std::string& flag, const std::string& v, const char* allowed) {
     throw UsageError(format(_("bad value '{1}' for {2}: allowed {3}"), {v, flag, allowed}));
@@ -82,6 +82,7 @@ Options parseOptions(int argc, char** argv) {
                 throw UsageError(format(_("unknown backend '{1}': allowed window|egl|osmesa"), {o.backend}));
         } else if (arg == "--size") o.size = pair(arg, next(), 'x', 16, 8192, _("WxH with 16 <= W, H <= 8192, e.g. 1280x720"));
         else if (arg == "--frames") o.frames = integer(arg, next(), 1, 1000000, _("an integer from 1 to 1000000"));
+        else if (arg == "--quit-after") o.quitAfter = number(arg, next(), 0.1, 86400.0, _("seconds from 0.1 to 86400"));
         else if (arg == "--time") o.time = number(arg, next(), 0.0, 86400.0, _("seconds from 0 to 86400"));
         else if (arg == "--screenshot") {
             o.screenshot = next();
@@ -131,6 +132,7 @@ std::string usageText(const char* id, const char* title, const char* chapter, co
   --backend B            window|egl|osmesa (default: window)
   --size WxH             framebuffer size (default 1280x720)
   --frames N             frames to draw (offscreen default 1; window: until closed)
+  --quit-after SECONDS   window: close after that long and print how many frames it drew
   --time SECONDS         start the animation clock there; fixed 1/60 s steps, deterministic
   --screenshot PATH.png  write the last frame there (offscreen default: ID.png)
   --no-ui                hide the panel

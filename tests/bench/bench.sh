@@ -1,0 +1,129 @@
+#!/usr/bin/env bash
+# ./run bench: each demo's heavy presets against the bare program that draws the same picture
+# (tests/bench/bare_*.cpp), measured in one run and alternated — demo without the UI, baseline,
+# demo with the UI, then the next round — so that a machine whose speed drifts (other users,
+# thermal limits) moves both sides of each ratio alike. Figures are medians over the rounds.
+#   tests/bench/bench.sh BUILD_DIR [--rounds R] [--frames N] [--before OLD_BUILD_DIR] [DEMO...]
+#   tests/bench/bench.sh BUILD_DIR --idle [--seconds S] [--before OLD_BUILD_DIR] [DEMO...]
+# --before adds another build's demos (e.g. main's) to the same rounds: a before/after table
+# measured in one run, against the same baselines.
+set -euo pipefail
+build="$1"
+shift
+rounds=5 frames=200 idle=0 seconds=10 before=""
+demos=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --rounds) rounds="$2"; shift 2 ;;
+    --frames) frames="$2"; shift 2 ;;
+    --seconds) seconds="$2"; shift 2 ;;
+    --idle) idle=1; shift ;;
+    --before) before="$2"; shift 2 ;;
+    -*) echo "bench: unknown flag '$1' (allowed: --rounds R, --frames N, --idle, --seconds S, --before DIR)" >&2; exit 2 ;;
+    *) demos+=("$1"); shift ;;
+  esac
+done
+bin="$build/bin"
+
+# demo | preset name | demo arguments | baseline | baseline arguments
+cases=(
+  "homogeneous|default||bare_homogeneous|"
+  "transforms|default||bare_transforms|"
+  "projections|perspective|--preset perspective|bare_projections|--preset perspective"
+  "rotations|interpolate_all|--preset interpolate_all|bare_rotations|--preset interpolate_all"
+  "lighting|default|--preset default|bare_lighting|--preset default"
+  "lighting|four-panels|--preset four-panels|bare_lighting|--preset four-panels"
+  "shading|phong single|--set layout=single --set shading=phong|bare_shading|"
+)
+wanted() { [ ${#demos[@]} -eq 0 ] || [[ " ${demos[*]} " == *" $1 "* ]]; }
+
+machine() {
+  local cpu renderer
+  cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1)
+  echo "machine: $cpu, $(nproc) cores available, load average $(cut -d' ' -f1-3 /proc/loadavg)"
+}
+
+if [ "$idle" -eq 1 ]; then
+  # Idle CPU: each demo in a window under Xvfb, left alone; the CPU time it uses between
+  # 4 s after its start (set-up and first frames done, even on a loaded machine) and 4 + S s,
+  # from /proc/PID/stat.
+  command -v xvfb-run >/dev/null || { echo "bench: --idle needs xvfb-run (apt-get install xvfb xauth)" >&2; exit 1; }
+  machine
+  printf '%-8s %-12s %10s %16s\n' build demo "idle CPU" "frames drawn"
+  tick=$(getconf CLK_TCK)
+  for d in homogeneous transforms projections rotations lighting shading; do
+    wanted "$d" || continue
+    for b in "$build" ${before:+"$before"}; do
+      log=$(mktemp)
+      quit=1  # an older build without --quit-after runs until it is killed
+      "$b/bin/$d" --help | grep -q -- --quit-after || quit=0
+      xvfb-run -a -s "-screen 0 1280x720x24" bash -c '
+        if [ "$4" = 1 ]; then "$1" --quit-after "$(( $2 + 5 ))" --size 1280x720 > "$3" 2>&1 &
+        else "$1" --size 1280x720 > "$3" 2>&1 & fi
+        pid=$!
+        sleep 4
+        t0=$(awk "{print \$14 + \$15}" /proc/$pid/stat)
+        sleep "$2"
+        t1=$(awk "{print \$14 + \$15}" /proc/$pid/stat)
+        [ "$4" = 1 ] || kill $pid
+        wait $pid
+        echo "ticks $t0 $t1" >> "$3"' _ "$b/bin/$d" "$seconds" "$log" "$quit" || true
+      read -r _ t0 t1 < <(grep '^ticks' "$log")
+      drawn=$(sed -n 's/.*: \([0-9]*\) frames drawn.*/\1/p' "$log")
+      awk -v w="$([ "$b" = "$build" ] && echo after || echo before)" -v d="$d" -v a="$t0" -v b="$t1" -v hz="$tick" -v s="$seconds" -v n="${drawn:-?}" \
+        'BEGIN { printf "%-8s %-12s %9.1f%% %16s\n", w, d, 100 * (b - a) / hz / s, n " in " s + 5 " s" }'
+      rm -f "$log"
+    done
+  done
+  exit 0
+fi
+
+# One run: "median p95 startup rss cpu" from a --bench table.
+measure() {
+  "$@" --bench "$frames" | awk '/frame time median/ {m = $4} /frame time p95/ {p = $4}
+    /startup to first frame/ {s = $5} /peak memory/ {r = $4} /CPU per frame/ {c = $6} END {print m, p, s, r, (c == "" ? 0 : c)}'
+}
+median() { sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
+
+machine
+echo "renderer: $("$bin/lighting" --offscreen --bench 1 --no-ui | sed -n 's/^lighting bench: [^,]*, \(.*\), [0-9]*x[0-9]*, UI.*/\1/p'), 1280x720, $frames frames a run, $rounds rounds (each: demo UI off, baseline, demo UI on${before:+, then the same two for the build before})"
+echo "median and p95: of the frame times in a run, then the median over the rounds; ratio: demo UI off / baseline, pair by pair;"
+echo "CPU: CPU time per frame of every thread (llvmpipe's too): on a shared machine it moves less than the wall clock;"
+echo "UI cost: UI on - UI off, pair by pair (the panel also narrows the scene view); startup: to the first frame, UI on"
+printf '%-7s %-12s %-16s %9s %8s %9s %7s %9s %7s %9s %8s %9s %8s %8s %8s\n' build demo preset median p95 baseline ratio \
+  "CPU" "ratio" "UI on" "UI cost" "p95 UI" startup RSS "RSS bare"
+for c in "${cases[@]}"; do
+  IFS='|' read -r demo preset dargs base bargs <<<"$c"
+  wanted "$demo" || continue
+  [ -x "$bin/$base" ] || { echo "bench: $bin/$base is missing (build the project first)" >&2; exit 1; }
+  tmp=$(mktemp)
+  for ((r = 0; r < rounds; ++r)); do
+    # shellcheck disable=SC2086  # the arguments are words
+    off=$(measure "$bin/$demo" $dargs --no-ui)
+    # shellcheck disable=SC2086
+    bare=$(measure "$bin/$base" $bargs)
+    # shellcheck disable=SC2086
+    on=$(measure "$bin/$demo" $dargs)
+    old="0 0 0 0 0 0 0 0 0 0"
+    # shellcheck disable=SC2086
+    [ -n "$before" ] && old="$(measure "$before/bin/$demo" $dargs --no-ui) $(measure "$before/bin/$demo" $dargs)"
+    echo "$off $bare $on $old" >>"$tmp"
+  done
+  # five columns a run (median p95 startup rss cpu): 1 UI off, 6 baseline, 11 UI on, 16 and 21 the same before
+  col() { awk -v c="$1" '{print $c}' "$tmp" | median; }
+  row() {  # row LABEL OFF ON: the columns where UI off and UI on start
+    local ratio cost cpu
+    ratio=$(awk -v o="$2" '{print $o / $6}' "$tmp" | median)
+    cpu=$(awk -v o="$2" '{print ($10 > 0 && $(o + 4) > 0) ? $(o + 4) / $10 : 0}' "$tmp" | median)
+    cost=$(awk -v o="$2" -v n="$3" '{print $n - $o}' "$tmp" | median)
+    local cpuMs cpuRatio  # a build whose --bench does not print its CPU time shows "-"
+    cpuMs=$(awk -v v="$(col $(($2 + 4)))" 'BEGIN { if (v > 0) printf "%6.2f ms", v; else printf "%9s", "-" }')
+    cpuRatio=$(awk -v v="$cpu" 'BEGIN { if (v > 0) printf "%6.2fx", v; else printf "%7s", "-" }')
+    printf '%-7s %-12s %-16s %6.2f ms %5.2f ms %6.2f ms %6.2fx %s %s %6.2f ms %5.2f ms %6.2f ms %5.0f ms %4.0f MiB %4.0f MiB\n' \
+      "$1" "$demo" "$preset" "$(col "$2")" "$(col $(($2 + 1)))" "$(col 6)" "$ratio" "$cpuMs" "$cpuRatio" "$(col "$3")" "$cost" \
+      "$(col $(($3 + 1)))" "$(col $(($3 + 2)))" "$(col $(($3 + 3)))" "$(col 9)"
+  }
+  row after 1 11
+  [ -z "$before" ] || row before 16 21
+  rm -f "$tmp"
+done
