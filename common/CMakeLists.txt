@@ -37,10 +37,12 @@ endif()
 add_library(mathsynth STATIC
   app/app.cpp
   app/camera.cpp
+  app/number.cpp
   app/options.cpp
   app/params.cpp
   geometry/gizmos.cpp
   geometry/mesh_data.cpp
+  gl/debug_output.cpp
   gl/framebuffer.cpp
   gl/gl.cpp
   gl/mesh.cpp
@@ -48,6 +50,7 @@ add_library(mathsynth STATIC
   platform/egl.cpp
   platform/window_glfw.cpp
   ${OSMESA_SOURCE}
+  ui/font_file.cpp
   ui/imgui_gl3.cpp
   ui/ui_layer.cpp
   ui/widgets.cpp

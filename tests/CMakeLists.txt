@@ -12,13 +12,15 @@ add_executable(unit_tests
   unit/test_transforms.cpp
   unit/test_image.cpp
   unit/test_params.cpp
+  unit/test_number.cpp
+  unit/test_font_file.cpp
 )
-target_link_libraries(unit_tests PRIVATE mathsynth GTest::gtest_main Eigen3::Eigen)
+target_link_libraries(unit_tests PRIVATE mathsynth mathsynth_test_support GTest::gtest_main Eigen3::Eigen)
 target_compile_definitions(unit_tests PRIVATE MATHSYNTH_TEST_OUTPUT_DIR="${MATHSYNTH_TEST_OUTPUT_DIR}")
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit)
 
 # Support for tests that run demos as processes.
-add_library(mathsynth_test_support STATIC support/process.cpp support/render_check.cpp)
+add_library(mathsynth_test_support STATIC support/process.cpp support/render_check.cpp support/font_mutants.cpp)
 target_include_directories(mathsynth_test_support PUBLIC support)
 target_link_libraries(mathsynth_test_support PUBLIC mathsynth PkgConfig::GLM GTest::gtest)
 target_compile_definitions(mathsynth_test_support PUBLIC MATHSYNTH_TEST_OUTPUT_DIR="${MATHSYNTH_TEST_OUTPUT_DIR}")
@@ -29,7 +31,7 @@ target_link_libraries(golden_test PRIVATE mathsynth_test_support)
 add_executable(cli_test cli/cli_test.cpp)
 target_link_libraries(cli_test PRIVATE mathsynth_test_support)
 target_compile_definitions(cli_test PRIVATE MATHSYNTH_HAVE_OSMESA=$<BOOL:${MATHSYNTH_HAVE_OSMESA}>
-                           MATHSYNTH_SHADER_DIR="${MATHSYNTH_SHADER_DIR}")
+                           MATHSYNTH_SHADER_DIR="${MATHSYNTH_SHADER_DIR}" MATHSYNTH_FONT_FILE="${MATHSYNTH_FONT_FILE}")
 
 add_executable(window_test window/window_test.cpp)
 target_link_libraries(window_test PRIVATE mathsynth_test_support)
@@ -47,3 +49,23 @@ target_link_libraries(render_tests PRIVATE mathsynth_test_support mathsynth GTes
 target_compile_definitions(render_tests PRIVATE MATHSYNTH_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
                            MATHSYNTH_HAVE_OSMESA=$<BOOL:${MATHSYNTH_HAVE_OSMESA}>)
 gtest_discover_tests(render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 30)
+
+# --gl-debug on every backend (the window one under Xvfb).
+add_executable(gl_debug_test gl/gl_debug_test.cpp)
+target_link_libraries(gl_debug_test PRIVATE mathsynth GTest::gtest)
+add_test(NAME gl-debug.egl COMMAND gl_debug_test --backend egl)
+set_tests_properties(gl-debug.egl PROPERTIES LABELS render)
+if(MATHSYNTH_HAVE_OSMESA)
+  add_test(NAME gl-debug.osmesa COMMAND gl_debug_test --backend osmesa)
+  set_tests_properties(gl-debug.osmesa PROPERTIES LABELS render)
+endif()
+add_test(NAME gl-debug.window COMMAND xvfb-run -a $<TARGET_FILE:gl_debug_test> --backend window)
+set_tests_properties(gl-debug.window PROPERTIES LABELS window RESOURCE_LOCK xvfb)
+
+# Fuzz: corrupted fonts through a demo (once), and every demo's parameters (cmake/AddDemo.cmake).
+add_executable(fuzz_test fuzz/fuzz_test.cpp)
+target_link_libraries(fuzz_test PRIVATE mathsynth_test_support)
+add_test(NAME fuzz.font COMMAND fuzz_test --demo $<TARGET_FILE:homogeneous> --font ${MATHSYNTH_FONT_FILE})
+set_tests_properties(fuzz.font PROPERTIES LABELS fuzz TIMEOUT 600)
+add_test(NAME fuzz.flags COMMAND fuzz_test --demo $<TARGET_FILE:homogeneous> --flags)
+set_tests_properties(fuzz.flags PROPERTIES LABELS fuzz TIMEOUT 600)

@@ -21,10 +21,12 @@
 #include "app/errors.hpp"
 #include "app/options.hpp"
 #include "geometry/gizmos.hpp"
+#include "gl/debug_output.hpp"
 #include "gl/framebuffer.hpp"
 #include "gl/program.hpp"
 #include "image/image.hpp"
 #include "platform/context.hpp"
+#include "ui/font_file.hpp"
 #include "ui/ui_layer.hpp"
 #include "ui/widgets.hpp"
 
@@ -57,6 +59,7 @@ public:
         ui_.reset();
         shaders_.reset();
         target_.reset();
+        glDebug_.reset();
         context_.reset();
     }
 
@@ -88,6 +91,10 @@ private:
         return opt_.offscreen || opt_.bench > 0 ? "egl" : "window";
     }
     void createContext();
+    // --gl-debug: any GL error so far fails the run, naming `where`.
+    void checkGl(const std::string& where) {
+        if (glDebug_) glDebug_->check(where);
+    }
     void frameStep(float dt, bool draw);
     void handleInput();
     void drawPanel();
@@ -103,6 +110,7 @@ private:
     Params params_;
     int preset_ = -1;
     std::unique_ptr<GlContext> context_;
+    std::unique_ptr<gl::DebugOutput> glDebug_;  // --gl-debug
     std::unique_ptr<gl::Framebuffer> target_;  // offscreen only
     std::unique_ptr<gl::ShaderLibrary> shaders_;
     std::unique_ptr<geometry::Gizmos> gizmos_;
@@ -158,7 +166,7 @@ void App::applyCommandLine() {
         params_.applyPreset(opt_.preset);
         preset_ = params_.presetIndex(opt_.preset);
     }
-    for (const auto& s : opt_.sets) params_.setAssignment(s);
+    params_.setAssignments(opt_.sets);
 }
 
 void App::checkScreenshotPath(const std::string& path) const {
@@ -173,12 +181,12 @@ void App::checkScreenshotPath(const std::string& path) const {
 void App::createContext() {
     const std::string backend = requestedBackend();
     if (backend == "window") {
-        context_ = createWindowContext(windowTitle(), opt_.size, true);
+        context_ = createWindowContext(windowTitle(), opt_.size, true, opt_.glDebug);
     } else if (backend == "osmesa") {
         context_ = createOsMesaContext(opt_.size);
     } else {
         try {
-            context_ = createEglContext(opt_.size);
+            context_ = createEglContext(opt_.size, opt_.glDebug);
         } catch (const RuntimeError& e) {
             if (!opt_.backend.empty() || !osmesaBuilt()) throw;
             std::fprintf(stderr, "%s: note: egl unavailable (%s); falling back to osmesa\n", info_.id, e.what());
@@ -186,6 +194,7 @@ void App::createContext() {
         }
     }
     gl::loadFunctions(context_->procAddress());
+    if (opt_.glDebug) glDebug_ = std::make_unique<gl::DebugOutput>(opt_.verbose);
     if (!context_->isWindow()) {
         target_ = std::make_unique<gl::Framebuffer>(opt_.size);
         target_->bind();
@@ -428,6 +437,10 @@ int App::run() {
     std::string shot = opt_.screenshot;
     if (shot.empty() && offscreenRun && opt_.bench == 0) shot = std::string(info_.id) + ".png";
     if (!shot.empty()) checkScreenshotPath(shot);
+    // Refused before any frame is drawn, not after the whole run.
+    if (opt_.probe && !demo_->hasProbe())
+        throw UsageError(std::string("--probe: the ") + info_.id + " demo has no pixel probe: allowed only on a demo whose --help lists one; leave --probe out");
+    if (opt_.probe && !offscreenRun) throw UsageError("--probe reads back an offscreen frame: allowed with --offscreen or --backend egl|osmesa");
     if (opt_.backend == "osmesa" && !osmesaBuilt()) createOsMesaContext(opt_.size);  // throws its own message
     const fs::path shaderRoot = opt_.shaderDir.empty() ? envOr("MATHSYNTH_SHADER_DIR", MATHSYNTH_SHADER_DIR) : opt_.shaderDir;
     {
@@ -436,16 +449,22 @@ int App::run() {
             throw UsageError("shader folder not found: " + shaderRoot.string() + " (allowed: an existing folder for --shader-dir or MATHSYNTH_SHADER_DIR)");
     }
 
+    // A bad font is refused before any context exists (UiLayer reads it again, checked the same way).
+    const std::string fontFile = envOr("MATHSYNTH_FONT", MATHSYNTH_FONT_FILE);
+    ui::readFontFile(fontFile);
+
     createContext();
     if (opt_.verbose)
         std::fprintf(stderr, "%s: backend %s, GL %s, renderer %s, shaders %s\n", info_.id, context_->description().c_str(),
                      gl::versionString().c_str(), gl::rendererString().c_str(), shaderRoot.c_str());
     shaders_ = std::make_unique<gl::ShaderLibrary>(shaderRoot);
+    shaders_->setStrict(opt_.glDebug);
     const float uiScale = opt_.uiScale > 0.0f ? opt_.uiScale : (context_->isWindow() ? context_->contentScale() : 1.0f);
-    ui_ = std::make_unique<ui::UiLayer>(context_->nativeWindow(), uiScale, envOr("MATHSYNTH_FONT", MATHSYNTH_FONT_FILE));
+    ui_ = std::make_unique<ui::UiLayer>(context_->nativeWindow(), uiScale, fontFile);
     gizmos_ = std::make_unique<geometry::Gizmos>();
     gizmos_->init(*shaders_);
     demo_->init();
+    checkGl("start-up (shaders, meshes, UI)");
 
     fixedClock_ = !context_->isWindow() || opt_.time.has_value();
     clock_ = opt_.time.value_or(0.0);
@@ -467,6 +486,7 @@ int App::run() {
             }
             frameStep(kFixedStep, true);
             glFinish();
+            checkGl("offscreen frame " + std::to_string(i + 1));
             if (i == 0) startupMs = msSince(t0);
             if (opt_.bench > 0 && i >= 10) frameMs.push_back(msSince(f0));
         }
@@ -510,6 +530,7 @@ int App::run() {
             clock_ += dt;
         }
         frameStep(dt, true);
+        checkGl("window frame " + std::to_string(frameNo + 1));
         const bool lastFrame = opt_.frames > 0 && frameNo + 1 >= opt_.frames;
         if (lastFrame && !shot.empty()) {
             saveScreenshot(shot);  // from the default framebuffer's back buffer, before the swap

@@ -63,6 +63,8 @@ public:
     // `--probe X,Y`: after the last frame, a text readout for that pixel (top-left
     // origin), printed to stdout. Empty when the demo has no probe.
     virtual std::string probe(glm::ivec2 /*pixel*/, const Frame& /*frame*/) { return ""; }
+    // True when probe() is overridden: --probe is refused up front, before any frame, otherwise.
+    virtual bool hasProbe() const { return false; }
 
 protected:
     // Loads a program from the demo's shader folder ("scene.vert"), or from the

@@ -1,10 +1,10 @@
 #include "app/options.hpp"
 
-#include <cmath>
 #include <cstdlib>
-#include <cstring>
+
 
 #include "app/errors.hpp"
+#include "app/number.hpp"
 #include "app/params.hpp"
 
 namespace ms {
@@ -14,28 +14,31 @@ namespace {
 const std::vector<std::string> kFlags = {"--help", "--list-params", "--list-presets", "--preset", "--set",
                                          "--offscreen", "--backend", "--size", "--frames", "--time",
                                          "--screenshot", "--no-ui", "--ui-scale", "--verbose", "--bench",
-                                         "--shader-dir", "--probe"};
+                                         "--shader-dir", "--probe", "--gl-debug"};
 
+// Every number goes through the one grammar (app/number.hpp); the message quotes the whole value.
 double number(const std::string& flag, const std::string& v, double lo, double hi, const char* allowed) {
-    char* end = nullptr;
-    const double d = std::strtod(v.c_str(), &end);
-    if (v.empty() || end != v.c_str() + v.size() || !std::isfinite(d) || d < lo || d > hi)
-        throw UsageError("bad value '" + v + "' for " + flag + ": allowed " + allowed);
+    double d = 0.0;
+    num::throwIfRefused(num::readReal(v, lo, hi, d), v, flag, allowed);
     return d;
 }
 
-int integer(const std::string& flag, const std::string& v, long lo, long hi, const char* allowed) {
-    char* end = nullptr;
-    const long n = std::strtol(v.c_str(), &end, 10);
-    if (v.empty() || end != v.c_str() + v.size() || n < lo || n > hi)
-        throw UsageError("bad value '" + v + "' for " + flag + ": allowed " + allowed);
-    return int(n);
+int integer(const std::string& flag, const std::string& v, int lo, int hi, const char* allowed) {
+    long long n = 0;
+    num::throwIfRefused(num::readInteger(v, lo, hi, n), v, flag, allowed);
+    return int(n);  // lo <= n <= hi: fits
 }
 
+// "WxH" or "X,Y": two integers; any refusal quotes the whole value, not the half that failed.
 glm::ivec2 pair(const std::string& flag, const std::string& v, char sep, int lo, int hi, const char* allowed) {
     const auto at = v.find(sep);
-    if (at == std::string::npos) throw UsageError("bad value '" + v + "' for " + flag + ": allowed " + allowed);
-    return {integer(flag, v.substr(0, at), lo, hi, allowed), integer(flag, v.substr(at + 1), lo, hi, allowed)};
+    if (at == std::string::npos)
+        throw UsageError(num::badValueMessage(v, flag, std::string("expected two integers separated by '") + sep + "'", allowed));
+    long long a = 0, b = 0;
+    num::Refusal r = num::readInteger(v.substr(0, at), lo, hi, a);
+    if (r == num::Refusal::None) r = num::readInteger(v.substr(at + 1), lo, hi, b);
+    num::throwIfRefused(r, v, flag, allowed);
+    return {int(a), int(b)};
 }
 
 }  // namespace
@@ -79,8 +82,13 @@ Options parseOptions(int argc, char** argv) {
         } else if (arg == "--no-ui") o.noUi = true;
         else if (arg == "--ui-scale") o.uiScale = float(number(arg, next(), 0.5, 4.0, "a number from 0.5 to 4"));
         else if (arg == "--verbose") o.verbose = true;
+        else if (arg == "--gl-debug") o.glDebug = true;
         else if (arg == "--bench") o.bench = integer(arg, next(), 1, 100000, "a frame count from 1 to 100000");
-        else if (arg == "--shader-dir") o.shaderDir = next();
+        else if (arg == "--shader-dir") {
+            o.shaderDir = next();
+            if (o.shaderDir.empty())
+                throw UsageError("empty value for --shader-dir: allowed an existing folder (leave the flag out for the default)");
+        }
         else if (arg == "--probe") o.probe = pair(arg, next(), ',', 0, 8191, "X,Y pixel coordinates, e.g. 640,360");
         else {
             const std::string near = closestOf(arg, kFlags);
@@ -88,6 +96,7 @@ Options parseOptions(int argc, char** argv) {
                              (near.empty() ? "" : " (did you mean '" + near + "'?)") + "; see --help");
         }
     }
+    if (const char* env = std::getenv("MATHSYNTH_GL_DEBUG"); env && std::string(env) == "1") o.glDebug = true;
     if (o.backend == "window" && o.offscreen)
         throw UsageError("--offscreen and --backend window contradict each other: allowed --backend egl|osmesa with --offscreen");
     return o;
@@ -115,6 +124,8 @@ std::string usageText(const char* id, const char* title, const char* chapter, co
   --bench N              time N offscreen frames after a warm-up and print a table
   --shader-dir DIR       shader root (default: MATHSYNTH_SHADER_DIR, else the source tree)
   --verbose              print the backend, GL renderer and files used
+  --gl-debug             debug context and KHR_debug output: any GL error fails the run (exit 1)
+                         (also MATHSYNTH_GL_DEBUG=1; with --verbose every driver message is printed)
 
 Keys (window): PageDown/PageUp next/previous preset, Home reset, F1 hide panel,
 F12 screenshot, Esc quit. Mouse: drag to orbit, right-drag to pan, wheel to zoom.

@@ -21,6 +21,7 @@ struct Options {
     bool noUi = false;
     float uiScale = 0.0f;                 // 0: follow the monitor
     bool verbose = false;
+    bool glDebug = false;                 // --gl-debug or MATHSYNTH_GL_DEBUG=1
     int bench = 0;                        // frames to time
     std::string shaderDir;
     std::optional<glm::ivec2> probe;

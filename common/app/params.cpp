@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "app/errors.hpp"
+#include "app/number.hpp"
 
 namespace ms {
 
@@ -47,25 +48,6 @@ std::string fmt(float v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%g", double(v));
     return buf;
-}
-
-// Strict number parsing: the whole string must be a finite number.
-bool parseFloat(const std::string& s, float& out) {
-    if (s.empty()) return false;
-    char* end = nullptr;
-    const double d = std::strtod(s.c_str(), &end);
-    if (end != s.c_str() + s.size() || !std::isfinite(d)) return false;
-    out = float(d);
-    return true;
-}
-
-bool parseInt(const std::string& s, int& out) {
-    if (s.empty()) return false;
-    char* end = nullptr;
-    const long v = std::strtol(s.c_str(), &end, 10);
-    if (end != s.c_str() + s.size()) return false;
-    out = int(v);
-    return true;
 }
 
 std::vector<std::string> split(const std::string& s, char sep) {
@@ -110,21 +92,22 @@ std::string Param::rangeString() const {
 
 void Param::setFromString(const std::string& text) {
     auto fail = [&](const std::string& why) {
-        throw UsageError("bad value '" + text + "' for parameter '" + name_ + "': " + why + "; allowed: " + rangeString());
+        throw UsageError(num::badValueMessage(text, "parameter '" + name_ + "'", why, rangeString()));
+    };
+    auto check = [&](num::Refusal r, const std::string& prefix = "") {
+        if (r != num::Refusal::None) fail(prefix + num::refusalReason(r));
     };
     switch (type_) {
         case ParamType::Float: {
-            float v;
-            if (!parseFloat(text, v)) fail("not a number");
-            if (v < min_ || v > max_) fail("out of range");
+            float v = 0.0f;
+            check(num::readFloat(text, min_, max_, v));
             *static_cast<float*>(target_) = v;
             return;
         }
         case ParamType::Int: {
-            int v;
-            if (!parseInt(text, v)) fail("not an integer");
-            if (v < int(min_) || v > int(max_)) fail("out of range");
-            *static_cast<int*>(target_) = v;
+            long long v = 0;  // range-checked as 64 bits before it becomes an int
+            check(num::readInteger(text, (long long)(min_), (long long)(max_), v));
+            *static_cast<int*>(target_) = int(v);
             return;
         }
         case ParamType::Bool: {
@@ -151,10 +134,8 @@ void Param::setFromString(const std::string& text) {
             const auto parts = split(text, ',');
             if (int(parts.size()) != n) fail("expected " + std::to_string(n) + " comma-separated numbers");
             glm::vec4 v(0.0f);
-            for (int i = 0; i < n; ++i) {
-                if (!parseFloat(parts[size_t(i)], v[i])) fail("component " + std::to_string(i + 1) + " is not a number");
-                if (v[i] < min_ || v[i] > max_) fail("component " + std::to_string(i + 1) + " out of range");
-            }
+            for (int i = 0; i < n; ++i)
+                check(num::readFloat(parts[size_t(i)], min_, max_, v[i]), "component " + std::to_string(i + 1) + " ");
             if (n == 3) *static_cast<glm::vec3*>(target_) = glm::vec3(v);
             else *static_cast<glm::vec4*>(target_) = v;
             return;
@@ -342,6 +323,19 @@ void Params::setAssignment(const std::string& a) {
     if (eq == std::string::npos || eq == 0)
         throw UsageError("--set expects NAME=VALUE, got '" + a + "'; see --list-params");
     set(a.substr(0, eq), a.substr(eq + 1));
+}
+
+void Params::setAssignments(const std::vector<std::string>& assignments) {
+    std::vector<std::string> seen;
+    for (const auto& a : assignments) {
+        const std::string name = a.substr(0, a.find('='));
+        for (const auto& earlier : seen)
+            if (earlier.substr(0, earlier.find('=')) == name && find(name))
+                throw UsageError("parameter '" + name + "' given twice (--set " + earlier + " and --set " + a +
+                                 "): allowed once per run");
+        setAssignment(a);
+        seen.push_back(a);
+    }
 }
 
 void Params::resetAll() {

@@ -81,6 +81,9 @@ public:
     void set(const std::string& name, const std::string& value) { get(name).setFromString(value); }
     // "name=value" as given to --set.
     void setAssignment(const std::string& assignment);
+    // Every --set of a run, in order. A parameter given twice is a UsageError:
+    // otherwise the last would silently win over the first.
+    void setAssignments(const std::vector<std::string>& assignments);
     void resetAll();
     const std::vector<std::unique_ptr<Param>>& all() const { return params_; }
     // Closest declared name by edit distance, or "" when nothing is close.

@@ -1,5 +1,6 @@
 #include "gl/gl.hpp"
 
+#include <cstdio>
 #include <cstring>
 
 #include "app/errors.hpp"
@@ -32,9 +33,31 @@ void loadFunctions(GetProcAddress getProc) {
 std::string rendererString() { return str(GL_RENDERER); }
 std::string versionString() { return str(GL_VERSION); }
 
+std::string hexCode(unsigned code) {
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "0x%04X", code);
+    return buf;
+}
+
+std::string errorText(GLenum err) {
+    const char* name = "unknown error";
+    switch (err) {
+        case GL_NO_ERROR: name = "GL_NO_ERROR"; break;
+        case GL_INVALID_ENUM: name = "GL_INVALID_ENUM"; break;
+        case GL_INVALID_VALUE: name = "GL_INVALID_VALUE"; break;
+        case GL_INVALID_OPERATION: name = "GL_INVALID_OPERATION"; break;
+        case GL_STACK_OVERFLOW: name = "GL_STACK_OVERFLOW"; break;
+        case GL_STACK_UNDERFLOW: name = "GL_STACK_UNDERFLOW"; break;
+        case GL_OUT_OF_MEMORY: name = "GL_OUT_OF_MEMORY"; break;
+        case GL_INVALID_FRAMEBUFFER_OPERATION: name = "GL_INVALID_FRAMEBUFFER_OPERATION"; break;
+        default: break;
+    }
+    return hexCode(err) + " " + name;
+}
+
 void checkError(const char* what) {
     const GLenum err = glGetError();
-    if (err != GL_NO_ERROR) throw RuntimeError(std::string("OpenGL error 0x") + std::to_string(err) + " in " + what);
+    if (err != GL_NO_ERROR) throw RuntimeError("OpenGL error " + errorText(err) + " in " + what);
 }
 
 }  // namespace ms::gl

@@ -18,6 +18,11 @@ void loadFunctions(GetProcAddress getProc);
 std::string rendererString();
 std::string versionString();
 
+// "0x0500": a GL enum or message id in hex, four digits at least.
+std::string hexCode(unsigned code);
+// "0x0502 GL_INVALID_OPERATION": a glGetError code, in hex, with its name.
+std::string errorText(GLenum err);
+
 // Throws RuntimeError naming `what` if glGetError reports an error.
 void checkError(const char* what);
 

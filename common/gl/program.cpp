@@ -1,5 +1,6 @@
 #include "gl/program.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -30,13 +31,39 @@ GLint Program::location(const char* name) {
     return loc;
 }
 
-void Program::set(const char* name, float v) { glUniform1f(location(name), v); }
+void Program::checkFinite(const char* name, const float* v, int n) const {
+    if (!strict_) return;
+    for (int i = 0; i < n; ++i)
+        if (!std::isfinite(v[i]))
+            throw RuntimeError(std::string("non-finite value (") + (std::isnan(v[i]) ? "nan" : "inf") + ") sent to uniform '" +
+                               name + "': a NaN or infinity would reach the screen");
+}
+
+void Program::set(const char* name, float v) {
+    checkFinite(name, &v, 1);
+    glUniform1f(location(name), v);
+}
 void Program::set(const char* name, int v) { glUniform1i(location(name), v); }
-void Program::set(const char* name, const glm::vec2& v) { glUniform2fv(location(name), 1, glm::value_ptr(v)); }
-void Program::set(const char* name, const glm::vec3& v) { glUniform3fv(location(name), 1, glm::value_ptr(v)); }
-void Program::set(const char* name, const glm::vec4& v) { glUniform4fv(location(name), 1, glm::value_ptr(v)); }
-void Program::set(const char* name, const glm::mat3& m) { glUniformMatrix3fv(location(name), 1, GL_FALSE, glm::value_ptr(m)); }
-void Program::set(const char* name, const glm::mat4& m) { glUniformMatrix4fv(location(name), 1, GL_FALSE, glm::value_ptr(m)); }
+void Program::set(const char* name, const glm::vec2& v) {
+    checkFinite(name, glm::value_ptr(v), 2);
+    glUniform2fv(location(name), 1, glm::value_ptr(v));
+}
+void Program::set(const char* name, const glm::vec3& v) {
+    checkFinite(name, glm::value_ptr(v), 3);
+    glUniform3fv(location(name), 1, glm::value_ptr(v));
+}
+void Program::set(const char* name, const glm::vec4& v) {
+    checkFinite(name, glm::value_ptr(v), 4);
+    glUniform4fv(location(name), 1, glm::value_ptr(v));
+}
+void Program::set(const char* name, const glm::mat3& m) {
+    checkFinite(name, glm::value_ptr(m), 9);
+    glUniformMatrix3fv(location(name), 1, GL_FALSE, glm::value_ptr(m));
+}
+void Program::set(const char* name, const glm::mat4& m) {
+    checkFinite(name, glm::value_ptr(m), 16);
+    glUniformMatrix4fv(location(name), 1, GL_FALSE, glm::value_ptr(m));
+}
 
 ShaderLibrary::ShaderLibrary(fs::path root) : root_(std::move(root)) {
     std::error_code ec;
@@ -164,6 +191,7 @@ Program& ShaderLibrary::load(const std::string& vertPath, const std::string& fra
     e.vert = vertPath;
     e.frag = fragPath;
     e.program = std::make_unique<Program>();
+    e.program->strict_ = strict_;
     e.program->replace(build(vertPath, fragPath, e.files));
     e.stamp = newestStamp(e.files);
     entries_.push_back(std::move(e));

@@ -40,8 +40,10 @@ private:
     friend class ShaderLibrary;
     GLint location(const char* name);
     void replace(GLuint id);
+    void checkFinite(const char* name, const float* v, int n) const;
 
     GLuint id_ = 0;
+    bool strict_ = false;  // ShaderLibrary::setStrict
     std::unordered_map<std::string, GLint> locations_;
 };
 
@@ -51,6 +53,9 @@ public:
     explicit ShaderLibrary(std::filesystem::path root);
 
     const std::filesystem::path& root() const { return root_; }
+    // Strict (--gl-debug): a NaN or infinity sent to any uniform throws RuntimeError
+    // naming the uniform, instead of reaching the screen. Applies to programs loaded after.
+    void setStrict(bool strict) { strict_ = strict; }
 
     // Paths relative to the root, e.g. "01_homogeneous/scene.vert". Throws
     // RuntimeError naming the file and line on a missing file or a GLSL error.
@@ -76,6 +81,7 @@ private:
     std::filesystem::path root_;
     std::vector<Entry> entries_;
     std::string error_;
+    bool strict_ = false;
 };
 
 }  // namespace ms::gl

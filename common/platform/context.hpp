@@ -43,8 +43,11 @@ public:
 bool osmesaBuilt();
 
 // Each throws RuntimeError (or UsageError for a backend not built) with one line.
-std::unique_ptr<GlContext> createWindowContext(const std::string& title, glm::ivec2 size, bool visible);
-std::unique_ptr<GlContext> createEglContext(glm::ivec2 size);
+// `debug` asks for a debug context (--gl-debug) where the backend has one
+// (EGL_CONTEXT_OPENGL_DEBUG, GLFW_OPENGL_DEBUG_CONTEXT; OSMesa has no such
+// attribute, and Mesa gives KHR_debug output on any context).
+std::unique_ptr<GlContext> createWindowContext(const std::string& title, glm::ivec2 size, bool visible, bool debug = false);
+std::unique_ptr<GlContext> createEglContext(glm::ivec2 size, bool debug = false);
 std::unique_ptr<GlContext> createOsMesaContext(glm::ivec2 size);
 
 }  // namespace ms

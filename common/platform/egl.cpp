@@ -26,7 +26,7 @@ bool hasExtension(const char* list, const char* ext) {
 
 class EglContext final : public GlContext {
 public:
-    explicit EglContext(glm::ivec2 size) : size_(size) {
+    EglContext(glm::ivec2 size, bool debug) : size_(size) {
         const char* clientExts = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
         auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
         if (getPlatformDisplay) display_ = pickDisplay(clientExts, getPlatformDisplay);
@@ -44,9 +44,11 @@ public:
         EGLint numConfigs = 0;
         if (!eglChooseConfig(display_, configAttribs, &config, 1, &numConfigs) || numConfigs == 0)
             config = nullptr;  // EGL_KHR_no_config_context below
-        const EGLint ctxAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                                     EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
-        context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, ctxAttribs);
+        std::vector<EGLint> ctxAttribs = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
+                                          EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT};
+        if (debug) ctxAttribs.insert(ctxAttribs.end(), {EGL_CONTEXT_OPENGL_DEBUG, EGL_TRUE});  // EGL 1.5
+        ctxAttribs.push_back(EGL_NONE);
+        context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, ctxAttribs.data());
         if (context_ == EGL_NO_CONTEXT) {
             eglTerminate(display_);
             throw RuntimeError("EGL: no OpenGL 3.3 core context on " + where_);
@@ -120,6 +122,6 @@ private:
 
 }  // namespace
 
-std::unique_ptr<GlContext> createEglContext(glm::ivec2 size) { return std::make_unique<EglContext>(size); }
+std::unique_ptr<GlContext> createEglContext(glm::ivec2 size, bool debug) { return std::make_unique<EglContext>(size, debug); }
 
 }  // namespace ms

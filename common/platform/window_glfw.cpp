@@ -32,7 +32,7 @@ void* glfwProc(const char* name) { return reinterpret_cast<void*>(glfwGetProcAdd
 
 class WindowContext final : public GlContext {
 public:
-    WindowContext(const std::string& title, glm::ivec2 size, bool visible) {
+    WindowContext(const std::string& title, glm::ivec2 size, bool visible, bool debug) {
         const char* x11 = std::getenv("DISPLAY");
         const char* wayland = std::getenv("WAYLAND_DISPLAY");
         if ((!x11 || !*x11) && (!wayland || !*wayland))
@@ -45,6 +45,7 @@ public:
         glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
         glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
         glfwWindowHint(GLFW_VISIBLE, visible ? GLFW_TRUE : GLFW_FALSE);
+        glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, debug ? GLFW_TRUE : GLFW_FALSE);
         window_ = glfwCreateWindow(size.x, size.y, title.c_str(), nullptr, nullptr);
         if (!window_) {
             const std::string why = lastGlfwError();
@@ -91,8 +92,8 @@ private:
 
 }  // namespace
 
-std::unique_ptr<GlContext> createWindowContext(const std::string& title, glm::ivec2 size, bool visible) {
-    return std::make_unique<WindowContext>(title, size, visible);
+std::unique_ptr<GlContext> createWindowContext(const std::string& title, glm::ivec2 size, bool visible, bool debug) {
+    return std::make_unique<WindowContext>(title, size, visible, debug);
 }
 
 }  // namespace ms

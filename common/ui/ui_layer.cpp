@@ -1,7 +1,7 @@
 #include "ui/ui_layer.hpp"
 
 #include <algorithm>
-#include <filesystem>
+#include <cstring>
 #include <imgui.h>
 #include <imgui_internal.h>
 
@@ -11,6 +11,7 @@
 
 #include "app/errors.hpp"
 #include "gl/gl.hpp"
+#include "ui/font_file.hpp"
 #include "ui/imgui_gl3.hpp"
 
 namespace ms::ui {
@@ -46,14 +47,16 @@ UiLayer::UiLayer(void* window, float scale, const std::string& fontFile) : windo
     style.WindowRounding = 0.0f;
     style.FrameRounding = 3.0f;
     style.ScaleAllSizes(scale);
-    std::error_code ec;
-    if (!std::filesystem::exists(fontFile, ec))
-        throw RuntimeError("UI font not found: " + fontFile + " (install fonts-dejavu-core)");
+    // Checked before stb_truetype reads it (ui/font_file.hpp), and the atlas is built
+    // now, not at the first frame: a bad font is one error line at start-up, --no-ui too.
+    const std::vector<unsigned char> font = readFontFile(fontFile);
+    void* fontData = IM_ALLOC(font.size());  // the atlas owns and frees it
+    std::memcpy(fontData, font.data(), font.size());
     ImFontConfig cfg;
     cfg.OversampleH = 2;
     cfg.OversampleV = 1;
-    if (!io.Fonts->AddFontFromFileTTF(fontFile.c_str(), 16.0f * scale, &cfg, kGlyphRanges))
-        throw RuntimeError("cannot load UI font " + fontFile);
+    if (!io.Fonts->AddFontFromMemoryTTF(fontData, int(font.size()), 16.0f * scale, &cfg, kGlyphRanges) || !io.Fonts->Build())
+        throw RuntimeError("cannot build the UI font atlas from " + fontFile);
     if (window) {
         if (!ImGui_ImplGlfw_InitForOpenGL(static_cast<GLFWwindow*>(window), true))
             throw RuntimeError("ImGui: cannot initialise the GLFW backend");

@@ -200,6 +200,7 @@ public:
         probeAt_ = (glm::vec2(pixel) + 0.5f) / glm::vec2(f.framebuffer);
     }
 
+    bool hasProbe() const override { return true; }
     // `--probe X,Y`: the pixel probed during the frame when it is the same one (its colour was
     // read before the arrows covered it), else measured now.
     std::string probe(glm::ivec2 pixel, const Frame& f) override {

@@ -192,6 +192,7 @@ public:
     void onClick(glm::ivec2 pixel, const Frame& f) override { setProbe(pixel, f); }
 
     // `--probe X,Y` (triangle view): λ, λ', the C++ colour and the pixel as rendered.
+    bool hasProbe() const override { return true; }
     std::string probe(glm::ivec2 pixel, const Frame& f) override {
         if (scene_ != 2)
             throw UsageError("--probe reads the triangle view (allowed with --set scene=triangle or --preset triangle)");

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "process.hpp"
 
@@ -43,7 +44,7 @@ TEST(Cli, HelpListsTheContract) {
     const ProcessResult r = run({"--help"});
     EXPECT_EQ(r.exitCode, 0);
     for (const char* flag : {"--list-params", "--preset", "--set", "--offscreen", "--backend", "--size", "--frames", "--time",
-                             "--screenshot", "--no-ui", "--ui-scale", "--verbose", "--bench"})
+                             "--screenshot", "--no-ui", "--ui-scale", "--verbose", "--bench", "--gl-debug"})
         EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
 }
 
@@ -122,6 +123,77 @@ TEST(Cli, BrokenShaderNamesFileAndLineAndPrintsTheLog) {
 TEST(Cli, MissingFont) {
     expectOneLineError(run({"--offscreen", "--screenshot", tmpPng("f.png")}, {"MATHSYNTH_FONT=/nonexistent/font.ttf"}), 1,
                        {"UI font not found", "/nonexistent/font.ttf"});
+}
+
+// A font stb_truetype would crash on is one line naming the file, exit 1, with or without the panel.
+TEST(Cli, BadFontFile) {
+    namespace fs = std::filesystem;
+    const std::string dir = ms::test::outputDir("cli/fonts");
+    std::ofstream(dir + "/text.ttf") << "x\n";
+    std::ofstream(dir + "/empty.ttf");
+    {
+        std::ifstream real(MATHSYNTH_FONT_FILE, std::ios::binary);
+        std::string bytes((std::istreambuf_iterator<char>(real)), std::istreambuf_iterator<char>());
+        std::ofstream(dir + "/truncated.ttf", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+    }
+    for (const std::string& f : {dir + "/text.ttf", dir + "/empty.ttf", dir + "/truncated.ttf", dir})
+        for (const bool noUi : {false, true}) {
+            std::vector<std::string> args = {"--offscreen", "--size", "64x64", "--screenshot", tmpPng("font.png")};
+            if (noUi) args.push_back("--no-ui");
+            expectOneLineError(run(args, {"MATHSYNTH_FONT=" + f}), 1, {"bad UI font", f.c_str(), "allowed"});
+        }
+}
+
+TEST(Cli, LenientNumbersAreRefusedQuotingTheWholeValue) {
+    expectOneLineError(run({"--offscreen", "--size", " 16x16"}), 2, {"' 16x16'", "--size"});
+    expectOneLineError(run({"--offscreen", "--size", "16x 16"}), 2, {"'16x 16'"});
+    expectOneLineError(run({"--offscreen", "--size", "+16x16"}), 2, {"'+16x16'"});
+    expectOneLineError(run({"--offscreen", "--size", "1x1"}), 2, {"'1x1'", "16 <= W, H <= 8192"});
+    expectOneLineError(run({"--offscreen", "--time", "0x1p3"}), 2, {"'0x1p3'", "--time", "decimal"});
+    expectOneLineError(run({"--offscreen", "--frames", "4294967297"}), 2, {"'4294967297'", "--frames"});
+    expectOneLineError(run({"--offscreen", "--set", "camera_distance= 1"}), 2, {"' 1'", "camera_distance", "not a number"});
+    expectOneLineError(run({"--offscreen", "--set", "camera_target=1, 2,3"}), 2, {"'1, 2,3'", "camera_target"});
+}
+
+TEST(Cli, IntegerParametersNeverWrap) {
+    const ProcessResult list = run({"--list-params"});
+    std::istringstream in(list.out);
+    std::string line, name;
+    while (std::getline(in, line))
+        if (line.find(" int ") != std::string::npos) {
+            name = line.substr(0, line.find(' '));
+            break;
+        }
+    if (name.empty()) GTEST_SKIP() << "no integer parameter in this demo";
+    // 2^32 + 1 was cast from long to int: 1, silently in range.
+    expectOneLineError(run({"--offscreen", "--set", name + "=4294967297"}), 2, {"'4294967297'", name.c_str(), "out of range"});
+}
+
+TEST(Cli, ProbeIsRefusedBeforeAnyFrameOnADemoWithoutOne) {
+    const std::string png = tmpPng("probe.png");
+    std::filesystem::remove(png);
+    const ProcessResult r = run({"--offscreen", "--size", "64x64", "--probe", "10,10", "--screenshot", png});
+    if (r.exitCode == 0) GTEST_SKIP() << "this demo has a probe";
+    expectOneLineError(r, 2, {"--probe", "has no pixel probe"});
+    EXPECT_FALSE(std::filesystem::exists(png)) << "the demo rendered before refusing --probe";
+    expectOneLineError(run({"--probe", "10,10", "--frames", "1"}), 2, {"--probe"});  // a window run: refused before any window
+}
+
+TEST(Cli, AParameterGivenTwiceIsAnError) {
+    expectOneLineError(run({"--offscreen", "--set", "camera_yaw=10", "--set", "camera_yaw=20"}), 2,
+                       {"'camera_yaw' given twice", "camera_yaw=10", "camera_yaw=20"});
+}
+
+TEST(Cli, EmptyShaderDirIsAnError) { expectOneLineError(run({"--offscreen", "--shader-dir", ""}), 2, {"--shader-dir"}); }
+
+TEST(Cli, GlDebugRunsCleanOnEveryHeadlessBackend) {
+    std::vector<std::string> backends = {"egl"};
+    if (MATHSYNTH_HAVE_OSMESA) backends.push_back("osmesa");
+    for (const auto& b : backends) {
+        const ProcessResult r = run({"--backend", b, "--gl-debug", "--frames", "3", "--size", "160x90", "--screenshot", tmpPng("d.png")},
+                                    {"-MATHSYNTH_GL_DEBUG"});
+        EXPECT_EQ(r.exitCode, 0) << b << ": " << r.err;
+    }
 }
 
 TEST(Cli, NoDisplaySuggestsOffscreen) {

@@ -41,6 +41,8 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const std::vector
         const int devNull = open("/dev/null", O_RDONLY);
         dup2(devNull, 0);
         setpgid(0, 0);
+        // Every demo a test runs has GL debug output on (--gl-debug): any GL error fails it.
+        setenv("MATHSYNTH_GL_DEBUG", "1", 1);
         for (const auto& e : extraEnv) {
             if (!e.empty() && e[0] == '-') unsetenv(e.c_str() + 1);
             else putenv(const_cast<char*>(e.c_str()));

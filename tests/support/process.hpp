@@ -13,7 +13,8 @@ struct ProcessResult {
 };
 
 // Runs argv[0] with the arguments, `extraEnv` ("NAME=value", "-NAME" to unset)
-// applied on top of this environment; kills it after `timeoutSec`.
+// applied on top of this environment and MATHSYNTH_GL_DEBUG=1 (so every demo a
+// test runs has --gl-debug on: a GL error fails it); kills it after `timeoutSec`.
 ProcessResult runProcess(const std::vector<std::string>& argv, const std::vector<std::string>& extraEnv = {},
                          int timeoutSec = 60);
 

@@ -70,6 +70,36 @@ TEST_F(Fixture, RejectsBadValuesWithWhatIsAllowed) {
     EXPECT_EQ(f, 1.0f);  // nothing changed by a rejected value
 }
 
+TEST_F(Fixture, IntegersNeverWrap) {
+    // 2^32 + 6 used to be read as a long and cast to int: 6 segments.
+    EXPECT_THROW(p.set("segments", "4294967302"), UsageError);
+    EXPECT_THROW(p.set("segments", "-4294967290"), UsageError);
+    EXPECT_EQ(i, 16);
+}
+
+TEST_F(Fixture, LenientNumbersAreRefused) {
+    for (const char* bad : {" 1", "1 ", "+1", "0x1p3", "0x10", "inf", "1e400", "", "1,5"}) {
+        EXPECT_THROW(p.set("focal", bad), UsageError) << "'" << bad << "'";
+        EXPECT_THROW(p.set("segments", bad), UsageError) << "'" << bad << "'";
+    }
+    EXPECT_THROW(p.set("light", "1, 2,3"), UsageError);
+    EXPECT_THROW(p.set("light", "1,2,3,"), UsageError);
+    EXPECT_THROW(p.set("light", "1,+2,3"), UsageError);
+    EXPECT_EQ(f, 1.0f);
+}
+
+TEST_F(Fixture, AParameterGivenTwiceIsRefused) {
+    try {
+        p.setAssignments({"focal=2", "segments=4", "focal=3"});
+        FAIL();
+    } catch (const UsageError& err) {
+        EXPECT_NE(std::string(err.what()).find("parameter 'focal' given twice (--set focal=2 and --set focal=3)"), std::string::npos)
+            << err.what();
+    }
+    p.setAssignments({"focal=2", "segments=4"});
+    EXPECT_EQ(f, 2.0f);
+}
+
 TEST_F(Fixture, UnknownNameSuggestsTheClosest) {
     try {
         p.set("foca", "1");

@@ -1,0 +1,131 @@
+#include "app/number.hpp"
+
+#include <charconv>
+#include <cfloat>
+#include <cmath>
+#include <limits>
+
+#include "app/errors.hpp"
+
+namespace ms::num {
+
+namespace {
+
+bool isDigit(char c) { return c >= '0' && c <= '9'; }
+
+// Length of the run of digits starting at `i`.
+size_t digits(std::string_view s, size_t i) {
+    size_t n = 0;
+    while (i + n < s.size() && isDigit(s[i + n])) ++n;
+    return n;
+}
+
+// The grammar (syntax only): a string in it whose value does not fit is
+// "out of range", not "not a number".
+bool looksLikeReal(std::string_view s) {
+    size_t i = 0;
+    if (i < s.size() && s[i] == '-') ++i;
+    size_t n = digits(s, i);
+    if (n == 0) return false;
+    i += n;
+    if (i < s.size() && s[i] == '.') {
+        n = digits(s, i + 1);
+        if (n == 0) return false;
+        i += 1 + n;
+    }
+    if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+        ++i;
+        if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+        n = digits(s, i);
+        if (n == 0) return false;
+        i += n;
+    }
+    return i == s.size();
+}
+bool looksLikeInteger(std::string_view s) {
+    const size_t i = !s.empty() && s[0] == '-' ? 1 : 0;
+    const size_t n = digits(s, i);
+    return n > 0 && i + n == s.size();
+}
+}  // namespace
+
+std::optional<long long> parseInteger(std::string_view s) {
+    size_t i = 0;
+    if (!looksLikeInteger(s)) return std::nullopt;
+    const bool negative = s[0] == '-';
+    if (negative) ++i;
+    // Accumulate as a negative number: its range holds LLONG_MIN too.
+    long long v = 0;
+    for (; i < s.size(); ++i) {
+        const int d = s[i] - '0';
+        if (v < (std::numeric_limits<long long>::min() + d) / 10) return std::nullopt;
+        v = v * 10 - d;
+    }
+    if (!negative) {
+        if (v == std::numeric_limits<long long>::min()) return std::nullopt;
+        v = -v;
+    }
+    return v;
+}
+
+std::optional<double> parseReal(std::string_view s) {
+    if (!looksLikeReal(s)) return std::nullopt;
+    // The syntax is checked; from_chars only converts, and unlike strtod it ignores
+    // the locale (a French LC_NUMERIC would otherwise want "0,5").
+    double d = 0.0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), d);
+    if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(d)) return std::nullopt;  // 1e400
+    return d;
+}
+
+Refusal readReal(std::string_view text, double lo, double hi, double& out) {
+    const auto v = parseReal(text);
+    if (!v) return looksLikeReal(text) ? Refusal::OutOfRange : Refusal::NotANumber;
+    if (*v < lo || *v > hi) return Refusal::OutOfRange;
+    out = *v;
+    return Refusal::None;
+}
+
+Refusal readFloat(std::string_view text, float lo, float hi, float& out) {
+    double d = 0.0;
+    const Refusal r = readReal(text, -DBL_MAX, DBL_MAX, d);
+    if (r != Refusal::None) return r;
+    if (std::fabs(d) > double(FLT_MAX)) return Refusal::OutOfRange;  // a float cannot hold it
+    // Compared as floats: "0.1" is allowed by a declared minimum of 0.1f.
+    const float f = float(d);
+    if (f < lo || f > hi) return Refusal::OutOfRange;
+    out = f;
+    return Refusal::None;
+}
+
+Refusal readInteger(std::string_view text, long long lo, long long hi, long long& out) {
+    const auto v = parseInteger(text);
+    if (!v) return looksLikeInteger(text) ? Refusal::OutOfRange : Refusal::NotAnInteger;
+    if (*v < lo || *v > hi) return Refusal::OutOfRange;
+    out = *v;
+    return Refusal::None;
+}
+
+const char* realGrammarHint() { return "a decimal number such as 0.5, -2 or 1e-3"; }
+const char* integerGrammarHint() { return "a decimal integer such as 16"; }
+
+std::string refusalReason(Refusal r) {
+    switch (r) {
+        case Refusal::None: return "";
+        case Refusal::NotANumber: return std::string("not a number (") + realGrammarHint() + ")";
+        case Refusal::NotAnInteger: return std::string("not an integer (") + integerGrammarHint() + ")";
+        case Refusal::OutOfRange: return "out of range";
+    }
+    return "";
+}
+
+std::string badValueMessage(const std::string& text, const std::string& subject, const std::string& reason,
+                            const std::string& allowed) {
+    return "bad value '" + text + "' for " + subject + ": " + reason + "; allowed: " + allowed;
+}
+
+void throwIfRefused(Refusal r, const std::string& text, const std::string& subject, const std::string& allowed) {
+    if (r != Refusal::None) throw UsageError(badValueMessage(text, subject, refusalReason(r), allowed));
+}
+
+}  // namespace ms::num
