@@ -53,6 +53,7 @@ gtest_discover_tests(render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 30)
 # --gl-debug on every backend (the window one under Xvfb).
 add_executable(gl_debug_test gl/gl_debug_test.cpp)
 target_link_libraries(gl_debug_test PRIVATE mathsynth GTest::gtest)
+target_compile_definitions(gl_debug_test PRIVATE MATHSYNTH_SHADER_DIR="${MATHSYNTH_SHADER_DIR}")
 add_test(NAME gl-debug.egl COMMAND gl_debug_test --backend egl)
 set_tests_properties(gl-debug.egl PROPERTIES LABELS render)
 if(MATHSYNTH_HAVE_OSMESA)

@@ -4,11 +4,13 @@
 //   gl_debug_test --backend egl|osmesa|window   (window: under xvfb-run)
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "app/errors.hpp"
 #include "gl/debug_output.hpp"
 #include "gl/gl.hpp"
+#include "gl/program.hpp"
 #include "platform/context.hpp"
 
 namespace {
@@ -64,6 +66,25 @@ TEST(GlDebug, WithoutTheCallbackGlGetErrorStillNamesTheCodeInHex) {
         FAIL() << "no error reported";
     } catch (const ms::RuntimeError& e) {
         EXPECT_STREQ(e.what(), "OpenGL error 0x0500 GL_INVALID_ENUM in a test");
+    }
+}
+
+TEST(GlDebug, StrictProgramsRefuseANanUniform) {
+    if (gBackend == "osmesa" && !ms::osmesaBuilt()) GTEST_SKIP() << "osmesa is not built here";
+    auto context = makeContext();
+    ms::gl::loadFunctions(context->procAddress());
+    ms::gl::ShaderLibrary shaders(MATHSYNTH_SHADER_DIR);
+    shaders.setStrict(true);
+    ms::gl::Program& p = shaders.load("common/line.vert", "common/line.frag");
+    p.use();
+    glm::mat4 m(1.0f);
+    p.set("u_viewProj", m);  // finite: fine
+    m[2][1] = std::nanf("");
+    try {
+        p.set("u_viewProj", m);
+        FAIL() << "a NaN uniform was accepted";
+    } catch (const ms::RuntimeError& e) {
+        EXPECT_NE(std::string(e.what()).find("non-finite value (nan) sent to uniform 'u_viewProj'"), std::string::npos) << e.what();
     }
 }
 
