@@ -16,6 +16,14 @@ endif()
 
 include(cmake/Dependencies.cmake)
 
+# `./run sanitize` builds into build-sanitize/ with this on: AddressSanitizer and
+# UndefinedBehaviorSanitizer over our code (the framework, the demos, the tests).
+option(MATHSYNTH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(MATHSYNTH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Absolute roots fixed at configure time (CONVENTIONS: never the current folder).
 set(MATHSYNTH_SHADER_DIR "${CMAKE_SOURCE_DIR}/shaders" CACHE PATH "Default shader root")
 set(MATHSYNTH_FONT_FILE "${MATHSYNTH_FONT_FILE_FOUND}" CACHE FILEPATH "UI font (TTF with Greek glyphs)")

@@ -70,3 +70,11 @@ add_test(NAME fuzz.font COMMAND fuzz_test --demo $<TARGET_FILE:homogeneous> --fo
 set_tests_properties(fuzz.font PROPERTIES LABELS fuzz TIMEOUT 600)
 add_test(NAME fuzz.flags COMMAND fuzz_test --demo $<TARGET_FILE:homogeneous> --flags)
 set_tests_properties(fuzz.flags PROPERTIES LABELS fuzz TIMEOUT 600)
+
+# The sanitizer run's LD_PRELOAD shim (tests/sanitize/keep_loaded.c): itself not instrumented.
+if(MATHSYNTH_SANITIZE)
+  add_library(keep_loaded SHARED sanitize/keep_loaded.c)
+  target_compile_options(keep_loaded PRIVATE -fno-sanitize=all)
+  target_link_options(keep_loaded PRIVATE -fno-sanitize=all)
+  set_target_properties(keep_loaded PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+endif()
