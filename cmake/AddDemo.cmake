@@ -22,7 +22,9 @@ function(mathsynth_register_demo_tests name dir)
   add_test(NAME fuzz.params.${name} COMMAND fuzz_test --demo $<TARGET_FILE:${name}> --params)
   set_tests_properties(fuzz.params.${name} PROPERTIES LABELS fuzz TIMEOUT 900)
   add_test(NAME window.${name} COMMAND window_test --demo $<TARGET_FILE:${name}>)
-  set_tests_properties(window.${name} PROPERTIES LABELS window TIMEOUT 300 RESOURCE_LOCK xvfb)
+  # A GTEST_SKIP (no xvfb-run) shows as skipped, never as passed; `./run tests` then fails.
+  set_tests_properties(window.${name} PROPERTIES LABELS window TIMEOUT 300 RESOURCE_LOCK xvfb
+                       SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
   set(backends egl)
   if(MATHSYNTH_HAVE_OSMESA)
     list(APPEND backends osmesa)
