@@ -49,10 +49,11 @@ struct LitScene {
         camera.target = glm::vec3(0.0f);
     }
 
+    int lightCount = 1;  // each parameter is given once: a second light is asked for here, not by a second --set
     std::vector<std::string> args() const {
         const char* types[] = {"point", "directional", "spot"};
         auto b = [](bool v) { return std::string(v ? "true" : "false"); };
-        std::vector<std::string> a = {"--no-ui", "--set", "object=plane", "--set", "show_light=false", "--set", "light_count=1",
+        std::vector<std::string> a = {"--no-ui", "--set", "object=plane", "--set", "show_light=false", "--set", "light_count=" + std::to_string(lightCount),
             "--set", "C_a=" + n3(material.ambient), "--set", "C_d=" + n3(material.diffuse),
             "--set", "C_s=" + n3(material.specular), "--set", "C_e=" + n3(material.emitted),
             "--set", "alpha=" + std::to_string(material.shininess),
@@ -340,10 +341,11 @@ TEST(LightingRender, BelowTheSurfaceSpecularGuardOnAndOff) {
 
 // C_e is the object's own colour: added once, however many lights there are.
 TEST(LightingRender, EmittedAddedOnceWithTwoLights) {
-    const LitScene s = only(true, false, false, true);
+    LitScene s = only(true, false, false, true);
+    s.lightCount = 2;
     const glm::vec3 ia2{0.2f, 0.3f, 0.1f};
     const image::Image img = render("emitted-two-lights", s,
-                                    {"--set", "light_count=2", "--set", "light2_type=directional", "--set",
+                                    {"--set", "light2_type=directional", "--set",
                                      "light2_direction=0,-1,0", "--set", "light2_I_a=" + n3(ia2), "--set", "light2_I_d=0,0,0",
                                      "--set", "light2_I_s=0,0,0"});
     const glm::vec3 want = s.material.emitted + s.material.ambient * s.light.ambient + s.material.ambient * ia2;
