@@ -20,6 +20,8 @@ function(mathsynth_register_demo_tests name dir)
   set(golden ${PROJECT_SOURCE_DIR}/tests/golden/${dir})
   add_test(NAME cli.${name} COMMAND cli_test --demo $<TARGET_FILE:${name}>)
   set_tests_properties(cli.${name} PROPERTIES LABELS cli TIMEOUT 300)
+  add_test(NAME fuzz.params.${name} COMMAND fuzz_test --demo $<TARGET_FILE:${name}> --params)
+  set_tests_properties(fuzz.params.${name} PROPERTIES LABELS fuzz TIMEOUT 900)
   add_test(NAME window.${name} COMMAND window_test --demo $<TARGET_FILE:${name}>)
   # A GTEST_SKIP (no xvfb-run) shows as skipped, never as passed; `./run tests` then fails.
   set_tests_properties(window.${name} PROPERTIES LABELS window TIMEOUT 300 RESOURCE_LOCK xvfb

@@ -44,6 +44,8 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const std::vector
         // Demos speak the language of the environment: tests read English unless they ask
         // otherwise (through extraEnv or --lang), whatever the developer's locale.
         for (const char* v : {"LANGUAGE", "LC_ALL", "LC_MESSAGES", "LANG"}) unsetenv(v);
+        // Every demo a test runs has GL debug output on (--gl-debug): any GL error fails it.
+        setenv("MATHSYNTH_GL_DEBUG", "1", 1);
         for (const auto& e : extraEnv) {
             if (!e.empty() && e[0] == '-') unsetenv(e.c_str() + 1);
             else putenv(const_cast<char*>(e.c_str()));
