@@ -26,6 +26,7 @@
  ********************************************************************************************/
 #include <imgui.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>

@@ -1,5 +1,6 @@
 #include "render_check.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 
