@@ -48,6 +48,7 @@ add_library(mathsynth STATIC
   platform/egl.cpp
   platform/window_glfw.cpp
   ${OSMESA_SOURCE}
+  ui/imgui_compat.cpp
   ui/imgui_gl3.cpp
   ui/ui_layer.cpp
   ui/widgets.cpp

@@ -213,7 +213,9 @@ void App::resetToPreset() {
 
 void App::handleInput() {
     ImGuiIO& io = ImGui::GetIO();
-    for (const int key : context_->takeKeyPresses()) {
+    const auto keys = ui_->takeShortcutKeys(
+        {GLFW_KEY_PAGE_DOWN, GLFW_KEY_PAGE_UP, GLFW_KEY_HOME, GLFW_KEY_F1, GLFW_KEY_F12, GLFW_KEY_ESCAPE});
+    for (const int key : keys) {
         if (io.WantCaptureKeyboard) continue;  // typing into a widget
         switch (key) {
             case GLFW_KEY_PAGE_DOWN: goToPreset(preset_ + 1); break;
@@ -385,6 +387,8 @@ void App::saveScreenshot(const std::string& path) {
         {"backend", backendName(context_->backend())},
         {"gl_renderer", gl::rendererString()},
         {"gl_version", gl::versionString()},
+        {"imgui", ui::compat::imguiVersion()},
+        {"panel_width_px", std::to_string(int(panelWidth_))},
         {"time", ui::num(float(clock_), 4)},
     };
     for (const auto& p : params_.all()) meta.emplace_back("param." + p->name(), p->valueString());

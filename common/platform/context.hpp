@@ -33,9 +33,6 @@ public:
     virtual float contentScale() const { return 1.0f; }
     virtual void* nativeWindow() const { return nullptr; }
     virtual void setTitle(const std::string&) {}
-    // Window only: GLFW key codes pressed since the last call. Kept in a queue
-    // because a press and release inside one frame is otherwise lost.
-    virtual std::vector<int> takeKeyPresses() { return {}; }
     // Extra identification for --verbose (EGL device, etc.).
     virtual std::string description() const { return backendName(backend()); }
 };

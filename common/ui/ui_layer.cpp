@@ -35,7 +35,18 @@ const ImWchar kGlyphRanges[] = {
 };
 }  // namespace
 
-UiLayer::UiLayer(void* window, float scale, const std::string& fontFile) : windowed_(window != nullptr), scale_(scale) {
+UiLayer::UiLayer(void* window, float scale, const std::string& fontFile)
+    : windowed_(window != nullptr), keys_(static_cast<GLFWwindow*>(window)), scale_(scale) {
+    // Where the framebuffer is denser than the window (HiDPI on Wayland), ImGui's units are
+    // window units: that part of the content scale is applied by the framebuffer, not the style.
+    float density = 1.0f;
+    if (window) {
+        int w = 0, h = 0, fbw = 0, fbh = 0;
+        glfwGetWindowSize(static_cast<GLFWwindow*>(window), &w, &h);
+        glfwGetFramebufferSize(static_cast<GLFWwindow*>(window), &fbw, &fbh);
+        if (w > 0 && fbw > w) density = float(fbw) / float(w);
+        scale_ = scale / density;
+    }
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
@@ -45,14 +56,11 @@ UiLayer::UiLayer(void* window, float scale, const std::string& fontFile) : windo
     ImGuiStyle& style = ImGui::GetStyle();
     style.WindowRounding = 0.0f;
     style.FrameRounding = 3.0f;
-    style.ScaleAllSizes(scale);
+    style.ScaleAllSizes(scale_);
     std::error_code ec;
     if (!std::filesystem::exists(fontFile, ec))
         throw RuntimeError("UI font not found: " + fontFile + " (install fonts-dejavu-core)");
-    ImFontConfig cfg;
-    cfg.OversampleH = 2;
-    cfg.OversampleV = 1;
-    if (!io.Fonts->AddFontFromFileTTF(fontFile.c_str(), 16.0f * scale, &cfg, kGlyphRanges))
+    if (!compat::addFont(fontFile, 16.0f * scale_, density, kGlyphRanges))
         throw RuntimeError("cannot load UI font " + fontFile);
     if (window) {
         if (!ImGui_ImplGlfw_InitForOpenGL(static_cast<GLFWwindow*>(window), true))
@@ -126,13 +134,7 @@ std::uint64_t hashLists(const std::vector<ImDrawList*>& lists, int widthPx, int 
 void renderLists(const ImDrawData* all, const std::vector<ImDrawList*>& lists, ImVec2 displaySize) {
     if (lists.empty()) return;
     ImDrawData d = *all;
-    d.CmdLists = const_cast<ImDrawList**>(lists.data());
-    d.CmdListsCount = int(lists.size());
-    d.TotalVtxCount = d.TotalIdxCount = 0;
-    for (const ImDrawList* l : lists) {
-        d.TotalVtxCount += l->VtxBuffer.Size;
-        d.TotalIdxCount += l->IdxBuffer.Size;
-    }
+    compat::setDrawLists(d, lists);
     d.DisplaySize = displaySize;
     MsImGui_ImplOpenGL3_RenderDrawData(&d);
 }

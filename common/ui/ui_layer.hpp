@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "geometry/gizmos.hpp"
+#include "ui/imgui_compat.hpp"
 
 struct ImDrawData;
 struct ImDrawList;
@@ -30,12 +31,16 @@ public:
     // The window named `panel` (with its child windows), `panelWidthPx` wide on the
     // left, is drawn from a cache that is redrawn only when its contents change.
     void render(bool draw, const char* panel = nullptr, int panelWidthPx = 0);
+    // The UI's scale in ImGui's units (the content scale that the framebuffer does not already apply).
     float scale() const { return scale_; }
+    // The app's shortcut keys (GLFW codes) pressed since the last frame, in order; call after newFrame.
+    std::vector<int> takeShortcutKeys(std::initializer_list<int> keys) { return keys_.take(keys); }
 
 private:
     void drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& lists, int widthPx, int heightPx);
 
     bool windowed_;
+    compat::ShortcutKeys keys_;  // before ImGui's GLFW backend, which chains to its key callback
     // The panel cache: an offscreen copy of the panel, redrawn when its draw lists change.
     unsigned cacheFbo_ = 0, cacheColor_ = 0;
     glm::ivec2 cacheSize_{0};

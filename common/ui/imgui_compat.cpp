@@ -1,0 +1,112 @@
+// The ImGui version differences (see imgui_compat.hpp). Each #if names the
+// release that changed the API; nothing of ImGui itself is copied here.
+#include "ui/imgui_compat.hpp"
+
+#include <algorithm>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include "app/errors.hpp"
+
+// 1.87: the input event queue (io.AddKeyEvent...) and named keys (ImGuiKey_PageDown).
+#define MS_IMGUI_HAS_INPUT_QUEUE (IMGUI_VERSION_NUM >= 18700)
+// 1.89.8: ImDrawData::CmdLists becomes an owned ImVector; ImFontConfig::RasterizerDensity.
+#define MS_IMGUI_OWNS_CMD_LISTS (IMGUI_VERSION_NUM >= 18980)
+#define MS_IMGUI_HAS_RASTERIZER_DENSITY (IMGUI_VERSION_NUM >= 18980)
+
+namespace ms::ui::compat {
+
+const char* imguiVersion() { return IMGUI_VERSION; }
+
+void setDrawLists(ImDrawData& d, const std::vector<ImDrawList*>& lists) {
+#if MS_IMGUI_OWNS_CMD_LISTS
+    d.CmdLists.resize(int(lists.size()));
+    std::copy(lists.begin(), lists.end(), d.CmdLists.Data);
+#else
+    d.CmdLists = const_cast<ImDrawList**>(lists.data());
+#endif
+    d.CmdListsCount = int(lists.size());
+    d.TotalVtxCount = d.TotalIdxCount = 0;
+    for (const ImDrawList* l : lists) {
+        d.TotalVtxCount += l->VtxBuffer.Size;
+        d.TotalIdxCount += l->IdxBuffer.Size;
+    }
+}
+
+ImFont* addFont(const std::string& file, float sizePx, float density, const ImWchar* ranges) {
+    ImGuiIO& io = ImGui::GetIO();
+    ImFontConfig cfg;
+    cfg.OversampleH = 2;
+    cfg.OversampleV = 1;
+#if MS_IMGUI_HAS_RASTERIZER_DENSITY
+    cfg.RasterizerDensity = density;
+    return io.Fonts->AddFontFromFileTTF(file.c_str(), sizePx, &cfg, ranges);
+#else
+    io.FontGlobalScale = 1.0f / density;  // rasterised at framebuffer pixels, laid out in ImGui's units
+    return io.Fonts->AddFontFromFileTTF(file.c_str(), sizePx * density, &cfg, ranges);
+#endif
+}
+
+namespace {
+#if MS_IMGUI_HAS_INPUT_QUEUE
+// The named ImGui key for a GLFW key code the app uses as a shortcut.
+ImGuiKey namedKey(int glfwKey) {
+    if (glfwKey >= GLFW_KEY_F1 && glfwKey <= GLFW_KEY_F12) return ImGuiKey(ImGuiKey_F1 + (glfwKey - GLFW_KEY_F1));
+    switch (glfwKey) {
+        case GLFW_KEY_PAGE_UP: return ImGuiKey_PageUp;
+        case GLFW_KEY_PAGE_DOWN: return ImGuiKey_PageDown;
+        case GLFW_KEY_HOME: return ImGuiKey_Home;
+        case GLFW_KEY_END: return ImGuiKey_End;
+        case GLFW_KEY_ESCAPE: return ImGuiKey_Escape;
+        case GLFW_KEY_SPACE: return ImGuiKey_Space;
+        case GLFW_KEY_ENTER: return ImGuiKey_Enter;
+        case GLFW_KEY_TAB: return ImGuiKey_Tab;
+        case GLFW_KEY_LEFT: return ImGuiKey_LeftArrow;
+        case GLFW_KEY_RIGHT: return ImGuiKey_RightArrow;
+        case GLFW_KEY_UP: return ImGuiKey_UpArrow;
+        case GLFW_KEY_DOWN: return ImGuiKey_DownArrow;
+        default: throw RuntimeError("no ImGui key for GLFW key " + std::to_string(glfwKey) + " (add it to imgui_compat.cpp)");
+    }
+}
+#endif
+}  // namespace
+
+ShortcutKeys::ShortcutKeys(GLFWwindow* window) : window_(window) {
+#if !MS_IMGUI_HAS_INPUT_QUEUE
+    if (window_) {
+        glfwSetWindowUserPointer(window_, this);
+        glfwSetKeyCallback(window_, &ShortcutKeys::onKey);
+    }
+#endif
+}
+
+ShortcutKeys::~ShortcutKeys() {
+#if !MS_IMGUI_HAS_INPUT_QUEUE
+    if (window_) {
+        glfwSetKeyCallback(window_, nullptr);
+        glfwSetWindowUserPointer(window_, nullptr);
+    }
+#endif
+}
+
+void ShortcutKeys::onKey(GLFWwindow* w, int key, int, int action, int) {
+    if (action == GLFW_PRESS || action == GLFW_REPEAT)
+        if (auto* self = static_cast<ShortcutKeys*>(glfwGetWindowUserPointer(w))) self->queued_.push_back(key);
+}
+
+std::vector<int> ShortcutKeys::take(std::initializer_list<int> keys) {
+    std::vector<int> pressed;
+#if MS_IMGUI_HAS_INPUT_QUEUE
+    // ImGui's queue trickles a press and release inside one frame over two frames: none is lost.
+    for (const int k : keys)
+        if (ImGui::IsKeyPressed(namedKey(k), true)) pressed.push_back(k);
+#else
+    for (const int k : queued_)
+        if (std::find(keys.begin(), keys.end(), k) != keys.end()) pressed.push_back(k);
+    queued_.clear();
+#endif
+    return pressed;
+}
+
+}  // namespace ms::ui::compat
