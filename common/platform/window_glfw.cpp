@@ -38,6 +38,11 @@ public:
         if ((!x11 || !*x11) && (!wayland || !*wayland))
             throw RuntimeError("no display (DISPLAY and WAYLAND_DISPLAY are unset): use --offscreen to render a PNG instead");
         glfwSetErrorCallback([](int, const char* msg) { lastGlfwError() = msg; });
+#if GLFW_VERSION_MAJOR * 100 + GLFW_VERSION_MINOR >= 304
+        // GLFW 3.4 picks X11 or Wayland itself (Wayland first). Without WAYLAND_DISPLAY its Wayland
+        // probe can only fail, and libwayland prints "XDG_RUNTIME_DIR is invalid" on the way: go to X11.
+        if ((!wayland || !*wayland) && glfwPlatformSupported(GLFW_PLATFORM_X11)) glfwInitHint(GLFW_PLATFORM, GLFW_PLATFORM_X11);
+#endif
         if (!glfwInit()) throw RuntimeError("cannot open the display: " + lastGlfwError() + " (use --offscreen)");
         glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
         glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
@@ -53,12 +58,6 @@ public:
         }
         glfwMakeContextCurrent(window_);
         glfwSwapInterval(1);
-        // Installed before ImGui's, which chains to it.
-        glfwSetWindowUserPointer(window_, this);
-        glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
-            if (action == GLFW_PRESS || action == GLFW_REPEAT)
-                static_cast<WindowContext*>(glfwGetWindowUserPointer(w))->keyPresses_.push_back(key);
-        });
     }
     ~WindowContext() override {
         glfwDestroyWindow(window_);
@@ -82,11 +81,9 @@ public:
     }
     void* nativeWindow() const override { return window_; }
     void setTitle(const std::string& t) override { glfwSetWindowTitle(window_, t.c_str()); }
-    std::vector<int> takeKeyPresses() override { return std::exchange(keyPresses_, {}); }
 
 private:
     GLFWwindow* window_ = nullptr;
-    std::vector<int> keyPresses_;
 };
 
 }  // namespace
