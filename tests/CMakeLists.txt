@@ -18,7 +18,7 @@ target_compile_definitions(unit_tests PRIVATE MATHSYNTH_TEST_OUTPUT_DIR="${MATHS
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit)
 
 # Support for tests that run demos as processes.
-add_library(mathsynth_test_support STATIC support/process.cpp support/render_check.cpp)
+add_library(mathsynth_test_support STATIC support/process.cpp support/render_check.cpp support/golden_regions.cpp)
 target_include_directories(mathsynth_test_support PUBLIC support)
 target_link_libraries(mathsynth_test_support PUBLIC mathsynth PkgConfig::GLM GTest::gtest)
 target_compile_definitions(mathsynth_test_support PUBLIC MATHSYNTH_TEST_OUTPUT_DIR="${MATHSYNTH_TEST_OUTPUT_DIR}")

@@ -7,10 +7,12 @@
 //   golden_test --demo PATH --golden-dir DIR --backend egl --update regenerate the goldens
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "golden_regions.hpp"
 #include "process.hpp"
 #include "render_check.hpp"
 
@@ -55,18 +57,22 @@ public:
             std::ofstream side(cfg_.goldenDir + "/RENDERER.txt");
             side << "# Goldens for " << demoName(cfg_.demo) << ", made with `./run goldens` on this renderer:\n";
             for (const auto& [k, v] : image::readPngText(actualPath))
-                if (k == "backend" || k == "gl_renderer" || k == "gl_version" || k == "Software") side << k << ": " << v << "\n";
+                if (k == "backend" || k == "gl_renderer" || k == "gl_version" || k == "imgui" || k == "Software")
+                    side << k << ": " << v << "\n";
             std::printf("updated %s\n", golden.c_str());
             return;
         }
         ASSERT_TRUE(fs::exists(golden)) << "no golden image " << golden
                                         << " — regenerate with: ./run goldens " << demoName(cfg_.demo);
         const image::Image expected = image::readPng(golden);
-        const image::CompareResult r = image::compare(actual, expected);
-        std::printf("%s/%s on %s: %s\n", demoName(cfg_.demo).c_str(), preset_.c_str(), cfg_.backend.c_str(), r.summary().c_str());
+        // The scene always, the panel strictly where the ImGui version matches (golden_regions.hpp).
+        std::map<std::string, std::string> meta;
+        for (const auto& [k, v] : image::readPngText(actualPath)) meta[k] = v;
+        const test::GoldenVerdict r = test::compareGolden(actual, expected, meta, test::readRendererFile(cfg_.goldenDir + "/RENDERER.txt"));
+        std::printf("%s/%s on %s: %s\n", demoName(cfg_.demo).c_str(), preset_.c_str(), cfg_.backend.c_str(), r.report.c_str());
         if (!r.pass) {
-            const std::string page = test::writeFailureReport(out, preset_ + "." + cfg_.backend, actual, expected, r);
-            FAIL() << preset_ << " differs from " << golden << ": " << r.summary() << "; see " << page;
+            const std::string page = test::writeFailureReport(out, preset_ + "." + cfg_.backend, actual, expected, r.whole);
+            FAIL() << preset_ << " differs from " << golden << ": " << r.failure << "see " << page;
         }
     }
 
