@@ -23,6 +23,11 @@ target_include_directories(mathsynth_test_support PUBLIC support)
 target_link_libraries(mathsynth_test_support PUBLIC mathsynth PkgConfig::GLM GTest::gtest)
 target_compile_definitions(mathsynth_test_support PUBLIC MATHSYNTH_TEST_OUTPUT_DIR="${MATHSYNTH_TEST_OUTPUT_DIR}")
 
+# The golden policy's scene/panel split, on made-up images.
+add_executable(golden_regions_tests unit/test_golden_regions.cpp)
+target_link_libraries(golden_regions_tests PRIVATE mathsynth_test_support GTest::gtest_main)
+gtest_discover_tests(golden_regions_tests PROPERTIES LABELS unit)
+
 add_executable(golden_test render/golden_test.cpp)
 target_link_libraries(golden_test PRIVATE mathsynth_test_support)
 
