@@ -56,6 +56,7 @@ add_library(mathsynth STATIC
   platform/window_glfw.cpp
   ${OSMESA_SOURCE}
   ui/font_file.cpp
+  ui/imgui_compat.cpp
   ui/imgui_gl3.cpp
   ui/ui_layer.cpp
   ui/widgets.cpp

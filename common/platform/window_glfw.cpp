@@ -39,6 +39,11 @@ public:
         if ((!x11 || !*x11) && (!wayland || !*wayland))
             throw RuntimeError(_("no display (DISPLAY and WAYLAND_DISPLAY are unset): use --offscreen to render a PNG instead"));
         glfwSetErrorCallback([](int, const char* msg) { lastGlfwError() = msg; });
+#if GLFW_VERSION_MAJOR * 100 + GLFW_VERSION_MINOR >= 304
+        // GLFW 3.4 picks X11 or Wayland itself (Wayland first). Without WAYLAND_DISPLAY its Wayland
+        // probe can only fail, and libwayland prints "XDG_RUNTIME_DIR is invalid" on the way: go to X11.
+        if ((!wayland || !*wayland) && glfwPlatformSupported(GLFW_PLATFORM_X11)) glfwInitHint(GLFW_PLATFORM, GLFW_PLATFORM_X11);
+#endif
         if (!glfwInit()) throw RuntimeError(i18n::format(_("cannot open the display: {1} (use --offscreen)"), {lastGlfwError()}));
         glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
         glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
@@ -57,11 +62,9 @@ public:
         glfwSwapInterval(1);
         // Installed before ImGui's, which chains to them.
         glfwSetWindowUserPointer(window_, this);
-        glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
-            WindowContext* self = fromGlfw(w);
-            ++self->events_;
-            if (action == GLFW_PRESS || action == GLFW_REPEAT) self->keyPresses_.push_back(key);
-        });
+        // Keys only count here: the shortcuts are read through ui/imgui_compat (ImGui's queue, or
+        // on ImGui 1.86 a key callback of its own that chains to this one).
+        glfwSetKeyCallback(window_, [](GLFWwindow* w, int, int, int, int) { ++fromGlfw(w)->events_; });
         // Every other event that can change the picture only counts: the idle loop redraws after one.
         glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double, double) { ++fromGlfw(w)->events_; });
         glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int, int, int) { ++fromGlfw(w)->events_; });
@@ -98,12 +101,10 @@ public:
     }
     void* nativeWindow() const override { return window_; }
     void setTitle(const std::string& t) override { glfwSetWindowTitle(window_, t.c_str()); }
-    std::vector<int> takeKeyPresses() override { return std::exchange(keyPresses_, {}); }
 
 private:
     static WindowContext* fromGlfw(GLFWwindow* w) { return static_cast<WindowContext*>(glfwGetWindowUserPointer(w)); }
     GLFWwindow* window_ = nullptr;
-    std::vector<int> keyPresses_;
     int events_ = 0;
 };
 

@@ -13,6 +13,7 @@
 #include "app/errors.hpp"
 #include "gl/gl.hpp"
 #include "ui/font_file.hpp"
+#include "ui/language.hpp"
 #include "ui/imgui_gl3.hpp"
 
 namespace ms::ui {
@@ -42,7 +43,18 @@ const ImWchar kGlyphRanges[] = {
 static_assert(sizeof(ImWchar) == sizeof(unsigned short));
 const unsigned short* glyphRanges() { return kGlyphRanges; }
 
-UiLayer::UiLayer(void* window, float scale, const std::string& fontFile) : windowed_(window != nullptr), scale_(scale) {
+UiLayer::UiLayer(void* window, float scale, const std::string& fontFile)
+    : windowed_(window != nullptr), keys_(static_cast<GLFWwindow*>(window)), scale_(scale) {
+    // Where the framebuffer is denser than the window (HiDPI on Wayland), ImGui's units are
+    // window units: that part of the content scale is applied by the framebuffer, not the style.
+    float density = 1.0f;
+    if (window) {
+        int w = 0, h = 0, fbw = 0, fbh = 0;
+        glfwGetWindowSize(static_cast<GLFWwindow*>(window), &w, &h);
+        glfwGetFramebufferSize(static_cast<GLFWwindow*>(window), &fbw, &fbh);
+        if (w > 0 && fbw > w) density = float(fbw) / float(w);
+        scale_ = scale / density;
+    }
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
@@ -52,17 +64,12 @@ UiLayer::UiLayer(void* window, float scale, const std::string& fontFile) : windo
     ImGuiStyle& style = ImGui::GetStyle();
     style.WindowRounding = 0.0f;
     style.FrameRounding = 3.0f;
-    style.ScaleAllSizes(scale);
+    style.ScaleAllSizes(scale_);
     // Checked before stb_truetype reads it (ui/font_file.hpp), and the atlas is built
     // now, not at the first frame: a bad font is one error line at start-up, --no-ui too.
     const std::vector<unsigned char> font = readFontFile(fontFile);
-    void* fontData = IM_ALLOC(font.size());  // the atlas owns and frees it
-    std::memcpy(fontData, font.data(), font.size());
-    ImFontConfig cfg;
-    cfg.OversampleH = 2;
-    cfg.OversampleV = 1;
-    if (!io.Fonts->AddFontFromMemoryTTF(fontData, int(font.size()), 16.0f * scale, &cfg, kGlyphRanges) || !io.Fonts->Build())
-        throw RuntimeError("cannot build the UI font atlas from " + fontFile);
+    if (!compat::addFont(font, 16.0f * scale_, density, kGlyphRanges) || !io.Fonts->Build())
+        throw RuntimeError(i18n::format(_("cannot build the UI font atlas from {1}"), {fontFile}));
     if (window) {
         if (!ImGui_ImplGlfw_InitForOpenGL(static_cast<GLFWwindow*>(window), true))
             throw RuntimeError("ImGui: cannot initialise the GLFW backend");
@@ -141,13 +148,7 @@ std::uint64_t hashLists(const std::vector<ImDrawList*>& lists, int widthPx, int 
 void renderLists(const ImDrawData* all, const std::vector<ImDrawList*>& lists, ImVec2 displaySize) {
     if (lists.empty()) return;
     ImDrawData d = *all;
-    d.CmdLists = const_cast<ImDrawList**>(lists.data());
-    d.CmdListsCount = int(lists.size());
-    d.TotalVtxCount = d.TotalIdxCount = 0;
-    for (const ImDrawList* l : lists) {
-        d.TotalVtxCount += l->VtxBuffer.Size;
-        d.TotalIdxCount += l->IdxBuffer.Size;
-    }
+    compat::setDrawLists(d, lists);
     d.DisplaySize = displaySize;
     MsImGui_ImplOpenGL3_RenderDrawData(&d);
 }

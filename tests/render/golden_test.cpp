@@ -5,15 +5,20 @@
 //   golden_test --demo PATH --golden-dir DIR --backend egl|osmesa   compare with goldens
 //   golden_test --demo PATH --golden-dir DIR --cross                egl against osmesa
 //   golden_test --demo PATH --golden-dir DIR --backend egl --update regenerate the goldens
+//   golden_test ... --backend egl --update --variant --presets A,B
+//                                              a golden for this renderer only (see rendererTag)
 //   golden_test ... --lang fr [--presets A,B]  in French: DIR/fr/ holds a few presets (by default
 //                                              the ones it has; --update on an empty folder takes the first)
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
+#include <map>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "golden_regions.hpp"
 #include "process.hpp"
 #include "render_check.hpp"
 
@@ -25,7 +30,7 @@ namespace {
 struct Config {
     std::string demo, goldenDir, backend = "egl", lang;
     std::vector<std::string> presets;  // --presets, else every preset (a language: those with a golden)
-    bool cross = false, update = false;
+    bool cross = false, update = false, variant = false;
 };
 
 std::vector<std::string> listPresets(const std::string& demo) {
@@ -41,6 +46,24 @@ std::vector<std::string> listPresets(const std::string& demo) {
 
 std::string demoName(const std::string& demo) { return fs::path(demo).filename().string(); }
 
+// Where another rasteriser really draws a preset differently (not a tolerance question: a pixel
+// of an edge lands elsewhere), that preset has a golden of its own for that renderer, in
+// DIR/variants/<tag>/PRESET.png with its RENDERER.txt; the test says when it uses one.
+// The tag is the renderer's name and, for llvmpipe, its LLVM major version:
+// "llvmpipe (LLVM 19.1.7, 256 bits)" -> "llvmpipe-llvm19".
+std::string rendererTag(const std::string& glRenderer) {
+    std::string tag = glRenderer.substr(0, glRenderer.find(' '));
+    const auto llvm = glRenderer.find("LLVM ");
+    if (llvm != std::string::npos) {
+        tag += "-llvm";
+        for (size_t i = llvm + 5; i < glRenderer.size() && std::isdigit(static_cast<unsigned char>(glRenderer[i])); ++i)
+            tag += glRenderer[i];
+    }
+    for (char& c : tag)
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-') c = '_';
+    return tag;
+}
+
 class GoldenTest : public ::testing::Test {
 public:
     GoldenTest(Config cfg, std::string preset) : cfg_(std::move(cfg)), preset_(std::move(preset)) {}
@@ -53,26 +76,36 @@ public:
         if (!cfg_.lang.empty()) args.insert(args.end(), {"--lang", cfg_.lang});
         const image::Image actual = test::renderDemo(cfg_.demo, cfg_.backend, args, actualPath);
         ASSERT_GT(actual.width, 0);
-        const std::string golden = cfg_.goldenDir + "/" + preset_ + ".png";
+        std::map<std::string, std::string> meta;
+        for (const auto& [k, v] : image::readPngText(actualPath)) meta[k] = v;
+        const std::string variantDir = cfg_.goldenDir + "/variants/" + rendererTag(meta["gl_renderer"]);
+        const bool useVariant = cfg_.variant || fs::exists(variantDir + "/" + preset_ + ".png");
+        const std::string dir = useVariant ? variantDir : cfg_.goldenDir;
+        const std::string golden = dir + "/" + preset_ + ".png";
         if (cfg_.update) {
-            fs::create_directories(cfg_.goldenDir);
+            fs::create_directories(dir);
             fs::copy_file(actualPath, golden, fs::copy_options::overwrite_existing);
             // The sidecar records what made the goldens (they are renderer-specific).
-            std::ofstream side(cfg_.goldenDir + "/RENDERER.txt");
+            std::ofstream side(dir + "/RENDERER.txt");
             side << "# Goldens for " << demoName(cfg_.demo) << ", made with `./run goldens` on this renderer:\n";
             for (const auto& [k, v] : image::readPngText(actualPath))
-                if (k == "backend" || k == "gl_renderer" || k == "gl_version" || k == "Software") side << k << ": " << v << "\n";
+                if (k == "backend" || k == "gl_renderer" || k == "gl_version" || k == "imgui" || k == "Software")
+                    side << k << ": " << v << "\n";
             std::printf("updated %s\n", golden.c_str());
             return;
         }
         ASSERT_TRUE(fs::exists(golden)) << "no golden image " << golden
                                         << " — regenerate with: ./run goldens " << demoName(cfg_.demo);
         const image::Image expected = image::readPng(golden);
-        const image::CompareResult r = image::compare(actual, expected);
-        std::printf("%s/%s on %s: %s\n", demoName(cfg_.demo).c_str(), preset_.c_str(), cfg_.backend.c_str(), r.summary().c_str());
+        if (useVariant)
+            std::printf("%s/%s: this renderer (%s) has its own golden: %s\n", demoName(cfg_.demo).c_str(), preset_.c_str(),
+                        meta["gl_renderer"].c_str(), golden.c_str());
+        // The scene always, the panel strictly where the ImGui version matches (golden_regions.hpp).
+        const test::GoldenVerdict r = test::compareGolden(actual, expected, meta, test::readRendererFile(dir + "/RENDERER.txt"));
+        std::printf("%s/%s on %s: %s\n", demoName(cfg_.demo).c_str(), preset_.c_str(), cfg_.backend.c_str(), r.report.c_str());
         if (!r.pass) {
-            const std::string page = test::writeFailureReport(out, preset_ + "." + cfg_.backend, actual, expected, r);
-            FAIL() << preset_ << " differs from " << golden << ": " << r.summary() << "; see " << page;
+            const std::string page = test::writeFailureReport(out, preset_ + "." + cfg_.backend, actual, expected, r.whole);
+            FAIL() << preset_ << " differs from " << golden << ": " << r.failure << "see " << page;
         }
     }
 
@@ -105,6 +138,7 @@ int main(int argc, char** argv) {
         else if (a == "--backend" && i + 1 < argc) cfg.backend = argv[++i];
         else if (a == "--cross") cfg.cross = true;
         else if (a == "--update") cfg.update = true;
+        else if (a == "--variant") cfg.variant = true;
         else if (a == "--lang" && i + 1 < argc) cfg.lang = argv[++i];
         else if (a == "--presets" && i + 1 < argc) {
             std::stringstream list(argv[++i]);
