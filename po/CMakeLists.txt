@@ -21,6 +21,13 @@ file(GLOB_RECURSE MATHSYNTH_I18N_SOURCES RELATIVE ${PROJECT_SOURCE_DIR} CONFIGUR
 list(SORT MATHSYNTH_I18N_SOURCES)
 set(MATHSYNTH_I18N_SOURCES ${MATHSYNTH_I18N_SOURCES} CACHE INTERNAL "")
 
+# A copy of the C.UTF-8 locale under a name of its own, for LC_MESSAGES (see common/ui/language.cpp:
+# glibc 2.39+ ignores LANGUAGE under C.UTF-8, and a fresh Debian has no other locale).
+if(IS_DIRECTORY /usr/lib/locale/C.utf8)
+  file(REMOVE_RECURSE ${MATHSYNTH_LOCALE_DIR}/runtime/mathsynth.utf8)
+  file(COPY /usr/lib/locale/C.utf8/ DESTINATION ${MATHSYNTH_LOCALE_DIR}/runtime/mathsynth.utf8)
+endif()
+
 set(mo ${MATHSYNTH_LOCALE_DIR}/fr/LC_MESSAGES/mathsynth.mo)
 add_custom_command(OUTPUT ${mo}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${MATHSYNTH_LOCALE_DIR}/fr/LC_MESSAGES

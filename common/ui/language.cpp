@@ -51,9 +51,31 @@ Language fromEnvironment() {
     return isFrench(locale) ? Language::French : Language::English;
 }
 
-void init(Language lang, const std::string& localeDir) {
-    // Only the messages category, and to a locale glibc always has (built in since 2.35).
+namespace {
+// gettext honours LANGUAGE only when the LC_MESSAGES locale is not C, and glibc 2.39 and later
+// (Debian 13) count C.UTF-8 as C too; a fresh minimal Debian has no other locale. So the build
+// copies the C.UTF-8 locale data under a name of its own (LOCALE_DIR/runtime/mathsynth.utf8,
+// po/CMakeLists.txt), loaded through LOCPATH for LC_MESSAGES only: a locale that is not "C",
+// whose one job is to let LANGUAGE choose the catalog. C.UTF-8 itself is the fallback (enough
+// before glibc 2.39).
+void setMessagesLocale(const std::string& localeDir) {
+    const std::string own = localeDir + "/runtime";
+    std::error_code ec;
+    if (std::filesystem::is_directory(own + "/mathsynth.utf8", ec)) {
+        const char* previous = std::getenv("LOCPATH");
+        const std::string saved = previous ? previous : "";
+        setenv("LOCPATH", own.c_str(), 1);
+        const bool ok = std::setlocale(LC_MESSAGES, "mathsynth.utf8") != nullptr;
+        if (previous) setenv("LOCPATH", saved.c_str(), 1);
+        else unsetenv("LOCPATH");
+        if (ok) return;
+    }
     if (!std::setlocale(LC_MESSAGES, "C.UTF-8")) std::setlocale(LC_MESSAGES, "C.utf8");
+}
+}  // namespace
+
+void init(Language lang, const std::string& localeDir) {
+    setMessagesLocale(localeDir);
     const std::filesystem::path mo = std::filesystem::path(localeDir) / "fr" / "LC_MESSAGES" / "mathsynth.mo";
     std::error_code ec;
     if (lang == Language::French && !std::filesystem::is_regular_file(mo, ec))

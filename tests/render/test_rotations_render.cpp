@@ -56,8 +56,13 @@ bool facesCamera(const glm::mat3& r) {
     return glm::dot(toGl(r * glm::vec3(1, 0, 0)), eyeDir) > 0.4f;
 }
 
+// One body drawn from two equal rotations computed along different float paths (Q and -Q, two
+// Euler triplets): a lone edge pixel may round the other way (LLVM 19 flips one by 46/255), so
+// here only a cluster of differing pixels fails; a wrong rotation moves thousands.
 ::testing::AssertionResult same(const image::Image& a, const image::Image& b) {
-    const image::CompareResult c = image::compare(a, b);
+    image::CompareOptions opt;
+    opt.largeDifference = 255;
+    const image::CompareResult c = image::compare(a, b, opt);
     if (c.pass) return ::testing::AssertionSuccess();
     return ::testing::AssertionFailure() << c.summary();
 }
