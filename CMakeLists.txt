@@ -32,6 +32,7 @@ set(MATHSYNTH_LOCALE_DIR "${CMAKE_BINARY_DIR}/locale" CACHE PATH "Default root o
 
 add_subdirectory(common)
 add_subdirectory(po)
+add_subdirectory(exercises)
 
 include(cmake/AddDemo.cmake)
 

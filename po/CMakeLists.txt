@@ -17,7 +17,8 @@ set(MATHSYNTH_XGETTEXT_KEYWORDS -k_ -kN_ -klabel -khelp -kaddPreset:2 -kaddFloat
     -kaddVec3 -kaddVec4 CACHE INTERNAL "")
 # The sources strings are extracted from, relative to the source root (the .pot names them so).
 file(GLOB_RECURSE MATHSYNTH_I18N_SOURCES RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS
-     ${PROJECT_SOURCE_DIR}/common/*.cpp ${PROJECT_SOURCE_DIR}/common/*.hpp ${PROJECT_SOURCE_DIR}/demos/*.cpp)
+     ${PROJECT_SOURCE_DIR}/common/*.cpp ${PROJECT_SOURCE_DIR}/common/*.hpp ${PROJECT_SOURCE_DIR}/demos/*.cpp
+     ${PROJECT_SOURCE_DIR}/exercises/checks/*.cpp ${PROJECT_SOURCE_DIR}/exercises/checker.cpp)
 list(SORT MATHSYNTH_I18N_SOURCES)
 set(MATHSYNTH_I18N_SOURCES ${MATHSYNTH_I18N_SOURCES} CACHE INTERNAL "")
 

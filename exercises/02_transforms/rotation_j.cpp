@@ -1,0 +1,23 @@
+// Exercise rotation_j — Slide "Les rotations", angle β autour de j:
+//
+//   [ cos β  0 sin β 0 ]
+//   [ 0      1 0     0 ]
+//   [ −sin β 0 cos β 0 ]
+//   [ 0      0 0     1 ]
+//
+// EN: Return the rotation by beta (in radians) about j. Look at where the minus sign is.
+// FR : Renvoyez la rotation d'angle bêta (en radians) autour de j. Regardez où est le signe moins.
+//
+// Check it: ./run check rotation_j      See it in the demo: ./run exercise rotation_j
+#include "exercise.hpp"
+
+namespace student {
+
+glm::mat4 rotationJ(float betaRad) {
+    TODO();
+    return glm::mat4(1.0f);
+}
+
+}  // namespace student
+
+MS_EXERCISE(rotationJ)

@@ -1,0 +1,23 @@
+// Exercise orthographic — Slide "La projection orthographique":
+//
+//       [ 1 0 0 0 ]
+//   M = [ 0 1 0 0 ]
+//       [ 0 0 0 f ]
+//       [ 0 0 0 1 ]
+//
+// EN: Return the slide's orthographic matrix: every point (x, y, z, 1) lands on (x, y, f, 1).
+// FR : Renvoyez la matrice orthographique de la diapositive : tout point (x, y, z, 1) va en (x, y, f, 1).
+//
+// Check it: ./run check orthographic      See it in the demo: ./run exercise orthographic
+#include "exercise.hpp"
+
+namespace student {
+
+glm::mat4 seedOrthographic(float f) {
+    TODO();
+    return glm::mat4(1.0f);
+}
+
+}  // namespace student
+
+MS_EXERCISE(seedOrthographic)

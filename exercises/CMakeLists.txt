@@ -1,0 +1,35 @@
+# Student exercises (issue 14): the checks' framework (common/exercise), every exercise's check
+# (exercises/checks), the checker `exercise_check` behind ./run check, and the self-checks.
+# The student's own code is not built here: the checker compiles each exercise file into its own
+# shared object under build/exercises/ (so a compile error in one leaves the others checkable),
+# linked with the course's math library (hence position-independent code there).
+set_property(TARGET mathsynth_math PROPERTY POSITION_INDEPENDENT_CODE ON)
+set(MATHSYNTH_EXERCISE_LIB_DIR ${CMAKE_BINARY_DIR}/exercises)
+
+file(GLOB MATHSYNTH_EXERCISE_CHECKS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/checks/*.cpp)
+add_library(mathsynth_exercises STATIC
+  ${PROJECT_SOURCE_DIR}/common/exercise/checks.cpp
+  ${PROJECT_SOURCE_DIR}/common/exercise/glsl_image.cpp
+  ${PROJECT_SOURCE_DIR}/common/exercise/runner.cpp
+  ${MATHSYNTH_EXERCISE_CHECKS}
+)
+target_link_libraries(mathsynth_exercises PUBLIC mathsynth)
+target_compile_options(mathsynth_exercises PRIVATE -Wall -Wextra)
+
+add_executable(exercise_check checker.cpp)
+target_link_libraries(exercise_check PRIVATE mathsynth_exercises)
+target_compile_options(exercise_check PRIVATE -Wall -Wextra)
+get_target_property(glm_includes PkgConfig::GLM INTERFACE_INCLUDE_DIRECTORIES)
+set(glm_flags "")
+foreach(dir IN LISTS glm_includes)
+  if(dir)
+    string(APPEND glm_flags " -I${dir}")
+  endif()
+endforeach()
+target_compile_definitions(exercise_check PRIVATE
+  MATHSYNTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MATHSYNTH_EXERCISE_LIB_DIR="${MATHSYNTH_EXERCISE_LIB_DIR}"
+  MATHSYNTH_EXERCISE_CXX="${CMAKE_CXX_COMPILER}"
+  MATHSYNTH_EXERCISE_FLAGS="${glm_flags}"
+  MATHSYNTH_EXERCISE_MATH_LIB="$<TARGET_FILE:mathsynth_math>")
+add_dependencies(exercise_check mathsynth_locale)

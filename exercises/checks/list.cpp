@@ -1,0 +1,51 @@
+// The registry of the student exercises, in chapter order: one line per exercise.
+// A teacher adds an exercise with its stub (exercises/NN_chapter/ID.cpp or .glsl, and its
+// signature in exercises/exercise.hpp), its check (exercises/checks/), and one line here.
+#include "exercise/exercise.hpp"
+
+namespace ms::exercise {
+
+const Exercise& toCartesianExercise();
+const Exercise& homogeneousEqualExercise();
+const Exercise& translationExercise();
+const Exercise& rotationIExercise();
+const Exercise& rotationJExercise();
+const Exercise& rotationKExercise();
+const Exercise& homothetyExercise();
+const Exercise& composeExercise();
+const Exercise& perspectiveExercise();
+const Exercise& orthographicExercise();
+const Exercise& eulerExercise();
+const Exercise& axisAngleExercise();
+const Exercise& quatToMatrixExercise();
+const Exercise& slerpExercise();
+const Exercise& reflectExercise();
+const Exercise& lightingTermsExercise();
+const Exercise& flatMeanExercise();
+const Exercise& gouraudExercise();
+
+const std::vector<const Exercise*>& all() {
+    static const std::vector<const Exercise*> list = {
+        &toCartesianExercise(),        // 01_homogeneous
+        &homogeneousEqualExercise(),
+        &translationExercise(),        // 02_transforms
+        &rotationIExercise(),
+        &rotationJExercise(),
+        &rotationKExercise(),
+        &homothetyExercise(),
+        &composeExercise(),
+        &perspectiveExercise(),        // 03_projections
+        &orthographicExercise(),
+        &eulerExercise(),              // 04_rotations
+        &axisAngleExercise(),
+        &quatToMatrixExercise(),
+        &slerpExercise(),
+        &reflectExercise(),            // 05_lighting
+        &lightingTermsExercise(),
+        &flatMeanExercise(),           // 06_shading
+        &gouraudExercise(),
+    };
+    return list;
+}
+
+}  // namespace ms::exercise
