@@ -64,6 +64,7 @@ const char* kUsage = N_(
     "  --reference          put the course's references in your functions' places (self-check)\n"
     "  --mistake NAME:ID    put a known mistake in the place of exercise NAME (self-check)\n"
     "  --list               list the exercises and their known mistakes\n"
+    "  --demo-of NAME       print the demo that shows exercise NAME\n"
     "Exit status: 0 when every exercise you started passes, 1 otherwise, 2 for bad usage.");
 
 int parseInt(const std::string& flag, const std::string& v, int lo, int hi) {
@@ -71,6 +72,12 @@ int parseInt(const std::string& flag, const std::string& v, int lo, int hi) {
     if (!n || *n < lo || *n > hi)
         throw UsageError(format(_("{1} wants a whole number from {2} to {3}, not \"{4}\""), {flag, std::to_string(lo), std::to_string(hi), v}));
     return static_cast<int>(*n);
+}
+
+std::string allNames() {
+    std::string names;
+    for (const Exercise* ex : all()) names += std::string(names.empty() ? "" : ", ") + ex->id;
+    return names;
 }
 
 Options parse(int argc, char** argv) {
@@ -98,16 +105,20 @@ Options parse(int argc, char** argv) {
         else if (a == "--reference") o.reference = true;
         else if (a == "--mistake") o.mistake = value();
         else if (a == "--list") list = true;
+        else if (a == "--demo-of") {
+            std::string name = value();
+            const Exercise* ex = find(name);
+            if (!ex) throw UsageError(format(_("no exercise named \"{1}\" (allowed: {2})"), {name, allNames()}));
+            std::cout << ex->demo << "\n";
+            std::exit(0);
+        }
         else if (a == "--lang") {
             std::string v = value();
             o.lang = i18n::parse(v);
             if (!o.lang) throw UsageError(format(_("--lang wants fr or en, not \"{1}\""), {v}));
         } else if (!a.empty() && a[0] == '-') throw UsageError(format(_("unknown option {1} (see --help)"), {a}));
-        else if (!find(a)) {
-            std::string names;
-            for (const Exercise* ex : all()) names += std::string(names.empty() ? "" : ", ") + ex->id;
-            throw UsageError(format(_("no exercise named \"{1}\" (allowed: {2})"), {a, names}));
-        } else o.names.push_back(a);
+        else if (!find(a)) throw UsageError(format(_("no exercise named \"{1}\" (allowed: {2})"), {a, allNames()}));
+        else o.names.push_back(a);
     }
     if (!o.mistake.empty()) {
         auto colon = o.mistake.find(':');
@@ -324,7 +335,8 @@ int checkOnce(const Options& o) {
             js << "    {\"name\": \"" << chosen[i]->id << "\", \"chapter\": \"" << chosen[i]->chapter << "\", \"status\": \""
                << statusId(r.status) << "\", \"passed\": " << r.passed << ", \"total\": " << r.total << ", \"case\": \""
                << jsonEscape(r.caseLabel) << "\", \"mistake\": \"" << jsonEscape(r.mistakeId) << "\", \"message\": \""
-               << jsonEscape(r.message) << "\"}" << (i + 1 < chosen.size() ? "," : "") << "\n";
+               << jsonEscape(r.message) << "\", \"input\": \"" << jsonEscape(r.input) << "\", \"expected\": \"" << jsonEscape(r.expected)
+               << "\", \"got\": \"" << jsonEscape(r.got) << "\", \"where\": \"" << jsonEscape(r.where) << "\"}" << (i + 1 < chosen.size() ? "," : "") << "\n";
         }
         js << "  ]\n}\n";
     }

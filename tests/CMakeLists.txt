@@ -103,3 +103,12 @@ if(MATHSYNTH_SANITIZE)
   target_link_options(keep_loaded PRIVATE -fno-sanitize=all)
   set_target_properties(keep_loaded PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 endif()
+
+# The exercises' self-checks (issue 14): every exercise against its reference, its stub and
+# its known mistakes; the checker run as a student runs it (compile error, crash, endless loop).
+add_executable(exercise_tests unit/test_exercises.cpp)
+target_link_libraries(exercise_tests PRIVATE mathsynth_exercises mathsynth_test_support GTest::gtest_main)
+target_compile_definitions(exercise_tests PRIVATE MATHSYNTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           MATHSYNTH_EXERCISE_CHECK="$<TARGET_FILE:exercise_check>")
+add_dependencies(exercise_tests exercise_check)
+gtest_discover_tests(exercise_tests PROPERTIES LABELS unit TIMEOUT 900)
