@@ -6,18 +6,26 @@
 set_property(TARGET mathsynth_math PROPERTY POSITION_INDEPENDENT_CODE ON)
 set(MATHSYNTH_EXERCISE_LIB_DIR ${CMAKE_BINARY_DIR}/exercises)
 
+# The checks' framework and every exercise's check are part of the framework library: the demos'
+# exercise panel (common/exercise/session) reads the same registry as the checker.
 file(GLOB MATHSYNTH_EXERCISE_CHECKS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/checks/*.cpp)
-add_library(mathsynth_exercises STATIC
+target_sources(mathsynth PRIVATE
   ${PROJECT_SOURCE_DIR}/common/exercise/checks.cpp
   ${PROJECT_SOURCE_DIR}/common/exercise/glsl_image.cpp
   ${PROJECT_SOURCE_DIR}/common/exercise/runner.cpp
+  ${PROJECT_SOURCE_DIR}/common/exercise/session.cpp
+  ${PROJECT_SOURCE_DIR}/common/exercise/slots.cpp
   ${MATHSYNTH_EXERCISE_CHECKS}
 )
-target_link_libraries(mathsynth_exercises PUBLIC mathsynth)
-target_compile_options(mathsynth_exercises PRIVATE -Wall -Wextra)
+target_compile_definitions(mathsynth PRIVATE
+  MATHSYNTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MATHSYNTH_EXERCISE_LIB_DIR="${MATHSYNTH_EXERCISE_LIB_DIR}"
+  MATHSYNTH_EXERCISE_CHECK_BIN="${CMAKE_BINARY_DIR}/bin/exercise_check")
+add_library(mathsynth_exercises INTERFACE)
+target_link_libraries(mathsynth_exercises INTERFACE mathsynth)
 
 add_executable(exercise_check checker.cpp)
-target_link_libraries(exercise_check PRIVATE mathsynth_exercises)
+target_link_libraries(exercise_check PRIVATE mathsynth)
 target_compile_options(exercise_check PRIVATE -Wall -Wextra)
 get_target_property(glm_includes PkgConfig::GLM INTERFACE_INCLUDE_DIRECTORIES)
 set(glm_flags "")

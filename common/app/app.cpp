@@ -20,6 +20,7 @@
 #include "app/demo.hpp"
 #include "app/errors.hpp"
 #include "app/options.hpp"
+#include "exercise/session.hpp"
 #include "geometry/gizmos.hpp"
 #include "gl/debug_output.hpp"
 #include "gl/framebuffer.hpp"
@@ -126,6 +127,7 @@ private:
     std::unique_ptr<gl::DebugOutput> glDebug_;  // --gl-debug
     std::unique_ptr<gl::Framebuffer> target_;  // offscreen only
     std::unique_ptr<gl::ShaderLibrary> shaders_;
+    std::unique_ptr<exercise::Session> exercise_;  // --exercise NAME
     std::unique_ptr<geometry::Gizmos> gizmos_;
     std::unique_ptr<ui::UiLayer> ui_;
     Frame frame_;
@@ -312,6 +314,7 @@ void App::drawPanel() {
     if (context_->isWindow()) languageSwitch();  // a control: offscreen images (goldens, docs) have no use for it
     ui::note(tr(info_.summary));
     if (!shaders_->error().empty()) ui::warning(std::string(_("Shader error (last good program kept):")) + "\n" + shaders_->error());
+    if (exercise_) exercise_->drawPanel();
 
     // Presets: the lecture's steps.
     const auto& presets = params_.presets();
@@ -517,6 +520,10 @@ int App::run() {
     ui_ = std::make_unique<ui::UiLayer>(context_->nativeWindow(), uiScale, fontFile);
     gizmos_ = std::make_unique<geometry::Gizmos>();
     gizmos_->init(*shaders_);
+    if (!opt_.exercise.empty()) {
+        exercise_ = std::make_unique<exercise::Session>(opt_.exercise, info_.id, *shaders_);
+        std::printf("%s: %s\n", info_.id, exercise_->statusLine().c_str());
+    }
     demo_->init();
     checkGl("start-up (shaders, meshes, UI)");
 
@@ -587,6 +594,7 @@ int App::run() {
         if (opt_.quitAfter && msSince(start) >= *opt_.quitAfter * 1000.0) break;
         if (msSince(lastReloadCheck) >= kReloadCheckSec * 1000.0) {
             lastReloadCheck = Clock::now();
+            if (exercise_ && exercise_->poll()) framesToDraw = kSettleFrames;
             const std::string before = shaders_->error();
             const std::vector<std::string> changed = shaders_->reloadChanged();
             for (const auto& f : changed) std::printf("%s: reloaded %s\n", info_.id, f.c_str());

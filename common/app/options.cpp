@@ -17,7 +17,8 @@ namespace {
 const std::vector<std::string> kFlags = {"--help", "--list-params", "--list-presets", "--preset", "--set",
                                          "--offscreen", "--backend", "--size", "--frames", "--time",
                                          "--screenshot", "--no-ui", "--ui-scale", "--verbose", "--bench",
-                                         "--shader-dir", "--probe", "--lang", "--quit-after", "--gl-debug"};
+                                         "--shader-dir", "--probe", "--lang", "--quit-after", "--gl-debug",
+                                         "--exercise"};
 
 [[noreturn]] void badValue(const std::string& flag, const std::string& v, const char* allowed) {
     throw UsageError(format(_("bad value '{1}' for {2}: allowed {3}"), {v, flag, allowed}));
@@ -101,6 +102,10 @@ Options parseOptions(int argc, char** argv) {
             if (o.shaderDir.empty())
                 throw UsageError(_("empty value for --shader-dir: allowed an existing folder (leave the flag out for the default)"));
         }
+        else if (arg == "--exercise") {
+            o.exercise = next();
+            if (o.exercise.empty()) throw UsageError(_("empty value for --exercise: allowed an exercise's name (./run check --list)"));
+        }
         else if (arg == "--probe") o.probe = pair(arg, next(), ',', 0, 8191, _("X,Y pixel coordinates, e.g. 640,360"));
         else {
             const std::string near = closestOf(arg, kFlags);
@@ -149,6 +154,7 @@ std::string usageText(const char* id, const char* title, const char* chapter, co
   --probe X,Y            print the demo's readout for that pixel after the last frame
   --bench N              time N offscreen frames after a warm-up and print a table
   --shader-dir DIR       shader root (default: MATHSYNTH_SHADER_DIR, else the source tree)
+  --exercise NAME        your exercise NAME (my-exercises/) in the reference's place (./run exercise NAME)
   --verbose              print the backend, GL renderer and files used
   --gl-debug             debug context and KHR_debug output: any GL error fails the run (exit 1)
                          (also MATHSYNTH_GL_DEBUG=1; with --verbose every driver message is printed)

@@ -27,6 +27,7 @@ struct Options {
     std::string shaderDir;
     std::optional<glm::ivec2> probe;
     std::string lang;                     // "", fr, en (runDemo reads it first: languageArgument)
+    std::string exercise;                 // --exercise NAME: the student's function in the reference's place
 };
 
 // Throws UsageError with one line naming the bad argument and what is allowed.

@@ -86,7 +86,8 @@ std::string ShaderLibrary::preprocess(const fs::path& file, std::vector<fs::path
         ++lineNo;
         std::smatch m;
         if (std::regex_match(line, m, includeLine)) {
-            out << preprocess(root_ / m[1].str(), files, depth + 1);
+            const bool replaced = !overrideFile_.empty() && m[1].str() == overrideInclude_;
+            out << preprocess(replaced ? overrideFile_ : root_ / m[1].str(), files, depth + 1);
             out << "#line " << lineNo + 1 << ' ' << index << '\n';
         } else {
             out << line << '\n';
@@ -129,7 +130,7 @@ std::string infoLog(GLuint id, GetIv getIv, GetLog getLog) {
 }  // namespace
 
 GLuint ShaderLibrary::compile(GLenum type, const std::string& path, const std::string& defines, std::vector<fs::path>& files) {
-    const std::string source = preprocess(root_ / path, files, 0, defines);
+    const std::string source = preprocess(root_ / path, files, 0, defines + (overrideFile_.empty() ? "" : overrideDefine_));
     const GLuint shader = glCreateShader(type);
     const char* src = source.c_str();
     glShaderSource(shader, 1, &src, nullptr);
@@ -221,6 +222,13 @@ std::vector<std::string> ShaderLibrary::reloadChanged() {
         }
     }
     return reloaded;
+}
+
+void ShaderLibrary::setIncludeOverride(const std::string& include, const fs::path& file, const std::string& define) {
+    overrideInclude_ = include;
+    overrideFile_ = file;
+    overrideDefine_ = define.empty() || define.back() == '\n' ? define : define + "\n";
+    for (auto& e : entries_) e.stamp = {};  // rebuilt at the next reloadChanged()
 }
 
 }  // namespace ms::gl

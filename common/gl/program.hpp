@@ -67,6 +67,12 @@ public:
     // Recompiles programs whose files (includes too) changed and returns the
     // ones that now run. On failure keeps the previous program; error() says why.
     std::vector<std::string> reloadChanged();
+
+    // A student's exercise file in the place of a shared include (`./run exercise NAME`):
+    // `#include "<include>"` reads `file` instead, and `define` (a "#define NAME 1" line) goes
+    // into every program. An empty `file` goes back to the reference. Every program is rebuilt
+    // at the next reloadChanged(), and the file is then watched like any other.
+    void setIncludeOverride(const std::string& include, const std::filesystem::path& file, const std::string& define);
     const std::string& error() const { return error_; }
 
 private:
@@ -84,6 +90,8 @@ private:
     std::filesystem::file_time_type newestStamp(const std::vector<std::filesystem::path>& files) const;
 
     std::filesystem::path root_;
+    std::string overrideInclude_, overrideDefine_;
+    std::filesystem::path overrideFile_;
     std::vector<Entry> entries_;
     std::string error_;
     bool strict_ = false;

@@ -21,6 +21,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "app/demo.hpp"
+#include "exercise/slots.hpp"
 #include "geometry/gizmos.hpp"
 #include "gl/program.hpp"
 #include "math/homogeneous.hpp"
@@ -108,7 +109,7 @@ public:
 
     void drawUi() override {
         const glm::vec4 kA = math::scale(k_, a_);
-        const Cartesian ca = math::toCartesian(a_);
+        const Cartesian ca = exercise::slots().toCartesian(a_, math::kInfinityEps);  // ./run exercise to_cartesian
         ui::heading(_("The point A and its class"));
         ui::formula("A = (x_A, y_A, z_A, w_A) = " + tuple(a_));
         ui::formula("k·A = " + num(k_) + " · " + tuple(a_) + " = " + tuple(kA));

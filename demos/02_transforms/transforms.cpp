@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "app/demo.hpp"
+#include "exercise/slots.hpp"
 #include "geometry/gizmos.hpp"
 #include "geometry/mesh_data.hpp"
 #include "gl/mesh.hpp"
@@ -234,7 +235,7 @@ private:
                 steps_.push_back(stepOfKind(s));
             }
         showHyz_ = used_[kSlotH] && !uniform_;
-        model_ = math::compose(steps_);
+        model_ = exercise::slots().compose(steps_);  // ./run exercise compose puts the student's here
         ghostModel_ = math::compose(math::reversed(steps_));
     }
 

@@ -36,6 +36,7 @@
 #include "gl/program.hpp"
 #include "math/interpolation.hpp"
 #include "math/lighting.hpp"
+#include "exercise/slots.hpp"
 #include "math/transforms.hpp"
 #include "ui/language.hpp"
 #include "ui/widgets.hpp"
@@ -535,7 +536,7 @@ private:
             ui::warning(_("Outside the triangle: a λ < 0, so no fragment is drawn here."));
         const glm::vec3 sum = math::interpolate(lambda, kTriangleColor[0], kTriangleColor[1], kTriangleColor[2]);
         ui::formula("Σ λi·Ci = " + ui::tuple(sum) +
-                    i18n::format(_(",  mean = {1}"), {ui::tuple(math::flatMean(kTriangleColor[0], kTriangleColor[1], kTriangleColor[2]))}));
+                    i18n::format(_(",  mean = {1}"), {ui::tuple(exercise::slots().flatMean(kTriangleColor[0], kTriangleColor[1], kTriangleColor[2]))}));
         if (pr.inside) ui::formula(i18n::format(_("rendered pixel = {1}"), {ui::tuple(pr.rendered)}));
         ui::note(perspectiveCorrect_
                      ? _("Perspective-correct: λ' are the 3D coordinates of the surface point seen there.")

@@ -133,6 +133,31 @@ LightTerms shadeLight(Material material, Light light, vec3 position, vec3 normal
     return t;
 }
 
+// The three terms one function each (common/lighting_terms.glsl): the references of the student
+// exercise lighting_terms. `./run exercise lighting_terms` reads the student's file in their place
+// and defines MS_EXERCISE_LIGHTING_TERMS, which makes shade() take the point and directional
+// lights' terms from those functions (spot lights and the non-default options keep shadeLight's).
+#ifndef TODO
+#define TODO() msTodo = true
+#endif
+bool msTodo = false;  // set by an exercise stub's TODO()
+#include "common/lighting_terms.glsl"
+#ifdef MS_EXERCISE_LIGHTING_TERMS
+LightTerms exerciseTerms(LightTerms t, Material material, Light light, vec3 position, vec3 normal, vec3 viewDir,
+                         LightingOptions options) {
+    bool courseModel = options.clampNDotD && options.specularBehindGuard && options.specularModel == kSpecularPhong;
+    if (light.type == kLightSpot || !courseModel) return t;
+    vec3 n = unitOrZero(normal);
+    vec3 v = unitOrZero(viewDir);
+    vec3 d = unitOrZero(light.type == kLightDirectional ? -light.direction : light.position - position);
+    if (n == vec3(0.0) || d == vec3(0.0)) return t;
+    t.ambient = ambientTerm(material.ambient, light.ambient);
+    t.diffuse = diffuseTerm(material.diffuse, light.diffuse, n, d);
+    t.specular = specularTerm(material.specular, light.specular, n, d, v, material.shininess);
+    return t;
+}
+#endif
+
 LightingResult shade(Material material, Light lights[kMaxLights], int lightCount, vec3 position,
                      vec3 normal, vec3 viewDir, LightingOptions options) {
     LightingResult res;
@@ -150,6 +175,9 @@ LightingResult shade(Material material, Light lights[kMaxLights], int lightCount
         light.type = kLightTypes[i];
 #endif
         LightTerms t = shadeLight(material, light, position, normal, viewDir, options);
+#ifdef MS_EXERCISE_LIGHTING_TERMS
+        t = exerciseTerms(t, material, light, position, normal, viewDir, options);
+#endif
         if (options.ambient) res.ambient += t.ambient;
         if (options.diffuse) res.diffuse += t.diffuse;
         if (options.specular) res.specular += t.specular;

@@ -1,0 +1,239 @@
+#include "exercise/session.hpp"
+
+#include <dlfcn.h>
+#include <imgui.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "app/errors.hpp"
+#include "exercise/slots.hpp"
+#include "gl/program.hpp"
+#include "ui/language.hpp"
+#include "ui/widgets.hpp"
+
+namespace fs = std::filesystem;
+
+namespace ms::exercise {
+
+namespace {
+
+const Exercise& lookUp(const std::string& name, const std::string& demoId) {
+    const Exercise* ex = find(name);
+    std::string names, here;
+    for (const Exercise* e : all()) {
+        names += std::string(names.empty() ? "" : ", ") + e->id;
+        if (demoId == e->demo) here += std::string(here.empty() ? "" : ", ") + e->id;
+    }
+    if (!ex) throw UsageError(i18n::format(_("--exercise: no exercise named \"{1}\" (allowed: {2})"), {name, names}));
+    if (demoId != ex->demo)
+        throw UsageError(i18n::format(_("--exercise: {1} is shown by the {2} demo (allowed here: {3})"), {name, ex->demo, here}));
+    return *ex;
+}
+
+fs::path workFolder() {
+    const char* env = std::getenv("MATHSYNTH_EXERCISES");
+    return env && *env ? fs::path(env) : fs::path(MATHSYNTH_SOURCE_DIR) / "my-exercises";
+}
+
+void wrapped(const ImVec4& colour, const std::string& text) {
+    ImGui::PushStyleColor(ImGuiCol_Text, colour);
+    ImGui::TextWrapped("%s", text.c_str());
+    ImGui::PopStyleColor();
+}
+
+fs::file_time_type stampOf(const fs::path& p) {
+    std::error_code ec;
+    auto t = fs::last_write_time(p, ec);
+    return ec ? fs::file_time_type::min() : t;
+}
+
+std::string field(const std::string& json, const std::string& key) {
+    std::smatch m;
+    std::regex re("\"" + key + "\": \"((\\\\.|[^\"\\\\])*)\"");
+    if (!std::regex_search(json, m, re)) return "";
+    std::string v = m[1].str(), out;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        if (v[i] == '\\' && i + 1 < v.size()) {
+            ++i;
+            out += v[i] == 'n' ? '\n' : v[i];
+        } else {
+            out += v[i];
+        }
+    }
+    return out;
+}
+
+int intField(const std::string& json, const std::string& key) {
+    std::smatch m;
+    std::regex re("\"" + key + "\": ([0-9]+)");
+    return std::regex_search(json, m, re) ? std::stoi(m[1].str()) : 0;
+}
+
+// The shared include a GLSL exercise stands in for, and the define that makes the shaders use it.
+const char* includeOf(const Exercise& ex) { return std::string(ex.id) == "lighting_terms" ? "common/lighting_terms.glsl" : nullptr; }
+
+}  // namespace
+
+Session::Session(const std::string& name, const std::string& demoId, gl::ShaderLibrary& shaders)
+    : ex_(lookUp(name, demoId)), shaders_(shaders) {
+    source_ = workFolder() / ex_.file();
+    lib_ = fs::path(MATHSYNTH_EXERCISE_LIB_DIR) / (std::string(ex_.id) + ".so");
+    json_ = fs::path(MATHSYNTH_EXERCISE_LIB_DIR) / ("demo-" + std::string(ex_.id) + "-" + std::to_string(::getpid()) + ".json");
+    if (!fs::exists(source_))
+        throw UsageError(i18n::format(_("--exercise: {1} does not exist yet: run ./run check once (it copies the stubs)"), {source_.string()}));
+    live_ = ex_.kind == Kind::Glsl ? includeOf(ex_) != nullptr : hasSlot(ex_.symbol);
+    // The first check runs to its end: the first frame (and an offscreen run) shows the student's code.
+    sourceStamp_ = stampOf(source_);
+    startCheck();
+    worker_.join();
+    poll();
+}
+
+Session::~Session() {
+    if (worker_.joinable()) worker_.join();
+    std::error_code ec;
+    fs::remove(json_, ec);
+    unplugAll();
+}
+
+void Session::startCheck() {
+    if (worker_.joinable()) worker_.join();
+    running_ = true;
+    finished_ = false;
+    std::string cmd = std::string("'") + MATHSYNTH_EXERCISE_CHECK_BIN + "' " + ex_.id + " --lang " + i18n::code(i18n::current()) +
+                      " --json '" + json_.string() + "' > /dev/null 2>&1";
+    worker_ = std::thread([this, cmd] {
+        (void)std::system(cmd.c_str());
+        finished_ = true;
+    });
+}
+
+void Session::readResult() {
+    std::ifstream in(json_);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string json = ss.str();
+    if (json.empty()) return;
+    haveResult_ = true;
+    status_ = field(json, "status");
+    caseLabel_ = field(json, "case");
+    input_ = field(json, "input");
+    expected_ = field(json, "expected");
+    got_ = field(json, "got");
+    mistake_ = field(json, "mistake");
+    message_ = field(json, "message");
+    where_ = field(json, "where");
+    passed_ = intField(json, "passed");
+    total_ = intField(json, "total");
+}
+
+void Session::loadLibrary() {
+    // dlopen caches by path: a fresh name for each build loads the new code.
+    fs::path copy = fs::path(MATHSYNTH_EXERCISE_LIB_DIR) / ("demo-" + std::to_string(::getpid()) + "-" + std::to_string(++loads_) + ".so");
+    std::error_code ec;
+    fs::copy_file(lib_, copy, fs::copy_options::overwrite_existing, ec);
+    if (ec) return;
+    try {
+        Impl impl = loadStudent(ex_, copy.string(), source_.string());
+        studentFn_ = impl.fn;  // the old library stays loaded: a frame may still be using it
+    } catch (const std::exception& e) {
+        message_ = e.what();
+    }
+    fs::remove(copy, ec);  // the mapping stays valid
+}
+
+void Session::apply() {
+    const bool mine = view_ == View::Mine && status_ != "todo" && status_ != "crashed" && status_ != "timeout" &&
+                      status_ != "compile-error" && status_ != "missing";
+    if (ex_.kind == Kind::Cpp) {
+        unplugAll();
+        if (mine && studentFn_) plug(ex_.symbol, studentFn_);
+    } else if (const char* include = includeOf(ex_)) {
+        shaders_.setIncludeOverride(include, mine ? source_ : fs::path(), "#define MS_EXERCISE_LIGHTING_TERMS 1");
+    }
+}
+
+bool Session::poll() {
+    bool changed = false;
+    if (finished_) {
+        finished_ = false;
+        running_ = false;
+        readResult();
+        changed = true;
+    }
+    const auto sourceStamp = stampOf(source_);
+    if (!running_ && sourceStamp != sourceStamp_) {
+        sourceStamp_ = sourceStamp;
+        startCheck();
+    }
+    if (ex_.kind == Kind::Cpp) {
+        const auto libStamp = stampOf(lib_);
+        if (libStamp != libStamp_ && fs::exists(lib_)) {
+            libStamp_ = libStamp;
+            loadLibrary();
+            changed = true;
+        }
+    }
+    if (changed) apply();
+    return changed;
+}
+
+std::string Session::statusLine() const {
+    if (!haveResult_) return i18n::format(_("exercise {1}: checking..."), {ex_.id});
+    if (status_ == "done") return i18n::format(_("exercise {1}: done ({2}/{3})"), {ex_.id, std::to_string(passed_), std::to_string(total_)});
+    if (status_ == "todo") return i18n::format(_("exercise {1}: to do"), {ex_.id});
+    return i18n::format(_("exercise {1}: {2} at {3}"), {ex_.id, status_, caseLabel_.empty() ? message_ : caseLabel_});
+}
+
+void Session::drawPanel() {
+    if (!ImGui::CollapsingHeader((std::string(_("Exercise")) + "##exercise").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) return;
+    ImGui::TextWrapped("%s", i18n::format(_("{1}: {2}"), {ex_.id, _(ex_.title)}).c_str());
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("%s", source_.string().c_str());
+    ImGui::PopStyleColor();
+
+    // Reference | Mine
+    int v = view_ == View::Reference ? 0 : 1;
+    bool switched = ImGui::RadioButton((std::string(_("Reference")) + "##exref").c_str(), &v, 0);
+    ImGui::SameLine();
+    switched = ImGui::RadioButton((std::string(_("Mine")) + "##exmine").c_str(), &v, 1) || switched;
+    if (switched) {
+        view_ = v == 0 ? View::Reference : View::Mine;
+        apply();
+    }
+    if (!live_) ui::note(_("This demo's picture does not use this function: the switch changes nothing here; the status below is live."));
+
+    // The status, live.
+    const ImVec4 green(0.45f, 0.9f, 0.45f, 1.0f), red(1.0f, 0.45f, 0.4f, 1.0f), grey(0.7f, 0.7f, 0.7f, 1.0f);
+    if (!haveResult_ || running_) wrapped(grey, _("checking..."));
+    if (haveResult_) {
+        if (status_ == "done")
+            wrapped(green, i18n::format(_("✓ done: {1}/{2} cases pass"), {std::to_string(passed_), std::to_string(total_)}));
+        else if (status_ == "todo")
+            wrapped(grey, _("à faire / to do: remove the TODO() line and write the function"));
+        else {
+            wrapped(red, i18n::format(_("✗ {1}"), {status_}));
+            if (!caseLabel_.empty()) ImGui::TextWrapped("%s", i18n::format(_("case: {1}"), {caseLabel_}).c_str());
+            if (!input_.empty()) ImGui::TextWrapped("%s", i18n::format(_("input: {1}"), {input_}).c_str());
+            if (!expected_.empty()) ImGui::TextWrapped("%s", i18n::format(_("expected: {1}"), {expected_}).c_str());
+            if (!got_.empty()) ImGui::TextWrapped("%s", i18n::format(_("yours: {1}"), {got_}).c_str());
+            if (!where_.empty()) ImGui::TextWrapped("%s", where_.c_str());
+            if (!message_.empty()) ImGui::TextWrapped("%s", message_.c_str());
+            for (const Mistake& m : ex_.mistakes)
+                if (mistake_ == m.id) {
+                    wrapped(red, i18n::format(_("Known mistake: {1}."), {_(m.name)}));
+                    ImGui::TextWrapped("%s", i18n::format(_("Hint: {1}"), {_(m.hint)}).c_str());
+                }
+        }
+    }
+    // Hints, one level at a time.
+    for (int i = 0; i < hintsShown_; ++i)
+        ImGui::TextWrapped("%s", i18n::format(_("Hint {1}/3: {2}"), {std::to_string(i + 1), _(ex_.hints[i])}).c_str());
+    if (hintsShown_ < 3 && ImGui::Button((std::string(hintsShown_ == 0 ? _("Show a hint") : _("Another hint")) + "##exhint").c_str()))
+        ++hintsShown_;
+}
+
+}  // namespace ms::exercise
