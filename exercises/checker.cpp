@@ -131,6 +131,7 @@ Options parse(int argc, char** argv) {
     if (list) {
         for (const Exercise* ex : all()) {
             std::cout << ex->chapter << "  " << ex->id << "  " << _(ex->title) << "\n";
+            std::cout << "    " << format(_("teaches: {1}; shown by: ./run exercise {2} ({3} demo)"), {_(ex->teaches), ex->id, ex->demo}) << "\n";
             for (const Mistake& m : ex->mistakes) std::cout << "    " << ex->id << ":" << m.id << "  " << _(m.name) << "\n";
         }
         std::exit(0);
@@ -378,6 +379,10 @@ int main(int argc, char** argv) {
     try {
         const char* localeEnv = std::getenv("MATHSYNTH_LOCALE_DIR");
         i18n::init(i18n::fromEnvironment(), localeEnv && *localeEnv ? localeEnv : MATHSYNTH_LOCALE_DIR);
+        // --lang first, so that the other flags' errors and --list come in that language.
+        for (int i = 1; i + 1 < argc; ++i)
+            if (std::string(argv[i]) == "--lang")
+                if (auto lang = i18n::parse(argv[i + 1])) i18n::select(*lang);
         Options o = parse(argc, argv);
         if (o.lang) i18n::select(*o.lang);
         if (!o.watch) return checkOnce(o);
