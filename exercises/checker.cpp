@@ -167,16 +167,20 @@ std::string build(const Options& o, const Exercise& ex, const fs::path& lib) {
         fs::last_write_time(lib, ec) >= fs::last_write_time(header))
         return "";
     fs::create_directories(lib.parent_path());
-    fs::path log = lib.string() + ".log";
-    fs::path tmp = lib.string() + ".tmp";
+    // Per process: `./run check --watch` and a demo's own re-check may build the same exercise at once.
+    const std::string pid = std::to_string(::getpid());
+    fs::path log = lib.string() + "." + pid + ".log";
+    fs::path tmp = lib.string() + "." + pid + ".tmp";
     std::string cmd = std::string(MATHSYNTH_EXERCISE_CXX) + " -std=c++20 -fPIC -shared -O1 -g -w " + MATHSYNTH_EXERCISE_FLAGS +
                       " -I'" + MATHSYNTH_SOURCE_DIR + "/common' -I'" + MATHSYNTH_SOURCE_DIR + "/exercises' -o '" + tmp.string() + "' '" +
                       src.string() + "' '" + MATHSYNTH_EXERCISE_MATH_LIB + "' -Wl,--exclude-libs,ALL > '" + log.string() + "' 2>&1";
     int rc = std::system(cmd.c_str());
     if (rc == 0) {
         fs::rename(tmp, lib);  // atomic: a demo watching the file never sees half of it
+        fs::remove(log, ec);
         return "";
     }
+    fs::remove(tmp, ec);
     fs::remove(lib, ec);
     std::ifstream in(log);
     std::string line, first;
@@ -186,6 +190,7 @@ std::string build(const Options& o, const Exercise& ex, const fs::path& lib) {
             break;
         }
     if (first.empty()) first = format(_("the compiler failed (see {1})"), {log.string()});
+    else fs::remove(log, ec);
     return first;
 }
 
@@ -388,7 +393,13 @@ int main(int argc, char** argv) {
         if (!o.watch) return checkOnce(o);
         for (;;) {
             std::cout << "\033[2J\033[H";  // a fresh screen for each run, as watch(1) does
-            checkOnce(o);
+            try {
+                checkOnce(o);
+            } catch (const RuntimeError& e) {  // e.g. an output file not writable: say it, keep watching
+                std::cout << "check: " << e.what() << "\n";
+            } catch (const std::filesystem::filesystem_error& e) {
+                std::cout << "check: " << e.what() << "\n";
+            }
             std::cout << "\n" << _("Watching your exercises: save a file to check again (Ctrl+C to stop).") << std::endl;
             waitForChange(o);
         }
