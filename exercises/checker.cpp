@@ -271,7 +271,8 @@ int checkOnce(const Options& o) {
     std::cout << format(_("Exercises (seed {1}):"), {std::to_string(o.seed)}) << "\n";
     for (std::size_t i = 0; i < chosen.size(); ++i) {
         const Outcome& r = results[i];
-        std::string count = r.status == Status::CompileError || r.status == Status::Missing
+        std::string count = r.status == Status::CompileError || r.status == Status::Missing || r.status == Status::Crashed ||
+                                    r.status == Status::TimedOut
                                 ? ""
                                 : " (" + std::to_string(r.passed) + "/" + std::to_string(r.total) + ")";
         if (r.status == Status::Todo) count = "";
