@@ -44,7 +44,7 @@ struct Options {
     fs::path libDir = MATHSYNTH_EXERCISE_LIB_DIR;
     bool reference = false;
     std::string mistake;  // ID:MISTAKE
-    int timeLimit = 5;
+    int timeLimit = 10;  // seconds; a GLSL exercise gets 3 times as long (a context, a compile per case)
     int hintLevel = 1;
     bool noCopy = false;
 };
@@ -60,7 +60,7 @@ const char* kUsage = N_(
     "  --lang fr|en         the language (default: from the environment)\n"
     "  --work DIR           your exercises' folder (default: MATHSYNTH_EXERCISES, else my-exercises/)\n"
     "  --stubs DIR          check the files of DIR as they are (no copy): e.g. the pristine exercises/\n"
-    "  --time-limit S       seconds each exercise's checks may run (default 5)\n"
+    "  --time-limit S       seconds each exercise's checks may run (default 10; GLSL three times that)\n"
     "  --reference          put the course's references in your functions' places (self-check)\n"
     "  --mistake NAME:ID    put a known mistake in the place of exercise NAME (self-check)\n"
     "  --list               list the exercises and their known mistakes\n"
@@ -261,7 +261,7 @@ int checkOnce(const Options& o) {
             fs::path src = o.work / ex->file();
             load = [ex, lib, src] { return loadStudent(*ex, lib.string(), src.string()); };
         }
-        results.push_back(runIsolated(*ex, load, o.seed, o.timeLimit, outDir.string()));
+        results.push_back(runIsolated(*ex, load, o.seed, ex->kind == Kind::Glsl ? 3 * o.timeLimit : o.timeLimit, outDir.string()));
     }
 
     // The table, in chapter order.

@@ -128,6 +128,8 @@ private:
     std::unique_ptr<gl::Framebuffer> target_;  // offscreen only
     std::unique_ptr<gl::ShaderLibrary> shaders_;
     std::unique_ptr<exercise::Session> exercise_;  // --exercise NAME
+    std::unique_ptr<gl::Framebuffer> diffTarget_[2];  // its Difference view: reference, mine
+    void drawExerciseDifference(glm::ivec2 fb);
     std::unique_ptr<geometry::Gizmos> gizmos_;
     std::unique_ptr<ui::UiLayer> ui_;
     Frame frame_;
@@ -377,6 +379,52 @@ void App::setLanguage(i18n::Language lang) {
     context_->setTitle(windowTitle());
 }
 
+// --exercise's Difference view: the scene drawn with the reference, then with the student's
+// code, each into its own framebuffer; the picture is |mine − reference| × 4, per channel.
+void App::drawExerciseDifference(glm::ivec2 fb) {
+    const glm::ivec4 vp = frame_.viewport;
+    if (!diffTarget_[0] || diffTarget_[0]->size() != fb)
+        for (auto& t : diffTarget_) t = std::make_unique<gl::Framebuffer>(fb);
+    std::vector<std::uint8_t> pixels[2];
+    const exercise::View passes[2] = {exercise::View::Reference, exercise::View::Mine};
+    for (int i = 0; i < 2; ++i) {
+        exercise_->usePass(passes[i]);
+        shaders_->reloadChanged();  // the GLSL exercise's include changes between the passes
+        diffTarget_[i]->bind();
+        glViewport(0, 0, fb.x, fb.y);
+        glClearColor(0.11f, 0.12f, 0.14f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glViewport(vp.x, vp.y, vp.z, vp.w);
+        glEnable(GL_DEPTH_TEST);
+        demo_->render(frame_);
+        if (gizmos_->pending()) gizmos_->flush(frame_.view, frame_.proj, frame_.viewport, fb);
+        pixels[i].resize(std::size_t(vp.z) * vp.w * 4);
+        glReadPixels(vp.x, vp.y, vp.z, vp.w, GL_RGBA, GL_UNSIGNED_BYTE, pixels[i].data());
+    }
+    exercise_->usePass(exercise::View::Mine);
+    gizmos_->screenLabels().clear();  // drawn twice; the difference has no labels
+    for (std::size_t i = 0; i < pixels[0].size(); ++i)
+        pixels[0][i] = (i % 4 == 3) ? 255 : std::uint8_t(std::min(255, 4 * std::abs(int(pixels[1][i]) - int(pixels[0][i]))));
+    // Into the first target's scene area, then copied into the real target.
+    diffTarget_[0]->bind();
+    GLuint tex = 0;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, vp.z, vp.w, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels[0].data());
+    GLuint readFbo = 0;
+    glGenFramebuffers(1, &readFbo);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, readFbo);
+    glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
+    if (target_) target_->bind();
+    else glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, readFbo);
+    glBlitFramebuffer(0, 0, vp.z, vp.w, vp.x, vp.y, vp.x + vp.z, vp.y + vp.w, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glDeleteFramebuffers(1, &readFbo);
+    glDeleteTextures(1, &tex);
+    if (target_) target_->bind();
+    else glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
 void App::frameStep(float dt, bool draw) {
     const glm::ivec2 fb = context_->framebufferSize();
     const bool panel = !opt_.noUi && showPanel_;
@@ -414,7 +462,9 @@ void App::frameStep(float dt, bool draw) {
         glClear(GL_COLOR_BUFFER_BIT);
         glDisable(GL_SCISSOR_TEST);
     }
-    if (draw) {
+    if (draw && exercise_ && exercise_->view() == exercise::View::Difference) {
+        drawExerciseDifference(fb);
+    } else if (draw) {
         glViewport(frame_.viewport.x, frame_.viewport.y, frame_.viewport.z, frame_.viewport.w);
         glEnable(GL_DEPTH_TEST);
         demo_->render(frame_);

@@ -85,6 +85,15 @@ Session::Session(const std::string& name, const std::string& demoId, gl::ShaderL
     if (!fs::exists(source_))
         throw UsageError(i18n::format(_("--exercise: {1} does not exist yet: run ./run check once (it copies the stubs)"), {source_.string()}));
     live_ = ex_.kind == Kind::Glsl ? includeOf(ex_) != nullptr : hasSlot(ex_.symbol);
+    // The first view (the panel's switch changes it): MATHSYNTH_EXERCISE_VIEW=reference|mine|difference,
+    // for an offscreen picture of one of them.
+    if (const char* v = std::getenv("MATHSYNTH_EXERCISE_VIEW"); v && *v) {
+        const std::string view = v;
+        if (view == "reference") view_ = View::Reference;
+        else if (view == "difference") view_ = View::Difference;
+        else if (view != "mine")
+            throw UsageError(i18n::format(_("MATHSYNTH_EXERCISE_VIEW: bad value \"{1}\" (allowed: reference, mine, difference)"), {view}));
+    }
     // The first check runs to its end: the first frame (and an offscreen run) shows the student's code.
     sourceStamp_ = stampOf(source_);
     startCheck();
@@ -145,8 +154,12 @@ void Session::loadLibrary() {
     fs::remove(copy, ec);  // the mapping stays valid
 }
 
-void Session::apply() {
-    const bool mine = view_ == View::Mine && status_ != "todo" && status_ != "crashed" && status_ != "timeout" &&
+void Session::apply() { applyView(view_ == View::Difference ? View::Mine : view_); }
+
+void Session::usePass(View pass) { applyView(pass); }
+
+void Session::applyView(View view) {
+    const bool mine = view == View::Mine && status_ != "todo" && status_ != "crashed" && status_ != "timeout" &&
                       status_ != "compile-error" && status_ != "missing";
     if (ex_.kind == Kind::Cpp) {
         unplugAll();
@@ -196,14 +209,17 @@ void Session::drawPanel() {
     ImGui::PopStyleColor();
 
     // Reference | Mine
-    int v = view_ == View::Reference ? 0 : 1;
+    int v = static_cast<int>(view_);
     bool switched = ImGui::RadioButton((std::string(_("Reference")) + "##exref").c_str(), &v, 0);
     ImGui::SameLine();
     switched = ImGui::RadioButton((std::string(_("Mine")) + "##exmine").c_str(), &v, 1) || switched;
+    ImGui::SameLine();
+    switched = ImGui::RadioButton((std::string(_("Difference")) + "##exdiff").c_str(), &v, 2) || switched;
     if (switched) {
-        view_ = v == 0 ? View::Reference : View::Mine;
+        view_ = static_cast<View>(v);
         apply();
     }
+    if (view_ == View::Difference) ui::note(_("The scene shows |mine − reference| × 4: black where they agree."));
     if (!live_) ui::note(_("This demo's picture does not use this function: the switch changes nothing here; the status below is live."));
 
     // The status, live.

@@ -22,7 +22,8 @@ class ShaderLibrary;
 
 namespace ms::exercise {
 
-enum class View { Reference, Mine };
+// Difference: the framework draws the scene twice (reference, then mine) and shows |mine − reference| × 4.
+enum class View { Reference, Mine, Difference };
 
 class Session {
 public:
@@ -36,6 +37,10 @@ public:
     // True when the picture may have changed.
     bool poll();
     void drawPanel();
+    View view() const { return view_; }
+    // Puts the reference (or the student's code) in place for one pass of a Difference frame;
+    // the view itself does not change. The caller rebuilds the shaders (reloadChanged) after.
+    void usePass(View pass);
     // One line for stdout (offscreen runs, the window's first frame).
     std::string statusLine() const;
 
@@ -44,6 +49,7 @@ private:
     void readResult();
     void loadLibrary();
     void apply();  // the current view into the slots / the shader override
+    void applyView(View v);
 
     const Exercise& ex_;
     gl::ShaderLibrary& shaders_;

@@ -120,7 +120,7 @@ std::string statusIn(const std::string& json, const std::string& name) {
 }
 
 TEST(ExerciseChecker, PristineStubsAreAllToDo) {
-    CheckRun r = check({"--stubs", std::string(MATHSYNTH_SOURCE_DIR) + "/exercises"}, "stubs");
+    CheckRun r = check({"--stubs", std::string(MATHSYNTH_SOURCE_DIR) + "/exercises", "--time-limit", "60"}, "stubs");
     EXPECT_EQ(r.result.exitCode, 0) << r.result.out << r.result.err;
     for (const Exercise* ex : all()) EXPECT_EQ(statusIn(r.json, ex->id), "todo") << ex->id << "\n" << r.result.out;
     EXPECT_NE(r.result.out.find("0 done, 0 to fix, 18 to do."), std::string::npos) << r.result.out;
@@ -150,7 +150,7 @@ TEST(ExerciseChecker, NamesCompileErrorsCrashesLoopsAndMistakes) {
     write(work, "05_lighting/lighting_terms.glsl", "vec3 ambientTerm(vec3 C_a, vec3 I_a) {\n    TODO();\n    return vec3(0.0);",
           "vec3 ambientTerm(vec3 C_a, vec3 I_a) {\n    return C_a * I_a\n");
 
-    CheckRun r = check({"--stubs", work.string(), "--time-limit", "20"}, "student");
+    CheckRun r = check({"--stubs", work.string(), "--time-limit", "60"}, "student");
     const std::string& out = r.result.out;
     EXPECT_EQ(r.result.exitCode, 1) << out << r.result.err;
     EXPECT_EQ(statusIn(r.json, "translation"), "compile-error");
@@ -164,13 +164,13 @@ TEST(ExerciseChecker, NamesCompileErrorsCrashesLoopsAndMistakes) {
     // The first failing exercise is detailed: the compiler's first error, with file and line.
     EXPECT_TRUE(std::regex_search(out, std::regex("does not compile: .*02_transforms/translation.cpp:19:[0-9]+: error:"))) << out;
 
-    CheckRun crash = check({"--stubs", work.string(), "perspective"}, "crash", "student");
+    CheckRun crash = check({"--stubs", work.string(), "--time-limit", "60", "perspective"}, "crash", "student");
     EXPECT_NE(crash.result.out.find("crashed in seedPerspective(f = 2)"), std::string::npos) << crash.result.out;
     CheckRun loop = check({"--stubs", work.string(), "--time-limit", "2", "slerp"}, "loop", "student");
     EXPECT_NE(loop.result.out.find("took too long in slerp("), std::string::npos) << loop.result.out;
-    CheckRun named = check({"--stubs", work.string(), "flat_mean"}, "named", "student");
+    CheckRun named = check({"--stubs", work.string(), "--time-limit", "60", "flat_mean"}, "named", "student");
     EXPECT_NE(named.result.out.find("Known mistake: the last vertex's colour"), std::string::npos) << named.result.out;
-    CheckRun glsl = check({"--stubs", work.string(), "lighting_terms"}, "glsl-error", "student");
+    CheckRun glsl = check({"--stubs", work.string(), "--time-limit", "60", "lighting_terms"}, "glsl-error", "student");
     EXPECT_TRUE(std::regex_search(glsl.result.out, std::regex("lighting_terms.glsl:2[0-9]:[0-9]+: error"))) << glsl.result.out;
 }
 
