@@ -45,6 +45,10 @@ add_library(mathsynth STATIC
   app/number.cpp
   app/options.cpp
   app/params.cpp
+  app/preset_file.cpp
+  app/recorder.cpp
+  app/shot_state.cpp
+  app/transitions.cpp
   geometry/gizmos.cpp
   geometry/mesh_data.cpp
   gl/debug_output.cpp

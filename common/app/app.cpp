@@ -13,6 +13,7 @@
 #include <imgui.h>
 #include <iostream>
 #include <numeric>
+#include <optional>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -20,6 +21,10 @@
 #include "app/demo.hpp"
 #include "app/errors.hpp"
 #include "app/options.hpp"
+#include "app/preset_file.hpp"
+#include "app/recorder.hpp"
+#include "app/shot_state.hpp"
+#include "app/transitions.hpp"
 #include "geometry/gizmos.hpp"
 #include "gl/debug_output.hpp"
 #include "gl/framebuffer.hpp"
@@ -65,6 +70,7 @@ public:
     }
     ~App() {
         // GL objects die while their context is current: demo first, context last.
+        recorder_.reset();
         demo_.reset();
         gizmos_.reset();
         ui_.reset();
@@ -114,6 +120,21 @@ private:
     void goToPreset(int index);
     void resetToPreset();
     void saveScreenshot(const std::string& path);
+    image::Image captureFrame() const;
+    image::Metadata shotMetadata() const;
+    // The teacher's presets file (--presets, else the per-demo default), after the built-ins.
+    void loadPresetsFile();
+    // --from: the screenshot's view settings (language, clock, size, panel) before the context...
+    void readFromShot();
+    // ...and its parameters and preset, in place of --preset.
+    void applyFromShot();
+    // Ctrl+S: the name popup, then the current state appended to the presets file.
+    void drawSavePopup();
+    void startRecording(const std::string& path);
+    void stopRecording();
+    void recordFrame();
+    void drawRecordingIndicator();
+    void reportTransition(bool finished);
     void printBench(double startupMs, std::vector<double> frameMs, double cpuMsPerFrame) const;
     std::string windowTitle() const;
 
@@ -137,6 +158,17 @@ private:
     std::string lastShot_;  // the last F12 screenshot, shown in the status strip
     bool dragging_ = false;
     glm::vec2 pressPos_{0.0f};
+    // Preset steps (app/transitions): on in a window with a live clock, unless --no-transitions.
+    Transitions transitions_;
+    bool transitionsOn_ = false;
+    int transitionFrames_ = -1;  // frames of the running transition, for --verbose; -1: none
+    std::unique_ptr<Recorder> recorder_;  // --record, F9
+    std::string presetsPath_;
+    std::optional<ShotState> fromShot_;  // --from
+    float uiScale_ = 1.0f;
+    bool openSavePopup_ = false, focusSaveName_ = false;
+    char saveName_[64] = {};
+    std::string saveError_;
 };
 
 void App::declare() {
@@ -175,6 +207,7 @@ void App::listPresets() const {
 }
 
 void App::applyCommandLine() {
+    if (fromShot_) applyFromShot();
     if (!opt_.preset.empty()) {
         params_.applyPreset(opt_.preset);
         preset_ = params_.presetIndex(opt_.preset);
@@ -217,7 +250,7 @@ void App::createContext() {
 }
 
 std::string App::windowTitle() const {
-    std::string t = std::string("mathsynth ") + info_.chapter + " — " + tr(info_.title);
+    std::string t = std::string(recorder_ ? "● REC — " : "") + "mathsynth " + info_.chapter + " — " + tr(info_.title);
     if (preset_ >= 0) t += " — " + tr(params_.presets()[size_t(preset_)].title);
     return t;
 }
@@ -226,19 +259,43 @@ void App::goToPreset(int index) {
     const int n = int(params_.presets().size());
     if (n == 0) return;
     preset_ = ((index % n) + n) % n;
+    // From the values on screen now (mid-way through a step, if one is running).
+    const Transitions::Snapshot before = Transitions::snapshot(params_);
     params_.applyPreset(params_.presets()[size_t(preset_)].name);
+    transitions_.start(params_, before, transitionsOn_);
+    reportTransition(false);
     context_->setTitle(windowTitle());
 }
 
 void App::resetToPreset() {
-    if (preset_ >= 0) goToPreset(preset_);
-    else params_.resetAll();
+    if (preset_ >= 0) return goToPreset(preset_);
+    const Transitions::Snapshot before = Transitions::snapshot(params_);
+    params_.resetAll();
+    transitions_.start(params_, before, transitionsOn_);
+    reportTransition(false);
+}
+
+// --verbose: what a step changed and how (the window tests read it).
+void App::reportTransition(bool finished) {
+    if (!opt_.verbose) return;
+    const std::string name = preset_ >= 0 ? params_.presets()[size_t(preset_)].name : "(none)";
+    if (!finished) {
+        if (transitions_.moving()) {
+            transitionFrames_ = 0;
+            return;
+        }
+        std::printf("%s: step to preset '%s': at once\n", info_.id, name.c_str());
+    } else {
+        std::printf("%s: step to preset '%s': animated over %d frames\n", info_.id, name.c_str(), transitionFrames_);
+        transitionFrames_ = -1;
+    }
+    std::fflush(stdout);
 }
 
 void App::handleInput() {
     ImGuiIO& io = ImGui::GetIO();
     const auto keys = ui_->takeShortcutKeys(
-        {GLFW_KEY_PAGE_DOWN, GLFW_KEY_PAGE_UP, GLFW_KEY_HOME, GLFW_KEY_F1, GLFW_KEY_F12, GLFW_KEY_ESCAPE});
+        {GLFW_KEY_PAGE_DOWN, GLFW_KEY_PAGE_UP, GLFW_KEY_HOME, GLFW_KEY_F1, GLFW_KEY_F9, GLFW_KEY_F12, GLFW_KEY_ESCAPE, GLFW_KEY_S});
     for (const int key : keys) {
         if (io.WantCaptureKeyboard) continue;  // typing into a widget
         switch (key) {
@@ -258,6 +315,26 @@ void App::handleInput() {
                 std::fflush(stdout);
                 break;
             }
+            case GLFW_KEY_F9: {
+                if (recorder_) {
+                    stopRecording();
+                    break;
+                }
+                // An mp4 when ffmpeg is there, else PNG frames: F9 always records something.
+                char name[64];
+                const std::time_t now = std::time(nullptr);
+                std::strftime(name, sizeof name, "-%Y%m%d-%H%M%S", std::localtime(&now));
+                startRecording(std::string(info_.id) + name + (findInPath("ffmpeg").empty() ? "/" : ".mp4"));
+                break;
+            }
+            case GLFW_KEY_S:
+                if (io.KeyCtrl) {
+                    openSavePopup_ = true;
+                    const std::string next = nextPresetName(params_.presets());
+                    std::snprintf(saveName_, sizeof saveName_, "%s", next.c_str());
+                    saveError_.clear();
+                }
+                break;
             case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(static_cast<GLFWwindow*>(context_->nativeWindow()), GLFW_TRUE); break;
             default: break;
         }
@@ -338,13 +415,21 @@ void App::drawPanel() {
     if (ImGui::CollapsingHeader((std::string(_("Parameters")) + "##params").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
         ImGui::PushItemWidth(-ImGui::GetFontSize() * 7.0f);
         for (const auto& p : params_.all())
-            if (!p->isHidden() && p->groupName() != "Camera") p->drawWidget();
+            if (!p->isHidden() && p->groupName() != "Camera") {
+                const bool lit = transitions_.beginHighlight(*p);  // changed by the last step
+                p->drawWidget();
+                transitions_.endHighlight(lit);
+            }
         ImGui::PopItemWidth();
     }
     if (ImGui::CollapsingHeader((std::string(_("Camera")) + "##camera").c_str())) {
         ImGui::PushItemWidth(-ImGui::GetFontSize() * 7.0f);
         for (const auto& p : params_.all())
-            if (p->groupName() == "Camera") p->drawWidget();
+            if (p->groupName() == "Camera") {
+                const bool lit = transitions_.beginHighlight(*p);
+                p->drawWidget();
+                transitions_.endHighlight(lit);
+            }
         ImGui::PopItemWidth();
         ui::note(_("Drag: orbit · right-drag: pan · wheel: zoom"));
     }
@@ -418,6 +503,7 @@ void App::frameStep(float dt, bool draw) {
         if (gizmos_->pending()) gizmos_->flush(frame_.view, frame_.proj, frame_.viewport, fb);
     }
     if (panel) drawPanel();
+    if (context_->isWindow()) drawSavePopup();
     ui_->drawLabels(gizmos_->screenLabels());
     gizmos_->screenLabels().clear();
     glViewport(0, 0, fb.x, fb.y);
@@ -425,15 +511,24 @@ void App::frameStep(float dt, bool draw) {
     ui_->render(draw, panel ? "mathsynth" : nullptr, px);
 }
 
-void App::saveScreenshot(const std::string& path) {
+void App::saveScreenshot(const std::string& path) { image::writePng(path, captureFrame(), shotMetadata()); }
+
+image::Image App::captureFrame() const {
     const glm::ivec2 size = context_->framebufferSize();
     image::Image img;
     img.width = size.x;
     img.height = size.y;
     img.rgba = gl::readPixelsTopDown(size);
     for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;  // screenshots are opaque
+    return img;
+}
+
+// What a screenshot records: enough for --from to open the same state.
+image::Metadata App::shotMetadata() const {
     char timeText[32];  // machine-read: dot-decimal in every language
     std::snprintf(timeText, sizeof timeText, "%.4f", double(float(clock_)));
+    char uiScaleText[32];
+    std::snprintf(uiScaleText, sizeof uiScaleText, "%g", double(uiScale_));
     image::Metadata meta = {
         {"Software", std::string("mathsynth ") + MATHSYNTH_VERSION},
         {"demo", info_.id},
@@ -446,9 +541,10 @@ void App::saveScreenshot(const std::string& path) {
         {"panel_width_px", std::to_string(int(panelWidth_))},
         {"time", timeText},
         {"language", i18n::code(i18n::current())},
+        {"ui_scale", uiScaleText},
     };
     for (const auto& p : params_.all()) meta.emplace_back("param." + p->name(), p->valueString());
-    image::writePng(path, img, meta);
+    return meta;
 }
 
 void App::printBench(double startupMs, std::vector<double> ms, double cpuMsPerFrame) const {
@@ -480,14 +576,17 @@ int App::run() {
         listParams();
         return 0;
     }
+    loadPresetsFile();
     if (opt_.listPresets) {
         listPresets();
         return 0;
     }
+    readFromShot();
     applyCommandLine();
     const bool offscreenRun = requestedBackend() != "window";
     std::string shot = opt_.screenshot;
-    if (shot.empty() && offscreenRun && opt_.bench == 0) shot = std::string(info_.id) + ".png";
+    if (shot.empty() && offscreenRun && opt_.bench == 0 && opt_.record.empty()) shot = std::string(info_.id) + ".png";
+    if (!opt_.record.empty()) Recorder::check(opt_.record);
     if (opt_.quitAfter && offscreenRun) throw UsageError(_("--quit-after is for a window: allowed with --backend window, not offscreen"));
     if (!shot.empty()) checkScreenshotPath(shot);
     // Refused before any frame is drawn, not after the whole run.
@@ -514,6 +613,7 @@ int App::run() {
     shaders_ = std::make_unique<gl::ShaderLibrary>(shaderRoot);
     shaders_->setStrict(opt_.glDebug);
     const float uiScale = opt_.uiScale > 0.0f ? opt_.uiScale : (context_->isWindow() ? context_->contentScale() : 1.0f);
+    uiScale_ = uiScale;
     ui_ = std::make_unique<ui::UiLayer>(context_->nativeWindow(), uiScale, fontFile);
     gizmos_ = std::make_unique<geometry::Gizmos>();
     gizmos_->init(*shaders_);
@@ -521,15 +621,23 @@ int App::run() {
     checkGl("start-up (shaders, meshes, UI)");
 
     fixedClock_ = !context_->isWindow() || opt_.time.has_value();
-    clock_ = opt_.time.value_or(0.0);
+    // A screenshot's clock (--from) starts a window's live clock where the shot was taken.
+    const std::optional<double> fromTime = fromShot_ ? fromShot_->time : std::nullopt;
+    clock_ = opt_.time.value_or(fromTime.value_or(0.0));
     // Deterministic start: the demo's animation is stepped up to --time.
-    if (fixedClock_)
+    if (fixedClock_ || fromTime)
         for (long i = 0, n = std::lround(clock_ / kFixedStep); i < n; ++i) demo_->update(kFixedStep);
+    // The shot recorded its parameters after that animation (t of a playing slerp): they win.
+    if (fromShot_) applyCommandLine();
+    // A step the eye can follow needs a live clock: offscreen, --time and goldens stay instant.
+    transitionsOn_ = context_->isWindow() && !fixedClock_ && !opt_.noTransitions;
+    if (!opt_.record.empty()) startRecording(opt_.record);
 
     if (!context_->isWindow()) {
         // Settle ImGui's layout (it sizes some items on their first frame) without drawing.
         for (int i = 0; i < 2; ++i) frameStep(kFixedStep, false);
-        const int frames = opt_.bench > 0 ? opt_.bench + 10 : std::max(1, opt_.frames);
+        constexpr int kRecordFrames = 180;  // --record without --frames: a 3-second clip
+        const int frames = opt_.bench > 0 ? opt_.bench + 10 : opt_.frames > 0 ? opt_.frames : recorder_ ? kRecordFrames : 1;
         std::vector<double> frameMs;
         double startupMs = 0.0, cpuStartMs = 0.0;
         for (int i = 0; i < frames; ++i) {
@@ -542,6 +650,7 @@ int App::run() {
             frameStep(kFixedStep, true);
             glFinish();
             checkGl("offscreen frame " + std::to_string(i + 1));
+            if (recorder_) recordFrame();
             if (i == 0) startupMs = msSince(t0);
             if (opt_.bench > 0 && i >= 10) frameMs.push_back(msSince(f0));
         }
@@ -553,6 +662,7 @@ int App::run() {
             std::printf("%s\n", readout.c_str());
         }
         if (opt_.bench > 0) printBench(startupMs, frameMs, cpuMsPerFrame);
+        if (recorder_) stopRecording();
         if (!shot.empty()) {
             saveScreenshot(shot);
             std::printf("%s: wrote %s (%dx%d, %s)\n", info_.id, shot.c_str(), opt_.size.x, opt_.size.y,
@@ -573,7 +683,11 @@ int App::run() {
     int framesToDraw = kSettleFrames;
     bool waited = false;  // slept since the last frame: its interval is not a frame time
     long framesDrawn = 0;
-    auto frameWanted = [&] { return opt_.frames > 0 || framesToDraw > 0 || demo_->animating() || ImGui::GetIO().WantTextInput; };
+    // A preset step moving (or its highlight fading) and a recording are animations too.
+    auto frameWanted = [&] {
+        return opt_.frames > 0 || framesToDraw > 0 || demo_->animating() || transitions_.animating() || recorder_ ||
+               ImGui::GetIO().WantTextInput;
+    };
     while (!context_->shouldClose()) {
         if (frameWanted()) {
             context_->pollEvents();
@@ -601,10 +715,17 @@ int App::run() {
         lastFrameMs_ = std::chrono::duration<double, std::milli>(now - last).count();
         last = now;
         if (!waited) smoothedFrameMs_ = smoothedFrameMs_ == 0.0 ? lastFrameMs_ : 0.9 * smoothedFrameMs_ + 0.1 * lastFrameMs_;
-        // After a wait the clock moves by one frame, not by the time spent asleep.
-        const float dt = fixedClock_ || waited ? kFixedStep : float(std::min(lastFrameMs_ / 1000.0, 0.1));
+        // After a wait the clock moves by one frame, not by the time spent asleep; a recording
+        // moves it by 1/60 s a frame, so that the clip plays at the speed of the lecture.
+        const float dt = fixedClock_ || waited || recorder_ ? kFixedStep : float(std::min(lastFrameMs_ / 1000.0, 0.1));
         waited = false;
         if (framesDrawn > 0) {
+            const bool stepping = transitions_.moving();
+            transitions_.advance(dt);  // a preset step moves on, its highlight fades
+            if (stepping && transitionFrames_ >= 0) {
+                ++transitionFrames_;
+                if (!transitions_.moving()) reportTransition(true);
+            }
             demo_->update(dt);
             clock_ += dt;
         }
@@ -612,6 +733,10 @@ int App::run() {
         framesToDraw = std::max(0, framesToDraw - 1);
         ++framesDrawn;
         checkGl("window frame " + std::to_string(framesDrawn));
+        if (recorder_) {
+            recordFrame();  // before the indicator: the clip does not show it
+            drawRecordingIndicator();
+        }
         const bool lastFrame = opt_.frames > 0 && framesDrawn >= opt_.frames;
         if (lastFrame && !shot.empty()) {
             saveScreenshot(shot);  // from the default framebuffer's back buffer, before the swap
@@ -620,6 +745,7 @@ int App::run() {
         context_->swapBuffers();
         if (lastFrame) break;
     }
+    if (recorder_) stopRecording();
     if (opt_.quitAfter) {
         char seconds[32];
         std::snprintf(seconds, sizeof seconds, "%.1f", msSince(start) / 1000.0);
@@ -627,6 +753,140 @@ int App::run() {
                                     {info_.id, seconds, std::to_string(framesDrawn)}).c_str());
     }
     return 0;
+}
+
+void App::loadPresetsFile() {
+    presetsPath_ = opt_.presetsFile.empty() ? defaultPresetsPath(info_.id) : opt_.presetsFile;
+    std::error_code ec;
+    if (presetsPath_.empty() || !fs::exists(presetsPath_, ec)) {
+        if (opt_.presetsFile.empty()) return;  // no default file yet: Ctrl+S creates it
+        if (requestedBackend() != "window")
+            throw UsageError(format(_("presets file {1} does not exist: allowed an existing file (Ctrl+S in a window creates it)"), {presetsPath_}));
+        std::fprintf(stderr, "%s: %s\n", info_.id,
+                     format(_("note: presets file {1} does not exist yet; Ctrl+S will create it"), {presetsPath_}).c_str());
+        return;
+    }
+    for (auto& p : readPresetsFile(presetsPath_, params_)) params_.addPreset(p.name, p.title, p.values);
+    if (opt_.verbose) std::fprintf(stderr, "%s: presets from %s\n", info_.id, presetsPath_.c_str());
+}
+
+void App::readFromShot() {
+    if (opt_.from.empty()) return;
+    fromShot_ = readShotState(opt_.from, info_.id);
+    if (opt_.lang.empty())
+        if (const auto lang = i18n::parse(fromShot_->language)) i18n::select(*lang);
+    if (!opt_.sizeGiven && fromShot_->size.x >= 16 && fromShot_->size.y >= 16) opt_.size = fromShot_->size;
+    if (fromShot_->noUi) opt_.noUi = true;
+    if (opt_.uiScale <= 0.0f && fromShot_->uiScale) opt_.uiScale = *fromShot_->uiScale;
+    // Offscreen the clock is fixed: the shot's time is --time's default.
+    if (!opt_.time && requestedBackend() != "window") opt_.time = fromShot_->time;
+}
+
+void App::applyFromShot() {
+    params_.resetAll();
+    for (const auto& [name, value] : fromShot_->params) {
+        try {
+            params_.set(name, value);
+        } catch (const UsageError& e) {
+            throw UsageError(format(_("--from {1}: {2}"), {opt_.from, e.what()}));
+        }
+    }
+    if (fromShot_->preset.empty()) return;
+    preset_ = params_.presetIndex(fromShot_->preset);
+    if (preset_ < 0)
+        throw UsageError(format(_("--from {1}: its preset '{2}' is not one of this demo's presets: allowed a built-in preset, or a teacher's own with --presets FILE"),
+                                {opt_.from, fromShot_->preset}));
+}
+
+void App::drawSavePopup() {
+    constexpr const char* kId = "###save-preset";
+    if (openSavePopup_) {
+        ImGui::OpenPopup(kId);
+        openSavePopup_ = false;
+        focusSaveName_ = true;
+    }
+    const ImGuiViewport* view = ImGui::GetMainViewport();
+    ImGui::SetNextWindowPos(ImVec2(view->Pos.x + view->Size.x * 0.5f, view->Pos.y + view->Size.y * 0.5f), ImGuiCond_Appearing,
+                            ImVec2(0.5f, 0.5f));
+    if (!ImGui::BeginPopupModal((std::string(_("Save as a preset")) + kId).c_str(), nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+    ImGui::TextUnformatted(format(_("Into {1}"), {presetsPath_.empty() ? std::string("?") : presetsPath_}).c_str());
+    if (focusSaveName_) ImGui::SetKeyboardFocusHere();
+    focusSaveName_ = false;
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 16.0f);
+    const bool enter = ImGui::InputText(_("name"), saveName_, sizeof saveName_, ImGuiInputTextFlags_EnterReturnsTrue);
+    if (!saveError_.empty()) ui::warning(saveError_);
+    const bool save = ImGui::Button((std::string(_("Save")) + "##save").c_str()) || enter;
+    ImGui::SameLine();
+    if (ImGui::Button((std::string(_("Cancel")) + "##cancel").c_str()) || ImGui::IsKeyPressed(ImGuiKey_Escape)) ImGui::CloseCurrentPopup();
+    if (save) {
+        const std::string name = saveName_;
+        saveError_ = presetNameProblem(name, params_.presets());
+        if (saveError_.empty() && presetsPath_.empty()) saveError_ = _("no presets file: set HOME or XDG_CONFIG_HOME, or give --presets FILE");
+        if (saveError_.empty()) {
+            const Preset preset{name, name, currentValues(params_)};
+            try {
+                appendPreset(presetsPath_, info_.id, preset);
+                params_.addPreset(preset.name, preset.title, preset.values);
+                preset_ = int(params_.presets().size()) - 1;
+                context_->setTitle(windowTitle());
+                std::printf("%s: %s\n", info_.id, format(_("saved preset '{1}' into {2}"), {name, presetsPath_}).c_str());
+                std::fflush(stdout);
+                ImGui::CloseCurrentPopup();
+            } catch (const RuntimeError& e) {
+                saveError_ = e.what();
+            }
+        }
+    }
+    ImGui::EndPopup();
+}
+
+void App::startRecording(const std::string& path) {
+    recorder_ = std::make_unique<Recorder>(path, context_->framebufferSize());
+    if (context_->isWindow()) {
+        context_->setTitle(windowTitle());
+        std::printf("%s: %s\n", info_.id, format(_("recording {1} (F9 stops)"), {fs::absolute(path).string()}).c_str());
+        std::fflush(stdout);
+    }
+}
+
+void App::recordFrame() {
+    try {
+        recorder_->add(captureFrame(), shotMetadata());
+    } catch (const RuntimeError& e) {
+        if (!context_->isWindow()) throw;
+        std::fprintf(stderr, "%s: %s\n", info_.id, format(_("error: {1}"), {e.what()}).c_str());  // the lecture goes on
+        recorder_.reset();
+        context_->setTitle(windowTitle());
+    }
+}
+
+void App::stopRecording() {
+    std::unique_ptr<Recorder> r = std::move(recorder_);
+    if (context_->isWindow()) context_->setTitle(windowTitle());
+    try {
+        r->close();
+    } catch (const RuntimeError& e) {
+        if (!context_->isWindow()) throw;
+        std::fprintf(stderr, "%s: %s\n", info_.id, format(_("error: {1}"), {e.what()}).c_str());
+        return;
+    }
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%.2f", double(r->frames()) / Recorder::kFps);
+    std::printf("%s: %s\n", info_.id,
+                format(_("wrote {1} ({2} frames, {3} s)"), {r->path(), std::to_string(r->frames()), seconds}).c_str());
+    std::fflush(stdout);
+}
+
+// A red square in the scene's top-right corner while F9 records (drawn after the frame
+// was captured: the clip does not show it).
+void App::drawRecordingIndicator() {
+    const glm::ivec2 fb = context_->framebufferSize();
+    const int side = std::max(8, int(18.0f * uiScale_ * ImGui::GetIO().DisplayFramebufferScale.x));
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(fb.x - 2 * side, fb.y - 2 * side, side, side);
+    glClearColor(0.9f, 0.1f, 0.1f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
 }
 
 // Demo's protected helpers.

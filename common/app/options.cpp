@@ -17,7 +17,8 @@ namespace {
 const std::vector<std::string> kFlags = {"--help", "--list-params", "--list-presets", "--preset", "--set",
                                          "--offscreen", "--backend", "--size", "--frames", "--time",
                                          "--screenshot", "--no-ui", "--ui-scale", "--verbose", "--bench",
-                                         "--shader-dir", "--probe", "--lang", "--quit-after", "--gl-debug"};
+                                         "--shader-dir", "--probe", "--lang", "--quit-after", "--gl-debug",
+                                         "--no-transitions", "--record", "--presets", "--from"};
 
 [[noreturn]] void badValue(const std::string& flag, const std::string& v, const char* allowed) {
     throw UsageError(format(_("bad value '{1}' for {2}: allowed {3}"), {v, flag, allowed}));
@@ -83,7 +84,10 @@ Options parseOptions(int argc, char** argv) {
             o.backend = next();
             if (o.backend != "window" && o.backend != "egl" && o.backend != "osmesa")
                 throw UsageError(format(_("unknown backend '{1}': allowed window|egl|osmesa"), {o.backend}));
-        } else if (arg == "--size") o.size = pair(arg, next(), 'x', 16, 8192, _("WxH with 16 <= W, H <= 8192, e.g. 1280x720"));
+        } else if (arg == "--size") {
+            o.size = pair(arg, next(), 'x', 16, 8192, _("WxH with 16 <= W, H <= 8192, e.g. 1280x720"));
+            o.sizeGiven = true;
+        }
         else if (arg == "--frames") o.frames = integer(arg, next(), 1, 1000000, _("an integer from 1 to 1000000"));
         else if (arg == "--quit-after") o.quitAfter = number(arg, next(), 0.1, 86400.0, _("seconds from 0.1 to 86400"));
         else if (arg == "--time") o.time = number(arg, next(), 0.0, 86400.0, _("seconds from 0 to 86400"));
@@ -101,6 +105,17 @@ Options parseOptions(int argc, char** argv) {
             if (o.shaderDir.empty())
                 throw UsageError(_("empty value for --shader-dir: allowed an existing folder (leave the flag out for the default)"));
         }
+        else if (arg == "--no-transitions") o.noTransitions = true;
+        else if (arg == "--record") {
+            o.record = next();
+            if (o.record.empty()) throw UsageError(_("empty value for --record: allowed a .mp4 or .gif file, or a folder ending in /"));
+        } else if (arg == "--presets") {
+            o.presetsFile = next();
+            if (o.presetsFile.empty()) throw UsageError(_("empty value for --presets: allowed a presets file (leave the flag out for the default)"));
+        } else if (arg == "--from") {
+            o.from = next();
+            if (o.from.empty()) throw UsageError(_("empty value for --from: allowed a PNG screenshot written by the demo"));
+        }
         else if (arg == "--probe") o.probe = pair(arg, next(), ',', 0, 8191, _("X,Y pixel coordinates, e.g. 640,360"));
         else {
             const std::string near = closestOf(arg, kFlags);
@@ -112,6 +127,9 @@ Options parseOptions(int argc, char** argv) {
         }
     }
     if (const char* env = std::getenv("MATHSYNTH_GL_DEBUG"); env && std::string(env) == "1") o.glDebug = true;
+    if (!o.from.empty() && !o.preset.empty())
+        throw UsageError(_("--from and --preset contradict each other: the screenshot names its own preset; allowed one of them"));
+    if (!o.record.empty() && o.bench > 0) throw UsageError(_("--record and --bench contradict each other: allowed one of them"));
     if (o.backend == "window" && o.offscreen)
         throw UsageError(_("--offscreen and --backend window contradict each other: allowed --backend egl|osmesa with --offscreen"));
     return o;
@@ -144,6 +162,14 @@ std::string usageText(const char* id, const char* title, const char* chapter, co
   --quit-after SECONDS   window: close after that long and print how many frames it drew
   --time SECONDS         start the animation clock there; fixed 1/60 s steps, deterministic
   --screenshot PATH.png  write the last frame there (offscreen default: ID.png)
+  --record PATH          write every frame as a clip: PATH.mp4 or PATH.gif (through ffmpeg,
+                         when installed) or PNG frames into a folder (PATH/); fixed 1/60 s
+                         steps; offscreen default 180 frames (3 s), window until F9 or closed
+  --from SHOT.png        start in the state a screenshot of this demo records (parameters,
+                         preset, language, time, size)
+  --presets FILE         the teacher's presets file, loaded after the built-in presets
+                         (default: $XDG_CONFIG_HOME/mathsynth/ID.presets, else ~/.config/...)
+  --no-transitions       preset steps jump at once (window; offscreen and --time always do)
   --no-ui                hide the panel
   --ui-scale S           UI scale from 0.5 to 4 (default: the monitor's content scale)
   --probe X,Y            print the demo's readout for that pixel after the last frame
@@ -154,8 +180,8 @@ std::string usageText(const char* id, const char* title, const char* chapter, co
                          (also MATHSYNTH_GL_DEBUG=1; with --verbose every driver message is printed)
 
 Keys (window): PageDown/PageUp next/previous preset, Home reset, F1 hide panel,
-F2 French/English, F12 screenshot, Esc quit. Mouse: drag to orbit, right-drag to pan,
-wheel to zoom.
+F2 French/English, F12 screenshot, F9 start/stop recording, Ctrl+S save the state as a
+preset, Esc quit. Mouse: drag to orbit, right-drag to pan, wheel to zoom.
 Exit status: 0 success, 2 bad usage, 1 runtime failure.
 )");
     return s;

@@ -27,6 +27,11 @@ struct Options {
     std::string shaderDir;
     std::optional<glm::ivec2> probe;
     std::string lang;                     // "", fr, en (runDemo reads it first: languageArgument)
+    bool sizeGiven = false;               // --size was given (--from otherwise takes the PNG's)
+    bool noTransitions = false;           // preset steps jump instead of animating
+    std::string record;                   // --record PATH: .mp4, .gif or a PNG folder
+    std::string presetsFile;              // --presets FILE ("" : the default per-demo file)
+    std::string from;                     // --from shot.png: start in the state it records
 };
 
 // Throws UsageError with one line naming the bad argument and what is allowed.

@@ -48,9 +48,14 @@ std::string closestOf(const std::string& word, const std::vector<std::string>& c
 
 namespace {
 
+// The shortest decimal that reads back as the same float ("0.1", not "0.100000001"): a
+// value written into a screenshot or a presets file comes back exactly (--from, Ctrl+S).
 std::string fmt(float v) {
     char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", double(v));
+    for (int digits = 6; digits <= 9; ++digits) {
+        std::snprintf(buf, sizeof buf, "%.*g", digits, double(v));
+        if (std::strtof(buf, nullptr) == v) break;
+    }
     return buf;
 }
 
@@ -63,7 +68,7 @@ std::vector<std::string> split(const std::string& s, char sep) {
     return parts;
 }
 
-int components(ParamType t) {
+int componentsOf(ParamType t) {
     switch (t) {
         case ParamType::Color:
         case ParamType::Vec3: return 3;
@@ -182,7 +187,7 @@ void Param::setFromString(const std::string& text) {
         case ParamType::Color:
         case ParamType::Vec3:
         case ParamType::Vec4: {
-            const int n = components(type_);
+            const int n = componentsOf(type_);
             const auto parts = split(text, ',');
             if (int(parts.size()) != n) fail(i18n::format(_("expected {1} comma-separated numbers"), {std::to_string(n)}));
             glm::vec4 v(0.0f);
@@ -228,6 +233,34 @@ std::string Param::defaultString() const {
         case ParamType::Vec4: return fmt(def_.x) + "," + fmt(def_.y) + "," + fmt(def_.z) + "," + fmt(def_.w);
     }
     return "";
+}
+
+int Param::componentCount() const { return componentsOf(type_); }
+
+glm::vec4 Param::components() const {
+    switch (type_) {
+        case ParamType::Float: return glm::vec4(*static_cast<float*>(target_), 0.0f, 0.0f, 0.0f);
+        case ParamType::Int:
+        case ParamType::Enum: return glm::vec4(float(*static_cast<int*>(target_)), 0.0f, 0.0f, 0.0f);
+        case ParamType::Bool: return glm::vec4(*static_cast<bool*>(target_) ? 1.0f : 0.0f, 0.0f, 0.0f, 0.0f);
+        case ParamType::Color:
+        case ParamType::Vec3: return glm::vec4(*static_cast<glm::vec3*>(target_), 0.0f);
+        case ParamType::Vec4: return *static_cast<glm::vec4*>(target_);
+    }
+    return glm::vec4(0.0f);
+}
+
+void Param::setComponents(const glm::vec4& v) {
+    const glm::vec4 c = glm::clamp(v, glm::vec4(min_), glm::vec4(max_));
+    switch (type_) {
+        case ParamType::Float: *static_cast<float*>(target_) = c.x; break;
+        case ParamType::Int: *static_cast<int*>(target_) = int(std::lround(c.x)); break;
+        case ParamType::Enum: *static_cast<int*>(target_) = std::clamp(int(std::lround(v.x)), 0, int(choices_.size()) - 1); break;
+        case ParamType::Bool: *static_cast<bool*>(target_) = v.x != 0.0f; break;
+        case ParamType::Color:
+        case ParamType::Vec3: *static_cast<glm::vec3*>(target_) = glm::vec3(c); break;
+        case ParamType::Vec4: *static_cast<glm::vec4*>(target_) = c; break;
+    }
 }
 
 void Param::reset() {

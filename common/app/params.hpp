@@ -27,6 +27,9 @@ public:
     Param& hidden() { hidden_ = true; return *this; }
     // The widget is shown only while *flag is true (e.g. B's coordinates while show_B is on).
     Param& visibleWhen(const bool* flag) { visibleWhen_ = flag; return *this; }
+    // An angle that measures an amount of turning (a path's total turn), not an
+    // orientation: a preset step interpolates it straight, never the short way round.
+    Param& turn() { turn_ = true; return *this; }
 
     const std::string& name() const { return name_; }
     const std::string& displayLabel() const { return label_.empty() ? name_ : label_; }
@@ -35,6 +38,18 @@ public:
     const std::string& groupName() const { return group_; }
     ParamType type() const { return type_; }
     bool isHidden() const { return hidden_ || (visibleWhen_ && !*visibleWhen_); }
+    // Angles carry the unit "°" (the convention: degrees in names and units).
+    bool isAngle() const { return unit_ == "°"; }
+    // An orientation angle whose range holds a whole turn: 350° and -10° are then the
+    // same direction, and a preset step goes the short way round (app/transitions).
+    bool isPeriodicAngle() const { return isAngle() && !turn_ && max_ - min_ >= 360.0f; }
+    float minValue() const { return min_; }
+    float maxValue() const { return max_; }
+    // The value as numbers, component-wise (ints, bools, enums in x); for transitions.
+    int componentCount() const;
+    glm::vec4 components() const;
+    // Sets the numbers, each clamped to the range (ints rounded, bools x != 0).
+    void setComponents(const glm::vec4& v);
 
     // Parses and range-checks; throws UsageError naming the parameter, the value and what is allowed.
     void setFromString(const std::string& text);
@@ -51,7 +66,7 @@ private:
     friend class Params;
     std::string name_, label_, unit_, help_, group_, format_;
     ParamType type_ = ParamType::Float;
-    bool hidden_ = false, active_ = false;
+    bool hidden_ = false, active_ = false, turn_ = false;
     void* target_ = nullptr;
     const bool* visibleWhen_ = nullptr;
     glm::vec4 def_{0.0f};  // default, component-wise (ints, bools, enums in x)

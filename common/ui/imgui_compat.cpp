@@ -56,6 +56,7 @@ namespace {
 // The named ImGui key for a GLFW key code the app uses as a shortcut.
 ImGuiKey namedKey(int glfwKey) {
     if (glfwKey >= GLFW_KEY_F1 && glfwKey <= GLFW_KEY_F12) return ImGuiKey(ImGuiKey_F1 + (glfwKey - GLFW_KEY_F1));
+    if (glfwKey >= GLFW_KEY_A && glfwKey <= GLFW_KEY_Z) return ImGuiKey(ImGuiKey_A + (glfwKey - GLFW_KEY_A));
     switch (glfwKey) {
         case GLFW_KEY_PAGE_UP: return ImGuiKey_PageUp;
         case GLFW_KEY_PAGE_DOWN: return ImGuiKey_PageDown;

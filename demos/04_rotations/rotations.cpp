@@ -204,7 +204,7 @@ public:
         p.addEnum("method", &method_, {N_("all"), N_("euler"), N_("slerp"), N_("nlerp"), N_("matrix")}, kAll).hidden().label("method");
         p.addBool("shortest_path", &shortest_, true).hidden().label("shortest path (−Q1 when Q0·Q1 < 0)");
         p.addVec3("path_axis", &pathAxis_, {0.0f, 0.0f, 1.0f}, -1.0f, 1.0f).hidden().label("path axis");
-        p.addFloat("path_turn_deg", &pathTurnDeg_, 360.0f, -720.0f, 720.0f).unit("°").hidden().label("path turn");
+        p.addFloat("path_turn_deg", &pathTurnDeg_, 360.0f, -720.0f, 720.0f).unit("°").turn().hidden().label("path turn");
         p.addEnum("focus", &focus_, kFocusChoices, 0).hidden().help("the synthesis-table cell being demonstrated");
 
         const std::vector<std::pair<std::string, std::string>> interp = {

@@ -46,6 +46,9 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const std::vector
         for (const char* v : {"LANGUAGE", "LC_ALL", "LC_MESSAGES", "LANG"}) unsetenv(v);
         // Every demo a test runs has GL debug output on (--gl-debug): any GL error fails it.
         setenv("MATHSYNTH_GL_DEBUG", "1", 1);
+        // Nor the developer's own presets (~/.config/mathsynth/ID.presets): a test sees the
+        // built-in presets only, unless it gives a presets file of its own.
+        setenv("XDG_CONFIG_HOME", MATHSYNTH_TEST_OUTPUT_DIR "/no-config", 1);
         for (const auto& e : extraEnv) {
             if (!e.empty() && e[0] == '-') unsetenv(e.c_str() + 1);
             else putenv(const_cast<char*>(e.c_str()));

@@ -1,0 +1,122 @@
+#include "app/preset_file.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "app/errors.hpp"
+#include "ui/language.hpp"
+
+namespace fs = std::filesystem;
+using ms::i18n::format;
+
+namespace ms {
+
+namespace {
+std::string trim(const std::string& s) {
+    const auto a = s.find_first_not_of(" \t\r");
+    if (a == std::string::npos) return "";
+    const auto b = s.find_last_not_of(" \t\r");
+    return s.substr(a, b - a + 1);
+}
+
+bool taken(const std::string& name, const std::vector<Preset>& presets) {
+    for (const auto& p : presets)
+        if (p.name == name) return true;
+    return false;
+}
+}  // namespace
+
+std::string defaultPresetsPath(const std::string& demoId) {
+    const char* xdg = std::getenv("XDG_CONFIG_HOME");
+    fs::path base;
+    if (xdg && *xdg && fs::path(xdg).is_absolute()) base = xdg;  // the XDG spec: a relative value is ignored
+    else if (const char* home = std::getenv("HOME"); home && *home) base = fs::path(home) / ".config";
+    else return "";
+    return (base / "mathsynth" / (demoId + ".presets")).string();
+}
+
+std::string presetNameProblem(const std::string& name, const std::vector<Preset>& presets) {
+    if (trim(name).empty()) return _("a preset needs a name");
+    if (trim(name) != name) return _("a preset name may not start or end with a space");
+    if (name.find_first_of("[]\n\r#=") != std::string::npos) return _("a preset name may not contain [ ] # = or a line break");
+    if (taken(name, presets)) return format(_("a preset named '{1}' already exists"), {name});
+    return "";
+}
+
+std::string nextPresetName(const std::vector<Preset>& presets) {
+    for (int i = 1;; ++i) {
+        const std::string name = "mine " + std::to_string(i);
+        if (!taken(name, presets)) return name;
+    }
+}
+
+std::vector<Preset> readPresetsFile(const std::string& path, Params& params) {
+    std::ifstream in(path);
+    if (!in) throw UsageError(format(_("cannot read presets file {1}: it does not exist or is not readable"), {path}));
+    std::vector<Preset> all = params.presets(), found;
+    std::string line;
+    int lineNo = 0;
+    auto fail = [&](const std::string& what) {
+        params.resetAll();
+        throw UsageError(format("{1}:{2}: {3}", {path, std::to_string(lineNo), what}));
+    };
+    while (std::getline(in, line)) {
+        ++lineNo;
+        const std::string t = trim(line);
+        if (t.empty() || t[0] == '#') continue;
+        if (t[0] == '[') {
+            if (t.back() != ']') fail(format(_("'{1}' is not a preset header: allowed [NAME]"), {t}));
+            const std::string name = t.substr(1, t.size() - 2);
+            const std::string problem = presetNameProblem(trim(name), all);
+            if (!problem.empty()) fail(problem + _(" (allowed: a new name in [NAME])"));
+            found.push_back({trim(name), trim(name), {}});
+            all.push_back(found.back());
+            params.resetAll();
+            continue;
+        }
+        const auto eq = t.find('=');
+        if (eq == std::string::npos || eq == 0)
+            fail(format(_("'{1}' is neither [NAME] nor NAME=VALUE: allowed a [NAME] header, NAME=VALUE lines (as --set takes them) and # comments"),
+                        {t}));
+        if (found.empty()) fail(format(_("'{1}' comes before any [NAME] header: allowed NAME=VALUE lines inside a preset"), {t}));
+        const std::string name = trim(t.substr(0, eq)), value = trim(t.substr(eq + 1));
+        for (const auto& [k, v] : found.back().values)
+            if (k == name) fail(format(_("parameter '{1}' given twice in preset '{2}': allowed once per preset"), {name, found.back().name}));
+        try {
+            params.set(name, value);  // the --set grammar: names, numbers, vectors, choices
+        } catch (const UsageError& e) {
+            fail(e.what());
+        }
+        found.back().values.emplace_back(name, value);
+    }
+    params.resetAll();
+    return found;
+}
+
+std::vector<std::pair<std::string, std::string>> currentValues(const Params& params) {
+    std::vector<std::pair<std::string, std::string>> values;
+    for (const auto& p : params.all())
+        if (p->valueString() != p->defaultString()) values.emplace_back(p->name(), p->valueString());
+    return values;
+}
+
+void appendPreset(const std::string& path, const std::string& demoId, const Preset& preset) {
+    std::error_code ec;
+    const fs::path p(path);
+    if (p.has_parent_path()) fs::create_directories(p.parent_path(), ec);
+    if (ec) throw RuntimeError(format(_("cannot create folder {1}: {2}"), {p.parent_path().string(), ec.message()}));
+    const bool fresh = !fs::exists(p, ec) || fs::file_size(p, ec) == 0;
+    std::ofstream out(path, std::ios::app);
+    if (!out) throw RuntimeError(format(_("cannot write presets file {1}"), {path}));
+    if (fresh)
+        out << "# mathsynth presets for " << demoId << ": [NAME] starts a preset, NAME=VALUE lines as --set takes them\n"
+            << "# (see " << demoId << " --list-params), # starts a comment. Loaded after the built-in presets.\n";
+    out << "\n[" << preset.name << "]\n";
+    for (const auto& [k, v] : preset.values) out << k << "=" << v << "\n";
+    out.flush();
+    if (!out) throw RuntimeError(format(_("cannot write presets file {1}"), {path}));
+}
+
+}  // namespace ms

@@ -1,0 +1,45 @@
+// The teacher's own steps: a plain-text presets file, loaded after a demo's built-in
+// presets and stepped through the same way (PageUp/PageDown, --preset NAME). Ctrl+S in a
+// window appends the current state to it. The values use the --set syntax, one a line:
+//
+//   # my steps for the lecture of 12 March
+//   [mine 1]
+//   euler_deg=0,90,0
+//   camera_yaw=40
+//
+// A [NAME] line starts a preset (its name is also its title); NAME=VALUE lines give the
+// values that differ from the defaults; '#' starts a comment line; blank lines are ignored.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "app/params.hpp"
+
+namespace ms {
+
+// $XDG_CONFIG_HOME/mathsynth/ID.presets, else ~/.config/mathsynth/ID.presets.
+std::string defaultPresetsPath(const std::string& demoId);
+
+// Reads and checks a presets file against `params` (every value parsed and range-checked
+// as --set would; a name may not repeat a built-in or an earlier preset). Throws
+// UsageError "FILE:LINE: what was wrong; allowed ..." for the first mistake. The
+// parameters are left at their defaults.
+std::vector<Preset> readPresetsFile(const std::string& path, Params& params);
+
+// The current values of `params` that differ from the defaults, as a preset's lines.
+std::vector<std::pair<std::string, std::string>> currentValues(const Params& params);
+
+// Appends "[name]" and its values to the file, creating its folder and the file (with a
+// header comment naming the demo) when they do not exist. Throws RuntimeError naming the path.
+void appendPreset(const std::string& path, const std::string& demoId, const Preset& preset);
+
+// Why `name` cannot name a new preset ("" when it can): empty, a bracket or a line break in
+// it, or already taken by one of `presets`.
+std::string presetNameProblem(const std::string& name, const std::vector<Preset>& presets);
+
+// "mine 1", "mine 2", ...: the first that no preset has.
+std::string nextPresetName(const std::vector<Preset>& presets);
+
+}  // namespace ms
