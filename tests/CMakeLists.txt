@@ -15,6 +15,8 @@ add_executable(unit_tests
   unit/test_language.cpp
   unit/test_number.cpp
   unit/test_font_file.cpp
+  unit/test_transitions.cpp
+  unit/test_preset_file.cpp
 )
 target_link_libraries(unit_tests PRIVATE mathsynth mathsynth_test_support GTest::gtest_main Eigen3::Eigen)
 target_compile_definitions(unit_tests PRIVATE MATHSYNTH_TEST_OUTPUT_DIR="${MATHSYNTH_TEST_OUTPUT_DIR}"
@@ -103,3 +105,9 @@ if(MATHSYNTH_SANITIZE)
   target_link_options(keep_loaded PRIVATE -fno-sanitize=all)
   set_target_properties(keep_loaded PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 endif()
+
+# Issue 16's lecture-hall features offscreen (--record, --from, --presets), on one demo.
+add_executable(lecture_test cli/lecture_test.cpp)
+target_link_libraries(lecture_test PRIVATE mathsynth_test_support)
+add_test(NAME lecture.offscreen COMMAND lecture_test --demo $<TARGET_FILE:rotations> --other $<TARGET_FILE:homogeneous>)
+set_tests_properties(lecture.offscreen PROPERTIES LABELS cli TIMEOUT 300)

@@ -294,6 +294,12 @@ void App::reportTransition(bool finished) {
 
 void App::handleInput() {
     ImGuiIO& io = ImGui::GetIO();
+    // GLFW's own key state: ImGui's modifier flags can lag a fast Ctrl+key by a frame.
+    auto* window = static_cast<GLFWwindow*>(context_->nativeWindow());
+    auto ctrlDown = [&] {
+        return io.KeyCtrl || glfwGetKey(window, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS ||
+               glfwGetKey(window, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
+    };
     const auto keys = ui_->takeShortcutKeys(
         {GLFW_KEY_PAGE_DOWN, GLFW_KEY_PAGE_UP, GLFW_KEY_HOME, GLFW_KEY_F1, GLFW_KEY_F9, GLFW_KEY_F12, GLFW_KEY_ESCAPE, GLFW_KEY_S});
     for (const int key : keys) {
@@ -328,7 +334,7 @@ void App::handleInput() {
                 break;
             }
             case GLFW_KEY_S:
-                if (io.KeyCtrl) {
+                if (ctrlDown()) {
                     openSavePopup_ = true;
                     const std::string next = nextPresetName(params_.presets());
                     std::snprintf(saveName_, sizeof saveName_, "%s", next.c_str());

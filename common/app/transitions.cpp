@@ -12,8 +12,10 @@ float easeInOut(float t) {
 }
 
 namespace {
-// The signed difference b - a of two angles in degrees, in [-180, 180): the short way.
+// The signed difference b - a of two angles in degrees, in [-180, 180]: the short way
+// (for a half turn, either way is as short: the straight one).
 float shortestDeltaDeg(float a, float b) {
+    if (std::abs(b - a) <= 180.0f) return b - a;
     float d = std::fmod(b - a, 360.0f);
     if (d >= 180.0f) d -= 360.0f;
     if (d < -180.0f) d += 360.0f;

@@ -1,0 +1,157 @@
+// The teacher's presets file (app/preset_file): save → load gives the same values, and
+// every mistake in the file is one line naming FILE:LINE.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "app/errors.hpp"
+#include "app/params.hpp"
+#include "app/preset_file.hpp"
+#include "process.hpp"
+
+namespace {
+
+struct Rig {
+    float a = 0.0f, angle = 0.0f;
+    glm::vec3 v{0.0f};
+    glm::vec4 q{1.0f, 0.0f, 0.0f, 0.0f};
+    bool b = false;
+    int e = 0, n = 2;
+    ms::Params p;
+    Rig() {
+        p.addFloat("a", &a, 0.0f, -10.0f, 10.0f);
+        p.addFloat("angle_deg", &angle, 0.0f, -360.0f, 360.0f).unit("°");
+        p.addVec3("v", &v, glm::vec3(0.0f), -5.0f, 5.0f);
+        p.addVec4("q", &q, glm::vec4(1.0f, 0.0f, 0.0f, 0.0f), -1.0f, 1.0f);
+        p.addBool("b", &b, false);
+        p.addEnum("e", &e, {"one", "two", "three"}, 0);
+        p.addInt("n", &n, 2, 1, 9);
+        p.addPreset("builtin", "Built in", {{"a", "1"}});
+    }
+};
+
+std::string write(const std::string& name, const std::string& text) {
+    const std::string path = ms::test::outputDir("preset-file") + "/" + name;
+    std::ofstream(path) << text;
+    return path;
+}
+
+// The message of the UsageError `f` throws, "" when it throws none.
+template <class F>
+std::string error(F f) {
+    try {
+        f();
+    } catch (const ms::UsageError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+}  // namespace
+
+TEST(PresetFile, SavedStateRoundTrips) {
+    Rig r;
+    // Values a slider or a drag gives: not short decimals.
+    r.a = std::nextafter(0.1234567f, 1.0f);
+    r.angle = -123.456789f;
+    r.v = {1.0f / 3.0f, -2.0f / 7.0f, 4.9999995f};
+    r.q = {0.70710677f, 0.0f, 0.70710677f, 0.0f};
+    r.b = true;
+    r.e = 2;
+    r.n = 7;
+    const ms::Preset saved{"mine 1", "mine 1", ms::currentValues(r.p)};
+    const float a = r.a, angle = r.angle;
+    const glm::vec3 v = r.v;
+    const glm::vec4 q = r.q;
+    const std::string path = ms::test::outputDir("preset-file") + "/roundtrip.presets";
+    std::filesystem::remove(path);
+    ms::appendPreset(path, "rig", saved);
+    ms::appendPreset(path, "rig", {"mine 2", "mine 2", {{"n", "3"}}});
+
+    r.p.resetAll();
+    const auto loaded = ms::readPresetsFile(path, r.p);
+    ASSERT_EQ(loaded.size(), 2u);
+    EXPECT_EQ(loaded[0].name, "mine 1");
+    EXPECT_EQ(r.a, 0.0f) << "reading a file leaves the parameters at their defaults";
+    for (const auto& p : loaded) r.p.addPreset(p.name, p.title, p.values);
+    r.p.applyPreset("mine 1");
+    EXPECT_EQ(r.a, a);  // bit for bit: the file holds the shortest decimal that reads back the same
+    EXPECT_EQ(r.angle, angle);
+    EXPECT_EQ(r.v, v);
+    EXPECT_EQ(r.q, q);
+    EXPECT_TRUE(r.b);
+    EXPECT_EQ(r.e, 2);
+    EXPECT_EQ(r.n, 7);
+    r.p.applyPreset("mine 2");
+    EXPECT_EQ(r.n, 3);
+    EXPECT_EQ(r.a, 0.0f);  // over the defaults, not over the previous preset
+}
+
+TEST(PresetFile, OnlyWhatDiffersFromTheDefaultsIsSaved) {
+    Rig r;
+    r.a = 2.0f;
+    const auto values = ms::currentValues(r.p);
+    ASSERT_EQ(values.size(), 1u);
+    EXPECT_EQ(values[0], (std::pair<std::string, std::string>("a", "2")));
+}
+
+TEST(PresetFile, CommentsAndBlankLinesAreIgnored) {
+    Rig r;
+    const std::string path = write("comments.presets", "# my lecture\n\n[step one]\n  # the point\na = 2.5\n\nv=1,2,3\n[step two]\ne=two\n");
+    const auto loaded = ms::readPresetsFile(path, r.p);
+    ASSERT_EQ(loaded.size(), 2u);
+    EXPECT_EQ(loaded[0].name, "step one");
+    EXPECT_EQ(loaded[0].values.size(), 2u);
+    EXPECT_EQ(loaded[1].values[0], (std::pair<std::string, std::string>("e", "two")));
+}
+
+TEST(PresetFile, MistakesNameFileLineAndWhatIsAllowed) {
+    struct Case {
+        const char* text;
+        int line;
+        const char* says;
+    };
+    const Case cases[] = {
+        {"[x]\na=2\nnope=1\n", 3, "unknown parameter 'nope'"},
+        {"[x]\na=11\n", 2, "[-10, 10]"},
+        {"[x]\na=1.5.2\n", 2, "not a number"},
+        {"[x]\nv=1,2\n", 2, "expected 3 comma-separated numbers"},
+        {"[x]\ne=four\n", 2, "one of one|two|three"},
+        {"a=2\n", 1, "before any [NAME] header"},
+        {"[x]\njust words\n", 2, "NAME=VALUE"},
+        {"[x\n", 1, "[NAME]"},
+        {"[builtin]\n", 1, "already exists"},
+        {"[x]\n[x]\n", 2, "already exists"},
+        {"[]\n", 1, "needs a name"},
+        {"[x]\na=1\na=2\n", 3, "given twice"},
+    };
+    int i = 0;
+    for (const Case& c : cases) {
+        Rig r;
+        const std::string path = write("bad" + std::to_string(i++) + ".presets", c.text);
+        const std::string msg = error([&] { ms::readPresetsFile(path, r.p); });
+        EXPECT_EQ(msg.rfind(path + ":" + std::to_string(c.line) + ": ", 0), 0u) << c.text << " → " << msg;
+        EXPECT_NE(msg.find(c.says), std::string::npos) << c.text << " → " << msg;
+        EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+        EXPECT_EQ(r.a, 0.0f);
+    }
+    Rig r;
+    EXPECT_NE(error([&] { ms::readPresetsFile("/nonexistent/x.presets", r.p); }).find("/nonexistent/x.presets"), std::string::npos);
+}
+
+TEST(PresetFile, NamesAndDefaultPath) {
+    Rig r;
+    EXPECT_EQ(ms::nextPresetName(r.p.presets()), "mine 1");
+    r.p.addPreset("mine 1", "mine 1", {});
+    EXPECT_EQ(ms::nextPresetName(r.p.presets()), "mine 2");
+    EXPECT_NE(ms::presetNameProblem("mine 1", r.p.presets()), "");
+    EXPECT_NE(ms::presetNameProblem("a]b", r.p.presets()), "");
+    EXPECT_EQ(ms::presetNameProblem("w to 0", r.p.presets()), "");
+    setenv("XDG_CONFIG_HOME", "/tmp/xdg-test", 1);
+    EXPECT_EQ(ms::defaultPresetsPath("rotations"), "/tmp/xdg-test/mathsynth/rotations.presets");
+    unsetenv("XDG_CONFIG_HOME");
+    setenv("HOME", "/home/teacher", 1);
+    EXPECT_EQ(ms::defaultPresetsPath("rotations"), "/home/teacher/.config/mathsynth/rotations.presets");
+}
