@@ -111,3 +111,10 @@ add_executable(lecture_test cli/lecture_test.cpp)
 target_link_libraries(lecture_test PRIVATE mathsynth_test_support)
 add_test(NAME lecture.offscreen COMMAND lecture_test --demo $<TARGET_FILE:rotations> --other $<TARGET_FILE:homogeneous>)
 set_tests_properties(lecture.offscreen PROPERTIES LABELS cli TIMEOUT 300)
+
+# ...and in a window under Xvfb, keys sent with xdotool (animated steps, Ctrl+S).
+add_executable(lecture_window_test window/lecture_window_test.cpp)
+target_link_libraries(lecture_window_test PRIVATE mathsynth_test_support)
+add_test(NAME window.lecture COMMAND lecture_window_test --demo $<TARGET_FILE:homogeneous>)
+set_tests_properties(window.lecture PROPERTIES LABELS window TIMEOUT 300 RESOURCE_LOCK xvfb
+                     SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
