@@ -14,6 +14,7 @@
 #include <iostream>
 #include <numeric>
 #include <optional>
+#include <utility>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -166,7 +167,8 @@ private:
     std::string presetsPath_;
     std::optional<ShotState> fromShot_;  // --from
     float uiScale_ = 1.0f;
-    bool openSavePopup_ = false, focusSaveName_ = false;
+    bool openSavePopup_ = false, focusSaveName_ = false, savePopupShown_ = false;
+    int saveKey_ = 0;  // Enter or Esc pressed while the popup showed
     char saveName_[64] = {};
     std::string saveError_;
 };
@@ -301,9 +303,14 @@ void App::handleInput() {
                glfwGetKey(window, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
     };
     const auto keys = ui_->takeShortcutKeys(
-        {GLFW_KEY_PAGE_DOWN, GLFW_KEY_PAGE_UP, GLFW_KEY_HOME, GLFW_KEY_F1, GLFW_KEY_F9, GLFW_KEY_F12, GLFW_KEY_ESCAPE, GLFW_KEY_S});
+        {GLFW_KEY_PAGE_DOWN, GLFW_KEY_PAGE_UP, GLFW_KEY_HOME, GLFW_KEY_F1, GLFW_KEY_F9, GLFW_KEY_F12, GLFW_KEY_ESCAPE, GLFW_KEY_S, GLFW_KEY_ENTER,
+         GLFW_KEY_KP_ENTER});
     for (const int key : keys) {
-        if (io.WantCaptureKeyboard) continue;  // typing into a widget
+        // The save popup's Enter and Esc come through the app's key queue: on an ImGui without
+        // an input queue (1.86), a press and release within one frame never reach ImGui.
+        if (savePopupShown_ && (key == GLFW_KEY_ENTER || key == GLFW_KEY_KP_ENTER)) saveKey_ = GLFW_KEY_ENTER;
+        if (savePopupShown_ && key == GLFW_KEY_ESCAPE) saveKey_ = GLFW_KEY_ESCAPE;
+        if (savePopupShown_ || io.WantCaptureKeyboard) continue;  // typing into a widget
         switch (key) {
             case GLFW_KEY_PAGE_DOWN: goToPreset(preset_ + 1); break;
             case GLFW_KEY_PAGE_UP: goToPreset(preset_ < 0 ? -1 : preset_ - 1); break;
@@ -814,16 +821,18 @@ void App::drawSavePopup() {
     const ImGuiViewport* view = ImGui::GetMainViewport();
     ImGui::SetNextWindowPos(ImVec2(view->Pos.x + view->Size.x * 0.5f, view->Pos.y + view->Size.y * 0.5f), ImGuiCond_Appearing,
                             ImVec2(0.5f, 0.5f));
-    if (!ImGui::BeginPopupModal((std::string(_("Save as a preset")) + kId).c_str(), nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+    savePopupShown_ = ImGui::BeginPopupModal((std::string(_("Save as a preset")) + kId).c_str(), nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+    const int key = std::exchange(saveKey_, 0);
+    if (!savePopupShown_) return;
     ImGui::TextUnformatted(format(_("Into {1}"), {presetsPath_.empty() ? std::string("?") : presetsPath_}).c_str());
     if (focusSaveName_) ImGui::SetKeyboardFocusHere();
     focusSaveName_ = false;
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 16.0f);
     const bool enter = ImGui::InputText(_("name"), saveName_, sizeof saveName_, ImGuiInputTextFlags_EnterReturnsTrue);
     if (!saveError_.empty()) ui::warning(saveError_);
-    const bool save = ImGui::Button((std::string(_("Save")) + "##save").c_str()) || enter;
+    const bool save = ImGui::Button((std::string(_("Save")) + "##save").c_str()) || enter || key == GLFW_KEY_ENTER;
     ImGui::SameLine();
-    if (ImGui::Button((std::string(_("Cancel")) + "##cancel").c_str()) || ImGui::IsKeyPressed(ImGuiKey_Escape)) ImGui::CloseCurrentPopup();
+    if (ImGui::Button((std::string(_("Cancel")) + "##cancel").c_str()) || key == GLFW_KEY_ESCAPE) ImGui::CloseCurrentPopup();
     if (save) {
         const std::string name = saveName_;
         saveError_ = presetNameProblem(name, params_.presets());

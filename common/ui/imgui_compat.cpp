@@ -65,6 +65,7 @@ ImGuiKey namedKey(int glfwKey) {
         case GLFW_KEY_ESCAPE: return ImGuiKey_Escape;
         case GLFW_KEY_SPACE: return ImGuiKey_Space;
         case GLFW_KEY_ENTER: return ImGuiKey_Enter;
+        case GLFW_KEY_KP_ENTER: return ImGuiKey_KeypadEnter;
         case GLFW_KEY_TAB: return ImGuiKey_Tab;
         case GLFW_KEY_LEFT: return ImGuiKey_LeftArrow;
         case GLFW_KEY_RIGHT: return ImGuiKey_RightArrow;
