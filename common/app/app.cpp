@@ -428,21 +428,13 @@ void App::drawPanel() {
     if (ImGui::CollapsingHeader((std::string(_("Parameters")) + "##params").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
         ImGui::PushItemWidth(-ImGui::GetFontSize() * 7.0f);
         for (const auto& p : params_.all())
-            if (!p->isHidden() && p->groupName() != "Camera") {
-                const bool lit = transitions_.beginHighlight(*p);  // changed by the last step
-                p->drawWidget();
-                transitions_.endHighlight(lit);
-            }
+            if (!p->isHidden() && p->groupName() != "Camera") p->drawWidget();
         ImGui::PopItemWidth();
     }
     if (ImGui::CollapsingHeader((std::string(_("Camera")) + "##camera").c_str())) {
         ImGui::PushItemWidth(-ImGui::GetFontSize() * 7.0f);
         for (const auto& p : params_.all())
-            if (p->groupName() == "Camera") {
-                const bool lit = transitions_.beginHighlight(*p);
-                p->drawWidget();
-                transitions_.endHighlight(lit);
-            }
+            if (p->groupName() == "Camera") p->drawWidget();
         ImGui::PopItemWidth();
         ui::note(_("Drag: orbit · right-drag: pan · wheel: zoom"));
     }

@@ -279,6 +279,14 @@ bool Param::drawWidget() {
     const std::string id = tr(displayLabel()) + (unit_.empty() ? "" : " (" + tr(unit_) + ")") + "##" + name_;
     const char* f = format_.empty() ? "%.3f" : format_.c_str();
     bool changed = false;
+    if (highlight_ > 0.0f) {
+        // Changed by the last preset step: the frame takes the panel's accent, fading out.
+        const ImVec4 base = ImGui::GetStyle().Colors[ImGuiCol_FrameBg];
+        const ImVec4 accent(1.0f, 0.85f, 0.45f, 1.0f);
+        const float a = 0.55f * highlight_;
+        ImGui::PushStyleColor(ImGuiCol_FrameBg, ImVec4(base.x + (accent.x - base.x) * a, base.y + (accent.y - base.y) * a,
+                                                       base.z + (accent.z - base.z) * a, 1.0f));
+    }
     switch (type_) {
         case ParamType::Float:
             changed = sliderFloats(id.c_str(), static_cast<float*>(target_), 1, min_, max_, f);
@@ -311,6 +319,7 @@ bool Param::drawWidget() {
             changed = sliderFloats(id.c_str(), &static_cast<glm::vec4*>(target_)->x, 4, min_, max_, f);
             break;
     }
+    if (highlight_ > 0.0f) ImGui::PopStyleColor();
     active_ = ImGui::IsItemActive();
     if (!help_.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr(help_).c_str());
     return changed;

@@ -61,6 +61,10 @@ public:
     bool drawWidget();
     // True while the widget is being dragged this frame (for highlighting).
     bool isActive() const { return active_; }
+    // 0..1: how strongly the widget is tinted as "just changed by a preset step"
+    // (app/transitions sets it, fading; drawWidget draws it, wherever the widget is drawn).
+    void setHighlight(float h) { highlight_ = h; }
+    float highlight() const { return highlight_; }
 
 private:
     friend class Params;
@@ -71,6 +75,7 @@ private:
     const bool* visibleWhen_ = nullptr;
     glm::vec4 def_{0.0f};  // default, component-wise (ints, bools, enums in x)
     float min_ = 0.0f, max_ = 1.0f;
+    float highlight_ = 0.0f;
     std::vector<std::string> choices_;
 };
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <imgui.h>
 
 namespace ms {
 
@@ -53,6 +52,7 @@ Transitions::Snapshot Transitions::snapshot(const Params& params) {
 
 int Transitions::start(Params& params, const Snapshot& before, bool animate) {
     moves_.clear();
+    for (Param* p : changed_) p->setHighlight(0.0f);
     changed_.clear();
     elapsed_ = 0.0f;
     const auto& all = params.all();
@@ -61,6 +61,7 @@ int Transitions::start(Params& params, const Snapshot& before, bool animate) {
         const glm::vec4 to = p.components();
         if (to == before[i]) continue;
         changed_.push_back(&p);
+        p.setHighlight(1.0f);
         if (!animate || !continuous(p.type())) continue;
         p.setComponents(before[i]);
         moves_.push_back({&p, before[i], to, p.components()});
@@ -71,6 +72,7 @@ int Transitions::start(Params& params, const Snapshot& before, bool animate) {
 
 void Transitions::advance(float dt) {
     highlightLeft_ = std::max(0.0f, highlightLeft_ - dt);
+    for (Param* p : changed_) p->setHighlight(highlightLeft_ / kHighlight);
     if (moves_.empty()) return;
     elapsed_ += dt;
     const float t = elapsed_ / kDuration;
@@ -100,20 +102,5 @@ float Transitions::highlight(const Param& param) const {
     return highlightLeft_ / kHighlight;
 }
 
-bool Transitions::beginHighlight(const Param& param) const {
-    const float h = highlight(param);
-    if (h <= 0.0f) return false;
-    // The course's accent (the panel's title colour), fading out.
-    const ImVec4 base = ImGui::GetStyle().Colors[ImGuiCol_FrameBg];
-    const ImVec4 accent(1.0f, 0.85f, 0.45f, 1.0f);
-    const float a = 0.55f * h;
-    ImGui::PushStyleColor(ImGuiCol_FrameBg, ImVec4(base.x + (accent.x - base.x) * a, base.y + (accent.y - base.y) * a,
-                                                   base.z + (accent.z - base.z) * a, 1.0f));
-    return true;
-}
-
-void Transitions::endHighlight(bool begun) const {
-    if (begun) ImGui::PopStyleColor();
-}
 
 }  // namespace ms

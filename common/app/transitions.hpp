@@ -45,11 +45,9 @@ public:
     bool moving() const { return !moves_.empty(); }
     // Something to draw: a transition moving or a highlight fading.
     bool animating() const { return moving() || highlightLeft_ > 0.0f; }
-    // 1 just after the step, fading to 0; 0 for a parameter that did not change.
+    // 1 just after the step, fading to 0; 0 for a parameter that did not change. The
+    // same value is handed to each changed Param (Param::setHighlight) for its widget.
     float highlight(const Param& param) const;
-    // Calls ImGui to tint `param`'s widget while it is highlighted; endHighlight undoes it.
-    bool beginHighlight(const Param& param) const;
-    void endHighlight(bool begun) const;
 
 private:
     struct Move {
@@ -57,7 +55,7 @@ private:
         glm::vec4 from, to, written;
     };
     std::vector<Move> moves_;
-    std::vector<const Param*> changed_;
+    std::vector<Param*> changed_;
     float elapsed_ = 0.0f, highlightLeft_ = 0.0f;
 };
 

@@ -98,6 +98,9 @@ TEST(Transitions, StepAnimatesContinuousValuesAndSwitchesTheRest) {
     EXPECT_NEAR(r.color.y, 0.5f * s, 1e-5f);
     EXPECT_GT(t.highlight(r.p.get("k")), 0.0f);
     EXPECT_EQ(t.highlight(r.p.get("fovy")), 0.0f);  // did not change
+    // The widgets draw the same tint wherever a demo draws them.
+    EXPECT_FLOAT_EQ(r.p.get("k").highlight(), t.highlight(r.p.get("k")));
+    EXPECT_EQ(r.p.get("fovy").highlight(), 0.0f);
     // The end: exactly the preset's values, and nothing moves any more.
     t.advance(ms::Transitions::kDuration);
     EXPECT_FALSE(t.moving());
@@ -107,6 +110,7 @@ TEST(Transitions, StepAnimatesContinuousValuesAndSwitchesTheRest) {
     EXPECT_TRUE(t.animating());  // the highlight still fades
     t.advance(ms::Transitions::kHighlight);
     EXPECT_FALSE(t.animating());
+    EXPECT_EQ(r.p.get("k").highlight(), 0.0f);
 }
 
 TEST(Transitions, InstantWhenOff) {
