@@ -136,6 +136,7 @@ private:
     void recordFrame();
     void drawRecordingIndicator();
     void reportTransition(bool finished);
+    void startStep(const Transitions::Snapshot& before);
     void printBench(double startupMs, std::vector<double> frameMs, double cpuMsPerFrame) const;
     std::string windowTitle() const;
 
@@ -264,8 +265,7 @@ void App::goToPreset(int index) {
     // From the values on screen now (mid-way through a step, if one is running).
     const Transitions::Snapshot before = Transitions::snapshot(params_);
     params_.applyPreset(params_.presets()[size_t(preset_)].name);
-    transitions_.start(params_, before, transitionsOn_);
-    reportTransition(false);
+    startStep(before);
     context_->setTitle(windowTitle());
 }
 
@@ -273,6 +273,13 @@ void App::resetToPreset() {
     if (preset_ >= 0) return goToPreset(preset_);
     const Transitions::Snapshot before = Transitions::snapshot(params_);
     params_.resetAll();
+    startStep(before);
+}
+
+// A step in a window animates (or not) and highlights; offscreen nothing is drawn over time,
+// so a step there stays bare: no highlight that would never fade.
+void App::startStep(const Transitions::Snapshot& before) {
+    if (!context_->isWindow()) return;
     transitions_.start(params_, before, transitionsOn_);
     reportTransition(false);
 }
