@@ -15,6 +15,8 @@ add_executable(unit_tests
   unit/test_language.cpp
   unit/test_number.cpp
   unit/test_font_file.cpp
+  unit/test_transitions.cpp
+  unit/test_preset_file.cpp
 )
 target_link_libraries(unit_tests PRIVATE mathsynth mathsynth_test_support GTest::gtest_main Eigen3::Eigen)
 target_compile_definitions(unit_tests PRIVATE MATHSYNTH_TEST_OUTPUT_DIR="${MATHSYNTH_TEST_OUTPUT_DIR}"
@@ -112,3 +114,16 @@ target_compile_definitions(exercise_tests PRIVATE MATHSYNTH_SOURCE_DIR="${PROJEC
                            MATHSYNTH_EXERCISE_CHECK="$<TARGET_FILE:exercise_check>")
 add_dependencies(exercise_tests exercise_check)
 gtest_discover_tests(exercise_tests PROPERTIES LABELS unit TIMEOUT 900)
+
+# Issue 16's lecture-hall features offscreen (--record, --from, --presets), on one demo.
+add_executable(lecture_test cli/lecture_test.cpp)
+target_link_libraries(lecture_test PRIVATE mathsynth_test_support)
+add_test(NAME lecture.offscreen COMMAND lecture_test --demo $<TARGET_FILE:rotations> --other $<TARGET_FILE:homogeneous>)
+set_tests_properties(lecture.offscreen PROPERTIES LABELS cli TIMEOUT 300)
+
+# ...and in a window under Xvfb, keys sent with xdotool (animated steps, Ctrl+S).
+add_executable(lecture_window_test window/lecture_window_test.cpp)
+target_link_libraries(lecture_window_test PRIVATE mathsynth_test_support)
+add_test(NAME window.lecture COMMAND lecture_window_test --demo $<TARGET_FILE:homogeneous>)
+set_tests_properties(window.lecture PROPERTIES LABELS window TIMEOUT 300 RESOURCE_LOCK xvfb
+                     SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")

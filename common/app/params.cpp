@@ -48,9 +48,14 @@ std::string closestOf(const std::string& word, const std::vector<std::string>& c
 
 namespace {
 
+// The shortest decimal that reads back as the same float ("0.1", not "0.100000001"): a
+// value written into a screenshot or a presets file comes back exactly (--from, Ctrl+S).
 std::string fmt(float v) {
     char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", double(v));
+    for (int digits = 6; digits <= 9; ++digits) {
+        std::snprintf(buf, sizeof buf, "%.*g", digits, double(v));
+        if (std::strtof(buf, nullptr) == v) break;
+    }
     return buf;
 }
 
@@ -63,7 +68,7 @@ std::vector<std::string> split(const std::string& s, char sep) {
     return parts;
 }
 
-int components(ParamType t) {
+int componentsOf(ParamType t) {
     switch (t) {
         case ParamType::Color:
         case ParamType::Vec3: return 3;
@@ -182,7 +187,7 @@ void Param::setFromString(const std::string& text) {
         case ParamType::Color:
         case ParamType::Vec3:
         case ParamType::Vec4: {
-            const int n = components(type_);
+            const int n = componentsOf(type_);
             const auto parts = split(text, ',');
             if (int(parts.size()) != n) fail(i18n::format(_("expected {1} comma-separated numbers"), {std::to_string(n)}));
             glm::vec4 v(0.0f);
@@ -230,6 +235,34 @@ std::string Param::defaultString() const {
     return "";
 }
 
+int Param::componentCount() const { return componentsOf(type_); }
+
+glm::vec4 Param::components() const {
+    switch (type_) {
+        case ParamType::Float: return glm::vec4(*static_cast<float*>(target_), 0.0f, 0.0f, 0.0f);
+        case ParamType::Int:
+        case ParamType::Enum: return glm::vec4(float(*static_cast<int*>(target_)), 0.0f, 0.0f, 0.0f);
+        case ParamType::Bool: return glm::vec4(*static_cast<bool*>(target_) ? 1.0f : 0.0f, 0.0f, 0.0f, 0.0f);
+        case ParamType::Color:
+        case ParamType::Vec3: return glm::vec4(*static_cast<glm::vec3*>(target_), 0.0f);
+        case ParamType::Vec4: return *static_cast<glm::vec4*>(target_);
+    }
+    return glm::vec4(0.0f);
+}
+
+void Param::setComponents(const glm::vec4& v) {
+    const glm::vec4 c = glm::clamp(v, glm::vec4(min_), glm::vec4(max_));
+    switch (type_) {
+        case ParamType::Float: *static_cast<float*>(target_) = c.x; break;
+        case ParamType::Int: *static_cast<int*>(target_) = int(std::lround(c.x)); break;
+        case ParamType::Enum: *static_cast<int*>(target_) = std::clamp(int(std::lround(v.x)), 0, int(choices_.size()) - 1); break;
+        case ParamType::Bool: *static_cast<bool*>(target_) = v.x != 0.0f; break;
+        case ParamType::Color:
+        case ParamType::Vec3: *static_cast<glm::vec3*>(target_) = glm::vec3(c); break;
+        case ParamType::Vec4: *static_cast<glm::vec4*>(target_) = c; break;
+    }
+}
+
 void Param::reset() {
     switch (type_) {
         case ParamType::Float: *static_cast<float*>(target_) = def_.x; break;
@@ -246,6 +279,14 @@ bool Param::drawWidget() {
     const std::string id = tr(displayLabel()) + (unit_.empty() ? "" : " (" + tr(unit_) + ")") + "##" + name_;
     const char* f = format_.empty() ? "%.3f" : format_.c_str();
     bool changed = false;
+    if (highlight_ > 0.0f) {
+        // Changed by the last preset step: the frame takes the panel's accent, fading out.
+        const ImVec4 base = ImGui::GetStyle().Colors[ImGuiCol_FrameBg];
+        const ImVec4 accent(1.0f, 0.85f, 0.45f, 1.0f);
+        const float a = 0.55f * highlight_;
+        ImGui::PushStyleColor(ImGuiCol_FrameBg, ImVec4(base.x + (accent.x - base.x) * a, base.y + (accent.y - base.y) * a,
+                                                       base.z + (accent.z - base.z) * a, 1.0f));
+    }
     switch (type_) {
         case ParamType::Float:
             changed = sliderFloats(id.c_str(), static_cast<float*>(target_), 1, min_, max_, f);
@@ -278,6 +319,7 @@ bool Param::drawWidget() {
             changed = sliderFloats(id.c_str(), &static_cast<glm::vec4*>(target_)->x, 4, min_, max_, f);
             break;
     }
+    if (highlight_ > 0.0f) ImGui::PopStyleColor();
     active_ = ImGui::IsItemActive();
     if (!help_.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr(help_).c_str());
     return changed;
