@@ -18,7 +18,7 @@
 #include <GLFW/glfw3.h>
 
 #include "app/demo.hpp"
-#include "app/errors.hpp"
+#include "core/errors.hpp"
 #include "app/options.hpp"
 #include "geometry/gizmos.hpp"
 #include "gl/debug_output.hpp"

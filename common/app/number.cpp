@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "app/errors.hpp"
+#include "core/errors.hpp"
 #include "ui/language.hpp"
 
 namespace ms::num {

@@ -3,7 +3,7 @@
 #include <cstdlib>
 
 
-#include "app/errors.hpp"
+#include "core/errors.hpp"
 #include "app/number.hpp"
 #include "app/params.hpp"
 #include "ui/language.hpp"

@@ -8,7 +8,7 @@
 #include <imgui_internal.h>
 #include <sstream>
 
-#include "app/errors.hpp"
+#include "core/errors.hpp"
 #include "ui/language.hpp"
 #include "app/number.hpp"
 

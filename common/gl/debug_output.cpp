@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "app/errors.hpp"
+#include "core/errors.hpp"
 #include "ui/language.hpp"
 
 namespace ms::gl {

@@ -2,7 +2,7 @@
 
 #include <cstring>
 
-#include "app/errors.hpp"
+#include "core/errors.hpp"
 #include "ui/language.hpp"
 
 namespace ms::gl {

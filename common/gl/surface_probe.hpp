@@ -8,7 +8,7 @@
 
 #include <glm/glm.hpp>
 
-#include "app/errors.hpp"
+#include "core/errors.hpp"
 #include "gl/gl.hpp"
 
 namespace ms::gl {

@@ -12,7 +12,7 @@
 #include <stb_image.h>
 #include <stb_image_write.h>
 
-#include "app/errors.hpp"
+#include "core/errors.hpp"
 #include "ui/language.hpp"
 
 namespace ms::image {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "app/errors.hpp"
+#include "core/errors.hpp"
 #include "platform/context.hpp"
 #include "ui/language.hpp"
 

@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "app/errors.hpp"
+#include "core/errors.hpp"
 #include "ui/language.hpp"
 
 namespace ms {

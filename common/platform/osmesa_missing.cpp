@@ -1,5 +1,5 @@
 // Compiled instead of osmesa.cpp when OSMesa was not found at configure time.
-#include "app/errors.hpp"
+#include "core/errors.hpp"
 #include "platform/context.hpp"
 #include "ui/language.hpp"
 

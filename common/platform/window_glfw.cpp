@@ -7,7 +7,7 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
-#include "app/errors.hpp"
+#include "core/errors.hpp"
 #include "platform/context.hpp"
 #include "ui/language.hpp"
 

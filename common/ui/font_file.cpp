@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <map>
 
-#include "app/errors.hpp"
+#include "core/errors.hpp"
 #include "ui/language.hpp"
 
 namespace ms::ui {

@@ -8,7 +8,7 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
-#include "app/errors.hpp"
+#include "core/errors.hpp"
 
 // 1.87: the input event queue (io.AddKeyEvent...) and named keys (ImGuiKey_PageDown).
 #define MS_IMGUI_HAS_INPUT_QUEUE (IMGUI_VERSION_NUM >= 18700)

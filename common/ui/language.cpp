@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "app/errors.hpp"
+#include "core/errors.hpp"
 
 // glibc's counter of loaded catalogs: bumping it makes gettext forget the
 // translations it cached, as the gettext manual says to do after changing LANGUAGE.

@@ -10,7 +10,7 @@
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 
-#include "app/errors.hpp"
+#include "core/errors.hpp"
 #include "gl/gl.hpp"
 #include "ui/font_file.hpp"
 #include "ui/language.hpp"

@@ -28,7 +28,7 @@
 #include <vector>
 
 #include "app/demo.hpp"
-#include "app/errors.hpp"
+#include "core/errors.hpp"
 #include "geometry/gizmos.hpp"
 #include "geometry/mesh_data.hpp"
 #include "gl/mesh.hpp"

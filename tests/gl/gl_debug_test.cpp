@@ -7,7 +7,7 @@
 #include <cmath>
 #include <string>
 
-#include "app/errors.hpp"
+#include "core/errors.hpp"
 #include "gl/debug_output.hpp"
 #include "gl/gl.hpp"
 #include "gl/program.hpp"

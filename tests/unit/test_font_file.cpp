@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "app/errors.hpp"
+#include "core/errors.hpp"
 #include "font_mutants.hpp"
 #include "ui/font_file.hpp"
 

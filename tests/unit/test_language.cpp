@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "app/errors.hpp"
+#include "core/errors.hpp"
 #include "ui/language.hpp"
 #include "ui/ui_layer.hpp"
 #include "ui/widgets.hpp"

@@ -3,7 +3,7 @@
 
 #include <cfloat>
 
-#include "app/errors.hpp"
+#include "core/errors.hpp"
 #include "app/number.hpp"
 
 using namespace ms::num;

@@ -1,7 +1,7 @@
 // Parameters declared once: parsing, range checks, presets, suggestions.
 #include <gtest/gtest.h>
 
-#include "app/errors.hpp"
+#include "core/errors.hpp"
 #include "app/params.hpp"
 
 using namespace ms;

@@ -1,4 +1,5 @@
-// The two kinds of failure a demo reports: one line, then a non-zero exit.
+// The two kinds of failure every room of the framework reports: one line, then a non-zero
+// exit (runDemo turns them into exit codes). A core header: any folder may include it.
 #pragma once
 
 #include <stdexcept>
