@@ -44,14 +44,19 @@ add_library(mathsynth STATIC
   app/camera.cpp
   app/number.cpp
   app/options.cpp
+  app/pane.cpp
   app/params.cpp
+  app/report.cpp
+  core/json.cpp
   geometry/gizmos.cpp
   geometry/mesh_data.cpp
   gl/debug_output.cpp
   gl/framebuffer.cpp
   gl/gl.cpp
+  gl/gpu_timer.cpp
   gl/mesh.cpp
   gl/program.cpp
+  gl/state.cpp
   platform/egl.cpp
   platform/window_glfw.cpp
   ${OSMESA_SOURCE}

@@ -15,6 +15,7 @@ add_executable(unit_tests
   unit/test_language.cpp
   unit/test_number.cpp
   unit/test_font_file.cpp
+  unit/test_json.cpp
 )
 target_link_libraries(unit_tests PRIVATE mathsynth mathsynth_test_support GTest::gtest_main Eigen3::Eigen)
 target_compile_definitions(unit_tests PRIVATE MATHSYNTH_TEST_OUTPUT_DIR="${MATHSYNTH_TEST_OUTPUT_DIR}"
@@ -24,7 +25,8 @@ add_dependencies(unit_tests mathsynth_locale)  # the French catalog the language
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit)
 
 # Support for tests that run demos as processes.
-add_library(mathsynth_test_support STATIC support/process.cpp support/render_check.cpp support/font_mutants.cpp support/golden_regions.cpp)
+add_library(mathsynth_test_support STATIC support/process.cpp support/render_check.cpp support/font_mutants.cpp support/golden_regions.cpp
+            support/json_read.cpp)
 target_include_directories(mathsynth_test_support PUBLIC support)
 target_link_libraries(mathsynth_test_support PUBLIC mathsynth PkgConfig::GLM GTest::gtest)
 target_compile_definitions(mathsynth_test_support PUBLIC MATHSYNTH_TEST_OUTPUT_DIR="${MATHSYNTH_TEST_OUTPUT_DIR}")
@@ -53,6 +55,7 @@ add_executable(render_tests
   render/test_rotations_render.cpp
   render/test_lighting_render.cpp
   render/test_shading_render.cpp
+  render/test_report.cpp
 )
 target_link_libraries(render_tests PRIVATE mathsynth_test_support mathsynth GTest::gtest_main)
 target_compile_definitions(render_tests PRIVATE MATHSYNTH_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"

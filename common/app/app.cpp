@@ -18,12 +18,15 @@
 #include <GLFW/glfw3.h>
 
 #include "app/demo.hpp"
-#include "core/errors.hpp"
 #include "app/options.hpp"
+#include "app/report.hpp"
+#include "core/errors.hpp"
+#include "core/json.hpp"
 #include "geometry/gizmos.hpp"
 #include "gl/debug_output.hpp"
 #include "gl/framebuffer.hpp"
 #include "gl/program.hpp"
+#include "gl/state.hpp"
 #include "image/image.hpp"
 #include "platform/context.hpp"
 #include "ui/language.hpp"
@@ -49,6 +52,13 @@ double processCpuMs() {
     rusage u{};
     getrusage(RUSAGE_SELF, &u);
     return (double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3) + double(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3;
+}
+
+// A number in PNG metadata: machine-read, dot-decimal in every language.
+std::string metaNumber(float x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", double(x));
+    return text;
 }
 
 std::string envOr(const char* name, const std::string& fallback) {
@@ -95,7 +105,7 @@ private:
     void listParams() const;
     void listPresets() const;
     void applyCommandLine();
-    void checkScreenshotPath(const std::string& path) const;
+    void checkOutputPath(const std::string& path, const char* what) const;
     // --backend, else egl for --offscreen / --bench, else a window.
     std::string requestedBackend() const {
         if (!opt_.backend.empty()) return opt_.backend;
@@ -113,7 +123,11 @@ private:
     void setLanguage(i18n::Language lang);
     void goToPreset(int index);
     void resetToPreset();
+    // The two loops run() hands over to, after the checks and the start-up they share.
+    int runOffscreen(const std::string& shot, Clock::time_point t0);
+    int runWindow(const std::string& shot);
     void saveScreenshot(const std::string& path);
+    void writeReport(const std::string& path);
     void printBench(double startupMs, std::vector<double> frameMs, double cpuMsPerFrame) const;
     std::string windowTitle() const;
 
@@ -137,6 +151,7 @@ private:
     std::string lastShot_;  // the last F12 screenshot, shown in the status strip
     bool dragging_ = false;
     glm::vec2 pressPos_{0.0f};
+    std::string probeReadout_;  // --probe's text, for the report
 };
 
 void App::declare() {
@@ -182,15 +197,16 @@ void App::applyCommandLine() {
     params_.setAssignments(opt_.sets);
 }
 
-void App::checkScreenshotPath(const std::string& path) const {
+// `what` names the file's role in the message ("screenshot", "report").
+void App::checkOutputPath(const std::string& path, const char* what) const {
     const fs::path p = fs::absolute(path);
     const fs::path dir = p.parent_path();
     std::error_code ec;
     if (!fs::is_directory(dir, ec))
-        throw UsageError(format(_("cannot write screenshot {1}: folder {2} does not exist"), {path, dir.string()}));
+        throw UsageError(format(_("cannot write {1} {2}: folder {3} does not exist"), {tr(what), path, dir.string()}));
     if (::access(dir.c_str(), W_OK) != 0)
-        throw UsageError(format(_("cannot write screenshot {1}: folder {2} is not writable"), {path, dir.string()}));
-    if (fs::is_directory(p, ec)) throw UsageError(format(_("cannot write screenshot {1}: it is a folder"), {path}));
+        throw UsageError(format(_("cannot write {1} {2}: folder {3} is not writable"), {tr(what), path, dir.string()}));
+    if (fs::is_directory(p, ec)) throw UsageError(format(_("cannot write {1} {2}: it is a folder"), {tr(what), path}));
 }
 
 void App::createContext() {
@@ -383,11 +399,10 @@ void App::frameStep(float dt, bool draw) {
     frame_.framebuffer = fb;
     frame_.viewport = glm::ivec4(px, 0, std::max(1, fb.x - px), std::max(1, fb.y));
     frame_.aspect = float(frame_.viewport.z) / float(frame_.viewport.w);
-    frame_.time = clock_;
-    frame_.dt = dt;
 
     ui_->newFrame(dt, fb);
     if (context_->isWindow()) handleInput();
+    frame_.camera = demo_->camera;
     frame_.view = demo_->camera.view();
     frame_.proj = demo_->camera.projection(frame_.aspect);
 
@@ -412,8 +427,9 @@ void App::frameStep(float dt, bool draw) {
         glDisable(GL_SCISSOR_TEST);
     }
     if (draw) {
+        // Every demo starts from the same state, whatever the UI or its last frame left on.
+        gl::resetState();
         glViewport(frame_.viewport.x, frame_.viewport.y, frame_.viewport.z, frame_.viewport.w);
-        glEnable(GL_DEPTH_TEST);
         demo_->render(frame_);
         if (gizmos_->pending()) gizmos_->flush(frame_.view, frame_.proj, frame_.viewport, fb);
     }
@@ -446,9 +462,37 @@ void App::saveScreenshot(const std::string& path) {
         {"panel_width_px", std::to_string(int(panelWidth_))},
         {"time", timeText},
         {"language", i18n::code(i18n::current())},
+        {"camera.fovy_deg", metaNumber(demo_->camera.fovyDeg)},
+        {"camera.near", metaNumber(demo_->camera.nearPlane)},
+        {"camera.far", metaNumber(demo_->camera.farPlane)},
+        {"camera.aspect", metaNumber(frame_.aspect)},
     };
     for (const auto& p : params_.all()) meta.emplace_back("param." + p->name(), p->valueString());
     image::writePng(path, img, meta);
+}
+
+// After the last frame: the framework's part (demo, preset, parameters, camera, probe), then
+// the demo's live values under "values" (Demo::report, from the record its panel draws).
+void App::writeReport(const std::string& path) {
+    json::Value r = json::Value::object();
+    r["demo"] = info_.id;
+    r["chapter"] = info_.chapter;
+    r["preset"] = preset_ >= 0 ? json::Value(params_.presets()[size_t(preset_)].name) : json::Value();
+    r["time"] = clock_;
+    r["framebuffer"] = frame_.framebuffer;
+    r["viewport"] = glm::vec4(frame_.viewport);
+    r["params"] = paramsReport(params_);
+    r["camera"] = cameraReport(demo_->camera, frame_.aspect);
+    if (opt_.probe) {
+        json::Value& probe = r["probe"];
+        probe["pixel"] = *opt_.probe;
+        probe["readout"] = probeReadout_;
+    }
+    json::Value& values = r["values"];
+    values = json::Value::object();
+    demo_->report(values);
+    if (!json::writeFile(path, r)) throw RuntimeError(format(_("cannot write report {1}"), {path}));
+    std::printf("%s: wrote %s\n", info_.id, path.c_str());
 }
 
 void App::printBench(double startupMs, std::vector<double> ms, double cpuMsPerFrame) const {
@@ -467,6 +511,7 @@ void App::printBench(double startupMs, std::vector<double> ms, double cpuMsPerFr
     std::printf("  %-28s %7.2f ms\n", "frame time mean", mean);
     std::printf("  %-28s %7.2f ms\n", "CPU per frame, all threads", cpuMsPerFrame);
     std::printf("  %-28s %7.1f MiB\n", "peak memory (RSS)", double(usage.ru_maxrss) / 1024.0);
+    for (const BenchRow& row : demo_->benchRows()) std::printf("  %-28s %7.3f %s\n", row.measure.c_str(), row.value, row.unit.c_str());
 }
 
 int App::run() {
@@ -489,7 +534,8 @@ int App::run() {
     std::string shot = opt_.screenshot;
     if (shot.empty() && offscreenRun && opt_.bench == 0) shot = std::string(info_.id) + ".png";
     if (opt_.quitAfter && offscreenRun) throw UsageError(_("--quit-after is for a window: allowed with --backend window, not offscreen"));
-    if (!shot.empty()) checkScreenshotPath(shot);
+    if (!shot.empty()) checkOutputPath(shot, N_("screenshot"));
+    if (!opt_.report.empty()) checkOutputPath(opt_.report, N_("report"));
     // Refused before any frame is drawn, not after the whole run.
     if (opt_.probe && !demo_->hasProbe())
         throw UsageError(format(_("--probe: the {1} demo has no pixel probe: allowed only on a demo whose --help lists one; leave --probe out"), {info_.id}));
@@ -526,41 +572,51 @@ int App::run() {
     if (fixedClock_)
         for (long i = 0, n = std::lround(clock_ / kFixedStep); i < n; ++i) demo_->update(kFixedStep);
 
-    if (!context_->isWindow()) {
-        // Settle ImGui's layout (it sizes some items on their first frame) without drawing.
-        for (int i = 0; i < 2; ++i) frameStep(kFixedStep, false);
-        const int frames = opt_.bench > 0 ? opt_.bench + 10 : std::max(1, opt_.frames);
-        std::vector<double> frameMs;
-        double startupMs = 0.0, cpuStartMs = 0.0;
-        for (int i = 0; i < frames; ++i) {
-            if (i == 10) cpuStartMs = processCpuMs();
-            const auto f0 = Clock::now();
-            if (i > 0) {
-                demo_->update(kFixedStep);
-                clock_ += kFixedStep;
-            }
-            frameStep(kFixedStep, true);
-            glFinish();
-            checkGl("offscreen frame " + std::to_string(i + 1));
-            if (i == 0) startupMs = msSince(t0);
-            if (opt_.bench > 0 && i >= 10) frameMs.push_back(msSince(f0));
-        }
-        const double cpuMsPerFrame = opt_.bench > 0 ? (processCpuMs() - cpuStartMs) / double(opt_.bench) : 0.0;
-        gl::checkError("the last frame");
-        if (opt_.probe) {
-            const std::string readout = demo_->probe(*opt_.probe, frame_);
-            if (readout.empty()) throw UsageError(format(_("--probe: the {1} demo has no pixel probe"), {info_.id}));
-            std::printf("%s\n", readout.c_str());
-        }
-        if (opt_.bench > 0) printBench(startupMs, frameMs, cpuMsPerFrame);
-        if (!shot.empty()) {
-            saveScreenshot(shot);
-            std::printf("%s: wrote %s (%dx%d, %s)\n", info_.id, shot.c_str(), opt_.size.x, opt_.size.y,
-                        backendName(context_->backend()));
-        }
-        return 0;
-    }
+    if (!context_->isWindow()) return runOffscreen(shot, t0);
+    return runWindow(shot);
+}
 
+// Offscreen: fixed 1/60 s steps, --frames N (default 1) or --bench N timed frames; then the
+// probe, the bench table, the report and the screenshot, in that order.
+int App::runOffscreen(const std::string& shot, Clock::time_point t0) {
+    // Settle ImGui's layout (it sizes some items on their first frame) without drawing.
+    for (int i = 0; i < 2; ++i) frameStep(kFixedStep, false);
+    const int frames = opt_.bench > 0 ? opt_.bench + 10 : std::max(1, opt_.frames);
+    std::vector<double> frameMs;
+    double startupMs = 0.0, cpuStartMs = 0.0;
+    for (int i = 0; i < frames; ++i) {
+        if (i == 10) cpuStartMs = processCpuMs();
+        const auto f0 = Clock::now();
+        if (i > 0) {
+            demo_->update(kFixedStep);
+            clock_ += kFixedStep;
+        }
+        frameStep(kFixedStep, true);
+        glFinish();
+        checkGl("offscreen frame " + std::to_string(i + 1));
+        if (i == 0) startupMs = msSince(t0);
+        if (opt_.bench > 0 && i >= 10) frameMs.push_back(msSince(f0));
+    }
+    const double cpuMsPerFrame = opt_.bench > 0 ? (processCpuMs() - cpuStartMs) / double(opt_.bench) : 0.0;
+    gl::checkError("the last frame");
+    if (opt_.probe) {
+        gl::resetState();  // the UI has drawn since render(): the probe starts from the same state
+        const std::string readout = demo_->probe(*opt_.probe, frame_);
+        if (readout.empty()) throw UsageError(format(_("--probe: the {1} demo has no pixel probe"), {info_.id}));
+        std::printf("%s\n", readout.c_str());
+        probeReadout_ = readout;
+    }
+    if (opt_.bench > 0) printBench(startupMs, frameMs, cpuMsPerFrame);
+    if (!opt_.report.empty()) writeReport(opt_.report);
+    if (!shot.empty()) {
+        saveScreenshot(shot);
+        std::printf("%s: wrote %s (%dx%d, %s)\n", info_.id, shot.c_str(), opt_.size.x, opt_.size.y,
+                    backendName(context_->backend()));
+    }
+    return 0;
+}
+
+int App::runWindow(const std::string& shot) {
     // Window: real time unless --time fixed it; --frames N stops after N frames.
     // Idle means idle: a frame is drawn only when something may have changed (an event,
     // an animation playing, a shader reloaded, a widget being typed into), plus a few
@@ -626,6 +682,7 @@ int App::run() {
         std::printf("%s\n", format(_("{1}: quit after {2} s: {3} frames drawn"),
                                     {info_.id, seconds, std::to_string(framesDrawn)}).c_str());
     }
+    if (!opt_.report.empty()) writeReport(opt_.report);  // the state the window was left in
     return 0;
 }
 

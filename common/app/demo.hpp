@@ -9,6 +9,7 @@
 //       bool animating() const override;             // ...and whether it plays now
 //       void render(const ms::Frame& f) override;    // draw the scene
 //       void drawUi() override;                      // the live mathematics
+//       void report(json::Value& v) override;        // ...and the same values for --report
 //   };
 //   MATHSYNTH_DEMO(Homogeneous, "homogeneous", "Homogeneous coordinates", "1.1", "01_homogeneous",
 //                  "Points as classes k·A, normalisation by w, points at infinity")
@@ -17,9 +18,12 @@
 #include <glm/glm.hpp>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "app/camera.hpp"
+#include "app/pane.hpp"
 #include "app/params.hpp"
+#include "core/json.hpp"
 
 namespace ms {
 
@@ -43,9 +47,21 @@ struct Frame {
     glm::ivec4 viewport{0};  // x, y, width, height in framebuffer pixels (GL origin: bottom-left)
     glm::ivec2 framebuffer{0};
     float aspect = 1.0f;
-    double time = 0.0;       // animation clock, seconds
-    float dt = 0.0f;
     glm::mat4 view{1.0f}, proj{1.0f};  // the orbit camera for this viewport
+    OrbitCamera camera;                // the camera this frame is drawn with
+
+    // The scene area as a cols × rows grid; pane(i) is the i-th, row by row from the top left.
+    Pane pane(int cols, int rows, int index, Fit fit = Fit::Height) const {
+        return makePane(viewport, framebuffer, camera, cols, rows, index, fit);
+    }
+    Pane whole() const { return pane(1, 1, 0); }
+};
+
+// One more row of the --bench table, printed by the app after its own (e.g. a draw's GPU time).
+struct BenchRow {
+    std::string measure;  // "phong: timer query"
+    double value = 0.0;
+    std::string unit;     // "ms"
 };
 
 class App;
@@ -69,6 +85,12 @@ public:
     virtual std::string probe(glm::ivec2 /*pixel*/, const Frame& /*frame*/) { return ""; }
     // True when probe() is overridden: --probe is refused up front, before any frame, otherwise.
     virtual bool hasProbe() const { return false; }
+    // `--report PATH.json`: after the last frame, every value the panel shows, into `values`
+    // (an object; keys documented in the demo's docs page). Fill it from the record the panel
+    // draws from, never from a second computation.
+    virtual void report(json::Value& /*values*/) {}
+    // `--bench N`: rows the demo adds to the table (empty: none).
+    virtual std::vector<BenchRow> benchRows() const { return {}; }
 
 protected:
     // Loads a program from the demo's shader folder ("scene.vert"), or from the

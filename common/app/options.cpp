@@ -1,7 +1,7 @@
 #include "app/options.hpp"
 
+#include <algorithm>
 #include <cstdlib>
-
 
 #include "core/errors.hpp"
 #include "app/number.hpp"
@@ -13,11 +13,6 @@ namespace ms {
 using i18n::format;
 
 namespace {
-
-const std::vector<std::string> kFlags = {"--help", "--list-params", "--list-presets", "--preset", "--set",
-                                         "--offscreen", "--backend", "--size", "--frames", "--time",
-                                         "--screenshot", "--no-ui", "--ui-scale", "--verbose", "--bench",
-                                         "--shader-dir", "--probe", "--lang", "--quit-after", "--gl-debug"};
 
 [[noreturn]] void badValue(const std::string& flag, const std::string& v, const char* allowed) {
     throw UsageError(format(_("bad value '{1}' for {2}: allowed {3}"), {v, flag, allowed}));
@@ -48,6 +43,91 @@ glm::ivec2 pair(const std::string& flag, const std::string& v, char sep, int lo,
     return {int(a), int(b)};
 }
 
+// Every flag once: its name, the name of its value (nullptr: a switch), its line in --help,
+// and what it does to Options. The parser, the "did you mean" list and the usage text all
+// read this table, so a flag cannot be parsed without being documented, or the reverse.
+struct Flag {
+    const char* name;
+    const char* value;  // N_("NAME"): shown after the flag in --help, translated
+    const char* help;   // N_(...): a second line after '\n'
+    void (*apply)(Options& o, const std::string& flag, const std::string& value);
+};
+
+const Flag kFlagTable[] = {
+    {"--help", nullptr, N_("this text"), [](Options& o, const std::string&, const std::string&) { o.help = true; }},
+    {"--list-params", nullptr, N_("every parameter: name, type, default, range, unit"),
+     [](Options& o, const std::string&, const std::string&) { o.listParams = true; }},
+    {"--list-presets", nullptr, N_("the lecture's presets, in order"),
+     [](Options& o, const std::string&, const std::string&) { o.listPresets = true; }},
+    {"--preset", N_("NAME"), N_("start from a preset"), [](Options& o, const std::string&, const std::string& v) { o.preset = v; }},
+    {"--set", N_("NAME=VALUE"), N_("set a parameter (repeatable; vectors and colours as 1,0.5,0)"),
+     [](Options& o, const std::string&, const std::string& v) { o.sets.push_back(v); }},
+    {"--lang", "fr|en", N_("language (default: from LANGUAGE, LC_ALL, LC_MESSAGES, LANG)"),
+     [](Options& o, const std::string&, const std::string& v) {
+         o.lang = v;
+         if (!i18n::parse(o.lang)) throw UsageError(format(_("unknown language '{1}' for --lang: allowed fr|en"), {o.lang}));
+     }},
+    {"--offscreen", nullptr, N_("render without a window (egl, falling back to osmesa) and write a PNG"),
+     [](Options& o, const std::string&, const std::string&) { o.offscreen = true; }},
+    {"--backend", "B", N_("window|egl|osmesa (default: window)"),
+     [](Options& o, const std::string&, const std::string& v) {
+         o.backend = v;
+         if (v != "window" && v != "egl" && v != "osmesa")
+             throw UsageError(format(_("unknown backend '{1}': allowed window|egl|osmesa"), {v}));
+     }},
+    {"--size", N_("WxH"), N_("framebuffer size (default 1280x720)"),
+     [](Options& o, const std::string& f, const std::string& v) {
+         o.size = pair(f, v, 'x', 16, 8192, _("WxH with 16 <= W, H <= 8192, e.g. 1280x720"));
+     }},
+    {"--frames", "N", N_("frames to draw (offscreen default 1; window: until closed)"),
+     [](Options& o, const std::string& f, const std::string& v) { o.frames = integer(f, v, 1, 1000000, _("an integer from 1 to 1000000")); }},
+    {"--quit-after", N_("SECONDS"), N_("window: close after that long and print how many frames it drew"),
+     [](Options& o, const std::string& f, const std::string& v) { o.quitAfter = number(f, v, 0.1, 86400.0, _("seconds from 0.1 to 86400")); }},
+    {"--time", N_("SECONDS"), N_("start the animation clock there; fixed 1/60 s steps, deterministic"),
+     [](Options& o, const std::string& f, const std::string& v) { o.time = number(f, v, 0.0, 86400.0, _("seconds from 0 to 86400")); }},
+    {"--screenshot", N_("PATH.png"), N_("write the last frame there (offscreen default: ID.png)"),
+     [](Options& o, const std::string& f, const std::string& v) {
+         o.screenshot = v;
+         if (v.size() < 5 || v.substr(v.size() - 4) != ".png") badValue(f, v, _("a path ending in .png"));
+     }},
+    {"--report", N_("PATH.json"), N_("after the last frame, write every value the panel shows there as JSON"),
+     [](Options& o, const std::string& f, const std::string& v) {
+         o.report = v;
+         if (v.size() < 6 || v.substr(v.size() - 5) != ".json") badValue(f, v, _("a path ending in .json"));
+     }},
+    {"--no-ui", nullptr, N_("hide the panel"), [](Options& o, const std::string&, const std::string&) { o.noUi = true; }},
+    {"--ui-scale", "S", N_("UI scale from 0.5 to 4 (default: the monitor's content scale)"),
+     [](Options& o, const std::string& f, const std::string& v) { o.uiScale = float(number(f, v, 0.5, 4.0, _("a number from 0.5 to 4"))); }},
+    {"--probe", "X,Y", N_("print the demo's readout for that pixel after the last frame"),
+     [](Options& o, const std::string& f, const std::string& v) { o.probe = pair(f, v, ',', 0, 8191, _("X,Y pixel coordinates, e.g. 640,360")); }},
+    {"--bench", "N", N_("time N offscreen frames after a warm-up and print a table"),
+     [](Options& o, const std::string& f, const std::string& v) { o.bench = integer(f, v, 1, 100000, _("a frame count from 1 to 100000")); }},
+    {"--shader-dir", N_("DIR"), N_("shader root (default: MATHSYNTH_SHADER_DIR, else the source tree)"),
+     [](Options& o, const std::string&, const std::string& v) {
+         o.shaderDir = v;
+         if (v.empty()) throw UsageError(_("empty value for --shader-dir: allowed an existing folder (leave the flag out for the default)"));
+     }},
+    {"--verbose", nullptr, N_("print the backend, GL renderer and files used"),
+     [](Options& o, const std::string&, const std::string&) { o.verbose = true; }},
+    {"--gl-debug", nullptr,
+     N_("debug context and KHR_debug output: any GL error fails the run (exit 1)\n"
+        "(also MATHSYNTH_GL_DEBUG=1; with --verbose every driver message is printed)"),
+     [](Options& o, const std::string&, const std::string&) { o.glDebug = true; }},
+};
+
+const Flag* findFlag(const std::string& name) {
+    for (const Flag& f : kFlagTable)
+        if (name == f.name || (name == "-h" && std::string(f.name) == "--help")) return &f;
+    return nullptr;
+}
+
+// Characters, not bytes: the French value names may carry accents.
+size_t displayWidth(const std::string& s) {
+    size_t n = 0;
+    for (const char c : s) n += (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+    return n;
+}
+
 }  // namespace
 
 Options parseOptions(int argc, char** argv) {
@@ -64,52 +144,22 @@ Options parseOptions(int argc, char** argv) {
                 hasInline = true;
             }
         }
-        auto next = [&]() -> std::string {
-            if (hasInline) return value;
-            if (i + 1 >= argc) throw UsageError(format(_("{1} needs a value; see --help"), {arg}));
-            return argv[++i];
-        };
-        if (arg == "--help" || arg == "-h") o.help = true;
-        else if (arg == "--list-params") o.listParams = true;
-        else if (arg == "--list-presets") o.listPresets = true;
-        else if (arg == "--preset") o.preset = next();
-        else if (arg == "--set") o.sets.push_back(next());
-        else if (arg == "--lang") {
-            o.lang = next();
-            if (!i18n::parse(o.lang)) throw UsageError(format(_("unknown language '{1}' for --lang: allowed fr|en"), {o.lang}));
-        }
-        else if (arg == "--offscreen") o.offscreen = true;
-        else if (arg == "--backend") {
-            o.backend = next();
-            if (o.backend != "window" && o.backend != "egl" && o.backend != "osmesa")
-                throw UsageError(format(_("unknown backend '{1}': allowed window|egl|osmesa"), {o.backend}));
-        } else if (arg == "--size") o.size = pair(arg, next(), 'x', 16, 8192, _("WxH with 16 <= W, H <= 8192, e.g. 1280x720"));
-        else if (arg == "--frames") o.frames = integer(arg, next(), 1, 1000000, _("an integer from 1 to 1000000"));
-        else if (arg == "--quit-after") o.quitAfter = number(arg, next(), 0.1, 86400.0, _("seconds from 0.1 to 86400"));
-        else if (arg == "--time") o.time = number(arg, next(), 0.0, 86400.0, _("seconds from 0 to 86400"));
-        else if (arg == "--screenshot") {
-            o.screenshot = next();
-            if (o.screenshot.size() < 5 || o.screenshot.substr(o.screenshot.size() - 4) != ".png")
-                badValue("--screenshot", o.screenshot, _("a path ending in .png"));
-        } else if (arg == "--no-ui") o.noUi = true;
-        else if (arg == "--ui-scale") o.uiScale = float(number(arg, next(), 0.5, 4.0, _("a number from 0.5 to 4")));
-        else if (arg == "--verbose") o.verbose = true;
-        else if (arg == "--gl-debug") o.glDebug = true;
-        else if (arg == "--bench") o.bench = integer(arg, next(), 1, 100000, _("a frame count from 1 to 100000"));
-        else if (arg == "--shader-dir") {
-            o.shaderDir = next();
-            if (o.shaderDir.empty())
-                throw UsageError(_("empty value for --shader-dir: allowed an existing folder (leave the flag out for the default)"));
-        }
-        else if (arg == "--probe") o.probe = pair(arg, next(), ',', 0, 8191, _("X,Y pixel coordinates, e.g. 640,360"));
-        else {
-            const std::string near = closestOf(arg, kFlags);
-            const bool flag = arg.rfind("-", 0) == 0;
-            if (near.empty()) throw UsageError(format(flag ? _("unknown flag '{1}'; see --help") : _("unknown argument '{1}'; see --help"), {arg}));
-            throw UsageError(format(flag ? _("unknown flag '{1}' (did you mean '{2}'?); see --help")
+        const Flag* flag = findFlag(arg);
+        if (!flag) {
+            std::vector<std::string> names;
+            for (const Flag& f : kFlagTable) names.emplace_back(f.name);
+            const std::string near = closestOf(arg, names);
+            const bool dash = arg.rfind("-", 0) == 0;
+            if (near.empty()) throw UsageError(format(dash ? _("unknown flag '{1}'; see --help") : _("unknown argument '{1}'; see --help"), {arg}));
+            throw UsageError(format(dash ? _("unknown flag '{1}' (did you mean '{2}'?); see --help")
                                          : _("unknown argument '{1}' (did you mean '{2}'?); see --help"),
                                     {arg, near}));
         }
+        if (flag->value && !hasInline) {
+            if (i + 1 >= argc) throw UsageError(format(_("{1} needs a value; see --help"), {arg}));
+            value = argv[++i];
+        }
+        flag->apply(o, flag->name, value);
     }
     if (const char* env = std::getenv("MATHSYNTH_GL_DEBUG"); env && std::string(env) == "1") o.glDebug = true;
     if (o.backend == "window" && o.offscreen)
@@ -131,29 +181,19 @@ std::string languageArgument(int argc, char** argv) {
 std::string usageText(const char* id, const char* title, const char* chapter, const char* summary) {
     std::string s = format(_("{1} — {2} (course chapter {3})"), {id, i18n::tr(title), chapter}) + "\n" + i18n::tr(summary) + "\n\n";
     s += format(_("usage: {1} [options]"), {id}) + "\n\n";
-    s += _(R"(  --help                 this text
-  --list-params          every parameter: name, type, default, range, unit
-  --list-presets         the lecture's presets, in order
-  --preset NAME          start from a preset
-  --set NAME=VALUE       set a parameter (repeatable; vectors and colours as 1,0.5,0)
-  --lang fr|en           language (default: from LANGUAGE, LC_ALL, LC_MESSAGES, LANG)
-  --offscreen            render without a window (egl, falling back to osmesa) and write a PNG
-  --backend B            window|egl|osmesa (default: window)
-  --size WxH             framebuffer size (default 1280x720)
-  --frames N             frames to draw (offscreen default 1; window: until closed)
-  --quit-after SECONDS   window: close after that long and print how many frames it drew
-  --time SECONDS         start the animation clock there; fixed 1/60 s steps, deterministic
-  --screenshot PATH.png  write the last frame there (offscreen default: ID.png)
-  --no-ui                hide the panel
-  --ui-scale S           UI scale from 0.5 to 4 (default: the monitor's content scale)
-  --probe X,Y            print the demo's readout for that pixel after the last frame
-  --bench N              time N offscreen frames after a warm-up and print a table
-  --shader-dir DIR       shader root (default: MATHSYNTH_SHADER_DIR, else the source tree)
-  --verbose              print the backend, GL renderer and files used
-  --gl-debug             debug context and KHR_debug output: any GL error fails the run (exit 1)
-                         (also MATHSYNTH_GL_DEBUG=1; with --verbose every driver message is printed)
-
-Keys (window): PageDown/PageUp next/previous preset, Home reset, F1 hide panel,
+    auto left = [](const Flag& f) { return std::string(f.name) + (f.value ? std::string(" ") + i18n::tr(f.value) : ""); };
+    size_t width = 0;
+    for (const Flag& f : kFlagTable) width = std::max(width, displayWidth(left(f)));
+    for (const Flag& f : kFlagTable) {
+        const std::string l = left(f);
+        std::string help = i18n::tr(f.help);
+        const std::string indent(2 + width + 2, ' ');
+        for (size_t at = help.find('\n'); at != std::string::npos; at = help.find('\n', at + 1 + indent.size()))
+            help.insert(at + 1, indent);
+        s += "  " + l + std::string(width - displayWidth(l) + 2, ' ') + help + "\n";
+    }
+    s += "\n";
+    s += _(R"(Keys (window): PageDown/PageUp next/previous preset, Home reset, F1 hide panel,
 F2 French/English, F12 screenshot, Esc quit. Mouse: drag to orbit, right-drag to pan,
 wheel to zoom.
 Exit status: 0 success, 2 bad usage, 1 runtime failure.

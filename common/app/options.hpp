@@ -19,6 +19,7 @@ struct Options {
     std::optional<double> time;           // fixed clock start
     std::optional<double> quitAfter;      // window: close after this many seconds
     std::string screenshot;
+    std::string report;                   // --report PATH.json, written after the last frame
     bool noUi = false;
     float uiScale = 0.0f;                 // 0: follow the monitor
     bool verbose = false;

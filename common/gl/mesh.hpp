@@ -20,7 +20,6 @@ public:
     // Replaces the contents (re-uses the buffers when the mesh was made dynamic).
     void upload(const geometry::MeshData& data, bool dynamic = false);
     void draw() const;
-    bool empty() const { return count_ == 0; }
 
 private:
     void release();

@@ -52,7 +52,6 @@ public:
     // Throws RuntimeError if `root` is not a folder.
     explicit ShaderLibrary(std::filesystem::path root);
 
-    const std::filesystem::path& root() const { return root_; }
     // Strict (--gl-debug): a NaN or infinity sent to any uniform throws RuntimeError
     // naming the uniform, instead of reaching the screen. Applies to programs loaded after.
     void setStrict(bool strict) { strict_ = strict; }

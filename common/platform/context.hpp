@@ -16,8 +16,6 @@ enum class Backend { Window, Egl, OsMesa };
 
 const char* backendName(Backend b);
 
-struct InputState;  // app/input.hpp
-
 class GlContext {
 public:
     virtual ~GlContext() = default;

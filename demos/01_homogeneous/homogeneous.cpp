@@ -107,19 +107,19 @@ public:
     }
 
     void drawUi() override {
-        const glm::vec4 kA = math::scale(k_, a_);
-        const Cartesian ca = math::toCartesian(a_);
+        const Readout r = readout();
+        const glm::vec4& kA = r.kA;
+        const Cartesian& ca = r.cartesianA;
         ui::heading(_("The point A and its class"));
         ui::formula("A = (x_A, y_A, z_A, w_A) = " + tuple(a_));
         ui::formula("k·A = " + num(k_) + " · " + tuple(a_) + " = " + tuple(kA));
-        float kk = 0.0f;
-        if (math::homogeneousEqual(kA, a_, 1e-5f, &kk)) ui::formula(format(_("A ≡ k·A: every coordinate of k·A is {1} × A's"), {num(kk)}));
+        if (r.equivalent) ui::formula(format(_("A ≡ k·A: every coordinate of k·A is {1} × A's"), {num(r.ratio)}));
         else ui::warning(_("k = 0 gives (0, 0, 0, 0): it represents no point, so A ≢ 0·A"));
         if (a_ == glm::vec4(0.0f)) ui::warning(_("A = (0, 0, 0, 0) is not a point: nothing to normalise"));
 
         ui::heading(_("Homogeneous → 3D: normalise, then drop w"));
         if (!ca.atInfinity) {
-            ui::formula("A / w_A = " + tuple(math::normalize(a_)) + "  →  " + tuple(ca.point) + "₃");
+            ui::formula("A / w_A = " + tuple(r.normalizedA) + "  →  " + tuple(ca.point) + "₃");
             if (glm::length(ca.point) > kFarAway) ui::warning(format(_("|w_A| is tiny: the point is {1} units away"), {num(glm::length(ca.point), 0)}));
         } else {
             ui::warning(format(_("w_A = 0: point at infinity, a direction d = {1}"), {tuple(ca.direction)}));
@@ -138,19 +138,80 @@ public:
         if (view_ == 1) {
             ui::heading(_("The projective picture, one dimension down"));
             ui::formula(format(_("a = (x, y, w) = {1}   (z_A is not used here)"), {ui::list({num(a_.x), num(a_.y), num(a_.w)})}));
-            if (std::fabs(a_.w) > math::kInfinityEps)
+            if (r.meetsPlane)
                 ui::formula(format(_("the ray k·a meets w = 1 at (x/w, y/w, 1) = {1}: the 2D point {2}"),
-                                   {ui::list({num(a_.x / a_.w), num(a_.y / a_.w), "1"}), ui::list({num(a_.x / a_.w), num(a_.y / a_.w)})}));
+                                   {ui::list({num(r.point2d.x), num(r.point2d.y), "1"}), ui::list({num(r.point2d.x), num(r.point2d.y)})}));
             else ui::warning(_("w = 0: the ray is parallel to the plane w = 1, it never meets it — a point at infinity"));
         }
-        if (showB_) drawSumUi();
-        if (showT_) drawTransformUi();
+        if (showB_) drawSumUi(r);
+        if (showT_) drawTransformUi(r);
         if (view_ == 0 && std::fabs(kA.w) > math::kInfinityEps)
             ui::note(std::string(_("Yellow disc: k·A handed to the GPU as it is; the rasteriser divides by w itself and lands on the orange A.")) +
                      (kA.w < 0.0f ? std::string(" ") + _("(Its w < 0 would be clipped by OpenGL, so the GPU gets −k·A ≡ A.)") : ""));
     }
 
+    // --report: the record the panel draws (keys in docs/01_homogeneous.md).
+    void report(json::Value& v) override {
+        const Readout r = readout();
+        v["A"] = a_;
+        v["k"] = k_;
+        v["kA"] = r.kA;
+        v["equivalent"] = r.equivalent;
+        if (r.equivalent) v["ratio"] = r.ratio;
+        v["A_cartesian"] = cartesianJson(r.cartesianA);
+        if (view_ == 1) {
+            v["projective"]["meets_plane"] = r.meetsPlane;
+            if (r.meetsPlane) v["projective"]["point_2d"] = r.point2d;
+        }
+        if (showB_) {
+            v["B"] = b_;
+            v["sum"] = r.sum;
+            v["sum_cartesian"] = cartesianJson(math::toCartesian(r.sum));
+            v["k_sum"] = r.kSum;
+            v["k_sum_cartesian"] = cartesianJson(math::toCartesian(r.kSum));
+        }
+        if (showT_) {
+            v["T"] = r.T;
+            v["q"] = r.q;
+            v["q_cartesian"] = cartesianJson(math::toCartesian(r.q));
+        }
+    }
+
 private:
+    // Everything the panel shows, from the parameters: drawUi and report read this one record.
+    struct Readout {
+        glm::vec4 kA{0.0f}, normalizedA{0.0f};
+        bool equivalent = false;  // A ≡ k·A
+        float ratio = 0.0f;       // the k with k·A = ratio · A, when equivalent
+        Cartesian cartesianA;
+        bool meetsPlane = false;  // projective view: the ray k·(x, y, w) meets w = 1
+        glm::vec2 point2d{0.0f};  // ...at (x/w, y/w)
+        glm::vec4 sum{0.0f}, kSum{0.0f};  // A + B, k·A + B
+        glm::mat4 T{1.0f};
+        glm::vec4 q{0.0f};        // T·A
+    };
+    Readout readout() const {
+        Readout r;
+        r.kA = math::scale(k_, a_);
+        r.equivalent = math::homogeneousEqual(r.kA, a_, 1e-5f, &r.ratio);
+        r.cartesianA = math::toCartesian(a_);
+        if (!r.cartesianA.atInfinity) r.normalizedA = math::normalize(a_);
+        r.meetsPlane = std::fabs(a_.w) > math::kInfinityEps;
+        if (r.meetsPlane) r.point2d = {a_.x / a_.w, a_.y / a_.w};
+        r.sum = math::add(a_, b_);
+        r.kSum = math::add(r.kA, b_);
+        r.T = translation();
+        r.q = math::apply(r.T, a_);
+        return r;
+    }
+    static json::Value cartesianJson(const Cartesian& c) {
+        json::Value v = json::Value::object();
+        v["at_infinity"] = c.atInfinity;
+        if (c.atInfinity) v["direction"] = c.direction;
+        else v["point"] = c.point;
+        return v;
+    }
+
     // A normalised point, or, at infinity, an arrow along its direction.
     void drawPoint(const glm::vec4& h, const glm::vec3& color, const std::string& name) {
         const Cartesian c = math::toCartesian(h);
@@ -263,9 +324,9 @@ private:
                                   0, 0, 0, 1);
     }
 
-    void drawSumUi() {
+    void drawSumUi(const Readout& r) {
         ui::heading(_("Sum and scalar multiple"));
-        const glm::vec4 s = math::add(a_, b_), ks = math::add(math::scale(k_, a_), b_);
+        const glm::vec4 &s = r.sum, &ks = r.kSum;
         ui::formula("B = " + tuple(b_));
         ui::formula("A + B = " + tuple(s) + describe(s));
         ui::formula("k·A + B = " + tuple(ks) + describe(ks));
@@ -273,11 +334,11 @@ private:
                    "sum is (w₁·A/w_A + w₂·B/w_B) / (w₁ + w₂), an average weighted by the w's."));
     }
 
-    void drawTransformUi() {
+    void drawTransformUi(const Readout& r) {
         ui::heading(_("Applying a transformation: q = T·p"));
-        ui::matrix("T", translation());
+        ui::matrix("T", r.T);
         ui::formula("p = A = " + tuple(a_));
-        const glm::vec4 q = math::apply(translation(), a_);
+        const glm::vec4& q = r.q;
         ui::formula("q = T·p = " + tuple(q) + describe(q));
         if (std::fabs(a_.w) <= math::kInfinityEps) ui::warning(_("w = 0: the last column of T is multiplied by 0, so q = p: directions do not move"));
         else ui::note(_("The last column (t_x, t_y, t_z) is multiplied by w: q = p + w·t."));

@@ -33,8 +33,10 @@
 #include "app/demo.hpp"
 #include "geometry/gizmos.hpp"
 #include "geometry/mesh_data.hpp"
+#include "geometry/tessellation.hpp"
 #include "gl/mesh.hpp"
 #include "gl/program.hpp"
+#include "gl/state.hpp"
 #include "math/homogeneous.hpp"
 #include "math/transforms.hpp"
 #include "ui/language.hpp"
@@ -158,7 +160,9 @@ public:
 
     void init() override {
         object_ = &loadProgram("object.vert", "object.frag");
-        letterF_.upload(makeLetterF());
+        const geometry::MeshData letter = makeLetterF();
+        letterF_.upload(letter);
+        mesh_ = geometry::tessellation(letter);
     }
 
     void render(const Frame& f) override {
@@ -197,7 +201,7 @@ public:
         }
 
         ui::heading(_("Probe: q = M·p, one step at a time"));
-        const std::vector<glm::vec4> trace = math::applyStepByStep(steps_, glm::vec4(probeP_, 1.0f));
+        const std::vector<glm::vec4>& trace = trace_;
         ui::formula("p = " + ui::tuple(trace.front()));
         if (steps_.empty()) ui::formula("q = I·p = p");
         for (size_t k = 1; k < trace.size(); ++k) {
@@ -221,6 +225,47 @@ public:
         }
     }
 
+    // --report: what sync() derives and the panel draws (keys in docs/02_transforms.md).
+    void report(json::Value& v) override {
+        sync();
+        json::Value& steps = v["steps"];
+        steps = json::Value::array();
+        for (const Step& s : steps_) {
+            json::Value& step = steps.push(json::Value::object());
+            step["symbol"] = math::stepSymbol(s);
+            step["matrix"] = math::stepMatrix(s);
+        }
+        v["product"] = math::productLabel(steps_);
+        v["M"] = model_;
+        v["det_M"] = glm::determinant(model_);
+        json::Value& trace = v["trace"];
+        trace = json::Value::array();
+        for (const glm::vec4& p : trace_) trace.push(p);
+        v["p"] = trace_.front();
+        v["q"] = trace_.back();
+        if (ghost_) {
+            v["ghost"]["product"] = math::productLabel(math::reversed(steps_));
+            v["ghost"]["M"] = ghostModel_;
+            v["ghost"]["max_difference"] = math::maxAbsDifference(model_, ghostModel_);
+        }
+        if (used_[kSlotH]) {
+            const math::ScaleClass c = math::classifyScale(h_);
+            v["scale"]["h"] = h_;
+            v["scale"]["kind"] = math::scaleKindName(c.kind);
+            v["scale"]["determinant"] = c.determinant;
+            v["scale"]["mirror"] = c.mirror;
+            v["scale"]["flattens"] = c.flattens;
+        }
+        if (normals_) {
+            const NormalsReadout r = normalsReadout();
+            v["normals"]["inverse_transpose_n"] = r.right;
+            v["normals"]["M_n"] = r.wrong;
+            v["normals"]["inverse_transpose_angle_deg"] = r.rightAngleDeg;
+            v["normals"]["M_n_angle_deg"] = r.wrongAngleDeg;
+        }
+        v["mesh"] = mesh_;
+    }
+
 private:
     // Derived state, from the parameters only (render and drawUi both start here).
     void sync() {
@@ -236,6 +281,7 @@ private:
         showHyz_ = used_[kSlotH] && !uniform_;
         model_ = math::compose(steps_);
         ghostModel_ = math::compose(math::reversed(steps_));
+        trace_ = math::applyStepByStep(steps_, glm::vec4(probeP_, 1.0f));
     }
 
     // Removing a step leaves no hole: the later steps move up.
@@ -335,12 +381,7 @@ private:
 
     void drawLetter(const Frame& f, const glm::mat4& model, float opacity) {
         glViewport(f.viewport.x, f.viewport.y, f.viewport.z, f.viewport.w);
-        const bool blended = opacity < 1.0f;
-        if (blended) {
-            glEnable(GL_BLEND);
-            glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-            glDepthMask(GL_FALSE);
-        }
+        const gl::Blend blend(opacity < 1.0f, gl::Blend::Mode::Alpha, false);  // a ghost: seen through, hiding nothing
         object_->use();
         object_->set("u_model", model);
         object_->set("u_normalCofactor", math::cofactor(glm::mat3(model)));
@@ -349,10 +390,6 @@ private:
         object_->set("u_lightDir", glm::normalize(kLightDir));
         object_->set("u_opacity", opacity);
         letterF_.draw();
-        if (blended) {
-            glDepthMask(GL_TRUE);
-            glDisable(GL_BLEND);
-        }
     }
 
     // The object's own frame: the images of i, j, k under M, from M's origin.
@@ -398,7 +435,7 @@ private:
 
     // p, then the point after each step, then q.
     void drawProbePath() {
-        const std::vector<glm::vec4> trace = math::applyStepByStep(steps_, glm::vec4(probeP_, 1.0f));
+        const std::vector<glm::vec4>& trace = trace_;
         for (size_t k = 0; k < trace.size(); ++k) {
             const glm::vec3 at(trace[k]);
             const bool last = k + 1 == trace.size();
@@ -428,18 +465,31 @@ private:
         }
     }
 
-    // The angle each mapped normal makes with the face's tangent M·t (90° is right).
-    void drawNormalsUi() {
+    // The top face's normal n = (0, 1, 0) mapped both ways, and the angle each makes with the
+    // face's tangent M·t, t = (1, 0, 0) (90° is right).
+    struct NormalsReadout {
+        glm::vec3 right{0.0f}, wrong{0.0f};  // M^-T·n, M·n
+        float rightAngleDeg = 0.0f, wrongAngleDeg = 0.0f;
+    };
+    NormalsReadout normalsReadout() const {
         const glm::vec3 n{0.0f, 1.0f, 0.0f}, t{1.0f, 0.0f, 0.0f};
         const glm::vec3 tangent = glm::mat3(model_) * t;
-        const glm::vec3 right = math::inverseTranspose(model_) * n, wrong = glm::mat3(model_) * n;
         auto angleDeg = [&](const glm::vec3& v) {
             const float l = glm::length(v) * glm::length(tangent);
             return l > 1e-6f ? glm::degrees(std::acos(std::clamp(glm::dot(v, tangent) / l, -1.0f, 1.0f))) : 0.0f;
         };
+        NormalsReadout r;
+        r.right = math::inverseTranspose(model_) * n;
+        r.wrong = glm::mat3(model_) * n;
+        r.rightAngleDeg = angleDeg(r.right);
+        r.wrongAngleDeg = angleDeg(r.wrong);
+        return r;
+    }
+    void drawNormalsUi() {
+        const NormalsReadout r = normalsReadout();
         ui::heading(_("Normals: n = (0, 1, 0), tangent t = (1, 0, 0)"));
-        ui::formula("M^-T·n = " + ui::tuple(right) + i18n::format(_(", angle to M·t {1}°"), {num(angleDeg(right), 1)}));
-        ui::formula("M·n = " + ui::tuple(wrong) + i18n::format(_(", angle to M·t {1}°"), {num(angleDeg(wrong), 1)}));
+        ui::formula("M^-T·n = " + ui::tuple(r.right) + i18n::format(_(", angle to M·t {1}°"), {num(r.rightAngleDeg, 1)}));
+        ui::formula("M·n = " + ui::tuple(r.wrong) + i18n::format(_(", angle to M·t {1}°"), {num(r.wrongAngleDeg, 1)}));
     }
 
     // Parameters
@@ -453,6 +503,8 @@ private:
     bool showHyz_ = false;
     std::vector<Step> steps_;
     glm::mat4 model_{1.0f}, ghostModel_{1.0f};
+    std::vector<glm::vec4> trace_;  // p, after each step (Sn first), q
+    json::Value mesh_;              // the F's tessellation
     // GL
     gl::Program* object_ = nullptr;
     gl::Mesh letterF_;

@@ -25,6 +25,7 @@
 
 #include "app/demo.hpp"
 #include "geometry/gizmos.hpp"
+#include "geometry/tessellation.hpp"
 #include "gl/mesh.hpp"
 #include "gl/program.hpp"
 #include "math/projections.hpp"
@@ -49,10 +50,6 @@ constexpr glm::vec3 kFrustumColor{0.45f, 0.75f, 1.0f};
 constexpr const char* kPerspCells[16] = {"1", "0", "0", "0", "0", "1", "0", "0", "0", "0", "1", "0", "0", "0", "1/f", "0"};
 constexpr const char* kOrthoCells[16] = {"1", "0", "0", "0", "0", "1", "0", "0", "0", "0", "0", "f", "0", "0", "0", "1"};
 
-// The two views side by side in the scene area: outside view left, image view right.
-glm::ivec4 outsideViewport(const glm::ivec4& vp) { return {vp.x, vp.y, vp.z / 2, vp.w}; }
-glm::ivec4 imageViewport(const glm::ivec4& vp) { return {vp.x + vp.z / 2, vp.y, vp.z - vp.z / 2, vp.w}; }
-
 // A box of `size` centred at `centre`, flat-shaded faces of one colour.
 void appendBox(ms::geometry::MeshData& mesh, const glm::vec3& centre, const glm::vec3& size, const glm::vec3& color) {
     ms::geometry::MeshData box = ms::geometry::makeCube(color);
@@ -66,6 +63,21 @@ std::string fovyForFocal(float f) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.2f", double(glm::degrees(mm::fovyFromFocal(f, kFilmHalfHeight))));
     return buf;
+}
+
+// A case as a stable report key.
+const char* caseKey(mm::ProjectionCase c) {
+    static const char* const kKeys[] = {"ok", "behind_eye", "on_eye_plane", "parallel_to_image", "focal_too_small", "focal_negative",
+                                        "near_not_before_far", "near_not_positive", "bad_field_of_view", "empty_window", "invalid_input"};
+    return kKeys[int(c)];
+}
+
+ms::json::Value projectedJson(const mm::Projected& p) {
+    ms::json::Value v = ms::json::Value::object();
+    v["status"] = caseKey(p.status);
+    v["homogeneous"] = p.posHomogeneous;
+    if (p.divided) v["divided"] = p.posProjected;
+    return v;
 }
 
 ImVec2 toImGui(glm::vec2 px) {
@@ -123,23 +135,28 @@ public:
         // The ground last, so that the depth test spares the pixels the boxes already cover.
         appendBox(solids, {0.0f, kGroundY - 0.05f, 17.0f}, {16.0f, 0.1f, 48.0f}, {0.22f, 0.25f, 0.22f});
         corridor_.upload(solids);
+        meshes_["corridor"] = ms::geometry::tessellation(solids);
         // The rails along +k from their start (0, -1, 0.5), sleepers across them.
         ms::geometry::MeshData rails;
         // 42 units long: past the default far plane, where their images are already at the vanishing point.
         for (float x : {-0.5f, 0.5f}) appendBox(rails, {x, 0.05f, 21.0f}, {0.08f, 0.1f, 42.0f}, {0.8f, 0.8f, 0.85f});
         for (int i = 0; i < 42; ++i) appendBox(rails, {0.0f, 0.0f, 0.5f + float(i)}, {1.4f, 0.04f, 0.18f}, {0.45f, 0.3f, 0.2f});
         rails_.upload(rails);
+        meshes_["rails"] = ms::geometry::tessellation(rails);
         ms::geometry::MeshData grid = ms::geometry::makeGrid(20, 1.0f, glm::vec3(0.36f), glm::vec3(0.5f));
         for (auto& v : grid.vertices) v.position = {v.position.x * 0.4f, kGroundY + 0.005f, v.position.z + 20.0f};
         grid_.upload(grid);
+        meshes_["grid"] = ms::geometry::tessellation(grid);
     }
 
     void render(const ms::Frame& frame) override {
-        const glm::ivec4 outsideVp = outsideViewport(frame.viewport), imageVp = imageViewport(frame.viewport);
+        // The two views side by side: outside view left, image view right.
+        const ms::Pane outside = frame.pane(2, 1, 0), image = frame.pane(2, 1, 1);
+        const glm::ivec4 &outsideVp = outside.viewport, &imageVp = image.viewport;
         updateMath();
 
         // ---- Outside view: the eye, the plane at f, rays, OpenGL's frustum ----
-        const glm::mat4 outsideProj = camera.projection(float(outsideVp.z) / float(outsideVp.w));
+        const glm::mat4& outsideProj = outside.proj;
         glViewport(outsideVp.x, outsideVp.y, outsideVp.z, outsideVp.w);
         drawScene(outsideProj * camera.view(), false);
         drawConstruction();
@@ -153,11 +170,9 @@ public:
         glDisable(GL_SCISSOR_TEST);
         ImDrawList* draw = ImGui::GetBackgroundDrawList();
         const glm::ivec2 fb = frame.framebuffer;
-        auto ndcToPx = [&](glm::vec2 ndc) {
-            return toImGui({imageVp.x + (ndc.x * 0.5f + 0.5f) * imageVp.z, fb.y - (imageVp.y + (ndc.y * 0.5f + 0.5f) * imageVp.w)});
-        };
+        auto ndcToPx = [&](glm::vec2 ndc) { return toImGui(image.ndcToPixel(ndc)); };
         const ImVec2 topLeft = ndcToPx({-1.0f, 1.0f}), bottomRight = ndcToPx({1.0f, -1.0f});
-        draw->AddText(ImVec2(toImGui({float(outsideVp.x), 0.0f}).x + 6, 4), IM_COL32(200, 200, 210, 255), _("outside view"));
+        draw->AddText(ImVec2(toImGui({float(outside.rect.x), float(outside.rect.y)}).x + 6, 4), IM_COL32(200, 200, 210, 255), _("outside view"));
         draw->AddText(ImVec2(topLeft.x + 6, topLeft.y + 4), IM_COL32(200, 200, 210, 255), _("image: M·p / w"));
         draw->AddText(ImVec2(topLeft.x + 6, topLeft.y + 6 + ImGui::GetFontSize()), IM_COL32(150, 150, 160, 255),
                       _("seen from the eye: i ←, j ↑"));
@@ -253,6 +268,40 @@ public:
         else ms::ui::warning(tr(mm::explain(vanishing_.status)));
     }
 
+    // --report: the record updateMath() fills and the panel draws (keys in docs/03_projections.md).
+    void report(ms::json::Value& v) override {
+        updateMath();
+        const float t = blendT();
+        ms::json::Value& seed = v["seed"];
+        seed["t"] = t;
+        seed["M"] = seedM_;
+        seed["status"] = caseKey(seedFocal_.status);
+        float eyeBack = 0.0f;
+        if (t > 0.0f && mm::seedBlendEyeBack(f_, t, &eyeBack)) seed["eye_back"] = eyeBack;
+        v["probe"] = projectedJson(probeSeed_);
+        v["probe"]["p"] = probe_;
+        ms::json::Value& gl = v["opengl"];
+        const mm::FlaggedMatrix& glm = t == 1.0f ? glOrtho_ : glPerspective_;
+        gl["matrix_name"] = t == 1.0f ? "glOrtho" : "gluPerspective";
+        gl["status"] = caseKey(glm.status);
+        gl["P"] = glm.matrix;
+        gl["image_aspect"] = imageAspect_;
+        gl["focal_from_fovy"] = mm::focalFromFovy(fovyRad());
+        gl["probe"] = projectedJson(probeGl_);
+        const mm::Depth d = t == 1.0f ? mm::depthOrtho(probe_.z, near_, far_) : mm::depthPerspective(probe_.z, near_, far_);
+        if (d.valid) {
+            gl["probe"]["z_ndc"] = d.ndc;
+            gl["probe"]["depth"] = d.window;
+        }
+        ms::json::Value& vanish = v["vanishing"];
+        vanish["d"] = railsDir();
+        vanish["status"] = caseKey(vanishing_.status);
+        if (vanishing_.status == mm::ProjectionCase::Ok) vanish["point"] = vanishing_.posProjected;
+        v["image_view"]["status"] = caseKey(image_.status);
+        v["image_view"]["matrix"] = image_.matrix;
+        v["meshes"] = meshes_;
+    }
+
 private:
     float blendT() const { return orthographic_ ? 1.0f : blend_; }
     // The one place where the parameters' degrees become radians.
@@ -275,8 +324,7 @@ private:
 
     // Everything the views and the panel show, computed once per frame from the parameters.
     void updateMath() {
-        const glm::ivec4 imageVp = imageViewport(frame().viewport);
-        const float imageAspect = float(imageVp.z) / float(std::max(imageVp.w, 1));
+        const float imageAspect = frame().pane(2, 1, 1).aspect;
         const float t = blendT();
         seedFocal_ = mm::seedPerspective(f_);
         seedM_ = mm::blendProjection(seedFocal_.matrix, mm::seedOrthographic(f_).matrix, t);
@@ -394,6 +442,7 @@ private:
     ms::gl::Program* scene_ = nullptr;  // colours
     ms::gl::Program* depth_ = nullptr;  // the depth buffer, for show_depth
     ms::gl::Mesh corridor_, rails_, grid_;
+    ms::json::Value meshes_ = ms::json::Value::object();  // their tessellation, for --report
 };
 
 MATHSYNTH_DEMO(Projections, "projections", N_("Projections"), "1.3", "03_projections",

@@ -38,6 +38,7 @@
 #include "geometry/mesh_data.hpp"
 #include "gl/mesh.hpp"
 #include "gl/program.hpp"
+#include "gl/state.hpp"
 #include "math/rotations.hpp"
 #include "math/transforms.hpp"
 #include "math/rows.hpp"
@@ -338,14 +339,8 @@ private:
         body_->set("u_tint", tint);
         body_->set("u_tintMix", tintMix);
         body_->set("u_alpha", alpha);
-        if (alpha < 1.0f) {
-            glEnable(GL_BLEND);
-            glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-            glDepthMask(GL_FALSE);
-        }
+        const ms::gl::Blend blend(alpha < 1.0f, ms::gl::Blend::Mode::Alpha, false);
         aircraft_.draw();
-        glDisable(GL_BLEND);
-        glDepthMask(GL_TRUE);
     }
 
     // The gimbal of the convention: ring n turns about u_n and carries ring n + 1's pivots.
@@ -374,14 +369,10 @@ private:
             body_->set("u_tint", kAngleColor[size_t(angleIndex)]);
             body_->set("u_tintMix", 1.0f);
             body_->set("u_alpha", alpha);
-            if (alpha < 1.0f) {
-                glEnable(GL_BLEND);
-                glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-                glDepthMask(GL_FALSE);
+            {
+                const ms::gl::Blend blend(alpha < 1.0f, ms::gl::Blend::Mode::Alpha, false);
+                ring_.draw();
             }
-            ring_.draw();
-            glDisable(GL_BLEND);
-            glDepthMask(GL_TRUE);
             if (!labels) continue;
             const glm::vec3 axis = u[size_t(angleIndex)];
             const bool aligned = lock && angleIndex != 1;
@@ -528,6 +519,46 @@ private:
         }
     }
 
+    // What the gimbal panel shows: J = [u1 u2 u3], its singular values and rank.
+    struct GimbalReadout {
+        glm::mat3 jacobian{1.0f};
+        SingularValues sv;
+        float det = 0.0f;
+    };
+    GimbalReadout gimbalReadout() const {
+        const glm::mat3 jac = eulerRateJacobian(euler_.anglesRad, convention());
+        return {jac, singularValues(jac), determinant3(jac)};
+    }
+    // What the interpolation panel shows, for the keys and t.
+    struct InterpolationReadout {
+        glm::quat q0{1, 0, 0, 0}, q1{1, 0, 0, 0};
+        QuatInterpolation slerp;
+        float dot = 1.0f, omegaRad = 0.0f, chordNorm = 1.0f;  // Q0·Q1, Ω, ‖(1 − t)·Q0 + t·Q1‖
+        glm::mat3 matrixLerp{1.0f};
+        float matrixLerpDet = 1.0f, matrixLerpError = 0.0f;
+    };
+    InterpolationReadout interpolationReadout() const {
+        const EulerConvention c = convention();
+        InterpolationReadout r;
+        r.q0 = eulerToQuat(rad(key0Deg_), c);
+        r.q1 = eulerToQuat(rad(key1Deg_), c);
+        r.slerp = slerp(r.q0, r.q1, t_, shortest_);
+        r.dot = quatDot(r.q0, r.q1);
+        r.omegaRad = std::acos(std::clamp(r.slerp.flipped ? -r.dot : r.dot, -1.0f, 1.0f));
+        const glm::quat q1s = r.slerp.flipped ? glm::quat(-r.q1.w, -r.q1.x, -r.q1.y, -r.q1.z) : r.q1;
+        const glm::quat chord((1 - t_) * r.q0.w + t_ * q1s.w, (1 - t_) * r.q0.x + t_ * q1s.x, (1 - t_) * r.q0.y + t_ * q1s.y,
+                              (1 - t_) * r.q0.z + t_ * q1s.z);
+        r.chordNorm = quatNorm(chord);
+        r.matrixLerp = interpolated(kMatrixLerp, t_);
+        r.matrixLerpDet = determinant3(r.matrixLerp);
+        r.matrixLerpError = orthonormalityError(r.matrixLerp);
+        return r;
+    }
+
+public:
+    void report(ms::json::Value& v) override;
+
+private:
     void drawTable();
     void drawConvention();
     void drawGimbalUi();
@@ -596,12 +627,12 @@ void Rotations::drawGimbalUi() {
     ImGui::SameLine();
     widget("manoeuvre");
     if (manoeuvre_) widget("manoeuvre_deg");
-    const glm::mat3 jac = eulerRateJacobian(euler_.anglesRad, c);
-    const SingularValues sv = singularValues(jac);
-    if (manoeuvre_) ms::ui::matrix("J", jac, 0, 3);
+    const GimbalReadout gr = gimbalReadout();
+    const SingularValues& sv = gr.sv;
+    if (manoeuvre_) ms::ui::matrix("J", gr.jacobian, 0, 3);
     ms::ui::formula(ms::i18n::format(_("σ(J) = {1}   rank {2}   det J = {3}"),
                                      {ms::ui::list({num(sv.sigma.x, 3), num(sv.sigma.y, 3), num(sv.sigma.z, 4)}), std::to_string(sv.rank),
-                                      num(determinant3(jac), 4)}));
+                                      num(gr.det, 4)}));
     if (sv.rank < 3) {
         ms::ui::warning(_("Rank 2: moving θ1 or θ3 makes the same motion (red and blue ghosts coincide); no angle rate turns "
                           "about n = u1 × u2."));
@@ -695,7 +726,6 @@ void Rotations::drawOrientationUi() {
 }
 
 void Rotations::drawInterpolationUi() {
-    const EulerConvention c = convention();
     drawConvention();
     widget("key0_deg");
     widget("key1_deg");
@@ -703,22 +733,17 @@ void Rotations::drawInterpolationUi() {
     widget("play");
     widget("method");
     widget("shortest_path");
-    const glm::quat q0 = eulerToQuat(rad(key0Deg_), c), q1 = eulerToQuat(rad(key1Deg_), c);
-    const QuatInterpolation s = slerp(q0, q1, t_, shortest_);
+    const InterpolationReadout r = interpolationReadout();
     ms::ui::heading(_("Quaternion interpolation"));
-    ms::ui::formula("Q0·Q1 = " + num(quatDot(q0, q1), 3) + (s.flipped ? _("  < 0: Q1 replaced by −Q1 (shortest path)") : ""));
-    if (s.ambiguous) ms::ui::warning(_("Q1 = −Q0 the long way: a full turn about no particular axis"));
-    const float omega = std::acos(std::clamp(s.flipped ? -quatDot(q0, q1) : quatDot(q0, q1), -1.0f, 1.0f));
+    ms::ui::formula("Q0·Q1 = " + num(r.dot, 3) + (r.slerp.flipped ? _("  < 0: Q1 replaced by −Q1 (shortest path)") : ""));
+    if (r.slerp.ambiguous) ms::ui::warning(_("Q1 = −Q0 the long way: a full turn about no particular axis"));
     ms::ui::formula(ms::i18n::format(_("slerp = [sin((1 − t)Ω)·Q0 + sin(tΩ)·Q1] / sin Ω,  Ω = {1}°: the body turns 2Ω = {2}°"),
-                                     {num(deg(omega), 1), num(2.0f * deg(omega), 1)}));
-    glm::quat q1s = s.flipped ? glm::quat(-q1.w, -q1.x, -q1.y, -q1.z) : q1;
-    const glm::quat chord((1 - t_) * q0.w + t_ * q1s.w, (1 - t_) * q0.x + t_ * q1s.x, (1 - t_) * q0.y + t_ * q1s.y, (1 - t_) * q0.z + t_ * q1s.z);
-    ms::ui::formula(ms::i18n::format(_("nlerp: ‖(1 − t)·Q0 + t·Q1‖ = {1} before normalising"), {num(quatNorm(chord), 4)}));
+                                     {num(deg(r.omegaRad), 1), num(2.0f * deg(r.omegaRad), 1)}));
+    ms::ui::formula(ms::i18n::format(_("nlerp: ‖(1 − t)·Q0 + t·Q1‖ = {1} before normalising"), {num(r.chordNorm, 4)}));
     ms::ui::heading(_("Element-wise matrix lerp"));
-    const glm::mat3 m = interpolated(kMatrixLerp, t_);
-    ms::ui::matrix("(1 − t)·A + t·B", m, 0, 3);
-    ms::ui::formula("det = " + num(determinant3(m), 4) + "    ‖MᵀM − I‖ = " + num(orthonormalityError(m), 4));
-    if (orthonormalityError(m) > 1e-3f) ms::ui::warning(_("not a rotation: the body shrinks and shears in between"));
+    ms::ui::matrix("(1 − t)·A + t·B", r.matrixLerp, 0, 3);
+    ms::ui::formula("det = " + num(r.matrixLerpDet, 4) + "    ‖MᵀM − I‖ = " + num(r.matrixLerpError, 4));
+    if (r.matrixLerpError > 1e-3f) ms::ui::warning(_("not a rotation: the body shrinks and shears in between"));
     // Angular speed over t: the angle between successive orientations.
     const int n = 64;
     std::vector<std::vector<float>> speed(3);
@@ -776,6 +801,64 @@ void Rotations::drawPathUi() {
     widget("show_gimbal");
     ImGui::SameLine();
     widget("show_axis");
+}
+
+namespace {
+ms::json::Value quatJson(const glm::quat& q) { return glm::vec4(q.w, q.x, q.y, q.z); }  // w, x, y, z as the slide writes Q
+ms::json::Value orientationJson(const glm::mat3& r, EulerConvention c) {
+    ms::json::Value v = ms::json::Value::object();
+    v["matrix"] = r;
+    v["quaternion"] = quatJson(matrixToQuat(r));
+    const EulerResult e = matrixToEuler(r, c);
+    v["euler_deg"] = glm::degrees(e.anglesRad);
+    v["gimbal_lock"] = e.gimbalLock;
+    const AxisAngleResult aa = matrixToAxisAngle(r);
+    v["axis"] = aa.axisAngle.axis;
+    v["angle_deg"] = glm::degrees(aa.axisAngle.angleRad);
+    return v;
+}
+}  // namespace
+
+// --report: the orientation record sync() derives, the gimbal's J, the interpolation at t and
+// each method's orientation, the path at t (keys in docs/04_rotations.md).
+void Rotations::report(ms::json::Value& v) {
+    sync();
+    const EulerConvention c = convention();
+    ms::json::Value& o = v["orientation"];
+    o["edited"] = std::vector<const char*>{"euler", "axis_angle", "quaternion", "matrix"}[size_t(edit_)];
+    o["matrix"] = r_;
+    o["quaternion"] = quatJson(q_);
+    o["euler_deg"] = glm::degrees(euler_.anglesRad);
+    o["gimbal_lock"] = euler_.gimbalLock;
+    if (!euler_.gimbalLock) o["euler_alternative_deg"] = glm::degrees(euler_.alternativeRad);
+    o["axis"] = axisAngle_.axisAngle.axis;
+    o["angle_deg"] = glm::degrees(axisAngle_.axisAngle.angleRad);
+    o["axis_undefined"] = axisAngle_.axisUndefined;
+    o["half_turn"] = axisAngle_.halfTurn;
+    o["orthonormality_error"] = orthonormalityError(r_);
+    o["det"] = determinant3(r_);
+    const GimbalReadout g = gimbalReadout();
+    ms::json::Value& j = v["jacobian"];
+    j["J"] = g.jacobian;
+    j["singular_values"] = g.sv.sigma;
+    j["rank"] = g.sv.rank;
+    j["det"] = g.det;
+    const InterpolationReadout r = interpolationReadout();
+    ms::json::Value& in = v["interpolation"];
+    in["t"] = t_;
+    in["q0"] = quatJson(r.q0);
+    in["q1"] = quatJson(r.q1);
+    in["q0_dot_q1"] = r.dot;
+    in["flipped"] = r.slerp.flipped;
+    in["omega_deg"] = glm::degrees(r.omegaRad);
+    in["nlerp_chord_norm"] = r.chordNorm;
+    const char* names[] = {"", "euler_lerp", "slerp", "nlerp", "matrix_lerp"};
+    for (int m = kEulerLerp; m <= kNlerp; ++m) in["methods"][names[m]] = orientationJson(interpolated(m, t_), c);
+    ms::json::Value& ml = in["methods"]["matrix_lerp"];
+    ml["matrix"] = r.matrixLerp;
+    ml["det"] = r.matrixLerpDet;
+    ml["orthonormality_error"] = r.matrixLerpError;
+    v["path"] = orientationJson(pathRotation(t_), c);
 }
 
 void Rotations::drawTable() {

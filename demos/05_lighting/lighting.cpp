@@ -27,6 +27,7 @@
 #include "app/demo.hpp"
 #include "geometry/gizmos.hpp"
 #include "geometry/mesh_data.hpp"
+#include "geometry/tessellation.hpp"
 #include "gl/lighting_uniforms.hpp"
 #include "gl/mesh.hpp"
 #include "gl/program.hpp"
@@ -173,21 +174,21 @@ public:
     }
 
     void init() override {
-        meshes_.emplace_back(geometry::makeSphere(32, 16));
-        meshes_.emplace_back(geometry::makeTorus(1.0f, 0.4f, 48, 20));
-        meshes_.emplace_back(geometry::makePlane());
-        meshes_.emplace_back(geometry::makeCube());
-        meshes_.emplace_back(makeKnot());
+        for (const geometry::MeshData& m : {geometry::makeSphere(32, 16), geometry::makeTorus(1.0f, 0.4f, 48, 20), geometry::makePlane(),
+                                            geometry::makeCube(), makeKnot()}) {
+            meshes_.emplace_back(m);
+            tessellation_.push_back(geometry::tessellation(m));
+        }
     }
 
     void render(const Frame& f) override {
         syncLights();
         for (int panel = view_ == 0 ? 3 : 0; panel < 4; ++panel) {
-            const glm::ivec4 vp = panelViewport(f, panel);
-            drawObject(vp, panelOptions(panel), f, false);
+            const Pane pane = paneOf(f, panel);
+            drawObject(pane, panelOptions(panel), f, false);
             if (showLight_) drawLightGizmos();
             if (view_ == 1) gizmos().label({0.0f, 1.35f, 0.0f}, _(kPanelNames[panel]));
-            gizmos().flush(f.view, proj(vp), vp, f.framebuffer);
+            gizmos().flush(f.view, pane.proj, pane.viewport, f.framebuffer);
         }
         probe_ = Probe{};
         if (probeOn_) {
@@ -205,7 +206,36 @@ public:
     // `--probe X,Y`: the pixel probed during the frame when it is the same one (its colour was
     // read before the arrows covered it), else measured now.
     std::string probe(glm::ivec2 pixel, const Frame& f) override {
-        return readout(probeOn_ && probe_.pixel == pixel ? probe_ : measure(pixel, f));
+        probed_ = probeOn_ && probe_.pixel == pixel ? probe_ : measure(pixel, f);
+        probedSet_ = true;
+        return readout(probed_);
+    }
+
+    // --report: the model's inputs and the probe record its readout is written from (keys in
+    // docs/05_lighting.md): the --probe pixel's, else the panel's probe when it is on.
+    void report(json::Value& v) override {
+        syncLights();
+        v["material"]["C_a"] = material_.ambient;
+        v["material"]["C_d"] = material_.diffuse;
+        v["material"]["C_s"] = material_.specular;
+        v["material"]["C_e"] = material_.emitted;
+        v["material"]["alpha"] = material_.shininess;
+        json::Value& lights = v["lights"];
+        lights = json::Value::array();
+        for (int i = 0; i < lightCount_; ++i) {
+            const math::Light& l = lights_[size_t(i)];
+            json::Value& light = lights.push(json::Value::object());
+            light["type"] = kTypeNames[int(l.type)];
+            light["position"] = l.position;
+            light["direction"] = l.direction;
+            light["I_a"] = l.ambient;
+            light["I_d"] = l.diffuse;
+            light["I_s"] = l.specular;
+        }
+        v["specular_model"] = options_.specularModel == math::SpecularModel::Phong ? "phong" : "blinn-phong";
+        v["mesh"] = tessellation_[size_t(object_)];
+        const Probe* pr = probedSet_ ? &probed_ : probeOn_ ? &probe_ : nullptr;
+        if (pr) v["probe"] = probeJson(*pr);
     }
 
     void drawUi() override {
@@ -251,13 +281,8 @@ private:
         options_.specularModel = math::SpecularModel(specularModel_);
     }
 
-    // Four panels in a 2x2 grid (GL origin: panel 0 top-left), or the whole scene area.
-    glm::ivec4 panelViewport(const Frame& f, int panel) const {
-        if (view_ == 0) return f.viewport;
-        const int w = f.viewport.z / 2, h = f.viewport.w / 2;
-        return {f.viewport.x + (panel % 2) * w, f.viewport.y + (panel < 2 ? h : 0), w, h};
-    }
-    glm::mat4 proj(const glm::ivec4& vp) const { return camera.projection(float(vp.z) / float(vp.w)); }
+    // Four panels in a 2x2 grid (panel 0 top-left), or the whole scene area.
+    Pane paneOf(const Frame& f, int panel) const { return view_ == 0 ? f.whole() : f.pane(2, 2, panel); }
 
     // Panels 0–2 show one term alone (the user's clamp and model choices kept); 3 is the final colour.
     math::LightingOptions panelOptions(int panel) const {
@@ -278,10 +303,9 @@ private:
 
     // The scene program's variant for today's lights (gl::lightingDefines), with the probe's
     // extra outputs only when rendering into its float targets.
-    void drawObject(const glm::ivec4& vp, const math::LightingOptions& o, const Frame& f, bool probeTargets) {
-        glViewport(vp.x, vp.y, vp.z, vp.w);
-        glEnable(GL_DEPTH_TEST);
-        glDisable(GL_BLEND);  // the UI may have left blending on (the probe's float targets need it off)
+    void drawObject(const Pane& pane, const math::LightingOptions& o, const Frame& f, bool probeTargets) {
+        glViewport(pane.viewport.x, pane.viewport.y, pane.viewport.z, pane.viewport.w);
+        glEnable(GL_DEPTH_TEST);  // also called between gizmo flushes (the probe's second pass)
         glDisable(GL_CULL_FACE);
         const std::span<const math::Light> lights = std::span(lights_).first(size_t(lightCount_));
         gl::Program& scene = loadProgram("scene.vert", "scene.frag",
@@ -290,7 +314,7 @@ private:
         scene.set("model", model());
         scene.set("normalMatrix", math::inverseTranspose(model()));
         scene.set("view", f.view);
-        scene.set("proj", proj(vp));
+        scene.set("proj", pane.proj);
         scene.set("eyePos", camera.eye());
         scene.set("showSaturation", showSaturation_);
         gl::setLightingUniforms(scene, material_, lights, o);
@@ -326,12 +350,10 @@ private:
     Probe measure(glm::ivec2 pixel, const Frame& f) {
         Probe pr;
         pr.pixel = pixel;
-        const glm::ivec2 glPx(pixel.x, f.framebuffer.y - 1 - pixel.y);  // GL origin: bottom-left
+        const glm::ivec2 glPx = Pane::toGl(pixel, f.framebuffer);
         pr.panel = -1;
-        for (int k = view_ == 0 ? 3 : 0; k < 4; ++k) {
-            const glm::ivec4 vp = panelViewport(f, k);
-            if (glPx.x >= vp.x && glPx.x < vp.x + vp.z && glPx.y >= vp.y && glPx.y < vp.y + vp.w) pr.panel = k;
-        }
+        for (int k = view_ == 0 ? 3 : 0; k < 4; ++k)
+            if (paneOf(f, k).contains(pixel)) pr.panel = k;
         if (pr.panel < 0) return pr;
         unsigned char rgba[4] = {0, 0, 0, 0};
         glReadPixels(glPx.x, glPx.y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
@@ -339,7 +361,7 @@ private:
 
         pr.options = panelOptions(pr.panel);
         surfaceProbe_.begin(f.framebuffer, glPx);  // the same program, into float targets
-        drawObject(panelViewport(f, pr.panel), pr.options, f, true);
+        drawObject(paneOf(f, pr.panel), pr.options, f, true);
         const gl::SurfaceSample sample = surfaceProbe_.end();
         glViewport(f.viewport.x, f.viewport.y, f.viewport.z, f.viewport.w);
         pr.hit = sample.hit;
@@ -365,15 +387,52 @@ private:
             gizmos().label(p + 0.9f * t.reflectDir, "r", kColorR);
         }
         // drawn over the object (its depth cleared in this panel) so that no arrow hides inside it
-        const glm::ivec4 vp = panelViewport(f, probe_.panel);
+        const Pane pane = paneOf(f, probe_.panel);
+        const glm::ivec4& vp = pane.viewport;
         glEnable(GL_SCISSOR_TEST);
         glScissor(vp.x, vp.y, vp.z, vp.w);
         glClear(GL_DEPTH_BUFFER_BIT);
         glDisable(GL_SCISSOR_TEST);
-        gizmos().flush(f.view, proj(vp), vp, f.framebuffer);
+        gizmos().flush(f.view, pane.proj, vp, f.framebuffer);
     }
 
     // Every term with today's numbers; lines starting "! " are warnings.
+    json::Value probeJson(const Probe& pr) const {
+        json::Value v = json::Value::object();
+        v["pixel"] = pr.pixel;
+        v["hit"] = pr.hit;
+        if (!pr.hit) return v;
+        v["panel"] = view_ == 1 ? json::Value(kPanelNames[pr.panel]) : json::Value();
+        v["P"] = pr.point.position;
+        v["n"] = glm::normalize(pr.point.normal);
+        v["v"] = pr.point.viewDir;
+        const math::LightingResult& r = pr.result;
+        json::Value& lights = v["lights"];
+        lights = json::Value::array();
+        for (int i = 0; i < r.lightCount; ++i) {
+            const math::LightTerms& t = r.perLight[size_t(i)];
+            json::Value& l = lights.push(json::Value::object());
+            l["d"] = t.lightDir;
+            l["n_dot_d"] = t.nDotD;
+            l["n_dot_d_used"] = t.nDotDUsed;
+            l["r"] = t.reflectDir;
+            l["v_dot_r"] = t.vDotR;
+            l["h"] = t.halfDir;
+            l["n_dot_h"] = t.nDotH;
+            l["specular_base"] = t.specularBase;
+            l["specular_guarded"] = t.specularGuarded;
+            l["spot_factor"] = t.spotFactor;
+            l["C_af"] = t.ambient;
+            l["C_df"] = t.diffuse;
+            l["C_sf"] = t.specular;
+        }
+        v["C_f_unclamped"] = r.unclamped;
+        v["C_f"] = r.color;
+        v["rendered"] = pr.rendered;
+        v["readout"] = readout(pr);
+        return v;
+    }
+
     std::string readout(const Probe& pr) const {
         char head[96];
         std::snprintf(head, sizeof head, "%s", i18n::format(_("pixel ({1}, {2})"), {std::to_string(pr.pixel.x), std::to_string(pr.pixel.y)}).c_str());
@@ -422,6 +481,9 @@ private:
     bool showSaturation_ = false, showLight_ = true, probeOn_ = false;
     glm::vec2 probeAt_{0.5f};
     Probe probe_;
+    Probe probed_;                           // the last --probe pixel's
+    bool probedSet_ = false;
+    std::vector<json::Value> tessellation_;  // per object
     std::vector<gl::Mesh> meshes_;
     gl::SurfaceProbe surfaceProbe_;
 };

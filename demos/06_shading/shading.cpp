@@ -19,9 +19,8 @@
  *           triangle-linear, triangle-flat
  ********************************************************************************************/
 #include <algorithm>
-#include <chrono>
+#include <array>
 #include <cmath>
-#include <cstdio>
 #include <glm/gtc/matrix_transform.hpp>
 #include <imgui.h>
 #include <string>
@@ -31,9 +30,11 @@
 #include "core/errors.hpp"
 #include "geometry/gizmos.hpp"
 #include "geometry/mesh_data.hpp"
+#include "gl/gpu_timer.hpp"
 #include "gl/mesh.hpp"
 #include "gl/lighting_uniforms.hpp"
 #include "gl/program.hpp"
+#include "gl/state.hpp"
 #include "math/interpolation.hpp"
 #include "math/lighting.hpp"
 #include "math/transforms.hpp"
@@ -58,49 +59,6 @@ const char* const kPanelTitle[math::kShadingModeCount] = {N_("flat (mean)"), N_(
 const char* const kModeFiles[math::kShadingModeCount] = {"flat", "gouraud", "phong", "provoking", "face_normal"};
 
 
-// The cost of one shading mode's draw, measured two ways: GPU time from GL_TIME_ELAPSED
-// queries (read two frames late, so the CPU does not wait), and wall time between two
-// glFinish calls. On a GPU the two agree; llvmpipe's timer queries do not isolate one draw
-// (it rasterises the whole frame's bins at once), so there the glFinish time is the one to read.
-// Two glFinish calls split llvmpipe's frame in three (the clear, the draw, the rest, each a pass
-// over every tile), so only one frame in kTimedEvery is measured: the others run at full speed.
-constexpr long kTimedEvery = 32;
-struct GpuTimer {
-    GLuint queries[2] = {0, 0};
-    bool pending[2] = {false, false};
-    int next = 0;
-    std::chrono::steady_clock::time_point start;
-    std::vector<double> queryMs, finishMs;
-    void begin() {
-        if (!queries[0]) glGenQueries(2, queries);
-        if (pending[next]) {
-            GLuint64 ns = 0;
-            glGetQueryObjectui64v(queries[next], GL_QUERY_RESULT, &ns);
-            queryMs.push_back(double(ns) * 1e-6);
-        }
-        glFinish();
-        start = std::chrono::steady_clock::now();
-        glBeginQuery(GL_TIME_ELAPSED, queries[next]);
-    }
-    void end() {
-        glEndQuery(GL_TIME_ELAPSED);
-        glFinish();
-        finishMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-        pending[next] = true;
-        next = 1 - next;
-    }
-    ~GpuTimer() {
-        if (queries[0]) glDeleteQueries(2, queries);
-    }
-};
-
-// Median of the last `window` samples (one frame in kTimedEvery: about 8 s at 60 frames per second).
-double medianOf(std::vector<double> s, size_t window = 16) {
-    if (s.size() > window) s.erase(s.begin(), s.end() - long(window));
-    if (s.empty()) return 0.0;
-    std::nth_element(s.begin(), s.begin() + long(s.size() / 2), s.end());
-    return s[s.size() / 2];
-}
 }  // namespace
 
 class Shading final : public Demo {
@@ -164,13 +122,6 @@ public:
         if (!initialised_) return;  // a bad command line: no context was made, no GL to release
         if (cornerTex_) glDeleteTextures(1, &cornerTex_);
         if (cornerBuf_) glDeleteBuffers(1, &cornerBuf_);
-        if (timersPrintable()) {
-            std::printf("shading: cost per mode, median of %zu timed frames   timer query   glFinish\n", maxSamples());
-            for (int m = 0; m < math::kShadingModeCount; ++m)
-                if (!timers_[m].finishMs.empty())
-                    std::printf("  %-28s %20.3f ms %7.3f ms\n", math::shadingModeName(ShadingMode(m)),
-                                medianOf(timers_[m].queryMs, maxSamples()), medianOf(timers_[m].finishMs, maxSamples()));
-        }
     }
 
     void init() override {
@@ -178,7 +129,6 @@ public:
         overlay_ = &loadProgram("overlay.vert", "overlay.frag");  // wireframe and λ iso-lines
         glGenBuffers(1, &cornerBuf_);
         glGenTextures(1, &cornerTex_);
-        windowed_ = windowed();
         initialised_ = true;
     }
 
@@ -188,7 +138,7 @@ public:
         if (scene_ == 2 && windowed()) followCursor(f);
         for (int i = 0; i < panelCount(); ++i) {
             const ShadingMode mode = layout_ == 0 ? ShadingMode(shading_) : (layout_ == 1 ? kCourse : kFlats)[i];
-            drawPanel(mode, panelRect(f, i), f);
+            drawPanel(mode, paneOf(f, i), f);
         }
         if (scene_ == 2) rendered_ = readPixel(probeAt(f).pixel, f);
     }
@@ -200,12 +150,11 @@ public:
     std::string probe(glm::ivec2 pixel, const Frame& f) override {
         if (scene_ != 2)
             throw UsageError(_("--probe reads the triangle view (allowed with --set scene=triangle or --preset triangle)"));
-        const glm::ivec4 vp = panelRect(f, 0);
-        const int top = f.framebuffer.y - vp.y - vp.w;
-        if (pixel.x < vp.x || pixel.x >= vp.x + vp.z || pixel.y < top || pixel.y >= top + vp.w)
+        const glm::ivec4 r = paneOf(f, 0).rect;
+        if (!paneOf(f, 0).contains(pixel))
             throw UsageError(i18n::format(_("--probe {1} is outside the scene view (allowed x in [{2}, {3}], y in [{4}, {5}])"),
-                                          {std::to_string(pixel.x) + "," + std::to_string(pixel.y), std::to_string(vp.x),
-                                           std::to_string(vp.x + vp.z - 1), std::to_string(top), std::to_string(top + vp.w - 1)}));
+                                          {std::to_string(pixel.x) + "," + std::to_string(pixel.y), std::to_string(r.x),
+                                           std::to_string(r.x + r.z - 1), std::to_string(r.y), std::to_string(r.y + r.w - 1)}));
         setProbe(pixel, f);
         Probe pr = probeAt(f);
         pr.rendered = readPixel(pr.pixel, f);
@@ -233,6 +182,7 @@ private:
     struct Probe {
         glm::ivec2 pixel{0};
         math::Barycentric screen, corrected;
+        glm::vec3 w{1.0f};  // the vertices' clip w, which λ' divides by
         bool inside = false;
         glm::vec3 expected{0.0f}, rendered{0.0f};
     };
@@ -255,23 +205,9 @@ private:
 
     int panelCount() const { return layout_ == 0 ? 1 : 3; }
 
-    // Panel i of the scene viewport (GL origin), side by side.
-    glm::ivec4 panelRect(const Frame& f, int i) const {
-        glm::ivec4 vp = f.viewport;
-        vp.z = f.viewport.z / panelCount();
-        vp.x = f.viewport.x + i * vp.z;
-        return vp;
-    }
-
-    // A panel's projection: in a narrow panel the horizontal field of view is the camera's
-    // vertical one, so the object keeps its size when three panels share the view.
-    glm::mat4 panelProj(const Frame& f, const glm::ivec4& vp) const {
-        if (panelCount() == 1) return f.proj;
-        const float aspect = float(vp.z) / float(std::max(vp.w, 1));
-        float fovy = glm::radians(camera.fovyDeg);
-        if (aspect < 1.0f) fovy = 2.0f * std::atan(std::tan(fovy * 0.5f) / aspect);
-        return glm::perspective(fovy, aspect, camera.nearPlane, camera.farPlane);
-    }
+    // Panel i of the scene area, side by side. Three narrow panels keep the camera's fovy
+    // across their width (Fit::Narrow), so the object keeps its size when they share the view.
+    Pane paneOf(const Frame& f, int i) const { return f.pane(panelCount(), 1, i, panelCount() > 1 ? Fit::Narrow : Fit::Height); }
 
     // The triangle soup: every triangle owns its three vertices, so that its provoking vertex
     // can carry per-triangle values; `corners` repeats them for the vertex shader to read.
@@ -408,8 +344,9 @@ private:
         p.set("corners", 0);
     }
 
-    void drawPanel(ShadingMode mode, const glm::ivec4& vp, const Frame& f) {
-        const glm::mat4 proj = panelProj(f, vp);
+    void drawPanel(ShadingMode mode, const Pane& pane, const Frame& f) {
+        const glm::mat4& proj = pane.proj;
+        const glm::ivec4& vp = pane.viewport;
         const glm::mat4 m = model();
         glViewport(vp.x, vp.y, vp.z, vp.w);
         // Closed meshes: their back faces are hidden anyway, do not shade them (the soup is
@@ -420,7 +357,7 @@ private:
         gl::Program& program = modeProgram(mode);
         useMeshProgram(program, m, proj * f.view);
         setLightingUniforms(program);
-        const bool timed = frameNo_ % kTimedEvery == 0;
+        const bool timed = frameNo_ % gl::GpuTimer::kEvery == 0;
         if (timed) timers_[int(mode)].begin();
         mesh_.draw();
         if (timed) timers_[int(mode)].end();
@@ -431,12 +368,10 @@ private:
             overlay_->set("wireColor", kWireColor);
             overlay_->set("lambdaLines", lambdaLines_);
             glDepthFunc(GL_LEQUAL);
-            glDepthMask(GL_FALSE);
-            glEnable(GL_BLEND);
-            glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-            mesh_.draw();
-            glDisable(GL_BLEND);
-            glDepthMask(GL_TRUE);
+            {
+                const gl::Blend blend(true, gl::Blend::Mode::Premultiplied, false);
+                mesh_.draw();
+            }
             glDepthFunc(GL_LESS);
         }
         glDisable(GL_CULL_FACE);
@@ -450,38 +385,31 @@ private:
             gizmos().arrow(1.8f * d, 1.2f * d, kLightColor, 0.015f);
         }
         gizmos().flush(f.view, proj, vp, f.framebuffer);
-        const int top = f.framebuffer.y - vp.y - vp.w;  // top-left origin
+        const glm::ivec4& r = pane.rect;
         if (panelCount() > 1)
-            gizmos().screenLabels().push_back({{vp.x + vp.z * 0.5f, top + 16.0f}, {vp.x, top, vp.z, vp.w},
-                                               _(kPanelTitle[int(mode)]), glm::vec4(1.0f)});
-        if (scene_ == 2 && vp.x == panelRect(f, 0).x) markProbe(f);
+            gizmos().screenLabels().push_back({{r.x + r.z * 0.5f, r.y + 16.0f}, r, _(kPanelTitle[int(mode)]), glm::vec4(1.0f)});
+        if (scene_ == 2 && pane.index == 0) markProbe(f);
     }
 
     // ---- the single-triangle view: λ of the probed pixel (in the first panel) -------------
-    void setProbe(glm::ivec2 pixel, const Frame& f) {
-        const glm::ivec4 vp = panelRect(f, 0);
-        probe_.x = glm::clamp((float(pixel.x - vp.x) + 0.5f) / float(vp.z), 0.0f, 1.0f);
-        probe_.y = glm::clamp((float(pixel.y - (f.framebuffer.y - vp.y - vp.w)) + 0.5f) / float(vp.w), 0.0f, 1.0f);
-    }
+    void setProbe(glm::ivec2 pixel, const Frame& f) { probe_ = paneOf(f, 0).fractionOf(pixel); }
 
     Probe probeAt(const Frame& f) const {
         Probe pr;
-        const glm::ivec4 vp = panelRect(f, 0);
-        const int top = f.framebuffer.y - vp.y - vp.w;
-        pr.pixel = {vp.x + std::min(int(probe_.x * float(vp.z)), vp.z - 1),
-                    top + std::min(int(probe_.y * float(vp.w)), vp.w - 1)};
+        const Pane pane = paneOf(f, 0);
+        pr.pixel = pane.pixelAt(probe_);
         const glm::vec2 centre = glm::vec2(pr.pixel) + 0.5f;  // pixel centre, top-left origin
-        const glm::mat4 mvp = panelProj(f, vp) * f.view * model();
+        const glm::mat4 mvp = pane.proj * f.view * model();
         glm::vec2 screen[3];
         glm::vec3 w;
         for (int i = 0; i < 3; ++i) {
             const glm::vec4 clip = mvp * glm::vec4(kTrianglePos[i], 1.0f);
             w[i] = clip.w;
-            const glm::vec2 ndc = glm::vec2(clip) / clip.w;
-            screen[i] = {vp.x + (ndc.x * 0.5f + 0.5f) * vp.z, top + (0.5f - ndc.y * 0.5f) * vp.w};
+            screen[i] = pane.ndcToPixel(glm::vec2(clip) / clip.w);
         }
         pr.screen = math::barycentric(centre, screen[0], screen[1], screen[2]);
         pr.corrected = math::perspectiveCorrect(pr.screen.lambda, w);
+        pr.w = w;
         pr.inside = math::inside(pr.screen);
         const math::Triangle t = toWorld(triangles_.front());
         const glm::vec3 lambda = perspectiveCorrect_ ? pr.corrected.lambda : pr.screen.lambda;
@@ -496,9 +424,7 @@ private:
         if (io.WantCaptureMouse || !ImGui::IsMousePosValid()) return;
         const glm::ivec2 pixel(glm::vec2(io.MousePos.x, io.MousePos.y) *
                                glm::vec2(io.DisplayFramebufferScale.x, io.DisplayFramebufferScale.y));
-        const glm::ivec4 vp = panelRect(f, 0);
-        const int top = f.framebuffer.y - vp.y - vp.w;
-        if (pixel.x >= vp.x && pixel.x < vp.x + vp.z && pixel.y >= top && pixel.y < top + vp.w) setProbe(pixel, f);
+        if (paneOf(f, 0).contains(pixel)) setProbe(pixel, f);
     }
 
     // A ring around the probed pixel (drawn by ImGui over the scene), leaving the pixel itself clear.
@@ -511,7 +437,8 @@ private:
     // The colour rendered at a pixel (top-left origin) of the current framebuffer.
     static glm::vec3 readPixel(glm::ivec2 pixel, const Frame& f) {
         unsigned char px[4] = {0, 0, 0, 0};
-        glReadPixels(pixel.x, f.framebuffer.y - 1 - pixel.y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+        const glm::ivec2 at = Pane::toGl(pixel, f.framebuffer);
+        glReadPixels(at.x, at.y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
         return glm::vec3(px[0], px[1], px[2]) / 255.0f;
     }
 
@@ -542,29 +469,91 @@ private:
                      : _("Screen-linear: λ measured on screen; on a tilted triangle the far half gets too much room."));
     }
 
+    // The largest triangle on screen, shaded every way at its centroid: what drawMeshUi shows.
+    struct MeshReadout {
+        int index = 0;
+        std::array<glm::vec3, 3> vertexColor{};  // Ci: the lighting at vertex i
+        glm::vec3 flat{0.0f}, gouraud{0.0f}, phong{0.0f}, faceNormal{0.0f}, provoking{0.0f};
+    };
+    MeshReadout meshReadout() const {
+        MeshReadout r;
+        r.index = facingTriangle();
+        const math::Triangle& t = triangles_[size_t(r.index)];
+        const math::VertexShade shade = courseModel();
+        for (int i = 0; i < 3; ++i) r.vertexColor[size_t(i)] = shade(t[i].position, t[i].normal, t[i].color);
+        const glm::vec3 centre(math::kThird);
+        r.flat = math::shadePoint(ShadingMode::FlatMean, t, centre, shade);
+        r.gouraud = math::shadePoint(ShadingMode::Gouraud, t, centre, shade);
+        r.phong = math::shadePoint(ShadingMode::Phong, t, centre, shade);
+        r.faceNormal = math::shadePoint(ShadingMode::FlatFaceNormal, t, centre, shade);
+        r.provoking = math::provokingVertex(r.vertexColor[0], r.vertexColor[1], r.vertexColor[2]);
+        return r;
+    }
+
     void drawMeshUi() {
         if (triangles_.empty()) return;
-        const int index = facingTriangle();
-        const math::Triangle& t = triangles_[size_t(index)];
-        const math::VertexShade shade = courseModel();
+        const MeshReadout r = meshReadout();
         ui::heading(_("The largest triangle on screen"));
         ui::note(i18n::format(_("Ci: the lighting C_af + C_df + C_sf at vertex i; {1} triangles."), {std::to_string(triangles_.size())}));
-        glm::vec3 c[3];
-        for (int i = 0; i < 3; ++i) {
-            c[i] = shade(t[i].position, t[i].normal, t[i].color);
-            ui::formula("C" + std::to_string(i + 1) + " = " + ui::tuple(c[i]));
-        }
-        const glm::vec3 centre(math::kThird);
-        ui::formula(i18n::format(_("flat: (C1 + C2 + C3) / 3 = {1}"), {ui::tuple(math::shadePoint(ShadingMode::FlatMean, t, centre, shade))}));
-        ui::formula(i18n::format(_("Gouraud at the centroid, λ = (1/3, 1/3, 1/3): {1}"), {ui::tuple(math::shadePoint(ShadingMode::Gouraud, t, centre, shade))}));
-        ui::formula(i18n::format(_("Phong at the centroid: {1}"), {ui::tuple(math::shadePoint(ShadingMode::Phong, t, centre, shade))}));
-        ui::formula(i18n::format(_("face normal at the centroid: {1}"), {ui::tuple(math::shadePoint(ShadingMode::FlatFaceNormal, t, centre, shade))}));
-        ui::formula(i18n::format(_("provoking vertex (the 3rd): {1}"), {ui::tuple(math::provokingVertex(c[0], c[1], c[2]))}));
+        for (int i = 0; i < 3; ++i) ui::formula("C" + std::to_string(i + 1) + " = " + ui::tuple(r.vertexColor[size_t(i)]));
+        ui::formula(i18n::format(_("flat: (C1 + C2 + C3) / 3 = {1}"), {ui::tuple(r.flat)}));
+        ui::formula(i18n::format(_("Gouraud at the centroid, λ = (1/3, 1/3, 1/3): {1}"), {ui::tuple(r.gouraud)}));
+        ui::formula(i18n::format(_("Phong at the centroid: {1}"), {ui::tuple(r.phong)}));
+        ui::formula(i18n::format(_("face normal at the centroid: {1}"), {ui::tuple(r.faceNormal)}));
+        ui::formula(i18n::format(_("provoking vertex (the 3rd): {1}"), {ui::tuple(r.provoking)}));
         if (aimHighlight_)
             ui::note(_("The light is aimed so that v • r = 1 at this centroid: Phong lights the peak, Gouraud sees "
                        "only the vertices."));
         if (normals_ && int(vertices_.size()) > kMaxArrowVertices)
             ui::warning(_("Too many vertices for normal arrows: lower segments."));
+    }
+
+    // --report: the meshes' tessellation, the light, and the panel's records: the largest
+    // triangle's colours (mesh scenes) or the probed pixel's λ (the triangle); keys in docs/06_shading.md.
+    void report(json::Value& v) override {
+        rebuildMeshIfNeeded();
+        json::Value& mesh = v["mesh"];
+        mesh["scene"] = std::vector<const char*>{"sphere", "torus", "triangle"}[size_t(scene_)];
+        mesh["segments"] = scene_ == 2 ? json::Value() : json::Value(segments_);
+        mesh["vertices"] = vertices_.size();
+        mesh["triangles"] = triangles_.size();
+        mesh["soup_vertices"] = 3 * triangles_.size();
+        json::Value& modes = v["panels"];
+        modes = json::Value::array();
+        for (int i = 0; i < panelCount(); ++i) {
+            const ShadingMode mode = layout_ == 0 ? ShadingMode(shading_) : (layout_ == 1 ? kCourse : kFlats)[i];
+            modes.push(kModeFiles[int(mode)]);
+        }
+        const math::Light l = light();
+        v["light"]["direction"] = l.direction;
+        v["material"]["C_a"] = material().ambient;
+        v["material"]["C_d"] = material_.diffuse;
+        v["material"]["C_s"] = material_.specular;
+        v["material"]["alpha"] = material_.shininess;
+        if (scene_ == 2) {
+            const Probe pr = probeAt(frame());
+            json::Value& p = v["probe"];
+            p["pixel"] = pr.pixel;
+            p["screen_lambda"] = pr.screen.lambda;
+            p["corrected_lambda"] = pr.corrected.lambda;
+            p["w"] = pr.w;
+            p["perspective_correct"] = perspectiveCorrect_;
+            p["inside"] = pr.inside;
+            if (pr.inside) p["expected"] = pr.expected;
+            p["rendered"] = pr.rendered;
+        } else if (!triangles_.empty()) {
+            const MeshReadout r = meshReadout();
+            json::Value& t = v["largest_triangle"];
+            t["index"] = r.index;
+            json::Value& c = t["vertex_colors"];
+            c = json::Value::array();
+            for (const glm::vec3& ci : r.vertexColor) c.push(ci);
+            t["flat"] = r.flat;
+            t["gouraud"] = r.gouraud;
+            t["phong"] = r.phong;
+            t["face_normal"] = r.faceNormal;
+            t["provoking"] = r.provoking;
+        }
     }
 
     void drawTimingUi() {
@@ -575,25 +564,36 @@ private:
         }
         ui::note(_("Median of the last 16 timed frames (one in 32): timer query | draw between two glFinish."));
         for (int m = 0; m < math::kShadingModeCount; ++m)
-            if (!timers_[m].finishMs.empty())
+            if (!timers_[m].empty())
                 ui::formula(i18n::format(_("{1}: {2} ms | {3} ms"), {i18n::tr(math::shadingModeName(ShadingMode(m))),
-                                                                    num(float(medianOf(timers_[m].queryMs)), 2),
-                                                                    num(float(medianOf(timers_[m].finishMs)), 2)}));
+                                                                    num(float(timers_[m].queryMedianMs()), 2),
+                                                                    num(float(timers_[m].finishMedianMs()), 2)}));
         ui::note(_("llvmpipe's timer queries do not isolate one draw; the glFinish time does."));
+    }
+
+    // --bench: each mode's draw, median over every timed frame (one in GpuTimer::kEvery).
+    std::vector<BenchRow> benchRows() const override {
+        std::vector<BenchRow> rows;
+        if (maxSamples() < 5) return rows;  // too few timed frames for a median
+        for (int m = 0; m < math::kShadingModeCount; ++m) {
+            if (timers_[m].empty()) continue;
+            const std::string mode = math::shadingModeName(ShadingMode(m));
+            rows.push_back({mode + ": timer query", timers_[m].queryMedianMs(maxSamples()), "ms"});
+            rows.push_back({mode + ": glFinish", timers_[m].finishMedianMs(maxSamples()), "ms"});
+        }
+        return rows;
     }
 
     size_t maxSamples() const {
         size_t n = 0;
-        for (const GpuTimer& t : timers_) n = std::max(n, t.finishMs.size());
+        for (const gl::GpuTimer& t : timers_) n = std::max(n, t.samples());
         return n;
     }
-    // After a long offscreen run (--bench), the destructor prints the per-mode table.
-    bool timersPrintable() const { return !windowed_ && maxSamples() >= 5; }
 
     int scene_ = 0, layout_ = 1, shading_ = 2, segments_ = 16;
     bool wireframe_ = false, normals_ = false, lambdaLines_ = false, lightArrow_ = true, aimHighlight_ = false;
     bool lit_ = true, perspectiveCorrect_ = true;
-    bool initialised_ = false, windowed_ = false;
+    bool initialised_ = false;
     glm::vec3 lightDir_{-0.5f, -0.6f, -1.0f};
     math::Material material_;
     float tiltDeg_ = 60.0f;
@@ -605,7 +605,7 @@ private:
     glm::ivec2 builtKey_{-1, -1};
     std::vector<math::Triangle> triangles_;
     std::vector<geometry::Vertex> vertices_;
-    GpuTimer timers_[math::kShadingModeCount];
+    gl::GpuTimer timers_[math::kShadingModeCount];
     long frameNo_ = -1;  // frames rendered: 0 is timed, then one in kTimedEvery
 };
 

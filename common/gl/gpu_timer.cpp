@@ -1,0 +1,38 @@
+#include "gl/gpu_timer.hpp"
+
+#include <algorithm>
+
+namespace ms::gl {
+
+GpuTimer::~GpuTimer() {
+    if (queries_[0]) glDeleteQueries(2, queries_);
+}
+
+void GpuTimer::begin() {
+    if (!queries_[0]) glGenQueries(2, queries_);
+    if (pending_[next_]) {
+        GLuint64 ns = 0;
+        glGetQueryObjectui64v(queries_[next_], GL_QUERY_RESULT, &ns);
+        queryMs_.push_back(double(ns) * 1e-6);
+    }
+    glFinish();
+    start_ = std::chrono::steady_clock::now();
+    glBeginQuery(GL_TIME_ELAPSED, queries_[next_]);
+}
+
+void GpuTimer::end() {
+    glEndQuery(GL_TIME_ELAPSED);
+    glFinish();
+    finishMs_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count());
+    pending_[next_] = true;
+    next_ = 1 - next_;
+}
+
+double GpuTimer::medianOf(std::vector<double> s, size_t window) {
+    if (s.size() > window) s.erase(s.begin(), s.end() - long(window));
+    if (s.empty()) return 0.0;
+    std::nth_element(s.begin(), s.begin() + long(s.size() / 2), s.end());
+    return s[s.size() / 2];
+}
+
+}  // namespace ms::gl
