@@ -4,7 +4,10 @@
 # on each headless backend, and egl against osmesa.
 set(MATHSYNTH_DEMOS "" CACHE INTERNAL "")
 function(add_demo name dir)
-  add_executable(${name} ${PROJECT_SOURCE_DIR}/demos/${dir}/${name}.cpp)
+  # demos/DIR/NAME.cpp holds MATHSYNTH_DEMO; a demo split into one file per view has its other
+  # files beside it (demos/04_rotations/*.cpp).
+  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/demos/${dir}/*.cpp)
+  add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE mathsynth)
   add_dependencies(${name} mathsynth_locale)  # its French catalog
   target_compile_options(${name} PRIVATE -Wall -Wextra)

@@ -48,6 +48,7 @@ add_library(mathsynth STATIC
   app/params.cpp
   app/report.cpp
   core/json.cpp
+  geometry/bodies.cpp
   geometry/gizmos.cpp
   geometry/mesh_data.cpp
   gl/debug_output.cpp
@@ -56,6 +57,7 @@ add_library(mathsynth STATIC
   gl/gpu_timer.cpp
   gl/mesh.cpp
   gl/program.cpp
+  gl/readback.cpp
   gl/state.cpp
   platform/egl.cpp
   platform/window_glfw.cpp
@@ -63,6 +65,7 @@ add_library(mathsynth STATIC
   ui/font_file.cpp
   ui/imgui_compat.cpp
   ui/imgui_gl3.cpp
+  ui/plot.cpp
   ui/ui_layer.cpp
   ui/widgets.cpp
   ${GL_GEN_DIR}/gl_functions.cpp

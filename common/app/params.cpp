@@ -143,6 +143,11 @@ std::string Param::rangeString() const {
 }
 
 void Param::setFromString(const std::string& text) {
+    assign(text);
+    notify();
+}
+
+void Param::assign(const std::string& text) {
     auto fail = [&](const std::string& why) {
         throw UsageError(num::badValueMessage(text, i18n::format(_("parameter '{1}'"), {name_}), why, rangeString()));
     };
@@ -280,6 +285,7 @@ bool Param::drawWidget() {
     }
     active_ = ImGui::IsItemActive();
     if (!help_.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr(help_).c_str());
+    if (changed) notify();
     return changed;
 }
 
@@ -396,8 +402,13 @@ void Params::resetAll() {
     for (auto& p : params_) p->reset();
 }
 
-void Params::addPreset(std::string name, std::string title, std::vector<std::pair<std::string, std::string>> values) {
+void Params::addPreset(std::string name, std::string title, PresetValues values) {
     presets_.push_back({std::move(name), std::move(title), std::move(values)});
+}
+
+PresetValues combine(PresetValues base, const PresetValues& more) {
+    base.insert(base.end(), more.begin(), more.end());
+    return base;
 }
 
 int Params::presetIndex(const std::string& name) const {

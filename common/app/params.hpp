@@ -27,6 +27,10 @@ public:
     Param& hidden() { hidden_ = true; return *this; }
     // The widget is shown only while *flag is true (e.g. B's coordinates while show_B is on).
     Param& visibleWhen(const bool* flag) { visibleWhen_ = flag; return *this; }
+    // Called after the value is set by someone: the widget, --set, a preset's value. Not by a
+    // reset to the default, nor when the demo writes the variable itself. Replaces comparing
+    // a frame with the last one to find what the user edited.
+    Param& onChange(std::function<void()> f) { onChange_ = std::move(f); return *this; }
 
     const std::string& name() const { return name_; }
     const std::string& displayLabel() const { return label_.empty() ? name_ : label_; }
@@ -49,6 +53,11 @@ public:
 
 private:
     friend class Params;
+    void assign(const std::string& text);
+    void notify() const {
+        if (onChange_) onChange_();
+    }
+    std::function<void()> onChange_;
     std::string name_, label_, unit_, help_, group_, format_;
     ParamType type_ = ParamType::Float;
     bool hidden_ = false, active_ = false;
@@ -59,10 +68,17 @@ private:
     std::vector<std::string> choices_;
 };
 
+// A preset's values, (parameter, value) in the --set syntax, applied in order over the defaults.
+using PresetValues = std::vector<std::pair<std::string, std::string>>;
+// The one way to share values between presets: a common base (a view, a camera) then a
+// preset's own, e.g. combine(triangleView, {{"shading", "flat"}}).
+PresetValues combine(PresetValues base, const PresetValues& more);
+
+// A preset is data: its name, its title and its values.
 struct Preset {
-    std::string name;   // used by --preset NAME and golden file names
-    std::string title;  // one line for the panel and --list-presets
-    std::vector<std::pair<std::string, std::string>> values;  // applied over the defaults
+    std::string name;     // used by --preset NAME and golden file names
+    std::string title;    // one line for the panel and --list-presets
+    PresetValues values;  // applied over the defaults
 };
 
 class Params {
@@ -90,7 +106,7 @@ public:
     std::string closest(const std::string& name) const;
 
     // Presets
-    void addPreset(std::string name, std::string title, std::vector<std::pair<std::string, std::string>> values);
+    void addPreset(std::string name, std::string title, PresetValues values);
     const std::vector<Preset>& presets() const { return presets_; }
     // Resets to defaults and applies the preset's values. Throws UsageError for an unknown preset.
     void applyPreset(const std::string& name);

@@ -47,12 +47,7 @@ constexpr float kFarAway = 40.0f;                      // beyond this a point is
 
 class Homogeneous final : public Demo {
 public:
-    Homogeneous() {
-        camera.yawDeg = 35.0f;
-        camera.pitchDeg = 22.0f;
-        camera.distance = 11.0f;
-        camera.target = {0.5f, 1.0f, 0.5f};
-    }
+    Homogeneous() { camera = {.yawDeg = 35.0f, .pitchDeg = 22.0f, .distance = 11.0f, .target = {0.5f, 1.0f, 0.5f}}; }
 
     void declareParams(Params& p) override {
         p.addEnum("view", &view_, {N_("space"), N_("projective")}, 0).help("3D space, or the projective picture one dimension down");

@@ -82,6 +82,18 @@ geometry::MeshData makeLetterF() {
     return letter;
 }
 
+// The step1..step5 values of a preset whose steps are written "T,Rk,H" (the rest "-").
+PresetValues stepValues(const std::string& steps) {
+    PresetValues values;
+    size_t from = 0;
+    for (int i = 0; i < kMaxSteps; ++i) {
+        const size_t comma = std::min(steps.find(',', from), steps.size());
+        values.push_back({"step" + std::to_string(i + 1), from < steps.size() ? steps.substr(from, comma - from) : "-"});
+        from = comma + 1;
+    }
+    return values;
+}
+
 // The slide's symbolic matrices, row by row.
 const char* const kSymT[16] = {"1", "0", "0", "t_x", "0", "1", "0", "t_y", "0", "0", "1", "t_z", "0", "0", "0", "1"};
 const char* const kSymRi[16] = {"1", "0", "0", "0", "0", "cos α", "−sin α", "0", "0", "sin α", "cos α", "0", "0", "0", "0", "1"};
@@ -93,48 +105,34 @@ const char* const* const kSymbolic[] = {nullptr, kSymT, kSymRi, kSymRj, kSymRk, 
 
 class Transforms final : public Demo {
 public:
-    Transforms() {
-        camera.yawDeg = 28.0f;
-        camera.pitchDeg = 22.0f;
-        camera.distance = 10.5f;
-        camera.target = {0.6f, 1.0f, 0.0f};
-    }
+    Transforms() { camera = {.yawDeg = 28.0f, .pitchDeg = 22.0f, .distance = 10.5f, .target = {0.6f, 1.0f, 0.0f}}; }
 
     void declareParams(Params& p) override {
         for (int i = 0; i < kMaxSteps; ++i)
             p.addEnum("step" + std::to_string(i + 1), &slots_[size_t(i)], kSlotNames, i == 0 ? kSlotT : i == 1 ? kSlotRk : i == 2 ? kSlotH : kEmpty)
                 .hidden().help("a step of M = S1·S2·…·S5, S1 written first (- for none)");
-        p.addFloat("t_x", &t_.x, 1.5f, -4.0f, 4.0f).group("T").help("translation along i, t = (t_x, t_y, t_z)'").visibleWhen(&used_[kSlotT]);
-        p.addFloat("t_y", &t_.y, 0.0f, -4.0f, 4.0f).group("T").help("translation along j, t = (t_x, t_y, t_z)'").visibleWhen(&used_[kSlotT]);
-        p.addFloat("t_z", &t_.z, 0.5f, -4.0f, 4.0f).group("T").help("translation along k, t = (t_x, t_y, t_z)'").visibleWhen(&used_[kSlotT]);
-        p.addFloat("alpha", &alphaDeg_, 0.0f, -180.0f, 180.0f).label("α (about i)").unit("°").visibleWhen(&used_[kSlotRi]);
-        p.addFloat("beta", &betaDeg_, 0.0f, -180.0f, 180.0f).label("β (about j)").unit("°").visibleWhen(&used_[kSlotRj]);
-        p.addFloat("gamma", &gammaDeg_, 30.0f, -180.0f, 180.0f).label("γ (about k)").unit("°").visibleWhen(&used_[kSlotRk]);
+        sliders_.t_x = &p.addFloat("t_x", &t_.x, 1.5f, -4.0f, 4.0f).group("T").help("translation along i, t = (t_x, t_y, t_z)'").visibleWhen(&used_[kSlotT]);
+        sliders_.t_y = &p.addFloat("t_y", &t_.y, 0.0f, -4.0f, 4.0f).group("T").help("translation along j, t = (t_x, t_y, t_z)'").visibleWhen(&used_[kSlotT]);
+        sliders_.t_z = &p.addFloat("t_z", &t_.z, 0.5f, -4.0f, 4.0f).group("T").help("translation along k, t = (t_x, t_y, t_z)'").visibleWhen(&used_[kSlotT]);
+        sliders_.alpha = &p.addFloat("alpha", &alphaDeg_, 0.0f, -180.0f, 180.0f).label("α (about i)").unit("°").visibleWhen(&used_[kSlotRi]);
+        sliders_.beta = &p.addFloat("beta", &betaDeg_, 0.0f, -180.0f, 180.0f).label("β (about j)").unit("°").visibleWhen(&used_[kSlotRj]);
+        sliders_.gamma = &p.addFloat("gamma", &gammaDeg_, 30.0f, -180.0f, 180.0f).label("γ (about k)").unit("°").visibleWhen(&used_[kSlotRk]);
         p.addBool("uniform", &uniform_, true).help("link h_x = h_y = h_z (a homothety)").visibleWhen(&used_[kSlotH]);
-        p.addFloat("h_x", &h_.x, 1.2f, -3.0f, 3.0f).group("H").help("factor along i (slide \"Les homothéties\")").visibleWhen(&used_[kSlotH]);
-        p.addFloat("h_y", &h_.y, 1.2f, -3.0f, 3.0f).group("H").help("factor along j (slide \"Les homothéties\")").visibleWhen(&showHyz_);
-        p.addFloat("h_z", &h_.z, 1.2f, -3.0f, 3.0f).group("H").help("factor along k (slide \"Les homothéties\")").visibleWhen(&showHyz_);
+        sliders_.h_x = &p.addFloat("h_x", &h_.x, 1.2f, -3.0f, 3.0f).group("H").help("factor along i (slide \"Les homothéties\")").visibleWhen(&used_[kSlotH]);
+        sliders_.h_y = &p.addFloat("h_y", &h_.y, 1.2f, -3.0f, 3.0f).group("H").help("factor along j (slide \"Les homothéties\")").visibleWhen(&showHyz_);
+        sliders_.h_z = &p.addFloat("h_z", &h_.z, 1.2f, -3.0f, 3.0f).group("H").help("factor along k (slide \"Les homothéties\")").visibleWhen(&showHyz_);
         p.addBool("ghost", &ghost_, false).help("the same F under the steps in reverse order");
         p.addBool("original", &original_, true).help("a faint F where it stands before M (M = I)");
         p.addVec3("p", &probeP_, {1.4f, 2.0f, 0.4f}, -3.0f, 3.0f).help("probe vertex, object coordinates (w = 1)");
         p.addBool("normals", &normals_, false).help("the top face's normal mapped by M^-T (right) and by M (wrong)");
         p.addEnum("highlight", &highlightWhich_, {N_("dragged"), N_("t"), N_("alpha"), N_("beta"), N_("gamma"), N_("h")}, 0)
             .help("entries of M to highlight: those the dragged slider (or this one) changes");
-        params_ = &p;
 
         // A preset names its steps in written order ("T,Rk,H"), then the values it changes.
-        const auto preset = [&p](const char* name, const char* title, const std::string& steps,
-                                 std::vector<std::pair<std::string, std::string>> values) {
-            size_t from = 0;
-            for (int i = 0; i < kMaxSteps; ++i) {
-                const size_t comma = std::min(steps.find(',', from), steps.size());
-                values.push_back({"step" + std::to_string(i + 1), from < steps.size() ? steps.substr(from, comma - from) : "-"});
-                from = comma + 1;
-            }
-            p.addPreset(name, title, std::move(values));
+        const auto preset = [&p](const char* name, const char* title, const char* steps, const PresetValues& values) {
+            p.addPreset(name, title, combine(values, stepValues(steps)));
         };
-        const std::pair<std::string, std::string> ghostView[] = {
-            {"ghost", "true"}, {"original", "false"}, {"camera_target", "-0.5,1.2,0"}, {"camera_distance", "10"}};
+        const PresetValues ghostView = {{"ghost", "true"}, {"original", "false"}, {"camera_target", "-0.5,1.2,0"}, {"camera_distance", "10"}};
         preset("translation", N_("Translation by t: q = p + t"), "T", {{"t_x", "2"}, {"t_y", "0.5"}, {"t_z", "-1"}, {"highlight", "t"}});
         preset("rotation-i", N_("Rotation α = 40° about i"), "Ri",
                {{"alpha", "40"}, {"highlight", "alpha"}, {"camera_yaw", "50"}, {"camera_pitch", "12"},
@@ -145,13 +143,10 @@ public:
         preset("dilation", N_("Dilation h = (1.8, 0.6, 1)"), "H",
                {{"uniform", "false"}, {"h_x", "1.8"}, {"h_y", "0.6"}, {"h_z", "1"}, {"highlight", "h"}});
         preset("mirror", N_("Mirror h_x = −1, det H < 0"), "H", {{"uniform", "false"}, {"h_x", "-1"}, {"h_y", "1"}, {"h_z", "1"}});
-        std::vector<std::pair<std::string, std::string>> trs = {{"t_x", "2"}, {"t_z", "0"}, {"gamma", "90"}, {"uniform", "false"},
-                                                                {"h_x", "1.5"}, {"h_y", "0.75"}, {"h_z", "1"}};
-        trs.insert(trs.end(), std::begin(ghostView), std::end(ghostView));
-        preset("trs-vs-srt", N_("T·R·S vs S·R·T (ghost)"), "T,Rk,H", trs);
-        std::vector<std::pair<std::string, std::string>> tr = {{"t_x", "2"}, {"t_z", "0"}, {"gamma", "90"}};
-        tr.insert(tr.end(), std::begin(ghostView), std::end(ghostView));
-        preset("rotate-then-translate", N_("T·R_k vs R_k·T (ghost)"), "T,Rk", tr);
+        preset("trs-vs-srt", N_("T·R·S vs S·R·T (ghost)"), "T,Rk,H",
+               combine({{"t_x", "2"}, {"t_z", "0"}, {"gamma", "90"}, {"uniform", "false"}, {"h_x", "1.5"}, {"h_y", "0.75"}, {"h_z", "1"}},
+                       ghostView));
+        preset("rotate-then-translate", N_("T·R_k vs R_k·T (ghost)"), "T,Rk", combine({{"t_x", "2"}, {"t_z", "0"}, {"gamma", "90"}}, ghostView));
         preset("normals", N_("Normals: M^-T·n, not M·n"), "H,Rk",
                {{"gamma", "45"}, {"uniform", "false"}, {"h_x", "2"}, {"h_y", "0.5"}, {"h_z", "1"}, {"normals", "true"},
                 {"original", "false"}, {"camera_yaw", "0"}, {"camera_pitch", "6"}, {"camera_distance", "7"},
@@ -308,10 +303,11 @@ private:
     // slider being dragged. The choices t, alpha, beta, gamma, h follow the slot order.
     int highlightedParam() const {
         if (highlightWhich_ > 0) return highlightWhich_;
-        const char* names[kSlotCount][3] = {{}, {"t_x", "t_y", "t_z"}, {"alpha"}, {"beta"}, {"gamma"}, {"h_x", "h_y", "h_z"}};
+        const Sliders& w = sliders_;
+        const Param* bySlot[kSlotCount][3] = {{}, {w.t_x, w.t_y, w.t_z}, {w.alpha}, {w.beta}, {w.gamma}, {w.h_x, w.h_y, w.h_z}};
         for (int k = kSlotT; k < kSlotCount; ++k)
-            for (const char* n : names[k])
-                if (n && params_->find(n) && params_->find(n)->isActive()) return k;
+            for (const Param* q : bySlot[k])
+                if (q && q->isActive()) return k;
         return kEmpty;
     }
     std::string highlightName() const {
@@ -508,7 +504,9 @@ private:
     // GL
     gl::Program* object_ = nullptr;
     gl::Mesh letterF_;
-    Params* params_ = nullptr;
+    struct Sliders {  // the handles of the sliders whose entries "highlight" marks
+        Param *t_x, *t_y, *t_z, *alpha, *beta, *gamma, *h_x, *h_y, *h_z;
+    } sliders_{};
 };
 
 MATHSYNTH_DEMO(Transforms, "transforms", N_("Transformations"), "1.2", "02_transforms",

@@ -10,7 +10,8 @@
 // through the projection, with the horizon and the vanishing point of the rails.
 // Controls: f, orthographic, blend t, fovy, near, far, ortho_width, probe p (in the eye's frame),
 //           tilt α (the eye looks down), rails_yaw β, show_depth, show_rays;
-//           drag to orbit the outside view, PgUp/PgDn for presets.
+//           drag to orbit the outside view, PgUp/PgDn for presets; click a pixel of the image view
+//           (offscreen: --probe X,Y) to take it back through P: posNdc, its depth, the point seen there.
 // Presets: perspective, orthographic, blend, short-f, long-f, vanishing-point, near-far,
 //          depth, behind-eye, eye-plane, negative-f, f-zero, near-after-far.
 // ============================================================================================
@@ -21,13 +22,16 @@
 #include <cstdio>
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
+#include <optional>
 #include <string>
 
 #include "app/demo.hpp"
+#include "geometry/bodies.hpp"
 #include "geometry/gizmos.hpp"
 #include "geometry/tessellation.hpp"
 #include "gl/mesh.hpp"
 #include "gl/program.hpp"
+#include "gl/readback.hpp"
 #include "math/projections.hpp"
 #include "math/transforms.hpp"
 #include "ui/language.hpp"
@@ -49,13 +53,6 @@ constexpr glm::vec3 kFrustumColor{0.45f, 0.75f, 1.0f};
 // The slides' matrices, cell by cell.
 constexpr const char* kPerspCells[16] = {"1", "0", "0", "0", "0", "1", "0", "0", "0", "0", "1", "0", "0", "0", "1/f", "0"};
 constexpr const char* kOrthoCells[16] = {"1", "0", "0", "0", "0", "1", "0", "0", "0", "0", "0", "f", "0", "0", "0", "1"};
-
-// A box of `size` centred at `centre`, flat-shaded faces of one colour.
-void appendBox(ms::geometry::MeshData& mesh, const glm::vec3& centre, const glm::vec3& size, const glm::vec3& color) {
-    ms::geometry::MeshData box = ms::geometry::makeCube(color);
-    for (auto& v : box.vertices) v.position = centre + v.position * size;
-    mesh.append(box);
-}
 
 // The fovy that frames the same film (half-height kFilmHalfHeight) at distance f, as a preset value.
 // A preset value: --set syntax, dot-decimal in every language (ui::num is for display).
@@ -102,10 +99,8 @@ public:
         p.addFloat("rails_yaw", &railsYawDeg_, 0.0f, -60.0f, 60.0f).unit("°").help("turn the rails about j (angle β)").group("Scene");
         p.addBool("show_depth", &showDepth_, false).help("image view shows the depth buffer (z_ndc + 1) / 2").group("Scene");
         p.addBool("show_rays", &showRays_, true).help("rays from scene points to the eye").group("Scene");
-        camera.yawDeg = -165.0f;  // from above and behind the eye: k runs up into the picture
-        camera.pitchDeg = 40.0f;
-        camera.distance = 7.0f;
-        camera.target = {0.3f, -0.3f, 2.0f};
+        // From above and behind the eye: k runs up into the picture.
+        camera = {.yawDeg = -165.0f, .pitchDeg = 40.0f, .distance = 7.0f, .target = {0.3f, -0.3f, 2.0f}};
 
         p.addPreset("perspective", "Perspective: the rails meet at the vanishing point", {});
         p.addPreset("orthographic", "Orthographic: parallel lines stay parallel", {{"orthographic", "true"}});
@@ -129,18 +124,18 @@ public:
         ms::geometry::MeshData solids;
         for (int i = 0; i < 7; ++i) {
             const float z = 3.0f + 3.0f * float(i);
-            appendBox(solids, {-1.9f, kGroundY + 0.8f, z}, {0.7f, 1.6f, 0.7f}, {0.95f, 0.55f, 0.25f});
-            appendBox(solids, {1.9f, kGroundY + 0.8f, z}, {0.7f, 1.6f, 0.7f}, {0.25f, 0.75f, 0.75f});
+            ms::geometry::appendBox(solids, {-1.9f, kGroundY + 0.8f, z}, {0.7f, 1.6f, 0.7f}, {0.95f, 0.55f, 0.25f});
+            ms::geometry::appendBox(solids, {1.9f, kGroundY + 0.8f, z}, {0.7f, 1.6f, 0.7f}, {0.25f, 0.75f, 0.75f});
         }
         // The ground last, so that the depth test spares the pixels the boxes already cover.
-        appendBox(solids, {0.0f, kGroundY - 0.05f, 17.0f}, {16.0f, 0.1f, 48.0f}, {0.22f, 0.25f, 0.22f});
+        ms::geometry::appendBox(solids, {0.0f, kGroundY - 0.05f, 17.0f}, {16.0f, 0.1f, 48.0f}, {0.22f, 0.25f, 0.22f});
         corridor_.upload(solids);
         meshes_["corridor"] = ms::geometry::tessellation(solids);
         // The rails along +k from their start (0, -1, 0.5), sleepers across them.
         ms::geometry::MeshData rails;
         // 42 units long: past the default far plane, where their images are already at the vanishing point.
-        for (float x : {-0.5f, 0.5f}) appendBox(rails, {x, 0.05f, 21.0f}, {0.08f, 0.1f, 42.0f}, {0.8f, 0.8f, 0.85f});
-        for (int i = 0; i < 42; ++i) appendBox(rails, {0.0f, 0.0f, 0.5f + float(i)}, {1.4f, 0.04f, 0.18f}, {0.45f, 0.3f, 0.2f});
+        for (float x : {-0.5f, 0.5f}) ms::geometry::appendBox(rails, {x, 0.05f, 21.0f}, {0.08f, 0.1f, 42.0f}, {0.8f, 0.8f, 0.85f});
+        for (int i = 0; i < 42; ++i) ms::geometry::appendBox(rails, {0.0f, 0.0f, 0.5f + float(i)}, {1.4f, 0.04f, 0.18f}, {0.45f, 0.3f, 0.2f});
         rails_.upload(rails);
         meshes_["rails"] = ms::geometry::tessellation(rails);
         ms::geometry::MeshData grid = ms::geometry::makeGrid(20, 1.0f, glm::vec3(0.36f), glm::vec3(0.5f));
@@ -185,6 +180,7 @@ public:
         }
         glViewport(imageVp.x, imageVp.y, imageVp.z, imageVp.w);
         drawScene(image_.matrix * eyeFromWorld(), showDepth_);
+        if (clicked_) pixelProbe_ = measurePixel(*clicked_, frame);
         if (probeImage_.status == mm::ProjectionCase::Ok) gizmos().point(toWorld(probe_), kProbeColor, 0.08f);
         else draw->AddText(ImVec2(topLeft.x + 6, bottomRight.y - ImGui::GetFontSize() - 6), IM_COL32(255, 190, 80, 255),
                            format(_("p is not drawn: {1}"), {tr(mm::caseName(probeImage_.status))}).c_str());
@@ -208,6 +204,14 @@ public:
             draw->AddText(ImVec2(std::clamp(c.x - 0.5f * w, topLeft.x + 4, bottomRight.x - w - 4), c.y + 9),
                           IM_COL32(255, 160, 70, 255), vanishText);
         }
+    }
+
+    // A click, or `--probe X,Y`: a pixel of the image view taken back through the projection.
+    void onClick(glm::ivec2 pixel, const ms::Frame&) override { clicked_ = pixel; }
+    bool hasProbe() const override { return true; }
+    std::string probe(glm::ivec2 pixel, const ms::Frame& f) override {
+        pixelProbe_ = measurePixel(pixel, f);
+        return pixelReadout(pixelProbe_);
     }
 
     void drawUi() override {
@@ -261,6 +265,13 @@ public:
             if (t > 0.0f && t < 1.0f) ms::ui::note(_("The image view renders (1 − t)·P/f + t·O, times V."));
         }
 
+        if (pixelProbe_.set) {
+            ms::ui::heading(_("Pixel probe: the image view, back through the projection"));
+            ms::ui::note(pixelReadout(pixelProbe_));
+        } else if (windowed()) {
+            ms::ui::note(_("Click a pixel of the image view: its depth, taken back through P, gives the point seen there."));
+        }
+
         ms::ui::heading(_("Vanishing point of the rails: the image of (d, 0)"));
         const glm::vec3 d = railsDir();
         ms::ui::vector("d", glm::vec4(d, 0.0f));
@@ -300,9 +311,57 @@ public:
         v["image_view"]["status"] = caseKey(image_.status);
         v["image_view"]["matrix"] = image_.matrix;
         v["meshes"] = meshes_;
+        if (pixelProbe_.set) {
+            ms::json::Value& pp = v["pixel_probe"];
+            pp["pixel"] = pixelProbe_.pixel;
+            pp["in_image"] = pixelProbe_.inImage;
+            pp["hit"] = pixelProbe_.hit;
+            if (pixelProbe_.inImage) {
+                pp["pos_ndc"] = pixelProbe_.posNdc;
+                pp["depth"] = pixelProbe_.depth;
+                pp["color"] = pixelProbe_.color;
+            }
+            if (pixelProbe_.hit) {
+                pp["p_eye"] = pixelProbe_.pEye;
+                pp["p_world"] = pixelProbe_.pWorld;
+            }
+        }
     }
 
 private:
+    // A pixel of the image view: its posNdc (x, y from the pixel, z from the depth buffer) and
+    // the point of the eye's frame that the image view's matrix sends there.
+    struct PixelProbe {
+        bool set = false, inImage = false, hit = false;
+        glm::ivec2 pixel{0};
+        glm::vec3 posNdc{0.0f}, pEye{0.0f}, pWorld{0.0f}, color{0.0f};
+        float depth = 1.0f;
+    };
+    PixelProbe measurePixel(glm::ivec2 pixel, const ms::Frame& f) const {
+        PixelProbe pr;
+        pr.set = true;
+        pr.pixel = pixel;
+        const ms::Pane image = f.pane(2, 1, 1);
+        pr.inImage = image.contains(pixel) && image_.ok();
+        if (!pr.inImage) return pr;
+        const glm::vec2 c = image.fractionOf(pixel);  // the pixel's centre, 0..1 from the top left
+        pr.depth = ms::gl::readDepth(pixel, f.framebuffer);
+        pr.color = ms::gl::readColor(pixel, f.framebuffer);
+        pr.hit = pr.depth < 1.0f;
+        pr.posNdc = {2.0f * c.x - 1.0f, 1.0f - 2.0f * c.y, 2.0f * pr.depth - 1.0f};  // depth = (z_ndc + 1) / 2
+        if (!pr.hit) return pr;
+        pr.pEye = mm::divideByW(glm::inverse(image_.matrix) * glm::vec4(pr.posNdc, 1.0f)).posProjected;
+        pr.pWorld = toWorld(pr.pEye);
+        return pr;
+    }
+    std::string pixelReadout(const PixelProbe& pr) const {
+        const std::string head = format(_("pixel ({1}, {2})"), {std::to_string(pr.pixel.x), std::to_string(pr.pixel.y)});
+        if (!pr.inImage) return head + _(": not in the image view");
+        if (!pr.hit) return head + format(_(": posNdc = ({1}, {2}), nothing drawn there (depth 1)"), {num(pr.posNdc.x, 3), num(pr.posNdc.y, 3)});
+        return head + "\n" + format(_("posNdc = {1}, depth = (z_ndc + 1)/2 = {2}"), {ms::ui::tuple(pr.posNdc), num(pr.depth, 4)}) + "\n" +
+               format(_("p = P^-1·posNdc = {1} in the eye's frame, {2} in the world"), {ms::ui::tuple(pr.pEye), ms::ui::tuple(pr.pWorld)});
+    }
+
     float blendT() const { return orthographic_ ? 1.0f : blend_; }
     // The one place where the parameters' degrees become radians.
     float fovyRad() const { return glm::radians(fovyDeg_); }
@@ -443,6 +502,8 @@ private:
     ms::gl::Program* depth_ = nullptr;  // the depth buffer, for show_depth
     ms::gl::Mesh corridor_, rails_, grid_;
     ms::json::Value meshes_ = ms::json::Value::object();  // their tessellation, for --report
+    std::optional<glm::ivec2> clicked_;  // the last click, measured during render
+    PixelProbe pixelProbe_;
 };
 
 MATHSYNTH_DEMO(Projections, "projections", N_("Projections"), "1.3", "03_projections",

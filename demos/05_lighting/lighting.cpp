@@ -31,6 +31,7 @@
 #include "gl/lighting_uniforms.hpp"
 #include "gl/mesh.hpp"
 #include "gl/program.hpp"
+#include "gl/readback.hpp"
 #include "gl/surface_probe.hpp"
 #include "math/lighting.hpp"
 #include "math/transforms.hpp"
@@ -89,11 +90,7 @@ struct Probe {
 
 class Lighting final : public Demo {
 public:
-    Lighting() {
-        camera.yawDeg = 25.0f;
-        camera.pitchDeg = 20.0f;
-        camera.distance = 6.0f;
-    }
+    Lighting() { camera = {.yawDeg = 25.0f, .pitchDeg = 20.0f, .distance = 6.0f}; }
 
     void declareParams(Params& p) override {
         p.addEnum("view", &view_, {N_("single"), N_("four-panels")}, 0).help("one object, or ambient | diffuse | specular | final");
@@ -136,16 +133,11 @@ public:
         p.addFloat("probe_x", &probeAt_.x, 0.5f, 0.0f, 1.0f).group("Probe").help("fraction of the width, from the left");
         p.addFloat("probe_y", &probeAt_.y, 0.5f, 0.0f, 1.0f).group("Probe").help("fraction of the height, from the top");
 
-        const std::pair<std::string, std::string> off[] = {{"ambient", "false"}, {"diffuse", "false"}, {"specular", "false"}};
-        auto only = [&](const char* term) {
-            std::vector<std::pair<std::string, std::string>> v(std::begin(off), std::end(off));
-            v.push_back({term, "true"});
-            return v;
-        };
+        const PresetValues off = {{"ambient", "false"}, {"diffuse", "false"}, {"specular", "false"}};  // then one term back on
         p.addPreset("default", "C_f = C_af + C_df + C_sf: one point light on a sphere", {});
-        p.addPreset("ambient-only", "C_af = C_a · I_a alone: flat, no direction", only("ambient"));
-        p.addPreset("diffuse-only", "C_df = C_d · I_d · (n • d) alone: Lambert", only("diffuse"));
-        p.addPreset("specular-only", "C_sf = C_s · I_s · (v • r)^α alone: Phong's highlight", only("specular"));
+        p.addPreset("ambient-only", "C_af = C_a · I_a alone: flat, no direction", combine(off, {{"ambient", "true"}}));
+        p.addPreset("diffuse-only", "C_df = C_d · I_d · (n • d) alone: Lambert", combine(off, {{"diffuse", "true"}}));
+        p.addPreset("specular-only", "C_sf = C_s · I_s · (v • r)^α alone: Phong's highlight", combine(off, {{"specular", "true"}}));
         p.addPreset("emitted", "+ C_e: the object's own colour, added once", {{"emitted", "true"}});
         p.addPreset("four-panels", "ambient | diffuse | specular | final, as on the slide", {{"view", "four-panels"}, {"camera_distance", "4.5"}});
         p.addPreset("point", "A point light: d changes across the surface", {{"object", "plane"}, {"light1_position", "0.5,1.2,0.5"}});
@@ -159,14 +151,10 @@ public:
                     {{"object", "torus"}, {"alpha", "16"}, {"camera_pitch", "35"}, {"specular_model", "blinn-phong"}});
         p.addPreset("no-clamp", "n • d not clamped: the dark side subtracts light (cyan: C_f < 0)",
                     {{"clamp_n_dot_d", "false"}, {"light1_I_a", "0.6,0.6,0.6"}, {"C_a", "0.5,0.5,0.5"}, {"show_saturation", "true"}, {"camera_yaw", "95"}});
-        const std::vector<std::pair<std::string, std::string>> behind = {{"view", "four-panels"}, {"specular_model", "blinn-phong"},
+        const PresetValues behind = {{"view", "four-panels"}, {"specular_model", "blinn-phong"},
             {"alpha", "8"}, {"light1_position", "-3,0.5,-1"}, {"camera_yaw", "0"}, {"camera_distance", "4.5"}};
-        auto with = [](std::vector<std::pair<std::string, std::string>> v, std::pair<std::string, std::string> extra) {
-            v.push_back(std::move(extra));
-            return v;
-        };
         p.addPreset("no-guard", "No behind-guard: the highlight runs past the terminator, where n • d < 0",
-                    with(behind, {"specular_guard", "false"}));
+                    combine(behind, {{"specular_guard", "false"}}));
         p.addPreset("guard", "With the guard: C_sf = 0 where n • d <= 0, the highlight stops at the terminator", behind);
         p.addPreset("saturation", "Two bright lights: magenta pixels have C_f > 1 before the clamp",
                     {{"light_count", "2"}, {"light2_I_d", "1,1,1"}, {"light2_position", "0.5,2,3"}, {"show_saturation", "true"}});
@@ -355,9 +343,7 @@ private:
         for (int k = view_ == 0 ? 3 : 0; k < 4; ++k)
             if (paneOf(f, k).contains(pixel)) pr.panel = k;
         if (pr.panel < 0) return pr;
-        unsigned char rgba[4] = {0, 0, 0, 0};
-        glReadPixels(glPx.x, glPx.y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
-        pr.rendered = glm::vec3(rgba[0], rgba[1], rgba[2]) / 255.0f;
+        pr.rendered = gl::readColor(pixel, f.framebuffer);
 
         pr.options = panelOptions(pr.panel);
         surfaceProbe_.begin(f.framebuffer, glPx);  // the same program, into float targets

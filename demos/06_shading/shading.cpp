@@ -34,6 +34,7 @@
 #include "gl/mesh.hpp"
 #include "gl/lighting_uniforms.hpp"
 #include "gl/program.hpp"
+#include "gl/readback.hpp"
 #include "gl/state.hpp"
 #include "math/interpolation.hpp"
 #include "math/lighting.hpp"
@@ -63,11 +64,7 @@ const char* const kModeFiles[math::kShadingModeCount] = {"flat", "gouraud", "pho
 
 class Shading final : public Demo {
 public:
-    Shading() {
-        camera.yawDeg = 20.0f;
-        camera.pitchDeg = 15.0f;
-        camera.distance = 3.4f;
-    }
+    Shading() { camera = {.yawDeg = 20.0f, .pitchDeg = 15.0f, .distance = 3.4f}; }
 
     void declareParams(Params& p) override {
         p.addEnum("scene", &scene_, {N_("sphere"), N_("torus"), N_("triangle")}, 0).help("a mesh, or one large triangle");
@@ -94,13 +91,8 @@ public:
         p.addFloat("probe_u", &probe_.x, 0.5f, 0.0f, 1.0f).hidden().help("probed pixel, fraction of the view's width");
         p.addFloat("probe_v", &probe_.y, 0.58f, 0.0f, 1.0f).hidden().help("probed pixel, fraction of its height (top 0)");
 
-        const std::pair<std::string, std::string> triangleCamera[] = {
-            {"scene", "triangle"}, {"layout", "single"}, {"lit", "false"}, {"camera_yaw", "0"}, {"camera_pitch", "0"},
-            {"camera_distance", "5.2"}, {"lambda_lines", "true"}};
-        auto triangle = [&](std::vector<std::pair<std::string, std::string>> extra) {
-            extra.insert(extra.begin(), std::begin(triangleCamera), std::end(triangleCamera));
-            return extra;
-        };
+        const PresetValues triangleView = {{"scene", "triangle"}, {"layout", "single"}, {"lit", "false"}, {"camera_yaw", "0"},
+                                           {"camera_pitch", "0"}, {"camera_distance", "5.2"}, {"lambda_lines", "true"}};
         p.addPreset("three-modes", "flat | Gouraud | Phong: one sphere, one light, one camera", {});
         p.addPreset("coarse-highlight", "6 segments, highlight mid-triangle: Gouraud loses it, Phong keeps it",
                     {{"segments", "6"}, {"aim_highlight", "true"}, {"wireframe", "true"}, {"alpha", "48"}});
@@ -111,11 +103,11 @@ public:
                     {{"scene", "torus"}, {"layout", "single"}, {"shading", "gouraud"}, {"segments", "20"},
                      {"normals", "true"}, {"wireframe", "true"}, {"camera_pitch", "35"}});
         p.addPreset("triangle", "One triangle: λ of a pixel, colours interpolated with perspective correction",
-                    triangle({{"shading", "gouraud"}}));
+                    combine(triangleView, {{"shading", "gouraud"}}));
         p.addPreset("triangle-linear", "noperspective: screen-linear λ on a tilted triangle — the colours slide",
-                    triangle({{"shading", "gouraud"}, {"perspective_correct", "false"}}));
+                    combine(triangleView, {{"shading", "gouraud"}, {"perspective_correct", "false"}}));
         p.addPreset("triangle-flat", "flat on one triangle: the mean of the three colours everywhere",
-                    triangle({{"shading", "flat"}}));
+                    combine(triangleView, {{"shading", "flat"}}));
     }
 
     ~Shading() override {
@@ -140,7 +132,7 @@ public:
             const ShadingMode mode = layout_ == 0 ? ShadingMode(shading_) : (layout_ == 1 ? kCourse : kFlats)[i];
             drawPanel(mode, paneOf(f, i), f);
         }
-        if (scene_ == 2) rendered_ = readPixel(probeAt(f).pixel, f);
+        if (scene_ == 2) rendered_ = gl::readColor(probeAt(f).pixel, f.framebuffer);
     }
 
     void onClick(glm::ivec2 pixel, const Frame& f) override { setProbe(pixel, f); }
@@ -157,7 +149,7 @@ public:
                                            std::to_string(r.x + r.z - 1), std::to_string(r.y), std::to_string(r.y + r.w - 1)}));
         setProbe(pixel, f);
         Probe pr = probeAt(f);
-        pr.rendered = readPixel(pr.pixel, f);
+        pr.rendered = gl::readColor(pr.pixel, f.framebuffer);
         const std::string expected = pr.inside ? ui::tuple(pr.expected) : _("none (outside the triangle: a λ < 0, no fragment)");
         return i18n::format(_("pixel ({1}, {2})\n  screen λ = {3}\n  perspective-correct λ' = {4}\n  expected C = {5}\n  rendered = {6}"),
                             {std::to_string(pr.pixel.x), std::to_string(pr.pixel.y), ui::tuple(pr.screen.lambda), ui::tuple(pr.corrected.lambda),
@@ -434,13 +426,6 @@ private:
         ImGui::GetBackgroundDrawList()->AddCircle(ImVec2(c.x, c.y), 7.0f, IM_COL32(255, 255, 255, 230), 16, 1.5f);
     }
 
-    // The colour rendered at a pixel (top-left origin) of the current framebuffer.
-    static glm::vec3 readPixel(glm::ivec2 pixel, const Frame& f) {
-        unsigned char px[4] = {0, 0, 0, 0};
-        const glm::ivec2 at = Pane::toGl(pixel, f.framebuffer);
-        glReadPixels(at.x, at.y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
-        return glm::vec3(px[0], px[1], px[2]) / 255.0f;
-    }
 
     void drawTriangleUi() {
         const Probe pr = probeAt(frame());

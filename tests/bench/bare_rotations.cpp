@@ -6,6 +6,7 @@
 
 #include "app/camera.hpp"
 #include "bare.hpp"
+#include "geometry/bodies.hpp"
 #include "math/rotations.hpp"
 
 using namespace ms::math;
@@ -15,28 +16,12 @@ namespace {
 glm::vec3 toGl(const glm::vec3& c) { return {c.x, c.z, -c.y}; }
 const glm::mat4 kCourseToGl(glm::vec4(1, 0, 0, 0), glm::vec4(0, 0, -1, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0, 0, 0, 1));
 
-// The demo's aircraft: fuselage, nose, wings, fin, tailplane (demos/04_rotations makeAircraft).
-ms::geometry::MeshData makeAircraft() {
-    ms::geometry::MeshData mesh;
-    auto box = [&](glm::vec3 centre, glm::vec3 size, glm::vec3 color) {
-        ms::geometry::MeshData b = ms::geometry::makeCube(color);
-        for (auto& v : b.vertices) v.position = centre + v.position * size;
-        mesh.append(b);
-    };
-    box({0.0f, 0.0f, 0.0f}, {1.6f, 0.22f, 0.22f}, {0.85f, 0.85f, 0.88f});
-    box({0.88f, 0.0f, 0.0f}, {0.2f, 0.15f, 0.15f}, {1.0f, 0.8f, 0.2f});
-    box({0.1f, 0.55f, 0.0f}, {0.45f, 0.9f, 0.05f}, {0.9f, 0.25f, 0.25f});
-    box({0.1f, -0.55f, 0.0f}, {0.45f, 0.9f, 0.05f}, {0.25f, 0.8f, 0.35f});
-    box({-0.68f, 0.0f, 0.26f}, {0.28f, 0.04f, 0.34f}, {0.35f, 0.55f, 1.0f});
-    box({-0.7f, 0.0f, 0.0f}, {0.22f, 0.62f, 0.04f}, {0.7f, 0.7f, 0.72f});
-    return mesh;
-}
 }  // namespace
 
 int main(int argc, char** argv) {
     const bare::Args args = bare::parseArgs(argc, argv, {"interpolate_all"});
     bare::openContext(args.size);
-    const bare::Mesh aircraft = bare::upload(makeAircraft());
+    const bare::Mesh aircraft = bare::upload(ms::geometry::makeAircraft());  // the demo's own mesh
     bare::Sketch sketch;
     const EulerConvention c{EulerSequence::ZYX, EulerFrame::Intrinsic};
     const glm::vec3 key0 = glm::radians(glm::vec3(-60.0f, 10.0f, 0.0f)), key1 = glm::radians(glm::vec3(80.0f, 50.0f, 70.0f));

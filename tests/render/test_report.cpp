@@ -181,6 +181,34 @@ TEST(Report, ProjectionsShortFocalDepthAndCases) {
     EXPECT_NEAR(b["values"]["probe"]["homogeneous"][3].num(), -2.0, 1e-6);  // w = z/f < 0
 }
 
+// The pixel probe: a pixel of the image view, its depth read back, taken back through P to
+// the point of the eye's frame seen there, which must satisfy the projection's own relations.
+TEST(Report, ProjectionsPixelProbe) {
+    const std::string dir = ms::test::outputDir("render/report");
+    const ms::test::ProcessResult p = ms::test::runProcess({std::string(MATHSYNTH_BIN_DIR) + "/projections", "--backend", "egl", "--size",
+                                                            "640x360", "--no-ui", "--preset", "perspective", "--probe", "420,340", "--report",
+                                                            dir + "/projections-pixel.json", "--screenshot", dir + "/projections-pixel.png"});
+    ASSERT_EQ(p.exitCode, 0) << p.err;
+    EXPECT_NE(p.out.find("pixel (420, 340)"), std::string::npos) << p.out;
+    const Json r = ms::test::readJsonFile(dir + "/projections-pixel.json");
+    const Json& pp = r["values"]["pixel_probe"];
+    ASSERT_TRUE(pp["hit"].boolean) << "the ground in front of the eye";
+    // The image view is the right half: x from 320, 320 x 360 pixels; NDC of the pixel's centre.
+    const double xNdc = (420.5 - 320) / 320 * 2 - 1, yNdc = 1 - 340.5 / 360 * 2, aspect = 320.0 / 360.0;
+    EXPECT_TRUE(near(pp["pos_ndc"], {xNdc, yNdc, 2 * pp["depth"].num() - 1}, 1e-5));
+    // Seen from the eye (i to the left on screen, GL looks along −z): x_ndc = −(x/z)/(tan(fovy/2)·aspect), y_ndc = (y/z)/tan(fovy/2).
+    const glm::dvec3 q = vec3(pp["p_eye"]);
+    const double tanHalf = std::tan(rad(60) / 2);
+    EXPECT_NEAR(-(q.x / q.z) / (tanHalf * aspect), xNdc, 2e-3);
+    EXPECT_NEAR((q.y / q.z) / tanHalf, yNdc, 2e-3);
+    // Its depth: z_ndc = (far + near)/(far − near) − 2·far·near/((far − near)·z), near = 0.1, far = 40.
+    const double n = 0.1, fa = 40;
+    EXPECT_NEAR(2 * pp["depth"].num() - 1, (fa + n) / (fa - n) - 2 * fa * n / ((fa - n) * q.z), 2e-4);
+    // The eye is 1 above the ground (y = −1): the point is on the ground, a sleeper or a rail.
+    EXPECT_GT(pp["p_world"][1].num(), -1.001);
+    EXPECT_LT(pp["p_world"][1].num(), -0.89);
+}
+
 // ---- 2 rotations ----------------------------------------------------------------------------
 namespace {
 glm::dmat3 rotZ(double a) { return glm::transpose(glm::dmat3(std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a), 0, 0, 0, 1)); }

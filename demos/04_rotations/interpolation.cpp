@@ -1,0 +1,122 @@
+// mathsynth 2 — Rotations, the interpolation view: between two keys, Euler lerp
+// (1 − t)·e0 + t·e1, slerp [sin((1 − t)Ω)·Q0 + sin(tΩ)·Q1] / sin Ω, nlerp and the element-wise
+// matrix lerp, side by side with the nose's trail, and their angular speeds over t.
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "rotations.hpp"
+#include "ui/language.hpp"
+#include "ui/plot.hpp"
+#include "ui/widgets.hpp"
+
+using ms::ui::num;
+
+namespace rotations {
+
+namespace {
+const char* kMethodName[] = {N_("all"), N_("Euler lerp"), N_("slerp"), N_("nlerp"), N_("matrix lerp")};
+}  // namespace
+
+// The rotation each method gives at t, as a matrix (matrix lerp: not a rotation).
+glm::mat3 Rotations::interpolated(int method, float t) const {
+    const EulerConvention c = convention();
+    const glm::quat q0 = eulerToQuat(key0Rad(), c), q1 = eulerToQuat(key1Rad(), c);
+    switch (method) {
+        case kEulerLerp: return eulerToMatrix(eulerLerp(key0Rad(), key1Rad(), t), c);
+        case kSlerp: return quatToMatrix(slerp(q0, q1, t, shortest_).q);
+        case kNlerp: return quatToMatrix(nlerp(q0, q1, t, shortest_).q);
+        default: return matrixLerp(eulerToMatrix(key0Rad(), c), eulerToMatrix(key1Rad(), c), t);
+    }
+}
+
+std::vector<int> Rotations::shownMethods() const {
+    if (method_ != kAll) return {method_};
+    return {kEulerLerp, kSlerp, kNlerp, kMatrixLerp};
+}
+
+// The trail of the nose (a point of the body) on a sphere of radius 1.3, for t in [0, 1].
+void Rotations::trail(ms::geometry::Gizmos& g, int method, const glm::vec3& centre, const glm::vec3& color) {
+    glm::vec3 prev = centre + 1.3f * (interpolated(method, 0.0f) * glm::vec3(1, 0, 0));
+    for (int i = 1; i <= 64; ++i) {
+        const glm::vec3 p = centre + 1.3f * (interpolated(method, float(i) / 64.0f) * glm::vec3(1, 0, 0));
+        g.line(toGl(prev), toGl(p), color);
+        prev = p;
+    }
+}
+
+void Rotations::renderInterpolation(ms::geometry::Gizmos& g) {
+    const std::vector<int> methods = shownMethods();
+    for (size_t k = 0; k < methods.size(); ++k) {
+        const int m = methods[k];
+        // Four stations on a 2x2 grid (in the i-k plane, facing the default camera), or one in the middle.
+        const glm::vec3 centre = methods.size() == 1 ? glm::vec3(0.0f)
+                                                     : glm::vec3(k % 2 ? 1.6f : -1.6f, 0.0f, k < 2 ? 1.55f : -1.55f);
+        const glm::vec3 color = kMethodColor[size_t(m)];
+        if (methods.size() == 1 && m != kSlerp) trail(g, kSlerp, centre, glm::vec3(0.45f));  // slerp's arc, for reference
+        trail(g, m, centre, color);
+        g.point(toGl(centre + 1.3f * (interpolated(m, 0.0f) * glm::vec3(1, 0, 0))), glm::vec3(0.85f), 0.05f);
+        g.point(toGl(centre + 1.3f * (interpolated(m, 1.0f) * glm::vec3(1, 0, 0))), glm::vec3(0.85f), 0.05f);
+        g.point(toGl(centre + 1.3f * (interpolated(m, t_) * glm::vec3(1, 0, 0))), color, 0.07f);
+        drawBody(interpolated(m, t_), centre, 0.85f, color, 0.3f, 1.0f);
+        g.label(toGl(centre + glm::vec3(-1.0f, 0.0f, 1.15f)), _(kMethodName[m]), color);
+        sphereCircles(g, centre, 1.3f, color * 0.4f);
+    }
+}
+
+Rotations::InterpolationReadout Rotations::interpolationReadout() const {
+    const EulerConvention c = convention();
+    InterpolationReadout r;
+    r.q0 = eulerToQuat(key0Rad(), c);
+    r.q1 = eulerToQuat(key1Rad(), c);
+    r.slerp = slerp(r.q0, r.q1, t_, shortest_);
+    r.dot = quatDot(r.q0, r.q1);
+    r.omegaRad = std::acos(std::clamp(r.slerp.flipped ? -r.dot : r.dot, -1.0f, 1.0f));
+    const glm::quat q1s = r.slerp.flipped ? glm::quat(-r.q1.w, -r.q1.x, -r.q1.y, -r.q1.z) : r.q1;
+    const glm::quat chord((1 - t_) * r.q0.w + t_ * q1s.w, (1 - t_) * r.q0.x + t_ * q1s.x, (1 - t_) * r.q0.y + t_ * q1s.y,
+                          (1 - t_) * r.q0.z + t_ * q1s.z);
+    r.chordNorm = quatNorm(chord);
+    r.matrixLerp = interpolated(kMatrixLerp, t_);
+    r.matrixLerpDet = determinant3(r.matrixLerp);
+    r.matrixLerpError = orthonormalityError(r.matrixLerp);
+    return r;
+}
+
+void Rotations::drawInterpolationUi() {
+    drawConvention();
+    w_.key0_deg->drawWidget();
+    w_.key1_deg->drawWidget();
+    w_.t->drawWidget();
+    w_.play->drawWidget();
+    w_.method->drawWidget();
+    w_.shortest_path->drawWidget();
+    const InterpolationReadout r = interpolationReadout();
+    ms::ui::heading(_("Quaternion interpolation"));
+    ms::ui::formula("Q0·Q1 = " + num(r.dot, 3) + (r.slerp.flipped ? _("  < 0: Q1 replaced by −Q1 (shortest path)") : ""));
+    if (r.slerp.ambiguous) ms::ui::warning(_("Q1 = −Q0 the long way: a full turn about no particular axis"));
+    ms::ui::formula(ms::i18n::format(_("slerp = [sin((1 − t)Ω)·Q0 + sin(tΩ)·Q1] / sin Ω,  Ω = {1}°: the body turns 2Ω = {2}°"),
+                                     {num(glm::degrees(r.omegaRad), 1), num(2.0f * glm::degrees(r.omegaRad), 1)}));
+    ms::ui::formula(ms::i18n::format(_("nlerp: ‖(1 − t)·Q0 + t·Q1‖ = {1} before normalising"), {num(r.chordNorm, 4)}));
+    ms::ui::heading(_("Element-wise matrix lerp"));
+    ms::ui::matrix("(1 − t)·A + t·B", r.matrixLerp, 0, 3);
+    ms::ui::formula("det = " + num(r.matrixLerpDet, 4) + "    ‖MᵀM − I‖ = " + num(r.matrixLerpError, 4));
+    if (r.matrixLerpError > 1e-3f) ms::ui::warning(_("not a rotation: the body shrinks and shears in between"));
+    // Angular speed over t: the angle between successive orientations.
+    const int n = 64;
+    std::vector<std::vector<float>> speed(3);
+    float top = 1.0f;
+    for (int k = 0; k < n; ++k) {
+        const float ta = float(k) / n, tb = float(k + 1) / n;
+        const int methods[] = {kEulerLerp, kSlerp, kNlerp};
+        for (int i = 0; i < 3; ++i) {
+            const float w = glm::degrees(angleBetweenRad(matrixToQuat(interpolated(methods[i], ta)), matrixToQuat(interpolated(methods[i], tb)))) * n;
+            speed[size_t(i)].push_back(w);
+            top = std::fmax(top, w);
+        }
+    }
+    ms::ui::plot(ms::i18n::format(_("angular speed (°/unit t), max {1}: Euler lerp, slerp, nlerp"), {num(top, 0)}).c_str(), speed,
+         {kMethodColor[kEulerLerp], kMethodColor[kSlerp], kMethodColor[kNlerp]}, 0.0f, top * 1.1f, t_);
+}
+
+}  // namespace rotations

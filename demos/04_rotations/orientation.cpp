@@ -1,0 +1,265 @@
+// mathsynth 2 — Rotations, the orientation view: the aircraft R, the gimbal of the Euler
+// convention (ring n turns about u_n), the axis u; and the panel with the four representations
+// (Euler / Cardan, axis-angle, quaternion, matrix), each editable, and ω = J·θ' at the lock.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
+#include <string>
+
+#include "gl/state.hpp"
+#include "rotations.hpp"
+#include "ui/language.hpp"
+#include "ui/widgets.hpp"
+
+using ms::ui::num;
+
+namespace rotations {
+
+// Symbols of the three angles, per sequence (ZYX: yaw, pitch, roll; XYZ: the slide's α, β, γ).
+const char* angleSymbol(EulerSequence s, int n) {
+    static const char* zyx[] = {"ψ", "θ", "φ"};
+    static const char* xyz[] = {"α", "β", "γ"};
+    static const char* zxz[] = {"ψ", "θ", "φ"};
+    return s == EulerSequence::ZYX ? zyx[n] : s == EulerSequence::XYZ ? xyz[n] : zxz[n];
+}
+namespace {
+// "w + x.i − y.j + z.k", as the slide writes Q.
+std::string quatText(const glm::quat& q) {
+    auto term = [](float v, const char* unit) { return std::string(v < 0.0f ? " − " : " + ") + num(std::fabs(v), 3) + unit; };
+    return num(q.w, 3) + term(q.x, ".i") + term(q.y, ".j") + term(q.z, ".k");
+}
+
+}  // namespace
+
+void Rotations::drawBody(const glm::mat3& r, const glm::vec3& centre, float scale, const glm::vec3& tint, float tintMix, float alpha) {
+    const glm::mat4 model = glm::translate(glm::mat4(1.0f), toGl(centre)) * kCourseToGl * glm::mat4(r) *
+                            glm::scale(glm::mat4(1.0f), glm::vec3(scale));
+    body_->set("u_model", model);
+    body_->set("u_normalMatrix", ms::math::cofactor(glm::mat3(model)));
+    body_->set("u_tint", tint);
+    body_->set("u_tintMix", tintMix);
+    body_->set("u_alpha", alpha);
+    const ms::gl::Blend blend(alpha < 1.0f, ms::gl::Blend::Mode::Alpha, false);
+    aircraft_.draw();
+}
+
+// The gimbal of the convention: ring n turns about u_n and carries ring n + 1's pivots.
+// Extrinsic X-Y-Z is intrinsic Z-Y-X with the angles reversed: the outer ring is then θ3's.
+void Rotations::drawGimbal(const glm::vec3& anglesRad, float alpha, bool labels) {
+    auto& g = gizmos();
+    const EulerConvention c = convention();
+    const bool ex = c.frame == EulerFrame::Extrinsic;
+    const EulerSequence seq = ex ? reversedSequence(c.sequence) : c.sequence;
+    const auto axes = eulerAxes(seq);
+    const glm::vec3 angles = ex ? glm::vec3(anglesRad.z, anglesRad.y, anglesRad.x) : anglesRad;
+    const auto u = gimbalAxes(anglesRad, c);
+    const bool lock = atGimbalLock(anglesRad, c);
+    glm::mat3 frame(1.0f);
+    for (int n = 0; n < 3; ++n) {
+        frame = frame * elementaryRotation(axes[n], angles[n]);
+        const int angleIndex = ex ? 2 - n : n;
+        // The ring's plane holds its pivot axis and the next ring's pivots.
+        const Axis next = n < 2 ? axes[n + 1] : Axis(3 - int(axes[1]) - int(axes[2]));
+        const glm::vec3 p = axisVector(axes[n]), q = axisVector(next);
+        const glm::mat3 basis(p, glm::cross(q, p), q);  // torus plane xz -> span(p, q), right-handed
+        const float radius = 2.3f - 0.3f * float(n);
+        const glm::mat4 model = kCourseToGl * glm::mat4(frame * basis) * glm::scale(glm::mat4(1.0f), glm::vec3(radius));
+        body_->set("u_model", model);
+        body_->set("u_normalMatrix", ms::math::cofactor(glm::mat3(model)));
+        body_->set("u_tint", kAngleColor[size_t(angleIndex)]);
+        body_->set("u_tintMix", 1.0f);
+        body_->set("u_alpha", alpha);
+        {
+            const ms::gl::Blend blend(alpha < 1.0f, ms::gl::Blend::Mode::Alpha, false);
+            ring_.draw();
+        }
+        if (!labels) continue;
+        const glm::vec3 axis = u[size_t(angleIndex)];
+        const bool aligned = lock && angleIndex != 1;
+        const glm::vec3 color = aligned ? kLockColor : kAngleColor[size_t(angleIndex)];
+        if (aligned) g.arrow(toGl(-axis * (radius + 0.5f)), toGl(axis * (radius + 0.5f)), color, 0.02f);
+        else g.line(toGl(-axis * (radius + 0.3f)), toGl(axis * (radius + 0.3f)), color);
+        g.label(toGl(axis * (radius + 0.45f + 0.25f * float(angleIndex == 2))),
+                std::string("u") + char('1' + angleIndex) + " " + angleSymbol(c.sequence, angleIndex), color);
+    }
+    if (labels && lock) g.label(toGl(glm::vec3(0.0f, 0.0f, -2.9f)), _("u1 ∥ u3: one degree of freedom lost"), kLockColor);
+}
+
+// A sphere drawn as three great circles (lines are one draw call; a blended sphere costs
+// llvmpipe several milliseconds of fill).
+void Rotations::sphereCircles(ms::geometry::Gizmos& g, const glm::vec3& centre, float radius, const glm::vec3& color) {
+    for (int plane = 0; plane < 3; ++plane) {
+        const glm::vec3 a = axisVector(Axis(plane)), b = axisVector(Axis((plane + 1) % 3));
+        for (int i = 0; i < 64; ++i) {
+            const float s0 = 6.2831853f * float(i) / 64.0f, s1 = 6.2831853f * float(i + 1) / 64.0f;
+            g.line(toGl(centre + radius * (std::cos(s0) * a + std::sin(s0) * b)),
+                   toGl(centre + radius * (std::cos(s1) * a + std::sin(s1) * b)), color);
+        }
+    }
+}
+
+void Rotations::drawCourseAxes(float length) {
+    auto& g = gizmos();
+    const char* names[] = {"i", "j", "k"};
+    for (int a = 0; a < 3; ++a) {
+        const glm::vec3 e = axisVector(Axis(a));
+        const glm::vec3 color = a == 0 ? glm::vec3(0.9f, 0.3f, 0.3f) : a == 1 ? glm::vec3(0.3f, 0.8f, 0.35f) : glm::vec3(0.35f, 0.5f, 1.0f);
+        g.arrow(glm::vec3(0.0f), toGl(e * length), color, 0.015f);
+        g.label(toGl(e * (length + 0.2f)), names[a], color);
+    }
+}
+
+void Rotations::renderOrientation(ms::geometry::Gizmos& g) {
+    drawCourseAxes(3.0f);
+    drawBody(r_, glm::vec3(0.0f), kBodyScale, glm::vec3(1.0f), 0.0f, 1.0f);
+    const EulerConvention c = convention();
+    if (showGimbal_) drawGimbal(euler_.anglesRad, 1.0f, true);
+    if (showAxis_ && !axisAngle_.axisUndefined) {
+        const glm::vec3 u = axisAngle_.axisAngle.axis;
+        g.dashedLine(toGl(-u * 2.9f), glm::vec3(0.0f), kAxisColor);
+        g.arrow(glm::vec3(0.0f), toGl(u * 2.9f), kAxisColor, 0.02f);
+        g.point(toGl(u * 2.9f), kAxisColor, 0.07f);
+        g.label(toGl(u * 3.15f), "u, θ = " + num(glm::degrees(axisAngle_.axisAngle.angleRad), 1) + "°", kAxisColor);
+        sphereCircles(g, glm::vec3(0.0f), 2.9f, kAxisColor * 0.45f);
+    }
+    if (showAlternative_ && !euler_.gimbalLock) drawGimbal(euler_.alternativeRad, 0.35f, false);
+    if (manoeuvre_) {
+        const float d = manoeuvreRad();
+        drawBody(eulerToMatrix(euler_.anglesRad + glm::vec3(d, 0, 0), c), glm::vec3(0.0f), kBodyScale, kAngleColor[0], 0.8f, 0.45f);
+        drawBody(eulerToMatrix(euler_.anglesRad + glm::vec3(0, 0, thirdSign() * d), c), glm::vec3(0.0f), kBodyScale, kAngleColor[2],
+                 0.8f, 0.45f);
+        if (euler_.gimbalLock && quatGhost_) {
+            drawBody(quatToMatrix(quatMultiply(axisAngleToQuat({lostAxis(), d}), q_)), glm::vec3(0.0f), kBodyScale, kAxisColor, 0.8f, 0.45f);
+            g.arrow(glm::vec3(0.0f), toGl(lostAxis() * 2.6f), kAxisColor, 0.02f);
+            g.label(toGl(lostAxis() * 2.85f), "n = u1 × u2", kAxisColor);
+        }
+    }
+}
+
+// θ3 is moved by ±δ so that both ghosts turn the same way about u1 when u1 ∥ u3 (u1·u3 = ±1).
+float Rotations::thirdSign() const {
+    const auto u = gimbalAxes(euler_.anglesRad, convention());
+    return glm::dot(u[0], u[2]) < 0.0f ? -1.0f : 1.0f;
+}
+
+// At the lock, the direction no combination of angle rates reaches.
+glm::vec3 Rotations::lostAxis() const {
+    const auto u = gimbalAxes(euler_.anglesRad, convention());
+    return glm::normalize(glm::cross(u[0], u[1]));
+}
+
+Rotations::GimbalReadout Rotations::gimbalReadout() const {
+    const glm::mat3 jac = eulerRateJacobian(euler_.anglesRad, convention());
+    return {jac, singularValues(jac), determinant3(jac)};
+}
+
+void Rotations::drawGimbalUi() {
+    const EulerConvention c = convention();
+    ms::ui::heading(_("Gimbal: ω = J·(θ1', θ2', θ3'), J = [u1 u2 u3]"));
+    w_.show_gimbal->drawWidget();
+    ImGui::SameLine();
+    w_.show_axis->drawWidget();
+    ImGui::SameLine();
+    w_.manoeuvre->drawWidget();
+    if (manoeuvre_) w_.manoeuvre_deg->drawWidget();
+    const GimbalReadout gr = gimbalReadout();
+    const SingularValues& sv = gr.sv;
+    if (manoeuvre_) ms::ui::matrix("J", gr.jacobian, 0, 3);
+    ms::ui::formula(ms::i18n::format(_("σ(J) = {1}   rank {2}   det J = {3}"),
+                                     {ms::ui::list({num(sv.sigma.x, 3), num(sv.sigma.y, 3), num(sv.sigma.z, 4)}), std::to_string(sv.rank),
+                                      num(gr.det, 4)}));
+    if (sv.rank < 3) {
+        ms::ui::warning(_("Rank 2: moving θ1 or θ3 makes the same motion (red and blue ghosts coincide); no angle rate turns "
+                          "about n = u1 × u2."));
+        w_.quat_ghost->drawWidget();
+        if (quatGhost_) {
+            const float d = manoeuvreRad();
+            const EulerResult e = quatToEuler(quatMultiply(axisAngleToQuat({lostAxis(), d}), q_), c);
+            ms::ui::formula(ms::i18n::format(_("Q' = (cos δ/2 + sin δ/2·n)·Q turns by δ about n: no lock for the quaternion. Its Euler angles "
+                                               "change by {1}: a jump, not a small step."),
+                                             {ms::ui::list({num(glm::degrees(wrapAngleRad(e.anglesRad.x - euler_.anglesRad.x)), 1) + "°",
+                                                            num(glm::degrees(e.anglesRad.y - euler_.anglesRad.y), 1) + "°",
+                                                            num(glm::degrees(wrapAngleRad(e.anglesRad.z - euler_.anglesRad.z)), 1) + "°"})}));
+        }
+    } else if (manoeuvre_) {
+        ms::ui::note(_("Ghosts: θ1 + δ (red) and θ3 ± δ (blue): two different motions away from the lock."));
+    }
+}
+
+void Rotations::drawOrientationUi() {
+    const EulerConvention c = convention();
+    w_.edit->drawWidget();
+    if (manoeuvre_) drawGimbalUi();
+    // Euler / Cardan
+    ms::ui::heading(edit_ == kEuler ? _("Euler / Cardan angles  ← edited") : _("Euler / Cardan angles"));
+    drawConvention();
+    w_.euler_deg->drawWidget();
+    const glm::vec3 a = glm::degrees(euler_.anglesRad), b = glm::degrees(euler_.alternativeRad);
+    if (euler_.gimbalLock) {
+        ms::ui::warning(ms::i18n::format(_("Gimbal lock: {1}, u1 ∥ u3. Only θ1 + θ3 or θ1 − θ3 is fixed: infinitely many triplets."),
+                                         {isProperEuler(c.sequence) ? _("θ2 = 0° or 180°") : "θ2 = ±90°"}));
+    } else {
+        ms::ui::formula(ms::i18n::format(_("second triplet, same matrix: {1}"), {ms::ui::list({num(b.x, 1) + "°", num(b.y, 1) + "°", num(b.z, 1) + "°"})}));
+        w_.show_alternative->drawWidget();
+    }
+    // Axis-angle
+    ms::ui::heading(edit_ == kAxisAngle ? _("Axis-angle  ← edited") : _("Axis-angle"));
+    ms::ui::formula(_("R = I + sin θ·[u]× + (1 − cos θ)·[u]×²"));
+    w_.axis->drawWidget();
+    w_.angle_deg->drawWidget();
+    const glm::vec3 u = axisAngle_.axisAngle.axis;
+    if (axisAngle_.axisUndefined) ms::ui::warning(_("θ = 0 (mod 360°): the identity, every axis fits"));
+    else if (axisAngle_.halfTurn) ms::ui::warning(_("θ = 180°: (u, 180°) and (−u, 180°) are the same rotation"));
+    else ms::ui::note(ms::i18n::format(_("the same rotation: (−u, −θ) = {1}"),
+                                       {ms::ui::list({ms::ui::list({num(-u.x), num(-u.y), num(-u.z)}), num(-glm::degrees(axisAngle_.axisAngle.angleRad), 1) + "°"})}));
+    // Quaternion
+    ms::ui::heading(edit_ == kQuaternion ? _("Quaternion  ← edited") : _("Quaternion"));
+    w_.quat->drawWidget();
+    const glm::quat mq(-q_.w, -q_.x, -q_.y, -q_.z);
+    ms::ui::formula("Q = " + quatText(q_));
+    float qDiff = 0.0f;
+    const glm::mat3 rq = quatToMatrix(q_), rmq = quatToMatrix(mq);
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) qDiff = std::fmax(qDiff, std::fabs(rq[i][j] - rmq[i][j]));
+    ms::ui::formula("−Q = " + quatText(mq) + ",  max |R(Q) − R(−Q)| = " + num(qDiff, 6));
+    if (edit_ == kQuaternion && std::fabs(glm::length(quatWxyz_) - 1.0f) > 1e-3f)
+        ms::ui::warning(ms::i18n::format(_("‖Q‖ = {1}: divided by its norm before use"), {num(glm::length(quatWxyz_), 3)}));
+    // Matrix
+    ms::ui::heading(edit_ == kMatrix ? _("Rotation matrix  ← edited") : _("Rotation matrix"));
+    w_.matrix_row1->drawWidget();
+    w_.matrix_row2->drawWidget();
+    w_.matrix_row3->drawWidget();
+    const float err = orthonormalityError(r_), det = determinant3(r_);
+    ms::ui::formula("‖RᵀR − I‖ = " + num(err, 4) + "    det R = " + num(det, 4));
+    if (err > 1e-3f || std::fabs(det - 1.0f) > 1e-3f)
+        ms::ui::warning(_("Not a rotation: 9 numbers but only 3 degrees of freedom. The other three read its entries as if it were one."));
+    if (focus_ == 8) {
+        const glm::vec3 va(1, 0, 0), vb(0, 1, 1);
+        ms::ui::vector("a = (1, 0, 0), b = (0, 1, 1):  R·(a + b)", r_ * (va + vb));
+        ms::ui::vector("R·a + R·b", r_ * va + r_ * vb);
+    }
+    if (focus_ == 6) {
+        const AxisAngle a1{{1, 0, 0}, glm::half_pi<float>()}, a2{{0, 1, 0}, glm::half_pi<float>()};
+        const AxisAngleResult composed = matrixToAxisAngle(axisAngleToMatrix(a1) * axisAngleToMatrix(a2));
+        const glm::vec3 sum = a1.axis * a1.angleRad + a2.axis * a2.angleRad, su = glm::normalize(sum);
+        ms::ui::heading(_("Composing is not adding"));
+        ms::ui::formula("R(i, 90°)·R(j, 90°) = R(u, θ), u = " + ms::ui::tuple(composed.axisAngle.axis) + ", θ = " +
+                        num(glm::degrees(composed.axisAngle.angleRad), 1) + "°");
+        ms::ui::formula("θ1·u1 + θ2·u2: u = " + ms::ui::tuple(su) + ", θ = " + num(glm::degrees(glm::length(sum)), 1) + "°");
+    }
+    if (focus_ == 13) {
+        static const char* const kSlideMatrix[] = {"r11", "r12", "r13", "r21", "r22", "r23", "r31", "r32", "r33"};
+        ms::ui::heading(_("Compactness"));
+        ms::ui::formula("Euler: 3   " + ms::ui::list({num(a.x, 1) + "°", num(a.y, 1) + "°", num(a.z, 1) + "°"}));
+        const glm::vec3 rv = u * axisAngle_.axisAngle.angleRad;
+        ms::ui::formula(std::string(_("axis-angle: 3 (4)")) + "   θ·u = " + ms::ui::tuple(rv, 3));
+        ms::ui::formula(std::string(_("quaternion: 4")) + "   " + ms::ui::list({num(q_.w, 3), num(q_.x, 3), num(q_.y, 3), num(q_.z, 3)}));
+        ms::ui::matrixSymbolic(_("matrix: 9"), kSlideMatrix, 3, 3);
+        ms::ui::note(_("tied by RᵀR = I (6 equations) and det R = 1: 3 degrees of freedom"));
+    }
+    if (!manoeuvre_) drawGimbalUi();
+}
+
+}  // namespace rotations

@@ -1,0 +1,85 @@
+// mathsynth 2 — Rotations, the path view: a smooth turn R(t) = R(u, t·turn)·R0, and each
+// representation read back from R(t) along it: Euler angles jump at the lock, the axis flips at
+// θ = π, the quaternion is smooth once Q or −Q is chosen continuously, the matrix is smooth.
+#include <imgui.h>
+
+#include <string>
+#include <vector>
+
+#include "rotations.hpp"
+#include "ui/language.hpp"
+#include "ui/plot.hpp"
+#include "ui/widgets.hpp"
+
+using ms::ui::num;
+
+namespace rotations {
+
+glm::mat3 Rotations::pathRotation(float t) const {
+    return axisAngleToMatrix({pathAxis_, t * pathTurnRad()}) * eulerToMatrix(key0Rad(), convention());
+}
+
+void Rotations::renderPath(ms::geometry::Gizmos& g) {
+    drawCourseAxes(2.6f);
+    const glm::vec3 u = glm::length(pathAxis_) > 0.0f ? glm::normalize(pathAxis_) : glm::vec3(0, 0, 1);
+    g.arrow(toGl(-u * 2.4f), toGl(u * 2.4f), kLockColor, 0.02f);
+    g.label(toGl(u * 2.6f), _("path axis"), kLockColor);
+    glm::vec3 prev = 1.8f * (pathRotation(0.0f) * glm::vec3(1, 0, 0));
+    for (int i = 1; i <= 96; ++i) {
+        const glm::vec3 p = 1.8f * (pathRotation(float(i) / 96.0f) * glm::vec3(1, 0, 0));
+        const glm::vec3 color = float(i) / 96.0f <= t_ ? kMethodColor[kSlerp] : glm::vec3(0.55f);
+        g.line(toGl(prev), toGl(p), color);
+        prev = p;
+    }
+    drawBody(pathRotation(t_), glm::vec3(0.0f), kBodyScale, glm::vec3(1.0f), 0.0f, 1.0f);
+    if (showGimbal_) drawGimbal(matrixToEuler(pathRotation(t_), convention()).anglesRad, 1.0f, true);
+    const AxisAngleResult aa = matrixToAxisAngle(pathRotation(t_));
+    if (showAxis_ && !aa.axisUndefined) {  // the axis read back from R(t): it flips when θ crosses π
+        g.arrow(glm::vec3(0.0f), toGl(aa.axisAngle.axis * 2.9f), kAxisColor, 0.02f);
+        g.label(toGl(aa.axisAngle.axis * 3.15f), "u(t), θ = " + num(glm::degrees(aa.axisAngle.angleRad), 1) + "°", kAxisColor);
+    }
+}
+
+void Rotations::drawPathUi() {
+    w_.t->drawWidget();
+    w_.play->drawWidget();
+    ms::ui::formula(ms::i18n::format(_("R(t) = R(u, t·{1}°)·R0: a smooth turn. Each representation read back from R(t):"), {num(pathTurnDeg_, 0)}));
+    const EulerConvention c = convention();
+    const int n = 64;
+    std::vector<std::vector<float>> euler(3), axisAngle(4), quat(4), quatSmooth(4), matrix(9);
+    glm::quat prev(1.0f, 0.0f, 0.0f, 0.0f);
+    for (int k = 0; k <= n; ++k) {
+        const glm::mat3 r = pathRotation(float(k) / n);
+        const EulerResult e = matrixToEuler(r, c);
+        for (int i = 0; i < 3; ++i) euler[size_t(i)].push_back(glm::degrees(e.anglesRad[i]));
+        const AxisAngleResult aa = matrixToAxisAngle(r);
+        axisAngle[0].push_back(glm::degrees(aa.axisAngle.angleRad) / 180.0f);
+        for (int i = 0; i < 3; ++i) axisAngle[size_t(i + 1)].push_back(aa.axisAngle.axis[i]);
+        glm::quat q = matrixToQuat(r);
+        const glm::vec4 qv(q.w, q.x, q.y, q.z);
+        for (int i = 0; i < 4; ++i) quat[size_t(i)].push_back(qv[i]);
+        if (k > 0 && quatDot(q, prev) < 0.0f) q = glm::quat(-q.w, -q.x, -q.y, -q.z);  // keep Q or −Q, whichever is closer
+        prev = q;
+        const glm::vec4 qs(q.w, q.x, q.y, q.z);
+        for (int i = 0; i < 4; ++i) quatSmooth[size_t(i)].push_back(qs[i]);
+        for (int i = 0; i < 9; ++i) matrix[size_t(i)].push_back(at(r, i / 3, i % 3));
+    }
+    const std::vector<glm::vec3> wxyz = {glm::vec3(0.9f), glm::vec3(0.9f, 0.3f, 0.3f), glm::vec3(0.3f, 0.8f, 0.35f), glm::vec3(0.35f, 0.5f, 1.0f)};
+    ms::ui::plot(_("Euler angles (θ1, θ2, θ3), −180°..180°: jumps"), euler, {kAngleColor[0], kAngleColor[1], kAngleColor[2]}, -180.0f, 180.0f, t_);
+    ms::ui::plot(_("axis-angle: θ/180° (white), u_x, u_y, u_z: flips at θ = π"), axisAngle, {glm::vec3(0.9f), wxyz[1], wxyz[2], wxyz[3]}, -1.05f, 1.05f, t_);
+    ms::ui::plot(_("quaternion read with w ≥ 0 (w, x, y, z): jumps"), quat, wxyz, -1.05f, 1.05f, t_);
+    ms::ui::plot(_("quaternion, Q or −Q chosen continuously: smooth"), quatSmooth, wxyz, -1.05f, 1.05f, t_);
+    ms::ui::plot(_("matrix entries r11 ... r33: smooth along a path"), matrix, {glm::vec3(0.8f, 0.8f, 0.5f)}, -1.05f, 1.05f, t_);
+    const EulerResult now = matrixToEuler(pathRotation(t_), c);
+    if (now.gimbalLock) ms::ui::warning(_("at the lock now: θ1 and θ3 are not separable"));
+    ms::ui::heading(_("The path"));
+    drawConvention();
+    w_.key0_deg->drawWidget();
+    w_.path_axis->drawWidget();
+    w_.path_turn_deg->drawWidget();
+    w_.show_gimbal->drawWidget();
+    ImGui::SameLine();
+    w_.show_axis->drawWidget();
+}
+
+}  // namespace rotations

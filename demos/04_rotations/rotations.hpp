@@ -1,0 +1,139 @@
+// mathsynth 2 — Rotations: the demo's class, shared by its views, one file each:
+//   rotations.cpp      the parameters and presets, the four representations kept in step
+//                      (sync), the panel's frame and --report
+//   orientation.cpp    the aircraft, its gimbal and its axis u; the four representations' panel
+//   interpolation.cpp  Euler lerp, slerp, nlerp and matrix lerp side by side
+//   path.cpp           a smooth turn, each representation read back along it
+//   synthesis.cpp      the slide's synthesis table, each cell opening its preset
+// Angles: the parameters are in degrees (what the slides and the sliders show); the *Rad()
+// accessors below are the one place they become radians, everything after works in radians.
+#pragma once
+
+#include <array>
+#include <glm/glm.hpp>
+#include <string>
+#include <vector>
+
+#include "app/demo.hpp"
+#include "geometry/gizmos.hpp"
+#include "gl/mesh.hpp"
+#include "gl/program.hpp"
+#include "math/rotations.hpp"
+#include "math/rows.hpp"
+
+namespace rotations {
+
+using namespace ms::math;
+
+enum View { kOrientation, kInterpolate, kPath };
+enum Source { kEuler, kAxisAngle, kQuaternion, kMatrix };
+enum Method { kAll, kEulerLerp, kSlerp, kNlerp, kMatrixLerp };
+
+// The course frame (O, i, j, k) is drawn with k up: GL = (x, z, −y).
+inline const glm::mat4 kCourseToGl = mat4FromRows(1, 0, 0, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1);
+inline glm::vec3 toGl(const glm::vec3& c) { return {c.x, c.z, -c.y}; }
+
+inline const std::array<glm::vec3, 3> kAngleColor = {glm::vec3(0.95f, 0.45f, 0.35f), glm::vec3(0.45f, 0.85f, 0.45f),
+                                                     glm::vec3(0.45f, 0.62f, 1.0f)};
+inline const std::array<glm::vec3, 5> kMethodColor = {glm::vec3(1.0f), glm::vec3(1.0f, 0.6f, 0.2f), glm::vec3(0.3f, 0.85f, 1.0f),
+                                                      glm::vec3(0.75f, 0.5f, 1.0f), glm::vec3(1.0f, 0.35f, 0.45f)};
+inline const glm::vec3 kLockColor(1.0f, 0.85f, 0.2f), kAxisColor(0.95f, 0.4f, 0.9f);
+constexpr float kBodyScale = 1.5f;  // the aircraft in the orientation and path views
+
+// Symbols of the three angles of a sequence (orientation.cpp).
+const char* angleSymbol(EulerSequence s, int n);
+
+class Rotations : public ms::Demo {
+public:
+    Rotations() { camera = {.yawDeg = 40.0f, .pitchDeg = 20.0f, .distance = 9.5f}; }
+
+    void declareParams(ms::Params& p) override;
+    void init() override;
+    void update(float dt) override;
+    bool animating() const override { return play_; }
+    void render(const ms::Frame& f) override;
+    void drawUi() override;
+    void report(ms::json::Value& v) override;
+
+private:
+    EulerConvention convention() const { return {EulerSequence(sequence_), EulerFrame(frame_)}; }
+    // The one place where the parameters' degrees become radians.
+    glm::vec3 eulerRad() const { return glm::radians(eulerDeg_); }
+    float angleRad() const { return glm::radians(angleDeg_); }
+    float manoeuvreRad() const { return glm::radians(manoeuvreDeg_); }
+    glm::vec3 key0Rad() const { return glm::radians(key0Deg_); }
+    glm::vec3 key1Rad() const { return glm::radians(key1Deg_); }
+    float pathTurnRad() const { return glm::radians(pathTurnDeg_); }
+    // onChange for a representation's parameters: the one set last is the one being edited.
+    std::function<void()> editing(Source s) {
+        return [this, s] { edit_ = s; };
+    }
+    void sync();
+    void drawConvention();
+
+    // ---- orientation.cpp
+    void drawBody(const glm::mat3& r, const glm::vec3& centre, float scale, const glm::vec3& tint, float tintMix, float alpha);
+    void drawGimbal(const glm::vec3& anglesRad, float alpha, bool labels);
+    void sphereCircles(ms::geometry::Gizmos& g, const glm::vec3& centre, float radius, const glm::vec3& color);
+    void drawCourseAxes(float length);
+    void renderOrientation(ms::geometry::Gizmos& g);
+    float thirdSign() const;
+    glm::vec3 lostAxis() const;
+    // What the gimbal panel shows: J = [u1 u2 u3], its singular values and rank.
+    struct GimbalReadout {
+        glm::mat3 jacobian{1.0f};
+        SingularValues sv;
+        float det = 0.0f;
+    };
+    GimbalReadout gimbalReadout() const;
+    void drawGimbalUi();
+    void drawOrientationUi();
+
+    // ---- interpolation.cpp
+    glm::mat3 interpolated(int method, float t) const;
+    std::vector<int> shownMethods() const;
+    void trail(ms::geometry::Gizmos& g, int method, const glm::vec3& centre, const glm::vec3& color);
+    void renderInterpolation(ms::geometry::Gizmos& g);
+    // What the interpolation panel shows, for the keys and t.
+    struct InterpolationReadout {
+        glm::quat q0{1, 0, 0, 0}, q1{1, 0, 0, 0};
+        QuatInterpolation slerp;
+        float dot = 1.0f, omegaRad = 0.0f, chordNorm = 1.0f;  // Q0·Q1, Ω, ‖(1 − t)·Q0 + t·Q1‖
+        glm::mat3 matrixLerp{1.0f};
+        float matrixLerpDet = 1.0f, matrixLerpError = 0.0f;
+    };
+    InterpolationReadout interpolationReadout() const;
+    void drawInterpolationUi();
+
+    // ---- path.cpp
+    glm::mat3 pathRotation(float t) const;
+    void renderPath(ms::geometry::Gizmos& g);
+    void drawPathUi();
+
+    // ---- synthesis.cpp
+    void drawTable();
+
+    // Parameters, and their handles for the widgets drawUi places beside the mathematics.
+    struct Widgets {
+        ms::Param *view, *convention, *frame, *edit, *euler_deg, *axis, *angle_deg, *quat, *matrix_row1, *matrix_row2, *matrix_row3,
+            *show_gimbal, *show_axis, *show_alternative, *manoeuvre, *manoeuvre_deg, *quat_ghost, *key0_deg, *key1_deg, *t, *play,
+            *method, *shortest_path, *path_axis, *path_turn_deg, *focus;
+    } w_{};
+    int view_ = kOrientation, sequence_ = 0, frame_ = 0, edit_ = kEuler, method_ = kAll, focus_ = 0;
+    glm::vec3 eulerDeg_{0.0f}, axis_{0.0f, 0.0f, 1.0f}, key0Deg_{0.0f}, key1Deg_{0.0f}, pathAxis_{0.0f, 0.0f, 1.0f};
+    float angleDeg_ = 0.0f, manoeuvreDeg_ = 25.0f, t_ = 0.5f, pathTurnDeg_ = 360.0f;
+    glm::vec4 quatWxyz_{1.0f, 0.0f, 0.0f, 0.0f};
+    glm::vec3 rows_[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    bool showGimbal_ = true, showAxis_ = true, showAlternative_ = false, manoeuvre_ = false, quatGhost_ = false, play_ = false,
+         shortest_ = true;
+    // Derived by sync() from the representation being edited.
+    glm::quat q_{1.0f, 0.0f, 0.0f, 0.0f};
+    glm::mat3 r_{1.0f};
+    EulerResult euler_;
+    AxisAngleResult axisAngle_;
+    // GL
+    ms::gl::Program* body_ = nullptr;
+    ms::gl::Mesh aircraft_, ring_;
+};
+
+}  // namespace rotations
