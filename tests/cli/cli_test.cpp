@@ -104,6 +104,17 @@ TEST(Cli, UnwritableScreenshotPath) {
     expectOneLineError(run({"--offscreen", "--screenshot", tmpPng("shot.jpg")}), 2, {".png"});
 }
 
+// --report: refused before any frame when it could not be written, one line naming why.
+TEST(Cli, UnwritableReportPath) {
+    expectOneLineError(run({"--offscreen", "--report", "/nonexistent-dir/r.json", "--screenshot", tmpPng("r.png")}), 2,
+                       {"report", "/nonexistent-dir/r.json", "does not exist"});
+    expectOneLineError(run({"--offscreen", "--report", tmpPng("r.txt")}), 2, {"--report", ".json"});
+    expectOneLineError(run({"--offscreen", "--report", ms::test::outputDir("cli"), "--screenshot", tmpPng("r.png")}), 2, {"--report"});
+    const std::string dir = ms::test::outputDir("cli") + "/report-folder.json";
+    std::filesystem::create_directories(dir);
+    expectOneLineError(run({"--offscreen", "--report", dir, "--screenshot", tmpPng("r.png")}), 2, {"report", "it is a folder"});
+}
+
 TEST(Cli, MissingShaderFolder) {
     expectOneLineError(run({"--offscreen", "--shader-dir", "/nonexistent-shaders", "--screenshot", tmpPng("s.png")}), 2,
                        {"shader folder not found", "/nonexistent-shaders"});
