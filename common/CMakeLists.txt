@@ -49,6 +49,10 @@ add_library(mathsynth STATIC
   app/report.cpp
   core/json.cpp
   geometry/bodies.cpp
+  app/preset_file.cpp
+  app/recorder.cpp
+  app/shot_state.cpp
+  app/transitions.cpp
   geometry/gizmos.cpp
   geometry/mesh_data.cpp
   gl/debug_output.cpp

@@ -78,6 +78,7 @@ const Flag kFlagTable[] = {
     {"--size", N_("WxH"), N_("framebuffer size (default 1280x720)"),
      [](Options& o, const std::string& f, const std::string& v) {
          o.size = pair(f, v, 'x', 16, 8192, _("WxH with 16 <= W, H <= 8192, e.g. 1280x720"));
+         o.sizeGiven = true;
      }},
     {"--frames", "N", N_("frames to draw (offscreen default 1; window: until closed)"),
      [](Options& o, const std::string& f, const std::string& v) { o.frames = integer(f, v, 1, 1000000, _("an integer from 1 to 1000000")); }},
@@ -90,6 +91,30 @@ const Flag kFlagTable[] = {
          o.screenshot = v;
          if (v.size() < 5 || v.substr(v.size() - 4) != ".png") badValue(f, v, _("a path ending in .png"));
      }},
+    {"--record", N_("PATH"),
+     N_("write every frame as a clip: PATH.mp4 or PATH.gif (through ffmpeg,\n"
+        "when installed) or PNG frames into a folder (PATH/); fixed 1/60 s\n"
+        "steps; offscreen default 180 frames (3 s), window until F9 or closed"),
+     [](Options& o, const std::string&, const std::string& v) {
+         o.record = v;
+         if (v.empty()) throw UsageError(_("empty value for --record: allowed a .mp4 or .gif file, or a folder ending in /"));
+     }},
+    {"--from", N_("SHOT.png"),
+     N_("start in the state a screenshot of this demo records (parameters,\n"
+        "preset, language, time, size)"),
+     [](Options& o, const std::string&, const std::string& v) {
+         o.from = v;
+         if (v.empty()) throw UsageError(_("empty value for --from: allowed a PNG screenshot written by the demo"));
+     }},
+    {"--presets", N_("FILE"),
+     N_("the teacher's presets file, loaded after the built-in presets\n"
+        "(default: $XDG_CONFIG_HOME/mathsynth/ID.presets, else ~/.config/...)"),
+     [](Options& o, const std::string&, const std::string& v) {
+         o.presetsFile = v;
+         if (v.empty()) throw UsageError(_("empty value for --presets: allowed a presets file (leave the flag out for the default)"));
+     }},
+    {"--no-transitions", nullptr, N_("preset steps jump at once (window; offscreen and --time always do)"),
+     [](Options& o, const std::string&, const std::string&) { o.noTransitions = true; }},
     {"--report", N_("PATH.json"), N_("after the last frame, write every value the panel shows there as JSON"),
      [](Options& o, const std::string& f, const std::string& v) {
          o.report = v;
@@ -162,6 +187,9 @@ Options parseOptions(int argc, char** argv) {
         flag->apply(o, flag->name, value);
     }
     if (const char* env = std::getenv("MATHSYNTH_GL_DEBUG"); env && std::string(env) == "1") o.glDebug = true;
+    if (!o.from.empty() && !o.preset.empty())
+        throw UsageError(_("--from and --preset contradict each other: the screenshot names its own preset; allowed one of them"));
+    if (!o.record.empty() && o.bench > 0) throw UsageError(_("--record and --bench contradict each other: allowed one of them"));
     if (o.backend == "window" && o.offscreen)
         throw UsageError(_("--offscreen and --backend window contradict each other: allowed --backend egl|osmesa with --offscreen"));
     return o;
@@ -194,8 +222,8 @@ std::string usageText(const char* id, const char* title, const char* chapter, co
     }
     s += "\n";
     s += _(R"(Keys (window): PageDown/PageUp next/previous preset, Home reset, F1 hide panel,
-F2 French/English, F12 screenshot, Esc quit. Mouse: drag to orbit, right-drag to pan,
-wheel to zoom.
+F2 French/English, F12 screenshot, F9 start/stop recording, Ctrl+S save the state as a
+preset, Esc quit. Mouse: drag to orbit, right-drag to pan, wheel to zoom.
 Exit status: 0 success, 2 bad usage, 1 runtime failure.
 )");
     return s;

@@ -56,6 +56,7 @@ namespace {
 // The named ImGui key for a GLFW key code the app uses as a shortcut.
 ImGuiKey namedKey(int glfwKey) {
     if (glfwKey >= GLFW_KEY_F1 && glfwKey <= GLFW_KEY_F12) return ImGuiKey(ImGuiKey_F1 + (glfwKey - GLFW_KEY_F1));
+    if (glfwKey >= GLFW_KEY_A && glfwKey <= GLFW_KEY_Z) return ImGuiKey(ImGuiKey_A + (glfwKey - GLFW_KEY_A));
     switch (glfwKey) {
         case GLFW_KEY_PAGE_UP: return ImGuiKey_PageUp;
         case GLFW_KEY_PAGE_DOWN: return ImGuiKey_PageDown;
@@ -64,6 +65,7 @@ ImGuiKey namedKey(int glfwKey) {
         case GLFW_KEY_ESCAPE: return ImGuiKey_Escape;
         case GLFW_KEY_SPACE: return ImGuiKey_Space;
         case GLFW_KEY_ENTER: return ImGuiKey_Enter;
+        case GLFW_KEY_KP_ENTER: return ImGuiKey_KeypadEnter;
         case GLFW_KEY_TAB: return ImGuiKey_Tab;
         case GLFW_KEY_LEFT: return ImGuiKey_LeftArrow;
         case GLFW_KEY_RIGHT: return ImGuiKey_RightArrow;
