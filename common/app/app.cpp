@@ -855,7 +855,7 @@ void App::applyFromShot() {
     params_.resetAll();
     for (const auto& [name, value] : fromShot_->params) {
         try {
-            params_.set(name, value);
+            params_.get(name).restoreFromString(value);  // a recorded state, not an edit: no onChange
         } catch (const UsageError& e) {
             throw UsageError(format(_("--from {1}: {2}"), {opt_.from, e.what()}));
         }

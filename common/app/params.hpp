@@ -57,6 +57,9 @@ public:
 
     // Parses and range-checks; throws UsageError naming the parameter, the value and what is allowed.
     void setFromString(const std::string& text);
+    // The same without onChange: restoring a recorded state (--from), where every value comes
+    // back at once and none of them is an edit.
+    void restoreFromString(const std::string& text) { assign(text); }
     std::string valueString() const;
     std::string defaultString() const;
     std::string rangeString() const;  // "[0.1, 10]", "one of a|b|c", "true|false", ...
