@@ -44,7 +44,11 @@ add_library(mathsynth STATIC
   app/camera.cpp
   app/number.cpp
   app/options.cpp
+  app/pane.cpp
   app/params.cpp
+  app/report.cpp
+  core/json.cpp
+  geometry/bodies.cpp
   app/preset_file.cpp
   app/recorder.cpp
   app/shot_state.cpp
@@ -54,14 +58,18 @@ add_library(mathsynth STATIC
   gl/debug_output.cpp
   gl/framebuffer.cpp
   gl/gl.cpp
+  gl/gpu_timer.cpp
   gl/mesh.cpp
   gl/program.cpp
+  gl/readback.cpp
+  gl/state.cpp
   platform/egl.cpp
   platform/window_glfw.cpp
   ${OSMESA_SOURCE}
   ui/font_file.cpp
   ui/imgui_compat.cpp
   ui/imgui_gl3.cpp
+  ui/plot.cpp
   ui/ui_layer.cpp
   ui/widgets.cpp
   ${GL_GEN_DIR}/gl_functions.cpp

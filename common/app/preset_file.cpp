@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "app/errors.hpp"
+#include "core/errors.hpp"
 #include "ui/language.hpp"
 
 namespace fs = std::filesystem;

@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "app/errors.hpp"
+#include "core/errors.hpp"
 #include "ui/language.hpp"
 
 namespace fs = std::filesystem;

@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "app/errors.hpp"
+#include "core/errors.hpp"
 #include "app/number.hpp"
 #include "image/image.hpp"
 #include "ui/language.hpp"

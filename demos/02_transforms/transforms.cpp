@@ -34,8 +34,10 @@
 #include "exercise/slots.hpp"
 #include "geometry/gizmos.hpp"
 #include "geometry/mesh_data.hpp"
+#include "geometry/tessellation.hpp"
 #include "gl/mesh.hpp"
 #include "gl/program.hpp"
+#include "gl/state.hpp"
 #include "math/homogeneous.hpp"
 #include "math/transforms.hpp"
 #include "ui/language.hpp"
@@ -81,6 +83,18 @@ geometry::MeshData makeLetterF() {
     return letter;
 }
 
+// The step1..step5 values of a preset whose steps are written "T,Rk,H" (the rest "-").
+PresetValues stepValues(const std::string& steps) {
+    PresetValues values;
+    size_t from = 0;
+    for (int i = 0; i < kMaxSteps; ++i) {
+        const size_t comma = std::min(steps.find(',', from), steps.size());
+        values.push_back({"step" + std::to_string(i + 1), from < steps.size() ? steps.substr(from, comma - from) : "-"});
+        from = comma + 1;
+    }
+    return values;
+}
+
 // The slide's symbolic matrices, row by row.
 const char* const kSymT[16] = {"1", "0", "0", "t_x", "0", "1", "0", "t_y", "0", "0", "1", "t_z", "0", "0", "0", "1"};
 const char* const kSymRi[16] = {"1", "0", "0", "0", "0", "cos α", "−sin α", "0", "0", "sin α", "cos α", "0", "0", "0", "0", "1"};
@@ -92,48 +106,34 @@ const char* const* const kSymbolic[] = {nullptr, kSymT, kSymRi, kSymRj, kSymRk, 
 
 class Transforms final : public Demo {
 public:
-    Transforms() {
-        camera.yawDeg = 28.0f;
-        camera.pitchDeg = 22.0f;
-        camera.distance = 10.5f;
-        camera.target = {0.6f, 1.0f, 0.0f};
-    }
+    Transforms() { camera = {.yawDeg = 28.0f, .pitchDeg = 22.0f, .distance = 10.5f, .target = {0.6f, 1.0f, 0.0f}}; }
 
     void declareParams(Params& p) override {
         for (int i = 0; i < kMaxSteps; ++i)
             p.addEnum("step" + std::to_string(i + 1), &slots_[size_t(i)], kSlotNames, i == 0 ? kSlotT : i == 1 ? kSlotRk : i == 2 ? kSlotH : kEmpty)
                 .hidden().help("a step of M = S1·S2·…·S5, S1 written first (- for none)");
-        p.addFloat("t_x", &t_.x, 1.5f, -4.0f, 4.0f).group("T").help("translation along i, t = (t_x, t_y, t_z)'").visibleWhen(&used_[kSlotT]);
-        p.addFloat("t_y", &t_.y, 0.0f, -4.0f, 4.0f).group("T").help("translation along j, t = (t_x, t_y, t_z)'").visibleWhen(&used_[kSlotT]);
-        p.addFloat("t_z", &t_.z, 0.5f, -4.0f, 4.0f).group("T").help("translation along k, t = (t_x, t_y, t_z)'").visibleWhen(&used_[kSlotT]);
-        p.addFloat("alpha", &alphaDeg_, 0.0f, -180.0f, 180.0f).label("α (about i)").unit("°").visibleWhen(&used_[kSlotRi]);
-        p.addFloat("beta", &betaDeg_, 0.0f, -180.0f, 180.0f).label("β (about j)").unit("°").visibleWhen(&used_[kSlotRj]);
-        p.addFloat("gamma", &gammaDeg_, 30.0f, -180.0f, 180.0f).label("γ (about k)").unit("°").visibleWhen(&used_[kSlotRk]);
+        sliders_.t_x = &p.addFloat("t_x", &t_.x, 1.5f, -4.0f, 4.0f).group("T").help("translation along i, t = (t_x, t_y, t_z)'").visibleWhen(&used_[kSlotT]);
+        sliders_.t_y = &p.addFloat("t_y", &t_.y, 0.0f, -4.0f, 4.0f).group("T").help("translation along j, t = (t_x, t_y, t_z)'").visibleWhen(&used_[kSlotT]);
+        sliders_.t_z = &p.addFloat("t_z", &t_.z, 0.5f, -4.0f, 4.0f).group("T").help("translation along k, t = (t_x, t_y, t_z)'").visibleWhen(&used_[kSlotT]);
+        sliders_.alpha = &p.addFloat("alpha", &alphaDeg_, 0.0f, -180.0f, 180.0f).label("α (about i)").unit("°").visibleWhen(&used_[kSlotRi]);
+        sliders_.beta = &p.addFloat("beta", &betaDeg_, 0.0f, -180.0f, 180.0f).label("β (about j)").unit("°").visibleWhen(&used_[kSlotRj]);
+        sliders_.gamma = &p.addFloat("gamma", &gammaDeg_, 30.0f, -180.0f, 180.0f).label("γ (about k)").unit("°").visibleWhen(&used_[kSlotRk]);
         p.addBool("uniform", &uniform_, true).help("link h_x = h_y = h_z (a homothety)").visibleWhen(&used_[kSlotH]);
-        p.addFloat("h_x", &h_.x, 1.2f, -3.0f, 3.0f).group("H").help("factor along i (slide \"Les homothéties\")").visibleWhen(&used_[kSlotH]);
-        p.addFloat("h_y", &h_.y, 1.2f, -3.0f, 3.0f).group("H").help("factor along j (slide \"Les homothéties\")").visibleWhen(&showHyz_);
-        p.addFloat("h_z", &h_.z, 1.2f, -3.0f, 3.0f).group("H").help("factor along k (slide \"Les homothéties\")").visibleWhen(&showHyz_);
+        sliders_.h_x = &p.addFloat("h_x", &h_.x, 1.2f, -3.0f, 3.0f).group("H").help("factor along i (slide \"Les homothéties\")").visibleWhen(&used_[kSlotH]);
+        sliders_.h_y = &p.addFloat("h_y", &h_.y, 1.2f, -3.0f, 3.0f).group("H").help("factor along j (slide \"Les homothéties\")").visibleWhen(&showHyz_);
+        sliders_.h_z = &p.addFloat("h_z", &h_.z, 1.2f, -3.0f, 3.0f).group("H").help("factor along k (slide \"Les homothéties\")").visibleWhen(&showHyz_);
         p.addBool("ghost", &ghost_, false).help("the same F under the steps in reverse order");
         p.addBool("original", &original_, true).help("a faint F where it stands before M (M = I)");
         p.addVec3("p", &probeP_, {1.4f, 2.0f, 0.4f}, -3.0f, 3.0f).help("probe vertex, object coordinates (w = 1)");
         p.addBool("normals", &normals_, false).help("the top face's normal mapped by M^-T (right) and by M (wrong)");
         p.addEnum("highlight", &highlightWhich_, {N_("dragged"), N_("t"), N_("alpha"), N_("beta"), N_("gamma"), N_("h")}, 0)
             .help("entries of M to highlight: those the dragged slider (or this one) changes");
-        params_ = &p;
 
         // A preset names its steps in written order ("T,Rk,H"), then the values it changes.
-        const auto preset = [&p](const char* name, const char* title, const std::string& steps,
-                                 std::vector<std::pair<std::string, std::string>> values) {
-            size_t from = 0;
-            for (int i = 0; i < kMaxSteps; ++i) {
-                const size_t comma = std::min(steps.find(',', from), steps.size());
-                values.push_back({"step" + std::to_string(i + 1), from < steps.size() ? steps.substr(from, comma - from) : "-"});
-                from = comma + 1;
-            }
-            p.addPreset(name, title, std::move(values));
+        const auto preset = [&p](const char* name, const char* title, const char* steps, const PresetValues& values) {
+            p.addPreset(name, title, combine(values, stepValues(steps)));
         };
-        const std::pair<std::string, std::string> ghostView[] = {
-            {"ghost", "true"}, {"original", "false"}, {"camera_target", "-0.5,1.2,0"}, {"camera_distance", "10"}};
+        const PresetValues ghostView = {{"ghost", "true"}, {"original", "false"}, {"camera_target", "-0.5,1.2,0"}, {"camera_distance", "10"}};
         preset("translation", N_("Translation by t: q = p + t"), "T", {{"t_x", "2"}, {"t_y", "0.5"}, {"t_z", "-1"}, {"highlight", "t"}});
         preset("rotation-i", N_("Rotation α = 40° about i"), "Ri",
                {{"alpha", "40"}, {"highlight", "alpha"}, {"camera_yaw", "50"}, {"camera_pitch", "12"},
@@ -144,13 +144,10 @@ public:
         preset("dilation", N_("Dilation h = (1.8, 0.6, 1)"), "H",
                {{"uniform", "false"}, {"h_x", "1.8"}, {"h_y", "0.6"}, {"h_z", "1"}, {"highlight", "h"}});
         preset("mirror", N_("Mirror h_x = −1, det H < 0"), "H", {{"uniform", "false"}, {"h_x", "-1"}, {"h_y", "1"}, {"h_z", "1"}});
-        std::vector<std::pair<std::string, std::string>> trs = {{"t_x", "2"}, {"t_z", "0"}, {"gamma", "90"}, {"uniform", "false"},
-                                                                {"h_x", "1.5"}, {"h_y", "0.75"}, {"h_z", "1"}};
-        trs.insert(trs.end(), std::begin(ghostView), std::end(ghostView));
-        preset("trs-vs-srt", N_("T·R·S vs S·R·T (ghost)"), "T,Rk,H", trs);
-        std::vector<std::pair<std::string, std::string>> tr = {{"t_x", "2"}, {"t_z", "0"}, {"gamma", "90"}};
-        tr.insert(tr.end(), std::begin(ghostView), std::end(ghostView));
-        preset("rotate-then-translate", N_("T·R_k vs R_k·T (ghost)"), "T,Rk", tr);
+        preset("trs-vs-srt", N_("T·R·S vs S·R·T (ghost)"), "T,Rk,H",
+               combine({{"t_x", "2"}, {"t_z", "0"}, {"gamma", "90"}, {"uniform", "false"}, {"h_x", "1.5"}, {"h_y", "0.75"}, {"h_z", "1"}},
+                       ghostView));
+        preset("rotate-then-translate", N_("T·R_k vs R_k·T (ghost)"), "T,Rk", combine({{"t_x", "2"}, {"t_z", "0"}, {"gamma", "90"}}, ghostView));
         preset("normals", N_("Normals: M^-T·n, not M·n"), "H,Rk",
                {{"gamma", "45"}, {"uniform", "false"}, {"h_x", "2"}, {"h_y", "0.5"}, {"h_z", "1"}, {"normals", "true"},
                 {"original", "false"}, {"camera_yaw", "0"}, {"camera_pitch", "6"}, {"camera_distance", "7"},
@@ -159,7 +156,9 @@ public:
 
     void init() override {
         object_ = &loadProgram("object.vert", "object.frag");
-        letterF_.upload(makeLetterF());
+        const geometry::MeshData letter = makeLetterF();
+        letterF_.upload(letter);
+        mesh_ = geometry::tessellation(letter);
     }
 
     void render(const Frame& f) override {
@@ -198,7 +197,7 @@ public:
         }
 
         ui::heading(_("Probe: q = M·p, one step at a time"));
-        const std::vector<glm::vec4> trace = math::applyStepByStep(steps_, glm::vec4(probeP_, 1.0f));
+        const std::vector<glm::vec4>& trace = trace_;
         ui::formula("p = " + ui::tuple(trace.front()));
         if (steps_.empty()) ui::formula("q = I·p = p");
         for (size_t k = 1; k < trace.size(); ++k) {
@@ -222,6 +221,47 @@ public:
         }
     }
 
+    // --report: what sync() derives and the panel draws (keys in docs/02_transforms.md).
+    void report(json::Value& v) override {
+        sync();
+        json::Value& steps = v["steps"];
+        steps = json::Value::array();
+        for (const Step& s : steps_) {
+            json::Value& step = steps.push(json::Value::object());
+            step["symbol"] = math::stepSymbol(s);
+            step["matrix"] = math::stepMatrix(s);
+        }
+        v["product"] = math::productLabel(steps_);
+        v["M"] = model_;
+        v["det_M"] = glm::determinant(model_);
+        json::Value& trace = v["trace"];
+        trace = json::Value::array();
+        for (const glm::vec4& p : trace_) trace.push(p);
+        v["p"] = trace_.front();
+        v["q"] = trace_.back();
+        if (ghost_) {
+            v["ghost"]["product"] = math::productLabel(math::reversed(steps_));
+            v["ghost"]["M"] = ghostModel_;
+            v["ghost"]["max_difference"] = math::maxAbsDifference(model_, ghostModel_);
+        }
+        if (used_[kSlotH]) {
+            const math::ScaleClass c = math::classifyScale(h_);
+            v["scale"]["h"] = h_;
+            v["scale"]["kind"] = math::scaleKindName(c.kind);
+            v["scale"]["determinant"] = c.determinant;
+            v["scale"]["mirror"] = c.mirror;
+            v["scale"]["flattens"] = c.flattens;
+        }
+        if (normals_) {
+            const NormalsReadout r = normalsReadout();
+            v["normals"]["inverse_transpose_n"] = r.right;
+            v["normals"]["M_n"] = r.wrong;
+            v["normals"]["inverse_transpose_angle_deg"] = r.rightAngleDeg;
+            v["normals"]["M_n_angle_deg"] = r.wrongAngleDeg;
+        }
+        v["mesh"] = mesh_;
+    }
+
 private:
     // Derived state, from the parameters only (render and drawUi both start here).
     void sync() {
@@ -237,6 +277,7 @@ private:
         showHyz_ = used_[kSlotH] && !uniform_;
         model_ = exercise::slots().compose(steps_);  // ./run exercise compose puts the student's here
         ghostModel_ = math::compose(math::reversed(steps_));
+        trace_ = math::applyStepByStep(steps_, glm::vec4(probeP_, 1.0f));
     }
 
     // Removing a step leaves no hole: the later steps move up.
@@ -263,10 +304,11 @@ private:
     // slider being dragged. The choices t, alpha, beta, gamma, h follow the slot order.
     int highlightedParam() const {
         if (highlightWhich_ > 0) return highlightWhich_;
-        const char* names[kSlotCount][3] = {{}, {"t_x", "t_y", "t_z"}, {"alpha"}, {"beta"}, {"gamma"}, {"h_x", "h_y", "h_z"}};
+        const Sliders& w = sliders_;
+        const Param* bySlot[kSlotCount][3] = {{}, {w.t_x, w.t_y, w.t_z}, {w.alpha}, {w.beta}, {w.gamma}, {w.h_x, w.h_y, w.h_z}};
         for (int k = kSlotT; k < kSlotCount; ++k)
-            for (const char* n : names[k])
-                if (n && params_->find(n) && params_->find(n)->isActive()) return k;
+            for (const Param* q : bySlot[k])
+                if (q && q->isActive()) return k;
         return kEmpty;
     }
     std::string highlightName() const {
@@ -336,12 +378,7 @@ private:
 
     void drawLetter(const Frame& f, const glm::mat4& model, float opacity) {
         glViewport(f.viewport.x, f.viewport.y, f.viewport.z, f.viewport.w);
-        const bool blended = opacity < 1.0f;
-        if (blended) {
-            glEnable(GL_BLEND);
-            glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-            glDepthMask(GL_FALSE);
-        }
+        const gl::Blend blend(opacity < 1.0f, gl::Blend::Mode::Alpha, false);  // a ghost: seen through, hiding nothing
         object_->use();
         object_->set("u_model", model);
         object_->set("u_normalCofactor", math::cofactor(glm::mat3(model)));
@@ -350,10 +387,6 @@ private:
         object_->set("u_lightDir", glm::normalize(kLightDir));
         object_->set("u_opacity", opacity);
         letterF_.draw();
-        if (blended) {
-            glDepthMask(GL_TRUE);
-            glDisable(GL_BLEND);
-        }
     }
 
     // The object's own frame: the images of i, j, k under M, from M's origin.
@@ -399,7 +432,7 @@ private:
 
     // p, then the point after each step, then q.
     void drawProbePath() {
-        const std::vector<glm::vec4> trace = math::applyStepByStep(steps_, glm::vec4(probeP_, 1.0f));
+        const std::vector<glm::vec4>& trace = trace_;
         for (size_t k = 0; k < trace.size(); ++k) {
             const glm::vec3 at(trace[k]);
             const bool last = k + 1 == trace.size();
@@ -429,18 +462,31 @@ private:
         }
     }
 
-    // The angle each mapped normal makes with the face's tangent M·t (90° is right).
-    void drawNormalsUi() {
+    // The top face's normal n = (0, 1, 0) mapped both ways, and the angle each makes with the
+    // face's tangent M·t, t = (1, 0, 0) (90° is right).
+    struct NormalsReadout {
+        glm::vec3 right{0.0f}, wrong{0.0f};  // M^-T·n, M·n
+        float rightAngleDeg = 0.0f, wrongAngleDeg = 0.0f;
+    };
+    NormalsReadout normalsReadout() const {
         const glm::vec3 n{0.0f, 1.0f, 0.0f}, t{1.0f, 0.0f, 0.0f};
         const glm::vec3 tangent = glm::mat3(model_) * t;
-        const glm::vec3 right = math::inverseTranspose(model_) * n, wrong = glm::mat3(model_) * n;
         auto angleDeg = [&](const glm::vec3& v) {
             const float l = glm::length(v) * glm::length(tangent);
             return l > 1e-6f ? glm::degrees(std::acos(std::clamp(glm::dot(v, tangent) / l, -1.0f, 1.0f))) : 0.0f;
         };
+        NormalsReadout r;
+        r.right = math::inverseTranspose(model_) * n;
+        r.wrong = glm::mat3(model_) * n;
+        r.rightAngleDeg = angleDeg(r.right);
+        r.wrongAngleDeg = angleDeg(r.wrong);
+        return r;
+    }
+    void drawNormalsUi() {
+        const NormalsReadout r = normalsReadout();
         ui::heading(_("Normals: n = (0, 1, 0), tangent t = (1, 0, 0)"));
-        ui::formula("M^-T·n = " + ui::tuple(right) + i18n::format(_(", angle to M·t {1}°"), {num(angleDeg(right), 1)}));
-        ui::formula("M·n = " + ui::tuple(wrong) + i18n::format(_(", angle to M·t {1}°"), {num(angleDeg(wrong), 1)}));
+        ui::formula("M^-T·n = " + ui::tuple(r.right) + i18n::format(_(", angle to M·t {1}°"), {num(r.rightAngleDeg, 1)}));
+        ui::formula("M·n = " + ui::tuple(r.wrong) + i18n::format(_(", angle to M·t {1}°"), {num(r.wrongAngleDeg, 1)}));
     }
 
     // Parameters
@@ -454,10 +500,14 @@ private:
     bool showHyz_ = false;
     std::vector<Step> steps_;
     glm::mat4 model_{1.0f}, ghostModel_{1.0f};
+    std::vector<glm::vec4> trace_;  // p, after each step (Sn first), q
+    json::Value mesh_;              // the F's tessellation
     // GL
     gl::Program* object_ = nullptr;
     gl::Mesh letterF_;
-    Params* params_ = nullptr;
+    struct Sliders {  // the handles of the sliders whose entries "highlight" marks
+        Param *t_x, *t_y, *t_z, *alpha, *beta, *gamma, *h_x, *h_y, *h_z;
+    } sliders_{};
 };
 
 MATHSYNTH_DEMO(Transforms, "transforms", N_("Transformations"), "1.2", "02_transforms",

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "app/errors.hpp"
+#include "core/errors.hpp"
 #include "app/params.hpp"
 #include "app/preset_file.hpp"
 #include "process.hpp"
