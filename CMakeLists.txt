@@ -30,6 +30,8 @@ set(MATHSYNTH_FONT_FILE "${MATHSYNTH_FONT_FILE_FOUND}" CACHE FILEPATH "UI font (
 # The compiled translations (po/fr.po -> LOCALE_DIR/fr/LC_MESSAGES/mathsynth.mo).
 set(MATHSYNTH_LOCALE_DIR "${CMAKE_BINARY_DIR}/locale" CACHE PATH "Default root of the compiled translations")
 
+# Sources written at configure time (the chapter table: cmake/Chapters.cmake).
+set(MATHSYNTH_GENERATED_DIR "${CMAKE_BINARY_DIR}/generated")
 add_subdirectory(common)
 add_subdirectory(po)
 
@@ -45,3 +47,7 @@ add_demo(projections 03_projections)
 add_demo(rotations 04_rotations)
 add_demo(lighting 05_lighting)
 add_demo(shading 06_shading)
+
+# Their table, for the chapter menu, Ctrl+PageUp/PageDown and the chooser (build/bin/mathsynth).
+include(cmake/Chapters.cmake)
+add_subdirectory(chooser)

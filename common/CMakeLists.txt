@@ -42,6 +42,7 @@ endif()
 add_library(mathsynth STATIC
   app/app.cpp
   app/camera.cpp
+  app/chapters.cpp
   app/number.cpp
   app/options.cpp
   app/params.cpp
@@ -63,6 +64,7 @@ add_library(mathsynth STATIC
   ${GL_GEN_DIR}/gl_functions.cpp
 )
 target_include_directories(mathsynth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${GL_GEN_DIR})
+target_include_directories(mathsynth PRIVATE ${MATHSYNTH_GENERATED_DIR})  # chapters.inc
 target_link_libraries(mathsynth PUBLIC mathsynth_math mathsynth_image mathsynth_i18n PkgConfig::IMGUI PkgConfig::GLFW PkgConfig::EGL
                       Threads::Threads ${CMAKE_DL_LIBS})
 if(MATHSYNTH_HAVE_OSMESA)

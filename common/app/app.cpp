@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -13,10 +14,12 @@
 #include <imgui.h>
 #include <iostream>
 #include <numeric>
+#include <optional>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include "app/chapters.hpp"
 #include "app/demo.hpp"
 #include "app/errors.hpp"
 #include "app/options.hpp"
@@ -75,6 +78,8 @@ public:
     }
 
     int run();
+    // Set when the user chose another chapter: runDemo execs it once this App is gone.
+    const std::optional<ExecRequest>& execRequest() const { return execRequest_; }
 
     // For Demo's protected helpers.
     gl::Program& loadProgram(const std::string& vert, const std::string& frag, const std::string& defines) {
@@ -109,6 +114,10 @@ private:
     void frameStep(float dt, bool draw);
     void handleInput();
     void drawPanel();
+    void chapterMenu();
+    void drawLecture();
+    // Ctrl+PageDown / Ctrl+PageUp and the chapter menu: close this window, then become `index`.
+    void switchChapter(int index);
     void languageSwitch();
     void setLanguage(i18n::Language lang);
     void goToPreset(int index);
@@ -132,6 +141,9 @@ private:
     double clock_ = 0.0;
     bool fixedClock_ = false;
     bool showPanel_ = true;
+    bool blank_ = false;    // B or '.': a black screen, as slide software does
+    bool lecture_ = false;  // L or --lecture: the step's title and caption, large
+    std::optional<ExecRequest> execRequest_;
     float panelWidth_ = 0.0f;
     double lastFrameMs_ = 0.0, smoothedFrameMs_ = 0.0;
     std::string lastShot_;  // the last F12 screenshot, shown in the status strip
@@ -171,7 +183,13 @@ void App::listParams() const {
 }
 
 void App::listPresets() const {
-    for (const auto& p : params_.presets()) std::printf("%-24s %s\n", p.name.c_str(), tr(p.title).c_str());
+    // One line a preset: NAME, its title, then a tab and its caption (what lecture mode shows);
+    // the name stays the first word, as the goldens and ./run docs read it.
+    for (const auto& p : params_.presets()) {
+        std::printf("%-24s %s", p.name.c_str(), tr(p.title).c_str());
+        if (!p.caption.empty()) std::printf("\t%s", tr(p.caption).c_str());
+        std::printf("\n");
+    }
 }
 
 void App::applyCommandLine() {
@@ -196,7 +214,8 @@ void App::checkScreenshotPath(const std::string& path) const {
 void App::createContext() {
     const std::string backend = requestedBackend();
     if (backend == "window") {
-        context_ = createWindowContext(windowTitle(), opt_.size, true, opt_.glDebug);
+        context_ = createWindowContext(windowTitle(), opt_.size, true, opt_.glDebug,
+                                       WindowPlacement{opt_.fullscreen, opt_.monitor, opt_.windowPos});
     } else if (backend == "osmesa") {
         context_ = createOsMesaContext(opt_.size);
     } else {
@@ -237,13 +256,26 @@ void App::resetToPreset() {
 
 void App::handleInput() {
     ImGuiIO& io = ImGui::GetIO();
-    const auto keys = ui_->takeShortcutKeys(
-        {GLFW_KEY_PAGE_DOWN, GLFW_KEY_PAGE_UP, GLFW_KEY_HOME, GLFW_KEY_F1, GLFW_KEY_F12, GLFW_KEY_ESCAPE});
-    for (const int key : keys) {
+    const auto keys = ui_->takeShortcutKeys({GLFW_KEY_PAGE_DOWN, GLFW_KEY_PAGE_UP, GLFW_KEY_HOME, GLFW_KEY_F1, GLFW_KEY_F2,
+                                             GLFW_KEY_F11, GLFW_KEY_F12, GLFW_KEY_B, GLFW_KEY_PERIOD, GLFW_KEY_L, GLFW_KEY_ESCAPE});
+    const int chapter = chapterIndex(info_.id);
+    for (const auto [key, ctrl] : keys) {
         if (io.WantCaptureKeyboard) continue;  // typing into a widget
+        // While the screen is black only the keys that bring it back work (slide software's B).
+        if (blank_ && key != GLFW_KEY_B && key != GLFW_KEY_PERIOD && key != GLFW_KEY_ESCAPE) continue;
         switch (key) {
-            case GLFW_KEY_PAGE_DOWN: goToPreset(preset_ + 1); break;
-            case GLFW_KEY_PAGE_UP: goToPreset(preset_ < 0 ? -1 : preset_ - 1); break;
+            case GLFW_KEY_PAGE_DOWN:
+                if (ctrl) switchChapter(chapter + 1);
+                else goToPreset(preset_ + 1);
+                break;
+            case GLFW_KEY_PAGE_UP:
+                if (ctrl) switchChapter(chapter - 1);
+                else goToPreset(preset_ < 0 ? -1 : preset_ - 1);
+                break;
+            case GLFW_KEY_F11: context_->setFullscreen(!context_->fullscreen()); break;
+            case GLFW_KEY_B:
+            case GLFW_KEY_PERIOD: blank_ = !blank_; break;
+            case GLFW_KEY_L: lecture_ = !lecture_; break;
             case GLFW_KEY_HOME: resetToPreset(); break;
             case GLFW_KEY_F1: showPanel_ = !showPanel_; break;
             case GLFW_KEY_F2: setLanguage(i18n::french() ? i18n::Language::English : i18n::Language::French); break;
@@ -311,6 +343,7 @@ void App::drawPanel() {
     ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.45f, 1.0f), "%s  %s", info_.chapter, tr(info_.title));
     if (context_->isWindow()) languageSwitch();  // a control: offscreen images (goldens, docs) have no use for it
     ui::note(tr(info_.summary));
+    if (context_->isWindow()) chapterMenu();  // a window only, like the language switch
     if (!shaders_->error().empty()) ui::warning(std::string(_("Shader error (last good program kept):")) + "\n" + shaders_->error());
 
     // Presets: the lecture's steps.
@@ -369,6 +402,91 @@ void App::languageSwitch() {
     }
 }
 
+void App::chapterMenu() {
+    const auto& all = chapters();
+    const int here = chapterIndex(info_.id);
+    if (all.empty() || here < 0) return;
+    auto label = [](const ChapterInfo& c) { return std::string(c.chapter) + "  " + tr(c.title); };
+    ImGui::SetNextItemWidth(-1.0f);
+    if (ImGui::BeginCombo("##chapter", (std::string(_("Chapter")) + "  " + label(all[size_t(here)])).c_str())) {
+        for (int i = 0; i < int(all.size()); ++i) {
+            const bool present = !chapterBinary(all[size_t(i)].id).empty();
+            if (ImGui::Selectable(label(all[size_t(i)]).c_str(), i == here, present ? 0 : ImGuiSelectableFlags_Disabled) && i != here)
+                switchChapter(i);
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr(all[size_t(i)].summary));
+        }
+        ImGui::EndCombo();
+    }
+}
+
+void App::switchChapter(int index) {
+    const auto& all = chapters();
+    if (index < 0 || index >= int(all.size()) || index == chapterIndex(info_.id)) return;  // no wrap: the course has ends
+    const std::string path = chapterBinary(all[size_t(index)].id);
+    if (path.empty()) {
+        std::fprintf(stderr, "%s: %s\n", info_.id,
+                     format(_("note: chapter {1} is not built beside this one ({2}); staying here"), {all[size_t(index)].id, binaryDir()}).c_str());
+        return;
+    }
+    // The next chapter opens as this one is: where the window stands, its size, full screen on
+    // its monitor, the UI scale, the language, lecture mode and the panel's F1 state.
+    ExecRequest r{path, {}};
+    auto add = [&r](std::initializer_list<std::string> a) { r.args.insert(r.args.end(), a); };
+    const glm::ivec2 size = context_->windowedSize();
+    add({"--size", std::to_string(size.x) + "x" + std::to_string(size.y)});
+    if (const auto pos = context_->windowedPos()) add({"--window-pos", std::to_string(pos->x) + "," + std::to_string(pos->y)});
+    if (context_->fullscreen()) {
+        add({"--fullscreen"});
+        if (context_->monitorNumber() > 0) add({"--monitor", std::to_string(context_->monitorNumber())});
+    }
+    if (opt_.uiScale > 0.0f) {
+        char scale[32];
+        std::snprintf(scale, sizeof scale, "%.3f", double(opt_.uiScale));  // the strict number grammar reads it back
+        add({"--ui-scale", scale});
+    }
+    add({"--lang", i18n::code(i18n::current())});
+    if (lecture_) add({"--lecture"});
+    if (!showPanel_) add({"--panel-hidden"});
+    if (opt_.noUi) add({"--no-ui"});
+    if (!opt_.shaderDir.empty()) add({"--shader-dir", opt_.shaderDir});
+    if (opt_.verbose) add({"--verbose"});
+    if (opt_.glDebug) add({"--gl-debug"});
+    execRequest_ = r;
+    glfwSetWindowShouldClose(static_cast<GLFWwindow*>(context_->nativeWindow()), GLFW_TRUE);
+}
+
+// Lecture mode: the step's title and caption, large, in a band at the bottom of the scene, with
+// the step number ("3 / 7"); before the first step, the chapter's title and summary.
+void App::drawLecture() {
+    ImFont* font = ui_->captionFont();
+    if (!font) return;
+    const float s = ImGui::GetIO().DisplayFramebufferScale.x;
+    const ImGuiViewport* view = ImGui::GetMainViewport();
+    const float left = view->Pos.x + panelWidth_ / s, width = view->Size.x - panelWidth_ / s;
+    const float titleSize = ui::UiLayer::kCaptionFontPx * ui_->scale(), captionSize = 0.8f * titleSize;
+    const float margin = 0.5f * titleSize, pad = 0.45f * titleSize;
+    const auto& presets = params_.presets();
+    const Preset* step = preset_ >= 0 ? &presets[size_t(preset_)] : nullptr;
+    const std::string title = step ? tr(step->title) : std::string(info_.chapter) + "  " + tr(info_.title);
+    const std::string caption = step ? (step->caption.empty() ? "" : tr(step->caption)) : tr(info_.summary);
+    const std::string number = (step ? std::to_string(preset_ + 1) : std::string("–")) + " / " + std::to_string(presets.size());
+    const float numberWidth = font->CalcTextSizeA(titleSize, FLT_MAX, 0.0f, number.c_str()).x;
+    const float wrap = std::max(40.0f, width - 2.0f * (margin + pad));
+    const ImVec2 titleExtent = font->CalcTextSizeA(titleSize, FLT_MAX, wrap - numberWidth - pad, title.c_str());
+    const ImVec2 captionExtent = caption.empty() ? ImVec2(0, 0) : font->CalcTextSizeA(captionSize, FLT_MAX, wrap, caption.c_str());
+    const float height = titleExtent.y + (caption.empty() ? 0.0f : 0.35f * titleSize + captionExtent.y) + 2.0f * pad;
+    const ImVec2 a(left + margin, view->Pos.y + view->Size.y - margin - height);
+    const ImVec2 b(left + width - margin, view->Pos.y + view->Size.y - margin);
+    ImDrawList* draw = ImGui::GetForegroundDrawList();
+    draw->AddRectFilled(a, b, IM_COL32(0, 0, 0, 200), 0.25f * titleSize);
+    const ImVec2 text(a.x + pad, a.y + pad);
+    draw->AddText(font, titleSize, text, IM_COL32(255, 217, 115, 255), title.c_str(), nullptr, wrap - numberWidth - pad);
+    draw->AddText(font, titleSize, ImVec2(b.x - pad - numberWidth, text.y), IM_COL32(190, 190, 190, 255), number.c_str());
+    if (!caption.empty())
+        draw->AddText(font, captionSize, ImVec2(text.x, text.y + titleExtent.y + 0.35f * titleSize), IM_COL32(245, 245, 245, 255),
+                      caption.c_str(), nullptr, wrap);
+}
+
 void App::setLanguage(i18n::Language lang) {
     i18n::select(lang);
     context_->setTitle(windowTitle());
@@ -388,6 +506,16 @@ void App::frameStep(float dt, bool draw) {
 
     ui_->newFrame(dt, fb);
     if (context_->isWindow()) handleInput();
+    if (blank_) {
+        // Nothing but black: no scene, no panel, no caption (ImGui still runs, to read B again).
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glViewport(0, 0, fb.x, fb.y);
+        glDisable(GL_SCISSOR_TEST);
+        glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        ui_->render(false);
+        return;
+    }
     frame_.view = demo_->camera.view();
     frame_.proj = demo_->camera.projection(frame_.aspect);
 
@@ -418,6 +546,7 @@ void App::frameStep(float dt, bool draw) {
         if (gizmos_->pending()) gizmos_->flush(frame_.view, frame_.proj, frame_.viewport, fb);
     }
     if (panel) drawPanel();
+    if (lecture_) drawLecture();
     ui_->drawLabels(gizmos_->screenLabels());
     gizmos_->screenLabels().clear();
     glViewport(0, 0, fb.x, fb.y);
@@ -514,7 +643,9 @@ int App::run() {
     shaders_ = std::make_unique<gl::ShaderLibrary>(shaderRoot);
     shaders_->setStrict(opt_.glDebug);
     const float uiScale = opt_.uiScale > 0.0f ? opt_.uiScale : (context_->isWindow() ? context_->contentScale() : 1.0f);
-    ui_ = std::make_unique<ui::UiLayer>(context_->nativeWindow(), uiScale, fontFile);
+    lecture_ = opt_.lecture;
+    showPanel_ = !opt_.panelHidden;
+    ui_ = std::make_unique<ui::UiLayer>(context_->nativeWindow(), uiScale, fontFile, context_->isWindow() || opt_.lecture);
     gizmos_ = std::make_unique<geometry::Gizmos>();
     gizmos_->init(*shaders_);
     demo_->init();
@@ -645,8 +776,17 @@ int runDemo(std::unique_ptr<Demo> demo, const DemoInfo& info, int argc, char** a
         const std::optional<i18n::Language> chosen = i18n::parse(lang);
         i18n::init(chosen.value_or(i18n::fromEnvironment()), envOr("MATHSYNTH_LOCALE_DIR", MATHSYNTH_LOCALE_DIR));
         if (!lang.empty() && !chosen) throw UsageError(format(_("unknown language '{1}' for --lang: allowed fr|en"), {lang}));
-        App app(std::move(demo), info, parseOptions(argc, argv));
-        return app.run();
+        std::optional<ExecRequest> next;
+        int rc = 0;
+        {
+            App app(std::move(demo), info, parseOptions(argc, argv));
+            rc = app.run();
+            next = app.execRequest();
+        }  // the window and its context are gone before the next chapter opens its own
+        if (!next) return rc;
+        std::fflush(stdout);
+        const std::string why = execNow(*next);
+        throw RuntimeError(format(_("cannot start {1}: {2}"), {next->path, why}));
     } catch (const UsageError& e) {
         std::fprintf(stderr, "%s: %s\n", info.id, format(_("error: {1}"), {e.what()}).c_str());
         return 2;

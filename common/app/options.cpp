@@ -17,7 +17,8 @@ namespace {
 const std::vector<std::string> kFlags = {"--help", "--list-params", "--list-presets", "--preset", "--set",
                                          "--offscreen", "--backend", "--size", "--frames", "--time",
                                          "--screenshot", "--no-ui", "--ui-scale", "--verbose", "--bench",
-                                         "--shader-dir", "--probe", "--lang", "--quit-after", "--gl-debug"};
+                                         "--shader-dir", "--probe", "--lang", "--quit-after", "--gl-debug",
+                                         "--fullscreen", "--monitor", "--window-pos", "--lecture", "--panel-hidden"};
 
 [[noreturn]] void badValue(const std::string& flag, const std::string& v, const char* allowed) {
     throw UsageError(format(_("bad value '{1}' for {2}: allowed {3}"), {v, flag, allowed}));
@@ -101,6 +102,11 @@ Options parseOptions(int argc, char** argv) {
             if (o.shaderDir.empty())
                 throw UsageError(_("empty value for --shader-dir: allowed an existing folder (leave the flag out for the default)"));
         }
+        else if (arg == "--fullscreen") o.fullscreen = true;
+        else if (arg == "--monitor") o.monitor = integer(arg, next(), 1, 64, _("a monitor number from 1 (the primary) up"));
+        else if (arg == "--window-pos") o.windowPos = pair(arg, next(), ',', -65536, 65536, _("X,Y screen coordinates, e.g. 100,50"));
+        else if (arg == "--lecture") o.lecture = true;
+        else if (arg == "--panel-hidden") o.panelHidden = true;
         else if (arg == "--probe") o.probe = pair(arg, next(), ',', 0, 8191, _("X,Y pixel coordinates, e.g. 640,360"));
         else {
             const std::string near = closestOf(arg, kFlags);
@@ -114,6 +120,9 @@ Options parseOptions(int argc, char** argv) {
     if (const char* env = std::getenv("MATHSYNTH_GL_DEBUG"); env && std::string(env) == "1") o.glDebug = true;
     if (o.backend == "window" && o.offscreen)
         throw UsageError(_("--offscreen and --backend window contradict each other: allowed --backend egl|osmesa with --offscreen"));
+    const bool offscreen = o.offscreen || o.backend == "egl" || o.backend == "osmesa";
+    if (offscreen && (o.fullscreen || o.monitor > 0 || o.windowPos))
+        throw UsageError(_("--fullscreen, --monitor and --window-pos are for a window: allowed without --offscreen and with --backend window"));
     return o;
 }
 
@@ -152,10 +161,16 @@ std::string usageText(const char* id, const char* title, const char* chapter, co
   --verbose              print the backend, GL renderer and files used
   --gl-debug             debug context and KHR_debug output: any GL error fails the run (exit 1)
                          (also MATHSYNTH_GL_DEBUG=1; with --verbose every driver message is printed)
+  --fullscreen           window: start full screen (F11 toggles it)
+  --monitor N            window: the monitor to use, 1 the primary (the projector is often 2)
+  --window-pos X,Y       window: where to open it (a chapter switch passes it on)
+  --lecture              show the current step's title and caption large over the scene (L)
+  --panel-hidden         window: start with the panel hidden (F1 shows it)
 
 Keys (window): PageDown/PageUp next/previous preset, Home reset, F1 hide panel,
-F2 French/English, F12 screenshot, Esc quit. Mouse: drag to orbit, right-drag to pan,
-wheel to zoom.
+F2 French/English, F11 full screen, B or . black screen, L lecture captions,
+Ctrl+PageDown/Ctrl+PageUp next/previous chapter, F12 screenshot, Esc quit.
+Mouse: drag to orbit, right-drag to pan, wheel to zoom.
 Exit status: 0 success, 2 bad usage, 1 runtime failure.
 )");
     return s;

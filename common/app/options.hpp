@@ -27,6 +27,13 @@ struct Options {
     std::string shaderDir;
     std::optional<glm::ivec2> probe;
     std::string lang;                     // "", fr, en (runDemo reads it first: languageArgument)
+    // The lecture hall (window only): full screen on a chosen monitor, the window where
+    // the previous chapter left it (a chapter switch passes it on), captions shown large.
+    bool fullscreen = false;
+    int monitor = 0;                      // 1-based, 0: the primary monitor
+    std::optional<glm::ivec2> windowPos;  // screen coordinates of the window's top-left corner
+    bool lecture = false;
+    bool panelHidden = false;             // --panel-hidden: F1's state, passed on by a chapter switch
 };
 
 // Throws UsageError with one line naming the bad argument and what is allowed.

@@ -63,6 +63,7 @@ struct Preset {
     std::string name;   // used by --preset NAME and golden file names
     std::string title;  // one line for the panel and --list-presets
     std::vector<std::pair<std::string, std::string>> values;  // applied over the defaults
+    std::string caption;  // one or two sentences: what the class should notice (lecture mode, --list-presets)
 };
 
 class Params {
@@ -91,6 +92,9 @@ public:
 
     // Presets
     void addPreset(std::string name, std::string title, std::vector<std::pair<std::string, std::string>> values);
+    // What the class should notice at preset `name` (msgid, translated when shown). Throws
+    // RuntimeError for an unknown preset: a caption for nothing is a bug in the demo.
+    void caption(const std::string& name, std::string text);
     const std::vector<Preset>& presets() const { return presets_; }
     // Resets to defaults and applies the preset's values. Throws UsageError for an unknown preset.
     void applyPreset(const std::string& name);

@@ -5,6 +5,7 @@
 
 #include <glm/glm.hpp>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,16 @@ public:
     virtual float contentScale() const { return 1.0f; }
     virtual void* nativeWindow() const { return nullptr; }
     virtual void setTitle(const std::string&) {}
+    // Window only: full screen on the window's monitor (its current video mode), and back to
+    // the window it was. The panel keeps its scale: the content scale does not change with it.
+    virtual void setFullscreen(bool /*on*/) {}
+    virtual bool fullscreen() const { return false; }
+    // Window only: the monitor the window is on (1-based, as --monitor counts), and where it
+    // stands when not full screen, in the units --window-pos and --size take (none on Wayland,
+    // where a client cannot know or choose its position).
+    virtual int monitorNumber() const { return 0; }
+    virtual std::optional<glm::ivec2> windowedPos() const { return std::nullopt; }
+    virtual glm::ivec2 windowedSize() const { return framebufferSize(); }
     // Extra identification for --verbose (EGL device, etc.).
     virtual std::string description() const { return backendName(backend()); }
 };
@@ -49,7 +60,15 @@ bool osmesaBuilt();
 // `debug` asks for a debug context (--gl-debug) where the backend has one
 // (EGL_CONTEXT_OPENGL_DEBUG, GLFW_OPENGL_DEBUG_CONTEXT; OSMesa has no such
 // attribute, and Mesa gives KHR_debug output on any context).
-std::unique_ptr<GlContext> createWindowContext(const std::string& title, glm::ivec2 size, bool visible, bool debug = false);
+// Where a window opens: `monitor` 1-based (0: the primary), `pos` in screen coordinates.
+// A monitor that does not exist is a UsageError naming how many there are.
+struct WindowPlacement {
+    bool fullscreen = false;
+    int monitor = 0;
+    std::optional<glm::ivec2> pos;
+};
+std::unique_ptr<GlContext> createWindowContext(const std::string& title, glm::ivec2 size, bool visible, bool debug = false,
+                                               const WindowPlacement& placement = {});
 std::unique_ptr<GlContext> createEglContext(glm::ivec2 size, bool debug = false);
 std::unique_ptr<GlContext> createOsMesaContext(glm::ivec2 size);
 

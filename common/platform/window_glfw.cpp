@@ -1,4 +1,5 @@
 // The `window` backend: GLFW, OpenGL 3.3 core, resizable, HiDPI-aware.
+#include <algorithm>
 #include <cstdlib>
 #include <string>
 #include <utility>
@@ -33,7 +34,7 @@ void* glfwProc(const char* name) { return reinterpret_cast<void*>(glfwGetProcAdd
 
 class WindowContext final : public GlContext {
 public:
-    WindowContext(const std::string& title, glm::ivec2 size, bool visible, bool debug) {
+    WindowContext(const std::string& title, glm::ivec2 size, bool visible, bool debug, const WindowPlacement& placement) {
         const char* x11 = std::getenv("DISPLAY");
         const char* wayland = std::getenv("WAYLAND_DISPLAY");
         if ((!x11 || !*x11) && (!wayland || !*wayland))
@@ -45,12 +46,21 @@ public:
         if ((!wayland || !*wayland) && glfwPlatformSupported(GLFW_PLATFORM_X11)) glfwInitHint(GLFW_PLATFORM, GLFW_PLATFORM_X11);
 #endif
         if (!glfwInit()) throw RuntimeError(i18n::format(_("cannot open the display: {1} (use --offscreen)"), {lastGlfwError()}));
+        int count = 0;
+        GLFWmonitor** monitors = glfwGetMonitors(&count);
+        if (placement.monitor > count) {
+            glfwTerminate();
+            throw UsageError(i18n::format(count == 1 ? _("no monitor {1}: this display has {2} monitor; allowed --monitor 1")
+                                                     : _("no monitor {1}: this display has {2} monitors; allowed --monitor 1 to {2}"),
+                                          {std::to_string(placement.monitor), std::to_string(count)}));
+        }
+        GLFWmonitor* monitor = count > 0 ? monitors[std::max(0, placement.monitor - 1)] : nullptr;
         glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
         glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
         glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
         glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
         glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
-        glfwWindowHint(GLFW_VISIBLE, visible ? GLFW_TRUE : GLFW_FALSE);
+        glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);  // shown once placed
         glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, debug ? GLFW_TRUE : GLFW_FALSE);
         window_ = glfwCreateWindow(size.x, size.y, title.c_str(), nullptr, nullptr);
         if (!window_) {
@@ -58,6 +68,20 @@ public:
             glfwTerminate();
             throw RuntimeError(i18n::format(_("no OpenGL 3.3 core context for a window: {1}"), {why}));
         }
+        // Placed before it is shown: at --window-pos, else centred on the chosen monitor.
+        int winW = 0, winH = 0;
+        glfwGetWindowSize(window_, &winW, &winH);
+        if (placement.pos) {
+            glfwSetWindowPos(window_, placement.pos->x, placement.pos->y);
+        } else if (monitor && placement.monitor > 0) {
+            int mx = 0, my = 0, mw = 0, mh = 0;
+            glfwGetMonitorWorkarea(monitor, &mx, &my, &mw, &mh);
+            glfwSetWindowPos(window_, mx + std::max(0, (mw - winW) / 2), my + std::max(0, (mh - winH) / 2));
+        }
+        windowed_ = {placement.pos.value_or(glm::ivec2(0)), glm::ivec2(winW, winH)};
+        glfwGetWindowPos(window_, &windowed_.first.x, &windowed_.first.y);
+        if (visible) glfwShowWindow(window_);
+        if (placement.fullscreen && monitor) enterFullscreen(monitor);
         glfwMakeContextCurrent(window_);
         glfwSwapInterval(1);
         // Installed before ImGui's, which chains to them.
@@ -101,8 +125,74 @@ public:
     }
     void* nativeWindow() const override { return window_; }
     void setTitle(const std::string& t) override { glfwSetWindowTitle(window_, t.c_str()); }
+    void setFullscreen(bool on) override {
+        if (on == fullscreen()) return;
+        if (on) {
+            glfwGetWindowPos(window_, &windowed_.first.x, &windowed_.first.y);
+            glfwGetWindowSize(window_, &windowed_.second.x, &windowed_.second.y);
+            if (GLFWmonitor* m = currentMonitor()) enterFullscreen(m);
+        } else {
+            glfwSetWindowMonitor(window_, nullptr, windowed_.first.x, windowed_.first.y, windowed_.second.x, windowed_.second.y,
+                                 GLFW_DONT_CARE);
+        }
+        ++events_;
+    }
+    bool fullscreen() const override { return glfwGetWindowMonitor(window_) != nullptr; }
+    int monitorNumber() const override {
+        int count = 0;
+        GLFWmonitor** monitors = glfwGetMonitors(&count);
+        GLFWmonitor* m = currentMonitor();
+        for (int i = 0; i < count; ++i)
+            if (monitors[i] == m) return i + 1;
+        return 0;
+    }
+    std::optional<glm::ivec2> windowedPos() const override {
+        if (isWayland()) return std::nullopt;
+        glm::ivec2 p = windowed_.first;
+        if (!fullscreen()) glfwGetWindowPos(window_, &p.x, &p.y);
+        return p;
+    }
+    // --size is given in the units glfwCreateWindow takes before GLFW_SCALE_TO_MONITOR scales it
+    // (on X11 screen coordinates are pixels and GLFW multiplies by the content scale; on Wayland
+    // the compositor scales and the size stays as given).
+    glm::ivec2 windowedSize() const override {
+        glm::ivec2 s = windowed_.second;
+        if (!fullscreen()) glfwGetWindowSize(window_, &s.x, &s.y);
+        if (isWayland()) return s;
+        const float scale = contentScale();
+        return glm::max(glm::ivec2(16), glm::ivec2(glm::round(glm::vec2(s) / scale)));
+    }
 
 private:
+    static bool isWayland() {
+#if GLFW_VERSION_MAJOR * 100 + GLFW_VERSION_MINOR >= 304
+        return glfwGetPlatform() == GLFW_PLATFORM_WAYLAND;
+#else
+        return false;
+#endif
+    }
+    void enterFullscreen(GLFWmonitor* m) {
+        const GLFWvidmode* mode = glfwGetVideoMode(m);
+        if (mode) glfwSetWindowMonitor(window_, m, 0, 0, mode->width, mode->height, mode->refreshRate);
+    }
+    // The monitor that holds the window's centre (GLFW has no call for it), else the primary.
+    GLFWmonitor* currentMonitor() const {
+        if (GLFWmonitor* m = glfwGetWindowMonitor(window_)) return m;
+        int count = 0;
+        GLFWmonitor** monitors = glfwGetMonitors(&count);
+        int x = 0, y = 0, w = 0, h = 0;
+        glfwGetWindowPos(window_, &x, &y);
+        glfwGetWindowSize(window_, &w, &h);
+        const glm::ivec2 c(x + w / 2, y + h / 2);
+        for (int i = 0; i < count; ++i) {
+            int mx = 0, my = 0;
+            glfwGetMonitorPos(monitors[i], &mx, &my);
+            const GLFWvidmode* mode = glfwGetVideoMode(monitors[i]);
+            if (mode && c.x >= mx && c.x < mx + mode->width && c.y >= my && c.y < my + mode->height) return monitors[i];
+        }
+        return glfwGetPrimaryMonitor();
+    }
+    std::pair<glm::ivec2, glm::ivec2> windowed_{};  // position and size to return to from full screen
     static WindowContext* fromGlfw(GLFWwindow* w) { return static_cast<WindowContext*>(glfwGetWindowUserPointer(w)); }
     GLFWwindow* window_ = nullptr;
     int events_ = 0;
@@ -110,8 +200,9 @@ private:
 
 }  // namespace
 
-std::unique_ptr<GlContext> createWindowContext(const std::string& title, glm::ivec2 size, bool visible, bool debug) {
-    return std::make_unique<WindowContext>(title, size, visible, debug);
+std::unique_ptr<GlContext> createWindowContext(const std::string& title, glm::ivec2 size, bool visible, bool debug,
+                                               const WindowPlacement& placement) {
+    return std::make_unique<WindowContext>(title, size, visible, debug, placement);
 }
 
 }  // namespace ms

@@ -56,6 +56,8 @@ namespace {
 // The named ImGui key for a GLFW key code the app uses as a shortcut.
 ImGuiKey namedKey(int glfwKey) {
     if (glfwKey >= GLFW_KEY_F1 && glfwKey <= GLFW_KEY_F12) return ImGuiKey(ImGuiKey_F1 + (glfwKey - GLFW_KEY_F1));
+    if (glfwKey >= GLFW_KEY_0 && glfwKey <= GLFW_KEY_9) return ImGuiKey(ImGuiKey_0 + (glfwKey - GLFW_KEY_0));
+    if (glfwKey >= GLFW_KEY_A && glfwKey <= GLFW_KEY_Z) return ImGuiKey(ImGuiKey_A + (glfwKey - GLFW_KEY_A));
     switch (glfwKey) {
         case GLFW_KEY_PAGE_UP: return ImGuiKey_PageUp;
         case GLFW_KEY_PAGE_DOWN: return ImGuiKey_PageDown;
@@ -65,6 +67,7 @@ ImGuiKey namedKey(int glfwKey) {
         case GLFW_KEY_SPACE: return ImGuiKey_Space;
         case GLFW_KEY_ENTER: return ImGuiKey_Enter;
         case GLFW_KEY_TAB: return ImGuiKey_Tab;
+        case GLFW_KEY_PERIOD: return ImGuiKey_Period;
         case GLFW_KEY_LEFT: return ImGuiKey_LeftArrow;
         case GLFW_KEY_RIGHT: return ImGuiKey_RightArrow;
         case GLFW_KEY_UP: return ImGuiKey_UpArrow;
@@ -106,21 +109,22 @@ ShortcutKeys::~ShortcutKeys() {
 void ShortcutKeys::onKey(GLFWwindow* w, int key, int scancode, int action, int mods) {
 #if !MS_IMGUI_HAS_INPUT_QUEUE
     if (gPrevious) gPrevious(w, key, scancode, action, mods);
-    if ((action == GLFW_PRESS || action == GLFW_REPEAT) && gQueue) gQueue->queued_.push_back(key);
+    if ((action == GLFW_PRESS || action == GLFW_REPEAT) && gQueue) gQueue->queued_.push_back({key, (mods & GLFW_MOD_CONTROL) != 0});
 #else
     (void)w, (void)key, (void)scancode, (void)action, (void)mods;
 #endif
 }
 
-std::vector<int> ShortcutKeys::take(std::initializer_list<int> keys) {
-    std::vector<int> pressed;
+std::vector<Shortcut> ShortcutKeys::take(std::initializer_list<int> keys) {
+    std::vector<Shortcut> pressed;
 #if MS_IMGUI_HAS_INPUT_QUEUE
-    // ImGui's queue trickles a press and release inside one frame over two frames: none is lost.
+    // ImGui's queue trickles a press and release inside one frame over two frames: none is lost,
+    // and the modifiers it reports are those of the frame the press is seen in.
     for (const int k : keys)
-        if (ImGui::IsKeyPressed(namedKey(k), true)) pressed.push_back(k);
+        if (ImGui::IsKeyPressed(namedKey(k), true)) pressed.push_back({k, ImGui::GetIO().KeyCtrl});
 #else
-    for (const int k : queued_)
-        if (std::find(keys.begin(), keys.end(), k) != keys.end()) pressed.push_back(k);
+    for (const Shortcut& s : queued_)
+        if (std::find(keys.begin(), keys.end(), s.key) != keys.end()) pressed.push_back(s);
     queued_.clear();
 #endif
     return pressed;

@@ -33,6 +33,13 @@ void setDrawLists(ImDrawData& d, const std::vector<ImDrawList*>& lists);
 // than ImGui's coordinates (1 except on HiDPI Wayland/macOS-style scaling). Null on failure.
 ImFont* addFont(const std::vector<unsigned char>& ttf, float sizePx, float density, const ImWchar* ranges);
 
+// A shortcut pressed: its GLFW key code, and whether Ctrl was held when it went down (read at
+// the press: a quick Ctrl+PageDown is often released before the next frame looks).
+struct Shortcut {
+    int key;
+    bool ctrl;
+};
+
 // The application's keyboard shortcuts (GLFW key codes), pressed or auto-repeated since the
 // previous frame, in order. Construct it before ImGui's GLFW backend is initialised: where
 // ImGui has no event queue it installs the GLFW key callback that ImGui's backend chains to.
@@ -44,12 +51,12 @@ public:
     ShortcutKeys& operator=(const ShortcutKeys&) = delete;
 
     // Call between ImGui::NewFrame and ImGui::Render. `keys` are the GLFW key codes the app uses.
-    std::vector<int> take(std::initializer_list<int> keys);
+    std::vector<Shortcut> take(std::initializer_list<int> keys);
 
 private:
     static void onKey(GLFWwindow* w, int key, int scancode, int action, int mods);
     GLFWwindow* window_;
-    std::vector<int> queued_;  // used only where ImGui lacks an input event queue
+    std::vector<Shortcut> queued_;  // used only where ImGui lacks an input event queue
 };
 
 }  // namespace ms::ui::compat

@@ -43,7 +43,7 @@ const ImWchar kGlyphRanges[] = {
 static_assert(sizeof(ImWchar) == sizeof(unsigned short));
 const unsigned short* glyphRanges() { return kGlyphRanges; }
 
-UiLayer::UiLayer(void* window, float scale, const std::string& fontFile)
+UiLayer::UiLayer(void* window, float scale, const std::string& fontFile, bool captionFont)
     : windowed_(window != nullptr), keys_(static_cast<GLFWwindow*>(window)), scale_(scale) {
     // Where the framebuffer is denser than the window (HiDPI on Wayland), ImGui's units are
     // window units: that part of the content scale is applied by the framebuffer, not the style.
@@ -68,7 +68,9 @@ UiLayer::UiLayer(void* window, float scale, const std::string& fontFile)
     // Checked before stb_truetype reads it (ui/font_file.hpp), and the atlas is built
     // now, not at the first frame: a bad font is one error line at start-up, --no-ui too.
     const std::vector<unsigned char> font = readFontFile(fontFile);
-    if (!compat::addFont(font, 16.0f * scale_, density, kGlyphRanges) || !io.Fonts->Build())
+    // The first font added is ImGui's default (the panel's); the caption font comes second.
+    if (!compat::addFont(font, 16.0f * scale_, density, kGlyphRanges) ||
+        (captionFont && !(captionFont_ = compat::addFont(font, kCaptionFontPx * scale_, density, kGlyphRanges))) || !io.Fonts->Build())
         throw RuntimeError(i18n::format(_("cannot build the UI font atlas from {1}"), {fontFile}));
     if (window) {
         if (!ImGui_ImplGlfw_InitForOpenGL(static_cast<GLFWwindow*>(window), true))

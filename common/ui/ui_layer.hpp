@@ -13,6 +13,7 @@
 
 struct ImDrawData;
 struct ImDrawList;
+struct ImFont;
 
 namespace ms::ui {
 
@@ -23,7 +24,9 @@ const unsigned short* glyphRanges();
 class UiLayer {
 public:
     // `glfwWindow` is null offscreen. Throws RuntimeError if the font is missing.
-    UiLayer(void* glfwWindow, float scale, const std::string& fontFile);
+    // `captionFont`: also load the font large, for lecture captions (a window, or --lecture);
+    // left out of the goldens' runs so that their atlas stays as it was.
+    UiLayer(void* glfwWindow, float scale, const std::string& fontFile, bool captionFont = false);
     ~UiLayer();
     UiLayer(const UiLayer&) = delete;
     UiLayer& operator=(const UiLayer&) = delete;
@@ -37,8 +40,11 @@ public:
     void render(bool draw, const char* panel = nullptr, int panelWidthPx = 0);
     // The UI's scale in ImGui's units (the content scale that the framebuffer does not already apply).
     float scale() const { return scale_; }
+    // The large font for lecture captions (kCaptionFontPx at scale 1), or null when not loaded.
+    ImFont* captionFont() const { return captionFont_; }
+    static constexpr float kCaptionFontPx = 34.0f;
     // The app's shortcut keys (GLFW codes) pressed since the last frame, in order; call after newFrame.
-    std::vector<int> takeShortcutKeys(std::initializer_list<int> keys) { return keys_.take(keys); }
+    std::vector<compat::Shortcut> takeShortcutKeys(std::initializer_list<int> keys) { return keys_.take(keys); }
 
 private:
     void drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& lists, int widthPx, int heightPx);
@@ -50,6 +56,7 @@ private:
     glm::ivec2 cacheSize_{0};
     std::uint64_t cacheHash_ = 0;
     float scale_;
+    ImFont* captionFont_ = nullptr;
     glm::vec2 framebufferScale_{1.0f};
 };
 
