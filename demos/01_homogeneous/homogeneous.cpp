@@ -88,6 +88,17 @@ public:
         p.addPreset("translate-point", "q = T·p moves a point (w = 1)", {{"show_T", "true"}, {"k", "1"}});
         p.addPreset("translate-direction", "q = T·p leaves a direction (w = 0) alone",
                     {{"show_T", "true"}, {"w_A", "0"}, {"k", "1"}, {"camera_yaw", "-60"}});
+        // What the class should notice at each step (lecture mode L, --list-presets).
+        p.caption("seed-example", "The slide's example: divide every coordinate by w = 2 to get (1, 2, 3, 1), then drop w for the 3D point (1, 2, 3). k·A names the same point for every k ≠ 0.");
+        p.caption("add-w", "From 3D to homogeneous coordinates: add w = 1. The point does not move; it only gains a fourth coordinate.");
+        p.caption("w-shrinks", "Normalising divides x, y, z by w: as w shrinks towards 0, the 3D point runs away along the direction (x, y, z).");
+        p.caption("infinity", "With w = 0 there is nothing to divide by: A is no longer a point but a direction, a point at infinity.");
+        p.caption("projective", "One dimension down: every multiple k·(x, y, w) lies on one ray through the origin; normalising takes the point where that ray meets the plane w = 1.");
+        p.caption("projective-infinity", "With w = 0 the ray is parallel to the plane w = 1 and never meets it: a point at infinity has no 3D image.");
+        p.caption("sum", "The sum adds the coordinates one by one. With w_A = w_B, A + B normalised is the midpoint of A and B.");
+        p.caption("weighted-sum", "k·A is the same point as A, yet k·A + B is not A + B: the sum is an average weighted by the w's.");
+        p.caption("translate-point", "To apply a transformation, multiply the point's vector by its matrix: q = T·p. With w = 1, the column t of the translation moves the point.");
+        p.caption("translate-direction", "The same T on a direction (w = 0): the column t is multiplied by 0, so a direction is not translated.");
     }
 
     ~Homogeneous() override {

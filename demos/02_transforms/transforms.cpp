@@ -154,6 +154,17 @@ public:
                {{"gamma", "45"}, {"uniform", "false"}, {"h_x", "2"}, {"h_y", "0.5"}, {"h_z", "1"}, {"normals", "true"},
                 {"original", "false"}, {"camera_yaw", "0"}, {"camera_pitch", "6"}, {"camera_distance", "7"},
                 {"camera_target", "-0.6,1.1,0"}});
+        // What the class should notice at each step (lecture mode L, --list-presets).
+        p.caption("translation", "The translation matrix carries t = (t_x, t_y, t_z) in its last column: every point moves by the same vector, q = p + t.");
+        p.caption("rotation-i", "Elementary rotation by α about i: the axis i stays fixed while cos α, −sin α, sin α, cos α fill the (j, k) block.");
+        p.caption("rotation-j", "Rotation by β about j: mind the sign, sin β is above the diagonal and −sin β below it, unlike the other two.");
+        p.caption("rotation-k", "Rotation by γ about k: the axis k stays fixed and the letter F turns in the (i, j) plane.");
+        p.caption("homothety", "h_x = h_y = h_z: a homothety. The object grows by the same factor in every direction and keeps its shape.");
+        p.caption("dilation", "h_x, h_y, h_z different: an anisotropic dilation, stretched along i, squashed along j; angles are no longer kept.");
+        p.caption("mirror", "A negative h_x mirrors the object: det H < 0, the F reads backwards, the orientation is reversed.");
+        p.caption("trs-vs-srt", "The same three matrices in the other order give another object: the matrix product is not commutative, T·R·S ≠ S·R·T.");
+        p.caption("rotate-then-translate", "Rotating then translating is not translating then rotating: R_k·T also turns the translation vector t.");
+        p.caption("normals", "Under a dilation, M·n is no longer perpendicular to the surface: normals are transformed by M^-T.");
     }
 
     void init() override {

@@ -108,6 +108,20 @@ public:
         p.addPreset("negative-f", "f < 0: the plane behind the eye (camera obscura)", {{"f", "-1"}});
         p.addPreset("f-zero", "f → 0: every image collapses onto the eye", {{"f", "0"}});
         p.addPreset("near-after-far", "near ≥ far: no depth range", {{"near", "20"}, {"far", "10"}});
+        // What the class should notice at each step (lecture mode L, --list-presets).
+        p.caption("perspective", "The slide's perspective matrix puts z/f into w: the division by w shrinks distant points, and parallel rails meet at the horizon.");
+        p.caption("orthographic", "The orthographic matrix leaves w = 1: no division, sizes do not depend on distance and parallel lines stay parallel.");
+        p.caption("blend", "Between the two: the eye backs away by t·f/(1 − t) while the image keeps its size; at t = 1 the eye is at infinity, orthographic.");
+        p.caption("short-f", "A short distance f to the image plane, on the same film: a wide field of view and a strong perspective.");
+        p.caption("long-f", "A long f: a narrow field of view, the scene looks flatter, closer to the orthographic picture.");
+        p.caption("vanishing-point", "Turning the rails by β slides their vanishing point along the horizon: each family of parallel lines has its own.");
+        p.caption("near-far", "OpenGL's frustum keeps only what lies between near and far: the rest is clipped away.");
+        p.caption("depth", "After the division by w, z_ndc is not linear in distance: most of the depth precision sits close to near.");
+        p.caption("behind-eye", "A point behind the eye gets w < 0: the division by w flips it over, which is why clipping comes before the division.");
+        p.caption("eye-plane", "A point on the eye's plane gets w = 0: its image is at infinity, there is nothing to divide by.");
+        p.caption("negative-f", "With f < 0 the image plane lies behind the eye, as in a camera obscura: the picture is upside down.");
+        p.caption("f-zero", "As f → 0 the entry 1/f grows without bound and the whole image collapses onto the eye: f = 0 is no projection.");
+        p.caption("near-after-far", "With near ≥ far no depth is left between the two planes: the frustum is empty and nothing can be drawn.");
     }
 
     void init() override {

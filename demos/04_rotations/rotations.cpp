@@ -265,6 +265,31 @@ public:
                     with(interp, {{"method", "matrix"}, {"key0_deg", "0,0,0"}, {"key1_deg", "90,0,0"}, {"camera_distance", "7"},
                                   {"focus", "continuity_matrix"}}));
         p.addPreset("compactness", "Table · compactness: 3, 3 (4), 4 and 9 numbers", {{"focus", "compactness"}});
+        // What the class should notice at each step (lecture mode L, --list-presets).
+        p.caption("yaw_pitch_roll", "Euler angles as aeronautics uses them: a triplet of rotations about the elementary axes, yaw, pitch and roll. Only 3 parameters.");
+        p.caption("cardan_xyz", "Cardan angles: the same idea in another order of axes (X-Y-Z), so the same three numbers give another rotation.");
+        p.caption("euler_zxz", "Proper Euler angles turn about the first axis again (Z-X-Z): one more of the different conventions the slide warns about.");
+        p.caption("extrinsic_zyx", "The same numbers about the fixed axes instead of the moving ones: the extrinsic order is the intrinsic product reversed.");
+        p.caption("gimbal_lock", "At a pitch of 90° the first and last axes line up: two angles do the same thing and one rotation is lost, rank J = 2.");
+        p.caption("gimbal_away", "The same manoeuvre away from the lock: changing the yaw and changing the roll are two different motions again.");
+        p.caption("gimbal_quaternion", "At the lock a quaternion still turns the object about the lost axis n: the trouble lies in the representation, not in the rotation.");
+        p.caption("interpolate_all", "Four ways from one orientation to another: the quaternions' slerp is the one that animates smoothly, as the slide says.");
+        p.caption("slerp_vs_euler", "Slerp turns at a constant angular speed along the shortest arc; interpolating the Euler angles wobbles and changes speed.");
+        p.caption("shortest_path", "Q and −Q are the same rotation: when Q0·Q1 < 0, slerp towards −Q1 takes the short way (160°).");
+        p.caption("long_path", "Slerp towards Q1 itself goes the long way round (200°): the same final orientation after a longer turn.");
+        p.caption("two_euler_triplets", "Euler angles are ambiguous: two different triplets give one and the same matrix.");
+        p.caption("axis_angle_half_turn", "Axis-angle is ambiguous: a half turn about u is the same rotation as a half turn about −u.");
+        p.caption("q_and_minus_q", "Quaternions are ambiguous: Q and −Q give the same rotation.");
+        p.caption("matrix_one_rotation", "The matrix is not ambiguous: one rotation, exactly one matrix.");
+        p.caption("euler_one_axis", "Euler angles are linear in the table's sense: one angle varying alone turns the object steadily about one axis.");
+        p.caption("axis_angle_composition", "Axis-angle is not linear: composing two rotations is not adding their axis-angle vectors.");
+        p.caption("quaternion_chord", "Quaternions are not linear: the straight chord from Q0 to Q1 leaves the unit sphere, ‖Q‖ < 1 in between.");
+        p.caption("matrix_linear", "The matrix is linear: R·(a + b) = R·a + R·b, rotating a sum is summing the rotated vectors.");
+        p.caption("path_euler_jump", "Euler angles break continuity: a smooth pitch through the lock makes the yaw and the roll jump.");
+        p.caption("path_axis_flip", "Axis-angle breaks continuity: as θ passes π the axis flips over to −u.");
+        p.caption("path_quaternion_smooth", "Quaternions preserve continuity: Q(t) can always be chosen without a jump, the one « yes » of that row of the table.");
+        p.caption("matrix_lerp", "Matrices break continuity: interpolating element by element leaves the rotations, det = 0.5 halfway.");
+        p.caption("compactness", "Compactness: Euler angles take 3 numbers, axis-angle 3 (4), a quaternion 4 and a matrix 9.");
         last_ = snapshot();  // the defaults: a later change of one representation alone means "edit that one"
     }
 

@@ -170,6 +170,24 @@ public:
         p.addPreset("saturation", "Two bright lights: magenta pixels have C_f > 1 before the clamp",
                     {{"light_count", "2"}, {"light2_I_d", "1,1,1"}, {"light2_position", "0.5,2,3"}, {"show_saturation", "true"}});
         p.addPreset("probe", "The pixel probe: n, d, v, r and every term at one point", {{"probe", "true"}, {"probe_x", "0.68"}, {"probe_y", "0.38"}});
+        // What the class should notice at each step (lecture mode L, --list-presets).
+        p.caption("default", "The final colour is the composition of three colours: C_f = C_af + C_df + C_sf, ambient, diffuse and specular.");
+        p.caption("ambient-only", "C_af = C_a · I_a depends on neither n nor d: every point gets the same colour and the sphere looks flat.");
+        p.caption("diffuse-only", "The Lambertian term C_df = C_d · I_d · (n • d): brightest where the normal faces the light, zero at the terminator.");
+        p.caption("specular-only", "Phong's term C_sf = C_s · I_s · (v • r)^α: a highlight where the reflected direction r points at the eye; α is the shininess.");
+        p.caption("emitted", "The emitted colour C_e is added once, whatever the lights: the object glows but lights nothing else.");
+        p.caption("four-panels", "The slide's composition of three colours: ambient + diffuse + specular = illumination.");
+        p.caption("point", "A point light has a position: the direction d changes from one point of the surface to the next.");
+        p.caption("directional", "A directional light has only a direction: the same d everywhere, like the sun.");
+        p.caption("spot", "A spot adds a direction and a cutoff angle: lit inside the cone, dark outside it.");
+        p.caption("four-lights", "With several lights, the diffuse and specular terms of each light are summed.");
+        p.caption("phong", "Phong's model compares v with the reflected direction r = 2 · (n • d) n − d; α sets the highlight's size.");
+        p.caption("blinn-phong", "Blinn-Phong uses the half vector h instead of r: with the same α the highlight is wider.");
+        p.caption("no-clamp", "Without clamping n • d at 0, the side facing away subtracts light: C_f < 0, shown in cyan.");
+        p.caption("no-guard", "Without the guard, (v • r)^α can be positive where n • d < 0: a highlight on the unlit side.");
+        p.caption("guard", "With the guard, C_sf = 0 wherever n • d ≤ 0: the highlight stops at the terminator.");
+        p.caption("saturation", "The convention bounds intensities, 0 ≤ C_x, I_x ≤ 1, yet two bright lights sum past 1: those pixels (magenta) get clamped.");
+        p.caption("probe", "The probe gives n, d, v, r and every term at one pixel: the formula with today's numbers.");
     }
 
     void init() override {

@@ -158,6 +158,15 @@ public:
                     triangle({{"shading", "gouraud"}, {"perspective_correct", "false"}}));
         p.addPreset("triangle-flat", "flat on one triangle: the mean of the three colours everywhere",
                     triangle({{"shading", "flat"}}));
+        // What the class should notice at each step (lecture mode L, --list-presets).
+        p.caption("three-modes", "The three renderings side by side on one sphere: flat shading, Gouraud shading and Phong shading.");
+        p.caption("coarse-highlight", "Gouraud interpolates the vertices' colours, so a highlight in the middle of a triangle is lost; Phong interpolates the normals and keeps it.");
+        p.caption("fine-mesh", "On a fine mesh Gouraud comes close to Phong, while flat shading still shows its facets: not smooth.");
+        p.caption("opengl-flats", "The course's flat colour is the mean of the 3 vertices; OpenGL's flat takes the provoking vertex, or lights the face normal.");
+        p.caption("torus-normals", "What Gouraud and Phong start from: one normal per vertex, interpolated across each triangle.");
+        p.caption("triangle", "Inside a triangle each pixel has barycentric weights λ; its colour is λ₁·C₁ + λ₂·C₂ + λ₃·C₃, corrected for perspective.");
+        p.caption("triangle-linear", "Interpolated linearly on the screen, the colours slide on a tilted triangle: the perspective correction matters.");
+        p.caption("triangle-flat", "Flat shading on one triangle: the mean of the three colours everywhere, simple to implement but not smooth.");
     }
 
     ~Shading() override {
