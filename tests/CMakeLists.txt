@@ -45,6 +45,16 @@ target_compile_definitions(cli_test PRIVATE MATHSYNTH_HAVE_OSMESA=$<BOOL:${MATHS
 add_executable(window_test window/window_test.cpp)
 target_link_libraries(window_test PRIVATE mathsynth_test_support)
 
+# The lecture hall (issue 16): full screen, black screen, captions, chapter switch, in a
+# 1920x1080 Xvfb driven by xdotool, the screen read back from the X server (libX11).
+find_package(X11 REQUIRED)
+add_executable(lecture_hall_test window/lecture_hall_test.cpp)
+target_link_libraries(lecture_hall_test PRIVATE mathsynth_test_support X11::X11)
+add_test(NAME window.lecture_hall
+         COMMAND xvfb-run -a -s "-screen 0 1920x1080x24" $<TARGET_FILE:lecture_hall_test> --bin-dir ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(window.lecture_hall PROPERTIES LABELS window TIMEOUT 600 RESOURCE_LOCK xvfb
+                     SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+
 # Analytic render tests: pixels probed against the C++ formulas. One file per demo.
 add_executable(render_tests
   render/test_homogeneous_render.cpp
@@ -53,6 +63,7 @@ add_executable(render_tests
   render/test_rotations_render.cpp
   render/test_lighting_render.cpp
   render/test_shading_render.cpp
+  render/test_lecture_render.cpp
 )
 target_link_libraries(render_tests PRIVATE mathsynth_test_support mathsynth GTest::gtest_main)
 target_compile_definitions(render_tests PRIVATE MATHSYNTH_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"

@@ -59,6 +59,36 @@ TEST(Cli, ListParamsAndPresets) {
     EXPECT_FALSE(s.out.empty());
 }
 
+// Every preset carries its caption (issue 16): --list-presets prints it after a tab on the
+// preset's line, and lecture mode shows it. A sentence of its own, not the title again.
+TEST(Cli, EveryPresetHasACaption) {
+    for (const char* lang : {"en", "fr"}) {
+        const ProcessResult s = run({"--list-presets", "--lang", lang});
+        ASSERT_EQ(s.exitCode, 0);
+        std::istringstream in(s.out);
+        int presets = 0;
+        for (std::string line; std::getline(in, line); ++presets) {
+            const auto tab = line.find('\t');
+            ASSERT_NE(tab, std::string::npos) << "preset without a caption: " << line;
+            const std::string head = line.substr(0, tab), caption = line.substr(tab + 1);
+            EXPECT_GE(caption.size(), 30u) << line;
+            EXPECT_EQ(caption.back(), '.') << "a caption is one or two sentences: " << caption;
+            EXPECT_EQ(head.find(caption), std::string::npos) << "the caption repeats the title: " << line;
+        }
+        EXPECT_GT(presets, 0);
+    }
+    EXPECT_NE(run({"--list-presets", "--lang", "fr"}).out, run({"--list-presets", "--lang", "en"}).out);
+}
+
+// The lecture hall's flags: for a window only, numbers checked like every other.
+TEST(Cli, WindowPlacementFlags) {
+    expectOneLineError(run({"--offscreen", "--fullscreen"}), 2, {"--fullscreen", "window"});
+    expectOneLineError(run({"--backend", "egl", "--monitor", "2"}), 2, {"--monitor", "window"});
+    expectOneLineError(run({"--monitor", "0"}), 2, {"--monitor", "from 1"});
+    expectOneLineError(run({"--monitor", "two"}), 2, {"--monitor"});
+    expectOneLineError(run({"--window-pos", "10x20"}), 2, {"--window-pos", "X,Y"});
+}
+
 TEST(Cli, UnknownFlagSuggestsTheClosest) { expectOneLineError(run({"--fram", "3"}), 2, {"unknown flag '--fram'", "--frames"}); }
 
 TEST(Cli, UnknownParameterSuggestsTheClosest) {

@@ -1,0 +1,353 @@
+// The lecture hall, as a teacher drives it, in a real X server (run under
+// `xvfb-run -s "-screen 0 1920x1080x24"`): keys typed with xdotool (XTEST), the
+// screen read back with XGetImage on the root window, so every check sees what
+// the room would see — not the demo's own idea of its framebuffer.
+//   lecture_hall_test --bin-dir DIR (the demos' folder)
+#include <gtest/gtest.h>
+
+#include <X11/Xlib.h>
+#include <X11/Xutil.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <functional>
+#include <thread>
+
+#include "image/image.hpp"
+#include "process.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+std::string gBinDir;
+
+void sleepMs(int ms) { std::this_thread::sleep_for(std::chrono::milliseconds(ms)); }
+
+// A demo running in the background, in its own folder (F12 writes there), killed at the end.
+class Demo {
+public:
+    Demo(const std::string& name, std::vector<std::string> args, const std::string& dir) {
+        args.insert(args.begin(), gBinDir + "/" + name);
+        pid_ = fork();
+        if (pid_ == 0) {
+            if (::chdir(dir.c_str()) != 0) _exit(126);
+            for (const char* v : {"LANGUAGE", "LC_ALL", "LC_MESSAGES", "LANG"}) unsetenv(v);
+            setenv("MATHSYNTH_GL_DEBUG", "1", 1);
+            std::vector<char*> argv;
+            for (auto& a : args) argv.push_back(a.data());
+            argv.push_back(nullptr);
+            execv(argv[0], argv.data());
+            _exit(127);
+        }
+    }
+    ~Demo() {
+        if (pid_ > 0 && !exited_) {
+            kill(pid_, SIGKILL);
+            waitpid(pid_, nullptr, 0);
+        }
+    }
+    pid_t pid() const { return pid_; }
+    // Waits for the process to end (e.g. after Esc); -1 on a timeout or a signal.
+    int wait(int timeoutSec) {
+        for (int i = 0; i < timeoutSec * 20; ++i) {
+            int status = 0;
+            if (waitpid(pid_, &status, WNOHANG) == pid_) {
+                exited_ = true;
+                return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+            }
+            sleepMs(50);
+        }
+        return -1;
+    }
+
+private:
+    pid_t pid_ = -1;
+    bool exited_ = false;
+};
+
+std::string trim(std::string s) {
+    while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+    return s;
+}
+
+// xdotool's answer, trimmed ("" on failure).
+std::string xdotool(const std::vector<std::string>& args, int timeoutSec = 30) {
+    std::vector<std::string> argv = {"xdotool"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    const auto r = ms::test::runProcess(argv, {}, timeoutSec);
+    return r.exitCode == 0 ? trim(r.out) : "";
+}
+
+// The id of the visible window whose title starts with `title`, waited for.
+std::string waitWindow(const std::string& title, int timeoutSec = 60) {
+    for (int i = 0; i < timeoutSec * 4; ++i) {
+        const std::string ids = xdotool({"search", "--onlyvisible", "--name", "^" + title}, 5);
+        if (!ids.empty()) return ids.substr(0, ids.find('\n'));
+        sleepMs(250);
+    }
+    return "";
+}
+
+// Keys go where the pointer is (no window manager under Xvfb): point at the window, then type.
+void press(const std::string& window, const std::string& keys) {
+    xdotool({"mousemove", "--window", window, "40", "40"});
+    xdotool({"windowfocus", "--sync", window});
+    xdotool({"key", "--delay", "80", keys});
+    sleepMs(700);  // a frame or two on a software renderer, on a loaded machine
+}
+
+struct Geometry {
+    int x = -1, y = -1, w = -1, h = -1;
+};
+Geometry geometry(const std::string& window) {
+    Geometry g;
+    const std::string out = xdotool({"getwindowgeometry", "--shell", window});
+    std::sscanf(out.c_str() + out.find("X="), "X=%d\nY=%d\nWIDTH=%d\nHEIGHT=%d", &g.x, &g.y, &g.w, &g.h);
+    return g;
+}
+
+// What the screen shows: the root window read back from the X server.
+ms::image::Image screen() {
+    ms::image::Image img;
+    Display* d = XOpenDisplay(nullptr);
+    if (!d) return img;
+    const Window root = DefaultRootWindow(d);
+    XWindowAttributes a{};
+    XGetWindowAttributes(d, root, &a);
+    XImage* x = XGetImage(d, root, 0, 0, unsigned(a.width), unsigned(a.height), AllPlanes, ZPixmap);
+    if (x) {
+        img.width = a.width;
+        img.height = a.height;
+        img.rgba.resize(size_t(a.width) * size_t(a.height) * 4);
+        for (int y = 0; y < a.height; ++y)
+            for (int xx = 0; xx < a.width; ++xx) {
+                const unsigned long p = XGetPixel(x, xx, y);
+                std::uint8_t* o = &img.rgba[(size_t(y) * size_t(a.width) + size_t(xx)) * 4];
+                o[0] = std::uint8_t((p & x->red_mask) >> 16);
+                o[1] = std::uint8_t((p & x->green_mask) >> 8);
+                o[2] = std::uint8_t(p & x->blue_mask);
+                o[3] = 255;
+            }
+        XDestroyImage(x);
+    }
+    XCloseDisplay(d);
+    return img;
+}
+
+// Pixels in [x0, x1) x [y0, y1) for which `test` holds.
+long count(const ms::image::Image& img, int x0, int y0, int x1, int y1, const std::function<bool(const std::uint8_t*)>& test) {
+    long n = 0;
+    for (int y = std::max(0, y0); y < std::min(img.height, y1); ++y)
+        for (int x = std::max(0, x0); x < std::min(img.width, x1); ++x)
+            if (test(img.at(x, y))) ++n;
+    return n;
+}
+bool notBlack(const std::uint8_t* p) { return p[0] > 8 || p[1] > 8 || p[2] > 8; }
+bool light(const std::uint8_t* p) { return p[0] > 200 && p[1] > 200 && p[2] > 200; }
+
+std::string saveShot(const ms::image::Image& img, const std::string& name) {
+    const std::string path = ms::test::outputDir("lecture_hall") + "/" + name + ".png";
+    ms::image::writePng(path, img);
+    return path;
+}
+
+#define NEED_X()                                                                                   \
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no DISPLAY: run under xvfb-run (apt-get install xvfb xauth)"; \
+    if (!fs::exists("/usr/bin/xdotool")) GTEST_SKIP() << "xdotool is not installed (apt-get install xdotool)"
+
+}  // namespace
+
+// F11 makes the framebuffer take the screen's size (the PNG F12 writes is the framebuffer),
+// and the picture covers the whole screen; F11 again gives the window back.
+TEST(LectureHall, F11TogglesFullScreen) {
+    NEED_X();
+    const std::string dir = ms::test::outputDir("lecture_hall/f11");
+    for (const auto& f : fs::directory_iterator(dir)) fs::remove(f.path());
+    Demo demo("homogeneous", {"--size", "960x540", "--window-pos", "50,40"}, dir);
+    const std::string w = waitWindow("mathsynth 1.1");
+    ASSERT_FALSE(w.empty()) << "no demo window appeared";
+    press(w, "F11");
+    press(w, "F12");
+    std::string shot;
+    for (int i = 0; i < 40 && shot.empty(); ++i, sleepMs(250))
+        for (const auto& f : fs::directory_iterator(dir)) shot = f.path().string();
+    ASSERT_FALSE(shot.empty()) << "F12 wrote no screenshot in " << dir;
+    const ms::image::Image fb = ms::image::readPng(shot);
+    EXPECT_EQ(fb.width, 1920);
+    EXPECT_EQ(fb.height, 1080);
+    const ms::image::Image full = screen();
+    saveShot(full, "f11-fullscreen");
+    // The Xvfb root is black: a full-screen demo leaves no black corner.
+    EXPECT_TRUE(notBlack(full.at(1910, 1070)) && notBlack(full.at(5, 5))) << "the demo does not cover the screen";
+    press(w, "F11");
+    const Geometry g = geometry(w);
+    EXPECT_EQ(g.w, 960);
+    EXPECT_EQ(g.h, 540);
+    EXPECT_EQ(g.x, 50);
+    EXPECT_EQ(g.y, 40);
+    press(w, "Escape");
+    EXPECT_EQ(demo.wait(30), 0);
+}
+
+TEST(LectureHall, FullscreenFlagStartsFullScreen) {
+    NEED_X();
+    const std::string dir = ms::test::outputDir("lecture_hall/fullscreen");
+    const std::string png = dir + "/shot.png";
+    fs::remove(png);
+    const auto r = ms::test::runProcess({gBinDir + "/transforms", "--fullscreen", "--frames", "3", "--screenshot", png}, {}, 120);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const ms::image::Image fb = ms::image::readPng(png);
+    EXPECT_EQ(fb.width, 1920);
+    EXPECT_EQ(fb.height, 1080);
+}
+
+// B blanks the screen to black, and back; '.' does the same (what clickers send).
+TEST(LectureHall, BBlanksAndBack) {
+    NEED_X();
+    const std::string dir = ms::test::outputDir("lecture_hall/blank");
+    Demo demo("lighting", {"--size", "1280x720", "--window-pos", "0,0"}, dir);
+    const std::string w = waitWindow("mathsynth 3.1");
+    ASSERT_FALSE(w.empty());
+    press(w, "Home");
+    const auto lit = [](const ms::image::Image& s) { return count(s, 0, 0, 1280, 720, notBlack); };
+    const ms::image::Image before = screen();
+    EXPECT_GT(lit(before), 1280 * 720 / 2) << "the demo drew nothing: " << saveShot(before, "blank-before");
+    press(w, "b");
+    const ms::image::Image blank = screen();
+    EXPECT_EQ(lit(blank), 0) << "B left something on screen: " << saveShot(blank, "blank-on");
+    press(w, "b");
+    EXPECT_GT(lit(screen()), 1280 * 720 / 2) << "B again did not bring the picture back";
+    press(w, "period");
+    EXPECT_EQ(lit(screen()), 0) << "'.' did not blank";
+    press(w, "period");
+    EXPECT_GT(lit(screen()), 1280 * 720 / 2) << "'.' again did not bring the picture back";
+}
+
+// L shows the step's title and caption large over the scene: light text appears in the
+// band at the bottom of the scene, and stays with the panel hidden (F1).
+TEST(LectureHall, LectureCaptionShows) {
+    NEED_X();
+    const std::string dir = ms::test::outputDir("lecture_hall/lecture");
+    Demo demo("homogeneous", {"--size", "1280x720", "--window-pos", "0,0", "--preset", "sum"}, dir);
+    const std::string w = waitWindow("mathsynth 1.1");
+    ASSERT_FALSE(w.empty());
+    sleepMs(500);
+    // The band: the bottom fifth of the scene, right of the panel (430 px at scale 1).
+    const auto band = [](const ms::image::Image& s, int x0) { return count(s, x0, 720 - 150, 1280, 720, light); };
+    const ms::image::Image plain = screen();
+    press(w, "l");
+    const ms::image::Image caption = screen();
+    saveShot(caption, "lecture-on");
+    EXPECT_GT(band(caption, 440), band(plain, 440) + 500) << "no caption text in the band: " << saveShot(plain, "lecture-off");
+    press(w, "F1");
+    const ms::image::Image noPanel = screen();
+    saveShot(noPanel, "lecture-no-panel");
+    EXPECT_GT(band(noPanel, 0), band(plain, 440) + 500) << "the caption went with the panel";
+    press(w, "l");
+    EXPECT_LT(band(screen(), 440), band(caption, 440) - 500) << "L again did not hide the caption";
+}
+
+// Ctrl+PageDown replaces the program by the next chapter's (execv: the same process id),
+// which opens where the window was, at its size; Ctrl+PageUp comes back.
+TEST(LectureHall, ChapterSwitchReplacesTheProcess) {
+    NEED_X();
+    const std::string dir = ms::test::outputDir("lecture_hall/chapters");
+    Demo demo("homogeneous", {"--size", "960x540", "--window-pos", "120,90"}, dir);
+    const std::string w1 = waitWindow("mathsynth 1.1");
+    ASSERT_FALSE(w1.empty());
+    EXPECT_EQ(xdotool({"getwindowpid", w1}), std::to_string(demo.pid()));
+    press(w1, "ctrl+Next");
+    const std::string w2 = waitWindow("mathsynth 1.2");
+    ASSERT_FALSE(w2.empty()) << "the next chapter's window did not appear";
+    EXPECT_EQ(xdotool({"getwindowpid", w2}), std::to_string(demo.pid())) << "the process was not replaced";
+    EXPECT_TRUE(waitWindow("mathsynth 1.1", 1).empty()) << "the first chapter's window is still open";
+    const Geometry g = geometry(w2);
+    EXPECT_EQ(g.x, 120);
+    EXPECT_EQ(g.y, 90);
+    EXPECT_EQ(g.w, 960);
+    EXPECT_EQ(g.h, 540);
+    press(w2, "ctrl+Prior");
+    const std::string back = waitWindow("mathsynth 1.1");
+    ASSERT_FALSE(back.empty()) << "Ctrl+PageUp did not come back";
+    EXPECT_EQ(xdotool({"getwindowpid", back}), std::to_string(demo.pid()));
+    press(back, "Escape");
+    EXPECT_EQ(demo.wait(30), 0);
+}
+
+// Full screen and the language survive the switch.
+TEST(LectureHall, ChapterSwitchKeepsFullScreenAndLanguage) {
+    NEED_X();
+    const std::string dir = ms::test::outputDir("lecture_hall/chapters-fs");
+    Demo demo("rotations", {"--fullscreen", "--lang", "fr", "--lecture"}, dir);
+    const std::string w = waitWindow("mathsynth 2");
+    ASSERT_FALSE(w.empty());
+    press(w, "ctrl+Next");
+    const std::string next = waitWindow("mathsynth 3.1");
+    ASSERT_FALSE(next.empty());
+    const Geometry g = geometry(next);
+    EXPECT_EQ(g.w, 1920);
+    EXPECT_EQ(g.h, 1080);
+    EXPECT_NE(xdotool({"getwindowname", next}).find("Calcul d'illumination"), std::string::npos)
+        << "not in French: " << xdotool({"getwindowname", next});
+}
+
+// A monitor that does not exist: exit 2 and one line naming how many there are.
+TEST(LectureHall, MonitorOutOfRange) {
+    NEED_X();
+    const auto r = ms::test::runProcess({gBinDir + "/homogeneous", "--monitor", "3"}, {}, 60);
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("no monitor 3: this display has 1 monitor"), std::string::npos) << r.err;
+}
+
+// The chooser (`./run` with a display): six cards, each with the picture its demo rendered and
+// its summary; pressing a chapter's number replaces the chooser by that demo (same process).
+TEST(LectureHall, ChooserShowsTheChaptersAndOpensOne) {
+    NEED_X();
+    const std::string dir = ms::test::outputDir("lecture_hall/chooser");
+    const std::string png = dir + "/chooser.png";
+    fs::remove(png);
+    const auto r = ms::test::runProcess({gBinDir + "/mathsynth", "--screenshot", png, "--frames", "5"}, {}, 300);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    // Each picture is the demo's own render: a real image, not a flat placeholder.
+    const fs::path thumbs = fs::path(gBinDir).parent_path() / "thumbnails";
+    for (const char* id : {"homogeneous", "transforms", "projections", "rotations", "lighting", "shading"}) {
+        const std::string t = (thumbs / (std::string(id) + ".png")).string();
+        ASSERT_TRUE(fs::exists(t)) << t;
+        const ms::image::Image img = ms::image::readPng(t);
+        EXPECT_EQ(img.width, 384);
+        const std::uint8_t* first = img.at(0, 0);
+        EXPECT_GT(count(img, 0, 0, img.width, img.height, [&](const std::uint8_t* p) { return std::memcmp(p, first, 3) != 0; }), 1000)
+            << id << "'s picture is flat";
+    }
+    // Two rows of three cards below the heading: every cell of the window shows something varied.
+    const ms::image::Image shot = ms::image::readPng(png);
+    ASSERT_EQ(shot.width, 1280);
+    for (int row = 0; row < 2; ++row)
+        for (int col = 0; col < 3; ++col) {
+            const int x0 = col * shot.width / 3 + 20, y0 = 100 + row * 300;
+            const std::uint8_t* bg = shot.at(x0, y0);
+            EXPECT_GT(count(shot, x0, y0, x0 + 380, y0 + 200, [&](const std::uint8_t* p) { return std::memcmp(p, bg, 3) != 0; }), 5000)
+                << "card " << row * 3 + col + 1 << " is empty";
+        }
+    Demo chooser("mathsynth", {}, dir);
+    const std::string w = waitWindow("mathsynth.*choose a chapter", 120);
+    ASSERT_FALSE(w.empty()) << "no chooser window";
+    press(w, "3");
+    const std::string demo = waitWindow("mathsynth 1.3");
+    ASSERT_FALSE(demo.empty()) << "key 3 did not open chapter 1.3";
+    EXPECT_EQ(xdotool({"getwindowpid", demo}), std::to_string(chooser.pid()));
+    press(demo, "Escape");
+    EXPECT_EQ(chooser.wait(30), 0);
+}
+
+int main(int argc, char** argv) {
+    ::testing::InitGoogleTest(&argc, argv);
+    for (int i = 1; i < argc; ++i)
+        if (std::string(argv[i]) == "--bin-dir" && i + 1 < argc) gBinDir = argv[++i];
+    return RUN_ALL_TESTS();
+}
