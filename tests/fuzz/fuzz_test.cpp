@@ -204,7 +204,7 @@ TEST(ParamFuzz, MalformedValuesAreRefusedWithOneLine) {
         for (const auto& [name, value] : cases) runs.push_back({"--set", name + "=" + value});
     // The flags are the framework's, the same for every demo: checked once (fuzz.flags), not per demo.
     if (gFlags)
-        for (const char* flag : {"--size", "--time", "--frames", "--ui-scale", "--probe", "--bench"})
+        for (const char* flag : {"--size", "--time", "--frames", "--ui-scale", "--probe", "--bench", "--monitor", "--window-pos"})
             for (const char* v : {"nan", "inf", "1e400", "4294967297", " 16", "16 ", "+16", "0x10", "", "１６", "16x 16", "16,16,16"})
                 runs.push_back({flag, v});
     Counts counts;
