@@ -97,7 +97,7 @@ void press(const std::string& window, const std::string& keys) {
     xdotool({"mousemove", "--window", window, "40", "40"});
     xdotool({"windowfocus", "--sync", window});
     xdotool({"key", "--delay", "80", keys});
-    sleepMs(700);  // a frame or two on a software renderer, on a loaded machine
+    sleepMs(300);
 }
 
 struct Geometry {
@@ -136,6 +136,17 @@ ms::image::Image screen() {
     }
     XCloseDisplay(d);
     return img;
+}
+
+// The screen once `done` holds for it, read again and again for up to `timeoutSec` (a software
+// renderer on a loaded machine can take a while for a 1920x1080 frame); the last one otherwise.
+ms::image::Image screenWhen(const std::function<bool(const ms::image::Image&)>& done, int timeoutSec = 20) {
+    ms::image::Image s = screen();
+    for (int i = 0; i < timeoutSec * 4 && !done(s); ++i) {
+        sleepMs(250);
+        s = screen();
+    }
+    return s;
 }
 
 // Pixels in [x0, x1) x [y0, y1) for which `test` holds.
@@ -179,12 +190,13 @@ TEST(LectureHall, F11TogglesFullScreen) {
     const ms::image::Image fb = ms::image::readPng(shot);
     EXPECT_EQ(fb.width, 1920);
     EXPECT_EQ(fb.height, 1080);
-    const ms::image::Image full = screen();
+    const ms::image::Image full = screenWhen([](const ms::image::Image& s) { return notBlack(s.at(1910, 1070)) && notBlack(s.at(5, 5)); });
     saveShot(full, "f11-fullscreen");
     // The Xvfb root is black: a full-screen demo leaves no black corner.
     EXPECT_TRUE(notBlack(full.at(1910, 1070)) && notBlack(full.at(5, 5))) << "the demo does not cover the screen";
     press(w, "F11");
-    const Geometry g = geometry(w);
+    Geometry g = geometry(w);
+    for (int i = 0; i < 40 && g.w != 960; ++i, sleepMs(250)) g = geometry(w);
     EXPECT_EQ(g.w, 960);
     EXPECT_EQ(g.h, 540);
     EXPECT_EQ(g.x, 50);
@@ -214,17 +226,19 @@ TEST(LectureHall, BBlanksAndBack) {
     ASSERT_FALSE(w.empty());
     press(w, "Home");
     const auto lit = [](const ms::image::Image& s) { return count(s, 0, 0, 1280, 720, notBlack); };
-    const ms::image::Image before = screen();
-    EXPECT_GT(lit(before), 1280 * 720 / 2) << "the demo drew nothing: " << saveShot(before, "blank-before");
+    const auto shown = [&](const ms::image::Image& s) { return lit(s) > 1280 * 720 / 2; };
+    const auto black = [&](const ms::image::Image& s) { return lit(s) == 0; };
+    const ms::image::Image before = screenWhen(shown);
+    EXPECT_TRUE(shown(before)) << "the demo drew nothing: " << saveShot(before, "blank-before");
     press(w, "b");
-    const ms::image::Image blank = screen();
-    EXPECT_EQ(lit(blank), 0) << "B left something on screen: " << saveShot(blank, "blank-on");
+    const ms::image::Image blank = screenWhen(black);
+    EXPECT_TRUE(black(blank)) << lit(blank) << " pixels left on screen by B: " << saveShot(blank, "blank-on");
     press(w, "b");
-    EXPECT_GT(lit(screen()), 1280 * 720 / 2) << "B again did not bring the picture back";
+    EXPECT_TRUE(shown(screenWhen(shown))) << "B again did not bring the picture back";
     press(w, "period");
-    EXPECT_EQ(lit(screen()), 0) << "'.' did not blank";
+    EXPECT_TRUE(black(screenWhen(black))) << "'.' did not blank";
     press(w, "period");
-    EXPECT_GT(lit(screen()), 1280 * 720 / 2) << "'.' again did not bring the picture back";
+    EXPECT_TRUE(shown(screenWhen(shown))) << "'.' again did not bring the picture back";
 }
 
 // L shows the step's title and caption large over the scene: light text appears in the
@@ -235,20 +249,26 @@ TEST(LectureHall, LectureCaptionShows) {
     Demo demo("homogeneous", {"--size", "1280x720", "--window-pos", "0,0", "--preset", "sum"}, dir);
     const std::string w = waitWindow("mathsynth 1.1");
     ASSERT_FALSE(w.empty());
-    sleepMs(500);
     // The band: the bottom fifth of the scene, right of the panel (430 px at scale 1).
     const auto band = [](const ms::image::Image& s, int x0) { return count(s, x0, 720 - 150, 1280, 720, light); };
-    const ms::image::Image plain = screen();
+    const ms::image::Image plain = screenWhen([](const ms::image::Image& s) { return count(s, 0, 0, 1280, 720, notBlack) > 1280 * 720 / 2; });
+    const long before = band(plain, 440);
     press(w, "l");
-    const ms::image::Image caption = screen();
+    const ms::image::Image caption = screenWhen([&](const ms::image::Image& s) { return band(s, 440) > before + 500; });
     saveShot(caption, "lecture-on");
-    EXPECT_GT(band(caption, 440), band(plain, 440) + 500) << "no caption text in the band: " << saveShot(plain, "lecture-off");
+    EXPECT_GT(band(caption, 440), before + 500) << "no caption text in the band: " << saveShot(plain, "lecture-off");
     press(w, "F1");
-    const ms::image::Image noPanel = screen();
+    // Without the panel the scene and its band span the whole width: text now starts left of x = 440.
+    const long leftBefore = count(plain, 0, 720 - 150, 440, 720, light);
+    const auto left = [&](const ms::image::Image& s) { return count(s, 0, 720 - 150, 440, 720, light); };
+    const ms::image::Image noPanel = screenWhen([&](const ms::image::Image& s) { return left(s) > leftBefore + 300; });
     saveShot(noPanel, "lecture-no-panel");
-    EXPECT_GT(band(noPanel, 0), band(plain, 440) + 500) << "the caption went with the panel";
+    EXPECT_GT(left(noPanel), leftBefore + 300) << "the caption went with the panel";
+    EXPECT_GT(band(noPanel, 0), before + 500);
     press(w, "l");
-    EXPECT_LT(band(screen(), 440), band(caption, 440) - 500) << "L again did not hide the caption";
+    const long shownText = band(caption, 440);
+    EXPECT_LT(band(screenWhen([&](const ms::image::Image& s) { return band(s, 440) < shownText - 500; }), 440), shownText - 500)
+        << "L again did not hide the caption";
 }
 
 // Ctrl+PageDown replaces the program by the next chapter's (execv: the same process id),
