@@ -34,6 +34,11 @@ struct Options {
     std::optional<glm::ivec2> windowPos;  // screen coordinates of the window's top-left corner
     bool lecture = false;
     bool panelHidden = false;             // --panel-hidden: F1's state, passed on by a chapter switch
+    bool sizeGiven = false;               // --size was given (--from otherwise takes the PNG's)
+    bool noTransitions = false;           // preset steps jump instead of animating
+    std::string record;                   // --record PATH: .mp4, .gif or a PNG folder
+    std::string presetsFile;              // --presets FILE ("" : the default per-demo file)
+    std::string from;                     // --from shot.png: start in the state it records
 };
 
 // Throws UsageError with one line naming the bad argument and what is allowed.
