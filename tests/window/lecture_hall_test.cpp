@@ -15,6 +15,7 @@
 #include <cstring>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <thread>
 
 #include "image/image.hpp"
@@ -53,7 +54,7 @@ public:
     pid_t pid() const { return pid_; }
     // Waits for the process to end (e.g. after Esc); -1 on a timeout or a signal.
     int wait(int timeoutSec) {
-        for (int i = 0; i < timeoutSec * 20; ++i) {
+        for (int i = 0; i <= timeoutSec * 20; ++i) {
             int status = 0;
             if (waitpid(pid_, &status, WNOHANG) == pid_) {
                 exited_ = true;
@@ -246,8 +247,15 @@ TEST(LectureHall, BBlanksAndBack) {
 TEST(LectureHall, LectureCaptionShows) {
     NEED_X();
     const std::string dir = ms::test::outputDir("lecture_hall/lecture");
-    Demo demo("homogeneous", {"--size", "1280x720", "--window-pos", "0,0", "--preset", "sum"}, dir);
-    const std::string w = waitWindow("mathsynth 1.1");
+    // Right after the previous test's demo was killed, an X connection is now and then refused
+    // ("Failed to open display"): a demo that exits before its window appears is started again.
+    std::unique_ptr<Demo> demo;
+    std::string w;
+    for (int attempt = 0; attempt < 3 && w.empty(); ++attempt) {
+        sleepMs(1000 * attempt);
+        demo = std::make_unique<Demo>("homogeneous", std::vector<std::string>{"--size", "1280x720", "--window-pos", "0,0", "--preset", "sum"}, dir);
+        for (int i = 0; i < 120 && w.empty() && demo->wait(0) == -1; ++i, sleepMs(250)) w = waitWindow("mathsynth 1.1", 1);
+    }
     ASSERT_FALSE(w.empty());
     // The band: the bottom fifth of the scene, right of the panel (430 px at scale 1).
     const auto band = [](const ms::image::Image& s, int x0) { return count(s, x0, 720 - 150, 1280, 720, light); };
