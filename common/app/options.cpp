@@ -125,6 +125,16 @@ const Flag kFlagTable[] = {
          o.report = v;
          if (v.size() < 6 || v.substr(v.size() - 5) != ".json") badValue(f, v, _("a path ending in .json"));
      }},
+    {"--fullscreen", nullptr, N_("window: start full screen (F11 toggles it)"),
+     [](Options& o, const std::string&, const std::string&) { o.fullscreen = true; }},
+    {"--monitor", "N", N_("window: the monitor to use, 1 the primary (the projector is often 2)"),
+     [](Options& o, const std::string& f, const std::string& v) { o.monitor = integer(f, v, 1, 64, _("a monitor number from 1 (the primary) up")); }},
+    {"--window-pos", "X,Y", N_("window: where to open it (a chapter switch passes it on)"),
+     [](Options& o, const std::string& f, const std::string& v) { o.windowPos = pair(f, v, ',', -65536, 65536, _("X,Y screen coordinates, e.g. 100,50")); }},
+    {"--lecture", nullptr, N_("show the current step's title and caption large over the scene (L)"),
+     [](Options& o, const std::string&, const std::string&) { o.lecture = true; }},
+    {"--panel-hidden", nullptr, N_("window: start with the panel hidden (F1 shows it)"),
+     [](Options& o, const std::string&, const std::string&) { o.panelHidden = true; }},
     {"--no-ui", nullptr, N_("hide the panel"), [](Options& o, const std::string&, const std::string&) { o.noUi = true; }},
     {"--ui-scale", "S", N_("UI scale from 0.5 to 4 (default: the monitor's content scale)"),
      [](Options& o, const std::string& f, const std::string& v) { o.uiScale = float(number(f, v, 0.5, 4.0, _("a number from 0.5 to 4"))); }},
@@ -197,6 +207,9 @@ Options parseOptions(int argc, char** argv) {
     if (!o.record.empty() && o.bench > 0) throw UsageError(_("--record and --bench contradict each other: allowed one of them"));
     if (o.backend == "window" && o.offscreen)
         throw UsageError(_("--offscreen and --backend window contradict each other: allowed --backend egl|osmesa with --offscreen"));
+    const bool offscreen = o.offscreen || o.backend == "egl" || o.backend == "osmesa";
+    if (offscreen && (o.fullscreen || o.monitor > 0 || o.windowPos))
+        throw UsageError(_("--fullscreen, --monitor and --window-pos are for a window: allowed without --offscreen and with --backend window"));
     return o;
 }
 
@@ -227,8 +240,10 @@ std::string usageText(const char* id, const char* title, const char* chapter, co
     }
     s += "\n";
     s += _(R"(Keys (window): PageDown/PageUp next/previous preset, Home reset, F1 hide panel,
-F2 French/English, F12 screenshot, F9 start/stop recording, Ctrl+S save the state as a
-preset, Esc quit. Mouse: drag to orbit, right-drag to pan, wheel to zoom.
+F2 French/English, F11 full screen, B or . black screen, L lecture captions,
+Ctrl+PageDown/Ctrl+PageUp next/previous chapter, F12 screenshot, F9 start/stop recording,
+Ctrl+S save the state as a preset, Esc quit. Mouse: drag to orbit, right-drag to pan,
+wheel to zoom.
 Exit status: 0 success, 2 bad usage, 1 runtime failure.
 )");
     return s;

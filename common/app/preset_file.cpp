@@ -71,7 +71,7 @@ std::vector<Preset> readPresetsFile(const std::string& path, Params& params) {
             const std::string name = t.substr(1, t.size() - 2);
             const std::string problem = presetNameProblem(trim(name), all);
             if (!problem.empty()) fail(problem + _(" (allowed: a new name in [NAME])"));
-            found.push_back({trim(name), trim(name), {}});
+            found.push_back({trim(name), trim(name), {}, ""});
             all.push_back(found.back());
             params.resetAll();
             continue;
