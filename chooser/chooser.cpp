@@ -21,7 +21,7 @@
 #include <GLFW/glfw3.h>
 
 #include "app/chapters.hpp"
-#include "app/errors.hpp"
+#include "core/errors.hpp"
 #include "app/number.hpp"
 #include "gl/framebuffer.hpp"
 #include "gl/gl.hpp"

@@ -22,7 +22,7 @@
 #include <thread>
 #include <vector>
 
-#include "app/errors.hpp"
+#include "core/errors.hpp"
 #include "app/number.hpp"
 #include "exercise/exercise.hpp"
 #include "ui/language.hpp"

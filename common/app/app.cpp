@@ -627,8 +627,8 @@ void App::drawExerciseDifference(glm::ivec2 fb) {
         glViewport(0, 0, fb.x, fb.y);
         glClearColor(0.11f, 0.12f, 0.14f, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        gl::resetState();  // the same state as a plain frame's render
         glViewport(vp.x, vp.y, vp.z, vp.w);
-        glEnable(GL_DEPTH_TEST);
         demo_->render(frame_);
         if (gizmos_->pending()) gizmos_->flush(frame_.view, frame_.proj, frame_.viewport, fb);
         pixels[i].resize(std::size_t(vp.z) * vp.w * 4);

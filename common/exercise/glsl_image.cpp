@@ -5,7 +5,7 @@
 #include <memory>
 #include <sstream>
 
-#include "app/errors.hpp"
+#include "core/errors.hpp"
 #include "gl/gl.hpp"
 #include "platform/context.hpp"
 #include "ui/language.hpp"

@@ -8,7 +8,7 @@
 #include <regex>
 #include <sstream>
 
-#include "app/errors.hpp"
+#include "core/errors.hpp"
 #include "exercise/slots.hpp"
 #include "gl/program.hpp"
 #include "ui/language.hpp"

@@ -7,7 +7,7 @@
 
 namespace ms::gl {
 
-Framebuffer::Framebuffer(glm::ivec2 size) {
+Framebuffer::Framebuffer(glm::ivec2 size) : size_(size) {
     glGenFramebuffers(1, &fbo_);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
     glGenRenderbuffers(1, &color_);

@@ -17,9 +17,11 @@ public:
     Framebuffer& operator=(const Framebuffer&) = delete;
     ~Framebuffer();
     void bind() const { glBindFramebuffer(GL_FRAMEBUFFER, fbo_); }
+    glm::ivec2 size() const { return size_; }  // the exercise's Difference view re-creates its targets on a resize
 
 private:
     GLuint fbo_ = 0, color_ = 0, depth_ = 0;
+    glm::ivec2 size_;
 };
 
 // Reads the bound framebuffer as RGBA8, rows flipped to top-left origin.
