@@ -6,6 +6,7 @@
 //   lecture_test --demo PATH/rotations --other PATH/homogeneous
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
