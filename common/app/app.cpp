@@ -690,20 +690,7 @@ void App::frameStep(float dt, bool draw) {
     glDisable(GL_SCISSOR_TEST);
     glClearColor(0.11f, 0.12f, 0.14f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    if (panel) {
-        // The panel's background is a scissored clear, not an ImGui rectangle: on a
-        // software renderer a textured, blended quad that size costs milliseconds.
-        const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
-        glEnable(GL_SCISSOR_TEST);
-        glScissor(0, 0, px, fb.y);
-        glClearColor(bg.x, bg.y, bg.z, 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT);
-        const ImVec4 border = ImGui::GetStyle().Colors[ImGuiCol_Border];  // the panel's right edge
-        glScissor(px - 1, 0, 1, fb.y);
-        glClearColor(border.x, border.y, border.z, 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT);
-        glDisable(GL_SCISSOR_TEST);
-    }
+    // The panel's column (background, edge line, the panel) is the UI layer's: ui_->render below.
     if (draw && exercise_ && exercise_->view() == exercise::View::Difference) {
         drawExerciseDifference(fb);
     } else if (draw) {

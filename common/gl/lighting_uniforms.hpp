@@ -44,15 +44,21 @@ inline void setLightingUniforms(Program& p, const math::Material& material, std:
 }
 
 // The defines of a lighting.glsl variant for these lights and options (see its header): the
-// light count, the lights' types and the specular model become constants. The uniforms above
+// light count, the lights' types, the specular model and every option become constants. The uniforms above
 // are still uploaded; the variant ignores those it made constant.
 inline std::string lightingDefines(std::span<const math::Light> lights, const math::LightingOptions& options) {
     const std::size_t count = std::min(lights.size(), std::size_t(math::kMaxLights));
     std::string types;
     for (std::size_t i = 0; i < std::size_t(math::kMaxLights); ++i)
         types += (i ? ", " : "") + std::to_string(i < count ? int(lights[i].type) : 0);
+    auto b = [](bool on) { return on ? std::string("true") : std::string("false"); };
+    // In LightingOptions' order (shaders/common/lighting.glsl).
+    const std::string optionValues = b(options.ambient) + ", " + b(options.diffuse) + ", " + b(options.specular) + ", " +
+                                     b(options.emitted) + ", " + b(options.clampNDotD) + ", " + b(options.specularBehindGuard) +
+                                     ", " + std::to_string(int(options.specularModel)) + ", " + b(options.clampFinal);
     return "#define LIGHT_COUNT " + std::to_string(count) + "\n#define LIGHT_TYPES int[kMaxLights](" + types +
-           ")\n#define SPECULAR_MODEL " + std::to_string(int(options.specularModel)) + "\n";
+           ")\n#define SPECULAR_MODEL " + std::to_string(int(options.specularModel)) +
+           "\n#define LIGHTING_OPTIONS LightingOptions(" + optionValues + ")\n";
 }
 
 }  // namespace ms::gl

@@ -155,9 +155,33 @@ void renderLists(const ImDrawData* all, const std::vector<ImDrawList*>& lists, I
     MsImGui_ImplOpenGL3_RenderDrawData(&d);
 }
 
+// The panel column's own pixels: its background, then (after the panel is drawn, in a cache) its
+// right edge line in its last column. Clears, scissored, not ImGui rectangles: on a software
+// renderer a textured, blended quad the panel's size costs milliseconds.
+void clearPanelBackground(int widthPx, int heightPx) {
+    const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, widthPx, heightPx);
+    glClearColor(bg.x, bg.y, bg.z, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+}
+void clearPanelEdge(int widthPx, int heightPx) {
+    const ImVec4 border = ImGui::GetStyle().Colors[ImGuiCol_Border];
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(widthPx - 1, 0, 1, heightPx);
+    glClearColor(border.x, border.y, border.z, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+}
+
 }  // namespace
 
-void UiLayer::drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& lists, int widthPx, int heightPx) {
+// The whole panel column comes from the cache in one copy: background, edge line and the panel
+// window's lists, drawn again only when those lists change. The status strip below the panel
+// window is not in the cache: it is drawn live, over the background the copy brings. A scissored
+// clear of the column every frame cost more than the copy (llvmpipe draws it as a quad).
+void UiLayer::drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& lists, int widthPx) {
     const glm::ivec2 size(widthPx, int(all->DisplaySize.y * all->FramebufferScale.y));
     GLint target = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
@@ -175,19 +199,14 @@ void UiLayer::drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& l
             cacheSize_ = size;
         }
         glBindFramebuffer(GL_FRAMEBUFFER, cacheFbo_);
-        // The same opaque background the frame's panel area was cleared to.
-        const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
-        glClearColor(bg.x, bg.y, bg.z, 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT);
+        clearPanelBackground(size.x, size.y);
         renderLists(all, lists, ImVec2(float(size.x) / all->FramebufferScale.x, all->DisplaySize.y));
+        clearPanelEdge(size.x, size.y);  // over the panel window's own border
         cacheHash_ = hash;
     }
     glBindFramebuffer(GL_READ_FRAMEBUFFER, cacheFbo_);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(target));
-    // Only the panel window's own rectangle (the status strip below it is drawn live),
-    // and not the last column: that is the panel's edge line, drawn by the application.
-    const int bottom = std::max(0, size.y - heightPx);
-    glBlitFramebuffer(0, bottom, size.x - 1, size.y, 0, bottom, size.x - 1, size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBlitFramebuffer(0, 0, size.x, size.y, 0, 0, size.x, size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
 }
 
@@ -197,6 +216,11 @@ void UiLayer::render(bool draw, const char* panel, int panelWidthPx) {
     ImDrawData* all = ImGui::GetDrawData();
     ImGuiWindow* panelWindow = panel && panelWidthPx > 0 ? ImGui::FindWindowByName(panel) : nullptr;
     if (!panelWindow || !panelWindow->WasActive) {
+        if (panel && panelWidthPx > 0) {
+            const int heightPx = int(all->DisplaySize.y * all->FramebufferScale.y);
+            clearPanelBackground(panelWidthPx, heightPx);
+            clearPanelEdge(panelWidthPx, heightPx);
+        }
         MsImGui_ImplOpenGL3_RenderDrawData(all);
         return;
     }
@@ -210,8 +234,9 @@ void UiLayer::render(bool draw, const char* panel, int panelWidthPx) {
             if (w->DrawList == l && w->RootWindow == panelWindow) mine = true;
         (mine ? inPanel : inPanel.empty() ? before : after).push_back(l);
     }
+    // The column first: the status strip below the panel window (in `before`) is drawn over it.
+    drawPanelCached(all, inPanel, panelWidthPx);
     renderLists(all, before, all->DisplaySize);
-    drawPanelCached(all, inPanel, panelWidthPx, int(panelWindow->Size.y * all->FramebufferScale.y));
     renderLists(all, after, all->DisplaySize);
 }
 

@@ -36,7 +36,8 @@ public:
     void drawLabels(const std::vector<geometry::ScreenLabel>& labels);
     // Builds the draw data; when `draw` is false it is discarded (settling frames).
     // The window named `panel` (with its child windows), `panelWidthPx` wide on the
-    // left, is drawn from a cache that is redrawn only when its contents change.
+    // left, is drawn from a cache that is redrawn only when its contents change; the
+    // whole column, its background and right edge line included, is the UI's to draw.
     void render(bool draw, const char* panel = nullptr, int panelWidthPx = 0);
     // The UI's scale in ImGui's units (the content scale that the framebuffer does not already apply).
     float scale() const { return scale_; }
@@ -47,7 +48,7 @@ public:
     std::vector<compat::Shortcut> takeShortcutKeys(std::initializer_list<int> keys) { return keys_.take(keys); }
 
 private:
-    void drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& lists, int widthPx, int heightPx);
+    void drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& lists, int widthPx);
 
     bool windowed_;
     compat::ShortcutKeys keys_;  // before ImGui's GLFW backend, which chains to its key callback

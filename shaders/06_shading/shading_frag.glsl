@@ -37,7 +37,7 @@ void main() {
 #elif SHADING_MODE == PHONG
     // Phong: n = normalize(λ1·n1 + λ2·n2 + λ3·n3), then the lighting here
     vec3 n = pick(normalWorld, normalLinear);
-    n = length(n) > 1e-6 ? normalize(n) : faceNormal;
+    n = dot(n, n) > 1e-12 ? n : faceNormal;  // ||n|| > 1e-6; shade() makes it unit
     vec3 c = shadeAt(position, n, color);
 #elif SHADING_MODE == FLAT_PROVOKING
     // OpenGL `flat`: the provoking vertex's colour

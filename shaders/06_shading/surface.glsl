@@ -26,5 +26,5 @@ vec3 shadeAt(vec3 position, vec3 normal, vec3 color) {
     Material m = material;
     m.ambient *= color;
     m.diffuse *= color;
-    return shade(m, lights, lightCount, position, normal, unitOrZero(eyePos - position), options).color;
+    return shade(m, lights, lightCount, position, normal, eyePos - position, options).color;  // shade() makes n and v unit
 }

@@ -14,9 +14,13 @@
 //
 // Variants: a program loaded with gl::lightingDefines (gl/lighting_uniforms.hpp) gets the light
 // count, each light's type and the specular model as constants (LIGHT_COUNT, LIGHT_TYPES,
-// SPECULAR_MODEL), so that the compiler drops the lights that are off and the branches the
-// constants decide. The formulas are the same; on llvmpipe, which runs both sides of a branch
-// and all four unrolled lights, the Phong shader of one light costs about 40% less.
+// SPECULAR_MODEL) and the options (LIGHTING_OPTIONS, a LightingOptions value) as constants, so
+// that the compiler drops the lights that are off and the branches the constants decide. The
+// formulas are the same; on llvmpipe, which runs both sides of a branch and all four unrolled
+// lights, the Phong shader of one light costs about 40% less.
+//
+// Written for a software rasteriser, which runs the shader on 8 or 16 pixels at once and pays
+// for control flow: choices are selects (a ? b : c) where both sides are cheap, not early returns.
 
 const int kMaxLights = 4;
 #ifdef LIGHT_TYPES
@@ -78,19 +82,20 @@ struct LightingResult {
 // base^exponent for base >= 0; base <= 0 gives 0 (1 when exponent is 0). GLSL's pow is
 // undefined for base <= 0, hence the guard (the C++ side has the same).
 float powNonNegative(float base, float exponent) {
-    if (exponent <= 0.0) return 1.0;
-    if (base <= 0.0) return 0.0;
-    return pow(base, exponent);
+    return exponent <= 0.0 ? 1.0 : base <= 0.0 ? 0.0 : pow(base, exponent);
 }
 
 // Unit vector, or zero when a has (almost) no length.
 vec3 unitOrZero(vec3 a) {
-    float len = length(a);
-    return len > 1e-8 ? a / len : vec3(0.0);
+    float lengthSquared = dot(a, a);
+    return lengthSquared > 1e-16 ? a * inversesqrt(lengthSquared) : vec3(0.0);  // ||a|| > 1e-8
 }
 
 LightTerms shadeLight(Material material, Light light, vec3 position, vec3 normal, vec3 viewDir,
                       LightingOptions options) {
+#ifdef LIGHTING_OPTIONS
+    options = LIGHTING_OPTIONS;
+#endif
     LightTerms t;
     // ambient
     t.ambient = material.ambient * light.ambient;  // C_af = C_a · I_a
@@ -101,7 +106,7 @@ LightTerms shadeLight(Material material, Light light, vec3 position, vec3 normal
     vec3 v = unitOrZero(viewDir);
     vec3 toward = light.type == kLightDirectional ? -light.direction : light.position - position;
     vec3 lightDir = unitOrZero(toward);  // d
-    if (n == vec3(0.0) || lightDir == vec3(0.0)) return t;
+    bool noDirection = n == vec3(0.0) || lightDir == vec3(0.0);  // then only the ambient term (below)
 
     float spotFactor = 1.0;
     if (light.type == kLightSpot) {
@@ -119,17 +124,26 @@ LightTerms shadeLight(Material material, Light light, vec3 position, vec3 normal
 
     // specular
     vec3 reflectDir = 2.0 * nDotD * n - lightDir;  // r = 2 · (n • d) n − d
-    vec3 halfDir = unitOrZero(lightDir + v);       // h = (d + v) / ||d + v||
-    if (halfDir == vec3(0.0)) halfDir = n;
 #ifdef SPECULAR_MODEL
     const int specularModel = SPECULAR_MODEL;
 #else
     int specularModel = options.specularModel;
 #endif
-    float base = specularModel == kSpecularPhong ? dot(v, reflectDir) : dot(n, halfDir);
+    float base;
+    if (specularModel == kSpecularPhong) {
+        base = dot(v, reflectDir);  // v • r
+    } else {
+        vec3 halfDir = unitOrZero(lightDir + v);  // h = (d + v) / ||d + v||
+        if (halfDir == vec3(0.0)) halfDir = n;
+        base = dot(n, halfDir);  // n • h
+    }
     bool guarded = options.specularBehindGuard && nDotD <= 0.0;
     float specularFactor = guarded ? 0.0 : powNonNegative(max(base, 0.0), max(material.shininess, 0.0));
     t.specular = material.specular * light.specular * specularFactor * spotFactor;  // C_sf = C_s · I_s · (v • r)^α
+    if (noDirection) {
+        t.diffuse = vec3(0.0);
+        t.specular = vec3(0.0);
+    }
     return t;
 }
 
@@ -160,6 +174,9 @@ LightTerms exerciseTerms(LightTerms t, Material material, Light light, vec3 posi
 
 LightingResult shade(Material material, Light lights[kMaxLights], int lightCount, vec3 position,
                      vec3 normal, vec3 viewDir, LightingOptions options) {
+#ifdef LIGHTING_OPTIONS
+    options = LIGHTING_OPTIONS;
+#endif
     LightingResult res;
     res.ambient = vec3(0.0);
     res.diffuse = vec3(0.0);
