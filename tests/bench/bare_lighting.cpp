@@ -2,6 +2,8 @@
 // The same sphere (32 x 16), camera (yaw 25°, pitch 20°, distance 6; 4.5 for four-panels),
 // one point light and its small gizmo sphere, shaded per pixel by the shortest GLSL that
 // gives the demo's picture: C_f = C_a·I_a + C_d·I_d·max(n.d, 0) + C_s·I_s·(v.r)^α.
+#include <string>
+
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
@@ -19,10 +21,13 @@ void main() {
     normalWorld = mat3(model) * aNormal;  // uniform scale only
     gl_Position = viewProj * vec4(posWorld, 1.0);
 })";
-// terms = (ambient, diffuse, specular) switched on or off: one panel each, or all three.
-const char* kFrag = R"(#version 330 core
+// TERMS = (ambient, diffuse, specular) switched on or off: one panel each, or all three. A
+// constant, so that each panel's program computes only its terms, as the demo's variants do
+// (shaders/common/lighting.glsl, LIGHTING_OPTIONS): the ambient panel has no pow to pay for.
+const char* kFrag = R"(
 in vec3 posWorld, normalWorld;
-uniform vec3 eyePos, lightPos, terms;
+uniform vec3 eyePos, lightPos;
+const vec3 terms = TERMS;
 uniform float alpha;  // a uniform, as the demo's slider: pow stays a real pow
 out vec4 fragColor;
 void main() {
@@ -30,13 +35,16 @@ void main() {
     float nDotD = dot(n, d);
     vec3 r = 2.0 * nDotD * n - d;
     float spec = nDotD > 0.0 ? pow(max(dot(v, r), 0.0), alpha) : 0.0;
-    vec3 c = terms.x * vec3(0.25, 0.1, 0.1) + terms.y * vec3(0.8, 0.3, 0.25) * max(nDotD, 0.0) + terms.z * vec3(0.9) * spec;
+    vec3 c = vec3(0.0);
+    if (terms.x > 0.0) c += vec3(0.25, 0.1, 0.1);
+    if (terms.y > 0.0) c += vec3(0.8, 0.3, 0.25) * max(nDotD, 0.0);
+    if (terms.z > 0.0) c += vec3(0.9) * spec;
     fragColor = vec4(clamp(c, 0.0, 1.0), 1.0);
 })";
 // The gizmo sphere: head-light shading, as shaders/common/gizmo.frag.
 const char* kGizmoFrag = R"(#version 330 core
 in vec3 posWorld, normalWorld;
-uniform vec3 eyePos, lightPos, terms;
+uniform vec3 eyePos, lightPos;
 out vec4 fragColor;
 void main() {
     float facing = abs(dot(normalize(normalWorld), normalize(eyePos - posWorld)));
@@ -48,7 +56,13 @@ int main(int argc, char** argv) {
     const bare::Args args = bare::parseArgs(argc, argv, {"default", "four-panels"});
     const bool four = args.preset == "four-panels";
     bare::openContext(args.size);
-    const GLuint lit = bare::program(kVert, kFrag), gizmo = bare::program(kVert, kGizmoFrag);
+    // One program per panel: ambient, diffuse, specular, final.
+    GLuint lit[4];
+    for (int panel = 0; panel < 4; ++panel) {
+        const std::string terms = panel == 3 ? "vec3(1.0)" : panel == 0 ? "vec3(1.0, 0.0, 0.0)" : panel == 1 ? "vec3(0.0, 1.0, 0.0)" : "vec3(0.0, 0.0, 1.0)";
+        lit[panel] = bare::program(kVert, ("#version 330 core\n#define TERMS " + terms + "\n" + kFrag).c_str());
+    }
+    const GLuint gizmo = bare::program(kVert, kGizmoFrag);
     const bare::Mesh sphere = bare::upload(ms::geometry::makeSphere(32, 16));
     const bare::Mesh small = bare::upload(ms::geometry::makeSphere(24, 12));
     ms::OrbitCamera camera;
@@ -66,16 +80,14 @@ int main(int argc, char** argv) {
                                        : glm::ivec4(0, 0, s.x, s.y);
             glViewport(vp.x, vp.y, vp.z, vp.w);
             const glm::mat4 viewProj = camera.projection(float(vp.z) / float(vp.w)) * camera.view();
-            const glm::vec3 terms = panel == 3 ? glm::vec3(1.0f) : glm::vec3(panel == 0, panel == 1, panel == 2);
-            for (const GLuint p : {lit, gizmo}) {
+            for (const GLuint p : {lit[panel], gizmo}) {
                 glUseProgram(p);
                 glUniformMatrix4fv(bare::uniform(p, "viewProj"), 1, GL_FALSE, glm::value_ptr(viewProj));
-                glUniformMatrix4fv(bare::uniform(p, "model"), 1, GL_FALSE, glm::value_ptr(p == lit ? glm::mat4(1.0f) : lightModel));
+                glUniformMatrix4fv(bare::uniform(p, "model"), 1, GL_FALSE, glm::value_ptr(p == gizmo ? lightModel : glm::mat4(1.0f)));
                 glUniform3fv(bare::uniform(p, "eyePos"), 1, glm::value_ptr(eye));
                 glUniform3fv(bare::uniform(p, "lightPos"), 1, glm::value_ptr(lightPos));
-                glUniform3fv(bare::uniform(p, "terms"), 1, glm::value_ptr(terms));
                 glUniform1f(bare::uniform(p, "alpha"), 32.0f);
-                (p == lit ? sphere : small).draw();
+                (p == gizmo ? small : sphere).draw();
             }
         }
     });

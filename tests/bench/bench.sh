@@ -5,12 +5,15 @@
 # thermal limits) moves both sides of each ratio alike. Figures are medians over the rounds.
 #   tests/bench/bench.sh BUILD_DIR [--rounds R] [--frames N] [--before OLD_BUILD_DIR] [DEMO...]
 #   tests/bench/bench.sh BUILD_DIR --idle [--seconds S] [--before OLD_BUILD_DIR] [DEMO...]
+#   tests/bench/bench.sh BUILD_DIR --presets [--frames N] [DEMO...]
+# --presets times every preset of every demo with the UI on (the "every preset <= 8 ms"),
+# one run each, and marks those over 8 ms.
 # --before adds another build's demos (e.g. main's) to the same rounds: a before/after table
 # measured in one run, against the same baselines.
 set -euo pipefail
 build="$1"
 shift
-rounds=5 frames=200 idle=0 seconds=10 before=""
+rounds=5 frames=200 idle=0 seconds=10 before="" presets=0
 demos=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -18,8 +21,9 @@ while [ $# -gt 0 ]; do
     --frames) frames="$2"; shift 2 ;;
     --seconds) seconds="$2"; shift 2 ;;
     --idle) idle=1; shift ;;
+    --presets) presets=1; shift ;;
     --before) before="$2"; shift 2 ;;
-    -*) echo "bench: unknown flag '$1' (allowed: --rounds R, --frames N, --idle, --seconds S, --before DIR)" >&2; exit 2 ;;
+    -*) echo "bench: unknown flag '$1' (allowed: --rounds R, --frames N, --idle, --presets, --seconds S, --before DIR)" >&2; exit 2 ;;
     *) demos+=("$1"); shift ;;
   esac
 done
@@ -75,6 +79,28 @@ if [ "$idle" -eq 1 ]; then
       rm -f "$log"
     done
   done
+  exit 0
+fi
+
+if [ "$presets" -eq 1 ]; then
+  # Every preset, UI on, 1280x720, one run of N frames each (default 100).
+  [ "$frames" -eq 200 ] && frames=100
+  machine
+  printf '%-12s %-22s %9s %9s %9s\n' demo preset median p95 CPU
+  over=0 total=0
+  for d in homogeneous transforms projections rotations lighting shading; do
+    wanted "$d" || continue
+    while read -r p _; do
+      [ -n "$p" ] || continue
+      read -r m p95 c < <("$bin/$d" --preset "$p" --bench "$frames" --size 1280x720 |
+        awk '/frame time median/ {m = $4} /frame time p95/ {q = $4} /CPU per frame/ {c = $6} END {print m, q, c}')
+      total=$((total + 1))
+      flag=""
+      if awk -v m="$m" 'BEGIN { exit !(m > 8.0) }'; then flag="  over 8 ms"; over=$((over + 1)); fi
+      printf '%-12s %-22s %6.2f ms %6.2f ms %6.2f ms%s\n' "$d" "$p" "$m" "$p95" "$c" "$flag"
+    done < <("$bin/$d" --list-presets)
+  done
+  echo "$over of $total presets over 8 ms (median, UI on)"
   exit 0
 fi
 
