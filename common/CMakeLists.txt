@@ -56,6 +56,7 @@ add_library(mathsynth STATIC
   app/transitions.cpp
   geometry/gizmos.cpp
   geometry/mesh_data.cpp
+  geometry/soup.cpp
   gl/debug_output.cpp
   gl/framebuffer.cpp
   gl/gl.cpp

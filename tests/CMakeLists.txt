@@ -6,6 +6,7 @@ set(MATHSYNTH_TEST_OUTPUT_DIR ${CMAKE_BINARY_DIR}/test-output)
 add_executable(unit_tests
   unit/test_homogeneous.cpp
   unit/test_interpolation.cpp
+  unit/test_soup.cpp
   unit/test_lighting.cpp
   unit/test_rotations.cpp
   unit/test_projections.cpp
