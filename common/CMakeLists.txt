@@ -57,6 +57,7 @@ add_library(mathsynth STATIC
   geometry/gizmos.cpp
   geometry/mesh_data.cpp
   geometry/soup.cpp
+  gl/buffer_texture.cpp
   gl/debug_output.cpp
   gl/framebuffer.cpp
   gl/gl.cpp
