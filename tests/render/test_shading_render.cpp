@@ -20,8 +20,8 @@ namespace {
 const std::string kDemo = std::string(MATHSYNTH_BIN_DIR) + "/shading";
 constexpr glm::ivec2 kSize{1280, 720};
 
-// The single-triangle view as demos/06_shading/shading.cpp draws it (kTrianglePos,
-// kTriangleColor, tilt about x), under the camera of its triangle presets.
+// The single-triangle view as the shading demo draws it (demos/06_shading/readouts.cpp:
+// kTrianglePos, kTriangleColor; tilt about x), under the camera of its triangle presets.
 const glm::vec3 kPos[3] = {{-1.5f, -1.2f, 0.0f}, {1.5f, -1.2f, 0.0f}, {0.0f, 1.5f, 0.0f}};
 const glm::vec3 kColor[3] = {{1.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, {0.0f, 0.0f, 1.0f}};
 constexpr float kTiltDeg = 60.0f;

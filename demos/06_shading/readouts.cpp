@@ -1,0 +1,182 @@
+#include "readouts.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "exercise/slots.hpp"
+#include "ui/language.hpp"
+#include "ui/widgets.hpp"
+
+namespace ms::shading {
+
+namespace {
+constexpr glm::vec3 kTrianglePos[3] = {{-1.5f, -1.2f, 0.0f}, {1.5f, -1.2f, 0.0f}, {0.0f, 1.5f, 0.0f}};
+constexpr glm::vec3 kTriangleColor[3] = {{1.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, {0.0f, 0.0f, 1.0f}};
+
+glm::vec3 lambdaUsed(const PixelReadout& r) { return r.perspectiveCorrect ? r.corrected.lambda : r.screen.lambda; }
+
+size_t mostSamples(const ModeTimers& timers) {
+    size_t n = 0;
+    for (const gl::GpuTimer& t : timers) n = std::max(n, t.samples());
+    return n;
+}
+}  // namespace
+
+geometry::MeshData singleTriangle() {
+    geometry::MeshData m;
+    for (int i = 0; i < 3; ++i) {
+        m.vertices.push_back({kTrianglePos[i], {0, 0, 1}, kTriangleColor[i], {}});
+        m.indices.push_back(std::uint32_t(i));
+    }
+    return m;
+}
+
+math::VertexShade courseModel(const math::Material& material, const math::Light& light, const glm::vec3& eye, bool lit) {
+    return [material, light, eye, lit](const glm::vec3& pos, const glm::vec3& n, const glm::vec3& color) {
+        if (!lit) return color;
+        math::Material m = material;
+        m.ambient *= color;
+        m.diffuse *= color;
+        const math::Light lights[] = {light};
+        return math::shade(m, lights, {pos, n, math::viewDirTowards(eye, pos)}).color;
+    };
+}
+
+// ---- the single triangle: λ of the probed pixel ------------------------------------------
+PixelReadout readPixel(const Pane& pane, glm::vec2 fraction, const glm::mat4& mvp, const math::Triangle& world,
+                       math::ShadingMode mode, bool perspectiveCorrect, const math::VertexShade& shade) {
+    PixelReadout r;
+    r.pixel = pane.pixelAt(fraction);
+    const glm::vec2 centre = glm::vec2(r.pixel) + 0.5f;  // pixel centre, top-left origin
+    glm::vec2 screen[3];
+    for (int i = 0; i < 3; ++i) {
+        const glm::vec4 clip = mvp * glm::vec4(kTrianglePos[i], 1.0f);
+        r.w[i] = clip.w;
+        screen[i] = pane.ndcToPixel(glm::vec2(clip) / clip.w);
+    }
+    r.screen = math::barycentric(centre, screen[0], screen[1], screen[2]);
+    r.corrected = math::perspectiveCorrect(r.screen.lambda, r.w);
+    r.inside = math::inside(r.screen);
+    r.mode = mode;
+    r.perspectiveCorrect = perspectiveCorrect;
+    r.expected = math::shadePoint(mode, world, lambdaUsed(r), shade);
+    return r;
+}
+
+void drawPixelUi(const PixelReadout& r, bool windowed) {
+    ui::heading(_("One triangle: the pixel in the ring"));
+    ui::note(windowed ? _("The ring follows the cursor.") : _("Move it with --set probe_u=U --set probe_v=V (0..1) or --probe X,Y."));
+    for (int i = 0; i < 3; ++i) ui::formula("C" + std::to_string(i + 1) + " = " + ui::tuple(kTriangleColor[i]));
+    if (!r.screen.ok()) {
+        ui::warning(i18n::tr(math::describe(r.screen.status)));
+        return;
+    }
+    ui::formula(i18n::format(_("screen λ = {1}"), {ui::tuple(r.screen.lambda)}) + (r.inside ? "" : _("   (outside: a λ < 0)")));
+    if (r.corrected.ok()) ui::formula("λi' = (λi / wi) / Σ (λj / wj) = " + ui::tuple(r.corrected.lambda));
+    else ui::warning(i18n::tr(math::describe(r.corrected.status)));
+    if (r.inside)
+        ui::formula(i18n::format(_("{1}: C = {2}"), {i18n::tr(math::shadingModeName(r.mode)), ui::tuple(r.expected)}) +
+                    (r.perspectiveCorrect ? _("   with λ'") : _("   with screen λ (noperspective)")));
+    else
+        ui::warning(_("Outside the triangle: a λ < 0, so no fragment is drawn here."));
+    const glm::vec3 sum = math::interpolate(lambdaUsed(r), kTriangleColor[0], kTriangleColor[1], kTriangleColor[2]);
+    ui::formula("Σ λi·Ci = " + ui::tuple(sum) +
+                i18n::format(_(",  mean = {1}"), {ui::tuple(exercise::slots().flatMean(kTriangleColor[0], kTriangleColor[1], kTriangleColor[2]))}));
+    if (r.inside) ui::formula(i18n::format(_("rendered pixel = {1}"), {ui::tuple(r.rendered)}));
+    ui::note(r.perspectiveCorrect
+                 ? _("Perspective-correct: λ' are the 3D coordinates of the surface point seen there.")
+                 : _("Screen-linear: λ measured on screen; on a tilted triangle the far half gets too much room."));
+}
+
+std::string probeText(const PixelReadout& r) {
+    const std::string expected = r.inside ? ui::tuple(r.expected) : _("none (outside the triangle: a λ < 0, no fragment)");
+    return i18n::format(_("pixel ({1}, {2})\n  screen λ = {3}\n  perspective-correct λ' = {4}\n  expected C = {5}\n  rendered = {6}"),
+                        {std::to_string(r.pixel.x), std::to_string(r.pixel.y), ui::tuple(r.screen.lambda), ui::tuple(r.corrected.lambda),
+                         expected, ui::tuple(r.rendered)});
+}
+
+json::Value toJson(const PixelReadout& r) {
+    json::Value p = json::Value::object();
+    p["pixel"] = r.pixel;
+    p["screen_lambda"] = r.screen.lambda;
+    p["corrected_lambda"] = r.corrected.lambda;
+    p["w"] = r.w;
+    p["perspective_correct"] = r.perspectiveCorrect;
+    p["inside"] = r.inside;
+    if (r.inside) p["expected"] = r.expected;
+    p["rendered"] = r.rendered;
+    return p;
+}
+
+// ---- a mesh: its largest triangle on screen, at the centroid -----------------------------
+MeshReadout readMesh(const math::Triangle& t, int index, size_t triangles, const math::VertexShade& shade) {
+    MeshReadout r;
+    r.index = index;
+    r.triangles = triangles;
+    for (size_t i = 0; i < 3; ++i) r.vertexColor[i] = shade(t[i].position, t[i].normal, t[i].color);
+    const glm::vec3 centre(math::kThird);
+    r.flat = math::shadePoint(math::ShadingMode::FlatMean, t, centre, shade);
+    r.gouraud = math::shadePoint(math::ShadingMode::Gouraud, t, centre, shade);
+    r.phong = math::shadePoint(math::ShadingMode::Phong, t, centre, shade);
+    r.faceNormal = math::shadePoint(math::ShadingMode::FlatFaceNormal, t, centre, shade);
+    r.provoking = math::provokingVertex(r.vertexColor[0], r.vertexColor[1], r.vertexColor[2]);
+    return r;
+}
+
+void drawMeshUi(const MeshReadout& r) {
+    ui::heading(_("The largest triangle on screen"));
+    ui::note(i18n::format(_("Ci: the lighting C_af + C_df + C_sf at vertex i; {1} triangles."), {std::to_string(r.triangles)}));
+    for (size_t i = 0; i < 3; ++i) ui::formula("C" + std::to_string(i + 1) + " = " + ui::tuple(r.vertexColor[i]));
+    ui::formula(i18n::format(_("flat: (C1 + C2 + C3) / 3 = {1}"), {ui::tuple(r.flat)}));
+    ui::formula(i18n::format(_("Gouraud at the centroid, λ = (1/3, 1/3, 1/3): {1}"), {ui::tuple(r.gouraud)}));
+    ui::formula(i18n::format(_("Phong at the centroid: {1}"), {ui::tuple(r.phong)}));
+    ui::formula(i18n::format(_("face normal at the centroid: {1}"), {ui::tuple(r.faceNormal)}));
+    ui::formula(i18n::format(_("provoking vertex (the 3rd): {1}"), {ui::tuple(r.provoking)}));
+}
+
+json::Value toJson(const MeshReadout& r) {
+    json::Value t = json::Value::object();
+    t["index"] = r.index;
+    json::Value& c = t["vertex_colors"];
+    c = json::Value::array();
+    for (const glm::vec3& ci : r.vertexColor) c.push(ci);
+    t["flat"] = r.flat;
+    t["gouraud"] = r.gouraud;
+    t["phong"] = r.phong;
+    t["face_normal"] = r.faceNormal;
+    t["provoking"] = r.provoking;
+    return t;
+}
+
+// ---- the cost of each mode ---------------------------------------------------------------
+void drawCostUi(const ModeTimers& timers, bool windowed) {
+    ui::heading(_("Cost: « gourmand en puissance de calcul »"));
+    if (!windowed) {
+        ui::note(_("GPU time per mode (timer queries) is shown in a window; offscreen, --bench prints it."));
+        return;
+    }
+    ui::note(_("Median of the last 16 timed frames (one in 32): timer query | draw between two glFinish."));
+    for (int m = 0; m < math::kShadingModeCount; ++m)
+        if (!timers[m].empty())
+            ui::formula(i18n::format(_("{1}: {2} ms | {3} ms"), {i18n::tr(math::shadingModeName(math::ShadingMode(m))),
+                                                                ui::num(float(timers[m].queryMedianMs()), 2),
+                                                                ui::num(float(timers[m].finishMedianMs()), 2)}));
+    ui::note(_("llvmpipe's timer queries do not isolate one draw; the glFinish time does."));
+}
+
+std::vector<BenchRow> benchRows(const ModeTimers& timers) {
+    std::vector<BenchRow> rows;
+    const size_t window = mostSamples(timers);
+    if (window < 5) return rows;  // too few timed frames for a median
+    for (int m = 0; m < math::kShadingModeCount; ++m) {
+        if (timers[m].empty()) continue;
+        const std::string mode = math::shadingModeName(math::ShadingMode(m));
+        rows.push_back({mode + ": timer query", timers[m].queryMedianMs(window), "ms"});
+        rows.push_back({mode + ": glFinish", timers[m].finishMedianMs(window), "ms"});
+    }
+    return rows;
+}
+
+}  // namespace ms::shading

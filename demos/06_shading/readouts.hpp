@@ -1,0 +1,65 @@
+// Chapter 3.3 — what the shading demo's panel shows, computed once: the probed pixel of the
+// single triangle (its λ, λ' and colour) and the largest triangle of a mesh shaded every way.
+// Each readout comes from one function; the panel, --probe and --report all show that record.
+// And the cost of each mode, from its GPU timer: the panel's medians and the --bench rows.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <glm/glm.hpp>
+#include <string>
+#include <vector>
+
+#include "app/demo.hpp"
+#include "app/pane.hpp"
+#include "core/json.hpp"
+#include "geometry/mesh_data.hpp"
+#include "gl/gpu_timer.hpp"
+#include "math/interpolation.hpp"
+#include "math/lighting.hpp"
+
+namespace ms::shading {
+
+// The single-triangle view: a large counter-clockwise triangle in the plane z = 0, with one
+// colour per vertex (the demo tilts it so that its vertices have different w).
+geometry::MeshData singleTriangle();
+
+// The C++ lighting model in the form math::shadePoint takes (surface.glsl's shadeAt): the
+// vertex's intrinsic colour as C_a and C_d, or that colour itself when not `lit`.
+math::VertexShade courseModel(const math::Material& material, const math::Light& light, const glm::vec3& eye, bool lit);
+
+// The pixel at `fraction` of the pane over the triangle: its screen λ, λ' and expected colour.
+struct PixelReadout {
+    glm::ivec2 pixel{0};  // framebuffer pixel, top-left origin
+    math::Barycentric screen, corrected;
+    glm::vec3 w{1.0f};  // the vertices' clip w, which λ' divides by
+    bool inside = false;
+    math::ShadingMode mode = math::ShadingMode::Gouraud;
+    bool perspectiveCorrect = true;  // the colour is interpolated with λ' (else with screen λ)
+    glm::vec3 expected{0.0f}, rendered{0.0f};
+};
+// `world`: the triangle as lit (world space); `mvp` takes its model-space corners to clip space.
+PixelReadout readPixel(const Pane& pane, glm::vec2 fraction, const glm::mat4& mvp, const math::Triangle& world,
+                       math::ShadingMode mode, bool perspectiveCorrect, const math::VertexShade& shade);
+void drawPixelUi(const PixelReadout& r, bool windowed);
+std::string probeText(const PixelReadout& r);
+json::Value toJson(const PixelReadout& r);
+
+// The largest triangle on screen, shaded every way at its centroid.
+struct MeshReadout {
+    int index = 0;
+    size_t triangles = 0;                     // in the whole mesh
+    std::array<glm::vec3, 3> vertexColor{};  // Ci: the lighting at vertex i
+    glm::vec3 flat{0.0f}, gouraud{0.0f}, phong{0.0f}, faceNormal{0.0f}, provoking{0.0f};
+};
+MeshReadout readMesh(const math::Triangle& largest, int index, size_t triangles, const math::VertexShade& shade);
+void drawMeshUi(const MeshReadout& r);
+json::Value toJson(const MeshReadout& r);
+
+// The cost of each mode's draw, one timer per mode (gl/gpu_timer.hpp): the panel's medians
+// (in a window) and the --bench rows, the median over every timed frame.
+using ModeTimers = gl::GpuTimer[math::kShadingModeCount];
+void drawCostUi(const ModeTimers& timers, bool windowed);
+std::vector<BenchRow> benchRows(const ModeTimers& timers);
+
+}  // namespace ms::shading
