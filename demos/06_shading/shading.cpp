@@ -376,7 +376,7 @@ private:
     geometry::TriangleSoup soup_;
     std::vector<geometry::Vertex> vertices_;  // the indexed mesh's, for the normal arrows
     gl::GpuTimer timers_[math::kShadingModeCount];
-    long frameNo_ = -1;  // frames rendered: 0 is timed, then one in kTimedEvery
+    long frameNo_ = -1;  // frames rendered: 0 is timed, then one in GpuTimer::kEvery
 };
 
 MATHSYNTH_DEMO(Shading, "shading", N_("Colour interpolation: flat, Gouraud, Phong"), "3.3", "06_shading",
