@@ -129,6 +129,12 @@ private:
         if (glDebug_) glDebug_->check(where);
     }
     void frameStep(float dt, bool draw);
+    // Demo::paramsChanged() once when a parameter was written since the last time.
+    void deriveDemoState() {
+        if (params_.writes() == paramsSeen_) return;
+        paramsSeen_ = params_.writes();
+        demo_->paramsChanged();
+    }
     void handleInput();
     void drawPanel();
     void chapterMenu();
@@ -168,6 +174,7 @@ private:
     Options opt_;
     Params params_;
     int preset_ = -1;
+    unsigned long paramsSeen_ = ~0UL;  // params_.writes() when the demo last derived its state
     std::unique_ptr<GlContext> context_;
     std::unique_ptr<gl::DebugOutput> glDebug_;  // --gl-debug
     std::unique_ptr<gl::Framebuffer> target_;  // offscreen only
@@ -670,6 +677,7 @@ void App::frameStep(float dt, bool draw) {
 
     ui_->newFrame(dt, fb);
     if (context_->isWindow()) handleInput();
+    deriveDemoState();
     frame_.camera = demo_->camera;
     if (blank_) {
         // Nothing but black: no scene, no panel, no caption (ImGui still runs, to read B again).
@@ -782,6 +790,7 @@ void App::writeReport(const std::string& path) {
     }
     json::Value& values = r["values"];
     values = json::Value::object();
+    deriveDemoState();
     demo_->report(values);
     if (!json::writeFile(path, r)) throw RuntimeError(format(_("cannot write report {1}"), {path}));
     std::printf("%s: wrote %s\n", info_.id, path.c_str());

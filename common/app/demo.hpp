@@ -5,6 +5,7 @@
 //   class Homogeneous : public ms::Demo {
 //       void declareParams(ms::Params& p) override;  // parameters and presets
 //       void init() override;                        // programs and meshes: a recipe
+//       void paramsChanged() override;               // optional: derive state, once per change
 //       void update(float dt) override;              // optional animation
 //       bool animating() const override;             // ...and whether it plays now
 //       void render(const ms::Frame& f) override;    // draw the scene
@@ -73,6 +74,10 @@ public:
     virtual void declareParams(Params& params) = 0;
     virtual void init() = 0;
     virtual void update(float /*dt*/) {}
+    // Called before a frame (and before --report) when a parameter was written since the last
+    // call: by a widget, --set, a preset or its animated step, a reset, --from. State derived
+    // from the parameters is computed here, once per change, not again in every hook.
+    virtual void paramsChanged() {}
     // True while update() changes the picture by itself (an animation playing): the
     // window then redraws every frame; otherwise it waits for input.
     virtual bool animating() const { return false; }

@@ -153,6 +153,7 @@ void Param::setFromString(const std::string& text) {
 }
 
 void Param::assign(const std::string& text) {
+    written();
     auto fail = [&](const std::string& why) {
         throw UsageError(num::badValueMessage(text, i18n::format(_("parameter '{1}'"), {name_}), why, rangeString()));
     };
@@ -256,6 +257,7 @@ glm::vec4 Param::components() const {
 }
 
 void Param::setComponents(const glm::vec4& v) {
+    written();
     const glm::vec4 c = glm::clamp(v, glm::vec4(min_), glm::vec4(max_));
     switch (type_) {
         case ParamType::Float: *static_cast<float*>(target_) = c.x; break;
@@ -269,6 +271,7 @@ void Param::setComponents(const glm::vec4& v) {
 }
 
 void Param::reset() {
+    written();
     switch (type_) {
         case ParamType::Float: *static_cast<float*>(target_) = def_.x; break;
         case ParamType::Int:
@@ -327,7 +330,7 @@ bool Param::drawWidget() {
     if (highlight_ > 0.0f) ImGui::PopStyleColor();
     active_ = ImGui::IsItemActive();
     if (!help_.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr(help_).c_str());
-    if (changed) notify();
+    if (changed) written(), notify();
     return changed;
 }
 
@@ -337,6 +340,7 @@ Param& Params::add(const std::string& name, ParamType type, void* target) {
     p->name_ = name;
     p->type_ = type;
     p->target_ = target;
+    p->writes_ = &writes_;
     params_.push_back(std::move(p));
     return *params_.back();
 }
@@ -445,7 +449,11 @@ void Params::resetAll() {
 }
 
 void Params::addPreset(std::string name, std::string title, PresetValues values) {
-    presets_.push_back({std::move(name), std::move(title), std::move(values), ""});
+    addPreset(std::move(name), std::move(title), std::move(values), "");
+}
+
+void Params::addPreset(std::string name, std::string title, PresetValues values, std::string caption) {
+    presets_.push_back({std::move(name), std::move(title), std::move(values), std::move(caption)});
 }
 
 PresetValues combine(PresetValues base, const PresetValues& more) {

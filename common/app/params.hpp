@@ -79,7 +79,11 @@ private:
     void notify() const {
         if (onChange_) onChange_();
     }
+    void written() const {
+        if (writes_) ++*writes_;
+    }
     std::function<void()> onChange_;
+    unsigned long* writes_ = nullptr;  // the owning Params' count of writes
     std::string name_, label_, unit_, help_, group_, format_;
     ParamType type_ = ParamType::Float;
     bool hidden_ = false, active_ = false, turn_ = false;
@@ -131,6 +135,8 @@ public:
 
     // Presets
     void addPreset(std::string name, std::string title, PresetValues values);
+    // ...with what the class should notice there (msgid, translated when shown; see caption()).
+    void addPreset(std::string name, std::string title, PresetValues values, std::string caption);
     // What the class should notice at preset `name` (msgid, translated when shown). Throws
     // RuntimeError for an unknown preset: a caption for nothing is a bug in the demo.
     void caption(const std::string& name, std::string text);
@@ -139,10 +145,16 @@ public:
     void applyPreset(const std::string& name);
     int presetIndex(const std::string& name) const;  // -1 when unknown
 
+    // How many times a value was written through these parameters, by any path: a widget,
+    // --set, a preset, a preset step's animation, a reset, --from. The app compares it from
+    // frame to frame to call Demo::paramsChanged() once per change (not the demo's own writes).
+    unsigned long writes() const { return writes_; }
+
 private:
     Param& add(const std::string& name, ParamType type, void* target);
     std::vector<std::unique_ptr<Param>> params_;
     std::vector<Preset> presets_;
+    unsigned long writes_ = 0;
 };
 
 // Levenshtein distance, used for "did you mean" suggestions.
