@@ -14,7 +14,7 @@ struct Vertex {
     glm::vec2 uv{0.0f};
 };
 
-enum class Primitive { Triangles, Lines };
+enum class Primitive { Triangles, Lines, Points };  // Points: e.g. one vertex a shader places itself
 
 struct MeshData {
     std::vector<Vertex> vertices;

@@ -57,7 +57,9 @@ void Mesh::upload(const geometry::MeshData& data, bool dynamic) {
                  usage);
     glBindVertexArray(0);
     count_ = GLsizei(data.indices.size());
-    mode_ = data.primitive == geometry::Primitive::Lines ? GL_LINES : GL_TRIANGLES;
+    mode_ = data.primitive == geometry::Primitive::Lines    ? GL_LINES
+            : data.primitive == geometry::Primitive::Points ? GL_POINTS
+                                                            : GL_TRIANGLES;
 }
 
 void Mesh::draw() const {

@@ -23,6 +23,7 @@
 #include "app/demo.hpp"
 #include "exercise/slots.hpp"
 #include "geometry/gizmos.hpp"
+#include "gl/mesh.hpp"
 #include "gl/program.hpp"
 #include "math/homogeneous.hpp"
 #include "math/rows.hpp"
@@ -67,43 +68,40 @@ public:
         p.addFloat("t_y", &t_.y, -1.0f, -4.0f, 4.0f).group("T").visibleWhen(&showT_);
         p.addFloat("t_z", &t_.z, 0.0f, -4.0f, 4.0f).group("T").visibleWhen(&showT_);
 
+        // A preset: its name, title and values, then what the class should notice (lecture mode L, --list-presets).
         p.addPreset("seed-example", "The slide's example: (2,4,6,2)₄ ≡ (1,2,3,1)₄ ≡ (1,2,3)₃",
-                    {{"x_A", "2"}, {"y_A", "4"}, {"z_A", "6"}, {"w_A", "2"}, {"k", "0.5"}});
-        p.addPreset("add-w", "3D → homogeneous: add w = 1", {{"w_A", "1"}, {"k", "1"}});
+                    {{"x_A", "2"}, {"y_A", "4"}, {"z_A", "6"}, {"w_A", "2"}, {"k", "0.5"}},
+                    N_("The slide's example: divide every coordinate by w = 2 to get (1, 2, 3, 1), then drop w for the 3D point (1, 2, 3). k·A names the same point for every k ≠ 0."));
+        p.addPreset("add-w", "3D → homogeneous: add w = 1", {{"w_A", "1"}, {"k", "1"}},
+                    N_("From 3D to homogeneous coordinates: add w = 1. The point does not move; it only gains a fourth coordinate."));
         p.addPreset("w-shrinks", "w → 0: the normalised point runs off along (x, y, z)",
-                    {{"w_A", "0.4"}, {"k", "1"}, {"camera_distance", "22"}, {"camera_target", "1,3,3"}});
-        p.addPreset("infinity", "w = 0: a point at infinity, a direction", {{"w_A", "0"}, {"camera_yaw", "-60"}});
+                    {{"w_A", "0.4"}, {"k", "1"}, {"camera_distance", "22"}, {"camera_target", "1,3,3"}},
+                    N_("Normalising divides x, y, z by w: as w shrinks towards 0, the 3D point runs away along the direction (x, y, z)."));
+        p.addPreset("infinity", "w = 0: a point at infinity, a direction", {{"w_A", "0"}, {"camera_yaw", "-60"}},
+                    N_("With w = 0 there is nothing to divide by: A is no longer a point but a direction, a point at infinity."));
         p.addPreset("projective", "One dimension down: the ray k·(x, y, w) meets w = 1",
                     {{"view", "projective"}, {"x_A", "1.5"}, {"y_A", "1"}, {"w_A", "2"}, {"k", "1.5"}, {"camera_yaw", "50"},
-                     {"camera_distance", "9"}, {"camera_target", "0.5,1,0.5"}});
+                     {"camera_distance", "9"}, {"camera_target", "0.5,1,0.5"}},
+                    N_("One dimension down: every multiple k·(x, y, w) lies on one ray through the origin; normalising takes the point where that ray meets the plane w = 1."));
         p.addPreset("projective-infinity", "w = 0: the ray is parallel to w = 1 and never meets it",
                     {{"view", "projective"}, {"x_A", "2"}, {"y_A", "1"}, {"w_A", "0"}, {"camera_yaw", "50"},
-                     {"camera_distance", "9"}, {"camera_target", "0.5,1,0.5"}});
-        p.addPreset("sum", "A + B with w_A = w_B: the midpoint", {{"show_B", "true"}, {"k", "1"}});
-        p.addPreset("weighted-sum", "k·A ≡ A, yet k·A + B ≠ A + B: a weighted average", {{"show_B", "true"}, {"k", "3"}});
-        p.addPreset("translate-point", "q = T·p moves a point (w = 1)", {{"show_T", "true"}, {"k", "1"}});
+                     {"camera_distance", "9"}, {"camera_target", "0.5,1,0.5"}},
+                    N_("With w = 0 the ray is parallel to the plane w = 1 and never meets it: a point at infinity has no 3D image."));
+        const PresetValues withB = {{"show_B", "true"}}, withT = {{"show_T", "true"}};
+        p.addPreset("sum", "A + B with w_A = w_B: the midpoint", combine(withB, {{"k", "1"}}),
+                    N_("The sum adds the coordinates one by one. With w_A = w_B, A + B normalised is the midpoint of A and B."));
+        p.addPreset("weighted-sum", "k·A ≡ A, yet k·A + B ≠ A + B: a weighted average", combine(withB, {{"k", "3"}}),
+                    N_("k·A is the same point as A, yet k·A + B is not A + B: the sum is an average weighted by the w's."));
+        p.addPreset("translate-point", "q = T·p moves a point (w = 1)", combine(withT, {{"k", "1"}}),
+                    N_("To apply a transformation, multiply the point's vector by its matrix: q = T·p. With w = 1, the column t of the translation moves the point."));
         p.addPreset("translate-direction", "q = T·p leaves a direction (w = 0) alone",
-                    {{"show_T", "true"}, {"w_A", "0"}, {"k", "1"}, {"camera_yaw", "-60"}});
-        // What the class should notice at each step (lecture mode L, --list-presets).
-        p.caption("seed-example", "The slide's example: divide every coordinate by w = 2 to get (1, 2, 3, 1), then drop w for the 3D point (1, 2, 3). k·A names the same point for every k ≠ 0.");
-        p.caption("add-w", "From 3D to homogeneous coordinates: add w = 1. The point does not move; it only gains a fourth coordinate.");
-        p.caption("w-shrinks", "Normalising divides x, y, z by w: as w shrinks towards 0, the 3D point runs away along the direction (x, y, z).");
-        p.caption("infinity", "With w = 0 there is nothing to divide by: A is no longer a point but a direction, a point at infinity.");
-        p.caption("projective", "One dimension down: every multiple k·(x, y, w) lies on one ray through the origin; normalising takes the point where that ray meets the plane w = 1.");
-        p.caption("projective-infinity", "With w = 0 the ray is parallel to the plane w = 1 and never meets it: a point at infinity has no 3D image.");
-        p.caption("sum", "The sum adds the coordinates one by one. With w_A = w_B, A + B normalised is the midpoint of A and B.");
-        p.caption("weighted-sum", "k·A is the same point as A, yet k·A + B is not A + B: the sum is an average weighted by the w's.");
-        p.caption("translate-point", "To apply a transformation, multiply the point's vector by its matrix: q = T·p. With w = 1, the column t of the translation moves the point.");
-        p.caption("translate-direction", "The same T on a direction (w = 0): the column t is multiplied by 0, so a direction is not translated.");
-    }
-
-    ~Homogeneous() override {
-        if (vao_) glDeleteVertexArrays(1, &vao_);
+                    combine(withT, {{"w_A", "0"}, {"k", "1"}, {"camera_yaw", "-60"}}),
+                    N_("The same T on a direction (w = 0): the column t is multiplied by 0, so a direction is not translated."));
     }
 
     void init() override {
         gpuPoint_ = &loadProgram("gpu_point.vert", "gpu_point.frag");
-        glGenVertexArrays(1, &vao_);  // core profile draws need a bound VAO, even without attributes
+        gpuPointMesh_.upload({{geometry::Vertex{}}, {0}, geometry::Primitive::Points});  // one vertex: the shader places it at u_point
     }
 
     void render(const Frame& f) override {
@@ -115,11 +113,10 @@ public:
 
     void drawUi() override {
         const Readout r = readout();
-        const glm::vec4& kA = r.kA;
         const Cartesian& ca = r.cartesianA;
         ui::heading(_("The point A and its class"));
         ui::formula("A = (x_A, y_A, z_A, w_A) = " + tuple(a_));
-        ui::formula("k·A = " + num(k_) + " · " + tuple(a_) + " = " + tuple(kA));
+        ui::formula("k·A = " + num(k_) + " · " + tuple(a_) + " = " + tuple(r.kA));
         if (r.equivalent) ui::formula(format(_("A ≡ k·A: every coordinate of k·A is {1} × A's"), {num(r.ratio)}));
         else ui::warning(_("k = 0 gives (0, 0, 0, 0): it represents no point, so A ≢ 0·A"));
         if (a_ == glm::vec4(0.0f)) ui::warning(_("A = (0, 0, 0, 0) is not a point: nothing to normalise"));
@@ -152,9 +149,9 @@ public:
         }
         if (showB_) drawSumUi(r);
         if (showT_) drawTransformUi(r);
-        if (view_ == 0 && std::fabs(kA.w) > math::kInfinityEps)
+        if (view_ == 0 && std::fabs(r.kA.w) > math::kInfinityEps)
             ui::note(std::string(_("Yellow disc: k·A handed to the GPU as it is; the rasteriser divides by w itself and lands on the orange A.")) +
-                     (kA.w < 0.0f ? std::string(" ") + _("(Its w < 0 would be clipped by OpenGL, so the GPU gets −k·A ≡ A.)") : ""));
+                     (r.kA.w < 0.0f ? std::string(" ") + _("(Its w < 0 would be clipped by OpenGL, so the GPU gets −k·A ≡ A.)") : ""));
     }
 
     // --report: the record the panel draws (keys in docs/01_homogeneous.md).
@@ -219,29 +216,25 @@ private:
         return v;
     }
 
-    // A normalised point, or, at infinity, an arrow along its direction.
-    void drawPoint(const glm::vec4& h, const glm::vec3& color, const std::string& name) {
+    // A normalised point, or, at infinity, an arrow along its direction; returns where its label went.
+    glm::vec3 drawPoint(const glm::vec4& h, const glm::vec3& color, const std::string& name) {
         const Cartesian c = math::toCartesian(h);
         if (c.atInfinity) {
-            if (c.direction == glm::vec3(0.0f)) return;
+            if (c.direction == glm::vec3(0.0f)) return glm::vec3(0.0f);
             gizmos().arrow({0, 0, 0}, 2.5f * c.direction, color, 0.05f);
             gizmos().label(2.8f * c.direction, format(_("{1} at infinity: direction {2}"), {name, tuple(c.direction)}), color);
-        } else if (glm::length(c.point) > kFarAway) {
+            return 2.8f * c.direction;
+        }
+        if (glm::length(c.point) > kFarAway) {
             const glm::vec3 d = glm::normalize(c.point);
             gizmos().dashedLine({0, 0, 0}, 6.0f * d, color);
             gizmos().label(6.3f * d, format(_("{1} → ∞ along {2}"), {name, tuple(d)}), color);
-        } else {
-            gizmos().point(c.point, color, 0.12f);
-            gizmos().dashedLine(c.point, {c.point.x, 0.0f, c.point.z}, color * 0.6f, 0.1f);  // depth cue: drop to the ground
-            gizmos().label(c.point + glm::vec3(0, 0.35f, 0), name + " " + tuple(c.point), color);
+            return 6.3f * d;
         }
-    }
-
-    // Where drawPoint puts the label of a point (finite or at infinity).
-    static glm::vec3 labelSpot(const glm::vec4& h) {
-        const Cartesian c = math::toCartesian(h);
-        if (c.atInfinity) return 2.8f * c.direction;
-        return glm::length(c.point) > kFarAway ? 6.3f * glm::normalize(c.point) : c.point + glm::vec3(0, 0.35f, 0);
+        gizmos().point(c.point, color, 0.12f);
+        gizmos().dashedLine(c.point, {c.point.x, 0.0f, c.point.z}, color * 0.6f, 0.1f);  // depth cue: drop to the ground
+        gizmos().label(c.point + glm::vec3(0, 0.35f, 0), name + " " + tuple(c.point), color);
+        return c.point + glm::vec3(0, 0.35f, 0);
     }
 
     void renderSpace() {
@@ -251,22 +244,20 @@ private:
         // this is the path the normalised point runs along as w → 0.
         const glm::vec3 xyz(a_);
         if (glm::length(xyz) > 0.0f) gizmos().dashedLine({0, 0, 0}, 30.0f * glm::normalize(xyz), kColorA * 0.45f, 0.25f);
-        drawPoint(a_, kColorA, "A");
+        const glm::vec3 labelA = drawPoint(a_, kColorA, "A");
+        const Readout r = readout();
         if (showB_) {
             const Cartesian ca = math::toCartesian(a_), cb = math::toCartesian(b_);
             drawPoint(b_, kColorB, "B");
             if (!ca.atInfinity && !cb.atInfinity) gizmos().dashedLine(ca.point, cb.point, glm::vec3(0.6f));
-            drawPoint(math::add(a_, b_), kColorSum, "A+B");
-            // With k = 1 the two sums are one point: draw it once.
-            if (!math::homogeneousEqual(math::add(math::scale(k_, a_), b_), math::add(a_, b_)))
-                drawPoint(math::add(math::scale(k_, a_), b_), kColorKSum, "k·A+B");
+            drawPoint(r.sum, kColorSum, "A+B");
+            if (!math::homogeneousEqual(r.kSum, r.sum)) drawPoint(r.kSum, kColorKSum, "k·A+B");  // k = 1: one point, drawn once
         }
         if (showT_) {
-            const glm::vec4 q = math::apply(translation(), a_);
-            const Cartesian cp = math::toCartesian(a_), cq = math::toCartesian(q);
+            const Cartesian cp = math::toCartesian(a_), cq = math::toCartesian(r.q);
             if (!cp.atInfinity && !cq.atInfinity) gizmos().arrow(cp.point, cq.point, kColorQ * 0.7f, 0.02f);
-            if (math::homogeneousEqual(q, a_)) gizmos().label(labelSpot(a_) - glm::vec3(0, 0.5f, 0), _("q = T·p ≡ A: unchanged"), kColorQ);
-            else drawPoint(q, kColorQ, "q = T·p");
+            if (math::homogeneousEqual(r.q, a_)) gizmos().label(labelA - glm::vec3(0, 0.5f, 0), _("q = T·p ≡ A: unchanged"), kColorQ);
+            else drawPoint(r.q, kColorQ, "q = T·p");
         }
     }
 
@@ -317,9 +308,7 @@ private:
         gpuPoint_->set("u_point", h);
         gpuPoint_->set("u_sizePx", 10.0f * float(f.viewport.w) / 720.0f + 4.0f);
         gpuPoint_->set("u_color", color);
-        glBindVertexArray(vao_);
-        glDrawArrays(GL_POINTS, 0, 1);
-        glBindVertexArray(0);
+        gpuPointMesh_.draw();
         glEnable(GL_DEPTH_TEST);
     }
 
@@ -333,10 +322,9 @@ private:
 
     void drawSumUi(const Readout& r) {
         ui::heading(_("Sum and scalar multiple"));
-        const glm::vec4 &s = r.sum, &ks = r.kSum;
         ui::formula("B = " + tuple(b_));
-        ui::formula("A + B = " + tuple(s) + describe(s));
-        ui::formula("k·A + B = " + tuple(ks) + describe(ks));
+        ui::formula("A + B = " + tuple(r.sum) + describe(r.sum));
+        ui::formula("k·A + B = " + tuple(r.kSum) + describe(r.kSum));
         ui::note(_("k·A is the same point as A, but k·A + B is not A + B: with w's w₁ = k·w_A and w₂ = w_B the normalised "
                    "sum is (w₁·A/w_A + w₂·B/w_B) / (w₁ + w₂), an average weighted by the w's."));
     }
@@ -345,8 +333,7 @@ private:
         ui::heading(_("Applying a transformation: q = T·p"));
         ui::matrix("T", r.T);
         ui::formula("p = A = " + tuple(a_));
-        const glm::vec4& q = r.q;
-        ui::formula("q = T·p = " + tuple(q) + describe(q));
+        ui::formula("q = T·p = " + tuple(r.q) + describe(r.q));
         if (std::fabs(a_.w) <= math::kInfinityEps) ui::warning(_("w = 0: the last column of T is multiplied by 0, so q = p: directions do not move"));
         else ui::note(_("The last column (t_x, t_y, t_z) is multiplied by w: q = p + w·t."));
     }
@@ -362,7 +349,7 @@ private:
     int view_ = 0;
     bool showB_ = false, showT_ = false;
     gl::Program* gpuPoint_ = nullptr;
-    GLuint vao_ = 0;
+    gl::Mesh gpuPointMesh_;
 };
 
 MATHSYNTH_DEMO(Homogeneous, "homogeneous", N_("Homogeneous coordinates"), "1.1", "01_homogeneous",
