@@ -43,6 +43,11 @@ std::string list(std::initializer_list<std::string> items) {
     return "(" + s + ")";
 }
 
+std::string degrees(float rad, int decimals) { return num(glm::degrees(rad), decimals) + "°"; }
+std::string degrees(const glm::vec3& rad, int decimals) {
+    return list({degrees(rad.x, decimals), degrees(rad.y, decimals), degrees(rad.z, decimals)});
+}
+
 namespace {
 // ImGui wraps after any ',' as after a word: in French the decimal comma would split 0,|25 across
 // two lines. French text therefore wraps at spaces only (U+202F and U+00A0 never break); English

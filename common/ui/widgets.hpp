@@ -36,5 +36,9 @@ std::string tuple(const glm::vec3& v, int decimals = 2);
 std::string tuple(const glm::vec4& v, int decimals = 2);
 // Any tuple of already formatted entries, with the same separators: list({num(x), "1"}).
 std::string list(std::initializer_list<std::string> items);
+// An angle held in radians, written in degrees as the slides do: "12.3°"; three of them as a
+// tuple "(30.0°, 20.0°, 10.0°)". Radians come back to degrees here, on their way to the reader.
+std::string degrees(float rad, int decimals = 1);
+std::string degrees(const glm::vec3& rad, int decimals = 1);
 
 }  // namespace ms::ui

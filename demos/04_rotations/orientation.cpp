@@ -121,7 +121,7 @@ void Rotations::renderOrientation(ms::geometry::Gizmos& g) {
         g.dashedLine(toGl(-u * 2.9f), glm::vec3(0.0f), kAxisColor);
         g.arrow(glm::vec3(0.0f), toGl(u * 2.9f), kAxisColor, 0.02f);
         g.point(toGl(u * 2.9f), kAxisColor, 0.07f);
-        g.label(toGl(u * 3.15f), "u, θ = " + num(glm::degrees(axisAngle_.axisAngle.angleRad), 1) + "°", kAxisColor);
+        g.label(toGl(u * 3.15f), "u, θ = " + ms::ui::degrees(axisAngle_.axisAngle.angleRad), kAxisColor);
         sphereCircles(g, glm::vec3(0.0f), 2.9f, kAxisColor * 0.45f);
     }
     if (showAlternative_ && !euler_.gimbalLock) drawGimbal(euler_.alternativeRad, 0.35f, false);
@@ -179,9 +179,8 @@ void Rotations::drawGimbalUi() {
             const EulerResult e = quatToEuler(quatMultiply(axisAngleToQuat({lostAxis(), d}), q_), c);
             ms::ui::formula(ms::i18n::format(_("Q' = (cos δ/2 + sin δ/2·n)·Q turns by δ about n: no lock for the quaternion. Its Euler angles "
                                                "change by {1}: a jump, not a small step."),
-                                             {ms::ui::list({num(glm::degrees(wrapAngleRad(e.anglesRad.x - euler_.anglesRad.x)), 1) + "°",
-                                                            num(glm::degrees(e.anglesRad.y - euler_.anglesRad.y), 1) + "°",
-                                                            num(glm::degrees(wrapAngleRad(e.anglesRad.z - euler_.anglesRad.z)), 1) + "°"})}));
+                                             {ms::ui::degrees(glm::vec3(wrapAngleRad(e.anglesRad.x - euler_.anglesRad.x), e.anglesRad.y - euler_.anglesRad.y,
+                                                                        wrapAngleRad(e.anglesRad.z - euler_.anglesRad.z)))}));
         }
     } else if (manoeuvre_) {
         ms::ui::note(_("Ghosts: θ1 + δ (red) and θ3 ± δ (blue): two different motions away from the lock."));
@@ -196,12 +195,11 @@ void Rotations::drawOrientationUi() {
     ms::ui::heading(edit_ == kEuler ? _("Euler / Cardan angles  ← edited") : _("Euler / Cardan angles"));
     drawConvention();
     w_.euler_deg->drawWidget();
-    const glm::vec3 a = glm::degrees(euler_.anglesRad), b = glm::degrees(euler_.alternativeRad);
     if (euler_.gimbalLock) {
         ms::ui::warning(ms::i18n::format(_("Gimbal lock: {1}, u1 ∥ u3. Only θ1 + θ3 or θ1 − θ3 is fixed: infinitely many triplets."),
                                          {isProperEuler(c.sequence) ? _("θ2 = 0° or 180°") : "θ2 = ±90°"}));
     } else {
-        ms::ui::formula(ms::i18n::format(_("second triplet, same matrix: {1}"), {ms::ui::list({num(b.x, 1) + "°", num(b.y, 1) + "°", num(b.z, 1) + "°"})}));
+        ms::ui::formula(ms::i18n::format(_("second triplet, same matrix: {1}"), {ms::ui::degrees(euler_.alternativeRad)}));
         w_.show_alternative->drawWidget();
     }
     // Axis-angle
@@ -213,7 +211,7 @@ void Rotations::drawOrientationUi() {
     if (axisAngle_.axisUndefined) ms::ui::warning(_("θ = 0 (mod 360°): the identity, every axis fits"));
     else if (axisAngle_.halfTurn) ms::ui::warning(_("θ = 180°: (u, 180°) and (−u, 180°) are the same rotation"));
     else ms::ui::note(ms::i18n::format(_("the same rotation: (−u, −θ) = {1}"),
-                                       {ms::ui::list({ms::ui::list({num(-u.x), num(-u.y), num(-u.z)}), num(-glm::degrees(axisAngle_.axisAngle.angleRad), 1) + "°"})}));
+                                       {ms::ui::list({ms::ui::list({num(-u.x), num(-u.y), num(-u.z)}), ms::ui::degrees(-axisAngle_.axisAngle.angleRad)})}));
     // Quaternion
     ms::ui::heading(edit_ == kQuaternion ? _("Quaternion  ← edited") : _("Quaternion"));
     w_.quat->drawWidget();
@@ -246,13 +244,13 @@ void Rotations::drawOrientationUi() {
         const glm::vec3 sum = a1.axis * a1.angleRad + a2.axis * a2.angleRad, su = glm::normalize(sum);
         ms::ui::heading(_("Composing is not adding"));
         ms::ui::formula("R(i, 90°)·R(j, 90°) = R(u, θ), u = " + ms::ui::tuple(composed.axisAngle.axis) + ", θ = " +
-                        num(glm::degrees(composed.axisAngle.angleRad), 1) + "°");
-        ms::ui::formula("θ1·u1 + θ2·u2: u = " + ms::ui::tuple(su) + ", θ = " + num(glm::degrees(glm::length(sum)), 1) + "°");
+                        ms::ui::degrees(composed.axisAngle.angleRad));
+        ms::ui::formula("θ1·u1 + θ2·u2: u = " + ms::ui::tuple(su) + ", θ = " + ms::ui::degrees(glm::length(sum)));
     }
     if (focus_ == 13) {
         static const char* const kSlideMatrix[] = {"r11", "r12", "r13", "r21", "r22", "r23", "r31", "r32", "r33"};
         ms::ui::heading(_("Compactness"));
-        ms::ui::formula("Euler: 3   " + ms::ui::list({num(a.x, 1) + "°", num(a.y, 1) + "°", num(a.z, 1) + "°"}));
+        ms::ui::formula("Euler: 3   " + ms::ui::degrees(euler_.anglesRad));
         const glm::vec3 rv = u * axisAngle_.axisAngle.angleRad;
         ms::ui::formula(std::string(_("axis-angle: 3 (4)")) + "   θ·u = " + ms::ui::tuple(rv, 3));
         ms::ui::formula(std::string(_("quaternion: 4")) + "   " + ms::ui::list({num(q_.w, 3), num(q_.x, 3), num(q_.y, 3), num(q_.z, 3)}));

@@ -36,7 +36,7 @@ void Rotations::renderPath(ms::geometry::Gizmos& g) {
     const AxisAngleResult aa = matrixToAxisAngle(pathRotation(t_));
     if (showAxis_ && !aa.axisUndefined) {  // the axis read back from R(t): it flips when θ crosses π
         g.arrow(glm::vec3(0.0f), toGl(aa.axisAngle.axis * 2.9f), kAxisColor, 0.02f);
-        g.label(toGl(aa.axisAngle.axis * 3.15f), "u(t), θ = " + num(glm::degrees(aa.axisAngle.angleRad), 1) + "°", kAxisColor);
+        g.label(toGl(aa.axisAngle.axis * 3.15f), "u(t), θ = " + ms::ui::degrees(aa.axisAngle.angleRad), kAxisColor);
     }
 }
 

@@ -79,83 +79,82 @@ void Rotations::declareParams(ms::Params& p) {
 
     const ms::PresetValues interp = {
         {N_("view"), N_("interpolate")}, {"camera_distance", "10.5"}, {"camera_yaw", "8"}, {"camera_pitch", "12"}};
-    p.addPreset("yaw_pitch_roll", "Aeronautical yaw, pitch, roll (Z-Y-X intrinsic)", {});
-    p.addPreset("cardan_xyz", "Cardan angles α, β, γ (X-Y-Z intrinsic)", {{"convention", "xyz"}});
-    p.addPreset("euler_zxz", "Proper Euler angles: precession, nutation, spin (Z-X-Z)", {{"convention", "zxz"}, {"euler_deg", "30,50,20"}});
-    p.addPreset("extrinsic_zyx", "The same numbers about the fixed axes (Z-Y-X extrinsic)", {{"frame", "extrinsic"}});
-    p.addPreset("gimbal_lock", "Gimbal lock: pitch 90°, u1 ∥ u3, rank J = 2",
-                {{"euler_deg", "30,90,10"}, {"manoeuvre", "true"}, {"show_axis", "false"}, {"camera_yaw", "65"}, {"camera_pitch", "25"}});
-    p.addPreset("gimbal_away", "The same manoeuvre away from the lock: two different motions",
-                {{"euler_deg", "30,30,10"}, {"manoeuvre", "true"}, {"show_axis", "false"}, {"camera_yaw", "65"}, {"camera_pitch", "25"}});
+    // A preset: its name, title and values, then what the class should notice (lecture mode L, --list-presets).
+    p.addPreset("yaw_pitch_roll", "Aeronautical yaw, pitch, roll (Z-Y-X intrinsic)", {},
+                N_("Euler angles as aeronautics uses them: a triplet of rotations about the elementary axes, yaw, pitch and roll. Only 3 parameters."));
+    p.addPreset("cardan_xyz", "Cardan angles α, β, γ (X-Y-Z intrinsic)", {{"convention", "xyz"}},
+                N_("Cardan angles: the same idea in another order of axes (X-Y-Z), so the same three numbers give another rotation."));
+    p.addPreset("euler_zxz", "Proper Euler angles: precession, nutation, spin (Z-X-Z)", {{"convention", "zxz"}, {"euler_deg", "30,50,20"}},
+                N_("Proper Euler angles turn about the first axis again (Z-X-Z): one more of the different conventions the slide warns about."));
+    p.addPreset("extrinsic_zyx", "The same numbers about the fixed axes (Z-Y-X extrinsic)", {{"frame", "extrinsic"}},
+                N_("The same numbers about the fixed axes instead of the moving ones: the extrinsic order is the intrinsic product reversed."));
+    const ms::PresetValues manoeuvre = {{"manoeuvre", "true"}, {"show_axis", "false"}, {"camera_yaw", "65"}, {"camera_pitch", "25"}};
+    p.addPreset("gimbal_lock", "Gimbal lock: pitch 90°, u1 ∥ u3, rank J = 2", ms::combine({{"euler_deg", "30,90,10"}}, manoeuvre),
+                N_("At a pitch of 90° the first and last axes line up: two angles do the same thing and one rotation is lost, rank J = 2."));
+    p.addPreset("gimbal_away", "The same manoeuvre away from the lock: two different motions", ms::combine({{"euler_deg", "30,30,10"}}, manoeuvre),
+                N_("The same manoeuvre away from the lock: changing the yaw and changing the roll are two different motions again."));
     p.addPreset("gimbal_quaternion", "At the lock a quaternion still turns about the lost axis n",
-                {{"euler_deg", "30,90,10"}, {"manoeuvre", "true"}, {"quat_ghost", "true"}, {"show_axis", "false"}, {"camera_yaw", "65"},
-                 {"camera_pitch", "25"}});
-    p.addPreset("interpolate_all", "Euler lerp, slerp, nlerp, matrix lerp side by side", interp);
+                ms::combine({{"euler_deg", "30,90,10"}, {"quat_ghost", "true"}}, manoeuvre),
+                N_("At the lock a quaternion still turns the object about the lost axis n: the trouble lies in the representation, not in the rotation."));
+    p.addPreset("interpolate_all", "Euler lerp, slerp, nlerp, matrix lerp side by side", interp,
+                N_("Four ways from one orientation to another: the quaternions' slerp is the one that animates smoothly, as the slide says."));
     p.addPreset("slerp_vs_euler", "Slerp turns at constant speed, Euler lerp does not",
-                ms::combine(interp, {{"key0_deg", "0,0,0"}, {"key1_deg", "90,80,90"}, {"t", "0.3"}}));
+                ms::combine(interp, {{"key0_deg", "0,0,0"}, {"key1_deg", "90,80,90"}, {"t", "0.3"}}),
+                N_("Slerp turns at a constant angular speed along the shortest arc; interpolating the Euler angles wobbles and changes speed."));
     p.addPreset("shortest_path", "Shortest path: Q0·Q1 < 0, slerp to −Q1 (160°)",
-                ms::combine(interp, {{"key0_deg", "-100,0,0"}, {"key1_deg", "100,0,0"}, {"method", "slerp"}, {"camera_distance", "7"}}));
+                ms::combine(interp, {{"key0_deg", "-100,0,0"}, {"key1_deg", "100,0,0"}, {"method", "slerp"}, {"camera_distance", "7"}}),
+                N_("Q and −Q are the same rotation: when Q0·Q1 < 0, slerp towards −Q1 takes the short way (160°)."));
     p.addPreset("long_path", "Long path: slerp to Q1 itself (200°)",
                 ms::combine(interp, {{"key0_deg", "-100,0,0"}, {"key1_deg", "100,0,0"}, {"method", "slerp"},
-                              {"shortest_path", "false"}, {"camera_distance", "7"}}));
+                              {"shortest_path", "false"}, {"camera_distance", "7"}}),
+                N_("Slerp towards Q1 itself goes the long way round (200°): the same final orientation after a longer turn."));
     // One preset per cell of the synthesis table.
     p.addPreset("two_euler_triplets", "Table · Euler ambiguous: two triplets, one matrix",
                 {{"show_alternative", "true"}, {"show_axis", "false"}, {"focus", "ambiguity_euler"}, {"camera_yaw", "70"},
-                 {"camera_pitch", "35"}});
+                 {"camera_pitch", "35"}},
+                N_("Euler angles are ambiguous: two different triplets give one and the same matrix."));
     p.addPreset("axis_angle_half_turn", "Table · axis-angle ambiguous: (u, 180°) = (−u, 180°)",
                 {{"edit", "axis_angle"}, {"axis", "0.6,0,0.8"}, {"angle_deg", "180"}, {"show_gimbal", "false"},
-                 {"focus", "ambiguity_axis_angle"}});
+                 {"focus", "ambiguity_axis_angle"}},
+                N_("Axis-angle is ambiguous: a half turn about u is the same rotation as a half turn about −u."));
     p.addPreset("q_and_minus_q", "Table · quaternion ambiguous: Q and −Q",
-                {{"edit", "quaternion"}, {"quat", "-0.8,0.2,-0.4,-0.4"}, {"show_gimbal", "false"}, {"focus", "ambiguity_quaternion"}});
+                {{"edit", "quaternion"}, {"quat", "-0.8,0.2,-0.4,-0.4"}, {"show_gimbal", "false"}, {"focus", "ambiguity_quaternion"}},
+                N_("Quaternions are ambiguous: Q and −Q give the same rotation."));
     p.addPreset("matrix_one_rotation", "Table · matrix not ambiguous: one rotation, one matrix",
                 {{"edit", "matrix"}, {"matrix_row1", "0.813,-0.441,0.380"}, {"matrix_row2", "0.470,0.882,0.018"},
-                 {"matrix_row3", "-0.342,0.163,0.925"}, {"show_alternative", "true"}, {"focus", "ambiguity_matrix"}});
+                 {"matrix_row3", "-0.342,0.163,0.925"}, {"show_alternative", "true"}, {"focus", "ambiguity_matrix"}},
+                N_("The matrix is not ambiguous: one rotation, exactly one matrix."));
     p.addPreset("euler_one_axis", "Table · Euler linear: one angle varying alone",
-                ms::combine(interp, {{"key0_deg", "-60,20,0"}, {"key1_deg", "90,20,0"}, {"focus", "linearity_euler"}}));
+                ms::combine(interp, {{"key0_deg", "-60,20,0"}, {"key1_deg", "90,20,0"}, {"focus", "linearity_euler"}}),
+                N_("Euler angles are linear in the table's sense: one angle varying alone turns the object steadily about one axis."));
     p.addPreset("axis_angle_composition", "Table · axis-angle not linear: composing is not adding",
-                {{"edit", "axis_angle"}, {"axis", "1,0,0"}, {"angle_deg", "90"}, {"focus", "linearity_axis_angle"}});
+                {{"edit", "axis_angle"}, {"axis", "1,0,0"}, {"angle_deg", "90"}, {"focus", "linearity_axis_angle"}},
+                N_("Axis-angle is not linear: composing two rotations is not adding their axis-angle vectors."));
     p.addPreset("quaternion_chord", "Table · quaternion not linear: the chord leaves ‖Q‖ = 1",
                 ms::combine(interp, {{"method", "nlerp"}, {"key0_deg", "0,0,0"}, {"key1_deg", "170,0,0"}, {"camera_distance", "7"},
-                              {"focus", "linearity_quaternion"}}));
+                              {"focus", "linearity_quaternion"}}),
+                N_("Quaternions are not linear: the straight chord from Q0 to Q1 leaves the unit sphere, ‖Q‖ < 1 in between."));
     p.addPreset("matrix_linear", "Table · matrix linear: R·(a + b) = R·a + R·b",
                 {{"edit", "matrix"}, {"matrix_row1", "0,-1,0"}, {"matrix_row2", "1,0,0"}, {"matrix_row3", "0,0,1"},
-                 {"show_gimbal", "false"}, {"focus", "linearity_matrix"}});
+                 {"show_gimbal", "false"}, {"focus", "linearity_matrix"}},
+                N_("The matrix is linear: R·(a + b) = R·a + R·b, rotating a sum is summing the rotated vectors."));
     p.addPreset("path_euler_jump", "Table · Euler not continuous: a smooth pitch through the lock",
                 {{"view", "path"}, {"key0_deg", "30,40,0"}, {"path_axis", "-0.5,0.866,0"}, {"path_turn_deg", "100"},
-                 {"t", "0.6"}, {"show_axis", "false"}, {"focus", "continuity_euler"}});
+                 {"t", "0.6"}, {"show_axis", "false"}, {"focus", "continuity_euler"}},
+                N_("Euler angles break continuity: a smooth pitch through the lock makes the yaw and the roll jump."));
+    const ms::PresetValues halfTurnPath = {{"view", "path"}, {"key0_deg", "0,15,0"}, {"t", "0.55"}, {"show_gimbal", "false"}};
     p.addPreset("path_axis_flip", "Table · axis-angle not continuous: the axis flips at θ = π",
-                {{"view", "path"}, {"key0_deg", "0,15,0"}, {"t", "0.55"}, {"show_gimbal", "false"}, {"focus", "continuity_axis_angle"}});
+                ms::combine(halfTurnPath, {{"focus", "continuity_axis_angle"}}),
+                N_("Axis-angle breaks continuity: as θ passes π the axis flips over to −u."));
     p.addPreset("path_quaternion_smooth", "Table · quaternion continuous: Q(t) chosen without jumps",
-                {{"view", "path"}, {"key0_deg", "0,15,0"}, {"t", "0.55"}, {"show_gimbal", "false"}, {"focus", "continuity_quaternion"}});
+                ms::combine(halfTurnPath, {{"focus", "continuity_quaternion"}}),
+                N_("Quaternions preserve continuity: Q(t) can always be chosen without a jump, the one « yes » of that row of the table."));
     p.addPreset("matrix_lerp", "Table · matrix not continuous: element-wise lerp, det = 0.5",
                 ms::combine(interp, {{"method", "matrix"}, {"key0_deg", "0,0,0"}, {"key1_deg", "90,0,0"}, {"camera_distance", "7"},
-                              {"focus", "continuity_matrix"}}));
-    p.addPreset("compactness", "Table · compactness: 3, 3 (4), 4 and 9 numbers", {{"focus", "compactness"}});
-    // What the class should notice at each step (lecture mode L, --list-presets).
-    p.caption("yaw_pitch_roll", "Euler angles as aeronautics uses them: a triplet of rotations about the elementary axes, yaw, pitch and roll. Only 3 parameters.");
-    p.caption("cardan_xyz", "Cardan angles: the same idea in another order of axes (X-Y-Z), so the same three numbers give another rotation.");
-    p.caption("euler_zxz", "Proper Euler angles turn about the first axis again (Z-X-Z): one more of the different conventions the slide warns about.");
-    p.caption("extrinsic_zyx", "The same numbers about the fixed axes instead of the moving ones: the extrinsic order is the intrinsic product reversed.");
-    p.caption("gimbal_lock", "At a pitch of 90° the first and last axes line up: two angles do the same thing and one rotation is lost, rank J = 2.");
-    p.caption("gimbal_away", "The same manoeuvre away from the lock: changing the yaw and changing the roll are two different motions again.");
-    p.caption("gimbal_quaternion", "At the lock a quaternion still turns the object about the lost axis n: the trouble lies in the representation, not in the rotation.");
-    p.caption("interpolate_all", "Four ways from one orientation to another: the quaternions' slerp is the one that animates smoothly, as the slide says.");
-    p.caption("slerp_vs_euler", "Slerp turns at a constant angular speed along the shortest arc; interpolating the Euler angles wobbles and changes speed.");
-    p.caption("shortest_path", "Q and −Q are the same rotation: when Q0·Q1 < 0, slerp towards −Q1 takes the short way (160°).");
-    p.caption("long_path", "Slerp towards Q1 itself goes the long way round (200°): the same final orientation after a longer turn.");
-    p.caption("two_euler_triplets", "Euler angles are ambiguous: two different triplets give one and the same matrix.");
-    p.caption("axis_angle_half_turn", "Axis-angle is ambiguous: a half turn about u is the same rotation as a half turn about −u.");
-    p.caption("q_and_minus_q", "Quaternions are ambiguous: Q and −Q give the same rotation.");
-    p.caption("matrix_one_rotation", "The matrix is not ambiguous: one rotation, exactly one matrix.");
-    p.caption("euler_one_axis", "Euler angles are linear in the table's sense: one angle varying alone turns the object steadily about one axis.");
-    p.caption("axis_angle_composition", "Axis-angle is not linear: composing two rotations is not adding their axis-angle vectors.");
-    p.caption("quaternion_chord", "Quaternions are not linear: the straight chord from Q0 to Q1 leaves the unit sphere, ‖Q‖ < 1 in between.");
-    p.caption("matrix_linear", "The matrix is linear: R·(a + b) = R·a + R·b, rotating a sum is summing the rotated vectors.");
-    p.caption("path_euler_jump", "Euler angles break continuity: a smooth pitch through the lock makes the yaw and the roll jump.");
-    p.caption("path_axis_flip", "Axis-angle breaks continuity: as θ passes π the axis flips over to −u.");
-    p.caption("path_quaternion_smooth", "Quaternions preserve continuity: Q(t) can always be chosen without a jump, the one « yes » of that row of the table.");
-    p.caption("matrix_lerp", "Matrices break continuity: interpolating element by element leaves the rotations, det = 0.5 halfway.");
-    p.caption("compactness", "Compactness: Euler angles take 3 numbers, axis-angle 3 (4), a quaternion 4 and a matrix 9.");
+                              {"focus", "continuity_matrix"}}),
+                N_("Matrices break continuity: interpolating element by element leaves the rotations, det = 0.5 halfway."));
+    p.addPreset("compactness", "Table · compactness: 3, 3 (4), 4 and 9 numbers", {{"focus", "compactness"}},
+                N_("Compactness: Euler angles take 3 numbers, axis-angle 3 (4), a quaternion 4 and a matrix 9."));
 }
 
 void Rotations::init() {
@@ -169,7 +168,6 @@ void Rotations::update(float dt) {
 }
 
 void Rotations::render(const ms::Frame& f) {
-    sync();
     body_->use();
     body_->set("u_view", f.view);
     body_->set("u_proj", f.proj);
@@ -181,8 +179,8 @@ void Rotations::render(const ms::Frame& f) {
 
 // The one being edited gives the rotation; the other three are recomputed from it. A
 // representation set by someone (a widget, --set, a preset) becomes the one being edited:
-// its parameters' onChange (declareParams) says so.
-void Rotations::sync() {
+// its parameters' onChange (declareParams) says so. Once per change, before the frame.
+void Rotations::paramsChanged() {
     const EulerConvention c = convention();
     if (edit_ == kEuler) {
         q_ = eulerToQuat(eulerRad(), c);
@@ -208,7 +206,6 @@ void Rotations::sync() {
 }
 
 void Rotations::drawUi() {
-    sync();
     ImGui::PushItemWidth(-ImGui::GetFontSize() * 5.5f);
     w_.view->drawWidget();
     if (focus_ > 0) drawTable();
@@ -248,10 +245,9 @@ ms::json::Value orientationJson(const glm::mat3& r, EulerConvention c) {
 }
 }  // namespace
 
-// --report: the orientation record sync() derives, the gimbal's J, the interpolation at t and
+// --report: the orientation record paramsChanged() derives, the gimbal's J, the interpolation at t and
 // each method's orientation, the path at t (keys in docs/04_rotations.md).
 void Rotations::report(ms::json::Value& v) {
-    sync();
     const EulerConvention c = convention();
     ms::json::Value& o = v["orientation"];
     o["edited"] = std::vector<const char*>{"euler", "axis_angle", "quaternion", "matrix"}[size_t(edit_)];

@@ -1,12 +1,14 @@
 // mathsynth 2 — Rotations: the demo's class, shared by its views, one file each:
 //   rotations.cpp      the parameters and presets, the four representations kept in step
-//                      (sync), the panel's frame and --report
+//                      (paramsChanged), the panel's frame and --report
 //   orientation.cpp    the aircraft, its gimbal and its axis u; the four representations' panel
 //   interpolation.cpp  Euler lerp, slerp, nlerp and matrix lerp side by side
 //   path.cpp           a smooth turn, each representation read back along it
 //   synthesis.cpp      the slide's synthesis table, each cell opening its preset
 // Angles: the parameters are in degrees (what the slides and the sliders show); the *Rad()
 // accessors below are the one place they become radians, everything after works in radians.
+// Back to degrees only on the way out: the panel's text (ms::ui::degrees), the plots' axes,
+// the --report keys named *_deg, and the parameters that follow the edited representation.
 #pragma once
 
 #include <array>
@@ -49,6 +51,7 @@ public:
 
     void declareParams(ms::Params& p) override;
     void init() override;
+    void paramsChanged() override;
     void update(float dt) override;
     bool animating() const override { return play_; }
     void render(const ms::Frame& f) override;
@@ -68,7 +71,6 @@ private:
     std::function<void()> editing(Source s) {
         return [this, s] { edit_ = s; };
     }
-    void sync();
     void drawConvention();
 
     // ---- orientation.cpp
@@ -126,7 +128,7 @@ private:
     glm::vec3 rows_[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     bool showGimbal_ = true, showAxis_ = true, showAlternative_ = false, manoeuvre_ = false, quatGhost_ = false, play_ = false,
          shortest_ = true;
-    // Derived by sync() from the representation being edited.
+    // Derived by paramsChanged() from the representation being edited.
     glm::quat q_{1.0f, 0.0f, 0.0f, 0.0f};
     glm::mat3 r_{1.0f};
     EulerResult euler_;
