@@ -7,6 +7,7 @@
 
 #include "core/errors.hpp"
 #include "gl/gl.hpp"
+#include "gl/program.hpp"
 #include "platform/context.hpp"
 #include "ui/language.hpp"
 
@@ -20,23 +21,14 @@ void main() {
 }
 )";
 
+// A stage of the checker's program; the student's errors are theirs to read, the reference's are ours.
 GLuint compile(GLenum stage, const std::string& text, bool student) {
-    GLuint s = glCreateShader(stage);
-    const char* src = text.c_str();
-    glShaderSource(s, 1, &src, nullptr);
-    glCompileShader(s);
-    GLint ok = 0;
-    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        char log[2048] = {0};
-        glGetShaderInfoLog(s, sizeof log, nullptr, log);
-        glDeleteShader(s);
-        std::string first = log;
-        if (auto nl = first.find('\n'); nl != std::string::npos) first.resize(nl);
-        if (student) throw GlslCompileError(first);
-        throw RuntimeError("reference shader: " + first);
+    try {
+        return gl::compileShader(stage, text);
+    } catch (const gl::ShaderBuildError& e) {
+        if (student) throw GlslCompileError(e.what());
+        throw RuntimeError(std::string("reference shader: ") + e.what());
     }
-    return s;
 }
 
 // The one offscreen context of a checker process (created in the child that runs the checks).
@@ -96,21 +88,14 @@ Behaviour renderGlsl(const std::string& functions, const std::string& body, int 
     std::string frag = "#version 330 core\nbool msTodo = false;\n#define TODO() msTodo = true\n#line 1\n" + functions +
                        "\n#line 10000\nout vec4 fragColor;\nuniform vec2 msSize;\nvoid main() {\n    vec2 uv = gl_FragCoord.xy / msSize;\n"
                        "    vec3 result = vec3(0.0);\n" + body + "\n    fragColor = vec4(result, msTodo ? 1.0 : 0.0);\n}\n";
-    GLuint vs = compile(GL_VERTEX_SHADER, kVertex, false);
-    GLuint fs = compile(GL_FRAGMENT_SHADER, frag, true);
-    GLuint prog = glCreateProgram();
-    glAttachShader(prog, vs);
-    glAttachShader(prog, fs);
-    glLinkProgram(prog);
-    glDeleteShader(vs);
-    glDeleteShader(fs);
-    GLint linked = 0;
-    glGetProgramiv(prog, GL_LINK_STATUS, &linked);
-    if (!linked) {
-        char log[2048] = {0};
-        glGetProgramInfoLog(prog, sizeof log, nullptr, log);
-        glDeleteProgram(prog);
-        throw GlslCompileError(log);
+    // The student's stage first: when it fails, nothing has been made yet.
+    const GLuint fs = compile(GL_FRAGMENT_SHADER, frag, true);
+    const GLuint vs = compile(GL_VERTEX_SHADER, kVertex, false);
+    GLuint prog = 0;
+    try {
+        prog = gl::linkProgram(vs, fs);
+    } catch (const gl::ShaderBuildError& e) {
+        throw GlslCompileError(e.log);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, o.fbo);
     glViewport(0, 0, size, size);

@@ -127,24 +127,53 @@ std::string infoLog(GLuint id, GetIv getIv, GetLog getLog) {
     getLog(id, len, nullptr, log.data());
     return log.c_str();
 }
+
+// `id` when its compile or link `status` is good; else `id` is deleted and its log thrown.
+template <typename GetIv, typename GetLog, typename Delete>
+GLuint checked(GLuint id, GLenum status, GetIv getIv, GetLog getLog, Delete remove) {
+    GLint ok = 0;
+    getIv(id, status, &ok);
+    if (ok) return id;
+    const std::string log = infoLog(id, getIv, getLog);
+    remove(id);
+    throw ShaderBuildError(log);
+}
 }  // namespace
 
-GLuint ShaderLibrary::compile(GLenum type, const std::string& path, const std::string& defines, std::vector<fs::path>& files) {
-    const std::string source = preprocess(root_ / path, files, 0, defines + (overrideFile_.empty() ? "" : overrideDefine_));
+ShaderBuildError::ShaderBuildError(const std::string& infoLog) : RuntimeError(firstLine(infoLog)), log(infoLog) {}
+
+GLuint compileShader(GLenum type, const std::string& source) {
     const GLuint shader = glCreateShader(type);
     const char* src = source.c_str();
     glShaderSource(shader, 1, &src, nullptr);
     glCompileShader(shader);
-    GLint ok = 0;
-    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        const std::string log = infoLog(shader, glGetShaderiv, glGetShaderInfoLog);
-        glDeleteShader(shader);
+    return checked(shader, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog, glDeleteShader);
+}
+
+GLuint linkProgram(GLuint vertexShader, GLuint fragmentShader) {
+    const GLuint program = glCreateProgram();
+    glAttachShader(program, vertexShader);
+    glAttachShader(program, fragmentShader);
+    // Fixed attribute slots shared by every mesh (gl/mesh.hpp).
+    glBindAttribLocation(program, 0, "inPosition");
+    glBindAttribLocation(program, 1, "inNormal");
+    glBindAttribLocation(program, 2, "inColor");
+    glBindAttribLocation(program, 3, "inUv");
+    glLinkProgram(program);
+    glDeleteShader(vertexShader);
+    glDeleteShader(fragmentShader);
+    return checked(program, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog, glDeleteProgram);
+}
+
+GLuint ShaderLibrary::compile(GLenum type, const std::string& path, const std::string& defines, std::vector<fs::path>& files) {
+    const std::string source = preprocess(root_ / path, files, 0, defines + (overrideFile_.empty() ? "" : overrideDefine_));
+    try {
+        return compileShader(type, source);
+    } catch (const ShaderBuildError& e) {
         // #line numbered the files by their place in `files` (shared by the program's stages).
-        const std::string mapped = mapLog(log, files);
+        const std::string mapped = mapLog(e.log, files);
         throw RuntimeError(i18n::format(_("GLSL compile error: {1}"), {firstLine(mapped)}) + "\n" + mapped);
     }
-    return shader;
 }
 
 GLuint ShaderLibrary::build(const std::string& vert, const std::string& frag, const std::string& defines,
@@ -158,26 +187,12 @@ GLuint ShaderLibrary::build(const std::string& vert, const std::string& frag, co
         glDeleteShader(vs);
         throw;
     }
-    const GLuint program = glCreateProgram();
-    glAttachShader(program, vs);
-    glAttachShader(program, fs_);
-    // Fixed attribute slots shared by every mesh (gl/mesh.hpp).
-    glBindAttribLocation(program, 0, "inPosition");
-    glBindAttribLocation(program, 1, "inNormal");
-    glBindAttribLocation(program, 2, "inColor");
-    glBindAttribLocation(program, 3, "inUv");
-    glLinkProgram(program);
-    glDeleteShader(vs);
-    glDeleteShader(fs_);
-    GLint ok = 0;
-    glGetProgramiv(program, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        const std::string log = infoLog(program, glGetProgramiv, glGetProgramInfoLog);
-        glDeleteProgram(program);
-        throw RuntimeError(i18n::format(_("GLSL link error in {1} + {2}: {3}"), {(root_ / vert).string(), (root_ / frag).string(), firstLine(log)}) +
-                           "\n" + log);
+    try {
+        return linkProgram(vs, fs_);
+    } catch (const ShaderBuildError& e) {
+        throw RuntimeError(i18n::format(_("GLSL link error in {1} + {2}: {3}"), {(root_ / vert).string(), (root_ / frag).string(), e.what()}) +
+                           "\n" + e.log);
     }
-    return program;
 }
 
 fs::file_time_type ShaderLibrary::newestStamp(const std::vector<fs::path>& files) const {

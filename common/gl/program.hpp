@@ -12,9 +12,23 @@
 #include <unordered_map>
 #include <vector>
 
+#include "core/errors.hpp"
 #include "gl/gl.hpp"
 
 namespace ms::gl {
+
+// The GL's own compile and link, shared by ShaderLibrary and the GLSL exercises (a caller
+// that knows the files names them in its own message).
+// A stage or a program the driver refused: what() is the first line of its info log.
+struct ShaderBuildError : RuntimeError {
+    explicit ShaderBuildError(const std::string& infoLog);
+    std::string log;  // the driver's info log, whole
+};
+// One stage from its whole source. Throws ShaderBuildError.
+GLuint compileShader(GLenum type, const std::string& source);
+// The program of two compiled stages, which it deletes, with the vertex inputs on the fixed
+// slots every mesh uses (gl/mesh.hpp). Throws ShaderBuildError.
+GLuint linkProgram(GLuint vertexShader, GLuint fragmentShader);
 
 class Program {
 public:
