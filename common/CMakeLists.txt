@@ -40,14 +40,22 @@ endif()
 
 # The framework every demo links: app, gl, platform, ui, geometry.
 add_library(mathsynth STATIC
-  app/app.cpp
   app/camera.cpp
+  app/chapter_switch.cpp
   app/chapters.cpp
+  app/frame_step.cpp
+  app/input.cpp
   app/number.cpp
+  app/offscreen_loop.cpp
   app/options.cpp
+  app/outputs.cpp
   app/pane.cpp
+  app/panel.cpp
   app/params.cpp
+  app/preset_steps.cpp
   app/report.cpp
+  app/run.cpp
+  app/window_loop.cpp
   core/json.cpp
   geometry/bodies.cpp
   app/preset_file.cpp

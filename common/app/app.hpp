@@ -1,0 +1,166 @@
+// The App: the state of one run of a demo, shared by the files that each do one part of
+// its job (app/run.cpp starts it; offscreen_loop / window_loop run it; frame_step draws a
+// frame; input, panel, chapter_switch, preset_steps, outputs are what a frame may do).
+// Private to common/app: a demo sees only demo.hpp.
+#pragma once
+
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "app/chapters.hpp"
+#include "app/demo.hpp"
+#include "app/options.hpp"
+#include "app/params.hpp"
+#include "app/recorder.hpp"
+#include "app/shot_state.hpp"
+#include "app/transitions.hpp"
+#include "exercise/session.hpp"
+#include "geometry/gizmos.hpp"
+#include "gl/debug_output.hpp"
+#include "gl/framebuffer.hpp"
+#include "gl/program.hpp"
+#include "image/image.hpp"
+#include "platform/context.hpp"
+#include "ui/language.hpp"
+#include "ui/ui_layer.hpp"
+
+namespace ms {
+
+class App {
+public:
+    using Clock = std::chrono::steady_clock;
+    static constexpr float kFixedStep = 1.0f / 60.0f;  // the fixed clock's step (offscreen, --time, recordings)
+    static double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+    App(std::unique_ptr<Demo> demo, const DemoInfo& info, Options opt)
+        : demo_(std::move(demo)), info_(info), opt_(std::move(opt)) {
+        demo_->app_ = this;
+    }
+    ~App() {
+        // GL objects die while their context is current: demo first, context last.
+        recorder_.reset();
+        demo_.reset();
+        gizmos_.reset();
+        ui_.reset();
+        shaders_.reset();
+        target_.reset();
+        glDebug_.reset();
+        context_.reset();
+    }
+
+    int run();
+    // Set when the user chose another chapter: runDemo execs it once this App is gone.
+    const std::optional<ExecRequest>& execRequest() const { return execRequest_; }
+
+    // For Demo's protected helpers.
+    gl::Program& loadProgram(const std::string& vert, const std::string& frag, const std::string& defines) {
+        auto path = [&](const std::string& p) { return p.find('/') == std::string::npos ? std::string(info_.shaderDir) + "/" + p : p; };
+        return shaders_->load(path(vert), path(frag), defines);
+    }
+    geometry::Gizmos& gizmos() { return *gizmos_; }
+    const Frame& frame() const { return frame_; }
+    bool windowed() const { return context_ && context_->isWindow(); }
+    void goToPresetNamed(const std::string& name);
+
+private:
+    void declare();
+    void listParams() const;
+    void listPresets() const;
+    void applyCommandLine();
+    void checkOutputPath(const std::string& path, const char* what) const;
+    // --backend, else egl for --offscreen / --bench, else a window.
+    std::string requestedBackend() const {
+        if (!opt_.backend.empty()) return opt_.backend;
+        return opt_.offscreen || opt_.bench > 0 ? "egl" : "window";
+    }
+    void createContext();
+    // --gl-debug: any GL error so far fails the run, naming `where`.
+    void checkGl(const std::string& where) {
+        if (glDebug_) glDebug_->check(where);
+    }
+    void frameStep(float dt, bool draw);
+    void handleInput();
+    void drawPanel();
+    void chapterMenu();
+    void drawLecture();
+    // Ctrl+PageDown / Ctrl+PageUp and the chapter menu: close this window, then become `index`.
+    void switchChapter(int index);
+    void languageSwitch();
+    void setLanguage(i18n::Language lang);
+    void goToPreset(int index);
+    void resetToPreset();
+    // The two loops run() hands over to, after the checks and the start-up they share.
+    int runOffscreen(const std::string& shot, Clock::time_point t0);
+    int runWindow(const std::string& shot);
+    void saveScreenshot(const std::string& path);
+    void writeReport(const std::string& path);
+    image::Image captureFrame() const;
+    image::Metadata shotMetadata() const;
+    // The teacher's presets file (--presets, else the per-demo default), after the built-ins.
+    void loadPresetsFile();
+    // --from: the screenshot's view settings (language, clock, size, panel) before the context...
+    void readFromShot();
+    // ...and its parameters and preset, in place of --preset.
+    void applyFromShot();
+    // Ctrl+S: the name popup, then the current state appended to the presets file.
+    void drawSavePopup();
+    void startRecording(const std::string& path);
+    void stopRecording();
+    void recordFrame();
+    void drawRecordingIndicator();
+    void reportTransition(bool finished);
+    void startStep(const Transitions::Snapshot& before);
+    void printBench(double startupMs, std::vector<double> frameMs, double cpuMsPerFrame) const;
+    std::string windowTitle() const {
+        std::string t = std::string(recorder_ ? "● REC — " : "") + "mathsynth " + info_.chapter + " — " + i18n::tr(info_.title);
+        if (preset_ >= 0) t += " — " + i18n::tr(params_.presets()[size_t(preset_)].title);
+        return t;
+    }
+
+    std::unique_ptr<Demo> demo_;
+    DemoInfo info_;
+    Options opt_;
+    Params params_;
+    int preset_ = -1;
+    std::unique_ptr<GlContext> context_;
+    std::unique_ptr<gl::DebugOutput> glDebug_;  // --gl-debug
+    std::unique_ptr<gl::Framebuffer> target_;  // offscreen only
+    std::unique_ptr<gl::ShaderLibrary> shaders_;
+    std::unique_ptr<exercise::Session> exercise_;  // --exercise NAME
+    std::unique_ptr<gl::Framebuffer> diffTarget_[2];  // its Difference view: reference, mine
+    void drawExerciseDifference(glm::ivec2 fb);
+    std::unique_ptr<geometry::Gizmos> gizmos_;
+    std::unique_ptr<ui::UiLayer> ui_;
+    Frame frame_;
+    double clock_ = 0.0;
+    bool fixedClock_ = false;
+    bool showPanel_ = true;
+    bool blank_ = false;    // B or '.': a black screen, as slide software does
+    bool lecture_ = false;  // L or --lecture: the step's title and caption, large
+    std::optional<ExecRequest> execRequest_;
+    float panelWidth_ = 0.0f;
+    double lastFrameMs_ = 0.0, smoothedFrameMs_ = 0.0;
+    std::string lastShot_;  // the last F12 screenshot, shown in the status strip
+    bool dragging_ = false;
+    glm::vec2 pressPos_{0.0f};
+    std::string probeReadout_;  // --probe's text, for the report
+    // Preset steps (app/transitions): on in a window with a live clock, unless --no-transitions.
+    Transitions transitions_;
+    bool transitionsOn_ = false;
+    int transitionFrames_ = -1;  // frames of the running transition, for --verbose; -1: none
+    std::unique_ptr<Recorder> recorder_;  // --record, F9
+    std::string presetsPath_;
+    std::optional<ShotState> fromShot_;  // --from
+    float uiScale_ = 1.0f;
+    bool openSavePopup_ = false, focusSaveName_ = false, savePopupShown_ = false;
+    int saveKey_ = 0;  // Enter or Esc pressed while the popup showed
+    char saveName_[64] = {};
+    std::string saveError_;
+};
+
+}  // namespace ms

@@ -1,0 +1,112 @@
+// Keys and mouse in a window: the lecture's shortcuts (presets, chapters, blank screen,
+// screenshots, recording), then orbit, pan, zoom and click in the scene area.
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <string>
+
+#include <imgui.h>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include "app/app.hpp"
+#include "app/preset_file.hpp"
+
+namespace fs = std::filesystem;
+
+namespace ms {
+
+void App::handleInput() {
+    ImGuiIO& io = ImGui::GetIO();
+    // GLFW's own key state: ImGui's modifier flags can lag a fast Ctrl+key by a frame; the key queue
+    // also records Ctrl at the press (a quick Ctrl+PageDown is released before the frame reads it).
+    auto* window = static_cast<GLFWwindow*>(context_->nativeWindow());
+    auto ctrlDown = [&] {
+        return io.KeyCtrl || glfwGetKey(window, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS ||
+               glfwGetKey(window, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
+    };
+    const auto keys = ui_->takeShortcutKeys({GLFW_KEY_PAGE_DOWN, GLFW_KEY_PAGE_UP, GLFW_KEY_HOME, GLFW_KEY_F1, GLFW_KEY_F2, GLFW_KEY_F9,
+                                             GLFW_KEY_F11, GLFW_KEY_F12, GLFW_KEY_B, GLFW_KEY_PERIOD, GLFW_KEY_L, GLFW_KEY_ESCAPE,
+                                             GLFW_KEY_S, GLFW_KEY_ENTER, GLFW_KEY_KP_ENTER});
+    const int chapter = chapterIndex(info_.id);
+    for (const auto [key, ctrlAtPress] : keys) {
+        const bool ctrl = ctrlAtPress || ctrlDown();
+        // The save popup's Enter and Esc come through the app's key queue: on an ImGui without
+        // an input queue (1.86), a press and release within one frame never reach ImGui.
+        if (savePopupShown_ && (key == GLFW_KEY_ENTER || key == GLFW_KEY_KP_ENTER)) saveKey_ = GLFW_KEY_ENTER;
+        if (savePopupShown_ && key == GLFW_KEY_ESCAPE) saveKey_ = GLFW_KEY_ESCAPE;
+        if (savePopupShown_ || io.WantCaptureKeyboard) continue;  // typing into a widget
+        // While the screen is black only the keys that bring it back work (slide software's B).
+        if (blank_ && key != GLFW_KEY_B && key != GLFW_KEY_PERIOD && key != GLFW_KEY_ESCAPE) continue;
+        switch (key) {
+            case GLFW_KEY_PAGE_DOWN:
+                if (ctrl) switchChapter(chapter + 1);
+                else goToPreset(preset_ + 1);
+                break;
+            case GLFW_KEY_PAGE_UP:
+                if (ctrl) switchChapter(chapter - 1);
+                else goToPreset(preset_ < 0 ? -1 : preset_ - 1);
+                break;
+            case GLFW_KEY_F11: context_->setFullscreen(!context_->fullscreen()); break;
+            case GLFW_KEY_B:
+            case GLFW_KEY_PERIOD: blank_ = !blank_; break;
+            case GLFW_KEY_L: lecture_ = !lecture_; break;
+            case GLFW_KEY_HOME: resetToPreset(); break;
+            case GLFW_KEY_F1: showPanel_ = !showPanel_; break;
+            case GLFW_KEY_F2: setLanguage(i18n::french() ? i18n::Language::English : i18n::Language::French); break;
+            case GLFW_KEY_F12: {
+                char name[64];
+                const std::time_t now = std::time(nullptr);
+                std::strftime(name, sizeof name, "-%Y%m%d-%H%M%S.png", std::localtime(&now));
+                const std::string path = std::string(info_.id) + name;
+                saveScreenshot(path);
+                lastShot_ = fs::absolute(path).string();
+                std::printf("%s: wrote %s\n", info_.id, fs::absolute(path).c_str());
+                std::fflush(stdout);
+                break;
+            }
+            case GLFW_KEY_F9: {
+                if (recorder_) {
+                    stopRecording();
+                    break;
+                }
+                // An mp4 when ffmpeg is there, else PNG frames: F9 always records something.
+                char name[64];
+                const std::time_t now = std::time(nullptr);
+                std::strftime(name, sizeof name, "-%Y%m%d-%H%M%S", std::localtime(&now));
+                startRecording(std::string(info_.id) + name + (findInPath("ffmpeg").empty() ? "/" : ".mp4"));
+                break;
+            }
+            case GLFW_KEY_S:
+                if (ctrl) {
+                    openSavePopup_ = true;
+                    const std::string next = nextPresetName(params_.presets());
+                    std::snprintf(saveName_, sizeof saveName_, "%s", next.c_str());
+                    saveError_.clear();
+                }
+                break;
+            case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(static_cast<GLFWwindow*>(context_->nativeWindow()), GLFW_TRUE); break;
+            default: break;
+        }
+    }
+    // Mouse in the scene area: orbit, pan, zoom, click.
+    const glm::vec2 scale(io.DisplayFramebufferScale.x, io.DisplayFramebufferScale.y);
+    const glm::vec2 mouse = glm::vec2(io.MousePos.x, io.MousePos.y) * scale;
+    const glm::ivec4& vp = frame_.viewport;
+    const bool inScene = mouse.x >= vp.x && mouse.x < vp.x + vp.z && mouse.y >= 0 && mouse.y < vp.w;
+    if (io.WantCaptureMouse && !dragging_) return;
+    if (ImGui::IsMouseClicked(0) && inScene) {
+        dragging_ = true;
+        pressPos_ = mouse;
+    }
+    if (dragging_ && ImGui::IsMouseDown(0)) demo_->camera.orbit(glm::vec2(io.MouseDelta.x, io.MouseDelta.y));
+    if (dragging_ && ImGui::IsMouseReleased(0)) {
+        dragging_ = false;
+        if (glm::length(mouse - pressPos_) < 4.0f) demo_->onClick(glm::ivec2(mouse), frame_);
+    }
+    if (inScene && ImGui::IsMouseDown(1)) demo_->camera.pan(glm::vec2(io.MouseDelta.x, io.MouseDelta.y), float(vp.w));
+    if (inScene && io.MouseWheel != 0.0f) demo_->camera.zoom(io.MouseWheel);
+}
+
+}  // namespace ms

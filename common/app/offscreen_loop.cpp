@@ -1,0 +1,92 @@
+// The offscreen loop (--offscreen, --bench, the goldens): fixed steps of the clock, then what
+// the run was asked to leave behind, and the --bench table.
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <vector>
+
+#include "app/app.hpp"
+#include "core/errors.hpp"
+#include "gl/gl.hpp"
+#include "gl/state.hpp"
+
+using ms::i18n::format;
+
+namespace ms {
+
+namespace {
+// CPU time of the whole process (every thread: llvmpipe rasterises on its own), in ms. On a
+// machine shared with others it moves less than the wall clock does.
+double processCpuMs() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return (double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3) + double(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3;
+}
+}  // namespace
+
+// Offscreen: fixed 1/60 s steps, --frames N (default 1) or --bench N timed frames; then the
+// probe, the bench table, the report and the screenshot, in that order.
+int App::runOffscreen(const std::string& shot, Clock::time_point t0) {
+    // Settle ImGui's layout (it sizes some items on their first frame) without drawing.
+    for (int i = 0; i < 2; ++i) frameStep(kFixedStep, false);
+    constexpr int kRecordFrames = 180;  // --record without --frames: a 3-second clip
+    const int frames = opt_.bench > 0 ? opt_.bench + 10 : opt_.frames > 0 ? opt_.frames : recorder_ ? kRecordFrames : 1;
+    std::vector<double> frameMs;
+    double startupMs = 0.0, cpuStartMs = 0.0;
+    for (int i = 0; i < frames; ++i) {
+        if (i == 10) cpuStartMs = processCpuMs();
+        const auto f0 = Clock::now();
+        if (i > 0) {
+            demo_->update(kFixedStep);
+            clock_ += kFixedStep;
+        }
+        frameStep(kFixedStep, true);
+        glFinish();
+        checkGl("offscreen frame " + std::to_string(i + 1));
+        if (recorder_) recordFrame();
+        if (i == 0) startupMs = msSince(t0);
+        if (opt_.bench > 0 && i >= 10) frameMs.push_back(msSince(f0));
+    }
+    const double cpuMsPerFrame = opt_.bench > 0 ? (processCpuMs() - cpuStartMs) / double(opt_.bench) : 0.0;
+    gl::checkError("the last frame");
+    if (opt_.probe) {
+        gl::resetState();  // the UI has drawn since render(): the probe starts from the same state
+        const std::string readout = demo_->probe(*opt_.probe, frame_);
+        if (readout.empty()) throw UsageError(format(_("--probe: the {1} demo has no pixel probe"), {info_.id}));
+        std::printf("%s\n", readout.c_str());
+        probeReadout_ = readout;
+    }
+    if (opt_.bench > 0) printBench(startupMs, frameMs, cpuMsPerFrame);
+    if (recorder_) stopRecording();
+    if (!opt_.report.empty()) writeReport(opt_.report);
+    if (!shot.empty()) {
+        saveScreenshot(shot);
+        std::printf("%s: wrote %s (%dx%d, %s)\n", info_.id, shot.c_str(), opt_.size.x, opt_.size.y,
+                    backendName(context_->backend()));
+    }
+    return 0;
+}
+
+void App::printBench(double startupMs, std::vector<double> ms, double cpuMsPerFrame) const {
+    std::sort(ms.begin(), ms.end());
+    const double median = ms[ms.size() / 2];
+    const double p95 = ms[std::min(ms.size() - 1, size_t(std::ceil(0.95 * double(ms.size()))) - 1)];
+    const double mean = std::accumulate(ms.begin(), ms.end(), 0.0) / double(ms.size());
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    std::printf("%s bench: %s, %s, %dx%d, UI %s, %zu frames\n", info_.id, context_->description().c_str(),
+                gl::rendererString().c_str(), opt_.size.x, opt_.size.y, opt_.noUi ? "off" : "on", ms.size());
+    std::printf("  %-28s %10s\n", "measure", "value");
+    std::printf("  %-28s %7.1f ms\n", "startup to first frame", startupMs);
+    std::printf("  %-28s %7.2f ms\n", "frame time median", median);
+    std::printf("  %-28s %7.2f ms\n", "frame time p95", p95);
+    std::printf("  %-28s %7.2f ms\n", "frame time mean", mean);
+    std::printf("  %-28s %7.2f ms\n", "CPU per frame, all threads", cpuMsPerFrame);
+    std::printf("  %-28s %7.1f MiB\n", "peak memory (RSS)", double(usage.ru_maxrss) / 1024.0);
+    for (const BenchRow& row : demo_->benchRows()) std::printf("  %-28s %7.3f %s\n", row.measure.c_str(), row.value, row.unit.c_str());
+}
+
+}  // namespace ms

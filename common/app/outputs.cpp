@@ -1,0 +1,144 @@
+// What a run leaves behind: screenshots (with the metadata --from reads back), the --report
+// JSON, and recordings (--record, F9).
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <imgui.h>
+
+#include "app/app.hpp"
+#include "app/report.hpp"
+#include "core/errors.hpp"
+#include "core/json.hpp"
+#include "gl/gl.hpp"
+#include "ui/imgui_compat.hpp"
+
+namespace fs = std::filesystem;
+using ms::i18n::format;
+
+namespace ms {
+
+namespace {
+// A number in PNG metadata: machine-read, dot-decimal in every language.
+std::string metaNumber(float x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", double(x));
+    return text;
+}
+}  // namespace
+
+void App::saveScreenshot(const std::string& path) { image::writePng(path, captureFrame(), shotMetadata()); }
+
+image::Image App::captureFrame() const {
+    const glm::ivec2 size = context_->framebufferSize();
+    image::Image img;
+    img.width = size.x;
+    img.height = size.y;
+    img.rgba = gl::readPixelsTopDown(size);
+    for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;  // screenshots are opaque
+    return img;
+}
+
+// What a screenshot records: enough for --from to open the same state.
+image::Metadata App::shotMetadata() const {
+    char timeText[32];  // machine-read: dot-decimal in every language
+    std::snprintf(timeText, sizeof timeText, "%.4f", double(float(clock_)));
+    char uiScaleText[32];
+    std::snprintf(uiScaleText, sizeof uiScaleText, "%g", double(uiScale_));
+    image::Metadata meta = {
+        {"Software", std::string("mathsynth ") + MATHSYNTH_VERSION},
+        {"demo", info_.id},
+        {"chapter", info_.chapter},
+        {"preset", preset_ >= 0 ? params_.presets()[size_t(preset_)].name : "(none)"},
+        {"backend", backendName(context_->backend())},
+        {"gl_renderer", gl::rendererString()},
+        {"gl_version", gl::versionString()},
+        {"imgui", ui::compat::imguiVersion()},
+        {"panel_width_px", std::to_string(int(panelWidth_))},
+        {"time", timeText},
+        {"language", i18n::code(i18n::current())},
+        {"camera.fovy_deg", metaNumber(demo_->camera.fovyDeg)},
+        {"camera.near", metaNumber(demo_->camera.nearPlane)},
+        {"camera.far", metaNumber(demo_->camera.farPlane)},
+        {"camera.aspect", metaNumber(frame_.aspect)},
+        {"ui_scale", uiScaleText},
+    };
+    for (const auto& p : params_.all()) meta.emplace_back("param." + p->name(), p->valueString());
+    return meta;
+}
+
+// After the last frame: the framework's part (demo, preset, parameters, camera, probe), then
+// the demo's live values under "values" (Demo::report, from the record its panel draws).
+void App::writeReport(const std::string& path) {
+    json::Value r = json::Value::object();
+    r["demo"] = info_.id;
+    r["chapter"] = info_.chapter;
+    r["preset"] = preset_ >= 0 ? json::Value(params_.presets()[size_t(preset_)].name) : json::Value();
+    r["time"] = clock_;
+    r["framebuffer"] = frame_.framebuffer;
+    r["viewport"] = glm::vec4(frame_.viewport);
+    r["params"] = paramsReport(params_);
+    r["camera"] = cameraReport(demo_->camera, frame_.aspect);
+    if (opt_.probe) {
+        json::Value& probe = r["probe"];
+        probe["pixel"] = *opt_.probe;
+        probe["readout"] = probeReadout_;
+    }
+    json::Value& values = r["values"];
+    values = json::Value::object();
+    demo_->report(values);
+    if (!json::writeFile(path, r)) throw RuntimeError(format(_("cannot write report {1}"), {path}));
+    std::printf("%s: wrote %s\n", info_.id, path.c_str());
+}
+
+void App::startRecording(const std::string& path) {
+    recorder_ = std::make_unique<Recorder>(path, context_->framebufferSize());
+    if (context_->isWindow()) {
+        context_->setTitle(windowTitle());
+        std::printf("%s: %s\n", info_.id, format(_("recording {1} (F9 stops)"), {fs::absolute(path).string()}).c_str());
+        std::fflush(stdout);
+    }
+}
+
+void App::recordFrame() {
+    try {
+        recorder_->add(captureFrame(), shotMetadata());
+    } catch (const RuntimeError& e) {
+        if (!context_->isWindow()) throw;
+        std::fprintf(stderr, "%s: %s\n", info_.id, format(_("error: {1}"), {e.what()}).c_str());  // the lecture goes on
+        recorder_.reset();
+        context_->setTitle(windowTitle());
+    }
+}
+
+void App::stopRecording() {
+    std::unique_ptr<Recorder> r = std::move(recorder_);
+    if (context_->isWindow()) context_->setTitle(windowTitle());
+    try {
+        r->close();
+    } catch (const RuntimeError& e) {
+        if (!context_->isWindow()) throw;
+        std::fprintf(stderr, "%s: %s\n", info_.id, format(_("error: {1}"), {e.what()}).c_str());
+        return;
+    }
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%.2f", double(r->frames()) / Recorder::kFps);
+    std::printf("%s: %s\n", info_.id,
+                format(_("wrote {1} ({2} frames, {3} s)"), {r->path(), std::to_string(r->frames()), seconds}).c_str());
+    std::fflush(stdout);
+}
+
+// A red square in the scene's top-right corner while F9 records (drawn after the frame
+// was captured: the clip does not show it).
+void App::drawRecordingIndicator() {
+    const glm::ivec2 fb = context_->framebufferSize();
+    const int side = std::max(8, int(18.0f * uiScale_ * ImGui::GetIO().DisplayFramebufferScale.x));
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(fb.x - 2 * side, fb.y - 2 * side, side, side);
+    glClearColor(0.9f, 0.1f, 0.1f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+}
+
+}  // namespace ms

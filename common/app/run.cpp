@@ -1,0 +1,259 @@
+// App::run: from the command line to the first frame (flags checked, context, shaders, UI,
+// the demo's init, the clock), then one of the two loops; and runDemo, main()'s body, the one
+// place where errors become exit codes.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <system_error>
+
+#include "app/app.hpp"
+#include "core/errors.hpp"
+#include "gl/state.hpp"
+#include "ui/font_file.hpp"
+
+namespace fs = std::filesystem;
+using ms::i18n::format;
+using ms::i18n::tr;
+
+namespace ms {
+
+namespace {
+std::string envOr(const char* name, const std::string& fallback) {
+    const char* v = std::getenv(name);
+    return v && *v ? v : fallback;
+}
+}  // namespace
+
+void App::declare() {
+    demo_->declareParams(params_);
+    // The camera is state like any other: presets and --set can place it.
+    OrbitCamera& cam = demo_->camera;
+    params_.addFloat("camera_yaw", &cam.yawDeg, cam.yawDeg, -180.0f, 180.0f).unit("°").group("Camera").label("yaw");
+    params_.addFloat("camera_pitch", &cam.pitchDeg, cam.pitchDeg, -89.0f, 89.0f).unit("°").group("Camera").label("pitch");
+    params_.addFloat("camera_distance", &cam.distance, cam.distance, 0.5f, 100.0f).group("Camera").label("distance");
+    params_.addVec3("camera_target", &cam.target, cam.target, -50.0f, 50.0f).group("Camera").label("target");
+    // A preset that names a wrong parameter is a bug in the demo: say so at once.
+    for (const auto& p : params_.presets()) {
+        try {
+            params_.applyPreset(p.name);
+        } catch (const UsageError& e) {
+            throw RuntimeError(format(_("preset '{1}' of {2} is broken: {3}"), {p.name, info_.id, e.what()}));
+        }
+    }
+    params_.resetAll();
+}
+
+void App::listParams() const {
+    std::printf("%s\n", _("NAME                   TYPE   DEFAULT          ALLOWED                      DESCRIPTION"));
+    static const char* kTypes[] = {"float", "int", "bool", "enum", "color", "vec3", "vec4"};
+    for (const auto& p : params_.all()) {
+        std::string desc = tr(p->displayLabel());
+        if (!p->unitText().empty()) desc += " [" + tr(p->unitText()) + "]";
+        if (!p->helpText().empty()) desc += " — " + tr(p->helpText());
+        std::printf("%-22s %-6s %-16s %-28s %s\n", p->name().c_str(), kTypes[int(p->type())], p->defaultString().c_str(),
+                    p->rangeString().c_str(), desc.c_str());
+    }
+}
+
+void App::listPresets() const {
+    // One line a preset: NAME, its title, then a tab and its caption (what lecture mode shows);
+    // the name stays the first word, as the goldens and ./run docs read it.
+    for (const auto& p : params_.presets()) {
+        std::printf("%-24s %s", p.name.c_str(), tr(p.title).c_str());
+        if (!p.caption.empty()) std::printf("\t%s", tr(p.caption).c_str());
+        std::printf("\n");
+    }
+}
+
+void App::applyCommandLine() {
+    if (fromShot_) applyFromShot();
+    if (!opt_.preset.empty()) {
+        params_.applyPreset(opt_.preset);
+        preset_ = params_.presetIndex(opt_.preset);
+    }
+    params_.setAssignments(opt_.sets);
+}
+
+// `what` names the file's role in the message ("screenshot", "report").
+void App::checkOutputPath(const std::string& path, const char* what) const {
+    const fs::path p = fs::absolute(path);
+    const fs::path dir = p.parent_path();
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec))
+        throw UsageError(format(_("cannot write {1} {2}: folder {3} does not exist"), {tr(what), path, dir.string()}));
+    if (::access(dir.c_str(), W_OK) != 0)
+        throw UsageError(format(_("cannot write {1} {2}: folder {3} is not writable"), {tr(what), path, dir.string()}));
+    if (fs::is_directory(p, ec)) throw UsageError(format(_("cannot write {1} {2}: it is a folder"), {tr(what), path}));
+}
+
+void App::createContext() {
+    const std::string backend = requestedBackend();
+    if (backend == "window") {
+        context_ = createWindowContext(windowTitle(), opt_.size, true, opt_.glDebug,
+                                       WindowPlacement{opt_.fullscreen, opt_.monitor, opt_.windowPos});
+    } else if (backend == "osmesa") {
+        context_ = createOsMesaContext(opt_.size);
+    } else {
+        try {
+            context_ = createEglContext(opt_.size, opt_.glDebug);
+        } catch (const RuntimeError& e) {
+            if (!opt_.backend.empty() || !osmesaBuilt()) throw;
+            std::fprintf(stderr, "%s: %s\n", info_.id, format(_("note: egl unavailable ({1}); falling back to osmesa"), {e.what()}).c_str());
+            context_ = createOsMesaContext(opt_.size);
+        }
+    }
+    gl::loadFunctions(context_->procAddress());
+    if (opt_.glDebug) glDebug_ = std::make_unique<gl::DebugOutput>(opt_.verbose);
+    if (!context_->isWindow()) {
+        target_ = std::make_unique<gl::Framebuffer>(opt_.size);
+        target_->bind();
+    }
+}
+
+int App::run() {
+    const auto t0 = Clock::now();
+    declare();
+    if (opt_.help) {
+        std::fputs(usageText(info_.id, info_.title, info_.chapter, info_.summary).c_str(), stdout);
+        return 0;
+    }
+    if (opt_.listParams) {
+        listParams();
+        return 0;
+    }
+    loadPresetsFile();
+    if (opt_.listPresets) {
+        listPresets();
+        return 0;
+    }
+    readFromShot();
+    applyCommandLine();
+    const bool offscreenRun = requestedBackend() != "window";
+    std::string shot = opt_.screenshot;
+    if (shot.empty() && offscreenRun && opt_.bench == 0 && opt_.record.empty()) shot = std::string(info_.id) + ".png";
+    if (!opt_.record.empty()) Recorder::check(opt_.record);
+    if (opt_.quitAfter && offscreenRun) throw UsageError(_("--quit-after is for a window: allowed with --backend window, not offscreen"));
+    if (!shot.empty()) checkOutputPath(shot, N_("screenshot"));
+    if (!opt_.report.empty()) checkOutputPath(opt_.report, N_("report"));
+    // Refused before any frame is drawn, not after the whole run.
+    if (opt_.probe && !demo_->hasProbe())
+        throw UsageError(format(_("--probe: the {1} demo has no pixel probe: allowed only on a demo whose --help lists one; leave --probe out"), {info_.id}));
+    if (opt_.probe && !offscreenRun) throw UsageError(_("--probe reads back an offscreen frame: allowed with --offscreen or --backend egl|osmesa"));
+    if (opt_.backend == "osmesa" && !osmesaBuilt()) createOsMesaContext(opt_.size);  // throws its own message
+    const fs::path shaderRoot = opt_.shaderDir.empty() ? envOr("MATHSYNTH_SHADER_DIR", MATHSYNTH_SHADER_DIR) : opt_.shaderDir;
+    {
+        std::error_code ec;
+        if (!fs::is_directory(shaderRoot, ec))
+            throw UsageError(format(_("shader folder not found: {1} (allowed: an existing folder for --shader-dir or MATHSYNTH_SHADER_DIR)"),
+                                    {shaderRoot.string()}));
+    }
+
+    // A bad font is refused before any context exists (UiLayer reads it again, checked the same way).
+    const std::string fontFile = envOr("MATHSYNTH_FONT", MATHSYNTH_FONT_FILE);
+    ui::readFontFile(fontFile);
+
+    createContext();
+    if (opt_.verbose)
+        std::fprintf(stderr, "%s: backend %s, GL %s, renderer %s, shaders %s\n", info_.id, context_->description().c_str(),
+                     gl::versionString().c_str(), gl::rendererString().c_str(), shaderRoot.c_str());
+    shaders_ = std::make_unique<gl::ShaderLibrary>(shaderRoot);
+    shaders_->setStrict(opt_.glDebug);
+    const float uiScale = opt_.uiScale > 0.0f ? opt_.uiScale : (context_->isWindow() ? context_->contentScale() : 1.0f);
+    lecture_ = opt_.lecture;
+    showPanel_ = !opt_.panelHidden;
+    uiScale_ = uiScale;
+    ui_ = std::make_unique<ui::UiLayer>(context_->nativeWindow(), uiScale, fontFile, context_->isWindow() || opt_.lecture);
+    gizmos_ = std::make_unique<geometry::Gizmos>();
+    gizmos_->init(*shaders_);
+    if (!opt_.exercise.empty()) {
+        exercise_ = std::make_unique<exercise::Session>(opt_.exercise, info_.id, *shaders_);
+        std::printf("%s: %s\n", info_.id, exercise_->statusLine().c_str());
+    }
+    demo_->init();
+    checkGl("start-up (shaders, meshes, UI)");
+
+    fixedClock_ = !context_->isWindow() || opt_.time.has_value();
+    // A screenshot's clock (--from) starts a window's live clock where the shot was taken.
+    const std::optional<double> fromTime = fromShot_ ? fromShot_->time : std::nullopt;
+    clock_ = opt_.time.value_or(fromTime.value_or(0.0));
+    // Deterministic start: the demo's animation is stepped up to --time.
+    if (fixedClock_ || fromTime)
+        for (long i = 0, n = std::lround(clock_ / kFixedStep); i < n; ++i) demo_->update(kFixedStep);
+    // The shot recorded its parameters after that animation (t of a playing slerp): they win.
+    if (fromShot_) applyCommandLine();
+    // A step the eye can follow needs a live clock: offscreen, --time and goldens stay instant.
+    transitionsOn_ = context_->isWindow() && !fixedClock_ && !opt_.noTransitions;
+    if (!opt_.record.empty()) startRecording(opt_.record);
+
+    if (!context_->isWindow()) return runOffscreen(shot, t0);
+    return runWindow(shot);
+}
+
+void App::readFromShot() {
+    if (opt_.from.empty()) return;
+    fromShot_ = readShotState(opt_.from, info_.id);
+    if (opt_.lang.empty())
+        if (const auto lang = i18n::parse(fromShot_->language)) i18n::select(*lang);
+    if (!opt_.sizeGiven && fromShot_->size.x >= 16 && fromShot_->size.y >= 16) opt_.size = fromShot_->size;
+    if (fromShot_->noUi) opt_.noUi = true;
+    if (opt_.uiScale <= 0.0f && fromShot_->uiScale) opt_.uiScale = *fromShot_->uiScale;
+    // Offscreen the clock is fixed: the shot's time is --time's default.
+    if (!opt_.time && requestedBackend() != "window") opt_.time = fromShot_->time;
+}
+
+void App::applyFromShot() {
+    params_.resetAll();
+    for (const auto& [name, value] : fromShot_->params) {
+        try {
+            params_.get(name).restoreFromString(value);  // a recorded state, not an edit: no onChange
+        } catch (const UsageError& e) {
+            throw UsageError(format(_("--from {1}: {2}"), {opt_.from, e.what()}));
+        }
+    }
+    if (fromShot_->preset.empty()) return;
+    preset_ = params_.presetIndex(fromShot_->preset);
+    if (preset_ < 0)
+        throw UsageError(format(_("--from {1}: its preset '{2}' is not one of this demo's presets: allowed a built-in preset, or a teacher's own with --presets FILE"),
+                                {opt_.from, fromShot_->preset}));
+}
+
+// Demo's protected helpers.
+gl::Program& Demo::loadProgram(const std::string& vert, const std::string& frag, const std::string& defines) {
+    return app_->loadProgram(vert, frag, defines);
+}
+geometry::Gizmos& Demo::gizmos() { return app_->gizmos(); }
+const Frame& Demo::frame() const { return app_->frame(); }
+void Demo::goToPreset(const std::string& name) { app_->goToPresetNamed(name); }
+bool Demo::windowed() const { return app_->windowed(); }
+
+int runDemo(std::unique_ptr<Demo> demo, const DemoInfo& info, int argc, char** argv) {
+    try {
+        // The language first, so that even a bad flag is reported in it.
+        const std::string lang = languageArgument(argc, argv);
+        const std::optional<i18n::Language> chosen = i18n::parse(lang);
+        i18n::init(chosen.value_or(i18n::fromEnvironment()), envOr("MATHSYNTH_LOCALE_DIR", MATHSYNTH_LOCALE_DIR));
+        if (!lang.empty() && !chosen) throw UsageError(format(_("unknown language '{1}' for --lang: allowed fr|en"), {lang}));
+        std::optional<ExecRequest> next;
+        int rc = 0;
+        {
+            App app(std::move(demo), info, parseOptions(argc, argv));
+            rc = app.run();
+            next = app.execRequest();
+        }  // the window and its context are gone before the next chapter opens its own
+        if (!next) return rc;
+        std::fflush(stdout);
+        const std::string why = execNow(*next);
+        throw RuntimeError(format(_("cannot start {1}: {2}"), {next->path, why}));
+    } catch (const UsageError& e) {
+        std::fprintf(stderr, "%s: %s\n", info.id, format(_("error: {1}"), {e.what()}).c_str());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s: %s\n", info.id, format(_("error: {1}"), {e.what()}).c_str());
+        return 1;
+    }
+}
+
+}  // namespace ms

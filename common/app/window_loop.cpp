@@ -1,0 +1,103 @@
+// The window loop: real time, idle when nothing moves, hot reload of the shaders and of an
+// exercise's file.
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <imgui.h>
+
+#include "app/app.hpp"
+
+using ms::i18n::format;
+
+namespace ms {
+
+int App::runWindow(const std::string& shot) {
+    // Window: real time unless --time fixed it; --frames N stops after N frames.
+    // Idle means idle: a frame is drawn only when something may have changed (an event,
+    // an animation playing, a shader reloaded, a widget being typed into), plus a few
+    // settling frames after it for ImGui; otherwise the loop sleeps in waitEvents.
+    // --frames N draws every frame (the tests count on N frames coming).
+    constexpr int kSettleFrames = 3;
+    constexpr double kReloadCheckSec = 0.5;
+    const auto start = Clock::now();
+    auto last = start, lastReloadCheck = start;
+    int framesToDraw = kSettleFrames;
+    bool waited = false;  // slept since the last frame: its interval is not a frame time
+    long framesDrawn = 0;
+    // A preset step moving (or its highlight fading) and a recording are animations too.
+    auto frameWanted = [&] {
+        return opt_.frames > 0 || framesToDraw > 0 || demo_->animating() || transitions_.animating() || recorder_ ||
+               ImGui::GetIO().WantTextInput;
+    };
+    while (!context_->shouldClose()) {
+        if (frameWanted()) {
+            context_->pollEvents();
+        } else {
+            double timeout = kReloadCheckSec;
+            if (opt_.quitAfter) timeout = std::clamp(*opt_.quitAfter - msSince(start) / 1000.0, 0.0, timeout);
+            context_->waitEvents(timeout);
+            waited = true;
+        }
+        if (context_->takeEventCount() > 0) framesToDraw = kSettleFrames;
+        if (opt_.quitAfter && msSince(start) >= *opt_.quitAfter * 1000.0) break;
+        if (msSince(lastReloadCheck) >= kReloadCheckSec * 1000.0) {
+            lastReloadCheck = Clock::now();
+            if (exercise_ && exercise_->poll()) framesToDraw = kSettleFrames;
+            const std::string before = shaders_->error();
+            const std::vector<std::string> changed = shaders_->reloadChanged();
+            for (const auto& f : changed) std::printf("%s: reloaded %s\n", info_.id, f.c_str());
+            std::fflush(stdout);
+            if (shaders_->error() != before && !shaders_->error().empty())
+                std::fprintf(stderr, "%s: %s\n", info_.id, shaders_->error().c_str());
+            if (!changed.empty() || shaders_->error() != before) framesToDraw = kSettleFrames;
+        }
+        if (!frameWanted()) continue;  // nothing changed: the picture on screen is still right
+
+        const auto now = Clock::now();
+        lastFrameMs_ = std::chrono::duration<double, std::milli>(now - last).count();
+        last = now;
+        if (!waited) smoothedFrameMs_ = smoothedFrameMs_ == 0.0 ? lastFrameMs_ : 0.9 * smoothedFrameMs_ + 0.1 * lastFrameMs_;
+        // After a wait the clock moves by one frame, not by the time spent asleep; a recording
+        // moves it by 1/60 s a frame, so that the clip plays at the speed of the lecture.
+        const float dt = fixedClock_ || waited || recorder_ ? kFixedStep : float(std::min(lastFrameMs_ / 1000.0, 0.1));
+        waited = false;
+        if (framesDrawn > 0) {
+            const bool stepping = transitions_.moving();
+            transitions_.advance(dt);  // a preset step moves on, its highlight fades
+            if (stepping && transitionFrames_ >= 0) {
+                ++transitionFrames_;
+                if (!transitions_.moving()) reportTransition(true);
+            }
+            demo_->update(dt);
+            clock_ += dt;
+        }
+        frameStep(dt, true);
+        framesToDraw = std::max(0, framesToDraw - 1);
+        ++framesDrawn;
+        checkGl("window frame " + std::to_string(framesDrawn));
+        if (recorder_) {
+            recordFrame();  // before the indicator: the clip does not show it
+            drawRecordingIndicator();
+        }
+        const bool lastFrame = opt_.frames > 0 && framesDrawn >= opt_.frames;
+        if (lastFrame && !shot.empty()) {
+            saveScreenshot(shot);  // from the default framebuffer's back buffer, before the swap
+            std::printf("%s: wrote %s (window)\n", info_.id, shot.c_str());
+        }
+        context_->swapBuffers();
+        if (lastFrame) break;
+    }
+    if (recorder_) stopRecording();
+    if (opt_.quitAfter) {
+        char seconds[32];
+        std::snprintf(seconds, sizeof seconds, "%.1f", msSince(start) / 1000.0);
+        std::printf("%s\n", format(_("{1}: quit after {2} s: {3} frames drawn"),
+                                    {info_.id, seconds, std::to_string(framesDrawn)}).c_str());
+    }
+    if (!opt_.report.empty()) writeReport(opt_.report);  // the state the window was left in
+    return 0;
+}
+
+}  // namespace ms
