@@ -109,14 +109,14 @@ void Gizmos::flush(const glm::mat4& view, const glm::mat4& proj, const glm::ivec
     if (!lines_.indices.empty()) {
         lineMesh_.upload(lines_, true);
         lineProgram_->use();
-        lineProgram_->set("u_viewProj", viewProj);
+        lineProgram_->set("viewProj", viewProj);
         lineMesh_.draw();
     }
     // Opaque first, then blended shapes without depth writes.
     std::stable_partition(solids_.begin(), solids_.end(), [](const Solid& s) { return s.color.a >= 1.0f; });
     solidProgram_->use();
-    solidProgram_->set("u_view", view);
-    solidProgram_->set("u_proj", proj);
+    solidProgram_->set("view", view);
+    solidProgram_->set("proj", proj);
     bool blending = false;
     for (const auto& s : solids_) {
         if (s.color.a < 1.0f && !blending) {
@@ -126,8 +126,8 @@ void Gizmos::flush(const glm::mat4& view, const glm::mat4& proj, const glm::ivec
             glDepthMask(GL_FALSE);
             glDisable(GL_CULL_FACE);
         }
-        solidProgram_->set("u_model", s.model);
-        solidProgram_->set("u_color", s.color);
+        solidProgram_->set("model", s.model);
+        solidProgram_->set("color", s.color);
         meshFor(s.shape).draw();
     }
     if (blending) {

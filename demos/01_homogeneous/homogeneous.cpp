@@ -313,10 +313,10 @@ private:
         glDisable(GL_DEPTH_TEST);
         glEnable(GL_PROGRAM_POINT_SIZE);
         gpuPoint_->use();
-        gpuPoint_->set("u_viewProj", f.proj * f.view);
-        gpuPoint_->set("u_point", h);
-        gpuPoint_->set("u_sizePx", 10.0f * float(f.viewport.w) / 720.0f + 4.0f);
-        gpuPoint_->set("u_color", color);
+        gpuPoint_->set("viewProj", f.proj * f.view);
+        gpuPoint_->set("point", h);
+        gpuPoint_->set("sizePx", 10.0f * float(f.viewport.w) / 720.0f + 4.0f);
+        gpuPoint_->set("color", color);
         glBindVertexArray(vao_);
         glDrawArrays(GL_POINTS, 0, 1);
         glBindVertexArray(0);

@@ -391,12 +391,12 @@ private:
         glViewport(f.viewport.x, f.viewport.y, f.viewport.z, f.viewport.w);
         const gl::Blend blend(opacity < 1.0f, gl::Blend::Mode::Alpha, false);  // a ghost: seen through, hiding nothing
         object_->use();
-        object_->set("u_model", model);
-        object_->set("u_normalCofactor", math::cofactor(glm::mat3(model)));
-        object_->set("u_view", f.view);
-        object_->set("u_proj", f.proj);
-        object_->set("u_lightDir", glm::normalize(kLightDir));
-        object_->set("u_opacity", opacity);
+        object_->set("model", model);
+        object_->set("normalCofactor", math::cofactor(glm::mat3(model)));
+        object_->set("view", f.view);
+        object_->set("proj", f.proj);
+        object_->set("lightDir", glm::normalize(kLightDir));
+        object_->set("opacity", opacity);
         letterF_.draw();
     }
 

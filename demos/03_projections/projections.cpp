@@ -417,12 +417,12 @@ private:
     void drawScene(const glm::mat4& viewProj, bool depth) {
         ms::gl::Program& program = depth ? *depth_ : *scene_;
         program.use();
-        program.set("u_viewProj", viewProj);
-        program.set("u_model", glm::mat4(1.0f));
+        program.set("viewProj", viewProj);
+        program.set("model", glm::mat4(1.0f));
         glEnable(GL_CULL_FACE);  // closed boxes, wound counter-clockwise: back faces never show (llvmpipe fill)
         corridor_.draw();
         grid_.draw();
-        program.set("u_model", railsModel());
+        program.set("model", railsModel());
         rails_.draw();
         glDisable(GL_CULL_FACE);
     }

@@ -36,11 +36,11 @@ std::string quatText(const glm::quat& q) {
 void Rotations::drawBody(const glm::mat3& r, const glm::vec3& centre, float scale, const glm::vec3& tint, float tintMix, float alpha) {
     const glm::mat4 model = glm::translate(glm::mat4(1.0f), toGl(centre)) * kCourseToGl * glm::mat4(r) *
                             glm::scale(glm::mat4(1.0f), glm::vec3(scale));
-    body_->set("u_model", model);
-    body_->set("u_normalMatrix", ms::math::cofactor(glm::mat3(model)));
-    body_->set("u_tint", tint);
-    body_->set("u_tintMix", tintMix);
-    body_->set("u_alpha", alpha);
+    body_->set("model", model);
+    body_->set("normalMatrix", ms::math::cofactor(glm::mat3(model)));
+    body_->set("tint", tint);
+    body_->set("tintMix", tintMix);
+    body_->set("opacity", alpha);
     const ms::gl::Blend blend(alpha < 1.0f, ms::gl::Blend::Mode::Alpha, false);
     aircraft_.draw();
 }
@@ -66,11 +66,11 @@ void Rotations::drawGimbal(const glm::vec3& anglesRad, float alpha, bool labels)
         const glm::mat3 basis(p, glm::cross(q, p), q);  // torus plane xz -> span(p, q), right-handed
         const float radius = 2.3f - 0.3f * float(n);
         const glm::mat4 model = kCourseToGl * glm::mat4(frame * basis) * glm::scale(glm::mat4(1.0f), glm::vec3(radius));
-        body_->set("u_model", model);
-        body_->set("u_normalMatrix", ms::math::cofactor(glm::mat3(model)));
-        body_->set("u_tint", kAngleColor[size_t(angleIndex)]);
-        body_->set("u_tintMix", 1.0f);
-        body_->set("u_alpha", alpha);
+        body_->set("model", model);
+        body_->set("normalMatrix", ms::math::cofactor(glm::mat3(model)));
+        body_->set("tint", kAngleColor[size_t(angleIndex)]);
+        body_->set("tintMix", 1.0f);
+        body_->set("opacity", alpha);
         {
             const ms::gl::Blend blend(alpha < 1.0f, ms::gl::Blend::Mode::Alpha, false);
             ring_.draw();

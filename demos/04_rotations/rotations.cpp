@@ -171,8 +171,8 @@ void Rotations::update(float dt) {
 void Rotations::render(const ms::Frame& f) {
     sync();
     body_->use();
-    body_->set("u_view", f.view);
-    body_->set("u_proj", f.proj);
+    body_->set("view", f.view);
+    body_->set("proj", f.proj);
     auto& g = gizmos();
     if (view_ == kOrientation) renderOrientation(g);
     else if (view_ == kInterpolate) renderInterpolation(g);

@@ -5,17 +5,17 @@ layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec3 inColor;
 
-uniform mat4 u_model;           // M, the product of the steps
-uniform mat3 u_normalCofactor;  // cofactor of M's 3x3 block: defined even when det M = 0
-uniform mat4 u_view;
-uniform mat4 u_proj;
+uniform mat4 model;           // M, the product of the steps
+uniform mat3 normalCofactor;  // cofactor of M's 3x3 block: defined even when det M = 0
+uniform mat4 view;
+uniform mat4 proj;
 
 out vec3 normalWorld;
 out vec3 faceColor;
 
 void main() {
-    vec4 q = u_model * vec4(inPosition, 1.0);  // q = M·p, p with w = 1
-    normalWorld = u_normalCofactor * inNormal;
+    vec4 q = model * vec4(inPosition, 1.0);  // q = M·p, p with w = 1
+    normalWorld = normalCofactor * inNormal;
     faceColor = inColor;
-    gl_Position = u_proj * u_view * q;
+    gl_Position = proj * view * q;
 }

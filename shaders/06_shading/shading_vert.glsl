@@ -8,9 +8,9 @@
 
 invariant gl_Position;  // the overlay pass must land on exactly the same depths
 
-layout(location = 0) in vec3 aPosition;  // model space
-layout(location = 1) in vec3 aNormal;    // unit, model space
-layout(location = 2) in vec3 aColor;     // intrinsic colour of the vertex
+layout(location = 0) in vec3 inPosition;  // model space
+layout(location = 1) in vec3 inNormal;    // unit, model space
+layout(location = 2) in vec3 inColor;     // intrinsic colour of the vertex
 
 uniform mat4 model;
 uniform mat3 normalMatrix;  // inverse transpose of model's 3x3
@@ -49,18 +49,18 @@ Corner cornerAt(int soupIndex) {
 }
 
 void main() {
-    vec3 position = (model * vec4(aPosition, 1.0)).xyz;
-    vec3 normal = normalize(normalMatrix * aNormal);
+    vec3 position = (model * vec4(inPosition, 1.0)).xyz;
+    vec3 normal = normalize(normalMatrix * inNormal);
     posWorld = position;
     posLinear = position;
     normalWorld = normal;
     normalLinear = normal;
-    colorSmooth = aColor;
-    colorLinear = aColor;
+    colorSmooth = inColor;
+    colorLinear = inColor;
 
     // Gouraud and provoking vertex: the lighting at this vertex
 #if SHADING_MODE == GOURAUD || SHADING_MODE == FLAT_PROVOKING
-    vec3 litHere = shadeAt(position, normal, aColor);
+    vec3 litHere = shadeAt(position, normal, inColor);
 #else
     vec3 litHere = vec3(0.0);
 #endif

@@ -3,14 +3,14 @@
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
 
-uniform mat4 u_model;
-uniform mat4 u_view;
-uniform mat4 u_proj;
+uniform mat4 model;
+uniform mat4 view;
+uniform mat4 proj;
 
 out vec3 normalView;
 
 void main() {
-    vec4 posView = u_view * u_model * vec4(inPosition, 1.0);
-    normalView = mat3(u_view) * (transpose(inverse(mat3(u_model))) * inNormal);
-    gl_Position = u_proj * posView;
+    vec4 posView = view * model * vec4(inPosition, 1.0);
+    normalView = mat3(view) * (transpose(inverse(mat3(model))) * inNormal);
+    gl_Position = proj * posView;
 }

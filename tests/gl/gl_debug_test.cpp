@@ -78,13 +78,13 @@ TEST(GlDebug, StrictProgramsRefuseANanUniform) {
     ms::gl::Program& p = shaders.load("common/line.vert", "common/line.frag");
     p.use();
     glm::mat4 m(1.0f);
-    p.set("u_viewProj", m);  // finite: fine
+    p.set("viewProj", m);  // finite: fine
     m[2][1] = std::nanf("");
     try {
-        p.set("u_viewProj", m);
+        p.set("viewProj", m);
         FAIL() << "a NaN uniform was accepted";
     } catch (const ms::RuntimeError& e) {
-        EXPECT_NE(std::string(e.what()).find("non-finite value (nan) sent to uniform 'u_viewProj'"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("non-finite value (nan) sent to uniform 'viewProj'"), std::string::npos) << e.what();
     }
 }
 
