@@ -42,13 +42,13 @@ namespace ms::math {
 // Up to this many lights are summed (the GLSL side has the same array size).
 constexpr int kMaxLights = 4;
 
-// "Propriétés intrinsèques aux objets": the object's colours and its shininess.
+// "Propriétés intrinsèques aux objets": the object's colours and its shininess α.
 struct Material {
     glm::vec3 ambient{0.2f};   // C_a
     glm::vec3 diffuse{0.8f};   // C_d
     glm::vec3 specular{1.0f};  // C_s
     glm::vec3 emitted{0.0f};   // C_e
-    float shininess = 32.0f;   // α, "brillance de l'objet" (>= 0)
+    float alpha = 32.0f;       // α, the shininess: "brillance de l'objet" (>= 0)
 };
 
 // "Type de source lumineuse : ponctuelle, directionnelle, spot".

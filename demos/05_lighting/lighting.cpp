@@ -99,7 +99,7 @@ public:
         p.addColor("C_d", &material_.diffuse, {0.8f, 0.3f, 0.25f}).group("Object").help("diffuse colour");
         p.addColor("C_s", &material_.specular, {0.9f, 0.9f, 0.9f}).group("Object").help("specular colour");
         p.addColor("C_e", &material_.emitted, {0.0f, 0.15f, 0.35f}).group("Object").help("emitted colour (term off by default)");
-        p.addFloat("alpha", &material_.shininess, 32.0f, 1.0f, 256.0f).group("Object").help("α, the shininess");
+        p.addFloat("alpha", &material_.alpha, 32.0f, 1.0f, 256.0f).group("Object").help("α, the shininess");
         p.addInt("light_count", &lightCount_, 1, 1, math::kMaxLights).group("Lights");
         const glm::vec3 pos[4] = {{1.8f, 1.5f, 2.2f}, {-3.0f, 1.0f, 1.5f}, {0.5f, 3.0f, -2.5f}, {1.5f, -2.0f, 2.0f}};
         const glm::vec3 tint[4] = {{1.0f, 1.0f, 1.0f}, {0.3f, 0.5f, 1.0f}, {0.4f, 1.0f, 0.4f}, {1.0f, 0.7f, 0.3f}};
@@ -225,7 +225,7 @@ public:
         v["material"]["C_d"] = material_.diffuse;
         v["material"]["C_s"] = material_.specular;
         v["material"]["C_e"] = material_.emitted;
-        v["material"]["alpha"] = material_.shininess;
+        v["material"]["alpha"] = material_.alpha;
         json::Value& lights = v["lights"];
         lights = json::Value::array();
         for (int i = 0; i < lightCount_; ++i) {
@@ -254,7 +254,7 @@ public:
                     i18n::format(lightCount_ > 1 ? _("per R, G, B, summed over {1} lights") : _("per R, G, B, summed over {1} light"),
                                  {std::to_string(lightCount_)}));
         ui::formula("C_a = " + ui::tuple(material_.ambient) + "   C_d = " + ui::tuple(material_.diffuse));
-        ui::formula("C_s = " + ui::tuple(material_.specular) + "   α = " + num(material_.shininess, 1));
+        ui::formula("C_s = " + ui::tuple(material_.specular) + "   α = " + num(material_.alpha, 1));
         if (!options_.clampNDotD) ui::warning(_("n • d not clamped: where n • d < 0 the diffuse term is negative and subtracts light."));
         if (!options_.specularBehindGuard) ui::warning(_("No behind-guard: a highlight can appear where the light is behind the surface."));
         if (!options_.clampFinal) ui::note(_("C_f not clamped: the 8-bit framebuffer clamps it anyway; show_saturation marks where."));
@@ -456,11 +456,11 @@ private:
             if (pr.options.specularModel == math::SpecularModel::Phong)
                 s += "r = 2 · (n • d) n − d = " + ui::tuple(t.reflectDir) + "   v • r = " + num(t.vDotR) + "\n" +
                      "C_sf = C_s · I_s · (v • r)^α = " + ui::tuple(material_.specular) + " · " + ui::tuple(l.specular) + " · " +
-                     num(t.specularBase) + "^" + num(material_.shininess, 0);
+                     num(t.specularBase) + "^" + num(material_.alpha, 0);
             else
                 s += "h = (d + v) / ‖d + v‖ = " + ui::tuple(t.halfDir) + "   n • h = " + num(t.nDotH) + "\n" +
                      "C_sf = C_s · I_s · (n • h)^α = " + ui::tuple(material_.specular) + " · " + ui::tuple(l.specular) + " · " +
-                     num(t.specularBase) + "^" + num(material_.shininess, 0);
+                     num(t.specularBase) + "^" + num(material_.alpha, 0);
             s += (l.type == math::LightType::Spot ? " · " + i18n::format(_("spot {1}"), {num(t.spotFactor)}) : "") + " = " + ui::tuple(t.specular) + "\n";
             if (t.specularGuarded && t.specularBase > 0.0f) s += std::string("! ") + _("n • d <= 0: the behind-guard sets C_sf to 0") + "\n";
         }

@@ -83,7 +83,7 @@ public:
             .help("direction the light travels (directional light)");
         p.addColor("C_d", &material_.diffuse, {0.8f, 0.3f, 0.2f}).group("Material").help("diffuse colour (C_a = 0.2·C_d)");
         p.addColor("C_s", &material_.specular, glm::vec3(0.8f)).group("Material").help("specular colour");
-        p.addFloat("alpha", &material_.shininess, 32.0f, 1.0f, 256.0f).group("Material").help("α, the shininess");
+        p.addFloat("alpha", &material_.alpha, 32.0f, 1.0f, 256.0f).group("Material").help("α, the shininess");
         p.addBool("lit", &lit_, true).help("off: the vertex colours themselves, without lighting");
         p.addBool("perspective_correct", &perspectiveCorrect_, true)
             .help("off: interpolate screen-linearly (noperspective), ignoring the w's");
@@ -524,7 +524,7 @@ private:
         v["material"]["C_a"] = material().ambient;
         v["material"]["C_d"] = material_.diffuse;
         v["material"]["C_s"] = material_.specular;
-        v["material"]["alpha"] = material_.shininess;
+        v["material"]["alpha"] = material_.alpha;
         if (scene_ == 2) {
             const Probe pr = probeAt(frame());
             json::Value& p = v["probe"];

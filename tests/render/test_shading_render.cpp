@@ -183,7 +183,7 @@ TEST(ShadingRender, LitModesMatchTheirOwnRecipe) {
         m.ambient = 0.2f * cd * color;
         m.diffuse = cd * color;
         m.specular = cs;
-        m.shininess = alpha;
+        m.alpha = alpha;
         math::Light l;
         l.type = math::LightType::Directional;
         l.direction = glm::normalize(lightDir);
