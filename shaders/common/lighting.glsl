@@ -35,7 +35,7 @@ struct Material {
     vec3 diffuse;     // C_d
     vec3 specular;    // C_s
     vec3 emitted;     // C_e
-    float shininess;  // α
+    float alpha;      // α, the shininess
 };
 
 struct Light {
@@ -128,7 +128,7 @@ LightTerms shadeLight(Material material, Light light, vec3 position, vec3 normal
 #endif
     float base = specularModel == kSpecularPhong ? dot(v, reflectDir) : dot(n, halfDir);
     bool guarded = options.specularBehindGuard && nDotD <= 0.0;
-    float specularFactor = guarded ? 0.0 : powNonNegative(max(base, 0.0), max(material.shininess, 0.0));
+    float specularFactor = guarded ? 0.0 : powNonNegative(max(base, 0.0), max(material.alpha, 0.0));
     t.specular = material.specular * light.specular * specularFactor * spotFactor;  // C_sf = C_s · I_s · (v • r)^α
     return t;
 }
@@ -153,7 +153,7 @@ LightTerms exerciseTerms(LightTerms t, Material material, Light light, vec3 posi
     if (n == vec3(0.0) || d == vec3(0.0)) return t;
     t.ambient = ambientTerm(material.ambient, light.ambient);
     t.diffuse = diffuseTerm(material.diffuse, light.diffuse, n, d);
-    t.specular = specularTerm(material.specular, light.specular, n, d, v, material.shininess);
+    t.specular = specularTerm(material.specular, light.specular, n, d, v, material.alpha);
     return t;
 }
 #endif
