@@ -91,12 +91,6 @@ void Transitions::advance(float dt) {
     if (t >= 1.0f) moves_.clear();
 }
 
-void Transitions::finish() {
-    for (const Move& m : moves_)
-        if (m.param->components() == m.written) m.param->setComponents(m.to);
-    moves_.clear();
-}
-
 float Transitions::highlight(const Param& param) const {
     if (highlightLeft_ <= 0.0f || std::find(changed_.begin(), changed_.end(), &param) == changed_.end()) return 0.0f;
     return highlightLeft_ / kHighlight;

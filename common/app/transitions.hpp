@@ -39,8 +39,6 @@ public:
     int start(Params& params, const Snapshot& before, bool animate);
     // Moves the running transition on by dt seconds and writes the values.
     void advance(float dt);
-    // The end state at once (the transition is abandoned).
-    void finish();
 
     bool moving() const { return !moves_.empty(); }
     // Something to draw: a transition moving or a highlight fading.
