@@ -46,6 +46,7 @@ add_library(mathsynth STATIC
   app/number.cpp
   app/options.cpp
   app/pane.cpp
+  app/probe.cpp
   app/params.cpp
   app/report.cpp
   core/json.cpp

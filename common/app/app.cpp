@@ -162,6 +162,9 @@ private:
     void startStep(const Transitions::Snapshot& before);
     void printBench(double startupMs, std::vector<double> frameMs, double cpuMsPerFrame) const;
     std::string windowTitle() const;
+    void click(glm::ivec2 pixel);
+    void probeAt(glm::ivec2 pixel);
+    void measureProbe();
 
     std::unique_ptr<Demo> demo_;
     DemoInfo info_;
@@ -206,6 +209,7 @@ private:
 
 void App::declare() {
     demo_->declareParams(params_);
+    if (demo_->probeState_.wanted) declareProbeParams(params_, demo_->probeState_);
     // The camera is state like any other: presets and --set can place it.
     OrbitCamera& cam = demo_->camera;
     params_.addFloat("camera_yaw", &cam.yawDeg, cam.yawDeg, -180.0f, 180.0f).unit("°").group("Camera").label("yaw");
@@ -425,7 +429,7 @@ void App::handleInput() {
     if (dragging_ && ImGui::IsMouseDown(0)) demo_->camera.orbit(glm::vec2(io.MouseDelta.x, io.MouseDelta.y));
     if (dragging_ && ImGui::IsMouseReleased(0)) {
         dragging_ = false;
-        if (glm::length(mouse - pressPos_) < 4.0f) demo_->onClick(glm::ivec2(mouse), frame_);
+        if (glm::length(mouse - pressPos_) < 4.0f) click(glm::ivec2(mouse));
     }
     if (inScene && ImGui::IsMouseDown(1)) demo_->camera.pan(glm::vec2(io.MouseDelta.x, io.MouseDelta.y), float(vp.w));
     if (inScene && io.MouseWheel != 0.0f) demo_->camera.zoom(io.MouseWheel);
@@ -712,6 +716,7 @@ void App::frameStep(float dt, bool draw) {
         glViewport(frame_.viewport.x, frame_.viewport.y, frame_.viewport.z, frame_.viewport.w);
         demo_->render(frame_);
         if (gizmos_->pending()) gizmos_->flush(frame_.view, frame_.proj, frame_.viewport, fb);
+        measureProbe();
     }
     if (panel) drawPanel();
     if (lecture_) drawLecture();
@@ -721,6 +726,38 @@ void App::frameStep(float dt, bool draw) {
     glViewport(0, 0, fb.x, fb.y);
     glDisable(GL_DEPTH_TEST);
     ui_->render(draw, panel ? "mathsynth" : nullptr, px);
+}
+
+// A click: the demo's, and the framework's probe when it lands on the probed pane.
+void App::click(glm::ivec2 pixel) {
+    ProbeState& probe = demo_->probeState_;
+    const Pane pane = demo_->probePane(frame_);
+    if (probe.wanted && pane.contains(pixel)) {
+        probe.at = pane.fractionOf(pixel);
+        probe.on = true;
+    }
+    demo_->onClick(pixel, frame_);
+}
+
+// --probe X,Y: that pixel of the probed pane, measured every frame whether or not the switch is on.
+void App::probeAt(glm::ivec2 pixel) {
+    const Pane pane = demo_->probePane(frame_);
+    const glm::ivec4& r = pane.rect;
+    if (!pane.contains(pixel))
+        throw UsageError(format(_("--probe {1} is outside the probed view (allowed x in [{2}, {3}], y in [{4}, {5}])"),
+                                {std::to_string(pixel.x) + "," + std::to_string(pixel.y), std::to_string(r.x),
+                                 std::to_string(r.x + r.z - 1), std::to_string(r.y), std::to_string(r.y + r.w - 1)}));
+    demo_->probeState_.at = pane.fractionOf(pixel);
+    demo_->probeState_.forced = true;
+}
+
+// After render(): the framework's one read-back of the probed pixel, turned into the demo's readout.
+void App::measureProbe() {
+    ProbeState& probe = demo_->probeState_;
+    probe.readout.reset();
+    if (!probe.measured()) return;
+    probe.readout = demo_->measureProbe(readProbe(probe, demo_->probePane(frame_), frame_.framebuffer), frame_);
+    if (gizmos_->pending()) gizmos_->flush(frame_.view, frame_.proj, frame_.viewport, frame_.framebuffer);
 }
 
 void App::saveScreenshot(const std::string& path) { image::writePng(path, captureFrame(), shotMetadata()); }
@@ -832,7 +869,7 @@ int App::run() {
     if (!shot.empty()) checkOutputPath(shot, N_("screenshot"));
     if (!opt_.report.empty()) checkOutputPath(opt_.report, N_("report"));
     // Refused before any frame is drawn, not after the whole run.
-    if (opt_.probe && !demo_->hasProbe())
+    if (opt_.probe && !demo_->hasProbe() && !demo_->probeState_.wanted)
         throw UsageError(format(_("--probe: the {1} demo has no pixel probe: allowed only on a demo whose --help lists one; leave --probe out"), {info_.id}));
     if (opt_.probe && !offscreenRun) throw UsageError(_("--probe reads back an offscreen frame: allowed with --offscreen or --backend egl|osmesa"));
     if (opt_.backend == "osmesa" && !osmesaBuilt()) createOsMesaContext(opt_.size);  // throws its own message
@@ -890,6 +927,7 @@ int App::run() {
 int App::runOffscreen(const std::string& shot, Clock::time_point t0) {
     // Settle ImGui's layout (it sizes some items on their first frame) without drawing.
     for (int i = 0; i < 2; ++i) frameStep(kFixedStep, false);
+    if (opt_.probe && demo_->probeState_.wanted) probeAt(*opt_.probe);
     constexpr int kRecordFrames = 180;  // --record without --frames: a 3-second clip
     const int frames = opt_.bench > 0 ? opt_.bench + 10 : opt_.frames > 0 ? opt_.frames : recorder_ ? kRecordFrames : 1;
     std::vector<double> frameMs;
@@ -912,7 +950,8 @@ int App::runOffscreen(const std::string& shot, Clock::time_point t0) {
     gl::checkError("the last frame");
     if (opt_.probe) {
         gl::resetState();  // the UI has drawn since render(): the probe starts from the same state
-        const std::string readout = demo_->probe(*opt_.probe, frame_);
+        const ProbeReadout* measured = demo_->probeReadout();
+        const std::string readout = demo_->probeState_.wanted ? (measured ? measured->text : "") : demo_->probe(*opt_.probe, frame_);
         if (readout.empty()) throw UsageError(format(_("--probe: the {1} demo has no pixel probe"), {info_.id}));
         std::printf("%s\n", readout.c_str());
         probeReadout_ = readout;

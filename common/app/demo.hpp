@@ -9,6 +9,7 @@
 //       bool animating() const override;             // ...and whether it plays now
 //       void render(const ms::Frame& f) override;    // draw the scene
 //       void drawUi() override;                      // the live mathematics
+//       ProbeReadout measureProbe(const ProbeSample& s, const Frame& f) override;  // a pixel's readout (useProbe)
 //       void report(json::Value& v) override;        // ...and the same values for --report
 //   };
 //   MATHSYNTH_DEMO(Homogeneous, "homogeneous", "Homogeneous coordinates", "1.1", "01_homogeneous",
@@ -23,6 +24,7 @@
 #include "app/camera.hpp"
 #include "app/pane.hpp"
 #include "app/params.hpp"
+#include "app/probe.hpp"
 #include "core/json.hpp"
 
 namespace ms {
@@ -80,8 +82,15 @@ public:
     virtual void drawUi() {}
     // A click in the scene (framebuffer pixel, top-left origin). Window only.
     virtual void onClick(glm::ivec2 /*pixel*/, const Frame& /*frame*/) {}
-    // `--probe X,Y`: after the last frame, a text readout for that pixel (top-left
-    // origin), printed to stdout. Empty when the demo has no probe.
+    // The framework's pixel probe (app/probe.hpp), for a demo that called useProbe: the pane
+    // it lives on (a click elsewhere moves nothing; --probe elsewhere is refused)...
+    virtual Pane probePane(const Frame& frame) const { return frame.whole(); }
+    // ...and, after render() every frame it is measured, the pixel read back turned into the
+    // readout that the panel (probeReadout()), --probe and --report show. It may draw over the
+    // scene (marks at the probed point): the framework flushes the gizmos after it.
+    virtual ProbeReadout measureProbe(const ProbeSample& /*sample*/, const Frame& /*frame*/) { return {}; }
+    // The old probe, for a demo not yet on the framework's: `--probe X,Y`, after the last
+    // frame, a text readout for that pixel (top-left origin). Empty when the demo has none.
     virtual std::string probe(glm::ivec2 /*pixel*/, const Frame& /*frame*/) { return ""; }
     // True when probe() is overridden: --probe is refused up front, before any frame, otherwise.
     virtual bool hasProbe() const { return false; }
@@ -104,12 +113,21 @@ protected:
     // Throws UsageError for an unknown name.
     void goToPreset(const std::string& name);
     bool windowed() const;
+    // Asks for the framework's probe (call it in declareParams): probe_x, probe_y and, with
+    // spec.withSwitch, probe are declared after the demo's own parameters.
+    void useProbe(ProbeSpec spec = {}) {
+        probeState_.wanted = true;
+        probeState_.spec = spec;
+    }
+    // The last frame's readout (measureProbe's), or nullptr while the probe is not measured.
+    const ProbeReadout* probeReadout() const { return probeState_.readout ? &*probeState_.readout : nullptr; }
 
     OrbitCamera camera;  // the framework binds it to camera_* parameters
 
 private:
     friend class App;
     App* app_ = nullptr;
+    ProbeState probeState_;  // the framework binds it to probe_* parameters
 };
 
 int runDemo(std::unique_ptr<Demo> demo, const DemoInfo& info, int argc, char** argv);

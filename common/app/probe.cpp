@@ -1,0 +1,39 @@
+#include "app/probe.hpp"
+
+#include "app/params.hpp"
+#include "gl/readback.hpp"
+#include "ui/widgets.hpp"
+
+namespace ms {
+
+void declareProbeParams(Params& params, ProbeState& state) {
+    state.on = !state.spec.withSwitch;
+    if (state.spec.withSwitch) params.addBool("probe", &state.on, false).group("Probe").help("probe a pixel (a click sets it)");
+    params.addFloat("probe_x", &state.at.x, state.spec.at.x, 0.0f, 1.0f).group("Probe")
+        .help("the probed pixel: fraction of its view's width, from the left");
+    params.addFloat("probe_y", &state.at.y, state.spec.at.y, 0.0f, 1.0f).group("Probe")
+        .help("the probed pixel: fraction of its view's height, from the top");
+}
+
+ProbeSample readProbe(const ProbeState& state, const Pane& pane, glm::ivec2 framebuffer) {
+    ProbeSample s;
+    s.pane = pane;
+    s.fraction = state.at;
+    s.pixel = pane.pixelAt(state.at);
+    s.color = gl::readColor(s.pixel, framebuffer);
+    s.depth = gl::readDepth(s.pixel, framebuffer);
+    s.shown = state.on;
+    return s;
+}
+
+void drawReadout(const std::string& text) {
+    for (std::size_t a = 0, b; a < text.size(); a = b + 1) {
+        b = text.find('\n', a);
+        if (b == std::string::npos) b = text.size();
+        const std::string line = text.substr(a, b - a);
+        if (line.rfind("! ", 0) == 0) ui::warning(line.substr(2));
+        else ui::formula(line);
+    }
+}
+
+}  // namespace ms
