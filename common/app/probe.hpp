@@ -25,6 +25,7 @@ class Params;
 struct ProbeSpec {
     glm::vec2 at{0.5f};       // probe_x, probe_y's defaults
     bool withSwitch = false;  // also `probe` (off by default): measured only while it is on
+    bool sliders = true;      // probe_x, probe_y drawn as sliders (false: moved by a click only)
 };
 
 // The probed pixel as the framework read it back, after render() and before the UI.
