@@ -1,4 +1,5 @@
-// Bodies to turn: the rotations chapter's aircraft and gimbal ring (also the bare benchmark's).
+// Bodies to turn and to light: the rotations chapter's aircraft and gimbal ring (also the bare
+// benchmark's), the lighting chapter's knot.
 #pragma once
 
 #include "geometry/mesh_data.hpp"
@@ -16,5 +17,9 @@ MeshData makeAircraft();
 // and +z (the next ring's pivot) that show how far it has turned: without them a ring turned
 // by 180° looks the same (the second Euler triplet). One mesh, one draw call.
 MeshData makeGimbalRing();
+
+// A trefoil knot tube, the lighting chapter's "richer" shape: normals from the Frenet frame of
+// its centre line.
+MeshData makeKnot(int segments = 128, int sides = 12, float tube = 0.16f);
 
 }  // namespace ms::geometry

@@ -25,13 +25,13 @@
 #include <vector>
 
 #include "app/demo.hpp"
+#include "geometry/bodies.hpp"
 #include "geometry/gizmos.hpp"
 #include "geometry/mesh_data.hpp"
 #include "geometry/tessellation.hpp"
 #include "gl/lighting_uniforms.hpp"
 #include "gl/mesh.hpp"
 #include "gl/program.hpp"
-#include "gl/readback.hpp"
 #include "gl/surface_probe.hpp"
 #include "math/lighting.hpp"
 #include "math/transforms.hpp"
@@ -47,34 +47,6 @@ constexpr glm::vec3 kColorV{0.4f, 1.0f, 0.4f}, kColorR{1.0f, 0.35f, 0.35f};  // 
 const char* const kPanelNames[4] = {N_("ambient C_af"), N_("diffuse C_df"), N_("specular C_sf"), N_("final C_f")};
 const char* const kTypeNames[3] = {N_("point"), N_("directional"), N_("spot")};
 
-
-// A trefoil knot tube, the "richer" shape: normals from the Frenet frame of its centre line.
-geometry::MeshData makeKnot(int segments = 128, int sides = 12, float tube = 0.16f) {
-    auto centre = [](float t) {
-        return 0.42f * glm::vec3((2.0f + std::cos(3.0f * t)) * std::cos(2.0f * t),
-                                 (2.0f + std::cos(3.0f * t)) * std::sin(2.0f * t), std::sin(3.0f * t));
-    };
-    geometry::MeshData m;
-    const float h = 1e-3f;
-    for (int i = 0; i <= segments; ++i) {
-        const float t = 2.0f * glm::pi<float>() * float(i) / float(segments);
-        const glm::vec3 c = centre(t), d1 = (centre(t + h) - centre(t - h)) / (2.0f * h);
-        const glm::vec3 d2 = (centre(t + h) - 2.0f * c + centre(t - h)) / (h * h);
-        const glm::vec3 tan = glm::normalize(d1), nrm = glm::normalize(d2 - glm::dot(d2, tan) * tan);
-        const glm::vec3 bin = glm::cross(tan, nrm);
-        for (int j = 0; j <= sides; ++j) {
-            const float s = 2.0f * glm::pi<float>() * float(j) / float(sides);
-            const glm::vec3 n = std::cos(s) * nrm + std::sin(s) * bin;
-            m.vertices.push_back({c + tube * n, n, glm::vec3(1.0f), {float(i) / segments, float(j) / sides}});
-        }
-    }
-    for (int i = 0; i < segments; ++i)
-        for (int j = 0; j < sides; ++j) {
-            const auto a = std::uint32_t(i * (sides + 1) + j), b = a + std::uint32_t(sides + 1);
-            m.indices.insert(m.indices.end(), {a, b, a + 1, a + 1, b, b + 1});
-        }
-    return m;
-}
 
 // What the probe found at one pixel: the surface point, the C++ terms, the pixel's colour.
 struct Probe {
@@ -129,9 +101,7 @@ public:
         p.addBool("clamp_final", &options_.clampFinal, true).group("Implicit").help("C_f clamped to [0, 1]");
         p.addBool("show_saturation", &showSaturation_, false).group("Implicit").help("hatch pixels whose C_f leaves [0, 1]");
         p.addBool("show_light", &showLight_, true).help("the light gizmos: point, arrow, cone");
-        p.addBool("probe", &probeOn_, false).group("Probe").help("probe a pixel (a click sets it)");
-        p.addFloat("probe_x", &probeAt_.x, 0.5f, 0.0f, 1.0f).group("Probe").help("fraction of the width, from the left");
-        p.addFloat("probe_y", &probeAt_.y, 0.5f, 0.0f, 1.0f).group("Probe").help("fraction of the height, from the top");
+        useProbe({.withSwitch = true});  // probe, probe_x, probe_y: the framework's, fractions of the scene view
 
         const PresetValues off = {{"ambient", "false"}, {"diffuse", "false"}, {"specular", "false"}};  // then one term back on
         p.addPreset("default", "C_f = C_af + C_df + C_sf: one point light on a sphere", {});
@@ -158,7 +128,7 @@ public:
         p.addPreset("guard", "With the guard: C_sf = 0 where n • d <= 0, the highlight stops at the terminator", behind);
         p.addPreset("saturation", "Two bright lights: magenta pixels have C_f > 1 before the clamp",
                     {{"light_count", "2"}, {"light2_I_d", "1,1,1"}, {"light2_position", "0.5,2,3"}, {"show_saturation", "true"}});
-        p.addPreset("probe", "The pixel probe: n, d, v, r and every term at one point", {{"probe", "true"}, {"probe_x", "0.68"}, {"probe_y", "0.38"}});
+        p.addPreset("probe", "The pixel probe: n, d, v, r and every term at one point", {{"probe", "true"}, {"probe_x", "0.45"}, {"probe_y", "0.38"}});
         // What the class should notice at each step (lecture mode L, --list-presets).
         p.caption("default", "The final colour is the composition of three colours: C_f = C_af + C_df + C_sf, ambient, diffuse and specular.");
         p.caption("ambient-only", "C_af = C_a · I_a depends on neither n nor d: every point gets the same colour and the sphere looks flat.");
@@ -181,7 +151,7 @@ public:
 
     void init() override {
         for (const geometry::MeshData& m : {geometry::makeSphere(32, 16), geometry::makeTorus(1.0f, 0.4f, 48, 20), geometry::makePlane(),
-                                            geometry::makeCube(), makeKnot()}) {
+                                            geometry::makeCube(), geometry::makeKnot()}) {
             meshes_.emplace_back(m);
             tessellation_.push_back(geometry::tessellation(m));
         }
@@ -196,29 +166,18 @@ public:
             if (view_ == 1) gizmos().label({0.0f, 1.35f, 0.0f}, _(kPanelNames[panel]));
             gizmos().flush(f.view, pane.proj, pane.viewport, f.framebuffer);
         }
-        probe_ = Probe{};
-        if (probeOn_) {
-            probe_ = measure(glm::ivec2(glm::vec2(f.framebuffer) * probeAt_), f);
-            if (probe_.hit) drawProbeArrows(f);
-        }
     }
 
-    void onClick(glm::ivec2 pixel, const Frame& f) override {
-        probeOn_ = true;
-        probeAt_ = (glm::vec2(pixel) + 0.5f) / glm::vec2(f.framebuffer);
-    }
-
-    bool hasProbe() const override { return true; }
-    // `--probe X,Y`: the pixel probed during the frame when it is the same one (its colour was
-    // read before the arrows covered it), else measured now.
-    std::string probe(glm::ivec2 pixel, const Frame& f) override {
-        probed_ = probeOn_ && probe_.pixel == pixel ? probe_ : measure(pixel, f);
-        probedSet_ = true;
-        return readout(probed_);
+    // The framework's probe, a click or --probe X,Y: the pixel's colour read back, then the
+    // surface there (n, d, v, r drawn at it) and every term with today's numbers.
+    ProbeReadout measureProbe(const ProbeSample& s, const Frame& f) override {
+        probe_ = measure(s, f);
+        if (probe_.hit && s.shown) drawProbeArrows(f);
+        return {readout(probe_), probeJson(probe_)};
     }
 
     // --report: the model's inputs and the probe record its readout is written from (keys in
-    // docs/05_lighting.md): the --probe pixel's, else the panel's probe when it is on.
+    // docs/05_lighting.md): the probe's while it is measured (its switch on, or --probe X,Y).
     void report(json::Value& v) override {
         syncLights();
         v["material"]["C_a"] = material_.ambient;
@@ -240,8 +199,7 @@ public:
         }
         v["specular_model"] = options_.specularModel == math::SpecularModel::Phong ? "phong" : "blinn-phong";
         v["mesh"] = tessellation_[size_t(object_)];
-        const Probe* pr = probedSet_ ? &probed_ : probeOn_ ? &probe_ : nullptr;
-        if (pr) v["probe"] = probeJson(*pr);
+        if (const ProbeReadout* r = probeReadout()) v["probe"] = r->values;
     }
 
     void drawUi() override {
@@ -259,18 +217,9 @@ public:
         if (!options_.specularBehindGuard) ui::warning(_("No behind-guard: a highlight can appear where the light is behind the surface."));
         if (!options_.clampFinal) ui::note(_("C_f not clamped: the 8-bit framebuffer clamps it anyway; show_saturation marks where."));
         ui::heading(_("Pixel probe"));
-        if (!probeOn_) ui::note(_("Click a pixel of the object to see every term there with today's numbers."));
+        if (!probeReadout()) ui::note(_("Click a pixel of the object to see every term there with today's numbers."));
         else if (!probe_.hit) ui::note(_("The probed pixel shows no object."));
-        else {
-            std::string text = readout(probe_), line;
-            for (std::size_t a = 0, b; a < text.size(); a = b + 1) {
-                b = text.find('\n', a);
-                if (b == std::string::npos) b = text.size();
-                line = text.substr(a, b - a);
-                if (line.rfind("!", 0) == 0) ui::warning(line.substr(2));
-                else ui::formula(line);
-            }
-        }
+        else drawReadout(probeReadout()->text);
     }
 
 private:
@@ -351,20 +300,16 @@ private:
         }
     }
 
-    // Reads the colour at `pixel`, then the surface's world position and normal there (rendered
-    // into float targets), and evaluates the C++ model at that point.
-    Probe measure(glm::ivec2 pixel, const Frame& f) {
+    // The colour the framework read at the pixel, then the surface's world position and normal
+    // there (rendered into float targets), and the C++ model evaluated at that point.
+    Probe measure(const ProbeSample& s, const Frame& f) {
         Probe pr;
-        pr.pixel = pixel;
-        const glm::ivec2 glPx = Pane::toGl(pixel, f.framebuffer);
-        pr.panel = -1;
+        pr.pixel = s.pixel;
+        pr.rendered = s.color;
         for (int k = view_ == 0 ? 3 : 0; k < 4; ++k)
-            if (paneOf(f, k).contains(pixel)) pr.panel = k;
-        if (pr.panel < 0) return pr;
-        pr.rendered = gl::readColor(pixel, f.framebuffer);
-
+            if (paneOf(f, k).contains(s.pixel)) pr.panel = k;
         pr.options = panelOptions(pr.panel);
-        surfaceProbe_.begin(f.framebuffer, glPx);  // the same program, into float targets
+        surfaceProbe_.begin(f.framebuffer, Pane::toGl(s.pixel, f.framebuffer));  // the same program, into float targets
         drawObject(paneOf(f, pr.panel), pr.options, f, true);
         const gl::SurfaceSample sample = surfaceProbe_.end();
         glViewport(f.viewport.x, f.viewport.y, f.viewport.z, f.viewport.w);
@@ -440,7 +385,7 @@ private:
     std::string readout(const Probe& pr) const {
         char head[96];
         std::snprintf(head, sizeof head, "%s", i18n::format(_("pixel ({1}, {2})"), {std::to_string(pr.pixel.x), std::to_string(pr.pixel.y)}).c_str());
-        if (!pr.hit) return std::string(head) + (pr.panel < 0 ? _(": outside the scene view") : _(": no object here"));
+        if (!pr.hit) return std::string(head) + _(": no object here");
         const math::LightingResult& r = pr.result;
         std::string s = std::string(head) + (view_ == 1 ? i18n::format(_(", panel {1}"), {_(kPanelNames[pr.panel])}) : "") + "\n";
         s += "P = " + ui::tuple(pr.point.position) + "   n = " + ui::tuple(glm::normalize(pr.point.normal)) + "   v = " + ui::tuple(pr.point.viewDir) + "\n";
@@ -482,11 +427,8 @@ private:
     std::array<int, math::kMaxLights> lightType_{};
     math::LightingOptions options_;
     int view_ = 0, object_ = 0, lightCount_ = 1, specularModel_ = 0;
-    bool showSaturation_ = false, showLight_ = true, probeOn_ = false;
-    glm::vec2 probeAt_{0.5f};
-    Probe probe_;
-    Probe probed_;                           // the last --probe pixel's
-    bool probedSet_ = false;
+    bool showSaturation_ = false, showLight_ = true;
+    Probe probe_;                            // the last measured pixel's (measureProbe)
     std::vector<json::Value> tessellation_;  // per object
     std::vector<gl::Mesh> meshes_;
     gl::SurfaceProbe surfaceProbe_;
