@@ -22,7 +22,6 @@
 #include <cstdio>
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
-#include <optional>
 #include <string>
 
 #include "app/demo.hpp"
@@ -31,7 +30,6 @@
 #include "geometry/tessellation.hpp"
 #include "gl/mesh.hpp"
 #include "gl/program.hpp"
-#include "gl/readback.hpp"
 #include "math/projections.hpp"
 #include "math/transforms.hpp"
 #include "ui/language.hpp"
@@ -99,6 +97,7 @@ public:
         p.addFloat("rails_yaw", &railsYawDeg_, 0.0f, -60.0f, 60.0f).unit("°").help("turn the rails about j (angle β)").group("Scene");
         p.addBool("show_depth", &showDepth_, false).help("image view shows the depth buffer (z_ndc + 1) / 2").group("Scene");
         p.addBool("show_rays", &showRays_, true).help("rays from scene points to the eye").group("Scene");
+        useProbe({.sliders = false});  // probe_x, probe_y: the framework's, in the image view, moved by a click
         // From above and behind the eye: k runs up into the picture.
         camera = {.yawDeg = -165.0f, .pitchDeg = 40.0f, .distance = 7.0f, .target = {0.3f, -0.3f, 2.0f}};
 
@@ -194,7 +193,6 @@ public:
         }
         glViewport(imageVp.x, imageVp.y, imageVp.z, imageVp.w);
         drawScene(image_.matrix * eyeFromWorld(), showDepth_);
-        if (clicked_) pixelProbe_ = measurePixel(*clicked_, frame);
         if (probeImage_.status == mm::ProjectionCase::Ok) gizmos().point(toWorld(probe_), kProbeColor, 0.08f);
         else draw->AddText(ImVec2(topLeft.x + 6, bottomRight.y - ImGui::GetFontSize() - 6), IM_COL32(255, 190, 80, 255),
                            format(_("p is not drawn: {1}"), {tr(mm::caseName(probeImage_.status))}).c_str());
@@ -220,12 +218,12 @@ public:
         }
     }
 
-    // A click, or `--probe X,Y`: a pixel of the image view taken back through the projection.
-    void onClick(glm::ivec2 pixel, const ms::Frame&) override { clicked_ = pixel; }
-    bool hasProbe() const override { return true; }
-    std::string probe(glm::ivec2 pixel, const ms::Frame& f) override {
-        pixelProbe_ = measurePixel(pixel, f);
-        return pixelReadout(pixelProbe_);
+    // The framework's probe (a click, --probe X,Y, probe_x/probe_y): a pixel of the image view
+    // taken back through the projection.
+    ms::Pane probePane(const ms::Frame& f) const override { return f.pane(2, 1, 1); }
+    ms::ProbeReadout measureProbe(const ms::ProbeSample& s, const ms::Frame&) override {
+        const PixelProbe pr = measurePixel(s);
+        return {pixelReadout(pr), pixelProbeJson(pr)};
     }
 
     void drawUi() override {
@@ -279,10 +277,10 @@ public:
             if (t > 0.0f && t < 1.0f) ms::ui::note(_("The image view renders (1 − t)·P/f + t·O, times V."));
         }
 
-        if (pixelProbe_.set) {
+        // In a window; offscreen, --probe prints it and --report writes it.
+        if (const ms::ProbeReadout* r = probeReadout(); r && windowed()) {
             ms::ui::heading(_("Pixel probe: the image view, back through the projection"));
-            ms::ui::note(pixelReadout(pixelProbe_));
-        } else if (windowed()) {
+            ms::drawReadout(r->text);
             ms::ui::note(_("Click a pixel of the image view: its depth, taken back through P, gives the point seen there."));
         }
 
@@ -325,42 +323,26 @@ public:
         v["image_view"]["status"] = caseKey(image_.status);
         v["image_view"]["matrix"] = image_.matrix;
         v["meshes"] = meshes_;
-        if (pixelProbe_.set) {
-            ms::json::Value& pp = v["pixel_probe"];
-            pp["pixel"] = pixelProbe_.pixel;
-            pp["in_image"] = pixelProbe_.inImage;
-            pp["hit"] = pixelProbe_.hit;
-            if (pixelProbe_.inImage) {
-                pp["pos_ndc"] = pixelProbe_.posNdc;
-                pp["depth"] = pixelProbe_.depth;
-                pp["color"] = pixelProbe_.color;
-            }
-            if (pixelProbe_.hit) {
-                pp["p_eye"] = pixelProbe_.pEye;
-                pp["p_world"] = pixelProbe_.pWorld;
-            }
-        }
+        if (const ms::ProbeReadout* r = probeReadout()) v["pixel_probe"] = r->values;
     }
 
 private:
     // A pixel of the image view: its posNdc (x, y from the pixel, z from the depth buffer) and
     // the point of the eye's frame that the image view's matrix sends there.
     struct PixelProbe {
-        bool set = false, inImage = false, hit = false;
+        bool inImage = false, hit = false;
         glm::ivec2 pixel{0};
         glm::vec3 posNdc{0.0f}, pEye{0.0f}, pWorld{0.0f}, color{0.0f};
         float depth = 1.0f;
     };
-    PixelProbe measurePixel(glm::ivec2 pixel, const ms::Frame& f) const {
+    PixelProbe measurePixel(const ms::ProbeSample& s) const {
         PixelProbe pr;
-        pr.set = true;
-        pr.pixel = pixel;
-        const ms::Pane image = f.pane(2, 1, 1);
-        pr.inImage = image.contains(pixel) && image_.ok();
+        pr.pixel = s.pixel;
+        pr.inImage = image_.ok();
         if (!pr.inImage) return pr;
-        const glm::vec2 c = image.fractionOf(pixel);  // the pixel's centre, 0..1 from the top left
-        pr.depth = ms::gl::readDepth(pixel, f.framebuffer);
-        pr.color = ms::gl::readColor(pixel, f.framebuffer);
+        const glm::vec2 c = s.pane.fractionOf(s.pixel);  // the pixel's centre, 0..1 from the top left
+        pr.depth = s.depth;
+        pr.color = s.color;
         pr.hit = pr.depth < 1.0f;
         pr.posNdc = {2.0f * c.x - 1.0f, 1.0f - 2.0f * c.y, 2.0f * pr.depth - 1.0f};  // depth = (z_ndc + 1) / 2
         if (!pr.hit) return pr;
@@ -370,10 +352,27 @@ private:
     }
     std::string pixelReadout(const PixelProbe& pr) const {
         const std::string head = format(_("pixel ({1}, {2})"), {std::to_string(pr.pixel.x), std::to_string(pr.pixel.y)});
-        if (!pr.inImage) return head + _(": not in the image view");
+        if (!pr.inImage) return head + _(": the image view shows no image");
         if (!pr.hit) return head + format(_(": posNdc = ({1}, {2}), nothing drawn there (depth 1)"), {num(pr.posNdc.x, 3), num(pr.posNdc.y, 3)});
         return head + "\n" + format(_("posNdc = {1}, depth = (z_ndc + 1)/2 = {2}"), {ms::ui::tuple(pr.posNdc), num(pr.depth, 4)}) + "\n" +
                format(_("p = P^-1·posNdc = {1} in the eye's frame, {2} in the world"), {ms::ui::tuple(pr.pEye), ms::ui::tuple(pr.pWorld)});
+    }
+
+    ms::json::Value pixelProbeJson(const PixelProbe& pr) const {
+        ms::json::Value pp = ms::json::Value::object();
+        pp["pixel"] = pr.pixel;
+        pp["in_image"] = pr.inImage;
+        pp["hit"] = pr.hit;
+        if (pr.inImage) {
+            pp["pos_ndc"] = pr.posNdc;
+            pp["depth"] = pr.depth;
+            pp["color"] = pr.color;
+        }
+        if (pr.hit) {
+            pp["p_eye"] = pr.pEye;
+            pp["p_world"] = pr.pWorld;
+        }
+        return pp;
     }
 
     float blendT() const { return orthographic_ ? 1.0f : blend_; }
@@ -516,8 +515,6 @@ private:
     ms::gl::Program* depth_ = nullptr;  // the depth buffer, for show_depth
     ms::gl::Mesh corridor_, rails_, grid_;
     ms::json::Value meshes_ = ms::json::Value::object();  // their tessellation, for --report
-    std::optional<glm::ivec2> clicked_;  // the last click, measured during render
-    PixelProbe pixelProbe_;
 };
 
 MATHSYNTH_DEMO(Projections, "projections", N_("Projections"), "1.3", "03_projections",
