@@ -69,6 +69,7 @@ add_executable(render_tests
   render/test_shading_render.cpp
   render/test_report.cpp
   render/test_lecture_render.cpp
+  render/test_probe.cpp
 )
 target_link_libraries(render_tests PRIVATE mathsynth_test_support mathsynth GTest::gtest_main)
 target_compile_definitions(render_tests PRIVATE MATHSYNTH_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
