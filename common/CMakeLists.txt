@@ -56,6 +56,7 @@ add_library(mathsynth STATIC
   app/shot_state.cpp
   app/transitions.cpp
   geometry/gizmos.cpp
+  geometry/light_gizmos.cpp
   geometry/mesh_data.cpp
   gl/debug_output.cpp
   gl/framebuffer.cpp

@@ -27,6 +27,7 @@
 #include "app/demo.hpp"
 #include "geometry/bodies.hpp"
 #include "geometry/gizmos.hpp"
+#include "geometry/light_gizmos.hpp"
 #include "geometry/mesh_data.hpp"
 #include "geometry/tessellation.hpp"
 #include "gl/lighting_uniforms.hpp"
@@ -277,27 +278,8 @@ private:
     }
 
     void drawLightGizmos() {
-        for (int i = 0; i < lightCount_; ++i) {
-            const math::Light& l = lights_[size_t(i)];
-            const glm::vec3 c = glm::clamp(l.diffuse, 0.25f, 1.0f);
-            const glm::vec3 axis = glm::length(l.direction) > 0.0f ? glm::normalize(l.direction) : glm::vec3(0.0f);
-            if (l.type == math::LightType::Point) gizmos().point(l.position, c, 0.08f);
-            if (l.type == math::LightType::Directional) gizmos().arrow(-2.6f * axis, -1.5f * axis, c, 0.03f);
-            if (l.type != math::LightType::Spot || axis == glm::vec3(0.0f)) continue;
-            // the cone: apex at the light, rim at one unit along the axis
-            gizmos().point(l.position, c, 0.06f);
-            const glm::vec3 u = glm::normalize(glm::cross(axis, std::fabs(axis.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
-            const glm::vec3 w = glm::cross(axis, u);
-            const float rim = std::tan(glm::radians(std::min(l.spotCutoffDeg, 80.0f)));
-            glm::vec3 prev{0.0f};
-            for (int k = 0; k <= 24; ++k) {
-                const float a = 2.0f * glm::pi<float>() * float(k) / 24.0f;
-                const glm::vec3 q = l.position + axis + rim * (std::cos(a) * u + std::sin(a) * w);
-                if (k > 0) gizmos().line(prev, q, c);
-                if (k % 6 == 0) gizmos().line(l.position, q, c);
-                prev = q;
-            }
-        }
+        for (int i = 0; i < lightCount_; ++i)
+            geometry::drawLight(gizmos(), lights_[size_t(i)], glm::clamp(lights_[size_t(i)].diffuse, 0.25f, 1.0f));
     }
 
     // The colour the framework read at the pixel, then the surface's world position and normal
