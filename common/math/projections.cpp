@@ -57,6 +57,12 @@ const char* caseName(ProjectionCase c) {
     return N_("unknown");
 }
 
+const char* caseKey(ProjectionCase c) {
+    static const char* const kKeys[] = {"ok", "behind_eye", "on_eye_plane", "parallel_to_image", "focal_too_small", "focal_negative",
+                                        "near_not_before_far", "near_not_positive", "bad_field_of_view", "empty_window", "invalid_input"};
+    return kKeys[int(c)];
+}
+
 const char* explain(ProjectionCase c) {
     switch (c) {
         case ProjectionCase::Ok: return N_("In front of the eye: divided by w > 0.");

@@ -49,6 +49,8 @@ enum class ProjectionCase {
 // Short name of a case ("behind the eye") and one sentence that explains it.
 const char* caseName(ProjectionCase c);
 const char* explain(ProjectionCase c);
+// Its stable key, for --report and the exercises: "behind_eye".
+const char* caseKey(ProjectionCase c);
 
 // A matrix and what is wrong with it, if anything. When status is not Ok, `matrix` is still
 // finite (its documentation says what it holds) so that a demo keeps drawing.

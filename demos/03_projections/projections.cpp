@@ -60,16 +60,9 @@ std::string fovyForFocal(float f) {
     return buf;
 }
 
-// A case as a stable report key.
-const char* caseKey(mm::ProjectionCase c) {
-    static const char* const kKeys[] = {"ok", "behind_eye", "on_eye_plane", "parallel_to_image", "focal_too_small", "focal_negative",
-                                        "near_not_before_far", "near_not_positive", "bad_field_of_view", "empty_window", "invalid_input"};
-    return kKeys[int(c)];
-}
-
 ms::json::Value projectedJson(const mm::Projected& p) {
     ms::json::Value v = ms::json::Value::object();
-    v["status"] = caseKey(p.status);
+    v["status"] = mm::caseKey(p.status);
     v["homogeneous"] = p.posHomogeneous;
     if (p.divided) v["divided"] = p.posProjected;
     return v;
@@ -298,7 +291,7 @@ public:
         ms::json::Value& seed = v["seed"];
         seed["t"] = t;
         seed["M"] = seedM_;
-        seed["status"] = caseKey(seedFocal_.status);
+        seed["status"] = mm::caseKey(seedFocal_.status);
         float eyeBack = 0.0f;
         if (t > 0.0f && mm::seedBlendEyeBack(f_, t, &eyeBack)) seed["eye_back"] = eyeBack;
         v["probe"] = projectedJson(probeSeed_);
@@ -306,7 +299,7 @@ public:
         ms::json::Value& gl = v["opengl"];
         const mm::FlaggedMatrix& glm = t == 1.0f ? glOrtho_ : glPerspective_;
         gl["matrix_name"] = t == 1.0f ? "glOrtho" : "gluPerspective";
-        gl["status"] = caseKey(glm.status);
+        gl["status"] = mm::caseKey(glm.status);
         gl["P"] = glm.matrix;
         gl["image_aspect"] = imageAspect_;
         gl["focal_from_fovy"] = mm::focalFromFovy(fovyRad());
@@ -318,9 +311,9 @@ public:
         }
         ms::json::Value& vanish = v["vanishing"];
         vanish["d"] = railsDir();
-        vanish["status"] = caseKey(vanishing_.status);
+        vanish["status"] = mm::caseKey(vanishing_.status);
         if (vanishing_.status == mm::ProjectionCase::Ok) vanish["point"] = vanishing_.posProjected;
-        v["image_view"]["status"] = caseKey(image_.status);
+        v["image_view"]["status"] = mm::caseKey(image_.status);
         v["image_view"]["matrix"] = image_.matrix;
         v["meshes"] = meshes_;
         if (const ms::ProbeReadout* r = probeReadout()) v["pixel_probe"] = r->values;
