@@ -163,6 +163,7 @@ private:
     void printBench(double startupMs, std::vector<double> frameMs, double cpuMsPerFrame) const;
     std::string windowTitle() const;
     void click(glm::ivec2 pixel);
+    void moveProbe(glm::ivec2 pixel);
     void probeAt(glm::ivec2 pixel);
     void measureProbe();
 
@@ -422,6 +423,7 @@ void App::handleInput() {
     const glm::ivec4& vp = frame_.viewport;
     const bool inScene = mouse.x >= vp.x && mouse.x < vp.x + vp.z && mouse.y >= 0 && mouse.y < vp.w;
     if (io.WantCaptureMouse && !dragging_) return;
+    if (demo_->probeState_.spec.followCursor && !dragging_) moveProbe(glm::ivec2(mouse));
     if (ImGui::IsMouseClicked(0) && inScene) {
         dragging_ = true;
         pressPos_ = mouse;
@@ -728,14 +730,18 @@ void App::frameStep(float dt, bool draw) {
     ui_->render(draw, panel ? "mathsynth" : nullptr, px);
 }
 
-// A click: the demo's, and the framework's probe when it lands on the probed pane.
-void App::click(glm::ivec2 pixel) {
+// A click (or the cursor, ProbeSpec::followCursor) on the probed pane moves the probe there
+// and switches it on; a click also goes to the demo.
+void App::moveProbe(glm::ivec2 pixel) {
     ProbeState& probe = demo_->probeState_;
     const Pane pane = demo_->probePane(frame_);
-    if (probe.wanted && pane.contains(pixel)) {
-        probe.at = pane.fractionOf(pixel);
-        probe.on = true;
-    }
+    if (!probe.wanted || !pane.contains(pixel)) return;
+    probe.at = pane.fractionOf(pixel);
+    probe.on = true;
+}
+
+void App::click(glm::ivec2 pixel) {
+    moveProbe(pixel);
     demo_->onClick(pixel, frame_);
 }
 

@@ -26,6 +26,7 @@ struct ProbeSpec {
     glm::vec2 at{0.5f};       // probe_x, probe_y's defaults
     bool withSwitch = false;  // also `probe` (off by default): measured only while it is on
     bool sliders = true;      // probe_x, probe_y drawn as sliders (false: moved by a click only)
+    bool followCursor = false;  // in a window the probe follows the cursor over its pane, no click needed
 };
 
 // The probed pixel as the framework read it back, after render() and before the UI.
