@@ -51,6 +51,7 @@ add_library(mathsynth STATIC
   app/outputs.cpp
   app/pane.cpp
   app/panel.cpp
+  app/probe.cpp
   app/params.cpp
   app/preset_steps.cpp
   app/report.cpp
@@ -63,6 +64,7 @@ add_library(mathsynth STATIC
   app/shot_state.cpp
   app/transitions.cpp
   geometry/gizmos.cpp
+  geometry/light_gizmos.cpp
   geometry/mesh_data.cpp
   geometry/soup.cpp
   gl/buffer_texture.cpp

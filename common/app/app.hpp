@@ -122,6 +122,10 @@ private:
     void reportTransition(bool finished);
     void startStep(const Transitions::Snapshot& before);
     void printBench(double startupMs, std::vector<double> frameMs, double cpuMsPerFrame) const;
+    void click(glm::ivec2 pixel);
+    void moveProbe(glm::ivec2 pixel);
+    void probeAt(glm::ivec2 pixel);
+    void measureProbe();
     std::string windowTitle() const {
         std::string t = std::string(recorder_ ? "● REC — " : "") + "mathsynth " + info_.chapter + " — " + i18n::tr(info_.title);
         if (preset_ >= 0) t += " — " + i18n::tr(params_.presets()[size_t(preset_)].title);

@@ -101,6 +101,7 @@ void App::frameStep(float dt, bool draw) {
         glViewport(frame_.viewport.x, frame_.viewport.y, frame_.viewport.z, frame_.viewport.w);
         demo_->render(frame_);
         if (gizmos_->pending()) gizmos_->flush(frame_.view, frame_.proj, frame_.viewport, fb);
+        measureProbe();
     }
     if (panel) drawPanel();
     if (lecture_) drawLecture();
@@ -110,6 +111,15 @@ void App::frameStep(float dt, bool draw) {
     glViewport(0, 0, fb.x, fb.y);
     glDisable(GL_DEPTH_TEST);
     ui_->render(draw, panel ? "mathsynth" : nullptr, px);
+}
+
+// After render(): the framework's one read-back of the probed pixel, turned into the demo's readout.
+void App::measureProbe() {
+    ProbeState& probe = demo_->probeState_;
+    probe.readout.reset();
+    if (!probe.measured()) return;
+    probe.readout = demo_->measureProbe(readProbe(probe, demo_->probePane(frame_), frame_.framebuffer), frame_);
+    if (gizmos_->pending()) gizmos_->flush(frame_.view, frame_.proj, frame_.viewport, frame_.framebuffer);
 }
 
 }  // namespace ms

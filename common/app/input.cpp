@@ -96,6 +96,7 @@ void App::handleInput() {
     const glm::ivec4& vp = frame_.viewport;
     const bool inScene = mouse.x >= vp.x && mouse.x < vp.x + vp.z && mouse.y >= 0 && mouse.y < vp.w;
     if (io.WantCaptureMouse && !dragging_) return;
+    if (demo_->probeState_.spec.followCursor && !dragging_) moveProbe(glm::ivec2(mouse));
     if (ImGui::IsMouseClicked(0) && inScene) {
         dragging_ = true;
         pressPos_ = mouse;
@@ -103,10 +104,25 @@ void App::handleInput() {
     if (dragging_ && ImGui::IsMouseDown(0)) demo_->camera.orbit(glm::vec2(io.MouseDelta.x, io.MouseDelta.y));
     if (dragging_ && ImGui::IsMouseReleased(0)) {
         dragging_ = false;
-        if (glm::length(mouse - pressPos_) < 4.0f) demo_->onClick(glm::ivec2(mouse), frame_);
+        if (glm::length(mouse - pressPos_) < 4.0f) click(glm::ivec2(mouse));
     }
     if (inScene && ImGui::IsMouseDown(1)) demo_->camera.pan(glm::vec2(io.MouseDelta.x, io.MouseDelta.y), float(vp.w));
     if (inScene && io.MouseWheel != 0.0f) demo_->camera.zoom(io.MouseWheel);
+}
+
+// A click (or the cursor, ProbeSpec::followCursor) on the probed pane moves the probe there
+// and switches it on; a click also goes to the demo.
+void App::moveProbe(glm::ivec2 pixel) {
+    ProbeState& probe = demo_->probeState_;
+    const Pane pane = demo_->probePane(frame_);
+    if (!probe.wanted || !pane.contains(pixel)) return;
+    probe.at = pane.fractionOf(pixel);
+    probe.on = true;
+}
+
+void App::click(glm::ivec2 pixel) {
+    moveProbe(pixel);
+    demo_->onClick(pixel, frame_);
 }
 
 }  // namespace ms

@@ -32,6 +32,7 @@ double processCpuMs() {
 int App::runOffscreen(const std::string& shot, Clock::time_point t0) {
     // Settle ImGui's layout (it sizes some items on their first frame) without drawing.
     for (int i = 0; i < 2; ++i) frameStep(kFixedStep, false);
+    if (opt_.probe && demo_->probeState_.wanted) probeAt(*opt_.probe);
     constexpr int kRecordFrames = 180;  // --record without --frames: a 3-second clip
     const int frames = opt_.bench > 0 ? opt_.bench + 10 : opt_.frames > 0 ? opt_.frames : recorder_ ? kRecordFrames : 1;
     std::vector<double> frameMs;
@@ -54,7 +55,8 @@ int App::runOffscreen(const std::string& shot, Clock::time_point t0) {
     gl::checkError("the last frame");
     if (opt_.probe) {
         gl::resetState();  // the UI has drawn since render(): the probe starts from the same state
-        const std::string readout = demo_->probe(*opt_.probe, frame_);
+        const ProbeReadout* measured = demo_->probeReadout();
+        const std::string readout = demo_->probeState_.wanted ? (measured ? measured->text : "") : demo_->probe(*opt_.probe, frame_);
         if (readout.empty()) throw UsageError(format(_("--probe: the {1} demo has no pixel probe"), {info_.id}));
         std::printf("%s\n", readout.c_str());
         probeReadout_ = readout;
@@ -87,6 +89,18 @@ void App::printBench(double startupMs, std::vector<double> ms, double cpuMsPerFr
     std::printf("  %-28s %7.2f ms\n", "CPU per frame, all threads", cpuMsPerFrame);
     std::printf("  %-28s %7.1f MiB\n", "peak memory (RSS)", double(usage.ru_maxrss) / 1024.0);
     for (const BenchRow& row : demo_->benchRows()) std::printf("  %-28s %7.3f %s\n", row.measure.c_str(), row.value, row.unit.c_str());
+}
+
+// --probe X,Y: that pixel of the probed pane, measured every frame whether or not the switch is on.
+void App::probeAt(glm::ivec2 pixel) {
+    const Pane pane = demo_->probePane(frame_);
+    const glm::ivec4& r = pane.rect;
+    if (!pane.contains(pixel))
+        throw UsageError(format(_("--probe {1} is outside the probed view (allowed x in [{2}, {3}], y in [{4}, {5}])"),
+                                {std::to_string(pixel.x) + "," + std::to_string(pixel.y), std::to_string(r.x),
+                                 std::to_string(r.x + r.z - 1), std::to_string(r.y), std::to_string(r.y + r.w - 1)}));
+    demo_->probeState_.at = pane.fractionOf(pixel);
+    demo_->probeState_.forced = true;
 }
 
 }  // namespace ms
