@@ -101,7 +101,7 @@ public:
 
     void init() override {
         gpuPoint_ = &loadProgram("gpu_point.vert", "gpu_point.frag");
-        gpuPointMesh_.upload({{geometry::Vertex{}}, {0}, geometry::Primitive::Points});  // one vertex: the shader places it at u_point
+        gpuPointMesh_.upload({{geometry::Vertex{}}, {0}, geometry::Primitive::Points});  // one vertex: the shader places it at `point`
     }
 
     void render(const Frame& f) override {
