@@ -27,6 +27,7 @@ void main() {
 const char* kFrag = R"(
 in vec3 posWorld, normalWorld;
 uniform vec3 eyePos, lightPos;
+uniform vec3 ambientColor, diffuseColor, specularColor;  // C·I of each term: uniforms, as the sliders make them
 const vec3 terms = TERMS;
 uniform float alpha;  // a uniform, as the demo's slider: pow stays a real pow
 out vec4 fragColor;
@@ -36,9 +37,9 @@ void main() {
     vec3 r = 2.0 * nDotD * n - d;
     float spec = nDotD > 0.0 ? pow(max(dot(v, r), 0.0), alpha) : 0.0;
     vec3 c = vec3(0.0);
-    if (terms.x > 0.0) c += vec3(0.25, 0.1, 0.1);
-    if (terms.y > 0.0) c += vec3(0.8, 0.3, 0.25) * max(nDotD, 0.0);
-    if (terms.z > 0.0) c += vec3(0.9) * spec;
+    if (terms.x > 0.0) c += ambientColor;
+    if (terms.y > 0.0) c += diffuseColor * max(nDotD, 0.0);
+    if (terms.z > 0.0) c += specularColor * spec;
     fragColor = vec4(clamp(c, 0.0, 1.0), 1.0);
 })";
 // The gizmo sphere: head-light shading, as shaders/common/gizmo.frag.
@@ -87,6 +88,9 @@ int main(int argc, char** argv) {
                 glUniform3fv(bare::uniform(p, "eyePos"), 1, glm::value_ptr(eye));
                 glUniform3fv(bare::uniform(p, "lightPos"), 1, glm::value_ptr(lightPos));
                 glUniform1f(bare::uniform(p, "alpha"), 32.0f);
+                glUniform3f(bare::uniform(p, "ambientColor"), 0.25f, 0.1f, 0.1f);
+                glUniform3f(bare::uniform(p, "diffuseColor"), 0.8f, 0.3f, 0.25f);
+                glUniform3f(bare::uniform(p, "specularColor"), 0.9f, 0.9f, 0.9f);
                 (p == gizmo ? small : sphere).draw();
             }
         }

@@ -17,19 +17,20 @@ void main() {
     normalWorld = aNormal;
     gl_Position = viewProj * vec4(aPosition, 1.0);
 })";
-// C_a = 0.2·C_d, C_d = (0.8, 0.3, 0.2), C_s = 0.8, α = 32, I_a = I_d = I_s = 1.
+// C_a = 0.2·C_d, C_d = (0.8, 0.3, 0.2), C_s = 0.8, α = 32, I_a = I_d = I_s = 1. Uniforms, as
+// the demo's sliders make them (a constant would let the compiler fold what a slider can change):
+// each term's colour C·I is one uniform, multiplied once on the CPU.
 const char* kFrag = R"(#version 330 core
 in vec3 posWorld, normalWorld;
-uniform vec3 eyePos, lightDir;
-uniform float alpha;  // a uniform, as the demo's slider: pow stays a real pow
+uniform vec3 eyePos, lightDir, ambientColor, diffuseColor, specularColor;
+uniform float alpha;  // pow stays a real pow
 out vec4 fragColor;
 void main() {
     vec3 n = normalize(normalWorld), d = -lightDir, v = normalize(eyePos - posWorld);
     float nDotD = dot(n, d);
     vec3 r = 2.0 * nDotD * n - d;
     float spec = nDotD > 0.0 ? pow(max(dot(v, r), 0.0), alpha) : 0.0;
-    vec3 cd = vec3(0.8, 0.3, 0.2);
-    fragColor = vec4(clamp(0.2 * cd + cd * max(nDotD, 0.0) + vec3(0.8) * spec, 0.0, 1.0), 1.0);
+    fragColor = vec4(clamp(ambientColor + diffuseColor * max(nDotD, 0.0) + specularColor * spec, 0.0, 1.0), 1.0);
 })";
 }  // namespace
 
@@ -52,6 +53,10 @@ int main(int argc, char** argv) {
         glUniform3fv(bare::uniform(phong, "eyePos"), 1, glm::value_ptr(eye));
         glUniform3fv(bare::uniform(phong, "lightDir"), 1, glm::value_ptr(lightDir));
         glUniform1f(bare::uniform(phong, "alpha"), 32.0f);
+        const glm::vec3 cd(0.8f, 0.3f, 0.2f);
+        glUniform3fv(bare::uniform(phong, "ambientColor"), 1, glm::value_ptr(0.2f * cd));
+        glUniform3fv(bare::uniform(phong, "diffuseColor"), 1, glm::value_ptr(cd));
+        glUniform3fv(bare::uniform(phong, "specularColor"), 1, glm::value_ptr(glm::vec3(0.8f)));
         sphere.draw();
         glDisable(GL_CULL_FACE);
     });
