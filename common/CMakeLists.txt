@@ -57,6 +57,7 @@ add_library(mathsynth STATIC
   app/report.cpp
   app/run.cpp
   app/window_loop.cpp
+  core/bench_table.cpp
   core/json.cpp
   geometry/bodies.cpp
   app/preset_file.cpp

@@ -1,14 +1,11 @@
 // The offscreen loop (--offscreen, --bench, the goldens): fixed steps of the clock, then what
 // the run was asked to leave behind, and the --bench table.
-#include <sys/resource.h>
-
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
-#include <numeric>
+#include <utility>
 #include <vector>
 
 #include "app/app.hpp"
+#include "core/bench_table.hpp"
 #include "core/errors.hpp"
 #include "gl/gl.hpp"
 #include "gl/state.hpp"
@@ -17,15 +14,7 @@ using ms::i18n::format;
 
 namespace ms {
 
-namespace {
-// CPU time of the whole process (every thread: llvmpipe rasterises on its own), in ms. On a
-// machine shared with others it moves less than the wall clock does.
-double processCpuMs() {
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return (double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3) + double(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3;
-}
-}  // namespace
+using bench::processCpuMs;
 
 // Offscreen: fixed 1/60 s steps, --frames N (default 1) or --bench N timed frames; then the
 // probe, the bench table, the report and the screenshot, in that order.
@@ -73,21 +62,10 @@ int App::runOffscreen(const std::string& shot, Clock::time_point t0) {
 }
 
 void App::printBench(double startupMs, std::vector<double> ms, double cpuMsPerFrame) const {
-    std::sort(ms.begin(), ms.end());
-    const double median = ms[ms.size() / 2];
-    const double p95 = ms[std::min(ms.size() - 1, size_t(std::ceil(0.95 * double(ms.size()))) - 1)];
-    const double mean = std::accumulate(ms.begin(), ms.end(), 0.0) / double(ms.size());
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
-    std::printf("%s bench: %s, %s, %dx%d, UI %s, %zu frames\n", info_.id, context_->description().c_str(),
-                gl::rendererString().c_str(), opt_.size.x, opt_.size.y, opt_.noUi ? "off" : "on", ms.size());
-    std::printf("  %-28s %10s\n", "measure", "value");
-    std::printf("  %-28s %7.1f ms\n", "startup to first frame", startupMs);
-    std::printf("  %-28s %7.2f ms\n", "frame time median", median);
-    std::printf("  %-28s %7.2f ms\n", "frame time p95", p95);
-    std::printf("  %-28s %7.2f ms\n", "frame time mean", mean);
-    std::printf("  %-28s %7.2f ms\n", "CPU per frame, all threads", cpuMsPerFrame);
-    std::printf("  %-28s %7.1f MiB\n", "peak memory (RSS)", double(usage.ru_maxrss) / 1024.0);
+    const std::string headline = std::string(info_.id) + " bench: " + context_->description() + ", " + gl::rendererString() + ", " +
+                                 std::to_string(opt_.size.x) + "x" + std::to_string(opt_.size.y) + ", UI " +
+                                 (opt_.noUi ? "off" : "on") + ", " + std::to_string(ms.size()) + " frames";
+    bench::printTable(headline, {startupMs, std::move(ms), cpuMsPerFrame}, true);
     for (const BenchRow& row : demo_->benchRows()) std::printf("  %-28s %7.3f %s\n", row.measure.c_str(), row.value, row.unit.c_str());
 }
 

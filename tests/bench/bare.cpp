@@ -1,11 +1,12 @@
 #include "bare.hpp"
 
+#include "core/bench_table.hpp"
+
 #include "gl/framebuffer.hpp"
 #include "image/image.hpp"
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
-#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -13,7 +14,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <numeric>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -276,35 +276,19 @@ void clear() {
 int run(const char* name, const Args& args, const std::function<void()>& drawFrame) {
     std::vector<double> ms;
     double startupMs = 0.0, cpuStartMs = 0.0;
-    auto cpuMs = [] {
-        rusage u{};
-        getrusage(RUSAGE_SELF, &u);
-        return (double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3) + double(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3;
-    };
     for (int i = 0; i < args.frames + 10; ++i) {
-        if (i == 10) cpuStartMs = cpuMs();
+        if (i == 10) cpuStartMs = ms::bench::processCpuMs();
         const auto f0 = Clock::now();
         drawFrame();
         glFinish();
         if (i == 0) startupMs = msSince(kStart);
         if (i >= 10) ms.push_back(msSince(f0));
     }
-    const double cpuPerFrame = (cpuMs() - cpuStartMs) / double(args.frames);
+    const double cpuPerFrame = (ms::bench::processCpuMs() - cpuStartMs) / double(args.frames);
     if (glGetError() != GL_NO_ERROR) fail("a GL error in the frame", 1);
-    std::sort(ms.begin(), ms.end());
-    const double median = ms[ms.size() / 2];
-    const double p95 = ms[std::min(ms.size() - 1, size_t(std::ceil(0.95 * double(ms.size()))) - 1)];
-    const double mean = std::accumulate(ms.begin(), ms.end(), 0.0) / double(ms.size());
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
-    std::printf("%s bench: bare egl, %s, %dx%d, preset %s, %zu frames\n", name, ms::gl::rendererString().c_str(), args.size.x,
-                args.size.y, args.preset.c_str(), ms.size());
-    std::printf("  %-28s %7.1f ms\n", "startup to first frame", startupMs);
-    std::printf("  %-28s %7.2f ms\n", "frame time median", median);
-    std::printf("  %-28s %7.2f ms\n", "frame time p95", p95);
-    std::printf("  %-28s %7.2f ms\n", "frame time mean", mean);
-    std::printf("  %-28s %7.2f ms\n", "CPU per frame, all threads", cpuPerFrame);
-    std::printf("  %-28s %7.1f MiB\n", "peak memory (RSS)", double(usage.ru_maxrss) / 1024.0);
+    const std::string headline = std::string(name) + " bench: bare egl, " + ms::gl::rendererString() + ", " + std::to_string(args.size.x) +
+                                 "x" + std::to_string(args.size.y) + ", preset " + args.preset + ", " + std::to_string(ms.size()) + " frames";
+    ms::bench::printTable(headline, {startupMs, ms, cpuPerFrame}, false);
     if (!args.screenshot.empty()) {
         ms::image::Image img;
         img.width = args.size.x;
