@@ -19,7 +19,6 @@
  ********************************************************************************************/
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <span>
 #include <glm/gtc/matrix_transform.hpp>
 #include <vector>
@@ -34,32 +33,15 @@
 #include "gl/mesh.hpp"
 #include "gl/program.hpp"
 #include "gl/surface_probe.hpp"
+#include "lighting.hpp"
 #include "math/lighting.hpp"
 #include "math/transforms.hpp"
 #include "ui/language.hpp"
 #include "ui/widgets.hpp"
 
 using namespace ms;
+using namespace lighting;
 using ui::num;
-
-namespace {
-constexpr glm::vec3 kColorN{0.3f, 0.6f, 1.0f}, kColorD{1.0f, 0.85f, 0.2f};  // arrows n, d
-constexpr glm::vec3 kColorV{0.4f, 1.0f, 0.4f}, kColorR{1.0f, 0.35f, 0.35f};  // arrows v, r
-const char* const kPanelNames[4] = {N_("ambient C_af"), N_("diffuse C_df"), N_("specular C_sf"), N_("final C_f")};
-const char* const kTypeNames[3] = {N_("point"), N_("directional"), N_("spot")};
-
-
-// What the probe found at one pixel: the surface point, the C++ terms, the pixel's colour.
-struct Probe {
-    bool hit = false;
-    int panel = 3;
-    glm::ivec2 pixel{0};
-    math::SurfacePoint point;
-    math::LightingOptions options;
-    math::LightingResult result;
-    glm::vec3 rendered{0.0f};
-};
-}  // namespace
 
 class Lighting final : public Demo {
 public:
@@ -104,50 +86,50 @@ public:
         p.addBool("show_light", &showLight_, true).help("the light gizmos: point, arrow, cone");
         useProbe({.withSwitch = true});  // probe, probe_x, probe_y: the framework's, fractions of the scene view
 
+        // Each preset, then what the class should notice there (lecture mode L, --list-presets).
         const PresetValues off = {{"ambient", "false"}, {"diffuse", "false"}, {"specular", "false"}};  // then one term back on
-        p.addPreset("default", "C_f = C_af + C_df + C_sf: one point light on a sphere", {});
-        p.addPreset("ambient-only", "C_af = C_a · I_a alone: flat, no direction", combine(off, {{"ambient", "true"}}));
-        p.addPreset("diffuse-only", "C_df = C_d · I_d · (n • d) alone: Lambert", combine(off, {{"diffuse", "true"}}));
-        p.addPreset("specular-only", "C_sf = C_s · I_s · (v • r)^α alone: Phong's highlight", combine(off, {{"specular", "true"}}));
-        p.addPreset("emitted", "+ C_e: the object's own colour, added once", {{"emitted", "true"}});
-        p.addPreset("four-panels", "ambient | diffuse | specular | final, as on the slide", {{"view", "four-panels"}, {"camera_distance", "4.5"}});
-        p.addPreset("point", "A point light: d changes across the surface", {{"object", "plane"}, {"light1_position", "0.5,1.2,0.5"}});
-        p.addPreset("directional", "A directional light: one d everywhere", {{"object", "plane"}, {"light1_type", "directional"}, {"light1_direction", "-1,-2,-1"}});
+        p.addPreset("default", "C_f = C_af + C_df + C_sf: one point light on a sphere", {},
+                    N_("The final colour is the composition of three colours: C_f = C_af + C_df + C_sf, ambient, diffuse and specular."));
+        p.addPreset("ambient-only", "C_af = C_a · I_a alone: flat, no direction", combine(off, {{"ambient", "true"}}),
+                    N_("C_af = C_a · I_a depends on neither n nor d: every point gets the same colour and the sphere looks flat."));
+        p.addPreset("diffuse-only", "C_df = C_d · I_d · (n • d) alone: Lambert", combine(off, {{"diffuse", "true"}}),
+                    N_("The Lambertian term C_df = C_d · I_d · (n • d): brightest where the normal faces the light, zero at the terminator."));
+        p.addPreset("specular-only", "C_sf = C_s · I_s · (v • r)^α alone: Phong's highlight", combine(off, {{"specular", "true"}}),
+                    N_("Phong's term C_sf = C_s · I_s · (v • r)^α: a highlight where the reflected direction r points at the eye; α is the shininess."));
+        p.addPreset("emitted", "+ C_e: the object's own colour, added once", {{"emitted", "true"}},
+                    N_("The emitted colour C_e is added once, whatever the lights: the object glows but lights nothing else."));
+        p.addPreset("four-panels", "ambient | diffuse | specular | final, as on the slide", {{"view", "four-panels"}, {"camera_distance", "4.5"}},
+                    N_("The slide's composition of three colours: ambient + diffuse + specular = illumination."));
+        p.addPreset("point", "A point light: d changes across the surface", {{"object", "plane"}, {"light1_position", "0.5,1.2,0.5"}},
+                    N_("A point light has a position: the direction d changes from one point of the surface to the next."));
+        p.addPreset("directional", "A directional light: one d everywhere", {{"object", "plane"}, {"light1_type", "directional"}, {"light1_direction", "-1,-2,-1"}},
+                    N_("A directional light has only a direction: the same d everywhere, like the sun."));
         p.addPreset("spot", "A spot: lit inside the cone, dark outside, hard edge at the cutoff",
-                    {{"object", "plane"}, {"light1_type", "spot"}, {"light1_position", "0.3,2,0.6"}, {"light1_direction", "-0.2,-2,-0.4"}, {"light1_exponent", "4"}});
+                    {{"object", "plane"}, {"light1_type", "spot"}, {"light1_position", "0.3,2,0.6"}, {"light1_direction", "-0.2,-2,-0.4"}, {"light1_exponent", "4"}},
+                    N_("A spot adds a direction and a cutoff angle: lit inside the cone, dark outside it."));
         p.addPreset("four-lights", "Four lights summed: point, directional, spot, point", {{"object", "knot"}, {"light_count", "4"},
-                    {"light2_type", "directional"}, {"light3_type", "spot"}, {"light3_cutoff", "30"}, {"light3_position", "0.5,2,-2"}, {"light3_direction", "-0.5,-2,2"}, {"light4_position", "1.5,-1.5,2"}, {"camera_distance", "6.5"}});
-        p.addPreset("phong", "Phong (v • r)^α, α = 16: the course's highlight", {{"object", "torus"}, {"alpha", "16"}, {"camera_pitch", "35"}});
+                    {"light2_type", "directional"}, {"light3_type", "spot"}, {"light3_cutoff", "30"}, {"light3_position", "0.5,2,-2"}, {"light3_direction", "-0.5,-2,2"}, {"light4_position", "1.5,-1.5,2"}, {"camera_distance", "6.5"}},
+                    N_("With several lights, the diffuse and specular terms of each light are summed."));
+        p.addPreset("phong", "Phong (v • r)^α, α = 16: the course's highlight", {{"object", "torus"}, {"alpha", "16"}, {"camera_pitch", "35"}},
+                    N_("Phong's model compares v with the reflected direction r = 2 · (n • d) n − d; α sets the highlight's size."));
         p.addPreset("blinn-phong", "Blinn-Phong (n • h)^α, α = 16: same α, a wider highlight",
-                    {{"object", "torus"}, {"alpha", "16"}, {"camera_pitch", "35"}, {"specular_model", "blinn-phong"}});
+                    {{"object", "torus"}, {"alpha", "16"}, {"camera_pitch", "35"}, {"specular_model", "blinn-phong"}},
+                    N_("Blinn-Phong uses the half vector h instead of r: with the same α the highlight is wider."));
         p.addPreset("no-clamp", "n • d not clamped: the dark side subtracts light (cyan: C_f < 0)",
-                    {{"clamp_n_dot_d", "false"}, {"light1_I_a", "0.6,0.6,0.6"}, {"C_a", "0.5,0.5,0.5"}, {"show_saturation", "true"}, {"camera_yaw", "95"}});
+                    {{"clamp_n_dot_d", "false"}, {"light1_I_a", "0.6,0.6,0.6"}, {"C_a", "0.5,0.5,0.5"}, {"show_saturation", "true"}, {"camera_yaw", "95"}},
+                    N_("Without clamping n • d at 0, the side facing away subtracts light: C_f < 0, shown in cyan."));
         const PresetValues behind = {{"view", "four-panels"}, {"specular_model", "blinn-phong"},
             {"alpha", "8"}, {"light1_position", "-3,0.5,-1"}, {"camera_yaw", "0"}, {"camera_distance", "4.5"}};
         p.addPreset("no-guard", "No behind-guard: the highlight runs past the terminator, where n • d < 0",
-                    combine(behind, {{"specular_guard", "false"}}));
-        p.addPreset("guard", "With the guard: C_sf = 0 where n • d <= 0, the highlight stops at the terminator", behind);
+                    combine(behind, {{"specular_guard", "false"}}),
+                    N_("Without the guard, (v • r)^α can be positive where n • d < 0: a highlight on the unlit side."));
+        p.addPreset("guard", "With the guard: C_sf = 0 where n • d <= 0, the highlight stops at the terminator", behind,
+                    N_("With the guard, C_sf = 0 wherever n • d ≤ 0: the highlight stops at the terminator."));
         p.addPreset("saturation", "Two bright lights: magenta pixels have C_f > 1 before the clamp",
-                    {{"light_count", "2"}, {"light2_I_d", "1,1,1"}, {"light2_position", "0.5,2,3"}, {"show_saturation", "true"}});
-        p.addPreset("probe", "The pixel probe: n, d, v, r and every term at one point", {{"probe", "true"}, {"probe_x", "0.45"}, {"probe_y", "0.38"}});
-        // What the class should notice at each step (lecture mode L, --list-presets).
-        p.caption("default", "The final colour is the composition of three colours: C_f = C_af + C_df + C_sf, ambient, diffuse and specular.");
-        p.caption("ambient-only", "C_af = C_a · I_a depends on neither n nor d: every point gets the same colour and the sphere looks flat.");
-        p.caption("diffuse-only", "The Lambertian term C_df = C_d · I_d · (n • d): brightest where the normal faces the light, zero at the terminator.");
-        p.caption("specular-only", "Phong's term C_sf = C_s · I_s · (v • r)^α: a highlight where the reflected direction r points at the eye; α is the shininess.");
-        p.caption("emitted", "The emitted colour C_e is added once, whatever the lights: the object glows but lights nothing else.");
-        p.caption("four-panels", "The slide's composition of three colours: ambient + diffuse + specular = illumination.");
-        p.caption("point", "A point light has a position: the direction d changes from one point of the surface to the next.");
-        p.caption("directional", "A directional light has only a direction: the same d everywhere, like the sun.");
-        p.caption("spot", "A spot adds a direction and a cutoff angle: lit inside the cone, dark outside it.");
-        p.caption("four-lights", "With several lights, the diffuse and specular terms of each light are summed.");
-        p.caption("phong", "Phong's model compares v with the reflected direction r = 2 · (n • d) n − d; α sets the highlight's size.");
-        p.caption("blinn-phong", "Blinn-Phong uses the half vector h instead of r: with the same α the highlight is wider.");
-        p.caption("no-clamp", "Without clamping n • d at 0, the side facing away subtracts light: C_f < 0, shown in cyan.");
-        p.caption("no-guard", "Without the guard, (v • r)^α can be positive where n • d < 0: a highlight on the unlit side.");
-        p.caption("guard", "With the guard, C_sf = 0 wherever n • d ≤ 0: the highlight stops at the terminator.");
-        p.caption("saturation", "The convention bounds intensities, 0 ≤ C_x, I_x ≤ 1, yet two bright lights sum past 1: those pixels (magenta) get clamped.");
-        p.caption("probe", "The probe gives n, d, v, r and every term at one pixel: the formula with today's numbers.");
+                    {{"light_count", "2"}, {"light2_I_d", "1,1,1"}, {"light2_position", "0.5,2,3"}, {"show_saturation", "true"}},
+                    N_("The convention bounds intensities, 0 ≤ C_x, I_x ≤ 1, yet two bright lights sum past 1: those pixels (magenta) get clamped."));
+        p.addPreset("probe", "The pixel probe: n, d, v, r and every term at one point", {{"probe", "true"}, {"probe_x", "0.45"}, {"probe_y", "0.38"}},
+                    N_("The probe gives n, d, v, r and every term at one pixel: the formula with today's numbers."));
     }
 
     void init() override {
@@ -173,8 +155,8 @@ public:
     // surface there (n, d, v, r drawn at it) and every term with today's numbers.
     ProbeReadout measureProbe(const ProbeSample& s, const Frame& f) override {
         probe_ = measure(s, f);
-        if (probe_.hit && s.shown) drawProbeArrows(f);
-        return {readout(probe_), probeJson(probe_)};
+        if (probe_.hit && s.shown) flushProbeArrows(f);
+        return {readout(probe_, material_, lights_, view_ == 1), probeJson(probe_, material_, lights_, view_ == 1)};
     }
 
     // --report: the model's inputs and the probe record its readout is written from (keys in
@@ -304,20 +286,10 @@ private:
         return pr;
     }
 
-    void drawProbeArrows(const Frame& f) {
-        const glm::vec3 p = probe_.point.position, n = glm::normalize(probe_.point.normal);
-        gizmos().arrow(p, p + 0.8f * n, kColorN);
-        gizmos().label(p + 0.9f * n, "n", kColorN);
-        gizmos().arrow(p, p + 0.8f * probe_.point.viewDir, kColorV);
-        gizmos().label(p + 0.9f * probe_.point.viewDir, "v", kColorV);
-        const math::LightTerms& t = probe_.result.perLight[0];
-        if (t.flag != math::LightFlag::DegenerateNormal && t.lightDir != glm::vec3(0.0f)) {
-            gizmos().arrow(p, p + 0.8f * t.lightDir, kColorD);
-            gizmos().label(p + 0.9f * t.lightDir, "d", kColorD);
-            gizmos().arrow(p, p + 0.8f * t.reflectDir, kColorR);
-            gizmos().label(p + 0.9f * t.reflectDir, "r", kColorR);
-        }
-        // drawn over the object (its depth cleared in this panel) so that no arrow hides inside it
+    // n, d, v, r at the probed point, drawn over the object (its depth cleared in this panel) so
+    // that no arrow hides inside it.
+    void flushProbeArrows(const Frame& f) {
+        drawProbeArrows(gizmos(), probe_);
         const Pane pane = paneOf(f, probe_.panel);
         const glm::ivec4& vp = pane.viewport;
         glEnable(GL_SCISSOR_TEST);
@@ -325,79 +297,6 @@ private:
         glClear(GL_DEPTH_BUFFER_BIT);
         glDisable(GL_SCISSOR_TEST);
         gizmos().flush(f.view, pane.proj, vp, f.framebuffer);
-    }
-
-    // Every term with today's numbers; lines starting "! " are warnings.
-    json::Value probeJson(const Probe& pr) const {
-        json::Value v = json::Value::object();
-        v["pixel"] = pr.pixel;
-        v["hit"] = pr.hit;
-        if (!pr.hit) return v;
-        v["panel"] = view_ == 1 ? json::Value(kPanelNames[pr.panel]) : json::Value();
-        v["P"] = pr.point.position;
-        v["n"] = glm::normalize(pr.point.normal);
-        v["v"] = pr.point.viewDir;
-        const math::LightingResult& r = pr.result;
-        json::Value& lights = v["lights"];
-        lights = json::Value::array();
-        for (int i = 0; i < r.lightCount; ++i) {
-            const math::LightTerms& t = r.perLight[size_t(i)];
-            json::Value& l = lights.push(json::Value::object());
-            l["d"] = t.lightDir;
-            l["n_dot_d"] = t.nDotD;
-            l["n_dot_d_used"] = t.nDotDUsed;
-            l["r"] = t.reflectDir;
-            l["v_dot_r"] = t.vDotR;
-            l["h"] = t.halfDir;
-            l["n_dot_h"] = t.nDotH;
-            l["specular_base"] = t.specularBase;
-            l["specular_guarded"] = t.specularGuarded;
-            l["spot_factor"] = t.spotFactor;
-            l["C_af"] = t.ambient;
-            l["C_df"] = t.diffuse;
-            l["C_sf"] = t.specular;
-        }
-        v["C_f_unclamped"] = r.unclamped;
-        v["C_f"] = r.color;
-        v["rendered"] = pr.rendered;
-        v["readout"] = readout(pr);
-        return v;
-    }
-
-    std::string readout(const Probe& pr) const {
-        char head[96];
-        std::snprintf(head, sizeof head, "%s", i18n::format(_("pixel ({1}, {2})"), {std::to_string(pr.pixel.x), std::to_string(pr.pixel.y)}).c_str());
-        if (!pr.hit) return std::string(head) + _(": no object here");
-        const math::LightingResult& r = pr.result;
-        std::string s = std::string(head) + (view_ == 1 ? i18n::format(_(", panel {1}"), {_(kPanelNames[pr.panel])}) : "") + "\n";
-        s += "P = " + ui::tuple(pr.point.position) + "   n = " + ui::tuple(glm::normalize(pr.point.normal)) + "   v = " + ui::tuple(pr.point.viewDir) + "\n";
-        for (int i = 0; i < r.lightCount; ++i) {
-            const math::LightTerms& t = r.perLight[size_t(i)];
-            const math::Light& l = lights_[size_t(i)];
-            s += i18n::format(_("light {1} ({2}): d = {3}"), {std::to_string(i + 1), _(kTypeNames[int(l.type)]), ui::tuple(t.lightDir)}) + "   n • d = " + num(t.nDotD) + "\n";
-            if (t.flag == math::LightFlag::LightAtPoint || t.flag == math::LightFlag::DegenerateDirection) s += std::string("! ") + _("d is undefined here: only the ambient term") + "\n";
-            s += "C_af = C_a · I_a = " + ui::tuple(material_.ambient) + " · " + ui::tuple(l.ambient) + " = " + ui::tuple(t.ambient) + "\n";
-            s += "C_df = C_d · I_d · (n • d) = " + ui::tuple(material_.diffuse) + " · " + ui::tuple(l.diffuse) + " · " + num(t.nDotDUsed) +
-                 (l.type == math::LightType::Spot ? " · " + i18n::format(_("spot {1}"), {num(t.spotFactor)}) : "") + " = " + ui::tuple(t.diffuse) + "\n";
-            if (t.flag == math::LightFlag::OutsideSpotCone) s += std::string("! ") + _("outside the spot's cone: spot factor 0") + "\n";
-            if (pr.options.specularModel == math::SpecularModel::Phong)
-                s += "r = 2 · (n • d) n − d = " + ui::tuple(t.reflectDir) + "   v • r = " + num(t.vDotR) + "\n" +
-                     "C_sf = C_s · I_s · (v • r)^α = " + ui::tuple(material_.specular) + " · " + ui::tuple(l.specular) + " · " +
-                     num(t.specularBase) + "^" + num(material_.alpha, 0);
-            else
-                s += "h = (d + v) / ‖d + v‖ = " + ui::tuple(t.halfDir) + "   n • h = " + num(t.nDotH) + "\n" +
-                     "C_sf = C_s · I_s · (n • h)^α = " + ui::tuple(material_.specular) + " · " + ui::tuple(l.specular) + " · " +
-                     num(t.specularBase) + "^" + num(material_.alpha, 0);
-            s += (l.type == math::LightType::Spot ? " · " + i18n::format(_("spot {1}"), {num(t.spotFactor)}) : "") + " = " + ui::tuple(t.specular) + "\n";
-            if (t.specularGuarded && t.specularBase > 0.0f) s += std::string("! ") + _("n • d <= 0: the behind-guard sets C_sf to 0") + "\n";
-        }
-        const auto& o = pr.options;
-        s += std::string("C_f = ") + (o.emitted ? "C_e + " : "") + (o.ambient ? "ΣC_af + " : "") + (o.diffuse ? "ΣC_df + " : "") +
-             (o.specular ? "ΣC_sf" : "0") + " = " + ui::tuple(r.unclamped) + (o.clampFinal ? " → " + i18n::format(_("clamped {1}"), {ui::tuple(r.color)}) : "") + "\n";
-        if (glm::any(r.saturated)) s += std::string("! ") + _("C_f > 1 in some channel: saturated") + "\n";
-        if (glm::any(r.negative)) s += std::string("! ") + _("C_f < 0 in some channel: the unclamped n • d subtracted light") + "\n";
-        s += i18n::format(_("rendered pixel = {1}   (C++ above: {2})"), {ui::tuple(pr.rendered), ui::tuple(glm::clamp(r.color, 0.0f, 1.0f))});
-        return s;
     }
 
     struct ShownWidgets {

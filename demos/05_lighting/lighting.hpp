@@ -1,0 +1,38 @@
+// mathsynth 3.2 — The illumination model: what the demo's files share, one job each:
+//   lighting.cpp  the parameters and presets, the object in one view or four panels, the probe's
+//                 measurement (the surface at a pixel, the model evaluated there), the panel, --report
+//   probe.cpp     the probe's readouts: n, d, v, r drawn at the point, every term as text and as JSON
+#pragma once
+
+#include <glm/glm.hpp>
+#include <span>
+#include <string>
+
+#include "core/json.hpp"
+#include "geometry/gizmos.hpp"
+#include "math/lighting.hpp"
+
+namespace lighting {
+
+extern const char* const kPanelNames[4];  // msgids: ambient | diffuse | specular | final
+extern const char* const kTypeNames[3];   // msgids: point, directional, spot
+
+// What the probe found at one pixel: the surface point, the C++ terms, the pixel's colour.
+struct Probe {
+    bool hit = false;
+    int panel = 3;
+    glm::ivec2 pixel{0};
+    ms::math::SurfacePoint point;
+    ms::math::LightingOptions options;
+    ms::math::LightingResult result;
+    glm::vec3 rendered{0.0f};
+};
+
+// n, v, and the first light's d and r, as arrows from the probed point.
+void drawProbeArrows(ms::geometry::Gizmos& g, const Probe& pr);
+// Every term with today's numbers; lines starting "! " are warnings.
+std::string readout(const Probe& pr, const ms::math::Material& material, std::span<const ms::math::Light> lights, bool fourPanels);
+// The same record for --report and --probe (keys in docs/05_lighting.md), its readout included.
+ms::json::Value probeJson(const Probe& pr, const ms::math::Material& material, std::span<const ms::math::Light> lights, bool fourPanels);
+
+}  // namespace lighting
