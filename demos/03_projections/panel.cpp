@@ -1,0 +1,127 @@
+// mathsynth 1.3 — Projections, the panel: the seed's M and M·p / w, what OpenGL uses (P, posClip,
+// posNdc, the depth), the vanishing point; and the pixel probe, a pixel of the image view taken
+// back through the projection (its readout and its --report record).
+#include <imgui.h>
+
+#include <cmath>
+#include <string>
+
+#include "projections.hpp"
+#include "ui/language.hpp"
+#include "ui/widgets.hpp"
+
+using ms::ui::num;
+using ms::i18n::format;
+using ms::i18n::tr;
+
+namespace {
+// The slides' matrices, cell by cell.
+constexpr const char* kPerspCells[16] = {"1", "0", "0", "0", "0", "1", "0", "0", "0", "0", "1", "0", "0", "0", "1/f", "0"};
+constexpr const char* kOrthoCells[16] = {"1", "0", "0", "0", "0", "1", "0", "0", "0", "0", "0", "f", "0", "0", "0", "1"};
+}  // namespace
+
+void Projections::drawUi() {
+    updateMath();
+    const float t = blendT();
+    ms::ui::heading(t == 0.0f ? _("Seed: perspective, plane (i, j) at distance f along k")
+                              : (t == 1.0f ? _("Seed: orthographic") : _("Seed: (1 − t)·perspective + t·orthographic")));
+    if (t == 0.0f || t == 1.0f) {
+        ms::ui::matrixSymbolic("M", t == 0.0f ? kPerspCells : kOrthoCells, 4, 4);
+        // The numbers beside the slide's symbols when the panel is wide enough, else below.
+        if (ImGui::GetContentRegionAvail().x > 22.0f * ImGui::GetFontSize()) ImGui::SameLine();
+    }
+    ms::ui::matrix(t == 0.0f || t == 1.0f ? "" : "M", seedM_, 0, 2);
+    if (seedFocal_.status != mm::ProjectionCase::Ok && t < 1.0f) ms::ui::warning(tr(mm::explain(seedFocal_.status)));
+    float eyeBack = 0.0f;
+    if (t > 0.0f && mm::seedBlendEyeBack(f_, t, &eyeBack))
+        ms::ui::note(format(_("Same as a perspective from an eye moved back by t·f/(1 − t) = {1}, plane still at f."), {num(eyeBack)}));
+
+    ms::ui::heading(_("Probe p: M·p, then divide by w"));
+    ms::ui::vector("p", glm::vec4(probe_, 1.0f));
+    ms::ui::vector("M·p", probeSeed_.posHomogeneous);
+    if (probeSeed_.divided) ms::ui::vector("M·p / w", glm::vec4(probeSeed_.posProjected, 1.0f));
+    if (t == 0.0f && seedFocal_.ok() && probeSeed_.divided)
+        ms::ui::note(format(_("closed form (f·x/z, f·y/z, f) = {1}"), {ms::ui::list({num(f_ * probe_.x / probe_.z), num(f_ * probe_.y / probe_.z), num(f_)})}));
+    if (probeSeed_.status != mm::ProjectionCase::Ok) ms::ui::warning(tr(mm::explain(probeSeed_.status)));
+
+    ms::ui::heading(_("What OpenGL uses: posClip = P·V·p, posNdc = posClip / w"));
+    const float h = f_ * std::tan(0.5f * fovyRad());
+    ms::ui::formula(format(_("cot(fovy/2) = {1} = f / h, film half-height h = f·tan(fovy/2) = {2}"), {num(mm::focalFromFovy(fovyRad())), num(h)}));
+    const mm::FlaggedMatrix& gl = t == 1.0f ? glOrtho_ : glPerspective_;
+    if (!gl.ok()) {
+        ms::ui::warning(tr(mm::explain(gl.status)));
+    } else {
+        ms::ui::matrix(t == 1.0f ? "glOrtho" : "gluPerspective", gl.matrix, 0, 2);
+        const float top = near_ * std::tan(0.5f * fovyRad());
+        if (t < 1.0f)
+            ms::ui::note(format(_("= glFrustum(−r, r, −t, t, near, far) with t = near·tan(fovy/2) = {1}, r = t·aspect = {2}"),
+                                {num(top, 3), num(top * imageAspect_, 3)}));
+        ms::ui::note(_("V = half-turn about j: (x, y, z) → (−x, y, −z), GL looks along −z"));
+        ms::ui::vector("posClip = P·V·p", probeGl_.posHomogeneous);
+        if (probeGl_.divided) ms::ui::vector("posNdc", probeGl_.posProjected);
+        if (t == 0.0f && probeGl_.divided && probeSeed_.divided && seedFocal_.status == mm::ProjectionCase::Ok)
+            ms::ui::note(format(_("= the seed's image in the window: (−x′/(h·aspect), y′/h) = {1}"),
+                                {ms::ui::list({num(-probeSeed_.posProjected.x / (h * imageAspect_)), num(probeSeed_.posProjected.y / h)})}));
+        const mm::Depth d = t == 1.0f ? mm::depthOrtho(probe_.z, near_, far_) : mm::depthPerspective(probe_.z, near_, far_);
+        if (d.valid)
+            ms::ui::formula(std::string(t == 1.0f ? "z_ndc = (2·z − (far+near)) / (far−near) = "
+                                                  : "z_ndc = (far+near)/(far−near) − 2·far·near/((far−near)·z) = ") +
+                            num(d.ndc, 3) + format(_(", depth = (z_ndc + 1)/2 = {1}"), {num(d.window, 3)}));
+        if (probeGl_.status != mm::ProjectionCase::Ok) ms::ui::warning(tr(mm::explain(probeGl_.status)));
+        if (t > 0.0f && t < 1.0f) ms::ui::note(_("The image view renders (1 − t)·P/f + t·O, times V."));
+    }
+
+    // In a window; offscreen, --probe prints it and --report writes it.
+    if (const ms::ProbeReadout* r = probeReadout(); r && windowed()) {
+        ms::ui::heading(_("Pixel probe: the image view, back through the projection"));
+        ms::drawReadout(r->text);
+        ms::ui::note(_("Click a pixel of the image view: its depth, taken back through P, gives the point seen there."));
+    }
+
+    ms::ui::heading(_("Vanishing point of the rails: the image of (d, 0)"));
+    const glm::vec3 d = railsDir();
+    ms::ui::vector("d", glm::vec4(d, 0.0f));
+    if (vanishing_.status == mm::ProjectionCase::Ok) ms::ui::vector("M·(d, 0) / w", glm::vec4(vanishing_.posProjected, 1.0f));
+    else ms::ui::warning(tr(mm::explain(vanishing_.status)));
+}
+
+Projections::PixelProbe Projections::measurePixel(const ms::ProbeSample& s) const {
+    PixelProbe pr;
+    pr.pixel = s.pixel;
+    pr.inImage = image_.ok();
+    if (!pr.inImage) return pr;
+    const glm::vec2 c = s.pane.fractionOf(s.pixel);  // the pixel's centre, 0..1 from the top left
+    pr.depth = s.depth;
+    pr.color = s.color;
+    pr.hit = pr.depth < 1.0f;
+    pr.posNdc = {2.0f * c.x - 1.0f, 1.0f - 2.0f * c.y, 2.0f * pr.depth - 1.0f};  // depth = (z_ndc + 1) / 2
+    if (!pr.hit) return pr;
+    pr.pEye = mm::divideByW(glm::inverse(image_.matrix) * glm::vec4(pr.posNdc, 1.0f)).posProjected;
+    pr.pWorld = toWorld(pr.pEye);
+    return pr;
+}
+
+std::string Projections::pixelReadout(const PixelProbe& pr) const {
+    const std::string head = format(_("pixel ({1}, {2})"), {std::to_string(pr.pixel.x), std::to_string(pr.pixel.y)});
+    if (!pr.inImage) return head + _(": the image view shows no image");
+    if (!pr.hit) return head + format(_(": posNdc = ({1}, {2}), nothing drawn there (depth 1)"), {num(pr.posNdc.x, 3), num(pr.posNdc.y, 3)});
+    return head + "\n" + format(_("posNdc = {1}, depth = (z_ndc + 1)/2 = {2}"), {ms::ui::tuple(pr.posNdc), num(pr.depth, 4)}) + "\n" +
+           format(_("p = P^-1·posNdc = {1} in the eye's frame, {2} in the world"), {ms::ui::tuple(pr.pEye), ms::ui::tuple(pr.pWorld)});
+}
+
+ms::json::Value Projections::pixelProbeJson(const PixelProbe& pr) const {
+    ms::json::Value pp = ms::json::Value::object();
+    pp["pixel"] = pr.pixel;
+    pp["in_image"] = pr.inImage;
+    pp["hit"] = pr.hit;
+    if (pr.inImage) {
+        pp["pos_ndc"] = pr.posNdc;
+        pp["depth"] = pr.depth;
+        pp["color"] = pr.color;
+    }
+    if (pr.hit) {
+        pp["p_eye"] = pr.pEye;
+        pp["p_world"] = pr.pWorld;
+    }
+    return pp;
+}
