@@ -16,6 +16,13 @@ void resetState() {
     glBindVertexArray(0);
 }
 
+void clearViewport(const glm::ivec4& viewport, GLbitfield mask) {
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(viewport.x, viewport.y, viewport.z, viewport.w);
+    glClear(mask);
+    glDisable(GL_SCISSOR_TEST);
+}
+
 Blend::Blend(bool on, Mode mode, bool depthWrite) : on_(on) {
     if (!on_) return;
     glEnable(GL_BLEND);

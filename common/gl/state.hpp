@@ -3,6 +3,8 @@
 // (or another view of the same demo) left on: blending, scissor, culling, masks.
 #pragma once
 
+#include <glm/glm.hpp>
+
 #include "gl/gl.hpp"
 
 namespace ms::gl {
@@ -10,6 +12,10 @@ namespace ms::gl {
 // Depth test on (LESS) and writing, colour writing, no blending, no scissor, no culling,
 // filled polygons, counter-clockwise front faces, no program or vertex array bound.
 void resetState();
+
+// Clears `mask` (GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT) inside one viewport (a pane) only,
+// where glClear alone clears the whole framebuffer; the scissor is off again afterwards.
+void clearViewport(const glm::ivec4& viewport, GLbitfield mask);
 
 // Alpha blending (src·α + dst·(1 − α), or premultiplied) while in scope; with `depthWrite`
 // false the blended surface also leaves the depth buffer alone. Off again at the scope's end.

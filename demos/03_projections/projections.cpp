@@ -26,6 +26,7 @@
 #include "geometry/bodies.hpp"
 #include "geometry/gizmos.hpp"
 #include "geometry/tessellation.hpp"
+#include "gl/state.hpp"
 #include "projections.hpp"
 #include "ui/language.hpp"
 #include "ui/widgets.hpp"
@@ -174,11 +175,8 @@ void Projections::render(const ms::Frame& frame) {
     gizmos().flush(camera.view(), outsideProj, outsideVp, frame.framebuffer);
 
     // ---- Image view: the scene through M, on a slightly lighter background ----
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(imageVp.x, imageVp.y, imageVp.z, imageVp.w);
     glClearColor(0.16f, 0.17f, 0.2f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glDisable(GL_SCISSOR_TEST);
+    ms::gl::clearViewport(imageVp, GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     ImDrawList* draw = ImGui::GetBackgroundDrawList();
     const glm::ivec2 fb = frame.framebuffer;
     auto ndcToPx = [&](glm::vec2 ndc) { return toImGui(image.ndcToPixel(ndc)); };

@@ -32,6 +32,7 @@
 #include "gl/lighting_uniforms.hpp"
 #include "gl/mesh.hpp"
 #include "gl/program.hpp"
+#include "gl/state.hpp"
 #include "gl/surface_probe.hpp"
 #include "lighting.hpp"
 #include "math/lighting.hpp"
@@ -291,12 +292,8 @@ private:
     void flushProbeArrows(const Frame& f) {
         drawProbeArrows(gizmos(), probe_);
         const Pane pane = paneOf(f, probe_.panel);
-        const glm::ivec4& vp = pane.viewport;
-        glEnable(GL_SCISSOR_TEST);
-        glScissor(vp.x, vp.y, vp.z, vp.w);
-        glClear(GL_DEPTH_BUFFER_BIT);
-        glDisable(GL_SCISSOR_TEST);
-        gizmos().flush(f.view, pane.proj, vp, f.framebuffer);
+        gl::clearViewport(pane.viewport, GL_DEPTH_BUFFER_BIT);
+        gizmos().flush(f.view, pane.proj, pane.viewport, f.framebuffer);
     }
 
     struct ShownWidgets {
