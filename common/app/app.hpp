@@ -89,6 +89,7 @@ private:
         if (params_.writes() == paramsSeen_) return;
         paramsSeen_ = params_.writes();
         demo_->paramsChanged();
+        demo_->probeState_.available = demo_->probeUnavailable().empty();
     }
     void handleInput();
     void drawPanel();

@@ -99,6 +99,10 @@ public:
     virtual std::string probe(glm::ivec2 /*pixel*/, const Frame& /*frame*/) { return ""; }
     // True when probe() is overridden: --probe is refused up front, before any frame, otherwise.
     virtual bool hasProbe() const { return false; }
+    // The framework's probe again: where the view of the moment has nothing to probe, one line
+    // saying where the probe works (it names what is allowed); the pixel is then neither read
+    // back nor followed, and --probe is refused with that line. Asked after paramsChanged().
+    virtual std::string probeUnavailable() const { return ""; }
     // `--report PATH.json`: after the last frame, every value the panel shows, into `values`
     // (an object; keys documented in the demo's docs page). Fill it from the record the panel
     // draws from, never from a second computation.

@@ -91,8 +91,10 @@ void App::printBench(double startupMs, std::vector<double> ms, double cpuMsPerFr
     for (const BenchRow& row : demo_->benchRows()) std::printf("  %-28s %7.3f %s\n", row.measure.c_str(), row.value, row.unit.c_str());
 }
 
-// --probe X,Y: that pixel of the probed pane, measured every frame whether or not the switch is on.
+// --probe X,Y: that pixel of the probed pane, measured every frame whether or not the switch is
+// on; refused where the demo's view of the moment has nothing to probe.
 void App::probeAt(glm::ivec2 pixel) {
+    if (!demo_->probeState_.available) throw UsageError(demo_->probeUnavailable());
     const Pane pane = demo_->probePane(frame_);
     const glm::ivec4& r = pane.rect;
     if (!pane.contains(pixel))

@@ -52,9 +52,10 @@ struct ProbeState {
     bool on = false;      // `probe`; always true for a demo without the switch
     glm::vec2 at{0.5f};   // probe_x, probe_y
     bool forced = false;  // --probe X,Y: measured even while the switch is off
+    bool available = true;  // Demo::probeUnavailable() is empty (the app asks once per change)
     std::optional<ProbeReadout> readout;  // the last frame's, while measured
 
-    bool measured() const { return wanted && (on || forced); }
+    bool measured() const { return wanted && available && (on || forced); }
 };
 
 // Declares probe (with the switch), probe_x and probe_y, bound to `state`.
