@@ -45,16 +45,17 @@ math::VertexShade courseModel(const math::Material& material, const math::Light&
 }
 
 // ---- the single triangle: λ of the probed pixel ------------------------------------------
-PixelReadout readPixel(const Pane& pane, glm::vec2 fraction, const glm::mat4& mvp, const math::Triangle& world,
-                       math::ShadingMode mode, bool perspectiveCorrect, const math::VertexShade& shade) {
+PixelReadout readPixel(const ProbeSample& sample, const glm::mat4& mvp, const math::Triangle& world, math::ShadingMode mode,
+                       bool perspectiveCorrect, const math::VertexShade& shade) {
     PixelReadout r;
-    r.pixel = pane.pixelAt(fraction);
+    r.pixel = sample.pixel;
+    r.rendered = sample.color;
     const glm::vec2 centre = glm::vec2(r.pixel) + 0.5f;  // pixel centre, top-left origin
     glm::vec2 screen[3];
     for (int i = 0; i < 3; ++i) {
         const glm::vec4 clip = mvp * glm::vec4(kTrianglePos[i], 1.0f);
         r.w[i] = clip.w;
-        screen[i] = pane.ndcToPixel(glm::vec2(clip) / clip.w);
+        screen[i] = sample.pane.ndcToPixel(glm::vec2(clip) / clip.w);
     }
     r.screen = math::barycentric(centre, screen[0], screen[1], screen[2]);
     r.corrected = math::perspectiveCorrect(r.screen.lambda, r.w);
@@ -67,7 +68,7 @@ PixelReadout readPixel(const Pane& pane, glm::vec2 fraction, const glm::mat4& mv
 
 void drawPixelUi(const PixelReadout& r, bool windowed) {
     ui::heading(_("One triangle: the pixel in the ring"));
-    ui::note(windowed ? _("The ring follows the cursor.") : _("Move it with --set probe_u=U --set probe_v=V (0..1) or --probe X,Y."));
+    ui::note(windowed ? _("The ring follows the cursor.") : _("Move it with --set probe_x=U --set probe_y=V (0..1) or --probe X,Y."));
     for (int i = 0; i < 3; ++i) ui::formula("C" + std::to_string(i + 1) + " = " + ui::tuple(kTriangleColor[i]));
     if (!r.screen.ok()) {
         ui::warning(i18n::tr(math::describe(r.screen.status)));

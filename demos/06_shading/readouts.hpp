@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "app/demo.hpp"
-#include "app/pane.hpp"
+#include "app/probe.hpp"
 #include "core/json.hpp"
 #include "geometry/mesh_data.hpp"
 #include "gl/gpu_timer.hpp"
@@ -28,7 +28,7 @@ geometry::MeshData singleTriangle();
 // vertex's intrinsic colour as C_a and C_d, or that colour itself when not `lit`.
 math::VertexShade courseModel(const math::Material& material, const math::Light& light, const glm::vec3& eye, bool lit);
 
-// The pixel at `fraction` of the pane over the triangle: its screen λ, λ' and expected colour.
+// The probed pixel (the framework's sample) over the triangle: its screen λ, λ' and expected colour.
 struct PixelReadout {
     glm::ivec2 pixel{0};  // framebuffer pixel, top-left origin
     math::Barycentric screen, corrected;
@@ -39,8 +39,8 @@ struct PixelReadout {
     glm::vec3 expected{0.0f}, rendered{0.0f};
 };
 // `world`: the triangle as lit (world space); `mvp` takes its model-space corners to clip space.
-PixelReadout readPixel(const Pane& pane, glm::vec2 fraction, const glm::mat4& mvp, const math::Triangle& world,
-                       math::ShadingMode mode, bool perspectiveCorrect, const math::VertexShade& shade);
+PixelReadout readPixel(const ProbeSample& sample, const glm::mat4& mvp, const math::Triangle& world, math::ShadingMode mode,
+                       bool perspectiveCorrect, const math::VertexShade& shade);
 void drawPixelUi(const PixelReadout& r, bool windowed);
 std::string probeText(const PixelReadout& r);
 json::Value toJson(const PixelReadout& r);

@@ -27,7 +27,6 @@
 #include <vector>
 
 #include "app/demo.hpp"
-#include "core/errors.hpp"
 #include "geometry/gizmos.hpp"
 #include "geometry/soup.hpp"
 #include "gl/buffer_texture.hpp"
@@ -35,7 +34,6 @@
 #include "gl/lighting_uniforms.hpp"
 #include "gl/mesh.hpp"
 #include "gl/program.hpp"
-#include "gl/readback.hpp"
 #include "gl/state.hpp"
 #include "math/transforms.hpp"
 #include "readouts.hpp"
@@ -82,8 +80,7 @@ public:
             .help("off: interpolate screen-linearly (noperspective), ignoring the w's");
         p.addBool("lambda_lines", &lambdaLines_, false).help("iso-lines λi = 0.1, 0.2, ... of the interpolated λ");
         p.addFloat("tilt_deg", &tiltDeg_, 60.0f, 0.0f, 80.0f).unit("°").help("the triangle's tilt away from the camera");
-        p.addFloat("probe_u", &probe_.x, 0.5f, 0.0f, 1.0f).hidden().help("probed pixel, fraction of the view's width");
-        p.addFloat("probe_v", &probe_.y, 0.58f, 0.0f, 1.0f).hidden().help("probed pixel, fraction of its height (top 0)");
+        useProbe({.at = {0.5f, 0.58f}, .sliders = false, .followCursor = true});  // probe_x, probe_y: the triangle's pixel
 
         const PresetValues triangleView = {{"scene", "triangle"}, {"layout", "single"}, {"lit", "false"}, {"camera_yaw", "0"},
                                            {"camera_pitch", "0"}, {"camera_distance", "5.2"}, {"lambda_lines", "true"}};
@@ -121,32 +118,25 @@ public:
     void render(const Frame& f) override {
         ++frameNo_;
         rebuildMeshIfNeeded();
-        if (scene_ == 2 && windowed()) followCursor(f);
         for (int i = 0; i < panelCount(); ++i) drawPanel(panelMode(i), paneOf(f, i), f);
-        if (scene_ == 2) rendered_ = gl::readColor(pixelReadout(f).pixel, f.framebuffer);
     }
 
-    void onClick(glm::ivec2 pixel, const Frame& f) override { setProbe(pixel, f); }
-
-    // `--probe X,Y` (triangle view): λ, λ', the C++ colour and the pixel as rendered.
-    bool hasProbe() const override { return true; }
-    std::string probe(glm::ivec2 pixel, const Frame& f) override {
-        if (scene_ != 2)
-            throw UsageError(_("--probe reads the triangle view (allowed with --set scene=triangle or --preset triangle)"));
-        const glm::ivec4 r = paneOf(f, 0).rect;
-        if (!paneOf(f, 0).contains(pixel))
-            throw UsageError(i18n::format(_("--probe {1} is outside the scene view (allowed x in [{2}, {3}], y in [{4}, {5}])"),
-                                          {std::to_string(pixel.x) + "," + std::to_string(pixel.y), std::to_string(r.x),
-                                           std::to_string(r.x + r.z - 1), std::to_string(r.y), std::to_string(r.y + r.w - 1)}));
-        setProbe(pixel, f);
-        shading::PixelReadout pr = pixelReadout(f);
-        pr.rendered = gl::readColor(pr.pixel, f.framebuffer);
-        return shading::probeText(pr);
+    // The framework's probe (the cursor in a window, --probe X,Y, probe_x/probe_y), on the
+    // triangle only: λ, λ', the C++ colour and the pixel as rendered, from one record.
+    Pane probePane(const Frame& f) const override { return paneOf(f, 0); }
+    std::string probeUnavailable() const override {
+        return scene_ == 2 ? "" : _("--probe reads the triangle view (allowed with --set scene=triangle or --preset triangle)");
+    }
+    ProbeReadout measureProbe(const ProbeSample& s, const Frame& f) override {
+        const math::Triangle world = geometry::transformed(soup_.triangles.front(), model());
+        pixel_ = shading::readPixel(s, s.pane.proj * f.view * model(), world, ShadingMode(shading_), perspectiveCorrect_, courseModel());
+        if (s.shown) markProbe(s.pixel);
+        return {shading::probeText(pixel_), shading::toJson(pixel_)};
     }
 
     void drawUi() override {
         rebuildMeshIfNeeded();
-        if (scene_ == 2) shading::drawPixelUi(pixelReadout(frame()), windowed());
+        if (scene_ == 2) shading::drawPixelUi(pixel_, windowed());
         else drawMeshUi();
         ui::heading(_("L'interpolation de couleurs"));
         ui::note(_("A graphics card knows colours only at the vertices: inside a triangle it interpolates."));
@@ -176,7 +166,7 @@ public:
         v["material"]["C_d"] = material_.diffuse;
         v["material"]["C_s"] = material_.specular;
         v["material"]["alpha"] = material_.alpha;
-        if (scene_ == 2) v["probe"] = shading::toJson(pixelReadout(frame()));
+        if (const ProbeReadout* r = probeReadout()) v["probe"] = r->values;
         else if (!soup_.triangles.empty()) v["largest_triangle"] = shading::toJson(meshReadout());
     }
 
@@ -186,8 +176,7 @@ public:
 private:
     // The tilted triangle (its top moves away) or the mesh, unmoved.
     glm::mat4 model() const {
-        if (scene_ == 2) return glm::rotate(glm::mat4(1.0f), -glm::radians(tiltDeg_), glm::vec3(1, 0, 0));
-        return glm::mat4(1.0f);
+        return scene_ == 2 ? glm::rotate(glm::mat4(1.0f), -glm::radians(tiltDeg_), glm::vec3(1, 0, 0)) : glm::mat4(1.0f);
     }
 
     int panelCount() const { return layout_ == 0 ? 1 : 3; }
@@ -314,34 +303,12 @@ private:
         const glm::ivec4& r = pane.rect;
         if (panelCount() > 1)
             gizmos().screenLabels().push_back({{r.x + r.z * 0.5f, r.y + 16.0f}, r, _(kPanelTitle[int(mode)]), glm::vec4(1.0f)});
-        if (scene_ == 2 && pane.index == 0) markProbe(f);
     }
 
-    // ---- the single-triangle view: λ of the probed pixel (in the first panel) -------------
-    void setProbe(glm::ivec2 pixel, const Frame& f) { probe_ = paneOf(f, 0).fractionOf(pixel); }
-
-    shading::PixelReadout pixelReadout(const Frame& f) const {
-        const Pane pane = paneOf(f, 0);
-        const math::Triangle world = geometry::transformed(soup_.triangles.front(), model());
-        shading::PixelReadout r = shading::readPixel(pane, probe_, pane.proj * f.view * model(), world, ShadingMode(shading_),
-                                                     perspectiveCorrect_, courseModel());
-        r.rendered = rendered_;
-        return r;
-    }
-
-    // In a window the probe follows the cursor over the first panel.
-    void followCursor(const Frame& f) {
-        const ImGuiIO& io = ImGui::GetIO();
-        if (io.WantCaptureMouse || !ImGui::IsMousePosValid()) return;
-        const glm::ivec2 pixel(glm::vec2(io.MousePos.x, io.MousePos.y) *
-                               glm::vec2(io.DisplayFramebufferScale.x, io.DisplayFramebufferScale.y));
-        if (paneOf(f, 0).contains(pixel)) setProbe(pixel, f);
-    }
-
-    // A ring around the probed pixel (drawn by ImGui over the scene), leaving the pixel itself clear.
-    void markProbe(const Frame& f) const {
+    // ---- the single triangle: a ring around the probed pixel (ImGui's, over the scene) -----
+    void markProbe(glm::ivec2 pixel) const {
         const glm::vec2 scale(ImGui::GetIO().DisplayFramebufferScale.x, ImGui::GetIO().DisplayFramebufferScale.y);
-        const glm::vec2 c = (glm::vec2(pixelReadout(f).pixel) + 0.5f) / scale;
+        const glm::vec2 c = (glm::vec2(pixel) + 0.5f) / scale;
         ImGui::GetBackgroundDrawList()->AddCircle(ImVec2(c.x, c.y), 7.0f, IM_COL32(255, 255, 255, 230), 16, 1.5f);
     }
 
@@ -367,8 +334,7 @@ private:
     glm::vec3 lightDir_{-0.5f, -0.6f, -1.0f};
     math::Material material_;
     float tiltDeg_ = 60.0f;
-    glm::vec2 probe_{0.5f, 0.58f};
-    glm::vec3 rendered_{0.0f};
+    shading::PixelReadout pixel_;  // the probed pixel's, the last frame it was measured (measureProbe)
     gl::Program* overlay_ = nullptr;
     gl::Mesh mesh_;
     gl::BufferTexture corners_;  // the soup's corners, for the samplerBuffer `corners`

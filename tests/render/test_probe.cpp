@@ -5,6 +5,7 @@
 // shading's perspective-correct λ' from the screen λ and w.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <glm/glm.hpp>
 #include <span>
@@ -144,14 +145,17 @@ TEST(Probe, ProjectionsPixelBackThroughP) {
     EXPECT_NE(flag.process.out.find("pixel (" + std::to_string(px.x) + ", " + std::to_string(px.y) + ")"), std::string::npos);
 }
 
-// Shading's triangle: at the probed pixel, λ' = (λ / w) / Σ (λj / wj), and the unlit Gouraud
-// colour of a red, green, blue triangle is λ' itself; --probe at the pixel the report names
-// reads the same.
+// Shading's triangle (the probed pane is the whole view): at the pixel probe_x/probe_y name,
+// λ' = (λ / w) / Σ (λj / wj), and the unlit Gouraud colour of a red, green, blue triangle is λ'
+// itself; --probe at that pixel reads the same.
 TEST(Probe, ShadingPerspectiveCorrectLambda) {
-    const Outcome base = probeRun("shading", "triangle", {"--preset", "triangle"});
+    const Outcome base = probeRun("shading", "triangle", {"--preset", "triangle", "--set", "probe_x=0.45", "--set", "probe_y=0.62"});
     ASSERT_EQ(base.report.kind, Json::Kind::Object);
-    const glm::ivec2 px(int(base.report["values"]["probe"]["pixel"][0].num()), int(base.report["values"]["probe"]["pixel"][1].num()));
+    const glm::ivec2 px = pixelAt({0.45f, 0.62f}, {0, 0}, kSize);
+    EXPECT_EQ(base.report["values"]["probe"]["pixel"][0].num(), px.x);
+    EXPECT_EQ(base.report["values"]["probe"]["pixel"][1].num(), px.y);
     const Outcome flag = probeRun("shading", "flag", {"--preset", "triangle", "--probe", pixelArg(px)});
+    EXPECT_NEAR(flag.report["params"]["probe_y"].num(), (px.y + 0.5) / kSize.y, 1e-6);
     ASSERT_EQ(flag.report.kind, Json::Kind::Object);
     const Json& pr = flag.report["values"]["probe"];
     ASSERT_TRUE(pr["inside"].boolean);
@@ -161,6 +165,21 @@ TEST(Probe, ShadingPerspectiveCorrectLambda) {
     EXPECT_TRUE(near3(pr["expected"], corrected, 1e-5f));
     EXPECT_TRUE(near3(pr["rendered"], corrected, 3.0f / 255.0f));
     EXPECT_TRUE(near3(pr["corrected_lambda"], vec3(base.report["values"]["probe"]["corrected_lambda"]), 1e-6f));
+}
+
+// Shading's mesh scenes have nothing to probe: no readout (so no read-back), and --probe is
+// refused, before any frame is drawn, with one line naming where it is allowed.
+TEST(Probe, ShadingMeshSceneHasNoProbe) {
+    const Outcome mesh = probeRun("shading", "sphere", {"--preset", "three-modes"});
+    ASSERT_EQ(mesh.report.kind, Json::Kind::Object);
+    EXPECT_FALSE(mesh.report["values"].has("probe"));
+    EXPECT_TRUE(mesh.report["values"].has("largest_triangle"));
+    const ms::test::ProcessResult r = ms::test::runProcess({std::string(MATHSYNTH_BIN_DIR) + "/shading", "--backend", "egl",
+                                                            "--no-ui", "--size", "640x360", "--probe", "320,180", "--screenshot",
+                                                            ms::test::outputDir("render/probe") + "/shading-mesh.png"});
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_NE(r.err.find("--set scene=triangle"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
 // A --probe pixel outside the probed pane is refused with the pane's bounds.

@@ -64,7 +64,7 @@ math::Barycentric screenLambda(glm::ivec2 pixel) {
 
 image::Image render(const std::string& name, std::vector<std::string> args, const std::string& backend = "egl") {
     // No panel, no λ iso-lines, the probe ring out of the way in a corner.
-    for (const char* a : {"--no-ui", "--set", "lambda_lines=false", "--set", "probe_u=0", "--set", "probe_v=0"})
+    for (const char* a : {"--no-ui", "--set", "lambda_lines=false", "--set", "probe_x=0", "--set", "probe_y=0"})
         args.push_back(a);
     return test::renderDemo(kDemo, backend, args, test::outputDir("render/shading") + "/" + name + ".png", kSize);
 }
