@@ -94,14 +94,9 @@ public:
     // readout that the panel (probeReadout()), --probe and --report show. It may draw over the
     // scene (marks at the probed point): the framework flushes the gizmos after it.
     virtual ProbeReadout measureProbe(const ProbeSample& /*sample*/, const Frame& /*frame*/) { return {}; }
-    // The old probe, for a demo not yet on the framework's: `--probe X,Y`, after the last
-    // frame, a text readout for that pixel (top-left origin). Empty when the demo has none.
-    virtual std::string probe(glm::ivec2 /*pixel*/, const Frame& /*frame*/) { return ""; }
-    // True when probe() is overridden: --probe is refused up front, before any frame, otherwise.
-    virtual bool hasProbe() const { return false; }
-    // The framework's probe again: where the view of the moment has nothing to probe, one line
-    // saying where the probe works (it names what is allowed); the pixel is then neither read
-    // back nor followed, and --probe is refused with that line. Asked after paramsChanged().
+    // ...unless the view of the moment has nothing to probe: then one line saying where the
+    // probe works (it names what is allowed), and the pixel is neither read back nor followed;
+    // --probe is refused with that line. Asked after paramsChanged(), from the parameters.
     virtual std::string probeUnavailable() const { return ""; }
     // `--report PATH.json`: after the last frame, every value the panel shows, into `values`
     // (an object; keys documented in the demo's docs page). Fill it from the record the panel

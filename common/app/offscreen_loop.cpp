@@ -11,7 +11,6 @@
 #include "app/app.hpp"
 #include "core/errors.hpp"
 #include "gl/gl.hpp"
-#include "gl/state.hpp"
 
 using ms::i18n::format;
 
@@ -32,7 +31,7 @@ double processCpuMs() {
 int App::runOffscreen(const std::string& shot, Clock::time_point t0) {
     // Settle ImGui's layout (it sizes some items on their first frame) without drawing.
     for (int i = 0; i < 2; ++i) frameStep(kFixedStep, false);
-    if (opt_.probe && demo_->probeState_.wanted) probeAt(*opt_.probe);
+    if (opt_.probe) probeAt(*opt_.probe);
     constexpr int kRecordFrames = 180;  // --record without --frames: a 3-second clip
     const int frames = opt_.bench > 0 ? opt_.bench + 10 : opt_.frames > 0 ? opt_.frames : recorder_ ? kRecordFrames : 1;
     std::vector<double> frameMs;
@@ -54,12 +53,10 @@ int App::runOffscreen(const std::string& shot, Clock::time_point t0) {
     const double cpuMsPerFrame = opt_.bench > 0 ? (processCpuMs() - cpuStartMs) / double(opt_.bench) : 0.0;
     gl::checkError("the last frame");
     if (opt_.probe) {
-        gl::resetState();  // the UI has drawn since render(): the probe starts from the same state
         const ProbeReadout* measured = demo_->probeReadout();
-        const std::string readout = demo_->probeState_.wanted ? (measured ? measured->text : "") : demo_->probe(*opt_.probe, frame_);
-        if (readout.empty()) throw UsageError(format(_("--probe: the {1} demo has no pixel probe"), {info_.id}));
-        std::printf("%s\n", readout.c_str());
-        probeReadout_ = readout;
+        if (!measured || measured->text.empty()) throw UsageError(format(_("--probe: the {1} demo has no pixel probe"), {info_.id}));
+        std::printf("%s\n", measured->text.c_str());
+        probeReadout_ = measured->text;
     }
     if (opt_.bench > 0) printBench(startupMs, frameMs, cpuMsPerFrame);
     if (recorder_) stopRecording();

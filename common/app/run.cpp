@@ -140,7 +140,7 @@ int App::run() {
     if (!shot.empty()) checkOutputPath(shot, N_("screenshot"));
     if (!opt_.report.empty()) checkOutputPath(opt_.report, N_("report"));
     // Refused before any frame is drawn, not after the whole run.
-    if (opt_.probe && !demo_->hasProbe() && !demo_->probeState_.wanted)
+    if (opt_.probe && !demo_->probeState_.wanted)
         throw UsageError(format(_("--probe: the {1} demo has no pixel probe: allowed only on a demo whose --help lists one; leave --probe out"), {info_.id}));
     if (opt_.probe && !offscreenRun) throw UsageError(_("--probe reads back an offscreen frame: allowed with --offscreen or --backend egl|osmesa"));
     if (opt_.backend == "osmesa" && !osmesaBuilt()) createOsMesaContext(opt_.size);  // throws its own message
