@@ -118,6 +118,7 @@ void App::measureProbe() {
     ProbeState& probe = demo_->probeState_;
     probe.readout.reset();
     if (!probe.measured()) return;
+    if (probe.spec.windowOnly && !context_->isWindow() && !probe.forced && opt_.report.empty()) return;
     probe.readout = demo_->measureProbe(readProbe(probe, demo_->probePane(frame_), frame_.framebuffer), frame_);
     if (gizmos_->pending()) gizmos_->flush(frame_.view, frame_.proj, frame_.viewport, frame_.framebuffer);
 }

@@ -27,6 +27,9 @@ struct ProbeSpec {
     bool withSwitch = false;  // also `probe` (off by default): measured only while it is on
     bool sliders = true;      // probe_x, probe_y drawn as sliders (false: moved by a click only)
     bool followCursor = false;  // in a window the probe follows the cursor over its pane, no click needed
+    // The panel shows the readout in a window only: offscreen the pixel is read back only when
+    // --probe or --report asks for it (a read-back every frame is a wait for the whole frame).
+    bool windowOnly = false;
 };
 
 // The probed pixel as the framework read it back, after render() and before the UI.

@@ -76,7 +76,7 @@ void Projections::declareParams(ms::Params& p) {
     p.addFloat("rails_yaw", &railsYawDeg_, 0.0f, -60.0f, 60.0f).unit("°").help("turn the rails about j (angle β)").group("Scene");
     p.addBool("show_depth", &showDepth_, false).help("image view shows the depth buffer (z_ndc + 1) / 2").group("Scene");
     p.addBool("show_rays", &showRays_, true).help("rays from scene points to the eye").group("Scene");
-    useProbe({.sliders = false});  // probe_x, probe_y: the framework's, in the image view, moved by a click
+    useProbe({.sliders = false, .windowOnly = true});  // probe_x, probe_y: the framework's, in the image view, moved by a click
     // From above and behind the eye: k runs up into the picture.
     camera = {.yawDeg = -165.0f, .pitchDeg = 40.0f, .distance = 7.0f, .target = {0.3f, -0.3f, 2.0f}};
 
