@@ -12,6 +12,7 @@
 #include "core/errors.hpp"
 #include "core/json.hpp"
 #include "gl/gl.hpp"
+#include "gl/state.hpp"
 #include "ui/imgui_compat.hpp"
 
 namespace fs = std::filesystem;
@@ -135,11 +136,8 @@ void App::stopRecording() {
 void App::drawRecordingIndicator() {
     const glm::ivec2 fb = context_->framebufferSize();
     const int side = std::max(8, int(18.0f * uiScale_ * ImGui::GetIO().DisplayFramebufferScale.x));
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(fb.x - 2 * side, fb.y - 2 * side, side, side);
     glClearColor(0.9f, 0.1f, 0.1f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    glDisable(GL_SCISSOR_TEST);
+    gl::clearViewport({fb.x - 2 * side, fb.y - 2 * side, side, side}, GL_COLOR_BUFFER_BIT);
 }
 
 }  // namespace ms

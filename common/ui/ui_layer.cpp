@@ -12,6 +12,7 @@
 
 #include "core/errors.hpp"
 #include "gl/gl.hpp"
+#include "gl/state.hpp"
 #include "ui/font_file.hpp"
 #include "ui/language.hpp"
 #include "ui/imgui_gl3.hpp"
@@ -158,22 +159,13 @@ void renderLists(const ImDrawData* all, const std::vector<ImDrawList*>& lists, I
 // The panel column's own pixels: its background, then (after the panel is drawn, in a cache) its
 // right edge line in its last column. Clears, scissored, not ImGui rectangles: on a software
 // renderer a textured, blended quad the panel's size costs milliseconds.
-void clearPanelBackground(int widthPx, int heightPx) {
-    const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(0, 0, widthPx, heightPx);
-    glClearColor(bg.x, bg.y, bg.z, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    glDisable(GL_SCISSOR_TEST);
+void clearTo(ImGuiCol colour, const glm::ivec4& rect) {
+    const ImVec4 c = ImGui::GetStyle().Colors[colour];
+    glClearColor(c.x, c.y, c.z, 1.0f);
+    gl::clearViewport(rect, GL_COLOR_BUFFER_BIT);
 }
-void clearPanelEdge(int widthPx, int heightPx) {
-    const ImVec4 border = ImGui::GetStyle().Colors[ImGuiCol_Border];
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(widthPx - 1, 0, 1, heightPx);
-    glClearColor(border.x, border.y, border.z, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    glDisable(GL_SCISSOR_TEST);
-}
+void clearPanelBackground(int widthPx, int heightPx) { clearTo(ImGuiCol_WindowBg, {0, 0, widthPx, heightPx}); }
+void clearPanelEdge(int widthPx, int heightPx) { clearTo(ImGuiCol_Border, {widthPx - 1, 0, 1, heightPx}); }
 
 }  // namespace
 
