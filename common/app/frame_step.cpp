@@ -70,8 +70,9 @@ void App::frameStep(float dt, bool draw) {
     frame_.aspect = float(frame_.viewport.z) / float(frame_.viewport.w);
 
     ui_->newFrame(dt, fb);
+    deriveDemoState();  // input reads the derived state (the probe's availability) ...
     if (context_->isWindow()) handleInput();
-    deriveDemoState();
+    deriveDemoState();  // ... and may write parameters: a no-op when it wrote none
     frame_.camera = demo_->camera;
     if (blank_) {
         // Nothing but black: no scene, no panel, no caption (ImGui still runs, to read B again).

@@ -96,8 +96,7 @@ void App::handleInput() {
     const glm::ivec4& vp = frame_.viewport;
     const bool inScene = mouse.x >= vp.x && mouse.x < vp.x + vp.z && mouse.y >= 0 && mouse.y < vp.w;
     if (io.WantCaptureMouse && !dragging_) return;
-    // Asked live: on the first frame the input comes before the demo has derived its state.
-    if (demo_->probeState_.spec.followCursor && !dragging_ && demo_->probeUnavailable().empty()) moveProbe(glm::ivec2(mouse));
+    if (demo_->probeState_.spec.followCursor && !dragging_ && demo_->probeState_.available) moveProbe(glm::ivec2(mouse));
     if (ImGui::IsMouseClicked(0) && inScene) {
         dragging_ = true;
         pressPos_ = mouse;
