@@ -28,7 +28,7 @@
 #include "image/image.hpp"
 #include "platform/context.hpp"
 #include "ui/font_file.hpp"
-#include "ui/language.hpp"
+#include "core/language.hpp"
 #include "ui/ui_layer.hpp"
 
 extern char** environ;

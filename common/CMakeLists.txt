@@ -12,7 +12,7 @@ target_link_libraries(mathsynth_math PUBLIC PkgConfig::GLM)
 target_compile_options(mathsynth_math PRIVATE -Wall -Wextra)
 
 # The two languages (GNU gettext, part of glibc): no GL, no UI; used by everything that speaks.
-add_library(mathsynth_i18n STATIC ui/language.cpp)
+add_library(mathsynth_i18n STATIC core/language.cpp)
 target_include_directories(mathsynth_i18n PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(mathsynth_i18n PRIVATE -Wall -Wextra)
 

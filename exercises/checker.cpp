@@ -25,7 +25,7 @@
 #include "core/errors.hpp"
 #include "app/number.hpp"
 #include "exercise/exercise.hpp"
-#include "ui/language.hpp"
+#include "core/language.hpp"
 
 namespace fs = std::filesystem;
 using namespace ms;

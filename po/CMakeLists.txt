@@ -2,7 +2,7 @@
 #   build/locale/fr/LC_MESSAGES/mathsynth.mo   compiled from fr.po at every build (msgfmt --check)
 #   cmake --build build --target pot           re-extracts po/mathsynth.pot from the sources and
 #                                               merges it into fr.po (msgmerge): translate what is new
-# The extraction keywords are the markers of common/ui/language.hpp (_ and N_) and the
+# The extraction keywords are the markers of common/core/language.hpp (_ and N_) and the
 # Param API's label(), help() and addPreset()'s title: a string passed there is
 # extracted without a marker. tests/i18n checks fr.po against a fresh extraction.
 find_program(MATHSYNTH_MSGFMT msgfmt)
@@ -23,7 +23,7 @@ file(GLOB_RECURSE MATHSYNTH_I18N_SOURCES RELATIVE ${PROJECT_SOURCE_DIR} CONFIGUR
 list(SORT MATHSYNTH_I18N_SOURCES)
 set(MATHSYNTH_I18N_SOURCES ${MATHSYNTH_I18N_SOURCES} CACHE INTERNAL "")
 
-# A copy of the C.UTF-8 locale under a name of its own, for LC_MESSAGES (see common/ui/language.cpp:
+# A copy of the C.UTF-8 locale under a name of its own, for LC_MESSAGES (see common/core/language.cpp:
 # glibc 2.39+ ignores LANGUAGE under C.UTF-8, and a fresh Debian has no other locale).
 if(IS_DIRECTORY /usr/lib/locale/C.utf8)
   file(REMOVE_RECURSE ${MATHSYNTH_LOCALE_DIR}/runtime/mathsynth.utf8)

@@ -19,6 +19,7 @@
 #include "app/recorder.hpp"
 #include "app/shot_state.hpp"
 #include "app/transitions.hpp"
+#include "core/language.hpp"
 #include "exercise/session.hpp"
 #include "geometry/gizmos.hpp"
 #include "gl/debug_output.hpp"
@@ -26,7 +27,6 @@
 #include "gl/program.hpp"
 #include "image/image.hpp"
 #include "platform/context.hpp"
-#include "ui/language.hpp"
 #include "ui/ui_layer.hpp"
 
 namespace ms {

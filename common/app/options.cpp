@@ -6,7 +6,7 @@
 #include "core/errors.hpp"
 #include "app/number.hpp"
 #include "app/params.hpp"
-#include "ui/language.hpp"
+#include "core/language.hpp"
 
 namespace ms {
 

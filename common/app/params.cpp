@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
-#include "ui/language.hpp"
+#include "core/language.hpp"
 #include "app/number.hpp"
 
 namespace ms {

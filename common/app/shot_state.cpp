@@ -5,7 +5,7 @@
 #include "core/errors.hpp"
 #include "app/number.hpp"
 #include "image/image.hpp"
-#include "ui/language.hpp"
+#include "core/language.hpp"
 
 using ms::i18n::format;
 

@@ -6,10 +6,10 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/language.hpp"
 #include "gl/gl.hpp"
 #include "gl/program.hpp"
 #include "platform/context.hpp"
-#include "ui/language.hpp"
 
 namespace ms::exercise {
 namespace {

@@ -14,10 +14,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "core/language.hpp"
 #include "exercise/glsl_image.hpp"
 #include "exercise/todo.hpp"
 #include "image/image.hpp"
-#include "ui/language.hpp"
 
 namespace ms::exercise {
 

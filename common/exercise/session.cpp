@@ -9,9 +9,9 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/language.hpp"
 #include "exercise/slots.hpp"
 #include "gl/program.hpp"
-#include "ui/language.hpp"
 #include "ui/widgets.hpp"
 
 namespace fs = std::filesystem;

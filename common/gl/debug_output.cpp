@@ -4,7 +4,7 @@
 #include <cstring>
 
 #include "core/errors.hpp"
-#include "ui/language.hpp"
+#include "core/language.hpp"
 
 namespace ms::gl {
 

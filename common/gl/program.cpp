@@ -8,7 +8,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/errors.hpp"
-#include "ui/language.hpp"
+#include "core/language.hpp"
 
 namespace fs = std::filesystem;
 

@@ -13,7 +13,7 @@
 #include <stb_image_write.h>
 
 #include "core/errors.hpp"
-#include "ui/language.hpp"
+#include "core/language.hpp"
 
 namespace ms::image {
 

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "ui/language.hpp"  // N_: marked for translation, translated where shown
+#include "core/language.hpp"  // N_: marked for translation, translated where shown
 
 namespace ms::math {
 

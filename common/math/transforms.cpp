@@ -7,7 +7,7 @@
 #include "math/homogeneous.hpp"
 #include "math/rows.hpp"
 
-#include "ui/language.hpp"  // N_: marked for translation, translated where shown
+#include "core/language.hpp"  // N_: marked for translation, translated where shown
 
 namespace ms::math {
 

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/language.hpp"
 #include "platform/context.hpp"
-#include "ui/language.hpp"
 
 namespace ms {
 namespace {

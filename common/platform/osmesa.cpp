@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
-#include "ui/language.hpp"
+#include "core/language.hpp"
 
 namespace ms {
 namespace {

@@ -1,7 +1,7 @@
 // Compiled instead of osmesa.cpp when OSMesa was not found at configure time.
 #include "core/errors.hpp"
+#include "core/language.hpp"
 #include "platform/context.hpp"
-#include "ui/language.hpp"
 
 namespace ms {
 

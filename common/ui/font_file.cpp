@@ -9,7 +9,7 @@
 #include <map>
 
 #include "core/errors.hpp"
-#include "ui/language.hpp"
+#include "core/language.hpp"
 
 namespace ms::ui {
 

@@ -11,10 +11,10 @@
 #include <backends/imgui_impl_glfw.h>
 
 #include "core/errors.hpp"
+#include "core/language.hpp"
 #include "gl/gl.hpp"
 #include "gl/state.hpp"
 #include "ui/font_file.hpp"
-#include "ui/language.hpp"
 #include "ui/imgui_gl3.hpp"
 
 namespace ms::ui {

@@ -6,7 +6,7 @@
 #include <imgui.h>
 #include <vector>
 
-#include "ui/language.hpp"
+#include "core/language.hpp"
 
 namespace ms::ui {
 

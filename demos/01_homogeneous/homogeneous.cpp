@@ -21,13 +21,13 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "app/demo.hpp"
+#include "core/language.hpp"
 #include "exercise/slots.hpp"
 #include "geometry/gizmos.hpp"
 #include "gl/mesh.hpp"
 #include "gl/program.hpp"
 #include "math/homogeneous.hpp"
 #include "math/rows.hpp"
-#include "ui/language.hpp"
 #include "ui/widgets.hpp"
 
 using namespace ms;

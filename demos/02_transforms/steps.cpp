@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <string>
 
+#include "core/language.hpp"
 #include "transforms.hpp"
-#include "ui/language.hpp"
 #include "ui/widgets.hpp"
 
 using namespace ms;

@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "app/demo.hpp"
+#include "core/language.hpp"
 #include "exercise/slots.hpp"
 #include "geometry/tessellation.hpp"
 #include "gl/mesh.hpp"
@@ -38,7 +39,6 @@
 #include "gl/state.hpp"
 #include "math/homogeneous.hpp"
 #include "transforms.hpp"
-#include "ui/language.hpp"
 #include "ui/widgets.hpp"
 
 using namespace ms;

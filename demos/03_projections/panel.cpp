@@ -6,8 +6,8 @@
 #include <cmath>
 #include <string>
 
+#include "core/language.hpp"
 #include "projections.hpp"
-#include "ui/language.hpp"
 #include "ui/widgets.hpp"
 
 using ms::ui::num;

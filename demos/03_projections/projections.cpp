@@ -23,12 +23,12 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <string>
 
+#include "core/language.hpp"
 #include "geometry/bodies.hpp"
 #include "geometry/gizmos.hpp"
 #include "geometry/tessellation.hpp"
 #include "gl/state.hpp"
 #include "projections.hpp"
-#include "ui/language.hpp"
 #include "ui/widgets.hpp"
 
 using namespace projections;

@@ -5,9 +5,9 @@
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "core/language.hpp"
 #include "geometry/gizmos.hpp"
 #include "projections.hpp"
-#include "ui/language.hpp"
 
 using namespace projections;
 

@@ -8,9 +8,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <string>
 
+#include "core/language.hpp"
 #include "gl/state.hpp"
 #include "rotations.hpp"
-#include "ui/language.hpp"
 #include "ui/widgets.hpp"
 
 using ms::ui::num;

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "core/language.hpp"
 #include "rotations.hpp"
-#include "ui/language.hpp"
 #include "ui/plot.hpp"
 #include "ui/widgets.hpp"
 

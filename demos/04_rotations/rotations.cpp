@@ -29,10 +29,10 @@
 #include <string>
 #include <vector>
 
+#include "core/language.hpp"
 #include "geometry/bodies.hpp"
 #include "gl/state.hpp"
 #include "rotations.hpp"
-#include "ui/language.hpp"
 #include "ui/widgets.hpp"
 
 namespace rotations {

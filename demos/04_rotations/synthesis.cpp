@@ -5,8 +5,8 @@
 
 #include <string>
 
+#include "core/language.hpp"
 #include "rotations.hpp"
-#include "ui/language.hpp"
 #include "ui/widgets.hpp"
 
 namespace rotations {

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "app/demo.hpp"
+#include "core/language.hpp"
 #include "geometry/bodies.hpp"
 #include "geometry/gizmos.hpp"
 #include "geometry/light_gizmos.hpp"
@@ -37,7 +38,6 @@
 #include "lighting.hpp"
 #include "math/lighting.hpp"
 #include "math/transforms.hpp"
-#include "ui/language.hpp"
 #include "ui/widgets.hpp"
 
 using namespace ms;

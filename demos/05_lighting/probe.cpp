@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <string>
 
+#include "core/language.hpp"
 #include "lighting.hpp"
-#include "ui/language.hpp"
 #include "ui/widgets.hpp"
 
 using namespace ms;

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <string>
 
+#include "core/language.hpp"
 #include "exercise/slots.hpp"
-#include "ui/language.hpp"
 #include "ui/widgets.hpp"
 
 namespace ms::shading {

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "app/demo.hpp"
+#include "core/language.hpp"
 #include "geometry/gizmos.hpp"
 #include "geometry/soup.hpp"
 #include "gl/buffer_texture.hpp"
@@ -37,7 +38,6 @@
 #include "gl/state.hpp"
 #include "math/transforms.hpp"
 #include "readouts.hpp"
-#include "ui/language.hpp"
 #include "ui/widgets.hpp"
 
 using namespace ms;

@@ -1,9 +1,9 @@
 // Checks of chapter 1.1's exercises: homogeneous -> 3D, and the equality up to k.
 #include <cmath>
 
+#include "core/language.hpp"
 #include "exercise/checks.hpp"
 #include "math/homogeneous.hpp"
-#include "ui/language.hpp"
 
 namespace ms::exercise {
 namespace {

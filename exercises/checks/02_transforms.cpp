@@ -2,9 +2,9 @@
 // a composition in the right order. Each matrix is compared through what it does to points.
 #include <cmath>
 
+#include "core/language.hpp"
 #include "exercise/checks.hpp"
 #include "math/transforms.hpp"
-#include "ui/language.hpp"
 
 namespace ms::exercise {
 namespace {

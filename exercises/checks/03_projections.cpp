@@ -1,9 +1,9 @@
 // Checks of chapter 1.3's exercises: the slide's perspective and orthographic matrices, compared
 // through the images of points after the division by w (so k·M, the same projection, passes).
+#include "core/language.hpp"
 #include "exercise/checks.hpp"
 #include "math/projections.hpp"
 #include "math/rows.hpp"
-#include "ui/language.hpp"
 
 namespace ms::exercise {
 namespace {

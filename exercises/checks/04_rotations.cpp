@@ -3,10 +3,10 @@
 // alike), with RᵀR = I, det R = 1 and |Q| = 1 among the compared values.
 #include <cmath>
 
+#include "core/language.hpp"
 #include "exercise/checks.hpp"
 #include "math/rotations.hpp"
 #include "math/rows.hpp"
-#include "ui/language.hpp"
 
 namespace ms::exercise {
 namespace {

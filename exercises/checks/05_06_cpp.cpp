@@ -1,10 +1,10 @@
 // Checks of the C++ exercises of chapter 3: the reflected direction and the flat colour.
 #include <cmath>
 
+#include "core/language.hpp"
 #include "exercise/checks.hpp"
 #include "math/interpolation.hpp"
 #include "math/lighting.hpp"
-#include "ui/language.hpp"
 
 namespace ms::exercise {
 namespace {

@@ -2,9 +2,9 @@
 // (chapter 3.3). The student's functions and the reference are rendered in the same context on
 // several presets, each term on its own; each pixel is one input (a normal over the whole sphere,
 // a point of the plane around the triangle), so one image holds every n•d, grazing and behind.
+#include "core/language.hpp"
 #include "exercise/checks.hpp"
 #include "exercise/glsl_image.hpp"
-#include "ui/language.hpp"
 
 namespace ms::exercise {
 namespace {

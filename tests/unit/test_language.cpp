@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
-#include "ui/language.hpp"
+#include "core/language.hpp"
 #include "ui/ui_layer.hpp"
 #include "ui/widgets.hpp"
 

@@ -1,4 +1,4 @@
-#include "ui/language.hpp"
+#include "core/language.hpp"
 
 #include <libintl.h>
 
