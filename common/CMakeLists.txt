@@ -64,15 +64,15 @@ add_library(mathsynth STATIC
   app/recorder.cpp
   app/shot_state.cpp
   app/transitions.cpp
-  geometry/gizmos.cpp
-  geometry/light_gizmos.cpp
   geometry/mesh_data.cpp
   geometry/soup.cpp
   gl/buffer_texture.cpp
   gl/debug_output.cpp
   gl/framebuffer.cpp
+  gl/gizmos.cpp
   gl/gl.cpp
   gl/gpu_timer.cpp
+  gl/light_gizmos.cpp
   gl/mesh.cpp
   gl/program.cpp
   gl/readback.cpp

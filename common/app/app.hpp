@@ -21,9 +21,9 @@
 #include "app/transitions.hpp"
 #include "core/language.hpp"
 #include "exercise/session.hpp"
-#include "geometry/gizmos.hpp"
 #include "gl/debug_output.hpp"
 #include "gl/framebuffer.hpp"
+#include "gl/gizmos.hpp"
 #include "gl/program.hpp"
 #include "image/image.hpp"
 #include "platform/context.hpp"
@@ -62,7 +62,7 @@ public:
         auto path = [&](const std::string& p) { return p.find('/') == std::string::npos ? std::string(info_.shaderDir) + "/" + p : p; };
         return shaders_->load(path(vert), path(frag), defines);
     }
-    geometry::Gizmos& gizmos() { return *gizmos_; }
+    gl::Gizmos& gizmos() { return *gizmos_; }
     const Frame& frame() const { return frame_; }
     bool windowed() const { return context_ && context_->isWindow(); }
     void goToPresetNamed(const std::string& name);
@@ -146,7 +146,7 @@ private:
     std::unique_ptr<exercise::Session> exercise_;  // --exercise NAME
     std::unique_ptr<gl::Framebuffer> diffTarget_[2];  // its Difference view: reference, mine
     void drawExerciseDifference(glm::ivec2 fb);
-    std::unique_ptr<geometry::Gizmos> gizmos_;
+    std::unique_ptr<gl::Gizmos> gizmos_;
     std::unique_ptr<ui::UiLayer> ui_;
     Frame frame_;
     double clock_ = 0.0;

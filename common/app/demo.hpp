@@ -31,10 +31,8 @@
 namespace ms {
 
 namespace gl {
-class Program;
-}
-namespace geometry {
 class Gizmos;
+class Program;
 }
 
 struct DemoInfo {
@@ -110,7 +108,7 @@ protected:
     // shader root when the path has a folder ("common/gizmo.vert"); `defines` make a
     // variant (gl::ShaderLibrary::load), cheap to ask for again every frame.
     gl::Program& loadProgram(const std::string& vert, const std::string& frag, const std::string& defines = "");
-    geometry::Gizmos& gizmos();
+    gl::Gizmos& gizmos();
     // Scene viewport of the current frame (also valid in drawUi).
     const Frame& frame() const;
     // Goes to a preset as PageDown would (title, panel and metadata follow).

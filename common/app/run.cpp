@@ -167,7 +167,7 @@ int App::run() {
     showPanel_ = !opt_.panelHidden;
     uiScale_ = uiScale;
     ui_ = std::make_unique<ui::UiLayer>(context_->nativeWindow(), uiScale, fontFile, context_->isWindow() || opt_.lecture);
-    gizmos_ = std::make_unique<geometry::Gizmos>();
+    gizmos_ = std::make_unique<gl::Gizmos>();
     gizmos_->init(*shaders_);
     if (!opt_.exercise.empty()) {
         exercise_ = std::make_unique<exercise::Session>(opt_.exercise, info_.id, *shaders_);
@@ -225,7 +225,7 @@ void App::applyFromShot() {
 gl::Program& Demo::loadProgram(const std::string& vert, const std::string& frag, const std::string& defines) {
     return app_->loadProgram(vert, frag, defines);
 }
-geometry::Gizmos& Demo::gizmos() { return app_->gizmos(); }
+gl::Gizmos& Demo::gizmos() { return app_->gizmos(); }
 const Frame& Demo::frame() const { return app_->frame(); }
 void Demo::goToPreset(const std::string& name) { app_->goToPresetNamed(name); }
 bool Demo::windowed() const { return app_->windowed(); }

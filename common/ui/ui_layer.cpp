@@ -102,7 +102,7 @@ void UiLayer::newFrame(float dt, glm::ivec2 fb) {
     ImGui::NewFrame();
 }
 
-void UiLayer::drawLabels(const std::vector<geometry::ScreenLabel>& labels) {
+void UiLayer::drawLabels(const std::vector<gl::ScreenLabel>& labels) {
     ImDrawList* draw = ImGui::GetBackgroundDrawList();
     const glm::vec2 s = 1.0f / framebufferScale_;
     for (const auto& l : labels) {

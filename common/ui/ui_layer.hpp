@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "geometry/gizmos.hpp"
+#include "gl/gizmos.hpp"
 #include "ui/imgui_compat.hpp"
 
 struct ImDrawData;
@@ -33,7 +33,7 @@ public:
 
     void newFrame(float dt, glm::ivec2 framebuffer);
     // Draws 3D labels projected by the gizmos, clipped to their viewport.
-    void drawLabels(const std::vector<geometry::ScreenLabel>& labels);
+    void drawLabels(const std::vector<gl::ScreenLabel>& labels);
     // Builds the draw data; when `draw` is false it is discarded (settling frames).
     // The window named `panel` (with its child windows), `panelWidthPx` wide on the
     // left, is drawn from a cache that is redrawn only when its contents change; the

@@ -23,7 +23,7 @@
 #include "app/demo.hpp"
 #include "core/language.hpp"
 #include "exercise/slots.hpp"
-#include "geometry/gizmos.hpp"
+#include "gl/gizmos.hpp"
 #include "gl/mesh.hpp"
 #include "gl/program.hpp"
 #include "math/homogeneous.hpp"

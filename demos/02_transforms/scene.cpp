@@ -35,7 +35,7 @@ geometry::MeshData makeLetterF() {
     return letter;
 }
 
-void drawObjectAxes(geometry::Gizmos& g, const glm::mat4& m) {
+void drawObjectAxes(gl::Gizmos& g, const glm::mat4& m) {
     const glm::vec3 origin(math::apply(m, {0, 0, 0, 1}));
     const char* names[3] = {"i'", "j'", "k'"};
     const glm::vec3 colors[3] = {{1.0f, 0.45f, 0.45f}, {0.45f, 1.0f, 0.45f}, {0.5f, 0.6f, 1.0f}};
@@ -51,7 +51,7 @@ void drawObjectAxes(geometry::Gizmos& g, const glm::mat4& m) {
 }
 
 // R_i turns j towards k, R_j turns k towards i, R_k turns i towards j (positive angles).
-void drawRotationArcs(geometry::Gizmos& g, const std::vector<Step>& steps) {
+void drawRotationArcs(gl::Gizmos& g, const std::vector<Step>& steps) {
     const char* angleNames[3] = {"α", "β", "γ"};
     for (const Step& s : steps) {
         if (s.kind == StepKind::Translation || s.kind == StepKind::Scale) continue;
@@ -74,7 +74,7 @@ void drawRotationArcs(geometry::Gizmos& g, const std::vector<Step>& steps) {
     }
 }
 
-void drawProbePath(geometry::Gizmos& g, const std::vector<glm::vec4>& trace) {
+void drawProbePath(gl::Gizmos& g, const std::vector<glm::vec4>& trace) {
     for (size_t k = 0; k < trace.size(); ++k) {
         const glm::vec3 at(trace[k]);
         const bool last = k + 1 == trace.size();
@@ -100,7 +100,7 @@ NormalsReadout normalsReadout(const glm::mat4& m) {
     return r;
 }
 
-void drawNormals(geometry::Gizmos& g, const glm::mat4& m) {
+void drawNormals(gl::Gizmos& g, const glm::mat4& m) {
     // on the face's front edge (z = 0.4), so that a camera facing k sees the angles true
     const glm::vec3 centre(math::apply(m, {0.9f, 2.0f, 0.4f, 1.0f}));
     const glm::vec3 from(math::apply(m, {0.4f, 2.0f, 0.4f, 1.0f})), to(math::apply(m, {1.4f, 2.0f, 0.4f, 1.0f}));

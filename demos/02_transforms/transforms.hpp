@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "app/params.hpp"
-#include "geometry/gizmos.hpp"
 #include "geometry/mesh_data.hpp"
+#include "gl/gizmos.hpp"
 #include "math/transforms.hpp"
 
 namespace transforms {
@@ -31,11 +31,11 @@ constexpr glm::vec3 kColorArc{1.0f, 0.6f, 0.9f};  // the arcs that show α, β, 
 // The letter F from three boxes: no symmetry, so every mirror shows.
 ms::geometry::MeshData makeLetterF();
 // The object's own frame: the images of i, j, k under M, from M's origin.
-void drawObjectAxes(ms::geometry::Gizmos& g, const glm::mat4& m);
+void drawObjectAxes(ms::gl::Gizmos& g, const glm::mat4& m);
 // Each rotation's angle as an arc about its axis at the origin.
-void drawRotationArcs(ms::geometry::Gizmos& g, const std::vector<ms::math::Step>& steps);
+void drawRotationArcs(ms::gl::Gizmos& g, const std::vector<ms::math::Step>& steps);
 // p, then the point after each step, then q.
-void drawProbePath(ms::geometry::Gizmos& g, const std::vector<glm::vec4>& trace);
+void drawProbePath(ms::gl::Gizmos& g, const std::vector<glm::vec4>& trace);
 // The top face's normal n = (0, 1, 0) mapped both ways, and the angle each makes with the
 // face's tangent M·t, t = (1, 0, 0) (90° is right).
 struct NormalsReadout {
@@ -44,7 +44,7 @@ struct NormalsReadout {
 };
 NormalsReadout normalsReadout(const glm::mat4& m);
 // The top bar's top face under M, with M^-T·n (perpendicular to it) and M·n (tilted by a dilation).
-void drawNormals(ms::geometry::Gizmos& g, const glm::mat4& m);
+void drawNormals(ms::gl::Gizmos& g, const glm::mat4& m);
 
 // ---- steps.cpp
 // The step1..step5 values of a preset whose steps are written "T,Rk,H" (the rest "-"), after its own.

@@ -25,8 +25,8 @@
 
 #include "core/language.hpp"
 #include "geometry/bodies.hpp"
-#include "geometry/gizmos.hpp"
 #include "geometry/tessellation.hpp"
+#include "gl/gizmos.hpp"
 #include "gl/state.hpp"
 #include "projections.hpp"
 #include "ui/widgets.hpp"

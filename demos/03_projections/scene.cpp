@@ -6,7 +6,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/language.hpp"
-#include "geometry/gizmos.hpp"
+#include "gl/gizmos.hpp"
 #include "projections.hpp"
 
 using namespace projections;

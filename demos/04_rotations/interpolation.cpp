@@ -37,7 +37,7 @@ std::vector<int> Rotations::shownMethods() const {
 }
 
 // The trail of the nose (a point of the body) on a sphere of radius 1.3, for t in [0, 1].
-void Rotations::trail(ms::geometry::Gizmos& g, int method, const glm::vec3& centre, const glm::vec3& color) {
+void Rotations::trail(ms::gl::Gizmos& g, int method, const glm::vec3& centre, const glm::vec3& color) {
     glm::vec3 prev = centre + 1.3f * (interpolated(method, 0.0f) * glm::vec3(1, 0, 0));
     for (int i = 1; i <= 64; ++i) {
         const glm::vec3 p = centre + 1.3f * (interpolated(method, float(i) / 64.0f) * glm::vec3(1, 0, 0));
@@ -46,7 +46,7 @@ void Rotations::trail(ms::geometry::Gizmos& g, int method, const glm::vec3& cent
     }
 }
 
-void Rotations::renderInterpolation(ms::geometry::Gizmos& g) {
+void Rotations::renderInterpolation(ms::gl::Gizmos& g) {
     const std::vector<int> methods = shownMethods();
     for (size_t k = 0; k < methods.size(); ++k) {
         const int m = methods[k];

@@ -89,7 +89,7 @@ void Rotations::drawGimbal(const glm::vec3& anglesRad, float alpha, bool labels)
 
 // A sphere drawn as three great circles (lines are one draw call; a blended sphere costs
 // llvmpipe several milliseconds of fill).
-void Rotations::sphereCircles(ms::geometry::Gizmos& g, const glm::vec3& centre, float radius, const glm::vec3& color) {
+void Rotations::sphereCircles(ms::gl::Gizmos& g, const glm::vec3& centre, float radius, const glm::vec3& color) {
     for (int plane = 0; plane < 3; ++plane) {
         const glm::vec3 a = axisVector(Axis(plane)), b = axisVector(Axis((plane + 1) % 3));
         for (int i = 0; i < 64; ++i) {
@@ -111,7 +111,7 @@ void Rotations::drawCourseAxes(float length) {
     }
 }
 
-void Rotations::renderOrientation(ms::geometry::Gizmos& g) {
+void Rotations::renderOrientation(ms::gl::Gizmos& g) {
     drawCourseAxes(3.0f);
     drawBody(r_, glm::vec3(0.0f), kBodyScale, glm::vec3(1.0f), 0.0f, 1.0f);
     const EulerConvention c = convention();

@@ -19,7 +19,7 @@ glm::mat3 Rotations::pathRotation(float t) const {
     return axisAngleToMatrix({pathAxis_, t * pathTurnRad()}) * eulerToMatrix(key0Rad(), convention());
 }
 
-void Rotations::renderPath(ms::geometry::Gizmos& g) {
+void Rotations::renderPath(ms::gl::Gizmos& g) {
     drawCourseAxes(2.6f);
     const glm::vec3 u = glm::length(pathAxis_) > 0.0f ? glm::normalize(pathAxis_) : glm::vec3(0, 0, 1);
     g.arrow(toGl(-u * 2.4f), toGl(u * 2.4f), kLockColor, 0.02f);

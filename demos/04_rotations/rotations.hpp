@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "app/demo.hpp"
-#include "geometry/gizmos.hpp"
+#include "gl/gizmos.hpp"
 #include "gl/mesh.hpp"
 #include "gl/program.hpp"
 #include "math/rotations.hpp"
@@ -76,9 +76,9 @@ private:
     // ---- orientation.cpp
     void drawBody(const glm::mat3& r, const glm::vec3& centre, float scale, const glm::vec3& tint, float tintMix, float alpha);
     void drawGimbal(const glm::vec3& anglesRad, float alpha, bool labels);
-    void sphereCircles(ms::geometry::Gizmos& g, const glm::vec3& centre, float radius, const glm::vec3& color);
+    void sphereCircles(ms::gl::Gizmos& g, const glm::vec3& centre, float radius, const glm::vec3& color);
     void drawCourseAxes(float length);
-    void renderOrientation(ms::geometry::Gizmos& g);
+    void renderOrientation(ms::gl::Gizmos& g);
     float thirdSign() const;
     glm::vec3 lostAxis() const;
     // What the gimbal panel shows: J = [u1 u2 u3], its singular values and rank.
@@ -94,8 +94,8 @@ private:
     // ---- interpolation.cpp
     glm::mat3 interpolated(int method, float t) const;
     std::vector<int> shownMethods() const;
-    void trail(ms::geometry::Gizmos& g, int method, const glm::vec3& centre, const glm::vec3& color);
-    void renderInterpolation(ms::geometry::Gizmos& g);
+    void trail(ms::gl::Gizmos& g, int method, const glm::vec3& centre, const glm::vec3& color);
+    void renderInterpolation(ms::gl::Gizmos& g);
     // What the interpolation panel shows, for the keys and t.
     struct InterpolationReadout {
         glm::quat q0{1, 0, 0, 0}, q1{1, 0, 0, 0};
@@ -109,7 +109,7 @@ private:
 
     // ---- path.cpp
     glm::mat3 pathRotation(float t) const;
-    void renderPath(ms::geometry::Gizmos& g);
+    void renderPath(ms::gl::Gizmos& g);
     void drawPathUi();
 
     // ---- synthesis.cpp

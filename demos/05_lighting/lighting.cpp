@@ -26,10 +26,10 @@
 #include "app/demo.hpp"
 #include "core/language.hpp"
 #include "geometry/bodies.hpp"
-#include "geometry/gizmos.hpp"
-#include "geometry/light_gizmos.hpp"
 #include "geometry/mesh_data.hpp"
 #include "geometry/tessellation.hpp"
+#include "gl/gizmos.hpp"
+#include "gl/light_gizmos.hpp"
 #include "gl/lighting_uniforms.hpp"
 #include "gl/mesh.hpp"
 #include "gl/program.hpp"
@@ -262,7 +262,7 @@ private:
 
     void drawLightGizmos() {
         for (int i = 0; i < lightCount_; ++i)
-            geometry::drawLight(gizmos(), lights_[size_t(i)], glm::clamp(lights_[size_t(i)].diffuse, 0.25f, 1.0f));
+            gl::drawLight(gizmos(), lights_[size_t(i)], glm::clamp(lights_[size_t(i)].diffuse, 0.25f, 1.0f));
     }
 
     // The colour the framework read at the pixel, then the surface's world position and normal

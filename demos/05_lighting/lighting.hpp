@@ -9,7 +9,7 @@
 #include <string>
 
 #include "core/json.hpp"
-#include "geometry/gizmos.hpp"
+#include "gl/gizmos.hpp"
 #include "math/lighting.hpp"
 
 namespace lighting {
@@ -29,7 +29,7 @@ struct Probe {
 };
 
 // n, v, and the first light's d and r, as arrows from the probed point.
-void drawProbeArrows(ms::geometry::Gizmos& g, const Probe& pr);
+void drawProbeArrows(ms::gl::Gizmos& g, const Probe& pr);
 // Every term with today's numbers; lines starting "! " are warnings.
 std::string readout(const Probe& pr, const ms::math::Material& material, std::span<const ms::math::Light> lights, bool fourPanels);
 // The same record for --report and --probe (keys in docs/05_lighting.md), its readout included.

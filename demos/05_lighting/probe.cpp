@@ -21,7 +21,7 @@ constexpr glm::vec3 kColorN{0.3f, 0.6f, 1.0f}, kColorD{1.0f, 0.85f, 0.2f};  // a
 constexpr glm::vec3 kColorV{0.4f, 1.0f, 0.4f}, kColorR{1.0f, 0.35f, 0.35f};  // arrows v, r
 }  // namespace
 
-void drawProbeArrows(geometry::Gizmos& g, const Probe& pr) {
+void drawProbeArrows(gl::Gizmos& g, const Probe& pr) {
     const glm::vec3 p = pr.point.position, n = glm::normalize(pr.point.normal);
     g.arrow(p, p + 0.8f * n, kColorN);
     g.label(p + 0.9f * n, "n", kColorN);

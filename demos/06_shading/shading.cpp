@@ -28,9 +28,9 @@
 
 #include "app/demo.hpp"
 #include "core/language.hpp"
-#include "geometry/gizmos.hpp"
 #include "geometry/soup.hpp"
 #include "gl/buffer_texture.hpp"
+#include "gl/gizmos.hpp"
 #include "gl/gpu_timer.hpp"
 #include "gl/lighting_uniforms.hpp"
 #include "gl/mesh.hpp"

@@ -6,11 +6,11 @@
 
 #include <glm/glm.hpp>
 
-#include "geometry/gizmos.hpp"
+#include "gl/gizmos.hpp"
 #include "math/lighting.hpp"
 
-namespace ms::geometry {
+namespace ms::gl {
 
 void drawLight(Gizmos& gizmos, const math::Light& light, const glm::vec3& color);
 
-}  // namespace ms::geometry
+}  // namespace ms::gl

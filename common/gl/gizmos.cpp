@@ -1,4 +1,4 @@
-#include "geometry/gizmos.hpp"
+#include "gl/gizmos.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,15 +6,15 @@
 
 #include "gl/program.hpp"
 
-namespace ms::geometry {
+namespace ms::gl {
 
 void Gizmos::init(gl::ShaderLibrary& shaders) {
     solidProgram_ = &shaders.load("common/gizmo.vert", "common/gizmo.frag");
     lineProgram_ = &shaders.load("common/line.vert", "common/line.frag");
-    sphere_.upload(makeSphere(24, 12));
-    cylinder_.upload(makeCylinder(16));
-    cone_.upload(makeCone(16));
-    quad_.upload(makePlane(glm::vec3(1.0f)));
+    sphere_.upload(geometry::makeSphere(24, 12));
+    cylinder_.upload(geometry::makeCylinder(16));
+    cone_.upload(geometry::makeCone(16));
+    quad_.upload(geometry::makePlane(glm::vec3(1.0f)));
 }
 
 void Gizmos::line(const glm::vec3& a, const glm::vec3& b, const glm::vec3& color) {
@@ -148,4 +148,4 @@ void Gizmos::flush(const glm::mat4& view, const glm::mat4& proj, const glm::ivec
     pendingLabels_.clear();
 }
 
-}  // namespace ms::geometry
+}  // namespace ms::gl

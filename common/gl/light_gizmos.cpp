@@ -1,10 +1,10 @@
-#include "geometry/light_gizmos.hpp"
+#include "gl/light_gizmos.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <glm/gtc/constants.hpp>
 
-namespace ms::geometry {
+namespace ms::gl {
 
 void drawLight(Gizmos& g, const math::Light& l, const glm::vec3& c) {
     const glm::vec3 axis = glm::length(l.direction) > 0.0f ? glm::normalize(l.direction) : glm::vec3(0.0f);
@@ -25,4 +25,4 @@ void drawLight(Gizmos& g, const math::Light& l, const glm::vec3& c) {
     }
 }
 
-}  // namespace ms::geometry
+}  // namespace ms::gl

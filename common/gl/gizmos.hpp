@@ -7,14 +7,13 @@
 #include <string>
 #include <vector>
 
+#include "geometry/mesh_data.hpp"
 #include "gl/mesh.hpp"
 
 namespace ms::gl {
+
 class Program;
 class ShaderLibrary;
-}  // namespace ms::gl
-
-namespace ms::geometry {
 
 struct ScreenLabel {
     glm::vec2 pos;  // framebuffer pixels, top-left origin
@@ -65,9 +64,9 @@ private:
     gl::Program* lineProgram_ = nullptr;
     gl::Mesh sphere_, cylinder_, cone_, quad_, lineMesh_;
     std::vector<Solid> solids_;
-    MeshData lines_{{}, {}, Primitive::Lines};
+    geometry::MeshData lines_{{}, {}, geometry::Primitive::Lines};
     std::vector<PendingLabel> pendingLabels_;
     std::vector<ScreenLabel> labels_;
 };
 
-}  // namespace ms::geometry
+}  // namespace ms::gl
