@@ -84,10 +84,12 @@ private:
         if (glDebug_) glDebug_->check(where);
     }
     void frameStep(float dt, bool draw);
-    // Demo::paramsChanged() once when a parameter was written since the last time.
+    // Demo::paramsChanged() once when a parameter was written, or the scene area moved or was
+    // resized (a pane's aspect), since the last time.
     void deriveDemoState() {
-        if (params_.writes() == paramsSeen_) return;
+        if (params_.writes() == paramsSeen_ && frame_.viewport == viewportSeen_) return;
         paramsSeen_ = params_.writes();
+        viewportSeen_ = frame_.viewport;
         demo_->paramsChanged();
         demo_->probeState_.available = demo_->probeUnavailable().empty();
     }
@@ -139,6 +141,7 @@ private:
     Params params_;
     int preset_ = -1;
     unsigned long paramsSeen_ = ~0UL;  // params_.writes() when the demo last derived its state
+    glm::ivec4 viewportSeen_{0};       // ...and frame_.viewport then
     std::unique_ptr<GlContext> context_;
     std::unique_ptr<gl::DebugOutput> glDebug_;  // --gl-debug
     std::unique_ptr<gl::Framebuffer> target_;  // offscreen only

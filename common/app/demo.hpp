@@ -75,7 +75,8 @@ public:
     virtual void init() = 0;
     virtual void update(float /*dt*/) {}
     // Called before a frame (and before --report) when a parameter was written since the last
-    // call: by a widget, --set, a preset or its animated step, a reset, --from. State derived
+    // call: by a widget, --set, a preset or its animated step, a reset, --from; and when the
+    // scene area changed size, so frame() (a pane's aspect) may be read here. State derived
     // from the parameters is computed here, once per change, not again in every hook.
     virtual void paramsChanged() {}
     // True while update() changes the picture by itself (an animation playing): the
