@@ -14,6 +14,10 @@
 //           (offscreen: --probe X,Y) to take it back through P: posNdc, its depth, the point seen there.
 // Presets: perspective, orthographic, blend, short-f, long-f, vanishing-point, near-far,
 //          depth, behind-eye, eye-plane, negative-f, f-zero, near-after-far.
+// Files: projections.cpp the demo (parameters and presets, the meshes, the two views, the maths
+//        once per frame, the probe's hooks, --report); scene.cpp the scene through a matrix and
+//        the outside view's construction; panel.cpp the panel and the pixel probe's readout;
+//        rig.hpp the parameters, the eye's frame and the per-frame maths that both read.
 // ============================================================================================
 #include <imgui.h>
 
@@ -23,12 +27,16 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <string>
 
+#include "app/demo.hpp"
 #include "core/language.hpp"
 #include "geometry/bodies.hpp"
 #include "geometry/tessellation.hpp"
 #include "gl/gizmos.hpp"
+#include "gl/program.hpp"
 #include "gl/state.hpp"
-#include "projections.hpp"
+#include "panel.hpp"
+#include "rig.hpp"
+#include "scene.hpp"
 #include "ui/widgets.hpp"
 
 using namespace projections;
@@ -63,19 +71,45 @@ ImVec2 toImGui(glm::vec2 px) {
 
 }  // namespace
 
+class Projections : public ms::Demo {
+public:
+    void declareParams(ms::Params& p) override;
+    void init() override;
+    void paramsChanged() override;
+    void render(const ms::Frame& frame) override;
+    ms::Pane probePane(const ms::Frame& f) const override { return f.pane(2, 1, 1); }
+    // The framework's probe (a click, --probe X,Y, probe_x/probe_y): a pixel of the image view
+    // taken back through the projection.
+    ms::ProbeReadout measureProbe(const ms::ProbeSample& s, const ms::Frame&) override {
+        const PixelProbe pr = measurePixel(s, rig_, maths_);
+        return {pixelReadout(pr), pixelProbeJson(pr)};
+    }
+    // In a window; offscreen, --probe prints the pixel probe and --report writes it.
+    void drawUi() override { drawPanel(rig_, maths_, windowed() ? probeReadout() : nullptr); }
+    void report(ms::json::Value& v) override;
+
+private:
+    Rig rig_;      // the parameters
+    Maths maths_;  // derived from them and the image view's aspect (paramsChanged)
+    ms::gl::Program* scene_ = nullptr;  // colours
+    ms::gl::Program* depth_ = nullptr;  // the depth buffer, for show_depth
+    SceneMeshes meshes_;
+    ms::json::Value tessellations_ = ms::json::Value::object();  // the meshes' tessellation, for --report
+};
+
 void Projections::declareParams(ms::Params& p) {
-    p.addFloat("f", &f_, 1.0f, -2.0f, 6.0f).help("distance of the image plane (i, j) along k").group("Seed");
-    p.addBool("orthographic", &orthographic_, false).help("use the orthographic matrix (blend = 1)").group("Seed");
-    p.addFloat("blend", &blend_, 0.0f, 0.0f, 1.0f).label("blend t").help("(1 - t)·perspective + t·orthographic").group("Seed");
-    p.addFloat("fovy", &fovyDeg_, 60.0f, 1.0f, 170.0f).unit("°").help("OpenGL's vertical field of view").group("OpenGL");
-    p.addFloat("near", &near_, 0.1f, 0.01f, 50.0f).help("near clipping plane (distance)").group("OpenGL");
-    p.addFloat("far", &far_, 40.0f, 0.1f, 200.0f).help("far clipping plane (distance)").group("OpenGL");
-    p.addFloat("ortho_width", &orthoWidth_, 5.0f, 0.1f, 20.0f).help("width of glOrtho's window").group("OpenGL");
-    p.addVec3("probe", &probe_, {0.6f, 0.4f, 4.0f}, -10.0f, 40.0f).label("probe p").help("a point in the eye's frame (O, i, j, k)").group("Scene");
-    p.addFloat("tilt", &tiltDeg_, 15.0f, -45.0f, 45.0f).unit("°").help("the eye looks down by α: its frame is the world turned by α about i").group("Scene");
-    p.addFloat("rails_yaw", &railsYawDeg_, 0.0f, -60.0f, 60.0f).unit("°").help("turn the rails about j (angle β)").group("Scene");
-    p.addBool("show_depth", &showDepth_, false).help("image view shows the depth buffer (z_ndc + 1) / 2").group("Scene");
-    p.addBool("show_rays", &showRays_, true).help("rays from scene points to the eye").group("Scene");
+    p.addFloat("f", &rig_.f, 1.0f, -2.0f, 6.0f).help("distance of the image plane (i, j) along k").group("Seed");
+    p.addBool("orthographic", &rig_.orthographic, false).help("use the orthographic matrix (blend = 1)").group("Seed");
+    p.addFloat("blend", &rig_.blend, 0.0f, 0.0f, 1.0f).label("blend t").help("(1 - t)·perspective + t·orthographic").group("Seed");
+    p.addFloat("fovy", &rig_.fovyDeg, 60.0f, 1.0f, 170.0f).unit("°").help("OpenGL's vertical field of view").group("OpenGL");
+    p.addFloat("near", &rig_.near, 0.1f, 0.01f, 50.0f).help("near clipping plane (distance)").group("OpenGL");
+    p.addFloat("far", &rig_.far, 40.0f, 0.1f, 200.0f).help("far clipping plane (distance)").group("OpenGL");
+    p.addFloat("ortho_width", &rig_.orthoWidth, 5.0f, 0.1f, 20.0f).help("width of glOrtho's window").group("OpenGL");
+    p.addVec3("probe", &rig_.probe, {0.6f, 0.4f, 4.0f}, -10.0f, 40.0f).label("probe p").help("a point in the eye's frame (O, i, j, k)").group("Scene");
+    p.addFloat("tilt", &rig_.tiltDeg, 15.0f, -45.0f, 45.0f).unit("°").help("the eye looks down by α: its frame is the world turned by α about i").group("Scene");
+    p.addFloat("rails_yaw", &rig_.railsYawDeg, 0.0f, -60.0f, 60.0f).unit("°").help("turn the rails about j (angle β)").group("Scene");
+    p.addBool("show_depth", &rig_.showDepth, false).help("image view shows the depth buffer (z_ndc + 1) / 2").group("Scene");
+    p.addBool("show_rays", &rig_.showRays, true).help("rays from scene points to the eye").group("Scene");
     useProbe({.sliders = false, .windowOnly = true});  // probe_x, probe_y: the framework's, in the image view, moved by a click
     // From above and behind the eye: k runs up into the picture.
     camera = {.yawDeg = -165.0f, .pitchDeg = 40.0f, .distance = 7.0f, .target = {0.3f, -0.3f, 2.0f}};
@@ -121,57 +155,56 @@ void Projections::init() {
     }
     // The ground last, so that the depth test spares the pixels the boxes already cover.
     ms::geometry::appendBox(solids, {0.0f, kGroundY - 0.05f, 17.0f}, {16.0f, 0.1f, 48.0f}, {0.22f, 0.25f, 0.22f});
-    corridor_.upload(solids);
-    meshes_["corridor"] = ms::geometry::tessellation(solids);
+    meshes_.corridor.upload(solids);
+    tessellations_["corridor"] = ms::geometry::tessellation(solids);
     // The rails along +k from their start (0, -1, 0.5), sleepers across them.
     ms::geometry::MeshData rails;
     // 42 units long: past the default far plane, where their images are already at the vanishing point.
     for (float x : {-0.5f, 0.5f}) ms::geometry::appendBox(rails, {x, 0.05f, 21.0f}, {0.08f, 0.1f, 42.0f}, {0.8f, 0.8f, 0.85f});
     for (int i = 0; i < 42; ++i) ms::geometry::appendBox(rails, {0.0f, 0.0f, 0.5f + float(i)}, {1.4f, 0.04f, 0.18f}, {0.45f, 0.3f, 0.2f});
-    rails_.upload(rails);
-    meshes_["rails"] = ms::geometry::tessellation(rails);
+    meshes_.rails.upload(rails);
+    tessellations_["rails"] = ms::geometry::tessellation(rails);
     ms::geometry::MeshData grid = ms::geometry::makeGrid(20, 1.0f, glm::vec3(0.36f), glm::vec3(0.5f));
     for (auto& v : grid.vertices) v.position = {v.position.x * 0.4f, kGroundY + 0.005f, v.position.z + 20.0f};
-    grid_.upload(grid);
-    meshes_["grid"] = ms::geometry::tessellation(grid);
+    meshes_.grid.upload(grid);
+    tessellations_["grid"] = ms::geometry::tessellation(grid);
 }
 
-// Everything the views and the panel show, computed once per frame from the parameters.
-void Projections::updateMath() {
-    const float imageAspect = frame().pane(2, 1, 1).aspect;
-    const float t = blendT();
-    seedFocal_ = mm::seedPerspective(f_);
-    seedM_ = mm::blendProjection(seedFocal_.matrix, mm::seedOrthographic(f_).matrix, t);
-    probeSeed_ = mm::projectPoint(seedM_, probe_);
-    vanishing_ = mm::vanishingPoint(seedM_, railsDir());
-    image_ = mm::imageViewMatrix({f_, fovyRad(), imageAspect, near_, far_, orthoWidth_, t});
-    probeImage_ = mm::projectPoint(image_.matrix, probe_);
+// Everything the views and the panel show, from the parameters and the image view's aspect.
+Maths deriveMaths(const Rig& rig, float imageAspect) {
+    Maths m;
+    const float t = rig.blendT();
+    m.seedFocal = mm::seedPerspective(rig.f);
+    m.seedM = mm::blendProjection(m.seedFocal.matrix, mm::seedOrthographic(rig.f).matrix, t);
+    m.probeSeed = mm::projectPoint(m.seedM, rig.probe);
+    m.vanishing = mm::vanishingPoint(m.seedM, rig.railsDir());
+    m.image = mm::imageViewMatrix({rig.f, rig.fovyRad(), imageAspect, rig.near, rig.far, rig.orthoWidth, t});
+    m.probeImage = mm::projectPoint(m.image.matrix, rig.probe);
     // What OpenGL itself computes for p (without the 1/f the image view uses for the blend).
-    glPerspective_ = mm::perspectiveGl(fovyRad(), imageAspect, near_, far_);
-    const float halfW = 0.5f * orthoWidth_, halfH = halfW / imageAspect;
-    glOrtho_ = mm::orthoGl(-halfW, halfW, -halfH, halfH, near_, far_);
-    const mm::FlaggedMatrix& gl = t == 1.0f ? glOrtho_ : glPerspective_;
-    probeGl_ = mm::projectPoint(gl.matrix * mm::seedToGlEye(), probe_);
-    imageAspect_ = imageAspect;
+    m.glPerspective = mm::perspectiveGl(rig.fovyRad(), imageAspect, rig.near, rig.far);
+    const float halfW = 0.5f * rig.orthoWidth, halfH = halfW / imageAspect;
+    m.glOrtho = mm::orthoGl(-halfW, halfW, -halfH, halfH, rig.near, rig.far);
+    m.probeGl = mm::projectPoint(m.gl(t).matrix * mm::seedToGlEye(), rig.probe);
+    m.imageAspect = imageAspect;
+    return m;
 }
 
-glm::mat4 Projections::railsModel() const {
-    const glm::vec3 start(0.0f, kGroundY, 0.5f);
-    return glm::translate(glm::mat4(1.0f), start) * mm::rotationJ(railsYawRad()) *
-           glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -0.5f));
-}
+// Once per change of a parameter or of the frame's size (the image view's aspect), before the
+// frame's render, panel and --report.
+void Projections::paramsChanged() { maths_ = deriveMaths(rig_, frame().pane(2, 1, 1).aspect); }
 
 void Projections::render(const ms::Frame& frame) {
     // The two views side by side: outside view left, image view right.
     const ms::Pane outside = frame.pane(2, 1, 0), image = frame.pane(2, 1, 1);
     const glm::ivec4 &outsideVp = outside.viewport, &imageVp = image.viewport;
-    updateMath();
+    const Rig& rig = rig_;
+    const Maths& m = maths_;
 
     // ---- Outside view: the eye, the plane at f, rays, OpenGL's frustum ----
     const glm::mat4& outsideProj = outside.proj;
     glViewport(outsideVp.x, outsideVp.y, outsideVp.z, outsideVp.w);
-    drawScene(outsideProj * camera.view(), false);
-    drawConstruction();
+    drawScene(*scene_, meshes_, rig, outsideProj * camera.view());
+    drawConstruction(gizmos(), rig, m);
     gizmos().flush(camera.view(), outsideProj, outsideVp, frame.framebuffer);
 
     // ---- Image view: the scene through M, on a slightly lighter background ----
@@ -186,20 +219,20 @@ void Projections::render(const ms::Frame& frame) {
     draw->AddText(ImVec2(topLeft.x + 6, topLeft.y + 6 + ImGui::GetFontSize()), IM_COL32(150, 150, 160, 255),
                   _("seen from the eye: i ←, j ↑"));
     draw->AddLine(ImVec2(topLeft.x, topLeft.y), ImVec2(topLeft.x, bottomRight.y), IM_COL32(90, 90, 100, 255), 2.0f);
-    if (!image_.ok()) {
-        const std::string text = std::string(_("No image.")) + " " + tr(mm::explain(image_.status));
+    if (!m.image.ok()) {
+        const std::string text = std::string(_("No image.")) + " " + tr(mm::explain(m.image.status));
         draw->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(topLeft.x + 10, 0.5f * (topLeft.y + bottomRight.y)),
                       IM_COL32(255, 190, 80, 255), text.c_str(), nullptr, bottomRight.x - topLeft.x - 20);
         return;
     }
     glViewport(imageVp.x, imageVp.y, imageVp.z, imageVp.w);
-    drawScene(image_.matrix * eyeFromWorld(), showDepth_);
-    if (probeImage_.status == mm::ProjectionCase::Ok) gizmos().point(toWorld(probe_), kProbeColor, 0.08f);
+    drawScene(rig.showDepth ? *depth_ : *scene_, meshes_, rig, m.image.matrix * rig.eyeFromWorld());
+    if (m.probeImage.status == mm::ProjectionCase::Ok) gizmos().point(rig.toWorld(rig.probe), kProbeColor, 0.08f);
     else draw->AddText(ImVec2(topLeft.x + 6, bottomRight.y - ImGui::GetFontSize() - 6), IM_COL32(255, 190, 80, 255),
-                       format(_("p is not drawn: {1}"), {tr(mm::caseName(probeImage_.status))}).c_str());
+                       format(_("p is not drawn: {1}"), {tr(mm::caseName(m.probeImage.status))}).c_str());
     // Gizmos take (view, proj): view = half-turn · eye frame, so proj = M · half-turn⁻¹ (its own inverse).
-    gizmos().flush(mm::seedToGlEye() * eyeFromWorld(), image_.matrix * mm::seedToGlEye(), imageVp, fb);
-    const mm::Projected horizon = mm::vanishingPoint(image_.matrix, toEye({0.0f, 0.0f, 1.0f}));
+    gizmos().flush(mm::seedToGlEye() * rig.eyeFromWorld(), m.image.matrix * mm::seedToGlEye(), imageVp, fb);
+    const mm::Projected horizon = mm::vanishingPoint(m.image.matrix, rig.toEye({0.0f, 0.0f, 1.0f}));
     if (horizon.status == mm::ProjectionCase::Ok && std::fabs(horizon.posProjected.y) < 1.0f) {
         // The horizon: where every horizontal direction vanishes (the tilt is about i only).
         const float y = ndcToPx({0.0f, horizon.posProjected.y}).y;
@@ -208,7 +241,7 @@ void Projections::render(const ms::Frame& frame) {
         draw->AddText(ImVec2(bottomRight.x - ImGui::CalcTextSize(horizonText).x - 6, y - ImGui::GetFontSize() - 2),
                       IM_COL32(255, 160, 70, 255), horizonText);
     }
-    const mm::Projected vpNdc = mm::vanishingPoint(image_.matrix, railsDir());
+    const mm::Projected vpNdc = mm::vanishingPoint(m.image.matrix, rig.railsDir());
     if (vpNdc.status == mm::ProjectionCase::Ok && std::fabs(vpNdc.posProjected.x) < 1.0f && std::fabs(vpNdc.posProjected.y) < 1.0f) {
         const ImVec2 c = ndcToPx(glm::vec2(vpNdc.posProjected));
         draw->AddCircle(c, 7.0f, IM_COL32(255, 140, 40, 255), 20, 2.0f);
@@ -219,45 +252,39 @@ void Projections::render(const ms::Frame& frame) {
     }
 }
 
-// The framework's probe (a click, --probe X,Y, probe_x/probe_y): a pixel of the image view
-// taken back through the projection.
-ms::ProbeReadout Projections::measureProbe(const ms::ProbeSample& s, const ms::Frame&) {
-    const PixelProbe pr = measurePixel(s);
-    return {pixelReadout(pr), pixelProbeJson(pr)};
-}
-
-// --report: the record updateMath() fills and the panel draws (keys in docs/03_projections.md).
+// --report: the record paramsChanged() derives and the panel draws (keys in docs/03_projections.md).
 void Projections::report(ms::json::Value& v) {
-    updateMath();
-    const float t = blendT();
+    const Rig& rig = rig_;
+    const Maths& m = maths_;
+    const float t = rig.blendT();
     ms::json::Value& seed = v["seed"];
     seed["t"] = t;
-    seed["M"] = seedM_;
-    seed["status"] = mm::caseKey(seedFocal_.status);
+    seed["M"] = m.seedM;
+    seed["status"] = mm::caseKey(m.seedFocal.status);
     float eyeBack = 0.0f;
-    if (t > 0.0f && mm::seedBlendEyeBack(f_, t, &eyeBack)) seed["eye_back"] = eyeBack;
-    v["probe"] = projectedJson(probeSeed_);
-    v["probe"]["p"] = probe_;
+    if (t > 0.0f && mm::seedBlendEyeBack(rig.f, t, &eyeBack)) seed["eye_back"] = eyeBack;
+    v["probe"] = projectedJson(m.probeSeed);
+    v["probe"]["p"] = rig.probe;
     ms::json::Value& gl = v["opengl"];
-    const mm::FlaggedMatrix& glm = t == 1.0f ? glOrtho_ : glPerspective_;
+    const mm::FlaggedMatrix& glm = m.gl(t);
     gl["matrix_name"] = t == 1.0f ? "glOrtho" : "gluPerspective";
     gl["status"] = mm::caseKey(glm.status);
     gl["P"] = glm.matrix;
-    gl["image_aspect"] = imageAspect_;
-    gl["focal_from_fovy"] = mm::focalFromFovy(fovyRad());
-    gl["probe"] = projectedJson(probeGl_);
-    const mm::Depth d = t == 1.0f ? mm::depthOrtho(probe_.z, near_, far_) : mm::depthPerspective(probe_.z, near_, far_);
+    gl["image_aspect"] = m.imageAspect;
+    gl["focal_from_fovy"] = mm::focalFromFovy(rig.fovyRad());
+    gl["probe"] = projectedJson(m.probeGl);
+    const mm::Depth d = t == 1.0f ? mm::depthOrtho(rig.probe.z, rig.near, rig.far) : mm::depthPerspective(rig.probe.z, rig.near, rig.far);
     if (d.valid) {
         gl["probe"]["z_ndc"] = d.ndc;
         gl["probe"]["depth"] = d.window;
     }
     ms::json::Value& vanish = v["vanishing"];
-    vanish["d"] = railsDir();
-    vanish["status"] = mm::caseKey(vanishing_.status);
-    if (vanishing_.status == mm::ProjectionCase::Ok) vanish["point"] = vanishing_.posProjected;
-    v["image_view"]["status"] = mm::caseKey(image_.status);
-    v["image_view"]["matrix"] = image_.matrix;
-    v["meshes"] = meshes_;
+    vanish["d"] = rig.railsDir();
+    vanish["status"] = mm::caseKey(m.vanishing.status);
+    if (m.vanishing.status == mm::ProjectionCase::Ok) vanish["point"] = m.vanishing.posProjected;
+    v["image_view"]["status"] = mm::caseKey(m.image.status);
+    v["image_view"]["matrix"] = m.image.matrix;
+    v["meshes"] = tessellations_;
     if (const ms::ProbeReadout* r = probeReadout()) v["pixel_probe"] = r->values;
 }
 

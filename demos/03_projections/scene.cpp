@@ -6,10 +6,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/language.hpp"
-#include "gl/gizmos.hpp"
-#include "projections.hpp"
+#include "scene.hpp"
 
-using namespace projections;
+namespace projections {
 
 namespace {
 constexpr glm::vec3 kRayColor{0.95f, 0.85f, 0.35f};
@@ -17,69 +16,67 @@ constexpr glm::vec3 kVanishColor{1.0f, 0.55f, 0.15f};
 constexpr glm::vec3 kFrustumColor{0.45f, 0.75f, 1.0f};
 }  // namespace
 
-void Projections::drawScene(const glm::mat4& viewProj, bool depth) {
-    ms::gl::Program& program = depth ? *depth_ : *scene_;
+void drawScene(ms::gl::Program& program, const SceneMeshes& meshes, const Rig& rig, const glm::mat4& viewProj) {
     program.use();
     program.set("viewProj", viewProj);
     program.set("model", glm::mat4(1.0f));
     glEnable(GL_CULL_FACE);  // closed boxes, wound counter-clockwise: back faces never show (llvmpipe fill)
-    corridor_.draw();
-    grid_.draw();
-    program.set("model", railsModel());
-    rails_.draw();
+    meshes.corridor.draw();
+    meshes.grid.draw();
+    program.set("model", rig.railsModel());
+    meshes.rails.draw();
     glDisable(GL_CULL_FACE);
 }
 
 // The outside view's geometry of the projection: computed in the eye's frame, drawn in the world.
-void Projections::drawConstruction() {
-    auto& g = gizmos();
-    const float t = blendT();
+void drawConstruction(ms::gl::Gizmos& g, const Rig& rig, const Maths& m) {
+    const float t = rig.blendT();
     float eyeBack = 0.0f;
-    const bool eyeFinite = mm::seedBlendEyeBack(f_, t, &eyeBack);
-    const glm::vec3 eye = toWorld({0.0f, 0.0f, -eyeBack});
+    const bool eyeFinite = mm::seedBlendEyeBack(rig.f, t, &eyeBack);
+    const glm::vec3 eye = rig.toWorld({0.0f, 0.0f, -eyeBack});
     const char* names[3] = {"i", "j", "k"};
     const glm::vec3 axisColor[3] = {{0.95f, 0.3f, 0.3f}, {0.35f, 0.9f, 0.35f}, {0.35f, 0.55f, 1.0f}};
     for (int a = 0; a < 3; ++a) {
         glm::vec3 e(0.0f);
         e[a] = 0.7f;
-        g.arrow(toWorld(glm::vec3(0.0f)), toWorld(e), axisColor[a], 0.015f);
-        g.label(toWorld(e * 1.2f), names[a], axisColor[a]);
+        g.arrow(rig.toWorld(glm::vec3(0.0f)), rig.toWorld(e), axisColor[a], 0.015f);
+        g.label(rig.toWorld(e * 1.2f), names[a], axisColor[a]);
     }
     if (eyeFinite) {
         g.point(eye, glm::vec3(1.0f), 0.06f);
-        g.label(toWorld({0.0f, -0.3f, -eyeBack}), _("eye"), glm::vec3(1.0f));
+        g.label(rig.toWorld({0.0f, -0.3f, -eyeBack}), _("eye"), glm::vec3(1.0f));
     }
     // The image plane z = f, its picture window the size the image view shows.
-    const float perspHalfH = std::fabs(f_) * std::tan(0.5f * fovyRad());
-    const float halfH = mm::blendHalfExtent(perspHalfH, 0.5f * orthoWidth_ / imageAspect_, t);
-    const float halfW = mm::blendHalfExtent(perspHalfH * imageAspect_, 0.5f * orthoWidth_, t);
+    const float perspHalfH = std::fabs(rig.f) * std::tan(0.5f * rig.fovyRad());
+    const float halfH = mm::blendHalfExtent(perspHalfH, 0.5f * rig.orthoWidth / m.imageAspect, t);
+    const float halfW = mm::blendHalfExtent(perspHalfH * m.imageAspect, 0.5f * rig.orthoWidth, t);
     if (halfH > 0.0f) {
-        const glm::mat4 plane = worldFromEye() * glm::translate(glm::mat4(1.0f), {0, 0, f_}) *
+        const glm::mat4 plane = rig.worldFromEye() * glm::translate(glm::mat4(1.0f), {0, 0, rig.f}) *
                                 glm::rotate(glm::mat4(1.0f), glm::half_pi<float>(), {1, 0, 0}) * glm::scale(glm::mat4(1.0f), {halfW, 1.0f, halfH});
         g.quad(plane, glm::vec4(0.55f, 0.75f, 1.0f, 0.22f));
-        const glm::vec3 c[4] = {{-halfW, -halfH, f_}, {halfW, -halfH, f_}, {halfW, halfH, f_}, {-halfW, halfH, f_}};
-        for (int i = 0; i < 4; ++i) g.line(toWorld(c[i]), toWorld(c[(i + 1) % 4]), glm::vec3(0.6f, 0.8f, 1.0f));
-        g.label(toWorld(c[2] + glm::vec3(0.0f, 0.2f, 0.0f)), _("plane z = f"), glm::vec3(0.7f, 0.85f, 1.0f));
+        const glm::vec3 c[4] = {{-halfW, -halfH, rig.f}, {halfW, -halfH, rig.f}, {halfW, halfH, rig.f}, {-halfW, halfH, rig.f}};
+        for (int i = 0; i < 4; ++i) g.line(rig.toWorld(c[i]), rig.toWorld(c[(i + 1) % 4]), glm::vec3(0.6f, 0.8f, 1.0f));
+        g.label(rig.toWorld(c[2] + glm::vec3(0.0f, 0.2f, 0.0f)), _("plane z = f"), glm::vec3(0.7f, 0.85f, 1.0f));
     }
     // OpenGL's frustum: the NDC cube's corners taken back to the world through (M·eyeFromWorld)⁻¹.
-    if (image_.ok()) {
-        const glm::mat4 inv = glm::inverse(image_.matrix * eyeFromWorld());
+    if (m.image.ok()) {
+        const glm::mat4 inv = glm::inverse(m.image.matrix * rig.eyeFromWorld());
         glm::vec3 corner[8];
         for (int i = 0; i < 8; ++i)
             corner[i] = mm::divideByW(inv * glm::vec4(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1, 1)).posProjected;
         const int edges[12][2] = {{0, 1}, {1, 3}, {3, 2}, {2, 0}, {4, 5}, {5, 7}, {7, 6}, {6, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
         for (const auto& e : edges) g.line(corner[e[0]], corner[e[1]], kFrustumColor * (e[1] < 4 ? 1.0f : 0.6f));
-        if (near_ > 0.4f) g.label(corner[3], "near", kFrustumColor);
+        if (rig.near > 0.4f) g.label(corner[3], "near", kFrustumColor);
     }
     // Rays to the eye: the probe, and the top front corners of the first two boxes.
-    const glm::vec3 points[5] = {probe_, toEye({-1.55f, 0.6f, 2.65f}), toEye({-2.25f, 0.6f, 2.65f}),
-                                 toEye({1.55f, 0.6f, 2.65f}), toEye({2.25f, 0.6f, 2.65f})};
-    for (int i = 0; i < (showRays_ ? 5 : 1); ++i) {
-        const mm::Projected q = mm::projectPoint(seedM_, points[i]);
+    const glm::vec3 points[5] = {rig.probe, rig.toEye({-1.55f, 0.6f, 2.65f}), rig.toEye({-2.25f, 0.6f, 2.65f}),
+                                 rig.toEye({1.55f, 0.6f, 2.65f}), rig.toEye({2.25f, 0.6f, 2.65f})};
+    for (int i = 0; i < (rig.showRays ? 5 : 1); ++i) {
+        const mm::Projected q = mm::projectPoint(m.seedM, points[i]);
         const glm::vec3 color = (i == 0 ? kProbeColor : kRayColor) * 0.85f;
-        const glm::vec3 from = toWorld(points[i]);
+        const glm::vec3 from = rig.toWorld(points[i]);
         if (q.divided) {
-            const glm::vec3 image = toWorld(q.posProjected);
+            const glm::vec3 image = rig.toWorld(q.posProjected);
             if (eyeFinite) {
                 g.dashedLine(from, eye, color);
                 g.dashedLine(eye, image, color);  // beyond the eye when the point or the plane is behind it
@@ -89,17 +86,19 @@ void Projections::drawConstruction() {
             g.point(image, color, 0.04f);
         } else if (q.status == mm::ProjectionCase::OnEyePlane && eyeFinite) {
             g.dashedLine(from, eye, color);  // parallel to the plane: its image runs off to infinity,
-            const glm::vec3 centre(0.0f, 0.0f, f_);  // along (x, y) on the plane: an arrow shows which way
-            g.arrow(toWorld(centre), toWorld(centre + 1.2f * q.runOffDir), color);
+            const glm::vec3 centre(0.0f, 0.0f, rig.f);  // along (x, y) on the plane: an arrow shows which way
+            g.arrow(rig.toWorld(centre), rig.toWorld(centre + 1.2f * q.runOffDir), color);
         }
     }
-    g.point(toWorld(probe_), kProbeColor, 0.08f);
-    g.label(toWorld(probe_ + glm::vec3(0.0f, 0.3f, 0.0f)), "p", kProbeColor);
+    g.point(rig.toWorld(rig.probe), kProbeColor, 0.08f);
+    g.label(rig.toWorld(rig.probe + glm::vec3(0.0f, 0.3f, 0.0f)), "p", kProbeColor);
     // The vanishing point: where the line through the eye parallel to the rails meets the plane.
-    if (vanishing_.status == mm::ProjectionCase::Ok && eyeFinite) {
-        const glm::vec3 vanish = toWorld(vanishing_.posProjected);
-        g.dashedLine(eye, vanish + 2.0f * railsDirWorld(), kVanishColor);
+    if (m.vanishing.status == mm::ProjectionCase::Ok && eyeFinite) {
+        const glm::vec3 vanish = rig.toWorld(m.vanishing.posProjected);
+        g.dashedLine(eye, vanish + 2.0f * rig.railsDirWorld(), kVanishColor);
         g.point(vanish, kVanishColor, 0.05f);
         g.label(vanish + glm::vec3(0.0f, -0.25f, 0.0f), _("vanishing pt"), kVanishColor);
     }
 }
+
+}  // namespace projections
