@@ -44,7 +44,6 @@ constexpr glm::vec3 kColorSum{0.95f, 0.95f, 0.95f};    // A + B
 constexpr glm::vec3 kColorKSum{1.0f, 0.35f, 0.9f};     // k·A + B
 constexpr glm::vec3 kColorQ{0.35f, 1.0f, 0.4f};        // q = T·p
 constexpr float kFarAway = 40.0f;                      // beyond this a point is drawn as "→ ∞"
-
 }  // namespace
 
 class Homogeneous final : public Demo {
@@ -204,7 +203,10 @@ private:
         if (r.meetsPlane) r.point2d = {a_.x / a_.w, a_.y / a_.w};
         r.sum = math::add(a_, b_);
         r.kSum = math::add(r.kA, b_);
-        r.T = translation();
+        r.T = math::mat4FromRows(1, 0, 0, t_.x,  // the slide's translation, row by row
+                                 0, 1, 0, t_.y,  //
+                                 0, 0, 1, t_.z,  //
+                                 0, 0, 0, 1);
         r.q = math::apply(r.T, a_);
         return r;
     }
@@ -310,14 +312,6 @@ private:
         gpuPoint_->set("color", color);
         gpuPointMesh_.draw();
         glEnable(GL_DEPTH_TEST);
-    }
-
-    glm::mat4 translation() const {
-        // The slide's matrix, row by row.
-        return math::mat4FromRows(1, 0, 0, t_.x,  //
-                                  0, 1, 0, t_.y,  //
-                                  0, 0, 1, t_.z,  //
-                                  0, 0, 0, 1);
     }
 
     void drawSumUi(const Readout& r) {
