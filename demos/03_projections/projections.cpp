@@ -24,7 +24,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <glm/gtc/matrix_transform.hpp>
 #include <string>
 
 #include "app/demo.hpp"
