@@ -103,6 +103,9 @@ void App::frameStep(float dt, bool draw) {
         demo_->render(frame_);
         if (gizmos_->pending()) gizmos_->flush(frame_.view, frame_.proj, frame_.viewport, fb);
         measureProbe();
+        // The scene goes to the rasterizer now (llvmpipe's threads, or the GPU), so that it is
+        // drawn while this thread builds the panel, instead of after it.
+        glFlush();
     }
     if (panel) drawPanel();
     if (lecture_) drawLecture();
