@@ -22,9 +22,9 @@ uniform bool lit;  // false: the intrinsic colour itself (the single-triangle vi
 
 // C = lighting(P, n) with the vertex's intrinsic colour as C_a and C_d.
 vec3 shadeAt(vec3 position, vec3 normal, vec3 color) {
-    if (!lit) return color;
     Material m = material;
     m.ambient *= color;
     m.diffuse *= color;
-    return shade(m, lights, lightCount, position, normal, eyePos - position, options).color;  // shade() makes n and v unit
+    vec3 c = shade(m, lights, lightCount, position, normal, eyePos - position, options).color;  // shade() makes n and v unit
+    return lit ? c : color;  // a select: no branch around the lighting
 }

@@ -17,7 +17,10 @@
 // SPECULAR_MODEL) and the options (LIGHTING_OPTIONS, a LightingOptions value) as constants, so
 // that the compiler drops the lights that are off and the branches the constants decide. The
 // formulas are the same; on llvmpipe, which runs both sides of a branch and all four unrolled
-// lights, the Phong shader of one light costs about 40% less.
+// lights, the Phong shader of one light costs about 40% less. A demo whose lights' intensities
+// are not parameters adds gl::lightIntensityDefines: I_a, I_d and I_s become constants too
+// (LIGHT_AMBIENT, LIGHT_DIFFUSE, LIGHT_SPECULAR), since llvmpipe checks the bounds of every
+// uniform float a fragment shader reads, for every 8 pixels.
 //
 // Written for a software rasteriser, which runs the shader on 8 or 16 pixels at once and pays
 // for control flow: choices are selects (a ? b : c) where both sides are cheap, not early returns.
@@ -25,6 +28,11 @@
 const int kMaxLights = 4;
 #ifdef LIGHT_TYPES
 const int kLightTypes[kMaxLights] = LIGHT_TYPES;
+#endif
+#ifdef LIGHT_AMBIENT
+const vec3 kLightAmbient[kMaxLights] = LIGHT_AMBIENT;     // I_a of each light
+const vec3 kLightDiffuse[kMaxLights] = LIGHT_DIFFUSE;     // I_d
+const vec3 kLightSpecular[kMaxLights] = LIGHT_SPECULAR;   // I_s
 #endif
 
 const int kLightPoint = 0;        // LightType::Point
@@ -106,7 +114,8 @@ LightTerms shadeLight(Material material, Light light, vec3 position, vec3 normal
     vec3 v = unitOrZero(viewDir);
     vec3 toward = light.type == kLightDirectional ? -light.direction : light.position - position;
     vec3 lightDir = unitOrZero(toward);  // d
-    bool noDirection = n == vec3(0.0) || lightDir == vec3(0.0);  // then only the ambient term (below)
+    // n or d of zero length: only the ambient term (below). With the guard on, n • d = 0 does that already.
+    bool noDirection = !options.specularBehindGuard && (n == vec3(0.0) || lightDir == vec3(0.0));
 
     float spotFactor = 1.0;
     if (light.type == kLightSpot) {
@@ -138,7 +147,7 @@ LightTerms shadeLight(Material material, Light light, vec3 position, vec3 normal
         base = dot(n, halfDir);  // n • h
     }
     bool guarded = options.specularBehindGuard && nDotD <= 0.0;
-    float specularFactor = guarded ? 0.0 : powNonNegative(max(base, 0.0), max(material.alpha, 0.0));
+    float specularFactor = guarded ? 0.0 : powNonNegative(base, material.alpha);  // 0 for v • r <= 0, 1 for α <= 0
     t.specular = material.specular * light.specular * specularFactor * spotFactor;  // C_sf = C_s · I_s · (v • r)^α
     if (noDirection) {
         t.diffuse = vec3(0.0);
@@ -190,6 +199,11 @@ LightingResult shade(Material material, Light lights[kMaxLights], int lightCount
         Light light = lights[i];
 #ifdef LIGHT_TYPES
         light.type = kLightTypes[i];
+#endif
+#ifdef LIGHT_AMBIENT
+        light.ambient = kLightAmbient[i];
+        light.diffuse = kLightDiffuse[i];
+        light.specular = kLightSpecular[i];
 #endif
         LightTerms t = shadeLight(material, light, position, normal, viewDir, options);
 #ifdef MS_EXERCISE_LIGHTING_TERMS
