@@ -4,6 +4,7 @@
 #pragma once
 
 #include <algorithm>
+#include <charconv>
 #include <span>
 #include <string>
 
@@ -59,6 +60,28 @@ inline std::string lightingDefines(std::span<const math::Light> lights, const ma
     return "#define LIGHT_COUNT " + std::to_string(count) + "\n#define LIGHT_TYPES int[kMaxLights](" + types +
            ")\n#define SPECULAR_MODEL " + std::to_string(int(options.specularModel)) +
            "\n#define LIGHTING_OPTIONS LightingOptions(" + optionValues + ")\n";
+}
+
+// For a demo whose lights' intensities are not parameters (shading's one light of I = 1): I_a,
+// I_d and I_s of each light become constants as well (LIGHT_AMBIENT, LIGHT_DIFFUSE,
+// LIGHT_SPECULAR), to add to lightingDefines. A program compiled with them ignores the
+// intensities uploaded, so a demo uses this only for lights whose intensities never change.
+inline std::string lightIntensityDefines(std::span<const math::Light> lights) {
+    const std::size_t count = std::min(lights.size(), std::size_t(math::kMaxLights));
+    auto number = [](float x) {  // exact and locale-independent (std::to_string would write "0,5" in French)
+        char text[32];
+        return std::string(text, std::to_chars(text, text + sizeof text, x).ptr);
+    };
+    auto list = [&](glm::vec3 math::Light::*intensity) {
+        std::string s = "vec3[kMaxLights](";
+        for (std::size_t i = 0; i < std::size_t(math::kMaxLights); ++i) {
+            const glm::vec3 v = i < count ? lights[i].*intensity : glm::vec3(0.0f);
+            s += (i ? ", vec3(" : "vec3(") + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + ")";
+        }
+        return s + ")";
+    };
+    return "#define LIGHT_AMBIENT " + list(&math::Light::ambient) + "\n#define LIGHT_DIFFUSE " + list(&math::Light::diffuse) +
+           "\n#define LIGHT_SPECULAR " + list(&math::Light::specular) + "\n";
 }
 
 }  // namespace ms::gl

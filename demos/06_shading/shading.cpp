@@ -203,12 +203,18 @@ private:
         vertices_ = indexed.vertices;
     }
 
-    // The directional light: as set, or aimed so that r = v at the facing triangle's centroid.
-    math::Light light() const {
+    // The one light: directional, I_a = I_d = I_s = 1 (not parameters: the programs have them
+    // as constants, gl::lightIntensityDefines), its direction as set ...
+    static math::Light fixedLight() {
         math::Light l;
         l.type = math::LightType::Directional;
+        l.ambient = l.diffuse = l.specular = glm::vec3(1.0f);
+        return l;
+    }
+    // ... or aimed so that r = v at the facing triangle's centroid.
+    math::Light light() const {
+        math::Light l = fixedLight();
         l.direction = glm::length(lightDir_) > 1e-4f ? glm::normalize(lightDir_) : glm::vec3(0, 0, -1);
-        l.ambient = glm::vec3(1.0f);
         if (aimHighlight_ && scene_ != 2) {
             const math::Triangle& t = soup_.triangles[size_t(facingTriangle())];
             const glm::vec3 centroid = (t[0].position + t[1].position + t[2].position) / 3.0f;
@@ -235,15 +241,14 @@ private:
     }
 
     // One program per mode (shaders/06_shading/<mode>.vert|frag around shading_vert|frag.glsl), in
-    // the variant for today's interpolation: the light is one directional light and the model
-    // Phong's (gl::lightingDefines), and perspective_correct picks the interpolated values at
-    // compile time, so the varyings it does not use are dropped. Same formulas, faster on llvmpipe.
+    // the variant for today's interpolation: the light is fixedLight(), the model Phong's
+    // (gl::lightingDefines, gl::lightIntensityDefines), and perspective_correct picks the
+    // interpolated values at compile time, so the varyings it does not use are dropped. Same
+    // formulas, faster on llvmpipe.
     gl::Program& modeProgram(ShadingMode mode) {
-        math::Light directional;
-        directional.type = math::LightType::Directional;  // as light() makes it, whatever its direction
-        const math::Light lights[] = {directional};
-        const std::string defines = gl::lightingDefines(lights, math::LightingOptions{}) + "#define PERSPECTIVE_CORRECT " +
-                                    (perspectiveCorrect_ ? "1" : "0") + "\n";
+        const math::Light lights[] = {fixedLight()};
+        const std::string defines = gl::lightingDefines(lights, math::LightingOptions{}) + gl::lightIntensityDefines(lights) +
+                                    "#define PERSPECTIVE_CORRECT " + (perspectiveCorrect_ ? "1" : "0") + "\n";
         const std::string file = kModeFiles[int(mode)];
         return loadProgram(file + ".vert", file + ".frag", defines);
     }
