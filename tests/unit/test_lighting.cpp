@@ -7,8 +7,10 @@
 #include <cmath>
 #include <glm/gtc/constants.hpp>
 #include <random>
+#include <string>
 #include <vector>
 
+#include "gl/lighting_uniforms.hpp"
 #include "math/lighting.hpp"
 
 using namespace ms::math;
@@ -407,4 +409,22 @@ TEST(Lighting, HardCasesAreFlaggedNotNaN) {
         const LightingResult r = shade(mm, ls, p, o);
         for (int c = 0; c < 3; ++c) ASSERT_TRUE(std::isfinite(r.color[c])) << "case " << k;
     }
+}
+
+// The shading demo's variant: the lights' intensities as GLSL constants, every light in the
+// array (those past the count are zero), in the decimal point GLSL reads whatever the locale.
+TEST(LightingDefines, IntensitiesAreGlslConstantsInLightOrder) {
+    ms::math::Light a, b;
+    a.ambient = {0.5f, 0.25f, 1.0f};
+    a.diffuse = {1.0f, 1.0f, 1.0f};
+    a.specular = {0.125f, 2.0f, 0.0f};
+    b.ambient = {0.75f, 0.0f, 0.0f};
+    const ms::math::Light lights[] = {a, b};
+    const std::string d = ms::gl::lightIntensityDefines(lights);
+    const std::string zeros = "vec3(0, 0, 0), vec3(0, 0, 0))";
+    EXPECT_NE(d.find("#define LIGHT_AMBIENT vec3[kMaxLights](vec3(0.5, 0.25, 1), vec3(0.75, 0, 0), " + zeros + "\n"),
+              std::string::npos) << d;
+    EXPECT_NE(d.find("#define LIGHT_DIFFUSE vec3[kMaxLights](vec3(1, 1, 1), vec3(1, 1, 1), " + zeros + "\n"), std::string::npos) << d;
+    EXPECT_NE(d.find("#define LIGHT_SPECULAR vec3[kMaxLights](vec3(0.125, 2, 0), vec3(1, 1, 1), " + zeros + "\n"),
+              std::string::npos) << d;
 }
