@@ -203,14 +203,9 @@ private:
         vertices_ = indexed.vertices;
     }
 
-    // The one light: directional, I_a = I_d = I_s = 1 (not parameters: the programs have them
-    // as constants, gl::lightIntensityDefines), its direction as set ...
-    static math::Light fixedLight() {
-        math::Light l;
-        l.type = math::LightType::Directional;
-        l.ambient = l.diffuse = l.specular = glm::vec3(1.0f);
-        return l;
-    }
+    // The one light: directional, Light's I_a = I_d = I_s = 1 (constants of the programs, not
+    // parameters: modeProgram), its direction as set ...
+    static math::Light fixedLight() { math::Light l; l.type = math::LightType::Directional; return l; }
     // ... or aimed so that r = v at the facing triangle's centroid.
     math::Light light() const {
         math::Light l = fixedLight();
