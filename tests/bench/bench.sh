@@ -6,14 +6,19 @@
 #   tests/bench/bench.sh BUILD_DIR [--rounds R] [--frames N] [--before OLD_BUILD_DIR] [DEMO...]
 #   tests/bench/bench.sh BUILD_DIR --idle [--seconds S] [--before OLD_BUILD_DIR] [DEMO...]
 #   tests/bench/bench.sh BUILD_DIR --presets [--frames N] [DEMO...]
+#   tests/bench/bench.sh BUILD_DIR --instructions [--before OLD_BUILD_DIR] [DEMO...]
 # --presets times every preset of every demo with the UI on (the issue's "every preset <= 8 ms"),
 # one run each, and marks those over 8 ms.
+# --instructions counts, instead of timing: the instructions a frame executes (valgrind's
+# callgrind; llvmpipe on this thread, LP_NUM_THREADS=0, shader cache off; a run of 13 frames
+# minus a run of 3, over 10), demo UI off, UI on and baseline. The same count on any machine,
+# whatever its load: it shows what a change to a shader or the framework saves, ~2 min a row.
 # --before adds another build's demos (e.g. main's) to the same rounds: a before/after table
 # measured in one run, against the same baselines.
 set -euo pipefail
 build="$1"
 shift
-rounds=5 frames=200 idle=0 seconds=10 before="" presets=0
+rounds=5 frames=200 idle=0 seconds=10 before="" presets=0 instructions=0
 demos=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -22,8 +27,9 @@ while [ $# -gt 0 ]; do
     --seconds) seconds="$2"; shift 2 ;;
     --idle) idle=1; shift ;;
     --presets) presets=1; shift ;;
+    --instructions) instructions=1; shift ;;
     --before) before="$2"; shift 2 ;;
-    -*) echo "bench: unknown flag '$1' (allowed: --rounds R, --frames N, --idle, --presets, --seconds S, --before DIR)" >&2; exit 2 ;;
+    -*) echo "bench: unknown flag '$1' (allowed: --rounds R, --frames N, --idle, --presets, --instructions, --seconds S, --before DIR)" >&2; exit 2 ;;
     *) demos+=("$1"); shift ;;
   esac
 done
@@ -101,6 +107,36 @@ if [ "$presets" -eq 1 ]; then
     done < <("$bin/$d" --list-presets)
   done
   echo "$over of $total presets over 8 ms (median, UI on)"
+  exit 0
+fi
+
+if [ "$instructions" -eq 1 ]; then
+  command -v valgrind >/dev/null || { echo "bench: --instructions needs valgrind (apt-get install valgrind)" >&2; exit 1; }
+  # Instructions per frame of one command: callgrind's total for 13 frames minus that for 3, over 10.
+  count() {
+    local n a b
+    for n in 3 13; do
+      MESA_SHADER_CACHE_DISABLE=true LP_NUM_THREADS=0 valgrind --tool=callgrind --smc-check=all-non-file \
+        --callgrind-out-file=/dev/null "$@" --bench "$n" 2>&1 >/dev/null | sed -n 's/.*Collected : *//p'
+    done | { read -r a; read -r b; echo $(((b - a) / 10)); }
+  }
+  machine
+  echo "instructions a frame (millions; callgrind, llvmpipe on one thread), 1280x720; ratio: demo / baseline"
+  printf '%-7s %-12s %-16s %9s %9s %9s %7s %9s\n' build demo preset "UI off" "UI on" baseline ratio "UI cost"
+  for c in "${cases[@]}"; do
+    IFS='|' read -r demo preset dargs base bargs <<<"$c"
+    wanted "$demo" || continue
+    # shellcheck disable=SC2086  # the arguments are words
+    bare=$(count "$bin/$base" $bargs)
+    for b in "$build" ${before:+"$before"}; do
+      # shellcheck disable=SC2086
+      off=$(count "$b/bin/$demo" --offscreen $dargs --no-ui)
+      # shellcheck disable=SC2086
+      on=$(count "$b/bin/$demo" --offscreen $dargs)
+      awk -v w="$([ "$b" = "$build" ] && echo after || echo before)" -v d="$demo" -v p="$preset" -v o="$off" -v u="$on" -v r="$bare" \
+        'BEGIN { printf "%-7s %-12s %-16s %8.1fM %8.1fM %8.1fM %6.2fx %8.1fM\n", w, d, p, o / 1e6, u / 1e6, r / 1e6, o / r, (u - o) / 1e6 }'
+    done
+  done
   exit 0
 fi
 
