@@ -68,7 +68,7 @@ inline std::string lightingDefines(std::span<const math::Light> lights, const ma
 // intensities uploaded, so a demo uses this only for lights whose intensities never change.
 inline std::string lightIntensityDefines(std::span<const math::Light> lights) {
     const std::size_t count = std::min(lights.size(), std::size_t(math::kMaxLights));
-    auto number = [](float x) {  // exact and locale-independent (std::to_string would write "0,5" in French)
+    auto number = [](float x) {  // the shortest exact form, with a decimal point whatever LC_NUMERIC says
         char text[32];
         return std::string(text, std::to_chars(text, text + sizeof text, x).ptr);
     };

@@ -21,6 +21,7 @@
 #include <cmath>
 #include <span>
 #include <glm/gtc/matrix_transform.hpp>
+#include <utility>
 #include <vector>
 
 #include "app/demo.hpp"
@@ -157,7 +158,9 @@ public:
     ProbeReadout measureProbe(const ProbeSample& s, const Frame& f) override {
         probe_ = measure(s, f);
         if (probe_.hit && s.shown) flushProbeArrows(f);
-        return {readout(probe_, material_, lights_, view_ == 1), probeJson(probe_, material_, lights_, view_ == 1)};
+        std::string text = readout(probe_, material_, lights_, view_ == 1);
+        json::Value values = probeJson(probe_, view_ == 1, text);
+        return {std::move(text), std::move(values)};
     }
 
     // --report: the model's inputs and the probe record its readout is written from (keys in

@@ -32,7 +32,8 @@ struct Probe {
 void drawProbeArrows(ms::gl::Gizmos& g, const Probe& pr);
 // Every term with today's numbers; lines starting "! " are warnings.
 std::string readout(const Probe& pr, const ms::math::Material& material, std::span<const ms::math::Light> lights, bool fourPanels);
-// The same record for --report and --probe (keys in docs/05_lighting.md), its readout included.
-ms::json::Value probeJson(const Probe& pr, const ms::math::Material& material, std::span<const ms::math::Light> lights, bool fourPanels);
+// The same record for --report and --probe (keys in docs/05_lighting.md), with `readoutText`,
+// the readout() above, as its "readout".
+ms::json::Value probeJson(const Probe& pr, bool fourPanels, const std::string& readoutText);
 
 }  // namespace lighting

@@ -72,8 +72,7 @@ std::string readout(const Probe& pr, const math::Material& material, std::span<c
     return s;
 }
 
-// Every term with today's numbers; lines starting "! " are warnings.
-json::Value probeJson(const Probe& pr, const math::Material& material, std::span<const math::Light> lights, bool fourPanels) {
+json::Value probeJson(const Probe& pr, bool fourPanels, const std::string& readoutText) {
     json::Value v = json::Value::object();
     v["pixel"] = pr.pixel;
     v["hit"] = pr.hit;
@@ -105,7 +104,7 @@ json::Value probeJson(const Probe& pr, const math::Material& material, std::span
     v["C_f_unclamped"] = r.unclamped;
     v["C_f"] = r.color;
     v["rendered"] = pr.rendered;
-    v["readout"] = readout(pr, material, lights, fourPanels);
+    v["readout"] = readoutText;
     return v;
 }
 
