@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <utility>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -274,7 +275,7 @@ void clear() {
 }
 
 int run(const char* name, const Args& args, const std::function<void()>& drawFrame) {
-    std::vector<double> ms;
+    std::vector<double> frameMs;
     double startupMs = 0.0, cpuStartMs = 0.0;
     for (int i = 0; i < args.frames + 10; ++i) {
         if (i == 10) cpuStartMs = ms::bench::processCpuMs();
@@ -282,13 +283,13 @@ int run(const char* name, const Args& args, const std::function<void()>& drawFra
         drawFrame();
         glFinish();
         if (i == 0) startupMs = msSince(kStart);
-        if (i >= 10) ms.push_back(msSince(f0));
+        if (i >= 10) frameMs.push_back(msSince(f0));
     }
     const double cpuPerFrame = (ms::bench::processCpuMs() - cpuStartMs) / double(args.frames);
     if (glGetError() != GL_NO_ERROR) fail("a GL error in the frame", 1);
     const std::string headline = std::string(name) + " bench: bare egl, " + ms::gl::rendererString() + ", " + std::to_string(args.size.x) +
-                                 "x" + std::to_string(args.size.y) + ", preset " + args.preset + ", " + std::to_string(ms.size()) + " frames";
-    ms::bench::printTable(headline, {startupMs, ms, cpuPerFrame}, false);
+                                 "x" + std::to_string(args.size.y) + ", preset " + args.preset + ", " + std::to_string(frameMs.size()) + " frames";
+    ms::bench::printTable(headline, {startupMs, std::move(frameMs), cpuPerFrame}, false);
     if (!args.screenshot.empty()) {
         ms::image::Image img;
         img.width = args.size.x;
