@@ -38,7 +38,11 @@ std::string firstParam() {
     return line2.substr(0, line2.find(' '));
 }
 
-std::string tmpPng(const char* name) { return ms::test::outputDir("cli") + "/" + name; }
+// A folder per demo: the seven cli tests run in parallel, and one's remove() must not take
+// another's freshly written file.
+std::string tmpPng(const char* name) {
+    return ms::test::outputDir("cli/" + std::filesystem::path(gDemo).filename().string()) + "/" + name;
+}
 
 }  // namespace
 
