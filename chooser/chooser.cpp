@@ -30,6 +30,7 @@
 #include "ui/font_file.hpp"
 #include "core/language.hpp"
 #include "ui/ui_layer.hpp"
+#include "core/config.hpp"
 
 extern char** environ;
 

@@ -11,9 +11,17 @@ target_include_directories(mathsynth_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mathsynth_math PUBLIC PkgConfig::GLM)
 target_compile_options(mathsynth_math PRIVATE -Wall -Wextra)
 
+# The roots fixed at configure time (core/config.hpp), in one generated file: no -D flag carries a
+# path, so a compile command is the same whatever the tree's place (one compiler cache for every checkout).
+configure_file(core/config.cpp.in ${MATHSYNTH_GENERATED_DIR}/config.cpp @ONLY)
+add_library(mathsynth_config STATIC ${MATHSYNTH_GENERATED_DIR}/config.cpp)
+target_include_directories(mathsynth_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+set_property(TARGET mathsynth_config PROPERTY POSITION_INDEPENDENT_CODE ON)
+
 # The two languages (GNU gettext, part of glibc): no GL, no UI; used by everything that speaks.
 add_library(mathsynth_i18n STATIC core/language.cpp)
 target_include_directories(mathsynth_i18n PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mathsynth_i18n PUBLIC mathsynth_config)
 target_compile_options(mathsynth_i18n PRIVATE -Wall -Wextra)
 
 # PNG I/O and the golden-image comparator: no GL, used by the framework and the tests.
@@ -97,9 +105,6 @@ if(MATHSYNTH_HAVE_OSMESA)
 endif()
 target_compile_definitions(mathsynth PUBLIC
   MATHSYNTH_VERSION="${PROJECT_VERSION}"
-  MATHSYNTH_SHADER_DIR="${MATHSYNTH_SHADER_DIR}"
-  MATHSYNTH_FONT_FILE="${MATHSYNTH_FONT_FILE}"
-  MATHSYNTH_LOCALE_DIR="${MATHSYNTH_LOCALE_DIR}"
   MATHSYNTH_HAVE_OSMESA=$<BOOL:${MATHSYNTH_HAVE_OSMESA}>)
 set_source_files_properties(ui/imgui_gl3.cpp PROPERTIES
   COMPILE_DEFINITIONS "MATHSYNTH_IMGUI_GL3_SOURCE=\"${MATHSYNTH_IMGUI_GL3_SRC}\""

@@ -17,10 +17,6 @@ target_sources(mathsynth PRIVATE
   ${PROJECT_SOURCE_DIR}/common/exercise/slots.cpp
   ${MATHSYNTH_EXERCISE_CHECKS}
 )
-target_compile_definitions(mathsynth PRIVATE
-  MATHSYNTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  MATHSYNTH_EXERCISE_LIB_DIR="${MATHSYNTH_EXERCISE_LIB_DIR}"
-  MATHSYNTH_EXERCISE_CHECK_BIN="${CMAKE_BINARY_DIR}/bin/exercise_check")
 add_library(mathsynth_exercises INTERFACE)
 target_link_libraries(mathsynth_exercises INTERFACE mathsynth)
 
@@ -35,8 +31,6 @@ foreach(dir IN LISTS glm_includes)
   endif()
 endforeach()
 target_compile_definitions(exercise_check PRIVATE
-  MATHSYNTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  MATHSYNTH_EXERCISE_LIB_DIR="${MATHSYNTH_EXERCISE_LIB_DIR}"
   MATHSYNTH_EXERCISE_CXX="${CMAKE_CXX_COMPILER}"
   MATHSYNTH_EXERCISE_FLAGS="${glm_flags}"
   MATHSYNTH_EXERCISE_MATH_LIB="$<TARGET_FILE:mathsynth_math>")

@@ -26,6 +26,7 @@
 #include "app/number.hpp"
 #include "exercise/exercise.hpp"
 #include "core/language.hpp"
+#include "core/config.hpp"
 
 namespace fs = std::filesystem;
 using namespace ms;

@@ -21,18 +21,15 @@ add_executable(unit_tests
   unit/test_preset_file.cpp
 )
 target_link_libraries(unit_tests PRIVATE mathsynth mathsynth_test_support GTest::gtest_main Eigen3::Eigen)
-target_compile_definitions(unit_tests PRIVATE MATHSYNTH_TEST_OUTPUT_DIR="${MATHSYNTH_TEST_OUTPUT_DIR}"
-                           MATHSYNTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           MATHSYNTH_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
 add_dependencies(unit_tests mathsynth_locale)  # the French catalog the language tests read
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit)
 
 # Support for tests that run demos as processes.
+configure_file(support/test_config.cpp.in ${MATHSYNTH_GENERATED_DIR}/test_config.cpp @ONLY)
 add_library(mathsynth_test_support STATIC support/process.cpp support/render_check.cpp support/font_mutants.cpp support/golden_regions.cpp
-            support/json_read.cpp)
+            support/json_read.cpp ${MATHSYNTH_GENERATED_DIR}/test_config.cpp)
 target_include_directories(mathsynth_test_support PUBLIC support)
 target_link_libraries(mathsynth_test_support PUBLIC mathsynth PkgConfig::GLM GTest::gtest)
-target_compile_definitions(mathsynth_test_support PUBLIC MATHSYNTH_TEST_OUTPUT_DIR="${MATHSYNTH_TEST_OUTPUT_DIR}")
 
 # The golden policy's scene/panel split, on made-up images.
 add_executable(golden_regions_tests unit/test_golden_regions.cpp)
@@ -44,8 +41,7 @@ target_link_libraries(golden_test PRIVATE mathsynth_test_support)
 
 add_executable(cli_test cli/cli_test.cpp)
 target_link_libraries(cli_test PRIVATE mathsynth_test_support)
-target_compile_definitions(cli_test PRIVATE MATHSYNTH_HAVE_OSMESA=$<BOOL:${MATHSYNTH_HAVE_OSMESA}>
-                           MATHSYNTH_SHADER_DIR="${MATHSYNTH_SHADER_DIR}" MATHSYNTH_FONT_FILE="${MATHSYNTH_FONT_FILE}")
+target_compile_definitions(cli_test PRIVATE MATHSYNTH_HAVE_OSMESA=$<BOOL:${MATHSYNTH_HAVE_OSMESA}>)
 
 add_executable(window_test window/window_test.cpp)
 target_link_libraries(window_test PRIVATE mathsynth_test_support)
@@ -73,8 +69,7 @@ add_executable(render_tests
   render/test_probe.cpp
 )
 target_link_libraries(render_tests PRIVATE mathsynth_test_support mathsynth GTest::gtest_main)
-target_compile_definitions(render_tests PRIVATE MATHSYNTH_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-                           MATHSYNTH_HAVE_OSMESA=$<BOOL:${MATHSYNTH_HAVE_OSMESA}>)
+target_compile_definitions(render_tests PRIVATE MATHSYNTH_HAVE_OSMESA=$<BOOL:${MATHSYNTH_HAVE_OSMESA}>)
 gtest_discover_tests(render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 30)
 add_subdirectory(bench)
 
@@ -96,7 +91,6 @@ set_tests_properties(mutations.apply PROPERTIES LABELS unit TIMEOUT 60)
 # --gl-debug on every backend (the window one under Xvfb).
 add_executable(gl_debug_test gl/gl_debug_test.cpp)
 target_link_libraries(gl_debug_test PRIVATE mathsynth GTest::gtest)
-target_compile_definitions(gl_debug_test PRIVATE MATHSYNTH_SHADER_DIR="${MATHSYNTH_SHADER_DIR}")
 add_test(NAME gl-debug.egl COMMAND gl_debug_test --backend egl)
 set_tests_properties(gl-debug.egl PROPERTIES LABELS render)
 if(MATHSYNTH_HAVE_OSMESA)
@@ -126,8 +120,6 @@ endif()
 # its known mistakes; the checker run as a student runs it (compile error, crash, endless loop).
 add_executable(exercise_tests unit/test_exercises.cpp)
 target_link_libraries(exercise_tests PRIVATE mathsynth_exercises mathsynth_test_support GTest::gtest_main)
-target_compile_definitions(exercise_tests PRIVATE MATHSYNTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           MATHSYNTH_EXERCISE_CHECK="$<TARGET_FILE:exercise_check>")
 add_dependencies(exercise_tests exercise_check)
 gtest_discover_tests(exercise_tests PROPERTIES LABELS unit TIMEOUT 900)
 

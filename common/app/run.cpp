@@ -13,6 +13,7 @@
 #include "core/errors.hpp"
 #include "gl/state.hpp"
 #include "ui/font_file.hpp"
+#include "core/config.hpp"
 
 namespace fs = std::filesystem;
 using ms::i18n::format;

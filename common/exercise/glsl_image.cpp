@@ -10,6 +10,7 @@
 #include "gl/gl.hpp"
 #include "gl/program.hpp"
 #include "platform/context.hpp"
+#include "core/config.hpp"
 
 namespace ms::exercise {
 namespace {

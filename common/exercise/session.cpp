@@ -13,6 +13,7 @@
 #include "exercise/slots.hpp"
 #include "gl/program.hpp"
 #include "ui/widgets.hpp"
+#include "core/config.hpp"
 
 namespace fs = std::filesystem;
 

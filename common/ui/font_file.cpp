@@ -10,6 +10,7 @@
 
 #include "core/errors.hpp"
 #include "core/language.hpp"
+#include "core/config.hpp"
 
 namespace ms::ui {
 

@@ -10,6 +10,7 @@
 
 #include "image/image.hpp"
 #include "process.hpp"
+#include "test_config.hpp"
 
 using ms::test::ProcessResult;
 using ms::test::runProcess;

@@ -7,6 +7,7 @@
 #include "math/rows.hpp"
 #include "process.hpp"
 #include "render_check.hpp"
+#include "test_config.hpp"
 
 using namespace ms;
 

@@ -9,6 +9,7 @@
 
 #include "process.hpp"
 #include "render_check.hpp"
+#include "test_config.hpp"
 
 using namespace ms;
 

@@ -12,6 +12,7 @@
 #include "math/lighting.hpp"
 #include "process.hpp"
 #include "render_check.hpp"
+#include "test_config.hpp"
 
 using namespace ms;
 namespace mm = ms::math;

@@ -16,6 +16,7 @@
 #include "math/lighting.hpp"
 #include "math/projections.hpp"
 #include "process.hpp"
+#include "test_config.hpp"
 
 using ms::test::Json;
 namespace mm = ms::math;

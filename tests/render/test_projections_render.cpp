@@ -11,6 +11,7 @@
 #include "math/transforms.hpp"
 #include "process.hpp"
 #include "render_check.hpp"
+#include "test_config.hpp"
 
 using namespace ms;
 namespace mm = ms::math;

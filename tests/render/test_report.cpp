@@ -13,6 +13,7 @@
 #include "image/image.hpp"
 #include "json_read.hpp"
 #include "process.hpp"
+#include "test_config.hpp"
 
 using ms::test::Json;
 

@@ -12,6 +12,7 @@
 #include "math/rotations.hpp"
 #include "process.hpp"
 #include "render_check.hpp"
+#include "test_config.hpp"
 
 using namespace ms;
 using namespace ms::math;

@@ -1,4 +1,5 @@
 #include "process.hpp"
+#include "test_config.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -48,7 +49,7 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const std::vector
         setenv("MATHSYNTH_GL_DEBUG", "1", 1);
         // Nor the developer's own presets (~/.config/mathsynth/ID.presets): a test sees the
         // built-in presets only, unless it gives a presets file of its own.
-        setenv("XDG_CONFIG_HOME", MATHSYNTH_TEST_OUTPUT_DIR "/no-config", 1);
+        setenv("XDG_CONFIG_HOME", (std::string(MATHSYNTH_TEST_OUTPUT_DIR) + "/no-config").c_str(), 1);
         for (const auto& e : extraEnv) {
             if (!e.empty() && e[0] == '-') unsetenv(e.c_str() + 1);
             else putenv(const_cast<char*>(e.c_str()));

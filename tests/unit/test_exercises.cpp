@@ -13,6 +13,7 @@
 
 #include "exercise/exercise.hpp"
 #include "process.hpp"
+#include "test_config.hpp"
 
 namespace fs = std::filesystem;
 using namespace ms::exercise;

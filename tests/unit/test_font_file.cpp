@@ -12,6 +12,7 @@
 #include "core/errors.hpp"
 #include "font_mutants.hpp"
 #include "ui/font_file.hpp"
+#include "test_config.hpp"
 
 using ms::ui::fontProblem;
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "image/image.hpp"
+#include "test_config.hpp"
 
 using namespace ms::image;
 

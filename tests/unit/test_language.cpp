@@ -14,6 +14,7 @@
 #include "core/language.hpp"
 #include "ui/ui_layer.hpp"
 #include "ui/widgets.hpp"
+#include "test_config.hpp"
 
 using namespace ms;
 using i18n::Language;
@@ -188,7 +189,7 @@ TEST(Language, NumbersAsFrenchMathematicsWritesThem) {
 }
 
 TEST(Language, EveryDisplayedStringIsInTheFontsGlyphs) {
-    const std::vector<std::string> strings = poStrings(MATHSYNTH_SOURCE_DIR "/po/fr.po");
+    const std::vector<std::string> strings = poStrings(std::string(MATHSYNTH_SOURCE_DIR) + "/po/fr.po");
     ASSERT_GT(strings.size(), 400u);
     ImFontAtlas atlas;
     ImFont* font = atlas.AddFontFromFileTTF(MATHSYNTH_FONT_FILE, 16.0f, nullptr, ui::glyphRanges());
