@@ -35,3 +35,10 @@ target_compile_definitions(exercise_check PRIVATE
   MATHSYNTH_EXERCISE_FLAGS="${glm_flags}"
   MATHSYNTH_EXERCISE_MATH_LIB="$<TARGET_FILE:mathsynth_math>")
 add_dependencies(exercise_check mathsynth_locale)
+
+# The teacher's class table (./run grade): every student's folder checked by exercise_check,
+# one exercise at a time, inside bubblewrap.
+add_executable(exercise_grade grade.cpp grade_report.cpp)
+target_link_libraries(exercise_grade PRIVATE mathsynth)
+target_compile_options(exercise_grade PRIVATE -Wall -Wextra)
+add_dependencies(exercise_grade exercise_check mathsynth_locale)

@@ -19,6 +19,7 @@ set(MATHSYNTH_XGETTEXT_KEYWORDS -k_ -kN_ -klabel -khelp -kaddPreset:2 -kcaption:
 file(GLOB_RECURSE MATHSYNTH_I18N_SOURCES RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/common/*.cpp ${PROJECT_SOURCE_DIR}/common/*.hpp ${PROJECT_SOURCE_DIR}/demos/*.cpp
      ${PROJECT_SOURCE_DIR}/exercises/checks/*.cpp ${PROJECT_SOURCE_DIR}/exercises/checker.cpp
+     ${PROJECT_SOURCE_DIR}/exercises/grade*.cpp
      ${PROJECT_SOURCE_DIR}/chooser/*.cpp)
 list(SORT MATHSYNTH_I18N_SOURCES)
 set(MATHSYNTH_I18N_SOURCES ${MATHSYNTH_I18N_SOURCES} CACHE INTERNAL "")

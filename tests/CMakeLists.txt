@@ -135,3 +135,10 @@ target_link_libraries(lecture_window_test PRIVATE mathsynth_test_support)
 add_test(NAME window.lecture COMMAND lecture_window_test --demo $<TARGET_FILE:homogeneous>)
 set_tests_properties(window.lecture PROPERTIES LABELS window TIMEOUT 300 RESOURCE_LOCK xvfb
                      SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+
+# ./run grade (issues 22, 23): a synthetic class's CSV cell by cell, and the sandbox (a student
+# writing outside it leaves no file). Needs bubblewrap (./run's package list).
+add_executable(grade_test cli/grade_test.cpp)
+target_link_libraries(grade_test PRIVATE mathsynth_exercises mathsynth_test_support GTest::gtest_main)
+add_dependencies(grade_test exercise_grade exercise_check)
+gtest_discover_tests(grade_test PROPERTIES LABELS cli TIMEOUT 300)
