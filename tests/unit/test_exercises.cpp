@@ -187,3 +187,18 @@ TEST(ExerciseChecker, BadUsageIsOneLine) {
 }
 
 }  // namespace
+
+// ./run grade's perfect student (tests/cli/grade_test.cpp) is tests/exercises/perfect/: a solution
+// for every exercise of the registry, so that an exercise added without one fails here.
+// C++: the exercise's entry point, no TODO(); GLSL: the reference's own text.
+TEST(ExerciseRegistry, EveryExerciseHasAPerfectSolution) {
+    const fs::path perfect = fs::path(MATHSYNTH_SOURCE_DIR) / "tests" / "exercises" / "perfect";
+    for (const Exercise* ex : all()) {
+        const fs::path file = perfect / ex->file();
+        ASSERT_TRUE(fs::is_regular_file(file)) << "no perfect solution " << file << " for exercise " << ex->id;
+        const std::string text = readFile(file);
+        EXPECT_EQ(text.find("TODO();"), std::string::npos) << file;
+        if (ex->kind == Kind::Cpp) EXPECT_NE(text.find(std::string("MS_EXERCISE(") + ex->symbol + ")"), std::string::npos) << file;
+        else EXPECT_EQ(text, ex->reference.glsl) << file << " is not the reference's text";
+    }
+}
