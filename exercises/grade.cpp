@@ -1,6 +1,6 @@
 // ./run grade DIR... : the teacher's class table (issues 22 and 23). Each student's folder is
 // checked by exercise_check, one exercise at a time, inside Debian's bubblewrap: the whole system
-// read-only, a fresh /dev and a read-only /proc, a private /tmp and /run, no network, its own
+// read-only, a fresh read-only /dev and /proc, a private /tmp and /run, no network, its own
 // PID, IPC and UTS namespaces, no capability (even when run as root), the student's folder
 // read-only, and one writable folder made for that check alone (the checker's build and its
 // JSON), removed afterwards. A sandbox that does not end in time is killed whole; a student that
@@ -51,7 +51,7 @@ namespace {
 volatile std::sig_atomic_t gStop = 0;  // Ctrl+C: the sandboxes are killed, the temporary folders removed
 void onSignal(int) { gStop = 1; }
 
-constexpr int kCompileAllowanceSec = 60;  // beyond the checks' own limit: compiling one exercise
+constexpr int kCompileAllowanceSec = 30;  // beyond the checks' own limit: compiling one exercise
 
 struct Options {
     std::vector<fs::path> dirs;
@@ -74,7 +74,7 @@ const char* kUsage = N_(
     "  --html PATH          also write a page: the coloured table, success rates, frequent mistakes\n"
     "  --jobs N             students checked at the same time (default 2)\n"
     "  --time-limit S       seconds each exercise's checks may run (default 10; GLSL three times that);\n"
-    "                       a sandbox is killed 60 s after that (its compilation included)\n"
+    "                       a sandbox is killed 30 s after that (its compilation included)\n"
     "  --exercises A,B,...  only these exercises (default: all, in the course's order)\n"
     "  --lang fr|en         the language (default: from the environment)\n"
     "  --no-sandbox         UNSAFE: run the students' code unconfined, with your rights\n"
@@ -201,11 +201,14 @@ std::vector<std::string> wrap(const Launcher& l, const fs::path& student, const 
     std::vector<std::string> a = {l.bwrap, "--die-with-parent", "--new-session", "--unshare-net", "--unshare-pid", "--unshare-ipc",
                                   "--unshare-uts", "--unshare-cgroup-try",
                                   // Root keeps every capability in bwrap unless told: with them a student could remount / rw.
-                                  "--cap-drop", "ALL", "--ro-bind", "/", "/", "--dev", "/dev", "--proc", "/proc",
+                                  "--cap-drop", "ALL", "--ro-bind", "/", "/",
+                                  // A fresh /dev, read-only but for a small /dev/shm: no file in memory beyond 64 MiB.
+                                  "--dev", "/dev", "--size", std::to_string(64u << 20), "--tmpfs", "/dev/shm", "--remount-ro", "/dev",
+                                  "--proc", "/proc",
                                   // /proc/sys and /proc/sysrq-trigger are writable by uid 0 without any capability.
                                   "--remount-ro", "/proc", "--size", std::to_string(512u << 20), "--tmpfs", "/tmp",
                                   // Unix sockets (D-Bus, a container daemon) accept connections on a read-only mount.
-                                  "--tmpfs", "/run"};
+                                  "--size", std::to_string(1u << 20), "--tmpfs", "/run"};
     for (const fs::path& p : l.rebind) a.insert(a.end(), {"--ro-bind", p.string(), p.string()});
     a.insert(a.end(), {"--ro-bind", student.string(), student.string(), "--bind", work.string(), work.string(), "--chdir",
                        work.string(), "--clearenv", "--setenv", "PATH", "/usr/local/bin:/usr/bin:/bin", "--setenv", "HOME",
@@ -435,6 +438,8 @@ Cell gradeOne(const Launcher& l, const Options& o, std::uint32_t seed, const fs:
         }
     }
     fs::remove_all(work, ec);
+    // "/home/t/class/alice/02_transforms/translation.cpp:19:37: error: ..." reads better from the student's folder.
+    for (std::size_t at; (at = c.message.find(s.dir.string() + "/")) != std::string::npos;) c.message.erase(at, s.dir.string().size() + 1);
     return c;
 }
 

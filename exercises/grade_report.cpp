@@ -240,8 +240,8 @@ std::string htmlText(const ClassResult& r) {
     o += "<p class=\"legend\"><span class=\"done\" style=\"background:#d5f2dc\">✓ " + html(_("done")) +
          "</span><span style=\"background:#fdd8d8\">✗ " + html(_("a named mistake")) + "</span><span style=\"background:#fff;color:#98a1b0\">· " +
          html(_("to do")) + "</span><span style=\"background:#ffe4b8\">" + html(_("✗ compile")) + " — " + html(_("does not compile")) +
-         "</span><span style=\"background:#ead9ff\">" + html(_("✗ crash")) + " — " + html(_("crashed")) +
-         "</span><span style=\"background:#fde9a0\">" + html(_("✗ time")) + " — " + html(_("too long")) + "</span></p>\n";
+         "</span><span style=\"background:#ead9ff\">" + html(_("✗ crash")) + " — " + html(_("the code crashed")) +
+         "</span><span style=\"background:#fde9a0\">" + html(_("✗ time")) + " — " + html(_("took too long")) + "</span></p>\n";
 
     auto named = mistakes(r);
     o += "<h2>" + html(_("The most frequent mistakes")) + "</h2>\n";
@@ -263,7 +263,8 @@ std::string htmlText(const ClassResult& r) {
     for (const Student& s : r.students)
         for (std::size_t e = 0; e < n; ++e)
             if (isProblem(s.cells[e]))
-                problems += "<li><b>" + html(s.name) + "</b>, " + html(r.exercises[e]->id) + " : <code>" + html(s.cells[e].message) + "</code></li>\n";
+                problems += "<li>" + format(_("{1}, {2}: {3}"), {"<b>" + html(s.name) + "</b>", html(r.exercises[e]->id),
+                                                                "<code>" + html(s.cells[e].message) + "</code>"}) + "</li>\n";
     if (!problems.empty()) o += "<h2>" + html(_("Problems")) + "</h2>\n<ul>\n" + problems + "</ul>\n";
     o += "</body>\n</html>\n";
     return o;

@@ -63,10 +63,10 @@ std::vector<std::vector<std::string>> parseCsv(const std::string& text) {
     return rows;
 }
 
-ms::test::ProcessResult grade(const std::vector<std::string>& args) {
-    std::vector<std::string> argv = {std::string(MATHSYNTH_BIN_DIR) + "/exercise_grade", "--lang", "en", "--jobs", "2", "--time-limit", "60"};
+ms::test::ProcessResult grade(const std::vector<std::string>& args, const std::vector<std::string>& env = {}) {
+    std::vector<std::string> argv = {std::string(MATHSYNTH_BIN_DIR) + "/exercise_grade", "--lang", "en", "--jobs", "2"};
     argv.insert(argv.end(), args.begin(), args.end());
-    return ms::test::runProcess(argv, {}, 300);
+    return ms::test::runProcess(argv, env, 300);
 }
 
 TEST(Grade, SyntheticClassGivesTheRightCells) {
@@ -96,7 +96,8 @@ TEST(Grade, SyntheticClassGivesTheRightCells) {
     const fs::path csv = out / "class.csv", page = out / "class.html";
     fs::remove(csv);
     fs::remove(page);
-    auto r = grade({cls.string(), "--seed", "7", "--exercises", kExercises, "--csv", csv.string(), "--html", page.string()});
+    auto r = grade({cls.string(), "--seed", "7", "--exercises", kExercises, "--csv", csv.string(), "--html", page.string(),
+               "--time-limit", "60"});
     ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
     std::cout << r.out;  // the class table, for the log
 
@@ -145,13 +146,17 @@ TEST(Grade, AStudentCannotWriteOutsideItsSandbox) {
         std::ofstream(cls / "intruder" / "02_transforms/translation.cpp") << text;
     }
     fs::copy(fs::path(MATHSYNTH_SOURCE_DIR) / "tests" / "exercises" / "perfect", cls / "perfect", fs::copy_options::recursive);
+    makeStudent(cls / "loops", {{"02_transforms/translation.cpp", "    for (volatile int i = 0;; i = i + 1) {}\n    return glm::mat4(1.0f);"}});
     const fs::path csv = out / "class.csv";
-    auto r = grade({cls.string(), "--seed", "11", "--exercises", "translation", "--csv", csv.string()});
+    auto r = grade({cls.string(), "--seed", "11", "--exercises", "translation", "--csv", csv.string(), "--time-limit", "2"});
     ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
     for (const fs::path& t : targets) EXPECT_FALSE(fs::exists(t)) << t << " was written from inside the sandbox";
-    // The writes failed quietly, the function still returned the right matrix, and the run went on.
-    EXPECT_EQ(parseCsv(readFile(csv)), (std::vector<std::vector<std::string>>{{"student", "translation"}, {"intruder", "done"}, {"perfect", "done"}}))
+    // The writes failed quietly, the function still returned the right matrix, and the run went on
+    // past the student whose function never returns.
+    EXPECT_EQ(parseCsv(readFile(csv)),
+              (std::vector<std::vector<std::string>>{{"student", "translation"}, {"intruder", "done"}, {"loops", "timeout"}, {"perfect", "done"}}))
         << r.out << r.err;
+    EXPECT_NE(r.out.find("✗ time"), std::string::npos) << r.out;
 }
 
 TEST(Grade, BadUsageIsOneLine) {
@@ -162,6 +167,18 @@ TEST(Grade, BadUsageIsOneLine) {
         EXPECT_EQ(r.exitCode, 2) << r.err;
         EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     }
+}
+
+// No bubblewrap: a refusal in one line, never a run without the sandbox.
+TEST(Grade, RefusesWithoutTheSandbox) {
+    const fs::path out = ms::test::outputDir("grade-nobwrap");
+    const fs::path csv = out / "class.csv";
+    fs::remove(csv);
+    auto r = grade({std::string(MATHSYNTH_SOURCE_DIR) + "/tests/exercises/perfect", "--csv", csv.string()}, {"PATH=/nonexistent"});
+    EXPECT_EQ(r.exitCode, 1) << r.out << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("bwrap is not installed"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(csv));
 }
 
 }  // namespace
