@@ -214,7 +214,8 @@ std::vector<std::string> wrap(const Launcher& l, const fs::path& student, const 
                        work.string(), "--clearenv", "--setenv", "PATH", "/usr/local/bin:/usr/bin:/bin", "--setenv", "HOME",
                        work.string(), "--setenv", "TMPDIR", "/tmp", "--setenv", "LANG", "C.UTF-8", "--setenv",
                        "MESA_SHADER_CACHE_DISABLE", "true"});
-    for (const char* name : {"MATHSYNTH_LOCALE_DIR", "MATHSYNTH_SHADER_DIR"})
+    // The roots the checker may be pointed to, and a sanitizer build's options (./run sanitize).
+    for (const char* name : {"MATHSYNTH_LOCALE_DIR", "MATHSYNTH_SHADER_DIR", "ASAN_OPTIONS", "LSAN_OPTIONS", "UBSAN_OPTIONS"})
         if (const char* v = std::getenv(name)) a.insert(a.end(), {"--setenv", name, v});
     a.push_back("--");
     a.insert(a.end(), command.begin(), command.end());
@@ -433,8 +434,15 @@ Cell gradeOne(const Launcher& l, const Options& o, std::uint32_t seed, const fs:
     else {
         c = verdictFrom(ex, work / "result.json");
         if (c.verdict == Verdict::Error && c.message.empty()) {
-            std::string why = WIFSIGNALED(r.status) ? strsignal(WTERMSIG(r.status)) : format(_("exit status {1}"), {std::to_string(WEXITSTATUS(r.status))});
-            c.message = format(_("the checker gave no result ({1}): {2}"), {why, firstLine(r.stderrHead)});
+            // bwrap exits with 128 + N when the checker died of signal N.
+            const int code = WIFEXITED(r.status) ? WEXITSTATUS(r.status) : 0;
+            const int sig = WIFSIGNALED(r.status) ? WTERMSIG(r.status) : l.sandboxed && code > 128 ? code - 128 : 0;
+            // The signal's name, not strsignal(): its French text is not UTF-8 under LC_CTYPE=C.
+            const char* abbrev = sig > 0 ? ::sigabbrev_np(sig) : nullptr;
+            std::string why = sig > 0 ? format(_("killed by signal {1}"), {abbrev ? std::string("SIG") + abbrev : std::to_string(sig)})
+                                      : format(_("exit status {1}"), {std::to_string(code)});
+            c.message = format(_("the checker gave no result ({1})"), {why});
+            if (!r.stderrHead.empty()) c.message += ": " + firstLine(r.stderrHead);
         }
     }
     fs::remove_all(work, ec);

@@ -147,15 +147,27 @@ TEST(Grade, AStudentCannotWriteOutsideItsSandbox) {
     }
     fs::copy(fs::path(MATHSYNTH_SOURCE_DIR) / "tests" / "exercises" / "perfect", cls / "perfect", fs::copy_options::recursive);
     makeStudent(cls / "loops", {{"02_transforms/translation.cpp", "    for (volatile int i = 0;; i = i + 1) {}\n    return glm::mat4(1.0f);"}});
+    // One that kills the checker running it: no verdict for it, and the run goes on.
+    makeStudent(cls / "killer", {{"02_transforms/translation.cpp", "    ::kill(::getppid(), SIGKILL);\n    return ms::math::translation(t);"}});
+    {
+        std::string text = readFile(cls / "killer" / "02_transforms/translation.cpp");
+        text.insert(text.find("#include \"exercise.hpp\""), "#include <signal.h>\n#include <unistd.h>\n");
+        std::ofstream(cls / "killer" / "02_transforms/translation.cpp") << text;
+    }
     const fs::path csv = out / "class.csv";
     auto r = grade({cls.string(), "--seed", "11", "--exercises", "translation", "--csv", csv.string(), "--time-limit", "2"});
     ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
     for (const fs::path& t : targets) EXPECT_FALSE(fs::exists(t)) << t << " was written from inside the sandbox";
     // The writes failed quietly, the function still returned the right matrix, and the run went on
     // past the student whose function never returns.
-    EXPECT_EQ(parseCsv(readFile(csv)),
-              (std::vector<std::vector<std::string>>{{"student", "translation"}, {"intruder", "done"}, {"loops", "timeout"}, {"perfect", "done"}}))
-        << r.out << r.err;
+    auto rows = parseCsv(readFile(csv));
+    ASSERT_EQ(rows.size(), 5u) << readFile(csv);
+    EXPECT_EQ(rows[0], (std::vector<std::string>{"student", "translation"}));
+    EXPECT_EQ(rows[1], (std::vector<std::string>{"intruder", "done"}));
+    EXPECT_EQ(rows[2][0], "killer");
+    EXPECT_TRUE(rows[2][1] == "error" || rows[2][1] == "crashed") << rows[2][1];  // never its own verdict
+    EXPECT_EQ(rows[3], (std::vector<std::string>{"loops", "timeout"}));
+    EXPECT_EQ(rows[4], (std::vector<std::string>{"perfect", "done"}));
     EXPECT_NE(r.out.find("✗ time"), std::string::npos) << r.out;
 }
 
