@@ -421,6 +421,7 @@ Cell gradeOne(const Launcher& l, const Options& o, std::uint32_t seed, const fs:
     std::snprintf(tpl, sizeof tpl, "%s/%s-XXXXXX", root.c_str(), ex.id);
     if (!::mkdtemp(tpl)) throw RuntimeError(format(_("cannot create a folder in {1}: {2}"), {root.string(), std::strerror(errno)}));
     const fs::path work = tpl;
+    fs::create_directories(work / "build");  // the checker's build folder (--lib-dir today, --cache once it has one)
     const bool glsl = ex.kind == exercise::Kind::Glsl;
     const int limit = (glsl ? 3 : 1) * o.timeLimit + kCompileAllowanceSec;
     std::vector<std::string> checker = {MATHSYNTH_EXERCISE_CHECK_BIN, "--lang", i18n::code(i18n::current()), "--stubs", s.dir.string(),
@@ -468,6 +469,15 @@ int main(int argc, char** argv) {
         for (const Exercise* ex : exercise::all())
             if (o.only.empty() || std::find(o.only.begin(), o.only.end(), ex->id) != o.only.end()) result.exercises.push_back(ex);
         result.students = findStudents(o.dirs);
+        // An output that cannot be written fails now, not after the whole class has been graded.
+        for (const fs::path* out : {&o.csv, &o.html})
+            if (!out->empty()) {
+                std::string probe = fs::absolute(*out).string() + ".XXXXXX";
+                int fd = ::mkstemp(probe.data());
+                if (fd < 0) throw RuntimeError(format(_("cannot write {1}: {2}"), {out->string(), std::strerror(errno)}));
+                ::close(fd);
+                ::unlink(probe.c_str());
+            }
         Launcher launcher = makeLauncher(o.noSandbox);
         if (o.noSandbox) std::cerr << "grade: " << _("UNSAFE: --no-sandbox: the students' code runs unconfined, with your rights") << "\n";
 

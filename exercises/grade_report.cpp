@@ -96,6 +96,13 @@ std::string html(const std::string& s) {
     return r;
 }
 
+// An id that may break after its '_' and '-' (a class of 30 exercises fits a screen's width).
+std::string breakable(const std::string& id) {
+    std::string r;
+    for (char c : html(id)) r += (c == '_' || c == '-') ? std::string(1, c) + "<wbr>" : std::string(1, c);
+    return r;
+}
+
 std::string csvField(const std::string& s) {
     if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
     std::string r = "\"";
@@ -192,13 +199,15 @@ std::string htmlText(const ClassResult& r) {
          "body{font-family:\"DejaVu Sans\",\"Segoe UI\",Arial,sans-serif;margin:32px;color:#1d2430;background:#f5f6f8}\n"
          "h1{font-size:26px;margin:0 0 4px}h2{font-size:19px;margin:32px 0 10px}.meta{color:#5b6575;margin-bottom:22px}\n"
          "table{border-collapse:collapse;background:#fff;box-shadow:0 1px 4px rgba(0,0,0,.12)}\n"
-         "th,td{padding:7px 11px;border:1px solid #e2e6ec;text-align:center;white-space:nowrap;font-size:14px}\n"
+         "th,td{padding:6px 7px;border:1px solid #e2e6ec;text-align:center;font-size:13px}\n"
+         ".scroll{overflow-x:auto;padding-bottom:4px}table.grades th,table.grades td{min-width:42px}\n"
+         "table.grades .student{position:sticky;left:0;z-index:1;white-space:nowrap}table.grades td.student{background:#fff}\n"
          "thead th{background:#2b3445;color:#fff;font-weight:600}thead tr.chapters th{background:#1d2430;color:#b9c3d1;font-weight:400;font-size:12px}\n"
-         "th.student,td.student{text-align:left;font-weight:600}td.total{font-weight:600;background:#f0f3f7}\n"
+         "th.student,td.student{text-align:left;font-weight:600}td.total{font-weight:600;background:#f0f3f7;white-space:nowrap}\n"
          "td.done{background:#d5f2dc;color:#17602a}td.failing{background:#fdd8d8;color:#9b1c1c}td.todo{color:#98a1b0}\n"
          "td.compile-error{background:#ffe4b8;color:#8a4b00}td.crashed{background:#ead9ff;color:#5b21b6}\n"
          "td.timeout{background:#fde9a0;color:#7a4a00}td.missing,td.error{background:#e4e7eb;color:#374151}\n"
-         "tr.rate td{background:#f0f3f7;font-weight:600}.bar{height:6px;background:#dfe3ea;border-radius:3px;margin-top:5px;min-width:60px}\n"
+         "tr.rate td,table.grades tr.rate td.student{background:#f0f3f7;font-weight:600}.bar{height:6px;background:#dfe3ea;border-radius:3px;margin-top:5px;min-width:60px}\n"
          ".bar span{display:block;height:100%;background:#2e9d5b;border-radius:3px}\n"
          "table.mistakes td{text-align:left}table.mistakes td.count{text-align:right;font-weight:600}code{font-size:13px}\n"
          ".legend span{display:inline-block;padding:3px 9px;margin:0 6px 6px 0;border-radius:4px;font-size:13px}\n"
@@ -207,7 +216,7 @@ std::string htmlText(const ClassResult& r) {
          html(format(_("Seed {1} · students: {2} · exercises: {3}"), {std::to_string(r.seed), std::to_string(r.students.size()), std::to_string(n)})) +
          "</div>\n";
     // The chapters over the exercises, then one row per student, then the success rates.
-    o += "<table class=\"grades\">\n<thead>\n<tr class=\"chapters\"><th></th>";
+    o += "<div class=\"scroll\"><table class=\"grades\">\n<thead>\n<tr class=\"chapters\"><th class=\"student\"></th>";
     for (std::size_t e = 0; e < n;) {
         std::size_t span = 1;
         while (e + span < n && std::string(r.exercises[e + span]->chapter) == r.exercises[e]->chapter) ++span;
@@ -215,7 +224,7 @@ std::string htmlText(const ClassResult& r) {
         e += span;
     }
     o += "<th></th></tr>\n<tr><th class=\"student\">" + html(_("student")) + "</th>";
-    for (const Exercise* ex : r.exercises) o += "<th title=\"" + html(_(ex->title)) + "\">" + html(ex->id) + "</th>";
+    for (const Exercise* ex : r.exercises) o += "<th title=\"" + html(_(ex->title)) + "\">" + breakable(ex->id) + "</th>";
     o += "<th>" + html(_("done")) + "</th></tr>\n</thead>\n<tbody>\n";
     for (const Student& s : r.students) {
         o += "<tr><td class=\"student\">" + html(s.name) + "</td>";
@@ -226,7 +235,7 @@ std::string htmlText(const ClassResult& r) {
             std::string cls = csvCell(c).substr(0, csvCell(c).find(':'));
             std::string title = c.message;
             if (const exercise::Mistake* m = c.verdict == Verdict::Failing ? mistakeOf(*r.exercises[e], c.mistake) : nullptr) title = _(m->name);
-            o += "<td class=\"" + cls + "\"" + (title.empty() ? "" : " title=\"" + html(title) + "\"") + ">" + html(tableCell(c)) + "</td>";
+            o += "<td class=\"" + cls + "\"" + (title.empty() ? "" : " title=\"" + html(title) + "\"") + ">" + breakable(tableCell(c)) + "</td>";
         }
         o += "<td class=\"total\">" + std::to_string(done) + "/" + std::to_string(n) + "</td></tr>\n";
     }
@@ -236,7 +245,7 @@ std::string htmlText(const ClassResult& r) {
         int pct = r.students.empty() ? 0 : static_cast<int>(100.0 * done / double(r.students.size()) + 0.5);
         o += "<td>" + html(percent(done, r.students.size())) + "<div class=\"bar\"><span style=\"width:" + std::to_string(pct) + "%\"></span></div></td>";
     }
-    o += "<td></td></tr>\n</tbody>\n</table>\n";
+    o += "<td></td></tr>\n</tbody>\n</table></div>\n";
     o += "<p class=\"legend\"><span class=\"done\" style=\"background:#d5f2dc\">✓ " + html(_("done")) +
          "</span><span style=\"background:#fdd8d8\">✗ " + html(_("a named mistake")) + "</span><span style=\"background:#fff;color:#98a1b0\">· " +
          html(_("to do")) + "</span><span style=\"background:#ffe4b8\">" + html(_("✗ compile")) + " — " + html(_("does not compile")) +

@@ -181,6 +181,15 @@ TEST(Grade, BadUsageIsOneLine) {
     }
 }
 
+// An output that cannot be written is refused before any student is graded.
+TEST(Grade, AnUnwritableOutputFailsAtOnce) {
+    auto r = grade({std::string(MATHSYNTH_SOURCE_DIR) + "/tests/exercises/perfect", "--csv", "/proc/class.csv"});
+    EXPECT_EQ(r.exitCode, 1) << r.out << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("cannot write /proc/class.csv: "), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("checked"), std::string::npos) << "no student should have been graded";
+}
+
 // No bubblewrap: a refusal in one line, never a run without the sandbox.
 TEST(Grade, RefusesWithoutTheSandbox) {
     const fs::path out = ms::test::outputDir("grade-nobwrap");
