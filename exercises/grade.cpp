@@ -209,7 +209,7 @@ std::vector<std::string> wrap(const Launcher& l, const fs::path& student, const 
                                   "--remount-ro", "/proc", "--size", std::to_string(512u << 20), "--tmpfs", "/tmp",
                                   // Unix sockets (D-Bus, a container daemon) accept connections on a read-only mount.
                                   "--size", std::to_string(1u << 20), "--tmpfs", "/run"};
-    for (const fs::path& p : l.rebind) a.insert(a.end(), {"--ro-bind", p.string(), p.string()});
+    for (const fs::path& p : l.rebind) a.insert(a.end(), {"--ro-bind-try", p.string(), p.string()});
     a.insert(a.end(), {"--ro-bind", student.string(), student.string(), "--bind", work.string(), work.string(), "--chdir",
                        work.string(), "--clearenv", "--setenv", "PATH", "/usr/local/bin:/usr/bin:/bin", "--setenv", "HOME",
                        work.string(), "--setenv", "TMPDIR", "/tmp", "--setenv", "LANG", "C.UTF-8", "--setenv",
@@ -305,6 +305,8 @@ Launcher makeLauncher(bool noSandbox) {
     for (const char* p : {MATHSYNTH_SOURCE_DIR, MATHSYNTH_LOCALE_DIR, MATHSYNTH_SHADER_DIR})
         if (hiddenByPrivateMounts(p)) l.rebind.push_back(p);
     if (hiddenByPrivateMounts(build)) l.rebind.push_back(build);
+    for (const char* name : {"MATHSYNTH_LOCALE_DIR", "MATHSYNTH_SHADER_DIR"})
+        if (const char* v = std::getenv(name); v && *v && hiddenByPrivateMounts(v)) l.rebind.push_back(v);
     // A trial run: bwrap fails here when this system forbids namespaces.
     fs::path probe = fs::temp_directory_path() / ("mathsynth-grade-probe-" + std::to_string(::getpid()));
     fs::create_directories(probe);
