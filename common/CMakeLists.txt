@@ -24,10 +24,16 @@ target_include_directories(mathsynth_i18n PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mathsynth_i18n PUBLIC mathsynth_config)
 target_compile_options(mathsynth_i18n PRIVATE -Wall -Wextra)
 
+# Atomic, checked file writes (temporary file beside the target, fsync, rename): every writer's.
+add_library(mathsynth_files STATIC core/atomic_file.cpp)
+target_include_directories(mathsynth_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mathsynth_files PUBLIC mathsynth_i18n)
+target_compile_options(mathsynth_files PRIVATE -Wall -Wextra)
+
 # PNG I/O and the golden-image comparator: no GL, used by the framework and the tests.
 add_library(mathsynth_image STATIC image/image.cpp)
 target_include_directories(mathsynth_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mathsynth_image PUBLIC PkgConfig::STB mathsynth_i18n)
+target_link_libraries(mathsynth_image PUBLIC PkgConfig::STB mathsynth_i18n mathsynth_files)
 target_compile_options(mathsynth_image PRIVATE -Wall -Wextra)
 
 # The GL loader, generated from the system's GL/glcorearb.h at build time.

@@ -22,6 +22,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "app/number.hpp"
 #include "exercise/exercise.hpp"
@@ -335,8 +336,7 @@ int checkOnce(const Options& o) {
     }
 
     if (!o.json.empty()) {
-        std::ofstream js(o.json);
-        if (!js) throw RuntimeError(format(_("cannot write {1}"), {o.json}));
+        std::ostringstream js;  // written whole, atomically, at the end (a full disk: an error with its cause)
         js << "{\n  \"seed\": " << o.seed << ",\n  \"exercises\": [\n";
         for (std::size_t i = 0; i < chosen.size(); ++i) {
             const Outcome& r = results[i];
@@ -347,6 +347,7 @@ int checkOnce(const Options& o) {
                << "\", \"got\": \"" << jsonEscape(r.got) << "\", \"where\": \"" << jsonEscape(r.where) << "\"}" << (i + 1 < chosen.size() ? "," : "") << "\n";
         }
         js << "  ]\n}\n";
+        writeFileAtomic(o.json, js.str());
     }
     return wrong == 0 ? 0 : 1;
 }

@@ -129,6 +129,12 @@ target_link_libraries(lecture_test PRIVATE mathsynth_test_support)
 add_test(NAME lecture.offscreen COMMAND lecture_test --demo $<TARGET_FILE:rotations> --other $<TARGET_FILE:homogeneous>)
 set_tests_properties(lecture.offscreen PROPERTIES LABELS cli TIMEOUT 300)
 
+# The files a run leaves (issue 23): nothing unnamed destroyed, a full disk an error with its cause.
+add_executable(files_test cli/files_test.cpp)
+target_link_libraries(files_test PRIVATE mathsynth_test_support)
+add_test(NAME cli.files COMMAND files_test --demo $<TARGET_FILE:homogeneous> --probe-demo $<TARGET_FILE:lighting>)
+set_tests_properties(cli.files PROPERTIES LABELS cli TIMEOUT 300)
+
 # ...and in a window under Xvfb, keys sent with xdotool (animated steps, Ctrl+S).
 add_executable(lecture_window_test window/lecture_window_test.cpp)
 target_link_libraries(lecture_window_test PRIVATE mathsynth_test_support)

@@ -107,6 +107,8 @@ private:
     int runOffscreen(const std::string& shot, Clock::time_point t0);
     int runWindow(const std::string& shot);
     void saveScreenshot(const std::string& path);
+    // F12: STEM.png, or STEM-2.png, STEM-3.png... when taken (never overwrites); the path written.
+    std::string saveNewScreenshot(const std::string& stem);
     void writeReport(const std::string& path);
     image::Image captureFrame() const;
     image::Metadata shotMetadata() const;

@@ -12,6 +12,8 @@
 
 #include "app/app.hpp"
 #include "app/preset_file.hpp"
+#include "core/atomic_file.hpp"
+#include "core/errors.hpp"
 
 namespace fs = std::filesystem;
 
@@ -56,13 +58,17 @@ void App::handleInput() {
             case GLFW_KEY_F1: showPanel_ = !showPanel_; break;
             case GLFW_KEY_F2: setLanguage(i18n::french() ? i18n::Language::English : i18n::Language::French); break;
             case GLFW_KEY_F12: {
-                char name[64];
+                char stamp[64];
                 const std::time_t now = std::time(nullptr);
-                std::strftime(name, sizeof name, "-%Y%m%d-%H%M%S.png", std::localtime(&now));
-                const std::string path = std::string(info_.id) + name;
-                saveScreenshot(path);
-                lastShot_ = fs::absolute(path).string();
-                std::printf("%s: wrote %s\n", info_.id, fs::absolute(path).c_str());
+                std::strftime(stamp, sizeof stamp, "-%Y%m%d-%H%M%S", std::localtime(&now));
+                try {
+                    // Two shots in one second: the second is ID-...-2.png, the first stays.
+                    const std::string path = saveNewScreenshot(std::string(info_.id) + stamp);
+                    lastShot_ = fs::absolute(path).string();
+                    std::printf("%s: wrote %s\n", info_.id, lastShot_.c_str());
+                } catch (const RuntimeError& e) {
+                    std::fprintf(stderr, "%s: %s\n", info_.id, i18n::format(_("error: {1}"), {e.what()}).c_str());  // the lecture goes on
+                }
                 std::fflush(stdout);
                 break;
             }
@@ -71,11 +77,21 @@ void App::handleInput() {
                     stopRecording();
                     break;
                 }
-                // An mp4 when ffmpeg is there, else PNG frames: F9 always records something.
-                char name[64];
+                // An mp4 when ffmpeg is there, else PNG frames: F9 always records something,
+                // under a name nothing has yet (F9 twice in one second: ID-...-2.mp4).
+                char stamp[64];
                 const std::time_t now = std::time(nullptr);
-                std::strftime(name, sizeof name, "-%Y%m%d-%H%M%S", std::localtime(&now));
-                startRecording(std::string(info_.id) + name + (findInPath("ffmpeg").empty() ? "/" : ".mp4"));
+                std::strftime(stamp, sizeof stamp, "-%Y%m%d-%H%M%S", std::localtime(&now));
+                const bool clip = !findInPath("ffmpeg").empty() && !findInPath("ffprobe").empty();
+                std::string path;
+                std::error_code ec;
+                for (int i = 1; path.empty() || fs::exists(fs::path(path), ec); ++i)
+                    path = numberedName(std::string(info_.id) + stamp, clip ? ".mp4" : "/", i);
+                try {
+                    startRecording(path);
+                } catch (const std::exception& e) {
+                    std::fprintf(stderr, "%s: %s\n", info_.id, i18n::format(_("error: {1}"), {e.what()}).c_str());
+                }
                 break;
             }
             case GLFW_KEY_S:

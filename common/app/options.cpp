@@ -86,15 +86,17 @@ const Flag kFlagTable[] = {
      [](Options& o, const std::string& f, const std::string& v) { o.quitAfter = number(f, v, 0.1, 86400.0, _("seconds from 0.1 to 86400")); }},
     {"--time", N_("SECONDS"), N_("start the animation clock there; fixed 1/60 s steps, deterministic"),
      [](Options& o, const std::string& f, const std::string& v) { o.time = number(f, v, 0.0, 86400.0, _("seconds from 0 to 86400")); }},
-    {"--screenshot", N_("PATH.png"), N_("write the last frame there (offscreen default: ID.png)"),
+    {"--screenshot", N_("PATH.png"), N_("write the last frame there (a plain offscreen run, with no --report,\n"
+        "--probe, --record or --bench, writes ./ID.png)"),
      [](Options& o, const std::string& f, const std::string& v) {
          o.screenshot = v;
          if (v.size() < 5 || v.substr(v.size() - 4) != ".png") badValue(f, v, _("a path ending in .png"));
      }},
     {"--record", N_("PATH"),
      N_("write every frame as a clip: PATH.mp4 or PATH.gif (through ffmpeg,\n"
-        "when installed) or PNG frames into a folder (PATH/); fixed 1/60 s\n"
-        "steps; offscreen default 180 frames (3 s), window until F9 or closed"),
+        "when installed) or PNG frames into a new or empty folder (PATH/ with\n"
+        "the slash, or an existing folder); fixed 1/60 s steps; offscreen\n"
+        "default 180 frames (3 s), window until F9 or closed"),
      [](Options& o, const std::string&, const std::string& v) {
          o.record = v;
          if (v.empty()) throw UsageError(_("empty value for --record: allowed a .mp4 or .gif file, or a folder ending in /"));

@@ -9,6 +9,7 @@
 
 #include "app/app.hpp"
 #include "app/report.hpp"
+#include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/json.hpp"
 #include "gl/gl.hpp"
@@ -30,6 +31,12 @@ std::string metaNumber(float x) {
 }  // namespace
 
 void App::saveScreenshot(const std::string& path) { image::writePng(path, captureFrame(), shotMetadata()); }
+
+std::string App::saveNewScreenshot(const std::string& stem) {
+    const std::vector<std::uint8_t> png = image::encodePng(stem + ".png", captureFrame(), shotMetadata());
+    return writeFileNew([&](int i) { return numberedName(stem, ".png", i); },
+                        std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+}
 
 image::Image App::captureFrame() const {
     const glm::ivec2 size = context_->framebufferSize();
@@ -90,7 +97,7 @@ void App::writeReport(const std::string& path) {
     values = json::Value::object();
     deriveDemoState();
     demo_->report(values);
-    if (!json::writeFile(path, r)) throw RuntimeError(format(_("cannot write report {1}"), {path}));
+    json::writeFile(path, r);
     std::printf("%s: wrote %s\n", info_.id, path.c_str());
 }
 

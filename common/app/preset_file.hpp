@@ -31,8 +31,17 @@ std::vector<Preset> readPresetsFile(const std::string& path, Params& params);
 // The current values of `params` that differ from the defaults, as a preset's lines.
 std::vector<std::pair<std::string, std::string>> currentValues(const Params& params);
 
-// Appends "[name]" and its values to the file, creating its folder and the file (with a
-// header comment naming the demo) when they do not exist. Throws RuntimeError naming the path.
+// Ctrl+S: adds "[name]" and its values at the end of the file, creating its folder and the file
+// (with a header comment naming the demo) when they do not exist. Two windows may save at once:
+// under an exclusive lock (flock on the file's folder) the file is read again, the name checked
+// against the presets already in it and `known`, and the whole file written atomically
+// (core/atomic_file), so it always loads. A taken name becomes the next free "mine N" when
+// `numberIfTaken` (the name was our suggestion), else is refused. Returns the name saved under;
+// throws RuntimeError naming the path and the cause.
+std::string savePreset(const std::string& path, const std::string& demoId, const Preset& preset,
+                       const std::vector<Preset>& known, bool numberIfTaken);
+
+// savePreset with no name renumbered.
 void appendPreset(const std::string& path, const std::string& demoId, const Preset& preset);
 
 // Why `name` cannot name a new preset ("" when it can): empty, a bracket or a line break in

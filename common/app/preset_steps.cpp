@@ -114,11 +114,13 @@ void App::drawSavePopup() {
         if (saveError_.empty()) {
             const Preset preset{name, name, currentValues(params_), ""};
             try {
-                appendPreset(presetsPath_, info_.id, preset);
-                params_.addPreset(preset.name, preset.title, preset.values);
+                // Our own suggestion ("mine N") moves on when another window took it meanwhile.
+                const bool suggested = name == nextPresetName(params_.presets());
+                const std::string saved = savePreset(presetsPath_, info_.id, preset, params_.presets(), suggested);
+                params_.addPreset(saved, saved, preset.values);
                 preset_ = int(params_.presets().size()) - 1;
                 context_->setTitle(windowTitle());
-                std::printf("%s: %s\n", info_.id, format(_("saved preset '{1}' into {2}"), {name, presetsPath_}).c_str());
+                std::printf("%s: %s\n", info_.id, format(_("saved preset '{1}' into {2}"), {saved, presetsPath_}).c_str());
                 std::fflush(stdout);
                 ImGui::CloseCurrentPopup();
             } catch (const RuntimeError& e) {

@@ -3,14 +3,19 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <fcntl.h>
+
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <utility>
 #include <vector>
 
+#include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/language.hpp"
 
@@ -30,13 +35,70 @@ std::string framePath(const std::string& folder, int i) {
     return (fs::path(folder) / name).string();
 }
 
-// An old recording's frames in the folder would mix with the new ones.
-void removeOldFrames(const fs::path& folder) {
+// "frame-00000.png and 99 more": what a folder holds, for the refusal (sorted: the same words each run).
+std::string contentsOf(const fs::path& folder) {
     std::error_code ec;
-    for (const auto& e : fs::directory_iterator(folder, ec)) {
-        const std::string n = e.path().filename().string();
-        if (n.size() == 15 && n.rfind("frame-", 0) == 0 && endsWith(n, ".png")) fs::remove(e.path(), ec);
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(folder, ec)) names.push_back(e.path().filename().string());
+    if (names.empty()) return "";
+    std::sort(names.begin(), names.end());
+    if (names.size() == 1) return names[0];
+    return format(_("{1} and {2} more"), {names[0], std::to_string(names.size() - 1)});
+}
+
+// ffmpeg's messages since the last call (its stderr is a non-blocking pipe).
+void drain(int fd, std::string& into) {
+    char buf[4096];
+    for (;;) {
+        const ssize_t n = ::read(fd, buf, sizeof buf);
+        if (n > 0) into.append(buf, size_t(n));
+        if (n > 0 && into.size() > 65536) into.erase(0, into.size() - 65536);  // the last lines are the cause
+        if (n > 0 || (n < 0 && errno == EINTR)) continue;
+        return;
     }
+}
+
+// The last non-empty line of ffmpeg's messages, the temporary file's name replaced by the clip's.
+std::string lastLine(std::string text, const std::string& temp, const std::string& path) {
+    for (size_t at; (at = text.find(temp)) != std::string::npos;) text.replace(at, temp.size(), path);
+    while (!text.empty() && (text.back() == '\n' || text.back() == '\r' || text.back() == ' ')) text.pop_back();
+    const size_t nl = text.find_last_of("\r\n");
+    return nl == std::string::npos ? text : text.substr(nl + 1);
+}
+
+// The video packets ffprobe counts in `file` (no decoding), -1 when it cannot tell.
+long countFrames(const std::string& ffprobe, const std::string& file) {
+    int fds[2];
+    if (::pipe(fds) != 0) return -1;
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+        ::close(fds[0]);
+        ::close(fds[1]);
+        return -1;
+    }
+    if (pid == 0) {
+        ::dup2(fds[1], 1);
+        ::close(fds[0]);
+        ::close(fds[1]);
+        const char* argv[] = {ffprobe.c_str(), "-v", "error", "-select_streams", "v:0", "-count_packets", "-show_entries",
+                              "stream=nb_read_packets", "-of", "csv=p=0", file.c_str(), nullptr};
+        ::execv(ffprobe.c_str(), const_cast<char* const*>(argv));
+        _exit(127);
+    }
+    ::close(fds[1]);
+    std::string out;
+    char buf[256];
+    for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) != 0;) {
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) break;
+        out.append(buf, size_t(n));
+    }
+    ::close(fds[0]);
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || out.empty() || out[0] < '0' || out[0] > '9') return -1;
+    return std::strtol(out.c_str(), nullptr, 10);
 }
 }  // namespace
 
@@ -57,11 +119,14 @@ std::string findInPath(const std::string& program) {
     return "";
 }
 
+// A folder is a folder only when it says so (a trailing /) or already is one: `--record clip`
+// (a forgotten extension) is refused instead of growing a folder named clip.
 Recorder::Kind Recorder::kindOf(const std::string& path) {
     if (endsWith(path, ".mp4")) return Kind::Mp4;
     if (endsWith(path, ".gif")) return Kind::Gif;
-    if (path.empty() || path.back() == '/' || fs::path(path).extension().empty()) return Kind::Pngs;
-    throw UsageError(format(_("bad value '{1}' for --record: allowed a .mp4 or .gif file, or a folder for a PNG sequence (ending in / or without an extension)"),
+    std::error_code ec;
+    if (!path.empty() && (path.back() == '/' || fs::is_directory(path, ec))) return Kind::Pngs;
+    throw UsageError(format(_("bad value '{1}' for --record: allowed a .mp4 or .gif file, or a folder for PNG frames (ending in /, or an existing folder)"),
                             {path}));
 }
 
@@ -76,10 +141,16 @@ void Recorder::check(const std::string& path) {
     if (kind == Kind::Pngs) {
         if (fs::exists(p, ec) && !fs::is_directory(p, ec))
             throw UsageError(format(_("cannot record a PNG sequence into {1}: it is a file, not a folder"), {path}));
-    } else if (findInPath("ffmpeg").empty()) {
+        // The frames of an earlier clip (or anything else) stay the user's: never mixed, never deleted.
+        if (const std::string there = fs::is_directory(p, ec) ? contentsOf(p) : ""; !there.empty())
+            throw UsageError(format(_("cannot record into {1}: the folder is not empty (it holds {2}); allowed an empty or a new folder"),
+                                    {path, there}));
+        return;
+    }
+    if (fs::is_directory(p, ec)) throw UsageError(format(_("cannot record {1}: it is a folder"), {path}));
+    if (findInPath("ffmpeg").empty() || findInPath("ffprobe").empty())
         throw RuntimeError(format(_("cannot record {1}: the ffmpeg program is not installed (not in PATH); install it (apt-get install ffmpeg) or record PNG frames into a folder (--record DIR/)"),
                                   {path}));
-    }
 }
 
 Recorder::Recorder(const std::string& path, glm::ivec2 size) : path_(path), kind_(kindOf(path)), size_(size) {
@@ -88,41 +159,52 @@ Recorder::Recorder(const std::string& path, glm::ivec2 size) : path_(path), kind
         std::error_code ec;
         fs::create_directories(path, ec);
         if (ec) throw RuntimeError(format(_("cannot create folder {1}: {2}"), {path, ec.message()}));
-        removeOldFrames(path);
         return;
     }
+    // ffmpeg writes a temporary file beside the clip; close() checks it and renames it.
+    temp_ = makeTempFileBeside(path);
     const std::string ffmpeg = findInPath("ffmpeg");
     const std::string sizeText = std::to_string(size.x) + "x" + std::to_string(size.y);
     const std::string rate = "60";
-    std::vector<std::string> args = {ffmpeg, "-hide_banner", "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt", "rgba",
+    std::vector<std::string> args = {ffmpeg, "-nostdin", "-hide_banner", "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt", "rgba",
                                      "-s", sizeText, "-r", rate, "-i", "-"};
     if (kind_ == Kind::Mp4) {
         // H.264 in yuv420p plays everywhere (slides, browsers); it needs even sizes.
         for (const char* a : {"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-preset", "medium", "-crf", "18",
-                              "-pix_fmt", "yuv420p", "-movflags", "+faststart"})
+                              "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4"})
             args.emplace_back(a);
     } else {
         // GIF delays are in 1/100 s: 30 frames a second keeps the clip's speed; one
         // palette for the whole clip (two passes in one filter graph).
         for (const char* a : {"-vf", "fps=30,split[a][b];[a]palettegen=stats_mode=diff[p];[b][p]paletteuse=dither=bayer:bayer_scale=3",
-                              "-loop", "0"})
+                              "-loop", "0", "-f", "gif"})
             args.emplace_back(a);
     }
-    args.push_back(path);
+    args.push_back(temp_);
 
-    int fds[2];
-    if (::pipe(fds) != 0) throw RuntimeError(format(_("cannot start ffmpeg: {1}"), {std::strerror(errno)}));
-    std::signal(SIGPIPE, SIG_IGN);  // ffmpeg stopping is an error reported by write(), not a signal
-    const pid_t pid = ::fork();
-    if (pid < 0) {
+    int fds[2], errFds[2];
+    if (::pipe(fds) != 0) {
+        ::unlink(temp_.c_str());
+        throw RuntimeError(format(_("cannot start ffmpeg: {1}"), {std::strerror(errno)}));
+    }
+    if (::pipe(errFds) != 0) {
         ::close(fds[0]);
         ::close(fds[1]);
+        ::unlink(temp_.c_str());
+        throw RuntimeError(format(_("cannot start ffmpeg: {1}"), {std::strerror(errno)}));
+    }
+    std::signal(SIGPIPE, SIG_IGN);  // ffmpeg stopping is an error reported by write(), not a signal
+    std::signal(SIGXFSZ, SIG_IGN);  // over a file-size limit ffmpeg (which inherits this) gets EFBIG and says so
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+        for (int fd : {fds[0], fds[1], errFds[0], errFds[1]}) ::close(fd);
+        ::unlink(temp_.c_str());
         throw RuntimeError(format(_("cannot start ffmpeg: {1}"), {std::strerror(errno)}));
     }
     if (pid == 0) {
         ::dup2(fds[0], 0);
-        ::close(fds[0]);
-        ::close(fds[1]);
+        ::dup2(errFds[1], 2);
+        for (int fd : {fds[0], fds[1], errFds[0], errFds[1]}) ::close(fd);
         std::vector<char*> argv;
         for (auto& a : args) argv.push_back(a.data());
         argv.push_back(nullptr);
@@ -130,16 +212,25 @@ Recorder::Recorder(const std::string& path, glm::ivec2 size) : path_(path), kind
         _exit(127);
     }
     ::close(fds[0]);
+    ::close(errFds[1]);
+    ::fcntl(errFds[0], F_SETFL, O_NONBLOCK);
+    ::fcntl(fds[1], F_SETFD, FD_CLOEXEC);  // a second recorder's ffmpeg must not hold this one's stdin open
+    ::fcntl(errFds[0], F_SETFD, FD_CLOEXEC);
     pipe_ = fds[1];
+    errPipe_ = errFds[0];
     ffmpeg_ = pid;
 }
 
+// Destroyed without close() (the run failed, or a window's recording broke): the clip is not
+// finished, so nothing is renamed into place and the temporary file goes.
 Recorder::~Recorder() {
-    try {
-        close();
-    } catch (...) {
-        // Destroyed while unwinding from another error: that error is the one to report.
+    if (ffmpeg_ < 0) return;
+    if (pipe_ >= 0) ::close(pipe_);
+    int status = 0;
+    while (::waitpid(ffmpeg_, &status, 0) < 0 && errno == EINTR) {
     }
+    if (errPipe_ >= 0) ::close(errPipe_);
+    if (!temp_.empty()) ::unlink(temp_.c_str());
 }
 
 void Recorder::add(const image::Image& frame, const image::Metadata& meta) {
@@ -157,16 +248,19 @@ void Recorder::add(const image::Image& frame, const image::Metadata& meta) {
             if (n < 0 && errno == EINTR) continue;
             if (n <= 0) {
                 const std::string why = std::strerror(errno);
-                close();  // reports ffmpeg's exit status when it has one
+                close();  // throws with ffmpeg's own words when it has any
                 throw RuntimeError(format(_("recording {1}: ffmpeg stopped reading frames ({2})"), {path_, why}));
             }
             data += n;
             left -= size_t(n);
         }
+        drain(errPipe_, messages_);
     }
     ++frames_;
 }
 
+// ffmpeg can print "No space left on device" and still exit 0 with a truncated clip: its exit
+// status, its messages and the frames in the file are all checked before the clip gets its name.
 void Recorder::close() {
     if (ffmpeg_ < 0) return;
     if (pipe_ >= 0) ::close(pipe_);
@@ -175,9 +269,29 @@ void Recorder::close() {
     while (::waitpid(ffmpeg_, &status, 0) < 0 && errno == EINTR) {
     }
     ffmpeg_ = -1;
+    drain(errPipe_, messages_);
+    ::close(errPipe_);
+    errPipe_ = -1;
+    const std::string temp = std::exchange(temp_, std::string());
+    auto fail = [&](const std::string& cause) {
+        ::unlink(temp.c_str());
+        throw RuntimeError(format(_("cannot write {1}: {2}"), {path_, cause}));
+    };
+    const std::string said = lastLine(messages_, temp, path_);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-        throw RuntimeError(format(_("ffmpeg failed to write {1} (exit status {2}); its messages are above"),
-                                  {path_, std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1)}));
+        fail(format(_("ffmpeg failed (exit status {1}): {2}"), {std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1), said}));
+    if (!said.empty()) fail(format(_("ffmpeg said: {1}"), {said}));
+    // GIF: 30 frames a second from 60, so one clip frame for every two piped (the first included).
+    const long expected = kind_ == Kind::Gif ? (frames_ + 1) / 2 : frames_;
+    const long found = countFrames(findInPath("ffprobe"), temp);
+    if (found != expected)
+        fail(format(_("the clip holds {1} frames, {2} were expected (ffprobe)"), {std::to_string(found), std::to_string(expected)}));
+    try {
+        commitTempFile(temp, path_);
+    } catch (const RuntimeError&) {
+        ::unlink(temp.c_str());
+        throw;
+    }
 }
 
 }  // namespace ms

@@ -135,7 +135,10 @@ int App::run() {
     applyCommandLine();
     const bool offscreenRun = requestedBackend() != "window";
     std::string shot = opt_.screenshot;
-    if (shot.empty() && offscreenRun && opt_.bench == 0 && opt_.record.empty()) shot = std::string(info_.id) + ".png";
+    // ./ID.png only for a plain offscreen run, which asks for nothing else: a run that asked for a
+    // report, a probe, a clip or a bench writes what it asked for and nothing beside it.
+    if (shot.empty() && offscreenRun && opt_.bench == 0 && opt_.record.empty() && opt_.report.empty() && !opt_.probe)
+        shot = std::string(info_.id) + ".png";
     if (!opt_.record.empty()) Recorder::check(opt_.record);
     if (opt_.quitAfter && offscreenRun) throw UsageError(_("--quit-after is for a window: allowed with --backend window, not offscreen"));
     if (!shot.empty()) checkOutputPath(shot, N_("screenshot"));

@@ -3,7 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
+
+#include "core/atomic_file.hpp"
 
 namespace ms::json {
 
@@ -133,10 +134,6 @@ void Value::write(std::string& out, int depth) const {
     }
 }
 
-bool writeFile(const std::string& path, const Value& value) {
-    std::ofstream f(path, std::ios::binary | std::ios::trunc);
-    if (f) f << value.dump() << "\n";
-    return bool(f);
-}
+void writeFile(const std::string& path, const Value& value) { writeFileAtomic(path, value.dump() + "\n"); }
 
 }  // namespace ms::json

@@ -56,7 +56,8 @@ private:
     std::vector<std::pair<std::string, Value>> fields_;  // Object
 };
 
-// Writes `value` to `path` (with a final newline); false when the file could not be written.
-bool writeFile(const std::string& path, const Value& value);
+// Writes `value` to `path` (with a final newline), atomically (core/atomic_file); throws
+// RuntimeError naming the path and the cause when it cannot be written.
+void writeFile(const std::string& path, const Value& value);
 
 }  // namespace ms::json

@@ -12,6 +12,7 @@
 #include <stb_image.h>
 #include <stb_image_write.h>
 
+#include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/language.hpp"
 
@@ -51,7 +52,7 @@ std::vector<std::uint8_t> readFile(const std::string& path) {
 
 }  // namespace
 
-void writePng(const std::string& path, const Image& img, const Metadata& meta) {
+std::vector<std::uint8_t> encodePng(const std::string& path, const Image& img, const Metadata& meta) {
     std::vector<std::uint8_t> png;
     auto sink = [](void* ctx, void* data, int size) {
         auto* out = static_cast<std::vector<std::uint8_t>*>(ctx);
@@ -73,10 +74,12 @@ void writePng(const std::string& path, const Image& img, const Metadata& meta) {
         putBe32(out, crc32(chunk.data(), chunk.size()) ^ 0xffffffffu);
     }
     out.insert(out.end(), png.begin() + kAfterIhdr, png.end());
-    std::ofstream f(path, std::ios::binary);
-    if (!f) throw RuntimeError(i18n::format(_("cannot write {1} (folder missing or not writable)"), {path}));
-    f.write(reinterpret_cast<const char*>(out.data()), std::streamsize(out.size()));
-    if (!f) throw RuntimeError(i18n::format(_("cannot write {1} (disk full?)"), {path}));
+    return out;
+}
+
+void writePng(const std::string& path, const Image& img, const Metadata& meta) {
+    const std::vector<std::uint8_t> bytes = encodePng(path, img, meta);
+    writeFileAtomic(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 Image readPng(const std::string& path) {

@@ -18,8 +18,10 @@ struct Image {
 
 using Metadata = std::vector<std::pair<std::string, std::string>>;
 
-// Writes a PNG with one tEXt chunk per metadata entry. Throws RuntimeError
-// naming the path when it cannot be written.
+// A PNG's bytes, with one tEXt chunk per metadata entry (`path` only names it in errors).
+std::vector<std::uint8_t> encodePng(const std::string& path, const Image& img, const Metadata& meta = {});
+// Writes that PNG atomically (core/atomic_file: the target is whole or untouched). Throws
+// RuntimeError naming the path and the cause when it cannot be written.
 void writePng(const std::string& path, const Image& img, const Metadata& meta = {});
 // Reads a PNG as RGBA8; throws RuntimeError naming the path when it cannot.
 Image readPng(const std::string& path);
