@@ -165,6 +165,15 @@ TEST(Files, ReportOnAFullDiskIsAnErrorWithItsCause) {
     EXPECT_TRUE(fs::is_empty(dir));
 }
 
+// PNG frames on a full disk: the first frame that cannot be written stops the run with its
+// cause (the earlier build was killed by SIGXFSZ, leaving a truncated frame).
+TEST(Files, FramesOnAFullDiskStopWithTheCause) {
+    const std::string dir = freshDir("full-frames");
+    const auto r = runProcess(underLimit(20000, {gDemo, "--offscreen", "--size", "640x480", "--record", dir + "/f/", "--frames", "3"}));
+    expectOneLineError(r, 1, "cannot write " + dir + "/f/frame-00000.png: File too large");
+    EXPECT_TRUE(fs::is_empty(dir + "/f")) << "no partial frame is left";
+}
+
 // Issue 23: --record c.mp4 --frames 200 on a full disk exited 0 with "wrote … (200 frames)" for
 // a corrupt 12 KB file (ffmpeg said "No space left on device" and still exited 0).
 TEST(Files, ClipOnAFullDiskIsAnErrorWithItsCauseAndLeavesNoFile) {
