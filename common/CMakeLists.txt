@@ -1,5 +1,6 @@
 # The course's formulas, written out: no GL, no UI. Used by demos and unit tests.
 add_library(mathsynth_math STATIC
+  math/course.cpp
   math/homogeneous.cpp
   math/interpolation.cpp
   math/lighting.cpp

@@ -14,7 +14,6 @@ target_sources(mathsynth PRIVATE
   ${PROJECT_SOURCE_DIR}/common/exercise/glsl_image.cpp
   ${PROJECT_SOURCE_DIR}/common/exercise/runner.cpp
   ${PROJECT_SOURCE_DIR}/common/exercise/session.cpp
-  ${PROJECT_SOURCE_DIR}/common/exercise/slots.cpp
   ${MATHSYNTH_EXERCISE_CHECKS}
 )
 add_library(mathsynth_exercises INTERFACE)

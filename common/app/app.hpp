@@ -14,13 +14,13 @@
 
 #include "app/chapters.hpp"
 #include "app/demo.hpp"
+#include "app/exercise_hook.hpp"
 #include "app/options.hpp"
 #include "app/params.hpp"
 #include "app/recorder.hpp"
 #include "app/shot_state.hpp"
 #include "app/transitions.hpp"
 #include "core/language.hpp"
-#include "exercise/session.hpp"
 #include "gl/debug_output.hpp"
 #include "gl/framebuffer.hpp"
 #include "gl/gizmos.hpp"
@@ -37,13 +37,14 @@ public:
     static constexpr float kFixedStep = 1.0f / 60.0f;  // the fixed clock's step (offscreen, --time, recordings)
     static double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
-    App(std::unique_ptr<Demo> demo, const DemoInfo& info, Options opt)
-        : demo_(std::move(demo)), info_(info), opt_(std::move(opt)) {
+    App(std::unique_ptr<Demo> demo, const DemoInfo& info, Options opt, ExerciseOpener openExercise)
+        : demo_(std::move(demo)), info_(info), opt_(std::move(opt)), openExercise_(openExercise) {
         demo_->app_ = this;
     }
     ~App() {
         // GL objects die while their context is current: demo first, context last.
         recorder_.reset();
+        exercise_.reset();  // its views may hold programs' overrides: before the shaders
         demo_.reset();
         gizmos_.reset();
         ui_.reset();
@@ -146,7 +147,8 @@ private:
     std::unique_ptr<gl::DebugOutput> glDebug_;  // --gl-debug
     std::unique_ptr<gl::Framebuffer> target_;  // offscreen only
     std::unique_ptr<gl::ShaderLibrary> shaders_;
-    std::unique_ptr<exercise::Session> exercise_;  // --exercise NAME
+    ExerciseOpener openExercise_ = nullptr;    // from MATHSYNTH_DEMO: the exercise session, above the framework
+    std::unique_ptr<ExerciseHook> exercise_;  // --exercise NAME
     std::unique_ptr<gl::Framebuffer> diffTarget_[2];  // its Difference view: reference, mine
     void drawExerciseDifference(glm::ivec2 fb);
     std::unique_ptr<gl::Gizmos> gizmos_;

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "app/camera.hpp"
+#include "app/exercise_hook.hpp"
 #include "app/pane.hpp"
 #include "app/params.hpp"
 #include "app/probe.hpp"
@@ -133,12 +134,19 @@ private:
     ProbeState probeState_;  // the framework binds it to probe_* parameters
 };
 
-int runDemo(std::unique_ptr<Demo> demo, const DemoInfo& info, int argc, char** argv);
+// `openExercise` opens `--exercise NAME`'s session (common/exercise, above the framework), or is
+// nullptr for a program without exercises.
+int runDemo(std::unique_ptr<Demo> demo, const DemoInfo& info, int argc, char** argv, ExerciseOpener openExercise);
 
 }  // namespace ms
 
+// main() is where the exercise session (common/exercise/session.cpp) plugs into the framework:
+// the framework itself never names it.
+namespace ms::exercise {
+std::unique_ptr<ms::ExerciseHook> openSession(const ms::ExerciseRequest& request);
+}
 #define MATHSYNTH_DEMO(Class, id, title, chapter, shaderDir, summary)                          \
     int main(int argc, char** argv) {                                                          \
         return ms::runDemo(std::make_unique<Class>(), {id, title, chapter, shaderDir, summary}, \
-                           argc, argv);                                                        \
+                           argc, argv, &ms::exercise::openSession);                            \
     }

@@ -20,7 +20,7 @@ void App::drawExerciseDifference(glm::ivec2 fb) {
     if (!diffTarget_[0] || diffTarget_[0]->size() != fb)
         for (auto& t : diffTarget_) t = std::make_unique<gl::Framebuffer>(fb);
     std::vector<std::uint8_t> pixels[2];
-    const exercise::View passes[2] = {exercise::View::Reference, exercise::View::Mine};
+    const ExerciseHook::View passes[2] = {ExerciseHook::View::Reference, ExerciseHook::View::Mine};
     for (int i = 0; i < 2; ++i) {
         exercise_->usePass(passes[i]);
         shaders_->reloadChanged();  // the GLSL exercise's include changes between the passes
@@ -35,7 +35,7 @@ void App::drawExerciseDifference(glm::ivec2 fb) {
         pixels[i].resize(std::size_t(vp.z) * vp.w * 4);
         glReadPixels(vp.x, vp.y, vp.z, vp.w, GL_RGBA, GL_UNSIGNED_BYTE, pixels[i].data());
     }
-    exercise_->usePass(exercise::View::Mine);
+    exercise_->usePass(ExerciseHook::View::Mine);
     gizmos_->screenLabels().clear();  // drawn twice; the difference has no labels
     for (std::size_t i = 0; i < pixels[0].size(); ++i)
         pixels[0][i] = (i % 4 == 3) ? 255 : std::uint8_t(std::min(255, 4 * std::abs(int(pixels[1][i]) - int(pixels[0][i]))));
@@ -94,7 +94,7 @@ void App::frameStep(float dt, bool draw) {
     glClearColor(0.11f, 0.12f, 0.14f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     // The panel's column (background, edge line, the panel) is the UI layer's: ui_->render below.
-    if (draw && exercise_ && exercise_->view() == exercise::View::Difference) {
+    if (draw && exercise_ && exercise_->view() == ExerciseHook::View::Difference) {
         drawExerciseDifference(fb);
     } else if (draw) {
         // Every demo starts from the same state, whatever the UI or its last frame left on.

@@ -118,6 +118,13 @@ const Flag kFlagTable[] = {
          o.exercise = v;
          if (v.empty()) throw UsageError(_("empty value for --exercise: allowed an exercise's name (./run check --list)"));
      }},
+    {"--exercise-impl", N_("WHICH"),
+     N_("with --exercise: draw with \"reference\" or a known mistake \"mistake:ID\"\n"
+        "(./run check --list names them) instead of your code, to see what it changes"),
+     [](Options& o, const std::string&, const std::string& v) {
+         o.exerciseImpl = v;
+         if (v.empty()) throw UsageError(_("empty value for --exercise-impl: allowed reference or mistake:ID"));
+     }},
     {"--no-transitions", nullptr, N_("preset steps jump at once (window; offscreen and --time always do)"),
      [](Options& o, const std::string&, const std::string&) { o.noTransitions = true; }},
     {"--report", N_("PATH.json"), N_("after the last frame, write every value the panel shows there as JSON"),

@@ -41,6 +41,7 @@ struct Options {
     std::string presetsFile;              // --presets FILE ("" : the default per-demo file)
     std::string from;                     // --from shot.png: start in the state it records
     std::string exercise;                 // --exercise NAME: the student's function in the reference's place
+    std::string exerciseImpl;             // --exercise-impl reference|mistake:ID: that one instead of the student's
 };
 
 // Throws UsageError with one line naming the bad argument and what is allowed.

@@ -170,9 +170,20 @@ int App::run() {
     ui_ = std::make_unique<ui::UiLayer>(context_->nativeWindow(), uiScale, fontFile, context_->isWindow() || opt_.lecture);
     gizmos_ = std::make_unique<gl::Gizmos>();
     gizmos_->init(*shaders_);
+    if (!opt_.exerciseImpl.empty() && opt_.exercise.empty())
+        throw UsageError(_("--exercise-impl needs --exercise NAME (the exercise whose implementation it names)"));
     if (!opt_.exercise.empty()) {
-        exercise_ = std::make_unique<exercise::Session>(opt_.exercise, info_.id, *shaders_);
+        if (!openExercise_) throw UsageError(_("--exercise: this program has no exercise session"));
+        exercise_ = openExercise_({opt_.exercise, opt_.exerciseImpl, info_.id, shaders_.get()});
         std::printf("%s: %s\n", info_.id, exercise_->statusLine().c_str());
+        // The exercise opens on the preset where its function shapes the picture, unless the
+        // command line chose one (--preset, --from); --set still wins over it.
+        const std::string preset = exercise_->preset();
+        if (opt_.preset.empty() && !fromShot_ && !preset.empty()) {
+            params_.applyPreset(preset);
+            preset_ = params_.presetIndex(preset);
+            params_.setAssignments(opt_.sets);
+        }
     }
     demo_->init();
     checkGl("start-up (shaders, meshes, UI)");
@@ -231,7 +242,7 @@ const Frame& Demo::frame() const { return app_->frame(); }
 void Demo::goToPreset(const std::string& name) { app_->goToPresetNamed(name); }
 bool Demo::windowed() const { return app_->windowed(); }
 
-int runDemo(std::unique_ptr<Demo> demo, const DemoInfo& info, int argc, char** argv) {
+int runDemo(std::unique_ptr<Demo> demo, const DemoInfo& info, int argc, char** argv, ExerciseOpener openExercise) {
     try {
         // The language first, so that even a bad flag is reported in it.
         const std::string lang = languageArgument(argc, argv);
@@ -241,7 +252,7 @@ int runDemo(std::unique_ptr<Demo> demo, const DemoInfo& info, int argc, char** a
         std::optional<ExecRequest> next;
         int rc = 0;
         {
-            App app(std::move(demo), info, parseOptions(argc, argv));
+            App app(std::move(demo), info, parseOptions(argc, argv), openExercise);
             rc = app.run();
             next = app.execRequest();
         }  // the window and its context are gone before the next chapter opens its own

@@ -10,8 +10,8 @@
 
 #include "core/errors.hpp"
 #include "core/language.hpp"
-#include "exercise/slots.hpp"
 #include "gl/program.hpp"
+#include "math/course.hpp"
 #include "ui/widgets.hpp"
 #include "core/config.hpp"
 
@@ -73,19 +73,47 @@ int intField(const std::string& json, const std::string& key) {
     return std::regex_search(json, m, re) ? std::stoi(m[1].str()) : 0;
 }
 
-// The shared include a GLSL exercise stands in for, and the define that makes the shaders use it.
-const char* includeOf(const Exercise& ex) { return std::string(ex.id) == "lighting_terms" ? "common/lighting_terms.glsl" : nullptr; }
+// The shared include a GLSL exercise stands in for (the course table's shader lines).
+const math::CourseShader* shaderOf(const Exercise& ex) { return math::findCourseShader(ex.symbol); }
+
+// --exercise-impl: "reference" or "mistake:ID", one of the exercise's own (never student code).
+const Impl* fixedImpl(const Exercise& ex, const std::string& impl) {
+    if (impl.empty()) return nullptr;
+    if (impl == "reference") return &ex.reference;
+    std::string allowed = "reference";
+    for (const Mistake& m : ex.mistakes) {
+        if (impl == std::string("mistake:") + m.id) return &m.impl;
+        allowed += std::string(", mistake:") + m.id;
+    }
+    throw UsageError(i18n::format(_("--exercise-impl: {1} has no implementation \"{2}\" (allowed: {3})"), {ex.id, impl, allowed}));
+}
 
 }  // namespace
 
-Session::Session(const std::string& name, const std::string& demoId, gl::ShaderLibrary& shaders)
-    : ex_(lookUp(name, demoId)), shaders_(shaders) {
+Session::Session(const std::string& name, const std::string& impl, const std::string& demoId, gl::ShaderLibrary& shaders)
+    : ex_(lookUp(name, demoId)), shaders_(shaders), fixed_(fixedImpl(ex_, impl)), fixedName_(impl) {
+    live_ = ex_.kind == Kind::Glsl ? shaderOf(ex_) != nullptr : math::hasCourseEntry(ex_.symbol);
+    if (fixed_) {
+        // A teacher's or a test's look at a known implementation: no student file, no check.
+        haveResult_ = true;
+        status_ = "fixed";
+        if (ex_.kind == Kind::Glsl) {
+            fixedGlsl_ = fs::temp_directory_path() / ("mathsynth-" + std::to_string(::getpid()) + "-" + ex_.id + ".glsl");
+            std::ofstream out(fixedGlsl_, std::ios::binary | std::ios::trunc);
+            out << fixed_->glsl;
+            out.close();
+            if (!out) throw RuntimeError(i18n::format(_("cannot write {1}"), {fixedGlsl_.string()}));
+        } else {
+            studentFn_ = fixed_->fn;
+        }
+        apply();
+        return;
+    }
     source_ = workFolder() / ex_.file();
     lib_ = fs::path(MATHSYNTH_EXERCISE_LIB_DIR) / (std::string(ex_.id) + ".so");
     json_ = fs::path(MATHSYNTH_EXERCISE_LIB_DIR) / ("demo-" + std::string(ex_.id) + "-" + std::to_string(::getpid()) + ".json");
     if (!fs::exists(source_))
         throw UsageError(i18n::format(_("--exercise: {1} does not exist yet: run ./run check once (it copies the stubs)"), {source_.string()}));
-    live_ = ex_.kind == Kind::Glsl ? includeOf(ex_) != nullptr : hasSlot(ex_.symbol);
     // The first view (the panel's switch changes it): MATHSYNTH_EXERCISE_VIEW=reference|mine|difference,
     // for an offscreen picture of one of them.
     if (const char* v = std::getenv("MATHSYNTH_EXERCISE_VIEW"); v && *v) {
@@ -105,8 +133,16 @@ Session::Session(const std::string& name, const std::string& demoId, gl::ShaderL
 Session::~Session() {
     if (worker_.joinable()) worker_.join();
     std::error_code ec;
-    fs::remove(json_, ec);
-    unplugAll();
+    if (!json_.empty()) fs::remove(json_, ec);
+    if (!fixedGlsl_.empty()) fs::remove(fixedGlsl_, ec);
+    math::unplugCourse();
+    if (const math::CourseShader* sh = ex_.kind == Kind::Glsl ? shaderOf(ex_) : nullptr) shaders_.setIncludeOverride(sh->include, fs::path(), "");
+}
+
+std::string Session::preset() const { return math::coursePreset(ex_.symbol); }
+
+std::unique_ptr<ExerciseHook> openSession(const ExerciseRequest& r) {
+    return std::make_unique<Session>(r.name, r.impl, r.demoId, *r.shaders);
 }
 
 void Session::startCheck() {
@@ -163,14 +199,16 @@ void Session::applyView(View view) {
     const bool mine = view == View::Mine && status_ != "todo" && status_ != "crashed" && status_ != "timeout" &&
                       status_ != "compile-error" && status_ != "missing";
     if (ex_.kind == Kind::Cpp) {
-        unplugAll();
-        if (mine && studentFn_) plug(ex_.symbol, studentFn_);
-    } else if (const char* include = includeOf(ex_)) {
-        shaders_.setIncludeOverride(include, mine ? source_ : fs::path(), "#define MS_EXERCISE_LIGHTING_TERMS 1");
+        math::unplugCourse();
+        if (mine && studentFn_) math::plugCourse(ex_.symbol, studentFn_);
+    } else if (const math::CourseShader* sh = shaderOf(ex_)) {
+        const fs::path file = fixed_ ? fixedGlsl_ : source_;
+        shaders_.setIncludeOverride(sh->include, mine ? file : fs::path(), sh->define);
     }
 }
 
 bool Session::poll() {
+    if (fixed_) return false;
     bool changed = false;
     if (finished_) {
         finished_ = false;
@@ -196,6 +234,7 @@ bool Session::poll() {
 }
 
 std::string Session::statusLine() const {
+    if (fixed_) return i18n::format(_("exercise {1}: drawn with {2} (--exercise-impl), not checked"), {ex_.id, fixedName_});
     if (!haveResult_) return i18n::format(_("exercise {1}: checking..."), {ex_.id});
     if (status_ == "done") return i18n::format(_("exercise {1}: done ({2}/{3})"), {ex_.id, std::to_string(passed_), std::to_string(total_)});
     if (status_ == "todo") return i18n::format(_("exercise {1}: to do"), {ex_.id});
@@ -231,6 +270,8 @@ void Session::drawPanel() {
             wrapped(green, i18n::format(_("✓ done: {1}/{2} cases pass"), {std::to_string(passed_), std::to_string(total_)}));
         else if (status_ == "todo")
             wrapped(grey, _("à faire / to do: remove the TODO() line and write the function"));
+        else if (fixed_)
+            wrapped(grey, statusLine());
         else {
             wrapped(red, i18n::format(_("✗ {1}"), {status_}));
             if (!caseLabel_.empty()) ImGui::TextWrapped("%s", i18n::format(_("case: {1}"), {caseLabel_}).c_str());

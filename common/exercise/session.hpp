@@ -14,6 +14,7 @@
 #include <string>
 #include <thread>
 
+#include "app/exercise_hook.hpp"
 #include "exercise/exercise.hpp"
 
 namespace ms::gl {
@@ -22,37 +23,42 @@ class ShaderLibrary;
 
 namespace ms::exercise {
 
-// Difference: the framework draws the scene twice (reference, then mine) and shows |mine − reference| × 4.
-enum class View { Reference, Mine, Difference };
+using View = ExerciseHook::View;
 
-class Session {
+// The session plugs the student's function (or, with --exercise-impl, the reference or a known
+// mistake) into the course's table (common/math/course.hpp): every call site of the demo then
+// computes with it. A GLSL exercise's file replaces its shared include.
+class Session : public ExerciseHook {
 public:
-    // Throws UsageError for an unknown exercise, or one whose demo is not `demoId`.
-    Session(const std::string& name, const std::string& demoId, gl::ShaderLibrary& shaders);
-    ~Session();
+    // Throws UsageError for an unknown exercise, one whose demo is not `demoId`, or an unknown
+    // implementation (`impl`: "", "reference", "mistake:ID").
+    Session(const std::string& name, const std::string& impl, const std::string& demoId, gl::ShaderLibrary& shaders);
+    ~Session() override;
     Session(const Session&) = delete;
     Session& operator=(const Session&) = delete;
 
     // Every half second or so: re-check after a save, load a rebuilt shared object.
     // True when the picture may have changed.
-    bool poll();
-    void drawPanel();
-    View view() const { return view_; }
-    // Puts the reference (or the student's code) in place for one pass of a Difference frame;
-    // the view itself does not change. The caller rebuilds the shaders (reloadChanged) after.
-    void usePass(View pass);
-    // One line for stdout (offscreen runs, the window's first frame).
-    std::string statusLine() const;
+    bool poll() override;
+    void drawPanel() override;
+    View view() const override { return view_; }
+    void usePass(View pass) override;
+    std::string statusLine() const override;
+    std::string preset() const override;
 
 private:
     void startCheck();
     void readResult();
     void loadLibrary();
-    void apply();  // the current view into the slots / the shader override
+    void apply();  // the current view into the course table / the shader override
     void applyView(View v);
 
     const Exercise& ex_;
     gl::ShaderLibrary& shaders_;
+    // --exercise-impl: a known implementation drawn in place of the student's (no check runs).
+    const Impl* fixed_ = nullptr;
+    std::string fixedName_;  // "reference", "mistake:ID"
+    std::filesystem::path fixedGlsl_;  // a GLSL one, written where the shaders can read it
     std::filesystem::path source_, lib_, json_;
     std::filesystem::file_time_type sourceStamp_{}, libStamp_{};
     View view_ = View::Mine;

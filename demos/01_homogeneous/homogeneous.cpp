@@ -22,7 +22,7 @@
 
 #include "app/demo.hpp"
 #include "core/language.hpp"
-#include "exercise/slots.hpp"
+#include "math/course.hpp"
 #include "gl/gizmos.hpp"
 #include "gl/mesh.hpp"
 #include "gl/program.hpp"
@@ -197,7 +197,7 @@ private:
         Readout r;
         r.kA = math::scale(k_, a_);
         r.equivalent = math::homogeneousEqual(r.kA, a_, 1e-5f, &r.ratio);
-        r.cartesianA = exercise::slots().toCartesian(a_, math::kInfinityEps);  // ./run exercise to_cartesian
+        r.cartesianA = math::course().toCartesian(a_, math::kInfinityEps);
         if (!r.cartesianA.atInfinity) r.normalizedA = math::normalize(a_);
         r.meetsPlane = std::fabs(a_.w) > math::kInfinityEps;
         if (r.meetsPlane) r.point2d = {a_.x / a_.w, a_.y / a_.w};

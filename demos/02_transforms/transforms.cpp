@@ -32,7 +32,7 @@
 
 #include "app/demo.hpp"
 #include "core/language.hpp"
-#include "exercise/slots.hpp"
+#include "math/course.hpp"
 #include "geometry/tessellation.hpp"
 #include "gl/mesh.hpp"
 #include "gl/program.hpp"
@@ -240,7 +240,7 @@ private:
                 steps_.push_back(stepOfKind(s));
             }
         showHyz_ = used_[kSlotH] && !uniform_;
-        model_ = exercise::slots().compose(steps_);  // ./run exercise compose puts the student's here
+        model_ = math::course().compose(steps_);
         ghostModel_ = math::compose(math::reversed(steps_));
         trace_ = math::applyStepByStep(steps_, glm::vec4(probeP_, 1.0f));
     }

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "core/language.hpp"
-#include "exercise/slots.hpp"
+#include "math/course.hpp"
 #include "ui/widgets.hpp"
 
 namespace ms::shading {
@@ -84,7 +84,7 @@ void drawPixelUi(const PixelReadout& r, bool windowed) {
         ui::warning(_("Outside the triangle: a λ < 0, so no fragment is drawn here."));
     const glm::vec3 sum = math::interpolate(lambdaUsed(r), kTriangleColor[0], kTriangleColor[1], kTriangleColor[2]);
     ui::formula("Σ λi·Ci = " + ui::tuple(sum) +
-                i18n::format(_(",  mean = {1}"), {ui::tuple(exercise::slots().flatMean(kTriangleColor[0], kTriangleColor[1], kTriangleColor[2]))}));
+                i18n::format(_(",  mean = {1}"), {ui::tuple(math::course().flatMean(kTriangleColor[0], kTriangleColor[1], kTriangleColor[2]))}));
     if (r.inside) ui::formula(i18n::format(_("rendered pixel = {1}"), {ui::tuple(r.rendered)}));
     ui::note(r.perspectiveCorrect
                  ? _("Perspective-correct: λ' are the 3D coordinates of the surface point seen there.")

@@ -1,0 +1,114 @@
+// The course's functions that have a student exercise, reached through one table: every demo
+// call site that computes with one of them (the scene, the panel, the probe, the labels,
+// --report) calls course().NAME(...), so that `./run exercise NAME` puts the student's function
+// in every place the demo uses it. Each entry holds the reference until something plugs another
+// function in (the exercise session: the student's code, or a known mistake for a test).
+//
+// Adding an exercise: its stub, its check (exercises/), and one line in MS_COURSE_ENTRIES below
+// with the student's signature (exercises/exercise.hpp) and the reference in that signature.
+#pragma once
+
+#include <exception>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "math/homogeneous.hpp"
+#include "math/interpolation.hpp"
+#include "math/lighting.hpp"
+#include "math/rotations.hpp"
+#include "math/transforms.hpp"
+
+namespace ms::math {
+
+// An entry: the function in use, its reference, and a guard. A plugged function that throws
+// (a TODO() left in a helper) gives the reference's value instead of ending the demo.
+template <class Sig>
+class CourseEntry;
+template <class R, class... A>
+class CourseEntry<R(A...)> {
+public:
+    using Fn = R (*)(A...);
+    explicit CourseEntry(Fn reference) : reference_(reference), fn_(reference) {}
+    R operator()(A... a) const {
+        if (fn_ == reference_) return reference_(a...);
+        try {
+            return fn_(a...);
+        } catch (const std::exception&) {
+            return reference_(a...);
+        }
+    }
+    Fn reference() const { return reference_; }
+    bool plugged() const { return fn_ != reference_; }
+    void set(Fn fn) { fn_ = fn ? fn : reference_; }
+    void reset() { fn_ = reference_; }
+
+private:
+    Fn reference_, fn_;
+};
+
+// The references in the students' signatures (where the course's own function says more).
+glm::mat4 seedPerspectiveMatrix(float f);   // seedPerspective(f).matrix
+glm::mat4 seedOrthographicMatrix(float f);  // seedOrthographic(f).matrix
+glm::mat3 eulerZyxMatrix(const glm::vec3& anglesRad);  // eulerToMatrix(angles, ZYX intrinsic)
+glm::quat slerpShortest(const glm::quat& q0, const glm::quat& q1, float t);  // slerp(q0, q1, t, true).q
+glm::mat4 composeInCourse(const std::vector<Step>& steps);  // compose, each step through the table
+bool homogeneousEqualWithin(const glm::vec4& a, const glm::vec4& b, float tol);  // homogeneousEqual without k
+
+// One line per function: X(symbol = the exercise's function name, its signature, its reference,
+// the preset of the exercise's demo where this function shapes the picture).
+// The symbol is the stub's (MS_EXERCISE(symbol)), the name an Exercise gives as `symbol`.
+#define MS_COURSE_ENTRIES(X)                                                                                               \
+    X(toCartesian, Cartesian(const glm::vec4&, float), &math::toCartesian, "infinity")                                     \
+    X(homogeneousEqual, bool(const glm::vec4&, const glm::vec4&, float), &math::homogeneousEqualWithin, "seed-example")    \
+    X(translation, glm::mat4(const glm::vec3&), &math::translation, "translation")                                         \
+    X(rotationI, glm::mat4(float), &math::rotationI, "rotation-i")                                                         \
+    X(rotationJ, glm::mat4(float), &math::rotationJ, "rotation-j")                                                         \
+    X(rotationK, glm::mat4(float), &math::rotationK, "rotation-k")                                                         \
+    X(homothety, glm::mat4(const glm::vec3&), &math::homothety, "homothety")                                               \
+    X(compose, glm::mat4(const std::vector<Step>&), &math::composeInCourse, "trs-vs-srt")                                  \
+    X(seedPerspective, glm::mat4(float), &math::seedPerspectiveMatrix, "perspective")                                      \
+    X(seedOrthographic, glm::mat4(float), &math::seedOrthographicMatrix, "orthographic")                                   \
+    X(eulerZyxToMatrix, glm::mat3(const glm::vec3&), &math::eulerZyxMatrix, "yaw_pitch_roll")                              \
+    X(axisAngleToQuat, glm::quat(const AxisAngle&), &math::axisAngleToQuat, "axis_angle_half_turn")                        \
+    X(quatToMatrix, glm::mat3(const glm::quat&), &math::quatToMatrix, "axis_angle_half_turn")                              \
+    X(slerp, glm::quat(const glm::quat&, const glm::quat&, float), &math::slerpShortest, "slerp_vs_euler")                 \
+    X(reflectDirOf, glm::vec3(const glm::vec3&, const glm::vec3&), &math::reflectDirOf, "coarse-highlight")                \
+    X(flatMean, glm::vec3(const glm::vec3&, const glm::vec3&, const glm::vec3&), &math::flatMean, "triangle-flat")
+
+
+struct Course {
+#define MS_COURSE_MEMBER(name, sig, ref, preset) CourseEntry<sig> name{ref};
+    MS_COURSE_ENTRIES(MS_COURSE_MEMBER)
+#undef MS_COURSE_MEMBER
+};
+
+// The process's one table (a demo shows one exercise at a time).
+Course& course();
+
+// Puts `fn` (a function of the entry's signature, type-erased) in the entry `symbol`; false when
+// the table has no such entry.
+bool plugCourse(const std::string& symbol, const void* fn);
+bool hasCourseEntry(const std::string& symbol);
+// The preset of the entry's line ("" when none: the demo opens as usual).
+std::string coursePreset(const std::string& symbol);
+// Every entry back to its reference.
+void unplugCourse();
+
+// The shader functions with an exercise: the student's GLSL file replaces the shared include
+// `include` (shaders/), and `define` is set in every program that includes it.
+struct CourseShader {
+    const char* symbol;   // the exercise's main function(s), as its Exercise names them
+    const char* include;  // "common/lighting_terms.glsl"
+    const char* define;   // "#define MS_EXERCISE_LIGHTING_TERMS 1"
+    const char* preset;   // the demo's preset where it shapes the picture
+};
+const std::vector<CourseShader>& courseShaders();
+const CourseShader* findCourseShader(const std::string& symbol);
+
+// Euler angles to a matrix, the ZYX intrinsic case (the exercise's) through the table.
+glm::mat3 eulerToMatrixInCourse(const glm::vec3& anglesRad, EulerConvention convention);
+
+}  // namespace ms::math
