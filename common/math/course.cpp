@@ -13,21 +13,29 @@ bool homogeneousEqualWithin(const glm::vec4& a, const glm::vec4& b, float tol) {
 // M = S1·S2·...·Sn (slide "Composer des transformations"), each Si from the table's translation,
 // rotations and homothety: a student's rotation_i shows in every composition the demo draws.
 glm::mat4 composeInCourse(const std::vector<Step>& steps) {
-    const Course& c = course();
     glm::mat4 m(1.0f);
-    for (const Step& s : steps) {
-        const float angleRad = glm::radians(s.angleDeg);  // as stepMatrix: the degrees -> radians boundary
-        glm::mat4 si(1.0f);
-        switch (s.kind) {
-            case StepKind::Translation: si = c.translation(s.t); break;
-            case StepKind::RotationI: si = c.rotationI(angleRad); break;
-            case StepKind::RotationJ: si = c.rotationJ(angleRad); break;
-            case StepKind::RotationK: si = c.rotationK(angleRad); break;
-            case StepKind::Scale: si = c.homothety(s.h); break;
-        }
-        m = product(m, si);
-    }
+    for (const Step& s : steps) m = product(m, stepMatrixInCourse(s));
     return m;
+}
+
+glm::mat4 stepMatrixInCourse(const Step& step) {
+    const Course& c = course();
+    const float angleRad = glm::radians(step.angleDeg);  // as stepMatrix: the degrees -> radians boundary
+    switch (step.kind) {
+        case StepKind::Translation: return c.translation(step.t);
+        case StepKind::RotationI: return c.rotationI(angleRad);
+        case StepKind::RotationJ: return c.rotationJ(angleRad);
+        case StepKind::RotationK: return c.rotationK(angleRad);
+        case StepKind::Scale: return c.homothety(step.h);
+    }
+    return glm::mat4(1.0f);
+}
+
+std::vector<glm::vec4> applyStepByStepInCourse(const std::vector<Step>& steps, const glm::vec4& p) {
+    std::vector<glm::vec4> points{p};
+    for (auto it = steps.rbegin(); it != steps.rend(); ++it) points.push_back(apply(stepMatrixInCourse(*it), points.back()));  // Sn acts first
+    if (!steps.empty()) points.back() = apply(course().compose(steps), p);
+    return points;
 }
 
 Course& course() {

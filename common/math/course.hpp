@@ -75,7 +75,7 @@ bool homogeneousEqualWithin(const glm::vec4& a, const glm::vec4& b, float tol); 
     X(axisAngleToQuat, glm::quat(const AxisAngle&), &math::axisAngleToQuat, "axis_angle_half_turn")                        \
     X(quatToMatrix, glm::mat3(const glm::quat&), &math::quatToMatrix, "axis_angle_half_turn")                              \
     X(slerp, glm::quat(const glm::quat&, const glm::quat&, float), &math::slerpShortest, "slerp_vs_euler")                 \
-    X(reflectDirOf, glm::vec3(const glm::vec3&, const glm::vec3&), &math::reflectDirOf, "coarse-highlight")                \
+    X(reflectDirOf, glm::vec3(const glm::vec3&, const glm::vec3&), &math::reflectDirOf, "probe")                \
     X(flatMean, glm::vec3(const glm::vec3&, const glm::vec3&, const glm::vec3&), &math::flatMean, "triangle-flat")
 
 
@@ -107,6 +107,12 @@ struct CourseShader {
 };
 const std::vector<CourseShader>& courseShaders();
 const CourseShader* findCourseShader(const std::string& symbol);
+
+// A step's matrix from the table's translation, rotations and homothety (as stepMatrix).
+glm::mat4 stepMatrixInCourse(const Step& step);
+// p after each step (Sn first), each through stepMatrixInCourse; the last point is q = M·p with
+// M = course().compose(steps), so that a wrong composition shows in q.
+std::vector<glm::vec4> applyStepByStepInCourse(const std::vector<Step>& steps, const glm::vec4& p);
 
 // Euler angles to a matrix, the ZYX intrinsic case (the exercise's) through the table.
 glm::mat3 eulerToMatrixInCourse(const glm::vec3& anglesRad, EulerConvention convention);

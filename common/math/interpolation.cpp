@@ -1,6 +1,8 @@
 // Chapter 3.3 — colour interpolation, written out (see interpolation.hpp).
 #include "math/interpolation.hpp"
 
+#include "math/course.hpp"
+
 #include <cmath>
 
 #include "core/language.hpp"  // N_: marked for translation, translated where shown
@@ -121,7 +123,7 @@ glm::vec3 shadePoint(ShadingMode mode, const Triangle& tri, const glm::vec3& lam
     const glm::vec3 color = interpolate(lambda, v1.color, v2.color, v3.color);
     switch (mode) {
         case ShadingMode::FlatMean:
-            return flatMean(shade(v1.position, v1.normal, v1.color), shade(v2.position, v2.normal, v2.color),
+            return course().flatMean(shade(v1.position, v1.normal, v1.color), shade(v2.position, v2.normal, v2.color),
                             shade(v3.position, v3.normal, v3.color));
         case ShadingMode::Gouraud:
             return interpolate(lambda, shade(v1.position, v1.normal, v1.color),

@@ -1,6 +1,8 @@
 // Chapter 3.2 — "Calcul d'illumination (2/2)", written out term by term.
 #include "math/lighting.hpp"
 
+#include "math/course.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -108,7 +110,7 @@ LightTerms shadeLight(const Material& material, const Light& light, const Surfac
     t.diffuse = material.diffuse * light.diffuse * t.nDotDUsed * t.spotFactor;
 
     // specular: C_sf = C_s · I_s · (v • r)^α, r = 2 · (n • d) n − d  (or Blinn-Phong: (n • h)^α)
-    t.reflectDir = reflectDirOf(n, d);
+    t.reflectDir = course().reflectDirOf(n, d);  // the course's table: ./run exercise reflect_dir
     t.halfDir = halfDirOf(d, v, n);
     t.vDotR = dot3(v, t.reflectDir);
     t.nDotH = dot3(n, t.halfDir);

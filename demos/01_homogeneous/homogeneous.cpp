@@ -133,10 +133,10 @@ public:
         // The slide's three examples, each computed by the functions above (integers, as on the slide).
         ui::heading(_("The slide's examples, computed"));
         const glm::vec4 e1 = math::toHomogeneous({1, 2, 3}), e2{2, 4, 6, 2};
-        const char* ok = math::homogeneousEqual(e2, e1) ? "   ✓" : "   ✗";
+        const char* ok = math::course().homogeneousEqual(e2, e1, 1e-5f) ? "   ✓" : "   ✗";
         ui::formula("(1, 2, 3)₃ ≡ " + tuple(e1, 0) + "₄");
         ui::formula("(2, 4, 6, 2)₄ ≡ " + tuple(math::normalize(e2), 0) + "₄" + ok);
-        ui::formula("(2, 4, 6, 2)₄ ≡ " + tuple(math::toCartesian(e2).point, 0) + "₃");
+        ui::formula("(2, 4, 6, 2)₄ ≡ " + tuple(math::course().toCartesian(e2, math::kInfinityEps).point, 0) + "₃");
 
         if (view_ == 1) {
             ui::heading(_("The projective picture, one dimension down"));
@@ -169,14 +169,14 @@ public:
         if (showB_) {
             v["B"] = b_;
             v["sum"] = r.sum;
-            v["sum_cartesian"] = cartesianJson(math::toCartesian(r.sum));
+            v["sum_cartesian"] = cartesianJson(math::course().toCartesian(r.sum, math::kInfinityEps));
             v["k_sum"] = r.kSum;
-            v["k_sum_cartesian"] = cartesianJson(math::toCartesian(r.kSum));
+            v["k_sum_cartesian"] = cartesianJson(math::course().toCartesian(r.kSum, math::kInfinityEps));
         }
         if (showT_) {
             v["T"] = r.T;
             v["q"] = r.q;
-            v["q_cartesian"] = cartesianJson(math::toCartesian(r.q));
+            v["q_cartesian"] = cartesianJson(math::course().toCartesian(r.q, math::kInfinityEps));
         }
     }
 
@@ -196,7 +196,8 @@ private:
     Readout readout() const {
         Readout r;
         r.kA = math::scale(k_, a_);
-        r.equivalent = math::homogeneousEqual(r.kA, a_, 1e-5f, &r.ratio);
+        math::homogeneousEqual(r.kA, a_, 1e-5f, &r.ratio);  // k, for the panel
+        r.equivalent = math::course().homogeneousEqual(r.kA, a_, 1e-5f);
         r.cartesianA = math::course().toCartesian(a_, math::kInfinityEps);
         if (!r.cartesianA.atInfinity) r.normalizedA = math::normalize(a_);
         r.meetsPlane = std::fabs(a_.w) > math::kInfinityEps;
@@ -220,7 +221,7 @@ private:
 
     // A normalised point, or, at infinity, an arrow along its direction; returns where its label went.
     glm::vec3 drawPoint(const glm::vec4& h, const glm::vec3& color, const std::string& name) {
-        const Cartesian c = math::toCartesian(h);
+        const Cartesian c = math::course().toCartesian(h, math::kInfinityEps);
         if (c.atInfinity) {
             if (c.direction == glm::vec3(0.0f)) return glm::vec3(0.0f);
             gizmos().arrow({0, 0, 0}, 2.5f * c.direction, color, 0.05f);
@@ -249,16 +250,16 @@ private:
         const glm::vec3 labelA = drawPoint(a_, kColorA, "A");
         const Readout r = readout();
         if (showB_) {
-            const Cartesian ca = math::toCartesian(a_), cb = math::toCartesian(b_);
+            const Cartesian ca = math::course().toCartesian(a_, math::kInfinityEps), cb = math::course().toCartesian(b_, math::kInfinityEps);
             drawPoint(b_, kColorB, "B");
             if (!ca.atInfinity && !cb.atInfinity) gizmos().dashedLine(ca.point, cb.point, glm::vec3(0.6f));
             drawPoint(r.sum, kColorSum, "A+B");
-            if (!math::homogeneousEqual(r.kSum, r.sum)) drawPoint(r.kSum, kColorKSum, "k·A+B");  // k = 1: one point, drawn once
+            if (!math::course().homogeneousEqual(r.kSum, r.sum, 1e-5f)) drawPoint(r.kSum, kColorKSum, "k·A+B");  // k = 1: one point, drawn once
         }
         if (showT_) {
-            const Cartesian cp = math::toCartesian(a_), cq = math::toCartesian(r.q);
+            const Cartesian cp = math::course().toCartesian(a_, math::kInfinityEps), cq = math::course().toCartesian(r.q, math::kInfinityEps);
             if (!cp.atInfinity && !cq.atInfinity) gizmos().arrow(cp.point, cq.point, kColorQ * 0.7f, 0.02f);
-            if (math::homogeneousEqual(r.q, a_)) gizmos().label(labelA - glm::vec3(0, 0.5f, 0), _("q = T·p ≡ A: unchanged"), kColorQ);
+            if (math::course().homogeneousEqual(r.q, a_, 1e-5f)) gizmos().label(labelA - glm::vec3(0, 0.5f, 0), _("q = T·p ≡ A: unchanged"), kColorQ);
             else drawPoint(r.q, kColorQ, "q = T·p");
         }
     }
@@ -333,7 +334,7 @@ private:
     }
 
     static std::string describe(const glm::vec4& h) {
-        const Cartesian c = math::toCartesian(h);
+        const Cartesian c = math::course().toCartesian(h, math::kInfinityEps);
         return c.atInfinity ? "  →  " + format(_("direction {1}"), {tuple(c.direction)}) : "  →  " + tuple(c.point) + "₃";
     }
 

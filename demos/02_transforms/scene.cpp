@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "geometry/mesh_data.hpp"
+#include "math/course.hpp"
 #include "math/homogeneous.hpp"
 #include "transforms.hpp"
 #include "ui/widgets.hpp"
@@ -28,7 +29,7 @@ geometry::MeshData makeLetterF() {
     for (const auto& box : boxes) {
         geometry::MeshData cube = geometry::makeCube();  // side 1, centred, one colour per face
         // Placed with the chapter's own matrices: T(centre)·H(size).
-        const glm::mat4 place = math::product(math::translation(0.5f * (box[0] + box[1])), math::homothety(box[1] - box[0]));
+        const glm::mat4 place = math::product(math::course().translation(0.5f * (box[0] + box[1])), math::course().homothety(box[1] - box[0]));
         for (auto& v : cube.vertices) v.position = glm::vec3(math::apply(place, glm::vec4(v.position, 1.0f)));
         letter.append(cube);
     }
@@ -64,7 +65,7 @@ void drawRotationArcs(gl::Gizmos& g, const std::vector<Step>& steps) {
         for (int k = 1; k <= kSegments; ++k) {
             Step part = s;
             part.angleDeg = s.angleDeg * float(k) / float(kSegments);
-            const glm::vec3 next = kArcRadius * glm::vec3(math::apply(math::stepMatrix(part), from));
+            const glm::vec3 next = kArcRadius * glm::vec3(math::apply(math::stepMatrixInCourse(part), from));
             g.line(prev, next, kColorArc);
             prev = next;
             if (k == kSegments / 2) middle = next;

@@ -177,7 +177,7 @@ public:
             const float numericWidth = 4.0f * ImGui::CalcTextSize("-0.00  ").x + ImGui::GetFontSize();
             const bool beside = ImGui::GetContentRegionAvail().x - ImGui::GetItemRectSize().x > numericWidth;
             if (beside) ImGui::SameLine();
-            ui::matrix(beside ? "" : symbol.c_str(), math::stepMatrix(s));
+            ui::matrix(beside ? "" : symbol.c_str(), math::stepMatrixInCourse(s));
         }
     }
 
@@ -188,7 +188,7 @@ public:
         for (const Step& s : steps_) {
             json::Value& step = steps.push(json::Value::object());
             step["symbol"] = math::stepSymbol(s);
-            step["matrix"] = math::stepMatrix(s);
+            step["matrix"] = math::stepMatrixInCourse(s);
         }
         v["product"] = math::productLabel(steps_);
         v["M"] = model_;
@@ -241,8 +241,8 @@ private:
             }
         showHyz_ = used_[kSlotH] && !uniform_;
         model_ = math::course().compose(steps_);
-        ghostModel_ = math::compose(math::reversed(steps_));
-        trace_ = math::applyStepByStep(steps_, glm::vec4(probeP_, 1.0f));
+        ghostModel_ = math::course().compose(math::reversed(steps_));
+        trace_ = math::applyStepByStepInCourse(steps_, glm::vec4(probeP_, 1.0f));
     }
 
     Step stepOfKind(int kind) const { return stepOfKind(kind, t_, {alphaDeg_, betaDeg_, gammaDeg_}, h_); }
@@ -281,7 +281,7 @@ private:
         std::vector<Step> nudged;
         for (int s : slots_)
             if (s != kEmpty) nudged.push_back(stepOfKind(s, t, angles, h));
-        const math::CellMask cells = math::changedCells(model_, math::compose(nudged), 1e-5f);
+        const math::CellMask cells = math::changedCells(model_, math::course().compose(nudged), 1e-5f);
         unsigned bits = 0;
         for (int r = 0; r < 4; ++r)
             for (int c = 0; c < 4; ++c)

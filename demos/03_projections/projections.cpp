@@ -173,8 +173,9 @@ void Projections::init() {
 Maths deriveMaths(const Rig& rig, float imageAspect) {
     Maths m;
     const float t = rig.blendT();
-    m.seedFocal = mm::seedPerspective(rig.f);
-    m.seedM = mm::blendProjection(m.seedFocal.matrix, mm::seedOrthographic(rig.f).matrix, t);
+    m.seedFocal = mm::seedPerspective(rig.f);  // its status; the matrices from the course's table
+    m.seedFocal.matrix = mm::course().seedPerspective(rig.f);
+    m.seedM = mm::blendProjection(m.seedFocal.matrix, mm::course().seedOrthographic(rig.f), t);
     m.probeSeed = mm::projectPoint(m.seedM, rig.probe);
     m.vanishing = mm::vanishingPoint(m.seedM, rig.railsDir());
     m.image = mm::imageViewMatrix({rig.f, rig.fovyRad(), imageAspect, rig.near, rig.far, rig.orthoWidth, t});

@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "math/course.hpp"
 #include "math/projections.hpp"
 #include "math/transforms.hpp"
 
@@ -30,17 +31,17 @@ struct Rig {
     float tiltRad() const { return glm::radians(tiltDeg); }
     float railsYawRad() const { return glm::radians(railsYawDeg); }
     // The eye's frame (O, i, j, k), in which the seed writes M, is the world turned by α about i.
-    glm::mat4 worldFromEye() const { return mm::rotationI(tiltRad()); }
+    glm::mat4 worldFromEye() const { return mm::course().rotationI(tiltRad()); }
     glm::mat4 eyeFromWorld() const { return glm::transpose(worldFromEye()); }  // a rotation: inverse = transpose
     glm::vec3 toWorld(const glm::vec3& pEye) const { return glm::vec3(worldFromEye() * glm::vec4(pEye, 1.0f)); }
     glm::vec3 toEye(const glm::vec3& pWorld) const { return glm::vec3(eyeFromWorld() * glm::vec4(pWorld, 1.0f)); }
     // The rails' direction d: k turned by β about j (world), then written in the eye's frame.
-    glm::vec3 railsDirWorld() const { return glm::vec3(mm::rotationJ(railsYawRad()) * glm::vec4(0, 0, 1, 0)); }
+    glm::vec3 railsDirWorld() const { return glm::vec3(mm::course().rotationJ(railsYawRad()) * glm::vec4(0, 0, 1, 0)); }
     glm::vec3 railsDir() const { return glm::vec3(eyeFromWorld() * glm::vec4(railsDirWorld(), 0.0f)); }
     // The rails turned by β about their start (0, -1, 0.5).
     glm::mat4 railsModel() const {
         const glm::vec3 start(0.0f, kGroundY, 0.5f);
-        return glm::translate(glm::mat4(1.0f), start) * mm::rotationJ(railsYawRad()) *
+        return glm::translate(glm::mat4(1.0f), start) * mm::course().rotationJ(railsYawRad()) *
                glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -0.5f));
     }
 };

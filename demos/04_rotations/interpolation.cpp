@@ -17,6 +17,12 @@ namespace rotations {
 
 namespace {
 const char* kMethodName[] = {N_("all"), N_("Euler lerp"), N_("slerp"), N_("nlerp"), N_("matrix lerp")};
+
+// The shortest path is the course's slerp (the table's, which ./run exercise slerp replaces);
+// the long path, a variant the exercise does not ask for, stays the library's.
+glm::quat slerpOf(const glm::quat& q0, const glm::quat& q1, float t, bool shortest) {
+    return shortest ? course().slerp(q0, q1, t) : slerp(q0, q1, t, false).q;
+}
 }  // namespace
 
 // The rotation each method gives at t, as a matrix (matrix lerp: not a rotation).
@@ -24,10 +30,10 @@ glm::mat3 Rotations::interpolated(int method, float t) const {
     const EulerConvention c = convention();
     const glm::quat q0 = eulerToQuat(key0Rad(), c), q1 = eulerToQuat(key1Rad(), c);
     switch (method) {
-        case kEulerLerp: return eulerToMatrix(eulerLerp(key0Rad(), key1Rad(), t), c);
-        case kSlerp: return quatToMatrix(slerp(q0, q1, t, shortest_).q);
-        case kNlerp: return quatToMatrix(nlerp(q0, q1, t, shortest_).q);
-        default: return matrixLerp(eulerToMatrix(key0Rad(), c), eulerToMatrix(key1Rad(), c), t);
+        case kEulerLerp: return eulerToMatrixInCourse(eulerLerp(key0Rad(), key1Rad(), t), c);
+        case kSlerp: return course().quatToMatrix(slerpOf(q0, q1, t, shortest_));
+        case kNlerp: return course().quatToMatrix(nlerp(q0, q1, t, shortest_).q);
+        default: return matrixLerp(eulerToMatrixInCourse(key0Rad(), c), eulerToMatrixInCourse(key1Rad(), c), t);
     }
 }
 
@@ -70,7 +76,8 @@ Rotations::InterpolationReadout Rotations::interpolationReadout() const {
     InterpolationReadout r;
     r.q0 = eulerToQuat(key0Rad(), c);
     r.q1 = eulerToQuat(key1Rad(), c);
-    r.slerp = slerp(r.q0, r.q1, t_, shortest_);
+    r.slerp = slerp(r.q0, r.q1, t_, shortest_);  // flipped, ambiguous
+    r.slerp.q = slerpOf(r.q0, r.q1, t_, shortest_);
     r.dot = quatDot(r.q0, r.q1);
     r.omegaRad = std::acos(std::clamp(r.slerp.flipped ? -r.dot : r.dot, -1.0f, 1.0f));
     const glm::quat q1s = r.slerp.flipped ? glm::quat(-r.q1.w, -r.q1.x, -r.q1.y, -r.q1.z) : r.q1;

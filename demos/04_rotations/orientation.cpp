@@ -127,11 +127,11 @@ void Rotations::renderOrientation(ms::gl::Gizmos& g) {
     if (showAlternative_ && !euler_.gimbalLock) drawGimbal(euler_.alternativeRad, 0.35f, false);
     if (manoeuvre_) {
         const float d = manoeuvreRad();
-        drawBody(eulerToMatrix(euler_.anglesRad + glm::vec3(d, 0, 0), c), glm::vec3(0.0f), kBodyScale, kAngleColor[0], 0.8f, 0.45f);
-        drawBody(eulerToMatrix(euler_.anglesRad + glm::vec3(0, 0, thirdSign() * d), c), glm::vec3(0.0f), kBodyScale, kAngleColor[2],
+        drawBody(eulerToMatrixInCourse(euler_.anglesRad + glm::vec3(d, 0, 0), c), glm::vec3(0.0f), kBodyScale, kAngleColor[0], 0.8f, 0.45f);
+        drawBody(eulerToMatrixInCourse(euler_.anglesRad + glm::vec3(0, 0, thirdSign() * d), c), glm::vec3(0.0f), kBodyScale, kAngleColor[2],
                  0.8f, 0.45f);
         if (euler_.gimbalLock && quatGhost_) {
-            drawBody(quatToMatrix(quatMultiply(axisAngleToQuat({lostAxis(), d}), q_)), glm::vec3(0.0f), kBodyScale, kAxisColor, 0.8f, 0.45f);
+            drawBody(course().quatToMatrix(quatMultiply(course().axisAngleToQuat({lostAxis(), d}), q_)), glm::vec3(0.0f), kBodyScale, kAxisColor, 0.8f, 0.45f);
             g.arrow(glm::vec3(0.0f), toGl(lostAxis() * 2.6f), kAxisColor, 0.02f);
             g.label(toGl(lostAxis() * 2.85f), "n = u1 × u2", kAxisColor);
         }
@@ -176,7 +176,7 @@ void Rotations::drawGimbalUi() {
         w_.quat_ghost->drawWidget();
         if (quatGhost_) {
             const float d = manoeuvreRad();
-            const EulerResult e = quatToEuler(quatMultiply(axisAngleToQuat({lostAxis(), d}), q_), c);
+            const EulerResult e = quatToEuler(quatMultiply(course().axisAngleToQuat({lostAxis(), d}), q_), c);
             ms::ui::formula(ms::i18n::format(_("Q' = (cos δ/2 + sin δ/2·n)·Q turns by δ about n: no lock for the quaternion. Its Euler angles "
                                                "change by {1}: a jump, not a small step."),
                                              {ms::ui::degrees(glm::vec3(wrapAngleRad(e.anglesRad.x - euler_.anglesRad.x), e.anglesRad.y - euler_.anglesRad.y,
@@ -218,7 +218,7 @@ void Rotations::drawOrientationUi() {
     const glm::quat mq(-q_.w, -q_.x, -q_.y, -q_.z);
     ms::ui::formula("Q = " + quatText(q_));
     float qDiff = 0.0f;
-    const glm::mat3 rq = quatToMatrix(q_), rmq = quatToMatrix(mq);
+    const glm::mat3 rq = course().quatToMatrix(q_), rmq = course().quatToMatrix(mq);
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) qDiff = std::fmax(qDiff, std::fabs(rq[i][j] - rmq[i][j]));
     ms::ui::formula("−Q = " + quatText(mq) + ",  max |R(Q) − R(−Q)| = " + num(qDiff, 6));

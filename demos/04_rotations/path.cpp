@@ -16,7 +16,7 @@ using ms::ui::num;
 namespace rotations {
 
 glm::mat3 Rotations::pathRotation(float t) const {
-    return axisAngleToMatrix({pathAxis_, t * pathTurnRad()}) * eulerToMatrix(key0Rad(), convention());
+    return axisAngleToMatrix({pathAxis_, t * pathTurnRad()}) * eulerToMatrixInCourse(key0Rad(), convention());
 }
 
 void Rotations::renderPath(ms::gl::Gizmos& g) {

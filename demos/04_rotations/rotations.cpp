@@ -184,13 +184,13 @@ void Rotations::paramsChanged() {
     const EulerConvention c = convention();
     if (edit_ == kEuler) {
         q_ = eulerToQuat(eulerRad(), c);
-        r_ = eulerToMatrix(eulerRad(), c);
+        r_ = eulerToMatrixInCourse(eulerRad(), c);
     } else if (edit_ == kAxisAngle) {
-        q_ = axisAngleToQuat({axis_, angleRad()});
+        q_ = course().axisAngleToQuat({axis_, angleRad()});
         r_ = axisAngleToMatrix({axis_, angleRad()});
     } else if (edit_ == kQuaternion) {
         q_ = quatNormalize(glm::quat(quatWxyz_.x, quatWxyz_.y, quatWxyz_.z, quatWxyz_.w));
-        r_ = quatToMatrix(q_);
+        r_ = course().quatToMatrix(q_);
     } else {
         r_ = mat3FromRows(rows_[0].x, rows_[0].y, rows_[0].z, rows_[1].x, rows_[1].y, rows_[1].z, rows_[2].x, rows_[2].y, rows_[2].z);
         q_ = matrixToQuat(r_);

@@ -20,6 +20,7 @@
 #include "gl/gizmos.hpp"
 #include "gl/mesh.hpp"
 #include "gl/program.hpp"
+#include "math/course.hpp"
 #include "math/rotations.hpp"
 #include "math/rows.hpp"
 

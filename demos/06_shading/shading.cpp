@@ -35,6 +35,7 @@
 #include "gl/lighting_uniforms.hpp"
 #include "gl/mesh.hpp"
 #include "gl/program.hpp"
+#include "math/course.hpp"
 #include "gl/state.hpp"
 #include "math/transforms.hpp"
 #include "readouts.hpp"
@@ -216,7 +217,7 @@ private:
             const math::InterpolatedNormal n =
                 math::interpolateNormal(glm::vec3(math::kThird), t[0].normal, t[1].normal, t[2].normal, {0, 0, 1});
             // d such that r = 2 (n • d) n − d equals v: d is v mirrored about n.
-            l.direction = -math::reflectDirOf(n.normal, math::viewDirTowards(camera.eye(), centroid));
+            l.direction = -math::course().reflectDirOf(n.normal, math::viewDirTowards(camera.eye(), centroid));
         }
         return l;
     }
