@@ -67,6 +67,7 @@ add_executable(render_tests
   render/test_report.cpp
   render/test_lecture_render.cpp
   render/test_probe.cpp
+  render/test_exercise_views.cpp
 )
 target_link_libraries(render_tests PRIVATE mathsynth_test_support mathsynth GTest::gtest_main)
 target_compile_definitions(render_tests PRIVATE MATHSYNTH_HAVE_OSMESA=$<BOOL:${MATHSYNTH_HAVE_OSMESA}>)

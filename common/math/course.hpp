@@ -62,7 +62,7 @@ bool homogeneousEqualWithin(const glm::vec4& a, const glm::vec4& b, float tol); 
 // The symbol is the stub's (MS_EXERCISE(symbol)), the name an Exercise gives as `symbol`.
 #define MS_COURSE_ENTRIES(X)                                                                                               \
     X(toCartesian, Cartesian(const glm::vec4&, float), &math::toCartesian, "infinity")                                     \
-    X(homogeneousEqual, bool(const glm::vec4&, const glm::vec4&, float), &math::homogeneousEqualWithin, "seed-example")    \
+    X(homogeneousEqual, bool(const glm::vec4&, const glm::vec4&, float), &math::homogeneousEqualWithin, "translate-direction")    \
     X(translation, glm::mat4(const glm::vec3&), &math::translation, "translation")                                         \
     X(rotationI, glm::mat4(float), &math::rotationI, "rotation-i")                                                         \
     X(rotationJ, glm::mat4(float), &math::rotationJ, "rotation-j")                                                         \
@@ -73,7 +73,7 @@ bool homogeneousEqualWithin(const glm::vec4& a, const glm::vec4& b, float tol); 
     X(seedOrthographic, glm::mat4(float), &math::seedOrthographicMatrix, "orthographic")                                   \
     X(eulerZyxToMatrix, glm::mat3(const glm::vec3&), &math::eulerZyxMatrix, "yaw_pitch_roll")                              \
     X(axisAngleToQuat, glm::quat(const AxisAngle&), &math::axisAngleToQuat, "axis_angle_half_turn")                        \
-    X(quatToMatrix, glm::mat3(const glm::quat&), &math::quatToMatrix, "axis_angle_half_turn")                              \
+    X(quatToMatrix, glm::mat3(const glm::quat&), &math::quatToMatrix, "q_and_minus_q")                              \
     X(slerp, glm::quat(const glm::quat&, const glm::quat&, float), &math::slerpShortest, "slerp_vs_euler")                 \
     X(reflectDirOf, glm::vec3(const glm::vec3&, const glm::vec3&), &math::reflectDirOf, "probe")                \
     X(flatMean, glm::vec3(const glm::vec3&, const glm::vec3&, const glm::vec3&), &math::flatMean, "triangle-flat")

@@ -33,6 +33,13 @@ geometry::MeshData singleTriangle() {
     return m;
 }
 
+std::vector<glm::vec4> flatTexels(const std::vector<math::Triangle>& triangles, const math::VertexShade& shade) {
+    std::vector<glm::vec4> texels;
+    texels.reserve(triangles.size());
+    for (const math::Triangle& t : triangles) texels.emplace_back(math::shadePoint(math::ShadingMode::FlatMean, t, glm::vec3(math::kThird), shade), 1.0f);
+    return texels;
+}
+
 math::VertexShade courseModel(const math::Material& material, const math::Light& light, const glm::vec3& eye, bool lit) {
     return [material, light, eye, lit](const glm::vec3& pos, const glm::vec3& n, const glm::vec3& color) {
         if (!lit) return color;

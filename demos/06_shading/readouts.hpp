@@ -28,6 +28,10 @@ geometry::MeshData singleTriangle();
 // vertex's intrinsic colour as C_a and C_d, or that colour itself when not `lit`.
 math::VertexShade courseModel(const math::Material& material, const math::Light& light, const glm::vec3& eye, bool lit);
 
+// Each triangle's flat colour computed in C++ (math::shadePoint, hence the course table's
+// flatMean): what the flat program reads when ./run exercise flat_mean plugs a function in.
+std::vector<glm::vec4> flatTexels(const std::vector<math::Triangle>& triangles, const math::VertexShade& shade);
+
 // The probed pixel (the framework's sample) over the triangle: its screen λ, λ' and expected colour.
 struct PixelReadout {
     glm::ivec2 pixel{0};  // framebuffer pixel, top-left origin

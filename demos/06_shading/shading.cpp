@@ -49,6 +49,7 @@ constexpr int kMaxArrowVertices = 6000;  // vertex-normal arrows only on meshes 
 constexpr glm::vec3 kWireColor{0.05f, 0.05f, 0.06f};
 constexpr glm::vec3 kLightColor{1.0f, 0.9f, 0.3f};
 constexpr int kCornersUnit = 0;  // the texture unit of the samplerBuffer `corners`
+constexpr int kFlatUnit = 1;     // ... and of `flatColors` (flat_mean's, computed in C++)
 const ShadingMode kCourse[3] = {ShadingMode::FlatMean, ShadingMode::Gouraud, ShadingMode::Phong};
 const ShadingMode kFlats[3] = {ShadingMode::FlatMean, ShadingMode::FlatProvoking, ShadingMode::FlatFaceNormal};
 const char* const kPanelTitle[math::kShadingModeCount] = {N_("flat (mean)"), N_("Gouraud"), N_("Phong"), N_("provoking"), N_("face normal")};
@@ -273,6 +274,16 @@ private:
         gl::Program& program = modeProgram(mode);
         useMeshProgram(program, m, proj * f.view);
         setLightingUniforms(program);
+        // ./run exercise flat_mean: each triangle's colour from the course table's flatMean (C++).
+        const bool flatFromCpu = mode == ShadingMode::FlatMean && math::course().flatMean.plugged();
+        if (flatFromCpu) {
+            flatColors_.upload(shading::flatTexels(soup_.triangles, courseModel()));
+            flatColors_.bind(kFlatUnit);
+        }
+        if (mode == ShadingMode::FlatMean) {
+            program.set("flatFromCpu", flatFromCpu);
+            program.set("flatColors", kFlatUnit);
+        }
         const bool timed = frameNo_ % gl::GpuTimer::kEvery == 0;
         if (timed) timers_[int(mode)].begin();
         mesh_.draw();
@@ -292,6 +303,7 @@ private:
         }
         glDisable(GL_CULL_FACE);
         gl::BufferTexture::unbind(kCornersUnit);
+        if (flatFromCpu) gl::BufferTexture::unbind(kFlatUnit);
 
         if (normals_ && scene_ != 2 && int(vertices_.size()) <= kMaxArrowVertices)
             for (const geometry::Vertex& v : vertices_)
@@ -338,7 +350,7 @@ private:
     shading::PixelReadout pixel_;  // the probed pixel's, the last frame it was measured (measureProbe)
     gl::Program* overlay_ = nullptr;
     gl::Mesh mesh_;
-    gl::BufferTexture corners_;  // the soup's corners, for the samplerBuffer `corners`
+    gl::BufferTexture corners_, flatColors_;  // the soup's corners (samplerBuffer `corners`); flat_mean's colours
     glm::ivec2 builtKey_{-1, -1};
     geometry::TriangleSoup soup_;
     std::vector<geometry::Vertex> vertices_;  // the indexed mesh's, for the normal arrows

@@ -14,6 +14,14 @@ noperspective in vec3 litLinear;
 flat in vec3 litMean;
 flat in vec3 litVertex;
 flat in vec3 faceNormal;
+flat in vec3 litCorner1, litCorner2, litCorner3;
+smooth in vec3 cornerLambda;       // λ of the fragment, perspective-correct
+noperspective in vec3 edgeLambda;  // λ of the fragment, screen-linear
+#if SHADING_MODE == GOURAUD
+// gouraudColor(λ, C1, C2, C3): the course's interpolation, written out (the reference, or the
+// student's exercises/06_shading/gouraud.glsl under ./run exercise gouraud).
+#include "common/gouraud.glsl"
+#endif
 
 out vec4 fragColor;
 
@@ -32,8 +40,8 @@ void main() {
     // flat: C = (C1 + C2 + C3) / 3, the same everywhere in the triangle
     vec3 c = litMean;
 #elif SHADING_MODE == GOURAUD
-    // Gouraud: C = λ1·C1 + λ2·C2 + λ3·C3
-    vec3 c = pick(litSmooth, litLinear);
+    // Gouraud: C = λ1·C1 + λ2·C2 + λ3·C3, the λ of this fragment (perspective-correct or not)
+    vec3 c = gouraudColor(pick(cornerLambda, edgeLambda), litCorner1, litCorner2, litCorner3);
 #elif SHADING_MODE == PHONG
     // Phong: n = normalize(λ1·n1 + λ2·n2 + λ3·n3), then the lighting here
     vec3 n = pick(normalWorld, normalLinear);

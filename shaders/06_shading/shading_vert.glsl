@@ -15,7 +15,11 @@ layout(location = 2) in vec3 inColor;     // intrinsic colour of the vertex
 uniform mat4 model;
 uniform mat3 normalMatrix;  // inverse transpose of model's 3x3
 uniform mat4 viewProj;
-uniform samplerBuffer corners;  // soup vertex i: texels 3i, 3i+1, 3i+2 = position, normal, colour
+uniform samplerBuffer corners;
+#if SHADING_MODE == FLAT_MEAN
+uniform bool flatFromCpu;          // ./run exercise flat_mean: the triangle's colour from C++ ...
+uniform samplerBuffer flatColors;  // ... one texel per triangle
+#endif  // soup vertex i: texels 3i, 3i+1, 3i+2 = position, normal, colour
 
 // Interpolated with perspective correction (smooth) and screen-linearly (noperspective);
 // the fragment shader picks one set (perspective_correct).
@@ -31,6 +35,7 @@ noperspective out vec3 litLinear;
 flat out vec3 litMean;      // flat: (C1 + C2 + C3) / 3
 flat out vec3 litVertex;    // provoking vertex: its own lit colour
 flat out vec3 faceNormal;   // normalize((B - A) x (C - A)), world space
+flat out vec3 litCorner1, litCorner2, litCorner3;  // Gouraud: C1, C2, C3, interpolated by gouraudColor per fragment
 smooth out vec3 cornerLambda;       // λ of the fragment, perspective-correct
 noperspective out vec3 edgeLambda;  // λ of the fragment, screen-linear (also the wireframe's)
 
@@ -74,13 +79,20 @@ void main() {
     cornerLambda = edgeLambda;
     litMean = vec3(0.0);
     faceNormal = vec3(0.0, 0.0, 1.0);
+    litCorner1 = litCorner2 = litCorner3 = vec3(0.0);
     if (corner == 2) {
         Corner a = cornerAt(gl_VertexID - 2), b = cornerAt(gl_VertexID - 1), c = cornerAt(gl_VertexID);
         vec3 n = cross(b.position - a.position, c.position - a.position);
         if (length(n) > 0.0) faceNormal = normalize(n);
+#if SHADING_MODE == GOURAUD
+        litCorner1 = shadeAt(a.position, a.normal, a.color);
+        litCorner2 = shadeAt(b.position, b.normal, b.color);
+        litCorner3 = shadeAt(c.position, c.normal, c.color);
+#endif
 #if SHADING_MODE == FLAT_MEAN
         litMean = (shadeAt(a.position, a.normal, a.color) + shadeAt(b.position, b.normal, b.color) +
                    shadeAt(c.position, c.normal, c.color)) / 3.0;
+        if (flatFromCpu) litMean = texelFetch(flatColors, gl_VertexID / 3).rgb;
 #endif
     }
     gl_Position = viewProj * vec4(position, 1.0);
