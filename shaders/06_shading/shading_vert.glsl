@@ -63,8 +63,8 @@ void main() {
     colorSmooth = inColor;
     colorLinear = inColor;
 
-    // Gouraud and provoking vertex: the lighting at this vertex
-#if SHADING_MODE == GOURAUD || SHADING_MODE == FLAT_PROVOKING
+    // Provoking vertex: the lighting at this vertex (Gouraud lights its three corners below)
+#if SHADING_MODE == FLAT_PROVOKING
     vec3 litHere = shadeAt(position, normal, inColor);
 #else
     vec3 litHere = vec3(0.0);
