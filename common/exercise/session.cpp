@@ -1,6 +1,8 @@
 #include "exercise/session.hpp"
 
 #include <dlfcn.h>
+#include <fcntl.h>
+#include <unistd.h>
 #include <imgui.h>
 
 #include <cstdlib>
@@ -93,16 +95,28 @@ const Impl* fixedImpl(const Exercise& ex, const std::string& impl) {
 Session::Session(const std::string& name, const std::string& impl, const std::string& demoId, gl::ShaderLibrary& shaders)
     : ex_(lookUp(name, demoId)), shaders_(shaders), fixed_(fixedImpl(ex_, impl)), fixedName_(impl) {
     live_ = ex_.kind == Kind::Glsl ? shaderOf(ex_) != nullptr : math::hasCourseEntry(ex_.symbol);
+    // The first view (the panel's switch changes it): MATHSYNTH_EXERCISE_VIEW=reference|mine|difference,
+    // for an offscreen picture of one of them.
+    if (const char* v = std::getenv("MATHSYNTH_EXERCISE_VIEW"); v && *v) {
+        const std::string view = v;
+        if (view == "reference") view_ = View::Reference;
+        else if (view == "difference") view_ = View::Difference;
+        else if (view != "mine")
+            throw UsageError(i18n::format(_("MATHSYNTH_EXERCISE_VIEW: bad value \"{1}\" (allowed: reference, mine, difference)"), {view}));
+    }
     if (fixed_) {
         // A teacher's or a test's look at a known implementation: no student file, no check.
         haveResult_ = true;
         status_ = "fixed";
         if (ex_.kind == Kind::Glsl) {
-            fixedGlsl_ = fs::temp_directory_path() / ("mathsynth-" + std::to_string(::getpid()) + "-" + ex_.id + ".glsl");
-            std::ofstream out(fixedGlsl_, std::ios::binary | std::ios::trunc);
-            out << fixed_->glsl;
-            out.close();
-            if (!out) throw RuntimeError(i18n::format(_("cannot write {1}"), {fixedGlsl_.string()}));
+            // A new file of its own (O_EXCL: never one that was there, nor a link someone placed).
+            const fs::path file = fs::temp_directory_path() / ("mathsynth-" + std::to_string(::getpid()) + "-" + ex_.id + ".glsl");
+            const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
+            if (fd < 0) throw RuntimeError(i18n::format(_("cannot write {1}"), {file.string()}));
+            fixedGlsl_ = file;
+            const std::string& text = fixed_->glsl;
+            const bool written = ::write(fd, text.data(), text.size()) == ssize_t(text.size());
+            if (::close(fd) != 0 || !written) throw RuntimeError(i18n::format(_("cannot write {1}"), {file.string()}));
         } else {
             studentFn_ = fixed_->fn;
         }
@@ -114,15 +128,6 @@ Session::Session(const std::string& name, const std::string& impl, const std::st
     json_ = fs::path(MATHSYNTH_EXERCISE_LIB_DIR) / ("demo-" + std::string(ex_.id) + "-" + std::to_string(::getpid()) + ".json");
     if (!fs::exists(source_))
         throw UsageError(i18n::format(_("--exercise: {1} does not exist yet: run ./run check once (it copies the stubs)"), {source_.string()}));
-    // The first view (the panel's switch changes it): MATHSYNTH_EXERCISE_VIEW=reference|mine|difference,
-    // for an offscreen picture of one of them.
-    if (const char* v = std::getenv("MATHSYNTH_EXERCISE_VIEW"); v && *v) {
-        const std::string view = v;
-        if (view == "reference") view_ = View::Reference;
-        else if (view == "difference") view_ = View::Difference;
-        else if (view != "mine")
-            throw UsageError(i18n::format(_("MATHSYNTH_EXERCISE_VIEW: bad value \"{1}\" (allowed: reference, mine, difference)"), {view}));
-    }
     // The first check runs to its end: the first frame (and an offscreen run) shows the student's code.
     sourceStamp_ = stampOf(source_);
     startCheck();
