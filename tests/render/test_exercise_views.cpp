@@ -6,6 +6,7 @@
 // with its line in the course table is tested here without an edit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -87,3 +88,18 @@ TEST_P(ExerciseView, AMistakeChangesTheSceneAndTheReferenceChangesNothing) {
 
 INSTANTIATE_TEST_SUITE_P(Every, ExerciseView, testing::ValuesIn(exerciseIds()),
                          [](const testing::TestParamInfo<std::string>& info) { return info.param; });
+
+// Bad input: one line naming what was wrong and what is allowed, exit 2, no picture.
+TEST(ExerciseViews, ABadImplementationIsRefusedInOneLine) {
+    const std::string bin = std::string(MATHSYNTH_BIN_DIR) + "/transforms";
+    const ms::test::ProcessResult unknown = ms::test::runProcess({bin, "--backend", "egl", "--size", "64x64", "--exercise", "compose",
+                                                                  "--exercise-impl", "mistake:nope"});
+    EXPECT_EQ(unknown.exitCode, 2);
+    EXPECT_NE(unknown.err.find("mistake:nope"), std::string::npos) << unknown.err;
+    EXPECT_NE(unknown.err.find("mistake:reversed"), std::string::npos) << unknown.err;  // what is allowed
+    EXPECT_EQ(std::count(unknown.err.begin(), unknown.err.end(), '\n'), 1) << unknown.err;
+    const ms::test::ProcessResult alone =
+        ms::test::runProcess({bin, "--backend", "egl", "--size", "64x64", "--exercise-impl", "reference"});
+    EXPECT_EQ(alone.exitCode, 2);
+    EXPECT_NE(alone.err.find("--exercise NAME"), std::string::npos) << alone.err;
+}
