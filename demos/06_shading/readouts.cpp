@@ -6,7 +6,7 @@
 #include <string>
 
 #include "core/language.hpp"
-#include "exercise/slots.hpp"
+#include "math/course.hpp"
 #include "ui/widgets.hpp"
 
 namespace ms::shading {
@@ -31,6 +31,13 @@ geometry::MeshData singleTriangle() {
         m.indices.push_back(std::uint32_t(i));
     }
     return m;
+}
+
+std::vector<glm::vec4> flatTexels(const std::vector<math::Triangle>& triangles, const math::VertexShade& shade) {
+    std::vector<glm::vec4> texels;
+    texels.reserve(triangles.size());
+    for (const math::Triangle& t : triangles) texels.emplace_back(math::shadePoint(math::ShadingMode::FlatMean, t, glm::vec3(math::kThird), shade), 1.0f);
+    return texels;
 }
 
 math::VertexShade courseModel(const math::Material& material, const math::Light& light, const glm::vec3& eye, bool lit) {
@@ -84,7 +91,7 @@ void drawPixelUi(const PixelReadout& r, bool windowed) {
         ui::warning(_("Outside the triangle: a λ < 0, so no fragment is drawn here."));
     const glm::vec3 sum = math::interpolate(lambdaUsed(r), kTriangleColor[0], kTriangleColor[1], kTriangleColor[2]);
     ui::formula("Σ λi·Ci = " + ui::tuple(sum) +
-                i18n::format(_(",  mean = {1}"), {ui::tuple(exercise::slots().flatMean(kTriangleColor[0], kTriangleColor[1], kTriangleColor[2]))}));
+                i18n::format(_(",  mean = {1}"), {ui::tuple(math::course().flatMean(kTriangleColor[0], kTriangleColor[1], kTriangleColor[2]))}));
     if (r.inside) ui::formula(i18n::format(_("rendered pixel = {1}"), {ui::tuple(r.rendered)}));
     ui::note(r.perspectiveCorrect
                  ? _("Perspective-correct: λ' are the 3D coordinates of the surface point seen there.")
