@@ -18,8 +18,9 @@ add_library(mathsynth_config STATIC ${MATHSYNTH_GENERATED_DIR}/config.cpp)
 target_include_directories(mathsynth_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 set_property(TARGET mathsynth_config PROPERTY POSITION_INDEPENDENT_CODE ON)
 
-# The two languages (GNU gettext, part of glibc): no GL, no UI; used by everything that speaks.
-add_library(mathsynth_i18n STATIC core/language.cpp)
+# The two languages (GNU gettext, part of glibc), and the bounded file reader whose errors
+# speak them: no GL, no UI; used by everything that speaks or reads a file.
+add_library(mathsynth_i18n STATIC core/language.cpp core/read_file.cpp)
 target_include_directories(mathsynth_i18n PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mathsynth_i18n PUBLIC mathsynth_config)
 target_compile_options(mathsynth_i18n PRIVATE -Wall -Wextra)

@@ -7,6 +7,7 @@
 
 #include "core/errors.hpp"
 #include "core/language.hpp"
+#include "core/read_file.hpp"
 
 namespace ms::num {
 
@@ -122,7 +123,7 @@ std::string refusalReason(Refusal r) {
 
 std::string badValueMessage(const std::string& text, const std::string& subject, const std::string& reason,
                             const std::string& allowed) {
-    return i18n::format(_("bad value '{1}' for {2}: {3}; allowed: {4}"), {text, subject, reason, allowed});
+    return i18n::format(_("bad value '{1}' for {2}: {3}; allowed: {4}"), {excerpt(text), subject, reason, allowed});
 }
 
 void throwIfRefused(Refusal r, const std::string& text, const std::string& subject, const std::string& allowed) {

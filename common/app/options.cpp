@@ -7,6 +7,7 @@
 #include "app/number.hpp"
 #include "app/params.hpp"
 #include "core/language.hpp"
+#include "core/read_file.hpp"
 
 namespace ms {
 
@@ -15,7 +16,7 @@ using i18n::format;
 namespace {
 
 [[noreturn]] void badValue(const std::string& flag, const std::string& v, const char* allowed) {
-    throw UsageError(format(_("bad value '{1}' for {2}: allowed {3}"), {v, flag, allowed}));
+    throw UsageError(format(_("bad value '{1}' for {2}: allowed {3}"), {excerpt(v), flag, allowed}));
 }
 
 // Every number goes through the one grammar (app/number.hpp); the message quotes the whole value.
@@ -65,7 +66,7 @@ const Flag kFlagTable[] = {
     {"--lang", "fr|en", N_("language (default: from LANGUAGE, LC_ALL, LC_MESSAGES, LANG)"),
      [](Options& o, const std::string&, const std::string& v) {
          o.lang = v;
-         if (!i18n::parse(o.lang)) throw UsageError(format(_("unknown language '{1}' for --lang: allowed fr|en"), {o.lang}));
+         if (!i18n::parse(o.lang)) throw UsageError(format(_("unknown language '{1}' for --lang: allowed fr|en"), {excerpt(o.lang)}));
      }},
     {"--offscreen", nullptr, N_("render without a window (egl, falling back to osmesa) and write a PNG"),
      [](Options& o, const std::string&, const std::string&) { o.offscreen = true; }},
@@ -190,10 +191,10 @@ Options parseOptions(int argc, char** argv) {
             for (const Flag& f : kFlagTable) names.emplace_back(f.name);
             const std::string near = closestOf(arg, names);
             const bool dash = arg.rfind("-", 0) == 0;
-            if (near.empty()) throw UsageError(format(dash ? _("unknown flag '{1}'; see --help") : _("unknown argument '{1}'; see --help"), {arg}));
+            if (near.empty()) throw UsageError(format(dash ? _("unknown flag '{1}'; see --help") : _("unknown argument '{1}'; see --help"), {excerpt(arg)}));
             throw UsageError(format(dash ? _("unknown flag '{1}' (did you mean '{2}'?); see --help")
                                          : _("unknown argument '{1}' (did you mean '{2}'?); see --help"),
-                                    {arg, near}));
+                                    {excerpt(arg), near}));
         }
         if (flag->value && !hasInline) {
             if (i + 1 >= argc) throw UsageError(format(_("{1} needs a value; see --help"), {arg}));

@@ -10,6 +10,7 @@
 
 #include "core/errors.hpp"
 #include "core/language.hpp"
+#include "core/read_file.hpp"
 #include "app/number.hpp"
 
 namespace ms {
@@ -420,14 +421,14 @@ std::string Params::closest(const std::string& name) const {
 Param& Params::get(const std::string& name) {
     if (const Param* p = find(name)) return const_cast<Param&>(*p);
     const std::string near = closest(name);
-    if (near.empty()) throw UsageError(i18n::format(_("unknown parameter '{1}'; see --list-params"), {name}));
-    throw UsageError(i18n::format(_("unknown parameter '{1}' (did you mean '{2}'?); see --list-params"), {name, near}));
+    if (near.empty()) throw UsageError(i18n::format(_("unknown parameter '{1}'; see --list-params"), {excerpt(name)}));
+    throw UsageError(i18n::format(_("unknown parameter '{1}' (did you mean '{2}'?); see --list-params"), {excerpt(name), near}));
 }
 
 void Params::setAssignment(const std::string& a) {
     const auto eq = a.find('=');
     if (eq == std::string::npos || eq == 0)
-        throw UsageError(i18n::format(_("--set expects NAME=VALUE, got '{1}'; see --list-params"), {a}));
+        throw UsageError(i18n::format(_("--set expects NAME=VALUE, got '{1}'; see --list-params"), {excerpt(a)}));
     set(a.substr(0, eq), a.substr(eq + 1));
 }
 
@@ -479,8 +480,8 @@ void Params::applyPreset(const std::string& name) {
         std::vector<std::string> names;
         for (const auto& p : presets_) names.push_back(p.name);
         const std::string near = closestOf(name, names);
-        if (near.empty()) throw UsageError(i18n::format(_("unknown preset '{1}'; see --list-presets"), {name}));
-        throw UsageError(i18n::format(_("unknown preset '{1}' (did you mean '{2}'?); see --list-presets"), {name, near}));
+        if (near.empty()) throw UsageError(i18n::format(_("unknown preset '{1}'; see --list-presets"), {excerpt(name)}));
+        throw UsageError(i18n::format(_("unknown preset '{1}' (did you mean '{2}'?); see --list-presets"), {excerpt(name), near}));
     }
     resetAll();
     for (const auto& [k, v] : presets_[size_t(i)].values) set(k, v);

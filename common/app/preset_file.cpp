@@ -1,12 +1,16 @@
 #include "app/preset_file.hpp"
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <unordered_set>
 
 #include "core/errors.hpp"
 #include "core/language.hpp"
+#include "core/read_file.hpp"
 
 namespace fs = std::filesystem;
 using ms::i18n::format;
@@ -19,6 +23,19 @@ std::string trim(const std::string& s) {
     if (a == std::string::npos) return "";
     const auto b = s.find_last_not_of(" \t\r");
     return s.substr(a, b - a + 1);
+}
+
+// A teacher's file holds tens of steps: these caps only stop a wrong or hostile file early.
+constexpr std::uint64_t kMaxPresetsFileBytes = 16000000;
+constexpr std::size_t kMaxPresetsInFile = 10000;
+
+// What is wrong with the characters of a preset name ("" when nothing): the part of
+// presetNameProblem that needs no list of the names already taken.
+std::string nameShapeProblem(const std::string& name) {
+    if (trim(name).empty()) return _("a preset needs a name");
+    if (trim(name) != name) return _("a preset name may not start or end with a space");
+    if (name.find_first_of("[]\n\r#=") != std::string::npos) return _("a preset name may not contain [ ] # = or a line break");
+    return "";
 }
 
 bool taken(const std::string& name, const std::vector<Preset>& presets) {
@@ -38,10 +55,8 @@ std::string defaultPresetsPath(const std::string& demoId) {
 }
 
 std::string presetNameProblem(const std::string& name, const std::vector<Preset>& presets) {
-    if (trim(name).empty()) return _("a preset needs a name");
-    if (trim(name) != name) return _("a preset name may not start or end with a space");
-    if (name.find_first_of("[]\n\r#=") != std::string::npos) return _("a preset name may not contain [ ] # = or a line break");
-    if (taken(name, presets)) return format(_("a preset named '{1}' already exists"), {name});
+    if (std::string shape = nameShapeProblem(name); !shape.empty()) return shape;
+    if (taken(name, presets)) return format(_("a preset named '{1}' already exists"), {excerpt(name)});
     return "";
 }
 
@@ -53,37 +68,51 @@ std::string nextPresetName(const std::vector<Preset>& presets) {
 }
 
 std::vector<Preset> readPresetsFile(const std::string& path, Params& params) {
-    std::ifstream in(path);
-    if (!in) throw UsageError(format(_("cannot read presets file {1}: it does not exist or is not readable"), {path}));
-    std::vector<Preset> all = params.presets(), found;
-    std::string line;
+    std::string text;
+    try {
+        text = readRegularFile(path, _("presets file"), kMaxPresetsFileBytes);
+    } catch (const RuntimeError& e) {
+        throw UsageError(e.what());  // a file the command line named
+    }
+    // A UTF-8 byte-order mark (Windows editors write one) is not part of the first line.
+    if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
+    std::unordered_set<std::string> names;  // every preset name so far: a lookup, not a scan (linear time)
+    for (const auto& p : params.presets()) names.insert(p.name);
+    std::vector<Preset> found;
+    std::unordered_set<std::string> keys;  // the current preset's parameters
     int lineNo = 0;
     auto fail = [&](const std::string& what) {
         params.resetAll();
         throw UsageError(format("{1}:{2}: {3}", {path, std::to_string(lineNo), what}));
     };
-    while (std::getline(in, line)) {
+    for (std::size_t at = 0; at < text.size();) {
+        const std::size_t end = std::min(text.find('\n', at), text.size());
+        const std::string t = trim(text.substr(at, end - at));
+        at = end + 1;
         ++lineNo;
-        const std::string t = trim(line);
         if (t.empty() || t[0] == '#') continue;
         if (t[0] == '[') {
-            if (t.back() != ']') fail(format(_("'{1}' is not a preset header: allowed [NAME]"), {t}));
-            const std::string name = t.substr(1, t.size() - 2);
-            const std::string problem = presetNameProblem(trim(name), all);
+            if (t.back() != ']') fail(format(_("'{1}' is not a preset header: allowed [NAME]"), {excerpt(t)}));
+            const std::string name = trim(t.substr(1, t.size() - 2));
+            std::string problem = nameShapeProblem(name);
+            if (problem.empty() && names.count(name)) problem = format(_("a preset named '{1}' already exists"), {excerpt(name)});
             if (!problem.empty()) fail(problem + _(" (allowed: a new name in [NAME])"));
-            found.push_back({trim(name), trim(name), {}, ""});
-            all.push_back(found.back());
+            if (found.size() == kMaxPresetsInFile)
+                fail(format(_("more than {1} presets: allowed at most {1} in one file"), {std::to_string(kMaxPresetsInFile)}));
+            found.push_back({name, name, {}, ""});
+            names.insert(name);
+            keys.clear();
             params.resetAll();
             continue;
         }
         const auto eq = t.find('=');
         if (eq == std::string::npos || eq == 0)
             fail(format(_("'{1}' is neither [NAME] nor NAME=VALUE: allowed a [NAME] header, NAME=VALUE lines (as --set takes them) and # comments"),
-                        {t}));
-        if (found.empty()) fail(format(_("'{1}' comes before any [NAME] header: allowed NAME=VALUE lines inside a preset"), {t}));
+                        {excerpt(t)}));
+        if (found.empty()) fail(format(_("'{1}' comes before any [NAME] header: allowed NAME=VALUE lines inside a preset"), {excerpt(t)}));
         const std::string name = trim(t.substr(0, eq)), value = trim(t.substr(eq + 1));
-        for (const auto& [k, v] : found.back().values)
-            if (k == name) fail(format(_("parameter '{1}' given twice in preset '{2}': allowed once per preset"), {name, found.back().name}));
+        if (!keys.insert(name).second)
+            fail(format(_("parameter '{1}' given twice in preset '{2}': allowed once per preset"), {excerpt(name), excerpt(found.back().name)}));
         try {
             params.set(name, value);  // the --set grammar: names, numbers, vectors, choices
         } catch (const UsageError& e) {

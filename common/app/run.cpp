@@ -163,6 +163,7 @@ int App::run() {
                      gl::versionString().c_str(), gl::rendererString().c_str(), shaderRoot.c_str());
     shaders_ = std::make_unique<gl::ShaderLibrary>(shaderRoot);
     shaders_->setStrict(opt_.glDebug);
+    shaders_->setVerbose(opt_.verbose);
     const float uiScale = opt_.uiScale > 0.0f ? opt_.uiScale : (context_->isWindow() ? context_->contentScale() : 1.0f);
     lecture_ = opt_.lecture;
     showPanel_ = !opt_.panelHidden;

@@ -7,6 +7,7 @@
 
 #include "core/errors.hpp"
 #include "core/language.hpp"
+#include "core/read_file.hpp"
 #include "gl/gl.hpp"
 #include "gl/program.hpp"
 #include "platform/context.hpp"
@@ -65,11 +66,7 @@ Offscreen& offscreen() {
 std::string readShader(const std::string& relPath) {
     const char* env = std::getenv("MATHSYNTH_SHADER_DIR");
     std::string root = env && *env ? env : MATHSYNTH_SHADER_DIR;
-    std::ifstream in(root + "/" + relPath);
-    if (!in) throw RuntimeError(i18n::format(_("cannot read {1}"), {root + "/" + relPath}));
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
+    return readRegularFile(root + "/" + relPath, _("shader file"), 1000000);  // a regular file, at most 1 MB
 }
 
 std::string replaceFunction(const std::string& source, const std::string& function, const std::string& replacement) {

@@ -1,7 +1,7 @@
 #include "gl/program.hpp"
 
 #include <cmath>
-#include <fstream>
+#include <cstdio>
 #include <regex>
 #include <sstream>
 
@@ -9,6 +9,7 @@
 
 #include "core/errors.hpp"
 #include "core/language.hpp"
+#include "core/read_file.hpp"
 
 namespace fs = std::filesystem;
 
@@ -66,6 +67,10 @@ void Program::set(const char* name, const glm::mat4& m) {
     glUniformMatrix4fv(location(name), 1, GL_FALSE, glm::value_ptr(m));
 }
 
+namespace {
+constexpr std::uint64_t kMaxShaderBytes = 1000000;
+}  // namespace
+
 ShaderLibrary::ShaderLibrary(fs::path root) : root_(std::move(root)) {
     std::error_code ec;
     if (!fs::is_directory(root_, ec))
@@ -74,8 +79,10 @@ ShaderLibrary::ShaderLibrary(fs::path root) : root_(std::move(root)) {
 
 std::string ShaderLibrary::preprocess(const fs::path& file, std::vector<fs::path>& files, int depth, const std::string& defines) {
     if (depth > 8) throw RuntimeError(i18n::format(_("shader include nesting deeper than 8 at {1}"), {file.string()}));
-    std::ifstream in(file);
-    if (!in) throw RuntimeError(i18n::format(_("shader file not found: {1}"), {file.string()}));
+    std::error_code ec;
+    if (!fs::exists(file, ec)) throw RuntimeError(i18n::format(_("shader file not found: {1}"), {file.string()}));
+    // A FIFO or a device in the shader folder is refused, not waited on; no shader is near 1 MB.
+    std::istringstream in(readRegularFile(file.string(), _("shader file"), kMaxShaderBytes));
     const int index = int(files.size());
     files.push_back(file);
     static const std::regex includeLine(R"(^\s*#\s*include\s+"([^"]+)\"\s*$)");
@@ -100,8 +107,11 @@ std::string ShaderLibrary::preprocess(const fs::path& file, std::vector<fs::path
 }
 
 namespace {
-// Mesa and NVIDIA write "0:12(3): error" / "0(12) : error"; put the file name in.
-std::string mapLog(const std::string& log, const std::vector<fs::path>& files) {
+// Mesa and NVIDIA write "0:12(3): error" / "0(12) : error"; put the file name in. Source
+// string 0 is `stage`'s own file until its first #line (the stage's first lines, an empty
+// file): each stage numbers its files from its own place in `files`, so 0 means files[0]
+// only for the first stage.
+std::string mapLog(const std::string& log, const std::vector<fs::path>& files, size_t stage) {
     static const std::regex where(R"((\d+)[:(](\d+)\)?)");
     std::istringstream in(log);
     std::ostringstream out;
@@ -110,13 +120,21 @@ std::string mapLog(const std::string& log, const std::vector<fs::path>& files) {
         std::smatch m;
         if (std::regex_search(line, m, where) && m.position(0) == 0) {
             const size_t idx = std::stoul(m[1].str());
-            if (idx < files.size()) line = files[idx].string() + ":" + m[2].str() + m.suffix().str();
+            const size_t file = idx == 0 ? stage : idx;
+            if (file < files.size()) line = files[file].string() + ":" + m[2].str() + m.suffix().str();
         }
         out << line << '\n';
     }
     return out.str();
 }
 std::string firstLine(const std::string& s) { return s.substr(0, s.find('\n')); }
+// The line of a driver's log that says what failed: its first error, else its first line.
+std::string errorLine(const std::string& log) {
+    std::istringstream in(log);
+    for (std::string line; std::getline(in, line);)
+        if (line.find("error") != std::string::npos) return line;
+    return firstLine(log);
+}
 
 // The info log of a shader (glGetShaderiv/glGetShaderInfoLog) or a program (the Program pair).
 template <typename GetIv, typename GetLog>
@@ -166,13 +184,15 @@ GLuint linkProgram(GLuint vertexShader, GLuint fragmentShader) {
 }
 
 GLuint ShaderLibrary::compile(GLenum type, const std::string& path, const std::string& defines, std::vector<fs::path>& files) {
+    const size_t stage = files.size();  // this stage's own file, once preprocess has listed it
     const std::string source = preprocess(root_ / path, files, 0, defines + (overrideFile_.empty() ? "" : overrideDefine_));
     try {
         return compileShader(type, source);
     } catch (const ShaderBuildError& e) {
         // #line numbered the files by their place in `files` (shared by the program's stages).
-        const std::string mapped = mapLog(e.log, files);
-        throw RuntimeError(i18n::format(_("GLSL compile error: {1}"), {firstLine(mapped)}) + "\n" + mapped);
+        const std::string mapped = mapLog(e.log, files, stage);
+        if (verbose_) std::fprintf(stderr, "%s", mapped.c_str());  // the driver's whole log, under --verbose
+        throw RuntimeError(i18n::format(_("GLSL compile error: {1}"), {errorLine(mapped)}));
     }
 }
 
@@ -190,8 +210,8 @@ GLuint ShaderLibrary::build(const std::string& vert, const std::string& frag, co
     try {
         return linkProgram(vs, fs_);
     } catch (const ShaderBuildError& e) {
-        throw RuntimeError(i18n::format(_("GLSL link error in {1} + {2}: {3}"), {(root_ / vert).string(), (root_ / frag).string(), e.what()}) +
-                           "\n" + e.log);
+        if (verbose_) std::fprintf(stderr, "%s", e.log.c_str());
+        throw RuntimeError(i18n::format(_("GLSL link error in {1} + {2}: {3}"), {(root_ / vert).string(), (root_ / frag).string(), errorLine(e.log)}));
     }
 }
 

@@ -69,6 +69,9 @@ public:
     // Strict (--gl-debug): a NaN or infinity sent to any uniform throws RuntimeError
     // naming the uniform, instead of reaching the screen. Applies to programs loaded after.
     void setStrict(bool strict) { strict_ = strict; }
+    // Verbose (--verbose): a compile or link error also prints the driver's whole log on
+    // stderr; the error itself is always one line (file, line, the first error).
+    void setVerbose(bool verbose) { verbose_ = verbose; }
 
     // Paths relative to the root, e.g. "01_homogeneous/scene.vert". Throws
     // RuntimeError naming the file and line on a missing file or a GLSL error.
@@ -108,6 +111,7 @@ private:
     std::vector<Entry> entries_;
     std::string error_;
     bool strict_ = false;
+    bool verbose_ = false;
 };
 
 }  // namespace ms::gl

@@ -14,6 +14,7 @@
 
 #include "core/errors.hpp"
 #include "core/language.hpp"
+#include "core/read_file.hpp"
 
 namespace ms::image {
 
@@ -43,10 +44,12 @@ std::string keyword(const std::string& k) {
     return s.substr(0, 79);
 }
 
+// A PNG of the largest frame the suite draws (8192x8192, --size) stays far below this.
+constexpr std::uint64_t kMaxPngBytes = 512000000;
+
 std::vector<std::uint8_t> readFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw RuntimeError(i18n::format(_("cannot read {1}"), {path}));
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    const std::string bytes = readRegularFile(path, _("PNG file"), kMaxPngBytes);
+    return {bytes.begin(), bytes.end()};
 }
 
 }  // namespace
@@ -82,6 +85,10 @@ void writePng(const std::string& path, const Image& img, const Metadata& meta) {
 Image readPng(const std::string& path) {
     const auto bytes = readFile(path);
     int w = 0, h = 0, n = 0;
+    // The header first: a small file can claim gigabytes of pixels.
+    if (stbi_info_from_memory(bytes.data(), int(bytes.size()), &w, &h, &n) && (w > kMaxPngSide || h > kMaxPngSide))
+        throw RuntimeError(i18n::format(_("PNG file {1} is {2}x{3} pixels: allowed at most {4}x{4}"),
+                                        {path, std::to_string(w), std::to_string(h), std::to_string(kMaxPngSide)}));
     unsigned char* data = stbi_load_from_memory(bytes.data(), int(bytes.size()), &w, &h, &n, 4);
     if (!data) throw RuntimeError(i18n::format(_("cannot decode {1}: {2}"), {path, stbi_failure_reason()}));
     Image img;
@@ -92,19 +99,35 @@ Image readPng(const std::string& path) {
     return img;
 }
 
-Metadata readPngText(const std::string& path) {
-    const auto b = readFile(path);
+Metadata readPngText(const std::string& path, PngHeader* header) {
+    // Chunk by chunk from the file: the pixels (IDAT) are skipped, never read.
+    const InputFile file(path, _("PNG file"), std::numeric_limits<std::uint64_t>::max());
+    std::uint8_t head[8 + 8 + 13];
+    static const std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+    if (file.readAt(0, head, sizeof head) != sizeof head || std::memcmp(head, kSignature, 8) != 0 ||
+        std::memcmp(head + 12, "IHDR", 4) != 0)
+        throw NotPng(i18n::format(_("{1} is not a PNG file"), {path}));
+    if (header) *header = {int(std::min<std::uint32_t>(getBe32(head + 16), 0x7FFFFFFF)), int(std::min<std::uint32_t>(getBe32(head + 20), 0x7FFFFFFF))};
     Metadata meta;
-    size_t p = 8;
-    while (p + 12 <= b.size()) {
-        const std::uint32_t len = getBe32(&b[p]);
-        if (p + 12 + len > b.size()) break;
-        if (std::memcmp(&b[p + 4], "tEXt", 4) == 0) {
-            const char* d = reinterpret_cast<const char*>(&b[p + 8]);
-            const size_t keyLen = strnlen(d, len);
-            meta.emplace_back(std::string(d, keyLen), keyLen < len ? std::string(d + keyLen + 1, len - keyLen - 1) : "");
+    std::uint64_t p = 8, text = 0;
+    std::uint8_t chunk[8];
+    while (file.readAt(p, chunk, 8) == 8) {
+        const std::uint32_t len = getBe32(chunk);
+        if (std::memcmp(chunk + 4, "tEXt", 4) == 0) {
+            if (len > kMaxPngTextChunk)
+                throw RuntimeError(i18n::format(_("PNG file {1} has a text chunk of {2}: allowed at most {3}"),
+                                                {path, byteSize(len), byteSize(kMaxPngTextChunk)}));
+            if ((text += len) > kMaxPngText || meta.size() == kMaxPngTextChunks)
+                throw RuntimeError(i18n::format(_("PNG file {1} has more text than a screenshot writes: allowed at most {2} chunks, {3} in all"),
+                                                {path, std::to_string(kMaxPngTextChunks), byteSize(kMaxPngText)}));
+            std::string d(len, '\0');
+            if (file.readAt(p + 8, d.data(), len) != len) break;  // cut short: what came before stands
+            const size_t keyLen = strnlen(d.data(), len);
+            meta.emplace_back(d.substr(0, keyLen), keyLen < len ? d.substr(keyLen + 1) : "");
+        } else if (std::memcmp(chunk + 4, "IEND", 4) == 0) {
+            break;
         }
-        p += 12 + len;
+        p += 12ull + len;
     }
     return meta;
 }

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "core/errors.hpp"
+
 namespace ms::image {
 
 struct Image {
@@ -23,8 +25,26 @@ using Metadata = std::vector<std::pair<std::string, std::string>>;
 void writePng(const std::string& path, const Image& img, const Metadata& meta = {});
 // Reads a PNG as RGBA8; throws RuntimeError naming the path when it cannot.
 Image readPng(const std::string& path);
-// The tEXt chunks of a PNG file, in file order.
-Metadata readPngText(const std::string& path);
+// The largest image readPng decodes: --size's limit (a small file can claim gigabytes).
+constexpr int kMaxPngSide = 8192;
+// What readPngText accepts: more than a screenshot's metadata (about 80 chunks, 4 kB), far
+// less than memory.
+constexpr std::uint32_t kMaxPngTextChunk = 64000;
+constexpr std::uint64_t kMaxPngText = 1000000;
+constexpr std::size_t kMaxPngTextChunks = 4096;
+
+// readPngText's refusal of a file that has no PNG signature and header.
+struct NotPng : RuntimeError {
+    using RuntimeError::RuntimeError;
+};
+struct PngHeader {
+    int width = 0, height = 0;  // as IHDR says, before any pixel is decoded
+};
+// The tEXt chunks of a PNG file, in file order, read chunk by chunk (the pixels are
+// skipped); `header`, when given, gets the image's size from IHDR. Throws RuntimeError
+// naming the file when it is not a regular file, not a PNG, or carries more text than the
+// caps above.
+Metadata readPngText(const std::string& path, PngHeader* header = nullptr);
 
 // The suite's golden rule (issue 2, made to see small objects in issue 11).
 //  1. The 3x3 edge allowance: a pixel differs when the smallest max-channel

@@ -4,12 +4,12 @@
 
 #include <cstdint>
 #include <cstdio>
-#include <fstream>
 #include <algorithm>
 #include <map>
 
 #include "core/errors.hpp"
 #include "core/language.hpp"
+#include "core/read_file.hpp"
 #include "core/config.hpp"
 
 namespace ms::ui {
@@ -17,6 +17,15 @@ namespace ms::ui {
 namespace {
 
 constexpr std::uint64_t kMaxFontBytes = 64ull << 20;
+
+// The characters the UI draws, in both languages: printable ASCII, the French alphabet, and
+// every other character of the suite's strings (po/fr.po and the sources; a unit test keeps
+// this list and them in step): the Greek letters and the mathematics of the panel.
+constexpr char32_t kSpaces[] = {U' ', U'\u00A0', U'\u202F'};
+constexpr const char32_t* kNeededBeyondAscii =
+    U"\u00A0\u202F«»ÀÂÇÉÈÊËÎÏÔÙÛÜŸàâçéèêëîïôùûüÿŒœ"  // French
+    U"ΣΩαβγδθλπσφψω"                                      // Greek, as the slides name things
+    U"°±²·×ᵀ–—‖•…′₁₂₃₄←↑→−∞∥≈≠≡≢≤≥▶◀●✓✗";             // the panel's mathematics and marks
 constexpr int kMaxCompositeDepth = 8;
 constexpr int kMaxGlyphLineHeights = 8;
 
@@ -73,6 +82,19 @@ public:
         for (unsigned g = 0; g < numGlyphs_; ++g) checkGlyph(g, depth, 0);
     }
 
+    // After check(): the characters of neededCharacters() this font cannot draw, found as
+    // stb_truetype finds them (stbtt_FindGlyphIndex on the subtable it picks): no glyph,
+    // or, for anything but a space, a glyph with no outline.
+    std::vector<char32_t> missing(const std::vector<char32_t>& needed) const {
+        std::vector<char32_t> out;
+        for (const char32_t c : needed) {
+            const unsigned g = glyphOf(c);
+            const bool space = std::find(std::begin(kSpaces), std::end(kSpaces), c) != std::end(kSpaces);
+            if (g == 0 || (!space && locaEntry(g) == locaEntry(g + 1))) out.push_back(c);
+        }
+        return out;
+    }
+
 private:
     std::uint8_t u8(std::uint64_t at) const {
         if (at >= d_.size()) throw Bad{"a field lies past the end of the file"};
@@ -107,7 +129,7 @@ private:
     }
 
     // The encoding record stb_truetype uses: the last Unicode one (platform 0, or 3 with encoding 1 or 10).
-    void checkCmap(const Table cmap) const {
+    void checkCmap(const Table cmap) {
         const std::uint16_t records = u16(cmap.offset + 2);
         if (4ull + 8ull * records > cmap.length) throw Bad{"its 'cmap' records run past the table"};
         std::uint64_t chosen = 0;
@@ -121,6 +143,7 @@ private:
         }
         if (chosen == 0) throw Bad{"its 'cmap' has no Unicode subtable"};
         const std::uint64_t at = cmap.offset + chosen;
+        cmapAt_ = at;
         const std::uint64_t room = cmap.length - chosen;  // bytes from the subtable to the end of cmap
         switch (u16(at)) {
             case 0: {
@@ -264,12 +287,57 @@ private:
         return below;
     }
 
+    // The glyph of `c` in the checked subtable at cmapAt_, 0 when it has none.
+    unsigned glyphOf(char32_t c) const {
+        const std::uint64_t at = cmapAt_;
+        switch (u16(at)) {
+            case 0: return c + 6u < u16(at + 2) ? u8(at + 6 + c) : 0;
+            case 4: {
+                if (c > 0xFFFF) return 0;
+                const unsigned seg = u16(at + 6) / 2u;
+                const std::uint64_t ends = at + 14, starts = ends + 2ull * seg + 2, deltas = starts + 2ull * seg, ranges = deltas + 2ull * seg;
+                for (unsigned i = 0; i < seg; ++i) {
+                    if (u16(ends + 2ull * i) < c) continue;
+                    const unsigned start = u16(starts + 2ull * i);
+                    if (start > c) return 0;
+                    const std::uint16_t rangeOffset = u16(ranges + 2ull * i);
+                    if (rangeOffset == 0) return (c + unsigned(u16(deltas + 2ull * i))) & 0xFFFFu;
+                    return u16(ranges + 2ull * i + rangeOffset + 2ull * (c - start));  // stb_truetype adds no delta here
+                }
+                return 0;
+            }
+            case 6: {
+                const unsigned first = u16(at + 6), count = u16(at + 8);
+                return c >= first && c < first + count ? u16(at + 10 + 2ull * (c - first)) : 0;
+            }
+            default: {  // 12, 13
+                const std::uint32_t groups = u32(at + 12);
+                for (std::uint32_t i = 0; i < groups; ++i) {
+                    const std::uint64_t grp = at + 16 + 12ull * i;
+                    const std::uint32_t first = u32(grp), last = u32(grp + 4), glyph = u32(grp + 8);
+                    if (c >= first && c <= last) return u16(at) == 12 ? unsigned(glyph + (c - first)) : unsigned(glyph);
+                }
+                return 0;
+            }
+        }
+    }
+
     const std::vector<unsigned char>& d_;
+    std::uint64_t cmapAt_ = 0;
     std::map<std::string, Table> tables_;
     Table head_, loca_, glyf_;
     unsigned numGlyphs_ = 0, locFormat_ = 0;
     int lineHeight_ = 0;
 };
+
+std::string utf8(char32_t c) {
+    std::string s;
+    if (c < 0x80) s += char(c);
+    else if (c < 0x800) s += {char(0xC0 | c >> 6), char(0x80 | (c & 0x3F))};
+    else if (c < 0x10000) s += {char(0xE0 | c >> 12), char(0x80 | (c >> 6 & 0x3F)), char(0x80 | (c & 0x3F))};
+    else s += {char(0xF0 | c >> 18), char(0x80 | (c >> 12 & 0x3F)), char(0x80 | (c >> 6 & 0x3F)), char(0x80 | (c & 0x3F))};
+    return s;
+}
 
 [[noreturn]] void refuse(const std::string& path, const std::string& why) {
     throw RuntimeError(i18n::format(_("bad UI font {1}: {2} (allowed: a readable TrueType .ttf file; the default is {3} "
@@ -279,13 +347,34 @@ private:
 
 }  // namespace
 
+std::vector<char32_t> neededCharacters() {
+    std::vector<char32_t> needed;
+    for (char32_t c = 0x20; c < 0x7F; ++c) needed.push_back(c);
+    for (const char32_t* c = kNeededBeyondAscii; *c; ++c) needed.push_back(*c);
+    return needed;
+}
+
 std::string fontProblem(const std::vector<unsigned char>& data) {
+    std::vector<char32_t> missing;
     try {
-        FontChecker(data).check();
+        FontChecker checker(data);
+        checker.check();
+        missing = checker.missing(neededCharacters());
     } catch (const Bad& b) {
         return b.what;
     }
-    return "";
+    if (missing.empty()) return "";
+    // The letters first: a font without Latin says so in its first few names.
+    std::stable_partition(missing.begin(), missing.end(), [](char32_t c) { return (c | 0x20) >= U'a' && (c | 0x20) <= U'z'; });
+    std::string list;
+    for (size_t i = 0; i < missing.size() && i < 12; ++i) {
+        char code[16];
+        std::snprintf(code, sizeof code, "U+%04X", unsigned(missing[i]));
+        list += (i ? ", '" : "'") + utf8(missing[i]) + "' " + code;
+    }
+    if (missing.size() > 12) list += ", …";
+    return i18n::format(_("it cannot draw {1} of the {2} characters the panel uses ({3})"),
+                        {std::to_string(missing.size()), std::to_string(neededCharacters().size()), list});
 }
 
 std::vector<unsigned char> readFontFile(const std::string& path) {
@@ -297,11 +386,8 @@ std::vector<unsigned char> readFontFile(const std::string& path) {
     if (!S_ISREG(st.st_mode)) refuse(path, _("it is not a regular file"));
     if (st.st_size == 0) refuse(path, _("it is empty"));
     if (std::uint64_t(st.st_size) > kMaxFontBytes) refuse(path, "it is larger than 64 MiB");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) refuse(path, "it cannot be read");
-    std::vector<unsigned char> data(size_t(st.st_size));
-    in.read(reinterpret_cast<char*>(data.data()), std::streamsize(data.size()));
-    if (in.gcount() != std::streamsize(data.size())) refuse(path, "it could not be read whole");
+    const std::string bytes = readRegularFile(path, _("UI font"), kMaxFontBytes);  // bounded, even if the file was swapped since stat
+    const std::vector<unsigned char> data(bytes.begin(), bytes.end());
     const std::string problem = fontProblem(data);
     if (!problem.empty()) refuse(path, problem);
     return data;

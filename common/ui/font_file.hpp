@@ -14,7 +14,9 @@
 //     one the font has;
 //   - every glyph's outline (points, flags, coordinates, components) inside its
 //     loca extent, in a form stb_truetype handles, its box ordered and at most
-//     8 line heights, composites acyclic and at most 8 levels deep.
+//     8 line heights, composites acyclic and at most 8 levels deep;
+//   - a glyph with an outline for every character the UI draws (neededCharacters():
+//     a font with no Latin, such as DroidSansFallbackFull, would draw an empty panel).
 // Table checksums are not checked: real fonts get them wrong, and they protect
 // nothing a crafted file could not recompute.
 #pragma once
@@ -28,8 +30,13 @@ namespace ms::ui {
 // what is wrong with it.
 std::vector<unsigned char> readFontFile(const std::string& path);
 
-// The structural check alone: an empty string when `data` is a font
-// stb_truetype can read safely, else what is wrong with it.
+// The structural check, then the glyphs: an empty string when `data` is a font
+// stb_truetype can read safely and that draws every character of neededCharacters(),
+// else what is wrong with it (the missing characters named, with their code points).
 std::string fontProblem(const std::vector<unsigned char>& data);
+
+// What the UI draws in both languages: printable ASCII, the French alphabet (accents,
+// « », œ, the no-break spaces), the Greek letters and mathematical symbols of the panel.
+std::vector<char32_t> neededCharacters();
 
 }  // namespace ms::ui

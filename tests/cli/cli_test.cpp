@@ -3,6 +3,9 @@
 //   cli_test --demo PATH
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -157,22 +160,53 @@ TEST(Cli, MissingShaderFolder) {
                        {"/nonexistent-env"});
 }
 
-TEST(Cli, BrokenShaderNamesFileAndLineAndPrintsTheLog) {
+// A copy of the shader folder for this demo (the cli tests of the demos run in parallel).
+std::filesystem::path shaderCopy(const std::string& what) {
     namespace fs = std::filesystem;
-    // One copy per demo: the cli tests of the demos run in parallel.
-    const fs::path copy = fs::path(ms::test::outputDir("cli")) / ("broken-shaders-" + fs::path(gDemo).filename().string());
+    const fs::path copy = fs::path(ms::test::outputDir("cli")) / (what + "-shaders-" + fs::path(gDemo).filename().string());
     fs::remove_all(copy);
     fs::copy(MATHSYNTH_SHADER_DIR, copy, fs::copy_options::recursive);
+    return copy;
+}
+
+TEST(Cli, BrokenShaderNamesFileAndLineInOneLineAndTheLogUnderVerbose) {
+    const std::filesystem::path copy = shaderCopy("broken");
     {
         std::ofstream broken(copy / "common" / "line.frag", std::ios::app);
         broken << "this is not GLSL;\n";
     }
-    const ProcessResult r = run({"--offscreen", "--shader-dir", copy.string(), "--screenshot", tmpPng("b.png")});
+    const std::vector<std::string> args = {"--offscreen", "--shader-dir", copy.string(), "--screenshot", tmpPng("b.png")};
+    expectOneLineError(run(args), 1, {"GLSL compile error", ((copy / "common" / "line.frag").string() + ":").c_str()});
+    std::vector<std::string> verbose = args;
+    verbose.push_back("--verbose");
+    const ProcessResult r = run(verbose);
     EXPECT_EQ(r.exitCode, 1) << r.err;
-    const std::string first = r.err.substr(0, r.err.find('\n'));
-    EXPECT_NE(first.find("GLSL compile error"), std::string::npos) << first;
-    EXPECT_NE(first.find((copy / "common" / "line.frag").string() + ":"), std::string::npos) << first;
-    EXPECT_GT(r.err.size(), first.size() + 1) << "the GLSL log should follow the first line";
+    EXPECT_NE(r.err.find("error: GLSL compile error"), std::string::npos) << r.err;
+    EXPECT_GT(std::count(r.err.begin(), r.err.end(), '\n'), 2) << "--verbose should print the driver's log:\n" << r.err;
+}
+
+// Issue 23: an empty fragment shader was reported as the vertex shader's line 1 (source
+// string 0 before any #line), over three lines.
+TEST(Cli, AnEmptyFragmentShaderIsNamedItself) {
+    const std::filesystem::path copy = shaderCopy("empty");
+    std::ofstream(copy / "common" / "line.frag", std::ios::trunc).flush();
+    expectOneLineError(run({"--offscreen", "--shader-dir", copy.string(), "--screenshot", tmpPng("e.png")}), 1,
+                       {"GLSL compile error", ((copy / "common" / "line.frag").string() + ":1").c_str()});
+}
+
+// Issue 23: a FIFO in the shader folder hung the demo forever; a folder in a file's place too.
+TEST(Cli, AShaderThatIsNotARegularFileIsRefusedAtOnce) {
+    namespace fs = std::filesystem;
+    const fs::path copy = shaderCopy("fifo");
+    const fs::path frag = copy / "common" / "line.frag";
+    fs::remove(frag);
+    ASSERT_EQ(::mkfifo(frag.c_str(), 0600), 0);
+    const ProcessResult r = runProcess({gDemo, "--offscreen", "--shader-dir", copy.string(), "--screenshot", tmpPng("f.png")}, {}, 20);
+    expectOneLineError(r, 1, {"shader file", frag.c_str(), "is a FIFO: allowed a regular file"});
+    fs::remove(frag);
+    fs::create_directory(frag);
+    expectOneLineError(run({"--offscreen", "--shader-dir", copy.string(), "--screenshot", tmpPng("f.png")}), 1,
+                       {frag.c_str(), "is a folder: allowed a regular file"});
 }
 
 TEST(Cli, MissingFont) {

@@ -6,7 +6,11 @@
 //   lecture_test --demo PATH/rotations --other PATH/homogeneous
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -35,6 +39,33 @@ std::string metaValue(const std::string& png, const std::string& key) {
     for (const auto& [k, v] : ms::image::readPngText(png))
         if (k == key) return v;
     return "";
+}
+// A PNG's bytes by hand (signature, IHDR, the tEXt chunks, one IDAT that need not decode):
+// enough for a header that claims any size.
+void putBe32(std::string& out, std::uint32_t v) {
+    for (int sh = 24; sh >= 0; sh -= 8) out += char(v >> sh);
+}
+void chunk(std::string& out, const std::string& type, const std::string& data) {
+    putBe32(out, std::uint32_t(data.size()));
+    const std::string body = type + data;
+    std::uint32_t crc = 0xffffffffu;
+    for (unsigned char c : body) {
+        crc ^= c;
+        for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
+    }
+    out += body;
+    putBe32(out, crc ^ 0xffffffffu);
+}
+void writeCraftedPng(const std::string& path, std::uint32_t w, std::uint32_t h, const ms::image::Metadata& meta) {
+    std::string png = "\x89PNG\r\n\x1a\n", ihdr;
+    putBe32(ihdr, w);
+    putBe32(ihdr, h);
+    ihdr += std::string("\x08\x06\x00\x00\x00", 5);
+    chunk(png, "IHDR", ihdr);
+    for (const auto& [k, v] : meta) chunk(png, "tEXt", k + '\0' + v);
+    chunk(png, "IDAT", std::string(64, '\0'));
+    chunk(png, "IEND", "");
+    std::ofstream(path, std::ios::binary) << png;
 }
 }  // namespace
 
@@ -155,6 +186,57 @@ TEST(Lecture, TeachersPresetsFileLoadsAfterTheBuiltIns) {
     std::ofstream(bad) << "[ok]\neuler_deg=0,90,0\n[typo]\neuler_dg=1,2,3\n";
     expectOneLineError(runProcess({gDemo, "--offscreen", "--presets", bad}), 2, bad + ":4: unknown parameter 'euler_dg'");
     expectOneLineError(runProcess({gDemo, "--offscreen", "--presets", dir + "/missing.presets"}), 2, "does not exist");
+}
+
+// Issue 23: a screenshot's metadata obeys the limits of the flags it stands for. Before,
+// a 16000x16000 PNG rendered for 100 s at 4 GB, and bad ui_scale, language and
+// panel_width_px values or a parameter given twice were silently taken or ignored.
+TEST(Lecture, FromHoldsItsMetadataToTheFlagsLimits) {
+    const std::string dir = ms::test::outputDir("lecture-from-limits");
+    const std::string shot = dir + "/shot.png";
+    ASSERT_EQ(runProcess({gDemo, "--offscreen", "--size", "64x64", "--screenshot", shot}).exitCode, 0);
+    const ms::image::Metadata meta = ms::image::readPngText(shot);
+    const ms::image::Image img = ms::image::readPng(shot);
+    auto variant = [&](const std::string& name, const std::string& key, const std::string& value) {
+        ms::image::Metadata m;
+        for (const auto& [k, v] : meta) m.emplace_back(k, k == key ? value : v);
+        ms::image::writePng(dir + "/" + name, img, m);
+        return dir + "/" + name;
+    };
+    std::string alpha;  // the first parameter, given twice
+    for (const auto& [k, v] : meta)
+        if (alpha.empty() && k.rfind("param.", 0) == 0) alpha = k;
+    ms::image::Metadata twice = meta;
+    twice.emplace_back(alpha, "0");
+    ms::image::writePng(dir + "/twice.png", img, twice);
+    const std::pair<std::string, std::string> cases[] = {
+        {variant("scale.png", "ui_scale", "100"), "its ui_scale '100' is refused: allowed a number from 0.5 to 4"},
+        {variant("lang.png", "language", "xx"), "its language 'xx' is refused: allowed fr|en"},
+        {variant("panel.png", "panel_width_px", "-5"), "its panel_width_px '-5' is refused: allowed an integer from 0 to 8192"},
+        {dir + "/twice.png", "its '" + alpha + "' is given twice"},
+        {variant("long.png", "language", std::string(70000, 'x')), "has a text chunk of 70 kB: allowed at most 64 kB"},
+    };
+    for (const auto& [png, says] : cases) expectOneLineError(runProcess({gDemo, "--offscreen", "--from", png, "--screenshot", shot}), 2, says);
+    // The header is read first: the pixels of a 16000x16000 image are never decoded.
+    writeCraftedPng(dir + "/huge.png", 16000, 16000, meta);
+    const auto t0 = std::chrono::steady_clock::now();
+    expectOneLineError(runProcess({gDemo, "--offscreen", "--from", dir + "/huge.png", "--screenshot", shot}, {}, 30), 2,
+                       "its size '16000x16000' is refused: allowed WxH with 16 <= W, H <= 8192");
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 10.0);
+    expectOneLineError(runProcess({gDemo, "--offscreen", "--from", dir}), 2, "is a folder: allowed a regular file");
+}
+
+// Issue 23: a FIFO as presets file hung forever, /dev/zero grew memory by 250 MB/s, a folder
+// was an empty file. Each is one line at once (a regression times out at 20 s).
+TEST(Lecture, APresetsFileThatIsNotARegularFileIsRefusedAtOnce) {
+    const std::string dir = ms::test::outputDir("lecture-presets-kinds");
+    const std::string fifo = dir + "/fifo.presets";
+    fs::remove(fifo);
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    expectOneLineError(runProcess({gDemo, "--presets", fifo, "--list-presets"}, {}, 20), 2, "presets file " + fifo + " is a FIFO: allowed a regular file");
+    expectOneLineError(runProcess({gDemo, "--presets", "/dev/zero", "--list-presets"}, {}, 20), 2,
+                       "presets file /dev/zero is a device: allowed a regular file");
+    expectOneLineError(runProcess({gDemo, "--presets", dir, "--list-presets"}, {}, 20), 2, "presets file " + dir + " is a folder: allowed a regular file");
 }
 
 int main(int argc, char** argv) {

@@ -5,6 +5,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -158,4 +159,93 @@ TEST(FontFile, CorruptedCopiesAreRefusedOrBuildWithoutACrash) {
                 mutants.size(), refused, built, declined);
     EXPECT_EQ(refused + built + declined, int(mutants.size()));
     EXPECT_GT(refused, 50) << "every truncation at least should be refused";
+}
+
+namespace {
+// The cmap subtable stb_truetype reads: the last Unicode record (as FontChecker picks it).
+size_t chosenSubtable(const std::vector<unsigned char>& d) {
+    const size_t cmap = tableOf(d, "cmap");
+    const unsigned records = unsigned(d[cmap + 2]) << 8 | d[cmap + 3];
+    size_t chosen = 0;
+    for (unsigned i = 0; i < records; ++i) {
+        const size_t rec = cmap + 4 + 8 * i;
+        const unsigned platform = unsigned(d[rec]) << 8 | d[rec + 1], encoding = unsigned(d[rec + 2]) << 8 | d[rec + 3];
+        if (platform == 0 || (platform == 3 && (encoding == 1 || encoding == 10))) chosen = cmap + be32(d, rec + 4);
+    }
+    return chosen;
+}
+unsigned be16(const std::vector<unsigned char>& d, size_t at) { return unsigned(d[at]) << 8 | d[at + 1]; }
+
+// The real font with printable ASCII unmapped, as in a CJK fallback font such as
+// DroidSansFallbackFull: every segment (format 4) or group (format 12) that holds a
+// character of U+0021..U+007E is shrunk to its last character, so the file stays well formed.
+std::vector<unsigned char> withoutLatin() {
+    auto d = realFont();
+    const size_t at = chosenSubtable(d);
+    if (be16(d, at) == 4) {
+        const unsigned seg = be16(d, at + 6) / 2;
+        const size_t ends = at + 14, starts = ends + 2 * seg + 2;
+        for (unsigned i = 0; i < seg; ++i) {
+            const unsigned start = be16(d, starts + 2 * i), end = be16(d, ends + 2 * i);
+            if (start <= 0x7E && end >= 0x21 && end != 0xFFFF) {
+                put16(d, starts + 2 * i, end);
+                // rangeOffset indexes from the segment's start: keep the end's own cell.
+                const size_t ranges = starts + 4 * seg;
+                const unsigned rangeOffset = be16(d, ranges + 2 * i);
+                if (rangeOffset) put16(d, ranges + 2 * i, rangeOffset + 2 * (end - start));
+            }
+        }
+    } else {  // 12
+        const std::uint32_t groups = be32(d, at + 12);
+        for (std::uint32_t i = 0; i < groups; ++i) {
+            const size_t grp = at + 16 + 12 * i;
+            const std::uint32_t first = be32(d, grp), last = be32(d, grp + 4);
+            if (first <= 0x7E && last >= 0x21) {
+                put32(d, grp, last);
+                put32(d, grp + 8, be32(d, grp + 8) + (last - first));
+            }
+        }
+    }
+    return d;
+}
+}  // namespace
+
+// Issue 23: a font with no Latin glyphs was accepted and the panel drew no text.
+TEST(FontFile, AFontThatCannotDrawThePanelsCharactersIsRefused) {
+    const std::string problem = fontProblem(withoutLatin());
+    EXPECT_NE(problem.find("it cannot draw"), std::string::npos) << problem;
+    EXPECT_NE(problem.find("('A' U+0041, 'B' U+0042"), std::string::npos) << problem;
+    EXPECT_NE(problem.find("…"), std::string::npos) << problem;  // the list is cut
+    EXPECT_EQ(problem.find('\n'), std::string::npos);
+    namespace fs = std::filesystem;
+    const fs::path path = fs::path(MATHSYNTH_TEST_OUTPUT_DIR) / "font" / "no-latin.ttf";
+    fs::create_directories(path.parent_path());
+    {
+        const auto bytes = withoutLatin();
+        std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    }
+    try {
+        ms::ui::readFontFile(path.string());
+        ADD_FAILURE() << "a font without Latin letters was accepted";
+    } catch (const ms::RuntimeError& e) {
+        EXPECT_NE(std::string(e.what()).find("bad UI font " + path.string() + ": it cannot draw"), std::string::npos) << e.what();
+    }
+}
+
+// The list of needed characters holds every character the French catalogue and the
+// sources' strings use (a translation that adds ≠ must add it to the check).
+TEST(FontFile, TheNeededCharactersCoverTheFrenchCatalogue) {
+    const auto needed = ms::ui::neededCharacters();
+    std::ifstream in(std::string(MATHSYNTH_SOURCE_DIR) + "/po/fr.po");
+    std::string po((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_GT(po.size(), 1000u);
+    for (size_t i = 0; i < po.size();) {
+        const unsigned char c = po[i];
+        size_t len = c < 0x80 ? 1 : c < 0xE0 ? 2 : c < 0xF0 ? 3 : 4;
+        char32_t cp = len == 1 ? c : c & (0x7F >> len);
+        for (size_t k = 1; k < len; ++k) cp = cp << 6 | (po[i + k] & 0x3F);
+        if (cp >= 0x20 && cp != 0x7F)
+            EXPECT_NE(std::find(needed.begin(), needed.end(), cp), needed.end()) << "U+" << std::hex << unsigned(cp) << " in po/fr.po";
+        i += len;
+    }
 }

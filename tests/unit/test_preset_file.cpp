@@ -2,9 +2,12 @@
 // every mistake in the file is one line naming FILE:LINE.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "core/errors.hpp"
 #include "app/params.hpp"
@@ -154,4 +157,69 @@ TEST(PresetFile, NamesAndDefaultPath) {
     unsetenv("XDG_CONFIG_HOME");
     setenv("HOME", "/home/teacher", 1);
     EXPECT_EQ(ms::defaultPresetsPath("rotations"), "/home/teacher/.config/mathsynth/rotations.presets");
+}
+
+// Issue 23: only a regular file is read, and no file can make the demo hang, swallow memory
+// or print pages of error.
+TEST(PresetFile, AFolderOrADeviceIsRefused) {
+    Rig r;
+    const std::string dir = ms::test::outputDir("preset-file");
+    EXPECT_EQ(error([&] { ms::readPresetsFile(dir, r.p); }), "presets file " + dir + " is a folder: allowed a regular file");
+    EXPECT_EQ(error([&] { ms::readPresetsFile("/dev/zero", r.p); }), "presets file /dev/zero is a device: allowed a regular file");
+}
+
+TEST(PresetFile, AByteOrderMarkIsAccepted) {
+    Rig r;
+    const auto loaded = ms::readPresetsFile(write("bom.presets", "\xEF\xBB\xBF[with bom]\na=2\n"), r.p);
+    ASSERT_EQ(loaded.size(), 1u);
+    EXPECT_EQ(loaded[0].name, "with bom");
+    // Elsewhere it is no name's part, and the message shows it instead of printing it raw.
+    const std::string msg = error([&] { ms::readPresetsFile(write("bom2.presets", "[x]\n\xEF\xBB\xBF" "a=2\n"), r.p); });
+    EXPECT_NE(msg.find("\\uFEFF"), std::string::npos) << msg;
+}
+
+TEST(PresetFile, AHugeValueGivesAShortOneLineError) {
+    Rig r;
+    const std::string path = write("huge-value.presets", "[x]\na=" + std::string(10'000'000, '9') + "\n");
+    const std::string msg = error([&] { ms::readPresetsFile(path, r.p); });
+    EXPECT_LT(msg.size(), 400u) << msg.substr(0, 400);
+    EXPECT_NE(msg.find(std::string(60, '9') + "…"), std::string::npos) << msg.substr(0, 400);
+    EXPECT_EQ(msg.find('\n'), std::string::npos);
+    // Past the cap the file is not even read.
+    const std::string bigger = write("too-big.presets", "[x]\na=" + std::string(50'000'000, '9') + "\n");
+    EXPECT_EQ(error([&] { ms::readPresetsFile(bigger, r.p); }), "presets file " + bigger + " is 50 MB: allowed at most 16 MB");
+    std::filesystem::remove(bigger);
+}
+
+TEST(PresetFile, ANulOrAControlCharacterIsEscaped) {
+    Rig r;
+    const std::string msg = error([&] { ms::readPresetsFile(write("nul.presets", std::string("[x]\na=1\0" "2\x1b[2J\n", 16)), r.p); });
+    EXPECT_EQ(msg.find('\0'), std::string::npos);
+    EXPECT_EQ(msg.find('\x1b'), std::string::npos);
+    EXPECT_NE(msg.find("'1\\x002\\x1B[2J'"), std::string::npos) << msg;
+}
+
+// 20k presets took 1.1 s and 100k took 56 s (a scan of every earlier name per preset). Now
+// one lookup each; a file holds at most 10000 (the time is printed, not asserted).
+TEST(PresetFile, ManyPresetsLoadInLinearTimeUpToTheCap) {
+    auto file = [](int n) {
+        std::ostringstream text;
+        for (int i = 0; i < n; ++i) text << "[p" << i << "]\na=" << (i % 10) << "\nn=" << (1 + i % 9) << "\n";
+        return write("many-" + std::to_string(n) + ".presets", text.str());
+    };
+    for (const int n : {2500, 5000, 10000}) {
+        Rig r;
+        const std::string path = file(n);
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto loaded = ms::readPresetsFile(path, r.p);
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::printf("%d presets loaded in %.3f s\n", n, s);
+        EXPECT_EQ(loaded.size(), size_t(n));
+    }
+    Rig r;
+    const std::string path = file(100000);
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::string msg = error([&] { ms::readPresetsFile(path, r.p); });
+    std::printf("100000 presets refused in %.3f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    EXPECT_EQ(msg, path + ":30001: more than 10000 presets: allowed at most 10000 in one file");
 }
