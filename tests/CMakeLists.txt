@@ -108,6 +108,8 @@ add_test(NAME fuzz.font COMMAND fuzz_test --demo $<TARGET_FILE:homogeneous> --fo
 set_tests_properties(fuzz.font PROPERTIES LABELS fuzz TIMEOUT 600)
 add_test(NAME fuzz.flags COMMAND fuzz_test --demo $<TARGET_FILE:homogeneous> --flags)
 set_tests_properties(fuzz.flags PROPERTIES LABELS fuzz TIMEOUT 600)
+add_test(NAME fuzz.inputs COMMAND fuzz_test --demo $<TARGET_FILE:homogeneous> --inputs)
+set_tests_properties(fuzz.inputs PROPERTIES LABELS fuzz TIMEOUT 600)
 
 # The sanitizer run's LD_PRELOAD shim (tests/sanitize/keep_loaded.c): itself not instrumented.
 if(MATHSYNTH_SANITIZE)

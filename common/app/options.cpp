@@ -148,7 +148,7 @@ const Flag kFlagTable[] = {
          o.shaderDir = v;
          if (v.empty()) throw UsageError(_("empty value for --shader-dir: allowed an existing folder (leave the flag out for the default)"));
      }},
-    {"--verbose", nullptr, N_("print the backend, GL renderer and files used"),
+    {"--verbose", nullptr, N_("print the backend, GL renderer, files used and a failing shader's whole log"),
      [](Options& o, const std::string&, const std::string&) { o.verbose = true; }},
     {"--gl-debug", nullptr,
      N_("debug context and KHR_debug output: any GL error fails the run (exit 1)\n"

@@ -13,7 +13,15 @@
 //   fuzz_test --demo PATH --font FONT.ttf
 //     Truncated and bit-flipped copies of the real font as MATHSYNTH_FONT: each exits 0
 //     or 1 (one line naming the file), none crashes.
+//   fuzz_test --demo PATH --inputs
+//     Files the user names (issue 23): --presets given a FIFO, devices, a folder, a link to
+//     /dev/zero, random bytes, bit-flipped and truncated copies of a good file, a BOM, NULs,
+//     a huge line, too many presets; --from given bit-flipped and truncated copies of a real
+//     screenshot and crafted ones. Each exits 0 or 2 within its limit, a refusal is one short
+//     printable line, none crashes or hangs, and no input file is changed.
 #include <gtest/gtest.h>
+
+#include <sys/stat.h>
 
 #include <cmath>
 #include <cstdio>
@@ -25,6 +33,7 @@
 #include <sstream>
 
 #include "font_mutants.hpp"
+#include "image/image.hpp"
 #include "process.hpp"
 
 namespace fs = std::filesystem;
@@ -33,7 +42,7 @@ using ms::test::ProcessResult;
 namespace {
 
 std::string gDemo, gFont;
-bool gFlags = false;
+bool gFlags = false, gInputs = false;
 constexpr std::uint32_t kSeed = 20261216u;
 
 struct ParamInfo {
@@ -251,6 +260,104 @@ TEST(FontFuzz, CorruptedFontsExit0Or1AndNeverCrash) {
                 counts.ok, counts.runtimeErrors, counts.refused, counts.crashes);
 }
 
+namespace {
+std::string fileBytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+}
+void writeBytes(const std::string& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
+std::string flipped(std::string b, std::mt19937& rng, size_t from) {
+    const int flips = 1 + int(rng() % 4);
+    for (int i = 0; i < flips && b.size() > from; ++i) b[from + rng() % (b.size() - from)] ^= char(1u << (rng() % 8));
+    return b;
+}
+}  // namespace
+
+TEST(InputFuzz, NamedFilesAreReadOrRefusedInOneLineNeverHang) {
+    if (!gInputs) GTEST_SKIP() << "run with --inputs";
+    const std::string dir = ms::test::outputDir("fuzz/inputs");
+    std::mt19937 rng(kSeed);
+    // What each case is given: the flag, the path; regular files are hashed before and after.
+    std::vector<std::pair<std::string, std::string>> cases;
+    auto file = [&](const std::string& flag, const std::string& name, const std::string& bytes) {
+        writeBytes(dir + "/" + name, bytes);
+        cases.emplace_back(flag, dir + "/" + name);
+    };
+    // --presets
+    const std::string fifo = dir + "/fifo.presets";
+    fs::remove(fifo);
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    fs::remove(dir + "/zero-link.presets");
+    fs::create_symlink("/dev/zero", dir + "/zero-link.presets");
+    fs::create_directories(dir + "/folder.presets");
+    for (const std::string& p : {fifo, std::string("/dev/zero"), std::string("/dev/null"), std::string("/dev/urandom"),
+                                 dir + "/zero-link.presets", dir + "/folder.presets"})
+        cases.emplace_back("--presets", p);
+    const std::string good = "# steps\n[one]\ncamera_yaw=10\ncamera_distance=4\n\n[two words]\ncamera_pitch=-20\ncamera_target=0,1,0\n";
+    file("--presets", "good.presets", good);
+    file("--presets", "bom.presets", "\xEF\xBB\xBF" + good);
+    file("--presets", "crlf.presets", std::regex_replace(good, std::regex("\n"), "\r\n"));
+    file("--presets", "nul.presets", std::string("[x]\ncamera_yaw=1\0" "2\n", 19));
+    file("--presets", "escape.presets", "[x]\ncamera_yaw=\x1b[2J\x07\n");
+    file("--presets", "long-line.presets", "[x]\ncamera_yaw=" + std::string(8'000'000, '7') + "\n");
+    file("--presets", "long-name.presets", "[" + std::string(1'000'000, 'n') + "]\n");
+    file("--presets", "too-big.presets", std::string(17'000'000, '#'));
+    {
+        std::string many;
+        for (int i = 0; i < 10001; ++i) many += "[p" + std::to_string(i) + "]\n";
+        file("--presets", "many.presets", many);
+    }
+    for (int i = 0; i < 12; ++i) {
+        std::string bytes(size_t(1 + rng() % 4096), '\0');
+        for (char& c : bytes) c = char(rng());
+        file("--presets", "random-" + std::to_string(i) + ".presets", bytes);
+    }
+    for (int i = 0; i < 16; ++i) file("--presets", "flipped-" + std::to_string(i) + ".presets", flipped(good, rng, 0));
+    for (int i = 0; i < 8; ++i) file("--presets", "cut-" + std::to_string(i) + ".presets", good.substr(0, rng() % good.size()));
+    // --from
+    const std::string shot = dir + "/shot.png";
+    ASSERT_EQ(ms::test::runProcess({gDemo, "--offscreen", "--size", "32x32", "--no-ui", "--screenshot", shot}).exitCode, 0);
+    const std::string png = fileBytes(shot);
+    const size_t idat = png.find("IDAT") - 4;  // the text chunks lie between IHDR and the pixels
+    file("--from", "same.png", png);
+    for (int i = 0; i < 12; ++i) file("--from", "flipped-" + std::to_string(i) + ".png", flipped(png.substr(0, idat), rng, 33) + png.substr(idat));
+    for (int i = 0; i < 6; ++i) file("--from", "cut-" + std::to_string(i) + ".png", png.substr(0, rng() % png.size()));
+    {
+        std::string huge = png;  // IHDR's width and height: 16000x16000, CRC left wrong
+        for (int at : {16, 20}) huge.replace(size_t(at), 4, std::string("\x00\x00\x3E\x80", 4));
+        file("--from", "huge.png", huge);
+    }
+    cases.emplace_back("--from", dir + "/folder.presets");
+    cases.emplace_back("--from", fifo);
+    cases.emplace_back("--from", "/dev/zero");
+
+    std::map<std::string, std::string> before;
+    for (const auto& [flag, path] : cases)
+        if (fs::is_regular_file(fs::symlink_status(path))) before[path] = fileBytes(path);
+    int refused = 0, accepted = 0, crashes = 0, hangs = 0;
+    for (const auto& [flag, path] : cases) {
+        std::vector<std::string> argv = {gDemo, flag, path};
+        if (flag == "--presets") argv.push_back("--list-presets");
+        else argv.insert(argv.end(), {"--offscreen", "--no-ui", "--screenshot", dir + "/out.png"});
+        const ProcessResult r = ms::test::runProcess(argv, {}, 20);
+        (r.timedOut ? hangs : r.exitCode == 0 ? accepted : r.exitCode == 2 ? refused : crashes)++;
+        EXPECT_TRUE(!r.timedOut && (r.exitCode == 0 || r.exitCode == 2)) << flag << " " << path << ": exit " << r.exitCode << "\n" << r.err.substr(0, 500);
+        if (r.exitCode == 2) {
+            EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << path << ": not one line:\n" << r.err.substr(0, 500);
+            EXPECT_LT(r.err.size(), 600u) << path << ": a long line:\n" << r.err.substr(0, 500);
+            for (const unsigned char c : r.err) EXPECT_TRUE(c >= 0x20 || c == '\n') << path << ": a raw control byte " << int(c) << " in: " << r.err;
+        }
+    }
+    int damaged = 0;
+    for (const auto& [path, bytes] : before)
+        if (fileBytes(path) != bytes) {
+            ++damaged;
+            ADD_FAILURE() << path << " was changed";
+        }
+    std::printf("input fuzz %s: %zu cases, %d refused (exit 2), %d read (exit 0), %d crashes, %d hangs, %d files damaged\n",
+                demoName().c_str(), cases.size(), refused, accepted, crashes, hangs, damaged);
+}
+
 int main(int argc, char** argv) {
     ::testing::InitGoogleTest(&argc, argv);
     bool params = false;
@@ -260,11 +367,13 @@ int main(int argc, char** argv) {
         else if (a == "--font" && i + 1 < argc) gFont = argv[++i];
         else if (a == "--params") params = true;
         else if (a == "--flags") params = gFlags = true;
+        else if (a == "--inputs") gInputs = true;
     }
-    if (gDemo.empty() || (gFont.empty() && !params)) {
-        std::fprintf(stderr, "fuzz_test: --demo PATH and --params, --flags or --font FILE are required\n");
+    if (gDemo.empty() || (gFont.empty() && !params && !gInputs)) {
+        std::fprintf(stderr, "fuzz_test: --demo PATH and --params, --flags, --inputs or --font FILE are required\n");
         return 2;
     }
-    if (!params) ::testing::GTEST_FLAG(filter) = "FontFuzz.*";
+    if (gInputs) ::testing::GTEST_FLAG(filter) = "InputFuzz.*";
+    else if (!params) ::testing::GTEST_FLAG(filter) = "FontFuzz.*";
     return RUN_ALL_TESTS();
 }
