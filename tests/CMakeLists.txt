@@ -20,6 +20,7 @@ add_executable(unit_tests
   unit/test_transitions.cpp
   unit/test_preset_file.cpp
   unit/test_course.cpp
+  unit/test_read_file.cpp
 )
 target_link_libraries(unit_tests PRIVATE mathsynth mathsynth_test_support GTest::gtest_main Eigen3::Eigen)
 add_dependencies(unit_tests mathsynth_locale)  # the French catalog the language tests read
@@ -109,6 +110,8 @@ add_test(NAME fuzz.font COMMAND fuzz_test --demo $<TARGET_FILE:homogeneous> --fo
 set_tests_properties(fuzz.font PROPERTIES LABELS fuzz TIMEOUT 600)
 add_test(NAME fuzz.flags COMMAND fuzz_test --demo $<TARGET_FILE:homogeneous> --flags)
 set_tests_properties(fuzz.flags PROPERTIES LABELS fuzz TIMEOUT 600)
+add_test(NAME fuzz.inputs COMMAND fuzz_test --demo $<TARGET_FILE:homogeneous> --inputs)
+set_tests_properties(fuzz.inputs PROPERTIES LABELS fuzz TIMEOUT 600)
 
 # The sanitizer run's LD_PRELOAD shim (tests/sanitize/keep_loaded.c): itself not instrumented.
 if(MATHSYNTH_SANITIZE)
