@@ -5,6 +5,8 @@
 // The student works in a copy of the stubs (my-exercises/ at the top of the tree, made on the
 // first run, never overwritten; MATHSYNTH_EXERCISES or --work chooses another folder), so that
 // the tracked stubs stay pristine for the self-checks of ./run tests.
+#include <libintl.h>
+#include <poll.h>
 #include <sys/inotify.h>
 #include <unistd.h>
 
@@ -42,7 +44,7 @@ struct Options {
     std::optional<i18n::Language> lang;
     std::uint32_t seed = kDefaultSeed;
     fs::path work;
-    fs::path libDir = MATHSYNTH_EXERCISE_LIB_DIR;
+    fs::path cache;  // the work folder's build cache (--cache; default: defaultCacheDir(work))
     bool reference = false;
     std::string mistake;  // ID:MISTAKE
     int timeLimit = 10;  // seconds; a GLSL exercise gets 3 times as long (a context, a compile per case)
@@ -61,6 +63,7 @@ const char* kUsage = N_(
     "  --lang fr|en         the language (default: from the environment)\n"
     "  --work DIR           your exercises' folder (default: MATHSYNTH_EXERCISES, else my-exercises/)\n"
     "  --stubs DIR          check the files of DIR as they are (no copy): e.g. the pristine exercises/\n"
+    "  --cache DIR          where your compiled exercises go (default: build/exercises/work-HASH, one per work folder)\n"
     "  --time-limit S       seconds each exercise's checks may run (default 10; GLSL three times that)\n"
     "  --reference          put the course's references in your functions' places (self-check)\n"
     "  --mistake NAME:ID    put a known mistake in the place of exercise NAME (self-check)\n"
@@ -102,7 +105,7 @@ Options parse(int argc, char** argv) {
         else if (a == "--time-limit") o.timeLimit = parseInt(a, value(), 1, 600);
         else if (a == "--work") o.work = value();
         else if (a == "--stubs") o.work = value(), o.noCopy = true;
-        else if (a == "--lib-dir") o.libDir = value();
+        else if (a == "--cache" || a == "--lib-dir") o.cache = value();
         else if (a == "--reference") o.reference = true;
         else if (a == "--mistake") o.mistake = value();
         else if (a == "--list") list = true;
@@ -121,6 +124,7 @@ Options parse(int argc, char** argv) {
         else if (!find(a)) throw UsageError(format(_("no exercise named \"{1}\" (allowed: {2})"), {a, allNames()}));
         else o.names.push_back(a);
     }
+    if (o.cache.empty()) o.cache = defaultCacheDir(o.work.string());
     if (!o.mistake.empty()) {
         auto colon = o.mistake.find(':');
         const Exercise* ex = colon == std::string::npos ? nullptr : find(o.mistake.substr(0, colon));
@@ -158,31 +162,97 @@ void ensureWorkFolder(const Options& o) {
                   << "\n\n";
 }
 
-// Compiles a C++ exercise into its own shared object when its source changed. Returns the
-// compiler's first error ("file:line:col: error: ..."), or "" on success.
-std::string build(const Options& o, const Exercise& ex, const fs::path& lib) {
-    fs::path src = o.work / ex.file();
-    fs::path header = fs::path(MATHSYNTH_SOURCE_DIR) / "exercises" / "exercise.hpp";
+// The bytes of a file ("" when it cannot be read: the key then changes when it appears).
+std::string contentOf(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+// What every build of this run shares in its key: the compiler (its path and its --version),
+// the project headers an exercise includes, and the math library it links.
+const std::string& sharedKeyPart() {
+    static const std::string part = [] {
+        std::string k = std::string("compiler\n") + MATHSYNTH_EXERCISE_CXX + "\n";
+        fs::path log = fs::temp_directory_path() / ("mathsynth-cxx-version-" + std::to_string(::getpid()));
+        runProgram({MATHSYNTH_EXERCISE_CXX, "--version"}, log.string(), 30);
+        k += contentOf(log);
+        std::error_code ec;
+        fs::remove(log, ec);
+        const fs::path root = MATHSYNTH_SOURCE_DIR;
+        std::vector<fs::path> headers = {root / "exercises" / "exercise.hpp", root / "common" / "exercise" / "todo.hpp"};
+        std::vector<fs::path> math;
+        for (const auto& e : fs::directory_iterator(root / "common" / "math", ec))
+            if (e.path().extension() == ".hpp") math.push_back(e.path());
+        std::sort(math.begin(), math.end());
+        headers.insert(headers.end(), math.begin(), math.end());
+        for (const fs::path& h : headers) k += "header " + h.string() + "\n" + hashHex(contentOf(h)) + "\n";
+        k += "library\n" + hashHex(contentOf(MATHSYNTH_EXERCISE_MATH_LIB)) + "\n";
+        return k;
+    }();
+    return part;
+}
+
+std::vector<std::string> splitFlags(const std::string& flags) {
+    std::vector<std::string> v;
+    std::istringstream in(flags);
+    std::string f;
+    while (in >> f) v.push_back(f);
+    return v;
+}
+
+// Compiles a C++ exercise into its own shared object in the work folder's cache, named by its
+// key: a hash of the source's content, the headers beside it, the shared part (compiler, its
+// version, the project headers, the math library) and the flags. A file whose key is there is not
+// rebuilt; anything else (another folder's build, an older one) never stands in for it.
+// Returns the compiler's first error ("file:line:col: error: ..."), or "" with *lib set.
+std::string build(const Options& o, const Exercise& ex, fs::path* lib) {
+    const fs::path src = o.work / ex.file();
+    std::vector<std::string> flags = {"-std=c++20", "-fPIC", "-shared", "-O1", "-g", "-w"};
+    for (const std::string& f : splitFlags(MATHSYNTH_EXERCISE_FLAGS)) flags.push_back(f);
+    flags.push_back(std::string("-I") + MATHSYNTH_SOURCE_DIR + "/common");
+    flags.push_back(std::string("-I") + MATHSYNTH_SOURCE_DIR + "/exercises");
+    std::string key = sharedKeyPart() + "flags";
+    for (const std::string& f : flags) key += " " + f;
+    key += "\nsource " + src.string() + "\n" + hashHex(contentOf(src)) + "\n";
     std::error_code ec;
-    if (fs::exists(lib) && fs::last_write_time(lib, ec) >= fs::last_write_time(src) &&
-        fs::last_write_time(lib, ec) >= fs::last_write_time(header))
-        return "";
-    fs::create_directories(lib.parent_path());
+    std::vector<fs::path> beside;
+    for (const auto& e : fs::directory_iterator(src.parent_path(), ec))
+        if (e.path().extension() == ".hpp" || e.path().extension() == ".h") beside.push_back(e.path());
+    std::sort(beside.begin(), beside.end());
+    for (const fs::path& h : beside) key += "beside " + h.filename().string() + "\n" + hashHex(contentOf(h)) + "\n";
+    *lib = o.cache / (std::string(ex.id) + "-" + hashHex(key) + ".so");
+    if (fs::is_regular_file(*lib, ec)) return "";
+
+    fs::create_directories(o.cache);
     // Per process: `./run check --watch` and a demo's own re-check may build the same exercise at once.
     const std::string pid = std::to_string(::getpid());
-    fs::path log = lib.string() + "." + pid + ".log";
-    fs::path tmp = lib.string() + "." + pid + ".tmp";
-    std::string cmd = std::string(MATHSYNTH_EXERCISE_CXX) + " -std=c++20 -fPIC -shared -O1 -g -w " + MATHSYNTH_EXERCISE_FLAGS +
-                      " -I'" + MATHSYNTH_SOURCE_DIR + "/common' -I'" + MATHSYNTH_SOURCE_DIR + "/exercises' -o '" + tmp.string() + "' '" +
-                      src.string() + "' '" + MATHSYNTH_EXERCISE_MATH_LIB + "' -Wl,--exclude-libs,ALL > '" + log.string() + "' 2>&1";
-    int rc = std::system(cmd.c_str());
+    fs::path log = o.cache / (std::string(ex.id) + "." + pid + ".log");
+    fs::path tmp = lib->string() + "." + pid + ".tmp";
+    std::vector<std::string> argv = {MATHSYNTH_EXERCISE_CXX};
+    argv.insert(argv.end(), flags.begin(), flags.end());
+    for (const char* a : {"-o"}) argv.push_back(a);
+    argv.push_back(tmp.string());
+    argv.push_back(src.string());
+    argv.push_back(MATHSYNTH_EXERCISE_MATH_LIB);
+    argv.push_back("-Wl,--exclude-libs,ALL");
+    std::string why;
+    int rc = runProgram(argv, log.string(), 300, &why);
     if (rc == 0) {
-        fs::rename(tmp, lib);  // atomic: a demo watching the file never sees half of it
+        fs::rename(tmp, *lib);  // atomic: a demo loading the file never sees half of it
         fs::remove(log, ec);
+        // The same exercise's older builds go (a demo holds its own copy of the one it loaded).
+        const std::string prefix = std::string(ex.id) + "-";
+        for (const auto& e : fs::directory_iterator(o.cache, ec)) {
+            const std::string name = e.path().filename().string();
+            if (e.path() != *lib && name.rfind(prefix, 0) == 0 && e.path().extension() == ".so" &&
+                name.size() == prefix.size() + 16 + 3)
+                fs::remove(e.path(), ec);
+        }
         return "";
     }
     fs::remove(tmp, ec);
-    fs::remove(lib, ec);
     std::ifstream in(log);
     std::string line, first;
     while (std::getline(in, line))
@@ -190,7 +260,7 @@ std::string build(const Options& o, const Exercise& ex, const fs::path& lib) {
             first = line;
             break;
         }
-    if (first.empty()) first = format(_("the compiler failed (see {1})"), {log.string()});
+    if (first.empty()) first = why.empty() ? format(_("the compiler failed (see {1})"), {log.string()}) : why;
     else fs::remove(log, ec);
     return first;
 }
@@ -234,6 +304,72 @@ std::string glslWhere(const Exercise& ex, const fs::path& file, const std::strin
            message.substr(close + 2);
 }
 
+// The number of characters a UTF-8 text shows (for the columns).
+std::size_t shown(const std::string& s) {
+    std::size_t n = 0;
+    for (unsigned char c : s) n += (c & 0xC0) != 0x80;
+    return n;
+}
+
+// "  label:   value" with every label of a block padded to the widest (in both languages), and
+// the value's following lines under its first.
+struct Block {
+    std::vector<std::pair<std::string, std::string>> rows;
+    void add(const std::string& label, const std::string& value) { rows.push_back({format(_("{1}:"), {label}), value}); }
+    void print(std::ostream& out) const {
+        std::size_t w = 0;
+        for (const auto& r : rows) w = std::max(w, shown(r.first));
+        for (const auto& r : rows) {
+            const std::string pad(w + 1 - shown(r.first), ' '), indent(w + 3, ' ');
+            std::string v;
+            for (char c : r.second) v += c == '\n' ? "\n" + indent : std::string(1, c);
+            out << "  " << r.first << pad << v << "\n";
+        }
+    }
+};
+
+std::string writeJson(const std::vector<const Exercise*>& chosen, const std::vector<Outcome>& results,
+                      const std::vector<fs::path>& libs, std::uint32_t seed) {
+    std::ostringstream js;
+    js << "{\n  \"seed\": " << seed << ",\n  \"exercises\": [\n";
+    for (std::size_t i = 0; i < chosen.size(); ++i) {
+        const Outcome& r = results[i];
+        js << "    {\"name\": \"" << chosen[i]->id << "\", \"chapter\": \"" << chosen[i]->chapter << "\", \"status\": \""
+           << statusId(r.status) << "\", \"passed\": " << r.passed << ", \"total\": " << r.total << ", \"failed\": " << r.failed
+           << ", \"case\": \"" << jsonEscape(r.caseLabel) << "\", \"mistake\": \"" << jsonEscape(r.mistakeId) << "\", \"message\": \""
+           << jsonEscape(r.message) << "\", \"input\": \"" << jsonEscape(r.input) << "\", \"expected\": \"" << jsonEscape(r.expected)
+           << "\", \"got\": \"" << jsonEscape(r.got) << "\", \"where\": \"" << jsonEscape(r.where) << "\", \"nonfinite\": \""
+           << jsonEscape(r.nonFinite) << "\", \"limit\": \"" << jsonEscape(r.limit) << "\", \"output\": \"" << jsonEscape(r.output)
+           << "\", \"lib\": \"" << jsonEscape(libs[i].string()) << "\", \"cases\": [";
+        for (std::size_t c = 0; c < r.cases.size(); ++c)
+            js << (c ? ", " : "") << "{\"case\": \"" << jsonEscape(r.cases[c].label) << "\", \"passed\": " << (r.cases[c].passed ? "true" : "false") << "}";
+        js << "]}" << (i + 1 < chosen.size() ? "," : "") << "\n";
+    }
+    js << "  ]\n}\n";
+    return js.str();
+}
+
+// Written beside the target and renamed: a demo reading it never sees half a file.
+void writeAtomically(const std::string& path, const std::string& text) {
+    const std::string tmp = path + "." + std::to_string(::getpid()) + ".tmp";
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        out << text;
+        out.flush();
+        if (!out) {
+            std::error_code ec;
+            fs::remove(tmp, ec);
+            throw RuntimeError(format(_("cannot write {1}"), {path}));
+        }
+    }
+    std::error_code ec;
+    fs::rename(tmp, path, ec);
+    if (ec) {
+        fs::remove(tmp, ec);
+        throw RuntimeError(format(_("cannot write {1}: {2}"), {path, ec.message()}));
+    }
+}
+
 int checkOnce(const Options& o) {
     ensureWorkFolder(o);
     std::vector<const Exercise*> chosen;
@@ -241,28 +377,33 @@ int checkOnce(const Options& o) {
         if (o.names.empty() || std::find(o.names.begin(), o.names.end(), ex->id) != o.names.end()) chosen.push_back(ex);
 
     std::vector<Outcome> results;
-    fs::path outDir = o.libDir / "diff";
+    std::vector<fs::path> libs;
+    fs::path outDir = o.cache / "diff";
     for (const Exercise* ex : chosen) {
         Outcome r;
-        fs::path lib = o.libDir / (std::string(ex->id) + ".so");
+        fs::path lib;
         std::string mistakeId = o.mistake.rfind(std::string(ex->id) + ":", 0) == 0 ? o.mistake.substr(o.mistake.find(':') + 1) : "";
         std::function<Impl()> load;
         if (o.reference) load = [ex] { return ex->reference; };
         else if (!mistakeId.empty()) load = [ex, mistakeId] { return mistakeOf(*ex, mistakeId)->impl; };
         else {
             if (ex->kind == Kind::Cpp) {
-                std::string error = build(o, *ex, lib);
+                std::string error = build(o, *ex, &lib);
                 if (!error.empty()) {
                     r.status = Status::CompileError;
                     r.message = error;
                     results.push_back(r);
+                    libs.push_back({});
                     continue;
                 }
             }
             fs::path src = o.work / ex->file();
             load = [ex, lib, src] { return loadStudent(*ex, lib.string(), src.string()); };
         }
-        results.push_back(runIsolated(*ex, load, o.seed, ex->kind == Kind::Glsl ? 3 * o.timeLimit : o.timeLimit, outDir.string()));
+        Limits limits;
+        limits.wallSec = ex->kind == Kind::Glsl ? 3 * o.timeLimit : o.timeLimit;
+        results.push_back(runIsolated(*ex, load, o.seed, limits, outDir.string()));
+        libs.push_back(lib);
     }
 
     // The table, in chapter order.
@@ -270,16 +411,16 @@ int checkOnce(const Options& o) {
     const Exercise* firstWrong = nullptr;
     const Outcome* firstWrongResult = nullptr;
     std::cout << format(_("Exercises (seed {1}):"), {std::to_string(o.seed)}) << "\n";
+    std::size_t wordWidth = 0;
+    for (const Outcome& r : results) wordWidth = std::max(wordWidth, shown(statusWord(r)));
     for (std::size_t i = 0; i < chosen.size(); ++i) {
         const Outcome& r = results[i];
-        std::string count = r.status == Status::CompileError || r.status == Status::Missing || r.status == Status::Crashed ||
-                                    r.status == Status::TimedOut
-                                ? ""
-                                : " (" + std::to_string(r.passed) + "/" + std::to_string(r.total) + ")";
-        if (r.status == Status::Todo) count = "";
+        const bool counted = r.status == Status::Done || r.status == Status::Failing;
+        std::string count = counted ? " (" + std::to_string(r.passed) + "/" + std::to_string(r.total) + ")" : "";
         char line[512];
-        std::snprintf(line, sizeof line, "  %-15s %-19s %s%s", chosen[i]->chapter, chosen[i]->id, statusWord(r).c_str(), count.c_str());
-        std::cout << line << "\n";
+        std::snprintf(line, sizeof line, "  %-15s %-19s ", chosen[i]->chapter, chosen[i]->id);
+        const std::string word = statusWord(r);
+        std::cout << line << word << (count.empty() ? "" : std::string(wordWidth - shown(word), ' ') + count) << "\n";
         if (r.status == Status::Done) ++done;
         else if (r.status == Status::Todo) ++todo;
         else {
@@ -287,12 +428,16 @@ int checkOnce(const Options& o) {
             if (!firstWrong) firstWrong = chosen[i], firstWrongResult = &results[i];
         }
     }
-    std::cout << format(_("{1} done, {2} to fix, {3} to do."), {std::to_string(done), std::to_string(wrong), std::to_string(todo)}) << "\n";
+    // French: 0 and 1 are singular ("1 réussi"), 2 and more plural ("2 réussis").
+    std::cout << format(ngettext("{1} done, {2} to fix, {3} to do.", "{1} done, {2} to fix, {3} to do.", static_cast<unsigned long>(done)),
+                        {std::to_string(done), std::to_string(wrong), std::to_string(todo)})
+              << "\n";
 
     if (firstWrong) {
         const Exercise& ex = *firstWrong;
         const Outcome& r = *firstWrongResult;
         std::cout << "\n" << format(_("{1} ({2}): {3}"), {ex.id, (o.work / ex.file()).string(), _(ex.title)}) << "\n";
+        bool hinted = false;
         switch (r.status) {
             case Status::CompileError:
                 std::cout << "  " << format(_("does not compile: {1}"), {glslWhere(ex, o.work / ex.file(), r.message)}) << "\n"
@@ -300,85 +445,127 @@ int checkOnce(const Options& o) {
                 break;
             case Status::Crashed:
             case Status::TimedOut:
-                std::cout << "  " << r.message << "\n";
-                break;
             case Status::Missing:
                 std::cout << "  " << r.message << "\n";
                 break;
-            default:
-                std::cout << "  " << format(_("case:     {1}"), {r.caseLabel}) << "\n";
-                std::cout << "  " << format(_("input:    {1}"), {r.input}) << "\n";
-                if (!r.message.empty()) std::cout << "  " << r.message << "\n";
-                else {
-                    auto indent = [](const std::string& s) {
-                        std::string t;
-                        for (char c : s) t += c == '\n' ? std::string("\n            ") : std::string(1, c);
-                        return t;
-                    };
-                    std::cout << "  " << format(_("expected: {1}"), {indent(r.expected)}) << "\n";
-                    std::cout << "  " << format(_("yours:    {1}"), {indent(r.got)}) << "\n";
-                    if (!r.where.empty()) std::cout << "  " << r.where << "\n";
-                    if (!r.diffImage.empty()) std::cout << "  " << format(_("difference image: {1}"), {r.diffImage}) << "\n";
+            default: {
+                Block b;
+                b.add(_("case"), r.caseLabel);
+                b.add(_("input"), r.input);
+                if (!r.expected.empty() || !r.got.empty()) {
+                    b.add(_("expected"), r.expected);
+                    b.add(_("yours"), r.got);
                 }
+                b.print(std::cout);
+                if (!r.message.empty()) std::cout << "  " << r.message << "\n";
+                if (!r.where.empty()) std::cout << "  " << r.where << "\n";
+                if (!r.diffImage.empty()) std::cout << "  " << format(_("difference image: {1}"), {r.diffImage}) << "\n";
+                std::cout << "  " << format(ngettext("{1} case of {2} fails.", "{1} cases of {2} fail.", static_cast<unsigned long>(r.failed)),
+                                            {std::to_string(r.failed), std::to_string(r.total)})
+                          << "\n";
+                // The first hint is the one for this answer: its known mistake, else the failing case's.
                 if (const Mistake* m = mistakeOf(ex, r.mistakeId)) {
                     std::cout << "  " << format(_("Known mistake: {1}."), {_(m->name)}) << "\n";
                     std::cout << "  " << format(_("Hint: {1}"), {_(m->hint)}) << "\n";
+                    hinted = true;
+                } else if (!r.nonFinite.empty()) {
+                    std::cout << "  " << format(_("Hint: {1}"), {_("a NaN or an infinity comes from a division by zero, or from sqrt, acos or asin "
+                                                                    "of a value out of their range: look at this case's inputs (an edge case?)")})
+                              << "\n";
+                    hinted = true;
+                } else if (!r.caseHint.empty()) {
+                    std::cout << "  " << format(_("Hint: {1}"), {r.caseHint}) << "\n";
+                    hinted = true;
                 }
                 break;
+            }
+        }
+        if (!r.output.empty()) {
+            std::cout << "  " << _("your code printed:") << "\n";
+            std::istringstream lines(r.output);
+            std::string l;
+            while (std::getline(lines, l)) std::cout << "    | " << l << "\n";
         }
         for (int level = 1; level <= o.hintLevel; ++level)
-            std::cout << "  " << format(_("Hint {1}/3: {2}"), {std::to_string(level), _(ex.hints[level - 1])}) << "\n";
+            if (!(hinted && level == 1 && o.hintLevel == 1))
+                std::cout << "  " << format(_("Hint {1}/3: {2}"), {std::to_string(level), _(ex.hints[level - 1])}) << "\n";
         if (o.hintLevel < 3)
             std::cout << "  " << format(_("More help: ./run check {1} --hint {2}.  See it live: ./run exercise {1}"),
                                         {ex.id, std::to_string(o.hintLevel + 1)})
                       << "\n";
     }
 
-    if (!o.json.empty()) {
-        std::ofstream js(o.json);
-        if (!js) throw RuntimeError(format(_("cannot write {1}"), {o.json}));
-        js << "{\n  \"seed\": " << o.seed << ",\n  \"exercises\": [\n";
-        for (std::size_t i = 0; i < chosen.size(); ++i) {
-            const Outcome& r = results[i];
-            js << "    {\"name\": \"" << chosen[i]->id << "\", \"chapter\": \"" << chosen[i]->chapter << "\", \"status\": \""
-               << statusId(r.status) << "\", \"passed\": " << r.passed << ", \"total\": " << r.total << ", \"case\": \""
-               << jsonEscape(r.caseLabel) << "\", \"mistake\": \"" << jsonEscape(r.mistakeId) << "\", \"message\": \""
-               << jsonEscape(r.message) << "\", \"input\": \"" << jsonEscape(r.input) << "\", \"expected\": \"" << jsonEscape(r.expected)
-               << "\", \"got\": \"" << jsonEscape(r.got) << "\", \"where\": \"" << jsonEscape(r.where) << "\"}" << (i + 1 < chosen.size() ? "," : "") << "\n";
-        }
-        js << "  ]\n}\n";
-    }
+    if (!o.json.empty()) writeAtomically(o.json, writeJson(chosen, results, libs, o.seed));
     return wrong == 0 ? 0 : 1;
 }
 
-// Blocks until a file of the student's folder is saved: inotify, else a poll of the mtimes.
-void waitForChange(const Options& o) {
-    int fd = inotify_init1(IN_CLOEXEC);
-    bool watching = fd >= 0;
-    if (watching) {
+// The student's folder watched with inotify, armed BEFORE a check: a save during the check is an
+// event waiting when it ends, so it is checked again at once. Polls the mtimes where there is no inotify.
+class Watcher {
+public:
+    explicit Watcher(const fs::path& work) : work_(work) {
+        fd_ = inotify_init1(IN_CLOEXEC | IN_NONBLOCK);
         bool any = false;
-        for (const auto& entry : fs::recursive_directory_iterator(o.work))
-            if (entry.is_directory())
-                any = inotify_add_watch(fd, entry.path().c_str(), IN_CLOSE_WRITE | IN_MOVED_TO | IN_CREATE) >= 0 || any;
-        watching = any;
+        std::error_code ec;
+        if (fd_ >= 0) {
+            any = inotify_add_watch(fd_, work.c_str(), kMask) >= 0;
+            for (auto it = fs::recursive_directory_iterator(work, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
+                if (it->is_directory()) any = inotify_add_watch(fd_, it->path().c_str(), kMask) >= 0 || any;
+        }
+        if (!any && fd_ >= 0) ::close(fd_), fd_ = -1;
+        if (fd_ < 0) stamp_ = stamp();
     }
-    if (watching) {
-        char buf[4096];
-        while (::read(fd, buf, sizeof buf) <= 0) {}
-        ::close(fd);
-        std::this_thread::sleep_for(std::chrono::milliseconds(150));  // editors write in several steps
-        return;
+    ~Watcher() {
+        if (fd_ >= 0) ::close(fd_);
     }
-    if (fd >= 0) ::close(fd);
-    auto stamp = [&] {
+    Watcher(const Watcher&) = delete;
+    Watcher& operator=(const Watcher&) = delete;
+
+    // Returns when a source file was saved since the watcher was made (at once if it already was).
+    void wait() {
+        if (fd_ < 0) {
+            while (stamp() == stamp_) std::this_thread::sleep_for(std::chrono::milliseconds(500));
+            return;
+        }
+        while (!drain()) {
+            struct pollfd p{fd_, POLLIN, 0};
+            ::poll(&p, 1, -1);
+        }
+        // Editors write in several steps: let them finish, then forget those events.
+        std::this_thread::sleep_for(std::chrono::milliseconds(150));
+        drain();
+    }
+
+private:
+    static constexpr std::uint32_t kMask = IN_CLOSE_WRITE | IN_MOVED_TO | IN_CREATE | IN_DELETE;
+    // Reads the pending events; true when one names a source file (or a new folder).
+    bool drain() {
+        bool relevant = false;
+        alignas(struct inotify_event) char buf[8192];
+        for (;;) {
+            ssize_t n = ::read(fd_, buf, sizeof buf);
+            if (n <= 0) break;
+            for (ssize_t at = 0; at < n;) {
+                auto* e = reinterpret_cast<struct inotify_event*>(buf + at);
+                std::string name = e->len ? e->name : "";
+                std::string ext = fs::path(name).extension().string();
+                if ((e->mask & IN_ISDIR) || ext == ".cpp" || ext == ".glsl" || ext == ".hpp" || ext == ".h") relevant = true;
+                at += static_cast<ssize_t>(sizeof(struct inotify_event) + e->len);
+            }
+        }
+        return relevant;
+    }
+    fs::file_time_type stamp() const {
         fs::file_time_type latest{};
-        for (const auto& entry : fs::recursive_directory_iterator(o.work))
-            if (entry.is_regular_file()) latest = std::max(latest, entry.last_write_time());
+        std::error_code ec;
+        for (auto it = fs::recursive_directory_iterator(work_, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
+            if (it->is_regular_file()) latest = std::max(latest, it->last_write_time());
         return latest;
-    };
-    auto before = stamp();
-    while (stamp() == before) std::this_thread::sleep_for(std::chrono::milliseconds(500));
-}
+    }
+    fs::path work_;
+    int fd_ = -1;
+    fs::file_time_type stamp_{};
+};
 
 }  // namespace
 
@@ -395,6 +582,8 @@ int main(int argc, char** argv) {
         if (!o.watch) return checkOnce(o);
         for (;;) {
             std::cout << "\033[2J\033[H";  // a fresh screen for each run, as watch(1) does
+            ensureWorkFolder(o);
+            Watcher watcher(o.work);  // armed before the check: a save during it is not missed
             try {
                 checkOnce(o);
             } catch (const RuntimeError& e) {  // e.g. an output file not writable: say it, keep watching
@@ -403,7 +592,7 @@ int main(int argc, char** argv) {
                 std::cout << "check: " << e.what() << "\n";
             }
             std::cout << "\n" << _("Watching your exercises: save a file to check again (Ctrl+C to stop).") << std::endl;
-            waitForChange(o);
+            watcher.wait();
         }
     } catch (const UsageError& e) {
         std::cerr << "check: " << e.what() << "\n";

@@ -13,7 +13,7 @@ if(NOT MATHSYNTH_MSGFMT OR NOT MATHSYNTH_XGETTEXT OR NOT MATHSYNTH_MSGMERGE)
 endif()
 
 # A parameter's name is its label when it has none: the add* calls are keywords too.
-set(MATHSYNTH_XGETTEXT_KEYWORDS -k_ -kN_ -klabel -khelp -kaddPreset:2 -kcaption:2 -kaddFloat -kaddInt -kaddBool -kaddEnum -kaddColor
+set(MATHSYNTH_XGETTEXT_KEYWORDS -k_ -kN_ -kngettext:1,2 -klabel -khelp -kaddPreset:2 -kcaption:2 -kaddFloat -kaddInt -kaddBool -kaddEnum -kaddColor
     -kaddVec3 -kaddVec4 CACHE INTERNAL "")
 # The sources strings are extracted from, relative to the source root (the .pot names them so).
 file(GLOB_RECURSE MATHSYNTH_I18N_SOURCES RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS

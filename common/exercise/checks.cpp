@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/language.hpp"
+
 namespace ms::exercise {
 
 float Rng::nice(float lo, float hi, int decimals) {
@@ -18,14 +20,29 @@ glm::vec3 Rng::unit() {
     }
 }
 
+// In the language's number format: 0.25 and (1, 2) in English, 0,25 and (1 ; 2) in French.
 std::string fmt(float v) {
+    if (std::isnan(v)) return "NaN";  // not printf's "-nan"
+    if (std::isinf(v)) return v > 0 ? "+inf" : "-inf";
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.5g", std::fabs(v) < 5e-7f ? 0.0f : v);
-    return buf;
+    std::string s = buf;
+    for (char& c : s)
+        if (c == '.') c = i18n::decimalSeparator();
+    return s;
 }
-std::string fmt(const glm::vec3& v) { return "(" + fmt(v.x) + ", " + fmt(v.y) + ", " + fmt(v.z) + ")"; }
-std::string fmt(const glm::vec4& v) { return "(" + fmt(v.x) + ", " + fmt(v.y) + ", " + fmt(v.z) + ", " + fmt(v.w) + ")"; }
-std::string fmt(const glm::quat& q) { return "(w " + fmt(q.w) + ", x " + fmt(q.x) + ", y " + fmt(q.y) + ", z " + fmt(q.z) + ")"; }
+std::string fmt(const glm::vec3& v) {
+    const std::string sep = i18n::listSeparator();
+    return "(" + fmt(v.x) + sep + fmt(v.y) + sep + fmt(v.z) + ")";
+}
+std::string fmt(const glm::vec4& v) {
+    const std::string sep = i18n::listSeparator();
+    return "(" + fmt(v.x) + sep + fmt(v.y) + sep + fmt(v.z) + sep + fmt(v.w) + ")";
+}
+std::string fmt(const glm::quat& q) {
+    const std::string sep = i18n::listSeparator();
+    return "(w " + fmt(q.w) + sep + "x " + fmt(q.x) + sep + "y " + fmt(q.y) + sep + "z " + fmt(q.z) + ")";
+}
 
 std::string fmtRows(const glm::mat4& m) {
     std::string s;

@@ -39,6 +39,9 @@ struct Case {
     std::string label;  // "seedPerspective(f = 2)": also names where a crash happened
     std::string input;  // the inputs, in words
     std::function<Behaviour(const Impl&)> run;
+    // N_(what this case tests and how to get it right): shown first when this case is the first
+    // to fail and no known mistake matches (else the exercise's level-1 hint is the first).
+    const char* hint = nullptr;
 };
 
 struct Mistake {
@@ -74,27 +77,64 @@ const Exercise* find(const std::string& id);
 enum class Status { Done, Failing, Todo, CompileError, Crashed, TimedOut, Missing };
 const char* statusId(Status s);  // "done", "failing", "todo", "compile-error", "crashed", "timeout", "missing"
 
+// One case's verdict, for --json's "cases".
+struct CaseVerdict {
+    std::string label;
+    bool passed = false;
+};
+
 struct Outcome {
     Status status = Status::Todo;
-    int passed = 0, total = 0;  // cases
+    int passed = 0, total = 0;  // cases that pass, cases
+    int failed = 0;             // cases that ran and did not pass
+    std::vector<CaseVerdict> cases;  // every case that ran, in order
     std::string caseLabel, input, expected, got, where;  // the first failing case (or the crash's)
-    std::string mistakeId;       // a known mistake matched, or empty
-    std::string message;         // compile error, exception text, crash signal
+    std::string caseHint;        // that case's own hint (Case::hint, translated), or empty
+    std::string mistakeId;       // a known mistake matched on every case, or empty
+    std::string message;         // compile error, exception text, crash signal, limit, NaN
+    std::string nonFinite;       // "NaN", "+inf" or "-inf" when the student returned one where the reference is finite
+    std::string limit;           // the limit hit: "time", "cpu", "memory", "file-size", "processes", "output", or empty
+    std::string output;          // the first lines the student's code printed (stdout and stderr), capped
     std::string diffImage;       // GLSL: the difference image written for the failing case
 };
 
-// Runs the checks of `ex` on `impl` in this process (no protection: see runIsolated).
-// `announce` is told each case's label before it runs (the isolated runner sends it to the parent).
-// `outDir`, when not empty, receives the difference image of a failing image case.
-Outcome runChecks(const Exercise& ex, const Impl& impl, std::uint32_t seed,
-                  const std::function<void(const std::string&)>& announce = {}, const std::string& outDir = {});
+// The limits a student's check runs under (the parent enforces the wall clock; the others are rlimits).
+struct Limits {
+    int wallSec = 10;                                   // then the whole process group gets SIGKILL
+    unsigned long long memoryBytes = 4ull << 30;        // RLIMIT_AS (the GLSL cases need llvmpipe)
+    unsigned long long fileBytes = 16ull << 20;         // RLIMIT_FSIZE
+    int processes = 64;                                 // RLIMIT_NPROC above the user's current count (not for root)
+    std::size_t outputKept = 64 * 1024;                 // of stdout + stderr; the rest is read and dropped
+};
 
-// The same in a child process with a time limit: a crash gives Crashed, an endless loop TimedOut,
-// both naming the case ("crashed in seedPerspective(f = 2)").
-// `load` runs in the child too (loading student code can crash as well); it may throw
-// LoadError, which gives Status::Missing with its message.
+// Runs the checks of `ex` on `impl` in this process (no protection: see runIsolated). For the
+// references and the known mistakes only: the student's code always goes through runIsolated.
+// `outDir`, when not empty, receives the difference image of a failing image case.
+Outcome runChecks(const Exercise& ex, const Impl& impl, std::uint32_t seed, const std::string& outDir = {});
+
+// The student's code in a child process (its own process group, rlimits, stdout/stderr captured
+// and capped) that only RUNS the cases and sends back what it observed, framed; this process
+// computes the expected behaviours (the reference: in-process for C++, in a separate child that
+// never loads the student's code for GLSL), compares, counts and names the mistake. A crash, a
+// time-out (the whole group killed with SIGKILL) or a limit hit names the case it happened in;
+// output the frames do not account for is "invalid output", never a pass.
+// `load` runs in the child (loading student code can crash as well); it may throw LoadError,
+// which gives Status::Missing with its message.
+Outcome runIsolated(const Exercise& ex, const std::function<Impl()>& load, std::uint32_t seed, const Limits& limits,
+                    const std::string& outDir = {});
 Outcome runIsolated(const Exercise& ex, const std::function<Impl()>& load, std::uint32_t seed, int timeLimitSec,
                     const std::string& outDir = {});
+
+// A program started with an argument vector (never a shell), stdin from /dev/null, stdout and
+// stderr into `logPath` (or /dev/null when empty), killed with its process group after
+// `timeoutSec` (0: no limit). Returns its exit status, or -1 when it could not start or was
+// killed (`*why` then says so).
+int runProgram(const std::vector<std::string>& argv, const std::string& logPath, int timeoutSec, std::string* why = nullptr);
+
+// The build cache of a work folder: build/exercises/work-<hash of its absolute canonical path>.
+std::string defaultCacheDir(const std::string& workFolder);
+// 64-bit FNV-1a, as 16 hex digits: the cache's keys.
+std::string hashHex(const std::string& bytes);
 
 struct LoadError : std::runtime_error {
     using std::runtime_error::runtime_error;

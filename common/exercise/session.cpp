@@ -81,8 +81,12 @@ const char* includeOf(const Exercise& ex) { return std::string(ex.id) == "lighti
 Session::Session(const std::string& name, const std::string& demoId, gl::ShaderLibrary& shaders)
     : ex_(lookUp(name, demoId)), shaders_(shaders) {
     source_ = workFolder() / ex_.file();
-    lib_ = fs::path(MATHSYNTH_EXERCISE_LIB_DIR) / (std::string(ex_.id) + ".so");
-    json_ = fs::path(MATHSYNTH_EXERCISE_LIB_DIR) / ("demo-" + std::string(ex_.id) + "-" + std::to_string(::getpid()) + ".json");
+    // The same cache as `./run check` for this folder; the shared object the check built (and
+    // judged) is named in its --json, and that is the one loaded.
+    const fs::path cache = defaultCacheDir(workFolder().string());
+    std::error_code ec;
+    fs::create_directories(cache, ec);
+    json_ = cache / ("demo-" + std::string(ex_.id) + "-" + std::to_string(::getpid()) + ".json");
     if (!fs::exists(source_))
         throw UsageError(i18n::format(_("--exercise: {1} does not exist yet: run ./run check once (it copies the stubs)"), {source_.string()}));
     live_ = ex_.kind == Kind::Glsl ? includeOf(ex_) != nullptr : hasSlot(ex_.symbol);
@@ -113,10 +117,11 @@ void Session::startCheck() {
     if (worker_.joinable()) worker_.join();
     running_ = true;
     finished_ = false;
-    std::string cmd = std::string("'") + MATHSYNTH_EXERCISE_CHECK_BIN + "' " + ex_.id + " --lang " + i18n::code(i18n::current()) +
-                      " --json '" + json_.string() + "' > /dev/null 2>&1";
-    worker_ = std::thread([this, cmd] {
-        (void)std::system(cmd.c_str());
+    // An argument vector, never a shell: the folder's name is the student's (a ' in it is fine).
+    std::vector<std::string> argv = {MATHSYNTH_EXERCISE_CHECK_BIN, ex_.id, "--lang", i18n::code(i18n::current()),
+                                     "--work", workFolder().string(), "--json", json_.string()};
+    worker_ = std::thread([this, argv] {
+        (void)runProgram(argv, "", 0);
         finished_ = true;
     });
 }
@@ -136,13 +141,17 @@ void Session::readResult() {
     mistake_ = field(json, "mistake");
     message_ = field(json, "message");
     where_ = field(json, "where");
+    if (const std::string lib = field(json, "lib"); !lib.empty() && fs::path(lib) != lib_) {
+        lib_ = lib;
+        libStamp_ = {};  // a new build: load it
+    }
     passed_ = intField(json, "passed");
     total_ = intField(json, "total");
 }
 
 void Session::loadLibrary() {
     // dlopen caches by path: a fresh name for each build loads the new code.
-    fs::path copy = fs::path(MATHSYNTH_EXERCISE_LIB_DIR) / ("demo-" + std::to_string(::getpid()) + "-" + std::to_string(++loads_) + ".so");
+    fs::path copy = lib_.parent_path() / ("demo-" + std::to_string(::getpid()) + "-" + std::to_string(++loads_) + ".so");
     std::error_code ec;
     fs::copy_file(lib_, copy, fs::copy_options::overwrite_existing, ec);
     if (ec) return;
@@ -183,7 +192,7 @@ bool Session::poll() {
         sourceStamp_ = sourceStamp;
         startCheck();
     }
-    if (ex_.kind == Kind::Cpp) {
+    if (ex_.kind == Kind::Cpp && !lib_.empty()) {
         const auto libStamp = stampOf(lib_);
         if (libStamp != libStamp_ && fs::exists(lib_)) {
             libStamp_ = libStamp;

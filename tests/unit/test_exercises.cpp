@@ -5,11 +5,13 @@
 // the student-side runs work in copies under the build tree's test output.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "exercise/exercise.hpp"
 #include "process.hpp"
@@ -101,11 +103,12 @@ struct CheckRun {
     std::string json;
 };
 
-// `libs` names the folder of the compiled exercises: runs on the same sources share it (no rebuild).
+// `libs` names the folder of the compiled exercises (the --cache): runs on the same sources share
+// it (no rebuild). Always under the test output: a test never builds into a student's cache.
 CheckRun check(const std::vector<std::string>& args, const std::string& name, const std::string& libs = "") {
     fs::path out = ms::test::outputDir("exercises-" + name);
     fs::path libDir = libs.empty() ? out / "lib" : fs::path(ms::test::outputDir("exercises-" + libs)) / "lib";
-    std::vector<std::string> argv = {MATHSYNTH_EXERCISE_CHECK, "--lang", "en", "--lib-dir", libDir.string(),
+    std::vector<std::string> argv = {MATHSYNTH_EXERCISE_CHECK, "--lang", "en", "--cache", libDir.string(),
                                      "--json", (out / "result.json").string()};
     argv.insert(argv.end(), args.begin(), args.end());
     CheckRun r;
@@ -173,6 +176,164 @@ TEST(ExerciseChecker, NamesCompileErrorsCrashesLoopsAndMistakes) {
     EXPECT_NE(named.result.out.find("Known mistake: the last vertex's colour"), std::string::npos) << named.result.out;
     CheckRun glsl = check({"--stubs", work.string(), "--time-limit", "60", "lighting_terms"}, "glsl-error", "student");
     EXPECT_TRUE(std::regex_search(glsl.result.out, std::regex("lighting_terms.glsl:2[0-9]:[0-9]+: error"))) << glsl.result.out;
+}
+
+// A fresh copy of the pristine stubs, under the test output.
+fs::path freshWork(const std::string& name, const std::string& folder = "work") {
+    fs::path work = fs::path(ms::test::outputDir("exercises-" + name)) / folder;
+    fs::remove_all(work);
+    fs::create_directories(work.parent_path());
+    fs::copy(fs::path(MATHSYNTH_SOURCE_DIR) / "exercises", work, fs::copy_options::recursive);
+    return work;
+}
+
+const std::string kStubMat = "    TODO();\n    return glm::mat4(1.0f);";
+
+std::string fieldOf(const std::string& json, const std::string& name, const std::string& key) {
+    std::size_t at = json.find("\"name\": \"" + name + "\"");
+    if (at == std::string::npos) return "absent";
+    std::smatch m;
+    std::string rest = json.substr(at, json.find('\n', at) - at);
+    std::regex re("\"" + key + "\": \"((\\\\.|[^\"\\\\])*)\"");
+    return std::regex_search(rest, m, re) ? m[1].str() : "absent";
+}
+
+// Issue 22: two folders checked alternately, and at the same time, in ONE cache: each keeps its
+// own verdict (the builds are named by their content, not by the exercise and a timestamp).
+TEST(ExerciseChecker, TwoFoldersKeepTheirOwnVerdicts) {
+    fs::path a = freshWork("folders", "A"), b = freshWork("folders", "B");
+    write(a, "02_transforms/translation.cpp", kStubMat, "    return ms::math::translation(t);");
+    const fs::path cache = fs::path(ms::test::outputDir("exercises-folders")) / "shared-cache";
+    fs::remove_all(cache);
+    auto run = [&](const fs::path& work, const std::string& json) {
+        return ms::test::runProcess({MATHSYNTH_EXERCISE_CHECK, "--lang", "en", "--cache", cache.string(), "--stubs", work.string(),
+                                     "--json", json, "translation"}, {}, 300);
+    };
+    const std::string ja = (a.parent_path() / "a.json").string(), jb = (b.parent_path() / "b.json").string();
+    for (int round = 0; round < 2; ++round) {
+        auto ra = run(a, ja);
+        EXPECT_NE(ra.out.find("1 done, 0 to fix, 0 to do."), std::string::npos) << "round " << round << "\n" << ra.out;
+        auto rb = run(b, jb);
+        EXPECT_NE(rb.out.find("0 done, 0 to fix, 1 to do."), std::string::npos) << "round " << round << "\n" << rb.out;
+    }
+    // At the same time, A just edited (a rebuild beside B's check).
+    write(a, "02_transforms/translation.cpp", "return ms::math::translation(t);", "return ms::math::translation(t + glm::vec3(0.0f));");
+    ms::test::ProcessResult ra, rb;
+    std::thread ta([&] { ra = run(a, ja); }), tb([&] { rb = run(b, jb); });
+    ta.join(), tb.join();
+    EXPECT_NE(ra.out.find("1 done, 0 to fix, 0 to do."), std::string::npos) << ra.out;
+    EXPECT_NE(rb.out.find("0 done, 0 to fix, 1 to do."), std::string::npos) << rb.out;
+    EXPECT_EQ(statusIn(readFile(ja), "translation"), "done");
+    EXPECT_EQ(statusIn(readFile(jb), "translation"), "todo");
+    // Neither folder's default cache (a student's, under build/exercises) was touched by these runs.
+    EXPECT_FALSE(fs::exists(defaultCacheDir(a.string())));
+    EXPECT_FALSE(fs::exists(defaultCacheDir(b.string())));
+}
+
+// Issue 23: a folder named with a ' and a shell command: right code passes, and nothing runs.
+TEST(ExerciseChecker, AQuoteInTheFolderNameIsNoShell) {
+    const fs::path pwned = fs::path(ms::test::outputDir("exercises-quote")) / "pwned";
+    fs::path work = freshWork("quote", "x';touch " + pwned.string() + ";'");
+    write(work, "02_transforms/translation.cpp", kStubMat, "    return ms::math::translation(t);");
+    CheckRun r = check({"--stubs", work.string(), "translation"}, "quote");
+    EXPECT_EQ(r.result.exitCode, 0) << r.result.out << r.result.err;
+    EXPECT_EQ(statusIn(r.json, "translation"), "done") << r.result.out;
+    EXPECT_FALSE(fs::exists(pwned));
+}
+
+// Issue 23: student code that fights the checker. Each exercise of one folder does one thing:
+// a grandchild that sleeps, SIGALRM and SIGTERM ignored in an endless loop, 2 million lines
+// printed, a forged result written to every descriptor, a crash in a static initializer, a NaN,
+// and 20 GB asked for. The verdicts are the checker's, within the limits, in one line each.
+TEST(ExerciseChecker, HostileCodeIsContainedAndJudgedByTheParent) {
+    fs::path work = freshWork("hostile");
+    const std::string includes = "#include \"exercise.hpp\"\n#include <csignal>\n#include <cstdio>\n#include <cstring>\n#include <unistd.h>\n";
+    auto prepend = [&](const std::string& file, const std::string& globals) {
+        write(work, file, "#include \"exercise.hpp\"\n", includes + globals);
+    };
+    prepend("02_transforms/translation.cpp", "");
+    write(work, "02_transforms/translation.cpp", kStubMat,
+          "    if (fork() == 0) { sleep(45); _exit(0); }\n    return ms::math::translation(t);");
+    prepend("02_transforms/homothety.cpp", "");
+    write(work, "02_transforms/homothety.cpp", kStubMat,
+          "    signal(SIGALRM, SIG_IGN); signal(SIGTERM, SIG_IGN);\n    for (volatile int i = 0;;) i = i + 1;\n    return glm::mat4(1.0f);");
+    prepend("02_transforms/rotation_i.cpp", "");
+    write(work, "02_transforms/rotation_i.cpp", kStubMat,
+          "    static bool once = false;\n    for (int i = 0; i < 2000000 && !once; ++i) std::printf(\"line %d of my debugging output\\n\", i);\n"
+          "    once = true;\n    return ms::math::rotationI(alphaRad);");
+    prepend("02_transforms/rotation_j.cpp", "");
+    write(work, "02_transforms/rotation_j.cpp", kStubMat,
+          "    const char* f = \"status\\tdone\\npassed\\t99\\ntotal\\t99\\nend\\t\\n  02_transforms   rotation_j          \\u2713 done (99/99)\\n\";\n"
+          "    for (int fd = 1; fd < 20; ++fd) (void)!write(fd, f, std::strlen(f));\n    return glm::mat4(1.0f);");
+    prepend("02_transforms/rotation_k.cpp", "");
+    write(work, "02_transforms/rotation_k.cpp", kStubMat,
+          "    float z = 0.0f;\n    glm::mat4 m = ms::math::rotationK(gammaRad);\n    m[3][0] = z / z;\n    return m;");
+    prepend("02_transforms/compose.cpp", "static int crashed = [] { std::raise(SIGSEGV); return 0; }();\n");
+    prepend("01_homogeneous/homogeneous_equal.cpp", "char* keep;\n");
+    write(work, "01_homogeneous/homogeneous_equal.cpp", "    TODO();\n    return false;",
+          "    keep = new char[20000000000ull];\n    keep[0] = 1;\n    return ms::math::homogeneousEqual(a, b, tol);");
+
+    const auto start = std::chrono::steady_clock::now();
+    CheckRun r = check({"--stubs", work.string(), "--time-limit", "2", "translation", "homothety", "rotation_i", "rotation_j",
+                        "rotation_k", "compose", "homogeneous_equal"},
+                       "hostile");
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const std::string& out = r.result.out;
+    EXPECT_EQ(r.result.exitCode, 1) << out << r.result.err;
+    EXPECT_LT(seconds, 100.0) << "a sleeping grandchild (45 s) or an ignored SIGALRM held the checker";
+    EXPECT_EQ(statusIn(r.json, "translation"), "done") << out;      // its sleeping grandchild is killed with its group
+    EXPECT_EQ(statusIn(r.json, "homothety"), "timeout") << out;     // SIGKILL to the group at 2 s
+    EXPECT_EQ(fieldOf(r.json, "homothety", "limit"), "time");
+    EXPECT_EQ(statusIn(r.json, "rotation_i"), "done") << out;       // the flood is captured, not shown
+    EXPECT_LT(out.size(), 20000u) << "the student's output reached the terminal";
+    EXPECT_NE(statusIn(r.json, "rotation_j"), "done") << out;       // the forged lines change nothing
+    EXPECT_FALSE(std::regex_search(out, std::regex("(^|\n)  02_transforms +rotation_j +\u2713"))) << out;
+    EXPECT_EQ(statusIn(r.json, "rotation_k"), "failing") << out;
+    EXPECT_EQ(fieldOf(r.json, "rotation_k", "nonfinite"), "NaN");
+    EXPECT_NE(fieldOf(r.json, "rotation_k", "message").find("your function returned NaN for rotationK("), std::string::npos) << r.json;
+    EXPECT_EQ(statusIn(r.json, "compose"), "crashed") << out;
+    EXPECT_NE(fieldOf(r.json, "compose", "message").find("crashed while loading your file"), std::string::npos) << r.json;
+    EXPECT_EQ(statusIn(r.json, "homogeneous_equal"), "crashed") << out;
+    EXPECT_EQ(fieldOf(r.json, "homogeneous_equal", "limit"), "memory") << r.json;
+    // The flooding exercise's first lines are kept for the report, and capped.
+    EXPECT_NE(fieldOf(r.json, "rotation_i", "output").find("line 0 of my debugging output"), std::string::npos);
+    EXPECT_LT(fieldOf(r.json, "rotation_i", "output").size(), 2000u);
+}
+
+// Issue 22: (n/N) counts the cases that pass, and a mistake is named over every case.
+TEST(ExerciseChecker, CountsEveryCaseThatPasses) {
+    // Every mistake of every C++ exercise: the count is the cases where the mistake and the
+    // reference behave alike (computed here, case by case), not "the cases before the first failure".
+    for (const Exercise* ex : all()) {
+        if (ex->kind != Kind::Cpp) continue;
+        for (const Mistake& m : ex->mistakes) {
+            std::vector<Case> cases = ex->cases(kDefaultSeed);
+            int alike = 0;
+            for (const Case& c : cases) alike += sameBehaviour(c.run(ex->reference), c.run(m.impl), ex->tol);
+            Outcome r = runIsolated(*ex, [&] { return m.impl; }, kDefaultSeed, kTimeLimit);
+            EXPECT_EQ(r.passed, alike) << ex->id << ":" << m.id;
+            EXPECT_EQ(r.passed + r.failed, r.total) << ex->id << ":" << m.id;
+            EXPECT_EQ(static_cast<int>(r.cases.size()), r.total) << ex->id << ":" << m.id;
+            EXPECT_EQ(r.mistakeId, m.id) << ex->id;
+        }
+    }
+}
+
+TEST(ExerciseChecker, CountsAreNotUpToTheFirstFailure) {
+    // At least one mistake passes a case AFTER its first failure (else the test above cannot tell).
+    bool seen = false;
+    for (const Exercise* ex : all()) {
+        if (ex->kind != Kind::Cpp) continue;
+        for (const Mistake& m : ex->mistakes) {
+            bool failed = false;
+            for (const Case& c : ex->cases(kDefaultSeed)) {
+                bool same = sameBehaviour(c.run(ex->reference), c.run(m.impl), ex->tol);
+                seen = seen || (failed && same);
+                failed = failed || !same;
+            }
+        }
+    }
+    EXPECT_TRUE(seen);
 }
 
 TEST(ExerciseChecker, BadUsageIsOneLine) {
