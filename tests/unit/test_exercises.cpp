@@ -204,7 +204,6 @@ TEST(ExerciseChecker, TwoFoldersKeepTheirOwnVerdicts) {
     fs::path a = freshWork("folders", "A"), b = freshWork("folders", "B");
     write(a, "02_transforms/translation.cpp", kStubMat, "    return ms::math::translation(t);");
     const fs::path cache = fs::path(ms::test::outputDir("exercises-folders")) / "shared-cache";
-    fs::remove_all(cache);
     auto run = [&](const fs::path& work, const std::string& json) {
         return ms::test::runProcess({MATHSYNTH_EXERCISE_CHECK, "--lang", "en", "--cache", cache.string(), "--stubs", work.string(),
                                      "--json", json, "translation"}, {}, 300);
