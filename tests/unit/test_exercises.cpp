@@ -5,6 +5,10 @@
 // the student-side runs work in copies under the build tree's test output.
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +16,8 @@
 #include <set>
 #include <sstream>
 #include <thread>
+
+#include <fcntl.h>
 
 #include "exercise/exercise.hpp"
 #include "process.hpp"
@@ -297,6 +303,47 @@ TEST(ExerciseChecker, HostileCodeIsContainedAndJudgedByTheParent) {
     // The flooding exercise's first lines are kept for the report, and capped.
     EXPECT_NE(fieldOf(r.json, "rotation_i", "output").find("line 0 of my debugging output"), std::string::npos);
     EXPECT_LT(fieldOf(r.json, "rotation_i", "output").size(), 2000u);
+}
+
+// Issue 22: --watch checks again after a save made DURING a check. The student's function itself
+// saves another exercise's file the first time it runs (then waits a second, so the save is
+// surely inside the check): a second check must follow, with no save after the first one.
+TEST(ExerciseChecker, WatchSeesASaveMadeDuringTheCheck) {
+    fs::path work = freshWork("watch");
+    const fs::path marker = work.parent_path() / "saved-once", other = work / "02_transforms" / "homothety.cpp";
+    fs::remove(marker);
+    write(work, "02_transforms/translation.cpp", "#include \"exercise.hpp\"\n",
+          "#include \"exercise.hpp\"\n#include <filesystem>\n#include <fstream>\n#include <unistd.h>\n");
+    write(work, "02_transforms/translation.cpp", kStubMat,
+          "    if (!std::filesystem::exists(\"" + marker.string() + "\")) {\n"
+          "        std::ofstream(\"" + marker.string() + "\") << 1;\n"
+          "        std::ofstream(\"" + other.string() + "\", std::ios::app) << \"// saved during the check\\n\";\n"
+          "        sleep(1);\n    }\n    return ms::math::translation(t);");
+    const fs::path log = work.parent_path() / "watch.log";
+    const std::string cache = (work.parent_path() / "lib").string();
+    std::vector<std::string> args = {MATHSYNTH_EXERCISE_CHECK, "--lang", "en", "--cache", cache, "--stubs", work.string(), "--watch", "translation"};
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&fa, 1, 2);
+    pid_t pid = -1;
+    ASSERT_EQ(posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ), 0);
+    posix_spawn_file_actions_destroy(&fa);
+    auto checks = [&] {
+        std::string text = readFile(log);
+        int n = 0;
+        for (std::size_t at = 0; (at = text.find("Exercises (seed", at)) != std::string::npos; ++at) ++n;
+        return n;
+    };
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(180);
+    while (checks() < 2 && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    kill(pid, SIGTERM);
+    waitpid(pid, nullptr, 0);
+    EXPECT_TRUE(fs::exists(marker));
+    EXPECT_GE(checks(), 2) << readFile(log);
 }
 
 // Issue 22: (n/N) counts the cases that pass, and a mistake is named over every case.
