@@ -1,4 +1,4 @@
-// Exercise homogeneous_equal — Slide "Propriété : l'égalité":
+// Exercise / Exercice homogeneous_equal — Slide / Diapositive "Propriété : l'égalité":
 //
 //   A = (x_A, y_A, z_A, w_A) et B = (x_B, y_B, z_B, w_B) sont égaux ssi
 //   ∃ k ∈ ℝ tq x_A = k.x_B, y_A = k.y_B, z_A = k.z_B et w_A = k.w_B.
@@ -10,7 +10,7 @@
 //   à la plus grande |coordonnée|). Les points à l'infini (w = 0) proportionnels sont égaux
 //   aussi ; (0, 0, 0, 0) n'est égal à rien.
 //
-// Check it: ./run check homogeneous_equal      See it in the demo: ./run exercise homogeneous_equal
+// Check it / Vérifiez-le : ./run check homogeneous_equal      See it in the demo / Voyez-le dans la démo : ./run exercise homogeneous_equal
 #include "exercise.hpp"
 
 namespace student {

@@ -1,4 +1,4 @@
-// Exercise to_cartesian — Slide "Des coordonnées homogènes aux coordonnées 3D":
+// Exercise / Exercice to_cartesian — Slide / Diapositive "Des coordonnées homogènes aux coordonnées 3D":
 //
 //   « Normaliser le résultat en divisant toutes les coordonnées par w (si non nul) puis ôter la coordonnée en w. »
 //   (2, 4, 6, 2)_4 ≡ (1, 2, 3)_3
@@ -10,7 +10,7 @@
 //   point = (x/w, y/w, z/w). Si |w| <= eps c'est une direction : atInfinity = true et
 //   direction = (x, y, z) rendu unitaire (laissé nul si x = y = z = 0).
 //
-// Check it: ./run check to_cartesian      See it in the demo: ./run exercise to_cartesian
+// Check it / Vérifiez-le : ./run check to_cartesian      See it in the demo / Voyez-le dans la démo : ./run exercise to_cartesian
 #include "exercise.hpp"
 
 namespace student {

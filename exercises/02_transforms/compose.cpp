@@ -1,4 +1,4 @@
-// Exercise compose — Slide "Appliquer une transformation": q = Tp. A composition is written as a product:
+// Exercise / Exercice compose — Slide / Diapositive "Appliquer une transformation": q = Tp. A composition is written as a product:
 //
 //   steps {S1, S2, ..., Sn} mean M = S1·S2·...·Sn, so Sn is the first to act on p.
 //
@@ -7,7 +7,7 @@
 // FR : Renvoyez M = S1·S2·...·Sn, l'identité pour une liste vide. ms::math::stepMatrix(step) donne
 //   la matrice 4x4 de chaque étape (il convertit ses degrés en radians).
 //
-// Check it: ./run check compose      See it in the demo: ./run exercise compose
+// Check it / Vérifiez-le : ./run check compose      See it in the demo / Voyez-le dans la démo : ./run exercise compose
 #include "exercise.hpp"
 
 namespace student {

@@ -1,4 +1,4 @@
-// Exercise homothety — Slide "Les homothéties":
+// Exercise / Exercice homothety — Slide / Diapositive "Les homothéties":
 //
 //       [ h_x 0   0   0 ]
 //   M = [ 0   h_y 0   0 ]
@@ -9,7 +9,7 @@
 // EN: Return the homothety (or anisotropic dilation) of factors h = (h_x, h_y, h_z).
 // FR : Renvoyez l'homothétie (ou la dilatation anisotropique) de facteurs h = (h_x, h_y, h_z).
 //
-// Check it: ./run check homothety      See it in the demo: ./run exercise homothety
+// Check it / Vérifiez-le : ./run check homothety      See it in the demo / Voyez-le dans la démo : ./run exercise homothety
 #include "exercise.hpp"
 
 namespace student {

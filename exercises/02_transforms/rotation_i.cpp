@@ -1,4 +1,4 @@
-// Exercise rotation_i — Slide "Les rotations", angle α autour de i:
+// Exercise / Exercice rotation_i — Slide / Diapositive "Les rotations", angle α autour de i:
 //
 //   [ 1 0     0      0 ]
 //   [ 0 cos α −sin α 0 ]
@@ -8,7 +8,7 @@
 // EN: Return the rotation by alpha (in radians) about i.
 // FR : Renvoyez la rotation d'angle alpha (en radians) autour de i.
 //
-// Check it: ./run check rotation_i      See it in the demo: ./run exercise rotation_i
+// Check it / Vérifiez-le : ./run check rotation_i      See it in the demo / Voyez-le dans la démo : ./run exercise rotation_i
 #include "exercise.hpp"
 
 namespace student {

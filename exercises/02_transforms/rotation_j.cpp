@@ -1,4 +1,4 @@
-// Exercise rotation_j — Slide "Les rotations", angle β autour de j:
+// Exercise / Exercice rotation_j — Slide / Diapositive "Les rotations", angle β autour de j:
 //
 //   [ cos β  0 sin β 0 ]
 //   [ 0      1 0     0 ]
@@ -8,7 +8,7 @@
 // EN: Return the rotation by beta (in radians) about j. Look at where the minus sign is.
 // FR : Renvoyez la rotation d'angle bêta (en radians) autour de j. Regardez où est le signe moins.
 //
-// Check it: ./run check rotation_j      See it in the demo: ./run exercise rotation_j
+// Check it / Vérifiez-le : ./run check rotation_j      See it in the demo / Voyez-le dans la démo : ./run exercise rotation_j
 #include "exercise.hpp"
 
 namespace student {

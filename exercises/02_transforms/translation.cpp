@@ -1,4 +1,4 @@
-// Exercise translation — Slide "Les translations": translation de vecteur t = (t_x, t_y, t_z)'
+// Exercise / Exercice translation — Slide / Diapositive "Les translations": translation de vecteur t = (t_x, t_y, t_z)'
 //
 //       [ 1 0 0 t_x ]
 //   M = [ 0 1 0 t_y ]
@@ -10,7 +10,7 @@
 // FR : Renvoyez la matrice 4x4 M de la translation de vecteur t. Astuce : mat4FromRows(...) prend
 //   les 16 coefficients ligne par ligne, comme la diapositive (GLM range par colonnes).
 //
-// Check it: ./run check translation      See it in the demo: ./run exercise translation
+// Check it / Vérifiez-le : ./run check translation      See it in the demo / Voyez-le dans la démo : ./run exercise translation
 #include "exercise.hpp"
 
 namespace student {

@@ -1,4 +1,4 @@
-// Exercise slerp — Slide "Les quaternions", avantage : « la préservation de la continuité ».
+// Exercise / Exercice slerp — Slide / Diapositive "Les quaternions", avantage : « la préservation de la continuité ».
 //
 //   slerp(Q0, Q1, t) = [sin((1 − t)Ω)·Q0 + sin(tΩ)·Q1] / sin Ω,   cos Ω = Q0·Q1
 //
@@ -7,7 +7,7 @@
 // FR : Interpolez de q0 (t = 0) à q1 (t = 1) par le plus court chemin : si Q0·Q1 < 0, prenez −Q1
 //   (la même rotation). Si Ω est minuscule, sin Ω ≈ 0 : revenez à un lerp normalisé.
 //
-// Check it: ./run check slerp      See it in the demo: ./run exercise slerp
+// Check it / Vérifiez-le : ./run check slerp      See it in the demo / Voyez-le dans la démo : ./run exercise slerp
 #include "exercise.hpp"
 
 namespace student {

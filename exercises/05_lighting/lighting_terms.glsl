@@ -1,4 +1,4 @@
-// Exercise lighting_terms (GLSL) — slide "Calcul d'illumination (2/2)":
+// Exercise / Exercice lighting_terms (GLSL) — Slide / Diapositive "Calcul d'illumination (2/2)":
 //   Éclairage ambiant                       C_af = C_a · I_a
 //   Éclairage diffus (modèle lambertien)    C_df = C_d · I_d · (n • d)
 //   Éclairage spéculaire (modèle de Phong)  C_sf = C_s · I_s · (v • r)^α     r = 2 · (n • d) n − d
@@ -14,7 +14,7 @@
 //   deux : une lumière derrière la surface (n • d < 0) ne donne ni diffus (prenez max(n • d, 0))
 //   ni reflet (spéculaire = 0 quand n • d <= 0) ; et (v • r) est borné à 0 avant la puissance.
 //
-// Check it: ./run check lighting_terms      See it in the demo: ./run exercise lighting_terms
+// Check it / Vérifiez-le : ./run check lighting_terms      See it in the demo / Voyez-le dans la démo : ./run exercise lighting_terms
 // (the demo reloads this file when you save it).
 
 vec3 ambientTerm(vec3 C_a, vec3 I_a) {

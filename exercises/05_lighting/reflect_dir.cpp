@@ -1,4 +1,4 @@
-// Exercise reflect_dir — Slide "Calcul d'illumination (2/2)", éclairage spéculaire (modèle de Phong):
+// Exercise / Exercice reflect_dir — Slide / Diapositive "Calcul d'illumination (2/2)", éclairage spéculaire (modèle de Phong):
 //
 //   r = 2 · (n • d) n − d
 //
@@ -7,7 +7,7 @@
 // FR : Renvoyez r, le symétrique de la direction de la lumière d par rapport à la normale n (unitaires ;
 //   d va de la surface vers la lumière).
 //
-// Check it: ./run check reflect_dir      See it in the demo: ./run exercise reflect_dir
+// Check it / Vérifiez-le : ./run check reflect_dir      See it in the demo / Voyez-le dans la démo : ./run exercise reflect_dir
 #include "exercise.hpp"
 
 namespace student {

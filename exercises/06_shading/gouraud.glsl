@@ -1,4 +1,4 @@
-// Exercise gouraud (GLSL) — slide "Gouraud shading": « Interpolation des couleurs de chaque
+// Exercise / Exercice gouraud (GLSL) — Slide / Diapositive "Gouraud shading": « Interpolation des couleurs de chaque
 // sommet en chaque point du triangle. »
 //   P = λ1·A + λ2·B + λ3·C,  λ1 + λ2 + λ3 = 1
 //   C(P) = λ1·C1 + λ2·C2 + λ3·C3
@@ -10,7 +10,7 @@
 //   sommets A, B, C ayant les couleurs C1, C2, C3. (C'est ce que fait le rasteriseur entre le
 //   vertex et le fragment shader ; ici, vous l'écrivez vous-même.)
 //
-// Check it: ./run check gouraud      See it in the demo: ./run exercise gouraud
+// Check it / Vérifiez-le : ./run check gouraud      See it in the demo / Voyez-le dans la démo : ./run exercise gouraud
 
 vec3 gouraudColor(vec3 lambda, vec3 C1, vec3 C2, vec3 C3) {
     TODO();
