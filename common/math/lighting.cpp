@@ -49,6 +49,10 @@ glm::vec3 lightDirAt(const Light& light, const glm::vec3& position, LightFlag* f
     return d;
 }
 
+glm::vec3 ambientTerm(const glm::vec3& objectAmbient, const glm::vec3& lightAmbient) {
+    return objectAmbient * lightAmbient;  // C_af = C_a · I_a
+}
+
 glm::vec3 reflectDirOf(const glm::vec3& normal, const glm::vec3& lightDir) {
     // r = 2 · (n • d) n − d
     return 2.0f * dot3(normal, lightDir) * normal - lightDir;
@@ -81,7 +85,7 @@ LightTerms shadeLight(const Material& material, const Light& light, const Surfac
     LightTerms t;
 
     // ambient: C_af = C_a · I_a (no direction involved)
-    t.ambient = material.ambient * light.ambient;
+    t.ambient = ambientTerm(material.ambient, light.ambient);
 
     const glm::vec3 n = unitOrZero(point.normal);
     const glm::vec3 v = unitOrZero(point.viewDir);

@@ -142,6 +142,10 @@ glm::vec3 viewDirTowards(const glm::vec3& eyePos, const glm::vec3& position);
 // then returns the zero vector.
 glm::vec3 lightDirAt(const Light& light, const glm::vec3& position, LightFlag* flag = nullptr);
 
+// "Éclairage ambiant": C_af = C_a · I_a, per channel. No n, no d: the ambient light comes from
+// everywhere (the exercise ambient_term gives the student both, to see whether they are used).
+glm::vec3 ambientTerm(const glm::vec3& objectAmbient, const glm::vec3& lightAmbient);
+
 // r = 2 · (n • d) n − d: the mirror of d about n (n and d unit).
 glm::vec3 reflectDirOf(const glm::vec3& normal, const glm::vec3& lightDir);
 

@@ -121,6 +121,27 @@ TEST(Lighting, FinalIsTheSumPerChannel) {
     expectVecNear(r.color, r.unclamped);
 }
 
+// "Éclairage ambiant" C_af = C_a · I_a: per channel, and the same whatever n and d (so the light
+// behind the surface, where the diffuse term is 0, still leaves it).
+TEST(Lighting, AmbientTermIsThePerChannelProductWithNoDirection) {
+    const glm::vec3 ca(0.2f, 0.5f, 0.8f), ia(1.0f, 0.5f, 0.25f);
+    const glm::vec3 c = ambientTerm(ca, ia);
+    EXPECT_FLOAT_EQ(c.r, 0.2f);
+    EXPECT_FLOAT_EQ(c.g, 0.25f);
+    EXPECT_FLOAT_EQ(c.b, 0.2f);
+    Material m;
+    m.ambient = ca;
+    Light l;
+    l.ambient = ia;
+    l.position = {0, 0, -5};  // behind the surface of normal +k
+    SurfacePoint p;
+    const LightTerms t = shadeLight(m, l, p);
+    EXPECT_LE(t.nDotD, 0.0f);
+    EXPECT_FLOAT_EQ(t.ambient.r, 0.2f);
+    EXPECT_FLOAT_EQ(t.ambient.g, 0.25f);
+    EXPECT_FLOAT_EQ(t.ambient.b, 0.2f);
+}
+
 TEST(Lighting, ReflectDirIsTheMirrorOfDAboutN) {
     std::mt19937 rng(5);
     std::normal_distribution<float> g;
