@@ -1,5 +1,7 @@
 // Checks of chapter 1.2's exercises: translation, the elementary rotations, the homothety, and
-// a composition in the right order. Each matrix is compared through what it does to points.
+// a composition in the right order. Each matrix is compared through what it does to points,
+// after the division by w: k·M (k ≠ 0) is the same transformation (slide "l'égalité": A ≡ k·A),
+// so diag(1, 1, 1, 1/k) passes for the homothety of factor k.
 #include <cmath>
 
 #include "core/language.hpp"
@@ -49,7 +51,7 @@ std::vector<Case> vecCases(const char* fn, const char* var, std::uint32_t seed, 
     std::vector<Case> cases;
     for (const glm::vec3& v : edges)
         cases.push_back({std::string(fn) + "(" + var + " = " + fmt(v) + ")", std::string(var) + " = " + fmt(v),
-                         [v](const Impl& impl) { return matrixActing(fnOf<VecToMat>(impl)(v), false); }});
+                         [v](const Impl& impl) { return matrixActing(fnOf<VecToMat>(impl)(v), true); }});
     return cases;
 }
 
@@ -60,7 +62,7 @@ std::vector<Case> angleCases(const char* fn, const char* var, std::uint32_t seed
     std::vector<Case> cases;
     for (float a : angles)
         cases.push_back({std::string(fn) + "(" + var + " = " + fmt(a) + " rad)", std::string(var) + " = " + fmt(a) + " rad",
-                         [a](const Impl& impl) { return matrixActing(fnOf<AngleToMat>(impl)(a), false); }});
+                         [a](const Impl& impl) { return matrixActing(fnOf<AngleToMat>(impl)(a), true); }});
     return cases;
 }
 
@@ -92,7 +94,7 @@ std::vector<Case> composeCases(std::uint32_t seed) {
     std::vector<Case> cases;
     for (const auto& steps : lists)
         cases.push_back({"compose(" + math::productLabel(steps) + ")", describe(steps),
-                         [steps](const Impl& impl) { return matrixActing(fnOf<Compose>(impl)(steps), false); }});
+                         [steps](const Impl& impl) { return matrixActing(fnOf<Compose>(impl)(steps), true); }});
     return cases;
 }
 

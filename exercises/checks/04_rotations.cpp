@@ -45,6 +45,21 @@ glm::mat3 quatToMatNotNormalised(const glm::quat& q) {  // the unit formula on a
                               2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),  //
                               2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y));
 }
+glm::mat3 quatToMatNoTwo(const glm::quat& q) {  // the factor 2 forgotten
+    glm::quat u = math::quatNormalize(q);
+    float w = u.w, x = u.x, y = u.y, z = u.z;
+    return math::mat3FromRows(1 - (y * y + z * z), x * y - w * z, x * z + w * y,  //
+                              x * y + w * z, 1 - (x * x + z * z), y * z - w * x,  //
+                              x * z - w * y, y * z + w * x, 1 - (x * x + y * y));
+}
+glm::quat slerpNoFallback(const glm::quat& a, const glm::quat& b, float t) {  // sin Ω divides even when Ω = 0
+    glm::quat c = b;
+    float d = math::quatDot(a, b);
+    if (d < 0) { c = -b; d = -d; }
+    float omega = std::acos(d);
+    float s0 = std::sin((1 - t) * omega), s1 = std::sin(t * omega), s = std::sin(omega);
+    return glm::quat((s0 * a.w + s1 * c.w) / s, (s0 * a.x + s1 * c.x) / s, (s0 * a.y + s1 * c.y) / s, (s0 * a.z + s1 * c.z) / s);
+}
 glm::quat slerpLongPath(const glm::quat& a, const glm::quat& b, float t) { return math::slerp(a, b, t, false).q; }
 glm::quat slerpNlerp(const glm::quat& a, const glm::quat& b, float t) { return math::nlerp(a, b, t, true).q; }
 glm::quat slerpBackwards(const glm::quat& a, const glm::quat& b, float t) { return math::slerp(a, b, 1 - t, true).q; }
@@ -99,7 +114,8 @@ std::vector<Case> slerpCases(std::uint32_t seed) {
     glm::quat id(1, 0, 0, 0);
     std::vector<In> in = {{id, z90, 0.0f}, {id, z90, 1.0f}, {id, z90, 0.25f},
                           {id, -z90, 0.25f} /* Q0·Q1 < 0: the shortest path needs −Q1 */,
-                          {z90, math::axisAngleToQuat({{0, 0, 1}, kPi / 2 + 1e-4f}), 0.5f} /* Ω ≈ 0 */};
+                          {z90, math::axisAngleToQuat({{0, 0, 1}, kPi / 2 + 1e-4f}), 0.5f} /* Ω ≈ 0 */,
+                          {id, id, 0.5f} /* Q0 = Q1: Ω = 0, sin Ω = 0 */};
     for (int i = 0; i < 5; ++i) in.push_back({randomQuat(rng), randomQuat(rng), rng.nice(0.1f, 0.9f)});
     std::vector<Case> cases;
     for (const In& x : in)
@@ -152,7 +168,10 @@ const Exercise& quatToMatrixExercise() {
         {{"transposed", N_("the matrix is transposed (the signs of the w terms swapped: the inverse rotation)"),
           N_("r12 = 2(xy − wz): check a quarter turn about k, which takes i to j."), cpp<QuatToMat>(&quatToMatTransposed)},
          {"not-normalised", N_("Q not normalised first (the result is no rotation when |Q| ≠ 1)"),
-          N_("Divide w, x, y, z by sqrt(w² + x² + y² + z²) before using the formula."), cpp<QuatToMat>(&quatToMatNotNormalised)}},
+          N_("Divide w, x, y, z by sqrt(w² + x² + y² + z²) before using the formula."), cpp<QuatToMat>(&quatToMatNotNormalised)},
+         {"no-two", N_("the factor 2 forgotten: 1 − (y² + z²), xy − wz, ... (no rotation, even for a unit Q)"),
+          N_("Every entry but the 1s carries a 2: 1 − 2(y² + z²), 2(xy − wz), ...; the 2 comes from Q·v·Q*, which applies Q twice."),
+          cpp<QuatToMat>(&quatToMatNoTwo)}},
         quatCases};
     return ex;
 }
@@ -167,7 +186,10 @@ const Exercise& slerpExercise() {
         cpp<Slerp>(&refSlerp),
         {{"long-path", N_("no shortest path: Q1 kept when Q0·Q1 < 0"), N_("When Q0·Q1 < 0, replace Q1 by −Q1 first."), cpp<Slerp>(&slerpLongPath)},
          {"nlerp", N_("a normalised lerp instead of slerp (right ends, wrong speed)"), N_("Weight by sin((1−t)Ω) and sin(tΩ), divided by sin Ω."), cpp<Slerp>(&slerpNlerp)},
-         {"backwards", N_("t and 1 − t swapped (from Q1 to Q0)"), N_("At t = 0 the result must be Q0."), cpp<Slerp>(&slerpBackwards)}},
+         {"backwards", N_("t and 1 − t swapped (from Q1 to Q0)"), N_("At t = 0 the result must be Q0."), cpp<Slerp>(&slerpBackwards)},
+         {"no-fallback", N_("no small-angle fallback: NaN when Q0 ≈ Q1 (sin Ω = 0 divides 0 by 0)"),
+          N_("When Ω is about 0 (say Q0·Q1 > 0.9995), sin Ω is about 0 and the formula is 0/0: return the normalised lerp instead."),
+          cpp<Slerp>(&slerpNoFallback)}},
         slerpCases};
     return ex;
 }

@@ -20,10 +20,10 @@ struct LightPreset {
 
 std::vector<Case> lightingCases(std::uint32_t) {
     const LightPreset presets[] = {
-        {"light above", glm::normalize(glm::vec3(0.3f, 0.5f, 0.8f)), {0, 0, 1}, 32.0f, {0.8f, 0.4f, 0.2f}, {1, 1, 1}},
-        {"grazing light", {1, 0, 0}, glm::normalize(glm::vec3(0.0f, 0.2f, 1.0f)), 8.0f, {0.2f, 0.6f, 0.9f}, {0.9f, 0.8f, 0.7f}},
-        {"light behind the viewer", glm::normalize(glm::vec3(0.0f, 0.0f, 1.0f)), {0, 0, 1}, 1.0f, {0.5f, 0.5f, 0.5f}, {1, 0.5f, 0.25f}},
-        {"sharp highlight", glm::normalize(glm::vec3(-0.6f, 0.3f, 0.74f)), glm::normalize(glm::vec3(0.4f, 0.0f, 1.0f)), 100.0f, {1, 1, 1}, {1, 1, 1}},
+        {N_("light above"), glm::normalize(glm::vec3(0.3f, 0.5f, 0.8f)), {0, 0, 1}, 32.0f, {0.8f, 0.4f, 0.2f}, {1, 1, 1}},
+        {N_("grazing light"), {1, 0, 0}, glm::normalize(glm::vec3(0.0f, 0.2f, 1.0f)), 8.0f, {0.2f, 0.6f, 0.9f}, {0.9f, 0.8f, 0.7f}},
+        {N_("light behind the viewer"), glm::normalize(glm::vec3(0.0f, 0.0f, 1.0f)), {0, 0, 1}, 1.0f, {0.5f, 0.5f, 0.5f}, {1, 0.5f, 0.25f}},
+        {N_("sharp highlight"), glm::normalize(glm::vec3(-0.6f, 0.3f, 0.74f)), glm::normalize(glm::vec3(0.4f, 0.0f, 1.0f)), 100.0f, {1, 1, 1}, {1, 1, 1}},
     };
     // n over the whole sphere: longitude from uv.x, latitude from uv.y.
     const std::string normal = "    float lon = (uv.x * 2.0 - 1.0) * 3.14159265, lat = (uv.y - 0.5) * 3.14159265;\n"
@@ -37,9 +37,9 @@ std::vector<Case> lightingCases(std::uint32_t) {
         for (const LightPreset& p : presets) {
             std::string body = normal + "    vec3 d = " + v3(p.d) + ", v = " + v3(p.v) + ";\n    float alpha = " + std::to_string(p.alpha) +
                                ";\n    vec3 C = " + v3(p.C) + ", I = " + v3(p.I) + ";\n    " + term.call;
-            std::string input = std::string(p.name) + ": n over the sphere (pixel = longitude, latitude), d = " + fmt(p.d) + ", v = " + fmt(p.v) +
-                                ", α = " + fmt(p.alpha) + ", C = " + fmt(p.C) + ", I = " + fmt(p.I);
-            cases.push_back({std::string(term.name) + " (" + p.name + ")", input,
+            std::string input = i18n::format(_("{1}: n over the sphere (pixel = longitude, latitude), d = {2}, v = {3}, α = {4}, C = {5}, I = {6}"),
+                                             {_(p.name), fmt(p.d), fmt(p.v), fmt(p.alpha), fmt(p.C), fmt(p.I)});
+            cases.push_back({std::string(term.name) + " (" + _(p.name) + ")", input,
                              [body](const Impl& impl) { return renderGlsl(impl.glsl, body); }});
         }
     return cases;
@@ -59,8 +59,8 @@ std::vector<Case> gouraudCases(std::uint32_t seed) {
     for (const auto& c : colours) {
         std::string body = bary + "    result = gouraudColor(lambda, " + v3(c[0]) + ", " + v3(c[1]) + ", " + v3(c[2]) + ");";
         cases.push_back({"gouraudColor(C1 = " + fmt(c[0]) + ", C2 = " + fmt(c[1]) + ", C3 = " + fmt(c[2]) + ")",
-                         "triangle A (0.1, 0.1), B (0.9, 0.25), C (0.3, 0.9) in the image; λ of every pixel; C1 = " + fmt(c[0]) +
-                             ", C2 = " + fmt(c[1]) + ", C3 = " + fmt(c[2]),
+                         i18n::format(_("the triangle A (0.1, 0.1), B (0.9, 0.25), C (0.3, 0.9) in the image; λ of every pixel; C1 = {1}, C2 = {2}, C3 = {3}"),
+                                      {fmt(c[0]), fmt(c[1]), fmt(c[2])}),
                          [body](const Impl& impl) { return renderGlsl(impl.glsl, body); }});
     }
     return cases;
@@ -93,7 +93,12 @@ const Exercise& lightingTermsExercise() {
           N_("GLSL's reflect(i, n) wants i towards the surface: reflect(-d, n), or write 2.0 * dot(n, d) * n - d."),
           lightingVariant("specularTerm", "vec3 specularTerm(vec3 C_s, vec3 I_s, vec3 n, vec3 d, vec3 v, float alpha) {\n"
                                           "    if (dot(n, d) <= 0.0) return vec3(0.0);\n    vec3 r = d - 2.0 * dot(n, d) * n;\n"
-                                          "    float b = max(dot(v, r), 0.0);\n    return C_s * I_s * (b <= 0.0 ? 0.0 : pow(b, alpha));\n}")}},
+                                          "    float b = max(dot(v, r), 0.0);\n    return C_s * I_s * (b <= 0.0 ? 0.0 : pow(b, alpha));\n}")},
+         {"pow-negative", N_("pow(v•r, α) without max(v•r, 0): GLSL's pow of a negative base is undefined (NaN or garbage)"),
+          N_("GLSL defines pow(x, y) only for x >= 0: clamp first, pow(max(dot(v, r), 0.0), alpha)."),
+          lightingVariant("specularTerm", "vec3 specularTerm(vec3 C_s, vec3 I_s, vec3 n, vec3 d, vec3 v, float alpha) {\n"
+                                          "    if (dot(n, d) <= 0.0) return vec3(0.0);\n    vec3 r = 2.0 * dot(n, d) * n - d;\n"
+                                          "    return C_s * I_s * pow(dot(v, r), alpha);\n}")}},
         lightingCases, 2e-3f};
     return ex;
 }

@@ -11,7 +11,9 @@
 #include <set>
 #include <sstream>
 
+#include "exercise/checks.hpp"
 #include "exercise/exercise.hpp"
+#include "math/transforms.hpp"
 #include "process.hpp"
 #include "test_config.hpp"
 
@@ -79,6 +81,29 @@ TEST_P(EachExercise, StubIsPristineAndNamesTheFormula) {
     for (const char* hint : ex().hints) EXPECT_GT(std::string(hint).size(), 10u);
 }
 
+// "By what it does": k·M (k ≠ 0, negative too) is the same projective transformation as M
+// (slide "l'égalité": A ≡ k·A), so a matrix answer scaled by k passes, and diag(1, 1, 1, 1/k) is
+// the homothety of factor k.
+glm::mat4 homothetyTimesMinusTwo(const glm::vec3& h) { return -2.0f * ms::math::homothety(h); }
+glm::mat4 translationTimesThree(const glm::vec3& t) { return 3.0f * ms::math::translation(t); }
+glm::mat4 rotationKTimesHalf(float a) { return 0.5f * ms::math::rotationK(a); }
+TEST(ExerciseComparison, ProjectivelyEquivalentMatricesPass) {
+    struct Scaled { const char* id; Impl impl; };
+    for (const Scaled& s : {Scaled{"homothety", cpp<glm::mat4(const glm::vec3&)>(&homothetyTimesMinusTwo)},
+                            Scaled{"translation", cpp<glm::mat4(const glm::vec3&)>(&translationTimesThree)},
+                            Scaled{"rotation_k", cpp<glm::mat4(float)>(&rotationKTimesHalf)}}) {
+        Outcome r = runChecks(*find(s.id), s.impl, kDefaultSeed);
+        EXPECT_EQ(statusId(r.status), std::string("done")) << s.id << ": " << r.caseLabel << "\nexpected " << r.expected << "\ngot " << r.got;
+    }
+    // The homothety of factor 2 and diag(1, 1, 1, 1/2) do the same to every point.
+    const float k = 2.0f;
+    glm::mat4 inW(1.0f);
+    inW[3][3] = 1.0f / k;
+    EXPECT_TRUE(sameBehaviour(matrixActing(ms::math::homothety(glm::vec3(k)), true), matrixActing(inW, true), 1e-5f));
+    // ...which a comparison without the division by w would refuse.
+    EXPECT_FALSE(sameBehaviour(matrixActing(ms::math::homothety(glm::vec3(k)), false), matrixActing(inW, false), 1e-5f));
+}
+
 INSTANTIATE_TEST_SUITE_P(Exercises, EachExercise, ::testing::ValuesIn(names()),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
@@ -124,7 +149,7 @@ TEST(ExerciseChecker, PristineStubsAreAllToDo) {
     CheckRun r = check({"--stubs", std::string(MATHSYNTH_SOURCE_DIR) + "/exercises", "--time-limit", "60"}, "stubs");
     EXPECT_EQ(r.result.exitCode, 0) << r.result.out << r.result.err;
     for (const Exercise* ex : all()) EXPECT_EQ(statusIn(r.json, ex->id), "todo") << ex->id << "\n" << r.result.out;
-    EXPECT_NE(r.result.out.find("0 done, 0 to fix, 18 to do."), std::string::npos) << r.result.out;
+    EXPECT_NE(r.result.out.find("0 done, 0 to fix, " + std::to_string(all().size()) + " to do."), std::string::npos) << r.result.out;
 }
 
 // A student's folder: the pristine stubs, with some exercises written (right, wrong, broken).
