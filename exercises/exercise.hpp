@@ -39,9 +39,11 @@ glm::mat4 rotationJ(float betaRad);
 glm::mat4 rotationK(float gammaRad);
 glm::mat4 homothety(const glm::vec3& h);
 glm::mat4 compose(const std::vector<ms::math::Step>& steps);
+glm::mat3 inverseTranspose(const glm::mat4& m);
 // 03_projections
 glm::mat4 seedPerspective(float f);
 glm::mat4 seedOrthographic(float f);
+bool vanishingPoint(const glm::mat4& m, const glm::vec3& dir, glm::vec3& point);
 // 04_rotations
 glm::mat3 eulerZyxToMatrix(const glm::vec3& anglesRad);
 glm::quat axisAngleToQuat(const ms::math::AxisAngle& axisAngle);

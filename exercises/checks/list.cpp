@@ -13,8 +13,10 @@ const Exercise& rotationJExercise();
 const Exercise& rotationKExercise();
 const Exercise& homothetyExercise();
 const Exercise& composeExercise();
+const Exercise& normalMatrixExercise();
 const Exercise& perspectiveExercise();
 const Exercise& orthographicExercise();
+const Exercise& vanishingPointExercise();
 const Exercise& eulerExercise();
 const Exercise& axisAngleExercise();
 const Exercise& quatToMatrixExercise();
@@ -34,8 +36,10 @@ const std::vector<const Exercise*>& all() {
         &rotationKExercise(),
         &homothetyExercise(),
         &composeExercise(),
+        &normalMatrixExercise(),
         &perspectiveExercise(),        // 03_projections
         &orthographicExercise(),
+        &vanishingPointExercise(),
         &eulerExercise(),              // 04_rotations
         &axisAngleExercise(),
         &quatToMatrixExercise(),
