@@ -49,6 +49,11 @@ glm::mat3 eulerZyxToMatrix(const glm::vec3& anglesRad);
 glm::quat axisAngleToQuat(const ms::math::AxisAngle& axisAngle);
 glm::mat3 quatToMatrix(const glm::quat& q);
 glm::quat slerp(const glm::quat& q0, const glm::quat& q1, float t);
+bool atGimbalLock(const glm::vec3& anglesRad, ms::math::EulerConvention convention);
+glm::quat matrixToQuat(const glm::mat3& r);
+glm::quat quatMultiply(const glm::quat& a, const glm::quat& b);
+glm::vec3 quatRotate(const glm::quat& q, const glm::vec3& v);
+glm::quat nlerp(const glm::quat& q0, const glm::quat& q1, float t);
 // 05_lighting
 glm::vec3 reflectDirOf(const glm::vec3& normal, const glm::vec3& lightDir);
 // 06_shading

@@ -21,6 +21,11 @@ const Exercise& eulerExercise();
 const Exercise& axisAngleExercise();
 const Exercise& quatToMatrixExercise();
 const Exercise& slerpExercise();
+const Exercise& gimbalLockExercise();
+const Exercise& matrixToQuatExercise();
+const Exercise& quatMultiplyExercise();
+const Exercise& quatRotateExercise();
+const Exercise& nlerpExercise();
 const Exercise& reflectExercise();
 const Exercise& lightingTermsExercise();
 const Exercise& flatMeanExercise();
@@ -44,6 +49,11 @@ const std::vector<const Exercise*>& all() {
         &axisAngleExercise(),
         &quatToMatrixExercise(),
         &slerpExercise(),
+        &gimbalLockExercise(),
+        &matrixToQuatExercise(),
+        &quatMultiplyExercise(),
+        &quatRotateExercise(),
+        &nlerpExercise(),
         &reflectExercise(),            // 05_lighting
         &lightingTermsExercise(),
         &flatMeanExercise(),           // 06_shading
