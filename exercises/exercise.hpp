@@ -17,6 +17,8 @@
 
 #include "exercise/todo.hpp"
 #include "math/homogeneous.hpp"
+#include "math/interpolation.hpp"
+#include "math/lighting.hpp"
 #include "math/rotations.hpp"
 #include "math/rows.hpp"
 #include "math/transforms.hpp"
@@ -56,8 +58,15 @@ glm::vec3 quatRotate(const glm::quat& q, const glm::vec3& v);
 glm::quat nlerp(const glm::quat& q0, const glm::quat& q1, float t);
 // 05_lighting
 glm::vec3 reflectDirOf(const glm::vec3& normal, const glm::vec3& lightDir);
+glm::vec3 lightDirAt(const ms::math::Light& light, const glm::vec3& position);
+glm::vec3 halfDirOf(const glm::vec3& lightDir, const glm::vec3& viewDir, const glm::vec3& normal);
+float spotFactorOf(const ms::math::Light& light, const glm::vec3& lightDir);
+glm::vec3 ambientOf(const glm::vec3& C_a, const glm::vec3& I_a, const glm::vec3& normal, const glm::vec3& lightDir);
 // 06_shading
 glm::vec3 flatMean(const glm::vec3& c1, const glm::vec3& c2, const glm::vec3& c3);
+glm::vec3 barycentric(const glm::vec2& p, const glm::vec2& a, const glm::vec2& b, const glm::vec2& c);
+glm::vec3 perspectiveCorrect(const glm::vec3& lambdaScreen, const glm::vec3& wClip);
+glm::vec3 phongNormal(const glm::vec3& lambda, const glm::vec3& n1, const glm::vec3& n2, const glm::vec3& n3);
 }  // namespace student
 
 // The last line of each exercise file: how the checker and the demo find your function.

@@ -27,8 +27,15 @@ const Exercise& quatMultiplyExercise();
 const Exercise& quatRotateExercise();
 const Exercise& nlerpExercise();
 const Exercise& reflectExercise();
+const Exercise& lightDirExercise();
+const Exercise& halfVectorExercise();
+const Exercise& spotConeExercise();
+const Exercise& ambientTermExercise();
 const Exercise& lightingTermsExercise();
 const Exercise& flatMeanExercise();
+const Exercise& barycentricExercise();
+const Exercise& perspectiveCorrectExercise();
+const Exercise& phongNormalExercise();
 const Exercise& gouraudExercise();
 
 const std::vector<const Exercise*>& all() {
@@ -55,8 +62,15 @@ const std::vector<const Exercise*>& all() {
         &quatRotateExercise(),
         &nlerpExercise(),
         &reflectExercise(),            // 05_lighting
+        &lightDirExercise(),
+        &halfVectorExercise(),
+        &spotConeExercise(),
+        &ambientTermExercise(),
         &lightingTermsExercise(),
         &flatMeanExercise(),           // 06_shading
+        &barycentricExercise(),
+        &perspectiveCorrectExercise(),
+        &phongNormalExercise(),
         &gouraudExercise(),
     };
     return list;

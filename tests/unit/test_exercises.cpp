@@ -113,7 +113,7 @@ TEST(ExerciseRegistry, CoversEveryChapterInOrder) {
         if (chapters.empty() || chapters.back() != ex->chapter) chapters.push_back(ex->chapter);
     EXPECT_EQ(chapters, (std::vector<std::string>{"01_homogeneous", "02_transforms", "03_projections", "04_rotations",
                                                   "05_lighting", "06_shading"}));
-    EXPECT_GE(all().size(), 14u);
+    EXPECT_GE(all().size(), 30u);
     int glsl = 0;
     for (const Exercise* ex : all()) glsl += ex->kind == Kind::Glsl;
     EXPECT_GE(glsl, 2);
