@@ -9,6 +9,61 @@ glm::mat4 seedOrthographicMatrix(float f) { return seedOrthographic(f).matrix; }
 glm::mat3 eulerZyxMatrix(const glm::vec3& anglesRad) { return eulerToMatrix(anglesRad, {EulerSequence::ZYX, EulerFrame::Intrinsic}); }
 glm::quat slerpShortest(const glm::quat& q0, const glm::quat& q1, float t) { return slerp(q0, q1, t, true).q; }
 bool homogeneousEqualWithin(const glm::vec4& a, const glm::vec4& b, float tol) { return homogeneousEqual(a, b, tol); }
+bool vanishingPointOf(const glm::mat4& m, const glm::vec3& dir, glm::vec3& point) {
+    const Projected p = vanishingPoint(m, dir);
+    if (!p.divided) return false;
+    point = p.posProjected;
+    return true;
+}
+glm::quat nlerpShortest(const glm::quat& q0, const glm::quat& q1, float t) { return nlerp(q0, q1, t, true).q; }
+glm::vec3 lightDirOf(const Light& light, const glm::vec3& position) { return lightDirAt(light, position); }
+float spotFactorAt(const Light& light, const glm::vec3& lightDir) { return spotFactorOf(light, lightDir); }
+glm::vec3 ambientOf(const glm::vec3& objectAmbient, const glm::vec3& lightAmbient, const glm::vec3&, const glm::vec3&) {
+    return ambientTerm(objectAmbient, lightAmbient);
+}
+glm::vec3 barycentricLambda(const glm::vec2& p, const glm::vec2& a, const glm::vec2& b, const glm::vec2& c) {
+    return barycentric(p, a, b, c).lambda;
+}
+glm::vec3 perspectiveCorrectLambda(const glm::vec3& lambdaScreen, const glm::vec3& wClip) {
+    return perspectiveCorrect(lambdaScreen, wClip).lambda;
+}
+glm::vec3 phongNormalOf(const glm::vec3& lambda, const glm::vec3& n1, const glm::vec3& n2, const glm::vec3& n3) {
+    return interpolateNormal(lambda, n1, n2, n3, n1).normal;
+}
+
+Projected vanishingPointInCourse(const glm::mat4& m, const glm::vec3& dir) {
+    Projected r = vanishingPoint(m, dir);
+    if (!course().vanishingPoint.plugged() || r.status == ProjectionCase::InvalidInput) return r;
+    glm::vec3 p(0.0f);
+    r.divided = course().vanishingPoint(m, dir, p);
+    r.posProjected = r.divided ? p : glm::vec3(0.0f);
+    r.status = r.divided ? ProjectionCase::Ok : ProjectionCase::ParallelToImage;
+    return r;
+}
+glm::vec3 lightDirInCourse(const Light& light, const glm::vec3& position, LightFlag* flag) {
+    const glm::vec3 d = lightDirAt(light, position, flag);
+    return d == glm::vec3(0.0f) ? d : course().lightDirAt(light, position);  // undefined d stays the reference's 0
+}
+float spotFactorInCourse(const Light& light, const glm::vec3& lightDir, float* cosAngle) {
+    const float reference = spotFactorOf(light, lightDir, cosAngle);
+    return course().spotFactorOf.plugged() ? course().spotFactorOf(light, lightDir) : reference;
+}
+Barycentric barycentricInCourse(const glm::vec2& p, const glm::vec2& a, const glm::vec2& b, const glm::vec2& c) {
+    Barycentric r = barycentric(p, a, b, c);
+    if (r.ok()) r.lambda = course().barycentric(p, a, b, c);
+    return r;
+}
+Barycentric perspectiveCorrectInCourse(const glm::vec3& lambdaScreen, const glm::vec3& wClip) {
+    Barycentric r = perspectiveCorrect(lambdaScreen, wClip);
+    if (r.ok()) r.lambda = course().perspectiveCorrect(lambdaScreen, wClip);
+    return r;
+}
+InterpolatedNormal interpolateNormalInCourse(const glm::vec3& lambda, const glm::vec3& n1, const glm::vec3& n2, const glm::vec3& n3,
+                                             const glm::vec3& fallback) {
+    InterpolatedNormal r = interpolateNormal(lambda, n1, n2, n3, fallback);
+    if (!r.degenerate) r.normal = course().phongNormal(lambda, n1, n2, n3);
+    return r;
+}
 
 // M = S1·S2·...·Sn (slide "Composer des transformations"), each Si from the table's translation,
 // rotations and homothety: a student's rotation_i shows in every composition the demo draws.

@@ -18,6 +18,7 @@
 #include "math/homogeneous.hpp"
 #include "math/interpolation.hpp"
 #include "math/lighting.hpp"
+#include "math/projections.hpp"
 #include "math/rotations.hpp"
 #include "math/transforms.hpp"
 
@@ -56,6 +57,15 @@ glm::mat3 eulerZyxMatrix(const glm::vec3& anglesRad);  // eulerToMatrix(angles, 
 glm::quat slerpShortest(const glm::quat& q0, const glm::quat& q1, float t);  // slerp(q0, q1, t, true).q
 glm::mat4 composeInCourse(const std::vector<Step>& steps);  // compose, each step through the table
 bool homogeneousEqualWithin(const glm::vec4& a, const glm::vec4& b, float tol);  // homogeneousEqual without k
+bool vanishingPointOf(const glm::mat4& m, const glm::vec3& dir, glm::vec3& point);  // vanishingPoint: false when w = 0
+glm::quat nlerpShortest(const glm::quat& q0, const glm::quat& q1, float t);  // nlerp(q0, q1, t, true).q
+glm::vec3 lightDirOf(const Light& light, const glm::vec3& position);  // lightDirAt without the flag
+float spotFactorAt(const Light& light, const glm::vec3& lightDir);  // spotFactorOf without cos θ
+// ambientTerm(C_a, I_a): the exercise hands it n and d too, which the slide's C_af does not use.
+glm::vec3 ambientOf(const glm::vec3& objectAmbient, const glm::vec3& lightAmbient, const glm::vec3& normal, const glm::vec3& lightDir);
+glm::vec3 barycentricLambda(const glm::vec2& p, const glm::vec2& a, const glm::vec2& b, const glm::vec2& c);  // barycentric(...).lambda
+glm::vec3 perspectiveCorrectLambda(const glm::vec3& lambdaScreen, const glm::vec3& wClip);  // perspectiveCorrect(...).lambda
+glm::vec3 phongNormalOf(const glm::vec3& lambda, const glm::vec3& n1, const glm::vec3& n2, const glm::vec3& n3);  // interpolateNormal(..., n1)
 
 // One line per function: X(symbol = the exercise's function name, its signature, its reference,
 // the preset of the exercise's demo where this function shapes the picture).
@@ -76,7 +86,24 @@ bool homogeneousEqualWithin(const glm::vec4& a, const glm::vec4& b, float tol); 
     X(quatToMatrix, glm::mat3(const glm::quat&), &math::quatToMatrix, "q_and_minus_q")                              \
     X(slerp, glm::quat(const glm::quat&, const glm::quat&, float), &math::slerpShortest, "slerp_vs_euler")                 \
     X(reflectDirOf, glm::vec3(const glm::vec3&, const glm::vec3&), &math::reflectDirOf, "probe")                \
-    X(flatMean, glm::vec3(const glm::vec3&, const glm::vec3&, const glm::vec3&), &math::flatMean, "triangle-flat")
+    X(flatMean, glm::vec3(const glm::vec3&, const glm::vec3&, const glm::vec3&), &math::flatMean, "triangle-flat")        \
+    X(inverseTranspose, glm::mat3(const glm::mat4&), &math::inverseTranspose, "normals")                                   \
+    X(vanishingPoint, bool(const glm::mat4&, const glm::vec3&, glm::vec3&), &math::vanishingPointOf, "vanishing-point")    \
+    X(atGimbalLock, bool(const glm::vec3&, EulerConvention), &math::atGimbalLock, "gimbal_lock")                           \
+    X(matrixToQuat, glm::quat(const glm::mat3&), &math::matrixToQuat, "matrix_one_rotation")                               \
+    X(quatMultiply, glm::quat(const glm::quat&, const glm::quat&), &math::quatMultiply, "gimbal_quaternion")               \
+    X(quatRotate, glm::vec3(const glm::quat&, const glm::vec3&), &math::quatRotate, "slerp_vs_euler")                      \
+    X(nlerp, glm::quat(const glm::quat&, const glm::quat&, float), &math::nlerpShortest, "quaternion_chord")               \
+    X(lightDirAt, glm::vec3(const Light&, const glm::vec3&), &math::lightDirOf, "probe")                                   \
+    X(halfDirOf, glm::vec3(const glm::vec3&, const glm::vec3&, const glm::vec3&), &math::halfDirOf, "probe")               \
+    X(spotFactorOf, float(const Light&, const glm::vec3&), &math::spotFactorAt, "spot")                                    \
+    X(ambientOf, glm::vec3(const glm::vec3&, const glm::vec3&, const glm::vec3&, const glm::vec3&), &math::ambientOf,      \
+      "probe")                                                                                                             \
+    X(barycentric, glm::vec3(const glm::vec2&, const glm::vec2&, const glm::vec2&, const glm::vec2&),                      \
+      &math::barycentricLambda, "triangle")                                                                                \
+    X(perspectiveCorrect, glm::vec3(const glm::vec3&, const glm::vec3&), &math::perspectiveCorrectLambda, "triangle")      \
+    X(phongNormal, glm::vec3(const glm::vec3&, const glm::vec3&, const glm::vec3&, const glm::vec3&),                      \
+      &math::phongNormalOf, "coarse-highlight")
 
 
 struct Course {
@@ -113,6 +140,17 @@ glm::mat4 stepMatrixInCourse(const Step& step);
 // p after each step (Sn first), each through stepMatrixInCourse; the last point is q = M·p with
 // M = course().compose(steps), so that a wrong composition shows in q.
 std::vector<glm::vec4> applyStepByStepInCourse(const std::vector<Step>& steps, const glm::vec4& p);
+
+// The course's functions that return more than the exercise asks (a status, a flag), with the
+// exercise's part from the table: the status stays the reference's (the stubs say those cases
+// do not occur), the value is the student's when one is plugged.
+Projected vanishingPointInCourse(const glm::mat4& m, const glm::vec3& dir);
+glm::vec3 lightDirInCourse(const Light& light, const glm::vec3& position, LightFlag* flag);
+float spotFactorInCourse(const Light& light, const glm::vec3& lightDir, float* cosAngle);
+Barycentric barycentricInCourse(const glm::vec2& p, const glm::vec2& a, const glm::vec2& b, const glm::vec2& c);
+Barycentric perspectiveCorrectInCourse(const glm::vec3& lambdaScreen, const glm::vec3& wClip);
+InterpolatedNormal interpolateNormalInCourse(const glm::vec3& lambda, const glm::vec3& n1, const glm::vec3& n2, const glm::vec3& n3,
+                                             const glm::vec3& fallback);
 
 // Euler angles to a matrix, the ZYX intrinsic case (the exercise's) through the table.
 glm::mat3 eulerToMatrixInCourse(const glm::vec3& anglesRad, EulerConvention convention);

@@ -129,7 +129,7 @@ glm::vec3 shadePoint(ShadingMode mode, const Triangle& tri, const glm::vec3& lam
             return interpolate(lambda, shade(v1.position, v1.normal, v1.color),
                                shade(v2.position, v2.normal, v2.color), shade(v3.position, v3.normal, v3.color));
         case ShadingMode::Phong: {
-            const InterpolatedNormal n = interpolateNormal(lambda, v1.normal, v2.normal, v3.normal, face.normal);
+            const InterpolatedNormal n = interpolateNormalInCourse(lambda, v1.normal, v2.normal, v3.normal, face.normal);
             return shade(position, n.normal, color);
         }
         case ShadingMode::FlatProvoking:

@@ -99,11 +99,12 @@ LightTerms shadeLight(const Material& material, const Light& light, const Surfac
         t.flag = LightFlag::DegenerateDirection;
         return t;
     }
-    t.lightDir = lightDirAt(light, point.position, &t.flag);
+    t.lightDir = lightDirInCourse(light, point.position, &t.flag);  // the course's table, as below
     if (t.flag != LightFlag::Ok) return t;
     const glm::vec3& d = t.lightDir;
 
-    t.spotFactor = spotFactorOf(light, d, &t.spotCosAngle);
+    t.ambient = course().ambientOf(material.ambient, light.ambient, n, d);
+    t.spotFactor = spotFactorInCourse(light, d, &t.spotCosAngle);
     if (light.type == LightType::Spot && t.spotFactor == 0.0f &&
         t.spotCosAngle < spotCosCutoff(light))
         t.flag = LightFlag::OutsideSpotCone;
@@ -115,7 +116,7 @@ LightTerms shadeLight(const Material& material, const Light& light, const Surfac
 
     // specular: C_sf = C_s · I_s · (v • r)^α, r = 2 · (n • d) n − d  (or Blinn-Phong: (n • h)^α)
     t.reflectDir = course().reflectDirOf(n, d);  // the course's table: ./run exercise reflect_dir
-    t.halfDir = halfDirOf(d, v, n);
+    t.halfDir = course().halfDirOf(d, v, n);
     t.vDotR = dot3(v, t.reflectDir);
     t.nDotH = dot3(n, t.halfDir);
     const float base = options.specularModel == SpecularModel::Phong ? t.vDotR : t.nDotH;

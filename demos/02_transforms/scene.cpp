@@ -94,7 +94,7 @@ NormalsReadout normalsReadout(const glm::mat4& m) {
         return l > 1e-6f ? glm::degrees(std::acos(std::clamp(glm::dot(v, tangent) / l, -1.0f, 1.0f))) : 0.0f;
     };
     NormalsReadout r;
-    r.right = math::inverseTranspose(m) * n;
+    r.right = math::course().inverseTranspose(m) * n;  // the course's table: ./run exercise normal_matrix
     r.wrong = glm::mat3(m) * n;
     r.rightAngleDeg = angleDeg(r.right);
     r.wrongAngleDeg = angleDeg(r.wrong);

@@ -177,7 +177,7 @@ Maths deriveMaths(const Rig& rig, float imageAspect) {
     m.seedFocal.matrix = mm::course().seedPerspective(rig.f);
     m.seedM = mm::blendProjection(m.seedFocal.matrix, mm::course().seedOrthographic(rig.f), t);
     m.probeSeed = mm::projectPoint(m.seedM, rig.probe);
-    m.vanishing = mm::vanishingPoint(m.seedM, rig.railsDir());
+    m.vanishing = mm::vanishingPointInCourse(m.seedM, rig.railsDir());
     m.image = mm::imageViewMatrix({rig.f, rig.fovyRad(), imageAspect, rig.near, rig.far, rig.orthoWidth, t});
     m.probeImage = mm::projectPoint(m.image.matrix, rig.probe);
     // What OpenGL itself computes for p (without the 1/f the image view uses for the blend).
@@ -232,7 +232,7 @@ void Projections::render(const ms::Frame& frame) {
                        format(_("p is not drawn: {1}"), {tr(mm::caseName(m.probeImage.status))}).c_str());
     // Gizmos take (view, proj): view = half-turn · eye frame, so proj = M · half-turn⁻¹ (its own inverse).
     gizmos().flush(mm::seedToGlEye() * rig.eyeFromWorld(), m.image.matrix * mm::seedToGlEye(), imageVp, fb);
-    const mm::Projected horizon = mm::vanishingPoint(m.image.matrix, rig.toEye({0.0f, 0.0f, 1.0f}));
+    const mm::Projected horizon = mm::vanishingPointInCourse(m.image.matrix, rig.toEye({0.0f, 0.0f, 1.0f}));
     if (horizon.status == mm::ProjectionCase::Ok && std::fabs(horizon.posProjected.y) < 1.0f) {
         // The horizon: where every horizontal direction vanishes (the tilt is about i only).
         const float y = ndcToPx({0.0f, horizon.posProjected.y}).y;
@@ -241,7 +241,7 @@ void Projections::render(const ms::Frame& frame) {
         draw->AddText(ImVec2(bottomRight.x - ImGui::CalcTextSize(horizonText).x - 6, y - ImGui::GetFontSize() - 2),
                       IM_COL32(255, 160, 70, 255), horizonText);
     }
-    const mm::Projected vpNdc = mm::vanishingPoint(m.image.matrix, rig.railsDir());
+    const mm::Projected vpNdc = mm::vanishingPointInCourse(m.image.matrix, rig.railsDir());
     if (vpNdc.status == mm::ProjectionCase::Ok && std::fabs(vpNdc.posProjected.x) < 1.0f && std::fabs(vpNdc.posProjected.y) < 1.0f) {
         const ImVec2 c = ndcToPx(glm::vec2(vpNdc.posProjected));
         draw->AddCircle(c, 7.0f, IM_COL32(255, 140, 40, 255), 20, 2.0f);

@@ -25,16 +25,29 @@ glm::quat slerpOf(const glm::quat& q0, const glm::quat& q1, float t, bool shorte
 }
 }  // namespace
 
+// The quaternion slerp or nlerp gives at t (the course's table for the shortest path).
+glm::quat Rotations::interpolatedQuat(int method, float t) const {
+    const EulerConvention c = convention();
+    const glm::quat q0 = eulerToQuat(key0Rad(), c), q1 = eulerToQuat(key1Rad(), c);
+    if (method == kSlerp) return slerpOf(q0, q1, t, shortest_);
+    return shortest_ ? course().nlerp(q0, q1, t) : nlerp(q0, q1, t, false).q;
+}
+
 // The rotation each method gives at t, as a matrix (matrix lerp: not a rotation).
 glm::mat3 Rotations::interpolated(int method, float t) const {
     const EulerConvention c = convention();
-    const glm::quat q0 = eulerToQuat(key0Rad(), c), q1 = eulerToQuat(key1Rad(), c);
     switch (method) {
         case kEulerLerp: return eulerToMatrixInCourse(eulerLerp(key0Rad(), key1Rad(), t), c);
-        case kSlerp: return course().quatToMatrix(slerpOf(q0, q1, t, shortest_));
-        case kNlerp: return course().quatToMatrix(nlerp(q0, q1, t, shortest_).q);
+        case kSlerp:
+        case kNlerp: return course().quatToMatrix(interpolatedQuat(method, t));
         default: return matrixLerp(eulerToMatrixInCourse(key0Rad(), c), eulerToMatrixInCourse(key1Rad(), c), t);
     }
+}
+
+// Where the nose, i, points at t: a quaternion turns it by Q·i·Q* (the table's quatRotate).
+glm::vec3 Rotations::nose(int method, float t) const {
+    if (method == kSlerp || method == kNlerp) return course().quatRotate(interpolatedQuat(method, t), glm::vec3(1, 0, 0));
+    return interpolated(method, t) * glm::vec3(1, 0, 0);
 }
 
 std::vector<int> Rotations::shownMethods() const {
@@ -44,9 +57,9 @@ std::vector<int> Rotations::shownMethods() const {
 
 // The trail of the nose (a point of the body) on a sphere of radius 1.3, for t in [0, 1].
 void Rotations::trail(ms::gl::Gizmos& g, int method, const glm::vec3& centre, const glm::vec3& color) {
-    glm::vec3 prev = centre + 1.3f * (interpolated(method, 0.0f) * glm::vec3(1, 0, 0));
+    glm::vec3 prev = centre + 1.3f * nose(method, 0.0f);
     for (int i = 1; i <= 64; ++i) {
-        const glm::vec3 p = centre + 1.3f * (interpolated(method, float(i) / 64.0f) * glm::vec3(1, 0, 0));
+        const glm::vec3 p = centre + 1.3f * nose(method, float(i) / 64.0f);
         g.line(toGl(prev), toGl(p), color);
         prev = p;
     }
@@ -62,9 +75,9 @@ void Rotations::renderInterpolation(ms::gl::Gizmos& g) {
         const glm::vec3 color = kMethodColor[size_t(m)];
         if (methods.size() == 1 && m != kSlerp) trail(g, kSlerp, centre, glm::vec3(0.45f));  // slerp's arc, for reference
         trail(g, m, centre, color);
-        g.point(toGl(centre + 1.3f * (interpolated(m, 0.0f) * glm::vec3(1, 0, 0))), glm::vec3(0.85f), 0.05f);
-        g.point(toGl(centre + 1.3f * (interpolated(m, 1.0f) * glm::vec3(1, 0, 0))), glm::vec3(0.85f), 0.05f);
-        g.point(toGl(centre + 1.3f * (interpolated(m, t_) * glm::vec3(1, 0, 0))), color, 0.07f);
+        g.point(toGl(centre + 1.3f * nose(m, 0.0f)), glm::vec3(0.85f), 0.05f);
+        g.point(toGl(centre + 1.3f * nose(m, 1.0f)), glm::vec3(0.85f), 0.05f);
+        g.point(toGl(centre + 1.3f * nose(m, t_)), color, 0.07f);
         drawBody(interpolated(m, t_), centre, 0.85f, color, 0.3f, 1.0f);
         g.label(toGl(centre + glm::vec3(-1.0f, 0.0f, 1.15f)), _(kMethodName[m]), color);
         sphereCircles(g, centre, 1.3f, color * 0.4f);
@@ -117,7 +130,7 @@ void Rotations::drawInterpolationUi() {
         const float ta = float(k) / n, tb = float(k + 1) / n;
         const int methods[] = {kEulerLerp, kSlerp, kNlerp};
         for (int i = 0; i < 3; ++i) {
-            const float w = glm::degrees(angleBetweenRad(matrixToQuat(interpolated(methods[i], ta)), matrixToQuat(interpolated(methods[i], tb)))) * n;
+            const float w = glm::degrees(angleBetweenRad(course().matrixToQuat(interpolated(methods[i], ta)), course().matrixToQuat(interpolated(methods[i], tb)))) * n;
             speed[size_t(i)].push_back(w);
             top = std::fmax(top, w);
         }

@@ -55,7 +55,7 @@ void Rotations::drawGimbal(const glm::vec3& anglesRad, float alpha, bool labels)
     const auto axes = eulerAxes(seq);
     const glm::vec3 angles = ex ? glm::vec3(anglesRad.z, anglesRad.y, anglesRad.x) : anglesRad;
     const auto u = gimbalAxes(anglesRad, c);
-    const bool lock = atGimbalLock(anglesRad, c);
+    const bool lock = course().atGimbalLock(anglesRad, c);
     glm::mat3 frame(1.0f);
     for (int n = 0; n < 3; ++n) {
         frame = frame * elementaryRotation(axes[n], angles[n]);
@@ -131,7 +131,7 @@ void Rotations::renderOrientation(ms::gl::Gizmos& g) {
         drawBody(eulerToMatrixInCourse(euler_.anglesRad + glm::vec3(0, 0, thirdSign() * d), c), glm::vec3(0.0f), kBodyScale, kAngleColor[2],
                  0.8f, 0.45f);
         if (euler_.gimbalLock && quatGhost_) {
-            drawBody(course().quatToMatrix(quatMultiply(course().axisAngleToQuat({lostAxis(), d}), q_)), glm::vec3(0.0f), kBodyScale, kAxisColor, 0.8f, 0.45f);
+            drawBody(course().quatToMatrix(course().quatMultiply(course().axisAngleToQuat({lostAxis(), d}), q_)), glm::vec3(0.0f), kBodyScale, kAxisColor, 0.8f, 0.45f);
             g.arrow(glm::vec3(0.0f), toGl(lostAxis() * 2.6f), kAxisColor, 0.02f);
             g.label(toGl(lostAxis() * 2.85f), "n = u1 × u2", kAxisColor);
         }
@@ -176,7 +176,7 @@ void Rotations::drawGimbalUi() {
         w_.quat_ghost->drawWidget();
         if (quatGhost_) {
             const float d = manoeuvreRad();
-            const EulerResult e = quatToEuler(quatMultiply(course().axisAngleToQuat({lostAxis(), d}), q_), c);
+            const EulerResult e = quatToEuler(course().quatMultiply(course().axisAngleToQuat({lostAxis(), d}), q_), c);
             ms::ui::formula(ms::i18n::format(_("Q' = (cos δ/2 + sin δ/2·n)·Q turns by δ about n: no lock for the quaternion. Its Euler angles "
                                                "change by {1}: a jump, not a small step."),
                                              {ms::ui::degrees(glm::vec3(wrapAngleRad(e.anglesRad.x - euler_.anglesRad.x), e.anglesRad.y - euler_.anglesRad.y,

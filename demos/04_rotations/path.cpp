@@ -55,7 +55,7 @@ void Rotations::drawPathUi() {
         const AxisAngleResult aa = matrixToAxisAngle(r);
         axisAngle[0].push_back(glm::degrees(aa.axisAngle.angleRad) / 180.0f);
         for (int i = 0; i < 3; ++i) axisAngle[size_t(i + 1)].push_back(aa.axisAngle.axis[i]);
-        glm::quat q = matrixToQuat(r);
+        glm::quat q = course().matrixToQuat(r);
         const glm::vec4 qv(q.w, q.x, q.y, q.z);
         for (int i = 0; i < 4; ++i) quat[size_t(i)].push_back(qv[i]);
         if (k > 0 && quatDot(q, prev) < 0.0f) q = glm::quat(-q.w, -q.x, -q.y, -q.z);  // keep Q or −Q, whichever is closer

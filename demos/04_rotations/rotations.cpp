@@ -193,9 +193,9 @@ void Rotations::paramsChanged() {
         r_ = course().quatToMatrix(q_);
     } else {
         r_ = mat3FromRows(rows_[0].x, rows_[0].y, rows_[0].z, rows_[1].x, rows_[1].y, rows_[1].z, rows_[2].x, rows_[2].y, rows_[2].z);
-        q_ = matrixToQuat(r_);
+        q_ = course().matrixToQuat(r_);
     }
-    euler_ = edit_ == kEuler ? EulerResult{eulerRad(), atGimbalLock(eulerRad(), c), alternativeEuler(eulerRad(), c.sequence)}
+    euler_ = edit_ == kEuler ? EulerResult{eulerRad(), course().atGimbalLock(eulerRad(), c), alternativeEuler(eulerRad(), c.sequence)}
                              : matrixToEuler(r_, c);
     axisAngle_ = edit_ == kMatrix ? matrixToAxisAngle(r_) : quatToAxisAngle(q_);
     if (edit_ != kEuler) eulerDeg_ = glm::degrees(euler_.anglesRad);
@@ -234,7 +234,7 @@ ms::json::Value quatJson(const glm::quat& q) { return glm::vec4(q.w, q.x, q.y, q
 ms::json::Value orientationJson(const glm::mat3& r, EulerConvention c) {
     ms::json::Value v = ms::json::Value::object();
     v["matrix"] = r;
-    v["quaternion"] = quatJson(matrixToQuat(r));
+    v["quaternion"] = quatJson(course().matrixToQuat(r));
     const EulerResult e = matrixToEuler(r, c);
     v["euler_deg"] = glm::degrees(e.anglesRad);
     v["gimbal_lock"] = e.gimbalLock;

@@ -94,6 +94,8 @@ private:
 
     // ---- interpolation.cpp
     glm::mat3 interpolated(int method, float t) const;
+    glm::quat interpolatedQuat(int method, float t) const;  // slerp or nlerp
+    glm::vec3 nose(int method, float t) const;  // the body's nose (i) turned: Q·i·Q* for slerp and nlerp
     std::vector<int> shownMethods() const;
     void trail(ms::gl::Gizmos& g, int method, const glm::vec3& centre, const glm::vec3& color);
     void renderInterpolation(ms::gl::Gizmos& g);

@@ -37,6 +37,7 @@
 #include "gl/state.hpp"
 #include "gl/surface_probe.hpp"
 #include "lighting.hpp"
+#include "math/course.hpp"
 #include "math/lighting.hpp"
 #include "math/transforms.hpp"
 #include "ui/widgets.hpp"
@@ -107,7 +108,8 @@ public:
         p.addPreset("directional", "A directional light: one d everywhere", {{"object", "plane"}, {"light1_type", "directional"}, {"light1_direction", "-1,-2,-1"}},
                     N_("A directional light has only a direction: the same d everywhere, like the sun."));
         p.addPreset("spot", "A spot: lit inside the cone, dark outside, hard edge at the cutoff",
-                    {{"object", "plane"}, {"light1_type", "spot"}, {"light1_position", "0.3,2,0.6"}, {"light1_direction", "-0.2,-2,-0.4"}, {"light1_exponent", "4"}},
+                    {{"object", "plane"}, {"light1_type", "spot"}, {"light1_position", "0.3,2,0.6"}, {"light1_direction", "-0.2,-2,-0.4"}, {"light1_exponent", "4"},
+                     {"probe", "true"}, {"probe_x", "0.5"}, {"probe_y", "0.5"}},  // the probe reads the spot factor inside the cone
                     N_("A spot adds a direction and a cutoff angle: lit inside the cone, dark outside it."));
         p.addPreset("four-lights", "Four lights summed: point, directional, spot, point", {{"object", "knot"}, {"light_count", "4"},
                     {"light2_type", "directional"}, {"light3_type", "spot"}, {"light3_cutoff", "30"}, {"light3_position", "0.5,2,-2"}, {"light3_direction", "-0.5,-2,2"}, {"light4_position", "1.5,-1.5,2"}, {"camera_distance", "6.5"}},
@@ -254,7 +256,7 @@ private:
                                          gl::lightingDefines(lights, o) + (probeTargets ? "#define PROBE_OUTPUTS 1\n" : ""));
         scene.use();
         scene.set("model", model());
-        scene.set("normalMatrix", math::inverseTranspose(model()));
+        scene.set("normalMatrix", math::course().inverseTranspose(model()));
         scene.set("view", f.view);
         scene.set("proj", pane.proj);
         scene.set("eyePos", camera.eye());

@@ -64,8 +64,8 @@ PixelReadout readPixel(const ProbeSample& sample, const glm::mat4& mvp, const ma
         r.w[i] = clip.w;
         screen[i] = sample.pane.ndcToPixel(glm::vec2(clip) / clip.w);
     }
-    r.screen = math::barycentric(centre, screen[0], screen[1], screen[2]);
-    r.corrected = math::perspectiveCorrect(r.screen.lambda, r.w);
+    r.screen = math::barycentricInCourse(centre, screen[0], screen[1], screen[2]);
+    r.corrected = math::perspectiveCorrectInCourse(r.screen.lambda, r.w);
     r.inside = math::inside(r.screen);
     r.mode = mode;
     r.perspectiveCorrect = perspectiveCorrect;

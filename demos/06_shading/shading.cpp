@@ -216,7 +216,7 @@ private:
             const math::Triangle& t = soup_.triangles[size_t(facingTriangle())];
             const glm::vec3 centroid = (t[0].position + t[1].position + t[2].position) / 3.0f;
             const math::InterpolatedNormal n =
-                math::interpolateNormal(glm::vec3(math::kThird), t[0].normal, t[1].normal, t[2].normal, {0, 0, 1});
+                math::interpolateNormalInCourse(glm::vec3(math::kThird), t[0].normal, t[1].normal, t[2].normal, {0, 0, 1});
             // d such that r = 2 (n • d) n − d equals v: d is v mirrored about n.
             l.direction = -math::course().reflectDirOf(n.normal, math::viewDirTowards(camera.eye(), centroid));
         }
@@ -254,7 +254,7 @@ private:
     void useMeshProgram(gl::Program& p, const glm::mat4& m, const glm::mat4& viewProj) const {
         p.use();
         p.set("model", m);
-        p.set("normalMatrix", math::inverseTranspose(m));
+        p.set("normalMatrix", math::course().inverseTranspose(m));
         p.set("viewProj", viewProj);
         p.set("eyePos", camera.eye());
         p.set("lit", lit_);

@@ -6,6 +6,7 @@
 
 #include "core/language.hpp"
 #include "exercise/checks.hpp"
+#include "math/course.hpp"
 #include "math/projections.hpp"
 #include "math/rows.hpp"
 #include "math/transforms.hpp"
@@ -17,12 +18,7 @@ using NormalMat = glm::mat3(const glm::mat4&);
 using Vanishing = bool(const glm::mat4&, const glm::vec3&, glm::vec3&);
 
 glm::mat3 refNormal(const glm::mat4& m) { return math::inverseTranspose(m); }
-bool refVanishing(const glm::mat4& m, const glm::vec3& d, glm::vec3& point) {
-    math::Projected p = math::vanishingPoint(m, d);
-    if (!p.divided) return false;
-    point = p.posProjected;
-    return true;
-}
+bool refVanishing(const glm::mat4& m, const glm::vec3& d, glm::vec3& point) { return math::vanishingPointOf(m, d, point); }
 
 // ---- the known mistakes, once each
 glm::mat3 normalItself(const glm::mat4& m) { return glm::mat3(m); }

@@ -5,6 +5,7 @@
 
 #include "core/language.hpp"
 #include "exercise/checks.hpp"
+#include "math/course.hpp"
 #include "math/rotations.hpp"
 
 namespace ms::exercise {
@@ -25,7 +26,7 @@ bool refLock(const glm::vec3& a, EulerConvention c) { return math::atGimbalLock(
 glm::quat refMatToQuat(const glm::mat3& r) { return math::matrixToQuat(r); }
 glm::quat refMul(const glm::quat& a, const glm::quat& b) { return math::quatMultiply(a, b); }
 glm::vec3 refRotate(const glm::quat& q, const glm::vec3& v) { return math::quatRotate(q, v); }
-glm::quat refNlerp(const glm::quat& a, const glm::quat& b, float t) { return math::nlerp(a, b, t, true).q; }
+glm::quat refNlerp(const glm::quat& a, const glm::quat& b, float t) { return math::nlerpShortest(a, b, t); }
 
 // ---- the known mistakes, once each
 bool lockExact(const glm::vec3& a, EulerConvention c) {  // θ2 == 90° as floats

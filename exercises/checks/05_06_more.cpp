@@ -5,6 +5,7 @@
 
 #include "core/language.hpp"
 #include "exercise/checks.hpp"
+#include "math/course.hpp"
 #include "math/interpolation.hpp"
 #include "math/lighting.hpp"
 
@@ -21,15 +22,13 @@ using Bary = glm::vec3(const glm::vec2&, const glm::vec2&, const glm::vec2&, con
 using PerspCorrect = glm::vec3(const glm::vec3&, const glm::vec3&);
 using PhongNormal = glm::vec3(const glm::vec3&, const glm::vec3&, const glm::vec3&, const glm::vec3&);
 
-glm::vec3 refLightDir(const Light& l, const glm::vec3& p) { return math::lightDirAt(l, p); }
+glm::vec3 refLightDir(const Light& l, const glm::vec3& p) { return math::lightDirOf(l, p); }
 glm::vec3 refHalf(const glm::vec3& d, const glm::vec3& v, const glm::vec3& n) { return math::halfDirOf(d, v, n); }
-float refSpot(const Light& l, const glm::vec3& d) { return math::spotFactorOf(l, d); }
-glm::vec3 refAmbient(const glm::vec3& ca, const glm::vec3& ia, const glm::vec3&, const glm::vec3&) { return math::ambientTerm(ca, ia); }
-glm::vec3 refBary(const glm::vec2& p, const glm::vec2& a, const glm::vec2& b, const glm::vec2& c) { return math::barycentric(p, a, b, c).lambda; }
-glm::vec3 refPersp(const glm::vec3& l, const glm::vec3& w) { return math::perspectiveCorrect(l, w).lambda; }
-glm::vec3 refPhong(const glm::vec3& l, const glm::vec3& n1, const glm::vec3& n2, const glm::vec3& n3) {
-    return math::interpolateNormal(l, n1, n2, n3, n1).normal;
-}
+float refSpot(const Light& l, const glm::vec3& d) { return math::spotFactorAt(l, d); }
+glm::vec3 refAmbient(const glm::vec3& ca, const glm::vec3& ia, const glm::vec3& n, const glm::vec3& d) { return math::ambientOf(ca, ia, n, d); }
+glm::vec3 refBary(const glm::vec2& p, const glm::vec2& a, const glm::vec2& b, const glm::vec2& c) { return math::barycentricLambda(p, a, b, c); }
+glm::vec3 refPersp(const glm::vec3& l, const glm::vec3& w) { return math::perspectiveCorrectLambda(l, w); }
+glm::vec3 refPhong(const glm::vec3& l, const glm::vec3& n1, const glm::vec3& n2, const glm::vec3& n3) { return math::phongNormalOf(l, n1, n2, n3); }
 
 // ---- the known mistakes, once each
 glm::vec3 lightDirAway(const Light& l, const glm::vec3& p) {  // from the light to the point

@@ -6,6 +6,7 @@
 // with its line in the course table is tested here without an edit.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,31 @@ long differingPixels(const ms::image::Image& a, const ms::image::Image& b) {
 }
 
 std::string preset(const ms::exercise::Exercise& ex) { return ms::math::coursePreset(ex.symbol); }
+
+// The exercises whose function the demo computes on the CPU for its panel and probe only, while
+// the scene is drawn from something else (the GPU's lighting.glsl and rasterizer λ; the rotation
+// matrix itself when matrix_to_quat reads Q from it): for
+// them the panel's mathematics (--report) must change instead of the scene. Each is a gap the
+// issue's "seen in the scene" still has; the list keeps it visible.
+bool panelOnly(const std::string& id) {
+    for (const char* p : {"matrix_to_quat", "half_vector", "spot_cone", "ambient_term", "barycentric", "perspective_correct"})
+        if (id == p) return true;
+    return false;
+}
+
+// The --report of a run, without the lines that name the implementation plugged in.
+std::string report(const std::string& demo, const std::vector<std::string>& args, const std::string& json) {
+    std::vector<std::string> argv = {std::string(MATHSYNTH_BIN_DIR) + "/" + demo, "--backend", "egl", "--size", "320x200",
+                                     "--no-ui", "--time", "0", "--report", json};
+    argv.insert(argv.end(), args.begin(), args.end());
+    const ms::test::ProcessResult r = ms::test::runProcess(argv, {}, 60);
+    EXPECT_EQ(r.exitCode, 0) << demo << ": " << r.err;
+    std::ifstream in(json);
+    std::string line, text;
+    while (std::getline(in, line))
+        if (line.find("exercise") == std::string::npos) text += line + "\n";
+    return text;
+}
 
 }  // namespace
 
@@ -70,6 +96,20 @@ TEST_P(ExerciseView, AMistakeChangesTheSceneAndTheReferenceChangesNothing) {
     // The first named mistake that shows (each exercise must have one).
     std::string shown;
     long changed = 0;
+    if (panelOnly(id)) {
+        const std::string refReport = report(demo, {"--exercise", id, "--exercise-impl", "reference"}, dir + "/" + id + "-reference.json");
+        ASSERT_FALSE(refReport.empty());
+        for (const ms::exercise::Mistake& m : ex->mistakes)
+            if (report(demo, {"--exercise", id, "--exercise-impl", std::string("mistake:") + m.id}, dir + "/" + id + "-" + m.id + ".json") !=
+                refReport) {
+                shown = m.id;
+                break;
+            }
+        EXPECT_FALSE(shown.empty()) << "no named mistake of " << id << " changes the panel of " << demo << " --preset " << p;
+        std::printf("%s on %s --preset %s: mistake %s changes the panel's --report (the scene is the GPU's)\n", id.c_str(), demo.c_str(),
+                    p.c_str(), shown.c_str());
+        return;
+    }
     for (const ms::exercise::Mistake& m : ex->mistakes) {
         const ms::image::Image wrong =
             shot(demo, {"--exercise", id, "--exercise-impl", std::string("mistake:") + m.id}, dir + "/" + id + "-" + m.id + ".png");
