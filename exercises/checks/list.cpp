@@ -13,15 +13,29 @@ const Exercise& rotationJExercise();
 const Exercise& rotationKExercise();
 const Exercise& homothetyExercise();
 const Exercise& composeExercise();
+const Exercise& normalMatrixExercise();
 const Exercise& perspectiveExercise();
 const Exercise& orthographicExercise();
+const Exercise& vanishingPointExercise();
 const Exercise& eulerExercise();
 const Exercise& axisAngleExercise();
 const Exercise& quatToMatrixExercise();
 const Exercise& slerpExercise();
+const Exercise& gimbalLockExercise();
+const Exercise& matrixToQuatExercise();
+const Exercise& quatMultiplyExercise();
+const Exercise& quatRotateExercise();
+const Exercise& nlerpExercise();
 const Exercise& reflectExercise();
+const Exercise& lightDirExercise();
+const Exercise& halfVectorExercise();
+const Exercise& spotConeExercise();
+const Exercise& ambientTermExercise();
 const Exercise& lightingTermsExercise();
 const Exercise& flatMeanExercise();
+const Exercise& barycentricExercise();
+const Exercise& perspectiveCorrectExercise();
+const Exercise& phongNormalExercise();
 const Exercise& gouraudExercise();
 
 const std::vector<const Exercise*>& all() {
@@ -34,15 +48,29 @@ const std::vector<const Exercise*>& all() {
         &rotationKExercise(),
         &homothetyExercise(),
         &composeExercise(),
+        &normalMatrixExercise(),
         &perspectiveExercise(),        // 03_projections
         &orthographicExercise(),
+        &vanishingPointExercise(),
         &eulerExercise(),              // 04_rotations
         &axisAngleExercise(),
         &quatToMatrixExercise(),
         &slerpExercise(),
+        &gimbalLockExercise(),
+        &matrixToQuatExercise(),
+        &quatMultiplyExercise(),
+        &quatRotateExercise(),
+        &nlerpExercise(),
         &reflectExercise(),            // 05_lighting
+        &lightDirExercise(),
+        &halfVectorExercise(),
+        &spotConeExercise(),
+        &ambientTermExercise(),
         &lightingTermsExercise(),
         &flatMeanExercise(),           // 06_shading
+        &barycentricExercise(),
+        &perspectiveCorrectExercise(),
+        &phongNormalExercise(),
         &gouraudExercise(),
     };
     return list;
