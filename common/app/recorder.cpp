@@ -12,6 +12,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <sstream>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -58,12 +60,22 @@ void drain(int fd, std::string& into) {
     }
 }
 
-// The last non-empty line of ffmpeg's messages, the temporary file's name replaced by the clip's.
+// The line of ffmpeg's messages that says why, the temporary file's name replaced by the clip's:
+// the last one naming a system error (on a full disk ffmpeg says "No space left on device", then
+// "Error initializing output stream 0:0 --"), else the last non-empty line.
 std::string lastLine(std::string text, const std::string& temp, const std::string& path) {
     for (size_t at; (at = text.find(temp)) != std::string::npos;) text.replace(at, temp.size(), path);
-    while (!text.empty() && (text.back() == '\n' || text.back() == '\r' || text.back() == ' ')) text.pop_back();
-    const size_t nl = text.find_last_of("\r\n");
-    return nl == std::string::npos ? text : text.substr(nl + 1);
+    std::vector<std::string> lines;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line, '\n');) {
+        while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+        if (const size_t cr = line.find_last_of('\r'); cr != std::string::npos) line.erase(0, cr + 1);  // progress lines
+        if (!line.empty()) lines.push_back(line);
+    }
+    for (auto it = lines.rbegin(); it != lines.rend(); ++it)
+        for (int error : {ENOSPC, EDQUOT, EFBIG, EIO, EACCES, EROFS})
+            if (it->find(std::strerror(error)) != std::string::npos) return *it;
+    return lines.empty() ? std::string() : lines.back();
 }
 
 // The video packets ffprobe counts in `file` (no decoding), -1 when it cannot tell.

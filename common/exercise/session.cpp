@@ -247,12 +247,27 @@ bool Session::poll() {
     return changed;
 }
 
+namespace {
+// The checker's status id ("failing", "compile-error", ...) in the reader's language.
+std::string statusWord(const std::string& id) {
+    if (id == "failing") return _("failing");
+    if (id == "compile-error") return _("does not compile");
+    if (id == "crashed") return _("crashed");
+    if (id == "timeout") return _("too long");
+    if (id == "missing") return _("not found");
+    return id;
+}
+}  // namespace
+
 std::string Session::statusLine() const {
     if (fixed_) return i18n::format(_("exercise {1}: drawn with {2} (--exercise-impl), not checked"), {ex_.id, fixedName_});
     if (!haveResult_) return i18n::format(_("exercise {1}: checking..."), {ex_.id});
     if (status_ == "done") return i18n::format(_("exercise {1}: done ({2}/{3})"), {ex_.id, std::to_string(passed_), std::to_string(total_)});
     if (status_ == "todo") return i18n::format(_("exercise {1}: to do"), {ex_.id});
-    return i18n::format(_("exercise {1}: {2} at {3}"), {ex_.id, status_, caseLabel_.empty() ? message_ : caseLabel_});
+    // The message too when there is a case (e.g. "your function returned NaN for …"): a terminal shows it, not only the panel.
+    if (!caseLabel_.empty() && !message_.empty())
+        return i18n::format(_("exercise {1}: {2} at {3}: {4}"), {ex_.id, statusWord(status_), caseLabel_, message_});
+    return i18n::format(_("exercise {1}: {2} at {3}"), {ex_.id, statusWord(status_), caseLabel_.empty() ? message_ : caseLabel_});
 }
 
 void Session::drawPanel() {
@@ -287,7 +302,7 @@ void Session::drawPanel() {
         else if (fixed_)
             wrapped(grey, statusLine());
         else {
-            wrapped(red, i18n::format(_("✗ {1}"), {status_}));
+            wrapped(red, i18n::format(_("✗ {1}"), {statusWord(status_)}));
             if (!caseLabel_.empty()) ImGui::TextWrapped("%s", i18n::format(_("case: {1}"), {caseLabel_}).c_str());
             if (!input_.empty()) ImGui::TextWrapped("%s", i18n::format(_("input: {1}"), {input_}).c_str());
             if (!expected_.empty()) ImGui::TextWrapped("%s", i18n::format(_("expected: {1}"), {expected_}).c_str());

@@ -7,11 +7,14 @@
 // filesystem; the demo ignores SIGXFSZ, so the write's error is what it sees.
 #include <gtest/gtest.h>
 
+#include <sched.h>
+#include <sys/mount.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -60,6 +63,45 @@ void expectOneLineError(const ms::test::ProcessResult& r, int code, const std::s
 std::vector<std::string> underLimit(long limitBytes, std::vector<std::string> argv) {
     argv.insert(argv.begin(), {"prlimit", "--fsize=" + std::to_string(limitBytes), "--"});
     return argv;
+}
+
+// A real full disk (ENOSPC, as on a full filesystem, beside the RLIMIT_FSIZE runs above): this test
+// binary re-runs itself as `--on-full-tmpfs DIR PROGRAM ARGS...`, which mounts a 64 KiB tmpfs over
+// DIR in a mount namespace of its own, fills it to the last byte, runs PROGRAM with an argument
+// vector (no shell), then prints how many files PROGRAM left there ("files left: N") and exits
+// with PROGRAM's status. It needs root (CI runs as root); elsewhere the test says so and skips.
+std::string gSelf;
+std::vector<std::string> onFullTmpfs(const std::string& dir, std::vector<std::string> argv) {
+    argv.insert(argv.begin(), {gSelf, "--on-full-tmpfs", dir});
+    return argv;
+}
+int runOnFullTmpfs(int argc, char** argv) {  // argv: self --on-full-tmpfs DIR PROGRAM ARGS...
+    if (argc < 4) return 2;
+    if (::unshare(CLONE_NEWNS) != 0 || ::mount("none", "/", nullptr, MS_REC | MS_PRIVATE, nullptr) != 0 ||
+        ::mount("tmpfs", argv[2], "tmpfs", 0, "size=64k") != 0) {
+        std::perror("files_test: a 64 KiB tmpfs");
+        return 3;
+    }
+    const std::string filler = std::string(argv[2]) + "/.filler";
+    if (FILE* f = std::fopen(filler.c_str(), "wb")) {
+        static const char block[512] = {};
+        while (std::fwrite(block, 1, sizeof block, f) == sizeof block && std::fflush(f) == 0) {}
+        std::fclose(f);
+    }
+    std::fflush(nullptr);
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        ::execv(argv[3], argv + 3);
+        std::perror("files_test: exec");
+        ::_exit(4);
+    }
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
+    int left = 0;
+    for (const auto& e : fs::recursive_directory_iterator(argv[2]))
+        left += e.is_regular_file() && e.path() != filler;
+    std::printf("files left: %d\n", left);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
 bool installed(const std::string& program) {
@@ -190,6 +232,38 @@ TEST(Files, ClipOnAFullDiskIsAnErrorWithItsCauseAndLeavesNoFile) {
     }
 }
 
+// The same writers on a real full filesystem (a full 64 KiB tmpfs): ENOSPC, "No space left on
+// device", exit 1, no file left there, never "wrote".
+TEST(Files, EveryWriterOnAFullTmpfsSaysNoSpaceAndLeavesNoFile) {
+    if (::geteuid() != 0) GTEST_SKIP() << "a tmpfs of the test's own needs root (CI runs as root); the RLIMIT_FSIZE tests cover the rest";
+    const std::string dir = freshDir("tmpfs");
+    struct Writer {
+        const char* what;
+        std::vector<std::string> args;
+        std::string target;
+    };
+    const std::vector<Writer> writers = {
+        {"screenshot", {"--offscreen", "--size", "640x480", "--screenshot", dir + "/s.png"}, dir + "/s.png"},
+        {"report", {"--offscreen", "--size", "64x48", "--report", dir + "/r.json"}, dir + "/r.json"},
+        {"frames", {"--offscreen", "--size", "64x48", "--record", dir + "/f/", "--frames", "3"}, dir + "/f/frame-00000.png"},
+        {"clip", {"--offscreen", "--size", "64x48", "--record", dir + "/c.mp4", "--frames", "20"}, dir + "/c.mp4"},
+    };
+    for (const Writer& w : writers) {
+        SCOPED_TRACE(w.what);
+        std::vector<std::string> argv = {gDemo};
+        argv.insert(argv.end(), w.args.begin(), w.args.end());
+        const auto r = runProcess(onFullTmpfs(dir, argv), {}, 120);
+        ASSERT_NE(r.exitCode, 3) << "could not mount the tmpfs: " << r.err;
+        EXPECT_EQ(r.exitCode, 1) << r.err << r.out;
+        EXPECT_NE(r.err.find("cannot "), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find(w.target), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        EXPECT_EQ(r.out.find("wrote"), std::string::npos) << r.out;
+        EXPECT_NE(r.out.find("files left: 0"), std::string::npos) << "a partial or temporary file was left: " << r.out;
+    }
+}
+
 // Issue 23: two windows saving at once both appended [mine 1]; the file then failed to load and
 // the demo refused to start. Eight savers at once, each suggesting "mine 1": eight names, and
 // the file loads.
@@ -266,6 +340,8 @@ TEST(Files, PresetSavedOnAFullDiskIsAnErrorAndTheFileStaysWhole) {
 }
 
 int main(int argc, char** argv) {
+    if (argc >= 2 && std::string(argv[1]) == "--on-full-tmpfs") return runOnFullTmpfs(argc, argv);
+    gSelf = fs::read_symlink("/proc/self/exe").string();
     ::testing::InitGoogleTest(&argc, argv);
     for (int i = 1; i < argc; ++i) {
         if (std::string(argv[i]) == "--demo" && i + 1 < argc) gDemo = argv[++i];
