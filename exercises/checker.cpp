@@ -73,10 +73,7 @@ const char* kUsage = N_(
     "Exit status: 0 when every exercise you started passes, 1 otherwise, 2 for bad usage.");
 
 int parseInt(const std::string& flag, const std::string& v, int lo, int hi) {
-    auto n = num::parseInteger(v);
-    if (!n || *n < lo || *n > hi)
-        throw UsageError(format(_("{1} wants a whole number from {2} to {3}, not \"{4}\""), {flag, std::to_string(lo), std::to_string(hi), v}));
-    return static_cast<int>(*n);
+    return static_cast<int>(num::integerFlag(flag, v, lo, hi));
 }
 
 std::string allNames() {

@@ -80,11 +80,8 @@ const char* kUsage = N_(
     "  --no-sandbox         UNSAFE: run the students' code unconfined, with your rights\n"
     "Exit status: 0 when every student was graded, 1 when an output could not be written, 2 for bad usage.");
 
-int parseInt(const std::string& flag, const std::string& v, long lo, long hi) {
-    auto n = num::parseInteger(v);
-    if (!n || *n < lo || *n > hi)
-        throw UsageError(format(_("{1} wants a whole number from {2} to {3}, not \"{4}\""), {flag, std::to_string(lo), std::to_string(hi), v}));
-    return static_cast<int>(*n);
+int parseInt(const std::string& flag, const std::string& v, int lo, int hi) {
+    return static_cast<int>(num::integerFlag(flag, v, lo, hi));
 }
 
 Options parse(int argc, char** argv) {

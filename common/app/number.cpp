@@ -130,4 +130,12 @@ void throwIfRefused(Refusal r, const std::string& text, const std::string& subje
     if (r != Refusal::None) throw UsageError(badValueMessage(text, subject, refusalReason(r), allowed));
 }
 
+long long integerFlag(const std::string& flag, const std::string& text, long long lo, long long hi) {
+    const std::optional<long long> n = parseInteger(text);
+    if (!n || *n < lo || *n > hi)
+        throw UsageError(i18n::format(_("{1} wants a whole number from {2} to {3}, not \"{4}\""),
+                                      {flag, std::to_string(lo), std::to_string(hi), text}));
+    return *n;
+}
+
 }  // namespace ms::num

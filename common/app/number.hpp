@@ -37,6 +37,10 @@ std::string badValueMessage(const std::string& text, const std::string& subject,
 // Throws UsageError with badValueMessage when `r` is not Refusal::None.
 void throwIfRefused(Refusal r, const std::string& text, const std::string& subject, const std::string& allowed);
 
+// A command-line tool's whole-number flag (`--seed N`, `--jobs N`): the value, or a UsageError
+// "FLAG wants a whole number from LO to HI, not "TEXT"" (the checker and the class table share it).
+long long integerFlag(const std::string& flag, const std::string& text, long long lo, long long hi);
+
 // How the grammar reads in an error message: "a decimal number such as -1.5 or 2e-3".
 const char* realGrammarHint();
 const char* integerGrammarHint();
