@@ -197,7 +197,9 @@ void Rotations::paramsChanged() {
     }
     euler_ = edit_ == kEuler ? EulerResult{eulerRad(), course().atGimbalLock(eulerRad(), c), alternativeEuler(eulerRad(), c.sequence)}
                              : matrixToEuler(r_, c);
-    axisAngle_ = edit_ == kMatrix ? matrixToAxisAngle(r_) : quatToAxisAngle(q_);
+    // u and θ (the arrow the scene draws) are read from Q, Q = cos(θ/2) + sin(θ/2)·u; an edited
+    // matrix gives Q through the course's matrixToQuat (the exercise), so a wrong Q turns the arrow.
+    axisAngle_ = quatToAxisAngle(q_);
     if (edit_ != kEuler) eulerDeg_ = glm::degrees(euler_.anglesRad);
     if (edit_ != kAxisAngle) axis_ = axisAngle_.axisAngle.axis, angleDeg_ = glm::degrees(axisAngle_.axisAngle.angleRad);
     if (edit_ != kQuaternion) quatWxyz_ = {q_.w, q_.x, q_.y, q_.z};
