@@ -181,7 +181,7 @@ const Exercise& matrixToQuatExercise() {
         "matrix_to_quat", "04_rotations", Kind::Cpp, "matrixToQuat", N_("Rotation matrix to a quaternion"),
         N_("reading Q back from the matrix's entries, and dividing by the largest of w, x, y, z (a half turn has w = 0)"), "rotations",
         {N_("The diagonal gives 4w², 4x², 4y², 4z²; the off-diagonal sums and differences give the products. Take the largest square's root, divide the others by it."),
-         N_("In the rotations demo, open axis_angle_half_turn: at a half turn w = 0, and the w branch alone divides by it."),
+         N_("In the rotations demo, open matrix_one_rotation and type a half turn as the matrix (rows 1,0,0 / 0,-1,0 / 0,0,-1): there w = 0, the w branch alone divides by it, and the axis arrow read from your Q is lost."),
          N_("tr = r11 + r22 + r33; if tr > 0: s = 2·sqrt(1 + tr) = 4w, Q = (s/4, (r32 − r23)/s, (r13 − r31)/s, (r21 − r12)/s); else the same from the largest diagonal entry.")},
         cpp<MatToQuat>(&refMatToQuat),
         {{"w-only", N_("the w branch alone: divided by 4w, which is 0 for a half turn"),

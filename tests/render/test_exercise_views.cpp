@@ -41,8 +41,7 @@ long differingPixels(const ms::image::Image& a, const ms::image::Image& b) {
 std::string preset(const ms::exercise::Exercise& ex) { return ms::math::coursePreset(ex.symbol); }
 
 // The exercises whose function the demo computes on the CPU for its panel and probe only, while
-// the scene is drawn from something else (the GPU's lighting.glsl and rasterizer λ; the rotation
-// matrix itself when matrix_to_quat reads Q from it): for
+// the scene is drawn from something else (the GPU's lighting.glsl and rasterizer λ): for
 // them the panel's mathematics (--report) must change instead of the scene. Each is a gap the
 // issue's "seen in the scene" still has; the list keeps it visible.
 bool panelOnly(const std::string& id) {
