@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <glm/gtc/matrix_transform.hpp>
 #include <string>
 
 #include "core/language.hpp"
@@ -16,6 +18,23 @@ constexpr glm::vec3 kTrianglePos[3] = {{-1.5f, -1.2f, 0.0f}, {1.5f, -1.2f, 0.0f}
 constexpr glm::vec3 kTriangleColor[3] = {{1.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, {0.0f, 0.0f, 1.0f}};
 
 glm::vec3 lambdaUsed(const PixelReadout& r) { return r.perspectiveCorrect ? r.corrected.lambda : r.screen.lambda; }
+
+constexpr glm::vec3 kRebuiltColor{1.0f, 0.85f, 0.2f};  // λ·P and its sub-triangles: yellow
+constexpr glm::vec3 kSurfaceColor{1.0f, 0.3f, 1.0f};   // λ'·(A, B, C): magenta
+constexpr float kGap = 10.0f;                           // px: the lines stop short of λ·P, clear of the probe ring
+constexpr float kFront = 0.999f;                        // z of the overlay: in front of the triangle (ortho below)
+
+bool finite(glm::vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
+glm::vec3 onTop(glm::vec2 px) { return {px, kFront}; }
+
+// A closed polygon of n sides around `c` (n = 4: a diamond).
+void polygon(gl::Gizmos& g, glm::vec2 c, float radius, int n, const glm::vec3& color) {
+    for (int i = 0; i < n; ++i) {
+        const float a0 = 6.2831853f * float(i) / float(n), a1 = 6.2831853f * float(i + 1) / float(n);
+        const glm::vec2 p0 = c + radius * glm::vec2(std::cos(a0), std::sin(a0)), p1 = c + radius * glm::vec2(std::cos(a1), std::sin(a1));
+        g.line(onTop(p0), onTop(p1), color);
+    }
+}
 
 size_t mostSamples(const ModeTimers& timers) {
     size_t n = 0;
@@ -70,7 +89,36 @@ PixelReadout readPixel(const ProbeSample& sample, const glm::mat4& mvp, const ma
     r.mode = mode;
     r.perspectiveCorrect = perspectiveCorrect;
     r.expected = math::shadePoint(mode, world, lambdaUsed(r), shade);
+    // The scene's construction: P = λ1·P1 + λ2·P2 + λ3·P3 on screen, and the 3D point of λ'.
+    for (int i = 0; i < 3; ++i) r.corner[size_t(i)] = screen[i];
+    r.overTriangle = math::inside(math::barycentric(centre, screen[0], screen[1], screen[2]));
+    r.rebuilt = r.screen.lambda.x * screen[0] + r.screen.lambda.y * screen[1] + r.screen.lambda.z * screen[2];
+    const glm::vec3 surface = math::interpolate(r.corrected.lambda, kTrianglePos[0], kTrianglePos[1], kTrianglePos[2]);
+    const glm::vec4 clip = mvp * glm::vec4(surface, 1.0f);
+    if (r.corrected.ok() && clip.w > 1e-4f) r.surface = sample.pane.ndcToPixel(glm::vec2(clip) / clip.w);
     return r;
+}
+
+void drawConstruction(const PixelReadout& r, const Pane& pane, glm::ivec2 framebuffer, gl::Gizmos& g) {
+    if (!r.overTriangle || !r.screen.ok()) return;
+    if (finite(r.rebuilt)) {
+        for (const glm::vec2& p : r.corner) {
+            const glm::vec2 d = r.rebuilt - p;
+            const float length = glm::length(d);
+            if (length > kGap) g.line(onTop(p), onTop(p + d * ((length - kGap) / length)), kRebuiltColor);
+        }
+        polygon(g, r.rebuilt, 3.5f, 12, kRebuiltColor);
+    }
+    if (r.surface && finite(*r.surface)) {
+        for (float radius : {11.0f, 12.0f}) polygon(g, *r.surface, radius, 4, kSurfaceColor);  // two lines: bold enough to see
+        // And the gap, from the probe ring to where λ' puts the point (none when λ' is right).
+        const glm::vec2 probe = glm::vec2(r.pixel) + 0.5f, d = *r.surface - probe;
+        if (glm::length(d) > kGap) g.line(onTop(probe + d * (kGap / glm::length(d))), onTop(*r.surface), kSurfaceColor);
+    }
+    // Pixels of the pane, top-left origin, onto its viewport; z = kFront maps to depth ≈ 0.
+    const glm::ivec4& rc = pane.rect;
+    g.flush(glm::mat4(1.0f), glm::ortho(float(rc.x), float(rc.x + rc.z), float(rc.y + rc.w), float(rc.y), -1.0f, 1.0f), pane.viewport,
+            framebuffer);
 }
 
 void drawPixelUi(const PixelReadout& r, bool windowed) {

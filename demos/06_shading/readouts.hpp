@@ -7,6 +7,7 @@
 #include <array>
 #include <cstddef>
 #include <glm/glm.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "app/probe.hpp"
 #include "core/json.hpp"
 #include "geometry/mesh_data.hpp"
+#include "gl/gizmos.hpp"
 #include "gl/gpu_timer.hpp"
 #include "math/interpolation.hpp"
 #include "math/lighting.hpp"
@@ -41,11 +43,20 @@ struct PixelReadout {
     math::ShadingMode mode = math::ShadingMode::Gouraud;
     bool perspectiveCorrect = true;  // the colour is interpolated with λ' (else with screen λ)
     glm::vec3 expected{0.0f}, rendered{0.0f};
+    // What the scene draws of λ and λ' (drawConstruction), in pixels, top-left origin:
+    std::array<glm::vec2, 3> corner{};  // P1, P2, P3: the vertices on screen
+    glm::vec2 rebuilt{0.0f};           // λ1·P1 + λ2·P2 + λ3·P3: the pixel's centre when λ is right
+    std::optional<glm::vec2> surface;  // λ'1·A + λ'2·B + λ'3·C projected: the same pixel when λ' is right
+    bool overTriangle = false;         // the pixel is over the triangle (geometry's answer, not the exercise's)
 };
 // `world`: the triangle as lit (world space); `mvp` takes its model-space corners to clip space.
 PixelReadout readPixel(const ProbeSample& sample, const glm::mat4& mvp, const math::Triangle& world, math::ShadingMode mode,
                        bool perspectiveCorrect, const math::VertexShade& shade);
 void drawPixelUi(const PixelReadout& r, bool windowed);
+// In the scene, over the probed pixel: the lines Pi → λ·P (the three sub-triangles, whose areas
+// are the λ) ending at a small ring at λ·P, and a diamond at the projected 3D point λ'·(A, B, C).
+// Right λ and λ' put both on the probe; a wrong one moves them. Drawn only over the triangle.
+void drawConstruction(const PixelReadout& r, const Pane& pane, glm::ivec2 framebuffer, gl::Gizmos& gizmos);
 std::string probeText(const PixelReadout& r);
 json::Value toJson(const PixelReadout& r);
 

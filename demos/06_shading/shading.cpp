@@ -133,6 +133,7 @@ public:
         const math::Triangle world = geometry::transformed(soup_.triangles.front(), model());
         pixel_ = shading::readPixel(s, s.pane.proj * f.view * model(), world, ShadingMode(shading_), perspectiveCorrect_, courseModel());
         if (s.shown) markProbe(s.pixel);
+        shading::drawConstruction(pixel_, s.pane, f.framebuffer, gizmos());  // λ·P and λ'·(A, B, C) in the scene
         return {shading::probeText(pixel_), shading::toJson(pixel_)};
     }
 
