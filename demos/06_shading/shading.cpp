@@ -10,9 +10,9 @@
  *  OpenGL's other flats: the provoking vertex's colour (`flat`), lighting with the face normal.
  *
  *  Views: a sphere or torus (one mode, or three side by side under one camera), and a single
- *  tilted triangle with three vertex colours, the λ of the pixel under the cursor and the
- *  perspective-correct / screen-linear toggle (with λ iso-lines). The cost of each mode, from
- *  timer queries and from glFinish, in the panel (window) and after `--bench N` (stdout).
+ *  tilted triangle with three vertex colours, λ iso-lines, the perspective-correct toggle and,
+ *  at the pixel under the cursor, λ1·P1 + λ2·P2 + λ3·P3 (yellow) and λ'·(A, B, C) (magenta).
+ *  The cost of each mode, from timer queries and glFinish: the panel (window), `--bench N`.
  *  Controls: sliders in the panel; drag to orbit; in the triangle view the probe ring follows
  *  the cursor (offscreen: --probe X,Y prints λ, λ', the C++ colour and the rendered pixel).
  *  Presets: three-modes, coarse-highlight, fine-mesh, opengl-flats, torus-normals, triangle,
