@@ -95,10 +95,10 @@ glm::vec3 phongNormalOf(const glm::vec3& lambda, const glm::vec3& n1, const glm:
     X(quatRotate, glm::vec3(const glm::quat&, const glm::vec3&), &math::quatRotate, "slerp_vs_euler")                      \
     X(nlerp, glm::quat(const glm::quat&, const glm::quat&, float), &math::nlerpShortest, "quaternion_chord")               \
     X(lightDirAt, glm::vec3(const Light&, const glm::vec3&), &math::lightDirOf, "probe")                                   \
-    X(halfDirOf, glm::vec3(const glm::vec3&, const glm::vec3&, const glm::vec3&), &math::halfDirOf, "probe")               \
+    X(halfDirOf, glm::vec3(const glm::vec3&, const glm::vec3&, const glm::vec3&), &math::halfDirOf, "half-vector")         \
     X(spotFactorOf, float(const Light&, const glm::vec3&), &math::spotFactorAt, "spot")                                    \
     X(ambientOf, glm::vec3(const glm::vec3&, const glm::vec3&, const glm::vec3&, const glm::vec3&), &math::ambientOf,      \
-      "probe")                                                                                                             \
+      "ambient-only")                                                                                                      \
     X(barycentric, glm::vec3(const glm::vec2&, const glm::vec2&, const glm::vec2&, const glm::vec2&),                      \
       &math::barycentricLambda, "triangle")                                                                                \
     X(perspectiveCorrect, glm::vec3(const glm::vec3&, const glm::vec3&), &math::perspectiveCorrectLambda, "triangle")      \

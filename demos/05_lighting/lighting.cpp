@@ -11,10 +11,11 @@
  *  Views: one object, or four panels ambient | diffuse | specular | final ("composition de
  *  trois couleurs"). Toggles show what the formula leaves implicit: n.d clamped at 0, no
  *  highlight when the light is behind, the final clamp (hatched: magenta > 1, cyan < 0).
- *  Controls: click a pixel to probe it (n, d, v, r drawn there, every term with today's
+ *  Controls: click a pixel to probe it (n, d, v, r drawn there, with h in Blinn-Phong, the
+ *  spot's cone where its factor falls to 0 and the swatch of C_af; every term with today's
  *  numbers; `--probe X,Y` prints the same offscreen); sliders; PageUp/PageDown presets.
  *  Presets: default, ambient-only, diffuse-only, specular-only, emitted, four-panels,
- *           point, directional, spot, four-lights, phong, blinn-phong, no-clamp,
+ *           point, directional, spot, four-lights, phong, blinn-phong, half-vector, no-clamp,
  *           no-guard, guard, saturation, probe
  ********************************************************************************************/
 #include <array>
@@ -93,7 +94,8 @@ public:
         const PresetValues off = {{"ambient", "false"}, {"diffuse", "false"}, {"specular", "false"}};  // then one term back on
         p.addPreset("default", "C_f = C_af + C_df + C_sf: one point light on a sphere", {},
                     N_("The final colour is the composition of three colours: C_f = C_af + C_df + C_sf, ambient, diffuse and specular."));
-        p.addPreset("ambient-only", "C_af = C_a · I_a alone: flat, no direction", combine(off, {{"ambient", "true"}}),
+        p.addPreset("ambient-only", "C_af = C_a · I_a alone: flat, no direction",  // probed on the dark side, where n • d < 0
+                    combine(off, {{"ambient", "true"}, {"probe", "true"}, {"probe_x", "0.4"}, {"probe_y", "0.6"}}),
                     N_("C_af = C_a · I_a depends on neither n nor d: every point gets the same colour and the sphere looks flat."));
         p.addPreset("diffuse-only", "C_df = C_d · I_d · (n • d) alone: Lambert", combine(off, {{"diffuse", "true"}}),
                     N_("The Lambertian term C_df = C_d · I_d · (n • d): brightest where the normal faces the light, zero at the terminator."));
@@ -122,6 +124,9 @@ public:
         p.addPreset("no-clamp", "n • d not clamped: the dark side subtracts light (cyan: C_f < 0)",
                     {{"clamp_n_dot_d", "false"}, {"light1_I_a", "0.6,0.6,0.6"}, {"C_a", "0.5,0.5,0.5"}, {"show_saturation", "true"}, {"camera_yaw", "95"}},
                     N_("Without clamping n • d at 0, the side facing away subtracts light: C_f < 0, shown in cyan."));
+        p.addPreset("half-vector", "Blinn's h = (d + v) / ‖d + v‖ at the probe, halfway between d and v",
+                    {{"specular_model", "blinn-phong"}, {"camera_yaw", "80"}, {"probe", "true"}, {"probe_x", "0.5"}, {"probe_y", "0.4"}},
+                    N_("Blinn's half vector h = (d + v) / ‖d + v‖ lies halfway between d and v: the highlight is where n comes close to h."));
         const PresetValues behind = {{"view", "four-panels"}, {"specular_model", "blinn-phong"},
             {"alpha", "8"}, {"light1_position", "-3,0.5,-1"}, {"camera_yaw", "0"}, {"camera_distance", "4.5"}};
         p.addPreset("no-guard", "No behind-guard: the highlight runs past the terminator, where n • d < 0",
@@ -292,10 +297,11 @@ private:
         return pr;
     }
 
-    // n, d, v, r at the probed point, drawn over the object (its depth cleared in this panel) so
+    // n, d, v, r (and h, the spot's cone, C_af from the course's table) at the probed point, drawn over the object (its depth cleared in this panel) so
     // that no arrow hides inside it.
     void flushProbeArrows(const Frame& f) {
         drawProbeArrows(gizmos(), probe_);
+        drawProbeCourseTerms(gizmos(), probe_, std::span(lights_).first(size_t(lightCount_)));
         const Pane pane = paneOf(f, probe_.panel);
         gl::clearViewport(pane.viewport, GL_DEPTH_BUFFER_BIT);
         gizmos().flush(f.view, pane.proj, pane.viewport, f.framebuffer);

@@ -1,7 +1,8 @@
 // mathsynth 3.2 — The illumination model: what the demo's files share, one job each:
 //   lighting.cpp  the parameters and presets, the object in one view or four panels, the probe's
 //                 measurement (the surface at a pixel, the model evaluated there), the panel, --report
-//   probe.cpp     the probe's readouts: n, d, v, r drawn at the point, every term as text and as JSON
+//   probe.cpp     the probe's readouts: n, d, v, r, h, the spot's cone, C_af drawn at the point, every
+//                 term as text and as JSON
 #pragma once
 
 #include <glm/glm.hpp>
@@ -30,6 +31,10 @@ struct Probe {
 
 // n, v, and the first light's d and r, as arrows from the probed point.
 void drawProbeArrows(ms::gl::Gizmos& g, const Probe& pr);
+// What the course's table computes at the probed point, drawn there so that a wrong exercise
+// changes the scene (issue 22): h (Blinn-Phong), the first spot's cone where its factor falls to
+// 0 and its ray to the point, Σ C_af as a swatch.
+void drawProbeCourseTerms(ms::gl::Gizmos& g, const Probe& pr, std::span<const ms::math::Light> lights);
 // Every term with today's numbers; lines starting "! " are warnings.
 std::string readout(const Probe& pr, const ms::math::Material& material, std::span<const ms::math::Light> lights, bool fourPanels);
 // The same record for --report and --probe (keys in docs/05_lighting.md), with `readoutText`,

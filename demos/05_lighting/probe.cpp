@@ -1,11 +1,15 @@
 // mathsynth 3.2 — The illumination model, the probe's readouts: n, d, v, r drawn at the probed
-// point, and every term with today's numbers, as the panel's text and as the --report record
+// point with what the course's table computes there (h, the spot's factor and cone, C_af), and every term with today's numbers, as the panel's text and as the --report record
 // (keys in docs/05_lighting.md). Free functions of the probe's record and the model's inputs.
+#include <cmath>
 #include <cstdio>
 #include <string>
 
+#include <glm/gtc/constants.hpp>
+
 #include "core/language.hpp"
 #include "lighting.hpp"
+#include "math/course.hpp"
 #include "ui/widgets.hpp"
 
 using namespace ms;
@@ -19,6 +23,47 @@ const char* const kTypeNames[3] = {N_("point"), N_("directional"), N_("spot")};
 namespace {
 constexpr glm::vec3 kColorN{0.3f, 0.6f, 1.0f}, kColorD{1.0f, 0.85f, 0.2f};  // arrows n, d
 constexpr glm::vec3 kColorV{0.4f, 1.0f, 0.4f}, kColorR{1.0f, 0.35f, 0.35f};  // arrows v, r
+constexpr glm::vec3 kColorH{0.8f, 0.45f, 1.0f}, kColorSpot{1.0f, 0.6f, 0.15f};  // arrow h, the spot's ray and rim
+constexpr float kMaxRimDeg = 80.0f;  // as gl::drawLight: a wider cone's rim leaves the screen
+
+// The largest angle θ from the spot's axis, along the generatrix towards `side`, at which the
+// table's spot factor is still > 0 (bisection, the factor being 0 outside the cone); < 0 when
+// it is 0 on the axis itself (the cone is empty).
+float rimAngle(const math::Light& l, const glm::vec3& axis, const glm::vec3& side) {
+    const auto factor = [&](float theta) {  // at the point seen from the light at θ: d = −(ray)
+        return math::course().spotFactorOf(l, -(std::cos(theta) * axis + std::sin(theta) * side));
+    };
+    float lo = 0.0f, hi = glm::radians(kMaxRimDeg);
+    if (!(factor(lo) > 0.0f)) return -1.0f;
+    if (factor(hi) > 0.0f) return hi;
+    for (int k = 0; k < 24; ++k) (factor(0.5f * (lo + hi)) > 0.0f ? lo : hi) = 0.5f * (lo + hi);
+    return lo;
+}
+
+// The spot's cone as the table's factor draws it: its cross-section at the probed point's depth
+// along the axis (where the factor falls to 0), and the ray from the light to the point, as
+// bright as the factor there (grey at 0). Compare the ring with the lit disc on the object.
+void drawSpotAtProbe(gl::Gizmos& g, const math::Light& l, const math::LightTerms& t, const glm::vec3& p) {
+    g.dashedLine(l.position, p, glm::mix(glm::vec3(0.3f), kColorSpot, glm::clamp(t.spotFactor, 0.0f, 1.0f)));
+    if (glm::length(l.direction) == 0.0f) return;
+    const glm::vec3 axis = glm::normalize(l.direction);
+    const float depth = glm::dot(p - l.position, axis);
+    if (!(depth > 0.0f)) return;
+    const glm::vec3 u = glm::normalize(glm::cross(axis, std::fabs(axis.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
+    const glm::vec3 w = glm::cross(axis, u);
+    glm::vec3 prev{0.0f};
+    bool hasPrev = false;
+    for (int k = 0; k <= 48; ++k) {
+        const float a = 2.0f * glm::pi<float>() * float(k) / 48.0f;
+        const glm::vec3 side = std::cos(a) * u + std::sin(a) * w;
+        const float theta = rimAngle(l, axis, side);
+        const bool on = theta >= 0.0f;
+        const glm::vec3 q = l.position + depth * (axis + std::tan(std::max(theta, 0.0f)) * side);
+        if (on && hasPrev) g.line(prev, q, kColorSpot);
+        prev = q;
+        hasPrev = on;
+    }
+}
 }  // namespace
 
 void drawProbeArrows(gl::Gizmos& g, const Probe& pr) {
@@ -34,6 +79,32 @@ void drawProbeArrows(gl::Gizmos& g, const Probe& pr) {
         g.arrow(p, p + 0.8f * t.reflectDir, kColorR);
         g.label(p + 0.9f * t.reflectDir, "r", kColorR);
     }
+}
+
+void drawProbeCourseTerms(gl::Gizmos& g, const Probe& pr, std::span<const math::Light> lights) {
+    const glm::vec3 p = pr.point.position, n = glm::normalize(pr.point.normal);
+    const math::LightTerms& t = pr.result.perLight[0];
+    const bool lit = t.flag != math::LightFlag::DegenerateNormal && t.lightDir != glm::vec3(0.0f);
+    // h as the table returns it, not normalised here: a longer arrow is an h that is not unit.
+    if (lit && pr.options.specularModel == math::SpecularModel::BlinnPhong) {
+        g.arrow(p, p + 0.8f * t.halfDir, kColorH);
+        g.label(p + 0.9f * t.halfDir, "h", kColorH);
+    }
+    for (int i = 0; i < pr.result.lightCount; ++i)  // the first spot's cone and ray
+        if (lights[size_t(i)].type == math::LightType::Spot) {
+            drawSpotAtProbe(g, lights[size_t(i)], pr.result.perLight[size_t(i)], p);
+            break;
+        }
+    // Σ C_af at this point, a swatch beside it (its centre faces the eye: the colour itself).
+    glm::vec3 ambient{0.0f};
+    for (int i = 0; i < pr.result.lightCount; ++i) ambient += pr.result.perLight[size_t(i)].ambient;
+    glm::vec3 side = glm::cross(n, pr.point.viewDir);
+    side = glm::length(side) > 1e-3f ? glm::normalize(side) : glm::normalize(glm::cross(n, glm::vec3(0.3f, 1.0f, 0.2f)));
+    const glm::vec3 swatch = p + 0.45f * side + 0.15f * n;
+    g.line(p, swatch, glm::vec3(0.7f));
+    g.point(swatch, glm::clamp(ambient, 0.0f, 1.0f), 0.15f);
+    g.point(swatch - 0.05f * pr.point.viewDir, glm::vec3(0.75f), 0.17f);  // a grey rim: a dark C_af stays visible
+    g.label(swatch + 0.25f * side, "C_af", glm::vec3(0.9f));
 }
 
 std::string readout(const Probe& pr, const math::Material& material, std::span<const math::Light> lights, bool fourPanels) {

@@ -266,7 +266,7 @@ const Exercise& halfVectorExercise() {
         "half_vector", "05_lighting", Kind::Cpp, "halfDirOf", N_("Blinn's half vector h = (d + v) / ‖d + v‖"),
         N_("the vector halfway between the light and the viewer, which Blinn-Phong's (n • h)^α uses instead of (v • r)^α"), "lighting",
         {N_("d and v are unit: their sum points halfway between them, but is not unit. When it is 0, there is no halfway: use n."),
-         N_("In the lighting demo, open the blinn-phong preset: h sits halfway between d and v."),
+         N_("In the lighting demo, open the half-vector preset: h is drawn at the probed point, halfway between d and v."),
          N_("glm::vec3 s = d + v; float l = glm::length(s); return l > 1e-6f ? s / l : n;")},
         cpp<Half>(&refHalf),
         {{"not-unit", N_("h not normalised: d + v"), N_("‖d + v‖ = 2 cos(angle/2), not 1: divide by it."), cpp<Half>(&halfNotUnit)},

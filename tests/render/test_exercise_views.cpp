@@ -46,7 +46,7 @@ std::string preset(const ms::exercise::Exercise& ex) { return ms::math::coursePr
 // them the panel's mathematics (--report) must change instead of the scene. Each is a gap the
 // issue's "seen in the scene" still has; the list keeps it visible.
 bool panelOnly(const std::string& id) {
-    for (const char* p : {"matrix_to_quat", "half_vector", "spot_cone", "ambient_term", "barycentric", "perspective_correct"})
+    for (const char* p : {"matrix_to_quat", "barycentric", "perspective_correct"})
         if (id == p) return true;
     return false;
 }
