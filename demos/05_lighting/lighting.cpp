@@ -121,12 +121,12 @@ public:
         p.addPreset("blinn-phong", "Blinn-Phong (n • h)^α, α = 16: same α, a wider highlight",
                     {{"object", "torus"}, {"alpha", "16"}, {"camera_pitch", "35"}, {"specular_model", "blinn-phong"}},
                     N_("Blinn-Phong uses the half vector h instead of r: with the same α the highlight is wider."));
-        p.addPreset("no-clamp", "n • d not clamped: the dark side subtracts light (cyan: C_f < 0)",
-                    {{"clamp_n_dot_d", "false"}, {"light1_I_a", "0.6,0.6,0.6"}, {"C_a", "0.5,0.5,0.5"}, {"show_saturation", "true"}, {"camera_yaw", "95"}},
-                    N_("Without clamping n • d at 0, the side facing away subtracts light: C_f < 0, shown in cyan."));
         p.addPreset("half-vector", "Blinn's h = (d + v) / ‖d + v‖ at the probe, halfway between d and v",
                     {{"specular_model", "blinn-phong"}, {"camera_yaw", "80"}, {"probe", "true"}, {"probe_x", "0.5"}, {"probe_y", "0.4"}},
                     N_("Blinn's half vector h = (d + v) / ‖d + v‖ lies halfway between d and v: the highlight is where n comes close to h."));
+        p.addPreset("no-clamp", "n • d not clamped: the dark side subtracts light (cyan: C_f < 0)",
+                    {{"clamp_n_dot_d", "false"}, {"light1_I_a", "0.6,0.6,0.6"}, {"C_a", "0.5,0.5,0.5"}, {"show_saturation", "true"}, {"camera_yaw", "95"}},
+                    N_("Without clamping n • d at 0, the side facing away subtracts light: C_f < 0, shown in cyan."));
         const PresetValues behind = {{"view", "four-panels"}, {"specular_model", "blinn-phong"},
             {"alpha", "8"}, {"light1_position", "-3,0.5,-1"}, {"camera_yaw", "0"}, {"camera_distance", "4.5"}};
         p.addPreset("no-guard", "No behind-guard: the highlight runs past the terminator, where n • d < 0",
