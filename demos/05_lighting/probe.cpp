@@ -1,6 +1,7 @@
 // mathsynth 3.2 — The illumination model, the probe's readouts: n, d, v, r drawn at the probed
-// point with what the course's table computes there (h, the spot's factor and cone, C_af), and every term with today's numbers, as the panel's text and as the --report record
-// (keys in docs/05_lighting.md). Free functions of the probe's record and the model's inputs.
+// point with what the course's table computes there (h, the spot's factor and cone, C_af), and
+// every term with today's numbers, as the panel's text and as the --report record (keys in
+// docs/05_lighting.md). Free functions of the probe's record and the model's inputs.
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -44,7 +45,8 @@ float rimAngle(const math::Light& l, const glm::vec3& axis, const glm::vec3& sid
 // along the axis (where the factor falls to 0), and the ray from the light to the point, as
 // bright as the factor there (grey at 0). Compare the ring with the lit disc on the object.
 void drawSpotAtProbe(gl::Gizmos& g, const math::Light& l, const math::LightTerms& t, const glm::vec3& p) {
-    g.dashedLine(l.position, p, glm::mix(glm::vec3(0.3f), kColorSpot, glm::clamp(t.spotFactor, 0.0f, 1.0f)));
+    const float shown = std::isfinite(t.spotFactor) ? glm::clamp(t.spotFactor, 0.0f, 1.0f) : 0.0f;  // a student's NaN: grey
+    g.dashedLine(l.position, p, glm::mix(glm::vec3(0.3f), kColorSpot, shown));
     if (glm::length(l.direction) == 0.0f) return;
     const glm::vec3 axis = glm::normalize(l.direction);
     const float depth = glm::dot(p - l.position, axis);
@@ -102,7 +104,8 @@ void drawProbeCourseTerms(gl::Gizmos& g, const Probe& pr, std::span<const math::
     side = glm::length(side) > 1e-3f ? glm::normalize(side) : glm::normalize(glm::cross(n, glm::vec3(0.3f, 1.0f, 0.2f)));
     const glm::vec3 swatch = p + 0.45f * side + 0.15f * n;
     g.line(p, swatch, glm::vec3(0.7f));
-    g.point(swatch, glm::clamp(ambient, 0.0f, 1.0f), 0.15f);
+    if (std::isfinite(ambient.x) && std::isfinite(ambient.y) && std::isfinite(ambient.z))  // a NaN: the rim alone
+        g.point(swatch, glm::clamp(ambient, 0.0f, 1.0f), 0.15f);
     g.point(swatch - 0.05f * pr.point.viewDir, glm::vec3(0.75f), 0.17f);  // a grey rim: a dark C_af stays visible
     g.label(swatch + 0.25f * side, "C_af", glm::vec3(0.9f));
 }
