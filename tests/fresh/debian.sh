@@ -42,6 +42,9 @@ cp /etc/resolv.conf "$root/etc/resolv.conf"
 mkdir -p "$root/src"
 git -C "$checkout" archive HEAD | tar -x -C "$root/src"
 echo "debian.sh: $(git -C "$checkout" log -1 --format='%h %s') in $root/src"
+# The root a mount point of its own, as / is on a real machine: bwrap (./run grade's sandbox) and
+# the full-disk test's tmpfs make / private or slave, which a plain chroot folder refuses (EINVAL).
+mount --bind "$root" "$root"
 mount -t proc proc "$root/proc"
 mount --rbind /dev "$root/dev"
 mount --make-rslave "$root/dev"
@@ -49,6 +52,7 @@ mount --rbind /sys "$root/sys"
 mount --make-rslave "$root/sys"
 cleanup() {
   umount -R "$root/proc" "$root/dev" "$root/sys" 2>/dev/null || umount -l "$root/proc" "$root/dev" "$root/sys" 2>/dev/null || true
+  umount -l "$root" 2>/dev/null || true
   mkdir -p "$out"
   find "$root/src" -maxdepth 1 -name '*.png' -exec cp {} "$out/" \;
   [[ -f $root/src/build/Testing/Temporary/LastTest.log ]] && cp "$root/src/build/Testing/Temporary/LastTest.log" "$out/"
