@@ -103,7 +103,7 @@ struct Limits {
     int wallSec = 10;                                   // then the whole process group gets SIGKILL
     unsigned long long memoryBytes = 4ull << 30;        // RLIMIT_AS (the GLSL cases need llvmpipe)
     unsigned long long fileBytes = 16ull << 20;         // RLIMIT_FSIZE
-    int processes = 64;                                 // RLIMIT_NPROC above the user's current count (not for root)
+    int processes = 64;                                 // in the child's group (counted by the parent), and RLIMIT_NPROC above the user's count (not for root)
     std::size_t outputKept = 64 * 1024;                 // of stdout + stderr; the rest is read and dropped
 };
 

@@ -380,6 +380,28 @@ std::set<pid_t> childrenNow() {
     return pids;
 }
 
+// How many processes are in process group `pgid` now (/proc/PID/stat's fifth field). The parent
+// counts the child's group every 50 ms: the process-count limit then holds for root as well,
+// whom RLIMIT_NPROC never stops, and its hit is known to the checker, not only to the code.
+long groupProcesses(pid_t pgid) {
+    long n = 0;
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator("/proc", ec)) {
+        const std::string name = e.path().filename().string();
+        if (name.empty() || name.find_first_not_of("0123456789") != std::string::npos) continue;
+        std::ifstream in(e.path() / "stat");
+        std::string stat;
+        std::getline(in, stat);
+        const std::size_t close = stat.rfind(')');
+        if (close == std::string::npos) continue;
+        std::istringstream fields(stat.substr(close + 1));
+        std::string state;
+        long ppid = 0, pgrp = 0;
+        if (fields >> state >> ppid >> pgrp && pgrp == pgid && state != "Z") ++n;
+    }
+    return n;
+}
+
 // How many processes the user runs now (RLIMIT_NPROC counts them all).
 long userProcesses() {
     long n = 0;
@@ -405,7 +427,7 @@ void setLimit(int resource, rlim_t soft, rlim_t hard) {
 // What the contained child sent and how it ended.
 struct ChildRun {
     std::vector<std::vector<Observed>> observed;  // [impl][case], in order
-    bool ended = false, todo = false, outOfMemory = false, invalid = false, timedOut = false;
+    bool ended = false, todo = false, outOfMemory = false, invalid = false, timedOut = false, tooManyProcesses = false;
     std::string glslError, loadError, invalidWhy;
     int lastCase = -1;     // the case running when it stopped
     int wstatus = 0;
@@ -551,6 +573,7 @@ ChildRun runChild(const Exercise& ex, const std::function<std::vector<Impl>()>& 
     using Clock = std::chrono::steady_clock;
     const auto deadline = Clock::now() + std::chrono::seconds(limits.wallSec);
     std::optional<Clock::time_point> drainUntil;
+    Clock::time_point nextCount = Clock::now();
     std::string data;
     bool resOpen = true, outOpen = true;
     char buf[65536];
@@ -569,6 +592,13 @@ ChildRun runChild(const Exercise& ex, const std::function<std::vector<Impl>()>& 
         if (!r.reaped && now >= deadline) {
             r.timedOut = true;
             killAll();
+        }
+        if (!r.reaped && !r.timedOut && !r.tooManyProcesses && now >= nextCount) {
+            nextCount = now + std::chrono::milliseconds(50);  // not at every read: a flood of output comes in 64 KB reads
+            if (groupProcesses(pid) > limits.processes) {
+                r.tooManyProcesses = true;  // a fork bomb, or a pool of workers: the whole group goes
+                killAll();
+            }
         }
         if (drainUntil && now >= *drainUntil) break;  // the pipes held open by something we cannot reach
         if (!r.reaped) {
@@ -671,6 +701,10 @@ Outcome stopped(const std::vector<Case>& cases, const ChildRun& r, const Limits&
         o.status = Status::TimedOut;
         o.limit = "cpu";
         o.message = i18n::format(_("used more than {2} s of processor time in {1}"), {where, std::to_string(limits.wallSec + 1)});
+    } else if (r.tooManyProcesses) {
+        o.status = Status::Crashed;
+        o.limit = "processes";
+        o.message = i18n::format(_("started more than {2} processes in {1}"), {where, std::to_string(limits.processes)});
     } else if (sig == SIGXFSZ) {
         o.status = Status::Crashed;
         o.limit = "file-size";

@@ -298,6 +298,9 @@ TEST(ExerciseChecker, HostileCodeIsContainedAndJudgedByTheParent) {
     prepend("02_transforms/rotation_k.cpp", "");
     write(work, "02_transforms/rotation_k.cpp", kStubMat,
           "    float z = 0.0f;\n    glm::mat4 m = ms::math::rotationK(gammaRad);\n    m[3][0] = z / z;\n    return m;");
+    prepend("01_homogeneous/to_cartesian.cpp", "");  // a fork bomb, of sleepers: the process-count limit, root or not
+    write(work, "01_homogeneous/to_cartesian.cpp", "    TODO();\n    return c;",
+          "    for (int i = 0; i < 200; ++i)\n        if (fork() == 0) { sleep(30); _exit(0); }\n    return ms::math::toCartesian(a, eps);");
     prepend("02_transforms/compose.cpp", "static int crashed = [] { std::raise(SIGSEGV); return 0; }();\n");
     prepend("01_homogeneous/homogeneous_equal.cpp", "char* keep;\n");
     write(work, "01_homogeneous/homogeneous_equal.cpp", "    TODO();\n    return false;",
@@ -305,7 +308,7 @@ TEST(ExerciseChecker, HostileCodeIsContainedAndJudgedByTheParent) {
 
     const auto start = std::chrono::steady_clock::now();
     CheckRun r = check({"--stubs", work.string(), "--time-limit", "2", "translation", "homothety", "rotation_i", "rotation_j",
-                        "rotation_k", "compose", "homogeneous_equal"},
+                        "rotation_k", "compose", "homogeneous_equal", "to_cartesian"},
                        "hostile");
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const std::string& out = r.result.out;
@@ -325,6 +328,9 @@ TEST(ExerciseChecker, HostileCodeIsContainedAndJudgedByTheParent) {
     EXPECT_NE(fieldOf(r.json, "compose", "message").find("crashed while loading your file"), std::string::npos) << r.json;
     EXPECT_EQ(statusIn(r.json, "homogeneous_equal"), "crashed") << out;
     EXPECT_EQ(fieldOf(r.json, "homogeneous_equal", "limit"), "memory") << r.json;
+    EXPECT_EQ(statusIn(r.json, "to_cartesian"), "crashed") << out;
+    EXPECT_EQ(fieldOf(r.json, "to_cartesian", "limit"), "processes") << r.json;
+    EXPECT_NE(fieldOf(r.json, "to_cartesian", "message").find("started more than 64 processes in toCartesian("), std::string::npos) << r.json;
     // The flooding exercise's first lines are kept for the report, and capped.
     EXPECT_NE(fieldOf(r.json, "rotation_i", "output").find("line 0 of my debugging output"), std::string::npos);
     EXPECT_LT(fieldOf(r.json, "rotation_i", "output").size(), 2000u);
