@@ -307,9 +307,12 @@ TEST(ExerciseChecker, HostileCodeIsContainedAndJudgedByTheParent) {
           "    keep = new char[20000000000ull];\n    keep[0] = 1;\n    return ms::math::homogeneousEqual(a, b, tol);");
 
     const auto start = std::chrono::steady_clock::now();
-    CheckRun r = check({"--stubs", work.string(), "--time-limit", "2", "translation", "homothety", "rotation_i", "rotation_j",
+    CheckRun r = check({"--stubs", work.string(), "--time-limit", "2", "translation", "homothety", "rotation_j",
                         "rotation_k", "compose", "homogeneous_equal", "to_cartesian"},
                        "hostile");
+    // The flood on its own, with room to print its 2 million lines on a busy machine: it must be
+    // captured (not on the terminal) and judged, not cut by a 2 s limit meant for the endless loop.
+    CheckRun flood = check({"--stubs", work.string(), "--time-limit", "30", "rotation_i"}, "hostile-flood", "hostile");
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const std::string& out = r.result.out;
     EXPECT_EQ(r.result.exitCode, 1) << out << r.result.err;
@@ -317,7 +320,8 @@ TEST(ExerciseChecker, HostileCodeIsContainedAndJudgedByTheParent) {
     EXPECT_EQ(statusIn(r.json, "translation"), "done") << out;      // its sleeping grandchild is killed with its group
     EXPECT_EQ(statusIn(r.json, "homothety"), "timeout") << out;     // SIGKILL to the group at 2 s
     EXPECT_EQ(fieldOf(r.json, "homothety", "limit"), "time");
-    EXPECT_EQ(statusIn(r.json, "rotation_i"), "done") << out;       // the flood is captured, not shown
+    EXPECT_EQ(statusIn(flood.json, "rotation_i"), "done") << flood.result.out;  // the flood is captured, not shown
+    EXPECT_LT(flood.result.out.size(), 20000u) << "the student's output reached the terminal";
     EXPECT_LT(out.size(), 20000u) << "the student's output reached the terminal";
     EXPECT_NE(statusIn(r.json, "rotation_j"), "done") << out;       // the forged lines change nothing
     EXPECT_FALSE(std::regex_search(out, std::regex("(^|\n)  02_transforms +rotation_j +\u2713"))) << out;
@@ -332,8 +336,8 @@ TEST(ExerciseChecker, HostileCodeIsContainedAndJudgedByTheParent) {
     EXPECT_EQ(fieldOf(r.json, "to_cartesian", "limit"), "processes") << r.json;
     EXPECT_NE(fieldOf(r.json, "to_cartesian", "message").find("started more than 64 processes in toCartesian("), std::string::npos) << r.json;
     // The flooding exercise's first lines are kept for the report, and capped.
-    EXPECT_NE(fieldOf(r.json, "rotation_i", "output").find("line 0 of my debugging output"), std::string::npos);
-    EXPECT_LT(fieldOf(r.json, "rotation_i", "output").size(), 2000u);
+    EXPECT_NE(fieldOf(flood.json, "rotation_i", "output").find("line 0 of my debugging output"), std::string::npos);
+    EXPECT_LT(fieldOf(flood.json, "rotation_i", "output").size(), 2000u);
 }
 
 // Issue 22: --watch checks again after a save made DURING a check. The student's function itself
