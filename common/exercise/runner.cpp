@@ -380,6 +380,12 @@ std::set<pid_t> childrenNow() {
     return pids;
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
 // How many processes are in process group `pgid` now (/proc/PID/stat's fifth field). The parent
 // counts the child's group every 50 ms: the process-count limit then holds for root as well,
 // whom RLIMIT_NPROC never stops, and its hit is known to the checker, not only to the code.
@@ -560,7 +566,9 @@ ChildRun runChild(const Exercise& ex, const std::function<std::vector<Impl>()>& 
             for (int fd = 4; fd < 4096; ++fd) ::close(fd);
         const rlim_t cpu = static_cast<rlim_t>(limits.wallSec) + 1;
         setLimit(RLIMIT_CPU, cpu, cpu + 1);
-        setLimit(RLIMIT_AS, limits.memoryBytes, limits.memoryBytes);
+        // Not under AddressSanitizer (./run sanitize): its shadow memory reserves terabytes of address
+        // space, so any RLIMIT_AS makes every mmap fail (the student's .so "failed to map segment").
+        if (!kAddressSanitizer) setLimit(RLIMIT_AS, limits.memoryBytes, limits.memoryBytes);
         setLimit(RLIMIT_FSIZE, limits.fileBytes, limits.fileBytes);
         setLimit(RLIMIT_CORE, 0, 0);
         if (nproc >= 0) setLimit(RLIMIT_NPROC, static_cast<rlim_t>(nproc + limits.processes), static_cast<rlim_t>(nproc + limits.processes));

@@ -307,9 +307,17 @@ TEST(ExerciseChecker, HostileCodeIsContainedAndJudgedByTheParent) {
           "    keep = new char[20000000000ull];\n    keep[0] = 1;\n    return ms::math::homogeneousEqual(a, b, tol);");
 
     const auto start = std::chrono::steady_clock::now();
-    CheckRun r = check({"--stubs", work.string(), "--time-limit", "2", "translation", "homothety", "rotation_j",
-                        "rotation_k", "compose", "homogeneous_equal", "to_cartesian"},
-                       "hostile");
+#if defined(__SANITIZE_ADDRESS__)
+    // Under AddressSanitizer the checker sets no address-space limit (ASan's shadow reserves
+    // terabytes): the 20 GB allocation is tested in the plain build only.
+    constexpr bool kMemoryLimit = false;
+#else
+    constexpr bool kMemoryLimit = true;
+#endif
+    std::vector<std::string> args = {"--stubs", work.string(), "--time-limit", "2", "translation", "homothety", "rotation_j",
+                                     "rotation_k", "compose", "to_cartesian"};
+    if (kMemoryLimit) args.push_back("homogeneous_equal");
+    CheckRun r = check(args, "hostile");
     // The flood on its own, with room to print its 2 million lines on a busy machine: it must be
     // captured (not on the terminal) and judged, not cut by a 2 s limit meant for the endless loop.
     CheckRun flood = check({"--stubs", work.string(), "--time-limit", "30", "rotation_i"}, "hostile-flood", "hostile");
@@ -330,8 +338,10 @@ TEST(ExerciseChecker, HostileCodeIsContainedAndJudgedByTheParent) {
     EXPECT_NE(fieldOf(r.json, "rotation_k", "message").find("your function returned NaN for rotationK("), std::string::npos) << r.json;
     EXPECT_EQ(statusIn(r.json, "compose"), "crashed") << out;
     EXPECT_NE(fieldOf(r.json, "compose", "message").find("crashed while loading your file"), std::string::npos) << r.json;
-    EXPECT_EQ(statusIn(r.json, "homogeneous_equal"), "crashed") << out;
-    EXPECT_EQ(fieldOf(r.json, "homogeneous_equal", "limit"), "memory") << r.json;
+    if (kMemoryLimit) {
+        EXPECT_EQ(statusIn(r.json, "homogeneous_equal"), "crashed") << out;
+        EXPECT_EQ(fieldOf(r.json, "homogeneous_equal", "limit"), "memory") << r.json;
+    }
     EXPECT_EQ(statusIn(r.json, "to_cartesian"), "crashed") << out;
     EXPECT_EQ(fieldOf(r.json, "to_cartesian", "limit"), "processes") << r.json;
     EXPECT_NE(fieldOf(r.json, "to_cartesian", "message").find("started more than 64 processes in toCartesian("), std::string::npos) << r.json;
