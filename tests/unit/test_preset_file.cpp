@@ -193,7 +193,7 @@ TEST(PresetFile, AHugeValueGivesAShortOneLineError) {
 
 TEST(PresetFile, ANulOrAControlCharacterIsEscaped) {
     Rig r;
-    const std::string msg = error([&] { ms::readPresetsFile(write("nul.presets", std::string("[x]\na=1\0" "2\x1b[2J\n", 16)), r.p); });
+    const std::string msg = error([&] { ms::readPresetsFile(write("nul.presets", std::string("[x]\na=1\0" "2\x1b[2J\n", 14)), r.p); });
     EXPECT_EQ(msg.find('\0'), std::string::npos);
     EXPECT_EQ(msg.find('\x1b'), std::string::npos);
     EXPECT_NE(msg.find("'1\\x002\\x1B[2J'"), std::string::npos) << msg;
