@@ -22,6 +22,7 @@
 #include <chrono>
 #include <climits>
 #include <csignal>
+#include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -305,8 +306,11 @@ Launcher makeLauncher(bool noSandbox) {
     for (const char* name : {"MATHSYNTH_LOCALE_DIR", "MATHSYNTH_SHADER_DIR"})
         if (const char* v = std::getenv(name); v && *v && hiddenByPrivateMounts(v)) l.rebind.push_back(v);
     // A trial run: bwrap fails here when this system forbids namespaces.
-    fs::path probe = fs::temp_directory_path() / ("mathsynth-grade-probe-" + std::to_string(::getpid()));
-    fs::create_directories(probe);
+    // A fresh folder of its own (mkdtemp): the removal below can only take what this run made.
+    std::string probeTemplate = (fs::temp_directory_path() / "mathsynth-grade-probe-XXXXXX").string();
+    if (!::mkdtemp(probeTemplate.data()))
+        throw RuntimeError(format(_("cannot write {1}: {2}"), {probeTemplate, std::strerror(errno)}));
+    const fs::path probe = probeTemplate;
     Ran r = runLimited(wrap(l, probe, probe, {"/bin/true"}), 30);
     fs::remove_all(probe);
     if (r.timedOut || !WIFEXITED(r.status) || WEXITSTATUS(r.status) != 0)
