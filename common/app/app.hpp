@@ -168,6 +168,7 @@ private:
     bool dragging_ = false;
     glm::vec2 pressPos_{0.0f};
     std::string probeReadout_;  // --probe's text, for the report
+    std::string panelText_;     // the last panel's text as ImGui drew it, for the report (panel_text)
     // Preset steps (app/transitions): on in a window with a live clock, unless --no-transitions.
     Transitions transitions_;
     bool transitionsOn_ = false;

@@ -108,6 +108,7 @@ void App::frameStep(float dt, bool draw) {
         glFlush();
     }
     if (panel) drawPanel();
+    else panelText_.clear();  // no panel drawn this frame: none to report
     if (lecture_) drawLecture();
     if (context_->isWindow()) drawSavePopup();
     ui_->drawLabels(gizmos_->screenLabels());

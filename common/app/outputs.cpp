@@ -93,6 +93,15 @@ void App::writeReport(const std::string& path) {
         probe["pixel"] = *opt_.probe;
         probe["readout"] = probeReadout_;
     }
+    // The panel's text, line by line as ImGui drew it (empty without a panel): what a reader sees,
+    // for the notation test (tests/docs) and outside checks.
+    json::Value& panel = r["panel_text"];
+    panel = json::Value::array();
+    for (size_t from = 0; from < panelText_.size();) {
+        const size_t end = std::min(panelText_.find('\n', from), panelText_.size());
+        if (end > from) panel.push(panelText_.substr(from, end - from));
+        from = end + 1;
+    }
     json::Value& values = r["values"];
     values = json::Value::object();
     deriveDemoState();

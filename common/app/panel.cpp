@@ -5,6 +5,7 @@
 #include <string>
 
 #include <imgui.h>
+#include <imgui_internal.h>  // ImGuiContext::LogBuffer: the text ImGui logged while drawing the panel
 
 #include "app/app.hpp"
 #include "ui/widgets.hpp"
@@ -41,6 +42,11 @@ void App::drawPanel() {
     ImGui::SetNextWindowSize(ImVec2(panelWidth_ / s, view->Size.y - statusHeight));
     ImGui::Begin("mathsynth", nullptr,
                  kFixed);
+    // --report's panel_text: every string this window draws (headings, formulas, labels, values),
+    // as ImGui's own log records it. Depth 0: no tree node is opened for the log, so the text is
+    // the panel's as drawn; ImGui::End() ends the log, so it is read just before.
+    const bool capture = !opt_.report.empty();
+    if (capture) ImGui::LogToBuffer(0);
     ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.45f, 1.0f), "%s  %s", info_.chapter, tr(info_.title));
     if (context_->isWindow()) languageSwitch();  // a control: offscreen images (goldens, docs) have no use for it
     ui::note(tr(info_.summary));
@@ -83,6 +89,7 @@ void App::drawPanel() {
         ImGui::PopItemWidth();
         ui::note(_("Drag: orbit · right-drag: pan · wheel: zoom"));
     }
+    if (capture) panelText_ = ImGui::GetCurrentContext()->LogBuffer.c_str();
     ImGui::End();
 }
 
