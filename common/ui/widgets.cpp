@@ -154,6 +154,11 @@ void bracketed(const char* name, const std::vector<std::string>& cells, int rows
         }
     }
     ImGui::Dummy(ImVec2(right - origin.x + 2.0f, height + 2.0f));
+    // The draw list's text is not in ImGui's log (--report's panel_text): the matrix goes there
+    // on one line, as the demos' header comments write it, "M = [1 0 0 t_x; 0 1 0 t_y; …]".
+    std::string line = nameW > 0.0f ? std::string(name) + " = [" : std::string("[");
+    for (int i = 0; i < rows * cols; ++i) line += (i == 0 ? "" : i % cols == 0 ? "; " : " ") + cells[size_t(i)];
+    ImGui::LogText("\n%s]", line.c_str());
 }
 
 }  // namespace
