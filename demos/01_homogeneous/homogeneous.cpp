@@ -3,12 +3,17 @@
  *  (slides "Les coordonnées homogènes", "Formalisation", "Des coordonnées homogènes aux
  *   coordonnées 3D", "Appliquer une transformation")
  *
- *  A = (x_A, y_A, z_A, w_A)            a point of 3D space, as a 4-vector
- *  A ≡ B  <=>  ∃ k ∈ ℝ, A = k·B        every k·A (k ≠ 0) is the same point
- *  3D -> homogeneous: add w = 1        homogeneous -> 3D: divide by w (w ≠ 0), drop w
- *  w = 0: a point at infinity, i.e. a direction
- *  A + B coordinate by coordinate: the result depends on the representatives (their w)
- *  q = T·p: a translation moves points (w = 1) and leaves directions (w = 0) alone
+ *  A = (x_A, y_A, z_A, w_A)
+ *  A ≡ B  ⇔  ∃ k ∈ ℝ, x_A = k·x_B, y_A = k·y_B, z_A = k·z_B, w_A = k·w_B
+ *  (x, y, z)₃ ≡ (x, y, z, 1)₄        (x, y, z, w)₄ ≡ (x/w, y/w, z/w)₃,  w ≠ 0
+ *  (1, 2, 3)₃ ≡ (1, 2, 3, 1)₄        (2, 4, 6, 2)₄ ≡ (1, 2, 3, 1)₄        (2, 4, 6, 2)₄ ≡ (1, 2, 3)₃
+ *  A + B = (x_A + x_B, y_A + y_B, z_A + z_B, w_A + w_B)        k·A = (k·x_A, k·y_A, k·z_A, k·w_A)
+ *  q = T·p,  T 4 × 4
+ *
+ *  A point of 3D space is a 4-vector; every k·A (k ≠ 0) is the same point. 3D -> homogeneous:
+ *  add w = 1; homogeneous -> 3D: divide by w (w ≠ 0), drop w. w = 0: a point at infinity, i.e.
+ *  a direction. A + B coordinate by coordinate: the result depends on the representatives
+ *  (their w). q = T·p: a translation moves points (w = 1) and leaves directions (w = 0) alone.
  *
  *  Views: "space" draws the normalised points in 3D; "projective" draws the picture one
  *  dimension down: 2D points (x, y, w) in 3D, the plane w = 1, the ray of all k·(x, y, w)

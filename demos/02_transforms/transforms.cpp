@@ -3,13 +3,18 @@
  *  (slides "Appliquer une transformation", "Les translations", "Les rotations",
  *   "Les homothéties")
  *
- *  q = M·p,  M = S1·S2·…·Sn          the steps as written; Sn acts on p first
- *  T      = [1 0 0 t_x; 0 1 0 t_y; 0 0 1 t_z; 0 0 0 1]
+ *  q = M·p,  M = S1·S2·…·Sn
+ *  T      = [1 0 0 t_x; 0 1 0 t_y; 0 0 1 t_z; 0 0 0 1],   t = (t_x, t_y, t_z)'
+ *  M      = [R_3×3 0_3×1; 0_1×3 1],   (O, i, j, k)
  *  R_i(α) = [1 0 0 0; 0 cos α −sin α 0; 0 sin α cos α 0; 0 0 0 1]
  *  R_j(β) = [cos β 0 sin β 0; 0 1 0 0; −sin β 0 cos β 0; 0 0 0 1]
  *  R_k(γ) = [cos γ −sin γ 0 0; sin γ cos γ 0 0; 0 0 1 0; 0 0 0 1]
  *  H      = [h_x 0 0 0; 0 h_y 0 0; 0 0 h_z 0; 0 0 0 1]
- *           h_x = h_y = h_z: homothety, otherwise anisotropic dilation
+ *  n' = M^-T·n
+ *
+ *  The steps are written as composed: Sn acts on p first. A rotation is M = [R_3×3 0; 0 1];
+ *  α turns about i, β about j, γ about k. H with h_x = h_y = h_z is a homothety, otherwise an
+ *  anisotropic dilation.
  *
  *  Scene: an F-shaped object (coloured faces: +x red, +y green, +z blue, darker on the
  *  opposite faces) under M, with its own axes i', j', k'; world axes and grid; the probe p

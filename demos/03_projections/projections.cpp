@@ -1,10 +1,14 @@
 // ============================================================================================
 // mathsynth 1.3 — Projections                            (chapter 1.3, "Les projections")
 //
-//   perspective   M = [1 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 1/f 0]   (x, y, z, 1) -> (f·x/z, f·y/z, f)
-//   orthographic  M = [1 0 0 0; 0 1 0 0; 0 0 0 f; 0 0 0 1]     (x, y, z, 1) -> (x, y, f)
-//   then divide by w. Parallel lines of direction d meet at the image of (d, 0): the vanishing
-//   point. OpenGL: posClip = P·V·p, posNdc = posClip / w, depth = (z_ndc + 1) / 2.
+//   M = [1 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 1/f 0]    M·(x, y, z, 1) = (x, y, z, z/f) ≡ (f·x/z, f·y/z, f, 1)
+//   M = [1 0 0 0; 0 1 0 0; 0 0 0 f; 0 0 0 1]      M·(x, y, z, 1) = (x, y, f, 1)
+//   posClip = P·V·p,   posNdc = posClip / w,   depth = (z_ndc + 1) / 2
+//
+// The slide's perspective (the plane (i, j) at distance f from the origin along k) and its
+// orthographic projection, then the division by w. Parallel lines of one direction meet at
+// the image of that direction (w = 0): the vanishing point. OpenGL's near and far planes
+// are its own, not the slide's f.
 //
 // Left: the outside view (eye, image plane at f, rays, GL's frustum). Right: the image seen
 // through the projection, with the horizon and the vanishing point of the rails.

@@ -4,14 +4,18 @@
  *   "Le format axe-angle", "Les quaternions", "Les matrices de rotation",
  *   "Les rotations : synthèse"; the elementary rotations of "Les rotations", chapter 1.2)
  *
- *  Euler / Cardan  R = R_a1(θ1)·R_a2(θ2)·R_a3(θ3) intrinsic, R_a3(θ3)·R_a2(θ2)·R_a1(θ1) extrinsic
- *                  (Z-Y-X yaw-pitch-roll, X-Y-Z Cardan α β γ, Z-X-Z proper Euler)
- *  axis-angle      R = I + sin θ·[u]x + (1 − cos θ)·[u]x²
- *  quaternion      Q = w + x.i + y.j + z.k = cos(θ/2) + sin(θ/2)·u,  v' = Q·v·Q*,  Q ≡ −Q
- *  matrix          R = [r11 r12 r13; r21 r22 r23; r31 r32 r33],  RᵀR = I,  det R = 1
- *  gimbal lock     ω = J·(θ1', θ2', θ3'),  J = [u1 u2 u3]: rank 3, or 2 when u1 ∥ u3
- *  interpolation   Euler lerp (1 − t)·e0 + t·e1;  slerp [sin((1 − t)Ω)·Q0 + sin(tΩ)·Q1] / sin Ω;
- *                  nlerp normalize((1 − t)·Q0 + t·Q1);  matrix lerp (1 − t)·A + t·B
+ *  R = R_i(α)·R_j(β)·R_k(γ),   R = R_k(γ)·R_j(β)·R_i(α),   R = R_a1(θ1)·R_a2(θ2)·R_a3(θ3)
+ *  (u, θ):  R = I + sin θ·[u]x + (1 − cos θ)·[u]x²
+ *  Q = w + x·i + y·j + z·k = cos(θ/2) + sin(θ/2)·u,   v' = Q·v·Q*,   Q ≡ −Q
+ *  R = [r11 r12 r13; r21 r22 r23; r31 r32 r33],   RᵀR = I,   det R = 1
+ *  ω = J·(θ1', θ2', θ3'),   J = [u1 u2 u3],   rank J = 3,   rank J = 2  ⇔  u1 ∥ u3
+ *  lerp (1 − t)·e0 + t·e1,   slerp [sin((1 − t)Ω)·Q0 + sin(tΩ)·Q1] / sin Ω,
+ *  nlerp normalize((1 − t)·Q0 + t·Q1),   lerp (1 − t)·A + t·B
+ *
+ *  Euler / Cardan: α, β, γ about i, j, k, composed intrinsic R_a1·R_a2·R_a3 or extrinsic
+ *  R_a3·R_a2·R_a1 (Z-Y-X yaw-pitch-roll, X-Y-Z Cardan, Z-X-Z proper Euler). Axis-angle (u, θ);
+ *  the quaternion Q in the order w, x, y, z; the rotation matrix. Gimbal lock: the Jacobian J's
+ *  rank drops to 2 when u1 ∥ u3. Interpolation: Euler lerp, slerp, nlerp, matrix lerp.
  *
  *  Views: "orientation" (aircraft, gimbal, axis u), "interpolate" (the four methods side by
  *  side with the nose's trail), "path" (a smooth turn and each representation read back).

@@ -2,11 +2,16 @@
  *  mathsynth — 3.2 The illumination model, term by term                  course chapter 3.1–3.2
  *  (slides "Modèle d'illumination (1/3)–(3/3)", "Calcul d'illumination (1/2)–(2/2)")
  *
- *  C_af = C_a·I_a                          ambient
- *  C_df = C_d·I_d·(n.d)                    diffuse (Lambert)
- *  C_sf = C_s·I_s·(v.r)^alpha,  r = 2(n.d)n - d     specular (Phong; Blinn-Phong: (n.h)^alpha)
- *  C_f  = C_af + C_df + C_sf  (+ C_e, the emitted colour, off by default), per R, G, B
- *  summed over up to 4 lights: point, directional or spot (cutoff, exponent)
+ *  C_af = C_a · I_a
+ *  C_df = C_d · I_d · (n • d)
+ *  C_sf = C_s · I_s · (v • r)^α,   r = 2 · (n • d) n − d
+ *  C_f = C_af + C_df + C_sf
+ *  ‖n‖ = ‖d‖ = ‖v‖ = 1,   0 ≤ C_x, I_x ≤ 1
+ *  C_sf = C_s · I_s · (n • h)^α,   h = (d + v) / ‖d + v‖
+ *
+ *  Ambient, diffuse (Lambert), specular (Phong; Blinn-Phong with h, beyond the slide); d points
+ *  towards the light. C_f per R, G, B (+ C_e, the emitted colour, off by default), summed over
+ *  up to 4 lights: point, directional or spot (cutoff, exponent).
  *
  *  Views: one object, or four panels ambient | diffuse | specular | final ("composition de
  *  trois couleurs"). Toggles show what the formula leaves implicit: n.d clamped at 0, no

@@ -2,12 +2,16 @@
  *  mathsynth — 3.3 Colour interpolation: flat, Gouraud, Phong            course chapter 3.3
  *  (slides "L'interpolation de couleurs", "flat shading", "Gouraud shading", "Phong shading")
  *
- *  flat:     C = (C1 + C2 + C3) / 3                     the mean of the three vertex colours
- *  Gouraud:  C(P) = λ1·C1 + λ2·C2 + λ3·C3               lit at the vertices, colours interpolated
- *  Phong:    n(P) = normalize(λ1·n1 + λ2·n2 + λ3·n3)    normals interpolated, lit per fragment
- *  with Ci = C_af + C_df + C_sf at vertex i (chapter 3.2), P = λ1·A + λ2·B + λ3·C, Σ λi = 1,
- *  and, for perspective-correct interpolation, λi' = (λi / wi) / Σ (λj / wj).
- *  OpenGL's other flats: the provoking vertex's colour (`flat`), lighting with the face normal.
+ *  flat:     C = (C1 + C2 + C3) / 3
+ *  Gouraud:  C(P) = λ1·C1 + λ2·C2 + λ3·C3
+ *  Phong:    n(P) = normalize(λ1·n1 + λ2·n2 + λ3·n3),   C(P) = C_af + C_df + C_sf
+ *  Ci = C_af + C_df + C_sf,   P = λ1·A + λ2·B + λ3·C,   Σ λi = 1
+ *  λi' = (λi / wi) / Σ (λj / wj)
+ *
+ *  flat: the mean of the three vertex colours; Gouraud: lit at the vertices, colours
+ *  interpolated; Phong: normals interpolated, lit per fragment; Ci at vertex i (chapter 3.2);
+ *  λi' for perspective-correct interpolation. OpenGL's other flats: the provoking vertex's
+ *  colour (`flat`), lighting with the face normal.
  *
  *  Views: a sphere or torus (one mode, or three side by side under one camera), and a single
  *  tilted triangle with three vertex colours, λ iso-lines, the perspective-correct toggle and,
