@@ -58,6 +58,19 @@ add_test(NAME window.lecture_hall
 set_tests_properties(window.lecture_hall PROPERTIES LABELS window TIMEOUT 600 RESOURCE_LOCK xvfb
                      SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 
+# The docs (issue 25): each chapter page in both languages against the slides' formulas listed
+# by hand (tests/docs/slide_formulas.txt); and the glossary's symbols (README.md) in the panels'
+# text, per language (notation.*: the demos run offscreen, their --report's panel_text read).
+add_library(mathsynth_docs_text STATIC docs/docs_text.cpp)
+target_link_libraries(mathsynth_docs_text PUBLIC mathsynth)
+add_executable(docs_tests docs/docs_test.cpp)
+target_link_libraries(docs_tests PRIVATE mathsynth_docs_text GTest::gtest_main)
+gtest_discover_tests(docs_tests TEST_PREFIX docs. PROPERTIES LABELS "unit;docs")
+add_executable(notation_tests docs/notation_test.cpp)
+target_link_libraries(notation_tests PRIVATE mathsynth_docs_text mathsynth_test_support GTest::gtest_main)
+add_dependencies(notation_tests homogeneous transforms projections rotations lighting shading)
+gtest_discover_tests(notation_tests TEST_PREFIX notation. PROPERTIES LABELS "render;docs" TIMEOUT 120)
+
 # Analytic render tests: pixels probed against the C++ formulas. One file per demo.
 add_executable(render_tests
   render/test_homogeneous_render.cpp

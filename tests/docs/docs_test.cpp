@@ -1,0 +1,146 @@
+// The chapter pages (docs/NN_topic.md and docs/fr/NN_topic.md, made by ./run docs) against the
+// slides' formulas and matrices, listed by hand in tests/docs/slide_formulas.txt (issue 25): a
+// page whose formula block is missing or empty, or lacks one of the slides' lines, fails; so does
+// any empty fenced block (what docs/03_projections.md had) and a chapter with no expected lines.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "docs_text.hpp"
+
+namespace fs = std::filesystem;
+using namespace ms::test::docs;
+
+namespace {
+
+const char* const kHeadingEn = "## The slides' formulas";
+const char* const kHeadingFr = "## Les formules des diapositives";
+
+// chapter (NN_topic) -> the slides' lines its pages must show.
+std::map<std::string, std::vector<std::string>> slideFormulas() {
+    std::map<std::string, std::vector<std::string>> byChapter;
+    for (const std::string& line : dataLines(dataFile("slide_formulas.txt"))) {
+        const size_t tab = line.find('\t');
+        if (tab == std::string::npos || tab == 0 || tab + 1 >= line.size())
+            throw std::runtime_error("tests/docs/slide_formulas.txt: not CHAPTER<TAB>LINE: " + line);
+        byChapter[line.substr(0, tab)].push_back(collapsed(line.substr(tab + 1)));
+    }
+    return byChapter;
+}
+
+// The chapters that have a page: docs/NN_topic.md.
+std::set<std::string> chapterPages() {
+    std::set<std::string> chapters;
+    const std::regex page("[0-9][0-9]_[a-z_]+\\.md");
+    for (const auto& entry : fs::directory_iterator(sourceRoot() / "docs"))
+        if (std::regex_match(entry.path().filename().string(), page)) chapters.insert(entry.path().stem().string());
+    return chapters;
+}
+
+struct Block {
+    bool found = false;
+    std::string text;  // the lines between the fences
+};
+
+// The fenced block that follows `heading` (only blank lines or prose between them).
+Block formulaBlock(const std::string& page, const std::string& heading) {
+    Block b;
+    std::istringstream in(page);
+    bool afterHeading = false, inside = false;
+    for (std::string line; std::getline(in, line);) {
+        if (inside) {
+            if (line.rfind("```", 0) == 0) return b;
+            b.text += line + "\n";
+        } else if (line == heading) {
+            afterHeading = true;
+        } else if (afterHeading && line.rfind("```", 0) == 0) {
+            inside = b.found = true;
+        } else if (afterHeading && line.rfind("#", 0) == 0) {
+            return b;  // the next section came before any block
+        }
+    }
+    b.found = b.found && !inside;  // an unclosed block is no block
+    return b;
+}
+
+// Fenced blocks with nothing but blank lines inside.
+int emptyBlocks(const std::string& page) {
+    std::istringstream in(page);
+    int empty = 0;
+    bool inside = false, content = false;
+    for (std::string line; std::getline(in, line);) {
+        if (line.rfind("```", 0) == 0) {
+            if (inside && !content) ++empty;
+            inside = !inside;
+            content = false;
+        } else if (inside && line.find_first_not_of(" \t\r") != std::string::npos) {
+            content = true;
+        }
+    }
+    return empty;
+}
+
+void checkPages(const fs::path& folder, const std::string& heading) {
+    const auto expected = slideFormulas();
+    for (const std::string& chapter : chapterPages()) {
+        const fs::path path = folder / (chapter + ".md");
+        SCOPED_TRACE(path.string());
+        const std::string page = readText(path);
+        EXPECT_EQ(emptyBlocks(page), 0) << path << " has an empty ``` block";
+        const Block block = formulaBlock(page, heading);
+        if (!block.found) {
+            ADD_FAILURE() << path << " has no \"" << heading << "\" section with a ``` block (run ./run docs)";
+            continue;
+        }
+        EXPECT_FALSE(collapsed(block.text).empty()) << path << ": the formula block is empty";
+        const std::string formulas = collapsed(block.text);
+        const auto it = expected.find(chapter);
+        if (it == expected.end()) {
+            ADD_FAILURE() << chapter << " has no line in tests/docs/slide_formulas.txt";
+            continue;
+        }
+        for (const std::string& line : it->second)
+            EXPECT_NE(formulas.find(line), std::string::npos) << path << ": the formula block lacks the slide's \"" << line << "\"";
+    }
+}
+
+}  // namespace
+
+TEST(DocsPages, EnglishShowTheSlidesFormulas) { checkPages(sourceRoot() / "docs", kHeadingEn); }
+
+TEST(DocsPages, FrenchShowTheSlidesFormulas) { checkPages(sourceRoot() / "docs" / "fr", kHeadingFr); }
+
+// One source for both languages: the French block is the English one, line for line.
+TEST(DocsPages, BothLanguagesShowTheSameFormulas) {
+    for (const std::string& chapter : chapterPages()) {
+        const Block en = formulaBlock(readText(sourceRoot() / "docs" / (chapter + ".md")), kHeadingEn);
+        const Block fr = formulaBlock(readText(sourceRoot() / "docs" / "fr" / (chapter + ".md")), kHeadingFr);
+        EXPECT_TRUE(en.found && fr.found) << chapter;
+        EXPECT_EQ(en.text, fr.text) << chapter << ": the English and French pages show different formulas";
+    }
+}
+
+// Every chapter the data lists has its two pages, and the six chapters are all there.
+TEST(DocsPages, EveryListedChapterHasItsPages) {
+    const std::set<std::string> pages = chapterPages();
+    EXPECT_EQ(pages.size(), 6u) << "the course has six chapter pages in docs/";
+    for (const auto& [chapter, lines] : slideFormulas()) {
+        EXPECT_TRUE(pages.count(chapter)) << "tests/docs/slide_formulas.txt names " << chapter << ", which has no docs/" << chapter << ".md";
+        EXPECT_TRUE(fs::is_regular_file(sourceRoot() / "docs" / "fr" / (chapter + ".md"))) << chapter << " has no French page";
+        EXPECT_FALSE(lines.empty());
+    }
+}
+
+// The checks themselves, on made-up pages: what the old generator wrote fails.
+TEST(DocsPages, TheChecksSeeAnEmptyOrMissingBlock) {
+    EXPECT_EQ(emptyBlocks("# t\n\n```\n```\n"), 1);
+    EXPECT_EQ(emptyBlocks("```\nM = [1 0; 0 1]\n```\n"), 0);
+    EXPECT_FALSE(formulaBlock("# t\n\n## Les formules des diapositives\n\n## Next\n```\nx\n```\n", kHeadingFr).found);
+    const Block b = formulaBlock("## The slides' formulas\n\nprose\n\n```\nq = T·p\n```\n", kHeadingEn);
+    EXPECT_TRUE(b.found);
+    EXPECT_EQ(collapsed(b.text), "q = T·p");
+    EXPECT_FALSE(formulaBlock("## The slides' formulas\n\n```\nq = T·p\n", kHeadingEn).found);
+}
