@@ -35,4 +35,20 @@ double GpuTimer::medianOf(std::vector<double> s, size_t window) {
     return s[s.size() / 2];
 }
 
+SampleCounter::~SampleCounter() {
+    if (query_) glDeleteQueries(1, &query_);
+}
+
+void SampleCounter::begin() {
+    if (!query_) glGenQueries(1, &query_);
+    glBeginQuery(GL_SAMPLES_PASSED, query_);
+}
+
+void SampleCounter::end() {
+    glEndQuery(GL_SAMPLES_PASSED);
+    GLuint n = 0;
+    glGetQueryObjectuiv(query_, GL_QUERY_RESULT, &n);  // waits for this draw
+    count_ = long(n);
+}
+
 }  // namespace ms::gl

@@ -41,4 +41,23 @@ private:
     std::vector<double> queryMs_, finishMs_;
 };
 
+// The other measure of a draw's cost: how many of its fragments reached the image
+// (GL_SAMPLES_PASSED, one sample per pixel without multisampling). count() waits for the
+// result, so a demo counts only when it shows the count (shading's `cost` preset).
+class SampleCounter {
+public:
+    SampleCounter() = default;
+    SampleCounter(const SampleCounter&) = delete;
+    SampleCounter& operator=(const SampleCounter&) = delete;
+    ~SampleCounter();
+
+    void begin();
+    void end();  // then count() is the draw's
+    long count() const { return count_; }  // -1 before the first end()
+
+private:
+    GLuint query_ = 0;
+    long count_ = -1;
+};
+
 }  // namespace ms::gl

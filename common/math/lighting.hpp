@@ -2,8 +2,9 @@
 // "Calcul d'illumination (1/2)–(2/2)").
 //
 //   Notations: C_xf final colour, C_x object colour, I_x light colour,
-//              n surface normal, d direction of the light source, v direction of the viewpoint;
-//              ||n|| = ||d|| = ||v|| = 1 and 0 <= C_x, I_x <= 1.
+//              n surface normal, d direction of the light source ("la direction de la source de
+//              lumière": from the point towards the light), v direction of the viewpoint;
+//              ‖n‖ = ‖d‖ = ‖v‖ = 1 and 0 ≤ C_x, I_x ≤ 1.
 //
 //   ambient                C_af = C_a · I_a
 //   diffuse  (Lambert)     C_df = C_d · I_d · (n • d)
@@ -16,7 +17,7 @@
 //     added once as its own term, off by default;
 //   - clamping n • d at 0 (without it, light "subtracts" on the dark side);
 //   - the specular-behind guard: no highlight when the light is behind the surface (n • d <= 0);
-//   - Blinn-Phong, (n • h)^α with h = (d + v) / ||d + v||, the half vector that fixed-function
+//   - Blinn-Phong, (n • h)^α with h = (d + v) / ‖d + v‖, the half vector that fixed-function
 //     OpenGL used, as an alternative to the course's Phong (v • r)^α;
 //   - the final colour clamped to [0, 1] (result says which channels saturated).
 // Always applied, because the alternative is undefined: v • r and n • h are clamped at 0
@@ -27,7 +28,8 @@
 // fixed-function OpenGL: (cos θ)^exponent inside the cone (θ between the spot axis and the ray
 // from the light to the point), 0 outside. It scales that light's diffuse and specular terms;
 // the ambient term stays C_a · I_a, exactly as the slide writes it. No distance attenuation
-// (the course has none).
+// (the course has none). Beyond the slide's one source: shade() sums each light's three terms,
+// its ambient C_a · I_a included (one ambient term per light; the demo says so where it shows it).
 //
 // All vectors are in one space of the caller's choosing (the demos use world space).
 // shaders/common/lighting.glsl is the same model in GLSL, with the same names.
@@ -42,7 +44,9 @@ namespace ms::math {
 // Up to this many lights are summed (the GLSL side has the same array size).
 constexpr int kMaxLights = 4;
 
-// "Propriétés intrinsèques aux objets": the object's colours and its shininess α.
+// The object's side of the "propriétés communes (objet et source de lumière)" (its colours C_x;
+// the light has its I_x) and its shininess α. The slide's "propriétés intrinsèques aux objets" is
+// the normal n, which comes with the SurfacePoint.
 struct Material {
     glm::vec3 ambient{0.2f};   // C_a
     glm::vec3 diffuse{0.8f};   // C_d
@@ -58,7 +62,8 @@ enum class LightType { Point = 0, Directional = 1, Spot = 2 };
 struct Light {
     LightType type = LightType::Point;
     glm::vec3 position{0.0f, 0.0f, 5.0f};    // point, spot
-    glm::vec3 direction{0.0f, 0.0f, -1.0f};  // where the light travels: directional, spot axis
+    glm::vec3 direction{0.0f, 0.0f, -1.0f};  // "direction de la lumière", where it travels: directional, spot axis
+                                             // (the slide's d, towards the source, is −direction for a directional light)
     glm::vec3 ambient{1.0f};                 // I_a
     glm::vec3 diffuse{1.0f};                 // I_d
     glm::vec3 specular{1.0f};                // I_s
@@ -97,7 +102,7 @@ struct LightTerms {
     LightFlag flag = LightFlag::Ok;
     glm::vec3 lightDir{0.0f};    // d, unit, from the surface point towards the light
     glm::vec3 reflectDir{0.0f};  // r = 2 · (n • d) n − d, with the raw n • d
-    glm::vec3 halfDir{0.0f};     // h = (d + v) / ||d + v|| (n when d + v = 0)
+    glm::vec3 halfDir{0.0f};     // h = (d + v) / ‖d + v‖ (n when d + v = 0)
     float nDotD = 0.0f;          // n • d, raw (negative when the light is behind)
     float nDotDUsed = 0.0f;      // the factor C_df used: max(n • d, 0) or the raw value
     float vDotR = 0.0f;          // v • r, raw
@@ -149,7 +154,7 @@ glm::vec3 ambientTerm(const glm::vec3& objectAmbient, const glm::vec3& lightAmbi
 // r = 2 · (n • d) n − d: the mirror of d about n (n and d unit).
 glm::vec3 reflectDirOf(const glm::vec3& normal, const glm::vec3& lightDir);
 
-// h = (d + v) / ||d + v||; n when d + v = 0 (light exactly opposite the viewer).
+// h = (d + v) / ‖d + v‖; n when d + v = 0 (light exactly opposite the viewer).
 glm::vec3 halfDirOf(const glm::vec3& lightDir, const glm::vec3& viewDir, const glm::vec3& normal);
 
 // cos of the spot cutoff: the one place where the cutoff's degrees become radians.

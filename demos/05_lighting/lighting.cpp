@@ -3,13 +3,18 @@
  *  (slides "Modèle d'illumination (1/3)–(3/3)", "Calcul d'illumination (1/2)–(2/2)")
  *
  *  C_af = C_a·I_a                          ambient
- *  C_df = C_d·I_d·(n.d)                    diffuse (Lambert)
- *  C_sf = C_s·I_s·(v.r)^alpha,  r = 2(n.d)n - d     specular (Phong; Blinn-Phong: (n.h)^alpha)
+ *  C_df = C_d·I_d·(n • d)                  diffuse (Lambert)
+ *  C_sf = C_s·I_s·(v • r)^α,  r = 2·(n • d)·n − d     specular (Phong; Blinn-Phong: (n • h)^α)
  *  C_f  = C_af + C_df + C_sf  (+ C_e, the emitted colour, off by default), per R, G, B
- *  summed over up to 4 lights: point, directional or spot (cutoff, exponent)
+ *  with the slide's notations: n the normal, d "la direction de la source de lumière" (from the
+ *  point towards the light), v the direction of the viewpoint, ‖n‖ = ‖d‖ = ‖v‖ = 1.
+ *  Beyond the slide (each said in the panel): up to 4 lights, point, directional or spot
+ *  (cutoff, exponent), each one's C_af, C_df, C_sf summed (so one ambient term per light, where
+ *  the slide has one source); a directional light is given by its direction of travel, the
+ *  slide's "direction de la lumière", and d = −direction; the clamps max(0, ·); per fragment.
  *
  *  Views: one object, or four panels ambient | diffuse | specular | final ("composition de
- *  trois couleurs"). Toggles show what the formula leaves implicit: n.d clamped at 0, no
+ *  trois couleurs"). Toggles show what the formula leaves implicit: n • d clamped at 0, no
  *  highlight when the light is behind, the final clamp (hatched: magenta > 1, cyan < 0).
  *  Controls: click a pixel to probe it (n, d, v, r drawn there, with h in Blinn-Phong, the
  *  spot's cone where its factor falls to 0 and the swatch of C_af; every term with today's
@@ -54,37 +59,44 @@ public:
     void declareParams(Params& p) override {
         p.addEnum("view", &view_, {N_("single"), N_("four-panels")}, 0).help("one object, or ambient | diffuse | specular | final");
         p.addEnum("object", &object_, {N_("sphere"), N_("torus"), N_("plane"), N_("cube"), N_("knot")}, 0);
-        p.addColor("C_a", &material_.ambient, {0.25f, 0.1f, 0.1f}).group("Object").help("ambient colour of the object");
-        p.addColor("C_d", &material_.diffuse, {0.8f, 0.3f, 0.25f}).group("Object").help("diffuse colour");
-        p.addColor("C_s", &material_.specular, {0.9f, 0.9f, 0.9f}).group("Object").help("specular colour");
-        p.addColor("C_e", &material_.emitted, {0.0f, 0.15f, 0.35f}).group("Object").help("emitted colour (term off by default)");
-        p.addFloat("alpha", &material_.alpha, 32.0f, 1.0f, 256.0f).group("Object").help("α, the shininess");
-        p.addInt("light_count", &lightCount_, 1, 1, math::kMaxLights).group("Lights");
+        // "Propriétés communes (objet et source de lumière)": the object's colours here, the lights' I_x below.
+        p.addColor("C_a", &material_.ambient, {0.25f, 0.1f, 0.1f}).group("Common").help("the object's ambient colour (« la couleur ambiante »)");
+        p.addColor("C_d", &material_.diffuse, {0.8f, 0.3f, 0.25f}).group("Common").help("the object's diffuse colour (« la couleur de diffusion »)");
+        p.addColor("C_s", &material_.specular, {0.9f, 0.9f, 0.9f}).group("Common").help("the object's specular colour (« la couleur spéculaire »)");
+        p.addColor("C_e", &material_.emitted, {0.0f, 0.15f, 0.35f}).group("Common")
+            .help("the object's emitted colour (« la couleur émise »), added once; the term is off by default");
+        p.addFloat("alpha", &material_.alpha, 32.0f, 1.0f, 256.0f).group("Object").help("α, the object's shininess (« brillance de l'objet »)");
+        p.addInt("light_count", &lightCount_, 1, 1, math::kMaxLights).group("Lights").help("beyond the slide's one source: each light's terms are summed");
         const glm::vec3 pos[4] = {{1.8f, 1.5f, 2.2f}, {-3.0f, 1.0f, 1.5f}, {0.5f, 3.0f, -2.5f}, {1.5f, -2.0f, 2.0f}};
         const glm::vec3 tint[4] = {{1.0f, 1.0f, 1.0f}, {0.3f, 0.5f, 1.0f}, {0.4f, 1.0f, 0.4f}, {1.0f, 0.7f, 0.3f}};
         for (int i = 0; i < math::kMaxLights; ++i) {
+            // "Propriétés propres à la lumière environnante"; the parameter names stay light1_type, ... (presets, --from).
             const std::string n = "light" + std::to_string(i + 1) + "_", g = "Light " + std::to_string(i + 1);
+            const char* const* label = kLightLabels[i];
             math::Light& l = lights_[size_t(i)];
             const bool* on = &shown_[size_t(i)].on;
-            p.addEnum(n + "type", &lightType_[size_t(i)], {N_("point"), N_("directional"), N_("spot")}, 0).group(g).visibleWhen(on);
-            p.addVec3(n + "position", &l.position, pos[i], -6.0f, 6.0f).group(g).visibleWhen(&shown_[size_t(i)].position);
-            p.addVec3(n + "direction", &l.direction, -pos[i], -6.0f, 6.0f).group(g).visibleWhen(&shown_[size_t(i)].direction)
-                .help("where the light travels (directional, spot axis)");
-            p.addColor(n + "I_a", &l.ambient, glm::vec3(i == 0 ? 1.0f : 0.0f)).group(g).visibleWhen(on);
-            p.addColor(n + "I_d", &l.diffuse, tint[i]).group(g).visibleWhen(on);
-            p.addColor(n + "I_s", &l.specular, tint[i]).group(g).visibleWhen(on);
-            p.addFloat(n + "cutoff", &l.spotCutoffDeg, 20.0f, 0.0f, 90.0f).unit("°").group(g).visibleWhen(&shown_[size_t(i)].spot)
+            p.addEnum(n + "type", &lightType_[size_t(i)], {N_("point"), N_("directional"), N_("spot")}, 0).label(label[kLightType]).group(g).visibleWhen(on)
+                .help("the slide's « type de source lumineuse »: point, directional or spot");
+            p.addVec3(n + "position", &l.position, pos[i], -6.0f, 6.0f).label(label[kLightPosition]).group(g).visibleWhen(&shown_[size_t(i)].position)
+                .help("« position de la source de lumière » (point, spot): d = (position − P) / ‖position − P‖");
+            p.addVec3(n + "direction", &l.direction, -pos[i], -6.0f, 6.0f).label(label[kLightDirection]).group(g).visibleWhen(&shown_[size_t(i)].direction)
+                .help("« direction de la lumière », where it travels (directional; a spot's axis); d, towards the source, = −direction / ‖direction‖");
+            p.addColor(n + "I_a", &l.ambient, glm::vec3(i == 0 ? 1.0f : 0.0f)).label(label[kLightIa]).group(g).visibleWhen(on)
+                .help("the light's ambient colour (« couleur intrinsèque de la lumière »)");
+            p.addColor(n + "I_d", &l.diffuse, tint[i]).label(label[kLightId]).group(g).visibleWhen(on).help("the light's diffuse colour");
+            p.addColor(n + "I_s", &l.specular, tint[i]).label(label[kLightIs]).group(g).visibleWhen(on).help("the light's specular colour");
+            p.addFloat(n + "cutoff", &l.spotCutoffDeg, 20.0f, 0.0f, 90.0f).unit("°").label(label[kLightCutoff]).group(g).visibleWhen(&shown_[size_t(i)].spot)
                 .help("spot: half-angle of the cone");
-            p.addFloat(n + "exponent", &l.spotExponent, 8.0f, 0.0f, 128.0f).group(g).visibleWhen(&shown_[size_t(i)].spot)
+            p.addFloat(n + "exponent", &l.spotExponent, 8.0f, 0.0f, 128.0f).label(label[kLightExponent]).group(g).visibleWhen(&shown_[size_t(i)].spot)
                 .help("spot: falloff (cos θ)^exponent");
         }
         p.addBool("ambient", &options_.ambient, true).group("Terms");
         p.addBool("diffuse", &options_.diffuse, true).group("Terms");
         p.addBool("specular", &options_.specular, true).group("Terms");
         p.addBool("emitted", &options_.emitted, false).group("Terms");
-        p.addEnum("specular_model", &specularModel_, {N_("phong"), N_("blinn-phong")}, 0).group("Terms").help("(v•r)^α or (n•h)^α");
-        p.addBool("clamp_n_dot_d", &options_.clampNDotD, true).group("Implicit").help("max(n•d, 0): off, light subtracts on the dark side");
-        p.addBool("specular_guard", &options_.specularBehindGuard, true).group("Implicit").help("no highlight when n•d <= 0");
+        p.addEnum("specular_model", &specularModel_, {N_("phong"), N_("blinn-phong")}, 0).group("Terms").help("(v • r)^α or (n • h)^α");
+        p.addBool("clamp_n_dot_d", &options_.clampNDotD, true).group("Implicit").help("max(0, n • d): off, light subtracts on the dark side");
+        p.addBool("specular_guard", &options_.specularBehindGuard, true).group("Implicit").help("no highlight when n • d ≤ 0");
         p.addBool("clamp_final", &options_.clampFinal, true).group("Implicit").help("C_f clamped to [0, 1]");
         p.addBool("show_saturation", &showSaturation_, false).group("Implicit").help("hatch pixels whose C_f leaves [0, 1]");
         p.addBool("show_light", &showLight_, true).help("the light gizmos: point, arrow, cone");
@@ -93,7 +105,8 @@ public:
         // Each preset, then what the class should notice there (lecture mode L, --list-presets).
         const PresetValues off = {{"ambient", "false"}, {"diffuse", "false"}, {"specular", "false"}};  // then one term back on
         p.addPreset("default", "C_f = C_af + C_df + C_sf: one point light on a sphere", {},
-                    N_("The final colour is the composition of three colours: C_f = C_af + C_df + C_sf, ambient, diffuse and specular."));
+                    N_("The final colour is the composition of three colours: C_f = C_af + C_df + C_sf, ambient, diffuse and specular. "
+                       "A « modèle hybride »: based on observation (an empirical model), not only on physical equations."));
         p.addPreset("ambient-only", "C_af = C_a · I_a alone: flat, no direction",  // probed on the dark side, where n • d < 0
                     combine(off, {{"ambient", "true"}, {"probe", "true"}, {"probe_x", "0.4"}, {"probe_y", "0.6"}}),
                     N_("C_af = C_a · I_a depends on neither n nor d: every point gets the same colour and the sphere looks flat."));
@@ -108,14 +121,15 @@ public:
         p.addPreset("point", "A point light: d changes across the surface", {{"object", "plane"}, {"light1_position", "0.5,1.2,0.5"}},
                     N_("A point light has a position: the direction d changes from one point of the surface to the next."));
         p.addPreset("directional", "A directional light: one d everywhere", {{"object", "plane"}, {"light1_type", "directional"}, {"light1_direction", "-1,-2,-1"}},
-                    N_("A directional light has only a direction: the same d everywhere, like the sun."));
+                    N_("A directional light has only a direction of travel: d, towards the source, is −direction / ‖direction‖, the same everywhere, like the sun."));
         p.addPreset("spot", "A spot: lit inside the cone, dark outside, hard edge at the cutoff",
                     {{"object", "plane"}, {"light1_type", "spot"}, {"light1_position", "0.3,2,0.6"}, {"light1_direction", "-0.2,-2,-0.4"}, {"light1_exponent", "4"},
                      {"probe", "true"}, {"probe_x", "0.5"}, {"probe_y", "0.5"}},  // the probe reads the spot factor inside the cone
                     N_("A spot adds a direction and a cutoff angle: lit inside the cone, dark outside it."));
         p.addPreset("four-lights", "Four lights summed: point, directional, spot, point", {{"object", "knot"}, {"light_count", "4"},
                     {"light2_type", "directional"}, {"light3_type", "spot"}, {"light3_cutoff", "30"}, {"light3_position", "0.5,2,-2"}, {"light3_direction", "-0.5,-2,2"}, {"light4_position", "1.5,-1.5,2"}, {"camera_distance", "6.5"}},
-                    N_("With several lights, the diffuse and specular terms of each light are summed."));
+                    N_("Beyond the slide's one source: each light's C_af = C_a · I_a, C_df and C_sf are summed, "
+                       "C_f = Σ (C_a · I_a + C_d · I_d · (n • d) + C_s · I_s · (v • r)^α), so one ambient term per light (here only light 1 has I_a ≠ 0)."));
         p.addPreset("phong", "Phong (v • r)^α, α = 16: the course's highlight", {{"object", "torus"}, {"alpha", "16"}, {"camera_pitch", "35"}},
                     N_("Phong's model compares v with the reflected direction r = 2 · (n • d) n − d; α sets the highlight's size."));
         p.addPreset("blinn-phong", "Blinn-Phong (n • h)^α, α = 16: same α, a wider highlight",
@@ -186,27 +200,21 @@ public:
             json::Value& light = lights.push(json::Value::object());
             light["type"] = kTypeNames[int(l.type)];
             light["position"] = l.position;
-            light["direction"] = l.direction;
+            light["direction"] = l.direction;  // where the light travels (kept under its old key)
+            // The slide's d, towards the source: the same everywhere for a directional light only.
+            light["d"] = l.type == math::LightType::Directional ? json::Value(math::lightDirAt(l, glm::vec3(0.0f))) : json::Value();
             light["I_a"] = l.ambient;
             light["I_d"] = l.diffuse;
             light["I_s"] = l.specular;
         }
         v["specular_model"] = options_.specularModel == math::SpecularModel::Phong ? "phong" : "blinn-phong";
         v["mesh"] = tessellation_[size_t(object_)];
+        v["panel_lines"] = linesJson(modelLines(material_, std::span(lights_).first(size_t(lightCount_)), options_));
         if (const ProbeReadout* r = probeReadout()) v["probe"] = r->values;
     }
 
     void drawUi() override {
-        ui::heading(_("The model (\"Calcul d'illumination\")"));
-        ui::formula("C_af = C_a · I_a");
-        ui::formula("C_df = C_d · I_d · (n • d)");
-        if (options_.specularModel == math::SpecularModel::Phong) ui::formula("C_sf = C_s · I_s · (v • r)^α,   r = 2 · (n • d) n − d");
-        else ui::formula("C_sf = C_s · I_s · (n • h)^α,   h = (d + v) / ‖d + v‖   (Blinn-Phong)");
-        ui::formula(std::string("C_f = C_af + C_df + C_sf") + (options_.emitted ? " + C_e" : "") + "   " +
-                    i18n::format(lightCount_ > 1 ? _("per R, G, B, summed over {1} lights") : _("per R, G, B, summed over {1} light"),
-                                 {std::to_string(lightCount_)}));
-        ui::formula("C_a = " + ui::tuple(material_.ambient) + "   C_d = " + ui::tuple(material_.diffuse));
-        ui::formula("C_s = " + ui::tuple(material_.specular) + "   α = " + num(material_.alpha, 1));
+        drawLines(modelLines(material_, std::span(lights_).first(size_t(lightCount_)), options_));
         if (!options_.clampNDotD) ui::warning(_("n • d not clamped: where n • d < 0 the diffuse term is negative and subtracts light."));
         if (!options_.specularBehindGuard) ui::warning(_("No behind-guard: a highlight can appear where the light is behind the surface."));
         if (!options_.clampFinal) ui::note(_("C_f not clamped: the 8-bit framebuffer clamps it anyway; show_saturation marks where."));
@@ -324,4 +332,4 @@ private:
 };
 
 MATHSYNTH_DEMO(Lighting, "lighting", N_("The illumination model"), "3.1–3.2", "05_lighting",
-               N_("C_f = C_a·I_a + C_d·I_d·(n•d) + C_s·I_s·(v•r)^α, term by term, with a pixel probe"))
+               N_("C_f = C_a·I_a + C_d·I_d·(n • d) + C_s·I_s·(v • r)^α, term by term, with a pixel probe"))

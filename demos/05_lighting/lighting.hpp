@@ -3,11 +3,14 @@
 //                 measurement (the surface at a pixel, the model evaluated there), the panel, --report
 //   probe.cpp     the probe's readouts: n, d, v, r, h, the spot's cone, C_af drawn at the point, every
 //                 term as text and as JSON
+//   notation.cpp  the panel's model section in the slides' words (notations, conventions, the
+//                 slide's groupings, what goes beyond the slide) and the lights' parameter labels
 #pragma once
 
 #include <glm/glm.hpp>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "core/json.hpp"
 #include "gl/gizmos.hpp"
@@ -17,6 +20,23 @@ namespace lighting {
 
 extern const char* const kPanelNames[4];  // msgids: ambient | diffuse | specular | final
 extern const char* const kTypeNames[3];   // msgids: point, directional, spot
+
+// The fields of one light's parameters, in the order of kLightLabels' columns.
+enum LightField { kLightType, kLightPosition, kLightDirection, kLightIa, kLightId, kLightIs, kLightCutoff, kLightExponent, kLightFieldCount };
+extern const char* const kLightLabels[ms::math::kMaxLights][kLightFieldCount];  // msgids: "light 1: type", ...
+
+// One line of the panel's model section.
+struct PanelLine {
+    enum class Kind { Heading, Formula, Note } kind;
+    std::string text;  // translated
+};
+// The model section: the slide's notations and conventions, the formula, the slide's groupings
+// ("propriétés communes", "intrinsèques aux objets", "propres à la lumière environnante") with
+// today's values and d, and one line for each place the suite goes beyond the slide.
+std::vector<PanelLine> modelLines(const ms::math::Material& material, std::span<const ms::math::Light> lights,
+                                  const ms::math::LightingOptions& options);
+void drawLines(const std::vector<PanelLine>& lines);
+ms::json::Value linesJson(const std::vector<PanelLine>& lines);  // the texts, in order: --report's "panel_lines"
 
 // What the probe found at one pixel: the surface point, the C++ terms, the pixel's colour.
 struct Probe {

@@ -206,9 +206,67 @@ json::Value toJson(const MeshReadout& r) {
     return t;
 }
 
+// ---- the slide's interpolation section ---------------------------------------------------
+std::vector<std::string> interpolationLines(const math::Light& light, const math::Material& material) {
+    return {
+        _("flat:     C = (C1 + C2 + C3) / 3,  « la couleur moyenne des 3 sommets »"),
+        _("Gouraud:  C(P) = λ1·C1 + λ2·C2 + λ3·C3,  « interpolation des couleurs de chaque sommet en chaque point du triangle » "
+          "(on graphics cards since 1999)"),
+        _("Phong:    « interpolation des couleurs et des normales » (on graphics cards since 2003): "
+          "n(P) = normalize(λ1·n1 + λ2·n2 + λ3·n3) and the colour λ1·C1 + λ2·C2 + λ3·C3, then C(P) = C_af + C_df + C_sf at n(P)"),
+        _("OpenGL flat: the provoking (last) vertex's C3;  face normal: n = normalize((B − A) × (C − A))"),
+        i18n::format(_("d = −direction / ‖direction‖ = {1}: the slide's d, « direction de la source de lumière »"),
+                     {ui::tuple(math::lightDirAt(light, glm::vec3(0.0f)))}),
+        i18n::format(_("C_a = {1} (its own colour, as on the slide)   C_d = {2}   C_s = {3}   α = {4}"),
+                     {ui::tuple(material.ambient), ui::tuple(material.diffuse), ui::tuple(material.specular), ui::num(material.alpha, 1)}),
+        _("Beyond the slide: the colours Ci are the course's model C_af + C_df + C_sf with max(0, n • d), max(0, v • r) and "
+          "C_f bounded to [0, 1]; a vertex's own colour multiplies C_a and C_d"),
+    };
+}
+
 // ---- the cost of each mode ---------------------------------------------------------------
-void drawCostUi(const ModeTimers& timers, bool windowed) {
+bool lightsPerFragment(math::ShadingMode mode) { return mode == math::ShadingMode::Phong || mode == math::ShadingMode::FlatFaceNormal; }
+
+long evaluations(const WorkCount& w, math::ShadingMode mode) {
+    if (w.fragments[size_t(mode)] < 0) return -1;  // not drawn this frame
+    return lightsPerFragment(mode) ? w.fragments[size_t(mode)] : long(w.vertices);
+}
+
+json::Value toJson(const WorkCount& w) {
+    json::Value v = json::Value::object();
+    v["vertices"] = w.vertices;
+    v["triangles"] = w.triangles;
+    json::Value& modes = v["modes"];
+    modes = json::Value::object();
+    const char* const keys[math::kShadingModeCount] = {"flat", "gouraud", "phong", "provoking", "face_normal"};  // the programs' names
+    for (int m = 0; m < math::kShadingModeCount; ++m) {
+        if (w.fragments[size_t(m)] < 0) continue;
+        json::Value& e = modes[keys[m]];
+        e["fragments"] = w.fragments[size_t(m)];
+        e["per"] = lightsPerFragment(math::ShadingMode(m)) ? "fragment" : "vertex";
+        e["evaluations"] = evaluations(w, math::ShadingMode(m));
+    }
+    return v;
+}
+
+void drawCostUi(const ModeTimers& timers, const WorkCount* work, bool windowed) {
     ui::heading(_("Cost: « gourmand en puissance de calcul »"));
+    if (work) {
+        for (int m = 0; m < math::kShadingModeCount; ++m) {
+            const long n = evaluations(*work, math::ShadingMode(m));
+            if (n < 0) continue;
+            const std::string mode = i18n::tr(math::shadingModeName(math::ShadingMode(m)));
+            ui::formula(lightsPerFragment(math::ShadingMode(m))
+                            ? i18n::format(_("{1}: the model computed {2} times, once per fragment drawn"), {mode, std::to_string(n)})
+                            : i18n::format(_("{1}: the model computed {2} times, once per vertex ({3} triangles × 3)"),
+                                           {mode, std::to_string(n), std::to_string(work->triangles)}));
+        }
+        const long g = evaluations(*work, math::ShadingMode::Gouraud), p = evaluations(*work, math::ShadingMode::Phong);
+        if (g > 0 && p >= 0)
+            ui::formula(i18n::format(_("Phong / Gouraud = {1} / {2} = {3}× the work of the lighting model"),
+                                     {std::to_string(p), std::to_string(g), ui::num(float(double(p) / double(g)), 1)}));
+        ui::note(_("Counted this frame: the vertices each draw sends, and its fragments that reach the image (GL_SAMPLES_PASSED)."));
+    }
     if (!windowed) {
         ui::note(_("GPU time per mode (timer queries) is shown in a window; offscreen, --bench prints it."));
         return;

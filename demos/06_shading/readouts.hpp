@@ -71,10 +71,29 @@ MeshReadout readMesh(const math::Triangle& largest, int index, size_t triangles,
 void drawMeshUi(const MeshReadout& r);
 json::Value toJson(const MeshReadout& r);
 
+// The slide's interpolation section: the three renderings in its words (what each interpolates,
+// since when graphics cards do it), the light's d, and one line for each place the suite goes
+// beyond the slide. Each line is translated; the panel draws them, --report writes them.
+std::vector<std::string> interpolationLines(const math::Light& light, const math::Material& material);
+
+// The work of each mode's draw, counted (the `cost` preset, count_work): how many times it
+// computes the lighting model. Flat and Gouraud compute it once per vertex drawn, Phong and the
+// face normal once per fragment; the fragments of each mode's last draw come from
+// GL_SAMPLES_PASSED (gl::SampleCounter), -1 where the mode was not drawn.
+struct WorkCount {
+    size_t vertices = 0;  // vertices drawn per mesh draw: 3 per triangle of the soup
+    size_t triangles = 0;
+    std::array<long, math::kShadingModeCount> fragments{-1, -1, -1, -1, -1};
+};
+bool lightsPerFragment(math::ShadingMode mode);
+long evaluations(const WorkCount& w, math::ShadingMode mode);  // -1 when not counted
+json::Value toJson(const WorkCount& w);
+
 // The cost of each mode's draw, one timer per mode (gl/gpu_timer.hpp): the panel's medians
-// (in a window) and the --bench rows, the median over every timed frame.
+// (in a window) and the --bench rows, the median over every timed frame; and, when counted,
+// the work above (a window and offscreen alike: counts, unlike times, are the same everywhere).
 using ModeTimers = gl::GpuTimer[math::kShadingModeCount];
-void drawCostUi(const ModeTimers& timers, bool windowed);
+void drawCostUi(const ModeTimers& timers, const WorkCount* work, bool windowed);
 std::vector<BenchRow> benchRows(const ModeTimers& timers);
 
 }  // namespace ms::shading

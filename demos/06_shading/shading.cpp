@@ -2,9 +2,11 @@
  *  mathsynth — 3.3 Colour interpolation: flat, Gouraud, Phong            course chapter 3.3
  *  (slides "L'interpolation de couleurs", "flat shading", "Gouraud shading", "Phong shading")
  *
- *  flat:     C = (C1 + C2 + C3) / 3                     the mean of the three vertex colours
+ *  flat:     C = (C1 + C2 + C3) / 3                     « la couleur moyenne des 3 sommets »
  *  Gouraud:  C(P) = λ1·C1 + λ2·C2 + λ3·C3               lit at the vertices, colours interpolated
- *  Phong:    n(P) = normalize(λ1·n1 + λ2·n2 + λ3·n3)    normals interpolated, lit per fragment
+ *            (« sur les cartes graphiques depuis 1999 »)
+ *  Phong:    n(P) = normalize(λ1·n1 + λ2·n2 + λ3·n3)    « interpolation des couleurs et des
+ *            normales », lit per fragment (« sur les cartes graphiques depuis 2003 »)
  *  with Ci = C_af + C_df + C_sf at vertex i (chapter 3.2), P = λ1·A + λ2·B + λ3·C, Σ λi = 1,
  *  and, for perspective-correct interpolation, λi' = (λi / wi) / Σ (λj / wj).
  *  OpenGL's other flats: the provoking vertex's colour (`flat`), lighting with the face normal.
@@ -12,10 +14,12 @@
  *  Views: a sphere or torus (one mode, or three side by side under one camera), and a single
  *  tilted triangle with three vertex colours, λ iso-lines, the perspective-correct toggle and,
  *  at the pixel under the cursor, λ1·P1 + λ2·P2 + λ3·P3 (yellow) and λ'·(A, B, C) (magenta).
- *  The cost of each mode, from timer queries and glFinish: the panel (window), `--bench N`.
+ *  One directional light: light_dir is where it travels, the slide's d = −light_dir / ‖light_dir‖.
+ *  The cost of each mode, from timer queries and glFinish: the panel (window), `--bench N`; and
+ *  its work counted (count_work, the `cost` preset): vertices, fragments (GL_SAMPLES_PASSED).
  *  Controls: sliders in the panel; drag to orbit; in the triangle view the probe ring follows
  *  the cursor (offscreen: --probe X,Y prints λ, λ', the C++ colour and the rendered pixel).
- *  Presets: three-modes, coarse-highlight, fine-mesh, opengl-flats, torus-normals, triangle,
+ *  Presets: three-modes, coarse-highlight, fine-mesh, cost, opengl-flats, torus-normals, triangle,
  *           triangle-linear, triangle-flat
  *  Files: this one (parameters, presets, the passes, the panel) and readouts.cpp (each value
  *  the panel shows, computed once for the panel, --probe, --report and --bench).
@@ -71,12 +75,15 @@ public:
         p.addBool("normals", &normals_, false).help("vertex-normal arrows (meshes up to 6000 vertices)");
         p.addBool("aim_highlight", &aimHighlight_, false)
             .help("place the light so the highlight falls at the centroid of the largest triangle on screen");
-        p.addBool("light_arrow", &lightArrow_, true).help("draw the aimed light's direction d as an arrow");
-        p.addVec3("light_dir", &lightDir_, {-0.5f, -0.6f, -1.0f}, -1.0f, 1.0f).group("Light")
-            .help("direction the light travels (directional light)");
-        p.addColor("C_d", &material_.diffuse, {0.8f, 0.3f, 0.2f}).group("Material").help("diffuse colour (C_a = 0.2·C_d)");
-        p.addColor("C_s", &material_.specular, glm::vec3(0.8f)).group("Material").help("specular colour");
-        p.addFloat("alpha", &material_.alpha, 32.0f, 1.0f, 256.0f).group("Material").help("α, the shininess");
+        p.addBool("light_arrow", &lightArrow_, true).help("draw the aimed light as an arrow on the side of d, pointing where it travels (−d)");
+        p.addVec3("light_dir", &lightDir_, {-0.5f, -0.6f, -1.0f}, -1.0f, 1.0f).group("Light").label("direction of the light (where it travels)")
+            .help("« direction de la lumière » of the directional light, where it travels; d, towards the source, = −light_dir / ‖light_dir‖");
+        // The slide's C_a is a colour of its own (0.2·C_d by default, as this demo had it tied).
+        p.addColor("C_a", &material_.ambient, 0.2f * glm::vec3(0.8f, 0.3f, 0.2f)).group("Material").help("the object's ambient colour (« la couleur ambiante »)");
+        p.addColor("C_d", &material_.diffuse, {0.8f, 0.3f, 0.2f}).group("Material").help("the object's diffuse colour (« la couleur de diffusion »)");
+        p.addColor("C_s", &material_.specular, glm::vec3(0.8f)).group("Material").help("the object's specular colour (« la couleur spéculaire »)");
+        p.addFloat("alpha", &material_.alpha, 32.0f, 1.0f, 256.0f).group("Material").help("α, the object's shininess (« brillance de l'objet »)");
+        p.addBool("count_work", &countWork_, false).help("count each mode's work: vertices and fragments that compute the model");
         p.addBool("lit", &lit_, true).help("off: the vertex colours themselves, without lighting");
         p.addBool("perspective_correct", &perspectiveCorrect_, true)
             .help("off: interpolate screen-linearly (noperspective), ignoring the w's");
@@ -90,6 +97,7 @@ public:
         p.addPreset("coarse-highlight", "6 segments, highlight mid-triangle: Gouraud loses it, Phong keeps it",
                     {{"segments", "6"}, {"aim_highlight", "true"}, {"wireframe", "true"}, {"alpha", "48"}});
         p.addPreset("fine-mesh", "64 segments: Gouraud ≈ Phong, flat still faceted", {{"segments", "64"}});
+        p.addPreset("cost", "Phong's cost: the model once per fragment, Gouraud's once per vertex", {{"count_work", "true"}});
         p.addPreset("opengl-flats", "OpenGL's flats: the course's mean | provoking vertex | face normal",
                     {{"layout", "opengl_flats"}, {"segments", "10"}, {"wireframe", "true"}});
         p.addPreset("torus-normals", "What Gouraud and Phong interpolate: the vertex normals",
@@ -102,9 +110,12 @@ public:
         p.addPreset("triangle-flat", "flat on one triangle: the mean of the three colours everywhere",
                     combine(triangleView, {{"shading", "flat"}}));
         // What the class should notice at each step (lecture mode L, --list-presets).
-        p.caption("three-modes", "The three renderings side by side on one sphere: flat shading, Gouraud shading and Phong shading.");
+        p.caption("three-modes", "The three renderings side by side on one sphere: flat shading, Gouraud shading (on graphics cards since 1999) "
+                                 "and Phong shading (on graphics cards since 2003).");
         p.caption("coarse-highlight", "Gouraud interpolates the vertices' colours, so a highlight in the middle of a triangle is lost; Phong interpolates the normals and keeps it.");
         p.caption("fine-mesh", "On a fine mesh Gouraud comes close to Phong, while flat shading still shows its facets: not smooth.");
+        p.caption("cost", "Phong shading is « gourmand en puissance de calcul »: it computes the model at every fragment drawn, "
+                          "Gouraud shading (on graphics cards since 1999) only at the vertices; the panel counts both.");
         p.caption("opengl-flats", "The course's flat colour is the mean of the 3 vertices; OpenGL's flat takes the provoking vertex, or lights the face normal.");
         p.caption("torus-normals", "What Gouraud and Phong start from: one normal per vertex, interpolated across each triangle.");
         p.caption("triangle", "Inside a triangle each pixel has barycentric weights λ; its colour is λ₁·C₁ + λ₂·C₂ + λ₃·C₃, corrected for perspective.");
@@ -120,6 +131,7 @@ public:
     void render(const Frame& f) override {
         ++frameNo_;
         rebuildMeshIfNeeded();
+        work_ = {soup_.mesh.vertices.size(), soup_.triangles.size(), {-1, -1, -1, -1, -1}};
         for (int i = 0; i < panelCount(); ++i) drawPanel(panelMode(i), paneOf(f, i), f);
     }
 
@@ -139,16 +151,14 @@ public:
 
     void drawUi() override {
         rebuildMeshIfNeeded();
+        if (countWork_) shading::drawCostUi(timers_, &work_, windowed());  // the `cost` preset: its counts first, in view
         if (scene_ == 2) shading::drawPixelUi(pixel_, windowed());
         else drawMeshUi();
         ui::heading(_("L'interpolation de couleurs"));
         ui::note(_("A graphics card knows colours only at the vertices: inside a triangle it interpolates."));
         ui::formula("P = λ1·A + λ2·B + λ3·C,   λ1 + λ2 + λ3 = 1");
-        ui::formula(_("flat:     C = (C1 + C2 + C3) / 3"));
-        ui::formula(_("Gouraud:  C(P) = λ1·C1 + λ2·C2 + λ3·C3"));
-        ui::formula(_("Phong:    n(P) = normalize(λ1·n1 + λ2·n2 + λ3·n3),  C(P) = C_af + C_df + C_sf at n(P)"));
-        ui::formula(_("OpenGL flat: the provoking (last) vertex's C3;  face normal: n = normalize((B − A) × (C − A))"));
-        shading::drawCostUi(timers_, windowed());
+        for (const std::string& line : shading::interpolationLines(light(), material())) ui::formula(line);
+        if (!countWork_) shading::drawCostUi(timers_, nullptr, windowed());
     }
 
     // --report: the meshes' tessellation, the light, and the panel's records: the largest
@@ -164,7 +174,11 @@ public:
         json::Value& modes = v["panels"];
         modes = json::Value::array();
         for (int i = 0; i < panelCount(); ++i) modes.push(kModeFiles[int(panelMode(i))]);
-        v["light"]["direction"] = light().direction;
+        v["light"]["direction"] = light().direction;                          // where it travels (the old key)
+        v["light"]["d"] = math::lightDirAt(light(), glm::vec3(0.0f));          // the slide's d, towards the source
+        v["panel_lines"] = json::Value::array();
+        for (const std::string& line : shading::interpolationLines(light(), material())) v["panel_lines"].push(line);
+        if (countWork_) v["cost"] = shading::toJson(work_);
         v["material"]["C_a"] = material().ambient;
         v["material"]["C_d"] = material_.diffuse;
         v["material"]["C_s"] = material_.specular;
@@ -224,11 +238,7 @@ private:
         return l;
     }
 
-    math::Material material() const {
-        math::Material m = material_;
-        m.ambient = 0.2f * material_.diffuse;
-        return m;
-    }
+    const math::Material& material() const { return material_; }
 
     int facingTriangle() const { return geometry::largestFacingTriangle(soup_.triangles, camera.projection(1.0f) * camera.view()); }
     math::VertexShade courseModel() const { return shading::courseModel(material(), light(), camera.eye(), lit_); }
@@ -287,7 +297,12 @@ private:
         }
         const bool timed = frameNo_ % gl::GpuTimer::kEvery == 0;
         if (timed) timers_[int(mode)].begin();
+        if (countWork_) counters_[int(mode)].begin();
         mesh_.draw();
+        if (countWork_) {
+            counters_[int(mode)].end();
+            work_.fragments[size_t(mode)] = counters_[int(mode)].count();
+        }
         if (timed) timers_[int(mode)].end();
         if (wireframe_ || lambdaLines_) {
             // Second pass, same depths: the overlays blended over the shaded mesh.
@@ -344,7 +359,7 @@ private:
 
     int scene_ = 0, layout_ = 1, shading_ = 2, segments_ = 16;
     bool wireframe_ = false, normals_ = false, lambdaLines_ = false, lightArrow_ = true, aimHighlight_ = false;
-    bool lit_ = true, perspectiveCorrect_ = true;
+    bool lit_ = true, perspectiveCorrect_ = true, countWork_ = false;
     glm::vec3 lightDir_{-0.5f, -0.6f, -1.0f};
     math::Material material_;
     float tiltDeg_ = 60.0f;
@@ -356,6 +371,8 @@ private:
     geometry::TriangleSoup soup_;
     std::vector<geometry::Vertex> vertices_;  // the indexed mesh's, for the normal arrows
     gl::GpuTimer timers_[math::kShadingModeCount];
+    gl::SampleCounter counters_[math::kShadingModeCount];
+    shading::WorkCount work_;  // this frame's, when count_work is on
     long frameNo_ = -1;  // frames rendered: 0 is timed, then one in GpuTimer::kEvery
 };
 

@@ -3,6 +3,9 @@
 //   Éclairage ambiant    C_af = C_a · I_a
 //   Éclairage diffus     C_df = C_d · I_d · (n • d)
 //
+//   (C_a: « couleur intrinsèque de l'objet »; I_a: « couleur intrinsèque de la lumière ». The lighting
+//   demo goes beyond the slide's one source: with several lights it adds one C_af per light.)
+//
 // EN: Return the ambient term for the object's ambient colour C_a and the light's I_a (per
 //   channel: glm::vec3 * glm::vec3). The normal n and the light direction d are given because the
 //   other terms need them: does this one?

@@ -4,7 +4,8 @@
 // lumière », ‖d‖ = 1.
 //
 //   point, spot:   d = (position − P) / ‖position − P‖
-//   directional:   d = −direction / ‖direction‖        (direction: where the light travels)
+//   directional:   d = −direction / ‖direction‖        (direction: the slide's « direction de la
+//                                                      lumière », where it travels; d goes back to the source)
 //
 // EN: Return d at the surface point P (position): the unit vector from P towards the light.
 //   light.type is ms::math::LightType::Point, Directional or Spot; light.position,

@@ -50,15 +50,15 @@ std::vector<Case> flatCases(std::uint32_t seed) {
 
 const Exercise& reflectExercise() {
     static const Exercise ex{
-        "reflect_dir", "05_lighting", Kind::Cpp, "reflectDirOf", N_("The reflected direction r = 2(n•d)n − d"),
+        "reflect_dir", "05_lighting", Kind::Cpp, "reflectDirOf", N_("The reflected direction r = 2 · (n • d) n − d"),
         N_("the mirror of the light direction about the normal, used by Phong's specular term"), "lighting",
         {N_("r is d mirrored about n: keep d's part along n, flip the part across it."),
          N_("In the lighting demo, show the vectors: r is where the highlight looks from."),
          N_("return 2.0f * glm::dot(n, d) * n - d;")},
         cpp<Reflect>(&refReflect),
-        {{"minus", N_("r = d − 2(n•d)n: the opposite vector (GLSL's reflect(d, n) expects d towards the surface)"),
-          N_("The course's d points from the surface to the light: r = 2(n•d)n − d."), cpp<Reflect>(&reflectMinus)},
-         {"no-two", N_("the factor 2 forgotten: (n•d)n − d"), N_("The part along n is counted twice: 2 · (n • d) n."), cpp<Reflect>(&reflectNoTwo)}},
+        {{"minus", N_("r = d − 2 · (n • d) n: the opposite vector (GLSL's reflect(d, n) expects d towards the surface)"),
+          N_("The course's d, « direction de la source de lumière », points from the surface to the light: r = 2 · (n • d) n − d."), cpp<Reflect>(&reflectMinus)},
+         {"no-two", N_("the factor 2 forgotten: (n • d) n − d"), N_("The part along n is counted twice: 2 · (n • d) n."), cpp<Reflect>(&reflectNoTwo)}},
         reflectCases};
     return ex;
 }

@@ -78,23 +78,23 @@ const Exercise& lightingTermsExercise() {
         "lighting_terms", "05_lighting", Kind::Glsl, "ambientTerm, diffuseTerm, specularTerm",
         N_("The lighting model in GLSL: ambient, diffuse, specular"),
         N_("the three terms of the illumination model, and the cases the slide leaves implicit (light behind, grazing light)"), "lighting",
-        {N_("Each term is a product of the object's colour, the light's colour and a factor: 1, n•d, (v•r)^α."),
+        {N_("Each term is a product of the object's colour, the light's colour and a factor: 1, (n • d), (v • r)^α."),
          N_("In the lighting demo, turn each term on alone, and move the light behind the object."),
          N_("ambient: C_a * I_a; diffuse: C_d * I_d * max(dot(n, d), 0.0); specular: 0 if dot(n, d) <= 0, else C_s * I_s * pow(max(dot(v, r), 0.0), alpha).")},
         Impl{nullptr, readShader("common/lighting_terms.glsl")},
-        {{"no-max", N_("diffuse without max(n•d, 0): light subtracts on the dark side"),
+        {{"no-max", N_("diffuse without max(0, n • d): light subtracts on the dark side"),
           N_("A light behind the surface gives nothing, not a negative colour: max(dot(n, d), 0.0)."),
           lightingVariant("diffuseTerm", "vec3 diffuseTerm(vec3 C_d, vec3 I_d, vec3 n, vec3 d) {\n    return C_d * I_d * dot(n, d);\n}")},
          {"no-guard", N_("specular without the guard: a highlight when the light is behind the surface"),
-          N_("When n•d <= 0 the light does not reach the surface: return vec3(0.0) before the power."),
+          N_("When n • d ≤ 0 the light does not reach the surface: return vec3(0.0) before the power."),
           lightingVariant("specularTerm", "vec3 specularTerm(vec3 C_s, vec3 I_s, vec3 n, vec3 d, vec3 v, float alpha) {\n"
                                           "    vec3 r = 2.0 * dot(n, d) * n - d;\n    return C_s * I_s * pow(max(dot(v, r), 0.0), alpha);\n}")},
-         {"reflect-sign", N_("r = d − 2(n•d)n: the reflected direction has the wrong sign"),
+         {"reflect-sign", N_("r = d − 2 · (n • d) n: the reflected direction has the wrong sign"),
           N_("GLSL's reflect(i, n) wants i towards the surface: reflect(-d, n), or write 2.0 * dot(n, d) * n - d."),
           lightingVariant("specularTerm", "vec3 specularTerm(vec3 C_s, vec3 I_s, vec3 n, vec3 d, vec3 v, float alpha) {\n"
                                           "    if (dot(n, d) <= 0.0) return vec3(0.0);\n    vec3 r = d - 2.0 * dot(n, d) * n;\n"
                                           "    float b = max(dot(v, r), 0.0);\n    return C_s * I_s * (b <= 0.0 ? 0.0 : pow(b, alpha));\n}")},
-         {"pow-negative", N_("pow(v•r, α) without max(v•r, 0): GLSL's pow of a negative base is undefined (NaN or garbage)"),
+         {"pow-negative", N_("pow(v • r, α) without max(0, v • r): GLSL's pow of a negative base is undefined (NaN or garbage)"),
           N_("GLSL defines pow(x, y) only for x >= 0: clamp first, pow(max(dot(v, r), 0.0), alpha)."),
           lightingVariant("specularTerm", "vec3 specularTerm(vec3 C_s, vec3 I_s, vec3 n, vec3 d, vec3 v, float alpha) {\n"
                                           "    if (dot(n, d) <= 0.0) return vec3(0.0);\n    vec3 r = 2.0 * dot(n, d) * n - d;\n"

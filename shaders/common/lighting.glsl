@@ -5,6 +5,8 @@
 //   diffuse  (Lambert)     C_df = C_d · I_d · (n • d)
 //   specular (Phong)       C_sf = C_s · I_s · (v • r)^α      r = 2 · (n • d) n − d
 //   final                  C_f  = C_af + C_df + C_sf          (+ C_e, the emitted colour)
+//   d: "la direction de la source de lumière", from the point towards the light; ‖n‖ = ‖d‖ = ‖v‖ = 1.
+//   Beyond the slide's one source: each light's three terms, its ambient C_a · I_a too, are summed.
 //
 // Use: #include "common/lighting.glsl", declare the uniforms you need, e.g.
 //   uniform Material material; uniform Light lights[kMaxLights]; uniform int lightCount;
@@ -53,7 +55,7 @@ struct Material {
 struct Light {
     int type;             // kLightPoint, kLightDirectional, kLightSpot
     vec3 position;        // point, spot
-    vec3 direction;       // where the light travels: directional, spot axis
+    vec3 direction;       // "direction de la lumière", where it travels: directional, spot axis (d = −direction)
     vec3 ambient;         // I_a
     vec3 diffuse;         // I_d
     vec3 specular;        // I_s
@@ -142,7 +144,7 @@ LightTerms shadeLight(Material material, Light light, vec3 position, vec3 normal
     if (specularModel == kSpecularPhong) {
         base = dot(v, reflectDir);  // v • r
     } else {
-        vec3 halfDir = unitOrZero(lightDir + v);  // h = (d + v) / ||d + v||
+        vec3 halfDir = unitOrZero(lightDir + v);  // h = (d + v) / ‖d + v‖
         if (halfDir == vec3(0.0)) halfDir = n;
         base = dot(n, halfDir);  // n • h
     }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <glm/glm.hpp>
 #include <string>
@@ -325,6 +326,110 @@ TEST(Report, LightingProbeFlag) {
     EXPECT_TRUE(r["values"]["probe"]["hit"].boolean);  // the sphere's centre
 }
 
+// The panel's model section (--report's "panel_lines", the lines the panel draws) holds the
+// slides' symbols and groupings, in each language.
+std::string joined(const Json& lines) {
+    std::string all;
+    for (const Json& l : lines.items) all += l.string + "\n";
+    return all;
+}
+
+TEST(Report, LightingPanelPrintsTheSlidesNotation) {
+    struct Case {
+        const char* lang;
+        std::vector<std::string> words;  // the slide's, as the panel must print them
+    };
+    const std::vector<Case> cases = {
+        {"en", {"Common properties (object and light source)", "Intrinsic to the objects", "Properties of the surrounding light",
+                "d direction of the light source", "light 1 (directional)"}},
+        {"fr", {"Propriétés communes (objet et source de lumière)", "Propriétés intrinsèques aux objets",
+                "Propriétés propres à la lumière environnante", "d direction de la source de lumière", "vecteurs normalisés",
+                "source 1 (directionnelle)"}},
+    };
+    for (const Case& c : cases) {
+        const Json r = report("lighting", {"--preset", "directional", "--lang", c.lang}, std::string("notation-") + c.lang);
+        ASSERT_EQ(r.kind, Json::Kind::Object) << c.lang;
+        const std::string panel = joined(r["values"]["panel_lines"]);
+        std::vector<std::string> want = c.words;
+        for (const char* symbol : {"‖n‖ = ‖d‖ = ‖v‖ = 1", "C_af = C_a · I_a", "C_df = C_d · I_d · (n • d)", "C_sf = C_s · I_s · (v • r)^α",
+                                   "r = 2 · (n • d) n − d", "I_a = ", "I_d = ", "I_s = ", "d = −direction / ‖direction‖", "max(0, n • d)"})
+            want.push_back(symbol);
+        for (const std::string& w : want) EXPECT_NE(panel.find(w), std::string::npos) << c.lang << ": no «" << w << "» in\n" << panel;
+        EXPECT_EQ(panel.find("(n.d)"), std::string::npos) << "a product written with '.'";
+        // The light's parameters are labelled with the slide's « source » in French, never their raw names.
+        EXPECT_EQ(panel.find("light1_"), std::string::npos) << panel;
+    }
+}
+
+// d is the slide's, towards the source: −direction / ‖direction‖ for a directional light; the old
+// key "direction" (where the light travels) is still written, with the value it always had.
+TEST(Report, LightingDirectionalLightHasTheSlidesD) {
+    const Json r = report("lighting", {"--preset", "directional"}, "directional-d");
+    ASSERT_EQ(r.kind, Json::Kind::Object);
+    const glm::dvec3 travel = vec3(r["params"]["light1_direction"]);
+    ASSERT_TRUE(near(r["values"]["lights"][0]["direction"], {travel.x, travel.y, travel.z}, 1e-6)) << "the old key";
+    const glm::dvec3 d = -travel / glm::length(travel);
+    EXPECT_TRUE(near(r["values"]["lights"][0]["d"], {d.x, d.y, d.z}, 1e-6));
+    EXPECT_EQ(r["values"]["lights"][0]["type"].string, "directional");
+    // A point light's d depends on the point: none in the light's record, one per light at the probe.
+    const Json p = report("lighting", {"--preset", "probe"}, "probe-d");
+    ASSERT_EQ(p.kind, Json::Kind::Object);
+    EXPECT_EQ(p["values"]["lights"][0]["d"].kind, Json::Kind::Null);
+    EXPECT_EQ(p["values"]["probe"]["lights"][0]["d"].kind, Json::Kind::Array);
+}
+
+// A teacher's presets file written before the slides' notation (light1_direction, light1_I_a,
+// shading's light_dir: the names are unchanged) still loads, and gives the slide's d.
+TEST(Report, OldPresetsFilesStillLoad) {
+    const std::string dir = ms::test::outputDir("render/report");
+    {
+        std::ofstream f(dir + "/old-lighting.presets");
+        f << "# written before issue 25\n[old sun]\nlight1_type=directional\nlight1_direction=-1,-2,-1\nlight1_I_a=0.5,0.5,0.5\n";
+        std::ofstream g(dir + "/old-shading.presets");
+        g << "[old light]\nlight_dir=0,-1,0\nC_d=0.5,0.5,0.5\n";
+    }
+    const Json l = report("lighting", {"--presets", dir + "/old-lighting.presets", "--preset", "old sun"}, "old-presets");
+    ASSERT_EQ(l.kind, Json::Kind::Object);
+    const double k = 1.0 / std::sqrt(6.0);
+    EXPECT_TRUE(near(l["values"]["lights"][0]["d"], {k, 2 * k, k}, 1e-6));  // −(−1, −2, −1) / √6
+    EXPECT_TRUE(near(l["values"]["lights"][0]["I_a"], {0.5, 0.5, 0.5}, 1e-6));
+    const Json s = report("shading", {"--presets", dir + "/old-shading.presets", "--preset", "old light"}, "old-presets");
+    ASSERT_EQ(s.kind, Json::Kind::Object);
+    EXPECT_TRUE(near(s["values"]["light"]["d"], {0, 1, 0}, 1e-6));
+    EXPECT_TRUE(near(s["values"]["light"]["direction"], {0, -1, 0}, 1e-6));
+}
+
+// Beyond the slide (its one source, one C_af = C_a·I_a): with two lights each light's ambient term
+// is added, C_f = Σ_k (C_a·I_a,k + C_d·I_d,k·max(0, n•d_k) + C_s·I_s,k·max(0, v•r_k)^α), written
+// out here from the two lights' positions.
+TEST(Report, LightingTwoLightsSumTheirTerms) {
+    const Json r = report("lighting", {"--preset", "probe", "--set", "light_count=2", "--set", "light2_I_a=0.3,0.2,0.1", "--set",
+                                       "light2_position=2,2,3", "--set", "light2_I_d=0.5,0.5,0.5", "--set", "light2_I_s=0.4,0.4,0.4"},
+                          "two-lights");
+    ASSERT_EQ(r.kind, Json::Kind::Object);
+    const Json& pr = r["values"]["probe"];
+    ASSERT_TRUE(pr["hit"].boolean);
+    ASSERT_EQ(pr["lights"].items.size(), 2u);
+    const Json& p = r["params"];
+    const glm::dvec3 n = vec3(pr["n"]), P = vec3(pr["P"]), eye = vec3(r["camera"]["eye"]);
+    const glm::dvec3 v = glm::normalize(eye - P);
+    const glm::dvec3 Ca = vec3(p["C_a"]), Cd = vec3(p["C_d"]), Cs = vec3(p["C_s"]);
+    const double alpha = p["alpha"].num();
+    glm::dvec3 sum(0.0);
+    for (int k = 1; k <= 2; ++k) {
+        const std::string l = "light" + std::to_string(k) + "_";
+        const glm::dvec3 d = glm::normalize(vec3(p[l + "position"]) - P);
+        const double nd = glm::dot(n, d);
+        const glm::dvec3 refl = 2.0 * nd * n - d;
+        const glm::dvec3 ambient = Ca * vec3(p[l + "I_a"]);
+        EXPECT_TRUE(near(pr["lights"][k - 1]["C_af"], {ambient.x, ambient.y, ambient.z}, 1e-5)) << "light " << k;
+        sum += ambient + Cd * vec3(p[l + "I_d"]) * std::max(nd, 0.0) +
+               (nd > 0 ? Cs * vec3(p[l + "I_s"]) * std::pow(std::max(glm::dot(v, refl), 0.0), alpha) : glm::dvec3(0.0));
+    }
+    EXPECT_TRUE(near(pr["C_f_unclamped"], {sum.x, sum.y, sum.z}, 3e-3));
+    EXPECT_GT(vec3(p["light2_I_a"]).x, 0.0);  // so that the second ambient term counts
+}
+
 // ---- 3.3 shading ----------------------------------------------------------------------------
 TEST(Report, ShadingTriangleLambda) {
     const Json r = report("shading", {"--preset", "triangle"}, "triangle");
@@ -371,6 +476,35 @@ TEST(Report, ShadingMeshTessellation) {
         EXPECT_TRUE(near(t["flat"], {mean.x, mean.y, mean.z}, 1e-5));
         EXPECT_TRUE(near(t["provoking"], {t["vertex_colors"][2][0].num(), t["vertex_colors"][2][1].num(), t["vertex_colors"][2][2].num()}, 0));
     }
+}
+
+// The shading light's d is the slide's (−light_dir / ‖light_dir‖, old key "direction" kept), C_a is
+// a colour of its own, and the `cost` preset counts the model's evaluations: Gouraud once per
+// vertex sent (3 per triangle of the soup: 2·S·(R − 1) triangles), Phong once per fragment.
+TEST(Report, ShadingLightAndCost) {
+    const Json r = report("shading", {"--preset", "cost", "--set", "C_a=0.3,0.2,0.1"}, "cost");
+    ASSERT_EQ(r.kind, Json::Kind::Object);
+    const glm::dvec3 travel = vec3(r["params"]["light_dir"]);
+    const glm::dvec3 unit = travel / glm::length(travel), d = -unit;
+    EXPECT_TRUE(near(r["values"]["light"]["direction"], {unit.x, unit.y, unit.z}, 1e-6));
+    EXPECT_TRUE(near(r["values"]["light"]["d"], {d.x, d.y, d.z}, 1e-6));
+    EXPECT_TRUE(near(r["values"]["material"]["C_a"], {0.3, 0.2, 0.1}, 1e-6)) << "C_a is not tied to C_d";
+    const Json& cost = r["values"]["cost"];
+    const int s = 16, rings = s / 2, triangles = 2 * s * (rings - 1);
+    EXPECT_EQ(cost["triangles"].num(), triangles);
+    EXPECT_EQ(cost["vertices"].num(), 3 * triangles);
+    EXPECT_EQ(cost["modes"]["gouraud"]["evaluations"].num(), 3 * triangles);
+    EXPECT_EQ(cost["modes"]["flat"]["evaluations"].num(), 3 * triangles);
+    const Json& phong = cost["modes"]["phong"];
+    EXPECT_EQ(phong["per"].string, "fragment");
+    EXPECT_EQ(phong["evaluations"].num(), phong["fragments"].num());
+    // At 640x360 the sphere's disc in a third of the scene holds thousands of pixels, several times
+    // the 672 vertices, and never more than its panel: at most 640·360/3 fragments.
+    EXPECT_GT(phong["fragments"].num(), 3.0 * 3 * triangles);
+    EXPECT_LT(phong["fragments"].num(), 640.0 * 360.0 / 3.0);
+    // The same sphere from the same camera in each panel: the same fragments.
+    EXPECT_EQ(cost["modes"]["gouraud"]["fragments"].num(), phong["fragments"].num());
+    EXPECT_FALSE(report("shading", {"--preset", "three-modes"}, "no-cost")["values"].has("cost")) << "counted only when asked";
 }
 
 // The PNG metadata gains the camera: the same numbers as the report's.

@@ -160,7 +160,13 @@ TEST(Language, TheCourseTermsAreTheSlides) {
     EXPECT_STREQ(_("Rotation matrix"), "Les matrices de rotation");
     EXPECT_STREQ(_("point"), "ponctuelle");
     EXPECT_STREQ(_("directional"), "directionnelle");
-    EXPECT_STREQ(_("α, the shininess"), "α, la brillance de l'objet");
+    EXPECT_STREQ(_("α, the object's shininess (« brillance de l'objet »)"), "α, «\u202fbrillance de l'objet\u202f»");
+    // Chapter 3.2's groupings and its « source » (lighting's panel and parameter labels).
+    EXPECT_STREQ(_("Common properties (object and light source)"), "Propriétés communes (objet et source de lumière)");
+    EXPECT_STREQ(_("Intrinsic to the objects"), "Propriétés intrinsèques aux objets");
+    EXPECT_STREQ(_("Properties of the surrounding light"), "Propriétés propres à la lumière environnante");
+    EXPECT_STREQ(_("light 1: type"), "source 1\u202f: type");
+    EXPECT_STREQ(_("light 4: I_a"), "source 4\u202f: I_a");
 }
 
 TEST(Language, AMissingCatalogIsAnError) {
