@@ -361,6 +361,22 @@ TEST(Report, LightingPanelPrintsTheSlidesNotation) {
     }
 }
 
+// --list-params labels the lights' parameters in the slide's words: « source 1 : type » and its
+// I_a, I_d, I_s in French, "light 1: type" in English; the direction is the light's direction of
+// travel, said so, and d is defined from it.
+TEST(Report, LightingListParamsSpeaksTheSlides) {
+    const std::string bin = std::string(MATHSYNTH_BIN_DIR) + "/lighting";
+    const ms::test::ProcessResult fr = ms::test::runProcess({bin, "--list-params", "--lang", "fr"});
+    ASSERT_EQ(fr.exitCode, 0) << fr.err;
+    for (const char* w : {"source 1\u202f: type", "source 1\u202f: I_a", "source 4\u202f: I_s", "source 2\u202f: direction de la lumière (sens de propagation)",
+                          "d, vers la source, = −direction / ‖direction‖", "«\u202fcouleur intrinsèque de la lumière\u202f»"})
+        EXPECT_NE(fr.out.find(w), std::string::npos) << "no «" << w << "» in\n" << fr.out;
+    const ms::test::ProcessResult en = ms::test::runProcess({bin, "--list-params", "--lang", "en"});
+    ASSERT_EQ(en.exitCode, 0) << en.err;
+    for (const char* w : {"light 1: type", "light 3: I_d", "light 1: direction of the light (where it travels)", "d, towards the source, = −direction / ‖direction‖"})
+        EXPECT_NE(en.out.find(w), std::string::npos) << "no «" << w << "» in\n" << en.out;
+}
+
 // d is the slide's, towards the source: −direction / ‖direction‖ for a directional light; the old
 // key "direction" (where the light travels) is still written, with the value it always had.
 TEST(Report, LightingDirectionalLightHasTheSlidesD) {
