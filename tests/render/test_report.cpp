@@ -523,6 +523,22 @@ TEST(Report, ShadingLightAndCost) {
     EXPECT_FALSE(report("shading", {"--preset", "three-modes"}, "no-cost")["values"].has("cost")) << "counted only when asked";
 }
 
+// Shading's panel quotes the slides: what Phong interpolates, since when graphics cards do it, and d.
+TEST(Report, ShadingPanelQuotesTheSlides) {
+    const Json fr = report("shading", {"--lang", "fr"}, "notation-fr");
+    ASSERT_EQ(fr.kind, Json::Kind::Object);
+    const std::string f = joined(fr["values"]["panel_lines"]);
+    for (const char* w : {"«\u202finterpolation des couleurs et des normales\u202f»", "«\u202fsur les cartes graphiques depuis 2003\u202f»",
+                          "«\u202fsur les cartes graphiques depuis 1999\u202f»", "«\u202fla couleur moyenne des 3 sommets\u202f»",
+                          "d = −direction / ‖direction‖", "max(0, n • d)", "C_a = "})
+        EXPECT_NE(f.find(w), std::string::npos) << "no «" << w << "» in\n" << f;
+    const Json en = report("shading", {"--lang", "en"}, "notation-en");
+    ASSERT_EQ(en.kind, Json::Kind::Object);
+    const std::string e = joined(en["values"]["panel_lines"]);
+    for (const char* w : {"(on graphics cards since 2003)", "(on graphics cards since 1999)", "« interpolation des couleurs et des normales »"})
+        EXPECT_NE(e.find(w), std::string::npos) << "no «" << w << "» in\n" << e;
+}
+
 // The PNG metadata gains the camera: the same numbers as the report's.
 TEST(Report, ScreenshotMetadataHasTheCamera) {
     const Json r = report("homogeneous", {}, "default");
