@@ -144,7 +144,7 @@ LightTerms shadeLight(Material material, Light light, vec3 position, vec3 normal
     if (specularModel == kSpecularPhong) {
         base = dot(v, reflectDir);  // v • r
     } else {
-        vec3 halfDir = unitOrZero(lightDir + v);  // h = (d + v) / ‖d + v‖
+        vec3 halfDir = unitOrZero(lightDir + v);  // h = (d + v) / ||d + v||
         if (halfDir == vec3(0.0)) halfDir = n;
         base = dot(n, halfDir);  // n • h
     }
