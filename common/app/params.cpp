@@ -141,8 +141,12 @@ std::string Param::rangeString() const {
         }
         case ParamType::Int: return "[" + std::to_string(int(min_)) + ", " + std::to_string(int(max_)) + "]";
         case ParamType::Color: return _("r,g,b each in [0, 1]");
-        case ParamType::Vec3: return i18n::format(_("x,y,z each in {1}"), {"[" + fmt(min_) + ", " + fmt(max_) + "]"});
-        case ParamType::Vec4: return i18n::format(_("x,y,z,w each in {1}"), {"[" + fmt(min_) + ", " + fmt(max_) + "]"});
+        case ParamType::Vec3:
+        case ParamType::Vec4: {
+            const std::string range = "[" + fmt(min_) + ", " + fmt(max_) + "]";
+            if (!components_.empty()) return i18n::format(_("{1} each in {2}"), {i18n::tr(components_), range});
+            return i18n::format(type_ == ParamType::Vec3 ? _("x,y,z each in {1}") : _("x,y,z,w each in {1}"), {range});
+        }
         case ParamType::Float: return "[" + fmt(min_) + ", " + fmt(max_) + "]";
     }
     return "";

@@ -34,6 +34,10 @@ public:
     // An angle that measures an amount of turning (a path's total turn), not an
     // orientation: a preset step interpolates it straight, never the short way round.
     Param& turn() { turn_ = true; return *this; }
+    // The names of a vector's components, in their order, for --list-params and the range in an
+    // error ("w,x,y,z" for a quaternion stored as the slide writes Q = w + x·i + y·j + z·k); by
+    // default "x,y,z" / "x,y,z,w" (a colour: "r,g,b").
+    Param& components(std::string names) { components_ = std::move(names); return *this; }
 
     const std::string& name() const { return name_; }
     const std::string& displayLabel() const { return label_.empty() ? name_ : label_; }
@@ -84,7 +88,7 @@ private:
     }
     std::function<void()> onChange_;
     unsigned long* writes_ = nullptr;  // the owning Params' count of writes
-    std::string name_, label_, unit_, help_, group_, format_;
+    std::string name_, label_, unit_, help_, group_, format_, components_;
     ParamType type_ = ParamType::Float;
     bool hidden_ = false, active_ = false, turn_ = false;
     void* target_ = nullptr;

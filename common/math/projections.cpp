@@ -205,10 +205,11 @@ FlaggedMatrix frustumGl(float left, float right, float bottom, float top, float 
     if (zNear <= 0.0f || zFar <= 0.0f) return flagged(ProjectionCase::NearNotPositive);
     if (zNear >= zFar) return flagged(ProjectionCase::NearNotBeforeFar);
     if (left == right || bottom == top) return flagged(ProjectionCase::EmptyWindow);
-    const float n = zNear, f = zFar, l = left, r = right, b = bottom, t = top;
-    return {mat4FromRows(2.0f * n / (r - l), 0.0f, (r + l) / (r - l), 0.0f,  //
-                         0.0f, 2.0f * n / (t - b), (t + b) / (t - b), 0.0f,  //
-                         0.0f, 0.0f, -(f + n) / (f - n), -2.0f * f * n / (f - n),  //
+    // OpenGL's names (near, far, left, right, bottom, top): f and t belong to the slide.
+    const float near = zNear, far = zFar;
+    return {mat4FromRows(2.0f * near / (right - left), 0.0f, (right + left) / (right - left), 0.0f,  //
+                         0.0f, 2.0f * near / (top - bottom), (top + bottom) / (top - bottom), 0.0f,  //
+                         0.0f, 0.0f, -(far + near) / (far - near), -2.0f * far * near / (far - near),  //
                          0.0f, 0.0f, -1.0f, 0.0f),
             ProjectionCase::Ok};
 }
@@ -220,13 +221,13 @@ FlaggedMatrix perspectiveGl(float fovyRad, float aspect, float zNear, float zFar
     if (aspect <= 0.0f) return flagged(ProjectionCase::EmptyWindow);
     if (zNear <= 0.0f || zFar <= 0.0f) return flagged(ProjectionCase::NearNotPositive);
     if (zNear >= zFar) return flagged(ProjectionCase::NearNotBeforeFar);
-    // gluPerspective: the symmetric frustum with top = n·tan(fovy/2), right = top·aspect,
-    // so 2n/(r-l) = cot(fovy/2)/aspect and 2n/(t-b) = cot(fovy/2).
-    const float focal = focalFromFovy(fovyRad);
-    const float n = zNear, f = zFar;
-    return {mat4FromRows(focal / aspect, 0.0f, 0.0f, 0.0f,  //
-                         0.0f, focal, 0.0f, 0.0f,           //
-                         0.0f, 0.0f, -(f + n) / (f - n), -2.0f * f * n / (f - n),  //
+    // gluPerspective: the symmetric frustum with top = near·tan(fovy/2), right = top·aspect,
+    // so 2·near/(right-left) = cot(fovy/2)/aspect and 2·near/(top-bottom) = cot(fovy/2).
+    const float cotHalfFovy = focalFromFovy(fovyRad);
+    const float near = zNear, far = zFar;
+    return {mat4FromRows(cotHalfFovy / aspect, 0.0f, 0.0f, 0.0f,  //
+                         0.0f, cotHalfFovy, 0.0f, 0.0f,           //
+                         0.0f, 0.0f, -(far + near) / (far - near), -2.0f * far * near / (far - near),  //
                          0.0f, 0.0f, -1.0f, 0.0f),
             ProjectionCase::Ok};
 }
@@ -236,10 +237,10 @@ FlaggedMatrix orthoGl(float left, float right, float bottom, float top, float zN
         return flagged(ProjectionCase::InvalidInput);
     if (zNear >= zFar) return flagged(ProjectionCase::NearNotBeforeFar);
     if (left == right || bottom == top) return flagged(ProjectionCase::EmptyWindow);
-    const float n = zNear, f = zFar, l = left, r = right, b = bottom, t = top;
-    return {mat4FromRows(2.0f / (r - l), 0.0f, 0.0f, -(r + l) / (r - l),  //
-                         0.0f, 2.0f / (t - b), 0.0f, -(t + b) / (t - b),  //
-                         0.0f, 0.0f, -2.0f / (f - n), -(f + n) / (f - n),  //
+    const float near = zNear, far = zFar;
+    return {mat4FromRows(2.0f / (right - left), 0.0f, 0.0f, -(right + left) / (right - left),  //
+                         0.0f, 2.0f / (top - bottom), 0.0f, -(top + bottom) / (top - bottom),  //
+                         0.0f, 0.0f, -2.0f / (far - near), -(far + near) / (far - near),  //
                          0.0f, 0.0f, 0.0f, 1.0f),
             ProjectionCase::Ok};
 }
@@ -312,8 +313,8 @@ Depth depthPerspective(float distance, float zNear, float zFar) {
         d.status = ProjectionCase::OnEyePlane;
         return d;
     }
-    const float n = zNear, f = zFar;
-    d.ndc = (f + n) / (f - n) - 2.0f * f * n / ((f - n) * distance);
+    const float near = zNear, far = zFar;
+    d.ndc = (far + near) / (far - near) - 2.0f * far * near / ((far - near) * distance);
     d.window = 0.5f * (d.ndc + 1.0f);
     d.valid = std::isfinite(d.ndc);
     if (!d.valid) {

@@ -9,12 +9,17 @@
 //                 (x, y, z, 1) -> (x, y, f, 1)
 //   then "normaliser": divide by w (slide 1.1), which is what makes parallel lines meet.
 //
-// OpenGL (eye looking along -z, clip coordinates, NDC in [-1, 1]^3):
-//   glFrustum(l, r, b, t, n, f) = rows [2n/(r-l) 0 (r+l)/(r-l) 0] [0 2n/(t-b) (t+b)/(t-b) 0]
-//                                      [0 0 -(f+n)/(f-n) -2fn/(f-n)] [0 0 -1 0]
-//   gluPerspective(fovy, aspect, n, f) = glFrustum with t = n·tan(fovy/2), r = t·aspect
-//   glOrtho(l, r, b, t, n, f)   = rows [2/(r-l) 0 0 -(r+l)/(r-l)] [0 2/(t-b) 0 -(t+b)/(t-b)]
-//                                      [0 0 -2/(f-n) -(f+n)/(f-n)] [0 0 0 1]
+// OpenGL (eye looking along -z, clip coordinates, NDC in [-1, 1]^3). Its planes are written
+// near and far, its window left, right, bottom, top: in this chapter f is only the slide's
+// image-plane distance, and t only the blend below.
+//   glFrustum(left, right, bottom, top, near, far)
+//     = rows [2·near/(right-left) 0 (right+left)/(right-left) 0]
+//            [0 2·near/(top-bottom) (top+bottom)/(top-bottom) 0]
+//            [0 0 -(far+near)/(far-near) -2·far·near/(far-near)] [0 0 -1 0]
+//   gluPerspective(fovy, aspect, near, far) = glFrustum with top = near·tan(fovy/2), right = top·aspect
+//   glOrtho(left, right, bottom, top, near, far)
+//     = rows [2/(right-left) 0 0 -(right+left)/(right-left)] [0 2/(top-bottom) 0 -(top+bottom)/(top-bottom)]
+//            [0 0 -2/(far-near) -(far+near)/(far-near)] [0 0 0 1]
 //   posNdc = posClip.xyz / posClip.w;  depth in the window = (z_ndc + 1) / 2
 //
 // Hard cases never give NaN: every result carries a ProjectionCase the demo can explain.
@@ -163,9 +168,9 @@ struct Depth {
     float ndc = 0.0f;
     float window = 0.0f;
 };
-// Perspective: z_ndc = (f + n)/(f - n) - 2fn / ((f - n)·distance), non-linear in distance.
+// Perspective: z_ndc = (far + near)/(far - near) - 2·far·near / ((far - near)·distance), non-linear in distance.
 Depth depthPerspective(float distance, float zNear, float zFar);
-// Orthographic: z_ndc = (2·distance - (f + n)) / (f - n), linear in distance.
+// Orthographic: z_ndc = (2·distance - (far + near)) / (far - near), linear in distance.
 Depth depthOrtho(float distance, float zNear, float zFar);
 
 }  // namespace ms::math

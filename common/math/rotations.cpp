@@ -45,35 +45,36 @@ glm::quat elementaryQuat(Axis axis, float angleRad) {
     return glm::quat(std::cos(0.5f * angleRad), u.x, u.y, u.z);
 }
 
-// Intrinsic decompositions, R = R_a1(θ1)·R_a2(θ2)·R_a3(θ3), one rotation peeled off at a time:
-// θ1 is read from two entries of R; then M = R_a1(θ1)ᵀ·R = R_a2(θ2)·R_a3(θ3), from whose entries
-// θ2 and θ3 are read without dividing by cos θ2 (well conditioned even next to the lock).
-// At the lock θ1 cannot be told apart from θ3: θ1 = 0 and M = R carries all of it.
+// Intrinsic decompositions, R = R_a1(e1)·R_a2(e2)·R_a3(e3) (e1, e2, e3 the angles in the order
+// applied, in the slide's letters α about i, β about j, γ about k), one rotation peeled off at a
+// time: e1 is read from two entries of R; then M = R_a1(e1)ᵀ·R = R_a2(e2)·R_a3(e3), from whose
+// entries e2 and e3 are read without dividing by cos e2 (well conditioned even next to the lock).
+// At the lock e1 cannot be told apart from e3: e1 = 0 and M = R carries all of it.
 EulerResult intrinsicZYX(const glm::mat3& rot) {
-    // Rz(ψ)·Ry(θ)·Rx(φ) = [ cψcθ   cψsθsφ − sψcφ   cψsθcφ + sψsφ ]
-    //                     [ sψcθ   sψsθsφ + cψcφ   sψsθcφ − cψsφ ]
-    //                     [ −sθ    cθsφ            cθcφ          ]
+    // R_k(γ)·R_j(β)·R_i(α) = [ cγcβ   cγsβsα − sγcα   cγsβcα + sγsα ]
+    //                        [ sγcβ   sγsβsα + cγcα   sγsβcα − cγsα ]
+    //                        [ −sβ    cβsα            cβcα          ]
     EulerResult e;
-    const float cosTheta = std::hypot(r(rot, 1, 1), r(rot, 2, 1));
-    e.gimbalLock = cosTheta < kGimbalLockEps;
-    const float psi = e.gimbalLock ? 0.0f : std::atan2(r(rot, 2, 1), r(rot, 1, 1));
-    // M = Ry(θ)·Rx(φ) = [ cθ  sθsφ  sθcφ ; 0  cφ  −sφ ; −sθ  cθsφ  cθcφ ]
-    const glm::mat3 m = multiply3(transpose3(elementaryRotation(Axis::K, psi)), rot);
-    const float phi = std::atan2(-r(m, 2, 3), r(m, 2, 2));
-    const float theta = std::atan2(-r(m, 3, 1), r(m, 1, 1));
-    e.anglesRad = {psi, theta, phi};
+    const float cosBeta = std::hypot(r(rot, 1, 1), r(rot, 2, 1));
+    e.gimbalLock = cosBeta < kGimbalLockEps;
+    const float gamma = e.gimbalLock ? 0.0f : std::atan2(r(rot, 2, 1), r(rot, 1, 1));
+    // M = R_j(β)·R_i(α) = [ cβ  sβsα  sβcα ; 0  cα  −sα ; −sβ  cβsα  cβcα ]
+    const glm::mat3 m = multiply3(transpose3(elementaryRotation(Axis::K, gamma)), rot);
+    const float alpha = std::atan2(-r(m, 2, 3), r(m, 2, 2));
+    const float beta = std::atan2(-r(m, 3, 1), r(m, 1, 1));
+    e.anglesRad = {gamma, beta, alpha};
     return e;
 }
 
 EulerResult intrinsicXYZ(const glm::mat3& rot) {
-    // Rx(α)·Ry(β)·Rz(γ) = [ cβcγ              −cβsγ              sβ    ]
-    //                     [ sαsβcγ + cαsγ     −sαsβsγ + cαcγ     −sαcβ ]
-    //                     [ −cαsβcγ + sαsγ    cαsβsγ + sαcγ      cαcβ  ]
+    // R_i(α)·R_j(β)·R_k(γ) = [ cβcγ              −cβsγ              sβ    ]
+    //                        [ sαsβcγ + cαsγ     −sαsβsγ + cαcγ     −sαcβ ]
+    //                        [ −cαsβcγ + sαsγ    cαsβsγ + sαcγ      cαcβ  ]
     EulerResult e;
     const float cosBeta = std::hypot(r(rot, 2, 3), r(rot, 3, 3));
     e.gimbalLock = cosBeta < kGimbalLockEps;
     const float alpha = e.gimbalLock ? 0.0f : std::atan2(-r(rot, 2, 3), r(rot, 3, 3));
-    // M = Ry(β)·Rz(γ) = [ cβcγ  −cβsγ  sβ ; sγ  cγ  0 ; −sβcγ  sβsγ  cβ ]
+    // M = R_j(β)·R_k(γ) = [ cβcγ  −cβsγ  sβ ; sγ  cγ  0 ; −sβcγ  sβsγ  cβ ]
     const glm::mat3 m = multiply3(transpose3(elementaryRotation(Axis::I, alpha)), rot);
     const float gamma = std::atan2(r(m, 2, 1), r(m, 2, 2));
     const float beta = std::atan2(r(m, 1, 3), r(m, 3, 3));
@@ -82,18 +83,18 @@ EulerResult intrinsicXYZ(const glm::mat3& rot) {
 }
 
 EulerResult intrinsicZXZ(const glm::mat3& rot) {
-    // Rz(ψ)·Rx(θ)·Rz(φ) = [ cψcφ − sψcθsφ    −cψsφ − sψcθcφ    sψsθ  ]
-    //                     [ sψcφ + cψcθsφ    −sψsφ + cψcθcφ    −cψsθ ]
-    //                     [ sθsφ             sθcφ              cθ    ]
+    // R_k(γ)·R_i(α)·R_k(γ′) = [ cγcγ′ − sγcαsγ′    −cγsγ′ − sγcαcγ′    sγsα  ]
+    //                         [ sγcγ′ + cγcαsγ′    −sγsγ′ + cγcαcγ′    −cγsα ]
+    //                         [ sαsγ′             sαcγ′              cα    ]
     EulerResult e;
-    const float sinTheta = std::hypot(r(rot, 1, 3), r(rot, 2, 3));
-    e.gimbalLock = sinTheta < kGimbalLockEps;
-    const float psi = e.gimbalLock ? 0.0f : std::atan2(r(rot, 1, 3), -r(rot, 2, 3));
-    // M = Rx(θ)·Rz(φ) = [ cφ  −sφ  0 ; cθsφ  cθcφ  −sθ ; sθsφ  sθcφ  cθ ]
-    const glm::mat3 m = multiply3(transpose3(elementaryRotation(Axis::K, psi)), rot);
-    const float phi = std::atan2(-r(m, 1, 2), r(m, 1, 1));
-    const float theta = std::atan2(-r(m, 2, 3), r(m, 3, 3));
-    e.anglesRad = {psi, theta, phi};
+    const float sinAlpha = std::hypot(r(rot, 1, 3), r(rot, 2, 3));
+    e.gimbalLock = sinAlpha < kGimbalLockEps;
+    const float gamma = e.gimbalLock ? 0.0f : std::atan2(r(rot, 1, 3), -r(rot, 2, 3));
+    // M = R_i(α)·R_k(γ′) = [ cγ′  −sγ′  0 ; cαsγ′  cαcγ′  −sα ; sαsγ′  sαcγ′  cα ]
+    const glm::mat3 m = multiply3(transpose3(elementaryRotation(Axis::K, gamma)), rot);
+    const float gamma2 = std::atan2(-r(m, 1, 2), r(m, 1, 1));
+    const float alpha = std::atan2(-r(m, 2, 3), r(m, 3, 3));
+    e.anglesRad = {gamma, alpha, gamma2};
     return e;
 }
 
@@ -164,7 +165,7 @@ EulerSequence reversedSequence(EulerSequence sequence) {
 }
 
 bool atGimbalLock(const glm::vec3& anglesRad, EulerConvention convention) {
-    // Cardan: a1 and a3 align when θ2 = ±90°; proper Euler (a1 = a3): when θ2 = 0° or 180°.
+    // Cardan: a1 and a3 align when the middle angle is ±90°; proper Euler (a1 = a3): when it is 0° or 180°.
     const float middle = isProperEuler(convention.sequence) ? std::sin(anglesRad.y) : std::cos(anglesRad.y);
     return std::fabs(middle) < kGimbalLockEps;
 }

@@ -35,9 +35,11 @@ float wrapAngleRad(float angleRad);
 // "Différentes conventions": the order of the three axes, and whether each rotation turns
 // about the body's moving axes (intrinsic) or the world's fixed axes (extrinsic).
 enum class EulerSequence {
-    ZYX,  // aeronautical / nautical: yaw ψ (lacet), pitch θ (tangage), roll φ (roulis)
-    XYZ,  // Cardan angles
-    ZXZ,  // proper Euler angles: precession ψ, nutation θ, spin φ
+    // The slide's letters of "Les rotations" (α about i, β about j, γ about k), in the order applied:
+    ZYX,  // the slide's aeronautical Euler angles (« aéronautiques », not its « nautiques »):
+          // R_k(γ)·R_j(β)·R_i(α), yaw γ (lacet), pitch β (tangage), roll α (roulis)
+    XYZ,  // Cardan angles: R_i(α)·R_j(β)·R_k(γ)
+    ZXZ,  // proper Euler angles (beyond the slide): R_k(γ)·R_i(α)·R_k(γ′), precession, nutation, spin
 };
 enum class EulerFrame { Intrinsic, Extrinsic };
 
@@ -46,30 +48,31 @@ struct EulerConvention {
     EulerFrame frame = EulerFrame::Intrinsic;
 };
 
-// The angles are always (θ1, θ2, θ3): θn is the n-th rotation applied, about the n-th axis of
-// the sequence. Intrinsic: R = R_a1(θ1)·R_a2(θ2)·R_a3(θ3). Extrinsic: R = R_a3(θ3)·R_a2(θ2)·R_a1(θ1).
+// The angles are always (e1, e2, e3): en is the n-th rotation applied, about the n-th axis of
+// the sequence (Z-Y-X: (γ, β, α)). Intrinsic: R = R_a1(e1)·R_a2(e2)·R_a3(e3). Extrinsic:
+// R = R_a3(e3)·R_a2(e2)·R_a1(e1).
 std::array<Axis, 3> eulerAxes(EulerSequence sequence);
 bool isProperEuler(EulerSequence sequence);        // first axis == third axis (Z-X-Z)
 EulerSequence reversedSequence(EulerSequence sequence);  // Z-Y-X <-> X-Y-Z, Z-X-Z <-> Z-X-Z
 
-// Below this, cos θ2 (Cardan) or sin θ2 (proper Euler) counts as zero: the gimbal lock.
+// Below this, cos e2 (Cardan) or sin e2 (proper Euler) counts as zero: the gimbal lock.
 constexpr float kGimbalLockEps = 1e-5f;
 
-// True when the middle angle sits at the lock: θ2 = ±90° (Z-Y-X, X-Y-Z), θ2 = 0° or 180° (Z-X-Z).
+// True when the middle angle sits at the lock: e2 = ±90° (Z-Y-X, X-Y-Z), e2 = 0° or 180° (Z-X-Z).
 bool atGimbalLock(const glm::vec3& anglesRad, EulerConvention convention);
 
 glm::mat3 eulerToMatrix(const glm::vec3& anglesRad, EulerConvention convention);
 
 // Reading the angles back from a matrix ("ambigüité de certaines configurations").
 struct EulerResult {
-    glm::vec3 anglesRad{0.0f};  // θ1, θ3 in (−π, π]; θ2 in [−π/2, π/2] (Cardan) or [0, π] (Euler)
-    bool gimbalLock = false;    // θ1 and θ3 turn about one axis: only their sum (or difference)
+    glm::vec3 anglesRad{0.0f};  // e1, e3 in (−π, π]; e2 in [−π/2, π/2] (Cardan) or [0, π] (Euler)
+    bool gimbalLock = false;    // e1 and e3 turn about one axis: only their sum (or difference)
                                 // is fixed; the outer ring's angle is set to 0
     glm::vec3 alternativeRad{0.0f};  // the other triplet with the same matrix (when !gimbalLock)
 };
 EulerResult matrixToEuler(const glm::mat3& r, EulerConvention convention);
 
-// The same two triplets differ by (π, π − 2θ2, π) (Cardan) or (π, −2θ2, π) (Euler).
+// The same two triplets differ by (π, π − 2·e2, π) (Cardan) or (π, −2·e2, π) (Euler).
 glm::vec3 alternativeEuler(const glm::vec3& anglesRad, EulerSequence sequence);
 
 // The three ring axes of a gimbal for this convention, in world coordinates: the axis each
@@ -77,7 +80,7 @@ glm::vec3 alternativeEuler(const glm::vec3& anglesRad, EulerSequence sequence);
 // Extrinsic: u1 = R3·R2·a1, u2 = R3·a2, u3 = a3.
 std::array<glm::vec3, 3> gimbalAxes(const glm::vec3& anglesRad, EulerConvention convention);
 
-// The Jacobian J of the map from angle rates to angular velocity, ω = J·(θ1', θ2', θ3'):
+// The Jacobian J of the map from angle rates to angular velocity, ω = J·(e1', e2', e3'):
 // its columns are the gimbal axes above.
 glm::mat3 eulerRateJacobian(const glm::vec3& anglesRad, EulerConvention convention);
 

@@ -92,7 +92,7 @@ public:
         p.addPreset("weighted-sum", "k·A ≡ A, yet k·A + B ≠ A + B: a weighted average", combine(withB, {{"k", "3"}}),
                     N_("k·A is the same point as A, yet k·A + B is not A + B: the sum is an average weighted by the w's."));
         p.addPreset("translate-point", "q = T·p moves a point (w = 1)", combine(withT, {{"k", "1"}}),
-                    N_("To apply a transformation, multiply the point's vector by its matrix: q = T·p. With w = 1, the column t of the translation moves the point."));
+                    N_("To apply a transformation, multiply the point's vector by its matrix: q = T·p, 4 × 4 matrices in 3D space; with w = 1, the column t moves the point. OpenGL and Direct3D use this matrix form: linear computation, hence fast."));
         p.addPreset("translate-direction", "q = T·p leaves a direction (w = 0) alone",
                     combine(withT, {{"w_A", "0"}, {"k", "1"}, {"camera_yaw", "-60"}}),
                     N_("The same T on a direction (w = 0): the column t is multiplied by 0, so a direction is not translated."));

@@ -22,7 +22,17 @@ const char* const kSymRj[16] = {"cos β", "0", "sin β", "0", "0", "1", "0", "0"
 const char* const kSymRk[16] = {"cos γ", "−sin γ", "0", "0", "sin γ", "cos γ", "0", "0", "0", "0", "1", "0", "0", "0", "0", "1"};
 const char* const kSymH[16] = {"h_x", "0", "0", "0", "0", "h_y", "0", "0", "0", "0", "h_z", "0", "0", "0", "0", "1"};
 const char* const* const kSymbolic[] = {nullptr, kSymT, kSymRi, kSymRj, kSymRk, kSymH};
+// Slide "Les rotations": « Matrice de la forme » M = [R₃ₓ₃ 0₃ₓ₁; 0₁ₓ₃ 1].
+const char* const kSymRotationBlock[4] = {"R₃ₓ₃", "0₃ₓ₁", "0₁ₓ₃", "1"};
 }  // namespace
+
+void drawSlideMatricesHeading(bool rotationUsed) {
+    ui::heading(_("The seed's matrices (slides 1.2)"));
+    ui::note(_("In 3D space the matrices are of size 4 × 4 (slide « Appliquer une transformation », remark)."));
+    if (!rotationUsed) return;
+    ui::note(_("A rotation: a matrix of the form"));
+    ui::matrixSymbolic("M", kSymRotationBlock, 2, 2);
+}
 
 PresetValues withSteps(const std::string& steps, const PresetValues& values) {
     PresetValues stepValues;

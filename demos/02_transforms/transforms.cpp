@@ -5,6 +5,7 @@
  *
  *  q = M·p,  M = S1·S2·…·Sn          the steps as written; Sn acts on p first
  *  T      = [1 0 0 t_x; 0 1 0 t_y; 0 0 1 t_z; 0 0 0 1]
+ *  rotation M = [R₃ₓ₃ 0₃ₓ₁; 0₁ₓ₃ 1]   (4×4 matrices for 3D space), elementary ones:
  *  R_i(α) = [1 0 0 0; 0 cos α −sin α 0; 0 sin α cos α 0; 0 0 0 1]
  *  R_j(β) = [cos β 0 sin β 0; 0 1 0 0; −sin β 0 cos β 0; 0 0 0 1]
  *  R_k(γ) = [cos γ −sin γ 0 0; sin γ cos γ 0 0; 0 0 1 0; 0 0 0 1]
@@ -167,7 +168,7 @@ public:
 
         if (normals_) drawNormalsUi();
 
-        if (!steps_.empty()) ui::heading(_("The seed's matrices (slides 1.2)"));
+        if (!steps_.empty()) drawSlideMatricesHeading(used_[kSlotRi] || used_[kSlotRj] || used_[kSlotRk]);
         for (int kind = kSlotT; kind < kSlotCount; ++kind) {
             if (!used_[size_t(kind)]) continue;
             const Step& s = stepOfKind(kind);

@@ -51,6 +51,9 @@ void drawNormals(ms::gl::Gizmos& g, const glm::mat4& m);
 ms::PresetValues withSteps(const std::string& steps, const ms::PresetValues& values);
 // The slide's matrix of a slot kind, in symbols, row by row (16 cells).
 const char* const* symbolicMatrix(int kind);
+// The heading of the slide's matrices, the remark "matrices de taille 4×4", and for a rotation
+// step the slide's block form M = [R₃ₓ₃ 0₃ₓ₁; 0₁ₓ₃ 1].
+void drawSlideMatricesHeading(bool rotationUsed);
 // Removing a step leaves no hole: the later steps move up.
 Slots compacted(const Slots& slots);
 // The list S1..Sn with ↑ ↓ × per step and + per kind; true when the user changed it.

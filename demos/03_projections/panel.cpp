@@ -25,7 +25,9 @@ constexpr const char* kOrthoCells[16] = {"1", "0", "0", "0", "0", "1", "0", "0",
 void drawPanel(const Rig& rig, const Maths& m, const ms::ProbeReadout* pixelProbe) {
     const float t = rig.blendT();
     ms::ui::heading(t == 0.0f ? _("Seed: perspective, plane (i, j) at distance f along k")
-                              : (t == 1.0f ? _("Seed: orthographic") : _("Seed: (1 − t)·perspective + t·orthographic")));
+                              : (t == 1.0f ? _("Seed: orthographic, « it corresponds to the perspective cavalière » (cavalier perspective)")
+                                           : _("Seed: (1 − t)·perspective + t·orthographic")));
+    if (t > 0.0f && t < 1.0f) ms::ui::note(_("Beyond the slide: a blend of its two matrices, « perspective » and « orthographique »."));
     if (t == 0.0f || t == 1.0f) {
         ms::ui::matrixSymbolic("M", t == 0.0f ? kPerspCells : kOrthoCells, 4, 4);
         // The numbers beside the slide's symbols when the panel is wide enough, else below.
@@ -54,10 +56,12 @@ void drawPanel(const Rig& rig, const Maths& m, const ms::ProbeReadout* pixelProb
         ms::ui::warning(tr(mm::explain(gl.status)));
     } else {
         ms::ui::matrix(t == 1.0f ? "glOrtho" : "gluPerspective", gl.matrix, 0, 2);
-        const float top = rig.near * std::tan(0.5f * rig.fovyRad());
+        const FrustumWindow w = frustumWindow(rig, m);
         if (t < 1.0f)
-            ms::ui::note(format(_("= glFrustum(−r, r, −t, t, near, far) with t = near·tan(fovy/2) = {1}, r = t·aspect = {2}"),
-                                {num(top, 3), num(top * m.imageAspect, 3)}));
+            ms::ui::note(format(_("= glFrustum(−right, right, −top, top, near, far) with top = near·tan(fovy/2) = {1}, right = top·aspect = {2}"),
+                                {num(w.top, 3), num(w.right, 3)}));
+        // Beyond the slide, in its words: OpenGL's own matrices, near and far its planes (f is the slide's).
+        ms::ui::note(_("Beyond the slide: OpenGL's planes near and far; f stays the slide's « distance f de l'origine suivant k »."));
         ms::ui::note(_("V = half-turn about j: (x, y, z) → (−x, y, −z), GL looks along −z"));
         ms::ui::vector("posClip = P·V·p", m.probeGl.posHomogeneous);
         if (m.probeGl.divided) ms::ui::vector("posNdc", m.probeGl.posProjected);

@@ -3,6 +3,9 @@
 //
 //   perspective   M = [1 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 1/f 0]   (x, y, z, 1) -> (f·x/z, f·y/z, f)
 //   orthographic  M = [1 0 0 0; 0 1 0 0; 0 0 0 f; 0 0 0 1]     (x, y, z, 1) -> (x, y, f)
+//                 (« Elle correspond à la perspective cavalière »: the cavalier perspective)
+//   f is only the slide's distance of the image plane; OpenGL's planes are near and far, its
+//   window glFrustum(left, right, bottom, top, near, far); t is only the blend.
 //   then divide by w. Parallel lines of direction d meet at the image of (d, 0): the vanishing
 //   point. OpenGL: posClip = P·V·p, posNdc = posClip / w, depth = (z_ndc + 1) / 2.
 //
@@ -116,8 +119,8 @@ void Projections::declareParams(ms::Params& p) {
     // Each preset, then what the class should notice there (lecture mode L, --list-presets).
     p.addPreset("perspective", "Perspective: the rails meet at the vanishing point", {},
                 N_("The slide's perspective matrix puts z/f into w: the division by w shrinks distant points, and parallel rails meet at the horizon."));
-    p.addPreset("orthographic", "Orthographic: parallel lines stay parallel", {{"orthographic", "true"}},
-                N_("The orthographic matrix leaves w = 1: no division, sizes do not depend on distance and parallel lines stay parallel."));
+    p.addPreset("orthographic", "Orthographic (cavalier perspective): parallel lines stay parallel", {{"orthographic", "true"}},
+                N_("The orthographic matrix leaves w = 1: no division, sizes do not depend on distance and parallel lines stay parallel. The slide: « Elle correspond à la perspective cavalière » (the cavalier perspective)."));
     p.addPreset("blend", "Halfway: the eye moves back by t·f/(1 − t)", {{"blend", "0.5"}},
                 N_("Between the two: the eye backs away by t·f/(1 − t) while the image keeps its size; at t = 1 the eye is at infinity, orthographic."));
     p.addPreset("short-f", "Short f, same film: wide angle", {{"f", "0.5"}, {"fovy", fovyForFocal(0.5f)}},
@@ -271,7 +274,17 @@ void Projections::report(ms::json::Value& v) {
     gl["status"] = mm::caseKey(glm.status);
     gl["P"] = glm.matrix;
     gl["image_aspect"] = m.imageAspect;
-    gl["focal_from_fovy"] = mm::focalFromFovy(rig.fovyRad());
+    // cot(fovy/2) = f / h: "focal_from_fovy" is its old key, kept as an alias (docs/report).
+    const float cotHalfFovy = mm::focalFromFovy(rig.fovyRad());
+    gl["cot_half_fovy"] = cotHalfFovy;
+    gl["focal_from_fovy"] = cotHalfFovy;
+    if (t < 1.0f) {
+        const FrustumWindow w = frustumWindow(rig, m);
+        gl["frustum"] = ms::json::Value::object();
+        for (const auto& [key, value] : {std::pair{"left", w.left}, {"right", w.right}, {"bottom", w.bottom}, {"top", w.top},
+                                         {"near", w.near}, {"far", w.far}})
+            gl["frustum"][key] = value;
+    }
     gl["probe"] = projectedJson(m.probeGl);
     const mm::Depth d = t == 1.0f ? mm::depthOrtho(rig.probe.z, rig.near, rig.far) : mm::depthPerspective(rig.probe.z, rig.near, rig.far);
     if (d.valid) {

@@ -4,6 +4,7 @@
 // scene.cpp and panel.cpp read them.
 #pragma once
 
+#include <cmath>
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -57,5 +58,16 @@ struct Maths {
     // What OpenGL uses at t: glOrtho at t = 1, else gluPerspective.
     const mm::FlaggedMatrix& gl(float t) const { return t == 1.0f ? glOrtho : glPerspective; }
 };
+
+// The window on the near plane that gluPerspective describes, in OpenGL's own names
+// (glFrustum(left, right, bottom, top, near, far)): top = near·tan(fovy/2), right = top·aspect.
+// The panel and --report both read it.
+struct FrustumWindow {
+    float left = 0.0f, right = 0.0f, bottom = 0.0f, top = 0.0f, near = 0.0f, far = 0.0f;
+};
+inline FrustumWindow frustumWindow(const Rig& rig, const Maths& m) {
+    const float top = rig.near * std::tan(0.5f * rig.fovyRad()), right = top * m.imageAspect;
+    return {-right, right, -top, top, rig.near, rig.far};
+}
 
 }  // namespace projections

@@ -17,12 +17,17 @@ using ms::ui::num;
 
 namespace rotations {
 
-// Symbols of the three angles, per sequence (ZYX: yaw, pitch, roll; XYZ: the slide's α, β, γ).
+// Symbols of the three angles, per sequence, in the order they are applied: the slide's letters
+// of "Les rotations" (chapter 1.2), α about i, β about j, γ about k. Z-Y-X (yaw, pitch, roll):
+// R_k(γ)·R_j(β)·R_i(α); X-Y-Z: R_i(α)·R_j(β)·R_k(γ); Z-X-Z turns about k twice: γ, then γ′.
 const char* angleSymbol(EulerSequence s, int n) {
-    static const char* zyx[] = {"ψ", "θ", "φ"};
+    static const char* zyx[] = {"γ", "β", "α"};
     static const char* xyz[] = {"α", "β", "γ"};
-    static const char* zxz[] = {"ψ", "θ", "φ"};
+    static const char* zxz[] = {"γ", "α", "γ′"};
     return s == EulerSequence::ZYX ? zyx[n] : s == EulerSequence::XYZ ? xyz[n] : zxz[n];
+}
+std::string angleSymbols(EulerSequence s, const char* separator) {
+    return std::string(angleSymbol(s, 0)) + separator + angleSymbol(s, 1) + separator + angleSymbol(s, 2);
 }
 namespace {
 // "w + x.i − y.j + z.k", as the slide writes Q.
@@ -46,7 +51,7 @@ void Rotations::drawBody(const glm::mat3& r, const glm::vec3& centre, float scal
 }
 
 // The gimbal of the convention: ring n turns about u_n and carries ring n + 1's pivots.
-// Extrinsic X-Y-Z is intrinsic Z-Y-X with the angles reversed: the outer ring is then θ3's.
+// Extrinsic X-Y-Z is intrinsic Z-Y-X with the angles reversed: the outer ring is then the third angle's.
 void Rotations::drawGimbal(const glm::vec3& anglesRad, float alpha, bool labels) {
     auto& g = gizmos();
     const EulerConvention c = convention();
@@ -138,7 +143,7 @@ void Rotations::renderOrientation(ms::gl::Gizmos& g) {
     }
 }
 
-// θ3 is moved by ±δ so that both ghosts turn the same way about u1 when u1 ∥ u3 (u1·u3 = ±1).
+// The third angle is moved by ±δ so that both ghosts turn the same way about u1 when u1 ∥ u3 (u1·u3 = ±1).
 float Rotations::thirdSign() const {
     const auto u = gimbalAxes(euler_.anglesRad, convention());
     return glm::dot(u[0], u[2]) < 0.0f ? -1.0f : 1.0f;
@@ -157,7 +162,8 @@ Rotations::GimbalReadout Rotations::gimbalReadout() const {
 
 void Rotations::drawGimbalUi() {
     const EulerConvention c = convention();
-    ms::ui::heading(_("Gimbal: ω = J·(θ1', θ2', θ3'), J = [u1 u2 u3]"));
+    const char *a1 = angleSymbol(c.sequence, 0), *a2 = angleSymbol(c.sequence, 1), *a3 = angleSymbol(c.sequence, 2);
+    ms::ui::heading(ms::i18n::format(_("Gimbal: ω = J·({1}', {2}', {3}'), J = [u1 u2 u3]"), {a1, a2, a3}).c_str());
     w_.show_gimbal->drawWidget();
     ImGui::SameLine();
     w_.show_axis->drawWidget();
@@ -171,8 +177,8 @@ void Rotations::drawGimbalUi() {
                                      {ms::ui::list({num(sv.sigma.x, 3), num(sv.sigma.y, 3), num(sv.sigma.z, 4)}), std::to_string(sv.rank),
                                       num(gr.det, 4)}));
     if (sv.rank < 3) {
-        ms::ui::warning(_("Rank 2: moving θ1 or θ3 makes the same motion (red and blue ghosts coincide); no angle rate turns "
-                          "about n = u1 × u2."));
+        ms::ui::warning(ms::i18n::format(_("Rank 2: moving {1} or {2} makes the same motion (red and blue ghosts coincide); no angle rate "
+                                           "turns about n = u1 × u2."), {a1, a3}));
         w_.quat_ghost->drawWidget();
         if (quatGhost_) {
             const float d = manoeuvreRad();
@@ -183,7 +189,7 @@ void Rotations::drawGimbalUi() {
                                                                         wrapAngleRad(e.anglesRad.z - euler_.anglesRad.z)))}));
         }
     } else if (manoeuvre_) {
-        ms::ui::note(_("Ghosts: θ1 + δ (red) and θ3 ± δ (blue): two different motions away from the lock."));
+        ms::ui::note(ms::i18n::format(_("Ghosts: {1} + δ (red) and {2} ± δ (blue): two different motions away from the lock."), {a1, a3}));
     }
 }
 
@@ -196,8 +202,9 @@ void Rotations::drawOrientationUi() {
     drawConvention();
     w_.euler_deg->drawWidget();
     if (euler_.gimbalLock) {
-        ms::ui::warning(ms::i18n::format(_("Gimbal lock: {1}, u1 ∥ u3. Only θ1 + θ3 or θ1 − θ3 is fixed: infinitely many triplets."),
-                                         {isProperEuler(c.sequence) ? _("θ2 = 0° or 180°") : "θ2 = ±90°"}));
+        const char *a1 = angleSymbol(c.sequence, 0), *a2 = angleSymbol(c.sequence, 1), *a3 = angleSymbol(c.sequence, 2);
+        ms::ui::warning(ms::i18n::format(_("Gimbal lock: {1}, u1 ∥ u3. Only {2} + {3} or {2} − {3} is fixed: infinitely many triplets."),
+                                         {ms::i18n::format(isProperEuler(c.sequence) ? _("{1} = 0° or 180°") : "{1} = ±90°", {a2}), a1, a3}));
     } else {
         ms::ui::formula(ms::i18n::format(_("second triplet, same matrix: {1}"), {ms::ui::degrees(euler_.alternativeRad)}));
         w_.show_alternative->drawWidget();
@@ -205,6 +212,7 @@ void Rotations::drawOrientationUi() {
     // Axis-angle
     ms::ui::heading(edit_ == kAxisAngle ? _("Axis-angle  ← edited") : _("Axis-angle"));
     ms::ui::formula(_("R = I + sin θ·[u]× + (1 − cos θ)·[u]×²"));
+    ms::ui::note(_("The slide: « un axe de rotation instantané et un angle »; it names no letter, θ is the suite's."));
     w_.axis->drawWidget();
     w_.angle_deg->drawWidget();
     const glm::vec3 u = axisAngle_.axisAngle.axis;

@@ -65,13 +65,14 @@ void Rotations::drawPathUi() {
         for (int i = 0; i < 9; ++i) matrix[size_t(i)].push_back(at(r, i / 3, i % 3));
     }
     const std::vector<glm::vec3> wxyz = {glm::vec3(0.9f), glm::vec3(0.9f, 0.3f, 0.3f), glm::vec3(0.3f, 0.8f, 0.35f), glm::vec3(0.35f, 0.5f, 1.0f)};
-    ms::ui::plot(_("Euler angles (θ1, θ2, θ3), −180°..180°: jumps"), euler, {kAngleColor[0], kAngleColor[1], kAngleColor[2]}, -180.0f, 180.0f, t_);
+    ms::ui::plot(ms::i18n::format(_("Euler angles ({1}), −180°..180°: jumps"), {angleSymbols(c.sequence, ", ")}).c_str(), euler, {kAngleColor[0], kAngleColor[1], kAngleColor[2]}, -180.0f, 180.0f, t_);
     ms::ui::plot(_("axis-angle: θ/180° (white), u_x, u_y, u_z: flips at θ = π"), axisAngle, {glm::vec3(0.9f), wxyz[1], wxyz[2], wxyz[3]}, -1.05f, 1.05f, t_);
     ms::ui::plot(_("quaternion read with w ≥ 0 (w, x, y, z): jumps"), quat, wxyz, -1.05f, 1.05f, t_);
     ms::ui::plot(_("quaternion, Q or −Q chosen continuously: smooth"), quatSmooth, wxyz, -1.05f, 1.05f, t_);
     ms::ui::plot(_("matrix entries r11 ... r33: smooth along a path"), matrix, {glm::vec3(0.8f, 0.8f, 0.5f)}, -1.05f, 1.05f, t_);
     const EulerResult now = matrixToEuler(pathRotation(t_), c);
-    if (now.gimbalLock) ms::ui::warning(_("at the lock now: θ1 and θ3 are not separable"));
+    if (now.gimbalLock)
+        ms::ui::warning(ms::i18n::format(_("at the lock now: {1} and {2} are not separable"), {angleSymbol(c.sequence, 0), angleSymbol(c.sequence, 2)}));
     ms::ui::heading(_("The path"));
     drawConvention();
     w_.key0_deg->drawWidget();

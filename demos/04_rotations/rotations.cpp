@@ -4,12 +4,15 @@
  *   "Le format axe-angle", "Les quaternions", "Les matrices de rotation",
  *   "Les rotations : synthèse"; the elementary rotations of "Les rotations", chapter 1.2)
  *
- *  Euler / Cardan  R = R_a1(θ1)·R_a2(θ2)·R_a3(θ3) intrinsic, R_a3(θ3)·R_a2(θ2)·R_a1(θ1) extrinsic
- *                  (Z-Y-X yaw-pitch-roll, X-Y-Z Cardan α β γ, Z-X-Z proper Euler)
- *  axis-angle      R = I + sin θ·[u]x + (1 − cos θ)·[u]x²
- *  quaternion      Q = w + x.i + y.j + z.k = cos(θ/2) + sin(θ/2)·u,  v' = Q·v·Q*,  Q ≡ −Q
+ *  Euler / Cardan  the slide's letters of "Les rotations": α about i, β about j, γ about k;
+ *                  intrinsic R = R_a1·R_a2·R_a3 in the order applied, extrinsic the reverse:
+ *                  Z-Y-X yaw-pitch-roll (the slide's « aéronautiques ») R_k(γ)·R_j(β)·R_i(α),
+ *                  X-Y-Z Cardan R_i(α)·R_j(β)·R_k(γ), Z-X-Z proper Euler R_k(γ)·R_i(α)·R_k(γ′)
+ *                  (the slide also names « nautiques », not shown)
+ *  axis-angle      R = I + sin θ·[u]x + (1 − cos θ)·[u]x²   (the slide names no letter for the angle)
+ *  quaternion      Q = w + x.i + y.j + z.k (w first everywhere) = cos(θ/2) + sin(θ/2)·u,  v' = Q·v·Q*,  Q ≡ −Q
  *  matrix          R = [r11 r12 r13; r21 r22 r23; r31 r32 r33],  RᵀR = I,  det R = 1
- *  gimbal lock     ω = J·(θ1', θ2', θ3'),  J = [u1 u2 u3]: rank 3, or 2 when u1 ∥ u3
+ *  gimbal lock     ω = J·(γ', β', α') (Z-Y-X),  J = [u1 u2 u3]: rank 3, or 2 when u1 ∥ u3
  *  interpolation   Euler lerp (1 − t)·e0 + t·e1;  slerp [sin((1 − t)Ω)·Q0 + sin(tΩ)·Q1] / sin Ω;
  *                  nlerp normalize((1 − t)·Q0 + t·Q1);  matrix lerp (1 − t)·A + t·B
  *
@@ -50,21 +53,27 @@ void Rotations::declareParams(ms::Params& p) {
     // Every widget is drawn by drawUi() next to the mathematics it changes, hence hidden().
     w_.view = &p.addEnum("view", &view_, {N_("orientation"), N_("interpolate"), N_("path")}, kOrientation).hidden().help("what the scene shows");
     w_.convention = &p.addEnum("convention", &sequence_, {N_("zyx"), N_("xyz"), N_("zxz")}, 0).hidden()
-        .help("Z-Y-X yaw-pitch-roll (aeronautical), X-Y-Z Cardan, Z-X-Z proper Euler");
+        .help("zyx: yaw-pitch-roll R_k(γ)·R_j(β)·R_i(α), the slide's aeronautical Euler angles; xyz: Cardan angles R_i(α)·R_j(β)·R_k(γ); "
+              "zxz: proper Euler R_k(γ)·R_i(α)·R_k(γ′)");
     w_.frame = &p.addEnum("frame", &frame_, {N_("intrinsic"), N_("extrinsic")}, 0).hidden().help("about the moving body axes, or the fixed world axes");
     w_.edit = &p.addEnum("edit", &edit_, {N_("euler"), N_("axis_angle"), N_("quaternion"), N_("matrix")}, kEuler).hidden()
         .help("the representation being edited; the other three follow");
-    w_.euler_deg = &p.addVec3("euler_deg", &eulerDeg_, {30.0f, 20.0f, 10.0f}, -360.0f, 360.0f).unit("°").hidden().label("θ1 θ2 θ3").onChange(editing(kEuler));
+    // The label follows the convention (paramsChanged): the slide's letters in the order applied.
+    w_.euler_deg = &p.addVec3("euler_deg", &eulerDeg_, {30.0f, 20.0f, 10.0f}, -360.0f, 360.0f).unit("°").hidden().label("γ β α")
+        .components(N_("first,second,third")).help("the convention's three angles in the order applied (zyx: γ about k, β about j, α about i)")
+        .onChange(editing(kEuler));
     w_.axis = &p.addVec3("axis", &axis_, {0.0f, 0.0f, 1.0f}, -1.0f, 1.0f).hidden().label("u").help("rotation axis (normalised)").onChange(editing(kAxisAngle));
-    w_.angle_deg = &p.addFloat("angle_deg", &angleDeg_, 0.0f, -360.0f, 360.0f).unit("°").hidden().label("θ").onChange(editing(kAxisAngle));
-    w_.quat = &p.addVec4("quat", &quatWxyz_, {1.0f, 0.0f, 0.0f, 0.0f}, -1.0f, 1.0f).hidden().label("w x y z").onChange(editing(kQuaternion));
+    w_.angle_deg = &p.addFloat("angle_deg", &angleDeg_, 0.0f, -360.0f, 360.0f).unit("°").hidden().label("θ")
+        .help("the angle about u (the slide names no letter)").onChange(editing(kAxisAngle));
+    w_.quat = &p.addVec4("quat", &quatWxyz_, {1.0f, 0.0f, 0.0f, 0.0f}, -1.0f, 1.0f).hidden().label("w x y z").components("w,x,y,z")
+        .help("Q = w + x·i + y·j + z·k, w first as the slide writes it").onChange(editing(kQuaternion));
     w_.matrix_row1 = &p.addVec3("matrix_row1", &rows_[0], {1.0f, 0.0f, 0.0f}, -2.0f, 2.0f).hidden().label("r1•").onChange(editing(kMatrix));
     w_.matrix_row2 = &p.addVec3("matrix_row2", &rows_[1], {0.0f, 1.0f, 0.0f}, -2.0f, 2.0f).hidden().label("r2•").onChange(editing(kMatrix));
     w_.matrix_row3 = &p.addVec3("matrix_row3", &rows_[2], {0.0f, 0.0f, 1.0f}, -2.0f, 2.0f).hidden().label("r3•").onChange(editing(kMatrix));
     w_.show_gimbal = &p.addBool("show_gimbal", &showGimbal_, true).hidden().label("gimbal");
     w_.show_axis = &p.addBool("show_axis", &showAxis_, true).hidden().label("axis u");
     w_.show_alternative = &p.addBool("show_alternative", &showAlternative_, false).hidden().label("second Euler triplet");
-    w_.manoeuvre = &p.addBool("manoeuvre", &manoeuvre_, false).hidden().label("ghosts θ1 + δ, θ3 ± δ");
+    w_.manoeuvre = &p.addBool("manoeuvre", &manoeuvre_, false).hidden().label("ghosts γ + δ, α ± δ");
     w_.manoeuvre_deg = &p.addFloat("manoeuvre_deg", &manoeuvreDeg_, 25.0f, 0.0f, 90.0f).unit("°").hidden().label("δ");
     w_.quat_ghost = &p.addBool("quat_ghost", &quatGhost_, false).hidden().label("turn by δ about the lost axis n (quaternion)");
     w_.key0_deg = &p.addVec3("key0_deg", &key0Deg_, {-60.0f, 10.0f, 0.0f}, -360.0f, 360.0f).unit("°").hidden().label("key 0");
@@ -81,7 +90,7 @@ void Rotations::declareParams(ms::Params& p) {
         {N_("view"), N_("interpolate")}, {"camera_distance", "10.5"}, {"camera_yaw", "8"}, {"camera_pitch", "12"}};
     // A preset: its name, title and values, then what the class should notice (lecture mode L, --list-presets).
     p.addPreset("yaw_pitch_roll", "Aeronautical yaw, pitch, roll (Z-Y-X intrinsic)", {},
-                N_("Euler angles as aeronautics uses them: a triplet of rotations about the elementary axes, yaw, pitch and roll. Only 3 parameters."));
+                N_("Euler angles as aeronautics uses them (the slide's « aéronautiques »; its « nautiques » are another convention): a triplet of rotations about the elementary axes, yaw γ, pitch β and roll α. Only 3 parameters."));
     p.addPreset("cardan_xyz", "Cardan angles α, β, γ (X-Y-Z intrinsic)", {{"convention", "xyz"}},
                 N_("Cardan angles: the same idea in another order of axes (X-Y-Z), so the same three numbers give another rotation."));
     p.addPreset("euler_zxz", "Proper Euler angles: precession, nutation, spin (Z-X-Z)", {{"convention", "zxz"}, {"euler_deg", "30,50,20"}},
@@ -112,18 +121,18 @@ void Rotations::declareParams(ms::Params& p) {
     p.addPreset("two_euler_triplets", "Table · Euler ambiguous: two triplets, one matrix",
                 {{"show_alternative", "true"}, {"show_axis", "false"}, {"focus", "ambiguity_euler"}, {"camera_yaw", "70"},
                  {"camera_pitch", "35"}},
-                N_("Euler angles are ambiguous: two different triplets give one and the same matrix."));
+                N_("Euler angles, used in robotics and aeronautics, are ambiguous: two different triplets give one and the same matrix."));
     p.addPreset("axis_angle_half_turn", "Table · axis-angle ambiguous: (u, 180°) = (−u, 180°)",
                 {{"edit", "axis_angle"}, {"axis", "0.6,0,0.8"}, {"angle_deg", "180"}, {"show_gimbal", "false"},
                  {"focus", "ambiguity_axis_angle"}},
-                N_("Axis-angle is ambiguous: a half turn about u is the same rotation as a half turn about −u."));
+                N_("Axis-angle, used in mechanics, is ambiguous: a half turn about u is the same rotation as a half turn about −u."));
     p.addPreset("q_and_minus_q", "Table · quaternion ambiguous: Q and −Q",
                 {{"edit", "quaternion"}, {"quat", "-0.8,0.2,-0.4,-0.4"}, {"show_gimbal", "false"}, {"focus", "ambiguity_quaternion"}},
-                N_("Quaternions are ambiguous: Q and −Q give the same rotation."));
+                N_("Quaternions, a generalisation of complex numbers to 4 components, Q = w + x·i + y·j + z·k, are ambiguous: Q and −Q give the same rotation."));
     p.addPreset("matrix_one_rotation", "Table · matrix not ambiguous: one rotation, one matrix",
                 {{"edit", "matrix"}, {"matrix_row1", "0.813,-0.441,0.380"}, {"matrix_row2", "0.470,0.882,0.018"},
                  {"matrix_row3", "-0.342,0.163,0.925"}, {"show_alternative", "true"}, {"focus", "ambiguity_matrix"}},
-                N_("The matrix is not ambiguous: one rotation, exactly one matrix."));
+                N_("The rotation matrix, the « universal » linear representation, is not ambiguous: one rotation, exactly one matrix."));
     p.addPreset("euler_one_axis", "Table · Euler linear: one angle varying alone",
                 ms::combine(interp, {{"key0_deg", "-60,20,0"}, {"key1_deg", "90,20,0"}, {"focus", "linearity_euler"}}),
                 N_("Euler angles are linear in the table's sense: one angle varying alone turns the object steadily about one axis."));
@@ -201,6 +210,11 @@ void Rotations::paramsChanged() {
     // matrix gives Q through the course's matrixToQuat (the exercise), so a wrong Q turns the arrow.
     axisAngle_ = quatToAxisAngle(q_);
     if (edit_ != kEuler) eulerDeg_ = glm::degrees(euler_.anglesRad);
+    // The slide's letters of the convention, in the order applied (R_k(γ)·R_j(β)·R_i(α) for Z-Y-X).
+    const std::string eulerLabel = angleSymbols(c.sequence, " ");
+    w_.euler_deg->label(eulerLabel);
+    const char* ghosts[] = {N_("ghosts γ + δ, α ± δ"), N_("ghosts α + δ, γ ± δ"), N_("ghosts γ + δ, γ′ ± δ")};  // msgids: tr() when drawn
+    w_.manoeuvre->label(ghosts[sequence_]);
     if (edit_ != kAxisAngle) axis_ = axisAngle_.axisAngle.axis, angleDeg_ = glm::degrees(axisAngle_.axisAngle.angleRad);
     if (edit_ != kQuaternion) quatWxyz_ = {q_.w, q_.x, q_.y, q_.z};
     if (edit_ != kMatrix)
@@ -218,17 +232,25 @@ void Rotations::drawUi() {
     ImGui::PopItemWidth();
 }
 
-void Rotations::drawConvention() {
+// "R = R_k(γ)·R_j(β)·R_i(α)": the convention's product in the slide's letters (α about i, β about j, γ about k).
+std::string Rotations::eulerProduct() const {
     const EulerConvention c = convention();
     const auto axes = eulerAxes(c.sequence);
-    w_.convention->drawWidget();
-    w_.frame->drawWidget();
     std::string product = "R = ";
     for (int k = 0; k < 3; ++k) {
         const int n = c.frame == EulerFrame::Intrinsic ? k : 2 - k;
         product += std::string(k ? "·" : "") + "R_" + axisName(axes[size_t(n)]) + "(" + angleSymbol(c.sequence, n) + ")";
     }
-    ms::ui::formula(product + "   " + (c.frame == EulerFrame::Intrinsic ? _("about the moving axes") : _("about the fixed axes")));
+    return product;
+}
+
+void Rotations::drawConvention() {
+    const EulerConvention c = convention();
+    w_.convention->drawWidget();
+    w_.frame->drawWidget();
+    ms::ui::formula(eulerProduct() + "   " + (c.frame == EulerFrame::Intrinsic ? _("about the moving axes") : _("about the fixed axes")));
+    ms::ui::note(_("The slide's conventions: « angle d'Euler nautiques, aéronautiques, angles de Cardan ». Here zyx is the aeronautical one "
+                   "(yaw, pitch, roll), xyz Cardan's; zxz, proper Euler, is beyond the slide; the nautical one is not shown."));
 }
 
 namespace {
@@ -256,6 +278,11 @@ void Rotations::report(ms::json::Value& v) {
     o["matrix"] = r_;
     o["quaternion"] = quatJson(q_);
     o["euler_deg"] = glm::degrees(euler_.anglesRad);
+    // The slide's letters of euler_deg's three angles, in order ("γ", "β", "α" for Z-Y-X), and the product.
+    ms::json::Value& symbols = o["euler_symbols"];
+    symbols = ms::json::Value::array();
+    for (int n = 0; n < 3; ++n) symbols.push(angleSymbol(c.sequence, n));
+    o["euler_product"] = eulerProduct();
     o["gimbal_lock"] = euler_.gimbalLock;
     if (!euler_.gimbalLock) o["euler_alternative_deg"] = glm::degrees(euler_.alternativeRad);
     o["axis"] = axisAngle_.axisAngle.axis;

@@ -43,8 +43,10 @@ inline const std::array<glm::vec3, 5> kMethodColor = {glm::vec3(1.0f), glm::vec3
 inline const glm::vec3 kLockColor(1.0f, 0.85f, 0.2f), kAxisColor(0.95f, 0.4f, 0.9f);
 constexpr float kBodyScale = 1.5f;  // the aircraft in the orientation and path views
 
-// Symbols of the three angles of a sequence (orientation.cpp).
+// Symbols of the three angles of a sequence, the slide's α β γ about i j k (orientation.cpp),
+// and the three joined ("γ, β, α" for Z-Y-X with ", ").
 const char* angleSymbol(EulerSequence s, int n);
+std::string angleSymbols(EulerSequence s, const char* separator);
 
 class Rotations : public ms::Demo {
 public:
@@ -73,6 +75,7 @@ private:
         return [this, s] { edit_ = s; };
     }
     void drawConvention();
+    std::string eulerProduct() const;
 
     // ---- orientation.cpp
     void drawBody(const glm::mat3& r, const glm::vec3& centre, float scale, const glm::vec3& tint, float tintMix, float alpha);

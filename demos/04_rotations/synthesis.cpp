@@ -23,7 +23,7 @@ const char* kCellPreset[4][4] = {
     {"path_euler_jump", "path_axis_flip", "path_quaternion_smooth", "matrix_lerp"},
     {"compactness", "compactness", "compactness", "compactness"}};
 const char* kCellNote[4][4] = {
-    {N_("Two Euler triplets, one matrix: (θ1, θ2, θ3) and (θ1 + π, π − θ2, θ3 + π); at the lock, infinitely many."),
+    {N_("Two Euler triplets, one matrix: Z-Y-X (γ, β, α) and (γ + π, π − β, α + π); at the lock, infinitely many."),
      N_("(u, θ) and (−u, −θ) are one rotation; at θ = π, (u, π) and (−u, π); at θ = 0 any axis."),
      N_("Q and −Q give the same matrix: every rotation has two quaternions."),
      N_("One rotation, one matrix: both Euler triplets above give these nine entries.")},
@@ -31,11 +31,11 @@ const char* kCellNote[4][4] = {
      N_("Composing is not adding: R(u1, θ1)·R(u2, θ2) ≠ R(θ1·u1 + θ2·u2)."),
      N_("(1 − t)·Q0 + t·Q1 leaves the unit sphere (‖·‖ < 1): it must be renormalised, and its speed is not constant."),
      N_("v' = R·v is linear: R·(a + b) = R·a + R·b, and composing is a product.")},
-    {N_("A smooth motion through the lock: the angles read back jump (θ1, θ3 by 180°)."),
+    {N_("A smooth motion through the lock: the angles read back jump (γ, α by 180°)."),
      N_("A smooth turn through θ = π: the axis read back flips to −u and θ comes back down."),
      N_("The same turn: choosing Q or −Q continuously, the quaternion varies smoothly."),
      N_("Interpolating the nine entries: halfway between rotations 90° apart, det = 0.5: not a rotation.")},
-    {N_("3 numbers: θ1, θ2, θ3."), N_("3 numbers θ·u (4 with u and θ apart)."), N_("4 numbers w, x, y, z with ‖Q‖ = 1."),
+    {N_("3 numbers: γ, β, α (Z-Y-X)."), N_("3 numbers θ·u (4 with u and θ apart)."), N_("4 numbers w, x, y, z with ‖Q‖ = 1."),
      N_("9 numbers for 3 degrees of freedom.")}};
 }  // namespace
 

@@ -29,7 +29,7 @@ glm::vec3 refRotate(const glm::quat& q, const glm::vec3& v) { return math::quatR
 glm::quat refNlerp(const glm::quat& a, const glm::quat& b, float t) { return math::nlerpShortest(a, b, t); }
 
 // ---- the known mistakes, once each
-bool lockExact(const glm::vec3& a, EulerConvention c) {  // θ2 == 90° as floats
+bool lockExact(const glm::vec3& a, EulerConvention c) {  // the middle angle == 90° as floats
     if (math::isProperEuler(c.sequence)) return a.y == 0.0f || a.y == kPi || a.y == -kPi;
     return a.y == kPi / 2 || a.y == -kPi / 2;
 }
@@ -91,7 +91,7 @@ std::vector<Case> lockCases(std::uint32_t seed) {
     for (int i = 0; i < 4; ++i) in.push_back({rng.vec3(-1.5f, 1.5f), i % 2 ? zxz : zyx});
     std::vector<Case> cases;
     for (const In& x : in) {
-        std::string what = std::string(conventionName(x.c)) + ", (θ1, θ2, θ3) = " + fmt(x.a) + " rad (θ2 = " + fmt(x.a.y * 180 / kPi) + "°)";
+        std::string what = std::string(conventionName(x.c)) + ", anglesRad = " + fmt(x.a) + " (middle angle " + fmt(x.a.y * 180 / kPi) + "°)";
         cases.push_back({"atGimbalLock(" + what + ")", what, [x](const Impl& impl) {
                              bool b = fnOf<Lock>(impl)(x.a, x.c);
                              return values({b ? 1.0f : 0.0f}, b ? "true" : "false");
@@ -162,16 +162,16 @@ const Exercise& gimbalLockExercise() {
     static const Exercise ex{
         "gimbal_lock", "04_rotations", Kind::Cpp, "atGimbalLock", N_("Is an Euler triple at the gimbal lock?"),
         N_("the slide's « ambigüité de certaines configurations »: where the first and third axes meet, for each convention"), "rotations",
-        {N_("The first and third rotations turn about the same line when the middle one folds them together: cos θ2 = 0 for Cardan (Z-Y-X, X-Y-Z), sin θ2 = 0 for Z-X-Z."),
-         N_("In the rotations demo, open the gimbal_lock preset: at θ2 = 90° the first and third rings turn about the same axis."),
+        {N_("The first and third rotations turn about the same line when the middle one (anglesRad.y) folds them together: cos β = 0 for Z-Y-X and X-Y-Z (Cardan), sin α = 0 for Z-X-Z, R_k(γ)·R_i(α)·R_k(γ′)."),
+         N_("In the rotations demo, open the gimbal_lock preset: at β = 90° the first and third rings turn about the same axis."),
          N_("float m = isProperEuler(c.sequence) ? std::sin(a.y) : std::cos(a.y); return std::fabs(m) < ms::math::kGimbalLockEps;")},
         cpp<Lock>(&refLock),
-        {{"exact", N_("θ2 compared with 90° exactly (a float is never exactly π/2)"),
-          N_("Compare |cos θ2| with a small tolerance, kGimbalLockEps: 90.0002° is at the lock as well."), cpp<Lock>(&lockExact)},
-         {"cardan-only", N_("the Cardan test (cos θ2 = 0) for every convention: Z-X-Z locks at θ2 = 0° or 180°"),
-          N_("For Z-X-Z the first and third axes are the same: they line up when θ2 = 0 or π, so test sin θ2."), cpp<Lock>(&lockCardanOnly)},
+        {{"exact", N_("the middle angle compared with 90° exactly (a float is never exactly π/2)"),
+          N_("Compare |cos β| with a small tolerance, kGimbalLockEps: 90.0002° is at the lock as well."), cpp<Lock>(&lockExact)},
+         {"cardan-only", N_("the Cardan test (cos β = 0) for every convention: Z-X-Z locks at α = 0° or 180°"),
+          N_("For Z-X-Z, R_k(γ)·R_i(α)·R_k(γ′), the first and third axes are the same: they line up when α = 0 or π, so test sin α."), cpp<Lock>(&lockCardanOnly)},
          {"first-angle", N_("the first angle tested instead of the middle one"),
-          N_("Only the middle rotation can fold the first axis onto the third: test θ2, anglesRad.y."), cpp<Lock>(&lockFirstAngle)}},
+          N_("Only the middle rotation can fold the first axis onto the third: test the middle angle, anglesRad.y."), cpp<Lock>(&lockFirstAngle)}},
         lockCases};
     return ex;
 }

@@ -25,7 +25,7 @@ glm::mat3 refQuatToMat(const glm::quat& q) { return math::quatToMatrix(q); }
 glm::quat refSlerp(const glm::quat& a, const glm::quat& b, float t) { return math::slerp(a, b, t, true).q; }
 
 // ---- the known mistakes, once each
-glm::mat3 eulerReversed(const glm::vec3& a) {  // R_i(φ)·R_j(θ)·R_k(ψ)
+glm::mat3 eulerReversed(const glm::vec3& a) {  // R_i(α)·R_j(β)·R_k(γ)
     return math::elementaryRotation(Axis::I, a.z) * math::elementaryRotation(Axis::J, a.y) * math::elementaryRotation(Axis::K, a.x);
 }
 glm::mat3 eulerTransposed(const glm::vec3& a) { return glm::transpose(math::eulerToMatrix(a, kZyx)); }
@@ -76,7 +76,7 @@ std::vector<Case> eulerCases(std::uint32_t seed) {
     for (int i = 0; i < 5; ++i) angles.push_back({rng.nice(-3, 3), rng.nice(-1.5f, 1.5f), rng.nice(-3, 3)});
     std::vector<Case> cases;
     for (const glm::vec3& a : angles)
-        cases.push_back({"eulerZyxToMatrix(ψ, θ, φ = " + fmt(a) + " rad)", "(ψ, θ, φ) = " + fmt(a) + " rad",
+        cases.push_back({"eulerZyxToMatrix((γ, β, α) = " + fmt(a) + " rad)", "(γ, β, α) = " + fmt(a) + " rad",
                          [a](const Impl& impl) { return rotationActing(fnOf<Euler>(impl)(a)); }});
     return cases;
 }
@@ -131,12 +131,12 @@ const Exercise& eulerExercise() {
     static const Exercise ex{
         "euler_zyx", "04_rotations", Kind::Cpp, "eulerZyxToMatrix", N_("Euler angles (Z-Y-X) to a rotation matrix"),
         N_("one convention of the slide as a product of elementary rotations, and the gimbal lock"), "rotations",
-        {N_("Intrinsic Z-Y-X: first yaw about k, then pitch about the new j, then roll about the newest i — written left to right."),
-         N_("In the rotations demo, set pitch to 90°: yaw and roll turn about the same axis (gimbal lock)."),
-         N_("elementaryRotation(Axis::K, ψ) * elementaryRotation(Axis::J, θ) * elementaryRotation(Axis::I, φ), or the same with your own 3x3 matrices.")},
+        {N_("Intrinsic Z-Y-X: first yaw γ about k, then pitch β about the new j, then roll α about the newest i — written left to right."),
+         N_("In the rotations demo, set the pitch β to 90°: yaw γ and roll α turn about the same axis (gimbal lock)."),
+         N_("elementaryRotation(Axis::K, γ) * elementaryRotation(Axis::J, β) * elementaryRotation(Axis::I, α), or the same with your own 3x3 matrices.")},
         cpp<Euler>(&refEuler),
-        {{"reversed", N_("the product in the reverse order (R_i(φ)·R_j(θ)·R_k(ψ))"),
-          N_("Intrinsic rotations are written in the order they are named: R_k(ψ) first on the left."), cpp<Euler>(&eulerReversed)},
+        {{"reversed", N_("the product in the reverse order (R_i(α)·R_j(β)·R_k(γ))"),
+          N_("Intrinsic rotations are written in the order they are named: R_k(γ) first on the left."), cpp<Euler>(&eulerReversed)},
          {"transposed", N_("the matrix is transposed (the inverse rotation)"), N_("Check one elementary rotation: R_k(90°) takes i to j."), cpp<Euler>(&eulerTransposed)},
          {"degrees", N_("the angles, already in radians, converted as if they were degrees"), N_("The angles are in radians already."), cpp<Euler>(&eulerDegrees)}},
         eulerCases};

@@ -88,6 +88,29 @@ TEST(Cli, EveryPresetHasACaption) {
     EXPECT_NE(run({"--list-presets", "--lang", "fr"}).out, run({"--list-presets", "--lang", "en"}).out);
 }
 
+// A vector lists its components in the order its label names them (issue 25): the rotations
+// demo's quaternion is w first, as the slide writes Q = w + x·i + y·j + z·k, in --list-params
+// and in the error for a bad value, in both languages.
+TEST(Cli, AQuaternionListsItsComponentsWFirst) {
+    int quaternions = 0;
+    for (const char* lang : {"en", "fr"}) {
+        const ProcessResult p = run({"--list-params", "--lang", lang});
+        ASSERT_EQ(p.exitCode, 0);
+        std::istringstream in(p.out);
+        for (std::string line; std::getline(in, line);) {
+            if (line.find(" vec4 ") == std::string::npos || line.find("w x y z") == std::string::npos) continue;
+            ++quaternions;
+            EXPECT_NE(line.find(std::string(lang) == "fr" ? "w,x,y,z, chacun dans [-1, 1]" : "w,x,y,z each in [-1, 1]"), std::string::npos) << line;
+            EXPECT_EQ(line.find("x,y,z,w"), std::string::npos) << line;
+            EXPECT_NE(line.find("Q = w + x·i + y·j + z·k"), std::string::npos) << line;
+            const std::string name = line.substr(0, line.find(' '));
+            expectOneLineError(run({"--offscreen", "--lang", lang, "--set", name + "=1,0"}), 2, {"w,x,y,z"});
+        }
+    }
+    if (std::filesystem::path(gDemo).filename() == "rotations") EXPECT_EQ(quaternions, 2) << "rotations' quat, in English and in French";
+    else if (quaternions == 0) GTEST_SKIP() << "no quaternion parameter in this demo";
+}
+
 // The lecture hall's flags: for a window only, numbers checked like every other.
 TEST(Cli, WindowPlacementFlags) {
     expectOneLineError(run({"--offscreen", "--fullscreen"}), 2, {"--fullscreen", "window"});

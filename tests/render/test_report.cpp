@@ -162,6 +162,32 @@ TEST(Report, ProjectionsPerspectiveProbe) {
     EXPECT_GT(v["meshes"]["corridor"]["triangles"].num(), 0);
 }
 
+// OpenGL's planes are near and far, its window left, right, bottom, top (issue 25: f is the slide's
+// image-plane distance only, t the blend only); cot(fovy/2) under its new key and its old one.
+// The report is the same in both languages.
+TEST(Report, ProjectionsOpenGLNamesAndTheOldKey) {
+    for (const char* lang : {"en", "fr"}) {
+        const Json r = report("projections", {"--preset", "perspective", "--lang", lang}, std::string("opengl-names-") + lang);
+        ASSERT_EQ(r.kind, Json::Kind::Object);
+        const Json& gl = r["values"]["opengl"];
+        const double fovy = rad(r["params"]["fovy"].num()), near = r["params"]["near"].num(), far = r["params"]["far"].num();
+        EXPECT_NEAR(gl["cot_half_fovy"].num(), 1.0 / std::tan(fovy / 2), 1e-5) << lang;
+        EXPECT_NEAR(gl["focal_from_fovy"].num(), 1.0 / std::tan(fovy / 2), 1e-5) << "the old key stays readable, " << lang;
+        // gluPerspective = glFrustum(−right, right, −top, top, near, far), top = near·tan(fovy/2), right = top·aspect.
+        const Json& w = gl["frustum"];
+        const double top = near * std::tan(fovy / 2), right = top * gl["image_aspect"].num();
+        EXPECT_NEAR(w["top"].num(), top, 1e-6) << lang;
+        EXPECT_NEAR(w["bottom"].num(), -top, 1e-6) << lang;
+        EXPECT_NEAR(w["right"].num(), right, 1e-6) << lang;
+        EXPECT_NEAR(w["left"].num(), -right, 1e-6) << lang;
+        EXPECT_EQ(w["near"].num(), near);
+        EXPECT_EQ(w["far"].num(), far);
+        // P's depth row from near and far alone: −(far + near)/(far − near), −2·far·near/(far − near).
+        EXPECT_NEAR(gl["P"][2][2].num(), -(far + near) / (far - near), 1e-5);
+        EXPECT_NEAR(gl["P"][2][3].num(), -2 * far * near / (far - near), 1e-5);
+    }
+}
+
 TEST(Report, ProjectionsShortFocalDepthAndCases) {
     const Json s = report("projections", {"--preset", "short-f"}, "short-f");
     ASSERT_EQ(s.kind, Json::Kind::Object);
@@ -225,7 +251,7 @@ TEST(Report, RotationsYawPitchRoll) {
     ASSERT_EQ(r.kind, Json::Kind::Object);
     expectFrameworkKeys(r, "rotations", "yaw_pitch_roll");
     const Json& o = r["values"]["orientation"];
-    // Z-Y-X intrinsic: R = R_z(ψ)·R_y(θ)·R_x(φ) with (ψ, θ, φ) = (30°, 20°, 10°).
+    // Z-Y-X intrinsic: R = R_k(γ)·R_j(β)·R_i(α) with (γ, β, α) = (30°, 20°, 10°).
     const glm::dmat3 want = rotZ(rad(30)) * rotY(rad(20)) * rotX(rad(10));
     EXPECT_TRUE(nearRows(o["matrix"], rowsOf(want), 1e-5));
     EXPECT_NEAR(o["det"].num(), 1.0, 1e-5);
@@ -236,6 +262,33 @@ TEST(Report, RotationsYawPitchRoll) {
     EXPECT_EQ(r["values"]["jacobian"]["rank"].num(), 3);
     // J = [u1 u2 u3], unit columns, u1 ⊥ u2 ⊥ u3, and u1·u3 = −sin θ: |det J| = cos θ.
     EXPECT_NEAR(std::fabs(r["values"]["jacobian"]["det"].num()), std::cos(rad(20)), 1e-4);
+}
+
+// The Euler angles in the slide's letters of "Les rotations" (α about i, β about j, γ about k),
+// in the order euler_deg holds them, and the product they make, in both languages.
+TEST(Report, RotationsEulerAnglesInTheSlidesLetters) {
+    struct Want {
+        std::vector<std::string> set, symbols;
+        std::string product;
+    };
+    const std::vector<Want> wants = {
+        {{}, {"γ", "β", "α"}, "R = R_k(γ)·R_j(β)·R_i(α)"},
+        {{"--set", "convention=xyz"}, {"α", "β", "γ"}, "R = R_i(α)·R_j(β)·R_k(γ)"},
+        {{"--set", "convention=zxz"}, {"γ", "α", "γ′"}, "R = R_k(γ)·R_i(α)·R_k(γ′)"},
+        {{"--set", "frame=extrinsic"}, {"γ", "β", "α"}, "R = R_i(α)·R_j(β)·R_k(γ)"},  // fixed axes: the product reversed
+    };
+    int n = 0;
+    for (const Want& want : wants)
+        for (const char* lang : {"en", "fr"}) {
+            std::vector<std::string> args = {"--lang", lang};
+            args.insert(args.end(), want.set.begin(), want.set.end());
+            const Json r = report("rotations", args, "letters-" + std::to_string(n++));
+            ASSERT_EQ(r.kind, Json::Kind::Object);
+            const Json& o = r["values"]["orientation"];
+            ASSERT_EQ(o["euler_symbols"].items.size(), 3u);
+            for (size_t k = 0; k < 3; ++k) EXPECT_EQ(o["euler_symbols"][k].string, want.symbols[k]) << want.product << ", " << lang;
+            EXPECT_EQ(o["euler_product"].string, want.product) << lang;
+        }
 }
 
 TEST(Report, RotationsGimbalLockRank) {
