@@ -140,6 +140,7 @@ public:
 
         if (view_ == 1) {
             ui::heading(_("The projective picture, one dimension down"));
+            ui::note(_("Beyond the slide: its « espace projectif », drawn one dimension down."));
             ui::formula(format(_("a = (x, y, w) = {1}   (z_A is not used here)"), {ui::list({num(a_.x), num(a_.y), num(a_.w)})}));
             if (r.meetsPlane)
                 ui::formula(format(_("the ray k·a meets w = 1 at (x/w, y/w, 1) = {1}: the 2D point {2}"),

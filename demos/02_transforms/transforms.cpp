@@ -322,6 +322,7 @@ private:
     void drawNormalsUi() {
         const NormalsReadout r = normalsReadout(model_);
         ui::heading(_("Normals: n = (0, 1, 0), tangent t = (1, 0, 0)"));
+        ui::note(_("Beyond the slides of chapter 1.2: how a normal follows M."));
         ui::formula("M^-T·n = " + ui::tuple(r.right) + i18n::format(_(", angle to M·t {1}°"), {num(r.rightAngleDeg, 1)}));
         ui::formula("M·n = " + ui::tuple(r.wrong) + i18n::format(_(", angle to M·t {1}°"), {num(r.wrongAngleDeg, 1)}));
     }

@@ -113,6 +113,7 @@ void Rotations::drawInterpolationUi() {
     w_.shortest_path->drawWidget();
     const InterpolationReadout r = interpolationReadout();
     ms::ui::heading(_("Quaternion interpolation"));
+    ms::ui::note(_("Beyond the slide, which gives quaternions « pour animer de manière fluide »: the interpolations themselves."));
     ms::ui::formula("Q0·Q1 = " + num(r.dot, 3) + (r.slerp.flipped ? _("  < 0: Q1 replaced by −Q1 (shortest path)") : ""));
     if (r.slerp.ambiguous) ms::ui::warning(_("Q1 = −Q0 the long way: a full turn about no particular axis"));
     ms::ui::formula(ms::i18n::format(_("slerp = [sin((1 − t)Ω)·Q0 + sin(tΩ)·Q1] / sin Ω,  Ω = {1}°: the body turns 2Ω = {2}°"),

@@ -164,6 +164,7 @@ void Rotations::drawGimbalUi() {
     const EulerConvention c = convention();
     const char *a1 = angleSymbol(c.sequence, 0), *a2 = angleSymbol(c.sequence, 1), *a3 = angleSymbol(c.sequence, 2);
     ms::ui::heading(ms::i18n::format(_("Gimbal: ω = J·({1}', {2}', {3}'), J = [u1 u2 u3]"), {a1, a2, a3}).c_str());
+    ms::ui::note(_("Beyond the slide, which names « ambigüité de certaines configurations » and « rupture de la continuité »: the lock measured by J."));
     w_.show_gimbal->drawWidget();
     ImGui::SameLine();
     w_.show_axis->drawWidget();

@@ -117,4 +117,8 @@ TEST(GeomNotation, RotationsUseTheSlidesLettersAndRemarks) {
     EXPECT_TRUE(says(Language::French, "The slide: « un axe de rotation instantané et un angle »; it names no letter, θ is the suite's.",
                      {"« un axe de rotation instantané et un angle »", "θ"}));
     EXPECT_TRUE(says(Language::French, "3 numbers: γ, β, α (Z-Y-X).", {"γ, β, α"}));
+    // Where the suite goes beyond the slide, it says so in the slide's words.
+    EXPECT_TRUE(says(Language::French,
+                     "Beyond the slide, which gives quaternions « pour animer de manière fluide »: the interpolations themselves.",
+                     {"Au-delà de la diapositive", "« pour animer de manière fluide »"}));
 }
