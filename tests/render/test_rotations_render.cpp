@@ -77,7 +77,7 @@ TEST(RotationsRender, NoseLandsWhereEachRepresentationSendsIt) {
     const glm::vec3 eulerDeg(-50, -20, 30);
     auto rot = [](float deg, const glm::vec3& axis) { return glm::mat3(glm::rotate(glm::mat4(1.0f), glm::radians(deg), axis)); };
     const glm::vec3 kI(1, 0, 0), kJ(0, 1, 0), kK(0, 0, 1);
-    // intrinsic Z-Y-X (yaw, pitch, roll): R = R_k(ψ)·R_j(θ)·R_i(φ), the later rotations about the moved axes
+    // intrinsic Z-Y-X (yaw, pitch, roll): R = R_k(γ)·R_j(β)·R_i(α), the later rotations about the moved axes
     const glm::mat3 rEuler = rot(eulerDeg.x, kK) * rot(eulerDeg.y, kJ) * rot(eulerDeg.z, kI);
     ASSERT_TRUE(facesCamera(rEuler));
     const image::Image euler = render("nose-euler", {"--set", "edit=euler", "--set", "euler_deg=" + vec(eulerDeg)});
