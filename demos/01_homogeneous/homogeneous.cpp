@@ -97,7 +97,7 @@ public:
         p.addPreset("weighted-sum", "k·A ≡ A, yet k·A + B ≠ A + B: a weighted average", combine(withB, {{"k", "3"}}),
                     N_("k·A is the same point as A, yet k·A + B is not A + B: the sum is an average weighted by the w's."));
         p.addPreset("translate-point", "q = T·p moves a point (w = 1)", combine(withT, {{"k", "1"}}),
-                    N_("To apply a transformation, multiply the point's vector by its matrix: q = T·p. With w = 1, the column t of the translation moves the point."));
+                    N_("To apply a transformation, multiply the point's vector by its matrix: q = T·p, 4 × 4 matrices in 3D space; with w = 1, the column t moves the point. OpenGL and Direct3D use this matrix form: linear computation, hence fast."));
         p.addPreset("translate-direction", "q = T·p leaves a direction (w = 0) alone",
                     combine(withT, {{"w_A", "0"}, {"k", "1"}, {"camera_yaw", "-60"}}),
                     N_("The same T on a direction (w = 0): the column t is multiplied by 0, so a direction is not translated."));
@@ -145,6 +145,7 @@ public:
 
         if (view_ == 1) {
             ui::heading(_("The projective picture, one dimension down"));
+            ui::note(_("Beyond the slide: its « espace projectif », drawn one dimension down."));
             ui::formula(format(_("a = (x, y, w) = {1}   (z_A is not used here)"), {ui::list({num(a_.x), num(a_.y), num(a_.w)})}));
             if (r.meetsPlane)
                 ui::formula(format(_("the ray k·a meets w = 1 at (x/w, y/w, 1) = {1}: the 2D point {2}"),
