@@ -30,10 +30,11 @@ std::string angleSymbols(EulerSequence s, const char* separator) {
     return std::string(angleSymbol(s, 0)) + separator + angleSymbol(s, 1) + separator + angleSymbol(s, 2);
 }
 namespace {
-// "w + x.i − y.j + z.k", as the slide writes Q.
+// "w + x·i − y·j + z·k", as the slide writes Q (its "x.i" with a product dot, since the French
+// decimal comma would make "0,038.i" hard to read), signs as minus signs.
 std::string quatText(const glm::quat& q) {
     auto term = [](float v, const char* unit) { return std::string(v < 0.0f ? " − " : " + ") + num(std::fabs(v), 3) + unit; };
-    return num(q.w, 3) + term(q.x, ".i") + term(q.y, ".j") + term(q.z, ".k");
+    return (q.w < 0.0f ? "−" : "") + num(std::fabs(q.w), 3) + term(q.x, "·i") + term(q.y, "·j") + term(q.z, "·k");
 }
 
 }  // namespace
@@ -225,7 +226,7 @@ void Rotations::drawOrientationUi() {
     ms::ui::heading(edit_ == kQuaternion ? _("Quaternion  ← edited") : _("Quaternion"));
     w_.quat->drawWidget();
     const glm::quat mq(-q_.w, -q_.x, -q_.y, -q_.z);
-    ms::ui::formula("Q = " + quatText(q_));
+    ms::ui::formula("Q = w + x·i + y·j + z·k = " + quatText(q_));
     float qDiff = 0.0f;
     const glm::mat3 rq = course().quatToMatrix(q_), rmq = course().quatToMatrix(mq);
     for (int i = 0; i < 3; ++i)
