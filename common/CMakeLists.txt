@@ -32,6 +32,13 @@ target_include_directories(mathsynth_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mathsynth_files PUBLIC mathsynth_i18n)
 target_compile_options(mathsynth_files PRIVATE -Wall -Wextra)
 
+# Colour as a reader sees it (contrast, colour-vision deficiencies) and the themes built on it:
+# no GL, no UI; used by the framework and the unit tests.
+add_library(mathsynth_theme STATIC core/colour.cpp core/theme.cpp)
+target_include_directories(mathsynth_theme PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mathsynth_theme PUBLIC PkgConfig::GLM)
+target_compile_options(mathsynth_theme PRIVATE -Wall -Wextra)
+
 # PNG I/O and the golden-image comparator: no GL, used by the framework and the tests.
 add_library(mathsynth_image STATIC image/image.cpp)
 target_include_directories(mathsynth_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -100,13 +107,14 @@ add_library(mathsynth STATIC
   ui/imgui_compat.cpp
   ui/imgui_gl3.cpp
   ui/plot.cpp
+  ui/theme_style.cpp
   ui/ui_layer.cpp
   ui/widgets.cpp
   ${GL_GEN_DIR}/gl_functions.cpp
 )
 target_include_directories(mathsynth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${GL_GEN_DIR})
 target_include_directories(mathsynth PRIVATE ${MATHSYNTH_GENERATED_DIR})  # chapters.inc
-target_link_libraries(mathsynth PUBLIC mathsynth_math mathsynth_image mathsynth_i18n PkgConfig::IMGUI PkgConfig::GLFW PkgConfig::EGL
+target_link_libraries(mathsynth PUBLIC mathsynth_math mathsynth_theme mathsynth_image mathsynth_i18n PkgConfig::IMGUI PkgConfig::GLFW PkgConfig::EGL
                       Threads::Threads ${CMAKE_DL_LIBS})
 if(MATHSYNTH_HAVE_OSMESA)
   target_link_libraries(mathsynth PUBLIC PkgConfig::OSMESA)

@@ -21,6 +21,7 @@
 #include "app/shot_state.hpp"
 #include "app/transitions.hpp"
 #include "core/language.hpp"
+#include "core/theme.hpp"
 #include "gl/debug_output.hpp"
 #include "gl/framebuffer.hpp"
 #include "gl/gizmos.hpp"
@@ -102,6 +103,8 @@ private:
     void switchChapter(int index);
     void languageSwitch();
     void setLanguage(i18n::Language lang);
+    // --theme, F3: the UI's, the gizmos' and the frame's colours.
+    void setTheme(theme::Id id);
     void goToPreset(int index);
     void resetToPreset();
     // The two loops run() hands over to, after the checks and the start-up they share.
@@ -161,6 +164,7 @@ private:
     bool showPanel_ = true;
     bool blank_ = false;    // B or '.': a black screen, as slide software does
     bool lecture_ = false;  // L or --lecture: the step's title and caption, large
+    theme::Id theme_ = theme::Id::Dark;  // --theme, a --from shot's, F3
     std::optional<ExecRequest> execRequest_;
     float panelWidth_ = 0.0f;
     double lastFrameMs_ = 0.0, smoothedFrameMs_ = 0.0;

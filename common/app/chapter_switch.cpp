@@ -43,7 +43,7 @@ void App::switchChapter(int index) {
         return;
     }
     // The next chapter opens as this one is: where the window stands, its size, full screen on
-    // its monitor, the UI scale, the language, lecture mode and the panel's F1 state.
+    // its monitor, the UI scale, the language, the theme, lecture mode and the panel's F1 state.
     ExecRequest r{path, {}};
     auto add = [&r](std::initializer_list<std::string> a) { r.args.insert(r.args.end(), a); };
     const glm::ivec2 size = context_->windowedSize();
@@ -59,6 +59,7 @@ void App::switchChapter(int index) {
         add({"--ui-scale", scale});
     }
     add({"--lang", i18n::code(i18n::current())});
+    add({"--theme", theme::get(theme_).code});
     if (lecture_) add({"--lecture"});
     if (!showPanel_) add({"--panel-hidden"});
     if (opt_.noUi) add({"--no-ui"});

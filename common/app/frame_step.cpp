@@ -26,7 +26,8 @@ void App::drawExerciseDifference(glm::ivec2 fb) {
         shaders_->reloadChanged();  // the GLSL exercise's include changes between the passes
         diffTarget_[i]->bind();
         glViewport(0, 0, fb.x, fb.y);
-        glClearColor(0.11f, 0.12f, 0.14f, 1.0f);
+        const glm::vec3 bg = theme::get(theme_).sceneBg;
+        glClearColor(bg.r, bg.g, bg.b, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         gl::resetState();  // the same state as a plain frame's render
         glViewport(vp.x, vp.y, vp.z, vp.w);
@@ -91,7 +92,8 @@ void App::frameStep(float dt, bool draw) {
     else glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, fb.x, fb.y);
     glDisable(GL_SCISSOR_TEST);
-    glClearColor(0.11f, 0.12f, 0.14f, 1.0f);
+    const glm::vec3 bg = theme::get(theme_).sceneBg;  // the theme's; the panel's column is the UI's
+    glClearColor(bg.r, bg.g, bg.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     // The panel's column (background, edge line, the panel) is the UI layer's: ui_->render below.
     if (draw && exercise_ && exercise_->view() == ExerciseHook::View::Difference) {

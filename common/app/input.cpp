@@ -28,7 +28,7 @@ void App::handleInput() {
         return io.KeyCtrl || glfwGetKey(window, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS ||
                glfwGetKey(window, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
     };
-    const auto keys = ui_->takeShortcutKeys({GLFW_KEY_PAGE_DOWN, GLFW_KEY_PAGE_UP, GLFW_KEY_HOME, GLFW_KEY_F1, GLFW_KEY_F2, GLFW_KEY_F9,
+    const auto keys = ui_->takeShortcutKeys({GLFW_KEY_PAGE_DOWN, GLFW_KEY_PAGE_UP, GLFW_KEY_HOME, GLFW_KEY_F1, GLFW_KEY_F2, GLFW_KEY_F3, GLFW_KEY_F9,
                                              GLFW_KEY_F11, GLFW_KEY_F12, GLFW_KEY_B, GLFW_KEY_PERIOD, GLFW_KEY_L, GLFW_KEY_ESCAPE,
                                              GLFW_KEY_S, GLFW_KEY_ENTER, GLFW_KEY_KP_ENTER});
     const int chapter = chapterIndex(info_.id);
@@ -50,6 +50,7 @@ void App::handleInput() {
                 if (ctrl) switchChapter(chapter - 1);
                 else goToPreset(preset_ < 0 ? -1 : preset_ - 1);
                 break;
+            case GLFW_KEY_F3: setTheme(theme::next(theme_)); break;
             case GLFW_KEY_F11: context_->setFullscreen(!context_->fullscreen()); break;
             case GLFW_KEY_B:
             case GLFW_KEY_PERIOD: blank_ = !blank_; break;

@@ -8,6 +8,7 @@
 #include "app/params.hpp"
 #include "core/language.hpp"
 #include "core/read_file.hpp"
+#include "core/theme.hpp"
 
 namespace ms {
 
@@ -67,6 +68,11 @@ const Flag kFlagTable[] = {
      [](Options& o, const std::string&, const std::string& v) {
          o.lang = v;
          if (!i18n::parse(o.lang)) throw UsageError(format(_("unknown language '{1}' for --lang: allowed fr|en"), {excerpt(o.lang)}));
+     }},
+    {"--theme", "dark|light|contrast", N_("colours: dark (default), light for a bright room, contrast (high contrast)"),
+     [](Options& o, const std::string&, const std::string& v) {
+         o.theme = v;
+         if (!theme::parse(v)) throw UsageError(format(_("unknown theme '{1}' for --theme: allowed {2}"), {excerpt(v), theme::kAllowed}));
      }},
     {"--offscreen", nullptr, N_("render without a window (egl, falling back to osmesa) and write a PNG"),
      [](Options& o, const std::string&, const std::string&) { o.offscreen = true; }},
@@ -250,7 +256,8 @@ std::string usageText(const char* id, const char* title, const char* chapter, co
     }
     s += "\n";
     s += _(R"(Keys (window): PageDown/PageUp next/previous preset, Home reset, F1 hide panel,
-F2 French/English, F11 full screen, B or . black screen, L lecture captions,
+F2 French/English, F3 theme (dark, light, contrast), F11 full screen, B or . black screen,
+L lecture captions,
 Ctrl+PageDown/Ctrl+PageUp next/previous chapter, F12 screenshot, F9 start/stop recording,
 Ctrl+S save the state as a preset, Esc quit. Mouse: drag to orbit, right-drag to pan,
 wheel to zoom.

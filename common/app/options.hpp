@@ -28,6 +28,7 @@ struct Options {
     std::string shaderDir;
     std::optional<glm::ivec2> probe;
     std::string lang;                     // "", fr, en (runDemo reads it first: languageArgument)
+    std::string theme;                    // "", dark, light, contrast ("": dark, or a --from shot's)
     // The lecture hall (window only): full screen on a chosen monitor, the window where
     // the previous chapter left it (a chapter switch passes it on), captions shown large.
     bool fullscreen = false;

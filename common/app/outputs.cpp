@@ -66,6 +66,7 @@ image::Metadata App::shotMetadata() const {
         {"panel_width_px", std::to_string(int(panelWidth_))},
         {"time", timeText},
         {"language", i18n::code(i18n::current())},
+        {"theme", theme::get(theme_).code},
         {"camera.fovy_deg", metaNumber(demo_->camera.fovyDeg)},
         {"camera.near", metaNumber(demo_->camera.nearPlane)},
         {"camera.far", metaNumber(demo_->camera.farPlane)},

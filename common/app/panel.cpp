@@ -7,6 +7,7 @@
 #include <imgui.h>
 
 #include "app/app.hpp"
+#include "ui/theme_style.hpp"
 #include "ui/widgets.hpp"
 
 using ms::i18n::format;
@@ -41,7 +42,7 @@ void App::drawPanel() {
     ImGui::SetNextWindowSize(ImVec2(panelWidth_ / s, view->Size.y - statusHeight));
     ImGui::Begin("mathsynth", nullptr,
                  kFixed);
-    ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.45f, 1.0f), "%s  %s", info_.chapter, tr(info_.title));
+    ImGui::TextColored(ui::imColour(ui::currentTheme().accent), "%s  %s", info_.chapter, tr(info_.title));
     if (context_->isWindow()) languageSwitch();  // a control: offscreen images (goldens, docs) have no use for it
     ui::note(tr(info_.summary));
     if (context_->isWindow()) chapterMenu();  // a window only, like the language switch
@@ -127,13 +128,20 @@ void App::drawLecture() {
     const ImVec2 a(left + margin, view->Pos.y + view->Size.y - margin - height);
     const ImVec2 b(left + width - margin, view->Pos.y + view->Size.y - margin);
     ImDrawList* draw = ImGui::GetForegroundDrawList();
-    draw->AddRectFilled(a, b, IM_COL32(0, 0, 0, 200), 0.25f * titleSize);
+    const theme::Theme& theme = ui::currentTheme();
+    draw->AddRectFilled(a, b, ui::imColour32(glm::vec3(theme.captionBox), theme.captionBox.a), 0.25f * titleSize);
     const ImVec2 text(a.x + pad, a.y + pad);
-    draw->AddText(font, titleSize, text, IM_COL32(255, 217, 115, 255), title.c_str(), nullptr, wrap - numberWidth - pad);
-    draw->AddText(font, titleSize, ImVec2(b.x - pad - numberWidth, text.y), IM_COL32(190, 190, 190, 255), number.c_str());
+    draw->AddText(font, titleSize, text, ui::imColour32(theme.accent), title.c_str(), nullptr, wrap - numberWidth - pad);
+    draw->AddText(font, titleSize, ImVec2(b.x - pad - numberWidth, text.y), ui::imColour32(theme.textDisabled), number.c_str());
     if (!caption.empty())
-        draw->AddText(font, captionSize, ImVec2(text.x, text.y + titleExtent.y + 0.35f * titleSize), IM_COL32(245, 245, 245, 255),
+        draw->AddText(font, captionSize, ImVec2(text.x, text.y + titleExtent.y + 0.35f * titleSize), ui::imColour32(theme.text),
                       caption.c_str(), nullptr, wrap);
+}
+
+void App::setTheme(theme::Id id) {
+    theme_ = id;
+    ui_->setTheme(theme::get(id));
+    gizmos_->setTheme(theme::get(id));
 }
 
 void App::setLanguage(i18n::Language lang) {

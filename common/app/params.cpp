@@ -12,6 +12,7 @@
 #include "core/language.hpp"
 #include "core/read_file.hpp"
 #include "app/number.hpp"
+#include "ui/theme_style.hpp"
 
 namespace ms {
 
@@ -289,12 +290,10 @@ bool Param::drawWidget() {
     const char* f = format_.empty() ? "%.3f" : format_.c_str();
     bool changed = false;
     if (highlight_ > 0.0f) {
-        // Changed by the last preset step: the frame takes the panel's accent, fading out.
-        const ImVec4 base = ImGui::GetStyle().Colors[ImGuiCol_FrameBg];
-        const ImVec4 accent(1.0f, 0.85f, 0.45f, 1.0f);
-        const float a = 0.55f * highlight_;
-        ImGui::PushStyleColor(ImGuiCol_FrameBg, ImVec4(base.x + (accent.x - base.x) * a, base.y + (accent.y - base.y) * a,
-                                                       base.z + (accent.z - base.z) * a, 1.0f));
+        // Changed by the last preset step: the frame takes the theme's accent, fading out (the
+        // text on it stays 7:1 all the way: both ends are, and the theme test checks them).
+        const theme::Theme& t = ui::currentTheme();
+        ImGui::PushStyleColor(ImGuiCol_FrameBg, ui::imColour(glm::mix(t.frameBg, t.changedFrameBg, highlight_)));
     }
     switch (type_) {
         case ParamType::Float:

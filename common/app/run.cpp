@@ -174,6 +174,7 @@ int App::run() {
     ui_ = std::make_unique<ui::UiLayer>(context_->nativeWindow(), uiScale, fontFile, context_->isWindow() || opt_.lecture);
     gizmos_ = std::make_unique<gl::Gizmos>();
     gizmos_->init(*shaders_);
+    setTheme(*theme::parse(!opt_.theme.empty() ? opt_.theme : fromShot_ && !fromShot_->theme.empty() ? fromShot_->theme : "dark"));
     if (!opt_.exerciseImpl.empty() && opt_.exercise.empty())
         throw UsageError(_("--exercise-impl needs --exercise NAME (the exercise whose implementation it names)"));
     if (!opt_.exercise.empty()) {

@@ -8,6 +8,7 @@
 #include "image/image.hpp"
 #include "core/language.hpp"
 #include "core/read_file.hpp"
+#include "core/theme.hpp"
 
 using ms::i18n::format;
 
@@ -42,6 +43,9 @@ ShotState readShotState(const std::string& path, const std::string& demoId) {
         else if (k == "language") {
             if (!i18n::parse(v)) bad(k, v, "fr|en, as --lang");
             s.language = v;
+        } else if (k == "theme") {
+            if (!theme::parse(v)) bad(k, v, std::string(theme::kAllowed) + ", as --theme");
+            s.theme = v;
         } else if (k == "panel_width_px") {
             long long px = 0;
             if (num::readInteger(v, 0, 8192, px) != num::Refusal::None) bad(k, v, _("an integer from 0 to 8192"));

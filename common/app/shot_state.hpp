@@ -14,6 +14,7 @@ namespace ms {
 struct ShotState {
     std::string preset;                                         // "" when the shot had none
     std::string language;                                       // "fr", "en"
+    std::string theme;                                          // "dark", "light", "contrast"; "" in older shots
     std::optional<double> time;                                 // the animation clock
     glm::ivec2 size{0};                                         // the PNG's size
     bool noUi = false;                                          // the panel was hidden

@@ -10,10 +10,12 @@
 #include <regex>
 #include <sstream>
 
+#include "core/colour.hpp"
 #include "core/errors.hpp"
 #include "core/language.hpp"
 #include "gl/program.hpp"
 #include "math/course.hpp"
+#include "ui/theme_style.hpp"
 #include "ui/widgets.hpp"
 #include "core/config.hpp"
 
@@ -41,8 +43,10 @@ fs::path workFolder() {
     return env && *env ? fs::path(env) : fs::path(MATHSYNTH_SOURCE_DIR) / "my-exercises";
 }
 
+// The verdict's colour (chosen on the dark panel) kept at 7:1 on the theme's panel.
 void wrapped(const ImVec4& colour, const std::string& text) {
-    ImGui::PushStyleColor(ImGuiCol_Text, colour);
+    const glm::vec3 readable = colour::withContrast({colour.x, colour.y, colour.z}, ui::currentTheme().panelBg, 7.0);
+    ImGui::PushStyleColor(ImGuiCol_Text, ui::imColour(readable));
     ImGui::TextWrapped("%s", text.c_str());
     ImGui::PopStyleColor();
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "core/colour.hpp"
 #include "gl/program.hpp"
 
 namespace ms::gl {
@@ -17,7 +18,11 @@ void Gizmos::init(gl::ShaderLibrary& shaders) {
     quad_.upload(geometry::makePlane(glm::vec3(1.0f)));
 }
 
-void Gizmos::line(const glm::vec3& a, const glm::vec3& b, const glm::vec3& color) {
+glm::vec3 Gizmos::ink(const glm::vec3& c) const { return theme_->adaptInk ? colour::withContrast(c, theme_->sceneBg, 3.0) : c; }
+
+void Gizmos::line(const glm::vec3& a, const glm::vec3& b, const glm::vec3& color) { themedLine(a, b, ink(color)); }
+
+void Gizmos::themedLine(const glm::vec3& a, const glm::vec3& b, const glm::vec3& color) {
     const auto base = std::uint32_t(lines_.vertices.size());
     lines_.vertices.push_back({a, {}, color, {}});
     lines_.vertices.push_back({b, {}, color, {}});
@@ -53,43 +58,47 @@ void Gizmos::arrow(const glm::vec3& from, const glm::vec3& to, const glm::vec3& 
     const float head = std::min(len * 0.35f, radius * 6.0f);
     const glm::vec3 dir = (to - from) / len;
     const glm::vec3 neck = to - dir * head;
-    solids_.push_back({Shape::Cylinder, alongY(from, neck, radius), glm::vec4(color, 1)});
-    solids_.push_back({Shape::Cone, alongY(neck, to, radius * 2.6f), glm::vec4(color, 1)});
+    solids_.push_back({Shape::Cylinder, alongY(from, neck, radius), glm::vec4(ink(color), 1)});
+    solids_.push_back({Shape::Cone, alongY(neck, to, radius * 2.6f), glm::vec4(ink(color), 1)});
 }
 
 void Gizmos::point(const glm::vec3& p, const glm::vec3& color, float radius) { sphere(p, radius, glm::vec4(color, 1)); }
 
 void Gizmos::sphere(const glm::vec3& c, float radius, const glm::vec4& color) {
     if (!finite(c) || !(radius > 0.0f)) return;
-    solids_.push_back({Shape::Sphere, glm::scale(glm::translate(glm::mat4(1), c), glm::vec3(radius)), color});
+    solids_.push_back({Shape::Sphere, glm::scale(glm::translate(glm::mat4(1), c), glm::vec3(radius)), ink(color)});
 }
 
-void Gizmos::quad(const glm::mat4& model, const glm::vec4& color) { solids_.push_back({Shape::Quad, model, color}); }
+void Gizmos::quad(const glm::mat4& model, const glm::vec4& color) { solids_.push_back({Shape::Quad, model, ink(color)}); }
 
 void Gizmos::axes(const glm::vec3& o, float length, const char* names[3]) {
     static const char* kDefault[3] = {"i", "j", "k"};
     if (!names) names = kDefault;
-    const glm::vec3 colors[3] = {{0.95f, 0.3f, 0.3f}, {0.35f, 0.9f, 0.35f}, {0.35f, 0.55f, 1.0f}};
     for (int a = 0; a < 3; ++a) {
         glm::vec3 d(0);
         d[a] = length;
-        arrow(o, o + d, colors[a], 0.02f * length);
-        label(o + d * 1.08f, names[a], colors[a]);
+        axis(a, o, o + d, names[a], 0.02f * length);
     }
 }
 
-void Gizmos::grid(int half, float step, const glm::vec3& color) {
+void Gizmos::axis(int a, const glm::vec3& from, const glm::vec3& to, const char* name, float radius, float labelAt) {
+    arrow(from, to, axisColour(a), radius);
+    label(from + (to - from) * labelAt, name, axisColour(a), kAxisLetterSize);
+}
+
+void Gizmos::grid(int half, float step, float shade) {
+    // The theme's grey, as it is: a grid stays in the background.
     const float e = float(half) * step;
     for (int i = -half; i <= half; ++i) {
         const float t = float(i) * step;
-        const glm::vec3 c = i == 0 ? color * 1.5f : color;
-        line({t, 0, -e}, {t, 0, e}, c);
-        line({-e, 0, t}, {e, 0, t}, c);
+        const glm::vec3 c = (i == 0 ? theme_->gridCentre : theme_->grid) * shade;
+        themedLine({t, 0, -e}, {t, 0, e}, c);
+        themedLine({-e, 0, t}, {e, 0, t}, c);
     }
 }
 
-void Gizmos::label(const glm::vec3& pos, const std::string& text, const glm::vec3& color) {
-    if (finite(pos)) pendingLabels_.push_back({pos, text, color});
+void Gizmos::label(const glm::vec3& pos, const std::string& text, const glm::vec3& color, float size) {
+    if (finite(pos)) pendingLabels_.push_back({pos, text, color, size});
 }
 
 const gl::Mesh& Gizmos::meshFor(Shape s) const {
@@ -140,7 +149,7 @@ void Gizmos::flush(const glm::mat4& view, const glm::mat4& proj, const glm::ivec
         const glm::vec3 ndc = glm::vec3(clip) / clip.w;
         if (std::fabs(ndc.x) > 1.2f || std::fabs(ndc.y) > 1.2f || ndc.z > 1.0f) continue;
         const glm::vec2 px(vp.x + (ndc.x * 0.5f + 0.5f) * vp.z, fb.y - (vp.y + (ndc.y * 0.5f + 0.5f) * vp.w));
-        labels_.push_back({px, {vp.x, fb.y - vp.y - vp.w, vp.z, vp.w}, l.text, glm::vec4(l.color, 1)});
+        labels_.push_back({px, {vp.x, fb.y - vp.y - vp.w, vp.z, vp.w}, l.text, glm::vec4(l.color, 1), l.size});
     }
     solids_.clear();
     lines_.vertices.clear();

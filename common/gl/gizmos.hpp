@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/theme.hpp"
 #include "geometry/mesh_data.hpp"
 #include "gl/mesh.hpp"
 
@@ -20,11 +21,21 @@ struct ScreenLabel {
     glm::ivec4 clip;  // viewport it belongs to (x, y top-left, w, h)
     std::string text;
     glm::vec4 color;
+    float size = 1.0f;  // times the panel font's size (the axes' i, j, k: kAxisLetterSize)
 };
 
 class Gizmos {
 public:
     void init(gl::ShaderLibrary& shaders);
+    // The theme's scene colours: the axes' palette, the grid, and (light and high-contrast
+    // themes) every colour queued moved to 3:1 against the background (Theme::adaptInk).
+    void setTheme(const theme::Theme& t) { theme_ = &t; }
+    const theme::Theme& theme() const { return *theme_; }
+    // The i, j, k palette (0, 1, 2) of the theme: every drawing of an axis uses it.
+    const glm::vec3& axisColour(int axis) const { return theme_->axis[axis]; }
+    static constexpr float kAxisLetterSize = 1.75f;
+    // A demo's colour, chosen on the dark background, kept visible on the theme's (adaptInk).
+    glm::vec3 ink(const glm::vec3& c) const;
 
     void line(const glm::vec3& a, const glm::vec3& b, const glm::vec3& color);
     // Dashed line, for rays and construction lines.
@@ -35,10 +46,13 @@ public:
     // A square quad of side 2 in the xz plane under `model`; alpha < 1 is drawn
     // blended after opaque shapes.
     void quad(const glm::mat4& model, const glm::vec4& color);
-    // World axes: i red, j green, k blue, labelled.
+    // World axes in the theme's palette, each with its letter drawn large beside it.
     void axes(const glm::vec3& origin, float length, const char* names[3] = nullptr);
-    void grid(int half, float step, const glm::vec3& color = glm::vec3(0.32f));
-    void label(const glm::vec3& pos, const std::string& text, const glm::vec3& color = glm::vec3(1.0f));
+    // One axis (0 i, 1 j, 2 k) from `from` to `to`, its name large past the tip.
+    void axis(int a, const glm::vec3& from, const glm::vec3& to, const char* name, float radius, float labelAt = 1.12f);
+    // The theme's grid colour, times `shade` (the homogeneous demo's fainter second grid: 0.7).
+    void grid(int half, float step, float shade = 1.0f);
+    void label(const glm::vec3& pos, const std::string& text, const glm::vec3& color = glm::vec3(1.0f), float size = 1.0f);
 
     // Draws everything queued with these matrices into `viewport` (GL origin) and
     // projects the labels; clears the queue.
@@ -57,8 +71,13 @@ private:
         glm::vec3 pos;
         std::string text;
         glm::vec3 color;
+        float size;
     };
     const gl::Mesh& meshFor(Shape s) const;
+    void themedLine(const glm::vec3& a, const glm::vec3& b, const glm::vec3& color);  // a colour of the theme's: as it is
+    glm::vec4 ink(const glm::vec4& c) const { return glm::vec4(ink(glm::vec3(c)), c.a); }
+
+    const theme::Theme* theme_ = &theme::get(theme::Id::Dark);
 
     gl::Program* solidProgram_ = nullptr;
     gl::Program* lineProgram_ = nullptr;

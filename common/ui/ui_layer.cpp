@@ -1,6 +1,8 @@
 #include "ui/ui_layer.hpp"
 
 #include <algorithm>
+#include <cfloat>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <imgui.h>
@@ -10,12 +12,14 @@
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 
+#include "core/colour.hpp"
 #include "core/errors.hpp"
 #include "core/language.hpp"
 #include "gl/gl.hpp"
 #include "gl/state.hpp"
 #include "ui/font_file.hpp"
 #include "ui/imgui_gl3.hpp"
+#include "ui/theme_style.hpp"
 
 namespace ms::ui {
 
@@ -61,7 +65,7 @@ UiLayer::UiLayer(void* window, float scale, const std::string& fontFile, bool ca
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // no imgui.ini in the current folder: layout is ours, and reproducible
     io.LogFilename = nullptr;
-    ImGui::StyleColorsDark();
+    applyTheme(theme::get(theme::Id::Dark), 1.0f);  // until the app says which (setTheme)
     ImGuiStyle& style = ImGui::GetStyle();
     style.WindowRounding = 0.0f;
     style.FrameRounding = 3.0f;
@@ -88,6 +92,11 @@ UiLayer::~UiLayer() {
     ImGui::DestroyContext();
 }
 
+void UiLayer::setTheme(const theme::Theme& t) {
+    applyTheme(t, std::max(1.0f, std::round(scale_)));
+    cacheHash_ = 0;  // the panel's background is the theme's too, outside the hashed lists
+}
+
 void UiLayer::newFrame(float dt, glm::ivec2 fb) {
     MsImGui_ImplOpenGL3_NewFrame();
     ImGuiIO& io = ImGui::GetIO();
@@ -105,13 +114,20 @@ void UiLayer::newFrame(float dt, glm::ivec2 fb) {
 void UiLayer::drawLabels(const std::vector<gl::ScreenLabel>& labels) {
     ImDrawList* draw = ImGui::GetBackgroundDrawList();
     const glm::vec2 s = 1.0f / framebufferScale_;
+    const theme::Theme& theme = currentTheme();
+    // The box over the scene's background, as the blend will draw it: a label's colour is kept
+    // at 4.5:1 (WCAG AA for text) against it, whatever colour the demo chose it for.
+    const glm::vec3 box = colour::over(theme.labelBox, theme.sceneBg);
     for (const auto& l : labels) {
         const ImVec2 a(l.clip.x * s.x, l.clip.y * s.y), b((l.clip.x + l.clip.z) * s.x, (l.clip.y + l.clip.w) * s.y);
         draw->PushClipRect(a, b, true);
-        const ImVec2 size = ImGui::CalcTextSize(l.text.c_str());
+        const float fontSize = ImGui::GetFontSize() * l.size;
+        const ImVec2 size = ImGui::GetFont()->CalcTextSizeA(fontSize, FLT_MAX, 0.0f, l.text.c_str());
         const ImVec2 p(l.pos.x * s.x - size.x * 0.5f, l.pos.y * s.y - size.y * 0.5f);
-        draw->AddRectFilled(ImVec2(p.x - 3, p.y - 1), ImVec2(p.x + size.x + 3, p.y + size.y + 1), IM_COL32(0, 0, 0, 150), 3.0f);
-        draw->AddText(p, ImGui::ColorConvertFloat4ToU32(ImVec4(l.color.r, l.color.g, l.color.b, l.color.a)), l.text.c_str());
+        const float pad = 3.0f * l.size;
+        draw->AddRectFilled(ImVec2(p.x - pad, p.y - 1), ImVec2(p.x + size.x + pad, p.y + size.y + 1),
+                            imColour32(glm::vec3(theme.labelBox), theme.labelBox.a), 3.0f * l.size);
+        draw->AddText(ImGui::GetFont(), fontSize, p, imColour32(colour::withContrast(glm::vec3(l.color), box, 4.5), l.color.a), l.text.c_str());
         draw->PopClipRect();
     }
 }

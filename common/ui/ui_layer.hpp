@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/theme.hpp"
 #include "gl/gizmos.hpp"
 #include "ui/imgui_compat.hpp"
 
@@ -31,6 +32,8 @@ public:
     UiLayer(const UiLayer&) = delete;
     UiLayer& operator=(const UiLayer&) = delete;
 
+    // ImGui's colours, the panel's and the labels' from the theme (ui/theme_style.hpp).
+    void setTheme(const theme::Theme& t);
     void newFrame(float dt, glm::ivec2 framebuffer);
     // Draws 3D labels projected by the gizmos, clipped to their viewport.
     void drawLabels(const std::vector<gl::ScreenLabel>& labels);

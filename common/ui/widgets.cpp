@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/language.hpp"
+#include "ui/theme_style.hpp"
 
 namespace ms::ui {
 
@@ -83,7 +84,7 @@ void wrapped(const std::string& text) {
 
 void heading(const char* text) {
     ImGui::Spacing();
-    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.55f, 0.8f, 1.0f, 1.0f));
+    ImGui::PushStyleColor(ImGuiCol_Text, imColour(currentTheme().heading));
     wrapped(text);
     ImGui::PopStyleColor();
     ImGui::Separator();
@@ -92,13 +93,13 @@ void heading(const char* text) {
 void formula(const std::string& text) { wrapped(text); }
 
 void note(const std::string& text) {
-    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.7f, 0.7f, 0.72f, 1.0f));
+    ImGui::PushStyleColor(ImGuiCol_Text, imColour(currentTheme().textSecondary));
     wrapped(text);
     ImGui::PopStyleColor();
 }
 
 void warning(const std::string& text) {
-    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.75f, 0.3f, 1.0f));
+    ImGui::PushStyleColor(ImGuiCol_Text, imColour(currentTheme().warning));
     wrapped(text);
     ImGui::PopStyleColor();
 }

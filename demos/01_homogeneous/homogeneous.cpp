@@ -270,7 +270,7 @@ private:
     void renderProjective() {
         const char* names[3] = {"x", "w", "y"};
         gizmos().axes({0, 0, 0}, 1.5f, names);
-        gizmos().grid(4, 1.0f, glm::vec3(0.22f));
+        gizmos().grid(4, 1.0f, 0.6875f);  // fainter: 0.22 of the dark theme's 0.32
         gizmos().quad(glm::scale(glm::translate(glm::mat4(1), projective(0, 0, 1)), glm::vec3(3.5f, 1, 3.5f)),
                       glm::vec4(0.3f, 0.5f, 0.9f, 0.25f));
         gizmos().label(projective(-2.6f, 3.2f, 1), _("plane w = 1"), glm::vec3(0.5f, 0.7f, 1.0f));

@@ -39,15 +39,12 @@ geometry::MeshData makeLetterF() {
 void drawObjectAxes(gl::Gizmos& g, const glm::mat4& m) {
     const glm::vec3 origin(math::apply(m, {0, 0, 0, 1}));
     const char* names[3] = {"i'", "j'", "k'"};
-    const glm::vec3 colors[3] = {{1.0f, 0.45f, 0.45f}, {0.45f, 1.0f, 0.45f}, {0.5f, 0.6f, 1.0f}};
     for (int a = 0; a < 3; ++a) {
         glm::vec4 e(0.0f);
         e[a] = 1.0f;
         const glm::vec3 dir(math::apply(m, e));  // a direction (w = 0): no translation
         if (glm::length(dir) < 1e-3f) continue;  // flattened axis
-        const glm::vec3 tip = origin + kAxisLength * glm::normalize(dir);
-        g.arrow(origin, tip, colors[a], 0.015f);
-        g.label(tip + 0.15f * glm::normalize(dir), names[a], colors[a]);
+        g.axis(a, origin, origin + kAxisLength * glm::normalize(dir), names[a], 0.015f, (kAxisLength + 0.15f) / kAxisLength);
     }
 }
 

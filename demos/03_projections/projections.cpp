@@ -36,6 +36,7 @@
 #include "panel.hpp"
 #include "rig.hpp"
 #include "scene.hpp"
+#include "ui/theme_style.hpp"
 #include "ui/widgets.hpp"
 
 using namespace projections;
@@ -207,28 +208,32 @@ void Projections::render(const ms::Frame& frame) {
     drawConstruction(gizmos(), rig, m);
     gizmos().flush(camera.view(), outsideProj, outsideVp, frame.framebuffer);
 
-    // ---- Image view: the scene through M, on a slightly lighter background ----
-    glClearColor(0.16f, 0.17f, 0.2f, 1.0f);
+    // ---- Image view: the scene through M, on the theme's inset background ----
+    const ms::theme::Theme& theme = gizmos().theme();
+    glClearColor(theme.insetBg.r, theme.insetBg.g, theme.insetBg.b, 1.0f);
     ms::gl::clearViewport(imageVp, GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     ImDrawList* draw = ImGui::GetBackgroundDrawList();
     const glm::ivec2 fb = frame.framebuffer;
     auto ndcToPx = [&](glm::vec2 ndc) { return toImGui(image.ndcToPixel(ndc)); };
     const ImVec2 topLeft = ndcToPx({-1.0f, 1.0f}), bottomRight = ndcToPx({1.0f, -1.0f});
-    draw->AddText(ImVec2(toImGui({float(outside.rect.x), float(outside.rect.y)}).x + 6, 4), IM_COL32(200, 200, 210, 255), _("outside view"));
-    draw->AddText(ImVec2(topLeft.x + 6, topLeft.y + 4), IM_COL32(200, 200, 210, 255), _("image: M·p / w"));
-    draw->AddText(ImVec2(topLeft.x + 6, topLeft.y + 6 + ImGui::GetFontSize()), IM_COL32(150, 150, 160, 255),
-                  _("seen from the eye: i ←, j ↑"));
-    draw->AddLine(ImVec2(topLeft.x, topLeft.y), ImVec2(topLeft.x, bottomRight.y), IM_COL32(90, 90, 100, 255), 2.0f);
+    // The views' captions in the theme's text colours; the orange marks kept visible on its background.
+    const ImU32 captionColour = ms::ui::imColour32(theme.textSecondary), hintColour = ms::ui::imColour32(theme.textDisabled);
+    const ImU32 warnColour = ms::ui::imColour32(theme.warning);
+    const glm::vec3 markColour = gizmos().ink({1.0f, 0.55f, 0.157f}), markTextColour = gizmos().ink({1.0f, 0.627f, 0.275f});
+    draw->AddText(ImVec2(toImGui({float(outside.rect.x), float(outside.rect.y)}).x + 6, 4), captionColour, _("outside view"));
+    draw->AddText(ImVec2(topLeft.x + 6, topLeft.y + 4), captionColour, _("image: M·p / w"));
+    draw->AddText(ImVec2(topLeft.x + 6, topLeft.y + 6 + ImGui::GetFontSize()), hintColour, _("seen from the eye: i ←, j ↑"));
+    draw->AddLine(ImVec2(topLeft.x, topLeft.y), ImVec2(topLeft.x, bottomRight.y), ms::ui::imColour32(theme.border), 2.0f);
     if (!m.image.ok()) {
         const std::string text = std::string(_("No image.")) + " " + tr(mm::explain(m.image.status));
         draw->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(topLeft.x + 10, 0.5f * (topLeft.y + bottomRight.y)),
-                      IM_COL32(255, 190, 80, 255), text.c_str(), nullptr, bottomRight.x - topLeft.x - 20);
+                      warnColour, text.c_str(), nullptr, bottomRight.x - topLeft.x - 20);
         return;
     }
     glViewport(imageVp.x, imageVp.y, imageVp.z, imageVp.w);
     drawScene(rig.showDepth ? *depth_ : *scene_, meshes_, rig, m.image.matrix * rig.eyeFromWorld());
     if (m.probeImage.status == mm::ProjectionCase::Ok) gizmos().point(rig.toWorld(rig.probe), kProbeColor, 0.08f);
-    else draw->AddText(ImVec2(topLeft.x + 6, bottomRight.y - ImGui::GetFontSize() - 6), IM_COL32(255, 190, 80, 255),
+    else draw->AddText(ImVec2(topLeft.x + 6, bottomRight.y - ImGui::GetFontSize() - 6), warnColour,
                        format(_("p is not drawn: {1}"), {tr(mm::caseName(m.probeImage.status))}).c_str());
     // Gizmos take (view, proj): view = half-turn · eye frame, so proj = M · half-turn⁻¹ (its own inverse).
     gizmos().flush(mm::seedToGlEye() * rig.eyeFromWorld(), m.image.matrix * mm::seedToGlEye(), imageVp, fb);
@@ -236,19 +241,19 @@ void Projections::render(const ms::Frame& frame) {
     if (horizon.status == mm::ProjectionCase::Ok && std::fabs(horizon.posProjected.y) < 1.0f) {
         // The horizon: where every horizontal direction vanishes (the tilt is about i only).
         const float y = ndcToPx({0.0f, horizon.posProjected.y}).y;
-        draw->AddLine(ImVec2(topLeft.x, y), ImVec2(bottomRight.x, y), IM_COL32(255, 140, 40, 140), 1.5f);
+        draw->AddLine(ImVec2(topLeft.x, y), ImVec2(bottomRight.x, y), ms::ui::imColour32(markColour, 140.0f / 255.0f), 1.5f);
         const char* horizonText = _("horizon");
         draw->AddText(ImVec2(bottomRight.x - ImGui::CalcTextSize(horizonText).x - 6, y - ImGui::GetFontSize() - 2),
-                      IM_COL32(255, 160, 70, 255), horizonText);
+                      ms::ui::imColour32(markTextColour), horizonText);
     }
     const mm::Projected vpNdc = mm::vanishingPointInCourse(m.image.matrix, rig.railsDir());
     if (vpNdc.status == mm::ProjectionCase::Ok && std::fabs(vpNdc.posProjected.x) < 1.0f && std::fabs(vpNdc.posProjected.y) < 1.0f) {
         const ImVec2 c = ndcToPx(glm::vec2(vpNdc.posProjected));
-        draw->AddCircle(c, 7.0f, IM_COL32(255, 140, 40, 255), 20, 2.0f);
+        draw->AddCircle(c, 7.0f, ms::ui::imColour32(markColour), 20, 2.0f);
         const char* vanishText = _("vanishing point");
         const float w = ImGui::CalcTextSize(vanishText).x;
         draw->AddText(ImVec2(std::clamp(c.x - 0.5f * w, topLeft.x + 4, bottomRight.x - w - 4), c.y + 9),
-                      IM_COL32(255, 160, 70, 255), vanishText);
+                      ms::ui::imColour32(markTextColour), vanishText);
     }
 }
 

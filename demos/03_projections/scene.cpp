@@ -35,12 +35,10 @@ void drawConstruction(ms::gl::Gizmos& g, const Rig& rig, const Maths& m) {
     const bool eyeFinite = mm::seedBlendEyeBack(rig.f, t, &eyeBack);
     const glm::vec3 eye = rig.toWorld({0.0f, 0.0f, -eyeBack});
     const char* names[3] = {"i", "j", "k"};
-    const glm::vec3 axisColor[3] = {{0.95f, 0.3f, 0.3f}, {0.35f, 0.9f, 0.35f}, {0.35f, 0.55f, 1.0f}};
     for (int a = 0; a < 3; ++a) {
         glm::vec3 e(0.0f);
         e[a] = 0.7f;
-        g.arrow(rig.toWorld(glm::vec3(0.0f)), rig.toWorld(e), axisColor[a], 0.015f);
-        g.label(rig.toWorld(e * 1.2f), names[a], axisColor[a]);
+        g.axis(a, rig.toWorld(glm::vec3(0.0f)), rig.toWorld(e), names[a], 0.015f, 1.2f);  // toWorld is affine
     }
     if (eyeFinite) {
         g.point(eye, glm::vec3(1.0f), 0.06f);

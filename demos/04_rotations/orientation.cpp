@@ -105,9 +105,7 @@ void Rotations::drawCourseAxes(float length) {
     const char* names[] = {"i", "j", "k"};
     for (int a = 0; a < 3; ++a) {
         const glm::vec3 e = axisVector(Axis(a));
-        const glm::vec3 color = a == 0 ? glm::vec3(0.9f, 0.3f, 0.3f) : a == 1 ? glm::vec3(0.3f, 0.8f, 0.35f) : glm::vec3(0.35f, 0.5f, 1.0f);
-        g.arrow(glm::vec3(0.0f), toGl(e * length), color, 0.015f);
-        g.label(toGl(e * (length + 0.2f)), names[a], color);
+        g.axis(a, glm::vec3(0.0f), toGl(e * length), names[a], 0.015f, (length + 0.2f) / length);
     }
 }
 

@@ -350,6 +350,12 @@ TEST(Cli, LangOverridesTheEnvironment) {
     EXPECT_EQ(names(le.out).substr(names(le.out).find('\n')), names(lf.out).substr(names(lf.out).find('\n')));
 }
 
+TEST(Cli, UnknownTheme) {
+    expectOneLineError(run({"--theme", "blue"}), 2, {"unknown theme 'blue'", "--theme", "dark|light|contrast"});
+    expectOneLineError(run({"--theme", "Dark"}), 2, {"'Dark'", "dark|light|contrast"});
+    expectOneLineError(run({"--theme"}), 2, {"--theme needs a value"});
+}
+
 TEST(Cli, UnknownLanguage) {
     expectOneLineError(run({"--lang", "de"}), 2, {"unknown language 'de'", "--lang", "fr|en"});
     expectOneLineError(run({"--lang=FR", "--help"}), 2, {"'FR'", "fr|en"});

@@ -212,6 +212,7 @@ TEST(Lecture, FromHoldsItsMetadataToTheFlagsLimits) {
     const std::pair<std::string, std::string> cases[] = {
         {variant("scale.png", "ui_scale", "100"), "its ui_scale '100' is refused: allowed a number from 0.5 to 4"},
         {variant("lang.png", "language", "xx"), "its language 'xx' is refused: allowed fr|en"},
+        {variant("theme.png", "theme", "neon"), "its theme 'neon' is refused: allowed dark|light|contrast, as --theme"},
         {variant("panel.png", "panel_width_px", "-5"), "its panel_width_px '-5' is refused: allowed an integer from 0 to 8192"},
         {dir + "/twice.png", "its '" + alpha + "' is given twice"},
         {variant("long.png", "language", std::string(70000, 'x')), "has a text chunk of 70 kB: allowed at most 64 kB"},

@@ -323,6 +323,38 @@ TEST(LectureHall, ChapterSwitchKeepsFullScreenAndLanguage) {
         << "not in French: " << xdotool({"getwindowname", next});
 }
 
+// F3 cycles the theme (dark, light, contrast); the chapter switch keeps it; F12's PNG records it.
+TEST(LectureHall, F3CyclesTheThemeAndTheChapterSwitchKeepsIt) {
+    NEED_X();
+    const std::string dir = ms::test::outputDir("lecture_hall/theme");
+    for (const auto& f : fs::directory_iterator(dir)) fs::remove(f.path());
+    auto shotOf = [&](const std::string& prefix) {
+        std::string shot;
+        for (int i = 0; i < 40 && shot.empty(); ++i, sleepMs(250))
+            for (const auto& f : fs::directory_iterator(dir))
+                if (f.path().filename().string().rfind(prefix, 0) == 0) shot = f.path().string();
+        std::string theme;
+        if (!shot.empty())
+            for (const auto& [k, v] : ms::image::readPngText(shot))
+                if (k == "theme") theme = v;
+        return theme;
+    };
+    Demo demo("homogeneous", {"--size", "640x360"}, dir);
+    const std::string w = waitWindow("mathsynth 1.1");
+    ASSERT_FALSE(w.empty());
+    press(w, "F3");
+    press(w, "F3");
+    press(w, "F12");
+    EXPECT_EQ(shotOf("homogeneous-"), "contrast");
+    press(w, "ctrl+Next");
+    const std::string next = waitWindow("mathsynth 1.2");
+    ASSERT_FALSE(next.empty());
+    press(next, "F12");
+    EXPECT_EQ(shotOf("transforms-"), "contrast") << "the next chapter did not keep the theme";
+    press(next, "Escape");
+    EXPECT_EQ(demo.wait(30), 0);
+}
+
 // A monitor that does not exist: exit 2 and one line naming how many there are.
 TEST(LectureHall, MonitorOutOfRange) {
     NEED_X();
