@@ -69,6 +69,14 @@ ImVec2 toImGui(glm::vec2 px) {
     return {px.x / s.x, px.y / s.y};
 }
 
+// A view's caption on the theme's label box: the scene under it (the demo's own ground) may be
+// dark in any theme.
+void caption(ImDrawList* draw, ImVec2 at, ImU32 colour, const char* text) {
+    const ms::theme::Theme& t = ms::ui::currentTheme();
+    const ImVec2 size = ImGui::CalcTextSize(text);
+    draw->AddRectFilled(ImVec2(at.x - 3, at.y - 1), ImVec2(at.x + size.x + 3, at.y + size.y + 1), ms::ui::imColour32(glm::vec3(t.labelBox), t.labelBox.a), 3.0f);
+    draw->AddText(at, colour, text);
+}
 }  // namespace
 
 class Projections : public ms::Demo {
@@ -220,9 +228,9 @@ void Projections::render(const ms::Frame& frame) {
     const ImU32 captionColour = ms::ui::imColour32(theme.textSecondary), hintColour = ms::ui::imColour32(theme.textDisabled);
     const ImU32 warnColour = ms::ui::imColour32(theme.warning);
     const glm::vec3 markColour = gizmos().ink({1.0f, 0.55f, 0.157f}), markTextColour = gizmos().ink({1.0f, 0.627f, 0.275f});
-    draw->AddText(ImVec2(toImGui({float(outside.rect.x), float(outside.rect.y)}).x + 6, 4), captionColour, _("outside view"));
-    draw->AddText(ImVec2(topLeft.x + 6, topLeft.y + 4), captionColour, _("image: M·p / w"));
-    draw->AddText(ImVec2(topLeft.x + 6, topLeft.y + 6 + ImGui::GetFontSize()), hintColour, _("seen from the eye: i ←, j ↑"));
+    caption(draw, ImVec2(toImGui({float(outside.rect.x), float(outside.rect.y)}).x + 6, 4), captionColour, _("outside view"));
+    caption(draw, ImVec2(topLeft.x + 6, topLeft.y + 4), captionColour, _("image: M·p / w"));
+    caption(draw, ImVec2(topLeft.x + 6, topLeft.y + 6 + ImGui::GetFontSize()), hintColour, _("seen from the eye: i ←, j ↑"));
     draw->AddLine(ImVec2(topLeft.x, topLeft.y), ImVec2(topLeft.x, bottomRight.y), ms::ui::imColour32(theme.border), 2.0f);
     if (!m.image.ok()) {
         const std::string text = std::string(_("No image.")) + " " + tr(mm::explain(m.image.status));
