@@ -50,7 +50,7 @@ public:
     void axes(const glm::vec3& origin, float length, const char* names[3] = nullptr);
     // One axis (0 i, 1 j, 2 k) from `from` to `to`, its name large past the tip.
     void axis(int a, const glm::vec3& from, const glm::vec3& to, const char* name, float radius, float labelAt = 1.12f);
-    // The theme's grid colour, times `shade` (the homogeneous demo's fainter second grid: 0.7).
+    // The theme's grid colour, times `shade` (homogeneous's fainter projective grid: 0.6875).
     void grid(int half, float step, float shade = 1.0f);
     void label(const glm::vec3& pos, const std::string& text, const glm::vec3& color = glm::vec3(1.0f), float size = 1.0f);
 
