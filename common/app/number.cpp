@@ -1,6 +1,8 @@
 #include "app/number.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <cstdio>
 #include <cfloat>
 #include <cmath>
 #include <limits>
@@ -128,6 +130,38 @@ std::string badValueMessage(const std::string& text, const std::string& subject,
 
 void throwIfRefused(Refusal r, const std::string& text, const std::string& subject, const std::string& allowed) {
     if (r != Refusal::None) throw UsageError(badValueMessage(text, subject, refusalReason(r), allowed));
+}
+
+namespace {
+// "-0.000" → "0.000", "-0" → "0", "x = -0.00 m" → "x = 0.00 m": a minus sign followed by a
+// number whose digits are all zeros goes; "-0.001" and "-10" keep theirs.
+void dropNegativeZeros(std::string& s) {
+    for (size_t i = 0; i < s.size(); ++i) {
+        if (s[i] != '-' || (i > 0 && isDigit(s[i - 1])) || i + 1 >= s.size() || !(isDigit(s[i + 1]) || s[i + 1] == '.')) continue;
+        size_t end = i + 1;
+        bool zero = true;
+        for (; end < s.size() && (isDigit(s[end]) || s[end] == '.'); ++end) zero = zero && (s[end] == '0' || s[end] == '.');
+        // An exponent makes it another number ("-0e5" stays as printed: no format here writes one).
+        if (zero && (end >= s.size() || (s[end] != 'e' && s[end] != 'E'))) s.erase(i, 1);
+    }
+}
+}  // namespace
+
+std::string displayFormatted(const char* printfFormat, double v) {
+    char buf[96];
+    const int n = std::snprintf(buf, sizeof buf, printfFormat, v);
+    std::string s = n < 0 ? std::string() : std::string(buf, std::min<size_t>(size_t(n), sizeof buf - 1));
+    dropNegativeZeros(s);
+    // The displayed separator is the language's, never the process's LC_NUMERIC (which stays "C").
+    for (char& c : s)
+        if (c == '.') c = i18n::decimalSeparator();
+    return s;
+}
+
+std::string displayReal(double v, int decimals) {
+    char format[16];
+    std::snprintf(format, sizeof format, "%%.%df", std::clamp(decimals, 0, 17));
+    return displayFormatted(format, v);
 }
 
 long long integerFlag(const std::string& flag, const std::string& text, long long lo, long long hi) {

@@ -41,6 +41,17 @@ void throwIfRefused(Refusal r, const std::string& text, const std::string& subje
 // "FLAG wants a whole number from LO to HI, not "TEXT"" (the checker and the class table share it).
 long long integerFlag(const std::string& flag, const std::string& text, long long lo, long long hi);
 
+// The text of a number a person reads (the panel's formulas, matrices, sliders and colour
+// fields, the scene's labels): the same digits as printf's, the language's decimal separator
+// ('.' in English, ',' in French), and never a negative zero: a value that rounds to zero is
+// "0.000", not "-0.000" (a sign that is not there reads as a sign error on a slide). NaN and
+// infinities are the caller's to put in words. Machine-read text (--set, metadata, JSON) never
+// comes here: it stays dot-decimal.
+std::string displayReal(double v, int decimals);
+// The same through a printf format that prints one double ("%.3f", "%.1f°"): what an ImGui
+// slider with that format would show, under the same two rules.
+std::string displayFormatted(const char* printfFormat, double v);
+
 // How the grammar reads in an error message: "a decimal number such as -1.5 or 2e-3".
 const char* realGrammarHint();
 const char* integerGrammarHint();

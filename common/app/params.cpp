@@ -79,31 +79,43 @@ int componentsOf(ParamType t) {
 }
 
 // ImGui prints a slider's value with the C library's '.', and LC_NUMERIC stays "C".
-// In French the value is printed here, with its decimal comma, and handed to ImGui
-// as a literal format ("%" escaped); typing a value (Ctrl+click) is off then, since
-// ImGui would read the comma back with the C library.
-std::string frenchLiteral(const char* format, float v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, format, double(v));
+// In French the value is printed here (num::displayFormatted: its decimal comma, no negative
+// zero), and handed to ImGui as a literal format ("%" escaped); typing a value (Ctrl+click) is
+// off then, since ImGui would read the comma back with the C library. In English ImGui prints
+// it, except a value that would read "-0.000": that one is handed over as the literal "0.000".
+std::string literalFormat(const std::string& text) {
     std::string out;
-    for (const char* c = buf; *c; ++c) {
-        if (*c == '%') out += "%%";
-        else out += *c == '.' ? ',' : *c;
+    for (char c : text) {
+        if (c == '%') out += '%';
+        out += c;
     }
     return out;
 }
+std::string frenchLiteral(const char* format, float v) { return literalFormat(num::displayFormatted(format, double(v))); }
+std::string englishFormat(const char* format, float v) {
+    char plain[96];
+    std::snprintf(plain, sizeof plain, format, double(v));
+    const std::string shown = num::displayFormatted(format, double(v));
+    return shown == plain ? std::string(format) : literalFormat(shown);
+}
 
 // SliderFloat, SliderFloat3, SliderFloat4 in English; the same layout, one slider per
-// component (as ImGui's SliderScalarN lays them out), in French.
+// component (as ImGui's SliderScalarN lays them out), in French or where a negative zero is
+// written as 0.
 bool sliderFloats(const char* label, float* v, int n, float min, float max, const char* format) {
     constexpr ImGuiSliderFlags kClamp = ImGuiSliderFlags_AlwaysClamp;
-    if (!i18n::french()) {
+    const bool french = i18n::french();
+    bool printedByImGui = !french;
+    for (int i = 0; i < n && printedByImGui; ++i) printedByImGui = englishFormat(format, v[i]) == format;
+    if (printedByImGui) {
         if (n == 1) return ImGui::SliderFloat(label, v, min, max, format, kClamp);
         if (n == 3) return ImGui::SliderFloat3(label, v, min, max, format, kClamp);
         return ImGui::SliderFloat4(label, v, min, max, format, kClamp);
     }
-    constexpr ImGuiSliderFlags kFrench = kClamp | ImGuiSliderFlags_NoInput;
-    if (n == 1) return ImGui::SliderFloat(label, v, min, max, frenchLiteral(format, *v).c_str(), kFrench);
+    if (n == 1) {
+        const std::string shown = french ? frenchLiteral(format, *v) : englishFormat(format, *v);
+        return ImGui::SliderFloat(label, v, min, max, shown.c_str(), french ? kClamp | ImGuiSliderFlags_NoInput : kClamp);
+    }
     bool changed = false;
     const ImGuiStyle& style = ImGui::GetStyle();
     ImGui::BeginGroup();
@@ -112,9 +124,58 @@ bool sliderFloats(const char* label, float* v, int n, float min, float max, cons
     for (int i = 0; i < n; ++i) {
         ImGui::PushID(i);
         if (i > 0) ImGui::SameLine(0.0f, style.ItemInnerSpacing.x);
-        changed |= ImGui::SliderFloat("", &v[i], min, max, frenchLiteral(format, v[i]).c_str(), kFrench);
+        const std::string shown = french ? frenchLiteral(format, v[i]) : englishFormat(format, v[i]);
+        changed |= ImGui::SliderFloat("", &v[i], min, max, shown.c_str(), french ? kClamp | ImGuiSliderFlags_NoInput : kClamp);
         ImGui::PopID();
         ImGui::PopItemWidth();
+    }
+    ImGui::PopID();
+    const char* end = ImGui::FindRenderedTextEnd(label);
+    if (label != end) {
+        ImGui::SameLine(0.0f, style.ItemInnerSpacing.x);
+        ImGui::TextEx(label, end);
+    }
+    ImGui::EndGroup();
+    return changed;
+}
+
+// A colour field's text: "R:0.250" as ImGui writes it in English; "V : 0,300" in French (rouge,
+// vert, bleu: the channels' letters come from the catalog, as the panel's "pour R, V, B").
+std::string colourFieldText(int channel, float v) {
+    // TRANSLATORS: the initials of the three colour channels, one letter each (red, green, blue).
+    std::string letters = _("RGB");
+    if (letters.size() != 3) letters = "RGB";
+    return std::string(1, letters[size_t(channel)]) + (i18n::french() ? "\u202F: " : ":") + num::displayFormatted("%.3f", double(v));
+}
+
+// ImGui's ColorEdit3 in English. In French its fields would write "R:0.250" with the C
+// library's '.', so the same layout is drawn with drag fields of our own (colourFieldText) and the
+// swatch, which opens ImGui's picker without its number fields, tooltip or English captions.
+bool colourEdit(const char* label, float* rgb) {
+    if (!i18n::french()) return ImGui::ColorEdit3(label, rgb, ImGuiColorEditFlags_Float);
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float square = ImGui::GetFrameHeight();
+    bool changed = false;
+    ImGui::BeginGroup();
+    ImGui::PushID(label);
+    ImGui::PushMultiItemsWidths(3, std::max(1.0f, ImGui::CalcItemWidth() - square - style.ItemInnerSpacing.x));
+    for (int i = 0; i < 3; ++i) {
+        ImGui::PushID(i);
+        if (i > 0) ImGui::SameLine(0.0f, style.ItemInnerSpacing.x);
+        const std::string shown = literalFormat(colourFieldText(i, rgb[i]));
+        // A drag field, as ColorEdit3's (one step a 1/255), that cannot be typed into (see frenchLiteral).
+        changed |= ImGui::DragFloat("", &rgb[i], 1.0f / 255.0f, 0.0f, 1.0f, shown.c_str(), ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_NoInput);
+        ImGui::PopID();
+        ImGui::PopItemWidth();
+    }
+    ImGui::SameLine(0.0f, style.ItemInnerSpacing.x);
+    if (ImGui::ColorButton("##swatch", ImVec4(rgb[0], rgb[1], rgb[2], 1.0f), ImGuiColorEditFlags_NoTooltip, ImVec2(square, square)))
+        ImGui::OpenPopup("picker");
+    if (ImGui::BeginPopup("picker")) {
+        ImGui::SetNextItemWidth(square * 12.0f);
+        changed |= ImGui::ColorPicker3("##picker", rgb, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_NoInputs | ImGuiColorEditFlags_NoSidePreview |
+                                                            ImGuiColorEditFlags_NoLabel | ImGuiColorEditFlags_NoOptions);
+        ImGui::EndPopup();
     }
     ImGui::PopID();
     const char* end = ImGui::FindRenderedTextEnd(label);
@@ -319,7 +380,7 @@ bool Param::drawWidget() {
             break;
         }
         case ParamType::Color:
-            changed = ImGui::ColorEdit3(id.c_str(), &static_cast<glm::vec3*>(target_)->x, ImGuiColorEditFlags_Float);
+            changed = colourEdit(id.c_str(), &static_cast<glm::vec3*>(target_)->x);
             break;
         case ParamType::Vec3:
             changed = sliderFloats(id.c_str(), &static_cast<glm::vec3*>(target_)->x, 3, min_, max_, f);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/number.hpp"
 #include "core/language.hpp"
 
 namespace ms::exercise {
@@ -24,12 +25,7 @@ glm::vec3 Rng::unit() {
 std::string fmt(float v) {
     if (std::isnan(v)) return "NaN";  // not printf's "-nan"
     if (std::isinf(v)) return v > 0 ? "+inf" : "-inf";
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.5g", std::fabs(v) < 5e-7f ? 0.0f : v);
-    std::string s = buf;
-    for (char& c : s)
-        if (c == '.') c = i18n::decimalSeparator();
-    return s;
+    return num::displayFormatted("%.5g", std::fabs(v) < 5e-7f ? 0.0 : double(v));
 }
 std::string fmt(const glm::vec3& v) {
     const std::string sep = i18n::listSeparator();

@@ -28,6 +28,7 @@
 #include <unistd.h>
 
 #include "core/config.hpp"
+#include "app/number.hpp"
 #include "core/language.hpp"
 #include "exercise/glsl_image.hpp"
 #include "exercise/todo.hpp"
@@ -101,14 +102,7 @@ std::string whereOf(const Behaviour& b, std::size_t i) {
 }
 
 // A number as the student reads it: the language's decimal separator.
-std::string number(float v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.6g", v);
-    std::string s = buf;
-    for (char& c : s)
-        if (c == '.') c = i18n::decimalSeparator();
-    return s;
-}
+std::string number(float v) { return num::displayFormatted("%.6g", double(v)); }
 
 void writeDiff(const Behaviour& expected, const Behaviour& got, const std::string& path) {
     image::Image img;

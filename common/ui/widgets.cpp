@@ -6,6 +6,7 @@
 #include <imgui.h>
 #include <vector>
 
+#include "app/number.hpp"
 #include "core/language.hpp"
 
 namespace ms::ui {
@@ -13,15 +14,7 @@ namespace ms::ui {
 std::string num(float v, int decimals) {
     if (std::isnan(v)) return _("undefined");
     if (std::isinf(v)) return v > 0 ? "+∞" : "−∞";
-    char buf[48];
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, double(v));
-    std::string s = buf;
-    // "-0.00" reads as a sign error on a slide: drop it.
-    if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
-    // French writes 0,25: the displayed separator, never the process's LC_NUMERIC.
-    for (char& c : s)
-        if (c == '.') c = i18n::decimalSeparator();
-    return s;
+    return ms::num::displayReal(double(v), decimals);  // French 0,25; never "-0.00"
 }
 
 // Entries with a decimal comma need " ; " between them; integers keep the slides' ", ".

@@ -5,6 +5,7 @@
 
 #include "core/errors.hpp"
 #include "app/number.hpp"
+#include "core/language.hpp"
 
 using namespace ms::num;
 
@@ -60,4 +61,30 @@ TEST(NumberGrammar, TheMessageQuotesTheWholeValueAndWhatIsAllowed) {
         EXPECT_STREQ(e.what(), "bad value '1x1' for --size: out of range; allowed: WxH with 16 <= W, H <= 8192");
     }
     EXPECT_NE(refusalReason(Refusal::NotANumber).find("decimal"), std::string::npos);
+}
+
+// The numbers a person reads (issue 24): "-0,000" was shown in matrices and vectors.
+TEST(DisplayNumbers, NeverANegativeZero) {
+    ms::i18n::select(ms::i18n::Language::English);
+    EXPECT_EQ(displayReal(-0.0, 3), "0.000");
+    EXPECT_EQ(displayReal(-0.0004, 3), "0.000");  // rounds to zero: no sign
+    EXPECT_EQ(displayReal(-0.0005001, 3), "-0.001");  // rounds away from zero: its sign stays
+    EXPECT_EQ(displayReal(-0.4, 0), "0");
+    EXPECT_EQ(displayReal(-10.0, 0), "-10");
+    EXPECT_EQ(displayReal(-2.5, 2), "-2.50");
+    EXPECT_EQ(displayReal(1e-9, 2), "0.00");
+    EXPECT_EQ(displayFormatted("%.1f°", -0.04), "0.0°");
+    EXPECT_EQ(displayFormatted("x = %.2f m", -0.001), "x = 0.00 m");
+    EXPECT_EQ(displayFormatted("%.3f", -1.25), "-1.250");
+}
+
+TEST(DisplayNumbers, TheLanguagesDecimalSeparator) {
+    ms::i18n::select(ms::i18n::Language::French);
+    EXPECT_EQ(displayReal(0.25, 3), "0,250");
+    EXPECT_EQ(displayReal(-0.0001, 3), "0,000");  // the issue's "-0,000"
+    EXPECT_EQ(displayReal(-1.8, 3), "-1,800");
+    EXPECT_EQ(displayFormatted("%.3f", 1.8), "1,800");
+    ms::i18n::select(ms::i18n::Language::English);
+    EXPECT_EQ(displayReal(0.25, 3), "0.250");
+    EXPECT_EQ(displayFormatted("%.3f", 1.8), "1.800");
 }

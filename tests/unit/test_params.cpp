@@ -1,8 +1,15 @@
 // Parameters declared once: parsing, range checks, presets, suggestions.
 #include <gtest/gtest.h>
 
+#include <imgui.h>
+#include <imgui_internal.h>
+
+#include <string>
+
 #include "core/errors.hpp"
+#include "core/language.hpp"
 #include "app/params.hpp"
+#include "test_config.hpp"
 
 using namespace ms;
 
@@ -122,4 +129,63 @@ TEST(EditDistance, Basics) {
     EXPECT_EQ(editDistance("kitten", "sitting"), 3);
     EXPECT_EQ(closestOf("--fram", {"--frames", "--size"}), "--frames");
     EXPECT_EQ(closestOf("zzzzzz", {"--frames", "--size"}), "");
+}
+
+namespace {
+// The text a parameter's widget draws in one ImGui frame (headless: no GL, the default font),
+// as ImGui's own log captures it from every text the widget renders.
+std::string drawnText(Param& param) {
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(1200.0f, 400.0f);
+    io.DeltaTime = 1.0f / 60.0f;
+    unsigned char* pixels = nullptr;
+    int w = 0, h = 0;
+    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
+    ImGui::NewFrame();
+    ImGui::SetNextWindowSize(ImVec2(1100.0f, 300.0f));
+    ImGui::Begin("panel");
+    ImGui::PushItemWidth(900.0f);
+    ImGui::LogToBuffer();
+    param.drawWidget();
+    const std::string text = ImGui::GetCurrentContext()->LogBuffer.c_str();
+    ImGui::LogFinish();
+    ImGui::PopItemWidth();
+    ImGui::End();
+    ImGui::EndFrame();
+    ImGui::DestroyContext();
+    return text;
+}
+}  // namespace
+
+// ImGui's ColorEdit3 wrote "R:0.250" in the French panel, beside "1,800" (issue 24).
+TEST_F(Fixture, ColourFieldsSpeakThePanelsLanguage) {
+    Param& diffuse = p.get("diffuse");  // (0.8, 0.5, 0.2)
+    const std::string en = drawnText(diffuse);
+    EXPECT_NE(en.find("R:0.800"), std::string::npos) << en;
+    EXPECT_NE(en.find("G:0.500"), std::string::npos) << en;
+    i18n::init(i18n::Language::French, MATHSYNTH_LOCALE_DIR);
+    const std::string fr = drawnText(diffuse);
+    i18n::select(i18n::Language::English);
+    // Rouge, vert, bleu, a narrow no-break space before the colon, the decimal comma.
+    EXPECT_NE(fr.find("R\u202F: 0,800"), std::string::npos) << fr;
+    EXPECT_NE(fr.find("V\u202F: 0,500"), std::string::npos) << fr;
+    EXPECT_NE(fr.find("B\u202F: 0,200"), std::string::npos) << fr;
+    EXPECT_EQ(fr.find("0.800"), std::string::npos) << "a dot decimal in the French panel: " << fr;
+    EXPECT_EQ(fr.find("0.5"), std::string::npos) << fr;
+}
+
+// A component that rounds to zero is shown 0.000, in both languages, never -0.000.
+TEST_F(Fixture, SlidersNeverShowANegativeZero) {
+    p.set("light", "-0.0001,2,-0.5");
+    const std::string en = drawnText(p.get("light"));
+    EXPECT_EQ(en.find("-0.000"), std::string::npos) << en;
+    EXPECT_NE(en.find("0.000"), std::string::npos) << en;
+    EXPECT_NE(en.find("-0.500"), std::string::npos) << en;
+    i18n::init(i18n::Language::French, MATHSYNTH_LOCALE_DIR);
+    const std::string fr = drawnText(p.get("light"));
+    i18n::select(i18n::Language::English);
+    EXPECT_EQ(fr.find("-0,000"), std::string::npos) << fr;
+    EXPECT_NE(fr.find("0,000"), std::string::npos) << fr;
+    EXPECT_NE(fr.find("-0,500"), std::string::npos) << fr;
 }
