@@ -68,7 +68,8 @@ std::string presetNameProblem(const std::string& name, const std::vector<Preset>
 
 std::string nextPresetName(const std::vector<Preset>& presets) {
     for (int i = 1;; ++i) {
-        const std::string name = "mine " + std::to_string(i);
+        // The name stored is the one the user saw in the popup: "perso 1" in French.
+        const std::string name = format(_("mine {1}"), {std::to_string(i)});
         if (!taken(name, presets)) return name;
     }
 }

@@ -48,7 +48,8 @@ void appendPreset(const std::string& path, const std::string& demoId, const Pres
 // it, or already taken by one of `presets`.
 std::string presetNameProblem(const std::string& name, const std::vector<Preset>& presets);
 
-// "mine 1", "mine 2", ...: the first that no preset has.
+// "mine 1", "mine 2", ... ("perso 1" in French: the name stored is the one the user saw):
+// the first that no preset has.
 std::string nextPresetName(const std::vector<Preset>& presets);
 
 }  // namespace ms

@@ -12,7 +12,9 @@
 #include "core/errors.hpp"
 #include "app/params.hpp"
 #include "app/preset_file.hpp"
+#include "core/language.hpp"
 #include "process.hpp"
+#include "test_config.hpp"
 
 namespace {
 
@@ -142,6 +144,21 @@ TEST(PresetFile, MistakesNameFileLineAndWhatIsAllowed) {
     }
     Rig r;
     EXPECT_NE(error([&] { ms::readPresetsFile("/nonexistent/x.presets", r.p); }).find("/nonexistent/x.presets"), std::string::npos);
+}
+
+// The name Ctrl+S suggests is in the user's language, and what is stored is what was shown
+// (issue 24: "mine 1" in the French window).
+TEST(PresetFile, TheSuggestedNameSpeaksFrench) {
+    Rig r;
+    ms::i18n::init(ms::i18n::Language::French, MATHSYNTH_LOCALE_DIR);
+    const std::string first = ms::nextPresetName(r.p.presets());
+    r.p.addPreset(first, first, {});
+    const std::string second = ms::nextPresetName(r.p.presets());
+    ms::i18n::select(ms::i18n::Language::English);
+    EXPECT_EQ(first, "perso 1");
+    EXPECT_EQ(second, "perso 2");
+    EXPECT_EQ(ms::presetNameProblem(first, {}), "") << "the suggestion must be a valid name";
+    EXPECT_EQ(ms::nextPresetName(r.p.presets()), "mine 1");  // English has its own numbering
 }
 
 TEST(PresetFile, NamesAndDefaultPath) {
