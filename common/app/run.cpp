@@ -3,11 +3,13 @@
 // place where errors become exit codes.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <system_error>
+#include <vector>
 
 #include "app/app.hpp"
 #include "core/errors.hpp"
@@ -48,26 +50,42 @@ void App::declare() {
     params_.resetAll();
 }
 
+namespace {
+// Rows of cells as columns: each column as wide as its widest cell (by displayWidth, not bytes:
+// "défaut" is one column shorter than its bytes), at least its `minWidth`, then one space; the
+// last column unpadded.
+void printColumns(const std::vector<std::vector<std::string>>& rows, std::vector<std::size_t> widths) {
+    for (const auto& row : rows)
+        for (std::size_t c = 0; c + 1 < row.size() && c < widths.size(); ++c) widths[c] = std::max(widths[c], i18n::displayWidth(row[c]));
+    for (const auto& row : rows) {
+        std::string line;
+        for (std::size_t c = 0; c < row.size(); ++c) line += c + 1 < row.size() ? i18n::padRight(row[c], widths[c]) + " " : row[c];
+        std::printf("%s\n", line.c_str());
+    }
+}
+}  // namespace
+
 void App::listParams() const {
-    std::printf("%s\n", _("NAME                   TYPE   DEFAULT          ALLOWED                      DESCRIPTION"));
     static const char* kTypes[] = {"float", "int", "bool", "enum", "color", "vec3", "vec4"};
+    std::vector<std::vector<std::string>> rows = {{_("NAME"), _("TYPE"), _("DEFAULT"), _("ALLOWED"), _("DESCRIPTION")}};
     for (const auto& p : params_.all()) {
         std::string desc = tr(p->displayLabel());
         if (!p->unitText().empty()) desc += " [" + tr(p->unitText()) + "]";
         if (!p->helpText().empty()) desc += " — " + tr(p->helpText());
-        std::printf("%-22s %-6s %-16s %-28s %s\n", p->name().c_str(), kTypes[int(p->type())], p->defaultString().c_str(),
-                    p->rangeString().c_str(), desc.c_str());
+        rows.push_back({p->name(), kTypes[int(p->type())], p->defaultString(), p->rangeString(), desc});
     }
+    printColumns(rows, {22, 6, 16, 28});
 }
 
 void App::listPresets() const {
     // One line a preset: NAME, its title, then a tab and its caption (what lecture mode shows);
     // the name stays the first word, as the goldens and ./run docs read it.
+    std::vector<std::vector<std::string>> rows;
     for (const auto& p : params_.presets()) {
-        std::printf("%-24s %s", p.name.c_str(), tr(p.title).c_str());
-        if (!p.caption.empty()) std::printf("\t%s", tr(p.caption).c_str());
-        std::printf("\n");
+        rows.push_back({p.name, tr(p.title)});
+        if (!p.caption.empty()) rows.back().back() += "\t" + tr(p.caption);
     }
+    printColumns(rows, {24});
 }
 
 void App::applyCommandLine() {

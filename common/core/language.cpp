@@ -119,4 +119,44 @@ std::string format(const std::string& pattern, std::initializer_list<std::string
 char decimalSeparator() { return french() ? ',' : '.'; }
 const char* listSeparator() { return french() ? "\u202F; " : ", "; }
 
+namespace {
+// The columns of code point `c` (wcwidth's rules for the ranges a course's text can hold).
+std::size_t columnsOf(char32_t c) {
+    if ((c >= 0x0300 && c <= 0x036F) || (c >= 0x200B && c <= 0x200F) || c == 0xFEFF || (c >= 0xFE00 && c <= 0xFE0F)) return 0;
+    if ((c >= 0x1100 && c <= 0x115F) || (c >= 0x2E80 && c <= 0xA4CF) || (c >= 0xAC00 && c <= 0xD7A3) || (c >= 0xF900 && c <= 0xFAFF) ||
+        (c >= 0xFE30 && c <= 0xFE4F) || (c >= 0xFF00 && c <= 0xFF60) || (c >= 0xFFE0 && c <= 0xFFE6) || (c >= 0x1F300 && c <= 0x1F64F) ||
+        (c >= 0x1F900 && c <= 0x1F9FF) || (c >= 0x20000 && c <= 0x3FFFD))
+        return 2;
+    return 1;
+}
+}  // namespace
+
+std::size_t displayWidth(const std::string& s) {
+    std::size_t width = 0;
+    for (std::size_t i = 0; i < s.size();) {
+        const unsigned char b = static_cast<unsigned char>(s[i]);
+        const std::size_t n = b < 0x80 ? 1 : (b >> 5) == 0x6 ? 2 : (b >> 4) == 0xE ? 3 : (b >> 3) == 0x1E ? 4 : 0;
+        bool valid = n > 0 && i + n <= s.size();
+        char32_t c = n == 1 ? b : n == 2 ? (b & 0x1F) : n == 3 ? (b & 0x0F) : (b & 0x07);
+        for (std::size_t k = 1; valid && k < n; ++k) {
+            const unsigned char t = static_cast<unsigned char>(s[i + k]);
+            valid = (t & 0xC0) == 0x80;
+            c = (c << 6) | (t & 0x3F);
+        }
+        if (!valid) {
+            ++width;  // one replacement character
+            ++i;
+            continue;
+        }
+        width += b < 0x20 || b == 0x7F ? 0 : columnsOf(c);
+        i += n;
+    }
+    return width;
+}
+
+std::string padRight(const std::string& text, std::size_t width) {
+    const std::size_t w = displayWidth(text);
+    return w >= width ? text : text + std::string(width - w, ' ');
+}
+
 }  // namespace ms::i18n

@@ -22,6 +22,7 @@
 // (ui::num, ui::tuple, ui::matrix ask decimalSeparator() and listSeparator()).
 #pragma once
 
+#include <cstddef>
 #include <initializer_list>
 #include <optional>
 #include <string>
@@ -59,6 +60,14 @@ std::string format(const std::string& pattern, std::initializer_list<std::string
 // semicolon) in French, '.' and ", " in English.
 char decimalSeparator();
 const char* listSeparator();
+
+// How many columns `utf8` takes in a terminal: one a character, not a byte ("é" is two bytes,
+// one column); combining marks and zero-width characters take none, East Asian wide ones two.
+// A byte that is not valid UTF-8 counts one (a terminal shows one replacement character).
+std::size_t displayWidth(const std::string& utf8);
+// `text` then spaces up to `width` columns (by displayWidth): the columns of --list-params
+// and --list-presets stay aligned after "défaut" or a teacher's preset "étape 1".
+std::string padRight(const std::string& text, std::size_t width);
 
 }  // namespace ms::i18n
 

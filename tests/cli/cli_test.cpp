@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "image/image.hpp"
@@ -86,6 +87,71 @@ TEST(Cli, EveryPresetHasACaption) {
         EXPECT_GT(presets, 0);
     }
     EXPECT_NE(run({"--list-presets", "--lang", "fr"}).out, run({"--list-presets", "--lang", "en"}).out);
+}
+
+namespace {
+// A line as the columns a terminal shows: one entry a character (UTF-8 decoded here, not by the
+// code under test; the course's text has no wide or combining characters).
+std::vector<std::string> columnsOf(const std::string& line) {
+    std::vector<std::string> cells;
+    for (unsigned char c : line) {
+        if ((c & 0xC0) == 0x80 && !cells.empty()) cells.back() += char(c);
+        else cells.emplace_back(1, char(c));
+    }
+    return cells;
+}
+}  // namespace
+
+// --list-params and --list-presets stay in columns after accented text ("DÉFAUT", a teacher's
+// preset "étape 1"): padded by characters, not bytes (issue 24).
+TEST(Cli, ListColumnsAlignAfterAccentedText) {
+    for (const char* lang : {"en", "fr"}) {
+        const ProcessResult r = run({"--list-params", "--lang", lang});
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        std::istringstream in(r.out);
+        std::string header;
+        std::getline(in, header);
+        // The header's cells start after two spaces or more; every row has a space before each
+        // start and something at it.
+        const std::vector<std::string> h = columnsOf(header);
+        std::vector<size_t> starts;
+        for (size_t i = 2; i < h.size(); ++i)
+            if (h[i] != " " && h[i - 1] == " " && h[i - 2] == " ") starts.push_back(i);
+        ASSERT_EQ(starts.size(), 4u) << header;
+        for (std::string line; std::getline(in, line);) {
+            const std::vector<std::string> cells = columnsOf(line);
+            for (size_t c : starts) {
+                ASSERT_GT(cells.size(), c) << lang << ": a short row: " << line;
+                EXPECT_TRUE(cells[c - 1] == " " && cells[c] != " ") << lang << ": column " << c << " misaligned in:\n" << header << "\n" << line;
+            }
+        }
+    }
+    // A teacher's presets with accented names: the titles start in one column.
+    const std::string firstLine = run({"--list-params"}).out;
+    std::istringstream params(firstLine.substr(firstLine.find('\n') + 1));
+    std::string name, type, value;
+    params >> name >> type >> value;
+    const std::string file = tmpPng("accents.presets");
+    {
+        std::ofstream out(file);
+        out << "[étape 1]\n" << name << "=" << value << "\n[Œuvre à voir]\n" << name << "=" << value << "\n";
+    }
+    const ProcessResult list = run({"--list-presets", "--presets", file, "--lang", "fr"});
+    ASSERT_EQ(list.exitCode, 0) << list.err;
+    std::istringstream in(list.out);
+    std::set<size_t> titleColumns;
+    for (std::string line; std::getline(in, line);) {
+        const std::vector<std::string> cells = columnsOf(line);
+        std::string teacher;
+        for (const char* n : {"étape 1", "Œuvre à voir"})
+            if (line.rfind(n, 0) == 0) teacher = n;
+        size_t i = teacher.empty() ? line.find(' ') : columnsOf(teacher).size();
+        i = std::min(i, cells.size());
+        while (i < cells.size() && cells[i] == " ") ++i;
+        titleColumns.insert(i);
+    }
+    EXPECT_EQ(titleColumns.size(), 1u) << "titles start in " << titleColumns.size() << " columns:\n" << list.out;
+    std::filesystem::remove(file);
 }
 
 // The lecture hall's flags: for a window only, numbers checked like every other.

@@ -188,6 +188,17 @@ TEST(Language, NumbersAsFrenchMathematicsWritesThem) {
     EXPECT_EQ(ui::num(0.25f), "0.25");
 }
 
+// --list-presets and --list-params pad by the columns a terminal shows, not by bytes (issue 24).
+TEST(Language, DisplayWidthCountsCharactersNotBytes) {
+    EXPECT_EQ(i18n::displayWidth("etape"), 5u);
+    EXPECT_EQ(i18n::displayWidth("étape"), 5u);          // é: two bytes, one column
+    EXPECT_EQ(i18n::displayWidth("ÉÇÀœ→∞"), 6u);         // two- and three-byte sequences
+    EXPECT_EQ(i18n::displayWidth("e\u0301tape"), 5u);   // a combining accent takes no column
+    EXPECT_EQ(i18n::displayWidth("\xC3"), 1u);           // a cut sequence: one replacement character
+    EXPECT_EQ(i18n::padRight("défaut", 8), "défaut  ");
+    EXPECT_EQ(i18n::padRight("défaut", 3), "défaut");
+}
+
 TEST(Language, EveryDisplayedStringIsInTheFontsGlyphs) {
     const std::vector<std::string> strings = poStrings(std::string(MATHSYNTH_SOURCE_DIR) + "/po/fr.po");
     ASSERT_GT(strings.size(), 400u);
