@@ -101,6 +101,7 @@ add_library(mathsynth STATIC
   ui/imgui_gl3.cpp
   ui/plot.cpp
   ui/ui_layer.cpp
+  ui/label_layout.cpp
   ui/widgets.cpp
   ${GL_GEN_DIR}/gl_functions.cpp
 )

@@ -74,7 +74,7 @@ void Gizmos::axes(const glm::vec3& o, float length, const char* names[3]) {
         glm::vec3 d(0);
         d[a] = length;
         arrow(o, o + d, colors[a], 0.02f * length);
-        label(o + d * 1.08f, names[a], colors[a]);
+        label(o + d * 1.08f, names[a], colors[a], kAxisLabelPriority);
     }
 }
 
@@ -88,8 +88,8 @@ void Gizmos::grid(int half, float step, const glm::vec3& color) {
     }
 }
 
-void Gizmos::label(const glm::vec3& pos, const std::string& text, const glm::vec3& color) {
-    if (finite(pos)) pendingLabels_.push_back({pos, text, color});
+void Gizmos::label(const glm::vec3& pos, const std::string& text, const glm::vec3& color, int priority) {
+    if (finite(pos)) pendingLabels_.push_back({pos, text, color, priority});
 }
 
 const gl::Mesh& Gizmos::meshFor(Shape s) const {
@@ -140,7 +140,7 @@ void Gizmos::flush(const glm::mat4& view, const glm::mat4& proj, const glm::ivec
         const glm::vec3 ndc = glm::vec3(clip) / clip.w;
         if (std::fabs(ndc.x) > 1.2f || std::fabs(ndc.y) > 1.2f || ndc.z > 1.0f) continue;
         const glm::vec2 px(vp.x + (ndc.x * 0.5f + 0.5f) * vp.z, fb.y - (vp.y + (ndc.y * 0.5f + 0.5f) * vp.w));
-        labels_.push_back({px, {vp.x, fb.y - vp.y - vp.w, vp.z, vp.w}, l.text, glm::vec4(l.color, 1)});
+        labels_.push_back({px, {vp.x, fb.y - vp.y - vp.w, vp.z, vp.w}, l.text, glm::vec4(l.color, 1), l.priority});
     }
     solids_.clear();
     lines_.vertices.clear();

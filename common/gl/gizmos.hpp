@@ -20,6 +20,9 @@ struct ScreenLabel {
     glm::ivec4 clip;  // viewport it belongs to (x, y top-left, w, h)
     std::string text;
     glm::vec4 color;
+    // Which label keeps its place when two would overlap: the higher (the axes' letters yield
+    // to the points' labels); equal ones in the order queued.
+    int priority = 0;
 };
 
 class Gizmos {
@@ -38,7 +41,8 @@ public:
     // World axes: i red, j green, k blue, labelled.
     void axes(const glm::vec3& origin, float length, const char* names[3] = nullptr);
     void grid(int half, float step, const glm::vec3& color = glm::vec3(0.32f));
-    void label(const glm::vec3& pos, const std::string& text, const glm::vec3& color = glm::vec3(1.0f));
+    void label(const glm::vec3& pos, const std::string& text, const glm::vec3& color = glm::vec3(1.0f), int priority = 0);
+    static constexpr int kAxisLabelPriority = -1;  // i, j, k make way for what the slide is about
 
     // Draws everything queued with these matrices into `viewport` (GL origin) and
     // projects the labels; clears the queue.
@@ -57,6 +61,7 @@ private:
         glm::vec3 pos;
         std::string text;
         glm::vec3 color;
+        int priority;
     };
     const gl::Mesh& meshFor(Shape s) const;
 

@@ -16,6 +16,7 @@
 #include "gl/state.hpp"
 #include "ui/font_file.hpp"
 #include "ui/imgui_gl3.hpp"
+#include "ui/label_layout.hpp"
 
 namespace ms::ui {
 
@@ -105,13 +106,25 @@ void UiLayer::newFrame(float dt, glm::ivec2 fb) {
 void UiLayer::drawLabels(const std::vector<gl::ScreenLabel>& labels) {
     ImDrawList* draw = ImGui::GetBackgroundDrawList();
     const glm::vec2 s = 1.0f / framebufferScale_;
+    // The box drawn is the text and its background margin (3 px each side, 1 px above and below):
+    // boxes that do not overlap have legible text.
+    const glm::vec2 margin(3.0f, 1.0f);
+    std::vector<LabelBox> boxes;
+    boxes.reserve(labels.size());
     for (const auto& l : labels) {
-        const ImVec2 a(l.clip.x * s.x, l.clip.y * s.y), b((l.clip.x + l.clip.z) * s.x, (l.clip.y + l.clip.w) * s.y);
-        draw->PushClipRect(a, b, true);
-        const ImVec2 size = ImGui::CalcTextSize(l.text.c_str());
-        const ImVec2 p(l.pos.x * s.x - size.x * 0.5f, l.pos.y * s.y - size.y * 0.5f);
-        draw->AddRectFilled(ImVec2(p.x - 3, p.y - 1), ImVec2(p.x + size.x + 3, p.y + size.y + 1), IM_COL32(0, 0, 0, 150), 3.0f);
-        draw->AddText(p, ImGui::ColorConvertFloat4ToU32(ImVec4(l.color.r, l.color.g, l.color.b, l.color.a)), l.text.c_str());
+        const ImVec2 text = ImGui::CalcTextSize(l.text.c_str());
+        boxes.push_back({l.pos * s, glm::vec2(text.x, text.y) + 2.0f * margin,
+                         glm::vec4(l.clip.x * s.x, l.clip.y * s.y, l.clip.z * s.x, l.clip.w * s.y), l.priority});
+    }
+    const std::vector<glm::vec2> corners = placeLabels(boxes);
+    for (size_t i = 0; i < labels.size(); ++i) {
+        const auto& l = labels[i];
+        const glm::vec4& c = boxes[i].clip;
+        draw->PushClipRect(ImVec2(c.x, c.y), ImVec2(c.x + c.z, c.y + c.w), true);
+        const glm::vec2 a = corners[i], b = corners[i] + boxes[i].size;
+        draw->AddRectFilled(ImVec2(a.x, a.y), ImVec2(b.x, b.y), IM_COL32(0, 0, 0, 150), 3.0f);
+        draw->AddText(ImVec2(a.x + margin.x, a.y + margin.y), ImGui::ColorConvertFloat4ToU32(ImVec4(l.color.r, l.color.g, l.color.b, l.color.a)),
+                      l.text.c_str());
         draw->PopClipRect();
     }
 }
