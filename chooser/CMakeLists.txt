@@ -1,5 +1,6 @@
 # build/bin/mathsynth: the chooser window `./run` opens when there is a display and no demo name.
-# Its pictures are rendered by the demos themselves, at first run, into the build tree.
+# Its pictures are rendered by the demos themselves, in its language and at its cards' size on screen,
+# into the build tree (thumbnails/ID.LANG.WxH.KEY.png, KEY the demo binary's content).
 add_executable(mathsynth_chooser chooser.cpp)
 set_target_properties(mathsynth_chooser PROPERTIES OUTPUT_NAME mathsynth)
 target_link_libraries(mathsynth_chooser PRIVATE mathsynth)

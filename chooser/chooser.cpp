@@ -1,12 +1,14 @@
 // mathsynth — the chooser: the six chapters, each with its picture (rendered by the demo
-// itself, offscreen, at first run) and its one-line summary. A click, or the chapter's
-// number key, replaces this program by the demo (execv), as the demos' chapter menu does.
+// itself, offscreen, in the chooser's language and at the card's size) and its one-line
+// summary. A click, or the chapter's number key, replaces this program by the demo (execv),
+// as the demos' chapter menu does.
 //   mathsynth [--lang fr|en] [--fullscreen] [--monitor N] [--screenshot PATH.png --frames N]
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <spawn.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -31,6 +33,7 @@
 #include "core/language.hpp"
 #include "ui/ui_layer.hpp"
 #include "core/config.hpp"
+#include "core/read_file.hpp"
 
 extern char** environ;
 
@@ -40,7 +43,7 @@ using ms::i18n::tr;
 
 namespace {
 
-constexpr int kThumbW = 384, kThumbH = 216;
+constexpr int kThumbW = 16, kThumbH = 9;  // the pictures' aspect ratio
 
 struct ChooserOptions {
     std::string lang, screenshot;
@@ -77,33 +80,15 @@ ChooserOptions parse(int argc, char** argv) {
     return o;
 }
 
-// The chapter's picture: its default state, no panel, rendered by the demo itself into the
-// build tree the first time (or again when the demo binary is newer than the picture).
-std::string thumbnail(const ms::ChapterInfo& c) {
-    const std::string bin = ms::chapterBinary(c.id);
-    const fs::path png = fs::path(MATHSYNTH_THUMBNAIL_DIR) / (std::string(c.id) + ".png");
-    std::error_code ec;
-    if (bin.empty()) return "";
-    if (fs::exists(png, ec) && fs::last_write_time(png, ec) >= fs::last_write_time(bin, ec)) return png.string();
-    fs::create_directories(png.parent_path(), ec);
-    const std::string size = std::to_string(kThumbW) + "x" + std::to_string(kThumbH);
-    std::vector<std::string> args = {bin, "--offscreen", "--no-ui", "--size", size, "--screenshot", png.string()};
-    std::vector<char*> argv;
-    for (auto& s : args) argv.push_back(s.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t quiet;
-    posix_spawn_file_actions_init(&quiet);
-    posix_spawn_file_actions_addopen(&quiet, 1, "/dev/null", O_WRONLY, 0);  // "wrote ...": not the chooser's news
-    pid_t pid = 0;
-    int status = 0;
-    const bool ok = posix_spawn(&pid, bin.c_str(), &quiet, nullptr, argv.data(), environ) == 0 && waitpid(pid, &status, 0) == pid &&
-                    WIFEXITED(status) && WEXITSTATUS(status) == 0;
-    posix_spawn_file_actions_destroy(&quiet);
-    if (!ok) {
-        std::fprintf(stderr, "mathsynth: %s\n", format(_("note: {1} could not render its picture; its card has none"), {c.id}).c_str());
-        return "";
-    }
-    return png.string();
+// 64-bit FNV-1a of the demo binary's bytes, as 16 hex digits: the pictures' cache key. A rebuilt
+// demo draws its picture again; a timestamp could say "newer" of a binary that is not the one drawn.
+std::string binaryKey(const std::string& bin) {
+    const std::string bytes = ms::readRegularFile(bin, _("demo program"), std::uint64_t(1) << 30);
+    std::uint64_t h = 1469598103934665603ull;
+    for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+    return hex;
 }
 
 GLuint upload(const ms::image::Image& img) {
@@ -117,10 +102,115 @@ GLuint upload(const ms::image::Image& img) {
     return tex;
 }
 
+// The chapters' pictures: each its demo's default state without the panel, rendered by the demo
+// itself offscreen, in the chooser's language (decimal commas, French labels) and at the size of
+// the card's picture in framebuffer pixels (drawn 1:1, sharp full screen). Cached in the build tree
+// as thumbnails/ID.LANG.WxH.KEY.png, KEY the demo binary's content (binaryKey); the pictures of
+// an older binary are removed when its new ones are drawn.
+class Thumbnails {
+public:
+    explicit Thumbnails(const std::vector<ms::ChapterInfo>& chapters) : chapters_(chapters), textures_(chapters.size(), 0) {}
+    ~Thumbnails() { release(); }
+    Thumbnails(const Thumbnails&) = delete;
+    Thumbnails& operator=(const Thumbnails&) = delete;
+
+    // The pictures for cards of `sizePx`: at once when none is loaded, else once a new size has
+    // held for 0.4 s (a window being resized renders once, at its last size).
+    void fit(glm::ivec2 sizePx, double nowSec) {
+        sizePx = glm::clamp(sizePx, glm::ivec2(64), glm::ivec2(4096));
+        if (sizePx == loaded_) return;
+        if (loaded_ != glm::ivec2(0)) {
+            if (sizePx != pending_) {
+                pending_ = sizePx;
+                since_ = nowSec;
+                return;
+            }
+            if (nowSec - since_ < 0.4) return;
+        }
+        load(sizePx);
+    }
+    GLuint texture(size_t i) const { return textures_[i]; }
+
+    // The cache file of chapter `id` in `lang` at `sizePx` for the binary of key `key`.
+    static fs::path file(const std::string& id, const std::string& lang, glm::ivec2 sizePx, const std::string& key) {
+        return fs::path(MATHSYNTH_THUMBNAIL_DIR) / (id + "." + lang + "." + std::to_string(sizePx.x) + "x" + std::to_string(sizePx.y) + "." + key + ".png");
+    }
+
+private:
+    void release() {
+        for (GLuint& t : textures_)
+            if (t) glDeleteTextures(1, &t), t = 0;
+    }
+
+    // Every missing picture rendered at once (one process each, in parallel), then all uploaded.
+    void load(glm::ivec2 sizePx) {
+        const std::string lang = ms::i18n::code(ms::i18n::current());
+        std::error_code ec;
+        fs::create_directories(MATHSYNTH_THUMBNAIL_DIR, ec);
+        std::vector<std::string> pngs(chapters_.size()), keys(chapters_.size());
+        std::vector<pid_t> renders(chapters_.size(), 0);
+        for (size_t i = 0; i < chapters_.size(); ++i) {
+            const std::string bin = ms::chapterBinary(chapters_[i].id);
+            if (bin.empty()) continue;
+            try {
+                keys[i] = binaryKey(bin);
+            } catch (const std::exception& e) {
+                std::fprintf(stderr, "mathsynth: %s\n", e.what());
+                continue;
+            }
+            pngs[i] = file(chapters_[i].id, lang, sizePx, keys[i]).string();
+            if (fs::is_regular_file(pngs[i], ec)) continue;
+            const std::string size = std::to_string(sizePx.x) + "x" + std::to_string(sizePx.y);
+            std::vector<std::string> args = {bin, "--offscreen", "--no-ui", "--lang", lang, "--size", size, "--screenshot", pngs[i]};
+            std::vector<char*> argv;
+            for (auto& a : args) argv.push_back(a.data());
+            argv.push_back(nullptr);
+            posix_spawn_file_actions_t quiet;
+            posix_spawn_file_actions_init(&quiet);
+            posix_spawn_file_actions_addopen(&quiet, 1, "/dev/null", O_WRONLY, 0);  // "wrote ...": not the chooser's news
+            if (posix_spawn(&renders[i], bin.c_str(), &quiet, nullptr, argv.data(), environ) != 0) renders[i] = -1;
+            posix_spawn_file_actions_destroy(&quiet);
+        }
+        release();
+        for (size_t i = 0; i < chapters_.size(); ++i) {
+            if (pngs[i].empty()) continue;
+            if (renders[i] != 0) {
+                int status = 0;
+                const bool ok = renders[i] > 0 && waitpid(renders[i], &status, 0) == renders[i] && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+                if (!ok) {
+                    std::fprintf(stderr, "mathsynth: %s\n", format(_("note: {1} could not render its picture; its card has none"), {chapters_[i].id}).c_str());
+                    continue;
+                }
+                removeStale(chapters_[i].id, keys[i]);
+            }
+            try {
+                textures_[i] = upload(ms::image::readPng(pngs[i]));
+            } catch (const std::exception& e) {
+                std::fprintf(stderr, "mathsynth: %s\n", e.what());
+            }
+        }
+        loaded_ = pending_ = sizePx;
+    }
+
+    // The pictures of `id` drawn by another binary than the one of key `key` (and the single
+    // ID.png of the chooser before pictures had a language and a size): ours, and out of date.
+    static void removeStale(const std::string& id, const std::string& key) {
+        std::error_code ec;
+        for (const auto& entry : fs::directory_iterator(MATHSYNTH_THUMBNAIL_DIR, ec)) {
+            const std::string name = entry.path().filename().string();
+            const bool ours = name == id + ".png" || (name.rfind(id + ".", 0) == 0 && name.size() > 4 && name.compare(name.size() - 4, 4, ".png") == 0);
+            if (ours && name.find("." + key + ".png") == std::string::npos) fs::remove(entry.path(), ec);
+        }
+    }
+
+    const std::vector<ms::ChapterInfo>& chapters_;
+    std::vector<GLuint> textures_;
+    glm::ivec2 loaded_{0}, pending_{0};
+    double since_ = 0.0;
+};
+
 int run(const ChooserOptions& opt) {
     const auto& all = ms::chapters();
-    std::vector<std::string> pictures;
-    for (const auto& c : all) pictures.push_back(thumbnail(c));
 
     const std::string fontFile = std::getenv("MATHSYNTH_FONT") && *std::getenv("MATHSYNTH_FONT") ? std::getenv("MATHSYNTH_FONT") : MATHSYNTH_FONT_FILE;
     ms::ui::readFontFile(fontFile);
@@ -130,8 +220,7 @@ int run(const ChooserOptions& opt) {
     std::optional<ms::ExecRequest> chosen;
     {
         ms::ui::UiLayer ui(context->nativeWindow(), context->contentScale(), fontFile, true);
-        std::vector<GLuint> textures;
-        for (const auto& p : pictures) textures.push_back(p.empty() ? 0 : upload(ms::image::readPng(p)));
+        Thumbnails thumbnails(all);
         auto open = [&](size_t i) {
             if (i >= all.size() || ms::chapterBinary(all[i].id).empty()) return;
             chosen = ms::ExecRequest{ms::chapterBinary(all[i].id), {"--lang", ms::i18n::code(ms::i18n::current())}};
@@ -164,11 +253,14 @@ int run(const ChooserOptions& opt) {
             const float gap = ImGui::GetStyle().ItemSpacing.x;
             const float cardW = (ImGui::GetContentRegionAvail().x - 2.0f * gap) / 3.0f;
             const float imgW = cardW - 2.0f * ImGui::GetStyle().FramePadding.x, imgH = imgW * float(kThumbH) / float(kThumbW);
+            const ImVec2 toPx = ImGui::GetIO().DisplayFramebufferScale;
+            thumbnails.fit({int(std::lround(imgW * toPx.x)), int(std::lround(imgH * toPx.y))}, glfwGetTime());
             for (size_t i = 0; i < all.size(); ++i) {
                 if (i % 3 != 0) ImGui::SameLine();
                 ImGui::BeginGroup();
                 ImGui::PushID(int(i));
-                const bool clicked = textures[i] ? ImGui::ImageButton(reinterpret_cast<ImTextureID>(std::uintptr_t(textures[i])), ImVec2(imgW, imgH))
+                const GLuint picture = thumbnails.texture(i);
+                const bool clicked = picture ? ImGui::ImageButton(reinterpret_cast<ImTextureID>(std::uintptr_t(picture)), ImVec2(imgW, imgH))
                                                  : ImGui::Button(all[i].id, ImVec2(cardW, imgH));
                 if (clicked) open(i);
                 ImGui::PopID();
@@ -199,7 +291,6 @@ int run(const ChooserOptions& opt) {
             }
             context->swapBuffers();
         }
-        if (!textures.empty()) glDeleteTextures(GLsizei(textures.size()), textures.data());
     }
     context.reset();
     if (!chosen) return 0;

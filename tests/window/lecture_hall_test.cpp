@@ -339,19 +339,42 @@ TEST(LectureHall, ChooserShowsTheChaptersAndOpensOne) {
     const std::string dir = ms::test::outputDir("lecture_hall/chooser");
     const std::string png = dir + "/chooser.png";
     fs::remove(png);
-    const auto r = ms::test::runProcess({gBinDir + "/mathsynth", "--screenshot", png, "--frames", "5"}, {}, 300);
+    const auto r = ms::test::runProcess({gBinDir + "/mathsynth", "--lang", "fr", "--screenshot", png, "--frames", "5"}, {}, 300);
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    // Each picture is the demo's own render: a real image, not a flat placeholder.
+    // Each picture is the demo's own render, in the chooser's language (issue 24: English with dot
+    // decimals in the French chooser) and at the card's size on screen: a real image, not a flat
+    // placeholder. The cache's file names carry the language and the size.
     const fs::path thumbs = fs::path(gBinDir).parent_path() / "thumbnails";
+    auto picture = [&](const std::string& id, const std::string& lang) {
+        fs::path newest;
+        for (const auto& e : fs::directory_iterator(thumbs))
+            if (e.path().filename().string().rfind(id + "." + lang + ".", 0) == 0 &&
+                (newest.empty() || fs::last_write_time(e.path()) > fs::last_write_time(newest)))
+                newest = e.path();
+        return newest;
+    };
     for (const char* id : {"homogeneous", "transforms", "projections", "rotations", "lighting", "shading"}) {
-        const std::string t = (thumbs / (std::string(id) + ".png")).string();
-        ASSERT_TRUE(fs::exists(t)) << t;
-        const ms::image::Image img = ms::image::readPng(t);
-        EXPECT_EQ(img.width, 384);
+        const fs::path t = picture(id, "fr");
+        ASSERT_FALSE(t.empty()) << "no French picture of " << id << " in " << thumbs;
+        ms::image::PngHeader size;
+        std::string language;
+        for (const auto& [k, v] : ms::image::readPngText(t.string(), &size))
+            if (k == "language") language = v;
+        EXPECT_EQ(language, "fr") << t;
+        // A third of the 1280-pixel window, less the margins: drawn 1:1, wider than the old 384.
+        EXPECT_GT(size.width, 384) << t;
+        EXPECT_LT(size.width, 1280 / 3) << t;
+        EXPECT_NEAR(double(size.width) / size.height, 16.0 / 9.0, 0.02) << t;
+        const ms::image::Image img = ms::image::readPng(t.string());
         const std::uint8_t* first = img.at(0, 0);
         EXPECT_GT(count(img, 0, 0, img.width, img.height, [&](const std::uint8_t* p) { return std::memcmp(p, first, 3) != 0; }), 1000)
             << id << "'s picture is flat";
     }
+    // The English chooser has pictures of its own, beside the French ones.
+    const std::string pngEn = dir + "/chooser-en.png";
+    ASSERT_EQ(ms::test::runProcess({gBinDir + "/mathsynth", "--lang", "en", "--screenshot", pngEn, "--frames", "2"}, {}, 300).exitCode, 0);
+    EXPECT_FALSE(picture("lighting", "en").empty());
+    EXPECT_FALSE(picture("lighting", "fr").empty()) << "the English pictures replaced the French ones";
     // Two rows of three cards below the heading: every cell of the window shows something varied.
     const ms::image::Image shot = ms::image::readPng(png);
     ASSERT_EQ(shot.width, 1280);
