@@ -109,6 +109,7 @@ add_library(mathsynth STATIC
   ui/plot.cpp
   ui/theme_style.cpp
   ui/ui_layer.cpp
+  ui/label_layout.cpp
   ui/widgets.cpp
   ${GL_GEN_DIR}/gl_functions.cpp
 )

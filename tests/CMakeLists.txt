@@ -23,6 +23,7 @@ add_executable(unit_tests
   unit/test_read_file.cpp
   unit/test_geom_notation.cpp
   unit/test_theme.cpp
+  unit/test_label_layout.cpp
 )
 target_link_libraries(unit_tests PRIVATE mathsynth mathsynth_test_support GTest::gtest_main Eigen3::Eigen)
 add_dependencies(unit_tests mathsynth_locale)  # the French catalog the language tests read

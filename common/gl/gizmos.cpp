@@ -83,7 +83,7 @@ void Gizmos::axes(const glm::vec3& o, float length, const char* names[3]) {
 
 void Gizmos::axis(int a, const glm::vec3& from, const glm::vec3& to, const char* name, float radius, float labelAt) {
     arrow(from, to, axisColour(a), radius);
-    label(from + (to - from) * labelAt, name, axisColour(a), kAxisLetterSize);
+    label(from + (to - from) * labelAt, name, axisColour(a), kAxisLetterSize, kAxisLabelPriority);
 }
 
 void Gizmos::grid(int half, float step, float shade) {
@@ -97,8 +97,8 @@ void Gizmos::grid(int half, float step, float shade) {
     }
 }
 
-void Gizmos::label(const glm::vec3& pos, const std::string& text, const glm::vec3& color, float size) {
-    if (finite(pos)) pendingLabels_.push_back({pos, text, color, size});
+void Gizmos::label(const glm::vec3& pos, const std::string& text, const glm::vec3& color, float size, int priority) {
+    if (finite(pos)) pendingLabels_.push_back({pos, text, color, size, priority});
 }
 
 const gl::Mesh& Gizmos::meshFor(Shape s) const {
@@ -149,7 +149,7 @@ void Gizmos::flush(const glm::mat4& view, const glm::mat4& proj, const glm::ivec
         const glm::vec3 ndc = glm::vec3(clip) / clip.w;
         if (std::fabs(ndc.x) > 1.2f || std::fabs(ndc.y) > 1.2f || ndc.z > 1.0f) continue;
         const glm::vec2 px(vp.x + (ndc.x * 0.5f + 0.5f) * vp.z, fb.y - (vp.y + (ndc.y * 0.5f + 0.5f) * vp.w));
-        labels_.push_back({px, {vp.x, fb.y - vp.y - vp.w, vp.z, vp.w}, l.text, glm::vec4(l.color, 1), l.size});
+        labels_.push_back({px, {vp.x, fb.y - vp.y - vp.w, vp.z, vp.w}, l.text, glm::vec4(l.color, 1), l.size, l.priority});
     }
     solids_.clear();
     lines_.vertices.clear();

@@ -22,6 +22,9 @@ struct ScreenLabel {
     std::string text;
     glm::vec4 color;
     float size = 1.0f;  // times the panel font's size (the axes' i, j, k: kAxisLetterSize)
+    // Which label keeps its place when two would overlap: the higher (the axes' letters yield
+    // to the points' labels); equal ones in the order queued.
+    int priority = 0;
 };
 
 class Gizmos {
@@ -52,7 +55,9 @@ public:
     void axis(int a, const glm::vec3& from, const glm::vec3& to, const char* name, float radius, float labelAt = 1.12f);
     // The theme's grid colour, times `shade` (homogeneous's fainter projective grid: 0.6875).
     void grid(int half, float step, float shade = 1.0f);
-    void label(const glm::vec3& pos, const std::string& text, const glm::vec3& color = glm::vec3(1.0f), float size = 1.0f);
+    void label(const glm::vec3& pos, const std::string& text, const glm::vec3& color = glm::vec3(1.0f), float size = 1.0f,
+               int priority = 0);
+    static constexpr int kAxisLabelPriority = -1;  // i, j, k make way for what the slide is about
 
     // Draws everything queued with these matrices into `viewport` (GL origin) and
     // projects the labels; clears the queue.
@@ -72,6 +77,7 @@ private:
         std::string text;
         glm::vec3 color;
         float size;
+        int priority;
     };
     const gl::Mesh& meshFor(Shape s) const;
     void themedLine(const glm::vec3& a, const glm::vec3& b, const glm::vec3& color);  // a colour of the theme's: as it is

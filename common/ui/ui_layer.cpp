@@ -20,6 +20,7 @@
 #include "ui/font_file.hpp"
 #include "ui/imgui_gl3.hpp"
 #include "ui/theme_style.hpp"
+#include "ui/label_layout.hpp"
 
 namespace ms::ui {
 
@@ -118,16 +119,26 @@ void UiLayer::drawLabels(const std::vector<gl::ScreenLabel>& labels) {
     // The box over the scene's background, as the blend will draw it: a label's colour is kept
     // at 4.5:1 (WCAG AA for text) against it, whatever colour the demo chose it for.
     const glm::vec3 box = colour::over(theme.labelBox, theme.sceneBg);
+    // The box drawn is the text and its background margin (3 px each side, 1 px above and below,
+    // times the label's size): boxes that do not overlap have legible text.
+    std::vector<LabelBox> boxes;
+    boxes.reserve(labels.size());
     for (const auto& l : labels) {
-        const ImVec2 a(l.clip.x * s.x, l.clip.y * s.y), b((l.clip.x + l.clip.z) * s.x, (l.clip.y + l.clip.w) * s.y);
-        draw->PushClipRect(a, b, true);
-        const float fontSize = ImGui::GetFontSize() * l.size;
-        const ImVec2 size = ImGui::GetFont()->CalcTextSizeA(fontSize, FLT_MAX, 0.0f, l.text.c_str());
-        const ImVec2 p(l.pos.x * s.x - size.x * 0.5f, l.pos.y * s.y - size.y * 0.5f);
-        const float pad = 3.0f * l.size;
-        draw->AddRectFilled(ImVec2(p.x - pad, p.y - 1), ImVec2(p.x + size.x + pad, p.y + size.y + 1),
-                            imColour32(glm::vec3(theme.labelBox), theme.labelBox.a), 3.0f * l.size);
-        draw->AddText(ImGui::GetFont(), fontSize, p, imColour32(colour::withContrast(glm::vec3(l.color), box, 4.5), l.color.a), l.text.c_str());
+        const glm::vec2 margin(3.0f * l.size, 1.0f);
+        const ImVec2 text = ImGui::GetFont()->CalcTextSizeA(ImGui::GetFontSize() * l.size, FLT_MAX, 0.0f, l.text.c_str());
+        boxes.push_back({l.pos * s, glm::vec2(text.x, text.y) + 2.0f * margin,
+                         glm::vec4(l.clip.x * s.x, l.clip.y * s.y, l.clip.z * s.x, l.clip.w * s.y), l.priority});
+    }
+    const std::vector<glm::vec2> corners = placeLabels(boxes);
+    for (size_t i = 0; i < labels.size(); ++i) {
+        const auto& l = labels[i];
+        const glm::vec2 margin(3.0f * l.size, 1.0f);
+        const glm::vec4& c = boxes[i].clip;
+        draw->PushClipRect(ImVec2(c.x, c.y), ImVec2(c.x + c.z, c.y + c.w), true);
+        const glm::vec2 a = corners[i], b = corners[i] + boxes[i].size;
+        draw->AddRectFilled(ImVec2(a.x, a.y), ImVec2(b.x, b.y), imColour32(glm::vec3(theme.labelBox), theme.labelBox.a), 3.0f * l.size);
+        draw->AddText(ImGui::GetFont(), ImGui::GetFontSize() * l.size, ImVec2(a.x + margin.x, a.y + margin.y),
+                      imColour32(colour::withContrast(glm::vec3(l.color), box, 4.5), l.color.a), l.text.c_str());
         draw->PopClipRect();
     }
 }
