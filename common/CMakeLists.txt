@@ -100,6 +100,7 @@ add_library(mathsynth STATIC
   ui/imgui_compat.cpp
   ui/imgui_gl3.cpp
   ui/plot.cpp
+  ui/ui_scale.cpp
   ui/ui_layer.cpp
   ui/widgets.cpp
   ${GL_GEN_DIR}/gl_functions.cpp

@@ -21,6 +21,7 @@ add_executable(unit_tests
   unit/test_preset_file.cpp
   unit/test_course.cpp
   unit/test_read_file.cpp
+  unit/test_ui_scale.cpp
 )
 target_link_libraries(unit_tests PRIVATE mathsynth mathsynth_test_support GTest::gtest_main Eigen3::Eigen)
 add_dependencies(unit_tests mathsynth_locale)  # the French catalog the language tests read
@@ -70,6 +71,7 @@ add_executable(render_tests
   render/test_lecture_render.cpp
   render/test_probe.cpp
   render/test_exercise_views.cpp
+  render/test_ui_scale_render.cpp
 )
 target_link_libraries(render_tests PRIVATE mathsynth_test_support mathsynth GTest::gtest_main)
 target_compile_definitions(render_tests PRIVATE MATHSYNTH_HAVE_OSMESA=$<BOOL:${MATHSYNTH_HAVE_OSMESA}>)

@@ -85,6 +85,14 @@ private:
         if (glDebug_) glDebug_->check(where);
     }
     void frameStep(float dt, bool draw);
+    // The UI scale this frame wants: --ui-scale or Ctrl+= / Ctrl+- when given; else, full screen
+    // or in lecture mode, the automatic scale of the screen's height (ui/ui_scale.hpp); else the
+    // monitor's content scale (1 offscreen). applyUiScale rebuilds the UI when it changed.
+    float wantedUiScale() const;
+    void applyUiScale();
+    // Ctrl+= (+1), Ctrl+- (-1), Ctrl+0 (0: back to the automatic scale).
+    void stepUiScale(int direction);
+    static float itemsPastRightEdge();
     // Demo::paramsChanged() once when a parameter was written, or the scene area moved or was
     // resized (a pane's aspect), since the last time.
     void deriveDemoState() {
@@ -175,7 +183,9 @@ private:
     std::unique_ptr<Recorder> recorder_;  // --record, F9
     std::string presetsPath_;
     std::optional<ShotState> fromShot_;  // --from
-    float uiScale_ = 1.0f;
+    float uiScale_ = 1.0f;      // the scale the UI is built for now
+    float capPerPx_ = 0.0f;     // the UI font's capital height at 1 px (ui/font_file.hpp)
+    float panelOverflowPx_ = 0.0f;  // how far the panel's widest item ran past its right edge (0: none)
     bool openSavePopup_ = false, focusSaveName_ = false, savePopupShown_ = false;
     int saveKey_ = 0;  // Enter or Esc pressed while the popup showed
     char saveName_[64] = {};

@@ -62,8 +62,12 @@ void App::drawExerciseDifference(glm::ivec2 fb) {
 void App::frameStep(float dt, bool draw) {
     const glm::ivec2 fb = context_->framebufferSize();
     const bool panel = !opt_.noUi && showPanel_;
+    applyUiScale();  // full screen, lecture mode or Ctrl+= / Ctrl+- may have changed it since the last frame
     const float uiScale = ui_->scale();
-    panelWidth_ = panel ? std::min(float(fb.x) * 0.42f, 430.0f * uiScale * ImGui::GetIO().DisplayFramebufferScale.x) : 0.0f;
+    // The panel widens with the scale, at most to 42 % of the width at scale 1 (as the goldens
+    // were drawn) and to half of it from scale 1.2 on: the scene keeps at least half the width.
+    const float maxShare = std::min(0.5f, 0.42f * std::max(1.0f, uiScale));
+    panelWidth_ = panel ? std::min(float(fb.x) * maxShare, 430.0f * uiScale * ImGui::GetIO().DisplayFramebufferScale.x) : 0.0f;
     const int px = int(panelWidth_);
     frame_.framebuffer = fb;
     frame_.viewport = glm::ivec4(px, 0, std::max(1, fb.x - px), std::max(1, fb.y));

@@ -30,7 +30,14 @@ void App::handleInput() {
     };
     const auto keys = ui_->takeShortcutKeys({GLFW_KEY_PAGE_DOWN, GLFW_KEY_PAGE_UP, GLFW_KEY_HOME, GLFW_KEY_F1, GLFW_KEY_F2, GLFW_KEY_F9,
                                              GLFW_KEY_F11, GLFW_KEY_F12, GLFW_KEY_B, GLFW_KEY_PERIOD, GLFW_KEY_L, GLFW_KEY_ESCAPE,
-                                             GLFW_KEY_S, GLFW_KEY_ENTER, GLFW_KEY_KP_ENTER});
+                                             GLFW_KEY_S, GLFW_KEY_ENTER, GLFW_KEY_KP_ENTER, GLFW_KEY_EQUAL, GLFW_KEY_MINUS,
+                                             GLFW_KEY_0, GLFW_KEY_6, GLFW_KEY_KP_ADD, GLFW_KEY_KP_SUBTRACT, GLFW_KEY_KP_0});
+    // Ctrl+- on a French (AZERTY) keyboard is the key a US one calls 6 (where ImGui does not
+    // translate keys by the layout, as 1.86 does not): its printed name says which it is.
+    auto printsMinus = [](int key) {
+        const char* name = glfwGetKeyName(key, 0);
+        return name && std::string(name) == "-";
+    };
     const int chapter = chapterIndex(info_.id);
     for (const auto [key, ctrlAtPress] : keys) {
         const bool ctrl = ctrlAtPress || ctrlDown();
@@ -101,6 +108,19 @@ void App::handleInput() {
                     std::snprintf(saveName_, sizeof saveName_, "%s", next.c_str());
                     saveError_.clear();
                 }
+                break;
+            case GLFW_KEY_EQUAL:
+            case GLFW_KEY_KP_ADD:
+                if (ctrl) stepUiScale(+1);
+                break;
+            case GLFW_KEY_MINUS:
+            case GLFW_KEY_KP_SUBTRACT:
+            case GLFW_KEY_6:
+                if (ctrl && (key != GLFW_KEY_6 || printsMinus(key))) stepUiScale(-1);
+                break;
+            case GLFW_KEY_0:
+            case GLFW_KEY_KP_0:
+                if (ctrl) stepUiScale(0);
                 break;
             case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(static_cast<GLFWwindow*>(context_->nativeWindow()), GLFW_TRUE); break;
             default: break;

@@ -39,6 +39,10 @@ int App::runOffscreen(const std::string& shot, Clock::time_point t0) {
         if (i == 0) startupMs = msSince(t0);
         if (opt_.bench > 0 && i >= 10) frameMs.push_back(msSince(f0));
     }
+    // The layout at this scale, for the tests and whoever tunes it: any item cut by the panel's edge.
+    if (opt_.verbose && !opt_.noUi && showPanel_)
+        std::fprintf(stderr, "%s: UI scale %g, panel %d px, items past its right edge: %.0f px\n", info_.id, double(uiScale_),
+                     int(panelWidth_), double(panelOverflowPx_));
     const double cpuMsPerFrame = opt_.bench > 0 ? (processCpuMs() - cpuStartMs) / double(opt_.bench) : 0.0;
     gl::checkError("the last frame");
     if (opt_.probe) {

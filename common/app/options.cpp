@@ -146,7 +146,7 @@ const Flag kFlagTable[] = {
     {"--panel-hidden", nullptr, N_("window: start with the panel hidden (F1 shows it)"),
      [](Options& o, const std::string&, const std::string&) { o.panelHidden = true; }},
     {"--no-ui", nullptr, N_("hide the panel"), [](Options& o, const std::string&, const std::string&) { o.noUi = true; }},
-    {"--ui-scale", "S", N_("UI scale from 0.5 to 4 (default: the monitor's content scale)"),
+    {"--ui-scale", "S", N_("UI scale from 0.5 to 4 (default: the monitor's content scale; full screen and --lecture: capitals 2 percent of the screen's height)"),
      [](Options& o, const std::string& f, const std::string& v) { o.uiScale = float(number(f, v, 0.5, 4.0, _("a number from 0.5 to 4"))); }},
     {"--probe", "X,Y", N_("print the demo's readout for that pixel after the last frame"),
      [](Options& o, const std::string& f, const std::string& v) { o.probe = pair(f, v, ',', 0, 8191, _("X,Y pixel coordinates, e.g. 640,360")); }},
@@ -249,6 +249,9 @@ std::string usageText(const char* id, const char* title, const char* chapter, co
         s += "  " + l + std::string(width - displayWidth(l) + 2, ' ') + help + "\n";
     }
     s += "\n";
+    s += _(R"(Text size (window): Ctrl+= / Ctrl+- larger / smaller panel and captions, Ctrl+0 back to the
+automatic size (full screen and --lecture: capitals 2 percent of the screen's height).
+)");
     s += _(R"(Keys (window): PageDown/PageUp next/previous preset, Home reset, F1 hide panel,
 F2 French/English, F11 full screen, B or . black screen, L lecture captions,
 Ctrl+PageDown/Ctrl+PageUp next/previous chapter, F12 screenshot, F9 start/stop recording,

@@ -2,11 +2,15 @@
 // the live mathematics and the parameters; and lecture mode's captions.
 #include <algorithm>
 #include <cfloat>
+#include <cstdio>
 #include <string>
+#include <vector>
 
 #include <imgui.h>
+#include <imgui_internal.h>
 
 #include "app/app.hpp"
+#include "ui/ui_scale.hpp"
 #include "ui/widgets.hpp"
 
 using ms::i18n::format;
@@ -19,22 +23,26 @@ void App::drawPanel() {
     const float s = ImGui::GetIO().DisplayFramebufferScale.x;
     // What changes every frame (clock, frame time) lives in a small status strip
     // below the panel, so that the panel itself is redrawn only when it changes.
+    // Its lines wrap when the panel is narrow (a high UI scale): each is measured before the strip is placed.
     const ImGuiStyle& style = ImGui::GetStyle();
-    const int statusLines = lastShot_.empty() ? 2 : 3;
-    const float statusHeight = statusLines * ImGui::GetTextLineHeightWithSpacing() + 2.0f * style.WindowPadding.y;
+    std::vector<std::string> status;
+    if (fixedClock_) status.push_back(format(_("t = {1} s (fixed clock) · frame time hidden"), {ui::num(float(clock_))}));
+    else
+        status.push_back(format(_("{1} ms / frame · {2} FPS"),
+                                {ui::num(float(smoothedFrameMs_)), ui::num(smoothedFrameMs_ > 0 ? float(1000.0 / smoothedFrameMs_) : 0.0f, 0)}));
+    status.push_back(_("PgUp/PgDn presets · Home reset · F12 screenshot"));  // same text on every backend: goldens compare across them
+    if (!lastShot_.empty()) status.push_back(format(_("screenshot: {1}"), {lastShot_}));
+    const float statusWidth = panelWidth_ / s - 2.0f * style.WindowPadding.x;
+    float statusHeight = 2.0f * style.WindowPadding.y;
+    for (const std::string& line : status) statusHeight += ui::wrappedHeight(line, statusWidth) + style.ItemSpacing.y;
     constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                                         ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoSavedSettings |
                                         ImGuiWindowFlags_NoBackground;
     ImGui::SetNextWindowPos(ImVec2(view->Pos.x, view->Pos.y + view->Size.y - statusHeight));
     ImGui::SetNextWindowSize(ImVec2(panelWidth_ / s, statusHeight));
     ImGui::Begin("mathsynth-status", nullptr, kFixed | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoInputs);
-    if (fixedClock_) ImGui::TextDisabled("%s", format(_("t = {1} s (fixed clock) · frame time hidden"), {ui::num(float(clock_))}).c_str());
-    else
-        ImGui::TextDisabled("%s", format(_("{1} ms / frame · {2} FPS"),
-                                         {ui::num(float(smoothedFrameMs_)), ui::num(smoothedFrameMs_ > 0 ? float(1000.0 / smoothedFrameMs_) : 0.0f, 0)})
-                                      .c_str());
-    ImGui::TextDisabled("%s", _("PgUp/PgDn presets · Home reset · F12 screenshot"));  // same text on every backend: goldens compare across them
-    if (!lastShot_.empty()) ImGui::TextDisabled("%s", format(_("screenshot: {1}"), {lastShot_}).c_str());
+    for (const std::string& line : status) ui::muted(line);
+    panelOverflowPx_ = itemsPastRightEdge() * s;
     ImGui::End();
 
     ImGui::SetNextWindowPos(view->Pos);
@@ -53,19 +61,28 @@ void App::drawPanel() {
     if (!presets.empty()) {
         ImGui::Separator();
         const char* current = preset_ >= 0 ? tr(presets[size_t(preset_)].title.c_str()) : _("(no preset)");
-        ImGui::SetNextItemWidth(-1.0f);
-        if (ImGui::BeginCombo("##preset", current)) {
+        // A title longer than the combo's preview is written whole, wrapped, above a combo that is
+        // only its arrow (beside the buttons): a step's title is never cut.
+        const float preview = ImGui::GetContentRegionAvail().x - ImGui::GetFrameHeight() - 2.0f * style.FramePadding.x;
+        const bool wrapTitle = ImGui::CalcTextSize(current).x > preview;
+        if (wrapTitle) ui::formula(current);
+        else ImGui::SetNextItemWidth(-1.0f);
+        if (ImGui::BeginCombo("##preset", current, wrapTitle ? ImGuiComboFlags_NoPreview : ImGuiComboFlags_None)) {
             for (int i = 0; i < int(presets.size()); ++i)
                 if (ImGui::Selectable(tr(presets[size_t(i)].title.c_str()), i == preset_)) goToPreset(i);
             ImGui::EndCombo();
         }
-        if (ImGui::Button((std::string(_("◀ Prev")) + "##prev").c_str())) goToPreset(preset_ < 0 ? -1 : preset_ - 1);
-        ImGui::SameLine();
-        if (ImGui::Button((std::string(_("Next ▶")) + "##next").c_str())) goToPreset(preset_ + 1);
-        ImGui::SameLine();
-        if (ImGui::Button((std::string(_("Reset")) + "##reset").c_str())) resetToPreset();
-        ImGui::SameLine();
-        ImGui::TextDisabled("%d / %d", preset_ + 1, int(presets.size()));
+        const std::string prev = std::string(_("◀ Prev")) + "##prev", next = std::string(_("Next ▶")) + "##next",
+                          reset = std::string(_("Reset")) + "##reset";
+        if (wrapTitle) ui::sameLineIfFits(ui::buttonWidth(prev.c_str()));
+        if (ImGui::Button(prev.c_str())) goToPreset(preset_ < 0 ? -1 : preset_ - 1);
+        ui::sameLineIfFits(ui::buttonWidth(next.c_str()));
+        if (ImGui::Button(next.c_str())) goToPreset(preset_ + 1);
+        ui::sameLineIfFits(ui::buttonWidth(reset.c_str()));
+        if (ImGui::Button(reset.c_str())) resetToPreset();
+        const std::string count = std::to_string(preset_ + 1) + " / " + std::to_string(presets.size());
+        ui::sameLineIfFits(ImGui::CalcTextSize(count.c_str()).x);
+        ImGui::TextDisabled("%s", count.c_str());
     }
     // The live mathematics first: it is what the lecture points at; the sliders follow.
     // "##id" keeps each header's open/closed state when the language changes.
@@ -83,7 +100,35 @@ void App::drawPanel() {
         ImGui::PopItemWidth();
         ui::note(_("Drag: orbit · right-drag: pan · wheel: zoom"));
     }
+    panelOverflowPx_ = std::max(panelOverflowPx_, itemsPastRightEdge() * s);
     ImGui::End();
+}
+
+// How far, in ImGui units, the current window's items reach past its right edge this frame: 0
+// when every label, matrix and line fits (ImGui grows CursorMaxPos with each item it lays out).
+float App::itemsPastRightEdge() {
+    const ImGuiWindow* w = ImGui::GetCurrentWindow();
+    return std::max(0.0f, w->DC.CursorMaxPos.x - w->WorkRect.Max.x);
+}
+
+float App::wantedUiScale() const {
+    if (opt_.uiScale > 0.0f) return opt_.uiScale;
+    if (!context_->isWindow()) return lecture_ ? ui::autoUiScale(context_->screenHeight(), capPerPx_) : 1.0f;
+    return context_->fullscreen() || lecture_ ? ui::autoUiScale(context_->screenHeight(), capPerPx_) : context_->contentScale();
+}
+
+void App::applyUiScale() {
+    const float wanted = wantedUiScale();
+    if (wanted == uiScale_) return;
+    ui_->setScale(wanted);
+    uiScale_ = wanted;
+    if (opt_.verbose) std::fprintf(stderr, "%s: UI scale %g\n", info_.id, double(wanted));
+}
+
+// Ctrl+= / Ctrl+- choose a scale (kept by a chapter switch, as --ui-scale is); Ctrl+0 goes back
+// to the automatic one. The fonts are built again at the next frame, at the new size.
+void App::stepUiScale(int direction) {
+    opt_.uiScale = direction == 0 ? 0.0f : ui::steppedUiScale(uiScale_, direction);
 }
 
 // FR | EN on the title line, right-aligned: the language changes live, the next
@@ -112,18 +157,27 @@ void App::drawLecture() {
     const float s = ImGui::GetIO().DisplayFramebufferScale.x;
     const ImGuiViewport* view = ImGui::GetMainViewport();
     const float left = view->Pos.x + panelWidth_ / s, width = view->Size.x - panelWidth_ / s;
-    const float titleSize = ui::UiLayer::kCaptionFontPx * ui_->scale(), captionSize = 0.8f * titleSize;
-    const float margin = 0.5f * titleSize, pad = 0.45f * titleSize;
     const auto& presets = params_.presets();
     const Preset* step = preset_ >= 0 ? &presets[size_t(preset_)] : nullptr;
     const std::string title = step ? tr(step->title) : std::string(info_.chapter) + "  " + tr(info_.title);
     const std::string caption = step ? (step->caption.empty() ? "" : tr(step->caption)) : tr(info_.summary);
     const std::string number = (step ? std::to_string(preset_ + 1) : std::string("–")) + " / " + std::to_string(presets.size());
-    const float numberWidth = font->CalcTextSizeA(titleSize, FLT_MAX, 0.0f, number.c_str()).x;
-    const float wrap = std::max(40.0f, width - 2.0f * (margin + pad));
-    const ImVec2 titleExtent = font->CalcTextSizeA(titleSize, FLT_MAX, wrap - numberWidth - pad, title.c_str());
-    const ImVec2 captionExtent = caption.empty() ? ImVec2(0, 0) : font->CalcTextSizeA(captionSize, FLT_MAX, wrap, caption.c_str());
-    const float height = titleExtent.y + (caption.empty() ? 0.0f : 0.35f * titleSize + captionExtent.y) + 2.0f * pad;
+    // The band takes at most a third of the scene's height: past it (a high UI scale, a long
+    // caption) its font is made smaller, down to the size that still gives capitals 2 % of the height.
+    const float minTitleSize = ui::kMinCapFraction * view->Size.y / std::max(0.3f, capPerPx_ * 0.8f);
+    float titleSize = ui::UiLayer::kCaptionFontPx * ui_->scale(), captionSize = 0, margin = 0, pad = 0, numberWidth = 0, wrap = 0, height = 0;
+    ImVec2 titleExtent, captionExtent;
+    for (;;) {
+        captionSize = 0.8f * titleSize;
+        margin = 0.5f * titleSize, pad = 0.45f * titleSize;
+        numberWidth = font->CalcTextSizeA(titleSize, FLT_MAX, 0.0f, number.c_str()).x;
+        wrap = std::max(40.0f, width - 2.0f * (margin + pad));
+        titleExtent = font->CalcTextSizeA(titleSize, FLT_MAX, wrap - numberWidth - pad, title.c_str());
+        captionExtent = caption.empty() ? ImVec2(0, 0) : font->CalcTextSizeA(captionSize, FLT_MAX, wrap, caption.c_str());
+        height = titleExtent.y + (caption.empty() ? 0.0f : 0.35f * titleSize + captionExtent.y) + 2.0f * pad;
+        if (height <= view->Size.y / 3.0f || titleSize * 0.9f < minTitleSize) break;
+        titleSize *= 0.9f;
+    }
     const ImVec2 a(left + margin, view->Pos.y + view->Size.y - margin - height);
     const ImVec2 b(left + width - margin, view->Pos.y + view->Size.y - margin);
     ImDrawList* draw = ImGui::GetForegroundDrawList();

@@ -12,6 +12,7 @@
 #include "core/language.hpp"
 #include "core/read_file.hpp"
 #include "app/number.hpp"
+#include "ui/widgets.hpp"
 
 namespace ms {
 
@@ -285,7 +286,9 @@ void Param::reset() {
 }
 
 bool Param::drawWidget() {
-    const std::string id = tr(displayLabel()) + (unit_.empty() ? "" : " (" + tr(unit_) + ")") + "##" + name_;
+    // The label above the widget where it would be clipped beside it (a long French label, a high UI scale).
+    const std::string label = tr(displayLabel()) + (unit_.empty() ? "" : " (" + tr(unit_) + ")");
+    const std::string id = type_ == ParamType::Bool ? std::string() : ui::fieldLabel(label, name_);
     const char* f = format_.empty() ? "%.3f" : format_.c_str();
     bool changed = false;
     if (highlight_ > 0.0f) {
@@ -303,7 +306,7 @@ bool Param::drawWidget() {
         case ParamType::Int:
             changed = ImGui::SliderInt(id.c_str(), static_cast<int*>(target_), int(min_), int(max_), "%d", ImGuiSliderFlags_AlwaysClamp);
             break;
-        case ParamType::Bool: changed = ImGui::Checkbox(id.c_str(), static_cast<bool*>(target_)); break;
+        case ParamType::Bool: changed = ui::checkbox(label, name_, static_cast<bool*>(target_)); break;
         case ParamType::Enum: {
             int* v = static_cast<int*>(target_);
             // A choice is --set syntax (ASCII, the same in every language); shown translated

@@ -158,7 +158,7 @@ int App::run() {
 
     // A bad font is refused before any context exists (UiLayer reads it again, checked the same way).
     const std::string fontFile = envOr("MATHSYNTH_FONT", MATHSYNTH_FONT_FILE);
-    ui::readFontFile(fontFile);
+    capPerPx_ = ui::capHeightPerPx(ui::readFontFile(fontFile));
 
     createContext();
     if (opt_.verbose)
@@ -167,11 +167,10 @@ int App::run() {
     shaders_ = std::make_unique<gl::ShaderLibrary>(shaderRoot);
     shaders_->setStrict(opt_.glDebug);
     shaders_->setVerbose(opt_.verbose);
-    const float uiScale = opt_.uiScale > 0.0f ? opt_.uiScale : (context_->isWindow() ? context_->contentScale() : 1.0f);
     lecture_ = opt_.lecture;
     showPanel_ = !opt_.panelHidden;
-    uiScale_ = uiScale;
-    ui_ = std::make_unique<ui::UiLayer>(context_->nativeWindow(), uiScale, fontFile, context_->isWindow() || opt_.lecture);
+    uiScale_ = wantedUiScale();
+    ui_ = std::make_unique<ui::UiLayer>(context_->nativeWindow(), uiScale_, fontFile, context_->isWindow() || opt_.lecture);
     gizmos_ = std::make_unique<gl::Gizmos>();
     gizmos_->init(*shaders_);
     if (!opt_.exerciseImpl.empty() && opt_.exercise.empty())

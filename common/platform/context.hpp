@@ -46,6 +46,9 @@ public:
     // stands when not full screen, in the units --window-pos and --size take (none on Wayland,
     // where a client cannot know or choose its position).
     virtual int monitorNumber() const { return 0; }
+    // The height in pixels of the screen the picture is shown on: the window's monitor (its video
+    // mode), the framebuffer offscreen. The automatic UI scale is chosen from it.
+    virtual int screenHeight() const { return framebufferSize().y; }
     virtual std::optional<glm::ivec2> windowedPos() const { return std::nullopt; }
     virtual glm::ivec2 windowedSize() const { return framebufferSize(); }
     // Extra identification for --verbose (EGL device, etc.).

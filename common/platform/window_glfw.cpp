@@ -146,6 +146,11 @@ public:
             if (monitors[i] == m) return i + 1;
         return 0;
     }
+    int screenHeight() const override {
+        GLFWmonitor* m = currentMonitor();
+        const GLFWvidmode* mode = m ? glfwGetVideoMode(m) : nullptr;
+        return mode ? mode->height : framebufferSize().y;
+    }
     std::optional<glm::ivec2> windowedPos() const override {
         if (isWayland()) return std::nullopt;
         glm::ivec2 p = windowed_.first;

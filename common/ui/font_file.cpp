@@ -95,6 +95,14 @@ public:
         return out;
     }
 
+    // After check(): the height of a capital E (its outline's top above the baseline) for the
+    // font loaded 1 px high as ImGui loads it (stbtt_ScaleForPixelHeight: ascender - descender).
+    float capPerPx() const {
+        const unsigned g = glyphOf(U'E');
+        if (g == 0 || locaEntry(g) == locaEntry(g + 1)) return 0.0f;
+        return float(s16(glyf_.offset + locaEntry(g) + 8)) / float(lineHeight_);  // the glyph header's yMax
+    }
+
 private:
     std::uint8_t u8(std::uint64_t at) const {
         if (at >= d_.size()) throw Bad{"a field lies past the end of the file"};
@@ -375,6 +383,16 @@ std::string fontProblem(const std::vector<unsigned char>& data) {
     if (missing.size() > 12) list += ", …";
     return i18n::format(_("it cannot draw {1} of the {2} characters the panel uses ({3})"),
                         {std::to_string(missing.size()), std::to_string(neededCharacters().size()), list});
+}
+
+float capHeightPerPx(const std::vector<unsigned char>& data) {
+    try {
+        FontChecker checker(data);
+        checker.check();
+        return checker.capPerPx();
+    } catch (const Bad&) {
+        return 0.0f;
+    }
 }
 
 std::vector<unsigned char> readFontFile(const std::string& path) {

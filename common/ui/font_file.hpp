@@ -35,6 +35,11 @@ std::vector<unsigned char> readFontFile(const std::string& path);
 // else what is wrong with it (the missing characters named, with their code points).
 std::string fontProblem(const std::vector<unsigned char>& data);
 
+// The height of a capital E of the font loaded 1 px high, as ImGui sizes a font (ascender to
+// descender): a panel font of S px has capitals S * capHeightPerPx px high (0.626 for DejaVu
+// Sans: 1493 / 2384 font units). 0 for a font fontProblem refuses.
+float capHeightPerPx(const std::vector<unsigned char>& data);
+
 // What the UI draws in both languages: printable ASCII, the French alphabet (accents,
 // « », œ, the no-break spaces), the Greek letters and mathematical symbols of the panel.
 std::vector<char32_t> neededCharacters();

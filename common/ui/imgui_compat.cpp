@@ -69,6 +69,11 @@ ImGuiKey namedKey(int glfwKey) {
         case GLFW_KEY_KP_ENTER: return ImGuiKey_KeypadEnter;
         case GLFW_KEY_TAB: return ImGuiKey_Tab;
         case GLFW_KEY_PERIOD: return ImGuiKey_Period;
+        case GLFW_KEY_EQUAL: return ImGuiKey_Equal;
+        case GLFW_KEY_MINUS: return ImGuiKey_Minus;
+        case GLFW_KEY_KP_ADD: return ImGuiKey_KeypadAdd;
+        case GLFW_KEY_KP_SUBTRACT: return ImGuiKey_KeypadSubtract;
+        case GLFW_KEY_KP_0: return ImGuiKey_Keypad0;
         case GLFW_KEY_LEFT: return ImGuiKey_LeftArrow;
         case GLFW_KEY_RIGHT: return ImGuiKey_RightArrow;
         case GLFW_KEY_UP: return ImGuiKey_UpArrow;

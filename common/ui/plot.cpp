@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <imgui.h>
 
+#include "ui/widgets.hpp"
+
 namespace ms::ui {
 
 void plot(const char* title, const std::vector<std::vector<float>>& series, const std::vector<glm::vec3>& colors, float yMin,
           float yMax, float t) {
-    ImGui::TextUnformatted(title);
+    formula(title);  // wrapped: a long title is never cut by the panel's edge
     const ImVec2 size(ImGui::GetContentRegionAvail().x, ImGui::GetTextLineHeight() * 4.0f);
     const ImVec2 o = ImGui::GetCursorScreenPos();
     ImDrawList* draw = ImGui::GetWindowDrawList();

@@ -16,6 +16,7 @@
 #include "gl/state.hpp"
 #include "ui/font_file.hpp"
 #include "ui/imgui_gl3.hpp"
+#include "ui/ui_scale.hpp"
 
 namespace ms::ui {
 
@@ -45,7 +46,7 @@ static_assert(sizeof(ImWchar) == sizeof(unsigned short));
 const unsigned short* glyphRanges() { return kGlyphRanges; }
 
 UiLayer::UiLayer(void* window, float scale, const std::string& fontFile, bool captionFont)
-    : windowed_(window != nullptr), keys_(static_cast<GLFWwindow*>(window)), scale_(scale) {
+    : windowed_(window != nullptr), keys_(static_cast<GLFWwindow*>(window)) {
     // Where the framebuffer is denser than the window (HiDPI on Wayland), ImGui's units are
     // window units: that part of the content scale is applied by the framebuffer, not the style.
     float density = 1.0f;
@@ -54,30 +55,55 @@ UiLayer::UiLayer(void* window, float scale, const std::string& fontFile, bool ca
         glfwGetWindowSize(static_cast<GLFWwindow*>(window), &w, &h);
         glfwGetFramebufferSize(static_cast<GLFWwindow*>(window), &fbw, &fbh);
         if (w > 0 && fbw > w) density = float(fbw) / float(w);
-        scale_ = scale / density;
     }
+    density_ = density;
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // no imgui.ini in the current folder: layout is ours, and reproducible
     io.LogFilename = nullptr;
     ImGui::StyleColorsDark();
-    ImGuiStyle& style = ImGui::GetStyle();
-    style.WindowRounding = 0.0f;
-    style.FrameRounding = 3.0f;
-    style.ScaleAllSizes(scale_);
     // Checked before stb_truetype reads it (ui/font_file.hpp), and the atlas is built
     // now, not at the first frame: a bad font is one error line at start-up, --no-ui too.
-    const std::vector<unsigned char> font = readFontFile(fontFile);
-    // The first font added is ImGui's default (the panel's); the caption font comes second.
-    if (!compat::addFont(font, 16.0f * scale_, density, kGlyphRanges) ||
-        (captionFont && !(captionFont_ = compat::addFont(font, kCaptionFontPx * scale_, density, kGlyphRanges))) || !io.Fonts->Build())
-        throw RuntimeError(i18n::format(_("cannot build the UI font atlas from {1}"), {fontFile}));
+    font_ = readFontFile(fontFile);
+    fontFile_ = fontFile;
+    withCaptionFont_ = captionFont;
+    buildForScale(scale);
     if (window) {
         if (!ImGui_ImplGlfw_InitForOpenGL(static_cast<GLFWwindow*>(window), true))
             throw RuntimeError("ImGui: cannot initialise the GLFW backend");
     }
     if (!MsImGui_ImplOpenGL3_Init("#version 330 core")) throw RuntimeError("ImGui: cannot initialise the OpenGL 3 renderer");
+}
+
+// The style's sizes and the fonts for `scale`: sizes from ImGui's defaults (ScaleAllSizes
+// multiplies), the colours kept; the fonts rasterised at the new size, never scaled up.
+void UiLayer::buildForScale(float scale) {
+    scale_ = scale / density_;
+    ImGuiStyle& style = ImGui::GetStyle();
+    ImVec4 colours[ImGuiCol_COUNT];
+    std::copy(std::begin(style.Colors), std::end(style.Colors), colours);
+    style = ImGuiStyle();
+    std::copy(std::begin(colours), std::end(colours), style.Colors);
+    style.WindowRounding = 0.0f;
+    style.FrameRounding = 3.0f;
+    style.ScaleAllSizes(scale_);
+    ImGuiIO& io = ImGui::GetIO();
+    io.Fonts->Clear();
+    // The first font added is ImGui's default (the panel's); the caption font comes second.
+    captionFont_ = nullptr;
+    if (!compat::addFont(font_, kPanelFontPx * scale_, density_, kGlyphRanges) ||
+        (withCaptionFont_ && !(captionFont_ = compat::addFont(font_, kCaptionFontPx * scale_, density_, kGlyphRanges))) ||
+        !io.Fonts->Build())
+        throw RuntimeError(i18n::format(_("cannot build the UI font atlas from {1}"), {fontFile_}));
+}
+
+void UiLayer::setScale(float scale) {
+    if (scale / density_ == scale_) return;
+    buildForScale(scale);
+    MsImGui_ImplOpenGL3_DestroyFontsTexture();
+    if (!MsImGui_ImplOpenGL3_CreateFontsTexture()) throw RuntimeError("ImGui: cannot upload the UI font atlas");
+    cacheHash_ = 0;  // the panel is drawn again, in the new size
 }
 
 UiLayer::~UiLayer() {

@@ -41,6 +41,9 @@ public:
     void render(bool draw, const char* panel = nullptr, int panelWidthPx = 0);
     // The UI's scale in ImGui's units (the content scale that the framebuffer does not already apply).
     float scale() const { return scale_; }
+    // Ctrl+= / Ctrl+-, full screen, lecture mode: the style and the fonts built again for `scale`
+    // (in pixels per pixel at scale 1, as the constructor takes it). Call between frames.
+    void setScale(float scale);
     // The large font for lecture captions (kCaptionFontPx at scale 1), or null when not loaded.
     ImFont* captionFont() const { return captionFont_; }
     static constexpr float kCaptionFontPx = 34.0f;
@@ -48,6 +51,7 @@ public:
     std::vector<compat::Shortcut> takeShortcutKeys(std::initializer_list<int> keys) { return keys_.take(keys); }
 
 private:
+    void buildForScale(float scale);
     void drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& lists, int widthPx);
 
     bool windowed_;
@@ -56,7 +60,11 @@ private:
     unsigned cacheFbo_ = 0, cacheColor_ = 0;
     glm::ivec2 cacheSize_{0};
     std::uint64_t cacheHash_ = 0;
-    float scale_;
+    float scale_ = 1.0f;
+    float density_ = 1.0f;  // framebuffer pixels per ImGui unit (HiDPI Wayland)
+    std::vector<unsigned char> font_;  // the checked font file's bytes, for each rebuild
+    std::string fontFile_;
+    bool withCaptionFont_ = false;
     ImFont* captionFont_ = nullptr;
     glm::vec2 framebufferScale_{1.0f};
 };

@@ -1,6 +1,7 @@
 #include "ui/widgets.hpp"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <imgui.h>
@@ -52,12 +53,16 @@ namespace {
 // ImGui wraps after any ',' as after a word: in French the decimal comma would split 0,|25 across
 // two lines. French text therefore wraps at spaces only (U+202F and U+00A0 never break); English
 // keeps ImGui's own wrapping, pixel for pixel.
+std::string breakAtSpaces(const std::string& text, float width);
 void wrapped(const std::string& text) {
     if (!i18n::french()) {
         ImGui::TextWrapped("%s", text.c_str());
         return;
     }
-    const float width = std::max(1.0f, ImGui::GetContentRegionAvail().x);
+    const std::string lines = breakAtSpaces(text, std::max(1.0f, ImGui::GetContentRegionAvail().x));
+    ImGui::TextUnformatted(lines.c_str(), lines.c_str() + lines.size());
+}
+std::string breakAtSpaces(const std::string& text, float width) {
     std::string lines;  // the text with its breaks, drawn at once: the same line spacing as TextWrapped
     size_t start = 0;
     do {
@@ -77,9 +82,46 @@ void wrapped(const std::string& text) {
         while (start < newline && text[start] == ' ') ++start;
         if (start == newline) ++start;
     } while (start < text.size());
-    ImGui::TextUnformatted(lines.c_str(), lines.c_str() + lines.size());
+    return lines;
 }
 }  // namespace
+
+float wrappedHeight(const std::string& text, float width) {
+    if (!i18n::french()) return ImGui::CalcTextSize(text.c_str(), nullptr, false, std::max(1.0f, width)).y;
+    return ImGui::CalcTextSize(breakAtSpaces(text, std::max(1.0f, width)).c_str()).y;
+}
+
+void muted(const std::string& text) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+    wrapped(text);
+    ImGui::PopStyleColor();
+}
+
+std::string fieldLabel(const std::string& label, const std::string& id) {
+    const float room = ImGui::GetContentRegionAvail().x - ImGui::CalcItemWidth() - ImGui::GetStyle().ItemInnerSpacing.x;
+    if (ImGui::CalcTextSize(label.c_str()).x <= room) return label + "##" + id;
+    wrapped(label);
+    ImGui::SetNextItemWidth(-FLT_MIN);
+    return "##" + id;
+}
+
+bool checkbox(const std::string& label, const std::string& id, bool* v) {
+    const float room = ImGui::GetContentRegionAvail().x - ImGui::GetFrameHeight() - ImGui::GetStyle().ItemInnerSpacing.x;
+    if (ImGui::CalcTextSize(label.c_str()).x <= room) return ImGui::Checkbox((label + "##" + id).c_str(), v);
+    const bool changed = ImGui::Checkbox(("##" + id).c_str(), v);
+    ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
+    wrapped(label);
+    return changed;
+}
+
+void sameLineIfFits(float width) {
+    ImGui::SameLine();
+    if (ImGui::GetContentRegionAvail().x < width) ImGui::NewLine();
+}
+
+float buttonWidth(const char* label) {
+    return ImGui::CalcTextSize(label, nullptr, true).x + 2.0f * ImGui::GetStyle().FramePadding.x;
+}
 
 void heading(const char* text) {
     ImGui::Spacing();
@@ -119,10 +161,16 @@ void bracketed(const char* name, const std::vector<std::string>& cells, int rows
             colWidth[size_t(c)] = std::max(colWidth[size_t(c)], ImGui::CalcTextSize(cells[size_t(r * cols + c)].c_str()).x);
     const float gap = ImGui::CalcTextSize("  ").x;
     const float lineH = ImGui::GetTextLineHeight();
-    const float nameW = name && *name ? ImGui::CalcTextSize(name).x + ImGui::CalcTextSize(" = ").x : 0.0f;
+    float nameW = name && *name ? ImGui::CalcTextSize(name).x + ImGui::CalcTextSize(" = ").x : 0.0f;
     float width = 0.0f;
     for (float w : colWidth) width += w + gap;
     const float bracketW = lineH * 0.35f;
+    // A name and matrix wider than the panel (a long name, a high UI scale): "name =" on its own
+    // line, the matrix below it.
+    if (nameW > 0.0f && nameW + 2.0f * bracketW + gap * 0.5f + width + 2.0f > ImGui::GetContentRegionAvail().x) {
+        ImGui::TextUnformatted((std::string(name) + " =").c_str());
+        nameW = 0.0f;
+    }
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     const float height = rows * lineH + (rows - 1) * style.ItemSpacing.y * 0.5f;
     const float rowStep = lineH + style.ItemSpacing.y * 0.5f;

@@ -14,6 +14,20 @@ void heading(const char* text);
 void formula(const std::string& text);
 // A muted explanation line.
 void note(const std::string& text);
+// A line in the style's disabled colour (the status strip), wrapped as the others are.
+void muted(const std::string& text);
+// The height the wrapped lines above take for `text` in `width` (ImGui units).
+float wrappedHeight(const std::string& text, float width);
+// Where a widget's label goes, so that it is never clipped at any UI scale: beside the widget
+// when it fits there (ImGui's place), else wrapped on its own line above, the widget then as
+// wide as the panel. Returns the label to give the widget ("label##id", or "##id").
+std::string fieldLabel(const std::string& label, const std::string& id);
+// A checkbox whose label wraps beside it when the panel is narrow.
+bool checkbox(const std::string& label, const std::string& id, bool* v);
+// SameLine(), unless what comes next (`width` wide) does not fit there: then a new line.
+void sameLineIfFits(float width);
+// A button's width for its label (the part before "##").
+float buttonWidth(const char* label);
 // A highlighted warning (points at infinity, singular cases...).
 void warning(const std::string& text);
 // "A = (1.00, 2.00, 3.00, 1.00)".

@@ -33,7 +33,7 @@ long lightPixels(const image::Image& img, int x0, int y0, int x1, int y1, int le
 
 TEST(LectureRender, CaptionBandOverTheScene) {
     const std::string dir = test::outputDir("render/lecture");
-    const std::vector<std::string> common = {"--preset", "sum", "--no-ui"};
+    const std::vector<std::string> common = {"--preset", "sum", "--no-ui", "--ui-scale", "1"};  // the band's layout at scale 1, not --lecture's automatic one
     const image::Image plain = test::renderDemo(kDemo, "egl", common, dir + "/plain.png", kSize);
     std::vector<std::string> lecture = common;
     lecture.push_back("--lecture");

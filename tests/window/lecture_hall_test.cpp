@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <set>
 #include <thread>
 
 #include "image/image.hpp"
@@ -371,6 +372,42 @@ TEST(LectureHall, ChooserShowsTheChaptersAndOpensOne) {
     EXPECT_EQ(xdotool({"getwindowpid", demo}), std::to_string(chooser.pid()));
     press(demo, "Escape");
     EXPECT_EQ(chooser.wait(30), 0);
+}
+
+// Full screen at 1920x1080 the panel takes the automatic scale (capitals 2 % of 1080 px: 2.25);
+// Ctrl+= and Ctrl+- step it by a quarter, live, Ctrl+0 gives the automatic one back. Each F12
+// shot records the scale it was drawn at.
+TEST(LectureHall, CtrlPlusMinusChangeTheScaleLive) {
+    NEED_X();
+    const std::string dir = ms::test::outputDir("lecture_hall/scale");
+    for (const auto& f : fs::directory_iterator(dir)) fs::remove(f.path());
+    Demo demo("homogeneous", {"--fullscreen"}, dir);
+    const std::string w = waitWindow("mathsynth 1.1");
+    ASSERT_FALSE(w.empty()) << "no demo window appeared";
+    std::set<std::string> seen;
+    // F12, then the ui_scale the new shot's metadata records.
+    auto shotScale = [&] {
+        press(w, "F12");
+        for (int i = 0; i < 40; ++i, sleepMs(250))
+            for (const auto& f : fs::directory_iterator(dir))
+                if (seen.insert(f.path().string()).second) {
+                    sleepMs(300);  // written through a temporary file and renamed: complete once it has its name
+                    for (const auto& [k, v] : ms::image::readPngText(f.path().string()))
+                        if (k == "ui_scale") return v;
+                    return std::string("no ui_scale in ") + f.path().string();
+                }
+        return std::string("no screenshot");
+    };
+    EXPECT_EQ(shotScale(), "2.25") << "full screen at 1080 px: the automatic scale";
+    press(w, "ctrl+equal");
+    EXPECT_EQ(shotScale(), "2.5");
+    press(w, "ctrl+minus");
+    press(w, "ctrl+minus");
+    EXPECT_EQ(shotScale(), "2");
+    press(w, "ctrl+0");
+    EXPECT_EQ(shotScale(), "2.25") << "Ctrl+0: back to the automatic scale";
+    press(w, "Escape");
+    EXPECT_EQ(demo.wait(30), 0);
 }
 
 int main(int argc, char** argv) {
