@@ -3,6 +3,7 @@
 // button that opens the preset demonstrating it.
 #include <imgui.h>
 
+#include <algorithm>
 #include <string>
 
 #include "core/language.hpp"
@@ -41,24 +42,37 @@ const char* kCellNote[4][4] = {
 
 void Rotations::drawTable() {
     ms::ui::heading(_("Les rotations : synthèse (click a cell)"));
-    if (!ImGui::BeginTable("synthese", 5, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchProp)) return;
-    ImGui::TableSetupColumn("");
-    for (const char* col : kTableCol) ImGui::TableSetupColumn(col);
-    ImGui::TableHeadersRow();
-    for (int row = 0; row < 4; ++row) {
-        ImGui::TableNextRow();
-        ImGui::TableSetColumnIndex(0);
-        ImGui::TextUnformatted(kTableRow[row]);
-        for (int col = 0; col < 4; ++col) {
-            ImGui::TableSetColumnIndex(col + 1);
-            const bool active = row < 3 ? focus_ == 1 + row * 4 + col : focus_ == 13;
-            if (active) ImGui::TableSetBgColor(ImGuiTableBgTarget_CellBg, IM_COL32(200, 140, 30, 140));
-            const std::string id = std::string(kTableCell[row][col]) + "##" + std::to_string(row * 4 + col);
-            if (ImGui::SmallButton(id.c_str())) goToPreset(kCellPreset[row][col]);
-            if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", _(kCellNote[row][col]));
+    // The whole table where it fits; in a narrow panel (a high UI scale) two tables of two
+    // columns each, so that no header or row name is cut.
+    const ImGuiStyle& style = ImGui::GetStyle();
+    auto textW = [](const char* t) { return ImGui::CalcTextSize(t).x; };
+    float rowW = 0.0f, colW = 0.0f;
+    for (const char* r : kTableRow) rowW = std::max(rowW, textW(r));
+    for (const char* c : kTableCol) colW = std::max(colW, textW(c));
+    const float cellPad = 2.0f * style.CellPadding.x + 1.0f;
+    const bool split = rowW + 4.0f * colW + 5.0f * cellPad > ImGui::GetContentRegionAvail().x;
+    for (int first = 0; first < 4; first += split ? 2 : 4) {
+        const int cols = split ? 2 : 4;
+        if (!ImGui::BeginTable(first == 0 ? "synthese" : "synthese2", 1 + cols, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchProp))
+            return;
+        ImGui::TableSetupColumn("");
+        for (int col = first; col < first + cols; ++col) ImGui::TableSetupColumn(kTableCol[col]);
+        ImGui::TableHeadersRow();
+        for (int row = 0; row < 4; ++row) {
+            ImGui::TableNextRow();
+            ImGui::TableSetColumnIndex(0);
+            ImGui::TextUnformatted(kTableRow[row]);
+            for (int col = first; col < first + cols; ++col) {
+                ImGui::TableSetColumnIndex(col - first + 1);
+                const bool active = row < 3 ? focus_ == 1 + row * 4 + col : focus_ == 13;
+                if (active) ImGui::TableSetBgColor(ImGuiTableBgTarget_CellBg, IM_COL32(200, 140, 30, 140));
+                const std::string id = std::string(kTableCell[row][col]) + "##" + std::to_string(row * 4 + col);
+                if (ImGui::SmallButton(id.c_str())) goToPreset(kCellPreset[row][col]);
+                if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", _(kCellNote[row][col]));
+            }
         }
+        ImGui::EndTable();
     }
-    ImGui::EndTable();
     if (focus_ > 0) {
         const int cell = focus_ - 1;
         ms::ui::note(_(kCellNote[cell < 12 ? cell / 4 : 3][cell < 12 ? cell % 4 : 0]));
