@@ -39,7 +39,7 @@ public:
     virtual void* nativeWindow() const { return nullptr; }
     virtual void setTitle(const std::string&) {}
     // Window only: full screen on the window's monitor (its current video mode), and back to
-    // the window it was. The panel keeps its scale: the content scale does not change with it.
+    // the window it was. The app then gives the panel the automatic scale of the screen (app/panel.cpp).
     virtual void setFullscreen(bool /*on*/) {}
     virtual bool fullscreen() const { return false; }
     // Window only: the monitor the window is on (1-based, as --monitor counts), and where it
