@@ -108,6 +108,7 @@ add_library(mathsynth STATIC
   ui/imgui_gl3.cpp
   ui/plot.cpp
   ui/theme_style.cpp
+  ui/ui_scale.cpp
   ui/ui_layer.cpp
   ui/label_layout.cpp
   ui/widgets.cpp

@@ -39,13 +39,16 @@ public:
     virtual void* nativeWindow() const { return nullptr; }
     virtual void setTitle(const std::string&) {}
     // Window only: full screen on the window's monitor (its current video mode), and back to
-    // the window it was. The panel keeps its scale: the content scale does not change with it.
+    // the window it was. The app then gives the panel the automatic scale of the screen (app/panel.cpp).
     virtual void setFullscreen(bool /*on*/) {}
     virtual bool fullscreen() const { return false; }
     // Window only: the monitor the window is on (1-based, as --monitor counts), and where it
     // stands when not full screen, in the units --window-pos and --size take (none on Wayland,
     // where a client cannot know or choose its position).
     virtual int monitorNumber() const { return 0; }
+    // The height in pixels of the screen the picture is shown on: the window's monitor (its video
+    // mode), the framebuffer offscreen. The automatic UI scale is chosen from it.
+    virtual int screenHeight() const { return framebufferSize().y; }
     virtual std::optional<glm::ivec2> windowedPos() const { return std::nullopt; }
     virtual glm::ivec2 windowedSize() const { return framebufferSize(); }
     // Extra identification for --verbose (EGL device, etc.).
