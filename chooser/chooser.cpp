@@ -70,6 +70,10 @@ ChooserOptions parse(int argc, char** argv) {
         else if (a == "--help" || a == "-h") {
             std::printf("%s\n", _("usage: mathsynth [--lang fr|en] [--fullscreen] [--monitor N] [--screenshot PATH.png --frames N]\n"
                                   "Opens the chooser: click a chapter, or press its number (1-6); Esc quits."));
+            std::printf("%s\n", _("mathsynth --chapter ID [a demo's options]: the host, the six chapters in one window (what a click\n"
+                                  "opens): the chapter switch changes the demo in place, with no black gap; ID is homogeneous,\n"
+                                  "transforms, projections, rotations, lighting or shading; the options are the demos' (see\n"
+                                  "mathsynth --chapter ID --help)."));
             std::exit(0);
         } else throw ms::UsageError(format(_("unknown argument '{1}'; see --help"), {a}));
     }
@@ -133,8 +137,10 @@ int run(const ChooserOptions& opt) {
         std::vector<GLuint> textures;
         for (const auto& p : pictures) textures.push_back(p.empty() ? 0 : upload(ms::image::readPng(p)));
         auto open = [&](size_t i) {
-            if (i >= all.size() || ms::chapterBinary(all[i].id).empty()) return;
-            chosen = ms::ExecRequest{ms::chapterBinary(all[i].id), {"--lang", ms::i18n::code(ms::i18n::current())}};
+            // This program again, as the host of every chapter (mathsynth --chapter ID).
+            const std::string self = ms::chapterBinary("mathsynth");
+            if (i >= all.size() || self.empty()) return;
+            chosen = ms::ExecRequest{self, {"--chapter", all[i].id, "--lang", ms::i18n::code(ms::i18n::current())}};
             if (context->fullscreen()) chosen->args.push_back("--fullscreen");
             if (context->fullscreen() && context->monitorNumber() > 0)
                 chosen->args.insert(chosen->args.end(), {"--monitor", std::to_string(context->monitorNumber())});
@@ -209,7 +215,11 @@ int run(const ChooserOptions& opt) {
 
 }  // namespace
 
+int runHostedChapters(int argc, char** argv);  // chooser/hosted.cpp
+
 int main(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i)
+        if (std::string(argv[i]) == "--chapter") return runHostedChapters(argc, argv);
     try {
         std::string lang;
         for (int i = 1; i + 1 < argc; ++i)

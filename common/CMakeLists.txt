@@ -60,6 +60,7 @@ add_library(mathsynth STATIC
   app/chapter_switch.cpp
   app/chapters.cpp
   app/frame_step.cpp
+  app/host.cpp
   app/input.cpp
   app/number.cpp
   app/offscreen_loop.cpp

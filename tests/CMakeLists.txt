@@ -153,3 +153,11 @@ add_executable(grade_test cli/grade_test.cpp)
 target_link_libraries(grade_test PRIVATE mathsynth_exercises mathsynth_test_support GTest::gtest_main)
 add_dependencies(grade_test exercise_grade exercise_check)
 gtest_discover_tests(grade_test PROPERTIES LABELS cli TIMEOUT 300)
+
+# The host (build/bin/mathsynth --chapter ID): the six chapters in one process and GL context,
+# offscreen; each picture after a switch against the standalone program's, the switch timed,
+# no GL object or memory leaked over 50 switches, a failing chapter survived.
+add_executable(host_test render/host_test.cpp)
+target_link_libraries(host_test PRIVATE mathsynth_test_support GTest::gtest)
+add_test(NAME render.host COMMAND host_test --host $<TARGET_FILE:mathsynth_chooser> --bin-dir ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(render.host PROPERTIES LABELS render TIMEOUT 600)

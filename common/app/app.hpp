@@ -5,6 +5,7 @@
 #pragma once
 
 #include <chrono>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -55,6 +56,18 @@ public:
     }
 
     int run();
+    // The host (runHosted, app/host.cpp): every chapter's entry, so that the chapter switch
+    // replaces the demo inside this window and GL context instead of exec'ing a program.
+    // Offscreen, `tour` (ids, "ID@PRESET" to step to a preset there) is switched through after
+    // the first frame, each picture written into `tourDir` ("" : none), each switch timed.
+    void host(const std::vector<DemoEntry>& entries, std::vector<std::string> tour, std::string tourDir) {
+        hosted_ = &entries;
+        tour_ = std::move(tour);
+        tourDir_ = std::move(tourDir);
+    }
+    // An error the lecture survives (a chapter that cannot open): one line on stderr and a
+    // banner over the scene until the next chapter switch or a click on it.
+    void showError(const std::string& message);
     // Set when the user chose another chapter: runDemo execs it once this App is gone.
     const std::optional<ExecRequest>& execRequest() const { return execRequest_; }
 
@@ -98,8 +111,19 @@ private:
     void drawPanel();
     void chapterMenu();
     void drawLecture();
-    // Ctrl+PageDown / Ctrl+PageUp and the chapter menu: close this window, then become `index`.
+    // Ctrl+PageDown / Ctrl+PageUp and the chapter menu: hosted, `index` replaces the demo at the
+    // start of the next frame (openChapter); standalone, close this window, then become the host.
     void switchChapter(int index);
+    // Hosted: the demo of chapter `index` in place of the current one (the current one's state
+    // remembered for when it comes back). False, with showError, when it cannot open: the
+    // current chapter is then back as it was.
+    bool openChapter(int index);
+    const DemoEntry* hostedEntry(const std::string& id) const;
+    struct ChapterMemory;
+    void bringUp(const DemoEntry& entry, const ChapterMemory* memory);
+    void remember(ChapterMemory& memory);
+    int runTour();
+    void drawErrorBanner();
     void languageSwitch();
     void setLanguage(i18n::Language lang);
     void goToPreset(int index);
@@ -162,6 +186,21 @@ private:
     bool blank_ = false;    // B or '.': a black screen, as slide software does
     bool lecture_ = false;  // L or --lecture: the step's title and caption, large
     std::optional<ExecRequest> execRequest_;
+    // The host's state (app/chapter_switch.cpp, app/host.cpp).
+    const std::vector<DemoEntry>* hosted_ = nullptr;
+    std::optional<int> pendingChapter_;  // chosen during a frame, opened before the next one
+    // What a chapter left when the switch took it away: its parameters, its preset, its panel's
+    // ImGui state (tree nodes, scroll), restored when it comes back.
+    struct UiMemory;
+    struct ChapterMemory {
+        PresetValues values;
+        std::string preset;
+        std::shared_ptr<UiMemory> ui;
+    };
+    std::map<std::string, ChapterMemory> memory_;
+    std::vector<std::string> tour_;
+    std::string tourDir_;
+    std::string errorBanner_;
     float panelWidth_ = 0.0f;
     double lastFrameMs_ = 0.0, smoothedFrameMs_ = 0.0;
     std::string lastShot_;  // the last F12 screenshot, shown in the status strip

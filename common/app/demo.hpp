@@ -1,6 +1,8 @@
 // The Demo base class: a demo overrides a few hooks, the framework owns the
 // rest (context, viewport, input, camera, main loop, UI panel, screenshots,
-// error reporting). One MATHSYNTH_DEMO line at the end of a demo gives main().
+// error reporting). One MATHSYNTH_DEMO line at the end of a demo gives its entry (its
+// metadata and a factory); add_demo gives the standalone program a main() that runs that
+// entry, and the chooser (build/bin/mathsynth --chapter ID) hosts all six entries in one window.
 //
 //   class Homogeneous : public ms::Demo {
 //       void declareParams(ms::Params& p) override;  // parameters and presets
@@ -145,8 +147,24 @@ int runDemo(std::unique_ptr<Demo> demo, const DemoInfo& info, int argc, char** a
 namespace ms::exercise {
 std::unique_ptr<ms::ExerciseHook> openSession(const ms::ExerciseRequest& request);
 }
-#define MATHSYNTH_DEMO(Class, id, title, chapter, shaderDir, summary)                          \
-    int main(int argc, char** argv) {                                                          \
-        return ms::runDemo(std::make_unique<Class>(), {id, title, chapter, shaderDir, summary}, \
-                           argc, argv, &ms::exercise::openSession);                            \
+
+namespace ms {
+// What MATHSYNTH_DEMO gives: the demo's metadata and a way to make one. The standalone
+// program (cmake/AddDemo.cmake writes its main) runs one; the host runs them all in turn.
+struct DemoEntry {
+    DemoInfo info;
+    std::unique_ptr<Demo> (*make)();
+};
+
+// The host (build/bin/mathsynth --chapter ID): every chapter of `entries` in one window and one
+// GL context, the chapter switch replacing the demo in place. argv: --chapter ID (the chapter it
+// opens on), offscreen --tour ID,ID@PRESET,... [--tour-dir DIR] (switch through those chapters,
+// each switch timed), and a standalone demo's flags, read as the demo reads them.
+int runHosted(const std::vector<DemoEntry>& entries, int argc, char** argv, ExerciseOpener openExercise);
+}  // namespace ms
+
+// The entry is named after the class (mathsynthDemo_Homogeneous), found by cmake/AddDemo.cmake.
+#define MATHSYNTH_DEMO(Class, id, title, chapter, shaderDir, summary)                                 \
+    ms::DemoEntry mathsynthDemo_##Class() {                                                           \
+        return {{id, title, chapter, shaderDir, summary}, []() -> std::unique_ptr<ms::Demo> { return std::make_unique<Class>(); }}; \
     }

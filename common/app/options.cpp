@@ -256,6 +256,11 @@ Ctrl+S save the state as a preset, Esc quit. Mouse: drag to orbit, right-drag to
 wheel to zoom.
 Exit status: 0 success, 2 bad usage, 1 runtime failure.
 )");
+    // Said apart from the keys above, so that their translation stays as it is.
+    s += _(R"(Chapters: in this program, Ctrl+PageDown/Ctrl+PageUp (or the panel's chapter menu) opens
+the host, build/bin/mathsynth --chapter ID, in its place: from then on the six chapters share
+one window, switched in place with no black gap, each coming back as it was left.
+)");
     return s;
 }
 

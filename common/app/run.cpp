@@ -3,6 +3,7 @@
 // place where errors become exit codes.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -139,6 +140,11 @@ int App::run() {
     // report, a probe, a clip or a bench writes what it asked for and nothing beside it.
     if (shot.empty() && offscreenRun && opt_.bench == 0 && opt_.record.empty() && opt_.report.empty() && !opt_.probe)
         shot = std::string(info_.id) + ".png";
+    if (!tour_.empty()) {
+        if (!offscreenRun) throw UsageError(_("--tour switches chapters offscreen: allowed with --offscreen or --backend egl|osmesa"));
+        shot.clear();  // its pictures go to --tour-dir
+        if (!tourDir_.empty()) checkOutputPath(tourDir_ + "/00.png", N_("screenshot"));
+    }
     if (!opt_.record.empty()) Recorder::check(opt_.record);
     if (opt_.quitAfter && offscreenRun) throw UsageError(_("--quit-after is for a window: allowed with --backend window, not offscreen"));
     if (!shot.empty()) checkOutputPath(shot, N_("screenshot"));
@@ -205,7 +211,7 @@ int App::run() {
     transitionsOn_ = context_->isWindow() && !fixedClock_ && !opt_.noTransitions;
     if (!opt_.record.empty()) startRecording(opt_.record);
 
-    if (!context_->isWindow()) return runOffscreen(shot, t0);
+    if (!context_->isWindow()) return tour_.empty() ? runOffscreen(shot, t0) : runTour();
     return runWindow(shot);
 }
 
@@ -246,17 +252,75 @@ const Frame& Demo::frame() const { return app_->frame(); }
 void Demo::goToPreset(const std::string& name) { app_->goToPresetNamed(name); }
 bool Demo::windowed() const { return app_->windowed(); }
 
-int runDemo(std::unique_ptr<Demo> demo, const DemoInfo& info, int argc, char** argv, ExerciseOpener openExercise) {
+namespace {
+
+// What the host adds to a demo's command line (taken out of argv before the demo's flags are read).
+struct HostFlags {
+    std::string chapter;                // --chapter ID: the chapter it opens on
+    std::vector<std::string> tour;      // --tour ID,ID@PRESET,... (offscreen)
+    std::string tourDir;                // --tour-dir DIR: each tour picture written there
+};
+
+HostFlags takeHostFlags(int& argc, char** argv, const std::vector<DemoEntry>& entries) {
+    HostFlags h;
+    int out = 1;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a != "--chapter" && a != "--tour" && a != "--tour-dir") {
+            argv[out++] = argv[i];
+            continue;
+        }
+        if (i + 1 >= argc) throw UsageError(format(_("{1} needs a value"), {a}));
+        const std::string v = argv[++i];
+        if (a == "--chapter") h.chapter = v;
+        else if (a == "--tour-dir") h.tourDir = v;
+        else
+            for (size_t b = 0, e; b <= v.size(); b = e + 1) {
+                e = std::min(v.find(',', b), v.size());
+                h.tour.push_back(v.substr(b, e - b));
+            }
+    }
+    argc = out;
+    argv[argc] = nullptr;
+    std::string ids;
+    for (const DemoEntry& e : entries) ids += std::string(ids.empty() ? "" : "|") + e.info.id;
+    auto known = [&](const std::string& id) {
+        for (const DemoEntry& e : entries)
+            if (id == e.info.id) return true;
+        return false;
+    };
+    if (!known(h.chapter)) throw UsageError(format(_("unknown chapter '{1}' for --chapter: allowed {2}"), {h.chapter, ids}));
+    for (const std::string& t : h.tour)
+        if (!known(t.substr(0, t.find('@'))))
+            throw UsageError(format(_("unknown chapter '{1}' in --tour: allowed {2}, each optionally followed by @PRESET"), {t, ids}));
+    if (!h.tourDir.empty() && h.tour.empty()) throw UsageError(_("--tour-dir needs --tour (the chapters to switch through)"));
+    return h;
+}
+
+// main()'s body, a standalone program's (entries null) or the host's: the one place where
+// errors become exit codes.
+int runMain(std::unique_ptr<Demo> demo, DemoInfo info, int argc, char** argv, ExerciseOpener openExercise,
+            const std::vector<DemoEntry>* entries) {
     try {
         // The language first, so that even a bad flag is reported in it.
         const std::string lang = languageArgument(argc, argv);
         const std::optional<i18n::Language> chosen = i18n::parse(lang);
         i18n::init(chosen.value_or(i18n::fromEnvironment()), envOr("MATHSYNTH_LOCALE_DIR", MATHSYNTH_LOCALE_DIR));
         if (!lang.empty() && !chosen) throw UsageError(format(_("unknown language '{1}' for --lang: allowed fr|en"), {lang}));
+        HostFlags host;
+        if (entries) {
+            host = takeHostFlags(argc, argv, *entries);
+            for (const DemoEntry& e : *entries)
+                if (host.chapter == e.info.id) {
+                    info = e.info;
+                    demo = e.make();
+                }
+        }
         std::optional<ExecRequest> next;
         int rc = 0;
         {
             App app(std::move(demo), info, parseOptions(argc, argv), openExercise);
+            if (entries) app.host(*entries, host.tour, host.tourDir);
             rc = app.run();
             next = app.execRequest();
         }  // the window and its context are gone before the next chapter opens its own
@@ -271,6 +335,17 @@ int runDemo(std::unique_ptr<Demo> demo, const DemoInfo& info, int argc, char** a
         std::fprintf(stderr, "%s: %s\n", info.id, format(_("error: {1}"), {e.what()}).c_str());
         return 1;
     }
+}
+
+}  // namespace
+
+int runDemo(std::unique_ptr<Demo> demo, const DemoInfo& info, int argc, char** argv, ExerciseOpener openExercise) {
+    return runMain(std::move(demo), info, argc, argv, openExercise, nullptr);
+}
+
+int runHosted(const std::vector<DemoEntry>& entries, int argc, char** argv, ExerciseOpener openExercise) {
+    if (entries.empty()) return 1;
+    return runMain(nullptr, {"mathsynth", "", "", "", ""}, argc, argv, openExercise, &entries);
 }
 
 }  // namespace ms

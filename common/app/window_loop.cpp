@@ -1,6 +1,7 @@
 // The window loop: real time, idle when nothing moves, hot reload of the shaders and of an
 // exercise's file.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -41,6 +42,22 @@ int App::runWindow(const std::string& shot) {
             waited = true;
         }
         if (context_->takeEventCount() > 0) framesToDraw = kSettleFrames;
+        if (pendingChapter_) {
+            // Hosted: the next chapter in this window. The screen keeps the last frame until
+            // the new chapter's first one is swapped in (settled as a fresh start is).
+            const auto t0 = Clock::now();
+            const int index = *pendingChapter_;
+            pendingChapter_.reset();
+            openChapter(index);  // the new chapter, or (when it failed) the current one again
+            for (int i = 0; i < 2; ++i) frameStep(kFixedStep, false);
+            frameStep(kFixedStep, true);
+            context_->swapBuffers();
+            if (opt_.verbose)
+                std::printf("%s: %s\n", info_.id, format(_("chapter opened in {1} ms"), {std::to_string(std::lround(msSince(t0)))}).c_str());
+            framesToDraw = kSettleFrames;
+            last = Clock::now();
+            continue;
+        }
         if (opt_.quitAfter && msSince(start) >= *opt_.quitAfter * 1000.0) break;
         if (msSince(lastReloadCheck) >= kReloadCheckSec * 1000.0) {
             lastReloadCheck = Clock::now();

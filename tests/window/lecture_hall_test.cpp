@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
@@ -111,30 +112,37 @@ Geometry geometry(const std::string& window) {
     return g;
 }
 
-// What the screen shows: the root window read back from the X server.
-ms::image::Image screen() {
+// What the screen shows in [x, x + w) x [y, y + h): the root window read back from the X server.
+ms::image::Image screenRect(Display* d, int x0, int y0, int w, int h) {
     ms::image::Image img;
+    XImage* x = XGetImage(d, DefaultRootWindow(d), x0, y0, unsigned(w), unsigned(h), AllPlanes, ZPixmap);
+    if (!x) return img;
+    img.width = w;
+    img.height = h;
+    img.rgba.resize(size_t(w) * size_t(h) * 4);
+    // 32-bit pixels are read from the image's rows directly: fast enough for ~20 reads a second.
+    const bool direct = x->bits_per_pixel == 32 && x->byte_order == LSBFirst;
+    for (int y = 0; y < h; ++y)
+        for (int xx = 0; xx < w; ++xx) {
+            const unsigned long p = direct ? *reinterpret_cast<const std::uint32_t*>(x->data + size_t(y) * size_t(x->bytes_per_line) + size_t(xx) * 4)
+                                           : XGetPixel(x, xx, y);
+            std::uint8_t* o = &img.rgba[(size_t(y) * size_t(w) + size_t(xx)) * 4];
+            o[0] = std::uint8_t((p & x->red_mask) >> 16);
+            o[1] = std::uint8_t((p & x->green_mask) >> 8);
+            o[2] = std::uint8_t(p & x->blue_mask);
+            o[3] = 255;
+        }
+    XDestroyImage(x);
+    return img;
+}
+
+// The whole screen.
+ms::image::Image screen() {
     Display* d = XOpenDisplay(nullptr);
-    if (!d) return img;
-    const Window root = DefaultRootWindow(d);
+    if (!d) return {};
     XWindowAttributes a{};
-    XGetWindowAttributes(d, root, &a);
-    XImage* x = XGetImage(d, root, 0, 0, unsigned(a.width), unsigned(a.height), AllPlanes, ZPixmap);
-    if (x) {
-        img.width = a.width;
-        img.height = a.height;
-        img.rgba.resize(size_t(a.width) * size_t(a.height) * 4);
-        for (int y = 0; y < a.height; ++y)
-            for (int xx = 0; xx < a.width; ++xx) {
-                const unsigned long p = XGetPixel(x, xx, y);
-                std::uint8_t* o = &img.rgba[(size_t(y) * size_t(a.width) + size_t(xx)) * 4];
-                o[0] = std::uint8_t((p & x->red_mask) >> 16);
-                o[1] = std::uint8_t((p & x->green_mask) >> 8);
-                o[2] = std::uint8_t(p & x->blue_mask);
-                o[3] = 255;
-            }
-        XDestroyImage(x);
-    }
+    XGetWindowAttributes(d, DefaultRootWindow(d), &a);
+    ms::image::Image img = screenRect(d, 0, 0, a.width, a.height);
     XCloseDisplay(d);
     return img;
 }
@@ -165,6 +173,17 @@ std::string saveShot(const ms::image::Image& img, const std::string& name) {
     const std::string path = ms::test::outputDir("lecture_hall") + "/" + name + ".png";
     ms::image::writePng(path, img);
     return path;
+}
+
+// Pixels where two pictures of one size differ by more than a little (sum over R, G, B > 24).
+long differing(const ms::image::Image& a, const ms::image::Image& b) {
+    long n = 0;
+    for (size_t i = 0; i + 3 < std::min(a.rgba.size(), b.rgba.size()); i += 4) {
+        int sum = 0;
+        for (size_t c = 0; c < 3; ++c) sum += std::abs(int(a.rgba[i + c]) - int(b.rgba[i + c]));
+        n += sum > 24 ? 1 : 0;
+    }
+    return n;
 }
 
 #define NEED_X()                                                                                   \
@@ -371,6 +390,73 @@ TEST(LectureHall, ChooserShowsTheChaptersAndOpensOne) {
     EXPECT_EQ(xdotool({"getwindowpid", demo}), std::to_string(chooser.pid()));
     press(demo, "Escape");
     EXPECT_EQ(chooser.wait(30), 0);
+}
+
+// The host (mathsynth --chapter ID): the chapter switch changes the demo inside the same X
+// window. The window's area is read from the screen about 20 times a second from before
+// Ctrl+PageDown until after the next chapter shows: no frame is black (what the Xvfb root shows
+// when the window is gone), the window id and the process stay, and the new chapter did show.
+TEST(LectureHall, HostedSwitchKeepsTheWindowWithNoBlackFrame) {
+    NEED_X();
+    const std::string dir = ms::test::outputDir("lecture_hall/hosted");
+    Demo host("mathsynth", {"--chapter", "homogeneous", "--size", "960x540", "--window-pos", "100,80", "--verbose"}, dir);
+    const std::string w = waitWindow("mathsynth 1.1");
+    ASSERT_FALSE(w.empty()) << "no hosted window";
+    const Geometry g = geometry(w);
+    ASSERT_EQ(g.w, 960);
+    // The first picture drawn (a software renderer may take a moment).
+    const auto dark = [](const ms::image::Image& s) { return count(s, 0, 0, s.width, s.height, [](const std::uint8_t* p) { return !notBlack(p); }); };
+    Display* d = XOpenDisplay(nullptr);
+    ASSERT_NE(d, nullptr);
+    for (int i = 0; i < 80 && dark(screenRect(d, g.x, g.y, g.w, g.h)) > long(g.w) * g.h / 2; ++i) sleepMs(250);
+    const ms::image::Image before = screenRect(d, g.x, g.y, g.w, g.h);
+    for (const char* keys : {"ctrl+Next", "ctrl+Prior"}) {
+        const std::string title = std::string(keys) == "ctrl+Next" ? "mathsynth 1.2" : "mathsynth 1.1";
+        std::vector<ms::image::Image> frames;
+        std::vector<double> at;  // seconds since the capture began
+        std::atomic<bool> stop{false};
+        const auto t0 = std::chrono::steady_clock::now();
+        std::thread capture([&] {
+            Display* c = XOpenDisplay(nullptr);
+            while (c && !stop) {
+                const auto f0 = std::chrono::steady_clock::now();
+                frames.push_back(screenRect(c, g.x, g.y, g.w, g.h));
+                at.push_back(std::chrono::duration<double>(f0 - t0).count());
+                std::this_thread::sleep_until(f0 + std::chrono::milliseconds(50));
+            }
+            if (c) XCloseDisplay(c);
+        });
+        sleepMs(300);
+        press(w, keys);
+        const std::string after = waitWindow(title, 30);
+        sleepMs(1000);  // the new chapter's picture, captured for a second
+        stop = true;
+        capture.join();
+        ASSERT_FALSE(after.empty()) << keys << " did not open " << title;
+        EXPECT_EQ(after, w) << keys << ": a new window (" << after << ") instead of the same one (" << w << ")";
+        EXPECT_EQ(xdotool({"getwindowpid", after}), std::to_string(host.pid()));
+        const Geometry g2 = geometry(after);
+        EXPECT_TRUE(g2.x == g.x && g2.y == g.y && g2.w == g.w && g2.h == g.h) << "the window moved or changed size";
+        ASSERT_GE(frames.size(), 10u);
+        const double rate = double(frames.size() - 1) / (at.back() - at.front());
+        std::printf("%s: %zu frames in %.2f s (%.1f Hz)\n", keys, frames.size(), at.back() - at.front(), rate);
+        long changed = 0;
+        for (size_t i = 0; i < frames.size(); ++i) {
+            const long black = dark(frames[i]);
+            EXPECT_LT(black, long(g.w) * g.h / 2) << keys << ": frame " << i << " at " << at[i] << " s is black ("
+                                                   << black << " black pixels), saved as " << saveShot(frames[i], "hosted-black");
+            changed = std::max(changed, differing(frames[i], before));
+        }
+        // The first, the middle and the last frame, to look at.
+        const std::string stem = std::string("hosted-") + (std::string(keys) == "ctrl+Next" ? "next" : "prior");
+        saveShot(frames.front(), stem + "-first");
+        saveShot(frames[frames.size() / 2], stem + "-middle");
+        saveShot(frames.back(), stem + "-last");
+        if (std::string(keys) == "ctrl+Next") EXPECT_GT(changed, 20000) << "chapter 1.2 never showed in the captured frames";
+    }
+    XCloseDisplay(d);
+    press(w, "Escape");
+    EXPECT_EQ(host.wait(30), 0);
 }
 
 int main(int argc, char** argv) {
