@@ -60,10 +60,14 @@ public:
     // replaces the demo inside this window and GL context instead of exec'ing a program.
     // Offscreen, `tour` (ids, "ID@PRESET" to step to a preset there) is switched through after
     // the first frame, each picture written into `tourDir` ("" : none), each switch timed.
-    void host(const std::vector<DemoEntry>& entries, std::vector<std::string> tour, std::string tourDir) {
+    // `then` (an id, or ""): switched to before the first frame is shown, as the chapter switch
+    // does (a standalone program's switch opens the host on its own chapter, then this one, so
+    // that a chapter which cannot open leaves the one that was shown).
+    void host(const std::vector<DemoEntry>& entries, std::vector<std::string> tour, std::string tourDir, const std::string& then) {
         hosted_ = &entries;
         tour_ = std::move(tour);
         tourDir_ = std::move(tourDir);
+        if (!then.empty()) pendingChapter_ = chapterIndex(then);
     }
     // An error the lecture survives (a chapter that cannot open): one line on stderr and a
     // banner over the scene until the next chapter switch or a click on it.

@@ -114,7 +114,9 @@ void App::switchChapter(int index) {
     // its monitor, the UI scale, the language, lecture mode and the panel's F1 state.
     ExecRequest r{path, {}};
     auto add = [&r](std::initializer_list<std::string> a) { r.args.insert(r.args.end(), a); };
-    if (!host.empty()) add({"--chapter", all[size_t(index)].id});
+    // The host opens on this chapter, then switches as it would itself: a next chapter that
+    // cannot open leaves this one on screen, with the reason, instead of no program at all.
+    if (!host.empty()) add({"--chapter", info_.id, "--then", all[size_t(index)].id});
     const glm::ivec2 size = context_->windowedSize();
     add({"--size", std::to_string(size.x) + "x" + std::to_string(size.y)});
     if (const auto pos = context_->windowedPos()) add({"--window-pos", std::to_string(pos->x) + "," + std::to_string(pos->y)});

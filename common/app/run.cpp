@@ -211,6 +211,11 @@ int App::run() {
     transitionsOn_ = context_->isWindow() && !fixedClock_ && !opt_.noTransitions;
     if (!opt_.record.empty()) startRecording(opt_.record);
 
+    if (!context_->isWindow() && pendingChapter_) {  // the host's --then, offscreen: at once
+        openChapter(*pendingChapter_);
+        pendingChapter_.reset();
+        if (opt_.screenshot.empty() && !shot.empty()) shot = std::string(info_.id) + ".png";
+    }
     if (!context_->isWindow()) return tour_.empty() ? runOffscreen(shot, t0) : runTour();
     return runWindow(shot);
 }
@@ -259,6 +264,7 @@ struct HostFlags {
     std::string chapter;                // --chapter ID: the chapter it opens on
     std::vector<std::string> tour;      // --tour ID,ID@PRESET,... (offscreen)
     std::string tourDir;                // --tour-dir DIR: each tour picture written there
+    std::string then;                   // --then ID: switch to it before the first frame (a standalone's switch)
 };
 
 HostFlags takeHostFlags(int& argc, char** argv, const std::vector<DemoEntry>& entries) {
@@ -266,7 +272,7 @@ HostFlags takeHostFlags(int& argc, char** argv, const std::vector<DemoEntry>& en
     int out = 1;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        if (a != "--chapter" && a != "--tour" && a != "--tour-dir") {
+        if (a != "--chapter" && a != "--tour" && a != "--tour-dir" && a != "--then") {
             argv[out++] = argv[i];
             continue;
         }
@@ -274,6 +280,7 @@ HostFlags takeHostFlags(int& argc, char** argv, const std::vector<DemoEntry>& en
         const std::string v = argv[++i];
         if (a == "--chapter") h.chapter = v;
         else if (a == "--tour-dir") h.tourDir = v;
+        else if (a == "--then") h.then = v;
         else
             for (size_t b = 0, e; b <= v.size(); b = e + 1) {
                 e = std::min(v.find(',', b), v.size());
@@ -293,6 +300,7 @@ HostFlags takeHostFlags(int& argc, char** argv, const std::vector<DemoEntry>& en
     for (const std::string& t : h.tour)
         if (!known(t.substr(0, t.find('@'))))
             throw UsageError(format(_("unknown chapter '{1}' in --tour: allowed {2}, each optionally followed by @PRESET"), {t, ids}));
+    if (!h.then.empty() && !known(h.then)) throw UsageError(format(_("unknown chapter '{1}' for --then: allowed {2}"), {h.then, ids}));
     if (!h.tourDir.empty() && h.tour.empty()) throw UsageError(_("--tour-dir needs --tour (the chapters to switch through)"));
     return h;
 }
@@ -320,7 +328,7 @@ int runMain(std::unique_ptr<Demo> demo, DemoInfo info, int argc, char** argv, Ex
         int rc = 0;
         {
             App app(std::move(demo), info, parseOptions(argc, argv), openExercise);
-            if (entries) app.host(*entries, host.tour, host.tourDir);
+            if (entries) app.host(*entries, host.tour, host.tourDir, host.then);
             rc = app.run();
             next = app.execRequest();
         }  // the window and its context are gone before the next chapter opens its own

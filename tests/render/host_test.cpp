@@ -195,6 +195,32 @@ TEST(Host, AChapterThatFailsLeavesTheCurrentOneRunning) {
                       image::readPng(dir + "/00-homogeneous.png"));
 }
 
+// A standalone program's switch opens the host on its own chapter, then (--then) the next one:
+// when the next one cannot open, the one that was shown is still there and the program runs on.
+TEST(Host, ThenFallsBackOnTheChapterThatWasShown) {
+    const std::string dir = test::outputDir("host/then");
+    const fs::path shaders = fs::path(dir) / "shaders";
+    fs::remove_all(shaders);
+    fs::copy(fs::path(MATHSYNTH_SHADER_DIR), shaders, fs::copy_options::recursive);
+    {
+        std::ofstream broken(shaders / "02_transforms" / "object.frag", std::ios::app);
+        broken << "\nthis is not GLSL;\n";
+    }
+    const std::string fine = dir + "/fine.png", failed = dir + "/failed.png";
+    const auto ok = test::runProcess({gHost, "--chapter", "rotations", "--then", "shading", "--offscreen", "--size", "640x360",
+                                      "--screenshot", fine},
+                                     env(dir), 120);
+    ASSERT_EQ(ok.exitCode, 0) << ok.err;
+    expectSamePicture(dir, "--then shading", image::readPng(fine), standalone(dir, "shading"));
+    const auto r = test::runProcess({gHost, "--chapter", "rotations", "--then", "transforms", "--offscreen", "--size", "640x360",
+                                     "--shader-dir", shaders.string(), "--screenshot", failed},
+                                    env(dir), 120);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find("cannot open chapter transforms: "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("object.frag:"), std::string::npos) << r.err;
+    expectSamePicture(dir, "--then transforms (broken): rotations", image::readPng(failed), standalone(dir, "rotations"));
+}
+
 // The host's own flags: one line naming what is wrong and what is allowed, exit 2.
 TEST(Host, BadHostFlags) {
     const std::string dir = test::outputDir("host/flags");
@@ -209,6 +235,7 @@ TEST(Host, BadHostFlags) {
         {{"--chapter", "lighting", "--offscreen", "--tour-dir", dir}, "--tour-dir needs --tour"},
         {{"--chapter", "lighting", "--offscreen", "--tour", "shading@no-such-preset"}, "no-such-preset"},
         {{"--chapter"}, "--chapter needs a value"},
+        {{"--chapter", "lighting", "--then", "nope"}, "unknown chapter 'nope' for --then"},
     };
     for (const Case& c : cases) {
         std::vector<std::string> argv = {gHost};
