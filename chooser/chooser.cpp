@@ -1,7 +1,9 @@
 // mathsynth — the chooser: the six chapters, each with its picture (rendered by the demo
 // itself, offscreen, at first run) and its one-line summary. A click, or the chapter's
-// number key, replaces this program by the demo (execv), as the demos' chapter menu does.
+// number key, replaces the chooser by the host (execv of this program with --chapter ID):
+// the six chapters in one window, the chapter switch changing the demo in place (hosted.cpp).
 //   mathsynth [--lang fr|en] [--fullscreen] [--monitor N] [--screenshot PATH.png --frames N]
+//   mathsynth --chapter ID [--then ID] [a demo's options]
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <spawn.h>

@@ -159,5 +159,6 @@ gtest_discover_tests(grade_test PROPERTIES LABELS cli TIMEOUT 300)
 # no GL object or memory leaked over 50 switches, a failing chapter survived.
 add_executable(host_test render/host_test.cpp)
 target_link_libraries(host_test PRIVATE mathsynth_test_support GTest::gtest)
-add_test(NAME render.host COMMAND host_test --host $<TARGET_FILE:mathsynth_chooser> --bin-dir ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
-set_tests_properties(render.host PROPERTIES LABELS render TIMEOUT 600)
+gtest_discover_tests(host_test EXTRA_ARGS --host $<TARGET_FILE:mathsynth_chooser> --bin-dir ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                     TEST_PREFIX render. PROPERTIES LABELS render TIMEOUT 300 DISCOVERY_TIMEOUT 30)
+add_dependencies(host_test mathsynth_chooser)

@@ -258,7 +258,7 @@ void App::drawErrorBanner() {
     ImGui::Begin("##chapter-error", nullptr,
                  ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize);
     ImGui::TextWrapped("%s", errorBanner_.c_str());
-    ImGui::TextDisabled("%s", _("(click to close)"));
+    ImGui::TextUnformatted(_("(click to close)"));  // white on dark red, as the message: readable from the back
     if (ImGui::IsWindowHovered() && ImGui::IsMouseClicked(0)) errorBanner_.clear();
     ImGui::End();
     ImGui::PopStyleColor(2);

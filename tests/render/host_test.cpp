@@ -4,7 +4,7 @@
 // the GL objects and memory the process holds. Each picture after a switch must be the
 // standalone program's picture of the same state; a chapter that cannot open leaves the
 // current one on screen and the program running.
-//   host_test --host build/bin/mathsynth --bin-dir build/bin
+//   host_test [--host build/bin/mathsynth] [--bin-dir build/bin]
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -253,9 +253,8 @@ int main(int argc, char** argv) {
         if (std::string(argv[i]) == "--host") gHost = argv[++i];
         else if (std::string(argv[i]) == "--bin-dir") gBinDir = argv[++i];
     }
-    if (gHost.empty() || gBinDir.empty()) {
-        std::fprintf(stderr, "usage: host_test --host PATH --bin-dir DIR\n");
-        return 2;
-    }
+    // By default the build tree's programs (gtest_discover_tests lists the tests without the flags).
+    if (gBinDir.empty()) gBinDir = MATHSYNTH_BIN_DIR;
+    if (gHost.empty()) gHost = gBinDir + "/mathsynth";
     return RUN_ALL_TESTS();
 }
