@@ -1,6 +1,7 @@
 // The six chapters as one table (generated from each demo's MATHSYNTH_DEMO line, see
-// cmake/Chapters.cmake), and the chapter switch: the running program is replaced by the
-// chosen chapter's binary (execv, same process), which opens where this window was.
+// cmake/Chapters.cmake), and the standalone program's chapter switch: the running program is
+// replaced (execv, same process) by the host, build/bin/mathsynth --chapter ID (or, where it is
+// not built, the chosen chapter's binary), which opens where this window was.
 #pragma once
 
 #include <string>
