@@ -1,8 +1,10 @@
 // mathsynth — the chooser: the six chapters, each with its picture (rendered by the demo
 // itself, offscreen, in the chooser's language and at the card's size) and its one-line
-// summary. A click, or the chapter's number key, replaces this program by the demo (execv),
-// as the demos' chapter menu does.
+// summary. A click, or the chapter's number key, replaces the chooser by the host (execv of
+// this program with --chapter ID): the six chapters in one window, the chapter switch changing
+// the demo in place (hosted.cpp).
 //   mathsynth [--lang fr|en] [--fullscreen] [--monitor N] [--screenshot PATH.png --frames N]
+//   mathsynth --chapter ID [--then ID] [a demo's options]
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <spawn.h>
@@ -73,6 +75,10 @@ ChooserOptions parse(int argc, char** argv) {
         else if (a == "--help" || a == "-h") {
             std::printf("%s\n", _("usage: mathsynth [--lang fr|en] [--fullscreen] [--monitor N] [--screenshot PATH.png --frames N]\n"
                                   "Opens the chooser: click a chapter, or press its number (1-6); Esc quits."));
+            std::printf("%s\n", _("mathsynth --chapter ID [a demo's options]: the host, the six chapters in one window (what a click\n"
+                                  "opens): the chapter switch changes the demo in place, with no black gap; ID is homogeneous,\n"
+                                  "transforms, projections, rotations, lighting or shading; the options are the demos' (see\n"
+                                  "mathsynth --chapter ID --help)."));
             std::exit(0);
         } else throw ms::UsageError(format(_("unknown argument '{1}'; see --help"), {a}));
     }
@@ -222,8 +228,10 @@ int run(const ChooserOptions& opt) {
         ms::ui::UiLayer ui(context->nativeWindow(), context->contentScale(), fontFile, true);
         Thumbnails thumbnails(all);
         auto open = [&](size_t i) {
-            if (i >= all.size() || ms::chapterBinary(all[i].id).empty()) return;
-            chosen = ms::ExecRequest{ms::chapterBinary(all[i].id), {"--lang", ms::i18n::code(ms::i18n::current())}};
+            // This program again, as the host of every chapter (mathsynth --chapter ID).
+            const std::string self = ms::chapterBinary("mathsynth");
+            if (i >= all.size() || self.empty()) return;
+            chosen = ms::ExecRequest{self, {"--chapter", all[i].id, "--lang", ms::i18n::code(ms::i18n::current())}};
             if (context->fullscreen()) chosen->args.push_back("--fullscreen");
             if (context->fullscreen() && context->monitorNumber() > 0)
                 chosen->args.insert(chosen->args.end(), {"--monitor", std::to_string(context->monitorNumber())});
@@ -300,7 +308,11 @@ int run(const ChooserOptions& opt) {
 
 }  // namespace
 
+int runHostedChapters(int argc, char** argv);  // chooser/hosted.cpp
+
 int main(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i)
+        if (std::string(argv[i]) == "--chapter") return runHostedChapters(argc, argv);
     try {
         std::string lang;
         for (int i = 1; i + 1 < argc; ++i)

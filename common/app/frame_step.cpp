@@ -116,6 +116,7 @@ void App::frameStep(float dt, bool draw) {
     if (panel) drawPanel();
     else panelText_.clear();  // no panel drawn this frame: none to report
     if (lecture_) drawLecture();
+    drawErrorBanner();
     if (context_->isWindow()) drawSavePopup();
     ui_->drawLabels(gizmos_->screenLabels());
     gizmos_->screenLabels().clear();
