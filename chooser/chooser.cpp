@@ -193,7 +193,7 @@ int run(const ChooserOptions& opt) {
                     img.rgba = ms::gl::readPixelsTopDown(fb);
                     for (size_t k = 3; k < img.rgba.size(); k += 4) img.rgba[k] = 255;
                     ms::image::writePng(opt.screenshot, img, {{"Software", "mathsynth chooser"}});
-                    std::printf("mathsynth: wrote %s\n", opt.screenshot.c_str());
+                    std::printf("mathsynth: %s\n", format(_("wrote {1}"), {opt.screenshot}).c_str());
                 }
                 break;
             }

@@ -61,6 +61,7 @@ add_library(mathsynth STATIC
   app/chapters.cpp
   app/frame_step.cpp
   app/input.cpp
+  app/notices.cpp
   app/number.cpp
   app/offscreen_loop.cpp
   app/options.cpp

@@ -21,6 +21,7 @@ add_executable(unit_tests
   unit/test_preset_file.cpp
   unit/test_course.cpp
   unit/test_read_file.cpp
+  unit/test_recorder.cpp
 )
 target_link_libraries(unit_tests PRIVATE mathsynth mathsynth_test_support GTest::gtest_main Eigen3::Eigen)
 add_dependencies(unit_tests mathsynth_locale)  # the French catalog the language tests read

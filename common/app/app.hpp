@@ -67,6 +67,10 @@ public:
     const Frame& frame() const { return frame_; }
     bool windowed() const { return context_ && context_->isWindow(); }
     void goToPresetNamed(const std::string& name);
+    // An error the run survives (a typo in a presets file the command line did not name, a
+    // chapter that cannot open): one line on stderr now, and a banner over the scene (window,
+    // and offscreen screenshots) until the teacher dismisses it; --report lists it.
+    void showError(const std::string& message);
 
 private:
     void declare();
@@ -98,6 +102,7 @@ private:
     void drawPanel();
     void chapterMenu();
     void drawLecture();
+    void drawNotices();  // showError's banners (app/notices.cpp)
     // Ctrl+PageDown / Ctrl+PageUp and the chapter menu: close this window, then become `index`.
     void switchChapter(int index);
     void languageSwitch();
@@ -123,7 +128,9 @@ private:
     void drawSavePopup();
     void startRecording(const std::string& path);
     void stopRecording();
-    void recordFrame();
+    // `drawn`: the frame just drawn joins the clip; else the clip only keeps pace with the clock.
+    void recordFrame(bool drawn = true);
+    double recordingSeconds() const;
     void drawRecordingIndicator();
     void reportTransition(bool finished);
     void startStep(const Transitions::Snapshot& before);
@@ -173,6 +180,8 @@ private:
     bool transitionsOn_ = false;
     int transitionFrames_ = -1;  // frames of the running transition, for --verbose; -1: none
     std::unique_ptr<Recorder> recorder_;  // --record, F9
+    Clock::time_point recordStart_;       // ...when it began (a window's clip is real time)
+    double recordClock0_ = 0.0;           // ...and the clock then (offscreen, the clip counts its steps)
     std::string presetsPath_;
     std::optional<ShotState> fromShot_;  // --from
     float uiScale_ = 1.0f;
@@ -180,6 +189,7 @@ private:
     int saveKey_ = 0;  // Enter or Esc pressed while the popup showed
     char saveName_[64] = {};
     std::string saveError_;
+    std::vector<std::string> notices_;  // showError's messages not dismissed yet
 };
 
 }  // namespace ms

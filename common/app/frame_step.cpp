@@ -109,6 +109,7 @@ void App::frameStep(float dt, bool draw) {
     }
     if (panel) drawPanel();
     if (lecture_) drawLecture();
+    drawNotices();
     if (context_->isWindow()) drawSavePopup();
     ui_->drawLabels(gizmos_->screenLabels());
     gizmos_->screenLabels().clear();

@@ -65,7 +65,7 @@ void App::handleInput() {
                     // Two shots in one second: the second is ID-...-2.png, the first stays.
                     const std::string path = saveNewScreenshot(std::string(info_.id) + stamp);
                     lastShot_ = fs::absolute(path).string();
-                    std::printf("%s: wrote %s\n", info_.id, lastShot_.c_str());
+                    std::printf("%s: %s\n", info_.id, i18n::format(_("wrote {1}"), {lastShot_}).c_str());
                 } catch (const RuntimeError& e) {
                     std::fprintf(stderr, "%s: %s\n", info_.id, i18n::format(_("error: {1}"), {e.what()}).c_str());  // the lecture goes on
                 }

@@ -52,8 +52,9 @@ int App::runOffscreen(const std::string& shot, Clock::time_point t0) {
     if (!opt_.report.empty()) writeReport(opt_.report);
     if (!shot.empty()) {
         saveScreenshot(shot);
-        std::printf("%s: wrote %s (%dx%d, %s)\n", info_.id, shot.c_str(), opt_.size.x, opt_.size.y,
-                    backendName(context_->backend()));
+        std::printf("%s: %s\n", info_.id,
+                    format(_("wrote {1} ({2}, {3})"), {shot, std::to_string(opt_.size.x) + "x" + std::to_string(opt_.size.y),
+                                                       backendName(context_->backend())}).c_str());
     }
     return 0;
 }

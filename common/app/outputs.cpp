@@ -1,6 +1,7 @@
 // What a run leaves behind: screenshots (with the metadata --from reads back), the --report
 // JSON, and recordings (--record, F9).
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -93,16 +94,22 @@ void App::writeReport(const std::string& path) {
         probe["pixel"] = *opt_.probe;
         probe["readout"] = probeReadout_;
     }
+    json::Value& notices = r["notices"];  // the banners still shown (showError)
+    notices = json::Value::array();
+    for (const auto& n : notices_) notices.push(n);
     json::Value& values = r["values"];
     values = json::Value::object();
     deriveDemoState();
     demo_->report(values);
     json::writeFile(path, r);
-    std::printf("%s: wrote %s\n", info_.id, path.c_str());
+    std::printf("%s: %s\n", info_.id, format(_("wrote {1}"), {path}).c_str());
 }
 
 void App::startRecording(const std::string& path) {
-    recorder_ = std::make_unique<Recorder>(path, context_->framebufferSize());
+    recorder_ = std::make_unique<Recorder>(path, context_->framebufferSize(),
+                                           context_->isWindow() ? Recorder::kWindowFps : Recorder::kOffscreenFps);
+    recordStart_ = Clock::now();
+    recordClock0_ = clock_;
     if (context_->isWindow()) {
         context_->setTitle(windowTitle());
         std::printf("%s: %s\n", info_.id, format(_("recording {1} (F9 stops)"), {fs::absolute(path).string()}).c_str());
@@ -110,9 +117,18 @@ void App::startRecording(const std::string& path) {
     }
 }
 
-void App::recordFrame() {
+// The clip's clock: a window's is real time since the recording began, whatever its frame rate
+// (a slow or sleeping window's clip still lasts as long as the recording); offscreen it counts
+// the fixed clock's steps, one clip frame each.
+double App::recordingSeconds() const {
+    if (context_->isWindow()) return std::chrono::duration<double>(Clock::now() - recordStart_).count();
+    return double(std::lround((clock_ - recordClock0_) / kFixedStep)) / Recorder::kOffscreenFps;
+}
+
+void App::recordFrame(bool drawn) {
     try {
-        recorder_->add(captureFrame(), shotMetadata());
+        if (drawn) recorder_->add(captureFrame(), shotMetadata(), recordingSeconds());
+        else recorder_->advanceTo(recordingSeconds());  // nothing new on screen: the clip holds the last picture
     } catch (const RuntimeError& e) {
         if (!context_->isWindow()) throw;
         std::fprintf(stderr, "%s: %s\n", info_.id, format(_("error: {1}"), {e.what()}).c_str());  // the lecture goes on
@@ -125,14 +141,14 @@ void App::stopRecording() {
     std::unique_ptr<Recorder> r = std::move(recorder_);
     if (context_->isWindow()) context_->setTitle(windowTitle());
     try {
-        r->close();
+        // Offscreen the last frame is shown for one step of the clock, as every other one.
+        r->close(recordingSeconds() + (context_->isWindow() ? 0.0 : 1.0 / Recorder::kOffscreenFps));
     } catch (const RuntimeError& e) {
         if (!context_->isWindow()) throw;
         std::fprintf(stderr, "%s: %s\n", info_.id, format(_("error: {1}"), {e.what()}).c_str());
         return;
     }
-    char seconds[32];
-    std::snprintf(seconds, sizeof seconds, "%.2f", double(r->frames()) / Recorder::kFps);
+    const std::string seconds = i18n::decimal(double(r->frames()) / r->fps(), 2);
     std::printf("%s: %s\n", info_.id,
                 format(_("wrote {1} ({2} frames, {3} s)"), {r->path(), std::to_string(r->frames()), seconds}).c_str());
     std::fflush(stdout);

@@ -62,9 +62,10 @@ void App::reportTransition(bool finished) {
             transitionFrames_ = 0;
             return;
         }
-        std::printf("%s: step to preset '%s': at once\n", info_.id, name.c_str());
+        std::printf("%s: %s\n", info_.id, format(_("step to preset '{1}': at once"), {name}).c_str());
     } else {
-        std::printf("%s: step to preset '%s': animated over %d frames\n", info_.id, name.c_str(), transitionFrames_);
+        std::printf("%s: %s\n", info_.id,
+                    format(_("step to preset '{1}': animated over {2} frames"), {name, std::to_string(transitionFrames_)}).c_str());
         transitionFrames_ = -1;
     }
     std::fflush(stdout);
@@ -81,8 +82,20 @@ void App::loadPresetsFile() {
                      format(_("note: presets file {1} does not exist yet; Ctrl+S will create it"), {presetsPath_}).c_str());
         return;
     }
-    for (auto& p : readPresetsFile(presetsPath_, params_)) params_.addPreset(p.name, p.title, p.values);
-    if (opt_.verbose) std::fprintf(stderr, "%s: presets from %s\n", info_.id, presetsPath_.c_str());
+    std::vector<Preset> presets;
+    try {
+        presets = readPresetsFile(presetsPath_, params_);
+    } catch (const std::runtime_error& e) {
+        // --presets FILE is the command line's: its mistake is a usage error (exit 2). The default
+        // file was found, not named: a typo in it must not close the chapter in front of a class,
+        // so the demo opens with its built-in presets and says why, in the window too.
+        if (!opt_.presetsFile.empty()) throw;
+        params_.resetAll();
+        showError(format(_("{1} (the demo opened with its built-in presets; correct the file and open the demo again)"), {e.what()}));
+        return;
+    }
+    for (auto& p : presets) params_.addPreset(p.name, p.title, p.values);
+    if (opt_.verbose) std::fprintf(stderr, "%s: %s\n", info_.id, format(_("presets from {1}"), {presetsPath_}).c_str());
 }
 
 void App::drawSavePopup() {

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -165,7 +166,7 @@ void Recorder::check(const std::string& path) {
                                   {path}));
 }
 
-Recorder::Recorder(const std::string& path, glm::ivec2 size) : path_(path), kind_(kindOf(path)), size_(size) {
+Recorder::Recorder(const std::string& path, glm::ivec2 size, double fps) : path_(path), kind_(kindOf(path)), size_(size), fps_(fps) {
     check(path);
     if (kind_ == Kind::Pngs) {
         std::error_code ec;
@@ -177,7 +178,8 @@ Recorder::Recorder(const std::string& path, glm::ivec2 size) : path_(path), kind
     temp_ = makeTempFileBeside(path);
     const std::string ffmpeg = findInPath("ffmpeg");
     const std::string sizeText = std::to_string(size.x) + "x" + std::to_string(size.y);
-    const std::string rate = "60";
+    char rate[32];
+    std::snprintf(rate, sizeof rate, "%g", fps);
     std::vector<std::string> args = {ffmpeg, "-nostdin", "-hide_banner", "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt", "rgba",
                                      "-s", sizeText, "-r", rate, "-i", "-"};
     if (kind_ == Kind::Mp4) {
@@ -186,11 +188,12 @@ Recorder::Recorder(const std::string& path, glm::ivec2 size) : path_(path), kind
                               "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4"})
             args.emplace_back(a);
     } else {
-        // GIF delays are in 1/100 s: 30 frames a second keeps the clip's speed; one
+        // GIF delays are in 1/100 s: 30 frames a second at most keeps the clip's speed; one
         // palette for the whole clip (two passes in one filter graph).
-        for (const char* a : {"-vf", "fps=30,split[a][b];[a]palettegen=stats_mode=diff[p];[b][p]paletteuse=dither=bayer:bayer_scale=3",
-                              "-loop", "0", "-f", "gif"})
-            args.emplace_back(a);
+        args.emplace_back("-vf");
+        args.emplace_back(std::string(fps > 30.0 ? "fps=30," : "") +
+                          "split[a][b];[a]palettegen=stats_mode=diff[p];[b][p]paletteuse=dither=bayer:bayer_scale=3");
+        for (const char* a : {"-loop", "0", "-f", "gif"}) args.emplace_back(a);
     }
     args.push_back(temp_);
 
@@ -245,11 +248,26 @@ Recorder::~Recorder() {
     if (!temp_.empty()) ::unlink(temp_.c_str());
 }
 
-void Recorder::add(const image::Image& frame, const image::Metadata& meta) {
+void Recorder::add(image::Image frame, image::Metadata meta, double seconds) {
     if (frame.width != size_.x || frame.height != size_.y)
         throw RuntimeError(format(_("recording {1} stopped: the frame size changed from {2} to {3}"),
                                   {path_, std::to_string(size_.x) + "x" + std::to_string(size_.y),
                                    std::to_string(frame.width) + "x" + std::to_string(frame.height)}));
+    if (holding_) advanceTo(seconds);  // the picture shown until now fills the clip up to now
+    held_ = std::move(frame);
+    heldMeta_ = std::move(meta);
+    holding_ = true;
+}
+
+// Frame k of the clip is due at k / fps: every frame due strictly before `seconds` is written
+// (the small tolerance keeps the offscreen clock's k / 60 from counting frame k as due before it).
+void Recorder::advanceTo(double seconds) {
+    if (!holding_) return;  // nothing drawn yet: the first picture will fill these frames
+    const double due = std::ceil(seconds * fps_ - 1e-3);
+    while (frames_ < due) write(held_, heldMeta_);
+}
+
+void Recorder::write(const image::Image& frame, const image::Metadata& meta) {
     if (kind_ == Kind::Pngs) {
         image::writePng(framePath(path_, frames_), frame, meta);
     } else {
@@ -260,7 +278,7 @@ void Recorder::add(const image::Image& frame, const image::Metadata& meta) {
             if (n < 0 && errno == EINTR) continue;
             if (n <= 0) {
                 const std::string why = std::strerror(errno);
-                close();  // throws with ffmpeg's own words when it has any
+                finish();  // throws with ffmpeg's own words when it has any
                 throw RuntimeError(format(_("recording {1}: ffmpeg stopped reading frames ({2})"), {path_, why}));
             }
             data += n;
@@ -273,7 +291,12 @@ void Recorder::add(const image::Image& frame, const image::Metadata& meta) {
 
 // ffmpeg can print "No space left on device" and still exit 0 with a truncated clip: its exit
 // status, its messages and the frames in the file are all checked before the clip gets its name.
-void Recorder::close() {
+void Recorder::close(double seconds) {
+    advanceTo(seconds);
+    finish();
+}
+
+void Recorder::finish() {
     if (ffmpeg_ < 0) return;
     if (pipe_ >= 0) ::close(pipe_);
     pipe_ = -1;
@@ -294,7 +317,7 @@ void Recorder::close() {
         fail(format(_("ffmpeg failed (exit status {1}): {2}"), {std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1), said}));
     if (!said.empty()) fail(format(_("ffmpeg said: {1}"), {said}));
     // GIF: 30 frames a second from 60, so one clip frame for every two piped (the first included).
-    const long expected = kind_ == Kind::Gif ? (frames_ + 1) / 2 : frames_;
+    const long expected = kind_ == Kind::Gif && fps_ > 30.0 ? (frames_ + 1) / 2 : frames_;
     const long found = countFrames(findInPath("ffprobe"), temp);
     if (found != expected)
         fail(format(_("the clip holds {1} frames, {2} were expected (ffprobe)"), {std::to_string(found), std::to_string(expected)}));

@@ -1,5 +1,8 @@
-// Clips for the slides: `--record PATH` (and F9 in a window) writes the frames a run
-// draws, at fixed 1/60 s steps, as
+// Clips for the slides: `--record PATH` (and F9 in a window) writes what a run shows, at a
+// fixed rate: each of the clip's frames is the picture last drawn at its time, held while
+// nothing is drawn (an idle window sleeps, a slow one draws 10 frames a second: the clip
+// still lasts as long as the recording did). A window records in real time at 30 frames a
+// second; offscreen the fixed clock's 1/60 s steps are the clip's frames, one for one. As
 //   - PATH.mp4 or PATH.gif, through the ffmpeg program (found in PATH at run time;
 //     raw RGBA frames are piped to it), or
 //   - a numbered PNG sequence, PATH/frame-00000.png ... (PATH ending in '/', or an existing
@@ -22,7 +25,8 @@ std::string findInPath(const std::string& program);
 
 class Recorder {
 public:
-    static constexpr double kFps = 60.0;
+    static constexpr double kWindowFps = 30.0;     // real time: what ffmpeg keeps up with at 1080p
+    static constexpr double kOffscreenFps = 60.0;  // the fixed clock's rate (App::kFixedStep)
     enum class Kind { Mp4, Gif, Pngs };
     // Kind of a --record PATH; throws UsageError for any other extension.
     static Kind kindOf(const std::string& path);
@@ -30,28 +34,42 @@ public:
     // PNG folder must be empty or new), ffmpeg and ffprobe (RuntimeError when not installed).
     static void check(const std::string& path);
 
-    // Starts the clip (ffmpeg is started, the PNG folder created); frames are `size`.
-    Recorder(const std::string& path, glm::ivec2 size);
+    // Starts the clip (ffmpeg is started, the PNG folder created); frames are `size`, `fps` a second.
+    Recorder(const std::string& path, glm::ivec2 size, double fps);
     ~Recorder();
     Recorder(const Recorder&) = delete;
     Recorder& operator=(const Recorder&) = delete;
 
-    // One frame, RGBA top-down, `size` as given to the constructor.
-    void add(const image::Image& frame, const image::Metadata& meta);
-    // Ends the clip (waits for ffmpeg, checks it, renames the clip into place); throws
-    // RuntimeError with the cause, the partial file removed, when ffmpeg failed.
-    void close();
+    // The picture shown from `seconds` on (since the recording began; never decreasing), RGBA
+    // top-down, `size` as given to the constructor: the clip's frames due before that time get
+    // the picture shown until then (the first picture also fills the frames before it).
+    void add(image::Image frame, image::Metadata meta, double seconds);
+    // The frames due before `seconds` get the picture held: a window that sleeps calls it when
+    // it wakes, so that the clip keeps pace without a single redraw.
+    void advanceTo(double seconds);
+    // Ends the clip at `seconds` (the held picture fills it up to then; waits for ffmpeg, checks
+    // it, renames the clip into place); throws RuntimeError with the cause, the partial file
+    // removed, when ffmpeg failed.
+    void close(double seconds);
 
     const std::string& path() const { return path_; }
     Kind kind() const { return kind_; }
     glm::ivec2 size() const { return size_; }
-    int frames() const { return frames_; }
+    int frames() const { return frames_; }  // the clip's frames written so far
+    double fps() const { return fps_; }
 
 private:
+    void write(const image::Image& frame, const image::Metadata& meta);  // one frame of the clip
+    void finish();  // ffmpeg's end and the checks, without filling up to a time
+
     std::string path_;
     Kind kind_;
     glm::ivec2 size_;
+    double fps_;
     int frames_ = 0;
+    bool holding_ = false;  // a picture has been added: held_ is the one on screen
+    image::Image held_;
+    image::Metadata heldMeta_;
     int pipe_ = -1;      // ffmpeg's stdin
     int errPipe_ = -1;   // ffmpeg's stderr, read without blocking
     std::string messages_;  // what ffmpeg said (its last line is the cause of a failure)

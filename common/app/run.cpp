@@ -171,7 +171,10 @@ int App::run() {
     lecture_ = opt_.lecture;
     showPanel_ = !opt_.panelHidden;
     uiScale_ = uiScale;
-    ui_ = std::make_unique<ui::UiLayer>(context_->nativeWindow(), uiScale, fontFile, context_->isWindow() || opt_.lecture);
+    // The caption font: a window's captions and banners, offscreen only when a caption or a
+    // banner is drawn (the goldens' atlas stays as it was).
+    ui_ = std::make_unique<ui::UiLayer>(context_->nativeWindow(), uiScale, fontFile,
+                                        context_->isWindow() || opt_.lecture || !notices_.empty());
     gizmos_ = std::make_unique<gl::Gizmos>();
     gizmos_->init(*shaders_);
     if (!opt_.exerciseImpl.empty() && opt_.exercise.empty())

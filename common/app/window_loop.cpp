@@ -26,10 +26,10 @@ int App::runWindow(const std::string& shot) {
     int framesToDraw = kSettleFrames;
     bool waited = false;  // slept since the last frame: its interval is not a frame time
     long framesDrawn = 0;
-    // A preset step moving (or its highlight fading) and a recording are animations too.
+    // A preset step moving (or its highlight fading) is an animation too. A recording is not:
+    // its clip holds the last picture while the window sleeps (Recorder::advanceTo).
     auto frameWanted = [&] {
-        return opt_.frames > 0 || framesToDraw > 0 || demo_->animating() || transitions_.animating() || recorder_ ||
-               ImGui::GetIO().WantTextInput;
+        return opt_.frames > 0 || framesToDraw > 0 || demo_->animating() || transitions_.animating() || ImGui::GetIO().WantTextInput;
     };
     while (!context_->shouldClose()) {
         if (frameWanted()) {
@@ -47,21 +47,22 @@ int App::runWindow(const std::string& shot) {
             if (exercise_ && exercise_->poll()) framesToDraw = kSettleFrames;
             const std::string before = shaders_->error();
             const std::vector<std::string> changed = shaders_->reloadChanged();
-            for (const auto& f : changed) std::printf("%s: reloaded %s\n", info_.id, f.c_str());
+            for (const auto& f : changed) std::printf("%s: %s\n", info_.id, format(_("reloaded {1}"), {f}).c_str());
             std::fflush(stdout);
             if (shaders_->error() != before && !shaders_->error().empty())
                 std::fprintf(stderr, "%s: %s\n", info_.id, shaders_->error().c_str());
             if (!changed.empty() || shaders_->error() != before) framesToDraw = kSettleFrames;
         }
+        if (recorder_) recordFrame(false);  // the clip keeps pace with real time, drawn or not
         if (!frameWanted()) continue;  // nothing changed: the picture on screen is still right
 
         const auto now = Clock::now();
         lastFrameMs_ = std::chrono::duration<double, std::milli>(now - last).count();
         last = now;
         if (!waited) smoothedFrameMs_ = smoothedFrameMs_ == 0.0 ? lastFrameMs_ : 0.9 * smoothedFrameMs_ + 0.1 * lastFrameMs_;
-        // After a wait the clock moves by one frame, not by the time spent asleep; a recording
-        // moves it by 1/60 s a frame, so that the clip plays at the speed of the lecture.
-        const float dt = fixedClock_ || waited || recorder_ ? kFixedStep : float(std::min(lastFrameMs_ / 1000.0, 0.1));
+        // After a wait the clock moves by one frame, not by the time spent asleep. A recording
+        // keeps the live clock: the clip is real time, so it plays at the speed of the lecture.
+        const float dt = fixedClock_ || waited ? kFixedStep : float(std::min(lastFrameMs_ / 1000.0, 0.1));
         waited = false;
         if (framesDrawn > 0) {
             const bool stepping = transitions_.moving();
@@ -84,17 +85,16 @@ int App::runWindow(const std::string& shot) {
         const bool lastFrame = opt_.frames > 0 && framesDrawn >= opt_.frames;
         if (lastFrame && !shot.empty()) {
             saveScreenshot(shot);  // from the default framebuffer's back buffer, before the swap
-            std::printf("%s: wrote %s (window)\n", info_.id, shot.c_str());
+            std::printf("%s: %s\n", info_.id, format(_("wrote {1} (window)"), {shot}).c_str());
         }
         context_->swapBuffers();
         if (lastFrame) break;
     }
+    const double ranSec = msSince(start) / 1000.0;  // before a clip's encoder finishes
     if (recorder_) stopRecording();
     if (opt_.quitAfter) {
-        char seconds[32];
-        std::snprintf(seconds, sizeof seconds, "%.1f", msSince(start) / 1000.0);
         std::printf("%s\n", format(_("{1}: quit after {2} s: {3} frames drawn"),
-                                    {info_.id, seconds, std::to_string(framesDrawn)}).c_str());
+                                    {info_.id, i18n::decimal(ranSec, 1), std::to_string(framesDrawn)}).c_str());
     }
     if (!opt_.report.empty()) writeReport(opt_.report);  // the state the window was left in
     return 0;

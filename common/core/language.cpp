@@ -3,6 +3,7 @@
 #include <libintl.h>
 
 #include <clocale>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
@@ -118,5 +119,13 @@ std::string format(const std::string& pattern, std::initializer_list<std::string
 
 char decimalSeparator() { return french() ? ',' : '.'; }
 const char* listSeparator() { return french() ? "\u202F; " : ", "; }
+
+std::string decimal(double v, int decimals) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.*f", decimals, v);
+    for (char* c = text; *c; ++c)
+        if (*c == '.') *c = decimalSeparator();
+    return text;
+}
 
 }  // namespace ms::i18n

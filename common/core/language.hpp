@@ -59,6 +59,9 @@ std::string format(const std::string& pattern, std::initializer_list<std::string
 // semicolon) in French, '.' and ", " in English.
 char decimalSeparator();
 const char* listSeparator();
+// `v` with `decimals` digits after the separator, for a sentence in the current language
+// ("0.98 s", "0,98 s"): durations and sizes in console lines. Machine-read text never uses it.
+std::string decimal(double v, int decimals);
 
 }  // namespace ms::i18n
 

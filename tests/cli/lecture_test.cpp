@@ -16,6 +16,7 @@
 #include <iterator>
 
 #include "image/image.hpp"
+#include "json_read.hpp"
 #include "process.hpp"
 
 namespace fs = std::filesystem;
@@ -186,6 +187,83 @@ TEST(Lecture, TeachersPresetsFileLoadsAfterTheBuiltIns) {
     std::ofstream(bad) << "[ok]\neuler_deg=0,90,0\n[typo]\neuler_dg=1,2,3\n";
     expectOneLineError(runProcess({gDemo, "--offscreen", "--presets", bad}), 2, bad + ":4: unknown parameter 'euler_dg'");
     expectOneLineError(runProcess({gDemo, "--offscreen", "--presets", dir + "/missing.presets"}), 2, "does not exist");
+}
+
+// Issue 24: a typo in the default presets file (found under XDG_CONFIG_HOME, not named on the
+// command line) closed the demo (exit 2) and, reached by a chapter switch, the lecture. Now the
+// demo opens with its built-in presets; the error (FILE:LINE) is one line on stderr and a banner
+// over the top of the scene: white on dark red where a clean run shows the scene's dark grey.
+// The same file named by --presets stays a usage error, exit 2.
+TEST(Lecture, ATypoInTheDefaultPresetsFileOpensTheDemoWithABanner) {
+    const std::string dir = ms::test::outputDir("lecture-presets-typo");
+    const std::string id = fs::path(gDemo).filename().string();
+    fs::create_directories(dir + "/xdg/mathsynth");
+    fs::create_directories(dir + "/none");
+    const std::string file = dir + "/xdg/mathsynth/" + id + ".presets";
+    std::ofstream(file) << "# my steps\n[ok]\neuler_deg=0,90,0\neuler_dg=1,2,3\n";
+    const std::vector<std::string> xdg = {"XDG_CONFIG_HOME=" + dir + "/xdg"};
+    const std::string clean = dir + "/clean.png", typo = dir + "/typo.png", report = dir + "/typo.json";
+    const std::vector<std::string> view = {"--offscreen", "--size", "960x540"};
+    auto args = [&](std::vector<std::string> more) {
+        std::vector<std::string> a = {gDemo};
+        a.insert(a.end(), view.begin(), view.end());
+        a.insert(a.end(), more.begin(), more.end());
+        return a;
+    };
+    ASSERT_EQ(runProcess(args({"--screenshot", clean}), {"XDG_CONFIG_HOME=" + dir + "/none"}).exitCode, 0);
+    const auto r = runProcess(args({"--screenshot", typo, "--report", report}), xdg);
+    ASSERT_EQ(r.exitCode, 0) << "a typo in the default presets file closed the demo: " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "said once: " << r.err;
+    EXPECT_NE(r.err.find(id + ": error: " + file + ":4: unknown parameter 'euler_dg'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("built-in presets"), std::string::npos) << r.err;
+    // The banner: the scene's top strip (right of the panel) turned dark red, and only there.
+    const ms::image::Image a = ms::image::readPng(clean), b = ms::image::readPng(typo);
+    const int panel = std::stoi(metaValue(typo, "panel_width_px"));
+    auto redShare = [&](const ms::image::Image& img, int y0, int y1) {
+        int red = 0, all = 0;
+        for (int y = y0; y < y1; y += 2)
+            for (int x = panel + 40; x < img.width - 80; x += 3, ++all) {
+                const std::uint8_t* p = img.at(x, y);
+                red += p[0] > 100 && p[1] < 50 && p[2] < 50;
+            }
+        return double(red) / all;
+    };
+    EXPECT_LT(redShare(a, 14, 40), 0.05) << "the clean run has a red strip already";
+    EXPECT_GT(redShare(b, 14, 40), 0.5) << "no banner at the top of the scene in " << typo;
+    EXPECT_LT(redShare(b, b.height / 2, b.height - 40), 0.05) << "the banner covers the scene";
+    EXPECT_EQ(a.rgba.size(), b.rgba.size());
+    // The report lists it, as the banner shows it.
+    const ms::test::Json j = ms::test::readJsonFile(report);
+    ASSERT_EQ(j["notices"].items.size(), 1u);
+    EXPECT_NE(j["notices"][0].string.find(file + ":4:"), std::string::npos) << j["notices"][0].string;
+    // The built-in presets are there, the file's are not (its first, correct, one included).
+    const auto list = runProcess({gDemo, "--list-presets"}, xdg);
+    EXPECT_EQ(list.exitCode, 0) << list.err;
+    EXPECT_NE(list.out.find("compactness"), std::string::npos) << list.out;
+    EXPECT_EQ(("\n" + list.out).find("\nok "), std::string::npos) << list.out;
+    // In French: the same line, translated.
+    const auto fr = runProcess(args({"--screenshot", dir + "/typo-fr.png", "--lang", "fr"}), xdg);
+    EXPECT_EQ(fr.exitCode, 0) << fr.err;
+    EXPECT_NE(fr.err.find(id + ": erreur"), std::string::npos) << fr.err;
+    EXPECT_NE(fr.err.find(file + ":4: paramètre inconnu"), std::string::npos) << fr.err;
+    EXPECT_NE(fr.err.find("préréglages intégrés"), std::string::npos) << fr.err;
+    // Named on the command line, the same file is a usage error.
+    expectOneLineError(runProcess(args({"--presets", file}), xdg), 2, file + ":4: unknown parameter 'euler_dg'");
+}
+
+// Issue 24: the console in French: what a run wrote, with the decimal comma in its durations.
+TEST(Lecture, ConsoleLinesAreFrenchWithTheDecimalComma) {
+    const std::string dir = ms::test::outputDir("lecture-console-fr");
+    fs::remove_all(dir + "/clip");
+    const std::string shot = dir + "/shot.png";
+    const auto s = runProcess({gDemo, "--offscreen", "--size", "64x48", "--lang", "fr", "--screenshot", shot});
+    ASSERT_EQ(s.exitCode, 0) << s.err;
+    EXPECT_NE(s.out.find(": écrit : " + shot + " (64x48, "), std::string::npos) << s.out;
+    const auto c = runProcess({gDemo, "--offscreen", "--size", "64x48", "--lang", "fr", "--record", dir + "/clip/", "--frames", "3"});
+    ASSERT_EQ(c.exitCode, 0) << c.err;
+    EXPECT_NE(c.out.find("(3 images, 0,05 s)"), std::string::npos) << c.out;  // 3 frames at 60 a second
+    const auto e = runProcess({gDemo, "--offscreen", "--size", "64x48", "--screenshot", dir + "/en.png"});
+    EXPECT_NE(e.out.find(": wrote " + dir + "/en.png (64x48, "), std::string::npos) << e.out;
 }
 
 // Issue 23: a screenshot's metadata obeys the limits of the flags it stands for. Before,

@@ -10,6 +10,8 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <regex>
+#include <sstream>
 
 #include "image/image.hpp"
 #include "process.hpp"
@@ -45,6 +47,59 @@ int animatedFrames(const std::string& out) {
     return at == std::string::npos ? -1 : std::stoi(out.substr(at + 14));
 }
 }  // namespace
+
+// ffprobe's duration of a clip, in seconds; -1 when it cannot tell.
+double clipSeconds(const std::string& clip) {
+    const auto r = runProcess({"ffprobe", "-v", "error", "-show_entries", "format=duration", "-of", "csv=p=0", clip});
+    return r.exitCode == 0 && !r.out.empty() ? std::stod(r.out) : -1.0;
+}
+bool ffmpeg() { return fs::exists("/usr/bin/ffmpeg") && fs::exists("/usr/bin/ffprobe"); }
+
+// Issue 24: clips of the length recorded. A window left alone sleeps (a few frames drawn in
+// 3 s), yet its 3 s recording is a 3 s clip: the last picture is held, not redrawn. Before, only
+// drawn frames were written (3.5 s recorded gave a 0.98 s clip). In French, the console says
+// so with the decimal comma.
+TEST(LectureWindow, AnIdleWindowsRecordingLastsAsLongAsItRan) {
+    if (!tools() || !ffmpeg()) GTEST_SKIP() << "xvfb-run, xdotool or ffmpeg is not installed";
+    const std::string clip = ms::test::outputDir("lecture-window-record") + "/idle.mp4";
+    fs::remove(clip);
+    const auto r = runProcess({"xvfb-run", "-a", "-s", "-screen 0 1280x720x24", gDemo, "--record", clip, "--quit-after", "3", "--size",
+                               "320x180", "--lang", "fr"},
+                              {}, 120);
+    ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
+    const auto drawn = r.out.find(" images dessinées");
+    ASSERT_NE(drawn, std::string::npos) << r.out;
+    EXPECT_LE(std::stol(r.out.substr(r.out.rfind(' ', drawn - 1) + 1)), 30) << "the window did not sleep while recording: " << r.out;
+    EXPECT_NEAR(clipSeconds(clip), 3.0, 0.2) << r.out;
+    EXPECT_TRUE(std::regex_search(r.out, std::regex(" images, [0-9]+,[0-9][0-9] s\\)"))) << "seconds with the decimal comma: " << r.out;
+    EXPECT_TRUE(std::regex_search(r.out, std::regex("arrêt après [0-9]+,[0-9] s"))) << r.out;
+}
+
+// F9, three seconds, F9: a clip as long as the time between the two keys (each key's moment
+// measured by the script that sends it), recorded into the current folder.
+TEST(LectureWindow, F9ClipHasTheLengthRecorded) {
+    if (!tools() || !ffmpeg()) GTEST_SKIP() << "xvfb-run, xdotool or ffmpeg is not installed";
+    const std::string dir = ms::test::outputDir("lecture-window-f9");
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const std::string script = "cd \"$0\" || exit 9\n\"$@\" & pid=$!\nwid=$(xdotool search --sync --name mathsynth | head -1)\nsleep 1\n"
+                               "xdotool windowfocus --sync \"$wid\"\nt0=$(date +%s.%N)\nxdotool key F9\nsleep 3\nxdotool key F9\n"
+                               "t1=$(date +%s.%N)\necho \"keys $t0 $t1\"\nwait $pid\n";
+    const auto r = runProcess({"xvfb-run", "-a", "-s", "-screen 0 1280x720x24", "bash", "-c", script, dir, fs::absolute(gDemo).string(), "--quit-after", "7",
+                               "--size", "320x180"},
+                              {}, 120);
+    ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
+    const auto keys = r.out.find("keys ");
+    ASSERT_NE(keys, std::string::npos) << r.out;
+    std::istringstream times(r.out.substr(keys + 5));
+    double t0 = 0, t1 = 0;
+    times >> t0 >> t1;
+    std::string clip;
+    for (const auto& e : fs::directory_iterator(dir))
+        if (e.path().extension() == ".mp4") clip = e.path().string();
+    ASSERT_FALSE(clip.empty()) << "F9 wrote no clip in " << dir << ": " << r.out << r.err;
+    EXPECT_NEAR(clipSeconds(clip), t1 - t0, 0.2) << "keys " << (t1 - t0) << " s apart; " << r.out;
+}
 
 TEST(LectureWindow, PresetStepAnimatesInAWindow) {
     if (!tools()) GTEST_SKIP() << "xvfb-run or xdotool is not installed (apt-get install xvfb xauth xdotool)";
