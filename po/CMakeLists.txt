@@ -15,6 +15,9 @@ endif()
 # A parameter's name is its label when it has none: the add* calls are keywords too.
 set(MATHSYNTH_XGETTEXT_KEYWORDS -k_ -kN_ -kngettext:1,2 -klabel -khelp -kaddPreset:2 -kcaption:2 -kaddFloat -kaddInt -kaddBool -kaddEnum -kaddColor
     -kaddVec3 -kaddVec4 CACHE INTERNAL "")
+# ./run's own messages: its say 'FORMAT' calls (the script's gettext; no default shell keyword,
+# so that its `gettext -d mathsynth` call itself is not taken for a message).
+set(MATHSYNTH_XGETTEXT_SHELL --from-code=UTF-8 --language=Shell -k -ksay:1 --sort-by-file CACHE INTERNAL "")
 # The sources strings are extracted from, relative to the source root (the .pot names them so).
 file(GLOB_RECURSE MATHSYNTH_I18N_SOURCES RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/common/*.cpp ${PROJECT_SOURCE_DIR}/common/*.hpp ${PROJECT_SOURCE_DIR}/demos/*.cpp
@@ -43,6 +46,7 @@ add_custom_target(pot
   COMMAND ${MATHSYNTH_XGETTEXT} --from-code=UTF-8 --language=C++ ${MATHSYNTH_XGETTEXT_KEYWORDS} --sort-by-file
           --package-name=mathsynth --package-version=${PROJECT_VERSION} --msgid-bugs-address=
           --output=${CMAKE_CURRENT_SOURCE_DIR}/mathsynth.pot ${MATHSYNTH_I18N_SOURCES}
+  COMMAND ${MATHSYNTH_XGETTEXT} ${MATHSYNTH_XGETTEXT_SHELL} --join-existing --output=${CMAKE_CURRENT_SOURCE_DIR}/mathsynth.pot run
   COMMAND ${MATHSYNTH_MSGMERGE} --quiet --update --backup=none --no-fuzzy-matching
           ${CMAKE_CURRENT_SOURCE_DIR}/fr.po ${CMAKE_CURRENT_SOURCE_DIR}/mathsynth.pot
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}

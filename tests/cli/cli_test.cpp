@@ -314,6 +314,23 @@ TEST(Cli, OffscreenWritesThePngAndSaysSo) {
     EXPECT_TRUE(std::filesystem::exists(png));
 }
 
+// Issue 24: ./run's own lines in French too, from the project's catalogue (gettext in the
+// script), chosen as the demos choose: --lang among the arguments, else the environment.
+TEST(Cli, RunScriptSpeaksTheDemosLanguage) {
+    const std::string script = std::string(MATHSYNTH_SOURCE_DIR) + "/run";
+    const std::string locale = std::string("MATHSYNTH_LOCALE_DIR=") + MATHSYNTH_LOCALE_DIR;
+    auto firstLine = [](const std::string& text) { return text.substr(0, text.find('\n')); };
+    const auto fr = ms::test::runProcess({"bash", script, "no-such-demo", "--lang", "fr"}, {locale});
+    EXPECT_EQ(fr.exitCode, 2) << fr.err;
+    EXPECT_EQ(firstLine(fr.err), "run: démo ou commande inconnue « no-such-demo »") << fr.err;
+    const auto env = ms::test::runProcess({"bash", script, "no-such-demo"}, {locale, "LANG=fr_FR.UTF-8"});
+    EXPECT_EQ(firstLine(env.err), "run: démo ou commande inconnue « no-such-demo »") << env.err;
+    const auto en = ms::test::runProcess({"bash", script, "no-such-demo"}, {locale});
+    EXPECT_EQ(firstLine(en.err), "run: unknown demo or command 'no-such-demo'") << en.err;
+    const auto enFlag = ms::test::runProcess({"bash", script, "no-such-demo", "--lang", "en"}, {locale, "LANG=fr_FR.UTF-8"});
+    EXPECT_EQ(firstLine(enFlag.err), "run: unknown demo or command 'no-such-demo'") << enFlag.err;
+}
+
 // Language: French from a French environment (no fr_FR locale needs to exist), --lang
 // overriding it, and the flags, names and machine-read values identical in both.
 TEST(Cli, FrenchEnvironmentGivesFrenchHelp) {

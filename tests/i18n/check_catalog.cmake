@@ -1,6 +1,6 @@
 # The French catalog is complete (run by CTest: i18n.catalog):
 #   cmake -DSOURCE_DIR=... -DOUT_DIR=... -DXGETTEXT=... -DMSGMERGE=... -DMSGATTRIB=... -DMSGFMT=...
-#         -DKEYWORDS="-k_;..." -DSOURCES="common/x.cpp;..." -P check_catalog.cmake
+#         -DKEYWORDS="-k_;..." -DSOURCES="common/x.cpp;..." -DSHELL_KEYWORDS="--language=Shell;..." -P check_catalog.cmake
 # 1. msgfmt --check --statistics on po/fr.po: only "N translated messages", no fuzzy, no untranslated;
 # 2. the strings are extracted afresh from the sources (not from the committed .pot, which may be
 #    stale) and merged with po/fr.po: every English string must have its French, and fr.po must hold
@@ -24,6 +24,12 @@ execute_process(COMMAND ${XGETTEXT} --from-code=UTF-8 --language=C++ ${KEYWORDS}
                 WORKING_DIRECTORY ${SOURCE_DIR} RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "xgettext failed: ${err}")
+endif()
+# ...and ./run's messages (its say 'FORMAT' calls; po/CMakeLists.txt: MATHSYNTH_XGETTEXT_SHELL).
+execute_process(COMMAND ${XGETTEXT} ${SHELL_KEYWORDS} --join-existing --output=${OUT_DIR}/fresh.pot run
+                WORKING_DIRECTORY ${SOURCE_DIR} RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "xgettext failed on ./run: ${err}")
 endif()
 execute_process(COMMAND ${MSGMERGE} --quiet --no-fuzzy-matching --output-file=${OUT_DIR}/merged.po ${po} ${OUT_DIR}/fresh.pot
                 RESULT_VARIABLE rc ERROR_VARIABLE err)
