@@ -106,8 +106,8 @@ void App::writeReport(const std::string& path) {
 }
 
 void App::startRecording(const std::string& path) {
-    recorder_ = std::make_unique<Recorder>(path, context_->framebufferSize(),
-                                           context_->isWindow() ? Recorder::kWindowFps : Recorder::kOffscreenFps);
+    const bool window = context_->isWindow();
+    recorder_ = std::make_unique<Recorder>(path, context_->framebufferSize(), window ? Recorder::kWindowFps : Recorder::kOffscreenFps, window);
     recordStart_ = Clock::now();
     recordClock0_ = clock_;
     if (context_->isWindow()) {

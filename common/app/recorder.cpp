@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -166,12 +167,14 @@ void Recorder::check(const std::string& path) {
                                   {path}));
 }
 
-Recorder::Recorder(const std::string& path, glm::ivec2 size, double fps) : path_(path), kind_(kindOf(path)), size_(size), fps_(fps) {
+Recorder::Recorder(const std::string& path, glm::ivec2 size, double fps, bool realTime)
+    : path_(path), kind_(kindOf(path)), size_(size), fps_(fps), realTime_(realTime) {
     check(path);
     if (kind_ == Kind::Pngs) {
         std::error_code ec;
         fs::create_directories(path, ec);
         if (ec) throw RuntimeError(format(_("cannot create folder {1}: {2}"), {path, ec.message()}));
+        writer_ = std::thread(&Recorder::writerLoop, this);
         return;
     }
     // ffmpeg writes a temporary file beside the clip; close() checks it and renames it.
@@ -184,7 +187,9 @@ Recorder::Recorder(const std::string& path, glm::ivec2 size, double fps) : path_
                                      "-s", sizeText, "-r", rate, "-i", "-"};
     if (kind_ == Kind::Mp4) {
         // H.264 in yuv420p plays everywhere (slides, browsers); it needs even sizes.
-        for (const char* a : {"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-preset", "medium", "-crf", "18",
+        // x264's veryfast keeps up with a full-screen window in real time on a laptop (the
+        // frames a window holds repeat, and cost it almost nothing); crf 18 keeps the quality.
+        for (const char* a : {"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-preset", "veryfast", "-crf", "18",
                               "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4"})
             args.emplace_back(a);
     } else {
@@ -234,11 +239,13 @@ Recorder::Recorder(const std::string& path, glm::ivec2 size, double fps) : path_
     pipe_ = fds[1];
     errPipe_ = errFds[0];
     ffmpeg_ = pid;
+    writer_ = std::thread(&Recorder::writerLoop, this);
 }
 
 // Destroyed without close() (the run failed, or a window's recording broke): the clip is not
 // finished, so nothing is renamed into place and the temporary file goes.
 Recorder::~Recorder() {
+    stopWriter(true);
     if (ffmpeg_ < 0) return;
     if (pipe_ >= 0) ::close(pipe_);
     int status = 0;
@@ -253,34 +260,98 @@ void Recorder::add(image::Image frame, image::Metadata meta, double seconds) {
         throw RuntimeError(format(_("recording {1} stopped: the frame size changed from {2} to {3}"),
                                   {path_, std::to_string(size_.x) + "x" + std::to_string(size_.y),
                                    std::to_string(frame.width) + "x" + std::to_string(frame.height)}));
-    if (holding_) advanceTo(seconds);  // the picture shown until now fills the clip up to now
-    held_ = std::move(frame);
-    heldMeta_ = std::move(meta);
-    holding_ = true;
+    if (held_) advanceTo(seconds);  // the picture shown until now fills the clip up to now
+    held_ = std::make_shared<Picture>(Picture{std::move(frame), std::move(meta), {}});
 }
 
-// Frame k of the clip is due at k / fps: every frame due strictly before `seconds` is written
-// (the small tolerance keeps the offscreen clock's k / 60 from counting frame k as due before it).
+// Frame k of the clip is due at k / fps: every frame due strictly before `seconds` goes to the
+// writer (the small tolerance keeps the offscreen clock's k / 60 from counting frame k as due
+// before it). Repeats of one picture are one entry and a count: holding costs nothing here.
 void Recorder::advanceTo(double seconds) {
-    if (!holding_) return;  // nothing drawn yet: the first picture will fill these frames
-    const double due = std::ceil(seconds * fps_ - 1e-3);
-    while (frames_ < due) write(held_, heldMeta_);
+    throwIfWriterFailed();
+    if (!held_) return;  // nothing drawn yet: the first picture will fill these frames
+    const long n = long(std::ceil(seconds * fps_ - 1e-3)) - due_;
+    if (n <= 0) return;
+    std::unique_lock<std::mutex> lock(mutex_);
+    if (!queue_.empty() && queue_.back().picture == held_) {
+        queue_.back().count += n;
+    } else if (queue_.size() >= kMaxPending && realTime_) {
+        // The encoder is behind: a window must not wait for it, and the clip must keep its
+        // length, so the newest waiting picture gives way to this one (its frames become this one's).
+        queue_.back().picture = held_;
+        queue_.back().count += n;
+    } else {
+        room_.wait(lock, [&] { return queue_.size() < kMaxPending || writerFailed_; });  // offscreen: every picture kept
+        queue_.push_back({held_, n});
+    }
+    due_ += n;
+    work_.notify_one();
 }
 
-void Recorder::write(const image::Image& frame, const image::Metadata& meta) {
+// The writer thread: the queued pictures, each as many times as it was due, into ffmpeg's pipe
+// or the PNG folder. A failure is kept for the main thread (throwIfWriterFailed).
+void Recorder::writerLoop() {
+    for (;;) {
+        std::shared_ptr<Picture> picture;
+        {
+            std::unique_lock<std::mutex> lock(mutex_);
+            work_.wait(lock, [&] { return !queue_.empty() || stopping_; });
+            if (queue_.empty() || abandon_) return;
+            picture = queue_.front().picture;
+            if (--queue_.front().count == 0) {
+                queue_.pop_front();
+                room_.notify_all();
+            }
+        }
+        try {
+            writeFrame(*picture);
+        } catch (const std::exception& e) {
+            std::lock_guard<std::mutex> lock(mutex_);
+            writerError_ = e.what();
+            writerFailed_ = true;
+            queue_.clear();
+            room_.notify_all();
+            return;
+        }
+    }
+}
+
+void Recorder::throwIfWriterFailed() {
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (!writerFailed_) return;
+    }
+    stopWriter(false);
+    finish();  // throws with ffmpeg's own words when it has any
+    throw RuntimeError(writerError_);
+}
+
+// Ends the writer thread: after the frames queued (close), or at once (abandon: the clip is dropped).
+void Recorder::stopWriter(bool abandon) {
+    if (!writer_.joinable()) return;
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        stopping_ = true;
+        abandon_ = abandon;
+    }
+    work_.notify_all();
+    writer_.join();
+}
+
+// One frame of the clip. A PNG is encoded once however many frames repeat it (an idle window's
+// second of clip is 30 copies of one file, not 30 encodings).
+void Recorder::writeFrame(Picture& picture) {
     if (kind_ == Kind::Pngs) {
-        image::writePng(framePath(path_, frames_), frame, meta);
+        const std::string path = framePath(path_, frames_);
+        if (picture.png.empty()) picture.png = image::encodePng(path, picture.image, picture.meta);
+        writeFileAtomic(path, std::string_view(reinterpret_cast<const char*>(picture.png.data()), picture.png.size()));
     } else {
-        const std::uint8_t* data = frame.rgba.data();
-        size_t left = frame.rgba.size();
+        const std::uint8_t* data = picture.image.rgba.data();
+        size_t left = picture.image.rgba.size();
         while (left > 0) {
             const ssize_t n = ::write(pipe_, data, left);
             if (n < 0 && errno == EINTR) continue;
-            if (n <= 0) {
-                const std::string why = std::strerror(errno);
-                finish();  // throws with ffmpeg's own words when it has any
-                throw RuntimeError(format(_("recording {1}: ffmpeg stopped reading frames ({2})"), {path_, why}));
-            }
+            if (n <= 0) throw RuntimeError(format(_("recording {1}: ffmpeg stopped reading frames ({2})"), {path_, std::strerror(errno)}));
             data += n;
             left -= size_t(n);
         }
@@ -293,6 +364,8 @@ void Recorder::write(const image::Image& frame, const image::Metadata& meta) {
 // status, its messages and the frames in the file are all checked before the clip gets its name.
 void Recorder::close(double seconds) {
     advanceTo(seconds);
+    stopWriter(false);  // every frame queued is written first
+    throwIfWriterFailed();
     finish();
 }
 

@@ -13,7 +13,14 @@
 #pragma once
 
 #include <glm/glm.hpp>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
+#include <vector>
 #include <sys/types.h>
 
 #include "image/image.hpp"
@@ -35,7 +42,11 @@ public:
     static void check(const std::string& path);
 
     // Starts the clip (ffmpeg is started, the PNG folder created); frames are `size`, `fps` a second.
-    Recorder(const std::string& path, glm::ivec2 size, double fps);
+    // The frames are written by a thread of the recorder's own, so that a window never waits for
+    // the encoder: `realTime` (a window), when the encoder is behind by kMaxPending pictures, a
+    // newer picture takes the place of the newest one waiting (the clip keeps its length, and
+    // loses a picture in between); otherwise (offscreen) add() waits, and every picture is kept.
+    Recorder(const std::string& path, glm::ivec2 size, double fps, bool realTime = false);
     ~Recorder();
     Recorder(const Recorder&) = delete;
     Recorder& operator=(const Recorder&) = delete;
@@ -55,21 +66,40 @@ public:
     const std::string& path() const { return path_; }
     Kind kind() const { return kind_; }
     glm::ivec2 size() const { return size_; }
-    int frames() const { return frames_; }  // the clip's frames written so far
+    int frames() const { return frames_; }  // the clip's frames, once close() returned
     double fps() const { return fps_; }
 
 private:
-    void write(const image::Image& frame, const image::Metadata& meta);  // one frame of the clip
+    struct Picture {
+        image::Image image;
+        image::Metadata meta;
+        std::vector<std::uint8_t> png;  // encoded by the writer, once (a PNG sequence)
+    };
+    struct Pending {
+        std::shared_ptr<Picture> picture;
+        long count;  // the clip's frames that show it
+    };
+    static constexpr std::size_t kMaxPending = 8;  // distinct pictures waiting (8 MB each at 1080p)
+    void writerLoop();
+    void writeFrame(Picture& picture);  // the writer thread's: one frame of the clip
+    void throwIfWriterFailed();
+    void stopWriter(bool abandon);
     void finish();  // ffmpeg's end and the checks, without filling up to a time
 
     std::string path_;
     Kind kind_;
     glm::ivec2 size_;
     double fps_;
-    int frames_ = 0;
-    bool holding_ = false;  // a picture has been added: held_ is the one on screen
-    image::Image held_;
-    image::Metadata heldMeta_;
+    bool realTime_;
+    int frames_ = 0;                  // written (the writer's; read once it is joined)
+    long due_ = 0;                    // handed to the writer (the main thread's)
+    std::shared_ptr<Picture> held_;   // the picture on screen, null before the first
+    std::deque<Pending> queue_;       // under mutex_, as are the four below
+    bool stopping_ = false, abandon_ = false, writerFailed_ = false;
+    std::string writerError_;
+    std::mutex mutex_;
+    std::condition_variable work_, room_;
+    std::thread writer_;
     int pipe_ = -1;      // ffmpeg's stdin
     int errPipe_ = -1;   // ffmpeg's stderr, read without blocking
     std::string messages_;  // what ffmpeg said (its last line is the cause of a failure)
