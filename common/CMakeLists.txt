@@ -69,6 +69,7 @@ add_library(mathsynth STATIC
   app/frame_step.cpp
   app/host.cpp
   app/input.cpp
+  app/notices.cpp
   app/number.cpp
   app/offscreen_loop.cpp
   app/options.cpp

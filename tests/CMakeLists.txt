@@ -25,6 +25,7 @@ add_executable(unit_tests
   unit/test_theme.cpp
   unit/test_label_layout.cpp
   unit/test_ui_scale.cpp
+  unit/test_recorder.cpp
 )
 target_link_libraries(unit_tests PRIVATE mathsynth mathsynth_test_support GTest::gtest_main Eigen3::Eigen)
 add_dependencies(unit_tests mathsynth_locale)  # the French catalog the language tests read
@@ -102,6 +103,7 @@ add_test(NAME i18n.catalog
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT_DIR=${MATHSYNTH_TEST_OUTPUT_DIR}/i18n
                  -DXGETTEXT=${MATHSYNTH_XGETTEXT} -DMSGMERGE=${MATHSYNTH_MSGMERGE} -DMSGATTRIB=${MATHSYNTH_MSGATTRIB}
                  -DMSGFMT=${MATHSYNTH_MSGFMT} "-DKEYWORDS=${MATHSYNTH_XGETTEXT_KEYWORDS}" "-DSOURCES=${MATHSYNTH_I18N_SOURCES}"
+                 "-DSHELL_KEYWORDS=${MATHSYNTH_XGETTEXT_SHELL}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/i18n/check_catalog.cmake)
 set_tests_properties(i18n.catalog PROPERTIES LABELS "unit;i18n")
 

@@ -70,9 +70,6 @@ public:
         tourDir_ = std::move(tourDir);
         if (!then.empty()) pendingChapter_ = chapterIndex(then);
     }
-    // An error the lecture survives (a chapter that cannot open): one line on stderr and a
-    // banner over the scene until the next chapter switch or a click on it.
-    void showError(const std::string& message);
     // Set when the user chose another chapter: runDemo execs it once this App is gone.
     const std::optional<ExecRequest>& execRequest() const { return execRequest_; }
 
@@ -85,6 +82,10 @@ public:
     const Frame& frame() const { return frame_; }
     bool windowed() const { return context_ && context_->isWindow(); }
     void goToPresetNamed(const std::string& name);
+    // An error the run survives (a typo in a presets file the command line did not name, a
+    // chapter that cannot open): one line on stderr now, and a banner over the scene (window,
+    // and offscreen screenshots) until the teacher dismisses it; --report lists it.
+    void showError(const std::string& message);
 
 private:
     void declare();
@@ -124,6 +125,7 @@ private:
     void drawPanel();
     void chapterMenu();
     void drawLecture();
+    void drawNotices();  // showError's banners (app/notices.cpp)
     // Ctrl+PageDown / Ctrl+PageUp and the chapter menu: hosted, `index` replaces the demo at the
     // start of the next frame (openChapter); standalone, close this window, then become the host.
     void switchChapter(int index);
@@ -136,7 +138,6 @@ private:
     void bringUp(const DemoEntry& entry, const ChapterMemory* memory);
     void remember(ChapterMemory& memory);
     int runTour();
-    void drawErrorBanner();
     void languageSwitch();
     void setLanguage(i18n::Language lang);
     // --theme, F3: the UI's, the gizmos' and the frame's colours.
@@ -162,7 +163,9 @@ private:
     void drawSavePopup();
     void startRecording(const std::string& path);
     void stopRecording();
-    void recordFrame();
+    // `drawn`: the frame just drawn joins the clip; else the clip only keeps pace with the clock.
+    void recordFrame(bool drawn = true);
+    double recordingSeconds() const;
     void drawRecordingIndicator();
     void reportTransition(bool finished);
     void startStep(const Transitions::Snapshot& before);
@@ -216,7 +219,6 @@ private:
     std::map<std::string, ChapterMemory> memory_;
     std::vector<std::string> tour_;
     std::string tourDir_;
-    std::string errorBanner_;
     float panelWidth_ = 0.0f;
     double lastFrameMs_ = 0.0, smoothedFrameMs_ = 0.0;
     std::string lastShot_;  // the last F12 screenshot, shown in the status strip
@@ -229,6 +231,8 @@ private:
     bool transitionsOn_ = false;
     int transitionFrames_ = -1;  // frames of the running transition, for --verbose; -1: none
     std::unique_ptr<Recorder> recorder_;  // --record, F9
+    Clock::time_point recordStart_;       // ...when it began (a window's clip is real time)
+    double recordClock0_ = 0.0;           // ...and the clock then (offscreen, the clip counts its steps)
     std::string presetsPath_;
     std::optional<ShotState> fromShot_;  // --from
     float uiScale_ = 1.0f;      // the scale the UI is built for now
@@ -238,6 +242,7 @@ private:
     int saveKey_ = 0;  // Enter or Esc pressed while the popup showed
     char saveName_[64] = {};
     std::string saveError_;
+    std::vector<std::string> notices_;  // showError's messages not dismissed yet
 };
 
 }  // namespace ms

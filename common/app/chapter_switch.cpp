@@ -223,9 +223,9 @@ bool App::openChapter(int index) {
     opt_.exercise.clear();
     opt_.exerciseImpl.clear();
     opt_.probe.reset();
+    notices_.clear();  // what the last chapter met is not the next one's (which may show its own)
     try {
         bringUp(*next, seen == memory_.end() ? nullptr : &seen->second);
-        errorBanner_.clear();
         return true;
     } catch (const std::exception& e) {
         const std::string why = e.what();
@@ -240,29 +240,6 @@ bool App::openChapter(int index) {
         showError(format(_("cannot open chapter {1}: {2}; staying on {3}"), {next->info.id, why, info_.id}));
         return false;
     }
-}
-
-void App::showError(const std::string& message) {
-    std::fprintf(stderr, "%s: %s\n", info_.id, format(_("error: {1}"), {message}).c_str());
-    errorBanner_ = message;
-}
-
-// The error a chapter switch met, over the top of the scene until clicked or the next switch.
-void App::drawErrorBanner() {
-    if (errorBanner_.empty() || !context_->isWindow()) return;
-    const ImGuiViewport* view = ImGui::GetMainViewport();
-    const float left = panelWidth_ / ImGui::GetIO().DisplayFramebufferScale.x;
-    ImGui::SetNextWindowPos(ImVec2(view->Pos.x + left, view->Pos.y));
-    ImGui::SetNextWindowSize(ImVec2(view->Size.x - left, 0.0f));
-    ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.55f, 0.05f, 0.05f, 0.95f));
-    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 1.0f, 1.0f, 1.0f));
-    ImGui::Begin("##chapter-error", nullptr,
-                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize);
-    ImGui::TextWrapped("%s", errorBanner_.c_str());
-    ImGui::TextUnformatted(_("(click to close)"));  // white on dark red, as the message: readable from the back
-    if (ImGui::IsWindowHovered() && ImGui::IsMouseClicked(0)) errorBanner_.clear();
-    ImGui::End();
-    ImGui::PopStyleColor(2);
 }
 
 }  // namespace ms

@@ -3,6 +3,7 @@
 #include <libintl.h>
 
 #include <clocale>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
@@ -157,6 +158,14 @@ std::size_t displayWidth(const std::string& s) {
 std::string padRight(const std::string& text, std::size_t width) {
     const std::size_t w = displayWidth(text);
     return w >= width ? text : text + std::string(width - w, ' ');
+}
+
+std::string decimal(double v, int decimals) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.*f", decimals, v);
+    for (char* c = text; *c; ++c)
+        if (*c == '.') *c = decimalSeparator();
+    return text;
 }
 
 }  // namespace ms::i18n

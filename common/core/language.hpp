@@ -60,6 +60,9 @@ std::string format(const std::string& pattern, std::initializer_list<std::string
 // semicolon) in French, '.' and ", " in English.
 char decimalSeparator();
 const char* listSeparator();
+// `v` with `decimals` digits after the separator, for a sentence in the current language
+// ("0.98 s", "0,98 s"): durations and sizes in console lines. Machine-read text never uses it.
+std::string decimal(double v, int decimals);
 
 // How many columns `utf8` takes in a terminal: one a character, not a byte ("é" is two bytes,
 // one column); combining marks and zero-width characters take none, East Asian wide ones two.
