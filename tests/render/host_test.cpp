@@ -83,6 +83,31 @@ void expectSamePicture(const std::string& dir, const std::string& what, const im
     std::printf("  %-34s %s\n", what.c_str(), r.identical ? "byte-identical" : r.pass ? "within tolerance" : "DIFFERENT");
 }
 
+
+// After a failure the error's banner (App::showError: white on dark red, over the top of the
+// scene, in offscreen pictures too) is shown; below it the picture is the chapter's as it was.
+void expectSameBelowTheBanner(const std::string& dir, const std::string& what, const image::Image& hosted, const image::Image& expected) {
+    ASSERT_GT(hosted.width, 0) << what;
+    ASSERT_EQ(hosted.width, expected.width);
+    ASSERT_EQ(hosted.height, expected.height);
+    auto bannerRed = [](const std::uint8_t* p) { return p[0] > 110 && p[1] < 40 && p[2] < 40; };
+    int lastRow = -1;
+    long red = 0;
+    for (int y = 0; y < hosted.height; ++y)
+        for (int x = 0; x < hosted.width; ++x)
+            if (bannerRed(hosted.at(x, y)) && !bannerRed(expected.at(x, y))) ++red, lastRow = y;
+    EXPECT_GT(red, long(hosted.width) * hosted.height / 40) << what << ": no error banner in the picture";
+    ASSERT_LT(lastRow, hosted.height * 2 / 3) << what << ": the banner covers most of the picture";
+    auto below = [&](const image::Image& im) {
+        image::Image out;
+        out.width = im.width;
+        out.height = im.height - (lastRow + 4);
+        out.rgba.assign(im.rgba.begin() + std::ptrdiff_t(size_t(lastRow + 4) * size_t(im.width) * 4), im.rgba.end());
+        return out;
+    };
+    expectSamePicture(dir, what + " (below the banner)", below(hosted), below(expected));
+}
+
 }  // namespace
 
 // Three rounds through the six chapters in one process: every picture after a switch is the
@@ -191,7 +216,7 @@ TEST(Host, AChapterThatFailsLeavesTheCurrentOneRunning) {
     EXPECT_NE(r.err.find("object.frag:"), std::string::npos) << "the error does not name the shader file: " << r.err;
     EXPECT_NE(r.err.find("staying on homogeneous"), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    expectSamePicture(dir, "homogeneous after the failure", image::readPng(dir + "/01-homogeneous.png"),
+    expectSameBelowTheBanner(dir, "homogeneous after the failure", image::readPng(dir + "/01-homogeneous.png"),
                       image::readPng(dir + "/00-homogeneous.png"));
 }
 
@@ -218,7 +243,7 @@ TEST(Host, ThenFallsBackOnTheChapterThatWasShown) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.err.find("cannot open chapter transforms: "), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("object.frag:"), std::string::npos) << r.err;
-    expectSamePicture(dir, "--then transforms (broken): rotations", image::readPng(failed), standalone(dir, "rotations"));
+    expectSameBelowTheBanner(dir, "--then transforms (broken): rotations", image::readPng(failed), standalone(dir, "rotations"));
 }
 
 // The host's own flags: one line naming what is wrong and what is allowed, exit 2.

@@ -32,7 +32,7 @@ Json report(const std::string& demo, std::vector<std::string> args, const std::s
     argv.insert(argv.end(), args.begin(), args.end());
     const ms::test::ProcessResult r = ms::test::runProcess(argv);
     EXPECT_EQ(r.exitCode, 0) << demo << ": " << r.err;
-    EXPECT_NE(r.out.find("wrote " + json), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(" " + json), std::string::npos) << r.out;  // "wrote PATH", or its French with --lang fr
     if (r.exitCode != 0) return {};
     return ms::test::readJsonFile(json);
 }
