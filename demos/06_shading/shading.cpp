@@ -47,6 +47,7 @@
 #include "math/transforms.hpp"
 #include "readouts.hpp"
 #include "ui/widgets.hpp"
+#include "ui/theme_style.hpp"
 
 using namespace ms;
 using math::ShadingMode;
@@ -334,7 +335,7 @@ private:
         gizmos().flush(f.view, proj, vp, f.framebuffer);
         const glm::ivec4& r = pane.rect;
         if (panelCount() > 1)
-            gizmos().screenLabels().push_back({{r.x + r.z * 0.5f, r.y + 16.0f}, r, _(kPanelTitle[int(mode)]), glm::vec4(1.0f)});
+            gizmos().screenLabels().push_back({{r.x + r.z * 0.5f, r.y + 16.0f}, r, _(kPanelTitle[int(mode)]), glm::vec4(ms::ui::currentTheme().text, 1.0f)});  // the theme's text: dark on a light ground
     }
 
     // ---- the single triangle: a ring around the probed pixel (ImGui's, over the scene) -----
