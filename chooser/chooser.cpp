@@ -3,7 +3,7 @@
 // summary. A click, or the chapter's number key, replaces the chooser by the host (execv of
 // this program with --chapter ID): the six chapters in one window, the chapter switch changing
 // the demo in place (hosted.cpp).
-//   mathsynth [--lang fr|en] [--fullscreen] [--monitor N] [--screenshot PATH.png --frames N]
+//   mathsynth [--lang fr|en] [--theme dark|light|contrast] [--fullscreen] [--monitor N] [--screenshot PATH.png --frames N]
 //   mathsynth --chapter ID [--then ID] [a demo's options]
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -35,6 +36,9 @@
 #include "core/language.hpp"
 #include "ui/ui_layer.hpp"
 #include "core/config.hpp"
+#include "core/theme.hpp"
+#include "ui/theme_style.hpp"
+#include "ui/ui_scale.hpp"
 #include "core/read_file.hpp"
 
 extern char** environ;
@@ -49,6 +53,7 @@ constexpr int kThumbW = 16, kThumbH = 9;  // the pictures' aspect ratio
 
 struct ChooserOptions {
     std::string lang, screenshot;
+    std::string theme = "dark";  // --theme: the chooser's, its pictures' and the chapter it opens
     bool fullscreen = false;
     int monitor = 0, frames = 0;
 };
@@ -68,12 +73,17 @@ ChooserOptions parse(int argc, char** argv) {
             return int(n);
         };
         if (a == "--lang") o.lang = next();
+        else if (a == "--theme") {
+            o.theme = next();
+            if (!ms::theme::parse(o.theme))
+                throw ms::UsageError(format(_("unknown theme '{1}' for --theme: allowed {2}"), {ms::excerpt(o.theme), ms::theme::kAllowed}));
+        }
         else if (a == "--fullscreen") o.fullscreen = true;
         else if (a == "--monitor") o.monitor = integer(1, 64, _("a monitor number from 1 (the primary) up"));
         else if (a == "--frames") o.frames = integer(1, 1000000, _("an integer from 1 to 1000000"));
         else if (a == "--screenshot") o.screenshot = next();
         else if (a == "--help" || a == "-h") {
-            std::printf("%s\n", _("usage: mathsynth [--lang fr|en] [--fullscreen] [--monitor N] [--screenshot PATH.png --frames N]\n"
+            std::printf("%s\n", _("usage: mathsynth [--lang fr|en] [--theme dark|light|contrast] [--fullscreen] [--monitor N] [--screenshot PATH.png --frames N]\n"
                                   "Opens the chooser: click a chapter, or press its number (1-6); Esc quits."));
             std::printf("%s\n", _("mathsynth --chapter ID [a demo's options]: the host, the six chapters in one window (what a click\n"
                                   "opens): the chapter switch changes the demo in place, with no black gap; ID is homogeneous,\n"
@@ -115,7 +125,8 @@ GLuint upload(const ms::image::Image& img) {
 // an older binary are removed when its new ones are drawn.
 class Thumbnails {
 public:
-    explicit Thumbnails(const std::vector<ms::ChapterInfo>& chapters) : chapters_(chapters), textures_(chapters.size(), 0) {}
+    Thumbnails(const std::vector<ms::ChapterInfo>& chapters, std::string theme)
+        : chapters_(chapters), theme_(std::move(theme)), textures_(chapters.size(), 0) {}
     ~Thumbnails() { release(); }
     Thumbnails(const Thumbnails&) = delete;
     Thumbnails& operator=(const Thumbnails&) = delete;
@@ -164,10 +175,10 @@ private:
                 std::fprintf(stderr, "mathsynth: %s\n", e.what());
                 continue;
             }
-            pngs[i] = file(chapters_[i].id, lang, sizePx, keys[i]).string();
+            pngs[i] = file(chapters_[i].id, lang + "." + theme_, sizePx, keys[i]).string();
             if (fs::is_regular_file(pngs[i], ec)) continue;
             const std::string size = std::to_string(sizePx.x) + "x" + std::to_string(sizePx.y);
-            std::vector<std::string> args = {bin, "--offscreen", "--no-ui", "--lang", lang, "--size", size, "--screenshot", pngs[i]};
+            std::vector<std::string> args = {bin, "--offscreen", "--no-ui", "--lang", lang, "--theme", theme_, "--size", size, "--screenshot", pngs[i]};
             std::vector<char*> argv;
             for (auto& a : args) argv.push_back(a.data());
             argv.push_back(nullptr);
@@ -210,6 +221,7 @@ private:
     }
 
     const std::vector<ms::ChapterInfo>& chapters_;
+    const std::string theme_;  // the pictures are drawn in the chooser's theme (their file names carry it)
     std::vector<GLuint> textures_;
     glm::ivec2 loaded_{0}, pending_{0};
     double since_ = 0.0;
@@ -225,13 +237,18 @@ int run(const ChooserOptions& opt) {
     ms::gl::loadFunctions(context->procAddress());
     std::optional<ms::ExecRequest> chosen;
     {
-        ms::ui::UiLayer ui(context->nativeWindow(), context->contentScale(), fontFile, true);
-        Thumbnails thumbnails(all);
+        // Full screen (a projector), the demos' automatic scale: capitals 2 % of the screen's height.
+        const float scale = opt.fullscreen ? ms::ui::autoUiScale(context->screenHeight(), ms::ui::capHeightPerPx(ms::ui::readFontFile(fontFile)))
+                                           : context->contentScale();
+        ms::ui::UiLayer ui(context->nativeWindow(), scale, fontFile, true);
+        ui.setTheme(ms::theme::get(*ms::theme::parse(opt.theme)));
+        const ms::theme::Theme& theme = ms::ui::currentTheme();
+        Thumbnails thumbnails(all, opt.theme);
         auto open = [&](size_t i) {
             // This program again, as the host of every chapter (mathsynth --chapter ID).
             const std::string self = ms::chapterBinary("mathsynth");
             if (i >= all.size() || self.empty()) return;
-            chosen = ms::ExecRequest{self, {"--chapter", all[i].id, "--lang", ms::i18n::code(ms::i18n::current())}};
+            chosen = ms::ExecRequest{self, {"--chapter", all[i].id, "--lang", ms::i18n::code(ms::i18n::current()), "--theme", opt.theme}};
             if (context->fullscreen()) chosen->args.push_back("--fullscreen");
             if (context->fullscreen() && context->monitorNumber() > 0)
                 chosen->args.insert(chosen->args.end(), {"--monitor", std::to_string(context->monitorNumber())});
@@ -254,26 +271,38 @@ int run(const ChooserOptions& opt) {
             ImGui::SetNextWindowSize(view->Size);
             ImGui::Begin("chooser", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
             if (ImFont* big = ui.captionFont()) ImGui::PushFont(big);
-            ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.45f, 1.0f), "%s", _("Mathematics for image synthesis"));
+            ImGui::TextColored(ms::ui::imColour(theme.accent), "%s", _("Mathematics for image synthesis"));
             if (ui.captionFont()) ImGui::PopFont();
-            ImGui::TextDisabled("%s", _("Choose a chapter: click it, or press its number. Esc quits; in a demo, Ctrl+PageDown / Ctrl+PageUp go to the next / previous chapter."));
+            ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+            ImGui::TextWrapped("%s", _("Choose a chapter: click it, or press its number. Esc quits; in a demo, Ctrl+PageDown / Ctrl+PageUp go to the next / previous chapter."));
+            ImGui::PopStyleColor();
             ImGui::Spacing();
             const float gap = ImGui::GetStyle().ItemSpacing.x;
             const float cardW = (ImGui::GetContentRegionAvail().x - 2.0f * gap) / 3.0f;
-            const float imgW = cardW - 2.0f * ImGui::GetStyle().FramePadding.x, imgH = imgW * float(kThumbH) / float(kThumbW);
+            float imgW = cardW - 2.0f * ImGui::GetStyle().FramePadding.x, imgH = imgW * float(kThumbH) / float(kThumbW);
+            // Two rows of cards, each a picture and about four lines of text, fit the window's
+            // height (large text full screen): the pictures shrink rather than the text being cut.
+            const float textBlock = 4.0f * ImGui::GetTextLineHeightWithSpacing() + 2.0f * ImGui::GetStyle().ItemSpacing.y;
+            const float fitH = (ImGui::GetContentRegionAvail().y - 2.0f * textBlock) / 2.0f - 2.0f * ImGui::GetStyle().FramePadding.y;
+            if (fitH > 16.0f && fitH < imgH) imgH = fitH, imgW = imgH * float(kThumbW) / float(kThumbH);
             const ImVec2 toPx = ImGui::GetIO().DisplayFramebufferScale;
             thumbnails.fit({int(std::lround(imgW * toPx.x)), int(std::lround(imgH * toPx.y))}, glfwGetTime());
             for (size_t i = 0; i < all.size(); ++i) {
                 if (i % 3 != 0) ImGui::SameLine();
                 ImGui::BeginGroup();
+                // Every card cardW wide, its picture centred: the grid stays a grid whatever the text.
+                const float x0 = ImGui::GetCursorPosX();
+                ImGui::Dummy(ImVec2(cardW, 0.0f));
+                ImGui::SetCursorPosX(x0 + std::max(0.0f, (cardW - imgW - 2.0f * ImGui::GetStyle().FramePadding.x) * 0.5f));
                 ImGui::PushID(int(i));
                 const GLuint picture = thumbnails.texture(i);
                 const bool clicked = picture ? ImGui::ImageButton(reinterpret_cast<ImTextureID>(std::uintptr_t(picture)), ImVec2(imgW, imgH))
                                                  : ImGui::Button(all[i].id, ImVec2(cardW, imgH));
                 if (clicked) open(i);
                 ImGui::PopID();
-                ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + cardW);
-                ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.45f, 1.0f), "%zu.  %s  %s", i + 1, all[i].chapter, tr(all[i].title));
+                ImGui::SetCursorPosX(x0);
+                ImGui::PushTextWrapPos(x0 + cardW);
+                ImGui::TextColored(ms::ui::imColour(theme.accent), "%zu.  %s  %s", i + 1, all[i].chapter, tr(all[i].title));
                 ImGui::TextWrapped("%s", tr(all[i].summary));
                 ImGui::PopTextWrapPos();
                 ImGui::EndGroup();
@@ -281,7 +310,7 @@ int run(const ChooserOptions& opt) {
             ImGui::End();
             glBindFramebuffer(GL_FRAMEBUFFER, 0);
             glViewport(0, 0, fb.x, fb.y);
-            glClearColor(0.11f, 0.12f, 0.14f, 1.0f);
+            glClearColor(theme.panelBg.r, theme.panelBg.g, theme.panelBg.b, 1.0f);
             glClear(GL_COLOR_BUFFER_BIT);
             ui.render(true);
             ++frames;

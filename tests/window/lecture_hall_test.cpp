@@ -427,6 +427,16 @@ TEST(LectureHall, ChooserShowsTheChaptersAndOpensOne) {
     ASSERT_EQ(ms::test::runProcess({gBinDir + "/mathsynth", "--lang", "en", "--screenshot", pngEn, "--frames", "2"}, {}, 300).exitCode, 0);
     EXPECT_FALSE(picture("lighting", "en").empty());
     EXPECT_FALSE(picture("lighting", "fr").empty()) << "the English pictures replaced the French ones";
+    // --theme: the chooser's ground is the theme's (light: off-white), and a bad name is one line.
+    const std::string pngLight = dir + "/chooser-light.png";
+    ASSERT_EQ(ms::test::runProcess({gBinDir + "/mathsynth", "--lang", "en", "--theme", "light", "--screenshot", pngLight, "--frames", "2"}, {}, 300).exitCode, 0);
+    const ms::image::Image light = ms::image::readPng(pngLight);
+    ASSERT_GT(light.width, 10);
+    const std::uint8_t* ground = light.at(4, light.height - 4);
+    EXPECT_GT(int(ground[0]) + ground[1] + ground[2], 3 * 200) << "the light chooser's ground is not light";
+    const auto bad = ms::test::runProcess({gBinDir + "/mathsynth", "--theme", "blue"}, {}, 30);
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_NE(bad.err.find("allowed dark|light|contrast"), std::string::npos) << bad.err;
     // Two rows of three cards below the heading: every cell of the window shows something varied.
     const ms::image::Image shot = ms::image::readPng(png);
     ASSERT_EQ(shot.width, 1280);
