@@ -142,13 +142,26 @@ void App::switchChapter(int index) {
     glfwSetWindowShouldClose(static_cast<GLFWwindow*>(context_->nativeWindow()), GLFW_TRUE);
 }
 
+namespace {
+// ImGuiStorage's copy, but never of an empty one: ImGui 1.86's ImVector copies with
+// memcpy(NULL, NULL, 0), which UBSan reports (./run sanitize).
+void copyStorage(ImGuiStorage& to, const ImGuiStorage& from) {
+    to.Clear();
+    if (from.Data.Size > 0) to.Data = from.Data;
+}
+}  // namespace
+
 void App::remember(ChapterMemory& memory) {
     memory.values.clear();
     for (const auto& p : params_.all()) memory.values.emplace_back(p->name(), p->valueString());
     memory.preset = preset_ >= 0 ? params_.presets()[size_t(preset_)].name : "";
     if (!memory.ui) memory.ui = std::make_shared<UiMemory>();
     memory.ui->windows.clear();
-    for (ImGuiWindow* w : GImGui->Windows) memory.ui->windows[w->Name] = {w->StateStorage, w->Scroll};
+    for (ImGuiWindow* w : GImGui->Windows) {
+        auto& kept = memory.ui->windows[w->Name];
+        copyStorage(kept.storage, w->StateStorage);
+        kept.scroll = w->Scroll;
+    }
 }
 
 // The demo of `entry` in place of the current one (already remembered), with `memory`'s state
@@ -191,7 +204,7 @@ void App::bringUp(const DemoEntry& entry, const ChapterMemory* memory) {
         if (!memory || !memory->ui) continue;
         const auto it = memory->ui->windows.find(w->Name);
         if (it == memory->ui->windows.end()) continue;
-        w->StateStorage = it->second.storage;
+        copyStorage(w->StateStorage, it->second.storage);
         w->ScrollTarget = it->second.scroll;  // applied at the window's next Begin, within its limits
         w->ScrollTargetCenterRatio = ImVec2(0.0f, 0.0f);
     }
