@@ -188,7 +188,13 @@ TEST(Host, FiftySwitchesLeakNoGlObjectsNorMemory) {
     const long growthKb = steps.back().rssKb - steps[11].rssKb;
     std::printf("GL objects on %s: %d at switch 12, %d at switch 48; RSS %ld kB at switch 12, %ld kB at switch 50 (%+ld kB)\n",
                 steps[11].id.c_str(), steps[11].glObjects, steps[47].glObjects, steps[11].rssKb, steps.back().rssKb, growthKb);
+#if defined(__SANITIZE_ADDRESS__)
+    // Under ASan (./run sanitize) freed memory waits in its quarantine (256 MB), so RSS measures
+    // nothing there; LeakSanitizer checks the process's leaks when it exits instead.
+    (void)growthKb;
+#else
     EXPECT_LT(growthKb, 16 * 1024) << "the process grew by " << growthKb << " kB over 38 switches";
+#endif
     for (const TourStep& s : steps) EXPECT_TRUE(s.contextKept && s.opened) << s.id;
 }
 
