@@ -2,6 +2,7 @@
 // itself checked against published values: WCAG 2.x contrast, CIELAB, Machado et al. 2009.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
