@@ -26,14 +26,7 @@ function(add_demo name dir)
               "int main(int argc, char** argv) {\n"
               "    const ms::DemoEntry entry = mathsynthDemo_${class}();\n"
               "    return ms::runDemo(entry.make(), entry.info, argc, argv, &ms::exercise::openSession);\n}\n")
-  if(EXISTS ${main})
-    file(READ ${main} old)
-  else()
-    set(old "")
-  endif()
-  if(NOT old STREQUAL content)
-    file(WRITE ${main} "${content}")
-  endif()
+  write_if_changed(${main} "${content}")
   add_executable(${name} ${main})
   target_link_libraries(${name} PRIVATE demo_${name} mathsynth)
   add_dependencies(${name} mathsynth_locale)  # its French catalog
