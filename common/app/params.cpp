@@ -101,6 +101,17 @@ std::string englishFormat(const char* format, float v) {
     return shown == plain ? std::string(format) : literalFormat(shown);
 }
 
+// The end of a multi-field widget's group: its label after the fields, as ImGui's own
+// SliderFloat3 and ColorEdit3 place it (the text before any "##").
+void endGroupWithLabel(const char* label) {
+    const char* end = ImGui::FindRenderedTextEnd(label);
+    if (label != end) {
+        ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
+        ImGui::TextEx(label, end);
+    }
+    ImGui::EndGroup();
+}
+
 // SliderFloat, SliderFloat3, SliderFloat4 in English; the same layout, one slider per
 // component (as ImGui's SliderScalarN lays them out), in French or where a negative zero is
 // written as 0.
@@ -132,12 +143,7 @@ bool sliderFloats(const char* label, float* v, int n, float min, float max, cons
         ImGui::PopItemWidth();
     }
     ImGui::PopID();
-    const char* end = ImGui::FindRenderedTextEnd(label);
-    if (label != end) {
-        ImGui::SameLine(0.0f, style.ItemInnerSpacing.x);
-        ImGui::TextEx(label, end);
-    }
-    ImGui::EndGroup();
+    endGroupWithLabel(label);
     return changed;
 }
 
@@ -180,12 +186,7 @@ bool colourEdit(const char* label, float* rgb) {
         ImGui::EndPopup();
     }
     ImGui::PopID();
-    const char* end = ImGui::FindRenderedTextEnd(label);
-    if (label != end) {
-        ImGui::SameLine(0.0f, style.ItemInnerSpacing.x);
-        ImGui::TextEx(label, end);
-    }
-    ImGui::EndGroup();
+    endGroupWithLabel(label);
     return changed;
 }
 
