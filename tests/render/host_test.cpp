@@ -108,6 +108,17 @@ void expectSameBelowTheBanner(const std::string& dir, const std::string& what, c
     expectSamePicture(dir, what + " (below the banner)", below(hosted), below(expected));
 }
 
+// A copy of the shaders in the test's own folder (dir/shaders, made afresh) where transforms'
+// fragment shader does not compile: the chapter that cannot open.
+fs::path brokenTransformsShaders(const std::string& dir) {
+    const fs::path shaders = fs::path(dir) / "shaders";
+    fs::remove_all(shaders);
+    fs::copy(fs::path(MATHSYNTH_SHADER_DIR), shaders, fs::copy_options::recursive);
+    std::ofstream broken(shaders / "02_transforms" / "object.frag", std::ios::app);
+    broken << "\nthis is not GLSL;\n";
+    return shaders;
+}
+
 }  // namespace
 
 // Three rounds through the six chapters in one process: every picture after a switch is the
@@ -202,13 +213,7 @@ TEST(Host, FiftySwitchesLeakNoGlObjectsNorMemory) {
 // chapter stays on screen as it was, the program goes on to the next chapter and exits 0.
 TEST(Host, AChapterThatFailsLeavesTheCurrentOneRunning) {
     const std::string dir = test::outputDir("host/failing");
-    const fs::path shaders = fs::path(dir) / "shaders";
-    fs::remove_all(shaders);
-    fs::copy(fs::path(MATHSYNTH_SHADER_DIR), shaders, fs::copy_options::recursive);
-    {
-        std::ofstream broken(shaders / "02_transforms" / "object.frag", std::ios::app);
-        broken << "\nthis is not GLSL;\n";
-    }
+    const fs::path shaders = brokenTransformsShaders(dir);
     const auto r = test::runProcess({gHost, "--chapter", "homogeneous", "--offscreen", "--size", "640x360", "--shader-dir",
                                      shaders.string(), "--tour", "transforms,projections", "--tour-dir", dir},
                                     env(dir), 300);
@@ -230,13 +235,7 @@ TEST(Host, AChapterThatFailsLeavesTheCurrentOneRunning) {
 // when the next one cannot open, the one that was shown is still there and the program runs on.
 TEST(Host, ThenFallsBackOnTheChapterThatWasShown) {
     const std::string dir = test::outputDir("host/then");
-    const fs::path shaders = fs::path(dir) / "shaders";
-    fs::remove_all(shaders);
-    fs::copy(fs::path(MATHSYNTH_SHADER_DIR), shaders, fs::copy_options::recursive);
-    {
-        std::ofstream broken(shaders / "02_transforms" / "object.frag", std::ios::app);
-        broken << "\nthis is not GLSL;\n";
-    }
+    const fs::path shaders = brokenTransformsShaders(dir);
     const std::string fine = dir + "/fine.png", failed = dir + "/failed.png";
     const auto ok = test::runProcess({gHost, "--chapter", "rotations", "--then", "shading", "--offscreen", "--size", "640x360",
                                       "--screenshot", fine},
