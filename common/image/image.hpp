@@ -60,7 +60,7 @@ Metadata readPngText(const std::string& path, PngHeader* header = nullptr);
 //  4. At most `maxDifferingFraction` of all pixels may differ, and the mean
 //     absolute error over R, G and B (0..255) may be at most `maxMeanError`
 //     (a uniform drift of the whole image).
-// README.md ("Tests") has the figures these limits were set from.
+// docs/testing.md ("Labels", `render`) has the figures these limits were set from.
 struct CompareOptions {
     int pixelTolerance = 4;
     int minClusterPixels = 16;

@@ -1,5 +1,5 @@
-// The golden policy across renderers and ImGui versions (README, "Goldens"): a
-// screenshot is two regions, the 3D scene and the UI panel on its left. The
+// The golden policy across renderers and ImGui versions (docs/testing.md, "Goldens on another
+// release"): a screenshot is two regions, the 3D scene and the UI panel on its left. The
 // scene is always compared; the panel's text layout belongs to the ImGui version,
 // so it is compared strictly only where that version matches the golden's
 // RENDERER.txt, and otherwise by what does not depend on it. Every comparison
