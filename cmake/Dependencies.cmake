@@ -1,4 +1,5 @@
-# Every dependency is a Debian 12 or 13 (or Ubuntu 24.04) package found through CMake or pkg-config.
+# Every dependency is a Debian 12 or 13 package (Ubuntu 24.04 has the same ones; not tested) found
+# through CMake or pkg-config.
 # A missing one stops the configure step with one line naming the package and
 # the command that installs it.
 find_package(PkgConfig QUIET)
