@@ -1,4 +1,4 @@
-# Student exercises (issue 14): the checks' framework (common/exercise), every exercise's check
+# Student exercises: the checks' framework (common/exercise), every exercise's check
 # (exercises/checks), the checker `exercise_check` behind ./run check, and the self-checks.
 # The student's own code is not built here: the checker compiles each exercise file into its own
 # shared object under build/exercises/ (so a compile error in one leaves the others checkable),

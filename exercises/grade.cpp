@@ -1,4 +1,4 @@
-// ./run grade DIR... : the teacher's class table (issues 22 and 23). Each student's folder is
+// ./run grade DIR... : the teacher's class table. Each student's folder is
 // checked by exercise_check, one exercise at a time, inside Debian's bubblewrap: the whole system
 // read-only, a fresh read-only /dev and /proc, a private /tmp and /run, no network, its own
 // PID, IPC and UTS namespaces, no capability (even when run as root), the student's folder

@@ -53,7 +53,7 @@ target_compile_definitions(cli_test PRIVATE MATHSYNTH_HAVE_OSMESA=$<BOOL:${MATHS
 add_executable(window_test window/window_test.cpp)
 target_link_libraries(window_test PRIVATE mathsynth_test_support)
 
-# The lecture hall (issue 16): full screen, black screen, captions, chapter switch, in a
+# The lecture hall: full screen, black screen, captions, chapter switch, in a
 # 1920x1080 Xvfb driven by xdotool, the screen read back from the X server (libX11).
 find_package(X11 REQUIRED)
 add_executable(lecture_hall_test window/lecture_hall_test.cpp)
@@ -63,7 +63,7 @@ add_test(NAME window.lecture_hall
 set_tests_properties(window.lecture_hall PROPERTIES LABELS window TIMEOUT 600 RESOURCE_LOCK xvfb
                      SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 
-# The docs (issue 25): each chapter page in both languages against the slides' formulas listed
+# The docs: each chapter page in both languages against the slides' formulas listed
 # by hand (tests/docs/slide_formulas.txt); and the glossary's symbols (README.md) in the panels'
 # text, per language (notation.*: the demos run offscreen, their --report's panel_text read).
 add_library(mathsynth_docs_text STATIC docs/docs_text.cpp)
@@ -142,20 +142,20 @@ if(MATHSYNTH_SANITIZE)
   set_target_properties(keep_loaded PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 endif()
 
-# The exercises' self-checks (issue 14): every exercise against its reference, its stub and
+# The exercises' self-checks: every exercise against its reference, its stub and
 # its known mistakes; the checker run as a student runs it (compile error, crash, endless loop).
 add_executable(exercise_tests unit/test_exercises.cpp)
 target_link_libraries(exercise_tests PRIVATE mathsynth_exercises mathsynth_test_support GTest::gtest_main)
 add_dependencies(exercise_tests exercise_check)
 gtest_discover_tests(exercise_tests PROPERTIES LABELS unit TIMEOUT 900)
 
-# Issue 16's lecture-hall features offscreen (--record, --from, --presets), on one demo.
+# The lecture-hall features offscreen (--record, --from, --presets), on one demo.
 add_executable(lecture_test cli/lecture_test.cpp)
 target_link_libraries(lecture_test PRIVATE mathsynth_test_support)
 add_test(NAME lecture.offscreen COMMAND lecture_test --demo $<TARGET_FILE:rotations> --other $<TARGET_FILE:homogeneous>)
 set_tests_properties(lecture.offscreen PROPERTIES LABELS cli TIMEOUT 300)
 
-# The files a run leaves (issue 23): nothing unnamed destroyed, a full disk an error with its cause.
+# The files a run leaves: nothing unnamed destroyed, a full disk an error with its cause.
 add_executable(files_test cli/files_test.cpp)
 target_link_libraries(files_test PRIVATE mathsynth_test_support)
 add_test(NAME cli.files COMMAND files_test --demo $<TARGET_FILE:homogeneous> --probe-demo $<TARGET_FILE:lighting>)
@@ -168,7 +168,7 @@ add_test(NAME window.lecture COMMAND lecture_window_test --demo $<TARGET_FILE:ho
 set_tests_properties(window.lecture PROPERTIES LABELS window TIMEOUT 300 RESOURCE_LOCK xvfb
                      SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 
-# ./run grade (issues 22, 23): a synthetic class's CSV cell by cell, and the sandbox (a student
+# ./run grade: a synthetic class's CSV cell by cell, and the sandbox (a student
 # writing outside it leaves no file). Needs bubblewrap (./run's package list).
 add_executable(grade_test cli/grade_test.cpp)
 target_link_libraries(grade_test PRIVATE mathsynth_exercises mathsynth_test_support GTest::gtest_main)

@@ -48,7 +48,7 @@ struct PngHeader {
 // caps above.
 Metadata readPngText(const std::string& path, PngHeader* header = nullptr);
 
-// The suite's golden rule (issue 2, made to see small objects in issue 11).
+// The suite's golden rule, made to see small objects (a point, a digit, an arrow).
 //  1. The 3x3 edge allowance: a pixel differs when the smallest max-channel
 //     difference between it and the 3x3 neighbourhood of the same place in the
 //     other image exceeds `pixelTolerance`, checked both ways (so a speck in

@@ -52,7 +52,7 @@ struct Probe {
 // n, v, and the first light's d and r, as arrows from the probed point.
 void drawProbeArrows(ms::gl::Gizmos& g, const Probe& pr);
 // What the course's table computes at the probed point, drawn there so that a wrong exercise
-// changes the scene (issue 22): h (Blinn-Phong), the first spot's cone where its factor falls to
+// changes the scene: h (Blinn-Phong), the first spot's cone where its factor falls to
 // 0 and its ray to the point, Σ C_af as a swatch.
 void drawProbeCourseTerms(ms::gl::Gizmos& g, const Probe& pr, std::span<const ms::math::Light> lights);
 // Every term with today's numbers; lines starting "! " are warnings.

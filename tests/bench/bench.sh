@@ -7,7 +7,7 @@
 #   tests/bench/bench.sh BUILD_DIR --idle [--seconds S] [--before OLD_BUILD_DIR] [DEMO...]
 #   tests/bench/bench.sh BUILD_DIR --presets [--frames N] [DEMO...]
 #   tests/bench/bench.sh BUILD_DIR --instructions [--before OLD_BUILD_DIR] [DEMO...]
-# --presets times every preset of every demo with the UI on (the "every preset <= 8 ms"),
+# --presets times every preset of every demo with the UI on (the target "every preset <= 8 ms"),
 # one run each, and marks those over 8 ms.
 # --instructions counts, instead of timing: the instructions a frame executes (valgrind's
 # callgrind; llvmpipe on this thread, LP_NUM_THREADS=0, shader cache off; a run of 13 frames

@@ -68,7 +68,7 @@ TEST(Cli, ListParamsAndPresets) {
     EXPECT_FALSE(s.out.empty());
 }
 
-// Every preset carries its caption (issue 16): --list-presets prints it after a tab on the
+// Every preset carries its caption: --list-presets prints it after a tab on the
 // preset's line, and lecture mode shows it. A sentence of its own, not the title again.
 TEST(Cli, EveryPresetHasACaption) {
     for (const char* lang : {"en", "fr"}) {
@@ -89,7 +89,7 @@ TEST(Cli, EveryPresetHasACaption) {
     EXPECT_NE(run({"--list-presets", "--lang", "fr"}).out, run({"--list-presets", "--lang", "en"}).out);
 }
 
-// A vector lists its components in the order its label names them (issue 25): the rotations
+// A vector lists its components in the order its label names them: the rotations
 // demo's quaternion is w first, as the slide writes Q = w + x·i + y·j + z·k, in --list-params
 // and in the error for a bad value, in both languages.
 TEST(Cli, AQuaternionListsItsComponentsWFirst) {
@@ -126,7 +126,7 @@ std::vector<std::string> columnsOf(const std::string& line) {
 }  // namespace
 
 // --list-params and --list-presets stay in columns after accented text ("DÉFAUT", a teacher's
-// preset "étape 1"): padded by characters, not bytes (issue 24).
+// preset "étape 1"): padded by characters, not bytes.
 TEST(Cli, ListColumnsAlignAfterAccentedText) {
     for (const char* lang : {"en", "fr"}) {
         const ProcessResult r = run({"--list-params", "--lang", lang});
@@ -274,7 +274,7 @@ TEST(Cli, BrokenShaderNamesFileAndLineInOneLineAndTheLogUnderVerbose) {
     EXPECT_GT(std::count(r.err.begin(), r.err.end(), '\n'), 2) << "--verbose should print the driver's log:\n" << r.err;
 }
 
-// Issue 23: an empty fragment shader was reported as the vertex shader's line 1 (source
+// Regression: an empty fragment shader was reported as the vertex shader's line 1 (source
 // string 0 before any #line), over three lines.
 TEST(Cli, AnEmptyFragmentShaderIsNamedItself) {
     const std::filesystem::path copy = shaderCopy("empty");
@@ -283,7 +283,7 @@ TEST(Cli, AnEmptyFragmentShaderIsNamedItself) {
                        {"GLSL compile error", ((copy / "common" / "line.frag").string() + ":1").c_str()});
 }
 
-// Issue 23: a FIFO in the shader folder hung the demo forever; a folder in a file's place too.
+// Regression: a FIFO in the shader folder hung the demo forever; a folder in a file's place too.
 TEST(Cli, AShaderThatIsNotARegularFileIsRefusedAtOnce) {
     namespace fs = std::filesystem;
     const fs::path copy = shaderCopy("fifo");
@@ -403,7 +403,7 @@ TEST(Cli, OffscreenWritesThePngAndSaysSo) {
     EXPECT_TRUE(std::filesystem::exists(png));
 }
 
-// Issue 24: ./run's own lines in French too, from the project's catalogue (gettext in the
+// ./run's own lines in French too, from the project's catalogue (gettext in the
 // script), chosen as the demos choose: --lang among the arguments, else the environment.
 TEST(Cli, RunScriptSpeaksTheDemosLanguage) {
     const std::string script = std::string(MATHSYNTH_SOURCE_DIR) + "/run";

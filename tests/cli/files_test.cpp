@@ -1,6 +1,6 @@
-// The files a run leaves behind (issue 23): nothing the user did not name is deleted or
+// The files a run leaves behind: nothing the user did not name is deleted or
 // overwritten, and a write that failed (a full disk) is an error with its cause, exit 1, the
-// target left whole or absent, never "wrote". Each test is one reproduction of the issue.
+// target left whole or absent, never "wrote". Each test reproduces one way a file could be lost.
 //
 // A full disk without root: the demo runs under `prlimit --fsize=N` (RLIMIT_FSIZE), so every
 // write past N bytes fails with EFBIG ("File too large"), which is what ENOSPC does on a full
@@ -111,7 +111,7 @@ bool installed(const std::string& program) {
 }
 }  // namespace
 
-// Issue 23: 100 frames of an earlier clip in the folder, --record DIR/ --frames 3 deleted 97.
+// Regression: 100 frames of an earlier clip in the folder, --record DIR/ --frames 3 deleted 97.
 TEST(Files, RecordIntoAFolderThatHoldsFramesIsRefusedAndKeepsThemAll) {
     const std::string dir = freshDir("record-full-folder");
     for (int i = 0; i < 100; ++i) {
@@ -137,7 +137,7 @@ TEST(Files, RecordIntoAFolderThatHoldsFramesIsRefusedAndKeepsThemAll) {
     EXPECT_TRUE(fs::exists(dir + "/frame-00001.png"));
 }
 
-// Issue 23: a path without an extension silently counted as a folder.
+// Regression: a path without an extension silently counted as a folder.
 TEST(Files, RecordPathWithoutExtensionIsRefused) {
     const std::string dir = freshDir("record-no-extension");
     const auto r = runProcess({gDemo, "--offscreen", "--size", "64x48", "--record", dir + "/clip", "--frames", "2"});
@@ -145,7 +145,7 @@ TEST(Files, RecordPathWithoutExtensionIsRefused) {
     EXPECT_FALSE(fs::exists(dir + "/clip"));
 }
 
-// Issue 23: an offscreen run with only --report (or --probe) overwrote ./DEMO.png.
+// Regression: an offscreen run with only --report (or --probe) overwrote ./DEMO.png.
 TEST(Files, ReportOrProbeAloneWritesNoScreenshotInTheCurrentFolder) {
     const std::string dir = freshDir("no-demo-png");
     const std::string demoPng = dir + "/" + fs::path(gDemo).filename().string() + ".png";
@@ -167,7 +167,7 @@ TEST(Files, ReportOrProbeAloneWritesNoScreenshotInTheCurrentFolder) {
     EXPECT_TRUE(fs::exists(demoPng));
 }
 
-// Issue 23: F12 twice in one second wrote one file and said "wrote" twice. F12 writes through
+// Regression: F12 twice in one second wrote one file and said "wrote" twice. F12 writes through
 // writeFileNew(numberedName(stem, ".png", i)): the second shot gets "-2", the first stays.
 TEST(Files, TwoShotsWithTheSameStampGiveTwoFiles) {
     const std::string dir = freshDir("f12");
@@ -184,7 +184,7 @@ TEST(Files, TwoShotsWithTheSameStampGiveTwoFiles) {
     EXPECT_EQ(files, 2) << "no temporary file is left behind";
 }
 
-// Issue 23: --screenshot on a full disk left a truncated PNG ("disk full?", no cause).
+// Regression: --screenshot on a full disk left a truncated PNG ("disk full?", no cause).
 TEST(Files, ScreenshotOnAFullDiskIsAnErrorWithItsCauseAndLeavesNoFile) {
     const std::string dir = freshDir("full-png");
     const std::string shot = dir + "/s.png";
@@ -197,7 +197,7 @@ TEST(Files, ScreenshotOnAFullDiskIsAnErrorWithItsCauseAndLeavesNoFile) {
     EXPECT_EQ(files, 1) << "the temporary file is removed";
 }
 
-// Issue 23: --report on a full disk left a 0-byte JSON.
+// Regression: --report on a full disk left a 0-byte JSON.
 TEST(Files, ReportOnAFullDiskIsAnErrorWithItsCause) {
     const std::string dir = freshDir("full-json");
     const std::string report = dir + "/r.json";
@@ -216,7 +216,7 @@ TEST(Files, FramesOnAFullDiskStopWithTheCause) {
     EXPECT_TRUE(fs::is_empty(dir + "/f")) << "no partial frame is left";
 }
 
-// Issue 23: --record c.mp4 --frames 200 on a full disk exited 0 with "wrote … (200 frames)" for
+// Regression: --record c.mp4 --frames 200 on a full disk exited 0 with "wrote … (200 frames)" for
 // a corrupt 12 KB file (ffmpeg said "No space left on device" and still exited 0).
 TEST(Files, ClipOnAFullDiskIsAnErrorWithItsCauseAndLeavesNoFile) {
     ASSERT_TRUE(installed("ffmpeg") && installed("ffprobe")) << "./run installs ffmpeg: the clip writer is tested";
@@ -264,7 +264,7 @@ TEST(Files, EveryWriterOnAFullTmpfsSaysNoSpaceAndLeavesNoFile) {
     }
 }
 
-// Issue 23: two windows saving at once both appended [mine 1]; the file then failed to load and
+// Regression: two windows saving at once both appended [mine 1]; the file then failed to load and
 // the demo refused to start. Eight savers at once, each suggesting "mine 1": eight names, and
 // the file loads.
 TEST(Files, PresetsSavedAtOnceGetUniqueNamesAndTheFileLoads) {

@@ -1,6 +1,6 @@
-// ./run grade on a synthetic class made here (issue 22): a perfect student (tests/exercises/perfect),
+// ./run grade on a synthetic class made here: a perfect student (tests/exercises/perfect),
 // one with three named mistakes, one whose file does not compile, one that crashes; the CSV's
-// cells are asserted one by one, the page is checked self-contained. And the sandbox (issue 23):
+// cells are asserted one by one, the page is checked self-contained. And the sandbox:
 // a student that tries to write outside its sandbox leaves no file, and the run goes on.
 // Four exercises only (three C++, one GLSL), so that the class is graded in well under a minute.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The lecture-hall features of issue 16 that run offscreen, through a real demo process:
+// The lecture-hall features that run offscreen, through a real demo process:
 //   --record DIR/ writes N PNGs equal to N single renders at the same times;
 //   --record x.mp4 without ffmpeg is one line and exit 1 (with ffmpeg, a playable file);
 //   --from reproduces a screenshot byte for byte, and refuses what is not one of its own;
@@ -189,7 +189,7 @@ TEST(Lecture, TeachersPresetsFileLoadsAfterTheBuiltIns) {
     expectOneLineError(runProcess({gDemo, "--offscreen", "--presets", dir + "/missing.presets"}), 2, "does not exist");
 }
 
-// Issue 24: a typo in the default presets file (found under XDG_CONFIG_HOME, not named on the
+// Regression: a typo in the default presets file (found under XDG_CONFIG_HOME, not named on the
 // command line) closed the demo (exit 2) and, reached by a chapter switch, the lecture. Now the
 // demo opens with its built-in presets; the error (FILE:LINE) is one line on stderr and a banner
 // over the top of the scene: white on dark red where a clean run shows the scene's dark grey.
@@ -251,7 +251,7 @@ TEST(Lecture, ATypoInTheDefaultPresetsFileOpensTheDemoWithABanner) {
     expectOneLineError(runProcess(args({"--presets", file}), xdg), 2, file + ":4: unknown parameter 'euler_dg'");
 }
 
-// Issue 24: the console in French: what a run wrote, with the decimal comma in its durations.
+// The console in French: what a run wrote, with the decimal comma in its durations.
 TEST(Lecture, ConsoleLinesAreFrenchWithTheDecimalComma) {
     const std::string dir = ms::test::outputDir("lecture-console-fr");
     fs::remove_all(dir + "/clip");
@@ -266,7 +266,7 @@ TEST(Lecture, ConsoleLinesAreFrenchWithTheDecimalComma) {
     EXPECT_NE(e.out.find(": wrote " + dir + "/en.png (64x48, "), std::string::npos) << e.out;
 }
 
-// Issue 23: a screenshot's metadata obeys the limits of the flags it stands for. Before,
+// A screenshot's metadata obeys the limits of the flags it stands for. Before,
 // a 16000x16000 PNG rendered for 100 s at 4 GB, and bad ui_scale, language and
 // panel_width_px values or a parameter given twice were silently taken or ignored.
 TEST(Lecture, FromHoldsItsMetadataToTheFlagsLimits) {
@@ -305,7 +305,7 @@ TEST(Lecture, FromHoldsItsMetadataToTheFlagsLimits) {
     expectOneLineError(runProcess({gDemo, "--offscreen", "--from", dir}), 2, "is a folder: allowed a regular file");
 }
 
-// Issue 23: a FIFO as presets file hung forever, /dev/zero grew memory by 250 MB/s, a folder
+// Regression: a FIFO as presets file hung forever, /dev/zero grew memory by 250 MB/s, a folder
 // was an empty file. Each is one line at once (a regression times out at 20 s).
 TEST(Lecture, APresetsFileThatIsNotARegularFileIsRefusedAtOnce) {
     const std::string dir = ms::test::outputDir("lecture-presets-kinds");

@@ -1,5 +1,5 @@
 // The chapter pages (docs/NN_topic.md and docs/fr/NN_topic.md, made by ./run docs) against the
-// slides' formulas and matrices, listed by hand in tests/docs/slide_formulas.txt (issue 25): a
+// slides' formulas and matrices, listed by hand in tests/docs/slide_formulas.txt: a
 // page whose formula block is missing or empty, or lacks one of the slides' lines, fails; so does
 // any empty fenced block (what docs/03_projections.md had) and a chapter with no expected lines.
 #include <gtest/gtest.h>

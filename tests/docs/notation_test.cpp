@@ -1,8 +1,8 @@
-// The notation test (issue 25): the slides' symbols that README.md's glossary lists are the ones
+// The notation test: the slides' symbols that README.md's glossary lists are the ones
 // the panels print, in English and in French. Each demo renders the presets tests/docs/notation.txt
 // names, offscreen, in each language; its --report's panel_text is the panel's text as drawn.
 // Every glossary symbol of the demo must be in it, as a whole symbol, except those listed as
-// pending (another change of this round adds them; the test prints whether they show yet); and
+// pending (not printed yet; the test prints whether they show); and
 // no old notation listed as absent may be.
 #include <gtest/gtest.h>
 

@@ -14,7 +14,7 @@
 //     Truncated and bit-flipped copies of the real font as MATHSYNTH_FONT: each exits 0
 //     or 1 (one line naming the file), none crashes.
 //   fuzz_test --demo PATH --inputs
-//     Files the user names (issue 23): --presets given a FIFO, devices, a folder, a link to
+//     Files the user names: --presets given a FIFO, devices, a folder, a link to
 //     /dev/zero, random bytes, bit-flipped and truncated copies of a good file, a BOM, NULs,
 //     a huge line, too many presets; --from given bit-flipped and truncated copies of a real
 //     screenshot and crafted ones. Each exits 0 or 2 within its limit, a refusal is one short

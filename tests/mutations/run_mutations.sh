@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Deliberate bugs as a standing check (issue 11): applies each tests/mutations/*.patch to a
+# Deliberate bugs as a standing check: applies each tests/mutations/*.patch to a
 # scratch git worktree, rebuilds what the patch names incrementally, runs the tests it names,
 # and prints a table: patch, killed or survived, by which test. Every patch must be killed.
 #

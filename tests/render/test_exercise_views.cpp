@@ -1,4 +1,4 @@
-// Every exercise is seen in its demo (issue 22): the demo, run offscreen on the exercise's
+// Every exercise is seen in its demo: the demo, run offscreen on the exercise's
 // preset with one of the exercise's named mistakes plugged in (--exercise-impl mistake:ID),
 // draws a scene that differs from the one drawn with the reference; and with the reference
 // plugged in, the picture is exactly the plain run's. The scene alone is compared (--no-ui: no

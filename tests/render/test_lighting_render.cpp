@@ -38,7 +38,7 @@ struct LitScene {
         material.specular = {0.9f, 0.8f, 0.6f};
         material.emitted = {0.1f, 0.3f, 0.2f};
         material.alpha = 16.0f;
-        // the case: light at 45° from n, viewer along n, α = 16
+        // the reference case: light at 45° from n, viewer along n, α = 16
         light.type = mm::LightType::Directional;
         light.direction = -glm::normalize(glm::vec3(1.0f, 1.0f, 0.0f));
         light.ambient = {0.9f, 0.8f, 0.7f};

@@ -163,7 +163,7 @@ TEST(Report, ProjectionsPerspectiveProbe) {
     EXPECT_GT(v["meshes"]["corridor"]["triangles"].num(), 0);
 }
 
-// OpenGL's planes are near and far, its window left, right, bottom, top (issue 25: f is the slide's
+// OpenGL's planes are near and far, its window left, right, bottom, top (f is the slide's
 // image-plane distance only, t the blend only); cot(fovy/2) under its new key and its old one.
 // The report is the same in both languages.
 TEST(Report, ProjectionsOpenGLNamesAndTheOldKey) {
@@ -453,7 +453,7 @@ TEST(Report, OldPresetsFilesStillLoad) {
     const std::string dir = ms::test::outputDir("render/report");
     {
         std::ofstream f(dir + "/old-lighting.presets");
-        f << "# written before issue 25\n[old sun]\nlight1_type=directional\nlight1_direction=-1,-2,-1\nlight1_I_a=0.5,0.5,0.5\n";
+        f << "# written with the old parameter names\n[old sun]\nlight1_type=directional\nlight1_direction=-1,-2,-1\nlight1_I_a=0.5,0.5,0.5\n";
         std::ofstream g(dir + "/old-shading.presets");
         g << "[old light]\nlight_dir=0,-1,0\nC_d=0.5,0.5,0.5\n";
     }

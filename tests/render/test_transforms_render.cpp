@@ -84,7 +84,7 @@ TEST(TransformsRender, RotatedDilatedFaceHasTheTransformedNormal) {
     EXPECT_TRUE(test::pixelNear(img, pixelOf(transformed(m, p)), want, 3, 1));
 }
 
-// The normal matrix (issue 11): M = H·R_k(45°) with h = (2, 0.5, 1), so the rotated normal
+// The normal matrix: M = H·R_k(45°) with h = (2, 0.5, 1), so the rotated normal
 // of the top bar's top face, R_k·j = (−s, s, 0), is not along an axis when H dilates it. The
 // shade comes from glm::inverseTranspose; a shader that maps normals by mat3(M) shades this
 // face 0.52·C instead of 0.81·C.

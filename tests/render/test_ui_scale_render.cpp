@@ -1,4 +1,4 @@
-// The panel at a lecture hall's 1920x1080 (issue 24): the automatic scale of --lecture makes its
+// The panel at a lecture hall's 1920x1080: the automatic scale of --lecture makes its
 // capitals at least 2 % of the picture's height, measured on the pixels of the first glyph the
 // panel draws; and from 1x to 3x in French nothing the panel lays out runs past its right edge
 // (the labels above their widgets, the titles and the status strip wrapped), the panel widens

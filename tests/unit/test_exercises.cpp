@@ -1,4 +1,4 @@
-// The exercises' self-checks (issue 14): for every exercise, its checks pass on the reference,
+// The exercises' self-checks: for every exercise, its checks pass on the reference,
 // report "to do" on the pristine stub, and recognise each of its known mistakes as that
 // mistake; and the checker, run as a student runs it, reports a compile error, a crash and an
 // endless loop by name while the other exercises stay checkable. No tracked file is modified:
@@ -229,7 +229,7 @@ std::string fieldOf(const std::string& json, const std::string& name, const std:
     return std::regex_search(rest, m, re) ? m[1].str() : "absent";
 }
 
-// Issue 22: two folders checked alternately, and at the same time, in ONE cache: each keeps its
+// Regression: two folders checked alternately, and at the same time, in ONE cache: each keeps its
 // own verdict (the builds are named by their content, not by the exercise and a timestamp).
 TEST(ExerciseChecker, TwoFoldersKeepTheirOwnVerdicts) {
     fs::path a = freshWork("folders", "A"), b = freshWork("folders", "B");
@@ -260,7 +260,7 @@ TEST(ExerciseChecker, TwoFoldersKeepTheirOwnVerdicts) {
     EXPECT_FALSE(fs::exists(defaultCacheDir(b.string())));
 }
 
-// Issue 23: a folder named with a ' and a shell command: right code passes, and nothing runs.
+// Regression: a folder named with a ' and a shell command: right code passes, and nothing runs.
 TEST(ExerciseChecker, AQuoteInTheFolderNameIsNoShell) {
     const fs::path pwned = fs::path(ms::test::outputDir("exercises-quote")) / "pwned";
     fs::path work = freshWork("quote", "x';touch " + pwned.string() + ";'");
@@ -271,7 +271,7 @@ TEST(ExerciseChecker, AQuoteInTheFolderNameIsNoShell) {
     EXPECT_FALSE(fs::exists(pwned));
 }
 
-// Issue 23: student code that fights the checker. Each exercise of one folder does one thing:
+// Student code that fights the checker. Each exercise of one folder does one thing:
 // a grandchild that sleeps, SIGALRM and SIGTERM ignored in an endless loop, 2 million lines
 // printed, a forged result written to every descriptor, a crash in a static initializer, a NaN,
 // and 20 GB asked for. The verdicts are the checker's, within the limits, in one line each.
@@ -350,7 +350,7 @@ TEST(ExerciseChecker, HostileCodeIsContainedAndJudgedByTheParent) {
     EXPECT_LT(fieldOf(flood.json, "rotation_i", "output").size(), 2000u);
 }
 
-// Issue 22: --watch checks again after a save made DURING a check. The student's function itself
+// --watch checks again after a save made DURING a check. The student's function itself
 // saves another exercise's file the first time it runs (then waits a second, so the save is
 // surely inside the check): a second check must follow, with no save after the first one.
 TEST(ExerciseChecker, WatchSeesASaveMadeDuringTheCheck) {
@@ -391,7 +391,7 @@ TEST(ExerciseChecker, WatchSeesASaveMadeDuringTheCheck) {
     EXPECT_GE(checks(), 2) << readFile(log);
 }
 
-// Issue 22: (n/N) counts the cases that pass, and a mistake is named over every case.
+// (n/N) counts the cases that pass, and a mistake is named over every case.
 TEST(ExerciseChecker, CountsEveryCaseThatPasses) {
     // Every mistake of every C++ exercise: the count is the cases where the mistake and the
     // reference behave alike (computed here, case by case), not "the cases before the first failure".

@@ -210,7 +210,7 @@ std::vector<unsigned char> withoutLatin() {
 }
 }  // namespace
 
-// Issue 23: a font with no Latin glyphs was accepted and the panel drew no text.
+// Regression: a font with no Latin glyphs was accepted and the panel drew no text.
 TEST(FontFile, AFontThatCannotDrawThePanelsCharactersIsRefused) {
     const std::string problem = fontProblem(withoutLatin());
     EXPECT_NE(problem.find("it cannot draw"), std::string::npos) << problem;

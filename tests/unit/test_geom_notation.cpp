@@ -1,4 +1,4 @@
-// Chapters 1.1–2 in the slides' own notation (issue 25), in both languages: the panel and caption
+// Chapters 1.1–2 in the slides' own notation, in both languages: the panel and caption
 // strings the demos print through _() carry the slides' words and letters, in English and in
 // French, and a vector parameter lists its components in the order it names them (a quaternion
 // w first, as the slide writes Q = w + x·i + y·j + z·k). Every expected text is the slide's own

@@ -1,4 +1,4 @@
-// The scene's labels never cover one another (issue 24: after an orbit, the points k·A of
+// The scene's labels never cover one another (after an orbit, the points k·A of
 // homogeneous line up on one line of sight and their labels piled up on one pixel).
 #include <gtest/gtest.h>
 

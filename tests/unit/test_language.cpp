@@ -194,7 +194,7 @@ TEST(Language, NumbersAsFrenchMathematicsWritesThem) {
     EXPECT_EQ(ui::num(0.25f), "0.25");
 }
 
-// --list-presets and --list-params pad by the columns a terminal shows, not by bytes (issue 24).
+// --list-presets and --list-params pad by the columns a terminal shows, not by bytes.
 TEST(Language, DisplayWidthCountsCharactersNotBytes) {
     EXPECT_EQ(i18n::displayWidth("etape"), 5u);
     EXPECT_EQ(i18n::displayWidth("étape"), 5u);          // é: two bytes, one column

@@ -163,7 +163,7 @@ TEST(Lighting, ReflectDirIsTheMirrorOfDAboutN) {
 }
 
 TEST(Lighting, BlinnAndPhongDifferAtLight45ViewerOnNormal) {
-    // The case: light at 45°, viewer along n, α = 16.
+    // The reference case: light at 45°, viewer along n, α = 16.
     Material m = testMaterial();
     m.specular = glm::vec3(1.0f);
     m.alpha = 16.0f;

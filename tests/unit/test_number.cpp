@@ -63,7 +63,7 @@ TEST(NumberGrammar, TheMessageQuotesTheWholeValueAndWhatIsAllowed) {
     EXPECT_NE(refusalReason(Refusal::NotANumber).find("decimal"), std::string::npos);
 }
 
-// The numbers a person reads (issue 24): "-0,000" was shown in matrices and vectors.
+// The numbers a person reads: "-0,000" was shown in matrices and vectors.
 TEST(DisplayNumbers, NeverANegativeZero) {
     ms::i18n::select(ms::i18n::Language::English);
     EXPECT_EQ(displayReal(-0.0, 3), "0.000");
@@ -81,7 +81,7 @@ TEST(DisplayNumbers, NeverANegativeZero) {
 TEST(DisplayNumbers, TheLanguagesDecimalSeparator) {
     ms::i18n::select(ms::i18n::Language::French);
     EXPECT_EQ(displayReal(0.25, 3), "0,250");
-    EXPECT_EQ(displayReal(-0.0001, 3), "0,000");  // the issue's "-0,000"
+    EXPECT_EQ(displayReal(-0.0001, 3), "0,000");  // not "-0,000"
     EXPECT_EQ(displayReal(-1.8, 3), "-1,800");
     EXPECT_EQ(displayFormatted("%.3f", 1.8), "1,800");
     ms::i18n::select(ms::i18n::Language::English);

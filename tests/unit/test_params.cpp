@@ -158,7 +158,7 @@ std::string drawnText(Param& param) {
 }
 }  // namespace
 
-// ImGui's ColorEdit3 wrote "R:0.250" in the French panel, beside "1,800" (issue 24).
+// ImGui's ColorEdit3 wrote "R:0.250" in the French panel, beside "1,800".
 TEST_F(Fixture, ColourFieldsSpeakThePanelsLanguage) {
     Param& diffuse = p.get("diffuse");  // (0.8, 0.5, 0.2)
     const std::string en = drawnText(diffuse);

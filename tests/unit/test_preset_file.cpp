@@ -147,7 +147,7 @@ TEST(PresetFile, MistakesNameFileLineAndWhatIsAllowed) {
 }
 
 // The name Ctrl+S suggests is in the user's language, and what is stored is what was shown
-// (issue 24: "mine 1" in the French window).
+// ("mine 1" in the French window).
 TEST(PresetFile, TheSuggestedNameSpeaksFrench) {
     Rig r;
     ms::i18n::init(ms::i18n::Language::French, MATHSYNTH_LOCALE_DIR);
@@ -176,7 +176,7 @@ TEST(PresetFile, NamesAndDefaultPath) {
     EXPECT_EQ(ms::defaultPresetsPath("rotations"), "/home/teacher/.config/mathsynth/rotations.presets");
 }
 
-// Issue 23: only a regular file is read, and no file can make the demo hang, swallow memory
+// Only a regular file is read, and no file can make the demo hang, swallow memory
 // or print pages of error.
 TEST(PresetFile, AFolderOrADeviceIsRefused) {
     Rig r;

@@ -1,4 +1,4 @@
-// The recorder's clock (app/recorder, issue 24): a clip lasts as long as the recording did,
+// The recorder's clock (app/recorder): a clip lasts as long as the recording did,
 // whatever the window drew. Frame k of a clip at F frames a second is the picture last added at
 // or before k / F; a window that draws 2.5 frames a second, or sleeps, still gives a clip of
 // the length recorded (it gave 0.98 s for 3.5 s when only drawn frames were written).

@@ -385,7 +385,7 @@ TEST(TransformsCompose, ChangedCellsShowWhatASliderMoves) {
 
 namespace math = ms::math;
 
-// The normal matrix (issue 11): against glm::inverseTranspose, the independent oracle,
+// The normal matrix: against glm::inverseTranspose, the independent oracle,
 // on blocks that are neither rotations nor homotheties.
 TEST(NormalMatrix, InverseTransposeMatchesGlm) {
     const glm::mat4 cases[] = {

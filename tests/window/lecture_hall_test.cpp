@@ -393,7 +393,7 @@ TEST(LectureHall, ChooserShowsTheChaptersAndOpensOne) {
     fs::remove(png);
     const auto r = ms::test::runProcess({gBinDir + "/mathsynth", "--lang", "fr", "--screenshot", png, "--frames", "5"}, {}, 300);
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    // Each picture is the demo's own render, in the chooser's language (issue 24: English with dot
+    // Each picture is the demo's own render, in the chooser's language (English with dot
     // decimals in the French chooser) and at the card's size on screen: a real image, not a flat
     // placeholder. The cache's file names carry the language and the size.
     const fs::path thumbs = fs::path(gBinDir).parent_path() / "thumbnails";

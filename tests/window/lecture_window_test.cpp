@@ -1,4 +1,4 @@
-// Issue 16's lecture-hall features in a real window under Xvfb, keys sent with xdotool:
+// The lecture-hall features in a real window under Xvfb, keys sent with xdotool:
 //   - PageDown animates the step (the app reports it with --verbose: over several frames),
 //     and the step is instant with --no-transitions and with a fixed clock (--time);
 //   - Ctrl+S, Enter saves the state as "mine 1" into the presets file, which then gives
@@ -55,7 +55,7 @@ double clipSeconds(const std::string& clip) {
 }
 bool ffmpeg() { return fs::exists("/usr/bin/ffmpeg") && fs::exists("/usr/bin/ffprobe"); }
 
-// Issue 24: clips of the length recorded. A window left alone sleeps (a few frames drawn in
+// Clips of the length recorded. A window left alone sleeps (a few frames drawn in
 // 3 s), yet its 3 s recording is a 3 s clip: the last picture is held, not redrawn. Before, only
 // drawn frames were written (3.5 s recorded gave a 0.98 s clip). In French, the console says
 // so with the decimal comma.
