@@ -91,13 +91,10 @@ add_library(mathsynth STATIC
   app/transitions.cpp
   geometry/mesh_data.cpp
   geometry/soup.cpp
-  gl/buffer_texture.cpp
   gl/debug_output.cpp
   gl/framebuffer.cpp
   gl/gizmos.cpp
   gl/gl.cpp
-  gl/gpu_timer.cpp
-  gl/light_gizmos.cpp
   gl/mesh.cpp
   gl/program.cpp
   gl/readback.cpp
@@ -113,12 +110,14 @@ add_library(mathsynth STATIC
   ui/ui_scale.cpp
   ui/ui_layer.cpp
   ui/label_layout.cpp
+  ui/math_names.cpp
   ui/widgets.cpp
   ${GL_GEN_DIR}/gl_functions.cpp
 )
 target_include_directories(mathsynth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${GL_GEN_DIR})
 target_include_directories(mathsynth PRIVATE ${MATHSYNTH_GENERATED_DIR})  # chapters.inc
-target_link_libraries(mathsynth PUBLIC mathsynth_math mathsynth_theme mathsynth_image mathsynth_i18n PkgConfig::IMGUI PkgConfig::GLFW PkgConfig::EGL
+target_link_libraries(mathsynth PUBLIC mathsynth_math mathsynth_theme mathsynth_image mathsynth_i18n
+                      PkgConfig::IMGUI PkgConfig::GLFW PkgConfig::EGL
                       Threads::Threads ${CMAKE_DL_LIBS})
 if(MATHSYNTH_HAVE_OSMESA)
   target_link_libraries(mathsynth PUBLIC PkgConfig::OSMESA)

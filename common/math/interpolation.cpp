@@ -5,18 +5,7 @@
 
 #include <cmath>
 
-#include "core/language.hpp"  // N_: marked for translation, translated where shown
-
 namespace ms::math {
-
-const char* describe(BaryStatus status) {
-    switch (status) {
-        case BaryStatus::Ok: return N_("ok");
-        case BaryStatus::DegenerateTriangle: return N_("degenerate triangle (zero area): lambda set to 1/3 each");
-        case BaryStatus::VertexBehindEye: return N_("a vertex has w <= 0 (behind the eye): no perspective correction");
-    }
-    return N_("unknown");
-}
 
 float signedArea2(const glm::vec2& a, const glm::vec2& b, const glm::vec2& c) {
     // 2D cross product (b - a) x (c - a).
@@ -75,17 +64,6 @@ Barycentric perspectiveCorrect(const glm::vec3& lambdaScreen, const glm::vec3& w
     return {overW / oneOverW, BaryStatus::Ok};
 }
 
-const char* shadingModeName(ShadingMode mode) {
-    switch (mode) {
-        case ShadingMode::FlatMean: return N_("flat (mean)");
-        case ShadingMode::Gouraud: return N_("Gouraud");
-        case ShadingMode::Phong: return N_("Phong");
-        case ShadingMode::FlatProvoking: return N_("flat (provoking vertex)");
-        case ShadingMode::FlatFaceNormal: return N_("flat (face normal)");
-    }
-    return N_("unknown");
-}
-
 glm::vec3 flatMean(const glm::vec3& c1, const glm::vec3& c2, const glm::vec3& c3) {
     // Slide "flat shading": "La couleur du triangle est la couleur moyenne des 3 sommets."
     return (c1 + c2 + c3) / 3.0f;
@@ -129,7 +107,8 @@ glm::vec3 shadePoint(ShadingMode mode, const Triangle& tri, const glm::vec3& lam
             return interpolate(lambda, shade(v1.position, v1.normal, v1.color),
                                shade(v2.position, v2.normal, v2.color), shade(v3.position, v3.normal, v3.color));
         case ShadingMode::Phong: {
-            const InterpolatedNormal n = interpolateNormalInCourse(lambda, v1.normal, v2.normal, v3.normal, face.normal);
+            const InterpolatedNormal n =
+                interpolateNormalInCourse(lambda, v1.normal, v2.normal, v3.normal, face.normal);
             return shade(position, n.normal, color);
         }
         case ShadingMode::FlatProvoking:

@@ -50,8 +50,7 @@ struct Barycentric {
     bool ok() const { return status == BaryStatus::Ok; }
 };
 
-// Plain-text reason for a status, for the demo's panel.
-const char* describe(BaryStatus status);
+// The reason a person reads for a status: ui::describe (ui/math_names.hpp).
 
 // Twice the signed area of the 2D triangle (a, b, c): positive when counter-clockwise.
 float signedArea2(const glm::vec2& a, const glm::vec2& b, const glm::vec2& c);
@@ -88,8 +87,8 @@ enum class ShadingMode {
 };
 constexpr int kShadingModeCount = 5;
 
-// Short name of a mode ("flat (mean)", "Gouraud", ...), for panels and bench tables.
-const char* shadingModeName(ShadingMode mode);
+// A mode's name as a person reads it ("flat (mean)", "Gouraud", ...): ui::shadingModeName
+// (ui/math_names.hpp).
 
 // What the rasterizer knows at a vertex: position, unit normal, intrinsic colour.
 struct ShadedVertex {

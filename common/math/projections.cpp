@@ -8,8 +8,6 @@
 #include "math/homogeneous.hpp"
 #include "math/rows.hpp"
 
-#include "core/language.hpp"  // N_: marked for translation, translated where shown
-
 namespace ms::math {
 
 namespace {
@@ -40,61 +38,11 @@ FlaggedMatrix flagged(ProjectionCase status) { return {glm::mat4(1.0f), status};
 
 }  // namespace
 
-const char* caseName(ProjectionCase c) {
-    switch (c) {
-        case ProjectionCase::Ok: return N_("ok");
-        case ProjectionCase::BehindEye: return N_("behind the eye");
-        case ProjectionCase::OnEyePlane: return N_("on the eye plane");
-        case ProjectionCase::ParallelToImage: return N_("parallel to the image");
-        case ProjectionCase::FocalTooSmall: return N_("f → 0");
-        case ProjectionCase::FocalNegative: return N_("f < 0");
-        case ProjectionCase::NearNotBeforeFar: return N_("near ≥ far");
-        case ProjectionCase::NearNotPositive: return N_("near ≤ 0");
-        case ProjectionCase::BadFieldOfView: return N_("bad field of view");
-        case ProjectionCase::EmptyWindow: return N_("empty window");
-        case ProjectionCase::InvalidInput: return N_("invalid input");
-    }
-    return N_("unknown");
-}
-
 const char* caseKey(ProjectionCase c) {
-    static const char* const kKeys[] = {"ok", "behind_eye", "on_eye_plane", "parallel_to_image", "focal_too_small", "focal_negative",
-                                        "near_not_before_far", "near_not_positive", "bad_field_of_view", "empty_window", "invalid_input"};
+    static const char* const kKeys[] = {"ok", "behind_eye", "on_eye_plane", "parallel_to_image",
+                                        "focal_too_small", "focal_negative", "near_not_before_far",
+                                        "near_not_positive", "bad_field_of_view", "empty_window", "invalid_input"};
     return kKeys[int(c)];
-}
-
-const char* explain(ProjectionCase c) {
-    switch (c) {
-        case ProjectionCase::Ok: return N_("In front of the eye: divided by w > 0.");
-        case ProjectionCase::BehindEye:
-            return N_("w < 0: the point is behind the eye. Dividing by w flips its image through "
-                   "the eye, so it is not drawn (OpenGL clips it).");
-        case ProjectionCase::OnEyePlane:
-            return N_("w = 0: the point lies on the eye's plane. Its ray never meets the image "
-                   "plane: no division, the image is a point at infinity.");
-        case ProjectionCase::ParallelToImage:
-            return N_("w = 0 for their direction: these lines are parallel to the image plane, or the "
-                   "projection is orthographic. Their images stay parallel: no vanishing point.");
-        case ProjectionCase::FocalTooSmall:
-            return N_("f → 0: the image plane passes through the eye, 1/f is undefined and every "
-                   "image shrinks onto the eye. Shown as f·M, the same projection up to a factor (A ≡ k·A).");
-        case ProjectionCase::FocalNegative:
-            return N_("f < 0: the image plane is behind the eye. The scene in front gets w < 0 "
-                   "and its image comes out upside down, as in a camera obscura.");
-        case ProjectionCase::NearNotBeforeFar:
-            return N_("near ≥ far: there is no depth range between the two planes, so the "
-                   "matrix is not built.");
-        case ProjectionCase::NearNotPositive:
-            return N_("near ≤ 0: the near plane must be in front of the eye for a perspective "
-                   "(its depth divides by the distance).");
-        case ProjectionCase::BadFieldOfView:
-            return N_("The field of view must lie strictly between 0 and 180 degrees.");
-        case ProjectionCase::EmptyWindow:
-            return N_("The picture window has no width or no height (left = right, bottom = top "
-                   "or aspect ≤ 0).");
-        case ProjectionCase::InvalidInput: return N_("A value is NaN or infinite: nothing computed.");
-    }
-    return N_("Unknown case.");
 }
 
 // ---- The seed's matrices -------------------------------------------------------------------

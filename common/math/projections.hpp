@@ -51,10 +51,8 @@ enum class ProjectionCase {
     InvalidInput,      // a NaN or an infinity was given
 };
 
-// Short name of a case ("behind the eye") and one sentence that explains it.
-const char* caseName(ProjectionCase c);
-const char* explain(ProjectionCase c);
-// Its stable key, for --report and the exercises: "behind_eye".
+// A case's stable key, for --report and the exercises: "behind_eye". Its name and explanation as
+// a person reads them are ui::caseName and ui::explain (ui/math_names.hpp).
 const char* caseKey(ProjectionCase c);
 
 // A matrix and what is wrong with it, if anything. When status is not Ok, `matrix` is still

@@ -7,8 +7,6 @@
 #include "math/homogeneous.hpp"
 #include "math/rows.hpp"
 
-#include "core/language.hpp"  // N_: marked for translation, translated where shown
-
 namespace ms::math {
 
 // Slide "Les translations".
@@ -71,15 +69,6 @@ ScaleClass classifyScale(const glm::vec3& h, float tol) {
     c.mirror = !c.flattens && negatives % 2 == 1;
     c.determinant = h.x * h.y * h.z;
     return c;
-}
-
-const char* scaleKindName(ScaleKind kind) {
-    switch (kind) {
-        case ScaleKind::Homothety: return N_("homothety");
-        case ScaleKind::AnisotropicDilation: return N_("anisotropic dilation");
-        case ScaleKind::Invalid: break;
-    }
-    return N_("invalid factors");
 }
 
 Step translationStep(const glm::vec3& t) {

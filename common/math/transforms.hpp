@@ -47,8 +47,7 @@ struct ScaleClass {
 };
 // Factors closer than `tol` (relative to the largest |h|) count as equal.
 ScaleClass classifyScale(const glm::vec3& h, float tol = 1e-6f);
-// "homothety" / "anisotropic dilation" / "invalid factors", for labels.
-const char* scaleKindName(ScaleKind kind);
+// Its name as a person reads it: ui::scaleKindName (ui/math_names.hpp).
 
 // One step of a composition.
 enum class StepKind { Translation, RotationI, RotationJ, RotationK, Scale };

@@ -44,6 +44,7 @@
 #include "gl/state.hpp"
 #include "math/homogeneous.hpp"
 #include "transforms.hpp"
+#include "ui/math_names.hpp"
 #include "ui/widgets.hpp"
 
 using namespace ms;
@@ -211,7 +212,7 @@ public:
         if (used_[kSlotH]) {
             const math::ScaleClass c = math::classifyScale(h_);
             v["scale"]["h"] = h_;
-            v["scale"]["kind"] = math::scaleKindName(c.kind);
+            v["scale"]["kind"] = ui::scaleKindName(c.kind);
             v["scale"]["determinant"] = c.determinant;
             v["scale"]["mirror"] = c.mirror;
             v["scale"]["flattens"] = c.flattens;
@@ -297,13 +298,13 @@ private:
     // The slide's remark in a few words, for the scene.
     std::string scaleText() const {
         const math::ScaleClass c = math::classifyScale(h_);
-        return std::string(tr(math::scaleKindName(c.kind))) + (c.flattens ? _(", flattened (det = 0)") : c.mirror ? _(", a mirror (det < 0)") : "");
+        return std::string(tr(ui::scaleKindName(c.kind))) + (c.flattens ? _(", flattened (det = 0)") : c.mirror ? _(", a mirror (det < 0)") : "");
     }
 
     // The slide's remark, and the cases it does not mention.
     void drawScaleKind() {
         const math::ScaleClass c = math::classifyScale(h_);
-        ui::formula(i18n::format(_("H: h = {1}"), {ui::tuple(h_)}) + " → " + tr(math::scaleKindName(c.kind)) +
+        ui::formula(i18n::format(_("H: h = {1}"), {ui::tuple(h_)}) + " → " + tr(ui::scaleKindName(c.kind)) +
                     (c.kind == math::ScaleKind::Homothety ? " (h_x = h_y = h_z)" : _(" (the h's differ)")));
         if (c.flattens) ui::warning(_("A factor is 0: det H = 0, space is flattened and H has no inverse."));
         else if (c.mirror) ui::warning(format(_("det H = {1} < 0: a mirror, the F reads backwards."), {num(c.determinant)}));

@@ -8,6 +8,7 @@
 
 #include "core/language.hpp"
 #include "panel.hpp"
+#include "ui/math_names.hpp"
 #include "ui/widgets.hpp"
 
 using ms::ui::num;
@@ -34,7 +35,7 @@ void drawPanel(const Rig& rig, const Maths& m, const ms::ProbeReadout* pixelProb
         if (ImGui::GetContentRegionAvail().x > 22.0f * ImGui::GetFontSize()) ImGui::SameLine();
     }
     ms::ui::matrix(t == 0.0f || t == 1.0f ? "" : "M", m.seedM, 0, 2);
-    if (m.seedFocal.status != mm::ProjectionCase::Ok && t < 1.0f) ms::ui::warning(tr(mm::explain(m.seedFocal.status)));
+    if (m.seedFocal.status != mm::ProjectionCase::Ok && t < 1.0f) ms::ui::warning(tr(ms::ui::explain(m.seedFocal.status)));
     float eyeBack = 0.0f;
     if (t > 0.0f && mm::seedBlendEyeBack(rig.f, t, &eyeBack))
         ms::ui::note(format(_("Same as a perspective from an eye moved back by t·f/(1 − t) = {1}, plane still at f."), {num(eyeBack)}));
@@ -46,14 +47,14 @@ void drawPanel(const Rig& rig, const Maths& m, const ms::ProbeReadout* pixelProb
     if (t == 0.0f && m.seedFocal.ok() && m.probeSeed.divided)
         ms::ui::note(format(_("closed form (f·x/z, f·y/z, f) = {1}"),
                             {ms::ui::list({num(rig.f * rig.probe.x / rig.probe.z), num(rig.f * rig.probe.y / rig.probe.z), num(rig.f)})}));
-    if (m.probeSeed.status != mm::ProjectionCase::Ok) ms::ui::warning(tr(mm::explain(m.probeSeed.status)));
+    if (m.probeSeed.status != mm::ProjectionCase::Ok) ms::ui::warning(tr(ms::ui::explain(m.probeSeed.status)));
 
     ms::ui::heading(_("What OpenGL uses: posClip = P·V·p, posNdc = posClip / w"));
     const float h = rig.f * std::tan(0.5f * rig.fovyRad());
     ms::ui::formula(format(_("cot(fovy/2) = {1} = f / h, film half-height h = f·tan(fovy/2) = {2}"), {num(mm::focalFromFovy(rig.fovyRad())), num(h)}));
     const mm::FlaggedMatrix& gl = m.gl(t);
     if (!gl.ok()) {
-        ms::ui::warning(tr(mm::explain(gl.status)));
+        ms::ui::warning(tr(ms::ui::explain(gl.status)));
     } else {
         ms::ui::matrix(t == 1.0f ? "glOrtho" : "gluPerspective", gl.matrix, 0, 2);
         const FrustumWindow w = frustumWindow(rig, m);
@@ -73,7 +74,7 @@ void drawPanel(const Rig& rig, const Maths& m, const ms::ProbeReadout* pixelProb
             ms::ui::formula(std::string(t == 1.0f ? "z_ndc = (2·z − (far+near)) / (far−near) = "
                                                   : "z_ndc = (far+near)/(far−near) − 2·far·near/((far−near)·z) = ") +
                             num(d.ndc, 3) + format(_(", depth = (z_ndc + 1)/2 = {1}"), {num(d.window, 3)}));
-        if (m.probeGl.status != mm::ProjectionCase::Ok) ms::ui::warning(tr(mm::explain(m.probeGl.status)));
+        if (m.probeGl.status != mm::ProjectionCase::Ok) ms::ui::warning(tr(ms::ui::explain(m.probeGl.status)));
         if (t > 0.0f && t < 1.0f) ms::ui::note(_("The image view renders (1 − t)·P/f + t·O, times V."));
     }
 
@@ -87,7 +88,7 @@ void drawPanel(const Rig& rig, const Maths& m, const ms::ProbeReadout* pixelProb
     const glm::vec3 d = rig.railsDir();
     ms::ui::vector("d", glm::vec4(d, 0.0f));
     if (m.vanishing.status == mm::ProjectionCase::Ok) ms::ui::vector("M·(d, 0) / w", glm::vec4(m.vanishing.posProjected, 1.0f));
-    else ms::ui::warning(tr(mm::explain(m.vanishing.status)));
+    else ms::ui::warning(tr(ms::ui::explain(m.vanishing.status)));
 }
 
 PixelProbe measurePixel(const ms::ProbeSample& s, const Rig& rig, const Maths& m) {

@@ -42,6 +42,7 @@
 #include "panel.hpp"
 #include "rig.hpp"
 #include "scene.hpp"
+#include "ui/math_names.hpp"
 #include "ui/theme_style.hpp"
 #include "ui/widgets.hpp"
 
@@ -239,7 +240,7 @@ void Projections::render(const ms::Frame& frame) {
     caption(draw, ImVec2(topLeft.x + 6, topLeft.y + 6 + ImGui::GetFontSize()), hintColour, _("seen from the eye: i ←, j ↑"));
     draw->AddLine(ImVec2(topLeft.x, topLeft.y), ImVec2(topLeft.x, bottomRight.y), ms::ui::imColour32(theme.border), 2.0f);
     if (!m.image.ok()) {
-        const std::string text = std::string(_("No image.")) + " " + tr(mm::explain(m.image.status));
+        const std::string text = std::string(_("No image.")) + " " + tr(ms::ui::explain(m.image.status));
         draw->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(topLeft.x + 10, 0.5f * (topLeft.y + bottomRight.y)),
                       warnColour, text.c_str(), nullptr, bottomRight.x - topLeft.x - 20);
         return;
@@ -248,7 +249,7 @@ void Projections::render(const ms::Frame& frame) {
     drawScene(rig.showDepth ? *depth_ : *scene_, meshes_, rig, m.image.matrix * rig.eyeFromWorld());
     if (m.probeImage.status == mm::ProjectionCase::Ok) gizmos().point(rig.toWorld(rig.probe), kProbeColor, 0.08f);
     else draw->AddText(ImVec2(topLeft.x + 6, bottomRight.y - ImGui::GetFontSize() - 6), warnColour,
-                       format(_("p is not drawn: {1}"), {tr(mm::caseName(m.probeImage.status))}).c_str());
+                       format(_("p is not drawn: {1}"), {tr(ms::ui::caseName(m.probeImage.status))}).c_str());
     // Gizmos take (view, proj): view = half-turn · eye frame, so proj = M · half-turn⁻¹ (its own inverse).
     gizmos().flush(mm::seedToGlEye() * rig.eyeFromWorld(), m.image.matrix * mm::seedToGlEye(), imageVp, fb);
     const mm::Projected horizon = mm::vanishingPointInCourse(m.image.matrix, rig.toEye({0.0f, 0.0f, 1.0f}));

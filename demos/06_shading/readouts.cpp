@@ -9,6 +9,7 @@
 
 #include "core/language.hpp"
 #include "math/course.hpp"
+#include "ui/math_names.hpp"
 #include "ui/widgets.hpp"
 
 namespace ms::shading {
@@ -126,14 +127,14 @@ void drawPixelUi(const PixelReadout& r, bool windowed) {
     ui::note(windowed ? _("The ring follows the cursor.") : _("Move it with --set probe_x=U --set probe_y=V (0..1) or --probe X,Y."));
     for (int i = 0; i < 3; ++i) ui::formula("C" + std::to_string(i + 1) + " = " + ui::tuple(kTriangleColor[i]));
     if (!r.screen.ok()) {
-        ui::warning(i18n::tr(math::describe(r.screen.status)));
+        ui::warning(i18n::tr(ui::describe(r.screen.status)));
         return;
     }
     ui::formula(i18n::format(_("screen λ = {1}"), {ui::tuple(r.screen.lambda)}) + (r.inside ? "" : _("   (outside: a λ < 0)")));
     if (r.corrected.ok()) ui::formula("λi' = (λi / wi) / Σ (λj / wj) = " + ui::tuple(r.corrected.lambda));
-    else ui::warning(i18n::tr(math::describe(r.corrected.status)));
+    else ui::warning(i18n::tr(ui::describe(r.corrected.status)));
     if (r.inside)
-        ui::formula(i18n::format(_("{1}: C = {2}"), {i18n::tr(math::shadingModeName(r.mode)), ui::tuple(r.expected)}) +
+        ui::formula(i18n::format(_("{1}: C = {2}"), {i18n::tr(ui::shadingModeName(r.mode)), ui::tuple(r.expected)}) +
                     (r.perspectiveCorrect ? _("   with λ'") : _("   with screen λ (noperspective)")));
     else
         ui::warning(_("Outside the triangle: a λ < 0, so no fragment is drawn here."));
@@ -255,7 +256,7 @@ void drawCostUi(const ModeTimers& timers, const WorkCount* work, bool windowed) 
         for (int m = 0; m < math::kShadingModeCount; ++m) {
             const long n = evaluations(*work, math::ShadingMode(m));
             if (n < 0) continue;
-            const std::string mode = i18n::tr(math::shadingModeName(math::ShadingMode(m)));
+            const std::string mode = i18n::tr(ui::shadingModeName(math::ShadingMode(m)));
             ui::formula(lightsPerFragment(math::ShadingMode(m))
                             ? i18n::format(_("{1}: the model computed {2} times, once per fragment drawn"), {mode, std::to_string(n)})
                             : i18n::format(_("{1}: the model computed {2} times, once per vertex ({3} triangles × 3)"),
@@ -274,7 +275,7 @@ void drawCostUi(const ModeTimers& timers, const WorkCount* work, bool windowed) 
     ui::note(_("Median of the last 16 timed frames (one in 32): timer query | draw between two glFinish."));
     for (int m = 0; m < math::kShadingModeCount; ++m)
         if (!timers[m].empty())
-            ui::formula(i18n::format(_("{1}: {2} ms | {3} ms"), {i18n::tr(math::shadingModeName(math::ShadingMode(m))),
+            ui::formula(i18n::format(_("{1}: {2} ms | {3} ms"), {i18n::tr(ui::shadingModeName(math::ShadingMode(m))),
                                                                 ui::num(float(timers[m].queryMedianMs()), 2),
                                                                 ui::num(float(timers[m].finishMedianMs()), 2)}));
     ui::note(_("llvmpipe's timer queries do not isolate one draw; the glFinish time does."));
@@ -286,7 +287,7 @@ std::vector<BenchRow> benchRows(const ModeTimers& timers) {
     if (window < 5) return rows;  // too few timed frames for a median
     for (int m = 0; m < math::kShadingModeCount; ++m) {
         if (timers[m].empty()) continue;
-        const std::string mode = math::shadingModeName(math::ShadingMode(m));
+        const std::string mode = ui::shadingModeName(math::ShadingMode(m));
         rows.push_back({mode + ": timer query", timers[m].queryMedianMs(window), "ms"});
         rows.push_back({mode + ": glFinish", timers[m].finishMedianMs(window), "ms"});
     }

@@ -16,7 +16,7 @@
 #include "core/json.hpp"
 #include "geometry/mesh_data.hpp"
 #include "gl/gizmos.hpp"
-#include "gl/gpu_timer.hpp"
+#include "gpu_timer.hpp"
 #include "math/interpolation.hpp"
 #include "math/lighting.hpp"
 
@@ -89,7 +89,7 @@ bool lightsPerFragment(math::ShadingMode mode);
 long evaluations(const WorkCount& w, math::ShadingMode mode);  // -1 when not counted
 json::Value toJson(const WorkCount& w);
 
-// The cost of each mode's draw, one timer per mode (gl/gpu_timer.hpp): the panel's medians
+// The cost of each mode's draw, one timer per mode (gpu_timer.hpp): the panel's medians
 // (in a window) and the --bench rows, the median over every timed frame; and, when counted,
 // the work above (a window and offscreen alike: counts, unlike times, are the same everywhere).
 using ModeTimers = gl::GpuTimer[math::kShadingModeCount];

@@ -11,6 +11,7 @@
 
 #include "math/interpolation.hpp"
 #include "math/lighting.hpp"
+#include "ui/math_names.hpp"
 
 using namespace ms::math;
 
@@ -131,7 +132,7 @@ TEST(Interpolation, DegenerateTriangleIsFlaggedNotNaN) {
     EXPECT_FALSE(inside(point3d));
     const Barycentric nanInput = barycentric(glm::vec2(0), {0, 0}, {NAN, 0}, {0, 1});
     EXPECT_EQ(nanInput.status, BaryStatus::DegenerateTriangle);
-    EXPECT_STRNE(describe(BaryStatus::DegenerateTriangle), describe(BaryStatus::Ok));
+    EXPECT_STRNE(ms::ui::describe(BaryStatus::DegenerateTriangle), ms::ui::describe(BaryStatus::Ok));
 }
 
 TEST(Interpolation, PerspectiveCorrectHandComputed) {
@@ -280,7 +281,7 @@ TEST(Interpolation, ProvokingVertexAndFaceNormalModes) {
         expectVecNear(shadePoint(ShadingMode::FlatFaceNormal, tri, lambda, showNormal), {0, 0, 1}, 1e-6f);
     expectVecNear(shadePoint(ShadingMode::FlatProvoking, tri, glm::vec3(kThird), showNormal), {0, 0, 1}, 1e-6f);
     expectVecNear(shadePoint(ShadingMode::Phong, tri, {1, 0, 0}, showNormal), {1, 0, 0}, 1e-6f);
-    EXPECT_STREQ(shadingModeName(ShadingMode::Gouraud), "Gouraud");
+    EXPECT_STREQ(ms::ui::shadingModeName(ShadingMode::Gouraud), "Gouraud");
 }
 
 TEST(Interpolation, CoarseSphereHighlightMidTriangleWithTheCourseModel) {

@@ -14,12 +14,13 @@
 #include "math/homogeneous.hpp"
 #include "math/projections.hpp"
 #include "math/rows.hpp"
+#include "ui/math_names.hpp"
 
 using namespace ms::math;
 
 // gtest prints the case by name when an expectation fails.
 namespace ms::math {
-void PrintTo(ProjectionCase c, std::ostream* os) { *os << caseName(c); }
+void PrintTo(ProjectionCase c, std::ostream* os) { *os << ms::ui::caseName(c); }
 }  // namespace ms::math
 
 namespace {
@@ -612,9 +613,9 @@ TEST(Projections, EveryCaseHasItsOwnNameAndExplanation) {
                                   ProjectionCase::BadFieldOfView, ProjectionCase::EmptyWindow,
                                   ProjectionCase::InvalidInput};
     for (ProjectionCase c : all) {
-        EXPECT_GT(std::string(explain(c)).size(), 10u);
-        names.insert(caseName(c));
-        texts.insert(explain(c));
+        EXPECT_GT(std::string(ms::ui::explain(c)).size(), 10u);
+        names.insert(ms::ui::caseName(c));
+        texts.insert(ms::ui::explain(c));
     }
     EXPECT_EQ(names.size(), std::size(all));
     EXPECT_EQ(texts.size(), std::size(all));

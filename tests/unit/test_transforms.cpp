@@ -10,6 +10,7 @@
 #include "math/homogeneous.hpp"
 #include "math/rows.hpp"
 #include "math/transforms.hpp"
+#include "ui/math_names.hpp"
 
 using namespace ms::math;
 
@@ -201,8 +202,8 @@ TEST(TransformsScaleKind, SlideRemark) {
     EXPECT_EQ(classifyScale({2, 2, 3}).kind, ScaleKind::AnisotropicDilation);
     EXPECT_EQ(classifyScale({1, 2, 1}).kind, ScaleKind::AnisotropicDilation);
     EXPECT_EQ(classifyScale({-1, 1, 1}).kind, ScaleKind::AnisotropicDilation);
-    EXPECT_STREQ(scaleKindName(ScaleKind::Homothety), "homothety");
-    EXPECT_STREQ(scaleKindName(ScaleKind::AnisotropicDilation), "anisotropic dilation");
+    EXPECT_STREQ(ms::ui::scaleKindName(ScaleKind::Homothety), "homothety");
+    EXPECT_STREQ(ms::ui::scaleKindName(ScaleKind::AnisotropicDilation), "anisotropic dilation");
 }
 
 TEST(TransformsScaleKind, EqualityIsRelativeToTheFactors) {
@@ -242,7 +243,7 @@ TEST(TransformsScaleKind, HardCasesAreFlaggedNotNaN) {
     EXPECT_EQ(classifyScale({nan, 1, 1}).kind, ScaleKind::Invalid);
     EXPECT_EQ(classifyScale({1, inf, 1}).kind, ScaleKind::Invalid);
     EXPECT_EQ(classifyScale({1, inf, 1}).determinant, 0.0f);
-    EXPECT_STREQ(scaleKindName(ScaleKind::Invalid), "invalid factors");
+    EXPECT_STREQ(ms::ui::scaleKindName(ScaleKind::Invalid), "invalid factors");
 }
 
 // ---- composition ------------------------------------------------------------------------

@@ -1,4 +1,4 @@
-#include "gl/buffer_texture.hpp"
+#include "buffer_texture.hpp"
 
 namespace ms::gl {
 

@@ -1,4 +1,4 @@
-#include "gl/gpu_timer.hpp"
+#include "gpu_timer.hpp"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "gl/light_gizmos.hpp"
+#include "light_gizmos.hpp"
 
 #include <algorithm>
 #include <cmath>
