@@ -33,7 +33,8 @@ gtest_discover_tests(unit_tests PROPERTIES LABELS unit)
 
 # Support for tests that run demos as processes.
 configure_file(support/test_config.cpp.in ${MATHSYNTH_GENERATED_DIR}/test_config.cpp @ONLY)
-add_library(mathsynth_test_support STATIC support/process.cpp support/render_check.cpp support/font_mutants.cpp support/golden_regions.cpp
+add_library(mathsynth_test_support STATIC support/process.cpp support/render_check.cpp support/font_mutants.cpp
+            support/golden_regions.cpp
             support/json_read.cpp ${MATHSYNTH_GENERATED_DIR}/test_config.cpp)
 target_include_directories(mathsynth_test_support PUBLIC support)
 target_link_libraries(mathsynth_test_support PUBLIC mathsynth PkgConfig::GLM GTest::gtest)
@@ -59,7 +60,8 @@ find_package(X11 REQUIRED)
 add_executable(lecture_hall_test window/lecture_hall_test.cpp)
 target_link_libraries(lecture_hall_test PRIVATE mathsynth_test_support X11::X11)
 add_test(NAME window.lecture_hall
-         COMMAND xvfb-run -a -s "-screen 0 1920x1080x24" $<TARGET_FILE:lecture_hall_test> --bin-dir ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+         COMMAND xvfb-run -a -s "-screen 0 1920x1080x24" $<TARGET_FILE:lecture_hall_test>
+                 --bin-dir ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(window.lecture_hall PROPERTIES LABELS window TIMEOUT 600 RESOURCE_LOCK xvfb
                      SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 
@@ -102,7 +104,8 @@ find_program(MATHSYNTH_MSGATTRIB msgattrib)
 add_test(NAME i18n.catalog
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT_DIR=${MATHSYNTH_TEST_OUTPUT_DIR}/i18n
                  -DXGETTEXT=${MATHSYNTH_XGETTEXT} -DMSGMERGE=${MATHSYNTH_MSGMERGE} -DMSGATTRIB=${MATHSYNTH_MSGATTRIB}
-                 -DMSGFMT=${MATHSYNTH_MSGFMT} "-DKEYWORDS=${MATHSYNTH_XGETTEXT_KEYWORDS}" "-DSOURCES=${MATHSYNTH_I18N_SOURCES}"
+                 -DMSGFMT=${MATHSYNTH_MSGFMT} "-DKEYWORDS=${MATHSYNTH_XGETTEXT_KEYWORDS}"
+                 "-DSOURCES=${MATHSYNTH_I18N_SOURCES}"
                  "-DSHELL_KEYWORDS=${MATHSYNTH_XGETTEXT_SHELL}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/i18n/check_catalog.cmake)
 set_tests_properties(i18n.catalog PROPERTIES LABELS "unit;i18n")
@@ -180,6 +183,7 @@ gtest_discover_tests(grade_test PROPERTIES LABELS cli TIMEOUT 300)
 # no GL object or memory leaked over 50 switches, a failing chapter survived.
 add_executable(host_test render/host_test.cpp)
 target_link_libraries(host_test PRIVATE mathsynth_test_support GTest::gtest)
-gtest_discover_tests(host_test EXTRA_ARGS --host $<TARGET_FILE:mathsynth_chooser> --bin-dir ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+gtest_discover_tests(host_test
+                     EXTRA_ARGS --host $<TARGET_FILE:mathsynth_chooser> --bin-dir ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
                      TEST_PREFIX render. PROPERTIES LABELS render TIMEOUT 300 DISCOVERY_TIMEOUT 30)
 add_dependencies(host_test mathsynth_chooser)

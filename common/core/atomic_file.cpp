@@ -96,7 +96,8 @@ void writeFileAtomic(const std::string& pathGiven, std::string_view bytes) {
     std::string temp;
     const int fd = openTemp(path, temp);
     struct stat old {};
-    if (::stat(path.c_str(), &old) == 0) ::fchmod(fd, old.st_mode & 07777);  // a presets file kept private stays private
+    if (::stat(path.c_str(), &old) == 0)
+        ::fchmod(fd, old.st_mode & 07777);  // a presets file kept private stays private
     writeAllAndClose(fd, bytes, pathGiven, temp);
     if (::rename(temp.c_str(), path.c_str()) != 0) fail(pathGiven, errno, temp);
     syncFolderOf(path);

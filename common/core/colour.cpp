@@ -25,7 +25,9 @@ double contrastRatio(const glm::vec3& a, const glm::vec3& b) {
     return (std::max(la, lb) + 0.05) / (std::min(la, lb) + 0.05);
 }
 
-glm::vec3 over(const glm::vec4& top, const glm::vec3& bottom) { return glm::vec3(top) * top.a + bottom * (1.0f - top.a); }
+glm::vec3 over(const glm::vec4& top, const glm::vec3& bottom) {
+    return glm::vec3(top) * top.a + bottom * (1.0f - top.a);
+}
 
 glm::vec3 toLab(const glm::vec3& srgb) {
     const glm::vec3 l = toLinear(glm::clamp(srgb, 0.0f, 1.0f));

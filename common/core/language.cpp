@@ -21,8 +21,12 @@ constexpr const char* kDomain = "mathsynth";
 // The one piece of process state here mirrors gettext's own (process-wide) state.
 Language gCurrent = Language::English;
 
-bool isFrench(const std::string& name) { return name == "fr" || name.rfind("fr_", 0) == 0 || name.rfind("fr.", 0) == 0 || name.rfind("fr@", 0) == 0; }
-bool isEnglish(const std::string& name) { return name == "en" || name.rfind("en_", 0) == 0 || name.rfind("en.", 0) == 0 || name.rfind("en@", 0) == 0; }
+bool isFrench(const std::string& name) {
+    return name == "fr" || name.rfind("fr_", 0) == 0 || name.rfind("fr.", 0) == 0 || name.rfind("fr@", 0) == 0;
+}
+bool isEnglish(const std::string& name) {
+    return name == "en" || name.rfind("en_", 0) == 0 || name.rfind("en.", 0) == 0 || name.rfind("en@", 0) == 0;
+}
 
 std::string env(const char* name) {
     const char* v = std::getenv(name);
@@ -42,7 +46,8 @@ Language fromEnvironment() {
     std::string locale = env("LC_ALL");
     if (locale.empty()) locale = env("LC_MESSAGES");
     if (locale.empty()) locale = env("LANG");
-    if (locale.empty() || locale == "C" || locale == "POSIX") return Language::English;  // gettext ignores LANGUAGE then
+    if (locale.empty() || locale == "C" || locale == "POSIX")
+        return Language::English;  // gettext ignores LANGUAGE then
     // LANGUAGE is a priority list: the first entry we have a catalog for wins (English is the source).
     std::istringstream list(env("LANGUAGE"));
     for (std::string entry; std::getline(list, entry, ':');) {
@@ -80,8 +85,9 @@ void init(Language lang, const std::string& localeDir) {
     const std::filesystem::path mo = std::filesystem::path(localeDir) / "fr" / "LC_MESSAGES" / "mathsynth.mo";
     std::error_code ec;
     if (lang == Language::French && !std::filesystem::is_regular_file(mo, ec))
-        throw RuntimeError("French catalog not found: " + mo.string() +
-                           " (build the project, or point MATHSYNTH_LOCALE_DIR at a folder with fr/LC_MESSAGES/mathsynth.mo)");
+        throw RuntimeError(
+            "French catalog not found: " + mo.string() +
+            " (build the project, or point MATHSYNTH_LOCALE_DIR at a folder with fr/LC_MESSAGES/mathsynth.mo)");
     bindtextdomain(kDomain, localeDir.c_str());
     bind_textdomain_codeset(kDomain, "UTF-8");
     textdomain(kDomain);
@@ -123,10 +129,12 @@ const char* listSeparator() { return french() ? "\u202F; " : ", "; }
 namespace {
 // The columns of code point `c` (wcwidth's rules for the ranges a course's text can hold).
 std::size_t columnsOf(char32_t c) {
-    if ((c >= 0x0300 && c <= 0x036F) || (c >= 0x200B && c <= 0x200F) || c == 0xFEFF || (c >= 0xFE00 && c <= 0xFE0F)) return 0;
-    if ((c >= 0x1100 && c <= 0x115F) || (c >= 0x2E80 && c <= 0xA4CF) || (c >= 0xAC00 && c <= 0xD7A3) || (c >= 0xF900 && c <= 0xFAFF) ||
-        (c >= 0xFE30 && c <= 0xFE4F) || (c >= 0xFF00 && c <= 0xFF60) || (c >= 0xFFE0 && c <= 0xFFE6) || (c >= 0x1F300 && c <= 0x1F64F) ||
-        (c >= 0x1F900 && c <= 0x1F9FF) || (c >= 0x20000 && c <= 0x3FFFD))
+    if ((c >= 0x0300 && c <= 0x036F) || (c >= 0x200B && c <= 0x200F) || c == 0xFEFF || (c >= 0xFE00 && c <= 0xFE0F))
+        return 0;
+    if ((c >= 0x1100 && c <= 0x115F) || (c >= 0x2E80 && c <= 0xA4CF) || (c >= 0xAC00 && c <= 0xD7A3) ||
+        (c >= 0xF900 && c <= 0xFAFF) || (c >= 0xFE30 && c <= 0xFE4F) || (c >= 0xFF00 && c <= 0xFF60) ||
+        (c >= 0xFFE0 && c <= 0xFFE6) || (c >= 0x1F300 && c <= 0x1F64F) || (c >= 0x1F900 && c <= 0x1F9FF) ||
+        (c >= 0x20000 && c <= 0x3FFFD))
         return 2;
     return 1;
 }

@@ -40,12 +40,14 @@ InputFile::InputFile(const std::string& path, const std::string& what, std::uint
     }
     if (!S_ISREG(st.st_mode)) {
         ::close(fd_);
-        throw RuntimeError(format(_("{1} {2} is {3}: allowed a regular file"), {what, path, i18n::tr(kindOf(st.st_mode))}));
+        throw RuntimeError(
+            format(_("{1} {2} is {3}: allowed a regular file"), {what, path, i18n::tr(kindOf(st.st_mode))}));
     }
     size_ = std::uint64_t(st.st_size);
     if (size_ > maxBytes_) {
         ::close(fd_);
-        throw RuntimeError(format(_("{1} {2} is {3}: allowed at most {4}"), {what, path, byteSize(size_), byteSize(maxBytes_)}));
+        throw RuntimeError(
+            format(_("{1} {2} is {3}: allowed at most {4}"), {what, path, byteSize(size_), byteSize(maxBytes_)}));
     }
 }
 
@@ -71,12 +73,14 @@ std::string InputFile::readAll() const {
     std::size_t got = readAt(0, data.data(), data.size());
     while (got == data.size()) {  // it grew: keep reading, up to one byte past the cap
         if (got > maxBytes_)
-            throw RuntimeError(format(_("{1} {2} holds more than {3}: allowed at most {3}"), {what_, path_, byteSize(maxBytes_)}));
+            throw RuntimeError(
+                format(_("{1} {2} holds more than {3}: allowed at most {3}"), {what_, path_, byteSize(maxBytes_)}));
         data.resize(std::min<std::uint64_t>(maxBytes_ + 1, 2 * data.size()));
         got += readAt(got, data.data() + got, data.size() - got);
     }
     if (got > maxBytes_)
-        throw RuntimeError(format(_("{1} {2} holds more than {3}: allowed at most {3}"), {what_, path_, byteSize(maxBytes_)}));
+        throw RuntimeError(
+            format(_("{1} {2} holds more than {3}: allowed at most {3}"), {what_, path_, byteSize(maxBytes_)}));
     data.resize(got);
     return data;
 }

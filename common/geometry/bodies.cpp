@@ -25,7 +25,8 @@ MeshData makeAircraft() {
 
 MeshData makeGimbalRing() {
     MeshData mesh = makeTorus(1.0f, 0.03f, 72, 10);
-    for (const glm::vec3 at : {glm::vec3(1.0f, 0.0f, 0.0f), glm::vec3(0.0f, 0.0f, 1.0f)}) appendBox(mesh, at, glm::vec3(0.09f), glm::vec3(1.0f));
+    for (const glm::vec3 at : {glm::vec3(1.0f, 0.0f, 0.0f), glm::vec3(0.0f, 0.0f, 1.0f)})
+        appendBox(mesh, at, glm::vec3(0.09f), glm::vec3(1.0f));
     return mesh;
 }
 

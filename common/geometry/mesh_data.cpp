@@ -81,7 +81,8 @@ MeshData makeTorus(float majorRadius, float minorRadius, int segments, int sides
         for (int j = 0; j <= sides; ++j) {
             const float v = 2.0f * kPi * float(j) / float(sides);
             const glm::vec3 n = std::cos(v) * out + std::sin(v) * glm::vec3(0, 1, 0);
-            m.vertices.push_back({centre + minorRadius * n, n, glm::vec3(1.0f), {float(i) / segments, float(j) / sides}});
+            m.vertices.push_back(
+                {centre + minorRadius * n, n, glm::vec3(1.0f), {float(i) / segments, float(j) / sides}});
         }
     }
     const int row = sides + 1;

@@ -61,7 +61,8 @@ std::vector<std::uint8_t> encodePng(const std::string& path, const Image& img, c
         auto* out = static_cast<std::vector<std::uint8_t>*>(ctx);
         out->insert(out->end(), static_cast<std::uint8_t*>(data), static_cast<std::uint8_t*>(data) + size);
     };
-    if (!stbi_write_png_to_func(sink, &png, img.width, img.height, 4, img.rgba.data(), img.width * 4) || png.size() < 45)
+    if (!stbi_write_png_to_func(sink, &png, img.width, img.height, 4, img.rgba.data(), img.width * 4) ||
+        png.size() < 45)
         throw RuntimeError(i18n::format(_("cannot encode PNG for {1}"), {path}));
     // stb writes signature (8) + IHDR (8 + 13 + 4): insert our tEXt chunks after it.
     constexpr size_t kAfterIhdr = 8 + 25;
@@ -110,7 +111,9 @@ Metadata readPngText(const std::string& path, PngHeader* header) {
     if (file.readAt(0, head, sizeof head) != sizeof head || std::memcmp(head, kSignature, 8) != 0 ||
         std::memcmp(head + 12, "IHDR", 4) != 0)
         throw NotPng(i18n::format(_("{1} is not a PNG file"), {path}));
-    if (header) *header = {int(std::min<std::uint32_t>(getBe32(head + 16), 0x7FFFFFFF)), int(std::min<std::uint32_t>(getBe32(head + 20), 0x7FFFFFFF))};
+    if (header)
+        *header = {int(std::min<std::uint32_t>(getBe32(head + 16), 0x7FFFFFFF)),
+                   int(std::min<std::uint32_t>(getBe32(head + 20), 0x7FFFFFFF))};
     Metadata meta;
     std::uint64_t p = 8, text = 0;
     std::uint8_t chunk[8];
@@ -121,8 +124,9 @@ Metadata readPngText(const std::string& path, PngHeader* header) {
                 throw RuntimeError(i18n::format(_("PNG file {1} has a text chunk of {2}: allowed at most {3}"),
                                                 {path, byteSize(len), byteSize(kMaxPngTextChunk)}));
             if ((text += len) > kMaxPngText || meta.size() == kMaxPngTextChunks)
-                throw RuntimeError(i18n::format(_("PNG file {1} has more text than a screenshot writes: allowed at most {2} chunks, {3} in all"),
-                                                {path, std::to_string(kMaxPngTextChunks), byteSize(kMaxPngText)}));
+                throw RuntimeError(i18n::format(
+                    _("PNG file {1} has more text than a screenshot writes: allowed at most {2} chunks, {3} in all"),
+                    {path, std::to_string(kMaxPngTextChunks), byteSize(kMaxPngText)}));
             std::string d(len, '\0');
             if (file.readAt(p + 8, d.data(), len) != len) break;  // cut short: what came before stands
             const size_t keyLen = strnlen(d.data(), len);

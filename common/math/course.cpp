@@ -6,7 +6,9 @@ namespace ms::math {
 
 glm::mat4 seedPerspectiveMatrix(float f) { return seedPerspective(f).matrix; }
 glm::mat4 seedOrthographicMatrix(float f) { return seedOrthographic(f).matrix; }
-glm::mat3 eulerZyxMatrix(const glm::vec3& anglesRad) { return eulerToMatrix(anglesRad, {EulerSequence::ZYX, EulerFrame::Intrinsic}); }
+glm::mat3 eulerZyxMatrix(const glm::vec3& anglesRad) {
+    return eulerToMatrix(anglesRad, {EulerSequence::ZYX, EulerFrame::Intrinsic});
+}
 glm::quat slerpShortest(const glm::quat& q0, const glm::quat& q1, float t) { return slerp(q0, q1, t, true).q; }
 bool homogeneousEqualWithin(const glm::vec4& a, const glm::vec4& b, float tol) { return homogeneousEqual(a, b, tol); }
 bool vanishingPointOf(const glm::mat4& m, const glm::vec3& dir, glm::vec3& point) {
@@ -58,8 +60,8 @@ Barycentric perspectiveCorrectInCourse(const glm::vec3& lambdaScreen, const glm:
     if (r.ok()) r.lambda = course().perspectiveCorrect(lambdaScreen, wClip);
     return r;
 }
-InterpolatedNormal interpolateNormalInCourse(const glm::vec3& lambda, const glm::vec3& n1, const glm::vec3& n2, const glm::vec3& n3,
-                                             const glm::vec3& fallback) {
+InterpolatedNormal interpolateNormalInCourse(const glm::vec3& lambda, const glm::vec3& n1, const glm::vec3& n2,
+                                             const glm::vec3& n3, const glm::vec3& fallback) {
     InterpolatedNormal r = interpolateNormal(lambda, n1, n2, n3, fallback);
     if (!r.degenerate) r.normal = course().phongNormal(lambda, n1, n2, n3);
     return r;
@@ -88,7 +90,8 @@ glm::mat4 stepMatrixInCourse(const Step& step) {
 
 std::vector<glm::vec4> applyStepByStepInCourse(const std::vector<Step>& steps, const glm::vec4& p) {
     std::vector<glm::vec4> points{p};
-    for (auto it = steps.rbegin(); it != steps.rend(); ++it) points.push_back(apply(stepMatrixInCourse(*it), points.back()));  // Sn acts first
+    for (auto it = steps.rbegin(); it != steps.rend(); ++it)
+        points.push_back(apply(stepMatrixInCourse(*it), points.back()));  // Sn acts first
     if (!steps.empty()) points.back() = apply(course().compose(steps), p);
     return points;
 }
@@ -151,7 +154,8 @@ const CourseShader* findCourseShader(const std::string& symbol) {
 }
 
 glm::mat3 eulerToMatrixInCourse(const glm::vec3& anglesRad, EulerConvention convention) {
-    if (convention.sequence == EulerSequence::ZYX && convention.frame == EulerFrame::Intrinsic) return course().eulerZyxToMatrix(anglesRad);
+    if (convention.sequence == EulerSequence::ZYX && convention.frame == EulerFrame::Intrinsic)
+        return course().eulerZyxToMatrix(anglesRad);
     return eulerToMatrix(anglesRad, convention);
 }
 

@@ -63,7 +63,8 @@ struct Light {
     LightType type = LightType::Point;
     glm::vec3 position{0.0f, 0.0f, 5.0f};    // point, spot
     glm::vec3 direction{0.0f, 0.0f, -1.0f};  // "direction de la lumière", where it travels: directional, spot axis
-                                             // (the slide's d, towards the source, is −direction for a directional light)
+                                             // (the slide's d, towards the source, is −direction for a
+                                             // directional light)
     glm::vec3 ambient{1.0f};                 // I_a
     glm::vec3 diffuse{1.0f};                 // I_d
     glm::vec3 specular{1.0f};                // I_s

@@ -302,7 +302,8 @@ AxisAngleResult matrixToAxisAngle(const glm::mat3& rot) {
     glm::mat3 uuT(0.0f);
     for (int row = 0; row < 3; ++row)
         for (int col = 0; col < 3; ++col)
-            uuT[col][row] = (0.5f * (at(rot, row, col) + at(rot, col, row)) - (row == col ? cosTheta : 0.0f)) / oneMinusC;
+            uuT[col][row] =
+                (0.5f * (at(rot, row, col) + at(rot, col, row)) - (row == col ? cosTheta : 0.0f)) / oneMinusC;
     int big = 0;
     for (int i = 1; i < 3; ++i)
         if (uuT[i][i] > uuT[big][big]) big = i;
@@ -472,7 +473,8 @@ QuatInterpolation slerp(const glm::quat& q0In, const glm::quat& q1In, float t, b
         res.ambiguous = true;
         const glm::quat p(-q0.x, q0.w, -q0.z, q0.y);
         const float c = std::cos(kPi * t), s = std::sin(kPi * t);
-        res.q = quatNormalize(glm::quat(c * q0.w + s * p.w, c * q0.x + s * p.x, c * q0.y + s * p.y, c * q0.z + s * p.z));
+        res.q =
+            quatNormalize(glm::quat(c * q0.w + s * p.w, c * q0.x + s * p.x, c * q0.y + s * p.y, c * q0.z + s * p.z));
         return res;
     }
     // Ω = 2·atan2(‖Q1 − Q0‖, ‖Q1 + Q0‖): the same angle as acos(Q0·Q1), without acos's loss of

@@ -51,7 +51,8 @@ mount --make-rslave "$root/dev"
 mount --rbind /sys "$root/sys"
 mount --make-rslave "$root/sys"
 cleanup() {
-  umount -R "$root/proc" "$root/dev" "$root/sys" 2>/dev/null || umount -l "$root/proc" "$root/dev" "$root/sys" 2>/dev/null || true
+  umount -R "$root/proc" "$root/dev" "$root/sys" 2>/dev/null ||
+    umount -l "$root/proc" "$root/dev" "$root/sys" 2>/dev/null || true
   umount -l "$root" 2>/dev/null || true
   mkdir -p "$out"
   find "$root/src" -maxdepth 1 -name '*.png' -exec cp {} "$out/" \;

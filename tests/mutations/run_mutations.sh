@@ -98,7 +98,8 @@ for p in "${patches[@]}"; do
       fi
     else
       verdict="killed"
-      by="$(sed -n '/The following tests FAILED/,$p' "$log/$name.log" | sed -nE 's/^[[:space:]]*[0-9]+ - ([^ ]+).*/\1/p' | paste -sd ' ')"
+      by="$(sed -n '/The following tests FAILED/,$p' "$log/$name.log" |
+            sed -nE 's/^[[:space:]]*[0-9]+ - ([^ ]+).*/\1/p' | paste -sd ' ')"
       [ -n "$by" ] || by="(ctest failed: see $log/$name.log)"
     fi
     git -C "$src" apply -R "$p"
