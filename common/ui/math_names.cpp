@@ -74,7 +74,8 @@ const char* describe(math::BaryStatus status) {
     switch (status) {
         case math::BaryStatus::Ok: return N_("ok");
         case math::BaryStatus::DegenerateTriangle: return N_("degenerate triangle (zero area): lambda set to 1/3 each");
-        case math::BaryStatus::VertexBehindEye: return N_("a vertex has w <= 0 (behind the eye): no perspective correction");
+        case math::BaryStatus::VertexBehindEye:
+            return N_("a vertex has w <= 0 (behind the eye): no perspective correction");
     }
     return N_("unknown");
 }
