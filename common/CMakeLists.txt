@@ -77,6 +77,8 @@ add_library(mathsynth STATIC
   app/pane.cpp
   app/panel.cpp
   app/probe.cpp
+  app/record.cpp
+  app/record_panel.cpp
   app/params.cpp
   app/preset_steps.cpp
   app/report.cpp

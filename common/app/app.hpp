@@ -4,6 +4,7 @@
 // Private to common/app: a demo sees only demo.hpp.
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <map>
 #include <memory>
@@ -23,6 +24,7 @@
 #include "app/transitions.hpp"
 #include "core/language.hpp"
 #include "core/theme.hpp"
+#include "math/course.hpp"
 #include "gl/debug_output.hpp"
 #include "gl/framebuffer.hpp"
 #include "gl/gizmos.hpp"
@@ -112,14 +114,26 @@ private:
     // Ctrl+= (+1), Ctrl+- (-1), Ctrl+0 (0: back to the automatic scale).
     void stepUiScale(int direction);
     static float itemsPastRightEdge();
-    // Demo::paramsChanged() once when a parameter was written, or the scene area moved or was
-    // resized (a pane's aspect), since the last time.
+    // Demo::paramsChanged() once when a parameter was written, the camera moved (a drag writes
+    // it without a parameter), the scene area moved or was resized (a pane's aspect), or the
+    // course's functions were swapped (an exercise), since the last time.
     void deriveDemoState() {
-        if (params_.writes() == paramsSeen_ && frame_.viewport == viewportSeen_) return;
+        const OrbitCamera& c = demo_->camera;
+        const std::array<float, 9> camera = {c.yawDeg, c.pitchDeg, c.distance, c.target.x, c.target.y, c.target.z, c.fovyDeg, c.nearPlane, c.farPlane};
+        if (params_.writes() == paramsSeen_ && frame_.viewport == viewportSeen_ && camera == cameraSeen_ &&
+            math::courseGeneration() == courseSeen_)
+            return;
         paramsSeen_ = params_.writes();
         viewportSeen_ = frame_.viewport;
+        cameraSeen_ = camera;
+        courseSeen_ = math::courseGeneration();
         demo_->paramsChanged();
         demo_->probeState_.available = demo_->probeUnavailable().empty();
+    }
+    // The demo's panel record, filled again from its derived state (panel and --report).
+    void describeDemo() {
+        record_.clear();
+        demo_->describe(record_);
     }
     void handleInput();
     void drawPanel();
@@ -185,7 +199,9 @@ private:
     Options opt_;
     Params params_;
     int preset_ = -1;
-    unsigned long paramsSeen_ = ~0UL;  // params_.writes() when the demo last derived its state
+    unsigned long paramsSeen_ = ~0UL;
+    std::array<float, 9> cameraSeen_{};  // the camera then (deriveDemoState)
+    unsigned long courseSeen_ = ~0UL;    // math::courseGeneration() then  // params_.writes() when the demo last derived its state
     glm::ivec4 viewportSeen_{0};       // ...and frame_.viewport then
     std::unique_ptr<GlContext> context_;
     std::unique_ptr<gl::DebugOutput> glDebug_;  // --gl-debug
@@ -225,6 +241,7 @@ private:
     bool dragging_ = false;
     glm::vec2 pressPos_{0.0f};
     std::string probeReadout_;  // --probe's text, for the report
+    panel::Record record_;      // the demo's live mathematics (Demo::describe), drawn and reported
     std::string panelText_;     // the last panel's text as ImGui drew it, for the report (panel_text)
     // Preset steps (app/transitions): on in a window with a live clock, unless --no-transitions.
     Transitions transitions_;

@@ -11,9 +11,8 @@
 //       void update(float dt) override;              // optional animation
 //       bool animating() const override;             // ...and whether it plays now
 //       void render(const ms::Frame& f) override;    // draw the scene
-//       void drawUi() override;                      // the live mathematics
+//       void describe(ms::panel::Record& r) const override;  // the live mathematics, as data
 //       ProbeReadout measureProbe(const ProbeSample& s, const Frame& f) override;  // a pixel's readout (useProbe)
-//       void report(json::Value& v) override;        // ...and the same values for --report
 //   };
 //   MATHSYNTH_DEMO(Homogeneous, "homogeneous", "Homogeneous coordinates", "1.1", "01_homogeneous",
 //                  "Points as classes k·A, normalisation by w, points at infinity")
@@ -29,6 +28,7 @@
 #include "app/pane.hpp"
 #include "app/params.hpp"
 #include "app/probe.hpp"
+#include "app/record.hpp"
 #include "core/json.hpp"
 
 namespace ms {
@@ -86,6 +86,12 @@ public:
     // window then redraws every frame; otherwise it waits for input.
     virtual bool animating() const { return false; }
     virtual void render(const Frame& frame) = 0;
+    // The live mathematics as a record (app/record.hpp): headings, lines with their numbers,
+    // vectors, matrices, plots, and the values --report adds. It formats the state that
+    // paramsChanged() derived and computes nothing; the framework draws it in the panel and
+    // writes it to --report (values.KEY, and every item under "panel").
+    virtual void describe(panel::Record& /*record*/) const {}
+    // Widgets the record does not describe yet, drawn after it (a demo not yet converted).
     virtual void drawUi() {}
     // A click in the scene (framebuffer pixel, top-left origin). Window only.
     virtual void onClick(glm::ivec2 /*pixel*/, const Frame& /*frame*/) {}
@@ -100,9 +106,9 @@ public:
     // probe works (it names what is allowed), and the pixel is neither read back nor followed;
     // --probe is refused with that line. Asked after paramsChanged(), from the parameters.
     virtual std::string probeUnavailable() const { return ""; }
-    // `--report PATH.json`: after the last frame, every value the panel shows, into `values`
-    // (an object; keys documented in the demo's docs page). Fill it from the record the panel
-    // draws from, never from a second computation.
+    // `--report PATH.json`: after the last frame, values beyond the record's (describe) into
+    // `values` (an object; keys documented in the demo's docs page), read from the derived
+    // state, never from a second computation.
     virtual void report(json::Value& /*values*/) {}
     // `--bench N`: rows the demo adds to the table (empty: none).
     virtual std::vector<BenchRow> benchRows() const { return {}; }

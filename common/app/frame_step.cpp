@@ -23,6 +23,7 @@ void App::drawExerciseDifference(glm::ivec2 fb) {
     const ExerciseHook::View passes[2] = {ExerciseHook::View::Reference, ExerciseHook::View::Mine};
     for (int i = 0; i < 2; ++i) {
         exercise_->usePass(passes[i]);
+        deriveDemoState();          // the pass's functions: the state derived with them
         shaders_->reloadChanged();  // the GLSL exercise's include changes between the passes
         diffTarget_[i]->bind();
         glViewport(0, 0, fb.x, fb.y);

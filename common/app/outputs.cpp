@@ -79,7 +79,8 @@ image::Metadata App::shotMetadata() const {
 }
 
 // After the last frame: the framework's part (demo, preset, parameters, camera, probe), then
-// the demo's live values under "values" (Demo::report, from the record its panel draws).
+// the demo's live values under "values" (its panel record's values, and Demo::report's), and the
+// record's items under "panel".
 void App::writeReport(const std::string& path) {
     json::Value r = json::Value::object();
     r["demo"] = info_.id;
@@ -107,10 +108,12 @@ void App::writeReport(const std::string& path) {
     json::Value& notices = r["notices"];  // the banners still shown (showError)
     notices = json::Value::array();
     for (const auto& n : notices_) notices.push(n);
-    json::Value& values = r["values"];
-    values = json::Value::object();
     deriveDemoState();
+    describeDemo();
+    json::Value& values = r["values"];
+    values = record_.values();  // the record's values under their keys, then the demo's own
     demo_->report(values);
+    r["panel"] = panel::recordReport(record_);  // every item of the panel record, by its key
     json::writeFile(path, r);
     std::printf("%s: %s\n", info_.id, format(_("wrote {1}"), {path}).c_str());
 }

@@ -92,7 +92,11 @@ void App::drawPanel() {
     }
     // The live mathematics first: it is what the lecture points at; the sliders follow.
     // "##id" keeps each header's open/closed state when the language changes.
-    if (ImGui::CollapsingHeader((std::string(_("Mathematics")) + "##math").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) demo_->drawUi();
+    if (ImGui::CollapsingHeader((std::string(_("Mathematics")) + "##math").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
+        describeDemo();
+        panel::drawRecord(record_);
+        demo_->drawUi();
+    }
     if (ImGui::CollapsingHeader((std::string(_("Parameters")) + "##params").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
         ImGui::PushItemWidth(-ImGui::GetFontSize() * 7.0f);
         for (const auto& p : params_.all())

@@ -98,8 +98,15 @@ Course& course() {
     return table;
 }
 
+namespace {
+unsigned long generation = 0;  // beside the one table it counts the changes of
+}
+
+unsigned long courseGeneration() { return generation; }
+
 bool plugCourse(const std::string& symbol, const void* fn) {
     Course& c = course();
+    ++generation;
 #define MS_COURSE_PLUG(name, sig, ref, preset)                                                  \
     if (symbol == #name) {                                                                      \
         c.name.set(reinterpret_cast<CourseEntry<sig>::Fn>(const_cast<void*>(fn)));             \
@@ -129,6 +136,7 @@ std::string coursePreset(const std::string& symbol) {
 
 void unplugCourse() {
     Course& c = course();
+    ++generation;
 #define MS_COURSE_RESET(name, sig, ref, preset) c.name.reset();
     MS_COURSE_ENTRIES(MS_COURSE_RESET)
 #undef MS_COURSE_RESET

@@ -123,6 +123,9 @@ bool hasCourseEntry(const std::string& symbol);
 std::string coursePreset(const std::string& symbol);
 // Every entry back to its reference.
 void unplugCourse();
+// How many times plugCourse/unplugCourse changed the table: a demo's state derived with the
+// previous functions is derived again when it moves (an exercise's view, a difference pass).
+unsigned long courseGeneration();
 
 // The shader functions with an exercise: the student's GLSL file replaces the shared include
 // `include` (shaders/), and `define` is set in every program that includes it.

@@ -1,0 +1,160 @@
+#include "app/record.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace ms::panel {
+
+const char* kindName(Kind kind) {
+    switch (kind) {
+        case Kind::Heading: return "heading";
+        case Kind::Formula: return "formula";
+        case Kind::Note: return "note";
+        case Kind::Warning: return "warning";
+        case Kind::Vector: return "vector";
+        case Kind::Matrix: return "matrix";
+        case Kind::SymbolicMatrix: return "symbolic_matrix";
+        case Kind::Plot: return "plot";
+    }
+    return "";
+}
+
+void Record::clear() {
+    items_.clear();
+    valueKeys_.clear();
+    values_ = json::Value::object();
+}
+
+// A programming error, not a user's: two items under one key would give the report one value for two.
+Item& Record::add(Kind kind, const std::string& key, const std::string& text) {
+    if (key.empty()) throw std::logic_error("panel record: an item without a key (\"" + text + "\")");
+    for (const Item& i : items_)
+        if (i.key == key) throw std::logic_error("panel record: two items with the key \"" + key + "\"");
+    Item& item = items_.emplace_back();
+    item.kind = kind;
+    item.key = key;
+    item.text = text;
+    return item;
+}
+
+json::Value& Record::valueSlot(const std::string& key) {
+    if (std::find(valueKeys_.begin(), valueKeys_.end(), key) != valueKeys_.end())
+        throw std::logic_error("panel record: two values with the key \"" + key + "\"");
+    valueKeys_.push_back(key);
+    json::Value* slot = &values_;
+    for (size_t from = 0;;) {  // "projective.meets_plane": values_["projective"]["meets_plane"]
+        const size_t dot = key.find('.', from);
+        slot = &(*slot)[key.substr(from, dot == std::string::npos ? std::string::npos : dot - from)];
+        if (dot == std::string::npos) return *slot;
+        from = dot + 1;
+    }
+}
+
+void Record::value(const std::string& key, json::Value v) { valueSlot(key) = std::move(v); }
+
+void Record::heading(const std::string& key, const std::string& text) { add(Kind::Heading, key, text); }
+
+void Record::formula(const std::string& key, const std::string& text, json::Value value) {
+    Item& item = add(Kind::Formula, key, text);
+    if (value.kind() != json::Value::Kind::Null) valueSlot(key) = value;
+    item.value = std::move(value);
+}
+
+void Record::note(const std::string& key, const std::string& text) { add(Kind::Note, key, text); }
+
+void Record::warning(const std::string& key, const std::string& text, json::Value value) {
+    Item& item = add(Kind::Warning, key, text);
+    if (value.kind() != json::Value::Kind::Null) valueSlot(key) = value;
+    item.value = std::move(value);
+}
+
+void Record::vector(const std::string& key, const std::string& name, const glm::vec3& v, int decimals, bool report) {
+    Item& item = add(Kind::Vector, key, name);
+    item.size = 3;
+    item.vector = glm::vec4(v, 0.0f);
+    item.decimals = decimals;
+    item.value = v;
+    if (report) valueSlot(key) = v;
+}
+
+void Record::vector(const std::string& key, const std::string& name, const glm::vec4& v, int decimals, bool report) {
+    Item& item = add(Kind::Vector, key, name);
+    item.size = 4;
+    item.vector = v;
+    item.decimals = decimals;
+    item.value = v;
+    if (report) valueSlot(key) = v;
+}
+
+void Record::matrix(const std::string& key, const std::string& name, const glm::mat4& m, unsigned highlight, int decimals, bool report) {
+    Item& item = add(Kind::Matrix, key, name);
+    item.size = 4;
+    item.matrix = m;
+    item.highlight = highlight;
+    item.decimals = decimals;
+    item.value = m;
+    if (report) valueSlot(key) = m;
+}
+
+void Record::matrix(const std::string& key, const std::string& name, const glm::mat3& m, unsigned highlight, int decimals, bool report) {
+    Item& item = add(Kind::Matrix, key, name);
+    item.size = 3;
+    item.matrix = glm::mat4(m);
+    item.highlight = highlight;
+    item.decimals = decimals;
+    item.value = m;
+    if (report) valueSlot(key) = m;
+}
+
+void Record::symbolicMatrix(const std::string& key, const std::string& name, std::vector<std::string> cells, int rows, int cols) {
+    if (int(cells.size()) != rows * cols)
+        throw std::logic_error("panel record: the symbolic matrix \"" + key + "\" has " + std::to_string(cells.size()) + " cells, not " +
+                               std::to_string(rows) + " × " + std::to_string(cols));
+    Item& item = add(Kind::SymbolicMatrix, key, name);
+    item.cells = std::move(cells);
+    item.rows = rows;
+    item.cols = cols;
+}
+
+void Record::plot(const std::string& key, const std::string& title, std::vector<std::vector<float>> series, std::vector<glm::vec3> colors,
+                  float yMin, float yMax, float t) {
+    Item& item = add(Kind::Plot, key, title);
+    item.series = std::move(series);
+    item.colors = std::move(colors);
+    item.yMin = yMin;
+    item.yMax = yMax;
+    item.t = t;
+}
+
+json::Value recordReport(const Record& record) {
+    json::Value out = json::Value::object();
+    for (const Item& item : record.items()) {
+        json::Value& v = out[item.key];
+        v["kind"] = kindName(item.kind);
+        v["text"] = item.text;
+        if (item.value.kind() != json::Value::Kind::Null) v["value"] = item.value;
+        if (item.kind == Kind::SymbolicMatrix) {
+            json::Value& rows = v["cells"];
+            rows = json::Value::array();
+            for (int r = 0; r < item.rows; ++r) {
+                json::Value row = json::Value::array();
+                for (int c = 0; c < item.cols; ++c) row.push(item.cells[size_t(r * item.cols + c)]);
+                rows.push(std::move(row));
+            }
+        }
+        if (item.kind == Kind::Plot) {
+            v["y_range"] = glm::vec2(item.yMin, item.yMax);
+            v["t"] = item.t;
+            json::Value& series = v["series"];
+            series = json::Value::array();
+            for (const auto& s : item.series) {
+                json::Value curve = json::Value::array();
+                for (float y : s) curve.push(y);
+                series.push(std::move(curve));
+            }
+        }
+    }
+    return out;
+}
+
+}  // namespace ms::panel

@@ -1,0 +1,100 @@
+// The panel as a record: what a demo shows of its mathematics, written as data. A demo fills
+// one Record from its derived state (Demo::describe); renderers draw it: the ImGui panel
+// (app/record_panel.cpp) and --report (recordReport below), so that every value the panel
+// shows is in the report by construction, under the item's stable key.
+//
+//   void describe(ms::panel::Record& r) const override {
+//       r.heading("class", _("The point A and its class"));
+//       r.formula("A", "A = " + ui::tuple(a_), a_);     // a line, and its raw numbers: values.A
+//       r.value("k", k_);                               // a number for --report only
+//       if (derived_.atInfinity) r.warning("infinity", _("w = 0: a point at infinity"));
+//       r.matrix("T", "T", derived_.T);                 // the slides' bracket layout; values.T
+//   }
+//
+// Keys are unique in a record (a second use throws: two items would share one report key);
+// a key with dots nests ("projective.meets_plane" is values.projective.meets_plane).
+#pragma once
+
+#include <glm/glm.hpp>
+#include <string>
+#include <vector>
+
+#include "core/json.hpp"
+
+namespace ms::panel {
+
+// The item kinds, one renderer case each.
+enum class Kind {
+    Heading,         // a section title
+    Formula,         // a line of mathematics with today's numbers
+    Note,            // a muted explanation
+    Warning,         // a highlighted case (infinity, a singular matrix...)
+    Vector,          // "name = (x, y, z[, w])", the name given, the numbers formatted by the renderer
+    Matrix,          // rows between brackets (3 × 3 or 4 × 4), some cells highlighted
+    SymbolicMatrix,  // cells as text ("cos α"), rows × cols
+    Plot,            // curves over t in [0, 1], a marker at t
+};
+// "heading", "formula", ...: the kind's name in --report.
+const char* kindName(Kind kind);
+
+struct Item {
+    Kind kind = Kind::Formula;
+    std::string key;    // stable, unique in the record
+    std::string text;   // the line; a vector's, matrix's or plot's name
+    json::Value value;  // the raw numbers behind the text (null: none), also written to values.KEY
+    // Vector and Matrix: the numbers as the renderer formats them.
+    int size = 0;       // a vector's 3 or 4 components, a matrix's 3 or 4 rows
+    glm::vec4 vector{0.0f};
+    glm::mat4 matrix{1.0f};
+    unsigned highlight = 0;  // matrix cells painted (row-major bits: bit r*4+c)
+    int decimals = 2;
+    // SymbolicMatrix: the cells, row-major.
+    std::vector<std::string> cells;
+    int rows = 0, cols = 0;
+    // Plot: series[s][i] is curve s at t = i / (n − 1).
+    std::vector<std::vector<float>> series;
+    std::vector<glm::vec3> colors;
+    float yMin = 0.0f, yMax = 1.0f, t = 0.0f;
+};
+
+class Record {
+public:
+    void clear();
+    // Text items. `value`, when given, is the line's raw numbers: --report writes it as values.KEY.
+    void heading(const std::string& key, const std::string& text);
+    void formula(const std::string& key, const std::string& text, json::Value value = {});
+    void note(const std::string& key, const std::string& text);
+    void warning(const std::string& key, const std::string& text, json::Value value = {});
+    // Numbers the renderer formats (and values.KEY, unless `report` is false: a vector shown
+    // for the eye whose value the report does not carry under that key).
+    void vector(const std::string& key, const std::string& name, const glm::vec3& v, int decimals = 2, bool report = true);
+    void vector(const std::string& key, const std::string& name, const glm::vec4& v, int decimals = 2, bool report = true);
+    void matrix(const std::string& key, const std::string& name, const glm::mat4& m, unsigned highlight = 0, int decimals = 2,
+                bool report = true);
+    void matrix(const std::string& key, const std::string& name, const glm::mat3& m, unsigned highlight = 0, int decimals = 2,
+                bool report = true);
+    void symbolicMatrix(const std::string& key, const std::string& name, std::vector<std::string> cells, int rows, int cols);
+    void plot(const std::string& key, const std::string& title, std::vector<std::vector<float>> series, std::vector<glm::vec3> colors,
+              float yMin, float yMax, float t);
+    // A value for --report only (values.KEY), beside the items: a flag, an object of cases.
+    void value(const std::string& key, json::Value v);
+
+    const std::vector<Item>& items() const { return items_; }
+    // Every value of the record (items' and value()'s), by key, in the order they were given.
+    const json::Value& values() const { return values_; }
+
+private:
+    Item& add(Kind kind, const std::string& key, const std::string& text);
+    json::Value& valueSlot(const std::string& key);
+    std::vector<Item> items_;
+    std::vector<std::string> valueKeys_;
+    json::Value values_ = json::Value::object();
+};
+
+// The record's items as --report's "panel": an object by item key, each {kind, text[, value]}
+// (a symbolic matrix's cells, a plot's series), in the panel's order.
+json::Value recordReport(const Record& record);
+// The record in the ImGui panel, item by item with ui/widgets.hpp (app/record_panel.cpp).
+void drawRecord(const Record& record);
+
+}  // namespace ms::panel

@@ -1,0 +1,52 @@
+// The panel record (app/record.hpp): what a demo declares reaches --report under its keys, in
+// its order, and a key given twice is refused (two items would share one report value).
+#include <gtest/gtest.h>
+
+#include <glm/glm.hpp>
+#include <stdexcept>
+
+#include "app/record.hpp"
+
+using ms::panel::Kind;
+using ms::panel::Record;
+
+TEST(Record, ValuesKeepTheirKeysOrderAndNesting) {
+    Record r;
+    r.heading("class", "The point A");
+    r.formula("A", "A = (1, 2, 3, 1)", glm::vec4(1, 2, 3, 1));
+    r.value("k", 2.0f);
+    r.value("projective.meets_plane", true);
+    r.formula("projective.point_2d", "(0.5, 1)", glm::vec2(0.5f, 1.0f));
+    r.note("add_w", "add w = 1");  // no value: in the panel only
+    r.matrix("T", "T", glm::mat3(2.0f));
+    // Written out by hand: the values object, in the order given, nested at the dots; a matrix by rows.
+    EXPECT_EQ(r.values().dump(),
+              "{\n  \"A\": [1, 2, 3, 1],\n  \"k\": 2,\n  \"projective\": {\n    \"meets_plane\": true,\n    \"point_2d\": [0.5, 1]\n  },\n"
+              "  \"T\": [\n    [2, 0, 0],\n    [0, 2, 0],\n    [0, 0, 2]\n  ]\n}");
+    ASSERT_EQ(r.items().size(), 5u);
+    EXPECT_EQ(r.items()[0].kind, Kind::Heading);
+    EXPECT_EQ(r.items()[4].size, 3);
+}
+
+TEST(Record, ReportListsEveryItemByKey) {
+    Record r;
+    r.heading("h", "Heading");
+    r.warning("w", "careful");
+    r.symbolicMatrix("M", "M", {"cos α", "−sin α", "sin α", "cos α"}, 2, 2);
+    r.plot("speed", "speed", {{0.0f, 1.0f}}, {glm::vec3(1.0f)}, 0.0f, 1.0f, 0.5f);
+    const std::string text = ms::panel::recordReport(r).dump();
+    for (const char* want : {"\"h\": {\n    \"kind\": \"heading\",\n    \"text\": \"Heading\"", "\"kind\": \"warning\"", "\"kind\": \"symbolic_matrix\"",
+                             "\"−sin α\"", "\"kind\": \"plot\"", "\"t\": 0.5"})
+        EXPECT_NE(text.find(want), std::string::npos) << want << " in " << text;
+}
+
+TEST(Record, RefusesAKeyTwiceAndAnItemWithoutKey) {
+    Record r;
+    r.formula("A", "A", 1.0f);
+    EXPECT_THROW(r.note("A", "again"), std::logic_error);
+    EXPECT_THROW(r.value("A", 2.0f), std::logic_error);  // the report would hold one of the two
+    EXPECT_THROW(r.heading("", "no key"), std::logic_error);
+    EXPECT_THROW(r.symbolicMatrix("S", "S", {"a", "b", "c"}, 2, 2), std::logic_error);
+    r.clear();
+    EXPECT_NO_THROW(r.formula("A", "A", 1.0f));  // a new record each change
+}
