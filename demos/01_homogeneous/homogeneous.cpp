@@ -108,115 +108,130 @@ public:
         gpuPointMesh_.upload({{geometry::Vertex{}}, {0}, geometry::Primitive::Points});  // one vertex: the shader places it at `point`
     }
 
+    // Everything the scene and the panel show, derived once per change from the parameters.
+    void paramsChanged() override {
+        State& d = d_;
+        d.kA = math::scale(k_, a_);
+        math::homogeneousEqual(d.kA, a_, 1e-5f, &d.ratio);  // k, for the panel
+        d.equivalent = math::course().homogeneousEqual(d.kA, a_, 1e-5f);
+        d.cartesianA = math::course().toCartesian(a_, math::kInfinityEps);
+        d.normalizedA = d.cartesianA.atInfinity ? glm::vec4(0.0f) : math::normalize(a_);
+        d.meetsPlane = std::fabs(a_.w) > math::kInfinityEps;
+        d.point2d = d.meetsPlane ? glm::vec2(a_.x / a_.w, a_.y / a_.w) : glm::vec2(0.0f);
+        d.cartesianB = math::course().toCartesian(b_, math::kInfinityEps);
+        d.sum = math::add(a_, b_);
+        d.kSum = math::add(d.kA, b_);
+        d.cartesianSum = math::course().toCartesian(d.sum, math::kInfinityEps);
+        d.cartesianKSum = math::course().toCartesian(d.kSum, math::kInfinityEps);
+        d.kSumIsSum = math::course().homogeneousEqual(d.kSum, d.sum, 1e-5f);
+        d.T = math::mat4FromRows(1, 0, 0, t_.x,  // the slide's translation, row by row
+                                 0, 1, 0, t_.y,  //
+                                 0, 0, 1, t_.z,  //
+                                 0, 0, 0, 1);
+        d.q = math::apply(d.T, a_);
+        d.cartesianQ = math::course().toCartesian(d.q, math::kInfinityEps);
+        d.qIsA = math::course().homogeneousEqual(d.q, a_, 1e-5f);
+        // The slide's three examples, each computed by the functions above (integers, as on the slide).
+        const glm::vec4 e2{2, 4, 6, 2};
+        d.example1 = math::toHomogeneous({1, 2, 3});
+        d.example2 = math::normalize(e2);
+        d.example2Equal = math::course().homogeneousEqual(e2, d.example1, 1e-5f);
+        d.example3 = math::course().toCartesian(e2, math::kInfinityEps).point;
+    }
+
     void render(const Frame& f) override {
         if (view_ == 0) renderSpace();
         else renderProjective();
         gizmos().flush(f.view, f.proj, f.viewport, f.framebuffer);
-        if (view_ == 0) drawGpuPoint(f, math::scale(k_, a_), kColorGpu);
+        if (view_ == 0) drawGpuPoint(f, d_.kA, kColorGpu);
     }
 
-    void drawUi() override {
-        const Readout r = readout();
-        const Cartesian& ca = r.cartesianA;
-        ui::heading(_("The point A and its class"));
-        ui::formula("A = (x_A, y_A, z_A, w_A) = " + tuple(a_));
-        ui::formula("k·A = " + num(k_) + " · " + tuple(a_) + " = " + tuple(r.kA));
-        if (r.equivalent) ui::formula(format(_("A ≡ k·A: every coordinate of k·A is {1} × A's"), {num(r.ratio)}));
-        else ui::warning(_("k = 0 gives (0, 0, 0, 0): it represents no point, so A ≢ 0·A"));
-        if (a_ == glm::vec4(0.0f)) ui::warning(_("A = (0, 0, 0, 0) is not a point: nothing to normalise"));
+    // The panel and --report (keys in docs/01_homogeneous.md): one record, from the derived state.
+    void describe(panel::Record& r) const override {
+        const State& d = d_;
+        const Cartesian& ca = d.cartesianA;
+        r.heading("class", _("The point A and its class"));
+        r.formula("A", "A = (x_A, y_A, z_A, w_A) = " + tuple(a_), a_);
+        r.value("k", k_);
+        r.formula("kA", "k·A = " + num(k_) + " · " + tuple(a_) + " = " + tuple(d.kA), d.kA);
+        r.value("equivalent", d.equivalent);
+        if (d.equivalent) r.formula("ratio", format(_("A ≡ k·A: every coordinate of k·A is {1} × A's"), {num(d.ratio)}), d.ratio);
+        else r.warning("k_zero", _("k = 0 gives (0, 0, 0, 0): it represents no point, so A ≢ 0·A"));
+        r.value("A_cartesian", cartesianJson(ca));
+        if (a_ == glm::vec4(0.0f)) r.warning("A_zero", _("A = (0, 0, 0, 0) is not a point: nothing to normalise"));
 
-        ui::heading(_("Homogeneous → 3D: normalise, then drop w"));
+        r.heading("normalise", _("Homogeneous → 3D: normalise, then drop w"));
         if (!ca.atInfinity) {
-            ui::formula("A / w_A = " + tuple(r.normalizedA) + "  →  " + tuple(ca.point) + "₃");
-            if (glm::length(ca.point) > kFarAway) ui::warning(format(_("|w_A| is tiny: the point is {1} units away"), {num(glm::length(ca.point), 0)}));
+            r.formula("A_normalised", "A / w_A = " + tuple(d.normalizedA) + "  →  " + tuple(ca.point) + "₃");
+            if (glm::length(ca.point) > kFarAway)
+                r.warning("far", format(_("|w_A| is tiny: the point is {1} units away"), {num(glm::length(ca.point), 0)}));
         } else {
-            ui::warning(format(_("w_A = 0: point at infinity, a direction d = {1}"), {tuple(ca.direction)}));
-            ui::note(_("Dividing by w is not defined; the vector (x, y, z) gives the direction towards which A/w runs as w → 0."));
+            r.warning("infinity", format(_("w_A = 0: point at infinity, a direction d = {1}"), {tuple(ca.direction)}));
+            r.note("infinity_limit", _("Dividing by w is not defined; the vector (x, y, z) gives the direction towards which A/w runs as w → 0."));
         }
-        ui::note(_("3D → homogeneous: add w = 1."));
+        r.note("add_w", _("3D → homogeneous: add w = 1."));
 
-        // The slide's three examples, each computed by the functions above (integers, as on the slide).
-        ui::heading(_("The slide's examples, computed"));
-        const glm::vec4 e1 = math::toHomogeneous({1, 2, 3}), e2{2, 4, 6, 2};
-        const char* ok = math::course().homogeneousEqual(e2, e1, 1e-5f) ? "   ✓" : "   ✗";
-        ui::formula("(1, 2, 3)₃ ≡ " + tuple(e1, 0) + "₄");
-        ui::formula("(2, 4, 6, 2)₄ ≡ " + tuple(math::normalize(e2), 0) + "₄" + ok);
-        ui::formula("(2, 4, 6, 2)₄ ≡ " + tuple(math::course().toCartesian(e2, math::kInfinityEps).point, 0) + "₃");
+        r.heading("examples", _("The slide's examples, computed"));
+        r.formula("example_3d", "(1, 2, 3)₃ ≡ " + tuple(d.example1, 0) + "₄");
+        r.formula("example_normalised", "(2, 4, 6, 2)₄ ≡ " + tuple(d.example2, 0) + "₄" + (d.example2Equal ? "   ✓" : "   ✗"));
+        r.formula("example_drop_w", "(2, 4, 6, 2)₄ ≡ " + tuple(d.example3, 0) + "₃");
 
         if (view_ == 1) {
-            ui::heading(_("The projective picture, one dimension down"));
-            ui::note(_("Beyond the slide: its « espace projectif », drawn one dimension down."));
-            ui::formula(format(_("a = (x, y, w) = {1}   (z_A is not used here)"), {ui::list({num(a_.x), num(a_.y), num(a_.w)})}));
-            if (r.meetsPlane)
-                ui::formula(format(_("the ray k·a meets w = 1 at (x/w, y/w, 1) = {1}: the 2D point {2}"),
-                                   {ui::list({num(r.point2d.x), num(r.point2d.y), "1"}), ui::list({num(r.point2d.x), num(r.point2d.y)})}));
-            else ui::warning(_("w = 0: the ray is parallel to the plane w = 1, it never meets it — a point at infinity"));
-        }
-        if (showB_) drawSumUi(r);
-        if (showT_) drawTransformUi(r);
-        if (view_ == 0 && std::fabs(r.kA.w) > math::kInfinityEps)
-            ui::note(std::string(_("Yellow disc: k·A handed to the GPU as it is; the rasteriser divides by w itself and lands on the orange A.")) +
-                     (r.kA.w < 0.0f ? std::string(" ") + _("(Its w < 0 would be clipped by OpenGL, so the GPU gets −k·A ≡ A.)") : ""));
-    }
-
-    // --report: the record the panel draws (keys in docs/01_homogeneous.md).
-    void report(json::Value& v) override {
-        const Readout r = readout();
-        v["A"] = a_;
-        v["k"] = k_;
-        v["kA"] = r.kA;
-        v["equivalent"] = r.equivalent;
-        if (r.equivalent) v["ratio"] = r.ratio;
-        v["A_cartesian"] = cartesianJson(r.cartesianA);
-        if (view_ == 1) {
-            v["projective"]["meets_plane"] = r.meetsPlane;
-            if (r.meetsPlane) v["projective"]["point_2d"] = r.point2d;
+            r.heading("projective_view", _("The projective picture, one dimension down"));
+            r.note("projective_slide", _("Beyond the slide: its « espace projectif », drawn one dimension down."));
+            r.formula("projective_a", format(_("a = (x, y, w) = {1}   (z_A is not used here)"), {ui::list({num(a_.x), num(a_.y), num(a_.w)})}));
+            r.value("projective.meets_plane", d.meetsPlane);
+            if (d.meetsPlane)
+                r.formula("projective.point_2d",
+                          format(_("the ray k·a meets w = 1 at (x/w, y/w, 1) = {1}: the 2D point {2}"),
+                                 {ui::list({num(d.point2d.x), num(d.point2d.y), "1"}), ui::list({num(d.point2d.x), num(d.point2d.y)})}),
+                          d.point2d);
+            else r.warning("projective_parallel", _("w = 0: the ray is parallel to the plane w = 1, it never meets it — a point at infinity"));
         }
         if (showB_) {
-            v["B"] = b_;
-            v["sum"] = r.sum;
-            v["sum_cartesian"] = cartesianJson(math::course().toCartesian(r.sum, math::kInfinityEps));
-            v["k_sum"] = r.kSum;
-            v["k_sum_cartesian"] = cartesianJson(math::course().toCartesian(r.kSum, math::kInfinityEps));
+            r.heading("sum_heading", _("Sum and scalar multiple"));
+            r.formula("B", "B = " + tuple(b_), b_);
+            r.formula("sum", "A + B = " + tuple(d.sum) + cartesianText(d.cartesianSum), d.sum);
+            r.value("sum_cartesian", cartesianJson(d.cartesianSum));
+            r.formula("k_sum", "k·A + B = " + tuple(d.kSum) + cartesianText(d.cartesianKSum), d.kSum);
+            r.value("k_sum_cartesian", cartesianJson(d.cartesianKSum));
+            r.note("weighted", _("k·A is the same point as A, but k·A + B is not A + B: with w's w₁ = k·w_A and w₂ = w_B the normalised "
+                                 "sum is (w₁·A/w_A + w₂·B/w_B) / (w₁ + w₂), an average weighted by the w's."));
         }
         if (showT_) {
-            v["T"] = r.T;
-            v["q"] = r.q;
-            v["q_cartesian"] = cartesianJson(math::course().toCartesian(r.q, math::kInfinityEps));
+            r.heading("transform", _("Applying a transformation: q = T·p"));
+            r.matrix("T", "T", d.T);
+            r.formula("p", "p = A = " + tuple(a_));
+            r.formula("q", "q = T·p = " + tuple(d.q) + cartesianText(d.cartesianQ), d.q);
+            r.value("q_cartesian", cartesianJson(d.cartesianQ));
+            if (!d.meetsPlane) r.warning("q_direction", _("w = 0: the last column of T is multiplied by 0, so q = p: directions do not move"));
+            else r.note("q_point", _("The last column (t_x, t_y, t_z) is multiplied by w: q = p + w·t."));
         }
+        if (view_ == 0 && std::fabs(d.kA.w) > math::kInfinityEps)
+            r.note("gpu", std::string(_("Yellow disc: k·A handed to the GPU as it is; the rasteriser divides by w itself and lands on the orange A.")) +
+                              (d.kA.w < 0.0f ? std::string(" ") + _("(Its w < 0 would be clipped by OpenGL, so the GPU gets −k·A ≡ A.)") : ""));
     }
 
 private:
-    // Everything the panel shows, from the parameters: drawUi and report read this one record.
-    struct Readout {
+    // The state derived from the parameters (paramsChanged): render and describe read it.
+    struct State {
         glm::vec4 kA{0.0f}, normalizedA{0.0f};
         bool equivalent = false;  // A ≡ k·A
         float ratio = 0.0f;       // the k with k·A = ratio · A, when equivalent
-        Cartesian cartesianA;
-        bool meetsPlane = false;  // projective view: the ray k·(x, y, w) meets w = 1
+        Cartesian cartesianA, cartesianB;
+        bool meetsPlane = false;  // projective view: the ray k·(x, y, w) meets w = 1 (w_A ≠ 0)
         glm::vec2 point2d{0.0f};  // ...at (x/w, y/w)
         glm::vec4 sum{0.0f}, kSum{0.0f};  // A + B, k·A + B
+        Cartesian cartesianSum, cartesianKSum;
+        bool kSumIsSum = false;   // k = 1: one point, drawn once
         glm::mat4 T{1.0f};
         glm::vec4 q{0.0f};        // T·A
+        Cartesian cartesianQ;
+        bool qIsA = false;
+        glm::vec4 example1{0.0f}, example2{0.0f};
+        bool example2Equal = false;
+        glm::vec3 example3{0.0f};
     };
-    Readout readout() const {
-        Readout r;
-        r.kA = math::scale(k_, a_);
-        math::homogeneousEqual(r.kA, a_, 1e-5f, &r.ratio);  // k, for the panel
-        r.equivalent = math::course().homogeneousEqual(r.kA, a_, 1e-5f);
-        r.cartesianA = math::course().toCartesian(a_, math::kInfinityEps);
-        if (!r.cartesianA.atInfinity) r.normalizedA = math::normalize(a_);
-        r.meetsPlane = std::fabs(a_.w) > math::kInfinityEps;
-        if (r.meetsPlane) r.point2d = {a_.x / a_.w, a_.y / a_.w};
-        r.sum = math::add(a_, b_);
-        r.kSum = math::add(r.kA, b_);
-        r.T = math::mat4FromRows(1, 0, 0, t_.x,  // the slide's translation, row by row
-                                 0, 1, 0, t_.y,  //
-                                 0, 0, 1, t_.z,  //
-                                 0, 0, 0, 1);
-        r.q = math::apply(r.T, a_);
-        return r;
-    }
     static json::Value cartesianJson(const Cartesian& c) {
         json::Value v = json::Value::object();
         v["at_infinity"] = c.atInfinity;
@@ -226,8 +241,7 @@ private:
     }
 
     // A normalised point, or, at infinity, an arrow along its direction; returns where its label went.
-    glm::vec3 drawPoint(const glm::vec4& h, const glm::vec3& color, const std::string& name) {
-        const Cartesian c = math::course().toCartesian(h, math::kInfinityEps);
+    glm::vec3 drawPoint(const Cartesian& c, const glm::vec3& color, const std::string& name) {
         if (c.atInfinity) {
             if (c.direction == glm::vec3(0.0f)) return glm::vec3(0.0f);
             gizmos().arrow({0, 0, 0}, 2.5f * c.direction, color, 0.05f);
@@ -253,20 +267,17 @@ private:
         // this is the path the normalised point runs along as w → 0.
         const glm::vec3 xyz(a_);
         if (glm::length(xyz) > 0.0f) gizmos().dashedLine({0, 0, 0}, 30.0f * glm::normalize(xyz), kColorA * 0.45f, 0.25f);
-        const glm::vec3 labelA = drawPoint(a_, kColorA, "A");
-        const Readout r = readout();
+        const glm::vec3 labelA = drawPoint(d_.cartesianA, kColorA, "A");
         if (showB_) {
-            const Cartesian ca = math::course().toCartesian(a_, math::kInfinityEps), cb = math::course().toCartesian(b_, math::kInfinityEps);
-            drawPoint(b_, kColorB, "B");
-            if (!ca.atInfinity && !cb.atInfinity) gizmos().dashedLine(ca.point, cb.point, glm::vec3(0.6f));
-            drawPoint(r.sum, kColorSum, "A+B");
-            if (!math::course().homogeneousEqual(r.kSum, r.sum, 1e-5f)) drawPoint(r.kSum, kColorKSum, "k·A+B");  // k = 1: one point, drawn once
+            drawPoint(d_.cartesianB, kColorB, "B");
+            if (!d_.cartesianA.atInfinity && !d_.cartesianB.atInfinity) gizmos().dashedLine(d_.cartesianA.point, d_.cartesianB.point, glm::vec3(0.6f));
+            drawPoint(d_.cartesianSum, kColorSum, "A+B");
+            if (!d_.kSumIsSum) drawPoint(d_.cartesianKSum, kColorKSum, "k·A+B");  // k = 1: one point, drawn once
         }
         if (showT_) {
-            const Cartesian cp = math::course().toCartesian(a_, math::kInfinityEps), cq = math::course().toCartesian(r.q, math::kInfinityEps);
-            if (!cp.atInfinity && !cq.atInfinity) gizmos().arrow(cp.point, cq.point, kColorQ * 0.7f, 0.02f);
-            if (math::course().homogeneousEqual(r.q, a_, 1e-5f)) gizmos().label(labelA - glm::vec3(0, 0.5f, 0), _("q = T·p ≡ A: unchanged"), kColorQ);
-            else drawPoint(r.q, kColorQ, "q = T·p");
+            if (!d_.cartesianA.atInfinity && !d_.cartesianQ.atInfinity) gizmos().arrow(d_.cartesianA.point, d_.cartesianQ.point, kColorQ * 0.7f, 0.02f);
+            if (d_.qIsA) gizmos().label(labelA - glm::vec3(0, 0.5f, 0), _("q = T·p ≡ A: unchanged"), kColorQ);
+            else drawPoint(d_.cartesianQ, kColorQ, "q = T·p");
         }
     }
 
@@ -292,11 +303,11 @@ private:
             gizmos().point(k_ * a, kColorGpu, 0.08f);
             gizmos().label(k_ * a + glm::vec3(0, 0.3f, 0), "k·a", kColorGpu);
         }
-        if (std::fabs(a_.w) > math::kInfinityEps) {
-            const glm::vec3 hit = projective(a_.x / a_.w, a_.y / a_.w, 1.0f);
+        if (d_.meetsPlane) {
+            const glm::vec3 hit = projective(d_.point2d.x, d_.point2d.y, 1.0f);
             if (glm::length(hit) < kFarAway) {
                 gizmos().point(hit, glm::vec3(1.0f, 0.25f, 0.25f), 0.12f);
-                gizmos().label(hit + glm::vec3(0, -0.35f, 0), "(x/w, y/w) = " + ui::list({num(a_.x / a_.w), num(a_.y / a_.w)}),
+                gizmos().label(hit + glm::vec3(0, -0.35f, 0), "(x/w, y/w) = " + ui::list({num(d_.point2d.x), num(d_.point2d.y)}),
                                glm::vec3(1.0f, 0.4f, 0.4f));
             }
         } else {
@@ -321,26 +332,7 @@ private:
         glEnable(GL_DEPTH_TEST);
     }
 
-    void drawSumUi(const Readout& r) {
-        ui::heading(_("Sum and scalar multiple"));
-        ui::formula("B = " + tuple(b_));
-        ui::formula("A + B = " + tuple(r.sum) + describe(r.sum));
-        ui::formula("k·A + B = " + tuple(r.kSum) + describe(r.kSum));
-        ui::note(_("k·A is the same point as A, but k·A + B is not A + B: with w's w₁ = k·w_A and w₂ = w_B the normalised "
-                   "sum is (w₁·A/w_A + w₂·B/w_B) / (w₁ + w₂), an average weighted by the w's."));
-    }
-
-    void drawTransformUi(const Readout& r) {
-        ui::heading(_("Applying a transformation: q = T·p"));
-        ui::matrix("T", r.T);
-        ui::formula("p = A = " + tuple(a_));
-        ui::formula("q = T·p = " + tuple(r.q) + describe(r.q));
-        if (std::fabs(a_.w) <= math::kInfinityEps) ui::warning(_("w = 0: the last column of T is multiplied by 0, so q = p: directions do not move"));
-        else ui::note(_("The last column (t_x, t_y, t_z) is multiplied by w: q = p + w·t."));
-    }
-
-    static std::string describe(const glm::vec4& h) {
-        const Cartesian c = math::course().toCartesian(h, math::kInfinityEps);
+    static std::string cartesianText(const Cartesian& c) {
         return c.atInfinity ? "  →  " + format(_("direction {1}"), {tuple(c.direction)}) : "  →  " + tuple(c.point) + "₃";
     }
 
@@ -349,6 +341,7 @@ private:
     float k_ = 2.0f;
     int view_ = 0;
     bool showB_ = false, showT_ = false;
+    State d_;
     gl::Program* gpuPoint_ = nullptr;
     gl::Mesh gpuPointMesh_;
 };
