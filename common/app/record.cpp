@@ -15,6 +15,7 @@ const char* kindName(Kind kind) {
         case Kind::Matrix: return "matrix";
         case Kind::SymbolicMatrix: return "symbolic_matrix";
         case Kind::Plot: return "plot";
+        case Kind::Readout: return "readout";
     }
     return "";
 }
@@ -48,6 +49,12 @@ json::Value& Record::valueSlot(const std::string& key) {
         if (dot == std::string::npos) return *slot;
         from = dot + 1;
     }
+}
+
+void Record::readout(const std::string& key, const std::string& text, json::Value value) {
+    Item& item = add(Kind::Readout, key, text);
+    valueSlot(key) = value;
+    item.value = std::move(value);
 }
 
 void Record::value(const std::string& key, json::Value v) { valueSlot(key) = std::move(v); }

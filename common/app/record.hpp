@@ -33,6 +33,7 @@ enum class Kind {
     Matrix,          // rows between brackets (3 × 3 or 4 × 4), some cells highlighted
     SymbolicMatrix,  // cells as text ("cos α"), rows × cols
     Plot,            // curves over t in [0, 1], a marker at t
+    Readout,         // the pixel probe's lines (app/probe.hpp), those starting "! " warnings
 };
 // "heading", "formula", ...: the kind's name in --report.
 const char* kindName(Kind kind);
@@ -76,6 +77,8 @@ public:
     void symbolicMatrix(const std::string& key, const std::string& name, std::vector<std::string> cells, int rows, int cols);
     void plot(const std::string& key, const std::string& title, std::vector<std::vector<float>> series, std::vector<glm::vec3> colors,
               float yMin, float yMax, float t);
+    // The pixel probe's readout (ProbeReadout: its text, and its values as values.KEY).
+    void readout(const std::string& key, const std::string& text, json::Value value);
     // A value for --report only (values.KEY), beside the items: a flag, an object of cases.
     void value(const std::string& key, json::Value v);
 

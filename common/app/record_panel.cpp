@@ -1,5 +1,6 @@
 // The ImGui renderer of a panel record: each item kind drawn by its widget (ui/widgets.hpp,
 // ui/plot.hpp), in the record's order. The browser edition draws the same items as HTML.
+#include "app/probe.hpp"
 #include "app/record.hpp"
 #include "ui/plot.hpp"
 #include "ui/widgets.hpp"
@@ -28,6 +29,7 @@ void drawRecord(const Record& record) {
                 break;
             }
             case Kind::Plot: ui::plot(item.text.c_str(), item.series, item.colors, item.yMin, item.yMax, item.t); break;
+            case Kind::Readout: drawReadout(item.text); break;
         }
     }
 }

@@ -168,6 +168,12 @@ public:
         }
     }
 
+    // The object's matrices: derived once per change.
+    void paramsChanged() override {
+        model_ = model();
+        normalMatrix_ = math::course().inverseTranspose(model_);
+    }
+
     void render(const Frame& f) override {
         syncLights();
         for (int panel = view_ == 0 ? 3 : 0; panel < 4; ++panel) {
@@ -189,17 +195,16 @@ public:
         return {std::move(text), std::move(values)};
     }
 
-    // --report: the model's inputs and the probe record its readout is written from (keys in
-    // docs/05_lighting.md): the probe's while it is measured (its switch on, or --probe X,Y).
-    void report(json::Value& v) override {
-        syncLights();
-        v["material"]["C_a"] = material_.ambient;
-        v["material"]["C_d"] = material_.diffuse;
-        v["material"]["C_s"] = material_.specular;
-        v["material"]["C_e"] = material_.emitted;
-        v["material"]["alpha"] = material_.alpha;
-        json::Value& lights = v["lights"];
-        lights = json::Value::array();
+    // The panel and --report (keys in docs/05_lighting.md): the model's inputs, the model
+    // section in the slides' words, and the probe's record while it is measured (its switch on,
+    // or --probe X,Y).
+    void describe(panel::Record& r) const override {
+        r.value("material.C_a", material_.ambient);
+        r.value("material.C_d", material_.diffuse);
+        r.value("material.C_s", material_.specular);
+        r.value("material.C_e", material_.emitted);
+        r.value("material.alpha", material_.alpha);
+        json::Value lights = json::Value::array();
         for (int i = 0; i < lightCount_; ++i) {
             const math::Light& l = lights_[size_t(i)];
             json::Value& light = lights.push(json::Value::object());
@@ -212,25 +217,29 @@ public:
             light["I_d"] = l.diffuse;
             light["I_s"] = l.specular;
         }
-        v["specular_model"] = options_.specularModel == math::SpecularModel::Phong ? "phong" : "blinn-phong";
-        v["mesh"] = tessellation_[size_t(object_)];
-        v["panel_lines"] = linesJson(modelLines(material_, std::span(lights_).first(size_t(lightCount_)), options_));
-        if (const ProbeReadout* r = probeReadout()) v["probe"] = r->values;
-    }
-
-    void drawUi() override {
-        drawLines(modelLines(material_, std::span(lights_).first(size_t(lightCount_)), options_));
-        if (!options_.clampNDotD) ui::warning(_("n • d not clamped: where n • d < 0 the diffuse term is negative and subtracts light."));
-        if (!options_.specularBehindGuard) ui::warning(_("No behind-guard: a highlight can appear where the light is behind the surface."));
-        if (!options_.clampFinal) ui::note(_("C_f not clamped: the 8-bit framebuffer clamps it anyway; show_saturation marks where."));
-        ui::heading(_("Pixel probe"));
-        if (!probeReadout()) ui::note(_("Click a pixel of the object to see every term there with today's numbers."));
-        else if (!probe_.hit) ui::note(_("The probed pixel shows no object."));
-        else drawReadout(probeReadout()->text);
+        r.value("lights", std::move(lights));
+        r.value("specular_model", options_.specularModel == math::SpecularModel::Phong ? "phong" : "blinn-phong");
+        r.value("mesh", tessellation_[size_t(object_)]);
+        const std::vector<PanelLine> lines = modelLines(material_, std::span(lights_).first(size_t(lightCount_)), options_);
+        r.value("panel_lines", linesJson(lines));
+        describeLines(lines, r);
+        if (!options_.clampNDotD) r.warning("no_clamp", _("n • d not clamped: where n • d < 0 the diffuse term is negative and subtracts light."));
+        if (!options_.specularBehindGuard) r.warning("no_guard", _("No behind-guard: a highlight can appear where the light is behind the surface."));
+        if (!options_.clampFinal) r.note("no_final_clamp", _("C_f not clamped: the 8-bit framebuffer clamps it anyway; show_saturation marks where."));
+        r.heading("probe_heading", _("Pixel probe"));
+        const ProbeReadout* probe = probeReadout();
+        if (!probe) r.note("probe_hint", _("Click a pixel of the object to see every term there with today's numbers."));
+        else if (!probe_.hit) {
+            r.note("probe_miss", _("The probed pixel shows no object."));
+            r.value("probe", probe->values);
+        } else r.readout("probe", probe->text, probe->values);
     }
 
 private:
     // The light types from their enum parameters, and which light widgets the panel shows.
+    // Called by render(), not by paramsChanged(): the two frames that settle ImGui's layout
+    // offscreen draw the panel before the first render, with the types not yet copied, and the
+    // panel's scrollbar in today's pictures was laid out after them (syncing them there moves it).
     void syncLights() {
         for (int i = 0; i < math::kMaxLights; ++i) {
             const auto type = lights_[size_t(i)].type = math::LightType(lightType_[size_t(i)]);
@@ -273,8 +282,8 @@ private:
         gl::Program& scene = loadProgram("scene.vert", "scene.frag",
                                          gl::lightingDefines(lights, o) + (probeTargets ? "#define PROBE_OUTPUTS 1\n" : ""));
         scene.use();
-        scene.set("model", model());
-        scene.set("normalMatrix", math::course().inverseTranspose(model()));
+        scene.set("model", model_);
+        scene.set("normalMatrix", normalMatrix_);
         scene.set("view", f.view);
         scene.set("proj", pane.proj);
         scene.set("eyePos", camera.eye());
@@ -328,6 +337,8 @@ private:
     std::array<math::Light, math::kMaxLights> lights_{};
     std::array<int, math::kMaxLights> lightType_{};
     math::LightingOptions options_;
+    glm::mat4 model_{1.0f};
+    glm::mat3 normalMatrix_{1.0f};  // the normals' matrix: the inverse transpose of model_
     int view_ = 0, object_ = 0, lightCount_ = 1, specularModel_ = 0;
     bool showSaturation_ = false, showLight_ = true;
     Probe probe_;                            // the last measured pixel's (measureProbe)

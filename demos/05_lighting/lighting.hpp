@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "app/record.hpp"
 #include "core/json.hpp"
 #include "gl/gizmos.hpp"
 #include "math/lighting.hpp"
@@ -28,6 +29,7 @@ extern const char* const kLightLabels[ms::math::kMaxLights][kLightFieldCount];  
 // One line of the panel's model section.
 struct PanelLine {
     enum class Kind { Heading, Formula, Note } kind;
+    std::string key;   // the panel record's (--report "panel")
     std::string text;  // translated
 };
 // The model section: the slide's notations and conventions, the formula, the slide's groupings
@@ -35,7 +37,7 @@ struct PanelLine {
 // today's values and d, and one line for each place the suite goes beyond the slide.
 std::vector<PanelLine> modelLines(const ms::math::Material& material, std::span<const ms::math::Light> lights,
                                   const ms::math::LightingOptions& options);
-void drawLines(const std::vector<PanelLine>& lines);
+void describeLines(const std::vector<PanelLine>& lines, ms::panel::Record& record);
 ms::json::Value linesJson(const std::vector<PanelLine>& lines);  // the texts, in order: --report's "panel_lines"
 
 // What the probe found at one pixel: the surface point, the C++ terms, the pixel's colour.

@@ -1,7 +1,7 @@
 // mathsynth 3.2 — the panel's model section in the slides' own words ("Modèle d'illumination
 // (2/3)–(3/3)", "Calcul d'illumination (1/2)–(2/2)"): the notations and conventions, the formula,
 // the slide's groupings of the properties, and one line wherever the suite goes beyond the slide.
-// modelLines() is the one source: the panel draws it, --report writes it ("panel_lines"), the
+// modelLines() is the one source: the panel record holds it, --report writes it ("panel_lines"), the
 // tests read it there, in each language.
 #include <string>
 
@@ -52,53 +52,53 @@ std::vector<PanelLine> modelLines(const math::Material& m, std::span<const math:
     using K = PanelLine::Kind;
     const int count = int(lights.size());
     std::vector<PanelLine> out;
-    out.push_back({K::Heading, _("The model (\"Calcul d'illumination\")")});
-    out.push_back({K::Note, _("Notations: n normal to the surface of the object, d direction of the light source (from the point towards it), "
+    out.push_back({K::Heading, "model", _("The model (\"Calcul d'illumination\")")});
+    out.push_back({K::Note, "notations", _("Notations: n normal to the surface of the object, d direction of the light source (from the point towards it), "
                               "v direction of the viewpoint")});
-    out.push_back({K::Formula, _("Conventions: normalised vectors ‖n‖ = ‖d‖ = ‖v‖ = 1; bounded light intensity 0 ≤ C_x, I_x ≤ 1")});
-    out.push_back({K::Formula, "C_af = C_a · I_a"});
-    out.push_back({K::Formula, "C_df = C_d · I_d · (n • d)"});
-    if (o.specularModel == math::SpecularModel::Phong) out.push_back({K::Formula, "C_sf = C_s · I_s · (v • r)^α,   r = 2 · (n • d) n − d"});
-    else out.push_back({K::Formula, "C_sf = C_s · I_s · (n • h)^α,   h = (d + v) / ‖d + v‖   (Blinn-Phong)"});
-    out.push_back({K::Formula, std::string("C_f = C_af + C_df + C_sf") + (o.emitted ? " + C_e" : "") + "   " +
+    out.push_back({K::Formula, "conventions", _("Conventions: normalised vectors ‖n‖ = ‖d‖ = ‖v‖ = 1; bounded light intensity 0 ≤ C_x, I_x ≤ 1")});
+    out.push_back({K::Formula, "C_af", "C_af = C_a · I_a"});
+    out.push_back({K::Formula, "C_df", "C_df = C_d · I_d · (n • d)"});
+    if (o.specularModel == math::SpecularModel::Phong) out.push_back({K::Formula, "C_sf", "C_sf = C_s · I_s · (v • r)^α,   r = 2 · (n • d) n − d"});
+    else out.push_back({K::Formula, "C_sf", "C_sf = C_s · I_s · (n • h)^α,   h = (d + v) / ‖d + v‖   (Blinn-Phong)"});
+    out.push_back({K::Formula, "C_f", std::string("C_f = C_af + C_df + C_sf") + (o.emitted ? " + C_e" : "") + "   " +
                                    i18n::format(count > 1 ? _("per R, G, B, summed over {1} lights") : _("per R, G, B, summed over {1} light"),
                                                 {std::to_string(count)})});
     // Where the suite goes beyond the slide, one line each.
     if (count > 1)
-        out.push_back({K::Note, i18n::format(_("Beyond the slide: {1} light sources, each one's C_af = C_a · I_a, C_df and C_sf summed "
+        out.push_back({K::Note, "beyond_lights", i18n::format(_("Beyond the slide: {1} light sources, each one's C_af = C_a · I_a, C_df and C_sf summed "
                                                "(the slide has one source, so one ambient term C_af)"),
                                              {std::to_string(count)})});
     std::string clamps = "max(0, v • r)";
     if (o.clampNDotD) clamps = "max(0, n • d), " + clamps;
     if (o.specularBehindGuard) clamps += ", " + std::string(_("C_sf = 0 where n • d ≤ 0"));
     if (o.clampFinal) clamps += ", " + std::string(_("C_f bounded to [0, 1]"));
-    out.push_back({K::Note, i18n::format(_("Beyond the slide: {1}, which the slide does not write (its convention: bounded light intensity)"),
+    out.push_back({K::Note, "beyond_clamps", i18n::format(_("Beyond the slide: {1}, which the slide does not write (its convention: bounded light intensity)"),
                                          {clamps})});
-    out.push_back({K::Note, _("Beyond the slide: computed at each fragment (Phong shading, chapter 3.3), where the slide computes "
+    out.push_back({K::Note, "beyond_fragment", _("Beyond the slide: computed at each fragment (Phong shading, chapter 3.3), where the slide computes "
                               "« la couleur d'un sommet »")});
 
     // The slide's groupings of what the formula reads.
-    out.push_back({K::Heading, _("Common properties (object and light source)")});
-    out.push_back({K::Formula, i18n::format(_("object: C_a = {1}   C_d = {2}   C_s = {3}"), {tuple(m.ambient), tuple(m.diffuse), tuple(m.specular)}) +
+    out.push_back({K::Heading, "common_properties", _("Common properties (object and light source)")});
+    out.push_back({K::Formula, "object", i18n::format(_("object: C_a = {1}   C_d = {2}   C_s = {3}"), {tuple(m.ambient), tuple(m.diffuse), tuple(m.specular)}) +
                                    (o.emitted ? "   C_e = " + tuple(m.emitted) : "")});
     for (int i = 0; i < count; ++i)
-        out.push_back({K::Formula, i18n::format(_("{1}: I_a = {2}   I_d = {3}   I_s = {4}"),
+        out.push_back({K::Formula, "light_" + std::to_string(i + 1) + "_intensities", i18n::format(_("{1}: I_a = {2}   I_d = {3}   I_s = {4}"),
                                                 {lightName(i), tuple(lights[size_t(i)].ambient), tuple(lights[size_t(i)].diffuse),
                                                  tuple(lights[size_t(i)].specular)})});
-    out.push_back({K::Heading, _("Intrinsic to the objects")});
-    out.push_back({K::Formula, i18n::format(_("n, the normal to the surface at the vertex considered;   α = {1}, the object's shininess"),
+    out.push_back({K::Heading, "intrinsic", _("Intrinsic to the objects")});
+    out.push_back({K::Formula, "shininess", i18n::format(_("n, the normal to the surface at the vertex considered;   α = {1}, the object's shininess"),
                                             {num(m.alpha, 1)})});
-    out.push_back({K::Heading, _("Properties of the surrounding light")});
-    for (int i = 0; i < count; ++i) out.push_back({K::Formula, lightLine(i, lights[size_t(i)])});
+    out.push_back({K::Heading, "surrounding", _("Properties of the surrounding light")});
+    for (int i = 0; i < count; ++i) out.push_back({K::Formula, "light_" + std::to_string(i + 1) + "_source", lightLine(i, lights[size_t(i)])});
     return out;
 }
 
-void drawLines(const std::vector<PanelLine>& lines) {
+void describeLines(const std::vector<PanelLine>& lines, panel::Record& r) {
     for (const PanelLine& l : lines) {
         switch (l.kind) {
-            case PanelLine::Kind::Heading: ui::heading(l.text.c_str()); break;
-            case PanelLine::Kind::Formula: ui::formula(l.text); break;
-            case PanelLine::Kind::Note: ui::note(l.text); break;
+            case PanelLine::Kind::Heading: r.heading(l.key, l.text); break;
+            case PanelLine::Kind::Formula: r.formula(l.key, l.text); break;
+            case PanelLine::Kind::Note: r.note(l.key, l.text); break;
         }
     }
 }
