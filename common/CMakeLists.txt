@@ -80,6 +80,8 @@ add_library(mathsynth STATIC
   app/record.cpp
   app/record_panel.cpp
   app/params.cpp
+  app/param_text.cpp
+  app/param_widgets.cpp
   app/preset_steps.cpp
   app/report.cpp
   app/run.cpp
