@@ -40,6 +40,17 @@ TEST(Record, ReportListsEveryItemByKey) {
         EXPECT_NE(text.find(want), std::string::npos) << want << " in " << text;
 }
 
+TEST(Record, AReadoutKeepsItsTextAndGivesItsValues) {
+    Record r;
+    ms::json::Value probe = ms::json::Value::object();
+    probe["hit"] = true;
+    r.readout("probe", "n • d = 0.50\n! behind the light", probe);
+    ASSERT_EQ(r.items().size(), 1u);
+    EXPECT_EQ(r.items()[0].kind, Kind::Readout);
+    EXPECT_EQ(r.items()[0].text, "n • d = 0.50\n! behind the light");  // the renderer splits it, "! " a warning
+    EXPECT_EQ(r.values().dump(), "{\n  \"probe\": {\n    \"hit\": true\n  }\n}");
+}
+
 TEST(Record, RefusesAKeyTwiceAndAnItemWithoutKey) {
     Record r;
     r.formula("A", "A", 1.0f);
