@@ -15,6 +15,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
 endif()
 
 include(cmake/Dependencies.cmake)
+include(GNUInstallDirs)  # the installed layout (cmake --install, ./run package): core/config.hpp
 
 # `./run sanitize` builds into build-sanitize/ with this on: AddressSanitizer and
 # UndefinedBehaviorSanitizer over our code (the framework, the demos, the tests).

@@ -7,7 +7,6 @@ add_executable(mathsynth_chooser chooser.cpp hosted.cpp)
 set_target_properties(mathsynth_chooser PROPERTIES OUTPUT_NAME mathsynth)
 target_link_libraries(mathsynth_chooser PRIVATE mathsynth)
 target_compile_options(mathsynth_chooser PRIVATE -Wall -Wextra)
-target_compile_definitions(mathsynth_chooser PRIVATE MATHSYNTH_THUMBNAIL_DIR="${CMAKE_BINARY_DIR}/thumbnails")
 target_include_directories(mathsynth_chooser PRIVATE ${MATHSYNTH_GENERATED_DIR})
 # hosted_demos.inc: one line per add_demo, in course order, naming its MATHSYNTH_DEMO entry.
 set(decls "")

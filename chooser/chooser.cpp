@@ -150,7 +150,7 @@ public:
 
     // The cache file of chapter `id` in `lang` at `sizePx` for the binary of key `key`.
     static fs::path file(const std::string& id, const std::string& lang, glm::ivec2 sizePx, const std::string& key) {
-        return fs::path(MATHSYNTH_THUMBNAIL_DIR) / (id + "." + lang + "." + std::to_string(sizePx.x) + "x" + std::to_string(sizePx.y) + "." + key + ".png");
+        return fs::path(ms::config::thumbnailDir()) / (id + "." + lang + "." + std::to_string(sizePx.x) + "x" + std::to_string(sizePx.y) + "." + key + ".png");
     }
 
 private:
@@ -163,7 +163,7 @@ private:
     void load(glm::ivec2 sizePx) {
         const std::string lang = ms::i18n::code(ms::i18n::current());
         std::error_code ec;
-        fs::create_directories(MATHSYNTH_THUMBNAIL_DIR, ec);
+        fs::create_directories(ms::config::thumbnailDir(), ec);
         std::vector<std::string> pngs(chapters_.size()), keys(chapters_.size());
         std::vector<pid_t> renders(chapters_.size(), 0);
         for (size_t i = 0; i < chapters_.size(); ++i) {
@@ -213,7 +213,7 @@ private:
     // ID.png of the chooser before pictures had a language and a size): ours, and out of date.
     static void removeStale(const std::string& id, const std::string& key) {
         std::error_code ec;
-        for (const auto& entry : fs::directory_iterator(MATHSYNTH_THUMBNAIL_DIR, ec)) {
+        for (const auto& entry : fs::directory_iterator(ms::config::thumbnailDir(), ec)) {
             const std::string name = entry.path().filename().string();
             const bool ours = name == id + ".png" || (name.rfind(id + ".", 0) == 0 && name.size() > 4 && name.compare(name.size() - 4, 4, ".png") == 0);
             if (ours && name.find("." + key + ".png") == std::string::npos) fs::remove(entry.path(), ec);

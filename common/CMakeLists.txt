@@ -14,6 +14,8 @@ target_compile_options(mathsynth_math PRIVATE -Wall -Wextra)
 
 # The roots fixed at configure time (core/config.hpp), in one generated file: no -D flag carries a
 # path, so a compile command is the same whatever the tree's place (one compiler cache for every checkout).
+set(MATHSYNTH_BUILD_MATH_LIB
+    ${CMAKE_CURRENT_BINARY_DIR}/${CMAKE_STATIC_LIBRARY_PREFIX}mathsynth_math${CMAKE_STATIC_LIBRARY_SUFFIX})
 configure_file(core/config.cpp.in ${MATHSYNTH_GENERATED_DIR}/config.cpp @ONLY)
 add_library(mathsynth_config STATIC ${MATHSYNTH_GENERATED_DIR}/config.cpp)
 target_include_directories(mathsynth_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

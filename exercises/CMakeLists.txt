@@ -31,8 +31,8 @@ foreach(dir IN LISTS glm_includes)
 endforeach()
 target_compile_definitions(exercise_check PRIVATE
   MATHSYNTH_EXERCISE_CXX="${CMAKE_CXX_COMPILER}"
-  MATHSYNTH_EXERCISE_FLAGS="${glm_flags}"
-  MATHSYNTH_EXERCISE_MATH_LIB="$<TARGET_FILE:mathsynth_math>")
+  MATHSYNTH_EXERCISE_FLAGS="${glm_flags}")
+add_dependencies(exercise_check mathsynth_math)  # the library students link (core/config.hpp: exerciseMathLib)
 add_dependencies(exercise_check mathsynth_locale)
 
 # The teacher's class table (./run grade): every student's folder checked by exercise_check,

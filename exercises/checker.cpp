@@ -72,6 +72,18 @@ const char* kUsage = N_(
     "  --demo-of NAME       print the demo that shows exercise NAME\n"
     "Exit status: 0 when every exercise you started passes, 1 otherwise, 2 for bad usage.");
 
+// Installed, the program has its installed name and the student's folder is ~/mathsynth-exercises
+// (cmake/Install.cmake, core/config.hpp): the text says so, from the one translated usage.
+std::string usage() {
+    std::string text = _(kUsage);
+    if (!config::installed()) return text;
+    for (const auto& [from, to] : {std::pair<std::string, std::string>{"./run check", "mathsynth-check"},
+                                   {"./run grade", "mathsynth-grade"}, {"my-exercises/", "~/mathsynth-exercises/"}})
+        for (size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) text.replace(at, from.size(), to);
+    return text;
+}
+
+
 int parseInt(const std::string& flag, const std::string& v, int lo, int hi) {
     return static_cast<int>(num::integerFlag(flag, v, lo, hi));
 }
@@ -85,7 +97,7 @@ std::string allNames() {
 Options parse(int argc, char** argv) {
     Options o;
     const char* env = std::getenv("MATHSYNTH_EXERCISES");
-    o.work = env && *env ? fs::path(env) : fs::path(MATHSYNTH_SOURCE_DIR) / "my-exercises";
+    o.work = env && *env ? fs::path(env) : fs::path(config::defaultWorkFolder());
     bool list = false;
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
@@ -94,7 +106,7 @@ Options parse(int argc, char** argv) {
             return argv[++i];
         };
         if (a == "--help" || a == "-h") {
-            std::cout << _(kUsage) << "\n";
+            std::cout << usage() << "\n";
             std::exit(0);
         } else if (a == "--watch") o.watch = true;
         else if (a == "--json") o.json = value();
@@ -145,7 +157,7 @@ Options parse(int argc, char** argv) {
 // The stubs copied into the student's folder, never over a file that is there.
 void ensureWorkFolder(const Options& o) {
     if (o.noCopy) return;
-    fs::path stubs = fs::path(MATHSYNTH_SOURCE_DIR) / "exercises";
+    const fs::path stubs = config::stubsDir();
     int copied = 0;
     for (const Exercise* ex : all()) {
         fs::path to = o.work / ex->file();
@@ -178,15 +190,19 @@ const std::string& sharedKeyPart() {
         k += contentOf(log);
         std::error_code ec;
         fs::remove(log, ec);
-        const fs::path root = MATHSYNTH_SOURCE_DIR;
-        std::vector<fs::path> headers = {root / "exercises" / "exercise.hpp", root / "common" / "exercise" / "todo.hpp"};
-        std::vector<fs::path> math;
-        for (const auto& e : fs::directory_iterator(root / "common" / "math", ec))
-            if (e.path().extension() == ".hpp") math.push_back(e.path());
-        std::sort(math.begin(), math.end());
-        headers.insert(headers.end(), math.begin(), math.end());
+        // exercise.hpp, exercise/todo.hpp and math/*.hpp, in whichever -I folder holds them.
+        std::vector<fs::path> headers;
+        for (const std::string& dir : config::exerciseIncludeDirs()) {
+            for (const char* h : {"exercise.hpp", "exercise/todo.hpp"})
+                if (fs::is_regular_file(fs::path(dir) / h, ec)) headers.push_back(fs::path(dir) / h);
+            std::vector<fs::path> math;
+            for (const auto& e : fs::directory_iterator(fs::path(dir) / "math", ec))
+                if (e.path().extension() == ".hpp") math.push_back(e.path());
+            std::sort(math.begin(), math.end());
+            headers.insert(headers.end(), math.begin(), math.end());
+        }
         for (const fs::path& h : headers) k += "header " + h.string() + "\n" + hashHex(contentOf(h)) + "\n";
-        k += "library\n" + hashHex(contentOf(MATHSYNTH_EXERCISE_MATH_LIB)) + "\n";
+        k += "library\n" + hashHex(contentOf(config::exerciseMathLib())) + "\n";
         return k;
     }();
     return part;
@@ -209,8 +225,7 @@ std::string build(const Options& o, const Exercise& ex, fs::path* lib) {
     const fs::path src = o.work / ex.file();
     std::vector<std::string> flags = {"-std=c++20", "-fPIC", "-shared", "-O1", "-g", "-w"};
     for (const std::string& f : splitFlags(MATHSYNTH_EXERCISE_FLAGS)) flags.push_back(f);
-    flags.push_back(std::string("-I") + MATHSYNTH_SOURCE_DIR + "/common");
-    flags.push_back(std::string("-I") + MATHSYNTH_SOURCE_DIR + "/exercises");
+    for (const std::string& dir : config::exerciseIncludeDirs()) flags.push_back("-I" + dir);
     std::string key = sharedKeyPart() + "flags";
     for (const std::string& f : flags) key += " " + f;
     key += "\nsource " + src.string() + "\n" + hashHex(contentOf(src)) + "\n";
@@ -233,7 +248,7 @@ std::string build(const Options& o, const Exercise& ex, fs::path* lib) {
     for (const char* a : {"-o"}) argv.push_back(a);
     argv.push_back(tmp.string());
     argv.push_back(src.string());
-    argv.push_back(MATHSYNTH_EXERCISE_MATH_LIB);
+    argv.push_back(config::exerciseMathLib());
     argv.push_back("-Wl,--exclude-libs,ALL");
     std::string why;
     int rc = runProgram(argv, log.string(), 300, &why);

@@ -81,6 +81,18 @@ const char* kUsage = N_(
     "  --no-sandbox         UNSAFE: run the students' code unconfined, with your rights\n"
     "Exit status: 0 when every student was graded, 1 when an output could not be written, 2 for bad usage.");
 
+// Installed, the program has its installed name and the student's folder is ~/mathsynth-exercises
+// (cmake/Install.cmake, core/config.hpp): the text says so, from the one translated usage.
+std::string usage() {
+    std::string text = _(kUsage);
+    if (!config::installed()) return text;
+    for (const auto& [from, to] : {std::pair<std::string, std::string>{"./run check", "mathsynth-check"},
+                                   {"./run grade", "mathsynth-grade"}, {"my-exercises/", "~/mathsynth-exercises/"}})
+        for (size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) text.replace(at, from.size(), to);
+    return text;
+}
+
+
 int parseInt(const std::string& flag, const std::string& v, int lo, int hi) {
     return static_cast<int>(num::integerFlag(flag, v, lo, hi));
 }
@@ -94,7 +106,7 @@ Options parse(int argc, char** argv) {
             return argv[++i];
         };
         if (a == "--help" || a == "-h") {
-            std::cout << _(kUsage) << "\n";
+            std::cout << usage() << "\n";
             std::exit(0);
         } else if (a == "--seed") {
             o.seed = static_cast<std::uint32_t>(parseInt(a, value(), 1, 2147483647));
@@ -300,7 +312,9 @@ Launcher makeLauncher(bool noSandbox) {
         throw RuntimeError(_("cannot sandbox the students: bwrap is not installed (Debian package bubblewrap; ./run installs it); "
                              "--no-sandbox runs their code unconfined (unsafe)"));
     fs::path build = fs::path(MATHSYNTH_EXERCISE_CHECK_BIN).parent_path().parent_path();
-    for (const char* p : {MATHSYNTH_SOURCE_DIR, MATHSYNTH_LOCALE_DIR, MATHSYNTH_SHADER_DIR})
+    for (const char* p : {config::stubsDir(), config::ownLocaleDir(), config::exerciseMathLib(), MATHSYNTH_LOCALE_DIR, MATHSYNTH_SHADER_DIR})
+        if (hiddenByPrivateMounts(p)) l.rebind.push_back(p);
+    for (const std::string& p : config::exerciseIncludeDirs())
         if (hiddenByPrivateMounts(p)) l.rebind.push_back(p);
     if (hiddenByPrivateMounts(build)) l.rebind.push_back(build);
     for (const char* name : {"MATHSYNTH_LOCALE_DIR", "MATHSYNTH_SHADER_DIR"})

@@ -33,8 +33,12 @@ std::string binaryDir() {
 std::string chapterBinary(const std::string& id) {
     const std::string dir = binaryDir();
     if (dir.empty()) return "";
-    const std::string path = dir + "/" + id;
-    return ::access(path.c_str(), X_OK) == 0 ? path : "";
+    // The build tree's name (build/bin/homogeneous), else the installed one (/usr/bin/mathsynth-homogeneous).
+    for (const std::string& name : {id, id == "mathsynth" ? id : "mathsynth-" + id}) {
+        const std::string path = dir + "/" + name;
+        if (::access(path.c_str(), X_OK) == 0) return path;
+    }
+    return "";
 }
 
 std::string execNow(const ExecRequest& request) {

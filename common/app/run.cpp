@@ -137,7 +137,9 @@ int App::run() {
     const auto t0 = Clock::now();
     declare();
     if (opt_.help) {
-        std::fputs(usageText(info_.id, info_.title, info_.chapter, info_.summary).c_str(), stdout);
+        // Installed, the program is mathsynth-ID (cmake/Install.cmake): its usage line says so.
+        const std::string program = config::installed() ? "mathsynth-" + std::string(info_.id) : std::string(info_.id);
+        std::fputs(usageText(program.c_str(), info_.title, info_.chapter, info_.summary).c_str(), stdout);
         return 0;
     }
     if (opt_.listParams) {

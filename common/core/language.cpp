@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "core/config.hpp"
 #include "core/errors.hpp"
 
 // glibc's counter of loaded catalogs: bumping it makes gettext forget the
@@ -60,8 +61,10 @@ namespace {
 // whose one job is to let LANGUAGE choose the catalog. C.UTF-8 itself is the fallback (enough
 // before glibc 2.39).
 void setMessagesLocale(const std::string& localeDir) {
-    const std::string own = localeDir + "/runtime";
+    // Beside the catalogs (the build tree, MATHSYNTH_LOCALE_DIR), else the program's own (installed: LIBDIR/mathsynth/locale).
     std::error_code ec;
+    std::string own = localeDir + "/runtime";
+    if (!std::filesystem::is_directory(own + "/mathsynth.utf8", ec)) own = config::ownLocaleDir();
     if (std::filesystem::is_directory(own + "/mathsynth.utf8", ec)) {
         const char* previous = std::getenv("LOCPATH");
         const std::string saved = previous ? previous : "";

@@ -40,7 +40,7 @@ const Exercise& lookUp(const std::string& name, const std::string& demoId) {
 
 fs::path workFolder() {
     const char* env = std::getenv("MATHSYNTH_EXERCISES");
-    return env && *env ? fs::path(env) : fs::path(MATHSYNTH_SOURCE_DIR) / "my-exercises";
+    return env && *env ? fs::path(env) : fs::path(config::defaultWorkFolder());
 }
 
 // The verdict's colour (chosen on the dark panel) kept at 7:1 on the theme's panel.
