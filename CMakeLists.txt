@@ -13,6 +13,8 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-Wno-restrict)
 endif()
+# Debian's link-time hardening (relocations read-only and bound at start), as its packages have it.
+add_link_options(-Wl,-z,relro -Wl,-z,now)
 
 include(cmake/Dependencies.cmake)
 include(GNUInstallDirs)  # the installed layout (cmake --install, ./run package): core/config.hpp
@@ -53,3 +55,6 @@ add_demo(shading 06_shading)
 # Their table, for the chapter menu, Ctrl+PageUp/PageDown and the chooser (build/bin/mathsynth).
 include(cmake/Chapters.cmake)
 add_subdirectory(chooser)
+
+# cmake --install (FHS) and ./run package (a .deb): cmake/Install.cmake, docs/packaging.md.
+include(cmake/Install.cmake)
