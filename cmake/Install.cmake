@@ -95,17 +95,20 @@ if(MATHSYNTH_HELP2MAN AND MATHSYNTH_GZIP)
     string(REPLACE ":" ";" parts "${entry}")
     list(GET parts 0 target)
     list(GET parts 1 installed)
-    set(page ${gen}/man/${installed}.1.gz)
-    # help2man names the page after the file it runs: a link with the installed name (the
-    # program still runs from build/bin, /proc/self/exe resolves the link).
-    add_custom_command(OUTPUT ${page}
-      COMMAND ${CMAKE_COMMAND} -E make_directory ${gen}/man/bin
-      COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE:${target}> ${gen}/man/bin/${installed}
-      COMMAND ${CMAKE_COMMAND} -DHELP2MAN=${MATHSYNTH_HELP2MAN} -DGZIP=${MATHSYNTH_GZIP} -DPROGRAM=${gen}/man/bin/${installed}
-              -DVERSION=${PROJECT_VERSION} -DOUT=${page} -P ${PROJECT_SOURCE_DIR}/cmake/ManPage.cmake
-      DEPENDS ${target} mathsynth_locale ${PROJECT_SOURCE_DIR}/cmake/ManPage.cmake VERBATIM)
-    list(APPEND generated ${page})
-    install(FILES ${page} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 OPTIONAL)
+    foreach(lang en fr)
+      set(page ${gen}/man/${lang}/${installed}.1.gz)
+      # help2man names the page after the file it runs: a link with the installed name (the
+      # program still runs from build/bin, /proc/self/exe resolves the link).
+      add_custom_command(OUTPUT ${page}
+        COMMAND ${CMAKE_COMMAND} -E make_directory ${gen}/man/bin ${gen}/man/${lang}
+        COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE:${target}> ${gen}/man/bin/${installed}
+        COMMAND ${CMAKE_COMMAND} -DHELP2MAN=${MATHSYNTH_HELP2MAN} -DGZIP=${MATHSYNTH_GZIP} -DPROGRAM=${gen}/man/bin/${installed}
+                -DVERSION=${PROJECT_VERSION} -DLANG_CODE=${lang} -DOUT=${page} -P ${PROJECT_SOURCE_DIR}/cmake/ManPage.cmake
+        DEPENDS ${target} mathsynth_locale ${PROJECT_SOURCE_DIR}/cmake/ManPage.cmake VERBATIM)
+      list(APPEND generated ${page})
+    endforeach()
+    install(FILES ${gen}/man/en/${installed}.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 OPTIONAL)
+    install(FILES ${gen}/man/fr/${installed}.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/fr/man1 OPTIONAL)
   endforeach()
 endif()
 

@@ -8,7 +8,7 @@
 #   3. as an ordinary user (useradd), with no source tree: each chapter renders offscreen (a PNG
 #      written, not empty, not one colour), mathsynth-check copies the stubs into
 #      ~/mathsynth-exercises and gives "done" to a right translation and "failing" to a wrong
-#      rotation_i, `man mathsynth` shows its page;
+#      rotation_i, `man mathsynth` shows its page (and `man -L fr mathsynth` the French one);
 #   4. `apt remove --purge mathsynth`: no file the package listed (dpkg -L, before) is left.
 # Needs root (debootstrap, chroot, mount) and the network (the mirror this machine's apt uses).
 # Inside tests/fresh/debian.sh's root (Debian 13: tests/fresh/debian.sh 13 './run package-tests')
@@ -153,9 +153,11 @@ echo "// the student's own line" >>"$ex/translation.cpp"
 as_student "mathsynth-check translation" >/dev/null || true
 grep -q "the student's own line" "$ex/translation.cpp" || fail "a second run overwrote the student's file"
 
-step "man mathsynth shows its page"
+step "man mathsynth shows its page, in English and French"
 page=$(as_student "MANPAGER=cat MANWIDTH=80 man mathsynth 2>/dev/null") || fail "man mathsynth failed"
 grep -q "chooser" <<<"$page" || fail "man mathsynth does not show the page"
+page=$(as_student "MANPAGER=cat MANWIDTH=80 man -L fr mathsynth 2>/dev/null") || fail "man -L fr mathsynth failed"
+grep -q "Ouvre la fenêtre de choix" <<<"$page" || fail "man -L fr mathsynth does not show the French page"
 
 step "apt remove --purge leaves no file of the package"
 in_root apt-get remove --purge -y -qq mathsynth >/dev/null 2>&1 || fail "apt remove --purge mathsynth failed"
