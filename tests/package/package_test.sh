@@ -62,6 +62,7 @@ cleanup() {
   else echo "package-tests: mounts left under $work; not removed" >&2; fi
 }
 trap cleanup EXIT
+trap 'exit 130' INT TERM HUP  # a signal goes through the EXIT trap too: the mounts are undone
 cp -a "$base/." "$work/"
 cp /etc/resolv.conf "$work/etc/resolv.conf"
 mount --bind "$work" "$work" && mounted+=("$work")
