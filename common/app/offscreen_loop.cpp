@@ -31,6 +31,7 @@ int App::runOffscreen(const std::string& shot, Clock::time_point t0) {
         if (i > 0) {
             demo_->update(kFixedStep);
             clock_ += kFixedStep;
+            if (opt_.orbitDrag != 0.0f) demo_->camera.orbit(glm::vec2(opt_.orbitDrag, 0.0f));  // as handleInput's drag does
         }
         frameStep(kFixedStep, true);
         glFinish();

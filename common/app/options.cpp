@@ -158,6 +158,8 @@ const Flag kFlagTable[] = {
      [](Options& o, const std::string& f, const std::string& v) { o.probe = pair(f, v, ',', 0, 8191, _("X,Y pixel coordinates, e.g. 640,360")); }},
     {"--bench", "N", N_("time N offscreen frames after a warm-up and print a table"),
      [](Options& o, const std::string& f, const std::string& v) { o.bench = integer(f, v, 1, 100000, _("a frame count from 1 to 100000")); }},
+    {"--orbit-drag", N_("PX"), N_("orbit the camera every frame as a drag of PX pixels to the right would (for ./run bench --window)"),
+     [](Options& o, const std::string& f, const std::string& v) { o.orbitDrag = float(number(f, v, -100.0, 100.0, _("pixels a frame from -100 to 100"))); }},
     {"--shader-dir", N_("DIR"), N_("shader root (default: MATHSYNTH_SHADER_DIR, else the source tree)"),
      [](Options& o, const std::string&, const std::string& v) {
          o.shaderDir = v;

@@ -25,6 +25,7 @@ struct Options {
     bool verbose = false;
     bool glDebug = false;                 // --gl-debug or MATHSYNTH_GL_DEBUG=1
     int bench = 0;                        // frames to time
+    float orbitDrag = 0.0f;               // --orbit-drag PX: a steady drag of PX pixels a frame (./run bench)
     std::string shaderDir;
     std::optional<glm::ivec2> probe;
     std::string lang;                     // "", fr, en (runDemo reads it first: languageArgument)

@@ -30,7 +30,7 @@ int App::runWindow(const std::string& shot) {
     // A preset step moving (or its highlight fading) is an animation too. A recording is not:
     // its clip holds the last picture while the window sleeps (Recorder::advanceTo).
     auto frameWanted = [&] {
-        return opt_.frames > 0 || framesToDraw > 0 || demo_->animating() || transitions_.animating() || ImGui::GetIO().WantTextInput;
+        return opt_.frames > 0 || framesToDraw > 0 || opt_.orbitDrag != 0.0f || demo_->animating() || transitions_.animating() || ImGui::GetIO().WantTextInput;
     };
     while (!context_->shouldClose()) {
         if (frameWanted()) {
@@ -91,6 +91,7 @@ int App::runWindow(const std::string& shot) {
             demo_->update(dt);
             clock_ += dt;
         }
+        if (opt_.orbitDrag != 0.0f) demo_->camera.orbit(glm::vec2(opt_.orbitDrag, 0.0f));  // as handleInput's drag does
         frameStep(dt, true);
         framesToDraw = std::max(0, framesToDraw - 1);
         ++framesDrawn;

@@ -10,3 +10,7 @@ foreach(demo homogeneous transforms projections rotations lighting shading)
   target_link_libraries(bare_${demo} PRIVATE mathsynth_bare)
   target_compile_options(bare_${demo} PRIVATE -Wall -Wextra)
 endforeach()
+
+# ./run bench's bad arguments (one line, exit 2); nothing is timed.
+add_test(NAME cli.bench_arguments COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_cli_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.bench_arguments PROPERTIES LABELS cli TIMEOUT 60)

@@ -7,8 +7,16 @@
 #   tests/bench/bench.sh BUILD_DIR --idle [--seconds S] [--before OLD_BUILD_DIR] [DEMO...]
 #   tests/bench/bench.sh BUILD_DIR --presets [--frames N] [DEMO...]
 #   tests/bench/bench.sh BUILD_DIR --instructions [--before OLD_BUILD_DIR] [DEMO...]
-# --presets times every preset of every demo with the UI on (the issue's "every preset <= 8 ms"),
-# one run each, and marks those over 8 ms.
+#   tests/bench/bench.sh BUILD_DIR --window [--seconds S] [DEMO...]
+# --size WxH (every mode but --idle; default 1280x720) draws at that size, e.g. 1920x1080 for a
+# full-screen projector; with --size, --presets times each preset with the UI off and on too.
+# --presets times every preset of every demo with the UI on, one run each, and marks those over
+# 8 ms (at 1280x720) or over 16.7 ms, a 60 Hz frame (at any other --size); with --size it times
+# the UI off as well, and each demo's baseline once (its first preset; "=" where it draws the
+# same picture as the row), for the ratio UI off / baseline.
+# --window opens each case full screen in a real window (Xvfb of that size when there is no
+# DISPLAY) for S seconds (default 6), the panel shown and hidden, and prints the frames per
+# second while an animation plays or while the camera orbits (--orbit-drag: a steady drag).
 # --instructions counts, instead of timing: the instructions a frame executes (valgrind's
 # callgrind; llvmpipe on this thread, LP_NUM_THREADS=0, shader cache off; a run of 13 frames
 # minus a run of 3, over 10), demo UI off, UI on and baseline. The same count on any machine,
@@ -18,10 +26,21 @@
 set -euo pipefail
 build="$1"
 shift
-rounds=5 frames=200 idle=0 seconds=10 before="" presets=0 instructions=0
+rounds=5 frames=200 idle=0 seconds="" before="" presets=0 instructions=0 window=0 size=1280x720 sized=0
 demos=()
+usage="allowed: --rounds R, --frames N, --idle, --presets, --instructions, --window, --seconds S, --size WxH, --before DIR"
 while [ $# -gt 0 ]; do
   case "$1" in
+    --rounds|--frames|--seconds|--size|--before)
+      [ $# -ge 2 ] || { echo "bench: $1 needs a value ($usage)" >&2; exit 2; } ;;&
+    --size)
+      [[ "$2" =~ ^([0-9]{2,4})x([0-9]{2,4})$ ]] && [ "${BASH_REMATCH[1]}" -ge 16 ] && [ "${BASH_REMATCH[2]}" -ge 16 ] &&
+        [ "${BASH_REMATCH[1]}" -le 8192 ] && [ "${BASH_REMATCH[2]}" -le 8192 ] ||
+        { echo "bench: bad value '$2' for --size: allowed WxH with 16 <= W, H <= 8192, e.g. 1920x1080" >&2; exit 2; }
+      size="$2" sized=1; shift 2 ;;
+    --rounds|--frames|--seconds)
+      [[ "$2" =~ ^[1-9][0-9]{0,5}$ ]] || { echo "bench: bad value '$2' for $1: allowed a whole number from 1" >&2; exit 2; } ;;&
+    --window) window=1; shift ;;
     --rounds) rounds="$2"; shift 2 ;;
     --frames) frames="$2"; shift 2 ;;
     --seconds) seconds="$2"; shift 2 ;;
@@ -29,10 +48,17 @@ while [ $# -gt 0 ]; do
     --presets) presets=1; shift ;;
     --instructions) instructions=1; shift ;;
     --before) before="$2"; shift 2 ;;
-    -*) echo "bench: unknown flag '$1' (allowed: --rounds R, --frames N, --idle, --presets, --instructions, --seconds S, --before DIR)" >&2; exit 2 ;;
-    *) demos+=("$1"); shift ;;
+    -*) echo "bench: unknown flag '$1' ($usage)" >&2; exit 2 ;;
+    *)
+      case "$1" in homogeneous|transforms|projections|rotations|lighting|shading) ;;
+        *) echo "bench: unknown demo '$1' (allowed: homogeneous, transforms, projections, rotations, lighting, shading)" >&2; exit 2 ;;
+      esac
+      demos+=("$1"); shift ;;
   esac
 done
+[ $((idle + presets + instructions + window)) -le 1 ] || { echo "bench: --idle, --presets, --instructions and --window are one mode each: give one" >&2; exit 2; }
+[ "$idle" -eq 0 ] || [ "$sized" -eq 0 ] || { echo "bench: --idle measures 1280x720 windows: leave out --size" >&2; exit 2; }
+[ -n "$seconds" ] || { seconds=10; [ "$window" -eq 0 ] || seconds=6; }
 bin="$build/bin"
 
 # demo | preset name | demo arguments | baseline | baseline arguments
@@ -89,24 +115,98 @@ if [ "$idle" -eq 1 ]; then
 fi
 
 if [ "$presets" -eq 1 ]; then
-  # Every preset, UI on, 1280x720, one run of N frames each (default 100).
-  [ "$frames" -eq 200 ] && frames=100
+  # Every preset, UI on (and, with --size, UI off and the demo's baseline), one run of N frames
+  # each (default 100; 50 with --size, so that the whole table takes a few minutes at 1920x1080).
+  if [ "$frames" -eq 200 ]; then frames=100; [ "$sized" -eq 0 ] || frames=50; fi
+  limit=8.0
+  [ "$size" = 1280x720 ] || limit=16.7
+  # "median p95 cpu" of one --bench run
+  stats() {
+    "$@" --bench "$frames" --size "$size" |
+      awk '/frame time median/ {m = $4} /frame time p95/ {q = $4} /CPU per frame/ {c = $6} END {print m, q, (c == "" ? 0 : c)}'
+  }
   machine
-  printf '%-12s %-22s %9s %9s %9s\n' demo preset median p95 CPU
+  echo "$size, $frames frames a run; median, p95 and CPU per frame (every thread); ratio: UI off / baseline (median)"
+  if [ "$sized" -eq 1 ]; then
+    echo "baseline: tests/bench/bare_DEMO drawing the row's picture where it has that preset (marked =), else its first one"
+    printf '%-12s %-22s %9s %9s %9s %9s %9s %9s %9s %7s\n' demo preset "UI on" p95 CPU "UI off" p95 CPU baseline ratio
+  else
+    printf '%-12s %-22s %9s %9s %9s\n' demo preset median p95 CPU
+  fi
   over=0 total=0
   for d in homogeneous transforms projections rotations lighting shading; do
     wanted "$d" || continue
+    bareList=""
+    if [ "$sized" -eq 1 ]; then
+      [ -x "$bin/bare_$d" ] || { echo "bench: $bin/bare_$d is missing (build the project first)" >&2; exit 1; }
+      for c in "${cases[@]}"; do
+        IFS='|' read -r cd cp _ _ _ <<<"$c"
+        if [ "$cd" = "$d" ]; then bareList+="$cp"$'\n'; fi
+      done
+      read -r bm _ _ < <(stats "$bin/bare_$d")
+    fi
     while read -r p _; do
       [ -n "$p" ] || continue
-      read -r m p95 c < <("$bin/$d" --preset "$p" --bench "$frames" --size 1280x720 |
-        awk '/frame time median/ {m = $4} /frame time p95/ {q = $4} /CPU per frame/ {c = $6} END {print m, q, c}')
+      read -r m p95 c < <(stats "$bin/$d" --preset "$p")
       total=$((total + 1))
       flag=""
-      if awk -v m="$m" 'BEGIN { exit !(m > 8.0) }'; then flag="  over 8 ms"; over=$((over + 1)); fi
-      printf '%-12s %-22s %6.2f ms %6.2f ms %6.2f ms%s\n' "$d" "$p" "$m" "$p95" "$c" "$flag"
+      if awk -v m="$m" -v l="$limit" 'BEGIN { exit !(m > l) }'; then flag="  over $limit ms"; over=$((over + 1)); fi
+      if [ "$sized" -eq 1 ]; then
+        read -r om op oc < <(stats "$bin/$d" --preset "$p" --no-ui)
+        same=" " bp="$bm"
+        if grep -qx -- "$p" <<<"$bareList"; then same="="; read -r bp _ _ < <(stats "$bin/bare_$d" --preset "$p"); fi
+        printf '%-12s %-22s %6.2f ms %6.2f ms %6.2f ms %6.2f ms %6.2f ms %6.2f ms %6.2f ms %5.2fx%s%s\n' "$d" "$p" "$m" "$p95" "$c" \
+          "$om" "$op" "$oc" "$bp" "$(awk -v a="$om" -v b="$bp" 'BEGIN { print a / b }')" "$same" "$flag"
+      else
+        printf '%-12s %-22s %6.2f ms %6.2f ms %6.2f ms%s\n' "$d" "$p" "$m" "$p95" "$c" "$flag"
+      fi
     done < <("$bin/$d" --list-presets)
   done
-  echo "$over of $total presets over 8 ms (median, UI on)"
+  echo "$over of $total presets over $limit ms (median, UI on); load average at the end $(cut -d' ' -f1-3 /proc/loadavg)"
+  exit 0
+fi
+
+if [ "$window" -eq 1 ]; then
+  # Full screen in a real window: frames drawn in S seconds while something moves, panel shown
+  # and hidden (F1's state, --panel-hidden). An animation plays by itself; the orbit is a steady
+  # drag of 4 px a frame (--orbit-drag), the same camera.orbit call a mouse drag makes.
+  command -v xvfb-run >/dev/null || { echo "bench: --window needs xvfb-run (apt-get install xvfb xauth)" >&2; exit 1; }
+  # demo | what moves | arguments
+  moving=(
+    "rotations|animation interpolate_all|--preset interpolate_all --set play=true"
+    "rotations|orbit interpolate_all|--preset interpolate_all --orbit-drag 4"
+    "projections|orbit perspective|--preset perspective --orbit-drag 4"
+    "lighting|orbit four-lights|--preset four-lights --orbit-drag 4"
+    "lighting|orbit four-panels|--preset four-panels --orbit-drag 4"
+    "shading|orbit fine-mesh|--preset fine-mesh --orbit-drag 4"
+    "homogeneous|orbit default|--orbit-drag 4"
+    "transforms|orbit default|--orbit-drag 4"
+  )
+  machine
+  echo "window: full screen at $size, $seconds s each, frames per second (the panel shown, then hidden)"
+  printf '%-12s %-26s %9s %9s %7s\n' demo moving "panel" "hidden" ratio
+  # one run: the frames it drew over S seconds, as frames per second
+  fps() {
+    local out n
+    if [ -n "${DISPLAY:-}" ]; then
+      out=$("$@" --fullscreen --size "$size" --quit-after "$seconds" 2>&1 || true)
+    else
+      out=$(xvfb-run -a -s "-screen 0 ${size}x24" "$@" --fullscreen --size "$size" --quit-after "$seconds" 2>&1 || true)
+    fi
+    n=$(echo "$out" | sed -n 's/.*: \([0-9]*\) frames drawn.*/\1/p')
+    [ -n "$n" ] || { echo "bench: $1 drew no frame: $(echo "$out" | tail -n 1)" >&2; exit 1; }
+    awk -v n="$n" -v s="$seconds" 'BEGIN { printf "%.1f", n / s }'
+  }
+  for c in "${moving[@]}"; do
+    IFS='|' read -r demo what dargs <<<"$c"
+    wanted "$demo" || continue
+    # shellcheck disable=SC2086  # the arguments are words
+    shown=$(fps "$bin/$demo" $dargs)
+    # shellcheck disable=SC2086
+    hidden=$(fps "$bin/$demo" $dargs --panel-hidden)
+    printf '%-12s %-26s %5.1f fps %5.1f fps %6.2fx\n' "$demo" "$what" "$shown" "$hidden" "$(awk -v a="$shown" -v b="$hidden" 'BEGIN { print a / b }')"
+  done
+  echo "load average at the end $(cut -d' ' -f1-3 /proc/loadavg)"
   exit 0
 fi
 
@@ -117,11 +217,11 @@ if [ "$instructions" -eq 1 ]; then
     local n a b
     for n in 3 13; do
       MESA_SHADER_CACHE_DISABLE=true LP_NUM_THREADS=0 valgrind --tool=callgrind --smc-check=all-non-file \
-        --callgrind-out-file=/dev/null "$@" --bench "$n" 2>&1 >/dev/null | sed -n 's/.*Collected : *//p'
+        --callgrind-out-file=/dev/null "$@" --size "$size" --bench "$n" 2>&1 >/dev/null | sed -n 's/.*Collected : *//p'
     done | { read -r a; read -r b; echo $(((b - a) / 10)); }
   }
   machine
-  echo "instructions a frame (millions; callgrind, llvmpipe on one thread), 1280x720; ratio: demo / baseline"
+  echo "instructions a frame (millions; callgrind, llvmpipe on one thread), $size; ratio: demo / baseline"
   printf '%-7s %-12s %-16s %9s %9s %9s %7s %9s\n' build demo preset "UI off" "UI on" baseline ratio "UI cost"
   for c in "${cases[@]}"; do
     IFS='|' read -r demo preset dargs base bargs <<<"$c"
@@ -142,13 +242,13 @@ fi
 
 # One run: "median p95 startup rss cpu" from a --bench table.
 measure() {
-  "$@" --bench "$frames" | awk '/frame time median/ {m = $4} /frame time p95/ {p = $4}
+  "$@" --bench "$frames" --size "$size" | awk '/frame time median/ {m = $4} /frame time p95/ {p = $4}
     /startup to first frame/ {s = $5} /peak memory/ {r = $4} /CPU per frame/ {c = $6} END {print m, p, s, r, (c == "" ? 0 : c)}'
 }
 median() { sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
 
 machine
-echo "renderer: $("$bin/lighting" --offscreen --bench 1 --no-ui | sed -n 's/^lighting bench: [^,]*, \(.*\), [0-9]*x[0-9]*, UI.*/\1/p'), 1280x720, $frames frames a run, $rounds rounds (each: demo UI off, baseline, demo UI on${before:+, then the same two for the build before})"
+echo "renderer: $("$bin/lighting" --offscreen --bench 1 --no-ui | sed -n 's/^lighting bench: [^,]*, \(.*\), [0-9]*x[0-9]*, UI.*/\1/p'), $size, $frames frames a run, $rounds rounds (each: demo UI off, baseline, demo UI on${before:+, then the same two for the build before})"
 echo "median and p95: of the frame times in a run, then the median over the rounds; ratio: demo UI off / baseline, pair by pair;"
 echo "CPU: CPU time per frame of every thread (llvmpipe's too): on a shared machine it moves less than the wall clock;"
 echo "UI cost: UI on - UI off, pair by pair (the panel also narrows the scene view); startup: to the first frame, UI on"

@@ -217,6 +217,8 @@ TEST(Cli, BadNumbers) {
     expectOneLineError(run({"--time", "nan"}), 2, {"--time"});
     expectOneLineError(run({"--ui-scale", "9"}), 2, {"--ui-scale", "0.5 to 4"});
     expectOneLineError(run({"--quit-after", "0"}), 2, {"--quit-after", "0.1 to 86400"});
+    expectOneLineError(run({"--orbit-drag", "500"}), 2, {"--orbit-drag", "-100 to 100"});
+    expectOneLineError(run({"--orbit-drag", "nan"}), 2, {"--orbit-drag", "-100 to 100"});
 }
 
 // --quit-after closes a window; offscreen there is nothing to close.
