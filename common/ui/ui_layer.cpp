@@ -109,7 +109,7 @@ void UiLayer::setScale(float scale) {
     buildForScale(scale);
     MsImGui_ImplOpenGL3_DestroyFontsTexture();
     if (!MsImGui_ImplOpenGL3_CreateFontsTexture()) throw RuntimeError("ImGui: cannot upload the UI font atlas");
-    cacheHash_ = 0;  // the panel is drawn again, in the new size
+    cacheHash_ = lastHash_ = 0;  // the panel is drawn again, in the new size
 }
 
 UiLayer::~UiLayer() {
@@ -122,7 +122,7 @@ UiLayer::~UiLayer() {
 
 void UiLayer::setTheme(const theme::Theme& t) {
     applyTheme(t, std::max(1.0f, std::round(scale_)));
-    cacheHash_ = 0;  // the panel's background is the theme's too, outside the hashed lists
+    cacheHash_ = lastHash_ = 0;  // the panel's background is the theme's too, outside the hashed lists
 }
 
 void UiLayer::newFrame(float dt, glm::ivec2 fb) {
@@ -227,11 +227,27 @@ void clearPanelEdge(int widthPx, int heightPx) { clearTo(ImGuiCol_Border, {width
 // window's lists, drawn again only when those lists change. The status strip below the panel
 // window is not in the cache: it is drawn live, over the background the copy brings. A scissored
 // clear of the column every frame cost more than the copy (llvmpipe draws it as a quad).
+// While the panel changes frame after frame (an animation's numbers, an orbit's camera), it is
+// drawn straight into the target instead, with the same viewport and projection as into the
+// cache, so the same pixels: filling the cache and copying it then would make the copy wait
+// for the cache's drawing (on llvmpipe, a round trip to its rasterizer threads every frame).
+// The cache is filled again on the first frame the lists stay as they were.
 void UiLayer::drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& lists, int widthPx) {
     const glm::ivec2 size(widthPx, int(all->DisplaySize.y * all->FramebufferScale.y));
     GLint target = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
     const std::uint64_t hash = hashLists(lists, size.x, size.y);
+    const bool changing = hash != lastHash_;
+    lastHash_ = hash;
+    auto drawColumn = [&] {
+        clearPanelBackground(size.x, size.y);
+        renderLists(all, lists, ImVec2(float(size.x) / all->FramebufferScale.x, all->DisplaySize.y));
+        clearPanelEdge(size.x, size.y);  // over the panel window's own border
+    };
+    if (changing) {
+        drawColumn();
+        return;
+    }
     if (!cacheFbo_ || size != cacheSize_ || hash != cacheHash_) {
         if (!cacheFbo_) {
             glGenFramebuffers(1, &cacheFbo_);
@@ -245,9 +261,7 @@ void UiLayer::drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& l
             cacheSize_ = size;
         }
         glBindFramebuffer(GL_FRAMEBUFFER, cacheFbo_);
-        clearPanelBackground(size.x, size.y);
-        renderLists(all, lists, ImVec2(float(size.x) / all->FramebufferScale.x, all->DisplaySize.y));
-        clearPanelEdge(size.x, size.y);  // over the panel window's own border
+        drawColumn();
         cacheHash_ = hash;
     }
     glBindFramebuffer(GL_READ_FRAMEBUFFER, cacheFbo_);

@@ -63,6 +63,7 @@ private:
     unsigned cacheFbo_ = 0, cacheColor_ = 0;
     glm::ivec2 cacheSize_{0};
     std::uint64_t cacheHash_ = 0;
+    std::uint64_t lastHash_ = 0;  // the lists' hash last frame: equal, the panel stands still
     float scale_ = 1.0f;
     float density_ = 1.0f;  // framebuffer pixels per ImGui unit (HiDPI Wayland)
     std::vector<unsigned char> font_;  // the checked font file's bytes, for each rebuild
