@@ -14,8 +14,8 @@
 # 8 ms (at 1280x720) or over 16.7 ms, a 60 Hz frame (at any other --size); with --size it times
 # the UI off as well, and each demo's baseline once (its first preset; "=" where it draws the
 # same picture as the row), for the ratio UI off / baseline.
-# --window opens each case full screen in a real window (Xvfb of that size when there is no
-# DISPLAY) for S seconds (default 6), the panel shown and hidden, and prints the frames per
+# --window opens each case full screen in a real window (Xvfb of --size, 1920x1080 unless given,
+# when there is no DISPLAY) for S seconds (default 6), the panel shown and hidden, and prints the frames per
 # second while an animation plays or while the camera orbits (--orbit-drag: a steady drag).
 # --instructions counts, instead of timing: the instructions a frame executes (valgrind's
 # callgrind; llvmpipe on this thread, LP_NUM_THREADS=0, shader cache off; a run of 13 frames
@@ -59,6 +59,7 @@ done
 [ $((idle + presets + instructions + window)) -le 1 ] || { echo "bench: --idle, --presets, --instructions and --window are one mode each: give one" >&2; exit 2; }
 [ "$idle" -eq 0 ] || [ "$sized" -eq 0 ] || { echo "bench: --idle measures 1280x720 windows: leave out --size" >&2; exit 2; }
 [ -n "$seconds" ] || { seconds=10; [ "$window" -eq 0 ] || seconds=6; }
+[ "$window" -eq 0 ] || [ "$sized" -eq 1 ] || size=1920x1080  # full screen on a projector
 bin="$build/bin"
 
 # demo | preset name | demo arguments | baseline | baseline arguments
