@@ -26,6 +26,8 @@ endif()
 
 # Absolute roots fixed at configure time (CONVENTIONS: never the current folder).
 set(MATHSYNTH_SHADER_DIR "${CMAKE_SOURCE_DIR}/shaders" CACHE PATH "Default shader root")
+# Each demo's own presets, demos/NN_topic/presets.ini: data read at startup, like the shaders.
+set(MATHSYNTH_DEMO_DIR "${CMAKE_SOURCE_DIR}/demos" CACHE PATH "Default root of the demos' presets files")
 set(MATHSYNTH_FONT_FILE "${MATHSYNTH_FONT_FILE_FOUND}" CACHE FILEPATH "UI font (TTF with Greek glyphs)")
 # The compiled translations (po/fr.po -> LOCALE_DIR/fr/LC_MESSAGES/mathsynth.mo).
 set(MATHSYNTH_LOCALE_DIR "${CMAKE_BINARY_DIR}/locale" CACHE PATH "Default root of the compiled translations")

@@ -3,8 +3,9 @@
 #   cmake --build build --target pot           re-extracts po/mathsynth.pot from the sources and
 #                                               merges it into fr.po (msgmerge): translate what is new
 # The extraction keywords are the markers of common/core/language.hpp (_ and N_) and the
-# Param API's label(), help() and addPreset()'s title: a string passed there is
-# extracted without a marker. tests/i18n checks fr.po against a fresh extraction.
+# Param API's label() and help(): a string passed there is extracted without a marker. The
+# demos' presets files (demos/NN_topic/presets.ini) give their titles and captions through
+# extract_presets.cmake, joined to the same .pot. tests/i18n checks fr.po against a fresh extraction.
 find_program(MATHSYNTH_MSGFMT msgfmt)
 find_program(MATHSYNTH_XGETTEXT xgettext)
 find_program(MATHSYNTH_MSGMERGE msgmerge)
@@ -13,7 +14,7 @@ if(NOT MATHSYNTH_MSGFMT OR NOT MATHSYNTH_XGETTEXT OR NOT MATHSYNTH_MSGMERGE)
 endif()
 
 # A parameter's name is its label when it has none: the add* calls are keywords too.
-set(MATHSYNTH_XGETTEXT_KEYWORDS -k_ -kN_ -kngettext:1,2 -klabel -khelp -kaddPreset:2 -kcaption:2 -kaddFloat -kaddInt -kaddBool -kaddEnum -kaddColor
+set(MATHSYNTH_XGETTEXT_KEYWORDS -k_ -kN_ -kngettext:1,2 -klabel -khelp -kaddFloat -kaddInt -kaddBool -kaddEnum -kaddColor
     -kaddVec3 -kaddVec4 CACHE INTERNAL "")
 # ./run's own messages: its say 'FORMAT' calls (the script's gettext; no default shell keyword,
 # so that its `gettext -d mathsynth` call itself is not taken for a message).
@@ -47,6 +48,10 @@ add_custom_target(pot
           --package-name=mathsynth --package-version=${PROJECT_VERSION} --msgid-bugs-address=
           --output=${CMAKE_CURRENT_SOURCE_DIR}/mathsynth.pot ${MATHSYNTH_I18N_SOURCES}
   COMMAND ${MATHSYNTH_XGETTEXT} ${MATHSYNTH_XGETTEXT_SHELL} --join-existing --output=${CMAKE_CURRENT_SOURCE_DIR}/mathsynth.pot run
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/presets.po
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/extract_presets.cmake
+  COMMAND ${MATHSYNTH_XGETTEXT} --from-code=UTF-8 --language=PO --sort-by-file --join-existing
+          --output=${CMAKE_CURRENT_SOURCE_DIR}/mathsynth.pot ${CMAKE_CURRENT_BINARY_DIR}/presets.po
   COMMAND ${MATHSYNTH_MSGMERGE} --quiet --update --backup=none --no-fuzzy-matching
           ${CMAKE_CURRENT_SOURCE_DIR}/fr.po ${CMAKE_CURRENT_SOURCE_DIR}/mathsynth.pot
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}

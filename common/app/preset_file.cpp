@@ -34,6 +34,8 @@ std::string trim(const std::string& s) {
 // A teacher's file holds tens of steps: these caps only stop a wrong or hostile file early.
 constexpr std::uint64_t kMaxPresetsFileBytes = 16000000;
 constexpr std::size_t kMaxPresetsInFile = 10000;
+constexpr const char* kTitleKey = "title";
+constexpr const char* kCaptionKey = "caption";
 
 // What is wrong with the characters of a preset name ("" when nothing): the part of
 // presetNameProblem that needs no list of the names already taken.
@@ -120,6 +122,12 @@ std::vector<Preset> readPresetsFile(const std::string& path, Params& params) {
         const std::string name = trim(t.substr(0, eq)), value = trim(t.substr(eq + 1));
         if (!keys.insert(name).second)
             fail(format(_("parameter '{1}' given twice in preset '{2}': allowed once per preset"), {excerpt(name), excerpt(found.back().name)}));
+        // A preset's words, not a parameter: shown translated (po/ extracts the demos' own files).
+        if (name == kTitleKey || name == kCaptionKey) {
+            if (value.empty()) fail(format(_("'{1}' is empty in preset '{2}': allowed a line of text"), {name, excerpt(found.back().name)}));
+            (name == kTitleKey ? found.back().title : found.back().caption) = value;
+            continue;
+        }
         try {
             params.set(name, value);  // the --set grammar: names, numbers, vectors, choices
         } catch (const UsageError& e) {
@@ -129,6 +137,17 @@ std::vector<Preset> readPresetsFile(const std::string& path, Params& params) {
     }
     params.resetAll();
     return found;
+}
+
+std::vector<Preset> readDemoPresets(const std::string& path, Params& params) {
+    try {
+        return readPresetsFile(path, params);
+    } catch (const std::runtime_error& e) {
+        // The demo's own presets are part of the program: without them it is not installed whole.
+        throw RuntimeError(format(_("the demo's presets cannot be read: {1} (they are installed with the shaders; "
+                                    "allowed MATHSYNTH_DEMO_DIR naming the folder that holds NN_topic/presets.ini)"),
+                                  {e.what()}));
+    }
 }
 
 std::vector<std::pair<std::string, std::string>> currentValues(const Params& params) {

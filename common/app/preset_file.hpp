@@ -9,6 +9,9 @@
 //
 // A [NAME] line starts a preset (its name is also its title); NAME=VALUE lines give the
 // values that differ from the defaults; '#' starts a comment line; blank lines are ignored.
+// Two keys are not parameters: `title = ...` (one line for the panel, --list-presets) and
+// `caption = ...` (what the class should notice, lecture mode). The demos' own presets are such a
+// file too (demos/NN_topic/presets.ini): their titles and captions are msgids, extracted by po/.
 #pragma once
 
 #include <string>
@@ -27,6 +30,11 @@ std::string defaultPresetsPath(const std::string& demoId);
 // UsageError "FILE:LINE: what was wrong; allowed ..." for the first mistake. The
 // parameters are left at their defaults.
 std::vector<Preset> readPresetsFile(const std::string& path, Params& params);
+
+// A demo's own presets (demos/NN_topic/presets.ini, found through config::kDemoDir): read as
+// readPresetsFile does, but a mistake or a missing file is the program's (RuntimeError: the demo
+// cannot open without its presets), not the command line's.
+std::vector<Preset> readDemoPresets(const std::string& path, Params& params);
 
 // The current values of `params` that differ from the defaults, as a preset's lines.
 std::vector<std::pair<std::string, std::string>> currentValues(const Params& params);

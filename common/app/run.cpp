@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/app.hpp"
+#include "app/preset_file.hpp"
 #include "core/errors.hpp"
 #include "gl/state.hpp"
 #include "ui/font_file.hpp"
@@ -39,14 +40,11 @@ void App::declare() {
     params_.addFloat("camera_pitch", &cam.pitchDeg, cam.pitchDeg, -89.0f, 89.0f).unit("°").group("Camera").label("pitch");
     params_.addFloat("camera_distance", &cam.distance, cam.distance, 0.5f, 100.0f).group("Camera").label("distance");
     params_.addVec3("camera_target", &cam.target, cam.target, -50.0f, 50.0f).group("Camera").label("target");
-    // A preset that names a wrong parameter is a bug in the demo: say so at once.
-    for (const auto& p : params_.presets()) {
-        try {
-            params_.applyPreset(p.name);
-        } catch (const UsageError& e) {
-            throw RuntimeError(format(_("preset '{1}' of {2} is broken: {3}"), {p.name, info_.id, e.what()}));
-        }
-    }
+    // The demo's presets are data beside it (demos/NN_topic/presets.ini), checked value by value
+    // as --set would be: a wrong parameter there stops the demo at once, naming the file and line.
+    const fs::path demoRoot = envOr("MATHSYNTH_DEMO_DIR", MATHSYNTH_DEMO_DIR);
+    for (auto& p : readDemoPresets((demoRoot / info_.shaderDir / "presets.ini").string(), params_))
+        params_.addPreset(std::move(p.name), std::move(p.title), std::move(p.values), std::move(p.caption));
     params_.resetAll();
 }
 

@@ -9,6 +9,7 @@
 
 namespace ms::config {
 extern const char* const kShaderDir;        // shaders/ of the source tree
+extern const char* const kDemoDir;          // demos/ of the source tree: NN_topic/presets.ini
 extern const char* const kLocaleDir;        // build/locale: fr/LC_MESSAGES/mathsynth.mo
 extern const char* const kFontFile;         // the UI font found at configure time
 extern const char* const kSourceDir;        // the source tree (the exercises' stubs and headers)
@@ -17,6 +18,7 @@ extern const char* const kExerciseCheckBin; // build/bin/exercise_check
 }  // namespace ms::config
 
 #define MATHSYNTH_SHADER_DIR (::ms::config::kShaderDir)
+#define MATHSYNTH_DEMO_DIR (::ms::config::kDemoDir)
 #define MATHSYNTH_LOCALE_DIR (::ms::config::kLocaleDir)
 #define MATHSYNTH_FONT_FILE (::ms::config::kFontFile)
 #define MATHSYNTH_SOURCE_DIR (::ms::config::kSourceDir)

@@ -71,36 +71,6 @@ public:
         p.addFloat("t_x", &t_.x, 2.0f, -4.0f, 4.0f).group("T").visibleWhen(&showT_);
         p.addFloat("t_y", &t_.y, -1.0f, -4.0f, 4.0f).group("T").visibleWhen(&showT_);
         p.addFloat("t_z", &t_.z, 0.0f, -4.0f, 4.0f).group("T").visibleWhen(&showT_);
-
-        // A preset: its name, title and values, then what the class should notice (lecture mode L, --list-presets).
-        p.addPreset("seed-example", "The slide's example: (2,4,6,2)₄ ≡ (1,2,3,1)₄ ≡ (1,2,3)₃",
-                    {{"x_A", "2"}, {"y_A", "4"}, {"z_A", "6"}, {"w_A", "2"}, {"k", "0.5"}},
-                    N_("The slide's example: divide every coordinate by w = 2 to get (1, 2, 3, 1), then drop w for the 3D point (1, 2, 3). k·A names the same point for every k ≠ 0."));
-        p.addPreset("add-w", "3D → homogeneous: add w = 1", {{"w_A", "1"}, {"k", "1"}},
-                    N_("From 3D to homogeneous coordinates: add w = 1. The point does not move; it only gains a fourth coordinate."));
-        p.addPreset("w-shrinks", "w → 0: the normalised point runs off along (x, y, z)",
-                    {{"w_A", "0.4"}, {"k", "1"}, {"camera_distance", "22"}, {"camera_target", "1,3,3"}},
-                    N_("Normalising divides x, y, z by w: as w shrinks towards 0, the 3D point runs away along the direction (x, y, z)."));
-        p.addPreset("infinity", "w = 0: a point at infinity, a direction", {{"w_A", "0"}, {"camera_yaw", "-60"}},
-                    N_("With w = 0 there is nothing to divide by: A is no longer a point but a direction, a point at infinity."));
-        p.addPreset("projective", "One dimension down: the ray k·(x, y, w) meets w = 1",
-                    {{"view", "projective"}, {"x_A", "1.5"}, {"y_A", "1"}, {"w_A", "2"}, {"k", "1.5"}, {"camera_yaw", "50"},
-                     {"camera_distance", "9"}, {"camera_target", "0.5,1,0.5"}},
-                    N_("One dimension down: every multiple k·(x, y, w) lies on one ray through the origin; normalising takes the point where that ray meets the plane w = 1."));
-        p.addPreset("projective-infinity", "w = 0: the ray is parallel to w = 1 and never meets it",
-                    {{"view", "projective"}, {"x_A", "2"}, {"y_A", "1"}, {"w_A", "0"}, {"camera_yaw", "50"},
-                     {"camera_distance", "9"}, {"camera_target", "0.5,1,0.5"}},
-                    N_("With w = 0 the ray is parallel to the plane w = 1 and never meets it: a point at infinity has no 3D image."));
-        const PresetValues withB = {{"show_B", "true"}}, withT = {{"show_T", "true"}};
-        p.addPreset("sum", "A + B with w_A = w_B: the midpoint", combine(withB, {{"k", "1"}}),
-                    N_("The sum adds the coordinates one by one. With w_A = w_B, A + B normalised is the midpoint of A and B."));
-        p.addPreset("weighted-sum", "k·A ≡ A, yet k·A + B ≠ A + B: a weighted average", combine(withB, {{"k", "3"}}),
-                    N_("k·A is the same point as A, yet k·A + B is not A + B: the sum is an average weighted by the w's."));
-        p.addPreset("translate-point", "q = T·p moves a point (w = 1)", combine(withT, {{"k", "1"}}),
-                    N_("To apply a transformation, multiply the point's vector by its matrix: q = T·p, 4 × 4 matrices in 3D space; with w = 1, the column t moves the point. OpenGL and Direct3D use this matrix form: linear computation, hence fast."));
-        p.addPreset("translate-direction", "q = T·p leaves a direction (w = 0) alone",
-                    combine(withT, {{"w_A", "0"}, {"k", "1"}, {"camera_yaw", "-60"}}),
-                    N_("The same T on a direction (w = 0): the column t is multiplied by 0, so a direction is not translated."));
     }
 
     void init() override {

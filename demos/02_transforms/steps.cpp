@@ -1,5 +1,5 @@
 // mathsynth 1.2 — Transformations, the step list: the panel's list S1..Sn that builds M, the
-// slide's symbolic matrix of each kind of step, and a preset's steps written "T,Rk,H".
+// slide's symbolic matrix of each kind of step.
 #include <imgui.h>
 
 #include <algorithm>
@@ -32,17 +32,6 @@ void drawSlideMatricesHeading(bool rotationUsed) {
     if (!rotationUsed) return;
     ui::note(_("A rotation: a matrix of the form"));
     ui::matrixSymbolic("M", kSymRotationBlock, 2, 2);
-}
-
-PresetValues withSteps(const std::string& steps, const PresetValues& values) {
-    PresetValues stepValues;
-    size_t from = 0;
-    for (int i = 0; i < kMaxSteps; ++i) {
-        const size_t comma = std::min(steps.find(',', from), steps.size());
-        stepValues.push_back({"step" + std::to_string(i + 1), from < steps.size() ? steps.substr(from, comma - from) : "-"});
-        from = comma + 1;
-    }
-    return combine(values, stepValues);
 }
 
 const char* const* symbolicMatrix(int kind) { return kSymbolic[kind]; }

@@ -84,38 +84,6 @@ public:
         p.addBool("normals", &normals_, false).help("the top face's normal mapped by M^-T (right) and by M (wrong)");
         p.addEnum("highlight", &highlightWhich_, {N_("dragged"), N_("t"), N_("alpha"), N_("beta"), N_("gamma"), N_("h")}, 0)
             .help("entries of M to highlight: those the dragged slider (or this one) changes");
-
-        // A preset names its steps in written order ("T,Rk,H"), then the values it changes, then
-        // what the class should notice there (lecture mode L, --list-presets).
-        const PresetValues ghostView = {{"ghost", "true"}, {"original", "false"}, {"camera_target", "-0.5,1.2,0"}, {"camera_distance", "10"}};
-        p.addPreset("translation", N_("Translation by t: q = p + t"), withSteps("T", {{"t_x", "2"}, {"t_y", "0.5"}, {"t_z", "-1"}, {"highlight", "t"}}),
-                    N_("The translation matrix carries t = (t_x, t_y, t_z) in its last column: every point moves by the same vector, q = p + t."));
-        p.addPreset("rotation-i", N_("Rotation α = 40° about i"),
-                    withSteps("Ri", {{"alpha", "40"}, {"highlight", "alpha"}, {"camera_yaw", "50"}, {"camera_pitch", "12"},
-                                     {"camera_distance", "8"}, {"camera_target", "0.4,0.9,0.6"}}),
-                    N_("Elementary rotation by α about i: the axis i stays fixed while cos α, −sin α, sin α, cos α fill the (j, k) block."));
-        p.addPreset("rotation-j", N_("Rotation β = 60° about j"), withSteps("Rj", {{"beta", "60"}, {"highlight", "beta"}, {"camera_pitch", "50"}}),
-                    N_("Rotation by β about j: mind the sign, sin β is above the diagonal and −sin β below it, unlike the other two."));
-        p.addPreset("rotation-k", N_("Rotation γ = 60° about k"), withSteps("Rk", {{"gamma", "60"}, {"highlight", "gamma"}}),
-                    N_("Rotation by γ about k: the axis k stays fixed and the letter F turns in the (i, j) plane."));
-        p.addPreset("homothety", N_("Homothety h = 1.5"), withSteps("H", {{"h_x", "1.5"}, {"highlight", "h"}}),
-                    N_("h_x = h_y = h_z: a homothety. The object grows by the same factor in every direction and keeps its shape."));
-        p.addPreset("dilation", N_("Dilation h = (1.8, 0.6, 1)"),
-                    withSteps("H", {{"uniform", "false"}, {"h_x", "1.8"}, {"h_y", "0.6"}, {"h_z", "1"}, {"highlight", "h"}}),
-                    N_("h_x, h_y, h_z different: an anisotropic dilation, stretched along i, squashed along j; angles are no longer kept."));
-        p.addPreset("mirror", N_("Mirror h_x = −1, det H < 0"), withSteps("H", {{"uniform", "false"}, {"h_x", "-1"}, {"h_y", "1"}, {"h_z", "1"}}),
-                    N_("A negative h_x mirrors the object: det H < 0, the F reads backwards, the orientation is reversed."));
-        p.addPreset("trs-vs-srt", N_("T·R·S vs S·R·T (ghost)"),
-                    withSteps("T,Rk,H", combine({{"t_x", "2"}, {"t_z", "0"}, {"gamma", "90"}, {"uniform", "false"}, {"h_x", "1.5"},
-                                                 {"h_y", "0.75"}, {"h_z", "1"}}, ghostView)),
-                    N_("The same three matrices in the other order give another object: the matrix product is not commutative, T·R·S ≠ S·R·T."));
-        p.addPreset("rotate-then-translate", N_("T·R_k vs R_k·T (ghost)"), withSteps("T,Rk", combine({{"t_x", "2"}, {"t_z", "0"}, {"gamma", "90"}}, ghostView)),
-                    N_("Rotating then translating is not translating then rotating: R_k·T also turns the translation vector t."));
-        p.addPreset("normals", N_("Normals: M^-T·n, not M·n"),
-                    withSteps("H,Rk", {{"gamma", "45"}, {"uniform", "false"}, {"h_x", "2"}, {"h_y", "0.5"}, {"h_z", "1"}, {"normals", "true"},
-                                       {"original", "false"}, {"camera_yaw", "0"}, {"camera_pitch", "6"}, {"camera_distance", "7"},
-                                       {"camera_target", "-0.6,1.1,0"}}),
-                    N_("Under a dilation, M·n is no longer perpendicular to the surface: normals are transformed by M^-T."));
     }
 
     void init() override {

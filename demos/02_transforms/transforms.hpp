@@ -1,8 +1,8 @@
 // mathsynth 1.2 — Transformations: the pieces transforms.cpp draws with, free functions of M,
 // its steps and the probe (no state of their own):
-//   transforms.cpp  the parameters and presets, M from the step list, the scene, the panel, --report
+//   transforms.cpp  the parameters (presets.ini: the presets), M from the step list, the scene, the panel, --report
 //   scene.cpp       the letter F, the object's axes i' j' k', the arcs of α β γ, p's path, the normals
-//   steps.cpp       the step list in the panel, the slide's symbolic matrices, a preset's steps
+//   steps.cpp       the step list in the panel, the slide's symbolic matrices
 #pragma once
 
 #include <array>
@@ -47,8 +47,6 @@ NormalsReadout normalsReadout(const glm::mat4& m);
 void drawNormals(ms::gl::Gizmos& g, const glm::mat4& m);
 
 // ---- steps.cpp
-// The step1..step5 values of a preset whose steps are written "T,Rk,H" (the rest "-"), after its own.
-ms::PresetValues withSteps(const std::string& steps, const ms::PresetValues& values);
 // The slide's matrix of a slot kind, in symbols, row by row (16 cells).
 const char* const* symbolicMatrix(int kind);
 // The heading of the slide's matrices, the remark "matrices de taille 4×4", and for a rotation

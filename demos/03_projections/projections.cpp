@@ -20,7 +20,7 @@
 //           (offscreen: --probe X,Y) to take it back through P: posNdc, its depth, the point seen there.
 // Presets: perspective, orthographic, blend, short-f, long-f, vanishing-point, near-far,
 //          depth, behind-eye, eye-plane, negative-f, f-zero, near-after-far.
-// Files: projections.cpp the demo (parameters and presets, the meshes, the two views, the maths
+// Files: projections.cpp the demo (parameters, the meshes, the two views, the maths
 //        once per frame, the probe's hooks, --report); scene.cpp the scene through a matrix and
 //        the outside view's construction; panel.cpp the panel and the pixel probe's readout;
 //        rig.hpp the parameters, the eye's frame and the per-frame maths that both read.
@@ -51,16 +51,6 @@ using ms::i18n::format;
 using ms::i18n::tr;
 
 namespace {
-
-constexpr float kFilmHalfHeight = 0.57735f;  // tan 30°: fovy = 60° at f = 1
-
-// The fovy that frames the same film (half-height kFilmHalfHeight) at distance f, as a preset value.
-// A preset value: --set syntax, dot-decimal in every language (ui::num is for display).
-std::string fovyForFocal(float f) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.2f", double(glm::degrees(mm::fovyFromFocal(f, kFilmHalfHeight))));
-    return buf;
-}
 
 ms::json::Value projectedJson(const mm::Projected& p) {
     ms::json::Value v = ms::json::Value::object();
@@ -127,34 +117,6 @@ void Projections::declareParams(ms::Params& p) {
     useProbe({.sliders = false, .windowOnly = true});  // probe_x, probe_y: the framework's, in the image view, moved by a click
     // From above and behind the eye: k runs up into the picture.
     camera = {.yawDeg = -165.0f, .pitchDeg = 40.0f, .distance = 7.0f, .target = {0.3f, -0.3f, 2.0f}};
-
-    // Each preset, then what the class should notice there (lecture mode L, --list-presets).
-    p.addPreset("perspective", "Perspective: the rails meet at the vanishing point", {},
-                N_("The slide's perspective matrix puts z/f into w: the division by w shrinks distant points, and parallel rails meet at the horizon."));
-    p.addPreset("orthographic", "Orthographic (cavalier perspective): parallel lines stay parallel", {{"orthographic", "true"}},
-                N_("The orthographic matrix leaves w = 1: no division, sizes do not depend on distance and parallel lines stay parallel. The slide: « Elle correspond à la perspective cavalière » (the cavalier perspective)."));
-    p.addPreset("blend", "Halfway: the eye moves back by t·f/(1 − t)", {{"blend", "0.5"}},
-                N_("Between the two: the eye backs away by t·f/(1 − t) while the image keeps its size; at t = 1 the eye is at infinity, orthographic."));
-    p.addPreset("short-f", "Short f, same film: wide angle", {{"f", "0.5"}, {"fovy", fovyForFocal(0.5f)}},
-                N_("A short distance f to the image plane, on the same film: a wide field of view and a strong perspective."));
-    p.addPreset("long-f", "Long f, same film: telephoto", {{"f", "3"}, {"fovy", fovyForFocal(3.0f)}, {"tilt", "4"}},
-                N_("A long f: a narrow field of view, the scene looks flatter, closer to the orthographic picture."));
-    p.addPreset("vanishing-point", "Rails turned by β: the vanishing point slides on the horizon", {{"rails_yaw", "12"}},
-                N_("Turning the rails by β slides their vanishing point along the horizon: each family of parallel lines has its own."));
-    p.addPreset("near-far", "near = 2.5, far = 12: OpenGL clips what lies outside", {{"near", "2.5"}, {"far", "12"}},
-                N_("OpenGL's frustum keeps only what lies between near and far: the rest is clipped away."));
-    p.addPreset("depth", "Depth buffer: z_ndc is not linear in distance", {{"show_depth", "true"}, {"near", "0.5"}},
-                N_("After the division by w, z_ndc is not linear in distance: most of the depth precision sits close to near."));
-    p.addPreset("behind-eye", "p behind the eye: w < 0", {{"probe", "0.6,0.4,-2"}, {"camera_target", "0.3,-0.3,0.5"}, {"camera_distance", "8"}},
-                N_("A point behind the eye gets w < 0: the division by w flips it over, which is why clipping comes before the division."));
-    p.addPreset("eye-plane", "p on the eye plane: w = 0", {{"probe", "0.9,0.4,0"}, {"camera_target", "0.3,-0.3,0.5"}, {"camera_distance", "8"}},
-                N_("A point on the eye's plane gets w = 0: its image is at infinity, there is nothing to divide by."));
-    p.addPreset("negative-f", "f < 0: the plane behind the eye (camera obscura)", {{"f", "-1"}},
-                N_("With f < 0 the image plane lies behind the eye, as in a camera obscura: the picture is upside down."));
-    p.addPreset("f-zero", "f → 0: every image collapses onto the eye", {{"f", "0"}},
-                N_("As f → 0 the entry 1/f grows without bound and the whole image collapses onto the eye: f = 0 is no projection."));
-    p.addPreset("near-after-far", "near ≥ far: no depth range", {{"near", "20"}, {"far", "10"}},
-                N_("With near ≥ far no depth is left between the two planes: the frustum is empty and nothing can be drawn."));
 }
 
 void Projections::init() {

@@ -1,5 +1,5 @@
 // mathsynth 2 — Rotations: the demo's class, shared by its views, one file each:
-//   rotations.cpp      the parameters and presets, the four representations kept in step
+//   rotations.cpp      the parameters (presets.ini: the presets), the four representations kept in step
 //                      (paramsChanged), the panel's frame and --report
 //   orientation.cpp    the aircraft, its gimbal and its axis u; the four representations' panel
 //   interpolation.cpp  Euler lerp, slerp, nlerp and matrix lerp side by side

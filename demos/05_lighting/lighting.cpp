@@ -106,58 +106,6 @@ public:
         p.addBool("show_saturation", &showSaturation_, false).group("Implicit").help("hatch pixels whose C_f leaves [0, 1]");
         p.addBool("show_light", &showLight_, true).help("the light gizmos: point, arrow, cone");
         useProbe({.withSwitch = true});  // probe, probe_x, probe_y: the framework's, fractions of the scene view
-
-        // Each preset, then what the class should notice there (lecture mode L, --list-presets).
-        const PresetValues off = {{"ambient", "false"}, {"diffuse", "false"}, {"specular", "false"}};  // then one term back on
-        p.addPreset("default", "C_f = C_af + C_df + C_sf: one point light on a sphere", {},
-                    N_("The final colour is the composition of three colours: C_f = C_af + C_df + C_sf, ambient, diffuse and specular. "
-                       "A « modèle hybride »: based on observation (an empirical model), not only on physical equations."));
-        p.addPreset("ambient-only", "C_af = C_a · I_a alone: flat, no direction",  // probed on the dark side, where n • d < 0
-                    combine(off, {{"ambient", "true"}, {"probe", "true"}, {"probe_x", "0.4"}, {"probe_y", "0.6"}}),
-                    N_("C_af = C_a · I_a depends on neither n nor d: every point gets the same colour and the sphere looks flat."));
-        p.addPreset("diffuse-only", "C_df = C_d · I_d · (n • d) alone: Lambert", combine(off, {{"diffuse", "true"}}),
-                    N_("The Lambertian term C_df = C_d · I_d · (n • d): brightest where the normal faces the light, zero at the terminator."));
-        p.addPreset("specular-only", "C_sf = C_s · I_s · (v • r)^α alone: Phong's highlight", combine(off, {{"specular", "true"}}),
-                    N_("Phong's term C_sf = C_s · I_s · (v • r)^α: a highlight where the reflected direction r points at the eye; α is the shininess."));
-        p.addPreset("emitted", "+ C_e: the object's own colour, added once", {{"emitted", "true"}},
-                    N_("The emitted colour C_e is added once, whatever the lights: the object glows but lights nothing else."));
-        p.addPreset("four-panels", "ambient | diffuse | specular | final, as on the slide", {{"view", "four-panels"}, {"camera_distance", "4.5"}},
-                    N_("The slide's composition of three colours: ambient + diffuse + specular = illumination."));
-        p.addPreset("point", "A point light: d changes across the surface", {{"object", "plane"}, {"light1_position", "0.5,1.2,0.5"}},
-                    N_("A point light has a position: the direction d changes from one point of the surface to the next."));
-        p.addPreset("directional", "A directional light: one d everywhere", {{"object", "plane"}, {"light1_type", "directional"}, {"light1_direction", "-1,-2,-1"}},
-                    N_("A directional light has only a direction of travel: d, towards the source, is −direction / ‖direction‖, the same everywhere, like the sun."));
-        p.addPreset("spot", "A spot: lit inside the cone, dark outside, hard edge at the cutoff",
-                    {{"object", "plane"}, {"light1_type", "spot"}, {"light1_position", "0.3,2,0.6"}, {"light1_direction", "-0.2,-2,-0.4"}, {"light1_exponent", "4"},
-                     {"probe", "true"}, {"probe_x", "0.5"}, {"probe_y", "0.5"}},  // the probe reads the spot factor inside the cone
-                    N_("A spot adds a direction and a cutoff angle: lit inside the cone, dark outside it."));
-        p.addPreset("four-lights", "Four lights summed: point, directional, spot, point", {{"object", "knot"}, {"light_count", "4"},
-                    {"light2_type", "directional"}, {"light3_type", "spot"}, {"light3_cutoff", "30"}, {"light3_position", "0.5,2,-2"}, {"light3_direction", "-0.5,-2,2"}, {"light4_position", "1.5,-1.5,2"}, {"camera_distance", "6.5"}},
-                    N_("Beyond the slide's one source: each light's C_af = C_a · I_a, C_df and C_sf are summed, "
-                       "C_f = Σ (C_a · I_a + C_d · I_d · (n • d) + C_s · I_s · (v • r)^α), so one ambient term per light (here only light 1 has I_a ≠ 0)."));
-        p.addPreset("phong", "Phong (v • r)^α, α = 16: the course's highlight", {{"object", "torus"}, {"alpha", "16"}, {"camera_pitch", "35"}},
-                    N_("Phong's model compares v with the reflected direction r = 2 · (n • d) n − d; α sets the highlight's size."));
-        p.addPreset("blinn-phong", "Blinn-Phong (n • h)^α, α = 16: same α, a wider highlight",
-                    {{"object", "torus"}, {"alpha", "16"}, {"camera_pitch", "35"}, {"specular_model", "blinn-phong"}},
-                    N_("Blinn-Phong uses the half vector h instead of r: with the same α the highlight is wider."));
-        p.addPreset("half-vector", "Blinn's h = (d + v) / ‖d + v‖ at the probe, halfway between d and v",
-                    {{"specular_model", "blinn-phong"}, {"camera_yaw", "80"}, {"probe", "true"}, {"probe_x", "0.5"}, {"probe_y", "0.4"}},
-                    N_("Blinn's half vector h = (d + v) / ‖d + v‖ lies halfway between d and v: the highlight is where n comes close to h."));
-        p.addPreset("no-clamp", "n • d not clamped: the dark side subtracts light (cyan: C_f < 0)",
-                    {{"clamp_n_dot_d", "false"}, {"light1_I_a", "0.6,0.6,0.6"}, {"C_a", "0.5,0.5,0.5"}, {"show_saturation", "true"}, {"camera_yaw", "95"}},
-                    N_("Without clamping n • d at 0, the side facing away subtracts light: C_f < 0, shown in cyan."));
-        const PresetValues behind = {{"view", "four-panels"}, {"specular_model", "blinn-phong"},
-            {"alpha", "8"}, {"light1_position", "-3,0.5,-1"}, {"camera_yaw", "0"}, {"camera_distance", "4.5"}};
-        p.addPreset("no-guard", "No behind-guard: the highlight runs past the terminator, where n • d < 0",
-                    combine(behind, {{"specular_guard", "false"}}),
-                    N_("Without the guard, (v • r)^α can be positive where n • d < 0: a highlight on the unlit side."));
-        p.addPreset("guard", "With the guard: C_sf = 0 where n • d <= 0, the highlight stops at the terminator", behind,
-                    N_("With the guard, C_sf = 0 wherever n • d ≤ 0: the highlight stops at the terminator."));
-        p.addPreset("saturation", "Two bright lights: magenta pixels have C_f > 1 before the clamp",
-                    {{"light_count", "2"}, {"light2_I_d", "1,1,1"}, {"light2_position", "0.5,2,3"}, {"show_saturation", "true"}},
-                    N_("The convention bounds intensities, 0 ≤ C_x, I_x ≤ 1, yet two bright lights sum past 1: those pixels (magenta) get clamped."));
-        p.addPreset("probe", "The pixel probe: n, d, v, r and every term at one point", {{"probe", "true"}, {"probe_x", "0.45"}, {"probe_y", "0.38"}},
-                    N_("The probe gives n, d, v, r and every term at one pixel: the formula with today's numbers."));
     }
 
     void init() override {

@@ -1,5 +1,5 @@
 // mathsynth 3.2 — The illumination model: what the demo's files share, one job each:
-//   lighting.cpp  the parameters and presets, the object in one view or four panels, the probe's
+//   lighting.cpp  the parameters (presets.ini: the presets), the object in one view or four panels, the probe's
 //                 measurement (the surface at a pixel, the model evaluated there), the panel, --report
 //   probe.cpp     the probe's readouts: n, d, v, r, h, the spot's cone, C_af drawn at the point, every
 //                 term as text and as JSON

@@ -24,7 +24,7 @@
  *  the cursor (offscreen: --probe X,Y prints λ, λ', the C++ colour and the rendered pixel).
  *  Presets: three-modes, coarse-highlight, fine-mesh, cost, opengl-flats, torus-normals, triangle,
  *           triangle-linear, triangle-flat
- *  Files: this one (parameters, presets, the passes, the panel) and readouts.cpp (each value
+ *  Files: this one (parameters, the passes, the panel), presets.ini (the presets) and readouts.cpp (each value
  *  the panel shows, computed once for the panel, --probe, --report and --bench).
  ********************************************************************************************/
 #include <algorithm>
@@ -94,37 +94,6 @@ public:
         p.addBool("lambda_lines", &lambdaLines_, false).help("iso-lines λi = 0.1, 0.2, ... of the interpolated λ");
         p.addFloat("tilt_deg", &tiltDeg_, 60.0f, 0.0f, 80.0f).unit("°").help("the triangle's tilt away from the camera");
         useProbe({.at = {0.5f, 0.58f}, .sliders = false, .followCursor = true});  // probe_x, probe_y: the triangle's pixel
-
-        const PresetValues triangleView = {{"scene", "triangle"}, {"layout", "single"}, {"lit", "false"}, {"camera_yaw", "0"},
-                                           {"camera_pitch", "0"}, {"camera_distance", "5.2"}, {"lambda_lines", "true"}};
-        p.addPreset("three-modes", "flat | Gouraud | Phong: one sphere, one light, one camera", {});
-        p.addPreset("coarse-highlight", "6 segments, highlight mid-triangle: Gouraud loses it, Phong keeps it",
-                    {{"segments", "6"}, {"aim_highlight", "true"}, {"wireframe", "true"}, {"alpha", "48"}});
-        p.addPreset("fine-mesh", "64 segments: Gouraud ≈ Phong, flat still faceted", {{"segments", "64"}});
-        p.addPreset("cost", "Phong's cost: the model once per fragment, Gouraud's once per vertex", {{"count_work", "true"}});
-        p.addPreset("opengl-flats", "OpenGL's flats: the course's mean | provoking vertex | face normal",
-                    {{"layout", "opengl_flats"}, {"segments", "10"}, {"wireframe", "true"}});
-        p.addPreset("torus-normals", "What Gouraud and Phong interpolate: the vertex normals",
-                    {{"scene", "torus"}, {"layout", "single"}, {"shading", "gouraud"}, {"segments", "20"},
-                     {"normals", "true"}, {"wireframe", "true"}, {"camera_pitch", "35"}});
-        p.addPreset("triangle", "One triangle: λ of a pixel, colours interpolated with perspective correction",
-                    combine(triangleView, {{"shading", "gouraud"}}));
-        p.addPreset("triangle-linear", "noperspective: screen-linear λ on a tilted triangle — the colours slide",
-                    combine(triangleView, {{"shading", "gouraud"}, {"perspective_correct", "false"}}));
-        p.addPreset("triangle-flat", "flat on one triangle: the mean of the three colours everywhere",
-                    combine(triangleView, {{"shading", "flat"}}));
-        // What the class should notice at each step (lecture mode L, --list-presets).
-        p.caption("three-modes", "The three renderings side by side on one sphere: flat shading, Gouraud shading (on graphics cards since 1999) "
-                                 "and Phong shading (on graphics cards since 2003).");
-        p.caption("coarse-highlight", "Gouraud interpolates the vertices' colours, so a highlight in the middle of a triangle is lost; Phong interpolates the normals and keeps it.");
-        p.caption("fine-mesh", "On a fine mesh Gouraud comes close to Phong, while flat shading still shows its facets: not smooth.");
-        p.caption("cost", "Phong shading is « gourmand en puissance de calcul »: it computes the model at every fragment drawn, "
-                          "Gouraud shading (on graphics cards since 1999) only at the vertices; the panel counts both.");
-        p.caption("opengl-flats", "The course's flat colour is the mean of the 3 vertices; OpenGL's flat takes the provoking vertex, or lights the face normal.");
-        p.caption("torus-normals", "What Gouraud and Phong start from: one normal per vertex, interpolated across each triangle.");
-        p.caption("triangle", "Inside a triangle each pixel has barycentric weights λ; its colour is λ₁·C₁ + λ₂·C₂ + λ₃·C₃, corrected for perspective.");
-        p.caption("triangle-linear", "Interpolated linearly on the screen, the colours slide on a tilted triangle: the perspective correction matters.");
-        p.caption("triangle-flat", "Flat shading on one triangle: the mean of the three colours everywhere, simple to implement but not smooth.");
     }
 
     void init() override {

@@ -249,6 +249,25 @@ TEST(Cli, MissingShaderFolder) {
                        {"/nonexistent-env"});
 }
 
+// The demo's own presets are data (demos/NN_topic/presets.ini): without them the demo cannot open,
+// and says so in one line naming the file (exit 1: the installation's fault, not the command line's).
+TEST(Cli, MissingDemoPresetsFileIsOneLineNamingIt) {
+    expectOneLineError(run({"--list-presets"}, {"MATHSYNTH_DEMO_DIR=/nonexistent-demos"}), 1,
+                       {"/nonexistent-demos/", "/presets.ini", "MATHSYNTH_DEMO_DIR"});
+}
+
+TEST(Cli, BrokenDemoPresetsFileNamesFileAndLine) {
+    namespace fs = std::filesystem;
+    const fs::path root = fs::path(ms::test::outputDir("cli")) / ("broken-presets-" + fs::path(gDemo).filename().string());
+    fs::remove_all(root);
+    for (const char* topic : {"01_homogeneous", "02_transforms", "03_projections", "04_rotations", "05_lighting", "06_shading"}) {
+        fs::create_directories(root / topic);
+        std::ofstream(root / topic / "presets.ini") << "[first]\ntitle = A title\nno_such_parameter = 1\n";
+    }
+    expectOneLineError(run({"--list-presets"}, {"MATHSYNTH_DEMO_DIR=" + root.string()}), 1,
+                       {"presets.ini:3", "no_such_parameter"});
+}
+
 // A copy of the shader folder for this demo (the cli tests of the demos run in parallel).
 std::filesystem::path shaderCopy(const std::string& what) {
     namespace fs = std::filesystem;

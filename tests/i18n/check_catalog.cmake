@@ -2,8 +2,8 @@
 #   cmake -DSOURCE_DIR=... -DOUT_DIR=... -DXGETTEXT=... -DMSGMERGE=... -DMSGATTRIB=... -DMSGFMT=...
 #         -DKEYWORDS="-k_;..." -DSOURCES="common/x.cpp;..." -DSHELL_KEYWORDS="--language=Shell;..." -P check_catalog.cmake
 # 1. msgfmt --check --statistics on po/fr.po: only "N translated messages", no fuzzy, no untranslated;
-# 2. the strings are extracted afresh from the sources (not from the committed .pot, which may be
-#    stale) and merged with po/fr.po: every English string must have its French, and fr.po must hold
+# 2. the strings are extracted afresh from the sources and the demos' presets files (not from the
+#    committed .pot, which may be stale) and merged with po/fr.po: every English string must have its French, and fr.po must hold
 #    no French for a string the sources no longer have. A failure names the strings.
 set(po ${SOURCE_DIR}/po/fr.po)
 file(MAKE_DIRECTORY ${OUT_DIR})
@@ -30,6 +30,17 @@ execute_process(COMMAND ${XGETTEXT} ${SHELL_KEYWORDS} --join-existing --output=$
                 WORKING_DIRECTORY ${SOURCE_DIR} RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "xgettext failed on ./run: ${err}")
+endif()
+# ...and the demos' presets files (their titles and captions: po/extract_presets.cmake).
+execute_process(COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${SOURCE_DIR} -DOUT=${OUT_DIR}/presets.po -P ${SOURCE_DIR}/po/extract_presets.cmake
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "po/extract_presets.cmake failed: ${err}")
+endif()
+execute_process(COMMAND ${XGETTEXT} --from-code=UTF-8 --language=PO --sort-by-file --join-existing --output=${OUT_DIR}/fresh.pot ${OUT_DIR}/presets.po
+                WORKING_DIRECTORY ${SOURCE_DIR} RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "xgettext failed on the presets files: ${err}")
 endif()
 execute_process(COMMAND ${MSGMERGE} --quiet --no-fuzzy-matching --output-file=${OUT_DIR}/merged.po ${po} ${OUT_DIR}/fresh.pot
                 RESULT_VARIABLE rc ERROR_VARIABLE err)

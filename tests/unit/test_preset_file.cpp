@@ -112,6 +112,39 @@ TEST(PresetFile, CommentsAndBlankLinesAreIgnored) {
     EXPECT_EQ(loaded[1].values[0], (std::pair<std::string, std::string>("e", "two")));
 }
 
+// The demos' own presets are this format too: `title` and `caption` are a preset's words, not
+// parameters, and the name stays its title when it has none (a teacher's file).
+TEST(PresetFile, TitleAndCaptionAreWordsNotValues) {
+    Rig r;
+    const std::string path = write("words.presets", "[one]\ntitle = One: a = 2\ncaption = What to see; a = 2.\na = 2\n[two]\nn=3\n");
+    const auto loaded = ms::readPresetsFile(path, r.p);
+    ASSERT_EQ(loaded.size(), 2u);
+    EXPECT_EQ(loaded[0].title, "One: a = 2");
+    EXPECT_EQ(loaded[0].caption, "What to see; a = 2.");
+    ASSERT_EQ(loaded[0].values.size(), 1u);
+    EXPECT_EQ(loaded[0].values[0], (std::pair<std::string, std::string>("a", "2")));
+    EXPECT_EQ(loaded[1].title, "two");
+    EXPECT_EQ(loaded[1].caption, "");
+    EXPECT_EQ(error([&] { ms::readPresetsFile(write("empty-title.presets", "[one]\ntitle =\n"), r.p); }),
+              path.substr(0, path.rfind('/')) + "/empty-title.presets:2: 'title' is empty in preset 'one': allowed a line of text");
+    EXPECT_NE(error([&] { ms::readPresetsFile(write("twice.presets", "[one]\ncaption = a\ncaption = b\n"), r.p); }).find(":3: parameter 'caption' given twice"),
+              std::string::npos);
+}
+
+// A demo's own file missing or broken is the program's error (RuntimeError), naming the file.
+TEST(PresetFile, ADemosOwnFileMissingOrBrokenIsARuntimeError) {
+    Rig r;
+    try {
+        ms::readDemoPresets("/nonexistent/01_x/presets.ini", r.p);
+        ADD_FAILURE() << "no error";
+    } catch (const ms::UsageError&) {
+        ADD_FAILURE() << "a usage error: the command line did not name this file";
+    } catch (const ms::RuntimeError& e) {
+        EXPECT_NE(std::string(e.what()).find("/nonexistent/01_x/presets.ini"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(ms::readDemoPresets(write("broken-demo.ini", "[x]\na = 99\n"), r.p), ms::RuntimeError);
+}
+
 TEST(PresetFile, MistakesNameFileLineAndWhatIsAllowed) {
     struct Case {
         const char* text;
