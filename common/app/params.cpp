@@ -533,6 +533,13 @@ PresetValues combine(PresetValues base, const PresetValues& more) {
 int Params::presetIndex(const std::string& name) const {
     for (size_t i = 0; i < presets_.size(); ++i)
         if (presets_[i].name == name) return int(i);
+    // Preset names are kebab-case; rotations' were snake_case (interpolate_all), and a lecture's
+    // notes, a teacher's file or a screenshot's metadata (--from) may still say so.
+    if (name.find('_') == std::string::npos) return -1;
+    std::string kebab = name;
+    std::replace(kebab.begin(), kebab.end(), '_', '-');
+    for (size_t i = 0; i < presets_.size(); ++i)
+        if (presets_[i].name == kebab) return int(i);
     return -1;
 }
 

@@ -147,7 +147,8 @@ public:
     const std::vector<Preset>& presets() const { return presets_; }
     // Resets to defaults and applies the preset's values. Throws UsageError for an unknown preset.
     void applyPreset(const std::string& name);
-    int presetIndex(const std::string& name) const;  // -1 when unknown
+    // -1 when unknown; an old snake_case name (interpolate_all) finds its kebab-case preset.
+    int presetIndex(const std::string& name) const;
 
     // How many times a value was written through these parameters, by any path: a widget,
     // --set, a preset, a preset step's animation, a reset, --from. The app compares it from

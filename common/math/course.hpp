@@ -81,19 +81,19 @@ glm::vec3 phongNormalOf(const glm::vec3& lambda, const glm::vec3& n1, const glm:
     X(compose, glm::mat4(const std::vector<Step>&), &math::composeInCourse, "trs-vs-srt")                                  \
     X(seedPerspective, glm::mat4(float), &math::seedPerspectiveMatrix, "perspective")                                      \
     X(seedOrthographic, glm::mat4(float), &math::seedOrthographicMatrix, "orthographic")                                   \
-    X(eulerZyxToMatrix, glm::mat3(const glm::vec3&), &math::eulerZyxMatrix, "yaw_pitch_roll")                              \
-    X(axisAngleToQuat, glm::quat(const AxisAngle&), &math::axisAngleToQuat, "axis_angle_half_turn")                        \
-    X(quatToMatrix, glm::mat3(const glm::quat&), &math::quatToMatrix, "q_and_minus_q")                              \
-    X(slerp, glm::quat(const glm::quat&, const glm::quat&, float), &math::slerpShortest, "slerp_vs_euler")                 \
+    X(eulerZyxToMatrix, glm::mat3(const glm::vec3&), &math::eulerZyxMatrix, "yaw-pitch-roll")                              \
+    X(axisAngleToQuat, glm::quat(const AxisAngle&), &math::axisAngleToQuat, "axis-angle-half-turn")                        \
+    X(quatToMatrix, glm::mat3(const glm::quat&), &math::quatToMatrix, "q-and-minus-q")                              \
+    X(slerp, glm::quat(const glm::quat&, const glm::quat&, float), &math::slerpShortest, "slerp-vs-euler")                 \
     X(reflectDirOf, glm::vec3(const glm::vec3&, const glm::vec3&), &math::reflectDirOf, "probe")                \
     X(flatMean, glm::vec3(const glm::vec3&, const glm::vec3&, const glm::vec3&), &math::flatMean, "triangle-flat")        \
     X(inverseTranspose, glm::mat3(const glm::mat4&), &math::inverseTranspose, "normals")                                   \
     X(vanishingPoint, bool(const glm::mat4&, const glm::vec3&, glm::vec3&), &math::vanishingPointOf, "vanishing-point")    \
-    X(atGimbalLock, bool(const glm::vec3&, EulerConvention), &math::atGimbalLock, "gimbal_lock")                           \
-    X(matrixToQuat, glm::quat(const glm::mat3&), &math::matrixToQuat, "matrix_one_rotation")                               \
-    X(quatMultiply, glm::quat(const glm::quat&, const glm::quat&), &math::quatMultiply, "gimbal_quaternion")               \
-    X(quatRotate, glm::vec3(const glm::quat&, const glm::vec3&), &math::quatRotate, "slerp_vs_euler")                      \
-    X(nlerp, glm::quat(const glm::quat&, const glm::quat&, float), &math::nlerpShortest, "quaternion_chord")               \
+    X(atGimbalLock, bool(const glm::vec3&, EulerConvention), &math::atGimbalLock, "gimbal-lock")                           \
+    X(matrixToQuat, glm::quat(const glm::mat3&), &math::matrixToQuat, "matrix-one-rotation")                               \
+    X(quatMultiply, glm::quat(const glm::quat&, const glm::quat&), &math::quatMultiply, "gimbal-quaternion")               \
+    X(quatRotate, glm::vec3(const glm::quat&, const glm::vec3&), &math::quatRotate, "slerp-vs-euler")                      \
+    X(nlerp, glm::quat(const glm::quat&, const glm::quat&, float), &math::nlerpShortest, "quaternion-chord")               \
     X(lightDirAt, glm::vec3(const Light&, const glm::vec3&), &math::lightDirOf, "probe")                                   \
     X(halfDirOf, glm::vec3(const glm::vec3&, const glm::vec3&, const glm::vec3&), &math::halfDirOf, "half-vector")         \
     X(spotFactorOf, float(const Light&, const glm::vec3&), &math::spotFactorAt, "spot")                                    \

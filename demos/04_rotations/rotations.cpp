@@ -24,12 +24,12 @@
  *  side with the nose's trail), "path" (a smooth turn and each representation read back).
  *  Controls: edit any representation in the panel, the other three follow; t, play, method,
  *  shortest path; the synthesis table's cells open their presets; drag to orbit, wheel to zoom.
- *  Presets: yaw_pitch_roll, cardan_xyz, euler_zxz, extrinsic_zyx, gimbal_lock, gimbal_away,
- *           gimbal_quaternion, interpolate_all, slerp_vs_euler, shortest_path, long_path, and
- *           one per table cell: two_euler_triplets, axis_angle_half_turn, q_and_minus_q,
- *           matrix_one_rotation, euler_one_axis, axis_angle_composition, quaternion_chord,
- *           matrix_linear, path_euler_jump, path_axis_flip, path_quaternion_smooth,
- *           matrix_lerp, compactness
+ *  Presets: yaw-pitch-roll, cardan-xyz, euler-zxz, extrinsic-zyx, gimbal-lock, gimbal-away,
+ *           gimbal-quaternion, interpolate-all, slerp-vs-euler, shortest-path, long-path, and
+ *           one per table cell: two-euler-triplets, axis-angle-half-turn, q-and-minus-q,
+ *           matrix-one-rotation, euler-one-axis, axis-angle-composition, quaternion-chord,
+ *           matrix-linear, path-euler-jump, path-axis-flip, path-quaternion-smooth,
+ *           matrix-lerp, compactness
  ********************************************************************************************/
 #include <imgui.h>
 

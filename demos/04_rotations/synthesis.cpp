@@ -19,9 +19,9 @@ const char* kTableCol[] = {"Euler", "Axe-angle", "Quaternions", "Matrice"};
 const char* kTableCell[4][4] = {{"Non", "Non", "Non", "Oui"}, {"Oui", "Non", "Non", "Oui"},
                                 {"Non", "Non", "Oui", "Non"}, {"3", "3 (4)", "4", "9"}};
 const char* kCellPreset[4][4] = {
-    {"two_euler_triplets", "axis_angle_half_turn", "q_and_minus_q", "matrix_one_rotation"},
-    {"euler_one_axis", "axis_angle_composition", "quaternion_chord", "matrix_linear"},
-    {"path_euler_jump", "path_axis_flip", "path_quaternion_smooth", "matrix_lerp"},
+    {"two-euler-triplets", "axis-angle-half-turn", "q-and-minus-q", "matrix-one-rotation"},
+    {"euler-one-axis", "axis-angle-composition", "quaternion-chord", "matrix-linear"},
+    {"path-euler-jump", "path-axis-flip", "path-quaternion-smooth", "matrix-lerp"},
     {"compactness", "compactness", "compactness", "compactness"}};
 const char* kCellNote[4][4] = {
     {N_("Two Euler triplets, one matrix: Z-Y-X (γ, β, α) and (γ + π, π − β, α + π); at the lock, infinitely many."),

@@ -75,7 +75,7 @@ void writeCraftedPng(const std::string& path, std::uint32_t w, std::uint32_t h, 
 TEST(Lecture, RecordedPngFramesEqualSingleRenders) {
     const std::string dir = ms::test::outputDir("lecture-record");
     fs::remove_all(dir + "/clip");
-    const std::vector<std::string> state = {"--preset", "slerp_vs_euler", "--set", "play=true", "--size", "320x180", "--no-ui"};
+    const std::vector<std::string> state = {"--preset", "slerp-vs-euler", "--set", "play=true", "--size", "320x180", "--no-ui"};
     auto args = std::vector<std::string>{gDemo, "--offscreen", "--record", dir + "/clip/", "--frames", "4", "--time", "0.25"};
     args.insert(args.end(), state.begin(), state.end());
     const auto r = runProcess(args, {}, 120);
@@ -131,7 +131,7 @@ TEST(Lecture, FromReproducesAScreenshotByteForByte) {
     const std::string dir = ms::test::outputDir("lecture-from");
     const std::string shot = dir + "/shot.png", again = dir + "/again.png";
     // A preset, a changed parameter, French, a playing animation and an odd size.
-    const auto a = runProcess({gDemo, "--offscreen", "--preset", "gimbal_away", "--set", "camera_yaw=-47.25", "--lang", "fr",
+    const auto a = runProcess({gDemo, "--offscreen", "--preset", "gimbal-away", "--set", "camera_yaw=-47.25", "--lang", "fr",
                                "--size", "700x430", "--time", "0.5", "--screenshot", shot},
                               {}, 60);
     ASSERT_EQ(a.exitCode, 0) << a.err;
@@ -139,7 +139,37 @@ TEST(Lecture, FromReproducesAScreenshotByteForByte) {
     ASSERT_EQ(b.exitCode, 0) << b.err;
     EXPECT_EQ(bytes(shot), bytes(again)) << "--from did not reproduce " << shot;
     EXPECT_EQ(metaValue(again, "language"), "fr");
-    EXPECT_EQ(metaValue(again, "preset"), "gimbal_away");
+    EXPECT_EQ(metaValue(again, "preset"), "gimbal-away");
+}
+
+// Preset names are kebab-case; rotations' were snake_case. The old names still open their preset:
+// on the command line (a lecture's notes) and in an old screenshot's metadata (--from), whose
+// new screenshot then records the new name and the same pixels.
+TEST(Lecture, OldSnakeCaseNamesStillOpenTheirPreset) {
+    const std::string dir = ms::test::outputDir("lecture-old-names");
+    const std::string byNew = dir + "/new.png", byOld = dir + "/old.png", oldShot = dir + "/old-shot.png", again = dir + "/again.png";
+    const std::vector<std::string> common = {"--offscreen", "--size", "320x180"};
+    auto shoot = [&](std::vector<std::string> args, const std::string& out) {
+        args.insert(args.begin(), gDemo);
+        args.insert(args.end(), common.begin(), common.end());
+        args.insert(args.end(), {"--screenshot", out});
+        const auto r = runProcess(args, {}, 60);
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+    };
+    shoot({"--preset", "gimbal-away"}, byNew);
+    shoot({"--preset", "gimbal_away"}, byOld);
+    EXPECT_EQ(metaValue(byOld, "preset"), "gimbal-away");
+    EXPECT_EQ(ms::image::readPng(byOld).rgba, ms::image::readPng(byNew).rgba);
+    // A screenshot an older build wrote: the same state, its preset under the old name.
+    ms::image::Metadata meta;
+    for (const auto& [k, v] : ms::image::readPngText(byNew)) meta.emplace_back(k, k == "preset" ? "gimbal_away" : v);
+    ms::image::writePng(oldShot, ms::image::readPng(byNew), meta);
+    const auto r = runProcess({gDemo, "--offscreen", "--from", oldShot, "--screenshot", again}, {}, 60);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(metaValue(again, "preset"), "gimbal-away");
+    EXPECT_EQ(bytes(again), bytes(byNew)) << "--from an old name did not reproduce the preset";
+    // An unknown name is still refused, the old spelling of nothing included.
+    expectOneLineError(runProcess({gDemo, "--offscreen", "--preset", "gimbal_nowhere"}), 2, "unknown preset 'gimbal_nowhere'");
 }
 
 TEST(Lecture, FromRefusesWhatIsNotItsOwnScreenshot) {
@@ -155,7 +185,7 @@ TEST(Lecture, FromRefusesWhatIsNotItsOwnScreenshot) {
     expectOneLineError(runProcess({gDemo, "--offscreen", "--from", bare}), 2, "no mathsynth metadata");
     expectOneLineError(runProcess({gDemo, "--offscreen", "--from", text}), 2, "not a readable PNG");
     expectOneLineError(runProcess({gDemo, "--offscreen", "--from", dir + "/missing.png"}), 2, "no such file");
-    expectOneLineError(runProcess({gDemo, "--offscreen", "--from", other, "--preset", "cardan_xyz"}), 2, "--preset");
+    expectOneLineError(runProcess({gDemo, "--offscreen", "--from", other, "--preset", "cardan-xyz"}), 2, "--preset");
 }
 
 TEST(Lecture, TeachersPresetsFileLoadsAfterTheBuiltIns) {

@@ -248,9 +248,9 @@ std::vector<std::vector<double>> rowsOf(const glm::dmat3& m) {
 }  // namespace
 
 TEST(Report, RotationsYawPitchRoll) {
-    const Json r = report("rotations", {"--preset", "yaw_pitch_roll"}, "yaw_pitch_roll");
+    const Json r = report("rotations", {"--preset", "yaw-pitch-roll"}, "yaw-pitch-roll");
     ASSERT_EQ(r.kind, Json::Kind::Object);
-    expectFrameworkKeys(r, "rotations", "yaw_pitch_roll");
+    expectFrameworkKeys(r, "rotations", "yaw-pitch-roll");
     const Json& o = r["values"]["orientation"];
     // Z-Y-X intrinsic: R = R_k(γ)·R_j(β)·R_i(α) with (γ, β, α) = (30°, 20°, 10°).
     const glm::dmat3 want = rotZ(rad(30)) * rotY(rad(20)) * rotX(rad(10));
@@ -293,12 +293,12 @@ TEST(Report, RotationsEulerAnglesInTheSlidesLetters) {
 }
 
 TEST(Report, RotationsGimbalLockRank) {
-    const Json r = report("rotations", {"--preset", "gimbal_lock"}, "gimbal_lock");
+    const Json r = report("rotations", {"--preset", "gimbal-lock"}, "gimbal-lock");
     ASSERT_EQ(r.kind, Json::Kind::Object);
     EXPECT_EQ(r["values"]["jacobian"]["rank"].num(), 2);  // pitch 90°: u1 ∥ u3
     EXPECT_NEAR(r["values"]["jacobian"]["det"].num(), 0.0, 1e-5);
     EXPECT_TRUE(r["values"]["orientation"]["gimbal_lock"].boolean);
-    const Json a = report("rotations", {"--preset", "gimbal_away"}, "gimbal_away");
+    const Json a = report("rotations", {"--preset", "gimbal-away"}, "gimbal-away");
     ASSERT_EQ(a.kind, Json::Kind::Object);
     EXPECT_EQ(a["values"]["jacobian"]["rank"].num(), 3);
     EXPECT_NEAR(std::fabs(a["values"]["jacobian"]["det"].num()), std::cos(rad(30)), 1e-4);
@@ -307,7 +307,7 @@ TEST(Report, RotationsGimbalLockRank) {
 TEST(Report, RotationsInterpolatedOrientations) {
     // Yaw −100° to +100°: Q0·Q1 = cos(100°) < 0, so the shortest path goes through 180°; at
     // t = 0.5 slerp is the half turn about k, diag(−1, −1, 1), and Ω = 80°.
-    const Json s = report("rotations", {"--preset", "shortest_path"}, "shortest_path");
+    const Json s = report("rotations", {"--preset", "shortest-path"}, "shortest-path");
     ASSERT_EQ(s.kind, Json::Kind::Object);
     const Json& in = s["values"]["interpolation"];
     EXPECT_NEAR(in["t"].num(), 0.5, 0);
@@ -316,12 +316,12 @@ TEST(Report, RotationsInterpolatedOrientations) {
     EXPECT_NEAR(in["omega_deg"].num(), 80.0, 1e-3);
     EXPECT_TRUE(nearRows(in["methods"]["slerp"]["matrix"], {{-1, 0, 0}, {0, -1, 0}, {0, 0, 1}}, 1e-5));
     // The long way round: halfway is yaw 0, the identity.
-    const Json l = report("rotations", {"--preset", "long_path"}, "long_path");
+    const Json l = report("rotations", {"--preset", "long-path"}, "long-path");
     ASSERT_EQ(l.kind, Json::Kind::Object);
     EXPECT_FALSE(l["values"]["interpolation"]["flipped"].boolean);
     EXPECT_TRUE(nearRows(l["values"]["interpolation"]["methods"]["slerp"]["matrix"], {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, 1e-5));
     // Element-wise lerp of I and R_z(90°) at t = 0.5: [.5 −.5 0; .5 .5 0; 0 0 1], det = 0.5.
-    const Json m = report("rotations", {"--preset", "matrix_lerp"}, "matrix_lerp");
+    const Json m = report("rotations", {"--preset", "matrix-lerp"}, "matrix-lerp");
     ASSERT_EQ(m.kind, Json::Kind::Object);
     const Json& ml = m["values"]["interpolation"]["methods"]["matrix_lerp"];
     EXPECT_TRUE(nearRows(ml["matrix"], {{0.5, -0.5, 0}, {0.5, 0.5, 0}, {0, 0, 1}}, 1e-5));
