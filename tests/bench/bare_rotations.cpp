@@ -1,4 +1,4 @@
-// Baseline for `rotations` (chapter 2), preset interpolate_all: Euler lerp, slerp, nlerp and
+// Baseline for `rotations` (chapter 2), preset interpolate-all: Euler lerp, slerp, nlerp and
 // matrix lerp side by side. The same four aircraft at t = 0.5 between the default keys
 // (−60°, 10°, 0°) and (80°, 50°, 70°), Z-Y-X intrinsic, their nose trails, the three great
 // circles of each station, the key and current points; camera yaw 8°, pitch 12°, distance 10.5.
@@ -19,7 +19,7 @@ const glm::mat4 kCourseToGl(glm::vec4(1, 0, 0, 0), glm::vec4(0, 0, -1, 0), glm::
 }  // namespace
 
 int main(int argc, char** argv) {
-    const bare::Args args = bare::parseArgs(argc, argv, {"interpolate_all"});
+    const bare::Args args = bare::parseArgs(argc, argv, {"interpolate-all"});
     bare::openContext(args.size);
     const bare::Mesh aircraft = bare::upload(ms::geometry::makeAircraft());  // the demo's own mesh
     bare::Sketch sketch;

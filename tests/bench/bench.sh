@@ -40,7 +40,7 @@ cases=(
   "homogeneous|default||bare_homogeneous|"
   "transforms|default||bare_transforms|"
   "projections|perspective|--preset perspective|bare_projections|--preset perspective"
-  "rotations|interpolate_all|--preset interpolate_all|bare_rotations|--preset interpolate_all"
+  "rotations|interpolate-all|--preset interpolate-all|bare_rotations|--preset interpolate-all"
   "lighting|default|--preset default|bare_lighting|--preset default"
   "lighting|four-panels|--preset four-panels|bare_lighting|--preset four-panels"
   "shading|phong single|--set layout=single --set shading=phong|bare_shading|"
