@@ -19,7 +19,7 @@ inline void setLightingUniforms(Program& p, const math::Material& material, std:
     p.set("material.diffuse", material.diffuse);
     p.set("material.specular", material.specular);
     p.set("material.emitted", material.emitted);
-    p.set("material.alpha", material.alpha);
+    p.set("material.shininess", material.shininess);
     const int count = int(std::min(lights.size(), std::size_t(math::kMaxLights)));
     for (int i = 0; i < count; ++i) {
         const math::Light& l = lights[size_t(i)];

@@ -123,7 +123,7 @@ LightTerms shadeLight(const Material& material, const Light& light, const Surfac
     t.specularBase = std::max(base, 0.0f);
     t.specularGuarded = options.specularBehindGuard && t.nDotD <= 0.0f;
     t.specularFactor =
-        t.specularGuarded ? 0.0f : powNonNegative(t.specularBase, std::max(material.alpha, 0.0f));
+        t.specularGuarded ? 0.0f : powNonNegative(t.specularBase, std::max(material.shininess, 0.0f));
     t.specular = material.specular * light.specular * t.specularFactor * t.spotFactor;
     return t;
 }

@@ -52,7 +52,7 @@ struct Material {
     glm::vec3 diffuse{0.8f};   // C_d
     glm::vec3 specular{1.0f};  // C_s
     glm::vec3 emitted{0.0f};   // C_e
-    float alpha = 32.0f;       // α, the shininess: "brillance de l'objet" (>= 0)
+    float shininess = 32.0f;   // α, the shininess: "brillance de l'objet" (>= 0); the slider is `alpha`
 };
 
 // "Type de source lumineuse : ponctuelle, directionnelle, spot".

@@ -283,7 +283,7 @@ private:
         const gl::Blend blend(opacity < 1.0f, gl::Blend::Mode::Alpha, false);  // a ghost: seen through, hiding nothing
         object_->use();
         object_->set("model", model);
-        object_->set("normalCofactor", math::cofactor(glm::mat3(model)));
+        object_->set("cofactor", math::cofactor(glm::mat3(model)));
         object_->set("view", f.view);
         object_->set("proj", f.proj);
         object_->set("lightDir", glm::normalize(kLightDir));

@@ -39,21 +39,21 @@ std::string quatText(const glm::quat& q) {
 
 }  // namespace
 
-void Rotations::drawBody(const glm::mat3& r, const glm::vec3& centre, float scale, const glm::vec3& tint, float tintMix, float alpha) {
+void Rotations::drawBody(const glm::mat3& r, const glm::vec3& centre, float scale, const glm::vec3& tint, float tintMix, float opacity) {
     const glm::mat4 model = glm::translate(glm::mat4(1.0f), toGl(centre)) * kCourseToGl * glm::mat4(r) *
                             glm::scale(glm::mat4(1.0f), glm::vec3(scale));
     body_->set("model", model);
-    body_->set("normalMatrix", ms::math::cofactor(glm::mat3(model)));
+    body_->set("cofactor", ms::math::cofactor(glm::mat3(model)));
     body_->set("tint", tint);
     body_->set("tintMix", tintMix);
-    body_->set("opacity", alpha);
-    const ms::gl::Blend blend(alpha < 1.0f, ms::gl::Blend::Mode::Alpha, false);
+    body_->set("opacity", opacity);
+    const ms::gl::Blend blend(opacity < 1.0f, ms::gl::Blend::Mode::Alpha, false);
     aircraft_.draw();
 }
 
 // The gimbal of the convention: ring n turns about u_n and carries ring n + 1's pivots.
 // Extrinsic X-Y-Z is intrinsic Z-Y-X with the angles reversed: the outer ring is then the third angle's.
-void Rotations::drawGimbal(const glm::vec3& anglesRad, float alpha, bool labels) {
+void Rotations::drawGimbal(const glm::vec3& anglesRad, float opacity, bool labels) {
     auto& g = gizmos();
     const EulerConvention c = convention();
     const bool ex = c.frame == EulerFrame::Extrinsic;
@@ -73,12 +73,12 @@ void Rotations::drawGimbal(const glm::vec3& anglesRad, float alpha, bool labels)
         const float radius = 2.3f - 0.3f * float(n);
         const glm::mat4 model = kCourseToGl * glm::mat4(frame * basis) * glm::scale(glm::mat4(1.0f), glm::vec3(radius));
         body_->set("model", model);
-        body_->set("normalMatrix", ms::math::cofactor(glm::mat3(model)));
+        body_->set("cofactor", ms::math::cofactor(glm::mat3(model)));
         body_->set("tint", kAngleColor[size_t(angleIndex)]);
         body_->set("tintMix", 1.0f);
-        body_->set("opacity", alpha);
+        body_->set("opacity", opacity);
         {
-            const ms::gl::Blend blend(alpha < 1.0f, ms::gl::Blend::Mode::Alpha, false);
+            const ms::gl::Blend blend(opacity < 1.0f, ms::gl::Blend::Mode::Alpha, false);
             ring_.draw();
         }
         if (!labels) continue;

@@ -78,8 +78,8 @@ private:
     std::string eulerProduct() const;
 
     // ---- orientation.cpp
-    void drawBody(const glm::mat3& r, const glm::vec3& centre, float scale, const glm::vec3& tint, float tintMix, float alpha);
-    void drawGimbal(const glm::vec3& anglesRad, float alpha, bool labels);
+    void drawBody(const glm::mat3& r, const glm::vec3& centre, float scale, const glm::vec3& tint, float tintMix, float opacity);
+    void drawGimbal(const glm::vec3& anglesRad, float opacity, bool labels);
     void sphereCircles(ms::gl::Gizmos& g, const glm::vec3& centre, float radius, const glm::vec3& color);
     void drawCourseAxes(float length);
     void renderOrientation(ms::gl::Gizmos& g);

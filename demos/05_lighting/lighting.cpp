@@ -70,7 +70,7 @@ public:
         p.addColor("C_s", &material_.specular, {0.9f, 0.9f, 0.9f}).group("Common").help("the object's specular colour (« la couleur spéculaire »)");
         p.addColor("C_e", &material_.emitted, {0.0f, 0.15f, 0.35f}).group("Common")
             .help("the object's emitted colour (« la couleur émise »), added once; the term is off by default");
-        p.addFloat("alpha", &material_.alpha, 32.0f, 1.0f, 256.0f).group("Object").help("α, the object's shininess (« brillance de l'objet »)");
+        p.addFloat("alpha", &material_.shininess, 32.0f, 1.0f, 256.0f).group("Object").help("α, the object's shininess (« brillance de l'objet »)");
         p.addInt("light_count", &lightCount_, 1, 1, math::kMaxLights).group("Lights").help("beyond the slide's one source: each light's terms are summed");
         const glm::vec3 pos[4] = {{1.8f, 1.5f, 2.2f}, {-3.0f, 1.0f, 1.5f}, {0.5f, 3.0f, -2.5f}, {1.5f, -2.0f, 2.0f}};
         const glm::vec3 tint[4] = {{1.0f, 1.0f, 1.0f}, {0.3f, 0.5f, 1.0f}, {0.4f, 1.0f, 0.4f}, {1.0f, 0.7f, 0.3f}};
@@ -145,7 +145,7 @@ public:
         v["material"]["C_d"] = material_.diffuse;
         v["material"]["C_s"] = material_.specular;
         v["material"]["C_e"] = material_.emitted;
-        v["material"]["alpha"] = material_.alpha;
+        v["material"]["alpha"] = material_.shininess;
         json::Value& lights = v["lights"];
         lights = json::Value::array();
         for (int i = 0; i < lightCount_; ++i) {

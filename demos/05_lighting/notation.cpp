@@ -87,7 +87,7 @@ std::vector<PanelLine> modelLines(const math::Material& m, std::span<const math:
                                                  tuple(lights[size_t(i)].specular)})});
     out.push_back({K::Heading, _("Intrinsic to the objects")});
     out.push_back({K::Formula, i18n::format(_("n, the normal to the surface at the vertex considered;   α = {1}, the object's shininess"),
-                                            {num(m.alpha, 1)})});
+                                            {num(m.shininess, 1)})});
     out.push_back({K::Heading, _("Properties of the surrounding light")});
     for (int i = 0; i < count; ++i) out.push_back({K::Formula, lightLine(i, lights[size_t(i)])});
     return out;

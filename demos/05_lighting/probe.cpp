@@ -129,11 +129,11 @@ std::string readout(const Probe& pr, const math::Material& material, std::span<c
         if (pr.options.specularModel == math::SpecularModel::Phong)
             s += "r = 2 · (n • d) n − d = " + ui::tuple(t.reflectDir) + "   v • r = " + num(t.vDotR) + "\n" +
                  "C_sf = C_s · I_s · (v • r)^α = " + ui::tuple(material.specular) + " · " + ui::tuple(l.specular) + " · " +
-                 num(t.specularBase) + "^" + num(material.alpha, 0);
+                 num(t.specularBase) + "^" + num(material.shininess, 0);
         else
             s += "h = (d + v) / ‖d + v‖ = " + ui::tuple(t.halfDir) + "   n • h = " + num(t.nDotH) + "\n" +
                  "C_sf = C_s · I_s · (n • h)^α = " + ui::tuple(material.specular) + " · " + ui::tuple(l.specular) + " · " +
-                 num(t.specularBase) + "^" + num(material.alpha, 0);
+                 num(t.specularBase) + "^" + num(material.shininess, 0);
         s += (l.type == math::LightType::Spot ? " · " + i18n::format(_("spot {1}"), {num(t.spotFactor)}) : "") + " = " + ui::tuple(t.specular) + "\n";
         if (t.specularGuarded && t.specularBase > 0.0f) s += std::string("! ") + _("n • d <= 0: the behind-guard sets C_sf to 0") + "\n";
     }

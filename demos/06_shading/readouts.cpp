@@ -218,7 +218,7 @@ std::vector<std::string> interpolationLines(const math::Light& light, const math
         i18n::format(_("d = −direction / ‖direction‖ = {1}: the slide's d, « direction de la source de lumière »"),
                      {ui::tuple(math::lightDirAt(light, glm::vec3(0.0f)))}),
         i18n::format(_("C_a = {1} (its own colour, as on the slide)   C_d = {2}   C_s = {3}   α = {4}"),
-                     {ui::tuple(material.ambient), ui::tuple(material.diffuse), ui::tuple(material.specular), ui::num(material.alpha, 1)}),
+                     {ui::tuple(material.ambient), ui::tuple(material.diffuse), ui::tuple(material.specular), ui::num(material.shininess, 1)}),
         _("Beyond the slide: the colours Ci are the course's model C_af + C_df + C_sf with max(0, n • d), max(0, v • r) and "
           "C_f bounded to [0, 1]; a vertex's own colour multiplies C_a and C_d"),
     };

@@ -86,7 +86,7 @@ public:
         p.addColor("C_a", &material_.ambient, 0.2f * glm::vec3(0.8f, 0.3f, 0.2f)).group("Material").help("the object's ambient colour (« la couleur ambiante »)");
         p.addColor("C_d", &material_.diffuse, {0.8f, 0.3f, 0.2f}).group("Material").help("the object's diffuse colour (« la couleur de diffusion »)");
         p.addColor("C_s", &material_.specular, glm::vec3(0.8f)).group("Material").help("the object's specular colour (« la couleur spéculaire »)");
-        p.addFloat("alpha", &material_.alpha, 32.0f, 1.0f, 256.0f).group("Material").help("α, the object's shininess (« brillance de l'objet »)");
+        p.addFloat("alpha", &material_.shininess, 32.0f, 1.0f, 256.0f).group("Material").help("α, the object's shininess (« brillance de l'objet »)");
         p.addBool("count_work", &countWork_, false).help("count each mode's work: vertices and fragments that compute the model");
         p.addBool("lit", &lit_, true).help("off: the vertex colours themselves, without lighting");
         p.addBool("perspective_correct", &perspectiveCorrect_, true)
@@ -155,7 +155,7 @@ public:
         v["material"]["C_a"] = material().ambient;
         v["material"]["C_d"] = material_.diffuse;
         v["material"]["C_s"] = material_.specular;
-        v["material"]["alpha"] = material_.alpha;
+        v["material"]["alpha"] = material_.shininess;
         if (const ProbeReadout* r = probeReadout()) v["probe"] = r->values;
         else if (!soup_.triangles.empty()) v["largest_triangle"] = shading::toJson(meshReadout());
     }

@@ -6,7 +6,7 @@ layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec3 inColor;
 
 uniform mat4 model;           // M, the product of the steps
-uniform mat3 normalCofactor;  // cofactor of M's 3x3 block: defined even when det M = 0
+uniform mat3 cofactor;        // cofactor of M's 3x3 block: defined even when det M = 0
 uniform mat4 view;
 uniform mat4 proj;
 
@@ -15,7 +15,7 @@ out vec3 faceColor;
 
 void main() {
     vec4 q = model * vec4(inPosition, 1.0);  // q = M·p, p with w = 1
-    normalWorld = normalCofactor * inNormal;
+    normalWorld = cofactor * inNormal;
     faceColor = inColor;
     gl_Position = proj * view * q;
 }

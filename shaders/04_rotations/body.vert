@@ -6,7 +6,7 @@ layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec3 inColor;
 
 uniform mat4 model;
-uniform mat3 normalMatrix;  // cofactor matrix of the model's 3x3 block: det·M^-T, defined even when det = 0
+uniform mat3 cofactor;  // the cofactor matrix of the model's 3x3 block: det·M^-T, defined even when det = 0
 uniform mat4 view;
 uniform mat4 proj;
 
@@ -14,7 +14,7 @@ out vec3 normalView;
 out vec3 baseColor;
 
 void main() {
-    normalView = mat3(view) * (normalMatrix * inNormal);
+    normalView = mat3(view) * (cofactor * inNormal);
     baseColor = inColor;
     gl_Position = proj * view * model * vec4(inPosition, 1.0);
 }

@@ -49,7 +49,7 @@ struct Material {
     vec3 diffuse;     // C_d
     vec3 specular;    // C_s
     vec3 emitted;     // C_e
-    float alpha;      // α, the shininess
+    float shininess;  // α, the shininess (the slider `alpha`)
 };
 
 struct Light {
@@ -149,7 +149,7 @@ LightTerms shadeLight(Material material, Light light, vec3 position, vec3 normal
         base = dot(n, halfDir);  // n • h
     }
     bool guarded = options.specularBehindGuard && nDotD <= 0.0;
-    float specularFactor = guarded ? 0.0 : powNonNegative(base, material.alpha);  // 0 for v • r <= 0, 1 for α <= 0
+    float specularFactor = guarded ? 0.0 : powNonNegative(base, material.shininess);  // 0 for v • r <= 0, 1 for α <= 0
     t.specular = material.specular * light.specular * specularFactor * spotFactor;  // C_sf = C_s · I_s · (v • r)^α
     if (noDirection) {
         t.diffuse = vec3(0.0);
@@ -178,7 +178,7 @@ LightTerms exerciseTerms(LightTerms t, Material material, Light light, vec3 posi
     if (n == vec3(0.0) || d == vec3(0.0)) return t;
     t.ambient = ambientTerm(material.ambient, light.ambient);
     t.diffuse = diffuseTerm(material.diffuse, light.diffuse, n, d);
-    t.specular = specularTerm(material.specular, light.specular, n, d, v, material.alpha);
+    t.specular = specularTerm(material.specular, light.specular, n, d, v, material.shininess);
     return t;
 }
 #endif

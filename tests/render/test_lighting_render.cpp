@@ -37,7 +37,7 @@ struct LitScene {
         material.diffuse = {0.7f, 0.5f, 0.9f};
         material.specular = {0.9f, 0.8f, 0.6f};
         material.emitted = {0.1f, 0.3f, 0.2f};
-        material.alpha = 16.0f;
+        material.shininess = 16.0f;
         // the case: light at 45° from n, viewer along n, α = 16
         light.type = mm::LightType::Directional;
         light.direction = -glm::normalize(glm::vec3(1.0f, 1.0f, 0.0f));
@@ -57,7 +57,7 @@ struct LitScene {
         std::vector<std::string> a = {"--no-ui", "--set", "object=plane", "--set", "show_light=false", "--set", "light_count=" + std::to_string(lightCount),
             "--set", "C_a=" + n3(material.ambient), "--set", "C_d=" + n3(material.diffuse),
             "--set", "C_s=" + n3(material.specular), "--set", "C_e=" + n3(material.emitted),
-            "--set", "alpha=" + std::to_string(material.alpha),
+            "--set", "alpha=" + std::to_string(material.shininess),
             "--set", std::string("light1_type=") + types[int(light.type)],
             "--set", "light1_position=" + n3(light.position), "--set", "light1_direction=" + n3(light.direction),
             "--set", "light1_I_a=" + n3(light.ambient), "--set", "light1_I_d=" + n3(light.diffuse),
@@ -288,7 +288,7 @@ LitScene belowTheSurface(bool clamp, bool guard) {
     s.light.diffuse = glm::vec3(1.0f);
     s.material.specular = glm::vec3(0.9f);
     s.light.specular = glm::vec3(1.0f);
-    s.material.alpha = 1.0f;
+    s.material.shininess = 1.0f;
     s.camera.yawDeg = 90.0f;  // the eye towards +x, low: v • r > 0 on the dark side
     s.camera.pitchDeg = 20.0f;
     s.options.clampNDotD = clamp;

@@ -184,7 +184,7 @@ TEST(ShadingRender, LitModesMatchTheirOwnRecipe) {
         m.ambient = 0.2f * cd * color;
         m.diffuse = cd * color;
         m.specular = cs;
-        m.alpha = alpha;
+        m.shininess = alpha;
         math::Light l;
         l.type = math::LightType::Directional;
         l.direction = glm::normalize(lightDir);

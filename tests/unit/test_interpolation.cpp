@@ -303,7 +303,7 @@ TEST(Interpolation, CoarseSphereHighlightMidTriangleWithTheCourseModel) {
     material.ambient = glm::vec3(0.1f);
     material.diffuse = glm::vec3(0.4f);
     material.specular = glm::vec3(0.5f);
-    material.alpha = 64.0f;
+    material.shininess = 64.0f;
     const Light lights[] = {light};
     const VertexShade courseModel = [&](const glm::vec3& pos, const glm::vec3& n, const glm::vec3& color) {
         Material m = material;

@@ -44,7 +44,7 @@ Material testMaterial() {
     m.diffuse = {0.8f, 0.5f, 0.25f};
     m.specular = {0.9f, 0.6f, 0.3f};
     m.emitted = {0.05f, 0.1f, 0.15f};
-    m.alpha = 16.0f;
+    m.shininess = 16.0f;
     return m;
 }
 
@@ -67,7 +67,7 @@ glm::vec3 closedForm(const Material& m, const Light& l, float dDeg, float vDeg) 
     const glm::vec3 ambient = m.ambient * l.ambient;                           // C_a · I_a
     const glm::vec3 diffuse = m.diffuse * l.diffuse * std::max(nDotD, 0.0f);  // C_d · I_d · (n • d)
     const glm::vec3 specular =
-        nDotD > 0.0f ? m.specular * l.specular * std::pow(std::max(vDotR, 0.0f), m.alpha) : glm::vec3(0.0f);
+        nDotD > 0.0f ? m.specular * l.specular * std::pow(std::max(vDotR, 0.0f), m.shininess) : glm::vec3(0.0f);
     return ambient + diffuse + specular;
 }
 
@@ -96,7 +96,7 @@ TEST(Lighting, SpecularFollowsCosinePowerOfTheAngleToR) {
     Material m = testMaterial();
     const glm::vec3 d = atAngleFromZ(30.0f);  // r is at −30°
     for (float alpha : {1.0f, 2.5f, 16.0f, 100.0f}) {
-        m.alpha = alpha;
+        m.shininess = alpha;
         for (float phiDeg : {0.0f, 10.0f, 25.0f, 60.0f}) {
             const glm::vec3 v = atAngleFromZ(-30.0f + phiDeg);
             const LightTerms t = shadeLight(m, testLight(d), {glm::vec3(0.0f), kNormal, v});
@@ -166,7 +166,7 @@ TEST(Lighting, BlinnAndPhongDifferAtLight45ViewerOnNormal) {
     // The case: light at 45°, viewer along n, α = 16.
     Material m = testMaterial();
     m.specular = glm::vec3(1.0f);
-    m.alpha = 16.0f;
+    m.shininess = 16.0f;
     Light l = directionalTowards(atAngleFromZ(45.0f));
     const SurfacePoint p{glm::vec3(0.0f), kNormal, kNormal};
     LightingOptions phong, blinn;
@@ -217,7 +217,7 @@ TEST(Lighting, NDotDClampRemovesNegativeLight) {
 TEST(Lighting, SpecularBehindGuard) {
     // Light behind the surface (n • d = −0.8) and a grazing viewer who sees v • r > 0.
     Material m = testMaterial();
-    m.alpha = 1.0f;
+    m.shininess = 1.0f;
     const glm::vec3 d(0.6f, 0.0f, -0.8f);
     const glm::vec3 v = glm::normalize(glm::vec3(-0.9f, 0.0f, 0.3f));
     const Light l = testLight(d);
@@ -412,7 +412,7 @@ TEST(Lighting, HardCasesAreFlaggedNotNaN) {
     std::uniform_real_distribution<float> alpha(0.0f, 200.0f);
     for (int k = 0; k < 2000; ++k) {
         Material mm = m;
-        mm.alpha = alpha(rng);
+        mm.shininess = alpha(rng);
         Light l;
         l.type = static_cast<LightType>(k % 3);
         l.position = {u(rng), u(rng), u(rng)};
