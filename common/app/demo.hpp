@@ -108,7 +108,7 @@ public:
     virtual std::vector<BenchRow> benchRows() const { return {}; }
 
 protected:
-    // Loads a program from the demo's shader folder ("scene.vert"), or from the
+    // Loads a program from the demo's shader folder ("lighting.vert"), or from the
     // shader root when the path has a folder ("common/gizmo.vert"); `defines` make a
     // variant (gl::ShaderLibrary::load), cheap to ask for again every frame.
     gl::Program& loadProgram(const std::string& vert, const std::string& frag, const std::string& defines = "");

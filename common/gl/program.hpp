@@ -73,7 +73,7 @@ public:
     // stderr; the error itself is always one line (file, line, the first error).
     void setVerbose(bool verbose) { verbose_ = verbose; }
 
-    // Paths relative to the root, e.g. "01_homogeneous/scene.vert". Throws
+    // Paths relative to the root, e.g. "01_homogeneous/homogeneous.vert". Throws
     // RuntimeError naming the file and line on a missing file or a GLSL error.
     // `defines` ("#define NAME VALUE" lines) go right after #version in both stages: a
     // variant of the program, compiled on its first load and returned by the next ones

@@ -74,7 +74,7 @@ public:
     }
 
     void init() override {
-        gpuPoint_ = &loadProgram("gpu_point.vert", "gpu_point.frag");
+        gpuPoint_ = &loadProgram("homogeneous.vert", "homogeneous.frag");
         gpuPointMesh_.upload({{geometry::Vertex{}}, {0}, geometry::Primitive::Points});  // one vertex: the shader places it at `point`
     }
 

@@ -87,7 +87,7 @@ public:
     }
 
     void init() override {
-        object_ = &loadProgram("object.vert", "object.frag");
+        object_ = &loadProgram("transforms.vert", "transforms.frag");
         const geometry::MeshData letter = makeLetterF();
         letterF_.upload(letter);
         mesh_ = geometry::tessellation(letter);

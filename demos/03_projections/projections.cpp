@@ -120,8 +120,8 @@ void Projections::declareParams(ms::Params& p) {
 }
 
 void Projections::init() {
-    scene_ = &loadProgram("scene.vert", "scene.frag");
-    depth_ = &loadProgram("scene.vert", "depth.frag");
+    scene_ = &loadProgram("projections.vert", "projections.frag");
+    depth_ = &loadProgram("projections.vert", "depth.frag");
     // The ground, and a corridor of boxes on both sides of the rails (seed frame: k ahead).
     ms::geometry::MeshData solids;
     for (int i = 0; i < 7; ++i) {

@@ -92,7 +92,7 @@ void Rotations::declareParams(ms::Params& p) {
 }
 
 void Rotations::init() {
-    body_ = &loadProgram("body.vert", "body.frag");
+    body_ = &loadProgram("rotations.vert", "rotations.frag");
     aircraft_.upload(ms::geometry::makeAircraft());
     ring_.upload(ms::geometry::makeGimbalRing());
 }

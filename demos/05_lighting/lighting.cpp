@@ -218,7 +218,7 @@ private:
         glEnable(GL_DEPTH_TEST);  // also called between gizmo flushes (the probe's second pass)
         glDisable(GL_CULL_FACE);
         const std::span<const math::Light> lights = std::span(lights_).first(size_t(lightCount_));
-        gl::Program& scene = loadProgram("scene.vert", "scene.frag",
+        gl::Program& scene = loadProgram("lighting.vert", "lighting.frag",
                                          gl::lightingDefines(lights, o) + (probeTargets ? "#define PROBE_OUTPUTS 1\n" : ""));
         scene.use();
         scene.set("model", model());

@@ -2,7 +2,7 @@
 // yaw −165°, pitch 40°, distance 7) and the image view through M side by side, each drawing the
 // corridor of 14 boxes, the ground, its grid and the 42 sleepers and 2 rails; the outside view
 // adds the construction (eye frame arrows, the eye, the plane z = f blended, the frustum, the
-// rays and their images, p, the vanishing point). Boxes lit per vertex, as the demo's scene.vert.
+// rays and their images, p, the vanishing point). Boxes lit per vertex, as the demo's projections.vert.
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 

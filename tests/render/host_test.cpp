@@ -114,7 +114,7 @@ fs::path brokenTransformsShaders(const std::string& dir) {
     const fs::path shaders = fs::path(dir) / "shaders";
     fs::remove_all(shaders);
     fs::copy(fs::path(MATHSYNTH_SHADER_DIR), shaders, fs::copy_options::recursive);
-    std::ofstream broken(shaders / "02_transforms" / "object.frag", std::ios::app);
+    std::ofstream broken(shaders / "02_transforms" / "transforms.frag", std::ios::app);
     broken << "\nthis is not GLSL;\n";
     return shaders;
 }
@@ -224,7 +224,7 @@ TEST(Host, AChapterThatFailsLeavesTheCurrentOneRunning) {
     EXPECT_EQ(steps[0].id, "homogeneous") << "not back on the chapter that was shown";
     EXPECT_TRUE(steps[1].opened) << "the next chapter did not open after the failure";
     EXPECT_NE(r.err.find("cannot open chapter transforms: "), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("object.frag:"), std::string::npos) << "the error does not name the shader file: " << r.err;
+    EXPECT_NE(r.err.find("transforms.frag:"), std::string::npos) << "the error does not name the shader file: " << r.err;
     EXPECT_NE(r.err.find("staying on homogeneous"), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     expectSameBelowTheBanner(dir, "homogeneous after the failure", image::readPng(dir + "/01-homogeneous.png"),
@@ -247,7 +247,7 @@ TEST(Host, ThenFallsBackOnTheChapterThatWasShown) {
                                     env(dir), 120);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.err.find("cannot open chapter transforms: "), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("object.frag:"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("transforms.frag:"), std::string::npos) << r.err;
     expectSameBelowTheBanner(dir, "--then transforms (broken): rotations", image::readPng(failed), standalone(dir, "rotations"));
 }
 

@@ -1,5 +1,5 @@
 // Analytic render tests for the homogeneous demo: the GPU's division by w
-// (shaders/01_homogeneous/gpu_point.vert) against the C++ normalisation
+// (shaders/01_homogeneous/homogeneous.vert) against the C++ normalisation
 // (common/math/homogeneous), through rendered pixels.
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Analytic render tests for the transforms demo: points of the F drawn by
-// shaders/02_transforms/object.vert land where ms::math::compose sends them, with the
-// shade its transformed normal gives (object.frag), on the pixels the camera predicts.
+// shaders/02_transforms/transforms.vert land where ms::math::compose sends them, with the
+// shade its transformed normal gives (transforms.frag), on the pixels the camera predicts.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -47,7 +47,7 @@ glm::vec3 faceColor(const glm::vec3& n) {
     return glm::vec3(0.0f);
 }
 
-// object.frag: ambient 0.4·C plus two-sided diffuse 0.6·C·|n·d|, n the transformed normal.
+// transforms.frag: ambient 0.4·C plus two-sided diffuse 0.6·C·|n·d|, n the transformed normal.
 glm::vec3 shaded(const glm::vec3& color, const glm::mat4& m, const glm::vec3& normal) {
     const glm::vec3 n = glm::normalize(glm::transpose(glm::inverse(glm::mat3(m))) * normal);  // oracle: inverse transpose
     return color * (0.4f + 0.6f * std::fabs(glm::dot(n, kLightDir)));
