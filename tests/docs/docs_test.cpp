@@ -144,3 +144,109 @@ TEST(DocsPages, TheChecksSeeAnEmptyOrMissingBlock) {
     EXPECT_EQ(collapsed(b.text), "q = T·p");
     EXPECT_FALSE(formulaBlock("## The slides' formulas\n\n```\nq = T·p\n", kHeadingEn).found);
 }
+
+// README's "Code names" table: one name per quantity from the slider to the uniform. Each row's
+// parameter is declared by each of its demos, its C++ name is in their sources (or common/math),
+// its uniform is declared in their shaders (or shaders/common) and set from C++; the last
+// column's names are no uniform of those demos (rotations' cofactor once was `normalMatrix`).
+namespace {
+struct CodeNameRow {
+    std::vector<std::string> demos, parameter, cpp, uniform, never;
+    std::string line;
+};
+
+std::vector<std::string> backquoted(const std::string& cell) {
+    std::vector<std::string> names;
+    for (size_t open = cell.find('`'); open != std::string::npos; open = cell.find('`', open + 1)) {
+        const size_t close = cell.find('`', open + 1);
+        if (close == std::string::npos) throw std::runtime_error("README.md code names: an unclosed ` in: " + cell);
+        names.push_back(cell.substr(open + 1, close - open - 1));
+        open = close;
+    }
+    return names;
+}
+
+std::vector<CodeNameRow> codeNames() {
+    std::istringstream in(readText(sourceRoot() / "README.md"));
+    std::vector<CodeNameRow> rows;
+    bool inSection = false;
+    for (std::string line; std::getline(in, line);) {
+        if (line.rfind("## ", 0) == 0) inSection = line == "## Code names / Noms dans le code";
+        if (!inSection || line.rfind("| `", 0) != 0) continue;
+        std::vector<std::string> cells;
+        for (size_t at = 1, bar; (bar = line.find('|', at)) != std::string::npos; at = bar + 1) cells.push_back(line.substr(at, bar - at));
+        if (cells.size() != 6) throw std::runtime_error("README.md code names: not 6 columns: " + line);
+        rows.push_back({backquoted(cells[0]), backquoted(cells[2]), backquoted(cells[3]), backquoted(cells[4]), backquoted(cells[5]), line});
+    }
+    return rows;
+}
+
+// The text of every file under `dir` whose name ends with one of `exts`.
+std::string filesText(const fs::path& dir, std::initializer_list<const char*> exts) {
+    std::string all;
+    for (const auto& e : fs::recursive_directory_iterator(dir)) {
+        const std::string ext = e.path().extension().string();
+        for (const char* x : exts)
+            if (e.is_regular_file() && ext == x) all += readText(e.path()) + "\n";
+    }
+    return all;
+}
+
+// demos/NN_topic for a demo id ("rotations" -> demos/04_rotations).
+std::string topicOf(const std::string& demo) {
+    for (const auto& e : fs::directory_iterator(sourceRoot() / "demos")) {
+        const std::string name = e.path().filename().string();
+        if (name.size() > demo.size() + 1 && name.compare(name.size() - demo.size() - 1, std::string::npos, "_" + demo) == 0) return name;
+    }
+    throw std::runtime_error("README.md code names: no demos/NN_" + demo);
+}
+
+bool hasWord(const std::string& text, const std::string& word) {
+    return std::regex_search(text, std::regex("(^|[^A-Za-z0-9_])" + std::regex_replace(word, std::regex("[.]"), "\\.") + "($|[^A-Za-z0-9_])"));
+}
+
+// `material.shininess` is declared as the field `shininess` of a uniform struct `material`.
+bool declaresUniform(const std::string& glsl, const std::string& name) {
+    const size_t dot = name.find('.');
+    if (dot == std::string::npos) return std::regex_search(glsl, std::regex("uniform\\s+\\w+\\s+" + name + "\\s*[;\\[]"));
+    return std::regex_search(glsl, std::regex("uniform\\s+\\w+\\s+" + name.substr(0, dot) + "\\s*;")) &&
+           std::regex_search(glsl, std::regex("\\n\\s*\\w+\\s+" + name.substr(dot + 1) + "\\s*;"));
+}
+}  // namespace
+
+TEST(CodeNames, EveryRowIsTheNameTheCodeUses) {
+    const std::vector<CodeNameRow> rows = codeNames();
+    ASSERT_GE(rows.size(), 5u) << "README.md's \"## Code names / Noms dans le code\" table is missing";
+    const std::string common = filesText(sourceRoot() / "common", {".cpp", ".hpp"});
+    const std::string commonGlsl = filesText(sourceRoot() / "shaders" / "common", {".glsl", ".vert", ".frag"});
+    for (const CodeNameRow& row : rows) {
+        ASSERT_FALSE(row.demos.empty()) << row.line;
+        for (const std::string& demo : row.demos) {
+            const std::string topic = topicOf(demo);
+            const std::string cpp = filesText(sourceRoot() / "demos" / topic, {".cpp", ".hpp"});
+            const std::string glsl = filesText(sourceRoot() / "shaders" / topic, {".glsl", ".vert", ".frag"}) + commonGlsl;
+            for (const std::string& p : row.parameter)
+                EXPECT_TRUE(std::regex_search(cpp, std::regex("add\\w+\\(\\s*\"" + p + "\""))) << demo << " declares no parameter '" << p << "': " << row.line;
+            for (const std::string& c : row.cpp) EXPECT_TRUE(hasWord(cpp, c) || hasWord(common, c)) << demo << ": no C++ name '" << c << "': " << row.line;
+            for (const std::string& u : row.uniform) {
+                EXPECT_TRUE(declaresUniform(glsl, u)) << demo << "'s shaders declare no uniform '" << u << "': " << row.line;
+                EXPECT_TRUE(cpp.find("set(\"" + u + "\"") != std::string::npos || common.find("set(\"" + u + "\"") != std::string::npos)
+                    << "no C++ sets the uniform '" << u << "' for " << demo << ": " << row.line;
+            }
+            for (const std::string& n : row.never) {
+                EXPECT_FALSE(declaresUniform(glsl, n)) << demo << "'s shaders still declare the uniform '" << n << "': " << row.line;
+                EXPECT_EQ(cpp.find("set(\"" + n + "\""), std::string::npos) << demo << " still sets a uniform '" << n << "': " << row.line;
+            }
+        }
+    }
+}
+
+// The check itself sees a wrong name: a cofactor uploaded as normalMatrix, a shininess called alpha.
+TEST(CodeNames, TheCheckSeesAForbiddenUniform) {
+    EXPECT_TRUE(declaresUniform("uniform mat3 normalMatrix;  // cofactor", "normalMatrix"));
+    EXPECT_FALSE(declaresUniform("uniform mat3 cofactor;", "normalMatrix"));
+    EXPECT_TRUE(declaresUniform("struct Material {\n    float alpha;\n};\nuniform Material material;\n", "material.alpha"));
+    EXPECT_FALSE(declaresUniform("struct Material {\n    float shininess;\n};\nuniform Material material;\n", "material.alpha"));
+    EXPECT_TRUE(hasWord("x = material_.shininess;", "shininess"));
+    EXPECT_FALSE(hasWord("x = shininessScale;", "shininess"));
+}
