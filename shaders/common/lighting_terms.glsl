@@ -14,11 +14,11 @@ vec3 diffuseTerm(vec3 C_d, vec3 I_d, vec3 n, vec3 d) {
     return C_d * I_d * max(dot(n, d), 0.0);
 }
 
-vec3 specularTerm(vec3 C_s, vec3 I_s, vec3 n, vec3 d, vec3 v, float shininess) {
+vec3 specularTerm(vec3 C_s, vec3 I_s, vec3 n, vec3 d, vec3 v, float alpha) {
     float nDotD = dot(n, d);
     if (nDotD <= 0.0) return vec3(0.0);  // the light is behind the surface: no highlight
     vec3 r = 2.0 * nDotD * n - d;
     float vDotR = max(dot(v, r), 0.0);
-    float factor = shininess <= 0.0 ? 1.0 : (vDotR <= 0.0 ? 0.0 : pow(vDotR, shininess));  // (v • r)^α
+    float factor = alpha <= 0.0 ? 1.0 : (vDotR <= 0.0 ? 0.0 : pow(vDotR, alpha));
     return C_s * I_s * factor;
 }
