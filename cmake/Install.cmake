@@ -1,7 +1,7 @@
 # `cmake --install` to the FHS layout, and `./run package` (CPack's DEB generator): the lab's
 # machines (docs/packaging.md). core/config.hpp finds all of it relative to the installed program:
 #   bin/mathsynth (the chooser and host), bin/mathsynth-CHAPTER, bin/mathsynth-check, bin/mathsynth-grade
-#   share/mathsynth/{shaders,exercises}     the shaders, the pristine exercise stubs
+#   share/mathsynth/{shaders,demos,exercises}  the shaders, each demo's presets.ini, the pristine exercise stubs
 #   include/mathsynth, LIBDIR/mathsynth     what a student's code compiles against and links
 #   share/locale/fr/LC_MESSAGES/mathsynth.mo, LIBDIR/mathsynth/locale (core/language.cpp)
 #   share/applications, share/icons/hicolor, share/metainfo, share/man/man1, share/bash-completion
@@ -43,6 +43,8 @@ install(CODE "
 set(datadir ${CMAKE_INSTALL_DATADIR}/mathsynth)
 set(libdir ${CMAKE_INSTALL_LIBDIR}/mathsynth)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/shaders/ DESTINATION ${datadir}/shaders)
+# Each demo's presets and captions (demos/NN_topic/presets.ini, core/config.hpp: demoDir).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/demos/ DESTINATION ${datadir}/demos FILES_MATCHING PATTERN presets.ini)
 # The stubs (exercises/NN_topic/*), what mathsynth-check copies into ~/mathsynth-exercises.
 file(GLOB stub_dirs LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/exercises/[0-9][0-9]_*)
 install(DIRECTORY ${stub_dirs} DESTINATION ${datadir}/exercises)

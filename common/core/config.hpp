@@ -21,6 +21,7 @@ extern const char* const kSourceDir;  // the source tree, for the tests (they ru
 // True when the running program is an installed copy (PREFIX/bin beside PREFIX/share/mathsynth).
 bool installed();
 const char* shaderDir();          // shaders/ | PREFIX/share/mathsynth/shaders
+const char* demoDir();            // demos/ | PREFIX/share/mathsynth/demos: NN_topic/presets.ini
 const char* localeDir();          // build/locale | PREFIX/share/locale (fr/LC_MESSAGES/mathsynth.mo)
 const char* ownLocaleDir();       // build/locale/runtime | PREFIX/LIBDIR/mathsynth/locale (mathsynth.utf8, core/language.cpp)
 const char* fontFile();           // the UI font: found at configure time (fonts-dejavu-core's file when installed)
@@ -35,6 +36,7 @@ const std::vector<std::string>& exerciseIncludeDirs();
 }  // namespace ms::config
 
 #define MATHSYNTH_SHADER_DIR (::ms::config::shaderDir())
+#define MATHSYNTH_DEMO_DIR (::ms::config::demoDir())
 #define MATHSYNTH_LOCALE_DIR (::ms::config::localeDir())
 #define MATHSYNTH_FONT_FILE (::ms::config::fontFile())
 #define MATHSYNTH_SOURCE_DIR (::ms::config::kSourceDir)

@@ -1,5 +1,5 @@
 // mathsynth 2 — Rotations: the demo's class, shared by its views, one file each:
-//   rotations.cpp      the parameters and presets, the four representations kept in step
+//   rotations.cpp      the parameters (presets.ini: the presets), the four representations kept in step
 //                      (paramsChanged), the panel's frame and --report
 //   orientation.cpp    the aircraft, its gimbal and its axis u; the four representations' panel
 //   interpolation.cpp  Euler lerp, slerp, nlerp and matrix lerp side by side
@@ -78,8 +78,8 @@ private:
     std::string eulerProduct() const;
 
     // ---- orientation.cpp
-    void drawBody(const glm::mat3& r, const glm::vec3& centre, float scale, const glm::vec3& tint, float tintMix, float alpha);
-    void drawGimbal(const glm::vec3& anglesRad, float alpha, bool labels);
+    void drawBody(const glm::mat3& r, const glm::vec3& centre, float scale, const glm::vec3& tint, float tintMix, float opacity);
+    void drawGimbal(const glm::vec3& anglesRad, float opacity, bool labels);
     void sphereCircles(ms::gl::Gizmos& g, const glm::vec3& centre, float radius, const glm::vec3& color);
     void drawCourseAxes(float length);
     void renderOrientation(ms::gl::Gizmos& g);
