@@ -27,7 +27,7 @@
 
 #include "app/chapters.hpp"
 #include "core/errors.hpp"
-#include "app/number.hpp"
+#include "core/number.hpp"
 #include "gl/framebuffer.hpp"
 #include "gl/gl.hpp"
 #include "image/image.hpp"

@@ -72,7 +72,6 @@ add_library(mathsynth STATIC
   app/host.cpp
   app/input.cpp
   app/notices.cpp
-  app/number.cpp
   app/offscreen_loop.cpp
   app/options.cpp
   app/outputs.cpp
@@ -90,6 +89,7 @@ add_library(mathsynth STATIC
   app/window_loop.cpp
   core/bench_table.cpp
   core/json.cpp
+  core/number.cpp
   geometry/bodies.cpp
   app/preset_file.cpp
   app/recorder.cpp

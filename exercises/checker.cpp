@@ -26,7 +26,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
-#include "app/number.hpp"
+#include "core/number.hpp"
 #include "exercise/exercise.hpp"
 #include "core/language.hpp"
 #include "core/config.hpp"

@@ -35,7 +35,7 @@
 #include <sstream>
 #include <thread>
 
-#include "app/number.hpp"
+#include "core/number.hpp"
 #include "core/config.hpp"
 #include "core/errors.hpp"
 #include "core/language.hpp"

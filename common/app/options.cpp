@@ -4,7 +4,7 @@
 #include <cstdlib>
 
 #include "core/errors.hpp"
-#include "app/number.hpp"
+#include "core/number.hpp"
 #include "app/params.hpp"
 #include "core/language.hpp"
 #include "core/read_file.hpp"
@@ -20,7 +20,7 @@ namespace {
     throw UsageError(format(_("bad value '{1}' for {2}: allowed {3}"), {excerpt(v), flag, allowed}));
 }
 
-// Every number goes through the one grammar (app/number.hpp); the message quotes the whole value.
+// Every number goes through the one grammar (core/number.hpp); the message quotes the whole value.
 double number(const std::string& flag, const std::string& v, double lo, double hi, const char* allowed) {
     double d = 0.0;
     num::throwIfRefused(num::readReal(v, lo, hi, d), v, flag, allowed);

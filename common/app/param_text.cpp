@@ -11,7 +11,7 @@
 
 #include "core/errors.hpp"
 #include "core/language.hpp"
-#include "app/number.hpp"
+#include "core/number.hpp"
 
 namespace ms {
 

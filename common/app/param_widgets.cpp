@@ -9,7 +9,7 @@
 #include <string>
 
 #include "core/language.hpp"
-#include "app/number.hpp"
+#include "core/number.hpp"
 #include "ui/theme_style.hpp"
 #include "ui/widgets.hpp"
 

@@ -4,7 +4,7 @@
 #include <set>
 
 #include "core/errors.hpp"
-#include "app/number.hpp"
+#include "core/number.hpp"
 #include "image/image.hpp"
 #include "core/language.hpp"
 #include "core/read_file.hpp"

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "app/number.hpp"
+#include "core/number.hpp"
 #include "core/language.hpp"
 
 namespace ms::exercise {

@@ -28,7 +28,7 @@
 #include <unistd.h>
 
 #include "core/config.hpp"
-#include "app/number.hpp"
+#include "core/number.hpp"
 #include "core/language.hpp"
 #include "exercise/glsl_image.hpp"
 #include "exercise/todo.hpp"

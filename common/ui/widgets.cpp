@@ -7,7 +7,7 @@
 #include <imgui.h>
 #include <vector>
 
-#include "app/number.hpp"
+#include "core/number.hpp"
 #include "core/language.hpp"
 #include "ui/theme_style.hpp"
 

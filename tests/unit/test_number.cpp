@@ -1,10 +1,10 @@
-// The one number grammar (app/number.hpp) every flag and parameter uses.
+// The one number grammar (core/number.hpp) every flag and parameter uses.
 #include <gtest/gtest.h>
 
 #include <cfloat>
 
 #include "core/errors.hpp"
-#include "app/number.hpp"
+#include "core/number.hpp"
 #include "core/language.hpp"
 
 using namespace ms::num;

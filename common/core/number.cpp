@@ -1,4 +1,4 @@
-#include "app/number.hpp"
+#include "core/number.hpp"
 
 #include <algorithm>
 #include <charconv>
