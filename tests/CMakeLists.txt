@@ -61,7 +61,7 @@ find_package(X11 REQUIRED)
 add_executable(lecture_hall_test window/lecture_hall_test.cpp)
 target_link_libraries(lecture_hall_test PRIVATE mathsynth_test_support X11::X11)
 add_test(NAME window.lecture_hall
-         COMMAND xvfb-run -a -s "-screen 0 1920x1080x24" $<TARGET_FILE:lecture_hall_test>
+         COMMAND xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" $<TARGET_FILE:lecture_hall_test>
                  --bin-dir ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(window.lecture_hall PROPERTIES LABELS window TIMEOUT 600 RESOURCE_LOCK xvfb
                      SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
@@ -125,7 +125,9 @@ if(MATHSYNTH_HAVE_OSMESA)
   add_test(NAME gl-debug.osmesa COMMAND gl_debug_test --backend osmesa)
   set_tests_properties(gl-debug.osmesa PROPERTIES LABELS render)
 endif()
-add_test(NAME gl-debug.window COMMAND xvfb-run -a $<TARGET_FILE:gl_debug_test> --backend window)
+# -noreset: each test opens and closes its own display connection, and an Xvfb whose last client
+# left regenerates itself; a connection made meanwhile is refused ("Failed to open display").
+add_test(NAME gl-debug.window COMMAND xvfb-run -a -s "-noreset" $<TARGET_FILE:gl_debug_test> --backend window)
 set_tests_properties(gl-debug.window PROPERTIES LABELS window RESOURCE_LOCK xvfb)
 
 # Fuzz: corrupted fonts through a demo (once), and every demo's parameters (cmake/AddDemo.cmake).
