@@ -31,6 +31,18 @@ debs=("$root_dir"/build/package/mathsynth_*.deb)
 deb="${debs[0]}"
 step "built $(basename "$deb")"
 
+# The menu entries as the desktop specification wants them (one main category, known keys).
+step "desktop-file-validate on the package's menu entries"
+entries=$(mktemp -d)
+trap 'rm -rf "$entries"' EXIT
+dpkg-deb -x "$deb" "$entries"
+for f in "$entries"/usr/share/applications/*.desktop; do
+  out=$(desktop-file-validate "$f" 2>&1) || fail "desktop-file-validate $(basename "$f"): $out"
+  [[ -z $out ]] || fail "desktop-file-validate $(basename "$f"): $out"
+done
+rm -rf "$entries"
+trap - EXIT
+
 # The fresh base: debootstrapped once, reused.
 dir="${FRESH_DIR:-/var/tmp/fresh-debian}"
 base="$dir/$suite"
