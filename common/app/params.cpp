@@ -176,11 +176,6 @@ void Params::addPreset(std::string name, std::string title, PresetValues values,
     presets_.push_back({std::move(name), std::move(title), std::move(values), std::move(caption)});
 }
 
-PresetValues combine(PresetValues base, const PresetValues& more) {
-    base.insert(base.end(), more.begin(), more.end());
-    return base;
-}
-
 int Params::presetIndex(const std::string& name) const {
     for (size_t i = 0; i < presets_.size(); ++i)
         if (presets_[i].name == name) return int(i);
@@ -192,12 +187,6 @@ int Params::presetIndex(const std::string& name) const {
     for (size_t i = 0; i < presets_.size(); ++i)
         if (presets_[i].name == kebab) return int(i);
     return -1;
-}
-
-void Params::caption(const std::string& name, std::string text) {
-    const int i = presetIndex(name);
-    if (i < 0) throw RuntimeError(i18n::format(_("caption for unknown preset '{1}'"), {name}));
-    presets_[size_t(i)].caption = std::move(text);
 }
 
 void Params::applyPreset(const std::string& name) {

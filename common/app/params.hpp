@@ -101,9 +101,6 @@ private:
 
 // A preset's values, (parameter, value) in the --set syntax, applied in order over the defaults.
 using PresetValues = std::vector<std::pair<std::string, std::string>>;
-// The one way to share values between presets: a common base (a view, a camera) then a
-// preset's own, e.g. combine(triangleView, {{"shading", "flat"}}).
-PresetValues combine(PresetValues base, const PresetValues& more);
 
 // A preset is data: its name, its title and its values.
 struct Preset {
@@ -139,11 +136,8 @@ public:
 
     // Presets
     void addPreset(std::string name, std::string title, PresetValues values);
-    // ...with what the class should notice there (msgid, translated when shown; see caption()).
+    // ...with what the class should notice there (msgid, translated when shown).
     void addPreset(std::string name, std::string title, PresetValues values, std::string caption);
-    // What the class should notice at preset `name` (msgid, translated when shown). Throws
-    // RuntimeError for an unknown preset: a caption for nothing is a bug in the demo.
-    void caption(const std::string& name, std::string text);
     const std::vector<Preset>& presets() const { return presets_; }
     // Resets to defaults and applies the preset's values. Throws UsageError for an unknown preset.
     void applyPreset(const std::string& name);
