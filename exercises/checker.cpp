@@ -74,14 +74,7 @@ const char* kUsage = N_(
 
 // Installed, the program has its installed name and the student's folder is ~/mathsynth-exercises
 // (cmake/Install.cmake, core/config.hpp): the text says so, from the one translated usage.
-std::string usage() {
-    std::string text = _(kUsage);
-    if (!config::installed()) return text;
-    for (const auto& [from, to] : {std::pair<std::string, std::string>{"./run check", "mathsynth-check"},
-                                   {"./run grade", "mathsynth-grade"}, {"my-exercises/", "~/mathsynth-exercises/"}})
-        for (size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) text.replace(at, from.size(), to);
-    return text;
-}
+std::string usage() { return config::withInstalledNames(_(kUsage)); }
 
 
 int parseInt(const std::string& flag, const std::string& v, int lo, int hi) {

@@ -31,6 +31,9 @@ const char* exerciseLibDir();     // build/exercises | ~/.cache/mathsynth/exerci
 const char* exerciseCheckBin();   // build/bin/exercise_check | PREFIX/bin/mathsynth-check
 const char* exerciseMathLib();    // the course's math library the student's code links
 const char* thumbnailDir();       // build/thumbnails | ~/.cache/mathsynth/thumbnails: the chooser's pictures
+// `text` (a usage) with the installed programs' names when installed: ./run check -> mathsynth-check,
+// ./run grade -> mathsynth-grade, my-exercises/ -> ~/mathsynth-exercises/; unchanged in the build tree.
+std::string withInstalledNames(std::string text);
 // The -I folders the student's code compiles with (exercise.hpp, exercise/todo.hpp, math/*.hpp).
 const std::vector<std::string>& exerciseIncludeDirs();
 }  // namespace ms::config
