@@ -84,6 +84,9 @@ public:
     const Frame& frame() const { return frame_; }
     bool windowed() const { return context_ && context_->isWindow(); }
     void goToPresetNamed(const std::string& name);
+    // A panel control's action (app/record.hpp): its preset, as PageDown would go there, or its
+    // values written as one change. Throws UsageError (nothing changed) for a bad name or value.
+    void applyAction(const panel::Action& action);
     // An error the run survives (a typo in a presets file the command line did not name, a
     // chapter that cannot open): one line on stderr now, and a banner over the scene (window,
     // and offscreen screenshots) until the teacher dismisses it; --report lists it.

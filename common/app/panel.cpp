@@ -94,7 +94,13 @@ void App::drawPanel() {
     // "##id" keeps each header's open/closed state when the language changes.
     if (ImGui::CollapsingHeader((std::string(_("Mathematics")) + "##math").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
         describeDemo();
-        panel::drawRecord(record_);
+        if (const panel::Action used = panel::drawRecord(record_); !used.empty()) {
+            try {
+                applyAction(used);
+            } catch (const UsageError& e) {  // a demo's action naming what is not there: said, and survived
+                showError(e.what());
+            }
+        }
         demo_->drawUi();
     }
     if (ImGui::CollapsingHeader((std::string(_("Parameters")) + "##params").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {

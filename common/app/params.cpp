@@ -164,6 +164,17 @@ void Params::setAssignments(const std::vector<std::string>& assignments) {
     }
 }
 
+void Params::setAll(const PresetValues& values) {
+    std::vector<std::pair<Param*, std::string>> before;  // every parameter named, found first
+    for (const auto& [name, value] : values) before.emplace_back(&get(name), get(name).valueString());
+    try {
+        for (size_t i = 0; i < values.size(); ++i) before[i].first->setFromString(values[i].second);
+    } catch (...) {
+        for (auto it = before.rbegin(); it != before.rend(); ++it) it->first->restoreFromString(it->second);
+        throw;
+    }
+}
+
 void Params::resetAll() {
     for (auto& p : params_) p->reset();
 }

@@ -129,6 +129,9 @@ public:
     // Every --set of a run, in order. A parameter given twice is a UsageError:
     // otherwise the last would silently win over the first.
     void setAssignments(const std::vector<std::string>& assignments);
+    // Writes these values in order as one change, all or none: an unknown name or a bad value
+    // throws UsageError (as --set does) and leaves every parameter as it was.
+    void setAll(const PresetValues& values);
     void resetAll();
     const std::vector<std::unique_ptr<Param>>& all() const { return params_; }
     // Closest declared name by edit distance, or "" when nothing is close.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 namespace ms::panel {
 
@@ -16,6 +17,8 @@ const char* kindName(Kind kind) {
         case Kind::SymbolicMatrix: return "symbolic_matrix";
         case Kind::Plot: return "plot";
         case Kind::Readout: return "readout";
+        case Kind::Buttons: return "buttons";
+        case Kind::Table: return "table";
     }
     return "";
 }
@@ -133,6 +136,47 @@ void Record::plot(const std::string& key, const std::string& title, std::vector<
     item.t = t;
 }
 
+void Record::buttons(const std::string& key, const std::string& text, std::vector<Button> buttons, float column) {
+    Item& item = add(Kind::Buttons, key, text);
+    item.buttons = std::move(buttons);
+    item.column = column;
+}
+
+void Record::table(const std::string& key, const std::string& title, std::vector<std::string> columns, std::vector<std::string> rowLabels,
+                   std::vector<Cell> cells) {
+    if (cells.size() != columns.size() * rowLabels.size())
+        throw std::logic_error("panel record: the table \"" + key + "\" has " + std::to_string(cells.size()) + " cells, not " +
+                               std::to_string(rowLabels.size()) + " × " + std::to_string(columns.size()));
+    Item& item = add(Kind::Table, key, title);
+    item.columns = std::move(columns);
+    item.rowLabels = std::move(rowLabels);
+    item.table = std::move(cells);
+}
+
+json::Value actionJson(const Action& action) {
+    json::Value v;
+    if (!action.preset.empty()) {
+        v["preset"] = action.preset;
+    } else if (!action.set.empty()) {
+        json::Value& set = v["set"];
+        set = json::Value::object();
+        for (const auto& [name, value] : action.set) set[name] = value;
+    }
+    return v;
+}
+
+namespace {
+const char* styleName(ButtonStyle style) {
+    switch (style) {
+        case ButtonStyle::Small: return "small";
+        case ButtonStyle::Normal: return "normal";
+        case ButtonStyle::Up: return "up";
+        case ButtonStyle::Down: return "down";
+    }
+    return "";
+}
+}  // namespace
+
 json::Value recordReport(const Record& record) {
     json::Value out = json::Value::object();
     for (const Item& item : record.items()) {
@@ -158,6 +202,41 @@ json::Value recordReport(const Record& record) {
                 json::Value curve = json::Value::array();
                 for (float y : s) curve.push(y);
                 series.push(std::move(curve));
+            }
+        }
+        if (item.kind == Kind::Buttons) {
+            json::Value& buttons = v["buttons"];
+            buttons = json::Value::array();
+            for (const Button& b : item.buttons) {
+                json::Value button;
+                button["label"] = b.label;
+                button["action"] = actionJson(b.action);
+                button["style"] = styleName(b.style);
+                button["enabled"] = b.enabled;
+                buttons.push(std::move(button));
+            }
+        }
+        if (item.kind == Kind::Table) {
+            json::Value& columns = v["columns"];
+            columns = json::Value::array();
+            for (const std::string& c : item.columns) columns.push(c);
+            json::Value& rows = v["rows"];
+            rows = json::Value::array();
+            for (size_t r = 0; r < item.rowLabels.size(); ++r) {
+                json::Value row;
+                row["label"] = item.rowLabels[r];
+                json::Value& cells = row["cells"];
+                cells = json::Value::array();
+                for (size_t c = 0; c < item.columns.size(); ++c) {
+                    const Cell& cell = item.table[r * item.columns.size() + c];
+                    json::Value out;
+                    out["text"] = cell.text;
+                    if (!cell.action.empty()) out["action"] = actionJson(cell.action);
+                    if (!cell.note.empty()) out["note"] = cell.note;
+                    out["active"] = cell.active;
+                    cells.push(std::move(out));
+                }
+                rows.push(std::move(row));
             }
         }
     }

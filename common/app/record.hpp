@@ -13,6 +13,15 @@
 //
 // Keys are unique in a record (a second use throws: two items would share one report key);
 // a key with dots nests ("projective.meets_plane" is values.projective.meets_plane).
+//
+// The few controls a demo needs beyond its parameters are data too: a button or a table cell
+// carries an Action (go to a preset, or write some parameters as one change), which the
+// renderer hands back to the framework (App::applyAction) instead of running demo code:
+//
+//   r.buttons("steps.1", "S2 = R_j(β)", {{"↑", panel::Action::setting({{"slot_1", "3"}, {"slot_2", "1"}}),
+//                                        panel::ButtonStyle::Up}}, 7.0f);
+//   r.table("synthesis", _("Synthesis"), {"Euler", ...}, {"Continuity", ...},
+//           {{"Non", panel::Action::toPreset("path-euler-jump"), _("The angles jump."), false}, ...});
 #pragma once
 
 #include <glm/glm.hpp>
@@ -34,9 +43,39 @@ enum class Kind {
     SymbolicMatrix,  // cells as text ("cos α"), rows × cols
     Plot,            // curves over t in [0, 1], a marker at t
     Readout,         // the pixel probe's lines (app/probe.hpp), those starting "! " warnings
+    Buttons,         // a label, then a row of buttons, each an Action
+    Table,           // rows × columns of cells, each maybe an Action, a note (tooltip), active
 };
 // "heading", "formula", ...: the kind's name in --report.
 const char* kindName(Kind kind);
+
+// What a control asks for when used: go to a preset (as PageDown would), or write these
+// parameters (NAME, value as --set takes it), in order, as one change. Empty: nothing.
+struct Action {
+    std::string preset;
+    std::vector<std::pair<std::string, std::string>> set;
+    static Action toPreset(std::string name) { return {std::move(name), {}}; }
+    static Action setting(std::vector<std::pair<std::string, std::string>> values) { return {"", std::move(values)}; }
+    bool empty() const { return preset.empty() && set.empty(); }
+};
+// {"preset": NAME} or {"set": {NAME: VALUE, ...}} (null when empty), as --report and the browser read it.
+json::Value actionJson(const Action& action);
+
+// How a button looks in the ImGui panel (the browser draws the label): a small button, a full
+// one, or an arrow (its label then only for the report and the browser).
+enum class ButtonStyle { Small, Normal, Up, Down };
+struct Button {
+    std::string label;
+    Action action;
+    ButtonStyle style = ButtonStyle::Small;
+    bool enabled = true;  // drawn, but does nothing (greyed)
+};
+struct Cell {
+    std::string text;
+    Action action;       // empty: plain text
+    std::string note;    // shown on hover (the browser: title), empty for none
+    bool active = false; // highlighted (the cell the current preset shows)
+};
 
 struct Item {
     Kind kind = Kind::Formula;
@@ -56,6 +95,12 @@ struct Item {
     std::vector<std::vector<float>> series;
     std::vector<glm::vec3> colors;
     float yMin = 0.0f, yMax = 1.0f, t = 0.0f;
+    // Buttons: the row after the label, from `column` (in font heights; 0: just after it).
+    std::vector<Button> buttons;
+    float column = 0.0f;
+    // Table: the column headers, the row labels, and rows × columns cells, row-major.
+    std::vector<std::string> columns, rowLabels;
+    std::vector<Cell> table;
 };
 
 class Record {
@@ -77,6 +122,11 @@ public:
     void symbolicMatrix(const std::string& key, const std::string& name, std::vector<std::string> cells, int rows, int cols);
     void plot(const std::string& key, const std::string& title, std::vector<std::vector<float>> series, std::vector<glm::vec3> colors,
               float yMin, float yMax, float t);
+    // A label and a row of buttons (the label may be empty: the buttons alone).
+    void buttons(const std::string& key, const std::string& text, std::vector<Button> buttons, float column = 0.0f);
+    // A table: `columns` headers, `rowLabels` the first column, cells row-major (rows × columns).
+    void table(const std::string& key, const std::string& title, std::vector<std::string> columns, std::vector<std::string> rowLabels,
+               std::vector<Cell> cells);
     // The pixel probe's readout (ProbeReadout: its text, and its values as values.KEY).
     void readout(const std::string& key, const std::string& text, json::Value value);
     // A value for --report only (values.KEY), beside the items: a flag, an object of cases.
@@ -98,6 +148,7 @@ private:
 // (a symbolic matrix's cells, a plot's series), in the panel's order.
 json::Value recordReport(const Record& record);
 // The record in the ImGui panel, item by item with ui/widgets.hpp (app/record_panel.cpp).
-void drawRecord(const Record& record);
+// Returns the action of the control used this frame (empty: none), for the framework to apply.
+Action drawRecord(const Record& record);
 
 }  // namespace ms::panel

@@ -189,3 +189,15 @@ TEST_F(Fixture, SlidersNeverShowANegativeZero) {
     EXPECT_NE(fr.find("0,000"), std::string::npos) << fr;
     EXPECT_NE(fr.find("-0,500"), std::string::npos) << fr;
 }
+
+// A panel control's action (app/record.hpp) writes several values as one change: all, or none.
+TEST_F(Fixture, SetAllWritesEveryValueOrNone) {
+    p.setAll({{"focal", "2"}, {"segments", "8"}});
+    EXPECT_EQ(f, 2.0f);
+    EXPECT_EQ(i, 8);
+    EXPECT_THROW(p.setAll({{"focal", "3"}, {"segments", "2"}}), UsageError);  // 2 is below 3: the first write undone
+    EXPECT_EQ(f, 2.0f);
+    EXPECT_EQ(i, 8);
+    EXPECT_THROW(p.setAll({{"focal", "4"}, {"no_such", "1"}}), UsageError);   // unknown: nothing written
+    EXPECT_EQ(f, 2.0f);
+}

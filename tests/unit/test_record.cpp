@@ -61,3 +61,34 @@ TEST(Record, RefusesAKeyTwiceAndAnItemWithoutKey) {
     r.clear();
     EXPECT_NO_THROW(r.formula("A", "A", 1.0f));  // a new record each change
 }
+
+TEST(Record, ButtonsAndTablesCarryTheirActionsAsData) {
+    using ms::panel::Action;
+    using ms::panel::ButtonStyle;
+    Record r;
+    r.buttons("steps.0", "S1 = T", {{"↑", Action::setting({{"slot_1", "2"}, {"slot_2", "1"}}), ButtonStyle::Up, false},
+                                    {"×", Action::setting({{"slot_1", "0"}}), ButtonStyle::Small, true}}, 7.0f);
+    r.table("synthesis", "Synthesis", {"Euler", "Matrix"}, {"Continuity"},
+            {{"Non", Action::toPreset("path-euler-jump"), "The angles jump.", true}, {"Oui", {}, "", false}});
+    EXPECT_THROW(r.table("bad", "", {"a", "b"}, {"r"}, {{"x", {}, "", false}}), std::logic_error);  // 1 cell for 1 × 2
+    ASSERT_EQ(r.items().size(), 2u);
+    EXPECT_EQ(r.items()[0].kind, Kind::Buttons);
+    EXPECT_EQ(r.items()[0].column, 7.0f);
+    EXPECT_EQ(r.items()[1].table.size(), 2u);
+    EXPECT_EQ(r.values().dump(), "{}");  // controls are not values
+    const std::string text = ms::panel::recordReport(r).dump();
+    // Written out by hand: a button's action writes its parameters in order; a cell's goes to a preset.
+    for (const char* want : {"\"kind\": \"buttons\"", "\"label\": \"↑\"",
+                             "\"action\": {\n          \"set\": {\n            \"slot_1\": \"2\",\n            \"slot_2\": \"1\"",
+                             "\"style\": \"up\"", "\"enabled\": false", "\"kind\": \"table\"", "\"columns\": [\n      \"Euler\",",
+                             "\"label\": \"Continuity\"", "\"action\": {\n              \"preset\": \"path-euler-jump\"",
+                             "\"note\": \"The angles jump.\"", "\"active\": true"})
+        EXPECT_NE(text.find(want), std::string::npos) << want << " in " << text;
+    EXPECT_EQ(text.find("\"action\": null"), std::string::npos) << "a plain cell has no action: " << text;
+}
+
+TEST(Record, AnEmptyActionIsNothing) {
+    EXPECT_TRUE(ms::panel::Action{}.empty());
+    EXPECT_FALSE(ms::panel::Action::toPreset("a").empty());
+    EXPECT_EQ(ms::panel::actionJson({}).kind(), ms::json::Value::Kind::Null);
+}
