@@ -76,19 +76,23 @@ ChooserOptions parse(int argc, char** argv) {
         else if (a == "--theme") {
             o.theme = next();
             if (!ms::theme::parse(o.theme))
-                throw ms::UsageError(format(_("unknown theme '{1}' for --theme: allowed {2}"), {ms::excerpt(o.theme), ms::theme::kAllowed}));
+                throw ms::UsageError(format(_("unknown theme '{1}' for --theme: allowed {2}"),
+                                            {ms::excerpt(o.theme), ms::theme::kAllowed}));
         }
         else if (a == "--fullscreen") o.fullscreen = true;
         else if (a == "--monitor") o.monitor = integer(1, 64, _("a monitor number from 1 (the primary) up"));
         else if (a == "--frames") o.frames = integer(1, 1000000, _("an integer from 1 to 1000000"));
         else if (a == "--screenshot") o.screenshot = next();
         else if (a == "--help" || a == "-h") {
-            std::printf("%s\n", _("usage: mathsynth [--lang fr|en] [--theme dark|light|contrast] [--fullscreen] [--monitor N] [--screenshot PATH.png --frames N]\n"
+            std::printf("%s\n", _("usage: mathsynth [--lang fr|en] [--theme dark|light|contrast] [--fullscreen] "
+                                  "[--monitor N] [--screenshot PATH.png --frames N]\n"
                                   "Opens the chooser: click a chapter, or press its number (1-6); Esc quits."));
-            std::printf("%s\n", _("mathsynth --chapter ID [a demo's options]: the host, the six chapters in one window (what a click\n"
-                                  "opens): the chapter switch changes the demo in place, with no black gap; ID is homogeneous,\n"
-                                  "transforms, projections, rotations, lighting or shading; the options are the demos' (see\n"
-                                  "mathsynth --chapter ID --help)."));
+            std::printf(
+                "%s\n",
+                _("mathsynth --chapter ID [a demo's options]: the host, the six chapters in one window (what a click\n"
+                  "opens): the chapter switch changes the demo in place, with no black gap; ID is homogeneous,\n"
+                  "transforms, projections, rotations, lighting or shading; the options are the demos' (see\n"
+                  "mathsynth --chapter ID --help)."));
             std::exit(0);
         } else throw ms::UsageError(format(_("unknown argument '{1}'; see --help"), {a}));
     }
@@ -150,7 +154,8 @@ public:
 
     // The cache file of chapter `id` in `lang` at `sizePx` for the binary of key `key`.
     static fs::path file(const std::string& id, const std::string& lang, glm::ivec2 sizePx, const std::string& key) {
-        return fs::path(ms::config::thumbnailDir()) / (id + "." + lang + "." + std::to_string(sizePx.x) + "x" + std::to_string(sizePx.y) + "." + key + ".png");
+        return fs::path(ms::config::thumbnailDir()) /
+               (id + "." + lang + "." + std::to_string(sizePx.x) + "x" + std::to_string(sizePx.y) + "." + key + ".png");
     }
 
 private:
@@ -178,13 +183,15 @@ private:
             pngs[i] = file(chapters_[i].id, lang + "." + theme_, sizePx, keys[i]).string();
             if (fs::is_regular_file(pngs[i], ec)) continue;
             const std::string size = std::to_string(sizePx.x) + "x" + std::to_string(sizePx.y);
-            std::vector<std::string> args = {bin, "--offscreen", "--no-ui", "--lang", lang, "--theme", theme_, "--size", size, "--screenshot", pngs[i]};
+            std::vector<std::string> args = {bin,    "--offscreen", "--no-ui", "--lang",       lang,   "--theme",
+                                             theme_, "--size",      size,      "--screenshot", pngs[i]};
             std::vector<char*> argv;
             for (auto& a : args) argv.push_back(a.data());
             argv.push_back(nullptr);
             posix_spawn_file_actions_t quiet;
             posix_spawn_file_actions_init(&quiet);
-            posix_spawn_file_actions_addopen(&quiet, 1, "/dev/null", O_WRONLY, 0);  // "wrote ...": not the chooser's news
+            posix_spawn_file_actions_addopen(&quiet, 1, "/dev/null", O_WRONLY,
+                                             0);  // "wrote ...": not the chooser's news
             if (posix_spawn(&renders[i], bin.c_str(), &quiet, nullptr, argv.data(), environ) != 0) renders[i] = -1;
             posix_spawn_file_actions_destroy(&quiet);
         }
@@ -193,9 +200,13 @@ private:
             if (pngs[i].empty()) continue;
             if (renders[i] != 0) {
                 int status = 0;
-                const bool ok = renders[i] > 0 && waitpid(renders[i], &status, 0) == renders[i] && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+                const bool ok = renders[i] > 0 && waitpid(renders[i], &status, 0) == renders[i] && WIFEXITED(status) &&
+                                WEXITSTATUS(status) == 0;
                 if (!ok) {
-                    std::fprintf(stderr, "mathsynth: %s\n", format(_("note: {1} could not render its picture; its card has none"), {chapters_[i].id}).c_str());
+                    std::fprintf(
+                        stderr, "mathsynth: %s\n",
+                        format(_("note: {1} could not render its picture; its card has none"), {chapters_[i].id})
+                            .c_str());
                     continue;
                 }
                 removeStale(chapters_[i].id, keys[i]);
@@ -215,7 +226,8 @@ private:
         std::error_code ec;
         for (const auto& entry : fs::directory_iterator(ms::config::thumbnailDir(), ec)) {
             const std::string name = entry.path().filename().string();
-            const bool ours = name == id + ".png" || (name.rfind(id + ".", 0) == 0 && name.size() > 4 && name.compare(name.size() - 4, 4, ".png") == 0);
+            const bool ours = name == id + ".png" || (name.rfind(id + ".", 0) == 0 && name.size() > 4 &&
+                                                      name.compare(name.size() - 4, 4, ".png") == 0);
             if (ours && name.find("." + key + ".png") == std::string::npos) fs::remove(entry.path(), ec);
         }
     }
@@ -230,7 +242,9 @@ private:
 int run(const ChooserOptions& opt) {
     const auto& all = ms::chapters();
 
-    const std::string fontFile = std::getenv("MATHSYNTH_FONT") && *std::getenv("MATHSYNTH_FONT") ? std::getenv("MATHSYNTH_FONT") : MATHSYNTH_FONT_FILE;
+    const std::string fontFile = std::getenv("MATHSYNTH_FONT") && *std::getenv("MATHSYNTH_FONT")
+                                     ? std::getenv("MATHSYNTH_FONT")
+                                     : MATHSYNTH_FONT_FILE;
     ms::ui::readFontFile(fontFile);
     auto context = ms::createWindowContext(_("mathsynth — choose a chapter"), {1280, 720}, true, false,
                                            ms::WindowPlacement{opt.fullscreen, opt.monitor, std::nullopt});
@@ -238,7 +252,8 @@ int run(const ChooserOptions& opt) {
     std::optional<ms::ExecRequest> chosen;
     {
         // Full screen (a projector), the demos' automatic scale: capitals 2 % of the screen's height.
-        const float scale = opt.fullscreen ? ms::ui::autoUiScale(context->screenHeight(), ms::ui::capHeightPerPx(ms::ui::readFontFile(fontFile)))
+        const float scale = opt.fullscreen ? ms::ui::autoUiScale(context->screenHeight(),
+                                                                 ms::ui::capHeightPerPx(ms::ui::readFontFile(fontFile)))
                                            : context->contentScale();
         ms::ui::UiLayer ui(context->nativeWindow(), scale, fontFile, true);
         ui.setTheme(ms::theme::get(*ms::theme::parse(opt.theme)));
@@ -248,7 +263,8 @@ int run(const ChooserOptions& opt) {
             // This program again, as the host of every chapter (mathsynth --chapter ID).
             const std::string self = ms::chapterBinary("mathsynth");
             if (i >= all.size() || self.empty()) return;
-            chosen = ms::ExecRequest{self, {"--chapter", all[i].id, "--lang", ms::i18n::code(ms::i18n::current()), "--theme", opt.theme}};
+            chosen = ms::ExecRequest{
+                self, {"--chapter", all[i].id, "--lang", ms::i18n::code(ms::i18n::current()), "--theme", opt.theme}};
             if (context->fullscreen()) chosen->args.push_back("--fullscreen");
             if (context->fullscreen() && context->monitorNumber() > 0)
                 chosen->args.insert(chosen->args.end(), {"--monitor", std::to_string(context->monitorNumber())});
@@ -259,22 +275,26 @@ int run(const ChooserOptions& opt) {
             else context->waitEvents(0.5);
             const glm::ivec2 fb = context->framebufferSize();
             ui.newFrame(1.0f / 60.0f, fb);
-            for (const auto [key, ctrl] : ui.takeShortcutKeys({GLFW_KEY_1, GLFW_KEY_2, GLFW_KEY_3, GLFW_KEY_4, GLFW_KEY_5, GLFW_KEY_6,
-                                                      GLFW_KEY_F11, GLFW_KEY_ESCAPE})) {
+            for (const auto [key, ctrl] :
+                 ui.takeShortcutKeys({GLFW_KEY_1, GLFW_KEY_2, GLFW_KEY_3, GLFW_KEY_4, GLFW_KEY_5, GLFW_KEY_6,
+                                      GLFW_KEY_F11, GLFW_KEY_ESCAPE})) {
                 (void)ctrl;
-                if (key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(static_cast<GLFWwindow*>(context->nativeWindow()), GLFW_TRUE);
+                if (key == GLFW_KEY_ESCAPE)
+                    glfwSetWindowShouldClose(static_cast<GLFWwindow*>(context->nativeWindow()), GLFW_TRUE);
                 else if (key == GLFW_KEY_F11) context->setFullscreen(!context->fullscreen());
                 else open(size_t(key - GLFW_KEY_1));
             }
             const ImGuiViewport* view = ImGui::GetMainViewport();
             ImGui::SetNextWindowPos(view->Pos);
             ImGui::SetNextWindowSize(view->Size);
-            ImGui::Begin("chooser", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
+            ImGui::Begin("chooser", nullptr,
+                         ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
             if (ImFont* big = ui.captionFont()) ImGui::PushFont(big);
             ImGui::TextColored(ms::ui::imColour(theme.accent), "%s", _("Mathematics for image synthesis"));
             if (ui.captionFont()) ImGui::PopFont();
             ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-            ImGui::TextWrapped("%s", _("Choose a chapter: click it, or press its number. Esc quits; in a demo, Ctrl+PageDown / Ctrl+PageUp go to the next / previous chapter."));
+            ImGui::TextWrapped("%s", _("Choose a chapter: click it, or press its number. Esc quits; in a demo, "
+                                       "Ctrl+PageDown / Ctrl+PageUp go to the next / previous chapter."));
             ImGui::PopStyleColor();
             ImGui::Spacing();
             const float gap = ImGui::GetStyle().ItemSpacing.x;
@@ -282,8 +302,10 @@ int run(const ChooserOptions& opt) {
             float imgW = cardW - 2.0f * ImGui::GetStyle().FramePadding.x, imgH = imgW * float(kThumbH) / float(kThumbW);
             // Two rows of cards, each a picture and about four lines of text, fit the window's
             // height (large text full screen): the pictures shrink rather than the text being cut.
-            const float textBlock = 4.0f * ImGui::GetTextLineHeightWithSpacing() + 2.0f * ImGui::GetStyle().ItemSpacing.y;
-            const float fitH = (ImGui::GetContentRegionAvail().y - 2.0f * textBlock) / 2.0f - 2.0f * ImGui::GetStyle().FramePadding.y;
+            const float textBlock =
+                4.0f * ImGui::GetTextLineHeightWithSpacing() + 2.0f * ImGui::GetStyle().ItemSpacing.y;
+            const float fitH =
+                (ImGui::GetContentRegionAvail().y - 2.0f * textBlock) / 2.0f - 2.0f * ImGui::GetStyle().FramePadding.y;
             if (fitH > 16.0f && fitH < imgH) imgH = fitH, imgW = imgH * float(kThumbW) / float(kThumbH);
             const ImVec2 toPx = ImGui::GetIO().DisplayFramebufferScale;
             thumbnails.fit({int(std::lround(imgW * toPx.x)), int(std::lround(imgH * toPx.y))}, glfwGetTime());
@@ -293,16 +315,20 @@ int run(const ChooserOptions& opt) {
                 // Every card cardW wide, its picture centred: the grid stays a grid whatever the text.
                 const float x0 = ImGui::GetCursorPosX();
                 ImGui::Dummy(ImVec2(cardW, 0.0f));
-                ImGui::SetCursorPosX(x0 + std::max(0.0f, (cardW - imgW - 2.0f * ImGui::GetStyle().FramePadding.x) * 0.5f));
+                ImGui::SetCursorPosX(x0 +
+                                     std::max(0.0f, (cardW - imgW - 2.0f * ImGui::GetStyle().FramePadding.x) * 0.5f));
                 ImGui::PushID(int(i));
                 const GLuint picture = thumbnails.texture(i);
-                const bool clicked = picture ? ImGui::ImageButton(reinterpret_cast<ImTextureID>(std::uintptr_t(picture)), ImVec2(imgW, imgH))
-                                                 : ImGui::Button(all[i].id, ImVec2(cardW, imgH));
+                const bool clicked =
+                    picture
+                        ? ImGui::ImageButton(reinterpret_cast<ImTextureID>(std::uintptr_t(picture)), ImVec2(imgW, imgH))
+                        : ImGui::Button(all[i].id, ImVec2(cardW, imgH));
                 if (clicked) open(i);
                 ImGui::PopID();
                 ImGui::SetCursorPosX(x0);
                 ImGui::PushTextWrapPos(x0 + cardW);
-                ImGui::TextColored(ms::ui::imColour(theme.accent), "%zu.  %s  %s", i + 1, all[i].chapter, tr(all[i].title));
+                ImGui::TextColored(ms::ui::imColour(theme.accent), "%zu.  %s  %s", i + 1, all[i].chapter,
+                                   tr(all[i].title));
                 ImGui::TextWrapped("%s", tr(all[i].summary));
                 ImGui::PopTextWrapPos();
                 ImGui::EndGroup();
@@ -348,8 +374,10 @@ int main(int argc, char** argv) {
             if (std::string(argv[i]) == "--lang") lang = argv[i + 1];
         const auto chosen = ms::i18n::parse(lang);
         const char* localeDir = std::getenv("MATHSYNTH_LOCALE_DIR");
-        ms::i18n::init(chosen.value_or(ms::i18n::fromEnvironment()), localeDir && *localeDir ? localeDir : MATHSYNTH_LOCALE_DIR);
-        if (!lang.empty() && !chosen) throw ms::UsageError(format(_("unknown language '{1}' for --lang: allowed fr|en"), {lang}));
+        ms::i18n::init(chosen.value_or(ms::i18n::fromEnvironment()),
+                       localeDir && *localeDir ? localeDir : MATHSYNTH_LOCALE_DIR);
+        if (!lang.empty() && !chosen)
+            throw ms::UsageError(format(_("unknown language '{1}' for --lang: allowed fr|en"), {lang}));
         return run(parse(argc, argv));
     } catch (const ms::UsageError& e) {
         std::fprintf(stderr, "mathsynth: %s\n", format(_("error: {1}"), {e.what()}).c_str());

@@ -64,7 +64,8 @@ const char* kUsage = N_(
     "  --lang fr|en         the language (default: from the environment)\n"
     "  --work DIR           your exercises' folder (default: MATHSYNTH_EXERCISES, else my-exercises/)\n"
     "  --stubs DIR          check the files of DIR as they are (no copy): e.g. the pristine exercises/\n"
-    "  --cache DIR          where your compiled exercises go (default: build/exercises/work-HASH, one per work folder)\n"
+    "  --cache DIR          where your compiled exercises go (default: build/exercises/work-HASH, one per work "
+    "folder)\n"
     "  --time-limit S       seconds each exercise's checks may run (default 10; GLSL three times that)\n"
     "  --reference          put the course's references in your functions' places (self-check)\n"
     "  --mistake NAME:ID    put a known mistake in the place of exercise NAME (self-check)\n"
@@ -139,8 +140,12 @@ Options parse(int argc, char** argv) {
     if (list) {
         for (const Exercise* ex : all()) {
             std::cout << ex->chapter << "  " << ex->id << "  " << _(ex->title) << "\n";
-            std::cout << "    " << format(_("teaches: {1}; shown by: ./run exercise {2} ({3} demo)"), {_(ex->teaches), ex->id, ex->demo}) << "\n";
-            for (const Mistake& m : ex->mistakes) std::cout << "    " << ex->id << ":" << m.id << "  " << _(m.name) << "\n";
+            std::cout << "    "
+                      << format(_("teaches: {1}; shown by: ./run exercise {2} ({3} demo)"),
+                                {_(ex->teaches), ex->id, ex->demo})
+                      << "\n";
+            for (const Mistake& m : ex->mistakes)
+                std::cout << "    " << ex->id << ":" << m.id << "  " << _(m.name) << "\n";
         }
         std::exit(0);
     }
@@ -160,7 +165,8 @@ void ensureWorkFolder(const Options& o) {
         ++copied;
     }
     if (copied > 0)
-        std::cout << format(_("Copied {1} exercise stubs into {2}: edit them there (the originals in exercises/ stay untouched)."),
+        std::cout << format(_("Copied {1} exercise stubs into {2}: edit them there (the originals in exercises/ stay "
+                              "untouched)."),
                             {std::to_string(copied), o.work.string()})
                   << "\n\n";
 }
@@ -306,8 +312,8 @@ std::string glslWhere(const Exercise& ex, const fs::path& file, const std::strin
     if (ex.kind != Kind::Glsl || message.rfind("0:", 0) != 0) return message;
     std::size_t paren = message.find('('), close = message.find("):");
     if (paren == std::string::npos || close == std::string::npos || close < paren) return message;
-    return file.string() + ":" + message.substr(2, paren - 2) + ":" + message.substr(paren + 1, close - paren - 1) + ":" +
-           message.substr(close + 2);
+    return file.string() + ":" + message.substr(2, paren - 2) + ":" + message.substr(paren + 1, close - paren - 1) +
+           ":" + message.substr(close + 2);
 }
 
 // The number of characters a UTF-8 text shows (for the columns).
@@ -321,7 +327,9 @@ std::size_t shown(const std::string& s) {
 // the value's following lines under its first.
 struct Block {
     std::vector<std::pair<std::string, std::string>> rows;
-    void add(const std::string& label, const std::string& value) { rows.push_back({format(_("{1}:"), {label}), value}); }
+    void add(const std::string& label, const std::string& value) {
+        rows.push_back({format(_("{1}:"), {label}), value});
+    }
     void print(std::ostream& out) const {
         std::size_t w = 0;
         for (const auto& r : rows) w = std::max(w, shown(r.first));
@@ -340,15 +348,17 @@ std::string writeJson(const std::vector<const Exercise*>& chosen, const std::vec
     js << "{\n  \"seed\": " << seed << ",\n  \"exercises\": [\n";
     for (std::size_t i = 0; i < chosen.size(); ++i) {
         const Outcome& r = results[i];
-        js << "    {\"name\": \"" << chosen[i]->id << "\", \"chapter\": \"" << chosen[i]->chapter << "\", \"status\": \""
-           << statusId(r.status) << "\", \"passed\": " << r.passed << ", \"total\": " << r.total << ", \"failed\": " << r.failed
-           << ", \"case\": \"" << jsonEscape(r.caseLabel) << "\", \"mistake\": \"" << jsonEscape(r.mistakeId) << "\", \"message\": \""
-           << jsonEscape(r.message) << "\", \"input\": \"" << jsonEscape(r.input) << "\", \"expected\": \"" << jsonEscape(r.expected)
-           << "\", \"got\": \"" << jsonEscape(r.got) << "\", \"where\": \"" << jsonEscape(r.where) << "\", \"nonfinite\": \""
-           << jsonEscape(r.nonFinite) << "\", \"limit\": \"" << jsonEscape(r.limit) << "\", \"output\": \"" << jsonEscape(r.output)
-           << "\", \"lib\": \"" << jsonEscape(libs[i].string()) << "\", \"cases\": [";
+        js << "    {\"name\": \"" << chosen[i]->id << "\", \"chapter\": \"" << chosen[i]->chapter
+           << "\", \"status\": \"" << statusId(r.status) << "\", \"passed\": " << r.passed << ", \"total\": " << r.total
+           << ", \"failed\": " << r.failed << ", \"case\": \"" << jsonEscape(r.caseLabel) << "\", \"mistake\": \""
+           << jsonEscape(r.mistakeId) << "\", \"message\": \"" << jsonEscape(r.message) << "\", \"input\": \""
+           << jsonEscape(r.input) << "\", \"expected\": \"" << jsonEscape(r.expected) << "\", \"got\": \""
+           << jsonEscape(r.got) << "\", \"where\": \"" << jsonEscape(r.where) << "\", \"nonfinite\": \""
+           << jsonEscape(r.nonFinite) << "\", \"limit\": \"" << jsonEscape(r.limit) << "\", \"output\": \""
+           << jsonEscape(r.output) << "\", \"lib\": \"" << jsonEscape(libs[i].string()) << "\", \"cases\": [";
         for (std::size_t c = 0; c < r.cases.size(); ++c)
-            js << (c ? ", " : "") << "{\"case\": \"" << jsonEscape(r.cases[c].label) << "\", \"passed\": " << (r.cases[c].passed ? "true" : "false") << "}";
+            js << (c ? ", " : "") << "{\"case\": \"" << jsonEscape(r.cases[c].label)
+               << "\", \"passed\": " << (r.cases[c].passed ? "true" : "false") << "}";
         js << "]}" << (i + 1 < chosen.size() ? "," : "") << "\n";
     }
     js << "  ]\n}\n";
@@ -367,7 +377,8 @@ int checkOnce(const Options& o) {
     for (const Exercise* ex : chosen) {
         Outcome r;
         fs::path lib;
-        std::string mistakeId = o.mistake.rfind(std::string(ex->id) + ":", 0) == 0 ? o.mistake.substr(o.mistake.find(':') + 1) : "";
+        std::string mistakeId =
+            o.mistake.rfind(std::string(ex->id) + ":", 0) == 0 ? o.mistake.substr(o.mistake.find(':') + 1) : "";
         std::function<Impl()> load;
         if (o.reference) load = [ex] { return ex->reference; };
         else if (!mistakeId.empty()) load = [ex, mistakeId] { return mistakeOf(*ex, mistakeId)->impl; };
@@ -414,7 +425,8 @@ int checkOnce(const Options& o) {
         }
     }
     // French: 0 and 1 are singular ("1 réussi"), 2 and more plural ("2 réussis").
-    std::cout << format(ngettext("{1} done, {2} to fix, {3} to do.", "{1} done, {2} to fix, {3} to do.", static_cast<unsigned long>(done)),
+    std::cout << format(ngettext("{1} done, {2} to fix, {3} to do.", "{1} done, {2} to fix, {3} to do.",
+                                 static_cast<unsigned long>(done)),
                         {std::to_string(done), std::to_string(wrong), std::to_string(todo)})
               << "\n";
 
@@ -425,7 +437,8 @@ int checkOnce(const Options& o) {
         bool hinted = false;
         switch (r.status) {
             case Status::CompileError:
-                std::cout << "  " << format(_("does not compile: {1}"), {glslWhere(ex, o.work / ex.file(), r.message)}) << "\n"
+                std::cout << "  " << format(_("does not compile: {1}"), {glslWhere(ex, o.work / ex.file(), r.message)})
+                          << "\n"
                           << "  " << _("The other exercises are checked as usual.") << "\n";
                 break;
             case Status::Crashed:
@@ -444,9 +457,12 @@ int checkOnce(const Options& o) {
                 b.print(std::cout);
                 if (!r.message.empty()) std::cout << "  " << r.message << "\n";
                 if (!r.where.empty()) std::cout << "  " << r.where << "\n";
-                if (!r.diffImage.empty()) std::cout << "  " << format(_("difference image: {1}"), {r.diffImage}) << "\n";
-                std::cout << "  " << format(ngettext("{1} case of {2} fails.", "{1} cases of {2} fail.", static_cast<unsigned long>(r.failed)),
-                                            {std::to_string(r.failed), std::to_string(r.total)})
+                if (!r.diffImage.empty())
+                    std::cout << "  " << format(_("difference image: {1}"), {r.diffImage}) << "\n";
+                std::cout << "  "
+                          << format(ngettext("{1} case of {2} fails.", "{1} cases of {2} fail.",
+                                             static_cast<unsigned long>(r.failed)),
+                                    {std::to_string(r.failed), std::to_string(r.total)})
                           << "\n";
                 // The first hint is the one for this answer: its known mistake, else the failing case's.
                 if (const Mistake* m = mistakeOf(ex, r.mistakeId)) {
@@ -454,9 +470,12 @@ int checkOnce(const Options& o) {
                     std::cout << "  " << format(_("Hint: {1}"), {_(m->hint)}) << "\n";
                     hinted = true;
                 } else if (!r.nonFinite.empty()) {
-                    std::cout << "  " << format(_("Hint: {1}"), {_("a NaN or an infinity comes from a division by zero, or from sqrt, acos or asin "
-                                                                    "of a value out of their range: look at this case's inputs (an edge case?)")})
-                              << "\n";
+                    std::cout
+                        << "  "
+                        << format(_("Hint: {1}"),
+                                  {_("a NaN or an infinity comes from a division by zero, or from sqrt, acos or asin "
+                                     "of a value out of their range: look at this case's inputs (an edge case?)")})
+                        << "\n";
                     hinted = true;
                 } else if (!r.caseHint.empty()) {
                     std::cout << "  " << format(_("Hint: {1}"), {r.caseHint}) << "\n";
@@ -473,14 +492,16 @@ int checkOnce(const Options& o) {
         }
         for (int level = 1; level <= o.hintLevel; ++level)
             if (!(hinted && level == 1 && o.hintLevel == 1))
-                std::cout << "  " << format(_("Hint {1}/3: {2}"), {std::to_string(level), _(ex.hints[level - 1])}) << "\n";
+                std::cout << "  " << format(_("Hint {1}/3: {2}"), {std::to_string(level), _(ex.hints[level - 1])})
+                          << "\n";
         if (o.hintLevel < 3)
             std::cout << "  " << format(_("More help: ./run check {1} --hint {2}.  See it live: ./run exercise {1}"),
                                         {ex.id, std::to_string(o.hintLevel + 1)})
                       << "\n";
     }
 
-    if (!o.json.empty()) writeFileAtomic(o.json, writeJson(chosen, results, libs, o.seed));  // a demo reading it never sees half a file
+    if (!o.json.empty())
+        writeFileAtomic(o.json, writeJson(chosen, results, libs, o.seed));  // a demo reading it never sees half a file
     return wrong == 0 ? 0 : 1;
 }
 
@@ -494,7 +515,8 @@ public:
         std::error_code ec;
         if (fd_ >= 0) {
             any = inotify_add_watch(fd_, work.c_str(), kMask) >= 0;
-            for (auto it = fs::recursive_directory_iterator(work, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
+            for (auto it = fs::recursive_directory_iterator(work, ec); !ec && it != fs::recursive_directory_iterator();
+                 it.increment(ec))
                 if (it->is_directory()) any = inotify_add_watch(fd_, it->path().c_str(), kMask) >= 0 || any;
         }
         if (!any && fd_ >= 0) ::close(fd_), fd_ = -1;
@@ -534,7 +556,8 @@ private:
                 auto* e = reinterpret_cast<struct inotify_event*>(buf + at);
                 std::string name = e->len ? e->name : "";
                 std::string ext = fs::path(name).extension().string();
-                if ((e->mask & IN_ISDIR) || ext == ".cpp" || ext == ".glsl" || ext == ".hpp" || ext == ".h") relevant = true;
+                if ((e->mask & IN_ISDIR) || ext == ".cpp" || ext == ".glsl" || ext == ".hpp" || ext == ".h")
+                    relevant = true;
                 at += static_cast<ssize_t>(sizeof(struct inotify_event) + e->len);
             }
         }
@@ -543,7 +566,8 @@ private:
     fs::file_time_type stamp() const {
         fs::file_time_type latest{};
         std::error_code ec;
-        for (auto it = fs::recursive_directory_iterator(work_, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
+        for (auto it = fs::recursive_directory_iterator(work_, ec); !ec && it != fs::recursive_directory_iterator();
+             it.increment(ec))
             if (it->is_regular_file()) latest = std::max(latest, it->last_write_time());
         return latest;
     }
@@ -576,7 +600,8 @@ int main(int argc, char** argv) {
             } catch (const std::filesystem::filesystem_error& e) {
                 std::cout << "check: " << e.what() << "\n";
             }
-            std::cout << "\n" << _("Watching your exercises: save a file to check again (Ctrl+C to stop).") << std::endl;
+            std::cout << "\n"
+                      << _("Watching your exercises: save a file to check again (Ctrl+C to stop).") << std::endl;
             watcher.wait();
         }
     } catch (const UsageError& e) {

@@ -104,7 +104,8 @@ Options parse(int argc, char** argv) {
         } else if (a == "--seed") {
             o.seed = static_cast<std::uint32_t>(parseInt(a, value(), 1, 2147483647));
             if (*o.seed == exercise::kDefaultSeed)
-                throw UsageError(format(_("--seed {1} is the seed every student sees by default: choose another"), {std::to_string(*o.seed)}));
+                throw UsageError(format(_("--seed {1} is the seed every student sees by default: choose another"),
+                                        {std::to_string(*o.seed)}));
         } else if (a == "--csv") o.csv = value();
         else if (a == "--html") o.html = value();
         else if (a == "--jobs") o.jobs = parseInt(a, value(), 1, 64);
@@ -127,10 +128,12 @@ Options parse(int argc, char** argv) {
         } else if (!a.empty() && a[0] == '-') throw UsageError(format(_("unknown option {1} (see --help)"), {a}));
         else o.dirs.push_back(a);
     }
-    if (o.dirs.empty()) throw UsageError(_("name at least one student's folder, or a folder of student folders (see --help)"));
+    if (o.dirs.empty())
+        throw UsageError(_("name at least one student's folder, or a folder of student folders (see --help)"));
     for (const fs::path* out : {&o.csv, &o.html})
         if (!out->empty() && (!fs::is_directory(fs::absolute(*out).parent_path()) || fs::is_directory(*out)))
-            throw UsageError(format(_("cannot write {1}: its folder does not exist or it is a folder"), {out->string()}));
+            throw UsageError(
+                format(_("cannot write {1}: its folder does not exist or it is a folder"), {out->string()}));
     return o;
 }
 
@@ -160,10 +163,12 @@ std::vector<Student> findStudents(const std::vector<fs::path>& dirs) {
         }
         std::vector<fs::path> inside;
         for (const auto& entry : fs::directory_iterator(dir))
-            if (entry.is_directory() && entry.path().filename().string()[0] != '.' && isStudent(entry.path())) inside.push_back(entry.path());
+            if (entry.is_directory() && entry.path().filename().string()[0] != '.' && isStudent(entry.path()))
+                inside.push_back(entry.path());
         if (inside.empty())
-            throw UsageError(format(_("{1} holds no student's folder (a student's folder holds chapter folders such as 01_homogeneous)"),
-                                    {given.string()}));
+            throw UsageError(format(
+                _("{1} holds no student's folder (a student's folder holds chapter folders such as 01_homogeneous)"),
+                {given.string()}));
         std::sort(inside.begin(), inside.end());
         for (const fs::path& p : inside) add(p);
     }
@@ -199,26 +204,49 @@ bool hiddenByPrivateMounts(const fs::path& p) {
 }
 
 // The command that runs `command` for `student`, `work` being the only writable folder.
-std::vector<std::string> wrap(const Launcher& l, const fs::path& student, const fs::path& work, const std::vector<std::string>& command) {
+std::vector<std::string> wrap(const Launcher& l, const fs::path& student, const fs::path& work,
+                              const std::vector<std::string>& command) {
     if (!l.sandboxed) return command;
-    std::vector<std::string> a = {l.bwrap, "--die-with-parent", "--new-session", "--unshare-net", "--unshare-pid", "--unshare-ipc",
-                                  "--unshare-uts", "--unshare-cgroup-try",
-                                  // Root keeps every capability in bwrap unless told: with them a student could remount / rw.
-                                  "--cap-drop", "ALL", "--ro-bind", "/", "/",
-                                  // A fresh /dev, read-only but for a small /dev/shm: no file in memory beyond 64 MiB.
-                                  "--dev", "/dev", "--size", std::to_string(64u << 20), "--tmpfs", "/dev/shm", "--remount-ro", "/dev",
-                                  "--proc", "/proc",
-                                  // /proc/sys and /proc/sysrq-trigger are writable by uid 0 without any capability.
-                                  "--remount-ro", "/proc", "--size", std::to_string(512u << 20), "--tmpfs", "/tmp",
-                                  // Unix sockets (D-Bus, a container daemon) accept connections on a read-only mount.
-                                  "--size", std::to_string(1u << 20), "--tmpfs", "/run"};
+    std::vector<std::string> a = {
+        l.bwrap, "--die-with-parent", "--new-session", "--unshare-net", "--unshare-pid", "--unshare-ipc",
+        "--unshare-uts", "--unshare-cgroup-try",
+        // Root keeps every capability in bwrap unless told: with them a student could remount / rw.
+        "--cap-drop", "ALL", "--ro-bind", "/", "/",
+        // A fresh /dev, read-only but for a small /dev/shm: no file in memory beyond 64 MiB.
+        "--dev", "/dev", "--size", std::to_string(64u << 20), "--tmpfs", "/dev/shm", "--remount-ro", "/dev", "--proc",
+        "/proc",
+        // /proc/sys and /proc/sysrq-trigger are writable by uid 0 without any capability.
+        "--remount-ro", "/proc", "--size", std::to_string(512u << 20), "--tmpfs", "/tmp",
+        // Unix sockets (D-Bus, a container daemon) accept connections on a read-only mount.
+        "--size", std::to_string(1u << 20), "--tmpfs", "/run"};
     for (const fs::path& p : l.rebind) a.insert(a.end(), {"--ro-bind-try", p.string(), p.string()});
-    a.insert(a.end(), {"--ro-bind", student.string(), student.string(), "--bind", work.string(), work.string(), "--chdir",
-                       work.string(), "--clearenv", "--setenv", "PATH", "/usr/local/bin:/usr/bin:/bin", "--setenv", "HOME",
-                       work.string(), "--setenv", "TMPDIR", "/tmp", "--setenv", "LANG", "C.UTF-8", "--setenv",
-                       "MESA_SHADER_CACHE_DISABLE", "true"});
+    a.insert(a.end(), {"--ro-bind",
+                       student.string(),
+                       student.string(),
+                       "--bind",
+                       work.string(),
+                       work.string(),
+                       "--chdir",
+                       work.string(),
+                       "--clearenv",
+                       "--setenv",
+                       "PATH",
+                       "/usr/local/bin:/usr/bin:/bin",
+                       "--setenv",
+                       "HOME",
+                       work.string(),
+                       "--setenv",
+                       "TMPDIR",
+                       "/tmp",
+                       "--setenv",
+                       "LANG",
+                       "C.UTF-8",
+                       "--setenv",
+                       "MESA_SHADER_CACHE_DISABLE",
+                       "true"});
     // The roots the checker may be pointed to, and a sanitizer build's options (./run sanitize).
-    for (const char* name : {"MATHSYNTH_LOCALE_DIR", "MATHSYNTH_SHADER_DIR", "ASAN_OPTIONS", "LSAN_OPTIONS", "UBSAN_OPTIONS"})
+    for (const char* name :
+         {"MATHSYNTH_LOCALE_DIR", "MATHSYNTH_SHADER_DIR", "ASAN_OPTIONS", "LSAN_OPTIONS", "UBSAN_OPTIONS"})
         if (const char* v = std::getenv(name)) a.insert(a.end(), {"--setenv", name, v});
     a.push_back("--");
     a.insert(a.end(), command.begin(), command.end());
@@ -250,7 +278,8 @@ Ran runLimited(const std::vector<std::string>& argv, int limitSec, bool keepStdo
         ::dup2(devNull, 0);
         ::dup2(keepStdout ? errPipe[1] : devNull, 1);
         ::dup2(errPipe[1], 2);
-        struct rlimit core = {0, 0}, cpu = {rlim_t(limitSec), rlim_t(limitSec)}, fsize = {rlim_t(256) << 20, rlim_t(256) << 20};
+        struct rlimit core = {0, 0}, cpu = {rlim_t(limitSec), rlim_t(limitSec)},
+                      fsize = {rlim_t(256) << 20, rlim_t(256) << 20};
         ::setrlimit(RLIMIT_CORE, &core);    // no core file of a student's crash
         ::setrlimit(RLIMIT_CPU, &cpu);      // each process, beside the wall-clock limit below
         ::setrlimit(RLIMIT_FSIZE, &fsize);  // no file bigger than 256 MiB in the writable folder
@@ -266,7 +295,8 @@ Ran runLimited(const std::vector<std::string>& argv, int limitSec, bool keepStdo
             if (::poll(&p, 1, 100) > 0) {
                 char buf[4096];
                 ssize_t n = ::read(errPipe[0], buf, sizeof buf);
-                if (n > 0 && r.stderrHead.size() < kKept) r.stderrHead.append(buf, std::min<std::size_t>(n, kKept - r.stderrHead.size()));
+                if (n > 0 && r.stderrHead.size() < kKept)
+                    r.stderrHead.append(buf, std::min<std::size_t>(n, kKept - r.stderrHead.size()));
                 if (n == 0) open = false;
             }
         } else std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -302,10 +332,12 @@ Launcher makeLauncher(bool noSandbox) {
     if (noSandbox) return l;
     l.bwrap = findOnPath("bwrap");
     if (l.bwrap.empty())
-        throw RuntimeError(_("cannot sandbox the students: bwrap is not installed (Debian package bubblewrap; ./run installs it); "
-                             "--no-sandbox runs their code unconfined (unsafe)"));
+        throw RuntimeError(
+            _("cannot sandbox the students: bwrap is not installed (Debian package bubblewrap; ./run installs it); "
+              "--no-sandbox runs their code unconfined (unsafe)"));
     fs::path build = fs::path(MATHSYNTH_EXERCISE_CHECK_BIN).parent_path().parent_path();
-    for (const char* p : {config::stubsDir(), config::ownLocaleDir(), config::exerciseMathLib(), MATHSYNTH_LOCALE_DIR, MATHSYNTH_SHADER_DIR})
+    for (const char* p : {config::stubsDir(), config::ownLocaleDir(), config::exerciseMathLib(), MATHSYNTH_LOCALE_DIR,
+                          MATHSYNTH_SHADER_DIR})
         if (hiddenByPrivateMounts(p)) l.rebind.push_back(p);
     for (const std::string& p : config::exerciseIncludeDirs())
         if (hiddenByPrivateMounts(p)) l.rebind.push_back(p);
@@ -321,9 +353,10 @@ Launcher makeLauncher(bool noSandbox) {
     Ran r = runLimited(wrap(l, probe, probe, {"/bin/true"}), 30);
     fs::remove_all(probe);
     if (r.timedOut || !WIFEXITED(r.status) || WEXITSTATUS(r.status) != 0)
-        throw RuntimeError(format(_("cannot sandbox the students: {1} (bwrap needs user namespaces: as root it works; otherwise "
-                                    "sysctl kernel.unprivileged_userns_clone=1); --no-sandbox runs their code unconfined (unsafe)"),
-                                  {r.stderrHead.empty() ? _("bwrap failed") : firstLine(r.stderrHead)}));
+        throw RuntimeError(
+            format(_("cannot sandbox the students: {1} (bwrap needs user namespaces: as root it works; otherwise "
+                     "sysctl kernel.unprivileged_userns_clone=1); --no-sandbox runs their code unconfined (unsafe)"),
+                   {r.stderrHead.empty() ? _("bwrap failed") : firstLine(r.stderrHead)}));
     return l;
 }
 
@@ -335,7 +368,9 @@ struct JsonReader {
     std::size_t i = 0;
     void ws() { while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i]))) ++i; }
     bool eat(char c) { ws(); if (i < s.size() && s[i] == c) { ++i; return true; } return false; }
-    void expect(char c) { if (!eat(c)) throw std::runtime_error("JSON: '" + std::string(1, c) + "' expected at " + std::to_string(i)); }
+    void expect(char c) {
+        if (!eat(c)) throw std::runtime_error("JSON: '" + std::string(1, c) + "' expected at " + std::to_string(i));
+    }
     std::string string() {
         expect('"');
         std::string out;
@@ -350,7 +385,8 @@ struct JsonReader {
         return out;
     }
     // Skips any value; fills `fields` with an object's string and number members.
-    void value(std::map<std::string, std::string>* fields = nullptr, std::vector<std::map<std::string, std::string>>* items = nullptr) {
+    void value(std::map<std::string, std::string>* fields = nullptr,
+               std::vector<std::map<std::string, std::string>>* items = nullptr) {
         ws();
         if (i >= s.size()) throw std::runtime_error("JSON: truncated");
         if (s[i] == '"') { string(); return; }
@@ -382,7 +418,9 @@ struct JsonReader {
             return;
         }
         std::size_t from = i;
-        while (i < s.size() && (std::isalnum(static_cast<unsigned char>(s[i])) || s[i] == '-' || s[i] == '+' || s[i] == '.')) ++i;
+        while (i < s.size() &&
+               (std::isalnum(static_cast<unsigned char>(s[i])) || s[i] == '-' || s[i] == '+' || s[i] == '.'))
+            ++i;
         if (i == from) throw std::runtime_error("JSON: unexpected '" + std::string(1, s[i]) + "'");
     }
 };
@@ -416,7 +454,8 @@ Cell verdictFrom(const Exercise& ex, const fs::path& json) {
             c.verdict = Verdict::Failing;
             for (const exercise::Mistake& m : ex.mistakes)
                 if (item["mistake"] == m.id) c.mistake = m.id;  // only a mistake this exercise knows
-        } else return {Verdict::Error, "", format(_("the checker gave an unknown status \"{1}\""), {firstLine(status)})};
+        } else
+            return {Verdict::Error, "", format(_("the checker gave an unknown status \"{1}\""), {firstLine(status)})};
         return c;
     }
     return {Verdict::Error, "", format(_("the checker's results do not mention {1}"), {ex.id})};
@@ -424,23 +463,39 @@ Cell verdictFrom(const Exercise& ex, const fs::path& json) {
 
 // ---------------------------------------------------------------- one student, one exercise
 
-Cell gradeOne(const Launcher& l, const Options& o, std::uint32_t seed, const fs::path& root, const Student& s, const Exercise& ex) {
+Cell gradeOne(const Launcher& l, const Options& o, std::uint32_t seed, const fs::path& root, const Student& s,
+              const Exercise& ex) {
     std::error_code ec;
-    if (!fs::is_regular_file(s.dir / ex.file(), ec)) return {Verdict::Missing, "", format(_("no file {1}"), {ex.file()})};
+    if (!fs::is_regular_file(s.dir / ex.file(), ec))
+        return {Verdict::Missing, "", format(_("no file {1}"), {ex.file()})};
     char tpl[PATH_MAX];
     std::snprintf(tpl, sizeof tpl, "%s/%s-XXXXXX", root.c_str(), ex.id);
-    if (!::mkdtemp(tpl)) throw RuntimeError(format(_("cannot create a folder in {1}: {2}"), {root.string(), std::strerror(errno)}));
+    if (!::mkdtemp(tpl))
+        throw RuntimeError(format(_("cannot create a folder in {1}: {2}"), {root.string(), std::strerror(errno)}));
     const fs::path work = tpl;
     fs::create_directories(work / "build");  // the checker's build folder (--lib-dir today, --cache once it has one)
     const bool glsl = ex.kind == exercise::Kind::Glsl;
     const int limit = (glsl ? 3 : 1) * o.timeLimit + kCompileAllowanceSec;
-    std::vector<std::string> checker = {MATHSYNTH_EXERCISE_CHECK_BIN, "--lang", i18n::code(i18n::current()), "--stubs", s.dir.string(),
-                                        l.cacheFlag, (work / "build").string(), "--json", (work / "result.json").string(),
-                                        "--seed", std::to_string(seed), "--time-limit", std::to_string(o.timeLimit), ex.id};
+    std::vector<std::string> checker = {MATHSYNTH_EXERCISE_CHECK_BIN,
+                                        "--lang",
+                                        i18n::code(i18n::current()),
+                                        "--stubs",
+                                        s.dir.string(),
+                                        l.cacheFlag,
+                                        (work / "build").string(),
+                                        "--json",
+                                        (work / "result.json").string(),
+                                        "--seed",
+                                        std::to_string(seed),
+                                        "--time-limit",
+                                        std::to_string(o.timeLimit),
+                                        ex.id};
     Ran r = runLimited(wrap(l, s.dir, work, checker), limit);
     Cell c;
     if (r.timedOut)
-        c = {Verdict::Timeout, "", format(_("the sandbox did not end within {1} s (compiling and checking): killed"), {std::to_string(limit)})};
+        c = {Verdict::Timeout, "",
+             format(_("the sandbox did not end within {1} s (compiling and checking): killed"),
+                    {std::to_string(limit)})};
     else if (!r.started) c = {Verdict::Error, "", _("the sandbox could not start")};
     else {
         c = verdictFrom(ex, work / "result.json");
@@ -450,7 +505,8 @@ Cell gradeOne(const Launcher& l, const Options& o, std::uint32_t seed, const fs:
             const int sig = WIFSIGNALED(r.status) ? WTERMSIG(r.status) : l.sandboxed && code > 128 ? code - 128 : 0;
             // The signal's name, not strsignal(): its French text is not UTF-8 under LC_CTYPE=C.
             const char* abbrev = sig > 0 ? ::sigabbrev_np(sig) : nullptr;
-            std::string why = sig > 0 ? format(_("killed by signal {1}"), {abbrev ? std::string("SIG") + abbrev : std::to_string(sig)})
+            std::string why = sig > 0 ? format(_("killed by signal {1}"),
+                                               {abbrev ? std::string("SIG") + abbrev : std::to_string(sig)})
                                       : format(_("exit status {1}"), {std::to_string(code)});
             c.message = format(_("the checker gave no result ({1})"), {why});
             if (!r.stderrHead.empty()) c.message += ": " + firstLine(r.stderrHead);
@@ -458,7 +514,8 @@ Cell gradeOne(const Launcher& l, const Options& o, std::uint32_t seed, const fs:
     }
     fs::remove_all(work, ec);
     // "/home/t/class/alice/02_transforms/translation.cpp:19:37: error: ..." reads better from the student's folder.
-    for (std::size_t at; (at = c.message.find(s.dir.string() + "/")) != std::string::npos;) c.message.erase(at, s.dir.string().size() + 1);
+    for (std::size_t at; (at = c.message.find(s.dir.string() + "/")) != std::string::npos;)
+        c.message.erase(at, s.dir.string().size() + 1);
     return c;
 }
 
@@ -477,26 +534,32 @@ int main(int argc, char** argv) {
 
         ClassResult result;
         for (const Exercise* ex : exercise::all())
-            if (o.only.empty() || std::find(o.only.begin(), o.only.end(), ex->id) != o.only.end()) result.exercises.push_back(ex);
+            if (o.only.empty() || std::find(o.only.begin(), o.only.end(), ex->id) != o.only.end())
+                result.exercises.push_back(ex);
         result.students = findStudents(o.dirs);
         // An output that cannot be written fails now, not after the whole class has been graded.
         for (const fs::path* out : {&o.csv, &o.html})
             if (!out->empty()) {
                 std::string probe = fs::absolute(*out).string() + ".XXXXXX";
                 int fd = ::mkstemp(probe.data());
-                if (fd < 0) throw RuntimeError(format(_("cannot write {1}: {2}"), {out->string(), std::strerror(errno)}));
+                if (fd < 0)
+                    throw RuntimeError(format(_("cannot write {1}: {2}"), {out->string(), std::strerror(errno)}));
                 ::close(fd);
                 ::unlink(probe.c_str());
             }
         Launcher launcher = makeLauncher(o.noSandbox);
-        if (o.noSandbox) std::cerr << "grade: " << _("UNSAFE: --no-sandbox: the students' code runs unconfined, with your rights") << "\n";
+        if (o.noSandbox)
+            std::cerr << "grade: " << _("UNSAFE: --no-sandbox: the students' code runs unconfined, with your rights")
+                      << "\n";
 
         if (o.seed) result.seed = *o.seed;
         else {
             std::random_device device;
             std::uniform_int_distribution<std::uint32_t> draw(1, 2147483647);
             do result.seed = draw(device); while (result.seed == exercise::kDefaultSeed);
-            std::cout << format(_("Seed {1}, drawn at random: --seed {1} grades the same way again."), {std::to_string(result.seed)}) << "\n";
+            std::cout << format(_("Seed {1}, drawn at random: --seed {1} grades the same way again."),
+                                {std::to_string(result.seed)})
+                      << "\n";
         }
 
         struct sigaction sa {};
@@ -505,7 +568,9 @@ int main(int argc, char** argv) {
         ::sigaction(SIGTERM, &sa, nullptr);
         char tpl[PATH_MAX];
         std::snprintf(tpl, sizeof tpl, "%s/mathsynth-grade-XXXXXX", fs::temp_directory_path().c_str());
-        if (!::mkdtemp(tpl)) throw RuntimeError(format(_("cannot create a folder in {1}: {2}"), {fs::temp_directory_path().string(), std::strerror(errno)}));
+        if (!::mkdtemp(tpl))
+            throw RuntimeError(format(_("cannot create a folder in {1}: {2}"),
+                                      {fs::temp_directory_path().string(), std::strerror(errno)}));
         root = tpl;
 
         // `jobs` students at a time; each student's exercises one after the other.
@@ -517,20 +582,23 @@ int main(int argc, char** argv) {
                 Student& s = result.students[i];
                 auto start = std::chrono::steady_clock::now();
                 try {
-                    for (const Exercise* ex : result.exercises) s.cells.push_back(gradeOne(launcher, o, result.seed, root, s, *ex));
+                    for (const Exercise* ex : result.exercises)
+                        s.cells.push_back(gradeOne(launcher, o, result.seed, root, s, *ex));
                 } catch (...) {
                     std::lock_guard<std::mutex> lock(printing);
                     failure = std::current_exception();
                     gStop = 1;
                     return;
                 }
-                auto sec = std::chrono::duration_cast<std::chrono::seconds>(std::chrono::steady_clock::now() - start).count();
+                auto sec =
+                    std::chrono::duration_cast<std::chrono::seconds>(std::chrono::steady_clock::now() - start).count();
                 std::lock_guard<std::mutex> lock(printing);
                 std::cerr << "grade: " << format(_("{1} checked ({2} s)"), {s.name, std::to_string(sec)}) << std::endl;
             }
         };
         std::vector<std::thread> workers;
-        for (int j = 0; j < std::min<int>(o.jobs, static_cast<int>(result.students.size())); ++j) workers.emplace_back(worker);
+        for (int j = 0; j < std::min<int>(o.jobs, static_cast<int>(result.students.size())); ++j)
+            workers.emplace_back(worker);
         for (std::thread& t : workers) t.join();
         fs::remove_all(root);
         root.clear();

@@ -28,10 +28,11 @@ void App::handleInput() {
         return io.KeyCtrl || glfwGetKey(window, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS ||
                glfwGetKey(window, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
     };
-    const auto keys = ui_->takeShortcutKeys({GLFW_KEY_PAGE_DOWN, GLFW_KEY_PAGE_UP, GLFW_KEY_HOME, GLFW_KEY_F1, GLFW_KEY_F2, GLFW_KEY_F3, GLFW_KEY_F9,
-                                             GLFW_KEY_F11, GLFW_KEY_F12, GLFW_KEY_B, GLFW_KEY_PERIOD, GLFW_KEY_L, GLFW_KEY_ESCAPE,
-                                             GLFW_KEY_S, GLFW_KEY_ENTER, GLFW_KEY_KP_ENTER, GLFW_KEY_EQUAL, GLFW_KEY_MINUS,
-                                             GLFW_KEY_0, GLFW_KEY_6, GLFW_KEY_KP_ADD, GLFW_KEY_KP_SUBTRACT, GLFW_KEY_KP_0});
+    const auto keys = ui_->takeShortcutKeys(
+        {GLFW_KEY_PAGE_DOWN, GLFW_KEY_PAGE_UP, GLFW_KEY_HOME,   GLFW_KEY_F1,          GLFW_KEY_F2,     GLFW_KEY_F3,
+         GLFW_KEY_F9,        GLFW_KEY_F11,     GLFW_KEY_F12,    GLFW_KEY_B,           GLFW_KEY_PERIOD, GLFW_KEY_L,
+         GLFW_KEY_ESCAPE,    GLFW_KEY_S,       GLFW_KEY_ENTER,  GLFW_KEY_KP_ENTER,    GLFW_KEY_EQUAL,  GLFW_KEY_MINUS,
+         GLFW_KEY_0,         GLFW_KEY_6,       GLFW_KEY_KP_ADD, GLFW_KEY_KP_SUBTRACT, GLFW_KEY_KP_0});
     // Ctrl+- on a French (AZERTY) keyboard is the key a US one calls 6 (where ImGui does not
     // translate keys by the layout, as 1.86 does not): its printed name says which it is.
     auto printsMinus = [](int key) {
@@ -75,7 +76,8 @@ void App::handleInput() {
                     lastShot_ = fs::absolute(path).string();
                     std::printf("%s: %s\n", info_.id, i18n::format(_("wrote {1}"), {lastShot_}).c_str());
                 } catch (const RuntimeError& e) {
-                    std::fprintf(stderr, "%s: %s\n", info_.id, i18n::format(_("error: {1}"), {e.what()}).c_str());  // the lecture goes on
+                    std::fprintf(stderr, "%s: %s\n", info_.id,
+                                 i18n::format(_("error: {1}"), {e.what()}).c_str());  // the lecture goes on
                 }
                 std::fflush(stdout);
                 break;
@@ -123,7 +125,9 @@ void App::handleInput() {
             case GLFW_KEY_KP_0:
                 if (ctrl) stepUiScale(0);
                 break;
-            case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(static_cast<GLFWwindow*>(context_->nativeWindow()), GLFW_TRUE); break;
+            case GLFW_KEY_ESCAPE:
+                glfwSetWindowShouldClose(static_cast<GLFWwindow*>(context_->nativeWindow()), GLFW_TRUE);
+                break;
             default: break;
         }
     }
@@ -133,7 +137,8 @@ void App::handleInput() {
     const glm::ivec4& vp = frame_.viewport;
     const bool inScene = mouse.x >= vp.x && mouse.x < vp.x + vp.z && mouse.y >= 0 && mouse.y < vp.w;
     if (io.WantCaptureMouse && !dragging_) return;
-    if (demo_->probeState_.spec.followCursor && !dragging_ && demo_->probeState_.available) moveProbe(glm::ivec2(mouse));
+    if (demo_->probeState_.spec.followCursor && !dragging_ && demo_->probeState_.available)
+        moveProbe(glm::ivec2(mouse));
     if (ImGui::IsMouseClicked(0) && inScene) {
         dragging_ = true;
         pressPos_ = mouse;

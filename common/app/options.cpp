@@ -37,7 +37,8 @@ int integer(const std::string& flag, const std::string& v, int lo, int hi, const
 glm::ivec2 pair(const std::string& flag, const std::string& v, char sep, int lo, int hi, const char* allowed) {
     const auto at = v.find(sep);
     if (at == std::string::npos)
-        throw UsageError(num::badValueMessage(v, flag, format(_("expected two integers separated by '{1}'"), {std::string(1, sep)}), allowed));
+        throw UsageError(num::badValueMessage(
+            v, flag, format(_("expected two integers separated by '{1}'"), {std::string(1, sep)}), allowed));
     long long a = 0, b = 0;
     num::Refusal r = num::readInteger(v.substr(0, at), lo, hi, a);
     if (r == num::Refusal::None) r = num::readInteger(v.substr(at + 1), lo, hi, b);
@@ -61,18 +62,21 @@ const Flag kFlagTable[] = {
      [](Options& o, const std::string&, const std::string&) { o.listParams = true; }},
     {"--list-presets", nullptr, N_("the lecture's presets, in order"),
      [](Options& o, const std::string&, const std::string&) { o.listPresets = true; }},
-    {"--preset", N_("NAME"), N_("start from a preset"), [](Options& o, const std::string&, const std::string& v) { o.preset = v; }},
+    {"--preset", N_("NAME"), N_("start from a preset"),
+     [](Options& o, const std::string&, const std::string& v) { o.preset = v; }},
     {"--set", N_("NAME=VALUE"), N_("set a parameter (repeatable; vectors and colours as 1,0.5,0)"),
      [](Options& o, const std::string&, const std::string& v) { o.sets.push_back(v); }},
     {"--lang", "fr|en", N_("language (default: from LANGUAGE, LC_ALL, LC_MESSAGES, LANG)"),
      [](Options& o, const std::string&, const std::string& v) {
          o.lang = v;
-         if (!i18n::parse(o.lang)) throw UsageError(format(_("unknown language '{1}' for --lang: allowed fr|en"), {excerpt(o.lang)}));
+         if (!i18n::parse(o.lang))
+             throw UsageError(format(_("unknown language '{1}' for --lang: allowed fr|en"), {excerpt(o.lang)}));
      }},
     {"--theme", "dark|light|contrast", N_("colours: dark (default), light for a bright room, contrast (high contrast)"),
      [](Options& o, const std::string&, const std::string& v) {
          o.theme = v;
-         if (!theme::parse(v)) throw UsageError(format(_("unknown theme '{1}' for --theme: allowed {2}"), {excerpt(v), theme::kAllowed}));
+         if (!theme::parse(v))
+             throw UsageError(format(_("unknown theme '{1}' for --theme: allowed {2}"), {excerpt(v), theme::kAllowed}));
      }},
     {"--offscreen", nullptr, N_("render without a window (egl, falling back to osmesa) and write a PNG"),
      [](Options& o, const std::string&, const std::string&) { o.offscreen = true; }},
@@ -88,12 +92,19 @@ const Flag kFlagTable[] = {
          o.sizeGiven = true;
      }},
     {"--frames", "N", N_("frames to draw (offscreen default 1; window: until closed)"),
-     [](Options& o, const std::string& f, const std::string& v) { o.frames = integer(f, v, 1, 1000000, _("an integer from 1 to 1000000")); }},
+     [](Options& o, const std::string& f, const std::string& v) {
+         o.frames = integer(f, v, 1, 1000000, _("an integer from 1 to 1000000"));
+     }},
     {"--quit-after", N_("SECONDS"), N_("window: close after that long and print how many frames it drew"),
-     [](Options& o, const std::string& f, const std::string& v) { o.quitAfter = number(f, v, 0.1, 86400.0, _("seconds from 0.1 to 86400")); }},
+     [](Options& o, const std::string& f, const std::string& v) {
+         o.quitAfter = number(f, v, 0.1, 86400.0, _("seconds from 0.1 to 86400"));
+     }},
     {"--time", N_("SECONDS"), N_("start the animation clock there; fixed 1/60 s steps, deterministic"),
-     [](Options& o, const std::string& f, const std::string& v) { o.time = number(f, v, 0.0, 86400.0, _("seconds from 0 to 86400")); }},
-    {"--screenshot", N_("PATH.png"), N_("write the last frame there (a plain offscreen run, with no --report,\n"
+     [](Options& o, const std::string& f, const std::string& v) {
+         o.time = number(f, v, 0.0, 86400.0, _("seconds from 0 to 86400"));
+     }},
+    {"--screenshot", N_("PATH.png"),
+     N_("write the last frame there (a plain offscreen run, with no --report,\n"
         "--probe, --record or --bench, writes ./ID.png)"),
      [](Options& o, const std::string& f, const std::string& v) {
          o.screenshot = v;
@@ -106,7 +117,8 @@ const Flag kFlagTable[] = {
         "default 180 frames (3 s), window until F9 or closed"),
      [](Options& o, const std::string&, const std::string& v) {
          o.record = v;
-         if (v.empty()) throw UsageError(_("empty value for --record: allowed a .mp4 or .gif file, or a folder ending in /"));
+         if (v.empty())
+             throw UsageError(_("empty value for --record: allowed a .mp4 or .gif file, or a folder ending in /"));
      }},
     {"--from", N_("SHOT.png"),
      N_("start in the state a screenshot of this demo records (parameters,\n"
@@ -120,12 +132,15 @@ const Flag kFlagTable[] = {
         "(default: $XDG_CONFIG_HOME/mathsynth/ID.presets, else ~/.config/...)"),
      [](Options& o, const std::string&, const std::string& v) {
          o.presetsFile = v;
-         if (v.empty()) throw UsageError(_("empty value for --presets: allowed a presets file (leave the flag out for the default)"));
+         if (v.empty())
+             throw UsageError(
+                 _("empty value for --presets: allowed a presets file (leave the flag out for the default)"));
      }},
     {"--exercise", N_("NAME"), N_("your exercise NAME (my-exercises/) in the reference's place (./run exercise NAME)"),
      [](Options& o, const std::string&, const std::string& v) {
          o.exercise = v;
-         if (v.empty()) throw UsageError(_("empty value for --exercise: allowed an exercise's name (./run check --list)"));
+         if (v.empty())
+             throw UsageError(_("empty value for --exercise: allowed an exercise's name (./run check --list)"));
      }},
     {"--exercise-impl", N_("WHICH"),
      N_("with --exercise: draw with \"reference\" or a known mistake \"mistake:ID\"\n"
@@ -144,26 +159,44 @@ const Flag kFlagTable[] = {
     {"--fullscreen", nullptr, N_("window: start full screen (F11 toggles it)"),
      [](Options& o, const std::string&, const std::string&) { o.fullscreen = true; }},
     {"--monitor", "N", N_("window: the monitor to use, 1 the primary (the projector is often 2)"),
-     [](Options& o, const std::string& f, const std::string& v) { o.monitor = integer(f, v, 1, 64, _("a monitor number from 1 (the primary) up")); }},
+     [](Options& o, const std::string& f, const std::string& v) {
+         o.monitor = integer(f, v, 1, 64, _("a monitor number from 1 (the primary) up"));
+     }},
     {"--window-pos", "X,Y", N_("window: where to open it (a chapter switch passes it on)"),
-     [](Options& o, const std::string& f, const std::string& v) { o.windowPos = pair(f, v, ',', -65536, 65536, _("X,Y screen coordinates, e.g. 100,50")); }},
+     [](Options& o, const std::string& f, const std::string& v) {
+         o.windowPos = pair(f, v, ',', -65536, 65536, _("X,Y screen coordinates, e.g. 100,50"));
+     }},
     {"--lecture", nullptr, N_("show the current step's title and caption large over the scene (L)"),
      [](Options& o, const std::string&, const std::string&) { o.lecture = true; }},
     {"--panel-hidden", nullptr, N_("window: start with the panel hidden (F1 shows it)"),
      [](Options& o, const std::string&, const std::string&) { o.panelHidden = true; }},
-    {"--no-ui", nullptr, N_("hide the panel"), [](Options& o, const std::string&, const std::string&) { o.noUi = true; }},
-    {"--ui-scale", "S", N_("UI scale from 0.5 to 4 (default: the monitor's content scale; full screen and --lecture: capitals 2 percent of the screen's height)"),
-     [](Options& o, const std::string& f, const std::string& v) { o.uiScale = float(number(f, v, 0.5, 4.0, _("a number from 0.5 to 4"))); }},
+    {"--no-ui", nullptr, N_("hide the panel"),
+     [](Options& o, const std::string&, const std::string&) { o.noUi = true; }},
+    {"--ui-scale", "S",
+     N_("UI scale from 0.5 to 4 (default: the monitor's content scale; full screen and --lecture: capitals 2 percent "
+        "of the screen's height)"),
+     [](Options& o, const std::string& f, const std::string& v) {
+         o.uiScale = float(number(f, v, 0.5, 4.0, _("a number from 0.5 to 4")));
+     }},
     {"--probe", "X,Y", N_("print the demo's readout for that pixel after the last frame"),
-     [](Options& o, const std::string& f, const std::string& v) { o.probe = pair(f, v, ',', 0, 8191, _("X,Y pixel coordinates, e.g. 640,360")); }},
+     [](Options& o, const std::string& f, const std::string& v) {
+         o.probe = pair(f, v, ',', 0, 8191, _("X,Y pixel coordinates, e.g. 640,360"));
+     }},
     {"--bench", "N", N_("time N offscreen frames after a warm-up and print a table"),
-     [](Options& o, const std::string& f, const std::string& v) { o.bench = integer(f, v, 1, 100000, _("a frame count from 1 to 100000")); }},
-    {"--orbit-drag", N_("PX"), N_("orbit the camera every frame as a drag of PX pixels to the right would (for ./run bench --window)"),
-     [](Options& o, const std::string& f, const std::string& v) { o.orbitDrag = float(number(f, v, -100.0, 100.0, _("pixels a frame from -100 to 100"))); }},
+     [](Options& o, const std::string& f, const std::string& v) {
+         o.bench = integer(f, v, 1, 100000, _("a frame count from 1 to 100000"));
+     }},
+    {"--orbit-drag", N_("PX"),
+     N_("orbit the camera every frame as a drag of PX pixels to the right would (for ./run bench --window)"),
+     [](Options& o, const std::string& f, const std::string& v) {
+         o.orbitDrag = float(number(f, v, -100.0, 100.0, _("pixels a frame from -100 to 100")));
+     }},
     {"--shader-dir", N_("DIR"), N_("shader root (default: MATHSYNTH_SHADER_DIR, else the source tree)"),
      [](Options& o, const std::string&, const std::string& v) {
          o.shaderDir = v;
-         if (v.empty()) throw UsageError(_("empty value for --shader-dir: allowed an existing folder (leave the flag out for the default)"));
+         if (v.empty())
+             throw UsageError(
+                 _("empty value for --shader-dir: allowed an existing folder (leave the flag out for the default)"));
      }},
     {"--verbose", nullptr, N_("print the backend, GL renderer, files used and a failing shader's whole log"),
      [](Options& o, const std::string&, const std::string&) { o.verbose = true; }},
@@ -208,7 +241,10 @@ Options parseOptions(int argc, char** argv) {
             for (const Flag& f : kFlagTable) names.emplace_back(f.name);
             const std::string near = closestOf(arg, names);
             const bool dash = arg.rfind("-", 0) == 0;
-            if (near.empty()) throw UsageError(format(dash ? _("unknown flag '{1}'; see --help") : _("unknown argument '{1}'; see --help"), {excerpt(arg)}));
+            if (near.empty())
+                throw UsageError(
+                    format(dash ? _("unknown flag '{1}'; see --help") : _("unknown argument '{1}'; see --help"),
+                           {excerpt(arg)}));
             throw UsageError(format(dash ? _("unknown flag '{1}' (did you mean '{2}'?); see --help")
                                          : _("unknown argument '{1}' (did you mean '{2}'?); see --help"),
                                     {excerpt(arg), near}));
@@ -221,13 +257,18 @@ Options parseOptions(int argc, char** argv) {
     }
     if (const char* env = std::getenv("MATHSYNTH_GL_DEBUG"); env && std::string(env) == "1") o.glDebug = true;
     if (!o.from.empty() && !o.preset.empty())
-        throw UsageError(_("--from and --preset contradict each other: the screenshot names its own preset; allowed one of them"));
-    if (!o.record.empty() && o.bench > 0) throw UsageError(_("--record and --bench contradict each other: allowed one of them"));
+        throw UsageError(
+            _("--from and --preset contradict each other: the screenshot names its own preset; allowed one of them"));
+    if (!o.record.empty() && o.bench > 0)
+        throw UsageError(_("--record and --bench contradict each other: allowed one of them"));
     if (o.backend == "window" && o.offscreen)
-        throw UsageError(_("--offscreen and --backend window contradict each other: allowed --backend egl|osmesa with --offscreen"));
+        throw UsageError(
+            _("--offscreen and --backend window contradict each other: allowed --backend egl|osmesa with --offscreen"));
     const bool offscreen = o.offscreen || o.backend == "egl" || o.backend == "osmesa";
     if (offscreen && (o.fullscreen || o.monitor > 0 || o.windowPos))
-        throw UsageError(_("--fullscreen, --monitor and --window-pos are for a window: allowed without --offscreen and with --backend window"));
+        throw UsageError(
+            _("--fullscreen, --monitor and --window-pos are for a window: allowed without --offscreen and with "
+              "--backend window"));
     return o;
 }
 
@@ -243,9 +284,12 @@ std::string languageArgument(int argc, char** argv) {
 }
 
 std::string usageText(const char* id, const char* title, const char* chapter, const char* summary) {
-    std::string s = format(_("{1} — {2} (course chapter {3})"), {id, i18n::tr(title), chapter}) + "\n" + i18n::tr(summary) + "\n\n";
+    std::string s =
+        format(_("{1} — {2} (course chapter {3})"), {id, i18n::tr(title), chapter}) + "\n" + i18n::tr(summary) + "\n\n";
     s += format(_("usage: {1} [options]"), {id}) + "\n\n";
-    auto left = [](const Flag& f) { return std::string(f.name) + (f.value ? std::string(" ") + i18n::tr(f.value) : ""); };
+    auto left = [](const Flag& f) {
+        return std::string(f.name) + (f.value ? std::string(" ") + i18n::tr(f.value) : "");
+    };
     size_t width = 0;
     for (const Flag& f : kFlagTable) width = std::max(width, displayWidth(left(f)));
     for (const Flag& f : kFlagTable) {

@@ -32,7 +32,9 @@ std::string literalFormat(const std::string& text) {
     }
     return out;
 }
-std::string frenchLiteral(const char* format, float v) { return literalFormat(num::displayFormatted(format, double(v))); }
+std::string frenchLiteral(const char* format, float v) {
+    return literalFormat(num::displayFormatted(format, double(v)));
+}
 std::string englishFormat(const char* format, float v) {
     char plain[96];
     std::snprintf(plain, sizeof plain, format, double(v));
@@ -66,7 +68,8 @@ bool sliderFloats(const char* label, float* v, int n, float min, float max, cons
     }
     if (n == 1) {
         const std::string shown = french ? frenchLiteral(format, *v) : englishFormat(format, *v);
-        return ImGui::SliderFloat(label, v, min, max, shown.c_str(), french ? kClamp | ImGuiSliderFlags_NoInput : kClamp);
+        return ImGui::SliderFloat(label, v, min, max, shown.c_str(),
+                                  french ? kClamp | ImGuiSliderFlags_NoInput : kClamp);
     }
     bool changed = false;
     const ImGuiStyle& style = ImGui::GetStyle();
@@ -77,7 +80,8 @@ bool sliderFloats(const char* label, float* v, int n, float min, float max, cons
         ImGui::PushID(i);
         if (i > 0) ImGui::SameLine(0.0f, style.ItemInnerSpacing.x);
         const std::string shown = french ? frenchLiteral(format, v[i]) : englishFormat(format, v[i]);
-        changed |= ImGui::SliderFloat("", &v[i], min, max, shown.c_str(), french ? kClamp | ImGuiSliderFlags_NoInput : kClamp);
+        changed |=
+            ImGui::SliderFloat("", &v[i], min, max, shown.c_str(), french ? kClamp | ImGuiSliderFlags_NoInput : kClamp);
         ImGui::PopID();
         ImGui::PopItemWidth();
     }
@@ -92,7 +96,8 @@ std::string colourFieldText(int channel, float v) {
     // TRANSLATORS: the initials of the three colour channels, one letter each (red, green, blue).
     std::string letters = _("RGB");
     if (letters.size() != 3) letters = "RGB";
-    return std::string(1, letters[size_t(channel)]) + (i18n::french() ? "\u202F: " : ":") + num::displayFormatted("%.3f", double(v));
+    return std::string(1, letters[size_t(channel)]) + (i18n::french() ? "\u202F: " : ":") +
+           num::displayFormatted("%.3f", double(v));
 }
 
 // ImGui's ColorEdit3 in English. In French its fields would write "R:0.250" with the C
@@ -111,17 +116,21 @@ bool colourEdit(const char* label, float* rgb) {
         if (i > 0) ImGui::SameLine(0.0f, style.ItemInnerSpacing.x);
         const std::string shown = literalFormat(colourFieldText(i, rgb[i]));
         // A drag field, as ColorEdit3's (one step a 1/255), that cannot be typed into (see frenchLiteral).
-        changed |= ImGui::DragFloat("", &rgb[i], 1.0f / 255.0f, 0.0f, 1.0f, shown.c_str(), ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_NoInput);
+        changed |= ImGui::DragFloat("", &rgb[i], 1.0f / 255.0f, 0.0f, 1.0f, shown.c_str(),
+                                    ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_NoInput);
         ImGui::PopID();
         ImGui::PopItemWidth();
     }
     ImGui::SameLine(0.0f, style.ItemInnerSpacing.x);
-    if (ImGui::ColorButton("##swatch", ImVec4(rgb[0], rgb[1], rgb[2], 1.0f), ImGuiColorEditFlags_NoTooltip, ImVec2(square, square)))
+    if (ImGui::ColorButton("##swatch", ImVec4(rgb[0], rgb[1], rgb[2], 1.0f), ImGuiColorEditFlags_NoTooltip,
+                           ImVec2(square, square)))
         ImGui::OpenPopup("picker");
     if (ImGui::BeginPopup("picker")) {
         ImGui::SetNextItemWidth(square * 12.0f);
-        changed |= ImGui::ColorPicker3("##picker", rgb, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_NoInputs | ImGuiColorEditFlags_NoSidePreview |
-                                                            ImGuiColorEditFlags_NoLabel | ImGuiColorEditFlags_NoOptions);
+        changed |= ImGui::ColorPicker3("##picker", rgb,
+                                       ImGuiColorEditFlags_Float | ImGuiColorEditFlags_NoInputs |
+                                           ImGuiColorEditFlags_NoSidePreview | ImGuiColorEditFlags_NoLabel |
+                                           ImGuiColorEditFlags_NoOptions);
         ImGui::EndPopup();
     }
     ImGui::PopID();
@@ -148,7 +157,8 @@ bool Param::drawWidget() {
             changed = sliderFloats(id.c_str(), static_cast<float*>(target_), 1, min_, max_, f);
             break;
         case ParamType::Int:
-            changed = ImGui::SliderInt(id.c_str(), static_cast<int*>(target_), int(min_), int(max_), "%d", ImGuiSliderFlags_AlwaysClamp);
+            changed = ImGui::SliderInt(id.c_str(), static_cast<int*>(target_), int(min_), int(max_), "%d",
+                                       ImGuiSliderFlags_AlwaysClamp);
             break;
         case ParamType::Bool: changed = ui::checkbox(label, name_, static_cast<bool*>(target_)); break;
         case ParamType::Enum: {

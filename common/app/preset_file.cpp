@@ -42,7 +42,8 @@ constexpr const char* kCaptionKey = "caption";
 std::string nameShapeProblem(const std::string& name) {
     if (trim(name).empty()) return _("a preset needs a name");
     if (trim(name) != name) return _("a preset name may not start or end with a space");
-    if (name.find_first_of("[]\n\r#=") != std::string::npos) return _("a preset name may not contain [ ] # = or a line break");
+    if (name.find_first_of("[]\n\r#=") != std::string::npos)
+        return _("a preset name may not contain [ ] # = or a line break");
     return "";
 }
 
@@ -104,10 +105,12 @@ std::vector<Preset> readPresetsFile(const std::string& path, Params& params) {
             if (t.back() != ']') fail(format(_("'{1}' is not a preset header: allowed [NAME]"), {excerpt(t)}));
             const std::string name = trim(t.substr(1, t.size() - 2));
             std::string problem = nameShapeProblem(name);
-            if (problem.empty() && names.count(name)) problem = format(_("a preset named '{1}' already exists"), {excerpt(name)});
+            if (problem.empty() && names.count(name))
+                problem = format(_("a preset named '{1}' already exists"), {excerpt(name)});
             if (!problem.empty()) fail(problem + _(" (allowed: a new name in [NAME])"));
             if (found.size() == kMaxPresetsInFile)
-                fail(format(_("more than {1} presets: allowed at most {1} in one file"), {std::to_string(kMaxPresetsInFile)}));
+                fail(format(_("more than {1} presets: allowed at most {1} in one file"),
+                            {std::to_string(kMaxPresetsInFile)}));
             found.push_back({name, name, {}, ""});
             names.insert(name);
             keys.clear();
@@ -116,15 +119,21 @@ std::vector<Preset> readPresetsFile(const std::string& path, Params& params) {
         }
         const auto eq = t.find('=');
         if (eq == std::string::npos || eq == 0)
-            fail(format(_("'{1}' is neither [NAME] nor NAME=VALUE: allowed a [NAME] header, NAME=VALUE lines (as --set takes them) and # comments"),
+            fail(format(_("'{1}' is neither [NAME] nor NAME=VALUE: allowed a [NAME] header, NAME=VALUE lines (as --set "
+                          "takes them) and # comments"),
                         {excerpt(t)}));
-        if (found.empty()) fail(format(_("'{1}' comes before any [NAME] header: allowed NAME=VALUE lines inside a preset"), {excerpt(t)}));
+        if (found.empty())
+            fail(format(_("'{1}' comes before any [NAME] header: allowed NAME=VALUE lines inside a preset"),
+                        {excerpt(t)}));
         const std::string name = trim(t.substr(0, eq)), value = trim(t.substr(eq + 1));
         if (!keys.insert(name).second)
-            fail(format(_("parameter '{1}' given twice in preset '{2}': allowed once per preset"), {excerpt(name), excerpt(found.back().name)}));
+            fail(format(_("parameter '{1}' given twice in preset '{2}': allowed once per preset"),
+                        {excerpt(name), excerpt(found.back().name)}));
         // A preset's words, not a parameter: shown translated (po/ extracts the demos' own files).
         if (name == kTitleKey || name == kCaptionKey) {
-            if (value.empty()) fail(format(_("'{1}' is empty in preset '{2}': allowed a line of text"), {name, excerpt(found.back().name)}));
+            if (value.empty())
+                fail(format(_("'{1}' is empty in preset '{2}': allowed a line of text"),
+                            {name, excerpt(found.back().name)}));
             (name == kTitleKey ? found.back().title : found.back().caption) = value;
             continue;
         }
@@ -165,7 +174,8 @@ std::vector<Preset> namesIn(const std::string& text) {
     std::istringstream lines(text);
     for (std::string line; std::getline(lines, line);) {
         const std::string t = trim(line);
-        if (t.size() >= 2 && t.front() == '[' && t.back() == ']') names.push_back({trim(t.substr(1, t.size() - 2)), "", {}, ""});
+        if (t.size() >= 2 && t.front() == '[' && t.back() == ']')
+            names.push_back({trim(t.substr(1, t.size() - 2)), "", {}, ""});
     }
     return names;
 }
@@ -174,7 +184,8 @@ std::vector<Preset> namesIn(const std::string& text) {
 // file, because the atomic write replaces the file (a lock on the old one would guard nothing).
 class FolderLock {
 public:
-    FolderLock(const fs::path& folder, const std::string& path) : fd_(::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)) {
+    FolderLock(const fs::path& folder, const std::string& path)
+        : fd_(::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)) {
         if (fd_ < 0 || ::flock(fd_, LOCK_EX) != 0) {
             const int err = errno;
             if (fd_ >= 0) ::close(fd_);
@@ -200,23 +211,27 @@ std::string savePreset(const std::string& path, const std::string& demoId, const
     const FolderLock lock(folder, path);
     std::string text;
     if (fs::exists(p, ec)) {
-        if (!fs::is_regular_file(p, ec)) throw RuntimeError(format(_("cannot write presets file {1}: it is not a regular file"), {path}));
+        if (!fs::is_regular_file(p, ec))
+            throw RuntimeError(format(_("cannot write presets file {1}: it is not a regular file"), {path}));
         std::ifstream in(path, std::ios::binary);
         std::ostringstream all;
         all << in.rdbuf();
-        if (!in && !in.eof()) throw RuntimeError(format(_("cannot read presets file {1}: it does not exist or is not readable"), {path}));
+        if (!in && !in.eof())
+            throw RuntimeError(format(_("cannot read presets file {1}: it does not exist or is not readable"), {path}));
         text = all.str();
     }
     std::vector<Preset> taken = known;
     for (Preset& n : namesIn(text)) taken.push_back(std::move(n));
     std::string name = preset.name;
     if (!presetNameProblem(name, taken).empty()) {
-        if (!numberIfTaken) throw RuntimeError(format(_("cannot save into {1}: {2}"), {path, presetNameProblem(name, taken)}));
+        if (!numberIfTaken)
+            throw RuntimeError(format(_("cannot save into {1}: {2}"), {path, presetNameProblem(name, taken)}));
         name = nextPresetName(taken);  // another window saved "mine 1" meanwhile: this one is "mine 2"
     }
     if (text.empty())
-        text = "# mathsynth presets for " + demoId + ": [NAME] starts a preset, NAME=VALUE lines as --set takes them\n" +
-               "# (see " + demoId + " --list-params), # starts a comment. Loaded after the built-in presets.\n";
+        text = "# mathsynth presets for " + demoId +
+               ": [NAME] starts a preset, NAME=VALUE lines as --set takes them\n" + "# (see " + demoId +
+               " --list-params), # starts a comment. Loaded after the built-in presets.\n";
     else if (text.back() != '\n')
         text += '\n';
     text += "\n[" + name + "]\n";

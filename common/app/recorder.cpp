@@ -71,7 +71,8 @@ std::string lastLine(std::string text, const std::string& temp, const std::strin
     std::istringstream in(text);
     for (std::string line; std::getline(in, line, '\n');) {
         while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
-        if (const size_t cr = line.find_last_of('\r'); cr != std::string::npos) line.erase(0, cr + 1);  // progress lines
+        if (const size_t cr = line.find_last_of('\r'); cr != std::string::npos)
+            line.erase(0, cr + 1);  // progress lines
         if (!line.empty()) lines.push_back(line);
     }
     for (auto it = lines.rbegin(); it != lines.rend(); ++it)
@@ -94,8 +95,9 @@ long countFrames(const std::string& ffprobe, const std::string& file) {
         ::dup2(fds[1], 1);
         ::close(fds[0]);
         ::close(fds[1]);
-        const char* argv[] = {ffprobe.c_str(), "-v", "error", "-select_streams", "v:0", "-count_packets", "-show_entries",
-                              "stream=nb_read_packets", "-of", "csv=p=0", file.c_str(), nullptr};
+        const char* argv[] = {
+            ffprobe.c_str(),          "-v",  "error",   "-select_streams", "v:0",  "-count_packets", "-show_entries",
+            "stream=nb_read_packets", "-of", "csv=p=0", file.c_str(),      nullptr};
         ::execv(ffprobe.c_str(), const_cast<char* const*>(argv));
         _exit(127);
     }
@@ -140,15 +142,18 @@ Recorder::Kind Recorder::kindOf(const std::string& path) {
     if (endsWith(path, ".gif")) return Kind::Gif;
     std::error_code ec;
     if (!path.empty() && (path.back() == '/' || fs::is_directory(path, ec))) return Kind::Pngs;
-    throw UsageError(format(_("bad value '{1}' for --record: allowed a .mp4 or .gif file, or a folder for PNG frames (ending in /, or an existing folder)"),
+    throw UsageError(format(_("bad value '{1}' for --record: allowed a .mp4 or .gif file, or a folder for PNG frames "
+                              "(ending in /, or an existing folder)"),
                             {path}));
 }
 
 void Recorder::check(const std::string& path) {
-    if (path.empty()) throw UsageError(_("empty value for --record: allowed a .mp4 or .gif file, or a folder ending in /"));
+    if (path.empty())
+        throw UsageError(_("empty value for --record: allowed a .mp4 or .gif file, or a folder ending in /"));
     const Kind kind = kindOf(path);
     const fs::path p = fs::absolute(path);
-    const fs::path parent = kind == Kind::Pngs ? (path.back() == '/' ? p.parent_path().parent_path() : p.parent_path()) : p.parent_path();
+    const fs::path parent =
+        kind == Kind::Pngs ? (path.back() == '/' ? p.parent_path().parent_path() : p.parent_path()) : p.parent_path();
     std::error_code ec;
     if (!fs::is_directory(parent, ec))
         throw UsageError(format(_("cannot record to {1}: folder {2} does not exist"), {path, parent.string()}));
@@ -157,13 +162,15 @@ void Recorder::check(const std::string& path) {
             throw UsageError(format(_("cannot record a PNG sequence into {1}: it is a file, not a folder"), {path}));
         // The frames of an earlier clip (or anything else) stay the user's: never mixed, never deleted.
         if (const std::string there = fs::is_directory(p, ec) ? contentsOf(p) : ""; !there.empty())
-            throw UsageError(format(_("cannot record into {1}: the folder is not empty (it holds {2}); allowed an empty or a new folder"),
-                                    {path, there}));
+            throw UsageError(format(
+                _("cannot record into {1}: the folder is not empty (it holds {2}); allowed an empty or a new folder"),
+                {path, there}));
         return;
     }
     if (fs::is_directory(p, ec)) throw UsageError(format(_("cannot record {1}: it is a folder"), {path}));
     if (findInPath("ffmpeg").empty() || findInPath("ffprobe").empty())
-        throw RuntimeError(format(_("cannot record {1}: the ffmpeg program is not installed (not in PATH); install it (apt-get install ffmpeg) or record PNG frames into a folder (--record DIR/)"),
+        throw RuntimeError(format(_("cannot record {1}: the ffmpeg program is not installed (not in PATH); install it "
+                                    "(apt-get install ffmpeg) or record PNG frames into a folder (--record DIR/)"),
                                   {path}));
 }
 
@@ -183,14 +190,15 @@ Recorder::Recorder(const std::string& path, glm::ivec2 size, double fps, bool re
     const std::string sizeText = std::to_string(size.x) + "x" + std::to_string(size.y);
     char rate[32];
     std::snprintf(rate, sizeof rate, "%g", fps);
-    std::vector<std::string> args = {ffmpeg, "-nostdin", "-hide_banner", "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt", "rgba",
-                                     "-s", sizeText, "-r", rate, "-i", "-"};
+    std::vector<std::string> args = {ffmpeg, "-nostdin", "-hide_banner", "-loglevel", "error", "-y",
+                                     "-f",   "rawvideo", "-pix_fmt",     "rgba",      "-s",    sizeText,
+                                     "-r",   rate,       "-i",           "-"};
     if (kind_ == Kind::Mp4) {
         // H.264 in yuv420p plays everywhere (slides, browsers); it needs even sizes.
         // x264's veryfast keeps up with a full-screen window in real time on a laptop (the
         // frames a window holds repeat, and cost it almost nothing); crf 18 keeps the quality.
-        for (const char* a : {"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-preset", "veryfast", "-crf", "18",
-                              "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4"})
+        for (const char* a : {"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-preset", "veryfast", "-crf",
+                              "18", "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4"})
             args.emplace_back(a);
     } else {
         // GIF delays are in 1/100 s: 30 frames a second at most keeps the clip's speed; one
@@ -281,7 +289,8 @@ void Recorder::advanceTo(double seconds) {
         queue_.back().picture = held_;
         queue_.back().count += n;
     } else {
-        room_.wait(lock, [&] { return queue_.size() < kMaxPending || writerFailed_; });  // offscreen: every picture kept
+        room_.wait(lock,
+                   [&] { return queue_.size() < kMaxPending || writerFailed_; });  // offscreen: every picture kept
         queue_.push_back({held_, n});
     }
     due_ += n;
@@ -351,7 +360,9 @@ void Recorder::writeFrame(Picture& picture) {
         while (left > 0) {
             const ssize_t n = ::write(pipe_, data, left);
             if (n < 0 && errno == EINTR) continue;
-            if (n <= 0) throw RuntimeError(format(_("recording {1}: ffmpeg stopped reading frames ({2})"), {path_, std::strerror(errno)}));
+            if (n <= 0)
+                throw RuntimeError(
+                    format(_("recording {1}: ffmpeg stopped reading frames ({2})"), {path_, std::strerror(errno)}));
             data += n;
             left -= size_t(n);
         }
@@ -387,13 +398,15 @@ void Recorder::finish() {
     };
     const std::string said = lastLine(messages_, temp, path_);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-        fail(format(_("ffmpeg failed (exit status {1}): {2}"), {std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1), said}));
+        fail(format(_("ffmpeg failed (exit status {1}): {2}"),
+                    {std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1), said}));
     if (!said.empty()) fail(format(_("ffmpeg said: {1}"), {said}));
     // GIF: 30 frames a second from 60, so one clip frame for every two piped (the first included).
     const long expected = kind_ == Kind::Gif && fps_ > 30.0 ? (frames_ + 1) / 2 : frames_;
     const long found = countFrames(findInPath("ffprobe"), temp);
     if (found != expected)
-        fail(format(_("the clip holds {1} frames, {2} were expected (ffprobe)"), {std::to_string(found), std::to_string(expected)}));
+        fail(format(_("the clip holds {1} frames, {2} were expected (ffprobe)"),
+                    {std::to_string(found), std::to_string(expected)}));
     try {
         commitTempFile(temp, path_);
     } catch (const RuntimeError&) {

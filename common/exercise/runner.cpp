@@ -116,7 +116,8 @@ void writeDiff(const Behaviour& expected, const Behaviour& got, const std::strin
                 float d = std::fabs(expected.values[i] - got.values[i]);
                 if (!std::isfinite(d)) d = 1.0f;
                 // PNG row 0 is the top; the image's row 0 is the bottom.
-                img.at(x, expected.height - 1 - y)[c] = static_cast<std::uint8_t>(std::lround(std::clamp(d * 4.0f, 0.0f, 1.0f) * 255.0f));
+                img.at(x, expected.height - 1 - y)[c] =
+                    static_cast<std::uint8_t>(std::lround(std::clamp(d * 4.0f, 0.0f, 1.0f) * 255.0f));
             }
     image::writePng(path, img);
 }
@@ -140,8 +141,8 @@ std::string nonFiniteIn(const Behaviour& expected, const Behaviour& got) {
 // The verdict, from the student's observations and the expected behaviours (computed by the
 // caller, never by the student's process). `mistakeOn(m, i)` is mistake m's behaviour on case i.
 Outcome judge(const Exercise& ex, const std::vector<Case>& cases, const std::vector<Observed>& got,
-              const std::vector<Behaviour>& expected, const std::function<Behaviour(std::size_t, std::size_t)>& mistakeOn,
-              const std::string& outDir) {
+              const std::vector<Behaviour>& expected,
+              const std::function<Behaviour(std::size_t, std::size_t)>& mistakeOn, const std::string& outDir) {
     Outcome out;
     out.total = static_cast<int>(cases.size());
     int firstFail = -1, firstNonFinite = -1;
@@ -177,11 +178,13 @@ Outcome judge(const Exercise& ex, const std::vector<Case>& cases, const std::vec
         out.expected = expected[shown].text;
         out.got = g.b.text;
         out.nonFinite = nonFiniteIn(expected[shown], g.b);
-        if (!out.nonFinite.empty()) out.message = i18n::format(_("your function returned {1} for {2}"), {out.nonFinite, c.label});
+        if (!out.nonFinite.empty())
+            out.message = i18n::format(_("your function returned {1} for {2}"), {out.nonFinite, c.label});
         const Behaviour& e = expected[shown];
         if (e.width > 0 && g.b.values.size() == e.values.size() && !e.values.empty()) {
             std::size_t wi = std::min(firstWorst, e.values.size() - 1);
-            out.where = i18n::format(_("worst {1}: expected {2}, got {3}"), {whereOf(e, wi), number(e.values[wi]), number(g.b.values[wi])});
+            out.where = i18n::format(_("worst {1}: expected {2}, got {3}"),
+                                     {whereOf(e, wi), number(e.values[wi]), number(g.b.values[wi])});
             if (!outDir.empty()) {
                 std::error_code ec;
                 std::filesystem::create_directories(outDir, ec);
@@ -241,7 +244,9 @@ Outcome runChecks(const Exercise& ex, const Impl& impl, std::uint32_t seed, cons
         got.push_back(std::move(o));
     }
     std::vector<Behaviour> expected = expectedInProcess(cases, ex.reference);
-    return judge(ex, cases, got, expected, [&](std::size_t m, std::size_t i) { return cases[i].run(ex.mistakes[m].impl); }, outDir);
+    return judge(
+        ex, cases, got, expected, [&](std::size_t m, std::size_t i) { return cases[i].run(ex.mistakes[m].impl); },
+        outDir);
 }
 
 // ---------------------------------------------------------------- the contained child
@@ -315,7 +320,8 @@ struct FrameReader {
 };
 
 // In the child: every case of every implementation, observed and sent; nothing judged.
-[[noreturn]] void childMain(const Exercise& ex, const std::function<std::vector<Impl>()>& load, std::uint32_t seed, int fd) {
+[[noreturn]] void childMain(const Exercise& ex, const std::function<std::vector<Impl>()>& load, std::uint32_t seed,
+                            int fd) {
     FrameWriter w{fd, {}};
     try {
         std::vector<Case> cases = ex.cases(seed);
@@ -458,7 +464,8 @@ void parseFrames(std::string& data, std::size_t impls, std::size_t nCases, Child
         }
         // Each case of each implementation in order: the next frame is for (k, observed[k].size()).
         auto next = [&](std::uint32_t k, std::uint32_t i) {
-            return k < impls && i < nCases && i == r.observed[k].size() && (k == 0 || r.observed[k - 1].size() == nCases);
+            return k < impls && i < nCases && i == r.observed[k].size() &&
+                   (k == 0 || r.observed[k - 1].size() == nCases);
         };
         switch (type) {
             case kCaseStart: {
@@ -481,10 +488,12 @@ void parseFrames(std::string& data, std::size_t impls, std::size_t nCases, Child
                     f.ok = false;
                 }
                 o.b.text = f.text();
-                bool sizesAgree = o.b.width == 0 ? o.b.height == 0
-                                                 : o.b.width > 0 && o.b.height > 0 && o.b.width <= 4096 && o.b.height <= 4096 &&
-                                                       std::size_t(o.b.width) * o.b.height * 3 == o.b.values.size();
-                if (!f.ok || f.at != payload.size() || !next(k, i) || static_cast<int>(i) != r.lastCase || !sizesAgree) bad("bad behaviour");
+                bool sizesAgree = o.b.width == 0
+                                      ? o.b.height == 0
+                                      : o.b.width > 0 && o.b.height > 0 && o.b.width <= 4096 && o.b.height <= 4096 &&
+                                            std::size_t(o.b.width) * o.b.height * 3 == o.b.values.size();
+                if (!f.ok || f.at != payload.size() || !next(k, i) || static_cast<int>(i) != r.lastCase || !sizesAgree)
+                    bad("bad behaviour");
                 else if (o.b.todo) r.todo = true;
                 else r.observed[k].push_back(std::move(o));
                 break;
@@ -494,7 +503,8 @@ void parseFrames(std::string& data, std::size_t impls, std::size_t nCases, Child
                 Observed o;
                 o.kind = Observed::Kind::Threw;
                 o.error = f.text();
-                if (!f.ok || f.at != payload.size() || !next(k, i) || static_cast<int>(i) != r.lastCase) bad("bad exception");
+                if (!f.ok || f.at != payload.size() || !next(k, i) || static_cast<int>(i) != r.lastCase)
+                    bad("bad exception");
                 else r.observed[k].push_back(std::move(o));
                 break;
             }
@@ -528,8 +538,8 @@ void parseFrames(std::string& data, std::size_t impls, std::size_t nCases, Child
 }
 
 // Runs childMain in a contained child and collects what it sent.
-ChildRun runChild(const Exercise& ex, const std::function<std::vector<Impl>()>& load, std::size_t impls, std::size_t nCases,
-                  std::uint32_t seed, const Limits& limits) {
+ChildRun runChild(const Exercise& ex, const std::function<std::vector<Impl>()>& load, std::size_t impls,
+                  std::size_t nCases, std::uint32_t seed, const Limits& limits) {
     ChildRun r;
     r.observed.assign(impls, {});
     int res[2], outp[2];
@@ -565,7 +575,9 @@ ChildRun runChild(const Exercise& ex, const std::function<std::vector<Impl>()>& 
         if (!kAddressSanitizer) setLimit(RLIMIT_AS, limits.memoryBytes, limits.memoryBytes);
         setLimit(RLIMIT_FSIZE, limits.fileBytes, limits.fileBytes);
         setLimit(RLIMIT_CORE, 0, 0);
-        if (nproc >= 0) setLimit(RLIMIT_NPROC, static_cast<rlim_t>(nproc + limits.processes), static_cast<rlim_t>(nproc + limits.processes));
+        if (nproc >= 0)
+            setLimit(RLIMIT_NPROC, static_cast<rlim_t>(nproc + limits.processes),
+                     static_cast<rlim_t>(nproc + limits.processes));
         childMain(ex, load, seed, 3);
     }
     ::setpgid(pid, pid);  // also here: no window where the child is still in our group
@@ -596,7 +608,8 @@ ChildRun runChild(const Exercise& ex, const std::function<std::vector<Impl>()>& 
             killAll();
         }
         if (!r.reaped && !r.timedOut && !r.tooManyProcesses && now >= nextCount) {
-            nextCount = now + std::chrono::milliseconds(50);  // not at every read: a flood of output comes in 64 KB reads
+            nextCount =
+                now + std::chrono::milliseconds(50);  // not at every read: a flood of output comes in 64 KB reads
             if (groupProcesses(pid) > limits.processes) {
                 r.tooManyProcesses = true;  // a fork bomb, or a pool of workers: the whole group goes
                 killAll();
@@ -605,7 +618,8 @@ ChildRun runChild(const Exercise& ex, const std::function<std::vector<Impl>()>& 
         if (drainUntil && now >= *drainUntil) break;  // the pipes held open by something we cannot reach
         if (!r.reaped) {
             siginfo_t info{};
-            if (::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOWAIT | (r.timedOut ? 0 : WNOHANG)) == 0 && info.si_pid == pid) {
+            if (::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOWAIT | (r.timedOut ? 0 : WNOHANG)) == 0 &&
+                info.si_pid == pid) {
                 killAll();  // exited, not reaped yet: a grandchild still holding the pipes (a sleeper) dies with its group
                 struct rusage ru;
                 while (::wait4(pid, &r.wstatus, 0, &ru) < 0 && errno == EINTR) {}
@@ -702,28 +716,37 @@ Outcome stopped(const std::vector<Case>& cases, const ChildRun& r, const Limits&
     } else if (sig == SIGXCPU || (sig == SIGKILL && r.cpuSec >= limits.wallSec)) {
         o.status = Status::TimedOut;
         o.limit = "cpu";
-        o.message = i18n::format(_("used more than {2} s of processor time in {1}"), {where, std::to_string(limits.wallSec + 1)});
+        o.message = i18n::format(_("used more than {2} s of processor time in {1}"),
+                                 {where, std::to_string(limits.wallSec + 1)});
     } else if (r.tooManyProcesses) {
         o.status = Status::Crashed;
         o.limit = "processes";
-        o.message = i18n::format(_("started more than {2} processes in {1}"), {where, std::to_string(limits.processes)});
+        o.message =
+            i18n::format(_("started more than {2} processes in {1}"), {where, std::to_string(limits.processes)});
     } else if (sig == SIGXFSZ) {
         o.status = Status::Crashed;
         o.limit = "file-size";
-        o.message = i18n::format(_("wrote a file larger than the limit ({2} MB) in {1}"), {where, megabytes(limits.fileBytes)});
+        o.message =
+            i18n::format(_("wrote a file larger than the limit ({2} MB) in {1}"), {where, megabytes(limits.fileBytes)});
     } else if (r.outOfMemory) {
         o.status = Status::Crashed;
         o.limit = "memory";
-        o.message = i18n::format(_("asked for more memory than the limit ({2} MB) in {1}"), {where, megabytes(limits.memoryBytes)});
+        o.message = i18n::format(_("asked for more memory than the limit ({2} MB) in {1}"),
+                                 {where, megabytes(limits.memoryBytes)});
     } else if (r.invalid) {
         o.status = Status::Crashed;
         // r.invalidWhy (which frame was wrong) is for a developer; the student reads one line.
-        o.message = i18n::format(_("crashed in {1}: what it sent the checker is not valid (did it write to a file descriptor it does not own?)"),
+        o.message = i18n::format(_("crashed in {1}: what it sent the checker is not valid (did it write to a file "
+                                   "descriptor it does not own?)"),
                                  {where});
     } else {
         o.status = Status::Crashed;
-        std::string why = sig ? strsignal(sig) : i18n::format(_("exit status {1}"), {std::to_string(WEXITSTATUS(r.wstatus))});
-        if (r.lastCase < 0) o.message = i18n::format(_("crashed while loading your file, before the first case ({1}): a global variable's initialisation?"), {why});
+        std::string why =
+            sig ? strsignal(sig) : i18n::format(_("exit status {1}"), {std::to_string(WEXITSTATUS(r.wstatus))});
+        if (r.lastCase < 0)
+            o.message = i18n::format(
+                _("crashed while loading your file, before the first case ({1}): a global variable's initialisation?"),
+                {why});
         else o.message = i18n::format(_("crashed in {1} ({2})"), {where, why});
     }
     return o;
@@ -744,7 +767,8 @@ Impl loadStudent(const Exercise& ex, const std::string& libPath, const std::stri
     std::string entry = std::string("ms_exercise_") + ex.symbol;
     auto get = reinterpret_cast<void* (*)()>(::dlsym(lib, entry.c_str()));
     if (!get)
-        throw LoadError(i18n::format(_("{1} has no line MS_EXERCISE({2}) at its end (put it back)"), {sourcePath, ex.symbol}));
+        throw LoadError(
+            i18n::format(_("{1} has no line MS_EXERCISE({2}) at its end (put it back)"), {sourcePath, ex.symbol}));
     return Impl{get(), {}};
 }
 
@@ -791,8 +815,9 @@ Outcome runIsolated(const Exercise& ex, const std::function<Impl()>& load, std::
             }, 1 + ex.mistakes.size(), cases.size(), seed, l);
             if (!t.ended || t.invalid) {
                 o.status = Status::Crashed;
-                o.message = i18n::format(_("the reference could not be rendered ({1}): is there an EGL driver (llvmpipe)?"),
-                                         {stopped(cases, t, l).message});
+                o.message =
+                    i18n::format(_("the reference could not be rendered ({1}): is there an EGL driver (llvmpipe)?"),
+                                 {stopped(cases, t, l).message});
                 o.output = firstLines(s);
                 return o;
             }
@@ -828,7 +853,8 @@ int runProgram(const std::vector<std::string>& argv, const std::string& logPath,
     posix_spawn_file_actions_init(&actions);
     posix_spawnattr_init(&attr);
     posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 1, logPath.empty() ? "/dev/null" : logPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, 1, logPath.empty() ? "/dev/null" : logPath.c_str(),
+                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_adddup2(&actions, 1, 2);
     posix_spawnattr_setpgroup(&attr, 0);  // its own group: killed whole at the limit
     posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);

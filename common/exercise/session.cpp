@@ -34,7 +34,8 @@ const Exercise& lookUp(const std::string& name, const std::string& demoId) {
     }
     if (!ex) throw UsageError(i18n::format(_("--exercise: no exercise named \"{1}\" (allowed: {2})"), {name, names}));
     if (demoId != ex->demo)
-        throw UsageError(i18n::format(_("--exercise: {1} is shown by the {2} demo (allowed here: {3})"), {name, ex->demo, here}));
+        throw UsageError(
+            i18n::format(_("--exercise: {1} is shown by the {2} demo (allowed here: {3})"), {name, ex->demo, here}));
     return *ex;
 }
 
@@ -91,12 +92,14 @@ const Impl* fixedImpl(const Exercise& ex, const std::string& impl) {
         if (impl == std::string("mistake:") + m.id) return &m.impl;
         allowed += std::string(", mistake:") + m.id;
     }
-    throw UsageError(i18n::format(_("--exercise-impl: {1} has no implementation \"{2}\" (allowed: {3})"), {ex.id, impl, allowed}));
+    throw UsageError(
+        i18n::format(_("--exercise-impl: {1} has no implementation \"{2}\" (allowed: {3})"), {ex.id, impl, allowed}));
 }
 
 }  // namespace
 
-Session::Session(const std::string& name, const std::string& impl, const std::string& demoId, gl::ShaderLibrary& shaders)
+Session::Session(const std::string& name, const std::string& impl, const std::string& demoId,
+                 gl::ShaderLibrary& shaders)
     : ex_(lookUp(name, demoId)), shaders_(shaders), fixed_(fixedImpl(ex_, impl)), fixedName_(impl) {
     live_ = ex_.kind == Kind::Glsl ? shaderOf(ex_) != nullptr : math::hasCourseEntry(ex_.symbol);
     // The first view (the panel's switch changes it): MATHSYNTH_EXERCISE_VIEW=reference|mine|difference,
@@ -106,7 +109,8 @@ Session::Session(const std::string& name, const std::string& impl, const std::st
         if (view == "reference") view_ = View::Reference;
         else if (view == "difference") view_ = View::Difference;
         else if (view != "mine")
-            throw UsageError(i18n::format(_("MATHSYNTH_EXERCISE_VIEW: bad value \"{1}\" (allowed: reference, mine, difference)"), {view}));
+            throw UsageError(i18n::format(
+                _("MATHSYNTH_EXERCISE_VIEW: bad value \"{1}\" (allowed: reference, mine, difference)"), {view}));
     }
     if (fixed_) {
         // A teacher's or a test's look at a known implementation: no student file, no check.
@@ -114,7 +118,8 @@ Session::Session(const std::string& name, const std::string& impl, const std::st
         status_ = "fixed";
         if (ex_.kind == Kind::Glsl) {
             // A new file of its own (O_EXCL: never one that was there, nor a link someone placed).
-            const fs::path file = fs::temp_directory_path() / ("mathsynth-" + std::to_string(::getpid()) + "-" + ex_.id + ".glsl");
+            const fs::path file =
+                fs::temp_directory_path() / ("mathsynth-" + std::to_string(::getpid()) + "-" + ex_.id + ".glsl");
             const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
             if (fd < 0) throw RuntimeError(i18n::format(_("cannot write {1}"), {file.string()}));
             fixedGlsl_ = file;
@@ -135,7 +140,8 @@ Session::Session(const std::string& name, const std::string& impl, const std::st
     fs::create_directories(cache, ec);
     json_ = cache / ("demo-" + std::string(ex_.id) + "-" + std::to_string(::getpid()) + ".json");
     if (!fs::exists(source_))
-        throw UsageError(i18n::format(_("--exercise: {1} does not exist yet: run ./run check once (it copies the stubs)"), {source_.string()}));
+        throw UsageError(i18n::format(
+            _("--exercise: {1} does not exist yet: run ./run check once (it copies the stubs)"), {source_.string()}));
     // The first check runs to its end: the first frame (and an offscreen run) shows the student's code.
     sourceStamp_ = stampOf(source_);
     startCheck();
@@ -149,7 +155,8 @@ Session::~Session() {
     if (!json_.empty()) fs::remove(json_, ec);
     if (!fixedGlsl_.empty()) fs::remove(fixedGlsl_, ec);
     math::unplugCourse();
-    if (const math::CourseShader* sh = ex_.kind == Kind::Glsl ? shaderOf(ex_) : nullptr) shaders_.setIncludeOverride(sh->include, fs::path(), "");
+    if (const math::CourseShader* sh = ex_.kind == Kind::Glsl ? shaderOf(ex_) : nullptr)
+        shaders_.setIncludeOverride(sh->include, fs::path(), "");
 }
 
 std::string Session::preset() const { return math::coursePreset(ex_.symbol); }
@@ -196,7 +203,8 @@ void Session::readResult() {
 
 void Session::loadLibrary() {
     // dlopen caches by path: a fresh name for each build loads the new code.
-    fs::path copy = lib_.parent_path() / ("demo-" + std::to_string(::getpid()) + "-" + std::to_string(++loads_) + ".so");
+    fs::path copy =
+        lib_.parent_path() / ("demo-" + std::to_string(::getpid()) + "-" + std::to_string(++loads_) + ".so");
     std::error_code ec;
     fs::copy_file(lib_, copy, fs::copy_options::overwrite_existing, ec);
     if (ec) return;
@@ -264,18 +272,23 @@ std::string statusWord(const std::string& id) {
 }  // namespace
 
 std::string Session::statusLine() const {
-    if (fixed_) return i18n::format(_("exercise {1}: drawn with {2} (--exercise-impl), not checked"), {ex_.id, fixedName_});
+    if (fixed_)
+        return i18n::format(_("exercise {1}: drawn with {2} (--exercise-impl), not checked"), {ex_.id, fixedName_});
     if (!haveResult_) return i18n::format(_("exercise {1}: checking..."), {ex_.id});
-    if (status_ == "done") return i18n::format(_("exercise {1}: done ({2}/{3})"), {ex_.id, std::to_string(passed_), std::to_string(total_)});
+    if (status_ == "done")
+        return i18n::format(_("exercise {1}: done ({2}/{3})"),
+                            {ex_.id, std::to_string(passed_), std::to_string(total_)});
     if (status_ == "todo") return i18n::format(_("exercise {1}: to do"), {ex_.id});
     // The message too when there is a case (e.g. "your function returned NaN for …"): a terminal shows it, not only the panel.
     if (!caseLabel_.empty() && !message_.empty())
         return i18n::format(_("exercise {1}: {2} at {3}: {4}"), {ex_.id, statusWord(status_), caseLabel_, message_});
-    return i18n::format(_("exercise {1}: {2} at {3}"), {ex_.id, statusWord(status_), caseLabel_.empty() ? message_ : caseLabel_});
+    return i18n::format(_("exercise {1}: {2} at {3}"),
+                        {ex_.id, statusWord(status_), caseLabel_.empty() ? message_ : caseLabel_});
 }
 
 void Session::drawPanel() {
-    if (!ImGui::CollapsingHeader((std::string(_("Exercise")) + "##exercise").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) return;
+    if (!ImGui::CollapsingHeader((std::string(_("Exercise")) + "##exercise").c_str(), ImGuiTreeNodeFlags_DefaultOpen))
+        return;
     ImGui::TextWrapped("%s", i18n::format(_("{1}: {2}"), {ex_.id, _(ex_.title)}).c_str());
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
     ImGui::TextWrapped("%s", source_.string().c_str());
@@ -293,14 +306,18 @@ void Session::drawPanel() {
         apply();
     }
     if (view_ == View::Difference) ui::note(_("The scene shows |mine − reference| × 4: black where they agree."));
-    if (!live_) ui::note(_("This demo's picture does not use this function: the switch changes nothing here; the status below is live."));
+    if (!live_)
+        ui::note(
+            _("This demo's picture does not use this function: the switch changes nothing here; the status below is "
+              "live."));
 
     // The status, live.
     const ImVec4 green(0.45f, 0.9f, 0.45f, 1.0f), red(1.0f, 0.45f, 0.4f, 1.0f), grey(0.7f, 0.7f, 0.7f, 1.0f);
     if (!haveResult_ || running_) wrapped(grey, _("checking..."));
     if (haveResult_) {
         if (status_ == "done")
-            wrapped(green, i18n::format(_("✓ done: {1}/{2} cases pass"), {std::to_string(passed_), std::to_string(total_)}));
+            wrapped(green,
+                    i18n::format(_("✓ done: {1}/{2} cases pass"), {std::to_string(passed_), std::to_string(total_)}));
         else if (status_ == "todo")
             wrapped(grey, _("à faire / to do: remove the TODO() line and write the function"));
         else if (fixed_)
@@ -323,7 +340,8 @@ void Session::drawPanel() {
     // Hints, one level at a time.
     for (int i = 0; i < hintsShown_; ++i)
         ImGui::TextWrapped("%s", i18n::format(_("Hint {1}/3: {2}"), {std::to_string(i + 1), _(ex_.hints[i])}).c_str());
-    if (hintsShown_ < 3 && ImGui::Button((std::string(hintsShown_ == 0 ? _("Show a hint") : _("Another hint")) + "##exhint").c_str()))
+    if (hintsShown_ < 3 &&
+        ImGui::Button((std::string(hintsShown_ == 0 ? _("Show a hint") : _("Another hint")) + "##exhint").c_str()))
         ++hintsShown_;
 }
 

@@ -37,8 +37,9 @@ void Program::checkFinite(const char* name, const float* v, int n) const {
     if (!strict_) return;
     for (int i = 0; i < n; ++i)
         if (!std::isfinite(v[i]))
-            throw RuntimeError(i18n::format(_("non-finite value ({1}) sent to uniform '{2}': a NaN or infinity would reach the screen"),
-                                            {std::isnan(v[i]) ? "nan" : "inf", name}));
+            throw RuntimeError(i18n::format(
+                _("non-finite value ({1}) sent to uniform '{2}': a NaN or infinity would reach the screen"),
+                {std::isnan(v[i]) ? "nan" : "inf", name}));
 }
 
 void Program::set(const char* name, float v) {
@@ -74,10 +75,12 @@ constexpr std::uint64_t kMaxShaderBytes = 1000000;
 ShaderLibrary::ShaderLibrary(fs::path root) : root_(std::move(root)) {
     std::error_code ec;
     if (!fs::is_directory(root_, ec))
-        throw RuntimeError(i18n::format(_("shader folder not found: {1} (set --shader-dir or MATHSYNTH_SHADER_DIR)"), {root_.string()}));
+        throw RuntimeError(i18n::format(_("shader folder not found: {1} (set --shader-dir or MATHSYNTH_SHADER_DIR)"),
+                                        {root_.string()}));
 }
 
-std::string ShaderLibrary::preprocess(const fs::path& file, std::vector<fs::path>& files, int depth, const std::string& defines) {
+std::string ShaderLibrary::preprocess(const fs::path& file, std::vector<fs::path>& files, int depth,
+                                      const std::string& defines) {
     if (depth > 8) throw RuntimeError(i18n::format(_("shader include nesting deeper than 8 at {1}"), {file.string()}));
     std::error_code ec;
     if (!fs::exists(file, ec)) throw RuntimeError(i18n::format(_("shader file not found: {1}"), {file.string()}));
@@ -183,9 +186,11 @@ GLuint linkProgram(GLuint vertexShader, GLuint fragmentShader) {
     return checked(program, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog, glDeleteProgram);
 }
 
-GLuint ShaderLibrary::compile(GLenum type, const std::string& path, const std::string& defines, std::vector<fs::path>& files) {
+GLuint ShaderLibrary::compile(GLenum type, const std::string& path, const std::string& defines,
+                              std::vector<fs::path>& files) {
     const size_t stage = files.size();  // this stage's own file, once preprocess has listed it
-    const std::string source = preprocess(root_ / path, files, 0, defines + (overrideFile_.empty() ? "" : overrideDefine_));
+    const std::string source =
+        preprocess(root_ / path, files, 0, defines + (overrideFile_.empty() ? "" : overrideDefine_));
     try {
         return compileShader(type, source);
     } catch (const ShaderBuildError& e) {
@@ -211,7 +216,8 @@ GLuint ShaderLibrary::build(const std::string& vert, const std::string& frag, co
         return linkProgram(vs, fs_);
     } catch (const ShaderBuildError& e) {
         if (verbose_) std::fprintf(stderr, "%s", e.log.c_str());
-        throw RuntimeError(i18n::format(_("GLSL link error in {1} + {2}: {3}"), {(root_ / vert).string(), (root_ / frag).string(), errorLine(e.log)}));
+        throw RuntimeError(i18n::format(_("GLSL link error in {1} + {2}: {3}"),
+                                        {(root_ / vert).string(), (root_ / frag).string(), errorLine(e.log)}));
     }
 }
 

@@ -62,49 +62,54 @@ glm::quat nlerpShortest(const glm::quat& q0, const glm::quat& q1, float t);  // 
 glm::vec3 lightDirOf(const Light& light, const glm::vec3& position);  // lightDirAt without the flag
 float spotFactorAt(const Light& light, const glm::vec3& lightDir);  // spotFactorOf without cos θ
 // ambientTerm(C_a, I_a): the exercise hands it n and d too, which the slide's C_af does not use.
-glm::vec3 ambientOf(const glm::vec3& objectAmbient, const glm::vec3& lightAmbient, const glm::vec3& normal, const glm::vec3& lightDir);
-glm::vec3 barycentricLambda(const glm::vec2& p, const glm::vec2& a, const glm::vec2& b, const glm::vec2& c);  // barycentric(...).lambda
-glm::vec3 perspectiveCorrectLambda(const glm::vec3& lambdaScreen, const glm::vec3& wClip);  // perspectiveCorrect(...).lambda
-glm::vec3 phongNormalOf(const glm::vec3& lambda, const glm::vec3& n1, const glm::vec3& n2, const glm::vec3& n3);  // interpolateNormal(..., n1)
+glm::vec3 ambientOf(const glm::vec3& objectAmbient, const glm::vec3& lightAmbient, const glm::vec3& normal,
+                    const glm::vec3& lightDir);
+glm::vec3 barycentricLambda(const glm::vec2& p, const glm::vec2& a, const glm::vec2& b,
+                            const glm::vec2& c);  // barycentric(...).lambda
+glm::vec3 perspectiveCorrectLambda(const glm::vec3& lambdaScreen,
+                                   const glm::vec3& wClip);  // perspectiveCorrect(...).lambda
+glm::vec3 phongNormalOf(const glm::vec3& lambda, const glm::vec3& n1, const glm::vec3& n2,
+                        const glm::vec3& n3);  // interpolateNormal(..., n1)
 
 // One line per function: X(symbol = the exercise's function name, its signature, its reference,
 // the preset of the exercise's demo where this function shapes the picture).
 // The symbol is the stub's (MS_EXERCISE(symbol)), the name an Exercise gives as `symbol`.
-#define MS_COURSE_ENTRIES(X)                                                                                               \
-    X(toCartesian, Cartesian(const glm::vec4&, float), &math::toCartesian, "infinity")                                     \
-    X(homogeneousEqual, bool(const glm::vec4&, const glm::vec4&, float), &math::homogeneousEqualWithin, "translate-direction")    \
-    X(translation, glm::mat4(const glm::vec3&), &math::translation, "translation")                                         \
-    X(rotationI, glm::mat4(float), &math::rotationI, "rotation-i")                                                         \
-    X(rotationJ, glm::mat4(float), &math::rotationJ, "rotation-j")                                                         \
-    X(rotationK, glm::mat4(float), &math::rotationK, "rotation-k")                                                         \
-    X(homothety, glm::mat4(const glm::vec3&), &math::homothety, "homothety")                                               \
-    X(compose, glm::mat4(const std::vector<Step>&), &math::composeInCourse, "trs-vs-srt")                                  \
-    X(seedPerspective, glm::mat4(float), &math::seedPerspectiveMatrix, "perspective")                                      \
-    X(seedOrthographic, glm::mat4(float), &math::seedOrthographicMatrix, "orthographic")                                   \
-    X(eulerZyxToMatrix, glm::mat3(const glm::vec3&), &math::eulerZyxMatrix, "yaw-pitch-roll")                              \
-    X(axisAngleToQuat, glm::quat(const AxisAngle&), &math::axisAngleToQuat, "axis-angle-half-turn")                        \
-    X(quatToMatrix, glm::mat3(const glm::quat&), &math::quatToMatrix, "q-and-minus-q")                              \
-    X(slerp, glm::quat(const glm::quat&, const glm::quat&, float), &math::slerpShortest, "slerp-vs-euler")                 \
-    X(reflectDirOf, glm::vec3(const glm::vec3&, const glm::vec3&), &math::reflectDirOf, "probe")                \
-    X(flatMean, glm::vec3(const glm::vec3&, const glm::vec3&, const glm::vec3&), &math::flatMean, "triangle-flat")        \
-    X(inverseTranspose, glm::mat3(const glm::mat4&), &math::inverseTranspose, "normals")                                   \
-    X(vanishingPoint, bool(const glm::mat4&, const glm::vec3&, glm::vec3&), &math::vanishingPointOf, "vanishing-point")    \
-    X(atGimbalLock, bool(const glm::vec3&, EulerConvention), &math::atGimbalLock, "gimbal-lock")                           \
-    X(matrixToQuat, glm::quat(const glm::mat3&), &math::matrixToQuat, "matrix-one-rotation")                               \
-    X(quatMultiply, glm::quat(const glm::quat&, const glm::quat&), &math::quatMultiply, "gimbal-quaternion")               \
-    X(quatRotate, glm::vec3(const glm::quat&, const glm::vec3&), &math::quatRotate, "slerp-vs-euler")                      \
-    X(nlerp, glm::quat(const glm::quat&, const glm::quat&, float), &math::nlerpShortest, "quaternion-chord")               \
-    X(lightDirAt, glm::vec3(const Light&, const glm::vec3&), &math::lightDirOf, "probe")                                   \
-    X(halfDirOf, glm::vec3(const glm::vec3&, const glm::vec3&, const glm::vec3&), &math::halfDirOf, "half-vector")         \
-    X(spotFactorOf, float(const Light&, const glm::vec3&), &math::spotFactorAt, "spot")                                    \
-    X(ambientOf, glm::vec3(const glm::vec3&, const glm::vec3&, const glm::vec3&, const glm::vec3&), &math::ambientOf,      \
-      "ambient-only")                                                                                                      \
-    X(barycentric, glm::vec3(const glm::vec2&, const glm::vec2&, const glm::vec2&, const glm::vec2&),                      \
-      &math::barycentricLambda, "triangle")                                                                                \
-    X(perspectiveCorrect, glm::vec3(const glm::vec3&, const glm::vec3&), &math::perspectiveCorrectLambda, "triangle")      \
-    X(phongNormal, glm::vec3(const glm::vec3&, const glm::vec3&, const glm::vec3&, const glm::vec3&),                      \
+#define MS_COURSE_ENTRIES(X)                                                                                          \
+    X(toCartesian, Cartesian(const glm::vec4&, float), &math::toCartesian, "infinity")                                \
+    X(homogeneousEqual, bool(const glm::vec4&, const glm::vec4&, float), &math::homogeneousEqualWithin,               \
+      "translate-direction")                                                                                          \
+    X(translation, glm::mat4(const glm::vec3&), &math::translation, "translation")                                    \
+    X(rotationI, glm::mat4(float), &math::rotationI, "rotation-i")                                                    \
+    X(rotationJ, glm::mat4(float), &math::rotationJ, "rotation-j")                                                    \
+    X(rotationK, glm::mat4(float), &math::rotationK, "rotation-k")                                                    \
+    X(homothety, glm::mat4(const glm::vec3&), &math::homothety, "homothety")                                          \
+    X(compose, glm::mat4(const std::vector<Step>&), &math::composeInCourse, "trs-vs-srt")                             \
+    X(seedPerspective, glm::mat4(float), &math::seedPerspectiveMatrix, "perspective")                                 \
+    X(seedOrthographic, glm::mat4(float), &math::seedOrthographicMatrix, "orthographic")                              \
+    X(eulerZyxToMatrix, glm::mat3(const glm::vec3&), &math::eulerZyxMatrix, "yaw-pitch-roll")                         \
+    X(axisAngleToQuat, glm::quat(const AxisAngle&), &math::axisAngleToQuat, "axis-angle-half-turn")                   \
+    X(quatToMatrix, glm::mat3(const glm::quat&), &math::quatToMatrix, "q-and-minus-q")                                \
+    X(slerp, glm::quat(const glm::quat&, const glm::quat&, float), &math::slerpShortest, "slerp-vs-euler")            \
+    X(reflectDirOf, glm::vec3(const glm::vec3&, const glm::vec3&), &math::reflectDirOf, "probe")                      \
+    X(flatMean, glm::vec3(const glm::vec3&, const glm::vec3&, const glm::vec3&), &math::flatMean, "triangle-flat")    \
+    X(inverseTranspose, glm::mat3(const glm::mat4&), &math::inverseTranspose, "normals")                              \
+    X(vanishingPoint, bool(const glm::mat4&, const glm::vec3&, glm::vec3&), &math::vanishingPointOf,                  \
+      "vanishing-point")                                                                                              \
+    X(atGimbalLock, bool(const glm::vec3&, EulerConvention), &math::atGimbalLock, "gimbal-lock")                      \
+    X(matrixToQuat, glm::quat(const glm::mat3&), &math::matrixToQuat, "matrix-one-rotation")                          \
+    X(quatMultiply, glm::quat(const glm::quat&, const glm::quat&), &math::quatMultiply, "gimbal-quaternion")          \
+    X(quatRotate, glm::vec3(const glm::quat&, const glm::vec3&), &math::quatRotate, "slerp-vs-euler")                 \
+    X(nlerp, glm::quat(const glm::quat&, const glm::quat&, float), &math::nlerpShortest, "quaternion-chord")          \
+    X(lightDirAt, glm::vec3(const Light&, const glm::vec3&), &math::lightDirOf, "probe")                              \
+    X(halfDirOf, glm::vec3(const glm::vec3&, const glm::vec3&, const glm::vec3&), &math::halfDirOf, "half-vector")    \
+    X(spotFactorOf, float(const Light&, const glm::vec3&), &math::spotFactorAt, "spot")                               \
+    X(ambientOf, glm::vec3(const glm::vec3&, const glm::vec3&, const glm::vec3&, const glm::vec3&), &math::ambientOf, \
+      "ambient-only")                                                                                                 \
+    X(barycentric, glm::vec3(const glm::vec2&, const glm::vec2&, const glm::vec2&, const glm::vec2&),                 \
+      &math::barycentricLambda, "triangle")                                                                           \
+    X(perspectiveCorrect, glm::vec3(const glm::vec3&, const glm::vec3&), &math::perspectiveCorrectLambda, "triangle") \
+    X(phongNormal, glm::vec3(const glm::vec3&, const glm::vec3&, const glm::vec3&, const glm::vec3&),                 \
       &math::phongNormalOf, "coarse-highlight")
-
 
 struct Course {
 #define MS_COURSE_MEMBER(name, sig, ref, preset) CourseEntry<sig> name{ref};
@@ -152,8 +157,8 @@ glm::vec3 lightDirInCourse(const Light& light, const glm::vec3& position, LightF
 float spotFactorInCourse(const Light& light, const glm::vec3& lightDir, float* cosAngle);
 Barycentric barycentricInCourse(const glm::vec2& p, const glm::vec2& a, const glm::vec2& b, const glm::vec2& c);
 Barycentric perspectiveCorrectInCourse(const glm::vec3& lambdaScreen, const glm::vec3& wClip);
-InterpolatedNormal interpolateNormalInCourse(const glm::vec3& lambda, const glm::vec3& n1, const glm::vec3& n2, const glm::vec3& n3,
-                                             const glm::vec3& fallback);
+InterpolatedNormal interpolateNormalInCourse(const glm::vec3& lambda, const glm::vec3& n1, const glm::vec3& n2,
+                                             const glm::vec3& n3, const glm::vec3& fallback);
 
 // Euler angles to a matrix, the ZYX intrinsic case (the exercise's) through the table.
 glm::mat3 eulerToMatrixInCourse(const glm::vec3& anglesRad, EulerConvention convention);

@@ -24,8 +24,8 @@ constexpr std::uint64_t kMaxFontBytes = 64ull << 20;
 constexpr char32_t kSpaces[] = {U' ', U'\u00A0', U'\u202F'};
 constexpr const char32_t* kNeededBeyondAscii =
     U"\u00A0\u202F«»ÀÂÇÉÈÊËÎÏÔÙÛÜŸàâçéèêëîïôùûüÿŒœ"  // French
-    U"ΣΩαβγδθλπσφψω"                                      // Greek, as the slides name things
-    U"°±²·×ᵀ–—‖•…′₁₂₃₄←↑→−∞∥≈≠≡≢≤≥▶◀●✓✗";             // the panel's mathematics and marks
+    U"ΣΩαβγδθλπσφψω"                                 // Greek, as the slides name things
+    U"°±²·×ᵀ–—‖•…′₁₂₃₄←↑→−∞∥≈≠≡≢≤≥▶◀●✓✗";            // the panel's mathematics and marks
 constexpr int kMaxCompositeDepth = 8;
 constexpr int kMaxGlyphLineHeights = 8;
 
@@ -171,7 +171,8 @@ private:
             case 13: {
                 if (room < 16) throw Bad{"its 'cmap' subtable runs past the table"};
                 const std::uint32_t groups = u32(at + 12);
-                if (groups > 0x7FFFFFFFu || 16ull + 12ull * groups > room) throw Bad{"its 'cmap' subtable runs past the table"};
+                if (groups > 0x7FFFFFFFu || 16ull + 12ull * groups > room)
+                    throw Bad{"its 'cmap' subtable runs past the table"};
                 for (std::uint32_t i = 0; i < groups; ++i) {
                     const std::uint64_t grp = at + 16 + 12ull * i;
                     const std::uint32_t first = u32(grp), last = u32(grp + 4), glyph = u32(grp + 8);
@@ -180,7 +181,9 @@ private:
                 }
                 return;
             }
-            default: throw Bad{"its Unicode 'cmap' subtable has a format stb_truetype cannot read (allowed 0, 4, 6, 12, 13)"};
+            default:
+                throw Bad{
+                    "its Unicode 'cmap' subtable has a format stb_truetype cannot read (allowed 0, 4, 6, 12, 13)"};
         }
     }
 
@@ -238,7 +241,8 @@ private:
         const int xMin = s16(begin + 2), yMin = s16(begin + 4), xMax = s16(begin + 6), yMax = s16(begin + 8);
         if (xMin > xMax || yMin > yMax) throw Bad{"glyph " + std::to_string(g) + " has an inverted box"};
         if (xMax - xMin > kMaxGlyphLineHeights * lineHeight_ || yMax - yMin > kMaxGlyphLineHeights * lineHeight_)
-            throw Bad{"glyph " + std::to_string(g) + " is larger than " + std::to_string(kMaxGlyphLineHeights) + " line heights"};
+            throw Bad{"glyph " + std::to_string(g) + " is larger than " + std::to_string(kMaxGlyphLineHeights) +
+                      " line heights"};
         if (contours > 0) {
             in(begin + 10, 2ull * contours + 2);
             int prev = -1;
@@ -303,14 +307,16 @@ private:
             case 4: {
                 if (c > 0xFFFF) return 0;
                 const unsigned seg = u16(at + 6) / 2u;
-                const std::uint64_t ends = at + 14, starts = ends + 2ull * seg + 2, deltas = starts + 2ull * seg, ranges = deltas + 2ull * seg;
+                const std::uint64_t ends = at + 14, starts = ends + 2ull * seg + 2, deltas = starts + 2ull * seg,
+                                    ranges = deltas + 2ull * seg;
                 for (unsigned i = 0; i < seg; ++i) {
                     if (u16(ends + 2ull * i) < c) continue;
                     const unsigned start = u16(starts + 2ull * i);
                     if (start > c) return 0;
                     const std::uint16_t rangeOffset = u16(ranges + 2ull * i);
                     if (rangeOffset == 0) return (c + unsigned(u16(deltas + 2ull * i))) & 0xFFFFu;
-                    return u16(ranges + 2ull * i + rangeOffset + 2ull * (c - start));  // stb_truetype adds no delta here
+                    return u16(ranges + 2ull * i + rangeOffset +
+                               2ull * (c - start));  // stb_truetype adds no delta here
                 }
                 return 0;
             }
@@ -343,14 +349,17 @@ std::string utf8(char32_t c) {
     if (c < 0x80) s += char(c);
     else if (c < 0x800) s += {char(0xC0 | c >> 6), char(0x80 | (c & 0x3F))};
     else if (c < 0x10000) s += {char(0xE0 | c >> 12), char(0x80 | (c >> 6 & 0x3F)), char(0x80 | (c & 0x3F))};
-    else s += {char(0xF0 | c >> 18), char(0x80 | (c >> 12 & 0x3F)), char(0x80 | (c >> 6 & 0x3F)), char(0x80 | (c & 0x3F))};
+    else
+        s += {char(0xF0 | c >> 18), char(0x80 | (c >> 12 & 0x3F)), char(0x80 | (c >> 6 & 0x3F)),
+              char(0x80 | (c & 0x3F))};
     return s;
 }
 
 [[noreturn]] void refuse(const std::string& path, const std::string& why) {
-    throw RuntimeError(i18n::format(_("bad UI font {1}: {2} (allowed: a readable TrueType .ttf file; the default is {3} "
-                                      "from fonts-dejavu-core; set with MATHSYNTH_FONT)"),
-                                    {path, why, MATHSYNTH_FONT_FILE}));
+    throw RuntimeError(
+        i18n::format(_("bad UI font {1}: {2} (allowed: a readable TrueType .ttf file; the default is {3} "
+                       "from fonts-dejavu-core; set with MATHSYNTH_FONT)"),
+                     {path, why, MATHSYNTH_FONT_FILE}));
 }
 
 }  // namespace
@@ -373,7 +382,8 @@ std::string fontProblem(const std::vector<unsigned char>& data) {
     }
     if (missing.empty()) return "";
     // The letters first: a font without Latin says so in its first few names.
-    std::stable_partition(missing.begin(), missing.end(), [](char32_t c) { return (c | 0x20) >= U'a' && (c | 0x20) <= U'z'; });
+    std::stable_partition(missing.begin(), missing.end(),
+                          [](char32_t c) { return (c | 0x20) >= U'a' && (c | 0x20) <= U'z'; });
     std::string list;
     for (size_t i = 0; i < missing.size() && i < 12; ++i) {
         char code[16];
@@ -399,12 +409,14 @@ std::vector<unsigned char> readFontFile(const std::string& path) {
     struct stat st {};
     if (path.empty()) refuse("''", _("the path is empty"));
     if (::stat(path.c_str(), &st) != 0)
-        throw RuntimeError(i18n::format(_("UI font not found: {1} (install fonts-dejavu-core, or set MATHSYNTH_FONT to a .ttf file)"), {path}));
+        throw RuntimeError(i18n::format(
+            _("UI font not found: {1} (install fonts-dejavu-core, or set MATHSYNTH_FONT to a .ttf file)"), {path}));
     if (S_ISDIR(st.st_mode)) refuse(path, _("it is a folder"));
     if (!S_ISREG(st.st_mode)) refuse(path, _("it is not a regular file"));
     if (st.st_size == 0) refuse(path, _("it is empty"));
     if (std::uint64_t(st.st_size) > kMaxFontBytes) refuse(path, "it is larger than 64 MiB");
-    const std::string bytes = readRegularFile(path, _("UI font"), kMaxFontBytes);  // bounded, even if the file was swapped since stat
+    const std::string bytes =
+        readRegularFile(path, _("UI font"), kMaxFontBytes);  // bounded, even if the file was swapped since stat
     const std::vector<unsigned char> data(bytes.begin(), bytes.end());
     const std::string problem = fontProblem(data);
     if (!problem.empty()) refuse(path, problem);
