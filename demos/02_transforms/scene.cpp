@@ -13,7 +13,7 @@ using namespace ms;
 using math::Step;
 using math::StepKind;
 
-namespace transforms {
+namespace ms::transforms {
 
 namespace {
 constexpr float kAxisLength = 2.4f;                  // i', j', k' drawn past the F's size
@@ -114,4 +114,4 @@ void drawNormals(gl::Gizmos& g, const glm::mat4& m) {
     }
 }
 
-}  // namespace transforms
+}  // namespace ms::transforms

@@ -11,7 +11,7 @@
 
 using namespace ms;
 
-namespace transforms {
+namespace ms::transforms {
 
 namespace {
 const char* const kAddLabels[] = {"", "+ T", "+ R_i", "+ R_j", "+ R_k", "+ H"};
@@ -69,4 +69,4 @@ bool drawStepList(Slots& slots, const std::vector<math::Step>& steps, int kindsU
     return slots != before;
 }
 
-}  // namespace transforms
+}  // namespace ms::transforms

@@ -48,7 +48,7 @@
 #include "ui/widgets.hpp"
 
 using namespace ms;
-using namespace transforms;
+using namespace ms::transforms;
 using math::Step;
 using ui::num;
 using i18n::format;

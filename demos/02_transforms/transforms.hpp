@@ -15,7 +15,7 @@
 #include "gl/gizmos.hpp"
 #include "math/transforms.hpp"
 
-namespace transforms {
+namespace ms::transforms {
 
 constexpr int kMaxSteps = 5;
 // What a slot of the step list holds (the order of kSlotNames).
@@ -29,13 +29,13 @@ constexpr glm::vec3 kColorArc{1.0f, 0.6f, 0.9f};  // the arcs that show α, β, 
 
 // ---- scene.cpp
 // The letter F from three boxes: no symmetry, so every mirror shows.
-ms::geometry::MeshData makeLetterF();
+geometry::MeshData makeLetterF();
 // The object's own frame: the images of i, j, k under M, from M's origin.
-void drawObjectAxes(ms::gl::Gizmos& g, const glm::mat4& m);
+void drawObjectAxes(gl::Gizmos& g, const glm::mat4& m);
 // Each rotation's angle as an arc about its axis at the origin.
-void drawRotationArcs(ms::gl::Gizmos& g, const std::vector<ms::math::Step>& steps);
+void drawRotationArcs(gl::Gizmos& g, const std::vector<math::Step>& steps);
 // p, then the point after each step, then q.
-void drawProbePath(ms::gl::Gizmos& g, const std::vector<glm::vec4>& trace);
+void drawProbePath(gl::Gizmos& g, const std::vector<glm::vec4>& trace);
 // The top face's normal n = (0, 1, 0) mapped both ways, and the angle each makes with the
 // face's tangent M·t, t = (1, 0, 0) (90° is right).
 struct NormalsReadout {
@@ -44,7 +44,7 @@ struct NormalsReadout {
 };
 NormalsReadout normalsReadout(const glm::mat4& m);
 // The top bar's top face under M, with M^-T·n (perpendicular to it) and M·n (tilted by a dilation).
-void drawNormals(ms::gl::Gizmos& g, const glm::mat4& m);
+void drawNormals(gl::Gizmos& g, const glm::mat4& m);
 
 // ---- steps.cpp
 // The slide's matrix of a slot kind, in symbols, row by row (16 cells).
@@ -55,6 +55,6 @@ void drawSlideMatricesHeading(bool rotationUsed);
 // Removing a step leaves no hole: the later steps move up.
 Slots compacted(const Slots& slots);
 // The list S1..Sn with ↑ ↓ × per step and + per kind; true when the user changed it.
-bool drawStepList(Slots& slots, const std::vector<ms::math::Step>& steps, int kindsUsed);
+bool drawStepList(Slots& slots, const std::vector<math::Step>& steps, int kindsUsed);
 
-}  // namespace transforms
+}  // namespace ms::transforms
