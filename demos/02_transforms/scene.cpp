@@ -98,11 +98,10 @@ NormalsReadout normalsReadout(const glm::mat4& m) {
     return r;
 }
 
-void drawNormals(gl::Gizmos& g, const glm::mat4& m) {
+void drawNormals(gl::Gizmos& g, const glm::mat4& m, const NormalsReadout& r) {
     // on the face's front edge (z = 0.4), so that a camera facing k sees the angles true
     const glm::vec3 centre(math::apply(m, {0.9f, 2.0f, 0.4f, 1.0f}));
     const glm::vec3 from(math::apply(m, {0.4f, 2.0f, 0.4f, 1.0f})), to(math::apply(m, {1.4f, 2.0f, 0.4f, 1.0f}));
-    const NormalsReadout r = normalsReadout(m);
     g.line(from, to, kColorP);  // the face's edge: a tangent, M·t
     if (glm::length(r.right) > 1e-6f) {
         g.arrow(centre, centre + glm::normalize(r.right), kColorQ);

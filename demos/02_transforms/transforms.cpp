@@ -75,10 +75,10 @@ public:
         slider(kSlotRi, p.addFloat("alpha", &alphaDeg_, 0.0f, -180.0f, 180.0f)).label("α (about i)").unit("°");
         slider(kSlotRj, p.addFloat("beta", &betaDeg_, 0.0f, -180.0f, 180.0f)).label("β (about j)").unit("°");
         slider(kSlotRk, p.addFloat("gamma", &gammaDeg_, 30.0f, -180.0f, 180.0f)).label("γ (about k)").unit("°");
-        p.addBool("uniform", &uniform_, true).help("link h_x = h_y = h_z (a homothety)").visibleWhen(&used_[kSlotH]);
+        p.addBool("uniform", &uniform_, true).help("link h_x = h_y = h_z (a homothety)").visibleWhen(&d_.used[kSlotH]);
         slider(kSlotH, p.addFloat("h_x", &h_.x, 1.2f, -3.0f, 3.0f)).group("H").help("factor along i (slide \"Les homothéties\")");
-        slider(kSlotH, p.addFloat("h_y", &h_.y, 1.2f, -3.0f, 3.0f)).group("H").help("factor along j (slide \"Les homothéties\")").visibleWhen(&showHyz_);
-        slider(kSlotH, p.addFloat("h_z", &h_.z, 1.2f, -3.0f, 3.0f)).group("H").help("factor along k (slide \"Les homothéties\")").visibleWhen(&showHyz_);
+        slider(kSlotH, p.addFloat("h_y", &h_.y, 1.2f, -3.0f, 3.0f)).group("H").help("factor along j (slide \"Les homothéties\")").visibleWhen(&d_.showHyz);
+        slider(kSlotH, p.addFloat("h_z", &h_.z, 1.2f, -3.0f, 3.0f)).group("H").help("factor along k (slide \"Les homothéties\")").visibleWhen(&d_.showHyz);
         p.addBool("ghost", &ghost_, false).help("the same F under the steps in reverse order");
         p.addBool("original", &original_, true).help("a faint F where it stands before M (M = I)");
         p.addVec3("p", &probeP_, {1.4f, 2.0f, 0.4f}, -3.0f, 3.0f).help("probe vertex, object coordinates (w = 1)");
@@ -94,129 +94,175 @@ public:
         mesh_ = geometry::tessellation(letter);
     }
 
-    // M, its ghost and p's path, from the parameters: once per change, before the frame.
+    // Everything the scene, the panel and --report show, derived once per change (State).
     void paramsChanged() override { sync(); }
 
     void render(const Frame& f) override {
+        const State& d = d_;
         gizmos().grid(6, 1.0f);
         gizmos().axes({0, 0, 0}, 3.0f);
-        drawObjectAxes(gizmos(), model_);
-        drawProbePath(gizmos(), trace_);
-        if (normals_) drawNormals(gizmos(), model_);
-        drawRotationArcs(gizmos(), steps_);
-        if (used_[kSlotH]) gizmos().label(glm::vec3(math::apply(model_, {0, 0, 0, 1})) - glm::vec3(0, 0.35f, 0), i18n::format(_("H: {1}"), {scaleText()}), kColorArc);
-        if (ghost_) gizmos().label(glm::vec3(math::apply(ghostModel_, {1.4f, 2.3f, 0.2f, 1.0f})),
-                                   format(_("ghost: {1}"), {math::productLabel(math::reversed(steps_))}), kColorGhost);
+        drawObjectAxes(gizmos(), d.M);
+        drawProbePath(gizmos(), d.trace);
+        if (normals_) drawNormals(gizmos(), d.M, d.normals);
+        drawRotationArcs(gizmos(), d.steps);
+        if (d.used[kSlotH]) gizmos().label(d.origin - glm::vec3(0, 0.35f, 0), format(_("H: {1}"), {scaleText()}), kColorArc);
+        if (ghost_) gizmos().label(d.ghostLabelAt, format(_("ghost: {1}"), {d.ghostProduct}), kColorGhost);
         gizmos().flush(f.view, f.proj, f.viewport, f.framebuffer);  // opaque gizmos first, then the F
-        drawLetter(f, model_, 1.0f);
-        if (original_) drawLetter(f, glm::mat4(1.0f), kOriginalOpacity);
-        if (ghost_) drawLetter(f, ghostModel_, kGhostOpacity);
+        drawLetter(f, d.M, d.cofactor, 1.0f);
+        if (original_) drawLetter(f, glm::mat4(1.0f), d.originalCofactor, kOriginalOpacity);
+        if (ghost_) drawLetter(f, d.ghostM, d.ghostCofactor, kGhostOpacity);
     }
 
     void drawUi() override {
+        const State& d = d_;
         ui::heading(_("Composition M = S1·S2·…·Sn"));
         ui::note(_("Sn acts on p first, S1 last."));
-        if (drawStepList(slots_, steps_, int(std::count(used_.begin(), used_.end(), true)))) sync();  // the buttons changed the list
-        ui::formula("M = " + math::productLabel(steps_));
-        const unsigned mask = highlightMask();
-        ui::matrix("M", model_, mask);
-        if (mask) ui::note(format(_("Highlighted: the entries of M that the {1} slider changes."), {highlightName()}));
-        if (used_[kSlotH]) drawScaleKind();
+        if (drawStepList(slots_, d.steps, d.kindsUsed)) sync();  // the buttons changed the list
+        ui::formula("M = " + d.product);
+        const int which = highlightedParam();
+        const unsigned mask = d.masks[size_t(which)];
+        ui::matrix("M", d.M, mask);
+        if (mask) ui::note(format(_("Highlighted: the entries of M that the {1} slider changes."), {highlightName(which)}));
+        if (d.used[kSlotH]) drawScaleKind();
         if (ghost_) {
-            ui::formula(format(_("ghost: M' = {1}"), {math::productLabel(math::reversed(steps_))}));
-            ui::matrix("M'", ghostModel_);
-            const float diff = math::maxAbsDifference(model_, ghostModel_);
-            if (diff > 1e-4f) ui::warning(format(_("M ≠ M' (largest gap {1}): the order of the steps matters"), {num(diff)}));
+            ui::formula(format(_("ghost: M' = {1}"), {d.ghostProduct}));
+            ui::matrix("M'", d.ghostM);
+            if (d.ghostDifference > 1e-4f)
+                ui::warning(format(_("M ≠ M' (largest gap {1}): the order of the steps matters"), {num(d.ghostDifference)}));
             else ui::note(_("M = M': these steps commute, the ghost hides under the F."));
         }
 
         ui::heading(_("Probe: q = M·p, one step at a time"));
-        const std::vector<glm::vec4>& trace = trace_;
-        ui::formula("p = " + ui::tuple(trace.front()));
-        if (steps_.empty()) ui::formula("q = I·p = p");
-        for (size_t k = 1; k < trace.size(); ++k) {
-            const Step& s = steps_[steps_.size() - k];
-            ui::formula((k + 1 == trace.size() ? "q = " : "") + math::stepSymbol(s) + " · " + ui::tuple(trace[k - 1]) + " = " + ui::tuple(trace[k]));
-        }
+        ui::formula("p = " + ui::tuple(d.trace.front()));
+        if (d.steps.empty()) ui::formula("q = I·p = p");
+        for (size_t k = 1; k < d.trace.size(); ++k)
+            ui::formula((k + 1 == d.trace.size() ? "q = " : "") + d.symbols[d.steps.size() - k] + " · " + ui::tuple(d.trace[k - 1]) +
+                        " = " + ui::tuple(d.trace[k]));
 
         if (normals_) drawNormalsUi();
 
-        if (!steps_.empty()) drawSlideMatricesHeading(used_[kSlotRi] || used_[kSlotRj] || used_[kSlotRk]);
+        if (!d.steps.empty()) drawSlideMatricesHeading(d.used[kSlotRi] || d.used[kSlotRj] || d.used[kSlotRk]);
         for (int kind = kSlotT; kind < kSlotCount; ++kind) {
-            if (!used_[size_t(kind)]) continue;
-            const Step& s = stepOfKind(kind);
-            const std::string symbol = math::stepSymbol(s);
+            if (!d.used[size_t(kind)]) continue;
+            const std::string& symbol = d.kindSymbols[size_t(kind)];
             ui::matrixSymbolic(symbol.c_str(), symbolicMatrix(kind), 4, 4);
             // Today's numbers beside the symbols when the panel is wide enough, else below.
             const float numericWidth = 4.0f * ImGui::CalcTextSize("-0.00  ").x + ImGui::GetFontSize();
             const bool beside = ImGui::GetContentRegionAvail().x - ImGui::GetItemRectSize().x > numericWidth;
             if (beside) ImGui::SameLine();
-            ui::matrix(beside ? "" : symbol.c_str(), math::stepMatrixInCourse(s));
+            ui::matrix(beside ? "" : symbol.c_str(), d.kindMatrices[size_t(kind)]);
         }
     }
 
-    // --report: what sync() derives and the panel draws (keys in docs/02_transforms.md).
+    // --report: what sync() derived and the panel draws (keys in docs/02_transforms.md).
     void report(json::Value& v) override {
+        const State& d = d_;
         json::Value& steps = v["steps"];
         steps = json::Value::array();
-        for (const Step& s : steps_) {
+        for (size_t i = 0; i < d.steps.size(); ++i) {
             json::Value& step = steps.push(json::Value::object());
-            step["symbol"] = math::stepSymbol(s);
-            step["matrix"] = math::stepMatrixInCourse(s);
+            step["symbol"] = d.symbols[i];
+            step["matrix"] = d.stepMatrices[i];
         }
-        v["product"] = math::productLabel(steps_);
-        v["M"] = model_;
-        v["det_M"] = glm::determinant(model_);
+        v["product"] = d.product;
+        v["M"] = d.M;
+        v["det_M"] = d.detM;
         json::Value& trace = v["trace"];
         trace = json::Value::array();
-        for (const glm::vec4& p : trace_) trace.push(p);
-        v["p"] = trace_.front();
-        v["q"] = trace_.back();
+        for (const glm::vec4& p : d.trace) trace.push(p);
+        v["p"] = d.trace.front();
+        v["q"] = d.trace.back();
         if (ghost_) {
-            v["ghost"]["product"] = math::productLabel(math::reversed(steps_));
-            v["ghost"]["M"] = ghostModel_;
-            v["ghost"]["max_difference"] = math::maxAbsDifference(model_, ghostModel_);
+            v["ghost"]["product"] = d.ghostProduct;
+            v["ghost"]["M"] = d.ghostM;
+            v["ghost"]["max_difference"] = d.ghostDifference;
         }
-        if (used_[kSlotH]) {
-            const math::ScaleClass c = math::classifyScale(h_);
+        if (d.used[kSlotH]) {
             v["scale"]["h"] = h_;
-            v["scale"]["kind"] = ui::scaleKindName(c.kind);
-            v["scale"]["determinant"] = c.determinant;
-            v["scale"]["mirror"] = c.mirror;
-            v["scale"]["flattens"] = c.flattens;
+            v["scale"]["kind"] = ui::scaleKindName(d.scale.kind);
+            v["scale"]["determinant"] = d.scale.determinant;
+            v["scale"]["mirror"] = d.scale.mirror;
+            v["scale"]["flattens"] = d.scale.flattens;
         }
         if (normals_) {
-            const NormalsReadout r = normalsReadout(model_);
-            v["normals"]["inverse_transpose_n"] = r.right;
-            v["normals"]["M_n"] = r.wrong;
-            v["normals"]["inverse_transpose_angle_deg"] = r.rightAngleDeg;
-            v["normals"]["M_n_angle_deg"] = r.wrongAngleDeg;
+            v["normals"]["inverse_transpose_n"] = d.normals.right;
+            v["normals"]["M_n"] = d.normals.wrong;
+            v["normals"]["inverse_transpose_angle_deg"] = d.normals.rightAngleDeg;
+            v["normals"]["M_n_angle_deg"] = d.normals.wrongAngleDeg;
         }
         v["mesh"] = mesh_;
     }
 
 private:
+    // The state derived from the parameters (sync, once per change): render, the panel and
+    // --report read it.
+    struct State {
+        std::array<bool, kSlotCount> used{};  // M has a step of this kind (its sliders show)
+        bool showHyz = false;                 // h_y, h_z shown: an H step, not uniform
+        int kindsUsed = 0;
+        std::vector<Step> steps;              // S1..Sn, as written
+        std::vector<std::string> symbols;     // "T", "R_k(γ)"... of each step
+        std::vector<glm::mat4> stepMatrices;  // each step's matrix (the course's table)
+        std::array<std::string, kSlotCount> kindSymbols;  // per kind in use: its step's symbol...
+        std::array<glm::mat4, kSlotCount> kindMatrices{};  // ...and matrix (one kind's steps share them)
+        std::string product, ghostProduct;    // "T·R_k(γ)·H", and the reversed product
+        glm::mat4 M{1.0f}, ghostM{1.0f};
+        glm::mat3 cofactor{1.0f}, ghostCofactor{1.0f}, originalCofactor{1.0f};  // det·M^-T, for the shader
+        float detM = 1.0f, ghostDifference = 0.0f;  // det M; the largest |M − M'|
+        std::vector<glm::vec4> trace;          // p, after each step (Sn first), q
+        glm::vec3 origin{0.0f}, ghostLabelAt{0.0f};  // M·O (H's label); where the ghost's label goes
+        math::ScaleClass scale;                // h's kind (an H step)
+        NormalsReadout normals;                // normals on
+        std::array<unsigned, kSlotCount> masks{};  // per kind: the cells of M its slider changes (0: none)
+    };
+
     // A slider of a kind of step: shown while M has a step of that kind, highlighted with it.
     Param& slider(int kind, Param& q) {
         sliders_[size_t(kind)].push_back(&q);
-        return q.visibleWhen(&used_[size_t(kind)]);
+        return q.visibleWhen(&d_.used[size_t(kind)]);
     }
 
     // Derived state, from the parameters only; the steps' sliders write h_y = h_z = h_x.
     void sync() {
+        State& d = d_;
         slots_ = compacted(slots_);
         if (uniform_) h_.y = h_.z = h_.x;  // one factor for the three: h_x = h_y = h_z
-        used_.fill(false);
-        steps_.clear();
+        d.used.fill(false);
+        d.steps.clear();
         for (int s : slots_)
             if (s != kEmpty) {
-                used_[size_t(s)] = true;
-                steps_.push_back(stepOfKind(s));
+                d.used[size_t(s)] = true;
+                d.steps.push_back(stepOfKind(s));
             }
-        showHyz_ = used_[kSlotH] && !uniform_;
-        model_ = math::course().compose(steps_);
-        ghostModel_ = math::course().compose(math::reversed(steps_));
-        trace_ = math::applyStepByStepInCourse(steps_, glm::vec4(probeP_, 1.0f));
+        d.showHyz = d.used[kSlotH] && !uniform_;
+        d.kindsUsed = int(std::count(d.used.begin(), d.used.end(), true));
+        d.symbols.clear();
+        d.stepMatrices.clear();
+        for (const Step& s : d.steps) {
+            d.symbols.push_back(math::stepSymbol(s));
+            d.stepMatrices.push_back(math::stepMatrixInCourse(s));
+        }
+        for (int kind = kSlotT; kind < kSlotCount; ++kind) {
+            const Step s = stepOfKind(kind);
+            d.kindSymbols[size_t(kind)] = math::stepSymbol(s);
+            d.kindMatrices[size_t(kind)] = math::stepMatrixInCourse(s);
+        }
+        const std::vector<Step> ghostSteps = math::reversed(d.steps);
+        d.product = math::productLabel(d.steps);
+        d.ghostProduct = math::productLabel(ghostSteps);
+        d.M = math::course().compose(d.steps);
+        d.ghostM = math::course().compose(ghostSteps);
+        d.cofactor = math::cofactor(glm::mat3(d.M));
+        d.ghostCofactor = math::cofactor(glm::mat3(d.ghostM));
+        d.originalCofactor = math::cofactor(glm::mat3(1.0f));
+        d.detM = glm::determinant(d.M);
+        d.ghostDifference = math::maxAbsDifference(d.M, d.ghostM);
+        d.trace = math::applyStepByStepInCourse(d.steps, glm::vec4(probeP_, 1.0f));
+        d.origin = glm::vec3(math::apply(d.M, {0, 0, 0, 1}));
+        d.ghostLabelAt = glm::vec3(math::apply(d.ghostM, {1.4f, 2.3f, 0.2f, 1.0f}));
+        d.scale = math::classifyScale(h_);
+        if (normals_) d.normals = normalsReadout(d.M);
+        for (int kind = kEmpty; kind < kSlotCount; ++kind) d.masks[size_t(kind)] = changedMask(kind);
     }
 
     Step stepOfKind(int kind) const { return stepOfKind(kind, t_, {alphaDeg_, betaDeg_, gammaDeg_}, h_); }
@@ -239,14 +285,13 @@ private:
                 if (q->isActive()) return k;
         return kEmpty;
     }
-    std::string highlightName() const {
+    static std::string highlightName(int which) {
         const char* names[] = {"", "t", "α", "β", "γ", "h"};
-        return names[highlightedParam()];
+        return names[which];
     }
 
-    // The cells of M that move when the highlighted parameter moves: M against M with it nudged.
-    unsigned highlightMask() const {
-        const int which = highlightedParam();
+    // The cells of M that move when the slider(s) of `which` move: M against M with them nudged.
+    unsigned changedMask(int which) const {
         if (which == kEmpty) return 0;
         glm::vec3 t = t_, angles{alphaDeg_, betaDeg_, gammaDeg_}, h = h_;
         if (which == kSlotT) t += glm::vec3(0.37f, 0.41f, 0.43f);
@@ -255,7 +300,7 @@ private:
         std::vector<Step> nudged;
         for (int s : slots_)
             if (s != kEmpty) nudged.push_back(stepOfKind(s, t, angles, h));
-        const math::CellMask cells = math::changedCells(model_, math::course().compose(nudged), 1e-5f);
+        const math::CellMask cells = math::changedCells(d_.M, math::course().compose(nudged), 1e-5f);
         unsigned bits = 0;
         for (int r = 0; r < 4; ++r)
             for (int c = 0; c < 4; ++c)
@@ -265,26 +310,26 @@ private:
 
     // The slide's remark in a few words, for the scene.
     std::string scaleText() const {
-        const math::ScaleClass c = math::classifyScale(h_);
+        const math::ScaleClass& c = d_.scale;
         return std::string(tr(ui::scaleKindName(c.kind))) + (c.flattens ? _(", flattened (det = 0)") : c.mirror ? _(", a mirror (det < 0)") : "");
     }
 
     // The slide's remark, and the cases it does not mention.
     void drawScaleKind() {
-        const math::ScaleClass c = math::classifyScale(h_);
-        ui::formula(i18n::format(_("H: h = {1}"), {ui::tuple(h_)}) + " → " + tr(ui::scaleKindName(c.kind)) +
+        const math::ScaleClass& c = d_.scale;
+        ui::formula(format(_("H: h = {1}"), {ui::tuple(h_)}) + " → " + tr(ui::scaleKindName(c.kind)) +
                     (c.kind == math::ScaleKind::Homothety ? " (h_x = h_y = h_z)" : _(" (the h's differ)")));
         if (c.flattens) ui::warning(_("A factor is 0: det H = 0, space is flattened and H has no inverse."));
         else if (c.mirror) ui::warning(format(_("det H = {1} < 0: a mirror, the F reads backwards."), {num(c.determinant)}));
         else if (c.identity) ui::note(_("h = (1, 1, 1): H is the identity."));
     }
 
-    void drawLetter(const Frame& f, const glm::mat4& model, float opacity) {
+    void drawLetter(const Frame& f, const glm::mat4& model, const glm::mat3& cofactor, float opacity) {
         glViewport(f.viewport.x, f.viewport.y, f.viewport.z, f.viewport.w);
         const gl::Blend blend(opacity < 1.0f, gl::Blend::Mode::Alpha, false);  // a ghost: seen through, hiding nothing
         object_->use();
         object_->set("model", model);
-        object_->set("cofactor", math::cofactor(glm::mat3(model)));
+        object_->set("cofactor", cofactor);
         object_->set("view", f.view);
         object_->set("proj", f.proj);
         object_->set("lightDir", glm::normalize(kLightDir));
@@ -293,11 +338,11 @@ private:
     }
 
     void drawNormalsUi() {
-        const NormalsReadout r = normalsReadout(model_);
+        const NormalsReadout& r = d_.normals;
         ui::heading(_("Normals: n = (0, 1, 0), tangent t = (1, 0, 0)"));
         ui::note(_("Beyond the slides of chapter 1.2: how a normal follows M."));
-        ui::formula("M^-T·n = " + ui::tuple(r.right) + i18n::format(_(", angle to M·t {1}°"), {num(r.rightAngleDeg, 1)}));
-        ui::formula("M·n = " + ui::tuple(r.wrong) + i18n::format(_(", angle to M·t {1}°"), {num(r.wrongAngleDeg, 1)}));
+        ui::formula("M^-T·n = " + ui::tuple(r.right) + format(_(", angle to M·t {1}°"), {num(r.rightAngleDeg, 1)}));
+        ui::formula("M·n = " + ui::tuple(r.wrong) + format(_(", angle to M·t {1}°"), {num(r.wrongAngleDeg, 1)}));
     }
 
     // Parameters
@@ -306,13 +351,8 @@ private:
     float alphaDeg_ = 0.0f, betaDeg_ = 0.0f, gammaDeg_ = 0.0f;
     bool uniform_ = true, ghost_ = false, original_ = true, normals_ = false;
     int highlightWhich_ = 0;
-    // Derived in sync()
-    std::array<bool, kSlotCount> used_{};
-    bool showHyz_ = false;
-    std::vector<Step> steps_;
-    glm::mat4 model_{1.0f}, ghostModel_{1.0f};
-    std::vector<glm::vec4> trace_;  // p, after each step (Sn first), q
-    json::Value mesh_;              // the F's tessellation
+    State d_;
+    json::Value mesh_;  // the F's tessellation (init)
     // GL
     gl::Program* object_ = nullptr;
     gl::Mesh letterF_;

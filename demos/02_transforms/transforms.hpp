@@ -43,8 +43,9 @@ struct NormalsReadout {
     float rightAngleDeg = 0.0f, wrongAngleDeg = 0.0f;
 };
 NormalsReadout normalsReadout(const glm::mat4& m);
-// The top bar's top face under M, with M^-T·n (perpendicular to it) and M·n (tilted by a dilation).
-void drawNormals(gl::Gizmos& g, const glm::mat4& m);
+// The top bar's top face under M, with M^-T·n (perpendicular to it) and M·n (tilted by a dilation),
+// `r` being normalsReadout(m).
+void drawNormals(gl::Gizmos& g, const glm::mat4& m, const NormalsReadout& r);
 
 // ---- steps.cpp
 // The slide's matrix of a slot kind, in symbols, row by row (16 cells).
