@@ -60,6 +60,14 @@ void Record::readout(const std::string& key, const std::string& text, json::Valu
     item.value = std::move(value);
 }
 
+void Record::beside() {
+    if (items_.empty()) throw std::logic_error("panel record: beside() before any item");
+    if (items_.back().kind != Kind::Matrix)
+        throw std::logic_error("panel record: beside() after the " + std::string(kindName(items_.back().kind)) +
+                               " \"" + items_.back().key + "\", not a matrix");
+    items_.back().beside = true;
+}
+
 void Record::value(const std::string& key, json::Value v) { valueSlot(key) = std::move(v); }
 
 void Record::heading(const std::string& key, const std::string& text) { add(Kind::Heading, key, text); }
@@ -184,6 +192,7 @@ json::Value recordReport(const Record& record) {
         v["kind"] = kindName(item.kind);
         v["text"] = item.text;
         if (item.value.kind() != json::Value::Kind::Null) v["value"] = item.value;
+        if (item.beside) v["beside"] = true;  // a layout hint: on the previous item's line when it fits
         if (item.kind == Kind::SymbolicMatrix) {
             json::Value& rows = v["cells"];
             rows = json::Value::array();

@@ -88,6 +88,7 @@ struct Item {
     glm::mat4 matrix{1.0f};
     unsigned highlight = 0;  // matrix cells painted (row-major bits: bit r*4+c)
     int decimals = 2;
+    bool beside = false;     // a matrix drawn on the previous item's line when it fits there (Record::beside)
     // SymbolicMatrix: the cells, row-major.
     std::vector<std::string> cells;
     int rows = 0, cols = 0;
@@ -129,6 +130,10 @@ public:
                std::vector<Cell> cells);
     // The pixel probe's readout (ProbeReadout: its text, and its values as values.KEY).
     void readout(const std::string& key, const std::string& text, json::Value value);
+    // The last item, a matrix, drawn on the previous item's line when the panel has room for it
+    // there (its name then left out: the item before names both, as "T = [symbols] [numbers]"),
+    // else below it with its name.
+    void beside();
     // A value for --report only (values.KEY), beside the items: a flag, an object of cases.
     void value(const std::string& key, json::Value v);
 

@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <string>
 
 #include "app/probe.hpp"
 #include "app/record.hpp"
@@ -12,6 +13,13 @@
 namespace ms::panel {
 
 namespace {
+
+// Room for a matrix's columns ("-0.00" and its gap each) and its brackets after the last item.
+bool besideFits(const Item& matrix) {
+    const std::string column = "-0." + std::string(size_t(std::max(matrix.decimals, 0)), '0') + "  ";
+    const float width = float(matrix.size) * ImGui::CalcTextSize(column.c_str()).x + ImGui::GetFontSize();
+    return ImGui::GetContentRegionAvail().x - ImGui::GetItemRectSize().x > width;
+}
 
 // A label, then its buttons on the same line (from `column` font heights when given).
 Action drawButtons(const Item& item) {
@@ -98,10 +106,16 @@ Action drawRecord(const Record& record) {
                 if (item.size == 3) ui::vector(item.text.c_str(), glm::vec3(item.vector), item.decimals);
                 else ui::vector(item.text.c_str(), item.vector, item.decimals);
                 break;
-            case Kind::Matrix:
-                if (item.size == 3) ui::matrix(item.text.c_str(), glm::mat3(item.matrix), item.highlight, item.decimals);
-                else ui::matrix(item.text.c_str(), item.matrix, item.highlight, item.decimals);
+            case Kind::Matrix: {
+                const char* name = item.text.c_str();
+                if (item.beside && besideFits(item)) {  // the item before names it
+                    ImGui::SameLine();
+                    name = "";
+                }
+                if (item.size == 3) ui::matrix(name, glm::mat3(item.matrix), item.highlight, item.decimals);
+                else ui::matrix(name, item.matrix, item.highlight, item.decimals);
                 break;
+            }
             case Kind::SymbolicMatrix: {
                 std::vector<const char*> cells;
                 for (const std::string& c : item.cells) cells.push_back(c.c_str());

@@ -92,3 +92,19 @@ TEST(Record, AnEmptyActionIsNothing) {
     EXPECT_FALSE(ms::panel::Action::toPreset("a").empty());
     EXPECT_EQ(ms::panel::actionJson({}).kind(), ms::json::Value::Kind::Null);
 }
+
+TEST(Record, BesideMarksTheLastMatrixOnlyAndTheReportSaysSo) {
+    Record r;
+    EXPECT_THROW(r.beside(), std::logic_error);  // nothing to place
+    r.symbolicMatrix("T", "T", {"1", "t_x", "0", "1"}, 2, 2);
+    EXPECT_THROW(r.beside(), std::logic_error);  // only a matrix of numbers goes beside
+    r.matrix("T_numbers", "T", glm::mat3(1.0f), 0, 2, false);
+    r.beside();
+    ASSERT_EQ(r.items().size(), 2u);
+    EXPECT_FALSE(r.items()[0].beside);
+    EXPECT_TRUE(r.items()[1].beside);
+    EXPECT_EQ(r.values().dump(), "{}");  // report = false: a matrix for the eye, no value
+    const std::string text = ms::panel::recordReport(r).dump();
+    EXPECT_NE(text.find("\"beside\": true"), std::string::npos) << text;
+    EXPECT_EQ(text.find("\"beside\""), text.rfind("\"beside\"")) << text;  // the symbolic matrix has none
+}
