@@ -29,7 +29,8 @@ geometry::MeshData makeLetterF() {
     for (const auto& box : boxes) {
         geometry::MeshData cube = geometry::makeCube();  // side 1, centred, one colour per face
         // Placed with the chapter's own matrices: T(centre)·H(size).
-        const glm::mat4 place = math::product(math::course().translation(0.5f * (box[0] + box[1])), math::course().homothety(box[1] - box[0]));
+        const glm::mat4 place = math::product(math::course().translation(0.5f * (box[0] + box[1])),
+                                              math::course().homothety(box[1] - box[0]));
         for (auto& v : cube.vertices) v.position = glm::vec3(math::apply(place, glm::vec4(v.position, 1.0f)));
         letter.append(cube);
     }
@@ -44,7 +45,8 @@ void drawObjectAxes(gl::Gizmos& g, const glm::mat4& m) {
         e[a] = 1.0f;
         const glm::vec3 dir(math::apply(m, e));  // a direction (w = 0): no translation
         if (glm::length(dir) < 1e-3f) continue;  // flattened axis
-        g.axis(a, origin, origin + kAxisLength * glm::normalize(dir), names[a], 0.015f, (kAxisLength + 0.15f) / kAxisLength);
+        g.axis(a, origin, origin + kAxisLength * glm::normalize(dir), names[a], 0.015f,
+               (kAxisLength + 0.15f) / kAxisLength);
     }
 }
 

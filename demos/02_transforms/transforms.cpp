@@ -28,8 +28,6 @@
  *  Presets: translation, rotation-i, rotation-j, rotation-k, homothety, dilation, mirror,
  *           trs-vs-srt, rotate-then-translate, normals
  ********************************************************************************************/
-#include <imgui.h>
-
 #include <algorithm>
 #include <array>
 #include <string>
@@ -37,11 +35,11 @@
 
 #include "app/demo.hpp"
 #include "core/language.hpp"
-#include "math/course.hpp"
 #include "geometry/tessellation.hpp"
 #include "gl/mesh.hpp"
 #include "gl/program.hpp"
 #include "gl/state.hpp"
+#include "math/course.hpp"
 #include "math/homogeneous.hpp"
 #include "transforms.hpp"
 #include "ui/math_names.hpp"
@@ -51,6 +49,7 @@ using namespace ms;
 using namespace ms::transforms;
 using math::Step;
 using ui::num;
+using ui::tuple;
 using i18n::format;
 using i18n::tr;
 
@@ -67,23 +66,31 @@ public:
 
     void declareParams(Params& p) override {
         for (int i = 0; i < kMaxSteps; ++i)
-            p.addEnum("step" + std::to_string(i + 1), &slots_[size_t(i)], kSlotNames, i == 0 ? kSlotT : i == 1 ? kSlotRk : i == 2 ? kSlotH : kEmpty)
+            p.addEnum("step" + std::to_string(i + 1), &slots_[size_t(i)], kSlotNames,
+                      i == 0 ? kSlotT : i == 1 ? kSlotRk : i == 2 ? kSlotH : kEmpty)
                 .hidden().help("a step of M = S1·S2·…·S5, S1 written first (- for none)");
-        slider(kSlotT, p.addFloat("t_x", &t_.x, 1.5f, -4.0f, 4.0f)).group("T").help("translation along i, t = (t_x, t_y, t_z)'");
-        slider(kSlotT, p.addFloat("t_y", &t_.y, 0.0f, -4.0f, 4.0f)).group("T").help("translation along j, t = (t_x, t_y, t_z)'");
-        slider(kSlotT, p.addFloat("t_z", &t_.z, 0.5f, -4.0f, 4.0f)).group("T").help("translation along k, t = (t_x, t_y, t_z)'");
+        slider(kSlotT, p.addFloat("t_x", &t_.x, 1.5f, -4.0f, 4.0f)).group("T")
+            .help("translation along i, t = (t_x, t_y, t_z)'");
+        slider(kSlotT, p.addFloat("t_y", &t_.y, 0.0f, -4.0f, 4.0f)).group("T")
+            .help("translation along j, t = (t_x, t_y, t_z)'");
+        slider(kSlotT, p.addFloat("t_z", &t_.z, 0.5f, -4.0f, 4.0f)).group("T")
+            .help("translation along k, t = (t_x, t_y, t_z)'");
         slider(kSlotRi, p.addFloat("alpha", &alphaDeg_, 0.0f, -180.0f, 180.0f)).label("α (about i)").unit("°");
         slider(kSlotRj, p.addFloat("beta", &betaDeg_, 0.0f, -180.0f, 180.0f)).label("β (about j)").unit("°");
         slider(kSlotRk, p.addFloat("gamma", &gammaDeg_, 30.0f, -180.0f, 180.0f)).label("γ (about k)").unit("°");
         p.addBool("uniform", &uniform_, true).help("link h_x = h_y = h_z (a homothety)").visibleWhen(&d_.used[kSlotH]);
-        slider(kSlotH, p.addFloat("h_x", &h_.x, 1.2f, -3.0f, 3.0f)).group("H").help("factor along i (slide \"Les homothéties\")");
-        slider(kSlotH, p.addFloat("h_y", &h_.y, 1.2f, -3.0f, 3.0f)).group("H").help("factor along j (slide \"Les homothéties\")").visibleWhen(&d_.showHyz);
-        slider(kSlotH, p.addFloat("h_z", &h_.z, 1.2f, -3.0f, 3.0f)).group("H").help("factor along k (slide \"Les homothéties\")").visibleWhen(&d_.showHyz);
+        slider(kSlotH, p.addFloat("h_x", &h_.x, 1.2f, -3.0f, 3.0f)).group("H")
+            .help("factor along i (slide \"Les homothéties\")");
+        slider(kSlotH, p.addFloat("h_y", &h_.y, 1.2f, -3.0f, 3.0f)).group("H").visibleWhen(&d_.showHyz)
+            .help("factor along j (slide \"Les homothéties\")");
+        slider(kSlotH, p.addFloat("h_z", &h_.z, 1.2f, -3.0f, 3.0f)).group("H").visibleWhen(&d_.showHyz)
+            .help("factor along k (slide \"Les homothéties\")");
         p.addBool("ghost", &ghost_, false).help("the same F under the steps in reverse order");
         p.addBool("original", &original_, true).help("a faint F where it stands before M (M = I)");
         p.addVec3("p", &probeP_, {1.4f, 2.0f, 0.4f}, -3.0f, 3.0f).help("probe vertex, object coordinates (w = 1)");
         p.addBool("normals", &normals_, false).help("the top face's normal mapped by M^-T (right) and by M (wrong)");
-        p.addEnum("highlight", &highlightWhich_, {N_("dragged"), N_("t"), N_("alpha"), N_("beta"), N_("gamma"), N_("h")}, 0)
+        p.addEnum("highlight", &highlightWhich_,
+                  {N_("dragged"), N_("t"), N_("alpha"), N_("beta"), N_("gamma"), N_("h")}, 0)
             .help("entries of M to highlight: those the dragged slider (or this one) changes");
     }
 
@@ -105,7 +112,8 @@ public:
         drawProbePath(gizmos(), d.trace);
         if (normals_) drawNormals(gizmos(), d.M, d.normals);
         drawRotationArcs(gizmos(), d.steps);
-        if (d.used[kSlotH]) gizmos().label(d.origin - glm::vec3(0, 0.35f, 0), format(_("H: {1}"), {scaleText()}), kColorArc);
+        if (d.used[kSlotH])
+            gizmos().label(d.origin - glm::vec3(0, 0.35f, 0), format(_("H: {1}"), {scaleText()}), kColorArc);
         if (ghost_) gizmos().label(d.ghostLabelAt, format(_("ghost: {1}"), {d.ghostProduct}), kColorGhost);
         gizmos().flush(f.view, f.proj, f.viewport, f.framebuffer);  // opaque gizmos first, then the F
         drawLetter(f, d.M, d.cofactor, 1.0f);
@@ -113,109 +121,59 @@ public:
         if (ghost_) drawLetter(f, d.ghostM, d.ghostCofactor, kGhostOpacity);
     }
 
-    void drawUi() override {
+    // The panel and --report (keys in docs/02_transforms.md): one record, from the derived state.
+    void describe(panel::Record& r) const override {
         const State& d = d_;
-        ui::heading(_("Composition M = S1·S2·…·Sn"));
-        ui::note(_("Sn acts on p first, S1 last."));
-        if (drawStepList(slots_, d.steps, d.kindsUsed)) sync();  // the buttons changed the list
-        ui::formula("M = " + d.product);
-        const int which = highlightedParam();
-        const unsigned mask = d.masks[size_t(which)];
-        ui::matrix("M", d.M, mask);
-        if (mask) ui::note(format(_("Highlighted: the entries of M that the {1} slider changes."), {highlightName(which)}));
-        if (d.used[kSlotH]) drawScaleKind();
+        r.heading("composition", _("Composition M = S1·S2·…·Sn"));
+        r.note("order", _("Sn acts on p first, S1 last."));
+        describeStepList(r, slots_, d);
+        r.formula("product", "M = " + d.product, d.product);
+        const unsigned mask = d.masks[size_t(highlightedParam())];
+        r.matrix("M", "M", d.M, mask);
+        r.value("det_M", d.detM);
+        if (mask)
+            r.note("highlighted", format(_("Highlighted: the entries of M that the {1} slider changes."),
+                                         {highlightName(highlightedParam())}));
+        if (d.used[kSlotH]) describeScale(r);
         if (ghost_) {
-            ui::formula(format(_("ghost: M' = {1}"), {d.ghostProduct}));
-            ui::matrix("M'", d.ghostM);
+            r.formula("ghost.product", format(_("ghost: M' = {1}"), {d.ghostProduct}), d.ghostProduct);
+            r.matrix("ghost.M", "M'", d.ghostM);
+            r.value("ghost.max_difference", d.ghostDifference);
             if (d.ghostDifference > 1e-4f)
-                ui::warning(format(_("M ≠ M' (largest gap {1}): the order of the steps matters"), {num(d.ghostDifference)}));
-            else ui::note(_("M = M': these steps commute, the ghost hides under the F."));
+                r.warning("ghost_differs", format(_("M ≠ M' (largest gap {1}): the order of the steps matters"),
+                                                  {num(d.ghostDifference)}));
+            else r.note("ghost_commutes", _("M = M': these steps commute, the ghost hides under the F."));
         }
 
-        ui::heading(_("Probe: q = M·p, one step at a time"));
-        ui::formula("p = " + ui::tuple(d.trace.front()));
-        if (d.steps.empty()) ui::formula("q = I·p = p");
-        for (size_t k = 1; k < d.trace.size(); ++k)
-            ui::formula((k + 1 == d.trace.size() ? "q = " : "") + d.symbols[d.steps.size() - k] + " · " + ui::tuple(d.trace[k - 1]) +
-                        " = " + ui::tuple(d.trace[k]));
-
-        if (normals_) drawNormalsUi();
-
-        if (!d.steps.empty()) drawSlideMatricesHeading(d.used[kSlotRi] || d.used[kSlotRj] || d.used[kSlotRk]);
-        for (int kind = kSlotT; kind < kSlotCount; ++kind) {
-            if (!d.used[size_t(kind)]) continue;
-            const std::string& symbol = d.kindSymbols[size_t(kind)];
-            ui::matrixSymbolic(symbol.c_str(), symbolicMatrix(kind), 4, 4);
-            // Today's numbers beside the symbols when the panel is wide enough, else below.
-            const float numericWidth = 4.0f * ImGui::CalcTextSize("-0.00  ").x + ImGui::GetFontSize();
-            const bool beside = ImGui::GetContentRegionAvail().x - ImGui::GetItemRectSize().x > numericWidth;
-            if (beside) ImGui::SameLine();
-            ui::matrix(beside ? "" : symbol.c_str(), d.kindMatrices[size_t(kind)]);
-        }
-    }
-
-    // --report: what sync() derived and the panel draws (keys in docs/02_transforms.md).
-    void report(json::Value& v) override {
-        const State& d = d_;
-        json::Value& steps = v["steps"];
-        steps = json::Value::array();
-        for (size_t i = 0; i < d.steps.size(); ++i) {
-            json::Value& step = steps.push(json::Value::object());
-            step["symbol"] = d.symbols[i];
-            step["matrix"] = d.stepMatrices[i];
-        }
-        v["product"] = d.product;
-        v["M"] = d.M;
-        v["det_M"] = d.detM;
-        json::Value& trace = v["trace"];
-        trace = json::Value::array();
+        r.heading("probe", _("Probe: q = M·p, one step at a time"));
+        json::Value trace = json::Value::array();
         for (const glm::vec4& p : d.trace) trace.push(p);
-        v["p"] = d.trace.front();
-        v["q"] = d.trace.back();
-        if (ghost_) {
-            v["ghost"]["product"] = d.ghostProduct;
-            v["ghost"]["M"] = d.ghostM;
-            v["ghost"]["max_difference"] = d.ghostDifference;
+        r.value("trace", std::move(trace));
+        r.formula("p", "p = " + tuple(d.trace.front()), d.trace.front());
+        if (d.steps.empty()) r.formula("q", "q = I·p = p", d.trace.back());
+        for (size_t k = 1; k < d.trace.size(); ++k) {  // the k-th step to act is S(n+1-k)
+            const std::string line =
+                d.symbols[d.steps.size() - k] + " · " + tuple(d.trace[k - 1]) + " = " + tuple(d.trace[k]);
+            if (k + 1 == d.trace.size()) r.formula("q", "q = " + line, d.trace.back());
+            else r.formula("trace_" + std::to_string(k), line);
         }
-        if (d.used[kSlotH]) {
-            v["scale"]["h"] = h_;
-            v["scale"]["kind"] = ui::scaleKindName(d.scale.kind);
-            v["scale"]["determinant"] = d.scale.determinant;
-            v["scale"]["mirror"] = d.scale.mirror;
-            v["scale"]["flattens"] = d.scale.flattens;
-        }
+
         if (normals_) {
-            v["normals"]["inverse_transpose_n"] = d.normals.right;
-            v["normals"]["M_n"] = d.normals.wrong;
-            v["normals"]["inverse_transpose_angle_deg"] = d.normals.rightAngleDeg;
-            v["normals"]["M_n_angle_deg"] = d.normals.wrongAngleDeg;
+            const NormalsReadout& n = d.normals;
+            r.heading("normals_heading", _("Normals: n = (0, 1, 0), tangent t = (1, 0, 0)"));
+            r.note("normals_beyond", _("Beyond the slides of chapter 1.2: how a normal follows M."));
+            const std::string angle = _(", angle to M·t {1}°");
+            r.formula("normals.inverse_transpose_n",
+                      "M^-T·n = " + tuple(n.right) + format(angle, {num(n.rightAngleDeg, 1)}), n.right);
+            r.formula("normals.M_n", "M·n = " + tuple(n.wrong) + format(angle, {num(n.wrongAngleDeg, 1)}), n.wrong);
+            r.value("normals.inverse_transpose_angle_deg", n.rightAngleDeg);
+            r.value("normals.M_n_angle_deg", n.wrongAngleDeg);
         }
-        v["mesh"] = mesh_;
+        describeSlideMatrices(r, d);
+        r.value("mesh", mesh_);
     }
 
 private:
-    // The state derived from the parameters (sync, once per change): render, the panel and
-    // --report read it.
-    struct State {
-        std::array<bool, kSlotCount> used{};  // M has a step of this kind (its sliders show)
-        bool showHyz = false;                 // h_y, h_z shown: an H step, not uniform
-        int kindsUsed = 0;
-        std::vector<Step> steps;              // S1..Sn, as written
-        std::vector<std::string> symbols;     // "T", "R_k(γ)"... of each step
-        std::vector<glm::mat4> stepMatrices;  // each step's matrix (the course's table)
-        std::array<std::string, kSlotCount> kindSymbols;  // per kind in use: its step's symbol...
-        std::array<glm::mat4, kSlotCount> kindMatrices{};  // ...and matrix (one kind's steps share them)
-        std::string product, ghostProduct;    // "T·R_k(γ)·H", and the reversed product
-        glm::mat4 M{1.0f}, ghostM{1.0f};
-        glm::mat3 cofactor{1.0f}, ghostCofactor{1.0f}, originalCofactor{1.0f};  // det·M^-T, for the shader
-        float detM = 1.0f, ghostDifference = 0.0f;  // det M; the largest |M − M'|
-        std::vector<glm::vec4> trace;          // p, after each step (Sn first), q
-        glm::vec3 origin{0.0f}, ghostLabelAt{0.0f};  // M·O (H's label); where the ghost's label goes
-        math::ScaleClass scale;                // h's kind (an H step)
-        NormalsReadout normals;                // normals on
-        std::array<unsigned, kSlotCount> masks{};  // per kind: the cells of M its slider changes (0: none)
-    };
-
     // A slider of a kind of step: shown while M has a step of that kind, highlighted with it.
     Param& slider(int kind, Param& q) {
         sliders_[size_t(kind)].push_back(&q);
@@ -311,17 +269,27 @@ private:
     // The slide's remark in a few words, for the scene.
     std::string scaleText() const {
         const math::ScaleClass& c = d_.scale;
-        return std::string(tr(ui::scaleKindName(c.kind))) + (c.flattens ? _(", flattened (det = 0)") : c.mirror ? _(", a mirror (det < 0)") : "");
+        return std::string(tr(ui::scaleKindName(c.kind))) +
+               (c.flattens ? _(", flattened (det = 0)") : c.mirror ? _(", a mirror (det < 0)") : "");
     }
 
-    // The slide's remark, and the cases it does not mention.
-    void drawScaleKind() {
+    // The slide's remark, and the cases it does not mention: values.scale.
+    void describeScale(panel::Record& r) const {
         const math::ScaleClass& c = d_.scale;
-        ui::formula(format(_("H: h = {1}"), {ui::tuple(h_)}) + " → " + tr(ui::scaleKindName(c.kind)) +
-                    (c.kind == math::ScaleKind::Homothety ? " (h_x = h_y = h_z)" : _(" (the h's differ)")));
-        if (c.flattens) ui::warning(_("A factor is 0: det H = 0, space is flattened and H has no inverse."));
-        else if (c.mirror) ui::warning(format(_("det H = {1} < 0: a mirror, the F reads backwards."), {num(c.determinant)}));
-        else if (c.identity) ui::note(_("h = (1, 1, 1): H is the identity."));
+        r.formula("scale.h",
+                  format(_("H: h = {1}"), {tuple(h_)}) + " → " + tr(ui::scaleKindName(c.kind)) +
+                      (c.kind == math::ScaleKind::Homothety ? " (h_x = h_y = h_z)" : _(" (the h's differ)")),
+                  h_);
+        r.value("scale.kind", ui::scaleKindName(c.kind));
+        r.value("scale.determinant", c.determinant);
+        r.value("scale.mirror", c.mirror);
+        r.value("scale.flattens", c.flattens);
+        if (c.flattens)
+            r.warning("scale_flattens", _("A factor is 0: det H = 0, space is flattened and H has no inverse."));
+        else if (c.mirror)
+            r.warning("scale_mirror",
+                      format(_("det H = {1} < 0: a mirror, the F reads backwards."), {num(c.determinant)}));
+        else if (c.identity) r.note("scale_identity", _("h = (1, 1, 1): H is the identity."));
     }
 
     void drawLetter(const Frame& f, const glm::mat4& model, const glm::mat3& cofactor, float opacity) {
@@ -335,14 +303,6 @@ private:
         object_->set("lightDir", glm::normalize(kLightDir));
         object_->set("opacity", opacity);
         letterF_.draw();
-    }
-
-    void drawNormalsUi() {
-        const NormalsReadout& r = d_.normals;
-        ui::heading(_("Normals: n = (0, 1, 0), tangent t = (1, 0, 0)"));
-        ui::note(_("Beyond the slides of chapter 1.2: how a normal follows M."));
-        ui::formula("M^-T·n = " + ui::tuple(r.right) + format(_(", angle to M·t {1}°"), {num(r.rightAngleDeg, 1)}));
-        ui::formula("M·n = " + ui::tuple(r.wrong) + format(_(", angle to M·t {1}°"), {num(r.wrongAngleDeg, 1)}));
     }
 
     // Parameters
