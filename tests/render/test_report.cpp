@@ -144,6 +144,47 @@ TEST(Report, TransformsTranslationAndNormals) {
     EXPECT_NEAR(v["det_M"].num(), 2 * 0.5 * 1, 1e-5);  // det R = 1
 }
 
+// The step list's buttons are actions (app/record.hpp) that write the step parameters: applied as
+// --set, each must give the list the button names (↑ swaps with the step before, × moves the
+// later steps up, + H appends), written out here on the list of symbols.
+TEST(Report, TransformsStepButtonsWriteTheStepList) {
+    const std::map<std::string, std::string> four = {
+        {"step1", "T"}, {"step2", "Ri"}, {"step3", "Rk"}, {"step4", "H"}};
+    auto run = [](const std::map<std::string, std::string>& set, const std::string& name) {
+        std::vector<std::string> args;
+        for (const auto& [k, v] : set) args.insert(args.end(), {"--set", k + "=" + v});
+        return report("transforms", args, name);
+    };
+    auto symbols = [](const Json& r) {
+        std::vector<std::string> s;
+        for (const Json& step : r["values"]["steps"].items) s.push_back(step["symbol"].string);
+        return s;
+    };
+    const Json r = run(four, "steps-four");
+    ASSERT_EQ(r.kind, Json::Kind::Object);
+    const std::vector<std::string> before = symbols(r);
+    ASSERT_EQ(before, (std::vector<std::string>{"T", "R_i(α)", "R_k(γ)", "H"}));
+    // The button's action, {set: {NAME: VALUE}}, over the four steps.
+    auto pressed = [&](const std::string& row, size_t button) {
+        std::map<std::string, std::string> set = four;
+        const Json& b = r["panel"][row]["buttons"][button];
+        EXPECT_EQ(b["action"].kind, Json::Kind::Object) << row << " " << button;
+        if (b["action"].kind == Json::Kind::Object)
+            for (const auto& [k, v] : b["action"]["set"].fields) set[k] = v.string;
+        return set;
+    };
+    EXPECT_EQ(r["panel"]["step_1"]["buttons"][0]["action"].kind, Json::Kind::Null);  // S1's ↑: nowhere to go
+    EXPECT_EQ(r["panel"]["step_4"]["buttons"][1]["action"].kind, Json::Kind::Null);  // S4's ↓: nowhere to go
+    EXPECT_EQ(symbols(run(pressed("step_3", 0), "steps-up")),
+              (std::vector<std::string>{before[0], before[2], before[1], before[3]}));
+    EXPECT_EQ(symbols(run(pressed("step_2", 2), "steps-remove")),
+              (std::vector<std::string>{before[0], before[2], before[3]}));
+    std::vector<std::string> added = before;
+    added.push_back("H");
+    EXPECT_EQ(symbols(run(pressed("add_step", 4), "steps-add")), added);
+    EXPECT_FALSE(run(pressed("add_step", 4), "steps-five")["panel"].has("add_step"));  // five steps: no room for a sixth
+}
+
 // ---- 1.3 projections ------------------------------------------------------------------------
 TEST(Report, ProjectionsPerspectiveProbe) {
     const Json r = report("projections", {"--preset", "perspective"}, "perspective");
