@@ -182,7 +182,8 @@ TEST(Report, TransformsStepButtonsWriteTheStepList) {
     std::vector<std::string> added = before;
     added.push_back("H");
     EXPECT_EQ(symbols(run(pressed("add_step", 4), "steps-add")), added);
-    EXPECT_FALSE(run(pressed("add_step", 4), "steps-five")["panel"].has("add_step"));  // five steps: no room for a sixth
+    // Five steps: no room for a sixth, no + row.
+    EXPECT_FALSE(run(pressed("add_step", 4), "steps-five")["panel"].has("add_step"));
 }
 
 // ---- 1.3 projections ------------------------------------------------------------------------
