@@ -13,7 +13,7 @@
 
 using ms::ui::num;
 
-namespace rotations {
+namespace ms::rotations {
 
 namespace {
 const char* kMethodName[] = {N_("all"), N_("Euler lerp"), N_("slerp"), N_("nlerp"), N_("matrix lerp")};
@@ -55,17 +55,62 @@ std::vector<int> Rotations::shownMethods() const {
     return {kEulerLerp, kSlerp, kNlerp, kMatrixLerp};
 }
 
-// The trail of the nose (a point of the body) on a sphere of radius 1.3, for t in [0, 1].
-void Rotations::trail(ms::gl::Gizmos& g, int method, const glm::vec3& centre, const glm::vec3& color) {
-    glm::vec3 prev = centre + 1.3f * nose(method, 0.0f);
-    for (int i = 1; i <= 64; ++i) {
-        const glm::vec3 p = centre + 1.3f * nose(method, float(i) / 64.0f);
-        g.line(toGl(prev), toGl(p), color);
-        prev = p;
+// The keys' quaternions, each method's nose trail and the angular speeds: what does not depend on t.
+void Rotations::deriveInterpolation() {
+    Derived& d = d_;
+    const EulerConvention c = convention();
+    d.q0 = eulerToQuat(key0Rad(), c);
+    d.q1 = eulerToQuat(key1Rad(), c);
+    for (int m = kEulerLerp; m <= kMatrixLerp; ++m) {  // the nose on a sphere, for t in [0, 1]
+        std::vector<glm::vec3>& trail = d.trail[size_t(m)];
+        trail.clear();
+        for (int i = 0; i <= 64; ++i) trail.push_back(nose(m, float(i) / 64.0f));
+    }
+    // Angular speed over t: the angle between successive orientations.
+    const int n = 64;
+    d.speed.assign(3, {});
+    d.speedTop = 1.0f;
+    for (int k = 0; k < n; ++k) {
+        const float ta = float(k) / n, tb = float(k + 1) / n;
+        const int methods[] = {kEulerLerp, kSlerp, kNlerp};
+        for (int i = 0; i < 3; ++i) {
+            const float w = glm::degrees(angleBetweenRad(course().matrixToQuat(interpolated(methods[i], ta)),
+                                                         course().matrixToQuat(interpolated(methods[i], tb)))) * n;
+            d.speed[size_t(i)].push_back(w);
+            d.speedTop = std::fmax(d.speedTop, w);
+        }
     }
 }
 
+// Each method at t, and what the panel shows of slerp, nlerp and the matrix lerp there.
+void Rotations::deriveInterpolationAtT() {
+    Derived& d = d_;
+    const EulerConvention c = convention();
+    for (int m = kEulerLerp; m <= kMatrixLerp; ++m) {
+        d.atT[size_t(m)] = interpolated(m, t_);
+        d.noseAtT[size_t(m)] = nose(m, t_);
+        if (m != kMatrixLerp) d.readingAtT[size_t(m)] = readBack(d.atT[size_t(m)], c);
+    }
+    d.slerp = slerp(d.q0, d.q1, t_, shortest_);  // flipped, ambiguous
+    d.slerp.q = slerpOf(d.q0, d.q1, t_, shortest_);
+    d.dot = quatDot(d.q0, d.q1);
+    d.omegaRad = std::acos(std::clamp(d.slerp.flipped ? -d.dot : d.dot, -1.0f, 1.0f));
+    const glm::quat q1s = d.slerp.flipped ? glm::quat(-d.q1.w, -d.q1.x, -d.q1.y, -d.q1.z) : d.q1;
+    const glm::quat chord((1 - t_) * d.q0.w + t_ * q1s.w, (1 - t_) * d.q0.x + t_ * q1s.x, (1 - t_) * d.q0.y + t_ * q1s.y,
+                          (1 - t_) * d.q0.z + t_ * q1s.z);
+    d.chordNorm = quatNorm(chord);
+    d.matrixLerpDet = determinant3(d.atT[kMatrixLerp]);
+    d.matrixLerpError = orthonormalityError(d.atT[kMatrixLerp]);
+}
+
+// The trail of the nose (a point of the body) on a sphere of radius 1.3.
+void Rotations::trail(ms::gl::Gizmos& g, int method, const glm::vec3& centre, const glm::vec3& color) {
+    const std::vector<glm::vec3>& nose = d_.trail[size_t(method)];
+    for (size_t i = 1; i < nose.size(); ++i) g.line(toGl(centre + 1.3f * nose[i - 1]), toGl(centre + 1.3f * nose[i]), color);
+}
+
 void Rotations::renderInterpolation(ms::gl::Gizmos& g) {
+    const Derived& d = d_;
     const std::vector<int> methods = shownMethods();
     for (size_t k = 0; k < methods.size(); ++k) {
         const int m = methods[k];
@@ -75,32 +120,13 @@ void Rotations::renderInterpolation(ms::gl::Gizmos& g) {
         const glm::vec3 color = kMethodColor[size_t(m)];
         if (methods.size() == 1 && m != kSlerp) trail(g, kSlerp, centre, glm::vec3(0.45f));  // slerp's arc, for reference
         trail(g, m, centre, color);
-        g.point(toGl(centre + 1.3f * nose(m, 0.0f)), glm::vec3(0.85f), 0.05f);
-        g.point(toGl(centre + 1.3f * nose(m, 1.0f)), glm::vec3(0.85f), 0.05f);
-        g.point(toGl(centre + 1.3f * nose(m, t_)), color, 0.07f);
-        drawBody(interpolated(m, t_), centre, 0.85f, color, 0.3f, 1.0f);
+        g.point(toGl(centre + 1.3f * d.trail[size_t(m)].front()), glm::vec3(0.85f), 0.05f);
+        g.point(toGl(centre + 1.3f * d.trail[size_t(m)].back()), glm::vec3(0.85f), 0.05f);
+        g.point(toGl(centre + 1.3f * d.noseAtT[size_t(m)]), color, 0.07f);
+        drawBody(d.atT[size_t(m)], centre, 0.85f, color, 0.3f, 1.0f);
         g.label(toGl(centre + glm::vec3(-1.0f, 0.0f, 1.15f)), _(kMethodName[m]), color);
         sphereCircles(g, centre, 1.3f, color * 0.4f);
     }
-}
-
-Rotations::InterpolationReadout Rotations::interpolationReadout() const {
-    const EulerConvention c = convention();
-    InterpolationReadout r;
-    r.q0 = eulerToQuat(key0Rad(), c);
-    r.q1 = eulerToQuat(key1Rad(), c);
-    r.slerp = slerp(r.q0, r.q1, t_, shortest_);  // flipped, ambiguous
-    r.slerp.q = slerpOf(r.q0, r.q1, t_, shortest_);
-    r.dot = quatDot(r.q0, r.q1);
-    r.omegaRad = std::acos(std::clamp(r.slerp.flipped ? -r.dot : r.dot, -1.0f, 1.0f));
-    const glm::quat q1s = r.slerp.flipped ? glm::quat(-r.q1.w, -r.q1.x, -r.q1.y, -r.q1.z) : r.q1;
-    const glm::quat chord((1 - t_) * r.q0.w + t_ * q1s.w, (1 - t_) * r.q0.x + t_ * q1s.x, (1 - t_) * r.q0.y + t_ * q1s.y,
-                          (1 - t_) * r.q0.z + t_ * q1s.z);
-    r.chordNorm = quatNorm(chord);
-    r.matrixLerp = interpolated(kMatrixLerp, t_);
-    r.matrixLerpDet = determinant3(r.matrixLerp);
-    r.matrixLerpError = orthonormalityError(r.matrixLerp);
-    return r;
 }
 
 void Rotations::drawInterpolationUi() {
@@ -111,7 +137,7 @@ void Rotations::drawInterpolationUi() {
     w_.play->drawWidget();
     w_.method->drawWidget();
     w_.shortest_path->drawWidget();
-    const InterpolationReadout r = interpolationReadout();
+    const Derived& r = d_;
     ms::ui::heading(_("Quaternion interpolation"));
     ms::ui::note(_("Beyond the slide, which gives quaternions « pour animer de manière fluide »: the interpolations themselves."));
     ms::ui::formula("Q0·Q1 = " + num(r.dot, 3) + (r.slerp.flipped ? _("  < 0: Q1 replaced by −Q1 (shortest path)") : ""));
@@ -120,24 +146,11 @@ void Rotations::drawInterpolationUi() {
                                      {num(glm::degrees(r.omegaRad), 1), num(2.0f * glm::degrees(r.omegaRad), 1)}));
     ms::ui::formula(ms::i18n::format(_("nlerp: ‖(1 − t)·Q0 + t·Q1‖ = {1} before normalising"), {num(r.chordNorm, 4)}));
     ms::ui::heading(_("Element-wise matrix lerp"));
-    ms::ui::matrix("(1 − t)·A + t·B", r.matrixLerp, 0, 3);
+    ms::ui::matrix("(1 − t)·A + t·B", r.atT[kMatrixLerp], 0, 3);
     ms::ui::formula("det = " + num(r.matrixLerpDet, 4) + "    ‖MᵀM − I‖ = " + num(r.matrixLerpError, 4));
     if (r.matrixLerpError > 1e-3f) ms::ui::warning(_("not a rotation: the body shrinks and shears in between"));
-    // Angular speed over t: the angle between successive orientations.
-    const int n = 64;
-    std::vector<std::vector<float>> speed(3);
-    float top = 1.0f;
-    for (int k = 0; k < n; ++k) {
-        const float ta = float(k) / n, tb = float(k + 1) / n;
-        const int methods[] = {kEulerLerp, kSlerp, kNlerp};
-        for (int i = 0; i < 3; ++i) {
-            const float w = glm::degrees(angleBetweenRad(course().matrixToQuat(interpolated(methods[i], ta)), course().matrixToQuat(interpolated(methods[i], tb)))) * n;
-            speed[size_t(i)].push_back(w);
-            top = std::fmax(top, w);
-        }
-    }
-    ms::ui::plot(ms::i18n::format(_("angular speed (°/unit t), max {1}: Euler lerp, slerp, nlerp"), {num(top, 0)}).c_str(), speed,
-         {kMethodColor[kEulerLerp], kMethodColor[kSlerp], kMethodColor[kNlerp]}, 0.0f, top * 1.1f, t_);
+    ms::ui::plot(ms::i18n::format(_("angular speed (°/unit t), max {1}: Euler lerp, slerp, nlerp"), {num(r.speedTop, 0)}).c_str(), r.speed,
+         {kMethodColor[kEulerLerp], kMethodColor[kSlerp], kMethodColor[kNlerp]}, 0.0f, r.speedTop * 1.1f, t_);
 }
 
-}  // namespace rotations
+}  // namespace ms::rotations

@@ -15,7 +15,7 @@
 
 using ms::ui::num;
 
-namespace rotations {
+namespace ms::rotations {
 
 // Symbols of the three angles, per sequence, in the order they are applied: the slide's letters
 // of "Les rotations" (chapter 1.2), α about i, β about j, γ about k. Z-Y-X (yaw, pitch, roll):
@@ -51,17 +51,23 @@ void Rotations::drawBody(const glm::mat3& r, const glm::vec3& centre, float scal
     aircraft_.draw();
 }
 
+// A triple's ring axes u1 u2 u3 (what each angle turns about now) and whether u1 ∥ u3.
+Gimbal gimbalOf(const glm::vec3& anglesRad, EulerConvention c) {
+    return {anglesRad, gimbalAxes(anglesRad, c), course().atGimbalLock(anglesRad, c)};
+}
+
 // The gimbal of the convention: ring n turns about u_n and carries ring n + 1's pivots.
 // Extrinsic X-Y-Z is intrinsic Z-Y-X with the angles reversed: the outer ring is then the third angle's.
-void Rotations::drawGimbal(const glm::vec3& anglesRad, float opacity, bool labels) {
+void Rotations::drawGimbal(const Gimbal& gimbal, float opacity, bool labels) {
     auto& g = gizmos();
     const EulerConvention c = convention();
     const bool ex = c.frame == EulerFrame::Extrinsic;
     const EulerSequence seq = ex ? reversedSequence(c.sequence) : c.sequence;
     const auto axes = eulerAxes(seq);
+    const glm::vec3& anglesRad = gimbal.anglesRad;
     const glm::vec3 angles = ex ? glm::vec3(anglesRad.z, anglesRad.y, anglesRad.x) : anglesRad;
-    const auto u = gimbalAxes(anglesRad, c);
-    const bool lock = course().atGimbalLock(anglesRad, c);
+    const auto& u = gimbal.u;
+    const bool lock = gimbal.lock;
     glm::mat3 frame(1.0f);
     for (int n = 0; n < 3; ++n) {
         frame = frame * elementaryRotation(axes[n], angles[n]);
@@ -116,47 +122,68 @@ void Rotations::drawCourseAxes(float length) {
 }
 
 void Rotations::renderOrientation(ms::gl::Gizmos& g) {
+    const Derived& d = d_;
     drawCourseAxes(3.0f);
-    drawBody(r_, glm::vec3(0.0f), kBodyScale, glm::vec3(1.0f), 0.0f, 1.0f);
-    const EulerConvention c = convention();
-    if (showGimbal_) drawGimbal(euler_.anglesRad, 1.0f, true);
-    if (showAxis_ && !axisAngle_.axisUndefined) {
-        const glm::vec3 u = axisAngle_.axisAngle.axis;
+    drawBody(d.r, glm::vec3(0.0f), kBodyScale, glm::vec3(1.0f), 0.0f, 1.0f);
+    if (showGimbal_) drawGimbal(d.gimbal, 1.0f, true);
+    if (showAxis_ && !d.axisAngle.axisUndefined) {
+        const glm::vec3 u = d.axisAngle.axisAngle.axis;
         g.dashedLine(toGl(-u * 2.9f), glm::vec3(0.0f), kAxisColor);
         g.arrow(glm::vec3(0.0f), toGl(u * 2.9f), kAxisColor, 0.02f);
         g.point(toGl(u * 2.9f), kAxisColor, 0.07f);
-        g.label(toGl(u * 3.15f), "u, θ = " + ms::ui::degrees(axisAngle_.axisAngle.angleRad), kAxisColor);
+        g.label(toGl(u * 3.15f), "u, θ = " + ms::ui::degrees(d.axisAngle.axisAngle.angleRad), kAxisColor);
         sphereCircles(g, glm::vec3(0.0f), 2.9f, kAxisColor * 0.45f);
     }
-    if (showAlternative_ && !euler_.gimbalLock) drawGimbal(euler_.alternativeRad, 0.35f, false);
+    if (showAlternative_ && !d.euler.gimbalLock) drawGimbal(d.alternative, 0.35f, false);
     if (manoeuvre_) {
-        const float d = manoeuvreRad();
-        drawBody(eulerToMatrixInCourse(euler_.anglesRad + glm::vec3(d, 0, 0), c), glm::vec3(0.0f), kBodyScale, kAngleColor[0], 0.8f, 0.45f);
-        drawBody(eulerToMatrixInCourse(euler_.anglesRad + glm::vec3(0, 0, thirdSign() * d), c), glm::vec3(0.0f), kBodyScale, kAngleColor[2],
-                 0.8f, 0.45f);
-        if (euler_.gimbalLock && quatGhost_) {
-            drawBody(course().quatToMatrix(course().quatMultiply(course().axisAngleToQuat({lostAxis(), d}), q_)), glm::vec3(0.0f), kBodyScale, kAxisColor, 0.8f, 0.45f);
-            g.arrow(glm::vec3(0.0f), toGl(lostAxis() * 2.6f), kAxisColor, 0.02f);
-            g.label(toGl(lostAxis() * 2.85f), "n = u1 × u2", kAxisColor);
+        drawBody(d.ghostFirst, glm::vec3(0.0f), kBodyScale, kAngleColor[0], 0.8f, 0.45f);
+        drawBody(d.ghostThird, glm::vec3(0.0f), kBodyScale, kAngleColor[2], 0.8f, 0.45f);
+        if (d.euler.gimbalLock && quatGhost_) {
+            drawBody(d.ghostQuat, glm::vec3(0.0f), kBodyScale, kAxisColor, 0.8f, 0.45f);
+            g.arrow(glm::vec3(0.0f), toGl(d.lostAxis * 2.6f), kAxisColor, 0.02f);
+            g.label(toGl(d.lostAxis * 2.85f), "n = u1 × u2", kAxisColor);
         }
     }
 }
 
-// The third angle is moved by ±δ so that both ghosts turn the same way about u1 when u1 ∥ u3 (u1·u3 = ±1).
-float Rotations::thirdSign() const {
-    const auto u = gimbalAxes(euler_.anglesRad, convention());
-    return glm::dot(u[0], u[2]) < 0.0f ? -1.0f : 1.0f;
-}
-
-// At the lock, the direction no combination of angle rates reaches.
-glm::vec3 Rotations::lostAxis() const {
-    const auto u = gimbalAxes(euler_.anglesRad, convention());
-    return glm::normalize(glm::cross(u[0], u[1]));
-}
-
-Rotations::GimbalReadout Rotations::gimbalReadout() const {
-    const glm::mat3 jac = eulerRateJacobian(euler_.anglesRad, convention());
-    return {jac, singularValues(jac), determinant3(jac)};
+// The gimbal, the ghosts and the panel's checks of the orientation paramsChanged() just derived.
+void Rotations::deriveOrientation() {
+    Derived& d = d_;
+    const EulerConvention c = convention();
+    d.gimbal = gimbalOf(d.euler.anglesRad, c);
+    d.alternative = gimbalOf(d.euler.alternativeRad, c);
+    d.jacobian = eulerRateJacobian(d.euler.anglesRad, c);
+    d.sv = singularValues(d.jacobian);
+    d.jacobianDet = determinant3(d.jacobian);
+    const auto& u = d.gimbal.u;
+    d.lostAxis = glm::normalize(glm::cross(u[0], u[1]));
+    d.thirdSign = glm::dot(u[0], u[2]) < 0.0f ? -1.0f : 1.0f;  // u1·u3 = ±1 at the lock
+    const float delta = manoeuvreRad();
+    d.ghostFirst = eulerToMatrixInCourse(d.euler.anglesRad + glm::vec3(delta, 0, 0), c);
+    d.ghostThird = eulerToMatrixInCourse(d.euler.anglesRad + glm::vec3(0, 0, d.thirdSign * delta), c);
+    const glm::quat turned = course().quatMultiply(course().axisAngleToQuat({d.lostAxis, delta}), d.q);
+    d.ghostQuat = course().quatToMatrix(turned);
+    const EulerResult e = quatToEuler(turned, c);
+    d.ghostQuatEulerStepRad = glm::vec3(wrapAngleRad(e.anglesRad.x - d.euler.anglesRad.x), e.anglesRad.y - d.euler.anglesRad.y,
+                                        wrapAngleRad(e.anglesRad.z - d.euler.anglesRad.z));
+    d.minusQ = glm::quat(-d.q.w, -d.q.x, -d.q.y, -d.q.z);
+    d.minusQDiff = 0.0f;
+    const glm::mat3 rq = course().quatToMatrix(d.q), rmq = course().quatToMatrix(d.minusQ);
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) d.minusQDiff = std::fmax(d.minusQDiff, std::fabs(rq[i][j] - rmq[i][j]));
+    d.orthonormalityError = orthonormalityError(d.r);
+    d.det = determinant3(d.r);
+    // Linearity (the synthesis table): a = (1, 0, 0), b = (0, 1, 1).
+    const glm::vec3 va(1, 0, 0), vb(0, 1, 1);
+    d.rotatedSum = d.r * (va + vb);
+    d.sumOfRotated = d.r * va + d.r * vb;
+    // Composing is not adding: R(i, 90°)·R(j, 90°) against θ1·u1 + θ2·u2.
+    const AxisAngle turn1{{1, 0, 0}, glm::half_pi<float>()}, turn2{{0, 1, 0}, glm::half_pi<float>()};
+    d.composed = matrixToAxisAngle(axisAngleToMatrix(turn1) * axisAngleToMatrix(turn2));
+    const glm::vec3 sum = turn1.axis * turn1.angleRad + turn2.axis * turn2.angleRad;
+    d.addedAxis = glm::normalize(sum);
+    d.addedAngleRad = glm::length(sum);
+    d.rotationVector = d.axisAngle.axisAngle.axis * d.axisAngle.axisAngle.angleRad;  // θ·u (compactness)
 }
 
 void Rotations::drawGimbalUi() {
@@ -170,23 +197,20 @@ void Rotations::drawGimbalUi() {
     ImGui::SameLine();
     w_.manoeuvre->drawWidget();
     if (manoeuvre_) w_.manoeuvre_deg->drawWidget();
-    const GimbalReadout gr = gimbalReadout();
-    const SingularValues& sv = gr.sv;
-    if (manoeuvre_) ms::ui::matrix("J", gr.jacobian, 0, 3);
+    const Derived& d = d_;
+    const SingularValues& sv = d.sv;
+    if (manoeuvre_) ms::ui::matrix("J", d.jacobian, 0, 3);
     ms::ui::formula(ms::i18n::format(_("σ(J) = {1}   rank {2}   det J = {3}"),
                                      {ms::ui::list({num(sv.sigma.x, 3), num(sv.sigma.y, 3), num(sv.sigma.z, 4)}), std::to_string(sv.rank),
-                                      num(gr.det, 4)}));
+                                      num(d.jacobianDet, 4)}));
     if (sv.rank < 3) {
         ms::ui::warning(ms::i18n::format(_("Rank 2: moving {1} or {2} makes the same motion (red and blue ghosts coincide); no angle rate "
                                            "turns about n = u1 × u2."), {a1, a3}));
         w_.quat_ghost->drawWidget();
         if (quatGhost_) {
-            const float d = manoeuvreRad();
-            const EulerResult e = quatToEuler(course().quatMultiply(course().axisAngleToQuat({lostAxis(), d}), q_), c);
             ms::ui::formula(ms::i18n::format(_("Q' = (cos δ/2 + sin δ/2·n)·Q turns by δ about n: no lock for the quaternion. Its Euler angles "
                                                "change by {1}: a jump, not a small step."),
-                                             {ms::ui::degrees(glm::vec3(wrapAngleRad(e.anglesRad.x - euler_.anglesRad.x), e.anglesRad.y - euler_.anglesRad.y,
-                                                                        wrapAngleRad(e.anglesRad.z - euler_.anglesRad.z)))}));
+                                             {ms::ui::degrees(d.ghostQuatEulerStepRad)}));
         }
     } else if (manoeuvre_) {
         ms::ui::note(ms::i18n::format(_("Ghosts: {1} + δ (red) and {2} ± δ (blue): two different motions away from the lock."), {a1, a3}));
@@ -195,18 +219,19 @@ void Rotations::drawGimbalUi() {
 
 void Rotations::drawOrientationUi() {
     const EulerConvention c = convention();
+    const Derived& d = d_;
     w_.edit->drawWidget();
     if (manoeuvre_) drawGimbalUi();
     // Euler / Cardan
     ms::ui::heading(edit_ == kEuler ? _("Euler / Cardan angles  ← edited") : _("Euler / Cardan angles"));
     drawConvention();
     w_.euler_deg->drawWidget();
-    if (euler_.gimbalLock) {
+    if (d.euler.gimbalLock) {
         const char *a1 = angleSymbol(c.sequence, 0), *a2 = angleSymbol(c.sequence, 1), *a3 = angleSymbol(c.sequence, 2);
         ms::ui::warning(ms::i18n::format(_("Gimbal lock: {1}, u1 ∥ u3. Only {2} + {3} or {2} − {3} is fixed: infinitely many triplets."),
                                          {ms::i18n::format(isProperEuler(c.sequence) ? _("{1} = 0° or 180°") : "{1} = ±90°", {a2}), a1, a3}));
     } else {
-        ms::ui::formula(ms::i18n::format(_("second triplet, same matrix: {1}"), {ms::ui::degrees(euler_.alternativeRad)}));
+        ms::ui::formula(ms::i18n::format(_("second triplet, same matrix: {1}"), {ms::ui::degrees(d.euler.alternativeRad)}));
         w_.show_alternative->drawWidget();
     }
     // Axis-angle
@@ -215,57 +240,46 @@ void Rotations::drawOrientationUi() {
     ms::ui::note(_("The slide: « un axe de rotation instantané et un angle »; it names no letter, θ is the suite's."));
     w_.axis->drawWidget();
     w_.angle_deg->drawWidget();
-    const glm::vec3 u = axisAngle_.axisAngle.axis;
-    if (axisAngle_.axisUndefined) ms::ui::warning(_("θ = 0 (mod 360°): the identity, every axis fits"));
-    else if (axisAngle_.halfTurn) ms::ui::warning(_("θ = 180°: (u, 180°) and (−u, 180°) are the same rotation"));
+    const glm::vec3 u = d.axisAngle.axisAngle.axis;
+    if (d.axisAngle.axisUndefined) ms::ui::warning(_("θ = 0 (mod 360°): the identity, every axis fits"));
+    else if (d.axisAngle.halfTurn) ms::ui::warning(_("θ = 180°: (u, 180°) and (−u, 180°) are the same rotation"));
     else ms::ui::note(ms::i18n::format(_("the same rotation: (−u, −θ) = {1}"),
-                                       {ms::ui::list({ms::ui::list({num(-u.x), num(-u.y), num(-u.z)}), ms::ui::degrees(-axisAngle_.axisAngle.angleRad)})}));
+                                       {ms::ui::list({ms::ui::list({num(-u.x), num(-u.y), num(-u.z)}), ms::ui::degrees(-d.axisAngle.axisAngle.angleRad)})}));
     // Quaternion
     ms::ui::heading(edit_ == kQuaternion ? _("Quaternion  ← edited") : _("Quaternion"));
     w_.quat->drawWidget();
-    const glm::quat mq(-q_.w, -q_.x, -q_.y, -q_.z);
-    ms::ui::formula("Q = w + x·i + y·j + z·k = " + quatText(q_));
-    float qDiff = 0.0f;
-    const glm::mat3 rq = course().quatToMatrix(q_), rmq = course().quatToMatrix(mq);
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) qDiff = std::fmax(qDiff, std::fabs(rq[i][j] - rmq[i][j]));
-    ms::ui::formula("−Q = " + quatText(mq) + ",  max |R(Q) − R(−Q)| = " + num(qDiff, 6));
-    if (edit_ == kQuaternion && std::fabs(glm::length(quatWxyz_) - 1.0f) > 1e-3f)
-        ms::ui::warning(ms::i18n::format(_("‖Q‖ = {1}: divided by its norm before use"), {num(glm::length(quatWxyz_), 3)}));
+    ms::ui::formula("Q = w + x·i + y·j + z·k = " + quatText(d.q));
+    ms::ui::formula("−Q = " + quatText(d.minusQ) + ",  max |R(Q) − R(−Q)| = " + num(d.minusQDiff, 6));
+    if (edit_ == kQuaternion && std::fabs(d.quatParamNorm - 1.0f) > 1e-3f)
+        ms::ui::warning(ms::i18n::format(_("‖Q‖ = {1}: divided by its norm before use"), {num(d.quatParamNorm, 3)}));
     // Matrix
     ms::ui::heading(edit_ == kMatrix ? _("Rotation matrix  ← edited") : _("Rotation matrix"));
     w_.matrix_row1->drawWidget();
     w_.matrix_row2->drawWidget();
     w_.matrix_row3->drawWidget();
-    const float err = orthonormalityError(r_), det = determinant3(r_);
-    ms::ui::formula("‖RᵀR − I‖ = " + num(err, 4) + "    det R = " + num(det, 4));
-    if (err > 1e-3f || std::fabs(det - 1.0f) > 1e-3f)
+    ms::ui::formula("‖RᵀR − I‖ = " + num(d.orthonormalityError, 4) + "    det R = " + num(d.det, 4));
+    if (d.orthonormalityError > 1e-3f || std::fabs(d.det - 1.0f) > 1e-3f)
         ms::ui::warning(_("Not a rotation: 9 numbers but only 3 degrees of freedom. The other three read its entries as if it were one."));
     if (focus_ == 8) {
-        const glm::vec3 va(1, 0, 0), vb(0, 1, 1);
-        ms::ui::vector("a = (1, 0, 0), b = (0, 1, 1):  R·(a + b)", r_ * (va + vb));
-        ms::ui::vector("R·a + R·b", r_ * va + r_ * vb);
+        ms::ui::vector("a = (1, 0, 0), b = (0, 1, 1):  R·(a + b)", d.rotatedSum);
+        ms::ui::vector("R·a + R·b", d.sumOfRotated);
     }
     if (focus_ == 6) {
-        const AxisAngle a1{{1, 0, 0}, glm::half_pi<float>()}, a2{{0, 1, 0}, glm::half_pi<float>()};
-        const AxisAngleResult composed = matrixToAxisAngle(axisAngleToMatrix(a1) * axisAngleToMatrix(a2));
-        const glm::vec3 sum = a1.axis * a1.angleRad + a2.axis * a2.angleRad, su = glm::normalize(sum);
         ms::ui::heading(_("Composing is not adding"));
-        ms::ui::formula("R(i, 90°)·R(j, 90°) = R(u, θ), u = " + ms::ui::tuple(composed.axisAngle.axis) + ", θ = " +
-                        ms::ui::degrees(composed.axisAngle.angleRad));
-        ms::ui::formula("θ1·u1 + θ2·u2: u = " + ms::ui::tuple(su) + ", θ = " + ms::ui::degrees(glm::length(sum)));
+        ms::ui::formula("R(i, 90°)·R(j, 90°) = R(u, θ), u = " + ms::ui::tuple(d.composed.axisAngle.axis) + ", θ = " +
+                        ms::ui::degrees(d.composed.axisAngle.angleRad));
+        ms::ui::formula("θ1·u1 + θ2·u2: u = " + ms::ui::tuple(d.addedAxis) + ", θ = " + ms::ui::degrees(d.addedAngleRad));
     }
     if (focus_ == 13) {
         static const char* const kSlideMatrix[] = {"r11", "r12", "r13", "r21", "r22", "r23", "r31", "r32", "r33"};
         ms::ui::heading(_("Compactness"));
-        ms::ui::formula("Euler: 3   " + ms::ui::degrees(euler_.anglesRad));
-        const glm::vec3 rv = u * axisAngle_.axisAngle.angleRad;
-        ms::ui::formula(std::string(_("axis-angle: 3 (4)")) + "   θ·u = " + ms::ui::tuple(rv, 3));
-        ms::ui::formula(std::string(_("quaternion: 4")) + "   " + ms::ui::list({num(q_.w, 3), num(q_.x, 3), num(q_.y, 3), num(q_.z, 3)}));
+        ms::ui::formula("Euler: 3   " + ms::ui::degrees(d.euler.anglesRad));
+        ms::ui::formula(std::string(_("axis-angle: 3 (4)")) + "   θ·u = " + ms::ui::tuple(d.rotationVector, 3));
+        ms::ui::formula(std::string(_("quaternion: 4")) + "   " + ms::ui::list({num(d.q.w, 3), num(d.q.x, 3), num(d.q.y, 3), num(d.q.z, 3)}));
         ms::ui::matrixSymbolic(_("matrix: 9"), kSlideMatrix, 3, 3);
         ms::ui::note(_("tied by RᵀR = I (6 equations) and det R = 1: 3 degrees of freedom"));
     }
     if (!manoeuvre_) drawGimbalUi();
 }
 
-}  // namespace rotations
+}  // namespace ms::rotations

@@ -13,27 +13,63 @@
 
 using ms::ui::num;
 
-namespace rotations {
+namespace ms::rotations {
 
 glm::mat3 Rotations::pathRotation(float t) const {
     return axisAngleToMatrix({pathAxis_, t * pathTurnRad()}) * eulerToMatrixInCourse(key0Rad(), convention());
 }
 
+// The turn's axis, the nose's trail, and each representation read back along R(t): what does not depend on t.
+void Rotations::derivePath() {
+    Derived& d = d_;
+    const EulerConvention c = convention();
+    d.pathAxis = glm::length(pathAxis_) > 0.0f ? glm::normalize(pathAxis_) : glm::vec3(0, 0, 1);
+    d.pathTrail.clear();
+    for (int i = 0; i <= 96; ++i) d.pathTrail.push_back(1.8f * (pathRotation(float(i) / 96.0f) * glm::vec3(1, 0, 0)));
+    const int n = 64;
+    d.pathEuler.assign(3, {});
+    d.pathAxisAngle.assign(4, {});
+    d.pathQuat.assign(4, {});
+    d.pathQuatSmooth.assign(4, {});
+    d.pathMatrix.assign(9, {});
+    glm::quat prev(1.0f, 0.0f, 0.0f, 0.0f);
+    for (int k = 0; k <= n; ++k) {
+        const glm::mat3 r = pathRotation(float(k) / n);
+        const EulerResult e = matrixToEuler(r, c);
+        for (int i = 0; i < 3; ++i) d.pathEuler[size_t(i)].push_back(glm::degrees(e.anglesRad[i]));
+        const AxisAngleResult aa = matrixToAxisAngle(r);
+        d.pathAxisAngle[0].push_back(glm::degrees(aa.axisAngle.angleRad) / 180.0f);
+        for (int i = 0; i < 3; ++i) d.pathAxisAngle[size_t(i + 1)].push_back(aa.axisAngle.axis[i]);
+        glm::quat q = course().matrixToQuat(r);
+        const glm::vec4 qv(q.w, q.x, q.y, q.z);
+        for (int i = 0; i < 4; ++i) d.pathQuat[size_t(i)].push_back(qv[i]);
+        if (k > 0 && quatDot(q, prev) < 0.0f) q = glm::quat(-q.w, -q.x, -q.y, -q.z);  // keep Q or −Q, whichever is closer
+        prev = q;
+        const glm::vec4 qs(q.w, q.x, q.y, q.z);
+        for (int i = 0; i < 4; ++i) d.pathQuatSmooth[size_t(i)].push_back(qs[i]);
+        for (int i = 0; i < 9; ++i) d.pathMatrix[size_t(i)].push_back(at(r, i / 3, i % 3));
+    }
+}
+
+// R(t), read back, and its gimbal.
+void Rotations::derivePathAtT() {
+    d_.pathAtT = readBack(pathRotation(t_), convention());
+    d_.pathGimbal = gimbalOf(d_.pathAtT.euler.anglesRad, convention());
+}
+
 void Rotations::renderPath(ms::gl::Gizmos& g) {
+    const Derived& d = d_;
     drawCourseAxes(2.6f);
-    const glm::vec3 u = glm::length(pathAxis_) > 0.0f ? glm::normalize(pathAxis_) : glm::vec3(0, 0, 1);
+    const glm::vec3 u = d.pathAxis;
     g.arrow(toGl(-u * 2.4f), toGl(u * 2.4f), kLockColor, 0.02f);
     g.label(toGl(u * 2.6f), _("path axis"), kLockColor);
-    glm::vec3 prev = 1.8f * (pathRotation(0.0f) * glm::vec3(1, 0, 0));
-    for (int i = 1; i <= 96; ++i) {
-        const glm::vec3 p = 1.8f * (pathRotation(float(i) / 96.0f) * glm::vec3(1, 0, 0));
+    for (size_t i = 1; i < d.pathTrail.size(); ++i) {
         const glm::vec3 color = float(i) / 96.0f <= t_ ? kMethodColor[kSlerp] : glm::vec3(0.55f);
-        g.line(toGl(prev), toGl(p), color);
-        prev = p;
+        g.line(toGl(d.pathTrail[i - 1]), toGl(d.pathTrail[i]), color);
     }
-    drawBody(pathRotation(t_), glm::vec3(0.0f), kBodyScale, glm::vec3(1.0f), 0.0f, 1.0f);
-    if (showGimbal_) drawGimbal(matrixToEuler(pathRotation(t_), convention()).anglesRad, 1.0f, true);
-    const AxisAngleResult aa = matrixToAxisAngle(pathRotation(t_));
+    drawBody(d.pathAtT.matrix, glm::vec3(0.0f), kBodyScale, glm::vec3(1.0f), 0.0f, 1.0f);
+    if (showGimbal_) drawGimbal(d.pathGimbal, 1.0f, true);
+    const AxisAngleResult& aa = d.pathAtT.axisAngle;
     if (showAxis_ && !aa.axisUndefined) {  // the axis read back from R(t): it flips when θ crosses π
         g.arrow(glm::vec3(0.0f), toGl(aa.axisAngle.axis * 2.9f), kAxisColor, 0.02f);
         g.label(toGl(aa.axisAngle.axis * 3.15f), "u(t), θ = " + ms::ui::degrees(aa.axisAngle.angleRad), kAxisColor);
@@ -41,37 +77,18 @@ void Rotations::renderPath(ms::gl::Gizmos& g) {
 }
 
 void Rotations::drawPathUi() {
+    const Derived& d = d_;
     w_.t->drawWidget();
     w_.play->drawWidget();
     ms::ui::formula(ms::i18n::format(_("R(t) = R(u, t·{1}°)·R0: a smooth turn. Each representation read back from R(t):"), {num(pathTurnDeg_, 0)}));
     const EulerConvention c = convention();
-    const int n = 64;
-    std::vector<std::vector<float>> euler(3), axisAngle(4), quat(4), quatSmooth(4), matrix(9);
-    glm::quat prev(1.0f, 0.0f, 0.0f, 0.0f);
-    for (int k = 0; k <= n; ++k) {
-        const glm::mat3 r = pathRotation(float(k) / n);
-        const EulerResult e = matrixToEuler(r, c);
-        for (int i = 0; i < 3; ++i) euler[size_t(i)].push_back(glm::degrees(e.anglesRad[i]));
-        const AxisAngleResult aa = matrixToAxisAngle(r);
-        axisAngle[0].push_back(glm::degrees(aa.axisAngle.angleRad) / 180.0f);
-        for (int i = 0; i < 3; ++i) axisAngle[size_t(i + 1)].push_back(aa.axisAngle.axis[i]);
-        glm::quat q = course().matrixToQuat(r);
-        const glm::vec4 qv(q.w, q.x, q.y, q.z);
-        for (int i = 0; i < 4; ++i) quat[size_t(i)].push_back(qv[i]);
-        if (k > 0 && quatDot(q, prev) < 0.0f) q = glm::quat(-q.w, -q.x, -q.y, -q.z);  // keep Q or −Q, whichever is closer
-        prev = q;
-        const glm::vec4 qs(q.w, q.x, q.y, q.z);
-        for (int i = 0; i < 4; ++i) quatSmooth[size_t(i)].push_back(qs[i]);
-        for (int i = 0; i < 9; ++i) matrix[size_t(i)].push_back(at(r, i / 3, i % 3));
-    }
     const std::vector<glm::vec3> wxyz = {glm::vec3(0.9f), glm::vec3(0.9f, 0.3f, 0.3f), glm::vec3(0.3f, 0.8f, 0.35f), glm::vec3(0.35f, 0.5f, 1.0f)};
-    ms::ui::plot(ms::i18n::format(_("Euler angles ({1}), −180°..180°: jumps"), {angleSymbols(c.sequence, ", ")}).c_str(), euler, {kAngleColor[0], kAngleColor[1], kAngleColor[2]}, -180.0f, 180.0f, t_);
-    ms::ui::plot(_("axis-angle: θ/180° (white), u_x, u_y, u_z: flips at θ = π"), axisAngle, {glm::vec3(0.9f), wxyz[1], wxyz[2], wxyz[3]}, -1.05f, 1.05f, t_);
-    ms::ui::plot(_("quaternion read with w ≥ 0 (w, x, y, z): jumps"), quat, wxyz, -1.05f, 1.05f, t_);
-    ms::ui::plot(_("quaternion, Q or −Q chosen continuously: smooth"), quatSmooth, wxyz, -1.05f, 1.05f, t_);
-    ms::ui::plot(_("matrix entries r11 ... r33: smooth along a path"), matrix, {glm::vec3(0.8f, 0.8f, 0.5f)}, -1.05f, 1.05f, t_);
-    const EulerResult now = matrixToEuler(pathRotation(t_), c);
-    if (now.gimbalLock)
+    ms::ui::plot(ms::i18n::format(_("Euler angles ({1}), −180°..180°: jumps"), {angleSymbols(c.sequence, ", ")}).c_str(), d.pathEuler, {kAngleColor[0], kAngleColor[1], kAngleColor[2]}, -180.0f, 180.0f, t_);
+    ms::ui::plot(_("axis-angle: θ/180° (white), u_x, u_y, u_z: flips at θ = π"), d.pathAxisAngle, {glm::vec3(0.9f), wxyz[1], wxyz[2], wxyz[3]}, -1.05f, 1.05f, t_);
+    ms::ui::plot(_("quaternion read with w ≥ 0 (w, x, y, z): jumps"), d.pathQuat, wxyz, -1.05f, 1.05f, t_);
+    ms::ui::plot(_("quaternion, Q or −Q chosen continuously: smooth"), d.pathQuatSmooth, wxyz, -1.05f, 1.05f, t_);
+    ms::ui::plot(_("matrix entries r11 ... r33: smooth along a path"), d.pathMatrix, {glm::vec3(0.8f, 0.8f, 0.5f)}, -1.05f, 1.05f, t_);
+    if (d.pathAtT.euler.gimbalLock)
         ms::ui::warning(ms::i18n::format(_("at the lock now: {1} and {2} are not separable"), {angleSymbol(c.sequence, 0), angleSymbol(c.sequence, 2)}));
     ms::ui::heading(_("The path"));
     drawConvention();
@@ -83,4 +100,4 @@ void Rotations::drawPathUi() {
     w_.show_axis->drawWidget();
 }
 
-}  // namespace rotations
+}  // namespace ms::rotations

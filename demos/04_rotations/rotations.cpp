@@ -42,7 +42,7 @@
 #include "rotations.hpp"
 #include "ui/widgets.hpp"
 
-namespace rotations {
+namespace ms::rotations {
 
 namespace {
 const std::vector<std::string> kFocusChoices = {
@@ -98,7 +98,9 @@ void Rotations::init() {
 }
 
 void Rotations::update(float dt) {
-    if (play_) t_ = std::fmod(t_ + 0.25f * dt, 1.0f);
+    if (!play_) return;
+    t_ = std::fmod(t_ + 0.25f * dt, 1.0f);
+    deriveAtT();
 }
 
 void Rotations::render(const ms::Frame& f) {
@@ -113,37 +115,49 @@ void Rotations::render(const ms::Frame& f) {
 
 // The one being edited gives the rotation; the other three are recomputed from it. A
 // representation set by someone (a widget, --set, a preset) becomes the one being edited:
-// its parameters' onChange (declareParams) says so. Once per change, before the frame.
+// its parameters' onChange (declareParams) says so. Once per change, before the frame; then
+// the interpolation's keys, the path, and what they give at t.
 void Rotations::paramsChanged() {
     const EulerConvention c = convention();
+    Derived& d = d_;
     if (edit_ == kEuler) {
-        q_ = eulerToQuat(eulerRad(), c);
-        r_ = eulerToMatrixInCourse(eulerRad(), c);
+        d.q = eulerToQuat(eulerRad(), c);
+        d.r = eulerToMatrixInCourse(eulerRad(), c);
     } else if (edit_ == kAxisAngle) {
-        q_ = course().axisAngleToQuat({axis_, angleRad()});
-        r_ = axisAngleToMatrix({axis_, angleRad()});
+        d.q = course().axisAngleToQuat({axis_, angleRad()});
+        d.r = axisAngleToMatrix({axis_, angleRad()});
     } else if (edit_ == kQuaternion) {
-        q_ = quatNormalize(glm::quat(quatWxyz_.x, quatWxyz_.y, quatWxyz_.z, quatWxyz_.w));
-        r_ = course().quatToMatrix(q_);
+        d.q = quatNormalize(glm::quat(quatWxyz_.x, quatWxyz_.y, quatWxyz_.z, quatWxyz_.w));
+        d.r = course().quatToMatrix(d.q);
     } else {
-        r_ = mat3FromRows(rows_[0].x, rows_[0].y, rows_[0].z, rows_[1].x, rows_[1].y, rows_[1].z, rows_[2].x, rows_[2].y, rows_[2].z);
-        q_ = course().matrixToQuat(r_);
+        d.r = mat3FromRows(rows_[0].x, rows_[0].y, rows_[0].z, rows_[1].x, rows_[1].y, rows_[1].z, rows_[2].x, rows_[2].y, rows_[2].z);
+        d.q = course().matrixToQuat(d.r);
     }
-    euler_ = edit_ == kEuler ? EulerResult{eulerRad(), course().atGimbalLock(eulerRad(), c), alternativeEuler(eulerRad(), c.sequence)}
-                             : matrixToEuler(r_, c);
+    d.euler = edit_ == kEuler ? EulerResult{eulerRad(), course().atGimbalLock(eulerRad(), c), alternativeEuler(eulerRad(), c.sequence)}
+                              : matrixToEuler(d.r, c);
     // u and θ (the arrow the scene draws) are read from Q, Q = cos(θ/2) + sin(θ/2)·u; an edited
     // matrix gives Q through the course's matrixToQuat (the exercise), so a wrong Q turns the arrow.
-    axisAngle_ = quatToAxisAngle(q_);
-    if (edit_ != kEuler) eulerDeg_ = glm::degrees(euler_.anglesRad);
+    d.axisAngle = quatToAxisAngle(d.q);
+    d.quatParamNorm = glm::length(quatWxyz_);  // before the parameter follows the edited representation
+    if (edit_ != kEuler) eulerDeg_ = glm::degrees(d.euler.anglesRad);
     // The slide's letters of the convention, in the order applied (R_k(γ)·R_j(β)·R_i(α) for Z-Y-X).
     const std::string eulerLabel = angleSymbols(c.sequence, " ");
     w_.euler_deg->label(eulerLabel);
     const char* ghosts[] = {N_("ghosts γ + δ, α ± δ"), N_("ghosts α + δ, γ ± δ"), N_("ghosts γ + δ, γ′ ± δ")};  // msgids: tr() when drawn
     w_.manoeuvre->label(ghosts[sequence_]);
-    if (edit_ != kAxisAngle) axis_ = axisAngle_.axisAngle.axis, angleDeg_ = glm::degrees(axisAngle_.axisAngle.angleRad);
-    if (edit_ != kQuaternion) quatWxyz_ = {q_.w, q_.x, q_.y, q_.z};
+    if (edit_ != kAxisAngle) axis_ = d.axisAngle.axisAngle.axis, angleDeg_ = glm::degrees(d.axisAngle.axisAngle.angleRad);
+    if (edit_ != kQuaternion) quatWxyz_ = {d.q.w, d.q.x, d.q.y, d.q.z};
     if (edit_ != kMatrix)
-        for (int row = 0; row < 3; ++row) rows_[row] = {at(r_, row, 0), at(r_, row, 1), at(r_, row, 2)};
+        for (int row = 0; row < 3; ++row) rows_[row] = {at(d.r, row, 0), at(d.r, row, 1), at(d.r, row, 2)};
+    deriveOrientation();
+    deriveInterpolation();
+    derivePath();
+    deriveAtT();
+}
+
+void Rotations::deriveAtT() {
+    deriveInterpolationAtT();
+    derivePathAtT();
 }
 
 void Rotations::drawUi() {
@@ -179,69 +193,69 @@ void Rotations::drawConvention() {
 }
 
 namespace {
-ms::json::Value quatJson(const glm::quat& q) { return glm::vec4(q.w, q.x, q.y, q.z); }  // w, x, y, z as the slide writes Q
-ms::json::Value orientationJson(const glm::mat3& r, EulerConvention c) {
-    ms::json::Value v = ms::json::Value::object();
-    v["matrix"] = r;
-    v["quaternion"] = quatJson(course().matrixToQuat(r));
-    const EulerResult e = matrixToEuler(r, c);
-    v["euler_deg"] = glm::degrees(e.anglesRad);
-    v["gimbal_lock"] = e.gimbalLock;
-    const AxisAngleResult aa = matrixToAxisAngle(r);
-    v["axis"] = aa.axisAngle.axis;
-    v["angle_deg"] = glm::degrees(aa.axisAngle.angleRad);
+json::Value quatJson(const glm::quat& q) { return glm::vec4(q.w, q.x, q.y, q.z); }  // w, x, y, z as the slide writes Q
+json::Value readingJson(const Reading& reading) {
+    json::Value v = json::Value::object();
+    v["matrix"] = reading.matrix;
+    v["quaternion"] = quatJson(reading.q);
+    v["euler_deg"] = glm::degrees(reading.euler.anglesRad);
+    v["gimbal_lock"] = reading.euler.gimbalLock;
+    v["axis"] = reading.axisAngle.axisAngle.axis;
+    v["angle_deg"] = glm::degrees(reading.axisAngle.axisAngle.angleRad);
     return v;
 }
 }  // namespace
 
+// One rotation read back as --report's orientation records write it.
+Reading readBack(const glm::mat3& r, EulerConvention c) { return {r, course().matrixToQuat(r), matrixToEuler(r, c), matrixToAxisAngle(r)}; }
+
 // --report: the orientation record paramsChanged() derives, the gimbal's J, the interpolation at t and
 // each method's orientation, the path at t (keys in docs/04_rotations.md).
-void Rotations::report(ms::json::Value& v) {
+void Rotations::report(json::Value& v) {
+    const Derived& d = d_;
     const EulerConvention c = convention();
-    ms::json::Value& o = v["orientation"];
+    json::Value& o = v["orientation"];
     o["edited"] = std::vector<const char*>{"euler", "axis_angle", "quaternion", "matrix"}[size_t(edit_)];
-    o["matrix"] = r_;
-    o["quaternion"] = quatJson(q_);
-    o["euler_deg"] = glm::degrees(euler_.anglesRad);
+    o["matrix"] = d.r;
+    o["quaternion"] = quatJson(d.q);
+    o["euler_deg"] = glm::degrees(d.euler.anglesRad);
     // The slide's letters of euler_deg's three angles, in order ("γ", "β", "α" for Z-Y-X), and the product.
-    ms::json::Value& symbols = o["euler_symbols"];
-    symbols = ms::json::Value::array();
+    json::Value& symbols = o["euler_symbols"];
+    symbols = json::Value::array();
     for (int n = 0; n < 3; ++n) symbols.push(angleSymbol(c.sequence, n));
     o["euler_product"] = eulerProduct();
-    o["gimbal_lock"] = euler_.gimbalLock;
-    if (!euler_.gimbalLock) o["euler_alternative_deg"] = glm::degrees(euler_.alternativeRad);
-    o["axis"] = axisAngle_.axisAngle.axis;
-    o["angle_deg"] = glm::degrees(axisAngle_.axisAngle.angleRad);
-    o["axis_undefined"] = axisAngle_.axisUndefined;
-    o["half_turn"] = axisAngle_.halfTurn;
-    o["orthonormality_error"] = orthonormalityError(r_);
-    o["det"] = determinant3(r_);
-    const GimbalReadout g = gimbalReadout();
-    ms::json::Value& j = v["jacobian"];
-    j["J"] = g.jacobian;
-    j["singular_values"] = g.sv.sigma;
-    j["rank"] = g.sv.rank;
-    j["det"] = g.det;
-    const InterpolationReadout r = interpolationReadout();
-    ms::json::Value& in = v["interpolation"];
+    o["gimbal_lock"] = d.euler.gimbalLock;
+    if (!d.euler.gimbalLock) o["euler_alternative_deg"] = glm::degrees(d.euler.alternativeRad);
+    o["axis"] = d.axisAngle.axisAngle.axis;
+    o["angle_deg"] = glm::degrees(d.axisAngle.axisAngle.angleRad);
+    o["axis_undefined"] = d.axisAngle.axisUndefined;
+    o["half_turn"] = d.axisAngle.halfTurn;
+    o["orthonormality_error"] = d.orthonormalityError;
+    o["det"] = d.det;
+    json::Value& j = v["jacobian"];
+    j["J"] = d.jacobian;
+    j["singular_values"] = d.sv.sigma;
+    j["rank"] = d.sv.rank;
+    j["det"] = d.jacobianDet;
+    json::Value& in = v["interpolation"];
     in["t"] = t_;
-    in["q0"] = quatJson(r.q0);
-    in["q1"] = quatJson(r.q1);
-    in["q0_dot_q1"] = r.dot;
-    in["flipped"] = r.slerp.flipped;
-    in["omega_deg"] = glm::degrees(r.omegaRad);
-    in["nlerp_chord_norm"] = r.chordNorm;
+    in["q0"] = quatJson(d.q0);
+    in["q1"] = quatJson(d.q1);
+    in["q0_dot_q1"] = d.dot;
+    in["flipped"] = d.slerp.flipped;
+    in["omega_deg"] = glm::degrees(d.omegaRad);
+    in["nlerp_chord_norm"] = d.chordNorm;
     const char* names[] = {"", "euler_lerp", "slerp", "nlerp", "matrix_lerp"};
-    for (int m = kEulerLerp; m <= kNlerp; ++m) in["methods"][names[m]] = orientationJson(interpolated(m, t_), c);
-    ms::json::Value& ml = in["methods"]["matrix_lerp"];
-    ml["matrix"] = r.matrixLerp;
-    ml["det"] = r.matrixLerpDet;
-    ml["orthonormality_error"] = r.matrixLerpError;
-    v["path"] = orientationJson(pathRotation(t_), c);
+    for (int m = kEulerLerp; m <= kNlerp; ++m) in["methods"][names[m]] = readingJson(d.readingAtT[size_t(m)]);
+    json::Value& ml = in["methods"]["matrix_lerp"];
+    ml["matrix"] = d.atT[kMatrixLerp];
+    ml["det"] = d.matrixLerpDet;
+    ml["orthonormality_error"] = d.matrixLerpError;
+    v["path"] = readingJson(d.pathAtT);
 }
 
-}  // namespace rotations
+}  // namespace ms::rotations
 
-using rotations::Rotations;
+using ms::rotations::Rotations;
 MATHSYNTH_DEMO(Rotations, "rotations", N_("Rotations"), "2", "04_rotations",
                N_("One rotation in four representations, gimbal lock, interpolation"))

@@ -24,7 +24,7 @@
 #include "math/rotations.hpp"
 #include "math/rows.hpp"
 
-namespace rotations {
+namespace ms::rotations {
 
 using namespace ms::math;
 
@@ -47,6 +47,70 @@ constexpr float kBodyScale = 1.5f;  // the aircraft in the orientation and path 
 // and the three joined ("γ, β, α" for Z-Y-X with ", ").
 const char* angleSymbol(EulerSequence s, int n);
 std::string angleSymbols(EulerSequence s, const char* separator);
+
+// A triple's gimbal (orientation.cpp): the axes u1 u2 u3 its rings turn about, and whether u1 ∥ u3.
+struct Gimbal {
+    glm::vec3 anglesRad{0.0f};
+    std::array<glm::vec3, 3> u{};
+    bool lock = false;
+};
+Gimbal gimbalOf(const glm::vec3& anglesRad, EulerConvention c);
+
+// One rotation read back in the other representations: --report's orientation records.
+struct Reading {
+    glm::mat3 matrix{1.0f};
+    glm::quat q{1.0f, 0.0f, 0.0f, 0.0f};
+    EulerResult euler;
+    AxisAngleResult axisAngle;
+};
+Reading readBack(const glm::mat3& r, EulerConvention c);
+
+// Everything the scene, the panel and --report show, derived from the parameters once per change
+// (paramsChanged) and, for what depends on t, again when play moves t (update).
+struct Derived {
+    // The orientation view: the representation being edited, and the other three from it.
+    glm::quat q{1.0f, 0.0f, 0.0f, 0.0f};
+    glm::mat3 r{1.0f};
+    EulerResult euler;
+    AxisAngleResult axisAngle;
+    Gimbal gimbal, alternative;  // of euler.anglesRad and euler.alternativeRad
+    // The gimbal's J = [u1 u2 u3], ω = J·θ', its singular values and rank.
+    glm::mat3 jacobian{1.0f};
+    SingularValues sv;
+    float jacobianDet = 0.0f;
+    glm::vec3 lostAxis{0.0f};  // n = u1 × u2: at the lock, the direction no angle rate reaches
+    float thirdSign = 1.0f;    // the third angle moves by ±δ so that both ghosts turn the same way when u1 ∥ u3
+    glm::mat3 ghostFirst{1.0f}, ghostThird{1.0f};  // the first angle + δ, the third ± δ
+    glm::mat3 ghostQuat{1.0f};                      // Q' = (cos δ/2 + sin δ/2·n)·Q
+    glm::vec3 ghostQuatEulerStepRad{0.0f};          // Q''s Euler angles minus today's
+    glm::quat minusQ{-1.0f, 0.0f, 0.0f, 0.0f};
+    float minusQDiff = 0.0f;                        // max |R(Q) − R(−Q)|
+    float quatParamNorm = 1.0f;                     // ‖Q‖ as typed
+    float orthonormalityError = 0.0f, det = 1.0f;   // of R
+    glm::vec3 rotatedSum{0.0f}, sumOfRotated{0.0f};  // R·(a + b), R·a + R·b (linearity)
+    AxisAngleResult composed;                        // R(i, 90°)·R(j, 90°)
+    glm::vec3 addedAxis{0.0f};                       // θ1·u1 + θ2·u2, normalised...
+    float addedAngleRad = 0.0f;                      // ...and its length
+    glm::vec3 rotationVector{0.0f};                  // θ·u
+    // The interpolation view: the keys, each method's nose trail (64 steps of t) and speeds.
+    glm::quat q0{1.0f, 0.0f, 0.0f, 0.0f}, q1{1.0f, 0.0f, 0.0f, 0.0f};
+    std::array<std::vector<glm::vec3>, 5> trail;  // by Method: the nose at t = i / 64
+    std::vector<std::vector<float>> speed;        // °/unit t: Euler lerp, slerp, nlerp
+    float speedTop = 1.0f;
+    // ...and at t.
+    std::array<glm::mat3, 5> atT{};       // by Method
+    std::array<glm::vec3, 5> noseAtT{};
+    std::array<Reading, 4> readingAtT{};  // Euler lerp, slerp, nlerp read back
+    QuatInterpolation slerp;
+    float dot = 1.0f, omegaRad = 0.0f, chordNorm = 1.0f;  // Q0·Q1, Ω, ‖(1 − t)·Q0 + t·Q1‖
+    float matrixLerpDet = 1.0f, matrixLerpError = 0.0f;
+    // The path view: the turn's axis, the nose's trail (96 steps), each representation read along it.
+    glm::vec3 pathAxis{0.0f, 0.0f, 1.0f};
+    std::vector<glm::vec3> pathTrail;
+    std::vector<std::vector<float>> pathEuler, pathAxisAngle, pathQuat, pathQuatSmooth, pathMatrix;
+    Reading pathAtT;  // R(t)
+    Gimbal pathGimbal;
+};
 
 class Rotations : public ms::Demo {
 public:
@@ -76,22 +140,15 @@ private:
     }
     void drawConvention();
     std::string eulerProduct() const;
+    void deriveAtT();  // what depends on t: paramsChanged, and update while playing
 
     // ---- orientation.cpp
+    void deriveOrientation();
     void drawBody(const glm::mat3& r, const glm::vec3& centre, float scale, const glm::vec3& tint, float tintMix, float opacity);
-    void drawGimbal(const glm::vec3& anglesRad, float opacity, bool labels);
+    void drawGimbal(const Gimbal& gimbal, float opacity, bool labels);
     void sphereCircles(ms::gl::Gizmos& g, const glm::vec3& centre, float radius, const glm::vec3& color);
     void drawCourseAxes(float length);
     void renderOrientation(ms::gl::Gizmos& g);
-    float thirdSign() const;
-    glm::vec3 lostAxis() const;
-    // What the gimbal panel shows: J = [u1 u2 u3], its singular values and rank.
-    struct GimbalReadout {
-        glm::mat3 jacobian{1.0f};
-        SingularValues sv;
-        float det = 0.0f;
-    };
-    GimbalReadout gimbalReadout() const;
     void drawGimbalUi();
     void drawOrientationUi();
 
@@ -99,22 +156,17 @@ private:
     glm::mat3 interpolated(int method, float t) const;
     glm::quat interpolatedQuat(int method, float t) const;  // slerp or nlerp
     glm::vec3 nose(int method, float t) const;  // the body's nose (i) turned: Q·i·Q* for slerp and nlerp
+    void deriveInterpolation();
+    void deriveInterpolationAtT();
     std::vector<int> shownMethods() const;
     void trail(ms::gl::Gizmos& g, int method, const glm::vec3& centre, const glm::vec3& color);
     void renderInterpolation(ms::gl::Gizmos& g);
-    // What the interpolation panel shows, for the keys and t.
-    struct InterpolationReadout {
-        glm::quat q0{1, 0, 0, 0}, q1{1, 0, 0, 0};
-        QuatInterpolation slerp;
-        float dot = 1.0f, omegaRad = 0.0f, chordNorm = 1.0f;  // Q0·Q1, Ω, ‖(1 − t)·Q0 + t·Q1‖
-        glm::mat3 matrixLerp{1.0f};
-        float matrixLerpDet = 1.0f, matrixLerpError = 0.0f;
-    };
-    InterpolationReadout interpolationReadout() const;
     void drawInterpolationUi();
 
     // ---- path.cpp
     glm::mat3 pathRotation(float t) const;
+    void derivePath();
+    void derivePathAtT();
     void renderPath(ms::gl::Gizmos& g);
     void drawPathUi();
 
@@ -134,14 +186,10 @@ private:
     glm::vec3 rows_[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     bool showGimbal_ = true, showAxis_ = true, showAlternative_ = false, manoeuvre_ = false, quatGhost_ = false, play_ = false,
          shortest_ = true;
-    // Derived by paramsChanged() from the representation being edited.
-    glm::quat q_{1.0f, 0.0f, 0.0f, 0.0f};
-    glm::mat3 r_{1.0f};
-    EulerResult euler_;
-    AxisAngleResult axisAngle_;
+    Derived d_;  // paramsChanged(), deriveAtT()
     // GL
     ms::gl::Program* body_ = nullptr;
     ms::gl::Mesh aircraft_, ring_;
 };
 
-}  // namespace rotations
+}  // namespace ms::rotations

@@ -10,7 +10,7 @@
 #include "rotations.hpp"
 #include "ui/widgets.hpp"
 
-namespace rotations {
+namespace ms::rotations {
 
 namespace {
 // The synthesis table: rows, columns, the seed's answers, and the preset behind each cell.
@@ -79,4 +79,4 @@ void Rotations::drawTable() {
     }
 }
 
-}  // namespace rotations
+}  // namespace ms::rotations
