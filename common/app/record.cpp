@@ -4,6 +4,9 @@
 #include <stdexcept>
 #include <utility>
 
+#include "app/params.hpp"
+#include "core/language.hpp"
+
 namespace ms::panel {
 
 const char* kindName(Kind kind) {
@@ -19,6 +22,7 @@ const char* kindName(Kind kind) {
         case Kind::Readout: return "readout";
         case Kind::Buttons: return "buttons";
         case Kind::Table: return "table";
+        case Kind::Param: return "param";
     }
     return "";
 }
@@ -58,6 +62,13 @@ void Record::readout(const std::string& key, const std::string& text, json::Valu
     Item& item = add(Kind::Readout, key, text);
     valueSlot(key) = value;
     item.value = std::move(value);
+}
+
+void Record::param(Param& param, bool sameLine, float labelEm) {
+    Item& item = add(Kind::Param, param.name(), i18n::tr(param.displayLabel()));
+    item.param = &param;
+    item.sameLine = sameLine;
+    item.labelEm = labelEm;
 }
 
 void Record::value(const std::string& key, json::Value v) { valueSlot(key) = std::move(v); }
@@ -192,6 +203,10 @@ json::Value recordReport(const Record& record) {
                 for (int c = 0; c < item.cols; ++c) row.push(item.cells[size_t(r * item.cols + c)]);
                 rows.push(std::move(row));
             }
+        }
+        if (item.kind == Kind::Param) {
+            v["param"] = item.param->name();
+            if (item.sameLine) v["same_line"] = true;
         }
         if (item.kind == Kind::Plot) {
             v["y_range"] = glm::vec2(item.yMin, item.yMax);

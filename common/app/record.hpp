@@ -30,6 +30,10 @@
 
 #include "core/json.hpp"
 
+namespace ms {
+class Param;
+}
+
 namespace ms::panel {
 
 // The item kinds, one renderer case each.
@@ -45,6 +49,7 @@ enum class Kind {
     Readout,         // the pixel probe's lines (app/probe.hpp), those starting "! " warnings
     Buttons,         // a label, then a row of buttons, each an Action
     Table,           // rows × columns of cells, each maybe an Action, a note (tooltip), active
+    Param,           // a parameter's widget, placed beside the mathematics it changes
 };
 // "heading", "formula", ...: the kind's name in --report.
 const char* kindName(Kind kind);
@@ -101,6 +106,10 @@ struct Item {
     // Table: the column headers, the row labels, and rows × columns cells, row-major.
     std::vector<std::string> columns, rowLabels;
     std::vector<Cell> table;
+    // Param: the parameter, on the previous item's line or not, the room left for its label.
+    Param* param = nullptr;
+    bool sameLine = false;
+    float labelEm = 7.0f;
 };
 
 class Record {
@@ -129,6 +138,10 @@ public:
                std::vector<Cell> cells);
     // The pixel probe's readout (ProbeReadout: its text, and its values as values.KEY).
     void readout(const std::string& key, const std::string& text, json::Value value);
+    // A parameter's widget here, among the items, rather than in the panel's Parameters section
+    // (declare it hidden()): `sameLine` puts it on the previous item's line, `labelEm` is the room
+    // kept for its label, in font sizes (the Parameters section's 7). Its key is its name.
+    void param(Param& param, bool sameLine = false, float labelEm = 7.0f);
     // A value for --report only (values.KEY), beside the items: a flag, an object of cases.
     void value(const std::string& key, json::Value v);
 
@@ -145,7 +158,7 @@ private:
 };
 
 // The record's items as --report's "panel": an object by item key, each {kind, text[, value]}
-// (a symbolic matrix's cells, a plot's series), in the panel's order.
+// (a symbolic matrix's cells, a plot's series, a parameter's name), in the panel's order.
 json::Value recordReport(const Record& record);
 // The record in the ImGui panel, item by item with ui/widgets.hpp (app/record_panel.cpp).
 // Returns the action of the control used this frame (empty: none), for the framework to apply.

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "app/params.hpp"
 #include "app/probe.hpp"
 #include "app/record.hpp"
 #include "ui/plot.hpp"
@@ -115,6 +116,12 @@ Action drawRecord(const Record& record) {
                 break;
             case Kind::Table:
                 if (Action a = drawTable(item); !a.empty()) used = std::move(a);
+                break;
+            case Kind::Param:
+                if (item.sameLine) ImGui::SameLine();
+                ImGui::PushItemWidth(-ImGui::GetFontSize() * item.labelEm);
+                item.param->drawWidget();
+                ImGui::PopItemWidth();
                 break;
         }
     }

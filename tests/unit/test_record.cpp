@@ -5,6 +5,7 @@
 #include <glm/glm.hpp>
 #include <stdexcept>
 
+#include "app/params.hpp"
 #include "app/record.hpp"
 
 using ms::panel::Kind;
@@ -91,4 +92,26 @@ TEST(Record, AnEmptyActionIsNothing) {
     EXPECT_TRUE(ms::panel::Action{}.empty());
     EXPECT_FALSE(ms::panel::Action::toPreset("a").empty());
     EXPECT_EQ(ms::panel::actionJson({}).kind(), ms::json::Value::Kind::Null);
+}
+
+TEST(Record, AParameterWidgetIsPlacedByNameAndGivesNoValue) {
+    ms::Params params;
+    bool gimbal = true, axis = false;
+    ms::Param& showGimbal = params.addBool("show_gimbal", &gimbal, true).label("gimbal");
+    ms::Param& showAxis = params.addBool("show_axis", &axis, false);
+    Record r;
+    r.param(showGimbal, false, 5.5f);
+    r.param(showAxis, true);
+    ASSERT_EQ(r.items().size(), 2u);
+    EXPECT_EQ(r.items()[0].kind, Kind::Param);
+    EXPECT_EQ(r.items()[0].key, "show_gimbal");  // the parameter's name is its key
+    EXPECT_EQ(r.items()[0].param, &showGimbal);
+    EXPECT_EQ(r.items()[0].labelEm, 5.5f);
+    EXPECT_FALSE(r.items()[0].sameLine);
+    EXPECT_TRUE(r.items()[1].sameLine);
+    EXPECT_EQ(r.values().dump(), "{}");  // its value is the parameter's, in --report's "params"
+    const std::string text = ms::panel::recordReport(r).dump();
+    for (const char* want : {"\"kind\": \"param\"", "\"text\": \"gimbal\"", "\"param\": \"show_gimbal\"", "\"same_line\": true"})
+        EXPECT_NE(text.find(want), std::string::npos) << want << " in " << text;
+    EXPECT_THROW(r.param(showAxis), std::logic_error);  // one widget per parameter in a record
 }
