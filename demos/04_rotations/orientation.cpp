@@ -1,8 +1,6 @@
 // mathsynth 2 — Rotations, the orientation view: the aircraft R, the gimbal of the Euler
 // convention (ring n turns about u_n), the axis u; and the panel with the four representations
 // (Euler / Cardan, axis-angle, quaternion, matrix), each editable, and ω = J·θ' at the lock.
-#include <imgui.h>
-
 #include <algorithm>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
@@ -13,6 +11,7 @@
 #include "rotations.hpp"
 #include "ui/widgets.hpp"
 
+using ms::i18n::format;
 using ms::ui::num;
 
 namespace ms::rotations {
@@ -33,13 +32,16 @@ namespace {
 // "w + x·i − y·j + z·k", as the slide writes Q (its "x.i" with a product dot, since the French
 // decimal comma would make "0,038.i" hard to read), signs as minus signs.
 std::string quatText(const glm::quat& q) {
-    auto term = [](float v, const char* unit) { return std::string(v < 0.0f ? " − " : " + ") + num(std::fabs(v), 3) + unit; };
+    auto term = [](float v, const char* unit) {
+        return std::string(v < 0.0f ? " − " : " + ") + num(std::fabs(v), 3) + unit;
+    };
     return (q.w < 0.0f ? "−" : "") + num(std::fabs(q.w), 3) + term(q.x, "·i") + term(q.y, "·j") + term(q.z, "·k");
 }
 
 }  // namespace
 
-void Rotations::drawBody(const glm::mat3& r, const glm::vec3& centre, float scale, const glm::vec3& tint, float tintMix, float opacity) {
+void Rotations::drawBody(const glm::mat3& r, const glm::vec3& centre, float scale, const glm::vec3& tint, float tintMix,
+                         float opacity) {
     const glm::mat4 model = glm::translate(glm::mat4(1.0f), toGl(centre)) * kCourseToGl * glm::mat4(r) *
                             glm::scale(glm::mat4(1.0f), glm::vec3(scale));
     body_->set("model", model);
@@ -91,12 +93,15 @@ void Rotations::drawGimbal(const Gimbal& gimbal, float opacity, bool labels) {
         const glm::vec3 axis = u[size_t(angleIndex)];
         const bool aligned = lock && angleIndex != 1;
         const glm::vec3 color = aligned ? kLockColor : kAngleColor[size_t(angleIndex)];
-        if (aligned) g.arrow(toGl(-axis * (radius + 0.5f)), toGl(axis * (radius + 0.5f)), color, 0.02f);
-        else g.line(toGl(-axis * (radius + 0.3f)), toGl(axis * (radius + 0.3f)), color);
+        if (aligned)
+            g.arrow(toGl(-axis * (radius + 0.5f)), toGl(axis * (radius + 0.5f)), color, 0.02f);
+        else
+            g.line(toGl(-axis * (radius + 0.3f)), toGl(axis * (radius + 0.3f)), color);
         g.label(toGl(axis * (radius + 0.45f + 0.25f * float(angleIndex == 2))),
                 std::string("u") + char('1' + angleIndex) + " " + angleSymbol(c.sequence, angleIndex), color);
     }
-    if (labels && lock) g.label(toGl(glm::vec3(0.0f, 0.0f, -2.9f)), _("u1 ∥ u3: one degree of freedom lost"), kLockColor);
+    if (labels && lock)
+        g.label(toGl(glm::vec3(0.0f, 0.0f, -2.9f)), _("u1 ∥ u3: one degree of freedom lost"), kLockColor);
 }
 
 // A sphere drawn as three great circles (lines are one draw call; a blended sphere costs
@@ -164,8 +169,9 @@ void Rotations::deriveOrientation() {
     const glm::quat turned = course().quatMultiply(course().axisAngleToQuat({d.lostAxis, delta}), d.q);
     d.ghostQuat = course().quatToMatrix(turned);
     const EulerResult e = quatToEuler(turned, c);
-    d.ghostQuatEulerStepRad = glm::vec3(wrapAngleRad(e.anglesRad.x - d.euler.anglesRad.x), e.anglesRad.y - d.euler.anglesRad.y,
-                                        wrapAngleRad(e.anglesRad.z - d.euler.anglesRad.z));
+    d.ghostQuatEulerStepRad =
+        glm::vec3(wrapAngleRad(e.anglesRad.x - d.euler.anglesRad.x), e.anglesRad.y - d.euler.anglesRad.y,
+                  wrapAngleRad(e.anglesRad.z - d.euler.anglesRad.z));
     d.minusQ = glm::quat(-d.q.w, -d.q.x, -d.q.y, -d.q.z);
     d.minusQDiff = 0.0f;
     const glm::mat3 rq = course().quatToMatrix(d.q), rmq = course().quatToMatrix(d.minusQ);
@@ -186,100 +192,119 @@ void Rotations::deriveOrientation() {
     d.rotationVector = d.axisAngle.axisAngle.axis * d.axisAngle.axisAngle.angleRad;  // θ·u (compactness)
 }
 
-void Rotations::drawGimbalUi() {
-    const EulerConvention c = convention();
-    const char *a1 = angleSymbol(c.sequence, 0), *a2 = angleSymbol(c.sequence, 1), *a3 = angleSymbol(c.sequence, 2);
-    ms::ui::heading(ms::i18n::format(_("Gimbal: ω = J·({1}', {2}', {3}'), J = [u1 u2 u3]"), {a1, a2, a3}).c_str());
-    ms::ui::note(_("Beyond the slide, which names « ambigüité de certaines configurations » and « rupture de la continuité »: the lock measured by J."));
-    w_.show_gimbal->drawWidget();
-    ImGui::SameLine();
-    w_.show_axis->drawWidget();
-    ImGui::SameLine();
-    w_.manoeuvre->drawWidget();
-    if (manoeuvre_) w_.manoeuvre_deg->drawWidget();
+void Rotations::describeGimbal(ms::panel::Record& r) const {
     const Derived& d = d_;
-    const SingularValues& sv = d.sv;
-    if (manoeuvre_) ms::ui::matrix("J", d.jacobian, 0, 3);
-    ms::ui::formula(ms::i18n::format(_("σ(J) = {1}   rank {2}   det J = {3}"),
-                                     {ms::ui::list({num(sv.sigma.x, 3), num(sv.sigma.y, 3), num(sv.sigma.z, 4)}), std::to_string(sv.rank),
-                                      num(d.jacobianDet, 4)}));
-    if (sv.rank < 3) {
-        ms::ui::warning(ms::i18n::format(_("Rank 2: moving {1} or {2} makes the same motion (red and blue ghosts coincide); no angle rate "
-                                           "turns about n = u1 × u2."), {a1, a3}));
-        w_.quat_ghost->drawWidget();
-        if (quatGhost_) {
-            ms::ui::formula(ms::i18n::format(_("Q' = (cos δ/2 + sin δ/2·n)·Q turns by δ about n: no lock for the quaternion. Its Euler angles "
-                                               "change by {1}: a jump, not a small step."),
-                                             {ms::ui::degrees(d.ghostQuatEulerStepRad)}));
-        }
+    const auto abc = letters();
+    r.heading("gimbal", format(_("Gimbal: ω = J·({1}', {2}', {3}'), J = [u1 u2 u3]"), {abc[0], abc[1], abc[2]}));
+    r.note(
+        "gimbal_slide",
+        _("Beyond the slide, which names « ambigüité de certaines configurations » and « rupture de la continuité »: "
+          "the lock measured by J."));
+    place(r, w_.show_gimbal);
+    place(r, w_.show_axis, true);
+    place(r, w_.manoeuvre, true);
+    if (manoeuvre_) place(r, w_.manoeuvre_deg);
+    if (manoeuvre_) r.matrix("J", "J", d.jacobian, 0, 3, false);  // values.jacobian.J
+    r.formula("sigma", format(_("σ(J) = {1}   rank {2}   det J = {3}"),
+                              {ms::ui::list({num(d.sv.sigma.x, 3), num(d.sv.sigma.y, 3), num(d.sv.sigma.z, 4)}),
+                               std::to_string(d.sv.rank), num(d.jacobianDet, 4)}));
+    if (d.sv.rank < 3) {
+        r.warning(
+            "rank_2",
+            format(_("Rank 2: moving {1} or {2} makes the same motion (red and blue ghosts coincide); no angle rate "
+                     "turns about n = u1 × u2."),
+                   {abc[0], abc[2]}));
+        place(r, w_.quat_ghost);
+        if (quatGhost_)
+            r.formula("quat_ghost_jump",
+                      format(_("Q' = (cos δ/2 + sin δ/2·n)·Q turns by δ about n: no lock for the quaternion. Its Euler "
+                               "angles change by {1}: a jump, not a small step."),
+                             {ms::ui::degrees(d.ghostQuatEulerStepRad)}));
     } else if (manoeuvre_) {
-        ms::ui::note(ms::i18n::format(_("Ghosts: {1} + δ (red) and {2} ± δ (blue): two different motions away from the lock."), {a1, a3}));
+        r.note("ghosts",
+               format(_("Ghosts: {1} + δ (red) and {2} ± δ (blue): two different motions away from the lock."),
+                      {abc[0], abc[2]}));
     }
 }
 
-void Rotations::drawOrientationUi() {
+void Rotations::describeOrientation(ms::panel::Record& r) const {
     const EulerConvention c = convention();
     const Derived& d = d_;
-    w_.edit->drawWidget();
-    if (manoeuvre_) drawGimbalUi();
+    place(r, w_.edit);
+    if (manoeuvre_) describeGimbal(r);
     // Euler / Cardan
-    ms::ui::heading(edit_ == kEuler ? _("Euler / Cardan angles  ← edited") : _("Euler / Cardan angles"));
-    drawConvention();
-    w_.euler_deg->drawWidget();
-    if (d.euler.gimbalLock) {
-        const char *a1 = angleSymbol(c.sequence, 0), *a2 = angleSymbol(c.sequence, 1), *a3 = angleSymbol(c.sequence, 2);
-        ms::ui::warning(ms::i18n::format(_("Gimbal lock: {1}, u1 ∥ u3. Only {2} + {3} or {2} − {3} is fixed: infinitely many triplets."),
-                                         {ms::i18n::format(isProperEuler(c.sequence) ? _("{1} = 0° or 180°") : "{1} = ±90°", {a2}), a1, a3}));
-    } else {
-        ms::ui::formula(ms::i18n::format(_("second triplet, same matrix: {1}"), {ms::ui::degrees(d.euler.alternativeRad)}));
-        w_.show_alternative->drawWidget();
+    r.heading("euler", edit_ == kEuler ? _("Euler / Cardan angles  ← edited") : _("Euler / Cardan angles"));
+    describeConvention(r);
+    place(r, w_.euler_deg);
+    const auto abc = letters();
+    if (d.euler.gimbalLock)
+        r.warning(
+            "gimbal_lock",
+            format(
+                _("Gimbal lock: {1}, u1 ∥ u3. Only {2} + {3} or {2} − {3} is fixed: infinitely many triplets."),
+                {format(isProperEuler(c.sequence) ? _("{1} = 0° or 180°") : "{1} = ±90°", {abc[1]}), abc[0], abc[2]}));
+    else {
+        r.formula("euler_alternative",
+                  format(_("second triplet, same matrix: {1}"), {ms::ui::degrees(d.euler.alternativeRad)}));
+        place(r, w_.show_alternative);
     }
     // Axis-angle
-    ms::ui::heading(edit_ == kAxisAngle ? _("Axis-angle  ← edited") : _("Axis-angle"));
-    ms::ui::formula(_("R = I + sin θ·[u]× + (1 − cos θ)·[u]×²"));
-    ms::ui::note(_("The slide: « un axe de rotation instantané et un angle »; it names no letter, θ is the suite's."));
-    w_.axis->drawWidget();
-    w_.angle_deg->drawWidget();
+    r.heading("axis_angle", edit_ == kAxisAngle ? _("Axis-angle  ← edited") : _("Axis-angle"));
+    r.formula("rodrigues", _("R = I + sin θ·[u]× + (1 − cos θ)·[u]×²"));
+    r.note("axis_angle_slide",
+           _("The slide: « un axe de rotation instantané et un angle »; it names no letter, θ is the suite's."));
+    place(r, w_.axis);
+    place(r, w_.angle_deg);
     const glm::vec3 u = d.axisAngle.axisAngle.axis;
-    if (d.axisAngle.axisUndefined) ms::ui::warning(_("θ = 0 (mod 360°): the identity, every axis fits"));
-    else if (d.axisAngle.halfTurn) ms::ui::warning(_("θ = 180°: (u, 180°) and (−u, 180°) are the same rotation"));
-    else ms::ui::note(ms::i18n::format(_("the same rotation: (−u, −θ) = {1}"),
-                                       {ms::ui::list({ms::ui::list({num(-u.x), num(-u.y), num(-u.z)}), ms::ui::degrees(-d.axisAngle.axisAngle.angleRad)})}));
+    if (d.axisAngle.axisUndefined)
+        r.warning("axis_undefined", _("θ = 0 (mod 360°): the identity, every axis fits"));
+    else if (d.axisAngle.halfTurn)
+        r.warning("half_turn", _("θ = 180°: (u, 180°) and (−u, 180°) are the same rotation"));
+    else
+        r.note("minus_axis", format(_("the same rotation: (−u, −θ) = {1}"),
+                                    {ms::ui::list({ms::ui::list({num(-u.x), num(-u.y), num(-u.z)}),
+                                                   ms::ui::degrees(-d.axisAngle.axisAngle.angleRad)})}));
     // Quaternion
-    ms::ui::heading(edit_ == kQuaternion ? _("Quaternion  ← edited") : _("Quaternion"));
-    w_.quat->drawWidget();
-    ms::ui::formula("Q = w + x·i + y·j + z·k = " + quatText(d.q));
-    ms::ui::formula("−Q = " + quatText(d.minusQ) + ",  max |R(Q) − R(−Q)| = " + num(d.minusQDiff, 6));
+    r.heading("quaternion", edit_ == kQuaternion ? _("Quaternion  ← edited") : _("Quaternion"));
+    place(r, w_.quat);
+    r.formula("Q", "Q = w + x·i + y·j + z·k = " + quatText(d.q));
+    r.formula("minus_Q", "−Q = " + quatText(d.minusQ) + ",  max |R(Q) − R(−Q)| = " + num(d.minusQDiff, 6));
     if (edit_ == kQuaternion && std::fabs(d.quatParamNorm - 1.0f) > 1e-3f)
-        ms::ui::warning(ms::i18n::format(_("‖Q‖ = {1}: divided by its norm before use"), {num(d.quatParamNorm, 3)}));
+        r.warning("quat_norm", format(_("‖Q‖ = {1}: divided by its norm before use"), {num(d.quatParamNorm, 3)}));
     // Matrix
-    ms::ui::heading(edit_ == kMatrix ? _("Rotation matrix  ← edited") : _("Rotation matrix"));
-    w_.matrix_row1->drawWidget();
-    w_.matrix_row2->drawWidget();
-    w_.matrix_row3->drawWidget();
-    ms::ui::formula("‖RᵀR − I‖ = " + num(d.orthonormalityError, 4) + "    det R = " + num(d.det, 4));
+    r.heading("matrix", edit_ == kMatrix ? _("Rotation matrix  ← edited") : _("Rotation matrix"));
+    place(r, w_.matrix_row1);
+    place(r, w_.matrix_row2);
+    place(r, w_.matrix_row3);
+    r.formula("orthonormality", "‖RᵀR − I‖ = " + num(d.orthonormalityError, 4) + "    det R = " + num(d.det, 4));
     if (d.orthonormalityError > 1e-3f || std::fabs(d.det - 1.0f) > 1e-3f)
-        ms::ui::warning(_("Not a rotation: 9 numbers but only 3 degrees of freedom. The other three read its entries as if it were one."));
+        r.warning(
+            "not_a_rotation",
+            _("Not a rotation: 9 numbers but only 3 degrees of freedom. The other three read its entries as if it "
+              "were one."));
     if (focus_ == 8) {
-        ms::ui::vector("a = (1, 0, 0), b = (0, 1, 1):  R·(a + b)", d.rotatedSum);
-        ms::ui::vector("R·a + R·b", d.sumOfRotated);
+        r.vector("linearity.rotated_sum", "a = (1, 0, 0), b = (0, 1, 1):  R·(a + b)", d.rotatedSum);
+        r.vector("linearity.sum_of_rotated", "R·a + R·b", d.sumOfRotated);
     }
     if (focus_ == 6) {
-        ms::ui::heading(_("Composing is not adding"));
-        ms::ui::formula("R(i, 90°)·R(j, 90°) = R(u, θ), u = " + ms::ui::tuple(d.composed.axisAngle.axis) + ", θ = " +
-                        ms::ui::degrees(d.composed.axisAngle.angleRad));
-        ms::ui::formula("θ1·u1 + θ2·u2: u = " + ms::ui::tuple(d.addedAxis) + ", θ = " + ms::ui::degrees(d.addedAngleRad));
+        r.heading("composing", _("Composing is not adding"));
+        r.formula("composed", "R(i, 90°)·R(j, 90°) = R(u, θ), u = " + ms::ui::tuple(d.composed.axisAngle.axis) +
+                                  ", θ = " + ms::ui::degrees(d.composed.axisAngle.angleRad));
+        r.formula("added",
+                  "θ1·u1 + θ2·u2: u = " + ms::ui::tuple(d.addedAxis) + ", θ = " + ms::ui::degrees(d.addedAngleRad));
     }
     if (focus_ == 13) {
-        static const char* const kSlideMatrix[] = {"r11", "r12", "r13", "r21", "r22", "r23", "r31", "r32", "r33"};
-        ms::ui::heading(_("Compactness"));
-        ms::ui::formula("Euler: 3   " + ms::ui::degrees(d.euler.anglesRad));
-        ms::ui::formula(std::string(_("axis-angle: 3 (4)")) + "   θ·u = " + ms::ui::tuple(d.rotationVector, 3));
-        ms::ui::formula(std::string(_("quaternion: 4")) + "   " + ms::ui::list({num(d.q.w, 3), num(d.q.x, 3), num(d.q.y, 3), num(d.q.z, 3)}));
-        ms::ui::matrixSymbolic(_("matrix: 9"), kSlideMatrix, 3, 3);
-        ms::ui::note(_("tied by RᵀR = I (6 equations) and det R = 1: 3 degrees of freedom"));
+        r.heading("compactness", _("Compactness"));
+        r.formula("compact_euler", "Euler: 3   " + ms::ui::degrees(d.euler.anglesRad));
+        r.formula("compact_axis_angle",
+                  std::string(_("axis-angle: 3 (4)")) + "   θ·u = " + ms::ui::tuple(d.rotationVector, 3));
+        r.formula("compact_quaternion", std::string(_("quaternion: 4")) + "   " +
+                                            ms::ui::list({num(d.q.w, 3), num(d.q.x, 3), num(d.q.y, 3), num(d.q.z, 3)}));
+        r.symbolicMatrix("compact_matrix", _("matrix: 9"),
+                         {"r11", "r12", "r13", "r21", "r22", "r23", "r31", "r32", "r33"}, 3, 3);
+        r.note("compact_ties", _("tied by RᵀR = I (6 equations) and det R = 1: 3 degrees of freedom"));
     }
-    if (!manoeuvre_) drawGimbalUi();
+    if (!manoeuvre_) describeGimbal(r);
 }
 
 }  // namespace ms::rotations

@@ -1,16 +1,14 @@
 // mathsynth 2 — Rotations, the path view: a smooth turn R(t) = R(u, t·turn)·R0, and each
 // representation read back from R(t) along it: Euler angles jump at the lock, the axis flips at
 // θ = π, the quaternion is smooth once Q or −Q is chosen continuously, the matrix is smooth.
-#include <imgui.h>
-
 #include <string>
 #include <vector>
 
 #include "core/language.hpp"
 #include "rotations.hpp"
-#include "ui/plot.hpp"
 #include "ui/widgets.hpp"
 
+using ms::i18n::format;
 using ms::ui::num;
 
 namespace ms::rotations {
@@ -43,7 +41,8 @@ void Rotations::derivePath() {
         glm::quat q = course().matrixToQuat(r);
         const glm::vec4 qv(q.w, q.x, q.y, q.z);
         for (int i = 0; i < 4; ++i) d.pathQuat[size_t(i)].push_back(qv[i]);
-        if (k > 0 && quatDot(q, prev) < 0.0f) q = glm::quat(-q.w, -q.x, -q.y, -q.z);  // keep Q or −Q, whichever is closer
+        if (k > 0 && quatDot(q, prev) < 0.0f)
+            q = glm::quat(-q.w, -q.x, -q.y, -q.z);  // keep Q or −Q, whichever is closer
         prev = q;
         const glm::vec4 qs(q.w, q.x, q.y, q.z);
         for (int i = 0; i < 4; ++i) d.pathQuatSmooth[size_t(i)].push_back(qs[i]);
@@ -76,28 +75,34 @@ void Rotations::renderPath(ms::gl::Gizmos& g) {
     }
 }
 
-void Rotations::drawPathUi() {
+void Rotations::describePath(ms::panel::Record& r) const {
     const Derived& d = d_;
-    w_.t->drawWidget();
-    w_.play->drawWidget();
-    ms::ui::formula(ms::i18n::format(_("R(t) = R(u, t·{1}°)·R0: a smooth turn. Each representation read back from R(t):"), {num(pathTurnDeg_, 0)}));
-    const EulerConvention c = convention();
-    const std::vector<glm::vec3> wxyz = {glm::vec3(0.9f), glm::vec3(0.9f, 0.3f, 0.3f), glm::vec3(0.3f, 0.8f, 0.35f), glm::vec3(0.35f, 0.5f, 1.0f)};
-    ms::ui::plot(ms::i18n::format(_("Euler angles ({1}), −180°..180°: jumps"), {angleSymbols(c.sequence, ", ")}).c_str(), d.pathEuler, {kAngleColor[0], kAngleColor[1], kAngleColor[2]}, -180.0f, 180.0f, t_);
-    ms::ui::plot(_("axis-angle: θ/180° (white), u_x, u_y, u_z: flips at θ = π"), d.pathAxisAngle, {glm::vec3(0.9f), wxyz[1], wxyz[2], wxyz[3]}, -1.05f, 1.05f, t_);
-    ms::ui::plot(_("quaternion read with w ≥ 0 (w, x, y, z): jumps"), d.pathQuat, wxyz, -1.05f, 1.05f, t_);
-    ms::ui::plot(_("quaternion, Q or −Q chosen continuously: smooth"), d.pathQuatSmooth, wxyz, -1.05f, 1.05f, t_);
-    ms::ui::plot(_("matrix entries r11 ... r33: smooth along a path"), d.pathMatrix, {glm::vec3(0.8f, 0.8f, 0.5f)}, -1.05f, 1.05f, t_);
+    const auto abc = letters();
+    place(r, w_.t);
+    place(r, w_.play);
+    r.formula("path_turn", format(_("R(t) = R(u, t·{1}°)·R0: a smooth turn. Each representation read back from R(t):"),
+                                  {num(pathTurnDeg_, 0)}));
+    const std::vector<glm::vec3> wxyz = {glm::vec3(0.9f), glm::vec3(0.9f, 0.3f, 0.3f), glm::vec3(0.3f, 0.8f, 0.35f),
+                                         glm::vec3(0.35f, 0.5f, 1.0f)};
+    r.plot("path_euler",
+           format(_("Euler angles ({1}), −180°..180°: jumps"), {angleSymbols(convention().sequence, ", ")}),
+           d.pathEuler, {kAngleColor[0], kAngleColor[1], kAngleColor[2]}, -180.0f, 180.0f, t_);
+    r.plot("path_axis_angle", _("axis-angle: θ/180° (white), u_x, u_y, u_z: flips at θ = π"), d.pathAxisAngle,
+           {glm::vec3(0.9f), wxyz[1], wxyz[2], wxyz[3]}, -1.05f, 1.05f, t_);
+    r.plot("path_quaternion", _("quaternion read with w ≥ 0 (w, x, y, z): jumps"), d.pathQuat, wxyz, -1.05f, 1.05f, t_);
+    r.plot("path_quaternion_smooth", _("quaternion, Q or −Q chosen continuously: smooth"), d.pathQuatSmooth, wxyz,
+           -1.05f, 1.05f, t_);
+    r.plot("path_matrix", _("matrix entries r11 ... r33: smooth along a path"), d.pathMatrix,
+           {glm::vec3(0.8f, 0.8f, 0.5f)}, -1.05f, 1.05f, t_);
     if (d.pathAtT.euler.gimbalLock)
-        ms::ui::warning(ms::i18n::format(_("at the lock now: {1} and {2} are not separable"), {angleSymbol(c.sequence, 0), angleSymbol(c.sequence, 2)}));
-    ms::ui::heading(_("The path"));
-    drawConvention();
-    w_.key0_deg->drawWidget();
-    w_.path_axis->drawWidget();
-    w_.path_turn_deg->drawWidget();
-    w_.show_gimbal->drawWidget();
-    ImGui::SameLine();
-    w_.show_axis->drawWidget();
+        r.warning("path_lock", format(_("at the lock now: {1} and {2} are not separable"), {abc[0], abc[2]}));
+    r.heading("path_heading", _("The path"));
+    describeConvention(r);
+    place(r, w_.key0_deg);
+    place(r, w_.path_axis);
+    place(r, w_.path_turn_deg);
+    place(r, w_.show_gimbal);
+    place(r, w_.show_axis, true);
 }
 
 }  // namespace ms::rotations

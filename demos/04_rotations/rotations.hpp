@@ -38,8 +38,9 @@ inline glm::vec3 toGl(const glm::vec3& c) { return {c.x, c.z, -c.y}; }
 
 inline const std::array<glm::vec3, 3> kAngleColor = {glm::vec3(0.95f, 0.45f, 0.35f), glm::vec3(0.45f, 0.85f, 0.45f),
                                                      glm::vec3(0.45f, 0.62f, 1.0f)};
-inline const std::array<glm::vec3, 5> kMethodColor = {glm::vec3(1.0f), glm::vec3(1.0f, 0.6f, 0.2f), glm::vec3(0.3f, 0.85f, 1.0f),
-                                                      glm::vec3(0.75f, 0.5f, 1.0f), glm::vec3(1.0f, 0.35f, 0.45f)};
+inline const std::array<glm::vec3, 5> kMethodColor = {glm::vec3(1.0f), glm::vec3(1.0f, 0.6f, 0.2f),
+                                                      glm::vec3(0.3f, 0.85f, 1.0f), glm::vec3(0.75f, 0.5f, 1.0f),
+                                                      glm::vec3(1.0f, 0.35f, 0.45f)};
 inline const glm::vec3 kLockColor(1.0f, 0.85f, 0.2f), kAxisColor(0.95f, 0.4f, 0.9f);
 constexpr float kBodyScale = 1.5f;  // the aircraft in the orientation and path views
 
@@ -81,12 +82,12 @@ struct Derived {
     glm::vec3 lostAxis{0.0f};  // n = u1 × u2: at the lock, the direction no angle rate reaches
     float thirdSign = 1.0f;    // the third angle moves by ±δ so that both ghosts turn the same way when u1 ∥ u3
     glm::mat3 ghostFirst{1.0f}, ghostThird{1.0f};  // the first angle + δ, the third ± δ
-    glm::mat3 ghostQuat{1.0f};                      // Q' = (cos δ/2 + sin δ/2·n)·Q
-    glm::vec3 ghostQuatEulerStepRad{0.0f};          // Q''s Euler angles minus today's
+    glm::mat3 ghostQuat{1.0f};                     // Q' = (cos δ/2 + sin δ/2·n)·Q
+    glm::vec3 ghostQuatEulerStepRad{0.0f};         // Q''s Euler angles minus today's
     glm::quat minusQ{-1.0f, 0.0f, 0.0f, 0.0f};
-    float minusQDiff = 0.0f;                        // max |R(Q) − R(−Q)|
-    float quatParamNorm = 1.0f;                     // ‖Q‖ as typed
-    float orthonormalityError = 0.0f, det = 1.0f;   // of R
+    float minusQDiff = 0.0f;                         // max |R(Q) − R(−Q)|
+    float quatParamNorm = 1.0f;                      // ‖Q‖ as typed
+    float orthonormalityError = 0.0f, det = 1.0f;    // of R
     glm::vec3 rotatedSum{0.0f}, sumOfRotated{0.0f};  // R·(a + b), R·a + R·b (linearity)
     AxisAngleResult composed;                        // R(i, 90°)·R(j, 90°)
     glm::vec3 addedAxis{0.0f};                       // θ1·u1 + θ2·u2, normalised...
@@ -98,7 +99,7 @@ struct Derived {
     std::vector<std::vector<float>> speed;        // °/unit t: Euler lerp, slerp, nlerp
     float speedTop = 1.0f;
     // ...and at t.
-    std::array<glm::mat3, 5> atT{};       // by Method
+    std::array<glm::mat3, 5> atT{};  // by Method
     std::array<glm::vec3, 5> noseAtT{};
     std::array<Reading, 4> readingAtT{};  // Euler lerp, slerp, nlerp read back
     QuatInterpolation slerp;
@@ -122,8 +123,7 @@ public:
     void update(float dt) override;
     bool animating() const override { return play_; }
     void render(const ms::Frame& f) override;
-    void drawUi() override;
-    void report(ms::json::Value& v) override;
+    void describe(ms::panel::Record& r) const override;
 
 private:
     EulerConvention convention() const { return {EulerSequence(sequence_), EulerFrame(frame_)}; }
@@ -138,54 +138,59 @@ private:
     std::function<void()> editing(Source s) {
         return [this, s] { edit_ = s; };
     }
-    void drawConvention();
+    std::array<const char*, 3> letters() const;
     std::string eulerProduct() const;
+    // A parameter's widget in the panel, where describe() places it: labels keep 5.5 font sizes.
+    static void place(ms::panel::Record& r, ms::Param* p, bool sameLine = false) { r.param(*p, sameLine, 5.5f); }
+    void describeConvention(ms::panel::Record& r) const;
+    void describeValues(ms::panel::Record& r) const;
     void deriveAtT();  // what depends on t: paramsChanged, and update while playing
 
     // ---- orientation.cpp
     void deriveOrientation();
-    void drawBody(const glm::mat3& r, const glm::vec3& centre, float scale, const glm::vec3& tint, float tintMix, float opacity);
+    void drawBody(const glm::mat3& r, const glm::vec3& centre, float scale, const glm::vec3& tint, float tintMix,
+                  float opacity);
     void drawGimbal(const Gimbal& gimbal, float opacity, bool labels);
     void sphereCircles(ms::gl::Gizmos& g, const glm::vec3& centre, float radius, const glm::vec3& color);
     void drawCourseAxes(float length);
     void renderOrientation(ms::gl::Gizmos& g);
-    void drawGimbalUi();
-    void drawOrientationUi();
+    void describeGimbal(ms::panel::Record& r) const;
+    void describeOrientation(ms::panel::Record& r) const;
 
     // ---- interpolation.cpp
     glm::mat3 interpolated(int method, float t) const;
     glm::quat interpolatedQuat(int method, float t) const;  // slerp or nlerp
-    glm::vec3 nose(int method, float t) const;  // the body's nose (i) turned: Q·i·Q* for slerp and nlerp
+    glm::vec3 nose(int method, float t) const;              // the body's nose (i) turned: Q·i·Q* for slerp and nlerp
     void deriveInterpolation();
     void deriveInterpolationAtT();
     std::vector<int> shownMethods() const;
     void trail(ms::gl::Gizmos& g, int method, const glm::vec3& centre, const glm::vec3& color);
     void renderInterpolation(ms::gl::Gizmos& g);
-    void drawInterpolationUi();
+    void describeInterpolation(ms::panel::Record& r) const;
 
     // ---- path.cpp
     glm::mat3 pathRotation(float t) const;
     void derivePath();
     void derivePathAtT();
     void renderPath(ms::gl::Gizmos& g);
-    void drawPathUi();
+    void describePath(ms::panel::Record& r) const;
 
     // ---- synthesis.cpp
-    void drawTable();
+    void describeTable(ms::panel::Record& r) const;
 
-    // Parameters, and their handles for the widgets drawUi places beside the mathematics.
+    // Parameters, and their handles for the widgets describe() places beside the mathematics.
     struct Widgets {
-        ms::Param *view, *convention, *frame, *edit, *euler_deg, *axis, *angle_deg, *quat, *matrix_row1, *matrix_row2, *matrix_row3,
-            *show_gimbal, *show_axis, *show_alternative, *manoeuvre, *manoeuvre_deg, *quat_ghost, *key0_deg, *key1_deg, *t, *play,
-            *method, *shortest_path, *path_axis, *path_turn_deg, *focus;
+        ms::Param *view, *convention, *frame, *edit, *euler_deg, *axis, *angle_deg, *quat, *matrix_row1, *matrix_row2,
+            *matrix_row3, *show_gimbal, *show_axis, *show_alternative, *manoeuvre, *manoeuvre_deg, *quat_ghost,
+            *key0_deg, *key1_deg, *t, *play, *method, *shortest_path, *path_axis, *path_turn_deg, *focus;
     } w_{};
     int view_ = kOrientation, sequence_ = 0, frame_ = 0, edit_ = kEuler, method_ = kAll, focus_ = 0;
     glm::vec3 eulerDeg_{0.0f}, axis_{0.0f, 0.0f, 1.0f}, key0Deg_{0.0f}, key1Deg_{0.0f}, pathAxis_{0.0f, 0.0f, 1.0f};
     float angleDeg_ = 0.0f, manoeuvreDeg_ = 25.0f, t_ = 0.5f, pathTurnDeg_ = 360.0f;
     glm::vec4 quatWxyz_{1.0f, 0.0f, 0.0f, 0.0f};
     glm::vec3 rows_[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-    bool showGimbal_ = true, showAxis_ = true, showAlternative_ = false, manoeuvre_ = false, quatGhost_ = false, play_ = false,
-         shortest_ = true;
+    bool showGimbal_ = true, showAxis_ = true, showAlternative_ = false, manoeuvre_ = false, quatGhost_ = false,
+         play_ = false, shortest_ = true;
     Derived d_;  // paramsChanged(), deriveAtT()
     // GL
     ms::gl::Program* body_ = nullptr;
