@@ -100,6 +100,7 @@ add_library(mathsynth STATIC
   gl/debug_output.cpp
   gl/framebuffer.cpp
   gl/gizmos.cpp
+  gl/overlay.cpp
   gl/gl.cpp
   gl/mesh.cpp
   gl/program.cpp

@@ -27,6 +27,7 @@ add_executable(unit_tests
   unit/test_ui_scale.cpp
   unit/test_recorder.cpp
   unit/test_record.cpp
+  unit/test_overlay.cpp
 )
 target_link_libraries(unit_tests PRIVATE mathsynth mathsynth_test_support GTest::gtest_main Eigen3::Eigen)
 add_dependencies(unit_tests mathsynth_locale)  # the French catalog the language tests read

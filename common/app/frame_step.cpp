@@ -38,7 +38,8 @@ void App::drawExerciseDifference(glm::ivec2 fb) {
         glReadPixels(vp.x, vp.y, vp.z, vp.w, GL_RGBA, GL_UNSIGNED_BYTE, pixels[i].data());
     }
     exercise_->usePass(ExerciseHook::View::Mine);
-    gizmos_->screenLabels().clear();  // drawn twice; the difference has no labels
+    gizmos_->screenLabels().clear();  // drawn twice; the difference has no labels, no overlay
+    gizmos_->overlay().clear();
     for (std::size_t i = 0; i < pixels[0].size(); ++i)
         pixels[0][i] = (i % 4 == 3) ? 255 : std::uint8_t(std::min(255, 4 * std::abs(int(pixels[1][i]) - int(pixels[0][i]))));
     // Into the first target's scene area, then copied into the real target.
@@ -119,6 +120,8 @@ void App::frameStep(float dt, bool draw) {
     if (lecture_) drawLecture();
     drawNotices();
     if (context_->isWindow()) drawSavePopup();
+    ui_->drawOverlay(gizmos_->overlay());  // the background list, in the order drawn, under the labels
+    gizmos_->overlay().clear();
     ui_->drawLabels(gizmos_->screenLabels());
     gizmos_->screenLabels().clear();
     glViewport(0, 0, fb.x, fb.y);

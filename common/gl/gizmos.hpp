@@ -10,6 +10,7 @@
 #include "core/theme.hpp"
 #include "geometry/mesh_data.hpp"
 #include "gl/mesh.hpp"
+#include "gl/overlay.hpp"
 
 namespace ms::gl {
 
@@ -63,6 +64,9 @@ public:
     // projects the labels; clears the queue.
     void flush(const glm::mat4& view, const glm::mat4& proj, const glm::ivec4& viewport, glm::ivec2 framebuffer);
     std::vector<ScreenLabel>& screenLabels() { return labels_; }
+    // The frame's text and lines over the scene in framebuffer pixels (gl/overlay.hpp): a demo
+    // fills it in render(); the UI draws it under the screen labels and empties it.
+    Overlay& overlay() { return overlay_; }
     bool pending() const { return !solids_.empty() || !lines_.indices.empty() || !pendingLabels_.empty(); }
 
 private:
@@ -92,6 +96,7 @@ private:
     geometry::MeshData lines_{{}, {}, geometry::Primitive::Lines};
     std::vector<PendingLabel> pendingLabels_;
     std::vector<ScreenLabel> labels_;
+    Overlay overlay_;
 };
 
 }  // namespace ms::gl

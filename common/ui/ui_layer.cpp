@@ -139,6 +139,35 @@ void UiLayer::newFrame(float dt, glm::ivec2 fb) {
     ImGui::NewFrame();
 }
 
+// The demo's overlay on the background list, shape by shape as queued (gl/overlay.hpp): a text's
+// size is ImGui's CalcTextSize (rounded up across), its box 3 px beside and 1 px above and below
+// it (times its size), as the screen labels' boxes.
+void UiLayer::drawOverlay(const gl::Overlay& overlay) {
+    if (overlay.empty()) return;
+    ImDrawList* draw = ImGui::GetBackgroundDrawList();
+    const glm::vec2 density = framebufferScale_;
+    auto toUi = [&](glm::vec2 px) { return ImVec2(px.x / density.x, px.y / density.y); };
+    for (const gl::OverlayShape& shape : overlay.shapes()) {
+        if (const auto* t = std::get_if<gl::OverlayText>(&shape)) {
+            const float fontSize = ImGui::GetFontSize() * t->size;
+            const float wrap = gl::wrapWidth(*t, density);
+            ImVec2 size = ImGui::GetFont()->CalcTextSizeA(fontSize, FLT_MAX, wrap, t->text.c_str());
+            size.x = float(int(size.x + 0.99999f));  // as ImGui::CalcTextSize rounds it
+            const glm::vec2 at = gl::placeText(*t, glm::vec2(size.x, size.y), fontSize, density);
+            if (t->box.a > 0.0f)
+                draw->AddRectFilled(ImVec2(at.x - 3.0f * t->size, at.y - 1.0f),
+                                    ImVec2(at.x + size.x + 3.0f * t->size, at.y + size.y + 1.0f),
+                                    imColour32(glm::vec3(t->box), t->box.a), 3.0f * t->size);
+            draw->AddText(ImGui::GetFont(), fontSize, ImVec2(at.x, at.y), imColour32(glm::vec3(t->color), t->color.a),
+                          t->text.c_str(), nullptr, wrap);
+        } else if (const auto* l = std::get_if<gl::OverlayLine>(&shape)) {
+            draw->AddLine(toUi(l->from), toUi(l->to), imColour32(glm::vec3(l->color), l->color.a), l->width);
+        } else if (const auto* c = std::get_if<gl::OverlayCircle>(&shape)) {
+            draw->AddCircle(toUi(c->at), c->radius, imColour32(glm::vec3(c->color), c->color.a), c->segments, c->width);
+        }
+    }
+}
+
 void UiLayer::drawLabels(const std::vector<gl::ScreenLabel>& labels) {
     ImDrawList* draw = ImGui::GetBackgroundDrawList();
     const glm::vec2 s = 1.0f / framebufferScale_;

@@ -35,6 +35,8 @@ public:
     // ImGui's colours, the panel's and the labels' from the theme (ui/theme_style.hpp).
     void setTheme(const theme::Theme& t);
     void newFrame(float dt, glm::ivec2 framebuffer);
+    // Draws a demo's overlay (gl/overlay.hpp) over the scene, in its order; before drawLabels.
+    void drawOverlay(const gl::Overlay& overlay);
     // Draws 3D labels projected by the gizmos, clipped to their viewport.
     void drawLabels(const std::vector<gl::ScreenLabel>& labels);
     // Builds the draw data; when `draw` is false it is discarded (settling frames).

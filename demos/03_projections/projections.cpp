@@ -25,8 +25,6 @@
 //        the outside view's construction; panel.cpp the panel and the pixel probe's readout;
 //        rig.hpp the parameters, the eye's frame and the per-frame maths that both read.
 // ============================================================================================
-#include <imgui.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -43,7 +41,6 @@
 #include "rig.hpp"
 #include "scene.hpp"
 #include "ui/math_names.hpp"
-#include "ui/theme_style.hpp"
 #include "ui/widgets.hpp"
 
 using namespace projections;
@@ -59,20 +56,6 @@ ms::json::Value projectedJson(const mm::Projected& p) {
     v["homogeneous"] = p.posHomogeneous;
     if (p.divided) v["divided"] = p.posProjected;
     return v;
-}
-
-ImVec2 toImGui(glm::vec2 px) {
-    const ImVec2 s = ImGui::GetIO().DisplayFramebufferScale;
-    return {px.x / s.x, px.y / s.y};
-}
-
-// A view's caption on the theme's label box: the scene under it (the demo's own ground) may be
-// dark in any theme.
-void caption(ImDrawList* draw, ImVec2 at, ImU32 colour, const char* text) {
-    const ms::theme::Theme& t = ms::ui::currentTheme();
-    const ImVec2 size = ImGui::CalcTextSize(text);
-    draw->AddRectFilled(ImVec2(at.x - 3, at.y - 1), ImVec2(at.x + size.x + 3, at.y + size.y + 1), ms::ui::imColour32(glm::vec3(t.labelBox), t.labelBox.a), 3.0f);
-    draw->AddText(at, colour, text);
 }
 }  // namespace
 
@@ -189,48 +172,76 @@ void Projections::render(const ms::Frame& frame) {
     const ms::theme::Theme& theme = gizmos().theme();
     glClearColor(theme.insetBg.r, theme.insetBg.g, theme.insetBg.b, 1.0f);
     ms::gl::clearViewport(imageVp, GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    ImDrawList* draw = ImGui::GetBackgroundDrawList();
-    const glm::ivec2 fb = frame.framebuffer;
-    auto ndcToPx = [&](glm::vec2 ndc) { return toImGui(image.ndcToPixel(ndc)); };
-    const ImVec2 topLeft = ndcToPx({-1.0f, 1.0f}), bottomRight = ndcToPx({1.0f, -1.0f});
-    // The views' captions in the theme's text colours; the orange marks kept visible on its background.
-    const ImU32 captionColour = ms::ui::imColour32(theme.textSecondary), hintColour = ms::ui::imColour32(theme.textDisabled);
-    const ImU32 warnColour = ms::ui::imColour32(theme.warning);
-    const glm::vec3 markColour = gizmos().ink({1.0f, 0.55f, 0.157f}), markTextColour = gizmos().ink({1.0f, 0.627f, 0.275f});
-    caption(draw, ImVec2(toImGui({float(outside.rect.x), float(outside.rect.y)}).x + 6, 4), captionColour, _("outside view"));
-    caption(draw, ImVec2(topLeft.x + 6, topLeft.y + 4), captionColour, _("image: M·p / w"));
-    caption(draw, ImVec2(topLeft.x + 6, topLeft.y + 6 + ImGui::GetFontSize()), hintColour, _("seen from the eye: i ←, j ↑"));
-    draw->AddLine(ImVec2(topLeft.x, topLeft.y), ImVec2(topLeft.x, bottomRight.y), ms::ui::imColour32(theme.border), 2.0f);
+    // The captions and marks over the views (framebuffer pixels), drawn by the UI.
+    using Text = ms::gl::OverlayText;
+    ms::gl::Overlay& overlay = gizmos().overlay();
+    const glm::vec2 topLeft = image.ndcToPixel({-1.0f, 1.0f}), bottomRight = image.ndcToPixel({1.0f, -1.0f});
+    // The views' captions in the theme's text colours, on its label box (the scene under them
+    // may be dark in any theme); the orange marks kept visible on its background.
+    const glm::vec4 captionColour(theme.textSecondary, 1.0f), hintColour(theme.textDisabled, 1.0f);
+    const glm::vec4 warnColour(theme.warning, 1.0f);
+    const glm::vec3 markColour = gizmos().ink({1.0f, 0.55f, 0.157f});
+    const glm::vec4 markTextColour(gizmos().ink({1.0f, 0.627f, 0.275f}), 1.0f);
+    overlay.text({.at = {float(outside.rect.x), float(outside.rect.y)},
+                  .offset = {6, 4},
+                  .text = _("outside view"),
+                  .color = captionColour,
+                  .box = theme.labelBox});
+    overlay.text(
+        {.at = topLeft, .offset = {6, 4}, .text = _("image: M·p / w"), .color = captionColour, .box = theme.labelBox});
+    overlay.text({.at = topLeft,
+                  .offset = {6, 6},
+                  .row = 1,
+                  .text = _("seen from the eye: i ←, j ↑"),
+                  .color = hintColour,
+                  .box = theme.labelBox});
+    overlay.line(topLeft, {topLeft.x, bottomRight.y}, glm::vec4(theme.border, 1.0f), 2.0f);
     if (!m.image.ok()) {
-        const std::string text = std::string(_("No image.")) + " " + tr(ms::ui::explain(m.image.status));
-        draw->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(topLeft.x + 10, 0.5f * (topLeft.y + bottomRight.y)),
-                      warnColour, text.c_str(), nullptr, bottomRight.x - topLeft.x - 20);
+        overlay.text({.at = {topLeft.x, 0.5f * (topLeft.y + bottomRight.y)},
+                      .offset = {10, 0},
+                      .text = std::string(_("No image.")) + " " + tr(ms::ui::explain(m.image.status)),
+                      .color = warnColour,
+                      .within = image.rect,
+                      .margin = 10,
+                      .wrap = true});
         return;
     }
     glViewport(imageVp.x, imageVp.y, imageVp.z, imageVp.w);
     drawScene(rig.showDepth ? *depth_ : *scene_, meshes_, rig, m.image.matrix * rig.eyeFromWorld());
     if (m.probeImage.status == mm::ProjectionCase::Ok) gizmos().point(rig.toWorld(rig.probe), kProbeColor, 0.08f);
-    else draw->AddText(ImVec2(topLeft.x + 6, bottomRight.y - ImGui::GetFontSize() - 6), warnColour,
-                       format(_("p is not drawn: {1}"), {tr(ms::ui::caseName(m.probeImage.status))}).c_str());
+    else
+        overlay.text({.at = {topLeft.x, bottomRight.y},
+                      .offset = {6, -6},
+                      .valign = Text::VAlign::Bottom,
+                      .text = format(_("p is not drawn: {1}"), {tr(ms::ui::caseName(m.probeImage.status))}),
+                      .color = warnColour});
     // Gizmos take (view, proj): view = half-turn · eye frame, so proj = M · half-turn⁻¹ (its own inverse).
-    gizmos().flush(mm::seedToGlEye() * rig.eyeFromWorld(), m.image.matrix * mm::seedToGlEye(), imageVp, fb);
+    gizmos().flush(mm::seedToGlEye() * rig.eyeFromWorld(), m.image.matrix * mm::seedToGlEye(), imageVp,
+                   frame.framebuffer);
     const mm::Projected horizon = mm::vanishingPointInCourse(m.image.matrix, rig.toEye({0.0f, 0.0f, 1.0f}));
     if (horizon.status == mm::ProjectionCase::Ok && std::fabs(horizon.posProjected.y) < 1.0f) {
         // The horizon: where every horizontal direction vanishes (the tilt is about i only).
-        const float y = ndcToPx({0.0f, horizon.posProjected.y}).y;
-        draw->AddLine(ImVec2(topLeft.x, y), ImVec2(bottomRight.x, y), ms::ui::imColour32(markColour, 140.0f / 255.0f), 1.5f);
-        const char* horizonText = _("horizon");
-        draw->AddText(ImVec2(bottomRight.x - ImGui::CalcTextSize(horizonText).x - 6, y - ImGui::GetFontSize() - 2),
-                      ms::ui::imColour32(markTextColour), horizonText);
+        const float y = image.ndcToPixel({0.0f, horizon.posProjected.y}).y;
+        overlay.line({topLeft.x, y}, {bottomRight.x, y}, glm::vec4(markColour, 140.0f / 255.0f), 1.5f);
+        overlay.text({.at = {bottomRight.x, y},
+                      .offset = {-6, -2},
+                      .align = Text::Align::Right,
+                      .valign = Text::VAlign::Bottom,
+                      .text = _("horizon"),
+                      .color = markTextColour});
     }
     const mm::Projected vpNdc = mm::vanishingPointInCourse(m.image.matrix, rig.railsDir());
-    if (vpNdc.status == mm::ProjectionCase::Ok && std::fabs(vpNdc.posProjected.x) < 1.0f && std::fabs(vpNdc.posProjected.y) < 1.0f) {
-        const ImVec2 c = ndcToPx(glm::vec2(vpNdc.posProjected));
-        draw->AddCircle(c, 7.0f, ms::ui::imColour32(markColour), 20, 2.0f);
-        const char* vanishText = _("vanishing point");
-        const float w = ImGui::CalcTextSize(vanishText).x;
-        draw->AddText(ImVec2(std::clamp(c.x - 0.5f * w, topLeft.x + 4, bottomRight.x - w - 4), c.y + 9),
-                      ms::ui::imColour32(markTextColour), vanishText);
+    const glm::vec3 v = vpNdc.posProjected;
+    if (vpNdc.status == mm::ProjectionCase::Ok && std::fabs(v.x) < 1.0f && std::fabs(v.y) < 1.0f) {
+        const glm::vec2 c = image.ndcToPixel(glm::vec2(v));
+        overlay.circle(c, 7.0f, glm::vec4(markColour, 1.0f), 2.0f, 20);
+        overlay.text({.at = c,
+                      .offset = {0, 9},
+                      .align = Text::Align::Centre,
+                      .text = _("vanishing point"),
+                      .color = markTextColour,
+                      .within = image.rect,
+                      .margin = 4});
     }
 }
 
