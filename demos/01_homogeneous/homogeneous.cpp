@@ -35,7 +35,8 @@
 #include "math/rows.hpp"
 #include "ui/widgets.hpp"
 
-using namespace ms;
+namespace ms::homogeneous {
+
 using math::Cartesian;
 using ui::num;
 using ui::tuple;
@@ -316,5 +317,8 @@ private:
     gl::Mesh gpuPointMesh_;
 };
 
+}  // namespace ms::homogeneous
+
+using ms::homogeneous::Homogeneous;
 MATHSYNTH_DEMO(Homogeneous, "homogeneous", N_("Homogeneous coordinates"), "1.1", "01_homogeneous",
                N_("Points as classes k·A, normalisation by w, points at infinity, q = T·p"))
