@@ -62,6 +62,11 @@ void Record::readout(const std::string& key, const std::string& text, json::Valu
 
 void Record::value(const std::string& key, json::Value v) { valueSlot(key) = std::move(v); }
 
+void Record::besideNext(float minWidthEm) {
+    if (items_.empty()) throw std::logic_error("panel record: besideNext() before any item");
+    items_.back().besideNextEm = minWidthEm;
+}
+
 void Record::heading(const std::string& key, const std::string& text) { add(Kind::Heading, key, text); }
 
 void Record::formula(const std::string& key, const std::string& text, json::Value value) {
@@ -184,6 +189,7 @@ json::Value recordReport(const Record& record) {
         v["kind"] = kindName(item.kind);
         v["text"] = item.text;
         if (item.value.kind() != json::Value::Kind::Null) v["value"] = item.value;
+        if (item.besideNextEm > 0.0f) v["beside_next_em"] = item.besideNextEm;
         if (item.kind == Kind::SymbolicMatrix) {
             json::Value& rows = v["cells"];
             rows = json::Value::array();

@@ -101,6 +101,9 @@ struct Item {
     // Table: the column headers, the row labels, and rows × columns cells, row-major.
     std::vector<std::string> columns, rowLabels;
     std::vector<Cell> table;
+    // Layout: > 0, the next item goes on this one's line when the panel has at least this many
+    // font heights left after it (the slide's symbols and today's numbers side by side), else below.
+    float besideNextEm = 0.0f;
 };
 
 class Record {
@@ -131,6 +134,9 @@ public:
     void readout(const std::string& key, const std::string& text, json::Value value);
     // A value for --report only (values.KEY), beside the items: a flag, an object of cases.
     void value(const std::string& key, json::Value v);
+    // The next item beside the last one, on its line, when `minWidthEm` font heights are left
+    // after it (a layout hint: a narrow panel, or a renderer without it, puts it below).
+    void besideNext(float minWidthEm);
 
     const std::vector<Item>& items() const { return items_; }
     // Every value of the record (items' and value()'s), by key, in the order they were given.

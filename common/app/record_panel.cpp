@@ -117,6 +117,8 @@ Action drawRecord(const Record& record) {
                 if (Action a = drawTable(item); !a.empty()) used = std::move(a);
                 break;
         }
+        if (item.besideNextEm > 0.0f && ImGui::GetContentRegionAvail().x > item.besideNextEm * ImGui::GetFontSize())
+            ImGui::SameLine();
     }
     return used;
 }

@@ -20,10 +20,10 @@
 //           (offscreen: --probe X,Y) to take it back through P: posNdc, its depth, the point seen there.
 // Presets: perspective, orthographic, blend, short-f, long-f, vanishing-point, near-far,
 //          depth, behind-eye, eye-plane, negative-f, f-zero, near-after-far.
-// Files: projections.cpp the demo (parameters, the meshes, the two views, the maths
-//        once per frame, the probe's hooks, --report); scene.cpp the scene through a matrix and
-//        the outside view's construction; panel.cpp the panel and the pixel probe's readout;
-//        rig.hpp the parameters, the eye's frame and the per-frame maths that both read.
+// Files: projections.cpp the demo (parameters, the meshes, the two views and their captions, the
+//        probe's hooks); rig.hpp the parameters and the eye's frame, rig.cpp the maths derived
+//        from them once per change; scene.cpp the scene through a matrix and the outside view's
+//        construction; panel.cpp the panel as a record, --report's values, the pixel probe.
 // ============================================================================================
 #include <algorithm>
 #include <cmath>
@@ -43,62 +43,78 @@
 #include "ui/math_names.hpp"
 #include "ui/widgets.hpp"
 
-using namespace projections;
-using ms::ui::num;
-using ms::i18n::format;
-using ms::i18n::tr;
+namespace ms::projections {
 
-namespace {
+using i18n::format;
+using i18n::tr;
 
-ms::json::Value projectedJson(const mm::Projected& p) {
-    ms::json::Value v = ms::json::Value::object();
-    v["status"] = mm::caseKey(p.status);
-    v["homogeneous"] = p.posHomogeneous;
-    if (p.divided) v["divided"] = p.posProjected;
-    return v;
-}
-}  // namespace
-
-class Projections : public ms::Demo {
+class Projections : public Demo {
 public:
-    void declareParams(ms::Params& p) override;
+    void declareParams(Params& p) override;
     void init() override;
-    void paramsChanged() override;
-    void render(const ms::Frame& frame) override;
-    ms::Pane probePane(const ms::Frame& f) const override { return f.pane(2, 1, 1); }
+    // Once per change of a parameter or of the frame's size (the image view's aspect).
+    void paramsChanged() override { maths_ = deriveMaths(rig_, frame().pane(2, 1, 1).aspect); }
+    void render(const Frame& frame) override;
+    Pane probePane(const Frame& f) const override { return f.pane(2, 1, 1); }
     // The framework's probe (a click, --probe X,Y, probe_x/probe_y): a pixel of the image view
     // taken back through the projection.
-    ms::ProbeReadout measureProbe(const ms::ProbeSample& s, const ms::Frame&) override {
+    ProbeReadout measureProbe(const ProbeSample& s, const Frame&) override {
         const PixelProbe pr = measurePixel(s, rig_, maths_);
         return {pixelReadout(pr), pixelProbeJson(pr)};
     }
-    // In a window; offscreen, --probe prints the pixel probe and --report writes it.
-    void drawUi() override { drawPanel(rig_, maths_, windowed() ? probeReadout() : nullptr); }
-    void report(ms::json::Value& v) override;
+    // The panel and --report (keys in docs/03_projections.md), from the derived maths. The pixel
+    // probe's readout is in the panel in a window; offscreen --probe prints it, --report writes it.
+    void describe(panel::Record& r) const override {
+        describeValues(r, rig_, maths_);
+        r.value("meshes", tessellations_);
+        const ProbeReadout* probe = probeReadout();
+        if (probe && !windowed()) r.value("pixel_probe", probe->values);
+        describePanel(r, rig_, maths_, windowed() ? probe : nullptr);
+    }
 
 private:
-    Rig rig_;      // the parameters
-    Maths maths_;  // derived from them and the image view's aspect (paramsChanged)
-    ms::gl::Program* scene_ = nullptr;  // colours
-    ms::gl::Program* depth_ = nullptr;  // the depth buffer, for show_depth
+    void drawImageOverlay(const Pane& outside, const Pane& image);
+
+    Rig rig_;                       // the parameters
+    Maths maths_;                   // derived from them and the image view's aspect (paramsChanged)
+    gl::Program* scene_ = nullptr;  // colours
+    gl::Program* depth_ = nullptr;  // the depth buffer, for show_depth
     SceneMeshes meshes_;
-    ms::json::Value tessellations_ = ms::json::Value::object();  // the meshes' tessellation, for --report
+    json::Value tessellations_ = json::Value::object();  // the meshes' tessellation, for --report
 };
 
 void Projections::declareParams(ms::Params& p) {
     p.addFloat("f", &rig_.f, 1.0f, -2.0f, 6.0f).help("distance of the image plane (i, j) along k").group("Seed");
     p.addBool("orthographic", &rig_.orthographic, false).help("use the orthographic matrix (blend = 1)").group("Seed");
-    p.addFloat("blend", &rig_.blend, 0.0f, 0.0f, 1.0f).label("blend t").help("(1 - t)·perspective + t·orthographic").group("Seed");
-    p.addFloat("fovy", &rig_.fovyDeg, 60.0f, 1.0f, 170.0f).unit("°").help("OpenGL's vertical field of view").group("OpenGL");
+    p.addFloat("blend", &rig_.blend, 0.0f, 0.0f, 1.0f)
+        .label("blend t")
+        .help("(1 - t)·perspective + t·orthographic")
+        .group("Seed");
+    p.addFloat("fovy", &rig_.fovyDeg, 60.0f, 1.0f, 170.0f)
+        .unit("°")
+        .help("OpenGL's vertical field of view")
+        .group("OpenGL");
     p.addFloat("near", &rig_.near, 0.1f, 0.01f, 50.0f).help("near clipping plane (distance)").group("OpenGL");
     p.addFloat("far", &rig_.far, 40.0f, 0.1f, 200.0f).help("far clipping plane (distance)").group("OpenGL");
     p.addFloat("ortho_width", &rig_.orthoWidth, 5.0f, 0.1f, 20.0f).help("width of glOrtho's window").group("OpenGL");
-    p.addVec3("probe", &rig_.probe, {0.6f, 0.4f, 4.0f}, -10.0f, 40.0f).label("probe p").help("a point in the eye's frame (O, i, j, k)").group("Scene");
-    p.addFloat("tilt", &rig_.tiltDeg, 15.0f, -45.0f, 45.0f).unit("°").help("the eye looks down by α: its frame is the world turned by α about i").group("Scene");
-    p.addFloat("rails_yaw", &rig_.railsYawDeg, 0.0f, -60.0f, 60.0f).unit("°").help("turn the rails about j (angle β)").group("Scene");
-    p.addBool("show_depth", &rig_.showDepth, false).help("image view shows the depth buffer (z_ndc + 1) / 2").group("Scene");
+    p.addVec3("probe", &rig_.probe, {0.6f, 0.4f, 4.0f}, -10.0f, 40.0f)
+        .label("probe p")
+        .help("a point in the eye's frame (O, i, j, k)")
+        .group("Scene");
+    p.addFloat("tilt", &rig_.tiltDeg, 15.0f, -45.0f, 45.0f)
+        .unit("°")
+        .help("the eye looks down by α: its frame is the world turned by α about i")
+        .group("Scene");
+    p.addFloat("rails_yaw", &rig_.railsYawDeg, 0.0f, -60.0f, 60.0f)
+        .unit("°")
+        .help("turn the rails about j (angle β)")
+        .group("Scene");
+    p.addBool("show_depth", &rig_.showDepth, false)
+        .help("image view shows the depth buffer (z_ndc + 1) / 2")
+        .group("Scene");
     p.addBool("show_rays", &rig_.showRays, true).help("rays from scene points to the eye").group("Scene");
-    useProbe({.sliders = false, .windowOnly = true});  // probe_x, probe_y: the framework's, in the image view, moved by a click
+    useProbe({.sliders = false,
+              .windowOnly = true});  // probe_x, probe_y: the framework's, in the image view, moved by a click
     // From above and behind the eye: k runs up into the picture.
     camera = {.yawDeg = -165.0f, .pitchDeg = 40.0f, .distance = 7.0f, .target = {0.3f, -0.3f, 2.0f}};
 }
@@ -120,8 +136,10 @@ void Projections::init() {
     // The rails along +k from their start (0, -1, 0.5), sleepers across them.
     ms::geometry::MeshData rails;
     // 42 units long: past the default far plane, where their images are already at the vanishing point.
-    for (float x : {-0.5f, 0.5f}) ms::geometry::appendBox(rails, {x, 0.05f, 21.0f}, {0.08f, 0.1f, 42.0f}, {0.8f, 0.8f, 0.85f});
-    for (int i = 0; i < 42; ++i) ms::geometry::appendBox(rails, {0.0f, 0.0f, 0.5f + float(i)}, {1.4f, 0.04f, 0.18f}, {0.45f, 0.3f, 0.2f});
+    for (float x : {-0.5f, 0.5f})
+        ms::geometry::appendBox(rails, {x, 0.05f, 21.0f}, {0.08f, 0.1f, 42.0f}, {0.8f, 0.8f, 0.85f});
+    for (int i = 0; i < 42; ++i)
+        ms::geometry::appendBox(rails, {0.0f, 0.0f, 0.5f + float(i)}, {1.4f, 0.04f, 0.18f}, {0.45f, 0.3f, 0.2f});
     meshes_.rails.upload(rails);
     tessellations_["rails"] = ms::geometry::tessellation(rails);
     ms::geometry::MeshData grid = ms::geometry::makeGrid(20, 1.0f, glm::vec3(0.36f), glm::vec3(0.5f));
@@ -130,59 +148,49 @@ void Projections::init() {
     tessellations_["grid"] = ms::geometry::tessellation(grid);
 }
 
-// Everything the views and the panel show, from the parameters and the image view's aspect.
-Maths deriveMaths(const Rig& rig, float imageAspect) {
-    Maths m;
-    const float t = rig.blendT();
-    m.seedFocal = mm::seedPerspective(rig.f);  // its status; the matrices from the course's table
-    m.seedFocal.matrix = mm::course().seedPerspective(rig.f);
-    m.seedM = mm::blendProjection(m.seedFocal.matrix, mm::course().seedOrthographic(rig.f), t);
-    m.probeSeed = mm::projectPoint(m.seedM, rig.probe);
-    m.vanishing = mm::vanishingPointInCourse(m.seedM, rig.railsDir());
-    m.image = mm::imageViewMatrix({rig.f, rig.fovyRad(), imageAspect, rig.near, rig.far, rig.orthoWidth, t});
-    m.probeImage = mm::projectPoint(m.image.matrix, rig.probe);
-    // What OpenGL itself computes for p (without the 1/f the image view uses for the blend).
-    m.glPerspective = mm::perspectiveGl(rig.fovyRad(), imageAspect, rig.near, rig.far);
-    const float halfW = 0.5f * rig.orthoWidth, halfH = halfW / imageAspect;
-    m.glOrtho = mm::orthoGl(-halfW, halfW, -halfH, halfH, rig.near, rig.far);
-    m.probeGl = mm::projectPoint(m.gl(t).matrix * mm::seedToGlEye(), rig.probe);
-    m.imageAspect = imageAspect;
-    return m;
-}
-
-// Once per change of a parameter or of the frame's size (the image view's aspect), before the
-// frame's render, panel and --report.
-void Projections::paramsChanged() { maths_ = deriveMaths(rig_, frame().pane(2, 1, 1).aspect); }
-
-void Projections::render(const ms::Frame& frame) {
+void Projections::render(const Frame& frame) {
     // The two views side by side: outside view left, image view right.
-    const ms::Pane outside = frame.pane(2, 1, 0), image = frame.pane(2, 1, 1);
+    const Pane outside = frame.pane(2, 1, 0), image = frame.pane(2, 1, 1);
     const glm::ivec4 &outsideVp = outside.viewport, &imageVp = image.viewport;
     const Rig& rig = rig_;
     const Maths& m = maths_;
 
     // ---- Outside view: the eye, the plane at f, rays, OpenGL's frustum ----
-    const glm::mat4& outsideProj = outside.proj;
     glViewport(outsideVp.x, outsideVp.y, outsideVp.z, outsideVp.w);
-    drawScene(*scene_, meshes_, rig, outsideProj * camera.view());
+    drawScene(*scene_, meshes_, rig, outside.proj * camera.view());
     drawConstruction(gizmos(), rig, m);
-    gizmos().flush(camera.view(), outsideProj, outsideVp, frame.framebuffer);
+    gizmos().flush(camera.view(), outside.proj, outsideVp, frame.framebuffer);
 
     // ---- Image view: the scene through M, on the theme's inset background ----
-    const ms::theme::Theme& theme = gizmos().theme();
+    const theme::Theme& theme = gizmos().theme();
     glClearColor(theme.insetBg.r, theme.insetBg.g, theme.insetBg.b, 1.0f);
-    ms::gl::clearViewport(imageVp, GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    // The captions and marks over the views (framebuffer pixels), drawn by the UI.
-    using Text = ms::gl::OverlayText;
-    ms::gl::Overlay& overlay = gizmos().overlay();
+    gl::clearViewport(imageVp, GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    drawImageOverlay(outside, image);
+    if (!m.image.ok()) return;
+    glViewport(imageVp.x, imageVp.y, imageVp.z, imageVp.w);
+    drawScene(rig.showDepth ? *depth_ : *scene_, meshes_, rig, m.image.matrix * rig.eyeFromWorld());
+    if (m.probeImage.status == mm::ProjectionCase::Ok) gizmos().point(rig.toWorld(rig.probe), kProbeColor, 0.08f);
+    // Gizmos take (view, proj): view = half-turn · eye frame, so proj = M · half-turn⁻¹ (its own inverse).
+    gizmos().flush(mm::seedToGlEye() * rig.eyeFromWorld(), m.image.matrix * mm::seedToGlEye(), imageVp,
+                   frame.framebuffer);
+}
+
+// The views' captions, and over the image view its border, the horizon and the vanishing point
+// (or why there is no image): the framework's overlay, in framebuffer pixels, drawn by the UI.
+void Projections::drawImageOverlay(const Pane& outside, const Pane& image) {
+    using Text = gl::OverlayText;
+    const Maths& m = maths_;
+    const theme::Theme& theme = gizmos().theme();
+    gl::Overlay& overlay = gizmos().overlay();
     const glm::vec2 topLeft = image.ndcToPixel({-1.0f, 1.0f}), bottomRight = image.ndcToPixel({1.0f, -1.0f});
-    // The views' captions in the theme's text colours, on its label box (the scene under them
-    // may be dark in any theme); the orange marks kept visible on its background.
+    // The captions in the theme's text colours on its label box (the scene under them may be dark
+    // in any theme); the orange marks kept visible on its background.
     const glm::vec4 captionColour(theme.textSecondary, 1.0f), hintColour(theme.textDisabled, 1.0f);
     const glm::vec4 warnColour(theme.warning, 1.0f);
     const glm::vec3 markColour = gizmos().ink({1.0f, 0.55f, 0.157f});
     const glm::vec4 markTextColour(gizmos().ink({1.0f, 0.627f, 0.275f}), 1.0f);
-    overlay.text({.at = {float(outside.rect.x), float(outside.rect.y)},
+    const glm::vec2 outsideCorner(float(outside.rect.x), float(outside.rect.y));
+    overlay.text({.at = outsideCorner,
                   .offset = {6, 4},
                   .text = _("outside view"),
                   .color = captionColour,
@@ -199,26 +207,20 @@ void Projections::render(const ms::Frame& frame) {
     if (!m.image.ok()) {
         overlay.text({.at = {topLeft.x, 0.5f * (topLeft.y + bottomRight.y)},
                       .offset = {10, 0},
-                      .text = std::string(_("No image.")) + " " + tr(ms::ui::explain(m.image.status)),
+                      .text = std::string(_("No image.")) + " " + tr(ui::explain(m.image.status)),
                       .color = warnColour,
                       .within = image.rect,
                       .margin = 10,
                       .wrap = true});
         return;
     }
-    glViewport(imageVp.x, imageVp.y, imageVp.z, imageVp.w);
-    drawScene(rig.showDepth ? *depth_ : *scene_, meshes_, rig, m.image.matrix * rig.eyeFromWorld());
-    if (m.probeImage.status == mm::ProjectionCase::Ok) gizmos().point(rig.toWorld(rig.probe), kProbeColor, 0.08f);
-    else
+    if (m.probeImage.status != mm::ProjectionCase::Ok)
         overlay.text({.at = {topLeft.x, bottomRight.y},
                       .offset = {6, -6},
                       .valign = Text::VAlign::Bottom,
-                      .text = format(_("p is not drawn: {1}"), {tr(ms::ui::caseName(m.probeImage.status))}),
+                      .text = format(_("p is not drawn: {1}"), {tr(ui::caseName(m.probeImage.status))}),
                       .color = warnColour});
-    // Gizmos take (view, proj): view = half-turn · eye frame, so proj = M · half-turn⁻¹ (its own inverse).
-    gizmos().flush(mm::seedToGlEye() * rig.eyeFromWorld(), m.image.matrix * mm::seedToGlEye(), imageVp,
-                   frame.framebuffer);
-    const mm::Projected horizon = mm::vanishingPointInCourse(m.image.matrix, rig.toEye({0.0f, 0.0f, 1.0f}));
+    const mm::Projected& horizon = m.horizon;
     if (horizon.status == mm::ProjectionCase::Ok && std::fabs(horizon.posProjected.y) < 1.0f) {
         // The horizon: where every horizontal direction vanishes (the tilt is about i only).
         const float y = image.ndcToPixel({0.0f, horizon.posProjected.y}).y;
@@ -230,9 +232,8 @@ void Projections::render(const ms::Frame& frame) {
                       .text = _("horizon"),
                       .color = markTextColour});
     }
-    const mm::Projected vpNdc = mm::vanishingPointInCourse(m.image.matrix, rig.railsDir());
-    const glm::vec3 v = vpNdc.posProjected;
-    if (vpNdc.status == mm::ProjectionCase::Ok && std::fabs(v.x) < 1.0f && std::fabs(v.y) < 1.0f) {
+    const glm::vec3 v = m.vanishingImage.posProjected;
+    if (m.vanishingImage.status == mm::ProjectionCase::Ok && std::fabs(v.x) < 1.0f && std::fabs(v.y) < 1.0f) {
         const glm::vec2 c = image.ndcToPixel(glm::vec2(v));
         overlay.circle(c, 7.0f, glm::vec4(markColour, 1.0f), 2.0f, 20);
         overlay.text({.at = c,
@@ -245,51 +246,8 @@ void Projections::render(const ms::Frame& frame) {
     }
 }
 
-// --report: the record paramsChanged() derives and the panel draws (keys in docs/03_projections.md).
-void Projections::report(ms::json::Value& v) {
-    const Rig& rig = rig_;
-    const Maths& m = maths_;
-    const float t = rig.blendT();
-    ms::json::Value& seed = v["seed"];
-    seed["t"] = t;
-    seed["M"] = m.seedM;
-    seed["status"] = mm::caseKey(m.seedFocal.status);
-    float eyeBack = 0.0f;
-    if (t > 0.0f && mm::seedBlendEyeBack(rig.f, t, &eyeBack)) seed["eye_back"] = eyeBack;
-    v["probe"] = projectedJson(m.probeSeed);
-    v["probe"]["p"] = rig.probe;
-    ms::json::Value& gl = v["opengl"];
-    const mm::FlaggedMatrix& glm = m.gl(t);
-    gl["matrix_name"] = t == 1.0f ? "glOrtho" : "gluPerspective";
-    gl["status"] = mm::caseKey(glm.status);
-    gl["P"] = glm.matrix;
-    gl["image_aspect"] = m.imageAspect;
-    // cot(fovy/2) = f / h: "focal_from_fovy" is its old key, kept as an alias (docs/report).
-    const float cotHalfFovy = mm::focalFromFovy(rig.fovyRad());
-    gl["cot_half_fovy"] = cotHalfFovy;
-    gl["focal_from_fovy"] = cotHalfFovy;
-    if (t < 1.0f) {
-        const FrustumWindow w = frustumWindow(rig, m);
-        gl["frustum"] = ms::json::Value::object();
-        for (const auto& [key, value] : {std::pair{"left", w.left}, {"right", w.right}, {"bottom", w.bottom}, {"top", w.top},
-                                         {"near", w.near}, {"far", w.far}})
-            gl["frustum"][key] = value;
-    }
-    gl["probe"] = projectedJson(m.probeGl);
-    const mm::Depth d = t == 1.0f ? mm::depthOrtho(rig.probe.z, rig.near, rig.far) : mm::depthPerspective(rig.probe.z, rig.near, rig.far);
-    if (d.valid) {
-        gl["probe"]["z_ndc"] = d.ndc;
-        gl["probe"]["depth"] = d.window;
-    }
-    ms::json::Value& vanish = v["vanishing"];
-    vanish["d"] = rig.railsDir();
-    vanish["status"] = mm::caseKey(m.vanishing.status);
-    if (m.vanishing.status == mm::ProjectionCase::Ok) vanish["point"] = m.vanishing.posProjected;
-    v["image_view"]["status"] = mm::caseKey(m.image.status);
-    v["image_view"]["matrix"] = m.image.matrix;
-    v["meshes"] = tessellations_;
-    if (const ms::ProbeReadout* r = probeReadout()) v["pixel_probe"] = r->values;
-}
+}  // namespace ms::projections
 
+using ms::projections::Projections;
 MATHSYNTH_DEMO(Projections, "projections", N_("Projections"), "1.3", "03_projections",
                N_("Perspective and orthographic matrices, the division by w, vanishing points, OpenGL's frustum"))

@@ -1,7 +1,7 @@
 // mathsynth 1.3 — Projections, the rig: the demo's parameters (the eye's frame tilted by α, the
 // plane at f, OpenGL's fovy, near and far, the rails turned by β), the small formulas that place
-// things in it, and the maths derived from them once per frame. projections.cpp fills them;
-// scene.cpp and panel.cpp read them.
+// things in it, and the maths derived from them once per change (rig.cpp, deriveMaths).
+// projections.cpp fills them; scene.cpp and panel.cpp read them.
 #pragma once
 
 #include <cmath>
@@ -12,9 +12,9 @@
 #include "math/projections.hpp"
 #include "math/transforms.hpp"
 
-namespace mm = ms::math;
+namespace ms::projections {
 
-namespace projections {
+namespace mm = ms::math;
 
 constexpr float kGroundY = -1.0f;                     // the ground plane y = -1
 constexpr glm::vec3 kProbeColor{1.0f, 0.25f, 0.85f};  // p and its image
@@ -47,27 +47,41 @@ struct Rig {
     }
 };
 
-// Everything the views and the panel show, derived from the rig and the image view's aspect
-// once per frame (Projections::paramsChanged).
+// The window on the near plane that gluPerspective describes, in OpenGL's own names
+// (glFrustum(left, right, bottom, top, near, far)): top = near·tan(fovy/2), right = top·aspect.
+struct FrustumWindow {
+    float left = 0.0f, right = 0.0f, bottom = 0.0f, top = 0.0f, near = 0.0f, far = 0.0f;
+};
+
+// Everything the views, the panel, --report and the probe show, derived from the rig and the
+// image view's aspect once per change (Projections::paramsChanged); none of them recomputes it.
 struct Maths {
+    float t = 0.0f;  // the blend: 0 perspective, 1 orthographic
     mm::FlaggedMatrix seedFocal, image, glPerspective, glOrtho;
     glm::mat4 seedM{1.0f};
     mm::Projected probeSeed, probeImage, probeGl, vanishing;
     float imageAspect = 1.0f;
+    // The blended seed's eye, eyeBack = t·f/(1 − t) behind the origin: finite while t < 1.
+    bool eyeFinite = false;
+    float eyeBack = 0.0f;
+    float cotHalfFovy = 0.0f, filmHalfH = 0.0f;  // cot(fovy/2) = f / h, h = f·tan(fovy/2)
+    FrustumWindow frustum;
+    mm::Depth probeDepth;  // z_ndc and the depth of p, as OpenGL's matrix at t gives them
+    // In the image view: where the horizontal directions vanish (the horizon), and the rails.
+    mm::Projected horizon, vanishingImage;
+    glm::mat4 imageInverse{1.0f};  // the image view's matrix inverted (the pixel probe), when image.ok()
+    // The outside view's construction: the plane's half window, OpenGL's frustum in the world
+    // (the NDC cube's corners, when image.ok()), the rays' points and their images through M.
+    float planeHalfW = 0.0f, planeHalfH = 0.0f;
+    glm::vec3 frustumCorners[8] = {};
+    static constexpr int kRays = 5;  // p, and the top front corners of the first two boxes
+    glm::vec3 rayPoints[kRays] = {};
+    mm::Projected rayImages[kRays];
 
     // What OpenGL uses at t: glOrtho at t = 1, else gluPerspective.
-    const mm::FlaggedMatrix& gl(float t) const { return t == 1.0f ? glOrtho : glPerspective; }
+    const mm::FlaggedMatrix& gl() const { return t == 1.0f ? glOrtho : glPerspective; }
 };
 
-// The window on the near plane that gluPerspective describes, in OpenGL's own names
-// (glFrustum(left, right, bottom, top, near, far)): top = near·tan(fovy/2), right = top·aspect.
-// The panel and --report both read it.
-struct FrustumWindow {
-    float left = 0.0f, right = 0.0f, bottom = 0.0f, top = 0.0f, near = 0.0f, far = 0.0f;
-};
-inline FrustumWindow frustumWindow(const Rig& rig, const Maths& m) {
-    const float top = rig.near * std::tan(0.5f * rig.fovyRad()), right = top * m.imageAspect;
-    return {-right, right, -top, top, rig.near, rig.far};
-}
+Maths deriveMaths(const Rig& rig, float imageAspect);
 
-}  // namespace projections
+}  // namespace ms::projections

@@ -1,14 +1,13 @@
 // mathsynth 1.3 — Projections, the scene: the corridor and the rails through a matrix, and the
 // outside view's construction of the projection (the eye, the image plane at f, the rays,
 // OpenGL's frustum, the vanishing point), computed in the eye's frame and drawn in the world.
-#include <cmath>
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/language.hpp"
 #include "scene.hpp"
 
-namespace projections {
+namespace ms::projections {
 
 namespace {
 constexpr glm::vec3 kRayColor{0.95f, 0.85f, 0.35f};
@@ -28,62 +27,55 @@ void drawScene(ms::gl::Program& program, const SceneMeshes& meshes, const Rig& r
     glDisable(GL_CULL_FACE);
 }
 
-// The outside view's geometry of the projection: computed in the eye's frame, drawn in the world.
+// The outside view's geometry of the projection: computed in the eye's frame (deriveMaths), drawn in the world.
 void drawConstruction(ms::gl::Gizmos& g, const Rig& rig, const Maths& m) {
-    const float t = rig.blendT();
-    float eyeBack = 0.0f;
-    const bool eyeFinite = mm::seedBlendEyeBack(rig.f, t, &eyeBack);
-    const glm::vec3 eye = rig.toWorld({0.0f, 0.0f, -eyeBack});
+    const glm::vec3 eye = rig.toWorld({0.0f, 0.0f, -m.eyeBack});
     const char* names[3] = {"i", "j", "k"};
     for (int a = 0; a < 3; ++a) {
         glm::vec3 e(0.0f);
         e[a] = 0.7f;
         g.axis(a, rig.toWorld(glm::vec3(0.0f)), rig.toWorld(e), names[a], 0.015f, 1.2f);  // toWorld is affine
     }
-    if (eyeFinite) {
+    if (m.eyeFinite) {
         g.point(eye, glm::vec3(1.0f), 0.06f);
-        g.label(rig.toWorld({0.0f, -0.3f, -eyeBack}), _("eye"), glm::vec3(1.0f));
+        g.label(rig.toWorld({0.0f, -0.3f, -m.eyeBack}), _("eye"), glm::vec3(1.0f));
     }
     // The image plane z = f, its picture window the size the image view shows.
-    const float perspHalfH = std::fabs(rig.f) * std::tan(0.5f * rig.fovyRad());
-    const float halfH = mm::blendHalfExtent(perspHalfH, 0.5f * rig.orthoWidth / m.imageAspect, t);
-    const float halfW = mm::blendHalfExtent(perspHalfH * m.imageAspect, 0.5f * rig.orthoWidth, t);
+    const float halfW = m.planeHalfW, halfH = m.planeHalfH;
     if (halfH > 0.0f) {
         const glm::mat4 plane = rig.worldFromEye() * glm::translate(glm::mat4(1.0f), {0, 0, rig.f}) *
-                                glm::rotate(glm::mat4(1.0f), glm::half_pi<float>(), {1, 0, 0}) * glm::scale(glm::mat4(1.0f), {halfW, 1.0f, halfH});
+                                glm::rotate(glm::mat4(1.0f), glm::half_pi<float>(), {1, 0, 0}) *
+                                glm::scale(glm::mat4(1.0f), {halfW, 1.0f, halfH});
         g.quad(plane, glm::vec4(0.55f, 0.75f, 1.0f, 0.22f));
-        const glm::vec3 c[4] = {{-halfW, -halfH, rig.f}, {halfW, -halfH, rig.f}, {halfW, halfH, rig.f}, {-halfW, halfH, rig.f}};
+        const glm::vec3 c[4] = {
+            {-halfW, -halfH, rig.f}, {halfW, -halfH, rig.f}, {halfW, halfH, rig.f}, {-halfW, halfH, rig.f}};
         for (int i = 0; i < 4; ++i) g.line(rig.toWorld(c[i]), rig.toWorld(c[(i + 1) % 4]), glm::vec3(0.6f, 0.8f, 1.0f));
         g.label(rig.toWorld(c[2] + glm::vec3(0.0f, 0.2f, 0.0f)), _("plane z = f"), glm::vec3(0.7f, 0.85f, 1.0f));
     }
-    // OpenGL's frustum: the NDC cube's corners taken back to the world through (M·eyeFromWorld)⁻¹.
+    // OpenGL's frustum: the NDC cube's corners in the world.
     if (m.image.ok()) {
-        const glm::mat4 inv = glm::inverse(m.image.matrix * rig.eyeFromWorld());
-        glm::vec3 corner[8];
-        for (int i = 0; i < 8; ++i)
-            corner[i] = mm::divideByW(inv * glm::vec4(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1, 1)).posProjected;
-        const int edges[12][2] = {{0, 1}, {1, 3}, {3, 2}, {2, 0}, {4, 5}, {5, 7}, {7, 6}, {6, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+        const glm::vec3* corner = m.frustumCorners;
+        const int edges[12][2] = {{0, 1}, {1, 3}, {3, 2}, {2, 0}, {4, 5}, {5, 7},
+                                  {7, 6}, {6, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
         for (const auto& e : edges) g.line(corner[e[0]], corner[e[1]], kFrustumColor * (e[1] < 4 ? 1.0f : 0.6f));
         if (rig.near > 0.4f) g.label(corner[3], "near", kFrustumColor);
     }
     // Rays to the eye: the probe, and the top front corners of the first two boxes.
-    const glm::vec3 points[5] = {rig.probe, rig.toEye({-1.55f, 0.6f, 2.65f}), rig.toEye({-2.25f, 0.6f, 2.65f}),
-                                 rig.toEye({1.55f, 0.6f, 2.65f}), rig.toEye({2.25f, 0.6f, 2.65f})};
-    for (int i = 0; i < (rig.showRays ? 5 : 1); ++i) {
-        const mm::Projected q = mm::projectPoint(m.seedM, points[i]);
+    for (int i = 0; i < (rig.showRays ? Maths::kRays : 1); ++i) {
+        const mm::Projected& q = m.rayImages[i];
         const glm::vec3 color = (i == 0 ? kProbeColor : kRayColor) * 0.85f;
-        const glm::vec3 from = rig.toWorld(points[i]);
+        const glm::vec3 from = rig.toWorld(m.rayPoints[i]);
         if (q.divided) {
             const glm::vec3 image = rig.toWorld(q.posProjected);
-            if (eyeFinite) {
+            if (m.eyeFinite) {
                 g.dashedLine(from, eye, color);
                 g.dashedLine(eye, image, color);  // beyond the eye when the point or the plane is behind it
             } else {
                 g.dashedLine(from, image, color);  // orthographic: rays parallel to k
             }
             g.point(image, color, 0.04f);
-        } else if (q.status == mm::ProjectionCase::OnEyePlane && eyeFinite) {
-            g.dashedLine(from, eye, color);  // parallel to the plane: its image runs off to infinity,
+        } else if (q.status == mm::ProjectionCase::OnEyePlane && m.eyeFinite) {
+            g.dashedLine(from, eye, color);             // parallel to the plane: its image runs off to infinity,
             const glm::vec3 centre(0.0f, 0.0f, rig.f);  // along (x, y) on the plane: an arrow shows which way
             g.arrow(rig.toWorld(centre), rig.toWorld(centre + 1.2f * q.runOffDir), color);
         }
@@ -91,7 +83,7 @@ void drawConstruction(ms::gl::Gizmos& g, const Rig& rig, const Maths& m) {
     g.point(rig.toWorld(rig.probe), kProbeColor, 0.08f);
     g.label(rig.toWorld(rig.probe + glm::vec3(0.0f, 0.3f, 0.0f)), "p", kProbeColor);
     // The vanishing point: where the line through the eye parallel to the rails meets the plane.
-    if (m.vanishing.status == mm::ProjectionCase::Ok && eyeFinite) {
+    if (m.vanishing.status == mm::ProjectionCase::Ok && m.eyeFinite) {
         const glm::vec3 vanish = rig.toWorld(m.vanishing.posProjected);
         g.dashedLine(eye, vanish + 2.0f * rig.railsDirWorld(), kVanishColor);
         g.point(vanish, kVanishColor, 0.05f);
@@ -99,4 +91,4 @@ void drawConstruction(ms::gl::Gizmos& g, const Rig& rig, const Maths& m) {
     }
 }
 
-}  // namespace projections
+}  // namespace ms::projections

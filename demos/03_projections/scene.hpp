@@ -9,7 +9,7 @@
 #include "gl/program.hpp"
 #include "rig.hpp"
 
-namespace projections {
+namespace ms::projections {
 
 struct SceneMeshes {
     ms::gl::Mesh corridor, rails, grid;
@@ -17,8 +17,8 @@ struct SceneMeshes {
 
 // The scene through viewProj (world to clip), with `program` (colours or the depth buffer).
 void drawScene(ms::gl::Program& program, const SceneMeshes& meshes, const Rig& rig, const glm::mat4& viewProj);
-// The eye, the image plane at f, the rays, OpenGL's frustum, the vanishing point: computed in the
-// eye's frame, queued on the gizmos in the world.
+// The eye, the image plane at f, the rays, OpenGL's frustum, the vanishing point: derived in the
+// eye's frame (deriveMaths), queued on the gizmos in the world.
 void drawConstruction(ms::gl::Gizmos& g, const Rig& rig, const Maths& m);
 
-}  // namespace projections
+}  // namespace ms::projections

@@ -92,3 +92,18 @@ TEST(Record, AnEmptyActionIsNothing) {
     EXPECT_FALSE(ms::panel::Action::toPreset("a").empty());
     EXPECT_EQ(ms::panel::actionJson({}).kind(), ms::json::Value::Kind::Null);
 }
+
+// The layout hint: the next item beside the last one (the slide's symbols and today's numbers).
+TEST(Record, BesideNextMarksTheLastItemAndReachesTheReport) {
+    Record r;
+    EXPECT_THROW(r.besideNext(22.0f), std::logic_error);  // no item to put anything beside
+    r.symbolicMatrix("M_symbols", "M", {"1", "0", "0", "1"}, 2, 2);
+    r.besideNext(22.0f);
+    r.matrix("M", "", glm::mat4(1.0f), 0, 2, false);
+    ASSERT_EQ(r.items().size(), 2u);
+    EXPECT_EQ(r.items()[0].besideNextEm, 22.0f);
+    EXPECT_EQ(r.items()[1].besideNextEm, 0.0f);  // only the item it was asked for
+    const std::string panel = ms::panel::recordReport(r).dump();
+    EXPECT_NE(panel.find("\"beside_next_em\": 22"), std::string::npos);
+    EXPECT_EQ(panel.find("beside_next_em"), panel.rfind("beside_next_em"));  // once
+}
