@@ -25,9 +25,7 @@
 //        from them once per change; scene.cpp the scene through a matrix and the outside view's
 //        construction; panel.cpp the panel as a record, --report's values, the pixel probe.
 // ============================================================================================
-#include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "app/demo.hpp"
@@ -41,7 +39,6 @@
 #include "rig.hpp"
 #include "scene.hpp"
 #include "ui/math_names.hpp"
-#include "ui/widgets.hpp"
 
 namespace ms::projections {
 
