@@ -81,6 +81,11 @@ void Record::param(Param& param, bool sameLine, float labelEm) {
 
 void Record::value(const std::string& key, json::Value v) { valueSlot(key) = std::move(v); }
 
+void Record::besideNext(float minWidthEm) {
+    if (items_.empty()) throw std::logic_error("panel record: besideNext() before any item");
+    items_.back().besideNextEm = minWidthEm;
+}
+
 void Record::heading(const std::string& key, const std::string& text) { add(Kind::Heading, key, text); }
 
 void Record::formula(const std::string& key, const std::string& text, json::Value value) {
@@ -204,6 +209,7 @@ json::Value recordReport(const Record& record) {
         v["text"] = item.text;
         if (item.value.kind() != json::Value::Kind::Null) v["value"] = item.value;
         if (item.beside) v["beside"] = true;  // a layout hint: on the previous item's line when it fits
+        if (item.besideNextEm > 0.0f) v["beside_next_em"] = item.besideNextEm;
         if (item.kind == Kind::SymbolicMatrix) {
             json::Value& rows = v["cells"];
             rows = json::Value::array();

@@ -111,6 +111,9 @@ struct Item {
     Param* param = nullptr;
     bool sameLine = false;
     float labelEm = 7.0f;
+    // Layout: > 0, the next item goes on this one's line when the panel has at least this many
+    // font heights left after it (the slide's symbols and today's numbers side by side), else below.
+    float besideNextEm = 0.0f;
 };
 
 class Record {
@@ -149,6 +152,9 @@ public:
     void param(Param& param, bool sameLine = false, float labelEm = 7.0f);
     // A value for --report only (values.KEY), beside the items: a flag, an object of cases.
     void value(const std::string& key, json::Value v);
+    // The next item beside the last one, on its line, when `minWidthEm` font heights are left
+    // after it (a layout hint: a narrow panel, or a renderer without it, puts it below).
+    void besideNext(float minWidthEm);
 
     const std::vector<Item>& items() const { return items_; }
     // Every value of the record (items' and value()'s), by key, in the order they were given.

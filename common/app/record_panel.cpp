@@ -138,6 +138,8 @@ Action drawRecord(const Record& record) {
                 ImGui::PopItemWidth();
                 break;
         }
+        if (item.besideNextEm > 0.0f && ImGui::GetContentRegionAvail().x > item.besideNextEm * ImGui::GetFontSize())
+            ImGui::SameLine();
     }
     return used;
 }
