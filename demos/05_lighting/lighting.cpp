@@ -54,7 +54,7 @@
 #include "ui/widgets.hpp"
 
 using namespace ms;
-using namespace lighting;
+using namespace ms::lighting;
 using ui::num;
 
 class Lighting final : public Demo {

@@ -17,7 +17,7 @@
 #include "gl/gizmos.hpp"
 #include "math/lighting.hpp"
 
-namespace lighting {
+namespace ms::lighting {
 
 extern const char* const kPanelNames[4];  // msgids: ambient | diffuse | specular | final
 extern const char* const kTypeNames[3];   // msgids: point, directional, spot
@@ -63,4 +63,4 @@ std::string readout(const Probe& pr, const ms::math::Material& material, std::sp
 // the readout() above, as its "readout".
 ms::json::Value probeJson(const Probe& pr, bool fourPanels, const std::string& readoutText);
 
-}  // namespace lighting
+}  // namespace ms::lighting

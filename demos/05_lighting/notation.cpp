@@ -13,7 +13,7 @@ using namespace ms;
 using ui::num;
 using ui::tuple;
 
-namespace lighting {
+namespace ms::lighting {
 
 // One row per light, one column per LightField: the labels of the light's parameters, the
 // slide's « source » and its symbols (literal msgids, so that they are extracted and translated).
@@ -109,4 +109,4 @@ json::Value linesJson(const std::vector<PanelLine>& lines) {
     return a;
 }
 
-}  // namespace lighting
+}  // namespace ms::lighting

@@ -16,7 +16,7 @@
 using namespace ms;
 using ui::num;
 
-namespace lighting {
+namespace ms::lighting {
 
 const char* const kPanelNames[4] = {N_("ambient C_af"), N_("diffuse C_df"), N_("specular C_sf"), N_("final C_f")};
 const char* const kTypeNames[3] = {N_("point"), N_("directional"), N_("spot")};
@@ -182,4 +182,4 @@ json::Value probeJson(const Probe& pr, bool fourPanels, const std::string& reado
     return v;
 }
 
-}  // namespace lighting
+}  // namespace ms::lighting
