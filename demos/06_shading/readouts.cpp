@@ -122,29 +122,40 @@ void drawConstruction(const PixelReadout& r, const Pane& pane, glm::ivec2 frameb
             framebuffer);
 }
 
-void drawPixelUi(const PixelReadout& r, bool windowed) {
-    ui::heading(_("One triangle: the pixel in the ring"));
-    ui::note(windowed ? _("The ring follows the cursor.") : _("Move it with --set probe_x=U --set probe_y=V (0..1) or --probe X,Y."));
-    for (int i = 0; i < 3; ++i) ui::formula("C" + std::to_string(i + 1) + " = " + ui::tuple(kTriangleColor[i]));
+void describePixel(const PixelReadout& r, bool windowed, panel::Record& p) {
+    p.heading("pixel_heading", _("One triangle: the pixel in the ring"));
+    p.note("pixel_hint", windowed ? _("The ring follows the cursor.")
+                                  : _("Move it with --set probe_x=U --set probe_y=V (0..1) or --probe X,Y."));
+    for (int i = 0; i < 3; ++i) {
+        const std::string name = "C" + std::to_string(i + 1);
+        p.formula("triangle_" + name, name + " = " + ui::tuple(kTriangleColor[i]));
+    }
     if (!r.screen.ok()) {
-        ui::warning(i18n::tr(ui::describe(r.screen.status)));
+        p.warning("screen_lambda_status", i18n::tr(ui::describe(r.screen.status)));
         return;
     }
-    ui::formula(i18n::format(_("screen λ = {1}"), {ui::tuple(r.screen.lambda)}) + (r.inside ? "" : _("   (outside: a λ < 0)")));
-    if (r.corrected.ok()) ui::formula("λi' = (λi / wi) / Σ (λj / wj) = " + ui::tuple(r.corrected.lambda));
-    else ui::warning(i18n::tr(ui::describe(r.corrected.status)));
-    if (r.inside)
-        ui::formula(i18n::format(_("{1}: C = {2}"), {i18n::tr(ui::shadingModeName(r.mode)), ui::tuple(r.expected)}) +
-                    (r.perspectiveCorrect ? _("   with λ'") : _("   with screen λ (noperspective)")));
+    p.formula("screen_lambda", i18n::format(_("screen λ = {1}"), {ui::tuple(r.screen.lambda)}) +
+                                   (r.inside ? "" : _("   (outside: a λ < 0)")));
+    if (r.corrected.ok())
+        p.formula("corrected_lambda", "λi' = (λi / wi) / Σ (λj / wj) = " + ui::tuple(r.corrected.lambda));
     else
-        ui::warning(_("Outside the triangle: a λ < 0, so no fragment is drawn here."));
+        p.warning("corrected_lambda_status", i18n::tr(ui::describe(r.corrected.status)));
+    if (r.inside)
+        p.formula("expected",
+                  i18n::format(_("{1}: C = {2}"), {i18n::tr(ui::shadingModeName(r.mode)), ui::tuple(r.expected)}) +
+                      (r.perspectiveCorrect ? _("   with λ'") : _("   with screen λ (noperspective)")));
+    else
+        p.warning("outside", _("Outside the triangle: a λ < 0, so no fragment is drawn here."));
     const glm::vec3 sum = math::interpolate(lambdaUsed(r), kTriangleColor[0], kTriangleColor[1], kTriangleColor[2]);
-    ui::formula("Σ λi·Ci = " + ui::tuple(sum) +
-                i18n::format(_(",  mean = {1}"), {ui::tuple(math::course().flatMean(kTriangleColor[0], kTriangleColor[1], kTriangleColor[2]))}));
-    if (r.inside) ui::formula(i18n::format(_("rendered pixel = {1}"), {ui::tuple(r.rendered)}));
-    ui::note(r.perspectiveCorrect
-                 ? _("Perspective-correct: λ' are the 3D coordinates of the surface point seen there.")
-                 : _("Screen-linear: λ measured on screen; on a tilted triangle the far half gets too much room."));
+    p.formula("lambda_sum",
+              "Σ λi·Ci = " + ui::tuple(sum) +
+                  i18n::format(_(",  mean = {1}"), {ui::tuple(math::course().flatMean(
+                                                       kTriangleColor[0], kTriangleColor[1], kTriangleColor[2]))}));
+    if (r.inside) p.formula("rendered", i18n::format(_("rendered pixel = {1}"), {ui::tuple(r.rendered)}));
+    p.note("interpolation",
+           r.perspectiveCorrect
+               ? _("Perspective-correct: λ' are the 3D coordinates of the surface point seen there.")
+               : _("Screen-linear: λ measured on screen; on a tilted triangle the far half gets too much room."));
 }
 
 std::string probeText(const PixelReadout& r) {
@@ -182,46 +193,48 @@ MeshReadout readMesh(const math::Triangle& t, int index, size_t triangles, const
     return r;
 }
 
-void drawMeshUi(const MeshReadout& r) {
-    ui::heading(_("The largest triangle on screen"));
-    ui::note(i18n::format(_("Ci: the lighting C_af + C_df + C_sf at vertex i; {1} triangles."), {std::to_string(r.triangles)}));
-    for (size_t i = 0; i < 3; ++i) ui::formula("C" + std::to_string(i + 1) + " = " + ui::tuple(r.vertexColor[i]));
-    ui::formula(i18n::format(_("flat: (C1 + C2 + C3) / 3 = {1}"), {ui::tuple(r.flat)}));
-    ui::formula(i18n::format(_("Gouraud at the centroid, λ = (1/3, 1/3, 1/3): {1}"), {ui::tuple(r.gouraud)}));
-    ui::formula(i18n::format(_("Phong at the centroid: {1}"), {ui::tuple(r.phong)}));
-    ui::formula(i18n::format(_("face normal at the centroid: {1}"), {ui::tuple(r.faceNormal)}));
-    ui::formula(i18n::format(_("provoking vertex (the 3rd): {1}"), {ui::tuple(r.provoking)}));
-}
-
-json::Value toJson(const MeshReadout& r) {
-    json::Value t = json::Value::object();
-    t["index"] = r.index;
-    json::Value& c = t["vertex_colors"];
-    c = json::Value::array();
-    for (const glm::vec3& ci : r.vertexColor) c.push(ci);
-    t["flat"] = r.flat;
-    t["gouraud"] = r.gouraud;
-    t["phong"] = r.phong;
-    t["face_normal"] = r.faceNormal;
-    t["provoking"] = r.provoking;
-    return t;
+void describeMesh(const MeshReadout& r, panel::Record& p) {
+    p.value("largest_triangle.index", r.index);
+    json::Value colors = json::Value::array();
+    for (const glm::vec3& ci : r.vertexColor) colors.push(ci);
+    p.value("largest_triangle.vertex_colors", std::move(colors));
+    p.heading("largest_heading", _("The largest triangle on screen"));
+    p.note("largest_note", i18n::format(_("Ci: the lighting C_af + C_df + C_sf at vertex i; {1} triangles."),
+                                        {std::to_string(r.triangles)}));
+    for (size_t i = 0; i < 3; ++i) {
+        const std::string name = "C" + std::to_string(i + 1);
+        p.formula("largest_" + name, name + " = " + ui::tuple(r.vertexColor[i]));
+    }
+    p.formula("largest_triangle.flat", i18n::format(_("flat: (C1 + C2 + C3) / 3 = {1}"), {ui::tuple(r.flat)}), r.flat);
+    p.formula("largest_triangle.gouraud",
+              i18n::format(_("Gouraud at the centroid, λ = (1/3, 1/3, 1/3): {1}"), {ui::tuple(r.gouraud)}), r.gouraud);
+    p.formula("largest_triangle.phong", i18n::format(_("Phong at the centroid: {1}"), {ui::tuple(r.phong)}), r.phong);
+    p.formula("largest_triangle.face_normal",
+              i18n::format(_("face normal at the centroid: {1}"), {ui::tuple(r.faceNormal)}), r.faceNormal);
+    p.formula("largest_triangle.provoking",
+              i18n::format(_("provoking vertex (the 3rd): {1}"), {ui::tuple(r.provoking)}), r.provoking);
 }
 
 // ---- the slide's interpolation section ---------------------------------------------------
-std::vector<std::string> interpolationLines(const math::Light& light, const math::Material& material) {
+std::vector<PanelLine> interpolationLines(const glm::vec3& d, const math::Material& material) {
     return {
-        _("flat:     C = (C1 + C2 + C3) / 3,  « la couleur moyenne des 3 sommets »"),
-        _("Gouraud:  C(P) = λ1·C1 + λ2·C2 + λ3·C3,  « interpolation des couleurs de chaque sommet en chaque point du triangle » "
-          "(on graphics cards since 1999)"),
-        _("Phong:    « interpolation des couleurs et des normales » (on graphics cards since 2003): "
-          "n(P) = normalize(λ1·n1 + λ2·n2 + λ3·n3) and the colour λ1·C1 + λ2·C2 + λ3·C3, then C(P) = C_af + C_df + C_sf at n(P)"),
-        _("OpenGL flat: the provoking (last) vertex's C3;  face normal: n = normalize((B − A) × (C − A))"),
-        i18n::format(_("d = −direction / ‖direction‖ = {1}: the slide's d, « direction de la source de lumière »"),
-                     {ui::tuple(math::lightDirAt(light, glm::vec3(0.0f)))}),
-        i18n::format(_("C_a = {1} (its own colour, as on the slide)   C_d = {2}   C_s = {3}   α = {4}"),
-                     {ui::tuple(material.ambient), ui::tuple(material.diffuse), ui::tuple(material.specular), ui::num(material.shininess, 1)}),
-        _("Beyond the slide: the colours Ci are the course's model C_af + C_df + C_sf with max(0, n • d), max(0, v • r) and "
-          "C_f bounded to [0, 1]; a vertex's own colour multiplies C_a and C_d"),
+        {"slide_flat", _("flat:     C = (C1 + C2 + C3) / 3,  « la couleur moyenne des 3 sommets »")},
+        {"slide_gouraud", _("Gouraud:  C(P) = λ1·C1 + λ2·C2 + λ3·C3,  « interpolation des couleurs de chaque sommet "
+                            "en chaque point du triangle » (on graphics cards since 1999)")},
+        {"slide_phong", _("Phong:    « interpolation des couleurs et des normales » (on graphics cards since 2003): "
+                          "n(P) = normalize(λ1·n1 + λ2·n2 + λ3·n3) and the colour λ1·C1 + λ2·C2 + λ3·C3, "
+                          "then C(P) = C_af + C_df + C_sf at n(P)")},
+        {"opengl_flats",
+         _("OpenGL flat: the provoking (last) vertex's C3;  face normal: n = normalize((B − A) × (C − A))")},
+        {"slide_d",
+         i18n::format(_("d = −direction / ‖direction‖ = {1}: the slide's d, « direction de la source de lumière »"),
+                      {ui::tuple(d)})},
+        {"material", i18n::format(_("C_a = {1} (its own colour, as on the slide)   C_d = {2}   C_s = {3}   α = {4}"),
+                                  {ui::tuple(material.ambient), ui::tuple(material.diffuse),
+                                   ui::tuple(material.specular), ui::num(material.shininess, 1)})},
+        {"beyond_slide", _("Beyond the slide: the colours Ci are the course's model C_af + C_df + C_sf with "
+                           "max(0, n • d), max(0, v • r) and C_f bounded to [0, 1]; a vertex's own colour multiplies "
+                           "C_a and C_d")},
     };
 }
 
@@ -239,10 +252,9 @@ json::Value toJson(const WorkCount& w) {
     v["triangles"] = w.triangles;
     json::Value& modes = v["modes"];
     modes = json::Value::object();
-    const char* const keys[math::kShadingModeCount] = {"flat", "gouraud", "phong", "provoking", "face_normal"};  // the programs' names
     for (int m = 0; m < math::kShadingModeCount; ++m) {
         if (w.fragments[size_t(m)] < 0) continue;
-        json::Value& e = modes[keys[m]];
+        json::Value& e = modes[kModeKeys[m]];
         e["fragments"] = w.fragments[size_t(m)];
         e["per"] = lightsPerFragment(math::ShadingMode(m)) ? "fragment" : "vertex";
         e["evaluations"] = evaluations(w, math::ShadingMode(m));
@@ -250,35 +262,43 @@ json::Value toJson(const WorkCount& w) {
     return v;
 }
 
-void drawCostUi(const ModeTimers& timers, const WorkCount* work, bool windowed) {
-    ui::heading(_("Cost: « gourmand en puissance de calcul »"));
+void describeCost(const ModeTimers& timers, const WorkCount* work, bool windowed, panel::Record& p) {
+    p.heading("cost_heading", _("Cost: « gourmand en puissance de calcul »"));
     if (work) {
         for (int m = 0; m < math::kShadingModeCount; ++m) {
             const long n = evaluations(*work, math::ShadingMode(m));
             if (n < 0) continue;
             const std::string mode = i18n::tr(ui::shadingModeName(math::ShadingMode(m)));
-            ui::formula(lightsPerFragment(math::ShadingMode(m))
-                            ? i18n::format(_("{1}: the model computed {2} times, once per fragment drawn"), {mode, std::to_string(n)})
-                            : i18n::format(_("{1}: the model computed {2} times, once per vertex ({3} triangles × 3)"),
-                                           {mode, std::to_string(n), std::to_string(work->triangles)}));
+            p.formula(std::string("work_") + kModeKeys[m],
+                      lightsPerFragment(math::ShadingMode(m))
+                          ? i18n::format(_("{1}: the model computed {2} times, once per fragment drawn"),
+                                         {mode, std::to_string(n)})
+                          : i18n::format(_("{1}: the model computed {2} times, once per vertex ({3} triangles × 3)"),
+                                         {mode, std::to_string(n), std::to_string(work->triangles)}));
         }
-        const long g = evaluations(*work, math::ShadingMode::Gouraud), p = evaluations(*work, math::ShadingMode::Phong);
-        if (g > 0 && p >= 0)
-            ui::formula(i18n::format(_("Phong / Gouraud = {1} / {2} = {3}× the work of the lighting model"),
-                                     {std::to_string(p), std::to_string(g), ui::num(float(double(p) / double(g)), 1)}));
-        ui::note(_("Counted this frame: the vertices each draw sends, and its fragments that reach the image (GL_SAMPLES_PASSED)."));
+        const long g = evaluations(*work, math::ShadingMode::Gouraud),
+                   ph = evaluations(*work, math::ShadingMode::Phong);
+        if (g > 0 && ph >= 0)
+            p.formula("work_ratio",
+                      i18n::format(_("Phong / Gouraud = {1} / {2} = {3}× the work of the lighting model"),
+                                   {std::to_string(ph), std::to_string(g), ui::num(float(double(ph) / double(g)), 1)}));
+        p.note("work_counted", _("Counted this frame: the vertices each draw sends, and its fragments that reach the "
+                                 "image (GL_SAMPLES_PASSED)."));
     }
     if (!windowed) {
-        ui::note(_("GPU time per mode (timer queries) is shown in a window; offscreen, --bench prints it."));
+        p.note("time_offscreen",
+               _("GPU time per mode (timer queries) is shown in a window; offscreen, --bench prints it."));
         return;
     }
-    ui::note(_("Median of the last 16 timed frames (one in 32): timer query | draw between two glFinish."));
+    p.note("time_median",
+           _("Median of the last 16 timed frames (one in 32): timer query | draw between two glFinish."));
     for (int m = 0; m < math::kShadingModeCount; ++m)
         if (!timers[m].empty())
-            ui::formula(i18n::format(_("{1}: {2} ms | {3} ms"), {i18n::tr(ui::shadingModeName(math::ShadingMode(m))),
-                                                                ui::num(float(timers[m].queryMedianMs()), 2),
-                                                                ui::num(float(timers[m].finishMedianMs()), 2)}));
-    ui::note(_("llvmpipe's timer queries do not isolate one draw; the glFinish time does."));
+            p.formula(std::string("time_") + kModeKeys[m],
+                      i18n::format(_("{1}: {2} ms | {3} ms"), {i18n::tr(ui::shadingModeName(math::ShadingMode(m))),
+                                                               ui::num(float(timers[m].queryMedianMs()), 2),
+                                                               ui::num(float(timers[m].finishMedianMs()), 2)}));
+    p.note("time_llvmpipe", _("llvmpipe's timer queries do not isolate one draw; the glFinish time does."));
 }
 
 std::vector<BenchRow> benchRows(const ModeTimers& timers) {

@@ -1,6 +1,7 @@
 // Chapter 3.3 — what the shading demo's panel shows, computed once: the probed pixel of the
 // single triangle (its λ, λ' and colour) and the largest triangle of a mesh shaded every way.
-// Each readout comes from one function; the panel, --probe and --report all show that record.
+// Each readout comes from one function, and one describe* function writes it into the panel
+// record (app/record.hpp) that the panel and --report draw; --probe prints the same readout.
 // And the cost of each mode, from its GPU timer: the panel's medians and the --bench rows.
 #pragma once
 
@@ -21,6 +22,11 @@
 #include "math/lighting.hpp"
 
 namespace ms::shading {
+
+// Each mode's name in files and keys: its program (shaders/06_shading/NAME.vert|frag), --report's
+// panels and cost.modes, the panel record's keys.
+inline constexpr const char* kModeKeys[math::kShadingModeCount] = {"flat", "gouraud", "phong", "provoking",
+                                                                   "face_normal"};
 
 // The single-triangle view: a large counter-clockwise triangle in the plane z = 0, with one
 // colour per vertex (the demo tilts it so that its vertices have different w).
@@ -52,7 +58,7 @@ struct PixelReadout {
 // `world`: the triangle as lit (world space); `mvp` takes its model-space corners to clip space.
 PixelReadout readPixel(const ProbeSample& sample, const glm::mat4& mvp, const math::Triangle& world, math::ShadingMode mode,
                        bool perspectiveCorrect, const math::VertexShade& shade);
-void drawPixelUi(const PixelReadout& r, bool windowed);
+void describePixel(const PixelReadout& r, bool windowed, panel::Record& record);
 // In the scene, over the probed pixel: the lines Pi → λ·P (the three sub-triangles, whose areas
 // are the λ) ending at a small ring at λ·P, and a diamond at the projected 3D point λ'·(A, B, C).
 // Right λ and λ' put both on the probe; a wrong one moves them. Drawn only over the triangle.
@@ -68,13 +74,17 @@ struct MeshReadout {
     glm::vec3 flat{0.0f}, gouraud{0.0f}, phong{0.0f}, faceNormal{0.0f}, provoking{0.0f};
 };
 MeshReadout readMesh(const math::Triangle& largest, int index, size_t triangles, const math::VertexShade& shade);
-void drawMeshUi(const MeshReadout& r);
-json::Value toJson(const MeshReadout& r);
+// Its lines, and their numbers as values.largest_triangle (index, vertex_colors, flat, ...).
+void describeMesh(const MeshReadout& r, panel::Record& record);
 
 // The slide's interpolation section: the three renderings in its words (what each interpolates,
 // since when graphics cards do it), the light's d, and one line for each place the suite goes
-// beyond the slide. Each line is translated; the panel draws them, --report writes them.
-std::vector<std::string> interpolationLines(const math::Light& light, const math::Material& material);
+// beyond the slide. Each line is translated, under its record key; `d` is the slide's d.
+struct PanelLine {
+    const char* key;
+    std::string text;
+};
+std::vector<PanelLine> interpolationLines(const glm::vec3& d, const math::Material& material);
 
 // The work of each mode's draw, counted (the `cost` preset, count_work): how many times it
 // computes the lighting model. Flat and Gouraud compute it once per vertex drawn, Phong and the
@@ -93,7 +103,7 @@ json::Value toJson(const WorkCount& w);
 // (in a window) and the --bench rows, the median over every timed frame; and, when counted,
 // the work above (a window and offscreen alike: counts, unlike times, are the same everywhere).
 using ModeTimers = gl::GpuTimer[math::kShadingModeCount];
-void drawCostUi(const ModeTimers& timers, const WorkCount* work, bool windowed);
+void describeCost(const ModeTimers& timers, const WorkCount* work, bool windowed, panel::Record& record);
 std::vector<BenchRow> benchRows(const ModeTimers& timers);
 
 }  // namespace ms::shading

@@ -24,12 +24,14 @@
  *  the cursor (offscreen: --probe X,Y prints λ, λ', the C++ colour and the rendered pixel).
  *  Presets: three-modes, coarse-highlight, fine-mesh, cost, opengl-flats, torus-normals, triangle,
  *           triangle-linear, triangle-flat
- *  Files: this one (parameters, the passes, the panel), presets.ini (the presets) and readouts.cpp (each value
- *  the panel shows, computed once for the panel, --probe, --report and --bench).
+ *  Files: this one (parameters, the derived state, the passes, the panel record), presets.ini (the
+ *  presets) and readouts.cpp (each value the panel shows, computed once for the panel, --probe,
+ *  --report and --bench, and written into the record).
  ********************************************************************************************/
 #include <algorithm>
 #include <glm/gtc/matrix_transform.hpp>
 #include <imgui.h>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,7 +49,6 @@
 #include "math/transforms.hpp"
 #include "readouts.hpp"
 #include "ui/widgets.hpp"
-#include "ui/theme_style.hpp"
 
 using namespace ms;
 using math::ShadingMode;
@@ -61,7 +62,6 @@ constexpr int kFlatUnit = 1;     // ... and of `flatColors` (flat_mean's, comput
 const ShadingMode kCourse[3] = {ShadingMode::FlatMean, ShadingMode::Gouraud, ShadingMode::Phong};
 const ShadingMode kFlats[3] = {ShadingMode::FlatMean, ShadingMode::FlatProvoking, ShadingMode::FlatFaceNormal};
 const char* const kPanelTitle[math::kShadingModeCount] = {N_("flat (mean)"), N_("Gouraud"), N_("Phong"), N_("provoking"), N_("face normal")};
-const char* const kModeFiles[math::kShadingModeCount] = {"flat", "gouraud", "phong", "provoking", "face_normal"};
 }  // namespace
 
 class Shading final : public Demo {
@@ -101,9 +101,27 @@ public:
         overlay_ = &loadProgram("overlay.vert", "overlay.frag");  // wireframe and λ iso-lines
     }
 
+    // Everything render, the panel, --report and the probe read, derived once per change of the
+    // parameters or the camera (the aimed light and the largest triangle follow the camera).
+    void paramsChanged() override {
+        rebuildMeshIfNeeded();
+        State& d = d_;
+        d.model = model();
+        d.facing =
+            scene_ == 2 ? 0 : geometry::largestFacingTriangle(soup_.triangles, camera.projection(1.0f) * camera.view());
+        d.light = light(soup_.triangles[size_t(d.facing)]);
+        d.d = math::lightDirAt(d.light, glm::vec3(0.0f));
+        d.shade = shading::courseModel(material_, d.light, camera.eye(), lit_);
+        d.world = geometry::transformed(soup_.triangles.front(), d.model);
+        if (scene_ != 2)
+            d.largest = shading::readMesh(soup_.triangles[size_t(d.facing)], d.facing, soup_.triangles.size(), d.shade);
+        // ./run exercise flat_mean: each triangle's colour from the course table's flatMean (C++).
+        d.flatFromCpu = math::course().flatMean.plugged();
+        if (d.flatFromCpu) flatColors_.upload(shading::flatTexels(soup_.triangles, d.shade));
+    }
+
     void render(const Frame& f) override {
         ++frameNo_;
-        rebuildMeshIfNeeded();
         work_ = {soup_.mesh.vertices.size(), soup_.triangles.size(), {-1, -1, -1, -1, -1}};
         for (int i = 0; i < panelCount(); ++i) drawPanel(panelMode(i), paneOf(f, i), f);
     }
@@ -115,49 +133,51 @@ public:
         return scene_ == 2 ? "" : _("--probe reads the triangle view (allowed with --set scene=triangle or --preset triangle)");
     }
     ProbeReadout measureProbe(const ProbeSample& s, const Frame& f) override {
-        const math::Triangle world = geometry::transformed(soup_.triangles.front(), model());
-        pixel_ = shading::readPixel(s, s.pane.proj * f.view * model(), world, ShadingMode(shading_), perspectiveCorrect_, courseModel());
+        pixel_ = shading::readPixel(s, s.pane.proj * f.view * d_.model, d_.world, ShadingMode(shading_),
+                                    perspectiveCorrect_, d_.shade);
         if (s.shown) markProbe(s.pixel);
         shading::drawConstruction(pixel_, s.pane, f.framebuffer, gizmos());  // λ·P and λ'·(A, B, C) in the scene
         return {shading::probeText(pixel_), shading::toJson(pixel_)};
     }
 
-    void drawUi() override {
-        rebuildMeshIfNeeded();
-        if (countWork_) shading::drawCostUi(timers_, &work_, windowed());  // the `cost` preset: its counts first, in view
-        if (scene_ == 2) shading::drawPixelUi(pixel_, windowed());
-        else drawMeshUi();
-        ui::heading(_("L'interpolation de couleurs"));
-        ui::note(_("A graphics card knows colours only at the vertices: inside a triangle it interpolates."));
-        ui::formula("P = λ1·A + λ2·B + λ3·C,   λ1 + λ2 + λ3 = 1");
-        for (const std::string& line : shading::interpolationLines(light(), material())) ui::formula(line);
-        if (!countWork_) shading::drawCostUi(timers_, nullptr, windowed());
-    }
+    // The panel and --report (keys in docs/06_shading.md): the meshes' tessellation, the light,
+    // the slide's lines, then the records: the cost (count_work), the probed pixel's λ (the
+    // triangle) or the largest triangle's colours (mesh scenes). The values first, in the
+    // report's order; the items after, in the panel's.
+    void describe(panel::Record& r) const override {
+        const std::vector<shading::PanelLine> lines = shading::interpolationLines(d_.d, material_);
+        r.value("mesh.scene", std::vector<const char*>{"sphere", "torus", "triangle"}[size_t(scene_)]);
+        r.value("mesh.segments", scene_ == 2 ? json::Value() : json::Value(segments_));
+        r.value("mesh.vertices", vertices_.size());
+        r.value("mesh.triangles", soup_.triangles.size());
+        r.value("mesh.soup_vertices", soup_.mesh.vertices.size());
+        json::Value modes = json::Value::array();
+        for (int i = 0; i < panelCount(); ++i) modes.push(shading::kModeKeys[int(panelMode(i))]);
+        r.value("panels", std::move(modes));
+        r.value("light.direction", d_.light.direction);  // where it travels (the old key)
+        r.value("light.d", d_.d);                        // the slide's d, towards the source
+        json::Value texts = json::Value::array();
+        for (const shading::PanelLine& line : lines) texts.push(line.text);
+        r.value("panel_lines", std::move(texts));
+        if (countWork_) r.value("cost", shading::toJson(work_));
+        r.value("material.C_a", material_.ambient);
+        r.value("material.C_d", material_.diffuse);
+        r.value("material.C_s", material_.specular);
+        r.value("material.alpha", material_.shininess);
 
-    // --report: the meshes' tessellation, the light, and the panel's records: the largest
-    // triangle's colours (mesh scenes) or the probed pixel's λ (the triangle); keys in docs/06_shading.md.
-    void report(json::Value& v) override {
-        rebuildMeshIfNeeded();
-        json::Value& mesh = v["mesh"];
-        mesh["scene"] = std::vector<const char*>{"sphere", "torus", "triangle"}[size_t(scene_)];
-        mesh["segments"] = scene_ == 2 ? json::Value() : json::Value(segments_);
-        mesh["vertices"] = vertices_.size();
-        mesh["triangles"] = soup_.triangles.size();
-        mesh["soup_vertices"] = soup_.mesh.vertices.size();
-        json::Value& modes = v["panels"];
-        modes = json::Value::array();
-        for (int i = 0; i < panelCount(); ++i) modes.push(kModeFiles[int(panelMode(i))]);
-        v["light"]["direction"] = light().direction;                          // where it travels (the old key)
-        v["light"]["d"] = math::lightDirAt(light(), glm::vec3(0.0f));          // the slide's d, towards the source
-        v["panel_lines"] = json::Value::array();
-        for (const std::string& line : shading::interpolationLines(light(), material())) v["panel_lines"].push(line);
-        if (countWork_) v["cost"] = shading::toJson(work_);
-        v["material"]["C_a"] = material().ambient;
-        v["material"]["C_d"] = material_.diffuse;
-        v["material"]["C_s"] = material_.specular;
-        v["material"]["alpha"] = material_.shininess;
-        if (const ProbeReadout* r = probeReadout()) v["probe"] = r->values;
-        else if (!soup_.triangles.empty()) v["largest_triangle"] = shading::toJson(meshReadout());
+        if (countWork_)
+            shading::describeCost(timers_, &work_, windowed(), r);  // the `cost` preset: its counts first, in view
+        if (scene_ == 2)
+            shading::describePixel(pixel_, windowed(), r);
+        else
+            describeMesh(r);
+        r.heading("interpolation_heading", _("L'interpolation de couleurs"));
+        r.note("interpolation_note",
+               _("A graphics card knows colours only at the vertices: inside a triangle it interpolates."));
+        r.formula("barycentric", "P = λ1·A + λ2·B + λ3·C,   λ1 + λ2 + λ3 = 1");
+        for (const shading::PanelLine& line : lines) r.formula(line.key, line.text);
+        if (!countWork_) shading::describeCost(timers_, nullptr, windowed(), r);
+        if (const ProbeReadout* probe = probeReadout()) r.value("probe", probe->values);
     }
 
     // --bench: each mode's draw, median over every timed frame (one in GpuTimer::kEvery).
@@ -196,12 +216,12 @@ private:
     // The one light: directional, Light's I_a = I_d = I_s = 1 (constants of the programs, not
     // parameters: modeProgram), its direction as set ...
     static math::Light fixedLight() { math::Light l; l.type = math::LightType::Directional; return l; }
-    // ... or aimed so that r = v at the facing triangle's centroid.
-    math::Light light() const {
+    // ... or aimed so that r = v at the centroid of `facing`, the largest triangle on screen.
+    math::Light light(const math::Triangle& facing) const {
         math::Light l = fixedLight();
         l.direction = glm::length(lightDir_) > 1e-4f ? glm::normalize(lightDir_) : glm::vec3(0, 0, -1);
         if (aimHighlight_ && scene_ != 2) {
-            const math::Triangle& t = soup_.triangles[size_t(facingTriangle())];
+            const math::Triangle& t = facing;
             const glm::vec3 centroid = (t[0].position + t[1].position + t[2].position) / 3.0f;
             const math::InterpolatedNormal n =
                 math::interpolateNormalInCourse(glm::vec3(math::kThird), t[0].normal, t[1].normal, t[2].normal, {0, 0, 1});
@@ -211,14 +231,9 @@ private:
         return l;
     }
 
-    const math::Material& material() const { return material_; }
-
-    int facingTriangle() const { return geometry::largestFacingTriangle(soup_.triangles, camera.projection(1.0f) * camera.view()); }
-    math::VertexShade courseModel() const { return shading::courseModel(material(), light(), camera.eye(), lit_); }
-
     void setLightingUniforms(gl::Program& p) const {
-        const math::Light lights[] = {light()};
-        gl::setLightingUniforms(p, material(), lights, math::LightingOptions{});  // the lighting demo's upload
+        const math::Light lights[] = {d_.light};
+        gl::setLightingUniforms(p, material_, lights, math::LightingOptions{});  // the lighting demo's upload
     }
 
     // One program per mode (shaders/06_shading/<mode>.vert|frag around shading_vert|frag.glsl), in
@@ -230,7 +245,7 @@ private:
         const math::Light lights[] = {fixedLight()};
         const std::string defines = gl::lightingDefines(lights, math::LightingOptions{}) + gl::lightIntensityDefines(lights) +
                                     "#define PERSPECTIVE_CORRECT " + (perspectiveCorrect_ ? "1" : "0") + "\n";
-        const std::string file = kModeFiles[int(mode)];
+        const std::string file = shading::kModeKeys[int(mode)];
         return loadProgram(file + ".vert", file + ".frag", defines);
     }
 
@@ -249,7 +264,7 @@ private:
     void drawPanel(ShadingMode mode, const Pane& pane, const Frame& f) {
         const glm::mat4& proj = pane.proj;
         const glm::ivec4& vp = pane.viewport;
-        const glm::mat4 m = model();
+        const glm::mat4& m = d_.model;
         glViewport(vp.x, vp.y, vp.z, vp.w);
         // Closed meshes: their back faces are hidden anyway, do not shade them (the soup is
         // counter-clockwise seen from outside). The single triangle stays two-sided.
@@ -258,12 +273,8 @@ private:
         gl::Program& program = modeProgram(mode);
         useMeshProgram(program, m, proj * f.view);
         setLightingUniforms(program);
-        // ./run exercise flat_mean: each triangle's colour from the course table's flatMean (C++).
-        const bool flatFromCpu = mode == ShadingMode::FlatMean && math::course().flatMean.plugged();
-        if (flatFromCpu) {
-            flatColors_.upload(shading::flatTexels(soup_.triangles, courseModel()));
-            flatColors_.bind(kFlatUnit);
-        }
+        const bool flatFromCpu = mode == ShadingMode::FlatMean && d_.flatFromCpu;  // ./run exercise flat_mean
+        if (flatFromCpu) flatColors_.bind(kFlatUnit);
         if (mode == ShadingMode::FlatMean) {
             program.set("flatFromCpu", flatFromCpu);
             program.set("flatColors", kFlatUnit);
@@ -298,13 +309,14 @@ private:
             for (const geometry::Vertex& v : vertices_)
                 gizmos().line(v.position, v.position + 0.18f * v.normal, {0.3f, 0.9f, 1.0f});
         if (aimHighlight_ && lightArrow_ && scene_ != 2) {
-            const glm::vec3 d = -light().direction;
+            const glm::vec3 d = -d_.light.direction;
             gizmos().arrow(1.8f * d, 1.2f * d, kLightColor, 0.015f);
         }
         gizmos().flush(f.view, proj, vp, f.framebuffer);
         const glm::ivec4& r = pane.rect;
         if (panelCount() > 1)
-            gizmos().screenLabels().push_back({{r.x + r.z * 0.5f, r.y + 16.0f}, r, _(kPanelTitle[int(mode)]), glm::vec4(ms::ui::currentTheme().text, 1.0f)});  // the theme's text: dark on a light ground
+            gizmos().screenLabels().push_back({{r.x + r.z * 0.5f, r.y + 16.0f}, r, _(kPanelTitle[int(mode)]),
+                                               glm::vec4(gizmos().theme().text, 1.0f)});  // dark on a light ground
     }
 
     // ---- the single triangle: a ring around the probed pixel (ImGui's, over the scene) -----
@@ -315,20 +327,27 @@ private:
     }
 
     // ---- a mesh: its largest triangle on screen -------------------------------------------
-    shading::MeshReadout meshReadout() const {
-        const int i = facingTriangle();
-        return shading::readMesh(soup_.triangles[size_t(i)], i, soup_.triangles.size(), courseModel());
+    void describeMesh(panel::Record& r) const {
+        shading::describeMesh(*d_.largest, r);
+        if (aimHighlight_)
+            r.note("aim_note",
+                   _("The light is aimed so that v • r = 1 at this centroid: Phong lights the peak, Gouraud sees "
+                     "only the vertices."));
+        if (normals_ && int(vertices_.size()) > kMaxArrowVertices)
+            r.warning("too_many_arrows", _("Too many vertices for normal arrows: lower segments."));
     }
 
-    void drawMeshUi() {
-        if (soup_.triangles.empty()) return;
-        shading::drawMeshUi(meshReadout());
-        if (aimHighlight_)
-            ui::note(_("The light is aimed so that v • r = 1 at this centroid: Phong lights the peak, Gouraud sees "
-                       "only the vertices."));
-        if (normals_ && int(vertices_.size()) > kMaxArrowVertices)
-            ui::warning(_("Too many vertices for normal arrows: lower segments."));
-    }
+    // The state derived from the parameters and the camera (paramsChanged): every hook reads it.
+    struct State {
+        glm::mat4 model{1.0f};
+        int facing = 0;           // the largest triangle on screen (mesh scenes): its index in the soup
+        math::Light light;        // the one light, as set or aimed
+        glm::vec3 d{0.0f};        // the slide's d, towards the source
+        math::VertexShade shade;  // the course's model at a vertex (shading::courseModel)
+        math::Triangle world;     // the single triangle as lit, in world space (the probe's)
+        std::optional<shading::MeshReadout> largest;  // mesh scenes: the largest triangle shaded every way
+        bool flatFromCpu = false;                     // flat_mean's colours come from C++ (flatColors_)
+    };
 
     int scene_ = 0, layout_ = 1, shading_ = 2, segments_ = 16;
     bool wireframe_ = false, normals_ = false, lambdaLines_ = false, lightArrow_ = true, aimHighlight_ = false;
@@ -340,6 +359,7 @@ private:
     gl::Program* overlay_ = nullptr;
     gl::Mesh mesh_;
     gl::BufferTexture corners_, flatColors_;  // the soup's corners (samplerBuffer `corners`); flat_mean's colours
+    State d_;
     glm::ivec2 builtKey_{-1, -1};
     geometry::TriangleSoup soup_;
     std::vector<geometry::Vertex> vertices_;  // the indexed mesh's, for the normal arrows
