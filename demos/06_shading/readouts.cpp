@@ -193,7 +193,7 @@ MeshReadout readMesh(const math::Triangle& t, int index, size_t triangles, const
     return r;
 }
 
-void describeMesh(const MeshReadout& r, panel::Record& p) {
+void describeMesh(const MeshReadout& r, bool aimed, bool tooManyArrows, panel::Record& p) {
     p.value("largest_triangle.index", r.index);
     json::Value colors = json::Value::array();
     for (const glm::vec3& ci : r.vertexColor) colors.push(ci);
@@ -213,6 +213,10 @@ void describeMesh(const MeshReadout& r, panel::Record& p) {
               i18n::format(_("face normal at the centroid: {1}"), {ui::tuple(r.faceNormal)}), r.faceNormal);
     p.formula("largest_triangle.provoking",
               i18n::format(_("provoking vertex (the 3rd): {1}"), {ui::tuple(r.provoking)}), r.provoking);
+    if (aimed)
+        p.note("aim_note", _("The light is aimed so that v • r = 1 at this centroid: Phong lights the peak, "
+                             "Gouraud sees only the vertices."));
+    if (tooManyArrows) p.warning("too_many_arrows", _("Too many vertices for normal arrows: lower segments."));
 }
 
 // ---- the slide's interpolation section ---------------------------------------------------
@@ -236,6 +240,20 @@ std::vector<PanelLine> interpolationLines(const glm::vec3& d, const math::Materi
                            "max(0, n • d), max(0, v • r) and C_f bounded to [0, 1]; a vertex's own colour multiplies "
                            "C_a and C_d")},
     };
+}
+
+void describeInterpolation(const std::vector<PanelLine>& lines, panel::Record& p) {
+    p.heading("interpolation_heading", _("L'interpolation de couleurs"));
+    p.note("interpolation_note",
+           _("A graphics card knows colours only at the vertices: inside a triangle it interpolates."));
+    p.formula("barycentric", "P = λ1·A + λ2·B + λ3·C,   λ1 + λ2 + λ3 = 1");
+    for (const PanelLine& line : lines) p.formula(line.key, line.text);
+}
+
+json::Value linesJson(const std::vector<PanelLine>& lines) {
+    json::Value texts = json::Value::array();
+    for (const PanelLine& line : lines) texts.push(line.text);
+    return texts;
 }
 
 // ---- the cost of each mode ---------------------------------------------------------------

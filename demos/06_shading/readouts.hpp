@@ -74,8 +74,9 @@ struct MeshReadout {
     glm::vec3 flat{0.0f}, gouraud{0.0f}, phong{0.0f}, faceNormal{0.0f}, provoking{0.0f};
 };
 MeshReadout readMesh(const math::Triangle& largest, int index, size_t triangles, const math::VertexShade& shade);
-// Its lines, and their numbers as values.largest_triangle (index, vertex_colors, flat, ...).
-void describeMesh(const MeshReadout& r, panel::Record& record);
+// Its lines, and their numbers as values.largest_triangle (index, vertex_colors, flat, ...); a note
+// when the light is `aimed` at its centroid, a warning when there are `tooManyArrows` to draw.
+void describeMesh(const MeshReadout& r, bool aimed, bool tooManyArrows, panel::Record& record);
 
 // The slide's interpolation section: the three renderings in its words (what each interpolates,
 // since when graphics cards do it), the light's d, and one line for each place the suite goes
@@ -85,6 +86,8 @@ struct PanelLine {
     std::string text;
 };
 std::vector<PanelLine> interpolationLines(const glm::vec3& d, const math::Material& material);
+void describeInterpolation(const std::vector<PanelLine>& lines, panel::Record& record);  // the section, lines last
+json::Value linesJson(const std::vector<PanelLine>& lines);  // the texts, in order: --report's "panel_lines"
 
 // The work of each mode's draw, counted (the `cost` preset, count_work): how many times it
 // computes the lighting model. Flat and Gouraud compute it once per vertex drawn, Phong and the

@@ -24,9 +24,8 @@
  *  the cursor (offscreen: --probe X,Y prints λ, λ', the C++ colour and the rendered pixel).
  *  Presets: three-modes, coarse-highlight, fine-mesh, cost, opengl-flats, torus-normals, triangle,
  *           triangle-linear, triangle-flat
- *  Files: this one (parameters, the derived state, the passes, the panel record), presets.ini (the
- *  presets) and readouts.cpp (each value the panel shows, computed once for the panel, --probe,
- *  --report and --bench, and written into the record).
+ *  Files: this one (parameters, the derived state, the passes), presets.ini (the presets) and readouts.cpp (each
+ *  value the panel shows, computed once for the panel record, --probe, --report and --bench).
  ********************************************************************************************/
 #include <algorithm>
 #include <glm/gtc/matrix_transform.hpp>
@@ -156,9 +155,7 @@ public:
         r.value("panels", std::move(modes));
         r.value("light.direction", d_.light.direction);  // where it travels (the old key)
         r.value("light.d", d_.d);                        // the slide's d, towards the source
-        json::Value texts = json::Value::array();
-        for (const shading::PanelLine& line : lines) texts.push(line.text);
-        r.value("panel_lines", std::move(texts));
+        r.value("panel_lines", shading::linesJson(lines));
         if (countWork_) r.value("cost", shading::toJson(work_));
         r.value("material.C_a", material_.ambient);
         r.value("material.C_d", material_.diffuse);
@@ -170,12 +167,8 @@ public:
         if (scene_ == 2)
             shading::describePixel(pixel_, windowed(), r);
         else
-            describeMesh(r);
-        r.heading("interpolation_heading", _("L'interpolation de couleurs"));
-        r.note("interpolation_note",
-               _("A graphics card knows colours only at the vertices: inside a triangle it interpolates."));
-        r.formula("barycentric", "P = λ1·A + λ2·B + λ3·C,   λ1 + λ2 + λ3 = 1");
-        for (const shading::PanelLine& line : lines) r.formula(line.key, line.text);
+            shading::describeMesh(*d_.largest, aimHighlight_, normals_ && int(vertices_.size()) > kMaxArrowVertices, r);
+        shading::describeInterpolation(lines, r);
         if (!countWork_) shading::describeCost(timers_, nullptr, windowed(), r);
         if (const ProbeReadout* probe = probeReadout()) r.value("probe", probe->values);
     }
@@ -216,12 +209,11 @@ private:
     // The one light: directional, Light's I_a = I_d = I_s = 1 (constants of the programs, not
     // parameters: modeProgram), its direction as set ...
     static math::Light fixedLight() { math::Light l; l.type = math::LightType::Directional; return l; }
-    // ... or aimed so that r = v at the centroid of `facing`, the largest triangle on screen.
-    math::Light light(const math::Triangle& facing) const {
+    // ... or aimed so that r = v at the centroid of t, the largest triangle on screen.
+    math::Light light(const math::Triangle& t) const {
         math::Light l = fixedLight();
         l.direction = glm::length(lightDir_) > 1e-4f ? glm::normalize(lightDir_) : glm::vec3(0, 0, -1);
         if (aimHighlight_ && scene_ != 2) {
-            const math::Triangle& t = facing;
             const glm::vec3 centroid = (t[0].position + t[1].position + t[2].position) / 3.0f;
             const math::InterpolatedNormal n =
                 math::interpolateNormalInCourse(glm::vec3(math::kThird), t[0].normal, t[1].normal, t[2].normal, {0, 0, 1});
@@ -324,17 +316,6 @@ private:
         const glm::vec2 scale(ImGui::GetIO().DisplayFramebufferScale.x, ImGui::GetIO().DisplayFramebufferScale.y);
         const glm::vec2 c = (glm::vec2(pixel) + 0.5f) / scale;
         ImGui::GetBackgroundDrawList()->AddCircle(ImVec2(c.x, c.y), 7.0f, IM_COL32(255, 255, 255, 230), 16, 1.5f);
-    }
-
-    // ---- a mesh: its largest triangle on screen -------------------------------------------
-    void describeMesh(panel::Record& r) const {
-        shading::describeMesh(*d_.largest, r);
-        if (aimHighlight_)
-            r.note("aim_note",
-                   _("The light is aimed so that v • r = 1 at this centroid: Phong lights the peak, Gouraud sees "
-                     "only the vertices."));
-        if (normals_ && int(vertices_.size()) > kMaxArrowVertices)
-            r.warning("too_many_arrows", _("Too many vertices for normal arrows: lower segments."));
     }
 
     // The state derived from the parameters and the camera (paramsChanged): every hook reads it.
