@@ -29,7 +29,6 @@
  ********************************************************************************************/
 #include <algorithm>
 #include <glm/gtc/matrix_transform.hpp>
-#include <imgui.h>
 #include <optional>
 #include <string>
 #include <vector>
@@ -56,6 +55,7 @@ namespace {
 constexpr int kMaxArrowVertices = 6000;  // vertex-normal arrows only on meshes up to this size
 constexpr glm::vec3 kWireColor{0.05f, 0.05f, 0.06f};
 constexpr glm::vec3 kLightColor{1.0f, 0.9f, 0.3f};
+constexpr glm::vec4 kRingColor{1.0f, 1.0f, 1.0f, 230.0f / 255.0f};  // the probe's ring
 constexpr int kCornersUnit = 0;  // the texture unit of the samplerBuffer `corners`
 constexpr int kFlatUnit = 1;     // ... and of `flatColors` (flat_mean's, computed in C++)
 const ShadingMode kCourse[3] = {ShadingMode::FlatMean, ShadingMode::Gouraud, ShadingMode::Phong};
@@ -112,6 +112,7 @@ public:
         d.d = math::lightDirAt(d.light, glm::vec3(0.0f));
         d.shade = shading::courseModel(material_, d.light, camera.eye(), lit_);
         d.world = geometry::transformed(soup_.triangles.front(), d.model);
+        d.largest.reset();  // the triangle scene has the probe's readout instead
         if (scene_ != 2)
             d.largest = shading::readMesh(soup_.triangles[size_t(d.facing)], d.facing, soup_.triangles.size(), d.shade);
         // ./run exercise flat_mean: each triangle's colour from the course table's flatMean (C++).
@@ -134,7 +135,8 @@ public:
     ProbeReadout measureProbe(const ProbeSample& s, const Frame& f) override {
         pixel_ = shading::readPixel(s, s.pane.proj * f.view * d_.model, d_.world, ShadingMode(shading_),
                                     perspectiveCorrect_, d_.shade);
-        if (s.shown) markProbe(s.pixel);
+        if (s.shown)  // a ring round the probed pixel's centre, over the scene (gl/overlay.hpp)
+            gizmos().overlay().circle(glm::vec2(s.pixel) + 0.5f, 7.0f, kRingColor, 1.5f, 16);
         shading::drawConstruction(pixel_, s.pane, f.framebuffer, gizmos());  // λ·P and λ'·(A, B, C) in the scene
         return {shading::probeText(pixel_), shading::toJson(pixel_)};
     }
@@ -309,13 +311,6 @@ private:
         if (panelCount() > 1)
             gizmos().screenLabels().push_back({{r.x + r.z * 0.5f, r.y + 16.0f}, r, _(kPanelTitle[int(mode)]),
                                                glm::vec4(gizmos().theme().text, 1.0f)});  // dark on a light ground
-    }
-
-    // ---- the single triangle: a ring around the probed pixel (ImGui's, over the scene) -----
-    void markProbe(glm::ivec2 pixel) const {
-        const glm::vec2 scale(ImGui::GetIO().DisplayFramebufferScale.x, ImGui::GetIO().DisplayFramebufferScale.y);
-        const glm::vec2 c = (glm::vec2(pixel) + 0.5f) / scale;
-        ImGui::GetBackgroundDrawList()->AddCircle(ImVec2(c.x, c.y), 7.0f, IM_COL32(255, 255, 255, 230), 16, 1.5f);
     }
 
     // The state derived from the parameters and the camera (paramsChanged): every hook reads it.
