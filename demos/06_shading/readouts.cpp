@@ -299,7 +299,8 @@ void describeCost(const ModeTimers& timers, const WorkCount* work, bool windowed
         if (g > 0 && ph >= 0)
             p.formula("work_ratio",
                       i18n::format(_("Phong / Gouraud = {1} / {2} = {3}× the work of the lighting model"),
-                                   {std::to_string(ph), std::to_string(g), ui::num(float(double(ph) / double(g)), 1)}));
+                                   {std::to_string(ph), std::to_string(g),
+                                    ui::num(float(double(ph) / double(g)), 1)}));
         p.note("work_counted", _("Counted this frame: the vertices each draw sends, and its fragments that reach the "
                                  "image (GL_SAMPLES_PASSED)."));
     }

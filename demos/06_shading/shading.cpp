@@ -52,7 +52,7 @@ using namespace ms;
 using math::ShadingMode;
 
 namespace {
-constexpr int kMaxArrowVertices = 6000;  // vertex-normal arrows only on meshes up to this size
+constexpr size_t kMaxArrowVertices = 6000;  // vertex-normal arrows only on meshes up to this size
 constexpr glm::vec3 kWireColor{0.05f, 0.05f, 0.06f};
 constexpr glm::vec3 kLightColor{1.0f, 0.9f, 0.3f};
 constexpr glm::vec4 kRingColor{1.0f, 1.0f, 1.0f, 230.0f / 255.0f};  // the probe's ring
@@ -106,15 +106,16 @@ public:
         rebuildMeshIfNeeded();
         State& d = d_;
         d.model = model();
-        d.facing =
-            scene_ == 2 ? 0 : geometry::largestFacingTriangle(soup_.triangles, camera.projection(1.0f) * camera.view());
-        d.light = light(soup_.triangles[size_t(d.facing)]);
+        // Aspect 1: the largest is the same at any aspect (it scales every area on screen alike).
+        const glm::mat4 viewProj = camera.projection(1.0f) * camera.view();
+        d.facing = scene_ == 2 ? 0 : geometry::largestFacingTriangle(soup_.triangles, viewProj);
+        const math::Triangle& facing = soup_.triangles[size_t(d.facing)];
+        d.light = light(facing);
         d.d = math::lightDirAt(d.light, glm::vec3(0.0f));
         d.shade = shading::courseModel(material_, d.light, camera.eye(), lit_);
         d.world = geometry::transformed(soup_.triangles.front(), d.model);
         d.largest.reset();  // the triangle scene has the probe's readout instead
-        if (scene_ != 2)
-            d.largest = shading::readMesh(soup_.triangles[size_t(d.facing)], d.facing, soup_.triangles.size(), d.shade);
+        if (scene_ != 2) d.largest = shading::readMesh(facing, d.facing, soup_.triangles.size(), d.shade);
         // ./run exercise flat_mean: each triangle's colour from the course table's flatMean (C++).
         d.flatFromCpu = math::course().flatMean.plugged();
         if (d.flatFromCpu) flatColors_.upload(shading::flatTexels(soup_.triangles, d.shade));
@@ -169,7 +170,7 @@ public:
         if (scene_ == 2)
             shading::describePixel(pixel_, windowed(), r);
         else
-            shading::describeMesh(*d_.largest, aimHighlight_, normals_ && int(vertices_.size()) > kMaxArrowVertices, r);
+            shading::describeMesh(*d_.largest, aimHighlight_, normals_ && vertices_.size() > kMaxArrowVertices, r);
         shading::describeInterpolation(lines, r);
         if (!countWork_) shading::describeCost(timers_, nullptr, windowed(), r);
         if (const ProbeReadout* probe = probeReadout()) r.value("probe", probe->values);
@@ -299,7 +300,7 @@ private:
         gl::BufferTexture::unbind(kCornersUnit);
         if (flatFromCpu) gl::BufferTexture::unbind(kFlatUnit);
 
-        if (normals_ && scene_ != 2 && int(vertices_.size()) <= kMaxArrowVertices)
+        if (normals_ && scene_ != 2 && vertices_.size() <= kMaxArrowVertices)
             for (const geometry::Vertex& v : vertices_)
                 gizmos().line(v.position, v.position + 0.18f * v.normal, {0.3f, 0.9f, 1.0f});
         if (aimHighlight_ && lightArrow_ && scene_ != 2) {
