@@ -27,8 +27,10 @@ add_executable(unit_tests
   unit/test_ui_scale.cpp
   unit/test_recorder.cpp
   unit/test_record.cpp
+  unit/test_state.cpp
 )
-target_link_libraries(unit_tests PRIVATE mathsynth mathsynth_test_support GTest::gtest_main Eigen3::Eigen)
+# demo_lighting: a real demo's declaration for the state builder's test (test_state.cpp).
+target_link_libraries(unit_tests PRIVATE mathsynth mathsynth_test_support GTest::gtest_main Eigen3::Eigen demo_lighting)
 add_dependencies(unit_tests mathsynth_locale)  # the French catalog the language tests read
 gtest_discover_tests(unit_tests PROPERTIES LABELS unit)
 

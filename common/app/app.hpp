@@ -35,7 +35,7 @@
 
 namespace ms {
 
-class App {
+class App : public DemoHost {
 public:
     using Clock = std::chrono::steady_clock;
     static constexpr float kFixedStep = 1.0f / 60.0f;  // the fixed clock's step (offscreen, --time, recordings)
@@ -43,7 +43,7 @@ public:
 
     App(std::unique_ptr<Demo> demo, const DemoInfo& info, Options opt, ExerciseOpener openExercise)
         : demo_(std::move(demo)), info_(info), opt_(std::move(opt)), openExercise_(openExercise) {
-        demo_->app_ = this;
+        demo_->host_ = this;
     }
     ~App() {
         // GL objects die while their context is current: demo first, context last.
@@ -76,17 +76,17 @@ public:
     const std::optional<ExecRequest>& execRequest() const { return execRequest_; }
 
     // For Demo's protected helpers.
-    gl::Program& loadProgram(const std::string& vert, const std::string& frag, const std::string& defines) {
+    gl::Program& loadProgram(const std::string& vert, const std::string& frag, const std::string& defines) override {
         auto path = [&](const std::string& p) { return p.find('/') == std::string::npos ? std::string(info_.shaderDir) + "/" + p : p; };
         return shaders_->load(path(vert), path(frag), defines);
     }
-    gl::Gizmos& gizmos() { return *gizmos_; }
-    const Frame& frame() const { return frame_; }
-    bool windowed() const { return context_ && context_->isWindow(); }
-    void goToPresetNamed(const std::string& name);
+    gl::Gizmos& gizmos() override { return *gizmos_; }
+    const Frame& frame() const override { return frame_; }
+    bool windowed() const override { return context_ && context_->isWindow(); }
+    void goToPresetNamed(const std::string& name) override;
     // A panel control's action (app/record.hpp): its preset, as PageDown would go there, or its
     // values written as one change. Throws UsageError (nothing changed) for a bad name or value.
-    void applyAction(const panel::Action& action);
+    void applyAction(const panel::Action& action) { ms::applyAction(*this, params_, action); }
     // An error the run survives (a typo in a presets file the command line did not name, a
     // chapter that cannot open): one line on stderr now, and a banner over the scene (window,
     // and offscreen screenshots) until the teacher dismisses it; --report lists it.
@@ -117,22 +117,8 @@ private:
     // Ctrl+= (+1), Ctrl+- (-1), Ctrl+0 (0: back to the automatic scale).
     void stepUiScale(int direction);
     static float itemsPastRightEdge();
-    // Demo::paramsChanged() once when a parameter was written, the camera moved (a drag writes
-    // it without a parameter), the scene area moved or was resized (a pane's aspect), or the
-    // course's functions were swapped (an exercise), since the last time.
-    void deriveDemoState() {
-        const OrbitCamera& c = demo_->camera;
-        const std::array<float, 9> camera = {c.yawDeg, c.pitchDeg, c.distance, c.target.x, c.target.y, c.target.z, c.fovyDeg, c.nearPlane, c.farPlane};
-        if (params_.writes() == paramsSeen_ && frame_.viewport == viewportSeen_ && camera == cameraSeen_ &&
-            math::courseGeneration() == courseSeen_)
-            return;
-        paramsSeen_ = params_.writes();
-        viewportSeen_ = frame_.viewport;
-        cameraSeen_ = camera;
-        courseSeen_ = math::courseGeneration();
-        demo_->paramsChanged();
-        demo_->probeState_.available = demo_->probeUnavailable().empty();
-    }
+    // Demo::paramsChanged() once per change since the last call (app/demo.hpp).
+    void deriveDemoState() { ms::deriveDemoState(*demo_, params_, frame_.viewport, derivedSeen_); }
     // The demo's panel record, filled again from its derived state (panel and --report).
     void describeDemo() {
         record_.clear();
@@ -202,10 +188,7 @@ private:
     Options opt_;
     Params params_;
     int preset_ = -1;
-    unsigned long paramsSeen_ = ~0UL;
-    std::array<float, 9> cameraSeen_{};  // the camera then (deriveDemoState)
-    unsigned long courseSeen_ = ~0UL;    // math::courseGeneration() then  // params_.writes() when the demo last derived its state
-    glm::ivec4 viewportSeen_{0};       // ...and frame_.viewport then
+    DerivedSeen derivedSeen_;  // what the demo last derived its state from (deriveDemoState)
     std::unique_ptr<GlContext> context_;
     std::unique_ptr<gl::DebugOutput> glDebug_;  // --gl-debug
     std::unique_ptr<gl::Framebuffer> target_;  // offscreen only

@@ -180,8 +180,7 @@ void App::bringUp(const DemoEntry& entry, const ChapterMemory* memory) {
     transitionFrames_ = -1;
     params_ = Params();
     preset_ = -1;
-    paramsSeen_ = ~0UL;
-    viewportSeen_ = glm::ivec4(0);
+    derivedSeen_ = DerivedSeen{};
     probeReadout_.clear();
     fromShot_.reset();
     clock_ = 0.0;
@@ -189,7 +188,7 @@ void App::bringUp(const DemoEntry& entry, const ChapterMemory* memory) {
     saveError_.clear();
     info_ = entry.info;
     demo_ = entry.make();
-    demo_->app_ = this;
+    demo_->host_ = this;
     declare();
     loadPresetsFile();
     if (memory) {

@@ -18,6 +18,7 @@
 //                  "Points as classes k·A, normalisation by w, points at infinity")
 #pragma once
 
+#include <array>
 #include <glm/glm.hpp>
 #include <memory>
 #include <string>
@@ -69,6 +70,44 @@ struct BenchRow {
 };
 
 class App;
+namespace web {
+class Session;
+}
+
+// What a demo's protected helpers reach: the run that hosts it, App natively (app/app.hpp),
+// web::Session in the browser (web/session.hpp).
+class DemoHost {
+public:
+    virtual gl::Program& loadProgram(const std::string& vert, const std::string& frag, const std::string& defines) = 0;
+    virtual gl::Gizmos& gizmos() = 0;
+    virtual const Frame& frame() const = 0;
+    virtual void goToPresetNamed(const std::string& name) = 0;
+    virtual bool windowed() const = 0;
+
+protected:
+    ~DemoHost() = default;
+};
+
+class Demo;
+// A panel control's action (app/record.hpp), whoever hosts the demo: its preset, as PageDown
+// would go there, or its values written as one change (Params::setAll). Throws UsageError
+// (nothing changed) for a bad name or value.
+void applyAction(DemoHost& host, Params& params, const panel::Action& action);
+// The framework's part of a demo's parameters, after the demo's own (declareParams): the probe's
+// (useProbe), the orbit camera's, then the demo's presets file (DEMO_DIR/NN_topic/presets.ini,
+// checked value by value as --set would be). Every host declares a demo through it.
+void declareDemo(Demo& demo, Params& params, const DemoInfo& info);
+
+// Demo::paramsChanged() once when a parameter was written, the camera moved (a drag writes it
+// without a parameter), the scene area moved or was resized (a pane's aspect), or the course's
+// functions were swapped (an exercise), since the last call with the same `seen`.
+struct DerivedSeen {
+    unsigned long writes = ~0UL;
+    glm::ivec4 viewport{0};
+    std::array<float, 9> camera{};
+    unsigned long course = ~0UL;
+};
+void deriveDemoState(Demo& demo, const Params& params, const glm::ivec4& viewport, DerivedSeen& seen);
 
 class Demo {
 public:
@@ -138,7 +177,10 @@ protected:
 
 private:
     friend class App;
-    App* app_ = nullptr;
+    friend class web::Session;
+    friend void declareDemo(Demo& demo, Params& params, const DemoInfo& info);
+    friend void deriveDemoState(Demo& demo, const Params& params, const glm::ivec4& viewport, DerivedSeen& seen);
+    DemoHost* host_ = nullptr;
     ProbeState probeState_;  // the framework binds it to probe_* parameters
 };
 

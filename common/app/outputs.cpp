@@ -82,38 +82,15 @@ image::Metadata App::shotMetadata() const {
 // the demo's live values under "values" (its panel record's values, and Demo::report's), and the
 // record's items under "panel".
 void App::writeReport(const std::string& path) {
-    json::Value r = json::Value::object();
-    r["demo"] = info_.id;
-    r["chapter"] = info_.chapter;
-    r["preset"] = preset_ >= 0 ? json::Value(params_.presets()[size_t(preset_)].name) : json::Value();
-    r["time"] = clock_;
-    r["framebuffer"] = frame_.framebuffer;
-    r["viewport"] = glm::vec4(frame_.viewport);
-    r["params"] = paramsReport(params_);
-    r["camera"] = cameraReport(demo_->camera, frame_.aspect);
+    json::Value probe = json::Value::object();
     if (opt_.probe) {
-        json::Value& probe = r["probe"];
         probe["pixel"] = *opt_.probe;
         probe["readout"] = probeReadout_;
     }
-    // The panel's text, line by line as ImGui drew it (empty without a panel): what a reader sees,
-    // for the notation test (tests/docs) and outside checks.
-    json::Value& panel = r["panel_text"];
-    panel = json::Value::array();
-    for (size_t from = 0; from < panelText_.size();) {
-        const size_t end = std::min(panelText_.find('\n', from), panelText_.size());
-        if (end > from) panel.push(panelText_.substr(from, end - from));
-        from = end + 1;
-    }
-    json::Value& notices = r["notices"];  // the banners still shown (showError)
-    notices = json::Value::array();
-    for (const auto& n : notices_) notices.push(n);
     deriveDemoState();
     describeDemo();
-    json::Value& values = r["values"];
-    values = record_.values();  // the record's values under their keys, then the demo's own
-    demo_->report(values);
-    r["panel"] = panel::recordReport(record_);  // every item of the panel record, by its key
+    const json::Value r = buildReport({info_, params_, preset_, clock_, frame_, demo_->camera, notices_, record_, *demo_,
+                                       opt_.probe ? &probe : nullptr, &panelText_});
     json::writeFile(path, r);
     std::printf("%s: %s\n", info_.id, format(_("wrote {1}"), {path}).c_str());
 }

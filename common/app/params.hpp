@@ -53,6 +53,10 @@ public:
     bool isPeriodicAngle() const { return isAngle() && !turn_ && max_ - min_ >= 360.0f; }
     float minValue() const { return min_; }
     float maxValue() const { return max_; }
+    // An enum's choices, in their order (their names as --set takes them).
+    const std::vector<std::string>& choices() const { return choices_; }
+    // The widget's printf format ("%.3f" unless the demo chose one), for the web page's step.
+    const std::string& formatText() const { return format_; }
     // The value as numbers, component-wise (ints, bools, enums in x); for transitions.
     int componentCount() const;
     glm::vec4 components() const;

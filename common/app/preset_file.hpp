@@ -38,6 +38,9 @@ std::vector<Preset> readDemoPresets(const std::string& path, Params& params);
 
 // The current values of `params` that differ from the defaults, as a preset's lines.
 std::vector<std::pair<std::string, std::string>> currentValues(const Params& params);
+// The [NAME] headers of a presets file's text: the names another window may have saved since
+// this one loaded the file (its values were checked when it loaded; only the names matter here).
+std::vector<Preset> presetNamesIn(const std::string& text);
 
 // Ctrl+S: adds "[name]" and its values at the end of the file, creating its folder and the file
 // (with a header comment naming the demo) when they do not exist. Two windows may save at once:

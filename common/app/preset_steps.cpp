@@ -27,11 +27,6 @@ void App::goToPresetNamed(const std::string& name) {
     goToPreset(i);
 }
 
-void App::applyAction(const panel::Action& action) {
-    if (!action.preset.empty()) return goToPresetNamed(action.preset);
-    params_.setAll(action.set);
-}
-
 void App::goToPreset(int index) {
     const int n = int(params_.presets().size());
     if (n == 0) return;

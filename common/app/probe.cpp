@@ -2,7 +2,6 @@
 
 #include "app/params.hpp"
 #include "gl/readback.hpp"
-#include "ui/widgets.hpp"
 
 namespace ms {
 
@@ -28,16 +27,6 @@ ProbeSample readProbe(const ProbeState& state, const Pane& pane, glm::ivec2 fram
     s.depth = gl::readDepth(s.pixel, framebuffer);
     s.shown = state.on;
     return s;
-}
-
-void drawReadout(const std::string& text) {
-    for (std::size_t a = 0, b; a < text.size(); a = b + 1) {
-        b = text.find('\n', a);
-        if (b == std::string::npos) b = text.size();
-        const std::string line = text.substr(a, b - a);
-        if (line.rfind("! ", 0) == 0) ui::warning(line.substr(2));
-        else ui::formula(line);
-    }
 }
 
 }  // namespace ms

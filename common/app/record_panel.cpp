@@ -122,3 +122,18 @@ Action drawRecord(const Record& record) {
 }
 
 }  // namespace ms::panel
+
+namespace ms {
+
+// The probe's readout in the ImGui panel (app/probe.hpp).
+void drawReadout(const std::string& text) {
+    for (std::size_t a = 0, b; a < text.size(); a = b + 1) {
+        b = text.find('\n', a);
+        if (b == std::string::npos) b = text.size();
+        const std::string line = text.substr(a, b - a);
+        if (line.rfind("! ", 0) == 0) ui::warning(line.substr(2));
+        else ui::formula(line);
+    }
+}
+
+}  // namespace ms

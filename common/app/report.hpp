@@ -2,10 +2,17 @@
 // demo, its preset, every parameter, the camera and the probe; a demo adds its live values
 // (Demo::report) from the same record its panel draws from. The keys are documented per demo
 // in docs/NN_topic.md ("Report keys") and stay stable: the exercises and outside checks read them.
+// The browser's state() (web/session.cpp) is this same report, built by buildReport, plus the
+// parameters' schema and the presets (what --list-params and --list-presets print, as data).
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "app/camera.hpp"
+#include "app/demo.hpp"
 #include "app/params.hpp"
+#include "app/record.hpp"
 #include "core/json.hpp"
 
 namespace ms {
@@ -17,5 +24,33 @@ json::Value paramsReport(const Params& params);
 // The orbit camera: yaw_deg, pitch_deg, distance, target, eye, fovy_deg, near, far, aspect,
 // view and projection (rows).
 json::Value cameraReport(const OrbitCamera& camera, float aspect);
+
+// What a report is made of, whoever writes it (App::writeReport, the browser's state()).
+struct ReportInput {
+    const DemoInfo& info;
+    const Params& params;
+    int preset;  // -1: none
+    double time;
+    const Frame& frame;
+    const OrbitCamera& camera;
+    const std::vector<std::string>& notices;  // the banners still shown
+    const panel::Record& record;              // described from the derived state just now
+    Demo& demo;                               // its own values (Demo::report)
+    const json::Value* probe = nullptr;       // --probe's {pixel, readout}, or none
+    const std::string* panelText = nullptr;   // the panel's text as ImGui drew it (native only)
+};
+// The report's object: demo, chapter, preset, time, framebuffer, viewport, params, camera,
+// [probe], [panel_text], notices, values (the record's, then the demo's), panel (the record).
+json::Value buildReport(const ReportInput& in);
+
+// The columns --list-params prints for one parameter: its type name, default, allowed values and
+// description (label [unit] — help), in the current language.
+const char* paramTypeName(ParamType type);
+std::string paramDescription(const Param& p);
+// --list-params as data: [{name, type, label, description, group, default, default_text, allowed,
+// min, max, step, unit, choices, choice_labels, hidden}], in declaration order, in the current language.
+json::Value paramsSchema(const Params& params);
+// --list-presets as data: [{name, title, caption}], titles and captions in the current language.
+json::Value presetsList(const Params& params);
 
 }  // namespace ms

@@ -13,6 +13,7 @@
 
 #include "app/app.hpp"
 #include "app/preset_file.hpp"
+#include "app/report.hpp"
 #include "core/errors.hpp"
 #include "gl/state.hpp"
 #include "ui/font_file.hpp"
@@ -31,22 +32,7 @@ std::string envOr(const char* name, const std::string& fallback) {
 }
 }  // namespace
 
-void App::declare() {
-    demo_->declareParams(params_);
-    if (demo_->probeState_.wanted) declareProbeParams(params_, demo_->probeState_);
-    // The camera is state like any other: presets and --set can place it.
-    OrbitCamera& cam = demo_->camera;
-    params_.addFloat("camera_yaw", &cam.yawDeg, cam.yawDeg, -180.0f, 180.0f).unit("°").group("Camera").label("yaw");
-    params_.addFloat("camera_pitch", &cam.pitchDeg, cam.pitchDeg, -89.0f, 89.0f).unit("°").group("Camera").label("pitch");
-    params_.addFloat("camera_distance", &cam.distance, cam.distance, 0.5f, 100.0f).group("Camera").label("distance");
-    params_.addVec3("camera_target", &cam.target, cam.target, -50.0f, 50.0f).group("Camera").label("target");
-    // The demo's presets are data beside it (demos/NN_topic/presets.ini), checked value by value
-    // as --set would be: a wrong parameter there stops the demo at once, naming the file and line.
-    const fs::path demoRoot = envOr("MATHSYNTH_DEMO_DIR", MATHSYNTH_DEMO_DIR);
-    for (auto& p : readDemoPresets((demoRoot / info_.shaderDir / "presets.ini").string(), params_))
-        params_.addPreset(std::move(p.name), std::move(p.title), std::move(p.values), std::move(p.caption));
-    params_.resetAll();
-}
+void App::declare() { declareDemo(*demo_, params_, info_); }
 
 namespace {
 // Rows of cells as columns: each column as wide as its widest cell (by displayWidth, not bytes:
@@ -64,14 +50,9 @@ void printColumns(const std::vector<std::vector<std::string>>& rows, std::vector
 }  // namespace
 
 void App::listParams() const {
-    static const char* kTypes[] = {"float", "int", "bool", "enum", "color", "vec3", "vec4"};
     std::vector<std::vector<std::string>> rows = {{_("NAME"), _("TYPE"), _("DEFAULT"), _("ALLOWED"), _("DESCRIPTION")}};
-    for (const auto& p : params_.all()) {
-        std::string desc = tr(p->displayLabel());
-        if (!p->unitText().empty()) desc += " [" + tr(p->unitText()) + "]";
-        if (!p->helpText().empty()) desc += " — " + tr(p->helpText());
-        rows.push_back({p->name(), kTypes[int(p->type())], p->defaultString(), p->rangeString(), desc});
-    }
+    for (const auto& p : params_.all())
+        rows.push_back({p->name(), paramTypeName(p->type()), p->defaultString(), p->rangeString(), paramDescription(*p)});
     printColumns(rows, {22, 6, 16, 28});
 }
 
@@ -267,15 +248,6 @@ void App::applyFromShot() {
         throw UsageError(format(_("--from {1}: its preset '{2}' is not one of this demo's presets: allowed a built-in preset, or a teacher's own with --presets FILE"),
                                 {opt_.from, fromShot_->preset}));
 }
-
-// Demo's protected helpers.
-gl::Program& Demo::loadProgram(const std::string& vert, const std::string& frag, const std::string& defines) {
-    return app_->loadProgram(vert, frag, defines);
-}
-gl::Gizmos& Demo::gizmos() { return app_->gizmos(); }
-const Frame& Demo::frame() const { return app_->frame(); }
-void Demo::goToPreset(const std::string& name) { app_->goToPresetNamed(name); }
-bool Demo::windowed() const { return app_->windowed(); }
 
 namespace {
 

@@ -1,24 +1,16 @@
 #include "core/language.hpp"
 
-#include <libintl.h>
-
-#include <clocale>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
-#include "core/config.hpp"
+#include "core/catalog.hpp"
 #include "core/errors.hpp"
-
-// glibc's counter of loaded catalogs: bumping it makes gettext forget the
-// translations it cached, as the gettext manual says to do after changing LANGUAGE.
-extern "C" int _nl_msg_cat_cntr;
 
 namespace ms::i18n {
 
 namespace {
-constexpr const char* kDomain = "mathsynth";
 // The one piece of process state here mirrors gettext's own (process-wide) state.
 Language gCurrent = Language::English;
 
@@ -58,56 +50,27 @@ Language fromEnvironment() {
     return isFrench(locale) ? Language::French : Language::English;
 }
 
-namespace {
-// gettext honours LANGUAGE only when the LC_MESSAGES locale is not C, and glibc 2.39 and later
-// (Debian 13) count C.UTF-8 as C too; a fresh minimal Debian has no other locale. So the build
-// copies the C.UTF-8 locale data under a name of its own (LOCALE_DIR/runtime/mathsynth.utf8,
-// po/CMakeLists.txt), loaded through LOCPATH for LC_MESSAGES only: a locale that is not "C",
-// whose one job is to let LANGUAGE choose the catalog. C.UTF-8 itself is the fallback (enough
-// before glibc 2.39).
-void setMessagesLocale(const std::string& localeDir) {
-    // Beside the catalogs (the build tree, MATHSYNTH_LOCALE_DIR), else the program's own (installed: LIBDIR/mathsynth/locale).
-    std::error_code ec;
-    std::string own = localeDir + "/runtime";
-    if (!std::filesystem::is_directory(own + "/mathsynth.utf8", ec)) own = config::ownLocaleDir();
-    if (std::filesystem::is_directory(own + "/mathsynth.utf8", ec)) {
-        const char* previous = std::getenv("LOCPATH");
-        const std::string saved = previous ? previous : "";
-        setenv("LOCPATH", own.c_str(), 1);
-        const bool ok = std::setlocale(LC_MESSAGES, "mathsynth.utf8") != nullptr;
-        if (previous) setenv("LOCPATH", saved.c_str(), 1);
-        else unsetenv("LOCPATH");
-        if (ok) return;
-    }
-    if (!std::setlocale(LC_MESSAGES, "C.UTF-8")) std::setlocale(LC_MESSAGES, "C.utf8");
-}
-}  // namespace
-
 void init(Language lang, const std::string& localeDir) {
-    setMessagesLocale(localeDir);
     const std::filesystem::path mo = std::filesystem::path(localeDir) / "fr" / "LC_MESSAGES" / "mathsynth.mo";
     std::error_code ec;
     if (lang == Language::French && !std::filesystem::is_regular_file(mo, ec))
         throw RuntimeError(
             "French catalog not found: " + mo.string() +
             " (build the project, or point MATHSYNTH_LOCALE_DIR at a folder with fr/LC_MESSAGES/mathsynth.mo)");
-    bindtextdomain(kDomain, localeDir.c_str());
-    bind_textdomain_codeset(kDomain, "UTF-8");
-    textdomain(kDomain);
+    catalog::open(localeDir);
     select(lang);
 }
 
 void select(Language lang) {
     gCurrent = lang;
-    setenv("LANGUAGE", code(lang), 1);
-    ++_nl_msg_cat_cntr;
+    catalog::use(lang);
 }
 
 Language current() { return gCurrent; }
 bool french() { return gCurrent == Language::French; }
 
-const char* tr(const char* msgid) { return msgid && *msgid ? gettext(msgid) : ""; }
-std::string tr(const std::string& msgid) { return msgid.empty() ? msgid : std::string(gettext(msgid.c_str())); }
+const char* tr(const char* msgid) { return msgid && *msgid ? catalog::lookup(msgid) : ""; }
+std::string tr(const std::string& msgid) { return msgid.empty() ? msgid : std::string(catalog::lookup(msgid.c_str())); }
 
 std::string format(const std::string& pattern, std::initializer_list<std::string> args) {
     std::string out;

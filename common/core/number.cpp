@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <charconv>
 #include <cstdio>
+#include <cstdlib>
 #include <cfloat>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "core/errors.hpp"
 #include "core/language.hpp"
@@ -77,8 +79,17 @@ std::optional<double> parseReal(std::string_view s) {
     // The syntax is checked; from_chars only converts, and unlike strtod it ignores
     // the locale (a French LC_NUMERIC would otherwise want "0,5").
     double d = 0.0;
+#if defined(__cpp_lib_to_chars)
     const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), d);
     if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(d)) return std::nullopt;  // 1e400
+#else
+    // The browser's libc++ (emscripten's) has no floating from_chars; its libc (musl) reads
+    // the decimal point whatever the locale, so strtod converts as from_chars would.
+    const std::string text(s);
+    char* end = nullptr;
+    d = std::strtod(text.c_str(), &end);
+    if (end != text.c_str() + text.size() || !std::isfinite(d)) return std::nullopt;  // 1e400
+#endif
     return d;
 }
 

@@ -4,7 +4,8 @@
 #pragma once
 
 #include <algorithm>
-#include <charconv>
+#include <cstdio>
+#include <cstdlib>
 #include <span>
 #include <string>
 
@@ -69,8 +70,15 @@ inline std::string lightingDefines(std::span<const math::Light> lights, const ma
 inline std::string lightIntensityDefines(std::span<const math::Light> lights) {
     const std::size_t count = std::min(lights.size(), std::size_t(math::kMaxLights));
     auto number = [](float x) {  // the shortest exact form, with a decimal point whatever LC_NUMERIC says
+        // (printf's fewest digits that read back: the browser's libc++ has no floating to_chars)
         char text[32];
-        return std::string(text, std::to_chars(text, text + sizeof text, x).ptr);
+        for (int digits = 6; digits <= 9; ++digits) {
+            std::snprintf(text, sizeof text, "%.*g", digits, double(x));
+            for (char* c = text; *c; ++c)
+                if (*c == ',') *c = '.';
+            if (std::strtof(text, nullptr) == x) break;
+        }
+        return std::string(text);
     };
     auto list = [&](glm::vec3 math::Light::*intensity) {
         std::string s = "vec3[kMaxLights](";

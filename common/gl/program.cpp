@@ -69,6 +69,9 @@ void Program::set(const char* name, const glm::mat4& m) {
 
 namespace {
 constexpr std::uint64_t kMaxShaderBytes = 1000000;
+// GLSL ES 3.00 has no default float precision in fragment shaders: high everywhere, as desktop GL.
+constexpr const char* kGlslEsHeader =
+    "#version 300 es\nprecision highp float;\nprecision highp int;\nprecision highp sampler2D;";
 }  // namespace
 
 ShaderLibrary::ShaderLibrary(fs::path root) : root_(std::move(root)) {
@@ -85,8 +88,11 @@ std::string ShaderLibrary::preprocess(const fs::path& file, std::vector<fs::path
     std::istringstream in(readRegularFile(file.string(), _("shader file"), kMaxShaderBytes));
     const int index = int(files.size());
     files.push_back(file);
-    static const std::regex includeLine(R"(^\s*#\s*include\s+"([^"]+)\"\s*$)");
+    // WebGL's compiler reads `#version 300 es` only on the very first line (a comment before it
+    // makes the shader GLSL ES 1.00): the header goes first, the file's own lines keep their numbers.
     std::ostringstream out;
+    if (es_ && depth == 0) out << kGlslEsHeader << "\n#line 1 " << index << '\n';
+    static const std::regex includeLine(R"(^\s*#\s*include\s+"([^"]+)\"\s*$)");
     std::string line;
     int lineNo = 0;
     while (std::getline(in, line)) {
@@ -96,6 +102,8 @@ std::string ShaderLibrary::preprocess(const fs::path& file, std::vector<fs::path
             const bool replaced = !overrideFile_.empty() && m[1].str() == overrideInclude_;
             out << preprocess(replaced ? overrideFile_ : root_ / m[1].str(), files, depth + 1);
             out << "#line " << lineNo + 1 << ' ' << index << '\n';
+        } else if (es_ && depth == 0 && line.rfind("#version", 0) == 0) {
+            out << defines << "#line " << lineNo + 1 << ' ' << index << '\n';  // the ES header is already first
         } else {
             out << line << '\n';
             // #version must stay first; a variant's defines follow it, and the following lines keep this file's numbers.

@@ -72,6 +72,16 @@ public:
     // Verbose (--verbose): a compile or link error also prints the driver's whole log on
     // stderr; the error itself is always one line (file, line, the first error).
     void setVerbose(bool verbose) { verbose_ = verbose; }
+    // WebGL 2 (the browser): every shader's `#version 330 core` becomes `#version 300 es` with
+    // default precisions (high, as desktop GL computes); what else ES lacks is handled in the
+    // shader sources themselves, under `#ifdef GL_ES`.
+    void setGlslEs(bool es) { es_ = es; }
+    // One stage of `path` (under the root) compiled on its own, as load() would: the check of
+    // every shader file (the web build's). The caller deletes the shader. Throws RuntimeError.
+    GLuint compileStage(GLenum type, const std::string& path, const std::string& defines = "") {
+        std::vector<std::filesystem::path> files;
+        return compile(type, path, defines, files);
+    }
 
     // Paths relative to the root, e.g. "01_homogeneous/homogeneous.vert". Throws
     // RuntimeError naming the file and line on a missing file or a GLSL error.
@@ -112,6 +122,7 @@ private:
     std::string error_;
     bool strict_ = false;
     bool verbose_ = false;
+    bool es_ = false;
 };
 
 }  // namespace ms::gl

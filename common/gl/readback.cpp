@@ -10,10 +10,4 @@ glm::vec3 readColor(glm::ivec2 pixel, glm::ivec2 framebuffer) {
     return glm::vec3(rgba[0], rgba[1], rgba[2]) / 255.0f;
 }
 
-float readDepth(glm::ivec2 pixel, glm::ivec2 framebuffer) {
-    float depth = 1.0f;
-    glReadPixels(pixel.x, framebuffer.y - 1 - pixel.y, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
-    return depth;
-}
-
 }  // namespace ms::gl

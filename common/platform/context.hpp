@@ -1,5 +1,5 @@
-// The three ways a demo runs, behind one interface: a GLFW window, headless
-// EGL, headless OSMesa. Offscreen contexts render into a framebuffer object
+// The ways a demo runs, behind one interface: a GLFW window, headless EGL, headless OSMesa,
+// and the browser's WebGL 2 canvas (platform/browser.cpp, the web build only). Offscreen contexts render into a framebuffer object
 // that the application owns; the window renders into its default framebuffer.
 #pragma once
 
@@ -13,7 +13,7 @@
 
 namespace ms {
 
-enum class Backend { Window, Egl, OsMesa };
+enum class Backend { Window, Egl, OsMesa, Browser };
 
 const char* backendName(Backend b);
 
@@ -23,6 +23,9 @@ public:
     virtual Backend backend() const = 0;
     virtual gl::GetProcAddress procAddress() const = 0;
     virtual bool isWindow() const { return false; }
+    // The browser: a page may hold several canvases, one context each; the one a call draws with
+    // is made current first. The native backends have one context, current from its creation.
+    virtual void makeCurrent() {}
     // Size of what we render into, in pixels.
     virtual glm::ivec2 framebufferSize() const = 0;
     // Window only: events, buffer swap, close request, HiDPI content scale.
@@ -72,5 +75,8 @@ std::unique_ptr<GlContext> createWindowContext(const std::string& title, glm::iv
                                                const WindowPlacement& placement = {});
 std::unique_ptr<GlContext> createEglContext(glm::ivec2 size, bool debug = false);
 std::unique_ptr<GlContext> createOsMesaContext(glm::ivec2 size);
+// The web build: a WebGL 2 context on the page's canvas `selector` ("#id"), made current; its
+// size is the canvas's drawing buffer, which the page sets (web/session.hpp: resize).
+std::unique_ptr<GlContext> createBrowserContext(const std::string& selector);
 
 }  // namespace ms

@@ -14,15 +14,6 @@
 
 namespace ms {
 
-const char* backendName(Backend b) {
-    switch (b) {
-        case Backend::Window: return "window";
-        case Backend::Egl: return "egl";
-        case Backend::OsMesa: return "osmesa";
-    }
-    return "?";
-}
-
 namespace {
 
 std::string& lastGlfwError() {
