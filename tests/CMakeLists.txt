@@ -192,3 +192,12 @@ gtest_discover_tests(host_test
                      EXTRA_ARGS --host $<TARGET_FILE:mathsynth_chooser> --bin-dir ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
                      TEST_PREFIX render. PROPERTIES LABELS render TIMEOUT 300 DISCOVERY_TIMEOUT 30)
 add_dependencies(host_test mathsynth_chooser)
+
+# The browser edition (./run web --build writes build-web/site/): every shader of the project
+# compiled as GLSL ES 3.00 in headless Chromium (tests/web/shaders.mjs). Skipped (exit 2) while
+# the site or web/node_modules (puppeteer-core) is not there.
+find_program(MATHSYNTH_NODE node)
+if(MATHSYNTH_NODE)
+  add_test(NAME web.shaders COMMAND ${MATHSYNTH_NODE} ${PROJECT_SOURCE_DIR}/tests/web/shaders.mjs ${PROJECT_SOURCE_DIR}/build-web/site)
+  set_tests_properties(web.shaders PROPERTIES LABELS web TIMEOUT 180 SKIP_RETURN_CODE 2)
+endif()
