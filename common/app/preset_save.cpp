@@ -26,7 +26,8 @@ namespace {
 // file, because the atomic write replaces the file (a lock on the old one would guard nothing).
 class FolderLock {
 public:
-    FolderLock(const fs::path& folder, const std::string& path) : fd_(::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)) {
+    FolderLock(const fs::path& folder, const std::string& path)
+        : fd_(::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)) {
         if (fd_ < 0 || ::flock(fd_, LOCK_EX) != 0) {
             const int err = errno;
             if (fd_ >= 0) ::close(fd_);
@@ -52,23 +53,27 @@ std::string savePreset(const std::string& path, const std::string& demoId, const
     const FolderLock lock(folder, path);
     std::string text;
     if (fs::exists(p, ec)) {
-        if (!fs::is_regular_file(p, ec)) throw RuntimeError(format(_("cannot write presets file {1}: it is not a regular file"), {path}));
+        if (!fs::is_regular_file(p, ec))
+            throw RuntimeError(format(_("cannot write presets file {1}: it is not a regular file"), {path}));
         std::ifstream in(path, std::ios::binary);
         std::ostringstream all;
         all << in.rdbuf();
-        if (!in && !in.eof()) throw RuntimeError(format(_("cannot read presets file {1}: it does not exist or is not readable"), {path}));
+        if (!in && !in.eof())
+            throw RuntimeError(format(_("cannot read presets file {1}: it does not exist or is not readable"), {path}));
         text = all.str();
     }
     std::vector<Preset> taken = known;
     for (Preset& n : presetNamesIn(text)) taken.push_back(std::move(n));
     std::string name = preset.name;
     if (!presetNameProblem(name, taken).empty()) {
-        if (!numberIfTaken) throw RuntimeError(format(_("cannot save into {1}: {2}"), {path, presetNameProblem(name, taken)}));
+        if (!numberIfTaken)
+            throw RuntimeError(format(_("cannot save into {1}: {2}"), {path, presetNameProblem(name, taken)}));
         name = nextPresetName(taken);  // another window saved "mine 1" meanwhile: this one is "mine 2"
     }
     if (text.empty())
-        text = "# mathsynth presets for " + demoId + ": [NAME] starts a preset, NAME=VALUE lines as --set takes them\n" +
-               "# (see " + demoId + " --list-params), # starts a comment. Loaded after the built-in presets.\n";
+        text = "# mathsynth presets for " + demoId +
+               ": [NAME] starts a preset, NAME=VALUE lines as --set takes them\n" + "# (see " + demoId +
+               " --list-params), # starts a comment. Loaded after the built-in presets.\n";
     else if (text.back() != '\n')
         text += '\n';
     text += "\n[" + name + "]\n";
