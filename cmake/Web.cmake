@@ -41,6 +41,7 @@ function(add_demo name dir)
   file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/demos/${dir}/*.cpp)
   file(GLOB headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/demos/${dir}/*.hpp)
   foreach(file IN LISTS sources headers)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})  # a conversion re-runs the check
     file(READ ${file} text)
     if(text MATCHES "#include[ \t]*<imgui.h>")
       message(STATUS "web: ${name} left out (${file} includes imgui.h)")
