@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# web-page's part of the static site (issue 28, contract /work/wt/WEB-API.md): the pages, the panel's
+# scripts and style, one <id>.html per chapter (copies of chapter.html: a page knows its chapter by its
+# own name), and KaTeX's css/js/fonts from web/node_modules (pinned by web/package-lock.json; no CDN).
+# web-core's build adds mathsynth.js/.wasm/.data and mathsynth-api.js to the same folder.
+#   web/assemble-site.sh SITE_DIR
+set -euo pipefail
+web="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(dirname "$web")"
+site="${1:?usage: web/assemble-site.sh SITE_DIR}"
+
+# KaTeX from the lockfile: npm's cache makes a second install offline; the first needs the registry.
+if [ ! -f "$web/node_modules/katex/dist/katex.mjs" ]; then
+  command -v npm >/dev/null 2>&1 || { echo "assemble-site: npm is missing (apt-get install npm)" >&2; exit 1; }
+  (cd "$web" && { npm ci --offline --no-audit --no-fund >/dev/null 2>&1 || npm ci --no-audit --no-fund >/dev/null; }) ||
+    { echo "assemble-site: npm ci in $web failed (the first install needs the npm registry)" >&2; exit 1; }
+fi
+
+mkdir -p "$site/katex"
+for f in "$web"/site/*; do
+  name="$(basename "$f")"
+  case "$name" in mathsynth-api.js|chapter.html) continue ;; esac  # web-core's file; the template below
+  cp -f "$f" "$site/$name.tmp" && mv -f "$site/$name.tmp" "$site/$name"
+done
+# One page per chapter of the suite (the chooser lists only those the module has).
+grep -E '^add_demo\(' "$root/CMakeLists.txt" | sed -E 's/add_demo\(([a-z_0-9]+) .*/\1/' | while read -r id; do
+  cp -f "$web/site/chapter.html" "$site/$id.html.tmp" && mv -f "$site/$id.html.tmp" "$site/$id.html"
+done
+dist="$web/node_modules/katex/dist"
+cp -f "$dist/katex.min.css" "$dist/katex.mjs" "$site/katex/"
+# woff2 only: every browser that has WebGL 2 reads it (katex.min.css lists woff and ttf after it).
+rm -rf "$site/katex/fonts.tmp" && mkdir "$site/katex/fonts.tmp" && cp "$dist"/fonts/*.woff2 "$site/katex/fonts.tmp/" &&
+  rm -rf "$site/katex/fonts" && mv "$site/katex/fonts.tmp" "$site/katex/fonts"

@@ -1,0 +1,279 @@
+// A chapter's page (issue 28): the scene on a WebGL canvas drawn by the wasm module, its overlay on
+// a 2D canvas above it, the panel as HTML (panel.js), the keys of docs/using.md, and the state in the
+// URL hash (lighting.html#preset=spot&lang=fr&alpha=64), so that a link reopens the same picture like
+// --preset spot --lang fr --set alpha=64. The module is reached only through mathsynth-api.js.
+import { loadMathsynth } from './mathsynth-api.js';
+import { RecordView, ControlsView, valueText } from './panel.js';
+import { pageText, pageLanguage, readHash, writeHash } from './page.js';
+
+const $ = (id) => document.getElementById(id);
+const page = { errors: [], firstFrameMs: null, demo: null, ms: null };
+window.mathsynthPage = page;  // what web/tests/ reads (the state, the first-frame time)
+
+// The chapter is the page's own name: lighting.html -> "lighting" (a copied site keeps it).
+const chapterId = document.body.dataset.chapter || decodeURIComponent(location.pathname.split('/').pop().replace(/\.html?$/, ''));
+
+let changed = {};      // the parameters set by hand since the last preset: NAME -> TEXT, as --set takes them
+let hashErrors = [];   // what the link asked for and the module refused, one line each
+let lecture = false;   // L: the step's title and caption large over the scene
+
+function showError(lines) {
+    const box = $('error');
+    box.replaceChildren(...lines.map((l) => Object.assign(document.createElement('div'), { textContent: l })));
+    box.hidden = lines.length === 0;
+}
+
+function setLanguageUi(lang) {
+    document.documentElement.lang = lang;
+    for (const el of document.querySelectorAll('[data-text]')) el.textContent = pageText(lang, el.dataset.text);
+    for (const el of document.querySelectorAll('[data-title]')) el.title = pageText(lang, el.dataset.title);
+    for (const b of document.querySelectorAll('.lang button')) b.setAttribute('aria-pressed', b.dataset.lang === lang ? 'true' : 'false');
+    $('home').href = 'index.html#lang=' + lang;
+}
+
+function updateHash(state) {
+    writeHash({ preset: state.preset ?? '', lang: state.language, ...changed });
+}
+
+// ---------------------------------------------------------------- drawing the state
+const records = new RecordView($('record'));
+const controls = new ControlsView($('controls'));
+
+function apply(action) {
+    const err = page.demo.apply(action);
+    if (action?.preset && !err) changed = {};
+    else if (action?.set && !err) Object.assign(changed, action.set);
+    showError(err ? [err] : hashErrors);
+    updateHash(page.demo.state());
+    return err;
+}
+
+function onSet(name, text) {
+    const err = page.demo.set(name, text);
+    if (!err) changed[name] = text;
+    updateHash(page.demo.state());
+    return err;
+}
+
+function drawPresets(state) {
+    const sel = $('preset');
+    const names = state.presets.map((p) => p.name + '|' + p.title).join(',');
+    if (sel.dataset.names !== names) {
+        sel.replaceChildren(...state.presets.map((p, i) => {
+            const o = document.createElement('option');
+            o.value = p.name;
+            o.textContent = `${i + 1}. ${p.title}`;
+            return o;
+        }));
+        sel.dataset.names = names;
+    }
+    const i = state.preset_index ?? -1;
+    sel.value = i >= 0 ? state.presets[i].name : '';
+    if (i < 0) sel.selectedIndex = -1;
+    const p = i >= 0 ? state.presets[i] : null;
+    $('caption').textContent = p ? p.caption : '';
+    $('prev').disabled = i <= 0;
+    $('next').disabled = i >= state.presets.length - 1;
+    const lect = $('lecture');
+    lect.hidden = !lecture || !p;
+    if (p) {
+        $('lecture-title').textContent = p.title;
+        $('lecture-caption').textContent = p.caption;
+        $('lecture-step').textContent = `${i + 1} / ${state.presets.length}`;
+    }
+}
+
+// The overlay: the labels, text, lines and circles the native program draws over the scene, in
+// framebuffer pixels (top-left origin), on a 2D canvas of the framebuffer's size over the WebGL one.
+function drawOverlay(state) {
+    const canvas = $('overlay');
+    const [w, h] = state.framebuffer ?? [canvas.width, canvas.height];
+    if (canvas.width !== w || canvas.height !== h) { canvas.width = w; canvas.height = h; }
+    const g = canvas.getContext('2d');
+    g.clearRect(0, 0, w, h);
+    const rgba = (c) => (c ? `rgba(${c[0] * 255}, ${c[1] * 255}, ${c[2] * 255}, ${c[3] ?? 1})` : '#fff');
+    for (const s of state.overlay ?? []) {
+        g.save();
+        if (Array.isArray(s.clip)) { g.beginPath(); g.rect(...s.clip); g.clip(); }
+        g.strokeStyle = g.fillStyle = rgba(s.color);
+        g.lineWidth = s.width ?? 1;
+        if (s.shape === 'line' && s.from && s.to) {
+            g.beginPath(); g.moveTo(...s.from); g.lineTo(...s.to); g.stroke();
+        } else if (s.shape === 'circle' && s.at) {
+            g.beginPath(); g.arc(s.at[0], s.at[1], s.radius ?? 4, 0, 2 * Math.PI);
+            if (s.filled) g.fill(); else g.stroke();
+        } else if ((s.shape === 'label' || s.shape === 'text') && s.at && s.text) {
+            g.font = `${s.size ?? 14}px "DejaVu Sans", sans-serif`;
+            g.textBaseline = 'top';
+            if (s.shape === 'label') {  // a dark halo keeps a label readable on any colour of the scene
+                g.lineWidth = 3; g.strokeStyle = 'rgba(0, 0, 0, 0.75)'; g.strokeText(s.text, s.at[0], s.at[1]);
+            }
+            g.fillText(s.text, s.at[0], s.at[1]);
+        }
+        g.restore();
+    }
+}
+
+function draw(state) {
+    $('title').textContent = state.title;
+    $('chapter-number').textContent = state.chapter;
+    $('summary').textContent = state.summary ?? '';
+    document.title = `${state.chapter} ${state.title} — mathsynth`;
+    drawPresets(state);
+    records.update(state.panel, { lang: state.language, apply });
+    controls.update(state.schema ?? [], state.params, { lang: state.language, onSet });
+    drawOverlay(state);
+    for (const n of state.notices ?? []) if (!page.errors.includes(n)) console.warn(n);
+}
+
+// ---------------------------------------------------------------- input: keys, mouse, touch
+function step(delta) { showError(hashErrors = []); page.demo.step(delta); changed = {}; updateHash(page.demo.state()); }
+
+function toggleFullscreen() {
+    if (document.fullscreenElement) document.exitFullscreen();
+    else $('stage').requestFullscreen?.().catch(() => {});
+}
+
+function onKey(e) {
+    if (e.target.closest?.('input, select, textarea') && !['PageUp', 'PageDown'].includes(e.key)) return;
+    if (e.ctrlKey || e.metaKey || e.altKey) return;
+    const black = !$('black').hidden;
+    if (black && !['b', 'B', '.', 'Escape'].includes(e.key)) return;  // a black screen: only B, . and Esc
+    switch (e.key) {
+        case 'PageDown': step(+1); break;
+        case 'PageUp': step(-1); break;
+        case 'Home': showError(hashErrors = []); page.demo.reset(); changed = {}; updateHash(page.demo.state()); break;
+        case 'l': case 'L': lecture = !lecture; drawPresets(page.demo.state()); break;
+        case 'b': case 'B': case '.': $('black').hidden = black; break;
+        case 'Escape': $('black').hidden = true; return;
+        case 'f': case 'F': toggleFullscreen(); break;
+        default: return;
+    }
+    e.preventDefault();
+}
+
+function wireStage() {
+    const stage = $('stage');
+    const pointers = new Map();
+    let moved = 0;
+    let pinch = 0;
+    stage.addEventListener('pointerdown', (e) => {
+        stage.setPointerCapture(e.pointerId);
+        pointers.set(e.pointerId, [e.clientX, e.clientY]);
+        moved = 0;
+        if (pointers.size === 2) { const [a, b] = [...pointers.values()]; pinch = Math.hypot(a[0] - b[0], a[1] - b[1]); }
+    });
+    stage.addEventListener('pointermove', (e) => {
+        const last = pointers.get(e.pointerId);
+        if (!last) return;
+        const dx = e.clientX - last[0], dy = e.clientY - last[1];
+        pointers.set(e.pointerId, [e.clientX, e.clientY]);
+        moved += Math.abs(dx) + Math.abs(dy);
+        if (pointers.size === 1) { if (moved > 3) page.demo.orbit(dx, dy); return; }
+        const [a, b] = [...pointers.values()];
+        const d = Math.hypot(a[0] - b[0], a[1] - b[1]);
+        if (pinch > 0 && d > 0) page.demo.zoom(pinch / d);
+        pinch = d;
+    });
+    const end = (e) => {
+        if (!pointers.has(e.pointerId)) return;
+        pointers.delete(e.pointerId);
+        if (pointers.size === 0 && moved <= 3) {  // a click, not a drag: the pixel probe
+            const r = $('scene').getBoundingClientRect();
+            page.demo.click(e.clientX - r.left, e.clientY - r.top);
+        } else if (pointers.size === 0) {
+            rememberCamera();
+        }
+    };
+    stage.addEventListener('pointerup', end);
+    stage.addEventListener('pointercancel', (e) => pointers.delete(e.pointerId));
+    stage.addEventListener('wheel', (e) => { e.preventDefault(); page.demo.zoom(Math.exp(e.deltaY * 0.001)); rememberCamera(); }, { passive: false });
+    new ResizeObserver(() => {
+        const r = $('scene').getBoundingClientRect();
+        if (r.width > 0 && r.height > 0) page.demo.resize(Math.round(r.width), Math.round(r.height), window.devicePixelRatio || 1);
+    }).observe($('scene'));
+}
+
+// The orbit camera is parameters too (camera_yaw, ...): a link keeps the view the student chose.
+function rememberCamera() {
+    const state = page.demo.state();
+    for (const name of Object.keys(state.params)) if (name.startsWith('camera_')) changed[name] = valueText(state.params[name]);
+    updateHash(state);
+}
+
+// ---------------------------------------------------------------- opening the chapter from the link
+async function openFromHash(ms, canvas) {
+    const want = readHash();
+    const lang = want.lang ?? pageLanguage();
+    const { preset, lang: _l, ...set } = want;
+    hashErrors = [];
+    if (want.lang && !['fr', 'en'].includes(want.lang)) hashErrors.push(pageText(pageLanguage(), 'bad-lang').replace('{1}', want.lang));
+    const safeLang = ['fr', 'en'].includes(lang) ? lang : 'en';
+    try {
+        const demo = await ms.open({ canvas, chapter: chapterId, lang: safeLang, preset: preset || undefined, set });
+        if (hashErrors.length === 0) { changed = { ...set }; return demo; }
+        demo.close();
+    } catch (e) {
+        hashErrors.push(String(e.message ?? e));
+    }
+    // The link asked for something the module refuses: say so (above), and open what it accepts.
+    let demo;
+    try {
+        demo = await ms.open({ canvas, chapter: chapterId, lang: safeLang, preset: preset || undefined });
+    } catch {
+        demo = await ms.open({ canvas, chapter: chapterId, lang: safeLang });  // a bad chapter throws here: no page
+    }
+    for (const [name, text] of Object.entries(set)) {
+        const err = demo.set(name, text);
+        if (err) { if (!hashErrors.includes(err)) hashErrors.push(err); } else changed[name] = text;
+    }
+    return demo;
+}
+
+async function main() {
+    const t0 = performance.now();
+    setLanguageUi(readHash().lang === 'fr' ? 'fr' : pageLanguage());
+    const ms = await loadMathsynth();
+    page.ms = ms;
+    const canvas = $('scene');
+    const demo = await openFromHash(ms, canvas);
+    page.demo = demo;
+    showError(hashErrors);
+    const first = demo.state();
+    setLanguageUi(first.language);
+    draw(first);
+    updateHash(first);
+    demo.onChange((state) => {
+        if (page.firstFrameMs === null) page.firstFrameMs = performance.now() - t0;
+        draw(state);
+    });
+    wireStage();
+    $('prev').addEventListener('click', () => step(-1));
+    $('next').addEventListener('click', () => step(+1));
+    $('reset').addEventListener('click', () => onKey({ key: 'Home', target: document.body, preventDefault() {} }));
+    $('preset').addEventListener('change', (e) => apply({ preset: e.target.value }));
+    $('fullscreen').addEventListener('click', toggleFullscreen);
+    $('lecture-toggle').addEventListener('click', () => { lecture = !lecture; drawPresets(demo.state()); });
+    for (const b of document.querySelectorAll('.lang button')) {
+        b.addEventListener('click', () => {
+            demo.language(b.dataset.lang);
+            const s = demo.state();
+            setLanguageUi(s.language);
+            draw(s);
+            updateHash(s);
+        });
+    }
+    document.addEventListener('keydown', onKey);
+    window.addEventListener('hashchange', () => {  // a link pasted into the same page
+        location.reload();
+    });
+    page.ready = true;
+    if (page.firstFrameMs === null) requestAnimationFrame(() => { if (page.firstFrameMs === null) page.firstFrameMs = performance.now() - t0; });
+}
+
+main().catch((e) => {
+    const line = String(e?.message ?? e).split('\n')[0];
+    showError([line]);
+    page.failed = line;
+    console.error(line);
+});

@@ -1,0 +1,57 @@
+// What the pages themselves say (the module's strings come from its gettext catalogue, in French
+// as natively), the language the page starts in, and the URL hash that holds a chapter's state.
+
+const kText = {
+    en: {
+        prev: '◀ Previous', next: 'Next ▶', reset: 'Reset', presets: 'The lecture\'s steps',
+        parameters: 'Parameters', panel: 'The mathematics, live', lecture: 'Lecture captions (L)',
+        fullscreen: 'Full screen (F)', keys: 'Keys: PageDown / PageUp next / previous step, Home reset, L lecture captions, B black screen, F full screen. Drag to orbit, wheel or pinch to zoom, click the scene to probe a pixel.',
+        home: 'All chapters', loading: 'Loading the chapter…', chooser: 'Mathematics for image synthesis',
+        'chooser-lead': 'Each chapter of the course as an interactive demo: the slides\' formulas with today\'s numbers beside the picture, and the lecture\'s steps.',
+        'bad-lang': 'lang: unknown language "{1}"; allowed: fr, en', chapter: 'chapter',
+        'no-webgl': 'This browser gives no WebGL 2 context: the chapters need WebGL 2 (a recent Firefox, Chrome, Edge or Safari).',
+    },
+    fr: {
+        prev: '◀ Précédent', next: 'Suivant ▶', reset: 'Réinitialiser', presets: 'Les étapes du cours',
+        parameters: 'Paramètres', panel: 'Les mathématiques, en direct', lecture: 'Légendes du cours (L)',
+        fullscreen: 'Plein écran (F)', keys: 'Touches : Page suivante / Page précédente étape suivante / précédente, Début réinitialiser, L légendes du cours, B écran noir, F plein écran. Glisser pour tourner, molette ou pincement pour zoomer, clic sur la scène pour sonder un pixel.',
+        home: 'Tous les chapitres', loading: 'Chargement du chapitre…', chooser: 'Mathématiques pour la synthèse d\'images',
+        'chooser-lead': 'Chaque chapitre du cours en démonstration interactive : les formules des diapositives avec les valeurs du moment à côté de l\'image, et les étapes du cours.',
+        'bad-lang': 'lang : langue inconnue « {1} » ; possibles : fr, en', chapter: 'chapitre',
+        'no-webgl': 'Ce navigateur ne donne pas de contexte WebGL 2 : les chapitres en ont besoin (un Firefox, Chrome, Edge ou Safari récent).',
+    },
+};
+
+export function pageText(lang, key) { return (kText[lang] ?? kText.en)[key] ?? kText.en[key] ?? key; }
+
+/** The browser's language when the link does not say: French for fr-*, else English. */
+export function pageLanguage() {
+    const l = (navigator.languages?.[0] ?? navigator.language ?? 'en').toLowerCase();
+    return l.startsWith('fr') ? 'fr' : 'en';
+}
+
+/** The hash as NAME -> TEXT, in its order (#preset=spot&lang=fr&alpha=64). */
+export function readHash(hash = location.hash) {
+    const out = {};
+    const body = hash.replace(/^#/, '');
+    if (!body) return out;
+    for (const part of body.split('&')) {
+        if (!part) continue;
+        const eq = part.indexOf('=');
+        const name = decodeURIComponent(eq < 0 ? part : part.slice(0, eq));
+        out[name] = eq < 0 ? '' : decodeURIComponent(part.slice(eq + 1).replace(/\+/g, ' '));
+    }
+    return out;
+}
+
+/** Writes the state into the hash without a history entry per slider step; empty values left out. */
+export function hashText(entries) {
+    const enc = (s) => encodeURIComponent(s).replace(/%2C/gi, ',');  // 1,0.5,0 stays readable
+    return Object.entries(entries).filter(([, v]) => v !== '' && v !== undefined && v !== null)
+        .map(([k, v]) => `${enc(k)}=${enc(String(v))}`).join('&');
+}
+
+export function writeHash(entries) {
+    const text = hashText(entries);
+    if (location.hash.replace(/^#/, '') !== text) history.replaceState(null, '', '#' + text);
+}

@@ -1,0 +1,311 @@
+// The panel as a web page (issue 28): state().panel (the framework's panel record, common/app/record.hpp)
+// drawn as HTML with the mathematics typeset by KaTeX, and state().schema (what --list-params prints)
+// as HTML controls. Items are redrawn only when their record entry changed, so that an animation
+// does not typeset the whole panel every frame.
+import katex from './katex/katex.mjs';
+import { toTex, matrixTex, formatNumber } from './tex.js';
+
+/** Typesets `tex` into `el`; on a KaTeX error the line is shown as it came (never a red box). */
+export function typeset(el, tex, fallback) {
+    try {
+        katex.render(tex, el, { throwOnError: true, strict: 'ignore', output: 'html' });
+    } catch {
+        el.textContent = fallback;
+    }
+}
+
+const h = (tag, cls, text) => {
+    const el = document.createElement(tag);
+    if (cls) el.className = cls;
+    if (text !== undefined) el.textContent = text;
+    return el;
+};
+
+const cssColor = (c, alpha = 1) =>
+    `rgba(${Math.round(c[0] * 255)}, ${Math.round(c[1] * 255)}, ${Math.round(c[2] * 255)}, ${c.length > 3 ? c[3] : alpha})`;
+
+// A vector as a column, a matrix as its rows: "name = [ ... ]" with the numbers in the state's language.
+function numbersTex(item, rows, lang) {
+    const name = item.text ? toTex(item.text) + ' = ' : '';
+    return name + matrixTex(rows, { lang, decimals: item.decimals ?? 2, highlight: item.highlight ?? 0 });
+}
+
+function plotSvg(item) {
+    const ns = 'http://www.w3.org/2000/svg';
+    const W = 320, H = 120;
+    const svg = document.createElementNS(ns, 'svg');
+    svg.setAttribute('viewBox', `0 0 ${W} ${H}`);
+    svg.setAttribute('class', 'plot');
+    svg.setAttribute('role', 'img');
+    svg.setAttribute('aria-label', item.text);
+    const [y0, y1] = item.y_range ?? [item.y_min ?? 0, item.y_max ?? 1];
+    const y = (v) => H - 4 - ((v - y0) / ((y1 - y0) || 1)) * (H - 8);
+    const frame = document.createElementNS(ns, 'rect');
+    Object.entries({ x: 0, y: 0, width: W, height: H, class: 'plot-frame' }).forEach(([k, v]) => frame.setAttribute(k, v));
+    svg.append(frame);
+    (item.series ?? []).forEach((s, i) => {
+        if (!s.length) return;
+        const line = document.createElementNS(ns, 'polyline');
+        line.setAttribute('points', s.map((v, k) => `${(k / Math.max(1, s.length - 1)) * W},${y(v)}`).join(' '));
+        line.setAttribute('fill', 'none');
+        line.setAttribute('stroke-width', '2');
+        line.setAttribute('stroke', item.colors?.[i] ? cssColor(item.colors[i]) : 'currentColor');
+        svg.append(line);
+    });
+    if (typeof item.t === 'number') {  // where the animation is: t in [0, 1]
+        const m = document.createElementNS(ns, 'line');
+        Object.entries({ x1: item.t * W, x2: item.t * W, y1: 0, y2: H, class: 'plot-t' }).forEach(([k, v]) => m.setAttribute(k, v));
+        svg.append(m);
+    }
+    return svg;
+}
+
+/** One record item as an element; `apply` runs a record action (a button, a table cell). */
+export function renderItem(item, { lang, apply }) {
+    const kind = item.kind;
+    if (kind === 'heading') return h('h3', 'rec-heading', item.text);
+    if (kind === 'note') return h('p', 'rec-note', item.text);
+    if (kind === 'warning') return h('p', 'rec-warning', item.text);
+    if (kind === 'formula') {
+        const el = h('div', 'rec-formula');
+        typeset(el, toTex(item.text), item.text);
+        return el;
+    }
+    if (kind === 'vector' && Array.isArray(item.value)) {
+        const el = h('div', 'rec-formula rec-vector');
+        typeset(el, numbersTex(item, item.value.map((x) => [x]), lang), item.text + ' = ' + item.value.join(', '));
+        return el;
+    }
+    if (kind === 'matrix' && Array.isArray(item.value)) {
+        const el = h('div', 'rec-formula rec-matrix');
+        typeset(el, numbersTex(item, item.value, lang), item.text);
+        return el;
+    }
+    if (kind === 'symbolic_matrix' && Array.isArray(item.cells)) {
+        const el = h('div', 'rec-formula rec-matrix');
+        const name = item.text ? toTex(item.text) + ' = ' : '';
+        typeset(el, name + matrixTex(item.cells, { lang }), item.text);
+        return el;
+    }
+    if (kind === 'plot') {
+        const el = h('figure', 'rec-plot');
+        el.append(plotSvg(item), h('figcaption', '', item.text));
+        return el;
+    }
+    if (kind === 'readout') {
+        const el = h('div', 'rec-readout');
+        for (const line of String(item.text).split('\n')) {
+            if (line.startsWith('! ')) { el.append(h('p', 'rec-warning', line.slice(2))); continue; }
+            const p = h('div', 'rec-formula');
+            typeset(p, toTex(line), line);
+            el.append(p);
+        }
+        return el;
+    }
+    if (kind === 'buttons' && Array.isArray(item.buttons)) {
+        const el = h('div', 'rec-buttons');
+        if (item.text) el.append(h('span', 'rec-label', item.text));
+        for (const b of item.buttons) {
+            const button = h('button', 'rec-button', b.label);
+            button.disabled = b.enabled === false;
+            button.addEventListener('click', () => apply(b.action));
+            el.append(button);
+        }
+        return el;
+    }
+    if (kind === 'table' && Array.isArray(item.rows)) {
+        const table = h('table', 'rec-table');
+        if (item.text) table.append(h('caption', '', item.text));
+        if (item.columns?.length) {
+            const tr = h('tr');
+            tr.append(h('th', '', ''));
+            for (const c of item.columns) tr.append(h('th', '', c));
+            table.append(h('thead')).append(tr);
+        }
+        const body = table.appendChild(h('tbody'));
+        for (const row of item.rows) {
+            const tr = body.appendChild(h('tr'));
+            tr.append(h('th', '', row.label ?? ''));
+            for (const cell of row.cells ?? []) {
+                const td = tr.appendChild(h('td', cell.active ? 'active' : ''));
+                if (cell.note) td.title = cell.note;
+                if (cell.action) {
+                    const b = td.appendChild(h('button', 'rec-cell', cell.text));
+                    b.addEventListener('click', () => apply(cell.action));
+                } else {
+                    td.textContent = cell.text;
+                }
+            }
+        }
+        return table;
+    }
+    return h('p', 'rec-text', item.text ?? '');  // a kind this page does not know: its text
+}
+
+/** The record's items in a container, each redrawn only when its entry changed. */
+export class RecordView {
+    constructor(root) {
+        this.root = root;
+        this.items = new Map();  // key -> {json, el}
+        this.lang = '';
+    }
+
+    update(panel, { lang, apply }) {
+        const keys = Object.keys(panel ?? {});
+        const relayout = lang !== this.lang || keys.length !== this.items.size || keys.some((k) => !this.items.has(k));
+        if (lang !== this.lang) this.items.clear();
+        this.lang = lang;
+        const seen = new Set();
+        keys.forEach((key) => {
+            const item = panel[key];
+            const json = JSON.stringify(item);
+            const old = this.items.get(key);
+            seen.add(key);
+            if (old && old.json === json) return;
+            const el = renderItem(item, { lang, apply });
+            el.dataset.key = key;
+            if (old) old.el.replaceWith(el);
+            this.items.set(key, { json, el });
+        });
+        for (const key of [...this.items.keys()]) if (!seen.has(key)) this.items.delete(key);
+        if (relayout) this.root.replaceChildren(...keys.map((k) => this.items.get(k).el));
+    }
+}
+
+// A parameter's value as --set NAME=TEXT takes it.
+export function valueText(v) {
+    if (Array.isArray(v)) return v.map(valueText).join(',');
+    if (typeof v === 'boolean') return v ? 'true' : 'false';
+    return String(v);
+}
+
+const toHex = (rgb) => '#' + rgb.slice(0, 3).map((x) => Math.round(Math.min(1, Math.max(0, x)) * 255).toString(16).padStart(2, '0')).join('');
+const fromHex = (hex) => [1, 3, 5].map((i) => +(parseInt(hex.slice(i, i + 2), 16) / 255).toFixed(3));
+
+/**
+ * The parameters as HTML controls, one row each: range + number for float/int (with the range and the
+ * unit), colour for color, select for enum, checkbox for bool, three (four) numbers for vec3 (vec4).
+ * `onSet(name, text)` returns '' or the module's one-line error, shown under the control.
+ */
+export class ControlsView {
+    constructor(root) { this.root = root; this.rows = new Map(); this.signature = ''; }
+
+    update(schema, params, { lang, onSet }) {
+        const signature = lang + '|' + schema.map((p) => p.name + ':' + p.type).join(',');
+        if (signature !== this.signature) this.build(schema, lang, onSet);
+        for (const p of schema) {
+            const row = this.rows.get(p.name);
+            if (row && !row.contains(document.activeElement) && !row.dragging) row.setValue(params?.[p.name]);
+        }
+    }
+
+    build(schema, lang, onSet) {
+        this.signature = lang + '|' + schema.map((p) => p.name + ':' + p.type).join(',');
+        this.rows.clear();
+        const list = [];
+        for (const p of schema) {
+            const row = h('div', 'param');
+            row.dataset.param = p.name;
+            const id = 'param-' + p.name;
+            const label = h('label', 'param-label', p.label || p.name);
+            label.htmlFor = id;
+            if (p.description) label.title = p.description;
+            const err = h('div', 'param-error');
+            err.setAttribute('role', 'alert');
+            const send = (text) => {
+                const e = onSet(p.name, text);
+                err.textContent = e || '';
+                row.classList.toggle('invalid', !!e);
+            };
+            const unit = p.unit ? h('span', 'param-unit', p.unit) : null;
+            const input = h('div', 'param-input');
+            let setValue = () => {};
+            if (p.type === 'float' || p.type === 'int') {
+                const range = h('input');
+                const num = h('input');
+                range.type = 'range';
+                num.type = 'number';
+                num.id = id;
+                for (const el of [range, num]) {
+                    if (p.min !== undefined && p.min !== null) el.min = p.min;
+                    if (p.max !== undefined && p.max !== null) el.max = p.max;
+                    el.step = p.step ?? (p.type === 'int' ? 1 : 'any');
+                }
+                if (p.type === 'float' && !(p.step > 0) && p.min !== undefined && p.max !== undefined) range.step = (p.max - p.min) / 1000;
+                range.setAttribute('aria-label', p.label || p.name);
+                range.addEventListener('input', () => { num.value = range.value; send(range.value); });
+                num.addEventListener('change', () => { range.value = num.value; send(num.value); });
+                range.addEventListener('pointerdown', () => { row.dragging = true; });
+                range.addEventListener('pointerup', () => { row.dragging = false; });
+                input.append(range, num);
+                if (unit) input.append(unit);
+                if (p.min !== undefined && p.max !== undefined)
+                    input.append(h('span', 'param-range', `[${formatPlain(p.min, lang)} ; ${formatPlain(p.max, lang)}]`));
+                setValue = (v) => { if (typeof v === 'number') { range.value = v; num.value = v; } };
+            } else if (p.type === 'bool') {
+                const box = h('input');
+                box.type = 'checkbox';
+                box.id = id;
+                box.addEventListener('change', () => send(box.checked ? 'true' : 'false'));
+                input.append(box);
+                setValue = (v) => { box.checked = !!v; };
+            } else if (p.type === 'enum' && Array.isArray(p.choices)) {
+                const sel = h('select');
+                sel.id = id;
+                for (const c of p.choices) {
+                    const o = h('option', '', typeof c === 'object' ? (c.label ?? c.name) : c);
+                    o.value = typeof c === 'object' ? c.name : c;
+                    sel.append(o);
+                }
+                sel.addEventListener('change', () => send(sel.value));
+                input.append(sel);
+                setValue = (v) => { if (v !== undefined) sel.value = v; };
+            } else if (p.type === 'color') {
+                const col = h('input');
+                col.type = 'color';
+                col.id = id;
+                col.addEventListener('input', () => send(fromHex(col.value).join(',')));
+                input.append(col);
+                setValue = (v) => { if (Array.isArray(v)) col.value = toHex(v); };
+            } else if (p.type === 'vec3' || p.type === 'vec4') {
+                const n = p.type === 'vec3' ? 3 : 4;
+                const boxes = [];
+                for (let i = 0; i < n; ++i) {
+                    const b = h('input');
+                    b.type = 'number';
+                    b.step = 'any';
+                    if (i === 0) b.id = id;
+                    b.setAttribute('aria-label', (p.label || p.name) + ' ' + 'xyzw'[i]);
+                    if (p.min !== undefined && p.min !== null) b.min = p.min;
+                    if (p.max !== undefined && p.max !== null) b.max = p.max;
+                    b.addEventListener('change', () => send(boxes.map((x) => x.value).join(',')));
+                    boxes.push(b);
+                }
+                input.append(...boxes);
+                if (unit) input.append(unit);
+                setValue = (v) => { if (Array.isArray(v)) boxes.forEach((b, i) => { b.value = v[i]; }); };
+            } else {
+                const t = h('input');
+                t.type = 'text';
+                t.id = id;
+                t.addEventListener('change', () => send(t.value));
+                input.append(t);
+                setValue = (v) => { if (v !== undefined) t.value = valueText(v); };
+            }
+            row.setValue = setValue;
+            row.append(label, input, err);
+            if (p.description) row.append(h('div', 'param-description', p.description));
+            this.rows.set(p.name, row);
+            list.push(row);
+        }
+        this.root.replaceChildren(...list);
+    }
+}
+
+// A range's ends as the language writes numbers (plain text, not TeX).
+function formatPlain(x, lang) {
+    const t = String(x);
+    return lang === 'fr' ? t.replace('.', ',') : t;
+}
+
+export { formatNumber };

@@ -1,0 +1,43 @@
+// The native programs as the browser tests' oracle: --report for a preset (its values, its viewport),
+// --list-presets. Each run is an argument vector (no shell), in a temporary folder of the test's.
+import { execFileSync } from 'node:child_process';
+import fs from 'node:fs';
+import path from 'node:path';
+
+export function nativeReport(bin, { preset, lang = 'en', size = '640x360', set = {}, dir }) {
+    const out = path.join(dir, `${path.basename(bin)}-${preset ?? 'none'}-${lang}-${Object.keys(set).join('_')}.json`);
+    const args = ['--offscreen', '--size', size, '--time', '0', '--lang', lang, '--report', out];
+    if (preset) args.push('--preset', preset);
+    for (const [k, v] of Object.entries(set)) args.push('--set', `${k}=${v}`);
+    execFileSync(bin, args, { stdio: ['ignore', 'ignore', 'pipe'], timeout: 60000 });
+    return JSON.parse(fs.readFileSync(out, 'utf8'));
+}
+
+export function nativePresets(bin, lang = 'en') {
+    const text = execFileSync(bin, ['--list-presets', '--lang', lang], { encoding: 'utf8', timeout: 30000 });
+    return text.split('\n').filter(Boolean).map((line) => {
+        const [head, caption = ''] = line.split('\t');
+        const m = head.match(/^(\S+)\s+(.*)$/);
+        return { name: m[1], title: m[2].trim(), caption };
+    });
+}
+
+// --list-params as data (only the fake API needs it: the module gives state().schema).
+export function nativeSchema(bin, lang = 'en') {
+    const lines = execFileSync(bin, ['--list-params', '--lang', lang], { encoding: 'utf8', timeout: 30000 }).split('\n');
+    const header = lines[0];
+    const col = ['TYPE', 'DEFAULT', 'ALLOWED', 'DESCRIPTION'].map((c) => header.indexOf(c));
+    return lines.slice(1).filter(Boolean).map((l) => {
+        const name = l.slice(0, col[0]).trim(), type = l.slice(col[0], col[1]).trim();
+        const allowed = l.slice(col[2], col[3]).trim(), description = l.slice(col[3]).trim();
+        const p = { name, type, label: description.split(' — ')[0], description: description.split(' — ').slice(1).join(' — ') };
+        const r = allowed.match(/\[(-?[\d.]+), (-?[\d.]+)\]/);
+        if (r) { p.min = +r[1]; p.max = +r[2]; }
+        const unit = p.label.match(/\[([^\]]+)\]$/);
+        if (unit) p.unit = unit[1];
+        if (type === 'int') p.step = 1;
+        const one = allowed.match(/^one of (.*)$/);
+        if (one) p.choices = one[1].split('|');
+        return p;
+    });
+}

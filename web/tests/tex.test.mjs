@@ -1,0 +1,84 @@
+// The notation converter (web/site/tex.js): the course's Unicode lines -> TeX, checked against TeX
+// written by hand, and every line of every chapter's panel typeset by KaTeX without an error.
+// Run: node --test web/tests/  (./run web-tests runs it first).
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import katex from 'katex';
+import { toTex, matrixTex, formatNumber } from '../site/tex.js';
+
+const squash = (s) => s.replace(/\s+/g, ' ').replace(/ ?([{}()=^_]) ?/g, '$1').trim();
+const same = (line, tex) => assert.equal(squash(toTex(line)), squash(tex), line);
+
+test('subscripts, products and the dot product as the slides write them', () => {
+    same('C_df = C_d · I_d · (n • d)', 'C_{df} = C_{d} \\cdot I_{d} \\cdot (n \\bullet d)');
+    same('x_A', 'x_{A}');
+    same('n_{12}', 'n_{12}');
+    same('k·A', 'k\\cdot A');
+});
+
+test('Greek letters, exponents, norms and Unicode scripts', () => {
+    same('(v • r)^α', '(v \\bullet r)^{\\alpha}');
+    same('x^12', 'x^{12}');
+    same('‖n‖', '\\Vert n\\Vert');
+    same('RᵀR', 'R^{T}R');
+    same('(2, 4, 6, 2)₄', '(2, 4, 6, 2)_{4}');
+    same('λi', '\\lambda_{i}');
+    same('C1 + λ2', 'C_{1} + \\lambda_{2}');
+    same('90°', '90^{\\circ}');
+    same('A ≢ 0·A', 'A \\not\\equiv 0\\cdot A');
+});
+
+test('words stay text with their spaces; operators stay mathematics', () => {
+    same('Phong at the centroid: C', '\\text{Phong at the centroid: } C');
+    same('det R', '\\det R');
+    same('sin θ', '\\sin \\theta');
+    same('(shortest path)', '(\\text{shortest path})');
+    // a word is never split into italic letters
+    assert.ok(toTex('rendered pixel').includes('\\text{rendered pixel}'));
+    assert.ok(toTex('pixel rendu : 0,5').includes('\\text{pixel rendu'));
+});
+
+test('the French decimal comma stays one number; a list comma stays a separator', () => {
+    same('(0,25 ; 0,10)', '(0{,}25 ; 0{,}10)');
+    same('(1, 2)', '(1, 2)');
+    assert.equal(formatNumber(0.5, 2, 'fr'), '0{,}50');
+    assert.equal(formatNumber(0.5, 2, 'en'), '0.50');
+    assert.equal(formatNumber(-0.0001, 2, 'en'), '0.00');  // no "-0.00"
+});
+
+test('TeX specials in words are escaped', () => {
+    assert.ok(toTex('50 % of {x}').includes('\\%'));
+    assert.doesNotThrow(() => katex.renderToString(toTex('a_b & c # d $ e ~ f \\ g { h'), { throwOnError: true }));
+});
+
+test('a matrix from its numbers, with highlighted cells', () => {
+    const tex = matrixTex([[1, 0.5], [0, 2]], { lang: 'fr', highlight: 1 << 1 });
+    assert.equal(tex, '\\begin{bmatrix}1{,}00 & \\colorbox{#ffd54a}{$0{,}50$} \\\\ 0{,}00 & 2{,}00\\end{bmatrix}');
+    assert.doesNotThrow(() => katex.renderToString(tex, { throwOnError: true }));
+    // bit r*4+c: the 4x4 layout of record.hpp, also for a 3x3
+    assert.ok(matrixTex([[0, 0, 0], [0, 0, 0], [0, 0, 7]], { highlight: 1 << 10 }).includes('{$7.00$}'));
+});
+
+test("every formula line the chapters' source writes typesets without an error", async () => {
+    const fs = await import('node:fs');
+    const path = await import('node:path');
+    const root = path.resolve(import.meta.dirname, '../../demos');
+    const lines = [];
+    for (const dir of fs.readdirSync(root)) {
+        for (const f of fs.readdirSync(path.join(root, dir))) {
+            if (!/\.(cpp|hpp)$/.test(f)) continue;
+            const src = fs.readFileSync(path.join(root, dir, f), 'utf8');
+            for (const m of src.matchAll(/formula\([^;]*?"((?:[^"\\]|\\.)*)"/g)) lines.push(m[1]);
+        }
+    }
+    assert.ok(lines.length > 30, `found ${lines.length} formula lines`);
+    for (const line of lines) {
+        assert.doesNotThrow(() => katex.renderToString(toTex(line), { throwOnError: true, strict: 'ignore' }), line);
+    }
+});
+
+test("French typography: the no-break space before a colon stays in the sentence", () => {
+    const tex = toTex('Conventions\u00a0: vecteurs normalisés ‖n‖ = 1');
+    assert.ok(tex.startsWith('\\text{Conventions\u00a0: vecteurs normalisés }'), tex);
+    assert.ok(toTex('a\u202f; b').includes('\\,'));
+});
