@@ -62,7 +62,8 @@ test('a matrix from its numbers, with highlighted cells', () => {
 test("every formula line the chapters' source writes typesets without an error", async () => {
     const fs = await import('node:fs');
     const path = await import('node:path');
-    const root = path.resolve(import.meta.dirname, '../../demos');
+    const { fileURLToPath } = await import('node:url');
+    const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../../demos');
     const lines = [];
     for (const dir of fs.readdirSync(root)) {
         for (const f of fs.readdirSync(path.join(root, dir))) {

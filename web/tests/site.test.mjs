@@ -1,0 +1,263 @@
+// The browser edition in a real browser (issue 28): Debian's headless chromium (WebGL 2 through
+// SwiftShader) through every chapter the module lists: it loads, its first frame is a picture, a
+// preset step and a slider change change the state, the French panel is French with decimal commas,
+// the URL reopens the same state, a bad link says what is wrong, the canvas matches the native golden
+// of the same preset (the browser rule below), state().values equal native --report's, and no
+// console error. Screenshots at 1280x720 and 390x844, in French and English, go to MATHSYNTH_WEB_OUT.
+//
+//   MATHSYNTH_SITE=build-web/site MATHSYNTH_BIN=build/bin MATHSYNTH_WEB_OUT=DIR node --test web/tests/
+// (./run web-tests sets them); without MATHSYNTH_SITE this file skips (the node-only tests still run).
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { serve } from './serve.mjs';
+import { launch, newPage } from './browser.mjs';
+import { nativeReport, nativePresets } from './native.mjs';
+import { compareRgba, kBrowserRule } from './compare.mjs';
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+const site = process.env.MATHSYNTH_SITE;
+const bin = process.env.MATHSYNTH_BIN ?? path.join(root, 'build/bin');
+const out = process.env.MATHSYNTH_WEB_OUT ?? fs.mkdtempSync(path.join(os.tmpdir(), 'mathsynth-web-'));
+const skip = site ? false : 'MATHSYNTH_SITE is not set (./run web-tests sets it)';
+
+let server, url, browser, chapters = [];
+const summary = [];  // one line per chapter: first frame, golden figures, values
+const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'mathsynth-native-'));
+
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+const state = (page) => page.evaluate(() => {
+    const s = window.mathsynthPage.demo.state();
+    return JSON.parse(JSON.stringify(s));
+});
+
+async function open(address, size = {}) {
+    const { page, errors } = await newPage(browser, size);
+    await page.goto(url + address, { waitUntil: 'load', timeout: 60000 });
+    await page.waitForFunction(() => window.mathsynthPage && (window.mathsynthPage.ready || window.mathsynthPage.failed),
+                               { timeout: 90000 });
+    const failed = await page.evaluate(() => window.mathsynthPage.failed ?? null);
+    assert.equal(failed, null, `${address}: the page failed: ${failed}`);
+    return { page, errors };
+}
+
+// A picture's RGBA pixels, decoded by the browser itself (no PNG library): PNG bytes in, pixels out.
+async function decodePng(page, base64) {
+    return page.evaluate(async (b64) => {
+        const img = new Image();
+        img.src = 'data:image/png;base64,' + b64;
+        await img.decode();
+        const c = document.createElement('canvas');
+        c.width = img.width; c.height = img.height;
+        const g = c.getContext('2d', { willReadFrequently: true });
+        g.drawImage(img, 0, 0);
+        return { width: img.width, height: img.height, data: Array.from(g.getImageData(0, 0, img.width, img.height).data) };
+    }, base64);
+}
+
+// The part of a picture (x, y from the top-left), as RGBA.
+function crop(img, x, y, w, h) {
+    const outPx = new Uint8ClampedArray(w * h * 4);
+    for (let r = 0; r < h; ++r) outPx.set(img.data.slice(((y + r) * img.width + x) * 4, ((y + r) * img.width + x + w) * 4), r * w * 4);
+    return outPx;
+}
+
+async function savePng(page, rgba, w, h, file, gain = 1, other = null) {
+    const b64 = await page.evaluate((px, w, h, gain, other) => {
+        const c = document.createElement('canvas');
+        c.width = w; c.height = h;
+        const d = new ImageData(w, h);
+        for (let i = 0; i < px.length; ++i) d.data[i] = other ? ((i & 3) === 3 ? 255 : Math.min(255, Math.abs(px[i] - other[i]) * gain)) : px[i];
+        c.getContext('2d').putImageData(d, 0, 0);
+        return c.toDataURL('image/png').split(',')[1];
+    }, Array.from(rgba), w, h, gain, other ? Array.from(other) : null);
+    fs.writeFileSync(file, Buffer.from(b64, 'base64'));
+}
+
+// Values equal as --report writes them: strings and booleans exactly, numbers to float precision
+// (the wasm build computes in the same float32 as native, printed through the same JSON writer).
+function differences(a, b, where = 'values', outList = []) {
+    if (typeof a === 'number' && typeof b === 'number') {
+        if (Math.abs(a - b) > 1e-5 * Math.max(1, Math.abs(b))) outList.push(`${where}: browser ${a}, native ${b}`);
+    } else if (Array.isArray(a) && Array.isArray(b)) {
+        if (a.length !== b.length) outList.push(`${where}: browser ${a.length} entries, native ${b.length}`);
+        else a.forEach((x, i) => differences(x, b[i], `${where}[${i}]`, outList));
+    } else if (a && b && typeof a === 'object' && typeof b === 'object') {
+        for (const k of new Set([...Object.keys(a), ...Object.keys(b)])) {
+            if (!(k in a)) outList.push(`${where}.${k}: missing in the browser`);
+            else if (!(k in b)) outList.push(`${where}.${k}: not in native --report`);
+            else differences(a[k], b[k], `${where}.${k}`, outList);
+        }
+    } else if (a !== b) outList.push(`${where}: browser ${JSON.stringify(a)}, native ${JSON.stringify(b)}`);
+    return outList;
+}
+
+function goldenDir(id) {
+    const base = path.join(root, 'tests/golden');
+    const dir = fs.readdirSync(base).find((d) => d.replace(/^\d+_/, '') === id);
+    return dir ? path.join(base, dir) : null;
+}
+
+before(async () => {
+    if (skip) return;
+    fs.mkdirSync(out, { recursive: true });
+    ({ server, url } = await serve(site));
+    browser = await launch();
+    const { page, errors } = await open('index.html#lang=en');
+    chapters = await page.evaluate(() => window.mathsynthPage.chapters);
+    await page.screenshot({ path: path.join(out, 'index-en-1280x720.png') });
+    assert.deepEqual(errors, [], 'the chooser: console errors');
+    await page.close();
+});
+
+after(async () => {
+    if (skip) return;
+    await browser?.close();
+    server?.close();
+    fs.writeFileSync(path.join(out, 'summary.txt'), summary.join('\n') + '\n');
+    console.log('# ' + summary.join('\n# '));
+    console.log('# screenshots and figures: ' + out);
+});
+
+test('the chooser lists the chapters the module has, in French and English', { skip }, async () => {
+    assert.ok(chapters.length >= 1, 'the module lists no chapter');
+    for (const lang of ['fr', 'en']) {
+        for (const [w, h] of [[1280, 720], [390, 844]]) {
+            const { page, errors } = await open(`index.html#lang=${lang}`, { width: w, height: h });
+            const cards = await page.$$eval('.card', (els) => els.map((e) => [e.dataset.chapter, e.querySelector('.title').textContent]));
+            assert.deepEqual(cards.map((c) => c[0]), chapters.map((c) => c.id));
+            await page.screenshot({ path: path.join(out, `index-${lang}-${w}x${h}.png`) });
+            assert.deepEqual(errors, []);
+            await page.close();
+        }
+    }
+});
+
+// Every chapter the module lists: one subtest each (registered when the list is known).
+test('every chapter in the browser', { skip, timeout: 1800000 }, async (t) => {
+    for (const { id } of chapters) {
+        await t.test(id, async () => {
+            const exe = path.join(bin, id);
+            const line = [id];
+            const allErrors = [];
+
+            // -- loads, first frame (a picture, not one colour), in English at 1280x720
+            const t0 = Date.now();
+            const { page, errors } = await open(`${id}.html#lang=en`);
+            await page.waitForFunction(() => window.mathsynthPage.firstFrameMs !== null, { timeout: 60000 });
+            const firstMs = await page.evaluate(() => window.mathsynthPage.firstFrameMs);
+            line.push(`first frame ${Math.round(firstMs)} ms after the page's script started (load to ready ${Date.now() - t0} ms)`);
+            const shot = await decodePng(page, await (await page.$('#scene')).screenshot({ encoding: 'base64' }));
+            const colours = new Set();
+            for (let i = 0; i < shot.data.length && colours.size < 3; i += 4 * 7) colours.add(shot.data.slice(i, i + 3).join());
+            assert.ok(colours.size > 1, `${id}: the first frame is one colour (${[...colours]})`);
+            await page.screenshot({ path: path.join(out, `${id}-en-1280x720.png`) });
+
+            // -- a preset step (PageDown), then a slider
+            const s0 = await state(page);
+            assert.ok(s0.presets.length >= 2, `${id}: fewer than two presets`);
+            await page.focus('#scene');
+            await page.keyboard.press('PageDown');
+            await page.waitForFunction((i) => window.mathsynthPage.demo.state().preset_index > i, { timeout: 10000 }, s0.preset_index);
+            await sleep(800);  // a step animates over 0.6 s
+            const s1 = await state(page);
+            assert.equal(s1.preset, s0.presets[s1.preset_index].name);
+            assert.match(await page.evaluate(() => location.hash), new RegExp(`preset=${s1.preset}(&|$)`));
+            const slider = s1.schema.find((p) => (p.type === 'float' || p.type === 'int') && p.max > p.min && !p.name.startsWith('camera_'));
+            assert.ok(slider, `${id}: no float or int parameter`);
+            const target = slider.type === 'int' ? Math.round((slider.min + slider.max) / 2) : +(slider.min + 0.37 * (slider.max - slider.min)).toPrecision(4);
+            await page.evaluate((name, v) => {
+                const r = document.querySelector(`[data-param="${name}"] input[type="range"]`);
+                r.value = String(v);
+                r.dispatchEvent(new Event('input', { bubbles: true }));
+            }, slider.name, target);
+            const s2 = await state(page);
+            assert.ok(Math.abs(s2.params[slider.name] - target) <= (slider.step ?? 1e-3), `${id}: ${slider.name} is ${s2.params[slider.name]}, the slider said ${target}`);
+            assert.notDeepEqual(s2.params, s1.params);
+            const link = page.url();
+            assert.ok(link.includes(`${slider.name}=`), `${id}: the link ${link} lacks ${slider.name}`);
+
+            // -- the URL round trip: the link opens the same preset and parameters
+            const again = await open(link.slice(url.length));
+            const s3 = await state(again.page);
+            assert.equal(s3.preset, s2.preset);
+            assert.deepEqual(s3.params, s2.params, `${id}: ${link} reopened other parameters`);
+            allErrors.push(...again.errors);
+            await again.page.close();
+
+            // -- the French panel: the native French panel's heading, decimal commas
+            await page.click('.lang button[data-lang="fr"]');
+            await page.waitForFunction(() => window.mathsynthPage.demo.state().language === 'fr', { timeout: 10000 });
+            await sleep(300);
+            const fr = nativeReport(exe, { preset: s2.preset, lang: 'fr', dir: tmp });
+            // a heading of the French record, or (a chapter whose panel is not a record yet) the step's caption
+            const heading = Object.values(fr.panel ?? {}).find((i) => i.kind === 'heading')?.text ??
+                            nativePresets(exe, 'fr').find((p) => p.name === s2.preset)?.caption;
+            const text = await page.$eval('main', (e) => e.textContent);
+            assert.ok(heading && text.includes(heading), `${id}: the French panel lacks « ${heading} »`);
+            assert.match(text, /\d,\d/, `${id}: no decimal comma in the French panel`);
+            assert.match(page.url(), /lang=fr/);
+            await page.screenshot({ path: path.join(out, `${id}-fr-1280x720.png`) });
+            allErrors.push(...errors);
+            await page.close();
+
+            // -- a phone in portrait, both languages
+            for (const lang of ['fr', 'en']) {
+                const phone = await open(`${id}.html#lang=${lang}`, { width: 390, height: 844 });
+                await sleep(300);
+                const wide = await phone.page.evaluate(() => document.documentElement.scrollWidth);
+                assert.ok(wide <= 392, `${id}: the page is ${wide} px wide on a 390 px phone`);
+                await phone.page.screenshot({ path: path.join(out, `${id}-${lang}-390x844.png`) });
+                allErrors.push(...phone.errors);
+                await phone.page.close();
+            }
+
+            // -- a bad link says what is wrong, in one line, on the page
+            for (const [hash, word] of [['preset=no-such-preset', 'no-such-preset'], ['no_such_param=1', 'no_such_param']]) {
+                const bad = await open(`${id}.html#${hash}&lang=en`);
+                const shown = await bad.page.$eval('#error', (e) => (e.hidden ? '' : e.textContent));
+                assert.ok(shown.includes(word), `${id}: #${hash} shows « ${shown} »`);
+                await bad.page.close();
+            }
+
+            // -- the canvas against the native golden of the first preset, at the golden's scene size;
+            //    state().values against native --report's for that preset
+            const p0 = s0.presets[0].name;
+            const native = nativeReport(exe, { preset: p0, lang: 'en', dir: tmp });
+            const [vx, vy, vw, vh] = native.viewport;
+            const [fw, fh] = native.framebuffer;
+            const g = await open(`${id}.html#preset=${p0}&lang=en`);
+            await g.page.addStyleTag({ content: `#stage{flex:none!important;width:${vw}px!important;height:${vh}px!important;min-height:0!important}` });
+            await g.page.waitForFunction((w, h) => {
+                const s = window.mathsynthPage.demo.state();
+                return s.framebuffer[0] === w && s.framebuffer[1] === h;
+            }, { timeout: 20000 }, vw, vh);
+            await sleep(500);
+            const sg = await state(g.page);
+            const valueDiffs = differences(sg.values, native.values);
+            const actual = await decodePng(g.page, await (await g.page.$('#stage')).screenshot({ encoding: 'base64' }));
+            const golden = await decodePng(g.page, fs.readFileSync(path.join(goldenDir(id), p0 + '.png')).toString('base64'));
+            assert.equal(golden.width, fw);
+            const expected = crop(golden, vx, fh - vy - vh, vw, vh);  // the viewport is GL's (bottom-left origin)
+            const a = new Uint8ClampedArray(actual.data);
+            const r = compareRgba(a, expected, vw, vh, kBrowserRule);
+            await savePng(g.page, a, vw, vh, path.join(out, `${id}-${p0}.browser.png`));
+            await savePng(g.page, expected, vw, vh, path.join(out, `${id}-${p0}.golden.png`));
+            await savePng(g.page, a, vw, vh, path.join(out, `${id}-${p0}.diff-x16.png`), 16, expected);
+            line.push(`${p0} ${vw}x${vh} vs golden: ${(100 * r.differingFraction).toFixed(3)} % differ, mean ${r.meanAbsError.toFixed(3)}/255, ` +
+                      `worst ${r.worstDiff} (${r.worstAfterAllowance} after 3x3), largest cluster ${r.largestCluster} px: ${r.pass ? 'pass' : 'FAIL ' + r.reasons.join('; ')}`);
+            line.push(`values: ${valueDiffs.length === 0 ? 'equal to native --report' : valueDiffs.length + ' differences, first ' + valueDiffs[0]}`);
+            allErrors.push(...g.errors);
+            await g.page.close();
+            summary.push(line.join(' | '));
+            fs.writeFileSync(path.join(out, `${id}-values-diff.txt`), valueDiffs.join('\n') + '\n');
+
+            assert.deepEqual(valueDiffs, [], `${id}: state().values differ from native --report (${out}/${id}-values-diff.txt)`);
+            assert.ok(r.pass, `${id}: the canvas against tests/golden's ${p0}.png: ${r.reasons.join('; ')} (${out}/${id}-${p0}.*.png)`);
+            assert.deepEqual(allErrors, [], `${id}: console errors`);
+        });
+    }
+});
