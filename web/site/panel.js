@@ -3,7 +3,7 @@
 // as HTML controls. Items are redrawn only when their record entry changed, so that an animation
 // does not typeset the whole panel every frame.
 import katex from './katex/katex.mjs';
-import { toTex, matrixTex, formatNumber } from './tex.js';
+import { toTex, toSegments, matrixTex, formatNumber } from './tex.js';
 
 /** Typesets `tex` into `el`; on a KaTeX error the line is shown as it came (never a red box). */
 export function typeset(el, tex, fallback) {
@@ -11,6 +11,25 @@ export function typeset(el, tex, fallback) {
         katex.render(tex, el, { throwOnError: true, strict: 'ignore', output: 'html' });
     } catch {
         el.textContent = fallback;
+    }
+}
+
+/**
+ * A line of the course's notation into `el`: its words as text (they wrap as text does), each piece of
+ * mathematics typeset inline; a line KaTeX refuses is shown as it came.
+ */
+export function typesetLine(el, line) {
+    try {
+        const nodes = toSegments(line).map((seg) => {
+            if (seg.text !== undefined) return document.createTextNode(seg.text);
+            const span = document.createElement('span');
+            span.className = 'math';
+            katex.render(seg.tex, span, { throwOnError: true, strict: 'ignore', output: 'html' });
+            return span;
+        });
+        el.replaceChildren(...nodes);
+    } catch {
+        el.textContent = line;
     }
 }
 
@@ -68,7 +87,7 @@ export function renderItem(item, { lang, apply }) {
     if (kind === 'warning') return h('p', 'rec-warning', item.text);
     if (kind === 'formula') {
         const el = h('div', 'rec-formula');
-        typeset(el, toTex(item.text), item.text);
+        typesetLine(el, item.text);
         return el;
     }
     if (kind === 'vector' && Array.isArray(item.value)) {
@@ -97,7 +116,7 @@ export function renderItem(item, { lang, apply }) {
         for (const line of String(item.text).split('\n')) {
             if (line.startsWith('! ')) { el.append(h('p', 'rec-warning', line.slice(2))); continue; }
             const p = h('div', 'rec-formula');
-            typeset(p, toTex(line), line);
+            typesetLine(p, line);
             el.append(p);
         }
         return el;

@@ -70,8 +70,29 @@ function readSubscript(chars, i) {
  * Greek or Latin, is a symbol; C1 / λ1 / λi before a non-letter get their index as a subscript.
  */
 export function toTex(line) {
-    const chars = [...String(line)];  // code points, one by one
+    return toParts(line).map((p) => (p.text !== undefined ? '\\text{' + escapeText(p.text) + '}' : p.tex)).join('');
+}
+
+/**
+ * The same line as segments to set one by one: [{text}, {tex}, ...], the words as plain text (so that a
+ * long sentence wraps as text does) and each piece of mathematics as TeX.
+ */
+export function toSegments(line) {
+    const out = [];
+    for (const p of toParts(line)) {
+        const last = out[out.length - 1];
+        if (p.text !== undefined) out.push({ text: p.text });
+        else if (last && last.tex !== undefined) last.tex += p.tex;
+        else out.push({ tex: p.tex });
+    }
+    return out.filter((p) => p.text !== undefined || p.tex.trim() !== '');
+}
+
+function toParts(line) {
+    const parts = [];
     let out = '';
+    const flush = () => { if (out) parts.push({ tex: out }); out = ''; };
+    const chars = [...String(line)];  // code points, one by one
     let i = 0;
     const n = chars.length;
     const peek = (k) => (k < n ? chars[k] : '');
@@ -113,7 +134,8 @@ export function toTex(line) {
                 let text = chars.slice(i, end).join('');
                 if (isSpace(chars[end] ?? '')) text += ' ';      // the space to the math that follows
                 if (i > 0 && isSpace(chars[i - 1])) text = ' ' + text;  // and from the math before
-                out += '\\text{' + escapeText(text) + '}';
+                flush();
+                parts.push({ text });
                 i = end;
                 continue;
             }
@@ -182,10 +204,12 @@ export function toTex(line) {
         if (c === '_') { out += '\\_'; i += 1; continue; }
         if (c in kSymbols) { out += kSymbols[c]; i += 1; continue; }
         if (/[A-Za-z0-9+\-=<>()[\]/,.;!?'*]/.test(c)) { out += c; i += 1; continue; }
-        out += '\\text{' + escapeText(c) + '}';  // anything else, as text
+        flush();
+        parts.push({ text: c });  // anything else, as text
         i += 1;
     }
-    return out;
+    flush();
+    return parts;
 }
 
 // Whether a word starts at k (two letters or more, not a symbol with a subscript, not "λi").

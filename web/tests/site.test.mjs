@@ -138,7 +138,8 @@ test('the chooser lists the chapters the module has, in French and English', { s
 
 // Every chapter the module lists: one subtest each (registered when the list is known).
 test('every chapter in the browser', { skip, timeout: 1800000 }, async (t) => {
-    for (const { id } of chapters) {
+    const only = process.env.MATHSYNTH_WEB_CHAPTERS?.split(',');  // MATHSYNTH_WEB_CHAPTERS=lighting,shading: those only
+    for (const { id } of chapters.filter((c) => !only || only.includes(c.id))) {
         await t.test(id, async () => {
             const exe = path.join(bin, id);
             const line = [id];
@@ -166,6 +167,18 @@ test('every chapter in the browser', { skip, timeout: 1800000 }, async (t) => {
             const s1 = await state(page);
             assert.equal(s1.preset, s0.presets[s1.preset_index].name);
             assert.match(await page.evaluate(() => location.hash), new RegExp(`preset=${s1.preset}(&|$)`));
+            // L: the step's title and caption large over the scene; B: a black screen, and back
+            await page.keyboard.press('l');
+            const lectureText = await page.$eval('#lecture', (e) => (e.hidden ? '' : e.textContent));
+            assert.ok(lectureText.includes(s1.presets[s1.preset_index].caption), `${id}: L shows « ${lectureText} »`);
+            await page.screenshot({ path: path.join(out, `${id}-lecture-en-1280x720.png`) });
+            await page.keyboard.press('l');
+            await page.keyboard.press('b');
+            assert.equal(await page.$eval('#black', (e) => e.hidden), false, `${id}: B did not blank the scene`);
+            await page.keyboard.press('PageDown');  // ignored while black, as natively
+            assert.equal((await state(page)).preset_index, s1.preset_index);
+            await page.keyboard.press('b');
+            assert.equal(await page.$eval('#black', (e) => e.hidden), true);
             const slider = s1.schema.find((p) => (p.type === 'float' || p.type === 'int') && p.max > p.min && !p.name.startsWith('camera_'));
             assert.ok(slider, `${id}: no float or int parameter`);
             const target = slider.type === 'int' ? Math.round((slider.min + slider.max) / 2) : +(slider.min + 0.37 * (slider.max - slider.min)).toPrecision(4);

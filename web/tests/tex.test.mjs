@@ -4,7 +4,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import katex from 'katex';
-import { toTex, matrixTex, formatNumber } from '../site/tex.js';
+import { toTex, toSegments, matrixTex, formatNumber } from '../site/tex.js';
 
 const squash = (s) => s.replace(/\s+/g, ' ').replace(/ ?([{}()=^_]) ?/g, '$1').trim();
 const same = (line, tex) => assert.equal(squash(toTex(line)), squash(tex), line);
@@ -82,4 +82,14 @@ test("French typography: the no-break space before a colon stays in the sentence
     const tex = toTex('Conventions\u00a0: vecteurs normalisés ‖n‖ = 1');
     assert.ok(tex.startsWith('\\text{Conventions\u00a0: vecteurs normalisés }'), tex);
     assert.ok(toTex('a\u202f; b').includes('\\,'));
+});
+
+test('segments: words as text to wrap, the mathematics between them as TeX', () => {
+    const segs = toSegments('Phong at the centroid: C_f = 0.5');
+    assert.deepEqual(segs.map((s) => (s.text !== undefined ? 'text' : 'tex')), ['text', 'tex']);
+    assert.equal(segs[0].text, 'Phong at the centroid: ');
+    assert.equal(squash(segs[1].tex), squash('C_{f} = 0.5'));
+    const pixel = toSegments('rendered pixel = (0.50, 0.25)');
+    assert.equal(pixel[0].text, 'rendered pixel ');
+    assert.equal(squash(pixel[1].tex), squash('= (0.50, 0.25)'));
 });
