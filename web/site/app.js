@@ -57,9 +57,10 @@ function onSet(name, text) {
 
 function drawPresets(state) {
     const sel = $('preset');
-    const names = state.presets.map((p) => p.name + '|' + p.title).join(',');
+    const names = state.language + state.presets.map((p) => p.name + '|' + p.title).join(',');
     if (sel.dataset.names !== names) {
-        sel.replaceChildren(...state.presets.map((p, i) => {
+        const none = Object.assign(document.createElement('option'), { value: '', disabled: true, textContent: pageText(state.language, 'no-preset') });
+        sel.replaceChildren(none, ...state.presets.map((p, i) => {
             const o = document.createElement('option');
             o.value = p.name;
             o.textContent = `${i + 1}. ${p.title}`;
@@ -69,7 +70,6 @@ function drawPresets(state) {
     }
     const i = state.preset_index ?? -1;
     sel.value = i >= 0 ? state.presets[i].name : '';
-    if (i < 0) sel.selectedIndex = -1;
     const p = i >= 0 ? state.presets[i] : null;
     $('caption').textContent = p ? p.caption : '';
     $('prev').disabled = i <= 0;
@@ -231,10 +231,10 @@ async function openFromHash(ms, canvas) {
 }
 
 async function main() {
-    const t0 = performance.now();
     setLanguageUi(readHash().lang === 'fr' ? 'fr' : pageLanguage());
     const ms = await loadMathsynth();
     page.ms = ms;
+    page.moduleMs = performance.now();  // milliseconds since the navigation started (the time origin)
     const canvas = $('scene');
     const demo = await openFromHash(ms, canvas);
     page.demo = demo;
@@ -244,7 +244,7 @@ async function main() {
     draw(first);
     updateHash(first);
     demo.onChange((state) => {
-        if (page.firstFrameMs === null) page.firstFrameMs = performance.now() - t0;
+        if (page.firstFrameMs === null) page.firstFrameMs = performance.now();
         draw(state);
     });
     wireStage();
@@ -268,7 +268,8 @@ async function main() {
         location.reload();
     });
     page.ready = true;
-    if (page.firstFrameMs === null) requestAnimationFrame(() => { if (page.firstFrameMs === null) page.firstFrameMs = performance.now() - t0; });
+    // open() draws the first frame before it returns: the next animation frame has it on screen
+    requestAnimationFrame(() => { if (page.firstFrameMs === null) page.firstFrameMs = performance.now(); });
 }
 
 main().catch((e) => {

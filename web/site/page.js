@@ -1,7 +1,7 @@
 // What the pages themselves say (the module's strings come from its gettext catalogue, in French
 // as natively), the language the page starts in, and the URL hash that holds a chapter's state.
 
-const kText = {
+export const kText = {
     en: {
         prev: '◀ Previous', next: 'Next ▶', reset: 'Reset', presets: 'The lecture\'s steps',
         parameters: 'Parameters', panel: 'The mathematics, live', lecture: 'Lecture captions (L)',
@@ -9,6 +9,7 @@ const kText = {
         home: 'All chapters', loading: 'Loading the chapter…', chooser: 'Mathematics for image synthesis',
         'chooser-lead': 'Each chapter of the course as an interactive demo: the slides\' formulas with today\'s numbers beside the picture, and the lecture\'s steps.',
         'bad-lang': 'lang: unknown language "{1}"; allowed: fr, en', chapter: 'chapter',
+        'no-preset': '— no step: the parameters as they are —',
         'no-webgl': 'This browser gives no WebGL 2 context: the chapters need WebGL 2 (a recent Firefox, Chrome, Edge or Safari).',
     },
     fr: {
@@ -18,6 +19,7 @@ const kText = {
         home: 'Tous les chapitres', loading: 'Chargement du chapitre…', chooser: 'Mathématiques pour la synthèse d\'images',
         'chooser-lead': 'Chaque chapitre du cours en démonstration interactive : les formules des diapositives avec les valeurs du moment à côté de l\'image, et les étapes du cours.',
         'bad-lang': 'lang : langue inconnue « {1} » ; possibles : fr, en', chapter: 'chapitre',
+        'no-preset': '— aucune étape : les paramètres tels quels —',
         'no-webgl': 'Ce navigateur ne donne pas de contexte WebGL 2 : les chapitres en ont besoin (un Firefox, Chrome, Edge ou Safari récent).',
     },
 };

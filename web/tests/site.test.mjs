@@ -146,11 +146,10 @@ test('every chapter in the browser', { skip, timeout: 1800000 }, async (t) => {
             const allErrors = [];
 
             // -- loads, first frame (a picture, not one colour), in English at 1280x720
-            const t0 = Date.now();
             const { page, errors } = await open(`${id}.html#lang=en`);
             await page.waitForFunction(() => window.mathsynthPage.firstFrameMs !== null, { timeout: 60000 });
-            const firstMs = await page.evaluate(() => window.mathsynthPage.firstFrameMs);
-            line.push(`first frame ${Math.round(firstMs)} ms after the page's script started (load to ready ${Date.now() - t0} ms)`);
+            const [firstMs, moduleMs] = await page.evaluate(() => [window.mathsynthPage.firstFrameMs, window.mathsynthPage.moduleMs]);
+            line.push(`first frame ${Math.round(firstMs)} ms after navigation (module loaded at ${Math.round(moduleMs)} ms)`);
             const shot = await decodePng(page, await (await page.$('#scene')).screenshot({ encoding: 'base64' }));
             const colours = new Set();
             for (let i = 0; i < shot.data.length && colours.size < 3; i += 4 * 7) colours.add(shot.data.slice(i, i + 3).join());

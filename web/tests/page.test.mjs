@@ -1,0 +1,28 @@
+// The URL hash that holds a chapter's state (web/site/page.js): what hashText writes, readHash reads
+// back, whatever the values hold; vectors stay readable (1,0.5,0).
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { hashText, readHash, pageText, kText } from '../site/page.js';
+
+test('a state written into the hash reads back the same', () => {
+    const state = { preset: 'spot', lang: 'fr', alpha: '64', C_d: '0.2,0.6,0.9', odd: 'a&b=c #d é' };
+    const text = hashText(state);
+    assert.equal(text.split('&').length, 5);
+    assert.deepEqual(readHash('#' + text), state);
+    assert.ok(text.includes('C_d=0.2,0.6,0.9'), text);
+});
+
+test('the order is kept and empty entries are left out', () => {
+    assert.equal(hashText({ preset: '', lang: 'en', alpha: '2' }), 'lang=en&alpha=2');
+    assert.deepEqual(Object.keys(readHash('#preset=a&lang=en&x=1')), ['preset', 'lang', 'x']);
+    assert.deepEqual(readHash(''), {});
+    assert.deepEqual(readHash('#flag'), { flag: '' });
+});
+
+test("the page's own words exist in both languages", () => {
+    assert.deepEqual(Object.keys(kText.fr).sort(), Object.keys(kText.en).sort());
+    for (const key of Object.keys(kText.en)) {
+        assert.notEqual(pageText('fr', key), pageText('en', key), key);
+        assert.notEqual(pageText('fr', key), key, key);
+    }
+});
