@@ -125,7 +125,10 @@ export function renderItem(item, { lang, apply }) {
         const el = h('div', 'rec-buttons');
         if (item.text) el.append(h('span', 'rec-label', item.text));
         for (const b of item.buttons) {
-            const button = h('button', 'rec-button', b.label);
+            // style: small | normal | up | down (record.hpp's ButtonStyle); up and down are arrows
+            const arrow = { up: '▲', down: '▼' }[b.style];
+            const button = h('button', `rec-button style-${b.style ?? 'normal'}`, arrow && !b.label ? arrow : (arrow ? arrow + ' ' : '') + b.label);
+            if (arrow && !b.label) button.setAttribute('aria-label', b.style);
             button.disabled = b.enabled === false;
             button.addEventListener('click', () => apply(b.action));
             el.append(button);
