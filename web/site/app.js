@@ -5,6 +5,7 @@
 import { loadMathsynth } from './mathsynth-api.js';
 import { RecordView, ControlsView, valueText } from './panel.js';
 import { pageText, pageLanguage, readHash, writeHash } from './page.js';
+import { placeLabels } from './labels.js';
 
 const $ = (id) => document.getElementById(id);
 const page = { errors: [], firstFrameMs: null, demo: null, ms: null };
@@ -85,30 +86,60 @@ function drawPresets(state) {
 
 // The overlay: the labels, text, lines and circles the native program draws over the scene, in
 // framebuffer pixels (top-left origin), on a 2D canvas of the framebuffer's size over the WebGL one.
+// Labels as common/ui/ui_layer.cpp draws them: the panel font's 16 px times the label's size, in a
+// box of black at 150/255 with a margin of 3·size by 1 px, placed by the same rule (labels.js).
+const kLabelFontPx = 16;
+const kLabelBox = 'rgba(0, 0, 0, 0.588)';
+
 function drawOverlay(state) {
     const canvas = $('overlay');
     const [w, h] = state.framebuffer ?? [canvas.width, canvas.height];
     if (canvas.width !== w || canvas.height !== h) { canvas.width = w; canvas.height = h; }
     const g = canvas.getContext('2d');
     g.clearRect(0, 0, w, h);
+    const ratio = canvas.clientWidth > 0 ? w / canvas.clientWidth : 1;  // framebuffer pixels per CSS pixel
     const rgba = (c) => (c ? `rgba(${c[0] * 255}, ${c[1] * 255}, ${c[2] * 255}, ${c[3] ?? 1})` : '#fff');
-    for (const s of state.overlay ?? []) {
+    const font = (size) => `${kLabelFontPx * (size ?? 1) * ratio}px "DejaVu Sans", "Segoe UI", sans-serif`;
+    const shapes = state.overlay ?? [];
+    const labels = shapes.filter((s) => s.shape === 'label' && s.at && s.text);
+    const boxes = labels.map((l) => {
+        g.font = font(l.size);
+        const margin = [3 * (l.size ?? 1) * ratio, ratio];
+        return { anchor: l.at, size: [g.measureText(l.text).width + 2 * margin[0], kLabelFontPx * (l.size ?? 1) * ratio + 2 * margin[1]],
+                 clip: l.clip ?? [0, 0, w, h], priority: l.priority ?? 0, margin };
+    });
+    const corners = placeLabels(boxes);
+    labels.forEach((l, i) => {
+        const b = boxes[i], c = corners[i];
+        g.save();
+        g.beginPath(); g.rect(...b.clip); g.clip();
+        g.fillStyle = kLabelBox;
+        g.beginPath(); g.roundRect(c[0], c[1], b.size[0], b.size[1], 3 * (l.size ?? 1) * ratio); g.fill();
+        g.font = font(l.size);
+        g.textBaseline = 'top';
+        g.fillStyle = rgba(l.color);
+        g.fillText(l.text, c[0] + b.margin[0], c[1] + b.margin[1]);
+        g.restore();
+    });
+    for (const s of shapes) {
+        if (s.shape === 'label') continue;
         g.save();
         if (Array.isArray(s.clip)) { g.beginPath(); g.rect(...s.clip); g.clip(); }
         g.strokeStyle = g.fillStyle = rgba(s.color);
-        g.lineWidth = s.width ?? 1;
+        g.lineWidth = (s.width ?? 1) * ratio;
         if (s.shape === 'line' && s.from && s.to) {
             g.beginPath(); g.moveTo(...s.from); g.lineTo(...s.to); g.stroke();
         } else if (s.shape === 'circle' && s.at) {
             g.beginPath(); g.arc(s.at[0], s.at[1], s.radius ?? 4, 0, 2 * Math.PI);
             if (s.filled) g.fill(); else g.stroke();
-        } else if ((s.shape === 'label' || s.shape === 'text') && s.at && s.text) {
-            g.font = `${s.size ?? 14}px "DejaVu Sans", sans-serif`;
+        } else if (s.shape === 'text' && s.at && s.text) {  // a caption drawn on the scene, no box
+            g.font = font(s.size);
             g.textBaseline = 'top';
-            if (s.shape === 'label') {  // a dark halo keeps a label readable on any colour of the scene
-                g.lineWidth = 3; g.strokeStyle = 'rgba(0, 0, 0, 0.75)'; g.strokeText(s.text, s.at[0], s.at[1]);
-            }
             g.fillText(s.text, s.at[0], s.at[1]);
+        } else if (s.text) {  // a shape this page does not know: its text, where it says
+            g.font = font(1);
+            g.textBaseline = 'top';
+            g.fillText(s.text, ...(s.at ?? [4, 4]));
         }
         g.restore();
     }

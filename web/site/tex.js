@@ -139,6 +139,13 @@ function toParts(line) {
                 i = end;
                 continue;
             }
+            // "A's", "k's": a possessive, not a prime — a word of the sentence
+            if (wordLen === 1 && (peek(j) === "'" || peek(j) === '’') && peek(j + 1) === 's' && !kLetter.test(peek(j + 2))) {
+                flush();
+                parts.push({ text: chars.slice(i, j + 2).join('') });
+                i = j + 2;
+                continue;
+            }
             // one letter (Greek letters by name), then its subscript or index
             out += letterTex(c);
             i += 1;

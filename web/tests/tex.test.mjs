@@ -33,6 +33,8 @@ test('words stay text with their spaces; operators stay mathematics', () => {
     same('det R', '\\det R');
     same('sin θ', '\\sin \\theta');
     same('(shortest path)', '(\\text{shortest path})');
+    assert.ok(toTex("0.50 × A's").endsWith("\\text{A's}"), toTex("0.50 × A's"));  // a possessive, not A prime s
+    same("λi'", "\\lambda_{i}'");  // a prime stays a prime
     // a word is never split into italic letters
     assert.ok(toTex('rendered pixel').includes('\\text{rendered pixel}'));
     assert.ok(toTex('pixel rendu : 0,5').includes('\\text{pixel rendu'));
