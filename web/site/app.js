@@ -109,6 +109,7 @@ function drawOverlay(state) {
                  clip: l.clip ?? [0, 0, w, h], priority: l.priority ?? 0, margin };
     });
     const corners = placeLabels(boxes);
+    page.labelBoxes = boxes.map((b, i) => [corners[i][0], corners[i][1], b.size[0], b.size[1]]);  // the tests' mask
     labels.forEach((l, i) => {
         const b = boxes[i], c = corners[i];
         g.save();

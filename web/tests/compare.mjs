@@ -67,6 +67,10 @@ export function compareRgba(a, e, width, height, opt = kGoldenRule) {
     return r;
 }
 
-// The browser rule: the golden rule's limits for SwiftShader (the browser) against llvmpipe (the
-// goldens); docs/web.md has the differences measured that set them.
-export const kBrowserRule = { ...kGoldenRule };
+// The browser rule (docs/web.md, "The browser rule", has the differences measured that set it):
+// SwiftShader (the browser) against llvmpipe (the goldens) is the golden rule but for single specks on
+// thin lines (up to 78/255 measured, in clusters of 1-2 px: largeDifference 96); the scene labels,
+// whose glyphs the browser's font engine sets (not ImGui's), are taken out of that comparison and
+// each label box's average colour must be within maxLabelColourError/255 of the golden's (4-7 measured;
+// a missing label is the scene's colour instead of a dark box with ink: tens).
+export const kBrowserRule = { ...kGoldenRule, largeDifference: 96, maxLabelColourError: 16 };

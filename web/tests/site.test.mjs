@@ -255,11 +255,38 @@ test('every chapter in the browser', { skip, timeout: 1800000 }, async (t) => {
             assert.equal(golden.width, fw);
             const expected = crop(golden, vx, fh - vy - vh, vw, vh);  // the viewport is GL's (bottom-left origin)
             const a = new Uint8ClampedArray(actual.data);
-            const r = compareRgba(a, expected, vw, vh, kBrowserRule);
+            // The labels' text is set by the browser's font engine, not ImGui's: each label box is
+            // checked on its own (its mean error: a missing or moved label is far off), the rest of
+            // the scene by the rule, with the boxes (2 px around) taken out.
+            const boxes = await g.page.evaluate(() => window.mathsynthPage.labelBoxes ?? []);
+            // a label box's average colour, browser against golden (0..255, the largest channel): the glyphs
+            // differ pixel by pixel, their ink and the box do not; a label missing or elsewhere is far off
+            const labelErrors = boxes.map(([x, y, w, h]) => {
+                const sa = [0, 0, 0], se = [0, 0, 0];
+                let n = 0;
+                for (let yy = Math.max(0, Math.floor(y)); yy < Math.min(vh, Math.ceil(y + h)); ++yy)
+                    for (let xx = Math.max(0, Math.floor(x)); xx < Math.min(vw, Math.ceil(x + w)); ++xx, ++n) {
+                        const i = (yy * vw + xx) * 4;
+                        for (let c = 0; c < 3; ++c) { sa[c] += a[i + c]; se[c] += expected[i + c]; }
+                    }
+                return n ? Math.max(...sa.map((v, c) => Math.abs(v - se[c]) / n)) : 0;
+            });
+            const masked = new Uint8ClampedArray(a);
+            for (const [x, y, w, h] of boxes)
+                for (let yy = Math.max(0, Math.floor(y) - 2); yy < Math.min(vh, Math.ceil(y + h) + 2); ++yy)
+                    for (let xx = Math.max(0, Math.floor(x) - 2); xx < Math.min(vw, Math.ceil(x + w) + 2); ++xx) {
+                        const i = (yy * vw + xx) * 4;
+                        masked.set(expected.subarray(i, i + 4), i);
+                    }
+            const r = compareRgba(masked, expected, vw, vh, kBrowserRule);
+            const worstLabel = Math.max(0, ...labelErrors);
+            if (worstLabel > kBrowserRule.maxLabelColourError)
+                r.reasons.push(`a label box's average colour is off by ${worstLabel.toFixed(1)}/255 (at most ${kBrowserRule.maxLabelColourError})`), r.pass = false;
             await savePng(g.page, a, vw, vh, path.join(out, `${id}-${p0}.browser.png`));
             await savePng(g.page, expected, vw, vh, path.join(out, `${id}-${p0}.golden.png`));
             await savePng(g.page, a, vw, vh, path.join(out, `${id}-${p0}.diff-x16.png`), 16, expected);
-            line.push(`${p0} ${vw}x${vh} vs golden: ${(100 * r.differingFraction).toFixed(3)} % differ, mean ${r.meanAbsError.toFixed(3)}/255, ` +
+            line.push(`${p0} ${vw}x${vh} vs golden, ${boxes.length} label boxes (average colour off by ${labelErrors.map((e) => e.toFixed(1)).join(', ')}) out; ` +
+                      `${(100 * r.differingFraction).toFixed(3)} % differ, mean ${r.meanAbsError.toFixed(3)}/255, ` +
                       `worst ${r.worstDiff} (${r.worstAfterAllowance} after 3x3), largest cluster ${r.largestCluster} px: ${r.pass ? 'pass' : 'FAIL ' + r.reasons.join('; ')}`);
             line.push(`values: ${valueDiffs.length === 0 ? 'equal to native --report' : valueDiffs.length + ' differences, first ' + valueDiffs[0]}`);
             allErrors.push(...g.errors);
