@@ -155,7 +155,12 @@ function draw(state) {
     records.update(state.panel, { lang: state.language, apply });
     controls.update(state.schema ?? [], state.params, { lang: state.language, onSet });
     drawOverlay(state);
-    for (const n of state.notices ?? []) if (!page.errors.includes(n)) console.warn(n);
+    const notices = (state.notices ?? []).map(String);
+    const box = $('notices');
+    if (box.dataset.text !== notices.join('\n')) {
+        box.dataset.text = notices.join('\n');
+        box.replaceChildren(...notices.map((n) => Object.assign(document.createElement('p'), { className: 'rec-warning', textContent: n })));
+    }
 }
 
 // ---------------------------------------------------------------- input: keys, mouse, touch
