@@ -21,23 +21,3 @@ export function nativePresets(bin, lang = 'en') {
         return { name: m[1], title: m[2].trim(), caption };
     });
 }
-
-// --list-params as data (only the fake API needs it: the module gives state().schema).
-export function nativeSchema(bin, lang = 'en') {
-    const lines = execFileSync(bin, ['--list-params', '--lang', lang], { encoding: 'utf8', timeout: 30000 }).split('\n');
-    const header = lines[0];
-    const col = ['TYPE', 'DEFAULT', 'ALLOWED', 'DESCRIPTION'].map((c) => header.indexOf(c));
-    return lines.slice(1).filter(Boolean).map((l) => {
-        const name = l.slice(0, col[0]).trim(), type = l.slice(col[0], col[1]).trim();
-        const allowed = l.slice(col[2], col[3]).trim(), description = l.slice(col[3]).trim();
-        const p = { name, type, label: description.split(' — ')[0], description: description.split(' — ').slice(1).join(' — ') };
-        const r = allowed.match(/\[(-?[\d.]+), (-?[\d.]+)\]/);
-        if (r) { p.min = +r[1]; p.max = +r[2]; }
-        const unit = p.label.match(/\[([^\]]+)\]$/);
-        if (unit) p.unit = unit[1];
-        if (type === 'int') p.step = 1;
-        const one = allowed.match(/^one of (.*)$/);
-        if (one) p.choices = one[1].split('|');
-        return p;
-    });
-}
