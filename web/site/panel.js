@@ -225,7 +225,13 @@ export class ControlsView {
         this.signature = lang + '|' + schema.map((p) => p.name + ':' + p.type).join(',');
         this.rows.clear();
         const list = [];
+        let group = null;
         for (const p of schema) {
+            if (p.hidden) continue;  // set by the scene itself (the orbit camera, the probe's pixel)
+            if ((p.group ?? '') !== (group?.name ?? '')) {  // the schema's groups ("A", "light 1"...) as fieldsets
+                group = p.group ? { name: p.group, el: h('fieldset', 'param-group') } : null;
+                if (group) { group.el.append(h('legend', '', p.group)); list.push(group.el); }
+            }
             const row = h('div', 'param');
             row.dataset.param = p.name;
             const id = 'param-' + p.name;
@@ -249,11 +255,11 @@ export class ControlsView {
                 num.type = 'number';
                 num.id = id;
                 for (const el of [range, num]) {
-                    if (p.min !== undefined && p.min !== null) el.min = p.min;
-                    if (p.max !== undefined && p.max !== null) el.max = p.max;
-                    el.step = p.step ?? (p.type === 'int' ? 1 : 'any');
+                    if (typeof p.min === 'number') el.min = p.min;
+                    if (typeof p.max === 'number') el.max = p.max;
+                    el.step = p.step > 0 ? p.step : (p.type === 'int' ? 1 : 'any');
                 }
-                if (p.type === 'float' && !(p.step > 0) && p.min !== undefined && p.max !== undefined) range.step = (p.max - p.min) / 1000;
+                if (p.type === 'float' && !(p.step > 0) && typeof p.min === 'number' && typeof p.max === 'number') range.step = (p.max - p.min) / 1000;
                 range.setAttribute('aria-label', p.label || p.name);
                 range.addEventListener('input', () => { num.value = range.value; send(range.value); });
                 num.addEventListener('change', () => { range.value = num.value; send(num.value); });
@@ -261,7 +267,7 @@ export class ControlsView {
                 range.addEventListener('pointerup', () => { row.dragging = false; });
                 input.append(range, num);
                 if (unit) input.append(unit);
-                if (p.min !== undefined && p.max !== undefined)
+                if (typeof p.min === 'number' && typeof p.max === 'number')
                     input.append(h('span', 'param-range', `[${formatPlain(p.min, lang)} ; ${formatPlain(p.max, lang)}]`));
                 setValue = (v) => { if (typeof v === 'number') { range.value = v; num.value = v; } };
             } else if (p.type === 'bool') {
@@ -274,11 +280,11 @@ export class ControlsView {
             } else if (p.type === 'enum' && Array.isArray(p.choices)) {
                 const sel = h('select');
                 sel.id = id;
-                for (const c of p.choices) {
-                    const o = h('option', '', typeof c === 'object' ? (c.label ?? c.name) : c);
-                    o.value = typeof c === 'object' ? c.name : c;
+                p.choices.forEach((c, i) => {  // the value as --set takes it, shown by its translated label
+                    const o = h('option', '', p.choice_labels?.[i] || c);
+                    o.value = c;
                     sel.append(o);
-                }
+                });
                 sel.addEventListener('change', () => send(sel.value));
                 input.append(sel);
                 setValue = (v) => { if (v !== undefined) sel.value = v; };
@@ -298,8 +304,8 @@ export class ControlsView {
                     b.step = 'any';
                     if (i === 0) b.id = id;
                     b.setAttribute('aria-label', (p.label || p.name) + ' ' + 'xyzw'[i]);
-                    if (p.min !== undefined && p.min !== null) b.min = p.min;
-                    if (p.max !== undefined && p.max !== null) b.max = p.max;
+                    if (typeof p.min === 'number') b.min = p.min;
+                    if (typeof p.max === 'number') b.max = p.max;
                     b.addEventListener('change', () => send(boxes.map((x) => x.value).join(',')));
                     boxes.push(b);
                 }
@@ -316,9 +322,11 @@ export class ControlsView {
             }
             row.setValue = setValue;
             row.append(label, input, err);
-            if (p.description) row.append(h('div', 'param-description', p.description));
+            // the description repeats the label first ("alpha — α, the shininess"): its rest only
+            const about = String(p.description ?? '').startsWith((p.label || p.name) + ' — ') ? p.description.slice((p.label || p.name).length + 3) : p.description;
+            if (about && about !== (p.label || p.name)) row.append(h('div', 'param-description', about));
             this.rows.set(p.name, row);
-            list.push(row);
+            if (group) group.el.append(row); else list.push(row);
         }
         this.root.replaceChildren(...list);
     }
