@@ -27,7 +27,8 @@ grep -E '^add_demo\(' "$root/CMakeLists.txt" | sed -E 's/add_demo\(([a-z_0-9]+) 
   cp -f "$web/site/chapter.html" "$site/$id.html.tmp" && mv -f "$site/$id.html.tmp" "$site/$id.html"
 done
 dist="$web/node_modules/katex/dist"
-cp -f "$dist/katex.min.css" "$dist/katex.mjs" "$site/katex/"
+cp -f "$dist/katex.min.css" "$dist/katex.min.js" "$site/katex/"
+rm -f "$site/katex/katex.mjs"  # an older site's copy (the pages load the minified build)
 # woff2 only: every browser that has WebGL 2 reads it (katex.min.css lists woff and ttf after it).
 rm -rf "$site/katex/fonts.tmp" && mkdir "$site/katex/fonts.tmp" && cp "$dist"/fonts/*.woff2 "$site/katex/fonts.tmp/" &&
   rm -rf "$site/katex/fonts" && mv "$site/katex/fonts.tmp" "$site/katex/fonts"

@@ -2,8 +2,11 @@
 // drawn as HTML with the mathematics typeset by KaTeX, and state().schema (what --list-params prints)
 // as HTML controls. Items are redrawn only when their record entry changed, so that an animation
 // does not typeset the whole panel every frame.
-import katex from './katex/katex.mjs';
 import { toTex, toSegments, matrixTex, formatNumber } from './tex.js';
+
+// KaTeX's minified build, loaded by the page before its modules (katex/katex.min.js: half the size
+// of its ES module build).
+const katex = globalThis.katex;
 
 /** Typesets `tex` into `el`; on a KaTeX error the line is shown as it came (never a red box). */
 export function typeset(el, tex, fallback) {
