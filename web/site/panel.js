@@ -130,7 +130,7 @@ export function renderItem(item, { lang, apply }) {
         for (const b of item.buttons) {
             // style: small | normal | up | down (record.hpp's ButtonStyle); up and down are arrows
             const arrow = { up: '▲', down: '▼' }[b.style];
-            const button = h('button', `rec-button style-${b.style ?? 'normal'}`, arrow && !b.label ? arrow : (arrow ? arrow + ' ' : '') + b.label);
+            const button = h('button', `rec-button style-${b.style ?? 'normal'}`, b.label || arrow || '');  // the label says it; an arrow only when it is empty
             if (arrow && !b.label) button.setAttribute('aria-label', b.style);
             button.disabled = b.enabled === false;
             button.addEventListener('click', () => apply(b.action));
