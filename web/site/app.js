@@ -153,7 +153,11 @@ function draw(state) {
     document.title = `${state.chapter} ${state.title} — mathsynth`;
     drawPresets(state);
     records.update(state.panel, { lang: state.language, apply });
-    controls.update(state.schema ?? [], state.params, { lang: state.language, onSet });
+    // A parameter the native panel draws among the mathematics (a record "param" item, declared
+    // hidden from its Parameters section) is a control here like the others.
+    const placed = new Set(Object.values(state.panel ?? {}).filter((i) => i.kind === 'param').map((i) => i.param));
+    const schema = (state.schema ?? []).map((p) => (placed.has(p.name) ? { ...p, hidden: false } : p));
+    controls.update(schema, state.params, { lang: state.language, onSet });
     drawOverlay(state);
     const notices = (state.notices ?? []).map(String);
     const box = $('notices');
@@ -313,5 +317,5 @@ main().catch((e) => {
     const line = String(e?.message ?? e).split('\n')[0];
     showError([line]);
     page.failed = line;
-    console.error(line);
+    console.error(line, e && e.stack);
 });

@@ -85,6 +85,7 @@ function plotSvg(item) {
 /** One record item as an element; `apply` runs a record action (a button, a table cell). */
 export function renderItem(item, { lang, apply }) {
     const kind = item.kind;
+    if (kind === 'param') return h('span', 'rec-param', '');  // its control is with the parameters (app.js)
     if (kind === 'heading') return h('h3', 'rec-heading', item.text);
     if (kind === 'note') return h('p', 'rec-note', item.text);
     if (kind === 'warning') return h('p', 'rec-warning', item.text);
@@ -145,7 +146,7 @@ export function renderItem(item, { lang, apply }) {
             const tr = h('tr');
             tr.append(h('th', '', ''));
             for (const c of item.columns) tr.append(h('th', '', c));
-            table.append(h('thead')).append(tr);
+            table.appendChild(h('thead')).append(tr);
         }
         const body = table.appendChild(h('tbody'));
         for (const row of item.rows) {
@@ -216,7 +217,7 @@ export class ControlsView {
     constructor(root) { this.root = root; this.rows = new Map(); this.signature = ''; }
 
     update(schema, params, { lang, onSet }) {
-        const signature = lang + '|' + schema.map((p) => p.name + ':' + p.type).join(',');
+        const signature = lang + '|' + schema.map((p) => p.name + ':' + p.type + (p.hidden ? ':h' : '')).join(',');
         if (signature !== this.signature) this.build(schema, lang, onSet);
         for (const p of schema) {
             const row = this.rows.get(p.name);
@@ -225,7 +226,7 @@ export class ControlsView {
     }
 
     build(schema, lang, onSet) {
-        this.signature = lang + '|' + schema.map((p) => p.name + ':' + p.type).join(',');
+        this.signature = lang + '|' + schema.map((p) => p.name + ':' + p.type + (p.hidden ? ':h' : '')).join(',');
         this.rows.clear();
         const list = [];
         let group = null;

@@ -178,7 +178,10 @@ test('every chapter in the browser', { skip, timeout: 1800000 }, async (t) => {
             assert.equal((await state(page)).preset_index, s1.preset_index);
             await page.keyboard.press('b');
             assert.equal(await page.$eval('#black', (e) => e.hidden), true);
-            const slider = s1.schema.find((p) => (p.type === 'float' || p.type === 'int') && p.max > p.min && !p.hidden && !p.name.startsWith('camera_'));
+            // shown: not hidden, or placed among the mathematics by a record "param" item (rotations)
+            const placed = new Set(Object.values(s1.panel ?? {}).filter((i) => i.kind === 'param').map((i) => i.param));
+            const slider = s1.schema.find((p) => (p.type === 'float' || p.type === 'int') && p.max > p.min &&
+                                               (!p.hidden || placed.has(p.name)) && !p.name.startsWith('camera_'));
             assert.ok(slider, `${id}: no float or int parameter`);
             const target = slider.type === 'int' ? Math.round((slider.min + slider.max) / 2) : +(slider.min + 0.37 * (slider.max - slider.min)).toPrecision(4);
             await page.evaluate((name, v) => {
