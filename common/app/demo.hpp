@@ -130,8 +130,6 @@ public:
     // paramsChanged() derived and computes nothing; the framework draws it in the panel and
     // writes it to --report (values.KEY, and every item under "panel").
     virtual void describe(panel::Record& /*record*/) const {}
-    // Widgets the record does not describe yet, drawn after it (a demo not yet converted).
-    virtual void drawUi() {}
     // A click in the scene (framebuffer pixel, top-left origin). Window only.
     virtual void onClick(glm::ivec2 /*pixel*/, const Frame& /*frame*/) {}
     // The framework's pixel probe (app/probe.hpp), for a demo that called useProbe: the pane
@@ -145,10 +143,6 @@ public:
     // probe works (it names what is allowed), and the pixel is neither read back nor followed;
     // --probe is refused with that line. Asked after paramsChanged(), from the parameters.
     virtual std::string probeUnavailable() const { return ""; }
-    // `--report PATH.json`: after the last frame, values beyond the record's (describe) into
-    // `values` (an object; keys documented in the demo's docs page), read from the derived
-    // state, never from a second computation.
-    virtual void report(json::Value& /*values*/) {}
     // `--bench N`: rows the demo adds to the table (empty: none).
     virtual std::vector<BenchRow> benchRows() const { return {}; }
 
@@ -158,7 +152,7 @@ protected:
     // variant (gl::ShaderLibrary::load), cheap to ask for again every frame.
     gl::Program& loadProgram(const std::string& vert, const std::string& frag, const std::string& defines = "");
     gl::Gizmos& gizmos();
-    // Scene viewport of the current frame (also valid in drawUi).
+    // Scene viewport of the current frame.
     const Frame& frame() const;
     // Goes to a preset as PageDown would (title, panel and metadata follow).
     // Throws UsageError for an unknown name.

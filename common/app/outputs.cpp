@@ -89,7 +89,7 @@ void App::writeReport(const std::string& path) {
     }
     deriveDemoState();
     describeDemo();
-    const json::Value r = buildReport({info_, params_, preset_, clock_, frame_, demo_->camera, notices_, record_, *demo_,
+    const json::Value r = buildReport({info_, params_, preset_, clock_, frame_, demo_->camera, notices_, record_,
                                        opt_.probe ? &probe : nullptr, &panelText_});
     json::writeFile(path, r);
     std::printf("%s: %s\n", info_.id, format(_("wrote {1}"), {path}).c_str());

@@ -101,7 +101,6 @@ void App::drawPanel() {
                 showError(e.what());
             }
         }
-        demo_->drawUi();
     }
     if (ImGui::CollapsingHeader((std::string(_("Parameters")) + "##params").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
         ImGui::PushItemWidth(-ImGui::GetFontSize() * 7.0f);

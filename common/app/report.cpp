@@ -83,8 +83,7 @@ json::Value buildReport(const ReportInput& in) {
     notices = json::Value::array();
     for (const auto& n : in.notices) notices.push(n);
     json::Value& values = r["values"];
-    values = in.record.values();  // the record's values under their keys, then the demo's own
-    in.demo.report(values);
+    values = in.record.values();  // the record's values under their keys (Record::value and the items')
     r["panel"] = panel::recordReport(in.record);  // every item of the panel record, by its key
     return r;
 }

@@ -1,6 +1,6 @@
 // --report PATH.json: what the panel shows, for a program to read. The framework writes the
-// demo, its preset, every parameter, the camera and the probe; a demo adds its live values
-// (Demo::report) from the same record its panel draws from. The keys are documented per demo
+// demo, its preset, every parameter, the camera and the probe, and the demo's live values: the
+// record its panel draws (Record::value and the items' values). The keys are documented per demo
 // in docs/NN_topic.md ("Report keys") and stay stable: the exercises and outside checks read them.
 // The browser's state() (web/session.cpp) is this same report, built by buildReport, plus the
 // parameters' schema and the presets (what --list-params and --list-presets print, as data).
@@ -35,7 +35,6 @@ struct ReportInput {
     const OrbitCamera& camera;
     const std::vector<std::string>& notices;  // the banners still shown
     const panel::Record& record;              // described from the derived state just now
-    Demo& demo;                               // its own values (Demo::report)
     const json::Value* probe = nullptr;       // --probe's {pixel, readout}, or none
     const std::string* panelText = nullptr;   // the panel's text as ImGui drew it (native only)
 };

@@ -204,7 +204,7 @@ json::Value Session::state() {
     deriveDemoState(*demo_, params_, frame_.viewport, seen_);
     record_.clear();
     demo_->describe(record_);
-    json::Value s = buildReport({info_, params_, preset_, clock_, frame_, demo_->camera, notices_, record_, *demo_});
+    json::Value s = buildReport({info_, params_, preset_, clock_, frame_, demo_->camera, notices_, record_});
     s["title"] = i18n::tr(info_.title);
     s["summary"] = i18n::tr(info_.summary);
     s["language"] = i18n::code(i18n::current());
