@@ -1,5 +1,5 @@
 // The browser's catalogue: the same fr/LC_MESSAGES/mathsynth.mo that gettext reads natively,
-// read here into a table (emscripten's musl gettext maps the file with a stub that fails).
+// read here into a table (emscripten's musl gettext cannot map the file: its mmap is not implemented there).
 // The GNU .mo layout: a magic number (which also gives the byte order), the count N, the
 // offsets of two tables of N (length, offset) pairs, the msgids sorted and their translations.
 #include "core/catalog.hpp"
