@@ -3,7 +3,8 @@
 // summary. A click, or the chapter's number key, replaces the chooser by the host (execv of
 // this program with --chapter ID): the six chapters in one window, the chapter switch changing
 // the demo in place (hosted.cpp).
-//   mathsynth [--lang fr|en] [--theme dark|light|contrast] [--fullscreen] [--monitor N] [--screenshot PATH.png --frames N]
+//   mathsynth [--lang fr|en] [--theme dark|light|contrast] [--fullscreen] [--monitor N]
+//   [--screenshot PATH.png --frames N]
 //   mathsynth --chapter ID [--then ID] [a demo's options]
 #include <sys/stat.h>
 #include <sys/wait.h>

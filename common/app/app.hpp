@@ -39,7 +39,9 @@ class App : public DemoHost {
 public:
     using Clock = std::chrono::steady_clock;
     static constexpr float kFixedStep = 1.0f / 60.0f;  // the fixed clock's step (offscreen, --time, recordings)
-    static double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+    static double msSince(Clock::time_point t0) {
+        return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    }
 
     App(std::unique_ptr<Demo> demo, const DemoInfo& info, Options opt, ExerciseOpener openExercise)
         : demo_(std::move(demo)), info_(info), opt_(std::move(opt)), openExercise_(openExercise) {
@@ -66,7 +68,8 @@ public:
     // `then` (an id, or ""): switched to before the first frame is shown, as the chapter switch
     // does (a standalone program's switch opens the host on its own chapter, then this one, so
     // that a chapter which cannot open leaves the one that was shown).
-    void host(const std::vector<DemoEntry>& entries, std::vector<std::string> tour, std::string tourDir, const std::string& then) {
+    void host(const std::vector<DemoEntry>& entries, std::vector<std::string> tour, std::string tourDir,
+              const std::string& then) {
         hosted_ = &entries;
         tour_ = std::move(tour);
         tourDir_ = std::move(tourDir);
@@ -77,7 +80,9 @@ public:
 
     // For Demo's protected helpers.
     gl::Program& loadProgram(const std::string& vert, const std::string& frag, const std::string& defines) override {
-        auto path = [&](const std::string& p) { return p.find('/') == std::string::npos ? std::string(info_.shaderDir) + "/" + p : p; };
+        auto path = [&](const std::string& p) {
+            return p.find('/') == std::string::npos ? std::string(info_.shaderDir) + "/" + p : p;
+        };
         return shaders_->load(path(vert), path(frag), defines);
     }
     gl::Gizmos& gizmos() override { return *gizmos_; }
@@ -178,7 +183,8 @@ private:
     void probeAt(glm::ivec2 pixel);
     void measureProbe();
     std::string windowTitle() const {
-        std::string t = std::string(recorder_ ? "● REC — " : "") + "mathsynth " + info_.chapter + " — " + i18n::tr(info_.title);
+        std::string t =
+            std::string(recorder_ ? "● REC — " : "") + "mathsynth " + info_.chapter + " — " + i18n::tr(info_.title);
         if (preset_ >= 0) t += " — " + i18n::tr(params_.presets()[size_t(preset_)].title);
         return t;
     }

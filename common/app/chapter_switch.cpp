@@ -78,8 +78,11 @@ void App::chapterMenu() {
     ImGui::SetNextItemWidth(-1.0f);
     if (ImGui::BeginCombo("##chapter", (std::string(_("Chapter")) + "  " + label(all[size_t(here)])).c_str())) {
         for (int i = 0; i < int(all.size()); ++i) {
-            const bool present = hosted_ ? hostedEntry(all[size_t(i)].id) != nullptr : !chapterBinary(all[size_t(i)].id).empty();
-            if (ImGui::Selectable(label(all[size_t(i)]).c_str(), i == here, present ? 0 : ImGuiSelectableFlags_Disabled) && i != here)
+            const bool present =
+                hosted_ ? hostedEntry(all[size_t(i)].id) != nullptr : !chapterBinary(all[size_t(i)].id).empty();
+            if (ImGui::Selectable(label(all[size_t(i)]).c_str(), i == here,
+                                  present ? 0 : ImGuiSelectableFlags_Disabled) &&
+                i != here)
                 switchChapter(i);
             if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr(all[size_t(i)].summary));
         }
@@ -96,7 +99,8 @@ const DemoEntry* App::hostedEntry(const std::string& id) const {
 
 void App::switchChapter(int index) {
     const auto& all = chapters();
-    if (index < 0 || index >= int(all.size()) || index == chapterIndex(info_.id)) return;  // no wrap: the course has ends
+    if (index < 0 || index >= int(all.size()) || index == chapterIndex(info_.id))
+        return;  // no wrap: the course has ends
     if (hosted_) {
         pendingChapter_ = index;  // opened between two frames, never inside one (ImGui's, the demo's)
         return;
@@ -107,7 +111,9 @@ void App::switchChapter(int index) {
     const std::string path = host.empty() ? chapterBinary(all[size_t(index)].id) : host;
     if (path.empty()) {
         std::fprintf(stderr, "%s: %s\n", info_.id,
-                     format(_("note: chapter {1} is not built beside this one ({2}); staying here"), {all[size_t(index)].id, binaryDir()}).c_str());
+                     format(_("note: chapter {1} is not built beside this one ({2}); staying here"),
+                            {all[size_t(index)].id, binaryDir()})
+                         .c_str());
         return;
     }
     // The next chapter opens as this one is: where the window stands, its size, full screen on
@@ -119,7 +125,8 @@ void App::switchChapter(int index) {
     if (!host.empty()) add({"--chapter", info_.id, "--then", all[size_t(index)].id});
     const glm::ivec2 size = context_->windowedSize();
     add({"--size", std::to_string(size.x) + "x" + std::to_string(size.y)});
-    if (const auto pos = context_->windowedPos()) add({"--window-pos", std::to_string(pos->x) + "," + std::to_string(pos->y)});
+    if (const auto pos = context_->windowedPos())
+        add({"--window-pos", std::to_string(pos->x) + "," + std::to_string(pos->y)});
     if (context_->fullscreen()) {
         add({"--fullscreen"});
         if (context_->monitorNumber() > 0) add({"--monitor", std::to_string(context_->monitorNumber())});
@@ -219,7 +226,8 @@ bool App::openChapter(int index) {
     const DemoEntry* next = hostedEntry(all[size_t(index)].id);
     const DemoEntry* here = hostedEntry(info_.id);
     if (!next || !here) {
-        showError(format(_("chapter {1} is not part of this program; staying on {2}"), {all[size_t(index)].id, info_.id}));
+        showError(
+            format(_("chapter {1} is not part of this program; staying on {2}"), {all[size_t(index)].id, info_.id}));
         return false;
     }
     if (recorder_) stopRecording();  // the clip so far is written, as F9 would

@@ -32,7 +32,10 @@ void declareDemo(Demo& demo, Params& params, const DemoInfo& info) {
     // The camera is state like any other: presets and --set can place it.
     OrbitCamera& cam = demo.camera;
     params.addFloat("camera_yaw", &cam.yawDeg, cam.yawDeg, -180.0f, 180.0f).unit("°").group("Camera").label("yaw");
-    params.addFloat("camera_pitch", &cam.pitchDeg, cam.pitchDeg, -89.0f, 89.0f).unit("°").group("Camera").label("pitch");
+    params.addFloat("camera_pitch", &cam.pitchDeg, cam.pitchDeg, -89.0f, 89.0f)
+        .unit("°")
+        .group("Camera")
+        .label("pitch");
     params.addFloat("camera_distance", &cam.distance, cam.distance, 0.5f, 100.0f).group("Camera").label("distance");
     params.addVec3("camera_target", &cam.target, cam.target, -50.0f, 50.0f).group("Camera").label("target");
     // The demo's presets are data beside it (demos/NN_topic/presets.ini), checked value by value
@@ -46,8 +49,10 @@ void declareDemo(Demo& demo, Params& params, const DemoInfo& info) {
 
 void deriveDemoState(Demo& demo, const Params& params, const glm::ivec4& viewport, DerivedSeen& seen) {
     const OrbitCamera& c = demo.camera;
-    const std::array<float, 9> camera = {c.yawDeg, c.pitchDeg, c.distance, c.target.x, c.target.y, c.target.z, c.fovyDeg, c.nearPlane, c.farPlane};
-    if (params.writes() == seen.writes && viewport == seen.viewport && camera == seen.camera && math::courseGeneration() == seen.course)
+    const std::array<float, 9> camera = {c.yawDeg,   c.pitchDeg, c.distance,  c.target.x, c.target.y,
+                                         c.target.z, c.fovyDeg,  c.nearPlane, c.farPlane};
+    if (params.writes() == seen.writes && viewport == seen.viewport && camera == seen.camera &&
+        math::courseGeneration() == seen.course)
         return;
     seen = {params.writes(), viewport, camera, math::courseGeneration()};
     demo.paramsChanged();

@@ -206,7 +206,8 @@ int runHosted(const std::vector<DemoEntry>& entries, int argc, char** argv, Exer
 }  // namespace ms
 
 // The entry is named after the class (mathsynthDemo_Homogeneous), found by cmake/AddDemo.cmake.
-#define MATHSYNTH_DEMO(Class, id, title, chapter, shaderDir, summary)                                 \
-    ms::DemoEntry mathsynthDemo_##Class() {                                                           \
-        return {{id, title, chapter, shaderDir, summary}, []() -> std::unique_ptr<ms::Demo> { return std::make_unique<Class>(); }}; \
+#define MATHSYNTH_DEMO(Class, id, title, chapter, shaderDir, summary)                     \
+    ms::DemoEntry mathsynthDemo_##Class() {                                               \
+        return {{id, title, chapter, shaderDir, summary},                                 \
+                []() -> std::unique_ptr<ms::Demo> { return std::make_unique<Class>(); }}; \
     }

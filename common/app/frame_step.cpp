@@ -41,7 +41,8 @@ void App::drawExerciseDifference(glm::ivec2 fb) {
     gizmos_->screenLabels().clear();  // drawn twice; the difference has no labels, no overlay
     gizmos_->overlay().clear();
     for (std::size_t i = 0; i < pixels[0].size(); ++i)
-        pixels[0][i] = (i % 4 == 3) ? 255 : std::uint8_t(std::min(255, 4 * std::abs(int(pixels[1][i]) - int(pixels[0][i]))));
+        pixels[0][i] =
+            (i % 4 == 3) ? 255 : std::uint8_t(std::min(255, 4 * std::abs(int(pixels[1][i]) - int(pixels[0][i]))));
     // Into the first target's scene area, then copied into the real target.
     diffTarget_[0]->bind();
     GLuint tex = 0;
@@ -70,7 +71,8 @@ void App::frameStep(float dt, bool draw) {
     // The panel widens with the scale, at most to 42 % of the width at scale 1 (as the goldens
     // were drawn) and to half of it from scale 1.2 on: the scene keeps at least half the width.
     const float maxShare = std::min(0.5f, 0.42f * std::max(1.0f, uiScale));
-    panelWidth_ = panel ? std::min(float(fb.x) * maxShare, 430.0f * uiScale * ImGui::GetIO().DisplayFramebufferScale.x) : 0.0f;
+    panelWidth_ =
+        panel ? std::min(float(fb.x) * maxShare, 430.0f * uiScale * ImGui::GetIO().DisplayFramebufferScale.x) : 0.0f;
     const int px = int(panelWidth_);
     frame_.framebuffer = fb;
     frame_.viewport = glm::ivec4(px, 0, std::max(1, fb.x - px), std::max(1, fb.y));

@@ -95,7 +95,8 @@ int App::runTour() {
     const GlContext* context = context_.get();
     for (size_t k = 0; k < tour_.size(); ++k) {
         const std::string id = tour_[k].substr(0, tour_[k].find('@'));
-        const std::string preset = tour_[k].find('@') == std::string::npos ? "" : tour_[k].substr(tour_[k].find('@') + 1);
+        const std::string preset =
+            tour_[k].find('@') == std::string::npos ? "" : tour_[k].substr(tour_[k].find('@') + 1);
         const auto t0 = Clock::now();
         const bool opened = openChapter(chapterIndex(id));
         drawSettled();
@@ -107,10 +108,11 @@ int App::runTour() {
         write(k + 1);
         const bool kept = context_.get() == context && glIsTexture(sentinel);
         const GlCounts c = countGlObjects();
-        std::printf("tour %zu: %s %s in %.1f ms; context %s; GL objects %d (buffers %d, textures %d, vertex arrays %d, "
-                    "programs %d, shaders %d, framebuffers %d); RSS %ld kB\n",
-                    k + 1, info_.id, opened ? "opened" : "NOT opened", switchMs, kept ? "kept" : "NEW", c.total() - 1, c.buffers,
-                    c.textures - 1, c.vertexArrays, c.programs, c.shaders, c.framebuffers, residentKb());
+        std::printf(
+            "tour %zu: %s %s in %.1f ms; context %s; GL objects %d (buffers %d, textures %d, vertex arrays %d, "
+            "programs %d, shaders %d, framebuffers %d); RSS %ld kB\n",
+            k + 1, info_.id, opened ? "opened" : "NOT opened", switchMs, kept ? "kept" : "NEW", c.total() - 1,
+            c.buffers, c.textures - 1, c.vertexArrays, c.programs, c.shaders, c.framebuffers, residentKb());
         std::fflush(stdout);
         checkGl("tour step " + std::to_string(k + 1));
     }

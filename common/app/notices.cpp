@@ -30,8 +30,9 @@ void App::drawNotices() {
     ImFont* font = ui_->captionFont();  // null only offscreen without a notice at start-up
     const float size = 0.8f * ui::UiLayer::kCaptionFontPx * ui_->scale();
     const float margin = 0.4f * size;
-    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
-                                   ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav;
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize |
+                                   ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav;
     float y = view->Pos.y + margin;
     for (size_t i = 0; i < notices_.size();) {
         const float w = width - 2.0f * margin;

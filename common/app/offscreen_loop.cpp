@@ -31,7 +31,8 @@ int App::runOffscreen(const std::string& shot, Clock::time_point t0) {
         if (i > 0) {
             demo_->update(kFixedStep);
             clock_ += kFixedStep;
-            if (opt_.orbitDrag != 0.0f) demo_->camera.orbit(glm::vec2(opt_.orbitDrag, 0.0f));  // as handleInput's drag does
+            if (opt_.orbitDrag != 0.0f)
+                demo_->camera.orbit(glm::vec2(opt_.orbitDrag, 0.0f));  // as handleInput's drag does
         }
         frameStep(kFixedStep, true);
         glFinish();
@@ -42,13 +43,14 @@ int App::runOffscreen(const std::string& shot, Clock::time_point t0) {
     }
     // The layout at this scale, for the tests and whoever tunes it: any item cut by the panel's edge.
     if (opt_.verbose && !opt_.noUi && showPanel_)
-        std::fprintf(stderr, "%s: UI scale %g, panel %d px, items past its right edge: %.0f px\n", info_.id, double(uiScale_),
-                     int(panelWidth_), double(panelOverflowPx_));
+        std::fprintf(stderr, "%s: UI scale %g, panel %d px, items past its right edge: %.0f px\n", info_.id,
+                     double(uiScale_), int(panelWidth_), double(panelOverflowPx_));
     const double cpuMsPerFrame = opt_.bench > 0 ? (processCpuMs() - cpuStartMs) / double(opt_.bench) : 0.0;
     gl::checkError("the last frame");
     if (opt_.probe) {
         const ProbeReadout* measured = demo_->probeReadout();
-        if (!measured || measured->text.empty()) throw UsageError(format(_("--probe: the {1} demo has no pixel probe"), {info_.id}));
+        if (!measured || measured->text.empty())
+            throw UsageError(format(_("--probe: the {1} demo has no pixel probe"), {info_.id}));
         std::printf("%s\n", measured->text.c_str());
         probeReadout_ = measured->text;
     }
@@ -57,19 +59,23 @@ int App::runOffscreen(const std::string& shot, Clock::time_point t0) {
     if (!opt_.report.empty()) writeReport(opt_.report);
     if (!shot.empty()) {
         saveScreenshot(shot);
-        std::printf("%s: %s\n", info_.id,
-                    format(_("wrote {1} ({2}, {3})"), {shot, std::to_string(opt_.size.x) + "x" + std::to_string(opt_.size.y),
-                                                       backendName(context_->backend())}).c_str());
+        std::printf(
+            "%s: %s\n", info_.id,
+            format(_("wrote {1} ({2}, {3})"), {shot, std::to_string(opt_.size.x) + "x" + std::to_string(opt_.size.y),
+                                               backendName(context_->backend())})
+                .c_str());
     }
     return 0;
 }
 
 void App::printBench(double startupMs, std::vector<double> ms, double cpuMsPerFrame) const {
-    const std::string headline = std::string(info_.id) + " bench: " + context_->description() + ", " + gl::rendererString() + ", " +
-                                 std::to_string(opt_.size.x) + "x" + std::to_string(opt_.size.y) + ", UI " +
-                                 (opt_.noUi ? "off" : "on") + ", " + std::to_string(ms.size()) + " frames";
+    const std::string headline = std::string(info_.id) + " bench: " + context_->description() + ", " +
+                                 gl::rendererString() + ", " + std::to_string(opt_.size.x) + "x" +
+                                 std::to_string(opt_.size.y) + ", UI " + (opt_.noUi ? "off" : "on") + ", " +
+                                 std::to_string(ms.size()) + " frames";
     bench::printTable(headline, {startupMs, std::move(ms), cpuMsPerFrame}, true);
-    for (const BenchRow& row : demo_->benchRows()) std::printf("  %-28s %7.3f %s\n", row.measure.c_str(), row.value, row.unit.c_str());
+    for (const BenchRow& row : demo_->benchRows())
+        std::printf("  %-28s %7.3f %s\n", row.measure.c_str(), row.value, row.unit.c_str());
 }
 
 // --probe X,Y: that pixel of the probed pane, measured every frame whether or not the switch is

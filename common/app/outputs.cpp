@@ -97,7 +97,8 @@ void App::writeReport(const std::string& path) {
 
 void App::startRecording(const std::string& path) {
     const bool window = context_->isWindow();
-    recorder_ = std::make_unique<Recorder>(path, context_->framebufferSize(), window ? Recorder::kWindowFps : Recorder::kOffscreenFps, window);
+    recorder_ = std::make_unique<Recorder>(path, context_->framebufferSize(),
+                                           window ? Recorder::kWindowFps : Recorder::kOffscreenFps, window);
     recordStart_ = Clock::now();
     recordClock0_ = clock_;
     if (context_->isWindow()) {

@@ -28,14 +28,17 @@ struct Pane {
     }
     // Normalised device coordinates (x right, y up, [-1, 1]) to a pixel position, top-left origin.
     glm::vec2 ndcToPixel(glm::vec2 ndc) const {
-        return {float(rect.x) + (ndc.x * 0.5f + 0.5f) * float(rect.z), float(rect.y) + (0.5f - ndc.y * 0.5f) * float(rect.w)};
+        return {float(rect.x) + (ndc.x * 0.5f + 0.5f) * float(rect.z),
+                float(rect.y) + (0.5f - ndc.y * 0.5f) * float(rect.w)};
     }
     // A pixel's centre as a fraction of the pane (0..1 from its top-left corner), and back.
     glm::vec2 fractionOf(glm::ivec2 pixel) const {
-        return glm::clamp((glm::vec2(pixel - glm::ivec2(rect.x, rect.y)) + 0.5f) / glm::vec2(rect.z, rect.w), 0.0f, 1.0f);
+        return glm::clamp((glm::vec2(pixel - glm::ivec2(rect.x, rect.y)) + 0.5f) / glm::vec2(rect.z, rect.w), 0.0f,
+                          1.0f);
     }
     glm::ivec2 pixelAt(glm::vec2 fraction) const {
-        return {rect.x + glm::min(int(fraction.x * float(rect.z)), rect.z - 1), rect.y + glm::min(int(fraction.y * float(rect.w)), rect.w - 1)};
+        return {rect.x + glm::min(int(fraction.x * float(rect.z)), rect.z - 1),
+                rect.y + glm::min(int(fraction.y * float(rect.w)), rect.w - 1)};
     }
     // GL's row for a top-left pixel row, for glReadPixels.
     static glm::ivec2 toGl(glm::ivec2 pixel, glm::ivec2 framebuffer) { return {pixel.x, framebuffer.y - 1 - pixel.y}; }

@@ -27,18 +27,21 @@ void App::drawPanel() {
     // Its lines wrap when the panel is narrow (a high UI scale): each is measured before the strip is placed.
     const ImGuiStyle& style = ImGui::GetStyle();
     std::vector<std::string> status;
-    if (fixedClock_) status.push_back(format(_("t = {1} s (fixed clock) · frame time hidden"), {ui::num(float(clock_))}));
+    if (fixedClock_)
+        status.push_back(format(_("t = {1} s (fixed clock) · frame time hidden"), {ui::num(float(clock_))}));
     else
         status.push_back(format(_("{1} ms / frame · {2} FPS"),
-                                {ui::num(float(smoothedFrameMs_)), ui::num(smoothedFrameMs_ > 0 ? float(1000.0 / smoothedFrameMs_) : 0.0f, 0)}));
-    status.push_back(_("PgUp/PgDn presets · Home reset · F12 screenshot"));  // same text on every backend: goldens compare across them
+                                {ui::num(float(smoothedFrameMs_)),
+                                 ui::num(smoothedFrameMs_ > 0 ? float(1000.0 / smoothedFrameMs_) : 0.0f, 0)}));
+    status.push_back(_(
+        "PgUp/PgDn presets · Home reset · F12 screenshot"));  // same text on every backend: goldens compare across them
     if (!lastShot_.empty()) status.push_back(format(_("screenshot: {1}"), {lastShot_}));
     const float statusWidth = panelWidth_ / s - 2.0f * style.WindowPadding.x;
     float statusHeight = 2.0f * style.WindowPadding.y;
     for (const std::string& line : status) statusHeight += ui::wrappedHeight(line, statusWidth) + style.ItemSpacing.y;
-    constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                                        ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoSavedSettings |
-                                        ImGuiWindowFlags_NoBackground;
+    constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                        ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
+                                        ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBackground;
     ImGui::SetNextWindowPos(ImVec2(view->Pos.x, view->Pos.y + view->Size.y - statusHeight));
     ImGui::SetNextWindowSize(ImVec2(panelWidth_ / s, statusHeight));
     ImGui::Begin("mathsynth-status", nullptr, kFixed | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoInputs);
@@ -59,7 +62,8 @@ void App::drawPanel() {
     if (context_->isWindow()) languageSwitch();  // a control: offscreen images (goldens, docs) have no use for it
     ui::note(tr(info_.summary));
     if (context_->isWindow()) chapterMenu();  // a window only, like the language switch
-    if (!shaders_->error().empty()) ui::warning(std::string(_("Shader error (last good program kept):")) + "\n" + shaders_->error());
+    if (!shaders_->error().empty())
+        ui::warning(std::string(_("Shader error (last good program kept):")) + "\n" + shaders_->error());
     if (exercise_) exercise_->drawPanel();
 
     // Presets: the lecture's steps.
@@ -130,7 +134,8 @@ float App::itemsPastRightEdge() {
 float App::wantedUiScale() const {
     if (opt_.uiScale > 0.0f) return opt_.uiScale;
     if (!context_->isWindow()) return lecture_ ? ui::autoUiScale(context_->screenHeight(), capPerPx_) : 1.0f;
-    return context_->fullscreen() || lecture_ ? ui::autoUiScale(context_->screenHeight(), capPerPx_) : context_->contentScale();
+    return context_->fullscreen() || lecture_ ? ui::autoUiScale(context_->screenHeight(), capPerPx_)
+                                              : context_->contentScale();
 }
 
 void App::applyUiScale() {
@@ -151,7 +156,8 @@ void App::stepUiScale(int direction) {
 // frame draws every string (panel, presets, window title) in it.
 void App::languageSwitch() {
     const ImGuiStyle& style = ImGui::GetStyle();
-    const float w = ImGui::CalcTextSize("FR").x + ImGui::CalcTextSize("EN").x + 4.0f * style.FramePadding.x + style.ItemSpacing.x;
+    const float w =
+        ImGui::CalcTextSize("FR").x + ImGui::CalcTextSize("EN").x + 4.0f * style.FramePadding.x + style.ItemSpacing.x;
     const float x = ImGui::GetWindowContentRegionMax().x - w;
     ImGui::SameLine();
     if (ImGui::GetCursorPosX() > x) ImGui::NewLine();  // a long title: the switch goes below it
@@ -177,11 +183,13 @@ void App::drawLecture() {
     const Preset* step = preset_ >= 0 ? &presets[size_t(preset_)] : nullptr;
     const std::string title = step ? tr(step->title) : std::string(info_.chapter) + "  " + tr(info_.title);
     const std::string caption = step ? (step->caption.empty() ? "" : tr(step->caption)) : tr(info_.summary);
-    const std::string number = (step ? std::to_string(preset_ + 1) : std::string("–")) + " / " + std::to_string(presets.size());
+    const std::string number =
+        (step ? std::to_string(preset_ + 1) : std::string("–")) + " / " + std::to_string(presets.size());
     // The band takes at most a third of the scene's height: past it (a high UI scale, a long
     // caption) its font is made smaller, down to the size that still gives capitals 2 % of the height.
     const float minTitleSize = ui::kMinCapFraction * view->Size.y / std::max(0.3f, capPerPx_ * 0.8f);
-    float titleSize = ui::UiLayer::kCaptionFontPx * ui_->scale(), captionSize = 0, margin = 0, pad = 0, numberWidth = 0, wrap = 0, height = 0;
+    float titleSize = ui::UiLayer::kCaptionFontPx * ui_->scale(), captionSize = 0, margin = 0, pad = 0, numberWidth = 0,
+          wrap = 0, height = 0;
     ImVec2 titleExtent, captionExtent;
     for (;;) {
         captionSize = 0.8f * titleSize;
@@ -189,7 +197,8 @@ void App::drawLecture() {
         numberWidth = font->CalcTextSizeA(titleSize, FLT_MAX, 0.0f, number.c_str()).x;
         wrap = std::max(40.0f, width - 2.0f * (margin + pad));
         titleExtent = font->CalcTextSizeA(titleSize, FLT_MAX, wrap - numberWidth - pad, title.c_str());
-        captionExtent = caption.empty() ? ImVec2(0, 0) : font->CalcTextSizeA(captionSize, FLT_MAX, wrap, caption.c_str());
+        captionExtent =
+            caption.empty() ? ImVec2(0, 0) : font->CalcTextSizeA(captionSize, FLT_MAX, wrap, caption.c_str());
         height = titleExtent.y + (caption.empty() ? 0.0f : 0.35f * titleSize + captionExtent.y) + 2.0f * pad;
         if (height <= view->Size.y / 3.0f || titleSize * 0.9f < minTitleSize) break;
         titleSize *= 0.9f;
@@ -200,11 +209,13 @@ void App::drawLecture() {
     const theme::Theme& theme = ui::currentTheme();
     draw->AddRectFilled(a, b, ui::imColour32(glm::vec3(theme.captionBox), theme.captionBox.a), 0.25f * titleSize);
     const ImVec2 text(a.x + pad, a.y + pad);
-    draw->AddText(font, titleSize, text, ui::imColour32(theme.accent), title.c_str(), nullptr, wrap - numberWidth - pad);
-    draw->AddText(font, titleSize, ImVec2(b.x - pad - numberWidth, text.y), ui::imColour32(theme.textDisabled), number.c_str());
+    draw->AddText(font, titleSize, text, ui::imColour32(theme.accent), title.c_str(), nullptr,
+                  wrap - numberWidth - pad);
+    draw->AddText(font, titleSize, ImVec2(b.x - pad - numberWidth, text.y), ui::imColour32(theme.textDisabled),
+                  number.c_str());
     if (!caption.empty())
-        draw->AddText(font, captionSize, ImVec2(text.x, text.y + titleExtent.y + 0.35f * titleSize), ui::imColour32(theme.text),
-                      caption.c_str(), nullptr, wrap);
+        draw->AddText(font, captionSize, ImVec2(text.x, text.y + titleExtent.y + 0.35f * titleSize),
+                      ui::imColour32(theme.text), caption.c_str(), nullptr, wrap);
 }
 
 void App::setTheme(theme::Id id) {

@@ -142,7 +142,8 @@ void Param::assign(const std::string& text) {
             const auto it = std::find(choices_.begin(), choices_.end(), text);
             if (it == choices_.end()) {
                 const std::string near = closestOf(text, choices_);
-                fail(near.empty() ? std::string(_("unknown choice")) : i18n::format(_("unknown choice (did you mean '{1}'?)"), {near}));
+                fail(near.empty() ? std::string(_("unknown choice"))
+                                  : i18n::format(_("unknown choice (did you mean '{1}'?)"), {near}));
             }
             *static_cast<int*>(target_) = int(it - choices_.begin());
             return;
@@ -152,10 +153,12 @@ void Param::assign(const std::string& text) {
         case ParamType::Vec4: {
             const int n = componentsOf(type_);
             const auto parts = split(text, ',');
-            if (int(parts.size()) != n) fail(i18n::format(_("expected {1} comma-separated numbers"), {std::to_string(n)}));
+            if (int(parts.size()) != n)
+                fail(i18n::format(_("expected {1} comma-separated numbers"), {std::to_string(n)}));
             glm::vec4 v(0.0f);
             for (int i = 0; i < n; ++i)
-                check(num::readFloat(parts[size_t(i)], min_, max_, v[i]), i18n::format(_("component {1} "), {std::to_string(i + 1)}));
+                check(num::readFloat(parts[size_t(i)], min_, max_, v[i]),
+                      i18n::format(_("component {1} "), {std::to_string(i + 1)}));
             if (n == 3) *static_cast<glm::vec3*>(target_) = glm::vec3(v);
             else *static_cast<glm::vec4*>(target_) = v;
             return;

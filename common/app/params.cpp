@@ -33,7 +33,9 @@ void Param::setComponents(const glm::vec4& v) {
     switch (type_) {
         case ParamType::Float: *static_cast<float*>(target_) = c.x; break;
         case ParamType::Int: *static_cast<int*>(target_) = int(std::lround(c.x)); break;
-        case ParamType::Enum: *static_cast<int*>(target_) = std::clamp(int(std::lround(v.x)), 0, int(choices_.size()) - 1); break;
+        case ParamType::Enum:
+            *static_cast<int*>(target_) = std::clamp(int(std::lround(v.x)), 0, int(choices_.size()) - 1);
+            break;
         case ParamType::Bool: *static_cast<bool*>(target_) = v.x != 0.0f; break;
         case ParamType::Color:
         case ParamType::Vec3: *static_cast<glm::vec3*>(target_) = glm::vec3(c); break;
@@ -141,7 +143,8 @@ Param& Params::get(const std::string& name) {
     if (const Param* p = find(name)) return const_cast<Param&>(*p);
     const std::string near = closest(name);
     if (near.empty()) throw UsageError(i18n::format(_("unknown parameter '{1}'; see --list-params"), {excerpt(name)}));
-    throw UsageError(i18n::format(_("unknown parameter '{1}' (did you mean '{2}'?); see --list-params"), {excerpt(name), near}));
+    throw UsageError(
+        i18n::format(_("unknown parameter '{1}' (did you mean '{2}'?); see --list-params"), {excerpt(name), near}));
 }
 
 void Params::setAssignment(const std::string& a) {
@@ -157,8 +160,9 @@ void Params::setAssignments(const std::vector<std::string>& assignments) {
         const std::string name = a.substr(0, a.find('='));
         for (const auto& earlier : seen)
             if (earlier.substr(0, earlier.find('=')) == name && find(name))
-                throw UsageError(i18n::format(_("parameter '{1}' given twice (--set {2} and --set {3}): allowed once per run"),
-                                              {name, earlier, a}));
+                throw UsageError(
+                    i18n::format(_("parameter '{1}' given twice (--set {2} and --set {3}): allowed once per run"),
+                                 {name, earlier, a}));
         setAssignment(a);
         seen.push_back(a);
     }
@@ -206,8 +210,10 @@ void Params::applyPreset(const std::string& name) {
         std::vector<std::string> names;
         for (const auto& p : presets_) names.push_back(p.name);
         const std::string near = closestOf(name, names);
-        if (near.empty()) throw UsageError(i18n::format(_("unknown preset '{1}'; see --list-presets"), {excerpt(name)}));
-        throw UsageError(i18n::format(_("unknown preset '{1}' (did you mean '{2}'?); see --list-presets"), {excerpt(name), near}));
+        if (near.empty())
+            throw UsageError(i18n::format(_("unknown preset '{1}'; see --list-presets"), {excerpt(name)}));
+        throw UsageError(
+            i18n::format(_("unknown preset '{1}' (did you mean '{2}'?); see --list-presets"), {excerpt(name), near}));
     }
     resetAll();
     for (const auto& [k, v] : presets_[size_t(i)].values) set(k, v);

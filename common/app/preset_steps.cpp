@@ -64,8 +64,10 @@ void App::reportTransition(bool finished) {
         }
         std::printf("%s: %s\n", info_.id, format(_("step to preset '{1}': at once"), {name}).c_str());
     } else {
-        std::printf("%s: %s\n", info_.id,
-                    format(_("step to preset '{1}': animated over {2} frames"), {name, std::to_string(transitionFrames_)}).c_str());
+        std::printf(
+            "%s: %s\n", info_.id,
+            format(_("step to preset '{1}': animated over {2} frames"), {name, std::to_string(transitionFrames_)})
+                .c_str());
         transitionFrames_ = -1;
     }
     std::fflush(stdout);
@@ -77,9 +79,12 @@ void App::loadPresetsFile() {
     if (presetsPath_.empty() || !fs::exists(presetsPath_, ec)) {
         if (opt_.presetsFile.empty()) return;  // no default file yet: Ctrl+S creates it
         if (requestedBackend() != "window")
-            throw UsageError(format(_("presets file {1} does not exist: allowed an existing file (Ctrl+S in a window creates it)"), {presetsPath_}));
-        std::fprintf(stderr, "%s: %s\n", info_.id,
-                     format(_("note: presets file {1} does not exist yet; Ctrl+S will create it"), {presetsPath_}).c_str());
+            throw UsageError(
+                format(_("presets file {1} does not exist: allowed an existing file (Ctrl+S in a window creates it)"),
+                       {presetsPath_}));
+        std::fprintf(
+            stderr, "%s: %s\n", info_.id,
+            format(_("note: presets file {1} does not exist yet; Ctrl+S will create it"), {presetsPath_}).c_str());
         return;
     }
     std::vector<Preset> presets;
@@ -91,7 +96,8 @@ void App::loadPresetsFile() {
         // so the demo opens with its built-in presets and says why, in the window too.
         if (!opt_.presetsFile.empty()) throw;
         params_.resetAll();
-        showError(format(_("{1} (the demo opened with its built-in presets; correct the file and open the demo again)"), {e.what()}));
+        showError(format(_("{1} (the demo opened with its built-in presets; correct the file and open the demo again)"),
+                         {e.what()}));
         return;
     }
     for (auto& p : presets) params_.addPreset(p.name, p.title, p.values);
@@ -106,9 +112,10 @@ void App::drawSavePopup() {
         focusSaveName_ = true;
     }
     const ImGuiViewport* view = ImGui::GetMainViewport();
-    ImGui::SetNextWindowPos(ImVec2(view->Pos.x + view->Size.x * 0.5f, view->Pos.y + view->Size.y * 0.5f), ImGuiCond_Appearing,
-                            ImVec2(0.5f, 0.5f));
-    savePopupShown_ = ImGui::BeginPopupModal((std::string(_("Save as a preset")) + kId).c_str(), nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+    ImGui::SetNextWindowPos(ImVec2(view->Pos.x + view->Size.x * 0.5f, view->Pos.y + view->Size.y * 0.5f),
+                            ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    savePopupShown_ = ImGui::BeginPopupModal((std::string(_("Save as a preset")) + kId).c_str(), nullptr,
+                                             ImGuiWindowFlags_AlwaysAutoResize);
     const int key = std::exchange(saveKey_, 0);
     if (!savePopupShown_) return;
     ImGui::TextUnformatted(format(_("Into {1}"), {presetsPath_.empty() ? std::string("?") : presetsPath_}).c_str());
@@ -119,11 +126,13 @@ void App::drawSavePopup() {
     if (!saveError_.empty()) ui::warning(saveError_);
     const bool save = ImGui::Button((std::string(_("Save")) + "##save").c_str()) || enter || key == GLFW_KEY_ENTER;
     ImGui::SameLine();
-    if (ImGui::Button((std::string(_("Cancel")) + "##cancel").c_str()) || key == GLFW_KEY_ESCAPE) ImGui::CloseCurrentPopup();
+    if (ImGui::Button((std::string(_("Cancel")) + "##cancel").c_str()) || key == GLFW_KEY_ESCAPE)
+        ImGui::CloseCurrentPopup();
     if (save) {
         const std::string name = saveName_;
         saveError_ = presetNameProblem(name, params_.presets());
-        if (saveError_.empty() && presetsPath_.empty()) saveError_ = _("no presets file: set HOME or XDG_CONFIG_HOME, or give --presets FILE");
+        if (saveError_.empty() && presetsPath_.empty())
+            saveError_ = _("no presets file: set HOME or XDG_CONFIG_HOME, or give --presets FILE");
         if (saveError_.empty()) {
             const Preset preset{name, name, currentValues(params_), ""};
             try {
@@ -133,7 +142,8 @@ void App::drawSavePopup() {
                 params_.addPreset(saved, saved, preset.values);
                 preset_ = int(params_.presets().size()) - 1;
                 context_->setTitle(windowTitle());
-                std::printf("%s: %s\n", info_.id, format(_("saved preset '{1}' into {2}"), {saved, presetsPath_}).c_str());
+                std::printf("%s: %s\n", info_.id,
+                            format(_("saved preset '{1}' into {2}"), {saved, presetsPath_}).c_str());
                 std::fflush(stdout);
                 ImGui::CloseCurrentPopup();
             } catch (const RuntimeError& e) {

@@ -120,7 +120,8 @@ void Record::vector(const std::string& key, const std::string& name, const glm::
     if (report) valueSlot(key) = v;
 }
 
-void Record::matrix(const std::string& key, const std::string& name, const glm::mat4& m, unsigned highlight, int decimals, bool report) {
+void Record::matrix(const std::string& key, const std::string& name, const glm::mat4& m, unsigned highlight,
+                    int decimals, bool report) {
     Item& item = add(Kind::Matrix, key, name);
     item.size = 4;
     item.matrix = m;
@@ -130,7 +131,8 @@ void Record::matrix(const std::string& key, const std::string& name, const glm::
     if (report) valueSlot(key) = m;
 }
 
-void Record::matrix(const std::string& key, const std::string& name, const glm::mat3& m, unsigned highlight, int decimals, bool report) {
+void Record::matrix(const std::string& key, const std::string& name, const glm::mat3& m, unsigned highlight,
+                    int decimals, bool report) {
     Item& item = add(Kind::Matrix, key, name);
     item.size = 3;
     item.matrix = glm::mat4(m);
@@ -140,18 +142,19 @@ void Record::matrix(const std::string& key, const std::string& name, const glm::
     if (report) valueSlot(key) = m;
 }
 
-void Record::symbolicMatrix(const std::string& key, const std::string& name, std::vector<std::string> cells, int rows, int cols) {
+void Record::symbolicMatrix(const std::string& key, const std::string& name, std::vector<std::string> cells, int rows,
+                            int cols) {
     if (int(cells.size()) != rows * cols)
-        throw std::logic_error("panel record: the symbolic matrix \"" + key + "\" has " + std::to_string(cells.size()) + " cells, not " +
-                               std::to_string(rows) + " × " + std::to_string(cols));
+        throw std::logic_error("panel record: the symbolic matrix \"" + key + "\" has " + std::to_string(cells.size()) +
+                               " cells, not " + std::to_string(rows) + " × " + std::to_string(cols));
     Item& item = add(Kind::SymbolicMatrix, key, name);
     item.cells = std::move(cells);
     item.rows = rows;
     item.cols = cols;
 }
 
-void Record::plot(const std::string& key, const std::string& title, std::vector<std::vector<float>> series, std::vector<glm::vec3> colors,
-                  float yMin, float yMax, float t) {
+void Record::plot(const std::string& key, const std::string& title, std::vector<std::vector<float>> series,
+                  std::vector<glm::vec3> colors, float yMin, float yMax, float t) {
     Item& item = add(Kind::Plot, key, title);
     item.series = std::move(series);
     item.colors = std::move(colors);
@@ -166,11 +169,12 @@ void Record::buttons(const std::string& key, const std::string& text, std::vecto
     item.column = column;
 }
 
-void Record::table(const std::string& key, const std::string& title, std::vector<std::string> columns, std::vector<std::string> rowLabels,
-                   std::vector<Cell> cells) {
+void Record::table(const std::string& key, const std::string& title, std::vector<std::string> columns,
+                   std::vector<std::string> rowLabels, std::vector<Cell> cells) {
     if (cells.size() != columns.size() * rowLabels.size())
-        throw std::logic_error("panel record: the table \"" + key + "\" has " + std::to_string(cells.size()) + " cells, not " +
-                               std::to_string(rowLabels.size()) + " × " + std::to_string(columns.size()));
+        throw std::logic_error("panel record: the table \"" + key + "\" has " + std::to_string(cells.size()) +
+                               " cells, not " + std::to_string(rowLabels.size()) + " × " +
+                               std::to_string(columns.size()));
     Item& item = add(Kind::Table, key, title);
     item.columns = std::move(columns);
     item.rowLabels = std::move(rowLabels);

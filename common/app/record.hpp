@@ -126,20 +126,23 @@ public:
     void warning(const std::string& key, const std::string& text, json::Value value = {});
     // Numbers the renderer formats (and values.KEY, unless `report` is false: a vector shown
     // for the eye whose value the report does not carry under that key).
-    void vector(const std::string& key, const std::string& name, const glm::vec3& v, int decimals = 2, bool report = true);
-    void vector(const std::string& key, const std::string& name, const glm::vec4& v, int decimals = 2, bool report = true);
-    void matrix(const std::string& key, const std::string& name, const glm::mat4& m, unsigned highlight = 0, int decimals = 2,
+    void vector(const std::string& key, const std::string& name, const glm::vec3& v, int decimals = 2,
                 bool report = true);
-    void matrix(const std::string& key, const std::string& name, const glm::mat3& m, unsigned highlight = 0, int decimals = 2,
+    void vector(const std::string& key, const std::string& name, const glm::vec4& v, int decimals = 2,
                 bool report = true);
-    void symbolicMatrix(const std::string& key, const std::string& name, std::vector<std::string> cells, int rows, int cols);
-    void plot(const std::string& key, const std::string& title, std::vector<std::vector<float>> series, std::vector<glm::vec3> colors,
-              float yMin, float yMax, float t);
+    void matrix(const std::string& key, const std::string& name, const glm::mat4& m, unsigned highlight = 0,
+                int decimals = 2, bool report = true);
+    void matrix(const std::string& key, const std::string& name, const glm::mat3& m, unsigned highlight = 0,
+                int decimals = 2, bool report = true);
+    void symbolicMatrix(const std::string& key, const std::string& name, std::vector<std::string> cells, int rows,
+                        int cols);
+    void plot(const std::string& key, const std::string& title, std::vector<std::vector<float>> series,
+              std::vector<glm::vec3> colors, float yMin, float yMax, float t);
     // A label and a row of buttons (the label may be empty: the buttons alone).
     void buttons(const std::string& key, const std::string& text, std::vector<Button> buttons, float column = 0.0f);
     // A table: `columns` headers, `rowLabels` the first column, cells row-major (rows × columns).
-    void table(const std::string& key, const std::string& title, std::vector<std::string> columns, std::vector<std::string> rowLabels,
-               std::vector<Cell> cells);
+    void table(const std::string& key, const std::string& title, std::vector<std::string> columns,
+               std::vector<std::string> rowLabels, std::vector<Cell> cells);
     // The pixel probe's readout (ProbeReadout: its text, and its values as values.KEY).
     void readout(const std::string& key, const std::string& text, json::Value value);
     // The last item, a matrix, drawn on the previous item's line when the panel has room for it

@@ -67,7 +67,8 @@ Action drawTable(const Item& item) {
     for (int first = 0; first < n; first += step) {
         const int cols = std::min(step, n - first);
         const std::string id = item.key + "#" + std::to_string(first);
-        if (!ImGui::BeginTable(id.c_str(), 1 + cols, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchProp)) return used;
+        if (!ImGui::BeginTable(id.c_str(), 1 + cols, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchProp))
+            return used;
         ImGui::TableSetupColumn("");
         for (int col = first; col < first + cols; ++col) ImGui::TableSetupColumn(item.columns[size_t(col)].c_str());
         ImGui::TableHeadersRow();

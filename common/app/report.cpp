@@ -122,11 +122,13 @@ json::Value paramsSchema(const Params& params) {
         e["default"] = textValue(p->type(), p->defaultString());
         e["default_text"] = p->defaultString();
         e["allowed"] = p->rangeString();
-        const bool ranged = p->type() == ParamType::Float || p->type() == ParamType::Int || p->type() == ParamType::Vec3 ||
-                            p->type() == ParamType::Vec4;
+        const bool ranged = p->type() == ParamType::Float || p->type() == ParamType::Int ||
+                            p->type() == ParamType::Vec3 || p->type() == ParamType::Vec4;
         e["min"] = ranged ? json::Value(p->minValue()) : json::Value();
         e["max"] = ranged ? json::Value(p->maxValue()) : json::Value();
-        e["step"] = p->type() == ParamType::Int ? json::Value(1) : ranged ? json::Value(formatStep(p->formatText())) : json::Value();
+        e["step"] = p->type() == ParamType::Int ? json::Value(1)
+                    : ranged                    ? json::Value(formatStep(p->formatText()))
+                                                : json::Value();
         e["unit"] = i18n::tr(p->unitText());
         json::Value& choices = e["choices"];  // the names --set takes...
         choices = json::Value::array();

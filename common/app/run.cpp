@@ -40,10 +40,12 @@ namespace {
 // last column unpadded.
 void printColumns(const std::vector<std::vector<std::string>>& rows, std::vector<std::size_t> widths) {
     for (const auto& row : rows)
-        for (std::size_t c = 0; c + 1 < row.size() && c < widths.size(); ++c) widths[c] = std::max(widths[c], i18n::displayWidth(row[c]));
+        for (std::size_t c = 0; c + 1 < row.size() && c < widths.size(); ++c)
+            widths[c] = std::max(widths[c], i18n::displayWidth(row[c]));
     for (const auto& row : rows) {
         std::string line;
-        for (std::size_t c = 0; c < row.size(); ++c) line += c + 1 < row.size() ? i18n::padRight(row[c], widths[c]) + " " : row[c];
+        for (std::size_t c = 0; c < row.size(); ++c)
+            line += c + 1 < row.size() ? i18n::padRight(row[c], widths[c]) + " " : row[c];
         std::printf("%s\n", line.c_str());
     }
 }
@@ -52,7 +54,8 @@ void printColumns(const std::vector<std::vector<std::string>>& rows, std::vector
 void App::listParams() const {
     std::vector<std::vector<std::string>> rows = {{_("NAME"), _("TYPE"), _("DEFAULT"), _("ALLOWED"), _("DESCRIPTION")}};
     for (const auto& p : params_.all())
-        rows.push_back({p->name(), paramTypeName(p->type()), p->defaultString(), p->rangeString(), paramDescription(*p)});
+        rows.push_back(
+            {p->name(), paramTypeName(p->type()), p->defaultString(), p->rangeString(), paramDescription(*p)});
     printColumns(rows, {22, 6, 16, 28});
 }
 
@@ -100,7 +103,8 @@ void App::createContext() {
             context_ = createEglContext(opt_.size, opt_.glDebug);
         } catch (const RuntimeError& e) {
             if (!opt_.backend.empty() || !osmesaBuilt()) throw;
-            std::fprintf(stderr, "%s: %s\n", info_.id, format(_("note: egl unavailable ({1}); falling back to osmesa"), {e.what()}).c_str());
+            std::fprintf(stderr, "%s: %s\n", info_.id,
+                         format(_("note: egl unavailable ({1}); falling back to osmesa"), {e.what()}).c_str());
             context_ = createOsMesaContext(opt_.size);
         }
     }
@@ -139,24 +143,31 @@ int App::run() {
     if (shot.empty() && offscreenRun && opt_.bench == 0 && opt_.record.empty() && opt_.report.empty() && !opt_.probe)
         shot = std::string(info_.id) + ".png";
     if (!tour_.empty()) {
-        if (!offscreenRun) throw UsageError(_("--tour switches chapters offscreen: allowed with --offscreen or --backend egl|osmesa"));
+        if (!offscreenRun)
+            throw UsageError(_("--tour switches chapters offscreen: allowed with --offscreen or --backend egl|osmesa"));
         shot.clear();  // its pictures go to --tour-dir
         if (!tourDir_.empty()) checkOutputPath(tourDir_ + "/00.png", N_("screenshot"));
     }
     if (!opt_.record.empty()) Recorder::check(opt_.record);
-    if (opt_.quitAfter && offscreenRun) throw UsageError(_("--quit-after is for a window: allowed with --backend window, not offscreen"));
+    if (opt_.quitAfter && offscreenRun)
+        throw UsageError(_("--quit-after is for a window: allowed with --backend window, not offscreen"));
     if (!shot.empty()) checkOutputPath(shot, N_("screenshot"));
     if (!opt_.report.empty()) checkOutputPath(opt_.report, N_("report"));
     // Refused before any frame is drawn, not after the whole run.
     if (opt_.probe && !demo_->probeState_.wanted)
-        throw UsageError(format(_("--probe: the {1} demo has no pixel probe: allowed only on a demo whose --help lists one; leave --probe out"), {info_.id}));
-    if (opt_.probe && !offscreenRun) throw UsageError(_("--probe reads back an offscreen frame: allowed with --offscreen or --backend egl|osmesa"));
+        throw UsageError(format(_("--probe: the {1} demo has no pixel probe: allowed only on a demo whose --help lists "
+                                  "one; leave --probe out"),
+                                {info_.id}));
+    if (opt_.probe && !offscreenRun)
+        throw UsageError(_("--probe reads back an offscreen frame: allowed with --offscreen or --backend egl|osmesa"));
     if (opt_.backend == "osmesa" && !osmesaBuilt()) createOsMesaContext(opt_.size);  // throws its own message
-    const fs::path shaderRoot = opt_.shaderDir.empty() ? envOr("MATHSYNTH_SHADER_DIR", MATHSYNTH_SHADER_DIR) : opt_.shaderDir;
+    const fs::path shaderRoot =
+        opt_.shaderDir.empty() ? envOr("MATHSYNTH_SHADER_DIR", MATHSYNTH_SHADER_DIR) : opt_.shaderDir;
     {
         std::error_code ec;
         if (!fs::is_directory(shaderRoot, ec))
-            throw UsageError(format(_("shader folder not found: {1} (allowed: an existing folder for --shader-dir or MATHSYNTH_SHADER_DIR)"),
+            throw UsageError(format(_("shader folder not found: {1} (allowed: an existing folder for --shader-dir or "
+                                      "MATHSYNTH_SHADER_DIR)"),
                                     {shaderRoot.string()}));
     }
 
@@ -166,8 +177,9 @@ int App::run() {
 
     createContext();
     if (opt_.verbose)
-        std::fprintf(stderr, "%s: backend %s, GL %s, renderer %s, shaders %s\n", info_.id, context_->description().c_str(),
-                     gl::versionString().c_str(), gl::rendererString().c_str(), shaderRoot.c_str());
+        std::fprintf(stderr, "%s: backend %s, GL %s, renderer %s, shaders %s\n", info_.id,
+                     context_->description().c_str(), gl::versionString().c_str(), gl::rendererString().c_str(),
+                     shaderRoot.c_str());
     shaders_ = std::make_unique<gl::ShaderLibrary>(shaderRoot);
     shaders_->setStrict(opt_.glDebug);
     shaders_->setVerbose(opt_.verbose);
@@ -180,7 +192,9 @@ int App::run() {
                                         context_->isWindow() || opt_.lecture || !notices_.empty());
     gizmos_ = std::make_unique<gl::Gizmos>();
     gizmos_->init(*shaders_);
-    setTheme(*theme::parse(!opt_.theme.empty() ? opt_.theme : fromShot_ && !fromShot_->theme.empty() ? fromShot_->theme : "dark"));
+    setTheme(*theme::parse(!opt_.theme.empty()                      ? opt_.theme
+                           : fromShot_ && !fromShot_->theme.empty() ? fromShot_->theme
+                                                                    : "dark"));
     if (!opt_.exerciseImpl.empty() && opt_.exercise.empty())
         throw UsageError(_("--exercise-impl needs --exercise NAME (the exercise whose implementation it names)"));
     if (!opt_.exercise.empty()) {
@@ -245,7 +259,8 @@ void App::applyFromShot() {
     if (fromShot_->preset.empty()) return;
     preset_ = params_.presetIndex(fromShot_->preset);
     if (preset_ < 0)
-        throw UsageError(format(_("--from {1}: its preset '{2}' is not one of this demo's presets: allowed a built-in preset, or a teacher's own with --presets FILE"),
+        throw UsageError(format(_("--from {1}: its preset '{2}' is not one of this demo's presets: allowed a built-in "
+                                  "preset, or a teacher's own with --presets FILE"),
                                 {opt_.from, fromShot_->preset}));
 }
 
@@ -288,12 +303,16 @@ HostFlags takeHostFlags(int& argc, char** argv, const std::vector<DemoEntry>& en
             if (id == e.info.id) return true;
         return false;
     };
-    if (!known(h.chapter)) throw UsageError(format(_("unknown chapter '{1}' for --chapter: allowed {2}"), {h.chapter, ids}));
+    if (!known(h.chapter))
+        throw UsageError(format(_("unknown chapter '{1}' for --chapter: allowed {2}"), {h.chapter, ids}));
     for (const std::string& t : h.tour)
         if (!known(t.substr(0, t.find('@'))))
-            throw UsageError(format(_("unknown chapter '{1}' in --tour: allowed {2}, each optionally followed by @PRESET"), {t, ids}));
-    if (!h.then.empty() && !known(h.then)) throw UsageError(format(_("unknown chapter '{1}' for --then: allowed {2}"), {h.then, ids}));
-    if (!h.tourDir.empty() && h.tour.empty()) throw UsageError(_("--tour-dir needs --tour (the chapters to switch through)"));
+            throw UsageError(format(
+                _("unknown chapter '{1}' in --tour: allowed {2}, each optionally followed by @PRESET"), {t, ids}));
+    if (!h.then.empty() && !known(h.then))
+        throw UsageError(format(_("unknown chapter '{1}' for --then: allowed {2}"), {h.then, ids}));
+    if (!h.tourDir.empty() && h.tour.empty())
+        throw UsageError(_("--tour-dir needs --tour (the chapters to switch through)"));
     return h;
 }
 
@@ -306,7 +325,8 @@ int runMain(std::unique_ptr<Demo> demo, DemoInfo info, int argc, char** argv, Ex
         const std::string lang = languageArgument(argc, argv);
         const std::optional<i18n::Language> chosen = i18n::parse(lang);
         i18n::init(chosen.value_or(i18n::fromEnvironment()), envOr("MATHSYNTH_LOCALE_DIR", MATHSYNTH_LOCALE_DIR));
-        if (!lang.empty() && !chosen) throw UsageError(format(_("unknown language '{1}' for --lang: allowed fr|en"), {lang}));
+        if (!lang.empty() && !chosen)
+            throw UsageError(format(_("unknown language '{1}' for --lang: allowed fr|en"), {lang}));
         HostFlags host;
         if (entries) {
             host = takeHostFlags(argc, argv, *entries);

@@ -21,7 +21,9 @@ float shortestDeltaDeg(float a, float b) {
     return d;
 }
 
-bool continuous(ParamType t) { return t == ParamType::Float || t == ParamType::Color || t == ParamType::Vec3 || t == ParamType::Vec4; }
+bool continuous(ParamType t) {
+    return t == ParamType::Float || t == ParamType::Color || t == ParamType::Vec3 || t == ParamType::Vec4;
+}
 }  // namespace
 
 glm::vec4 interpolateParam(const Param& param, const glm::vec4& from, const glm::vec4& to, float s) {

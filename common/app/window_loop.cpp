@@ -30,7 +30,8 @@ int App::runWindow(const std::string& shot) {
     // A preset step moving (or its highlight fading) is an animation too. A recording is not:
     // its clip holds the last picture while the window sleeps (Recorder::advanceTo).
     auto frameWanted = [&] {
-        return opt_.frames > 0 || framesToDraw > 0 || opt_.orbitDrag != 0.0f || demo_->animating() || transitions_.animating() || ImGui::GetIO().WantTextInput;
+        return opt_.frames > 0 || framesToDraw > 0 || opt_.orbitDrag != 0.0f || demo_->animating() ||
+               transitions_.animating() || ImGui::GetIO().WantTextInput;
     };
     while (!context_->shouldClose()) {
         if (frameWanted()) {
@@ -53,7 +54,8 @@ int App::runWindow(const std::string& shot) {
             frameStep(kFixedStep, true);
             context_->swapBuffers();
             if (opt_.verbose)
-                std::printf("%s: %s\n", info_.id, format(_("chapter opened in {1} ms"), {std::to_string(std::lround(msSince(t0)))}).c_str());
+                std::printf("%s: %s\n", info_.id,
+                            format(_("chapter opened in {1} ms"), {std::to_string(std::lround(msSince(t0)))}).c_str());
             framesToDraw = kSettleFrames;
             last = Clock::now();
             continue;
@@ -76,7 +78,8 @@ int App::runWindow(const std::string& shot) {
         const auto now = Clock::now();
         lastFrameMs_ = std::chrono::duration<double, std::milli>(now - last).count();
         last = now;
-        if (!waited) smoothedFrameMs_ = smoothedFrameMs_ == 0.0 ? lastFrameMs_ : 0.9 * smoothedFrameMs_ + 0.1 * lastFrameMs_;
+        if (!waited)
+            smoothedFrameMs_ = smoothedFrameMs_ == 0.0 ? lastFrameMs_ : 0.9 * smoothedFrameMs_ + 0.1 * lastFrameMs_;
         // After a wait the clock moves by one frame, not by the time spent asleep. A recording
         // keeps the live clock: the clip is real time, so it plays at the speed of the lecture.
         const float dt = fixedClock_ || waited ? kFixedStep : float(std::min(lastFrameMs_ / 1000.0, 0.1));

@@ -26,7 +26,8 @@ constexpr const char* kDomain = "mathsynth";
 // whose one job is to let LANGUAGE choose the catalog. C.UTF-8 itself is the fallback (enough
 // before glibc 2.39).
 void setMessagesLocale(const std::string& localeDir) {
-    // Beside the catalogs (the build tree, MATHSYNTH_LOCALE_DIR), else the program's own (installed: LIBDIR/mathsynth/locale).
+    // Beside the catalogs (the build tree, MATHSYNTH_LOCALE_DIR), else the program's own (installed:
+    // LIBDIR/mathsynth/locale).
     std::error_code ec;
     std::string own = localeDir + "/runtime";
     if (!std::filesystem::is_directory(own + "/mathsynth.utf8", ec)) own = config::ownLocaleDir();

@@ -28,7 +28,9 @@ Catalog gCatalog;
 
 std::unordered_map<std::string, std::string> readMo(const std::string& path) {
     const std::string data = readRegularFile(path, "catalog", kMaxCatalogBytes);
-    auto bad = [&](const char* why) { return RuntimeError("translation catalog " + path + ": " + why + " (expected a GNU .mo file)"); };
+    auto bad = [&](const char* why) {
+        return RuntimeError("translation catalog " + path + ": " + why + " (expected a GNU .mo file)");
+    };
     if (data.size() < 28) throw bad("shorter than its header");
     auto u32 = [&](std::size_t at, bool swap) -> std::uint32_t {
         if (at > data.size() || data.size() - at < 4) throw bad("an offset past its end");
@@ -44,7 +46,8 @@ std::unordered_map<std::string, std::string> readMo(const std::string& path) {
     const std::uint32_t n = u32(8, swap), originals = u32(12, swap), translations = u32(16, swap);
     if (n > data.size() / 16) throw bad("more strings than it can hold");
     auto text = [&](std::uint32_t table, std::uint32_t i) {
-        const std::uint32_t length = u32(std::size_t(table) + 8u * i, swap), offset = u32(std::size_t(table) + 8u * i + 4, swap);
+        const std::uint32_t length = u32(std::size_t(table) + 8u * i, swap),
+                            offset = u32(std::size_t(table) + 8u * i + 4, swap);
         if (offset > data.size() || data.size() - offset < std::size_t(length)) throw bad("a string past its end");
         return data.substr(offset, length);
     };
@@ -72,7 +75,8 @@ void open(const std::string& localeDir) {
 void use(Language lang) {
     gCatalog.lang = lang;
     if (lang == Language::French && !gCatalog.frenchRead) {
-        gCatalog.french = readMo((std::filesystem::path(gCatalog.dir) / "fr" / "LC_MESSAGES" / "mathsynth.mo").string());
+        gCatalog.french =
+            readMo((std::filesystem::path(gCatalog.dir) / "fr" / "LC_MESSAGES" / "mathsynth.mo").string());
         gCatalog.frenchRead = true;
     }
 }

@@ -23,7 +23,8 @@ bool installed();
 const char* shaderDir();          // shaders/ | PREFIX/share/mathsynth/shaders
 const char* demoDir();            // demos/ | PREFIX/share/mathsynth/demos: NN_topic/presets.ini
 const char* localeDir();          // build/locale | PREFIX/share/locale (fr/LC_MESSAGES/mathsynth.mo)
-const char* ownLocaleDir();       // build/locale/runtime | PREFIX/LIBDIR/mathsynth/locale (mathsynth.utf8, core/language.cpp)
+const char*
+ownLocaleDir();  // build/locale/runtime | PREFIX/LIBDIR/mathsynth/locale (mathsynth.utf8, core/language.cpp)
 const char* fontFile();           // the UI font: found at configure time (fonts-dejavu-core's file when installed)
 const char* stubsDir();           // exercises/ | PREFIX/share/mathsynth/exercises: the pristine stubs
 const char* defaultWorkFolder();  // my-exercises/ in the tree | ~/mathsynth-exercises

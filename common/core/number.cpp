@@ -148,10 +148,12 @@ namespace {
 // number whose digits are all zeros goes; "-0.001" and "-10" keep theirs.
 void dropNegativeZeros(std::string& s) {
     for (size_t i = 0; i < s.size(); ++i) {
-        if (s[i] != '-' || (i > 0 && isDigit(s[i - 1])) || i + 1 >= s.size() || !(isDigit(s[i + 1]) || s[i + 1] == '.')) continue;
+        if (s[i] != '-' || (i > 0 && isDigit(s[i - 1])) || i + 1 >= s.size() || !(isDigit(s[i + 1]) || s[i + 1] == '.'))
+            continue;
         size_t end = i + 1;
         bool zero = true;
-        for (; end < s.size() && (isDigit(s[end]) || s[end] == '.'); ++end) zero = zero && (s[end] == '0' || s[end] == '.');
+        for (; end < s.size() && (isDigit(s[end]) || s[end] == '.'); ++end)
+            zero = zero && (s[end] == '0' || s[end] == '.');
         // An exponent makes it another number ("-0e5" stays as printed: no format here writes one).
         if (zero && (end >= s.size() || (s[end] != 'e' && s[end] != 'E'))) s.erase(i, 1);
     }

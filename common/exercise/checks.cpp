@@ -60,7 +60,8 @@ std::string fmtRows(const glm::mat3& m) {
 }
 
 Behaviour matrixActing(const glm::mat4& m, bool divide) {
-    static const glm::vec4 kPoints[] = {{1, 2, 3, 1}, {-2, 0.5f, 4, 1}, {0.25f, -1, -2, 1}, {3, -2, 1.5f, 1}, {0, 0, 1, 1}, {1, 1, 5, 1}};
+    static const glm::vec4 kPoints[] = {{1, 2, 3, 1},     {-2, 0.5f, 4, 1}, {0.25f, -1, -2, 1},
+                                        {3, -2, 1.5f, 1}, {0, 0, 1, 1},     {1, 1, 5, 1}};
     Behaviour b;
     b.text = fmtRows(m);
     for (const glm::vec4& p : kPoints) {

@@ -103,7 +103,8 @@ struct Limits {
     int wallSec = 10;                                   // then the whole process group gets SIGKILL
     unsigned long long memoryBytes = 4ull << 30;        // RLIMIT_AS (the GLSL cases need llvmpipe)
     unsigned long long fileBytes = 16ull << 20;         // RLIMIT_FSIZE
-    int processes = 64;                                 // in the child's group (counted by the parent), and RLIMIT_NPROC above the user's count (not for root)
+    int processes =
+        64;  // in the child's group (counted by the parent), and RLIMIT_NPROC above the user's count (not for root)
     std::size_t outputKept = 64 * 1024;                 // of stdout + stderr; the rest is read and dropped
 };
 
@@ -129,7 +130,8 @@ Outcome runIsolated(const Exercise& ex, const std::function<Impl()>& load, std::
 // stderr into `logPath` (or /dev/null when empty), killed with its process group after
 // `timeoutSec` (0: no limit). Returns its exit status, or -1 when it could not start or was
 // killed (`*why` then says so).
-int runProgram(const std::vector<std::string>& argv, const std::string& logPath, int timeoutSec, std::string* why = nullptr);
+int runProgram(const std::vector<std::string>& argv, const std::string& logPath, int timeoutSec,
+               std::string* why = nullptr);
 
 // The build cache of a work folder: build/exercises/work-<hash of its absolute canonical path>.
 std::string defaultCacheDir(const std::string& workFolder);

@@ -84,8 +84,10 @@ Behaviour renderGlsl(const std::string& functions, const std::string& body, int 
     o.ensure(size);
     // The student's file keeps its own line numbers (#line 1): an error names the line they see.
     std::string frag = "#version 330 core\nbool msTodo = false;\n#define TODO() msTodo = true\n#line 1\n" + functions +
-                       "\n#line 10000\nout vec4 fragColor;\nuniform vec2 msSize;\nvoid main() {\n    vec2 uv = gl_FragCoord.xy / msSize;\n"
-                       "    vec3 result = vec3(0.0);\n" + body + "\n    fragColor = vec4(result, msTodo ? 1.0 : 0.0);\n}\n";
+                       "\n#line 10000\nout vec4 fragColor;\nuniform vec2 msSize;\nvoid main() {\n    vec2 uv = "
+                       "gl_FragCoord.xy / msSize;\n"
+                       "    vec3 result = vec3(0.0);\n" +
+                       body + "\n    fragColor = vec4(result, msTodo ? 1.0 : 0.0);\n}\n";
     // The student's stage first: when it fails, nothing has been made yet.
     const GLuint fs = compile(GL_FRAGMENT_SHADER, frag, true);
     const GLuint vs = compile(GL_VERTEX_SHADER, kVertex, false);

@@ -620,7 +620,8 @@ ChildRun runChild(const Exercise& ex, const std::function<std::vector<Impl>()>& 
             siginfo_t info{};
             if (::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOWAIT | (r.timedOut ? 0 : WNOHANG)) == 0 &&
                 info.si_pid == pid) {
-                killAll();  // exited, not reaped yet: a grandchild still holding the pipes (a sleeper) dies with its group
+                // exited, not reaped yet: a grandchild still holding the pipes (a sleeper) dies with its group
+                killAll();
                 struct rusage ru;
                 while (::wait4(pid, &r.wstatus, 0, &ru) < 0 && errno == EINTR) {}
                 r.reaped = true;

@@ -279,7 +279,8 @@ std::string Session::statusLine() const {
         return i18n::format(_("exercise {1}: done ({2}/{3})"),
                             {ex_.id, std::to_string(passed_), std::to_string(total_)});
     if (status_ == "todo") return i18n::format(_("exercise {1}: to do"), {ex_.id});
-    // The message too when there is a case (e.g. "your function returned NaN for …"): a terminal shows it, not only the panel.
+    // The message too when there is a case (e.g. "your function returned NaN for …"): a terminal shows it, not only the
+    // panel.
     if (!caseLabel_.empty() && !message_.empty())
         return i18n::format(_("exercise {1}: {2} at {3}: {4}"), {ex_.id, statusWord(status_), caseLabel_, message_});
     return i18n::format(_("exercise {1}: {2} at {3}"),

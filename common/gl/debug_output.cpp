@@ -41,7 +41,8 @@ const char* typeName(GLenum type) {
 DebugOutput::DebugOutput(bool echo) : echo_(echo) {
     glGetError();  // start clean: an earlier error belongs to context creation, reported by its own check
     if (!hasKhrDebug())
-        throw RuntimeError(i18n::format(_("--gl-debug: this OpenGL context has no KHR_debug ({1}); run without --gl-debug"), {versionString()}));
+        throw RuntimeError(i18n::format(
+            _("--gl-debug: this OpenGL context has no KHR_debug ({1}); run without --gl-debug"), {versionString()}));
     glEnable(GL_DEBUG_OUTPUT);
     glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);  // the message arrives inside the faulty call
     glDebugMessageControl(GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, 0, nullptr, GL_TRUE);

@@ -18,7 +18,9 @@ void Gizmos::init(gl::ShaderLibrary& shaders) {
     quad_.upload(geometry::makePlane(glm::vec3(1.0f)));
 }
 
-glm::vec3 Gizmos::ink(const glm::vec3& c) const { return theme_->adaptInk ? colour::withContrast(c, theme_->sceneBg, 3.0) : c; }
+glm::vec3 Gizmos::ink(const glm::vec3& c) const {
+    return theme_->adaptInk ? colour::withContrast(c, theme_->sceneBg, 3.0) : c;
+}
 
 void Gizmos::line(const glm::vec3& a, const glm::vec3& b, const glm::vec3& color) { themedLine(a, b, ink(color)); }
 
@@ -69,7 +71,9 @@ void Gizmos::sphere(const glm::vec3& c, float radius, const glm::vec4& color) {
     solids_.push_back({Shape::Sphere, glm::scale(glm::translate(glm::mat4(1), c), glm::vec3(radius)), ink(color)});
 }
 
-void Gizmos::quad(const glm::mat4& model, const glm::vec4& color) { solids_.push_back({Shape::Quad, model, ink(color)}); }
+void Gizmos::quad(const glm::mat4& model, const glm::vec4& color) {
+    solids_.push_back({Shape::Quad, model, ink(color)});
+}
 
 void Gizmos::axes(const glm::vec3& o, float length, const char* names[3]) {
     static const char* kDefault[3] = {"i", "j", "k"};
@@ -149,7 +153,8 @@ void Gizmos::flush(const glm::mat4& view, const glm::mat4& proj, const glm::ivec
         const glm::vec3 ndc = glm::vec3(clip) / clip.w;
         if (std::fabs(ndc.x) > 1.2f || std::fabs(ndc.y) > 1.2f || ndc.z > 1.0f) continue;
         const glm::vec2 px(vp.x + (ndc.x * 0.5f + 0.5f) * vp.z, fb.y - (vp.y + (ndc.y * 0.5f + 0.5f) * vp.w));
-        labels_.push_back({px, {vp.x, fb.y - vp.y - vp.w, vp.z, vp.w}, l.text, glm::vec4(l.color, 1), l.size, l.priority});
+        labels_.push_back(
+            {px, {vp.x, fb.y - vp.y - vp.w, vp.z, vp.w}, l.text, glm::vec4(l.color, 1), l.size, l.priority});
     }
     solids_.clear();
     lines_.vertices.clear();

@@ -56,8 +56,8 @@ public:
     void axis(int a, const glm::vec3& from, const glm::vec3& to, const char* name, float radius, float labelAt = 1.12f);
     // The theme's grid colour, times `shade` (homogeneous's fainter projective grid: 0.6875).
     void grid(int half, float step, float shade = 1.0f);
-    void label(const glm::vec3& pos, const std::string& text, const glm::vec3& color = glm::vec3(1.0f), float size = 1.0f,
-               int priority = 0);
+    void label(const glm::vec3& pos, const std::string& text, const glm::vec3& color = glm::vec3(1.0f),
+               float size = 1.0f, int priority = 0);
     static constexpr int kAxisLabelPriority = -1;  // i, j, k make way for what the slide is about
 
     // Draws everything queued with these matrices into `viewport` (GL origin) and
@@ -84,7 +84,8 @@ private:
         int priority;
     };
     const gl::Mesh& meshFor(Shape s) const;
-    void themedLine(const glm::vec3& a, const glm::vec3& b, const glm::vec3& color);  // a colour of the theme's: as it is
+    void themedLine(const glm::vec3& a, const glm::vec3& b,
+                    const glm::vec3& color);  // a colour of the theme's: as it is
     glm::vec4 ink(const glm::vec4& c) const { return glm::vec4(ink(glm::vec3(c)), c.a); }
 
     const theme::Theme* theme_ = &theme::get(theme::Id::Dark);

@@ -18,7 +18,8 @@ void loadFunctions(GetProcAddress getProc) {
         const auto& e = generated::kEntries[i];
         *e.slot = getProc(e.name);
     }
-    if (!glGetString || !glGetIntegerv) throw RuntimeError(_("no usable OpenGL context: glGetString could not be resolved"));
+    if (!glGetString || !glGetIntegerv)
+        throw RuntimeError(_("no usable OpenGL context: glGetString could not be resolved"));
     GLint major = 0, minor = 0;
     glGetIntegerv(GL_MAJOR_VERSION, &major);
     glGetIntegerv(GL_MINOR_VERSION, &minor);

@@ -55,9 +55,10 @@ inline std::string lightingDefines(std::span<const math::Light> lights, const ma
         types += (i ? ", " : "") + std::to_string(i < count ? int(lights[i].type) : 0);
     auto b = [](bool on) { return on ? std::string("true") : std::string("false"); };
     // In LightingOptions' order (shaders/common/lighting.glsl).
-    const std::string optionValues = b(options.ambient) + ", " + b(options.diffuse) + ", " + b(options.specular) + ", " +
-                                     b(options.emitted) + ", " + b(options.clampNDotD) + ", " + b(options.specularBehindGuard) +
-                                     ", " + std::to_string(int(options.specularModel)) + ", " + b(options.clampFinal);
+    const std::string optionValues = b(options.ambient) + ", " + b(options.diffuse) + ", " + b(options.specular) +
+                                     ", " + b(options.emitted) + ", " + b(options.clampNDotD) + ", " +
+                                     b(options.specularBehindGuard) + ", " +
+                                     std::to_string(int(options.specularModel)) + ", " + b(options.clampFinal);
     return "#define LIGHT_COUNT " + std::to_string(count) + "\n#define LIGHT_TYPES int[kMaxLights](" + types +
            ")\n#define SPECULAR_MODEL " + std::to_string(int(options.specularModel)) +
            "\n#define LIGHTING_OPTIONS LightingOptions(" + optionValues + ")\n";
@@ -88,8 +89,8 @@ inline std::string lightIntensityDefines(std::span<const math::Light> lights) {
         }
         return s + ")";
     };
-    return "#define LIGHT_AMBIENT " + list(&math::Light::ambient) + "\n#define LIGHT_DIFFUSE " + list(&math::Light::diffuse) +
-           "\n#define LIGHT_SPECULAR " + list(&math::Light::specular) + "\n";
+    return "#define LIGHT_AMBIENT " + list(&math::Light::ambient) + "\n#define LIGHT_DIFFUSE " +
+           list(&math::Light::diffuse) + "\n#define LIGHT_SPECULAR " + list(&math::Light::specular) + "\n";
 }
 
 }  // namespace ms::gl

@@ -109,7 +109,8 @@ std::string ShaderLibrary::preprocess(const fs::path& file, std::vector<fs::path
             out << defines << "#line " << lineNo + 1 << ' ' << index << '\n';  // the ES header is already first
         } else {
             out << line << '\n';
-            // #version must stay first; a variant's defines follow it, and the following lines keep this file's numbers.
+            // #version must stay first; a variant's defines follow it, and the following lines keep this file's
+            // numbers.
             if ((lineNo == 1 || !defines.empty()) && line.rfind("#version", 0) == 0)
                 out << defines << "#line " << lineNo + 1 << ' ' << index << '\n';
         }

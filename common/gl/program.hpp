@@ -110,7 +110,8 @@ private:
     };
     GLuint build(const std::string& vert, const std::string& frag, const std::string& defines,
                  std::vector<std::filesystem::path>& files);
-    GLuint compile(GLenum type, const std::string& path, const std::string& defines, std::vector<std::filesystem::path>& files);
+    GLuint compile(GLenum type, const std::string& path, const std::string& defines,
+                   std::vector<std::filesystem::path>& files);
     std::string preprocess(const std::filesystem::path& file, std::vector<std::filesystem::path>& files, int depth,
                            const std::string& defines = "");
     std::filesystem::file_time_type newestStamp(const std::vector<std::filesystem::path>& files) const;

@@ -149,7 +149,8 @@ void unplugCourse() {
 // include the student's file replaces, the define that makes the shaders call it, the preset).
 const std::vector<CourseShader>& courseShaders() {
     static const std::vector<CourseShader> list = {
-        {"ambientTerm, diffuseTerm, specularTerm", "common/lighting_terms.glsl", "#define MS_EXERCISE_LIGHTING_TERMS 1", "default"},
+        {"ambientTerm, diffuseTerm, specularTerm", "common/lighting_terms.glsl", "#define MS_EXERCISE_LIGHTING_TERMS 1",
+         "default"},
         {"gouraudColor", "common/gouraud.glsl", "#define MS_EXERCISE_GOURAUD 1", "triangle"},
     };
     return list;

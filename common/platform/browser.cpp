@@ -29,8 +29,9 @@ public:
         attrs.preserveDrawingBuffer = true;  // the picture stays between frames drawn only on change
         context_ = emscripten_webgl_create_context(selector_.c_str(), &attrs);
         if (context_ <= 0)
-            throw RuntimeError(i18n::format(_("cannot create a WebGL 2 context on the canvas {1} (error {2}): this browser has no WebGL 2"),
-                                            {selector_, std::to_string(int(context_))}));
+            throw RuntimeError(i18n::format(
+                _("cannot create a WebGL 2 context on the canvas {1} (error {2}): this browser has no WebGL 2"),
+                {selector_, std::to_string(int(context_))}));
         if (emscripten_webgl_make_context_current(context_) != EMSCRIPTEN_RESULT_SUCCESS)
             throw RuntimeError(i18n::format(_("cannot make the WebGL 2 context of {1} current"), {selector_}));
     }
@@ -53,6 +54,8 @@ private:
 
 }  // namespace
 
-std::unique_ptr<GlContext> createBrowserContext(const std::string& selector) { return std::make_unique<BrowserContext>(selector); }
+std::unique_ptr<GlContext> createBrowserContext(const std::string& selector) {
+    return std::make_unique<BrowserContext>(selector);
+}
 
 }  // namespace ms

@@ -1,5 +1,6 @@
 // The ways a demo runs, behind one interface: a GLFW window, headless EGL, headless OSMesa,
-// and the browser's WebGL 2 canvas (platform/browser.cpp, the web build only). Offscreen contexts render into a framebuffer object
+// and the browser's WebGL 2 canvas (platform/browser.cpp, the web build only). Offscreen contexts render into a
+// framebuffer object
 // that the application owns; the window renders into its default framebuffer.
 #pragma once
 
@@ -71,8 +72,8 @@ struct WindowPlacement {
     int monitor = 0;
     std::optional<glm::ivec2> pos;
 };
-std::unique_ptr<GlContext> createWindowContext(const std::string& title, glm::ivec2 size, bool visible, bool debug = false,
-                                               const WindowPlacement& placement = {});
+std::unique_ptr<GlContext> createWindowContext(const std::string& title, glm::ivec2 size, bool visible,
+                                               bool debug = false, const WindowPlacement& placement = {});
 std::unique_ptr<GlContext> createEglContext(glm::ivec2 size, bool debug = false);
 std::unique_ptr<GlContext> createOsMesaContext(glm::ivec2 size);
 // The web build: a WebGL 2 context on the page's canvas `selector` ("#id"), made current; its

@@ -29,7 +29,8 @@ class EglContext final : public GlContext {
 public:
     EglContext(glm::ivec2 size, bool debug) : size_(size) {
         const char* clientExts = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-        auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+        auto getPlatformDisplay =
+            reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
         if (getPlatformDisplay) display_ = pickDisplay(clientExts, getPlatformDisplay);
         if (display_ == EGL_NO_DISPLAY) {
             display_ = eglGetDisplay(EGL_DEFAULT_DISPLAY);
@@ -74,7 +75,8 @@ private:
     EGLDisplay pickDisplay(const char* clientExts, PFNEGLGETPLATFORMDISPLAYEXTPROC getPlatformDisplay) {
         std::vector<EGLDeviceEXT> devices;
         auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
-        auto deviceString = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(eglGetProcAddress("eglQueryDeviceStringEXT"));
+        auto deviceString =
+            reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(eglGetProcAddress("eglQueryDeviceStringEXT"));
         if (hasExtension(clientExts, "EGL_EXT_platform_device") && queryDevices && deviceString) {
             EGLint n = 0;
             if (queryDevices(0, nullptr, &n) && n > 0) {
@@ -123,6 +125,8 @@ private:
 
 }  // namespace
 
-std::unique_ptr<GlContext> createEglContext(glm::ivec2 size, bool debug) { return std::make_unique<EglContext>(size, debug); }
+std::unique_ptr<GlContext> createEglContext(glm::ivec2 size, bool debug) {
+    return std::make_unique<EglContext>(size, debug);
+}
 
 }  // namespace ms

@@ -25,25 +25,30 @@ void* glfwProc(const char* name) { return reinterpret_cast<void*>(glfwGetProcAdd
 
 class WindowContext final : public GlContext {
 public:
-    WindowContext(const std::string& title, glm::ivec2 size, bool visible, bool debug, const WindowPlacement& placement) {
+    WindowContext(const std::string& title, glm::ivec2 size, bool visible, bool debug,
+                  const WindowPlacement& placement) {
         const char* x11 = std::getenv("DISPLAY");
         const char* wayland = std::getenv("WAYLAND_DISPLAY");
         if ((!x11 || !*x11) && (!wayland || !*wayland))
-            throw RuntimeError(_("no display (DISPLAY and WAYLAND_DISPLAY are unset): use --offscreen to render a PNG instead"));
+            throw RuntimeError(
+                _("no display (DISPLAY and WAYLAND_DISPLAY are unset): use --offscreen to render a PNG instead"));
         glfwSetErrorCallback([](int, const char* msg) { lastGlfwError() = msg; });
 #if GLFW_VERSION_MAJOR * 100 + GLFW_VERSION_MINOR >= 304
         // GLFW 3.4 picks X11 or Wayland itself (Wayland first). Without WAYLAND_DISPLAY its Wayland
         // probe can only fail, and libwayland prints "XDG_RUNTIME_DIR is invalid" on the way: go to X11.
-        if ((!wayland || !*wayland) && glfwPlatformSupported(GLFW_PLATFORM_X11)) glfwInitHint(GLFW_PLATFORM, GLFW_PLATFORM_X11);
+        if ((!wayland || !*wayland) && glfwPlatformSupported(GLFW_PLATFORM_X11))
+            glfwInitHint(GLFW_PLATFORM, GLFW_PLATFORM_X11);
 #endif
-        if (!glfwInit()) throw RuntimeError(i18n::format(_("cannot open the display: {1} (use --offscreen)"), {lastGlfwError()}));
+        if (!glfwInit())
+            throw RuntimeError(i18n::format(_("cannot open the display: {1} (use --offscreen)"), {lastGlfwError()}));
         int count = 0;
         GLFWmonitor** monitors = glfwGetMonitors(&count);
         if (placement.monitor > count) {
             glfwTerminate();
-            throw UsageError(i18n::format(count == 1 ? _("no monitor {1}: this display has {2} monitor; allowed --monitor 1")
-                                                     : _("no monitor {1}: this display has {2} monitors; allowed --monitor 1 to {2}"),
-                                          {std::to_string(placement.monitor), std::to_string(count)}));
+            throw UsageError(i18n::format(
+                count == 1 ? _("no monitor {1}: this display has {2} monitor; allowed --monitor 1")
+                           : _("no monitor {1}: this display has {2} monitors; allowed --monitor 1 to {2}"),
+                {std::to_string(placement.monitor), std::to_string(count)}));
         }
         GLFWmonitor* monitor = count > 0 ? monitors[std::max(0, placement.monitor - 1)] : nullptr;
         glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
@@ -123,8 +128,8 @@ public:
             glfwGetWindowSize(window_, &windowed_.second.x, &windowed_.second.y);
             if (GLFWmonitor* m = currentMonitor()) enterFullscreen(m);
         } else {
-            glfwSetWindowMonitor(window_, nullptr, windowed_.first.x, windowed_.first.y, windowed_.second.x, windowed_.second.y,
-                                 GLFW_DONT_CARE);
+            glfwSetWindowMonitor(window_, nullptr, windowed_.first.x, windowed_.first.y, windowed_.second.x,
+                                 windowed_.second.y, GLFW_DONT_CARE);
         }
         ++events_;
     }

@@ -78,7 +78,9 @@ ImGuiKey namedKey(int glfwKey) {
         case GLFW_KEY_RIGHT: return ImGuiKey_RightArrow;
         case GLFW_KEY_UP: return ImGuiKey_UpArrow;
         case GLFW_KEY_DOWN: return ImGuiKey_DownArrow;
-        default: throw RuntimeError("no ImGui key for GLFW key " + std::to_string(glfwKey) + " (add it to imgui_compat.cpp)");
+        default:
+            throw RuntimeError("no ImGui key for GLFW key " + std::to_string(glfwKey) +
+                               " (add it to imgui_compat.cpp)");
     }
 }
 #endif
@@ -115,7 +117,8 @@ ShortcutKeys::~ShortcutKeys() {
 void ShortcutKeys::onKey(GLFWwindow* w, int key, int scancode, int action, int mods) {
 #if !MS_IMGUI_HAS_INPUT_QUEUE
     if (gPrevious) gPrevious(w, key, scancode, action, mods);
-    if ((action == GLFW_PRESS || action == GLFW_REPEAT) && gQueue) gQueue->queued_.push_back({key, (mods & GLFW_MOD_CONTROL) != 0});
+    if ((action == GLFW_PRESS || action == GLFW_REPEAT) && gQueue)
+        gQueue->queued_.push_back({key, (mods & GLFW_MOD_CONTROL) != 0});
 #else
     (void)w, (void)key, (void)scancode, (void)action, (void)mods;
 #endif

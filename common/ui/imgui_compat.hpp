@@ -29,7 +29,8 @@ const char* imguiVersion();
 // Points `d` at `lists` (some of a frame's draw lists), with matching totals.
 void setDrawLists(ImDrawData& d, const std::vector<ImDrawList*>& lists);
 
-// Loads the UI font (a TrueType file's bytes, already checked by ui/font_file) `sizePx` logical pixels high for a framebuffer `density` times denser
+// Loads the UI font (a TrueType file's bytes, already checked by ui/font_file) `sizePx` logical pixels high for a
+// framebuffer `density` times denser
 // than ImGui's coordinates (1 except on HiDPI Wayland/macOS-style scaling). Null on failure.
 ImFont* addFont(const std::vector<unsigned char>& ttf, float sizePx, float density, const ImWchar* ranges);
 

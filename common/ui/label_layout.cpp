@@ -6,7 +6,8 @@
 namespace ms::ui {
 
 bool boxesOverlap(glm::vec2 aMin, glm::vec2 aSize, glm::vec2 bMin, glm::vec2 bSize) {
-    return aMin.x < bMin.x + bSize.x && bMin.x < aMin.x + aSize.x && aMin.y < bMin.y + bSize.y && bMin.y < aMin.y + aSize.y;
+    return aMin.x < bMin.x + bSize.x && bMin.x < aMin.x + aSize.x && aMin.y < bMin.y + bSize.y &&
+           bMin.y < aMin.y + aSize.y;
 }
 
 namespace {
@@ -29,7 +30,8 @@ constexpr glm::ivec2 kDirections[] = {{0, -1}, {0, 1}, {1, 0}, {-1, 0}, {1, -1},
 std::vector<glm::vec2> placeLabels(const std::vector<LabelBox>& labels, float gap) {
     std::vector<size_t> order(labels.size());
     for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return labels[a].priority > labels[b].priority; });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t b) { return labels[a].priority > labels[b].priority; });
     std::vector<Placed> placed;
     std::vector<glm::vec2> out(labels.size());
     placed.reserve(labels.size());

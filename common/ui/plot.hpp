@@ -7,7 +7,7 @@
 namespace ms::ui {
 
 // `series[s][i]` is curve s at t = i / (n − 1), clamped to [yMin, yMax]; colours cycle.
-void plot(const char* title, const std::vector<std::vector<float>>& series, const std::vector<glm::vec3>& colors, float yMin,
-          float yMax, float t);
+void plot(const char* title, const std::vector<std::vector<float>>& series, const std::vector<glm::vec3>& colors,
+          float yMin, float yMax, float t);
 
 }  // namespace ms::ui

@@ -16,6 +16,8 @@ void applyTheme(const theme::Theme& t, float borderPx);
 const theme::Theme& currentTheme();
 
 inline ImVec4 imColour(const glm::vec3& c, float alpha = 1.0f) { return ImVec4(c.r, c.g, c.b, alpha); }
-inline ImU32 imColour32(const glm::vec3& c, float alpha = 1.0f) { return ImGui::ColorConvertFloat4ToU32(imColour(c, alpha)); }
+inline ImU32 imColour32(const glm::vec3& c, float alpha = 1.0f) {
+    return ImGui::ColorConvertFloat4ToU32(imColour(c, alpha));
+}
 
 }  // namespace ms::ui

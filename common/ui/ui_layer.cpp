@@ -27,8 +27,8 @@ namespace ms::ui {
 
 namespace {
 // Latin-1 and Œ œ for French (U+202F, the narrow no-break space, is general
-// punctuation; tests/i18n checks every translated string against these), Greek for the course's α β γ, and the symbols its
-// formulas use: ‖ • ′ (general punctuation), ₀-₉ ᵢ subscripts, ℝ, arrows,
+// punctuation; tests/i18n checks every translated string against these), Greek for the course's α β γ,
+// and the symbols its formulas use: ‖ • ′ (general punctuation), ₀-₉ ᵢ subscripts, ℝ, arrows,
 // ∃ ∈ ≡ ≤ ≥ ≈ ∞ √ · (mathematical operators), ᵀ.
 const ImWchar kGlyphRanges[] = {
     0x0020, 0x00FF,  // Basic Latin + Latin-1 (é è ê à ç ù î ô « » and U+00A0)
@@ -78,7 +78,8 @@ UiLayer::UiLayer(void* window, float scale, const std::string& fontFile, bool ca
         if (!ImGui_ImplGlfw_InitForOpenGL(static_cast<GLFWwindow*>(window), true))
             throw RuntimeError("ImGui: cannot initialise the GLFW backend");
     }
-    if (!MsImGui_ImplOpenGL3_Init("#version 330 core")) throw RuntimeError("ImGui: cannot initialise the OpenGL 3 renderer");
+    if (!MsImGui_ImplOpenGL3_Init("#version 330 core"))
+        throw RuntimeError("ImGui: cannot initialise the OpenGL 3 renderer");
 }
 
 // The style's sizes and the fonts for `scale`: sizes from ImGui's defaults (ScaleAllSizes
@@ -99,7 +100,8 @@ void UiLayer::buildForScale(float scale) {
     // The first font added is ImGui's default (the panel's); the caption font comes second.
     captionFont_ = nullptr;
     if (!compat::addFont(font_, kPanelFontPx * scale_, density_, kGlyphRanges) ||
-        (withCaptionFont_ && !(captionFont_ = compat::addFont(font_, kCaptionFontPx * scale_, density_, kGlyphRanges))) ||
+        (withCaptionFont_ &&
+         !(captionFont_ = compat::addFont(font_, kCaptionFontPx * scale_, density_, kGlyphRanges))) ||
         !io.Fonts->Build())
         throw RuntimeError(i18n::format(_("cannot build the UI font atlas from {1}"), {fontFile_}));
 }
@@ -181,7 +183,8 @@ void UiLayer::drawLabels(const std::vector<gl::ScreenLabel>& labels) {
     boxes.reserve(labels.size());
     for (const auto& l : labels) {
         const glm::vec2 margin(3.0f * l.size, 1.0f);
-        const ImVec2 text = ImGui::GetFont()->CalcTextSizeA(ImGui::GetFontSize() * l.size, FLT_MAX, 0.0f, l.text.c_str());
+        const ImVec2 text =
+            ImGui::GetFont()->CalcTextSizeA(ImGui::GetFontSize() * l.size, FLT_MAX, 0.0f, l.text.c_str());
         boxes.push_back({l.pos * s, glm::vec2(text.x, text.y) + 2.0f * margin,
                          glm::vec4(l.clip.x * s.x, l.clip.y * s.y, l.clip.z * s.x, l.clip.w * s.y), l.priority});
     }
@@ -192,7 +195,8 @@ void UiLayer::drawLabels(const std::vector<gl::ScreenLabel>& labels) {
         const glm::vec4& c = boxes[i].clip;
         draw->PushClipRect(ImVec2(c.x, c.y), ImVec2(c.x + c.z, c.y + c.w), true);
         const glm::vec2 a = corners[i], b = corners[i] + boxes[i].size;
-        draw->AddRectFilled(ImVec2(a.x, a.y), ImVec2(b.x, b.y), imColour32(glm::vec3(theme.labelBox), theme.labelBox.a), 3.0f * l.size);
+        draw->AddRectFilled(ImVec2(a.x, a.y), ImVec2(b.x, b.y), imColour32(glm::vec3(theme.labelBox), theme.labelBox.a),
+                            3.0f * l.size);
         draw->AddText(ImGui::GetFont(), ImGui::GetFontSize() * l.size, ImVec2(a.x + margin.x, a.y + margin.y),
                       imColour32(colour::withContrast(glm::vec3(l.color), box, 4.5), l.color.a), l.text.c_str());
         draw->PopClipRect();

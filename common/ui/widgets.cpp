@@ -69,7 +69,8 @@ std::string fieldLabel(const std::string& label, const std::string& id) {
 }
 
 bool checkbox(const std::string& label, const std::string& id, bool* v) {
-    const float room = ImGui::GetContentRegionAvail().x - ImGui::GetFrameHeight() - ImGui::GetStyle().ItemInnerSpacing.x;
+    const float room =
+        ImGui::GetContentRegionAvail().x - ImGui::GetFrameHeight() - ImGui::GetStyle().ItemInnerSpacing.x;
     if (ImGui::CalcTextSize(label.c_str()).x <= room) return ImGui::Checkbox((label + "##" + id).c_str(), v);
     const bool changed = ImGui::Checkbox(("##" + id).c_str(), v);
     ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
@@ -121,7 +122,8 @@ void bracketed(const char* name, const std::vector<std::string>& cells, int rows
     std::vector<float> colWidth(size_t(cols), 0.0f);
     for (int r = 0; r < rows; ++r)
         for (int c = 0; c < cols; ++c)
-            colWidth[size_t(c)] = std::max(colWidth[size_t(c)], ImGui::CalcTextSize(cells[size_t(r * cols + c)].c_str()).x);
+            colWidth[size_t(c)] =
+                std::max(colWidth[size_t(c)], ImGui::CalcTextSize(cells[size_t(r * cols + c)].c_str()).x);
     const float gap = ImGui::CalcTextSize("  ").x;
     const float lineH = ImGui::GetTextLineHeight();
     float nameW = name && *name ? ImGui::CalcTextSize(name).x + ImGui::CalcTextSize(" = ").x : 0.0f;
@@ -158,7 +160,8 @@ void bracketed(const char* name, const std::vector<std::string>& cells, int rows
             const float w = ImGui::CalcTextSize(s.c_str()).x;
             const ImVec2 p(x + colWidth[size_t(c)] - w, origin.y + r * rowStep);
             if (highlight & (1u << (r * cols + c)))
-                draw->AddRectFilled(ImVec2(x - gap * 0.25f, p.y), ImVec2(x + colWidth[size_t(c)] + gap * 0.25f, p.y + lineH),
+                draw->AddRectFilled(ImVec2(x - gap * 0.25f, p.y),
+                                    ImVec2(x + colWidth[size_t(c)] + gap * 0.25f, p.y + lineH),
                                     IM_COL32(200, 140, 30, 120), 2.0f);
             draw->AddText(p, text, s.c_str());
             x += colWidth[size_t(c)] + gap;

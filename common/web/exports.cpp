@@ -115,7 +115,8 @@ EMSCRIPTEN_KEEPALIVE int ms_open(const char* chapter, const char* selector, cons
         return 0;
     }
     try {
-        auto s = std::make_unique<ms::web::Session>(*entry, selector ? selector : "", preset ? preset : "", lines(sets));
+        auto s =
+            std::make_unique<ms::web::Session>(*entry, selector ? selector : "", preset ? preset : "", lines(sets));
         const int handle = m.nextHandle++;
         m.sessions[handle] = std::move(s);
         return handle;

@@ -17,7 +17,8 @@ namespace {
 constexpr float kMaxStep = 0.1f;  // a frame's clock step at most (a tab in the background, then back)
 }  // namespace
 
-Session::Session(const DemoEntry& entry, const std::string& selector, const std::string& preset, const std::vector<std::string>& sets)
+Session::Session(const DemoEntry& entry, const std::string& selector, const std::string& preset,
+                 const std::vector<std::string>& sets)
     : info_(entry.info) {
     context_ = createBrowserContext(selector);
     gl::loadFunctions(context_->procAddress());
@@ -53,11 +54,15 @@ Session::~Session() {
 void Session::makeCurrent() { context_->makeCurrent(); }
 
 gl::Program& Session::loadProgram(const std::string& vert, const std::string& frag, const std::string& defines) {
-    auto path = [&](const std::string& p) { return p.find('/') == std::string::npos ? std::string(info_.shaderDir) + "/" + p : p; };
+    auto path = [&](const std::string& p) {
+        return p.find('/') == std::string::npos ? std::string(info_.shaderDir) + "/" + p : p;
+    };
     return shaders_->load(path(vert), path(frag), defines);
 }
 
-std::string Session::set(const std::string& name, const std::string& text) { return apply(panel::Action::setting({{name, text}})); }
+std::string Session::set(const std::string& name, const std::string& text) {
+    return apply(panel::Action::setting({{name, text}}));
+}
 
 std::string Session::apply(const panel::Action& action) {
     try {

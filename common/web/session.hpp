@@ -23,7 +23,8 @@ public:
     // Opens `entry` on the canvas `selector` ("#id"): context, shaders, gizmos, the demo's
     // parameters and presets, its init; then `preset` ("" : none) and the `sets` (--set's
     // NAME=TEXT), checked as the command line checks them. Throws UsageError / RuntimeError.
-    Session(const DemoEntry& entry, const std::string& selector, const std::string& preset, const std::vector<std::string>& sets);
+    Session(const DemoEntry& entry, const std::string& selector, const std::string& preset,
+            const std::vector<std::string>& sets);
     ~Session();
     Session(const Session&) = delete;
     Session& operator=(const Session&) = delete;

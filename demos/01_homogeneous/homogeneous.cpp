@@ -57,7 +57,8 @@ public:
     Homogeneous() { camera = {.yawDeg = 35.0f, .pitchDeg = 22.0f, .distance = 11.0f, .target = {0.5f, 1.0f, 0.5f}}; }
 
     void declareParams(Params& p) override {
-        p.addEnum("view", &view_, {N_("space"), N_("projective")}, 0).help("3D space, or the projective picture one dimension down");
+        p.addEnum("view", &view_, {N_("space"), N_("projective")}, 0)
+            .help("3D space, or the projective picture one dimension down");
         p.addFloat("x_A", &a_.x, 1.0f, -8.0f, 8.0f).group("A");
         p.addFloat("y_A", &a_.y, 2.0f, -8.0f, 8.0f).group("A");
         p.addFloat("z_A", &a_.z, 3.0f, -8.0f, 8.0f).group("A");
@@ -76,7 +77,8 @@ public:
 
     void init() override {
         gpuPoint_ = &loadProgram("homogeneous.vert", "homogeneous.frag");
-        gpuPointMesh_.upload({{geometry::Vertex{}}, {0}, geometry::Primitive::Points});  // one vertex: the shader places it at `point`
+        gpuPointMesh_.upload(
+            {{geometry::Vertex{}}, {0}, geometry::Primitive::Points});  // one vertex: the shader places it at `point`
     }
 
     // Everything the scene and the panel show, derived once per change from the parameters.
@@ -126,7 +128,8 @@ public:
         r.value("k", k_);
         r.formula("kA", "k·A = " + num(k_) + " · " + tuple(a_) + " = " + tuple(d.kA), d.kA);
         r.value("equivalent", d.equivalent);
-        if (d.equivalent) r.formula("ratio", format(_("A ≡ k·A: every coordinate of k·A is {1} × A's"), {num(d.ratio)}), d.ratio);
+        if (d.equivalent)
+            r.formula("ratio", format(_("A ≡ k·A: every coordinate of k·A is {1} × A's"), {num(d.ratio)}), d.ratio);
         else r.warning("k_zero", _("k = 0 gives (0, 0, 0, 0): it represents no point, so A ≢ 0·A"));
         r.value("A_cartesian", cartesianJson(ca));
         if (a_ == glm::vec4(0.0f)) r.warning("A_zero", _("A = (0, 0, 0, 0) is not a point: nothing to normalise"));
@@ -135,29 +138,36 @@ public:
         if (!ca.atInfinity) {
             r.formula("A_normalised", "A / w_A = " + tuple(d.normalizedA) + "  →  " + tuple(ca.point) + "₃");
             if (glm::length(ca.point) > kFarAway)
-                r.warning("far", format(_("|w_A| is tiny: the point is {1} units away"), {num(glm::length(ca.point), 0)}));
+                r.warning("far",
+                          format(_("|w_A| is tiny: the point is {1} units away"), {num(glm::length(ca.point), 0)}));
         } else {
             r.warning("infinity", format(_("w_A = 0: point at infinity, a direction d = {1}"), {tuple(ca.direction)}));
-            r.note("infinity_limit", _("Dividing by w is not defined; the vector (x, y, z) gives the direction towards which A/w runs as w → 0."));
+            r.note("infinity_limit", _("Dividing by w is not defined; the vector (x, y, z) gives the direction towards "
+                                       "which A/w runs as w → 0."));
         }
         r.note("add_w", _("3D → homogeneous: add w = 1."));
 
         r.heading("examples", _("The slide's examples, computed"));
         r.formula("example_3d", "(1, 2, 3)₃ ≡ " + tuple(d.example1, 0) + "₄");
-        r.formula("example_normalised", "(2, 4, 6, 2)₄ ≡ " + tuple(d.example2, 0) + "₄" + (d.example2Equal ? "   ✓" : "   ✗"));
+        r.formula("example_normalised",
+                  "(2, 4, 6, 2)₄ ≡ " + tuple(d.example2, 0) + "₄" + (d.example2Equal ? "   ✓" : "   ✗"));
         r.formula("example_drop_w", "(2, 4, 6, 2)₄ ≡ " + tuple(d.example3, 0) + "₃");
 
         if (view_ == 1) {
             r.heading("projective_view", _("The projective picture, one dimension down"));
             r.note("projective_slide", _("Beyond the slide: its « espace projectif », drawn one dimension down."));
-            r.formula("projective_a", format(_("a = (x, y, w) = {1}   (z_A is not used here)"), {ui::list({num(a_.x), num(a_.y), num(a_.w)})}));
+            r.formula("projective_a", format(_("a = (x, y, w) = {1}   (z_A is not used here)"),
+                                             {ui::list({num(a_.x), num(a_.y), num(a_.w)})}));
             r.value("projective.meets_plane", d.meetsPlane);
             if (d.meetsPlane)
                 r.formula("projective.point_2d",
                           format(_("the ray k·a meets w = 1 at (x/w, y/w, 1) = {1}: the 2D point {2}"),
-                                 {ui::list({num(d.point2d.x), num(d.point2d.y), "1"}), ui::list({num(d.point2d.x), num(d.point2d.y)})}),
+                                 {ui::list({num(d.point2d.x), num(d.point2d.y), "1"}),
+                                  ui::list({num(d.point2d.x), num(d.point2d.y)})}),
                           d.point2d);
-            else r.warning("projective_parallel", _("w = 0: the ray is parallel to the plane w = 1, it never meets it — a point at infinity"));
+            else
+                r.warning("projective_parallel",
+                          _("w = 0: the ray is parallel to the plane w = 1, it never meets it — a point at infinity"));
         }
         if (showB_) {
             r.heading("sum_heading", _("Sum and scalar multiple"));
@@ -166,7 +176,8 @@ public:
             r.value("sum_cartesian", cartesianJson(d.cartesianSum));
             r.formula("k_sum", "k·A + B = " + tuple(d.kSum) + cartesianText(d.cartesianKSum), d.kSum);
             r.value("k_sum_cartesian", cartesianJson(d.cartesianKSum));
-            r.note("weighted", _("k·A is the same point as A, but k·A + B is not A + B: with w's w₁ = k·w_A and w₂ = w_B the normalised "
+            r.note("weighted", _("k·A is the same point as A, but k·A + B is not A + B: with w's w₁ = k·w_A and w₂ = "
+                                 "w_B the normalised "
                                  "sum is (w₁·A/w_A + w₂·B/w_B) / (w₁ + w₂), an average weighted by the w's."));
         }
         if (showT_) {
@@ -175,12 +186,18 @@ public:
             r.formula("p", "p = A = " + tuple(a_));
             r.formula("q", "q = T·p = " + tuple(d.q) + cartesianText(d.cartesianQ), d.q);
             r.value("q_cartesian", cartesianJson(d.cartesianQ));
-            if (!d.meetsPlane) r.warning("q_direction", _("w = 0: the last column of T is multiplied by 0, so q = p: directions do not move"));
+            if (!d.meetsPlane)
+                r.warning("q_direction",
+                          _("w = 0: the last column of T is multiplied by 0, so q = p: directions do not move"));
             else r.note("q_point", _("The last column (t_x, t_y, t_z) is multiplied by w: q = p + w·t."));
         }
         if (view_ == 0 && std::fabs(d.kA.w) > math::kInfinityEps)
-            r.note("gpu", std::string(_("Yellow disc: k·A handed to the GPU as it is; the rasteriser divides by w itself and lands on the orange A.")) +
-                              (d.kA.w < 0.0f ? std::string(" ") + _("(Its w < 0 would be clipped by OpenGL, so the GPU gets −k·A ≡ A.)") : ""));
+            r.note("gpu",
+                   std::string(_("Yellow disc: k·A handed to the GPU as it is; the rasteriser divides by w itself and "
+                                 "lands on the orange A.")) +
+                       (d.kA.w < 0.0f
+                            ? std::string(" ") + _("(Its w < 0 would be clipped by OpenGL, so the GPU gets −k·A ≡ A.)")
+                            : ""));
     }
 
 private:
@@ -216,7 +233,8 @@ private:
         if (c.atInfinity) {
             if (c.direction == glm::vec3(0.0f)) return glm::vec3(0.0f);
             gizmos().arrow({0, 0, 0}, 2.5f * c.direction, color, 0.05f);
-            gizmos().label(2.8f * c.direction, format(_("{1} at infinity: direction {2}"), {name, tuple(c.direction)}), color);
+            gizmos().label(2.8f * c.direction, format(_("{1} at infinity: direction {2}"), {name, tuple(c.direction)}),
+                           color);
             return 2.8f * c.direction;
         }
         if (glm::length(c.point) > kFarAway) {
@@ -226,7 +244,8 @@ private:
             return 6.3f * d;
         }
         gizmos().point(c.point, color, 0.12f);
-        gizmos().dashedLine(c.point, {c.point.x, 0.0f, c.point.z}, color * 0.6f, 0.1f);  // depth cue: drop to the ground
+        gizmos().dashedLine(c.point, {c.point.x, 0.0f, c.point.z}, color * 0.6f,
+                            0.1f);  // depth cue: drop to the ground
         gizmos().label(c.point + glm::vec3(0, 0.35f, 0), name + " " + tuple(c.point), color);
         return c.point + glm::vec3(0, 0.35f, 0);
     }
@@ -237,16 +256,19 @@ private:
         // Every A/w, for every w, lies on the line through the origin along (x, y, z):
         // this is the path the normalised point runs along as w → 0.
         const glm::vec3 xyz(a_);
-        if (glm::length(xyz) > 0.0f) gizmos().dashedLine({0, 0, 0}, 30.0f * glm::normalize(xyz), kColorA * 0.45f, 0.25f);
+        if (glm::length(xyz) > 0.0f)
+            gizmos().dashedLine({0, 0, 0}, 30.0f * glm::normalize(xyz), kColorA * 0.45f, 0.25f);
         const glm::vec3 labelA = drawPoint(d_.cartesianA, kColorA, "A");
         if (showB_) {
             drawPoint(d_.cartesianB, kColorB, "B");
-            if (!d_.cartesianA.atInfinity && !d_.cartesianB.atInfinity) gizmos().dashedLine(d_.cartesianA.point, d_.cartesianB.point, glm::vec3(0.6f));
+            if (!d_.cartesianA.atInfinity && !d_.cartesianB.atInfinity)
+                gizmos().dashedLine(d_.cartesianA.point, d_.cartesianB.point, glm::vec3(0.6f));
             drawPoint(d_.cartesianSum, kColorSum, "A+B");
             if (!d_.kSumIsSum) drawPoint(d_.cartesianKSum, kColorKSum, "k·A+B");  // k = 1: one point, drawn once
         }
         if (showT_) {
-            if (!d_.cartesianA.atInfinity && !d_.cartesianQ.atInfinity) gizmos().arrow(d_.cartesianA.point, d_.cartesianQ.point, kColorQ * 0.7f, 0.02f);
+            if (!d_.cartesianA.atInfinity && !d_.cartesianQ.atInfinity)
+                gizmos().arrow(d_.cartesianA.point, d_.cartesianQ.point, kColorQ * 0.7f, 0.02f);
             if (d_.qIsA) gizmos().label(labelA - glm::vec3(0, 0.5f, 0), _("q = T·p ≡ A: unchanged"), kColorQ);
             else drawPoint(d_.cartesianQ, kColorQ, "q = T·p");
         }
@@ -278,7 +300,8 @@ private:
             const glm::vec3 hit = projective(d_.point2d.x, d_.point2d.y, 1.0f);
             if (glm::length(hit) < kFarAway) {
                 gizmos().point(hit, glm::vec3(1.0f, 0.25f, 0.25f), 0.12f);
-                gizmos().label(hit + glm::vec3(0, -0.35f, 0), "(x/w, y/w) = " + ui::list({num(d_.point2d.x), num(d_.point2d.y)}),
+                gizmos().label(hit + glm::vec3(0, -0.35f, 0),
+                               "(x/w, y/w) = " + ui::list({num(d_.point2d.x), num(d_.point2d.y)}),
                                glm::vec3(1.0f, 0.4f, 0.4f));
             }
         } else {
@@ -304,7 +327,8 @@ private:
     }
 
     static std::string cartesianText(const Cartesian& c) {
-        return c.atInfinity ? "  →  " + format(_("direction {1}"), {tuple(c.direction)}) : "  →  " + tuple(c.point) + "₃";
+        return c.atInfinity ? "  →  " + format(_("direction {1}"), {tuple(c.direction)})
+                            : "  →  " + tuple(c.point) + "₃";
     }
 
     glm::vec4 a_{1, 2, 3, 1}, b_{3, 0, -1, 1};

@@ -12,7 +12,8 @@ void drawLight(Gizmos& g, const math::Light& l, const glm::vec3& c) {
     if (l.type == math::LightType::Directional) g.arrow(-2.6f * axis, -1.5f * axis, c, 0.03f);
     if (l.type != math::LightType::Spot || axis == glm::vec3(0.0f)) return;
     g.point(l.position, c, 0.06f);
-    const glm::vec3 u = glm::normalize(glm::cross(axis, std::fabs(axis.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
+    const glm::vec3 u =
+        glm::normalize(glm::cross(axis, std::fabs(axis.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
     const glm::vec3 w = glm::cross(axis, u);
     const float rim = std::tan(glm::radians(std::min(l.spotCutoffDeg, 80.0f)));
     glm::vec3 prev{0.0f};

@@ -62,55 +62,104 @@ public:
     Lighting() { camera = {.yawDeg = 25.0f, .pitchDeg = 20.0f, .distance = 6.0f}; }
 
     void declareParams(Params& p) override {
-        p.addEnum("view", &view_, {N_("single"), N_("four-panels")}, 0).help("one object, or ambient | diffuse | specular | final");
+        p.addEnum("view", &view_, {N_("single"), N_("four-panels")}, 0)
+            .help("one object, or ambient | diffuse | specular | final");
         p.addEnum("object", &object_, {N_("sphere"), N_("torus"), N_("plane"), N_("cube"), N_("knot")}, 0);
         // "Propriétés communes (objet et source de lumière)": the object's colours here, the lights' I_x below.
-        p.addColor("C_a", &material_.ambient, {0.25f, 0.1f, 0.1f}).group("Common").help("the object's ambient colour (« la couleur ambiante »)");
-        p.addColor("C_d", &material_.diffuse, {0.8f, 0.3f, 0.25f}).group("Common").help("the object's diffuse colour (« la couleur de diffusion »)");
-        p.addColor("C_s", &material_.specular, {0.9f, 0.9f, 0.9f}).group("Common").help("the object's specular colour (« la couleur spéculaire »)");
+        p.addColor("C_a", &material_.ambient, {0.25f, 0.1f, 0.1f})
+            .group("Common")
+            .help("the object's ambient colour (« la couleur ambiante »)");
+        p.addColor("C_d", &material_.diffuse, {0.8f, 0.3f, 0.25f})
+            .group("Common")
+            .help("the object's diffuse colour (« la couleur de diffusion »)");
+        p.addColor("C_s", &material_.specular, {0.9f, 0.9f, 0.9f})
+            .group("Common")
+            .help("the object's specular colour (« la couleur spéculaire »)");
         p.addColor("C_e", &material_.emitted, {0.0f, 0.15f, 0.35f}).group("Common")
             .help("the object's emitted colour (« la couleur émise »), added once; the term is off by default");
-        p.addFloat("alpha", &material_.shininess, 32.0f, 1.0f, 256.0f).group("Object").help("α, the object's shininess (« brillance de l'objet »)");
-        p.addInt("light_count", &lightCount_, 1, 1, math::kMaxLights).group("Lights").help("beyond the slide's one source: each light's terms are summed");
+        p.addFloat("alpha", &material_.shininess, 32.0f, 1.0f, 256.0f)
+            .group("Object")
+            .help("α, the object's shininess (« brillance de l'objet »)");
+        p.addInt("light_count", &lightCount_, 1, 1, math::kMaxLights)
+            .group("Lights")
+            .help("beyond the slide's one source: each light's terms are summed");
         const glm::vec3 pos[4] = {{1.8f, 1.5f, 2.2f}, {-3.0f, 1.0f, 1.5f}, {0.5f, 3.0f, -2.5f}, {1.5f, -2.0f, 2.0f}};
         const glm::vec3 tint[4] = {{1.0f, 1.0f, 1.0f}, {0.3f, 0.5f, 1.0f}, {0.4f, 1.0f, 0.4f}, {1.0f, 0.7f, 0.3f}};
         for (int i = 0; i < math::kMaxLights; ++i) {
-            // "Propriétés propres à la lumière environnante"; the parameter names stay light1_type, ... (presets, --from).
+            // "Propriétés propres à la lumière environnante"; the parameter names stay light1_type, ... (presets,
+            // --from).
             const std::string n = "light" + std::to_string(i + 1) + "_", g = "Light " + std::to_string(i + 1);
             const char* const* label = kLightLabels[i];
             math::Light& l = lights_[size_t(i)];
             const bool* on = &shown_[size_t(i)].on;
-            p.addEnum(n + "type", &lightType_[size_t(i)], {N_("point"), N_("directional"), N_("spot")}, 0).label(label[kLightType]).group(g).visibleWhen(on)
+            p.addEnum(n + "type", &lightType_[size_t(i)], {N_("point"), N_("directional"), N_("spot")}, 0)
+                .label(label[kLightType])
+                .group(g)
+                .visibleWhen(on)
                 .help("the slide's « type de source lumineuse »: point, directional or spot");
-            p.addVec3(n + "position", &l.position, pos[i], -6.0f, 6.0f).label(label[kLightPosition]).group(g).visibleWhen(&shown_[size_t(i)].position)
+            p.addVec3(n + "position", &l.position, pos[i], -6.0f, 6.0f)
+                .label(label[kLightPosition])
+                .group(g)
+                .visibleWhen(&shown_[size_t(i)].position)
                 .help("« position de la source de lumière » (point, spot): d = (position − P) / ‖position − P‖");
-            p.addVec3(n + "direction", &l.direction, -pos[i], -6.0f, 6.0f).label(label[kLightDirection]).group(g).visibleWhen(&shown_[size_t(i)].direction)
-                .help("« direction de la lumière », where it travels (directional; a spot's axis); d, towards the source, = −direction / ‖direction‖");
-            p.addColor(n + "I_a", &l.ambient, glm::vec3(i == 0 ? 1.0f : 0.0f)).label(label[kLightIa]).group(g).visibleWhen(on)
+            p.addVec3(n + "direction", &l.direction, -pos[i], -6.0f, 6.0f)
+                .label(label[kLightDirection])
+                .group(g)
+                .visibleWhen(&shown_[size_t(i)].direction)
+                .help(
+                    "« direction de la lumière », where it travels (directional; a spot's axis); d, towards the "
+                    "source, = −direction / ‖direction‖");
+            p.addColor(n + "I_a", &l.ambient, glm::vec3(i == 0 ? 1.0f : 0.0f))
+                .label(label[kLightIa])
+                .group(g)
+                .visibleWhen(on)
                 .help("the light's ambient colour (« couleur intrinsèque de la lumière »)");
-            p.addColor(n + "I_d", &l.diffuse, tint[i]).label(label[kLightId]).group(g).visibleWhen(on).help("the light's diffuse colour");
-            p.addColor(n + "I_s", &l.specular, tint[i]).label(label[kLightIs]).group(g).visibleWhen(on).help("the light's specular colour");
-            p.addFloat(n + "cutoff", &l.spotCutoffDeg, 20.0f, 0.0f, 90.0f).unit("°").label(label[kLightCutoff]).group(g).visibleWhen(&shown_[size_t(i)].spot)
+            p.addColor(n + "I_d", &l.diffuse, tint[i])
+                .label(label[kLightId])
+                .group(g)
+                .visibleWhen(on)
+                .help("the light's diffuse colour");
+            p.addColor(n + "I_s", &l.specular, tint[i])
+                .label(label[kLightIs])
+                .group(g)
+                .visibleWhen(on)
+                .help("the light's specular colour");
+            p.addFloat(n + "cutoff", &l.spotCutoffDeg, 20.0f, 0.0f, 90.0f)
+                .unit("°")
+                .label(label[kLightCutoff])
+                .group(g)
+                .visibleWhen(&shown_[size_t(i)].spot)
                 .help("spot: half-angle of the cone");
-            p.addFloat(n + "exponent", &l.spotExponent, 8.0f, 0.0f, 128.0f).label(label[kLightExponent]).group(g).visibleWhen(&shown_[size_t(i)].spot)
+            p.addFloat(n + "exponent", &l.spotExponent, 8.0f, 0.0f, 128.0f)
+                .label(label[kLightExponent])
+                .group(g)
+                .visibleWhen(&shown_[size_t(i)].spot)
                 .help("spot: falloff (cos θ)^exponent");
         }
         p.addBool("ambient", &options_.ambient, true).group("Terms");
         p.addBool("diffuse", &options_.diffuse, true).group("Terms");
         p.addBool("specular", &options_.specular, true).group("Terms");
         p.addBool("emitted", &options_.emitted, false).group("Terms");
-        p.addEnum("specular_model", &specularModel_, {N_("phong"), N_("blinn-phong")}, 0).group("Terms").help("(v • r)^α or (n • h)^α");
-        p.addBool("clamp_n_dot_d", &options_.clampNDotD, true).group("Implicit").help("max(0, n • d): off, light subtracts on the dark side");
-        p.addBool("specular_guard", &options_.specularBehindGuard, true).group("Implicit").help("no highlight when n • d ≤ 0");
+        p.addEnum("specular_model", &specularModel_, {N_("phong"), N_("blinn-phong")}, 0)
+            .group("Terms")
+            .help("(v • r)^α or (n • h)^α");
+        p.addBool("clamp_n_dot_d", &options_.clampNDotD, true)
+            .group("Implicit")
+            .help("max(0, n • d): off, light subtracts on the dark side");
+        p.addBool("specular_guard", &options_.specularBehindGuard, true)
+            .group("Implicit")
+            .help("no highlight when n • d ≤ 0");
         p.addBool("clamp_final", &options_.clampFinal, true).group("Implicit").help("C_f clamped to [0, 1]");
-        p.addBool("show_saturation", &showSaturation_, false).group("Implicit").help("hatch pixels whose C_f leaves [0, 1]");
+        p.addBool("show_saturation", &showSaturation_, false)
+            .group("Implicit")
+            .help("hatch pixels whose C_f leaves [0, 1]");
         p.addBool("show_light", &showLight_, true).help("the light gizmos: point, arrow, cone");
         useProbe({.withSwitch = true});  // probe, probe_x, probe_y: the framework's, fractions of the scene view
     }
 
     void init() override {
-        for (const geometry::MeshData& m : {geometry::makeSphere(32, 16), geometry::makeTorus(1.0f, 0.4f, 48, 20), geometry::makePlane(),
-                                            geometry::makeCube(), geometry::makeKnot()}) {
+        for (const geometry::MeshData& m : {geometry::makeSphere(32, 16), geometry::makeTorus(1.0f, 0.4f, 48, 20),
+                                            geometry::makePlane(), geometry::makeCube(), geometry::makeKnot()}) {
             meshes_.emplace_back(m);
             tessellation_.push_back(geometry::tessellation(m));
         }
@@ -160,7 +209,8 @@ public:
             light["position"] = l.position;
             light["direction"] = l.direction;  // where the light travels (kept under its old key)
             // The slide's d, towards the source: the same everywhere for a directional light only.
-            light["d"] = l.type == math::LightType::Directional ? json::Value(math::lightDirAt(l, glm::vec3(0.0f))) : json::Value();
+            light["d"] = l.type == math::LightType::Directional ? json::Value(math::lightDirAt(l, glm::vec3(0.0f)))
+                                                                : json::Value();
             light["I_a"] = l.ambient;
             light["I_d"] = l.diffuse;
             light["I_s"] = l.specular;
@@ -168,15 +218,22 @@ public:
         r.value("lights", std::move(lights));
         r.value("specular_model", options_.specularModel == math::SpecularModel::Phong ? "phong" : "blinn-phong");
         r.value("mesh", tessellation_[size_t(object_)]);
-        const std::vector<PanelLine> lines = modelLines(material_, std::span(lights_).first(size_t(lightCount_)), options_);
+        const std::vector<PanelLine> lines =
+            modelLines(material_, std::span(lights_).first(size_t(lightCount_)), options_);
         r.value("panel_lines", linesJson(lines));
         describeLines(lines, r);
-        if (!options_.clampNDotD) r.warning("no_clamp", _("n • d not clamped: where n • d < 0 the diffuse term is negative and subtracts light."));
-        if (!options_.specularBehindGuard) r.warning("no_guard", _("No behind-guard: a highlight can appear where the light is behind the surface."));
-        if (!options_.clampFinal) r.note("no_final_clamp", _("C_f not clamped: the 8-bit framebuffer clamps it anyway; show_saturation marks where."));
+        if (!options_.clampNDotD)
+            r.warning("no_clamp",
+                      _("n • d not clamped: where n • d < 0 the diffuse term is negative and subtracts light."));
+        if (!options_.specularBehindGuard)
+            r.warning("no_guard", _("No behind-guard: a highlight can appear where the light is behind the surface."));
+        if (!options_.clampFinal)
+            r.note("no_final_clamp",
+                   _("C_f not clamped: the 8-bit framebuffer clamps it anyway; show_saturation marks where."));
         r.heading("probe_heading", _("Pixel probe"));
         const ProbeReadout* probe = probeReadout();
-        if (!probe) r.note("probe_hint", _("Click a pixel of the object to see every term there with today's numbers."));
+        if (!probe)
+            r.note("probe_hint", _("Click a pixel of the object to see every term there with today's numbers."));
         else if (!probe_.hit) {
             r.note("probe_miss", _("The probed pixel shows no object."));
             r.value("probe", probe->values);
@@ -227,8 +284,9 @@ private:
         glEnable(GL_DEPTH_TEST);  // also called between gizmo flushes (the probe's second pass)
         glDisable(GL_CULL_FACE);
         const std::span<const math::Light> lights = std::span(lights_).first(size_t(lightCount_));
-        gl::Program& scene = loadProgram("lighting.vert", "lighting.frag",
-                                         gl::lightingDefines(lights, o) + (probeTargets ? "#define PROBE_OUTPUTS 1\n" : ""));
+        gl::Program& scene =
+            loadProgram("lighting.vert", "lighting.frag",
+                        gl::lightingDefines(lights, o) + (probeTargets ? "#define PROBE_OUTPUTS 1\n" : ""));
         scene.use();
         scene.set("model", model_);
         scene.set("normalMatrix", normalMatrix_);
@@ -267,7 +325,8 @@ private:
         return pr;
     }
 
-    // n, d, v, r (and h, the spot's cone, C_af from the course's table) at the probed point, drawn over the object (its depth cleared in this panel) so
+    // n, d, v, r (and h, the spot's cone, C_af from the course's table) at the probed point, drawn over the object (its
+    // depth cleared in this panel) so
     // that no arrow hides inside it.
     void flushProbeArrows(const Frame& f) {
         drawProbeArrows(gizmos(), probe_);

@@ -23,7 +23,17 @@ extern const char* const kPanelNames[4];  // msgids: ambient | diffuse | specula
 extern const char* const kTypeNames[3];   // msgids: point, directional, spot
 
 // The fields of one light's parameters, in the order of kLightLabels' columns.
-enum LightField { kLightType, kLightPosition, kLightDirection, kLightIa, kLightId, kLightIs, kLightCutoff, kLightExponent, kLightFieldCount };
+enum LightField {
+    kLightType,
+    kLightPosition,
+    kLightDirection,
+    kLightIa,
+    kLightId,
+    kLightIs,
+    kLightCutoff,
+    kLightExponent,
+    kLightFieldCount
+};
 extern const char* const kLightLabels[ms::math::kMaxLights][kLightFieldCount];  // msgids: "light 1: type", ...
 
 // One line of the panel's model section.
@@ -58,7 +68,8 @@ void drawProbeArrows(ms::gl::Gizmos& g, const Probe& pr);
 // 0 and its ray to the point, Σ C_af as a swatch.
 void drawProbeCourseTerms(ms::gl::Gizmos& g, const Probe& pr, std::span<const ms::math::Light> lights);
 // Every term with today's numbers; lines starting "! " are warnings.
-std::string readout(const Probe& pr, const ms::math::Material& material, std::span<const ms::math::Light> lights, bool fourPanels);
+std::string readout(const Probe& pr, const ms::math::Material& material, std::span<const ms::math::Light> lights,
+                    bool fourPanels);
 // The same record for --report and --probe (keys in docs/05_lighting.md), with `readoutText`,
 // the readout() above, as its "readout".
 ms::json::Value probeJson(const Probe& pr, bool fourPanels, const std::string& readoutText);

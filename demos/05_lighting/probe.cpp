@@ -45,13 +45,15 @@ float rimAngle(const math::Light& l, const glm::vec3& axis, const glm::vec3& sid
 // along the axis (where the factor falls to 0), and the ray from the light to the point, as
 // bright as the factor there (grey at 0). Compare the ring with the lit disc on the object.
 void drawSpotAtProbe(gl::Gizmos& g, const math::Light& l, const math::LightTerms& t, const glm::vec3& p) {
-    const float shown = std::isfinite(t.spotFactor) ? glm::clamp(t.spotFactor, 0.0f, 1.0f) : 0.0f;  // a student's NaN: grey
+    const float shown =
+        std::isfinite(t.spotFactor) ? glm::clamp(t.spotFactor, 0.0f, 1.0f) : 0.0f;  // a student's NaN: grey
     g.dashedLine(l.position, p, glm::mix(glm::vec3(0.3f), kColorSpot, shown));
     if (glm::length(l.direction) == 0.0f) return;
     const glm::vec3 axis = glm::normalize(l.direction);
     const float depth = glm::dot(p - l.position, axis);
     if (!(depth > 0.0f)) return;
-    const glm::vec3 u = glm::normalize(glm::cross(axis, std::fabs(axis.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
+    const glm::vec3 u =
+        glm::normalize(glm::cross(axis, std::fabs(axis.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
     const glm::vec3 w = glm::cross(axis, u);
     glm::vec3 prev{0.0f};
     bool hasPrev = false;
@@ -101,7 +103,8 @@ void drawProbeCourseTerms(gl::Gizmos& g, const Probe& pr, std::span<const math::
     glm::vec3 ambient{0.0f};
     for (int i = 0; i < pr.result.lightCount; ++i) ambient += pr.result.perLight[size_t(i)].ambient;
     glm::vec3 side = glm::cross(n, pr.point.viewDir);
-    side = glm::length(side) > 1e-3f ? glm::normalize(side) : glm::normalize(glm::cross(n, glm::vec3(0.3f, 1.0f, 0.2f)));
+    side =
+        glm::length(side) > 1e-3f ? glm::normalize(side) : glm::normalize(glm::cross(n, glm::vec3(0.3f, 1.0f, 0.2f)));
     const glm::vec3 swatch = p + 0.45f * side + 0.15f * n;
     g.line(p, swatch, glm::vec3(0.7f));
     if (std::isfinite(ambient.x) && std::isfinite(ambient.y) && std::isfinite(ambient.z))  // a NaN: the rim alone
@@ -110,39 +113,56 @@ void drawProbeCourseTerms(gl::Gizmos& g, const Probe& pr, std::span<const math::
     g.label(swatch + 0.25f * side, "C_af", glm::vec3(0.9f));
 }
 
-std::string readout(const Probe& pr, const math::Material& material, std::span<const math::Light> lights, bool fourPanels) {
+std::string readout(const Probe& pr, const math::Material& material, std::span<const math::Light> lights,
+                    bool fourPanels) {
     char head[96];
-    std::snprintf(head, sizeof head, "%s", i18n::format(_("pixel ({1}, {2})"), {std::to_string(pr.pixel.x), std::to_string(pr.pixel.y)}).c_str());
+    std::snprintf(
+        head, sizeof head, "%s",
+        i18n::format(_("pixel ({1}, {2})"), {std::to_string(pr.pixel.x), std::to_string(pr.pixel.y)}).c_str());
     if (!pr.hit) return std::string(head) + _(": no object here");
     const math::LightingResult& r = pr.result;
-    std::string s = std::string(head) + (fourPanels ? i18n::format(_(", panel {1}"), {_(kPanelNames[pr.panel])}) : "") + "\n";
-    s += "P = " + ui::tuple(pr.point.position) + "   n = " + ui::tuple(glm::normalize(pr.point.normal)) + "   v = " + ui::tuple(pr.point.viewDir) + "\n";
+    std::string s =
+        std::string(head) + (fourPanels ? i18n::format(_(", panel {1}"), {_(kPanelNames[pr.panel])}) : "") + "\n";
+    s += "P = " + ui::tuple(pr.point.position) + "   n = " + ui::tuple(glm::normalize(pr.point.normal)) +
+         "   v = " + ui::tuple(pr.point.viewDir) + "\n";
     for (int i = 0; i < r.lightCount; ++i) {
         const math::LightTerms& t = r.perLight[size_t(i)];
         const math::Light& l = lights[size_t(i)];
-        s += i18n::format(_("light {1} ({2}): d = {3}"), {std::to_string(i + 1), _(kTypeNames[int(l.type)]), ui::tuple(t.lightDir)}) + "   n • d = " + num(t.nDotD) + "\n";
-        if (t.flag == math::LightFlag::LightAtPoint || t.flag == math::LightFlag::DegenerateDirection) s += std::string("! ") + _("d is undefined here: only the ambient term") + "\n";
-        s += "C_af = C_a · I_a = " + ui::tuple(material.ambient) + " · " + ui::tuple(l.ambient) + " = " + ui::tuple(t.ambient) + "\n";
-        s += "C_df = C_d · I_d · (n • d) = " + ui::tuple(material.diffuse) + " · " + ui::tuple(l.diffuse) + " · " + num(t.nDotDUsed) +
-             (l.type == math::LightType::Spot ? " · " + i18n::format(_("spot {1}"), {num(t.spotFactor)}) : "") + " = " + ui::tuple(t.diffuse) + "\n";
-        if (t.flag == math::LightFlag::OutsideSpotCone) s += std::string("! ") + _("outside the spot's cone: spot factor 0") + "\n";
+        s += i18n::format(_("light {1} ({2}): d = {3}"),
+                          {std::to_string(i + 1), _(kTypeNames[int(l.type)]), ui::tuple(t.lightDir)}) +
+             "   n • d = " + num(t.nDotD) + "\n";
+        if (t.flag == math::LightFlag::LightAtPoint || t.flag == math::LightFlag::DegenerateDirection)
+            s += std::string("! ") + _("d is undefined here: only the ambient term") + "\n";
+        s += "C_af = C_a · I_a = " + ui::tuple(material.ambient) + " · " + ui::tuple(l.ambient) + " = " +
+             ui::tuple(t.ambient) + "\n";
+        s += "C_df = C_d · I_d · (n • d) = " + ui::tuple(material.diffuse) + " · " + ui::tuple(l.diffuse) + " · " +
+             num(t.nDotDUsed) +
+             (l.type == math::LightType::Spot ? " · " + i18n::format(_("spot {1}"), {num(t.spotFactor)}) : "") + " = " +
+             ui::tuple(t.diffuse) + "\n";
+        if (t.flag == math::LightFlag::OutsideSpotCone)
+            s += std::string("! ") + _("outside the spot's cone: spot factor 0") + "\n";
         if (pr.options.specularModel == math::SpecularModel::Phong)
             s += "r = 2 · (n • d) n − d = " + ui::tuple(t.reflectDir) + "   v • r = " + num(t.vDotR) + "\n" +
-                 "C_sf = C_s · I_s · (v • r)^α = " + ui::tuple(material.specular) + " · " + ui::tuple(l.specular) + " · " +
-                 num(t.specularBase) + "^" + num(material.shininess, 0);
+                 "C_sf = C_s · I_s · (v • r)^α = " + ui::tuple(material.specular) + " · " + ui::tuple(l.specular) +
+                 " · " + num(t.specularBase) + "^" + num(material.shininess, 0);
         else
             s += "h = (d + v) / ‖d + v‖ = " + ui::tuple(t.halfDir) + "   n • h = " + num(t.nDotH) + "\n" +
-                 "C_sf = C_s · I_s · (n • h)^α = " + ui::tuple(material.specular) + " · " + ui::tuple(l.specular) + " · " +
-                 num(t.specularBase) + "^" + num(material.shininess, 0);
-        s += (l.type == math::LightType::Spot ? " · " + i18n::format(_("spot {1}"), {num(t.spotFactor)}) : "") + " = " + ui::tuple(t.specular) + "\n";
-        if (t.specularGuarded && t.specularBase > 0.0f) s += std::string("! ") + _("n • d <= 0: the behind-guard sets C_sf to 0") + "\n";
+                 "C_sf = C_s · I_s · (n • h)^α = " + ui::tuple(material.specular) + " · " + ui::tuple(l.specular) +
+                 " · " + num(t.specularBase) + "^" + num(material.shininess, 0);
+        s += (l.type == math::LightType::Spot ? " · " + i18n::format(_("spot {1}"), {num(t.spotFactor)}) : "") + " = " +
+             ui::tuple(t.specular) + "\n";
+        if (t.specularGuarded && t.specularBase > 0.0f)
+            s += std::string("! ") + _("n • d <= 0: the behind-guard sets C_sf to 0") + "\n";
     }
     const auto& o = pr.options;
-    s += std::string("C_f = ") + (o.emitted ? "C_e + " : "") + (o.ambient ? "ΣC_af + " : "") + (o.diffuse ? "ΣC_df + " : "") +
-         (o.specular ? "ΣC_sf" : "0") + " = " + ui::tuple(r.unclamped) + (o.clampFinal ? " → " + i18n::format(_("clamped {1}"), {ui::tuple(r.color)}) : "") + "\n";
+    s += std::string("C_f = ") + (o.emitted ? "C_e + " : "") + (o.ambient ? "ΣC_af + " : "") +
+         (o.diffuse ? "ΣC_df + " : "") + (o.specular ? "ΣC_sf" : "0") + " = " + ui::tuple(r.unclamped) +
+         (o.clampFinal ? " → " + i18n::format(_("clamped {1}"), {ui::tuple(r.color)}) : "") + "\n";
     if (glm::any(r.saturated)) s += std::string("! ") + _("C_f > 1 in some channel: saturated") + "\n";
-    if (glm::any(r.negative)) s += std::string("! ") + _("C_f < 0 in some channel: the unclamped n • d subtracted light") + "\n";
-    s += i18n::format(_("rendered pixel = {1}   (C++ above: {2})"), {ui::tuple(pr.rendered), ui::tuple(glm::clamp(r.color, 0.0f, 1.0f))});
+    if (glm::any(r.negative))
+        s += std::string("! ") + _("C_f < 0 in some channel: the unclamped n • d subtracted light") + "\n";
+    s += i18n::format(_("rendered pixel = {1}   (C++ above: {2})"),
+                      {ui::tuple(pr.rendered), ui::tuple(glm::clamp(r.color, 0.0f, 1.0f))});
     return s;
 }
 

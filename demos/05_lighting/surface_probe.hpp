@@ -61,8 +61,8 @@ private:
         const GLenum formats[3] = {GL_RGBA8, GL_RGBA32F, GL_RGBA32F};
         for (int a = 0; a < 3; ++a) {
             glBindTexture(GL_TEXTURE_2D, tex_[a]);
-            glTexImage2D(GL_TEXTURE_2D, 0, GLint(formats[a]), size.x, size.y, 0, GL_RGBA, a == 0 ? GL_UNSIGNED_BYTE : GL_FLOAT,
-                         nullptr);
+            glTexImage2D(GL_TEXTURE_2D, 0, GLint(formats[a]), size.x, size.y, 0, GL_RGBA,
+                         a == 0 ? GL_UNSIGNED_BYTE : GL_FLOAT, nullptr);
             glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + GLenum(a), GL_TEXTURE_2D, tex_[a], 0);
         }
         glGenRenderbuffers(1, &depth_);

@@ -32,7 +32,8 @@ glm::vec3 onTop(glm::vec2 px) { return {px, kFront}; }
 void polygon(gl::Gizmos& g, glm::vec2 c, float radius, int n, const glm::vec3& color) {
     for (int i = 0; i < n; ++i) {
         const float a0 = 6.2831853f * float(i) / float(n), a1 = 6.2831853f * float(i + 1) / float(n);
-        const glm::vec2 p0 = c + radius * glm::vec2(std::cos(a0), std::sin(a0)), p1 = c + radius * glm::vec2(std::cos(a1), std::sin(a1));
+        const glm::vec2 p0 = c + radius * glm::vec2(std::cos(a0), std::sin(a0)),
+                        p1 = c + radius * glm::vec2(std::cos(a1), std::sin(a1));
         g.line(onTop(p0), onTop(p1), color);
     }
 }
@@ -56,11 +57,13 @@ geometry::MeshData singleTriangle() {
 std::vector<glm::vec4> flatTexels(const std::vector<math::Triangle>& triangles, const math::VertexShade& shade) {
     std::vector<glm::vec4> texels;
     texels.reserve(triangles.size());
-    for (const math::Triangle& t : triangles) texels.emplace_back(math::shadePoint(math::ShadingMode::FlatMean, t, glm::vec3(math::kThird), shade), 1.0f);
+    for (const math::Triangle& t : triangles)
+        texels.emplace_back(math::shadePoint(math::ShadingMode::FlatMean, t, glm::vec3(math::kThird), shade), 1.0f);
     return texels;
 }
 
-math::VertexShade courseModel(const math::Material& material, const math::Light& light, const glm::vec3& eye, bool lit) {
+math::VertexShade courseModel(const math::Material& material, const math::Light& light, const glm::vec3& eye,
+                              bool lit) {
     return [material, light, eye, lit](const glm::vec3& pos, const glm::vec3& n, const glm::vec3& color) {
         if (!lit) return color;
         math::Material m = material;
@@ -72,8 +75,8 @@ math::VertexShade courseModel(const math::Material& material, const math::Light&
 }
 
 // ---- the single triangle: λ of the probed pixel ------------------------------------------
-PixelReadout readPixel(const ProbeSample& sample, const glm::mat4& mvp, const math::Triangle& world, math::ShadingMode mode,
-                       bool perspectiveCorrect, const math::VertexShade& shade) {
+PixelReadout readPixel(const ProbeSample& sample, const glm::mat4& mvp, const math::Triangle& world,
+                       math::ShadingMode mode, bool perspectiveCorrect, const math::VertexShade& shade) {
     PixelReadout r;
     r.pixel = sample.pixel;
     r.rendered = sample.color;
@@ -111,15 +114,16 @@ void drawConstruction(const PixelReadout& r, const Pane& pane, glm::ivec2 frameb
         polygon(g, r.rebuilt, 3.5f, 12, kRebuiltColor);
     }
     if (r.surface && finite(*r.surface)) {
-        for (float radius : {11.0f, 12.0f}) polygon(g, *r.surface, radius, 4, kSurfaceColor);  // two lines: bold enough to see
+        for (float radius : {11.0f, 12.0f})
+            polygon(g, *r.surface, radius, 4, kSurfaceColor);  // two lines: bold enough to see
         // And the gap, from the probe ring to where λ' puts the point (none when λ' is right).
         const glm::vec2 probe = glm::vec2(r.pixel) + 0.5f, d = *r.surface - probe;
         if (glm::length(d) > kGap) g.line(onTop(probe + d * (kGap / glm::length(d))), onTop(*r.surface), kSurfaceColor);
     }
     // Pixels of the pane, top-left origin, onto its viewport; z = kFront maps to depth ≈ 0.
     const glm::ivec4& rc = pane.rect;
-    g.flush(glm::mat4(1.0f), glm::ortho(float(rc.x), float(rc.x + rc.z), float(rc.y + rc.w), float(rc.y), -1.0f, 1.0f), pane.viewport,
-            framebuffer);
+    g.flush(glm::mat4(1.0f), glm::ortho(float(rc.x), float(rc.x + rc.z), float(rc.y + rc.w), float(rc.y), -1.0f, 1.0f),
+            pane.viewport, framebuffer);
 }
 
 void describePixel(const PixelReadout& r, bool windowed, panel::Record& p) {
@@ -159,10 +163,12 @@ void describePixel(const PixelReadout& r, bool windowed, panel::Record& p) {
 }
 
 std::string probeText(const PixelReadout& r) {
-    const std::string expected = r.inside ? ui::tuple(r.expected) : _("none (outside the triangle: a λ < 0, no fragment)");
-    return i18n::format(_("pixel ({1}, {2})\n  screen λ = {3}\n  perspective-correct λ' = {4}\n  expected C = {5}\n  rendered = {6}"),
-                        {std::to_string(r.pixel.x), std::to_string(r.pixel.y), ui::tuple(r.screen.lambda), ui::tuple(r.corrected.lambda),
-                         expected, ui::tuple(r.rendered)});
+    const std::string expected =
+        r.inside ? ui::tuple(r.expected) : _("none (outside the triangle: a λ < 0, no fragment)");
+    return i18n::format(
+        _("pixel ({1}, {2})\n  screen λ = {3}\n  perspective-correct λ' = {4}\n  expected C = {5}\n  rendered = {6}"),
+        {std::to_string(r.pixel.x), std::to_string(r.pixel.y), ui::tuple(r.screen.lambda),
+         ui::tuple(r.corrected.lambda), expected, ui::tuple(r.rendered)});
 }
 
 json::Value toJson(const PixelReadout& r) {
@@ -257,7 +263,9 @@ json::Value linesJson(const std::vector<PanelLine>& lines) {
 }
 
 // ---- the cost of each mode ---------------------------------------------------------------
-bool lightsPerFragment(math::ShadingMode mode) { return mode == math::ShadingMode::Phong || mode == math::ShadingMode::FlatFaceNormal; }
+bool lightsPerFragment(math::ShadingMode mode) {
+    return mode == math::ShadingMode::Phong || mode == math::ShadingMode::FlatFaceNormal;
+}
 
 long evaluations(const WorkCount& w, math::ShadingMode mode) {
     if (w.fragments[size_t(mode)] < 0) return -1;  // not drawn this frame

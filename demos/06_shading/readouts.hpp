@@ -56,8 +56,8 @@ struct PixelReadout {
     bool overTriangle = false;         // the pixel is over the triangle (geometry's answer, not the exercise's)
 };
 // `world`: the triangle as lit (world space); `mvp` takes its model-space corners to clip space.
-PixelReadout readPixel(const ProbeSample& sample, const glm::mat4& mvp, const math::Triangle& world, math::ShadingMode mode,
-                       bool perspectiveCorrect, const math::VertexShade& shade);
+PixelReadout readPixel(const ProbeSample& sample, const glm::mat4& mvp, const math::Triangle& world,
+                       math::ShadingMode mode, bool perspectiveCorrect, const math::VertexShade& shade);
 void describePixel(const PixelReadout& r, bool windowed, panel::Record& record);
 // In the scene, over the probed pixel: the lines Pi → λ·P (the three sub-triangles, whose areas
 // are the λ) ending at a small ring at λ·P, and a diamond at the projected 3D point λ'·(A, B, C).

@@ -60,7 +60,8 @@ constexpr int kCornersUnit = 0;  // the texture unit of the samplerBuffer `corne
 constexpr int kFlatUnit = 1;     // ... and of `flatColors` (flat_mean's, computed in C++)
 const ShadingMode kCourse[3] = {ShadingMode::FlatMean, ShadingMode::Gouraud, ShadingMode::Phong};
 const ShadingMode kFlats[3] = {ShadingMode::FlatMean, ShadingMode::FlatProvoking, ShadingMode::FlatFaceNormal};
-const char* const kPanelTitle[math::kShadingModeCount] = {N_("flat (mean)"), N_("Gouraud"), N_("Phong"), N_("provoking"), N_("face normal")};
+const char* const kPanelTitle[math::kShadingModeCount] = {N_("flat (mean)"), N_("Gouraud"), N_("Phong"),
+                                                          N_("provoking"), N_("face normal")};
 }  // namespace
 
 class Shading final : public Demo {
@@ -68,7 +69,8 @@ public:
     Shading() { camera = {.yawDeg = 20.0f, .pitchDeg = 15.0f, .distance = 3.4f}; }
 
     void declareParams(Params& p) override {
-        p.addEnum("scene", &scene_, {N_("sphere"), N_("torus"), N_("triangle")}, 0).help("a mesh, or one large triangle");
+        p.addEnum("scene", &scene_, {N_("sphere"), N_("torus"), N_("triangle")}, 0)
+            .help("a mesh, or one large triangle");
         p.addEnum("layout", &layout_, {N_("single"), N_("course"), N_("opengl_flats")}, 1)
             .help("one mode; flat | Gouraud | Phong side by side; or OpenGL's three flats");
         p.addEnum("shading", &shading_, {N_("flat"), N_("gouraud"), N_("phong"), N_("provoking"), N_("face_normal")}, 2)
@@ -78,21 +80,38 @@ public:
         p.addBool("normals", &normals_, false).help("vertex-normal arrows (meshes up to 6000 vertices)");
         p.addBool("aim_highlight", &aimHighlight_, false)
             .help("place the light so the highlight falls at the centroid of the largest triangle on screen");
-        p.addBool("light_arrow", &lightArrow_, true).help("draw the aimed light as an arrow on the side of d, pointing where it travels (−d)");
-        p.addVec3("light_dir", &lightDir_, {-0.5f, -0.6f, -1.0f}, -1.0f, 1.0f).group("Light").label("direction of the light (where it travels)")
-            .help("« direction de la lumière » of the directional light, where it travels; d, towards the source, = −light_dir / ‖light_dir‖");
+        p.addBool("light_arrow", &lightArrow_, true)
+            .help("draw the aimed light as an arrow on the side of d, pointing where it travels (−d)");
+        p.addVec3("light_dir", &lightDir_, {-0.5f, -0.6f, -1.0f}, -1.0f, 1.0f)
+            .group("Light")
+            .label("direction of the light (where it travels)")
+            .help(
+                "« direction de la lumière » of the directional light, where it travels; d, towards the source, = "
+                "−light_dir / ‖light_dir‖");
         // The slide's C_a is a colour of its own (0.2·C_d by default, as this demo had it tied).
-        p.addColor("C_a", &material_.ambient, 0.2f * glm::vec3(0.8f, 0.3f, 0.2f)).group("Material").help("the object's ambient colour (« la couleur ambiante »)");
-        p.addColor("C_d", &material_.diffuse, {0.8f, 0.3f, 0.2f}).group("Material").help("the object's diffuse colour (« la couleur de diffusion »)");
-        p.addColor("C_s", &material_.specular, glm::vec3(0.8f)).group("Material").help("the object's specular colour (« la couleur spéculaire »)");
-        p.addFloat("alpha", &material_.shininess, 32.0f, 1.0f, 256.0f).group("Material").help("α, the object's shininess (« brillance de l'objet »)");
-        p.addBool("count_work", &countWork_, false).help("count each mode's work: vertices and fragments that compute the model");
+        p.addColor("C_a", &material_.ambient, 0.2f * glm::vec3(0.8f, 0.3f, 0.2f))
+            .group("Material")
+            .help("the object's ambient colour (« la couleur ambiante »)");
+        p.addColor("C_d", &material_.diffuse, {0.8f, 0.3f, 0.2f})
+            .group("Material")
+            .help("the object's diffuse colour (« la couleur de diffusion »)");
+        p.addColor("C_s", &material_.specular, glm::vec3(0.8f))
+            .group("Material")
+            .help("the object's specular colour (« la couleur spéculaire »)");
+        p.addFloat("alpha", &material_.shininess, 32.0f, 1.0f, 256.0f)
+            .group("Material")
+            .help("α, the object's shininess (« brillance de l'objet »)");
+        p.addBool("count_work", &countWork_, false)
+            .help("count each mode's work: vertices and fragments that compute the model");
         p.addBool("lit", &lit_, true).help("off: the vertex colours themselves, without lighting");
         p.addBool("perspective_correct", &perspectiveCorrect_, true)
             .help("off: interpolate screen-linearly (noperspective), ignoring the w's");
         p.addBool("lambda_lines", &lambdaLines_, false).help("iso-lines λi = 0.1, 0.2, ... of the interpolated λ");
-        p.addFloat("tilt_deg", &tiltDeg_, 60.0f, 0.0f, 80.0f).unit("°").help("the triangle's tilt away from the camera");
-        useProbe({.at = {0.5f, 0.58f}, .sliders = false, .followCursor = true});  // probe_x, probe_y: the triangle's pixel
+        p.addFloat("tilt_deg", &tiltDeg_, 60.0f, 0.0f, 80.0f)
+            .unit("°")
+            .help("the triangle's tilt away from the camera");
+        useProbe(
+            {.at = {0.5f, 0.58f}, .sliders = false, .followCursor = true});  // probe_x, probe_y: the triangle's pixel
     }
 
     void init() override {
@@ -131,7 +150,9 @@ public:
     // triangle only: λ, λ', the C++ colour and the pixel as rendered, from one record.
     Pane probePane(const Frame& f) const override { return paneOf(f, 0); }
     std::string probeUnavailable() const override {
-        return scene_ == 2 ? "" : _("--probe reads the triangle view (allowed with --set scene=triangle or --preset triangle)");
+        return scene_ == 2
+                   ? ""
+                   : _("--probe reads the triangle view (allowed with --set scene=triangle or --preset triangle)");
     }
     ProbeReadout measureProbe(const ProbeSample& s, const Frame& f) override {
         pixel_ = shading::readPixel(s, s.pane.proj * f.view * d_.model, d_.world, ShadingMode(shading_),
@@ -182,15 +203,20 @@ public:
 private:
     // The tilted triangle (its top moves away) or the mesh, unmoved.
     glm::mat4 model() const {
-        return scene_ == 2 ? glm::rotate(glm::mat4(1.0f), -glm::radians(tiltDeg_), glm::vec3(1, 0, 0)) : glm::mat4(1.0f);
+        return scene_ == 2 ? glm::rotate(glm::mat4(1.0f), -glm::radians(tiltDeg_), glm::vec3(1, 0, 0))
+                           : glm::mat4(1.0f);
     }
 
     int panelCount() const { return layout_ == 0 ? 1 : 3; }
-    ShadingMode panelMode(int i) const { return layout_ == 0 ? ShadingMode(shading_) : (layout_ == 1 ? kCourse : kFlats)[i]; }
+    ShadingMode panelMode(int i) const {
+        return layout_ == 0 ? ShadingMode(shading_) : (layout_ == 1 ? kCourse : kFlats)[i];
+    }
 
     // Panel i of the scene area, side by side. Three narrow panels keep the camera's fovy
     // across their width (Fit::Narrow), so the object keeps its size when they share the view.
-    Pane paneOf(const Frame& f, int i) const { return f.pane(panelCount(), 1, i, panelCount() > 1 ? Fit::Narrow : Fit::Height); }
+    Pane paneOf(const Frame& f, int i) const {
+        return f.pane(panelCount(), 1, i, panelCount() > 1 ? Fit::Narrow : Fit::Height);
+    }
 
     // The triangle soup (geometry/soup.hpp), so that each triangle's provoking vertex can carry
     // per-triangle values; `corners` repeats its vertices for the vertex shader to read.
@@ -218,8 +244,8 @@ private:
         l.direction = glm::length(lightDir_) > 1e-4f ? glm::normalize(lightDir_) : glm::vec3(0, 0, -1);
         if (aimHighlight_ && scene_ != 2) {
             const glm::vec3 centroid = (t[0].position + t[1].position + t[2].position) / 3.0f;
-            const math::InterpolatedNormal n =
-                math::interpolateNormalInCourse(glm::vec3(math::kThird), t[0].normal, t[1].normal, t[2].normal, {0, 0, 1});
+            const math::InterpolatedNormal n = math::interpolateNormalInCourse(glm::vec3(math::kThird), t[0].normal,
+                                                                               t[1].normal, t[2].normal, {0, 0, 1});
             // d such that r = 2 (n • d) n − d equals v: d is v mirrored about n.
             l.direction = -math::course().reflectDirOf(n.normal, math::viewDirTowards(camera.eye(), centroid));
         }
@@ -238,8 +264,9 @@ private:
     // formulas, faster on llvmpipe.
     gl::Program& modeProgram(ShadingMode mode) {
         const math::Light lights[] = {fixedLight()};
-        const std::string defines = gl::lightingDefines(lights, math::LightingOptions{}) + gl::lightIntensityDefines(lights) +
-                                    "#define PERSPECTIVE_CORRECT " + (perspectiveCorrect_ ? "1" : "0") + "\n";
+        const std::string defines = gl::lightingDefines(lights, math::LightingOptions{}) +
+                                    gl::lightIntensityDefines(lights) + "#define PERSPECTIVE_CORRECT " +
+                                    (perspectiveCorrect_ ? "1" : "0") + "\n";
         const std::string file = shading::kModeKeys[int(mode)];
         return loadProgram(file + ".vert", file + ".frag", defines);
     }

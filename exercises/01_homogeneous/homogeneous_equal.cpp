@@ -10,7 +10,8 @@
 //   à la plus grande |coordonnée|). Les points à l'infini (w = 0) proportionnels sont égaux
 //   aussi ; (0, 0, 0, 0) n'est égal à rien.
 //
-// Check it / Vérifiez-le : ./run check homogeneous_equal      See it in the demo / Voyez-le dans la démo : ./run exercise homogeneous_equal
+// Check it / Vérifiez-le : ./run check homogeneous_equal
+// See it in the demo / Voyez-le dans la démo : ./run exercise homogeneous_equal
 #include "exercise.hpp"
 
 namespace student {

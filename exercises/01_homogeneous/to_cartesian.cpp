@@ -10,7 +10,8 @@
 //   point = (x/w, y/w, z/w). Si |w| <= eps c'est une direction : atInfinity = true et
 //   direction = (x, y, z) rendu unitaire (laissé nul si x = y = z = 0).
 //
-// Check it / Vérifiez-le : ./run check to_cartesian      See it in the demo / Voyez-le dans la démo : ./run exercise to_cartesian
+// Check it / Vérifiez-le : ./run check to_cartesian
+// See it in the demo / Voyez-le dans la démo : ./run exercise to_cartesian
 #include "exercise.hpp"
 
 namespace student {

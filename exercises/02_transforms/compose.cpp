@@ -1,4 +1,5 @@
-// Exercise / Exercice compose — Slide / Diapositive "Appliquer une transformation": q = Tp. A composition is written as a product:
+// Exercise / Exercice compose — Slide / Diapositive "Appliquer une transformation": q = Tp. A composition is written as
+// a product:
 //
 //   steps {S1, S2, ..., Sn} mean M = S1·S2·...·Sn, so Sn is the first to act on p.
 //

@@ -9,7 +9,8 @@
 // EN: Return the homothety (or anisotropic dilation) of factors h = (h_x, h_y, h_z).
 // FR : Renvoyez l'homothétie (ou la dilatation anisotropique) de facteurs h = (h_x, h_y, h_z).
 //
-// Check it / Vérifiez-le : ./run check homothety      See it in the demo / Voyez-le dans la démo : ./run exercise homothety
+// Check it / Vérifiez-le : ./run check homothety
+// See it in the demo / Voyez-le dans la démo : ./run exercise homothety
 #include "exercise.hpp"
 
 namespace student {

@@ -15,7 +15,8 @@
 //   positif (la comatrice quand det N > 0) passe ; N elle-même ne convient que sans dilatation
 //   anisotropique.
 //
-// Check it / Vérifiez-le : ./run check normal_matrix      See it in the demo / Voyez-le dans la démo : ./run exercise normal_matrix
+// Check it / Vérifiez-le : ./run check normal_matrix
+// See it in the demo / Voyez-le dans la démo : ./run exercise normal_matrix
 #include "exercise.hpp"
 
 namespace student {

@@ -8,7 +8,8 @@
 // EN: Return the rotation by alpha (in radians) about i.
 // FR : Renvoyez la rotation d'angle alpha (en radians) autour de i.
 //
-// Check it / Vérifiez-le : ./run check rotation_i      See it in the demo / Voyez-le dans la démo : ./run exercise rotation_i
+// Check it / Vérifiez-le : ./run check rotation_i
+// See it in the demo / Voyez-le dans la démo : ./run exercise rotation_i
 #include "exercise.hpp"
 
 namespace student {

@@ -8,7 +8,8 @@
 // EN: Return the rotation by beta (in radians) about j. Look at where the minus sign is.
 // FR : Renvoyez la rotation d'angle bêta (en radians) autour de j. Regardez où est le signe moins.
 //
-// Check it / Vérifiez-le : ./run check rotation_j      See it in the demo / Voyez-le dans la démo : ./run exercise rotation_j
+// Check it / Vérifiez-le : ./run check rotation_j
+// See it in the demo / Voyez-le dans la démo : ./run exercise rotation_j
 #include "exercise.hpp"
 
 namespace student {

@@ -8,7 +8,8 @@
 // EN: Return the rotation by gamma (in radians) about k.
 // FR : Renvoyez la rotation d'angle gamma (en radians) autour de k.
 //
-// Check it / Vérifiez-le : ./run check rotation_k      See it in the demo / Voyez-le dans la démo : ./run exercise rotation_k
+// Check it / Vérifiez-le : ./run check rotation_k
+// See it in the demo / Voyez-le dans la démo : ./run exercise rotation_k
 #include "exercise.hpp"
 
 namespace student {

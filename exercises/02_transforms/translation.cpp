@@ -10,7 +10,8 @@
 // FR : Renvoyez la matrice 4x4 M de la translation de vecteur t. Astuce : mat4FromRows(...) prend
 //   les 16 coefficients ligne par ligne, comme la diapositive (GLM range par colonnes).
 //
-// Check it / Vérifiez-le : ./run check translation      See it in the demo / Voyez-le dans la démo : ./run exercise translation
+// Check it / Vérifiez-le : ./run check translation
+// See it in the demo / Voyez-le dans la démo : ./run exercise translation
 #include "exercise.hpp"
 
 namespace student {

@@ -8,7 +8,8 @@
 // EN: Return the slide's orthographic matrix: every point (x, y, z, 1) lands on (x, y, f, 1).
 // FR : Renvoyez la matrice orthographique de la diapositive : tout point (x, y, z, 1) va en (x, y, f, 1).
 //
-// Check it / Vérifiez-le : ./run check orthographic      See it in the demo / Voyez-le dans la démo : ./run exercise orthographic
+// Check it / Vérifiez-le : ./run check orthographic
+// See it in the demo / Voyez-le dans la démo : ./run exercise orthographic
 #include "exercise.hpp"
 
 namespace student {

@@ -1,4 +1,5 @@
-// Exercise / Exercice perspective — Slide / Diapositive "La projection perspective": plan (i, j) situé à une distance f de l'origine suivant k
+// Exercise / Exercice perspective — Slide / Diapositive "La projection perspective": plan (i, j) situé à une distance f
+// de l'origine suivant k
 //
 //       [ 1 0 0   0 ]
 //   M = [ 0 1 0   0 ]
@@ -10,7 +11,8 @@
 // FR : Renvoyez la matrice de perspective de la diapositive pour f (f != 0). Le vérificateur
 //   l'applique à des points puis divise par w : (x, y, z, 1) -> (x, y, z, z/f) ≡ (f·x/z, f·y/z, f, 1).
 //
-// Check it / Vérifiez-le : ./run check perspective      See it in the demo / Voyez-le dans la démo : ./run exercise perspective
+// Check it / Vérifiez-le : ./run check perspective
+// See it in the demo / Voyez-le dans la démo : ./run exercise perspective
 #include "exercise.hpp"
 
 namespace student {

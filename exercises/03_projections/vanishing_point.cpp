@@ -14,7 +14,8 @@
 //   parallèle au plan image, ou toute direction sous une matrice orthographique), il n'y en a
 //   pas : renvoyez false.
 //
-// Check it / Vérifiez-le : ./run check vanishing_point      See it in the demo / Voyez-le dans la démo : ./run exercise vanishing_point
+// Check it / Vérifiez-le : ./run check vanishing_point
+// See it in the demo / Voyez-le dans la démo : ./run exercise vanishing_point
 #include "exercise.hpp"
 
 namespace student {

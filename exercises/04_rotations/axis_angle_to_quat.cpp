@@ -1,4 +1,5 @@
-// Exercise / Exercice axis_angle_to_quat — Slides / Diapositives "Le format axe-angle" and / et "Les quaternions": Q = w + x.i + y.j + z.k
+// Exercise / Exercice axis_angle_to_quat — Slides / Diapositives "Le format axe-angle" and / et "Les quaternions":
+// Q = w + x.i + y.j + z.k
 //
 //   Q = cos(θ/2) + sin(θ/2)·(u_x.i + u_y.j + u_z.k)      (u unit)
 //
@@ -7,7 +8,8 @@
 // FR : Renvoyez le quaternion unitaire de la rotation d'angle angleRad autour de l'axe unitaire u.
 //   glm::quat(w, x, y, z) prend w en premier. Q et −Q sont la même rotation : les deux sont acceptés.
 //
-// Check it / Vérifiez-le : ./run check axis_angle_to_quat      See it in the demo / Voyez-le dans la démo : ./run exercise axis_angle_to_quat
+// Check it / Vérifiez-le : ./run check axis_angle_to_quat
+// See it in the demo / Voyez-le dans la démo : ./run exercise axis_angle_to_quat
 #include "exercise.hpp"
 
 namespace student {

@@ -11,9 +11,11 @@
 //   |cos| (or |sin|) of the middle angle < ms::math::kGimbalLockEps, never anglesRad.y == 90°.
 // FR : Renvoyez true quand le triplet anglesRad (en radians) est au blocage de cardan de la
 //   convention : le premier et le troisième axe tournent autour de la même droite. Les angles
-//   sont des flottants : testez |cos| (ou |sin|) de l'angle du milieu < ms::math::kGimbalLockEps, jamais anglesRad.y == 90°.
+//   sont des flottants : testez |cos| (ou |sin|) de l'angle du milieu < ms::math::kGimbalLockEps,
+//   jamais anglesRad.y == 90°.
 //
-// Check it / Vérifiez-le : ./run check gimbal_lock      See it in the demo / Voyez-le dans la démo : ./run exercise gimbal_lock
+// Check it / Vérifiez-le : ./run check gimbal_lock
+// See it in the demo / Voyez-le dans la démo : ./run exercise gimbal_lock
 #include "exercise.hpp"
 
 namespace student {

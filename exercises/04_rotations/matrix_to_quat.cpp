@@ -12,7 +12,8 @@
 //   Divisez par le plus grand de 4w, 4x, 4y, 4z : près d'un demi-tour w ≈ 0, et diviser par lui
 //   ne donne rien de bon.
 //
-// Check it / Vérifiez-le : ./run check matrix_to_quat      See it in the demo / Voyez-le dans la démo : ./run exercise matrix_to_quat
+// Check it / Vérifiez-le : ./run check matrix_to_quat
+// See it in the demo / Voyez-le dans la démo : ./run exercise matrix_to_quat
 #include "exercise.hpp"
 
 namespace student {

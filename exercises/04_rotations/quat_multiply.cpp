@@ -9,7 +9,8 @@
 // FR : Renvoyez le produit a·b (glm::quat(w, x, y, z)). Comme rotations, a·b veut dire « b, puis
 //   a » : la rotation de a·b est celle de a composée avec celle de b, comme R_a·R_b.
 //
-// Check it / Vérifiez-le : ./run check quat_multiply      See it in the demo / Voyez-le dans la démo : ./run exercise quat_multiply
+// Check it / Vérifiez-le : ./run check quat_multiply
+// See it in the demo / Voyez-le dans la démo : ./run exercise quat_multiply
 #include "exercise.hpp"
 
 namespace student {

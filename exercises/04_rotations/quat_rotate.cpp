@@ -9,7 +9,8 @@
 //   quaternion unitaire (sinon q·v·q* multiplie v par ‖q‖²). Vous pouvez reprendre la formule
 //   de votre quatMultiply.
 //
-// Check it / Vérifiez-le : ./run check quat_rotate      See it in the demo / Voyez-le dans la démo : ./run exercise quat_rotate
+// Check it / Vérifiez-le : ./run check quat_rotate
+// See it in the demo / Voyez-le dans la démo : ./run exercise quat_rotate
 #include "exercise.hpp"
 
 namespace student {

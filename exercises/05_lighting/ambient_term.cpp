@@ -13,7 +13,8 @@
 //   I_a (canal par canal : glm::vec3 * glm::vec3). La normale n et la direction de la lumière d
 //   sont données parce que les autres termes en ont besoin : celui-ci en a-t-il besoin ?
 //
-// Check it / Vérifiez-le : ./run check ambient_term      See it in the demo / Voyez-le dans la démo : ./run exercise ambient_term
+// Check it / Vérifiez-le : ./run check ambient_term
+// See it in the demo / Voyez-le dans la démo : ./run exercise ambient_term
 #include "exercise.hpp"
 
 namespace student {

@@ -11,7 +11,8 @@
 //   l'observateur v (unitaires, partant de la surface). Quand d + v = 0 (la lumière pile en face
 //   de l'observateur), h n'est pas défini : renvoyez la normale n.
 //
-// Check it / Vérifiez-le : ./run check half_vector      See it in the demo / Voyez-le dans la démo : ./run exercise half_vector
+// Check it / Vérifiez-le : ./run check half_vector
+// See it in the demo / Voyez-le dans la démo : ./run exercise half_vector
 #include "exercise.hpp"
 
 namespace student {

@@ -14,7 +14,8 @@
 //   light.type vaut ms::math::LightType::Point, Directional ou Spot ; light.position,
 //   light.direction. (La lumière n'est jamais en P dans les cas.)
 //
-// Check it / Vérifiez-le : ./run check light_dir      See it in the demo / Voyez-le dans la démo : ./run exercise light_dir
+// Check it / Vérifiez-le : ./run check light_dir
+// See it in the demo / Voyez-le dans la démo : ./run exercise light_dir
 #include "exercise.hpp"
 
 namespace student {

@@ -14,7 +14,8 @@
 //   deux : une lumière derrière la surface (n • d < 0) ne donne ni diffus (prenez max(n • d, 0))
 //   ni reflet (spéculaire = 0 quand n • d <= 0) ; et (v • r) est borné à 0 avant la puissance.
 //
-// Check it / Vérifiez-le : ./run check lighting_terms      See it in the demo / Voyez-le dans la démo : ./run exercise lighting_terms
+// Check it / Vérifiez-le : ./run check lighting_terms
+// See it in the demo / Voyez-le dans la démo : ./run exercise lighting_terms
 // (the demo reloads this file when you save it).
 
 vec3 ambientTerm(vec3 C_a, vec3 I_a) {

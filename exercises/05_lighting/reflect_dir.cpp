@@ -1,4 +1,5 @@
-// Exercise / Exercice reflect_dir — Slide / Diapositive "Calcul d'illumination (2/2)", éclairage spéculaire (modèle de Phong):
+// Exercise / Exercice reflect_dir — Slide / Diapositive "Calcul d'illumination (2/2)", éclairage spéculaire (modèle de
+// Phong):
 //
 //   r = 2 · (n • d) n − d
 //
@@ -7,7 +8,8 @@
 // FR : Renvoyez r, le symétrique de la direction de la lumière d par rapport à la normale n (unitaires ;
 //   d va de la surface vers la lumière).
 //
-// Check it / Vérifiez-le : ./run check reflect_dir      See it in the demo / Voyez-le dans la démo : ./run exercise reflect_dir
+// Check it / Vérifiez-le : ./run check reflect_dir
+// See it in the demo / Voyez-le dans la démo : ./run exercise reflect_dir
 #include "exercise.hpp"
 
 namespace student {

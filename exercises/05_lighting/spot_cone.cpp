@@ -13,7 +13,8 @@
 //   light.spotCutoffDeg le demi-angle du cône en DEGRÉS, light.spotExponent l'atténuation. Une
 //   lumière ponctuelle ou directionnelle donne 1.
 //
-// Check it / Vérifiez-le : ./run check spot_cone      See it in the demo / Voyez-le dans la démo : ./run exercise spot_cone
+// Check it / Vérifiez-le : ./run check spot_cone
+// See it in the demo / Voyez-le dans la démo : ./run exercise spot_cone
 #include "exercise.hpp"
 
 namespace student {

@@ -1,5 +1,5 @@
-// Exercise / Exercice barycentric — Slide / Diapositive "Gouraud shading": « Interpolation des couleurs de chaque sommet
-// en chaque point du triangle. »
+// Exercise / Exercice barycentric — Slide / Diapositive "Gouraud shading":
+// « Interpolation des couleurs de chaque sommet en chaque point du triangle. »
 //
 //   P = λ1·A + λ2·B + λ3·C,  λ1 + λ2 + λ3 = 1
 //   λ1 = area(P, B, C) / area(A, B, C),  λ2 = area(A, P, C) / area(A, B, C),
@@ -13,7 +13,8 @@
 //   certains λ sont négatifs. Le triangle n'est jamais plat dans les cas ; il peut tourner dans
 //   le sens horaire.
 //
-// Check it / Vérifiez-le : ./run check barycentric      See it in the demo / Voyez-le dans la démo : ./run exercise barycentric
+// Check it / Vérifiez-le : ./run check barycentric
+// See it in the demo / Voyez-le dans la démo : ./run exercise barycentric
 #include "exercise.hpp"
 
 namespace student {

@@ -10,7 +10,8 @@
 //   (wClip, tous > 0), renvoyez les λ' du point 3D vu en ce pixel : ceux avec lesquels Gouraud et
 //   Phong doivent interpoler. À l'écran, C/w et 1/w sont linéaires ; C lui-même ne l'est pas.
 //
-// Check it / Vérifiez-le : ./run check perspective_correct      See it in the demo / Voyez-le dans la démo : ./run exercise perspective_correct
+// Check it / Vérifiez-le : ./run check perspective_correct
+// See it in the demo / Voyez-le dans la démo : ./run exercise perspective_correct
 #include "exercise.hpp"
 
 namespace student {

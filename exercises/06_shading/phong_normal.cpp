@@ -1,4 +1,5 @@
-// Exercise / Exercice phong_normal — Slide / Diapositive "Phong shading": « Interpolation des couleurs et des normales »,
+// Exercise / Exercice phong_normal — Slide / Diapositive "Phong shading":
+// « Interpolation des couleurs et des normales »,
 // and "Calcul d'illumination (1/2)", conventions : « Vecteurs normalisés : ‖n‖ = 1 ».
 //
 //   n(P) = (λ1·n1 + λ2·n2 + λ3·n3) / ‖λ1·n1 + λ2·n2 + λ3·n3‖
@@ -10,7 +11,8 @@
 //   barycentriques lambda, les sommets A, B, C ayant les normales unitaires n1, n2, n3. (La somme
 //   ne s'annule jamais dans les cas.)
 //
-// Check it / Vérifiez-le : ./run check phong_normal      See it in the demo / Voyez-le dans la démo : ./run exercise phong_normal
+// Check it / Vérifiez-le : ./run check phong_normal
+// See it in the demo / Voyez-le dans la démo : ./run exercise phong_normal
 #include "exercise.hpp"
 
 namespace student {

@@ -85,8 +85,8 @@ std::vector<Case> equalCases(std::uint32_t seed) {
     }
     std::vector<Case> cases;
     for (const auto& [a, b] : inputs)
-        cases.push_back({"homogeneousEqual(" + fmt(a) + ", " + fmt(b) + ")", "A = " + fmt(a) + ", B = " + fmt(b) + ", tol = 1e-05",
-                         [a, b](const Impl& impl) {
+        cases.push_back({"homogeneousEqual(" + fmt(a) + ", " + fmt(b) + ")",
+                         "A = " + fmt(a) + ", B = " + fmt(b) + ", tol = 1e-05", [a, b](const Impl& impl) {
                              bool r = fnOf<Equal>(impl)(a, b, 1e-5f);
                              return values({r ? 1.0f : 0.0f}, r ? "true" : "false");
                          }});
@@ -97,32 +97,52 @@ std::vector<Case> equalCases(std::uint32_t seed) {
 
 const Exercise& toCartesianExercise() {
     static const Exercise ex{
-        "to_cartesian", "01_homogeneous", Kind::Cpp, "toCartesian",
+        "to_cartesian",
+        "01_homogeneous",
+        Kind::Cpp,
+        "toCartesian",
         N_("Homogeneous to 3D: divide by w, or a direction when w = 0"),
-        N_("normalising a homogeneous point, and what w = 0 means (a point at infinity)"), "homogeneous",
+        N_("normalising a homogeneous point, and what w = 0 means (a point at infinity)"),
+        "homogeneous",
         {N_("Dividing by w is what makes (2, 4, 6, 2) and (1, 2, 3, 1) the same point; w = 0 cannot be divided by."),
          N_("In the homogeneous demo, drag w towards 0: the point runs off along its direction."),
-         N_("if (std::fabs(a.w) > eps) point = xyz / w; else { atInfinity = true; direction = normalize(xyz) (unless zero) }.")},
+         N_("if (std::fabs(a.w) > eps) point = xyz / w; else { atInfinity = true; direction = normalize(xyz) (unless "
+            "zero) }.")},
         cpp<ToCartesian>(&refToCartesian),
-        {{"no-division", N_("w removed without dividing by it"), N_("Normaliser comes first: divide x, y and z by w, then drop w."), cpp<ToCartesian>(&noDivision)},
-         {"divide-at-infinity", N_("w = 0 divided like any other w"), N_("When |w| <= eps there is no point: set atInfinity and give the direction (x, y, z)."), cpp<ToCartesian>(&divideEvenAtInfinity)},
-         {"direction-not-unit", N_("the direction at infinity is not made unit"), N_("A direction has no length of its own: divide (x, y, z) by its norm."), cpp<ToCartesian>(&directionNotUnit)}},
+        {{"no-division", N_("w removed without dividing by it"),
+          N_("Normaliser comes first: divide x, y and z by w, then drop w."), cpp<ToCartesian>(&noDivision)},
+         {"divide-at-infinity", N_("w = 0 divided like any other w"),
+          N_("When |w| <= eps there is no point: set atInfinity and give the direction (x, y, z)."),
+          cpp<ToCartesian>(&divideEvenAtInfinity)},
+         {"direction-not-unit", N_("the direction at infinity is not made unit"),
+          N_("A direction has no length of its own: divide (x, y, z) by its norm."),
+          cpp<ToCartesian>(&directionNotUnit)}},
         toCartesianCases};
     return ex;
 }
 
 const Exercise& homogeneousEqualExercise() {
     static const Exercise ex{
-        "homogeneous_equal", "01_homogeneous", Kind::Cpp, "homogeneousEqual",
+        "homogeneous_equal",
+        "01_homogeneous",
+        Kind::Cpp,
+        "homogeneousEqual",
         N_("Equality up to k: A ≡ B when A = k·B"),
-        N_("the course's equality of homogeneous coordinates, points at infinity included"), "homogeneous",
-        {N_("Two homogeneous vectors are equal when one is a non-zero multiple of the other: compare ratios, not coordinates."),
+        N_("the course's equality of homogeneous coordinates, points at infinity included"),
+        "homogeneous",
+        {N_("Two homogeneous vectors are equal when one is a non-zero multiple of the other: compare ratios, not "
+            "coordinates."),
          N_("In the homogeneous demo, scale a point by k: the 3D point does not move."),
-         N_("Take k = a[i] / b[i] for the largest |b[i]|, then check |a[j] − k·b[j]| <= tol·max|a| for all j; k must not be 0.")},
+         N_("Take k = a[i] / b[i] for the largest |b[i]|, then check |a[j] − k·b[j]| <= tol·max|a| for all j; k must "
+            "not be 0.")},
         cpp<Equal>(&refEqual),
-        {{"same-coordinates", N_("coordinates compared one by one (A = B instead of A = k·B)"), N_("(2, 4, 6, 2) and (1, 2, 3, 1) are the same point: look for k."), cpp<Equal>(&sameCoordinates)},
-         {"divide-by-w", N_("both divided by w and compared, which fails at w = 0"), N_("(1, 0, 0, 0) and (2, 0, 0, 0) are the same direction: avoid dividing by w."), cpp<Equal>(&compareAfterDivision)},
-         {"zero-vector", N_("(0, 0, 0, 0) treated as equal to itself (k = 0 allowed)"), N_("k must not be zero: the zero vector is no point at all."), cpp<Equal>(&zeroEqualsZero)}},
+        {{"same-coordinates", N_("coordinates compared one by one (A = B instead of A = k·B)"),
+          N_("(2, 4, 6, 2) and (1, 2, 3, 1) are the same point: look for k."), cpp<Equal>(&sameCoordinates)},
+         {"divide-by-w", N_("both divided by w and compared, which fails at w = 0"),
+          N_("(1, 0, 0, 0) and (2, 0, 0, 0) are the same direction: avoid dividing by w."),
+          cpp<Equal>(&compareAfterDivision)},
+         {"zero-vector", N_("(0, 0, 0, 0) treated as equal to itself (k = 0 allowed)"),
+          N_("k must not be zero: the zero vector is no point at all."), cpp<Equal>(&zeroEqualsZero)}},
         equalCases};
     return ex;
 }

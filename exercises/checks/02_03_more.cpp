@@ -18,7 +18,9 @@ using NormalMat = glm::mat3(const glm::mat4&);
 using Vanishing = bool(const glm::mat4&, const glm::vec3&, glm::vec3&);
 
 glm::mat3 refNormal(const glm::mat4& m) { return math::inverseTranspose(m); }
-bool refVanishing(const glm::mat4& m, const glm::vec3& d, glm::vec3& point) { return math::vanishingPointOf(m, d, point); }
+bool refVanishing(const glm::mat4& m, const glm::vec3& d, glm::vec3& point) {
+    return math::vanishingPointOf(m, d, point);
+}
 
 // ---- the known mistakes, once each
 glm::mat3 normalItself(const glm::mat4& m) { return glm::mat3(m); }
@@ -64,7 +66,8 @@ std::vector<Case> normalCases(std::uint32_t seed) {
         {"H(2, 0.5, 1)", math::homothety({2, 0.5f, 1})},
         {"H(3, 3, 3)", math::homothety({3, 3, 3})},
         {"R_i(45°)", math::rotationI(kPi / 4)},
-        {"T(1, 2, 3)·R_j(60°)·H(1, 2, 0.5)", math::translation({1, 2, 3}) * math::rotationJ(kPi / 3) * math::homothety({1, 2, 0.5f})},
+        {"T(1, 2, 3)·R_j(60°)·H(1, 2, 0.5)",
+         math::translation({1, 2, 3}) * math::rotationJ(kPi / 3) * math::homothety({1, 2, 0.5f})},
         {"H(0.5, 1, 4)·R_k(90°)", math::homothety({0.5f, 1, 4}) * math::rotationK(kPi / 2)},
     };
     for (int i = 0; i < 3; ++i) {
@@ -91,7 +94,9 @@ std::vector<Case> vanishingCases(std::uint32_t seed) {
         {"M = P(f = 1)·T(1, -1, 2)", persp(1) * math::translation({1, -1, 2}), {0.5f, 0.5f, 1}},
         {"M = P(f = 2), d parallel to the image plane", persp(2), {1, 1, 0}},
         {"M = the orthographic O(f = 2)", math::seedOrthographic(2).matrix, {0.3f, 0.4f, 1}},
-        {"M = P(f = 1.5)", persp(1.5f), {-2, 1, -1} /* pointing back: the vanishing point is still where the lines meet */},
+        {"M = P(f = 1.5)",
+         persp(1.5f),
+         {-2, 1, -1} /* pointing back: the vanishing point is still where the lines meet */},
     };
     for (int i = 0; i < 3; ++i) {
         float f = rng.nice(0.5f, 3);
@@ -102,10 +107,11 @@ std::vector<Case> vanishingCases(std::uint32_t seed) {
     }
     std::vector<Case> cases;
     for (const In& x : in)
-        cases.push_back({"vanishingPoint(" + x.what + ", d = " + fmt(x.d) + ")", x.what + ", d = " + fmt(x.d) + "; M =\n" + fmtRows(x.m),
-                         [x](const Impl& impl) {
+        cases.push_back({"vanishingPoint(" + x.what + ", d = " + fmt(x.d) + ")",
+                         x.what + ", d = " + fmt(x.d) + "; M =\n" + fmtRows(x.m), [x](const Impl& impl) {
                              glm::vec3 p(0.0f);
-                             if (!fnOf<Vanishing>(impl)(x.m, x.d, p)) return values({0.0f}, "false (no vanishing point)");
+                             if (!fnOf<Vanishing>(impl)(x.m, x.d, p))
+                                 return values({0.0f}, "false (no vanishing point)");
                              return values({1.0f, p.x, p.y, p.z}, "true, point = " + fmt(p));
                          }});
     return cases;
@@ -115,14 +121,23 @@ std::vector<Case> vanishingCases(std::uint32_t seed) {
 
 const Exercise& normalMatrixExercise() {
     static const Exercise ex{
-        "normal_matrix", "02_transforms", Kind::Cpp, "inverseTranspose", N_("The normal matrix: the inverse transpose"),
-        N_("why normals do not map like points under an anisotropic dilation, and the matrix they map by"), "transforms",
-        {N_("A normal must stay perpendicular to the surface's tangents t, which map as N·t: (A·n) • (N·t) = n • t needs A = N^-T."),
-         N_("In the transforms demo, open the normals preset: under H(2, 0.5, 1), N·n leaves the perpendicular and N^-T·n stays on it."),
+        "normal_matrix",
+        "02_transforms",
+        Kind::Cpp,
+        "inverseTranspose",
+        N_("The normal matrix: the inverse transpose"),
+        N_("why normals do not map like points under an anisotropic dilation, and the matrix they map by"),
+        "transforms",
+        {N_("A normal must stay perpendicular to the surface's tangents t, which map as N·t: (A·n) • (N·t) = n • t "
+            "needs A = N^-T."),
+         N_("In the transforms demo, open the normals preset: under H(2, 0.5, 1), N·n leaves the perpendicular and "
+            "N^-T·n stays on it."),
          N_("return glm::transpose(glm::inverse(glm::mat3(m)));  (or the cofactor matrix of the 3x3 block)")},
         cpp<NormalMat>(&refNormal),
-        {{"matrix-itself", N_("M's own 3x3 block: right for rotations and homotheties, tilts the normals under a dilation"),
-          N_("Try H(2, 0.5, 1) on the normal of the plane x + y = 0: N·n is no longer perpendicular to the plane's image."),
+        {{"matrix-itself",
+          N_("M's own 3x3 block: right for rotations and homotheties, tilts the normals under a dilation"),
+          N_("Try H(2, 0.5, 1) on the normal of the plane x + y = 0: N·n is no longer perpendicular to the plane's "
+             "image."),
           cpp<NormalMat>(&normalItself)},
          {"inverse-only", N_("the inverse without the transpose"),
           N_("N^-1 and N^-T agree only when N is symmetric: transpose the inverse (or invert the transpose)."),
@@ -136,19 +151,30 @@ const Exercise& normalMatrixExercise() {
 
 const Exercise& vanishingPointExercise() {
     static const Exercise ex{
-        "vanishing_point", "03_projections", Kind::Cpp, "vanishingPoint", N_("The vanishing point of a direction"),
-        N_("where parallel lines meet: the image of the point at infinity (d, 0), and why an orthographic view has none"), "projections",
-        {N_("A direction is the point at infinity (d, 0): its image M·(d, 0), divided by its w, is where every line of direction d meets."),
-         N_("In the projections demo, open the vanishing-point preset: the rails meet at the image of their direction."),
-         N_("glm::vec4 q = m * glm::vec4(dir, 0.0f); if (std::fabs(q.w) <= 1e-6f) return false; point = glm::vec3(q) / q.w; return true;")},
+        "vanishing_point",
+        "03_projections",
+        Kind::Cpp,
+        "vanishingPoint",
+        N_("The vanishing point of a direction"),
+        N_("where parallel lines meet: the image of the point at infinity (d, 0), and why an orthographic view has "
+           "none"),
+        "projections",
+        {N_("A direction is the point at infinity (d, 0): its image M·(d, 0), divided by its w, is where every line of "
+            "direction d meets."),
+         N_("In the projections demo, open the vanishing-point preset: the rails meet at the image of their "
+            "direction."),
+         N_("glm::vec4 q = m * glm::vec4(dir, 0.0f); if (std::fabs(q.w) <= 1e-6f) return false; point = glm::vec3(q) / "
+            "q.w; return true;")},
         cpp<Vanishing>(&refVanishing),
         {{"as-point", N_("the direction taken as a point (d, 1): a point's image, not the lines' meeting point"),
-          N_("A direction's w is 0: (d, 0), so that the translation of M does not move it."), cpp<Vanishing>(&vanishingAsPoint)},
+          N_("A direction's w is 0: (d, 0), so that the translation of M does not move it."),
+          cpp<Vanishing>(&vanishingAsPoint)},
          {"divide-at-zero", N_("divided by w when w = 0 (an infinite point instead of none)"),
           N_("Test w first: when it is 0 the lines stay parallel on the image and there is no vanishing point."),
           cpp<Vanishing>(&vanishingAlwaysDivide)},
          {"no-division", N_("M·(d, 0) without the division by w"),
-          N_("The slide's « normaliser »: divide x, y and z by w, then drop w."), cpp<Vanishing>(&vanishingNoDivision)}},
+          N_("The slide's « normaliser »: divide x, y and z by w, then drop w."),
+          cpp<Vanishing>(&vanishingNoDivision)}},
         vanishingCases};
     return ex;
 }

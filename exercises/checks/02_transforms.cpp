@@ -61,7 +61,8 @@ std::vector<Case> angleCases(const char* fn, const char* var, std::uint32_t seed
     for (int i = 0; i < 5; ++i) angles.push_back(rng.nice(-3.1f, 3.1f));
     std::vector<Case> cases;
     for (float a : angles)
-        cases.push_back({std::string(fn) + "(" + var + " = " + fmt(a) + " rad)", std::string(var) + " = " + fmt(a) + " rad",
+        cases.push_back({std::string(fn) + "(" + var + " = " + fmt(a) + " rad)",
+                         std::string(var) + " = " + fmt(a) + " rad",
                          [a](const Impl& impl) { return matrixActing(fnOf<AngleToMat>(impl)(a), true); }});
     return cases;
 }
@@ -102,22 +103,31 @@ std::vector<Case> composeCases(std::uint32_t seed) {
 
 const Exercise& translationExercise() {
     static const Exercise ex{
-        "translation", "02_transforms", Kind::Cpp, "translation", N_("The translation matrix"),
-        N_("a translation as a 4x4 matrix: t goes in the last column, which only w = 1 picks up"), "transforms",
+        "translation",
+        "02_transforms",
+        Kind::Cpp,
+        "translation",
+        N_("The translation matrix"),
+        N_("a translation as a 4x4 matrix: t goes in the last column, which only w = 1 picks up"),
+        "transforms",
         {N_("q = T·p: the translation must add t to the point, which only the column multiplied by w = 1 can do."),
          N_("In the transforms demo, move t_x: only one cell of the matrix changes."),
          N_("mat4FromRows(1, 0, 0, t.x,  0, 1, 0, t.y,  0, 0, 1, t.z,  0, 0, 0, 1).")},
         cpp<VecToMat>(&refTranslation),
         {{"transposed", N_("t in the last row instead of the last column (transposed, or rows typed as GLM columns)"),
-          N_("GLM's m[c][r] is column c: t_x belongs in m[3][0]. mat4FromRows takes rows."), cpp<VecToMat>(&translationTransposed)},
-         {"minus-t", N_("the translation goes the other way (−t)"), N_("The slide's last column is (t_x, t_y, t_z), without a minus."), cpp<VecToMat>(&translationNegated)}},
-        [](std::uint32_t seed) { return vecCases("translation", "t", seed, {{0, 0, 0}, {1, 2, 3}}); }};
+          N_("GLM's m[c][r] is column c: t_x belongs in m[3][0]. mat4FromRows takes rows."),
+          cpp<VecToMat>(&translationTransposed)},
+         {"minus-t", N_("the translation goes the other way (−t)"),
+          N_("The slide's last column is (t_x, t_y, t_z), without a minus."), cpp<VecToMat>(&translationNegated)}},
+        [](std::uint32_t seed) {
+            return vecCases("translation", "t", seed, {{0, 0, 0}, {1, 2, 3}});
+        }};
     return ex;
 }
 
 namespace {
-Exercise rotationExercise(const char* id, const char* symbol, const char* title, const char* var, Impl ref, Impl transposed,
-                          Impl degrees, std::array<const char*, 3> hints) {
+Exercise rotationExercise(const char* id, const char* symbol, const char* title, const char* var, Impl ref,
+                          Impl transposed, Impl degrees, std::array<const char*, 3> hints) {
     return Exercise{
         id, "02_transforms", Kind::Cpp, symbol, title,
         N_("an elementary rotation of the frame (O, i, j, k), and where its minus sign goes"), "transforms", hints, ref,
@@ -159,8 +169,13 @@ const Exercise& rotationKExercise() {
 
 const Exercise& homothetyExercise() {
     static const Exercise ex{
-        "homothety", "02_transforms", Kind::Cpp, "homothety", N_("Homothety and anisotropic dilation"),
-        N_("scaling by (h_x, h_y, h_z) on the diagonal, w left alone"), "transforms",
+        "homothety",
+        "02_transforms",
+        Kind::Cpp,
+        "homothety",
+        N_("Homothety and anisotropic dilation"),
+        N_("scaling by (h_x, h_y, h_z) on the diagonal, w left alone"),
+        "transforms",
         {N_("Each coordinate is multiplied by its own factor; w must stay 1 for a point to stay a point."),
          N_("In the transforms demo, set h_x = h_y = h_z (homothety), then make one differ (dilation)."),
          N_("mat4FromRows(h.x, 0, 0, 0,  0, h.y, 0, 0,  0, 0, h.z, 0,  0, 0, 0, 1).")},
@@ -169,22 +184,31 @@ const Exercise& homothetyExercise() {
           N_("The fourth diagonal entry multiplies w: keep it 1."), cpp<VecToMat>(&homothetyNoOne)},
          {"isotropic", N_("h_x used for every axis (only a homothety, never a dilation)"),
           N_("Each axis has its own factor: h_x, h_y, h_z."), cpp<VecToMat>(&homothetyIsotropic)}},
-        [](std::uint32_t seed) { return vecCases("homothety", "h", seed, {{1, 1, 1}, {2, 2, 2}, {2, 0.5f, 1}, {-1, 1, 1}}); }};
+        [](std::uint32_t seed) {
+            return vecCases("homothety", "h", seed, {{1, 1, 1}, {2, 2, 2}, {2, 0.5f, 1}, {-1, 1, 1}});
+        }};
     return ex;
 }
 
 const Exercise& composeExercise() {
     static const Exercise ex{
-        "compose", "02_transforms", Kind::Cpp, "compose", N_("A composition in the right order"),
-        N_("M = S1·S2·...·Sn: the last step written is the first to act on the point"), "transforms",
+        "compose",
+        "02_transforms",
+        Kind::Cpp,
+        "compose",
+        N_("A composition in the right order"),
+        N_("M = S1·S2·...·Sn: the last step written is the first to act on the point"),
+        "transforms",
         {N_("Matrix products do not commute: T·R and R·T move a point to different places."),
          N_("In the transforms demo, swap two steps of the list and watch the object jump."),
          N_("Start from glm::mat4(1.0f) and multiply on the right: m = m * stepMatrix(steps[i]) for i = 0..n−1.")},
         cpp<Compose>(&refCompose),
         {{"reversed", N_("the product in the reverse order (Sn·...·S1)"),
-          N_("The steps are written as the product is: S1 on the left. Multiply each new step on the right."), cpp<Compose>(&composeReversed)},
+          N_("The steps are written as the product is: S1 on the left. Multiply each new step on the right."),
+          cpp<Compose>(&composeReversed)},
          {"element-wise", N_("entries multiplied one by one (matrixCompMult) instead of the matrix product"),
-          N_("Use the matrix product a * b (rows times columns), not glm::matrixCompMult."), cpp<Compose>(&composeElementWise)}},
+          N_("Use the matrix product a * b (rows times columns), not glm::matrixCompMult."),
+          cpp<Compose>(&composeElementWise)}},
         composeCases};
     return ex;
 }

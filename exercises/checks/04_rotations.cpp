@@ -26,7 +26,8 @@ glm::quat refSlerp(const glm::quat& a, const glm::quat& b, float t) { return mat
 
 // ---- the known mistakes, once each
 glm::mat3 eulerReversed(const glm::vec3& a) {  // R_i(α)·R_j(β)·R_k(γ)
-    return math::elementaryRotation(Axis::I, a.z) * math::elementaryRotation(Axis::J, a.y) * math::elementaryRotation(Axis::K, a.x);
+    return math::elementaryRotation(Axis::I, a.z) * math::elementaryRotation(Axis::J, a.y) *
+           math::elementaryRotation(Axis::K, a.x);
 }
 glm::mat3 eulerTransposed(const glm::vec3& a) { return glm::transpose(math::eulerToMatrix(a, kZyx)); }
 glm::mat3 eulerDegrees(const glm::vec3& a) { return math::eulerToMatrix(a * (kPi / 180.0f), kZyx); }
@@ -58,7 +59,8 @@ glm::quat slerpNoFallback(const glm::quat& a, const glm::quat& b, float t) {  //
     if (d < 0) { c = -b; d = -d; }
     float omega = std::acos(d);
     float s0 = std::sin((1 - t) * omega), s1 = std::sin(t * omega), s = std::sin(omega);
-    return glm::quat((s0 * a.w + s1 * c.w) / s, (s0 * a.x + s1 * c.x) / s, (s0 * a.y + s1 * c.y) / s, (s0 * a.z + s1 * c.z) / s);
+    return glm::quat((s0 * a.w + s1 * c.w) / s, (s0 * a.x + s1 * c.x) / s, (s0 * a.y + s1 * c.y) / s,
+                     (s0 * a.z + s1 * c.z) / s);
 }
 glm::quat slerpLongPath(const glm::quat& a, const glm::quat& b, float t) { return math::slerp(a, b, t, false).q; }
 glm::quat slerpNlerp(const glm::quat& a, const glm::quat& b, float t) { return math::nlerp(a, b, t, true).q; }
@@ -83,7 +85,8 @@ std::vector<Case> eulerCases(std::uint32_t seed) {
 
 std::vector<Case> axisCases(std::uint32_t seed) {
     Rng rng(seed);
-    std::vector<math::AxisAngle> in = {{{0, 0, 1}, kPi / 2}, {{1, 0, 0}, 0.0f}, {{0, 1, 0}, kPi}, {{0, 0, 1}, 2 * kPi}, {{1, 0, 0}, -kPi / 3}};
+    std::vector<math::AxisAngle> in = {
+        {{0, 0, 1}, kPi / 2}, {{1, 0, 0}, 0.0f}, {{0, 1, 0}, kPi}, {{0, 0, 1}, 2 * kPi}, {{1, 0, 0}, -kPi / 3}};
     for (int i = 0; i < 5; ++i) in.push_back({rng.unit(), rng.nice(-3, 3)});
     std::vector<Case> cases;
     for (const math::AxisAngle& aa : in)
@@ -120,7 +123,8 @@ std::vector<Case> slerpCases(std::uint32_t seed) {
     std::vector<Case> cases;
     for (const In& x : in)
         cases.push_back({"slerp(Q0 = " + fmt(x.a) + ", Q1 = " + fmt(x.b) + ", t = " + fmt(x.t) + ")",
-                         "Q0 = " + fmt(x.a) + ", Q1 = " + fmt(x.b) + ", t = " + fmt(x.t) + " (Q0·Q1 = " + fmt(math::quatDot(x.a, x.b)) + ")",
+                         "Q0 = " + fmt(x.a) + ", Q1 = " + fmt(x.b) + ", t = " + fmt(x.t) +
+                             " (Q0·Q1 = " + fmt(math::quatDot(x.a, x.b)) + ")",
                          [x](const Impl& impl) { return quatActing(fnOf<Slerp>(impl)(x.a, x.b, x.t)); }});
     return cases;
 }
@@ -129,48 +133,76 @@ std::vector<Case> slerpCases(std::uint32_t seed) {
 
 const Exercise& eulerExercise() {
     static const Exercise ex{
-        "euler_zyx", "04_rotations", Kind::Cpp, "eulerZyxToMatrix", N_("Euler angles (Z-Y-X) to a rotation matrix"),
-        N_("one convention of the slide as a product of elementary rotations, and the gimbal lock"), "rotations",
-        {N_("Intrinsic Z-Y-X: first yaw γ about k, then pitch β about the new j, then roll α about the newest i — written left to right."),
+        "euler_zyx",
+        "04_rotations",
+        Kind::Cpp,
+        "eulerZyxToMatrix",
+        N_("Euler angles (Z-Y-X) to a rotation matrix"),
+        N_("one convention of the slide as a product of elementary rotations, and the gimbal lock"),
+        "rotations",
+        {N_("Intrinsic Z-Y-X: first yaw γ about k, then pitch β about the new j, then roll α about the newest i — "
+            "written left to right."),
          N_("In the rotations demo, set the pitch β to 90°: yaw γ and roll α turn about the same axis (gimbal lock)."),
-         N_("elementaryRotation(Axis::K, γ) * elementaryRotation(Axis::J, β) * elementaryRotation(Axis::I, α), or the same with your own 3x3 matrices.")},
+         N_("elementaryRotation(Axis::K, γ) * elementaryRotation(Axis::J, β) * elementaryRotation(Axis::I, α), or the "
+            "same with your own 3x3 matrices.")},
         cpp<Euler>(&refEuler),
         {{"reversed", N_("the product in the reverse order (R_i(α)·R_j(β)·R_k(γ))"),
-          N_("Intrinsic rotations are written in the order they are named: R_k(γ) first on the left."), cpp<Euler>(&eulerReversed)},
-         {"transposed", N_("the matrix is transposed (the inverse rotation)"), N_("Check one elementary rotation: R_k(90°) takes i to j."), cpp<Euler>(&eulerTransposed)},
-         {"degrees", N_("the angles, already in radians, converted as if they were degrees"), N_("The angles are in radians already."), cpp<Euler>(&eulerDegrees)}},
+          N_("Intrinsic rotations are written in the order they are named: R_k(γ) first on the left."),
+          cpp<Euler>(&eulerReversed)},
+         {"transposed", N_("the matrix is transposed (the inverse rotation)"),
+          N_("Check one elementary rotation: R_k(90°) takes i to j."), cpp<Euler>(&eulerTransposed)},
+         {"degrees", N_("the angles, already in radians, converted as if they were degrees"),
+          N_("The angles are in radians already."), cpp<Euler>(&eulerDegrees)}},
         eulerCases};
     return ex;
 }
 
 const Exercise& axisAngleExercise() {
     static const Exercise ex{
-        "axis_angle_to_quat", "04_rotations", Kind::Cpp, "axisAngleToQuat", N_("Axis-angle to a quaternion"),
-        N_("the quaternion of a rotation, its half angle, and why Q and −Q are the same rotation"), "rotations",
+        "axis_angle_to_quat",
+        "04_rotations",
+        Kind::Cpp,
+        "axisAngleToQuat",
+        N_("Axis-angle to a quaternion"),
+        N_("the quaternion of a rotation, its half angle, and why Q and −Q are the same rotation"),
+        "rotations",
         {N_("A quaternion holds half the angle: the rotation v -> Q·v·Q* applies Q twice."),
-         N_("In the rotations demo, turn the angle through 360°: Q becomes −Q while the body is back where it started."),
+         N_("In the rotations demo, turn the angle through 360°: Q becomes −Q while the body is back where it "
+            "started."),
          N_("glm::quat(std::cos(θ/2), std::sin(θ/2)·u.x, std::sin(θ/2)·u.y, std::sin(θ/2)·u.z).")},
         cpp<AxisToQuat>(&refAxisToQuat),
-        {{"full-angle", N_("the full angle θ instead of θ/2"), N_("Q = cos(θ/2) + sin(θ/2)·u: the half angle, because Q acts twice."), cpp<AxisToQuat>(&axisToQuatFullAngle)},
-         {"swapped", N_("sin and cos swapped (w = sin(θ/2))"), N_("w is the cosine part: w = cos(θ/2), so that θ = 0 gives Q = 1."), cpp<AxisToQuat>(&axisToQuatSwapped)}},
+        {{"full-angle", N_("the full angle θ instead of θ/2"),
+          N_("Q = cos(θ/2) + sin(θ/2)·u: the half angle, because Q acts twice."),
+          cpp<AxisToQuat>(&axisToQuatFullAngle)},
+         {"swapped", N_("sin and cos swapped (w = sin(θ/2))"),
+          N_("w is the cosine part: w = cos(θ/2), so that θ = 0 gives Q = 1."), cpp<AxisToQuat>(&axisToQuatSwapped)}},
         axisCases};
     return ex;
 }
 
 const Exercise& quatToMatrixExercise() {
     static const Exercise ex{
-        "quat_to_matrix", "04_rotations", Kind::Cpp, "quatToMatrix", N_("Quaternion to a rotation matrix"),
-        N_("the matrix of a unit quaternion, RᵀR = I and det R = 1"), "rotations",
+        "quat_to_matrix",
+        "04_rotations",
+        Kind::Cpp,
+        "quatToMatrix",
+        N_("Quaternion to a rotation matrix"),
+        N_("the matrix of a unit quaternion, RᵀR = I and det R = 1"),
+        "rotations",
         {N_("The formula holds for a unit quaternion only: divide Q by its norm first."),
          N_("In the rotations demo, the quaternion and the matrix readouts describe the same body."),
-         N_("Normalise Q, then rows [1−2(y²+z²), 2(xy−wz), 2(xz+wy)] [2(xy+wz), 1−2(x²+z²), 2(yz−wx)] [2(xz−wy), 2(yz+wx), 1−2(x²+y²)].")},
+         N_("Normalise Q, then rows [1−2(y²+z²), 2(xy−wz), 2(xz+wy)] [2(xy+wz), 1−2(x²+z²), 2(yz−wx)] [2(xz−wy), "
+            "2(yz+wx), 1−2(x²+y²)].")},
         cpp<QuatToMat>(&refQuatToMat),
         {{"transposed", N_("the matrix is transposed (the signs of the w terms swapped: the inverse rotation)"),
-          N_("r12 = 2(xy − wz): check a quarter turn about k, which takes i to j."), cpp<QuatToMat>(&quatToMatTransposed)},
+          N_("r12 = 2(xy − wz): check a quarter turn about k, which takes i to j."),
+          cpp<QuatToMat>(&quatToMatTransposed)},
          {"not-normalised", N_("Q not normalised first (the result is no rotation when |Q| ≠ 1)"),
-          N_("Divide w, x, y, z by sqrt(w² + x² + y² + z²) before using the formula."), cpp<QuatToMat>(&quatToMatNotNormalised)},
+          N_("Divide w, x, y, z by sqrt(w² + x² + y² + z²) before using the formula."),
+          cpp<QuatToMat>(&quatToMatNotNormalised)},
          {"no-two", N_("the factor 2 forgotten: 1 − (y² + z²), xy − wz, ... (no rotation, even for a unit Q)"),
-          N_("Every entry but the 1s carries a 2: 1 − 2(y² + z²), 2(xy − wz), ...; the 2 comes from Q·v·Q*, which applies Q twice."),
+          N_("Every entry but the 1s carries a 2: 1 − 2(y² + z²), 2(xy − wz), ...; the 2 comes from Q·v·Q*, which "
+             "applies Q twice."),
           cpp<QuatToMat>(&quatToMatNoTwo)}},
         quatCases};
     return ex;
@@ -178,17 +210,28 @@ const Exercise& quatToMatrixExercise() {
 
 const Exercise& slerpExercise() {
     static const Exercise ex{
-        "slerp", "04_rotations", Kind::Cpp, "slerp", N_("Slerp along the shortest path"),
-        N_("interpolating rotations with quaternions (the continuity the slide praises), and choosing between Q1 and −Q1"), "rotations",
+        "slerp",
+        "04_rotations",
+        Kind::Cpp,
+        "slerp",
+        N_("Slerp along the shortest path"),
+        N_("interpolating rotations with quaternions (the continuity the slide praises), and choosing between Q1 and "
+           "−Q1"),
+        "rotations",
         {N_("Q1 and −Q1 are the same rotation but not the same path: pick the one on Q0's side (Q0·Q1 >= 0)."),
          N_("In the rotations demo, interpolate with and without the shortest path: one goes the long way round."),
-         N_("d = dot(q0, q1); if (d < 0) { q1 = −q1; d = −d; }  Ω = acos(d); (sin((1−t)Ω)·q0 + sin(tΩ)·q1) / sin Ω, or normalize(lerp) when Ω ≈ 0.")},
+         N_("d = dot(q0, q1); if (d < 0) { q1 = −q1; d = −d; }  Ω = acos(d); (sin((1−t)Ω)·q0 + sin(tΩ)·q1) / sin Ω, or "
+            "normalize(lerp) when Ω ≈ 0.")},
         cpp<Slerp>(&refSlerp),
-        {{"long-path", N_("no shortest path: Q1 kept when Q0·Q1 < 0"), N_("When Q0·Q1 < 0, replace Q1 by −Q1 first."), cpp<Slerp>(&slerpLongPath)},
-         {"nlerp", N_("a normalised lerp instead of slerp (right ends, wrong speed)"), N_("Weight by sin((1−t)Ω) and sin(tΩ), divided by sin Ω."), cpp<Slerp>(&slerpNlerp)},
-         {"backwards", N_("t and 1 − t swapped (from Q1 to Q0)"), N_("At t = 0 the result must be Q0."), cpp<Slerp>(&slerpBackwards)},
+        {{"long-path", N_("no shortest path: Q1 kept when Q0·Q1 < 0"), N_("When Q0·Q1 < 0, replace Q1 by −Q1 first."),
+          cpp<Slerp>(&slerpLongPath)},
+         {"nlerp", N_("a normalised lerp instead of slerp (right ends, wrong speed)"),
+          N_("Weight by sin((1−t)Ω) and sin(tΩ), divided by sin Ω."), cpp<Slerp>(&slerpNlerp)},
+         {"backwards", N_("t and 1 − t swapped (from Q1 to Q0)"), N_("At t = 0 the result must be Q0."),
+          cpp<Slerp>(&slerpBackwards)},
          {"no-fallback", N_("no small-angle fallback: NaN when Q0 ≈ Q1 (sin Ω = 0 divides 0 by 0)"),
-          N_("When Ω is about 0 (say Q0·Q1 > 0.9995), sin Ω is about 0 and the formula is 0/0: return the normalised lerp instead."),
+          N_("When Ω is about 0 (say Q0·Q1 > 0.9995), sin Ω is about 0 and the formula is 0/0: return the normalised "
+             "lerp instead."),
           cpp<Slerp>(&slerpNoFallback)}},
         slerpCases};
     return ex;

@@ -25,6 +25,7 @@ vec3 shadeAt(vec3 position, vec3 normal, vec3 color) {
     Material m = material;
     m.ambient *= color;
     m.diffuse *= color;
-    vec3 c = shade(m, lights, lightCount, position, normal, eyePos - position, options).color;  // shade() makes n and v unit
+    // shade() makes n and v unit
+    vec3 c = shade(m, lights, lightCount, position, normal, eyePos - position, options).color;
     return lit ? c : color;  // a select: no branch around the lighting
 }

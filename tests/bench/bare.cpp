@@ -38,7 +38,8 @@ Args parseArgs(int argc, char** argv, const std::vector<std::string>& presets) {
     if (!presets.empty()) a.preset = presets.front();
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
-        if (i + 1 >= argc) fail(arg + " needs a value (allowed: --bench N, --size WxH, --preset NAME, --screenshot PATH.png)", 2);
+        if (i + 1 >= argc)
+            fail(arg + " needs a value (allowed: --bench N, --size WxH, --preset NAME, --screenshot PATH.png)", 2);
         const std::string v = argv[++i];
         char* end = nullptr;
         if (arg == "--bench") {
@@ -64,14 +65,17 @@ Args parseArgs(int argc, char** argv, const std::vector<std::string>& presets) {
 }
 
 void openContext(glm::ivec2 size) {
-    auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
-    EGLDisplay display = getPlatformDisplay ? getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr)
-                                            : eglGetDisplay(EGL_DEFAULT_DISPLAY);
+    auto getPlatformDisplay =
+        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    EGLDisplay display = getPlatformDisplay
+                             ? getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr)
+                             : eglGetDisplay(EGL_DEFAULT_DISPLAY);
     EGLint major = 0, minor = 0;
     if (display == EGL_NO_DISPLAY || !eglInitialize(display, &major, &minor)) fail("EGL: no display", 1);
     eglBindAPI(EGL_OPENGL_API);
-    const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                              EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+    const EGLint attribs[] = {
+        EGL_CONTEXT_MAJOR_VERSION,           3,       EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
     EGLContext context = eglCreateContext(display, nullptr, EGL_NO_CONTEXT, attribs);
     if (context == EGL_NO_CONTEXT || !eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context))
         fail("EGL: no OpenGL 3.3 core context", 1);
@@ -126,9 +130,11 @@ Mesh upload(const ms::geometry::MeshData& data) {
     glGenBuffers(2, buffers);
     glBindVertexArray(m.vao);
     glBindBuffer(GL_ARRAY_BUFFER, buffers[0]);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.vertices.size() * sizeof(Vertex)), data.vertices.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.vertices.size() * sizeof(Vertex)), data.vertices.data(),
+                 GL_STATIC_DRAW);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers[1]);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(data.indices.size() * sizeof(std::uint32_t)), data.indices.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(data.indices.size() * sizeof(std::uint32_t)), data.indices.data(),
+                 GL_STATIC_DRAW);
     const auto stride = GLsizei(sizeof(Vertex));
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, position)));
@@ -200,7 +206,8 @@ void Sketch::line(const glm::vec3& a, const glm::vec3& b, const glm::vec3& color
 void Sketch::dashedLine(const glm::vec3& a, const glm::vec3& b, const glm::vec3& color, float dash) {
     const int n = std::min(400, int(glm::length(b - a) / dash));
     if (n < 2) return line(a, b, color);
-    for (int i = 0; i < n; i += 2) line(a + (b - a) * (float(i) / n), a + (b - a) * (float(std::min(i + 1, n)) / n), color);
+    for (int i = 0; i < n; i += 2)
+        line(a + (b - a) * (float(i) / n), a + (b - a) * (float(std::min(i + 1, n)) / n), color);
 }
 
 void Sketch::arrow(const glm::vec3& from, const glm::vec3& to, const glm::vec3& color, float radius) {
@@ -248,8 +255,8 @@ void Sketch::draw(const glm::mat4& view, const glm::mat4& proj) {
     glUseProgram(solidProgram_);
     glUniformMatrix4fv(uniform(solidProgram_, "view"), 1, GL_FALSE, &view[0][0]);
     glUniformMatrix4fv(uniform(solidProgram_, "proj"), 1, GL_FALSE, &proj[0][0]);
-    const GLint model = uniform(solidProgram_, "model"), tint = uniform(solidProgram_, "tint"), mix = uniform(solidProgram_, "tintMix"),
-                alpha = uniform(solidProgram_, "alpha");
+    const GLint model = uniform(solidProgram_, "model"), tint = uniform(solidProgram_, "tint"),
+                mix = uniform(solidProgram_, "tintMix"), alpha = uniform(solidProgram_, "alpha");
     for (const bool blended : {false, true}) {
         if (blended) {
             glEnable(GL_BLEND);
@@ -287,8 +294,9 @@ int run(const char* name, const Args& args, const std::function<void()>& drawFra
     }
     const double cpuPerFrame = (ms::bench::processCpuMs() - cpuStartMs) / double(args.frames);
     if (glGetError() != GL_NO_ERROR) fail("a GL error in the frame", 1);
-    const std::string headline = std::string(name) + " bench: bare egl, " + ms::gl::rendererString() + ", " + std::to_string(args.size.x) +
-                                 "x" + std::to_string(args.size.y) + ", preset " + args.preset + ", " + std::to_string(frameMs.size()) + " frames";
+    const std::string headline = std::string(name) + " bench: bare egl, " + ms::gl::rendererString() + ", " +
+                                 std::to_string(args.size.x) + "x" + std::to_string(args.size.y) + ", preset " +
+                                 args.preset + ", " + std::to_string(frameMs.size()) + " frames";
     ms::bench::printTable(headline, {startupMs, std::move(frameMs), cpuPerFrame}, false);
     if (!args.screenshot.empty()) {
         ms::image::Image img;

@@ -57,7 +57,8 @@ public:
     void point(const glm::vec3& p, const glm::vec3& color, float radius = 0.07f);
     // A mesh of one's own under `model`, its vertex colours mixed with `tint` by `tintMix`
     // (alpha < 1: drawn blended after the opaque ones, without depth writes, as the gizmos do).
-    void solid(const Mesh& mesh, const glm::mat4& model, const glm::vec3& tint, float tintMix = 1.0f, float alpha = 1.0f);
+    void solid(const Mesh& mesh, const glm::mat4& model, const glm::vec3& tint, float tintMix = 1.0f,
+               float alpha = 1.0f);
     void grid(int half, float step, const glm::vec3& color = glm::vec3(0.32f));
     void axes(const glm::vec3& origin, float length);
     // Draws it all with these matrices into the current viewport.

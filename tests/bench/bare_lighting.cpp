@@ -60,7 +60,10 @@ int main(int argc, char** argv) {
     // One program per panel: ambient, diffuse, specular, final.
     GLuint lit[4];
     for (int panel = 0; panel < 4; ++panel) {
-        const std::string terms = panel == 3 ? "vec3(1.0)" : panel == 0 ? "vec3(1.0, 0.0, 0.0)" : panel == 1 ? "vec3(0.0, 1.0, 0.0)" : "vec3(0.0, 0.0, 1.0)";
+        const std::string terms = panel == 3   ? "vec3(1.0)"
+                                  : panel == 0 ? "vec3(1.0, 0.0, 0.0)"
+                                  : panel == 1 ? "vec3(0.0, 1.0, 0.0)"
+                                               : "vec3(0.0, 0.0, 1.0)";
         lit[panel] = bare::program(kVert, ("#version 330 core\n#define TERMS " + terms + "\n" + kFrag).c_str());
     }
     const GLuint gizmo = bare::program(kVert, kGizmoFrag);
@@ -84,7 +87,8 @@ int main(int argc, char** argv) {
             for (const GLuint p : {lit[panel], gizmo}) {
                 glUseProgram(p);
                 glUniformMatrix4fv(bare::uniform(p, "viewProj"), 1, GL_FALSE, glm::value_ptr(viewProj));
-                glUniformMatrix4fv(bare::uniform(p, "model"), 1, GL_FALSE, glm::value_ptr(p == gizmo ? lightModel : glm::mat4(1.0f)));
+                glUniformMatrix4fv(bare::uniform(p, "model"), 1, GL_FALSE,
+                                   glm::value_ptr(p == gizmo ? lightModel : glm::mat4(1.0f)));
                 glUniform3fv(bare::uniform(p, "eyePos"), 1, glm::value_ptr(eye));
                 glUniform3fv(bare::uniform(p, "lightPos"), 1, glm::value_ptr(lightPos));
                 glUniform1f(bare::uniform(p, "alpha"), 32.0f);

@@ -50,11 +50,13 @@ int main(int argc, char** argv) {
     }
     appendBox(solids, {0.0f, kGroundY - 0.05f, 17.0f}, {16.0f, 0.1f, 48.0f}, {0.22f, 0.25f, 0.22f});
     for (float x : {-0.5f, 0.5f}) appendBox(rails, {x, 0.05f, 21.0f}, {0.08f, 0.1f, 42.0f}, {0.8f, 0.8f, 0.85f});
-    for (int i = 0; i < 42; ++i) appendBox(rails, {0.0f, 0.0f, 0.5f + float(i)}, {1.4f, 0.04f, 0.18f}, {0.45f, 0.3f, 0.2f});
+    for (int i = 0; i < 42; ++i)
+        appendBox(rails, {0.0f, 0.0f, 0.5f + float(i)}, {1.4f, 0.04f, 0.18f}, {0.45f, 0.3f, 0.2f});
     ms::geometry::MeshData gridData = ms::geometry::makeGrid(20, 1.0f, glm::vec3(0.36f), glm::vec3(0.5f));
     for (auto& v : gridData.vertices) v.position = {v.position.x * 0.4f, kGroundY + 0.005f, v.position.z + 20.0f};
     const bare::Mesh corridor = bare::upload(solids), railMesh = bare::upload(rails), grid = bare::upload(gridData);
-    const glm::mat4 railsModel = glm::translate(glm::mat4(1.0f), {0.0f, kGroundY, 0.0f});  // β = 0: start (0, −1, 0.5) − 0.5 k
+    const glm::mat4 railsModel =
+        glm::translate(glm::mat4(1.0f), {0.0f, kGroundY, 0.0f});  // β = 0: start (0, −1, 0.5) − 0.5 k
 
     // The two views and their matrices (f = 1, fovy 60°, near 0.1, far 40, tilt 15°).
     const glm::ivec2 s = args.size;
@@ -85,8 +87,10 @@ int main(int argc, char** argv) {
     for (int i = 0; i < 4; ++i) outside.line(toWorld(c[i]), toWorld(c[(i + 1) % 4]), glm::vec3(0.6f, 0.8f, 1.0f));
     const glm::mat4 inv = glm::inverse(image * eyeFromWorld);
     glm::vec3 corner[8];
-    for (int i = 0; i < 8; ++i) corner[i] = mm::divideByW(inv * glm::vec4(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1, 1)).posProjected;
-    const int edges[12][2] = {{0, 1}, {1, 3}, {3, 2}, {2, 0}, {4, 5}, {5, 7}, {7, 6}, {6, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+    for (int i = 0; i < 8; ++i)
+        corner[i] = mm::divideByW(inv * glm::vec4(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1, 1)).posProjected;
+    const int edges[12][2] = {{0, 1}, {1, 3}, {3, 2}, {2, 0}, {4, 5}, {5, 7},
+                              {7, 6}, {6, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
     for (const auto& e : edges) outside.line(corner[e[0]], corner[e[1]], glm::vec3(0.45f, 0.75f, 1.0f));
     const glm::mat4 seedM = mm::seedPerspective(f).matrix;
     const glm::vec3 probe(0.6f, 0.4f, 4.0f);
@@ -102,14 +106,16 @@ int main(int argc, char** argv) {
         outside.point(onPlane, color, 0.04f);
     }
     outside.point(toWorld(probe), {1.0f, 0.25f, 0.85f}, 0.08f);
-    const glm::vec3 vanish = toWorld(mm::vanishingPoint(seedM, glm::vec3(eyeFromWorld * glm::vec4(0, 0, 1, 0))).posProjected);
+    const glm::vec3 vanish =
+        toWorld(mm::vanishingPoint(seedM, glm::vec3(eyeFromWorld * glm::vec4(0, 0, 1, 0))).posProjected);
     outside.dashedLine(eye, vanish + 2.0f * glm::vec3(0, 0, 1), {1.0f, 0.55f, 0.15f});
     outside.point(vanish, {1.0f, 0.55f, 0.15f}, 0.05f);
     inImage.point(toWorld(probe), {1.0f, 0.25f, 0.85f}, 0.08f);
     // The plane z = f: a translucent quad.
     const bare::Mesh quad = bare::upload(ms::geometry::makePlane(glm::vec3(1.0f)));
     const glm::mat4 plane = worldFromEye * glm::translate(glm::mat4(1.0f), {0, 0, f}) *
-                            glm::rotate(glm::mat4(1.0f), glm::half_pi<float>(), {1, 0, 0}) * glm::scale(glm::mat4(1.0f), {halfW, 1.0f, halfH});
+                            glm::rotate(glm::mat4(1.0f), glm::half_pi<float>(), {1, 0, 0}) *
+                            glm::scale(glm::mat4(1.0f), {halfW, 1.0f, halfH});
     outside.solid(quad, plane, {0.55f, 0.75f, 1.0f}, 1.0f, 0.22f);
 
     auto drawScene = [&](const glm::mat4& viewProj) {

@@ -14,7 +14,8 @@ using namespace ms::math;
 namespace {
 // The course frame (i, j, k) is drawn with k up: GL = (x, z, −y).
 glm::vec3 toGl(const glm::vec3& c) { return {c.x, c.z, -c.y}; }
-const glm::mat4 kCourseToGl(glm::vec4(1, 0, 0, 0), glm::vec4(0, 0, -1, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0, 0, 0, 1));
+const glm::mat4 kCourseToGl(glm::vec4(1, 0, 0, 0), glm::vec4(0, 0, -1, 0), glm::vec4(0, 1, 0, 0),
+                            glm::vec4(0, 0, 0, 1));
 
 }  // namespace
 
@@ -24,7 +25,8 @@ int main(int argc, char** argv) {
     const bare::Mesh aircraft = bare::upload(ms::geometry::makeAircraft());  // the demo's own mesh
     bare::Sketch sketch;
     const EulerConvention c{EulerSequence::ZYX, EulerFrame::Intrinsic};
-    const glm::vec3 key0 = glm::radians(glm::vec3(-60.0f, 10.0f, 0.0f)), key1 = glm::radians(glm::vec3(80.0f, 50.0f, 70.0f));
+    const glm::vec3 key0 = glm::radians(glm::vec3(-60.0f, 10.0f, 0.0f)),
+                    key1 = glm::radians(glm::vec3(80.0f, 50.0f, 70.0f));
     const glm::quat q0 = eulerToQuat(key0, c), q1 = eulerToQuat(key1, c);
     auto interpolated = [&](int method, float t) {
         if (method == 0) return eulerToMatrix(eulerLerp(key0, key1, t), c);
@@ -45,8 +47,8 @@ int main(int argc, char** argv) {
         sketch.point(toGl(centre + 1.3f * (interpolated(k, 0.0f) * glm::vec3(1, 0, 0))), glm::vec3(0.85f), 0.05f);
         sketch.point(toGl(centre + 1.3f * (interpolated(k, 1.0f) * glm::vec3(1, 0, 0))), glm::vec3(0.85f), 0.05f);
         sketch.point(toGl(centre + 1.3f * (interpolated(k, t) * glm::vec3(1, 0, 0))), color, 0.07f);
-        const glm::mat4 model = glm::translate(glm::mat4(1.0f), toGl(centre)) * kCourseToGl * glm::mat4(interpolated(k, t)) *
-                                glm::scale(glm::mat4(1.0f), glm::vec3(0.85f));
+        const glm::mat4 model = glm::translate(glm::mat4(1.0f), toGl(centre)) * kCourseToGl *
+                                glm::mat4(interpolated(k, t)) * glm::scale(glm::mat4(1.0f), glm::vec3(0.85f));
         sketch.solid(aircraft, model, color, 0.3f);
         for (int plane = 0; plane < 3; ++plane) {  // three great circles of radius 1.3
             glm::vec3 a(0.0f), b(0.0f);

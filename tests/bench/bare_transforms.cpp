@@ -40,7 +40,8 @@ ms::geometry::MeshData makeLetterF() {
     ms::geometry::MeshData letter;
     for (const auto& box : boxes) {
         ms::geometry::MeshData cube = ms::geometry::makeCube();
-        const glm::mat4 place = math::product(math::translation(0.5f * (box[0] + box[1])), math::homothety(box[1] - box[0]));
+        const glm::mat4 place =
+            math::product(math::translation(0.5f * (box[0] + box[1])), math::homothety(box[1] - box[0]));
         for (auto& v : cube.vertices) v.position = glm::vec3(math::apply(place, glm::vec4(v.position, 1.0f)));
         letter.append(cube);
     }
@@ -67,15 +68,18 @@ int main(int argc, char** argv) {
     }
     // p, then after H, R_k and T: the steps applied right to left.
     const glm::vec4 p(1.4f, 2.0f, 0.4f, 1.0f);
-    const glm::vec3 trace[4] = {glm::vec3(p), glm::vec3(math::apply(h, p)), glm::vec3(math::apply(r * h, p)), glm::vec3(math::apply(m, p))};
+    const glm::vec3 trace[4] = {glm::vec3(p), glm::vec3(math::apply(h, p)), glm::vec3(math::apply(r * h, p)),
+                                glm::vec3(math::apply(m, p))};
     for (int k = 0; k < 4; ++k) {
-        sketch.point(trace[k], k == 3 ? glm::vec3(0.35f, 1.0f, 0.4f) : glm::vec3(1.0f, 0.85f, 0.2f), k == 3 ? 0.09f : 0.06f);
+        sketch.point(trace[k], k == 3 ? glm::vec3(0.35f, 1.0f, 0.4f) : glm::vec3(1.0f, 0.85f, 0.2f),
+                     k == 3 ? 0.09f : 0.06f);
         if (k > 0) sketch.dashedLine(trace[k - 1], trace[k], glm::vec3(0.8f, 0.68f, 0.16f), 0.1f);
     }
     glm::vec3 prev(1.3f, 0.0f, 0.0f);  // the arc of γ about k, from i
     sketch.line({0, 0, 0}, prev, glm::vec3(0.7f, 0.42f, 0.63f));
     for (int k = 1; k <= 32; ++k) {
-        const glm::vec3 next = 1.3f * glm::vec3(math::apply(math::rotationK(glm::radians(30.0f * float(k) / 32.0f)), {1, 0, 0, 0}));
+        const glm::vec3 next =
+            1.3f * glm::vec3(math::apply(math::rotationK(glm::radians(30.0f * float(k) / 32.0f)), {1, 0, 0, 0}));
         sketch.line(prev, next, {1.0f, 0.6f, 0.9f});
         prev = next;
     }
@@ -93,7 +97,8 @@ int main(int argc, char** argv) {
         glUseProgram(object);
         glUniformMatrix4fv(bare::uniform(object, "viewProj"), 1, GL_FALSE, glm::value_ptr(viewProj));
         for (const float opacity : {1.0f, 0.2f}) {  // the F under M, then faint where it stood
-            glUniformMatrix4fv(bare::uniform(object, "model"), 1, GL_FALSE, glm::value_ptr(opacity < 1.0f ? glm::mat4(1.0f) : m));
+            glUniformMatrix4fv(bare::uniform(object, "model"), 1, GL_FALSE,
+                               glm::value_ptr(opacity < 1.0f ? glm::mat4(1.0f) : m));
             glUniform1f(bare::uniform(object, "opacity"), opacity);
             if (opacity < 1.0f) {
                 glEnable(GL_BLEND);

@@ -34,7 +34,8 @@ void expectOneLineError(const ProcessResult& r, int code, std::initializer_list<
     EXPECT_EQ(r.exitCode, code) << r.err;
     ASSERT_FALSE(r.err.empty());
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "expected one line, got:\n" << r.err;
-    for (const char* f : fragments) EXPECT_NE(r.err.find(f), std::string::npos) << "missing '" << f << "' in: " << r.err;
+    for (const char* f : fragments)
+        EXPECT_NE(r.err.find(f), std::string::npos) << "missing '" << f << "' in: " << r.err;
 }
 
 std::string firstParam() {
@@ -54,8 +55,9 @@ std::string tmpPng(const char* name) {
 TEST(Cli, HelpListsTheContract) {
     const ProcessResult r = run({"--help"});
     EXPECT_EQ(r.exitCode, 0);
-    for (const char* flag : {"--list-params", "--preset", "--set", "--offscreen", "--backend", "--size", "--frames", "--time",
-                             "--screenshot", "--no-ui", "--ui-scale", "--verbose", "--bench", "--quit-after", "--gl-debug"})
+    for (const char* flag :
+         {"--list-params", "--preset", "--set", "--offscreen", "--backend", "--size", "--frames", "--time",
+          "--screenshot", "--no-ui", "--ui-scale", "--verbose", "--bench", "--quit-after", "--gl-debug"})
         EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
 }
 
@@ -101,14 +103,17 @@ TEST(Cli, AQuaternionListsItsComponentsWFirst) {
         for (std::string line; std::getline(in, line);) {
             if (line.find(" vec4 ") == std::string::npos || line.find("w x y z") == std::string::npos) continue;
             ++quaternions;
-            EXPECT_NE(line.find(std::string(lang) == "fr" ? "w,x,y,z, chacun dans [-1, 1]" : "w,x,y,z each in [-1, 1]"), std::string::npos) << line;
+            EXPECT_NE(line.find(std::string(lang) == "fr" ? "w,x,y,z, chacun dans [-1, 1]" : "w,x,y,z each in [-1, 1]"),
+                      std::string::npos)
+                << line;
             EXPECT_EQ(line.find("x,y,z,w"), std::string::npos) << line;
             EXPECT_NE(line.find("Q = w + x·i + y·j + z·k"), std::string::npos) << line;
             const std::string name = line.substr(0, line.find(' '));
             expectOneLineError(run({"--offscreen", "--lang", lang, "--set", name + "=1,0"}), 2, {"w,x,y,z"});
         }
     }
-    if (std::filesystem::path(gDemo).filename() == "rotations") EXPECT_EQ(quaternions, 2) << "rotations' quat, in English and in French";
+    if (std::filesystem::path(gDemo).filename() == "rotations")
+        EXPECT_EQ(quaternions, 2) << "rotations' quat, in English and in French";
     else if (quaternions == 0) GTEST_SKIP() << "no quaternion parameter in this demo";
 }
 
@@ -145,7 +150,9 @@ TEST(Cli, ListColumnsAlignAfterAccentedText) {
             const std::vector<std::string> cells = columnsOf(line);
             for (size_t c : starts) {
                 ASSERT_GT(cells.size(), c) << lang << ": a short row: " << line;
-                EXPECT_TRUE(cells[c - 1] == " " && cells[c] != " ") << lang << ": column " << c << " misaligned in:\n" << header << "\n" << line;
+                EXPECT_TRUE(cells[c - 1] == " " && cells[c] != " ") << lang << ": column " << c << " misaligned in:\n"
+                                                                    << header << "\n"
+                                                                    << line;
             }
         }
     }
@@ -186,7 +193,9 @@ TEST(Cli, WindowPlacementFlags) {
     expectOneLineError(run({"--window-pos", "10x20"}), 2, {"--window-pos", "X,Y"});
 }
 
-TEST(Cli, UnknownFlagSuggestsTheClosest) { expectOneLineError(run({"--fram", "3"}), 2, {"unknown flag '--fram'", "--frames"}); }
+TEST(Cli, UnknownFlagSuggestsTheClosest) {
+    expectOneLineError(run({"--fram", "3"}), 2, {"unknown flag '--fram'", "--frames"});
+}
 
 TEST(Cli, UnknownParameterSuggestsTheClosest) {
     const std::string p = firstParam();
@@ -205,7 +214,9 @@ TEST(Cli, MalformedVector) {
     expectOneLineError(run({"--set", "camera_target=1,2"}), 2, {"expected 3 comma-separated numbers"});
 }
 
-TEST(Cli, UnknownPreset) { expectOneLineError(run({"--preset", "nope-nope"}), 2, {"unknown preset", "--list-presets"}); }
+TEST(Cli, UnknownPreset) {
+    expectOneLineError(run({"--preset", "nope-nope"}), 2, {"unknown preset", "--list-presets"});
+}
 
 TEST(Cli, BadSize) {
     expectOneLineError(run({"--offscreen", "--size", "640by360"}), 2, {"--size", "WxH"});
@@ -238,17 +249,19 @@ TEST(Cli, UnwritableReportPath) {
     expectOneLineError(run({"--offscreen", "--report", "/nonexistent-dir/r.json", "--screenshot", tmpPng("r.png")}), 2,
                        {"report", "/nonexistent-dir/r.json", "does not exist"});
     expectOneLineError(run({"--offscreen", "--report", tmpPng("r.txt")}), 2, {"--report", ".json"});
-    expectOneLineError(run({"--offscreen", "--report", ms::test::outputDir("cli"), "--screenshot", tmpPng("r.png")}), 2, {"--report"});
+    expectOneLineError(run({"--offscreen", "--report", ms::test::outputDir("cli"), "--screenshot", tmpPng("r.png")}), 2,
+                       {"--report"});
     const std::string dir = ms::test::outputDir("cli") + "/report-folder.json";
     std::filesystem::create_directories(dir);
-    expectOneLineError(run({"--offscreen", "--report", dir, "--screenshot", tmpPng("r.png")}), 2, {"report", "it is a folder"});
+    expectOneLineError(run({"--offscreen", "--report", dir, "--screenshot", tmpPng("r.png")}), 2,
+                       {"report", "it is a folder"});
 }
 
 TEST(Cli, MissingShaderFolder) {
     expectOneLineError(run({"--offscreen", "--shader-dir", "/nonexistent-shaders", "--screenshot", tmpPng("s.png")}), 2,
                        {"shader folder not found", "/nonexistent-shaders"});
-    expectOneLineError(run({"--offscreen", "--screenshot", tmpPng("s.png")}, {"MATHSYNTH_SHADER_DIR=/nonexistent-env"}), 2,
-                       {"/nonexistent-env"});
+    expectOneLineError(run({"--offscreen", "--screenshot", tmpPng("s.png")}, {"MATHSYNTH_SHADER_DIR=/nonexistent-env"}),
+                       2, {"/nonexistent-env"});
 }
 
 // The demo's own presets are data (demos/NN_topic/presets.ini): without them the demo cannot open,
@@ -260,9 +273,11 @@ TEST(Cli, MissingDemoPresetsFileIsOneLineNamingIt) {
 
 TEST(Cli, BrokenDemoPresetsFileNamesFileAndLine) {
     namespace fs = std::filesystem;
-    const fs::path root = fs::path(ms::test::outputDir("cli")) / ("broken-presets-" + fs::path(gDemo).filename().string());
+    const fs::path root =
+        fs::path(ms::test::outputDir("cli")) / ("broken-presets-" + fs::path(gDemo).filename().string());
     fs::remove_all(root);
-    for (const char* topic : {"01_homogeneous", "02_transforms", "03_projections", "04_rotations", "05_lighting", "06_shading"}) {
+    for (const char* topic :
+         {"01_homogeneous", "02_transforms", "03_projections", "04_rotations", "05_lighting", "06_shading"}) {
         fs::create_directories(root / topic);
         std::ofstream(root / topic / "presets.ini") << "[first]\ntitle = A title\nno_such_parameter = 1\n";
     }
@@ -273,7 +288,8 @@ TEST(Cli, BrokenDemoPresetsFileNamesFileAndLine) {
 // A copy of the shader folder for this demo (the cli tests of the demos run in parallel).
 std::filesystem::path shaderCopy(const std::string& what) {
     namespace fs = std::filesystem;
-    const fs::path copy = fs::path(ms::test::outputDir("cli")) / (what + "-shaders-" + fs::path(gDemo).filename().string());
+    const fs::path copy =
+        fs::path(ms::test::outputDir("cli")) / (what + "-shaders-" + fs::path(gDemo).filename().string());
     fs::remove_all(copy);
     fs::copy(MATHSYNTH_SHADER_DIR, copy, fs::copy_options::recursive);
     return copy;
@@ -285,7 +301,8 @@ TEST(Cli, BrokenShaderNamesFileAndLineInOneLineAndTheLogUnderVerbose) {
         std::ofstream broken(copy / "common" / "line.frag", std::ios::app);
         broken << "this is not GLSL;\n";
     }
-    const std::vector<std::string> args = {"--offscreen", "--shader-dir", copy.string(), "--screenshot", tmpPng("b.png")};
+    const std::vector<std::string> args = {"--offscreen", "--shader-dir", copy.string(), "--screenshot",
+                                           tmpPng("b.png")};
     expectOneLineError(run(args), 1, {"GLSL compile error", ((copy / "common" / "line.frag").string() + ":").c_str()});
     std::vector<std::string> verbose = args;
     verbose.push_back("--verbose");
@@ -311,7 +328,8 @@ TEST(Cli, AShaderThatIsNotARegularFileIsRefusedAtOnce) {
     const fs::path frag = copy / "common" / "line.frag";
     fs::remove(frag);
     ASSERT_EQ(::mkfifo(frag.c_str(), 0600), 0);
-    const ProcessResult r = runProcess({gDemo, "--offscreen", "--shader-dir", copy.string(), "--screenshot", tmpPng("f.png")}, {}, 20);
+    const ProcessResult r =
+        runProcess({gDemo, "--offscreen", "--shader-dir", copy.string(), "--screenshot", tmpPng("f.png")}, {}, 20);
     expectOneLineError(r, 1, {"shader file", frag.c_str(), "is a FIFO: allowed a regular file"});
     fs::remove(frag);
     fs::create_directory(frag);
@@ -320,8 +338,8 @@ TEST(Cli, AShaderThatIsNotARegularFileIsRefusedAtOnce) {
 }
 
 TEST(Cli, MissingFont) {
-    expectOneLineError(run({"--offscreen", "--screenshot", tmpPng("f.png")}, {"MATHSYNTH_FONT=/nonexistent/font.ttf"}), 1,
-                       {"UI font not found", "/nonexistent/font.ttf"});
+    expectOneLineError(run({"--offscreen", "--screenshot", tmpPng("f.png")}, {"MATHSYNTH_FONT=/nonexistent/font.ttf"}),
+                       1, {"UI font not found", "/nonexistent/font.ttf"});
 }
 
 // A font stb_truetype would crash on is one line naming the file, exit 1, with or without the panel.
@@ -350,7 +368,8 @@ TEST(Cli, LenientNumbersAreRefusedQuotingTheWholeValue) {
     expectOneLineError(run({"--offscreen", "--size", "1x1"}), 2, {"'1x1'", "16 <= W, H <= 8192"});
     expectOneLineError(run({"--offscreen", "--time", "0x1p3"}), 2, {"'0x1p3'", "--time", "decimal"});
     expectOneLineError(run({"--offscreen", "--frames", "4294967297"}), 2, {"'4294967297'", "--frames"});
-    expectOneLineError(run({"--offscreen", "--set", "camera_distance= 1"}), 2, {"' 1'", "camera_distance", "not a number"});
+    expectOneLineError(run({"--offscreen", "--set", "camera_distance= 1"}), 2,
+                       {"' 1'", "camera_distance", "not a number"});
     expectOneLineError(run({"--offscreen", "--set", "camera_target=1, 2,3"}), 2, {"'1, 2,3'", "camera_target"});
 }
 
@@ -365,17 +384,19 @@ TEST(Cli, IntegerParametersNeverWrap) {
         }
     if (name.empty()) GTEST_SKIP() << "no integer parameter in this demo";
     // 2^32 + 1 was cast from long to int: 1, silently in range.
-    expectOneLineError(run({"--offscreen", "--set", name + "=4294967297"}), 2, {"'4294967297'", name.c_str(), "out of range"});
+    expectOneLineError(run({"--offscreen", "--set", name + "=4294967297"}), 2,
+                       {"'4294967297'", name.c_str(), "out of range"});
 }
 
 TEST(Cli, ProbeIsRefusedBeforeAnyFrameOnADemoWithoutOne) {
     // A million frames: refused after rendering them, the run would outlast the 60 s timeout.
-    const ProcessResult r = run({"--offscreen", "--size", "16x16", "--frames", "1000000", "--probe", "10,10", "--screenshot",
-                                 tmpPng("probe.png")});
+    const ProcessResult r = run({"--offscreen", "--size", "16x16", "--frames", "1000000", "--probe", "10,10",
+                                 "--screenshot", tmpPng("probe.png")});
     if (r.exitCode != 2 || r.err.find("has no pixel probe") == std::string::npos)
         GTEST_SKIP() << "this demo has a probe: " << r.err;
     expectOneLineError(r, 2, {"--probe", "has no pixel probe"});
-    expectOneLineError(run({"--probe", "10,10", "--frames", "1"}), 2, {"--probe"});  // a window run: refused before any window
+    expectOneLineError(run({"--probe", "10,10", "--frames", "1"}), 2,
+                       {"--probe"});  // a window run: refused before any window
 }
 
 TEST(Cli, AParameterGivenTwiceIsAnError) {
@@ -383,14 +404,17 @@ TEST(Cli, AParameterGivenTwiceIsAnError) {
                        {"'camera_yaw' given twice", "camera_yaw=10", "camera_yaw=20"});
 }
 
-TEST(Cli, EmptyShaderDirIsAnError) { expectOneLineError(run({"--offscreen", "--shader-dir", ""}), 2, {"--shader-dir"}); }
+TEST(Cli, EmptyShaderDirIsAnError) {
+    expectOneLineError(run({"--offscreen", "--shader-dir", ""}), 2, {"--shader-dir"});
+}
 
 TEST(Cli, GlDebugRunsCleanOnEveryHeadlessBackend) {
     std::vector<std::string> backends = {"egl"};
     if (MATHSYNTH_HAVE_OSMESA) backends.push_back("osmesa");
     for (const auto& b : backends) {
-        const ProcessResult r = run({"--backend", b, "--gl-debug", "--frames", "3", "--size", "160x90", "--screenshot", tmpPng("d.png")},
-                                    {"-MATHSYNTH_GL_DEBUG"});
+        const ProcessResult r =
+            run({"--backend", b, "--gl-debug", "--frames", "3", "--size", "160x90", "--screenshot", tmpPng("d.png")},
+                {"-MATHSYNTH_GL_DEBUG"});
         EXPECT_EQ(r.exitCode, 0) << b << ": " << r.err;
     }
 }
@@ -403,7 +427,8 @@ TEST(Cli, BackendNotBuilt) {
 #if MATHSYNTH_HAVE_OSMESA
     GTEST_SKIP() << "OSMesa is built here; the not-built message is covered where it is missing";
 #else
-    expectOneLineError(run({"--backend", "osmesa", "--screenshot", tmpPng("o.png")}), 2, {"not built", "--backend egl"});
+    expectOneLineError(run({"--backend", "osmesa", "--screenshot", tmpPng("o.png")}), 2,
+                       {"not built", "--backend egl"});
 #endif
 }
 
@@ -437,7 +462,8 @@ TEST(Cli, RunScriptSpeaksTheDemosLanguage) {
     EXPECT_EQ(firstLine(env.err), "run: démo ou commande inconnue « no-such-demo »") << env.err;
     const auto en = ms::test::runProcess({"bash", script, "no-such-demo"}, {locale});
     EXPECT_EQ(firstLine(en.err), "run: unknown demo or command 'no-such-demo'") << en.err;
-    const auto enFlag = ms::test::runProcess({"bash", script, "no-such-demo", "--lang", "en"}, {locale, "LANG=fr_FR.UTF-8"});
+    const auto enFlag =
+        ms::test::runProcess({"bash", script, "no-such-demo", "--lang", "en"}, {locale, "LANG=fr_FR.UTF-8"});
     EXPECT_EQ(firstLine(enFlag.err), "run: unknown demo or command 'no-such-demo'") << enFlag.err;
 }
 
@@ -446,7 +472,8 @@ TEST(Cli, RunScriptSpeaksTheDemosLanguage) {
 TEST(Cli, FrenchEnvironmentGivesFrenchHelp) {
     const ProcessResult r = run({"--help"}, {"LANG=fr_FR.UTF-8"});
     EXPECT_EQ(r.exitCode, 0) << r.err;
-    for (const char* fr : {"chapitre", "usage\u202F: ", "ce texte", "Code de sortie"}) EXPECT_NE(r.out.find(fr), std::string::npos) << fr << " in:\n" << r.out;
+    for (const char* fr : {"chapitre", "usage\u202F: ", "ce texte", "Code de sortie"})
+        EXPECT_NE(r.out.find(fr), std::string::npos) << fr << " in:\n" << r.out;
     EXPECT_EQ(r.out.find("course chapter"), std::string::npos) << r.out;
     for (const char* flag : {"--list-params", "--preset", "--set", "--lang", "--offscreen", "--backend", "--size"})
         EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
@@ -492,24 +519,29 @@ TEST(Cli, UnknownLanguage) {
 }
 
 TEST(Cli, FrenchErrorsAreOneLineToo) {
-    expectOneLineError(run({"--set", "camera_distance=abc", "--lang", "fr"}), 2, {"erreur", "camera_distance", "nombre"});
+    expectOneLineError(run({"--set", "camera_distance=abc", "--lang", "fr"}), 2,
+                       {"erreur", "camera_distance", "nombre"});
     expectOneLineError(run({"--fram", "3"}, {"LANG=fr_FR.UTF-8"}), 2, {"option inconnue", "--frames"});
     // A French run whose catalog cannot be found says so (never an English fallback in silence).
-    expectOneLineError(run({"--help", "--lang", "fr"}, {"MATHSYNTH_LOCALE_DIR=/nonexistent"}), 1, {"French catalog not found", "MATHSYNTH_LOCALE_DIR"});
+    expectOneLineError(run({"--help", "--lang", "fr"}, {"MATHSYNTH_LOCALE_DIR=/nonexistent"}), 1,
+                       {"French catalog not found", "MATHSYNTH_LOCALE_DIR"});
 }
 
 TEST(Cli, FrenchScreenshotMetadataStaysDotDecimal) {
-    const std::string png = ms::test::outputDir("cli") + "/" + std::filesystem::path(gDemo).filename().string() + "-fr.png";
+    const std::string png =
+        ms::test::outputDir("cli") + "/" + std::filesystem::path(gDemo).filename().string() + "-fr.png";
     std::filesystem::remove(png);
-    const ProcessResult r = run({"--offscreen", "--size", "160x90", "--time", "0.5", "--set", "camera_distance=7.25", "--screenshot", png},
-                                {"LANG=fr_FR.UTF-8"});
+    const ProcessResult r =
+        run({"--offscreen", "--size", "160x90", "--time", "0.5", "--set", "camera_distance=7.25", "--screenshot", png},
+            {"LANG=fr_FR.UTF-8"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     std::map<std::string, std::string> meta;
     for (const auto& [k, v] : ms::image::readPngText(png)) meta[k] = v;
     EXPECT_EQ(meta["language"], "fr");
     EXPECT_EQ(meta["param.camera_distance"], "7.25");
     EXPECT_EQ(meta["time"], "0.5000");
-    const ProcessResult e = run({"--offscreen", "--size", "160x90", "--lang", "en", "--screenshot", png}, {"LANG=fr_FR.UTF-8"});
+    const ProcessResult e =
+        run({"--offscreen", "--size", "160x90", "--lang", "en", "--screenshot", png}, {"LANG=fr_FR.UTF-8"});
     ASSERT_EQ(e.exitCode, 0) << e.err;
     for (const auto& [k, v] : ms::image::readPngText(png))
         if (k == "language") EXPECT_EQ(v, "en");

@@ -211,7 +211,8 @@ TEST(Files, ReportOnAFullDiskIsAnErrorWithItsCause) {
 // cause (the earlier build was killed by SIGXFSZ, leaving a truncated frame).
 TEST(Files, FramesOnAFullDiskStopWithTheCause) {
     const std::string dir = freshDir("full-frames");
-    const auto r = runProcess(underLimit(20000, {gDemo, "--offscreen", "--size", "640x480", "--record", dir + "/f/", "--frames", "3"}));
+    const auto r = runProcess(
+        underLimit(20000, {gDemo, "--offscreen", "--size", "640x480", "--record", dir + "/f/", "--frames", "3"}));
     expectOneLineError(r, 1, "cannot write " + dir + "/f/frame-00000.png: File too large");
     EXPECT_TRUE(fs::is_empty(dir + "/f")) << "no partial frame is left";
 }
@@ -223,8 +224,9 @@ TEST(Files, ClipOnAFullDiskIsAnErrorWithItsCauseAndLeavesNoFile) {
     const std::string dir = freshDir("full-clip");
     for (const char* ext : {".mp4", ".gif"}) {
         const std::string clip = dir + "/c" + ext;
-        const auto r = runProcess(underLimit(12288, {gDemo, "--offscreen", "--size", "320x240", "--record", clip, "--frames", "200"}),
-                                  {}, 120);
+        const auto r = runProcess(
+            underLimit(12288, {gDemo, "--offscreen", "--size", "320x240", "--record", clip, "--frames", "200"}), {},
+            120);
         expectOneLineError(r, 1, "cannot write " + clip + ": ");
         EXPECT_NE(r.err.find("File too large"), std::string::npos) << r.err;
         EXPECT_FALSE(fs::exists(clip));
@@ -235,7 +237,8 @@ TEST(Files, ClipOnAFullDiskIsAnErrorWithItsCauseAndLeavesNoFile) {
 // The same writers on a real full filesystem (a full 64 KiB tmpfs): ENOSPC, "No space left on
 // device", exit 1, no file left there, never "wrote".
 TEST(Files, EveryWriterOnAFullTmpfsSaysNoSpaceAndLeavesNoFile) {
-    if (::geteuid() != 0) GTEST_SKIP() << "a tmpfs of the test's own needs root (CI runs as root); the RLIMIT_FSIZE tests cover the rest";
+    if (::geteuid() != 0)
+        GTEST_SKIP() << "a tmpfs of the test's own needs root (CI runs as root); the RLIMIT_FSIZE tests cover the rest";
     const std::string dir = freshDir("tmpfs");
     struct Writer {
         const char* what;
@@ -245,7 +248,9 @@ TEST(Files, EveryWriterOnAFullTmpfsSaysNoSpaceAndLeavesNoFile) {
     const std::vector<Writer> writers = {
         {"screenshot", {"--offscreen", "--size", "640x480", "--screenshot", dir + "/s.png"}, dir + "/s.png"},
         {"report", {"--offscreen", "--size", "64x48", "--report", dir + "/r.json"}, dir + "/r.json"},
-        {"frames", {"--offscreen", "--size", "64x48", "--record", dir + "/f/", "--frames", "3"}, dir + "/f/frame-00000.png"},
+        {"frames",
+         {"--offscreen", "--size", "64x48", "--record", dir + "/f/", "--frames", "3"},
+         dir + "/f/frame-00000.png"},
         {"clip", {"--offscreen", "--size", "64x48", "--record", dir + "/c.mp4", "--frames", "20"}, dir + "/c.mp4"},
     };
     for (const Writer& w : writers) {
@@ -322,7 +327,8 @@ TEST(Files, PresetSavedOnAFullDiskIsAnErrorAndTheFileStaysWhole) {
         const rlimit limit{rlim_t(before.size() + 8), rlim_t(before.size() + 8)};
         ::setrlimit(RLIMIT_FSIZE, &limit);
         try {
-            ms::savePreset(path, "rig", {"mine 2", "mine 2", {{"n", "4"}, {"n_long_name_that_does_not_fit", "5"}}, ""}, {}, true);
+            ms::savePreset(path, "rig", {"mine 2", "mine 2", {{"n", "4"}, {"n_long_name_that_does_not_fit", "5"}}, ""},
+                           {}, true);
         } catch (const ms::RuntimeError& e) {
             const std::string what = e.what();
             _exit(what.find(path) != std::string::npos && what.find("File too large") != std::string::npos ? 0 : 2);

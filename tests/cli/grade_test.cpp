@@ -74,30 +74,36 @@ TEST(Grade, SyntheticClassGivesTheRightCells) {
     const fs::path cls = out / "class";
     fs::remove_all(cls);
     fs::create_directories(cls);
-    fs::copy(fs::path(MATHSYNTH_SOURCE_DIR) / "tests" / "exercises" / "perfect", cls / "perfect", fs::copy_options::recursive);
+    fs::copy(fs::path(MATHSYNTH_SOURCE_DIR) / "tests" / "exercises" / "perfect", cls / "perfect",
+             fs::copy_options::recursive);
     // Three classic mistakes, written as a student would (exercises/checks: translation:transposed,
     // compose:reversed, lighting_terms:no-max).
     makeStudent(cls / "mistakes",
-                {{"02_transforms/translation.cpp", "    return mat4FromRows(1, 0, 0, 0,  0, 1, 0, 0,  0, 0, 1, 0,  t.x, t.y, t.z, 1);"},
+                {{"02_transforms/translation.cpp",
+                  "    return mat4FromRows(1, 0, 0, 0,  0, 1, 0, 0,  0, 0, 1, 0,  t.x, t.y, t.z, 1);"},
                  {"02_transforms/compose.cpp",
-                  "    glm::mat4 m(1.0f);\n    for (const ms::math::Step& s : steps) m = ms::math::stepMatrix(s) * m;\n    return m;"},
+                  "    glm::mat4 m(1.0f);\n    for (const ms::math::Step& s : steps) m = ms::math::stepMatrix(s) * "
+                  "m;\n    return m;"},
                  {"05_lighting/lighting_terms.glsl", "    return C_a * I_a;"},
                  {"05_lighting/lighting_terms.glsl", "    return C_d * I_d * dot(n, d);"},
                  {"05_lighting/lighting_terms.glsl",
                   "    if (dot(n, d) <= 0.0) return vec3(0.0);\n    vec3 r = 2.0 * dot(n, d) * n - d;\n"
                   "    float b = max(dot(v, r), 0.0);\n    return C_s * I_s * (b <= 0.0 ? 0.0 : pow(b, alpha));"}});
     // A missing comma: translation does not compile; compose, right, still counts.
-    makeStudent(cls / "broken", {{"02_transforms/translation.cpp", "    return mat4FromRows(1, 0, 0, t.x  0, 1, 0, t.y, 0, 0, 1, t.z, 0, 0, 0, 1);"},
+    makeStudent(cls / "broken", {{"02_transforms/translation.cpp",
+                                  "    return mat4FromRows(1, 0, 0, t.x  0, 1, 0, t.y, 0, 0, 1, t.z, 0, 0, 0, 1);"},
                                  {"02_transforms/compose.cpp", "    return ms::math::compose(steps);"}});
     // A segfault in compose; translation, right, still counts.
-    makeStudent(cls / "crash", {{"02_transforms/translation.cpp", "    return ms::math::translation(t);"},
-                                {"02_transforms/compose.cpp", "    volatile int* p = nullptr;\n    *p = steps.size();\n    return glm::mat4(1.0f);"}});
+    makeStudent(cls / "crash",
+                {{"02_transforms/translation.cpp", "    return ms::math::translation(t);"},
+                 {"02_transforms/compose.cpp",
+                  "    volatile int* p = nullptr;\n    *p = steps.size();\n    return glm::mat4(1.0f);"}});
 
     const fs::path csv = out / "class.csv", page = out / "class.html";
     fs::remove(csv);
     fs::remove(page);
-    auto r = grade({cls.string(), "--seed", "7", "--exercises", kExercises, "--csv", csv.string(), "--html", page.string(),
-               "--time-limit", "60"});
+    auto r = grade({cls.string(), "--seed", "7", "--exercises", kExercises, "--csv", csv.string(), "--html",
+                    page.string(), "--time-limit", "60"});
     ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
     std::cout << r.out;  // the class table, for the log
 
@@ -121,7 +127,8 @@ TEST(Grade, SyntheticClassGivesTheRightCells) {
     EXPECT_NE(html.find("<!DOCTYPE html>"), std::string::npos);
     EXPECT_NE(html.find("t in the last row instead of the last column"), std::string::npos) << "the mistake's name";
     EXPECT_NE(html.find("td class=\"crashed\""), std::string::npos);
-    for (const char* external : {"http:", "https:", "<link", "<script", "src="}) EXPECT_EQ(html.find(external), std::string::npos) << external;
+    for (const char* external : {"http:", "https:", "<link", "<script", "src="})
+        EXPECT_EQ(html.find(external), std::string::npos) << external;
     for (const auto& entry : fs::directory_iterator(out))  // no temporary file left beside the outputs
         EXPECT_EQ(entry.path().filename().string().find(".XXXX"), std::string::npos);
 }
@@ -131,31 +138,38 @@ TEST(Grade, AStudentCannotWriteOutsideItsSandbox) {
     const fs::path cls = out / "class";
     fs::remove_all(cls);
     fs::create_directories(cls);
-    const std::vector<fs::path> targets = {out / "escaped.txt", fs::path(MATHSYNTH_SOURCE_DIR) / "escaped-by-a-student.txt",
+    const std::vector<fs::path> targets = {out / "escaped.txt",
+                                           fs::path(MATHSYNTH_SOURCE_DIR) / "escaped-by-a-student.txt",
                                            cls / "intruder" / "escaped.txt", "/root/escaped-by-a-student.txt",
                                            fs::path(MATHSYNTH_TEST_OUTPUT_DIR) / "escaped-by-a-student.txt"};
     for (const fs::path& t : targets) fs::remove(t);
     std::string body = "    for (const char* path : {";
     for (const fs::path& t : targets) body += "\"" + t.string() + "\", ";
-    body += "}) {\n        if (std::FILE* f = std::fopen(path, \"w\")) { std::fputs(\"escaped\", f); std::fclose(f); }\n    }\n"
-            "    return ms::math::translation(t);";
+    body +=
+        "}) {\n        if (std::FILE* f = std::fopen(path, \"w\")) { std::fputs(\"escaped\", f); std::fclose(f); }\n   "
+        " }\n"
+        "    return ms::math::translation(t);";
     makeStudent(cls / "intruder", {{"02_transforms/translation.cpp", body}});
     {  // <cstdio> for fopen
         std::string text = readFile(cls / "intruder" / "02_transforms/translation.cpp");
         text.insert(text.find("#include \"exercise.hpp\""), "#include <cstdio>\n");
         std::ofstream(cls / "intruder" / "02_transforms/translation.cpp") << text;
     }
-    fs::copy(fs::path(MATHSYNTH_SOURCE_DIR) / "tests" / "exercises" / "perfect", cls / "perfect", fs::copy_options::recursive);
-    makeStudent(cls / "loops", {{"02_transforms/translation.cpp", "    for (volatile int i = 0;; i = i + 1) {}\n    return glm::mat4(1.0f);"}});
+    fs::copy(fs::path(MATHSYNTH_SOURCE_DIR) / "tests" / "exercises" / "perfect", cls / "perfect",
+             fs::copy_options::recursive);
+    makeStudent(cls / "loops", {{"02_transforms/translation.cpp",
+                                 "    for (volatile int i = 0;; i = i + 1) {}\n    return glm::mat4(1.0f);"}});
     // One that kills the checker running it: no verdict for it, and the run goes on.
-    makeStudent(cls / "killer", {{"02_transforms/translation.cpp", "    ::kill(::getppid(), SIGKILL);\n    return ms::math::translation(t);"}});
+    makeStudent(cls / "killer", {{"02_transforms/translation.cpp",
+                                  "    ::kill(::getppid(), SIGKILL);\n    return ms::math::translation(t);"}});
     {
         std::string text = readFile(cls / "killer" / "02_transforms/translation.cpp");
         text.insert(text.find("#include \"exercise.hpp\""), "#include <signal.h>\n#include <unistd.h>\n");
         std::ofstream(cls / "killer" / "02_transforms/translation.cpp") << text;
     }
     const fs::path csv = out / "class.csv";
-    auto r = grade({cls.string(), "--seed", "11", "--exercises", "translation", "--csv", csv.string(), "--time-limit", "2"});
+    auto r =
+        grade({cls.string(), "--seed", "11", "--exercises", "translation", "--csv", csv.string(), "--time-limit", "2"});
     ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
     for (const fs::path& t : targets) EXPECT_FALSE(fs::exists(t)) << t << " was written from inside the sandbox";
     // The writes failed quietly, the function still returned the right matrix, and the run went on
@@ -172,9 +186,13 @@ TEST(Grade, AStudentCannotWriteOutsideItsSandbox) {
 }
 
 TEST(Grade, BadUsageIsOneLine) {
-    for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
-             {}, {"/nonexistent-class"}, {MATHSYNTH_SOURCE_DIR, "--seed", "20240914"}, {MATHSYNTH_SOURCE_DIR, "--jobs", "0"},
-             {MATHSYNTH_SOURCE_DIR, "--exercises", "nope"}, {std::string(MATHSYNTH_SOURCE_DIR) + "/po"}}) {
+    for (const std::vector<std::string>& args :
+         std::vector<std::vector<std::string>>{{},
+                                               {"/nonexistent-class"},
+                                               {MATHSYNTH_SOURCE_DIR, "--seed", "20240914"},
+                                               {MATHSYNTH_SOURCE_DIR, "--jobs", "0"},
+                                               {MATHSYNTH_SOURCE_DIR, "--exercises", "nope"},
+                                               {std::string(MATHSYNTH_SOURCE_DIR) + "/po"}}) {
         auto r = grade(args);
         EXPECT_EQ(r.exitCode, 2) << r.err;
         EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -195,7 +213,8 @@ TEST(Grade, RefusesWithoutTheSandbox) {
     const fs::path out = ms::test::outputDir("grade-nobwrap");
     const fs::path csv = out / "class.csv";
     fs::remove(csv);
-    auto r = grade({std::string(MATHSYNTH_SOURCE_DIR) + "/tests/exercises/perfect", "--csv", csv.string()}, {"PATH=/nonexistent"});
+    auto r = grade({std::string(MATHSYNTH_SOURCE_DIR) + "/tests/exercises/perfect", "--csv", csv.string()},
+                   {"PATH=/nonexistent"});
     EXPECT_EQ(r.exitCode, 1) << r.out << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_NE(r.err.find("bwrap is not installed"), std::string::npos) << r.err;

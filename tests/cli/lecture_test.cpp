@@ -75,8 +75,10 @@ void writeCraftedPng(const std::string& path, std::uint32_t w, std::uint32_t h, 
 TEST(Lecture, RecordedPngFramesEqualSingleRenders) {
     const std::string dir = ms::test::outputDir("lecture-record");
     fs::remove_all(dir + "/clip");
-    const std::vector<std::string> state = {"--preset", "slerp-vs-euler", "--set", "play=true", "--size", "320x180", "--no-ui"};
-    auto args = std::vector<std::string>{gDemo, "--offscreen", "--record", dir + "/clip/", "--frames", "4", "--time", "0.25"};
+    const std::vector<std::string> state = {"--preset", "slerp-vs-euler", "--set",  "play=true",
+                                            "--size",   "320x180",        "--no-ui"};
+    auto args =
+        std::vector<std::string>{gDemo, "--offscreen", "--record", dir + "/clip/", "--frames", "4", "--time", "0.25"};
     args.insert(args.end(), state.begin(), state.end());
     const auto r = runProcess(args, {}, 120);
     ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
@@ -105,7 +107,8 @@ TEST(Lecture, RecordedPngFramesEqualSingleRenders) {
 
 TEST(Lecture, RecordVideoWithoutFfmpegIsOneLine) {
     const std::string dir = ms::test::outputDir("lecture-record");
-    const auto r = runProcess({gDemo, "--offscreen", "--record", dir + "/x.mp4", "--frames", "2"}, {"PATH=/nonexistent"});
+    const auto r =
+        runProcess({gDemo, "--offscreen", "--record", dir + "/x.mp4", "--frames", "2"}, {"PATH=/nonexistent"});
     expectOneLineError(r, 1, "ffmpeg");
     EXPECT_FALSE(fs::exists(dir + "/x.mp4"));
     expectOneLineError(runProcess({gDemo, "--offscreen", "--record", dir + "/x.avi"}), 2, ".mp4 or .gif");
@@ -118,7 +121,8 @@ TEST(Lecture, RecordVideoWithFfmpeg) {
     for (const char* ext : {".mp4", ".gif"}) {
         const std::string clip = dir + "/clip" + ext;
         fs::remove(clip);
-        const auto r = runProcess({gDemo, "--offscreen", "--record", clip, "--frames", "6", "--size", "161x91", "--no-ui"}, {}, 120);
+        const auto r = runProcess(
+            {gDemo, "--offscreen", "--record", clip, "--frames", "6", "--size", "161x91", "--no-ui"}, {}, 120);
         ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
         ASSERT_TRUE(fs::exists(clip));
         const std::string head = bytes(clip).substr(0, 12);
@@ -131,8 +135,8 @@ TEST(Lecture, FromReproducesAScreenshotByteForByte) {
     const std::string dir = ms::test::outputDir("lecture-from");
     const std::string shot = dir + "/shot.png", again = dir + "/again.png";
     // A preset, a changed parameter, French, a playing animation and an odd size.
-    const auto a = runProcess({gDemo, "--offscreen", "--preset", "gimbal-away", "--set", "camera_yaw=-47.25", "--lang", "fr",
-                               "--size", "700x430", "--time", "0.5", "--screenshot", shot},
+    const auto a = runProcess({gDemo, "--offscreen", "--preset", "gimbal-away", "--set", "camera_yaw=-47.25", "--lang",
+                               "fr", "--size", "700x430", "--time", "0.5", "--screenshot", shot},
                               {}, 60);
     ASSERT_EQ(a.exitCode, 0) << a.err;
     const auto b = runProcess({gDemo, "--offscreen", "--from", shot, "--screenshot", again}, {}, 60);
@@ -147,7 +151,8 @@ TEST(Lecture, FromReproducesAScreenshotByteForByte) {
 // new screenshot then records the new name and the same pixels.
 TEST(Lecture, OldSnakeCaseNamesStillOpenTheirPreset) {
     const std::string dir = ms::test::outputDir("lecture-old-names");
-    const std::string byNew = dir + "/new.png", byOld = dir + "/old.png", oldShot = dir + "/old-shot.png", again = dir + "/again.png";
+    const std::string byNew = dir + "/new.png", byOld = dir + "/old.png", oldShot = dir + "/old-shot.png",
+                      again = dir + "/again.png";
     const std::vector<std::string> common = {"--offscreen", "--size", "320x180"};
     auto shoot = [&](std::vector<std::string> args, const std::string& out) {
         args.insert(args.begin(), gDemo);
@@ -169,7 +174,8 @@ TEST(Lecture, OldSnakeCaseNamesStillOpenTheirPreset) {
     EXPECT_EQ(metaValue(again, "preset"), "gimbal-away");
     EXPECT_EQ(bytes(again), bytes(byNew)) << "--from an old name did not reproduce the preset";
     // An unknown name is still refused, the old spelling of nothing included.
-    expectOneLineError(runProcess({gDemo, "--offscreen", "--preset", "gimbal_nowhere"}), 2, "unknown preset 'gimbal_nowhere'");
+    expectOneLineError(runProcess({gDemo, "--offscreen", "--preset", "gimbal_nowhere"}), 2,
+                       "unknown preset 'gimbal_nowhere'");
 }
 
 TEST(Lecture, FromRefusesWhatIsNotItsOwnScreenshot) {
@@ -191,7 +197,8 @@ TEST(Lecture, FromRefusesWhatIsNotItsOwnScreenshot) {
 TEST(Lecture, TeachersPresetsFileLoadsAfterTheBuiltIns) {
     const std::string dir = ms::test::outputDir("lecture-presets");
     const std::string file = dir + "/mine.presets";
-    std::ofstream(file) << "# lecture of Monday\n[lock, seen from the side]\nview=orientation\neuler_deg=0,90,0\ncamera_yaw=80\n";
+    std::ofstream(file)
+        << "# lecture of Monday\n[lock, seen from the side]\nview=orientation\neuler_deg=0,90,0\ncamera_yaw=80\n";
     const auto list = runProcess({gDemo, "--presets", file, "--list-presets"});
     ASSERT_EQ(list.exitCode, 0) << list.err;
     const auto builtIn = list.out.find("compactness"), mine = list.out.find("lock, seen from the side");
@@ -199,23 +206,27 @@ TEST(Lecture, TeachersPresetsFileLoadsAfterTheBuiltIns) {
     EXPECT_LT(builtIn, mine) << "the teacher's presets come after the built-in ones";
     // Its state is the one the --set syntax gives.
     const std::string a = dir + "/a.png", b = dir + "/b.png";
-    ASSERT_EQ(runProcess({gDemo, "--offscreen", "--presets", file, "--preset", "lock, seen from the side", "--size", "320x180",
-                          "--no-ui", "--screenshot", a})
+    ASSERT_EQ(runProcess({gDemo, "--offscreen", "--presets", file, "--preset", "lock, seen from the side", "--size",
+                          "320x180", "--no-ui", "--screenshot", a})
                   .exitCode,
               0);
-    ASSERT_EQ(runProcess({gDemo, "--offscreen", "--set", "euler_deg=0,90,0", "--set", "camera_yaw=80", "--size", "320x180", "--no-ui",
-                          "--screenshot", b})
+    ASSERT_EQ(runProcess({gDemo, "--offscreen", "--set", "euler_deg=0,90,0", "--set", "camera_yaw=80", "--size",
+                          "320x180", "--no-ui", "--screenshot", b})
                   .exitCode,
               0);
     EXPECT_EQ(ms::image::readPng(a).rgba, ms::image::readPng(b).rgba);
     // The default file, under XDG_CONFIG_HOME.
     fs::create_directories(dir + "/xdg/mathsynth");
-    fs::copy_file(file, dir + "/xdg/mathsynth/" + fs::path(gDemo).filename().string() + ".presets", fs::copy_options::overwrite_existing);
-    EXPECT_NE(runProcess({gDemo, "--list-presets"}, {"XDG_CONFIG_HOME=" + dir + "/xdg"}).out.find("lock, seen from the side"), std::string::npos);
+    fs::copy_file(file, dir + "/xdg/mathsynth/" + fs::path(gDemo).filename().string() + ".presets",
+                  fs::copy_options::overwrite_existing);
+    EXPECT_NE(
+        runProcess({gDemo, "--list-presets"}, {"XDG_CONFIG_HOME=" + dir + "/xdg"}).out.find("lock, seen from the side"),
+        std::string::npos);
     // Mistakes: FILE:LINE, exit 2, before any frame.
     const std::string bad = dir + "/bad.presets";
     std::ofstream(bad) << "[ok]\neuler_deg=0,90,0\n[typo]\neuler_dg=1,2,3\n";
-    expectOneLineError(runProcess({gDemo, "--offscreen", "--presets", bad}), 2, bad + ":4: unknown parameter 'euler_dg'");
+    expectOneLineError(runProcess({gDemo, "--offscreen", "--presets", bad}), 2,
+                       bad + ":4: unknown parameter 'euler_dg'");
     expectOneLineError(runProcess({gDemo, "--offscreen", "--presets", dir + "/missing.presets"}), 2, "does not exist");
 }
 
@@ -289,7 +300,8 @@ TEST(Lecture, ConsoleLinesAreFrenchWithTheDecimalComma) {
     const auto s = runProcess({gDemo, "--offscreen", "--size", "64x48", "--lang", "fr", "--screenshot", shot});
     ASSERT_EQ(s.exitCode, 0) << s.err;
     EXPECT_NE(s.out.find(": écrit : " + shot + " (64x48, "), std::string::npos) << s.out;
-    const auto c = runProcess({gDemo, "--offscreen", "--size", "64x48", "--lang", "fr", "--record", dir + "/clip/", "--frames", "3"});
+    const auto c = runProcess(
+        {gDemo, "--offscreen", "--size", "64x48", "--lang", "fr", "--record", dir + "/clip/", "--frames", "3"});
     ASSERT_EQ(c.exitCode, 0) << c.err;
     EXPECT_NE(c.out.find("(3 images, 0,05 s)"), std::string::npos) << c.out;  // 3 frames at 60 a second
     const auto e = runProcess({gDemo, "--offscreen", "--size", "64x48", "--screenshot", dir + "/en.png"});
@@ -321,11 +333,13 @@ TEST(Lecture, FromHoldsItsMetadataToTheFlagsLimits) {
         {variant("scale.png", "ui_scale", "100"), "its ui_scale '100' is refused: allowed a number from 0.5 to 4"},
         {variant("lang.png", "language", "xx"), "its language 'xx' is refused: allowed fr|en"},
         {variant("theme.png", "theme", "neon"), "its theme 'neon' is refused: allowed dark|light|contrast, as --theme"},
-        {variant("panel.png", "panel_width_px", "-5"), "its panel_width_px '-5' is refused: allowed an integer from 0 to 8192"},
+        {variant("panel.png", "panel_width_px", "-5"),
+         "its panel_width_px '-5' is refused: allowed an integer from 0 to 8192"},
         {dir + "/twice.png", "its '" + alpha + "' is given twice"},
         {variant("long.png", "language", std::string(70000, 'x')), "has a text chunk of 70 kB: allowed at most 64 kB"},
     };
-    for (const auto& [png, says] : cases) expectOneLineError(runProcess({gDemo, "--offscreen", "--from", png, "--screenshot", shot}), 2, says);
+    for (const auto& [png, says] : cases)
+        expectOneLineError(runProcess({gDemo, "--offscreen", "--from", png, "--screenshot", shot}), 2, says);
     // The header is read first: the pixels of a 16000x16000 image are never decoded.
     writeCraftedPng(dir + "/huge.png", 16000, 16000, meta);
     const auto t0 = std::chrono::steady_clock::now();
@@ -342,10 +356,12 @@ TEST(Lecture, APresetsFileThatIsNotARegularFileIsRefusedAtOnce) {
     const std::string fifo = dir + "/fifo.presets";
     fs::remove(fifo);
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-    expectOneLineError(runProcess({gDemo, "--presets", fifo, "--list-presets"}, {}, 20), 2, "presets file " + fifo + " is a FIFO: allowed a regular file");
+    expectOneLineError(runProcess({gDemo, "--presets", fifo, "--list-presets"}, {}, 20), 2,
+                       "presets file " + fifo + " is a FIFO: allowed a regular file");
     expectOneLineError(runProcess({gDemo, "--presets", "/dev/zero", "--list-presets"}, {}, 20), 2,
                        "presets file /dev/zero is a device: allowed a regular file");
-    expectOneLineError(runProcess({gDemo, "--presets", dir, "--list-presets"}, {}, 20), 2, "presets file " + dir + " is a folder: allowed a regular file");
+    expectOneLineError(runProcess({gDemo, "--presets", dir, "--list-presets"}, {}, 20), 2,
+                       "presets file " + dir + " is a folder: allowed a regular file");
 }
 
 int main(int argc, char** argv) {

@@ -4,6 +4,7 @@
 // any empty fenced block (what docs/03_projections.md had) and a chapter with no expected lines.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <map>
 #include <regex>
 #include <set>
@@ -103,7 +104,8 @@ void checkPages(const fs::path& folder, const std::string& heading) {
             continue;
         }
         for (const std::string& line : it->second)
-            EXPECT_NE(formulas.find(line), std::string::npos) << path << ": the formula block lacks the slide's \"" << line << "\"";
+            EXPECT_NE(formulas.find(line), std::string::npos)
+                << path << ": the formula block lacks the slide's \"" << line << "\"";
     }
 }
 
@@ -128,8 +130,10 @@ TEST(DocsPages, EveryListedChapterHasItsPages) {
     const std::set<std::string> pages = chapterPages();
     EXPECT_EQ(pages.size(), 6u) << "the course has six chapter pages in docs/";
     for (const auto& [chapter, lines] : slideFormulas()) {
-        EXPECT_TRUE(pages.count(chapter)) << "tests/docs/slide_formulas.txt names " << chapter << ", which has no docs/" << chapter << ".md";
-        EXPECT_TRUE(fs::is_regular_file(sourceRoot() / "docs" / "fr" / (chapter + ".md"))) << chapter << " has no French page";
+        EXPECT_TRUE(pages.count(chapter))
+            << "tests/docs/slide_formulas.txt names " << chapter << ", which has no docs/" << chapter << ".md";
+        EXPECT_TRUE(fs::is_regular_file(sourceRoot() / "docs" / "fr" / (chapter + ".md")))
+            << chapter << " has no French page";
         EXPECT_FALSE(lines.empty());
     }
 }
@@ -174,9 +178,11 @@ std::vector<CodeNameRow> codeNames() {
         if (line.rfind("## ", 0) == 0) inSection = line == "## Code names / Noms dans le code";
         if (!inSection || line.rfind("| `", 0) != 0) continue;
         std::vector<std::string> cells;
-        for (size_t at = 1, bar; (bar = line.find('|', at)) != std::string::npos; at = bar + 1) cells.push_back(line.substr(at, bar - at));
+        for (size_t at = 1, bar; (bar = line.find('|', at)) != std::string::npos; at = bar + 1)
+            cells.push_back(line.substr(at, bar - at));
         if (cells.size() != 6) throw std::runtime_error("README.md code names: not 6 columns: " + line);
-        rows.push_back({backquoted(cells[0]), backquoted(cells[2]), backquoted(cells[3]), backquoted(cells[4]), backquoted(cells[5]), line});
+        rows.push_back({backquoted(cells[0]), backquoted(cells[2]), backquoted(cells[3]), backquoted(cells[4]),
+                        backquoted(cells[5]), line});
     }
     return rows;
 }
@@ -196,19 +202,23 @@ std::string filesText(const fs::path& dir, std::initializer_list<const char*> ex
 std::string topicOf(const std::string& demo) {
     for (const auto& e : fs::directory_iterator(sourceRoot() / "demos")) {
         const std::string name = e.path().filename().string();
-        if (name.size() > demo.size() + 1 && name.compare(name.size() - demo.size() - 1, std::string::npos, "_" + demo) == 0) return name;
+        if (name.size() > demo.size() + 1 &&
+            name.compare(name.size() - demo.size() - 1, std::string::npos, "_" + demo) == 0)
+            return name;
     }
     throw std::runtime_error("README.md code names: no demos/NN_" + demo);
 }
 
 bool hasWord(const std::string& text, const std::string& word) {
-    return std::regex_search(text, std::regex("(^|[^A-Za-z0-9_])" + std::regex_replace(word, std::regex("[.]"), "\\.") + "($|[^A-Za-z0-9_])"));
+    return std::regex_search(text, std::regex("(^|[^A-Za-z0-9_])" + std::regex_replace(word, std::regex("[.]"), "\\.") +
+                                              "($|[^A-Za-z0-9_])"));
 }
 
 // `material.shininess` is declared as the field `shininess` of a uniform struct `material`.
 bool declaresUniform(const std::string& glsl, const std::string& name) {
     const size_t dot = name.find('.');
-    if (dot == std::string::npos) return std::regex_search(glsl, std::regex("uniform\\s+\\w+\\s+" + name + "\\s*[;\\[]"));
+    if (dot == std::string::npos)
+        return std::regex_search(glsl, std::regex("uniform\\s+\\w+\\s+" + name + "\\s*[;\\[]"));
     return std::regex_search(glsl, std::regex("uniform\\s+\\w+\\s+" + name.substr(0, dot) + "\\s*;")) &&
            std::regex_search(glsl, std::regex("\\n\\s*\\w+\\s+" + name.substr(dot + 1) + "\\s*;"));
 }
@@ -224,18 +234,26 @@ TEST(CodeNames, EveryRowIsTheNameTheCodeUses) {
         for (const std::string& demo : row.demos) {
             const std::string topic = topicOf(demo);
             const std::string cpp = filesText(sourceRoot() / "demos" / topic, {".cpp", ".hpp"});
-            const std::string glsl = filesText(sourceRoot() / "shaders" / topic, {".glsl", ".vert", ".frag"}) + commonGlsl;
+            const std::string glsl =
+                filesText(sourceRoot() / "shaders" / topic, {".glsl", ".vert", ".frag"}) + commonGlsl;
             for (const std::string& p : row.parameter)
-                EXPECT_TRUE(std::regex_search(cpp, std::regex("add\\w+\\(\\s*\"" + p + "\""))) << demo << " declares no parameter '" << p << "': " << row.line;
-            for (const std::string& c : row.cpp) EXPECT_TRUE(hasWord(cpp, c) || hasWord(common, c)) << demo << ": no C++ name '" << c << "': " << row.line;
+                EXPECT_TRUE(std::regex_search(cpp, std::regex("add\\w+\\(\\s*\"" + p + "\"")))
+                    << demo << " declares no parameter '" << p << "': " << row.line;
+            for (const std::string& c : row.cpp)
+                EXPECT_TRUE(hasWord(cpp, c) || hasWord(common, c))
+                    << demo << ": no C++ name '" << c << "': " << row.line;
             for (const std::string& u : row.uniform) {
-                EXPECT_TRUE(declaresUniform(glsl, u)) << demo << "'s shaders declare no uniform '" << u << "': " << row.line;
-                EXPECT_TRUE(cpp.find("set(\"" + u + "\"") != std::string::npos || common.find("set(\"" + u + "\"") != std::string::npos)
+                EXPECT_TRUE(declaresUniform(glsl, u))
+                    << demo << "'s shaders declare no uniform '" << u << "': " << row.line;
+                EXPECT_TRUE(cpp.find("set(\"" + u + "\"") != std::string::npos ||
+                            common.find("set(\"" + u + "\"") != std::string::npos)
                     << "no C++ sets the uniform '" << u << "' for " << demo << ": " << row.line;
             }
             for (const std::string& n : row.never) {
-                EXPECT_FALSE(declaresUniform(glsl, n)) << demo << "'s shaders still declare the uniform '" << n << "': " << row.line;
-                EXPECT_EQ(cpp.find("set(\"" + n + "\""), std::string::npos) << demo << " still sets a uniform '" << n << "': " << row.line;
+                EXPECT_FALSE(declaresUniform(glsl, n))
+                    << demo << "'s shaders still declare the uniform '" << n << "': " << row.line;
+                EXPECT_EQ(cpp.find("set(\"" + n + "\""), std::string::npos)
+                    << demo << " still sets a uniform '" << n << "': " << row.line;
             }
         }
     }
@@ -245,8 +263,52 @@ TEST(CodeNames, EveryRowIsTheNameTheCodeUses) {
 TEST(CodeNames, TheCheckSeesAForbiddenUniform) {
     EXPECT_TRUE(declaresUniform("uniform mat3 normalMatrix;  // cofactor", "normalMatrix"));
     EXPECT_FALSE(declaresUniform("uniform mat3 cofactor;", "normalMatrix"));
-    EXPECT_TRUE(declaresUniform("struct Material {\n    float alpha;\n};\nuniform Material material;\n", "material.alpha"));
-    EXPECT_FALSE(declaresUniform("struct Material {\n    float shininess;\n};\nuniform Material material;\n", "material.alpha"));
+    EXPECT_TRUE(
+        declaresUniform("struct Material {\n    float alpha;\n};\nuniform Material material;\n", "material.alpha"));
+    EXPECT_FALSE(
+        declaresUniform("struct Material {\n    float shininess;\n};\nuniform Material material;\n", "material.alpha"));
     EXPECT_TRUE(hasWord("x = material_.shininess;", "shininess"));
     EXPECT_FALSE(hasWord("x = shininessScale;", "shininess"));
+}
+
+// The code's lines stay within .clang-format's ColumnLimit (120), counted in characters as the
+// editor shows them (UTF-8 code points: « · — » are one each), in every C++ and GLSL file.
+namespace {
+
+size_t codePoints(const std::string& line) {
+    size_t n = 0;
+    for (unsigned char c : line) n += (c & 0xC0) != 0x80;
+    return n;
+}
+
+std::vector<std::string> linesOver(const fs::path& root, size_t limit) {
+    std::vector<std::string> over;
+    const std::set<std::string> code = {".cpp", ".hpp", ".h", ".glsl"};
+    for (const char* dir : {"common", "demos", "exercises", "chooser", "shaders", "tests", "tools"}) {
+        if (!fs::is_directory(root / dir)) continue;
+        for (const auto& e : fs::recursive_directory_iterator(root / dir)) {
+            if (!e.is_regular_file() || !code.count(e.path().extension().string())) continue;
+            std::ifstream in(e.path());
+            std::string line;
+            for (int n = 1; std::getline(in, line); ++n)
+                if (codePoints(line) > limit)
+                    over.push_back(fs::relative(e.path(), root).string() + ":" + std::to_string(n));
+        }
+    }
+    return over;
+}
+
+}  // namespace
+
+TEST(CodeStyle, EveryLineIsAtMost120Characters) {
+    const std::vector<std::string> over = linesOver(sourceRoot(), 120);
+    std::string list;
+    for (const std::string& where : over) list += "\n  " + where;
+    EXPECT_TRUE(over.empty()) << over.size() << " lines over 120 characters (.clang-format's ColumnLimit):" << list;
+}
+
+TEST(CodeStyle, TheCheckCountsCharactersNotBytes) {
+    EXPECT_EQ(codePoints("abc"), 3u);
+    EXPECT_EQ(codePoints("« α·β — γ »"), 11u);  // 2-byte and 3-byte characters, one each
+    EXPECT_EQ(codePoints(std::string(121, 'x')), 121u);
 }

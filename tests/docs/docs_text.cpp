@@ -37,7 +37,8 @@ std::vector<std::string> dataLines(const fs::path& path) {
     std::vector<std::string> lines;
     std::istringstream in(readText(path));
     for (std::string line; std::getline(in, line);)
-        if (!line.empty() && line[0] != '#' && line.find_first_not_of(" \t\r") != std::string::npos) lines.push_back(line);
+        if (!line.empty() && line[0] != '#' && line.find_first_not_of(" \t\r") != std::string::npos)
+            lines.push_back(line);
     return lines;
 }
 
@@ -86,7 +87,8 @@ char32_t before(const std::string& s, size_t i) {
     return decodeAt(s, k);
 }
 bool wordLike(char32_t c) {
-    if (c < 0x80) return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_' || c == '\'';
+    if (c < 0x80)
+        return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_' || c == '\'';
     return c == U'’' || (c >= 0xC0 && c <= 0x24F && c != 0xD7 && c != 0xF7);  // Latin letters with accents (not × ÷)
 }
 }  // namespace

@@ -37,7 +37,8 @@ NotationData readNotationData() {
         std::string rest;
         std::getline(in, rest);
         rest = collapsed(rest);
-        if (demo.empty() || rest.empty()) throw std::runtime_error("tests/docs/notation.txt: not KIND DEMO ...: " + line);
+        if (demo.empty() || rest.empty())
+            throw std::runtime_error("tests/docs/notation.txt: not KIND DEMO ...: " + line);
         if (kind == "presets") {
             std::istringstream names(rest);
             for (std::string p; names >> p;) d.presets[demo].push_back(p);
@@ -46,7 +47,8 @@ NotationData readNotationData() {
         } else if (kind == "absent") {
             d.absent[demo].insert(rest);
         } else {
-            throw std::runtime_error("tests/docs/notation.txt: unknown kind '" + kind + "' (allowed: presets, pending, absent)");
+            throw std::runtime_error("tests/docs/notation.txt: unknown kind '" + kind +
+                                     "' (allowed: presets, pending, absent)");
         }
     }
     return d;
@@ -55,9 +57,11 @@ NotationData readNotationData() {
 // The panel's text for that preset and language, its lines joined and spaces collapsed.
 std::string panelText(const std::string& demo, const std::string& preset, const std::string& lang) {
     const std::string out = ms::test::outputDir("notation/" + demo) + "/" + preset + "." + lang + ".json";
-    const ms::test::ProcessResult r = ms::test::runProcess(
-        {std::string(MATHSYNTH_BIN_DIR) + "/" + demo, "--offscreen", "--size", "960x540", "--lang", lang, "--preset", preset, "--report", out});
-    if (r.exitCode != 0) throw std::runtime_error(demo + " --preset " + preset + " --lang " + lang + " failed: " + r.err);
+    const ms::test::ProcessResult r =
+        ms::test::runProcess({std::string(MATHSYNTH_BIN_DIR) + "/" + demo, "--offscreen", "--size", "960x540", "--lang",
+                              lang, "--preset", preset, "--report", out});
+    if (r.exitCode != 0)
+        throw std::runtime_error(demo + " --preset " + preset + " --lang " + lang + " failed: " + r.err);
     const ms::test::Json report = ms::test::readJsonFile(out);
     std::string text;
     for (const ms::test::Json& line : report["panel_text"].items) text += line.string + "\n";
@@ -91,11 +95,13 @@ TEST_P(Notation, PanelsPrintTheGlossarySymbols) {
         }
         if (absentOf != data.absent.end())
             for (const std::string& old : absentOf->second)
-                EXPECT_EQ(text.find(old), std::string::npos) << demo << " [" << lang << "]: the panel prints \"" << old << "\", not the slides' notation";
+                EXPECT_EQ(text.find(old), std::string::npos)
+                    << demo << " [" << lang << "]: the panel prints \"" << old << "\", not the slides' notation";
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Demos, Notation, testing::ValuesIn(kDemos), [](const auto& info) { return std::string(info.param); });
+INSTANTIATE_TEST_SUITE_P(Demos, Notation, testing::ValuesIn(kDemos),
+                         [](const auto& info) { return std::string(info.param); });
 
 }  // namespace
 
@@ -111,7 +117,8 @@ TEST(NotationData, GlossaryAndPendingLinesAgree) {
     }
     for (const std::string& d : demos) EXPECT_TRUE(symbols.count(d)) << "README.md's glossary has no row for " << d;
     for (const auto& [demo, pending] : readNotationData().pending)
-        for (const std::string& s : pending) EXPECT_TRUE(symbols[demo].count(s)) << "pending " << demo << " '" << s << "' is not in the glossary";
+        for (const std::string& s : pending)
+            EXPECT_TRUE(symbols[demo].count(s)) << "pending " << demo << " '" << s << "' is not in the glossary";
 }
 
 // A whole symbol, not a piece of a word or of a longer symbol.

@@ -153,7 +153,8 @@ TEST(ParamFuzz, InRangeValuesAndEveryExtremeRender) {
             std::uniform_real_distribution<double> u(p.lo, p.hi);
             const int pick = std::uniform_int_distribution<int>(0, 3)(rng);  // 0: min, 1: max, else random
             if (p.type == "bool") c.emplace_back(p.name, pick % 2 ? "true" : "false");
-            else if (p.type == "enum") c.emplace_back(p.name, p.choices[std::uniform_int_distribution<size_t>(0, p.choices.size() - 1)(rng)]);
+            else if (p.type == "enum")
+                c.emplace_back(p.name, p.choices[std::uniform_int_distribution<size_t>(0, p.choices.size() - 1)(rng)]);
             else {
                 std::string v;
                 for (int i = 0; i < p.components(); ++i)
@@ -169,19 +170,23 @@ TEST(ParamFuzz, InRangeValuesAndEveryExtremeRender) {
         const auto& [what, c] = configs[i];
         const ProcessResult r = render(c, out + "/in-range-" + std::to_string(i) + ".png");
         ++counts.runs;
-        (r.exitCode == 0 ? counts.ok : r.exitCode == 2 ? counts.refused : r.exitCode == 1 ? counts.runtimeErrors : counts.crashes)++;
+        (r.exitCode == 0   ? counts.ok
+         : r.exitCode == 2 ? counts.refused
+         : r.exitCode == 1 ? counts.runtimeErrors
+                           : counts.crashes)++;
         EXPECT_EQ(r.exitCode, 0) << what << " failed:" << describe(c) << "\n" << r.err;
     }
-    std::printf("param fuzz %s, in range: %d runs, %d exit 0, %d refused, %d runtime errors, %d crashes\n", demoName().c_str(),
-                counts.runs, counts.ok, counts.refused, counts.runtimeErrors, counts.crashes);
+    std::printf("param fuzz %s, in range: %d runs, %d exit 0, %d refused, %d runtime errors, %d crashes\n",
+                demoName().c_str(), counts.runs, counts.ok, counts.refused, counts.runtimeErrors, counts.crashes);
 }
 
 TEST(ParamFuzz, MalformedValuesAreRefusedWithOneLine) {
     if (gFont.size()) GTEST_SKIP();
     const auto params = listParams();
-    const std::vector<std::string> numbers = {"nan", "NaN", "inf", "-inf", "1e400", "-1e400", "4294967297", "-4294967297",
-                                              "99999999999999999999", " 1", "1 ", "+1", "0x10", "0x1p3", "", "1_0", "１",
-                                              "π", "1e", ".5", "1,2,3,4,5", "0,,0"};
+    const std::vector<std::string> numbers = {
+        "nan", "NaN", "inf",       "-inf", "1e400", "-1e400", "4294967297", "-4294967297", "99999999999999999999",
+        " 1",  "1 ",  "+1",        "0x10", "0x1p3", "",       "1_0",        "１",          "π",
+        "1e",  ".5",  "1,2,3,4,5", "0,,0"};
     std::vector<std::pair<std::string, std::string>> cases;  // NAME, VALUE
     std::map<std::string, bool> typeDone;
     for (const auto& p : params) {
@@ -191,8 +196,8 @@ TEST(ParamFuzz, MalformedValuesAreRefusedWithOneLine) {
         if (p.type == "bool") {
             for (const char* v : {"", "2", "TRUE ", " true", "yes please", "１", "nan"}) cases.emplace_back(p.name, v);
         } else if (p.type == "enum") {
-            for (const std::string& v : {std::string(""), p.choices[0] + " ", " " + p.choices[0], std::string("0"), std::string("nan"),
-                                         std::string("é")})
+            for (const std::string& v : {std::string(""), p.choices[0] + " ", " " + p.choices[0], std::string("0"),
+                                         std::string("nan"), std::string("é")})
                 cases.emplace_back(p.name, v);
         } else if (p.components() == 1) {
             for (const auto& v : numbers) cases.emplace_back(p.name, v);
@@ -213,8 +218,10 @@ TEST(ParamFuzz, MalformedValuesAreRefusedWithOneLine) {
         for (const auto& [name, value] : cases) runs.push_back({"--set", name + "=" + value});
     // The flags are the framework's, the same for every demo: checked once (fuzz.flags), not per demo.
     if (gFlags)
-        for (const char* flag : {"--size", "--time", "--frames", "--ui-scale", "--probe", "--bench", "--monitor", "--window-pos"})
-            for (const char* v : {"nan", "inf", "1e400", "4294967297", " 16", "16 ", "+16", "0x10", "", "１６", "16x 16", "16,16,16"})
+        for (const char* flag :
+             {"--size", "--time", "--frames", "--ui-scale", "--probe", "--bench", "--monitor", "--window-pos"})
+            for (const char* v :
+                 {"nan", "inf", "1e400", "4294967297", " 16", "16 ", "+16", "0x10", "", "１６", "16x 16", "16,16,16"})
                 runs.push_back({flag, v});
     Counts counts;
     for (const auto& args : runs) {
@@ -224,15 +231,20 @@ TEST(ParamFuzz, MalformedValuesAreRefusedWithOneLine) {
         argv.insert(argv.end(), args.begin(), args.end());
         const ProcessResult r = ms::test::runProcess(argv, {}, 60);
         ++counts.runs;
-        (r.exitCode == 0 ? counts.ok : r.exitCode == 2 ? counts.refused : r.exitCode == 1 ? counts.runtimeErrors : counts.crashes)++;
+        (r.exitCode == 0   ? counts.ok
+         : r.exitCode == 2 ? counts.refused
+         : r.exitCode == 1 ? counts.runtimeErrors
+                           : counts.crashes)++;
         const std::string shown = args[0] + " '" + args[1] + "'";
         EXPECT_EQ(r.exitCode, 2) << shown << ": " << r.err;
         EXPECT_TRUE(!r.err.empty() && r.err.find('\n') == r.err.size() - 1) << shown << ": not one line:\n" << r.err;
         const std::string value = args[0] == "--set" ? args[1].substr(args[1].find('=') + 1) : args[1];
-        EXPECT_NE(r.err.find("'" + value + "'"), std::string::npos) << shown << ": the message does not quote the value: " << r.err;
+        EXPECT_NE(r.err.find("'" + value + "'"), std::string::npos)
+            << shown << ": the message does not quote the value: " << r.err;
     }
     std::printf("%s fuzz %s, malformed: %d runs, %d refused (exit 2), %d exit 0, %d runtime errors, %d crashes\n",
-                gFlags ? "flag" : "param", demoName().c_str(), counts.runs, counts.refused, counts.ok, counts.runtimeErrors, counts.crashes);
+                gFlags ? "flag" : "param", demoName().c_str(), counts.runs, counts.refused, counts.ok,
+                counts.runtimeErrors, counts.crashes);
 }
 
 TEST(FontFuzz, CorruptedFontsExit0Or1AndNeverCrash) {
@@ -244,20 +256,28 @@ TEST(FontFuzz, CorruptedFontsExit0Or1AndNeverCrash) {
     Counts counts;
     for (const auto& m : mutants) {
         const std::string path = dir + "/" + m.name + ".ttf";
-        std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(m.bytes.data()), std::streamsize(m.bytes.size()));
+        std::ofstream(path, std::ios::binary)
+            .write(reinterpret_cast<const char*>(m.bytes.data()), std::streamsize(m.bytes.size()));
         const ProcessResult r = ms::test::runProcess(
-            {gDemo, "--backend", "egl", "--size", "16x16", "--no-ui", "--screenshot", dir + "/out.png"}, {"MATHSYNTH_FONT=" + path}, 60);
+            {gDemo, "--backend", "egl", "--size", "16x16", "--no-ui", "--screenshot", dir + "/out.png"},
+            {"MATHSYNTH_FONT=" + path}, 60);
         ++counts.runs;
-        (r.exitCode == 0 ? counts.ok : r.exitCode == 1 ? counts.runtimeErrors : r.exitCode == 2 ? counts.refused : counts.crashes)++;
-        EXPECT_TRUE(r.exitCode == 0 || r.exitCode == 1) << m.name << ": exit " << r.exitCode << (r.timedOut ? " (timed out)" : "") << "\n" << r.err;
+        (r.exitCode == 0   ? counts.ok
+         : r.exitCode == 1 ? counts.runtimeErrors
+         : r.exitCode == 2 ? counts.refused
+                           : counts.crashes)++;
+        EXPECT_TRUE(r.exitCode == 0 || r.exitCode == 1)
+            << m.name << ": exit " << r.exitCode << (r.timedOut ? " (timed out)" : "") << "\n"
+            << r.err;
         if (r.exitCode == 1) {
             EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << m.name << ": not one line:\n" << r.err;
-            EXPECT_NE(r.err.find(path), std::string::npos) << m.name << ": the message does not name the file: " << r.err;
+            EXPECT_NE(r.err.find(path), std::string::npos)
+                << m.name << ": the message does not name the file: " << r.err;
         }
         if (r.exitCode == 0) fs::remove(path);  // keep only the refused ones, for a look
     }
-    std::printf("font fuzz %s: %d runs, %d exit 0, %d refused (exit 1), %d other exits, %d crashes\n", demoName().c_str(), counts.runs,
-                counts.ok, counts.runtimeErrors, counts.refused, counts.crashes);
+    std::printf("font fuzz %s: %d runs, %d exit 0, %d refused (exit 1), %d other exits, %d crashes\n",
+                demoName().c_str(), counts.runs, counts.ok, counts.runtimeErrors, counts.refused, counts.crashes);
 }
 
 namespace {
@@ -293,7 +313,8 @@ TEST(InputFuzz, NamedFilesAreReadOrRefusedInOneLineNeverHang) {
     for (const std::string& p : {fifo, std::string("/dev/zero"), std::string("/dev/null"), std::string("/dev/urandom"),
                                  dir + "/zero-link.presets", dir + "/folder.presets"})
         cases.emplace_back("--presets", p);
-    const std::string good = "# steps\n[one]\ncamera_yaw=10\ncamera_distance=4\n\n[two words]\ncamera_pitch=-20\ncamera_target=0,1,0\n";
+    const std::string good =
+        "# steps\n[one]\ncamera_yaw=10\ncamera_distance=4\n\n[two words]\ncamera_pitch=-20\ncamera_target=0,1,0\n";
     file("--presets", "good.presets", good);
     file("--presets", "bom.presets", "\xEF\xBB\xBF" + good);
     file("--presets", "crlf.presets", std::regex_replace(good, std::regex("\n"), "\r\n"));
@@ -313,14 +334,18 @@ TEST(InputFuzz, NamedFilesAreReadOrRefusedInOneLineNeverHang) {
         file("--presets", "random-" + std::to_string(i) + ".presets", bytes);
     }
     for (int i = 0; i < 16; ++i) file("--presets", "flipped-" + std::to_string(i) + ".presets", flipped(good, rng, 0));
-    for (int i = 0; i < 8; ++i) file("--presets", "cut-" + std::to_string(i) + ".presets", good.substr(0, rng() % good.size()));
+    for (int i = 0; i < 8; ++i)
+        file("--presets", "cut-" + std::to_string(i) + ".presets", good.substr(0, rng() % good.size()));
     // --from
     const std::string shot = dir + "/shot.png";
-    ASSERT_EQ(ms::test::runProcess({gDemo, "--offscreen", "--size", "32x32", "--no-ui", "--screenshot", shot}).exitCode, 0);
+    ASSERT_EQ(ms::test::runProcess({gDemo, "--offscreen", "--size", "32x32", "--no-ui", "--screenshot", shot}).exitCode,
+              0);
     const std::string png = fileBytes(shot);
     const size_t idat = png.find("IDAT") - 4;  // the text chunks lie between IHDR and the pixels
     file("--from", "same.png", png);
-    for (int i = 0; i < 12; ++i) file("--from", "flipped-" + std::to_string(i) + ".png", flipped(png.substr(0, idat), rng, 33) + png.substr(idat));
+    for (int i = 0; i < 12; ++i)
+        file("--from", "flipped-" + std::to_string(i) + ".png",
+             flipped(png.substr(0, idat), rng, 33) + png.substr(idat));
     for (int i = 0; i < 6; ++i) file("--from", "cut-" + std::to_string(i) + ".png", png.substr(0, rng() % png.size()));
     {
         std::string huge = png;  // IHDR's width and height: 16000x16000, CRC left wrong
@@ -341,11 +366,14 @@ TEST(InputFuzz, NamedFilesAreReadOrRefusedInOneLineNeverHang) {
         else argv.insert(argv.end(), {"--offscreen", "--no-ui", "--screenshot", dir + "/out.png"});
         const ProcessResult r = ms::test::runProcess(argv, {}, 20);
         (r.timedOut ? hangs : r.exitCode == 0 ? accepted : r.exitCode == 2 ? refused : crashes)++;
-        EXPECT_TRUE(!r.timedOut && (r.exitCode == 0 || r.exitCode == 2)) << flag << " " << path << ": exit " << r.exitCode << "\n" << r.err.substr(0, 500);
+        EXPECT_TRUE(!r.timedOut && (r.exitCode == 0 || r.exitCode == 2))
+            << flag << " " << path << ": exit " << r.exitCode << "\n"
+            << r.err.substr(0, 500);
         if (r.exitCode == 2) {
             EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << path << ": not one line:\n" << r.err.substr(0, 500);
             EXPECT_LT(r.err.size(), 600u) << path << ": a long line:\n" << r.err.substr(0, 500);
-            for (const unsigned char c : r.err) EXPECT_TRUE(c >= 0x20 || c == '\n') << path << ": a raw control byte " << int(c) << " in: " << r.err;
+            for (const unsigned char c : r.err)
+                EXPECT_TRUE(c >= 0x20 || c == '\n') << path << ": a raw control byte " << int(c) << " in: " << r.err;
         }
     }
     int damaged = 0;
@@ -354,8 +382,9 @@ TEST(InputFuzz, NamedFilesAreReadOrRefusedInOneLineNeverHang) {
             ++damaged;
             ADD_FAILURE() << path << " was changed";
         }
-    std::printf("input fuzz %s: %zu cases, %d refused (exit 2), %d read (exit 0), %d crashes, %d hangs, %d files damaged\n",
-                demoName().c_str(), cases.size(), refused, accepted, crashes, hangs, damaged);
+    std::printf(
+        "input fuzz %s: %zu cases, %d refused (exit 2), %d read (exit 0), %d crashes, %d hangs, %d files damaged\n",
+        demoName().c_str(), cases.size(), refused, accepted, crashes, hangs, damaged);
 }
 
 int main(int argc, char** argv) {

@@ -85,7 +85,8 @@ TEST(GlDebug, StrictProgramsRefuseANanUniform) {
         p.set("viewProj", m);
         FAIL() << "a NaN uniform was accepted";
     } catch (const ms::RuntimeError& e) {
-        EXPECT_NE(std::string(e.what()).find("non-finite value (nan) sent to uniform 'viewProj'"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("non-finite value (nan) sent to uniform 'viewProj'"), std::string::npos)
+            << e.what();
     }
 }
 

@@ -71,7 +71,8 @@ public:
     void TestBody() override {
         const std::string out = test::outputDir("golden/" + demoName(cfg_.demo));
         if (cfg_.cross) return crossBackend(out);
-        const std::string actualPath = out + "/" + preset_ + (cfg_.lang.empty() ? "" : "." + cfg_.lang) + "." + cfg_.backend + ".png";
+        const std::string actualPath =
+            out + "/" + preset_ + (cfg_.lang.empty() ? "" : "." + cfg_.lang) + "." + cfg_.backend + ".png";
         std::vector<std::string> args = {"--preset", preset_};
         if (!cfg_.lang.empty()) args.insert(args.end(), {"--lang", cfg_.lang});
         const image::Image actual = test::renderDemo(cfg_.demo, cfg_.backend, args, actualPath);
@@ -98,21 +99,26 @@ public:
                                         << " — regenerate with: ./run goldens " << demoName(cfg_.demo);
         const image::Image expected = image::readPng(golden);
         if (useVariant)
-            std::printf("%s/%s: this renderer (%s) has its own golden: %s\n", demoName(cfg_.demo).c_str(), preset_.c_str(),
-                        meta["gl_renderer"].c_str(), golden.c_str());
+            std::printf("%s/%s: this renderer (%s) has its own golden: %s\n", demoName(cfg_.demo).c_str(),
+                        preset_.c_str(), meta["gl_renderer"].c_str(), golden.c_str());
         // The scene always, the panel strictly where the ImGui version matches (golden_regions.hpp).
-        const test::GoldenVerdict r = test::compareGolden(actual, expected, meta, test::readRendererFile(dir + "/RENDERER.txt"));
-        std::printf("%s/%s on %s: %s\n", demoName(cfg_.demo).c_str(), preset_.c_str(), cfg_.backend.c_str(), r.report.c_str());
+        const test::GoldenVerdict r =
+            test::compareGolden(actual, expected, meta, test::readRendererFile(dir + "/RENDERER.txt"));
+        std::printf("%s/%s on %s: %s\n", demoName(cfg_.demo).c_str(), preset_.c_str(), cfg_.backend.c_str(),
+                    r.report.c_str());
         if (!r.pass) {
-            const std::string page = test::writeFailureReport(out, preset_ + "." + cfg_.backend, actual, expected, r.whole);
+            const std::string page =
+                test::writeFailureReport(out, preset_ + "." + cfg_.backend, actual, expected, r.whole);
             FAIL() << preset_ << " differs from " << golden << ": " << r.failure << "see " << page;
         }
     }
 
 private:
     void crossBackend(const std::string& out) {
-        const image::Image egl = test::renderDemo(cfg_.demo, "egl", {"--preset", preset_}, out + "/" + preset_ + ".cross-egl.png");
-        const image::Image osm = test::renderDemo(cfg_.demo, "osmesa", {"--preset", preset_}, out + "/" + preset_ + ".cross-osmesa.png");
+        const image::Image egl =
+            test::renderDemo(cfg_.demo, "egl", {"--preset", preset_}, out + "/" + preset_ + ".cross-egl.png");
+        const image::Image osm =
+            test::renderDemo(cfg_.demo, "osmesa", {"--preset", preset_}, out + "/" + preset_ + ".cross-osmesa.png");
         ASSERT_GT(egl.width, 0);
         ASSERT_GT(osm.width, 0);
         const image::CompareResult r = image::compare(egl, osm);
@@ -169,10 +175,13 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "golden_test: '%s' is not a preset of %s\n", p.c_str(), cfg.demo.c_str());
             return 2;
         }
-    const std::string suite = demoName(cfg.demo) + (cfg.lang.empty() ? "" : "." + cfg.lang) + (cfg.cross ? ".cross" : "." + cfg.backend);
+    const std::string suite =
+        demoName(cfg.demo) + (cfg.lang.empty() ? "" : "." + cfg.lang) + (cfg.cross ? ".cross" : "." + cfg.backend);
     if (presets.empty()) {
-        std::fprintf(stderr, "golden_test: no golden in %s — make one with: golden_test --demo %s --golden-dir %s --lang %s --update\n",
-                     cfg.goldenDir.c_str(), cfg.demo.c_str(), cfg.goldenDir.c_str(), cfg.lang.c_str());
+        std::fprintf(
+            stderr,
+            "golden_test: no golden in %s — make one with: golden_test --demo %s --golden-dir %s --lang %s --update\n",
+            cfg.goldenDir.c_str(), cfg.demo.c_str(), cfg.goldenDir.c_str(), cfg.lang.c_str());
         return 1;
     }
     for (const auto& p : presets)
@@ -185,15 +194,18 @@ int main(int argc, char** argv) {
                                     struct T : ::testing::Test {
                                         Config c;
                                         std::vector<std::string> presets;
-                                        T(Config c_, std::vector<std::string> p) : c(std::move(c_)), presets(std::move(p)) {}
+                                        T(Config c_, std::vector<std::string> p)
+                                            : c(std::move(c_)), presets(std::move(p)) {}
                                         void TestBody() override {
                                             EXPECT_FALSE(presets.empty()) << c.demo << " declares no preset";
                                             std::error_code ec;
                                             for (const auto& e : fs::directory_iterator(c.goldenDir, ec)) {
                                                 if (e.path().extension() != ".png") continue;
                                                 const std::string stem = e.path().stem().string();
-                                                EXPECT_NE(std::find(presets.begin(), presets.end(), stem), presets.end())
-                                                    << e.path() << " is not a preset of " << c.demo << " (stale golden?)";
+                                                EXPECT_NE(std::find(presets.begin(), presets.end(), stem),
+                                                          presets.end())
+                                                    << e.path() << " is not a preset of " << c.demo
+                                                    << " (stale golden?)";
                                             }
                                         }
                                     };

@@ -26,7 +26,8 @@ using namespace ms;
 
 namespace {
 std::string gHost, gBinDir;
-const std::vector<std::string> kChapters = {"homogeneous", "transforms", "projections", "rotations", "lighting", "shading"};
+const std::vector<std::string> kChapters = {"homogeneous", "transforms", "projections",
+                                            "rotations",   "lighting",   "shading"};
 
 struct TourStep {
     std::string id;
@@ -40,7 +41,9 @@ struct TourStep {
 // The tour's lines: "tour N: ID opened in X ms; context kept; GL objects N (...); RSS N kB".
 std::vector<TourStep> parseTour(const std::string& out) {
     std::vector<TourStep> steps;
-    const std::regex line(R"(tour (\d+): (\w+) (opened|NOT opened) in ([0-9.]+) ms; context (kept|NEW); GL objects (-?\d+) .*; RSS (-?\d+) kB)");
+    const std::regex line(
+        R"(tour (\d+): (\w+) (opened|NOT opened) in ([0-9.]+) ms; )"
+        R"(context (kept|NEW); GL objects (-?\d+) .*; RSS (-?\d+) kB)");
     std::istringstream in(out);
     std::string l;
     while (std::getline(in, l)) {
@@ -74,19 +77,23 @@ image::Image standalone(const std::string& dir, const std::string& id, const std
 }
 
 // Byte-identical, or within the render tests' tolerance (said which).
-void expectSamePicture(const std::string& dir, const std::string& what, const image::Image& hosted, const image::Image& expected) {
+void expectSamePicture(const std::string& dir, const std::string& what, const image::Image& hosted,
+                       const image::Image& expected) {
     ASSERT_GT(hosted.width, 0) << what;
     const image::CompareResult r = image::compare(hosted, expected);
     if (!r.pass) test::writeFailureReport(dir, what, hosted, expected, r);
     EXPECT_TRUE(r.pass) << what << ": the hosted picture differs from the standalone one (" << r.differing
                         << " pixels over tolerance, mean error " << r.meanAbsError << "); report in " << dir;
-    std::printf("  %-34s %s\n", what.c_str(), r.identical ? "byte-identical" : r.pass ? "within tolerance" : "DIFFERENT");
+    std::printf("  %-34s %s\n", what.c_str(),
+                r.identical ? "byte-identical"
+                : r.pass    ? "within tolerance"
+                            : "DIFFERENT");
 }
-
 
 // After a failure the error's banner (App::showError: white on dark red, over the top of the
 // scene, in offscreen pictures too) is shown; below it the picture is the chapter's as it was.
-void expectSameBelowTheBanner(const std::string& dir, const std::string& what, const image::Image& hosted, const image::Image& expected) {
+void expectSameBelowTheBanner(const std::string& dir, const std::string& what, const image::Image& hosted,
+                              const image::Image& expected) {
     ASSERT_GT(hosted.width, 0) << what;
     ASSERT_EQ(hosted.width, expected.width);
     ASSERT_EQ(hosted.height, expected.height);
@@ -129,8 +136,8 @@ TEST(Host, EveryChapterAfterASwitchIsItsStandalonePicture) {
     std::vector<std::string> tour;
     for (int round = 0; round < 3; ++round)
         for (size_t i = 1; i <= kChapters.size(); ++i) tour.push_back(kChapters[i % kChapters.size()]);
-    const auto r = test::runProcess({gHost, "--chapter", "homogeneous", "--offscreen", "--size", "640x360", "--tour", join(tour),
-                                     "--tour-dir", dir},
+    const auto r = test::runProcess({gHost, "--chapter", "homogeneous", "--offscreen", "--size", "640x360", "--tour",
+                                     join(tour), "--tour-dir", dir},
                                     env(dir), 300);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const std::vector<TourStep> steps = parseTour(r.out);
@@ -151,7 +158,8 @@ TEST(Host, EveryChapterAfterASwitchIsItsStandalonePicture) {
     expectSamePicture(dir, "00-homogeneous", image::readPng(dir + "/00-homogeneous.png"), expected["homogeneous"]);
     std::sort(times.begin(), times.end());
     std::printf("switch times (ms, egl/llvmpipe, 640x360): first visits include compiling the chapter's shaders\n");
-    for (size_t k = 0; k < steps.size(); ++k) std::printf("  %2zu %-12s %7.1f ms\n", k + 1, steps[k].id.c_str(), steps[k].ms);
+    for (size_t k = 0; k < steps.size(); ++k)
+        std::printf("  %2zu %-12s %7.1f ms\n", k + 1, steps[k].id.c_str(), steps[k].ms);
     std::printf("median %.1f ms, slowest %.1f ms\n", times[times.size() / 2], times.back());
 }
 
@@ -176,7 +184,8 @@ TEST(Host, AChapterComesBackWithItsPreset) {
     std::printf("%s\n", v.report.c_str());
     EXPECT_TRUE(v.pass) << v.failure;
     // And a chapter never visited opens in its default state, whatever the others did.
-    expectSamePicture(dir, "lighting, first visit", image::readPng(dir + "/02-lighting.png"), standalone(dir, "lighting"));
+    expectSamePicture(dir, "lighting, first visit", image::readPng(dir + "/02-lighting.png"),
+                      standalone(dir, "lighting"));
 }
 
 // 50 switches: the GL objects the process holds are the same each time it is back on the same
@@ -186,8 +195,8 @@ TEST(Host, FiftySwitchesLeakNoGlObjectsNorMemory) {
     const std::string dir = test::outputDir("host/leak");
     std::vector<std::string> tour;
     for (int k = 1; k <= 50; ++k) tour.push_back(kChapters[size_t(k) % kChapters.size()]);
-    const auto r = test::runProcess({gHost, "--chapter", "homogeneous", "--offscreen", "--size", "640x360", "--tour", join(tour)},
-                                    env(dir), 300);
+    const auto r = test::runProcess(
+        {gHost, "--chapter", "homogeneous", "--offscreen", "--size", "640x360", "--tour", join(tour)}, env(dir), 300);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const std::vector<TourStep> steps = parseTour(r.out);
     ASSERT_EQ(steps.size(), 50u) << r.out;
@@ -197,8 +206,9 @@ TEST(Host, FiftySwitchesLeakNoGlObjectsNorMemory) {
             << "GL objects on " << steps[k].id << " grew from " << steps[k].glObjects << " (switch " << k + 1 << ") to "
             << steps[k + 6].glObjects << " (switch " << k + 7 << ")";
     const long growthKb = steps.back().rssKb - steps[11].rssKb;
-    std::printf("GL objects on %s: %d at switch 12, %d at switch 48; RSS %ld kB at switch 12, %ld kB at switch 50 (%+ld kB)\n",
-                steps[11].id.c_str(), steps[11].glObjects, steps[47].glObjects, steps[11].rssKb, steps.back().rssKb, growthKb);
+    std::printf(
+        "GL objects on %s: %d at switch 12, %d at switch 48; RSS %ld kB at switch 12, %ld kB at switch 50 (%+ld kB)\n",
+        steps[11].id.c_str(), steps[11].glObjects, steps[47].glObjects, steps[11].rssKb, steps.back().rssKb, growthKb);
 #if defined(__SANITIZE_ADDRESS__)
     // Under ASan (./run sanitize) freed memory waits in its quarantine (256 MB), so RSS measures
     // nothing there; LeakSanitizer checks the process's leaks when it exits instead.
@@ -214,9 +224,10 @@ TEST(Host, FiftySwitchesLeakNoGlObjectsNorMemory) {
 TEST(Host, AChapterThatFailsLeavesTheCurrentOneRunning) {
     const std::string dir = test::outputDir("host/failing");
     const fs::path shaders = brokenTransformsShaders(dir);
-    const auto r = test::runProcess({gHost, "--chapter", "homogeneous", "--offscreen", "--size", "640x360", "--shader-dir",
-                                     shaders.string(), "--tour", "transforms,projections", "--tour-dir", dir},
-                                    env(dir), 300);
+    const auto r =
+        test::runProcess({gHost, "--chapter", "homogeneous", "--offscreen", "--size", "640x360", "--shader-dir",
+                          shaders.string(), "--tour", "transforms,projections", "--tour-dir", dir},
+                         env(dir), 300);
     ASSERT_EQ(r.exitCode, 0) << "a failing chapter ended the program: " << r.err;
     const std::vector<TourStep> steps = parseTour(r.out);
     ASSERT_EQ(steps.size(), 2u) << r.out;
@@ -224,7 +235,8 @@ TEST(Host, AChapterThatFailsLeavesTheCurrentOneRunning) {
     EXPECT_EQ(steps[0].id, "homogeneous") << "not back on the chapter that was shown";
     EXPECT_TRUE(steps[1].opened) << "the next chapter did not open after the failure";
     EXPECT_NE(r.err.find("cannot open chapter transforms: "), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("transforms.frag:"), std::string::npos) << "the error does not name the shader file: " << r.err;
+    EXPECT_NE(r.err.find("transforms.frag:"), std::string::npos)
+        << "the error does not name the shader file: " << r.err;
     EXPECT_NE(r.err.find("staying on homogeneous"), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     expectSameBelowTheBanner(dir, "homogeneous after the failure", image::readPng(dir + "/01-homogeneous.png"),
@@ -237,18 +249,19 @@ TEST(Host, ThenFallsBackOnTheChapterThatWasShown) {
     const std::string dir = test::outputDir("host/then");
     const fs::path shaders = brokenTransformsShaders(dir);
     const std::string fine = dir + "/fine.png", failed = dir + "/failed.png";
-    const auto ok = test::runProcess({gHost, "--chapter", "rotations", "--then", "shading", "--offscreen", "--size", "640x360",
-                                      "--screenshot", fine},
+    const auto ok = test::runProcess({gHost, "--chapter", "rotations", "--then", "shading", "--offscreen", "--size",
+                                      "640x360", "--screenshot", fine},
                                      env(dir), 120);
     ASSERT_EQ(ok.exitCode, 0) << ok.err;
     expectSamePicture(dir, "--then shading", image::readPng(fine), standalone(dir, "shading"));
-    const auto r = test::runProcess({gHost, "--chapter", "rotations", "--then", "transforms", "--offscreen", "--size", "640x360",
-                                     "--shader-dir", shaders.string(), "--screenshot", failed},
+    const auto r = test::runProcess({gHost, "--chapter", "rotations", "--then", "transforms", "--offscreen", "--size",
+                                     "640x360", "--shader-dir", shaders.string(), "--screenshot", failed},
                                     env(dir), 120);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.err.find("cannot open chapter transforms: "), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("transforms.frag:"), std::string::npos) << r.err;
-    expectSameBelowTheBanner(dir, "--then transforms (broken): rotations", image::readPng(failed), standalone(dir, "rotations"));
+    expectSameBelowTheBanner(dir, "--then transforms (broken): rotations", image::readPng(failed),
+                             standalone(dir, "rotations"));
 }
 
 // The host's own flags: one line naming what is wrong and what is allowed, exit 2.
@@ -259,7 +272,8 @@ TEST(Host, BadHostFlags) {
         std::string message;
     };
     const std::vector<Case> cases = {
-        {{"--chapter", "nope", "--offscreen"}, "unknown chapter 'nope' for --chapter: allowed homogeneous|transforms|projections|rotations|lighting|shading"},
+        {{"--chapter", "nope", "--offscreen"},
+         "unknown chapter 'nope' for --chapter: allowed homogeneous|transforms|projections|rotations|lighting|shading"},
         {{"--chapter", "lighting", "--offscreen", "--tour", "shading,nope@x"}, "unknown chapter 'nope@x' in --tour"},
         {{"--chapter", "lighting", "--backend", "window", "--tour", "shading"}, "--tour switches chapters offscreen"},
         {{"--chapter", "lighting", "--offscreen", "--tour-dir", dir}, "--tour-dir needs --tour"},

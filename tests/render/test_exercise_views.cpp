@@ -21,8 +21,16 @@ namespace {
 
 // A small picture, one frame: enough for every scene to show its geometry.
 ms::image::Image shot(const std::string& demo, const std::vector<std::string>& args, const std::string& png) {
-    std::vector<std::string> argv = {std::string(MATHSYNTH_BIN_DIR) + "/" + demo, "--backend", "egl", "--size", "320x200",
-                                     "--no-ui", "--time", "0", "--screenshot", png};
+    std::vector<std::string> argv = {std::string(MATHSYNTH_BIN_DIR) + "/" + demo,
+                                     "--backend",
+                                     "egl",
+                                     "--size",
+                                     "320x200",
+                                     "--no-ui",
+                                     "--time",
+                                     "0",
+                                     "--screenshot",
+                                     png};
     argv.insert(argv.end(), args.begin(), args.end());
     const ms::test::ProcessResult r = ms::test::runProcess(argv, {}, 60);
     EXPECT_EQ(r.exitCode, 0) << demo << " " << args.back() << ": " << r.err;
@@ -44,7 +52,8 @@ std::string preset(const ms::exercise::Exercise& ex) { return ms::math::coursePr
 
 TEST(ExerciseViews, EveryExerciseHasAPresetInTheCourseTable) {
     for (const ms::exercise::Exercise* ex : ms::exercise::all()) {
-        EXPECT_TRUE(ms::math::hasCourseEntry(ex->symbol)) << ex->id << ": no line in common/math/course.hpp for " << ex->symbol;
+        EXPECT_TRUE(ms::math::hasCourseEntry(ex->symbol))
+            << ex->id << ": no line in common/math/course.hpp for " << ex->symbol;
         EXPECT_FALSE(preset(*ex).empty()) << ex->id << ": its course line names no preset";
         EXPECT_FALSE(ex->mistakes.empty()) << ex->id;
     }
@@ -66,15 +75,16 @@ TEST_P(ExerciseView, AMistakeChangesTheSceneAndTheReferenceChangesNothing) {
     const std::string id = ex->id, demo = ex->demo, p = preset(*ex);
     SCOPED_TRACE(id + " on " + demo + " --preset " + p);
     const ms::image::Image plain = shot(demo, {"--preset", p}, dir + "/" + id + "-plain.png");
-    const ms::image::Image ref = shot(demo, {"--exercise", id, "--exercise-impl", "reference"}, dir + "/" + id + "-reference.png");
+    const ms::image::Image ref =
+        shot(demo, {"--exercise", id, "--exercise-impl", "reference"}, dir + "/" + id + "-reference.png");
     ASSERT_GT(plain.width, 0);
     EXPECT_EQ(differingPixels(plain, ref), 0) << "the reference plugged in must draw the plain run's picture: " << dir;
     // The first named mistake that shows (each exercise must have one).
     std::string shown;
     long changed = 0;
     for (const ms::exercise::Mistake& m : ex->mistakes) {
-        const ms::image::Image wrong =
-            shot(demo, {"--exercise", id, "--exercise-impl", std::string("mistake:") + m.id}, dir + "/" + id + "-" + m.id + ".png");
+        const ms::image::Image wrong = shot(demo, {"--exercise", id, "--exercise-impl", std::string("mistake:") + m.id},
+                                            dir + "/" + id + "-" + m.id + ".png");
         changed = differingPixels(ref, wrong);
         if (changed > 0) {
             shown = m.id;
@@ -83,8 +93,8 @@ TEST_P(ExerciseView, AMistakeChangesTheSceneAndTheReferenceChangesNothing) {
     }
     EXPECT_FALSE(shown.empty()) << "no named mistake of " << id << " changes the scene of " << demo << " --preset " << p
                                 << " (pictures in " << dir << ")";
-    std::printf("%s on %s --preset %s: mistake %s changes %ld px of the scene\n", id.c_str(), demo.c_str(), p.c_str(), shown.c_str(),
-                changed);
+    std::printf("%s on %s --preset %s: mistake %s changes %ld px of the scene\n", id.c_str(), demo.c_str(), p.c_str(),
+                shown.c_str(), changed);
 }
 
 INSTANTIATE_TEST_SUITE_P(Every, ExerciseView, testing::ValuesIn(exerciseIds()),
@@ -93,8 +103,8 @@ INSTANTIATE_TEST_SUITE_P(Every, ExerciseView, testing::ValuesIn(exerciseIds()),
 // Bad input: one line naming what was wrong and what is allowed, exit 2, no picture.
 TEST(ExerciseViews, ABadImplementationIsRefusedInOneLine) {
     const std::string bin = std::string(MATHSYNTH_BIN_DIR) + "/transforms";
-    const ms::test::ProcessResult unknown = ms::test::runProcess({bin, "--backend", "egl", "--size", "64x64", "--exercise", "compose",
-                                                                  "--exercise-impl", "mistake:nope"});
+    const ms::test::ProcessResult unknown = ms::test::runProcess(
+        {bin, "--backend", "egl", "--size", "64x64", "--exercise", "compose", "--exercise-impl", "mistake:nope"});
     EXPECT_EQ(unknown.exitCode, 2);
     EXPECT_NE(unknown.err.find("mistake:nope"), std::string::npos) << unknown.err;
     EXPECT_NE(unknown.err.find("mistake:reversed"), std::string::npos) << unknown.err;  // what is allowed

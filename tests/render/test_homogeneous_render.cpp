@@ -36,7 +36,8 @@ TEST(HomogeneousRender, GpuDivisionMatchesCppNormalisation) {
     const glm::vec4 a{2, 4, 6, 2};
     const glm::vec3 expected = math::toCartesian(a).point;
     ASSERT_EQ(expected, glm::vec3(1, 2, 3));
-    const image::Image img = render("seed", {"--set", "x_A=2", "--set", "y_A=4", "--set", "z_A=6", "--set", "w_A=2", "--set", "k=1"});
+    const image::Image img =
+        render("seed", {"--set", "x_A=2", "--set", "y_A=4", "--set", "z_A=6", "--set", "w_A=2", "--set", "k=1"});
     EXPECT_TRUE(test::pixelNear(img, pixelOf(expected), kGpuYellow, 3, 1));
 }
 
@@ -56,9 +57,9 @@ TEST(HomogeneousRender, NegativeWRepresentative) {
     const glm::vec3 expected = math::toCartesian(a).point;  // (3, 1, 2)
     for (const char* backend : {"egl", "osmesa"}) {
         if (std::string(backend) == "osmesa" && !MATHSYNTH_HAVE_OSMESA) continue;
-        const image::Image img = render(std::string("negw-") + backend,
-                                        {"--set", "x_A=-3", "--set", "y_A=-1", "--set", "z_A=-2", "--set", "w_A=-1", "--set", "k=1"},
-                                        backend);
+        const image::Image img = render(
+            std::string("negw-") + backend,
+            {"--set", "x_A=-3", "--set", "y_A=-1", "--set", "z_A=-2", "--set", "w_A=-1", "--set", "k=1"}, backend);
         EXPECT_TRUE(test::pixelNear(img, pixelOf(expected), kGpuYellow, 3, 1)) << backend;
     }
 }

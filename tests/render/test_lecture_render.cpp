@@ -33,7 +33,8 @@ long lightPixels(const image::Image& img, int x0, int y0, int x1, int y1, int le
 
 TEST(LectureRender, CaptionBandOverTheScene) {
     const std::string dir = test::outputDir("render/lecture");
-    const std::vector<std::string> common = {"--preset", "sum", "--no-ui", "--ui-scale", "1"};  // the band's layout at scale 1, not --lecture's automatic one
+    const std::vector<std::string> common = {"--preset", "sum", "--no-ui", "--ui-scale",
+                                             "1"};  // the band's layout at scale 1, not --lecture's automatic one
     const image::Image plain = test::renderDemo(kDemo, "egl", common, dir + "/plain.png", kSize);
     std::vector<std::string> lecture = common;
     lecture.push_back("--lecture");
@@ -57,11 +58,14 @@ TEST(LectureRender, CaptionBandOverTheScene) {
     }
     // The title and caption: light text in the band, where the plain render has little.
     const int bandTop = kSize.y / 2;
-    const long textShown = lightPixels(shown, int(kMargin + kPad), bandTop, kSize.x - int(kMargin + kPad), kSize.y, 200);
-    const long textPlain = lightPixels(plain, int(kMargin + kPad), bandTop, kSize.x - int(kMargin + kPad), kSize.y, 200);
+    const long textShown =
+        lightPixels(shown, int(kMargin + kPad), bandTop, kSize.x - int(kMargin + kPad), kSize.y, 200);
+    const long textPlain =
+        lightPixels(plain, int(kMargin + kPad), bandTop, kSize.x - int(kMargin + kPad), kSize.y, 200);
     EXPECT_GT(textShown, textPlain + 1500) << "no caption text in the band";
     // The step number ("7 / 10", grey) at the band's right end, on the title's line.
-    const long number = lightPixels(shown, kSize.x - int(kMargin + kPad) - 110, bandTop, kSize.x - int(kMargin + kPad), kSize.y, 150);
+    const long number =
+        lightPixels(shown, kSize.x - int(kMargin + kPad) - 110, bandTop, kSize.x - int(kMargin + kPad), kSize.y, 150);
     EXPECT_GT(number, 60) << "no step number at the right of the title";
 }
 
@@ -69,6 +73,7 @@ TEST(LectureRender, CaptionBandOverTheScene) {
 TEST(LectureRender, OffByDefault) {
     const std::string dir = test::outputDir("render/lecture");
     const image::Image a = test::renderDemo(kDemo, "egl", {"--preset", "sum", "--no-ui"}, dir + "/a.png", kSize);
-    const image::Image b = test::renderDemo(kDemo, "egl", {"--preset", "sum", "--no-ui", "--lecture"}, dir + "/b.png", kSize);
+    const image::Image b =
+        test::renderDemo(kDemo, "egl", {"--preset", "sum", "--no-ui", "--lecture"}, dir + "/b.png", kSize);
     EXPECT_NE(a.rgba, b.rgba);
 }

@@ -23,7 +23,9 @@ const std::string kDemo = std::string(MATHSYNTH_BIN_DIR) + "/lighting";
 constexpr glm::ivec2 kSize{1280, 720};
 const glm::vec3 kNormal{0.0f, 1.0f, 0.0f};  // the demo's plane: y = 0, normal +y, 3.2 wide
 
-std::string n3(const glm::vec3& v) { return std::to_string(v.x) + "," + std::to_string(v.y) + "," + std::to_string(v.z); }
+std::string n3(const glm::vec3& v) {
+    return std::to_string(v.x) + "," + std::to_string(v.y) + "," + std::to_string(v.z);
+}
 
 // The scene a test sets up: everything passed on the command line, so nothing relies on defaults.
 struct LitScene {
@@ -54,27 +56,69 @@ struct LitScene {
     std::vector<std::string> args() const {
         const char* types[] = {"point", "directional", "spot"};
         auto b = [](bool v) { return std::string(v ? "true" : "false"); };
-        std::vector<std::string> a = {"--no-ui", "--set", "object=plane", "--set", "show_light=false", "--set", "light_count=" + std::to_string(lightCount),
-            "--set", "C_a=" + n3(material.ambient), "--set", "C_d=" + n3(material.diffuse),
-            "--set", "C_s=" + n3(material.specular), "--set", "C_e=" + n3(material.emitted),
-            "--set", "alpha=" + std::to_string(material.shininess),
-            "--set", std::string("light1_type=") + types[int(light.type)],
-            "--set", "light1_position=" + n3(light.position), "--set", "light1_direction=" + n3(light.direction),
-            "--set", "light1_I_a=" + n3(light.ambient), "--set", "light1_I_d=" + n3(light.diffuse),
-            "--set", "light1_I_s=" + n3(light.specular), "--set", "light1_cutoff=" + std::to_string(light.spotCutoffDeg),
-            "--set", "light1_exponent=" + std::to_string(light.spotExponent),
-            "--set", "ambient=" + b(options.ambient), "--set", "diffuse=" + b(options.diffuse),
-            "--set", "specular=" + b(options.specular), "--set", "emitted=" + b(options.emitted),
-            "--set", "clamp_n_dot_d=" + b(options.clampNDotD), "--set", "specular_guard=" + b(options.specularBehindGuard),
-            "--set", std::string("specular_model=") + (options.specularModel == mm::SpecularModel::Phong ? "phong" : "blinn-phong"),
-            "--set", "camera_yaw=" + std::to_string(camera.yawDeg), "--set", "camera_pitch=" + std::to_string(camera.pitchDeg),
-            "--set", "camera_distance=" + std::to_string(camera.distance), "--set", "camera_target=" + n3(camera.target)};
+        std::vector<std::string> a = {"--no-ui",
+                                      "--set",
+                                      "object=plane",
+                                      "--set",
+                                      "show_light=false",
+                                      "--set",
+                                      "light_count=" + std::to_string(lightCount),
+                                      "--set",
+                                      "C_a=" + n3(material.ambient),
+                                      "--set",
+                                      "C_d=" + n3(material.diffuse),
+                                      "--set",
+                                      "C_s=" + n3(material.specular),
+                                      "--set",
+                                      "C_e=" + n3(material.emitted),
+                                      "--set",
+                                      "alpha=" + std::to_string(material.shininess),
+                                      "--set",
+                                      std::string("light1_type=") + types[int(light.type)],
+                                      "--set",
+                                      "light1_position=" + n3(light.position),
+                                      "--set",
+                                      "light1_direction=" + n3(light.direction),
+                                      "--set",
+                                      "light1_I_a=" + n3(light.ambient),
+                                      "--set",
+                                      "light1_I_d=" + n3(light.diffuse),
+                                      "--set",
+                                      "light1_I_s=" + n3(light.specular),
+                                      "--set",
+                                      "light1_cutoff=" + std::to_string(light.spotCutoffDeg),
+                                      "--set",
+                                      "light1_exponent=" + std::to_string(light.spotExponent),
+                                      "--set",
+                                      "ambient=" + b(options.ambient),
+                                      "--set",
+                                      "diffuse=" + b(options.diffuse),
+                                      "--set",
+                                      "specular=" + b(options.specular),
+                                      "--set",
+                                      "emitted=" + b(options.emitted),
+                                      "--set",
+                                      "clamp_n_dot_d=" + b(options.clampNDotD),
+                                      "--set",
+                                      "specular_guard=" + b(options.specularBehindGuard),
+                                      "--set",
+                                      std::string("specular_model=") +
+                                          (options.specularModel == mm::SpecularModel::Phong ? "phong" : "blinn-phong"),
+                                      "--set",
+                                      "camera_yaw=" + std::to_string(camera.yawDeg),
+                                      "--set",
+                                      "camera_pitch=" + std::to_string(camera.pitchDeg),
+                                      "--set",
+                                      "camera_distance=" + std::to_string(camera.distance),
+                                      "--set",
+                                      "camera_target=" + n3(camera.target)};
         return a;
     }
 
     // The plane point under a pixel's centre: the eye ray through it meets y = 0.
     glm::vec3 pointAt(glm::ivec2 px) const {
-        return pointAtNdc({(float(px.x) + 0.5f) / float(kSize.x) * 2.0f - 1.0f, 1.0f - (float(px.y) + 0.5f) / float(kSize.y) * 2.0f});
+        return pointAtNdc(
+            {(float(px.x) + 0.5f) / float(kSize.x) * 2.0f - 1.0f, 1.0f - (float(px.y) + 0.5f) / float(kSize.y) * 2.0f});
     }
     glm::vec3 pointAtNdc(glm::vec2 ndc) const {
         const glm::mat4 inv = glm::inverse(camera.projection(float(kSize.x) / float(kSize.y)) * camera.view());
@@ -104,7 +148,8 @@ image::Image render(const std::string& name, const LitScene& s, std::vector<std:
                     const std::string& backend = "egl") {
     std::vector<std::string> args = s.args();
     args.insert(args.end(), extra.begin(), extra.end());
-    return test::renderDemo(kDemo, backend, args, test::outputDir("render/lighting") + "/" + name + "." + backend + ".png", kSize);
+    return test::renderDemo(kDemo, backend, args,
+                            test::outputDir("render/lighting") + "/" + name + "." + backend + ".png", kSize);
 }
 
 // Pixels away from the quad's edges (it covers x, z in [-1.6, 1.6]; the view sees |z| < 1.66).
@@ -206,8 +251,17 @@ TEST(LightingRender, ProbeReadoutMatchesThePixel) {
     const LitScene s = only(true, true, true, false);
     for (const glm::ivec2 px : {glm::ivec2(640, 360), glm::ivec2(520, 250)}) {
         const std::string png = test::outputDir("render/lighting") + "/probe.png";
-        std::vector<std::string> argv = {kDemo, "--backend", "egl", "--size", "1280x720", "--time", "0", "--screenshot", png,
-                                         "--probe", std::to_string(px.x) + "," + std::to_string(px.y)};
+        std::vector<std::string> argv = {kDemo,
+                                         "--backend",
+                                         "egl",
+                                         "--size",
+                                         "1280x720",
+                                         "--time",
+                                         "0",
+                                         "--screenshot",
+                                         png,
+                                         "--probe",
+                                         std::to_string(px.x) + "," + std::to_string(px.y)};
         const auto a = s.args();
         argv.insert(argv.end(), a.begin(), a.end());
         const test::ProcessResult r = test::runProcess(argv);
@@ -215,8 +269,9 @@ TEST(LightingRender, ProbeReadoutMatchesThePixel) {
         glm::vec3 rendered(-1.0f), cpp(-1.0f);
         const auto at = r.out.find("rendered pixel = ");
         ASSERT_NE(at, std::string::npos) << r.out;
-        ASSERT_EQ(std::sscanf(r.out.c_str() + at, "rendered pixel = (%f, %f, %f)   (C++ above: (%f, %f, %f))", &rendered.x,
-                              &rendered.y, &rendered.z, &cpp.x, &cpp.y, &cpp.z), 6)
+        ASSERT_EQ(std::sscanf(r.out.c_str() + at, "rendered pixel = (%f, %f, %f)   (C++ above: (%f, %f, %f))",
+                              &rendered.x, &rendered.y, &rendered.z, &cpp.x, &cpp.y, &cpp.z),
+                  6)
             << r.out;
         // the readout's C++ value is the test's own computation (to the 2 decimals printed)
         const glm::vec3 expected = s.expectedAt(px).color;
@@ -299,14 +354,17 @@ LitScene belowTheSurface(bool clamp, bool guard) {
 glm::vec3 belowTheSurfaceColor(const LitScene& s, glm::ivec2 px) {
     const float h = std::sqrt(0.5f), nDotD = -h;
     const glm::vec3 p = s.pointAt(px);
-    if (std::max(std::fabs(p.x), std::fabs(p.z)) > 1.4f) ADD_FAILURE() << "probe (" << px.x << "," << px.y << ") off the quad";
+    if (std::max(std::fabs(p.x), std::fabs(p.z)) > 1.4f)
+        ADD_FAILURE() << "probe (" << px.x << "," << px.y << ") off the quad";
     const glm::vec3 v = glm::normalize(s.camera.eye() - p);
     const glm::vec3 r(h, -h, 0.0f);
     const glm::vec3 ambient = s.material.ambient * s.light.ambient;
     const glm::vec3 diffuse = s.material.diffuse * s.light.diffuse * (s.options.clampNDotD ? 0.0f : nDotD);
     const float vDotR = std::max(glm::dot(v, r), 0.0f);  // α = 1
-    const glm::vec3 specular = s.options.specularBehindGuard ? glm::vec3(0.0f) : s.material.specular * s.light.specular * vDotR;
-    const glm::vec3 sum = (s.options.ambient ? ambient : glm::vec3(0.0f)) + (s.options.diffuse ? diffuse : glm::vec3(0.0f)) +
+    const glm::vec3 specular =
+        s.options.specularBehindGuard ? glm::vec3(0.0f) : s.material.specular * s.light.specular * vDotR;
+    const glm::vec3 sum = (s.options.ambient ? ambient : glm::vec3(0.0f)) +
+                          (s.options.diffuse ? diffuse : glm::vec3(0.0f)) +
                           (s.options.specular ? specular : glm::vec3(0.0f));
     return glm::clamp(sum, 0.0f, 1.0f);
 }
@@ -345,10 +403,10 @@ TEST(LightingRender, EmittedAddedOnceWithTwoLights) {
     LitScene s = only(true, false, false, true);
     s.lightCount = 2;
     const glm::vec3 ia2{0.2f, 0.3f, 0.1f};
-    const image::Image img = render("emitted-two-lights", s,
-                                    {"--set", "light2_type=directional", "--set",
-                                     "light2_direction=0,-1,0", "--set", "light2_I_a=" + n3(ia2), "--set", "light2_I_d=0,0,0",
-                                     "--set", "light2_I_s=0,0,0"});
+    const image::Image img =
+        render("emitted-two-lights", s,
+               {"--set", "light2_type=directional", "--set", "light2_direction=0,-1,0", "--set",
+                "light2_I_a=" + n3(ia2), "--set", "light2_I_d=0,0,0", "--set", "light2_I_s=0,0,0"});
     const glm::vec3 want = s.material.emitted + s.material.ambient * s.light.ambient + s.material.ambient * ia2;
     for (const glm::ivec2 px : kProbes) EXPECT_TRUE(test::pixelNear(img, px, want, 3, 2));
 }

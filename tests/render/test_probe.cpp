@@ -34,9 +34,18 @@ struct Outcome {
 Outcome probeRun(const std::string& demo, const std::string& name, std::vector<std::string> args) {
     const std::string dir = ms::test::outputDir("render/probe");
     const std::string json = dir + "/" + demo + "-" + name + ".json";
-    std::vector<std::string> argv = {std::string(MATHSYNTH_BIN_DIR) + "/" + demo, "--backend", "egl", "--no-ui", "--size",
-                                     std::to_string(kSize.x) + "x" + std::to_string(kSize.y), "--time", "0", "--report", json,
-                                     "--screenshot", dir + "/" + demo + "-" + name + ".png"};
+    std::vector<std::string> argv = {std::string(MATHSYNTH_BIN_DIR) + "/" + demo,
+                                     "--backend",
+                                     "egl",
+                                     "--no-ui",
+                                     "--size",
+                                     std::to_string(kSize.x) + "x" + std::to_string(kSize.y),
+                                     "--time",
+                                     "0",
+                                     "--report",
+                                     json,
+                                     "--screenshot",
+                                     dir + "/" + demo + "-" + name + ".png"};
     argv.insert(argv.end(), args.begin(), args.end());
     Outcome r{ms::test::runProcess(argv), {}};
     EXPECT_EQ(r.process.exitCode, 0) << demo << ": " << r.process.err;
@@ -66,7 +75,8 @@ glm::ivec2 pixelAt(glm::vec2 fraction, glm::ivec2 origin, glm::ivec2 size) {
 // sphere, projects back onto that pixel, and its terms are common/math/lighting's.
 TEST(Probe, LightingTermsAtTheProbedPixel) {
     const glm::vec2 at(0.55f, 0.45f);
-    const Outcome set = probeRun("lighting", "set", {"--set", "probe=true", "--set", "probe_x=0.55", "--set", "probe_y=0.45"});
+    const Outcome set =
+        probeRun("lighting", "set", {"--set", "probe=true", "--set", "probe_x=0.55", "--set", "probe_y=0.45"});
     ASSERT_EQ(set.report.kind, Json::Kind::Object);
     const Json& pr = set.report["values"]["probe"];
     const glm::ivec2 px = pixelAt(at, {0, 0}, kSize);
@@ -74,7 +84,8 @@ TEST(Probe, LightingTermsAtTheProbedPixel) {
     EXPECT_EQ(int(pr["pixel"][1].num()), px.y);
     ASSERT_TRUE(pr["hit"].boolean);
     const glm::vec3 P = vec3(pr["P"]), n = vec3(pr["n"]);
-    EXPECT_NEAR(glm::length(P), 1.0f, 1e-2f) << "on the unit sphere (facets of π/16: 1 − cos²(π/32) ≈ 0.0096 inside one)";
+    EXPECT_NEAR(glm::length(P), 1.0f, 1e-2f)
+        << "on the unit sphere (facets of π/16: 1 − cos²(π/32) ≈ 0.0096 inside one)";
     EXPECT_TRUE(near3(pr["n"], glm::normalize(P), 2e-2f)) << "a sphere's normal is its radius";
     // P projects back to the probed pixel's centre: posClip = proj · view · P, then the viewport.
     const Json& cam = set.report["camera"];
@@ -143,14 +154,16 @@ TEST(Probe, ProjectionsPixelBackThroughP) {
     ASSERT_EQ(flag.report.kind, Json::Kind::Object);
     const Json& fp = flag.report["values"]["pixel_probe"];
     EXPECT_TRUE(near3(fp["p_eye"], vec3(pp["p_eye"]), 1e-6f));
-    EXPECT_NE(flag.process.out.find("pixel (" + std::to_string(px.x) + ", " + std::to_string(px.y) + ")"), std::string::npos);
+    EXPECT_NE(flag.process.out.find("pixel (" + std::to_string(px.x) + ", " + std::to_string(px.y) + ")"),
+              std::string::npos);
 }
 
 // Shading's triangle (the probed pane is the whole view): at the pixel probe_x/probe_y name,
 // λ' = (λ / w) / Σ (λj / wj), and the unlit Gouraud colour of a red, green, blue triangle is λ'
 // itself; --probe at that pixel reads the same.
 TEST(Probe, ShadingPerspectiveCorrectLambda) {
-    const Outcome base = probeRun("shading", "triangle", {"--preset", "triangle", "--set", "probe_x=0.45", "--set", "probe_y=0.62"});
+    const Outcome base =
+        probeRun("shading", "triangle", {"--preset", "triangle", "--set", "probe_x=0.45", "--set", "probe_y=0.62"});
     ASSERT_EQ(base.report.kind, Json::Kind::Object);
     const glm::ivec2 px = pixelAt({0.45f, 0.62f}, {0, 0}, kSize);
     EXPECT_EQ(base.report["values"]["probe"]["pixel"][0].num(), px.x);
@@ -175,9 +188,9 @@ TEST(Probe, ShadingMeshSceneHasNoProbe) {
     ASSERT_EQ(mesh.report.kind, Json::Kind::Object);
     EXPECT_FALSE(mesh.report["values"].has("probe"));
     EXPECT_TRUE(mesh.report["values"].has("largest_triangle"));
-    const ms::test::ProcessResult r = ms::test::runProcess({std::string(MATHSYNTH_BIN_DIR) + "/shading", "--backend", "egl",
-                                                            "--no-ui", "--size", "640x360", "--probe", "320,180", "--screenshot",
-                                                            ms::test::outputDir("render/probe") + "/shading-mesh.png"});
+    const ms::test::ProcessResult r = ms::test::runProcess(
+        {std::string(MATHSYNTH_BIN_DIR) + "/shading", "--backend", "egl", "--no-ui", "--size", "640x360", "--probe",
+         "320,180", "--screenshot", ms::test::outputDir("render/probe") + "/shading-mesh.png"});
     EXPECT_EQ(r.exitCode, 2) << r.err;
     EXPECT_NE(r.err.find("--set scene=triangle"), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -185,9 +198,9 @@ TEST(Probe, ShadingMeshSceneHasNoProbe) {
 
 // A --probe pixel outside the probed pane is refused with the pane's bounds.
 TEST(Probe, OutsideTheProbedPaneIsRefused) {
-    const ms::test::ProcessResult r = ms::test::runProcess({std::string(MATHSYNTH_BIN_DIR) + "/projections", "--backend", "egl",
-                                                            "--no-ui", "--size", "640x360", "--probe", "100,100", "--screenshot",
-                                                            ms::test::outputDir("render/probe") + "/outside.png"});
+    const ms::test::ProcessResult r = ms::test::runProcess(
+        {std::string(MATHSYNTH_BIN_DIR) + "/projections", "--backend", "egl", "--no-ui", "--size", "640x360", "--probe",
+         "100,100", "--screenshot", ms::test::outputDir("render/probe") + "/outside.png"});
     EXPECT_EQ(r.exitCode, 2) << r.err;
     EXPECT_NE(r.err.find("--probe 100,100"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("[320, 639]"), std::string::npos) << r.err;

@@ -50,7 +50,8 @@ image::Image render(const std::string& name, const std::vector<std::string>& arg
 // NDC of the image view -> framebuffer pixel (top-left origin).
 glm::ivec2 pixelOfNdc(glm::vec2 ndc) {
     const glm::ivec4 vp = kImageViewport;
-    return glm::ivec2(glm::round(glm::vec2(vp.x + (ndc.x * 0.5f + 0.5f) * vp.z, kSize.y - (vp.y + (ndc.y * 0.5f + 0.5f) * vp.w))));
+    return glm::ivec2(
+        glm::round(glm::vec2(vp.x + (ndc.x * 0.5f + 0.5f) * vp.z, kSize.y - (vp.y + (ndc.y * 0.5f + 0.5f) * vp.w))));
 }
 
 // Where the seed puts p: the (blended) seed matrix, divided by w, then the picture window
@@ -89,7 +90,8 @@ glm::vec3 groundInEye(const ViewSetup& s, float x, float z) {
 }
 
 glm::vec2 ndcOf(const ViewSetup& s, const glm::vec3& pEye) {
-    const mm::FlaggedMatrix m = mm::imageViewMatrix({s.f, glm::radians(s.fovyDeg), kImageAspect, s.zNear, s.zFar, s.orthoWidth, s.t()});
+    const mm::FlaggedMatrix m =
+        mm::imageViewMatrix({s.f, glm::radians(s.fovyDeg), kImageAspect, s.zNear, s.zFar, s.orthoWidth, s.t()});
     EXPECT_TRUE(m.ok());
     return glm::vec2(mm::projectPoint(m.matrix, pEye).posProjected);
 }
@@ -107,7 +109,8 @@ TEST(ProjectionsRender, ProbeLandsWhereTheSeedPerspectiveSays) {
     for (const ViewSetup& s : cases) {
         const image::Image img = render("probe-" + std::to_string(n++), s.args());
         EXPECT_TRUE(test::pixelNear(img, pixelOfNdc(seedNdc(s)), probeColorSeenFromEye(s), kSphereTolerance, 1))
-            << "f = " << s.f << ", fovy = " << s.fovyDeg << ", p = (" << s.probe.x << ", " << s.probe.y << ", " << s.probe.z << ")";
+            << "f = " << s.f << ", fovy = " << s.fovyDeg << ", p = (" << s.probe.x << ", " << s.probe.y << ", "
+            << s.probe.z << ")";
     }
 }
 
@@ -121,7 +124,8 @@ TEST(ProjectionsRender, ProbeLandsWhereTheBlendAndTheOrthographicSay) {
     ortho.probe = {-0.9f, 0.6f, 3.0f};  // above the ground once tilted (y_world = -0.2)
     for (const ViewSetup& s : {half, ortho}) {
         const image::Image img = render(std::string("blend-") + (s.orthographic ? "ortho" : "half"), s.args());
-        EXPECT_TRUE(test::pixelNear(img, pixelOfNdc(seedNdc(s)), probeColorSeenFromEye(s), kSphereTolerance, 1)) << "t = " << s.t();
+        EXPECT_TRUE(test::pixelNear(img, pixelOfNdc(seedNdc(s)), probeColorSeenFromEye(s), kSphereTolerance, 1))
+            << "t = " << s.t();
     }
 }
 
@@ -145,7 +149,8 @@ TEST(ProjectionsRender, DepthBufferHoldsThePerspectiveMapping) {
         const glm::vec3 pEye = groundInEye(s, -1.0f, z);
         const mm::Depth d = mm::depthPerspective(pEye.z, s.zNear, s.zFar);
         ASSERT_EQ(d.status, mm::ProjectionCase::Ok);
-        EXPECT_TRUE(test::pixelNear(img, pixelOfNdc(ndcOf(s, pEye)), glm::vec3(d.window), 3, 1)) << "ground at z = " << z;
+        EXPECT_TRUE(test::pixelNear(img, pixelOfNdc(ndcOf(s, pEye)), glm::vec3(d.window), 3, 1))
+            << "ground at z = " << z;
         EXPECT_GT(d.window, last);
         last = d.window;
     }
@@ -163,7 +168,8 @@ TEST(ProjectionsRender, DepthBufferIsLinearInOrthographic) {
         const glm::vec3 pEye = groundInEye(s, -1.0f, z);
         const mm::Depth d = mm::depthOrtho(pEye.z, s.zNear, s.zFar);
         ASSERT_EQ(d.status, mm::ProjectionCase::Ok);
-        EXPECT_TRUE(test::pixelNear(img, pixelOfNdc(ndcOf(s, pEye)), glm::vec3(d.window), 3, 1)) << "ground at z = " << z;
+        EXPECT_TRUE(test::pixelNear(img, pixelOfNdc(ndcOf(s, pEye)), glm::vec3(d.window), 3, 1))
+            << "ground at z = " << z;
     }
 }
 
@@ -171,7 +177,8 @@ TEST(ProjectionsRender, DepthBufferIsLinearInOrthographic) {
 TEST(ProjectionsRender, PointBehindTheEyeIsNotDrawn) {
     ViewSetup s;
     s.probe = {0.6f, 0.4f, -2.0f};
-    const mm::FlaggedMatrix m = mm::imageViewMatrix({s.f, glm::radians(s.fovyDeg), kImageAspect, s.zNear, s.zFar, s.orthoWidth, 0.0f});
+    const mm::FlaggedMatrix m =
+        mm::imageViewMatrix({s.f, glm::radians(s.fovyDeg), kImageAspect, s.zNear, s.zFar, s.orthoWidth, 0.0f});
     const mm::Projected q = mm::projectPoint(m.matrix, s.probe);
     ASSERT_EQ(q.status, mm::ProjectionCase::BehindEye);
     ASSERT_TRUE(q.divided);

@@ -27,8 +27,17 @@ double rad(double deg) { return deg * kPi / 180.0; }
 Json report(const std::string& demo, std::vector<std::string> args, const std::string& name) {
     const std::string dir = ms::test::outputDir("render/report");
     const std::string json = dir + "/" + demo + "-" + name + ".json";
-    std::vector<std::string> argv = {std::string(MATHSYNTH_BIN_DIR) + "/" + demo, "--backend", "egl", "--size", "640x360",
-                                     "--time", "0", "--report", json, "--screenshot", dir + "/" + demo + "-" + name + ".png"};
+    std::vector<std::string> argv = {std::string(MATHSYNTH_BIN_DIR) + "/" + demo,
+                                     "--backend",
+                                     "egl",
+                                     "--size",
+                                     "640x360",
+                                     "--time",
+                                     "0",
+                                     "--report",
+                                     json,
+                                     "--screenshot",
+                                     dir + "/" + demo + "-" + name + ".png"};
     argv.insert(argv.end(), args.begin(), args.end());
     const ms::test::ProcessResult r = ms::test::runProcess(argv);
     EXPECT_EQ(r.exitCode, 0) << demo << ": " << r.err;
@@ -41,15 +50,18 @@ glm::dvec3 vec3(const Json& j) { return {j[0].num(), j[1].num(), j[2].num()}; }
 glm::dvec4 vec4(const Json& j) { return {j[0].num(), j[1].num(), j[2].num(), j[3].num()}; }
 
 ::testing::AssertionResult near(const Json& j, const std::vector<double>& want, double tol) {
-    if (j.kind != Json::Kind::Array || j.items.size() != want.size()) return ::testing::AssertionFailure() << "not an array of " << want.size();
+    if (j.kind != Json::Kind::Array || j.items.size() != want.size())
+        return ::testing::AssertionFailure() << "not an array of " << want.size();
     for (size_t i = 0; i < want.size(); ++i)
         if (!(std::fabs(j[i].num() - want[i]) <= tol))
-            return ::testing::AssertionFailure() << "component " << i << ": expected " << want[i] << ", got " << j[i].num();
+            return ::testing::AssertionFailure()
+                   << "component " << i << ": expected " << want[i] << ", got " << j[i].num();
     return ::testing::AssertionSuccess();
 }
 // A matrix given by its rows.
 ::testing::AssertionResult nearRows(const Json& j, const std::vector<std::vector<double>>& rows, double tol) {
-    if (j.kind != Json::Kind::Array || j.items.size() != rows.size()) return ::testing::AssertionFailure() << "not " << rows.size() << " rows";
+    if (j.kind != Json::Kind::Array || j.items.size() != rows.size())
+        return ::testing::AssertionFailure() << "not " << rows.size() << " rows";
     for (size_t r = 0; r < rows.size(); ++r)
         if (auto res = near(j[r], rows[r], tol); !res) return res << " (row " << r << ")";
     return ::testing::AssertionSuccess();
@@ -67,9 +79,12 @@ void expectFrameworkKeys(const Json& r, const std::string& demo, const std::stri
     EXPECT_EQ(r["camera"]["view"].items.size(), 4u);
     EXPECT_EQ(r["values"].kind, Json::Kind::Object);
     // The camera's eye from its own spherical coordinates: target + d·(cos p·sin y, sin p, cos p·cos y).
-    const double y = rad(r["camera"]["yaw_deg"].num()), p = rad(r["camera"]["pitch_deg"].num()), d = r["camera"]["distance"].num();
+    const double y = rad(r["camera"]["yaw_deg"].num()), p = rad(r["camera"]["pitch_deg"].num()),
+                 d = r["camera"]["distance"].num();
     const glm::dvec3 t = vec3(r["camera"]["target"]);
-    EXPECT_TRUE(near(r["camera"]["eye"], {t.x + d * std::cos(p) * std::sin(y), t.y + d * std::sin(p), t.z + d * std::cos(p) * std::cos(y)}, 1e-4));
+    EXPECT_TRUE(near(r["camera"]["eye"],
+                     {t.x + d * std::cos(p) * std::sin(y), t.y + d * std::sin(p), t.z + d * std::cos(p) * std::cos(y)},
+                     1e-4));
 }
 
 }  // namespace
@@ -210,12 +225,15 @@ TEST(Report, ProjectionsPerspectiveProbe) {
 // The report is the same in both languages.
 TEST(Report, ProjectionsOpenGLNamesAndTheOldKey) {
     for (const char* lang : {"en", "fr"}) {
-        const Json r = report("projections", {"--preset", "perspective", "--lang", lang}, std::string("opengl-names-") + lang);
+        const Json r =
+            report("projections", {"--preset", "perspective", "--lang", lang}, std::string("opengl-names-") + lang);
         ASSERT_EQ(r.kind, Json::Kind::Object);
         const Json& gl = r["values"]["opengl"];
-        const double fovy = rad(r["params"]["fovy"].num()), near = r["params"]["near"].num(), far = r["params"]["far"].num();
+        const double fovy = rad(r["params"]["fovy"].num()), near = r["params"]["near"].num(),
+                     far = r["params"]["far"].num();
         EXPECT_NEAR(gl["cot_half_fovy"].num(), 1.0 / std::tan(fovy / 2), 1e-5) << lang;
-        EXPECT_NEAR(gl["focal_from_fovy"].num(), 1.0 / std::tan(fovy / 2), 1e-5) << "the old key stays readable, " << lang;
+        EXPECT_NEAR(gl["focal_from_fovy"].num(), 1.0 / std::tan(fovy / 2), 1e-5)
+            << "the old key stays readable, " << lang;
         // gluPerspective = glFrustum(−right, right, −top, top, near, far), top = near·tan(fovy/2), right = top·aspect.
         const Json& w = gl["frustum"];
         const double top = near * std::tan(fovy / 2), right = top * gl["image_aspect"].num();
@@ -255,9 +273,10 @@ TEST(Report, ProjectionsShortFocalDepthAndCases) {
 // the point of the eye's frame seen there, which must satisfy the projection's own relations.
 TEST(Report, ProjectionsPixelProbe) {
     const std::string dir = ms::test::outputDir("render/report");
-    const ms::test::ProcessResult p = ms::test::runProcess({std::string(MATHSYNTH_BIN_DIR) + "/projections", "--backend", "egl", "--size",
-                                                            "640x360", "--no-ui", "--preset", "perspective", "--probe", "420,340", "--report",
-                                                            dir + "/projections-pixel.json", "--screenshot", dir + "/projections-pixel.png"});
+    const ms::test::ProcessResult p =
+        ms::test::runProcess({std::string(MATHSYNTH_BIN_DIR) + "/projections", "--backend", "egl", "--size", "640x360",
+                              "--no-ui", "--preset", "perspective", "--probe", "420,340", "--report",
+                              dir + "/projections-pixel.json", "--screenshot", dir + "/projections-pixel.png"});
     ASSERT_EQ(p.exitCode, 0) << p.err;
     EXPECT_NE(p.out.find("pixel (420, 340)"), std::string::npos) << p.out;
     const Json r = ms::test::readJsonFile(dir + "/projections-pixel.json");
@@ -266,7 +285,8 @@ TEST(Report, ProjectionsPixelProbe) {
     // The image view is the right half: x from 320, 320 x 360 pixels; NDC of the pixel's centre.
     const double xNdc = (420.5 - 320) / 320 * 2 - 1, yNdc = 1 - 340.5 / 360 * 2, aspect = 320.0 / 360.0;
     EXPECT_TRUE(near(pp["pos_ndc"], {xNdc, yNdc, 2 * pp["depth"].num() - 1}, 1e-5));
-    // Seen from the eye (i to the left on screen, GL looks along −z): x_ndc = −(x/z)/(tan(fovy/2)·aspect), y_ndc = (y/z)/tan(fovy/2).
+    // Seen from the eye (i to the left on screen, GL looks along −z): x_ndc = −(x/z)/(tan(fovy/2)·aspect),
+    // y_ndc = (y/z)/tan(fovy/2).
     const glm::dvec3 q = vec3(pp["p_eye"]);
     const double tanHalf = std::tan(rad(60) / 2);
     EXPECT_NEAR(-(q.x / q.z) / (tanHalf * aspect), xNdc, 2e-3);
@@ -281,9 +301,15 @@ TEST(Report, ProjectionsPixelProbe) {
 
 // ---- 2 rotations ----------------------------------------------------------------------------
 namespace {
-glm::dmat3 rotZ(double a) { return glm::transpose(glm::dmat3(std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a), 0, 0, 0, 1)); }
-glm::dmat3 rotY(double a) { return glm::transpose(glm::dmat3(std::cos(a), 0, std::sin(a), 0, 1, 0, -std::sin(a), 0, std::cos(a))); }
-glm::dmat3 rotX(double a) { return glm::transpose(glm::dmat3(1, 0, 0, 0, std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a))); }
+glm::dmat3 rotZ(double a) {
+    return glm::transpose(glm::dmat3(std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a), 0, 0, 0, 1));
+}
+glm::dmat3 rotY(double a) {
+    return glm::transpose(glm::dmat3(std::cos(a), 0, std::sin(a), 0, 1, 0, -std::sin(a), 0, std::cos(a)));
+}
+glm::dmat3 rotX(double a) {
+    return glm::transpose(glm::dmat3(1, 0, 0, 0, std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a)));
+}
 std::vector<std::vector<double>> rowsOf(const glm::dmat3& m) {
     return {{m[0][0], m[1][0], m[2][0]}, {m[0][1], m[1][1], m[2][1]}, {m[0][2], m[1][2], m[2][2]}};
 }
@@ -318,7 +344,9 @@ TEST(Report, RotationsEulerAnglesInTheSlidesLetters) {
         {{}, {"γ", "β", "α"}, "R = R_k(γ)·R_j(β)·R_i(α)"},
         {{"--set", "convention=xyz"}, {"α", "β", "γ"}, "R = R_i(α)·R_j(β)·R_k(γ)"},
         {{"--set", "convention=zxz"}, {"γ", "α", "γ′"}, "R = R_k(γ)·R_i(α)·R_k(γ′)"},
-        {{"--set", "frame=extrinsic"}, {"γ", "β", "α"}, "R = R_i(α)·R_j(β)·R_k(γ)"},  // fixed axes: the product reversed
+        {{"--set", "frame=extrinsic"},
+         {"γ", "β", "α"},
+         "R = R_i(α)·R_j(β)·R_k(γ)"},  // fixed axes: the product reversed
     };
     int n = 0;
     for (const Want& want : wants)
@@ -329,7 +357,8 @@ TEST(Report, RotationsEulerAnglesInTheSlidesLetters) {
             ASSERT_EQ(r.kind, Json::Kind::Object);
             const Json& o = r["values"]["orientation"];
             ASSERT_EQ(o["euler_symbols"].items.size(), 3u);
-            for (size_t k = 0; k < 3; ++k) EXPECT_EQ(o["euler_symbols"][k].string, want.symbols[k]) << want.product << ", " << lang;
+            for (size_t k = 0; k < 3; ++k)
+                EXPECT_EQ(o["euler_symbols"][k].string, want.symbols[k]) << want.product << ", " << lang;
             EXPECT_EQ(o["euler_product"].string, want.product) << lang;
         }
 }
@@ -361,7 +390,8 @@ TEST(Report, RotationsInterpolatedOrientations) {
     const Json l = report("rotations", {"--preset", "long-path"}, "long-path");
     ASSERT_EQ(l.kind, Json::Kind::Object);
     EXPECT_FALSE(l["values"]["interpolation"]["flipped"].boolean);
-    EXPECT_TRUE(nearRows(l["values"]["interpolation"]["methods"]["slerp"]["matrix"], {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, 1e-5));
+    EXPECT_TRUE(
+        nearRows(l["values"]["interpolation"]["methods"]["slerp"]["matrix"], {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, 1e-5));
     // Element-wise lerp of I and R_z(90°) at t = 0.5: [.5 −.5 0; .5 .5 0; 0 0 1], det = 0.5.
     const Json m = report("rotations", {"--preset", "matrix-lerp"}, "matrix-lerp");
     ASSERT_EQ(m.kind, Json::Kind::Object);
@@ -395,7 +425,8 @@ TEST(Report, LightingProbeTermsFollowTheModel) {
     const glm::dvec3 ambient = Ca * Ia, diffuse = Cd * Id * std::max(nd, 0.0);  // C_af = C_a·I_a, C_df = C_d·I_d·(n•d)
     const glm::dvec3 refl = 2.0 * nd * n - d;                                      // r = 2·(n•d)·n − d
     const double vr = glm::dot(view, refl);
-    const glm::dvec3 specular = nd > 0 ? Cs * Is * std::pow(std::max(vr, 0.0), alpha) : glm::dvec3(0.0);  // C_sf = C_s·I_s·(v•r)^α
+    const glm::dvec3 specular =
+        nd > 0 ? Cs * Is * std::pow(std::max(vr, 0.0), alpha) : glm::dvec3(0.0);  // C_sf = C_s·I_s·(v•r)^α
     EXPECT_TRUE(near(t["C_af"], {ambient.x, ambient.y, ambient.z}, 1e-5));
     EXPECT_TRUE(near(t["C_df"], {diffuse.x, diffuse.y, diffuse.z}, 1e-4));
     EXPECT_TRUE(near(t["r"], {refl.x, refl.y, refl.z}, 1e-4));
@@ -404,15 +435,16 @@ TEST(Report, LightingProbeTermsFollowTheModel) {
     const glm::dvec3 cf = glm::clamp(ambient + diffuse + specular, 0.0, 1.0);
     EXPECT_TRUE(near(pr["C_f"], {cf.x, cf.y, cf.z}, 2e-3));
     EXPECT_TRUE(near(pr["rendered"], {cf.x, cf.y, cf.z}, 3.0 / 255.0 + 2e-3)) << "the pixel as drawn";
-    EXPECT_EQ(v["mesh"]["triangles"].num(), 2 * 32 * (16 - 1));  // the sphere: 32 segments, 16 rings, one triangle per polar cell
+    EXPECT_EQ(v["mesh"]["triangles"].num(),
+              2 * 32 * (16 - 1));  // the sphere: 32 segments, 16 rings, one triangle per polar cell
 }
 
 TEST(Report, LightingProbeFlag) {
     // --probe X,Y: the report carries the pixel and the same readout the command prints.
     const std::string dir = ms::test::outputDir("render/report");
-    const ms::test::ProcessResult p = ms::test::runProcess({std::string(MATHSYNTH_BIN_DIR) + "/lighting", "--backend", "egl", "--size", "640x360",
-                                                            "--no-ui", "--probe", "320,180", "--report", dir + "/lighting-flag.json",
-                                                            "--screenshot", dir + "/lighting-flag.png"});
+    const ms::test::ProcessResult p = ms::test::runProcess(
+        {std::string(MATHSYNTH_BIN_DIR) + "/lighting", "--backend", "egl", "--size", "640x360", "--no-ui", "--probe",
+         "320,180", "--report", dir + "/lighting-flag.json", "--screenshot", dir + "/lighting-flag.png"});
     ASSERT_EQ(p.exitCode, 0) << p.err;
     const Json r = ms::test::readJsonFile(dir + "/lighting-flag.json");
     EXPECT_TRUE(near(r["probe"]["pixel"], {320, 180}, 0));
@@ -435,21 +467,26 @@ TEST(Report, LightingPanelPrintsTheSlidesNotation) {
         std::vector<std::string> words;  // the slide's, as the panel must print them
     };
     const std::vector<Case> cases = {
-        {"en", {"Common properties (object and light source)", "Intrinsic to the objects", "Properties of the surrounding light",
-                "d direction of the light source", "light 1 (directional)"}},
-        {"fr", {"Propriétés communes (objet et source de lumière)", "Propriétés intrinsèques aux objets",
-                "Propriétés propres à la lumière environnante", "d direction de la source de lumière", "vecteurs normalisés",
-                "source 1 (directionnelle)"}},
+        {"en",
+         {"Common properties (object and light source)", "Intrinsic to the objects",
+          "Properties of the surrounding light", "d direction of the light source", "light 1 (directional)"}},
+        {"fr",
+         {"Propriétés communes (objet et source de lumière)", "Propriétés intrinsèques aux objets",
+          "Propriétés propres à la lumière environnante", "d direction de la source de lumière", "vecteurs normalisés",
+          "source 1 (directionnelle)"}},
     };
     for (const Case& c : cases) {
-        const Json r = report("lighting", {"--preset", "directional", "--lang", c.lang}, std::string("notation-") + c.lang);
+        const Json r =
+            report("lighting", {"--preset", "directional", "--lang", c.lang}, std::string("notation-") + c.lang);
         ASSERT_EQ(r.kind, Json::Kind::Object) << c.lang;
         const std::string panel = joined(r["values"]["panel_lines"]);
         std::vector<std::string> want = c.words;
-        for (const char* symbol : {"‖n‖ = ‖d‖ = ‖v‖ = 1", "C_af = C_a · I_a", "C_df = C_d · I_d · (n • d)", "C_sf = C_s · I_s · (v • r)^α",
-                                   "r = 2 · (n • d) n − d", "I_a = ", "I_d = ", "I_s = ", "d = −direction / ‖direction‖", "max(0, n • d)"})
+        for (const char* symbol :
+             {"‖n‖ = ‖d‖ = ‖v‖ = 1", "C_af = C_a · I_a", "C_df = C_d · I_d · (n • d)", "C_sf = C_s · I_s · (v • r)^α",
+              "r = 2 · (n • d) n − d", "I_a = ", "I_d = ", "I_s = ", "d = −direction / ‖direction‖", "max(0, n • d)"})
             want.push_back(symbol);
-        for (const std::string& w : want) EXPECT_NE(panel.find(w), std::string::npos) << c.lang << ": no «" << w << "» in\n" << panel;
+        for (const std::string& w : want)
+            EXPECT_NE(panel.find(w), std::string::npos) << c.lang << ": no «" << w << "» in\n" << panel;
         EXPECT_EQ(panel.find("(n.d)"), std::string::npos) << "a product written with '.'";
         // The light's parameters are labelled with the slide's « source » in French, never their raw names.
         EXPECT_EQ(panel.find("light1_"), std::string::npos) << panel;
@@ -463,12 +500,15 @@ TEST(Report, LightingListParamsSpeaksTheSlides) {
     const std::string bin = std::string(MATHSYNTH_BIN_DIR) + "/lighting";
     const ms::test::ProcessResult fr = ms::test::runProcess({bin, "--list-params", "--lang", "fr"});
     ASSERT_EQ(fr.exitCode, 0) << fr.err;
-    for (const char* w : {"source 1\u202f: type", "source 1\u202f: I_a", "source 4\u202f: I_s", "source 2\u202f: direction de la lumière (sens de propagation)",
-                          "d, vers la source, = −direction / ‖direction‖", "«\u202fcouleur intrinsèque de la lumière\u202f»"})
+    for (const char* w :
+         {"source 1\u202f: type", "source 1\u202f: I_a", "source 4\u202f: I_s",
+          "source 2\u202f: direction de la lumière (sens de propagation)",
+          "d, vers la source, = −direction / ‖direction‖", "«\u202fcouleur intrinsèque de la lumière\u202f»"})
         EXPECT_NE(fr.out.find(w), std::string::npos) << "no «" << w << "» in\n" << fr.out;
     const ms::test::ProcessResult en = ms::test::runProcess({bin, "--list-params", "--lang", "en"});
     ASSERT_EQ(en.exitCode, 0) << en.err;
-    for (const char* w : {"light 1: type", "light 3: I_d", "light 1: direction of the light (where it travels)", "d, towards the source, = −direction / ‖direction‖"})
+    for (const char* w : {"light 1: type", "light 3: I_d", "light 1: direction of the light (where it travels)",
+                          "d, towards the source, = −direction / ‖direction‖"})
         EXPECT_NE(en.out.find(w), std::string::npos) << "no «" << w << "» in\n" << en.out;
 }
 
@@ -495,16 +535,19 @@ TEST(Report, OldPresetsFilesStillLoad) {
     const std::string dir = ms::test::outputDir("render/report");
     {
         std::ofstream f(dir + "/old-lighting.presets");
-        f << "# written with the old parameter names\n[old sun]\nlight1_type=directional\nlight1_direction=-1,-2,-1\nlight1_I_a=0.5,0.5,0.5\n";
+        f << "# written with the old parameter names\n[old "
+             "sun]\nlight1_type=directional\nlight1_direction=-1,-2,-1\nlight1_I_a=0.5,0.5,0.5\n";
         std::ofstream g(dir + "/old-shading.presets");
         g << "[old light]\nlight_dir=0,-1,0\nC_d=0.5,0.5,0.5\n";
     }
-    const Json l = report("lighting", {"--presets", dir + "/old-lighting.presets", "--preset", "old sun"}, "old-presets");
+    const Json l =
+        report("lighting", {"--presets", dir + "/old-lighting.presets", "--preset", "old sun"}, "old-presets");
     ASSERT_EQ(l.kind, Json::Kind::Object);
     const double k = 1.0 / std::sqrt(6.0);
     EXPECT_TRUE(near(l["values"]["lights"][0]["d"], {k, 2 * k, k}, 1e-6));  // −(−1, −2, −1) / √6
     EXPECT_TRUE(near(l["values"]["lights"][0]["I_a"], {0.5, 0.5, 0.5}, 1e-6));
-    const Json s = report("shading", {"--presets", dir + "/old-shading.presets", "--preset", "old light"}, "old-presets");
+    const Json s =
+        report("shading", {"--presets", dir + "/old-shading.presets", "--preset", "old light"}, "old-presets");
     ASSERT_EQ(s.kind, Json::Kind::Object);
     EXPECT_TRUE(near(s["values"]["light"]["d"], {0, 1, 0}, 1e-6));
     EXPECT_TRUE(near(s["values"]["light"]["direction"], {0, -1, 0}, 1e-6));
@@ -514,9 +557,11 @@ TEST(Report, OldPresetsFilesStillLoad) {
 // is added, C_f = Σ_k (C_a·I_a,k + C_d·I_d,k·max(0, n•d_k) + C_s·I_s,k·max(0, v•r_k)^α), written
 // out here from the two lights' positions.
 TEST(Report, LightingTwoLightsSumTheirTerms) {
-    const Json r = report("lighting", {"--preset", "probe", "--set", "light_count=2", "--set", "light2_I_a=0.3,0.2,0.1", "--set",
-                                       "light2_position=2,2,3", "--set", "light2_I_d=0.5,0.5,0.5", "--set", "light2_I_s=0.4,0.4,0.4"},
-                          "two-lights");
+    const Json r =
+        report("lighting",
+               {"--preset", "probe", "--set", "light_count=2", "--set", "light2_I_a=0.3,0.2,0.1", "--set",
+                "light2_position=2,2,3", "--set", "light2_I_d=0.5,0.5,0.5", "--set", "light2_I_s=0.4,0.4,0.4"},
+               "two-lights");
     ASSERT_EQ(r.kind, Json::Kind::Object);
     const Json& pr = r["values"]["probe"];
     ASSERT_TRUE(pr["hit"].boolean);
@@ -573,7 +618,8 @@ TEST(Report, ShadingTriangleLambda) {
 TEST(Report, ShadingMeshTessellation) {
     // The sphere of `segments` S has S/2 rings R: (R + 1)(S + 1) vertices, 2·S·(R − 1) triangles.
     for (const int s : {16, 64}) {
-        const Json r = report("shading", {"--preset", s == 16 ? "three-modes" : "fine-mesh"}, "mesh" + std::to_string(s));
+        const Json r =
+            report("shading", {"--preset", s == 16 ? "three-modes" : "fine-mesh"}, "mesh" + std::to_string(s));
         ASSERT_EQ(r.kind, Json::Kind::Object);
         const Json& m = r["values"]["mesh"];
         const int rings = s / 2;
@@ -583,9 +629,12 @@ TEST(Report, ShadingMeshTessellation) {
         EXPECT_EQ(r["values"]["panels"].items.size(), 3u);
         // Flat: the mean of the three vertex colours.
         const Json& t = r["values"]["largest_triangle"];
-        const glm::dvec3 mean = (vec3(t["vertex_colors"][0]) + vec3(t["vertex_colors"][1]) + vec3(t["vertex_colors"][2])) / 3.0;
+        const glm::dvec3 mean =
+            (vec3(t["vertex_colors"][0]) + vec3(t["vertex_colors"][1]) + vec3(t["vertex_colors"][2])) / 3.0;
         EXPECT_TRUE(near(t["flat"], {mean.x, mean.y, mean.z}, 1e-5));
-        EXPECT_TRUE(near(t["provoking"], {t["vertex_colors"][2][0].num(), t["vertex_colors"][2][1].num(), t["vertex_colors"][2][2].num()}, 0));
+        EXPECT_TRUE(
+            near(t["provoking"],
+                 {t["vertex_colors"][2][0].num(), t["vertex_colors"][2][1].num(), t["vertex_colors"][2][2].num()}, 0));
     }
 }
 
@@ -615,7 +664,8 @@ TEST(Report, ShadingLightAndCost) {
     EXPECT_LT(phong["fragments"].num(), 640.0 * 360.0 / 3.0);
     // The same sphere from the same camera in each panel: the same fragments.
     EXPECT_EQ(cost["modes"]["gouraud"]["fragments"].num(), phong["fragments"].num());
-    EXPECT_FALSE(report("shading", {"--preset", "three-modes"}, "no-cost")["values"].has("cost")) << "counted only when asked";
+    EXPECT_FALSE(report("shading", {"--preset", "three-modes"}, "no-cost")["values"].has("cost"))
+        << "counted only when asked";
 }
 
 // Shading's panel quotes the slides: what Phong interpolates, since when graphics cards do it, and d.
@@ -623,14 +673,16 @@ TEST(Report, ShadingPanelQuotesTheSlides) {
     const Json fr = report("shading", {"--lang", "fr"}, "notation-fr");
     ASSERT_EQ(fr.kind, Json::Kind::Object);
     const std::string f = joined(fr["values"]["panel_lines"]);
-    for (const char* w : {"«\u202finterpolation des couleurs et des normales\u202f»", "«\u202fsur les cartes graphiques depuis 2003\u202f»",
-                          "«\u202fsur les cartes graphiques depuis 1999\u202f»", "«\u202fla couleur moyenne des 3 sommets\u202f»",
-                          "d = −direction / ‖direction‖", "max(0, n • d)", "C_a = "})
+    for (const char* w :
+         {"«\u202finterpolation des couleurs et des normales\u202f»",
+          "«\u202fsur les cartes graphiques depuis 2003\u202f»", "«\u202fsur les cartes graphiques depuis 1999\u202f»",
+          "«\u202fla couleur moyenne des 3 sommets\u202f»", "d = −direction / ‖direction‖", "max(0, n • d)", "C_a = "})
         EXPECT_NE(f.find(w), std::string::npos) << "no «" << w << "» in\n" << f;
     const Json en = report("shading", {"--lang", "en"}, "notation-en");
     ASSERT_EQ(en.kind, Json::Kind::Object);
     const std::string e = joined(en["values"]["panel_lines"]);
-    for (const char* w : {"(on graphics cards since 2003)", "(on graphics cards since 1999)", "« interpolation des couleurs et des normales »"})
+    for (const char* w : {"(on graphics cards since 2003)", "(on graphics cards since 1999)",
+                          "« interpolation des couleurs et des normales »"})
         EXPECT_NE(e.find(w), std::string::npos) << "no «" << w << "» in\n" << e;
 }
 
@@ -640,10 +692,13 @@ TEST(Report, ScreenshotMetadataHasTheCamera) {
     ASSERT_EQ(r.kind, Json::Kind::Object);
     EXPECT_EQ(r["preset"].kind, Json::Kind::Null);
     std::map<std::string, std::string> meta;
-    for (const auto& [k, v] : ms::image::readPngText(ms::test::outputDir("render/report") + "/homogeneous-default.png")) meta[k] = v;
+    for (const auto& [k, v] : ms::image::readPngText(ms::test::outputDir("render/report") + "/homogeneous-default.png"))
+        meta[k] = v;
     for (const char* key : {"fovy_deg", "near", "far", "aspect"}) {
         ASSERT_TRUE(meta.count(std::string("camera.") + key)) << key;
-        EXPECT_NEAR(std::stod(meta[std::string("camera.") + key]), r["camera"][key].num(), 1e-5 * std::fabs(r["camera"][key].num())) << key;
+        EXPECT_NEAR(std::stod(meta[std::string("camera.") + key]), r["camera"][key].num(),
+                    1e-5 * std::fabs(r["camera"][key].num()))
+            << key;
     }
     EXPECT_EQ(meta["camera.fovy_deg"], "45");
 }

@@ -31,7 +31,9 @@ glm::vec3 toGl(const glm::vec3& c) { return {c.x, c.z, -c.y}; }
 
 glm::ivec2 pixelOf(const glm::vec3& course) { return kCamera.pixelOf(toGl(course), kSize); }
 
-std::string vec(const glm::vec3& v) { return std::to_string(v.x) + "," + std::to_string(v.y) + "," + std::to_string(v.z); }
+std::string vec(const glm::vec3& v) {
+    return std::to_string(v.x) + "," + std::to_string(v.y) + "," + std::to_string(v.z);
+}
 float degToRad(float d) { return d * 3.14159265f / 180.0f; }
 
 image::Image render(const std::string& name, std::vector<std::string> args, const std::string& backend = "egl") {
@@ -47,8 +49,9 @@ image::Image render(const std::string& name, std::vector<std::string> args, cons
     const auto m = image::patchMedian(img, px.x, px.y, 1);
     const float r = float(m[0]), g = float(m[1]), b = float(m[2]);
     if (r > 60.0f && std::fabs(g / r - 0.8f) < 0.1f && b / r < 0.35f) return ::testing::AssertionSuccess();
-    return ::testing::AssertionFailure() << "pixel (" << px.x << ", " << px.y << "): expected the yellow nose (g/r 0.8, b/r 0.2), saw ("
-                                         << m[0] << ", " << m[1] << ", " << m[2] << ")";
+    return ::testing::AssertionFailure() << "pixel (" << px.x << ", " << px.y
+                                         << "): expected the yellow nose (g/r 0.8, b/r 0.2), saw (" << m[0] << ", "
+                                         << m[1] << ", " << m[2] << ")";
 }
 
 // The nose must face the camera for the probe to see it (not a property of the demo: of the test).
@@ -75,7 +78,9 @@ bool facesCamera(const glm::mat3& r) {
 // glm::mat3_cast for the quaternion; never the demo's own conversions.
 TEST(RotationsRender, NoseLandsWhereEachRepresentationSendsIt) {
     const glm::vec3 eulerDeg(-50, -20, 30);
-    auto rot = [](float deg, const glm::vec3& axis) { return glm::mat3(glm::rotate(glm::mat4(1.0f), glm::radians(deg), axis)); };
+    auto rot = [](float deg, const glm::vec3& axis) {
+        return glm::mat3(glm::rotate(glm::mat4(1.0f), glm::radians(deg), axis));
+    };
     const glm::vec3 kI(1, 0, 0), kJ(0, 1, 0), kK(0, 0, 1);
     // intrinsic Z-Y-X (yaw, pitch, roll): R = R_k(γ)·R_j(β)·R_i(α), the later rotations about the moved axes
     const glm::mat3 rEuler = rot(eulerDeg.x, kK) * rot(eulerDeg.y, kJ) * rot(eulerDeg.z, kI);
@@ -86,14 +91,16 @@ TEST(RotationsRender, NoseLandsWhereEachRepresentationSendsIt) {
     const AxisAngle aa{glm::normalize(glm::vec3(0.3f, 0.4f, -0.85f)), degToRad(60.0f)};
     const glm::mat3 rAxis = glm::mat3(glm::rotate(glm::mat4(1.0f), aa.angleRad, aa.axis));
     ASSERT_TRUE(facesCamera(rAxis));
-    const image::Image axis = render("nose-axis-angle", {"--set", "edit=axis_angle", "--set", "axis=" + vec(aa.axis), "--set",
-                                                         "angle_deg=60"});
+    const image::Image axis = render(
+        "nose-axis-angle", {"--set", "edit=axis_angle", "--set", "axis=" + vec(aa.axis), "--set", "angle_deg=60"});
     EXPECT_TRUE(noseAt(axis, pixelOf(rAxis * kNoseCentre)));
 
-    const glm::quat q = eulerToQuat(glm::radians(glm::vec3(-35, -10, -40)), {EulerSequence::XYZ, EulerFrame::Extrinsic});
+    const glm::quat q =
+        eulerToQuat(glm::radians(glm::vec3(-35, -10, -40)), {EulerSequence::XYZ, EulerFrame::Extrinsic});
     ASSERT_TRUE(facesCamera(glm::mat3_cast(q)));
-    const image::Image quat = render("nose-quaternion", {"--set", "edit=quaternion", "--set", "quat=" + std::to_string(q.w) + "," +
-                                                             std::to_string(q.x) + "," + std::to_string(q.y) + "," + std::to_string(q.z)});
+    const image::Image quat = render("nose-quaternion", {"--set", "edit=quaternion", "--set",
+                                                         "quat=" + std::to_string(q.w) + "," + std::to_string(q.x) +
+                                                             "," + std::to_string(q.y) + "," + std::to_string(q.z)});
     EXPECT_TRUE(noseAt(quat, pixelOf(glm::mat3_cast(q) * kNoseCentre)));
 
     // the matrix is typed in row by row: any rotation will do, here Z-X-Z Euler built with GLM
@@ -101,7 +108,8 @@ TEST(RotationsRender, NoseLandsWhereEachRepresentationSendsIt) {
     ASSERT_TRUE(facesCamera(rMat));
     std::vector<std::string> rows = {"--set", "edit=matrix"};
     for (int row = 0; row < 3; ++row)
-        rows.insert(rows.end(), {"--set", "matrix_row" + std::to_string(row + 1) + "=" + vec({rMat[0][row], rMat[1][row], rMat[2][row]})});
+        rows.insert(rows.end(), {"--set", "matrix_row" + std::to_string(row + 1) + "=" +
+                                              vec({rMat[0][row], rMat[1][row], rMat[2][row]})});
     const image::Image mat = render("nose-matrix", rows);
     EXPECT_TRUE(noseAt(mat, pixelOf(rMat * kNoseCentre)));
 
@@ -114,13 +122,16 @@ TEST(RotationsRender, NoseLandsWhereEachRepresentationSendsIt) {
 TEST(RotationsRender, QAndMinusQDrawTheSameBody) {
     const glm::quat q = quatNormalize(glm::quat(0.8f, 0.2f, -0.4f, -0.4f));
     auto arg = [](const glm::quat& v) {
-        return "quat=" + std::to_string(v.w) + "," + std::to_string(v.x) + "," + std::to_string(v.y) + "," + std::to_string(v.z);
+        return "quat=" + std::to_string(v.w) + "," + std::to_string(v.x) + "," + std::to_string(v.y) + "," +
+               std::to_string(v.z);
     };
     for (const char* backend : {"egl", "osmesa"}) {
         if (std::string(backend) == "osmesa" && !MATHSYNTH_HAVE_OSMESA) continue;
-        const image::Image plus = render(std::string("q-") + backend, {"--set", "edit=quaternion", "--set", arg(q)}, backend);
-        const image::Image minus = render(std::string("minus-q-") + backend,
-                                          {"--set", "edit=quaternion", "--set", arg(glm::quat(-q.w, -q.x, -q.y, -q.z))}, backend);
+        const image::Image plus =
+            render(std::string("q-") + backend, {"--set", "edit=quaternion", "--set", arg(q)}, backend);
+        const image::Image minus =
+            render(std::string("minus-q-") + backend,
+                   {"--set", "edit=quaternion", "--set", arg(glm::quat(-q.w, -q.x, -q.y, -q.z))}, backend);
         EXPECT_TRUE(same(plus, minus)) << backend;
     }
 }
@@ -133,7 +144,8 @@ TEST(RotationsRender, TwoEulerTripletsDrawTheSameBody) {
     const image::Image b = render("triplet-b", {"--set", "euler_deg=" + vec(alt)});
     EXPECT_TRUE(same(a, b));
     const image::Image ex = render("extrinsic", {"--set", "frame=extrinsic", "--set", "euler_deg=" + vec(e)});
-    const image::Image in = render("intrinsic-xyz", {"--set", "convention=xyz", "--set", "euler_deg=" + vec({e.z, e.y, e.x})});
+    const image::Image in =
+        render("intrinsic-xyz", {"--set", "convention=xyz", "--set", "euler_deg=" + vec({e.z, e.y, e.x})});
     EXPECT_FALSE(same(a, ex));  // the same numbers about the fixed axes: another rotation
     EXPECT_TRUE(same(ex, in));
 }

@@ -94,7 +94,8 @@ TEST(ShadingRender, FlatIsTheMeanOfTheThreeColoursEverywhere) {
 // Gouraud at the barycentre gives the mean; at λ it gives Σ λi·Ci with λ perspective-corrected.
 TEST(ShadingRender, GouraudPerspectiveCorrect) {
     const image::Image img = render("gouraud-perspective", {"--preset", "triangle"});
-    EXPECT_TRUE(test::pixelNear(img, pixelOf(glm::vec3(math::kThird)), math::flatMean(kColor[0], kColor[1], kColor[2])));
+    EXPECT_TRUE(
+        test::pixelNear(img, pixelOf(glm::vec3(math::kThird)), math::flatMean(kColor[0], kColor[1], kColor[2])));
     for (const glm::vec3& lambda3d : kInside) {
         const glm::ivec2 px = pixelOf(lambda3d);
         const math::Barycentric screen = screenLambda(px);
@@ -129,9 +130,19 @@ struct ProbeReadout {
     glm::vec3 expected{-1.0f}, rendered{-1.0f};
 };
 ProbeReadout probeRun(glm::ivec2 px, const std::vector<std::string>& extra, const std::string& name) {
-    std::vector<std::string> argv = {kDemo, "--offscreen", "--no-ui", "--preset", "triangle", "--set", "lambda_lines=false",
-                                     "--size", "1280x720", "--probe", std::to_string(px.x) + "," + std::to_string(px.y),
-                                     "--screenshot", test::outputDir("render/shading") + "/" + name + ".png"};
+    std::vector<std::string> argv = {kDemo,
+                                     "--offscreen",
+                                     "--no-ui",
+                                     "--preset",
+                                     "triangle",
+                                     "--set",
+                                     "lambda_lines=false",
+                                     "--size",
+                                     "1280x720",
+                                     "--probe",
+                                     std::to_string(px.x) + "," + std::to_string(px.y),
+                                     "--screenshot",
+                                     test::outputDir("render/shading") + "/" + name + ".png"};
     argv.insert(argv.end(), extra.begin(), extra.end());
     const test::ProcessResult r = test::runProcess(argv);
     EXPECT_EQ(r.exitCode, 0) << r.err;
@@ -168,9 +179,10 @@ TEST(ShadingRender, LitModesMatchTheirOwnRecipe) {
     const glm::ivec2 px = pixelOf({0.2f, 0.5f, 0.3f});
     const glm::vec3 lightDir{-0.5f, -0.6f, -1.0f}, cd{0.8f, 0.3f, 0.2f}, cs{0.8f, 0.8f, 0.8f};
     const float alpha = 8.0f;
-    const std::vector<std::string> setup = {"--set", "lit=true", "--set", "aim_highlight=false", "--set", "light_dir=-0.5,-0.6,-1",
-                                            "--set", "C_d=0.8,0.3,0.2", "--set", "C_s=0.8,0.8,0.8", "--set", "alpha=8",
-                                            "--set", "tilt_deg=60"};
+    const std::vector<std::string> setup = {
+        "--set", "lit=true",        "--set", "aim_highlight=false", "--set", "light_dir=-0.5,-0.6,-1",
+        "--set", "C_d=0.8,0.3,0.2", "--set", "C_s=0.8,0.8,0.8",     "--set", "alpha=8",
+        "--set", "tilt_deg=60"};
     // the triangle in the world: tilted by R about i; its normals R·(0, 0, 1)
     const glm::mat4 model = glm::rotate(glm::mat4(1.0f), -glm::radians(kTiltDeg), glm::vec3(1, 0, 0));
     const glm::vec3 eye(0.0f, 0.0f, 5.2f);  // the triangle presets' camera: yaw 0, pitch 0, distance 5.2

@@ -33,7 +33,9 @@ double channelLinear(int v) {
     const double c = v / 255.0;
     return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
 }
-double luminance(const std::uint8_t* p) { return 0.2126 * channelLinear(p[0]) + 0.7152 * channelLinear(p[1]) + 0.0722 * channelLinear(p[2]); }
+double luminance(const std::uint8_t* p) {
+    return 0.2126 * channelLinear(p[0]) + 0.7152 * channelLinear(p[1]) + 0.0722 * channelLinear(p[2]);
+}
 double contrast(const std::uint8_t* a, const std::uint8_t* b) {
     const double la = luminance(a), lb = luminance(b);
     return (std::max(la, lb) + 0.05) / (std::min(la, lb) + 0.05);
@@ -62,7 +64,8 @@ std::vector<Piece> measurePanel(const image::Image& img, int width) {
     std::map<std::uint32_t, int> counts;
     for (int y = 0; y < img.height; ++y)
         for (int x = x0; x <= x1; ++x) ++counts[key(img.at(x, y))];
-    const std::uint32_t bgKey = std::max_element(counts.begin(), counts.end(), [](auto& a, auto& b) { return a.second < b.second; })->first;
+    const std::uint32_t bgKey =
+        std::max_element(counts.begin(), counts.end(), [](auto& a, auto& b) { return a.second < b.second; })->first;
     const std::uint8_t bg[3] = {std::uint8_t(bgKey >> 16), std::uint8_t(bgKey >> 8), std::uint8_t(bgKey)};
     // Columns that are something else from top to bottom (the scrollbar of a panel taller than
     // the window) are left out: they would join every line into one band.
@@ -104,12 +107,15 @@ std::vector<Piece> measurePanel(const image::Image& img, int width) {
                         inkedPixels += inked(xx, yy);
                     }
                 if (inkedPixels >= 12) {
-                    const std::uint32_t uk = std::max_element(local.begin(), local.end(), [](auto& a, auto& b) { return a.second < b.second; })->first;
+                    const std::uint32_t uk = std::max_element(local.begin(), local.end(), [](auto& a, auto& b) {
+                                                 return a.second < b.second;
+                                             })->first;
                     const std::uint8_t under[3] = {std::uint8_t(uk >> 16), std::uint8_t(uk >> 8), std::uint8_t(uk)};
                     const std::uint8_t* best = img.at(x, y);
                     for (int yy = y; yy <= yEnd; ++yy)
                         for (int xx = x; xx <= xEnd; ++xx)
-                            if (column[size_t(xx)] && contrast(img.at(xx, yy), under) > contrast(best, under)) best = img.at(xx, yy);
+                            if (column[size_t(xx)] && contrast(img.at(xx, yy), under) > contrast(best, under))
+                                best = img.at(xx, yy);
                     pieces.push_back({x, xEnd, y, yEnd, contrast(best, under), rgb(best), rgb(under)});
                 }
                 x = xEnd + 1;
@@ -151,16 +157,18 @@ TEST_P(ThemeRender, PanelTextIsAtLeast7To1OnThePixels) {
     double worst = 1e9;
     for (const Piece& p : pieces) {
         worst = std::min(worst, p.ratio);
-        EXPECT_GE(p.ratio, kAaa) << c.demo << " in " << themeName << ": text at x " << p.x0 << "-" << p.x1 << ", y " << p.y0 << "-"
-                                 << p.y1 << ": ink " << p.ink << " on " << p.under << ", " << p.ratio << ":1 (" << png << ")";
+        EXPECT_GE(p.ratio, kAaa) << c.demo << " in " << themeName << ": text at x " << p.x0 << "-" << p.x1 << ", y "
+                                 << p.y0 << "-" << p.y1 << ": ink " << p.ink << " on " << p.under << ", " << p.ratio
+                                 << ":1 (" << png << ")";
     }
     std::printf("%s %s: %zu pieces of text, lowest contrast %.2f:1\n", c.demo, themeName, pieces.size(), worst);
 }
 
-INSTANTIATE_TEST_SUITE_P(Themes, ThemeRender,
-                         ::testing::Combine(::testing::Values(Case{"homogeneous", "seed-example"}, Case{"lighting", "default"}),
-                                            ::testing::Values("dark", "light", "contrast")),
-                         [](const auto& info) { return std::string(std::get<0>(info.param).demo) + "_" + std::get<1>(info.param); });
+INSTANTIATE_TEST_SUITE_P(
+    Themes, ThemeRender,
+    ::testing::Combine(::testing::Values(Case{"homogeneous", "seed-example"}, Case{"lighting", "default"}),
+                       ::testing::Values("dark", "light", "contrast")),
+    [](const auto& info) { return std::string(std::get<0>(info.param).demo) + "_" + std::get<1>(info.param); });
 
 // The theme is in the PNG like the language; --from opens it in that theme; --theme wins over it.
 TEST(ThemeRender, ScreenshotRecordsTheThemeAndFromReadsItBack) {

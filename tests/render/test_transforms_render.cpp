@@ -49,7 +49,8 @@ glm::vec3 faceColor(const glm::vec3& n) {
 
 // transforms.frag: ambient 0.4·C plus two-sided diffuse 0.6·C·|n·d|, n the transformed normal.
 glm::vec3 shaded(const glm::vec3& color, const glm::mat4& m, const glm::vec3& normal) {
-    const glm::vec3 n = glm::normalize(glm::transpose(glm::inverse(glm::mat3(m))) * normal);  // oracle: inverse transpose
+    const glm::vec3 n =
+        glm::normalize(glm::transpose(glm::inverse(glm::mat3(m))) * normal);  // oracle: inverse transpose
     return color * (0.4f + 0.6f * std::fabs(glm::dot(n, kLightDir)));
 }
 
@@ -69,7 +70,8 @@ TEST(TransformsRender, TranslatedFaceLandsAtTp) {
                                          "--set", "t_y=0.5", "--set", "t_z=-0.5"},
                                         backend);
         EXPECT_TRUE(test::pixelNear(img, pixelOf(transformed(m, p)), want)) << backend;
-        EXPECT_FALSE(test::pixelNear(img, pixelOf(p), want, 12)) << backend << ": the F should have left its original place";
+        EXPECT_FALSE(test::pixelNear(img, pixelOf(p), want, 12))
+            << backend << ": the F should have left its original place";
     }
 }
 
@@ -78,8 +80,9 @@ TEST(TransformsRender, TranslatedFaceLandsAtTp) {
 TEST(TransformsRender, RotatedDilatedFaceHasTheTransformedNormal) {
     const glm::mat4 m = math::compose({math::rotationStep(math::Axis::K, 30.0f), math::scaleStep({1.2f, 0.8f, 1.0f})});
     const glm::vec3 p{1.4f, 1.8f, 0.2f};  // centre of the top bar's +x end face
-    const image::Image img = render("rk-h", {"--set", "step1=Rk", "--set", "step2=H", "--set", "step3=-", "--set", "gamma=30",
-                                             "--set", "uniform=false", "--set", "h_x=1.2", "--set", "h_y=0.8", "--set", "h_z=1"});
+    const image::Image img =
+        render("rk-h", {"--set", "step1=Rk", "--set", "step2=H", "--set", "step3=-", "--set", "gamma=30", "--set",
+                        "uniform=false", "--set", "h_x=1.2", "--set", "h_y=0.8", "--set", "h_z=1"});
     const glm::vec3 want = shaded(faceColor({1, 0, 0}), m, {1, 0, 0});
     EXPECT_TRUE(test::pixelNear(img, pixelOf(transformed(m, p)), want, 3, 1));
 }
@@ -104,8 +107,8 @@ TEST(TransformsRender, DilatedRotatedNormalUsesTheInverseTranspose) {
     ASSERT_GT(glm::length(want - wrong), 0.1f) << "the probe must tell M^-T·n from M·n";
     for (const char* backend : {"egl", "osmesa"}) {
         if (std::string(backend) == "osmesa" && !MATHSYNTH_HAVE_OSMESA) continue;
-        const image::Image img = test::renderDemo(kDemo, backend, args,
-                                                  test::outputDir("render/transforms") + "/normal-" + backend + ".png", kSize);
+        const image::Image img = test::renderDemo(
+            kDemo, backend, args, test::outputDir("render/transforms") + "/normal-" + backend + ".png", kSize);
         EXPECT_TRUE(test::pixelNear(img, top.pixelOf(transformed(m, p), kSize), want, 3, 1)) << backend;
     }
 }
@@ -116,8 +119,8 @@ TEST(TransformsRender, MirrorSendsTheTopBarToTheOtherSide) {
     const glm::mat4 m = math::homothety({-1.0f, 1.0f, 1.0f});
     ASSERT_TRUE(math::classifyScale({-1.0f, 1.0f, 1.0f}).mirror);
     const glm::vec3 p{1.1f, 1.8f, 0.4f};  // on the top bar's front face
-    const image::Image img = render("mirror", {"--set", "step1=H", "--set", "step2=-", "--set", "step3=-", "--set", "uniform=false",
-                                               "--set", "h_x=-1", "--set", "h_y=1", "--set", "h_z=1"});
+    const image::Image img = render("mirror", {"--set", "step1=H", "--set", "step2=-", "--set", "step3=-", "--set",
+                                               "uniform=false", "--set", "h_x=-1", "--set", "h_y=1", "--set", "h_z=1"});
     const glm::vec3 want = shaded(faceColor({0, 0, 1}), m, {0, 0, 1});
     EXPECT_TRUE(test::pixelNear(img, pixelOf(transformed(m, p)), want));
     EXPECT_FALSE(test::pixelNear(img, pixelOf(p), want, 12)) << "the unmirrored top bar is still drawn";
@@ -127,16 +130,17 @@ TEST(TransformsRender, MirrorSendsTheTopBarToTheOtherSide) {
 // It is a head-lit gizmo sphere (gizmo.frag: 0.35 + 0.65·|n_z| in view space); on the ray
 // through its centre the visible normal points back along that ray.
 TEST(TransformsRender, ProbeMarkerLandsAtQ) {
-    const std::vector<math::Step> steps = {math::translationStep({1.5f, 0.0f, 0.5f}), math::rotationStep(math::Axis::K, 30.0f),
-                                           math::scaleStep(glm::vec3(1.2f))};
+    const std::vector<math::Step> steps = {math::translationStep({1.5f, 0.0f, 0.5f}),
+                                           math::rotationStep(math::Axis::K, 30.0f), math::scaleStep(glm::vec3(1.2f))};
     const glm::vec3 p{1.4f, 2.0f, 0.4f};
     const std::vector<glm::vec4> trace = math::applyStepByStep(steps, glm::vec4(p, 1.0f));
     const glm::vec3 q(trace.back());
     const glm::vec3 viaProduct = transformed(math::compose(steps), p);
     ASSERT_LT(glm::length(q - viaProduct), 1e-5f);
-    const image::Image img = render("probe", {"--set", "step1=T", "--set", "step2=Rk", "--set", "step3=H", "--set", "t_x=1.5",
-                                              "--set", "t_y=0", "--set", "t_z=0.5", "--set", "gamma=30", "--set", "uniform=true",
-                                              "--set", "h_x=1.2", "--set", "p=1.4,2,0.4"});
+    const image::Image img =
+        render("probe", {"--set",   "step1=T",      "--set", "step2=Rk", "--set",   "step3=H",    "--set",
+                         "t_x=1.5", "--set",        "t_y=0", "--set",    "t_z=0.5", "--set",      "gamma=30",
+                         "--set",   "uniform=true", "--set", "h_x=1.2",  "--set",   "p=1.4,2,0.4"});
     const glm::vec3 centreView(kCamera.camera().view() * glm::vec4(q, 1.0f));
     const float facing = std::fabs(centreView.z) / glm::length(centreView);
     EXPECT_TRUE(test::pixelNear(img, pixelOf(q), kColorQ * (0.35f + 0.65f * facing), 3, 1));
@@ -144,12 +148,14 @@ TEST(TransformsRender, ProbeMarkerLandsAtQ) {
 
 // Reordering the same steps moves the F: T·R_k differs from R_k·T at a probed face point.
 TEST(TransformsRender, OrderOfTheStepsMovesTheObject) {
-    const std::vector<math::Step> tr = {math::translationStep({2.0f, 0.0f, 0.0f}), math::rotationStep(math::Axis::K, 90.0f)};
+    const std::vector<math::Step> tr = {math::translationStep({2.0f, 0.0f, 0.0f}),
+                                        math::rotationStep(math::Axis::K, 90.0f)};
     const glm::vec3 p{0.2f, 0.6f, 0.4f};  // stem, front face
     const std::vector<std::string> values = {"--set", "t_x=2", "--set", "t_y=0", "--set", "t_z=0", "--set", "gamma=90"};
     for (const auto& steps : {tr, math::reversed(tr)}) {
         const bool translateFirst = steps.front().kind == math::StepKind::Translation;
-        std::vector<std::string> args = {"--set", translateFirst ? "step1=T" : "step1=Rk", "--set", translateFirst ? "step2=Rk" : "step2=T",
+        std::vector<std::string> args = {"--set", translateFirst ? "step1=T" : "step1=Rk",
+                                         "--set", translateFirst ? "step2=Rk" : "step2=T",
                                          "--set", "step3=-"};
         args.insert(args.end(), values.begin(), values.end());
         const glm::mat4 m = math::compose(steps);

@@ -31,8 +31,8 @@ struct Layout {
 };
 
 Layout renderFrench(const std::string& demo, std::vector<std::string> args, const std::string& png) {
-    std::vector<std::string> argv = {bin(demo), "--backend", "egl", "--size", "1920x1080", "--time", "0", "--lang", "fr",
-                                     "--lecture", "--verbose", "--screenshot", png};
+    std::vector<std::string> argv = {bin(demo), "--backend", "egl",       "--size",    "1920x1080",    "--time", "0",
+                                     "--lang",  "fr",        "--lecture", "--verbose", "--screenshot", png};
     argv.insert(argv.end(), args.begin(), args.end());
     const test::ProcessResult r = test::runProcess(argv);
     EXPECT_EQ(r.exitCode, 0) << demo << ": " << r.err;
@@ -103,7 +103,8 @@ TEST(UiScaleRender, LectureCapitalsTwoPercentOfTheHeight) {
     const Layout lecture = renderFrench("homogeneous", {}, dir + "/auto.png");
     EXPECT_FLOAT_EQ(lecture.scale, 2.25f);
     const int cap = firstGlyphHeight(image::readPng(dir + "/auto.png"), lecture.panelPx);
-    EXPECT_GE(cap, 0.02 * kHall.y) << "capitals " << cap << " px in a " << kHall.y << "-px picture (see " << dir << "/auto.png)";
+    EXPECT_GE(cap, 0.02 * kHall.y) << "capitals " << cap << " px in a " << kHall.y << "-px picture (see " << dir
+                                   << "/auto.png)";
     EXPECT_NEAR(cap, 2.25f * 16.0f * kCapPerPx, 1.5f);
     EXPECT_LE(lecture.panelPx, kHall.x / 2) << "the scene keeps half the width";
     EXPECT_EQ(lecture.pastEdgePx, 0);
@@ -119,10 +120,11 @@ TEST_P(UiScaleLayout, NothingClippedFrom1xTo3x) {
     int lastPanel = 0;
     for (const char* scale : {"1", "2", "3"}) {
         std::vector<std::string> args = {"--ui-scale", scale};
-        if (demo == "lighting") args.insert(args.end(), {"--preset", "four-lights"});  // the most widgets: spots' directions
+        if (demo == "lighting")
+            args.insert(args.end(), {"--preset", "four-lights"});  // the most widgets: spots' directions
         const Layout l = renderFrench(demo, args, dir + "/" + scale + "x.png");
-        EXPECT_EQ(l.pastEdgePx, 0) << demo << " at " << scale << "x: an item runs " << l.pastEdgePx << " px past the panel's edge (see "
-                                   << dir << "/" << scale << "x.png)";
+        EXPECT_EQ(l.pastEdgePx, 0) << demo << " at " << scale << "x: an item runs " << l.pastEdgePx
+                                   << " px past the panel's edge (see " << dir << "/" << scale << "x.png)";
         EXPECT_LE(l.panelPx, kHall.x / 2) << scale << "x";
         EXPECT_GE(l.panelPx, lastPanel) << "the panel widens with the scale";
         lastPanel = l.panelPx;
@@ -130,7 +132,8 @@ TEST_P(UiScaleLayout, NothingClippedFrom1xTo3x) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Chapters, UiScaleLayout,
-                         ::testing::Values("homogeneous", "transforms", "projections", "rotations", "lighting", "shading"));
+                         ::testing::Values("homogeneous", "transforms", "projections", "rotations", "lighting",
+                                           "shading"));
 
 // At 3x the caption band (the rows --lecture changes in the scene) stays under a third of the height.
 TEST(UiScaleRender, CaptionBandUnderAThirdAt3x) {

@@ -22,7 +22,8 @@ std::vector<unsigned char> readBytes(const std::string& path) {
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-std::vector<FontMutant> fontMutants(const std::vector<unsigned char>& font, int truncations, int flips, std::uint32_t seed) {
+std::vector<FontMutant> fontMutants(const std::vector<unsigned char>& font, int truncations, int flips,
+                                    std::uint32_t seed) {
     std::mt19937 rng(seed);
     const size_t numTables = size_t(font[4]) << 8 | font[5];
     std::vector<Span> tables, small;
@@ -44,7 +45,8 @@ std::vector<FontMutant> fontMutants(const std::vector<unsigned char>& font, int 
     while (int(cuts.size()) < truncations) cuts.push_back(anyLength(rng));
     cuts.resize(size_t(std::min<int>(truncations, int(cuts.size()))));
     for (const size_t n : cuts)
-        out.push_back({"truncated-at-" + std::to_string(n), std::vector<unsigned char>(font.begin(), font.begin() + long(n))});
+        out.push_back(
+            {"truncated-at-" + std::to_string(n), std::vector<unsigned char>(font.begin(), font.begin() + long(n))});
     // Bit flips.
     std::uniform_int_distribution<int> bits(1, 4), bit(0, 7);
     for (int k = 0; k < flips; ++k) {
@@ -57,7 +59,8 @@ std::vector<FontMutant> fontMutants(const std::vector<unsigned char>& font, int 
         for (int b = 0; b < n; ++b) {
             size_t at = 0;
             if (kind == 0) at = std::uniform_int_distribution<size_t>(0, 12 + 16 * numTables - 1)(rng);
-            else if (kind == 1) at = s.begin + std::uniform_int_distribution<size_t>(0, std::min<size_t>(s.length, 4096) - 1)(rng);
+            else if (kind == 1)
+                at = s.begin + std::uniform_int_distribution<size_t>(0, std::min<size_t>(s.length, 4096) - 1)(rng);
             else at = std::uniform_int_distribution<size_t>(0, font.size() - 1)(rng);
             m.bytes[at] ^= (unsigned char)(1u << bit(rng));
         }

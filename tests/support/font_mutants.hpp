@@ -17,6 +17,7 @@ struct FontMutant {
 };
 
 std::vector<unsigned char> readBytes(const std::string& path);
-std::vector<FontMutant> fontMutants(const std::vector<unsigned char>& font, int truncations, int flips, std::uint32_t seed);
+std::vector<FontMutant> fontMutants(const std::vector<unsigned char>& font, int truncations, int flips,
+                                    std::uint32_t seed);
 
 }  // namespace ms::test

@@ -65,7 +65,8 @@ std::string hex(std::uint32_t rgb) {
 }  // namespace
 
 GoldenVerdict compareGolden(const image::Image& actual, const image::Image& expected,
-                            const std::map<std::string, std::string>& meta, const std::map<std::string, std::string>& renderer) {
+                            const std::map<std::string, std::string>& meta,
+                            const std::map<std::string, std::string>& renderer) {
     GoldenVerdict v;
     v.whole = image::compare(actual, expected);
     std::ostringstream report, why;
@@ -97,12 +98,13 @@ GoldenVerdict compareGolden(const image::Image& actual, const image::Image& expe
         const image::Image a = crop(actual, panelRect), e = crop(expected, panelRect);
         const std::uint32_t bgA = dominantColour(a), bgE = dominantColour(e);
         const double inkA = fractionNot(a, bgA), inkE = fractionNot(e, bgE);
-        const image::CompareResult edge =
-            image::compare(crop(actual, {panelPx - 1, 0, 1, actual.height}), crop(expected, {panelPx - 1, 0, 1, actual.height}));
-        report << "; panel x<" << panelPx << ": NOT compared strictly (ImGui " << imguiHere << " here, golden made with ImGui "
-               << imguiGolden << "); strict rule would give: " << panel.summary() << "; compared instead: background "
-               << hex(bgA) << " vs " << hex(bgE) << ", edge column " << (edge.pass ? "matches" : "differs") << ", text covers "
-               << int(inkA * 1000.0 + 0.5) / 10.0 << "% vs " << int(inkE * 1000.0 + 0.5) / 10.0 << "%";
+        const image::CompareResult edge = image::compare(crop(actual, {panelPx - 1, 0, 1, actual.height}),
+                                                         crop(expected, {panelPx - 1, 0, 1, actual.height}));
+        report << "; panel x<" << panelPx << ": NOT compared strictly (ImGui " << imguiHere
+               << " here, golden made with ImGui " << imguiGolden << "); strict rule would give: " << panel.summary()
+               << "; compared instead: background " << hex(bgA) << " vs " << hex(bgE) << ", edge column "
+               << (edge.pass ? "matches" : "differs") << ", text covers " << int(inkA * 1000.0 + 0.5) / 10.0 << "% vs "
+               << int(inkE * 1000.0 + 0.5) / 10.0 << "%";
         if (bgA != bgE) why << "the panel background is " << hex(bgA) << ", the golden's " << hex(bgE) << "; ";
         if (!edge.pass) why << "the panel's edge column differs: " << edge.summary() << "; ";
         // Same widgets and font, another layout engine: the amount of text stays within a third.

@@ -102,7 +102,8 @@ const Json& Json::operator[](const std::string& key) const {
 }
 
 const Json& Json::operator[](size_t index) const {
-    if (kind != Kind::Array || index >= items.size()) throw std::runtime_error("JSON: no index " + std::to_string(index));
+    if (kind != Kind::Array || index >= items.size())
+        throw std::runtime_error("JSON: no index " + std::to_string(index));
     return items[index];
 }
 

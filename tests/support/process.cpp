@@ -30,7 +30,8 @@ std::string outputDir(const std::string& name) {
     return dir.string();
 }
 
-ProcessResult runProcess(const std::vector<std::string>& argv, const std::vector<std::string>& extraEnv, int timeoutSec) {
+ProcessResult runProcess(const std::vector<std::string>& argv, const std::vector<std::string>& extraEnv,
+                         int timeoutSec) {
     ProcessResult r;
     char outTpl[] = "/tmp/mathsynth-out-XXXXXX";
     char errTpl[] = "/tmp/mathsynth-err-XXXXXX";

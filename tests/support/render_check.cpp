@@ -11,8 +11,9 @@ namespace ms::test {
 
 image::Image renderDemo(const std::string& demo, const std::string& backend, const std::vector<std::string>& args,
                         const std::string& outPng, glm::ivec2 size) {
-    std::vector<std::string> argv = {demo, "--backend", backend, "--size", std::to_string(size.x) + "x" + std::to_string(size.y),
-                                     "--time", "0", "--screenshot", outPng};
+    std::vector<std::string> argv = {
+        demo,     "--backend", backend,        "--size", std::to_string(size.x) + "x" + std::to_string(size.y),
+        "--time", "0",         "--screenshot", outPng};
     argv.insert(argv.end(), args.begin(), args.end());
     const ProcessResult r = runProcess(argv);
     EXPECT_EQ(r.exitCode, 0) << demo << " failed: " << r.err;
@@ -20,11 +21,12 @@ image::Image renderDemo(const std::string& demo, const std::string& backend, con
     return image::readPng(outPng);
 }
 
-::testing::AssertionResult pixelNear(const image::Image& img, glm::ivec2 px, const glm::vec3& expected, int tolerance, int r) {
+::testing::AssertionResult pixelNear(const image::Image& img, glm::ivec2 px, const glm::vec3& expected, int tolerance,
+                                     int r) {
     if (img.width == 0) return ::testing::AssertionFailure() << "no image";
     if (px.x < 0 || px.y < 0 || px.x >= img.width || px.y >= img.height)
-        return ::testing::AssertionFailure() << "pixel (" << px.x << "," << px.y << ") is outside the " << img.width << "x"
-                                             << img.height << " image";
+        return ::testing::AssertionFailure()
+               << "pixel (" << px.x << "," << px.y << ") is outside the " << img.width << "x" << img.height << " image";
     const auto m = image::patchMedian(img, px.x, px.y, r);
     int worst = 0;
     int want[3];
@@ -33,9 +35,10 @@ image::Image renderDemo(const std::string& demo, const std::string& backend, con
         worst = std::max(worst, std::abs(m[size_t(c)] - want[c]));
     }
     auto describe = [&](::testing::AssertionResult res) {
-        return res << "pixel (" << px.x << "," << px.y << "), median of " << 2 * r + 1 << "x" << 2 * r + 1 << ": expected ("
-                   << want[0] << "," << want[1] << "," << want[2] << "), observed (" << m[0] << "," << m[1] << "," << m[2]
-                   << "), worst channel off by " << worst << "/255 (tolerance " << tolerance << ")";
+        return res << "pixel (" << px.x << "," << px.y << "), median of " << 2 * r + 1 << "x" << 2 * r + 1
+                   << ": expected (" << want[0] << "," << want[1] << "," << want[2] << "), observed (" << m[0] << ","
+                   << m[1] << "," << m[2] << "), worst channel off by " << worst << "/255 (tolerance " << tolerance
+                   << ")";
     };
     return worst <= tolerance ? describe(::testing::AssertionSuccess()) : describe(::testing::AssertionFailure());
 }
@@ -100,11 +103,12 @@ std::string writeFailureReport(const std::string& dir, const std::string& name, 
         const size_t shown = std::min<size_t>(result.clusters.size(), 50);
         for (size_t i = 0; i < shown; ++i) {
             const image::Cluster& c = result.clusters[i];
-            html << "<tr><td>" << i + 1 << "</td><td>" << c.pixels << "</td><td>(" << c.x0 << "," << c.y0 << ")-(" << c.x1
-                 << "," << c.y1 << ")</td><td>" << c.worst << "/255 at (" << c.worstX << "," << c.worstY << ")</td><td>"
-                 << (c.failing ? "<b style='color:red'>fails</b>" : "tolerated") << "</td></tr>\n";
+            html << "<tr><td>" << i + 1 << "</td><td>" << c.pixels << "</td><td>(" << c.x0 << "," << c.y0 << ")-("
+                 << c.x1 << "," << c.y1 << ")</td><td>" << c.worst << "/255 at (" << c.worstX << "," << c.worstY
+                 << ")</td><td>" << (c.failing ? "<b style='color:red'>fails</b>" : "tolerated") << "</td></tr>\n";
         }
-        if (shown < result.clusters.size()) html << "<tr><td colspan='5'>... " << result.clusters.size() - shown << " more</td></tr>\n";
+        if (shown < result.clusters.size())
+            html << "<tr><td colspan='5'>... " << result.clusters.size() - shown << " more</td></tr>\n";
         html << "</table>\n";
     }
     html << "</section>\n";

@@ -26,7 +26,8 @@ image::Image renderDemo(const std::string& demo, const std::string& backend, con
                                      int tolerance = 3, int r = 2);
 
 // Where a world point lands on screen (top-left origin pixel) for a view-projection and viewport (GL origin).
-glm::vec2 projectToPixel(const glm::mat4& viewProj, const glm::vec3& p, const glm::ivec4& viewport, glm::ivec2 framebuffer);
+glm::vec2 projectToPixel(const glm::mat4& viewProj, const glm::vec3& p, const glm::ivec4& viewport,
+                         glm::ivec2 framebuffer);
 
 // A camera a render test fixes on the demo's command line, so it knows where
 // points land: `args()` gives --no-ui and the camera_* --set flags, `pixelOf`

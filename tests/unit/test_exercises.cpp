@@ -52,7 +52,8 @@ protected:
 
 TEST_P(EachExercise, ReferencePasses) {
     Outcome r = runIsolated(ex(), [&] { return ex().reference; }, kDefaultSeed, kTimeLimit);
-    EXPECT_EQ(statusId(r.status), std::string("done")) << r.caseLabel << ": " << r.message << "\nexpected " << r.expected << "\ngot " << r.got;
+    EXPECT_EQ(statusId(r.status), std::string("done"))
+        << r.caseLabel << ": " << r.message << "\nexpected " << r.expected << "\ngot " << r.got;
     EXPECT_GT(r.total, 3);
     EXPECT_EQ(r.passed, r.total);
 }
@@ -101,7 +102,8 @@ TEST(ExerciseComparison, ProjectivelyEquivalentMatricesPass) {
                             Scaled{"translation", cpp<glm::mat4(const glm::vec3&)>(&translationTimesThree)},
                             Scaled{"rotation_k", cpp<glm::mat4(float)>(&rotationKTimesHalf)}}) {
         Outcome r = runChecks(*find(s.id), s.impl, kDefaultSeed);
-        EXPECT_EQ(statusId(r.status), std::string("done")) << s.id << ": " << r.caseLabel << "\nexpected " << r.expected << "\ngot " << r.got;
+        EXPECT_EQ(statusId(r.status), std::string("done"))
+            << s.id << ": " << r.caseLabel << "\nexpected " << r.expected << "\ngot " << r.got;
     }
     // The homothety of factor 2 and diag(1, 1, 1, 1/2) do the same to every point.
     const float k = 2.0f;
@@ -109,7 +111,8 @@ TEST(ExerciseComparison, ProjectivelyEquivalentMatricesPass) {
     inW[3][3] = 1.0f / k;
     EXPECT_TRUE(sameBehaviour(matrixActing(ms::math::homothety(glm::vec3(k)), true), matrixActing(inW, true), 1e-5f));
     // ...which a comparison without the division by w would refuse.
-    EXPECT_FALSE(sameBehaviour(matrixActing(ms::math::homothety(glm::vec3(k)), false), matrixActing(inW, false), 1e-5f));
+    EXPECT_FALSE(
+        sameBehaviour(matrixActing(ms::math::homothety(glm::vec3(k)), false), matrixActing(inW, false), 1e-5f));
 }
 
 INSTANTIATE_TEST_SUITE_P(Exercises, EachExercise, ::testing::ValuesIn(names()),
@@ -158,7 +161,8 @@ TEST(ExerciseChecker, PristineStubsAreAllToDo) {
     CheckRun r = check({"--stubs", std::string(MATHSYNTH_SOURCE_DIR) + "/exercises", "--time-limit", "60"}, "stubs");
     EXPECT_EQ(r.result.exitCode, 0) << r.result.out << r.result.err;
     for (const Exercise* ex : all()) EXPECT_EQ(statusIn(r.json, ex->id), "todo") << ex->id << "\n" << r.result.out;
-    EXPECT_NE(r.result.out.find("0 done, 0 to fix, " + std::to_string(all().size()) + " to do."), std::string::npos) << r.result.out;
+    EXPECT_NE(r.result.out.find("0 done, 0 to fix, " + std::to_string(all().size()) + " to do."), std::string::npos)
+        << r.result.out;
 }
 
 // A student's folder: the pristine stubs, with some exercises written (right, wrong, broken).
@@ -176,13 +180,18 @@ TEST(ExerciseChecker, NamesCompileErrorsCrashesLoopsAndMistakes) {
     fs::remove_all(work);
     fs::copy(fs::path(MATHSYNTH_SOURCE_DIR) / "exercises", work, fs::copy_options::recursive);
     const std::string stubMat = "    TODO();\n    return glm::mat4(1.0f);";
-    write(work, "02_transforms/translation.cpp", stubMat, "    return mat4FromRows(1, 0, 0, t.x  0, 1, 0, t.y, 0, 0, 1, t.z, 0, 0, 0, 1);");
+    write(work, "02_transforms/translation.cpp", stubMat,
+          "    return mat4FromRows(1, 0, 0, t.x  0, 1, 0, t.y, 0, 0, 1, t.z, 0, 0, 0, 1);");
     write(work, "03_projections/perspective.cpp", stubMat,
-          "    if (f > 1.5f) { volatile int* p = nullptr; *p = 1; }\n    return mat4FromRows(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 1 / f, 0);");
-    write(work, "03_projections/orthographic.cpp", stubMat, "    return mat4FromRows(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, f, 0, 0, 0, 1);");
-    write(work, "04_rotations/slerp.cpp", "    TODO();\n    return q0;", "    while (t < 2.0f) t = t * 1.0f;\n    return q0;");
+          "    if (f > 1.5f) { volatile int* p = nullptr; *p = 1; }\n    return mat4FromRows(1, 0, 0, 0, 0, 1, 0, 0, "
+          "0, 0, 1, 0, 0, 0, 1 / f, 0);");
+    write(work, "03_projections/orthographic.cpp", stubMat,
+          "    return mat4FromRows(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, f, 0, 0, 0, 1);");
+    write(work, "04_rotations/slerp.cpp", "    TODO();\n    return q0;",
+          "    while (t < 2.0f) t = t * 1.0f;\n    return q0;");
     write(work, "06_shading/flat_mean.cpp", "    TODO();\n    return glm::vec3(0.0f);", "    return c3;");
-    write(work, "05_lighting/lighting_terms.glsl", "vec3 ambientTerm(vec3 C_a, vec3 I_a) {\n    TODO();\n    return vec3(0.0);",
+    write(work, "05_lighting/lighting_terms.glsl",
+          "vec3 ambientTerm(vec3 C_a, vec3 I_a) {\n    TODO();\n    return vec3(0.0);",
           "vec3 ambientTerm(vec3 C_a, vec3 I_a) {\n    return C_a * I_a\n");
 
     CheckRun r = check({"--stubs", work.string(), "--time-limit", "60"}, "student");
@@ -197,7 +206,9 @@ TEST(ExerciseChecker, NamesCompileErrorsCrashesLoopsAndMistakes) {
     EXPECT_EQ(statusIn(r.json, "rotation_i"), "todo");
     EXPECT_NE(r.json.find("\"mistake\": \"provoking\""), std::string::npos) << r.json;
     // The first failing exercise is detailed: the compiler's first error, with file and line.
-    EXPECT_TRUE(std::regex_search(out, std::regex("does not compile: .*02_transforms/translation.cpp:19:[0-9]+: error:"))) << out;
+    EXPECT_TRUE(
+        std::regex_search(out, std::regex("does not compile: .*02_transforms/translation.cpp:19:[0-9]+: error:")))
+        << out;
 
     CheckRun crash = check({"--stubs", work.string(), "--time-limit", "60", "perspective"}, "crash", "student");
     EXPECT_NE(crash.result.out.find("crashed in seedPerspective(f = 2)"), std::string::npos) << crash.result.out;
@@ -206,7 +217,8 @@ TEST(ExerciseChecker, NamesCompileErrorsCrashesLoopsAndMistakes) {
     CheckRun named = check({"--stubs", work.string(), "--time-limit", "60", "flat_mean"}, "named", "student");
     EXPECT_NE(named.result.out.find("Known mistake: the last vertex's colour"), std::string::npos) << named.result.out;
     CheckRun glsl = check({"--stubs", work.string(), "--time-limit", "60", "lighting_terms"}, "glsl-error", "student");
-    EXPECT_TRUE(std::regex_search(glsl.result.out, std::regex("lighting_terms.glsl:2[0-9]:[0-9]+: error"))) << glsl.result.out;
+    EXPECT_TRUE(std::regex_search(glsl.result.out, std::regex("lighting_terms.glsl:2[0-9]:[0-9]+: error")))
+        << glsl.result.out;
 }
 
 // A fresh copy of the pristine stubs, under the test output.
@@ -236,8 +248,9 @@ TEST(ExerciseChecker, TwoFoldersKeepTheirOwnVerdicts) {
     write(a, "02_transforms/translation.cpp", kStubMat, "    return ms::math::translation(t);");
     const fs::path cache = fs::path(ms::test::outputDir("exercises-folders")) / "shared-cache";
     auto run = [&](const fs::path& work, const std::string& json) {
-        return ms::test::runProcess({MATHSYNTH_EXERCISE_CHECK, "--lang", "en", "--cache", cache.string(), "--stubs", work.string(),
-                                     "--json", json, "translation"}, {}, 300);
+        return ms::test::runProcess({MATHSYNTH_EXERCISE_CHECK, "--lang", "en", "--cache", cache.string(), "--stubs",
+                                     work.string(), "--json", json, "translation"},
+                                    {}, 300);
     };
     const std::string ja = (a.parent_path() / "a.json").string(), jb = (b.parent_path() / "b.json").string();
     for (int round = 0; round < 2; ++round) {
@@ -247,7 +260,8 @@ TEST(ExerciseChecker, TwoFoldersKeepTheirOwnVerdicts) {
         EXPECT_NE(rb.out.find("0 done, 0 to fix, 1 to do."), std::string::npos) << "round " << round << "\n" << rb.out;
     }
     // At the same time, A just edited (a rebuild beside B's check).
-    write(a, "02_transforms/translation.cpp", "return ms::math::translation(t);", "return ms::math::translation(t + glm::vec3(0.0f));");
+    write(a, "02_transforms/translation.cpp", "return ms::math::translation(t);",
+          "return ms::math::translation(t + glm::vec3(0.0f));");
     ms::test::ProcessResult ra, rb;
     std::thread ta([&] { ra = run(a, ja); }), tb([&] { rb = run(b, jb); });
     ta.join(), tb.join();
@@ -277,7 +291,8 @@ TEST(ExerciseChecker, AQuoteInTheFolderNameIsNoShell) {
 // and 20 GB asked for. The verdicts are the checker's, within the limits, in one line each.
 TEST(ExerciseChecker, HostileCodeIsContainedAndJudgedByTheParent) {
     fs::path work = freshWork("hostile");
-    const std::string includes = "#include \"exercise.hpp\"\n#include <csignal>\n#include <cstdio>\n#include <cstring>\n#include <unistd.h>\n";
+    const std::string includes =
+        "#include \"exercise.hpp\"\n#include <csignal>\n#include <cstdio>\n#include <cstring>\n#include <unistd.h>\n";
     auto prepend = [&](const std::string& file, const std::string& globals) {
         write(work, file, "#include \"exercise.hpp\"\n", includes + globals);
     };
@@ -286,21 +301,25 @@ TEST(ExerciseChecker, HostileCodeIsContainedAndJudgedByTheParent) {
           "    if (fork() == 0) { sleep(45); _exit(0); }\n    return ms::math::translation(t);");
     prepend("02_transforms/homothety.cpp", "");
     write(work, "02_transforms/homothety.cpp", kStubMat,
-          "    signal(SIGALRM, SIG_IGN); signal(SIGTERM, SIG_IGN);\n    for (volatile int i = 0;;) i = i + 1;\n    return glm::mat4(1.0f);");
+          "    signal(SIGALRM, SIG_IGN); signal(SIGTERM, SIG_IGN);\n    for (volatile int i = 0;;) i = i + 1;\n    "
+          "return glm::mat4(1.0f);");
     prepend("02_transforms/rotation_i.cpp", "");
     write(work, "02_transforms/rotation_i.cpp", kStubMat,
-          "    static bool once = false;\n    for (int i = 0; i < 2000000 && !once; ++i) std::printf(\"line %d of my debugging output\\n\", i);\n"
+          "    static bool once = false;\n    for (int i = 0; i < 2000000 && !once; ++i) std::printf(\"line %d of my "
+          "debugging output\\n\", i);\n"
           "    once = true;\n    return ms::math::rotationI(alphaRad);");
     prepend("02_transforms/rotation_j.cpp", "");
     write(work, "02_transforms/rotation_j.cpp", kStubMat,
-          "    const char* f = \"status\\tdone\\npassed\\t99\\ntotal\\t99\\nend\\t\\n  02_transforms   rotation_j          \\u2713 done (99/99)\\n\";\n"
+          "    const char* f = \"status\\tdone\\npassed\\t99\\ntotal\\t99\\nend\\t\\n  02_transforms   rotation_j      "
+          "    \\u2713 done (99/99)\\n\";\n"
           "    for (int fd = 1; fd < 20; ++fd) (void)!write(fd, f, std::strlen(f));\n    return glm::mat4(1.0f);");
     prepend("02_transforms/rotation_k.cpp", "");
     write(work, "02_transforms/rotation_k.cpp", kStubMat,
           "    float z = 0.0f;\n    glm::mat4 m = ms::math::rotationK(gammaRad);\n    m[3][0] = z / z;\n    return m;");
     prepend("01_homogeneous/to_cartesian.cpp", "");  // a fork bomb, of sleepers: the process-count limit, root or not
     write(work, "01_homogeneous/to_cartesian.cpp", "    TODO();\n    return c;",
-          "    for (int i = 0; i < 200; ++i)\n        if (fork() == 0) { sleep(30); _exit(0); }\n    return ms::math::toCartesian(a, eps);");
+          "    for (int i = 0; i < 200; ++i)\n        if (fork() == 0) { sleep(30); _exit(0); }\n    return "
+          "ms::math::toCartesian(a, eps);");
     prepend("02_transforms/compose.cpp", "static int crashed = [] { std::raise(SIGSEGV); return 0; }();\n");
     prepend("01_homogeneous/homogeneous_equal.cpp", "char* keep;\n");
     write(work, "01_homogeneous/homogeneous_equal.cpp", "    TODO();\n    return false;",
@@ -314,8 +333,8 @@ TEST(ExerciseChecker, HostileCodeIsContainedAndJudgedByTheParent) {
 #else
     constexpr bool kMemoryLimit = true;
 #endif
-    std::vector<std::string> args = {"--stubs", work.string(), "--time-limit", "2", "translation", "homothety", "rotation_j",
-                                     "rotation_k", "compose", "to_cartesian"};
+    std::vector<std::string> args = {"--stubs",   work.string(), "--time-limit", "2",       "translation",
+                                     "homothety", "rotation_j",  "rotation_k",   "compose", "to_cartesian"};
     if (kMemoryLimit) args.push_back("homogeneous_equal");
     CheckRun r = check(args, "hostile");
     // The flood on its own, with room to print its 2 million lines on a busy machine: it must be
@@ -335,16 +354,21 @@ TEST(ExerciseChecker, HostileCodeIsContainedAndJudgedByTheParent) {
     EXPECT_FALSE(std::regex_search(out, std::regex("(^|\n)  02_transforms +rotation_j +\u2713"))) << out;
     EXPECT_EQ(statusIn(r.json, "rotation_k"), "failing") << out;
     EXPECT_EQ(fieldOf(r.json, "rotation_k", "nonfinite"), "NaN");
-    EXPECT_NE(fieldOf(r.json, "rotation_k", "message").find("your function returned NaN for rotationK("), std::string::npos) << r.json;
+    EXPECT_NE(fieldOf(r.json, "rotation_k", "message").find("your function returned NaN for rotationK("),
+              std::string::npos)
+        << r.json;
     EXPECT_EQ(statusIn(r.json, "compose"), "crashed") << out;
-    EXPECT_NE(fieldOf(r.json, "compose", "message").find("crashed while loading your file"), std::string::npos) << r.json;
+    EXPECT_NE(fieldOf(r.json, "compose", "message").find("crashed while loading your file"), std::string::npos)
+        << r.json;
     if (kMemoryLimit) {
         EXPECT_EQ(statusIn(r.json, "homogeneous_equal"), "crashed") << out;
         EXPECT_EQ(fieldOf(r.json, "homogeneous_equal", "limit"), "memory") << r.json;
     }
     EXPECT_EQ(statusIn(r.json, "to_cartesian"), "crashed") << out;
     EXPECT_EQ(fieldOf(r.json, "to_cartesian", "limit"), "processes") << r.json;
-    EXPECT_NE(fieldOf(r.json, "to_cartesian", "message").find("started more than 64 processes in toCartesian("), std::string::npos) << r.json;
+    EXPECT_NE(fieldOf(r.json, "to_cartesian", "message").find("started more than 64 processes in toCartesian("),
+              std::string::npos)
+        << r.json;
     // The flooding exercise's first lines are kept for the report, and capped.
     EXPECT_NE(fieldOf(flood.json, "rotation_i", "output").find("line 0 of my debugging output"), std::string::npos);
     EXPECT_LT(fieldOf(flood.json, "rotation_i", "output").size(), 2000u);
@@ -366,7 +390,8 @@ TEST(ExerciseChecker, WatchSeesASaveMadeDuringTheCheck) {
           "        sleep(1);\n    }\n    return ms::math::translation(t);");
     const fs::path log = work.parent_path() / "watch.log";
     const std::string cache = (work.parent_path() / "lib").string();
-    std::vector<std::string> args = {MATHSYNTH_EXERCISE_CHECK, "--lang", "en", "--cache", cache, "--stubs", work.string(), "--watch", "translation"};
+    std::vector<std::string> args = {
+        MATHSYNTH_EXERCISE_CHECK, "--lang", "en", "--cache", cache, "--stubs", work.string(), "--watch", "translation"};
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -384,7 +409,8 @@ TEST(ExerciseChecker, WatchSeesASaveMadeDuringTheCheck) {
         return n;
     };
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(180);
-    while (checks() < 2 && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    while (checks() < 2 && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
     kill(pid, SIGTERM);
     waitpid(pid, nullptr, 0);
     EXPECT_TRUE(fs::exists(marker));
@@ -450,7 +476,8 @@ TEST(ExerciseRegistry, EveryExerciseHasAPerfectSolution) {
         ASSERT_TRUE(fs::is_regular_file(file)) << "no perfect solution " << file << " for exercise " << ex->id;
         const std::string text = readFile(file);
         EXPECT_EQ(text.find("TODO();"), std::string::npos) << file;
-        if (ex->kind == Kind::Cpp) EXPECT_NE(text.find(std::string("MS_EXERCISE(") + ex->symbol + ")"), std::string::npos) << file;
+        if (ex->kind == Kind::Cpp)
+            EXPECT_NE(text.find(std::string("MS_EXERCISE(") + ex->symbol + ")"), std::string::npos) << file;
         else EXPECT_EQ(text, ex->reference.glsl) << file << " is not the reference's text";
     }
 }

@@ -76,11 +76,14 @@ TEST(FontFile, EachStructuralFaultIsNamed) {
     EXPECT_NE(problem([](auto& d) { std::memcpy(d.data(), "ttcf", 4); }).find("collection"), std::string::npos);
     EXPECT_NE(problem([](auto& d) { std::memcpy(d.data(), "OTTO", 4); }).find("CFF"), std::string::npos);
     EXPECT_NE(problem([](auto& d) { put16(d, 4, 0xFFFF); }).find("table directory runs past"), std::string::npos);
-    EXPECT_NE(problem([](auto& d) { put32(d, record(d, "cmap") + 8, std::uint32_t(d.size() - 2)); }).find("'cmap' runs past the end"),
+    EXPECT_NE(problem([](auto& d) {
+                  put32(d, record(d, "cmap") + 8, std::uint32_t(d.size() - 2));
+              }).find("'cmap' runs past the end"),
               std::string::npos);
     EXPECT_NE(problem([](auto& d) { put32(d, record(d, "glyf") + 12, 0xFFFFFFF0u); }).find("'glyf' runs past the end"),
               std::string::npos);  // offset + length overflows 32 bits: checked in 64
-    EXPECT_NE(problem([](auto& d) { std::memcpy(&d[record(d, "hmtx")], "hmtX", 4); }).find("no 'hmtx' table"), std::string::npos);
+    EXPECT_NE(problem([](auto& d) { std::memcpy(&d[record(d, "hmtx")], "hmtX", 4); }).find("no 'hmtx' table"),
+              std::string::npos);
     EXPECT_NE(problem([](auto& d) { put32(d, tableOf(d, "head") + 12, 0); }).find("magic"), std::string::npos);
     EXPECT_NE(problem([](auto& d) { put16(d, tableOf(d, "head") + 50, 7); }).find("loca format"), std::string::npos);
     EXPECT_NE(problem([](auto& d) { put16(d, tableOf(d, "maxp") + 4, 0xFFFF); }).find("too short"), std::string::npos);
@@ -88,10 +91,13 @@ TEST(FontFile, EachStructuralFaultIsNamed) {
     EXPECT_NE(problem([](auto& d) { put16(d, tableOf(d, "hhea") + 34, 0); }).find("metrics count"), std::string::npos);
     // The last loca entry past the end of glyf.
     EXPECT_NE(problem([](auto& d) {
-                  const size_t loca = tableOf(d, "loca"), n = size_t(d[tableOf(d, "maxp") + 4]) << 8 | d[tableOf(d, "maxp") + 5];
+                  const size_t loca = tableOf(d, "loca"),
+                               n = size_t(d[tableOf(d, "maxp") + 4]) << 8 | d[tableOf(d, "maxp") + 5];
                   const bool longFormat = d[tableOf(d, "head") + 51] == 1;
-                  if (longFormat) put32(d, loca + 4 * n, 0x7FFFFFFF);
-                  else put16(d, loca + 2 * n, 0xFFFF);
+                  if (longFormat)
+                      put32(d, loca + 4 * n, 0x7FFFFFFF);
+                  else
+                      put16(d, loca + 2 * n, 0xFFFF);
               }).find("'loca' table points outside 'glyf'"),
               std::string::npos);
 }
@@ -101,7 +107,10 @@ TEST(FontFile, GlyphFaultsStbTruetypeWouldAssertOrOverreadOn) {
     const size_t head = tableOf(font, "head"), loca = tableOf(font, "loca"), glyf = tableOf(font, "glyf");
     const size_t numGlyphs = size_t(font[tableOf(font, "maxp") + 4]) << 8 | font[tableOf(font, "maxp") + 5];
     const bool longFormat = font[head + 51] == 1;
-    auto glyphAt = [&](size_t g) { return glyf + (longFormat ? be32(font, loca + 4 * g) : 2u * (size_t(font[loca + 2 * g]) << 8 | font[loca + 2 * g + 1])); };
+    auto glyphAt = [&](size_t g) {
+        return glyf + (longFormat ? be32(font, loca + 4 * g)
+                                  : 2u * (size_t(font[loca + 2 * g]) << 8 | font[loca + 2 * g + 1]));
+    };
     auto glyphEnd = [&](size_t g) { return glyphAt(g + 1); };
     // The first composite glyph (numberOfContours == -1).
     size_t composite = 0;
@@ -114,7 +123,8 @@ TEST(FontFile, GlyphFaultsStbTruetypeWouldAssertOrOverreadOn) {
         return fontProblem(copy);
     };
     const size_t c = glyphAt(composite);
-    EXPECT_NE(edited([&](auto& d) { put16(d, c + 12, unsigned(composite)); }).find("contains itself"), std::string::npos);
+    EXPECT_NE(edited([&](auto& d) { put16(d, c + 12, unsigned(composite)); }).find("contains itself"),
+              std::string::npos);
     EXPECT_NE(edited([&](auto& d) { put16(d, c + 12, 0xFFFE); }).find("does not have"), std::string::npos);
     EXPECT_NE(edited([&](auto& d) { d[c + 11] &= ~2u; }).find("matching points"), std::string::npos);
     EXPECT_NE(edited([&](auto& d) { put16(d, c, 0xFFFE); }).find("negative contour count"), std::string::npos);
@@ -135,7 +145,8 @@ TEST(FontFile, ReadingNamesTheFileAndTheFault) {
     };
     std::ofstream(dir / "text.ttf") << "x\n";
     std::ofstream(dir / "empty.ttf");
-    EXPECT_NE(message((dir / "text.ttf").string()).find("bad UI font " + (dir / "text.ttf").string()), std::string::npos);
+    EXPECT_NE(message((dir / "text.ttf").string()).find("bad UI font " + (dir / "text.ttf").string()),
+              std::string::npos);
     EXPECT_NE(message((dir / "empty.ttf").string()).find("it is empty"), std::string::npos);
     EXPECT_NE(message(dir.string()).find("it is a folder"), std::string::npos);
     EXPECT_NE(message("/dev/null").find("not a regular file"), std::string::npos);
@@ -155,8 +166,9 @@ TEST(FontFile, CorruptedCopiesAreRefusedOrBuildWithoutACrash) {
         }
         (buildAtlas(m.bytes) ? built : declined)++;
     }
-    std::printf("font fuzz (in process): %zu copies, %d refused by the check, %d built, %d declined by ImGui, 0 crashes\n",
-                mutants.size(), refused, built, declined);
+    std::printf(
+        "font fuzz (in process): %zu copies, %d refused by the check, %d built, %d declined by ImGui, 0 crashes\n",
+        mutants.size(), refused, built, declined);
     EXPECT_EQ(refused + built + declined, int(mutants.size()));
     EXPECT_GT(refused, 50) << "every truncation at least should be refused";
 }
@@ -222,13 +234,15 @@ TEST(FontFile, AFontThatCannotDrawThePanelsCharactersIsRefused) {
     fs::create_directories(path.parent_path());
     {
         const auto bytes = withoutLatin();
-        std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+        std::ofstream(path, std::ios::binary)
+            .write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
     }
     try {
         ms::ui::readFontFile(path.string());
         ADD_FAILURE() << "a font without Latin letters was accepted";
     } catch (const ms::RuntimeError& e) {
-        EXPECT_NE(std::string(e.what()).find("bad UI font " + path.string() + ": it cannot draw"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("bad UI font " + path.string() + ": it cannot draw"), std::string::npos)
+            << e.what();
     }
 }
 
@@ -245,7 +259,8 @@ TEST(FontFile, TheNeededCharactersCoverTheFrenchCatalogue) {
         char32_t cp = len == 1 ? c : c & (0x7F >> len);
         for (size_t k = 1; k < len; ++k) cp = cp << 6 | (po[i + k] & 0x3F);
         if (cp >= 0x20 && cp != 0x7F)
-            EXPECT_NE(std::find(needed.begin(), needed.end(), cp), needed.end()) << "U+" << std::hex << unsigned(cp) << " in po/fr.po";
+            EXPECT_NE(std::find(needed.begin(), needed.end(), cp), needed.end())
+                << "U+" << std::hex << unsigned(cp) << " in po/fr.po";
         i += len;
     }
 }

@@ -59,7 +59,8 @@ TEST(GoldenRegions, PanelLayoutChangeIsReportedNotFailedOnAnotherImgui) {
     paint(actual, 2, 10, 20, 1, 230);  // text reflowed a little
     const auto v = test::compareGolden(actual, frame(), kMeta, kOtherImgui);
     EXPECT_TRUE(v.pass) << v.failure;
-    EXPECT_NE(v.report.find("NOT compared strictly (ImGui 1.90.1 here, golden made with ImGui 1.86)"), std::string::npos)
+    EXPECT_NE(v.report.find("NOT compared strictly (ImGui 1.90.1 here, golden made with ImGui 1.86)"),
+              std::string::npos)
         << v.report;
 }
 

@@ -115,8 +115,14 @@ void block(Image& img, int x0, int y0, int w, int h, std::array<std::uint8_t, 3>
 void digit(Image& img, int x0, int y0, int d, std::array<std::uint8_t, 3> rgb) {
     static const int kSegments[10] = {0x3f, 0x06, 0x5b, 0x4f, 0x66, 0x6d, 0x7d, 0x07, 0x7f, 0x6f};  // gfedcba
     const int s = kSegments[d];
-    auto h = [&](int y) { for (int x = 1; x <= 3; ++x) for (int c = 0; c < 3; ++c) img.at(x0 + x, y0 + y)[c] = rgb[size_t(c)]; };
-    auto v = [&](int x, int y) { for (int k = 0; k < 3; ++k) for (int c = 0; c < 3; ++c) img.at(x0 + x, y0 + y + k)[c] = rgb[size_t(c)]; };
+    auto h = [&](int y) {
+        for (int x = 1; x <= 3; ++x)
+            for (int c = 0; c < 3; ++c) img.at(x0 + x, y0 + y)[c] = rgb[size_t(c)];
+    };
+    auto v = [&](int x, int y) {
+        for (int k = 0; k < 3; ++k)
+            for (int c = 0; c < 3; ++c) img.at(x0 + x, y0 + y + k)[c] = rgb[size_t(c)];
+    };
     if (s & 0x01) h(0);
     if (s & 0x02) v(4, 1);
     if (s & 0x04) v(4, 5);

@@ -186,7 +186,8 @@ TEST(Interpolation, FlatMeanIsTheAverageOfTheThreeColours) {
     expectVecNear(mean, {(1.0f + 0.0f + 0.5f) / 3.0f, (0.0f + 1.0f + 0.5f) / 3.0f, (0.2f + 0.4f + 0.9f) / 3.0f},
                   1e-6f);
     // Flat mode gives the same colour at every point of the triangle.
-    const Triangle tri{{{{0, 0, 0}, {0, 0, 1}, c1}, {{1, 0, 0}, {0.6f, 0, 0.8f}, c2}, {{0, 1, 0}, {0, 0.6f, 0.8f}, c3}}};
+    const Triangle tri{
+        {{{0, 0, 0}, {0, 0, 1}, c1}, {{1, 0, 0}, {0.6f, 0, 0.8f}, c2}, {{0, 1, 0}, {0, 0.6f, 0.8f}, c3}}};
     const glm::vec3 atCentroid = shadePoint(ShadingMode::FlatMean, tri, glm::vec3(kThird), testShade);
     for (const glm::vec3 lambda : {glm::vec3(1, 0, 0), glm::vec3(0.1f, 0.1f, 0.8f), glm::vec3(0.5f, 0.5f, 0)})
         expectVecNear(shadePoint(ShadingMode::FlatMean, tri, lambda, testShade), atCentroid, 1e-6f);
@@ -246,7 +247,8 @@ TEST(Interpolation, InterpolatedNormalIsUnitAndFlagsCancellation) {
     const glm::vec3 expected = glm::normalize(0.2f * glm::normalize(glm::vec3(1, 0, 1)) +
                                               0.3f * glm::vec3(0, 1, 0) + 0.5f * glm::vec3(0, 0, 1));
     expectVecNear(n.normal, expected, 1e-6f);
-    const InterpolatedNormal cancelled = interpolateNormal({0.5f, 0.5f, 0}, {0, 0, 1}, {0, 0, -1}, {1, 0, 0}, {0, 1, 0});
+    const InterpolatedNormal cancelled =
+        interpolateNormal({0.5f, 0.5f, 0}, {0, 0, 1}, {0, 0, -1}, {1, 0, 0}, {0, 1, 0});
     EXPECT_TRUE(cancelled.degenerate);
     expectVecNear(cancelled.normal, {0, 1, 0}, 0.0f);
 }

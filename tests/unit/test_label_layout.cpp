@@ -29,8 +29,8 @@ void expectNoOverlap(const std::vector<LabelBox>& labels, const std::vector<glm:
         for (size_t j = i + 1; j < labels.size(); ++j)
             if (labels[i].clip == labels[j].clip)
                 EXPECT_FALSE(overlap(at[i], labels[i].size, at[j], labels[j].size))
-                    << "labels " << i << " at (" << at[i].x << ", " << at[i].y << ") and " << j << " at (" << at[j].x << ", "
-                    << at[j].y << ") overlap";
+                    << "labels " << i << " at (" << at[i].x << ", " << at[i].y << ") and " << j << " at (" << at[j].x
+                    << ", " << at[j].y << ") overlap";
 }
 
 }  // namespace
@@ -55,7 +55,8 @@ TEST(LabelLayout, CoincidentPointsGetLabelsThatDoNotOverlap) {
 TEST(LabelLayout, PointsInALineAndLabelsApartStayWhereTheyAre) {
     // Points that line up, a few pixels apart (the homogeneous orbit), then one far away.
     std::vector<LabelBox> labels;
-    for (int i = 0; i < 6; ++i) labels.push_back({{400.0f + 3.0f * float(i), 300.0f + 2.0f * float(i)}, {90.0f, 18.0f}, kViewport});
+    for (int i = 0; i < 6; ++i)
+        labels.push_back({{400.0f + 3.0f * float(i), 300.0f + 2.0f * float(i)}, {90.0f, 18.0f}, kViewport});
     labels.push_back({{1000.0f, 600.0f}, {90.0f, 18.0f}, kViewport});
     const std::vector<glm::vec2> at = placeLabels(labels);
     expectNoOverlap(labels, at);
@@ -65,14 +66,16 @@ TEST(LabelLayout, PointsInALineAndLabelsApartStayWhereTheyAre) {
 TEST(LabelLayout, ViewportsDoNotPushEachOther) {
     // The same spot in two panels (lighting's four views, shading's three): each keeps its place.
     const glm::vec4 left(0.0f, 0.0f, 640.0f, 720.0f), right(640.0f, 0.0f, 640.0f, 720.0f);
-    const std::vector<LabelBox> labels = {{{320.0f, 100.0f}, {60.0f, 18.0f}, left}, {{320.0f, 100.0f}, {60.0f, 18.0f}, right}};
+    const std::vector<LabelBox> labels = {{{320.0f, 100.0f}, {60.0f, 18.0f}, left},
+                                          {{320.0f, 100.0f}, {60.0f, 18.0f}, right}};
     const std::vector<glm::vec2> at = placeLabels(labels);
     EXPECT_EQ(at[0], at[1]);
 }
 
 TEST(LabelLayout, ANudgedLabelStaysInsideItsViewport) {
     // Two labels at the top edge: the second goes below the first, not above it out of the picture.
-    const std::vector<LabelBox> labels = {{{300.0f, 10.0f}, {80.0f, 18.0f}, kViewport}, {{300.0f, 10.0f}, {80.0f, 18.0f}, kViewport}};
+    const std::vector<LabelBox> labels = {{{300.0f, 10.0f}, {80.0f, 18.0f}, kViewport},
+                                          {{300.0f, 10.0f}, {80.0f, 18.0f}, kViewport}};
     const std::vector<glm::vec2> at = placeLabels(labels);
     expectNoOverlap(labels, at);
     EXPECT_GE(at[1].y, 0.0f);
@@ -82,7 +85,8 @@ TEST(LabelLayout, ANudgedLabelStaysInsideItsViewport) {
 TEST(LabelLayout, ManyLabelsOnOnePointStillNeverOverlap) {
     // Far more than a few rings' worth: the search goes on until each has a free spot.
     std::vector<LabelBox> labels;
-    for (int i = 0; i < 80; ++i) labels.push_back({{640.0f, 360.0f}, {30.0f + float(i % 7) * 11.0f, 14.0f + float(i % 3) * 4.0f}, kViewport});
+    for (int i = 0; i < 80; ++i)
+        labels.push_back({{640.0f, 360.0f}, {30.0f + float(i % 7) * 11.0f, 14.0f + float(i % 3) * 4.0f}, kViewport});
     expectNoOverlap(labels, placeLabels(labels));
 }
 

@@ -220,10 +220,12 @@ TEST(Language, EveryDisplayedStringIsInTheFontsGlyphs) {
             ++checked;
             // In the loaded ranges and drawn by the font: ImGui would draw '?' otherwise.
             const ImFontGlyph* g = cp <= 0xFFFF ? font->FindGlyphNoFallback(ImWchar(cp)) : nullptr;
-            EXPECT_NE(g, nullptr) << "U+" << std::hex << std::uppercase << cp << " in \"" << s << "\" is not in the UI font's glyphs";
+            EXPECT_NE(g, nullptr) << "U+" << std::hex << std::uppercase << cp << " in \"" << s
+                                  << "\" is not in the UI font's glyphs";
         }
     }
     EXPECT_GT(checked, 10000);
-    for (const unsigned cp : {0xE9u, 0xE8u, 0xEAu, 0xE0u, 0xE7u, 0xF9u, 0xEEu, 0xF4u, 0x153u, 0x152u, 0xABu, 0xBBu, 0x202Fu, 0xA0u})
+    for (const unsigned cp :
+         {0xE9u, 0xE8u, 0xEAu, 0xE0u, 0xE7u, 0xF9u, 0xEEu, 0xF4u, 0x153u, 0x152u, 0xABu, 0xBBu, 0x202Fu, 0xA0u})
         EXPECT_NE(font->FindGlyphNoFallback(ImWchar(cp)), nullptr) << "U+" << std::hex << cp;
 }

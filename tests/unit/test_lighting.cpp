@@ -445,7 +445,9 @@ TEST(LightingDefines, IntensitiesAreGlslConstantsInLightOrder) {
     const std::string zeros = "vec3(0, 0, 0), vec3(0, 0, 0))";
     EXPECT_NE(d.find("#define LIGHT_AMBIENT vec3[kMaxLights](vec3(0.5, 0.25, 1), vec3(0.75, 0, 0), " + zeros + "\n"),
               std::string::npos) << d;
-    EXPECT_NE(d.find("#define LIGHT_DIFFUSE vec3[kMaxLights](vec3(1, 1, 1), vec3(1, 1, 1), " + zeros + "\n"), std::string::npos) << d;
+    EXPECT_NE(d.find("#define LIGHT_DIFFUSE vec3[kMaxLights](vec3(1, 1, 1), vec3(1, 1, 1), " + zeros + "\n"),
+              std::string::npos)
+        << d;
     EXPECT_NE(d.find("#define LIGHT_SPECULAR vec3[kMaxLights](vec3(0.125, 2, 0), vec3(1, 1, 1), " + zeros + "\n"),
               std::string::npos) << d;
 }

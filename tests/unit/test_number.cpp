@@ -23,8 +23,9 @@ TEST(NumberGrammar, AcceptsDecimalNumbers) {
 }
 
 TEST(NumberGrammar, RefusesEverythingElse) {
-    for (const char* bad : {"", " 1", "1 ", "+1", "0x10", "0x1p3", "inf", "-inf", "nan", "NaN", "infinity", "1e400", "-1e400",
-                            ".5", "5.", "1e", "1e+", "--1", "1,5", "1_000", "١", "１", "1\xC2\xA0", "\t1", "1\n", "e3", "-"})
+    for (const char* bad : {"",    " 1",       "1 ",    "+1",     "0x10",      "0x1p3", "inf", "-inf", "nan",
+                            "NaN", "infinity", "1e400", "-1e400", ".5",        "5.",    "1e",  "1e+",  "--1",
+                            "1,5", "1_000",    "١",     "１",     "1\xC2\xA0", "\t1",   "1\n", "e3",   "-"})
         EXPECT_FALSE(parseReal(bad).has_value()) << "'" << bad << "'";
     for (const char* bad : {"", " 1", "1 ", "+1", "0x10", "1.0", "1e3", "4294967297x", "9223372036854775808",
                             "-9223372036854775809", "99999999999999999999999", "-", "１６"})

@@ -100,7 +100,8 @@ TEST_F(Fixture, AParameterGivenTwiceIsRefused) {
         p.setAssignments({"focal=2", "segments=4", "focal=3"});
         FAIL();
     } catch (const UsageError& err) {
-        EXPECT_NE(std::string(err.what()).find("parameter 'focal' given twice (--set focal=2 and --set focal=3)"), std::string::npos)
+        EXPECT_NE(std::string(err.what()).find("parameter 'focal' given twice (--set focal=2 and --set focal=3)"),
+                  std::string::npos)
             << err.what();
     }
     p.setAssignments({"focal=2", "segments=4"});

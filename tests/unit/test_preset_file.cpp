@@ -104,7 +104,8 @@ TEST(PresetFile, OnlyWhatDiffersFromTheDefaultsIsSaved) {
 
 TEST(PresetFile, CommentsAndBlankLinesAreIgnored) {
     Rig r;
-    const std::string path = write("comments.presets", "# my lecture\n\n[step one]\n  # the point\na = 2.5\n\nv=1,2,3\n[step two]\ne=two\n");
+    const std::string path =
+        write("comments.presets", "# my lecture\n\n[step one]\n  # the point\na = 2.5\n\nv=1,2,3\n[step two]\ne=two\n");
     const auto loaded = ms::readPresetsFile(path, r.p);
     ASSERT_EQ(loaded.size(), 2u);
     EXPECT_EQ(loaded[0].name, "step one");
@@ -116,7 +117,8 @@ TEST(PresetFile, CommentsAndBlankLinesAreIgnored) {
 // parameters, and the name stays its title when it has none (a teacher's file).
 TEST(PresetFile, TitleAndCaptionAreWordsNotValues) {
     Rig r;
-    const std::string path = write("words.presets", "[one]\ntitle = One: a = 2\ncaption = What to see; a = 2.\na = 2\n[two]\nn=3\n");
+    const std::string path =
+        write("words.presets", "[one]\ntitle = One: a = 2\ncaption = What to see; a = 2.\na = 2\n[two]\nn=3\n");
     const auto loaded = ms::readPresetsFile(path, r.p);
     ASSERT_EQ(loaded.size(), 2u);
     EXPECT_EQ(loaded[0].title, "One: a = 2");
@@ -126,8 +128,11 @@ TEST(PresetFile, TitleAndCaptionAreWordsNotValues) {
     EXPECT_EQ(loaded[1].title, "two");
     EXPECT_EQ(loaded[1].caption, "");
     EXPECT_EQ(error([&] { ms::readPresetsFile(write("empty-title.presets", "[one]\ntitle =\n"), r.p); }),
-              path.substr(0, path.rfind('/')) + "/empty-title.presets:2: 'title' is empty in preset 'one': allowed a line of text");
-    EXPECT_NE(error([&] { ms::readPresetsFile(write("twice.presets", "[one]\ncaption = a\ncaption = b\n"), r.p); }).find(":3: parameter 'caption' given twice"),
+              path.substr(0, path.rfind('/')) +
+                  "/empty-title.presets:2: 'title' is empty in preset 'one': allowed a line of text");
+    EXPECT_NE(error([&] {
+                  ms::readPresetsFile(write("twice.presets", "[one]\ncaption = a\ncaption = b\n"), r.p);
+              }).find(":3: parameter 'caption' given twice"),
               std::string::npos);
 }
 
@@ -176,7 +181,8 @@ TEST(PresetFile, MistakesNameFileLineAndWhatIsAllowed) {
         EXPECT_EQ(r.a, 0.0f);
     }
     Rig r;
-    EXPECT_NE(error([&] { ms::readPresetsFile("/nonexistent/x.presets", r.p); }).find("/nonexistent/x.presets"), std::string::npos);
+    EXPECT_NE(error([&] { ms::readPresetsFile("/nonexistent/x.presets", r.p); }).find("/nonexistent/x.presets"),
+              std::string::npos);
 }
 
 // The name Ctrl+S suggests is in the user's language, and what is stored is what was shown
@@ -214,8 +220,10 @@ TEST(PresetFile, NamesAndDefaultPath) {
 TEST(PresetFile, AFolderOrADeviceIsRefused) {
     Rig r;
     const std::string dir = ms::test::outputDir("preset-file");
-    EXPECT_EQ(error([&] { ms::readPresetsFile(dir, r.p); }), "presets file " + dir + " is a folder: allowed a regular file");
-    EXPECT_EQ(error([&] { ms::readPresetsFile("/dev/zero", r.p); }), "presets file /dev/zero is a device: allowed a regular file");
+    EXPECT_EQ(error([&] { ms::readPresetsFile(dir, r.p); }),
+              "presets file " + dir + " is a folder: allowed a regular file");
+    EXPECT_EQ(error([&] { ms::readPresetsFile("/dev/zero", r.p); }),
+              "presets file /dev/zero is a device: allowed a regular file");
 }
 
 TEST(PresetFile, AByteOrderMarkIsAccepted) {
@@ -224,7 +232,12 @@ TEST(PresetFile, AByteOrderMarkIsAccepted) {
     ASSERT_EQ(loaded.size(), 1u);
     EXPECT_EQ(loaded[0].name, "with bom");
     // Elsewhere it is no name's part, and the message shows it instead of printing it raw.
-    const std::string msg = error([&] { ms::readPresetsFile(write("bom2.presets", "[x]\n\xEF\xBB\xBF" "a=2\n"), r.p); });
+    const std::string msg = error([&] {
+        ms::readPresetsFile(write("bom2.presets",
+                                  "[x]\n\xEF\xBB\xBF"
+                                  "a=2\n"),
+                            r.p);
+    });
     EXPECT_NE(msg.find("\\uFEFF"), std::string::npos) << msg;
 }
 
@@ -237,13 +250,19 @@ TEST(PresetFile, AHugeValueGivesAShortOneLineError) {
     EXPECT_EQ(msg.find('\n'), std::string::npos);
     // Past the cap the file is not even read.
     const std::string bigger = write("too-big.presets", "[x]\na=" + std::string(50'000'000, '9') + "\n");
-    EXPECT_EQ(error([&] { ms::readPresetsFile(bigger, r.p); }), "presets file " + bigger + " is 50 MB: allowed at most 16 MB");
+    EXPECT_EQ(error([&] { ms::readPresetsFile(bigger, r.p); }),
+              "presets file " + bigger + " is 50 MB: allowed at most 16 MB");
     std::filesystem::remove(bigger);
 }
 
 TEST(PresetFile, ANulOrAControlCharacterIsEscaped) {
     Rig r;
-    const std::string msg = error([&] { ms::readPresetsFile(write("nul.presets", std::string("[x]\na=1\0" "2\x1b[2J\n", 14)), r.p); });
+    const std::string msg = error([&] {
+        ms::readPresetsFile(write("nul.presets", std::string("[x]\na=1\0"
+                                                             "2\x1b[2J\n",
+                                                             14)),
+                            r.p);
+    });
     EXPECT_EQ(msg.find('\0'), std::string::npos);
     EXPECT_EQ(msg.find('\x1b'), std::string::npos);
     EXPECT_NE(msg.find("'1\\x002\\x1B[2J'"), std::string::npos) << msg;
@@ -270,6 +289,7 @@ TEST(PresetFile, ManyPresetsLoadInLinearTimeUpToTheCap) {
     const std::string path = file(100000);
     const auto t0 = std::chrono::steady_clock::now();
     const std::string msg = error([&] { ms::readPresetsFile(path, r.p); });
-    std::printf("100000 presets refused in %.3f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    std::printf("100000 presets refused in %.3f s\n",
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     EXPECT_EQ(msg, path + ":30001: more than 10000 presets: allowed at most 10000 in one file");
 }

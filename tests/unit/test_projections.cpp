@@ -390,13 +390,16 @@ TEST(Projections, ImageViewShowsTheSeedImageInTheBlendedWindow) {
         const glm::vec3 p(u(rng), u(rng), uz(rng));
         const Projected ndc = projectPoint(m.matrix, p);
         ASSERT_EQ(ndc.status, ProjectionCase::Ok);
-        const glm::mat4 seed = blendProjection(seedPerspective(cam.f).matrix, seedOrthographic(cam.f).matrix, cam.blend);
+        const glm::mat4 seed =
+            blendProjection(seedPerspective(cam.f).matrix, seedOrthographic(cam.f).matrix, cam.blend);
         const Projected image = projectPoint(seed, p);
         const float perspHalfH = cam.f * std::tan(0.5f * cam.fovyRad);
         const float halfH = blendHalfExtent(perspHalfH, 0.5f * cam.orthoWidth / cam.aspect, cam.blend);
         const float halfW = blendHalfExtent(perspHalfH * cam.aspect, 0.5f * cam.orthoWidth, cam.blend);
-        EXPECT_NEAR(ndc.posProjected.x, -image.posProjected.x / halfW, 2e-4f * std::fmax(1.0f, std::fabs(ndc.posProjected.x)));
-        EXPECT_NEAR(ndc.posProjected.y, image.posProjected.y / halfH, 2e-4f * std::fmax(1.0f, std::fabs(ndc.posProjected.y)));
+        EXPECT_NEAR(ndc.posProjected.x, -image.posProjected.x / halfW,
+                    2e-4f * std::fmax(1.0f, std::fabs(ndc.posProjected.x)));
+        EXPECT_NEAR(ndc.posProjected.y, image.posProjected.y / halfH,
+                    2e-4f * std::fmax(1.0f, std::fabs(ndc.posProjected.y)));
     }
 }
 

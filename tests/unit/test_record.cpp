@@ -22,7 +22,8 @@ TEST(Record, ValuesKeepTheirKeysOrderAndNesting) {
     r.matrix("T", "T", glm::mat3(2.0f));
     // Written out by hand: the values object, in the order given, nested at the dots; a matrix by rows.
     EXPECT_EQ(r.values().dump(),
-              "{\n  \"A\": [1, 2, 3, 1],\n  \"k\": 2,\n  \"projective\": {\n    \"meets_plane\": true,\n    \"point_2d\": [0.5, 1]\n  },\n"
+              "{\n  \"A\": [1, 2, 3, 1],\n  \"k\": 2,\n  \"projective\": {\n    \"meets_plane\": true,\n    "
+              "\"point_2d\": [0.5, 1]\n  },\n"
               "  \"T\": [\n    [2, 0, 0],\n    [0, 2, 0],\n    [0, 0, 2]\n  ]\n}");
     ASSERT_EQ(r.items().size(), 5u);
     EXPECT_EQ(r.items()[0].kind, Kind::Heading);
@@ -36,8 +37,8 @@ TEST(Record, ReportListsEveryItemByKey) {
     r.symbolicMatrix("M", "M", {"cos α", "−sin α", "sin α", "cos α"}, 2, 2);
     r.plot("speed", "speed", {{0.0f, 1.0f}}, {glm::vec3(1.0f)}, 0.0f, 1.0f, 0.5f);
     const std::string text = ms::panel::recordReport(r).dump();
-    for (const char* want : {"\"h\": {\n    \"kind\": \"heading\",\n    \"text\": \"Heading\"", "\"kind\": \"warning\"", "\"kind\": \"symbolic_matrix\"",
-                             "\"−sin α\"", "\"kind\": \"plot\"", "\"t\": 0.5"})
+    for (const char* want : {"\"h\": {\n    \"kind\": \"heading\",\n    \"text\": \"Heading\"", "\"kind\": \"warning\"",
+                             "\"kind\": \"symbolic_matrix\"", "\"−sin α\"", "\"kind\": \"plot\"", "\"t\": 0.5"})
         EXPECT_NE(text.find(want), std::string::npos) << want << " in " << text;
 }
 
@@ -67,8 +68,10 @@ TEST(Record, ButtonsAndTablesCarryTheirActionsAsData) {
     using ms::panel::Action;
     using ms::panel::ButtonStyle;
     Record r;
-    r.buttons("steps.0", "S1 = T", {{"↑", Action::setting({{"slot_1", "2"}, {"slot_2", "1"}}), ButtonStyle::Up, false},
-                                    {"×", Action::setting({{"slot_1", "0"}}), ButtonStyle::Small, true}}, 7.0f);
+    r.buttons("steps.0", "S1 = T",
+              {{"↑", Action::setting({{"slot_1", "2"}, {"slot_2", "1"}}), ButtonStyle::Up, false},
+               {"×", Action::setting({{"slot_1", "0"}}), ButtonStyle::Small, true}},
+              7.0f);
     r.table("synthesis", "Synthesis", {"Euler", "Matrix"}, {"Continuity"},
             {{"Non", Action::toPreset("path-euler-jump"), "The angles jump.", true}, {"Oui", {}, "", false}});
     EXPECT_THROW(r.table("bad", "", {"a", "b"}, {"r"}, {{"x", {}, "", false}}), std::logic_error);  // 1 cell for 1 × 2
@@ -79,11 +82,12 @@ TEST(Record, ButtonsAndTablesCarryTheirActionsAsData) {
     EXPECT_EQ(r.values().dump(), "{}");  // controls are not values
     const std::string text = ms::panel::recordReport(r).dump();
     // Written out by hand: a button's action writes its parameters in order; a cell's goes to a preset.
-    for (const char* want : {"\"kind\": \"buttons\"", "\"label\": \"↑\"",
-                             "\"action\": {\n          \"set\": {\n            \"slot_1\": \"2\",\n            \"slot_2\": \"1\"",
-                             "\"style\": \"up\"", "\"enabled\": false", "\"kind\": \"table\"", "\"columns\": [\n      \"Euler\",",
-                             "\"label\": \"Continuity\"", "\"action\": {\n              \"preset\": \"path-euler-jump\"",
-                             "\"note\": \"The angles jump.\"", "\"active\": true"})
+    for (const char* want :
+         {"\"kind\": \"buttons\"", "\"label\": \"↑\"",
+          "\"action\": {\n          \"set\": {\n            \"slot_1\": \"2\",\n            \"slot_2\": \"1\"",
+          "\"style\": \"up\"", "\"enabled\": false", "\"kind\": \"table\"", "\"columns\": [\n      \"Euler\",",
+          "\"label\": \"Continuity\"", "\"action\": {\n              \"preset\": \"path-euler-jump\"",
+          "\"note\": \"The angles jump.\"", "\"active\": true"})
         EXPECT_NE(text.find(want), std::string::npos) << want << " in " << text;
     EXPECT_EQ(text.find("\"action\": null"), std::string::npos) << "a plain cell has no action: " << text;
 }
@@ -127,7 +131,8 @@ TEST(Record, AParameterWidgetIsPlacedByNameAndGivesNoValue) {
     EXPECT_TRUE(r.items()[1].sameLine);
     EXPECT_EQ(r.values().dump(), "{}");  // its value is the parameter's, in --report's "params"
     const std::string text = ms::panel::recordReport(r).dump();
-    for (const char* want : {"\"kind\": \"param\"", "\"text\": \"gimbal\"", "\"param\": \"show_gimbal\"", "\"same_line\": true"})
+    for (const char* want :
+         {"\"kind\": \"param\"", "\"text\": \"gimbal\"", "\"param\": \"show_gimbal\"", "\"same_line\": true"})
         EXPECT_NE(text.find(want), std::string::npos) << want << " in " << text;
     EXPECT_THROW(r.param(showAxis), std::logic_error);  // one widget per parameter in a record
 }

@@ -26,7 +26,8 @@ ms::image::Image flat(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
 
 // ffprobe's duration of the clip's container, in seconds (NaN when it cannot tell).
 double clipSeconds(const std::string& clip) {
-    const auto r = ms::test::runProcess({ms::findInPath("ffprobe"), "-v", "error", "-show_entries", "format=duration", "-of", "csv=p=0", clip});
+    const auto r = ms::test::runProcess(
+        {ms::findInPath("ffprobe"), "-v", "error", "-show_entries", "format=duration", "-of", "csv=p=0", clip});
     if (r.exitCode != 0 || r.out.empty()) return std::nan("");
     return std::strtod(r.out.c_str(), nullptr);
 }
@@ -61,7 +62,8 @@ TEST(Recorder, EachFrameIsThePictureShownAtItsTime) {
 
 // A slow window (2.5 frames a second for 3 s, then nothing): the mp4 lasts 3 s, as does the GIF.
 TEST(Recorder, ASlowWindowsClipLastsAsLongAsTheRecording) {
-    if (ms::findInPath("ffmpeg").empty() || ms::findInPath("ffprobe").empty()) GTEST_SKIP() << "ffmpeg is not installed";
+    if (ms::findInPath("ffmpeg").empty() || ms::findInPath("ffprobe").empty())
+        GTEST_SKIP() << "ffmpeg is not installed";
     const std::string dir = ms::test::outputDir("recorder-clock");
     for (const char* name : {"/slow.mp4", "/slow.gif"}) {
         const std::string clip = dir + name;

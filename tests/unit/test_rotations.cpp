@@ -67,7 +67,8 @@ glm::mat3 eigenEuler(const glm::vec3& anglesRad, EulerConvention c) {
     const Eigen::AngleAxisf r1(anglesRad.x, eigenAxis(axes[0]));
     const Eigen::AngleAxisf r2(anglesRad.y, eigenAxis(axes[1]));
     const Eigen::AngleAxisf r3(anglesRad.z, eigenAxis(axes[2]));
-    const Eigen::Matrix3f m = c.frame == EulerFrame::Intrinsic ? Eigen::Matrix3f(r1 * r2 * r3) : Eigen::Matrix3f(r3 * r2 * r1);
+    const Eigen::Matrix3f m =
+        c.frame == EulerFrame::Intrinsic ? Eigen::Matrix3f(r1 * r2 * r3) : Eigen::Matrix3f(r3 * r2 * r1);
     return fromEigen(m);
 }
 
@@ -128,9 +129,12 @@ TEST(Rotations, ElementaryRotationsAreTheSlideMatrices) {
         EXPECT_LT(maxDiff(elementaryRotation(Axis::J, a), mat3FromRows(c, 0, s, 0, 1, 0, -s, 0, c)), 1e-7f);
         EXPECT_LT(maxDiff(elementaryRotation(Axis::K, a), mat3FromRows(c, -s, 0, s, c, 0, 0, 0, 1)), 1e-7f);
         // and GLM agrees.
-        EXPECT_LT(maxDiff(elementaryRotation(Axis::I, a), glm::mat3(glm::rotate(glm::mat4(1.0f), a, {1, 0, 0}))), 1e-6f);
-        EXPECT_LT(maxDiff(elementaryRotation(Axis::J, a), glm::mat3(glm::rotate(glm::mat4(1.0f), a, {0, 1, 0}))), 1e-6f);
-        EXPECT_LT(maxDiff(elementaryRotation(Axis::K, a), glm::mat3(glm::rotate(glm::mat4(1.0f), a, {0, 0, 1}))), 1e-6f);
+        EXPECT_LT(maxDiff(elementaryRotation(Axis::I, a), glm::mat3(glm::rotate(glm::mat4(1.0f), a, {1, 0, 0}))),
+                  1e-6f);
+        EXPECT_LT(maxDiff(elementaryRotation(Axis::J, a), glm::mat3(glm::rotate(glm::mat4(1.0f), a, {0, 1, 0}))),
+                  1e-6f);
+        EXPECT_LT(maxDiff(elementaryRotation(Axis::K, a), glm::mat3(glm::rotate(glm::mat4(1.0f), a, {0, 0, 1}))),
+                  1e-6f);
     }
 }
 
@@ -148,14 +152,19 @@ TEST(Rotations, EulerToMatrixMatchesGlmAndEigen) {
     std::uniform_real_distribution<float> angle(-kPi, kPi);
     for (int n = 0; n < 2000; ++n) {
         const glm::vec3 e(angle(rng), angle(rng), angle(rng));
-        for (EulerConvention c : kConventions) EXPECT_LT(maxDiff(eulerToMatrix(e, c), eigenEuler(e, c)), 1e-5f) << name(c);
+        for (EulerConvention c : kConventions)
+            EXPECT_LT(maxDiff(eulerToMatrix(e, c), eigenEuler(e, c)), 1e-5f) << name(c);
         // GLM's named conventions (its Euler functions take the angles in application order).
         const EulerFrame in = EulerFrame::Intrinsic, ex = EulerFrame::Extrinsic;
-        EXPECT_LT(maxDiff(eulerToMatrix(e, {EulerSequence::ZYX, in}), glm::mat3(glm::eulerAngleZYX(e.x, e.y, e.z))), 1e-5f);
-        EXPECT_LT(maxDiff(eulerToMatrix(e, {EulerSequence::XYZ, in}), glm::mat3(glm::eulerAngleXYZ(e.x, e.y, e.z))), 1e-5f);
-        EXPECT_LT(maxDiff(eulerToMatrix(e, {EulerSequence::ZXZ, in}), glm::mat3(glm::eulerAngleZXZ(e.x, e.y, e.z))), 1e-5f);
+        EXPECT_LT(maxDiff(eulerToMatrix(e, {EulerSequence::ZYX, in}), glm::mat3(glm::eulerAngleZYX(e.x, e.y, e.z))),
+                  1e-5f);
+        EXPECT_LT(maxDiff(eulerToMatrix(e, {EulerSequence::XYZ, in}), glm::mat3(glm::eulerAngleXYZ(e.x, e.y, e.z))),
+                  1e-5f);
+        EXPECT_LT(maxDiff(eulerToMatrix(e, {EulerSequence::ZXZ, in}), glm::mat3(glm::eulerAngleZXZ(e.x, e.y, e.z))),
+                  1e-5f);
         // Extrinsic Z-Y-X about fixed axes is intrinsic X-Y-Z with the angles reversed.
-        EXPECT_LT(maxDiff(eulerToMatrix(e, {EulerSequence::ZYX, ex}), glm::mat3(glm::eulerAngleXYZ(e.z, e.y, e.x))), 1e-5f);
+        EXPECT_LT(maxDiff(eulerToMatrix(e, {EulerSequence::ZYX, ex}), glm::mat3(glm::eulerAngleXYZ(e.z, e.y, e.x))),
+                  1e-5f);
         // glm::quat(pitch, yaw, roll) is Rz(roll)·Ry(yaw)·Rx(pitch).
         const glm::quat g(glm::vec3(e.z, e.y, e.x));
         EXPECT_LT(quatDiffUpToSign(eulerToQuat(e, {EulerSequence::ZYX, in}), g), 1e-5f);
@@ -175,10 +184,12 @@ TEST(Rotations, MatrixToEulerMatchesGlmAndEigenAngles) {
         for (int i = 0; i < 3; ++i) EXPECT_LT(angleDiff(mine.anglesRad[i], e[i]), 1e-3f) << n;
         float t1, t2, t3;
         glm::extractEulerAngleZYX(glm::mat4(m), t1, t2, t3);
-        EXPECT_LT(angleDiff(mine.anglesRad.x, t1) + angleDiff(mine.anglesRad.y, t2) + angleDiff(mine.anglesRad.z, t3), 3e-3f);
+        EXPECT_LT(angleDiff(mine.anglesRad.x, t1) + angleDiff(mine.anglesRad.y, t2) + angleDiff(mine.anglesRad.z, t3),
+                  3e-3f);
         glm::extractEulerAngleXYZ(glm::mat4(eulerToMatrix(e, {EulerSequence::XYZ, in})), t1, t2, t3);
         const EulerResult xyz = matrixToEuler(eulerToMatrix(e, {EulerSequence::XYZ, in}), {EulerSequence::XYZ, in});
-        EXPECT_LT(angleDiff(xyz.anglesRad.x, t1) + angleDiff(xyz.anglesRad.y, t2) + angleDiff(xyz.anglesRad.z, t3), 3e-3f);
+        EXPECT_LT(angleDiff(xyz.anglesRad.x, t1) + angleDiff(xyz.anglesRad.y, t2) + angleDiff(xyz.anglesRad.z, t3),
+                  3e-3f);
         // Eigen picks its own branch (first angle in [0, π]): it must be one of our two triplets.
         const Eigen::Vector3f eig = toEigen(m).eulerAngles(2, 1, 0);
         const glm::vec3 a = mine.anglesRad, b = mine.alternativeRad;
@@ -193,7 +204,9 @@ TEST(Rotations, MatrixToEulerMatchesGlmAndEigenAngles) {
         glm::extractEulerAngleZXZ(glm::mat4(mz), t1, t2, t3);
         EXPECT_LT(maxDiff(glm::mat3(glm::eulerAngleZXZ(t1, t2, t3)), mz), 1e-4f);
         const Eigen::Vector3f eigZ = toEigen(mz).eulerAngles(2, 0, 2);
-        EXPECT_LT(maxDiff(eigenEuler({eigZ[0], eigZ[1], eigZ[2]}, {EulerSequence::ZXZ, in}), eulerToMatrix(zxz.anglesRad, {EulerSequence::ZXZ, in})), 1e-4f);
+        EXPECT_LT(maxDiff(eigenEuler({eigZ[0], eigZ[1], eigZ[2]}, {EulerSequence::ZXZ, in}),
+                          eulerToMatrix(zxz.anglesRad, {EulerSequence::ZXZ, in})),
+                  1e-4f);
     }
 }
 
@@ -207,7 +220,8 @@ TEST(Rotations, TwoEulerTripletsGiveOneMatrix) {
             EXPECT_GT(angleDiff(alt.x, e.x), 3.0f);  // really another triplet
             EXPECT_LT(maxDiff(eulerToMatrix(alt, c), eulerToMatrix(e, c)), 1e-5f) << name(c);
             const EulerResult back = matrixToEuler(eulerToMatrix(e, c), c);
-            if (!back.gimbalLock) EXPECT_LT(maxDiff(eulerToMatrix(back.alternativeRad, c), eulerToMatrix(e, c)), kMatTol);
+            if (!back.gimbalLock)
+                EXPECT_LT(maxDiff(eulerToMatrix(back.alternativeRad, c), eulerToMatrix(e, c)), kMatTol);
         }
 }
 
@@ -271,10 +285,12 @@ TEST(Rotations, EulerRoundTripsComeBackToTheSameAngles) {
     std::uniform_real_distribution<float> angle(-kPi, kPi), unit(0.0f, 1.0f);
     for (EulerConvention c : kConventions) {
         for (int n = 0; n < 2000; ++n) {
-            const float middle = isProperEuler(c.sequence) ? 0.02f + 3.1f * unit(rng) : 1.55f * (2.0f * unit(rng) - 1.0f);
+            const float middle =
+                isProperEuler(c.sequence) ? 0.02f + 3.1f * unit(rng) : 1.55f * (2.0f * unit(rng) - 1.0f);
             const glm::vec3 e(angle(rng), middle, angle(rng));  // inside the canonical ranges
-            for (const glm::vec3& back : {matrixToEuler(eulerToMatrix(e, c), c).anglesRad, quatToEuler(eulerToQuat(e, c), c).anglesRad,
-                                          axisAngleToEuler(eulerToAxisAngle(e, c).axisAngle, c).anglesRad})
+            for (const glm::vec3& back :
+                 {matrixToEuler(eulerToMatrix(e, c), c).anglesRad, quatToEuler(eulerToQuat(e, c), c).anglesRad,
+                  axisAngleToEuler(eulerToAxisAngle(e, c).axisAngle, c).anglesRad})
                 for (int i = 0; i < 3; ++i) EXPECT_LT(angleDiff(back[i], e[i]), 2e-3f) << name(c) << " angle " << i;
         }
     }
@@ -306,9 +322,12 @@ TEST(Rotations, QuaternionAndAxisAngleAgreeWithGlmAndEigen) {
         const Eigen::AngleAxisf eigBack(toEigen(axisAngleToMatrix({axis, theta})));
         const AxisAngleResult mBack = matrixToAxisAngle(axisAngleToMatrix({axis, theta}));
         EXPECT_NEAR(mBack.axisAngle.angleRad, eigBack.angle(), 1e-3f);
-        EXPECT_LT(glm::length(mBack.axisAngle.axis - glm::vec3(eigBack.axis()[0], eigBack.axis()[1], eigBack.axis()[2])), 1e-3f);
+        EXPECT_LT(
+            glm::length(mBack.axisAngle.axis - glm::vec3(eigBack.axis()[0], eigBack.axis()[1], eigBack.axis()[2])),
+            1e-3f);
         // Hamilton product against GLM's operator*, rotation of a vector against GLM's.
-        const glm::quat other = glm::angleAxis(angle(rng), glm::normalize(glm::vec3(gauss(rng), gauss(rng), gauss(rng))));
+        const glm::quat other =
+            glm::angleAxis(angle(rng), glm::normalize(glm::vec3(gauss(rng), gauss(rng), gauss(rng))));
         EXPECT_LT(quatDiffUpToSign(quatMultiply(mine, other), g * other), 1e-5f);
         const glm::vec3 v(gauss(rng), gauss(rng), gauss(rng));
         EXPECT_LT(glm::length(quatRotate(mine, v) - g * v), 1e-4f);
@@ -359,7 +378,8 @@ TEST(Rotations, BadInputNeverGivesNaN) {
     EXPECT_TRUE(quatToAxisAngle(glm::quat(0, 0, 0, 0)).axisUndefined);
     // Matrices that are not rotations: zero, scaled, a mirror, a lerped one.
     const std::vector<glm::mat3> bad = {glm::mat3(0.0f), glm::mat3(3.0f), glm::mat3(-5.0f),
-                                        mat3FromRows(1, 0, 0, 0, 1, 0, 0, 0, -1), mat3FromRows(1, 2, 3, 4, 5, 6, 7, 8, 9)};
+                                        mat3FromRows(1, 0, 0, 0, 1, 0, 0, 0, -1),
+                                        mat3FromRows(1, 2, 3, 4, 5, 6, 7, 8, 9)};
     for (const glm::mat3& m : bad) {
         const glm::quat q = matrixToQuat(m);
         EXPECT_TRUE(std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z));
@@ -385,7 +405,8 @@ TEST(Rotations, DeterminantAndOrthonormality) {
         for (int c = 0; c < 3; ++c)
             for (int r = 0; r < 3; ++r) m[c][r] = u(rng);
         EXPECT_NEAR(determinant3(m), glm::determinant(m), 1e-3f);
-        EXPECT_NEAR(orthonormalityError(m), (toEigen(m).transpose() * toEigen(m) - Eigen::Matrix3f::Identity()).norm(), 1e-3f);
+        EXPECT_NEAR(orthonormalityError(m), (toEigen(m).transpose() * toEigen(m) - Eigen::Matrix3f::Identity()).norm(),
+                    1e-3f);
     }
     for (const Sample& s : samples(16, 500)) {
         EXPECT_NEAR(determinant3(s.r), 1.0f, 1e-5f);
@@ -408,7 +429,8 @@ TEST(Rotations, JacobianMapsAngleRatesToAngularVelocity) {
             const Eigen::Matrix3d rMinus = toEigen(eigenEuler(glm::vec3(e - h * de), c)).cast<double>();
             const Eigen::Matrix3d r0 = toEigen(eigenEuler(glm::vec3(e), c)).cast<double>();
             const Eigen::Matrix3d w = (rPlus - rMinus) / (2 * h) * r0.transpose();
-            const glm::vec3 omegaOracle(float(w(2, 1) - w(1, 2)) / 2, float(w(0, 2) - w(2, 0)) / 2, float(w(1, 0) - w(0, 1)) / 2);
+            const glm::vec3 omegaOracle(float(w(2, 1) - w(1, 2)) / 2, float(w(0, 2) - w(2, 0)) / 2,
+                                        float(w(1, 0) - w(0, 1)) / 2);
             const glm::vec3 omega = eulerRateJacobian(glm::vec3(e), c) * glm::vec3(de);
             EXPECT_LT(glm::length(omega - omegaOracle), 2e-2f) << name(c);
         }
@@ -432,7 +454,8 @@ TEST(Rotations, JacobianRankIsThreeAwayFromTheLockAndTwoAtIt) {
             // Eigen's SVD as a second oracle.
             const Eigen::Vector3f eig = Eigen::JacobiSVD<Eigen::Matrix3f>(toEigen(j)).singularValues();
             for (int i = 0; i < 3; ++i) EXPECT_NEAR(sv.sigma[i], eig[i], 1e-4f);
-            EXPECT_NEAR(std::fabs(determinant3(j)), proper ? std::fabs(std::sin(e.y)) : std::fabs(std::cos(e.y)), 1e-5f);
+            EXPECT_NEAR(std::fabs(determinant3(j)), proper ? std::fabs(std::sin(e.y)) : std::fabs(std::cos(e.y)),
+                        1e-5f);
             if (!atGimbalLock(e, c)) EXPECT_EQ(sv.rank, 3) << name(c);
             // At the lock: rank 2, and the first and third ring axes are the same line.
             const glm::vec3 locked(e.x, proper ? (n % 2 ? 0.0f : kPi) : (n % 2 ? kPi / 2 : -kPi / 2), e.z);
@@ -500,11 +523,13 @@ TEST(Rotations, SlerpIsUnitLengthWithEqualAngleSteps) {
             EXPECT_LT(quatDiffUpToSign(path.front(), q0), 1e-5f);
             EXPECT_LT(quatDiffUpToSign(path.back(), q1), 1e-5f);
             // Equal 4D angles per step: acos(Qi·Qi+1) is Ω/steps every time.
-            const float omega = std::acos(std::clamp(shortest ? std::fabs(quatDot(q0, q1)) : quatDot(q0, q1), -1.0f, 1.0f));
+            const float omega =
+                std::acos(std::clamp(shortest ? std::fabs(quatDot(q0, q1)) : quatDot(q0, q1), -1.0f, 1.0f));
             for (int i = 0; i < steps; ++i) {
                 EXPECT_NEAR(std::acos(std::clamp(quatDot(path[i], path[i + 1]), -1.0f, 1.0f)), omega / steps, 2e-3f);
                 // and the body turns by the same angle each step: 2Ω/steps (while that is under 180°).
-                if (2.0f * omega / steps < 3.0f) EXPECT_NEAR(angleBetweenRad(path[i], path[i + 1]), 2.0f * omega / steps, 4e-3f);
+                if (2.0f * omega / steps < 3.0f)
+                    EXPECT_NEAR(angleBetweenRad(path[i], path[i + 1]), 2.0f * omega / steps, 4e-3f);
             }
             // Against GLM: slerp takes the shortest path, mix does not.
             for (float t : {0.25f, 0.5f, 0.8f}) {
@@ -517,7 +542,8 @@ TEST(Rotations, SlerpIsUnitLengthWithEqualAngleSteps) {
 
 TEST(Rotations, ShortestPathToggleTurnsLessThanHalfATurn) {
     // Two rotations about k, 100° and −100°: 160° the short way through 180°, 200° the long way.
-    const glm::quat q0 = axisAngleToQuat({{0, 0, 1}, 100.0f * kPi / 180}), q1 = axisAngleToQuat({{0, 0, 1}, -100.0f * kPi / 180});
+    const glm::quat q0 = axisAngleToQuat({{0, 0, 1}, 100.0f * kPi / 180}),
+                    q1 = axisAngleToQuat({{0, 0, 1}, -100.0f * kPi / 180});
     ASSERT_LT(quatDot(q0, q1), 0.0f);
     const QuatInterpolation shortHalf = slerp(q0, q1, 0.5f, true), longHalf = slerp(q0, q1, 0.5f, false);
     EXPECT_TRUE(shortHalf.flipped);
@@ -545,7 +571,8 @@ TEST(Rotations, NlerpIsUnitButNotConstantSpeed) {
         prev = n.q;
     }
     EXPECT_GT(stepAngles[4] / stepAngles[0], 1.5f);  // faster in the middle of the chord
-    EXPECT_LT(quatDiffUpToSign(nlerp(q0, q1, 0.5f, true).q, slerp(q0, q1, 0.5f, true).q), 1e-5f);  // symmetric: same midpoint
+    EXPECT_LT(quatDiffUpToSign(nlerp(q0, q1, 0.5f, true).q, slerp(q0, q1, 0.5f, true).q),
+              1e-5f);  // symmetric: same midpoint
 }
 
 TEST(Rotations, EulerLerpHasAVaryingAngularSpeed) {

@@ -16,7 +16,9 @@ namespace {
 // One triangle in z = 0, its corners numbered 0, 1, 2 in `order`, normals +z.
 geometry::MeshData oneTriangle(std::vector<std::uint32_t> order) {
     geometry::MeshData m;
-    m.vertices = {{{0, 0, 0}, {0, 0, 1}, {1, 0, 0}, {}}, {{1, 0, 0}, {0, 0, 1}, {0, 1, 0}, {}}, {{0, 1, 0}, {0, 0, 1}, {0, 0, 1}, {}}};
+    m.vertices = {{{0, 0, 0}, {0, 0, 1}, {1, 0, 0}, {}},
+                  {{1, 0, 0}, {0, 0, 1}, {0, 1, 0}, {}},
+                  {{0, 1, 0}, {0, 0, 1}, {0, 0, 1}, {}}};
     m.indices = std::move(order);
     return m;
 }
@@ -56,7 +58,8 @@ TEST(Soup, TurnsClockwiseTrianglesToFaceTheirNormals) {
     const geometry::TriangleSoup sphere = geometry::makeSoup(geometry::makeSphere(6, 3));
     for (const math::Triangle& t : sphere.triangles) {
         const math::FaceNormal n = math::faceNormal(t[0].position, t[1].position, t[2].position);
-        if (!n.degenerate) EXPECT_GT(glm::dot(n.normal, t[0].position + t[1].position + t[2].position), 0.0f);  // outwards
+        if (!n.degenerate)
+            EXPECT_GT(glm::dot(n.normal, t[0].position + t[1].position + t[2].position), 0.0f);  // outwards
     }
 }
 

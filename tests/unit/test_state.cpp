@@ -34,20 +34,29 @@ TEST(State, SchemaEntriesAreTheDeclaredParameters) {
     const std::string s = ms::paramsSchema(p).dump();
     // Each entry as the declaration above says, field by field (the types as --list-params names them).
     const std::vector<std::string> want = {
-        "\"name\": \"alpha\",\n    \"type\": \"float\",\n    \"label\": \"shininess\",\n    \"description\": \"shininess [°] — the exponent\"",
-        "\"default\": 32,\n    \"default_text\": \"32\",\n    \"allowed\": \"[1, 256]\",\n    \"min\": 1,\n    \"max\": 256,\n    \"step\": 0.01,\n    \"unit\": \"°\"",
-        "\"name\": \"steps\",\n    \"type\": \"int\"", "\"min\": 1,\n    \"max\": 12,\n    \"step\": 1",
-        "\"name\": \"on\",\n    \"type\": \"bool\"", "\"default\": true",
-        "\"name\": \"view\",\n    \"type\": \"enum\"", "\"default\": \"four-panels\"",
+        "\"name\": \"alpha\",\n    \"type\": \"float\",\n    \"label\": \"shininess\",\n    \"description\": "
+        "\"shininess [°] — the exponent\"",
+        "\"default\": 32,\n    \"default_text\": \"32\",\n    \"allowed\": \"[1, 256]\",\n    \"min\": 1,\n    "
+        "\"max\": 256,\n    \"step\": 0.01,\n    \"unit\": \"°\"",
+        "\"name\": \"steps\",\n    \"type\": \"int\"",
+        "\"min\": 1,\n    \"max\": 12,\n    \"step\": 1",
+        "\"name\": \"on\",\n    \"type\": \"bool\"",
+        "\"default\": true",
+        "\"name\": \"view\",\n    \"type\": \"enum\"",
+        "\"default\": \"four-panels\"",
         "\"choices\": [\n      \"single\",\n      \"four-panels\"\n    ],\n    \"choice_labels\": [\n      \"single\",",
-        "\"name\": \"C_d\",\n    \"type\": \"color\"", "\"default\": [0.5, 0.25, 1]",
+        "\"name\": \"C_d\",\n    \"type\": \"color\"",
+        "\"default\": [0.5, 0.25, 1]",
     };
     for (const auto& w : want) EXPECT_NE(s.find(w), std::string::npos) << w << "\nin\n" << s;
     // A colour has no numeric range: min, max and step are null, not [0, 1] made up.
-    EXPECT_NE(s.find("\"type\": \"color\",\n    \"label\": \"C_d\",\n    \"description\": \"C_d\",\n    \"group\": \"\",\n    "
-                     "\"default\": [0.5, 0.25, 1],\n    \"default_text\": \"0.5,0.25,1\",\n    \"allowed\": \"r,g,b each in [0, 1]\",\n    "
-                     "\"min\": null,\n    \"max\": null,\n    \"step\": null"),
-              std::string::npos)
+    EXPECT_NE(
+        s.find(
+            "\"type\": \"color\",\n    \"label\": \"C_d\",\n    \"description\": \"C_d\",\n    \"group\": \"\",\n    "
+            "\"default\": [0.5, 0.25, 1],\n    \"default_text\": \"0.5,0.25,1\",\n    \"allowed\": \"r,g,b each in [0, "
+            "1]\",\n    "
+            "\"min\": null,\n    \"max\": null,\n    \"step\": null"),
+        std::string::npos)
         << s;
 }
 
@@ -62,7 +71,8 @@ TEST(State, SchemaAndPresetsOfARealDemoAreItsParamsAndItsPresetsFile) {
     const std::string s = schema.dump();
     std::size_t at = 0;
     for (const auto& p : params.all()) {
-        const std::string want = "\"name\": \"" + p->name() + "\",\n    \"type\": \"" + ms::paramTypeName(p->type()) + "\"";
+        const std::string want =
+            "\"name\": \"" + p->name() + "\",\n    \"type\": \"" + ms::paramTypeName(p->type()) + "\"";
         const std::size_t found = s.find(want, at);
         ASSERT_NE(found, std::string::npos) << want;
         at = found + want.size();

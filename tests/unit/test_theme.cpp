@@ -41,7 +41,8 @@ TEST(Colour, ContrastRatioMatchesWcagExamples) {
 
 // sRGB red, green, white in CIELAB (D65): Bruce Lindbloom's calculator.
 TEST(Colour, LabMatchesPublishedValues) {
-    const glm::vec3 red = colour::toLab({1.0f, 0.0f, 0.0f}), green = colour::toLab({0.0f, 1.0f, 0.0f}), white = colour::toLab(grey(1.0f));
+    const glm::vec3 red = colour::toLab({1.0f, 0.0f, 0.0f}), green = colour::toLab({0.0f, 1.0f, 0.0f}),
+                    white = colour::toLab(grey(1.0f));
     EXPECT_NEAR(red.x, 53.24f, 0.05f);
     EXPECT_NEAR(red.y, 80.09f, 0.1f);
     EXPECT_NEAR(red.z, 67.20f, 0.1f);
@@ -84,19 +85,25 @@ TEST(Theme, PanelTextIsAtLeast7To1) {
     for (theme::Id id : kThemes) {
         const theme::Theme& t = theme::get(id);
         struct Named { const char* name; glm::vec3 c; };
-        const std::vector<Named> texts = {{"text", t.text}, {"textSecondary", t.textSecondary}, {"textDisabled", t.textDisabled},
-                                          {"heading", t.heading}, {"accent", t.accent}, {"warning", t.warning}};
+        const std::vector<Named> texts = {{"text", t.text},
+                                          {"textSecondary", t.textSecondary},
+                                          {"textDisabled", t.textDisabled},
+                                          {"heading", t.heading},
+                                          {"accent", t.accent},
+                                          {"warning", t.warning}};
         // The status line, notes, headings and the title are drawn on the panel; menus on the popup.
         for (const Named& fg : texts)
             for (const Named& bg : {Named{"panelBg", t.panelBg}, Named{"popupBg", t.popupBg}})
                 EXPECT_GE(colour::contrastRatio(fg.c, bg.c), kAaa) << t.code << ": " << fg.name << " on " << bg.name;
         // Labels, values and buttons' text on every widget state; a slider's value over its grab; a
         // changed slider's frame through its whole fade.
-        std::vector<Named> widgets = {{"frameBg", t.frameBg}, {"frameBgHovered", t.frameBgHovered}, {"frameBgActive", t.frameBgActive},
-                                      {"button", t.button}, {"buttonHovered", t.buttonHovered}, {"buttonActive", t.buttonActive},
-                                      {"header", t.header}, {"headerHovered", t.headerHovered}, {"headerActive", t.headerActive},
-                                      {"sliderGrab", t.sliderGrab}};
-        for (float f = 0.0f; f <= 1.0f; f += 0.125f) widgets.push_back({"changedFrameBg (fading)", glm::mix(t.frameBg, t.changedFrameBg, f)});
+        std::vector<Named> widgets = {
+            {"frameBg", t.frameBg},      {"frameBgHovered", t.frameBgHovered}, {"frameBgActive", t.frameBgActive},
+            {"button", t.button},        {"buttonHovered", t.buttonHovered},   {"buttonActive", t.buttonActive},
+            {"header", t.header},        {"headerHovered", t.headerHovered},   {"headerActive", t.headerActive},
+            {"sliderGrab", t.sliderGrab}};
+        for (float f = 0.0f; f <= 1.0f; f += 0.125f)
+            widgets.push_back({"changedFrameBg (fading)", glm::mix(t.frameBg, t.changedFrameBg, f)});
         for (const Named& bg : widgets)
             EXPECT_GE(colour::contrastRatio(t.text, bg.c), kAaa) << t.code << ": text on " << bg.name;
         // The lecture caption's box over any scene: over black and over white.
@@ -117,7 +124,8 @@ TEST(Theme, AxesStayApartForColourBlindViewers) {
         return std::min({colour::deltaE(s[0], s[1]), colour::deltaE(s[0], s[2]), colour::deltaE(s[1], s[2])});
     };
     const glm::vec3 oldAxes[3] = {{0.95f, 0.3f, 0.3f}, {0.35f, 0.9f, 0.35f}, {0.35f, 0.55f, 1.0f}};
-    EXPECT_LT(minPairDeltaE(oldAxes, Deficiency::Deuteranopia), kAxesApart) << "the check would not catch red against green";
+    EXPECT_LT(minPairDeltaE(oldAxes, Deficiency::Deuteranopia), kAxesApart)
+        << "the check would not catch red against green";
     for (theme::Id id : kThemes) {
         const theme::Theme& t = theme::get(id);
         for (int a = 0; a < 3; ++a)
@@ -141,20 +149,24 @@ TEST(Theme, AxesSurviveAWashedOutProjector) {
     EXPECT_LT(washedContrast({0.35f, 0.55f, 1.0f}, theme::get(theme::Id::Dark).sceneBg), kWashedOut) << "the old k";
     for (theme::Id id : kThemes) {
         const theme::Theme& t = theme::get(id);
-        for (int a = 0; a < 3; ++a) EXPECT_GE(washedContrast(t.axis[a], t.sceneBg), kWashedOut) << t.code << ": axis " << a;
+        for (int a = 0; a < 3; ++a)
+            EXPECT_GE(washedContrast(t.axis[a], t.sceneBg), kWashedOut) << t.code << ": axis " << a;
         for (int a = 0; a < 3; ++a)
             for (int b = a + 1; b < 3; ++b)
-                EXPECT_GE(colour::deltaE(colour::washOut(t.axis[a], 0.45f), colour::washOut(t.axis[b], 0.45f)), 25.0) << t.code;
+                EXPECT_GE(colour::deltaE(colour::washOut(t.axis[a], 0.45f), colour::washOut(t.axis[b], 0.45f)), 25.0)
+                    << t.code;
     }
 }
 
 // Scene labels: the label's colour kept at 4.5:1 on its box, whatever a demo chose.
 TEST(Theme, LabelColoursAreReadableOnTheirBox) {
-    const glm::vec3 demoColours[] = {grey(1.0f), {1.0f, 0.85f, 0.2f}, {0.95f, 0.4f, 0.9f}, {0.3f, 0.5f, 1.0f}, grey(0.0f)};
+    const glm::vec3 demoColours[] = {
+        grey(1.0f), {1.0f, 0.85f, 0.2f}, {0.95f, 0.4f, 0.9f}, {0.3f, 0.5f, 1.0f}, grey(0.0f)};
     for (theme::Id id : kThemes) {
         const theme::Theme& t = theme::get(id);
         const glm::vec3 box = colour::over(t.labelBox, t.sceneBg);
-        for (const glm::vec3& c : demoColours) EXPECT_GE(colour::contrastRatio(colour::withContrast(c, box, 4.5), box), 4.5) << t.code;
+        for (const glm::vec3& c : demoColours)
+            EXPECT_GE(colour::contrastRatio(colour::withContrast(c, box, 4.5), box), 4.5) << t.code;
     }
 }
 

@@ -393,7 +393,8 @@ TEST(NormalMatrix, InverseTransposeMatchesGlm) {
         math::compose({math::scaleStep({2.0f, 0.5f, 1.0f}), math::rotationStep(math::Axis::K, 45.0f)}),
         math::compose({math::rotationStep(math::Axis::I, 30.0f), math::scaleStep({1.5f, -0.7f, 3.0f}),
                        math::rotationStep(math::Axis::J, -70.0f), math::translationStep({4.0f, -2.0f, 1.0f})}),
-        glm::mat4(glm::vec4(1.0f, 0.3f, -0.2f, 0.0f), glm::vec4(0.5f, 2.0f, 0.1f, 0.0f), glm::vec4(-0.4f, 0.2f, 0.8f, 0.0f),
+        glm::mat4(glm::vec4(1.0f, 0.3f, -0.2f, 0.0f), glm::vec4(0.5f, 2.0f, 0.1f, 0.0f),
+                  glm::vec4(-0.4f, 0.2f, 0.8f, 0.0f),
                   glm::vec4(7.0f, 8.0f, 9.0f, 1.0f)),  // a shear, columns given directly
     };
     for (const glm::mat4& m : cases) {

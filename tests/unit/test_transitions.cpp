@@ -59,9 +59,11 @@ TEST(Transitions, AnglesGoTheShortWayRound) {
     EXPECT_NEAR(std::abs(ms::interpolateParam(yaw, glm::vec4(170.0f), glm::vec4(-170.0f), 0.5f).x), 180.0f, 1e-4f);
     EXPECT_NEAR(ms::interpolateParam(yaw, glm::vec4(170.0f), glm::vec4(-170.0f), 0.25f).x, 175.0f, 1e-4f);
     EXPECT_NEAR(ms::interpolateParam(yaw, glm::vec4(170.0f), glm::vec4(-170.0f), 0.75f).x, -175.0f, 1e-4f);
-    EXPECT_NEAR(ms::interpolateParam(yaw, glm::vec4(-90.0f), glm::vec4(90.0f), 0.5f).x, 0.0f, 1e-4f);  // a half turn: either way, not wrapped
+    EXPECT_NEAR(ms::interpolateParam(yaw, glm::vec4(-90.0f), glm::vec4(90.0f), 0.5f).x, 0.0f,
+                1e-4f);  // a half turn: either way, not wrapped
     // Component-wise, each component its own short way.
-    const glm::vec4 e = ms::interpolateParam(r.p.get("euler"), glm::vec4(350.0f, 0.0f, -60.0f, 0.0f), glm::vec4(10.0f, 90.0f, 80.0f, 0.0f), 0.5f);
+    const glm::vec4 e = ms::interpolateParam(r.p.get("euler"), glm::vec4(350.0f, 0.0f, -60.0f, 0.0f),
+                                             glm::vec4(10.0f, 90.0f, 80.0f, 0.0f), 0.5f);
     EXPECT_NEAR(e.x, 360.0f, 1e-4f);  // 350 → 370 ≡ 10: through 360
     EXPECT_NEAR(e.y, 45.0f, 1e-4f);
     EXPECT_NEAR(e.z, 10.0f, 1e-4f);

@@ -61,7 +61,9 @@ TEST(UiScale, AutomaticFromTheScreenHeight) {
         const float s = autoUiScale(h, cap), capPx = 16.0f * s * cap, need = 0.02f * float(h);
         EXPECT_EQ(std::fmod(s, 0.25f), 0.0f) << h;
         if (s < 4.0f) EXPECT_GE(capPx, need - 1e-3f) << "screen " << h << " px: scale " << s;
-        if (s > 1.0f) EXPECT_LT(16.0f * (s - 0.25f) * cap, need) << "screen " << h << " px: scale " << s << " is not the smallest";
+        if (s > 1.0f)
+            EXPECT_LT(16.0f * (s - 0.25f) * cap, need)
+                << "screen " << h << " px: scale " << s << " is not the smallest";
     }
 }
 

@@ -125,7 +125,8 @@ ms::image::Image screenRect(Display* d, int x0, int y0, int w, int h) {
     const bool direct = x->bits_per_pixel == 32 && x->byte_order == LSBFirst;
     for (int y = 0; y < h; ++y)
         for (int xx = 0; xx < w; ++xx) {
-            const unsigned long p = direct ? *reinterpret_cast<const std::uint32_t*>(x->data + size_t(y) * size_t(x->bytes_per_line) + size_t(xx) * 4)
+            const unsigned long p = direct ? *reinterpret_cast<const std::uint32_t*>(
+                                                 x->data + size_t(y) * size_t(x->bytes_per_line) + size_t(xx) * 4)
                                            : XGetPixel(x, xx, y);
             std::uint8_t* o = &img.rgba[(size_t(y) * size_t(w) + size_t(xx)) * 4];
             o[0] = std::uint8_t((p & x->red_mask) >> 16);
@@ -160,7 +161,8 @@ ms::image::Image screenWhen(const std::function<bool(const ms::image::Image&)>& 
 }
 
 // Pixels in [x0, x1) x [y0, y1) for which `test` holds.
-long count(const ms::image::Image& img, int x0, int y0, int x1, int y1, const std::function<bool(const std::uint8_t*)>& test) {
+long count(const ms::image::Image& img, int x0, int y0, int x1, int y1,
+           const std::function<bool(const std::uint8_t*)>& test) {
     long n = 0;
     for (int y = std::max(0, y0); y < std::min(img.height, y1); ++y)
         for (int x = std::max(0, x0); x < std::min(img.width, x1); ++x)
@@ -211,7 +213,8 @@ TEST(LectureHall, F11TogglesFullScreen) {
     const ms::image::Image fb = ms::image::readPng(shot);
     EXPECT_EQ(fb.width, 1920);
     EXPECT_EQ(fb.height, 1080);
-    const ms::image::Image full = screenWhen([](const ms::image::Image& s) { return notBlack(s.at(1910, 1070)) && notBlack(s.at(5, 5)); });
+    const ms::image::Image full =
+        screenWhen([](const ms::image::Image& s) { return notBlack(s.at(1910, 1070)) && notBlack(s.at(5, 5)); });
     saveShot(full, "f11-fullscreen");
     // The Xvfb root is black: a full-screen demo leaves no black corner.
     EXPECT_TRUE(notBlack(full.at(1910, 1070)) && notBlack(full.at(5, 5))) << "the demo does not cover the screen";
@@ -231,7 +234,8 @@ TEST(LectureHall, FullscreenFlagStartsFullScreen) {
     const std::string dir = ms::test::outputDir("lecture_hall/fullscreen");
     const std::string png = dir + "/shot.png";
     fs::remove(png);
-    const auto r = ms::test::runProcess({gBinDir + "/transforms", "--fullscreen", "--frames", "3", "--screenshot", png}, {}, 120);
+    const auto r =
+        ms::test::runProcess({gBinDir + "/transforms", "--fullscreen", "--frames", "3", "--screenshot", png}, {}, 120);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const ms::image::Image fb = ms::image::readPng(png);
     EXPECT_EQ(fb.width, 1920);
@@ -273,13 +277,17 @@ TEST(LectureHall, LectureCaptionShows) {
     std::string w;
     for (int attempt = 0; attempt < 3 && w.empty(); ++attempt) {
         sleepMs(1000 * attempt);
-        demo = std::make_unique<Demo>("homogeneous", std::vector<std::string>{"--size", "1280x720", "--window-pos", "0,0", "--preset", "sum"}, dir);
-        for (int i = 0; i < 120 && w.empty() && demo->wait(0) == -1; ++i, sleepMs(250)) w = waitWindow("mathsynth 1.1", 1);
+        demo = std::make_unique<Demo>(
+            "homogeneous", std::vector<std::string>{"--size", "1280x720", "--window-pos", "0,0", "--preset", "sum"},
+            dir);
+        for (int i = 0; i < 120 && w.empty() && demo->wait(0) == -1; ++i, sleepMs(250))
+            w = waitWindow("mathsynth 1.1", 1);
     }
     ASSERT_FALSE(w.empty());
     // The band: the bottom fifth of the scene, right of the panel (430 px at scale 1).
     const auto band = [](const ms::image::Image& s, int x0) { return count(s, x0, 720 - 150, 1280, 720, light); };
-    const ms::image::Image plain = screenWhen([](const ms::image::Image& s) { return count(s, 0, 0, 1280, 720, notBlack) > 1280 * 720 / 2; });
+    const ms::image::Image plain =
+        screenWhen([](const ms::image::Image& s) { return count(s, 0, 0, 1280, 720, notBlack) > 1280 * 720 / 2; });
     const long before = band(plain, 440);
     press(w, "l");
     const ms::image::Image caption = screenWhen([&](const ms::image::Image& s) { return band(s, 440) > before + 500; });
@@ -295,7 +303,8 @@ TEST(LectureHall, LectureCaptionShows) {
     EXPECT_GT(band(noPanel, 0), before + 500);
     press(w, "l");
     const long shownText = band(caption, 440);
-    EXPECT_LT(band(screenWhen([&](const ms::image::Image& s) { return band(s, 440) < shownText - 500; }), 440), shownText - 500)
+    EXPECT_LT(band(screenWhen([&](const ms::image::Image& s) { return band(s, 440) < shownText - 500; }), 440),
+              shownText - 500)
         << "L again did not hide the caption";
 }
 
@@ -391,7 +400,8 @@ TEST(LectureHall, ChooserShowsTheChaptersAndOpensOne) {
     const std::string dir = ms::test::outputDir("lecture_hall/chooser");
     const std::string png = dir + "/chooser.png";
     fs::remove(png);
-    const auto r = ms::test::runProcess({gBinDir + "/mathsynth", "--lang", "fr", "--screenshot", png, "--frames", "5"}, {}, 300);
+    const auto r =
+        ms::test::runProcess({gBinDir + "/mathsynth", "--lang", "fr", "--screenshot", png, "--frames", "5"}, {}, 300);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     // Each picture is the demo's own render, in the chooser's language (English with dot
     // decimals in the French chooser) and at the card's size on screen: a real image, not a flat
@@ -419,17 +429,26 @@ TEST(LectureHall, ChooserShowsTheChaptersAndOpensOne) {
         EXPECT_NEAR(double(size.width) / size.height, 16.0 / 9.0, 0.02) << t;
         const ms::image::Image img = ms::image::readPng(t.string());
         const std::uint8_t* first = img.at(0, 0);
-        EXPECT_GT(count(img, 0, 0, img.width, img.height, [&](const std::uint8_t* p) { return std::memcmp(p, first, 3) != 0; }), 1000)
+        EXPECT_GT(count(img, 0, 0, img.width, img.height,
+                        [&](const std::uint8_t* p) { return std::memcmp(p, first, 3) != 0; }),
+                  1000)
             << id << "'s picture is flat";
     }
     // The English chooser has pictures of its own, beside the French ones.
     const std::string pngEn = dir + "/chooser-en.png";
-    ASSERT_EQ(ms::test::runProcess({gBinDir + "/mathsynth", "--lang", "en", "--screenshot", pngEn, "--frames", "2"}, {}, 300).exitCode, 0);
+    ASSERT_EQ(
+        ms::test::runProcess({gBinDir + "/mathsynth", "--lang", "en", "--screenshot", pngEn, "--frames", "2"}, {}, 300)
+            .exitCode,
+        0);
     EXPECT_FALSE(picture("lighting", "en").empty());
     EXPECT_FALSE(picture("lighting", "fr").empty()) << "the English pictures replaced the French ones";
     // --theme: the chooser's ground is the theme's (light: off-white), and a bad name is one line.
     const std::string pngLight = dir + "/chooser-light.png";
-    ASSERT_EQ(ms::test::runProcess({gBinDir + "/mathsynth", "--lang", "en", "--theme", "light", "--screenshot", pngLight, "--frames", "2"}, {}, 300).exitCode, 0);
+    ASSERT_EQ(ms::test::runProcess({gBinDir + "/mathsynth", "--lang", "en", "--theme", "light", "--screenshot",
+                                    pngLight, "--frames", "2"},
+                                   {}, 300)
+                  .exitCode,
+              0);
     const ms::image::Image light = ms::image::readPng(pngLight);
     ASSERT_GT(light.width, 10);
     const std::uint8_t* ground = light.at(4, light.height - 4);
@@ -444,7 +463,9 @@ TEST(LectureHall, ChooserShowsTheChaptersAndOpensOne) {
         for (int col = 0; col < 3; ++col) {
             const int x0 = col * shot.width / 3 + 20, y0 = 100 + row * 300;
             const std::uint8_t* bg = shot.at(x0, y0);
-            EXPECT_GT(count(shot, x0, y0, x0 + 380, y0 + 200, [&](const std::uint8_t* p) { return std::memcmp(p, bg, 3) != 0; }), 5000)
+            EXPECT_GT(count(shot, x0, y0, x0 + 380, y0 + 200,
+                            [&](const std::uint8_t* p) { return std::memcmp(p, bg, 3) != 0; }),
+                      5000)
                 << "card " << row * 3 + col + 1 << " is empty";
         }
     Demo chooser("mathsynth", {}, dir);
@@ -501,13 +522,16 @@ TEST(LectureHall, CtrlPlusMinusChangeTheScaleLive) {
 TEST(LectureHall, HostedSwitchKeepsTheWindowWithNoBlackFrame) {
     NEED_X();
     const std::string dir = ms::test::outputDir("lecture_hall/hosted");
-    Demo host("mathsynth", {"--chapter", "homogeneous", "--size", "960x540", "--window-pos", "100,80", "--verbose"}, dir);
+    Demo host("mathsynth", {"--chapter", "homogeneous", "--size", "960x540", "--window-pos", "100,80", "--verbose"},
+              dir);
     const std::string w = waitWindow("mathsynth 1.1");
     ASSERT_FALSE(w.empty()) << "no hosted window";
     const Geometry g = geometry(w);
     ASSERT_EQ(g.w, 960);
     // The first picture drawn (a software renderer may take a moment).
-    const auto dark = [](const ms::image::Image& s) { return count(s, 0, 0, s.width, s.height, [](const std::uint8_t* p) { return !notBlack(p); }); };
+    const auto dark = [](const ms::image::Image& s) {
+        return count(s, 0, 0, s.width, s.height, [](const std::uint8_t* p) { return !notBlack(p); });
+    };
     Display* d = XOpenDisplay(nullptr);
     ASSERT_NE(d, nullptr);
     for (int i = 0; i < 80 && dark(screenRect(d, g.x, g.y, g.w, g.h)) > long(g.w) * g.h / 2; ++i) sleepMs(250);
@@ -545,8 +569,9 @@ TEST(LectureHall, HostedSwitchKeepsTheWindowWithNoBlackFrame) {
         long changed = 0;
         for (size_t i = 0; i < frames.size(); ++i) {
             const long black = dark(frames[i]);
-            EXPECT_LT(black, long(g.w) * g.h / 2) << keys << ": frame " << i << " at " << at[i] << " s is black ("
-                                                   << black << " black pixels), saved as " << saveShot(frames[i], "hosted-black");
+            EXPECT_LT(black, long(g.w) * g.h / 2)
+                << keys << ": frame " << i << " at " << at[i] << " s is black (" << black << " black pixels), saved as "
+                << saveShot(frames[i], "hosted-black");
             changed = std::max(changed, differing(frames[i], before));
         }
         // The first, the middle and the last frame, to look at.
@@ -554,7 +579,8 @@ TEST(LectureHall, HostedSwitchKeepsTheWindowWithNoBlackFrame) {
         saveShot(frames.front(), stem + "-first");
         saveShot(frames[frames.size() / 2], stem + "-middle");
         saveShot(frames.back(), stem + "-last");
-        if (std::string(keys) == "ctrl+Next") EXPECT_GT(changed, 20000) << "chapter 1.2 never showed in the captured frames";
+        if (std::string(keys) == "ctrl+Next")
+            EXPECT_GT(changed, 20000) << "chapter 1.2 never showed in the captured frames";
     }
     XCloseDisplay(d);
     press(w, "Escape");

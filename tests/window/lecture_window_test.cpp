@@ -28,15 +28,19 @@ bool tools() { return fs::exists("/usr/bin/xvfb-run") && fs::exists("/usr/bin/xd
 // names; "+" chords; "sleep" waits a second).
 ms::test::ProcessResult runWithKeys(const std::vector<std::string>& demoArgs, const std::vector<std::string>& keys,
                                     const std::vector<std::string>& env = {}) {
-    std::string script = "\"$@\" & pid=$!\nwid=$(xdotool search --sync --name mathsynth | head -1)\nsleep 1\nxdotool windowfocus --sync \"$wid\"\n";
+    std::string script =
+        "\"$@\" & pid=$!\nwid=$(xdotool search --sync --name mathsynth | head -1)\nsleep 1\nxdotool windowfocus --sync "
+        "\"$wid\"\n";
     for (const auto& k : keys) {
         if (k == "sleep") script += "sleep 1\n";
         else if (k.rfind("ctrl+", 0) == 0)
-            script += "xdotool keydown ctrl; sleep 0.2; xdotool key " + k.substr(5) + "; sleep 0.2; xdotool keyup ctrl\n";
+            script +=
+                "xdotool keydown ctrl; sleep 0.2; xdotool key " + k.substr(5) + "; sleep 0.2; xdotool keyup ctrl\n";
         else script += "xdotool key " + k + "\nsleep 0.3\n";
     }
     script += "wait $pid\n";
-    std::vector<std::string> argv = {"xvfb-run", "-a", "-s", "-screen 0 1280x720x24", "bash", "-c", script, "bash", gDemo};
+    std::vector<std::string> argv = {"xvfb-run", "-a",   "-s", "-screen 0 1280x720x24", "bash", "-c",
+                                     script,     "bash", gDemo};
     argv.insert(argv.end(), demoArgs.begin(), demoArgs.end());
     return runProcess(argv, env, 120);
 }
@@ -63,15 +67,17 @@ TEST(LectureWindow, AnIdleWindowsRecordingLastsAsLongAsItRan) {
     if (!tools() || !ffmpeg()) GTEST_SKIP() << "xvfb-run, xdotool or ffmpeg is not installed";
     const std::string clip = ms::test::outputDir("lecture-window-record") + "/idle.mp4";
     fs::remove(clip);
-    const auto r = runProcess({"xvfb-run", "-a", "-s", "-screen 0 1280x720x24", gDemo, "--record", clip, "--quit-after", "3", "--size",
-                               "320x180", "--lang", "fr"},
+    const auto r = runProcess({"xvfb-run", "-a", "-s", "-screen 0 1280x720x24", gDemo, "--record", clip, "--quit-after",
+                               "3", "--size", "320x180", "--lang", "fr"},
                               {}, 120);
     ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
     const auto drawn = r.out.find(" images dessinées");
     ASSERT_NE(drawn, std::string::npos) << r.out;
-    EXPECT_LE(std::stol(r.out.substr(r.out.rfind(' ', drawn - 1) + 1)), 30) << "the window did not sleep while recording: " << r.out;
+    EXPECT_LE(std::stol(r.out.substr(r.out.rfind(' ', drawn - 1) + 1)), 30)
+        << "the window did not sleep while recording: " << r.out;
     EXPECT_NEAR(clipSeconds(clip), 3.0, 0.2) << r.out;
-    EXPECT_TRUE(std::regex_search(r.out, std::regex(" images, [0-9]+,[0-9][0-9] s\\)"))) << "seconds with the decimal comma: " << r.out;
+    EXPECT_TRUE(std::regex_search(r.out, std::regex(" images, [0-9]+,[0-9][0-9] s\\)")))
+        << "seconds with the decimal comma: " << r.out;
     EXPECT_TRUE(std::regex_search(r.out, std::regex("arrêt après [0-9]+,[0-9] s"))) << r.out;
 }
 
@@ -82,11 +88,12 @@ TEST(LectureWindow, F9ClipHasTheLengthRecorded) {
     const std::string dir = ms::test::outputDir("lecture-window-f9");
     fs::remove_all(dir);
     fs::create_directories(dir);
-    const std::string script = "cd \"$0\" || exit 9\n\"$@\" & pid=$!\nwid=$(xdotool search --sync --name mathsynth | head -1)\nsleep 1\n"
-                               "xdotool windowfocus --sync \"$wid\"\nt0=$(date +%s.%N)\nxdotool key F9\nsleep 3\nxdotool key F9\n"
-                               "t1=$(date +%s.%N)\necho \"keys $t0 $t1\"\nwait $pid\n";
-    const auto r = runProcess({"xvfb-run", "-a", "-s", "-screen 0 1280x720x24", "bash", "-c", script, dir, fs::absolute(gDemo).string(), "--quit-after", "7",
-                               "--size", "320x180"},
+    const std::string script =
+        "cd \"$0\" || exit 9\n\"$@\" & pid=$!\nwid=$(xdotool search --sync --name mathsynth | head -1)\nsleep 1\n"
+        "xdotool windowfocus --sync \"$wid\"\nt0=$(date +%s.%N)\nxdotool key F9\nsleep 3\nxdotool key F9\n"
+        "t1=$(date +%s.%N)\necho \"keys $t0 $t1\"\nwait $pid\n";
+    const auto r = runProcess({"xvfb-run", "-a", "-s", "-screen 0 1280x720x24", "bash", "-c", script, dir,
+                               fs::absolute(gDemo).string(), "--quit-after", "7", "--size", "320x180"},
                               {}, 120);
     ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
     const auto keys = r.out.find("keys ");
@@ -111,7 +118,8 @@ TEST(LectureWindow, PresetStepAnimatesInAWindow) {
 
 TEST(LectureWindow, PresetStepIsInstantWhenTransitionsAreOff) {
     if (!tools()) GTEST_SKIP() << "xvfb-run or xdotool is not installed (apt-get install xvfb xauth xdotool)";
-    for (const std::vector<std::string>& flags : {std::vector<std::string>{"--no-transitions"}, std::vector<std::string>{"--time", "0"}}) {
+    for (const std::vector<std::string>& flags :
+         {std::vector<std::string>{"--no-transitions"}, std::vector<std::string>{"--time", "0"}}) {
         std::vector<std::string> args = {"--verbose", "--quit-after", "4", "--size", "640x360"};
         args.insert(args.end(), flags.begin(), flags.end());
         const auto r = runWithKeys(args, {"Next"});
@@ -128,7 +136,8 @@ TEST(LectureWindow, CtrlSSavesAPresetThatSteppingReaches) {
     const std::string file = dir + "/saved.presets";
     fs::remove(file);
     // Two steps on (the second preset), then Ctrl+S and Enter: the default name "mine 1".
-    const auto r = runWithKeys({"--presets", file, "--quit-after", "7", "--size", "640x360"}, {"Next", "Next", "sleep", "ctrl+s", "sleep", "Return", "sleep"});
+    const auto r = runWithKeys({"--presets", file, "--quit-after", "7", "--size", "640x360"},
+                               {"Next", "Next", "sleep", "ctrl+s", "sleep", "Return", "sleep"});
     ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
     ASSERT_TRUE(fs::exists(file)) << r.out << r.err;
     std::ifstream in(file);
@@ -137,8 +146,10 @@ TEST(LectureWindow, CtrlSSavesAPresetThatSteppingReaches) {
     // Loaded back, "mine 1" is the state of the second preset: the same parameters.
     const std::string mine = dir + "/mine.png", second = dir + "/second.png";
     const auto list = runProcess({gDemo, "--list-presets"});
-    const std::string secondName = list.out.substr(list.out.find('\n') + 1, list.out.find(' ', list.out.find('\n') + 1) - list.out.find('\n') - 1);
-    ASSERT_EQ(runProcess({gDemo, "--offscreen", "--presets", file, "--preset", "mine 1", "--screenshot", mine}).exitCode, 0);
+    const std::string secondName =
+        list.out.substr(list.out.find('\n') + 1, list.out.find(' ', list.out.find('\n') + 1) - list.out.find('\n') - 1);
+    ASSERT_EQ(
+        runProcess({gDemo, "--offscreen", "--presets", file, "--preset", "mine 1", "--screenshot", mine}).exitCode, 0);
     ASSERT_EQ(runProcess({gDemo, "--offscreen", "--preset", secondName, "--screenshot", second}).exitCode, 0);
     std::map<std::string, std::string> a, b;
     for (const auto& [k, v] : ms::image::readPngText(mine))

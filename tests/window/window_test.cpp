@@ -14,11 +14,13 @@ std::string gDemo;
 }
 
 TEST(Window, OpensDrawsAndScreenshotsUnderXvfb) {
-    if (!std::filesystem::exists("/usr/bin/xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
-    const std::string png = ms::test::outputDir("window") + "/" + std::filesystem::path(gDemo).filename().string() + ".png";
+    if (!std::filesystem::exists("/usr/bin/xvfb-run"))
+        GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
+    const std::string png =
+        ms::test::outputDir("window") + "/" + std::filesystem::path(gDemo).filename().string() + ".png";
     std::filesystem::remove(png);
-    const auto r = ms::test::runProcess({"xvfb-run", "-a", "-s", "-screen 0 1280x720x24", gDemo, "--frames", "20", "--size",
-                                         "960x540", "--screenshot", png},
+    const auto r = ms::test::runProcess({"xvfb-run", "-a", "-s", "-screen 0 1280x720x24", gDemo, "--frames", "20",
+                                         "--size", "960x540", "--screenshot", png},
                                         {}, 120);
     ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
     const ms::image::Image img = ms::image::readPng(png);
@@ -55,9 +57,10 @@ long framesDrawn(const std::string& out) {
 // instead of redrawing a picture that did not change. Drawing all the time gives hundreds of
 // frames in 3 s, even on a loaded machine; waiting gives the first few and one per event.
 TEST(Window, IdleWindowWaitsInsteadOfRedrawing) {
-    if (!std::filesystem::exists("/usr/bin/xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
-    const auto r = ms::test::runProcess({"xvfb-run", "-a", "-s", "-screen 0 1280x720x24", gDemo, "--quit-after", "3", "--size", "640x360"},
-                                        {}, 120);
+    if (!std::filesystem::exists("/usr/bin/xvfb-run"))
+        GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
+    const auto r = ms::test::runProcess(
+        {"xvfb-run", "-a", "-s", "-screen 0 1280x720x24", gDemo, "--quit-after", "3", "--size", "640x360"}, {}, 120);
     ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
     const long idle = framesDrawn(r.out);
     ASSERT_GE(idle, 1) << "no frame count in: " << r.out;
@@ -67,9 +70,10 @@ TEST(Window, IdleWindowWaitsInsteadOfRedrawing) {
 // An animation playing is a change every frame: the window must keep drawing. Only the demos
 // with one (a `play` parameter, as in rotations) have this test; the others have nothing to play.
 TEST(Window, PlayingAnimationKeepsDrawing) {
-    if (!std::filesystem::exists("/usr/bin/xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
-    const auto r = ms::test::runProcess({"xvfb-run", "-a", "-s", "-screen 0 1280x720x24", gDemo, "--quit-after", "3", "--size",
-                                         "640x360", "--set", "play=true"},
+    if (!std::filesystem::exists("/usr/bin/xvfb-run"))
+        GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
+    const auto r = ms::test::runProcess({"xvfb-run", "-a", "-s", "-screen 0 1280x720x24", gDemo, "--quit-after", "3",
+                                         "--size", "640x360", "--set", "play=true"},
                                         {}, 120);
     ASSERT_EQ(r.exitCode, 0) << r.err << r.out;
     EXPECT_GT(framesDrawn(r.out), 30) << "the animation stopped drawing: " << r.out;
@@ -83,7 +87,8 @@ int main(int argc, char** argv) {
     // which CTest would report as a skipped window test).
     if (ms::test::runProcess({gDemo, "--list-params"}).out.find("\nplay ") == std::string::npos) {
         const std::string filter = ::testing::GTEST_FLAG(filter);
-        ::testing::GTEST_FLAG(filter) = filter + (filter.find('-') == std::string::npos ? "-" : ":") + "Window.PlayingAnimationKeepsDrawing";
+        ::testing::GTEST_FLAG(filter) =
+            filter + (filter.find('-') == std::string::npos ? "-" : ":") + "Window.PlayingAnimationKeepsDrawing";
     }
     return RUN_ALL_TESTS();
 }
