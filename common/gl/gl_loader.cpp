@@ -6,13 +6,6 @@
 
 namespace ms::gl {
 
-namespace {
-const char* str(GLenum name) {
-    const GLubyte* s = glGetString(name);
-    return s ? reinterpret_cast<const char*>(s) : "?";
-}
-}  // namespace
-
 void loadFunctions(GetProcAddress getProc) {
     for (int i = 0; i < generated::kEntryCount; ++i) {
         const auto& e = generated::kEntries[i];
@@ -24,7 +17,7 @@ void loadFunctions(GetProcAddress getProc) {
     glGetIntegerv(GL_MAJOR_VERSION, &major);
     glGetIntegerv(GL_MINOR_VERSION, &minor);
     if (major * 10 + minor < 33)
-        throw RuntimeError(i18n::format(_("OpenGL 3.3 core is required, the context gives {1}"), {str(GL_VERSION)}));
+        throw RuntimeError(i18n::format(_("OpenGL 3.3 core is required, the context gives {1}"), {versionString()}));
     // A 3.3 entry point we use everywhere: if it is missing the loader is broken.
     if (!glGenVertexArrays || !glBindVertexArray || !glDrawElements || !glUniformMatrix4fv)
         throw RuntimeError(_("OpenGL 3.3 entry points missing from the context"));

@@ -39,6 +39,14 @@ fi
 root=$(mktemp -d "$dir/run-$suite.XXXX")
 cp -a "$base/." "$root/"
 cp /etc/resolv.conf "$root/etc/resolv.conf"
+# This machine's trusted CAs for node (npm ci in ./run web-tests): a network that inspects TLS
+# with its own CA is trusted here, not yet by the root's ca-certificates package.
+extra_ca=""
+if [[ -f /etc/ssl/certs/ca-certificates.crt ]]; then
+  mkdir -p "$root/etc/ssl"
+  cp /etc/ssl/certs/ca-certificates.crt "$root/etc/ssl/host-ca-certificates.crt"
+  extra_ca=NODE_EXTRA_CA_CERTS=/etc/ssl/host-ca-certificates.crt
+fi
 mkdir -p "$root/src"
 git -C "$checkout" archive HEAD | tar -x -C "$root/src"
 echo "debian.sh: $(git -C "$checkout" log -1 --format='%h %s') in $root/src"
@@ -61,5 +69,5 @@ cleanup() {
 }
 trap cleanup EXIT
 # A clean environment, as on a new machine: no DISPLAY, no variables of this shell.
-chroot "$root" /usr/bin/env -i HOME=/root TERM=dumb LANG=C.UTF-8 PATH=/usr/sbin:/usr/bin:/sbin:/bin \
+chroot "$root" /usr/bin/env -i HOME=/root TERM=dumb LANG=C.UTF-8 PATH=/usr/sbin:/usr/bin:/sbin:/bin $extra_ca \
   /bin/bash -c "echo \"debian.sh: Debian \$(cat /etc/debian_version)\" && cd /src && time ( $cmd )"

@@ -5,6 +5,8 @@
 // the student-side runs work in copies under the build tree's test output.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -205,10 +207,13 @@ TEST(ExerciseChecker, NamesCompileErrorsCrashesLoopsAndMistakes) {
     EXPECT_EQ(statusIn(r.json, "lighting_terms"), "compile-error");
     EXPECT_EQ(statusIn(r.json, "rotation_i"), "todo");
     EXPECT_NE(r.json.find("\"mistake\": \"provoking\""), std::string::npos) << r.json;
-    // The first failing exercise is detailed: the compiler's first error, with file and line.
-    EXPECT_TRUE(
-        std::regex_search(out, std::regex("does not compile: .*02_transforms/translation.cpp:19:[0-9]+: error:")))
-        << out;
+    // The first failing exercise is detailed: the compiler's first error, with file and line (the
+    // planted line: where the stub's TODO() was).
+    const std::string stub = readFile(fs::path(MATHSYNTH_SOURCE_DIR) / "exercises/02_transforms/translation.cpp");
+    const std::string line = std::to_string(1 + std::count(stub.begin(), stub.begin() + stub.find(stubMat), '\n'));
+    EXPECT_TRUE(std::regex_search(
+        out, std::regex("does not compile: .*02_transforms/translation.cpp:" + line + ":[0-9]+: error:")))
+        << "line " << line << ": " << out;
 
     CheckRun crash = check({"--stubs", work.string(), "--time-limit", "60", "perspective"}, "crash", "student");
     EXPECT_NE(crash.result.out.find("crashed in seedPerspective(f = 2)"), std::string::npos) << crash.result.out;
