@@ -35,6 +35,7 @@ int App::runOffscreen(const std::string& shot, Clock::time_point t0) {
         }
         frameStep(kFixedStep, true);
         glFinish();
+        bench::frameDone();
         checkGl("offscreen frame " + std::to_string(i + 1));
         if (recorder_) recordFrame();
         if (i == 0) startupMs = msSince(t0);

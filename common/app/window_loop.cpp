@@ -9,6 +9,7 @@
 #include <imgui.h>
 
 #include "app/app.hpp"
+#include "core/bench_table.hpp"
 
 using ms::i18n::format;
 
@@ -106,6 +107,7 @@ int App::runWindow(const std::string& shot) {
             std::printf("%s: %s\n", info_.id, format(_("wrote {1} (window)"), {shot}).c_str());
         }
         context_->swapBuffers();
+        bench::frameDone();  // callgrind's mark between two frames (see core/bench_table.hpp)
         if (lastFrame) break;
     }
     const double ranSec = msSince(start) / 1000.0;  // before a clip's encoder finishes

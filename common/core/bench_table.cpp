@@ -16,6 +16,9 @@ double processCpuMs() {
            double(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3;
 }
 
+// Out of line and not inlined, with a body the compiler must keep, so that callgrind sees each call.
+__attribute__((noinline)) void frameDone() { asm volatile(""); }
+
 void printTable(const std::string& headline, Figures f, bool withHeader) {
     std::vector<double>& ms = f.frameMs;
     if (ms.empty()) return;

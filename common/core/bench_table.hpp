@@ -11,6 +11,12 @@ namespace ms::bench {
 // machine shared with others it moves less than the wall clock does.
 double processCpuMs();
 
+// Called once after each frame's glFinish, by the demos' offscreen loop and the baselines alike:
+// `./run bench --instructions` asks callgrind to dump its counters after it
+// (--dump-after=*frameDone*), so one run gives every frame's instructions apart, without the
+// second run (and second start-up) that a difference of two runs' totals needs. Does nothing.
+void frameDone();
+
 // The timed frames of one run.
 struct Figures {
     double startupMs = 0.0;          // to the first frame

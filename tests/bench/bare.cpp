@@ -282,6 +282,7 @@ int run(const char* name, const Args& args, const std::function<void()>& drawFra
         const auto f0 = Clock::now();
         drawFrame();
         glFinish();
+        ms::bench::frameDone();
         if (i == 0) startupMs = msSince(kStart);
         if (i >= 10) frameMs.push_back(msSince(f0));
     }

@@ -18,8 +18,8 @@
 # when there is no DISPLAY) for S seconds (default 6), the panel shown and hidden, and prints the frames per
 # second while an animation plays or while the camera orbits (--orbit-drag: a steady drag).
 # --instructions counts, instead of timing: the instructions a frame executes (valgrind's
-# callgrind; llvmpipe on this thread, LP_NUM_THREADS=0, shader cache off; a run of 13 frames
-# minus a run of 3, over 10), demo UI off, UI on and baseline. The same count on any machine,
+# callgrind; llvmpipe on this thread, LP_NUM_THREADS=0, shader cache off; one run of 13 frames,
+# counted frame by frame, the mean of the last 10), demo UI off, UI on and baseline. The same count on any machine,
 # whatever its load: it shows what a change to a shader or the framework saves, ~2 min a row.
 # --before adds another build's demos (e.g. main's) to the same rounds: a before/after table
 # measured in one run, against the same baselines.
@@ -213,13 +213,25 @@ fi
 
 if [ "$instructions" -eq 1 ]; then
   command -v valgrind >/dev/null || { echo "bench: --instructions needs valgrind (apt-get install valgrind)" >&2; exit 1; }
-  # Instructions per frame of one command: callgrind's total for 13 frames minus that for 3, over 10.
+  # Instructions per frame of one command: one run of 13 frames (--bench 3: 10 of warm-up, 3
+  # timed), callgrind's counters dumped after each (bench::frameDone, called after each frame's
+  # glFinish by the demos and the baselines alike); the mean of frames 4 to 13, past the first
+  # frames' shader compilation. The same figure as the difference of a 23- and a 13-frame run,
+  # with one start-up under valgrind instead of two (at 1920x1080, 1.5 instead of 3.5 minutes).
   count() {
-    local n a b
-    for n in 3 13; do
-      MESA_SHADER_CACHE_DISABLE=true LP_NUM_THREADS=0 valgrind --tool=callgrind --smc-check=all-non-file \
-        --callgrind-out-file=/dev/null "$@" --size "$size" --bench "$n" 2>&1 >/dev/null | sed -n 's/.*Collected : *//p'
-    done | { read -r a; read -r b; echo $(((b - a) / 10)); }
+    local dir
+    dir=$(mktemp -d)
+    MESA_SHADER_CACHE_DISABLE=true LP_NUM_THREADS=0 valgrind --tool=callgrind --smc-check=all-non-file \
+      --dump-after='*frameDone*' --callgrind-out-file="$dir/cg" "$@" --size "$size" --bench 3 >/dev/null 2>&1 ||
+      { echo "bench: valgrind failed on $*" >&2; rm -rf "$dir"; exit 1; }
+    local i sum=0 n=0 v
+    for i in 4 5 6 7 8 9 10 11 12 13; do
+      v=$(sed -n 's/^totals: *//p' "$dir/cg.$i" 2>/dev/null | head -n 1)
+      [ -n "$v" ] || { echo "bench: no callgrind dump for frame $i of $*" >&2; rm -rf "$dir"; exit 1; }
+      sum=$((sum + v)) n=$((n + 1))
+    done
+    rm -rf "$dir"
+    echo $((sum / n))
   }
   machine
   echo "instructions a frame (millions; callgrind, llvmpipe on one thread), $size; ratio: demo / baseline"
