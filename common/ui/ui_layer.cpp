@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <limits>
+#include <memory>
 #include <imgui.h>
 #include <imgui_internal.h>
 
@@ -109,12 +111,13 @@ void UiLayer::setScale(float scale) {
     buildForScale(scale);
     MsImGui_ImplOpenGL3_DestroyFontsTexture();
     if (!MsImGui_ImplOpenGL3_CreateFontsTexture()) throw RuntimeError("ImGui: cannot upload the UI font atlas");
-    cacheHash_ = lastHash_ = 0;  // the panel is drawn again, in the new size
+    cacheBands_.clear();  // the panel is drawn again, in the new size
 }
 
 UiLayer::~UiLayer() {
     if (cacheFbo_) glDeleteFramebuffers(1, &cacheFbo_);
     if (cacheColor_) glDeleteRenderbuffers(1, &cacheColor_);
+    bandLists_.clear();  // before the context their memory is counted in
     MsImGui_ImplOpenGL3_Shutdown();
     if (windowed_) ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
@@ -122,7 +125,7 @@ UiLayer::~UiLayer() {
 
 void UiLayer::setTheme(const theme::Theme& t) {
     applyTheme(t, std::max(1.0f, std::round(scale_)));
-    cacheHash_ = lastHash_ = 0;  // the panel's background is the theme's too, outside the hashed lists
+    cacheBands_.clear();  // the panel's background is the theme's too, outside the hashed lists
 }
 
 void UiLayer::newFrame(float dt, glm::ivec2 fb) {
@@ -172,42 +175,79 @@ void UiLayer::drawLabels(const std::vector<gl::ScreenLabel>& labels) {
 
 namespace {
 
-// FNV-1a over a draw list's commands, indices and vertices: equal hashes, equal pixels.
-// Eight bytes a step (a panel is tens of thousands of vertices, hashed every frame).
-std::uint64_t hashLists(const std::vector<ImDrawList*>& lists, int widthPx, int heightPx) {
-    std::uint64_t h = 1469598103934665603ull;
-    auto mix = [&h](const void* data, size_t n) {
-        const auto* p = static_cast<const unsigned char*>(data);
-        size_t i = 0;
-        for (std::uint64_t word; i + 8 <= n; i += 8) {
-            std::memcpy(&word, p + i, 8);
-            h = (h ^ word) * 1099511628211ull;
-        }
-        for (; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
-    };
-    mix(&widthPx, sizeof widthPx);
-    mix(&heightPx, sizeof heightPx);
-    for (const ImDrawList* l : lists) {
-        for (const ImDrawCmd& c : l->CmdBuffer) {
-            mix(&c.ClipRect, sizeof c.ClipRect);
-            mix(&c.TextureId, sizeof c.TextureId);
-            mix(&c.VtxOffset, sizeof c.VtxOffset);
-            mix(&c.IdxOffset, sizeof c.IdxOffset);
-            mix(&c.ElemCount, sizeof c.ElemCount);
-        }
-        mix(l->IdxBuffer.Data, size_t(l->IdxBuffer.Size) * sizeof(ImDrawIdx));
-        mix(l->VtxBuffer.Data, size_t(l->VtxBuffer.Size) * sizeof(ImDrawVert));
+// The panel's cache is kept in bands of rows; a band's pixels are a function of the triangles
+// that may touch it, in the order they are drawn (with their command's clip rectangle and
+// texture), so one hash per band over those says which bands to draw again.
+constexpr int kBandPx = 16;
+constexpr std::uint64_t kFnvBasis = 1469598103934665603ull, kFnvPrime = 1099511628211ull;
+
+// FNV-1a, eight bytes a step.
+std::uint64_t mix(std::uint64_t h, const void* data, size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    size_t i = 0;
+    for (std::uint64_t word; i + 8 <= n; i += 8) {
+        std::memcpy(&word, p + i, 8);
+        h = (h ^ word) * kFnvPrime;
     }
+    for (; i < n; ++i) h = (h ^ p[i]) * kFnvPrime;
+    return h;
+}
+
+// The rows (framebuffer pixels, top down) a triangle may touch: its extent and a pixel more on
+// each side, whatever the rasterizer's rounding.
+glm::ivec2 triangleRows(const ImDrawVert& a, const ImDrawVert& b, const ImDrawVert& c, float scaleY) {
+    const float top = std::min({a.pos.y, b.pos.y, c.pos.y}) * scaleY, bottom = std::max({a.pos.y, b.pos.y, c.pos.y}) * scaleY;
+    return {int(std::floor(top)) - 1, int(std::ceil(bottom)) + 1};
+}
+
+// Calls `f(vertices, indices of one triangle, row span)` for each triangle of `lists`, and
+// `cmd(command)` before each command's. False where a command is a callback (not triangles).
+template <class Cmd, class Tri>
+bool forEachTriangle(const std::vector<ImDrawList*>& lists, float scaleY, Cmd cmd, Tri f) {
+    for (const ImDrawList* l : lists)
+        for (const ImDrawCmd& c : l->CmdBuffer) {
+            if (c.UserCallback) return false;
+            cmd(c);
+            const ImDrawIdx* idx = l->IdxBuffer.Data + c.IdxOffset;
+            const ImDrawVert* vtx = l->VtxBuffer.Data + c.VtxOffset;
+            for (unsigned t = 0; t + 2 < c.ElemCount; t += 3) {
+                const ImDrawVert &a = vtx[idx[t]], &b = vtx[idx[t + 1]], &v = vtx[idx[t + 2]];
+                f(a, b, v, triangleRows(a, b, v, scaleY));
+            }
+        }
+    return true;
+}
+
+// One hash per band of kBandPx rows: the triangles that may touch it, in order. Empty where a
+// list holds a callback (drawn whole, never cached in part).
+std::vector<std::uint64_t> bandHashes(const std::vector<ImDrawList*>& lists, glm::ivec2 sizePx, float scaleY) {
+    const int bands = (sizePx.y + kBandPx - 1) / kBandPx;
+    std::vector<std::uint64_t> h(size_t(bands), mix(kFnvBasis, &sizePx, sizeof sizePx));
+    std::uint64_t command = 0;
+    const bool ok = forEachTriangle(
+        lists, scaleY,
+        [&](const ImDrawCmd& c) {
+            command = mix(mix(kFnvBasis, &c.ClipRect, sizeof c.ClipRect), &c.TextureId, sizeof c.TextureId);
+        },
+        [&](const ImDrawVert& a, const ImDrawVert& b, const ImDrawVert& v, glm::ivec2 rows) {
+            const std::uint64_t t = mix(mix(mix(command, &a, sizeof a), &b, sizeof b), &v, sizeof v);
+            const int first = std::max(0, rows.x / kBandPx), last = std::min(bands - 1, rows.y / kBandPx);
+            for (int i = first; i <= last; ++i) h[size_t(i)] = (h[size_t(i)] ^ t) * kFnvPrime;
+        });
+    if (!ok) h.clear();
     return h;
 }
 
 // Renders some of the frame's draw lists (ImGui's renderer takes a whole ImDrawData).
-void renderLists(const ImDrawData* all, const std::vector<ImDrawList*>& lists, ImVec2 displaySize) {
+// `scissorLimit` (x, y, width, height, bottom up): no pixel outside it is drawn.
+void renderLists(const ImDrawData* all, const std::vector<ImDrawList*>& lists, ImVec2 displaySize, const int* scissorLimit = nullptr) {
     if (lists.empty()) return;
     ImDrawData d = *all;
     compat::setDrawLists(d, lists);
     d.DisplaySize = displaySize;
+    MsImGui_ImplOpenGL3_SetScissorLimit(scissorLimit);
     MsImGui_ImplOpenGL3_RenderDrawData(&d);
+    MsImGui_ImplOpenGL3_SetScissorLimit(nullptr);
 }
 
 // The panel column's own pixels: its background, then (after the panel is drawn, in a cache) its
@@ -224,50 +264,94 @@ void clearPanelEdge(int widthPx, int heightPx) { clearTo(ImGuiCol_Border, {width
 }  // namespace
 
 // The whole panel column comes from the cache in one copy: background, edge line and the panel
-// window's lists, drawn again only when those lists change. The status strip below the panel
-// window is not in the cache: it is drawn live, over the background the copy brings. A scissored
-// clear of the column every frame cost more than the copy (llvmpipe draws it as a quad).
-// While the panel changes frame after frame (an animation's numbers, an orbit's camera), it is
-// drawn straight into the target instead, with the same viewport and projection as into the
-// cache, so the same pixels: filling the cache and copying it then would make the copy wait
-// for the cache's drawing (on llvmpipe, a round trip to its rasterizer threads every frame).
-// The cache is filled again on the first frame the lists stay as they were.
+// window's lists. The status strip below the panel window is not in the cache: it is drawn
+// live, over the background the copy brings. A scissored clear of the column every frame cost
+// more than the copy (llvmpipe draws it as a quad). While the panel changes (an animation's
+// numbers, an orbit's camera), only the bands of rows whose triangles changed are drawn again
+// into the cache, each cleared, then drawn with every triangle that may touch it, the renderer's
+// scissor cut to the band: the same pixels as drawing the whole column, for a fraction of the
+// rasterizer's work (a number that changes is a few glyphs in one or two bands).
 void UiLayer::drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& lists, int widthPx) {
     const glm::ivec2 size(widthPx, int(all->DisplaySize.y * all->FramebufferScale.y));
+    const float scaleY = all->FramebufferScale.y;
     GLint target = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
-    const std::uint64_t hash = hashLists(lists, size.x, size.y);
-    const bool changing = hash != lastHash_;
-    lastHash_ = hash;
-    auto drawColumn = [&] {
-        clearPanelBackground(size.x, size.y);
-        renderLists(all, lists, ImVec2(float(size.x) / all->FramebufferScale.x, all->DisplaySize.y));
-        clearPanelEdge(size.x, size.y);  // over the panel window's own border
-    };
-    if (changing) {
-        drawColumn();
-        return;
+    std::vector<std::uint64_t> bands = bandHashes(lists, size, scaleY);
+    if (!cacheFbo_) {
+        glGenFramebuffers(1, &cacheFbo_);
+        glGenRenderbuffers(1, &cacheColor_);
     }
-    if (!cacheFbo_ || size != cacheSize_ || hash != cacheHash_) {
-        if (!cacheFbo_) {
-            glGenFramebuffers(1, &cacheFbo_);
-            glGenRenderbuffers(1, &cacheColor_);
-        }
-        if (size != cacheSize_) {
-            glBindRenderbuffer(GL_RENDERBUFFER, cacheColor_);
-            glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, size.x, size.y);
-            glBindFramebuffer(GL_FRAMEBUFFER, cacheFbo_);
-            glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, cacheColor_);
-            cacheSize_ = size;
-        }
+    if (size != cacheSize_) {
+        glBindRenderbuffer(GL_RENDERBUFFER, cacheColor_);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, size.x, size.y);
         glBindFramebuffer(GL_FRAMEBUFFER, cacheFbo_);
-        drawColumn();
-        cacheHash_ = hash;
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, cacheColor_);
+        cacheSize_ = size;
+        cacheBands_.clear();
     }
+    glBindFramebuffer(GL_FRAMEBUFFER, cacheFbo_);
+    const ImVec2 displaySize(float(size.x) / all->FramebufferScale.x, all->DisplaySize.y);
+    if (bands.empty() || cacheBands_.size() != bands.size()) {  // nothing cached (or a callback): the whole column
+        clearPanelBackground(size.x, size.y);
+        renderLists(all, lists, displaySize);
+        clearPanelEdge(size.x, size.y);  // over the panel window's own border
+    } else {
+        for (size_t b0 = 0; b0 < bands.size();) {
+            if (bands[b0] == cacheBands_[b0]) { ++b0; continue; }
+            size_t b1 = b0 + 1;  // one run of changed bands: rows [top, bottom)
+            while (b1 < bands.size() && bands[b1] != cacheBands_[b1]) ++b1;
+            const int top = int(b0) * kBandPx, bottom = std::min(size.y, int(b1) * kBandPx);
+            const glm::ivec4 rect(0, size.y - bottom, size.x, bottom - top);  // bottom up, as GL counts rows
+            clearTo(ImGuiCol_WindowBg, rect);
+            renderLists(all, trianglesIn(lists, top, bottom, scaleY), displaySize, &rect.x);
+            clearTo(ImGuiCol_Border, {size.x - 1, rect.y, 1, rect.w});
+            b0 = b1;
+        }
+    }
+    cacheBands_ = std::move(bands);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, cacheFbo_);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(target));
     glBlitFramebuffer(0, 0, size.x, size.y, 0, 0, size.x, size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
+}
+
+// The triangles of `lists` that may touch rows [top, bottom), in their order, copied into lists of
+// our own (vertices copied three a triangle; a new list before the index type overflows).
+std::vector<ImDrawList*> UiLayer::trianglesIn(const std::vector<ImDrawList*>& lists, int top, int bottom, float scaleY) {
+    size_t used = 0;
+    ImDrawList* out = nullptr;
+    const ImDrawCmd* source = nullptr;  // the command `out`'s last command copies
+    auto next = [&] {
+        if (used == bandLists_.size()) bandLists_.push_back(std::make_unique<ImDrawList>(ImGui::GetDrawListSharedData()));
+        out = bandLists_[used++].get();
+        out->CmdBuffer.resize(0);
+        out->IdxBuffer.resize(0);
+        out->VtxBuffer.resize(0);
+        source = nullptr;
+    };
+    const ImDrawCmd* current = nullptr;
+    forEachTriangle(
+        lists, scaleY, [&](const ImDrawCmd& c) { current = &c; },
+        [&](const ImDrawVert& a, const ImDrawVert& b, const ImDrawVert& v, glm::ivec2 rows) {
+            if (rows.y < top || rows.x >= bottom) return;
+            if (!out || out->VtxBuffer.Size + 3 > int(std::numeric_limits<ImDrawIdx>::max())) next();
+            if (source != current) {
+                ImDrawCmd c = *current;
+                c.VtxOffset = 0;
+                c.IdxOffset = unsigned(out->IdxBuffer.Size);
+                c.ElemCount = 0;
+                out->CmdBuffer.push_back(c);
+                source = current;
+            }
+            for (const ImDrawVert* p : {&a, &b, &v}) {
+                out->IdxBuffer.push_back(ImDrawIdx(out->VtxBuffer.Size));
+                out->VtxBuffer.push_back(*p);
+            }
+            out->CmdBuffer.back().ElemCount += 3;
+        });
+    std::vector<ImDrawList*> result;
+    for (size_t i = 0; i < used; ++i) result.push_back(bandLists_[i].get());
+    return result;
 }
 
 void UiLayer::render(bool draw, const char* panel, int panelWidthPx) {

@@ -5,6 +5,7 @@
 
 #include <glm/glm.hpp>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -56,14 +57,16 @@ public:
 private:
     void buildForScale(float scale);
     void drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& lists, int widthPx);
+    std::vector<ImDrawList*> trianglesIn(const std::vector<ImDrawList*>& lists, int top, int bottom, float scaleY);
 
     bool windowed_;
     compat::ShortcutKeys keys_;  // before ImGui's GLFW backend, which chains to its key callback
-    // The panel cache: an offscreen copy of the panel, redrawn when its draw lists change.
+    // The panel cache: an offscreen copy of the panel column, its bands of rows redrawn where
+    // their triangles change; a hash per band of what it holds (empty: nothing cached).
     unsigned cacheFbo_ = 0, cacheColor_ = 0;
     glm::ivec2 cacheSize_{0};
-    std::uint64_t cacheHash_ = 0;
-    std::uint64_t lastHash_ = 0;  // the lists' hash last frame: equal, the panel stands still
+    std::vector<std::uint64_t> cacheBands_;
+    std::vector<std::unique_ptr<ImDrawList>> bandLists_;  // the triangles of a band redrawn, reused frame to frame
     float scale_ = 1.0f;
     float density_ = 1.0f;  // framebuffer pixels per ImGui unit (HiDPI Wayland)
     std::vector<unsigned char> font_;  // the checked font file's bytes, for each rebuild

@@ -152,3 +152,24 @@ TEST(RotationsRender, AtTheLockTheFirstAndThirdAnglesMoveTheBodyAlike) {
         EXPECT_EQ(lock, pitch == 90.0f);
     }
 }
+
+// The panel's cache draws again only the bands of rows whose triangles changed (ui/ui_layer.cpp).
+// While the interpolation plays, the panel's numbers change every frame: the twelfth frame of a
+// run that played from t = 0 (its panel redrawn band by band eleven times) is the picture of a
+// single frame at t = 11/60 s (its panel drawn whole), byte for byte; and not the one at 12/60 s
+// (the test can tell two moments apart).
+TEST(RotationsRender, APanelRedrawnInPartsIsThePanelDrawnWhole) {
+    const std::string out = test::outputDir("render/rotations");
+    const std::vector<std::string> playing = {"--preset", "interpolate_all", "--set", "play=true"};
+    auto with = [&](std::vector<std::string> more) {
+        more.insert(more.begin(), playing.begin(), playing.end());
+        return more;
+    };
+    const image::Image played = test::renderDemo(kDemo, "egl", with({"--frames", "12"}), out + "/panel-played.png", kSize);
+    const image::Image whole = test::renderDemo(kDemo, "egl", with({"--time", "0.18333333"}), out + "/panel-whole.png", kSize);
+    const image::Image later = test::renderDemo(kDemo, "egl", with({"--time", "0.2"}), out + "/panel-later.png", kSize);
+    ASSERT_EQ(played.rgba.size(), whole.rgba.size());
+    ASSERT_FALSE(played.rgba.empty());
+    EXPECT_TRUE(played.rgba == whole.rgba) << same(played, whole).message();
+    EXPECT_FALSE(played.rgba == later.rgba);
+}
