@@ -18,6 +18,7 @@
 //                  "Points as classes k·A, normalisation by w, points at infinity")
 #pragma once
 
+#include <array>
 #include <glm/glm.hpp>
 #include <memory>
 #include <string>
@@ -69,6 +70,44 @@ struct BenchRow {
 };
 
 class App;
+namespace web {
+class Session;
+}
+
+// What a demo's protected helpers reach: the run that hosts it, App natively (app/app.hpp),
+// web::Session in the browser (web/session.hpp).
+class DemoHost {
+public:
+    virtual gl::Program& loadProgram(const std::string& vert, const std::string& frag, const std::string& defines) = 0;
+    virtual gl::Gizmos& gizmos() = 0;
+    virtual const Frame& frame() const = 0;
+    virtual void goToPresetNamed(const std::string& name) = 0;
+    virtual bool windowed() const = 0;
+
+protected:
+    ~DemoHost() = default;
+};
+
+class Demo;
+// A panel control's action (app/record.hpp), whoever hosts the demo: its preset, as PageDown
+// would go there, or its values written as one change (Params::setAll). Throws UsageError
+// (nothing changed) for a bad name or value.
+void applyAction(DemoHost& host, Params& params, const panel::Action& action);
+// The framework's part of a demo's parameters, after the demo's own (declareParams): the probe's
+// (useProbe), the orbit camera's, then the demo's presets file (DEMO_DIR/NN_topic/presets.ini,
+// checked value by value as --set would be). Every host declares a demo through it.
+void declareDemo(Demo& demo, Params& params, const DemoInfo& info);
+
+// Demo::paramsChanged() once when a parameter was written, the camera moved (a drag writes it
+// without a parameter), the scene area moved or was resized (a pane's aspect), or the course's
+// functions were swapped (an exercise), since the last call with the same `seen`.
+struct DerivedSeen {
+    unsigned long writes = ~0UL;
+    glm::ivec4 viewport{0};
+    std::array<float, 9> camera{};
+    unsigned long course = ~0UL;
+};
+void deriveDemoState(Demo& demo, const Params& params, const glm::ivec4& viewport, DerivedSeen& seen);
 
 class Demo {
 public:
@@ -91,8 +130,6 @@ public:
     // paramsChanged() derived and computes nothing; the framework draws it in the panel and
     // writes it to --report (values.KEY, and every item under "panel").
     virtual void describe(panel::Record& /*record*/) const {}
-    // Widgets the record does not describe yet, drawn after it (a demo not yet converted).
-    virtual void drawUi() {}
     // A click in the scene (framebuffer pixel, top-left origin). Window only.
     virtual void onClick(glm::ivec2 /*pixel*/, const Frame& /*frame*/) {}
     // The framework's pixel probe (app/probe.hpp), for a demo that called useProbe: the pane
@@ -106,10 +143,6 @@ public:
     // probe works (it names what is allowed), and the pixel is neither read back nor followed;
     // --probe is refused with that line. Asked after paramsChanged(), from the parameters.
     virtual std::string probeUnavailable() const { return ""; }
-    // `--report PATH.json`: after the last frame, values beyond the record's (describe) into
-    // `values` (an object; keys documented in the demo's docs page), read from the derived
-    // state, never from a second computation.
-    virtual void report(json::Value& /*values*/) {}
     // `--bench N`: rows the demo adds to the table (empty: none).
     virtual std::vector<BenchRow> benchRows() const { return {}; }
 
@@ -119,7 +152,7 @@ protected:
     // variant (gl::ShaderLibrary::load), cheap to ask for again every frame.
     gl::Program& loadProgram(const std::string& vert, const std::string& frag, const std::string& defines = "");
     gl::Gizmos& gizmos();
-    // Scene viewport of the current frame (also valid in drawUi).
+    // Scene viewport of the current frame.
     const Frame& frame() const;
     // Goes to a preset as PageDown would (title, panel and metadata follow).
     // Throws UsageError for an unknown name.
@@ -138,7 +171,10 @@ protected:
 
 private:
     friend class App;
-    App* app_ = nullptr;
+    friend class web::Session;
+    friend void declareDemo(Demo& demo, Params& params, const DemoInfo& info);
+    friend void deriveDemoState(Demo& demo, const Params& params, const glm::ivec4& viewport, DerivedSeen& seen);
+    DemoHost* host_ = nullptr;
     ProbeState probeState_;  // the framework binds it to probe_* parameters
 };
 
@@ -170,7 +206,8 @@ int runHosted(const std::vector<DemoEntry>& entries, int argc, char** argv, Exer
 }  // namespace ms
 
 // The entry is named after the class (mathsynthDemo_Homogeneous), found by cmake/AddDemo.cmake.
-#define MATHSYNTH_DEMO(Class, id, title, chapter, shaderDir, summary)                                 \
-    ms::DemoEntry mathsynthDemo_##Class() {                                                           \
-        return {{id, title, chapter, shaderDir, summary}, []() -> std::unique_ptr<ms::Demo> { return std::make_unique<Class>(); }}; \
+#define MATHSYNTH_DEMO(Class, id, title, chapter, shaderDir, summary)                     \
+    ms::DemoEntry mathsynthDemo_##Class() {                                               \
+        return {{id, title, chapter, shaderDir, summary},                                 \
+                []() -> std::unique_ptr<ms::Demo> { return std::make_unique<Class>(); }}; \
     }

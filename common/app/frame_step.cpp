@@ -38,9 +38,11 @@ void App::drawExerciseDifference(glm::ivec2 fb) {
         glReadPixels(vp.x, vp.y, vp.z, vp.w, GL_RGBA, GL_UNSIGNED_BYTE, pixels[i].data());
     }
     exercise_->usePass(ExerciseHook::View::Mine);
-    gizmos_->screenLabels().clear();  // drawn twice; the difference has no labels
+    gizmos_->screenLabels().clear();  // drawn twice; the difference has no labels, no overlay
+    gizmos_->overlay().clear();
     for (std::size_t i = 0; i < pixels[0].size(); ++i)
-        pixels[0][i] = (i % 4 == 3) ? 255 : std::uint8_t(std::min(255, 4 * std::abs(int(pixels[1][i]) - int(pixels[0][i]))));
+        pixels[0][i] =
+            (i % 4 == 3) ? 255 : std::uint8_t(std::min(255, 4 * std::abs(int(pixels[1][i]) - int(pixels[0][i]))));
     // Into the first target's scene area, then copied into the real target.
     diffTarget_[0]->bind();
     GLuint tex = 0;
@@ -69,7 +71,8 @@ void App::frameStep(float dt, bool draw) {
     // The panel widens with the scale, at most to 42 % of the width at scale 1 (as the goldens
     // were drawn) and to half of it from scale 1.2 on: the scene keeps at least half the width.
     const float maxShare = std::min(0.5f, 0.42f * std::max(1.0f, uiScale));
-    panelWidth_ = panel ? std::min(float(fb.x) * maxShare, 430.0f * uiScale * ImGui::GetIO().DisplayFramebufferScale.x) : 0.0f;
+    panelWidth_ =
+        panel ? std::min(float(fb.x) * maxShare, 430.0f * uiScale * ImGui::GetIO().DisplayFramebufferScale.x) : 0.0f;
     const int px = int(panelWidth_);
     frame_.framebuffer = fb;
     frame_.viewport = glm::ivec4(px, 0, std::max(1, fb.x - px), std::max(1, fb.y));
@@ -119,6 +122,8 @@ void App::frameStep(float dt, bool draw) {
     if (lecture_) drawLecture();
     drawNotices();
     if (context_->isWindow()) drawSavePopup();
+    ui_->drawOverlay(gizmos_->overlay());  // the background list, in the order drawn, under the labels
+    gizmos_->overlay().clear();
     ui_->drawLabels(gizmos_->screenLabels());
     gizmos_->screenLabels().clear();
     glViewport(0, 0, fb.x, fb.y);

@@ -53,6 +53,10 @@ public:
     bool isPeriodicAngle() const { return isAngle() && !turn_ && max_ - min_ >= 360.0f; }
     float minValue() const { return min_; }
     float maxValue() const { return max_; }
+    // An enum's choices, in their order (their names as --set takes them).
+    const std::vector<std::string>& choices() const { return choices_; }
+    // The widget's printf format ("%.3f" unless the demo chose one), for the web page's step.
+    const std::string& formatText() const { return format_; }
     // The value as numbers, component-wise (ints, bools, enums in x); for transitions.
     int componentCount() const;
     glm::vec4 components() const;
@@ -129,6 +133,9 @@ public:
     // Every --set of a run, in order. A parameter given twice is a UsageError:
     // otherwise the last would silently win over the first.
     void setAssignments(const std::vector<std::string>& assignments);
+    // Writes these values in order as one change, all or none: an unknown name or a bad value
+    // throws UsageError (as --set does) and leaves every parameter as it was.
+    void setAll(const PresetValues& values);
     void resetAll();
     const std::vector<std::unique_ptr<Param>>& all() const { return params_; }
     // Closest declared name by edit distance, or "" when nothing is close.

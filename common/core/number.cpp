@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <charconv>
 #include <cstdio>
+#include <cstdlib>
 #include <cfloat>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "core/errors.hpp"
 #include "core/language.hpp"
@@ -77,8 +79,17 @@ std::optional<double> parseReal(std::string_view s) {
     // The syntax is checked; from_chars only converts, and unlike strtod it ignores
     // the locale (a French LC_NUMERIC would otherwise want "0,5").
     double d = 0.0;
+#if defined(__cpp_lib_to_chars)
     const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), d);
     if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(d)) return std::nullopt;  // 1e400
+#else
+    // The browser's libc++ (emscripten's) has no floating from_chars; its libc (musl) reads
+    // the decimal point whatever the locale, so strtod converts as from_chars would.
+    const std::string text(s);
+    char* end = nullptr;
+    d = std::strtod(text.c_str(), &end);
+    if (end != text.c_str() + text.size() || !std::isfinite(d)) return std::nullopt;  // 1e400
+#endif
     return d;
 }
 
@@ -137,10 +148,12 @@ namespace {
 // number whose digits are all zeros goes; "-0.001" and "-10" keep theirs.
 void dropNegativeZeros(std::string& s) {
     for (size_t i = 0; i < s.size(); ++i) {
-        if (s[i] != '-' || (i > 0 && isDigit(s[i - 1])) || i + 1 >= s.size() || !(isDigit(s[i + 1]) || s[i + 1] == '.')) continue;
+        if (s[i] != '-' || (i > 0 && isDigit(s[i - 1])) || i + 1 >= s.size() || !(isDigit(s[i + 1]) || s[i + 1] == '.'))
+            continue;
         size_t end = i + 1;
         bool zero = true;
-        for (; end < s.size() && (isDigit(s[end]) || s[end] == '.'); ++end) zero = zero && (s[end] == '0' || s[end] == '.');
+        for (; end < s.size() && (isDigit(s[end]) || s[end] == '.'); ++end)
+            zero = zero && (s[end] == '0' || s[end] == '.');
         // An exponent makes it another number ("-0e5" stays as printed: no format here writes one).
         if (zero && (end >= s.size() || (s[end] != 'e' && s[end] != 'E'))) s.erase(i, 1);
     }

@@ -4,7 +4,8 @@
 #pragma once
 
 #include <algorithm>
-#include <charconv>
+#include <cstdio>
+#include <cstdlib>
 #include <span>
 #include <string>
 
@@ -54,9 +55,10 @@ inline std::string lightingDefines(std::span<const math::Light> lights, const ma
         types += (i ? ", " : "") + std::to_string(i < count ? int(lights[i].type) : 0);
     auto b = [](bool on) { return on ? std::string("true") : std::string("false"); };
     // In LightingOptions' order (shaders/common/lighting.glsl).
-    const std::string optionValues = b(options.ambient) + ", " + b(options.diffuse) + ", " + b(options.specular) + ", " +
-                                     b(options.emitted) + ", " + b(options.clampNDotD) + ", " + b(options.specularBehindGuard) +
-                                     ", " + std::to_string(int(options.specularModel)) + ", " + b(options.clampFinal);
+    const std::string optionValues = b(options.ambient) + ", " + b(options.diffuse) + ", " + b(options.specular) +
+                                     ", " + b(options.emitted) + ", " + b(options.clampNDotD) + ", " +
+                                     b(options.specularBehindGuard) + ", " +
+                                     std::to_string(int(options.specularModel)) + ", " + b(options.clampFinal);
     return "#define LIGHT_COUNT " + std::to_string(count) + "\n#define LIGHT_TYPES int[kMaxLights](" + types +
            ")\n#define SPECULAR_MODEL " + std::to_string(int(options.specularModel)) +
            "\n#define LIGHTING_OPTIONS LightingOptions(" + optionValues + ")\n";
@@ -69,8 +71,15 @@ inline std::string lightingDefines(std::span<const math::Light> lights, const ma
 inline std::string lightIntensityDefines(std::span<const math::Light> lights) {
     const std::size_t count = std::min(lights.size(), std::size_t(math::kMaxLights));
     auto number = [](float x) {  // the shortest exact form, with a decimal point whatever LC_NUMERIC says
+        // (printf's fewest digits that read back: the browser's libc++ has no floating to_chars)
         char text[32];
-        return std::string(text, std::to_chars(text, text + sizeof text, x).ptr);
+        for (int digits = 6; digits <= 9; ++digits) {
+            std::snprintf(text, sizeof text, "%.*g", digits, double(x));
+            for (char* c = text; *c; ++c)
+                if (*c == ',') *c = '.';
+            if (std::strtof(text, nullptr) == x) break;
+        }
+        return std::string(text);
     };
     auto list = [&](glm::vec3 math::Light::*intensity) {
         std::string s = "vec3[kMaxLights](";
@@ -80,8 +89,8 @@ inline std::string lightIntensityDefines(std::span<const math::Light> lights) {
         }
         return s + ")";
     };
-    return "#define LIGHT_AMBIENT " + list(&math::Light::ambient) + "\n#define LIGHT_DIFFUSE " + list(&math::Light::diffuse) +
-           "\n#define LIGHT_SPECULAR " + list(&math::Light::specular) + "\n";
+    return "#define LIGHT_AMBIENT " + list(&math::Light::ambient) + "\n#define LIGHT_DIFFUSE " +
+           list(&math::Light::diffuse) + "\n#define LIGHT_SPECULAR " + list(&math::Light::specular) + "\n";
 }
 
 }  // namespace ms::gl

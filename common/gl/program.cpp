@@ -37,8 +37,9 @@ void Program::checkFinite(const char* name, const float* v, int n) const {
     if (!strict_) return;
     for (int i = 0; i < n; ++i)
         if (!std::isfinite(v[i]))
-            throw RuntimeError(i18n::format(_("non-finite value ({1}) sent to uniform '{2}': a NaN or infinity would reach the screen"),
-                                            {std::isnan(v[i]) ? "nan" : "inf", name}));
+            throw RuntimeError(i18n::format(
+                _("non-finite value ({1}) sent to uniform '{2}': a NaN or infinity would reach the screen"),
+                {std::isnan(v[i]) ? "nan" : "inf", name}));
 }
 
 void Program::set(const char* name, float v) {
@@ -69,15 +70,20 @@ void Program::set(const char* name, const glm::mat4& m) {
 
 namespace {
 constexpr std::uint64_t kMaxShaderBytes = 1000000;
+// GLSL ES 3.00 has no default float precision in fragment shaders: high everywhere, as desktop GL.
+constexpr const char* kGlslEsHeader =
+    "#version 300 es\nprecision highp float;\nprecision highp int;\nprecision highp sampler2D;";
 }  // namespace
 
 ShaderLibrary::ShaderLibrary(fs::path root) : root_(std::move(root)) {
     std::error_code ec;
     if (!fs::is_directory(root_, ec))
-        throw RuntimeError(i18n::format(_("shader folder not found: {1} (set --shader-dir or MATHSYNTH_SHADER_DIR)"), {root_.string()}));
+        throw RuntimeError(i18n::format(_("shader folder not found: {1} (set --shader-dir or MATHSYNTH_SHADER_DIR)"),
+                                        {root_.string()}));
 }
 
-std::string ShaderLibrary::preprocess(const fs::path& file, std::vector<fs::path>& files, int depth, const std::string& defines) {
+std::string ShaderLibrary::preprocess(const fs::path& file, std::vector<fs::path>& files, int depth,
+                                      const std::string& defines) {
     if (depth > 8) throw RuntimeError(i18n::format(_("shader include nesting deeper than 8 at {1}"), {file.string()}));
     std::error_code ec;
     if (!fs::exists(file, ec)) throw RuntimeError(i18n::format(_("shader file not found: {1}"), {file.string()}));
@@ -85,8 +91,11 @@ std::string ShaderLibrary::preprocess(const fs::path& file, std::vector<fs::path
     std::istringstream in(readRegularFile(file.string(), _("shader file"), kMaxShaderBytes));
     const int index = int(files.size());
     files.push_back(file);
-    static const std::regex includeLine(R"(^\s*#\s*include\s+"([^"]+)\"\s*$)");
+    // WebGL's compiler reads `#version 300 es` only on the very first line (a comment before it
+    // makes the shader GLSL ES 1.00): the header goes first, the file's own lines keep their numbers.
     std::ostringstream out;
+    if (es_ && depth == 0) out << kGlslEsHeader << "\n#line 1 " << index << '\n';
+    static const std::regex includeLine(R"(^\s*#\s*include\s+"([^"]+)\"\s*$)");
     std::string line;
     int lineNo = 0;
     while (std::getline(in, line)) {
@@ -96,9 +105,12 @@ std::string ShaderLibrary::preprocess(const fs::path& file, std::vector<fs::path
             const bool replaced = !overrideFile_.empty() && m[1].str() == overrideInclude_;
             out << preprocess(replaced ? overrideFile_ : root_ / m[1].str(), files, depth + 1);
             out << "#line " << lineNo + 1 << ' ' << index << '\n';
+        } else if (es_ && depth == 0 && line.rfind("#version", 0) == 0) {
+            out << defines << "#line " << lineNo + 1 << ' ' << index << '\n';  // the ES header is already first
         } else {
             out << line << '\n';
-            // #version must stay first; a variant's defines follow it, and the following lines keep this file's numbers.
+            // #version must stay first; a variant's defines follow it, and the following lines keep this file's
+            // numbers.
             if ((lineNo == 1 || !defines.empty()) && line.rfind("#version", 0) == 0)
                 out << defines << "#line " << lineNo + 1 << ' ' << index << '\n';
         }
@@ -183,9 +195,11 @@ GLuint linkProgram(GLuint vertexShader, GLuint fragmentShader) {
     return checked(program, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog, glDeleteProgram);
 }
 
-GLuint ShaderLibrary::compile(GLenum type, const std::string& path, const std::string& defines, std::vector<fs::path>& files) {
+GLuint ShaderLibrary::compile(GLenum type, const std::string& path, const std::string& defines,
+                              std::vector<fs::path>& files) {
     const size_t stage = files.size();  // this stage's own file, once preprocess has listed it
-    const std::string source = preprocess(root_ / path, files, 0, defines + (overrideFile_.empty() ? "" : overrideDefine_));
+    const std::string source =
+        preprocess(root_ / path, files, 0, defines + (overrideFile_.empty() ? "" : overrideDefine_));
     try {
         return compileShader(type, source);
     } catch (const ShaderBuildError& e) {
@@ -211,7 +225,8 @@ GLuint ShaderLibrary::build(const std::string& vert, const std::string& frag, co
         return linkProgram(vs, fs_);
     } catch (const ShaderBuildError& e) {
         if (verbose_) std::fprintf(stderr, "%s", e.log.c_str());
-        throw RuntimeError(i18n::format(_("GLSL link error in {1} + {2}: {3}"), {(root_ / vert).string(), (root_ / frag).string(), errorLine(e.log)}));
+        throw RuntimeError(i18n::format(_("GLSL link error in {1} + {2}: {3}"),
+                                        {(root_ / vert).string(), (root_ / frag).string(), errorLine(e.log)}));
     }
 }
 

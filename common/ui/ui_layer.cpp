@@ -29,8 +29,8 @@ namespace ms::ui {
 
 namespace {
 // Latin-1 and Œ œ for French (U+202F, the narrow no-break space, is general
-// punctuation; tests/i18n checks every translated string against these), Greek for the course's α β γ, and the symbols its
-// formulas use: ‖ • ′ (general punctuation), ₀-₉ ᵢ subscripts, ℝ, arrows,
+// punctuation; tests/i18n checks every translated string against these), Greek for the course's α β γ,
+// and the symbols its formulas use: ‖ • ′ (general punctuation), ₀-₉ ᵢ subscripts, ℝ, arrows,
 // ∃ ∈ ≡ ≤ ≥ ≈ ∞ √ · (mathematical operators), ᵀ.
 const ImWchar kGlyphRanges[] = {
     0x0020, 0x00FF,  // Basic Latin + Latin-1 (é è ê à ç ù î ô « » and U+00A0)
@@ -80,7 +80,8 @@ UiLayer::UiLayer(void* window, float scale, const std::string& fontFile, bool ca
         if (!ImGui_ImplGlfw_InitForOpenGL(static_cast<GLFWwindow*>(window), true))
             throw RuntimeError("ImGui: cannot initialise the GLFW backend");
     }
-    if (!MsImGui_ImplOpenGL3_Init("#version 330 core")) throw RuntimeError("ImGui: cannot initialise the OpenGL 3 renderer");
+    if (!MsImGui_ImplOpenGL3_Init("#version 330 core"))
+        throw RuntimeError("ImGui: cannot initialise the OpenGL 3 renderer");
 }
 
 // The style's sizes and the fonts for `scale`: sizes from ImGui's defaults (ScaleAllSizes
@@ -101,7 +102,8 @@ void UiLayer::buildForScale(float scale) {
     // The first font added is ImGui's default (the panel's); the caption font comes second.
     captionFont_ = nullptr;
     if (!compat::addFont(font_, kPanelFontPx * scale_, density_, kGlyphRanges) ||
-        (withCaptionFont_ && !(captionFont_ = compat::addFont(font_, kCaptionFontPx * scale_, density_, kGlyphRanges))) ||
+        (withCaptionFont_ &&
+         !(captionFont_ = compat::addFont(font_, kCaptionFontPx * scale_, density_, kGlyphRanges))) ||
         !io.Fonts->Build())
         throw RuntimeError(i18n::format(_("cannot build the UI font atlas from {1}"), {fontFile_}));
 }
@@ -142,6 +144,35 @@ void UiLayer::newFrame(float dt, glm::ivec2 fb) {
     ImGui::NewFrame();
 }
 
+// The demo's overlay on the background list, shape by shape as queued (gl/overlay.hpp): a text's
+// size is ImGui's CalcTextSize (rounded up across), its box 3 px beside and 1 px above and below
+// it (times its size), as the screen labels' boxes.
+void UiLayer::drawOverlay(const gl::Overlay& overlay) {
+    if (overlay.empty()) return;
+    ImDrawList* draw = ImGui::GetBackgroundDrawList();
+    const glm::vec2 density = framebufferScale_;
+    auto toUi = [&](glm::vec2 px) { return ImVec2(px.x / density.x, px.y / density.y); };
+    for (const gl::OverlayShape& shape : overlay.shapes()) {
+        if (const auto* t = std::get_if<gl::OverlayText>(&shape)) {
+            const float fontSize = ImGui::GetFontSize() * t->size;
+            const float wrap = gl::wrapWidth(*t, density);
+            ImVec2 size = ImGui::GetFont()->CalcTextSizeA(fontSize, FLT_MAX, wrap, t->text.c_str());
+            size.x = float(int(size.x + 0.99999f));  // as ImGui::CalcTextSize rounds it
+            const glm::vec2 at = gl::placeText(*t, glm::vec2(size.x, size.y), fontSize, density);
+            if (t->box.a > 0.0f)
+                draw->AddRectFilled(ImVec2(at.x - 3.0f * t->size, at.y - 1.0f),
+                                    ImVec2(at.x + size.x + 3.0f * t->size, at.y + size.y + 1.0f),
+                                    imColour32(glm::vec3(t->box), t->box.a), 3.0f * t->size);
+            draw->AddText(ImGui::GetFont(), fontSize, ImVec2(at.x, at.y), imColour32(glm::vec3(t->color), t->color.a),
+                          t->text.c_str(), nullptr, wrap);
+        } else if (const auto* l = std::get_if<gl::OverlayLine>(&shape)) {
+            draw->AddLine(toUi(l->from), toUi(l->to), imColour32(glm::vec3(l->color), l->color.a), l->width);
+        } else if (const auto* c = std::get_if<gl::OverlayCircle>(&shape)) {
+            draw->AddCircle(toUi(c->at), c->radius, imColour32(glm::vec3(c->color), c->color.a), c->segments, c->width);
+        }
+    }
+}
+
 void UiLayer::drawLabels(const std::vector<gl::ScreenLabel>& labels) {
     ImDrawList* draw = ImGui::GetBackgroundDrawList();
     const glm::vec2 s = 1.0f / framebufferScale_;
@@ -155,7 +186,8 @@ void UiLayer::drawLabels(const std::vector<gl::ScreenLabel>& labels) {
     boxes.reserve(labels.size());
     for (const auto& l : labels) {
         const glm::vec2 margin(3.0f * l.size, 1.0f);
-        const ImVec2 text = ImGui::GetFont()->CalcTextSizeA(ImGui::GetFontSize() * l.size, FLT_MAX, 0.0f, l.text.c_str());
+        const ImVec2 text =
+            ImGui::GetFont()->CalcTextSizeA(ImGui::GetFontSize() * l.size, FLT_MAX, 0.0f, l.text.c_str());
         boxes.push_back({l.pos * s, glm::vec2(text.x, text.y) + 2.0f * margin,
                          glm::vec4(l.clip.x * s.x, l.clip.y * s.y, l.clip.z * s.x, l.clip.w * s.y), l.priority});
     }
@@ -166,7 +198,8 @@ void UiLayer::drawLabels(const std::vector<gl::ScreenLabel>& labels) {
         const glm::vec4& c = boxes[i].clip;
         draw->PushClipRect(ImVec2(c.x, c.y), ImVec2(c.x + c.z, c.y + c.w), true);
         const glm::vec2 a = corners[i], b = corners[i] + boxes[i].size;
-        draw->AddRectFilled(ImVec2(a.x, a.y), ImVec2(b.x, b.y), imColour32(glm::vec3(theme.labelBox), theme.labelBox.a), 3.0f * l.size);
+        draw->AddRectFilled(ImVec2(a.x, a.y), ImVec2(b.x, b.y), imColour32(glm::vec3(theme.labelBox), theme.labelBox.a),
+                            3.0f * l.size);
         draw->AddText(ImGui::GetFont(), ImGui::GetFontSize() * l.size, ImVec2(a.x + margin.x, a.y + margin.y),
                       imColour32(colour::withContrast(glm::vec3(l.color), box, 4.5), l.color.a), l.text.c_str());
         draw->PopClipRect();

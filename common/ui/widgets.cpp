@@ -7,41 +7,10 @@
 #include <imgui.h>
 #include <vector>
 
-#include "core/number.hpp"
 #include "core/language.hpp"
 #include "ui/theme_style.hpp"
 
 namespace ms::ui {
-
-std::string num(float v, int decimals) {
-    if (std::isnan(v)) return _("undefined");
-    if (std::isinf(v)) return v > 0 ? "+∞" : "−∞";
-    return ms::num::displayReal(double(v), decimals);  // French 0,25; never "-0.00"
-}
-
-// Entries with a decimal comma need " ; " between them; integers keep the slides' ", ".
-std::string tupleSeparator(int decimals) { return decimals > 0 ? i18n::listSeparator() : ", "; }
-
-std::string tuple(const glm::vec3& v, int d) {
-    const std::string sep = tupleSeparator(d);
-    return "(" + num(v.x, d) + sep + num(v.y, d) + sep + num(v.z, d) + ")";
-}
-
-std::string tuple(const glm::vec4& v, int d) {
-    const std::string sep = tupleSeparator(d);
-    return "(" + num(v.x, d) + sep + num(v.y, d) + sep + num(v.z, d) + sep + num(v.w, d) + ")";
-}
-
-std::string list(std::initializer_list<std::string> items) {
-    std::string s;
-    for (const auto& item : items) s += (s.empty() ? "" : i18n::listSeparator()) + item;
-    return "(" + s + ")";
-}
-
-std::string degrees(float rad, int decimals) { return num(glm::degrees(rad), decimals) + "°"; }
-std::string degrees(const glm::vec3& rad, int decimals) {
-    return list({degrees(rad.x, decimals), degrees(rad.y, decimals), degrees(rad.z, decimals)});
-}
 
 namespace {
 // ImGui wraps after any ',' as after a word: in French the decimal comma would split 0,|25 across
@@ -100,7 +69,8 @@ std::string fieldLabel(const std::string& label, const std::string& id) {
 }
 
 bool checkbox(const std::string& label, const std::string& id, bool* v) {
-    const float room = ImGui::GetContentRegionAvail().x - ImGui::GetFrameHeight() - ImGui::GetStyle().ItemInnerSpacing.x;
+    const float room =
+        ImGui::GetContentRegionAvail().x - ImGui::GetFrameHeight() - ImGui::GetStyle().ItemInnerSpacing.x;
     if (ImGui::CalcTextSize(label.c_str()).x <= room) return ImGui::Checkbox((label + "##" + id).c_str(), v);
     const bool changed = ImGui::Checkbox(("##" + id).c_str(), v);
     ImGui::SameLine(0.0f, ImGui::GetStyle().ItemInnerSpacing.x);
@@ -152,7 +122,8 @@ void bracketed(const char* name, const std::vector<std::string>& cells, int rows
     std::vector<float> colWidth(size_t(cols), 0.0f);
     for (int r = 0; r < rows; ++r)
         for (int c = 0; c < cols; ++c)
-            colWidth[size_t(c)] = std::max(colWidth[size_t(c)], ImGui::CalcTextSize(cells[size_t(r * cols + c)].c_str()).x);
+            colWidth[size_t(c)] =
+                std::max(colWidth[size_t(c)], ImGui::CalcTextSize(cells[size_t(r * cols + c)].c_str()).x);
     const float gap = ImGui::CalcTextSize("  ").x;
     const float lineH = ImGui::GetTextLineHeight();
     float nameW = name && *name ? ImGui::CalcTextSize(name).x + ImGui::CalcTextSize(" = ").x : 0.0f;
@@ -189,7 +160,8 @@ void bracketed(const char* name, const std::vector<std::string>& cells, int rows
             const float w = ImGui::CalcTextSize(s.c_str()).x;
             const ImVec2 p(x + colWidth[size_t(c)] - w, origin.y + r * rowStep);
             if (highlight & (1u << (r * cols + c)))
-                draw->AddRectFilled(ImVec2(x - gap * 0.25f, p.y), ImVec2(x + colWidth[size_t(c)] + gap * 0.25f, p.y + lineH),
+                draw->AddRectFilled(ImVec2(x - gap * 0.25f, p.y),
+                                    ImVec2(x + colWidth[size_t(c)] + gap * 0.25f, p.y + lineH),
                                     IM_COL32(200, 140, 30, 120), 2.0f);
             draw->AddText(p, text, s.c_str());
             x += colWidth[size_t(c)] + gap;

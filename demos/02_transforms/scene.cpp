@@ -13,7 +13,7 @@ using namespace ms;
 using math::Step;
 using math::StepKind;
 
-namespace transforms {
+namespace ms::transforms {
 
 namespace {
 constexpr float kAxisLength = 2.4f;                  // i', j', k' drawn past the F's size
@@ -29,7 +29,8 @@ geometry::MeshData makeLetterF() {
     for (const auto& box : boxes) {
         geometry::MeshData cube = geometry::makeCube();  // side 1, centred, one colour per face
         // Placed with the chapter's own matrices: T(centre)·H(size).
-        const glm::mat4 place = math::product(math::course().translation(0.5f * (box[0] + box[1])), math::course().homothety(box[1] - box[0]));
+        const glm::mat4 place = math::product(math::course().translation(0.5f * (box[0] + box[1])),
+                                              math::course().homothety(box[1] - box[0]));
         for (auto& v : cube.vertices) v.position = glm::vec3(math::apply(place, glm::vec4(v.position, 1.0f)));
         letter.append(cube);
     }
@@ -44,7 +45,8 @@ void drawObjectAxes(gl::Gizmos& g, const glm::mat4& m) {
         e[a] = 1.0f;
         const glm::vec3 dir(math::apply(m, e));  // a direction (w = 0): no translation
         if (glm::length(dir) < 1e-3f) continue;  // flattened axis
-        g.axis(a, origin, origin + kAxisLength * glm::normalize(dir), names[a], 0.015f, (kAxisLength + 0.15f) / kAxisLength);
+        g.axis(a, origin, origin + kAxisLength * glm::normalize(dir), names[a], 0.015f,
+               (kAxisLength + 0.15f) / kAxisLength);
     }
 }
 
@@ -98,11 +100,10 @@ NormalsReadout normalsReadout(const glm::mat4& m) {
     return r;
 }
 
-void drawNormals(gl::Gizmos& g, const glm::mat4& m) {
+void drawNormals(gl::Gizmos& g, const glm::mat4& m, const NormalsReadout& r) {
     // on the face's front edge (z = 0.4), so that a camera facing k sees the angles true
     const glm::vec3 centre(math::apply(m, {0.9f, 2.0f, 0.4f, 1.0f}));
     const glm::vec3 from(math::apply(m, {0.4f, 2.0f, 0.4f, 1.0f})), to(math::apply(m, {1.4f, 2.0f, 0.4f, 1.0f}));
-    const NormalsReadout r = normalsReadout(m);
     g.line(from, to, kColorP);  // the face's edge: a tangent, M·t
     if (glm::length(r.right) > 1e-6f) {
         g.arrow(centre, centre + glm::normalize(r.right), kColorQ);
@@ -114,4 +115,4 @@ void drawNormals(gl::Gizmos& g, const glm::mat4& m) {
     }
 }
 
-}  // namespace transforms
+}  // namespace ms::transforms
