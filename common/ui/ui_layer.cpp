@@ -229,7 +229,8 @@ std::uint64_t mix(std::uint64_t h, const void* data, size_t n) {
 // The rows (framebuffer pixels, top down) a triangle may touch: its extent and a pixel more on
 // each side, whatever the rasterizer's rounding.
 glm::ivec2 triangleRows(const ImDrawVert& a, const ImDrawVert& b, const ImDrawVert& c, float scaleY) {
-    const float top = std::min({a.pos.y, b.pos.y, c.pos.y}) * scaleY, bottom = std::max({a.pos.y, b.pos.y, c.pos.y}) * scaleY;
+    const float top = std::min({a.pos.y, b.pos.y, c.pos.y}) * scaleY,
+                bottom = std::max({a.pos.y, b.pos.y, c.pos.y}) * scaleY;
     return {int(std::floor(top)) - 1, int(std::ceil(bottom)) + 1};
 }
 
@@ -273,7 +274,8 @@ std::vector<std::uint64_t> bandHashes(const std::vector<ImDrawList*>& lists, glm
 
 // Renders some of the frame's draw lists (ImGui's renderer takes a whole ImDrawData).
 // `scissorLimit` (x, y, width, height, bottom up): no pixel outside it is drawn.
-void renderLists(const ImDrawData* all, const std::vector<ImDrawList*>& lists, ImVec2 displaySize, const int* scissorLimit = nullptr) {
+void renderLists(const ImDrawData* all, const std::vector<ImDrawList*>& lists, ImVec2 displaySize,
+                 const int* scissorLimit = nullptr) {
     if (lists.empty()) return;
     ImDrawData d = *all;
     compat::setDrawLists(d, lists);
@@ -330,7 +332,10 @@ void UiLayer::drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& l
         clearPanelEdge(size.x, size.y);  // over the panel window's own border
     } else {
         for (size_t b0 = 0; b0 < bands.size();) {
-            if (bands[b0] == cacheBands_[b0]) { ++b0; continue; }
+            if (bands[b0] == cacheBands_[b0]) {
+                ++b0;
+                continue;
+            }
             size_t b1 = b0 + 1;  // one run of changed bands: rows [top, bottom)
             while (b1 < bands.size() && bands[b1] != cacheBands_[b1]) ++b1;
             const int top = int(b0) * kBandPx, bottom = std::min(size.y, int(b1) * kBandPx);
@@ -350,12 +355,14 @@ void UiLayer::drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& l
 
 // The triangles of `lists` that may touch rows [top, bottom), in their order, copied into lists of
 // our own (vertices copied three a triangle; a new list before the index type overflows).
-std::vector<ImDrawList*> UiLayer::trianglesIn(const std::vector<ImDrawList*>& lists, int top, int bottom, float scaleY) {
+std::vector<ImDrawList*> UiLayer::trianglesIn(const std::vector<ImDrawList*>& lists, int top, int bottom,
+                                              float scaleY) {
     size_t used = 0;
     ImDrawList* out = nullptr;
     const ImDrawCmd* source = nullptr;  // the command `out`'s last command copies
     auto next = [&] {
-        if (used == bandLists_.size()) bandLists_.push_back(std::make_unique<ImDrawList>(ImGui::GetDrawListSharedData()));
+        if (used == bandLists_.size())
+            bandLists_.push_back(std::make_unique<ImDrawList>(ImGui::GetDrawListSharedData()));
         out = bandLists_[used++].get();
         out->CmdBuffer.resize(0);
         out->IdxBuffer.resize(0);

@@ -177,8 +177,10 @@ TEST(RotationsRender, APanelRedrawnInPartsIsThePanelDrawnWhole) {
         more.insert(more.begin(), playing.begin(), playing.end());
         return more;
     };
-    const image::Image played = test::renderDemo(kDemo, "egl", with({"--frames", "12"}), out + "/panel-played.png", kSize);
-    const image::Image whole = test::renderDemo(kDemo, "egl", with({"--time", "0.18333333"}), out + "/panel-whole.png", kSize);
+    const image::Image played =
+        test::renderDemo(kDemo, "egl", with({"--frames", "12"}), out + "/panel-played.png", kSize);
+    const image::Image whole =
+        test::renderDemo(kDemo, "egl", with({"--time", "0.18333333"}), out + "/panel-whole.png", kSize);
     const image::Image later = test::renderDemo(kDemo, "egl", with({"--time", "0.2"}), out + "/panel-later.png", kSize);
     ASSERT_EQ(played.rgba.size(), whole.rgba.size());
     ASSERT_FALSE(played.rgba.empty());
