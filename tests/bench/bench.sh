@@ -264,9 +264,9 @@ machine
 echo "renderer: $("$bin/lighting" --offscreen --bench 1 --no-ui | sed -n 's/^lighting bench: [^,]*, \(.*\), [0-9]*x[0-9]*, UI.*/\1/p'), $size, $frames frames a run, $rounds rounds (each: demo UI off, baseline, demo UI on${before:+, then the same two for the build before})"
 echo "median and p95: of the frame times in a run, then the median over the rounds; ratio: demo UI off / baseline, pair by pair;"
 echo "CPU: CPU time per frame of every thread (llvmpipe's too): on a shared machine it moves less than the wall clock;"
-echo "UI cost: UI on - UI off, pair by pair (the panel also narrows the scene view); startup: to the first frame, UI on"
-printf '%-7s %-12s %-16s %9s %8s %9s %7s %9s %7s %9s %8s %9s %8s %8s %8s\n' build demo preset median p95 baseline ratio \
-  "CPU" "ratio" "UI on" "UI cost" "p95 UI" startup RSS "RSS bare"
+echo "UI cost: UI on - UI off, pair by pair (the panel also narrows the scene view); p95 UI, CPU UI: UI on; startup: to the first frame, UI on"
+printf '%-7s %-12s %-16s %9s %8s %9s %7s %9s %7s %9s %8s %9s %9s %8s %8s %8s\n' build demo preset median p95 baseline ratio \
+  "CPU" "ratio" "UI on" "UI cost" "p95 UI" "CPU UI" startup RSS "RSS bare"
 for c in "${cases[@]}"; do
   IFS='|' read -r demo preset dargs base bargs <<<"$c"
   wanted "$demo" || continue
@@ -291,12 +291,13 @@ for c in "${cases[@]}"; do
     ratio=$(awk -v o="$2" '{print $o / $6}' "$tmp" | median)
     cpu=$(awk -v o="$2" '{print ($10 > 0 && $(o + 4) > 0) ? $(o + 4) / $10 : 0}' "$tmp" | median)
     cost=$(awk -v o="$2" -v n="$3" '{print $n - $o}' "$tmp" | median)
-    local cpuMs cpuRatio  # a build whose --bench does not print its CPU time shows "-"
+    local cpuMs cpuRatio cpuUi  # a build whose --bench does not print its CPU time shows "-"
     cpuMs=$(awk -v v="$(col $(($2 + 4)))" 'BEGIN { if (v > 0) printf "%6.2f ms", v; else printf "%9s", "-" }')
+    cpuUi=$(awk -v v="$(col $(($3 + 4)))" 'BEGIN { if (v > 0) printf "%6.2f ms", v; else printf "%9s", "-" }')
     cpuRatio=$(awk -v v="$cpu" 'BEGIN { if (v > 0) printf "%6.2fx", v; else printf "%7s", "-" }')
-    printf '%-7s %-12s %-16s %6.2f ms %5.2f ms %6.2f ms %6.2fx %s %s %6.2f ms %5.2f ms %6.2f ms %5.0f ms %4.0f MiB %4.0f MiB\n' \
+    printf '%-7s %-12s %-16s %6.2f ms %5.2f ms %6.2f ms %6.2fx %s %s %6.2f ms %5.2f ms %6.2f ms %s %5.0f ms %4.0f MiB %4.0f MiB\n' \
       "$1" "$demo" "$preset" "$(col "$2")" "$(col $(($2 + 1)))" "$(col 6)" "$ratio" "$cpuMs" "$cpuRatio" "$(col "$3")" "$cost" \
-      "$(col $(($3 + 1)))" "$(col $(($3 + 2)))" "$(col $(($3 + 3)))" "$(col 9)"
+      "$(col $(($3 + 1)))" "$cpuUi" "$(col $(($3 + 2)))" "$(col $(($3 + 3)))" "$(col 9)"
   }
   row after 1 11
   [ -z "$before" ] || row before 16 21
