@@ -18,8 +18,8 @@
 # when there is no DISPLAY) for S seconds (default 6), the panel shown and hidden, and prints the frames per
 # second while an animation plays or while the camera orbits (--orbit-drag: a steady drag).
 # --instructions counts, instead of timing: the instructions a frame executes (valgrind's
-# callgrind; llvmpipe on this thread, LP_NUM_THREADS=0, shader cache off; a run of 13 frames
-# minus a run of 3, over 10), demo UI off, UI on and baseline. The same count on any machine,
+# callgrind; llvmpipe on this thread, LP_NUM_THREADS=0, shader cache off; one run of 13 frames,
+# counted frame by frame, the mean of the last 10), demo UI off, UI on and baseline. The same count on any machine,
 # whatever its load: it shows what a change to a shader or the framework saves, ~2 min a row.
 # --before adds another build's demos (e.g. main's) to the same rounds: a before/after table
 # measured in one run, against the same baselines.
@@ -213,13 +213,25 @@ fi
 
 if [ "$instructions" -eq 1 ]; then
   command -v valgrind >/dev/null || { echo "bench: --instructions needs valgrind (apt-get install valgrind)" >&2; exit 1; }
-  # Instructions per frame of one command: callgrind's total for 13 frames minus that for 3, over 10.
+  # Instructions per frame of one command: one run of 13 frames (--bench 3: 10 of warm-up, 3
+  # timed), callgrind's counters dumped after each (bench::frameDone, called after each frame's
+  # glFinish by the demos and the baselines alike); the mean of frames 4 to 13, past the first
+  # frames' shader compilation. The same figure as the difference of a 23- and a 13-frame run,
+  # with one start-up under valgrind instead of two (at 1920x1080, 1.5 instead of 3.5 minutes).
   count() {
-    local n a b
-    for n in 3 13; do
-      MESA_SHADER_CACHE_DISABLE=true LP_NUM_THREADS=0 valgrind --tool=callgrind --smc-check=all-non-file \
-        --callgrind-out-file=/dev/null "$@" --size "$size" --bench "$n" 2>&1 >/dev/null | sed -n 's/.*Collected : *//p'
-    done | { read -r a; read -r b; echo $(((b - a) / 10)); }
+    local dir
+    dir=$(mktemp -d)
+    MESA_SHADER_CACHE_DISABLE=true LP_NUM_THREADS=0 valgrind --tool=callgrind --smc-check=all-non-file \
+      --dump-after='*frameDone*' --callgrind-out-file="$dir/cg" "$@" --size "$size" --bench 3 >/dev/null 2>&1 ||
+      { echo "bench: valgrind failed on $*" >&2; rm -rf "$dir"; exit 1; }
+    local i sum=0 n=0 v
+    for i in 4 5 6 7 8 9 10 11 12 13; do
+      v=$(sed -n 's/^totals: *//p' "$dir/cg.$i" 2>/dev/null | head -n 1)
+      [ -n "$v" ] || { echo "bench: no callgrind dump for frame $i of $*" >&2; rm -rf "$dir"; exit 1; }
+      sum=$((sum + v)) n=$((n + 1))
+    done
+    rm -rf "$dir"
+    echo $((sum / n))
   }
   machine
   echo "instructions a frame (millions; callgrind, llvmpipe on one thread), $size; ratio: demo / baseline"
@@ -252,9 +264,9 @@ machine
 echo "renderer: $("$bin/lighting" --offscreen --bench 1 --no-ui | sed -n 's/^lighting bench: [^,]*, \(.*\), [0-9]*x[0-9]*, UI.*/\1/p'), $size, $frames frames a run, $rounds rounds (each: demo UI off, baseline, demo UI on${before:+, then the same two for the build before})"
 echo "median and p95: of the frame times in a run, then the median over the rounds; ratio: demo UI off / baseline, pair by pair;"
 echo "CPU: CPU time per frame of every thread (llvmpipe's too): on a shared machine it moves less than the wall clock;"
-echo "UI cost: UI on - UI off, pair by pair (the panel also narrows the scene view); startup: to the first frame, UI on"
-printf '%-7s %-12s %-16s %9s %8s %9s %7s %9s %7s %9s %8s %9s %8s %8s %8s\n' build demo preset median p95 baseline ratio \
-  "CPU" "ratio" "UI on" "UI cost" "p95 UI" startup RSS "RSS bare"
+echo "UI cost: UI on - UI off, pair by pair (the panel also narrows the scene view); p95 UI, CPU UI: UI on; startup: to the first frame, UI on"
+printf '%-7s %-12s %-16s %9s %8s %9s %7s %9s %7s %9s %8s %9s %9s %8s %8s %8s\n' build demo preset median p95 baseline ratio \
+  "CPU" "ratio" "UI on" "UI cost" "p95 UI" "CPU UI" startup RSS "RSS bare"
 for c in "${cases[@]}"; do
   IFS='|' read -r demo preset dargs base bargs <<<"$c"
   wanted "$demo" || continue
@@ -279,12 +291,13 @@ for c in "${cases[@]}"; do
     ratio=$(awk -v o="$2" '{print $o / $6}' "$tmp" | median)
     cpu=$(awk -v o="$2" '{print ($10 > 0 && $(o + 4) > 0) ? $(o + 4) / $10 : 0}' "$tmp" | median)
     cost=$(awk -v o="$2" -v n="$3" '{print $n - $o}' "$tmp" | median)
-    local cpuMs cpuRatio  # a build whose --bench does not print its CPU time shows "-"
+    local cpuMs cpuRatio cpuUi  # a build whose --bench does not print its CPU time shows "-"
     cpuMs=$(awk -v v="$(col $(($2 + 4)))" 'BEGIN { if (v > 0) printf "%6.2f ms", v; else printf "%9s", "-" }')
+    cpuUi=$(awk -v v="$(col $(($3 + 4)))" 'BEGIN { if (v > 0) printf "%6.2f ms", v; else printf "%9s", "-" }')
     cpuRatio=$(awk -v v="$cpu" 'BEGIN { if (v > 0) printf "%6.2fx", v; else printf "%7s", "-" }')
-    printf '%-7s %-12s %-16s %6.2f ms %5.2f ms %6.2f ms %6.2fx %s %s %6.2f ms %5.2f ms %6.2f ms %5.0f ms %4.0f MiB %4.0f MiB\n' \
+    printf '%-7s %-12s %-16s %6.2f ms %5.2f ms %6.2f ms %6.2fx %s %s %6.2f ms %5.2f ms %6.2f ms %s %5.0f ms %4.0f MiB %4.0f MiB\n' \
       "$1" "$demo" "$preset" "$(col "$2")" "$(col $(($2 + 1)))" "$(col 6)" "$ratio" "$cpuMs" "$cpuRatio" "$(col "$3")" "$cost" \
-      "$(col $(($3 + 1)))" "$(col $(($3 + 2)))" "$(col $(($3 + 3)))" "$(col 9)"
+      "$(col $(($3 + 1)))" "$cpuUi" "$(col $(($3 + 2)))" "$(col $(($3 + 3)))" "$(col 9)"
   }
   row after 1 11
   [ -z "$before" ] || row before 16 21
