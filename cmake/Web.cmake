@@ -20,7 +20,7 @@ target_include_directories(PkgConfig::GLM SYSTEM INTERFACE ${MATHSYNTH_WEB_INCLU
 add_compile_options(-fexceptions)
 add_link_options(-fexceptions)
 
-# The roots inside the module's file system (the preloaded data, below).
+# The roots inside the module's file system (the embedded data, below).
 set(MATHSYNTH_SHADER_DIR /shaders)
 set(MATHSYNTH_DEMO_DIR /demos)
 set(MATHSYNTH_LOCALE_DIR /locale)
@@ -28,7 +28,7 @@ set(MATHSYNTH_FONT_FILE "")
 set(MATHSYNTH_GENERATED_DIR "${CMAKE_BINARY_DIR}/generated")
 include(GNUInstallDirs)
 add_subdirectory(common)
-# The French catalogue, compiled by po/ into the build tree, preloaded as /locale.
+# The French catalogue, compiled by po/ into the build tree, embedded as /locale.
 set(MATHSYNTH_LOCALE_DIR ${CMAKE_BINARY_DIR}/locale)
 add_subdirectory(po)
 set(MATHSYNTH_WEB_SITE ${CMAKE_BINARY_DIR}/site)
@@ -75,13 +75,17 @@ function(add_demo name dir)
   set(MATHSYNTH_WEB_DEMOS ${MATHSYNTH_WEB_DEMOS} "${name}:${dir}:${CMAKE_MATCH_1}" CACHE INTERNAL "")
 endfunction()
 
-# The module: the web host, the browser backend and every web demo's objects; its data are the
-# shaders, the demos' presets files and the French catalogue.
+# The module: the web host, the browser backend and every web demo's objects; its data (the
+# shaders, the demos' presets files and the French catalogue, 250 KB) are embedded in the wasm
+# (--embed-file), not preloaded as a mathsynth.data beside it: emscripten 3.1.69's loader (Debian
+# 13) streams that file with fetch() and a body reader, and Debian 13's Chromium 156 then reports
+# the finished request as cancelled (net::ERR_ABORTED in the console, on a page that works);
+# 3.1.6's (Debian 12) used an XHR. One file fewer to fetch, with either emscripten.
 function(mathsynth_web_module)
   set(decls "")
   set(rows "")
   set(objects "")
-  set(preload "")
+  set(embed "")
   set(ids "")
   foreach(entry IN LISTS MATHSYNTH_WEB_DEMOS)
     string(REPLACE ":" ";" parts "${entry}")
@@ -91,7 +95,7 @@ function(mathsynth_web_module)
     string(APPEND decls "ms::DemoEntry mathsynthDemo_${class}();\n")
     string(APPEND rows "    mathsynthDemo_${class}(), \\\n")
     list(APPEND objects $<TARGET_OBJECTS:demo_${name}>)
-    list(APPEND preload "SHELL:--preload-file ${PROJECT_SOURCE_DIR}/demos/${dir}/presets.ini@/demos/${dir}/presets.ini")
+    list(APPEND embed "SHELL:--embed-file ${PROJECT_SOURCE_DIR}/demos/${dir}/presets.ini@/demos/${dir}/presets.ini")
     list(APPEND ids ${name})
   endforeach()
   write_if_changed(${MATHSYNTH_GENERATED_DIR}/web_demos.inc
@@ -108,17 +112,19 @@ function(mathsynth_web_module)
     -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=web
     -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createMathsynth
     -sEXPORTED_FUNCTIONS=${exports} -sEXPORTED_RUNTIME_METHODS=ccall,UTF8ToString
-    "SHELL:--preload-file ${PROJECT_SOURCE_DIR}/shaders@/shaders"
-    "SHELL:--preload-file ${CMAKE_BINARY_DIR}/locale/fr/LC_MESSAGES/mathsynth.mo@/locale/fr/LC_MESSAGES/mathsynth.mo"
-    ${preload})
+    "SHELL:--embed-file ${PROJECT_SOURCE_DIR}/shaders@/shaders"
+    "SHELL:--embed-file ${CMAKE_BINARY_DIR}/locale/fr/LC_MESSAGES/mathsynth.mo@/locale/fr/LC_MESSAGES/mathsynth.mo"
+    ${embed})
   set_target_properties(mathsynth_web PROPERTIES OUTPUT_NAME mathsynth SUFFIX ".js" RUNTIME_OUTPUT_DIRECTORY ${MATHSYNTH_WEB_SITE})
   add_dependencies(mathsynth_web mathsynth_locale)
-  # Relinked when the data change (the preloaded files are read at link time).
+  # Relinked when the data change (the embedded files are read at link time).
   file(GLOB_RECURSE data CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/* ${PROJECT_SOURCE_DIR}/demos/*/presets.ini)
   set_property(TARGET mathsynth_web APPEND PROPERTY LINK_DEPENDS ${data} ${CMAKE_BINARY_DIR}/locale/fr/LC_MESSAGES/mathsynth.mo)
   # The site: web/site/ copied beside the module (cmake/WebSite.cmake; every file local).
+  # The ids comma-separated: a ";" list would reach the script as several arguments (VERBATIM).
+  string(REPLACE ";" "," id_text "${ids}")
   add_custom_target(site ALL
-    COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DSITE=${MATHSYNTH_WEB_SITE} -DCHAPTERS="${ids}"
+    COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DSITE=${MATHSYNTH_WEB_SITE} -DCHAPTERS=${id_text}
             -P ${PROJECT_SOURCE_DIR}/cmake/WebSite.cmake
     DEPENDS mathsynth_web VERBATIM
     COMMENT "Assembling the site in ${MATHSYNTH_WEB_SITE}")

@@ -22,9 +22,17 @@ for f in "$web"/site/*; do
   case "$name" in mathsynth-api.js|chapter.html) continue ;; esac  # web-core's file; the template below
   cp -f "$f" "$site/$name.tmp" && mv -f "$site/$name.tmp" "$site/$name"
 done
-# One page per chapter of the suite (the chooser lists only those the module has).
-grep -E '^add_demo\(' "$root/CMakeLists.txt" | sed -E 's/add_demo\(([a-z_0-9]+) .*/\1/' | while read -r id; do
+# One page per chapter the module holds (SITE/chapters.json, written by cmake/WebSite.cmake from the
+# module's list), none for a chapter left out of it: the chooser lists the same ones. A page an
+# older build left for a chapter of the suite that is not in the module now is removed.
+[ -f "$site/chapters.json" ] || { echo "assemble-site: $site/chapters.json is missing (the build writes it)" >&2; exit 1; }
+chapters="$(tr -d '[]" \n' < "$site/chapters.json" | tr ',' ' ')"
+for id in $chapters; do
+  [[ $id =~ ^[a-z_0-9]+$ ]] || { echo "assemble-site: bad chapter id '$id' in $site/chapters.json" >&2; exit 1; }
   cp -f "$web/site/chapter.html" "$site/$id.html.tmp" && mv -f "$site/$id.html.tmp" "$site/$id.html"
+done
+grep -E '^add_demo\(' "$root/CMakeLists.txt" | sed -E 's/add_demo\(([a-z_0-9]+) .*/\1/' | while read -r id; do
+  [[ " $chapters " == *" $id "* ]] || rm -f "$site/$id.html"
 done
 dist="$web/node_modules/katex/dist"
 cp -f "$dist/katex.min.css" "$dist/katex.min.js" "$site/katex/"

@@ -162,11 +162,11 @@ class Mathsynth {
   }
 }
 
-// Loads the module once (mathsynth.js, .wasm and .data beside this file); `lang` 'fr' | 'en'.
+// Loads the module once (mathsynth.js and .wasm beside this file, the data embedded); `lang` 'fr' | 'en'.
 export function loadMathsynth({ lang = 'en' } = {}) {
   if (!loading) {
     loading = createMathsynth({
-      // mathsynth.wasm and mathsynth.data beside this file, whatever folder the page is in.
+      // mathsynth.wasm beside this file, whatever folder the page is in.
       locateFile: (path) => new URL(path, import.meta.url).href,
       print: (text) => console.log(text),
       printErr: (text) => console.warn(text),

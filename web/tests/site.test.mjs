@@ -122,6 +122,16 @@ after(async () => {
     console.log('# screenshots and figures: ' + out);
 });
 
+// The site ships a page for each chapter the module has and for no other (a chapter left out of the
+// module, cmake/Web.cmake, has no page to open), and no stale preloaded data (it is in the wasm).
+test('the site holds the pages of the module\'s chapters only', { skip }, () => {
+    const ids = chapters.map((c) => c.id);
+    assert.deepEqual(JSON.parse(fs.readFileSync(path.join(site, 'chapters.json'), 'utf8')), ids, 'chapters.json');
+    const pages = fs.readdirSync(site).filter((f) => f.endsWith('.html')).sort();
+    assert.deepEqual(pages, ['index.html', ...ids.map((id) => id + '.html')].sort());
+    assert.ok(!fs.existsSync(path.join(site, 'mathsynth.data')), 'mathsynth.data: the data are embedded in the wasm');
+});
+
 test('the chooser lists the chapters the module has, in French and English', { skip }, async () => {
     assert.ok(chapters.length >= 1, 'the module lists no chapter');
     for (const lang of ['fr', 'en']) {
