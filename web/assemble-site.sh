@@ -16,11 +16,24 @@ if [ ! -f "$web/node_modules/katex/dist/katex.mjs" ]; then
     { echo "assemble-site: npm ci in $web failed (the first install needs the npm registry)" >&2; exit 1; }
 fi
 
+# A page as the site serves it: each of its "<!-- part NAME ..." lines replaced by web/site/parts/NAME,
+# the pieces every page shares (its head, the language buttons), written once.
+page() {
+  awk -v parts="$web/site/parts" '
+    /^<!-- part [a-z_.]+/ { f = $3; sub(/:$/, "", f); f = parts "/" f; n = 0; while ((getline line < f) > 0) { print line; n++ }; close(f)
+                            if (n == 0) { print "assemble-site: " f " is missing or empty" > "/dev/stderr"; exit 1 }; next }
+    { print }' "$1" > "$2.tmp" && mv -f "$2.tmp" "$2"
+}
+
 mkdir -p "$site/katex"
 for f in "$web"/site/*; do
   name="$(basename "$f")"
-  case "$name" in mathsynth-api.js|chapter.html) continue ;; esac  # web-core's file; the template below
-  cp -f "$f" "$site/$name.tmp" && mv -f "$site/$name.tmp" "$site/$name"
+  [ -d "$f" ] && continue  # parts/: put into the pages
+  case "$name" in
+    mathsynth-api.js|chapter.html) continue ;;  # web-core's file; the template below
+    *.html) page "$f" "$site/$name" ;;
+    *) cp -f "$f" "$site/$name.tmp" && mv -f "$site/$name.tmp" "$site/$name" ;;
+  esac
 done
 # One page per chapter the module holds (SITE/chapters.json, written by cmake/WebSite.cmake from the
 # module's list), none for a chapter left out of it: the chooser lists the same ones. A page an
@@ -29,7 +42,7 @@ done
 chapters="$(tr -d '[]" \n' < "$site/chapters.json" | tr ',' ' ')"
 for id in $chapters; do
   [[ $id =~ ^[a-z_0-9]+$ ]] || { echo "assemble-site: bad chapter id '$id' in $site/chapters.json" >&2; exit 1; }
-  cp -f "$web/site/chapter.html" "$site/$id.html.tmp" && mv -f "$site/$id.html.tmp" "$site/$id.html"
+  page "$web/site/chapter.html" "$site/$id.html"
 done
 grep -E '^add_demo\(' "$root/CMakeLists.txt" | sed -E 's/add_demo\(([a-z_0-9]+) .*/\1/' | while read -r id; do
   [[ " $chapters " == *" $id "* ]] || rm -f "$site/$id.html"

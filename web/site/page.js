@@ -1,28 +1,34 @@
 // What the pages themselves say (the module's strings come from its gettext catalogue, in French
 // as natively), the language the page starts in, and the URL hash that holds a chapter's state.
 
-export const kText = {
-    en: {
-        prev: '◀ Previous', next: 'Next ▶', reset: 'Reset', presets: 'The lecture\'s steps',
-        parameters: 'Parameters', panel: 'The mathematics, live', lecture: 'Lecture captions (L)',
-        fullscreen: 'Full screen (F)', keys: 'Keys: PageDown / PageUp next / previous step, Home reset, L lecture captions, B black screen, F full screen. Drag to orbit, wheel or pinch to zoom, click the scene to probe a pixel.',
-        home: 'All chapters', loading: 'Loading the chapter…', chooser: 'Mathematics for image synthesis',
-        'chooser-lead': 'Each chapter of the course as an interactive demo: the slides\' formulas with today\'s numbers beside the picture, and the lecture\'s steps.',
-        'bad-lang': 'lang: unknown language "{1}"; allowed: fr, en', chapter: 'chapter',
-        'no-preset': '— no step: the parameters as they are —',
-        'no-webgl': 'This browser gives no WebGL 2 context: the chapters need WebGL 2 (a recent Firefox, Chrome, Edge or Safari).',
-    },
-    fr: {
-        prev: '◀ Précédent', next: 'Suivant ▶', reset: 'Réinitialiser', presets: 'Les étapes du cours',
-        parameters: 'Paramètres', panel: 'Les mathématiques, en direct', lecture: 'Légendes du cours (L)',
-        fullscreen: 'Plein écran (F)', keys: 'Touches : Page suivante / Page précédente étape suivante / précédente, Début réinitialiser, L légendes du cours, B écran noir, F plein écran. Glisser pour tourner, molette ou pincement pour zoomer, clic sur la scène pour sonder un pixel.',
-        home: 'Tous les chapitres', loading: 'Chargement du chapitre…', chooser: 'Mathématiques pour la synthèse d\'images',
-        'chooser-lead': 'Chaque chapitre du cours en démonstration interactive : les formules des diapositives avec les valeurs du moment à côté de l\'image, et les étapes du cours.',
-        'bad-lang': 'lang : langue inconnue « {1} » ; possibles : fr, en', chapter: 'chapitre',
-        'no-preset': '— aucune étape : les paramètres tels quels —',
-        'no-webgl': 'Ce navigateur ne donne pas de contexte WebGL 2 : les chapitres en ont besoin (un Firefox, Chrome, Edge ou Safari récent).',
-    },
+// Each text the page itself shows, [English, French], side by side (a key in one language only
+// cannot happen); kText.en / kText.fr are the two columns.
+const kBoth = {
+    prev: ['◀ Previous', '◀ Précédent'],
+    next: ['Next ▶', 'Suivant ▶'],
+    reset: ['Reset', 'Réinitialiser'],
+    presets: ['The lecture\'s steps', 'Les étapes du cours'],
+    parameters: ['Parameters', 'Paramètres'],
+    panel: ['The mathematics, live', 'Les mathématiques, en direct'],
+    lecture: ['Lecture captions (L)', 'Légendes du cours (L)'],
+    fullscreen: ['Full screen (F)', 'Plein écran (F)'],
+    keys: ['Keys: PageDown / PageUp next / previous step, Home reset, L lecture captions, B black screen, F full screen. Drag to orbit, wheel or pinch to zoom, click the scene to probe a pixel.',
+        'Touches : Page suivante / Page précédente étape suivante / précédente, Début réinitialiser, L légendes du cours, B écran noir, F plein écran. Glisser pour tourner, molette ou pincement pour zoomer, clic sur la scène pour sonder un pixel.'],
+    home: ['All chapters', 'Tous les chapitres'],
+    loading: ['Loading the chapter…', 'Chargement du chapitre…'],
+    chooser: ['Mathematics for image synthesis', 'Mathématiques pour la synthèse d\'images'],
+    'chooser-lead': ['Each chapter of the course as an interactive demo: the slides\' formulas with today\'s numbers beside the picture, and the lecture\'s steps.',
+        'Chaque chapitre du cours en démonstration interactive : les formules des diapositives avec les valeurs du moment à côté de l\'image, et les étapes du cours.'],
+    'bad-lang': ['lang: unknown language "{1}"; allowed: fr, en',
+        'lang : langue inconnue « {1} » ; possibles : fr, en'],
+    chapter: ['chapter', 'chapitre'],
+    'no-preset': ['— no step: the parameters as they are —', '— aucune étape : les paramètres tels quels —'],
+    'no-webgl': ['This browser gives no WebGL 2 context: the chapters need WebGL 2 (a recent Firefox, Chrome, Edge or Safari).',
+        'Ce navigateur ne donne pas de contexte WebGL 2 : les chapitres en ont besoin (un Firefox, Chrome, Edge ou Safari récent).'],
 };
+
+export const kText = { en: {}, fr: {} };
+for (const [key, [en, fr]] of Object.entries(kBoth)) { kText.en[key] = en; kText.fr[key] = fr; }
 
 export function pageText(lang, key) { return (kText[lang] ?? kText.en)[key] ?? kText.en[key] ?? key; }
 
