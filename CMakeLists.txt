@@ -10,6 +10,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 include(cmake/WriteIfChanged.cmake)
+include(cmake/DemoClass.cmake)
 
 # The browser edition (`emcmake cmake -S . -B build-web`, what `./run web` does): the same demos
 # and framework, built by emscripten into one WebAssembly module and a static site. Web.cmake

@@ -1,0 +1,12 @@
+# mathsynth_demo_class(NAME DIR OUT): the Class of demos/DIR/NAME.cpp's MATHSYNTH_DEMO(Class, ...)
+# line, into OUT; it names mathsynthDemo_Class(), the entry the native build (cmake/AddDemo.cmake)
+# and the web build (cmake/Web.cmake) both call. A fatal error without that line.
+function(mathsynth_demo_class name dir out)
+  set(src ${PROJECT_SOURCE_DIR}/demos/${dir}/${name}.cpp)
+  file(READ ${src} text)
+  string(REGEX MATCH "\nMATHSYNTH_DEMO\\(([A-Za-z_][A-Za-z0-9_]*)" found "${text}")
+  if(NOT found)
+    message(FATAL_ERROR "${src}: no MATHSYNTH_DEMO(Class, ...) line")
+  endif()
+  set(${out} ${CMAKE_MATCH_1} PARENT_SCOPE)
+endfunction()
