@@ -64,9 +64,11 @@ add_library(mathsynth_scene STATIC
   app/params.cpp
   app/param_text.cpp
   app/preset_file.cpp
+  app/preset_step.cpp
   app/probe.cpp
   app/record.cpp
   app/report.cpp
+  app/transitions.cpp
   core/json.cpp
   core/number.cpp
   geometry/bodies.cpp
@@ -133,7 +135,6 @@ add_library(mathsynth STATIC
   core/bench_table.cpp
   app/recorder.cpp
   app/shot_state.cpp
-  app/transitions.cpp
   gl/debug_output.cpp
   platform/egl.cpp
   platform/window_glfw.cpp

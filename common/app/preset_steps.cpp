@@ -2,6 +2,7 @@
 // of a step, the teacher's presets file and Ctrl+S's popup that adds to it.
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <system_error>
 #include <utility>
@@ -13,6 +14,7 @@
 
 #include "app/app.hpp"
 #include "app/preset_file.hpp"
+#include "app/preset_step.hpp"
 #include "core/errors.hpp"
 #include "ui/widgets.hpp"
 
@@ -21,20 +23,14 @@ using ms::i18n::format;
 
 namespace ms {
 
-void App::goToPresetNamed(const std::string& name) {
-    const int i = params_.presetIndex(name);
-    if (i < 0) params_.applyPreset(name);  // throws, naming the closest preset
-    goToPreset(i);
-}
+void App::goToPresetNamed(const std::string& name) { goToPreset(presetIndexNamed(params_, name)); }
 
 void App::goToPreset(int index) {
-    const int n = int(params_.presets().size());
-    if (n == 0) return;
-    preset_ = ((index % n) + n) % n;
     // From the values on screen now (mid-way through a step, if one is running).
-    const Transitions::Snapshot before = Transitions::snapshot(params_);
-    params_.applyPreset(params_.presets()[size_t(preset_)].name);
-    startStep(before);
+    const std::optional<PresetStep> step = stepToPreset(params_, index);
+    if (!step) return;
+    preset_ = step->index;
+    startStep(step->before);
     context_->setTitle(windowTitle());
 }
 

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
+#include "app/preset_step.hpp"
 #include "app/report.hpp"
 #include "core/config.hpp"
 #include "core/errors.hpp"
@@ -83,17 +85,14 @@ std::string Session::preset(const std::string& name) {
     return "";
 }
 
-void Session::goToPresetNamed(const std::string& name) {
-    const int i = params_.presetIndex(name);
-    if (i < 0) params_.applyPreset(name);  // throws, naming the closest preset
-    goToPreset(i);
-}
+void Session::goToPresetNamed(const std::string& name) { goToPreset(presetIndexNamed(params_, name)); }
 
+// As App::goToPreset in a window: the step animates from the values on screen (app/preset_step.hpp).
 void Session::goToPreset(int index) {
-    const int n = int(params_.presets().size());
-    if (n == 0) return;
-    preset_ = ((index % n) + n) % n;
-    params_.applyPreset(params_.presets()[size_t(preset_)].name);
+    const std::optional<PresetStep> step = stepToPreset(params_, index);
+    if (!step) return;
+    preset_ = step->index;
+    transitions_.start(params_, step->before, true);
     dirty_ = true;
 }
 
@@ -104,7 +103,9 @@ void Session::step(int direction) {
 
 void Session::reset() {
     if (preset_ >= 0) return goToPreset(preset_);
+    const Transitions::Snapshot before = Transitions::snapshot(params_);
     params_.resetAll();
+    transitions_.start(params_, before, true);
     dirty_ = true;
 }
 
@@ -141,6 +142,10 @@ void Session::resize(glm::ivec2 css, float devicePixelRatio) {
 bool Session::frame(double nowMs) {
     const float dt = lastMs_ < 0.0 ? 0.0f : float(std::clamp((nowMs - lastMs_) / 1000.0, 0.0, double(kMaxStep)));
     lastMs_ = nowMs;
+    if (transitions_.moving() && dt > 0.0f) {
+        transitions_.advance(dt);  // a preset step moves on (App's window loop does the same)
+        dirty_ = true;
+    }
     if (demo_->animating() && dt > 0.0f) {
         demo_->update(dt);
         clock_ += dt;
@@ -216,6 +221,7 @@ json::Value Session::state() {
     s["schema"] = paramsSchema(params_);
     s["presets"] = presetsList(params_);
     s["preset_index"] = preset_;
+    s["stepping"] = transitions_.moving();
     s["overlay"] = overlay();
     return s;
 }

@@ -11,6 +11,7 @@
 #include "app/demo.hpp"
 #include "app/params.hpp"
 #include "app/record.hpp"
+#include "app/transitions.hpp"
 #include "core/json.hpp"
 #include "gl/gizmos.hpp"
 #include "gl/program.hpp"
@@ -46,7 +47,8 @@ public:
     // One animation frame at `nowMs` (the page's clock): advances the demo's animation while it
     // plays, and draws when anything changed. True when the state changed since the last frame.
     bool frame(double nowMs);
-    // --report's object plus title, summary, language, schema, presets, preset_index, overlay.
+    // --report's object plus title, summary, language, schema, presets, preset_index, stepping
+    // (a preset step still moving), overlay.
     json::Value state();
     const DemoInfo& info() const { return info_; }
 
@@ -74,6 +76,7 @@ private:
     panel::Record record_;
     std::vector<gl::ScreenLabel> labels_;  // the last frame's screen labels: state().overlay
     std::vector<std::string> notices_;
+    Transitions transitions_;      // a preset step animated, as in a native window (app/transitions.hpp)
     int preset_ = -1;
     double clock_ = 0.0;
     double lastMs_ = -1.0;

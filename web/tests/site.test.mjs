@@ -169,12 +169,29 @@ test('every chapter in the browser', { skip, timeout: 1800000 }, async (t) => {
             // -- a preset step (PageDown), then a slider
             const s0 = await state(page);
             assert.ok(s0.presets.length >= 2, `${id}: fewer than two presets`);
+            // A step animates as in a native window (app/transitions.hpp, 0.6 s): the checks wait for
+            // its end (state().stepping false), where the values are exactly --preset's.
+            await page.evaluate(() => {
+                window.stepFrames = 0;
+                window.mathsynthPage.demo.onChange((st) => { if (st.stepping) ++window.stepFrames; });
+            });
             await page.focus('#scene');
             await page.keyboard.press('PageDown');
-            await page.waitForFunction((i) => window.mathsynthPage.demo.state().preset_index > i, { timeout: 10000 }, s0.preset_index);
-            await sleep(800);  // a step animates over 0.6 s
+            await page.waitForFunction((i) => {
+                const st = window.mathsynthPage.demo.state();
+                return st.preset_index > i && !st.stepping;
+            }, { timeout: 10000 }, s0.preset_index);
             const s1 = await state(page);
             assert.equal(s1.preset, s0.presets[s1.preset_index].name);
+            const moved = s1.schema.filter((p) => ['float', 'vec3', 'vec4', 'color'].includes(p.type) &&
+                                                  JSON.stringify(s0.params[p.name]) !== JSON.stringify(s1.params[p.name]));
+            const stepFrames = await page.evaluate(() => window.stepFrames);
+            if (moved.length > 0) {
+                assert.ok(stepFrames >= 2, `${id}: the step to ${s1.preset} changed ${moved[0].name} in ${stepFrames} frames (not animated)`);
+            }
+            line.push(`step to ${s1.preset}: ${moved.length} values animated over ${stepFrames} frames`);
+            const stepped = nativeReport(exe, { preset: s1.preset, dir: tmp });
+            assert.deepEqual(differences(s1.params, stepped.params, 'params'), [], `${id}: the step did not end in --preset ${s1.preset}`);
             assert.match(await page.evaluate(() => location.hash), new RegExp(`preset=${s1.preset}(&|$)`));
             // L: the step's title and caption large over the scene; B: a black screen, and back
             await page.keyboard.press('l');
