@@ -67,21 +67,21 @@ public:
         p.addEnum("object", &object_, {N_("sphere"), N_("torus"), N_("plane"), N_("cube"), N_("knot")}, 0);
         // "Propriétés communes (objet et source de lumière)": the object's colours here, the lights' I_x below.
         p.addColor("C_a", &material_.ambient, {0.25f, 0.1f, 0.1f})
-            .group("Common")
+            .group(N_("Common"))
             .help("the object's ambient colour (« la couleur ambiante »)");
         p.addColor("C_d", &material_.diffuse, {0.8f, 0.3f, 0.25f})
-            .group("Common")
+            .group(N_("Common"))
             .help("the object's diffuse colour (« la couleur de diffusion »)");
         p.addColor("C_s", &material_.specular, {0.9f, 0.9f, 0.9f})
-            .group("Common")
+            .group(N_("Common"))
             .help("the object's specular colour (« la couleur spéculaire »)");
-        p.addColor("C_e", &material_.emitted, {0.0f, 0.15f, 0.35f}).group("Common")
+        p.addColor("C_e", &material_.emitted, {0.0f, 0.15f, 0.35f}).group(N_("Common"))
             .help("the object's emitted colour (« la couleur émise »), added once; the term is off by default");
         p.addFloat("alpha", &material_.shininess, 32.0f, 1.0f, 256.0f)
-            .group("Object")
+            .group(N_("Object"))
             .help("α, the object's shininess (« brillance de l'objet »)");
         p.addInt("light_count", &lightCount_, 1, 1, math::kMaxLights)
-            .group("Lights")
+            .group(N_("Lights"))
             .help("beyond the slide's one source: each light's terms are summed");
         const glm::vec3 pos[4] = {{1.8f, 1.5f, 2.2f}, {-3.0f, 1.0f, 1.5f}, {0.5f, 3.0f, -2.5f}, {1.5f, -2.0f, 2.0f}};
         const glm::vec3 tint[4] = {{1.0f, 1.0f, 1.0f}, {0.3f, 0.5f, 1.0f}, {0.4f, 1.0f, 0.4f}, {1.0f, 0.7f, 0.3f}};
@@ -136,22 +136,22 @@ public:
                 .visibleWhen(&shown_[size_t(i)].spot)
                 .help("spot: falloff (cos θ)^exponent");
         }
-        p.addBool("ambient", &options_.ambient, true).group("Terms");
-        p.addBool("diffuse", &options_.diffuse, true).group("Terms");
-        p.addBool("specular", &options_.specular, true).group("Terms");
-        p.addBool("emitted", &options_.emitted, false).group("Terms");
+        p.addBool("ambient", &options_.ambient, true).group(N_("Terms"));
+        p.addBool("diffuse", &options_.diffuse, true).group(N_("Terms"));
+        p.addBool("specular", &options_.specular, true).group(N_("Terms"));
+        p.addBool("emitted", &options_.emitted, false).group(N_("Terms"));
         p.addEnum("specular_model", &specularModel_, {N_("phong"), N_("blinn-phong")}, 0)
-            .group("Terms")
+            .group(N_("Terms"))
             .help("(v • r)^α or (n • h)^α");
         p.addBool("clamp_n_dot_d", &options_.clampNDotD, true)
-            .group("Implicit")
+            .group(N_("Implicit"))
             .help("max(0, n • d): off, light subtracts on the dark side");
         p.addBool("specular_guard", &options_.specularBehindGuard, true)
-            .group("Implicit")
+            .group(N_("Implicit"))
             .help("no highlight when n • d ≤ 0");
-        p.addBool("clamp_final", &options_.clampFinal, true).group("Implicit").help("C_f clamped to [0, 1]");
+        p.addBool("clamp_final", &options_.clampFinal, true).group(N_("Implicit")).help("C_f clamped to [0, 1]");
         p.addBool("show_saturation", &showSaturation_, false)
-            .group("Implicit")
+            .group(N_("Implicit"))
             .help("hatch pixels whose C_f leaves [0, 1]");
         p.addBool("show_light", &showLight_, true).help("the light gizmos: point, arrow, cone");
         useProbe({.withSwitch = true});  // probe, probe_x, probe_y: the framework's, fractions of the scene view
