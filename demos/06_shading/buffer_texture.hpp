@@ -1,5 +1,6 @@
 // A buffer texture: an array of RGBA float texels that a shader reads with texelFetch from a
-// samplerBuffer, by index, without filtering (e.g. every corner of a triangle soup).
+// samplerBuffer, by index, without filtering (e.g. every corner of a triangle soup). WebGL 2 has
+// no buffer textures: in the browser the same texels are the rows of a 2D texture (the .cpp).
 #pragma once
 
 #include <glm/glm.hpp>

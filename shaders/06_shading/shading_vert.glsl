@@ -6,6 +6,8 @@
 // triangle's last (provoking) vertex can read its two partners from `corners` and carry
 // per-triangle values through `flat` varyings.
 
+#include "06_shading/screen_linear.glsl"
+
 invariant gl_Position;  // the overlay pass must land on exactly the same depths
 
 layout(location = 0) in vec3 inPosition;  // model space
@@ -15,10 +17,10 @@ layout(location = 2) in vec3 inColor;     // intrinsic colour of the vertex
 uniform mat4 model;
 uniform mat3 normalMatrix;  // inverse transpose of model's 3x3
 uniform mat4 viewProj;
-uniform samplerBuffer corners;
+uniform TexelArray corners;
 #if SHADING_MODE == FLAT_MEAN
 uniform bool flatFromCpu;          // ./run exercise flat_mean: the triangle's colour from C++ ...
-uniform samplerBuffer flatColors;  // ... one texel per triangle
+uniform TexelArray flatColors;  // ... one texel per triangle
 #endif  // soup vertex i: texels 3i, 3i+1, 3i+2 = position, normal, colour
 
 // Interpolated with perspective correction (smooth) and screen-linearly (noperspective);
@@ -27,17 +29,20 @@ smooth out vec3 posWorld;
 smooth out vec3 normalWorld;
 smooth out vec3 colorSmooth;
 smooth out vec3 litSmooth;
-noperspective out vec3 posLinear;
-noperspective out vec3 normalLinear;
-noperspective out vec3 colorLinear;
-noperspective out vec3 litLinear;
+SCREEN_LINEAR out vec3 posLinear;
+SCREEN_LINEAR out vec3 normalLinear;
+SCREEN_LINEAR out vec3 colorLinear;
+SCREEN_LINEAR out vec3 litLinear;
 // Per triangle: only the provoking vertex's value reaches the fragments.
 flat out vec3 litMean;      // flat: (C1 + C2 + C3) / 3
 flat out vec3 litVertex;    // provoking vertex: its own lit colour
 flat out vec3 faceNormal;   // normalize((B - A) x (C - A)), world space
 flat out vec3 litCorner1, litCorner2, litCorner3;  // Gouraud: C1, C2, C3, interpolated by gouraudColor per fragment
 smooth out vec3 cornerLambda;       // λ of the fragment, perspective-correct
-noperspective out vec3 edgeLambda;  // λ of the fragment, screen-linear (also the wireframe's)
+SCREEN_LINEAR out vec3 edgeLambda;  // λ of the fragment, screen-linear (also the wireframe's)
+#ifdef GL_ES
+smooth out float clipW;  // the w that screenLinear() divides by (screen_linear.glsl)
+#endif
 
 struct Corner {
     vec3 position;  // world space
@@ -47,9 +52,9 @@ struct Corner {
 
 Corner cornerAt(int soupIndex) {
     Corner c;
-    c.position = (model * vec4(texelFetch(corners, 3 * soupIndex).xyz, 1.0)).xyz;
-    c.normal = normalize(normalMatrix * texelFetch(corners, 3 * soupIndex + 1).xyz);
-    c.color = texelFetch(corners, 3 * soupIndex + 2).rgb;
+    c.position = (model * vec4(texelAt(corners, 3 * soupIndex).xyz, 1.0)).xyz;
+    c.normal = normalize(normalMatrix * texelAt(corners, 3 * soupIndex + 1).xyz);
+    c.color = texelAt(corners, 3 * soupIndex + 2).rgb;
     return c;
 }
 
@@ -92,8 +97,16 @@ void main() {
 #if SHADING_MODE == FLAT_MEAN
         litMean = (shadeAt(a.position, a.normal, a.color) + shadeAt(b.position, b.normal, b.color) +
                    shadeAt(c.position, c.normal, c.color)) / 3.0;
-        if (flatFromCpu) litMean = texelFetch(flatColors, gl_VertexID / 3).rgb;
+        if (flatFromCpu) litMean = texelAt(flatColors, gl_VertexID / 3).rgb;
 #endif
     }
     gl_Position = viewProj * vec4(position, 1.0);
+#ifdef GL_ES  // no noperspective: each screen-linear value goes out times w (screen_linear.glsl)
+    clipW = gl_Position.w;
+    posLinear *= clipW;
+    normalLinear *= clipW;
+    colorLinear *= clipW;
+    litLinear *= clipW;
+    edgeLambda *= clipW;
+#endif
 }
