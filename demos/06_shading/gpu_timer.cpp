@@ -8,6 +8,20 @@ GpuTimer::~GpuTimer() {
     if (queries_[0]) glDeleteQueries(2, queries_);
 }
 
+// WebGL 2 has no timer query (EXT_disjoint_timer_query_webgl2 is an extension, absent from
+// SwiftShader) and its occlusion query only answers yes or no, a frame later: in the browser a
+// draw's cost is its glFinish time alone, and its fragments are not counted (count() stays -1).
+#ifdef __EMSCRIPTEN__
+void GpuTimer::begin() {
+    glFinish();
+    start_ = std::chrono::steady_clock::now();
+}
+
+void GpuTimer::end() {
+    glFinish();
+    finishMs_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count());
+}
+#else
 void GpuTimer::begin() {
     if (!queries_[0]) glGenQueries(2, queries_);
     if (pending_[next_]) {
@@ -27,6 +41,7 @@ void GpuTimer::end() {
     pending_[next_] = true;
     next_ = 1 - next_;
 }
+#endif
 
 double GpuTimer::medianOf(std::vector<double> s, size_t window) {
     if (s.size() > window) s.erase(s.begin(), s.end() - long(window));
@@ -39,6 +54,10 @@ SampleCounter::~SampleCounter() {
     if (query_) glDeleteQueries(1, &query_);
 }
 
+#ifdef __EMSCRIPTEN__
+void SampleCounter::begin() {}
+void SampleCounter::end() {}
+#else
 void SampleCounter::begin() {
     if (!query_) glGenQueries(1, &query_);
     glBeginQuery(GL_SAMPLES_PASSED, query_);
@@ -50,5 +69,6 @@ void SampleCounter::end() {
     glGetQueryObjectuiv(query_, GL_QUERY_RESULT, &n);  // waits for this draw
     count_ = long(n);
 }
+#endif
 
 }  // namespace ms::gl

@@ -16,6 +16,11 @@ namespace ms::gl {
 class GpuTimer {
 public:
     static constexpr long kEvery = 32;  // time one frame in 32: the others run at full speed
+#ifdef __EMSCRIPTEN__
+    static constexpr bool kQueries = false;  // WebGL 2 has no timer query: glFinish times only (the .cpp)
+#else
+    static constexpr bool kQueries = true;
+#endif
 
     GpuTimer() = default;
     GpuTimer(const GpuTimer&) = delete;
@@ -35,8 +40,8 @@ public:
 
 private:
     GLuint queries_[2] = {0, 0};
-    bool pending_[2] = {false, false};
-    int next_ = 0;
+    [[maybe_unused]] bool pending_[2] = {false, false};  // the queries' (none in the browser)
+    [[maybe_unused]] int next_ = 0;
     std::chrono::steady_clock::time_point start_;
     std::vector<double> queryMs_, finishMs_;
 };

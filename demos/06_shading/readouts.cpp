@@ -319,12 +319,16 @@ void describeCost(const ModeTimers& timers, const WorkCount* work, bool windowed
     }
     p.note("time_median",
            _("Median of the last 16 timed frames (one in 32): timer query | draw between two glFinish."));
-    for (int m = 0; m < math::kShadingModeCount; ++m)
-        if (!timers[m].empty())
-            p.formula(std::string("time_") + kModeKeys[m],
-                      i18n::format(_("{1}: {2} ms | {3} ms"), {i18n::tr(ui::shadingModeName(math::ShadingMode(m))),
-                                                               ui::num(float(timers[m].queryMedianMs()), 2),
-                                                               ui::num(float(timers[m].finishMedianMs()), 2)}));
+    for (int m = 0; m < math::kShadingModeCount; ++m) {
+        if (timers[m].empty()) continue;
+        const std::string mode = i18n::tr(ui::shadingModeName(math::ShadingMode(m)));
+        const std::string finish = ui::num(float(timers[m].finishMedianMs()), 2);
+        p.formula(std::string("time_") + kModeKeys[m],
+                  gl::GpuTimer::kQueries  // none in the browser (gpu_timer.cpp)
+                      ? i18n::format(_("{1}: {2} ms | {3} ms"),
+                                     {mode, ui::num(float(timers[m].queryMedianMs()), 2), finish})
+                      : i18n::format(_("{1}: no timer query in WebGL 2 | {2} ms"), {mode, finish}));
+    }
     p.note("time_llvmpipe", _("llvmpipe's timer queries do not isolate one draw; the glFinish time does."));
 }
 
