@@ -187,10 +187,12 @@ void Session::draw() {
     }
     labels_ = gizmos_->screenLabels();
     gizmos_->screenLabels().clear();
+    shapes_ = gizmos_->overlay();  // its text, lines and circles (a probed pixel's ring), as App clears it
+    gizmos_->overlay().clear();
 }
 
 json::Value Session::overlay() const {
-    json::Value out = json::Value::array();
+    json::Value out = gl::overlayJson(shapes_);  // the overlay's shapes, in order, then the labels
     for (const auto& l : labels_) {
         json::Value s = json::Value::object();
         s["shape"] = "label";

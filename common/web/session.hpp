@@ -73,6 +73,7 @@ private:
     Frame frame_;
     panel::Record record_;
     std::vector<gl::ScreenLabel> labels_;  // the last frame's screen labels: state().overlay
+    gl::Overlay shapes_;                   // ... and its overlay (gl/overlay.hpp)
     std::vector<std::string> notices_;
     int preset_ = -1;
     double clock_ = 0.0;

@@ -131,7 +131,16 @@ function drawOverlay(state) {
         if (s.shape === 'line' && s.from && s.to) {
             g.beginPath(); g.moveTo(...s.from); g.lineTo(...s.to); g.stroke();
         } else if (s.shape === 'circle' && s.at) {
-            g.beginPath(); g.arc(s.at[0], s.at[1], s.radius ?? 4, 0, 2 * Math.PI);
+            // as ImGui's AddCircle draws it natively: `segments` corners (angles 2πi/n) at radius − 0.5
+            const r = (s.radius ?? 4) * ratio - 0.5;
+            g.beginPath();
+            if (s.segments >= 3) {
+                for (let i = 0; i < s.segments; ++i) {
+                    const a = (2 * Math.PI * i) / s.segments;
+                    g.lineTo(s.at[0] + r * Math.cos(a), s.at[1] + r * Math.sin(a));
+                }
+                g.closePath();
+            } else g.arc(s.at[0], s.at[1], r, 0, 2 * Math.PI);
             if (s.filled) g.fill(); else g.stroke();
         } else if (s.shape === 'text' && s.at && s.text) {  // a caption drawn on the scene, no box
             g.font = font(s.size);
