@@ -38,17 +38,13 @@ set(MATHSYNTH_WEB_SITE ${CMAKE_BINARY_DIR}/site)
 set(MATHSYNTH_WEB_DEMOS "" CACHE INTERNAL "")
 set(MATHSYNTH_WEB_LEFT_OUT "" CACHE INTERNAL "")
 function(add_demo name dir)
-  # shading draws its interpolation with what GLSL ES 3.00 lacks: buffer textures (the mesh's
-  # per-triangle data, demos/06_shading/buffer_texture.cpp) and `noperspective` (the screen-space
-  # interpolation it compares): it stays out until its shaders have a WebGL 2 path.
   # projections' pixel probe reads the depth buffer back (the point under the pixel, its p_eye and
   # p_world), which WebGL 2 cannot: it stays out until its probe reads depth from a colour target.
   # rotations' representations are coupled (editing the angle rewrites the others): a link holding
   # the edited value does not reopen the same parameters yet (web/tests/site.test.mjs's round trip).
-  if(name STREQUAL "shading" OR name STREQUAL "projections" OR name STREQUAL "rotations")
-    message(STATUS "web: ${name} left out (shading: buffer textures and noperspective; projections: the "
-                   "probe's depth read-back, neither in WebGL 2; rotations: its link does not reopen "
-                   "the same state yet)")
+  if(name STREQUAL "projections" OR name STREQUAL "rotations")
+    message(STATUS "web: ${name} left out (projections: the probe's depth read-back, not in WebGL 2; "
+                   "rotations: its link does not reopen the same state yet)")
     set(MATHSYNTH_WEB_LEFT_OUT ${MATHSYNTH_WEB_LEFT_OUT} ${name} CACHE INTERNAL "")
     return()
   endif()
