@@ -75,6 +75,7 @@ private:
     Frame frame_;
     panel::Record record_;
     std::vector<gl::ScreenLabel> labels_;  // the last frame's screen labels: state().overlay
+    gl::Overlay shapes_;                   // ... and its overlay (gl/overlay.hpp)
     std::vector<std::string> notices_;
     Transitions transitions_;      // a preset step animated, as in a native window (app/transitions.hpp)
     int preset_ = -1;
