@@ -181,6 +181,23 @@ void Params::setAll(const PresetValues& values) {
 
 void Params::resetAll() {
     for (auto& p : params_) p->reset();
+    recordBaseline();
+}
+
+void Params::recordBaseline() {
+    baseline_.clear();
+    for (const auto& p : params_) baseline_.push_back(p->valueString());
+}
+
+PresetValues Params::changedSincePreset() const {
+    PresetValues out;
+    for (size_t i = 0; i < params_.size(); ++i) {
+        const Param& p = *params_[i];
+        const std::string value = p.valueString();
+        const std::string& base = i < baseline_.size() ? baseline_[i] : p.defaultString();
+        if (!p.following() && value != base) out.emplace_back(p.name(), value);
+    }
+    return out;
 }
 
 void Params::addPreset(std::string name, std::string title, PresetValues values) {
@@ -217,6 +234,7 @@ void Params::applyPreset(const std::string& name) {
     }
     resetAll();
     for (const auto& [k, v] : presets_[size_t(i)].values) set(k, v);
+    recordBaseline();
 }
 
 }  // namespace ms

@@ -31,6 +31,12 @@ public:
     // reset to the default, nor when the demo writes the variable itself. Replaces comparing
     // a frame with the last one to find what the user edited.
     Param& onChange(std::function<void()> f) { onChange_ = std::move(f); return *this; }
+    // While f() is true the demo rewrites this value itself from other parameters (rotations: a
+    // representation that is not the one being edited follows the edited one): it is then no part
+    // of the state, and what reopens a state (a link, Params::changedSincePreset, a saved preset)
+    // leaves it out, since --set would make it the edited one.
+    Param& follows(std::function<bool()> f) { follows_ = std::move(f); return *this; }
+    bool following() const { return follows_ && follows_(); }
     // An angle that measures an amount of turning (a path's total turn), not an
     // orientation: a preset step interpolates it straight, never the short way round.
     Param& turn() { turn_ = true; return *this; }
@@ -91,6 +97,7 @@ private:
         if (writes_) ++*writes_;
     }
     std::function<void()> onChange_;
+    std::function<bool()> follows_;
     unsigned long* writes_ = nullptr;  // the owning Params' count of writes
     std::string name_, label_, unit_, help_, group_, format_, components_;
     ParamType type_ = ParamType::Float;
@@ -151,6 +158,11 @@ public:
     // -1 when unknown; an old snake_case name (interpolate_all) finds its kebab-case preset.
     int presetIndex(const std::string& name) const;
 
+    // What reopens the current state over the preset applied last (or the defaults), applied in
+    // this order as --set NAME=TEXT: every parameter not following() whose value differs from
+    // what that preset left, as valueString() writes it (read back exactly). A link holds these.
+    PresetValues changedSincePreset() const;
+
     // How many times a value was written through these parameters, by any path: a widget,
     // --set, a preset, a preset step's animation, a reset, --from. The app compares it from
     // frame to frame to call Demo::paramsChanged() once per change (not the demo's own writes).
@@ -158,8 +170,10 @@ public:
 
 private:
     Param& add(const std::string& name, ParamType type, void* target);
+    void recordBaseline();
     std::vector<std::unique_ptr<Param>> params_;
     std::vector<Preset> presets_;
+    std::vector<std::string> baseline_;  // every value as the last applyPreset / resetAll left it
     unsigned long writes_ = 0;
 };
 

@@ -157,7 +157,7 @@ std::vector<Preset> readDemoPresets(const std::string& path, Params& params) {
 std::vector<std::pair<std::string, std::string>> currentValues(const Params& params) {
     std::vector<std::pair<std::string, std::string>> values;
     for (const auto& p : params.all())
-        if (p->valueString() != p->defaultString()) values.emplace_back(p->name(), p->valueString());
+        if (!p->following() && p->valueString() != p->defaultString()) values.emplace_back(p->name(), p->valueString());
     return values;
 }
 

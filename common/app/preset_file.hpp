@@ -36,7 +36,8 @@ std::vector<Preset> readPresetsFile(const std::string& path, Params& params);
 // cannot open without its presets), not the command line's.
 std::vector<Preset> readDemoPresets(const std::string& path, Params& params);
 
-// The current values of `params` that differ from the defaults, as a preset's lines.
+// The current values of `params` that differ from the defaults, as a preset's lines; a parameter
+// the demo rewrites from the others (Param::follows) is left out: applying them reopens the state.
 std::vector<std::pair<std::string, std::string>> currentValues(const Params& params);
 // The [NAME] headers of a presets file's text: the names another window may have saved since
 // this one loaded the file (its values were checked when it loaded; only the names matter here).

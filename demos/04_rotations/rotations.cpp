@@ -81,36 +81,43 @@ void Rotations::declareParams(ms::Params& p) {
              .label("γ β α")
              .components(N_("first,second,third"))
              .help("the convention's three angles in the order applied (zyx: γ about k, β about j, α about i)")
-             .onChange(editing(kEuler));
+             .onChange(editing(kEuler))
+             .follows(following(kEuler));
     w_.axis = &p.addVec3("axis", &axis_, {0.0f, 0.0f, 1.0f}, -1.0f, 1.0f)
                    .hidden()
                    .label("u")
                    .help("rotation axis (normalised)")
-                   .onChange(editing(kAxisAngle));
+                   .onChange(editing(kAxisAngle))
+                   .follows(following(kAxisAngle));
     w_.angle_deg = &p.addFloat("angle_deg", &angleDeg_, 0.0f, -360.0f, 360.0f)
                         .unit("°")
                         .hidden()
                         .label("θ")
                         .help("the angle about u (the slide names no letter)")
-                        .onChange(editing(kAxisAngle));
+                        .onChange(editing(kAxisAngle))
+                        .follows(following(kAxisAngle));
     w_.quat = &p.addVec4("quat", &quatWxyz_, {1.0f, 0.0f, 0.0f, 0.0f}, -1.0f, 1.0f)
                    .hidden()
                    .label("w x y z")
                    .components("w,x,y,z")
                    .help("Q = w + x·i + y·j + z·k, w first as the slide writes it")
-                   .onChange(editing(kQuaternion));
+                   .onChange(editing(kQuaternion))
+                   .follows(following(kQuaternion));
     w_.matrix_row1 = &p.addVec3("matrix_row1", &rows_[0], {1.0f, 0.0f, 0.0f}, -2.0f, 2.0f)
                           .hidden()
                           .label("r1•")
-                          .onChange(editing(kMatrix));
+                          .onChange(editing(kMatrix))
+                          .follows(following(kMatrix));
     w_.matrix_row2 = &p.addVec3("matrix_row2", &rows_[1], {0.0f, 1.0f, 0.0f}, -2.0f, 2.0f)
                           .hidden()
                           .label("r2•")
-                          .onChange(editing(kMatrix));
+                          .onChange(editing(kMatrix))
+                          .follows(following(kMatrix));
     w_.matrix_row3 = &p.addVec3("matrix_row3", &rows_[2], {0.0f, 0.0f, 1.0f}, -2.0f, 2.0f)
                           .hidden()
                           .label("r3•")
-                          .onChange(editing(kMatrix));
+                          .onChange(editing(kMatrix))
+                          .follows(following(kMatrix));
     w_.show_gimbal = &p.addBool("show_gimbal", &showGimbal_, true).hidden().label("gimbal");
     w_.show_axis = &p.addBool("show_axis", &showAxis_, true).hidden().label("axis u");
     w_.show_alternative =

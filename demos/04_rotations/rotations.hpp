@@ -138,6 +138,11 @@ private:
     std::function<void()> editing(Source s) {
         return [this, s] { edit_ = s; };
     }
+    // follows for the same: the others are rewritten from the one being edited (paramsChanged),
+    // so a link or a saved preset holds only the edited one (Param::follows).
+    std::function<bool()> following(Source s) const {
+        return [this, s] { return edit_ != s; };
+    }
     std::array<const char*, 3> letters() const;
     std::string eulerProduct() const;
     // A parameter's widget in the panel, where describe() places it: labels keep 5.5 font sizes.

@@ -202,3 +202,83 @@ TEST_F(Fixture, SetAllWritesEveryValueOrNone) {
     EXPECT_THROW(p.setAll({{"focal", "4"}, {"no_such", "1"}}), UsageError);   // unknown: nothing written
     EXPECT_EQ(f, 2.0f);
 }
+
+// Two coupled representations of one angle, as rotations' are: the one set last is the one being
+// edited (onChange), the other follows it (the demo rewrites it, Param::follows).
+namespace {
+struct Coupled {
+    float deg = 0.0f, turns = 0.0f, zoom = 1.0f;
+    int edit = 0;  // 0: deg, 1: turns
+    Params p;
+    Coupled() {
+        p.addEnum("edit", &edit, {"deg", "turns"}, 0);
+        p.addFloat("deg", &deg, 0.0f, -720.0f, 720.0f).onChange([this] { edit = 0; }).follows([this] {
+            return edit != 0;
+        });
+        p.addFloat("turns", &turns, 0.0f, -2.0f, 2.0f).onChange([this] { edit = 1; }).follows([this] {
+            return edit != 1;
+        });
+        p.addFloat("zoom", &zoom, 1.0f, 0.5f, 4.0f);
+        p.addPreset("quarter", "a quarter turn", {{"deg", "90"}});
+    }
+    void derive() {  // the demo's paramsChanged: the follower from the edited one
+        if (edit == 0) turns = deg / 360.0f;
+        else deg = turns * 360.0f;
+    }
+    // What a link does: the preset, then its assignments as --set applies them, then the demo's derive.
+    void reopen(const std::string& preset, const PresetValues& link) {
+        p.applyPreset(preset);
+        std::vector<std::string> sets;
+        for (const auto& [name, text] : link) sets.push_back(name + "=" + text);
+        p.setAssignments(sets);
+        derive();
+    }
+};
+}  // namespace
+
+TEST(ParamsLink, ChangedSincePresetReopensACoupledState) {
+    Coupled a;
+    a.p.applyPreset("quarter");
+    a.derive();
+    EXPECT_TRUE(a.p.changedSincePreset().empty()) << "nothing changed since the preset";
+    a.p.set("turns", "0.3");  // edit the other representation: deg follows, 108
+    a.derive();
+    a.p.set("zoom", "2");
+    a.derive();
+    ASSERT_FLOAT_EQ(a.deg, 108.0f);
+    const PresetValues link = a.p.changedSincePreset();
+    // The edited representation and what is independent; deg (rewritten from turns) is not state.
+    EXPECT_EQ(link, (PresetValues{{"edit", "turns"}, {"turns", "0.3"}, {"zoom", "2"}}));
+    Coupled b;
+    b.reopen("quarter", link);
+    EXPECT_EQ(b.edit, a.edit);
+    EXPECT_EQ(b.turns, a.turns);
+    EXPECT_EQ(b.deg, a.deg);
+    EXPECT_EQ(b.zoom, a.zoom);
+    // Edited again the first way: turns follows now, and the link says deg.
+    a.p.set("deg", "45");
+    a.derive();
+    EXPECT_EQ(a.p.changedSincePreset(), (PresetValues{{"deg", "45"}, {"zoom", "2"}}));
+    Coupled c;
+    c.reopen("quarter", a.p.changedSincePreset());
+    EXPECT_EQ(c.edit, 0);
+    EXPECT_FLOAT_EQ(c.turns, 0.125f);
+}
+
+TEST(ParamsLink, WithoutFollowsTheLinkWouldEditTheLastOne) {
+    // The mistake the follows() rule prevents: every changed value written, the follower after
+    // the edited one, makes the follower the edited one on reopening (here turns → deg).
+    Coupled a;
+    a.p.applyPreset("quarter");
+    a.derive();
+    a.p.set("deg", "100");  // edit = deg; turns follows
+    a.derive();
+    PresetValues naive{{"deg", a.p.get("deg").valueString()}, {"turns", a.p.get("turns").valueString()}};
+    Coupled b;
+    b.reopen("quarter", naive);
+    EXPECT_EQ(b.edit, 1) << "the naive link makes turns the edited one";
+    Coupled c;
+    c.reopen("quarter", a.p.changedSincePreset());
+    EXPECT_EQ(c.edit, 0);
+    EXPECT_EQ(c.deg, 100.0f);
+}
