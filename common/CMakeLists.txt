@@ -40,7 +40,7 @@ target_compile_options(mathsynth_theme PRIVATE -Wall -Wextra)
 # time; in the browser emscripten's own WebGL 2 functions (gl/webgl/gl_functions.h).
 if(EMSCRIPTEN)
   set(GL_GEN_DIR ${CMAKE_CURRENT_SOURCE_DIR}/gl/webgl)
-  set(GL_LOADER_SOURCES gl/webgl/gl_loader.cpp gl/webgl/readback_depth.cpp)
+  set(GL_LOADER_SOURCES gl/webgl/gl_loader.cpp gl/webgl/canvas_target.cpp)
 else()
   # The GL loader, generated from the system's GL/glcorearb.h at build time.
   set(GL_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)

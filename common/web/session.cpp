@@ -9,6 +9,7 @@
 #include "core/language.hpp"
 #include "core/theme.hpp"
 #include "gl/gl.hpp"
+#include "gl/overlay.hpp"
 #include "gl/state.hpp"
 
 namespace ms::web {
@@ -27,6 +28,7 @@ Session::Session(const DemoEntry& entry, const std::string& selector, const std:
     gizmos_ = std::make_unique<gl::Gizmos>();
     gizmos_->init(*shaders_);
     gizmos_->setTheme(theme::get(theme::Id::Dark));
+    target_ = std::make_unique<gl::webgl::CanvasTarget>();
     demo_ = entry.make();
     demo_->host_ = this;
     declareDemo(*demo_, params_, info_);
@@ -47,6 +49,7 @@ Session::~Session() {
     // GL objects die while their context is current: demo first, context last.
     demo_.reset();
     gizmos_.reset();
+    target_.reset();
     shaders_.reset();
     context_.reset();
 }
@@ -168,7 +171,7 @@ void Session::draw() {
     frame_.camera = demo_->camera;
     frame_.view = demo_->camera.view();
     frame_.proj = demo_->camera.projection(frame_.aspect);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    target_->bind(fb);  // the canvas's stand-in, whose depth the probe can read (gl/webgl/canvas_target.hpp)
     glViewport(0, 0, fb.x, fb.y);
     glDisable(GL_SCISSOR_TEST);
     const glm::vec3 bg = gizmos_->theme().sceneBg;
@@ -185,12 +188,17 @@ void Session::draw() {
         probe.readout = demo_->measureProbe(readProbe(probe, demo_->probePane(frame_), fb), frame_);
         if (gizmos_->pending()) gizmos_->flush(frame_.view, frame_.proj, frame_.viewport, fb);
     }
+    target_->present();
     labels_ = gizmos_->screenLabels();
     gizmos_->screenLabels().clear();
+    // The demo's scene overlay (captions, lines, rings: gl/overlay.hpp), drawn by the page under
+    // the labels as the native UI layer draws it; emptied after each frame as natively.
+    shapes_ = gl::overlayJson(gizmos_->overlay());
+    gizmos_->overlay().clear();
 }
 
 json::Value Session::overlay() const {
-    json::Value out = json::Value::array();
+    json::Value out = shapes_;  // the overlay first: the labels go over it
     for (const auto& l : labels_) {
         json::Value s = json::Value::object();
         s["shape"] = "label";
@@ -216,6 +224,10 @@ json::Value Session::state() {
     s["schema"] = paramsSchema(params_);
     s["presets"] = presetsList(params_);
     s["preset_index"] = preset_;
+    // What the page's link holds after the preset: NAME -> TEXT, in the order --set applies them.
+    json::Value link = json::Value::object();
+    for (const auto& [name, text] : params_.changedSincePreset()) link[name] = text;
+    s["link"] = std::move(link);
     s["overlay"] = overlay();
     return s;
 }

@@ -14,6 +14,7 @@
 #include "core/json.hpp"
 #include "gl/gizmos.hpp"
 #include "gl/program.hpp"
+#include "gl/webgl/canvas_target.hpp"
 #include "platform/context.hpp"
 
 namespace ms::web {
@@ -67,12 +68,14 @@ private:
     std::unique_ptr<GlContext> context_;
     std::unique_ptr<gl::ShaderLibrary> shaders_;
     std::unique_ptr<gl::Gizmos> gizmos_;
+    std::unique_ptr<gl::webgl::CanvasTarget> target_;  // the scene is drawn here, then copied to the canvas
     std::unique_ptr<Demo> demo_;
     Params params_;
     DerivedSeen seen_;
     Frame frame_;
     panel::Record record_;
     std::vector<gl::ScreenLabel> labels_;  // the last frame's screen labels: state().overlay
+    json::Value shapes_ = json::Value::array();  // ...and its scene overlay (gl::overlayJson)
     std::vector<std::string> notices_;
     int preset_ = -1;
     double clock_ = 0.0;
