@@ -32,8 +32,10 @@ function setLanguageUi(lang) {
     $('home').href = 'index.html#lang=' + lang;
 }
 
+// The link: the module's state.link (what reopens this state over the preset, in --set's order:
+// a coupled chapter's followers left out, Params::changedSincePreset), else what was set by hand.
 function updateHash(state) {
-    writeHash({ preset: state.preset ?? '', lang: state.language, ...changed });
+    writeHash({ preset: state.preset ?? '', lang: state.language, ...(state.link ?? changed) });
 }
 
 // ---------------------------------------------------------------- drawing the state
@@ -109,7 +111,36 @@ function drawOverlay(state) {
                  clip: l.clip ?? [0, 0, w, h], priority: l.priority ?? 0, margin };
     });
     const corners = placeLabels(boxes);
-    page.labelBoxes = boxes.map((b, i) => [corners[i][0], corners[i][1], b.size[0], b.size[1]]);  // the tests' mask
+    const textBoxes = [];
+    // The scene overlay first (gl/overlay.hpp, in the order queued), the labels over it, as the
+    // native UI layer draws them (ui_layer.cpp: drawOverlay, then drawLabels).
+    for (const s of shapes) {
+        if (s.shape === 'label') continue;
+        g.save();
+        if (Array.isArray(s.clip)) { g.beginPath(); g.rect(...s.clip); g.clip(); }
+        g.strokeStyle = g.fillStyle = rgba(s.color);
+        g.lineWidth = (s.width ?? 1) * ratio;
+        // as ImGui draws them: a line through pixel centres (its ends + 0.5 UI px), a ring as a
+        // polygon of `segments` sides at radius − 0.5 (ImDrawList::AddLine, AddCircle)
+        const half = 0.5 * ratio;
+        if (s.shape === 'line' && s.from && s.to) {
+            g.beginPath(); g.moveTo(s.from[0] + half, s.from[1] + half); g.lineTo(s.to[0] + half, s.to[1] + half); g.stroke();
+        } else if (s.shape === 'circle' && s.at) {
+            const r = ((s.radius ?? 4) - 0.5) * ratio, n = s.segments > 2 ? s.segments : 0;
+            g.beginPath();
+            if (n) for (let i = 0; i < n; ++i) g.lineTo(s.at[0] + r * Math.cos(2 * Math.PI * i / n), s.at[1] + r * Math.sin(2 * Math.PI * i / n));
+            else g.arc(s.at[0], s.at[1], r, 0, 2 * Math.PI);
+            g.closePath();
+            if (s.filled) g.fill(); else g.stroke();
+        } else if (s.shape === 'text' && s.at && s.text) {
+            textBoxes.push(drawOverlayText(g, s, ratio, rgba, font));
+        } else if (s.text) {  // a shape this page does not know: its text, where it says
+            g.font = font(1);
+            g.textBaseline = 'top';
+            g.fillText(s.text, ...(s.at ?? [4, 4]));
+        }
+        g.restore();
+    }
     labels.forEach((l, i) => {
         const b = boxes[i], c = corners[i];
         g.save();
@@ -122,28 +153,47 @@ function drawOverlay(state) {
         g.fillText(l.text, c[0] + b.margin[0], c[1] + b.margin[1]);
         g.restore();
     });
-    for (const s of shapes) {
-        if (s.shape === 'label') continue;
-        g.save();
-        if (Array.isArray(s.clip)) { g.beginPath(); g.rect(...s.clip); g.clip(); }
-        g.strokeStyle = g.fillStyle = rgba(s.color);
-        g.lineWidth = (s.width ?? 1) * ratio;
-        if (s.shape === 'line' && s.from && s.to) {
-            g.beginPath(); g.moveTo(...s.from); g.lineTo(...s.to); g.stroke();
-        } else if (s.shape === 'circle' && s.at) {
-            g.beginPath(); g.arc(s.at[0], s.at[1], s.radius ?? 4, 0, 2 * Math.PI);
-            if (s.filled) g.fill(); else g.stroke();
-        } else if (s.shape === 'text' && s.at && s.text) {  // a caption drawn on the scene, no box
-            g.font = font(s.size);
-            g.textBaseline = 'top';
-            g.fillText(s.text, s.at[0], s.at[1]);
-        } else if (s.text) {  // a shape this page does not know: its text, where it says
-            g.font = font(1);
-            g.textBaseline = 'top';
-            g.fillText(s.text, ...(s.at ?? [4, 4]));
+    // the tests' mask: every text the browser's font engine sets (labels, the overlay's captions)
+    page.labelBoxes = [...boxes.map((b, i) => [corners[i][0], corners[i][1], b.size[0], b.size[1]]), ...textBoxes];
+}
+
+// An overlay text as the native UI layer places it (common/gl/overlay.cpp's placeText, in UI
+// pixels = CSS pixels: framebuffer pixels / ratio): aligned on its anchor, offset, `row` lines
+// down, kept inside `within` by `margin` (or wrapped at its width), on its box (3·size px beside,
+// 1 px above and below). Returns its box in framebuffer pixels.
+function drawOverlayText(g, t, ratio, rgba, font) {
+    const size = t.size ?? 1, fontPx = kLabelFontPx * size;
+    g.font = font(size);
+    const within = Array.isArray(t.within) && t.within[2] > 0 ? t.within : null;
+    const wrapAt = t.wrap && within ? Math.max(1, within[2] / ratio - 2 * (t.margin ?? 0)) : 0;
+    const lines = [];
+    for (const para of String(t.text).split('\n')) {
+        if (!wrapAt) { lines.push(para); continue; }
+        let line = '';
+        for (const word of para.split(' ')) {
+            const next = line ? line + ' ' + word : word;
+            if (line && g.measureText(next).width / ratio > wrapAt) { lines.push(line); line = word; } else line = next;
         }
-        g.restore();
+        lines.push(line);
     }
+    const w = Math.ceil(Math.max(...lines.map((l) => g.measureText(l).width)) / ratio), h = fontPx * lines.length;
+    let x = t.at[0] / ratio, y = t.at[1] / ratio;
+    if (t.align === 'centre') x -= 0.5 * w; else if (t.align === 'right') x -= w;
+    x += t.offset?.[0] ?? 0;
+    y = (t.valign === 'bottom' ? y - h : y) + (t.offset?.[1] ?? 0) + (t.row ?? 0) * fontPx;
+    if (within && !t.wrap) {
+        const lo = within[0] / ratio + (t.margin ?? 0), hi = (within[0] + within[2]) / ratio - w - (t.margin ?? 0);
+        x = Math.max(Math.min(Math.max(x, lo), hi), lo);
+    }
+    const box = [(x - 3 * size) * ratio, (y - 1) * ratio, (w + 6 * size) * ratio, (h + 2) * ratio];
+    if (Array.isArray(t.box) && t.box[3] > 0) {
+        g.fillStyle = rgba(t.box);
+        g.beginPath(); g.roundRect(...box, 3 * size * ratio); g.fill();
+    }
+    g.fillStyle = rgba(t.color);
+    g.textBaseline = 'top';
+    lines.forEach((l, i) => g.fillText(l, x * ratio, (y + i * fontPx) * ratio));
+    return box;
 }
 
 function draw(state) {
