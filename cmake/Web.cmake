@@ -41,14 +41,14 @@ function(add_demo name dir)
   # shading draws its interpolation with what GLSL ES 3.00 lacks: buffer textures (the mesh's
   # per-triangle data, demos/06_shading/buffer_texture.cpp) and `noperspective` (the screen-space
   # interpolation it compares): it stays out until its shaders have a WebGL 2 path.
-  # projections' pixel probe reads the depth buffer back (the point under the pixel, its p_eye and
-  # p_world), which WebGL 2 cannot: it stays out until its probe reads depth from a colour target.
-  # rotations' representations are coupled (editing the angle rewrites the others): a link holding
-  # the edited value does not reopen the same parameters yet (web/tests/site.test.mjs's round trip).
+  # projections' probe reads its depth now (gl/webgl/canvas_target.cpp; web/tests: equal to native
+  # --probe) and rotations' link reopens its state (Params::changedSincePreset), but their canvases
+  # fail the browser rule against their goldens yet: projections' overlay ring and horizon as the page
+  # draws them (0.137 % of the pixels, clusters up to 34 px), rotations' label "u, θ = …" placed 7 px
+  # left of ImGui's (a 621 px cluster): both stay out until the page draws them as ImGui does.
   if(name STREQUAL "shading" OR name STREQUAL "projections" OR name STREQUAL "rotations")
-    message(STATUS "web: ${name} left out (shading: buffer textures and noperspective; projections: the "
-                   "probe's depth read-back, neither in WebGL 2; rotations: its link does not reopen "
-                   "the same state yet)")
+    message(STATUS "web: ${name} left out (shading: buffer textures and noperspective, not in WebGL 2; "
+                   "projections, rotations: their canvases against the goldens, docs/web.md)")
     set(MATHSYNTH_WEB_LEFT_OUT ${MATHSYNTH_WEB_LEFT_OUT} ${name} CACHE INTERNAL "")
     return()
   endif()

@@ -4,9 +4,13 @@ import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 
-export function nativeReport(bin, { preset, lang = 'en', size = '640x360', set = {}, dir }) {
-    const out = path.join(dir, `${path.basename(bin)}-${preset ?? 'none'}-${lang}-${Object.keys(set).join('_')}.json`);
+// noUi: the scene alone (the browser's canvas); probe: 'X,Y', the pixel probe's --probe.
+export function nativeReport(bin, { preset, lang = 'en', size = '640x360', set = {}, dir, noUi = false, probe }) {
+    const tag = [preset ?? 'none', lang, size, noUi ? 'noui' : 'ui', probe ?? '', ...Object.keys(set)].join('-');
+    const out = path.join(dir, `${path.basename(bin)}-${tag.replace(/[^A-Za-z0-9_.-]/g, '_')}.json`);
     const args = ['--offscreen', '--size', size, '--time', '0', '--lang', lang, '--report', out];
+    if (noUi) args.push('--no-ui');
+    if (probe) args.push('--probe', probe);
     if (preset) args.push('--preset', preset);
     for (const [k, v] of Object.entries(set)) args.push('--set', `${k}=${v}`);
     execFileSync(bin, args, { stdio: ['ignore', 'ignore', 'pipe'], timeout: 60000 });

@@ -207,7 +207,9 @@ test('every chapter in the browser', { skip, timeout: 1800000 }, async (t) => {
             await page.click('.lang button[data-lang="fr"]');
             await page.waitForFunction(() => window.mathsynthPage.demo.state().language === 'fr', { timeout: 10000 });
             await sleep(300);
-            const fr = nativeReport(exe, { preset: s2.preset, lang: 'fr', dir: tmp });
+            // the same state natively: the preset and the link's assignments (a coupled chapter's
+            // edited representation moves the "edited" mark between headings)
+            const fr = nativeReport(exe, { preset: s2.preset, lang: 'fr', set: s2.link ?? {}, dir: tmp });
             // a heading of the French record, or (a chapter whose panel is not a record yet) the step's caption
             const heading = Object.values(fr.panel ?? {}).find((i) => i.kind === 'heading')?.text ??
                             nativePresets(exe, 'fr').find((p) => p.name === s2.preset)?.caption;
@@ -252,7 +254,13 @@ test('every chapter in the browser', { skip, timeout: 1800000 }, async (t) => {
             }, { timeout: 20000 }, vw, vh);
             await sleep(500);
             const sg = await state(g.page);
-            const valueDiffs = differences(sg.values, native.values);
+            // values against the native scene alone at the canvas's size (--no-ui): the same viewport,
+            // so that framebuffer pixels (a pixel probe's) are the same pixels
+            const scene = nativeReport(exe, { preset: p0, lang: 'en', size: `${vw}x${vh}`, noUi: true, dir: tmp });
+            // the pixel probe's depth and the point taken back from it are the rasterizer's (SwiftShader's
+            // against llvmpipe's): the probe's own test compares them, with what was measured
+            const rasterized = /^values\.pixel_probe\.(depth|pos_ndc\[2\]|p_eye|p_world|color)/;
+            const valueDiffs = differences(sg.values, scene.values).filter((d) => !rasterized.test(d));
             const actual = await decodePng(g.page, await (await g.page.$('#stage')).screenshot({ encoding: 'base64' }));
             const golden = await decodePng(g.page, fs.readFileSync(path.join(goldenDir(id), p0 + '.png')).toString('base64'));
             assert.equal(golden.width, fw);
@@ -302,4 +310,132 @@ test('every chapter in the browser', { skip, timeout: 1800000 }, async (t) => {
             assert.deepEqual(allErrors, [], `${id}: console errors`);
         });
     }
+});
+
+// A page of `id` opened on `preset` with its canvas (the scene) exactly w x h CSS pixels, at ratio 1.
+async function openSized(id, preset, w, h) {
+    const o = await open(`${id}.html#preset=${preset}&lang=en`);
+    await o.page.addStyleTag({ content: `#stage{flex:none!important;width:${w}px!important;height:${h}px!important;min-height:0!important}` });
+    await o.page.waitForFunction((w, h) => {
+        const s = window.mathsynthPage.demo.state();
+        return s.framebuffer[0] === w && s.framebuffer[1] === h;
+    }, { timeout: 20000 }, w, h);
+    return o;
+}
+
+// projections' probe reads the depth under the pixel (WebGL 2 reads no depth buffer: the canvas's
+// stand-in target's depth texture, common/gl/webgl/canvas_target.cpp): the same pixel, the same
+// colour, the same depth to the rasterizers' rounding, and the point p = P⁻¹·posNdc taken back from
+// that depth by the same maths as natively (checked here against the image view's matrix itself).
+const kProbePixels = [[350, 120], [620, 120], [480, 300], [400, 250], [480, 200], [600, 30]];  // boxes, rails, ground, sky
+// SwiftShader's depth against llvmpipe's (both 24-bit), measured at these pixels: 34–313 steps of 2^-24,
+// the browser's point always a little beyond native's (2.7e-4 of its distance at most, 1e-4 on a rail):
+// a rasterizer's rounding of z, not a pixel or a surface apart (a wrong row or surface is metres off).
+const kProbeDepthSteps = 512;
+const kProbePointApart = 1e-3;
+
+function invert4(m) {  // rows in, rows out (Gauss-Jordan, partial pivoting, in doubles)
+    const a = m.map((r, i) => [...r, ...[0, 1, 2, 3].map((j) => (i === j ? 1 : 0))]);
+    for (let c = 0; c < 4; ++c) {
+        let p = c;
+        for (let r = c + 1; r < 4; ++r) if (Math.abs(a[r][c]) > Math.abs(a[p][c])) p = r;
+        [a[c], a[p]] = [a[p], a[c]];
+        const d = a[c][c];
+        for (let j = 0; j < 8; ++j) a[c][j] /= d;
+        for (let r = 0; r < 4; ++r) if (r !== c) { const f = a[r][c]; for (let j = 0; j < 8; ++j) a[r][j] -= f * a[c][j]; }
+    }
+    return a.map((r) => r.slice(4));
+}
+function unproject(matrixRows, ndc) {
+    const inv = invert4(matrixRows), v = [...ndc, 1];
+    const h = inv.map((r) => r.reduce((s, x, j) => s + x * v[j], 0));
+    return h.slice(0, 3).map((x) => x / h[3]);
+}
+const relErr = (a, b) => Math.max(...a.map((x, i) => Math.abs(x - b[i]) / Math.max(1, Math.abs(b[i]))));
+
+test('projections: the pixel probe equals native --probe at the same pixel', { skip }, async (t) => {
+    if (!chapters.some((c) => c.id === 'projections')) return t.skip('projections is not in the module');
+    const [w, h] = [640, 360];
+    const exe = path.join(bin, 'projections');
+    const { page, errors } = await openSized('projections', 'perspective', w, h);
+    const figures = [];
+    for (const [x, y] of kProbePixels) {
+        await page.evaluate((x, y) => window.mathsynthPage.demo.click(x, y), x, y);
+        await page.waitForFunction((x, y) => {
+            const p = window.mathsynthPage.demo.state().values.pixel_probe;
+            return p && p.pixel[0] === x && p.pixel[1] === y;
+        }, { timeout: 10000 }, x, y);
+        const sb = await state(page);
+        const b = sb.values.pixel_probe;
+        const native = nativeReport(exe, { preset: 'perspective', size: `${w}x${h}`, noUi: true, probe: `${x},${y}`, dir: tmp });
+        const n = native.values.pixel_probe;
+        const where = `probe at ${x},${y}`;
+        assert.deepEqual([b.pixel, b.in_image, b.hit], [n.pixel, n.in_image, n.hit], where);
+        assert.ok(n.in_image, `${where}: not in the image view`);
+        assert.deepEqual(differences(b.pos_ndc.slice(0, 2), n.pos_ndc.slice(0, 2), 'pos_ndc'), [], where);
+        const dColour = Math.max(...b.color.map((c, i) => Math.abs(c - n.color[i]))) * 255;
+        const dDepth = Math.abs(b.depth - n.depth) * 16777215;
+        assert.ok(dColour <= 2.5, `${where}: colour ${b.color} in the browser, ${n.color} natively`);
+        assert.ok(dDepth <= kProbeDepthSteps, `${where}: depth ${b.depth} in the browser, ${n.depth} natively (${dDepth.toFixed(1)} steps of 2^-24)`);
+        let apart = 0;
+        if (n.hit) {
+            // each side's point is its own depth taken back through the image view's matrix, as the slide's P⁻¹
+            for (const [who, p, s] of [['browser', b, sb], ['native', n, native]]) {
+                const expect = unproject(s.values.image_view.matrix, [p.pos_ndc[0], p.pos_ndc[1], 2 * p.depth - 1]);
+                assert.ok(relErr(p.p_eye, expect) <= 1e-4, `${where}: ${who} p_eye ${p.p_eye}, P⁻¹·posNdc = ${expect}`);
+            }
+            apart = relErr(b.p_eye, n.p_eye);
+            assert.ok(apart <= kProbePointApart, `${where}: p_eye ${b.p_eye} in the browser, ${n.p_eye} natively`);
+        }
+        figures.push(`(${x},${y}) ${n.hit ? 'hit' : 'nothing'}: depth ${dDepth.toFixed(0)} steps apart, p_eye ${apart.toExponential(1)}`);
+    }
+    summary.push(`projections probe vs native --probe: ${figures.join('; ')}`);
+    assert.deepEqual(errors, []);
+    await page.close();
+});
+
+// rotations' representations are coupled: editing the angle θ makes the axis-angle pair the one
+// edited and rewrites the three others. The link must hold what reopens that (the edited pair,
+// `edit`, the rest left out as followers: state.link), the same in the browser and natively.
+test('rotations: a link after editing a coupled representation reopens the same state', { skip }, async (t) => {
+    if (!chapters.some((c) => c.id === 'rotations')) return t.skip('rotations is not in the module');
+    const exe = path.join(bin, 'rotations');
+    const { page, errors } = await open('rotations.html#preset=yaw-pitch-roll&lang=en');
+    await page.evaluate(() => {
+        const r = document.querySelector('[data-param="angle_deg"] input[type="range"]');
+        r.value = '50';
+        r.dispatchEvent(new Event('input', { bubbles: true }));
+    });
+    const edited = await state(page);
+    assert.equal(edited.values.orientation.edited, 'axis_angle');
+    assert.equal(edited.params.angle_deg, 50);
+    const check = async (what, s2) => {
+        const link = page.url();
+        const again = await open(link.slice(url.length));
+        const s3 = await state(again.page);
+        assert.equal(s3.preset, s2.preset);
+        assert.deepEqual(s3.params, s2.params, `${what}: ${link} reopened other parameters`);
+        assert.deepEqual(differences(s3.values, s2.values), [], `${what}: ${link} reopened other values`);
+        errors.push(...again.errors);
+        await again.page.close();
+        // the same link's assignments on the native command line (--preset, then --set in its order)
+        const n = nativeReport(exe, { preset: s2.preset, size: `${s2.framebuffer[0]}x${s2.framebuffer[1]}`, noUi: true,
+                                      set: s2.link, dir: tmp });
+        assert.deepEqual(differences(s2.values.orientation, n.values.orientation, 'orientation'), [], `${what}: native --set`);
+        return link;
+    };
+    const link1 = await check('after θ', edited);
+    // then the Euler triple: the Euler angles edited now, the axis and angle follow them
+    await page.evaluate(() => {
+        const boxes = document.querySelectorAll('[data-param="euler_deg"] input[type="number"]');
+        [40, -25, 15].forEach((v, i) => { boxes[i].value = String(v); });
+        boxes[0].dispatchEvent(new Event('change', { bubbles: true }));
+    });
+    const again = await state(page);
+    assert.equal(again.values.orientation.edited, 'euler');
+    assert.deepEqual(again.params.euler_deg, [40, -25, 15]);
+    const link2 = await check('after θ then the Euler angles', again);
+    summary.push(`rotations links: ${link1.slice(url.length)} ; ${link2.slice(url.length)}`);
+    assert.deepEqual(errors, []);
+    await page.close();
 });
