@@ -38,13 +38,13 @@ set(MATHSYNTH_WEB_SITE ${CMAKE_BINARY_DIR}/site)
 set(MATHSYNTH_WEB_DEMOS "" CACHE INTERNAL "")
 set(MATHSYNTH_WEB_LEFT_OUT "" CACHE INTERNAL "")
 function(add_demo name dir)
-  # projections' pixel probe reads the depth buffer back (the point under the pixel, its p_eye and
-  # p_world), which WebGL 2 cannot: it stays out until its probe reads depth from a colour target.
-  # rotations' representations are coupled (editing the angle rewrites the others): a link holding
-  # the edited value does not reopen the same parameters yet (web/tests/site.test.mjs's round trip).
+  # projections' probe reads its depth (gl/webgl/canvas_target.cpp; web/tests: equal to native
+  # --probe) and rotations' link reopens its state (Params::changedSincePreset), but their canvases
+  # fail the browser rule against their goldens yet: projections' overlay ring and horizon as the page
+  # draws them (0.137 % of the pixels, clusters up to 34 px), rotations' label "u, θ = …" placed 7 px
+  # left of ImGui's (a 621 px cluster): both stay out until the page draws them as ImGui does.
   if(name STREQUAL "projections" OR name STREQUAL "rotations")
-    message(STATUS "web: ${name} left out (projections: the probe's depth read-back, not in WebGL 2; "
-                   "rotations: its link does not reopen the same state yet)")
+    message(STATUS "web: ${name} left out (its canvas against its golden, docs/web.md)")
     set(MATHSYNTH_WEB_LEFT_OUT ${MATHSYNTH_WEB_LEFT_OUT} ${name} CACHE INTERNAL "")
     return()
   endif()
