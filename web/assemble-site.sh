@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# web-page's part of the static site (issue 28, contract /work/wt/WEB-API.md): the pages, the panel's
+# The static site's pages (the module's API: docs/web-api.md): the chooser, the panel's
 # scripts and style, one <id>.html per chapter (copies of chapter.html: a page knows its chapter by its
 # own name), and KaTeX's css/js/fonts from web/node_modules (pinned by web/package-lock.json; no CDN).
-# web-core's build adds mathsynth.js/.wasm/.data and mathsynth-api.js to the same folder.
+# The build (cmake/WebSite.cmake) adds mathsynth.js/.wasm and mathsynth-api.js to the same folder.
 #   web/assemble-site.sh SITE_DIR
 set -euo pipefail
 web="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -30,7 +30,7 @@ for f in "$web"/site/*; do
   name="$(basename "$f")"
   [ -d "$f" ] && continue  # parts/: put into the pages
   case "$name" in
-    mathsynth-api.js|chapter.html) continue ;;  # web-core's file; the template below
+    mathsynth-api.js|chapter.html) continue ;;  # copied by the build; the template below
     *.html) page "$f" "$site/$name" ;;
     *) cp -f "$f" "$site/$name.tmp" && mv -f "$site/$name.tmp" "$site/$name" ;;
   esac

@@ -86,7 +86,7 @@ glm::vec2 placeText(const OverlayText& t, glm::vec2 textSize, float fontSize, gl
 // The width `t` wraps at (UI pixels), 0 when it does not wrap.
 float wrapWidth(const OverlayText& t, glm::vec2 density);
 
-// The list as JSON for the browser edition (WEB-API.md, "overlay"), in order:
+// The list as JSON for the browser edition (docs/web-api.md, "overlay"), in order:
 //   {shape: "text", at, offset, row, align: "left"|"centre"|"right", valign: "top"|"bottom",
 //    text, color, box, size[, within, margin, wrap]}
 //   {shape: "line", from, to, color, width}   {shape: "circle", at, radius, color, width, segments}

@@ -1,5 +1,5 @@
 // The wasm module's C functions, what web/site/mathsynth-api.js calls (its contract:
-// WEB-API.md). Strings cross as UTF-8; a returned string stays valid until the next call.
+// docs/web-api.md). Strings cross as UTF-8; a returned string stays valid until the next call.
 // Sessions are numbered handles (0: none), so that a page can open and close chapters.
 #include <emscripten/emscripten.h>
 

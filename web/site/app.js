@@ -1,4 +1,4 @@
-// A chapter's page (issue 28): the scene on a WebGL canvas drawn by the wasm module, its overlay on
+// A chapter's page: the scene on a WebGL canvas drawn by the wasm module, its overlay on
 // a 2D canvas above it, the panel as HTML (panel.js), the keys of docs/using.md, and the state in the
 // URL hash (lighting.html#preset=spot&lang=fr&alpha=64), so that a link reopens the same picture like
 // --preset spot --lang fr --set alpha=64. The module is reached only through mathsynth-api.js.

@@ -1,5 +1,5 @@
 // mathsynth in the browser: the JS API over the wasm module's C functions (common/web/exports.cpp).
-// Its contract with the pages is WEB-API.md; the pages use only this file.
+// Its contract with the pages is docs/web-api.md; the pages use only this file.
 //
 //   import { loadMathsynth } from './mathsynth-api.js';
 //   const ms = await loadMathsynth();

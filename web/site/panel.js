@@ -1,4 +1,4 @@
-// The panel as a web page (issue 28): state().panel (the framework's panel record, common/app/record.hpp)
+// The panel as a web page: state().panel (the framework's panel record, common/app/record.hpp)
 // drawn as HTML with the mathematics typeset by KaTeX, and state().schema (what --list-params prints)
 // as HTML controls. Items are redrawn only when their record entry changed, so that an animation
 // does not typeset the whole panel every frame.

@@ -1,4 +1,4 @@
-// The course's Unicode notation -> TeX for KaTeX (issue 28). The panel's formula lines are written
+// The course's Unicode notation -> TeX for KaTeX. The panel's formula lines are written
 // as the slides write them (C_df = C_d · I_d · (n • d), ‖n‖, (v • r)^α, λ₁, RᵀR, 0,25 in French)
 // and mix words with symbols ("Phong at the centroid: (0.52, 0.31, 0.20)"): symbols become TeX,
 // words stay upright text, numbers keep the language's decimal separator (the C++ wrote them).

@@ -1,4 +1,4 @@
-// The browser edition in a real browser (issue 28): Debian's headless chromium (WebGL 2 through
+// The browser edition in a real browser: Debian's headless chromium (WebGL 2 through
 // SwiftShader) through every chapter the module lists: it loads, its first frame is a picture, a
 // preset step and a slider change change the state, the French panel is French with decimal commas,
 // the URL reopens the same state, a bad link says what is wrong, the canvas matches the native golden
