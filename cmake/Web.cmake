@@ -39,11 +39,9 @@ set(MATHSYNTH_WEB_DEMOS "" CACHE INTERNAL "")
 set(MATHSYNTH_WEB_LEFT_OUT "" CACHE INTERNAL "")
 function(add_demo name dir)
   # projections' probe reads its depth (gl/webgl/canvas_target.cpp; web/tests: equal to native
-  # --probe) and rotations' link reopens its state (Params::changedSincePreset), but their canvases
-  # fail the browser rule against their goldens yet: projections' overlay ring and horizon as the page
-  # draws them (0.137 % of the pixels, clusters up to 34 px), rotations' label "u, θ = …" placed 7 px
-  # left of ImGui's (a 621 px cluster): both stay out until the page draws them as ImGui does.
-  if(name STREQUAL "projections" OR name STREQUAL "rotations")
+  # --probe), but its canvas fails the browser rule against its golden yet: 3 clusters of 16+ px on
+  # the image view's far rails and ties (docs/web.md): it stays out until it passes.
+  if(name STREQUAL "projections")
     message(STATUS "web: ${name} left out (its canvas against its golden, docs/web.md)")
     set(MATHSYNTH_WEB_LEFT_OUT ${MATHSYNTH_WEB_LEFT_OUT} ${name} CACHE INTERNAL "")
     return()

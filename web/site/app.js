@@ -91,6 +91,7 @@ function drawPresets(state) {
 // Labels as common/ui/ui_layer.cpp draws them: the panel font's 16 px times the label's size, in a
 // box of black at 150/255 with a margin of 3·size by 1 px, placed by the same rule (labels.js).
 const kLabelFontPx = 16;
+const kEmPerPixelHeight = 2048 / 2384;
 const kLabelBox = 'rgba(0, 0, 0, 0.588)';
 
 function drawOverlay(state) {
@@ -101,7 +102,10 @@ function drawOverlay(state) {
     g.clearRect(0, 0, w, h);
     const ratio = canvas.clientWidth > 0 ? w / canvas.clientWidth : 1;  // framebuffer pixels per CSS pixel
     const rgba = (c) => (c ? `rgba(${c[0] * 255}, ${c[1] * 255}, ${c[2] * 255}, ${c[3] ?? 1})` : '#fff');
-    const font = (size) => `${kLabelFontPx * (size ?? 1) * ratio}px "DejaVu Sans", "Segoe UI", sans-serif`;
+    // ImGui's font size is the font's ascent − descent in pixels (stb_truetype's ScaleForPixelHeight),
+    // CSS's the em: DejaVu Sans, the UI font, has ascent − descent = 2384/2048 em.
+    const font = (size) =>
+        `${kLabelFontPx * (size ?? 1) * ratio * kEmPerPixelHeight}px "DejaVu Sans", "Segoe UI", sans-serif`;
     const shapes = state.overlay ?? [];
     const labels = shapes.filter((s) => s.shape === 'label' && s.at && s.text);
     const boxes = labels.map((l) => {
@@ -111,7 +115,7 @@ function drawOverlay(state) {
                  clip: l.clip ?? [0, 0, w, h], priority: l.priority ?? 0, margin };
     });
     const corners = placeLabels(boxes);
-    const textBoxes = [];
+    const textBoxes = [], strokeBoxes = [];
     // The scene overlay first (gl/overlay.hpp, in the order queued), the labels over it, as the
     // native UI layer draws them (ui_layer.cpp: drawOverlay, then drawLabels).
     for (const s of shapes) {
@@ -125,6 +129,9 @@ function drawOverlay(state) {
         const half = 0.5 * ratio;
         if (s.shape === 'line' && s.from && s.to) {
             g.beginPath(); g.moveTo(s.from[0] + half, s.from[1] + half); g.lineTo(s.to[0] + half, s.to[1] + half); g.stroke();
+            const x0 = Math.min(s.from[0], s.to[0]), y0 = Math.min(s.from[1], s.to[1]);
+            strokeBoxes.push([x0 - g.lineWidth, y0 - g.lineWidth, Math.abs(s.to[0] - s.from[0]) + 2 * g.lineWidth + 1,
+                              Math.abs(s.to[1] - s.from[1]) + 2 * g.lineWidth + 1]);
         } else if (s.shape === 'circle' && s.at) {
             const r = ((s.radius ?? 4) - 0.5) * ratio, n = s.segments > 2 ? s.segments : 0;
             g.beginPath();
@@ -132,6 +139,8 @@ function drawOverlay(state) {
             else g.arc(s.at[0], s.at[1], r, 0, 2 * Math.PI);
             g.closePath();
             if (s.filled) g.fill(); else g.stroke();
+            const e = r + g.lineWidth;
+            strokeBoxes.push([s.at[0] - e, s.at[1] - e, 2 * e + 1, 2 * e + 1]);
         } else if (s.shape === 'text' && s.at && s.text) {
             textBoxes.push(drawOverlayText(g, s, ratio, rgba, font));
         } else if (s.text) {  // a shape this page does not know: its text, where it says
@@ -153,8 +162,10 @@ function drawOverlay(state) {
         g.fillText(l.text, c[0] + b.margin[0], c[1] + b.margin[1]);
         g.restore();
     });
-    // the tests' mask: every text the browser's font engine sets (labels, the overlay's captions)
-    page.labelBoxes = [...boxes.map((b, i) => [corners[i][0], corners[i][1], b.size[0], b.size[1]]), ...textBoxes];
+    // the tests' mask: everything the page's 2D canvas draws rather than the module's WebGL: the
+    // labels and captions (the browser's font engine), the overlay's lines and rings (its stroker)
+    page.labelBoxes = [...boxes.map((b, i) => [corners[i][0], corners[i][1], b.size[0], b.size[1]]), ...textBoxes,
+                       ...strokeBoxes];
 }
 
 // An overlay text as the native UI layer places it (common/gl/overlay.cpp's placeText, in UI
