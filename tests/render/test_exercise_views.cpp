@@ -22,15 +22,11 @@ namespace {
 // A small picture, one frame: enough for every scene to show its geometry.
 ms::image::Image shot(const std::string& demo, const std::vector<std::string>& args, const std::string& png) {
     std::vector<std::string> argv = {std::string(MATHSYNTH_BIN_DIR) + "/" + demo,
-                                     "--backend",
-                                     "egl",
-                                     "--size",
-                                     "320x200",
+                                     "--backend", "egl",
+                                     "--size", "320x200",
                                      "--no-ui",
-                                     "--time",
-                                     "0",
-                                     "--screenshot",
-                                     png};
+                                     "--time", "0",
+                                     "--screenshot", png};
     argv.insert(argv.end(), args.begin(), args.end());
     const ms::test::ProcessResult r = ms::test::runProcess(argv, {}, 60);
     EXPECT_EQ(r.exitCode, 0) << demo << " " << args.back() << ": " << r.err;

@@ -35,17 +35,12 @@ Outcome probeRun(const std::string& demo, const std::string& name, std::vector<s
     const std::string dir = ms::test::outputDir("render/probe");
     const std::string json = dir + "/" + demo + "-" + name + ".json";
     std::vector<std::string> argv = {std::string(MATHSYNTH_BIN_DIR) + "/" + demo,
-                                     "--backend",
-                                     "egl",
+                                     "--backend", "egl",
                                      "--no-ui",
-                                     "--size",
-                                     std::to_string(kSize.x) + "x" + std::to_string(kSize.y),
-                                     "--time",
-                                     "0",
-                                     "--report",
-                                     json,
-                                     "--screenshot",
-                                     dir + "/" + demo + "-" + name + ".png"};
+                                     "--size", std::to_string(kSize.x) + "x" + std::to_string(kSize.y),
+                                     "--time", "0",
+                                     "--report", json,
+                                     "--screenshot", dir + "/" + demo + "-" + name + ".png"};
     argv.insert(argv.end(), args.begin(), args.end());
     Outcome r{ms::test::runProcess(argv), {}};
     EXPECT_EQ(r.process.exitCode, 0) << demo << ": " << r.process.err;

@@ -28,16 +28,11 @@ Json report(const std::string& demo, std::vector<std::string> args, const std::s
     const std::string dir = ms::test::outputDir("render/report");
     const std::string json = dir + "/" + demo + "-" + name + ".json";
     std::vector<std::string> argv = {std::string(MATHSYNTH_BIN_DIR) + "/" + demo,
-                                     "--backend",
-                                     "egl",
-                                     "--size",
-                                     "640x360",
-                                     "--time",
-                                     "0",
-                                     "--report",
-                                     json,
-                                     "--screenshot",
-                                     dir + "/" + demo + "-" + name + ".png"};
+                                     "--backend", "egl",
+                                     "--size", "640x360",
+                                     "--time", "0",
+                                     "--report", json,
+                                     "--screenshot", dir + "/" + demo + "-" + name + ".png"};
     argv.insert(argv.end(), args.begin(), args.end());
     const ms::test::ProcessResult r = ms::test::runProcess(argv);
     EXPECT_EQ(r.exitCode, 0) << demo << ": " << r.err;

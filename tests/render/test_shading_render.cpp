@@ -133,16 +133,11 @@ ProbeReadout probeRun(glm::ivec2 px, const std::vector<std::string>& extra, cons
     std::vector<std::string> argv = {kDemo,
                                      "--offscreen",
                                      "--no-ui",
-                                     "--preset",
-                                     "triangle",
-                                     "--set",
-                                     "lambda_lines=false",
-                                     "--size",
-                                     "1280x720",
-                                     "--probe",
-                                     std::to_string(px.x) + "," + std::to_string(px.y),
-                                     "--screenshot",
-                                     test::outputDir("render/shading") + "/" + name + ".png"};
+                                     "--preset", "triangle",
+                                     "--set", "lambda_lines=false",
+                                     "--size", "1280x720",
+                                     "--probe", std::to_string(px.x) + "," + std::to_string(px.y),
+                                     "--screenshot", test::outputDir("render/shading") + "/" + name + ".png"};
     argv.insert(argv.end(), extra.begin(), extra.end());
     const test::ProcessResult r = test::runProcess(argv);
     EXPECT_EQ(r.exitCode, 0) << r.err;
