@@ -138,6 +138,7 @@ namespace {
 std::string drawnText(Param& param) {
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;  // writes nothing into the current folder (ImGui's imgui.ini by default)
     io.DisplaySize = ImVec2(1200.0f, 400.0f);
     io.DeltaTime = 1.0f / 60.0f;
     unsigned char* pixels = nullptr;
