@@ -291,7 +291,7 @@ TEST(ExerciseChecker, AQuoteInTheFolderNameIsNoShell) {
 }
 
 // Student code that fights the checker. Each exercise of one folder does one thing:
-// a grandchild that sleeps, SIGALRM and SIGTERM ignored in an endless loop, 2 million lines
+// a grandchild that sleeps (longer than the test may run), SIGALRM and SIGTERM ignored in an endless loop, 2 million lines
 // printed, a forged result written to every descriptor, a crash in a static initializer, a NaN,
 // and 20 GB asked for. The verdicts are the checker's, within the limits, in one line each.
 TEST(ExerciseChecker, HostileCodeIsContainedAndJudgedByTheParent) {
@@ -303,7 +303,7 @@ TEST(ExerciseChecker, HostileCodeIsContainedAndJudgedByTheParent) {
     };
     prepend("02_transforms/translation.cpp", "");
     write(work, "02_transforms/translation.cpp", kStubMat,
-          "    if (fork() == 0) { sleep(45); _exit(0); }\n    return ms::math::translation(t);");
+          "    if (fork() == 0) { sleep(1200); _exit(0); }\n    return ms::math::translation(t);");
     prepend("02_transforms/homothety.cpp", "");
     write(work, "02_transforms/homothety.cpp", kStubMat,
           "    signal(SIGALRM, SIG_IGN); signal(SIGTERM, SIG_IGN);\n    for (volatile int i = 0;;) i = i + 1;\n    "
@@ -348,7 +348,10 @@ TEST(ExerciseChecker, HostileCodeIsContainedAndJudgedByTheParent) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const std::string& out = r.result.out;
     EXPECT_EQ(r.result.exitCode, 1) << out << r.result.err;
-    EXPECT_LT(seconds, 100.0) << "a sleeping grandchild (45 s) or an ignored SIGALRM held the checker";
+    // The grandchild sleeps longer than this test may run (900 s): had the checker waited for it,
+    // the test would time out. The bound leaves room for compiling seven files on a busy machine
+    // (up to 273 s seen at a load average of 20): it says which limit held the checker.
+    EXPECT_LT(seconds, 600.0) << "a sleeping grandchild (1200 s) or an ignored SIGALRM held the checker";
     EXPECT_EQ(statusIn(r.json, "translation"), "done") << out;      // its sleeping grandchild is killed with its group
     EXPECT_EQ(statusIn(r.json, "homothety"), "timeout") << out;     // SIGKILL to the group at 2 s
     EXPECT_EQ(fieldOf(r.json, "homothety", "limit"), "time");
