@@ -1,6 +1,7 @@
 #include "app/probe.hpp"
 
 #include "app/params.hpp"
+#include "core/language.hpp"
 #include "gl/readback.hpp"
 
 namespace ms {
@@ -8,10 +9,10 @@ namespace ms {
 void declareProbeParams(Params& params, ProbeState& state) {
     state.on = !state.spec.withSwitch;
     if (state.spec.withSwitch)
-        params.addBool("probe", &state.on, false).group("Probe").help("probe a pixel (a click sets it)");
-    Param& x = params.addFloat("probe_x", &state.at.x, state.spec.at.x, 0.0f, 1.0f).group("Probe")
+        params.addBool("probe", &state.on, false).group(N_("Probe")).help("probe a pixel (a click sets it)");
+    Param& x = params.addFloat("probe_x", &state.at.x, state.spec.at.x, 0.0f, 1.0f).group(N_("Probe"))
         .help("the probed pixel: fraction of its view's width, from the left");
-    Param& y = params.addFloat("probe_y", &state.at.y, state.spec.at.y, 0.0f, 1.0f).group("Probe")
+    Param& y = params.addFloat("probe_y", &state.at.y, state.spec.at.y, 0.0f, 1.0f).group(N_("Probe"))
         .help("the probed pixel: fraction of its view's height, from the top");
     if (!state.spec.sliders) {
         x.hidden();

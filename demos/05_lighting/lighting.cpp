@@ -88,7 +88,7 @@ public:
         for (int i = 0; i < math::kMaxLights; ++i) {
             // "Propriétés propres à la lumière environnante"; the parameter names stay light1_type, ... (presets,
             // --from).
-            const std::string n = "light" + std::to_string(i + 1) + "_", g = "Light " + std::to_string(i + 1);
+            const std::string n = "light" + std::to_string(i + 1) + "_", g = kLightGroups[i];
             const char* const* label = kLightLabels[i];
             math::Light& l = lights_[size_t(i)];
             const bool* on = &shown_[size_t(i)].on;

@@ -35,6 +35,7 @@ enum LightField {
     kLightFieldCount
 };
 extern const char* const kLightLabels[ms::math::kMaxLights][kLightFieldCount];  // msgids: "light 1: type", ...
+extern const char* const kLightGroups[ms::math::kMaxLights];  // msgids: "Light 1", ... (the parameters' groups)
 
 // One line of the panel's model section.
 struct PanelLine {

@@ -31,6 +31,9 @@ const char* const kLightLabels[math::kMaxLights][kLightFieldCount] = {
      N_("light 4: I_a"), N_("light 4: I_d"), N_("light 4: I_s"), N_("light 4: spot cutoff"),
      N_("light 4: spot exponent")},
 };
+// Each light's group of parameters (the page's fieldsets, --report's schema): a msgid per light, as
+// above, because a group is kept as its msgid and translated when shown (the language can change).
+const char* const kLightGroups[math::kMaxLights] = {N_("Light 1"), N_("Light 2"), N_("Light 3"), N_("Light 4")};
 
 namespace {
 

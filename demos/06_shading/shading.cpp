@@ -83,23 +83,23 @@ public:
         p.addBool("light_arrow", &lightArrow_, true)
             .help("draw the aimed light as an arrow on the side of d, pointing where it travels (−d)");
         p.addVec3("light_dir", &lightDir_, {-0.5f, -0.6f, -1.0f}, -1.0f, 1.0f)
-            .group("Light")
+            .group(N_("Light"))
             .label("direction of the light (where it travels)")
             .help(
                 "« direction de la lumière » of the directional light, where it travels; d, towards the source, = "
                 "−light_dir / ‖light_dir‖");
         // The slide's C_a is a colour of its own (0.2·C_d by default, as this demo had it tied).
         p.addColor("C_a", &material_.ambient, 0.2f * glm::vec3(0.8f, 0.3f, 0.2f))
-            .group("Material")
+            .group(N_("Material"))
             .help("the object's ambient colour (« la couleur ambiante »)");
         p.addColor("C_d", &material_.diffuse, {0.8f, 0.3f, 0.2f})
-            .group("Material")
+            .group(N_("Material"))
             .help("the object's diffuse colour (« la couleur de diffusion »)");
         p.addColor("C_s", &material_.specular, glm::vec3(0.8f))
-            .group("Material")
+            .group(N_("Material"))
             .help("the object's specular colour (« la couleur spéculaire »)");
         p.addFloat("alpha", &material_.shininess, 32.0f, 1.0f, 256.0f)
-            .group("Material")
+            .group(N_("Material"))
             .help("α, the object's shininess (« brillance de l'objet »)");
         p.addBool("count_work", &countWork_, false)
             .help("count each mode's work: vertices and fragments that compute the model");
