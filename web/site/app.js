@@ -3,7 +3,7 @@
 // URL hash (lighting.html#preset=spot&lang=fr&alpha=64), so that a link reopens the same picture like
 // --preset spot --lang fr --set alpha=64. The module is reached only through mathsynth-api.js.
 import { loadMathsynth } from './mathsynth-api.js';
-import { RecordView, ControlsView, valueText } from './panel.js';
+import { RecordView, ControlsView, valueText, typesetLine } from './panel.js';
 import { pageText, pageLanguage, readHash, writeHash } from './page.js';
 import { placeLabels } from './labels.js';
 
@@ -18,6 +18,14 @@ let changed = {};      // the parameters set by hand since the last preset: NAME
 let hashErrors = [];   // what the link asked for and the module refused, one line each
 let lecture = false;   // L: the step's title and caption large over the scene
 
+// A sentence of the course's notation (the step's caption, the chapter's summary) with its mathematics
+// typeset (C_f = C_af + C_df + C_sf), set again only when its text changes (draw runs every frame).
+function setProse(el, text) {
+    if (el.dataset.text === text) return;
+    el.dataset.text = text;
+    typesetLine(el, text, { prose: true });
+}
+
 function showError(lines) {
     const box = $('error');
     box.replaceChildren(...lines.map((l) => Object.assign(document.createElement('div'), { textContent: l })));
@@ -28,6 +36,7 @@ function setLanguageUi(lang) {
     document.documentElement.lang = lang;
     for (const el of document.querySelectorAll('[data-text]')) el.textContent = pageText(lang, el.dataset.text);
     for (const el of document.querySelectorAll('[data-title]')) el.title = pageText(lang, el.dataset.title);
+    for (const el of document.querySelectorAll('[data-aria]')) el.setAttribute('aria-label', pageText(lang, el.dataset.aria));
     for (const b of document.querySelectorAll('.lang button')) b.setAttribute('aria-pressed', b.dataset.lang === lang ? 'true' : 'false');
     $('home').href = 'index.html#lang=' + lang;
 }
@@ -74,7 +83,7 @@ function drawPresets(state) {
     const i = state.preset_index ?? -1;
     sel.value = i >= 0 ? state.presets[i].name : '';
     const p = i >= 0 ? state.presets[i] : null;
-    $('caption').textContent = p ? p.caption : '';
+    setProse($('caption'), p ? p.caption : '');
     $('prev').disabled = i <= 0;
     $('next').disabled = i >= state.presets.length - 1;
     const lect = $('lecture');
@@ -210,7 +219,7 @@ function drawOverlayText(g, t, ratio, rgba, font) {
 function draw(state) {
     $('title').textContent = state.title;
     $('chapter-number').textContent = state.chapter;
-    $('summary').textContent = state.summary ?? '';
+    setProse($('summary'), state.summary ?? '');
     document.title = `${state.chapter} ${state.title} — mathsynth`;
     drawPresets(state);
     records.update(state.panel, { lang: state.language, apply });

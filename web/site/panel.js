@@ -3,6 +3,7 @@
 // as HTML controls. Items are redrawn only when their record entry changed, so that an animation
 // does not typeset the whole panel every frame.
 import { toTex, toSegments, matrixTex, formatNumber } from './tex.js';
+import { pageText } from './page.js';
 
 // KaTeX's minified build, loaded by the page before its modules (katex/katex.min.js: half the size
 // of its ES module build).
@@ -19,11 +20,12 @@ export function typeset(el, tex, fallback) {
 
 /**
  * A line of the course's notation into `el`: its words as text (they wrap as text does), each piece of
- * mathematics typeset inline; a line KaTeX refuses is shown as it came.
+ * mathematics typeset inline; a line KaTeX refuses is shown as it came. `prose` (a note, a warning): a
+ * sentence in which only the pieces that are mathematics (C_af + C_df, n • d ≤ 0) are typeset.
  */
-export function typesetLine(el, line) {
+export function typesetLine(el, line, { prose = false } = {}) {
     try {
-        const nodes = toSegments(line).map((seg) => {
+        const nodes = toSegments(line, { prose }).map((seg) => {
             if (seg.text !== undefined) return document.createTextNode(seg.text);
             const span = document.createElement('span');
             span.className = 'math';
@@ -87,8 +89,11 @@ export function renderItem(item, { lang, apply }) {
     const kind = item.kind;
     if (kind === 'param') return h('span', 'rec-param', '');  // its control is with the parameters (app.js)
     if (kind === 'heading') return h('h3', 'rec-heading', item.text);
-    if (kind === 'note') return h('p', 'rec-note', item.text);
-    if (kind === 'warning') return h('p', 'rec-warning', item.text);
+    if (kind === 'note' || kind === 'warning') {
+        const el = h('p', 'rec-' + kind);
+        typesetLine(el, item.text ?? '', { prose: true });
+        return el;
+    }
     if (kind === 'formula') {
         const el = h('div', 'rec-formula');
         typesetLine(el, item.text);
@@ -118,7 +123,12 @@ export function renderItem(item, { lang, apply }) {
     if (kind === 'readout') {
         const el = h('div', 'rec-readout');
         for (const line of String(item.text).split('\n')) {
-            if (line.startsWith('! ')) { el.append(h('p', 'rec-warning', line.slice(2))); continue; }
+            if (line.startsWith('! ')) {
+                const w = h('p', 'rec-warning');
+                typesetLine(w, line.slice(2), { prose: true });
+                el.append(w);
+                continue;
+            }
             const p = h('div', 'rec-formula');
             typesetLine(p, line);
             el.append(p);
@@ -254,26 +264,24 @@ export class ControlsView {
             let setValue = () => {};
             if (p.type === 'float' || p.type === 'int') {
                 const range = h('input');
-                const num = h('input');
                 range.type = 'range';
-                num.type = 'number';
-                num.id = id;
-                for (const el of [range, num]) {
-                    if (typeof p.min === 'number') el.min = p.min;
-                    if (typeof p.max === 'number') el.max = p.max;
-                    el.step = p.step > 0 ? p.step : (p.type === 'int' ? 1 : 'any');
-                }
+                if (typeof p.min === 'number') range.min = p.min;
+                if (typeof p.max === 'number') range.max = p.max;
+                range.step = p.step > 0 ? p.step : (p.type === 'int' ? 1 : 'any');
                 if (p.type === 'float' && !(p.step > 0) && typeof p.min === 'number' && typeof p.max === 'number') range.step = (p.max - p.min) / 1000;
+                const num = numberField(p, lang, id, p.label || p.name, (text) => { range.value = text; send(text); }, (message) => {
+                    err.textContent = message;
+                    row.classList.add('invalid');
+                });
                 range.setAttribute('aria-label', p.label || p.name);
-                range.addEventListener('input', () => { num.value = range.value; send(range.value); });
-                num.addEventListener('change', () => { range.value = num.value; send(num.value); });
+                range.addEventListener('input', () => { num.value = decimalText(+range.value, lang); send(range.value); });
                 range.addEventListener('pointerdown', () => { row.dragging = true; });
                 range.addEventListener('pointerup', () => { row.dragging = false; });
                 input.append(range, num);
                 if (unit) input.append(unit);
                 if (typeof p.min === 'number' && typeof p.max === 'number')
-                    input.append(h('span', 'param-range', `[${formatPlain(p.min, lang)} ; ${formatPlain(p.max, lang)}]`));
-                setValue = (v) => { if (typeof v === 'number') { range.value = v; num.value = v; } };
+                    input.append(h('span', 'param-range', rangeText(p, lang)));
+                setValue = (v) => { if (typeof v === 'number') { range.value = v; num.value = decimalText(v, lang); } };
             } else if (p.type === 'bool') {
                 const box = h('input');
                 box.type = 'checkbox';
@@ -302,20 +310,21 @@ export class ControlsView {
             } else if (p.type === 'vec3' || p.type === 'vec4') {
                 const n = p.type === 'vec3' ? 3 : 4;
                 const boxes = [];
+                // a component's text is checked by numberField; the vector goes as --set takes it (1.8,1.5,2.2)
+                const sendAll = () => {
+                    const xs = boxes.map((b) => parseDecimal(b.value, lang));
+                    if (xs.every(Number.isFinite)) send(xs.map(String).join(','));
+                };
                 for (let i = 0; i < n; ++i) {
-                    const b = h('input');
-                    b.type = 'number';
-                    b.step = 'any';
-                    if (i === 0) b.id = id;
-                    b.setAttribute('aria-label', (p.label || p.name) + ' ' + 'xyzw'[i]);
-                    if (typeof p.min === 'number') b.min = p.min;
-                    if (typeof p.max === 'number') b.max = p.max;
-                    b.addEventListener('change', () => send(boxes.map((x) => x.value).join(',')));
-                    boxes.push(b);
+                    const name = (p.label || p.name) + ' ' + 'xyzw'[i];
+                    boxes.push(numberField({ ...p, step: 0 }, lang, i === 0 ? id : '', name, sendAll, (message) => {
+                        err.textContent = message;
+                        row.classList.add('invalid');
+                    }));
                 }
                 input.append(...boxes);
                 if (unit) input.append(unit);
-                setValue = (v) => { if (Array.isArray(v)) boxes.forEach((b, i) => { b.value = v[i]; }); };
+                setValue = (v) => { if (Array.isArray(v)) boxes.forEach((b, i) => { b.value = decimalText(v[i], lang); }); };
             } else {
                 const t = h('input');
                 t.type = 'text';
@@ -336,10 +345,82 @@ export class ControlsView {
     }
 }
 
-// A range's ends as the language writes numbers (plain text, not TeX).
-function formatPlain(x, lang) {
-    const t = String(x);
+// ---------------------------------------------------------------- numbers as the language writes them
+// A number field is a text field of our own, not <input type=number>: that one writes and reads numbers
+// in the browser's locale, not the page's language (a French page in an English browser showed 1.8 and
+// refused 1,8). French writes the decimal comma and reads 1,8 or 1.8; English writes and reads the point
+// (a comma there is refused: 1,000 is not 1).
+
+/** A number as the page shows it in `lang`: the shortest text that reads back the same, a comma in French. */
+export function decimalText(x, lang) {
+    if (typeof x !== 'number' || !Number.isFinite(x)) return x === undefined || x === null ? '' : String(x);
+    const t = String(Object.is(x, -0) ? 0 : x);
     return lang === 'fr' ? t.replace('.', ',') : t;
+}
+
+/** What a student typed, as a number (NaN when it is not one): spaces left out, − as -, 1,8 in French. */
+export function parseDecimal(text, lang) {
+    let t = String(text).replace(/[\s\u00a0\u202f]/g, '').replace(/[−–]/g, '-');
+    if (lang === 'fr') {
+        if (t.includes(',') && t.includes('.')) return NaN;  // 1.000,5 or 1,000.5: not a decimal number
+        t = t.replace(',', '.');
+    }
+    return /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(t) ? Number(t) : NaN;
+}
+
+/** A range's ends in the language: [0,5 ; 100] in French, [0.5, 100] in English. */
+export function rangeText(p, lang) {
+    return lang === 'fr' ? `[${decimalText(p.min, lang)} ; ${decimalText(p.max, lang)}]` : `[${decimalText(p.min, lang)}, ${decimalText(p.max, lang)}]`;
+}
+
+// The step of the arrow keys: the parameter's own, 1 for an integer, else a round hundredth of its range.
+function arrowStep(p) {
+    if (p.step > 0) return p.step;
+    if (p.type === 'int') return 1;
+    if (typeof p.min === 'number' && typeof p.max === 'number' && p.max > p.min) return 10 ** Math.floor(Math.log10((p.max - p.min) / 100));
+    return 0.1;
+}
+
+/**
+ * A number field: a text input (inputmode decimal for a phone's number keys; text where the range has
+ * negatives, a phone's decimal keys having no minus sign) showing `lang`'s numbers. On change it parses
+ * what was typed and calls `send(text)` with the number as --set reads it (the module refuses a value
+ * out of range, with its message); text that is no number calls `refuse(message)`. ArrowUp / ArrowDown
+ * step the value (Shift: ten steps), kept inside the range, as <input type=number> did.
+ */
+function numberField(p, lang, id, name, send, refuse) {
+    const el = h('input', 'param-number');
+    el.type = 'text';
+    if (id) el.id = id;
+    el.setAttribute('inputmode', typeof p.min === 'number' && p.min < 0 ? 'text' : (p.type === 'int' ? 'numeric' : 'decimal'));
+    el.setAttribute('autocomplete', 'off');
+    el.setAttribute('spellcheck', 'false');
+    el.setAttribute('aria-label', name);
+    const commit = () => {
+        const x = parseDecimal(el.value, lang);
+        if (!Number.isFinite(x)) {
+            const allowed = typeof p.min === 'number' && typeof p.max === 'number' ? rangeText(p, lang) : pageText(lang, 'a-number');
+            refuse(pageText(lang, 'not-a-number').replace('{1}', name).replace('{2}', el.value.trim()).replace('{3}', allowed));
+            return;
+        }
+        send(String(x));
+    };
+    el.addEventListener('change', commit);
+    el.addEventListener('keydown', (e) => {
+        if (e.key === 'Enter') { commit(); return; }
+        if (e.key !== 'ArrowUp' && e.key !== 'ArrowDown') return;
+        e.preventDefault();
+        const step = arrowStep(p) * (e.shiftKey ? 10 : 1);
+        let x = parseDecimal(el.value, lang);
+        if (!Number.isFinite(x)) x = typeof p.min === 'number' ? p.min : 0;
+        x += e.key === 'ArrowUp' ? step : -step;
+        if (typeof p.min === 'number') x = Math.max(p.min, x);
+        if (typeof p.max === 'number') x = Math.min(p.max, x);
+        const decimals = Math.max(0, -Math.floor(Math.log10(step) + 1e-9));  // 0.1 -> 1 decimal: no 0.30000000000000004
+        el.value = decimalText(+x.toFixed(decimals), lang);
+        commit();
+    });
+    return el;
 }
 
 export { formatNumber };

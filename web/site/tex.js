@@ -24,9 +24,12 @@ const kSymbols = {
 
 // Unicode super- and subscripts (λ₁, RᵀR, [u]×², x⁻¹).
 const kSuper = { '⁰': '0', '¹': '1', '²': '2', '³': '3', '⁴': '4', '⁵': '5', '⁶': '6', '⁷': '7', '⁸': '8',
-                 '⁹': '9', '⁻': '-', '⁺': '+', 'ᵀ': 'T', 'ⁿ': 'n', 'ᵢ': 'i' };
+                 '⁹': '9', '⁻': '-', '⁺': '+', '⁼': '=', '⁽': '(', '⁾': ')', 'ᵀ': 'T', 'ⁿ': 'n', 'ⁱ': 'i' };
+// ₓ is the slides' "by" in a block's size (R₃ₓ₃, 0₃ₓ₁: a 3 by 3 block), a × in the subscript.
 const kSub = { '₀': '0', '₁': '1', '₂': '2', '₃': '3', '₄': '4', '₅': '5', '₆': '6', '₇': '7', '₈': '8',
-               '₉': '9', '₊': '+', '₋': '-', 'ₐ': 'a', 'ₑ': 'e', 'ᵢ': 'i', 'ⱼ': 'j', 'ₖ': 'k', 'ₙ': 'n' };
+               '₉': '9', '₊': '+', '₋': '-', '₌': '=', '₍': '(', '₎': ')', 'ₐ': 'a', 'ₑ': 'e', 'ₒ': 'o',
+               'ₓ': '\\times ', 'ₕ': 'h', 'ᵢ': 'i', 'ⱼ': 'j', 'ₖ': 'k', 'ₗ': 'l', 'ₘ': 'm', 'ₙ': 'n', 'ₚ': 'p',
+               'ᵣ': 'r', 'ₛ': 's', 'ₜ': 't', 'ᵤ': 'u', 'ᵥ': 'v' };
 
 // Multi-letter names that are mathematics, not words.
 const kOperators = { sin: '\\sin', cos: '\\cos', tan: '\\tan', det: '\\det', max: '\\max', min: '\\min',
@@ -47,6 +50,7 @@ export function escapeText(s) {
 // A space inside a sentence: the plain one and the no-break spaces French puts before : ; ! ?
 const isSpace = (c) => c === ' ' || c === '\u00a0' || c === '\u202f';
 const isGreek = (c) => c in kGreek;
+const isApostrophe = (c) => c === "'" || c === '’';
 const isLatin = (c) => /[A-Za-z]/.test(c);
 
 /** One symbol-letter as TeX: a Greek letter by name, a Latin one as itself. */
@@ -77,26 +81,39 @@ export function toTex(line) {
  * The same line as segments to set one by one: [{text}, {tex}, ...], the words as plain text (so that a
  * long sentence wraps as text does) and each piece of mathematics as TeX.
  */
-export function toSegments(line) {
+export function toSegments(line, { prose = false } = {}) {
     const out = [];
     for (const p of toParts(line)) {
         const last = out[out.length - 1];
-        if (p.text !== undefined) out.push({ text: p.text });
-        else if (last && last.tex !== undefined) last.tex += p.tex;
+        // prose (a note, a warning): a piece with no sign of mathematics in it (a lone letter, a
+        // number, punctuation: "d direction de la source", "chapitre 3.3") stays the sentence's text
+        const asText = p.text ?? (prose && !kMathSign.test(p.src) ? p.src : undefined);
+        if (asText !== undefined) {
+            if (last && last.text !== undefined) last.text += /\s$/.test(last.text) ? asText.replace(/^\s+/, '') : asText;
+            else out.push({ text: asText });
+        } else if (last && last.tex !== undefined) last.tex += p.tex;
         else out.push({ tex: p.tex });
     }
     return out.filter((p) => p.text !== undefined || p.tex.trim() !== '');
 }
 
+// What makes a piece of a sentence mathematics: a subscript or an exponent (C_af, x², (v • r)^α), a
+// Greek letter, a relation or an operator of the slides (=, +, •, ·, ‖, ≤, −, °...).
+const kMathSign = /[_^=<>+×·•‖≤≥≠≈≡≢→←⇒∞√∈⊥∑∫∂⟨⟩−°\u0370-\u03ff\u2070-\u209f\u1d40-\u1d6a]/u;
+
 function toParts(line) {
     const parts = [];
     let out = '';
-    const flush = () => { if (out) parts.push({ tex: out }); out = ''; };
+    // each piece of TeX keeps the source it came from (src: what a prose line shows when it is no
+    // mathematics after all)
+    let outStart = 0;
+    const flush = () => { if (out) parts.push({ tex: out, src: chars.slice(outStart, i).join('') }); out = ''; };
     const chars = [...String(line)];  // code points, one by one
     let i = 0;
     const n = chars.length;
     const peek = (k) => (k < n ? chars[k] : '');
     while (i < n) {
+        if (!out) outStart = i;
         const c = chars[i];
         // a word: two letters or more (a letter followed by '_' is a symbol with a subscript)
         if (kLetter.test(c) && !(c in kSuper) && !(c in kSub)) {
@@ -116,6 +133,14 @@ function toParts(line) {
                 let end = j;
                 while (k < n) {
                     if (isSpace(chars[k]) && !isSpace(chars[k + 1] ?? '')) { ++k; continue; }
+                    // an apostrophe inside a word: light's, n'est, l'objet, aujourd'hui
+                    const elision = isApostrophe(chars[k]) ? k : (kLetter.test(chars[k]) && isApostrophe(peek(k + 1)) ? k + 1 : -1);
+                    if (elision >= 0 && kLetter.test(peek(elision - 1)) && kLetter.test(peek(elision + 1))) {
+                        k = elision + 1;
+                        while (k < n && kLetter.test(chars[k])) ++k;
+                        end = k;
+                        continue;
+                    }
                     if (kWordPunct.test(chars[k]) && !(chars[k] === ',' && /[0-9]/.test(peek(k - 1)) && /[0-9]/.test(peek(k + 1)))) {
                         // punctuation stays in the text only when a word follows it
                         let m = k;
@@ -139,12 +164,16 @@ function toParts(line) {
                 i = end;
                 continue;
             }
-            // "A's", "k's": a possessive, not a prime — a word of the sentence
-            if (wordLen === 1 && (peek(j) === "'" || peek(j) === '’') && peek(j + 1) === 's' && !kLetter.test(peek(j + 2))) {
-                flush();
-                parts.push({ text: chars.slice(i, j + 2).join('') });
-                i = j + 2;
-                continue;
+            // "A's", "k's": a possessive, not a prime; "l'objet", "d'un", "n'est": an elision — words of the sentence
+            if (wordLen === 1 && isApostrophe(peek(j)) && kLetter.test(peek(j + 1))) {
+                let e = j + 1;
+                while (e < n && kLetter.test(chars[e])) ++e;
+                if (chars[e] !== '_' && (e - j - 1 >= 2 || peek(j + 1) === 's')) {
+                    flush();
+                    parts.push({ text: chars.slice(i, e).join('') + (isSpace(chars[e] ?? '') ? ' ' : '') });
+                    i = e + (isSpace(chars[e] ?? '') ? 1 : 0);
+                    continue;
+                }
             }
             // one letter (Greek letters by name), then its subscript or index
             out += letterTex(c);

@@ -26,3 +26,21 @@ test("the page's own words exist in both languages", () => {
         assert.notEqual(pageText('fr', key), key, key);
     }
 });
+
+test('numbers as the language writes and reads them: the decimal comma in French, the point in English', async () => {
+    const { decimalText, parseDecimal, rangeText } = await import('../site/panel.js');
+    assert.equal(decimalText(1.8, 'fr'), '1,8');
+    assert.equal(decimalText(1.8, 'en'), '1.8');
+    assert.equal(decimalText(-0.25, 'fr'), '-0,25');
+    assert.equal(decimalText(-0, 'fr'), '0');
+    assert.equal(decimalText(64, 'fr'), '64');
+    assert.equal(parseDecimal('1,8', 'fr'), 1.8);
+    assert.equal(parseDecimal(' 1.8 ', 'fr'), 1.8);
+    assert.equal(parseDecimal('−0,5', 'fr'), -0.5);
+    assert.equal(parseDecimal('1.8', 'en'), 1.8);
+    assert.equal(parseDecimal('1e-3', 'en'), 0.001);
+    for (const [text, lang] of [['1,8', 'en'], ['1,000.5', 'fr'], ['1,2,3', 'fr'], ['abc', 'fr'], ['', 'en'], ['1..2', 'en'], ['0x10', 'en']])
+        assert.ok(Number.isNaN(parseDecimal(text, lang)), `${lang} ${JSON.stringify(text)}`);
+    assert.equal(rangeText({ min: 0.5, max: 100 }, 'fr'), '[0,5 ; 100]');
+    assert.equal(rangeText({ min: -6, max: 6 }, 'en'), '[-6, 6]');
+});

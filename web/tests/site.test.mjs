@@ -454,7 +454,7 @@ test('rotations: a link after editing a coupled representation reopens the same 
     const link1 = await check('after θ', edited);
     // then the Euler triple: the Euler angles edited now, the axis and angle follow them
     await page.evaluate(() => {
-        const boxes = document.querySelectorAll('[data-param="euler_deg"] input[type="number"]');
+        const boxes = document.querySelectorAll('[data-param="euler_deg"] input.param-number');
         [40, -25, 15].forEach((v, i) => { boxes[i].value = String(v); });
         boxes[0].dispatchEvent(new Event('change', { bubbles: true }));
     });
@@ -463,6 +463,134 @@ test('rotations: a link after editing a coupled representation reopens the same 
     assert.deepEqual(again.params.euler_deg, [40, -25, 15]);
     const link2 = await check('after θ then the Euler angles', again);
     summary.push(`rotations links: ${link1.slice(url.length)} ; ${link2.slice(url.length)}`);
+    assert.deepEqual(errors, []);
+    await page.close();
+});
+
+// Every formula of every chapter's record typeset, in both languages, at every step: a formula line,
+// a vector, a matrix or a readout that KaTeX refused shows as plain text (the fallback), and a note or
+// a warning's mathematics (C_af + C_df + C_sf, n • d ≤ 0) left in its sentence shows C_af with its
+// underscore. The record is drawn by the page's own renderItem (panel.js) at each step. The groups of
+// parameters (the fieldsets' legends) are translated: a name of two letters or more that is the same
+// on the French page as on the English one is English left on the French page ("Light 1").
+const kMathInText = /[A-Za-zα-ω]_[A-Za-z0-9{(]|[•·‖≤≥≠^]/u;
+test('every formula of every chapter is typeset, and the groups are translated', { skip, timeout: 300000 }, async () => {
+    const legends = {};
+    const problems = [];
+    let formulas = 0;
+    for (const { id } of chapters) {
+        const { page, errors } = await open(`${id}.html#lang=fr`);
+        for (const lang of ['fr', 'en']) {
+            await page.click(`.lang button[data-lang="${lang}"]`);
+            await page.waitForFunction((l) => window.mathsynthPage.demo.state().language === l, { timeout: 10000 }, lang);
+            const r = await page.evaluate(async (re) => {
+                const { renderItem } = await import('./panel.js');
+                const mathInText = new RegExp(re, 'u');
+                const demo = window.mathsynthPage.demo;
+                // one frame of the module now (what the API's animation-frame tick calls), so that the record
+                // is the step's: waiting for the page's own frames, which typeset the whole panel, takes a minute
+                const frame = () => { demo._call('ms_frame', 'number', ['number', 'number'], [demo._h, performance.now()]); demo._state = null; };
+                const bad = [];
+                let count = 0;
+                // the text of an element outside KaTeX's output
+                const plain = (el) => {
+                    const walker = document.createTreeWalker(el, NodeFilter.SHOW_TEXT, (n) =>
+                        (n.parentElement.closest('.katex') ? NodeFilter.FILTER_REJECT : NodeFilter.FILTER_ACCEPT));
+                    let t = '';
+                    while (walker.nextNode()) t += walker.currentNode.textContent;
+                    return t;
+                };
+                for (const p of demo.state().presets) {
+                    demo.preset(p.name);
+                    frame();
+                    const st = demo.state();
+                    for (const [key, item] of Object.entries(st.panel ?? {})) {
+                        const el = renderItem(item, { lang: st.language, apply: () => '' });
+                        const lines = el.matches('.rec-formula') ? [el] : [...el.querySelectorAll('.rec-formula')];
+                        for (const f of lines) {
+                            ++count;
+                            if (!f.querySelector('.katex')) bad.push(`${p.name} ${key} (${item.kind}): not typeset: ${f.textContent}`);
+                        }
+                        const left = plain(el);
+                        if (['formula', 'note', 'warning', 'readout', 'vector', 'matrix', 'symbolic_matrix'].includes(item.kind) && mathInText.test(left))
+                            bad.push(`${p.name} ${key} (${item.kind}): mathematics left as text: ${left}`);
+                    }
+                }
+                return { bad, count, legends: [...document.querySelectorAll('#controls legend')].map((e) => e.textContent) };
+            }, kMathInText.source);
+            problems.push(...r.bad.map((b) => `${id} ${lang}: ${b}`));
+            formulas += r.count;
+            legends[`${id}-${lang}`] = r.legends;
+        }
+        assert.deepEqual(errors, [], `${id}: console errors`);
+        await page.close();
+        const english = new Set(legends[`${id}-en`]);
+        for (const l of legends[`${id}-fr`]) if ([...l].filter((c) => /\p{L}/u.test(c)).length >= 2 && english.has(l)) problems.push(`${id} fr: the group « ${l} » is English`);
+    }
+    summary.push(`typeset: ${formulas} formula lines over every chapter's steps in both languages; ${problems.length} problems`);
+    assert.ok(formulas > 100, `only ${formulas} formula lines seen`);
+    assert.deepEqual(problems, []);
+});
+
+// The French page writes and reads the decimal comma in its number fields (an <input type=number>
+// follows the browser's locale instead), the English one the point; the typeset numbers are French too.
+test('lighting: French number fields show and take the decimal comma, English the point', { skip }, async (t) => {
+    if (!chapters.some((c) => c.id === 'lighting')) return t.skip('lighting is not in the module');
+    const { page, errors } = await open('lighting.html#preset=four-lights&lang=fr', { lang: 'en-US' });
+    // a parameter's number field (the i-th of a vector's), as an element
+    const field = async (name, i = 0) => (await page.$$(`[data-param="${name}"] input.param-number`))[i];
+    const type = async (el, text) => {
+        await el.evaluate((e) => { e.value = ''; });
+        await el.type(text);
+        await el.press('Enter');
+    };
+    const value = async (el) => el.evaluate((e) => e.value);
+    const s0 = await state(page);
+    assert.equal(s0.params.light1_position[0], 1.8);
+    assert.equal(await value(await field('light1_position')), '1,8');
+    const shown = await page.$$eval('input.param-number', (els) => els.map((e) => e.value));
+    assert.ok(shown.length > 10 && shown.every((v) => !v.includes('.')), `a French field with a point: ${shown}`);
+    const ranges = await page.$$eval('.param-range', (els) => els.map((e) => e.textContent));
+    assert.ok(ranges.includes('[0,5 ; 100]') || ranges.some((r) => /\d,\d/.test(r)), `ranges: ${ranges}`);
+    // the typeset numbers (KaTeX's output) and the whole French page: decimal commas, no "Light"
+    const tex = await page.$$eval('#record .katex', (els) => els.map((e) => e.textContent).join(' '));
+    assert.ok(/\d,\d/.test(tex) && !/\d\.\d/.test(tex), `typeset French numbers: ${tex.slice(0, 300)}`);
+    const words = await page.evaluate(() => document.body.innerText + ' ' + [...document.querySelectorAll('[title], [aria-label]')]
+        .map((e) => (e.title ?? '') + ' ' + (e.getAttribute('aria-label') ?? '')).join(' '));
+    assert.ok(!/\bLight\b/.test(words), `the French page says « ${words.match(/.{0,30}\bLight\b.{0,30}/)?.[0]} »`);
+    assert.ok(/Source 4/.test(words), 'no « Source 4 » group on the French page');
+    // typed with a comma or a point, the module gets 1.25; not a number: the page says so, nothing set
+    await type(await field('light1_position'), '1,25');
+    assert.equal((await state(page)).params.light1_position[0], 1.25);
+    await type(await field('alpha'), '12.5');
+    assert.equal((await state(page)).params.alpha, 12.5);
+    await type(await field('alpha'), '64,5');
+    assert.equal((await state(page)).params.alpha, 64.5);
+    await type(await field('alpha'), 'douze');
+    assert.equal((await state(page)).params.alpha, 64.5);
+    const err = await page.$eval('[data-param="alpha"] .param-error', (e) => e.textContent);
+    assert.match(err, /« douze » n'est pas un nombre.*\[1 ; 256\]/, err);
+    await type(await field('alpha'), '300');  // out of its range: the module refuses, with its line
+    assert.equal((await state(page)).params.alpha, 64.5);
+    assert.match(await page.$eval('[data-param="alpha"] .param-error', (e) => e.textContent), /300|256/);
+    await type(await field('alpha'), '64,5');
+    await (await field('alpha')).press('ArrowUp');  // the keyboard steps the value, as a number field does
+    const up = (await state(page)).params.alpha;
+    assert.ok(up > 64.5 && up <= 256, `ArrowUp: alpha ${up}`);
+    assert.equal(await value(await field('alpha')), String(up).replace('.', ','));
+    await page.screenshot({ path: path.join(out, 'lighting-four-lights-fr-1280x720.png') });
+    // English: the point, and a comma is refused (1,000 is not 1)
+    await page.click('.lang button[data-lang="en"]');
+    await page.waitForFunction(() => window.mathsynthPage.demo.state().language === 'en', { timeout: 10000 });
+    await page.focus('#scene');
+    await sleep(300);
+    assert.equal(await value(await field('light1_position', 1)), '1.5');
+    await type(await field('alpha'), '2,5');
+    assert.notEqual((await state(page)).params.alpha, 2.5);
+    assert.match(await page.$eval('[data-param="alpha"] .param-error', (e) => e.textContent), /"2,5" is not a number/);
+    await type(await field('alpha'), '2.5');
+    assert.equal((await state(page)).params.alpha, 2.5);
+    await page.screenshot({ path: path.join(out, 'lighting-four-lights-en-1280x720.png') });
     assert.deepEqual(errors, []);
     await page.close();
 });

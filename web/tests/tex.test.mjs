@@ -95,3 +95,33 @@ test('segments: words as text to wrap, the mathematics between them as TeX', () 
     assert.equal(pixel[0].text, 'rendered pixel ');
     assert.equal(squash(pixel[1].tex), squash('= (0.50, 0.25)'));
 });
+
+test("a block's size R₃ₓ₃ (the slides' 3 by 3) is a subscript with a ×", () => {
+    same('R₃ₓ₃', 'R_{3\\times 3}');
+    same('0₁ₓ₃', '0_{1\\times 3}');
+    assert.doesNotThrow(() => katex.renderToString(toTex('R₃ₓ₃'), { throwOnError: true, strict: 'ignore' }));
+});
+
+test('prose (a note, a warning): only its mathematics is typeset, the rest stays the sentence', () => {
+    const kinds = (segs) => segs.map((s) => (s.text !== undefined ? 'text' : 'tex'));
+    const ci = toSegments('Ci: the lighting C_af + C_df + C_sf at vertex i; 12 triangles.', { prose: true });
+    assert.deepEqual(kinds(ci), ['text', 'tex', 'text']);
+    assert.equal(squash(ci[1].tex), squash('C_{af} + C_{df} + C_{sf}'));
+    assert.equal(ci[2].text.trim(), 'at vertex i; 12 triangles.');
+    // a lone letter, a number, a chapter's number: the sentence's words, not italic mathematics
+    const notation = 'Notations : n normale à la surface, d direction de la source (chapitre 3.3)';
+    assert.deepEqual(toSegments(notation, { prose: true }), [{ text: notation }]);
+    assert.deepEqual(toSegments('il y a 3 sommets', { prose: true }), [{ text: 'il y a 3 sommets' }]);
+    const guard = toSegments('Au-delà du cours : C_sf = 0 là où n • d ≤ 0, C_f borné', { prose: true });
+    assert.deepEqual(kinds(guard), ['text', 'tex', 'text', 'tex', 'text']);
+    assert.equal(squash(guard[3].tex), squash('n \\bullet d \\leq 0, C_{f}'));
+    // the same line as a formula: every piece typeset, as before
+    assert.equal(toSegments('d direction de la source').filter((s) => s.tex !== undefined).length, 1);
+});
+
+test("an apostrophe inside a word keeps the word: light's, l'objet, n'est (not a prime)", () => {
+    assert.equal(toSegments("each light's C_af = C_a")[0].text, "each light's ");
+    assert.deepEqual(toSegments("l'objet n'est pas C_f").map((s) => s.text ?? 'TEX'), ["l'objet n'est pas ", 'TEX']);
+    same("λi' = 2", "\\lambda_{i}' = 2");  // a prime after a symbol stays a prime
+    same("r' = r", "r' = r");
+});
