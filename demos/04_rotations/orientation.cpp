@@ -295,7 +295,7 @@ void Rotations::describeOrientation(ms::panel::Record& r) const {
     }
     if (focus_ == 13) {
         r.heading("compactness", _("Compactness"));
-        r.formula("compact_euler", "Euler: 3   " + ms::ui::degrees(d.euler.anglesRad));
+        r.formula("compact_euler", std::string(_("Euler: 3")) + "   " + ms::ui::degrees(d.euler.anglesRad));
         r.formula("compact_axis_angle",
                   std::string(_("axis-angle: 3 (4)")) + "   θ·u = " + ms::ui::tuple(d.rotationVector, 3));
         r.formula("compact_quaternion", std::string(_("quaternion: 4")) + "   " +
