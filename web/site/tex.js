@@ -84,18 +84,39 @@ export function toTex(line) {
 export function toSegments(line, { prose = false } = {}) {
     const out = [];
     for (const p of toParts(line)) {
-        const last = out[out.length - 1];
         // prose (a note, a warning): a piece with no sign of mathematics in it (a lone letter, a
         // number, punctuation: "d direction de la source", "chapitre 3.3") stays the sentence's text
-        const asText = p.text ?? (prose && !kMathSign.test(p.src) ? p.src : undefined);
-        if (asText !== undefined) {
-            if (last && last.text !== undefined) last.text += /\s$/.test(last.text) ? asText.replace(/^\s+/, '') : asText;
-            else out.push({ text: asText });
-        } else if (last && last.tex !== undefined) last.tex += p.tex;
-        else out.push({ tex: p.tex });
+        const pieces = p.text !== undefined ? [{ text: p.text }] : (prose ? proseMath(p.src) : [{ tex: p.tex }]);
+        for (const piece of pieces) {
+            const prev = out[out.length - 1];
+            if (piece.text !== undefined) {
+                if (prev && prev.text !== undefined) prev.text += /\s$/.test(prev.text) ? piece.text.replace(/^\s+/, '') : piece.text;
+                else out.push({ text: piece.text });
+            } else if (prev && prev.tex !== undefined) prev.tex += piece.tex;
+            else out.push({ tex: piece.tex });
+        }
     }
     return out.filter((p) => p.text !== undefined || p.tex.trim() !== '');
 }
+
+// A piece of a sentence the converter took for mathematics, as prose sees it: no sign of mathematics in
+// it, it is text; else the words at its ends that are no mathematics and touch no operator go back to
+// the sentence ("la source 1 a I_a ≠ 0": « 1 a » is French, I_a ≠ 0 is mathematics; in "n • d ≤ 0" the
+// n is an operand).
+function proseMath(src) {
+    if (!kMathSign.test(src)) return [{ text: src }];
+    const tokens = src.split(/(\s+)/);  // words and the spaces between them
+    const words = tokens.map((t, k) => (k % 2 === 0 ? t : null));
+    const plain = (k) => /^[\p{L}\d.,;:!?'’«»]+$/u.test(words[k]);  // a word or a number, no bracket: max(0, stays
+    let a = 0, b = tokens.length - 1;
+    while (a < b && (words[a] === '' || (plain(a) && !kOperatorStart.test(words[a + 2] ?? '')))) a += 2;
+    while (b > a && (words[b] === '' || (plain(b) && !kOperatorEnd.test(words[b - 2] ?? '')))) b -= 2;
+    const lead = tokens.slice(0, a).join(''), mid = tokens.slice(a, b + 1).join(''), tail = tokens.slice(b + 1).join('');
+    return [{ text: lead }, { tex: toTex(mid) }, { text: tail }].filter((x) => (x.text ?? x.tex) !== '');
+}
+const kOperators2 = '=+−\\-•·×/<>≤≥≠≈≡≢→←⇒∈⊥±';
+const kOperatorStart = new RegExp(`^[${kOperators2}]`, 'u');
+const kOperatorEnd = new RegExp(`[${kOperators2}]$`, 'u');
 
 // What makes a piece of a sentence mathematics: a subscript or an exponent (C_af, x², (v • r)^α), a
 // Greek letter, a relation or an operator of the slides (=, +, •, ·, ‖, ≤, −, °...).

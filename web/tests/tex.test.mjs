@@ -115,6 +115,14 @@ test('prose (a note, a warning): only its mathematics is typeset, the rest stays
     const guard = toSegments('Au-delà du cours : C_sf = 0 là où n • d ≤ 0, C_f borné', { prose: true });
     assert.deepEqual(kinds(guard), ['text', 'tex', 'text', 'tex', 'text']);
     assert.equal(squash(guard[3].tex), squash('n \\bullet d \\leq 0, C_{f}'));
+    // a French word at a piece's end that touches no operator stays in the sentence (« 1 a » = "1 has")
+    const has = toSegments('ici seule la source 1 a I_a ≠ 0', { prose: true });
+    assert.deepEqual(kinds(has), ['text', 'tex']);
+    assert.equal(has[0].text, 'ici seule la source 1 a ');
+    assert.equal(squash(has[1].tex), squash('I_{a} \\neq 0'));
+    const max = toSegments('Beyond the slide: max(0, n • d), C_f bounded', { prose: true });
+    assert.deepEqual(kinds(max), ['text', 'tex', 'text']);
+    assert.ok(max[1].tex.startsWith('\\max'), max[1].tex);
     // the same line as a formula: every piece typeset, as before
     assert.equal(toSegments('d direction de la source').filter((s) => s.tex !== undefined).length, 1);
 });
