@@ -325,7 +325,8 @@ test('every chapter in the browser', { skip, timeout: 1800000 }, async (t) => {
             await savePng(g.page, a, vw, vh, path.join(out, `${id}-${p0}.diff-x16.png`), 16, expected);
             line.push(`${p0} ${vw}x${vh} vs golden, ${boxes.length} label boxes (average colour off by ${labelErrors.map((e) => e.toFixed(1)).join(', ')}) out; ` +
                       `${(100 * r.differingFraction).toFixed(3)} % differ, mean ${r.meanAbsError.toFixed(3)}/255, ` +
-                      `worst ${r.worstDiff} (${r.worstAfterAllowance} after 3x3), largest cluster ${r.largestCluster} px: ${r.pass ? 'pass' : 'FAIL ' + r.reasons.join('; ')}`);
+                      `worst ${r.worstDiff} (${r.worstAfterAllowance} after 3x3), largest cluster ${r.largestCluster} px, ` +
+                      `${r.thinRuns} one-row runs (largest ${r.largestThinRun} px): ${r.pass ? 'pass' : 'FAIL ' + r.reasons.join('; ')}`);
             line.push(`values: ${valueDiffs.length === 0 ? 'equal to native --report' : valueDiffs.length + ' differences, first ' + valueDiffs[0]}`);
             allErrors.push(...g.errors);
             await g.page.close();
