@@ -26,8 +26,9 @@ void drawScene(ms::gl::Program& program, const SceneMeshes& meshes, const Rig& r
     // The sleepers sink 0.02 into the ground and the rails stand on it: where a face meets the
     // ground, both depths are equal and the rasterizer's rounding chose (at 372x360, row 146
     // crossed a sleeper's contact line at its pixel centres: llvmpipe gave the ground, SwiftShader
-    // the sleeper). Pulled 4 depth steps nearer, the rails' mesh wins there; a pixel farther than
-    // ~1/4000 of a row from a contact line is decided as before.
+    // the sleeper). Pulled nearer by 4 units of r (the smallest resolvable depth step; llvmpipe read back 8
+    // steps of 2^-24), the rails' mesh wins there; a pixel not within a hair of a contact line is as before
+    // (regenerated goldens: only contact pixels changed, docs/web.md).
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(0.0f, -4.0f);
     meshes.rails.draw();
