@@ -34,18 +34,11 @@ add_subdirectory(po)
 set(MATHSYNTH_WEB_SITE ${CMAKE_BINARY_DIR}/site)
 
 # add_demo(NAME DIR), the web's: a demo comes in when none of its sources includes imgui.h (it
-# declares its panel as a record, app/record.hpp), and stays out, with a note, until then.
+# declares its panel as a record, app/record.hpp), and stays out, with a note, until then. No other
+# exclusion: the six chapters come in, and ./run web-tests holds each to its goldens (docs/web.md).
 set(MATHSYNTH_WEB_DEMOS "" CACHE INTERNAL "")
 set(MATHSYNTH_WEB_LEFT_OUT "" CACHE INTERNAL "")
 function(add_demo name dir)
-  # projections' probe reads its depth (gl/webgl/canvas_target.cpp; web/tests: equal to native
-  # --probe), but its canvas fails the browser rule against its golden yet: 3 clusters of 16+ px on
-  # the image view's far rails and ties (docs/web.md): it stays out until it passes.
-  if(name STREQUAL "projections")
-    message(STATUS "web: ${name} left out (its canvas against its golden, docs/web.md)")
-    set(MATHSYNTH_WEB_LEFT_OUT ${MATHSYNTH_WEB_LEFT_OUT} ${name} CACHE INTERNAL "")
-    return()
-  endif()
   file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/demos/${dir}/*.cpp)
   file(GLOB headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/demos/${dir}/*.hpp)
   foreach(file IN LISTS sources headers)
