@@ -81,35 +81,37 @@ private:
 };
 
 void Projections::declareParams(ms::Params& p) {
-    p.addFloat("f", &rig_.f, 1.0f, -2.0f, 6.0f).help("distance of the image plane (i, j) along k").group("Seed");
-    p.addBool("orthographic", &rig_.orthographic, false).help("use the orthographic matrix (blend = 1)").group("Seed");
+    // The groups' names are msgids: the panel and the page translate them where they show them.
+    const char *const seed = N_("Seed"), *const opengl = N_("OpenGL's projections"), *const scene = N_("Scene");
+    p.addFloat("f", &rig_.f, 1.0f, -2.0f, 6.0f).help("distance of the image plane (i, j) along k").group(seed);
+    p.addBool("orthographic", &rig_.orthographic, false).help("use the orthographic matrix (blend = 1)").group(seed);
     p.addFloat("blend", &rig_.blend, 0.0f, 0.0f, 1.0f)
         .label("blend t")
         .help("(1 - t)·perspective + t·orthographic")
-        .group("Seed");
+        .group(seed);
     p.addFloat("fovy", &rig_.fovyDeg, 60.0f, 1.0f, 170.0f)
         .unit("°")
         .help("OpenGL's vertical field of view")
-        .group("OpenGL");
-    p.addFloat("near", &rig_.near, 0.1f, 0.01f, 50.0f).help("near clipping plane (distance)").group("OpenGL");
-    p.addFloat("far", &rig_.far, 40.0f, 0.1f, 200.0f).help("far clipping plane (distance)").group("OpenGL");
-    p.addFloat("ortho_width", &rig_.orthoWidth, 5.0f, 0.1f, 20.0f).help("width of glOrtho's window").group("OpenGL");
+        .group(opengl);
+    p.addFloat("near", &rig_.near, 0.1f, 0.01f, 50.0f).help("near clipping plane (distance)").group(opengl);
+    p.addFloat("far", &rig_.far, 40.0f, 0.1f, 200.0f).help("far clipping plane (distance)").group(opengl);
+    p.addFloat("ortho_width", &rig_.orthoWidth, 5.0f, 0.1f, 20.0f).help("width of glOrtho's window").group(opengl);
     p.addVec3("probe", &rig_.probe, {0.6f, 0.4f, 4.0f}, -10.0f, 40.0f)
         .label("probe p")
         .help("a point in the eye's frame (O, i, j, k)")
-        .group("Scene");
+        .group(scene);
     p.addFloat("tilt", &rig_.tiltDeg, 15.0f, -45.0f, 45.0f)
         .unit("°")
         .help("the eye looks down by α: its frame is the world turned by α about i")
-        .group("Scene");
+        .group(scene);
     p.addFloat("rails_yaw", &rig_.railsYawDeg, 0.0f, -60.0f, 60.0f)
         .unit("°")
         .help("turn the rails about j (angle β)")
-        .group("Scene");
+        .group(scene);
     p.addBool("show_depth", &rig_.showDepth, false)
         .help("image view shows the depth buffer (z_ndc + 1) / 2")
-        .group("Scene");
-    p.addBool("show_rays", &rig_.showRays, true).help("rays from scene points to the eye").group("Scene");
+        .group(scene);
+    p.addBool("show_rays", &rig_.showRays, true).help("rays from scene points to the eye").group(scene);
     useProbe({.sliders = false,
               .windowOnly = true});  // probe_x, probe_y: the framework's, in the image view, moved by a click
     // From above and behind the eye: k runs up into the picture.

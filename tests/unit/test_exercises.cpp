@@ -291,9 +291,10 @@ TEST(ExerciseChecker, AQuoteInTheFolderNameIsNoShell) {
 }
 
 // Student code that fights the checker. Each exercise of one folder does one thing:
-// a grandchild that sleeps (longer than the test may run), SIGALRM and SIGTERM ignored in an endless loop, 2 million lines
-// printed, a forged result written to every descriptor, a crash in a static initializer, a NaN,
-// and 20 GB asked for. The verdicts are the checker's, within the limits, in one line each.
+// a grandchild that sleeps (longer than the test may run), SIGALRM and SIGTERM ignored in an
+// endless loop, 2 million lines printed, a forged result written to every descriptor, a crash
+// in a static initializer, a NaN, and 20 GB asked for. The verdicts are the checker's, within
+// the limits, in one line each.
 TEST(ExerciseChecker, HostileCodeIsContainedAndJudgedByTheParent) {
     fs::path work = freshWork("hostile");
     const std::string includes =
