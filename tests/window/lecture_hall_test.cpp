@@ -494,13 +494,16 @@ TEST(LectureHall, CtrlPlusMinusChangeTheScaleLive) {
     auto shotScale = [&] {
         press(w, "F12");
         for (int i = 0; i < 40; ++i, sleepMs(250))
-            for (const auto& f : fs::directory_iterator(dir))
+            for (const auto& f : fs::directory_iterator(dir)) {
+                // Written through a hidden temporary file, then renamed: a shot is complete once it has its name.
+                const std::string name = f.path().filename().string();
+                if (name.front() == '.' || f.path().extension() != ".png") continue;
                 if (seen.insert(f.path().string()).second) {
-                    sleepMs(300);  // written through a temporary file and renamed: complete once it has its name
                     for (const auto& [k, v] : ms::image::readPngText(f.path().string()))
                         if (k == "ui_scale") return v;
                     return std::string("no ui_scale in ") + f.path().string();
                 }
+            }
         return std::string("no screenshot");
     };
     EXPECT_EQ(shotScale(), "2.25") << "full screen at 1080 px: the automatic scale";
