@@ -30,6 +30,13 @@ std::string gBinDir;
 
 void sleepMs(int ms) { std::this_thread::sleep_for(std::chrono::milliseconds(ms)); }
 
+// F12 writes a shot through a hidden temporary file, then renames it: a shot is complete once it
+// has its name.
+bool isFinishedShot(const fs::path& p) {
+    const std::string name = p.filename().string();
+    return !name.empty() && name.front() != '.' && p.extension() == ".png";
+}
+
 // A demo running in the background, in its own folder (F12 writes there), killed at the end.
 class Demo {
 public:
@@ -208,7 +215,8 @@ TEST(LectureHall, F11TogglesFullScreen) {
     press(w, "F12");
     std::string shot;
     for (int i = 0; i < 40 && shot.empty(); ++i, sleepMs(250))
-        for (const auto& f : fs::directory_iterator(dir)) shot = f.path().string();
+        for (const auto& f : fs::directory_iterator(dir))
+            if (isFinishedShot(f.path())) shot = f.path().string();
     ASSERT_FALSE(shot.empty()) << "F12 wrote no screenshot in " << dir;
     const ms::image::Image fb = ms::image::readPng(shot);
     EXPECT_EQ(fb.width, 1920);
@@ -494,16 +502,12 @@ TEST(LectureHall, CtrlPlusMinusChangeTheScaleLive) {
     auto shotScale = [&] {
         press(w, "F12");
         for (int i = 0; i < 40; ++i, sleepMs(250))
-            for (const auto& f : fs::directory_iterator(dir)) {
-                // Written through a hidden temporary file, then renamed: a shot is complete once it has its name.
-                const std::string name = f.path().filename().string();
-                if (name.front() == '.' || f.path().extension() != ".png") continue;
-                if (seen.insert(f.path().string()).second) {
+            for (const auto& f : fs::directory_iterator(dir))
+                if (isFinishedShot(f.path()) && seen.insert(f.path().string()).second) {
                     for (const auto& [k, v] : ms::image::readPngText(f.path().string()))
                         if (k == "ui_scale") return v;
                     return std::string("no ui_scale in ") + f.path().string();
                 }
-            }
         return std::string("no screenshot");
     };
     EXPECT_EQ(shotScale(), "2.25") << "full screen at 1080 px: the automatic scale";
