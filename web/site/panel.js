@@ -259,6 +259,10 @@ export class ControlsView {
                 err.textContent = e || '';
                 row.classList.toggle('invalid', !!e);
             };
+            const refuse = (message) => {  // what was typed is no number: the module is not asked
+                err.textContent = message;
+                row.classList.add('invalid');
+            };
             const unit = p.unit ? h('span', 'param-unit', p.unit) : null;
             const input = h('div', 'param-input');
             let setValue = () => {};
@@ -269,10 +273,7 @@ export class ControlsView {
                 if (typeof p.max === 'number') range.max = p.max;
                 range.step = p.step > 0 ? p.step : (p.type === 'int' ? 1 : 'any');
                 if (p.type === 'float' && !(p.step > 0) && typeof p.min === 'number' && typeof p.max === 'number') range.step = (p.max - p.min) / 1000;
-                const num = numberField(p, lang, id, p.label || p.name, (text) => { range.value = text; send(text); }, (message) => {
-                    err.textContent = message;
-                    row.classList.add('invalid');
-                });
+                const num = numberField(p, lang, id, p.label || p.name, (text) => { range.value = text; send(text); }, refuse);
                 range.setAttribute('aria-label', p.label || p.name);
                 range.addEventListener('input', () => { num.value = decimalText(+range.value, lang); send(range.value); });
                 range.addEventListener('pointerdown', () => { row.dragging = true; });
@@ -317,10 +318,7 @@ export class ControlsView {
                 };
                 for (let i = 0; i < n; ++i) {
                     const name = (p.label || p.name) + ' ' + 'xyzw'[i];
-                    boxes.push(numberField({ ...p, step: 0 }, lang, i === 0 ? id : '', name, sendAll, (message) => {
-                        err.textContent = message;
-                        row.classList.add('invalid');
-                    }));
+                    boxes.push(numberField({ ...p, step: 0 }, lang, i === 0 ? id : '', name, sendAll, refuse));
                 }
                 input.append(...boxes);
                 if (unit) input.append(unit);
@@ -405,9 +403,8 @@ function numberField(p, lang, id, name, send, refuse) {
         }
         send(String(x));
     };
-    el.addEventListener('change', commit);
+    el.addEventListener('change', commit);  // on Enter too, and when the field loses the focus
     el.addEventListener('keydown', (e) => {
-        if (e.key === 'Enter') { commit(); return; }
         if (e.key !== 'ArrowUp' && e.key !== 'ArrowDown') return;
         e.preventDefault();
         const step = arrowStep(p) * (e.shiftKey ? 10 : 1);
