@@ -114,9 +114,10 @@ function proseMath(src) {
     const lead = tokens.slice(0, a).join(''), mid = tokens.slice(a, b + 1).join(''), tail = tokens.slice(b + 1).join('');
     return [{ text: lead }, { tex: toTex(mid) }, { text: tail }].filter((x) => (x.text ?? x.tex) !== '');
 }
-const kOperators2 = '=+−\\-•·×/<>≤≥≠≈≡≢→←⇒∈⊥±';
-const kOperatorStart = new RegExp(`^[${kOperators2}]`, 'u');
-const kOperatorEnd = new RegExp(`[${kOperators2}]$`, 'u');
+// The operators and relations a word beside them binds to the mathematics (prose keeps "n • d" whole).
+const kOperatorChars = '=+−\\-•·×/<>≤≥≠≈≡≢→←⇒∈⊥±';
+const kOperatorStart = new RegExp(`^[${kOperatorChars}]`, 'u');
+const kOperatorEnd = new RegExp(`[${kOperatorChars}]$`, 'u');
 
 // What makes a piece of a sentence mathematics: a subscript or an exponent (C_af, x², (v • r)^α), a
 // Greek letter, a relation or an operator of the slides (=, +, •, ·, ‖, ≤, −, °...).
