@@ -119,6 +119,8 @@ void UiLayer::setScale(float scale) {
 UiLayer::~UiLayer() {
     if (cacheFbo_) glDeleteFramebuffers(1, &cacheFbo_);
     if (cacheColor_) glDeleteRenderbuffers(1, &cacheColor_);
+    if (flipFbo_) glDeleteFramebuffers(1, &flipFbo_);
+    if (flipColor_) glDeleteTextures(1, &flipColor_);
     bandLists_.clear();  // before the context their memory is counted in
     MsImGui_ImplOpenGL3_Shutdown();
     if (windowed_) ImGui_ImplGlfw_Shutdown();
@@ -306,6 +308,7 @@ void clearPanelEdge(int widthPx, int heightPx) { clearTo(ImGuiCol_Border, {width
 // into the cache, each cleared, then drawn with every triangle that may touch it, the renderer's
 // scissor cut to the band: the same pixels as drawing the whole column, for a fraction of the
 // rasterizer's work (a number that changes is a few glyphs in one or two bands).
+// Into a window, the column goes through a second copy of the cache, upside down (copyToWindow).
 void UiLayer::drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& lists, int widthPx) {
     const glm::ivec2 size(widthPx, int(all->DisplaySize.y * all->FramebufferScale.y));
     const float scaleY = all->FramebufferScale.y;
@@ -326,7 +329,9 @@ void UiLayer::drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& l
     }
     glBindFramebuffer(GL_FRAMEBUFFER, cacheFbo_);
     const ImVec2 displaySize(float(size.x) / all->FramebufferScale.x, all->DisplaySize.y);
+    std::vector<glm::ivec2> redrawn;  // the runs of rows drawn again, [first, last) bottom up
     if (bands.empty() || cacheBands_.size() != bands.size()) {  // nothing cached (or a callback): the whole column
+        redrawn.push_back({0, size.y});
         clearPanelBackground(size.x, size.y);
         renderLists(all, lists, displaySize);
         clearPanelEdge(size.x, size.y);  // over the panel window's own border
@@ -343,14 +348,58 @@ void UiLayer::drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& l
             clearTo(ImGuiCol_WindowBg, rect);
             renderLists(all, trianglesIn(lists, top, bottom, scaleY), displaySize, &rect.x);
             clearTo(ImGuiCol_Border, {size.x - 1, rect.y, 1, rect.w});
+            redrawn.push_back({rect.y, rect.y + rect.w});
             b0 = b1;
         }
     }
     cacheBands_ = std::move(bands);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, cacheFbo_);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(target));
-    glBlitFramebuffer(0, 0, size.x, size.y, 0, 0, size.x, size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glDisable(GL_SCISSOR_TEST);  // a blit is cut to the scissor box too
+    if (target == 0) {
+        copyToWindow(size, redrawn);
+    } else {
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, cacheFbo_);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(target));
+        glBlitFramebuffer(0, 0, size.x, size.y, 0, 0, size.x, size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        flipStale_ = true;  // the rows redrawn now are not in the upside-down copy
+    }
     glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
+}
+
+// The cache's column into the window's back buffer, through a copy of the cache kept upside down
+// in the window's own pixel format (BGRA): with both, Mesa's software renderer (llvmpipe), whose
+// window rows run top down in memory, copies the column as memory, where a copy from the cache
+// itself is a textured quad through its fragment pipeline (21 M instructions a frame at 1080p,
+// docs/speed.md). Only the rows redrawn this frame are copied into the upside-down copy. The
+// pixels are the cache's, byte for byte, on any driver: two nearest copies, flipped twice.
+void UiLayer::copyToWindow(glm::ivec2 size, std::vector<glm::ivec2> rows) {
+    if (!flipFbo_) {
+        glGenFramebuffers(1, &flipFbo_);
+        glGenTextures(1, &flipColor_);
+    }
+    if (size != flipSize_) {
+        GLint bound = 0;
+        glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
+        glBindTexture(GL_TEXTURE_2D, flipColor_);
+        // An unsized GL_RGBA given as GL_BGRA bytes: Mesa stores it as BGRA, the window's format.
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, size.x, size.y, 0, GL_BGRA, GL_UNSIGNED_BYTE, nullptr);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glBindTexture(GL_TEXTURE_2D, GLuint(bound));
+        glBindFramebuffer(GL_FRAMEBUFFER, flipFbo_);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, flipColor_, 0);
+        flipSize_ = size;
+        flipStale_ = true;
+    }
+    if (flipStale_) rows.assign(1, {0, size.y});
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, cacheFbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, flipFbo_);
+    for (const glm::ivec2 r : rows)  // rows [r.x, r.y) of the cache are rows [h - r.y, h - r.x) here
+        glBlitFramebuffer(0, r.x, size.x, r.y, 0, size.y - r.x, size.x, size.y - r.y, GL_COLOR_BUFFER_BIT,
+                          GL_NEAREST);
+    flipStale_ = false;
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, flipFbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, size.y, size.x, 0, 0, 0, size.x, size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
 // The triangles of `lists` that may touch rows [top, bottom), in their order, copied into lists of

@@ -59,6 +59,7 @@ public:
 private:
     void buildForScale(float scale);
     void drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& lists, int widthPx);
+    void copyToWindow(glm::ivec2 size, std::vector<glm::ivec2> rows);
     std::vector<ImDrawList*> trianglesIn(const std::vector<ImDrawList*>& lists, int top, int bottom, float scaleY);
 
     bool windowed_;
@@ -68,6 +69,11 @@ private:
     unsigned cacheFbo_ = 0, cacheColor_ = 0;
     glm::ivec2 cacheSize_{0};
     std::vector<std::uint64_t> cacheBands_;
+    // The cache upside down in the window's pixel format, for a window (copyToWindow); stale when
+    // the cache was redrawn for a framebuffer object (an offscreen frame) without it.
+    unsigned flipFbo_ = 0, flipColor_ = 0;
+    glm::ivec2 flipSize_{0};
+    bool flipStale_ = true;
     std::vector<std::unique_ptr<ImDrawList>> bandLists_;  // the triangles of a band redrawn, reused frame to frame
     float scale_ = 1.0f;
     float density_ = 1.0f;  // framebuffer pixels per ImGui unit (HiDPI Wayland)
