@@ -118,7 +118,7 @@ void UiLayer::setScale(float scale) {
 
 UiLayer::~UiLayer() {
     if (cacheFbo_) glDeleteFramebuffers(1, &cacheFbo_);
-    if (cacheColor_) glDeleteRenderbuffers(1, &cacheColor_);
+    if (cacheColor_) glDeleteTextures(1, &cacheColor_);
     if (flipFbo_) glDeleteFramebuffers(1, &flipFbo_);
     if (flipColor_) glDeleteTextures(1, &flipColor_);
     bandLists_.clear();  // before the context their memory is counted in
@@ -298,6 +298,39 @@ void clearTo(ImGuiCol colour, const glm::ivec4& rect) {
 void clearPanelBackground(int widthPx, int heightPx) { clearTo(ImGuiCol_WindowBg, {0, 0, widthPx, heightPx}); }
 void clearPanelEdge(int widthPx, int heightPx) { clearTo(ImGuiCol_Border, {widthPx - 1, 0, 1, heightPx}); }
 
+// Storage for `texture`, size x 1 level, nearest, no data; the 2D binding left as it was.
+void newTexture(unsigned texture, glm::ivec2 size, GLint internalFormat, GLenum format) {
+    GLint bound = 0;
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glTexImage2D(GL_TEXTURE_2D, 0, internalFormat, size.x, size.y, 0, format, GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glBindTexture(GL_TEXTURE_2D, GLuint(bound));
+}
+
+// A band of the cache's texture cleared to the panel's background. Where GL has glClearTexSubImage
+// (4.4, or ARB_clear_texture), that: llvmpipe fills the memory, where it draws a scissored glClear
+// as a quad (1.9 M instructions a frame for rotations' four bands at 1080p); else a scissored clear.
+void clearBand(unsigned texture, const glm::ivec4& rect) {
+    static const bool clearTexture = [] {
+        GLint major = 0, minor = 0, count = 0;
+        glGetIntegerv(GL_MAJOR_VERSION, &major);
+        glGetIntegerv(GL_MINOR_VERSION, &minor);
+        if (major > 4 || (major == 4 && minor >= 4)) return true;
+        glGetIntegerv(GL_NUM_EXTENSIONS, &count);
+        for (GLint i = 0; i < count; ++i)
+            if (std::strcmp(reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, GLuint(i))),
+                            "GL_ARB_clear_texture") == 0)
+                return true;
+        return false;
+    }();
+    if (!clearTexture || !glClearTexSubImage) return clearTo(ImGuiCol_WindowBg, rect);
+    const ImVec4 c = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+    const float rgba[4] = {c.x, c.y, c.z, 1.0f};
+    glClearTexSubImage(texture, 0, rect.x, rect.y, 0, rect.z, rect.w, 1, GL_RGBA, GL_FLOAT, rgba);
+}
+
 }  // namespace
 
 // The whole panel column comes from the cache in one copy: background, edge line and the panel
@@ -317,13 +350,12 @@ void UiLayer::drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& l
     std::vector<std::uint64_t> bands = bandHashes(lists, size, scaleY);
     if (!cacheFbo_) {
         glGenFramebuffers(1, &cacheFbo_);
-        glGenRenderbuffers(1, &cacheColor_);
+        glGenTextures(1, &cacheColor_);
     }
     if (size != cacheSize_) {
-        glBindRenderbuffer(GL_RENDERBUFFER, cacheColor_);
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, size.x, size.y);
+        newTexture(cacheColor_, size, GL_RGBA8, GL_RGBA);
         glBindFramebuffer(GL_FRAMEBUFFER, cacheFbo_);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, cacheColor_);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, cacheColor_, 0);
         cacheSize_ = size;
         cacheBands_.clear();
     }
@@ -345,7 +377,7 @@ void UiLayer::drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& l
             while (b1 < bands.size() && bands[b1] != cacheBands_[b1]) ++b1;
             const int top = int(b0) * kBandPx, bottom = std::min(size.y, int(b1) * kBandPx);
             const glm::ivec4 rect(0, size.y - bottom, size.x, bottom - top);  // bottom up, as GL counts rows
-            clearTo(ImGuiCol_WindowBg, rect);
+            clearBand(cacheColor_, rect);
             renderLists(all, trianglesIn(lists, top, bottom, scaleY), displaySize, &rect.x);
             clearTo(ImGuiCol_Border, {size.x - 1, rect.y, 1, rect.w});
             redrawn.push_back({rect.y, rect.y + rect.w});
@@ -377,14 +409,8 @@ void UiLayer::copyToWindow(glm::ivec2 size, std::vector<glm::ivec2> rows) {
         glGenTextures(1, &flipColor_);
     }
     if (size != flipSize_) {
-        GLint bound = 0;
-        glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
-        glBindTexture(GL_TEXTURE_2D, flipColor_);
         // An unsized GL_RGBA given as GL_BGRA bytes: Mesa stores it as BGRA, the window's format.
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, size.x, size.y, 0, GL_BGRA, GL_UNSIGNED_BYTE, nullptr);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        glBindTexture(GL_TEXTURE_2D, GLuint(bound));
+        newTexture(flipColor_, size, GL_RGBA, GL_BGRA);
         glBindFramebuffer(GL_FRAMEBUFFER, flipFbo_);
         glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, flipColor_, 0);
         flipSize_ = size;

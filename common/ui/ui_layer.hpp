@@ -66,7 +66,7 @@ private:
     compat::ShortcutKeys keys_;  // before ImGui's GLFW backend, which chains to its key callback
     // The panel cache: an offscreen copy of the panel column, its bands of rows redrawn where
     // their triangles change; a hash per band of what it holds (empty: nothing cached).
-    unsigned cacheFbo_ = 0, cacheColor_ = 0;
+    unsigned cacheFbo_ = 0, cacheColor_ = 0;  // a framebuffer object and its GL_RGBA8 texture
     glm::ivec2 cacheSize_{0};
     std::vector<std::uint64_t> cacheBands_;
     // The cache upside down in the window's pixel format, for a window (copyToWindow); stale when
