@@ -7,7 +7,7 @@
 #   tests/bench/bench.sh BUILD_DIR --idle [--seconds S] [--before OLD_BUILD_DIR] [DEMO...]
 #   tests/bench/bench.sh BUILD_DIR --presets [--frames N] [DEMO...]
 #   tests/bench/bench.sh BUILD_DIR --instructions [--before OLD_BUILD_DIR] [DEMO...]
-#   tests/bench/bench.sh BUILD_DIR --window [--seconds S] [DEMO...]
+#   tests/bench/bench.sh BUILD_DIR --window [--seconds S] [--rounds R] [DEMO...]
 # --size WxH (every mode but --idle; default 1280x720) draws at that size, e.g. 1920x1080 for a
 # full-screen projector; with --size, --presets times each preset with the UI off and on too.
 # --presets times every preset of every demo with the UI on, one run each, and marks those over
@@ -16,17 +16,20 @@
 # same picture as the row), for the ratio UI off / baseline.
 # --window opens each case full screen in a real window (Xvfb of --size, 1920x1080 unless given,
 # when there is no DISPLAY) for S seconds (default 6), the panel shown and hidden, and prints the frames per
-# second while an animation plays or while the camera orbits (--orbit-drag: a steady drag).
+# second while an animation plays or while the camera orbits (--orbit-drag: a steady drag): R rounds
+# (default 3) of the two runs in turn, the medians, and the median of the ratios pair by pair.
 # --instructions counts, instead of timing: the instructions a frame executes (valgrind's
 # callgrind; llvmpipe on this thread, LP_NUM_THREADS=0, shader cache off; one run of 13 frames,
 # counted frame by frame, the mean of the last 10), demo UI off, UI on and baseline. The same count on any machine,
 # whatever its load: it shows what a change to a shader or the framework saves, ~2 min a row.
+# --window --instructions counts the window's cases the same way (under Xvfb, one run of 12 frames,
+# the mean of frames 5 to 12), the panel shown and hidden: the window's figures on any machine.
 # --before adds another build's demos (e.g. main's) to the same rounds: a before/after table
 # measured in one run, against the same baselines.
 set -euo pipefail
 build="$1"
 shift
-rounds=5 frames=200 idle=0 seconds="" before="" presets=0 instructions=0 window=0 size=1280x720 sized=0
+rounds=5 rounds_given=0 frames=200 idle=0 seconds="" before="" presets=0 instructions=0 window=0 size=1280x720 sized=0
 demos=()
 usage="allowed: --rounds R, --frames N, --idle, --presets, --instructions, --window, --seconds S, --size WxH, --before DIR"
 while [ $# -gt 0 ]; do
@@ -41,7 +44,7 @@ while [ $# -gt 0 ]; do
     --rounds|--frames|--seconds)
       [[ "$2" =~ ^[1-9][0-9]{0,5}$ ]] || { echo "bench: bad value '$2' for $1: allowed a whole number from 1" >&2; exit 2; } ;;&
     --window) window=1; shift ;;
-    --rounds) rounds="$2"; shift 2 ;;
+    --rounds) rounds="$2" rounds_given=1; shift 2 ;;
     --frames) frames="$2"; shift 2 ;;
     --seconds) seconds="$2"; shift 2 ;;
     --idle) idle=1; shift ;;
@@ -56,7 +59,9 @@ while [ $# -gt 0 ]; do
       demos+=("$1"); shift ;;
   esac
 done
-[ $((idle + presets + instructions + window)) -le 1 ] || { echo "bench: --idle, --presets, --instructions and --window are one mode each: give one" >&2; exit 2; }
+# --window --instructions is one mode: the window's cases counted instead of timed.
+[ $((idle + presets + instructions + window - instructions * window)) -le 1 ] ||
+  { echo "bench: --idle, --presets, --instructions and --window are one mode each (or --window --instructions): give one" >&2; exit 2; }
 [ "$idle" -eq 0 ] || [ "$sized" -eq 0 ] || { echo "bench: --idle measures 1280x720 windows: leave out --size" >&2; exit 2; }
 [ -n "$seconds" ] || { seconds=10; [ "$window" -eq 0 ] || seconds=6; }
 [ "$window" -eq 0 ] || [ "$sized" -eq 1 ] || size=1920x1080  # full screen on a projector
@@ -73,9 +78,11 @@ cases=(
   "shading|phong single|--set layout=single --set shading=phong|bare_shading|"
 )
 wanted() { [ ${#demos[@]} -eq 0 ] || [[ " ${demos[*]} " == *" $1 "* ]]; }
+# The median of the numbers on stdin, one a line.
+median() { sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
 
 machine() {
-  local cpu renderer
+  local cpu
   cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1)
   echo "machine: $cpu, $(nproc) cores available, load average $(cut -d' ' -f1-3 /proc/loadavg)"
 }
@@ -184,7 +191,42 @@ if [ "$window" -eq 1 ]; then
     "transforms|orbit default|--orbit-drag 4"
   )
   machine
-  echo "window: full screen at $size, $seconds s each, frames per second (the panel shown, then hidden)"
+  if [ "$instructions" -eq 1 ]; then
+    command -v valgrind >/dev/null || { echo "bench: --instructions needs valgrind (apt-get install valgrind)" >&2; exit 1; }
+    # Instructions a frame of one window run: the mean of frames 5 to 12 (past the shader
+    # compilation and the panel's first layout), callgrind's counters dumped after each frame.
+    wcount() {
+      local dir i sum=0 n=0 v
+      dir=$(mktemp -d)
+      MESA_SHADER_CACHE_DISABLE=true LP_NUM_THREADS=0 xvfb-run -a -s "-screen 0 ${size}x24" valgrind --tool=callgrind \
+        --smc-check=all-non-file --dump-after='*frameDone*' --callgrind-out-file="$dir/cg" "$@" --fullscreen \
+        --size "$size" --frames 12 >/dev/null 2>&1 || { echo "bench: valgrind failed on $*" >&2; rm -rf "$dir"; exit 1; }
+      for i in 5 6 7 8 9 10 11 12; do
+        v=$(sed -n 's/^totals: *//p' "$dir/cg.$i" 2>/dev/null | head -n 1)
+        [ -n "$v" ] || { echo "bench: no callgrind dump for frame $i of $*" >&2; rm -rf "$dir"; exit 1; }
+        sum=$((sum + v)) n=$((n + 1))
+      done
+      rm -rf "$dir"
+      echo $((sum / n))
+    }
+    echo "window: full screen at $size, instructions a frame (millions; callgrind, llvmpipe on one thread);"
+    echo "ratio: hidden / shown, the frame rates' ratio (shown / hidden) that these counts predict"
+    printf '%-12s %-26s %9s %9s %7s\n' demo moving "panel" "hidden" ratio
+    for c in "${moving[@]}"; do
+      IFS='|' read -r demo what dargs <<<"$c"
+      wanted "$demo" || continue
+      # shellcheck disable=SC2086  # the arguments are words
+      shown=$(wcount "$bin/$demo" $dargs)
+      # shellcheck disable=SC2086
+      hidden=$(wcount "$bin/$demo" $dargs --panel-hidden)
+      awk -v d="$demo" -v w="$what" -v s="$shown" -v h="$hidden" \
+        'BEGIN { printf "%-12s %-26s %8.1fM %8.1fM %6.2fx\n", d, w, s / 1e6, h / 1e6, h / s }'
+    done
+    exit 0
+  fi
+  [ "$rounds_given" -eq 1 ] || rounds=3
+  echo "window: full screen at $size, $seconds s each, frames per second (the panel shown, then hidden, in turn;"
+  echo "the medians of $rounds rounds, and the median of the ratios shown / hidden pair by pair)"
   printf '%-12s %-26s %9s %9s %7s\n' demo moving "panel" "hidden" ratio
   # one run: the frames it drew over S seconds, as frames per second
   fps() {
@@ -201,11 +243,17 @@ if [ "$window" -eq 1 ]; then
   for c in "${moving[@]}"; do
     IFS='|' read -r demo what dargs <<<"$c"
     wanted "$demo" || continue
-    # shellcheck disable=SC2086  # the arguments are words
-    shown=$(fps "$bin/$demo" $dargs)
-    # shellcheck disable=SC2086
-    hidden=$(fps "$bin/$demo" $dargs --panel-hidden)
-    printf '%-12s %-26s %5.1f fps %5.1f fps %6.2fx\n' "$demo" "$what" "$shown" "$hidden" "$(awk -v a="$shown" -v b="$hidden" 'BEGIN { print a / b }')"
+    tmp=$(mktemp)
+    for ((r = 0; r < rounds; ++r)); do
+      # shellcheck disable=SC2086  # the arguments are words
+      shown=$(fps "$bin/$demo" $dargs)
+      # shellcheck disable=SC2086
+      hidden=$(fps "$bin/$demo" $dargs --panel-hidden)
+      echo "$shown $hidden" >>"$tmp"
+    done
+    printf '%-12s %-26s %5.1f fps %5.1f fps %6.2fx\n' "$demo" "$what" "$(awk '{print $1}' "$tmp" | median)" \
+      "$(awk '{print $2}' "$tmp" | median)" "$(awk '{print $1 / $2}' "$tmp" | median)"
+    rm -f "$tmp"
   done
   echo "load average at the end $(cut -d' ' -f1-3 /proc/loadavg)"
   exit 0
@@ -258,7 +306,6 @@ measure() {
   "$@" --bench "$frames" --size "$size" | awk '/frame time median/ {m = $4} /frame time p95/ {p = $4}
     /startup to first frame/ {s = $5} /peak memory/ {r = $4} /CPU per frame/ {c = $6} END {print m, p, s, r, (c == "" ? 0 : c)}'
 }
-median() { sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
 
 machine
 echo "renderer: $("$bin/lighting" --offscreen --bench 1 --no-ui | sed -n 's/^lighting bench: [^,]*, \(.*\), [0-9]*x[0-9]*, UI.*/\1/p'), $size, $frames frames a run, $rounds rounds (each: demo UI off, baseline, demo UI on${before:+, then the same two for the build before})"
