@@ -298,8 +298,12 @@ void clearTo(ImGuiCol colour, const glm::ivec4& rect) {
 void clearPanelBackground(int widthPx, int heightPx) { clearTo(ImGuiCol_WindowBg, {0, 0, widthPx, heightPx}); }
 void clearPanelEdge(int widthPx, int heightPx) { clearTo(ImGuiCol_Border, {widthPx - 1, 0, 1, heightPx}); }
 
-// Storage for `texture`, size x 1 level, nearest, no data; the 2D binding left as it was.
-void newTexture(unsigned texture, glm::ivec2 size, GLint internalFormat, GLenum format) {
+// A framebuffer object `fbo` (made when 0) drawing into `texture` (made when 0), given new
+// storage of `size` (one level, nearest, no data; the 2D texture binding left as it was). It
+// stays bound to GL_FRAMEBUFFER.
+void newTarget(unsigned& fbo, unsigned& texture, glm::ivec2 size, GLint internalFormat, GLenum format) {
+    if (!fbo) glGenFramebuffers(1, &fbo);
+    if (!texture) glGenTextures(1, &texture);
     GLint bound = 0;
     glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
     glBindTexture(GL_TEXTURE_2D, texture);
@@ -307,6 +311,8 @@ void newTexture(unsigned texture, glm::ivec2 size, GLint internalFormat, GLenum 
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glBindTexture(GL_TEXTURE_2D, GLuint(bound));
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
 }
 
 // A band of the cache's texture cleared to the panel's background. Where GL has glClearTexSubImage
@@ -348,14 +354,8 @@ void UiLayer::drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& l
     GLint target = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
     std::vector<std::uint64_t> bands = bandHashes(lists, size, scaleY);
-    if (!cacheFbo_) {
-        glGenFramebuffers(1, &cacheFbo_);
-        glGenTextures(1, &cacheColor_);
-    }
     if (size != cacheSize_) {
-        newTexture(cacheColor_, size, GL_RGBA8, GL_RGBA);
-        glBindFramebuffer(GL_FRAMEBUFFER, cacheFbo_);
-        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, cacheColor_, 0);
+        newTarget(cacheFbo_, cacheColor_, size, GL_RGBA8, GL_RGBA);
         cacheSize_ = size;
         cacheBands_.clear();
     }
@@ -404,15 +404,9 @@ void UiLayer::drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& l
 // docs/speed.md). Only the rows redrawn this frame are copied into the upside-down copy. The
 // pixels are the cache's, byte for byte, on any driver: two nearest copies, flipped twice.
 void UiLayer::copyToWindow(glm::ivec2 size, std::vector<glm::ivec2> rows) {
-    if (!flipFbo_) {
-        glGenFramebuffers(1, &flipFbo_);
-        glGenTextures(1, &flipColor_);
-    }
     if (size != flipSize_) {
         // An unsized GL_RGBA given as GL_BGRA bytes: Mesa stores it as BGRA, the window's format.
-        newTexture(flipColor_, size, GL_RGBA, GL_BGRA);
-        glBindFramebuffer(GL_FRAMEBUFFER, flipFbo_);
-        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, flipColor_, 0);
+        newTarget(flipFbo_, flipColor_, size, GL_RGBA, GL_BGRA);
         flipSize_ = size;
         flipStale_ = true;
     }

@@ -80,6 +80,26 @@ cases=(
 wanted() { [ ${#demos[@]} -eq 0 ] || [[ " ${demos[*]} " == *" $1 "* ]]; }
 # The median of the numbers on stdin, one a line.
 median() { sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
+# callgrind_mean FIRST LAST COMMAND...: the mean instructions a frame of frames FIRST to LAST of one
+# run of COMMAND under callgrind (llvmpipe on this thread, the shader cache off; inside the words
+# of the array cg_wrap, e.g. xvfb-run, when set), its counters dumped after each frame
+# (bench::frameDone, called after each frame's glFinish by the demos and the baselines alike).
+cg_wrap=()
+callgrind_mean() {
+  local first=$1 last=$2 dir i sum=0 n=0 v
+  shift 2
+  dir=$(mktemp -d)
+  MESA_SHADER_CACHE_DISABLE=true LP_NUM_THREADS=0 "${cg_wrap[@]}" valgrind --tool=callgrind --smc-check=all-non-file \
+    --dump-after='*frameDone*' --callgrind-out-file="$dir/cg" "$@" >/dev/null 2>&1 ||
+    { echo "bench: valgrind failed on $*" >&2; rm -rf "$dir"; exit 1; }
+  for ((i = first; i <= last; ++i)); do
+    v=$(sed -n 's/^totals: *//p' "$dir/cg.$i" 2>/dev/null | head -n 1)
+    [ -n "$v" ] || { echo "bench: no callgrind dump for frame $i of $*" >&2; rm -rf "$dir"; exit 1; }
+    sum=$((sum + v)) n=$((n + 1))
+  done
+  rm -rf "$dir"
+  echo $((sum / n))
+}
 
 machine() {
   local cpu
@@ -194,21 +214,9 @@ if [ "$window" -eq 1 ]; then
   if [ "$instructions" -eq 1 ]; then
     command -v valgrind >/dev/null || { echo "bench: --instructions needs valgrind (apt-get install valgrind)" >&2; exit 1; }
     # Instructions a frame of one window run: the mean of frames 5 to 12 (past the shader
-    # compilation and the panel's first layout), callgrind's counters dumped after each frame.
-    wcount() {
-      local dir i sum=0 n=0 v
-      dir=$(mktemp -d)
-      MESA_SHADER_CACHE_DISABLE=true LP_NUM_THREADS=0 xvfb-run -a -s "-screen 0 ${size}x24" valgrind --tool=callgrind \
-        --smc-check=all-non-file --dump-after='*frameDone*' --callgrind-out-file="$dir/cg" "$@" --fullscreen \
-        --size "$size" --frames 12 >/dev/null 2>&1 || { echo "bench: valgrind failed on $*" >&2; rm -rf "$dir"; exit 1; }
-      for i in 5 6 7 8 9 10 11 12; do
-        v=$(sed -n 's/^totals: *//p' "$dir/cg.$i" 2>/dev/null | head -n 1)
-        [ -n "$v" ] || { echo "bench: no callgrind dump for frame $i of $*" >&2; rm -rf "$dir"; exit 1; }
-        sum=$((sum + v)) n=$((n + 1))
-      done
-      rm -rf "$dir"
-      echo $((sum / n))
-    }
+    # compilation and the panel's first layout).
+    cg_wrap=(xvfb-run -a -s "-screen 0 ${size}x24")
+    wcount() { callgrind_mean 5 12 "$@" --fullscreen --size "$size" --frames 12; }
     echo "window: full screen at $size, instructions a frame (millions; callgrind, llvmpipe on one thread);"
     echo "ratio: hidden / shown, the frame rates' ratio (shown / hidden) that these counts predict"
     printf '%-12s %-26s %9s %9s %7s\n' demo moving "panel" "hidden" ratio
@@ -266,21 +274,7 @@ if [ "$instructions" -eq 1 ]; then
   # glFinish by the demos and the baselines alike); the mean of frames 4 to 13, past the first
   # frames' shader compilation. The same figure as the difference of a 23- and a 13-frame run,
   # with one start-up under valgrind instead of two (at 1920x1080, 1.5 instead of 3.5 minutes).
-  count() {
-    local dir
-    dir=$(mktemp -d)
-    MESA_SHADER_CACHE_DISABLE=true LP_NUM_THREADS=0 valgrind --tool=callgrind --smc-check=all-non-file \
-      --dump-after='*frameDone*' --callgrind-out-file="$dir/cg" "$@" --size "$size" --bench 3 >/dev/null 2>&1 ||
-      { echo "bench: valgrind failed on $*" >&2; rm -rf "$dir"; exit 1; }
-    local i sum=0 n=0 v
-    for i in 4 5 6 7 8 9 10 11 12 13; do
-      v=$(sed -n 's/^totals: *//p' "$dir/cg.$i" 2>/dev/null | head -n 1)
-      [ -n "$v" ] || { echo "bench: no callgrind dump for frame $i of $*" >&2; rm -rf "$dir"; exit 1; }
-      sum=$((sum + v)) n=$((n + 1))
-    done
-    rm -rf "$dir"
-    echo $((sum / n))
-  }
+  count() { callgrind_mean 4 13 "$@" --size "$size" --bench 3; }
   machine
   echo "instructions a frame (millions; callgrind, llvmpipe on one thread), $size; ratio: demo / baseline"
   printf '%-7s %-12s %-16s %9s %9s %9s %7s %9s\n' build demo preset "UI off" "UI on" baseline ratio "UI cost"
