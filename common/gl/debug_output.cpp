@@ -1,7 +1,6 @@
 #include "gl/debug_output.hpp"
 
 #include <cstdio>
-#include <cstring>
 
 #include "core/errors.hpp"
 #include "core/language.hpp"
@@ -11,18 +10,7 @@ namespace ms::gl {
 namespace {
 
 bool hasKhrDebug() {
-    if (!glDebugMessageCallback || !glDebugMessageControl) return false;
-    GLint major = 0, minor = 0;
-    glGetIntegerv(GL_MAJOR_VERSION, &major);
-    glGetIntegerv(GL_MINOR_VERSION, &minor);
-    if (major * 10 + minor >= 43) return true;
-    GLint n = 0;
-    glGetIntegerv(GL_NUM_EXTENSIONS, &n);
-    for (GLint i = 0; i < n; ++i) {
-        const auto* e = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, GLuint(i)));
-        if (e && std::strcmp(e, "GL_KHR_debug") == 0) return true;
-    }
-    return false;
+    return glDebugMessageCallback && glDebugMessageControl && hasVersionOrExtension(4, 3, "GL_KHR_debug");
 }
 
 const char* typeName(GLenum type) {

@@ -18,6 +18,20 @@ const char* str(GLenum name) {
 std::string rendererString() { return str(GL_RENDERER); }
 std::string versionString() { return str(GL_VERSION); }
 
+bool hasVersionOrExtension(int major, int minor, const char* extension) {
+    GLint haveMajor = 0, haveMinor = 0;
+    glGetIntegerv(GL_MAJOR_VERSION, &haveMajor);
+    glGetIntegerv(GL_MINOR_VERSION, &haveMinor);
+    if (haveMajor > major || (haveMajor == major && haveMinor >= minor)) return true;
+    GLint n = 0;
+    glGetIntegerv(GL_NUM_EXTENSIONS, &n);
+    for (GLint i = 0; i < n; ++i) {
+        const auto* e = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, GLuint(i)));
+        if (e && std::strcmp(e, extension) == 0) return true;
+    }
+    return false;
+}
+
 std::string hexCode(unsigned code) {
     char buf[16];
     std::snprintf(buf, sizeof buf, "0x%04X", code);

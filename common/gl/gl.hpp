@@ -18,6 +18,10 @@ void loadFunctions(GetProcAddress getProc);
 std::string rendererString();
 std::string versionString();
 
+// Whether the current context is at least OpenGL major.minor or names `extension` among its
+// extensions (the way a feature of a later core version reaches an older context).
+bool hasVersionOrExtension(int major, int minor, const char* extension);
+
 // "0x0500": a GL enum or message id in hex, four digits at least.
 std::string hexCode(unsigned code);
 // "0x0502 GL_INVALID_OPERATION": a glGetError code, in hex, with its name.

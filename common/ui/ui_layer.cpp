@@ -319,19 +319,8 @@ void newTarget(unsigned& fbo, unsigned& texture, glm::ivec2 size, GLint internal
 // (4.4, or ARB_clear_texture), that: llvmpipe fills the memory, where it draws a scissored glClear
 // as a quad (1.9 M instructions a frame for rotations' four bands at 1080p); else a scissored clear.
 void clearBand(unsigned texture, const glm::ivec4& rect) {
-    static const bool clearTexture = [] {
-        GLint major = 0, minor = 0, count = 0;
-        glGetIntegerv(GL_MAJOR_VERSION, &major);
-        glGetIntegerv(GL_MINOR_VERSION, &minor);
-        if (major > 4 || (major == 4 && minor >= 4)) return true;
-        glGetIntegerv(GL_NUM_EXTENSIONS, &count);
-        for (GLint i = 0; i < count; ++i)
-            if (std::strcmp(reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, GLuint(i))),
-                            "GL_ARB_clear_texture") == 0)
-                return true;
-        return false;
-    }();
-    if (!clearTexture || !glClearTexSubImage) return clearTo(ImGuiCol_WindowBg, rect);
+    static const bool clearTexture = glClearTexSubImage && gl::hasVersionOrExtension(4, 4, "GL_ARB_clear_texture");
+    if (!clearTexture) return clearTo(ImGuiCol_WindowBg, rect);
     const ImVec4 c = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
     const float rgba[4] = {c.x, c.y, c.z, 1.0f};
     glClearTexSubImage(texture, 0, rect.x, rect.y, 0, rect.z, rect.w, 1, GL_RGBA, GL_FLOAT, rgba);
