@@ -84,6 +84,7 @@ add_library(mathsynth_scene STATIC
   gl/state.cpp
   platform/context.cpp
   ui/label_layout.cpp
+  ui/panel_cache.cpp
   ui/math_names.cpp
   ui/numbers.cpp
   ${GL_LOADER_SOURCES}

@@ -228,7 +228,11 @@ private:
     std::vector<std::string> tour_;
     std::string tourDir_;
     float panelWidth_ = 0.0f;
-    double lastFrameMs_ = 0.0, smoothedFrameMs_ = 0.0;
+    double lastFrameMs_ = 0.0;
+    // The status line's frame time: the mean over kReadoutMs, updated at that pace (window_loop.cpp).
+    static constexpr double kReadoutMs = 500.0;
+    double shownFrameMs_ = 0.0, readoutMs_ = 0.0;
+    int readoutFrames_ = 0;
     std::string lastShot_;  // the last F12 screenshot, shown in the status strip
     bool dragging_ = false;
     glm::vec2 pressPos_{0.0f};

@@ -128,7 +128,11 @@ void App::frameStep(float dt, bool draw) {
     gizmos_->screenLabels().clear();
     glViewport(0, 0, fb.x, fb.y);
     glDisable(GL_DEPTH_TEST);
-    ui_->render(draw, panel ? "mathsynth" : nullptr, px);
+    // The panel and its status strip below it: the column the UI layer draws from its cache.
+    if (panel)
+        ui_->render(draw, {"mathsynth", "mathsynth-status"}, px);
+    else
+        ui_->render(draw);
 }
 
 // After render(): the framework's one read-back of the probed pixel, turned into the demo's readout.

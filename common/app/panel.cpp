@@ -22,17 +22,18 @@ namespace ms {
 void App::drawPanel() {
     const ImGuiViewport* view = ImGui::GetMainViewport();
     const float s = ImGui::GetIO().DisplayFramebufferScale.x;
-    // What changes every frame (clock, frame time) lives in a small status strip
-    // below the panel, so that the panel itself is redrawn only when it changes.
+    // What changes often (the clock, the frame time, written twice a second) lives in a small
+    // status strip below the panel, its own window: both are the UI layer's cached column, each
+    // part of it drawn again only where its triangles change (ui_layer.cpp).
     // Its lines wrap when the panel is narrow (a high UI scale): each is measured before the strip is placed.
     const ImGuiStyle& style = ImGui::GetStyle();
     std::vector<std::string> status;
     if (fixedClock_)
         status.push_back(format(_("t = {1} s (fixed clock) · frame time hidden"), {ui::num(float(clock_))}));
     else
-        status.push_back(format(_("{1} ms / frame · {2} FPS"),
-                                {ui::num(float(smoothedFrameMs_)),
-                                 ui::num(smoothedFrameMs_ > 0 ? float(1000.0 / smoothedFrameMs_) : 0.0f, 0)}));
+        status.push_back(format(
+            _("{1} ms / frame · {2} FPS"),
+            {ui::num(float(shownFrameMs_)), ui::num(shownFrameMs_ > 0 ? float(1000.0 / shownFrameMs_) : 0.0f, 0)}));
     status.push_back(_(
         "PgUp/PgDn presets · Home reset · F12 screenshot"));  // same text on every backend: goldens compare across them
     if (!lastShot_.empty()) status.push_back(format(_("screenshot: {1}"), {lastShot_}));

@@ -113,7 +113,7 @@ void UiLayer::setScale(float scale) {
     buildForScale(scale);
     MsImGui_ImplOpenGL3_DestroyFontsTexture();
     if (!MsImGui_ImplOpenGL3_CreateFontsTexture()) throw RuntimeError("ImGui: cannot upload the UI font atlas");
-    cacheBands_.clear();  // the panel is drawn again, in the new size
+    cached_.hashes.clear();  // the panel is drawn again, in the new size
 }
 
 UiLayer::~UiLayer() {
@@ -129,7 +129,7 @@ UiLayer::~UiLayer() {
 
 void UiLayer::setTheme(const theme::Theme& t) {
     applyTheme(t, std::max(1.0f, std::round(scale_)));
-    cacheBands_.clear();  // the panel's background is the theme's too, outside the hashed lists
+    cached_.hashes.clear();  // the panel's background is the theme's too, outside the hashed lists
 }
 
 void UiLayer::newFrame(float dt, glm::ivec2 fb) {
@@ -228,18 +228,20 @@ std::uint64_t mix(std::uint64_t h, const void* data, size_t n) {
     return h;
 }
 
-// The rows (framebuffer pixels, top down) a triangle may touch: its extent and a pixel more on
-// each side, whatever the rasterizer's rounding.
-glm::ivec2 triangleRows(const ImDrawVert& a, const ImDrawVert& b, const ImDrawVert& c, float scaleY) {
-    const float top = std::min({a.pos.y, b.pos.y, c.pos.y}) * scaleY,
-                bottom = std::max({a.pos.y, b.pos.y, c.pos.y}) * scaleY;
-    return {int(std::floor(top)) - 1, int(std::ceil(bottom)) + 1};
+// The pixels (framebuffer pixels, top down) a triangle may touch: its extent and a pixel more on
+// each side, whatever the rasterizer's rounding: columns x to z, rows y to w, inclusive.
+glm::ivec4 triangleBox(const ImDrawVert& a, const ImDrawVert& b, const ImDrawVert& c, ImVec2 scale) {
+    const float left = std::min({a.pos.x, b.pos.x, c.pos.x}) * scale.x,
+                right = std::max({a.pos.x, b.pos.x, c.pos.x}) * scale.x,
+                top = std::min({a.pos.y, b.pos.y, c.pos.y}) * scale.y,
+                bottom = std::max({a.pos.y, b.pos.y, c.pos.y}) * scale.y;
+    return {int(std::floor(left)) - 1, int(std::floor(top)) - 1, int(std::ceil(right)) + 1, int(std::ceil(bottom)) + 1};
 }
 
-// Calls `f(vertices, indices of one triangle, row span)` for each triangle of `lists`, and
-// `cmd(command)` before each command's. False where a command is a callback (not triangles).
+// Calls `f(the three vertices of one triangle)` for each triangle of `lists`, and `cmd(command)`
+// before each command's. False where a command is a callback (not triangles).
 template <class Cmd, class Tri>
-bool forEachTriangle(const std::vector<ImDrawList*>& lists, float scaleY, Cmd cmd, Tri f) {
+bool forEachTriangle(const std::vector<ImDrawList*>& lists, Cmd cmd, Tri f) {
     for (const ImDrawList* l : lists)
         for (const ImDrawCmd& c : l->CmdBuffer) {
             if (c.UserCallback) return false;
@@ -248,30 +250,45 @@ bool forEachTriangle(const std::vector<ImDrawList*>& lists, float scaleY, Cmd cm
             const ImDrawVert* vtx = l->VtxBuffer.Data + c.VtxOffset;
             for (unsigned t = 0; t + 2 < c.ElemCount; t += 3) {
                 const ImDrawVert &a = vtx[idx[t]], &b = vtx[idx[t + 1]], &v = vtx[idx[t + 2]];
-                f(a, b, v, triangleRows(a, b, v, scaleY));
+                f(a, b, v);
             }
         }
     return true;
 }
 
-// One hash per band of kBandPx rows: the triangles that may touch it, in order. Empty where a
-// list holds a callback (drawn whole, never cached in part).
-std::vector<std::uint64_t> bandHashes(const std::vector<ImDrawList*>& lists, glm::ivec2 sizePx, float scaleY) {
-    const int bands = (sizePx.y + kBandPx - 1) / kBandPx;
-    std::vector<std::uint64_t> h(size_t(bands), mix(kFnvBasis, &sizePx, sizeof sizePx));
+// The frame's triangles of each group of lists, one group after the other, into `out`: each with
+// its hash and box, the ones that may touch each band of kBandPx rows, and one hash per band over
+// those, in order; `out.starts`: each group's first triangle. No band hashes where a list holds a
+// callback (drawn whole, never cached in part).
+void collectTriangles(std::initializer_list<const std::vector<ImDrawList*>*> groups, glm::ivec2 sizePx, ImVec2 scale,
+                      PanelTriangles& out) {
+    const size_t bands = size_t((sizePx.y + kBandPx - 1) / kBandPx);
+    out.triangles.clear();
+    out.starts.clear();
+    out.bands.resize(bands);
+    for (auto& band : out.bands) band.clear();
+    out.hashes.assign(bands, mix(kFnvBasis, &sizePx, sizeof sizePx));
     std::uint64_t command = 0;
-    const bool ok = forEachTriangle(
-        lists, scaleY,
-        [&](const ImDrawCmd& c) {
-            command = mix(mix(kFnvBasis, &c.ClipRect, sizeof c.ClipRect), &c.TextureId, sizeof c.TextureId);
-        },
-        [&](const ImDrawVert& a, const ImDrawVert& b, const ImDrawVert& v, glm::ivec2 rows) {
-            const std::uint64_t t = mix(mix(mix(command, &a, sizeof a), &b, sizeof b), &v, sizeof v);
-            const int first = std::max(0, rows.x / kBandPx), last = std::min(bands - 1, rows.y / kBandPx);
-            for (int i = first; i <= last; ++i) h[size_t(i)] = (h[size_t(i)] ^ t) * kFnvPrime;
-        });
-    if (!ok) h.clear();
-    return h;
+    auto add = [&](const ImDrawVert& a, const ImDrawVert& b, const ImDrawVert& v) {
+        const glm::ivec4 box = triangleBox(a, b, v, scale);
+        const std::uint64_t t = mix(mix(mix(command, &a, sizeof a), &b, sizeof b), &v, sizeof v);
+        const auto index = unsigned(out.triangles.size());
+        out.triangles.push_back({t, box});
+        const int first = std::max(0, box.y / kBandPx), last = std::min(int(bands) - 1, box.w / kBandPx);
+        for (int i = first; i <= last; ++i) {
+            out.hashes[size_t(i)] = (out.hashes[size_t(i)] ^ t) * kFnvPrime;
+            out.bands[size_t(i)].push_back(index);
+        }
+    };
+    auto newCommand = [&](const ImDrawCmd& c) {
+        command = mix(mix(kFnvBasis, &c.ClipRect, sizeof c.ClipRect), &c.TextureId, sizeof c.TextureId);
+    };
+    bool ok = true;
+    for (const std::vector<ImDrawList*>* lists : groups) {
+        out.starts.push_back(out.triangles.size());
+        ok = ok && forEachTriangle(*lists, newCommand, add);
+    }
+    if (!ok) out.hashes.clear();
 }
 
 // Renders some of the frame's draw lists (ImGui's renderer takes a whole ImDrawData).
@@ -328,60 +345,79 @@ void clearBand(unsigned texture, const glm::ivec4& rect) {
 
 }  // namespace
 
-// The whole panel column comes from the cache in one copy: background, edge line and the panel
-// window's lists. The status strip below the panel window is not in the cache: it is drawn
-// live, over the background the copy brings. A scissored clear of the column every frame cost
-// more than the copy (llvmpipe draws it as a quad). While the panel changes (an animation's
-// numbers, an orbit's camera), only the bands of rows whose triangles changed are drawn again
-// into the cache, each cleared, then drawn with every triangle that may touch it, the renderer's
-// scissor cut to the band: the same pixels as drawing the whole column, for a fraction of the
-// rasterizer's work (a number that changes is a few glyphs in one or two bands).
+// The whole panel column comes from the cache in one copy: background, edge line and the lists
+// of the column's windows (the panel, the status strip below it). A scissored clear of the column
+// every frame cost more than the copy (llvmpipe draws it as a quad). While the panel changes (an
+// animation's numbers, an orbit's camera), only the parts whose triangles changed are drawn again
+// into the cache: for each run of bands of rows whose hash changed, the columns those bands'
+// changed triangles may touch (old and new: between the triangles the two frames begin and end
+// with alike, in order); the rectangle is cleared, then drawn with every triangle that may touch
+// it, the renderer's scissor cut to it. The same pixels as drawing the whole column, for a fraction
+// of the rasterizer's work (a number that changes is a few glyphs in one or two bands).
 // Into a window, the column goes through a second copy of the cache, upside down (copyToWindow).
-void UiLayer::drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& lists, int widthPx) {
+// Each list is drawn with the projection it had when it was drawn straight into the frame (the
+// goldens' pixels): the panel's in the column's width, the other windows' in the frame's.
+void UiLayer::drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& panel,
+                              const std::vector<ImDrawList*>& others, int widthPx) {
     const glm::ivec2 size(widthPx, int(all->DisplaySize.y * all->FramebufferScale.y));
-    const float scaleY = all->FramebufferScale.y;
     GLint target = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
-    std::vector<std::uint64_t> bands = bandHashes(lists, size, scaleY);
+    std::vector<ImDrawList*> lists = panel;
+    lists.insert(lists.end(), others.begin(), others.end());
+    collectTriangles({&panel, &others}, size, all->FramebufferScale, current_);
     if (size != cacheSize_) {
         newTarget(cacheFbo_, cacheColor_, size, GL_RGBA8, GL_RGBA);
         cacheSize_ = size;
-        cacheBands_.clear();
+        cached_.hashes.clear();
     }
     glBindFramebuffer(GL_FRAMEBUFFER, cacheFbo_);
-    const ImVec2 displaySize(float(size.x) / all->FramebufferScale.x, all->DisplaySize.y);
-    std::vector<glm::ivec2> redrawn;  // the runs of rows drawn again, [first, last) bottom up
-    if (bands.empty() || cacheBands_.size() != bands.size()) {  // nothing cached (or a callback): the whole column
-        redrawn.push_back({0, size.y});
+    const ImVec2 columnSize(float(size.x) / all->FramebufferScale.x, all->DisplaySize.y);
+    // Both groups in the rectangle `limit` (all when null); they do not overlap (disjoint windows).
+    auto draw = [&](const int* limit, glm::ivec4 area) {
+        const PanelTriangles::Triangle* boxes = current_.triangles.data();  // the panel's, then the others'
+        renderLists(all, limit ? trianglesIn(panel, area, boxes) : panel, columnSize, limit);
+        renderLists(all, limit ? trianglesIn(others, area, boxes + current_.starts[1]) : others, all->DisplaySize,
+                    limit);
+    };
+    const std::vector<std::uint64_t>&bands = current_.hashes, &was = cached_.hashes;
+    std::vector<glm::ivec4> redrawn;  // the rectangles drawn again (x, y, width, height; rows bottom up)
+    if (bands.empty() || was.size() != bands.size()) {  // nothing cached (or a callback): the whole column
+        redrawn.push_back({0, 0, size.x, size.y});
         clearPanelBackground(size.x, size.y);
-        renderLists(all, lists, displaySize);
+        draw(nullptr, {});
         clearPanelEdge(size.x, size.y);  // over the panel window's own border
     } else {
         for (size_t b0 = 0; b0 < bands.size();) {
-            if (bands[b0] == cacheBands_[b0]) {
+            if (bands[b0] == was[b0]) {
                 ++b0;
                 continue;
             }
-            size_t b1 = b0 + 1;  // one run of changed bands: rows [top, bottom)
-            while (b1 < bands.size() && bands[b1] != cacheBands_[b1]) ++b1;
+            size_t b1 = b0;  // one run of changed bands: rows [top, bottom), columns [left, right)
+            int left = size.x, right = 0;
+            for (; b1 < bands.size() && bands[b1] != was[b1]; ++b1) {
+                const glm::ivec2 columns = changedColumns(cached_, current_, b1, size.x);
+                left = std::min(left, columns.x);
+                right = std::max(right, columns.y);
+            }
             const int top = int(b0) * kBandPx, bottom = std::min(size.y, int(b1) * kBandPx);
-            const glm::ivec4 rect(0, size.y - bottom, size.x, bottom - top);  // bottom up, as GL counts rows
-            clearBand(cacheColor_, rect);
-            renderLists(all, trianglesIn(lists, top, bottom, scaleY), displaySize, &rect.x);
-            clearTo(ImGuiCol_Border, {size.x - 1, rect.y, 1, rect.w});
-            redrawn.push_back({rect.y, rect.y + rect.w});
             b0 = b1;
+            if (left >= right) continue;  // nothing changed within the column
+            const glm::ivec4 rect(left, size.y - bottom, right - left, bottom - top);  // bottom up, as GL counts rows
+            clearBand(cacheColor_, rect);
+            draw(&rect.x, {left, top, right, bottom});
+            if (right == size.x) clearTo(ImGuiCol_Border, {size.x - 1, rect.y, 1, rect.w});
+            redrawn.push_back(rect);
         }
     }
-    cacheBands_ = std::move(bands);
+    std::swap(cached_, current_);
     glDisable(GL_SCISSOR_TEST);  // a blit is cut to the scissor box too
     if (target == 0) {
-        copyToWindow(size, redrawn);
+        copyToWindow(size, std::move(redrawn));
     } else {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, cacheFbo_);
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(target));
         glBlitFramebuffer(0, 0, size.x, size.y, 0, 0, size.x, size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-        flipStale_ = true;  // the rows redrawn now are not in the upside-down copy
+        flipStale_ = true;  // the parts redrawn now are not in the upside-down copy
     }
     glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
 }
@@ -390,31 +426,32 @@ void UiLayer::drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& l
 // in the window's own pixel format (BGRA): with both, Mesa's software renderer (llvmpipe), whose
 // window rows run top down in memory, copies the column as memory, where a copy from the cache
 // itself is a textured quad through its fragment pipeline (21 M instructions a frame at 1080p,
-// docs/speed.md). Only the rows redrawn this frame are copied into the upside-down copy. The
+// docs/speed.md). Only the rectangles redrawn this frame are copied into the upside-down copy. The
 // pixels are the cache's, byte for byte, on any driver: two nearest copies, flipped twice.
-void UiLayer::copyToWindow(glm::ivec2 size, std::vector<glm::ivec2> rows) {
+void UiLayer::copyToWindow(glm::ivec2 size, std::vector<glm::ivec4> rects) {
     if (size != flipSize_) {
         // An unsized GL_RGBA given as GL_BGRA bytes: Mesa stores it as BGRA, the window's format.
         newTarget(flipFbo_, flipColor_, size, GL_RGBA, GL_BGRA);
         flipSize_ = size;
         flipStale_ = true;
     }
-    if (flipStale_) rows.assign(1, {0, size.y});
+    if (flipStale_) rects.assign(1, {0, 0, size.x, size.y});
     glBindFramebuffer(GL_READ_FRAMEBUFFER, cacheFbo_);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, flipFbo_);
-    for (const glm::ivec2 r : rows)  // rows [r.x, r.y) of the cache are rows [h - r.y, h - r.x) here
-        glBlitFramebuffer(0, r.x, size.x, r.y, 0, size.y - r.x, size.x, size.y - r.y, GL_COLOR_BUFFER_BIT,
-                          GL_NEAREST);
+    for (const glm::ivec4 r : rects)  // rows [y, y + h) of the cache are rows [H - y - h, H - y) here
+        glBlitFramebuffer(r.x, r.y, r.x + r.z, r.y + r.w, r.x, size.y - r.y, r.x + r.z, size.y - r.y - r.w,
+                          GL_COLOR_BUFFER_BIT, GL_NEAREST);
     flipStale_ = false;
     glBindFramebuffer(GL_READ_FRAMEBUFFER, flipFbo_);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
     glBlitFramebuffer(0, size.y, size.x, 0, 0, 0, size.x, size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
-// The triangles of `lists` that may touch rows [top, bottom), in their order, copied into lists of
-// our own (vertices copied three a triangle; a new list before the index type overflows).
-std::vector<ImDrawList*> UiLayer::trianglesIn(const std::vector<ImDrawList*>& lists, int top, int bottom,
-                                              float scaleY) {
+// The triangles of `lists` that may touch `area` (columns [x, z), rows [y, w), top down), in their
+// order, copied into lists of our own (vertices copied three a triangle; a new list before the
+// index type overflows). `boxes`: the triangles' boxes, in the same order (collectTriangles).
+std::vector<ImDrawList*> UiLayer::trianglesIn(const std::vector<ImDrawList*>& lists, glm::ivec4 area,
+                                              const PanelTriangles::Triangle* boxes) {
     size_t used = 0;
     ImDrawList* out = nullptr;
     const ImDrawCmd* source = nullptr;  // the command `out`'s last command copies
@@ -429,9 +466,10 @@ std::vector<ImDrawList*> UiLayer::trianglesIn(const std::vector<ImDrawList*>& li
     };
     const ImDrawCmd* current = nullptr;
     forEachTriangle(
-        lists, scaleY, [&](const ImDrawCmd& c) { current = &c; },
-        [&](const ImDrawVert& a, const ImDrawVert& b, const ImDrawVert& v, glm::ivec2 rows) {
-            if (rows.y < top || rows.x >= bottom) return;
+        lists, [&](const ImDrawCmd& c) { current = &c; },
+        [&](const ImDrawVert& a, const ImDrawVert& b, const ImDrawVert& v) {
+            const glm::ivec4 box = (boxes++)->box;
+            if (box.w < area.y || box.y >= area.w || box.z < area.x || box.x >= area.z) return;
             if (!out || out->VtxBuffer.Size + 3 > int(std::numeric_limits<ImDrawIdx>::max())) next();
             if (source != current) {
                 ImDrawCmd c = *current;
@@ -452,13 +490,14 @@ std::vector<ImDrawList*> UiLayer::trianglesIn(const std::vector<ImDrawList*>& li
     return result;
 }
 
-void UiLayer::render(bool draw, const char* panel, int panelWidthPx) {
+void UiLayer::render(bool draw, std::initializer_list<const char*> column, int panelWidthPx) {
     ImGui::Render();
     if (!draw) return;
     ImDrawData* all = ImGui::GetDrawData();
-    ImGuiWindow* panelWindow = panel && panelWidthPx > 0 ? ImGui::FindWindowByName(panel) : nullptr;
-    if (!panelWindow || !panelWindow->WasActive) {
-        if (panel && panelWidthPx > 0) {
+    const bool hasColumn = column.size() > 0 && panelWidthPx > 0;
+    ImGuiWindow* panel = hasColumn ? ImGui::FindWindowByName(*column.begin()) : nullptr;
+    if (!panel || !panel->WasActive) {
+        if (hasColumn) {
             const int heightPx = int(all->DisplaySize.y * all->FramebufferScale.y);
             clearPanelBackground(panelWidthPx, heightPx);
             clearPanelEdge(panelWidthPx, heightPx);
@@ -466,18 +505,25 @@ void UiLayer::render(bool draw, const char* panel, int panelWidthPx) {
         MsImGui_ImplOpenGL3_RenderDrawData(all);
         return;
     }
-    // The panel's lists (it and its child windows) are contiguous in the draw data,
-    // above the background list and below popups, tooltips and the foreground list.
-    std::vector<ImDrawList*> before, inPanel, after;
+    std::vector<ImGuiWindow*> roots;  // the column's windows that were drawn, the panel first
+    for (const char* name : column)
+        if (ImGuiWindow* w = ImGui::FindWindowByName(name); w && w->WasActive) roots.push_back(w);
+    // The column's lists (its windows and their child windows) are drawn first, into and from the
+    // cache; the lists before them in the draw data (the background list: the overlay, the labels)
+    // and after them (other windows, popups, tooltips, the foreground list) over it, in their order.
+    std::vector<ImDrawList*> before, inPanel, inOthers, after;
     for (int i = 0; i < all->CmdListsCount; ++i) {
         ImDrawList* l = all->CmdLists[i];
-        bool mine = false;
+        ImGuiWindow* root = nullptr;
         for (ImGuiWindow* w : GImGui->Windows)
-            if (w->DrawList == l && w->RootWindow == panelWindow) mine = true;
-        (mine ? inPanel : inPanel.empty() ? before : after).push_back(l);
+            if (w->DrawList == l && std::find(roots.begin(), roots.end(), w->RootWindow) != roots.end())
+                root = w->RootWindow;
+        if (root)
+            (root == panel ? inPanel : inOthers).push_back(l);
+        else
+            (inPanel.empty() && inOthers.empty() ? before : after).push_back(l);
     }
-    // The column first: the status strip below the panel window (in `before`) is drawn over it.
-    drawPanelCached(all, inPanel, panelWidthPx);
+    drawPanelCached(all, inPanel, inOthers, panelWidthPx);
     renderLists(all, before, all->DisplaySize);
     renderLists(all, after, all->DisplaySize);
 }

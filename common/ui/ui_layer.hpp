@@ -5,6 +5,7 @@
 
 #include <glm/glm.hpp>
 #include <cstdint>
+#include <initializer_list>
 #include <memory>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "core/theme.hpp"
 #include "gl/gizmos.hpp"
 #include "ui/imgui_compat.hpp"
+#include "ui/panel_cache.hpp"
 
 struct ImDrawData;
 struct ImDrawList;
@@ -41,10 +43,11 @@ public:
     // Draws 3D labels projected by the gizmos, clipped to their viewport.
     void drawLabels(const std::vector<gl::ScreenLabel>& labels);
     // Builds the draw data; when `draw` is false it is discarded (settling frames).
-    // The window named `panel` (with its child windows), `panelWidthPx` wide on the
-    // left, is drawn from a cache that is redrawn only when its contents change; the
-    // whole column, its background and right edge line included, is the UI's to draw.
-    void render(bool draw, const char* panel = nullptr, int panelWidthPx = 0);
+    // The column `panelWidthPx` wide on the left holds the windows named in `column` (the panel
+    // first, then any other, such as a status strip below it; each with its child windows): it is
+    // drawn from a cache whose parts are redrawn only where their contents change; the whole
+    // column, its background and right edge line included, is the UI's to draw.
+    void render(bool draw, std::initializer_list<const char*> column = {}, int panelWidthPx = 0);
     // The UI's scale in ImGui's units (the content scale that the framebuffer does not already apply).
     float scale() const { return scale_; }
     // Ctrl+= / Ctrl+-, full screen, lecture mode: the style and the fonts built again for `scale`
@@ -58,17 +61,20 @@ public:
 
 private:
     void buildForScale(float scale);
-    void drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& lists, int widthPx);
-    void copyToWindow(glm::ivec2 size, std::vector<glm::ivec2> rows);
-    std::vector<ImDrawList*> trianglesIn(const std::vector<ImDrawList*>& lists, int top, int bottom, float scaleY);
+    void drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& panel, const std::vector<ImDrawList*>& others,
+                         int widthPx);
+    void copyToWindow(glm::ivec2 size, std::vector<glm::ivec4> rects);
+    std::vector<ImDrawList*> trianglesIn(const std::vector<ImDrawList*>& lists, glm::ivec4 area,
+                                         const PanelTriangles::Triangle* boxes);
 
     bool windowed_;
     compat::ShortcutKeys keys_;  // before ImGui's GLFW backend, which chains to its key callback
-    // The panel cache: an offscreen copy of the panel column, its bands of rows redrawn where
-    // their triangles change; a hash per band of what it holds (empty: nothing cached).
+    // The panel cache: an offscreen copy of the panel column, redrawn in parts where its triangles
+    // change. `cached_` is what it was drawn with (no band hashes: nothing cached), `current_` the
+    // frame's, compared with it (their storage reused frame to frame).
     unsigned cacheFbo_ = 0, cacheColor_ = 0;  // a framebuffer object and its GL_RGBA8 texture
     glm::ivec2 cacheSize_{0};
-    std::vector<std::uint64_t> cacheBands_;
+    PanelTriangles cached_, current_;
     // The cache upside down in the window's pixel format, for a window (copyToWindow); stale when
     // the cache was redrawn for a framebuffer object (an offscreen frame) without it.
     unsigned flipFbo_ = 0, flipColor_ = 0;
