@@ -362,8 +362,6 @@ void UiLayer::drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& p
     const glm::ivec2 size(widthPx, int(all->DisplaySize.y * all->FramebufferScale.y));
     GLint target = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
-    std::vector<ImDrawList*> lists = panel;
-    lists.insert(lists.end(), others.begin(), others.end());
     collectTriangles({&panel, &others}, size, all->FramebufferScale, current_);
     if (size != cacheSize_) {
         newTarget(cacheFbo_, cacheColor_, size, GL_RGBA8, GL_RGBA);
@@ -505,9 +503,9 @@ void UiLayer::render(bool draw, std::initializer_list<const char*> column, int p
         MsImGui_ImplOpenGL3_RenderDrawData(all);
         return;
     }
-    std::vector<ImGuiWindow*> roots;  // the column's windows that were drawn, the panel first
-    for (const char* name : column)
-        if (ImGuiWindow* w = ImGui::FindWindowByName(name); w && w->WasActive) roots.push_back(w);
+    std::vector<ImGuiWindow*> roots{panel};  // the column's windows that were drawn, the panel first
+    for (auto name = column.begin() + 1; name != column.end(); ++name)
+        if (ImGuiWindow* w = ImGui::FindWindowByName(*name); w && w->WasActive) roots.push_back(w);
     // The column's lists (its windows and their child windows) are drawn first, into and from the
     // cache; the lists before them in the draw data (the background list: the overlay, the labels)
     // and after them (other windows, popups, tooltips, the foreground list) over it, in their order.
