@@ -4,19 +4,52 @@
 
 namespace ms::ui {
 
+namespace {
+// The largest middle (old triangles × new ones) compared triangle by triangle; past it, every
+// triangle of the middle counts as changed (what the columns were before the comparison).
+constexpr size_t kMaxCells = 1 << 14;
+}  // namespace
+
+// Past the common beginning and end, the two middles are compared as sequences: the longest run of
+// triangles both hold in the same order (a longest common subsequence, by dynamic programming) is
+// kept in place, and only the others, old and new, may change a pixel. A pixel that none of those
+// touches is touched, in both frames, by the same kept triangles in the same order: it is the same.
 glm::ivec2 changedColumns(const PanelTriangles& before, const PanelTriangles& now, size_t band, int width) {
     const std::vector<unsigned>&o = before.bands[band], &n = now.bands[band];
     auto same = [&](size_t i, size_t j) { return before.triangles[o[i]].hash == now.triangles[n[j]].hash; };
     size_t start = 0, endO = o.size(), endN = n.size();
     while (start < endO && start < endN && same(start, start)) ++start;
     while (endO > start && endN > start && same(endO - 1, endN - 1)) --endO, --endN;
+    const size_t rows = endO - start, cols = endN - start;
+    std::vector<bool> keptO(rows, false), keptN(cols, false);
+    if (rows > 0 && cols > 0 && rows * cols <= kMaxCells) {
+        // length[i][j]: the longest common subsequence of old [start + i, endO) and new [start + j, endN).
+        thread_local std::vector<unsigned short> length;  // kept from call to call: no allocation a frame
+        length.assign((rows + 1) * (cols + 1), 0);
+        auto at = [&](size_t i, size_t j) -> unsigned short& { return length[i * (cols + 1) + j]; };
+        for (size_t i = rows; i-- > 0;)
+            for (size_t j = cols; j-- > 0;)
+                at(i, j) = same(start + i, start + j) ? at(i + 1, j + 1) + 1 : std::max(at(i + 1, j), at(i, j + 1));
+        for (size_t i = 0, j = 0; i < rows && j < cols;) {
+            if (same(start + i, start + j)) {
+                keptO[i++] = true;
+                keptN[j++] = true;
+            } else if (at(i + 1, j) >= at(i, j + 1)) {
+                ++i;
+            } else {
+                ++j;
+            }
+        }
+    }
     int left = width, right = 0;
     auto cover = [&](const PanelTriangles::Triangle& t) {
         left = std::min(left, t.box.x);
         right = std::max(right, t.box.z + 1);
     };
-    for (size_t i = start; i < endO; ++i) cover(before.triangles[o[i]]);
-    for (size_t j = start; j < endN; ++j) cover(now.triangles[n[j]]);
+    for (size_t i = 0; i < rows; ++i)
+        if (!keptO[i]) cover(before.triangles[o[start + i]]);
+    for (size_t j = 0; j < cols; ++j)
+        if (!keptN[j]) cover(now.triangles[n[start + j]]);
     return {std::max(0, left), std::min(width, right)};
 }
 

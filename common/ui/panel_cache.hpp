@@ -23,10 +23,11 @@ struct PanelTriangles {
 };
 
 // The columns [x, y) of band `band` whose pixels may differ between the frame drawn with `before`
-// and the one drawn with `now`: those that the triangles between the band's two lists' common
-// beginning and their common end may touch (the old ones and the new ones). Every other pixel of
-// the band is drawn by the same triangles in the same order, so it is the same. Clamped to
-// [0, width); empty (x >= y) where no triangle in between touches the column.
+// and the one drawn with `now`: those that the triangles not kept in place may touch (the old ones
+// and the new ones). Kept: those both lists hold in the same order, in their longest common run
+// (beginning, end and middle alike). Every other pixel of the band is drawn by the same triangles
+// in the same order, so it is the same. Clamped to [0, width); empty (x >= y) where no changed
+// triangle touches the column.
 glm::ivec2 changedColumns(const PanelTriangles& before, const PanelTriangles& now, size_t band, int width);
 
 }  // namespace ms::ui

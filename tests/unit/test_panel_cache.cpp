@@ -57,6 +57,18 @@ TEST(PanelCache, OnlyTheTrianglesBetweenTheCommonBeginningAndEndCount) {
     EXPECT_EQ(c, glm::ivec2(100, 152));
 }
 
+TEST(PanelCache, TrianglesKeptInPlaceBetweenChangedOnesDoNotCount) {
+    // A value's first digits (20-30, 40-50) are drawn between the grab and its last digit, and stay:
+    // only the grab (100-110, then 104-114) and the last digit (140-150, then 140-151) changed.
+    const T first{11, 20, 30}, second{12, 40, 50};
+    const glm::ivec2 c = changedColumns(band({frame, grabA, first, second, digitA, label}),
+                                        band({frame, grabB, first, second, digitB, label}), 0, kWidth);
+    EXPECT_EQ(c, glm::ivec2(100, 152));
+    // The same digits, one of them now missing: its columns count, the kept ones still do not.
+    EXPECT_EQ(changedColumns(band({grabA, first, second, digitA}), band({grabA, second, digitA}), 0, kWidth),
+              glm::ivec2(20, 31));
+}
+
 TEST(PanelCache, AnInsertedOrARemovedTriangleChangesItsColumns) {
     EXPECT_EQ(changedColumns(band({frame, label}), band({frame, other, label}), 0, kWidth), glm::ivec2(200, 221));
     EXPECT_EQ(changedColumns(band({frame, other, label}), band({frame, label}), 0, kWidth), glm::ivec2(200, 221));
@@ -66,17 +78,36 @@ TEST(PanelCache, AnInsertedOrARemovedTriangleChangesItsColumns) {
     EXPECT_EQ(changedColumns(band({}), band({other}), 0, kWidth), glm::ivec2(200, 221));
 }
 
-TEST(PanelCache, TheSameTrianglesInAnotherOrderChangeTheirColumns) {
-    // Blended, B over A is not A over B: both are drawn again where they may overlap.
-    const glm::ivec2 c =
-        changedColumns(band({frame, grabA, other, label}), band({frame, other, grabA, label}), 0, kWidth);
-    EXPECT_EQ(c, glm::ivec2(100, 221));
+TEST(PanelCache, TheSameTrianglesInAnotherOrderChangeWhereTheyOverlap) {
+    // Blended, B over A is not A over B where both touch a pixel (columns 140 to 150 here). One of
+    // the two stays in place, the other is drawn again, old place and new: either covers the overlap.
+    const T a{13, 100, 150}, b{14, 140, 200};
+    const glm::ivec2 c = changedColumns(band({frame, a, b, label}), band({frame, b, a, label}), 0, kWidth);
+    EXPECT_TRUE(c == glm::ivec2(100, 151) || c == glm::ivec2(140, 201)) << c.x << " to " << c.y;
 }
 
 TEST(PanelCache, ARepeatedTriangleIsMatchedInOrder) {
     // Two alike digits ("11"), one triangle between them removed: only its columns change.
     const T one{8, 400, 409};
     EXPECT_EQ(changedColumns(band({one, other, one}), band({one, one}), 0, kWidth), glm::ivec2(200, 221));
+}
+
+TEST(PanelCache, AMiddleTooLongToCompareStillCoversWhatChanged) {
+    // 300 triangles, each one column wide, the first and the last replaced: too many pairs to compare
+    // one by one, so more columns may count, never fewer than the two changed ones.
+    PanelTriangles before, now;
+    for (PanelTriangles* p : {&before, &now}) {
+        p->bands.resize(1);
+        p->hashes.assign(1, 0);
+        for (int i = 0; i < 300; ++i) {
+            const bool replaced = p == &now && (i == 0 || i == 299);
+            p->bands[0].push_back(unsigned(p->triangles.size()));
+            p->triangles.push_back({std::uint64_t(replaced ? 5000 + i : 1000 + i), glm::ivec4(i, 0, i, 15)});
+        }
+    }
+    const glm::ivec2 c = changedColumns(before, now, 0, kWidth);
+    EXPECT_LE(c.x, 0);
+    EXPECT_GE(c.y, 300);
 }
 
 TEST(PanelCache, ColumnsAreClampedToTheColumn) {
