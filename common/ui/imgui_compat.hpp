@@ -5,9 +5,9 @@
 //   - draw lists: ImDrawData::CmdLists is a borrowed ImDrawList** before 1.89.8,
 //     an owned ImVector<ImDrawList*> from 1.89.8 on;
 //   - keyboard: 1.87 added an input event queue (io.AddKeyEvent, AddMousePosEvent...,
-//     fed by ImGui's GLFW backend) and named keys (ImGuiKey_PageDown); before it,
-//     a key pressed and released inside one frame is lost, so a GLFW key callback
-//     of ours queues the presses;
+//     fed by ImGui's GLFW backend); before it, a key pressed and released inside one
+//     frame is lost. On both, a GLFW key callback of ours queues the shortcuts' presses
+//     with Ctrl as it was at the press (ImGui's queue gives the frame's Ctrl);
 //   - fonts: 1.89.8 added ImFontConfig::RasterizerDensity, which rasterises a font
 //     for a HiDPI framebuffer at its logical size; before it, the font is loaded
 //     at the framebuffer's size and drawn scaled by io.FontGlobalScale.
@@ -42,8 +42,8 @@ struct Shortcut {
 };
 
 // The application's keyboard shortcuts (GLFW key codes), pressed or auto-repeated since the
-// previous frame, in order. Construct it before ImGui's GLFW backend is initialised: where
-// ImGui has no event queue it installs the GLFW key callback that ImGui's backend chains to.
+// previous frame, in order, each with Ctrl as it was at its press. Construct it before ImGui's
+// GLFW backend is initialised: it installs the GLFW key callback that ImGui's backend chains to.
 class ShortcutKeys {
 public:
     explicit ShortcutKeys(GLFWwindow* window);  // null offscreen: no keys
@@ -57,7 +57,7 @@ public:
 private:
     static void onKey(GLFWwindow* w, int key, int scancode, int action, int mods);
     GLFWwindow* window_;
-    std::vector<Shortcut> queued_;  // used only where ImGui lacks an input event queue
+    std::vector<Shortcut> queued_;  // the presses since the last take(), from GLFW's key callback
 };
 
 }  // namespace ms::ui::compat

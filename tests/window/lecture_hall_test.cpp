@@ -20,8 +20,12 @@
 #include <set>
 #include <thread>
 
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
 #include "image/image.hpp"
 #include "process.hpp"
+#include "ui/imgui_compat.hpp"
 
 namespace fs = std::filesystem;
 
@@ -358,6 +362,39 @@ TEST(LectureHall, ChapterSwitchKeepsFullScreenAndLanguage) {
     EXPECT_EQ(g.h, 1080);
     EXPECT_NE(xdotool({"getwindowname", next}).find("Calcul d'illumination"), std::string::npos)
         << "not in French: " << xdotool({"getwindowname", next});
+}
+
+// A shortcut keeps Ctrl as it was at its press. On a slow frame, Ctrl+PageDown's press and Ctrl's
+// release (let go first) are read in one frame: ImGui's own Ctrl (1.87 on) is then already up,
+// and the chapter switch was a preset step (Debian 13). Here GLFW's events themselves, in that
+// order, into the app's key queue (a window of its own, never shown).
+TEST(LectureHall, AShortcutKeepsCtrlAsItWasAtItsPress) {
+    NEED_X();
+    ASSERT_EQ(glfwInit(), GLFW_TRUE);
+    glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+    glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+    GLFWwindow* window = glfwCreateWindow(64, 64, "keys", nullptr, nullptr);
+    ASSERT_NE(window, nullptr);
+    {
+        ms::ui::compat::ShortcutKeys keys(window);
+        GLFWkeyfun queue = glfwSetKeyCallback(window, nullptr);  // the queue's callback, put back
+        glfwSetKeyCallback(window, queue);
+        ASSERT_NE(queue, nullptr);
+        queue(window, GLFW_KEY_LEFT_CONTROL, 37, GLFW_PRESS, 0);
+        queue(window, GLFW_KEY_PAGE_DOWN, 117, GLFW_PRESS, GLFW_MOD_CONTROL);
+        queue(window, GLFW_KEY_LEFT_CONTROL, 37, GLFW_RELEASE, GLFW_MOD_CONTROL);
+        queue(window, GLFW_KEY_PAGE_DOWN, 117, GLFW_RELEASE, 0);
+        queue(window, GLFW_KEY_PAGE_UP, 112, GLFW_PRESS, 0);  // then a plain PageUp
+        const auto pressed = keys.take({GLFW_KEY_PAGE_DOWN, GLFW_KEY_PAGE_UP});
+        ASSERT_EQ(pressed.size(), 2u);
+        EXPECT_EQ(pressed[0].key, GLFW_KEY_PAGE_DOWN);
+        EXPECT_TRUE(pressed[0].ctrl) << "Ctrl+PageDown read without its Ctrl";
+        EXPECT_EQ(pressed[1].key, GLFW_KEY_PAGE_UP);
+        EXPECT_FALSE(pressed[1].ctrl);
+        EXPECT_TRUE(keys.take({GLFW_KEY_PAGE_DOWN, GLFW_KEY_PAGE_UP}).empty()) << "a press taken twice";
+    }
+    glfwDestroyWindow(window);
+    glfwTerminate();
 }
 
 // F3 cycles the theme (dark, light, contrast); the chapter switch keeps it; F12's PNG records it.
