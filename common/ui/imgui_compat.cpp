@@ -8,7 +8,6 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
-
 // 1.89.8: ImDrawData::CmdLists becomes an owned ImVector; ImFontConfig::RasterizerDensity.
 #define MS_IMGUI_OWNS_CMD_LISTS (IMGUI_VERSION_NUM >= 18980)
 #define MS_IMGUI_HAS_RASTERIZER_DENSITY (IMGUI_VERSION_NUM >= 18980)
