@@ -25,6 +25,7 @@ add_executable(unit_tests
   unit/test_theme.cpp
   unit/test_label_layout.cpp
   unit/test_panel_cache.cpp
+  unit/test_frame_readout.cpp
   unit/test_ui_scale.cpp
   unit/test_recorder.cpp
   unit/test_record.cpp

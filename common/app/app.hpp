@@ -17,6 +17,7 @@
 #include "app/chapters.hpp"
 #include "app/demo.hpp"
 #include "app/exercise_hook.hpp"
+#include "app/frame_readout.hpp"
 #include "app/options.hpp"
 #include "app/params.hpp"
 #include "app/recorder.hpp"
@@ -229,10 +230,7 @@ private:
     std::string tourDir_;
     float panelWidth_ = 0.0f;
     double lastFrameMs_ = 0.0;
-    // The status line's frame time: the mean over kReadoutMs, updated at that pace (window_loop.cpp).
-    static constexpr double kReadoutMs = 500.0;
-    double shownFrameMs_ = 0.0, readoutMs_ = 0.0;
-    int readoutFrames_ = 0;
+    FrameReadout frameReadout_;  // the status line's frame time (window_loop.cpp)
     std::string lastShot_;  // the last F12 screenshot, shown in the status strip
     bool dragging_ = false;
     glm::vec2 pressPos_{0.0f};

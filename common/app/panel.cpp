@@ -30,10 +30,10 @@ void App::drawPanel() {
     std::vector<std::string> status;
     if (fixedClock_)
         status.push_back(format(_("t = {1} s (fixed clock) · frame time hidden"), {ui::num(float(clock_))}));
-    else
-        status.push_back(format(
-            _("{1} ms / frame · {2} FPS"),
-            {ui::num(float(shownFrameMs_)), ui::num(shownFrameMs_ > 0 ? float(1000.0 / shownFrameMs_) : 0.0f, 0)}));
+    else if (const double ms = frameReadout_.shownMs(); ms > 0.0)
+        status.push_back(format(_("{1} ms / frame · {2} FPS"), {ui::num(float(ms)), ui::num(float(1000.0 / ms), 0)}));
+    else  // the first frame: no frame time yet
+        status.push_back(format(_("{1} ms / frame · {2} FPS"), {"–", "–"}));
     status.push_back(_(
         "PgUp/PgDn presets · Home reset · F12 screenshot"));  // same text on every backend: goldens compare across them
     if (!lastShot_.empty()) status.push_back(format(_("screenshot: {1}"), {lastShot_}));

@@ -79,18 +79,9 @@ int App::runWindow(const std::string& shot) {
         const auto now = Clock::now();
         lastFrameMs_ = std::chrono::duration<double, std::milli>(now - last).count();
         last = now;
-        if (!waited) {
-            // The frame time shown: the mean of the frames of the last half second, written again
-            // twice a second (a number that changes every frame cannot be read, and the status
-            // line would be drawn again every frame: ui_layer.cpp's cache).
-            readoutFrames_ += 1;
-            readoutMs_ += lastFrameMs_;
-            if (shownFrameMs_ == 0.0 || readoutMs_ >= kReadoutMs) {
-                shownFrameMs_ = readoutMs_ / readoutFrames_;
-                readoutFrames_ = 0;
-                readoutMs_ = 0.0;
-            }
-        }
+        // The frame time shown (app/frame_readout.hpp): before the first frame, the interval is the
+        // loop's start; after a wait, the time asleep.
+        frameReadout_.frame(lastFrameMs_, framesDrawn > 0 && !waited);
         // After a wait the clock moves by one frame, not by the time spent asleep. A recording
         // keeps the live clock: the clip is real time, so it plays at the speed of the lecture.
         const float dt = fixedClock_ || waited ? kFixedStep : float(std::min(lastFrameMs_ / 1000.0, 0.1));
