@@ -21,35 +21,36 @@ glm::ivec2 changedColumns(const PanelTriangles& before, const PanelTriangles& no
     while (start < endO && start < endN && same(start, start)) ++start;
     while (endO > start && endN > start && same(endO - 1, endN - 1)) --endO, --endN;
     const size_t rows = endO - start, cols = endN - start;
-    std::vector<bool> keptO(rows, false), keptN(cols, false);
-    if (rows > 0 && cols > 0 && rows * cols <= kMaxCells) {
-        // length[i][j]: the longest common subsequence of old [start + i, endO) and new [start + j, endN).
-        thread_local std::vector<unsigned short> length;  // kept from call to call: no allocation a frame
-        length.assign((rows + 1) * (cols + 1), 0);
-        auto at = [&](size_t i, size_t j) -> unsigned short& { return length[i * (cols + 1) + j]; };
-        for (size_t i = rows; i-- > 0;)
-            for (size_t j = cols; j-- > 0;)
-                at(i, j) = same(start + i, start + j) ? at(i + 1, j + 1) + 1 : std::max(at(i + 1, j), at(i, j + 1));
-        for (size_t i = 0, j = 0; i < rows && j < cols;) {
-            if (same(start + i, start + j)) {
-                keptO[i++] = true;
-                keptN[j++] = true;
-            } else if (at(i + 1, j) >= at(i, j + 1)) {
-                ++i;
-            } else {
-                ++j;
-            }
-        }
-    }
     int left = width, right = 0;
     auto cover = [&](const PanelTriangles::Triangle& t) {
         left = std::min(left, t.box.x);
         right = std::max(right, t.box.z + 1);
     };
-    for (size_t i = 0; i < rows; ++i)
-        if (!keptO[i]) cover(before.triangles[o[start + i]]);
-    for (size_t j = 0; j < cols; ++j)
-        if (!keptN[j]) cover(now.triangles[n[start + j]]);
+    auto coverOld = [&](size_t i) { cover(before.triangles[o[start + i]]); };
+    auto coverNew = [&](size_t j) { cover(now.triangles[n[start + j]]); };
+    size_t i = 0, j = 0;  // the old and the new triangles of the middle passed so far
+    if (rows > 0 && cols > 0 && rows * cols <= kMaxCells) {
+        // length[r][c]: the longest common subsequence of old [start + r, endO) and new [start + c, endN).
+        thread_local std::vector<unsigned short> length;  // kept from call to call: no allocation a frame
+        length.assign((rows + 1) * (cols + 1), 0);
+        auto at = [&](size_t r, size_t c) -> unsigned short& { return length[r * (cols + 1) + c]; };
+        for (size_t r = rows; r-- > 0;)
+            for (size_t c = cols; c-- > 0;)
+                at(r, c) = same(start + r, start + c) ? at(r + 1, c + 1) + 1 : std::max(at(r + 1, c), at(r, c + 1));
+        // Along one longest common subsequence: a pair alike is kept, a triangle passed over changed.
+        while (i < rows && j < cols) {
+            if (same(start + i, start + j)) {
+                ++i;
+                ++j;
+            } else if (at(i + 1, j) >= at(i, j + 1)) {
+                coverOld(i++);
+            } else {
+                coverNew(j++);
+            }
+        }
+    }
+    for (; i < rows; ++i) coverOld(i);  // the rest (all of a middle too long to compare)
+    for (; j < cols; ++j) coverNew(j);
     return {std::max(0, left), std::min(width, right)};
 }
 

@@ -350,10 +350,11 @@ void clearBand(unsigned texture, const glm::ivec4& rect) {
 // every frame cost more than the copy (llvmpipe draws it as a quad). While the panel changes (an
 // animation's numbers, an orbit's camera), only the parts whose triangles changed are drawn again
 // into the cache: for each run of bands of rows whose hash changed, the columns those bands'
-// changed triangles may touch (old and new: those not in the longest run of triangles both frames
-// hold in the same order, ui/panel_cache.hpp); the rectangle is cleared, then drawn with every triangle that may touch
-// it, the renderer's scissor cut to it. The same pixels as drawing the whole column, for a fraction
-// of the rasterizer's work (a number that changes is a few glyphs in one or two bands).
+// changed triangles may touch (old and new: those not in the longest run of triangles both
+// frames hold in the same order, ui/panel_cache.hpp); the rectangle is cleared, then drawn with
+// every triangle that may touch it, the renderer's scissor cut to it. The same pixels as drawing
+// the whole column, for a fraction of the rasterizer's work (a number that changes is a few glyphs
+// in one or two bands).
 // Into a window, the column goes through a second copy of the cache, upside down (copyToWindow).
 // Each list is drawn with the projection it had when it was drawn straight into the frame (the
 // goldens' pixels): the panel's in the column's width, the other windows' in the frame's.
