@@ -29,7 +29,7 @@ void App::drawExerciseDifference(glm::ivec2 fb) {
         glViewport(0, 0, fb.x, fb.y);
         const glm::vec3 bg = theme::get(theme_).sceneBg;
         glClearColor(bg.r, bg.g, bg.b, 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
         gl::resetState();  // the same state as a plain frame's render
         glViewport(vp.x, vp.y, vp.z, vp.w);
         demo_->render(frame_);
@@ -89,7 +89,7 @@ void App::frameStep(float dt, bool draw) {
         glViewport(0, 0, fb.x, fb.y);
         glDisable(GL_SCISSOR_TEST);
         glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
         ui_->render(false);
         return;
     }
@@ -102,7 +102,9 @@ void App::frameStep(float dt, bool draw) {
     glDisable(GL_SCISSOR_TEST);
     const glm::vec3 bg = theme::get(theme_).sceneBg;  // the theme's; the panel's column is the UI's
     glClearColor(bg.r, bg.g, bg.b, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    // The stencil too, though nothing uses it: the depth is packed with it (24 + 8 bits), and a
+    // depth cleared alone is a read, mask and write of every pixel, where both are one fill.
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     // The panel's column (background, edge line, the panel) is the UI layer's: ui_->render below.
     if (draw && exercise_ && exercise_->view() == ExerciseHook::View::Difference) {
         drawExerciseDifference(fb);

@@ -181,7 +181,7 @@ void Session::draw() {
     glDisable(GL_SCISSOR_TEST);
     const glm::vec3 bg = gizmos_->theme().sceneBg;
     glClearColor(bg.r, bg.g, bg.b, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     gl::resetState();
     glViewport(frame_.viewport.x, frame_.viewport.y, frame_.viewport.z, frame_.viewport.w);
     demo_->render(frame_);

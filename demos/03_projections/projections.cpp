@@ -163,7 +163,7 @@ void Projections::render(const Frame& frame) {
     // ---- Image view: the scene through M, on the theme's inset background ----
     const theme::Theme& theme = gizmos().theme();
     glClearColor(theme.insetBg.r, theme.insetBg.g, theme.insetBg.b, 1.0f);
-    gl::clearViewport(imageVp, GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl::clearViewport(imageVp, GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     drawImageOverlay(outside, image);
     if (!m.image.ok()) return;
     glViewport(imageVp.x, imageVp.y, imageVp.z, imageVp.w);

@@ -332,7 +332,7 @@ private:
         drawProbeArrows(gizmos(), probe_);
         drawProbeCourseTerms(gizmos(), probe_, std::span(lights_).first(size_t(lightCount_)));
         const Pane pane = paneOf(f, probe_.panel);
-        gl::clearViewport(pane.viewport, GL_DEPTH_BUFFER_BIT);
+        gl::clearViewport(pane.viewport, GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
         gizmos().flush(f.view, pane.proj, pane.viewport, f.framebuffer);
     }
 

@@ -35,7 +35,7 @@ public:
         glScissor(pixel_.x, pixel_.y, 1, 1);
         const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
         for (int a = 0; a < 3; ++a) glClearBufferfv(GL_COLOR, a, zero);
-        glClear(GL_DEPTH_BUFFER_BIT);
+        glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     }
 
     // Reads the pixel back and rebinds the framebuffer that was bound before begin().

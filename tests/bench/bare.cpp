@@ -278,7 +278,7 @@ void Sketch::draw(const glm::mat4& view, const glm::mat4& proj) {
 
 void clear() {
     glClearColor(0.11f, 0.12f, 0.14f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
 }
 
 int run(const char* name, const Args& args, const std::function<void()>& drawFrame) {

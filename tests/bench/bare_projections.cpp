@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
         glEnable(GL_SCISSOR_TEST);
         glScissor(imageVp.x, imageVp.y, imageVp.z, imageVp.w);
         glClearColor(0.16f, 0.17f, 0.2f, 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
         glDisable(GL_SCISSOR_TEST);
         glViewport(imageVp.x, imageVp.y, imageVp.z, imageVp.w);
         drawScene(image * eyeFromWorld);

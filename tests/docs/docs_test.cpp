@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <functional>
 #include <map>
 #include <regex>
 #include <set>
@@ -281,21 +282,27 @@ size_t codePoints(const std::string& line) {
     return n;
 }
 
-std::vector<std::string> linesOver(const fs::path& root, size_t limit) {
-    std::vector<std::string> over;
+// "path:line" of every line of every C++ and GLSL file for which `wanted(path, line)` is true.
+std::vector<std::string> codeLines(const fs::path& root,
+                                   const std::function<bool(const fs::path&, const std::string&)>& wanted) {
+    std::vector<std::string> found;
     const std::set<std::string> code = {".cpp", ".hpp", ".h", ".glsl"};
     for (const char* dir : {"common", "demos", "exercises", "chooser", "shaders", "tests", "tools"}) {
         if (!fs::is_directory(root / dir)) continue;
         for (const auto& e : fs::recursive_directory_iterator(root / dir)) {
             if (!e.is_regular_file() || !code.count(e.path().extension().string())) continue;
+            const fs::path relative = fs::relative(e.path(), root);
             std::ifstream in(e.path());
             std::string line;
             for (int n = 1; std::getline(in, line); ++n)
-                if (codePoints(line) > limit)
-                    over.push_back(fs::relative(e.path(), root).string() + ":" + std::to_string(n));
+                if (wanted(relative, line)) found.push_back(relative.string() + ":" + std::to_string(n));
         }
     }
-    return over;
+    return found;
+}
+
+std::vector<std::string> linesOver(const fs::path& root, size_t limit) {
+    return codeLines(root, [&](const fs::path&, const std::string& line) { return codePoints(line) > limit; });
 }
 
 }  // namespace
@@ -305,6 +312,22 @@ TEST(CodeStyle, EveryLineIsAtMost120Characters) {
     std::string list;
     for (const std::string& where : over) list += "\n  " + where;
     EXPECT_TRUE(over.empty()) << over.size() << " lines over 120 characters (.clang-format's ColumnLimit):" << list;
+}
+
+// Every clear of a depth buffer clears its stencil too, though nothing uses the stencil: the
+// depth buffers are 24-bit depth packed with 8 bits of stencil, and a depth cleared alone is a
+// read, a mask and a write of every pixel that keeps the stencil, where both are one plain fill
+// (on llvmpipe, a tenth of a full-screen frame's CPU time: docs/speed.md).
+TEST(CodeStyle, EveryDepthClearClearsTheStencilToo) {
+    const std::vector<std::string> partial = codeLines(sourceRoot(), [](const fs::path& file, const std::string& line) {
+        const size_t code = line.find_first_not_of(" \t");
+        return file.filename() != "docs_test.cpp" && code != std::string::npos && line.compare(code, 2, "//") != 0 &&
+               line.find("lear") != std::string::npos && line.find("GL_DEPTH_BUFFER_BIT") != std::string::npos &&
+               line.find("GL_STENCIL_BUFFER_BIT") == std::string::npos;
+    });
+    std::string list;
+    for (const std::string& where : partial) list += "\n  " + where;
+    EXPECT_TRUE(partial.empty()) << partial.size() << " depth clears without GL_STENCIL_BUFFER_BIT:" << list;
 }
 
 TEST(CodeStyle, TheCheckCountsCharactersNotBytes) {
