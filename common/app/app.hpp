@@ -115,6 +115,9 @@ private:
         if (glDebug_) glDebug_->check(where);
     }
     void frameStep(float dt, bool draw);
+    // A window's frame onto the screen (window_loop.cpp): where only parts of the panel's column
+    // changed, those and the scene alone; else the whole back buffer.
+    void present();
     // The UI scale this frame wants: --ui-scale or Ctrl+= / Ctrl+- when given; else, full screen
     // or in lecture mode, the automatic scale of the screen's height (ui/ui_scale.hpp); else the
     // monitor's content scale (1 offscreen). applyUiScale rebuilds the UI when it changed.
@@ -231,6 +234,8 @@ private:
     float panelWidth_ = 0.0f;
     double lastFrameMs_ = 0.0;
     FrameReadout frameReadout_;  // the status line's frame time (window_loop.cpp)
+    bool screenShowsColumn_ = false;           // the screen's column is the panel cache's alone (present())
+    long framesWhole_ = 0, framesInPart_ = 0;  // frames present() showed whole, and in parts (--verbose)
     std::string lastShot_;  // the last F12 screenshot, shown in the status strip
     bool dragging_ = false;
     glm::vec2 pressPos_{0.0f};

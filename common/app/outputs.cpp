@@ -40,6 +40,7 @@ std::string App::saveNewScreenshot(const std::string& stem) {
 }
 
 image::Image App::captureFrame() const {
+    if (ui_) ui_->completeWindowColumn();  // the panel's column whole in the back buffer (App::present)
     const glm::ivec2 size = context_->framebufferSize();
     image::Image img;
     img.width = size.x;

@@ -53,7 +53,7 @@ int App::runWindow(const std::string& shot) {
             openChapter(index);  // the new chapter, or (when it failed) the current one again
             for (int i = 0; i < 2; ++i) frameStep(kFixedStep, false);
             frameStep(kFixedStep, true);
-            context_->swapBuffers();
+            present();
             if (opt_.verbose)
                 std::printf("%s: %s\n", info_.id,
                             format(_("chapter opened in {1} ms"), {std::to_string(std::lround(msSince(t0)))}).c_str());
@@ -110,10 +110,15 @@ int App::runWindow(const std::string& shot) {
             saveScreenshot(shot);  // from the default framebuffer's back buffer, before the swap
             std::printf("%s: %s\n", info_.id, format(_("wrote {1} (window)"), {shot}).c_str());
         }
-        context_->swapBuffers();
+        present();
         bench::frameDone();  // callgrind's mark between two frames (see core/bench_table.hpp)
         if (lastFrame) break;
     }
+    if (opt_.verbose)
+        std::printf("%s: %s\n", info_.id,
+                    format(_("{1} frames shown whole, {2} in parts (the scene and the panel's changed parts)"),
+                           {std::to_string(framesWhole_), std::to_string(framesInPart_)})
+                        .c_str());
     const double ranSec = msSince(start) / 1000.0;  // before a clip's encoder finishes
     if (recorder_) stopRecording();
     if (opt_.quitAfter) {
@@ -122,6 +127,29 @@ int App::runWindow(const std::string& shot) {
     }
     if (!opt_.report.empty()) writeReport(opt_.report);  // the state the window was left in
     return 0;
+}
+
+// With a software renderer, showing a frame is a copy of the whole back buffer into the window,
+// on this thread (8 MB at 1920x1080). Where the screen still shows the last frame's column, the
+// panel copied only its changed parts into the back buffer (UiLayer::partialColumn): only those and
+// the scene are shown, the screen keeping the rest of the column as it was, the same pixels. Else,
+// or where the context cannot show parts (a GPU; the window exposed or resized since), the whole.
+void App::present() {
+    const std::vector<glm::ivec4>* column = ui_ ? ui_->partialColumn() : nullptr;
+    bool shown = false;
+    if (column) {
+        const glm::ivec2 fb = context_->framebufferSize();
+        const int px = int(panelWidth_);
+        std::vector<glm::ivec4> rects = *column;
+        rects.push_back({px, 0, fb.x - px, fb.y});  // the scene, right of the column
+        shown = context_->presentRegions(rects);
+    }
+    if (!shown) {
+        if (ui_) ui_->completeWindowColumn();
+        context_->swapBuffers();
+    }
+    ++(shown ? framesInPart_ : framesWhole_);
+    screenShowsColumn_ = ui_ && ui_->columnFromCacheAlone();
 }
 
 }  // namespace ms

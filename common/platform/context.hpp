@@ -38,6 +38,13 @@ public:
     // call; a window redraws only after one, or while something animates.
     virtual int takeEventCount() { return 0; }
     virtual void swapBuffers() {}
+    // Window only: shows the back buffer's `rects` alone (x, y, width, height, rows bottom up),
+    // the screen keeping the last frame everywhere else; false, with nothing shown, where it
+    // cannot (not a software renderer, or the screen lost the last frame: exposed, resized),
+    // and then swapBuffers shows it all.
+    virtual bool presentRegions(const std::vector<glm::ivec4>& /*rects*/) { return false; }
+    // Window only: whether presentRegions may show parts at all on this context.
+    virtual bool presentsRegions() const { return false; }
     virtual bool shouldClose() const { return false; }
     virtual float contentScale() const { return 1.0f; }
     virtual void* nativeWindow() const { return nullptr; }

@@ -80,6 +80,7 @@ public:
         if (placement.fullscreen && monitor) enterFullscreen(monitor);
         glfwMakeContextCurrent(window_);
         glfwSwapInterval(1);
+        findCopySubBuffer();
         // Installed before ImGui's, which chains to them.
         glfwSetWindowUserPointer(window_, this);
         // Keys only count here: the shortcuts are read through ui/imgui_compat (ImGui's queue, or
@@ -92,9 +93,10 @@ public:
         glfwSetCharCallback(window_, [](GLFWwindow* w, unsigned) { ++fromGlfw(w)->events_; });
         glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int) { ++fromGlfw(w)->events_; });
         glfwSetWindowFocusCallback(window_, [](GLFWwindow* w, int) { ++fromGlfw(w)->events_; });
-        glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int, int) { ++fromGlfw(w)->events_; });
-        glfwSetWindowRefreshCallback(window_, [](GLFWwindow* w) { ++fromGlfw(w)->events_; });  // exposed
-        glfwSetWindowIconifyCallback(window_, [](GLFWwindow* w, int) { ++fromGlfw(w)->events_; });
+        // Each of these three may also have lost what the screen showed (presentRegions).
+        glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int, int) { fromGlfw(w)->lost(); });
+        glfwSetWindowRefreshCallback(window_, [](GLFWwindow* w) { fromGlfw(w)->lost(); });  // exposed
+        glfwSetWindowIconifyCallback(window_, [](GLFWwindow* w, int) { fromGlfw(w)->lost(); });
         glfwSetWindowContentScaleCallback(window_, [](GLFWwindow* w, float, float) { ++fromGlfw(w)->events_; });
     }
     ~WindowContext() override {
@@ -112,7 +114,21 @@ public:
     void pollEvents() override { glfwPollEvents(); }
     void waitEvents(double timeoutSec) override { glfwWaitEventsTimeout(timeoutSec); }
     int takeEventCount() override { return std::exchange(events_, 0); }
-    void swapBuffers() override { glfwSwapBuffers(window_); }
+    void swapBuffers() override {
+        glfwSwapBuffers(window_);
+        screenLost_ = false;
+        shownSize_ = framebufferSize();
+    }
+    bool presentRegions(const std::vector<glm::ivec4>& rects) override {
+        if (!copySubBuffer_ || screenLost_ || framebufferSize() != shownSize_) return false;
+        void* display = currentDisplay_();
+        const unsigned long drawable = currentDrawable_();
+        if (!display || !drawable) return false;
+        for (const glm::ivec4& r : rects)
+            if (r.z > 0 && r.w > 0) copySubBuffer_(display, drawable, r.x, r.y, r.z, r.w);
+        return true;
+    }
+    bool presentsRegions() const override { return copySubBuffer_ != nullptr; }
     bool shouldClose() const override { return glfwWindowShouldClose(window_); }
     float contentScale() const override {
         float x = 1.0f, y = 1.0f;
@@ -123,6 +139,7 @@ public:
     void setTitle(const std::string& t) override { glfwSetWindowTitle(window_, t.c_str()); }
     void setFullscreen(bool on) override {
         if (on == fullscreen()) return;
+        screenLost_ = true;
         if (on) {
             glfwGetWindowPos(window_, &windowed_.first.x, &windowed_.first.y);
             glfwGetWindowSize(window_, &windowed_.second.x, &windowed_.second.y);
@@ -165,6 +182,28 @@ public:
     }
 
 private:
+    // Mesa's software renderers (llvmpipe, softpipe) show a frame by copying the whole back buffer
+    // into the window, on the program's thread; through GLX they also copy parts of it
+    // (GLX_MESA_copy_sub_buffer), which presentRegions uses. Not on a GPU, whose swap is no copy,
+    // nor where MATHSYNTH_FULL_SWAP=1 asks for whole frames.
+    void findCopySubBuffer() {
+        const char* full = std::getenv("MATHSYNTH_FULL_SWAP");
+        if (full && *full && std::string(full) != "0") return;
+        using GetString = const unsigned char* (*)(unsigned);
+        const auto getString = reinterpret_cast<GetString>(glfwGetProcAddress("glGetString"));
+        const unsigned char* name = getString ? getString(0x1F01) : nullptr;  // GL_RENDERER
+        const std::string renderer = name ? reinterpret_cast<const char*>(name) : "";
+        if (renderer.find("llvmpipe") == std::string::npos && renderer.find("softpipe") == std::string::npos) return;
+        if (!glfwExtensionSupported("GLX_MESA_copy_sub_buffer")) return;  // not GLX (Wayland's EGL), or not there
+        currentDisplay_ = reinterpret_cast<void* (*)()>(glfwGetProcAddress("glXGetCurrentDisplay"));
+        currentDrawable_ = reinterpret_cast<unsigned long (*)()>(glfwGetProcAddress("glXGetCurrentDrawable"));
+        if (currentDisplay_ && currentDrawable_)
+            copySubBuffer_ = reinterpret_cast<CopySubBuffer>(glfwGetProcAddress("glXCopySubBufferMESA"));
+    }
+    void lost() {
+        ++events_;
+        screenLost_ = true;
+    }
     static bool isWayland() {
 #if GLFW_VERSION_MAJOR * 100 + GLFW_VERSION_MINOR >= 304
         return glfwGetPlatform() == GLFW_PLATFORM_WAYLAND;
@@ -197,6 +236,15 @@ private:
     static WindowContext* fromGlfw(GLFWwindow* w) { return static_cast<WindowContext*>(glfwGetWindowUserPointer(w)); }
     GLFWwindow* window_ = nullptr;
     int events_ = 0;
+    // glXCopySubBufferMESA(display, drawable, x, y, width, height), and GLX's current display and
+    // drawable; null unless findCopySubBuffer found all three.
+    using CopySubBuffer = void (*)(void*, unsigned long, int, int, int, int);
+    CopySubBuffer copySubBuffer_ = nullptr;
+    void* (*currentDisplay_)() = nullptr;
+    unsigned long (*currentDrawable_)() = nullptr;
+    // Whether the screen may no longer show the last frame shown whole, and that frame's size.
+    bool screenLost_ = true;
+    glm::ivec2 shownSize_{0};
 };
 
 }  // namespace

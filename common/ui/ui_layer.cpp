@@ -304,6 +304,20 @@ void renderLists(const ImDrawData* all, const std::vector<ImDrawList*>& lists, I
     MsImGui_ImplOpenGL3_SetScissorLimit(nullptr);
 }
 
+// Whether any triangle of `lists` may draw left of `columnWidth` (ImGui's units): one vertex
+// there, inside its command's clip rectangle, is enough. A callback may draw anywhere.
+bool reachesColumn(const std::vector<ImDrawList*>& lists, float columnWidth) {
+    for (const ImDrawList* l : lists)
+        for (const ImDrawCmd& c : l->CmdBuffer) {
+            if (c.UserCallback) return true;
+            if (c.ClipRect.x >= columnWidth || c.ClipRect.z <= c.ClipRect.x || c.ClipRect.w <= c.ClipRect.y) continue;
+            for (unsigned i = 0; i < c.ElemCount; ++i)
+                if (l->VtxBuffer[int(c.VtxOffset + l->IdxBuffer[int(c.IdxOffset + i)])].pos.x < columnWidth)
+                    return true;
+        }
+    return false;
+}
+
 // The panel column's own pixels: its background, then (after the panel is drawn, in a cache) its
 // right edge line in its last column. Clears, scissored, not ImGui rectangles: on a software
 // renderer a textured, blended quad the panel's size costs milliseconds.
@@ -359,7 +373,7 @@ void clearBand(unsigned texture, const glm::ivec4& rect) {
 // Each list is drawn with the projection it had when it was drawn straight into the frame (the
 // goldens' pixels): the panel's in the column's width, the other windows' in the frame's.
 void UiLayer::drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& panel,
-                              const std::vector<ImDrawList*>& others, int widthPx) {
+                              const std::vector<ImDrawList*>& others, int widthPx, bool partial) {
     const glm::ivec2 size(widthPx, int(all->DisplaySize.y * all->FramebufferScale.y));
     GLint target = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
@@ -411,8 +425,9 @@ void UiLayer::drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& p
     std::swap(cached_, current_);
     glDisable(GL_SCISSOR_TEST);  // a blit is cut to the scissor box too
     if (target == 0) {
-        copyToWindow(size, std::move(redrawn));
+        copyToWindow(size, std::move(redrawn), partial);
     } else {
+        columnAlone_ = false;  // a framebuffer object's column: nothing for App::present
         glBindFramebuffer(GL_READ_FRAMEBUFFER, cacheFbo_);
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(target));
         glBlitFramebuffer(0, 0, size.x, size.y, 0, 0, size.x, size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
@@ -425,16 +440,20 @@ void UiLayer::drawPanelCached(ImDrawData* all, const std::vector<ImDrawList*>& p
 // in the window's own pixel format (BGRA): with both, Mesa's software renderer (llvmpipe), whose
 // window rows run top down in memory, copies the column as memory, where a copy from the cache
 // itself is a textured quad through its fragment pipeline (21 M instructions a frame at 1080p,
-// docs/speed.md). Only the rectangles redrawn this frame are copied into the upside-down copy. The
-// pixels are the cache's, byte for byte, on any driver: two nearest copies, flipped twice.
-void UiLayer::copyToWindow(glm::ivec2 size, std::vector<glm::ivec4> rects) {
+// docs/speed.md). Only the rectangles redrawn this frame are copied into the upside-down copy, and
+// with `partial` (the screen still shows the rest: App::present) only those into the window too.
+// The pixels are the cache's, byte for byte, on any driver: two nearest copies, flipped twice.
+void UiLayer::copyToWindow(glm::ivec2 size, std::vector<glm::ivec4> rects, bool partial) {
     if (size != flipSize_) {
         // An unsized GL_RGBA given as GL_BGRA bytes: Mesa stores it as BGRA, the window's format.
         newTarget(flipFbo_, flipColor_, size, GL_RGBA, GL_BGRA);
         flipSize_ = size;
         flipStale_ = true;
     }
-    if (flipStale_) rects.assign(1, {0, 0, size.x, size.y});
+    if (flipStale_) {
+        rects.assign(1, {0, 0, size.x, size.y});
+        partial = false;
+    }
     glBindFramebuffer(GL_READ_FRAMEBUFFER, cacheFbo_);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, flipFbo_);
     for (const glm::ivec4 r : rects)  // rows [y, y + h) of the cache are rows [H - y - h, H - y) here
@@ -443,7 +462,31 @@ void UiLayer::copyToWindow(glm::ivec2 size, std::vector<glm::ivec4> rects) {
     flipStale_ = false;
     glBindFramebuffer(GL_READ_FRAMEBUFFER, flipFbo_);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    glBlitFramebuffer(0, size.y, size.x, 0, 0, 0, size.x, size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    if (partial) {
+        for (const glm::ivec4 r : rects)  // and back: rows [H - y - h, H - y) here are rows [y, y + h) there
+            glBlitFramebuffer(r.x, size.y - r.y, r.x + r.z, size.y - r.y - r.w, r.x, r.y, r.x + r.z, r.y + r.w,
+                              GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        columnRects_ = std::move(rects);
+    } else {
+        glBlitFramebuffer(0, size.y, size.x, 0, 0, 0, size.x, size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
+    partialColumn_ = windowColumnIncomplete_ = partial;
+}
+
+void UiLayer::completeWindowColumn() {
+    if (!windowColumnIncomplete_) return;
+    GLint read = 0, draw = 0;
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw);
+    const bool scissor = glIsEnabled(GL_SCISSOR_TEST);
+    glDisable(GL_SCISSOR_TEST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, flipFbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, flipSize_.y, flipSize_.x, 0, 0, 0, flipSize_.x, flipSize_.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(read));
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(draw));
+    if (scissor) glEnable(GL_SCISSOR_TEST);
+    windowColumnIncomplete_ = false;
 }
 
 // The triangles of `lists` that may touch `area` (columns [x, z), rows [y, w), top down), in their
@@ -491,6 +534,7 @@ std::vector<ImDrawList*> UiLayer::trianglesIn(const std::vector<ImDrawList*>& li
 
 void UiLayer::render(bool draw, std::initializer_list<const char*> column, int panelWidthPx) {
     ImGui::Render();
+    partialColumn_ = columnAlone_ = false;
     if (!draw) return;
     ImDrawData* all = ImGui::GetDrawData();
     const bool hasColumn = column.size() > 0 && panelWidthPx > 0;
@@ -522,7 +566,10 @@ void UiLayer::render(bool draw, std::initializer_list<const char*> column, int p
         else
             (inPanel.empty() && inOthers.empty() ? before : after).push_back(l);
     }
-    drawPanelCached(all, inPanel, inOthers, panelWidthPx);
+    // Drawn over the column, a list needs the whole column under it in the back buffer.
+    const float columnWidth = float(panelWidthPx) / all->FramebufferScale.x;
+    columnAlone_ = !reachesColumn(before, columnWidth) && !reachesColumn(after, columnWidth);
+    drawPanelCached(all, inPanel, inOthers, panelWidthPx, partialAllowed_ && columnAlone_);
     renderLists(all, before, all->DisplaySize);
     renderLists(all, after, all->DisplaySize);
 }

@@ -13,8 +13,10 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <memory>
 #include <set>
@@ -44,11 +46,13 @@ bool isFinishedShot(const fs::path& p) {
 // A demo running in the background, in its own folder (F12 writes there), killed at the end.
 class Demo {
 public:
-    Demo(const std::string& name, std::vector<std::string> args, const std::string& dir) {
+    // `out`: a file in `dir` for what it prints (else the test's own output).
+    Demo(const std::string& name, std::vector<std::string> args, const std::string& dir, const std::string& out = "") {
         args.insert(args.begin(), gBinDir + "/" + name);
         pid_ = fork();
         if (pid_ == 0) {
             if (::chdir(dir.c_str()) != 0) _exit(126);
+            if (!out.empty() && !std::freopen(out.c_str(), "w", stdout)) _exit(126);
             for (const char* v : {"LANGUAGE", "LC_ALL", "LC_MESSAGES", "LANG"}) unsetenv(v);
             setenv("MATHSYNTH_GL_DEBUG", "1", 1);
             std::vector<char*> argv;
@@ -629,6 +633,52 @@ TEST(LectureHall, HostedSwitchKeepsTheWindowWithNoBlackFrame) {
     XCloseDisplay(d);
     press(w, "Escape");
     EXPECT_EQ(host.wait(30), 0);
+}
+
+// On a software renderer the window shows, in most frames, the scene and the panel's changed parts
+// alone (App::present): the screen keeps the rest of the column from the frames before. After
+// seconds of an animation shown so, then still, the screen is the frame F12 writes, pixel for
+// pixel (the demo's own frame: its back buffer, the column whole).
+TEST(LectureHall, APanelShownInPartsIsTheWholeFrame) {
+    NEED_X();
+    const std::string dir = ms::test::outputDir("lecture_hall/parts");
+    for (const auto& f : fs::directory_iterator(dir)) fs::remove(f.path());
+    Demo demo("rotations", {"--preset", "interpolate_all", "--set", "play=true", "--fullscreen", "--verbose"}, dir,
+              "out.txt");
+    const std::string w = waitWindow("mathsynth 2 ");
+    ASSERT_FALSE(w.empty()) << "no demo window appeared";
+    sleepMs(3000);     // t plays: its slider and number change in every frame
+    press(w, "Home");  // back to the preset: t moves to 0.5 and stops
+    ms::image::Image still = screen(), next;
+    for (int i = 0; i < 60; ++i, still = next) {  // until two reads half a second apart agree
+        sleepMs(500);
+        next = screen();
+        if (next.rgba == still.rgba) break;
+    }
+    press(w, "F12");
+    std::string shot;
+    for (int i = 0; i < 40 && shot.empty(); ++i, sleepMs(250))
+        for (const auto& f : fs::directory_iterator(dir))
+            if (isFinishedShot(f.path())) shot = f.path().string();
+    ASSERT_FALSE(shot.empty()) << "F12 wrote no screenshot in " << dir;
+    const ms::image::Image frame = ms::image::readPng(shot);
+    ASSERT_EQ(frame.width, still.width);
+    ASSERT_EQ(frame.height, still.height);
+    long wrong = 0;
+    for (size_t i = 0; i < frame.rgba.size(); i += 4) wrong += std::memcmp(&frame.rgba[i], &still.rgba[i], 3) != 0;
+    EXPECT_EQ(wrong, 0) << "the screen differs from the frame in " << wrong
+                        << " pixels: " << saveShot(still, "parts-screen");
+    press(w, "Escape");
+    EXPECT_EQ(demo.wait(30), 0);
+    // How it was shown: parts in most frames, or this test saw whole frames only.
+    std::ifstream in(dir + "/out.txt");
+    std::string line;
+    long whole = -1, parts = -1;
+    while (std::getline(in, line))
+        if (line.find("frames shown whole") != std::string::npos)
+            std::sscanf(line.c_str(), "rotations: %ld frames shown whole, %ld in parts", &whole, &parts);
+    std::printf("%ld frames shown whole, %ld in parts\n", whole, parts);
+    EXPECT_GT(parts, 10) << "no frame was shown in parts (" << whole << " whole)";
 }
 
 int main(int argc, char** argv) {
