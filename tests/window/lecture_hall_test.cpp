@@ -43,6 +43,14 @@ bool isFinishedShot(const fs::path& p) {
     return !name.empty() && name.front() != '.' && p.extension() == ".png";
 }
 
+// The first finished shot in `dir`, waited for up to 10 s ("" if none came).
+std::string waitShot(const std::string& dir) {
+    for (int i = 0; i < 40; ++i, sleepMs(250))
+        for (const auto& f : fs::directory_iterator(dir))
+            if (isFinishedShot(f.path())) return f.path().string();
+    return "";
+}
+
 // A demo running in the background, in its own folder (F12 writes there), killed at the end.
 class Demo {
 public:
@@ -221,10 +229,7 @@ TEST(LectureHall, F11TogglesFullScreen) {
     ASSERT_FALSE(w.empty()) << "no demo window appeared";
     press(w, "F11");
     press(w, "F12");
-    std::string shot;
-    for (int i = 0; i < 40 && shot.empty(); ++i, sleepMs(250))
-        for (const auto& f : fs::directory_iterator(dir))
-            if (isFinishedShot(f.path())) shot = f.path().string();
+    const std::string shot = waitShot(dir);
     ASSERT_FALSE(shot.empty()) << "F12 wrote no screenshot in " << dir;
     const ms::image::Image fb = ms::image::readPng(shot);
     EXPECT_EQ(fb.width, 1920);
@@ -656,10 +661,7 @@ TEST(LectureHall, APanelShownInPartsIsTheWholeFrame) {
         if (next.rgba == still.rgba) break;
     }
     press(w, "F12");
-    std::string shot;
-    for (int i = 0; i < 40 && shot.empty(); ++i, sleepMs(250))
-        for (const auto& f : fs::directory_iterator(dir))
-            if (isFinishedShot(f.path())) shot = f.path().string();
+    const std::string shot = waitShot(dir);
     ASSERT_FALSE(shot.empty()) << "F12 wrote no screenshot in " << dir;
     const ms::image::Image frame = ms::image::readPng(shot);
     ASSERT_EQ(frame.width, still.width);
