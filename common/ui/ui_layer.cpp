@@ -534,7 +534,8 @@ std::vector<ImDrawList*> UiLayer::trianglesIn(const std::vector<ImDrawList*>& li
 
 void UiLayer::render(bool draw, std::initializer_list<const char*> column, int panelWidthPx) {
     ImGui::Render();
-    partialColumn_ = columnAlone_ = false;
+    // A new frame in the back buffer (cleared): nothing of the last one's column to complete.
+    partialColumn_ = windowColumnIncomplete_ = columnAlone_ = false;
     if (!draw) return;
     ImDrawData* all = ImGui::GetDrawData();
     const bool hasColumn = column.size() > 0 && panelWidthPx > 0;
