@@ -129,6 +129,9 @@ public:
         return true;
     }
     bool presentsRegions() const override { return copySubBuffer_ != nullptr; }
+    std::string description() const override {
+        return copySubBuffer_ ? "window (frames shown in parts: GLX_MESA_copy_sub_buffer)" : "window";
+    }
     bool shouldClose() const override { return glfwWindowShouldClose(window_); }
     float contentScale() const override {
         float x = 1.0f, y = 1.0f;
@@ -185,15 +188,23 @@ private:
     // Mesa's software renderers (llvmpipe, softpipe) show a frame by copying the whole back buffer
     // into the window, on the program's thread; through GLX they also copy parts of it
     // (GLX_MESA_copy_sub_buffer), which presentRegions uses. Not on a GPU, whose swap is no copy,
-    // nor where MATHSYNTH_FULL_SWAP=1 asks for whole frames.
+    // nor where MATHSYNTH_FULL_SWAP=1 asks for whole frames. Only on Mesa 22 and before: Mesa
+    // 22.3 (Debian 12) copies the rectangle asked for, Mesa 25.0 (Debian 13) the whole back buffer
+    // whatever the rectangle (a 10x10 copy under Xvfb showed all of it), which would show the
+    // column's cleared background; the releases between were not checked.
     void findCopySubBuffer() {
         const char* full = std::getenv("MATHSYNTH_FULL_SWAP");
         if (full && *full && std::string(full) != "0") return;
         using GetString = const unsigned char* (*)(unsigned);
         const auto getString = reinterpret_cast<GetString>(glfwGetProcAddress("glGetString"));
-        const unsigned char* name = getString ? getString(0x1F01) : nullptr;  // GL_RENDERER
-        const std::string renderer = name ? reinterpret_cast<const char*>(name) : "";
+        auto string = [&](unsigned what) {
+            const unsigned char* s = getString ? getString(what) : nullptr;
+            return std::string(s ? reinterpret_cast<const char*>(s) : "");
+        };
+        const std::string renderer = string(0x1F01), version = string(0x1F02);  // GL_RENDERER, GL_VERSION
         if (renderer.find("llvmpipe") == std::string::npos && renderer.find("softpipe") == std::string::npos) return;
+        const size_t mesa = version.find("Mesa ");
+        if (mesa == std::string::npos || std::atoi(version.c_str() + mesa + 5) > 22) return;
         if (!glfwExtensionSupported("GLX_MESA_copy_sub_buffer")) return;  // not GLX (Wayland's EGL), or not there
         currentDisplay_ = reinterpret_cast<void* (*)()>(glfwGetProcAddress("glXGetCurrentDisplay"));
         currentDrawable_ = reinterpret_cast<unsigned long (*)()>(glfwGetProcAddress("glXGetCurrentDrawable"));

@@ -54,13 +54,13 @@ std::string waitShot(const std::string& dir) {
 // A demo running in the background, in its own folder (F12 writes there), killed at the end.
 class Demo {
 public:
-    // `out`: a file in `dir` for what it prints (else the test's own output).
+    // `out`: a file in `dir` for what it prints on both streams (else the test's own output).
     Demo(const std::string& name, std::vector<std::string> args, const std::string& dir, const std::string& out = "") {
         args.insert(args.begin(), gBinDir + "/" + name);
         pid_ = fork();
         if (pid_ == 0) {
             if (::chdir(dir.c_str()) != 0) _exit(126);
-            if (!out.empty() && !std::freopen(out.c_str(), "w", stdout)) _exit(126);
+            if (!out.empty() && (!std::freopen(out.c_str(), "w", stdout) || dup2(fileno(stdout), 2) < 0)) _exit(126);
             for (const char* v : {"LANGUAGE", "LC_ALL", "LC_MESSAGES", "LANG"}) unsetenv(v);
             setenv("MATHSYNTH_GL_DEBUG", "1", 1);
             std::vector<char*> argv;
@@ -673,14 +673,23 @@ TEST(LectureHall, APanelShownInPartsIsTheWholeFrame) {
     press(w, "Escape");
     EXPECT_EQ(demo.wait(30), 0);
     // How it was shown: parts in most frames, or this test saw whole frames only.
+    // (--verbose's first line, on stderr, says "backend window (frames shown in parts: ...)" where
+    // the renderer can: Mesa 22's llvmpipe, as on Debian 12; elsewhere every frame is whole.)
     std::ifstream in(dir + "/out.txt");
     std::string line;
     long whole = -1, parts = -1;
-    while (std::getline(in, line))
+    bool inParts = false;
+    while (std::getline(in, line)) {
+        inParts = inParts || line.find("backend window (frames shown in parts") != std::string::npos;
         if (line.find("frames shown whole") != std::string::npos)
             std::sscanf(line.c_str(), "rotations: %ld frames shown whole, %ld in parts", &whole, &parts);
+    }
     std::printf("%ld frames shown whole, %ld in parts\n", whole, parts);
-    EXPECT_GT(parts, 10) << "no frame was shown in parts (" << whole << " whole)";
+    EXPECT_GT(whole, 0);
+    if (inParts)
+        EXPECT_GT(parts, 10) << "no frame was shown in parts (" << whole << " whole)";
+    else
+        EXPECT_EQ(parts, 0) << "frames shown in parts where the renderer cannot";
 }
 
 int main(int argc, char** argv) {
