@@ -132,7 +132,7 @@ void App::frameStep(float dt, bool draw) {
     glDisable(GL_DEPTH_TEST);
     // The panel and its status strip below it: the column the UI layer draws from its cache.
     // Into a window whose screen shows the last frame's column, only the parts that change.
-    ui_->allowPartialColumn(!target_ && screenShowsColumn_ && context_->presentsRegions());
+    ui_->allowPartialColumn(!target_ && context_->presentsRegions(), screenShowsColumn_);
     if (panel)
         ui_->render(draw, {"mathsynth", "mathsynth-status"}, px);
     else

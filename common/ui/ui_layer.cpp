@@ -567,9 +567,10 @@ void UiLayer::render(bool draw, std::initializer_list<const char*> column, int p
         else
             (inPanel.empty() && inOthers.empty() ? before : after).push_back(l);
     }
-    // Drawn over the column, a list needs the whole column under it in the back buffer.
+    // Drawn over the column, a list needs the whole column under it in the back buffer (a question
+    // only where parts can be shown: it reads every vertex of those lists).
     const float columnWidth = float(panelWidthPx) / all->FramebufferScale.x;
-    columnAlone_ = !reachesColumn(before, columnWidth) && !reachesColumn(after, columnWidth);
+    columnAlone_ = partialPossible_ && !reachesColumn(before, columnWidth) && !reachesColumn(after, columnWidth);
     drawPanelCached(all, inPanel, inOthers, panelWidthPx, partialAllowed_ && columnAlone_);
     renderLists(all, before, all->DisplaySize);
     renderLists(all, after, all->DisplaySize);

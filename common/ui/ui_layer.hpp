@@ -48,15 +48,20 @@ public:
     // drawn from a cache whose parts are redrawn only where their contents change; the whole
     // column, its background and right edge line included, is the UI's to draw.
     void render(bool draw, std::initializer_list<const char*> column = {}, int panelWidthPx = 0);
-    // Into a window whose screen still shows the last frame's column (App::present): whether the
-    // next render() may copy into the back buffer only the parts of the column that changed.
-    void allowPartialColumn(bool allowed) { partialAllowed_ = allowed; }
+    // Into a window whose context can show parts of a frame (`possible`: App::present), and whose
+    // screen still shows the last frame's column (`screenShowsColumn`): whether the next render()
+    // may copy into the back buffer only the parts of the column that changed. Where it is not
+    // possible, render() does not look at whether anything reaches into the column.
+    void allowPartialColumn(bool possible, bool screenShowsColumn) {
+        partialPossible_ = possible;
+        partialAllowed_ = possible && screenShowsColumn;
+    }
     // After render(): the rectangles of the column it copied into the window's back buffer, where
     // it copied only those (x, y, width, height, rows bottom up; none when nothing changed), or
     // null where it copied the whole column or none.
     const std::vector<glm::ivec4>* partialColumn() const { return partialColumn_ ? &columnRects_ : nullptr; }
     // After render(): whether the window's column is the cache's alone this frame, with no other
-    // window, popup, label or overlay reaching into it.
+    // window, popup, label or overlay reaching into it (false where parts are not possible).
     bool columnFromCacheAlone() const { return columnAlone_; }
     // The whole column into the window's back buffer again where render() copied only its changed
     // parts: before the back buffer is read (a screenshot) or swapped whole.
@@ -93,10 +98,11 @@ private:
     unsigned flipFbo_ = 0, flipColor_ = 0;
     glm::ivec2 flipSize_{0};
     bool flipStale_ = true;
-    // The column in a window's back buffer copied in parts (allowPartialColumn): allowed for this
-    // frame; this frame's parts; whether the back buffer lacks the rest (completeWindowColumn);
-    // whether nothing but the cache is in the column this frame.
-    bool partialAllowed_ = false, partialColumn_ = false, windowColumnIncomplete_ = false, columnAlone_ = false;
+    // The column in a window's back buffer copied in parts (allowPartialColumn): possible on this
+    // context; allowed for this frame; this frame's parts; whether the back buffer lacks the rest
+    // (completeWindowColumn); whether nothing but the cache is in the column this frame.
+    bool partialPossible_ = false, partialAllowed_ = false, partialColumn_ = false, windowColumnIncomplete_ = false,
+         columnAlone_ = false;
     std::vector<glm::ivec4> columnRects_;
     std::vector<std::unique_ptr<ImDrawList>> bandLists_;  // the triangles of a band redrawn, reused frame to frame
     float scale_ = 1.0f;

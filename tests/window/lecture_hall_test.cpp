@@ -43,6 +43,13 @@ bool isFinishedShot(const fs::path& p) {
     return !name.empty() && name.front() != '.' && p.extension() == ".png";
 }
 
+// The test's own output folder `name` (ms::test::outputDir), its files from an earlier run removed.
+std::string emptyOutputDir(const std::string& name) {
+    const std::string dir = ms::test::outputDir(name);
+    for (const auto& f : fs::directory_iterator(dir)) fs::remove(f.path());
+    return dir;
+}
+
 // The first finished shot in `dir`, waited for up to 10 s ("" if none came).
 std::string waitShot(const std::string& dir) {
     for (int i = 0; i < 40; ++i, sleepMs(250))
@@ -222,8 +229,7 @@ long differing(const ms::image::Image& a, const ms::image::Image& b) {
 // and the picture covers the whole screen; F11 again gives the window back.
 TEST(LectureHall, F11TogglesFullScreen) {
     NEED_X();
-    const std::string dir = ms::test::outputDir("lecture_hall/f11");
-    for (const auto& f : fs::directory_iterator(dir)) fs::remove(f.path());
+    const std::string dir = emptyOutputDir("lecture_hall/f11");
     Demo demo("homogeneous", {"--size", "960x540", "--window-pos", "50,40"}, dir);
     const std::string w = waitWindow("mathsynth 1.1");
     ASSERT_FALSE(w.empty()) << "no demo window appeared";
@@ -409,8 +415,7 @@ TEST(LectureHall, AShortcutKeepsCtrlAsItWasAtItsPress) {
 // F3 cycles the theme (dark, light, contrast); the chapter switch keeps it; F12's PNG records it.
 TEST(LectureHall, F3CyclesTheThemeAndTheChapterSwitchKeepsIt) {
     NEED_X();
-    const std::string dir = ms::test::outputDir("lecture_hall/theme");
-    for (const auto& f : fs::directory_iterator(dir)) fs::remove(f.path());
+    const std::string dir = emptyOutputDir("lecture_hall/theme");
     auto shotOf = [&](const std::string& prefix) {
         std::string shot;
         for (int i = 0; i < 40 && shot.empty(); ++i, sleepMs(250))
@@ -538,8 +543,7 @@ TEST(LectureHall, ChooserShowsTheChaptersAndOpensOne) {
 // shot records the scale it was drawn at.
 TEST(LectureHall, CtrlPlusMinusChangeTheScaleLive) {
     NEED_X();
-    const std::string dir = ms::test::outputDir("lecture_hall/scale");
-    for (const auto& f : fs::directory_iterator(dir)) fs::remove(f.path());
+    const std::string dir = emptyOutputDir("lecture_hall/scale");
     Demo demo("homogeneous", {"--fullscreen"}, dir);
     const std::string w = waitWindow("mathsynth 1.1");
     ASSERT_FALSE(w.empty()) << "no demo window appeared";
@@ -646,8 +650,7 @@ TEST(LectureHall, HostedSwitchKeepsTheWindowWithNoBlackFrame) {
 // pixel (the demo's own frame: its back buffer, the column whole).
 TEST(LectureHall, APanelShownInPartsIsTheWholeFrame) {
     NEED_X();
-    const std::string dir = ms::test::outputDir("lecture_hall/parts");
-    for (const auto& f : fs::directory_iterator(dir)) fs::remove(f.path());
+    const std::string dir = emptyOutputDir("lecture_hall/parts");
     Demo demo("rotations", {"--preset", "interpolate_all", "--set", "play=true", "--fullscreen", "--verbose"}, dir,
               "out.txt");
     const std::string w = waitWindow("mathsynth 2 ");
