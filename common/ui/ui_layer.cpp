@@ -216,15 +216,20 @@ namespace {
 constexpr int kBandPx = 16;
 constexpr std::uint64_t kFnvBasis = 1469598103934665603ull, kFnvPrime = 1099511628211ull;
 
-// FNV-1a, eight bytes a step.
+// FNV-1a, eight bytes a step, the last step's word padded with zeros (a vertex is 20 bytes: three
+// steps, where a byte a step for its colour made it six).
 std::uint64_t mix(std::uint64_t h, const void* data, size_t n) {
     const auto* p = static_cast<const unsigned char*>(data);
-    size_t i = 0;
-    for (std::uint64_t word; i + 8 <= n; i += 8) {
-        std::memcpy(&word, p + i, 8);
+    std::uint64_t word;
+    for (; n >= 8; p += 8, n -= 8) {
+        std::memcpy(&word, p, 8);
         h = (h ^ word) * kFnvPrime;
     }
-    for (; i < n; ++i) h = (h ^ p[i]) * kFnvPrime;
+    if (n > 0) {
+        word = 0;
+        std::memcpy(&word, p, n);
+        h = (h ^ word) * kFnvPrime;
+    }
     return h;
 }
 
