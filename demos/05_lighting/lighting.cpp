@@ -286,14 +286,14 @@ private:
         const std::span<const math::Light> lights = std::span(lights_).first(size_t(lightCount_));
         gl::Program& scene =
             loadProgram("lighting.vert", "lighting.frag",
-                        gl::lightingDefines(lights, o) + (probeTargets ? "#define PROBE_OUTPUTS 1\n" : ""));
+                        gl::lightingDefines(lights, o) + (probeTargets ? "#define PROBE_OUTPUTS 1\n" : "") +
+                            (showSaturation_ ? "#define SHOW_SATURATION 1\n" : ""));
         scene.use();
         scene.set("model", model_);
         scene.set("normalMatrix", normalMatrix_);
         scene.set("view", f.view);
         scene.set("proj", pane.proj);
         scene.set("eyePos", camera.eye());
-        scene.set("showSaturation", showSaturation_);
         gl::setLightingUniforms(scene, material_, lights, o);
         meshes_[size_t(object_)].draw();
     }

@@ -14,7 +14,6 @@ uniform Light lights[kMaxLights];
 uniform int lightCount;
 uniform LightingOptions options;
 uniform vec3 eyePos;
-uniform bool showSaturation;  // hatch pixels whose unclamped C_f leaves [0, 1]
 
 layout(location = 0) out vec4 fragColor;
 #ifdef PROBE_OUTPUTS
@@ -27,12 +26,14 @@ void main() {
     vec3 viewDir = unitOrZero(eyePos - posWorld);  // v
     LightingResult res = shade(material, lights, lightCount, posWorld, n, viewDir, options);
     vec3 color = res.color;
-    if (showSaturation) {
-        // diagonal hatching: magenta where a channel exceeds 1, cyan where one is below 0
-        bool stripe = mod(gl_FragCoord.x + gl_FragCoord.y, 8.0) < 3.0;
-        if (stripe && any(greaterThan(res.unclamped, vec3(1.0)))) color = vec3(1.0, 0.0, 1.0);
-        if (stripe && any(lessThan(res.unclamped, vec3(0.0)))) color = vec3(0.0, 1.0, 1.0);
-    }
+#ifdef SHOW_SATURATION
+    // diagonal hatching: magenta where a channel exceeds 1, cyan where one is below 0 (the slider
+    // show_saturation picks the variant: llvmpipe runs the body of an `if` on a uniform that is
+    // false all the same, 3.6 M instructions a frame at 1920x1080)
+    bool stripe = mod(gl_FragCoord.x + gl_FragCoord.y, 8.0) < 3.0;
+    if (stripe && any(greaterThan(res.unclamped, vec3(1.0)))) color = vec3(1.0, 0.0, 1.0);
+    if (stripe && any(lessThan(res.unclamped, vec3(0.0)))) color = vec3(0.0, 1.0, 1.0);
+#endif
     fragColor = vec4(color, 1.0);
 #ifdef PROBE_OUTPUTS
     probePosition = vec4(posWorld, 1.0);
