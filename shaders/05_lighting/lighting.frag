@@ -27,7 +27,7 @@ void main() {
     LightingResult res = shade(material, lights, lightCount, posWorld, n, viewDir, options);
     vec3 color = res.color;
 #ifdef SHOW_SATURATION
-    // diagonal hatching: magenta where a channel exceeds 1, cyan where one is below 0 (the slider
+    // diagonal hatching: magenta where a channel exceeds 1, cyan where one is below 0 (the parameter
     // show_saturation picks the variant: llvmpipe runs the body of an `if` on a uniform that is
     // false all the same, 3.6 M instructions a frame at 1920x1080)
     bool stripe = mod(gl_FragCoord.x + gl_FragCoord.y, 8.0) < 3.0;
